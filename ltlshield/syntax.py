@@ -1,0 +1,289 @@
+"""Formula nodes: immutable, hashable values.
+
+A formula is a tree of the node classes below. Nodes compare and hash by structure, so they can be
+used as dictionary keys and set members. ``And`` and ``Or`` are n-ary (at least two operands, in the
+order written); every other operator has fixed arity.
+
+>>> f = Globally(Not(Atom("visit", ("r3", "n12"))))
+>>> f.atoms() == frozenset({Atom("visit", ("r3", "n12"))})
+True
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+__all__ = [
+    "Formula",
+    "Const",
+    "TRUE",
+    "FALSE",
+    "Atom",
+    "WILDCARD",
+    "Not",
+    "And",
+    "Or",
+    "Implies",
+    "Equiv",
+    "Xor",
+    "Next",
+    "StrongNext",
+    "Finally",
+    "Globally",
+    "Until",
+    "WeakUntil",
+    "Release",
+    "StrongRelease",
+    "Unary",
+    "Binary",
+    "NAry",
+]
+
+WILDCARD = "*"
+_IDENT = re.compile(r"[a-z_][A-Za-z0-9_]*\Z")
+_ARG = re.compile(r"[A-Za-z0-9_.\-]+\Z")
+_KEYWORDS = frozenset({"true", "false", "xor"})
+
+
+class Formula:
+    """Base class of every formula node."""
+
+    __slots__ = ()
+
+    def children(self) -> tuple[Formula, ...]:
+        """The direct operands, in order."""
+        return ()
+
+    def walk(self) -> Iterator[Formula]:
+        """Every node of the tree, parents before children (iterative: safe for deep trees)."""
+        stack: list[Formula] = [self]
+        while stack:
+            node = stack.pop()
+            yield node
+            stack.extend(reversed(node.children()))
+
+    def atoms(self) -> frozenset[Atom]:
+        """The atoms the formula mentions."""
+        return frozenset(n for n in self.walk() if isinstance(n, Atom))
+
+    def size(self) -> int:
+        """Number of nodes."""
+        return sum(1 for _ in self.walk())
+
+    def depth(self) -> int:
+        """Height of the tree (an atom has depth 1); computed without recursion."""
+        best = 0
+        stack: list[tuple[Formula, int]] = [(self, 1)]
+        while stack:
+            node, d = stack.pop()
+            best = max(best, d)
+            stack.extend((c, d + 1) for c in node.children())
+        return best
+
+    def __and__(self, other: Formula) -> Formula:
+        return And((self, other))
+
+    def __or__(self, other: Formula) -> Formula:
+        return Or((self, other))
+
+    def __invert__(self) -> Formula:
+        return Not(self)
+
+    def __str__(self) -> str:
+        from ltlshield.printer import to_string
+
+        return to_string(self)
+
+
+@dataclass(frozen=True, slots=True, repr=False)
+class Const(Formula):
+    """The constant ``true`` or ``false``."""
+
+    value: bool
+
+    def __repr__(self) -> str:
+        return "TRUE" if self.value else "FALSE"
+
+
+TRUE = Const(True)
+FALSE = Const(False)
+
+
+@dataclass(frozen=True, slots=True)
+class Atom(Formula):
+    """An atomic proposition: ``a``, ``"any text"`` or a domain atom ``visit(r3, n12)``.
+
+    ``args`` is empty for a plain atom. An argument ``*`` is a wildcard: the atom is then a
+    *pattern* that matches every atom of the same name and arity whose other arguments agree.
+    """
+
+    name: str
+    args: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            raise ValueError(f"atom name must be a non-empty string, got {self.name!r}")
+        if not isinstance(self.args, tuple) or not all(isinstance(a, str) for a in self.args):
+            raise ValueError(f"atom arguments must be a tuple of strings, got {self.args!r}")
+        for a in self.args:
+            if not _ARG.match(a) and a != WILDCARD:
+                raise ValueError(
+                    f"atom argument {a!r} of {self.name!r} must be letters, digits, '_', '.', '-'"
+                    " or the wildcard '*'"
+                )
+        if self.args and not _IDENT.match(self.name):
+            raise ValueError(f"a domain atom's name must be an identifier, got {self.name!r}")
+
+    @property
+    def is_pattern(self) -> bool:
+        """True when some argument is the wildcard ``*``."""
+        return WILDCARD in self.args
+
+    def matches(self, other: Atom) -> bool:
+        """Whether ``other`` is an instance of this atom (equal, or equal where not ``*``)."""
+        if self.name != other.name or len(self.args) != len(other.args):
+            return False
+        return all(a == WILDCARD or a == b for a, b in zip(self.args, other.args, strict=True))
+
+    @property
+    def needs_quotes(self) -> bool:
+        """Whether the printer must write this plain atom between double quotes."""
+        return not self.args and (not _IDENT.match(self.name) or self.name in _KEYWORDS)
+
+    def __str__(self) -> str:
+        if self.args:
+            return f"{self.name}({','.join(self.args)})"
+        if self.needs_quotes:
+            escaped = self.name.replace("\\", "\\\\").replace('"', '\\"')
+            return f'"{escaped}"'
+        return self.name
+
+
+@dataclass(frozen=True, slots=True)
+class Unary(Formula):
+    """Base of the one-operand operators."""
+
+    arg: Formula
+
+    def children(self) -> tuple[Formula, ...]:
+        return (self.arg,)
+
+    def __hash__(self) -> int:
+        return hash((type(self).__name__, self.arg))
+
+
+@dataclass(frozen=True, slots=True)
+class Binary(Formula):
+    """Base of the two-operand operators."""
+
+    left: Formula
+    right: Formula
+
+    def children(self) -> tuple[Formula, ...]:
+        return (self.left, self.right)
+
+    def __hash__(self) -> int:
+        return hash((type(self).__name__, self.left, self.right))
+
+
+@dataclass(frozen=True, slots=True)
+class NAry(Formula):
+    """Base of ``And`` and ``Or``: two or more operands, in order."""
+
+    args: tuple[Formula, ...]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.args, tuple) or len(self.args) < 2:
+            raise ValueError(f"{type(self).__name__} needs a tuple of at least two operands")
+
+    def children(self) -> tuple[Formula, ...]:
+        return self.args
+
+    def __hash__(self) -> int:
+        return hash((type(self).__name__, self.args))
+
+
+class Not(Unary):
+    """``!f``"""
+
+    __slots__ = ()
+
+
+class Next(Unary):
+    """``X f``: weak next (true at the last step of a trace)."""
+
+    __slots__ = ()
+
+
+class StrongNext(Unary):
+    """``X[!] f``: strong next (false at the last step of a trace)."""
+
+    __slots__ = ()
+
+
+class Finally(Unary):
+    """``F f``: at some step from now on."""
+
+    __slots__ = ()
+
+
+class Globally(Unary):
+    """``G f``: at every step from now on."""
+
+    __slots__ = ()
+
+
+class And(NAry):
+    """``f1 & f2 & ...``"""
+
+    __slots__ = ()
+
+
+class Or(NAry):
+    """``f1 | f2 | ...``"""
+
+    __slots__ = ()
+
+
+class Implies(Binary):
+    """``f -> g``"""
+
+    __slots__ = ()
+
+
+class Equiv(Binary):
+    """``f <-> g``"""
+
+    __slots__ = ()
+
+
+class Xor(Binary):
+    """``f xor g``"""
+
+    __slots__ = ()
+
+
+class Until(Binary):
+    """``f U g``: g at some step, f at every step before."""
+
+    __slots__ = ()
+
+
+class WeakUntil(Binary):
+    """``f W g``: f until g, or f forever."""
+
+    __slots__ = ()
+
+
+class Release(Binary):
+    """``f R g``: g up to and including the first step where f holds (g forever if never)."""
+
+    __slots__ = ()
+
+
+class StrongRelease(Binary):
+    """``f M g``: f R g, and f does hold at some step."""
+
+    __slots__ = ()
