@@ -1,0 +1,581 @@
+"""The runtime shield: one monitor per clause, queried by any scheduler, search or RL agent.
+
+The shield never builds the product of its clauses. It keeps one DFA state per clause and an index
+from atoms to the clauses that mention them, so a query costs work in proportion to the clauses its
+event touches. Events a caller asks about are interned: the shield keeps, for each, how many
+clauses it would kill, and updates those counts only when a monitor changes state. A mask over a
+pre-interned batch of events (:meth:`Shield.batch`) is then one numpy gather.
+
+>>> shield = Shield(["G !visit(r3, n12)", "!visit(*, n7) W done(t1)"])
+>>> shield.allows("visit(r3, n12)"), shield.allows("visit(r1, n7)"), shield.allows("visit(r1, n2)")
+(False, False, True)
+>>> d = shield.check("visit(r1, n7)")
+>>> d.blocked_by, d.permanent, sorted(map(str, d.wake_on))
+((1,), False, ['done(t1)'])
+>>> _ = shield.step("done(t1)")
+>>> shield.allows("visit(r1, n7)")
+True
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Hashable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ltlshield.automaton import Automaton, Verdict, compile
+from ltlshield.errors import ShieldError, UnknownClauseError
+from ltlshield.events import Event, EventLike, as_event
+from ltlshield.parse import as_formula
+from ltlshield.spec import SpecEntry
+from ltlshield.syntax import Atom, Binary, Formula, NAry, Unary
+
+__all__ = ["Shield", "Decision", "StepResult", "Snapshot", "EventBatch", "ClauseId"]
+
+ClauseId = Hashable
+ClauseLike = str | Formula | Any  # Any: objects with .to_formula() (clause objects)
+
+#: Clauses with at most this many atoms get exact wake-up sets (all letters are enumerated).
+_EXACT_WAKE_ATOMS = 12
+
+
+@dataclass(frozen=True, slots=True)
+class Decision:
+    """The shield's answer about one event.
+
+    Attributes:
+        event: the event asked about.
+        allowed: true iff after the event every clause (not already violated) can still be met.
+        blocked_by: ids of the clauses that block it, in the order they were added.
+        permanent: the event stays blocked in every state a blocking clause can still reach
+            (exact per clause; an interplay of several clauses is not searched).
+        wake_on: atoms whose occurrence could unblock the event (each is needed by some
+            unblocking event of a blocking clause); empty when ``permanent``.
+        wake_on_any: some event that none of the blocking clauses mentions would unblock it.
+    """
+
+    event: Event
+    allowed: bool
+    blocked_by: tuple[ClauseId, ...] = ()
+    permanent: bool = False
+    wake_on: frozenset[Atom] = frozenset()
+    wake_on_any: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class StepResult:
+    """What recording one event did.
+
+    Attributes:
+        event: the event recorded.
+        violated: clauses that this event violated for good (they are reported, and ignored by
+            later queries, since nothing can repair them).
+        changed: clauses whose monitor changed state.
+    """
+
+    event: Event
+    violated: tuple[ClauseId, ...] = ()
+    changed: tuple[ClauseId, ...] = ()
+
+    @property
+    def ok(self) -> bool:
+        return not self.violated
+
+
+@dataclass(frozen=True, slots=True)
+class Snapshot:
+    """A copy of a shield's monitor states, for :meth:`Shield.restore`."""
+
+    version: int
+    states: tuple[int, ...]
+    counts: np.ndarray = field(repr=False)
+    default_dead: frozenset[int]
+    unstable: frozenset[int]
+    violated: tuple[tuple[int, ClauseId], ...]
+    steps: int
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class EventBatch:
+    """Events interned by one shield, for fast repeated :meth:`Shield.mask` calls."""
+
+    shield_id: int
+    ids: np.ndarray = field(repr=False)
+    events: tuple[Event, ...]
+
+    def __len__(self) -> int:
+        return len(self.events)
+
+
+class _Template:
+    """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
+
+    __slots__ = ("dfa", "_reach", "_perm", "_wake", "stable")
+
+    def __init__(self, dfa: Automaton) -> None:
+        self.dfa = dfa
+        self._reach: dict[int, frozenset[int]] = {}
+        self._perm: dict[tuple[int, int], bool] = {}
+        self._wake: dict[tuple[int, int], tuple[int, bool]] = {}
+        # states whose successor on the empty letter is themselves
+        self.stable = tuple(dfa.step_letter(q, 0) == q for q in range(dfa.num_states))
+
+    def dead_after(self, state: int, letter: int) -> bool:
+        return self.dfa.is_dead(self.dfa.step_letter(state, letter))
+
+    def reach(self, state: int) -> frozenset[int]:
+        got = self._reach.get(state)
+        if got is None:
+            seen = {state}
+            stack = [state]
+            while stack:
+                for t in self.dfa.successors(stack.pop()):
+                    if t not in seen:
+                        seen.add(t)
+                        stack.append(t)
+            got = frozenset(q for q in seen if not self.dfa.is_dead(q))
+            self._reach[state] = got
+        return got
+
+    def permanent(self, state: int, letter: int) -> bool:
+        key = (state, letter)
+        got = self._perm.get(key)
+        if got is None:
+            got = all(self.dead_after(q, letter) for q in self.reach(state))
+            self._perm[key] = got
+        return got
+
+    def wake(self, state: int, letter: int) -> tuple[int, bool]:
+        """(bitmask of atoms needed by some unblocking letter, whether the empty letter unblocks)."""
+        key = (state, letter)
+        got = self._wake.get(key)
+        if got is not None:
+            return got
+
+        def unblocks(lt: int) -> bool:
+            nxt = self.dfa.step_letter(state, lt)
+            return nxt != state and not self.dfa.is_dead(nxt) and not self.permanent(nxt, letter)
+
+        n = len(self.dfa.atoms)
+        needed = 0
+        if n <= _EXACT_WAKE_ATOMS:
+            for lt in range(1, 1 << n):
+                if unblocks(lt):
+                    for i in range(n):
+                        bit = 1 << i
+                        if lt & bit and not unblocks(lt & ~bit):
+                            needed |= bit
+        else:  # large clause: the positive literals of the unblocking cubes
+            for edge in self.dfa.edges(state):
+                for cube in edge.cubes:
+                    lt = sum(1 << v for v, val in cube if val)
+                    if unblocks(lt):
+                        for v, val in cube:
+                            if val and not unblocks(lt & ~(1 << v)):
+                                needed |= 1 << v
+        got = (needed, unblocks(0))
+        self._wake[key] = got
+        return got
+
+
+class _Monitor:
+    __slots__ = ("cid", "formula", "template", "atoms", "state", "violated")
+
+    def __init__(self, cid: ClauseId, formula: Formula, template: _Template, atoms: tuple) -> None:
+        self.cid = cid
+        self.formula = formula
+        self.template = template
+        self.atoms: tuple[Atom, ...] = atoms  # real atom of each template variable
+        self.state = template.dfa.initial
+        self.violated = False
+
+
+def _shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
+    """The formula with its atoms renamed ``_0, _1, ...`` by first occurrence, and the atoms."""
+    order: dict[Atom, Atom] = {}
+    for node in formula.walk():
+        if isinstance(node, Atom) and node not in order:
+            order[node] = Atom(f"_{len(order)}")
+    return _rename(formula, order), tuple(order)
+
+
+def _rename(f: Formula, mapping: Mapping[Atom, Atom]) -> Formula:
+    if isinstance(f, Atom):
+        return mapping[f]
+    if isinstance(f, Unary):
+        return type(f)(_rename(f.arg, mapping))
+    if isinstance(f, Binary):
+        return type(f)(_rename(f.left, mapping), _rename(f.right, mapping))
+    if isinstance(f, NAry):
+        return type(f)(tuple(_rename(a, mapping) for a in f.args))
+    return f
+
+
+class Shield:
+    """Enforce clauses at run time.
+
+    Args:
+        clauses: formulas (text or :class:`~ltlshield.syntax.Formula`), clause objects (anything
+            with ``to_formula()``), spec entries, or a mapping from your own ids to those. Without
+            a mapping, ids are ``0, 1, ...`` in order (a spec entry's id is its name).
+
+    Events are atoms, atom texts, event texts (``"a, b"``) or iterables of atoms; see
+    :mod:`ltlshield.events`. The shield holds the only mutable state; every query is pure.
+    """
+
+    _ids = itertools.count()
+
+    def __init__(self, clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike] = ()) -> None:
+        self._uid = next(Shield._ids)
+        self._templates: dict[Formula, _Template] = {}
+        self._monitors: list[_Monitor | None] = []
+        self._slot_of: dict[ClauseId, int] = {}
+        self._by_atom: dict[Atom, list[tuple[int, int]]] = {}
+        self._by_pattern: dict[tuple[str, int], list[tuple[Atom, int, int]]] = {}
+        self._version = 0
+        self._steps = 0
+        self._violations: list[tuple[int, ClauseId]] = []
+        # interned events
+        self._event_ids: dict[Event, int] = {}
+        self._text_ids: dict[Any, int] = {}
+        self._events: list[Event] = []
+        self._touch: list[dict[int, int]] = []  # event id -> {slot: letter}
+        self._slot_events: list[dict[int, int]] = []  # slot -> {event id: letter}
+        self._counts = np.zeros(64, dtype=np.int32)
+        self._default_dead: set[int] = set()
+        self._unstable: set[int] = set()
+        self._next_auto = 0
+        if isinstance(clauses, Mapping):
+            for cid, c in clauses.items():
+                self.add(c, id=cid)
+        else:
+            for c in clauses:
+                self.add(c)
+
+    # -- clause set -------------------------------------------------------------------------
+
+    def add(self, clause: ClauseLike, *, id: ClauseId | None = None) -> ClauseId:  # noqa: A002
+        """Add a clause, monitored from now on; returns its id. Other monitors are untouched."""
+        if isinstance(clause, SpecEntry):
+            formula = clause.formula
+            if id is None:
+                id = clause.name  # noqa: A001
+        else:
+            formula = as_formula(clause)
+        if id is None:
+            while self._next_auto in self._slot_of:
+                self._next_auto += 1
+            id = self._next_auto  # noqa: A001
+            self._next_auto += 1
+        if id in self._slot_of:
+            raise ShieldError(f"a clause with id {id!r} already exists; remove it first")
+        shape, atoms = _shape(formula)
+        template = self._templates.get(shape)
+        if template is None:
+            template = _Template(compile(shape))
+            self._templates[shape] = template
+        # template variables are sorted by name; map each back to the real atom
+        real = tuple(atoms[int(a.name[1:])] for a in template.dfa.atoms)
+        slot = len(self._monitors)
+        mon = _Monitor(id, formula, template, real)
+        self._monitors.append(mon)
+        self._slot_of[id] = slot
+        self._slot_events.append({})
+        for bit_index, atom in enumerate(real):
+            bit = 1 << bit_index
+            if atom.is_pattern:
+                key = (atom.name, len(atom.args))
+                self._by_pattern.setdefault(key, []).append((atom, slot, bit))
+            else:
+                self._by_atom.setdefault(atom, []).append((slot, bit))
+        for ev_id, ev in enumerate(self._events):
+            letter = self._letter_for(slot, ev)
+            if letter:
+                self._touch[ev_id][slot] = letter
+                self._slot_events[slot][ev_id] = letter
+        self._version += 1
+        self._refresh_slot(slot, None)
+        return id
+
+    def remove(self, id: ClauseId) -> None:  # noqa: A002
+        """Stop monitoring a clause. Other monitors are untouched."""
+        slot = self._slot(id)
+        mon = self._monitors[slot]
+        assert mon is not None
+        self._set_contribution(slot, mon, mon.state, add=False)
+        for ev_id in self._slot_events[slot]:
+            self._touch[ev_id].pop(slot, None)
+        self._slot_events[slot] = {}
+        for atom in mon.atoms:
+            if atom.is_pattern:
+                key = (atom.name, len(atom.args))
+                self._by_pattern[key] = [x for x in self._by_pattern[key] if x[1] != slot]
+            else:
+                self._by_atom[atom] = [x for x in self._by_atom[atom] if x[0] != slot]
+        self._default_dead.discard(slot)
+        self._unstable.discard(slot)
+        self._monitors[slot] = None
+        del self._slot_of[id]
+        self._version += 1
+
+    @property
+    def ids(self) -> tuple[ClauseId, ...]:
+        """Ids of the clauses, in the order they were added."""
+        return tuple(m.cid for m in self._monitors if m is not None)
+
+    def formula(self, id: ClauseId) -> Formula:  # noqa: A002
+        """The formula of a clause."""
+        mon = self._monitors[self._slot(id)]
+        assert mon is not None
+        return mon.formula
+
+    def automaton(self, id: ClauseId) -> Automaton:  # noqa: A002
+        """The (shared, atom-renamed) automaton that monitors a clause."""
+        mon = self._monitors[self._slot(id)]
+        assert mon is not None
+        return mon.template.dfa
+
+    def __len__(self) -> int:
+        return len(self._slot_of)
+
+    def __contains__(self, id: object) -> bool:
+        return id in self._slot_of
+
+    # -- queries ----------------------------------------------------------------------------
+
+    def allows(self, event: EventLike) -> bool:
+        """True iff after ``event`` every clause not already violated can still be satisfied."""
+        ev = self._intern(event)
+        if self._counts[ev]:
+            return False
+        if self._default_dead:
+            touch = self._touch[ev]
+            return all(s in touch for s in self._default_dead)
+        return True
+
+    def check(self, event: EventLike) -> Decision:
+        """Whether ``event`` is allowed, and if not, by which clauses, for how long, until what."""
+        ev = self._intern(event)
+        touch = self._touch[ev]
+        blocking: list[tuple[int, int]] = []
+        for slot, letter in touch.items():
+            mon = self._monitors[slot]
+            if mon is not None and not mon.violated and mon.template.dead_after(mon.state, letter):
+                blocking.append((slot, letter))
+        blocking.extend((s, 0) for s in self._default_dead if s not in touch)
+        if not blocking:
+            return Decision(self._events[ev], True)
+        blocking.sort()
+        permanent = False
+        wake: set[Atom] = set()
+        wake_any = False
+        for slot, letter in blocking:
+            mon = self._monitors[slot]
+            assert mon is not None
+            if mon.template.permanent(mon.state, letter):
+                permanent = True
+                continue
+            needed, any_event = mon.template.wake(mon.state, letter)
+            wake_any = wake_any or any_event
+            wake.update(a for i, a in enumerate(mon.atoms) if needed >> i & 1)
+        return Decision(
+            event=self._events[ev],
+            allowed=False,
+            blocked_by=tuple(self._monitors[s].cid for s, _ in blocking),  # type: ignore[union-attr]
+            permanent=permanent,
+            wake_on=frozenset() if permanent else frozenset(wake),
+            wake_on_any=False if permanent else wake_any,
+        )
+
+    def batch(self, events: Iterable[EventLike]) -> EventBatch:
+        """Intern ``events`` once; pass the batch to :meth:`mask` as often as you like."""
+        ids = [self._intern(e) for e in events]
+        return EventBatch(self._uid, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids))
+
+    def mask(self, events: EventBatch | Iterable[EventLike]) -> np.ndarray:
+        """A bool array: ``mask[i]`` is :meth:`allows` of the i-th event."""
+        if isinstance(events, EventBatch):
+            if events.shield_id != self._uid:
+                raise ShieldError("this event batch was made by another shield; call batch() here")
+            ids = events.ids
+        else:
+            ids = np.asarray([self._intern(e) for e in events], dtype=np.intp)
+        out: np.ndarray = self._counts[ids] == 0
+        if self._default_dead:
+            for k, ev in enumerate(ids.tolist()):
+                if out[k]:
+                    touch = self._touch[ev]
+                    out[k] = all(s in touch for s in self._default_dead)
+        return out
+
+    # -- recording --------------------------------------------------------------------------
+
+    def step(self, event: EventLike) -> StepResult:
+        """Record an event: every monitor advances. A violation is recorded and reported."""
+        ev = self._intern(event)
+        touch = self._touch[ev]
+        slots = set(touch) | self._unstable
+        violated: list[ClauseId] = []
+        changed: list[ClauseId] = []
+        for slot in sorted(slots):
+            mon = self._monitors[slot]
+            if mon is None or mon.violated:
+                continue
+            old = mon.state
+            new = mon.template.dfa.step_letter(old, touch.get(slot, 0))
+            if new == old:
+                continue
+            changed.append(mon.cid)
+            self._refresh_slot(slot, old, new)
+            if mon.template.dfa.is_dead(new):
+                violated.append(mon.cid)
+                self._violations.append((self._steps, mon.cid))
+        self._steps += 1
+        return StepResult(self._events[ev], tuple(violated), tuple(changed))
+
+    def verdicts(self) -> dict[ClauseId, Verdict]:
+        """The verdict of every clause on the events recorded so far."""
+        return {
+            m.cid: m.template.dfa.verdict(m.state) for m in self._monitors if m is not None
+        }
+
+    @property
+    def violations(self) -> tuple[tuple[int, ClauseId], ...]:
+        """``(step index, clause id)`` of every violation recorded, in order."""
+        return tuple(self._violations)
+
+    @property
+    def steps(self) -> int:
+        """Number of events recorded."""
+        return self._steps
+
+    def reset(self) -> None:
+        """Put every monitor back to its initial state and forget recorded events."""
+        for slot, mon in enumerate(self._monitors):
+            if mon is not None:
+                self._refresh_slot(slot, mon.state, mon.template.dfa.initial)
+        self._violations.clear()
+        self._steps = 0
+
+    # -- search support ---------------------------------------------------------------------
+
+    def snapshot(self) -> Snapshot:
+        """The monitor states (cheap: a tuple and an array copy)."""
+        return Snapshot(
+            version=self._version,
+            states=tuple(-1 if m is None else m.state for m in self._monitors),
+            counts=self._counts[: len(self._events)].copy(),
+            default_dead=frozenset(self._default_dead),
+            unstable=frozenset(self._unstable),
+            violated=tuple(self._violations),
+            steps=self._steps,
+        )
+
+    def restore(self, snap: Snapshot) -> None:
+        """Return to a snapshot taken with the same clause set."""
+        if snap.version != self._version:
+            raise ShieldError(
+                "snapshot was taken before clauses were added or removed; take a new snapshot"
+            )
+        for mon, state in zip(self._monitors, snap.states, strict=True):
+            if mon is not None:
+                mon.state = state
+                mon.violated = mon.template.dfa.is_dead(state)
+        n = len(snap.counts)
+        self._counts[:n] = snap.counts
+        for ev in range(n, len(self._events)):  # events interned after the snapshot
+            self._counts[ev] = self._count(ev)
+        self._default_dead = set(snap.default_dead)
+        self._unstable = set(snap.unstable)
+        self._violations = list(snap.violated)
+        self._steps = snap.steps
+
+    # -- internals --------------------------------------------------------------------------
+
+    def _slot(self, id: ClauseId) -> int:  # noqa: A002
+        try:
+            return self._slot_of[id]
+        except (KeyError, TypeError):
+            raise UnknownClauseError(
+                f"no clause with id {id!r}; known ids: {list(self._slot_of)[:10]}"
+            ) from None
+
+    def _letter_for(self, slot: int, ev: Event) -> int:
+        mon = self._monitors[slot]
+        assert mon is not None
+        letter = 0
+        for i, a in enumerate(mon.atoms):
+            if (a.is_pattern and any(a.matches(e) for e in ev)) or a in ev:
+                letter |= 1 << i
+        return letter
+
+    def _intern(self, event: EventLike) -> int:
+        # fast paths: the same object or text asked again
+        try:
+            got = self._text_ids.get(event)  # type: ignore[arg-type]
+        except TypeError:  # unhashable iterable
+            got = None
+        if got is not None:
+            return got
+        ev = as_event(event)
+        got = self._event_ids.get(ev)
+        if got is None:
+            got = len(self._events)
+            self._events.append(ev)
+            self._event_ids[ev] = got
+            touch: dict[int, int] = {}
+            for atom in ev:
+                for slot, bit in self._by_atom.get(atom, ()):
+                    touch[slot] = touch.get(slot, 0) | bit
+                for pattern, slot, bit in self._by_pattern.get((atom.name, len(atom.args)), ()):
+                    if pattern.matches(atom):
+                        touch[slot] = touch.get(slot, 0) | bit
+            self._touch.append(touch)
+            for slot, letter in touch.items():
+                self._slot_events[slot][got] = letter
+            if got >= len(self._counts):
+                self._counts = np.concatenate([self._counts, np.zeros_like(self._counts)])
+            self._counts[got] = self._count(got)
+        if isinstance(event, str | Atom | frozenset):
+            self._text_ids[event] = got
+        return got
+
+    def _count(self, ev: int) -> int:
+        n = 0
+        for slot, letter in self._touch[ev].items():
+            mon = self._monitors[slot]
+            if mon is not None and not mon.violated and mon.template.dead_after(mon.state, letter):
+                n += 1
+        return n
+
+    def _set_contribution(self, slot: int, mon: _Monitor, state: int, *, add: bool) -> None:
+        if mon.violated:
+            return
+        tpl = mon.template
+        delta = 1 if add else -1
+        for ev, letter in self._slot_events[slot].items():
+            if tpl.dead_after(state, letter):
+                self._counts[ev] += delta
+
+    def _refresh_slot(self, slot: int, old: int | None, new: int | None = None) -> None:
+        """Move a monitor to ``new`` (or register it, when ``old`` is None) and update counts."""
+        mon = self._monitors[slot]
+        assert mon is not None
+        if old is not None:
+            self._set_contribution(slot, mon, old, add=False)
+            mon.state = new if new is not None else mon.state
+        tpl = mon.template
+        mon.violated = tpl.dfa.is_dead(mon.state)
+        self._set_contribution(slot, mon, mon.state, add=True)
+        if not mon.violated and tpl.dead_after(mon.state, 0):
+            self._default_dead.add(slot)
+        else:
+            self._default_dead.discard(slot)
+        if not mon.violated and not tpl.stable[mon.state]:
+            self._unstable.add(slot)
+        else:
+            self._unstable.discard(slot)
+
