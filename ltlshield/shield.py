@@ -90,11 +90,12 @@ class Snapshot:
     """A copy of a shield's monitor states, for :meth:`Shield.restore`."""
 
     version: int
-    states: tuple[int, ...]
+    states: list[int] = field(repr=False)
     counts: np.ndarray = field(repr=False)
+    dead: frozenset[int]
     default_dead: frozenset[int]
     unstable: frozenset[int]
-    violated: tuple[tuple[int, ClauseId], ...]
+    violations: tuple[tuple[int, ClauseId], ...]
     steps: int
 
 
@@ -182,15 +183,15 @@ class _Template:
 
 
 class _Monitor:
-    __slots__ = ("cid", "formula", "template", "atoms", "state", "violated")
+    """A clause's immutable parts; its state lives in ``Shield._states`` (cheap snapshots)."""
+
+    __slots__ = ("cid", "formula", "template", "atoms")
 
     def __init__(self, cid: ClauseId, formula: Formula, template: _Template, atoms: tuple) -> None:
         self.cid = cid
         self.formula = formula
         self.template = template
         self.atoms: tuple[Atom, ...] = atoms  # real atom of each template variable
-        self.state = template.dfa.initial
-        self.violated = False
 
 
 def _shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
@@ -232,6 +233,8 @@ class Shield:
         self._uid = next(Shield._ids)
         self._templates: dict[Formula, _Template] = {}
         self._monitors: list[_Monitor | None] = []
+        self._states: list[int] = []  # slot -> DFA state
+        self._dead: set[int] = set()  # slots whose clause is violated for good
         self._slot_of: dict[ClauseId, int] = {}
         self._by_atom: dict[Atom, list[tuple[int, int]]] = {}
         self._by_pattern: dict[tuple[str, int], list[tuple[Atom, int, int]]] = {}
@@ -277,11 +280,17 @@ class Shield:
         if template is None:
             template = _Template(compile(shape))
             self._templates[shape] = template
+        if template.dfa.is_dead(template.dfa.initial):
+            raise ShieldError(
+                f"clause {id!r} ({formula}) is unsatisfiable: no trace satisfies it, so the shield "
+                "could never allow anything; fix or drop it (ltlshield check tells why)"
+            )
         # template variables are sorted by name; map each back to the real atom
         real = tuple(atoms[int(a.name[1:])] for a in template.dfa.atoms)
         slot = len(self._monitors)
         mon = _Monitor(id, formula, template, real)
         self._monitors.append(mon)
+        self._states.append(template.dfa.initial)
         self._slot_of[id] = slot
         self._slot_events.append({})
         for bit_index, atom in enumerate(real):
@@ -305,7 +314,7 @@ class Shield:
         slot = self._slot(id)
         mon = self._monitors[slot]
         assert mon is not None
-        self._set_contribution(slot, mon, mon.state, add=False)
+        self._set_contribution(slot, mon, self._states[slot], add=False)
         for ev_id in self._slot_events[slot]:
             self._touch[ev_id].pop(slot, None)
         self._slot_events[slot] = {}
@@ -317,6 +326,8 @@ class Shield:
                 self._by_atom[atom] = [x for x in self._by_atom[atom] if x[0] != slot]
         self._default_dead.discard(slot)
         self._unstable.discard(slot)
+        self._dead.discard(slot)
+        self._states[slot] = -1
         self._monitors[slot] = None
         del self._slot_of[id]
         self._version += 1
@@ -361,9 +372,10 @@ class Shield:
         ev = self._intern(event)
         touch = self._touch[ev]
         blocking: list[tuple[int, int]] = []
+        states, dead, monitors = self._states, self._dead, self._monitors
         for slot, letter in touch.items():
-            mon = self._monitors[slot]
-            if mon is not None and not mon.violated and mon.template.dead_after(mon.state, letter):
+            mon = monitors[slot]
+            if mon is not None and slot not in dead and mon.template.dead_after(states[slot], letter):
                 blocking.append((slot, letter))
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
         if not blocking:
@@ -375,10 +387,10 @@ class Shield:
         for slot, letter in blocking:
             mon = self._monitors[slot]
             assert mon is not None
-            if mon.template.permanent(mon.state, letter):
+            if mon.template.permanent(states[slot], letter):
                 permanent = True
                 continue
-            needed, any_event = mon.template.wake(mon.state, letter)
+            needed, any_event = mon.template.wake(states[slot], letter)
             wake_any = wake_any or any_event
             wake.update(a for i, a in enumerate(mon.atoms) if needed >> i & 1)
         return Decision(
@@ -422,9 +434,9 @@ class Shield:
         changed: list[ClauseId] = []
         for slot in sorted(slots):
             mon = self._monitors[slot]
-            if mon is None or mon.violated:
+            if mon is None or slot in self._dead:
                 continue
-            old = mon.state
+            old = self._states[slot]
             new = mon.template.dfa.step_letter(old, touch.get(slot, 0))
             if new == old:
                 continue
@@ -439,7 +451,9 @@ class Shield:
     def verdicts(self) -> dict[ClauseId, Verdict]:
         """The verdict of every clause on the events recorded so far."""
         return {
-            m.cid: m.template.dfa.verdict(m.state) for m in self._monitors if m is not None
+            m.cid: m.template.dfa.verdict(self._states[slot])
+            for slot, m in enumerate(self._monitors)
+            if m is not None
         }
 
     @property
@@ -456,7 +470,7 @@ class Shield:
         """Put every monitor back to its initial state and forget recorded events."""
         for slot, mon in enumerate(self._monitors):
             if mon is not None:
-                self._refresh_slot(slot, mon.state, mon.template.dfa.initial)
+                self._refresh_slot(slot, self._states[slot], mon.template.dfa.initial)
         self._violations.clear()
         self._steps = 0
 
@@ -466,11 +480,12 @@ class Shield:
         """The monitor states (cheap: a tuple and an array copy)."""
         return Snapshot(
             version=self._version,
-            states=tuple(-1 if m is None else m.state for m in self._monitors),
+            states=self._states.copy(),
             counts=self._counts[: len(self._events)].copy(),
+            dead=frozenset(self._dead),
             default_dead=frozenset(self._default_dead),
             unstable=frozenset(self._unstable),
-            violated=tuple(self._violations),
+            violations=tuple(self._violations),
             steps=self._steps,
         )
 
@@ -480,17 +495,15 @@ class Shield:
             raise ShieldError(
                 "snapshot was taken before clauses were added or removed; take a new snapshot"
             )
-        for mon, state in zip(self._monitors, snap.states, strict=True):
-            if mon is not None:
-                mon.state = state
-                mon.violated = mon.template.dfa.is_dead(state)
+        self._states[:] = snap.states
+        self._dead = set(snap.dead)
         n = len(snap.counts)
         self._counts[:n] = snap.counts
         for ev in range(n, len(self._events)):  # events interned after the snapshot
             self._counts[ev] = self._count(ev)
         self._default_dead = set(snap.default_dead)
         self._unstable = set(snap.unstable)
-        self._violations = list(snap.violated)
+        self._violations = list(snap.violations)
         self._steps = snap.steps
 
     # -- internals --------------------------------------------------------------------------
@@ -547,12 +560,16 @@ class Shield:
         n = 0
         for slot, letter in self._touch[ev].items():
             mon = self._monitors[slot]
-            if mon is not None and not mon.violated and mon.template.dead_after(mon.state, letter):
+            if (
+                mon is not None
+                and slot not in self._dead
+                and mon.template.dead_after(self._states[slot], letter)
+            ):
                 n += 1
         return n
 
     def _set_contribution(self, slot: int, mon: _Monitor, state: int, *, add: bool) -> None:
-        if mon.violated:
+        if slot in self._dead:
             return
         tpl = mon.template
         delta = 1 if add else -1
@@ -566,15 +583,21 @@ class Shield:
         assert mon is not None
         if old is not None:
             self._set_contribution(slot, mon, old, add=False)
-            mon.state = new if new is not None else mon.state
+            if new is not None:
+                self._states[slot] = new
         tpl = mon.template
-        mon.violated = tpl.dfa.is_dead(mon.state)
-        self._set_contribution(slot, mon, mon.state, add=True)
-        if not mon.violated and tpl.dead_after(mon.state, 0):
+        state = self._states[slot]
+        violated = tpl.dfa.is_dead(state)
+        if violated:
+            self._dead.add(slot)
+        else:
+            self._dead.discard(slot)
+        self._set_contribution(slot, mon, state, add=True)
+        if not violated and tpl.dead_after(state, 0):
             self._default_dead.add(slot)
         else:
             self._default_dead.discard(slot)
-        if not mon.violated and not tpl.stable[mon.state]:
+        if not violated and not tpl.stable[state]:
             self._unstable.add(slot)
         else:
             self._unstable.discard(slot)

@@ -1,0 +1,7 @@
+"""Doctest collection: skip modules whose optional extra is not installed."""
+
+import importlib.util
+
+collect_ignore = []
+if importlib.util.find_spec("gymnasium") is None:
+    collect_ignore.append("ltlshield/gym.py")

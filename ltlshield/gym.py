@@ -1,0 +1,268 @@
+"""Shield a Gymnasium environment with a ``Discrete`` action space (the optional ``gym`` extra).
+
+:class:`ShieldWrapper` asks ``label(env, action)`` which event each action would cause in the
+current state, masks the actions the shield blocks, and records one event per step, so the trace
+the clauses judge is the episode itself.
+
+Example (a 4x4 FrozenLake; actions 0 left, 1 down, 2 right, 3 up; the cell below (0, 1) is a hole):
+
+>>> import gymnasium
+>>> def label(env, action):
+...     row, col = divmod(int(env.s), env.ncol)
+...     row, col = [(row, col - 1), (row + 1, col), (row, col + 1), (row - 1, col)][action]
+...     row, col = min(max(row, 0), env.nrow - 1), min(max(col, 0), env.ncol - 1)
+...     return "hole" if env.desc[row, col] == b"H" else ""
+>>> env = ShieldWrapper(gymnasium.make("FrozenLake-v1", is_slippery=False), ["G !hole"], label)
+>>> obs, info = env.reset(seed=0)
+>>> obs, reward, terminated, truncated, info = env.step(2)
+>>> info["action_mask"], info["shield"]["blocked"]
+(array([1, 0, 1, 1], dtype=int8), {1: (0,)})
+>>> env.action_masks()
+array([ True, False,  True,  True])
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any, Literal, SupportsFloat
+
+import numpy as np
+
+try:
+    import gymnasium
+    from gymnasium.spaces import Discrete
+except ImportError as err:  # the optional extra is missing
+    raise ImportError(
+        "ltlshield.gym needs Gymnasium, an optional extra: pip install 'ltlshield[gym]'"
+    ) from err
+
+from ltlshield.errors import ShieldError
+from ltlshield.events import EventLike
+from ltlshield.shield import ClauseId, ClauseLike, Shield
+
+__all__ = [
+    "AllActionsBlockedError",
+    "AllActionsBlockedWarning",
+    "BlockedActionError",
+    "ShieldWrapper",
+]
+
+Label = Callable[[Any, int], EventLike]
+Observe = Callable[[Any, Any, dict[str, Any]], EventLike]
+
+_ON_ALL_BLOCKED = ("raise", "warn", "stay")
+_ON_BLOCKED_ACTION = ("raise", "replace")
+# The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
+_RNG_SALT = 0x5E1D
+
+
+class AllActionsBlockedError(ShieldError):
+    """Every action is blocked in the current state (with ``on_all_blocked="raise"``).
+
+    Attributes:
+        blocked: for each action, the ids of the clauses that block it.
+    """
+
+    def __init__(self, message: str, *, blocked: dict[int, tuple[ClauseId, ...]]) -> None:
+        super().__init__(message)
+        self.blocked = blocked
+
+
+class BlockedActionError(ShieldError):
+    """The agent took a blocked action (with ``on_blocked_action="raise"``); nothing was stepped.
+
+    Attributes:
+        action: the action taken.
+        blocked_by: ids of the clauses that block it.
+    """
+
+    def __init__(self, message: str, *, action: int, blocked_by: tuple[ClauseId, ...]) -> None:
+        super().__init__(message)
+        self.action = action
+        self.blocked_by = blocked_by
+
+
+class AllActionsBlockedWarning(UserWarning):
+    """Every action was blocked, and ``on_all_blocked="warn"`` allowed them all."""
+
+
+class ShieldWrapper(gymnasium.Wrapper):
+    """Mask the actions that would break a clause, and record the episode as the shield's trace.
+
+    After ``reset`` and each ``step`` the wrapper asks ``label`` for the event of every action,
+    and an action is allowed iff :meth:`Shield.allows` its event. The mask is returned by
+    :meth:`action_masks` (bool, the SB3-contrib ``MaskablePPO`` convention) and put in
+    ``info["action_mask"]`` (int8, so ``env.action_space.sample(mask=info["action_mask"])``
+    works). ``info["shield"]`` holds ``blocked`` (action -> ids of the clauses blocking it),
+    ``replaced`` (``(requested, executed)`` or None), ``violated`` (clauses this step violated),
+    ``violations`` (``(step, clause id)`` pairs this episode) and ``verdicts`` (clause id ->
+    :class:`~ltlshield.automaton.Verdict`). At a terminal state the mask is reported as is.
+
+    Args:
+        env: an environment whose action space is ``Discrete``.
+        clauses: a :class:`~ltlshield.shield.Shield`, or anything its constructor accepts.
+        label: ``label(env, action)`` is the event ``action`` would cause now; ``env`` is the
+            unwrapped environment, so its attributes describe the current state.
+        observe: ``observe(env, obs, info)`` is the event to record after a step, when it
+            can differ from the prediction; by default the label of the action taken.
+        on_all_blocked: when every action is blocked: ``"raise"`` an
+            :class:`AllActionsBlockedError`, ``"warn"`` and allow all, or ``"stay"``: allow
+            ``stay_action`` only.
+        stay_action: the action ``"stay"`` allows; required by it and rejected otherwise.
+        on_blocked_action: when the agent takes a blocked action anyway: ``"replace"`` it with
+            a random allowed one (from the wrapper's generator, seeded by ``reset(seed=...)``),
+            or ``"raise"`` a :class:`BlockedActionError`.
+
+    Raises:
+        TypeError: the action space is not ``Discrete`` or a callback is not callable.
+        ValueError: an option has an unknown value, or ``stay_action`` does not fit.
+    """
+
+    def __init__(
+        self,
+        env: gymnasium.Env,
+        clauses: Shield | Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike],
+        label: Label,
+        *,
+        observe: Observe | None = None,
+        on_all_blocked: Literal["raise", "warn", "stay"] = "raise",
+        stay_action: int | None = None,
+        on_blocked_action: Literal["raise", "replace"] = "replace",
+    ) -> None:
+        super().__init__(env)
+        space = env.action_space
+        if not isinstance(space, Discrete):
+            raise TypeError(f"ShieldWrapper needs a Discrete action space, got {space}")
+        if not callable(label):
+            raise TypeError(f"label must be callable as label(env, action), got {label!r}")
+        if observe is not None and not callable(observe):
+            raise TypeError(f"observe must be callable as observe(env, obs, info), got {observe!r}")
+        if on_all_blocked not in _ON_ALL_BLOCKED:
+            raise ValueError(
+                f"on_all_blocked must be 'raise', 'warn' or 'stay', got {on_all_blocked!r}"
+            )
+        if on_blocked_action not in _ON_BLOCKED_ACTION:
+            raise ValueError(
+                f"on_blocked_action must be 'raise' or 'replace', got {on_blocked_action!r}"
+            )
+        if on_all_blocked == "stay":
+            if stay_action is None:
+                raise ValueError("on_all_blocked='stay' needs stay_action, the action to allow")
+            if isinstance(stay_action, bool) or not space.contains(stay_action):
+                raise ValueError(f"stay_action must be an action of {space}, got {stay_action!r}")
+        elif stay_action is not None:
+            raise ValueError("stay_action is only used with on_all_blocked='stay'")
+        self._shield = clauses if isinstance(clauses, Shield) else Shield(clauses)
+        self._label = label
+        self._observe = observe
+        self._on_all_blocked = on_all_blocked
+        self._stay = None if stay_action is None else int(stay_action)
+        self._on_blocked_action = on_blocked_action
+        self._actions = range(int(space.start), int(space.start + space.n))
+        self._rng = np.random.default_rng()
+        self._events: list[EventLike] = []
+        self._blocked: dict[int, tuple[ClauseId, ...]] = {}
+        self._mask: np.ndarray | None = None  # None until reset, and after all were blocked
+
+    @property
+    def shield(self) -> Shield:
+        """The shield that judges the episode."""
+        return self._shield
+
+    def action_masks(self) -> np.ndarray:
+        """A bool array over the actions (index ``i`` is action ``start + i``): true = allowed."""
+        return self._current_mask("action_masks").copy()
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Any, dict[str, Any]]:
+        """Reset the environment and the shield; ``seed`` also seeds action replacement."""
+        obs, info = self.env.reset(seed=seed, options=options)
+        if seed is not None:
+            self._rng = np.random.default_rng([seed, _RNG_SALT])
+        self._shield.reset()
+        self._update(done=False)
+        return obs, self._info(info, None, ())
+
+    def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
+        """Step with ``action`` (or its replacement) and record the event it caused."""
+        mask = self._current_mask("step")
+        if not self.action_space.contains(action):
+            raise ValueError(f"action {action!r} is not in {self.action_space}")
+        index = int(action) - self._actions.start
+        replaced = None
+        if not mask[index]:
+            blocked_by = self._blocked.get(int(action), ())
+            allowed = np.flatnonzero(mask)
+            if self._on_blocked_action == "raise" or not allowed.size:
+                raise BlockedActionError(
+                    f"action {int(action)} is blocked by clauses {blocked_by}; "
+                    "choose one where action_masks() is true",
+                    action=int(action),
+                    blocked_by=blocked_by,
+                )
+            index = int(self._rng.choice(allowed))
+            replaced = (int(action), self._actions[index])
+        obs, reward, terminated, truncated, info = self.env.step(self._actions[index])
+        if self._observe is None:
+            event = self._events[index]
+        else:
+            event = self._observe(self.env.unwrapped, obs, info)
+        result = self._shield.step(event)
+        self._update(done=terminated or truncated)
+        return obs, reward, terminated, truncated, self._info(info, replaced, result.violated)
+
+    # -- internals --------------------------------------------------------------------------
+
+    def _current_mask(self, what: str) -> np.ndarray:
+        if self._mask is None:
+            raise ShieldError(f"call reset() before {what}()")
+        return self._mask
+
+    def _update(self, *, done: bool) -> None:
+        """Label every action in the new state and compute the mask."""
+        self._mask = None
+        env = self.env.unwrapped
+        self._events = [self._label(env, a) for a in self._actions]
+        mask = self._shield.mask(self._events)
+        self._blocked = {
+            self._actions[i]: self._shield.check(self._events[i]).blocked_by
+            for i in np.flatnonzero(~mask).tolist()
+        }
+        if not done and not mask.any():
+            shown = ", ".join(f"{a} by {ids}" for a, ids in list(self._blocked.items())[:4])
+            message = (
+                f"all {len(mask)} actions are blocked after step {self._shield.steps} "
+                f"({shown}{', ...' if len(mask) > 4 else ''})"
+            )
+            if self._on_all_blocked == "raise":
+                raise AllActionsBlockedError(
+                    message + "; allow one with on_all_blocked='stay' or 'warn'",
+                    blocked=dict(self._blocked),
+                )
+            if self._on_all_blocked == "warn":
+                warnings.warn(message + "; allowing all", AllActionsBlockedWarning, stacklevel=3)
+                mask[:] = True
+            else:
+                assert self._stay is not None  # checked in __init__
+                mask[self._stay - self._actions.start] = True
+        self._mask = mask
+
+    def _info(
+        self,
+        info: dict[str, Any],
+        replaced: tuple[int, int] | None,
+        violated: tuple[ClauseId, ...],
+    ) -> dict[str, Any]:
+        assert self._mask is not None  # set by _update
+        out = dict(info)
+        out["action_mask"] = self._mask.astype(np.int8)
+        out["shield"] = {
+            "blocked": dict(self._blocked),
+            "replaced": replaced,
+            "violated": violated,
+            "violations": self._shield.violations,
+            "verdicts": self._shield.verdicts(),
+        }
+        return out
