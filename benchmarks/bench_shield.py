@@ -68,7 +68,7 @@ def bench(n: int, repeats: int, seed: int) -> dict:
     moves = [visit(robot, v) for v in range(NODES)]
     batch = shield.batch(moves)
     shield.mask(batch)  # warm
-    blocked = next((m for m, ok in zip(moves, shield.mask(batch)) if not ok), moves[0])
+    blocked = next((m for m, ok in zip(moves, shield.mask(batch), strict=True) if not ok), moves[0])
     res = {"clauses": n, "build_s": round(build_s, 3)}
     res["mask_batch_us"] = timeit(lambda: shield.mask(batch), repeats)
     res["mask_list_us"] = timeit(lambda: shield.mask(moves), repeats)
@@ -94,12 +94,20 @@ def main() -> None:
     ap.add_argument("--json", metavar="OUT")
     args = ap.parse_args()
     rows = [bench(n, args.repeats, args.seed) for n in (60, 1000, 10000)]
-    print(f"{'clauses':>8} {'build s':>8} {'mask(batch) med/p99 us':>24} {'mask(list) med/p99':>20}"
-          f" {'mask(text)':>16} {'check med/p99':>16} {'step(done) med/p99':>20} {'snap+restore':>14}")
+    cols = [
+        ("mask_batch_us", "mask(batch)"),
+        ("mask_list_us", "mask(list)"),
+        ("mask_text_us", "mask(text)"),
+        ("check_us", "check"),
+        ("step_done_us", "step(done)"),
+        ("snapshot_restore_us", "snapshot+restore"),
+    ]
+    print("median / p99 in microseconds (one robot's 106 moves for the masks)\n")
+    print("| clauses | build s | " + " | ".join(name for _, name in cols) + " |")
+    print("|---:|---:|" + "---:|" * len(cols))
     for r in rows:
-        f = lambda k: f"{r[k][0]:.1f} / {r[k][1]:.1f}"  # noqa: E731
-        print(f"{r['clauses']:>8} {r['build_s']:>8} {f('mask_batch_us'):>24} {f('mask_list_us'):>20}"
-              f" {f('mask_text_us'):>16} {f('check_us'):>16} {f('step_done_us'):>20} {f('snapshot_restore_us'):>14}")
+        cells = [f"{r[key][0]:.1f} / {r[key][1]:.1f}" for key, _ in cols]
+        print(f"| {r['clauses']:,} | {r['build_s']} | " + " | ".join(cells) + " |")
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(rows, fh, indent=2)

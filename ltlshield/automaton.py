@@ -25,7 +25,7 @@ from ltlshield.parse import as_formula
 from ltlshield.printer import to_string
 from ltlshield.syntax import Atom, Formula
 
-__all__ = ["Automaton", "Verdict", "Edge", "compile"]
+__all__ = ["Automaton", "Edge", "Verdict", "compile"]
 
 Cube = tuple[tuple[int, bool], ...]
 
@@ -185,9 +185,7 @@ class Automaton:
             v = self._var[r]
             stack.append((self._hi[r], (*path, (v, True))))
             stack.append((self._lo[r], (*path, (v, False))))
-        return tuple(
-            Edge(t, tuple(_merge_cubes(cubes))) for t, cubes in sorted(by_target.items())
-        )
+        return tuple(Edge(t, tuple(_merge_cubes(cubes))) for t, cubes in sorted(by_target.items()))
 
     def label(self, cubes: Sequence[Cube]) -> str:
         """A formula text for a disjunction of cubes (``true`` for the empty cube)."""
@@ -204,14 +202,14 @@ class Automaton:
     # -- exports ----------------------------------------------------------------------------
 
     def to_dot(self) -> str:
-        """Graphviz text: accepting states are double circles, the initial arrow comes from a point."""
+        """Graphviz text: accepting states are double circles; the initial arrow starts at a point."""
         title = to_string(self.formula).replace('"', '\\"')
         lines = [
             f'digraph "{title}" {{',
             "  rankdir=LR;",
             '  node [shape=circle, fontname="Helvetica"];',
             '  edge [fontname="Helvetica"];',
-            "  init [shape=point, label=\"\"];",
+            '  init [shape=point, label=""];',
             f"  init -> {self.initial};",
         ]
         for q in range(self.num_states):
@@ -226,7 +224,7 @@ class Automaton:
         return "\n".join(lines) + "\n"
 
     def to_hoa(self) -> str:
-        """HOA v1 text. Finite-word reading: a trace is accepted when it ends in a state of set 0."""
+        """HOA v1 text, read on finite words: a trace is accepted if it ends in a state of set 0."""
         aps = " ".join(json.dumps(str(a)) for a in self.atoms)
         name = json.dumps(to_string(self.formula))
         lines = [

@@ -20,7 +20,7 @@ from ltlshield.normal import simplify
 from ltlshield.parse import as_formula
 from ltlshield.syntax import Atom, Equiv, Formula, Globally, Not, Until, WeakUntil
 
-__all__ = ["Classification", "classify", "family", "temporal_class", "equivalent"]
+__all__ = ["Classification", "classify", "equivalent", "family", "temporal_class"]
 
 FAMILIES = ("safety", "precedence", "other")
 CLASSES = ("safety-guarantee", "safety", "guarantee", "obligation", "reactivity")
@@ -119,7 +119,9 @@ def _sccs(dfa: Automaton, states: set[int]) -> list[set[int]]:
 def temporal_class(dfa: Automaton) -> str:
     """The smallest finite-word Manna–Pnueli class of the automaton's language."""
     live = _after_first_step(dfa)
-    is_safety = all(dfa.accepting[q] or dfa.verdict(q) is Verdict.PERMANENTLY_VIOLATED for q in live)
+    is_safety = all(
+        dfa.accepting[q] or dfa.verdict(q) is Verdict.PERMANENTLY_VIOLATED for q in live
+    )
     is_guarantee = all(
         not dfa.accepting[q] or dfa.verdict(q) is Verdict.PERMANENTLY_SATISFIED for q in live
     )

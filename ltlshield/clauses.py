@@ -1,10 +1,11 @@
 """The scheduler's clause objects and their formulas, both ways.
 
-The natural-language interface of the paper (``docs/reference-problem.md`` section 9) writes rules as
-JSON objects; the formulas are::
+The natural-language interface of the paper (reference problem, section 9) writes rules as JSON
+objects; the formulas are::
 
     {"type": "safety", "agent_id": r, "node_id": v}                      G !visit(r<r>, n<v>)
-    {"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}   !done(t<b>) U done(t<a>)
+    {"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}
+                                                    !done(t<b>) U done(t<a>)
 
 Node ids follow the paper: depot ``d`` is node ``d`` and task ``t`` is node ``D + t``.
 
@@ -27,14 +28,14 @@ from ltlshield.parse import as_formula
 from ltlshield.syntax import Atom, Formula, Globally, Not, Until, WeakUntil
 
 __all__ = [
+    "Clause",
     "SafetyClause",
     "SequentialClause",
-    "Clause",
     "clause_from_dict",
     "clause_from_formula",
-    "visit",
     "done",
     "enforced_precedence",
+    "visit",
 ]
 
 _ID = re.compile(r"([a-z]?)(\d+)\Z")
@@ -132,7 +133,9 @@ def clause_from_dict(obj: Mapping[str, Any]) -> Clause:
     args = [obj[k] for k in fields[kind]]
     for key, val in zip(fields[kind], args, strict=True):
         if isinstance(val, bool) or not isinstance(val, int) or val < 0:
-            raise ClauseError(f"{kind} clause field {key!r} must be a non-negative int, got {val!r}")
+            raise ClauseError(
+                f"{kind} clause field {key!r} must be a non-negative int, got {val!r}"
+            )
     return SafetyClause(*args) if kind == "safety" else SequentialClause(*args)
 
 

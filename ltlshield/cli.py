@@ -46,7 +46,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     parser = _Parser(
         prog="ltlshield",
-        description="Check LTL formulas over finite traces (LTLf) and the automata that enforce them.",
+        description="Check LTL formulas over finite traces (LTLf) and the automata enforcing them.",
     )
     parser.add_argument("--version", action="version", version=f"ltlshield {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
@@ -104,7 +104,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None) -> i
     except KeyboardInterrupt:
         print("ltlshield: interrupted", file=sys.stderr)
         return 130
-    except Exception as err:  # noqa: BLE001 - last line of defence: no traceback for users
+    except Exception as err:
         print(f"ltlshield: internal error: {type(err).__name__}: {err}", file=sys.stderr)
         print("please report this with the command you ran", file=sys.stderr)
         return EXIT_USAGE
@@ -188,7 +188,9 @@ def _print_report(report: dict[str, Any]) -> None:
 def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     if args.dot or args.hoa:
         raise _Usage("ltlshield check: --dot and --hoa take one FORMULA, not --spec")
-    entries = parse_spec(stdin.read(), source="<stdin>") if args.spec == "-" else load_spec(args.spec)
+    entries = (
+        parse_spec(stdin.read(), source="<stdin>") if args.spec == "-" else load_spec(args.spec)
+    )
     rows = []
     status = EXIT_OK
     for e in entries:
@@ -222,7 +224,9 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
         steps = []
         for i, ev in enumerate(parse_trace(args.trace), start=1):
             res = shield.step(ev)
-            steps.append({"step": i, "event": sorted(str(a) for a in ev), "violated": list(res.violated)})
+            steps.append(
+                {"step": i, "event": sorted(str(a) for a in ev), "violated": list(res.violated)}
+            )
         verdicts = {str(k): v.value for k, v in shield.verdicts().items()}
         report["trace"] = steps
         report["verdicts"] = verdicts

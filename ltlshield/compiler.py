@@ -40,7 +40,7 @@ from ltlshield.syntax import (
     WeakUntil,
 )
 
-__all__ = ["build_minimal_dfa", "RawDFA", "BDD"]
+__all__ = ["BDD", "RawDFA", "build_minimal_dfa"]
 
 # A term: (positive literals bitmask, negative literals bitmask, next obligations, strong flag)
 Term = tuple[int, int, frozenset[int], bool]
@@ -56,7 +56,7 @@ class BDD:
     ``r < 0`` is the terminal ``~r``. Structurally equal functions get the same reference.
     """
 
-    __slots__ = ("var", "lo", "hi", "_unique")
+    __slots__ = ("_unique", "hi", "lo", "var")
 
     def __init__(self) -> None:
         self.var: list[int] = []
@@ -95,7 +95,7 @@ class BDD:
 class RawDFA:
     """The minimal DFA as plain tables (the :class:`~ltlshield.automaton.Automaton` wraps it)."""
 
-    __slots__ = ("atoms", "initial", "accepting", "roots", "bdd")
+    __slots__ = ("accepting", "atoms", "bdd", "initial", "roots")
 
     def __init__(
         self,
@@ -145,10 +145,7 @@ class _Builder:
         for t in uniq:
             pos, neg, nxt, strong = t
             if any(
-                (k[0] & ~pos) == 0
-                and (k[1] & ~neg) == 0
-                and k[2] <= nxt
-                and (strong or not k[3])
+                (k[0] & ~pos) == 0 and (k[1] & ~neg) == 0 and k[2] <= nxt and (strong or not k[3])
                 for k in kept
             ):
                 continue
@@ -161,10 +158,10 @@ class _Builder:
         )
 
     def obligation(self, f: Formula, strong: bool) -> Dnf:
+        # X[!] true only says "a next step exists": the flag carries it, no obligation is needed.
+        # X false is kept: it holds exactly at the last step, and its obligation is the dead state.
         i = self.intern(f)
         nxt = frozenset() if i == self.true_id else frozenset((i,))
-        if isinstance(f, Const) and not f.value:
-            return ()
         return ((0, 0, nxt, strong),)
 
     def unfold(self, i: int) -> Dnf:

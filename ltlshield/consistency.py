@@ -47,7 +47,9 @@ class SpecCheck:
     witness: tuple[Event, ...] | None = None
 
 
-def _entries(clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike]) -> list[tuple[ClauseId, Formula]]:
+def _entries(
+    clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike],
+) -> list[tuple[ClauseId, Formula]]:
     if isinstance(clauses, Mapping):
         return [(cid, as_formula(c)) for cid, c in clauses.items()]
     out: list[tuple[ClauseId, Formula]] = []
@@ -75,7 +77,8 @@ def check_spec(
     Raises:
         SpecTooLargeError: the general search needed more than ``max_states`` states.
 
-    >>> check_spec(["!done(t2) U done(t1)", "!done(t3) U done(t2)", "!done(t1) U done(t3)"]).conflict
+    >>> cycle = ["!done(t2) U done(t1)", "!done(t3) U done(t2)", "!done(t1) U done(t3)"]
+    >>> check_spec(cycle).conflict
     (0, 1, 2)
     """
     if not isinstance(max_states, int) or max_states < 1:
@@ -93,7 +96,9 @@ def check_spec(
 # Safety + precedence over plain atoms: a graph problem
 
 
-def _graph_clauses(entries: list[tuple[ClauseId, Formula]]) -> list[tuple[str, Atom, Atom | None]] | None:
+def _graph_clauses(
+    entries: list[tuple[ClauseId, Formula]],
+) -> list[tuple[str, Atom, Atom | None]] | None:
     out: list[tuple[str, Atom, Atom | None]] = []
     for _, f in entries:
         g = simplify(f)
@@ -135,7 +140,9 @@ def _check_graph(
         if atom in forbidden:
             j = forbidden[atom]
             ids = tuple(entries[k][0] for k in sorted((i, j)))
-            return SpecCheck(False, ids, f"{atom} must happen (one clause) and never happen (another)")
+            return SpecCheck(
+                False, ids, f"{atom} must happen (one clause) and never happen (another)"
+            )
     if exclusive:
         cycle = _shortest_cycle(edges)
         if cycle:
@@ -209,8 +216,11 @@ def _search(
     while queue:
         cur = queue.popleft()
         for k in range(len(letters)):
-            nxt = tuple(d.step_letter(q, table[i][k]) for i, (d, q) in enumerate(zip(dfas, cur)))
-            if nxt in parent or any(d.is_dead(q) for d, q in zip(dfas, nxt)):
+            nxt = tuple(
+                d.step_letter(q, table[i][k])
+                for i, (d, q) in enumerate(zip(dfas, cur, strict=True))
+            )
+            if nxt in parent or any(d.is_dead(q) for d, q in zip(dfas, nxt, strict=True)):
                 continue
             parent[nxt] = (cur, k)
             if len(parent) > max_states:
@@ -218,7 +228,7 @@ def _search(
                     f"the consistency search passed {max_states} product states; raise max_states "
                     "or split the spec"
                 )
-            if all(d.accepting[q] for d, q in zip(dfas, nxt)):
+            if all(d.accepting[q] for d, q in zip(dfas, nxt, strict=True)):
                 trace = []
                 node: tuple[int, ...] = nxt
                 while parent[node] is not None:
@@ -230,7 +240,9 @@ def _search(
     return None
 
 
-def _satisfiable(formulas: list[Formula], *, exclusive: bool, max_states: int) -> tuple[bool, tuple[Event, ...] | None]:
+def _satisfiable(
+    formulas: list[Formula], *, exclusive: bool, max_states: int
+) -> tuple[bool, tuple[Event, ...] | None]:
     atoms = sorted({a for f in formulas for a in f.atoms()}, key=str)
     letters = _letters(atoms, exclusive)
     if not letters:
@@ -254,7 +266,9 @@ def _check_search(
         trial = [k for k in keep if k != i]
         if not trial:
             continue
-        sat, _ = _satisfiable([formulas[k] for k in trial], exclusive=exclusive, max_states=max_states)
+        sat, _ = _satisfiable(
+            [formulas[k] for k in trial], exclusive=exclusive, max_states=max_states
+        )
         if not sat:
             keep = trial
     ids = tuple(entries[k][0] for k in keep)

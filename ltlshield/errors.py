@@ -7,15 +7,15 @@ Messages say what went wrong, where, and what to do about it.
 from __future__ import annotations
 
 __all__ = [
-    "LTLShieldError",
+    "ClauseError",
     "FormulaSyntaxError",
     "FormulaTooDeepError",
-    "SpecError",
-    "ClauseError",
-    "TraceError",
+    "LTLShieldError",
     "ShieldError",
-    "UnknownClauseError",
+    "SpecError",
     "SpecTooLargeError",
+    "TraceError",
+    "UnknownClauseError",
 ]
 
 

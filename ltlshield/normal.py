@@ -40,7 +40,7 @@ from ltlshield.syntax import (
     Xor,
 )
 
-__all__ = ["nnf", "simplify", "canonical", "canonical_text", "canonical_set", "conjunction"]
+__all__ = ["canonical", "canonical_set", "canonical_text", "conjunction", "nnf", "simplify"]
 
 
 def conjunction(formulas: Iterable[Formula]) -> Formula:
@@ -80,8 +80,10 @@ def _nnf(f: Formula, neg: bool) -> Formula:
         return _nnf(f.arg, not neg)
     if isinstance(f, And | Or):
         args = tuple(_nnf(a, neg) for a in f.args)
-        return (Or(args) if neg else And(args)) if isinstance(f, And) else (
-            And(args) if neg else Or(args)
+        return (
+            (Or(args) if neg else And(args))
+            if isinstance(f, And)
+            else (And(args) if neg else Or(args))
         )
     if isinstance(f, Implies):
         # a -> b  ==  !a | b

@@ -37,7 +37,7 @@ from ltlshield.syntax import (
     Xor,
 )
 
-__all__ = ["parse", "parse_atom", "as_formula", "grammar_text", "MAX_DEPTH"]
+__all__ = ["MAX_DEPTH", "as_formula", "grammar_text", "parse", "parse_atom"]
 
 #: Deepest operator nesting accepted. Deeper formulas are rejected with a clear error rather than
 #: risking Python's recursion limit in the passes that walk them.
@@ -194,7 +194,14 @@ def _expected(names: set[str] | frozenset[str] | None) -> tuple[str, ...]:
 def _describe(token: Token) -> str:
     if token.type == "$END":
         return "unexpected end of input"
-    return f"unexpected {_TOKEN_NAMES.get(token.type, token.type)} {str(token)!r}"
+    if token.type == "ARG":  # a word that is no atom: it starts with a digit or upper-case letter
+        return (
+            f"unexpected {str(token)!r}: atoms start with a lower-case letter or '_' "
+            "(upper-case letters are operators: X F G U W R V M)"
+        )
+    if token.type in ("NAME", "STRING"):
+        return f"unexpected atom {str(token)!r}"
+    return f"unexpected {_TOKEN_NAMES.get(token.type, repr(str(token)))}"
 
 
 def parse(text: str) -> Formula:

@@ -33,7 +33,7 @@ from ltlshield.parse import as_formula
 from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Binary, Formula, NAry, Unary
 
-__all__ = ["Shield", "Decision", "StepResult", "Snapshot", "EventBatch", "ClauseId"]
+__all__ = ["ClauseId", "Decision", "EventBatch", "Shield", "Snapshot", "StepResult"]
 
 ClauseId = Hashable
 ClauseLike = str | Formula | Any  # Any: objects with .to_formula() (clause objects)
@@ -114,7 +114,7 @@ class EventBatch:
 class _Template:
     """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
 
-    __slots__ = ("dfa", "_reach", "_perm", "_wake", "stable")
+    __slots__ = ("_perm", "_reach", "_wake", "dfa", "stable")
 
     def __init__(self, dfa: Automaton) -> None:
         self.dfa = dfa
@@ -150,7 +150,7 @@ class _Template:
         return got
 
     def wake(self, state: int, letter: int) -> tuple[int, bool]:
-        """(bitmask of atoms needed by some unblocking letter, whether the empty letter unblocks)."""
+        """(bitmask of atoms some unblocking letter needs, whether the empty letter unblocks)."""
         key = (state, letter)
         got = self._wake.get(key)
         if got is not None:
@@ -185,7 +185,7 @@ class _Template:
 class _Monitor:
     """A clause's immutable parts; its state lives in ``Shield._states`` (cheap snapshots)."""
 
-    __slots__ = ("cid", "formula", "template", "atoms")
+    __slots__ = ("atoms", "cid", "formula", "template")
 
     def __init__(self, cid: ClauseId, formula: Formula, template: _Template, atoms: tuple) -> None:
         self.cid = cid
@@ -260,7 +260,7 @@ class Shield:
 
     # -- clause set -------------------------------------------------------------------------
 
-    def add(self, clause: ClauseLike, *, id: ClauseId | None = None) -> ClauseId:  # noqa: A002
+    def add(self, clause: ClauseLike, *, id: ClauseId | None = None) -> ClauseId:
         """Add a clause, monitored from now on; returns its id. Other monitors are untouched."""
         if isinstance(clause, SpecEntry):
             formula = clause.formula
@@ -309,7 +309,7 @@ class Shield:
         self._refresh_slot(slot, None)
         return id
 
-    def remove(self, id: ClauseId) -> None:  # noqa: A002
+    def remove(self, id: ClauseId) -> None:
         """Stop monitoring a clause. Other monitors are untouched."""
         slot = self._slot(id)
         mon = self._monitors[slot]
@@ -337,13 +337,13 @@ class Shield:
         """Ids of the clauses, in the order they were added."""
         return tuple(m.cid for m in self._monitors if m is not None)
 
-    def formula(self, id: ClauseId) -> Formula:  # noqa: A002
+    def formula(self, id: ClauseId) -> Formula:
         """The formula of a clause."""
         mon = self._monitors[self._slot(id)]
         assert mon is not None
         return mon.formula
 
-    def automaton(self, id: ClauseId) -> Automaton:  # noqa: A002
+    def automaton(self, id: ClauseId) -> Automaton:
         """The (shared, atom-renamed) automaton that monitors a clause."""
         mon = self._monitors[self._slot(id)]
         assert mon is not None
@@ -375,7 +375,11 @@ class Shield:
         states, dead, monitors = self._states, self._dead, self._monitors
         for slot, letter in touch.items():
             mon = monitors[slot]
-            if mon is not None and slot not in dead and mon.template.dead_after(states[slot], letter):
+            if (
+                mon is not None
+                and slot not in dead
+                and mon.template.dead_after(states[slot], letter)
+            ):
                 blocking.append((slot, letter))
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
         if not blocking:
@@ -405,7 +409,9 @@ class Shield:
     def batch(self, events: Iterable[EventLike]) -> EventBatch:
         """Intern ``events`` once; pass the batch to :meth:`mask` as often as you like."""
         ids = [self._intern(e) for e in events]
-        return EventBatch(self._uid, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids))
+        return EventBatch(
+            self._uid, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids)
+        )
 
     def mask(self, events: EventBatch | Iterable[EventLike]) -> np.ndarray:
         """A bool array: ``mask[i]`` is :meth:`allows` of the i-th event."""
@@ -508,7 +514,7 @@ class Shield:
 
     # -- internals --------------------------------------------------------------------------
 
-    def _slot(self, id: ClauseId) -> int:  # noqa: A002
+    def _slot(self, id: ClauseId) -> int:
         try:
             return self._slot_of[id]
         except (KeyError, TypeError):
@@ -601,4 +607,3 @@ class Shield:
             self._unstable.add(slot)
         else:
             self._unstable.discard(slot)
-

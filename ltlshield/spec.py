@@ -21,7 +21,7 @@ from ltlshield.parse import as_formula, parse
 from ltlshield.printer import to_string
 from ltlshield.syntax import Formula
 
-__all__ = ["SpecEntry", "parse_spec", "load_spec", "format_spec"]
+__all__ = ["SpecEntry", "format_spec", "load_spec", "parse_spec"]
 
 _LABEL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_.\-]*)\s*:")
 

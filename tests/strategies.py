@@ -46,7 +46,9 @@ def formulas(
     def extend(children: st.SearchStrategy[Formula]) -> st.SearchStrategy[Formula]:
         return st.one_of(
             st.builds(lambda op, f: op(f), st.sampled_from(UNARY), children),
-            st.builds(lambda op, l, r: op(l, r), st.sampled_from(BINARY), children, children),
+            st.builds(
+                lambda op, left, right: op(left, right), st.sampled_from(BINARY), children, children
+            ),
             st.builds(
                 lambda op, fs: op(tuple(fs)),
                 st.sampled_from((And, Or)),

@@ -30,7 +30,10 @@ ALL_EVENTS = [
 
 
 def _letters(dfa):
-    return [frozenset(a for i, a in enumerate(dfa.atoms) if m >> i & 1) for m in range(1 << len(dfa.atoms))]
+    return [
+        frozenset(a for i, a in enumerate(dfa.atoms) if m >> i & 1)
+        for m in range(1 << len(dfa.atoms))
+    ]
 
 
 def _reach(dfa, q):
@@ -48,7 +51,8 @@ def _reach(dfa, q):
 def _brute_decision(dfas, states, event):
     """(blocked_by, permanent, wake_on, wake_any) from the definitions, by enumeration."""
     blocked = [
-        i for i, (d, q) in enumerate(zip(dfas, states, strict=True))
+        i
+        for i, (d, q) in enumerate(zip(dfas, states, strict=True))
         if not d.is_dead(q) and d.is_dead(d.step(q, event))
     ]
     permanent = False
@@ -100,11 +104,14 @@ def test_shield_answers_match_brute_force(clauses, trace):
         result = shield.step(event)
         new_states = [d.step(q, event) for d, q in zip(dfas, states, strict=True)]
         newly_dead = [
-            i for i, (d, q, n) in enumerate(zip(dfas, states, new_states, strict=True))
+            i
+            for i, (d, q, n) in enumerate(zip(dfas, states, new_states, strict=True))
             if not d.is_dead(q) and d.is_dead(n)
         ]
         assert list(result.violated) == newly_dead
-        states = [q if d.is_dead(q) else n for d, q, n in zip(dfas, states, new_states, strict=True)]
+        states = [
+            q if d.is_dead(q) else n for d, q, n in zip(dfas, states, new_states, strict=True)
+        ]
         assert [shield.verdicts()[i] for i in range(len(clauses))] == [
             d.verdict(q) for d, q in zip(dfas, states, strict=True)
         ]
@@ -149,7 +156,12 @@ def test_precedence_blocks_until_its_predecessor_is_done():
     assert (d.allowed, d.blocked_by, d.permanent) == (False, ("t1<t2",), False)
     assert d.wake_on == {parse("done(t1)")}
     d = shield.check(visit(3, 12))
-    assert (d.allowed, d.blocked_by, d.permanent, d.wake_on) == (False, ("no r3 at n12",), True, set())
+    assert (d.allowed, d.blocked_by, d.permanent, d.wake_on) == (
+        False,
+        ("no r3 at n12",),
+        True,
+        set(),
+    )
     # the first step moves every monitor off its initial state (the empty trace is not accepted)
     assert shield.step("done(t1)").changed == ("t1<t2", "no r3 at n12")
     assert shield.step("done(t1)").changed == ()

@@ -1,0 +1,100 @@
+"""Clause objects of the paper's schema <-> formulas, and spec files."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ltlshield import (
+    ClauseError,
+    SafetyClause,
+    SequentialClause,
+    SpecError,
+    canonical_text,
+    clause_from_dict,
+    clause_from_formula,
+    enforced_precedence,
+    format_spec,
+    parse_spec,
+)
+
+ids = st.integers(0, 500)
+clauses = st.one_of(st.builds(SafetyClause, ids, ids), st.builds(SequentialClause, ids, ids))
+
+
+@given(clauses)
+def test_clause_formula_and_dict_round_trip(clause):
+    """clause -> formula -> clause and clause -> dict -> clause are identities."""
+    assert clause_from_formula(clause.to_formula()) == clause
+    assert clause_from_formula(str(clause.to_formula())) == clause
+    assert clause_from_dict(clause.to_dict()) == clause
+
+
+def test_formulas_of_the_paper():
+    """The formulas are the paper's: G !visit(rA,nV) and !done(tB) U done(tA)."""
+    assert str(SafetyClause(3, 12).to_formula()) == "G !visit(r3,n12)"
+    assert str(SequentialClause(4, 5).to_formula()) == "!done(t5) U done(t4)"
+    assert str(enforced_precedence(4, 11)) == "!visit(*,n11) W done(t4)"
+    assert clause_from_formula("[] ! visit(3, 12)") == SafetyClause(3, 12)
+
+
+@pytest.mark.parametrize(
+    ("obj", "fragment"),
+    [
+        ([], "a clause is a JSON object"),
+        ({"type": "liveness"}, "must be 'safety' or 'sequential'"),
+        ({"type": "safety", "agent_id": 1}, "missing ['node_id']"),
+        ({"type": "safety", "agent_id": 1, "node_id": 2, "x": 0}, "unexpected ['x']"),
+        ({"type": "safety", "agent_id": -1, "node_id": 2}, "'agent_id' must be a non-negative int"),
+        (
+            {"type": "safety", "agent_id": True, "node_id": 2},
+            "'agent_id' must be a non-negative int",
+        ),
+        (
+            {"type": "sequential", "predecessor_task_id": "1", "successor_task_id": 2},
+            "'predecessor_task_id' must be a non-negative int",
+        ),
+    ],
+)
+def test_malformed_clause_objects_name_the_field(obj, fragment):
+    """A malformed clause object is a ClauseError naming what is wrong."""
+    with pytest.raises(ClauseError) as info:
+        clause_from_dict(obj)
+    assert fragment in str(info.value)
+
+
+@pytest.mark.parametrize(
+    "text", ["F visit(r1,n2)", "G !visit(*,n2)", "!done(t2) W done(t1)", "G !a"]
+)
+def test_other_formulas_are_not_clauses(text):
+    """Only the two clause shapes convert to clause objects."""
+    with pytest.raises(ClauseError, match="not a scheduler clause"):
+        clause_from_formula(text)
+
+
+def test_spec_files_have_labels_comments_and_line_names():
+    """A spec file: one formula per line, '#' comments (not inside quotes), optional labels."""
+    spec = parse_spec(
+        '# header\nsafe_1: G !visit(r3, n12)   # never\n\n!done(t5) U done(t4)\nq: F "a # b"\n'
+    )
+    assert [(e.name, e.line) for e in spec] == [("safe_1", 2), ("line4", 4), ("q", 5)]
+    assert canonical_text(spec[2].formula) == 'F "a # b"'
+
+
+def test_spec_errors_name_the_line_and_column():
+    """A bad line is a SpecError with file, line, column and a caret."""
+    with pytest.raises(SpecError) as info:
+        parse_spec("G !a\nok: F (b\n", source="rules.ltl")
+    assert str(info.value).startswith("rules.ltl:2:9: unexpected end of input")
+    assert "^" in str(info.value)
+    with pytest.raises(SpecError, match="already used on line 1"):
+        parse_spec("x: a\nx: b\n")
+
+
+def test_format_spec_round_trips():
+    """format_spec writes what parse_spec reads."""
+    text = format_spec([("r1", "G !visit(r3,n12)"), "!done(t5) U done(t4)"], header="accepted")
+    spec = parse_spec(text)
+    assert [e.name for e in spec] == ["r1", "line3"]
+    assert str(spec[1].formula) == "!done(t5) U done(t4)"

@@ -1,0 +1,92 @@
+"""The wheel carries the grammar: build it, install it in a fresh venv, parse a formula there."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import venv
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("dist")
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "build",
+            "--wheel",
+            "--no-isolation",
+            "--outdir",
+            str(out),
+            str(ROOT),
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    (whl,) = out.glob("ltlshield-*.whl")
+    return whl
+
+
+def test_wheel_contains_the_grammar_and_the_console_scripts(wheel):
+    """ltl.lark is inside the wheel, next to the package, and the three scripts are declared."""
+    with zipfile.ZipFile(wheel) as zf:
+        names = zf.namelist()
+        assert "ltlshield/_grammar/ltl.lark" in names
+        entry = next(n for n in names if n.endswith("entry_points.txt"))
+        scripts = zf.read(entry).decode()
+    for script in ("ltlshield = ltlshield.cli:main", "nl2ltl = ", "robosched = "):
+        assert script in scripts
+    packaged = zipfile.ZipFile(wheel).read("ltlshield/_grammar/ltl.lark").decode()
+    assert packaged == (ROOT / "grammar" / "ltl.lark").read_text()
+
+
+def test_installed_wheel_parses_a_formula(wheel, tmp_path):
+    """In a fresh venv with only the wheel installed, the grammar loads from the package."""
+    env_dir = tmp_path / "venv"
+    # system site-packages provide lark and numpy (no network needed); the wheel goes on top
+    venv.create(env_dir, system_site_packages=True, with_pip=True)
+    py = env_dir / "bin" / "python"
+    subprocess.run(
+        [
+            str(py),
+            "-m",
+            "pip",
+            "install",
+            "-q",
+            "--no-deps",
+            "--no-index",
+            "--force-reinstall",
+            str(wheel),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    code = (
+        "import ltlshield, sys; "
+        "assert ltlshield.__file__.startswith(sys.prefix), ltlshield.__file__; "
+        "from importlib import resources; "
+        "assert resources.files('ltlshield').joinpath('_grammar', 'ltl.lark').is_file(); "
+        "print(ltlshield.compile('G !visit(r3, n12)').num_states)"
+    )
+    proc = subprocess.run(
+        [str(py), "-c", code], capture_output=True, text=True, cwd=tmp_path, check=False
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "3"
+    cli = subprocess.run(
+        [str(env_dir / "bin" / "ltlshield"), "check", "G !visit(r3,n12)", "--json"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        check=False,
+    )
+    assert cli.returncode == 0 and '"states": 3' in cli.stdout
