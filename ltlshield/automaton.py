@@ -202,7 +202,7 @@ class Automaton:
     # -- exports ----------------------------------------------------------------------------
 
     def to_dot(self) -> str:
-        """Graphviz text: accepting states are double circles; the initial arrow starts at a point."""
+        """Graphviz text: accepting states are double circles; the initial arrow starts at a dot."""
         title = to_string(self.formula).replace('"', '\\"')
         lines = [
             f'digraph "{title}" {{',

@@ -191,7 +191,7 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     entries = (
         parse_spec(stdin.read(), source="<stdin>") if args.spec == "-" else load_spec(args.spec)
     )
-    rows = []
+    rows: list[dict[str, Any]] = []
     status = EXIT_OK
     for e in entries:
         info = classify(e.formula)
@@ -251,10 +251,10 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
         print(f"  conflicting clauses: {', '.join(map(str, result.conflict))}")
     if args.trace is not None:
         print()
-        for s in report["trace"]:
-            viol = ", ".join(map(str, s["violated"]))
-            ev = ", ".join(s["event"]) or "(none)"
-            print(f"step {s['step']}: {ev}" + (f"  VIOLATES {viol}" if viol else ""))
+        for row in report["trace"]:
+            viol = ", ".join(map(str, row["violated"]))
+            shown = ", ".join(row["event"]) or "(none)"
+            print(f"step {row['step']}: {shown}" + (f"  VIOLATES {viol}" if viol else ""))
         for name, verdict in report["verdicts"].items():
             print(f"  {name}: {verdict}")
         print(f"\ntrace {'satisfies' if report['accepted'] else 'does not satisfy'} the spec")

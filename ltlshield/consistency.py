@@ -51,13 +51,13 @@ def _entries(
     clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike],
 ) -> list[tuple[ClauseId, Formula]]:
     if isinstance(clauses, Mapping):
-        return [(cid, as_formula(c)) for cid, c in clauses.items()]
+        return [(cid, as_formula(c)) for cid, c in clauses.items()]  # type: ignore[arg-type]
     out: list[tuple[ClauseId, Formula]] = []
     for i, c in enumerate(clauses):
         if isinstance(c, SpecEntry):
             out.append((c.name, c.formula))
         else:
-            out.append((i, as_formula(c)))
+            out.append((i, as_formula(c)))  # type: ignore[arg-type]
     return out
 
 

@@ -216,9 +216,10 @@ def parse(text: str) -> Formula:
     if not isinstance(text, str):
         raise TypeError(f"parse() takes a str, got {type(text).__name__}")
     try:
-        formula: Formula = _parser("start").parse(text)
+        formula: Formula = _parser("start").parse(text)  # type: ignore[assignment]
     except lark.exceptions.UnexpectedCharacters as err:
-        ch = text[err.pos_in_stream] if err.pos_in_stream < len(text) else ""
+        pos = err.pos_in_stream or 0
+        ch = text[pos] if pos < len(text) else ""
         raise FormulaSyntaxError(
             f"unexpected character {ch!r}",
             text=text,
