@@ -3,18 +3,17 @@
 How it works (see ``docs/design.md`` for the longer story):
 
 1. The formula is simplified and put in negation normal form. Every subformula gets an integer id.
-2. ``unfold(f)`` rewrites ``f`` as a disjunction of *terms*: a term is a conjunction of literals
-   about the current step and of *obligations* about the next step, plus a flag saying whether some
-   obligation is a strong next (``X[!]``). The usual expansion laws do this, e.g.
-   ``a U b = b | (a & X[!](a U b))`` and ``G a = a & X(G a)``.
-3. A DFA state is a positive Boolean combination of obligations, kept as the antichain of its
-   minimal true sets. In negation normal form every state is monotone in its obligations, and a
+2. ``unfold(f)`` rewrites ``f`` by the expansion laws (``a U b = b | (a & X[!](a U b))``,
+   ``G a = a & X(G a)`` ...) as a multi-terminal BDD over the formula's atoms (a fixed order). Its
+   terminals are *leaves* ``(next, end)``: what the rest of the trace must satisfy if it goes on,
+   and whether it may end here. ``&`` and ``|`` are BDD ``apply`` operations that combine leaves.
+3. ``next`` is a positive Boolean combination of obligations (subformulas), kept as the antichain
+   of its minimal true sets. In negation normal form every such combination is monotone, and a
    monotone function has exactly one such antichain, so equal states get equal keys and the
-   construction terminates. A state also carries one bit: whether the prefix read so far is
-   accepted (the trace may end after any step).
-4. The transition function of a state is a multi-terminal BDD over the formula's atoms (a fixed
-   order), built by Shannon expansion on the atoms that its terms actually test. Edge labels are
-   therefore symbolic: nothing is enumerated over atoms a state does not look at.
+   construction terminates. A leaf is exactly a DFA state: the state after a letter.
+4. The transition BDD of a state is the disjunction, over its obligation sets, of the conjunction
+   of their unfoldings; its terminals are the successor states. Edge labels are therefore
+   symbolic: nothing is enumerated over atoms a state does not test.
 5. Moore's partition refinement, with BDD signatures, gives the minimal complete DFA.
 """
 
@@ -42,9 +41,6 @@ from ltlshield.syntax import (
 
 __all__ = ["BDD", "RawDFA", "build_minimal_dfa"]
 
-# A term: (positive literals bitmask, negative literals bitmask, next obligations, strong flag)
-Term = tuple[int, int, frozenset[int], bool]
-Dnf = tuple[Term, ...]
 # A state: antichain of obligation sets (frozenset of frozensets of subformula ids)
 StateKey = frozenset[frozenset[int]]
 
@@ -112,16 +108,32 @@ class RawDFA:
         self.bdd = bdd
 
 
-class _Builder:
-    """Progression of one formula. All state lives here, for the duration of one compile."""
+Leaf = tuple[StateKey, bool]
 
-    def __init__(self, formula: Formula, atoms: tuple[Atom, ...]) -> None:
+
+class _Builder:
+    """Progression of one formula. All state lives here, for the duration of one compile.
+
+    ``unfold(f)`` is a multi-terminal BDD over the atoms whose terminals are *leaves*: a leaf
+    ``(next, end)`` says what the rest of the trace must satisfy if it goes on (``next``, an
+    antichain of obligation sets) and whether the trace may end here (``end``). A leaf is exactly a
+    DFA state, so the terminals of a state's transition BDD are its successors.
+    """
+
+    def __init__(self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD) -> None:
         self.var_of = {a: i for i, a in enumerate(atoms)}
+        self.bdd = bdd
         self.ids: dict[Formula, int] = {}
         self.nodes: list[Formula] = []
-        self._unfold: dict[int, Dnf] = {}
-        self._conj: dict[frozenset[int], Dnf] = {}
+        self.leaves: list[Leaf] = []
+        self._leaf_ids: dict[Leaf, int] = {}
+        self._unfold: dict[int, int] = {}
+        self._conj: dict[frozenset[int], int] = {}
+        self._and: dict[tuple[int, int], int] = {}
+        self._or: dict[tuple[int, int], int] = {}
         self.true_id = self.intern(Const(True))
+        self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
+        self.top = self.leaf((frozenset({frozenset()}), True))  # anything goes: true
         self.root = self.intern(formula)
 
     def intern(self, f: Formula) -> int:
@@ -132,101 +144,125 @@ class _Builder:
             self.nodes.append(f)
         return got
 
-    # -- DNF algebra ------------------------------------------------------------------------
+    def leaf(self, value: Leaf) -> int:
+        """The BDD reference of a terminal (interned: equal leaves, equal references)."""
+        got = self._leaf_ids.get(value)
+        if got is None:
+            got = len(self.leaves)
+            self._leaf_ids[value] = got
+            self.leaves.append(value)
+        return ~got
 
-    @staticmethod
-    def reduce(terms: Iterable[Term]) -> Dnf:
-        """Drop inconsistent terms and terms absorbed by weaker ones."""
-        uniq = sorted(
-            {t for t in terms if not (t[0] & t[1])},
-            key=lambda t: (bin(t[0]).count("1") + bin(t[1]).count("1") + len(t[2]), t[3]),
-        )
-        kept: list[Term] = []
-        for t in uniq:
-            pos, neg, nxt, strong = t
-            if any(
-                (k[0] & ~pos) == 0 and (k[1] & ~neg) == 0 and k[2] <= nxt and (strong or not k[3])
-                for k in kept
-            ):
-                continue
-            kept.append(t)
-        return tuple(kept)
+    # -- BDD operations ---------------------------------------------------------------------
 
-    def product(self, a: Dnf, b: Dnf) -> Dnf:
-        return self.reduce(
-            (x[0] | y[0], x[1] | y[1], x[2] | y[2], x[3] or y[3]) for x in a for y in b
-        )
+    def _apply(self, u: int, v: int, conj: bool) -> int:
+        zero, one = (self.bottom, self.top) if conj else (self.top, self.bottom)
+        if u == zero or v == zero:
+            return zero
+        if u == one:
+            return v
+        if v == one or u == v:
+            return u
+        if u > v:
+            u, v = v, u  # commutative: one memo entry per pair
+        memo = self._and if conj else self._or
+        got = memo.get((u, v))
+        if got is not None:
+            return got
+        bdd = self.bdd
+        if u < 0 and v < 0:
+            (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
+            if conj:
+                got = self.leaf((_antichain(a | b for a in n1 for b in n2), e1 and e2))
+            else:
+                got = self.leaf((_antichain(n1 | n2), e1 or e2))
+        else:
+            vu = bdd.var[u] if u >= 0 else 1 << 30
+            vv = bdd.var[v] if v >= 0 else 1 << 30
+            var = min(vu, vv)
+            ulo, uhi = (bdd.lo[u], bdd.hi[u]) if vu == var else (u, u)
+            vlo, vhi = (bdd.lo[v], bdd.hi[v]) if vv == var else (v, v)
+            got = bdd.mk(var, self._apply(ulo, vlo, conj), self._apply(uhi, vhi, conj))
+        memo[(u, v)] = got
+        return got
 
-    def obligation(self, f: Formula, strong: bool) -> Dnf:
-        # X[!] true only says "a next step exists": the flag carries it, no obligation is needed.
-        # X false is kept: it holds exactly at the last step, and its obligation is the dead state.
+    def conj(self, u: int, v: int) -> int:
+        return self._apply(u, v, True)
+
+    def disj(self, u: int, v: int) -> int:
+        return self._apply(u, v, False)
+
+    def obligation(self, f: Formula, strong: bool) -> int:
+        """``X f`` (``strong=False``) or ``X[!] f`` as a leaf."""
         i = self.intern(f)
+        # X[!] true only says "a next step exists": no obligation needed. X false is kept: it
+        # holds exactly at the last step, and its obligation leads to the dead state.
         nxt = frozenset() if i == self.true_id else frozenset((i,))
-        return ((0, 0, nxt, strong),)
+        return self.leaf((frozenset((nxt,)), not strong))
 
-    def unfold(self, i: int) -> Dnf:
+    def unfold(self, i: int) -> int:
         got = self._unfold.get(i)
         if got is None:
             got = self._unfold_node(self.nodes[i])
             self._unfold[i] = got
         return got
 
-    def _u(self, f: Formula) -> Dnf:
+    def _u(self, f: Formula) -> int:
         return self.unfold(self.intern(f))
 
-    def _unfold_node(self, f: Formula) -> Dnf:
+    def _unfold_node(self, f: Formula) -> int:
         if isinstance(f, Const):
-            return ((0, 0, frozenset(), False),) if f.value else ()
+            return self.top if f.value else self.bottom
         if isinstance(f, Atom):
-            return ((1 << self.var_of[f], 0, frozenset(), False),)
+            return self.bdd.mk(self.var_of[f], self.bottom, self.top)
         if isinstance(f, Not):  # NNF: only atoms are negated
             assert isinstance(f.arg, Atom)
-            return ((0, 1 << self.var_of[f.arg], frozenset(), False),)
+            return self.bdd.mk(self.var_of[f.arg], self.top, self.bottom)
         if isinstance(f, And):
-            out: Dnf = ((0, 0, frozenset(), False),)
+            out = self.top
             for a in f.args:
-                out = self.product(out, self._u(a))
+                out = self.conj(out, self._u(a))
             return out
         if isinstance(f, Or):
-            return self.reduce(t for a in f.args for t in self._u(a))
+            out = self.bottom
+            for a in f.args:
+                out = self.disj(out, self._u(a))
+            return out
         if isinstance(f, Next):
             return self.obligation(f.arg, False)
         if isinstance(f, StrongNext):
             return self.obligation(f.arg, True)
         if isinstance(f, Finally):  # F a = a | X[!] F a
-            return self.reduce(self._u(f.arg) + self.obligation(f, True))
+            return self.disj(self._u(f.arg), self.obligation(f, True))
         if isinstance(f, Globally):  # G a = a & X G a
-            return self.product(self._u(f.arg), self.obligation(f, False))
+            return self.conj(self._u(f.arg), self.obligation(f, False))
         if isinstance(f, Until):  # a U b = b | (a & X[!](a U b))
-            return self.reduce(
-                self._u(f.right) + self.product(self._u(f.left), self.obligation(f, True))
-            )
+            return self.disj(self._u(f.right), self.conj(self._u(f.left), self.obligation(f, True)))
         if isinstance(f, WeakUntil):  # a W b = b | (a & X(a W b))
-            return self.reduce(
-                self._u(f.right) + self.product(self._u(f.left), self.obligation(f, False))
+            return self.disj(
+                self._u(f.right), self.conj(self._u(f.left), self.obligation(f, False))
             )
         if isinstance(f, Release):  # a R b = b & (a | X(a R b))
-            return self.product(
-                self._u(f.right), self.reduce(self._u(f.left) + self.obligation(f, False))
+            return self.conj(
+                self._u(f.right), self.disj(self._u(f.left), self.obligation(f, False))
             )
         if isinstance(f, StrongRelease):  # a M b = b & (a | X[!](a M b))
-            return self.product(
-                self._u(f.right), self.reduce(self._u(f.left) + self.obligation(f, True))
-            )
+            return self.conj(self._u(f.right), self.disj(self._u(f.left), self.obligation(f, True)))
         raise TypeError(f"unexpected node in negation normal form: {f!r}")
 
-    def state_terms(self, state: StateKey) -> Dnf:
-        """The DNF of a state: the union over its obligation sets of their conjunctions."""
-        terms: list[Term] = []
-        for conj in state:
-            got = self._conj.get(conj)
+    def transitions(self, state: StateKey) -> int:
+        """The transition BDD of a state: the disjunction over its obligation sets of their
+        conjunctions. Its terminals are the successor states (leaves)."""
+        out = self.bottom
+        for obligations in state:
+            got = self._conj.get(obligations)
             if got is None:
-                got = ((0, 0, frozenset(), False),)
-                for i in sorted(conj):
-                    got = self.product(got, self.unfold(i))
-                self._conj[conj] = got
-            terms.extend(got)
-        return self.reduce(terms)
+                got = self.top
+                for i in sorted(obligations):
+                    got = self.conj(got, self.unfold(i))
+                self._conj[obligations] = got
+            out = self.disj(out, got)
+        return out
 
 
 def _antichain(sets: Iterable[frozenset[int]]) -> StateKey:
@@ -242,66 +278,23 @@ def build_minimal_dfa(formula: Formula) -> RawDFA:
     """Compile ``formula`` to its minimal complete DFA over its atoms (finite non-empty traces)."""
     prepared = nnf(simplify(formula))
     atoms = tuple(sorted(formula.atoms(), key=str))
-    builder = _Builder(prepared, atoms)
     bdd = BDD()
-
-    # ---- subset-free progression: explore (state, accepted-so-far) pairs -------------------
-    index: dict[tuple[StateKey, bool], int] = {}
-    keys: list[tuple[StateKey, bool]] = []
-    roots_by_state: dict[StateKey, int] = {}
-
-    def state_id(key: tuple[StateKey, bool]) -> int:
-        got = index.get(key)
-        if got is None:
-            got = len(keys)
-            index[key] = got
-            keys.append(key)
-        return got
-
-    initial = state_id((frozenset({frozenset({builder.root})}), False))
-    root_of: list[int] = []
-    todo = 0
-    while todo < len(keys):
-        skey, _ = keys[todo]
-        todo += 1
-        root = roots_by_state.get(skey)
+    builder = _Builder(prepared, atoms, bdd)
+    # DFA states are leaves; explore them breadth-first from the initial one.
+    initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
+    roots: list[int] = []
+    by_next: dict[StateKey, int] = {}
+    q = 0
+    while q < len(builder.leaves):  # leaves grow while we explore
+        nxt, _ = builder.leaves[q]
+        root = by_next.get(nxt)
         if root is None:
-            root = _transition_bdd(builder, bdd, builder.state_terms(skey), state_id)
-            roots_by_state[skey] = root
-        root_of.append(root)
-    accepting = [acc for _, acc in keys]
-    return _minimise(atoms, initial, accepting, root_of, bdd)
-
-
-def _transition_bdd(builder: _Builder, bdd: BDD, terms: Dnf, state_id) -> int:  # type: ignore[no-untyped-def]
-    memo: dict[tuple[tuple[int, ...], int], int] = {}
-
-    def leaf(chosen: tuple[int, ...]) -> int:
-        nexts = _antichain(terms[i][2] for i in chosen)
-        end = any(not terms[i][3] for i in chosen)
-        return ~state_id((nexts, end))
-
-    def build(chosen: tuple[int, ...], level: int) -> int:
-        key = (chosen, level)
-        got = memo.get(key)
-        if got is not None:
-            return got
-        tested = 0
-        for i in chosen:
-            tested |= terms[i][0] | terms[i][1]
-        tested &= ~((1 << level) - 1)
-        if not tested:
-            got = leaf(chosen)
-        else:
-            var = (tested & -tested).bit_length() - 1
-            bit = 1 << var
-            hi = tuple(i for i in chosen if not terms[i][1] & bit)
-            lo = tuple(i for i in chosen if not terms[i][0] & bit)
-            got = bdd.mk(var, build(lo, var + 1), build(hi, var + 1))
-        memo[key] = got
-        return got
-
-    return build(tuple(range(len(terms))), 0)
+            root = builder.transitions(nxt)
+            by_next[nxt] = root
+        roots.append(root)
+        q += 1
+    accepting = [end for _, end in builder.leaves]
+    return _minimise(atoms, initial, accepting, roots, bdd)
 
 
 def _minimise(
