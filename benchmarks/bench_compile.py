@@ -31,18 +31,17 @@ import json
 import math
 import pstats
 import random
-import re
 import shutil
 import signal
 import statistics
-import subprocess
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
 
 import ltlshield
 from ltlshield import parse, to_string
@@ -52,8 +51,6 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
-    Binary,
-    Const,
     Equiv,
     Finally,
     Formula,
@@ -65,10 +62,19 @@ from ltlshield.syntax import (
     Release,
     StrongNext,
     StrongRelease,
-    Unary,
     Until,
     WeakUntil,
     Xor,
+)
+from tests.peer import (
+    PeerDFA,
+    first_disagreement,
+    letters_of,
+    peer_names,
+    peer_states_nonempty,
+    read_mona,
+    run_mona,
+    to_peer,
 )
 
 GOAL_RATIO = 10.0
@@ -169,138 +175,12 @@ def families(seed: int, count: int, max_conj: int) -> dict[str, list[tuple[str, 
 
 
 # ---------------------------------------------------------------------------------------------
-# The peer: syntax, MONA's raw automaton, the count over non-empty traces
-
-_PEER_NAME = re.compile(r"[a-z][a-z0-9_]*\Z")
-_PEER_KEYWORDS = ("true", "false", "last")  # they swallow an atom that starts with them
-
-
-def peer_names(atoms: Sequence[Atom]) -> dict[Atom, str]:
-    """The atoms' own names when the peer can read them all, else ``p0``, ``p1``, ..."""
-    plain = [a.name for a in atoms if not a.args]
-    if len(plain) == len(atoms) and all(
-        _PEER_NAME.match(n) and not n.startswith(_PEER_KEYWORDS) for n in plain
-    ):
-        return {a: a.name for a in atoms}
-    return {a: f"p{i}" for i, a in enumerate(atoms)}
-
-
-def to_peer(f: Formula, names: Mapping[Atom, str]) -> str:
-    """``f`` in ltlf2dfa's syntax: ``X`` -> ``WX``, ``X[!]`` -> ``X``; W, M, xor rewritten."""
-    if isinstance(f, Const):
-        return "true" if f.value else "false"
-    if isinstance(f, Atom):
-        return names[f]
-    if isinstance(f, And | Or):
-        sep = " & " if isinstance(f, And) else " | "
-        return "(" + sep.join(to_peer(g, names) for g in f.args) + ")"
-    if isinstance(f, Unary):
-        op = {Not: "!", Next: "WX", StrongNext: "X", Finally: "F", Globally: "G"}[type(f)]
-        return f"{op}({to_peer(f.arg, names)})"
-    if isinstance(f, Binary):
-        a, b = to_peer(f.left, names), to_peer(f.right, names)
-        if isinstance(f, Xor):
-            return f"(({a} & !({b})) | (!({a}) & {b}))"
-        if isinstance(f, WeakUntil):
-            return f"(({a} U {b}) | G({a}))"
-        if isinstance(f, StrongRelease):
-            return f"({b} U ({a} & {b}))"
-        op = {Implies: "->", Equiv: "<->", Until: "U", Release: "R"}[type(f)]
-        return f"({a} {op} {b})"
-    raise TypeError(f"unknown formula node {f!r}")
-
-
-@dataclass(frozen=True)
-class PeerDFA:
-    """MONA's automaton after its dummy first step (``initial`` is the empty trace's state)."""
-
-    variables: tuple[str, ...]
-    initial: int
-    accepting: frozenset[int]
-    edges: Mapping[int, tuple[tuple[str, int], ...]]
-
-    def step(self, q: int, true_names: frozenset[str]) -> int:
-        bits = ["1" if v in true_names else "0" for v in self.variables]
-        for guard, target in self.edges[q]:
-            if all(g in ("X", b) for g, b in zip(guard, bits, strict=True)):
-                return target
-        raise ValueError(f"MONA state {q} has no move on {sorted(true_names)}")
-
-
-def mona_automaton(program: str, timeout_s: float) -> PeerDFA:
-    """Run MONA on ``program`` (a private temporary file) and read its raw automaton."""
-    with tempfile.TemporaryDirectory(prefix="bench-compile-") as tmp:
-        path = Path(tmp) / "formula.mona"
-        path.write_text(program, encoding="utf-8")
-        out = subprocess.run(
-            ["mona", "-q", "-u", "-w", str(path)],
-            capture_output=True,
-            text=True,
-            timeout=timeout_s,
-            check=True,
-        ).stdout
-    fields: dict[str, str] = {}
-    edges: dict[int, list[tuple[str, int]]] = {}
-    for line in out.splitlines():
-        if line.startswith("State "):
-            head, target = line.split(" -> state ")
-            source, guard = head[len("State ") :].split(":")
-            edges.setdefault(int(source), []).append((guard.strip(), int(target)))
-        elif ":" in line:
-            key, _, value = line.partition(":")
-            fields.setdefault(key, value.strip())
-    variables = tuple(v.lower() for v in fields["DFA for formula with free variables"].split())
-    first = edges[int(fields["Initial state"])][0][1]  # the dummy step has a single target
-    accepting = frozenset(int(x) for x in fields["Accepting states"].split())
-    return PeerDFA(variables, first, accepting, {q: tuple(es) for q, es in edges.items()})
-
-
-def peer_count_nonempty(peer: PeerDFA, letters: Sequence[frozenset[str]]) -> int:
-    """States of the minimal complete DFA of the peer's language without the empty trace."""
-    fresh = -1  # a rejecting copy of the initial state
-
-    def move(q: int, letter: frozenset[str]) -> int:
-        return peer.step(peer.initial if q == fresh else q, letter)
-
-    reach, todo = {fresh}, [fresh]
-    while todo:
-        q = todo.pop()
-        for letter in letters:
-            t = move(q, letter)
-            if t not in reach:
-                reach.add(t)
-                todo.append(t)
-    delta = {q: [move(q, letter) for letter in letters] for q in reach}
-    block = {q: int(q != fresh and q in peer.accepting) for q in reach}
-    count = len(set(block.values()))
-    while True:
-        ids: dict[tuple[int, ...], int] = {}
-        block = {
-            q: ids.setdefault((block[q], *(block[t] for t in delta[q])), len(ids)) for q in reach
-        }
-        if len(ids) == count:
-            return count
-        count = len(ids)
+# The peer (its helpers, shared with the peer test, are in tests/peer.py)
 
 
 def same_language(ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> bool:
     """Whether both accept the same non-empty words (search of the product automaton)."""
-    letters = []
-    for bits in range(1 << len(ours.atoms)):
-        event = frozenset(names[a] for i, a in enumerate(ours.atoms) if bits >> i & 1)
-        letters.append((bits, event))
-    todo = [(ours.step_letter(ours.initial, b), peer.step(peer.initial, e)) for b, e in letters]
-    seen = set(todo)
-    while todo:
-        q, r = todo.pop()
-        if ours.accepting[q] != (r in peer.accepting):
-            return False
-        for b, e in letters:
-            pair = (ours.step_letter(q, b), peer.step(r, e))
-            if pair not in seen:
-                seen.add(pair)
-                todo.append(pair)
-    return True
+    return first_disagreement(ours, peer, letters_of(ours.atoms, names)) is None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -371,7 +251,7 @@ def measure(
 
     def raw() -> PeerDFA:
         program = base.MonaProgram(parser(peer_text)).mona_program()
-        return mona_automaton(program, args.peer_timeout)
+        return read_mona(run_mona(program, args.peer_timeout))
 
     mona_s, _ = median_time(raw, args.repeats, budget_s=args.peer_budget)
     peer = raw()
@@ -379,7 +259,7 @@ def measure(
         frozenset(names[a] for i, a in enumerate(ours.atoms) if bits >> i & 1)
         for bits in range(1 << len(ours.atoms))
     ]
-    peer_states = peer_count_nonempty(peer, letters)
+    peer_states = peer_states_nonempty(peer, letters)
     agree = peer_states == ours.num_states and same_language(ours, peer, names)
     peer_ms: float | None
     try:

@@ -1,29 +1,13 @@
-"""Differential tests against the peer tool: ltlf2dfa (LTLf to a MONA program) plus MONA.
+"""Differential tests against the peer tool, ltlf2dfa + MONA (see tests/peer.py for how).
 
-The peer builds the MONA program; this file writes it to a private temporary file and runs
-``mona -q -u -w`` itself, then reads MONA's raw automaton. (ltlf2dfa's own ``to_dfa()`` always
-writes the same file inside site-packages, so parallel runs can read each other's automata, and it
-spends most of its time in sympy simplifying edge labels.)
-
-Two conventions differ between the tools and are adjusted for here:
-
-* Syntax: ltlshield's weak ``X`` is the peer's ``WX`` and ltlshield's ``X[!]`` is the peer's ``X``;
-  the peer has no ``W``, ``M`` or ``xor``, so they are rewritten; ``U``/``R`` bind tighter than
-  ``&`` in the peer, so every operator is fully parenthesised.
-* The empty trace: MONA decides it per formula (``G a`` accepts it, ``F a`` does not), while
-  ltlshield excludes it. Languages are compared on non-empty words only, and the peer's state
-  count is that of the minimal complete DFA of its language minus the empty trace.
+Same language on non-empty words, and the same minimal state count, for random and hand-picked
+formulas.
 """
 
 from __future__ import annotations
 
 import itertools
 import shutil
-import subprocess
-import tempfile
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import pytest
@@ -31,27 +15,15 @@ from hypothesis import example, given, settings
 
 import ltlshield
 from ltlshield import parse
-from ltlshield.automaton import Automaton
-from ltlshield.syntax import (
-    And,
-    Atom,
-    Binary,
-    Const,
-    Equiv,
-    Finally,
-    Formula,
-    Globally,
-    Implies,
-    Next,
-    Not,
-    Or,
-    Release,
-    StrongNext,
-    StrongRelease,
-    Unary,
-    Until,
-    WeakUntil,
-    Xor,
+from ltlshield.syntax import Formula
+from tests.peer import (
+    bounded_disagreements,
+    first_disagreement,
+    letters_of,
+    peer_automaton,
+    peer_names,
+    peer_states_nonempty,
+    to_peer,
 )
 from tests.strategies import formulas
 
@@ -60,116 +32,7 @@ ltlf_base = pytest.importorskip("ltlf2dfa.base")
 
 pytestmark = pytest.mark.skipif(shutil.which("mona") is None, reason="MONA is not installed")
 
-MONA_TIMEOUT_S = 60
-# A letter three ways: bitmask over the automaton's atoms, ltlshield event, peer atom names.
-Letter = tuple[int, frozenset[Atom], frozenset[str]]
 MAX_WORD_LENGTH = 4
-
-# ---------------------------------------------------------------------------------------------
-# ltlshield formulas in the peer's syntax
-
-
-def peer_names(atoms: Sequence[Atom]) -> dict[Atom, str]:
-    """Peer-safe atom names (``[a-z][a-z0-9_]*``, no keyword prefix): ``p0``, ``p1``, ..."""
-    return {a: f"p{i}" for i, a in enumerate(atoms)}
-
-
-def to_peer(f: Formula, names: Mapping[Atom, str]) -> str:
-    """The text of ``f`` for ltlf2dfa's parser, fully parenthesised."""
-    if isinstance(f, Const):
-        return "true" if f.value else "false"
-    if isinstance(f, Atom):
-        return names[f]
-    if isinstance(f, And | Or):
-        sep = " & " if isinstance(f, And) else " | "
-        return "(" + sep.join(to_peer(g, names) for g in f.args) + ")"
-    if isinstance(f, Unary):
-        unary = {Not: "!", Next: "WX", StrongNext: "X", Finally: "F", Globally: "G"}
-        return f"{unary[type(f)]}({to_peer(f.arg, names)})"
-    binary = {Implies: "->", Equiv: "<->", Until: "U", Release: "R"}
-    if isinstance(f, Binary) and type(f) in binary:
-        left, right = to_peer(f.left, names), to_peer(f.right, names)
-        return f"({left} {binary[type(f)]} {right})"
-    if isinstance(f, Xor):  # a xor b == (a & !b) | (!a & b)
-        a, b = to_peer(f.left, names), to_peer(f.right, names)
-        return f"(({a} & !({b})) | (!({a}) & {b}))"
-    if isinstance(f, WeakUntil):  # a W b == (a U b) | G a
-        a, b = to_peer(f.left, names), to_peer(f.right, names)
-        return f"(({a} U {b}) | G({a}))"
-    if isinstance(f, StrongRelease):  # a M b == b U (a & b)
-        a, b = to_peer(f.left, names), to_peer(f.right, names)
-        return f"({b} U ({a} & {b}))"
-    raise TypeError(f"unknown formula node {f!r}")
-
-
-# ---------------------------------------------------------------------------------------------
-# MONA's raw automaton
-
-
-@dataclass(frozen=True)
-class PeerDFA:
-    """MONA's automaton, started after its dummy first step: ``initial`` reads the empty trace.
-
-    ``edges[q]`` lists ``(guard, target)``; a guard has one of ``0``, ``1``, ``X`` per variable.
-    """
-
-    variables: tuple[str, ...]
-    initial: int
-    accepting: frozenset[int]
-    edges: Mapping[int, tuple[tuple[str, int], ...]]
-
-    def step(self, q: int, true_names: frozenset[str]) -> int:
-        bits = ["1" if v in true_names else "0" for v in self.variables]
-        hits = {
-            t
-            for guard, t in self.edges[q]
-            if all(g in ("X", b) for g, b in zip(guard, bits, strict=True))
-        }
-        assert len(hits) == 1, f"MONA state {q} on {sorted(true_names)}: targets {hits}"
-        return hits.pop()
-
-
-def run_mona(program: str) -> str:
-    """MONA's raw output for ``program``, written to a private temporary file."""
-    with tempfile.TemporaryDirectory(prefix="ltlshield-peer-") as tmp:
-        path = Path(tmp) / "formula.mona"
-        path.write_text(program, encoding="utf-8")
-        done = subprocess.run(
-            ["mona", "-q", "-u", "-w", str(path)],
-            capture_output=True,
-            text=True,
-            timeout=MONA_TIMEOUT_S,
-            check=True,
-        )
-    return done.stdout
-
-
-def read_mona(out: str) -> PeerDFA:
-    """Parse ``mona -q -u -w`` output (its "Transitions:" listing)."""
-    lines = out.splitlines()
-
-    def field(prefix: str) -> str:
-        for line in lines:
-            if line.startswith(prefix):
-                return line[len(prefix) :].strip()
-        raise AssertionError(f"no {prefix!r} line in MONA's output:\n{out}")
-
-    variables = tuple(v.lower() for v in field("DFA for formula with free variables:").split())
-    mona_initial = int(field("Initial state:"))
-    accepting = frozenset(int(x) for x in field("Accepting states:").split())
-    edges: dict[int, list[tuple[str, int]]] = {}
-    for line in lines:
-        if not line.startswith("State "):
-            continue
-        head, target = line.split(" -> state ")
-        source, guard = head[len("State ") :].split(":")
-        guard = guard.strip()
-        assert len(guard) == len(variables) and set(guard) <= set("01X"), line
-        edges.setdefault(int(source), []).append((guard, int(target)))
-    # MONA's first step reads a dummy symbol; its unique target is the state of the empty trace.
-    firsts = {t for _, t in edges[mona_initial]}
-    assert len(firsts) == 1, firsts
-    return PeerDFA(variables, firsts.pop(), accepting, {q: tuple(es) for q, es in edges.items()})
 
 
 @pytest.fixture(scope="module")
@@ -178,96 +41,9 @@ def peer_parser() -> Any:
     return ltlf_parser.LTLfParser()
 
 
-def peer_dfa(parser: Any, text: str) -> PeerDFA:
+def peer_dfa(parser: Any, text: str) -> Any:
     """The peer's automaton for ``text`` (peer syntax)."""
-    program = ltlf_base.MonaProgram(parser(text)).mona_program()
-    return read_mona(run_mona(program))
-
-
-# ---------------------------------------------------------------------------------------------
-# Comparing the two automata over non-empty words
-
-
-def _letters(atoms: Sequence[Atom], names: Mapping[Atom, str]) -> list[Letter]:
-    """Every letter over ``atoms``."""
-    out = []
-    for bits in range(1 << len(atoms)):
-        event = frozenset(a for i, a in enumerate(atoms) if bits >> i & 1)
-        out.append((bits, event, frozenset(names[a] for a in event)))
-    return out
-
-
-def peer_states_nonempty(peer: PeerDFA, peer_letters: Sequence[frozenset[str]]) -> int:
-    """States of the minimal complete DFA of the peer's language minus the empty trace.
-
-    A fresh rejecting initial state takes the moves of the peer's initial state; then Moore
-    refinement over the reachable states.
-    """
-    fresh = -1
-
-    def move(q: int, letter: frozenset[str]) -> int:
-        return peer.step(peer.initial if q == fresh else q, letter)
-
-    reach, todo = [fresh], [fresh]
-    seen = {fresh}
-    while todo:
-        q = todo.pop()
-        for letter in peer_letters:
-            t = move(q, letter)
-            if t not in seen:
-                seen.add(t)
-                reach.append(t)
-                todo.append(t)
-    delta = {q: [move(q, letter) for letter in peer_letters] for q in reach}
-    block = {q: int(q != fresh and q in peer.accepting) for q in reach}
-    count = len(set(block.values()))
-    while True:
-        sigs = {q: (block[q], *(block[t] for t in delta[q])) for q in reach}
-        ids: dict[tuple[int, ...], int] = {}
-        block = {q: ids.setdefault(sigs[q], len(ids)) for q in reach}
-        if len(ids) == count:
-            return count
-        count = len(ids)
-
-
-def first_disagreement(
-    ours: Automaton, peer: PeerDFA, letters: Sequence[Letter]
-) -> list[frozenset[Atom]] | None:
-    """A shortest non-empty word on which the languages differ (product search), or None."""
-    start = [
-        ((ours.step_letter(ours.initial, b), peer.step(peer.initial, p)), [e])
-        for b, e, p in letters
-    ]
-    seen = {pair for pair, _ in start}
-    queue = list(start)
-    while queue:
-        (q, r), word = queue.pop(0)
-        if ours.accepting[q] != (r in peer.accepting):
-            return word
-        for b, e, p in letters:
-            pair = (ours.step_letter(q, b), peer.step(r, p))
-            if pair not in seen:
-                seen.add(pair)
-                queue.append((pair, [*word, e]))
-    return None
-
-
-def bounded_disagreements(
-    ours: Automaton, peer: PeerDFA, letters: Sequence[Letter]
-) -> list[list[str]]:
-    """Every non-empty word of at most MAX_WORD_LENGTH letters on which the verdicts differ."""
-    bad: list[list[str]] = []
-    layer: list[tuple[int, int, tuple[frozenset[Atom], ...]]] = [(ours.initial, peer.initial, ())]
-    for _ in range(MAX_WORD_LENGTH):
-        layer = [
-            (ours.step(q, e), peer.step(r, p), (*w, e)) for q, r, w in layer for _, e, p in letters
-        ]
-        bad += [
-            [",".join(sorted(map(str, e))) for e in w]
-            for q, r, w in layer
-            if ours.accepting[q] != (r in peer.accepting)
-        ]
-    return bad
+    return peer_automaton(parser, ltlf_base, text)
 
 
 def check_against_peer(parser: Any, f: Formula) -> None:
@@ -277,9 +53,9 @@ def check_against_peer(parser: Any, f: Formula) -> None:
     text = to_peer(f, names)
     peer = peer_dfa(parser, text)
     assert set(peer.variables) == set(names.values()), (text, peer.variables)
-    letters = _letters(ours.atoms, names)
+    letters = letters_of(ours.atoms, names)
     where = f"ltlshield {f} | peer {text} | atoms {names}"
-    bad = bounded_disagreements(ours, peer, letters)
+    bad = bounded_disagreements(ours, peer, letters, MAX_WORD_LENGTH)
     assert not bad, (where, f"{len(bad)} words differ, e.g.", bad[:5])
     word = first_disagreement(ours, peer, letters)
     assert word is None, (where, [sorted(map(str, e)) for e in word])
