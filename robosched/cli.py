@@ -1,4 +1,4 @@
-"""The ``robosched`` command line. Not built yet: the multi-robot logistics simulator and its schedulers is the work of issue 3."""
+"""The ``robosched`` command line (not built yet: issue 3)."""
 
 from __future__ import annotations
 
@@ -9,10 +9,6 @@ __all__ = ["main"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Say honestly that this command does not exist yet; exit status 2."""
-    print(
-        "robosched: not built yet (the multi-robot logistics simulator and its schedulers is tracked in issue 3); "
-        "ltlshield's own command, 'ltlshield check', works today",
-        file=sys.stderr,
-    )
+    """Say plainly that this command does not exist yet; exit status 2."""
+    print("robosched: not built yet (issue 3); 'ltlshield check' works today", file=sys.stderr)
     return 2
