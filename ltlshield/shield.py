@@ -52,9 +52,11 @@ class Decision:
         blocked_by: ids of the clauses that block it, in the order they were added.
         permanent: the event stays blocked in every state a blocking clause can still reach
             (exact per clause; an interplay of several clauses is not searched).
-        wake_on: atoms whose occurrence could unblock the event (each is needed by some
-            unblocking event of a blocking clause); empty when ``permanent``.
-        wake_on_any: some event that none of the blocking clauses mentions would unblock it.
+        wake_on: atoms whose occurrence brings the event closer to being allowed by a blocking
+            clause (each is needed by some such event); empty when ``permanent``. A scheduler can
+            put whoever wanted the event to sleep until one of them occurs.
+        wake_on_any: an event that mentions none of the blocking clauses' atoms would also bring
+            it closer (rare: clauses that count steps with ``X``).
     """
 
     event: Event
@@ -111,15 +113,17 @@ class EventBatch:
         return len(self.events)
 
 
+_FAR = 1 << 30  # distance of an event that can never be unblocked
+
+
 class _Template:
     """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
 
-    __slots__ = ("_perm", "_reach", "_wake", "dfa", "stable")
+    __slots__ = ("_dist", "_wake", "dfa", "stable")
 
     def __init__(self, dfa: Automaton) -> None:
         self.dfa = dfa
-        self._reach: dict[int, frozenset[int]] = {}
-        self._perm: dict[tuple[int, int], bool] = {}
+        self._dist: dict[int, list[int]] = {}
         self._wake: dict[tuple[int, int], tuple[int, bool]] = {}
         # states whose successor on the empty letter is themselves
         self.stable = tuple(dfa.step_letter(q, 0) == q for q in range(dfa.num_states))
@@ -127,57 +131,67 @@ class _Template:
     def dead_after(self, state: int, letter: int) -> bool:
         return self.dfa.is_dead(self.dfa.step_letter(state, letter))
 
-    def reach(self, state: int) -> frozenset[int]:
-        got = self._reach.get(state)
+    def distance(self, letter: int) -> list[int]:
+        """For each state, the fewest events after which ``letter`` is allowed (``_FAR``: never)."""
+        got = self._dist.get(letter)
         if got is None:
-            seen = {state}
-            stack = [state]
-            while stack:
-                for t in self.dfa.successors(stack.pop()):
-                    if t not in seen:
-                        seen.add(t)
-                        stack.append(t)
-            got = frozenset(q for q in seen if not self.dfa.is_dead(q))
-            self._reach[state] = got
+            dfa = self.dfa
+            n = dfa.num_states
+            got = [_FAR] * n
+            for q in range(n):
+                if not dfa.is_dead(q) and not self.dead_after(q, letter):
+                    got[q] = 0
+            succ = [dfa.successors(q) for q in range(n)]
+            changed = True
+            while changed:  # Bellman-Ford on a small graph
+                changed = False
+                for q in range(n):
+                    if got[q] and not dfa.is_dead(q):
+                        best = min((got[t] for t in succ[q]), default=_FAR) + 1
+                        if best < got[q]:
+                            got[q] = best
+                            changed = True
+            self._dist[letter] = got
         return got
 
     def permanent(self, state: int, letter: int) -> bool:
-        key = (state, letter)
-        got = self._perm.get(key)
-        if got is None:
-            got = all(self.dead_after(q, letter) for q in self.reach(state))
-            self._perm[key] = got
-        return got
+        """``letter`` is blocked in every state reachable from ``state``."""
+        return self.distance(letter)[state] >= _FAR
 
     def wake(self, state: int, letter: int) -> tuple[int, bool]:
-        """(bitmask of atoms some unblocking letter needs, whether the empty letter unblocks)."""
+        """Which atoms' occurrence brings ``letter`` closer to being allowed.
+
+        Returns (bitmask of the atoms some such event needs, whether an event mentioning none of
+        the clause's atoms does). "Closer" means fewer events to go (see :meth:`distance`).
+        """
         key = (state, letter)
         got = self._wake.get(key)
         if got is not None:
             return got
+        dist = self.distance(letter)
+        here = dist[state]
 
-        def unblocks(lt: int) -> bool:
-            nxt = self.dfa.step_letter(state, lt)
-            return nxt != state and not self.dfa.is_dead(nxt) and not self.permanent(nxt, letter)
+        def progresses(lt: int) -> bool:
+            return dist[self.dfa.step_letter(state, lt)] < here
 
         n = len(self.dfa.atoms)
         needed = 0
         if n <= _EXACT_WAKE_ATOMS:
             for lt in range(1, 1 << n):
-                if unblocks(lt):
+                if progresses(lt):
                     for i in range(n):
                         bit = 1 << i
-                        if lt & bit and not unblocks(lt & ~bit):
+                        if lt & bit and not progresses(lt & ~bit):
                             needed |= bit
-        else:  # large clause: the positive literals of the unblocking cubes
+        else:  # large clause: the positive literals of the progressing cubes
             for edge in self.dfa.edges(state):
                 for cube in edge.cubes:
                     lt = sum(1 << v for v, val in cube if val)
-                    if unblocks(lt):
+                    if progresses(lt):
                         for v, val in cube:
-                            if val and not unblocks(lt & ~(1 << v)):
+                            if val and not progresses(lt & ~(1 << v)):
                                 needed |= 1 << v
-        got = (needed, unblocks(0))
+        got = (needed, progresses(0))
         self._wake[key] = got
         return got
 

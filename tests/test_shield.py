@@ -36,16 +36,24 @@ def _letters(dfa):
     ]
 
 
-def _reach(dfa, q):
-    seen, stack = {q}, [q]
-    while stack:
-        u = stack.pop()
-        for ev in _letters(dfa):
-            v = dfa.step(u, ev)
-            if v not in seen:
-                seen.add(v)
-                stack.append(v)
-    return {s for s in seen if not dfa.is_dead(s)}
+def _steps_to_allowed(dfa, q, event, limit=12):
+    """Fewest events after which ``event`` is allowed from ``q`` (None: never), by search."""
+    frontier, seen = {q}, {q}
+    for k in range(limit):
+        if any(not dfa.is_dead(s) and not dfa.is_dead(dfa.step(s, event)) for s in frontier):
+            return k
+        frontier = {
+            t
+            for s in frontier
+            if not dfa.is_dead(s)
+            for ev in _letters(dfa)
+            for t in [dfa.step(s, ev)]
+            if t not in seen
+        }
+        seen |= frontier
+        if not frontier:
+            return None
+    return None
 
 
 def _brute_decision(dfas, states, event):
@@ -60,22 +68,19 @@ def _brute_decision(dfas, states, event):
     wake_any = False
     for i in blocked:
         d, q = dfas[i], states[i]
-
-        def perm_from(s, d=d):
-            return all(d.is_dead(d.step(r, event)) for r in _reach(d, s))
-
-        if perm_from(q):
+        here = _steps_to_allowed(d, q, event)
+        if here is None:
             permanent = True
             continue
 
-        def unblocks(letter, d=d, q=q, perm_from=perm_from):
-            n = d.step(q, letter)
-            return n != q and not d.is_dead(n) and not perm_from(n)
+        def closer(letter, d=d, q=q, here=here):
+            there = _steps_to_allowed(d, d.step(q, letter), event)
+            return there is not None and there < here
 
         for letter in _letters(d):
-            if unblocks(letter):
-                wake.update(a for a in letter if not unblocks(letter - {a}))
-        wake_any = wake_any or unblocks(frozenset())
+            if closer(letter):
+                wake.update(a for a in letter if not closer(letter - {a}))
+        wake_any = wake_any or closer(frozenset())
     if permanent:
         wake, wake_any = set(), False
     return blocked, permanent, wake, wake_any
@@ -154,7 +159,7 @@ def test_precedence_blocks_until_its_predecessor_is_done():
     shield = Shield({"t1<t2": enforced_precedence(1, 7), "no r3 at n12": "G !visit(r3, n12)"})
     d = shield.check(visit(4, 7))
     assert (d.allowed, d.blocked_by, d.permanent) == (False, ("t1<t2",), False)
-    assert d.wake_on == {parse("done(t1)")}
+    assert d.wake_on == {parse("done(t1)")} and not d.wake_on_any
     d = shield.check(visit(3, 12))
     assert (d.allowed, d.blocked_by, d.permanent, d.wake_on) == (
         False,
