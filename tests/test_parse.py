@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from ltlshield import (
     FALSE,
@@ -188,3 +189,15 @@ def test_printer_output_parses_back_to_the_same_formula(f):
 def test_atoms_that_need_quotes_round_trip(atom):
     """Plain atoms that are keywords or not identifiers are printed quoted."""
     assert parse(to_string(atom)) == atom
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(alphabet="ab()!&|-<>XFGUWRM[] *\"',~^01xortuefls", max_size=40))
+def test_arbitrary_text_never_raises_anything_else(text):
+    """Any text either parses or raises FormulaSyntaxError: no other exception escapes."""
+    try:
+        f = parse(text)
+    except FormulaSyntaxError as err:
+        assert err.line >= 1 and err.column >= 1
+    else:
+        assert parse(to_string(f)) == f
