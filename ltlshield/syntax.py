@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 __all__ = [
     "FALSE",
@@ -121,8 +121,10 @@ class Atom(Formula):
 
     name: str
     args: tuple[str, ...] = ()
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "_hash", hash(("Atom", self.name, self.args)))
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"atom name must be a non-empty string, got {self.name!r}")
         if not isinstance(self.args, tuple) or not all(isinstance(a, str) for a in self.args):
@@ -135,6 +137,13 @@ class Atom(Formula):
                 )
         if self.args and not _IDENT.match(self.name):
             raise ValueError(f"a domain atom's name must be an identifier, got {self.name!r}")
+
+    def __hash__(self) -> int:  # cached: atoms are dictionary keys on every shield query
+        return self._hash
+
+    def __reduce__(self) -> tuple[type, tuple[str, tuple[str, ...]]]:
+        # rebuild on unpickling: the cached hash is only valid in the process that made it
+        return (Atom, (self.name, self.args))
 
     @property
     def is_pattern(self) -> bool:
@@ -166,12 +175,19 @@ class Unary(Formula):
     """Base of the one-operand operators."""
 
     arg: Formula
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_hash", hash((type(self).__name__, self.arg)))
 
     def children(self) -> tuple[Formula, ...]:
         return (self.arg,)
 
-    def __hash__(self) -> int:
-        return hash((type(self).__name__, self.arg))
+    def __hash__(self) -> int:  # cached: children's hashes are computed once
+        return self._hash
+
+    def __reduce__(self) -> tuple[type, tuple[Formula]]:
+        return (type(self), (self.arg,))  # rebuilt, so the hash is recomputed
 
 
 @dataclass(frozen=True, slots=True)
@@ -180,12 +196,19 @@ class Binary(Formula):
 
     left: Formula
     right: Formula
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_hash", hash((type(self).__name__, self.left, self.right)))
 
     def children(self) -> tuple[Formula, ...]:
         return (self.left, self.right)
 
     def __hash__(self) -> int:
-        return hash((type(self).__name__, self.left, self.right))
+        return self._hash
+
+    def __reduce__(self) -> tuple[type, tuple[Formula, Formula]]:
+        return (type(self), (self.left, self.right))
 
 
 @dataclass(frozen=True, slots=True)
@@ -193,16 +216,21 @@ class NAry(Formula):
     """Base of ``And`` and ``Or``: two or more operands, in order."""
 
     args: tuple[Formula, ...]
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.args, tuple) or len(self.args) < 2:
             raise ValueError(f"{type(self).__name__} needs a tuple of at least two operands")
+        object.__setattr__(self, "_hash", hash((type(self).__name__, self.args)))
 
     def children(self) -> tuple[Formula, ...]:
         return self.args
 
     def __hash__(self) -> int:
-        return hash((type(self).__name__, self.args))
+        return self._hash
+
+    def __reduce__(self) -> tuple[type, tuple[tuple[Formula, ...]]]:
+        return (type(self), (self.args,))
 
 
 class Not(Unary):

@@ -201,3 +201,22 @@ def test_arbitrary_text_never_raises_anything_else(text):
         assert err.line >= 1 and err.column >= 1
     else:
         assert parse(to_string(f)) == f
+
+
+def test_formulas_survive_pickling_into_another_process():
+    """A pickled formula is rebuilt in the other process, so its (cached) hash is valid there."""
+    import pickle
+    import subprocess
+    import sys
+
+    data = pickle.dumps([parse("G !visit(r3, n12) & (a U X[!] b)"), Atom("x")])
+    code = (
+        "import pickle, sys; from ltlshield import parse, Atom; "
+        "fs = pickle.loads(sys.stdin.buffer.read()); "
+        "assert {fs[0]: 1}[parse('G !visit(r3, n12) & (a U X[!] b)')] == 1; "
+        "assert Atom('x') in {fs[1]}"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", code], input=data, capture_output=True, check=False
+    )
+    assert proc.returncode == 0, proc.stderr.decode()
