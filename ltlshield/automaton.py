@@ -18,7 +18,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from ltlshield.compiler import BDD, RawDFA, build_minimal_dfa
+from ltlshield.compiler import RawDFA, build_minimal_dfa, terminals
 from ltlshield.errors import TraceError
 from ltlshield.events import EventLike, as_event
 from ltlshield.parse import as_formula
@@ -76,16 +76,14 @@ class Automaton:
     _lo: tuple[int, ...] = field(repr=False)
     _hi: tuple[int, ...] = field(repr=False)
     _roots: tuple[int, ...] = field(repr=False)
+    _succ: tuple[frozenset[int], ...] = field(repr=False)
     _verdicts: tuple[Verdict, ...] = field(repr=False)
     _bit_of: dict[Atom, int] = field(repr=False)
     _patterns: tuple[tuple[Atom, int], ...] = field(repr=False)
 
     @classmethod
     def _from_raw(cls, formula: Formula, raw: RawDFA) -> Automaton:
-        n = len(raw.roots)
-        succ: list[set[int]] = []
-        for q in range(n):
-            succ.append(_bdd_terminals(raw.bdd, raw.roots[q]))
+        succ = tuple(frozenset(terminals(raw.bdd, root)) for root in raw.roots)
         verdicts = _verdicts(raw.accepting, succ)
         bit_of = {a: 1 << i for i, a in enumerate(raw.atoms) if not a.is_pattern}
         patterns = tuple((a, 1 << i) for i, a in enumerate(raw.atoms) if a.is_pattern)
@@ -98,6 +96,7 @@ class Automaton:
             _lo=tuple(raw.bdd.lo),
             _hi=tuple(raw.bdd.hi),
             _roots=tuple(raw.roots),
+            _succ=succ,
             _verdicts=verdicts,
             _bit_of=bit_of,
             _patterns=patterns,
@@ -169,7 +168,7 @@ class Automaton:
 
     def successors(self, state: int) -> frozenset[int]:
         """The states reachable from ``state`` in one step."""
-        return frozenset(_bdd_terminals(self._as_bdd(), self._roots[state]))
+        return self._succ[state]
 
     # -- symbolic edges ---------------------------------------------------------------------
 
@@ -279,28 +278,8 @@ class Automaton:
         """:meth:`to_dict` as JSON text."""
         return json.dumps(self.to_dict(), indent=indent)
 
-    def _as_bdd(self) -> BDD:
-        bdd = BDD()
-        bdd.var, bdd.lo, bdd.hi = list(self._var), list(self._lo), list(self._hi)
-        return bdd
-
     def __repr__(self) -> str:
         return f"Automaton({to_string(self.formula)!r}, states={self.num_states})"
-
-
-def _bdd_terminals(bdd: BDD, root: int) -> set[int]:
-    seen: set[int] = set()
-    out: set[int] = set()
-    stack = [root]
-    while stack:
-        r = stack.pop()
-        if r < 0:
-            out.add(~r)
-        elif r not in seen:
-            seen.add(r)
-            stack.append(bdd.lo[r])
-            stack.append(bdd.hi[r])
-    return out
 
 
 def _merge_cubes(cubes: list[Cube]) -> list[Cube]:
@@ -322,7 +301,7 @@ def _merge_cubes(cubes: list[Cube]) -> list[Cube]:
     return sorted((tuple(sorted(c)) for c in current), key=lambda c: (len(c), c))
 
 
-def _verdicts(accepting: Sequence[bool], succ: Sequence[set[int]]) -> tuple[Verdict, ...]:
+def _verdicts(accepting: Sequence[bool], succ: Sequence[frozenset[int]]) -> tuple[Verdict, ...]:
     n = len(accepting)
     pred: list[list[int]] = [[] for _ in range(n)]
     for q, ts in enumerate(succ):

@@ -321,7 +321,7 @@ def _minimise(
     queue = [initial]
     while queue:
         q = queue.pop(0)
-        for t in _terminals(bdd, roots[q]):
+        for t in terminals(bdd, roots[q]):
             b = block[t]
             if b not in order:
                 order[b] = len(order)
@@ -339,7 +339,8 @@ def _minimise(
     return RawDFA(atoms, 0, new_acc, new_roots, out)
 
 
-def _terminals(bdd: BDD, root: int) -> list[int]:
+def terminals(bdd: BDD, root: int) -> list[int]:
+    """The terminals reachable from ``root`` (a state's successors), sorted."""
     seen: set[int] = set()
     out: list[int] = []
     stack = [root]
