@@ -19,7 +19,6 @@ True
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Hashable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -105,7 +104,7 @@ class Snapshot:
 class EventBatch:
     """Events interned by one shield, for fast repeated :meth:`Shield.mask` calls."""
 
-    shield_id: int
+    shield_token: object = field(repr=False)
     ids: np.ndarray = field(repr=False)
     events: tuple[Event, ...]
 
@@ -238,13 +237,14 @@ class Shield:
             a mapping, ids are ``0, 1, ...`` in order (a spec entry's id is its name).
 
     Events are atoms, atom texts, event texts (``"a, b"``) or iterables of atoms; see
-    :mod:`ltlshield.events`. The shield holds the only mutable state; every query is pure.
+    :mod:`ltlshield.events`. The shield holds the only mutable state. Queries change nothing a
+    caller can observe; they do intern the events asked about, which the shield keeps for its
+    life (a few hundred bytes each), so label events from a fixed vocabulary (robot-node moves,
+    task completions), not from unbounded values such as time stamps.
     """
 
-    _ids = itertools.count()
-
     def __init__(self, clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike] = ()) -> None:
-        self._uid = next(Shield._ids)
+        self._token = object()  # identifies this shield's event batches
         self._templates: dict[Formula, _Template] = {}
         self._monitors: list[_Monitor | None] = []
         self._states: list[int] = []  # slot -> DFA state
@@ -430,7 +430,7 @@ class Shield:
     def mask(self, events: EventBatch | Iterable[EventLike]) -> np.ndarray:
         """A bool array: ``mask[i]`` is :meth:`allows` of the i-th event."""
         if isinstance(events, EventBatch):
-            if events.shield_id != self._uid:
+            if events.shield_token is not self._token:
                 raise ShieldError("this event batch was made by another shield; call batch() here")
             ids = events.ids
         else:
