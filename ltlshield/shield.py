@@ -424,7 +424,7 @@ class Shield:
         """Intern ``events`` once; pass the batch to :meth:`mask` as often as you like."""
         ids = [self._intern(e) for e in events]
         return EventBatch(
-            self._uid, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids)
+            self._token, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids)
         )
 
     def mask(self, events: EventBatch | Iterable[EventLike]) -> np.ndarray:
