@@ -186,18 +186,18 @@ def _shortest_cycle(edges: dict[Atom, dict[Atom, int]]) -> list[int] | None:
 
 
 def _letters(atoms: list[Atom], exclusive: bool) -> list[Event]:
+    """The letters to search: one atom at a time (``exclusive``) or every set of atoms.
+
+    A pattern atom such as ``visit(*, n5)`` stands for a fresh instance that matches it.
+    """
+    concrete = list(
+        dict.fromkeys(
+            Atom(a.name, tuple("_any_" if x == "*" else x for x in a.args)) if a.is_pattern else a
+            for a in atoms
+        )
+    )
     if exclusive:
-        out: list[Event] = [frozenset()]
-        for a in atoms:
-            if a.is_pattern:  # a fresh instance that matches this pattern
-                a = Atom(a.name, tuple("_any_" if x == "*" else x for x in a.args))
-            out.append(frozenset((a,)))
-        return list(dict.fromkeys(out))
-    concrete = [
-        Atom(a.name, tuple("_any_" if x == "*" else x for x in a.args)) if a.is_pattern else a
-        for a in atoms
-    ]
-    concrete = list(dict.fromkeys(concrete))
+        return [frozenset(), *(frozenset((a,)) for a in concrete)]
     if len(concrete) > 12:
         return []  # too many: the caller compiles the conjunction instead
     return [

@@ -51,13 +51,6 @@ def conjunction(formulas: Iterable[Formula]) -> Formula:
     return fs[0] if len(fs) == 1 else And(fs)
 
 
-def _disjunction(formulas: Iterable[Formula]) -> Formula:
-    fs = tuple(formulas)
-    if not fs:
-        return FALSE
-    return fs[0] if len(fs) == 1 else Or(fs)
-
-
 # ---------------------------------------------------------------------------------------------
 # Negation normal form
 
