@@ -235,7 +235,7 @@ class Automaton:
             "acc-name: Buchi",
             "Acceptance: 1 Inf(0)",
             "properties: trans-labels explicit-labels state-acc deterministic complete",
-            "ltlshield-semantics: finite-words",
+            "/* finite words: a trace is accepted when it ends in a state of set 0 */",
             "--BODY--",
         ]
         for q in range(self.num_states):

@@ -80,3 +80,37 @@ def test_edge_labels_never_enumerate_unmentioned_atoms():
     assert dfa.num_states == 2**7 + 1  # subsets of p1..p7 seen, and the dead sink
     dead = next(q for q in range(dfa.num_states) if dfa.is_dead(q))
     assert len(dfa.edges(dead)) == 1 and dfa.label(dfa.edges(dead)[0].cubes) == "true"
+
+
+def _hoa_label(node, letter):
+    """Evaluate a label of hoa-utils' AST on a letter (a bitmask over the AP indices)."""
+    kind = type(node).__name__
+    if kind == "TrueFormula":
+        return True
+    if kind == "FalseFormula":
+        return False
+    if kind == "LabelAtom":
+        return bool(letter >> node.proposition & 1)
+    if kind == "_Not":
+        return not _hoa_label(node.argument, letter)
+    if kind in ("_And", "_Or"):
+        values = [_hoa_label(a, letter) for a in node.operands]
+        return all(values) if kind == "_And" else any(values)
+    raise AssertionError(f"unexpected HOA label node {kind}")
+
+
+@pytest.mark.parametrize(
+    "text", ["G !visit(r3,n12)", "!visit(*,n7) W done(t1) & F x", "true", "false", "a U (b M c)"]
+)
+def test_hoa_export_parses_with_an_independent_reader(text):
+    """hoa-utils reads our HOA, and the automaton it describes is ours, edge for edge."""
+    parsers = pytest.importorskip("hoa.parsers")
+    dfa = compile(text)
+    hoa = parsers.HOAParser()(dfa.to_hoa())
+    assert hoa.header.nb_states == dfa.num_states
+    assert [str(p) for p in hoa.header.propositions] == [str(a) for a in dfa.atoms]
+    for state, edges in hoa.body.state2edges.items():
+        assert (state.acc_sig == frozenset({0})) == dfa.accepting[state.index]
+        for letter in range(1 << len(dfa.atoms)):
+            targets = [e.state_conj[0] for e in edges if _hoa_label(e.label, letter)]
+            assert targets == [dfa.step_letter(state.index, letter)]
