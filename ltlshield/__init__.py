@@ -21,6 +21,7 @@ from ltlshield.clauses import (
 )
 from ltlshield.consistency import SpecCheck, check_spec
 from ltlshield.errors import (
+    AutomatonTooLargeError,
     ClauseError,
     FormulaSyntaxError,
     FormulaTooDeepError,
@@ -67,6 +68,7 @@ __all__ = [
     "And",
     "Atom",
     "Automaton",
+    "AutomatonTooLargeError",
     "Classification",
     "Clause",
     "ClauseError",

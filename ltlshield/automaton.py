@@ -333,11 +333,20 @@ def _verdicts(accepting: Sequence[bool], succ: Sequence[frozenset[int]]) -> tupl
     return tuple(out)
 
 
-def compile(formula: str | Formula) -> Automaton:  # noqa: A001 - the public verb of this library
+def compile(formula: str | Formula, *, max_states: int | None = None) -> Automaton:  # noqa: A001
     """Compile a formula (or its text) to its minimal complete DFA.
+
+    Args:
+        formula: the formula or its text.
+        max_states: stop with :class:`~ltlshield.errors.AutomatonTooLargeError` when more states
+            than this are explored (the default, None, sets no bound).
 
     >>> compile("G !visit(r3, n12)").num_states
     3
     """
+    if max_states is not None and (
+        isinstance(max_states, bool) or not isinstance(max_states, int) or max_states < 1
+    ):
+        raise ValueError(f"max_states must be a positive int or None, got {max_states!r}")
     f = as_formula(formula)
-    return Automaton._from_raw(f, build_minimal_dfa(f))
+    return Automaton._from_raw(f, build_minimal_dfa(f, max_states=max_states))

@@ -19,7 +19,13 @@ from typing import Any, TextIO
 from ltlshield.automaton import Automaton, compile
 from ltlshield.classify import classify
 from ltlshield.consistency import check_spec
-from ltlshield.errors import FormulaSyntaxError, LTLShieldError, SpecError, TraceError
+from ltlshield.errors import (
+    AutomatonTooLargeError,
+    FormulaSyntaxError,
+    LTLShieldError,
+    SpecError,
+    TraceError,
+)
 from ltlshield.events import parse_trace
 from ltlshield.normal import canonical_text
 from ltlshield.parse import parse
@@ -68,6 +74,13 @@ def _build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="with --spec: let several atoms hold at one step (default: one atom per step)",
     )
+    check.add_argument(
+        "--max-states",
+        type=int,
+        default=200_000,
+        metavar="N",
+        help="give up when an automaton needs more than N states (default 200000)",
+    )
     fmt = check.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print a JSON object")
     fmt.add_argument("--dot", action="store_true", help="print the automaton as Graphviz DOT")
@@ -89,7 +102,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None) -> i
         return EXIT_USAGE
     except SystemExit as err:  # --help / --version
         return int(err.code or 0)
-    except (FormulaSyntaxError, SpecError, TraceError) as err:
+    except (FormulaSyntaxError, SpecError, TraceError, AutomatonTooLargeError) as err:
         print(f"ltlshield: {err}", file=sys.stderr)
         return EXIT_USAGE
     except LTLShieldError as err:
@@ -119,7 +132,7 @@ def _check(args: argparse.Namespace, stdin: TextIO) -> int:
         raise _Usage("ltlshield check: missing FORMULA (or --spec FILE); '-' reads stdin")
     text = stdin.read() if args.formula == "-" else args.formula
     formula = parse(text)
-    dfa = compile(formula)
+    dfa = compile(formula, max_states=args.max_states)
     if args.dot:
         sys.stdout.write(dfa.to_dot())
     elif args.hoa:
@@ -194,7 +207,7 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     rows: list[dict[str, Any]] = []
     status = EXIT_OK
     for e in entries:
-        info = classify(e.formula)
+        info = classify(compile(e.formula, max_states=args.max_states))
         rows.append(
             {
                 "name": e.name,

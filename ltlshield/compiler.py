@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from ltlshield.errors import AutomatonTooLargeError
 from ltlshield.normal import nnf, simplify
 from ltlshield.syntax import (
     And,
@@ -274,8 +275,13 @@ def _antichain(sets: Iterable[frozenset[int]]) -> StateKey:
     return frozenset(kept)
 
 
-def build_minimal_dfa(formula: Formula) -> RawDFA:
-    """Compile ``formula`` to its minimal complete DFA over its atoms (finite non-empty traces)."""
+def build_minimal_dfa(formula: Formula, *, max_states: int | None = None) -> RawDFA:
+    """Compile ``formula`` to its minimal complete DFA over its atoms (finite non-empty traces).
+
+    Raises:
+        AutomatonTooLargeError: more than ``max_states`` states were explored (before
+            minimisation).
+    """
     prepared = nnf(simplify(formula))
     atoms = tuple(sorted(formula.atoms(), key=str))
     bdd = BDD()
@@ -286,6 +292,11 @@ def build_minimal_dfa(formula: Formula) -> RawDFA:
     by_next: dict[StateKey, int] = {}
     q = 0
     while q < len(builder.leaves):  # leaves grow while we explore
+        if max_states is not None and q >= max_states:
+            raise AutomatonTooLargeError(
+                f"compiling {formula} explored more than {max_states:,} states; "
+                "raise max_states, or split the formula into several clauses"
+            )
         nxt, _ = builder.leaves[q]
         root = by_next.get(nxt)
         if root is None:

@@ -98,3 +98,7 @@ class UnknownClauseError(ShieldError, KeyError):
 
 class SpecTooLargeError(LTLShieldError):
     """A consistency check would need more states than the configured budget."""
+
+
+class AutomatonTooLargeError(LTLShieldError):
+    """Compiling a formula explored more states than the ``max_states`` it was given."""

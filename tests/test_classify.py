@@ -114,3 +114,14 @@ def test_hoa_export_parses_with_an_independent_reader(text):
         for letter in range(1 << len(dfa.atoms)):
             targets = [e.state_conj[0] for e in edges if _hoa_label(e.label, letter)]
             assert targets == [dfa.step_letter(state.index, letter)]
+
+
+def test_compile_budget():
+    """compile(max_states=N) raises AutomatonTooLargeError past N; bad budgets are rejected."""
+    from ltlshield import AutomatonTooLargeError
+
+    with pytest.raises(AutomatonTooLargeError, match="more than 10 states"):
+        compile("F a & F b & F c & F d", max_states=10)
+    assert compile("F a & F b & F c & F d", max_states=100).num_states == 16
+    with pytest.raises(ValueError, match="positive int"):
+        compile("a", max_states=0)

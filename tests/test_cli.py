@@ -144,3 +144,11 @@ def test_console_script_and_module_entry_point():
         check=False,
     )
     assert proc.returncode == 0 and json.loads(proc.stdout)["states"] == 3
+
+
+def test_state_budget_stops_a_huge_automaton():
+    """A formula whose automaton is too large stops at --max-states with a clear message."""
+    formula = " & ".join(f"F p{i}" for i in range(12))  # 4,096 states
+    code, _, err = run(["check", formula, "--max-states", "500"])
+    assert code == 2 and "more than 500 states" in err and "Traceback" not in err
+    assert run(["check", formula, "--max-states", "5000", "--json"])[0] == 0
