@@ -19,6 +19,7 @@ How it works (see ``docs/design.md`` for the longer story):
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Iterable
 
 from ltlshield.errors import AutomatonTooLargeError
@@ -329,9 +330,9 @@ def _minimise(
     # Renumber blocks in breadth-first order from the initial state, for stable output.
     order: dict[int, int] = {block[initial]: 0}
     rep: dict[int, int] = {block[initial]: initial}
-    queue = [initial]
+    queue = deque([initial])
     while queue:
-        q = queue.pop(0)
+        q = queue.popleft()
         for t in terminals(bdd, roots[q]):
             b = block[t]
             if b not in order:

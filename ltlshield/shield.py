@@ -385,16 +385,7 @@ class Shield:
         """Whether ``event`` is allowed, and if not, by which clauses, for how long, until what."""
         ev = self._intern(event)
         touch = self._touch[ev]
-        blocking: list[tuple[int, int]] = []
-        states, dead, monitors = self._states, self._dead, self._monitors
-        for slot, letter in touch.items():
-            mon = monitors[slot]
-            if (
-                mon is not None
-                and slot not in dead
-                and mon.template.dead_after(states[slot], letter)
-            ):
-                blocking.append((slot, letter))
+        blocking = self._killed_by(touch)
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
         if not blocking:
             return Decision(self._events[ev], True)
@@ -405,10 +396,10 @@ class Shield:
         for slot, letter in blocking:
             mon = self._monitors[slot]
             assert mon is not None
-            if mon.template.permanent(states[slot], letter):
+            if mon.template.permanent(self._states[slot], letter):
                 permanent = True
                 continue
-            needed, any_event = mon.template.wake(states[slot], letter)
+            needed, any_event = mon.template.wake(self._states[slot], letter)
             wake_any = wake_any or any_event
             wake.update(a for i, a in enumerate(mon.atoms) if needed >> i & 1)
         return Decision(
@@ -576,17 +567,19 @@ class Shield:
             self._text_ids[event] = got
         return got
 
+    def _killed_by(self, touch: dict[int, int]) -> list[tuple[int, int]]:
+        """The (slot, letter) pairs of touched, live clauses that the event would kill now."""
+        states, dead, monitors = self._states, self._dead, self._monitors
+        return [
+            (slot, letter)
+            for slot, letter in touch.items()
+            if (mon := monitors[slot]) is not None
+            and slot not in dead
+            and mon.template.dead_after(states[slot], letter)
+        ]
+
     def _count(self, ev: int) -> int:
-        n = 0
-        for slot, letter in self._touch[ev].items():
-            mon = self._monitors[slot]
-            if (
-                mon is not None
-                and slot not in self._dead
-                and mon.template.dead_after(self._states[slot], letter)
-            ):
-                n += 1
-        return n
+        return len(self._killed_by(self._touch[ev]))
 
     def _set_contribution(self, slot: int, mon: _Monitor, state: int, *, add: bool) -> None:
         if slot in self._dead:
