@@ -440,6 +440,9 @@ class Shield:
         """Record an event: every monitor advances. A violation is recorded and reported."""
         ev = self._intern(event)
         touch = self._touch[ev]
+        if not touch and not self._unstable:  # no monitor moves: the common case in a simulator
+            self._steps += 1
+            return StepResult(self._events[ev])
         slots = set(touch) | self._unstable
         violated: list[ClauseId] = []
         changed: list[ClauseId] = []

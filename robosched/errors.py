@@ -1,0 +1,48 @@
+"""The exceptions of robosched: one root, specific subclasses.
+
+Every error a user can trigger derives from :class:`RoboschedError`. Messages say what went wrong,
+where (the field of an instance, the clause, the option) and what to do.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "InvalidActionError",
+    "InvalidInstanceError",
+    "RoboschedError",
+    "SimulationError",
+    "UnknownMethodError",
+]
+
+
+class RoboschedError(Exception):
+    """Root of every error raised by robosched."""
+
+
+class InvalidInstanceError(RoboschedError, ValueError):
+    """An instance (or its JSON) is malformed.
+
+    Attributes:
+        field: the offending field, e.g. ``task_demands[3][2]`` or ``clauses[1]``.
+        reason: what is wrong with it.
+    """
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"invalid instance: {field}: {reason}")
+
+
+class InvalidActionError(RoboschedError, ValueError):
+    """A policy chose an action that the current mask does not allow."""
+
+
+class SimulationError(RoboschedError, RuntimeError):
+    """The simulator was used out of order (e.g. stepped after the episode ended)."""
+
+
+class UnknownMethodError(RoboschedError, KeyError):
+    """No scheduling method of that name is registered."""
+
+    def __str__(self) -> str:  # KeyError would repr() the message
+        return str(self.args[0]) if self.args else ""

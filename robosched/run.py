@@ -1,0 +1,125 @@
+"""Running episodes: one (:func:`run_episode`) or many with a summary (:func:`evaluate`)."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from robosched.instance import Instance
+from robosched.sim import EpisodeResult, Params, Simulator
+
+if TYPE_CHECKING:
+    from robosched.methods import Method, Policy
+
+__all__ = ["Summary", "evaluate", "run_episode", "summarize"]
+
+
+def run_episode(
+    instance: Instance,
+    policy: Policy,
+    *,
+    params: Params | None = None,
+    seed: int | None = None,
+    record: bool = False,
+) -> EpisodeResult:
+    """Run ``policy`` on ``instance`` to the end; ``solve_time`` is the episode's wall time."""
+    start = time.perf_counter()
+    sim = Simulator(instance, params=params, seed=seed, record=record)
+    robot = sim.reset()
+    while robot is not None:
+        robot = sim.step(policy(sim, robot, sim.mask))
+    return replace(sim.result(), solve_time=time.perf_counter() - start)
+
+
+@dataclass(frozen=True, slots=True)
+class Summary:
+    """Aggregate metrics over episodes (reference problem, section 6).
+
+    ``makespan_mean``/``makespan_std`` are over successful episodes (nan if none);
+    ``makespan_all_mean`` counts a failure as ``t_max``, as the paper's RL rows do.
+    """
+
+    method: str
+    instances: int
+    success_rate: float
+    task_completion_rate: float
+    makespan_mean: float
+    makespan_std: float
+    makespan_all_mean: float
+    travel_distance_mean: float
+    travel_distance_std: float
+    solve_time_mean: float
+    solve_time_std: float
+    ltl_satisfaction_rate: float
+    violations: int
+    decisions_mean: float
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for name in self.__dataclass_fields__:
+            v = getattr(self, name)
+            out[name] = None if isinstance(v, float) and math.isnan(v) else v
+        return out
+
+
+def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
+    if not xs:
+        return math.nan, math.nan
+    a = np.asarray(xs, dtype=float)
+    return float(a.mean()), float(a.std())
+
+
+def summarize(method: str, results: Sequence[EpisodeResult]) -> Summary:
+    """Aggregate episode results. Travel distance, like makespan, is over successful episodes."""
+    ok = [r for r in results if r.success]
+    ms, ms_sd = _mean_std([r.makespan for r in ok])
+    td, td_sd = _mean_std([r.travel_distance for r in ok])
+    st, st_sd = _mean_std([r.solve_time for r in results])
+    clauses = sum(r.ltl_clauses for r in results)
+    n = len(results)
+    return Summary(
+        method=method,
+        instances=n,
+        success_rate=len(ok) / n if n else math.nan,
+        task_completion_rate=float(np.mean([r.task_completion_rate for r in results]))
+        if n
+        else math.nan,
+        makespan_mean=ms,
+        makespan_std=ms_sd,
+        makespan_all_mean=_mean_std([r.makespan for r in results])[0],
+        travel_distance_mean=td,
+        travel_distance_std=td_sd,
+        solve_time_mean=st,
+        solve_time_std=st_sd,
+        ltl_satisfaction_rate=sum(r.ltl_satisfied for r in results) / clauses if clauses else 1.0,
+        violations=sum(r.violations for r in results),
+        decisions_mean=float(np.mean([r.decisions for r in results])) if n else math.nan,
+    )
+
+
+def evaluate(
+    method: Method,
+    instances: Sequence[Instance],
+    *,
+    params: Params | None = None,
+    seed: int | None = None,
+    budget: float | None = None,
+    progress: Callable[[int, int, EpisodeResult], None] | None = None,
+) -> tuple[Summary, list[EpisodeResult]]:
+    """Run ``method`` on every instance; ``progress(i, n, result)`` after each (no I/O here)."""
+    params = params if params is not None else Params()
+    results = []
+    for i, inst in enumerate(instances):
+        start = time.perf_counter()
+        res = method.solve(inst, params=params, seed=seed, budget=budget)
+        if not method.online or res.solve_time == 0.0:
+            res = replace(res, solve_time=time.perf_counter() - start)
+        results.append(res)
+        if progress is not None:
+            progress(i + 1, len(instances), res)
+    return summarize(method.name, results), results
