@@ -118,7 +118,7 @@ _FAR = 1 << 30  # distance of an event that can never be unblocked
 class _Template:
     """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
 
-    __slots__ = ("_dist", "_wake", "dfa", "stable")
+    __slots__ = ("_dead_after", "_dist", "_wake", "dfa", "stable")
 
     def __init__(self, dfa: Automaton) -> None:
         self.dfa = dfa
@@ -126,9 +126,14 @@ class _Template:
         self._wake: dict[tuple[int, int], tuple[int, bool]] = {}
         # states whose successor on the empty letter is themselves
         self.stable = tuple(dfa.step_letter(q, 0) == q for q in range(dfa.num_states))
+        self._dead_after: list[dict[int, bool]] = [{} for _ in range(dfa.num_states)]
 
     def dead_after(self, state: int, letter: int) -> bool:
-        return self.dfa.is_dead(self.dfa.step_letter(state, letter))
+        known = self._dead_after[state]
+        got = known.get(letter)
+        if got is None:
+            got = known[letter] = self.dfa.is_dead(self.dfa.step_letter(state, letter))
+        return got
 
     def distance(self, letter: int) -> list[int]:
         """For each state, the fewest events after which ``letter`` is allowed (``_FAR``: never)."""
@@ -207,6 +212,13 @@ class _Monitor:
         self.atoms: tuple[Atom, ...] = atoms  # real atom of each template variable
 
 
+def _pattern_key(atom: Atom) -> tuple[str, int, int, str]:
+    for i, arg in enumerate(atom.args):
+        if arg != "*":
+            return (atom.name, len(atom.args), i, arg)
+    return (atom.name, len(atom.args), -1, "")
+
+
 def _shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
     """The formula with its atoms renamed ``_0, _1, ...`` by first occurrence, and the atoms."""
     order: dict[Atom, Atom] = {}
@@ -251,7 +263,10 @@ class Shield:
         self._dead: set[int] = set()  # slots whose clause is violated for good
         self._slot_of: dict[ClauseId, int] = {}
         self._by_atom: dict[Atom, list[tuple[int, int]]] = {}
-        self._by_pattern: dict[tuple[str, int], list[tuple[Atom, int, int]]] = {}
+        # patterns keyed by (name, arity, position, value) of their first concrete argument, or
+        # (name, arity, -1, "") when every argument is a wildcard: an event atom looks up only
+        # the patterns that can match it
+        self._by_pattern: dict[tuple[str, int, int, str], list[tuple[Atom, int, int]]] = {}
         self._version = 0
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
@@ -264,6 +279,7 @@ class Shield:
         self._counts = np.zeros(64, dtype=np.int32)
         self._default_dead: set[int] = set()
         self._unstable: set[int] = set()
+        self._decisions: dict[int, Decision] = {}  # event id -> check() answer, while valid
         self._next_auto = 0
         if isinstance(clauses, Mapping):
             for cid, c in clauses.items():
@@ -310,8 +326,7 @@ class Shield:
         for bit_index, atom in enumerate(real):
             bit = 1 << bit_index
             if atom.is_pattern:
-                key = (atom.name, len(atom.args))
-                self._by_pattern.setdefault(key, []).append((atom, slot, bit))
+                self._by_pattern.setdefault(_pattern_key(atom), []).append((atom, slot, bit))
             else:
                 self._by_atom.setdefault(atom, []).append((slot, bit))
         for ev_id, ev in enumerate(self._events):
@@ -320,6 +335,7 @@ class Shield:
                 self._touch[ev_id][slot] = letter
                 self._slot_events[slot][ev_id] = letter
         self._version += 1
+        self._decisions.clear()
         self._refresh_slot(slot, None)
         return id
 
@@ -334,7 +350,7 @@ class Shield:
         self._slot_events[slot] = {}
         for atom in mon.atoms:
             if atom.is_pattern:
-                key = (atom.name, len(atom.args))
+                key = _pattern_key(atom)
                 self._by_pattern[key] = [x for x in self._by_pattern[key] if x[1] != slot]
             else:
                 self._by_atom[atom] = [x for x in self._by_atom[atom] if x[0] != slot]
@@ -345,6 +361,7 @@ class Shield:
         self._monitors[slot] = None
         del self._slot_of[id]
         self._version += 1
+        self._decisions.clear()
 
     @property
     def ids(self) -> tuple[ClauseId, ...]:
@@ -384,6 +401,14 @@ class Shield:
     def check(self, event: EventLike) -> Decision:
         """Whether ``event`` is allowed, and if not, by which clauses, for how long, until what."""
         ev = self._intern(event)
+        cached = self._decisions.get(ev)
+        if cached is not None:
+            return cached
+        decision = self._decide(ev)
+        self._decisions[ev] = decision
+        return decision
+
+    def _decide(self, ev: int) -> Decision:
         touch = self._touch[ev]
         blocking = self._killed_by(touch)
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
@@ -516,6 +541,7 @@ class Shield:
         for ev in range(n, len(self._events)):  # events interned after the snapshot
             self._counts[ev] = self._count(ev)
         self._default_dead = set(snap.default_dead)
+        self._decisions.clear()
         self._unstable = set(snap.unstable)
         self._violations = list(snap.violations)
         self._steps = snap.steps
@@ -557,9 +583,10 @@ class Shield:
             for atom in ev:
                 for slot, bit in self._by_atom.get(atom, ()):
                     touch[slot] = touch.get(slot, 0) | bit
-                for pattern, slot, bit in self._by_pattern.get((atom.name, len(atom.args)), ()):
-                    if pattern.matches(atom):
-                        touch[slot] = touch.get(slot, 0) | bit
+                if self._by_pattern:
+                    for pattern, slot, bit in self._patterns_for(atom):
+                        if pattern.matches(atom):
+                            touch[slot] = touch.get(slot, 0) | bit
             self._touch.append(touch)
             for slot, letter in touch.items():
                 self._slot_events[slot][got] = letter
@@ -569,6 +596,14 @@ class Shield:
         if isinstance(event, str | Atom | frozenset):
             self._text_ids[event] = got
         return got
+
+    def _patterns_for(self, atom: Atom) -> Iterable[tuple[Atom, int, int]]:
+        name, n = atom.name, len(atom.args)
+        get = self._by_pattern.get
+        found = list(get((name, n, -1, ""), ()))
+        for i, arg in enumerate(atom.args):
+            found.extend(get((name, n, i, arg), ()))
+        return found
 
     def _killed_by(self, touch: dict[int, int]) -> list[tuple[int, int]]:
         """The (slot, letter) pairs of touched, live clauses that the event would kill now."""
@@ -597,6 +632,13 @@ class Shield:
         """Move a monitor to ``new`` (or register it, when ``old`` is None) and update counts."""
         mon = self._monitors[slot]
         assert mon is not None
+        # answers about the events this clause reads are stale; if it is or was killed by the
+        # empty letter, every answer is (check() consults such clauses for all events)
+        was_default_dead = slot in self._default_dead
+        decisions = self._decisions
+        if decisions:
+            for ev in self._slot_events[slot]:
+                decisions.pop(ev, None)
         if old is not None:
             self._set_contribution(slot, mon, old, add=False)
             if new is not None:
@@ -613,6 +655,8 @@ class Shield:
             self._default_dead.add(slot)
         else:
             self._default_dead.discard(slot)
+        if was_default_dead or slot in self._default_dead:
+            decisions.clear()
         if not violated and not tpl.stable[state]:
             self._unstable.add(slot)
         else:

@@ -39,6 +39,7 @@ from ltlshield import (
     SafetyClause,
     SequentialClause,
     Shield,
+    as_formula,
     enforced_precedence,
 )
 
@@ -231,16 +232,31 @@ class Simulator:
         self._shield = Shield()
         self._monitor = Shield()
         for i, c in enumerate(inst.clauses):
-            self._shield.add(_enforced(c, self._D), id=i)
-            self._monitor.add(c, id=i)
+            self._shield.add(_enforced(c, self._D), id=i)  # ids: positions in instance.clauses
+            if isinstance(c, SequentialClause):  # others are enforced as written: read the shield
+                self._monitor.add(c, id=i)
         self._shielded = len(self._shield) > 0
-        # which (robot, node) moves and which completions can touch a clause: the rest are
-        # answered by the empty event, so the shield interns only what matters
+        # which (robot, node) moves and which completions can touch a clause: any other event
+        # moves no monitor, so it is recorded as the empty event and never interned
+        enforced = [_enforced(c, self._D) for c in inst.clauses]
+        self._touched, self._done_touched = self._touch_sets(enforced)
+        self._clause_nodes = [
+            set().union(*self._touch_sets([c])[0]) if c is not None else set() for c in enforced
+        ]
+        self._touch_bits = [sum(1 << n for n in ns) for ns in self._touched]
+        mon_nodes, self._mon_done = self._touch_sets(list(inst.clauses))
+        self._mon_bits = [sum(1 << n for n in ns) for ns in mon_nodes]
+        self._visit_atoms: dict[tuple[int, int], Atom] = {}
+        self._batches: list[Any] = [None] * self._R
+        self._done_atoms = [Atom("done", (f"t{t}",)) for t in range(self._T)]
+
+    def _touch_sets(self, clauses: list[Any]) -> tuple[list[list[int]], set[int]]:
+        """Per robot, the nodes whose visit some clause mentions; and the tasks whose done does."""
         every_node = set(range(self._N))
         touched: list[set[int]] = [set() for _ in range(self._R)]
-        done_touched: set[int] = set()
-        for c in inst.clauses:
-            for atom in _enforced_atoms(_enforced(c, self._D)):
+        done: set[int] = set()
+        for c in clauses:
+            for atom in _atoms(c):
                 if atom.name == "visit":
                     r, n = (_arg_id(a) for a in atom.args)
                     nodes = every_node if n is None else {n}
@@ -248,11 +264,8 @@ class Simulator:
                         touched[rr] |= nodes
                 elif atom.name == "done":
                     t = _arg_id(atom.args[0])
-                    done_touched |= set(range(self._T)) if t is None else {t}
-        self._touched = [sorted(s) for s in touched]
-        self._done_touched = done_touched
-        self._visit_atoms: dict[tuple[int, int], Atom] = {}
-        self._done_atoms = [Atom("done", (f"t{t}",)) for t in range(self._T)]
+                    done |= set(range(self._T)) if t is None else {t}
+        return [sorted(x) for x in touched], done
 
     def _visit(self, r: int, n: int) -> Atom:
         atom = self._visit_atoms.get((r, n))
@@ -295,8 +308,11 @@ class Simulator:
         self._gen = 0  # bumped whenever the enforcement shield changes state
         self._reach_gen = [-1] * R
         self._reach_bits = [0] * R
+        self._reach_empty_ok = [False] * R
+        self._changes: list[set[int]] = []  # per shield change: the nodes of changed clauses
         self._sleep_on: dict[Atom, set[int]] = {}
         self._sleep_every: set[int] = set()
+        self._sleep_patterns: list[tuple[Atom, int]] = []
         self._sleep_atoms: list[tuple[Atom, ...]] = [()] * R
         self._sleep_since = [0.0] * R
         self._segments: list[Segment] = []
@@ -350,8 +366,11 @@ class Simulator:
         """The outcome; the episode must be over."""
         if not self._ended:
             raise SimulationError("the episode is still running; step until step() returns None")
-        verdicts = self._monitor.verdicts()
+        verdicts = {**self._shield.verdicts(), **self._monitor.verdicts()}
         satisfied = sum(v.satisfied for v in verdicts.values())
+        violations = len(self._monitor.violations) + sum(
+            1 for _, cid in self._shield.violations if cid not in self._monitor
+        )
         completed = self._reason == "completed"
         success = completed and satisfied == len(verdicts)
         for r in range(self._R):
@@ -368,7 +387,7 @@ class Simulator:
             decisions=self._decisions,
             ltl_clauses=len(verdicts),
             ltl_satisfied=satisfied,
-            violations=len(self._monitor.violations),
+            violations=violations,
             completion_times=tuple(self._completion),
             segments=tuple(self._segments),
         )
@@ -467,7 +486,12 @@ class Simulator:
             self._depart[r] = now
             self._finish_op(r, now + dur, MOVE, arg, p)
             if self._shielded:
-                self._record(self._visit(r, arg))
+                bit = 1 << arg
+                atom = self._visit(r, arg) if (self._touch_bits[r] | self._mon_bits[r]) & bit else None
+                self._record(
+                    atom if self._touch_bits[r] & bit else None,
+                    atom if self._mon_bits[r] & bit else None,
+                )
             return
         if op == LOAD:
             stock = self._stock[p]
@@ -496,7 +520,11 @@ class Simulator:
             self._completion[t] = now
             self._tasks_done += 1
             if self._shielded:
-                self._record(self._done_atoms[t])
+                atom = self._done_atoms[t]
+                self._record(
+                    atom if t in self._done_touched else None,
+                    atom if t in self._mon_done else None,
+                )
             if self._tasks_done == self._T:
                 self._end("completed")
 
@@ -531,30 +559,62 @@ class Simulator:
 
     # -- shield -----------------------------------------------------------------------------
 
-    def _record(self, atom: Atom) -> None:
-        """Append one event to the trace: both shields step; sleepers it concerns wake up."""
-        res = self._shield.step(atom)
+    def _record(self, enforced: Atom | None, monitored: Atom | None) -> None:
+        """Append one event to the trace; each shield sees the atom if one of its clauses
+        mentions it and the empty event otherwise (the same letter for every monitor). Sleepers
+        waiting for it wake up."""
+        res = self._shield.step(_EMPTY if enforced is None else enforced)
         if res.changed:
             self._gen += 1
-        self._monitor.step(atom)
-        if self._sleep_every or atom in self._sleep_on:
-            woken = set(self._sleep_every) | self._sleep_on.get(atom, set())
+            nodes: set[int] = set()
+            for cid in res.changed:
+                nodes |= self._clause_nodes[cid]
+            self._changes.append(nodes)
+        self._monitor.step(_EMPTY if monitored is None else monitored)
+        if self._sleep_every or self._sleep_on or self._sleep_patterns:
+            woken = set(self._sleep_every)
+            if enforced is not None:
+                woken |= self._sleep_on.get(enforced, set())
+                for pattern, r in self._sleep_patterns:
+                    if pattern.matches(enforced):
+                        woken.add(r)
             for r in sorted(woken):
                 self._wake(r)
 
     def _reach(self, r: int) -> int:
-        """Nodes robot ``r`` may move to now (cached until the shield changes)."""
-        if self._reach_gen[r] == self._gen:
+        """Nodes robot ``r`` may move to now (cached; after a shield change only the nodes of the
+        clauses that changed are asked again)."""
+        gen = self._gen
+        seen = self._reach_gen[r]
+        if seen == gen:
             return self._reach_bits[r]
         sh = self._shield
-        x = self._all_bits if sh.allows(_EMPTY) else 0
-        for n in self._touched[r]:
-            if sh.allows(self._visit(r, n)):
-                x |= 1 << n
-            else:
-                x &= ~(1 << n)
-        self._reach_gen[r] = self._gen
+        empty_ok = sh.allows(_EMPTY)
+        if seen >= 0 and empty_ok and self._reach_empty_ok[r]:
+            dirty: set[int] = set()
+            for nodes in self._changes[seen:gen]:
+                dirty |= nodes
+            x = self._reach_bits[r]
+            for n in dirty.intersection(self._touched[r]):
+                if sh.allows(self._visit(r, n)):
+                    x |= 1 << n
+                else:
+                    x &= ~(1 << n)
+        else:
+            touched = self._touched[r]
+            x = self._all_bits if empty_ok else 0
+            if touched:
+                batch = self._batches[r]
+                if batch is None:
+                    batch = self._batches[r] = sh.batch(self._visit(r, n) for n in touched)
+                for n, allowed in zip(touched, sh.mask(batch).tolist(), strict=True):
+                    if allowed:
+                        x |= 1 << n
+                    else:
+                        x &= ~(1 << n)
+        self._reach_gen[r] = gen
         self._reach_bits[r] = x
+        self._reach_empty_ok[r] = empty_ok
         return x
 
     def _reach_cap(self, r: int) -> tuple[int, set[Atom], bool]:
@@ -618,7 +678,10 @@ class Simulator:
         atoms = tuple(wake)
         self._sleep_atoms[r] = atoms
         for a in atoms:
-            self._sleep_on.setdefault(a, set()).add(r)
+            if a.is_pattern:
+                self._sleep_patterns.append((a, r))
+            else:
+                self._sleep_on.setdefault(a, set()).add(r)
         if wake_any:
             self._sleep_every.add(r)
 
@@ -631,6 +694,8 @@ class Simulator:
                     del self._sleep_on[a]
         self._sleep_atoms[r] = ()
         self._sleep_every.discard(r)
+        if self._sleep_patterns:
+            self._sleep_patterns = [x for x in self._sleep_patterns if x[1] != r]
         if self.record:
             self._log(r, SLEEP, self._sleep_since[r], self.time, self._at[r])
         self._status[r] = READY
@@ -724,8 +789,7 @@ class Simulator:
         return self._shield
 
 
-def _enforced_atoms(f: Any) -> frozenset[Atom]:
-    from ltlshield import as_formula
-
+def _atoms(f: Any) -> frozenset[Atom]:
     formula = f.to_formula() if hasattr(f, "to_formula") else as_formula(f)
-    return formula.atoms()
+    atoms: frozenset[Atom] = formula.atoms()
+    return atoms
