@@ -1,6 +1,91 @@
-"""robosched: the paper's multi-robot logistics simulator and schedulers (not built yet; issue 3).
+"""robosched: the paper's multi-robot logistics simulator, with its masks, sleep-wake and Greedy.
+
+Instances are values (:class:`Instance`) built by the paper's generator
+(:func:`generate_instance`, :func:`load_benchmark`) or read from JSON. A :class:`Simulator`
+runs one episode, event by event; every LTL clause is enforced through an
+:class:`ltlshield.Shield` and monitored for the satisfaction rate. Methods (``greedy``, ...) are
+a registry that ``robosched run`` reads.
+
+>>> from robosched import generate_instance, run_episode, greedy, tier_seeds
+>>> result = run_episode(generate_instance(tier_seeds()[0], tier=1, ltl=True), greedy)
+>>> result.success, result.ltl_satisfaction_rate
+(True, 1.0)
 
 The package is not called ``sched``: that is a standard-library module, which would shadow it.
 """
 
-__all__: list[str] = []
+from robosched.errors import (
+    InvalidActionError,
+    InvalidInstanceError,
+    RoboschedError,
+    SimulationError,
+    UnknownMethodError,
+)
+from robosched.generate import (
+    NUM_TYPES,
+    TIERS,
+    TRAINING_RANGES,
+    Ranges,
+    generate_instance,
+    load_benchmark,
+    tier_clauses,
+    tier_seeds,
+)
+from robosched.instance import Clause, Instance, load_instance
+from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
+from robosched.methods import (
+    Method,
+    Policy,
+    RandomPolicy,
+    available_methods,
+    get_method,
+    greedy,
+    policy_method,
+    register_method,
+)
+from robosched.run import Summary, evaluate, run_episode, summarize
+from robosched.sim import BUSY, INACTIVE, READY, SLEEPING, EpisodeResult, Params, Segment, Simulator
+
+__all__ = [
+    "BUSY",
+    "INACTIVE",
+    "LOAD",
+    "MOVE",
+    "NUM_TYPES",
+    "READY",
+    "SLEEPING",
+    "TIERS",
+    "TRAINING_RANGES",
+    "UNLOAD",
+    "Action",
+    "Clause",
+    "EpisodeResult",
+    "Instance",
+    "InvalidActionError",
+    "InvalidInstanceError",
+    "Mask",
+    "Method",
+    "Params",
+    "Policy",
+    "RandomPolicy",
+    "Ranges",
+    "RoboschedError",
+    "Segment",
+    "SimulationError",
+    "Simulator",
+    "Summary",
+    "UnknownMethodError",
+    "available_methods",
+    "evaluate",
+    "generate_instance",
+    "get_method",
+    "greedy",
+    "load_benchmark",
+    "load_instance",
+    "policy_method",
+    "register_method",
+    "run_episode",
+    "summarize",
+    "tier_clauses",
+    "tier_seeds",
+]

@@ -1,14 +1,304 @@
-"""The ``robosched`` command line (not built yet: issue 3)."""
+"""The ``robosched`` command line: ``gen``, ``run`` and ``render``.
+
+Exit status: 0 ok, 2 usage or input error (a message on stderr, never a traceback).
+
+    robosched gen --seed 437485271 --tier 4 --ltl -o inst.json
+    robosched run --tier 4 --ltl --method greedy --json out.json
+    robosched run --benchmark evaluation_benchmarks.json --ltl --method greedy
+    robosched render --tier 1 --ltl -o schedule.png --gif run.gif
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
+import math
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from ltlshield import ClauseError, LTLShieldError, clause_from_formula, load_spec
+from robosched.errors import InvalidInstanceError, RoboschedError
+from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
+from robosched.instance import Instance, load_instance
+from robosched.methods import available_methods, get_method
+from robosched.run import Summary, evaluate
+from robosched.sim import EpisodeResult, Params
 
 __all__ = ["main"]
 
 
+class _UsageError(Exception):
+    pass
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="robosched",
+        description="The ALIS-WC multi-robot logistics simulator: instances, runs, pictures.",
+    )
+    sub = p.add_subparsers(dest="command", required=True)
+
+    g = sub.add_parser("gen", help="write an instance (JSON) drawn by the paper's generator")
+    g.add_argument("--seed", type=int, required=True, help="instance seed")
+    g.add_argument("--tier", choices=sorted(TIERS), help="tier sizes (default: training ranges)")
+    g.add_argument("--ltl", action="store_true", help="attach the tier's clause set")
+    g.add_argument("-o", "--output", required=True, help="file to write ('-' for stdout)")
+
+    methods = ", ".join(f"{m.name} ({m.description})" for m in available_methods().values())
+    r = sub.add_parser(
+        "run",
+        help="run methods on instances and print the paper's table",
+        description=f"Methods: {methods}.",
+    )
+    _add_source(r)
+    r.add_argument(
+        "--method",
+        action="append",
+        default=None,
+        help="method to run (repeat to compare several; default greedy)",
+    )
+    r.add_argument("--instances", type=int, default=None, help="use the first K instances")
+    r.add_argument(
+        "--seed", type=int, default=None, help="decision-order seed (default: per instance)"
+    )
+    r.add_argument(
+        "--budget", type=float, default=None, help="seconds per instance (search methods)"
+    )
+    r.add_argument("--json", dest="json_out", help="write the summary JSON here")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    v = sub.add_parser("render", help="draw an instance and its schedule (PNG, optional GIF)")
+    _add_source(v)
+    v.add_argument("--index", type=int, default=0, help="which instance of the source (default 0)")
+    v.add_argument("--method", default="greedy", help="method whose schedule is drawn")
+    v.add_argument("--time", type=float, default=None, help="draw the map at this time")
+    v.add_argument("-o", "--output", required=True, help="PNG file to write")
+    v.add_argument("--gif", default=None, help="also write an animated GIF of the run")
+    return p
+
+
+def _add_source(p: argparse.ArgumentParser) -> None:
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--tier", choices=["1", "2", "3", "4"], help="the paper's 30 tier seeds")
+    src.add_argument("--instance", help="an instance file written by 'robosched gen'")
+    src.add_argument("--benchmark", help="a benchmark file in the paper's format")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--ltl", action="store_true", help="with the tier's / file's clauses")
+    mode.add_argument("--stress", action="store_true", help="tier 4 with 30 + 30 clauses")
+    p.add_argument("--spec", help="add the clauses of an ltlshield spec file to every instance")
+
+
+def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instance], str]:
+    if args.stress and args.tier not in (None, "4"):
+        raise _UsageError("--stress is the tier-4 stress test; drop --tier or use --tier 4")
+    if args.tier or (args.stress and not args.instance and not args.benchmark):
+        tier = "stress" if args.stress else args.tier
+        seeds = tier_seeds(limit if limit is not None else 30)
+        insts = [generate_instance(s, tier=tier, ltl=args.ltl) for s in seeds]
+        size = TIERS[tier]
+        label = (
+            f"tier {tier} (D={size.depots[0]}, species={size.species[0]}, "
+            f"robots={size.species[0] * size.robots_per_species[0]}, T={size.tasks[0]})"
+        )
+        if args.ltl or args.stress:
+            label += f", LTL {size.safety} safety + {size.sequential} sequential"
+    elif args.instance:
+        if args.stress:
+            raise _UsageError("--stress applies to --tier; an instance file carries its clauses")
+        insts = [load_instance(args.instance)]
+        label = f"instance {args.instance}"
+        if not args.ltl and insts[0].clauses:
+            label += " (its clauses ignored: add --ltl)"
+            insts = [insts[0].with_clauses(())]
+    else:
+        if args.stress:
+            raise _UsageError("--stress applies to --tier")
+        insts = load_benchmark(args.benchmark)
+        if not args.ltl:
+            insts = [i.with_clauses(()) for i in insts]
+        label = f"benchmark {args.benchmark}" + (" with its clauses" if args.ltl else "")
+    if limit is not None:
+        if limit < 1:
+            raise _UsageError("--instances must be at least 1")
+        insts = insts[:limit]
+    if args.spec:
+        insts = _add_spec(insts, args.spec)
+        label += f" + spec {args.spec}"
+    return insts, label
+
+
+def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
+    entries = load_spec(path)
+    extra: list[Any] = []
+    for e in entries:
+        try:
+            extra.append(clause_from_formula(e.formula))
+        except ClauseError:
+            extra.append(e.formula)  # any other formula over visit/done is enforced as written
+    out = []
+    for inst in insts:
+        try:
+            out.append(inst.with_clauses((*inst.clauses, *extra)))
+        except InvalidInstanceError as err:
+            for entry, clause in zip(entries, extra, strict=True):  # name the entry at fault
+                try:
+                    inst.with_clauses((*inst.clauses, clause))
+                except InvalidInstanceError as one:
+                    raise _UsageError(
+                        f"{path}:{entry.line}: {entry.name}: does not fit {_name(inst)}: "
+                        f"{one.reason}"
+                    ) from one
+            raise _UsageError(f"{path}: does not fit {_name(inst)}: {err.reason}") from err
+    return out
+
+
+def _name(inst: Instance) -> str:
+    return f"instance seed {inst.seed}" if inst.seed is not None else "the instance"
+
+
+def _pct(x: float) -> str:
+    return "-" if math.isnan(x) else f"{100 * x:.2f}%"
+
+
+def _pm(mean: float, std: float, digits: int = 2) -> str:
+    return "-" if math.isnan(mean) else f"{mean:.{digits}f} ± {std:.{digits}f}"
+
+
+def _table(label: str, summaries: Sequence[Summary]) -> str:
+    head = (
+        "Method",
+        "Succ. rate",
+        "Task fini. rate",
+        "Makespan",
+        "Trav. dist.",
+        "Solv. time (s)",
+        "LTL sat.",
+    )
+    rows = [
+        (
+            s.method,
+            _pct(s.success_rate),
+            _pct(s.task_completion_rate),
+            _pm(s.makespan_mean, s.makespan_std),
+            _pm(s.travel_distance_mean, s.travel_distance_std),
+            _pm(s.solve_time_mean, s.solve_time_std, 3),
+            _pct(s.ltl_satisfaction_rate),
+        )
+        for s in summaries
+    ]
+    widths = [max(len(r[i]) for r in (head, *rows)) for i in range(len(head))]
+    lines = [label, "  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True))]
+    lines.append("  ".join("-" * w for w in widths))
+    lines.extend(
+        "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows
+    )
+    n = summaries[0].instances if summaries else 0
+    lines.append(
+        f"{n} instances; makespan and distance over successful episodes; "
+        "solve time = wall seconds per episode"
+    )
+    return "\n".join(lines)
+
+
+def _cmd_gen(args: argparse.Namespace) -> int:
+    if args.ltl and not args.tier:
+        raise _UsageError("--ltl needs --tier: the training ranges have no clause counts")
+    inst = generate_instance(args.seed, tier=args.tier, ltl=args.ltl)
+    text = inst.to_json(indent=1)
+    if args.output == "-":
+        print(text)
+    else:
+        Path(args.output).write_text(text + "\n", encoding="utf-8")
+        print(
+            f"wrote {args.output}: {inst.num_agents} robots, {inst.num_tasks} tasks, "
+            f"{inst.num_depots} depots, {len(inst.clauses)} clauses",
+            file=sys.stderr,
+        )
+    return 0
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    names = args.method or ["greedy"]
+    methods = [get_method(n) for n in names]
+    insts, label = _instances(args, args.instances)
+    summaries = []
+    per_instance: dict[str, list[dict[str, Any]]] = {}
+    for method in methods:
+        bar = _progress(len(insts), f"{method.name}", quiet=args.quiet)
+
+        def tick(i: int, n: int, res: EpisodeResult, bar: Any = bar) -> None:
+            bar.update(1)
+            bar.set_postfix_str(f"makespan {res.makespan:.2f}")
+
+        summary, results = evaluate(
+            method, insts, params=Params(), seed=args.seed, budget=args.budget, progress=tick
+        )
+        bar.close()
+        summaries.append(summary)
+        per_instance[method.name] = [
+            {"seed": inst.seed, **res.to_dict()} for inst, res in zip(insts, results, strict=True)
+        ]
+    print(_table(label, summaries))
+    if args.json_out:
+        out: dict[str, Any]
+        if len(summaries) == 1:
+            out = {
+                **summaries[0].to_dict(),
+                "source": label,
+                "per_instance": per_instance[names[0]],
+            }
+        else:
+            out = {
+                "source": label,
+                "methods": [
+                    {**s.to_dict(), "per_instance": per_instance[s.method]} for s in summaries
+                ],
+            }
+        Path(args.json_out).write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
+        print(f"wrote {args.json_out}", file=sys.stderr)
+    return 0
+
+
+def _progress(total: int, desc: str, *, quiet: bool) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="inst", file=sys.stderr, disable=quiet or None)
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from robosched.render import render_gif, render_schedule
+
+    insts, _ = _instances(args, None)
+    if not 0 <= args.index < len(insts):
+        raise _UsageError(f"--index must be 0..{len(insts) - 1}")
+    inst = insts[args.index]
+    method = get_method(args.method)
+    res = method.solve(inst, params=Params(), seed=None, budget=None, record=True)
+    path = render_schedule(inst, res, args.output, time=args.time)
+    print(f"wrote {path}: makespan {res.makespan:.2f}, success {res.success}", file=sys.stderr)
+    if args.gif:
+        gif = render_gif(inst, res, args.gif)
+        print(f"wrote {gif}", file=sys.stderr)
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Say plainly that this command does not exist yet; exit status 2."""
-    print("robosched: not built yet (issue 3); 'ltlshield check' works today", file=sys.stderr)
-    return 2
+    """Run the command line; returns the exit status."""
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse prints its own message
+        return int(exc.code or 0)
+    try:
+        return {"gen": _cmd_gen, "run": _cmd_run, "render": _cmd_render}[args.command](args)
+    except (_UsageError, RoboschedError, LTLShieldError, ValueError, OSError) as err:
+        print(f"robosched {args.command}: {err}", file=sys.stderr)
+        return 2
+    except ImportError as err:
+        print(f"robosched {args.command}: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("robosched: interrupted", file=sys.stderr)
+        return 130

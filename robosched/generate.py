@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from ltlshield import SafetyClause, SequentialClause
 
+from ltlshield import SafetyClause, SequentialClause
 from robosched.errors import InvalidInstanceError
 from robosched.instance import Instance, _check_servable, _find_cycle
 
@@ -143,7 +143,9 @@ def generate_instance(seed: int, tier: int | str | None = None, *, ltl: bool = F
         tier=key,
     )
     if key == "stress" or ltl:
-        inst = inst.with_clauses(tier_clauses(inst, safety=ranges.safety, sequential=ranges.sequential))
+        inst = inst.with_clauses(
+            tier_clauses(inst, safety=ranges.safety, sequential=ranges.sequential)
+        )
     return inst
 
 
@@ -214,7 +216,9 @@ def load_benchmark(path: str | Path) -> list[Instance]:
         raise InvalidInstanceError(str(p), f"cannot read benchmark file: {err}") from err
     entries = data.get("benchmarks") if isinstance(data, dict) else None
     if not isinstance(entries, list):
-        raise InvalidInstanceError(f"{p}: benchmarks", "must be a list of {seed, env_info, ltl_clauses}")
+        raise InvalidInstanceError(
+            f"{p}: benchmarks", "must be a list of {seed, env_info, ltl_clauses}"
+        )
     out = []
     for i, entry in enumerate(entries):
         where = f"{p}: benchmarks[{i}]"
@@ -229,8 +233,10 @@ def load_benchmark(path: str | Path) -> list[Instance]:
                     f"{where}.env_info.{key}",
                     f"the generator gives {mine[key]!r}, the file says {value!r}",
                 )
-        clauses = [_benchmark_clause(c, f"{where}.ltl_clauses[{j}]") for j, c in
-                   enumerate(entry.get("ltl_clauses") or [])]
+        clauses = [
+            _benchmark_clause(c, f"{where}.ltl_clauses[{j}]")
+            for j, c in enumerate(entry.get("ltl_clauses") or [])
+        ]
         try:
             out.append(inst.with_clauses(clauses))
         except InvalidInstanceError as err:

@@ -1,4 +1,4 @@
-"""Problem instances: immutable values that store everything a run needs and round-trip through JSON.
+"""Problem instances: immutable values that hold everything a run needs; they round-trip via JSON.
 
 Node ids follow the paper: depot ``d`` is node ``d``, task ``t`` is node ``D + t``. Clauses are
 ltlshield clause objects (:class:`~ltlshield.SafetyClause`, :class:`~ltlshield.SequentialClause`)
@@ -19,7 +19,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +33,6 @@ from ltlshield import (
     clause_from_dict,
     to_string,
 )
-
 from robosched.errors import InvalidInstanceError
 
 __all__ = ["Clause", "Instance", "clause_to_dict", "load_instance", "parse_clause"]
@@ -85,7 +84,7 @@ def parse_clause(obj: Any, where: str = "clause") -> Clause:
             return as_formula(obj)
         if isinstance(obj, Mapping) and obj.get("type") == "ltl":
             if set(obj) != {"type", "formula"} or not isinstance(obj["formula"], str):
-                raise _fail(where, "an 'ltl' clause is {\"type\": \"ltl\", \"formula\": TEXT}")
+                raise _fail(where, 'an \'ltl\' clause is {"type": "ltl", "formula": TEXT}')
             return as_formula(obj["formula"])
         if isinstance(obj, SafetyClause | SequentialClause | Formula):
             return obj
@@ -131,7 +130,6 @@ class Instance:
     clauses: tuple[Clause, ...] = ()
     seed: int | None = None
     tier: str | None = None
-    _hash: int = field(default=0, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         norm = _validate(self)
@@ -320,9 +318,8 @@ def _validate(inst: Instance) -> dict[str, Any]:
     for t, row in enumerate(out["task_demands"]):
         if not any(row):
             raise _fail(f"task_demands[{t}]", "a task must demand something")
-    durations = inst.task_durations
-    if durations:
-        durations = _rows(durations, "task_durations", width=None, length=n_tasks)
+    if inst.task_durations:
+        durations = _rows(inst.task_durations, "task_durations", width=None, length=n_tasks)
         out["task_durations"] = tuple(
             _float(v, f"task_durations[{t}]") for t, v in enumerate(durations)
         )
@@ -380,7 +377,9 @@ def _check_clauses(
         where = f"clauses[{i}]"
         if isinstance(c, SafetyClause):
             if c.agent_id >= robots:
-                raise _fail(f"{where}.agent_id", f"robot {c.agent_id} does not exist (0..{robots - 1})")
+                raise _fail(
+                    f"{where}.agent_id", f"robot {c.agent_id} does not exist (0..{robots - 1})"
+                )
             if c.node_id >= nodes:
                 raise _fail(f"{where}.node_id", f"node {c.node_id} does not exist (0..{nodes - 1})")
             if c.node_id == start[c.agent_id]:
@@ -402,7 +401,9 @@ def _check_clauses(
     cycle = _find_cycle(succ)
     if cycle:
         path = " before ".join(f"task {t}" for t in cycle)
-        raise _fail("clauses", f"the sequential clauses form a cycle ({path}): no order satisfies it")
+        raise _fail(
+            "clauses", f"the sequential clauses form a cycle ({path}): no order satisfies it"
+        )
 
 
 def _find_cycle(succ: dict[int, list[int]]) -> list[int]:
@@ -460,4 +461,3 @@ def _check_servable(
                     "visit it and load that type at some depot (check capacities, stock and "
                     "safety clauses)",
                 )
-

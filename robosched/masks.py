@@ -94,16 +94,18 @@ class Mask:
         return False
 
     def __eq__(self, other: object) -> bool:
-        return (
-            isinstance(other, Mask)
-            and (self.unload, self.load, self.move) == (other.unload, other.load, other.move)
+        return isinstance(other, Mask) and (self.unload, self.load, self.move) == (
+            other.unload,
+            other.load,
+            other.move,
         )
 
     def __hash__(self) -> int:
         return hash((self.unload, self.load, self.move))
 
     def __repr__(self) -> str:
-        return f"Mask(unload={self.unload}, load={list(bits(self.load))}, move={list(bits(self.move))})"
+        load, move = list(bits(self.load)), list(bits(self.move))
+        return f"Mask(unload={self.unload}, load={load}, move={move})"
 
     def actions(self) -> list[Action]:
         """Every allowed action: UNLOAD, then LOADs by type, then MOVEs by node."""

@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+
 from ltlshield import (
     Atom,
     Formula,
@@ -42,16 +43,15 @@ from ltlshield import (
     as_formula,
     enforced_precedence,
 )
-
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits, has_work, options
 
 __all__ = [
+    "BUSY",
     "INACTIVE",
     "READY",
     "SLEEPING",
-    "BUSY",
     "EpisodeResult",
     "Params",
     "Segment",
@@ -124,7 +124,8 @@ class EpisodeResult:
         decisions: policy decisions taken.
         solve_time: wall seconds spent (filled by :func:`robosched.run_episode`).
         ltl_clauses / ltl_satisfied: the instance's clauses and how many the trace satisfies.
-        violations: clause violations recorded by the monitor.
+        violations: clauses the trace violates (broken by some event, or left unmet at the end,
+            such as an ``F`` goal); ``ltl_clauses - ltl_satisfied``.
         completion_times: per task, the time it was completed (nan if never).
         segments: the schedule, if recorded.
     """
@@ -224,6 +225,9 @@ class Simulator:
         self._all_bits = (1 << self._N) - 1
         self._build_shields()
         self._started = False
+        self._ended = False
+        self._robot: int | None = None
+        self._mask: Mask | None = None
 
     # -- set-up -----------------------------------------------------------------------------
 
@@ -320,8 +324,8 @@ class Simulator:
         self._queue: deque[int] = deque(range(R))
         if R > 1:
             self._queue = deque(int(i) for i in self._rng.permutation(R))
-        self._robot: int | None = None
-        self._mask: Mask | None = None
+        self._robot = None
+        self._mask = None
         self._ended = False
         self._reason = ""
         self._started = True
@@ -365,12 +369,13 @@ class Simulator:
     def result(self) -> EpisodeResult:
         """The outcome; the episode must be over."""
         if not self._ended:
-            raise SimulationError("the episode is still running; step until step() returns None")
+            raise SimulationError(
+                "the episode is still running (or not started): reset(), then step until step() "
+                "returns None"
+            )
         verdicts = {**self._shield.verdicts(), **self._monitor.verdicts()}
         satisfied = sum(v.satisfied for v in verdicts.values())
-        violations = len(self._monitor.violations) + sum(
-            1 for _, cid in self._shield.violations if cid not in self._monitor
-        )
+        violations = len(verdicts) - satisfied
         completed = self._reason == "completed"
         success = completed and satisfied == len(verdicts)
         for r in range(self._R):
@@ -446,13 +451,15 @@ class Simulator:
                 self._deactivate(r)
                 return None
             return options(self, r, self._all_bits, strict=True)
-        reach = self._reach(r)
+        here = 1 << self._at[r]  # where it stands needs no visit: it may unload there
+        reach = self._reach(r) | here
         work_now = has_work(self, r, reach)
         if work_now:
             mask = options(self, r, reach, strict=True)
             if mask is not None:
                 return mask
         reach_cap, wake, wake_any = self._reach_cap(r)
+        reach_cap |= here
         if not has_work(self, r, reach_cap):
             self._deactivate(r)
             return None
@@ -487,7 +494,9 @@ class Simulator:
             self._finish_op(r, now + dur, MOVE, arg, p)
             if self._shielded:
                 bit = 1 << arg
-                atom = self._visit(r, arg) if (self._touch_bits[r] | self._mon_bits[r]) & bit else None
+                atom = (
+                    self._visit(r, arg) if (self._touch_bits[r] | self._mon_bits[r]) & bit else None
+                )
                 self._record(
                     atom if self._touch_bits[r] & bit else None,
                     atom if self._mon_bits[r] & bit else None,
@@ -568,7 +577,7 @@ class Simulator:
             self._gen += 1
             nodes: set[int] = set()
             for cid in res.changed:
-                nodes |= self._clause_nodes[cid]
+                nodes |= self._clause_nodes[cid]  # type: ignore[index]  # ids are positions
             self._changes.append(nodes)
         self._monitor.step(_EMPTY if monitored is None else monitored)
         if self._sleep_every or self._sleep_on or self._sleep_patterns:

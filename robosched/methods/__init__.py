@@ -1,4 +1,4 @@
-"""Scheduling methods: a registry that ``robosched run --method NAME`` reads and later methods extend.
+"""Scheduling methods: a registry that ``robosched run --method NAME`` reads; later issues add more.
 
 A method turns an instance into an :class:`~robosched.EpisodeResult` scored in the shielded
 simulator. Online methods are policies (``policy(sim, robot, mask) -> Action``) wrapped by
@@ -28,12 +28,12 @@ from robosched.sim import EpisodeResult, Params, Simulator
 __all__ = [
     "Method",
     "Policy",
+    "RandomPolicy",
     "available_methods",
     "get_method",
     "greedy",
     "policy_method",
     "register_method",
-    "RandomPolicy",
 ]
 
 
@@ -44,8 +44,16 @@ class Policy(Protocol):
 
 
 class Solver(Protocol):
+    """Solves one instance; the result is scored in the shielded simulator."""
+
     def __call__(
-        self, instance: Instance, *, params: Params, seed: int | None, budget: float | None
+        self,
+        instance: Instance,
+        *,
+        params: Params,
+        seed: int | None,
+        budget: float | None,
+        record: bool = False,
     ) -> EpisodeResult: ...
 
 
@@ -55,7 +63,8 @@ class Method:
 
     Attributes:
         name: the ``--method`` name.
-        solve: ``solve(instance, *, params, seed, budget) -> EpisodeResult``.
+        solve: ``solve(instance, *, params, seed, budget, record=False) -> EpisodeResult``;
+            ``record`` keeps the schedule for pictures.
         description: one line for ``robosched run --help``.
         online: decides inside the simulator (its solve time is the episode's wall time).
     """
@@ -100,9 +109,14 @@ def policy_method(
     """A method that runs ``make_policy(seed)`` inside the simulator."""
 
     def solve(
-        instance: Instance, *, params: Params, seed: int | None, budget: float | None
+        instance: Instance,
+        *,
+        params: Params,
+        seed: int | None,
+        budget: float | None,
+        record: bool = False,
     ) -> EpisodeResult:
-        return run_episode(instance, make_policy(seed), params=params, seed=seed)
+        return run_episode(instance, make_policy(seed), params=params, seed=seed, record=record)
 
     return Method(name=name, solve=solve, description=description, online=True)
 

@@ -1,0 +1,228 @@
+"""Instances: validation names the bad field, JSON round-trips, the generator matches the paper."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ltlshield import SafetyClause, SequentialClause, parse
+from robosched import (
+    Instance,
+    InvalidInstanceError,
+    generate_instance,
+    load_benchmark,
+    load_instance,
+    tier_clauses,
+    tier_seeds,
+)
+
+BENCHMARK = Path(__file__).resolve().parents[1] / "data" / "alis-wc" / "evaluation_benchmarks.json"
+
+
+def small(**changes):
+    base = {
+        "species_capacities": [[2, 0], [0, 3]],
+        "robot_species": [0, 1, 1],
+        "robot_start_depot": [0, 1, 0],
+        "depot_positions": [[0.0, 0.0], [1.0, 1.0]],
+        "depot_stock": [[5, 5], [5, 5]],
+        "task_positions": [[0.5, 0.5], [0.2, 0.8]],
+        "task_demands": [[1, 2], [2, 0]],
+        "clauses": [],
+    }
+    base.update(changes)
+    return base
+
+
+def test_tier_seeds_are_the_papers():
+    """The tier seeds start with 437485271 (default_rng(1000), 30 draws)."""
+    seeds = tier_seeds()
+    assert len(seeds) == 30 and seeds[0] == 437485271 and len(set(seeds)) == 30
+
+
+def test_benchmark_env_info_reproduced_exactly():
+    """All 100 env_info blocks of the paper's benchmark file are rebuilt from their seeds."""
+    data = json.loads(BENCHMARK.read_text())
+    insts = load_benchmark(BENCHMARK)
+    assert len(insts) == 100
+    for entry, inst in zip(data["benchmarks"], insts, strict=True):
+        mine = inst.to_dict()
+        for key, value in entry["env_info"].items():
+            assert mine[key] == value, (entry["seed"], key)
+        assert len(inst.clauses) == len(entry["ltl_clauses"])
+    assert sum(len(i.clauses) for i in insts) == 258
+
+
+@pytest.mark.parametrize(
+    ("tier", "robots", "tasks", "depots", "clauses"),
+    [
+        ("1", 9, 15, 3, 4),
+        ("2", 16, 40, 4, 6),
+        ("3", 25, 65, 5, 8),
+        ("4", 36, 100, 6, 10),
+        ("stress", 36, 100, 6, 60),
+    ],
+)
+def test_tiers_have_their_sizes_and_full_clause_sets(tier, robots, tasks, depots, clauses):
+    """Every tier seed gives the tier's sizes and the full count of valid clauses."""
+    for seed in tier_seeds()[:10]:
+        inst = generate_instance(seed, tier=tier, ltl=True)
+        assert (inst.num_agents, inst.num_tasks, inst.num_depots) == (robots, tasks, depots)
+        assert len(inst.clauses) == clauses
+        assert len(set(inst.clauses)) == clauses  # no duplicates
+        pairs = [
+            frozenset((c.predecessor_task_id, c.successor_task_id))
+            for c in inst.clauses
+            if isinstance(c, SequentialClause)
+        ]
+        assert len(set(pairs)) == len(pairs)
+
+
+def test_tier_without_ltl_has_no_clauses_and_same_layout():
+    """ltl=True only adds clauses: the instance drawn is the same."""
+    s = tier_seeds()[3]
+    a, b = generate_instance(s, tier=3), generate_instance(s, tier=3, ltl=True)
+    assert a.clauses == () and a == b.with_clauses(())
+
+
+def test_clause_draws_reject_unservable_demand():
+    """A safety clause that would leave a demanded type with no robot able to serve a task is
+    never drawn: with a single capable robot, it is never banned from that task."""
+    inst = Instance(**small(species_capacities=[[2, 2]], robot_species=[0], robot_start_depot=[0]))
+    drawn = tier_clauses(inst, safety=5, sequential=0, seed=1)
+    assert all(not isinstance(c, SafetyClause) or c.node_id < inst.num_depots for c in drawn)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31 - 2), tier=st.sampled_from([None, "1", "2", "3", "4"]))
+def test_json_round_trip(seed, tier):
+    """to_json / from_json gives back an equal instance, clauses included."""
+    inst = generate_instance(seed, tier=tier, ltl=tier is not None)
+    again = Instance.from_json(inst.to_json())
+    assert again == inst
+    assert again.to_dict() == inst.to_dict()
+
+
+def test_to_dict_has_the_documented_fields():
+    """to_dict carries the reference file's env_info fields and everything the simulator needs."""
+    d = generate_instance(tier_seeds()[0], tier=1, ltl=True).to_dict()
+    for key in (
+        "num_agents",
+        "num_species",
+        "num_tasks",
+        "num_depots",
+        "species_capacities",
+        "task_demands",
+        "task_positions",
+        "depot_positions",
+        "depot_stock",
+        "robot_species",
+        "robot_start_depot",
+        "clauses",
+    ):
+        assert key in d
+    assert len(d["task_demands"][0]) == 5
+
+
+def test_formula_clauses_round_trip():
+    """Any formula over visit/done atoms is a clause and survives JSON."""
+    f = parse("G(visit(r0, n2) -> X G !visit(r0, n2))")
+    inst = Instance(**small(clauses=[{"type": "ltl", "formula": str(f)}, "F done(t1)"]))
+    assert Instance.from_json(inst.to_json()) == inst
+
+
+@pytest.mark.parametrize(
+    ("changes", "field", "fragment"),
+    [
+        ({"robot_species": [0, 5, 1]}, "robot_species[1]", "must be 0..1"),
+        ({"robot_species": [0, "1", 1]}, "robot_species[1]", "must be an int"),
+        ({"task_demands": [[1, -2], [2, 0]]}, "task_demands[0][1]", "must be >= 0"),
+        ({"task_demands": [[0, 0], [2, 0]]}, "task_demands[0]", "must demand something"),
+        ({"task_demands": [[1, 2]]}, "task_demands", "must have 2 entries"),
+        ({"depot_stock": [[5], [5, 5]]}, "depot_stock[0]", "must have 2 entries"),
+        ({"robot_start_depot": [0, 2, 0]}, "robot_start_depot[1]", "must be 0..1"),
+        ({"depot_positions": [[0.0, "x"], [1, 1]]}, "depot_positions[0][1]", "finite number"),
+        ({"species_capacities": [[0, 0], [0, 3]]}, "species_capacities[0]", "carry something"),
+        (
+            {"clauses": [{"type": "safety", "agent_id": 7, "node_id": 2}]},
+            "clauses[0].agent_id",
+            "robot 7 does not exist",
+        ),
+        (
+            {"clauses": [{"type": "safety", "agent_id": 0, "node_id": 9}]},
+            "clauses[0].node_id",
+            "node 9 does not exist",
+        ),
+        (
+            {"clauses": [{"type": "safety", "agent_id": 0, "node_id": 0}]},
+            "clauses[0]",
+            "starts at depot 0",
+        ),
+        (
+            {
+                "clauses": [
+                    {"type": "sequential", "predecessor_task_id": 0, "successor_task_id": 1},
+                    {"type": "sequential", "predecessor_task_id": 1, "successor_task_id": 0},
+                ]
+            },
+            "clauses",
+            "cycle (task 0 before task 1 before task 0)",
+        ),
+        (
+            {"clauses": [{"type": "sequential", "predecessor_task_id": 0, "successor_task_id": 4}]},
+            "clauses[0].successor_task_id",
+            "task 4 does not exist",
+        ),
+        ({"clauses": ["G !visit(r0, n9)"]}, "clauses[0]", "node 9 does not exist"),
+        ({"clauses": ["G !fly(r0)"]}, "clauses[0]", "not a scheduler atom"),
+        ({"clauses": ["G !visit(r0"]}, "clauses[0]", "expected"),
+        (
+            {
+                "clauses": [
+                    {"type": "safety", "agent_id": 0, "node_id": 2},
+                    {"type": "safety", "agent_id": 0, "node_id": 3},
+                ]
+            },
+            "task_demands[0][0]",
+            "no robot that carries type 0",
+        ),
+        ({"colour": "red"}, "colour", "unknown field"),
+        ({"num_tasks": 3}, "num_tasks", "says 3"),
+    ],
+)
+def test_malformed_instances_name_the_field(changes, field, fragment):
+    """A malformed instance is refused, and the error names the field and says why."""
+    with pytest.raises(InvalidInstanceError) as info:
+        Instance.from_dict(small(**changes))
+    assert info.value.field == field
+    assert fragment in str(info.value)
+
+
+def test_missing_field_and_bad_files(tmp_path):
+    """A missing field, a non-object and unreadable or invalid files all name the problem."""
+    data = small()
+    del data["task_demands"]
+    with pytest.raises(InvalidInstanceError, match="task_demands: is missing"):
+        Instance.from_dict(data)
+    with pytest.raises(InvalidInstanceError, match="must be a JSON object"):
+        Instance.from_dict([1, 2])  # type: ignore[arg-type]
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    with pytest.raises(InvalidInstanceError, match="not valid JSON"):
+        load_instance(bad)
+    with pytest.raises(InvalidInstanceError, match="cannot read"):
+        load_instance(tmp_path / "missing.json")
+    bad.write_text(json.dumps(small(robot_species=[0, 9, 0])))
+    with pytest.raises(InvalidInstanceError, match=r"bad\.json: robot_species\[1\]"):
+        load_instance(bad)
+
+
+def test_instances_are_immutable():
+    """Instances are frozen values."""
+    inst = Instance(**small())
+    with pytest.raises(AttributeError):
+        inst.robot_species = (0,)  # type: ignore[misc]

@@ -1,0 +1,303 @@
+"""The simulator: invariants under random masked policies, shielding, sleep-wake, determinism."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ltlshield import SafetyClause, SequentialClause
+from robosched import (
+    INACTIVE,
+    LOAD,
+    MOVE,
+    SLEEPING,
+    UNLOAD,
+    Action,
+    Instance,
+    InvalidActionError,
+    InvalidInstanceError,
+    Params,
+    RandomPolicy,
+    SimulationError,
+    Simulator,
+    generate_instance,
+    greedy,
+    run_episode,
+    tier_seeds,
+)
+
+
+@st.composite
+def instances(draw, *, formulas: bool = True):
+    """Small random instances with random valid clause sets (servable, acyclic)."""
+    k = draw(st.integers(1, 3))
+    n_species = draw(st.integers(1, 3))
+    caps = [draw(st.lists(st.integers(0, 3), min_size=k, max_size=k)) for _ in range(n_species)]
+    for row in caps:
+        if not any(row):
+            row[draw(st.integers(0, k - 1))] = draw(st.integers(1, 3))
+    robots = draw(st.lists(st.integers(0, n_species - 1), min_size=1, max_size=5))
+    depots = draw(st.integers(1, 3))
+    tasks = draw(st.integers(1, 6))
+    carried = [j for j in range(k) if any(caps[s][j] for s in set(robots))]
+    demands = []
+    for _ in range(tasks):
+        row = [draw(st.integers(0, 2)) if j in carried else 0 for j in range(k)]
+        if not any(row):
+            row[draw(st.sampled_from(carried))] = 1
+        demands.append(row)
+    point = st.tuples(st.floats(0, 1), st.floats(0, 1))
+    stock = [[draw(st.integers(0, 8)) for _ in range(k)] for _ in range(depots)]
+    stock[0] = [20] * k  # enough somewhere
+    base = dict(
+        species_capacities=caps,
+        robot_species=robots,
+        robot_start_depot=[draw(st.integers(0, depots - 1)) for _ in robots],
+        depot_positions=[draw(point) for _ in range(depots)],
+        depot_stock=stock,
+        task_positions=[draw(point) for _ in range(tasks)],
+        task_demands=demands,
+    )
+    clauses: list = []
+    for _ in range(draw(st.integers(0, 4))):
+        kind = draw(
+            st.sampled_from(
+                ["safety", "sequential", "formula"] if formulas else ["safety", "sequential"]
+            )
+        )
+        if kind == "safety":
+            c = SafetyClause(
+                draw(st.integers(0, len(robots) - 1)), draw(st.integers(0, depots + tasks - 1))
+            )
+        elif kind == "sequential":
+            if tasks == 1:
+                continue
+            a, b = draw(st.permutations(range(tasks)))[:2]
+            c = SequentialClause(a, b)
+        else:
+            r = draw(st.integers(0, len(robots) - 1))
+            n = draw(st.integers(0, depots + tasks - 1))
+            t = draw(st.integers(0, tasks - 1))
+            c = draw(
+                st.sampled_from(
+                    [
+                        f"G(visit(r{r}, n{n}) -> X G !visit(r{r}, n{n}))",  # at most once
+                        f"!visit(*, n{n}) W done(t{t})",
+                        f"G !visit(r{r}, *) | F done(t{t})",
+                    ]
+                )
+            )
+        try:
+            Instance(**base, clauses=[*clauses, c])
+        except InvalidInstanceError:
+            continue
+        clauses.append(c)
+    return Instance(**base, clauses=clauses)
+
+
+def _cargo_totals(sim: Simulator) -> list[int]:
+    """Per type: stock + carried + delivered."""
+    inst = sim.instance
+    stock = sim.stock().sum(axis=0)
+    delivered = [sum(row[j] for row in inst.task_demands) for j in range(inst.num_types)]
+    rem = sim.remaining_need().sum(axis=0)
+    out = []
+    for j in range(inst.num_types):
+        carried = sum(a for r in range(sim.num_robots) for (t, a) in [sim.cargo(r)] if t == j)
+        out.append(int(stock[j]) + carried + int(delivered[j] - rem[j]))
+    return out
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(inst=instances(), policy_seed=st.integers(0, 2**32 - 1), order_seed=st.integers(0, 99))
+def test_random_masked_policies_keep_every_invariant(inst, policy_seed, order_seed):
+    """Under the shield no clause is ever broken by an event; cargo is conserved; stock never goes
+    negative; time never goes back; every chosen action is in the mask; the episode ends."""
+    sim = Simulator(inst, params=Params(t_max=150.0), seed=order_seed)
+    policy = RandomPolicy(seed=policy_seed)
+    robot = sim.reset()
+    start = _cargo_totals(sim)
+    last = sim.time
+    steps = 0
+    while robot is not None:
+        mask = sim.mask
+        assert mask, "a deciding robot always has an action"
+        action = policy(sim, robot, mask)
+        assert action in mask
+        robot = sim.step(action)
+        steps += 1
+        assert sim.time >= last - 1e-12
+        last = sim.time
+        assert (sim.stock() >= 0).all()
+        assert _cargo_totals(sim) == start
+        assert steps < 20_000
+    res = sim.result()
+    shield = sim.shield()
+    assert shield.violations == ()  # the enforced forms are never broken
+    # the user-level clauses can only be left unmet at the end (a predecessor never done, an F
+    # goal), never broken: so a completed episode satisfies every clause but those F goals
+    if res.reason == "completed":
+        assert res.ltl_satisfied == res.ltl_clauses
+        assert res.success
+    assert res.reason in ("completed", "time limit", "deadlock")
+    assert 0 <= res.tasks_done <= res.num_tasks
+
+
+@settings(max_examples=60, deadline=None)
+@given(inst=instances(formulas=False))
+def test_greedy_completes_small_instances_with_paper_clauses(inst):
+    """With safety and sequential clauses only (servable, acyclic) and ample stock at every
+    depot, as the paper's generator makes it, Greedy always completes every task and satisfies
+    every clause: sleep-wake never deadlocks."""
+    ample = tuple((50,) * inst.num_types for _ in range(inst.num_depots))
+    res = run_episode(dataclasses.replace(inst, depot_stock=ample), greedy)
+    assert res.success, res
+
+
+@pytest.mark.parametrize("tier", ["1", "2", "3", "4", "stress"])
+def test_greedy_on_tiers_with_clauses_succeeds_everywhere(tier):
+    """Greedy on the 30 tier seeds with the tier's clauses: 100% success, 100% satisfaction."""
+    for seed in tier_seeds():
+        res = run_episode(generate_instance(seed, tier=tier, ltl=True), greedy)
+        assert res.success and res.ltl_satisfied == res.ltl_clauses, (tier, seed, res)
+
+
+def test_greedy_tier_means_match_the_independent_reimplementation():
+    """Without clauses, Greedy's mean makespan and distance per tier equal those an independent
+    re-implementation of the spec reported (22.63/31.00, 28.30/65.79, 25.41/89.27, 24.58/124.17)."""
+    want = {"1": (22.63, 31.00), "2": (28.30, 65.79), "3": (25.41, 89.27), "4": (24.58, 124.17)}
+    for tier, (ms, dist) in want.items():
+        res = [run_episode(generate_instance(s, tier=tier), greedy) for s in tier_seeds()]
+        assert abs(sum(r.makespan for r in res) / 30 - ms) < 0.006, tier
+        assert abs(sum(r.travel_distance for r in res) / 30 - dist) < 0.006, tier
+
+
+def test_episodes_are_deterministic_given_instance_and_seed():
+    """The same instance and seed give the same schedule; the seed changes the decision order."""
+    inst = generate_instance(tier_seeds()[1], tier=2, ltl=True)
+    a = run_episode(inst, greedy, record=True)
+    b = run_episode(inst, greedy, record=True)
+    assert a.segments == b.segments and a.makespan == b.makespan
+    c = run_episode(inst, greedy, seed=12345, record=True)
+    assert c.segments != a.segments
+
+
+def test_invalid_actions_and_misuse_are_errors():
+    """An action outside the mask, and stepping a finished episode, raise clear errors."""
+    sim = Simulator(generate_instance(tier_seeds()[0], tier=1))
+    robot = sim.reset()
+    assert robot is not None
+    assert sim.mask.load and not sim.mask.unload  # empty at a depot: load
+    with pytest.raises(InvalidActionError, match="cannot take"):
+        sim.step(Action(UNLOAD))
+    while robot is not None:
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    with pytest.raises(SimulationError):
+        sim.step(Action(MOVE, 0))
+    with pytest.raises(SimulationError):
+        _ = sim.mask
+    with pytest.raises(SimulationError, match="still running"):
+        Simulator(generate_instance(1, tier=1)).result()
+
+
+def test_precedence_blocks_moves_and_sleepers_wake_on_completion():
+    """A robot whose only work is a blocked task sleeps and is woken by the predecessor's
+    completion; no robot moves to B before A is done."""
+    inst = Instance(
+        species_capacities=((1,), (1,)),
+        robot_species=(0, 1),
+        robot_start_depot=(0, 0),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((10,),),
+        task_positions=((0.9, 0.0), (0.1, 0.0)),
+        task_demands=((1,), (1,)),
+        clauses=(SequentialClause(0, 1), SafetyClause(1, 1)),  # robot 1 may not serve task 1
+    )
+    res = run_episode(inst, greedy, record=True)
+    assert res.success
+    moves_to_b = [s for s in res.segments if s.kind == MOVE and s.node == 2]
+    done_a = res.completion_times[0]
+    assert moves_to_b and all(s.start >= done_a for s in moves_to_b)
+    sleeps = [s for s in res.segments if s.kind == 3]
+    assert sleeps and math.isclose(sleeps[0].end, done_a)
+
+
+def test_unservable_robots_become_inactive_and_deadlock_is_reported():
+    """A robot that can never help goes inactive; with nothing left to do the episode fails as a
+    deadlock (not a hang)."""
+    inst = Instance(
+        species_capacities=((1, 0), (0, 1)),
+        robot_species=(0, 1),
+        robot_start_depot=(0, 0),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((1, 0),),  # type 1 is demanded nowhere; type 0 stock runs out
+        task_positions=((0.5, 0.0),),
+        task_demands=((2, 0),),
+    )
+    sim = Simulator(inst)
+    robot = sim.reset()
+    while robot is not None:
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    res = sim.result()
+    assert not res.success and res.reason == "deadlock" and res.makespan == sim.params.t_max
+    assert sim.status(1) == INACTIVE
+
+
+def test_done_atoms_can_be_shielded():
+    """A formula may forbid completing a task for a while: the UNLOAD that would complete it
+    waits (the robot sleeps) until the formula allows it."""
+    inst = Instance(
+        species_capacities=((1,),),
+        robot_species=(0, 0),
+        robot_start_depot=(0, 0),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((10,),),
+        task_positions=((0.1, 0.0), (0.9, 0.0)),
+        task_demands=((1,), (1,)),
+        clauses=("!done(t0) W done(t1)",),  # the near task may only finish after the far one
+    )
+    res = run_episode(inst, greedy, record=True)
+    assert res.success
+    assert res.completion_times[0] >= res.completion_times[1]
+    assert any(s.kind == 3 for s in res.segments)  # someone waited
+
+
+def test_status_and_views():
+    """Read-only views have the documented shapes; statuses are valid codes."""
+    sim = Simulator(generate_instance(tier_seeds()[0], tier=1, ltl=True))
+    sim.reset()
+    assert sim.remaining_need().shape == (15, 5)
+    assert sim.effective_need().shape == (15, 5)
+    assert sim.stock().shape == (3, 5)
+    assert sim.position(0).shape == (2,)
+    assert all(sim.status(r) in (0, 1, SLEEPING, INACTIVE) for r in range(sim.num_robots))
+    assert {LOAD, MOVE, UNLOAD} == {1, 0, 2}
+
+
+def test_params_are_validated():
+    """Physical constants must be finite and positive where it matters."""
+    with pytest.raises(ValueError, match="speed"):
+        Params(speed=0)
+    with pytest.raises(ValueError, match="load_time"):
+        Params(load_time=-1)
+
+
+def test_a_robot_unloads_where_it_stands_even_if_it_may_not_come_back():
+    """A 'visit at most once' formula blocks moves back to a task, not the UNLOAD on arrival
+    (found by hypothesis: the robot was made inactive at the task it was serving)."""
+    inst = Instance(
+        species_capacities=((1,),),
+        robot_species=(0,),
+        robot_start_depot=(0,),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((5,),),
+        task_positions=((0.3, 0.0),),
+        task_demands=((1,),),
+        clauses=("G(visit(r0, n1) -> X G !visit(r0, n1))",),
+    )
+    res = run_episode(inst, greedy)
+    assert res.success and res.ltl_satisfied == 1
