@@ -241,35 +241,46 @@ class Simulator:
                 self._monitor.add(c, id=i)
         self._shielded = len(self._shield) > 0
         # which (robot, node) moves and which completions can touch a clause: any other event
-        # moves no monitor, so it is recorded as the empty event and never interned
+        # moves no monitor, so it is recorded as the empty event and never interned. Nodes
+        # touched only by robot-wildcard atoms (visit(*, nB)) get the same answer for every
+        # robot: they are asked once, for a robot id no clause can name (the "virtual" robot R)
         enforced = [_enforced(c, self._D) for c in inst.clauses]
-        self._touched, self._done_touched = self._touch_sets(enforced)
-        self._clause_nodes = [
-            set().union(*self._touch_sets([c])[0]) if c is not None else set() for c in enforced
-        ]
-        self._touch_bits = [sum(1 << n for n in ns) for ns in self._touched]
-        mon_nodes, self._mon_done = self._touch_sets(list(inst.clauses))
-        self._mon_bits = [sum(1 << n for n in ns) for ns in mon_nodes]
+        own, shared, self._done_touched = self._touch_sets(enforced)
+        self._own = [sorted(x) for x in own]
+        self._own_bits = [_bitset(x) for x in own]
+        self._shared = sorted(shared)
+        self._shared_bits = _bitset(shared)
+        self._touch_bits = [b | self._shared_bits for b in self._own_bits]
+        self._clause_nodes = []
+        for c in enforced:
+            c_own, c_shared, _ = self._touch_sets([c])
+            self._clause_nodes.append(set().union(c_shared, *c_own))
+        mon_own, mon_shared, self._mon_done = self._touch_sets(list(inst.clauses))
+        self._mon_bits = [_bitset(x) | _bitset(mon_shared) for x in mon_own]
         self._visit_atoms: dict[tuple[int, int], Atom] = {}
-        self._batches: list[Any] = [None] * self._R
+        self._batches: list[Any] = [None] * (self._R + 1)  # index R: the virtual robot
         self._done_atoms = [Atom("done", (f"t{t}",)) for t in range(self._T)]
 
-    def _touch_sets(self, clauses: list[Any]) -> tuple[list[list[int]], set[int]]:
-        """Per robot, the nodes whose visit some clause mentions; and the tasks whose done does."""
+    def _touch_sets(self, clauses: list[Any]) -> tuple[list[set[int]], set[int], set[int]]:
+        """The nodes whose visit atoms name each robot, those a robot wildcard touches, and the
+        tasks whose done atoms some clause mentions."""
         every_node = set(range(self._N))
-        touched: list[set[int]] = [set() for _ in range(self._R)]
+        own: list[set[int]] = [set() for _ in range(self._R)]
+        shared: set[int] = set()
         done: set[int] = set()
         for c in clauses:
             for atom in _atoms(c):
                 if atom.name == "visit":
                     r, n = (_arg_id(a) for a in atom.args)
                     nodes = every_node if n is None else {n}
-                    for rr in range(self._R) if r is None else (r,):
-                        touched[rr] |= nodes
+                    if r is None:
+                        shared |= nodes
+                    else:
+                        own[r] |= nodes
                 elif atom.name == "done":
                     t = _arg_id(atom.args[0])
                     done |= set(range(self._T)) if t is None else {t}
-        return [sorted(x) for x in touched], done
+        return own, shared, done
 
     def _visit(self, r: int, n: int) -> Atom:
         atom = self._visit_atoms.get((r, n))
@@ -312,7 +323,11 @@ class Simulator:
         self._gen = 0  # bumped whenever the enforcement shield changes state
         self._reach_gen = [-1] * R
         self._reach_bits = [0] * R
-        self._reach_empty_ok = [False] * R
+        self._own_gen = [-1] * R
+        self._own_cache = [0] * R
+        self._own_empty_ok = [False] * R
+        self._shared_gen = -1
+        self._shared_cache = 0
         self._changes: list[set[int]] = []  # per shield change: the nodes of changed clauses
         self._sleep_on: dict[Atom, set[int]] = {}
         self._sleep_every: set[int] = set()
@@ -594,37 +609,58 @@ class Simulator:
         """Nodes robot ``r`` may move to now (cached; after a shield change only the nodes of the
         clauses that changed are asked again)."""
         gen = self._gen
-        seen = self._reach_gen[r]
-        if seen == gen:
+        if self._reach_gen[r] == gen:
             return self._reach_bits[r]
+        empty_ok = self._shield.allows(_EMPTY)
+        x = self._all_bits if empty_ok else 0
+        if self._shared:
+            x = (x & ~self._shared_bits) | self._shared_ok()
+        if self._own[r]:
+            x = (x & ~self._own_bits[r]) | self._own_ok(r, empty_ok)
+        self._reach_gen[r] = gen
+        self._reach_bits[r] = x
+        return x
+
+    def _allowed_bits(self, r: int, nodes: list[int], batch_slot: int) -> int:
+        """The nodes of ``nodes`` robot ``r`` (or the virtual robot) may move to, in one mask."""
         sh = self._shield
-        empty_ok = sh.allows(_EMPTY)
-        if seen >= 0 and empty_ok and self._reach_empty_ok[r]:
+        batch = self._batches[batch_slot]
+        if batch is None:
+            batch = self._batches[batch_slot] = sh.batch(self._visit(r, n) for n in nodes)
+        x = 0
+        for n, ok in zip(nodes, sh.mask(batch).tolist(), strict=True):
+            if ok:
+                x |= 1 << n
+        return x
+
+    def _shared_ok(self) -> int:
+        if self._shared_gen != self._gen:
+            self._shared_gen = self._gen
+            self._shared_cache = self._allowed_bits(self._R, self._shared, self._R)
+        return self._shared_cache
+
+    def _own_ok(self, r: int, empty_ok: bool) -> int:
+        seen = self._own_gen[r]
+        if seen >= 0 and empty_ok and self._own_empty_ok[r]:
             dirty: set[int] = set()
-            for nodes in self._changes[seen:gen]:
+            for nodes in self._changes[seen : self._gen]:
                 dirty |= nodes
-            x = self._reach_bits[r]
-            for n in dirty.intersection(self._touched[r]):
-                if sh.allows(self._visit(r, n)):
+            x = self._own_cache[r]
+            for n in dirty.intersection(self._own[r]):
+                if self._shield.allows(self._visit(r, n)):
                     x |= 1 << n
                 else:
                     x &= ~(1 << n)
         else:
-            touched = self._touched[r]
-            x = self._all_bits if empty_ok else 0
-            if touched:
-                batch = self._batches[r]
-                if batch is None:
-                    batch = self._batches[r] = sh.batch(self._visit(r, n) for n in touched)
-                for n, allowed in zip(touched, sh.mask(batch).tolist(), strict=True):
-                    if allowed:
-                        x |= 1 << n
-                    else:
-                        x &= ~(1 << n)
-        self._reach_gen[r] = gen
-        self._reach_bits[r] = x
-        self._reach_empty_ok[r] = empty_ok
+            x = self._allowed_bits(r, self._own[r], r)
+        self._own_gen[r] = self._gen
+        self._own_cache[r] = x
+        self._own_empty_ok[r] = empty_ok
         return x
+
+    def _query(self, r: int, n: int) -> Atom:
+        """The event to ask the shield about robot ``r`` moving to ``n``."""
+        return self._visit(r if self._own_bits[r] >> n & 1 else self._R, n)
 
     def _reach_cap(self, r: int) -> tuple[int, set[Atom], bool]:
         """Nodes not blocked for good, and what would unblock the others that matter."""
@@ -633,19 +669,16 @@ class Simulator:
         x = now
         wake: dict[int, frozenset[Atom]] = {}
         wake_any = False
+        touched = self._touch_bits[r]
         base = sh.check(_EMPTY)
         if not base.allowed and not base.permanent:
-            untouched = self._all_bits
-            for n in self._touched[r]:
-                untouched &= ~(1 << n)
+            untouched = self._all_bits & ~touched
             x |= untouched
             wake_any = wake_any or base.wake_on_any or not base.wake_on
             for n in bits(untouched):
                 wake[n] = base.wake_on
-        for n in self._touched[r]:
-            if now >> n & 1:
-                continue
-            d = sh.check(self._visit(r, n))
+        for n in bits(touched & ~now):
+            d = sh.check(self._query(r, n))
             if not d.permanent:
                 x |= 1 << n
                 wake[n] = d.wake_on
@@ -796,6 +829,13 @@ class Simulator:
     def shield(self) -> Shield:
         """The enforcement shield (read it; stepping it yourself breaks the episode)."""
         return self._shield
+
+
+def _bitset(nodes: Any) -> int:
+    x = 0
+    for n in nodes:
+        x |= 1 << n
+    return x
 
 
 def _atoms(f: Any) -> frozenset[Atom]:
