@@ -80,7 +80,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _add_source(p: argparse.ArgumentParser) -> None:
-    src = p.add_mutually_exclusive_group(required=True)
+    src = p.add_mutually_exclusive_group()  # --stress alone means the tier-4 stress test
     src.add_argument("--tier", choices=["1", "2", "3", "4"], help="the paper's 30 tier seeds")
     src.add_argument("--instance", help="an instance file written by 'robosched gen'")
     src.add_argument("--benchmark", help="a benchmark file in the paper's format")
@@ -91,6 +91,11 @@ def _add_source(p: argparse.ArgumentParser) -> None:
 
 
 def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instance], str]:
+    if not (args.tier or args.instance or args.benchmark or args.stress):
+        raise _UsageError(
+            "say where the instances come from: --tier N, --instance FILE, "
+            "--benchmark FILE or --stress"
+        )
     if args.stress and args.tier not in (None, "4"):
         raise _UsageError("--stress is the tier-4 stress test; drop --tier or use --tier 4")
     if args.tier or (args.stress and not args.instance and not args.benchmark):
