@@ -44,7 +44,17 @@ from robosched.methods import (
     register_method,
 )
 from robosched.run import Summary, evaluate, run_episode, summarize
-from robosched.sim import BUSY, INACTIVE, READY, SLEEPING, EpisodeResult, Params, Segment, Simulator
+from robosched.sim import (
+    BUSY,
+    INACTIVE,
+    READY,
+    SLEEPING,
+    EpisodeResult,
+    Params,
+    Segment,
+    SimSnapshot,
+    Simulator,
+)
 
 __all__ = [
     "BUSY",
@@ -71,6 +81,7 @@ __all__ = [
     "Ranges",
     "RoboschedError",
     "Segment",
+    "SimSnapshot",
     "SimulationError",
     "Simulator",
     "Summary",

@@ -55,6 +55,7 @@ __all__ = [
     "EpisodeResult",
     "Params",
     "Segment",
+    "SimSnapshot",
     "Simulator",
 ]
 
@@ -170,6 +171,36 @@ class EpisodeResult:
             "ltl_satisfaction_rate": self.ltl_satisfaction_rate,
             "violations": self.violations,
         }
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SimSnapshot:
+    """An opaque copy of a simulator's state (see :meth:`Simulator.snapshot`)."""
+
+    shield: Any = field(repr=False)
+    monitor: Any = field(repr=False)
+    state: dict[str, Any] = field(repr=False)
+
+
+#: The attributes that make up an episode's state (everything else is derived or fixed).
+_STATE = (
+    "time", "_at", "_origin", "_depart", "_ctype", "_amount", "_busy_until", "_status",
+    "_reserve", "_rem", "_eff", "_rem_total", "_stock", "_need_bits", "_completion",
+    "_tasks_done", "_travel", "_robot_travel", "_decisions", "_sleep_on", "_sleep_every",
+    "_sleep_patterns", "_sleep_atoms", "_sleep_since", "_heap", "_queue", "_robot", "_mask",
+    "_ended", "_reason",
+)  # fmt: skip
+
+
+def _copy(value: Any) -> Any:
+    """A copy deep enough for the simulator's state: containers of immutable values."""
+    if isinstance(value, list):
+        return [list(v) if isinstance(v, list) else v for v in value]
+    if isinstance(value, dict):
+        return {k: set(v) for k, v in value.items()}
+    if isinstance(value, set | deque):
+        return type(value)(value)
+    return value
 
 
 def _enforced(clause: SafetyClause | SequentialClause | Formula, depots: int) -> Any:
@@ -411,6 +442,39 @@ class Simulator:
             completion_times=tuple(self._completion),
             segments=tuple(self._segments),
         )
+
+    # -- search support ---------------------------------------------------------------------
+
+    def snapshot(self) -> SimSnapshot:
+        """The whole episode state, for :meth:`restore` (lookahead search, rollouts).
+
+        Cheap: flat list copies, two shield snapshots and the generator state; the recorded
+        schedule is append-only, so only its length is kept.
+        """
+        if not self._started:
+            raise SimulationError("call reset() before snapshot()")
+        state = {name: _copy(getattr(self, name)) for name in _STATE}
+        state["_rng_state"] = self._rng.bit_generator.state
+        state["_segments_len"] = len(self._segments)
+        return SimSnapshot(self._shield.snapshot(), self._monitor.snapshot(), state)
+
+    def restore(self, snap: SimSnapshot) -> None:
+        """Return to a snapshot of this simulator (any number of times)."""
+        if not isinstance(snap, SimSnapshot):
+            raise TypeError("restore() takes a snapshot made by Simulator.snapshot()")
+        self._shield.restore(snap.shield)
+        self._monitor.restore(snap.monitor)
+        for name in _STATE:
+            setattr(self, name, _copy(snap.state[name]))
+        self._rng.bit_generator.state = snap.state["_rng_state"]
+        del self._segments[snap.state["_segments_len"] :]
+        # shield-derived caches are keyed by a change counter that restore rewinds: drop them
+        R = self._R
+        self._gen = 0
+        self._changes = []
+        self._reach_gen = [-1] * R
+        self._own_gen = [-1] * R
+        self._shared_gen = -1
 
     # -- the event loop ---------------------------------------------------------------------
 

@@ -301,3 +301,30 @@ def test_a_robot_unloads_where_it_stands_even_if_it_may_not_come_back():
     )
     res = run_episode(inst, greedy)
     assert res.success and res.ltl_satisfied == 1
+
+
+@pytest.mark.parametrize("tier", ["1", "stress"])
+def test_snapshot_restore_replays_exactly(tier):
+    """Restoring a mid-episode snapshot and finishing gives the same schedule as finishing
+    directly, even after a detour down another branch (what a rollout search does)."""
+    inst = generate_instance(tier_seeds()[2], tier=tier, ltl=True)
+    sim = Simulator(inst, record=True)
+    robot = sim.reset()
+    for _ in range(150):
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    snap = sim.snapshot()
+
+    def finish(policy):
+        r = sim.robot
+        while r is not None:
+            r = sim.step(policy(sim, r, sim.mask))
+        return sim.result()
+
+    first = finish(greedy)
+    sim.restore(snap)
+    detour = finish(RandomPolicy(seed=3))
+    sim.restore(snap)
+    again = finish(greedy)
+    assert again.segments == first.segments and again.makespan == first.makespan
+    assert detour.segments != first.segments
+    assert again.ltl_satisfied == again.ltl_clauses
