@@ -37,7 +37,7 @@ def main() -> None:
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for (tier, ltl), (p_ms, p_dist) in PAPER.items():
         insts = [generate_instance(s, tier=tier, ltl=ltl) for s in tier_seeds()]
-        s, results = evaluate(greedy, insts)
+        s, _ = evaluate(greedy, insts)
         n_clauses = statistics.mean(len(i.clauses) for i in insts)
         label = "stress (4)" if tier == "stress" else tier
         print(

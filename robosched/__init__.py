@@ -29,6 +29,7 @@ from robosched.generate import (
     generate_instance,
     load_benchmark,
     tier_clauses,
+    tier_ranges,
     tier_seeds,
 )
 from robosched.instance import Clause, Instance, load_instance
@@ -98,5 +99,6 @@ __all__ = [
     "run_episode",
     "summarize",
     "tier_clauses",
+    "tier_ranges",
     "tier_seeds",
 ]

@@ -33,6 +33,7 @@ __all__ = [
     "generate_instance",
     "load_benchmark",
     "tier_clauses",
+    "tier_ranges",
     "tier_seeds",
 ]
 
@@ -73,6 +74,12 @@ def tier_seeds(count: int = 30) -> tuple[int, ...]:
     """
     rng = np.random.default_rng(1000)
     return tuple(int(rng.integers(0, 2**31 - 1)) for _ in range(count))
+
+
+def tier_ranges(tier: int | str | None) -> Ranges:
+    """The generator's ranges for a tier (1-4, ``"stress"``) or the training ranges (None)."""
+    key = _tier_key(tier)
+    return TRAINING_RANGES if key is None else TIERS[key]
 
 
 def _tier_key(tier: int | str | None) -> str | None:

@@ -91,6 +91,7 @@ class Params:
                 raise ValueError(f"Params.{name} must be a finite number, got {v!r}")
             if v < 0 or (name in ("speed", "t_max") and v == 0):
                 raise ValueError(f"Params.{name} must be positive, got {v!r}")
+            object.__setattr__(self, name, float(v))
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,7 +129,9 @@ class EpisodeResult:
         violations: clauses the trace violates (broken by some event, or left unmet at the end,
             such as an ``F`` goal); ``ltl_clauses - ltl_satisfied``.
         completion_times: per task, the time it was completed (nan if never).
-        segments: the schedule, if recorded.
+        segments: the schedule, if recorded, sorted by start time (then robot). Segments still
+            running when the episode ends (the last UNLOAD, robots on their way) extend past
+            the makespan, which is the instant of the last task's final UNLOAD decision.
     """
 
     success: bool
@@ -440,7 +443,7 @@ class Simulator:
             ltl_satisfied=satisfied,
             violations=violations,
             completion_times=tuple(self._completion),
-            segments=tuple(self._segments),
+            segments=tuple(sorted(self._segments, key=lambda s: (s.start, s.robot, s.end))),
         )
 
     # -- search support ---------------------------------------------------------------------
@@ -656,7 +659,7 @@ class Simulator:
             self._gen += 1
             nodes: set[int] = set()
             for cid in res.changed:
-                nodes |= self._clause_nodes[cid]  # type: ignore[index]  # ids are positions
+                nodes |= self._clause_nodes[cid]  # type: ignore[call-overload]  # ids: positions
             self._changes.append(nodes)
         self._monitor.step(_EMPTY if monitored is None else monitored)
         if self._sleep_every or self._sleep_on or self._sleep_patterns:
