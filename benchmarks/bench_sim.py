@@ -36,20 +36,30 @@ def first_allowed(sim: Simulator, robot: int, mask) -> Action:
     return Action(MOVE, (mask.move & -mask.move).bit_length() - 1)
 
 
-def episode_times(instances, policy, repeats: int) -> tuple[list[float], int]:
-    """Best-of-``repeats`` wall time per instance, and the decisions taken in all episodes."""
-    best = [float("inf")] * len(instances)
-    decisions = 0
+def run_once(inst, policy) -> tuple[float, int]:
+    """Wall time of one episode, simulator construction included, and its decisions."""
+    start = time.perf_counter()
+    sim = Simulator(inst)
+    robot = sim.reset()
+    while robot is not None:
+        robot = sim.step(policy(sim, robot, sim.mask))
+    return time.perf_counter() - start, sim.decisions
+
+
+def interleaved(sets, policies, repeats: int) -> dict[str, tuple[list[float], float]]:
+    """Best-of-``repeats`` time per instance for every setting, measured side by side: each
+    repeat runs every setting on instance i before moving to i + 1, so a slow spell of the
+    shared machine hits all settings alike."""
+    n = len(next(iter(sets.values())))
+    best = {name: [float("inf")] * n for name in sets}
+    decisions = {name: 0 for name in sets}
     for _ in range(repeats):
-        for i, inst in enumerate(instances):
-            start = time.perf_counter()
-            sim = Simulator(inst)
-            robot = sim.reset()
-            while robot is not None:
-                robot = sim.step(policy(sim, robot, sim.mask))
-            best[i] = min(best[i], time.perf_counter() - start)
-            decisions += sim.decisions
-    return best, decisions // repeats
+        for i in range(n):
+            for name, insts in sets.items():
+                t, d = run_once(insts[i], policies[name])
+                best[name][i] = min(best[name][i], t)
+                decisions[name] += d
+    return {name: (best[name], decisions[name] / repeats / n) for name in sets}
 
 
 def main() -> None:
@@ -63,17 +73,20 @@ def main() -> None:
         "greedy, 10 clauses": [generate_instance(s, tier=4, ltl=True) for s in seeds],
         "greedy, stress (60 clauses)": [generate_instance(s, tier="stress") for s in seeds],
     }
+    sets["trivial policy, no clauses"] = sets["greedy, no clauses"]
+    policies = {name: greedy for name in sets}
+    policies["trivial policy, no clauses"] = first_allowed
+    measured = interleaved(sets, policies, args.repeats)
     rows = {}
-    for name, insts in sets.items():
-        times, decisions = episode_times(insts, greedy, args.repeats)
+    for name, (times, decisions) in measured.items():
         rows[name] = {
             "episode_s_mean": statistics.fmean(times),
             "episode_s_median": statistics.median(times),
             "episode_s_max": max(times),
-            "decisions_per_episode": decisions / len(insts),
+            "decisions_per_episode": decisions,
         }
-    times, decisions = episode_times(sets["greedy, no clauses"], first_allowed, args.repeats)
-    trivial = decisions / sum(times)
+    trivial_row = rows.pop("trivial policy, no clauses")
+    trivial = trivial_row["decisions_per_episode"] / trivial_row["episode_s_mean"]
     ten = rows["greedy, 10 clauses"]["episode_s_mean"]
     stress = rows["greedy, stress (60 clauses)"]["episode_s_mean"]
     head = ("mean s", "median s", "max s", "decisions")

@@ -269,44 +269,51 @@ class Simulator:
         inst = self.instance
         self._shield = Shield()
         self._monitor = Shield()
+        enforced: list[Formula] = []
+        monitored: list[Formula] = []
         for i, c in enumerate(inst.clauses):
-            self._shield.add(_enforced(c, self._D), id=i)  # ids: positions in instance.clauses
+            f = _formula(_enforced(c, self._D))
+            enforced.append(f)
+            self._shield.add(f, id=i)  # ids: positions in instance.clauses
             if isinstance(c, SequentialClause):  # others are enforced as written: read the shield
-                self._monitor.add(c, id=i)
+                user = c.to_formula()
+                monitored.append(user)
+                self._monitor.add(user, id=i)
         self._shielded = len(self._shield) > 0
         # which (robot, node) moves and which completions can touch a clause: any other event
         # moves no monitor, so it is recorded as the empty event and never interned. Nodes
         # touched only by robot-wildcard atoms (visit(*, nB)) get the same answer for every
         # robot: they are asked once, for a robot id no clause can name (the "virtual" robot R)
-        enforced = [_enforced(c, self._D) for c in inst.clauses]
-        own, shared, self._done_touched = self._touch_sets(enforced)
+        atoms = [f.atoms() for f in enforced]
+        own, shared, self._done_touched = self._touch_sets(atoms)
         self._own = [sorted(x) for x in own]
         self._own_bits = [_bitset(x) for x in own]
         self._shared = sorted(shared)
         self._shared_bits = _bitset(shared)
         self._touch_bits = [b | self._shared_bits for b in self._own_bits]
-        self._clause_nodes = []
-        for c in enforced:
-            c_own, c_shared, _ = self._touch_sets([c])
+        self._clause_nodes = []  # per clause, the nodes of its visit atoms
+        for clause_atoms in atoms:
+            c_own, c_shared, _ = self._touch_sets([clause_atoms])
             self._clause_nodes.append(set().union(c_shared, *c_own))
-        mon_own, mon_shared, self._mon_done = self._touch_sets(list(inst.clauses))
+        mon_own, mon_shared, self._mon_done = self._touch_sets([f.atoms() for f in monitored])
         self._mon_bits = [_bitset(x) | _bitset(mon_shared) for x in mon_own]
         self._visit_atoms: dict[tuple[int, int], Atom] = {}
         self._batches: list[Any] = [None] * (self._R + 1)  # index R: the virtual robot
         self._done_atoms = [Atom("done", (f"t{t}",)) for t in range(self._T)]
 
-    def _touch_sets(self, clauses: list[Any]) -> tuple[list[set[int]], set[int], set[int]]:
+    def _touch_sets(
+        self, atom_sets: list[frozenset[Atom]]
+    ) -> tuple[list[set[int]], set[int], set[int]]:
         """The nodes whose visit atoms name each robot, those a robot wildcard touches, and the
         tasks whose done atoms some clause mentions."""
-        every_node = set(range(self._N))
         own: list[set[int]] = [set() for _ in range(self._R)]
         shared: set[int] = set()
         done: set[int] = set()
-        for c in clauses:
-            for atom in _atoms(c):
+        for clause_atoms in atom_sets:
+            for atom in clause_atoms:
                 if atom.name == "visit":
                     r, n = (_arg_id(a) for a in atom.args)
-                    nodes = every_node if n is None else {n}
+                    nodes = set(range(self._N)) if n is None else {n}
                     if r is None:
                         shared |= nodes
                     else:
@@ -905,7 +912,6 @@ def _bitset(nodes: Any) -> int:
     return x
 
 
-def _atoms(f: Any) -> frozenset[Atom]:
-    formula = f.to_formula() if hasattr(f, "to_formula") else as_formula(f)
-    atoms: frozenset[Atom] = formula.atoms()
-    return atoms
+def _formula(f: Any) -> Formula:
+    formula: Formula = f.to_formula() if hasattr(f, "to_formula") else as_formula(f)
+    return formula
