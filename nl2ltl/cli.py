@@ -1,14 +1,102 @@
-"""The ``nl2ltl`` command line (not built yet: issue 4)."""
+"""The ``nl2ltl`` command line: ``nl2ltl translate``.
+
+    nl2ltl translate --agents 36 --tasks 100 --depots 6 "Robot 3 must never enter task 12."
+    nl2ltl translate --agents 36 --tasks 100 --depots 6 --json "..."
+    nl2ltl translate --agents 36 --tasks 100 --depots 6 --confirm -o rules.ltl "..."
+
+``--confirm`` asks the operator to accept or reject each proposed clause (the human in the loop
+of the paper) and writes the accepted ones as a spec file that ``ltlshield check --spec`` and
+``robosched run --spec`` read. Exit status: 0 ok, 1 nothing accepted, 2 usage or input error.
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from ltlshield import format_spec
+
+from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
 
 __all__ = ["main"]
 
 
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="nl2ltl", description="Operators' rules in English to LTL.")
+    sub = p.add_subparsers(dest="command", required=True)
+    t = sub.add_parser("translate", help="translate a command into clauses")
+    t.add_argument("text", help="the command ('-' reads standard input)")
+    t.add_argument("--agents", type=int, required=True, help="number of robots")
+    t.add_argument("--tasks", type=int, required=True, help="number of tasks")
+    t.add_argument("--depots", type=int, required=True, help="number of depots")
+    t.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
+    t.add_argument("--json", action="store_true", help="print the clause objects as JSON")
+    t.add_argument("--confirm", action="store_true", help="accept or reject each clause")
+    t.add_argument("-o", "--output", default=None, help="spec file for the accepted clauses")
+    return p
+
+
+def _ask(prompt: str, read: Callable[[], str], write: Callable[[str], object]) -> bool:
+    while True:
+        write(prompt)
+        answer = read().strip().lower()
+        if answer in ("y", "yes"):
+            return True
+        if answer in ("n", "no", ""):
+            return False
+        write("please answer y or n\n")
+
+
+def _translate(args: argparse.Namespace) -> int:
+    from nl2ltl.translate import get_translator
+
+    text = sys.stdin.read() if args.text == "-" else args.text
+    env = Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
+    clauses = get_translator(args.translator).translate(text, env)
+    if args.json and not args.confirm:
+        print(json.dumps(clauses, indent=1))
+        return 0
+    if not clauses:
+        print("no constraint found in the text", file=sys.stderr)
+    for i, c in enumerate(clauses, 1):
+        print(f"{i}. {clause_in_words(c, env)}\n   {clause_to_ltl(c)}")
+    if not args.confirm:
+        if args.output:
+            _write(args.output, clauses, text)
+        return 0
+    accepted = []
+    for i, c in enumerate(clauses, 1):
+        if _ask(f"accept clause {i}? [y/N] ", sys.stdin.readline, sys.stderr.write):
+            accepted.append(c)
+    out = args.output or "accepted.ltl"
+    if not accepted:
+        print("nothing accepted; no file written", file=sys.stderr)
+        return 1
+    _write(out, accepted, text)
+    if args.json:
+        print(json.dumps(accepted, indent=1))
+    return 0
+
+
+def _write(path: str, clauses: Sequence[dict], text: str) -> None:
+    header = "accepted by the operator from: " + " ".join(text.split())[:200]
+    body = format_spec([clause_to_ltl(c) for c in clauses], header=header)
+    Path(path).write_text(body, encoding="utf-8")
+    print(f"wrote {path}: {len(clauses)} clauses (ltlshield check --spec {path})", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Say plainly that this command does not exist yet; exit status 2."""
-    print("nl2ltl: not built yet (issue 4); 'ltlshield check' works today", file=sys.stderr)
-    return 2
+    """Run the command line; returns the exit status."""
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    try:
+        return _translate(args)
+    except (NL2LTLError, ValueError, OSError, ImportError) as err:
+        print(f"nl2ltl {args.command}: {err}", file=sys.stderr)
+        return 2

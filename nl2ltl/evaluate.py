@@ -1,0 +1,202 @@
+"""Score a translator on a test split: ``python -m nl2ltl.evaluate --split hard --translator default``.
+
+Metrics per command, averaged over the split:
+
+- ``parse_ok``: the translator returned clauses (no error, no unparsable answer);
+- ``schema_ok``: they are valid clause objects with ids inside the environment;
+- ``exact``: canonical JSON equal to the reference (sorted keys, compact; order matters);
+- ``order_invariant``: the same multiset of clauses;
+- ``semantic``: the conjunction of the predicted clauses is equivalent to the reference's,
+  decided by ltlshield (the same rules, however written);
+- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``).
+
+Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
+paper's sizes), ``operator`` the hand-written commands in ``nl2ltl/data/operator_rules.jsonl``,
+or any JSONL file in the paper's chat format. Writes ``summary.json`` and ``errors.jsonl`` (every
+command not matched exactly) to ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import Counter
+from collections.abc import Callable, Sequence
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from ltlshield import clause_from_dict, conjunction, equivalent
+
+from nl2ltl.schema import (
+    AnswerError,
+    NL2LTLError,
+    TranslationError,
+    canonical_json,
+    check_clauses,
+    parse_user_message,
+)
+from nl2ltl.translate import Translator, get_translator
+
+__all__ = ["evaluate", "load_split", "main", "semantic_match"]
+
+
+def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
+    """The rows of a split: ``simple``, ``hard``, ``operator`` or a JSONL file path."""
+    if name in ("simple", "hard"):
+        from nl2ltl.corpus import test_split
+
+        return test_split(name, seed=seed)
+    if name == "operator":
+        path = Path(str(resources.files("nl2ltl") / "data" / "operator_rules.jsonl"))
+    else:
+        path = Path(name)
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as err:
+        raise FileNotFoundError(f"cannot read split {name!r}: {err.strerror or err}") from err
+    rows = []
+    for i, line in enumerate(lines, 1):
+        if line.strip():
+            try:
+                rows.append(json.loads(line))
+            except json.JSONDecodeError as err:
+                raise ValueError(f"{path}:{i}: not JSON: {err}") from err
+    return rows
+
+
+def semantic_match(pred: Sequence[dict[str, Any]], ref: Sequence[dict[str, Any]]) -> bool:
+    """Whether two clause lists state the same rules (equivalent conjunctions)."""
+    if {canonical_json([c]) for c in pred} == {canonical_json([c]) for c in ref}:
+        return True
+    if not pred or not ref:
+        return False
+    f = conjunction([clause_from_dict(c).to_formula() for c in pred])
+    g = conjunction([clause_from_dict(c).to_formula() for c in ref])
+    return equivalent(f, g)
+
+
+def evaluate(
+    translator: Translator,
+    rows: Sequence[dict[str, Any]],
+    *,
+    progress: Callable[[int, int], None] | None = None,
+) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Score ``translator`` on ``rows``; returns the summary and the errors (no I/O here)."""
+    counts = Counter[str]()
+    latencies: list[float] = []
+    errors: list[dict[str, Any]] = []
+    for i, row in enumerate(rows):
+        text, env = parse_user_message(row["messages"][1]["content"])
+        reference = json.loads(row["messages"][2]["content"])
+        pred: list[dict[str, Any]] | None = None
+        problem = ""
+        start = time.perf_counter()
+        try:
+            pred = translator.translate(text, env)
+        except AnswerError as err:
+            problem = f"unparsable answer: {err}"
+        except TranslationError as err:
+            problem = f"translation error: {err}"
+        latencies.append(time.perf_counter() - start)
+        if pred is not None:
+            counts["parse_ok"] += 1
+            try:
+                check_clauses(pred, env)
+                counts["schema_ok"] += 1
+            except NL2LTLError as err:
+                problem = f"schema: {err}"
+            exact = canonical_json(pred) == canonical_json(reference)
+            unordered = Counter(canonical_json([c]) for c in pred) == Counter(
+                canonical_json([c]) for c in reference
+            )
+            semantic = not problem and semantic_match(pred, reference)
+            counts["exact"] += exact
+            counts["order_invariant"] += unordered
+            counts["semantic"] += semantic
+        else:
+            exact = False
+        if not exact:
+            errors.append(
+                {
+                    "index": i,
+                    "text": text,
+                    "environment": env.to_dict(),
+                    "expected": reference,
+                    "predicted": pred,
+                    "problem": problem,
+                    "meta": row.get("meta"),
+                }
+            )
+        if progress is not None:
+            progress(i + 1, len(rows))
+    n = len(rows)
+    lat = np.array(latencies) * 1000 if latencies else np.zeros(1)
+    summary: dict[str, Any] = {
+        "commands": n,
+        **{k: counts[k] / n if n else 0.0 for k in
+           ("parse_ok", "schema_ok", "exact", "order_invariant", "semantic")},
+        "latency_ms_p50": float(np.percentile(lat, 50)),
+        "latency_ms_p95": float(np.percentile(lat, 95)),
+        "latency_ms_mean": float(lat.mean()),
+    }
+    held = [r for r in rows if (r.get("meta") or {}).get("held_out")]
+    if held:
+        wrong = {e["index"] for e in errors}
+        idx = [i for i, r in enumerate(rows) if (r.get("meta") or {}).get("held_out")]
+        summary["held_out_commands"] = len(idx)
+        summary["held_out_exact"] = sum(i not in wrong for i in idx) / len(idx)
+    return summary, errors
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """The command line; exit 0 ok, 2 usage or input error."""
+    p = argparse.ArgumentParser(prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0])
+    p.add_argument("--split", required=True, help="simple, hard, operator or a JSONL file")
+    p.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
+    p.add_argument("--out", default=None, help="folder for summary.json and errors.jsonl")
+    p.add_argument("--limit", type=int, default=None, help="only the first N commands")
+    p.add_argument("--threads", type=int, default=1, help="BLAS threads (latency is per core)")
+    args = p.parse_args(argv)
+    _limit_threads(args.threads)
+    try:
+        translator = get_translator(args.translator)
+        rows = load_split(args.split)
+    except (OSError, ValueError, NL2LTLError, ImportError) as err:
+        print(f"nl2ltl evaluate: {err}", file=sys.stderr)
+        return 2
+    if args.limit is not None:
+        rows = rows[: args.limit]
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(rows), desc=f"{args.translator} on {args.split}", file=sys.stderr,
+               disable=None)
+    summary, errors = evaluate(translator, rows, progress=lambda i, n: bar.update(1))
+    bar.close()
+    summary = {"split": args.split, "translator": args.translator, **summary}
+    print(json.dumps(summary, indent=1))
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n", encoding="utf-8")
+        with (out / "errors.jsonl").open("w", encoding="utf-8") as fh:
+            for e in errors:
+                fh.write(json.dumps(e) + "\n")
+        print(f"wrote {out / 'summary.json'} and {out / 'errors.jsonl'}", file=sys.stderr)
+    return 0
+
+
+def _limit_threads(n: int) -> None:
+    try:
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(n)
+    except ImportError:  # numpy's BLAS is rarely used at these sizes; the limit is best effort
+        pass
+
+
+if __name__ == "__main__":
+    sys.exit(main())

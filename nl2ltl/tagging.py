@@ -1,0 +1,221 @@
+"""From text to clauses through number roles: tokens, labels, constrained decoding, expansion.
+
+The translator lifts every number out of the text and gives it a *role*: the robot or the
+forbidden place of a safety rule, the predecessor or successor of a precedence rule, a task of a
+chain, or none (a count, a time, an id in a sentence that states no constraint). A ``B-`` label
+opens a new rule statement, an ``I-`` label continues it. Decoding is a Viterbi search over the
+numbers that only admits label sequences forming complete statements (a safety statement has a
+robot and a place, a precedence a predecessor and a successor, a chain two tasks), so every
+output is a well-formed clause list; :func:`expand` turns the statements into clauses in the
+paper's order.
+
+>>> toks = tokenize("Robot R3 must avoid T12.")
+>>> [t.text for t in toks]
+['robot', 'r', '3', 'must', 'avoid', 't', '12', '.']
+>>> [t.value for t in toks if t.is_number]
+[3, 12]
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from nl2ltl.schema import Environment
+
+__all__ = [
+    "LABELS",
+    "ROLES",
+    "Token",
+    "decode",
+    "expand",
+    "labels_from_spans",
+    "tokenize",
+]
+
+#: Roles of a number, and the statement family each belongs to.
+ROLES = ("robot", "task", "depot", "node", "pred", "succ", "chain")
+_FAMILY = {
+    "robot": "safety",
+    "task": "safety",
+    "depot": "safety",
+    "node": "safety",
+    "pred": "sequential",
+    "succ": "sequential",
+    "chain": "chain",
+}
+#: Label 0 is "none"; then B-role, I-role for each role in :data:`ROLES`.
+LABELS = ("none", *(f"{bi}-{r}" for r in ROLES for bi in ("B", "I")))
+
+_TOKEN = re.compile(r"\d+|[^\W\d_]+(?:'[^\W\d_]+)?|[^\w\s]", re.UNICODE)
+
+
+@dataclass(frozen=True, slots=True)
+class Token:
+    """A token of a command: lower-cased text, character offsets, and its value if a number."""
+
+    text: str
+    start: int
+    end: int
+    value: int | None = None
+    attached: bool = False  # a number glued to the letters before it ("R3", "T12")
+
+    @property
+    def is_number(self) -> bool:
+        return self.value is not None
+
+
+def tokenize(text: str) -> list[Token]:
+    """Words, digit runs and punctuation, with offsets into ``text``."""
+    out = []
+    prev_end = -1
+    prev_word = False
+    for m in _TOKEN.finditer(text):
+        s = m.group()
+        if s.isdigit():
+            out.append(Token("<num>", m.start(), m.end(), int(s), prev_word and prev_end == m.start()))
+            prev_word = False
+        else:
+            out.append(Token(s.lower(), m.start(), m.end()))
+            prev_word = s[0].isalpha()
+        prev_end = m.end()
+    return out
+
+
+def labels_from_spans(tokens: Sequence[Token], spans: Sequence[dict[str, Any]]) -> list[int]:
+    """Training labels for the number tokens, from a corpus row's ``spans``.
+
+    The first number of each group (in text order) is ``B-``, the others ``I-``.
+    """
+    by_start = {s["start"]: s for s in spans}
+    seen_groups: set[int] = set()
+    out = []
+    for t in tokens:
+        if not t.is_number:
+            continue
+        span = by_start.get(t.start)
+        if span is None or span["role"] == "none":
+            out.append(0)
+            continue
+        role, group = span["role"], span["group"]
+        bi = "I" if group in seen_groups else "B"
+        seen_groups.add(group)
+        out.append(LABELS.index(f"{bi}-{role}"))
+    return out
+
+
+# -- constrained decoding ------------------------------------------------------------------
+
+# A decoder state: (family, a, b): family of the open statement ("" when none is open) and two
+# completeness flags. safety: a = has a robot, b = has a place; sequential: a = has a
+# predecessor, b = has a successor; chain: a = has one task, b = has two or more.
+
+
+def _complete(state: tuple[str, bool, bool]) -> bool:
+    family, a, b = state
+    return family == "" or (a and b) if family != "chain" else b
+
+
+def _advance(state: tuple[str, bool, bool], label: int) -> tuple[str, bool, bool] | None:
+    """The state after ``label``, or None if the label is not allowed here."""
+    if label == 0:
+        return state
+    bi, role = LABELS[label].split("-", 1)
+    family = _FAMILY[role]
+    if bi == "B":
+        if not _complete(state):
+            return None
+        state = (family, False, False)
+    elif state[0] != family:
+        return None
+    _, a, b = state
+    if family == "safety":
+        return (family, a or role == "robot", b or role != "robot")
+    if family == "sequential":
+        return (family, a or role == "pred", b or role == "succ")
+    return (family, True, a)  # chain: one task, then two or more
+
+
+def decode(log_probs: np.ndarray) -> list[int]:
+    """The most probable label sequence that forms complete statements (Viterbi).
+
+    Args:
+        log_probs: ``(numbers, len(LABELS))`` log-probabilities, one row per number token.
+    """
+    n = len(log_probs)
+    if n == 0:
+        return []
+    start: tuple[str, bool, bool] = ("", False, False)
+    beams: dict[tuple[str, bool, bool], tuple[float, list[int]]] = {start: (0.0, [])}
+    for i in range(n):
+        row = log_probs[i]
+        nxt: dict[tuple[str, bool, bool], tuple[float, list[int]]] = {}
+        for state, (score, path) in beams.items():
+            for label in range(len(LABELS)):
+                new = _advance(state, label)
+                if new is None:
+                    continue
+                s = score + float(row[label])
+                best = nxt.get(new)
+                if best is None or s > best[0]:
+                    nxt[new] = (s, [*path, label])
+        beams = nxt
+    finals = [(score, path) for state, (score, path) in beams.items() if _complete(state)]
+    return max(finals)[1] if finals else [0] * n
+
+
+def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> list[dict]:
+    """The clauses of labelled number tokens, in the paper's order.
+
+    Statements come in order of first mention. A safety statement gives robot-major
+    ``(robot, place)`` pairs (depot d is node d, task t is node D + t, a raw node is itself); a
+    precedence statement every (predecessor, successor) pair; a chain its consecutive pairs.
+    A repeated clause is dropped, as is a precedence of a task on itself.
+    """
+    numbers = [t for t in tokens if t.is_number]
+    groups: list[list[tuple[str, int]]] = []
+    for tok, label in zip(numbers, labels, strict=True):
+        if label == 0:
+            continue
+        bi, role = LABELS[label].split("-", 1)
+        if bi == "B" or not groups:
+            groups.append([])
+        assert tok.value is not None
+        groups[-1].append((role, tok.value))
+    out: list[dict] = []
+    seen: set[tuple] = set()
+
+    def add(clause: dict) -> None:
+        key = tuple(sorted(clause.items()))
+        if key not in seen:
+            seen.add(key)
+            out.append(clause)
+
+    for g in groups:
+        family = _FAMILY[g[0][0]]
+        if family == "safety":
+            robots = [v for r, v in g if r == "robot"]
+            places = [
+                v if r in ("depot", "node") else env.num_depots + v
+                for r, v in g
+                if r != "robot"
+            ]
+            for r in robots:
+                for p in places:
+                    add({"type": "safety", "agent_id": r, "node_id": p})
+        else:
+            if family == "sequential":
+                preds = [v for r, v in g if r == "pred"]
+                succs = [v for r, v in g if r == "succ"]
+                pairs = [(a, b) for a in preds for b in succs]
+            else:
+                chain = [v for _, v in g]
+                pairs = list(zip(chain, chain[1:], strict=False))
+            for a, b in pairs:
+                if a != b:
+                    add({"type": "sequential", "predecessor_task_id": a, "successor_task_id": b})
+    return out

@@ -1,0 +1,277 @@
+"""Train the shipped translator: ``python -m nl2ltl.train --out nl2ltl/weights/tagger.safetensors``.
+
+Generates the training corpus (``nl2ltl.corpus``, train split only: held-out idioms never reach
+training), trains the tagging network of :mod:`nl2ltl.model` with torch on the numbers' roles,
+keeps the epoch with the best exact match on a development slice of the train distribution, and
+writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
+the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes; the budget is
+60 minutes. Needs the ``nl-train`` extra (torch).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from nl2ltl.model import NUMBER_FEATURES, Tagger, char_ngrams, number_features, word_ids
+from nl2ltl.schema import canonical_json, parse_user_message
+from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
+
+__all__ = ["TrainConfig", "main", "train"]
+
+
+@dataclass(frozen=True, slots=True)
+class TrainConfig:
+    """Everything a training run depends on (the CLI's options)."""
+
+    seed: int = 0
+    corpus_seed: int = 1
+    train_rows: int = 24000
+    dev_rows: int = 1000
+    epochs: int = 12
+    batch_size: int = 64
+    lr: float = 3e-3
+    dim: int = 64
+    hidden: int = 96
+    layers: int = 2
+    buckets: int = 4096
+    min_count: int = 2
+    threads: int = 2
+
+
+def _rows_to_examples(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    out = []
+    for row in rows:
+        text, env = parse_user_message(row["messages"][1]["content"])
+        toks = tokenize(text)
+        out.append(
+            {
+                "tokens": toks,
+                "labels": labels_from_spans(toks, row["spans"]),
+                "env": env,
+                "answer": row["messages"][2]["content"],
+            }
+        )
+    return out
+
+
+def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str, int]:
+    counts = Counter(t.text for ex in examples for t in ex["tokens"] if not t.is_number)
+    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2}
+    for word, c in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
+        if c >= min_count:
+            vocab[word] = len(vocab)
+    return vocab
+
+
+def _net(cfg: TrainConfig, vocab_size: int) -> Any:
+    import torch
+    from torch import nn
+
+    class Net(nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.word = nn.Embedding(vocab_size, cfg.dim, padding_idx=0)
+            self.char = nn.Embedding(cfg.buckets + 1, cfg.dim, padding_idx=0)
+            self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
+            self.gru = nn.GRU(
+                cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
+            )
+            self.head = nn.Sequential(
+                nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
+            )
+
+        def forward(self, words, grams, gram_counts, feats, lengths, positions):  # type: ignore[no-untyped-def]
+            x = self.word(words) + self.char(grams).sum(2) / gram_counts.unsqueeze(-1)
+            x = x + self.num(feats)
+            packed = nn.utils.rnn.pack_padded_sequence(
+                x, lengths, batch_first=True, enforce_sorted=False
+            )
+            out, _ = self.gru(packed)
+            out, _ = nn.utils.rnn.pad_packed_sequence(out, batch_first=True)
+            flat = out.reshape(-1, out.shape[-1])[positions]
+            return self.head(flat)
+
+    torch.manual_seed(cfg.seed)
+    return Net()
+
+
+def _batch(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: TrainConfig) -> Any:
+    import torch
+
+    n = max(len(ex["tokens"]) for ex in examples)
+    g = 1
+    grams_of = []
+    for ex in examples:
+        rows = [[0] if t.is_number else char_ngrams(t.text, cfg.buckets) for t in ex["tokens"]]
+        grams_of.append(rows)
+        g = max(g, *(len(r) for r in rows))
+    words = torch.zeros(len(examples), n, dtype=torch.long)
+    grams = torch.zeros(len(examples), n, g, dtype=torch.long)
+    counts = torch.ones(len(examples), n)
+    feats = torch.zeros(len(examples), n, NUMBER_FEATURES)
+    positions, labels, lengths = [], [], []
+    for b, ex in enumerate(examples):
+        toks = ex["tokens"]
+        lengths.append(len(toks))
+        words[b, : len(toks)] = torch.tensor(word_ids(toks, vocab))
+        for i, row in enumerate(grams_of[b]):
+            grams[b, i, : len(row)] = torch.tensor(row)
+            counts[b, i] = len(row)
+        feats[b, : len(toks)] = torch.tensor([number_features(toks, i) for i in range(len(toks))])
+        nums = [i for i, t in enumerate(toks) if t.is_number]
+        positions.extend(b * n + i for i in nums)
+        labels.extend(ex["labels"])
+    return (
+        words,
+        grams,
+        counts,
+        feats,
+        torch.tensor(lengths),
+        torch.tensor(positions, dtype=torch.long),
+        torch.tensor(labels, dtype=torch.long),
+    )
+
+
+def _export(net: Any, vocab: dict[str, int], cfg: TrainConfig) -> dict[str, np.ndarray]:
+    out: dict[str, np.ndarray] = {}
+    for name, tensor in net.state_dict().items():
+        arr = tensor.detach().cpu().numpy()
+        if name.startswith("gru."):
+            base, layer = name[4:].rsplit("_l", 1)  # weight_ih_l0_reverse -> weight_ih, 0_reverse
+            k, _, rev = layer.partition("_")
+            name = f"gru.l{k}.{base}{'_' + rev if rev else ''}"
+        out[name] = arr
+    return out
+
+
+def _save(weights: dict[str, np.ndarray], vocab: dict[str, int], cfg: TrainConfig, path: Path) -> None:
+    from safetensors.numpy import save_file
+
+    stored = {
+        k: (v.astype(np.float16) if k in ("word.weight", "char.weight") else v.astype(np.float32))
+        for k, v in weights.items()
+    }
+    meta = {
+        "format": "nl2ltl-tagger-1",
+        "vocab": json.dumps(vocab),
+        "buckets": str(cfg.buckets),
+        "layers": str(cfg.layers),
+        "labels": json.dumps(list(LABELS)),
+        "config": json.dumps(asdict(cfg)),
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_file(stored, str(path), metadata=meta)
+
+
+def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
+    ok = 0
+    for ex in examples:
+        labels = decode(tagger.log_probs(ex["tokens"]))
+        ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
+    return ok / len(examples) if examples else 1.0
+
+
+def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    """Run one training; returns the log (also written next to ``out`` as JSON)."""
+    import torch
+
+    from nl2ltl.corpus import generate_rows
+
+    torch.set_num_threads(cfg.threads)
+    start = time.perf_counter()
+    rows = generate_rows(seed=cfg.corpus_seed, split="train", count=cfg.train_rows + cfg.dev_rows)
+    examples = _rows_to_examples(rows)
+    rng = np.random.default_rng(cfg.seed)
+    order = rng.permutation(len(examples))
+    dev = [examples[i] for i in order[: cfg.dev_rows]]
+    train_set = [examples[i] for i in order[cfg.dev_rows :]]
+    vocab = _build_vocab(train_set, cfg.min_count)
+    net = _net(cfg, len(vocab))
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
+    steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
+    sched = torch.optim.lr_scheduler.OneCycleLR(
+        opt, max_lr=cfg.lr, total_steps=cfg.epochs * steps_per_epoch
+    )
+    loss_fn = torch.nn.CrossEntropyLoss()
+    history: list[dict[str, Any]] = []
+    best = (-1.0, None)
+    log(f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}")
+    for epoch in range(cfg.epochs):
+        net.train()
+        perm = rng.permutation(len(train_set))
+        total = 0.0
+        for b in range(steps_per_epoch):
+            chunk = [train_set[i] for i in perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]]
+            *inputs, labels = _batch(chunk, vocab, cfg)
+            loss = loss_fn(net(*inputs), labels)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
+            opt.step()
+            sched.step()
+            total += float(loss)
+        net.eval()
+        weights = _export(net, vocab, cfg)
+        tagger = Tagger(weights, vocab=vocab, buckets=cfg.buckets, layers=cfg.layers)
+        acc = _exact(tagger, dev)
+        entry = {
+            "epoch": epoch + 1,
+            "loss": total / steps_per_epoch,
+            "dev_exact": acc,
+            "seconds": time.perf_counter() - start,
+        }
+        history.append(entry)
+        log(
+            f"epoch {epoch + 1}/{cfg.epochs}  loss {entry['loss']:.4f}  dev exact {acc:.4f}  "
+            f"{entry['seconds']:.0f} s"
+        )
+        if acc > best[0]:
+            best = (acc, weights)
+    assert best[1] is not None
+    _save(best[1], vocab, cfg, out)
+    record = {
+        "config": asdict(cfg),
+        "history": history,
+        "best_dev_exact": best[0],
+        "seconds": time.perf_counter() - start,
+        "bytes": out.stat().st_size,
+    }
+    out.with_suffix(".json").write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    return record
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """The command line; exit 0 ok, 2 usage error."""
+    defaults = TrainConfig()
+    p = argparse.ArgumentParser(prog="python -m nl2ltl.train", description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True, help="safetensors file to write")
+    for name, value in asdict(defaults).items():
+        p.add_argument(f"--{name.replace('_', '-')}", type=type(value), default=value)
+    args = p.parse_args(argv)
+    cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        print("nl2ltl.train needs torch: pip install 'ltlshield[nl-train]'", file=sys.stderr)
+        return 2
+    rec = train(cfg, Path(args.out), log=lambda m: print(m, file=sys.stderr, flush=True))
+    print(
+        f"wrote {args.out} ({rec['bytes'] / 1e6:.1f} MB): dev exact {rec['best_dev_exact']:.4f} "
+        f"in {rec['seconds']:.0f} s",
+        file=sys.stderr,
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,102 @@
+"""Translators from an operator's text to clause objects, and the default one that ships.
+
+``translate(text, num_agents=..., num_tasks=..., num_depots=...)`` uses the shipped tagger
+(:mod:`nl2ltl.model`, weights inside the package, loaded once on first use). Every translator
+has ``translate(text, env) -> list[dict]``; :func:`get_translator` builds one from a name:
+
+- ``default``: the shipped tagger; ``tagger:PATH`` the same network with other weights;
+- ``rules``: the hand-written rule baseline (:mod:`nl2ltl.rules`);
+- ``hf:PATH``: a Hugging Face causal LM fine-tuned by :mod:`nl2ltl.finetune` (extra ``llm``).
+
+Ids outside the environment are never returned: the rule is reported as
+:class:`~nl2ltl.schema.UnknownIdError`, which names the id.
+
+>>> translate("Robot 3 must never enter task 5.", num_agents=10, num_tasks=20, num_depots=4)
+[{'type': 'safety', 'agent_id': 3, 'node_id': 9}]
+>>> translate("", num_agents=10, num_tasks=20, num_depots=4)
+[]
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Any, Protocol
+
+from nl2ltl.model import Tagger
+from nl2ltl.schema import Environment, TranslationError, check_clauses
+from nl2ltl.tagging import decode, expand, tokenize
+
+__all__ = ["TaggerTranslator", "Translator", "default_weights", "get_translator", "translate"]
+
+
+class Translator(Protocol):
+    """Anything that turns a command into clause objects for an environment."""
+
+    def translate(self, text: str, env: Environment) -> list[dict[str, Any]]: ...
+
+
+def default_weights() -> Path:
+    """The shipped weights file (inside the installed package)."""
+    return Path(str(resources.files("nl2ltl") / "weights" / "tagger.safetensors"))
+
+
+class TaggerTranslator:
+    """Numbers tagged with roles by the network, decoded into complete statements, expanded.
+
+    Args:
+        path: a weights file written by ``python -m nl2ltl.train``; default: the shipped one.
+    """
+
+    def __init__(self, path: str | Path | None = None) -> None:
+        p = Path(path) if path is not None else default_weights()
+        if not p.is_file():
+            raise TranslationError(
+                f"no translator weights at {p}: train them with 'python -m nl2ltl.train --out {p}'"
+            )
+        self.path = p
+        self.tagger = Tagger.load(p)
+
+    def translate(self, text: str, env: Environment) -> list[dict[str, Any]]:
+        if not isinstance(text, str):
+            raise TypeError(f"text must be a str, got {type(text).__name__}")
+        tokens = tokenize(text)
+        if not any(t.is_number for t in tokens):
+            return []
+        labels = decode(self.tagger.log_probs(tokens))
+        return check_clauses(expand(tokens, labels, env), env)
+
+
+@lru_cache(maxsize=1)
+def _default() -> TaggerTranslator:
+    return TaggerTranslator()
+
+
+def get_translator(spec: str) -> Translator:
+    """A translator by name: ``default``, ``rules``, ``tagger:PATH`` or ``hf:PATH``."""
+    if spec == "default":
+        return _default()
+    if spec == "rules":
+        from nl2ltl.rules import RuleTranslator
+
+        return RuleTranslator()
+    if spec.startswith("tagger:"):
+        return TaggerTranslator(spec[len("tagger:") :])
+    if spec.startswith("hf:"):
+        from nl2ltl.hf import HFTranslator
+
+        return HFTranslator(spec[len("hf:") :])
+    raise ValueError(f"unknown translator {spec!r}: use default, rules, tagger:PATH or hf:PATH")
+
+
+def translate(
+    text: str, *, num_agents: int, num_tasks: int, num_depots: int
+) -> list[dict[str, Any]]:
+    """The clause objects of ``text`` for an environment of that size (the shipped model).
+
+    Raises:
+        UnknownIdError: a rule names a robot, task, depot or node the environment lacks.
+    """
+    env = Environment(num_agents=num_agents, num_tasks=num_tasks, num_depots=num_depots)
+    return _default().translate(text, env)

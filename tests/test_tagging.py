@@ -1,0 +1,87 @@
+"""The tagging layer: tokens, labels from spans, constrained decoding, expansion order."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl.schema import Environment
+from nl2ltl.tagging import LABELS, _advance, _complete, decode, expand, labels_from_spans, tokenize
+
+ENV = Environment(num_agents=10, num_tasks=20, num_depots=3)
+
+
+def L(name: str) -> int:
+    return LABELS.index(name)
+
+
+def test_tokens_split_glued_ids_and_keep_offsets():
+    """R3 / T12 / #4 split into a word and a number; offsets point back into the text."""
+    text = "R3, avoid T12 and #4 by 14:30."
+    toks = tokenize(text)
+    nums = [t for t in toks if t.is_number]
+    assert [t.value for t in nums] == [3, 12, 4, 14, 30]
+    assert [text[t.start : t.end] for t in nums] == ["3", "12", "4", "14", "30"]
+    assert nums[0].attached and nums[1].attached and not nums[2].attached
+
+
+def test_labels_from_spans_mark_the_first_id_of_each_group():
+    """The first number of a group is B-, the rest I-; numbers without a role are none."""
+    text = "Robots 3 and 4 avoid task 5; 2 crates."
+    toks = tokenize(text)
+    spans = [
+        {"start": 7, "end": 8, "role": "robot", "group": 0},
+        {"start": 13, "end": 14, "role": "robot", "group": 0},
+        {"start": 26, "end": 27, "role": "task", "group": 0},
+        {"start": 29, "end": 30, "role": "none", "group": -1},
+    ]
+    assert labels_from_spans(toks, spans) == [L("B-robot"), L("I-robot"), L("I-task"), 0]
+
+
+def test_expansion_is_robot_major_and_in_order_of_mention():
+    """Safety statements expand robot-major, precedences pred-major, chains pairwise."""
+    toks = tokenize("task 5 off limits to robots 3 and 4; 1 then 2 then 7; 8 and 9 before 10")
+    labels = [L("B-task"), L("I-robot"), L("I-robot"), L("B-chain"), L("I-chain"), L("I-chain"),
+              L("B-pred"), L("I-pred"), L("I-succ")]
+    got = expand(toks, labels, ENV)
+    assert got == [
+        {"type": "safety", "agent_id": 3, "node_id": 8},
+        {"type": "safety", "agent_id": 4, "node_id": 8},
+        {"type": "sequential", "predecessor_task_id": 1, "successor_task_id": 2},
+        {"type": "sequential", "predecessor_task_id": 2, "successor_task_id": 7},
+        {"type": "sequential", "predecessor_task_id": 8, "successor_task_id": 10},
+        {"type": "sequential", "predecessor_task_id": 9, "successor_task_id": 10},
+    ]
+
+
+def _valid(labels: list[int]) -> bool:
+    state = ("", False, False)
+    for lab in labels:
+        nxt = _advance(state, lab)
+        if nxt is None:
+            return False
+        state = nxt
+    return _complete(state)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 8).flatmap(
+    lambda n: st.lists(st.lists(st.floats(-20, 0), min_size=len(LABELS), max_size=len(LABELS)),
+                       min_size=n, max_size=n)))
+def test_decoding_only_returns_complete_statements(rows):
+    """Whatever the scores, the decoded labels form complete statements (every output expands
+    into well-formed clauses), and no valid sequence scores higher (checked by brute force on
+    short inputs)."""
+    lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
+    labels = decode(lp)
+    assert len(labels) == len(rows) and _valid(labels)
+    if len(rows) <= 3:
+        import itertools
+
+        best = max(
+            (sum(lp[i, lab] for i, lab in enumerate(seq)), seq)
+            for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
+            if _valid(list(seq))
+        )
+        assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best[0]) < 1e-9
