@@ -11,7 +11,7 @@ paper's order.
 
 >>> toks = tokenize("Robot R3 must avoid T12.")
 >>> [t.text for t in toks]
-['robot', 'r', '3', 'must', 'avoid', 't', '12', '.']
+['robot', 'r', '<num>', 'must', 'avoid', 't', '<num>', '.']
 >>> [t.value for t in toks if t.is_number]
 [3, 12]
 """
