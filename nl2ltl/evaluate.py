@@ -190,12 +190,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _limit_threads(n: int) -> None:
-    try:
-        from threadpoolctl import threadpool_limits
+    from threadpoolctl import threadpool_limits
 
-        threadpool_limits(n)
-    except ImportError:  # numpy's BLAS is rarely used at these sizes; the limit is best effort
-        pass
+    threadpool_limits(n)
 
 
 if __name__ == "__main__":

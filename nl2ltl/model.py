@@ -16,6 +16,7 @@ import json
 import zlib
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -85,6 +86,8 @@ class Tagger:
         self.buckets = buckets
         self.layers = layers
         self._ngram_cache: dict[str, list[int]] = {}
+        self._layers: dict[str, tuple[np.ndarray, ...]] = {}
+        self._blas: Any = None  # a threadpoolctl controller, made on first use
 
     @classmethod
     def load(cls, path: str | Path) -> Tagger:
@@ -125,37 +128,78 @@ class Tagger:
         out: np.ndarray = x + feats @ w["num.weight"].T + w["num.bias"]
         return out
 
-    def _gru(self, x: np.ndarray, prefix: str, reverse: bool) -> np.ndarray:
+    def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:
+        """A bidirectional layer's weights rearranged so one matmul steps both directions.
+
+        Gate columns are laid out ``[r_f r_b z_f z_b n_f n_b]`` and the state is ``[h_f h_b]``,
+        so the recurrent weights form one block matrix and every gate is a contiguous slice.
+        """
+        got = self._layers.get(prefix)
+        if got is not None:
+            return got
         w = self.w
-        sfx = "_reverse" if reverse else ""
-        w_ih, w_hh = w[f"{prefix}.weight_ih{sfx}"], w[f"{prefix}.weight_hh{sfx}"]
-        b_ih, b_hh = w[f"{prefix}.bias_ih{sfx}"], w[f"{prefix}.bias_hh{sfx}"]
-        hidden = w_hh.shape[1]
-        gi = x @ w_ih.T + b_ih  # all input projections at once
-        h = np.zeros(hidden, np.float32)
-        out = np.empty((len(x), hidden), np.float32)
-        order = range(len(x) - 1, -1, -1) if reverse else range(len(x))
-        w_hh_t = w_hh.T
-        for i in order:
-            gh = h @ w_hh_t + b_hh
-            r = _sigmoid(gi[i, :hidden] + gh[:hidden])
-            z = _sigmoid(gi[i, hidden : 2 * hidden] + gh[hidden : 2 * hidden])
-            n = np.tanh(gi[i, 2 * hidden :] + r * gh[2 * hidden :])
+        f = [w[f"{prefix}.{n}"] for n in ("weight_ih", "weight_hh", "bias_ih", "bias_hh")]
+        b = [w[f"{prefix}.{n}_reverse"] for n in ("weight_ih", "weight_hh", "bias_ih", "bias_hh")]
+        hid = f[1].shape[1]
+
+        def interleave(a: np.ndarray, c: np.ndarray) -> np.ndarray:  # (..., 3H) twice -> 6H
+            parts = []
+            for g in range(3):
+                parts += [a[..., g * hid : (g + 1) * hid], c[..., g * hid : (g + 1) * hid]]
+            return np.concatenate(parts, axis=-1)
+
+        w_hh = np.zeros((2 * hid, 6 * hid), np.float32)
+        zeros = np.zeros((hid, 3 * hid), np.float32)
+        w_hh[:hid] = interleave(f[1].T, zeros)
+        w_hh[hid:] = interleave(zeros, b[1].T)
+        got = (f[0], f[2], b[0], b[2], w_hh, interleave(f[3], b[3]), np.asarray(hid))
+        self._layers[prefix] = got
+        return got
+
+    def _bigru(self, x: np.ndarray, prefix: str) -> np.ndarray:
+        """One bidirectional GRU layer (torch's equations), both directions in one loop."""
+        w_ih_f, b_ih_f, w_ih_b, b_ih_b, w_hh, b_hh, hid_arr = self._layer(prefix)
+        hid = int(hid_arr)
+        length = len(x)
+        gi_f = x @ w_ih_f.T + b_ih_f
+        gi_b = (x @ w_ih_b.T + b_ih_b)[::-1]  # step i reads token length-1-i backwards
+        gi = np.empty((length, 6 * hid), np.float32)
+        for g in range(3):
+            gi[:, 2 * g * hid : (2 * g + 1) * hid] = gi_f[:, g * hid : (g + 1) * hid]
+            gi[:, (2 * g + 1) * hid : (2 * g + 2) * hid] = gi_b[:, g * hid : (g + 1) * hid]
+        h = np.zeros(2 * hid, np.float32)
+        out = np.empty((length, 2 * hid), np.float32)
+        four = 4 * hid
+        for i in range(length):
+            gh = h @ w_hh + b_hh
+            g = gi[i]
+            rz = _sigmoid(g[:four] + gh[:four])
+            n = np.tanh(g[four:] + rz[: 2 * hid] * gh[four:])
+            z = rz[2 * hid :]
             h = (1.0 - z) * n + z * h
             out[i] = h
-        return out
+        return np.concatenate([out[:, :hid], out[::-1, hid:]], axis=1)
 
     def log_probs(self, tokens: Sequence[Token]) -> np.ndarray:
-        """``(numbers, len(LABELS))`` log-probabilities for the number tokens."""
+        """``(numbers, len(LABELS))`` log-probabilities for the number tokens.
+
+        BLAS runs single-threaded here: these matrices are tiny, and waking BLAS threads on a
+        busy machine cost ten times the work itself.
+        """
         numbers = [i for i, t in enumerate(tokens) if t.is_number]
         if not numbers:
             return np.zeros((0, len(LABELS)), np.float32)
+        if self._blas is None:
+            from threadpoolctl import ThreadpoolController
+
+            self._blas = ThreadpoolController()
+        with self._blas.limit(limits=1, user_api="blas"):
+            return self._log_probs(tokens, numbers)
+
+    def _log_probs(self, tokens: Sequence[Token], numbers: list[int]) -> np.ndarray:
         x = self.embed(tokens)
         for layer in range(self.layers):
-            prefix = f"gru.l{layer}"
-            x = np.concatenate(
-                [self._gru(x, prefix, False), self._gru(x, prefix, True)], axis=1
-            )
+            x = self._bigru(x, f"gru.l{layer}")
         w = self.w
         hid = np.tanh(x[numbers] @ w["head.0.weight"].T + w["head.0.bias"])
         logits = hid @ w["head.2.weight"].T + w["head.2.bias"]

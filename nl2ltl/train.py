@@ -81,7 +81,7 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
         def __init__(self) -> None:
             super().__init__()
             self.word = nn.Embedding(vocab_size, cfg.dim, padding_idx=0)
-            self.char = nn.Embedding(cfg.buckets + 1, cfg.dim, padding_idx=0)
+            self.char = nn.EmbeddingBag(cfg.buckets + 1, cfg.dim, mode="mean", padding_idx=0)
             self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
             self.gru = nn.GRU(
                 cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
@@ -90,9 +90,9 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, gram_counts, feats, lengths, positions):  # type: ignore[no-untyped-def]
-            x = self.word(words) + self.char(grams).sum(2) / gram_counts.unsqueeze(-1)
-            x = x + self.num(feats)
+        def forward(self, words, grams, offsets, feats, lengths, positions):  # type: ignore[no-untyped-def]
+            chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
+            x = self.word(words) + chars + self.num(feats)
             packed = nn.utils.rnn.pack_padded_sequence(
                 x, lengths, batch_first=True, enforce_sorted=False
             )
@@ -105,37 +105,40 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
     return Net()
 
 
-def _batch(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: TrainConfig) -> Any:
+def _featurize(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: TrainConfig) -> None:
+    """Attach each example's network inputs once (word ids, n-gram ids, number features)."""
+    for ex in examples:
+        toks = ex["tokens"]
+        ex["words"] = word_ids(toks, vocab)
+        ex["grams"] = [[0] if t.is_number else char_ngrams(t.text, cfg.buckets) for t in toks]
+        ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
+        ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
+
+
+def _batch(examples: Sequence[dict[str, Any]]) -> Any:
     import torch
 
-    n = max(len(ex["tokens"]) for ex in examples)
-    g = 1
-    grams_of = []
-    for ex in examples:
-        rows = [[0] if t.is_number else char_ngrams(t.text, cfg.buckets) for t in ex["tokens"]]
-        grams_of.append(rows)
-        g = max(g, *(len(r) for r in rows))
-    words = torch.zeros(len(examples), n, dtype=torch.long)
-    grams = torch.zeros(len(examples), n, g, dtype=torch.long)
-    counts = torch.ones(len(examples), n)
-    feats = torch.zeros(len(examples), n, NUMBER_FEATURES)
+    n = max(len(ex["words"]) for ex in examples)
+    words = np.zeros((len(examples), n), np.int64)
+    feats = np.zeros((len(examples), n, NUMBER_FEATURES), np.float32)
+    flat: list[int] = []
+    offsets: list[int] = []
     positions, labels, lengths = [], [], []
     for b, ex in enumerate(examples):
-        toks = ex["tokens"]
-        lengths.append(len(toks))
-        words[b, : len(toks)] = torch.tensor(word_ids(toks, vocab))
-        for i, row in enumerate(grams_of[b]):
-            grams[b, i, : len(row)] = torch.tensor(row)
-            counts[b, i] = len(row)
-        feats[b, : len(toks)] = torch.tensor([number_features(toks, i) for i in range(len(toks))])
-        nums = [i for i, t in enumerate(toks) if t.is_number]
-        positions.extend(b * n + i for i in nums)
+        k = len(ex["words"])
+        lengths.append(k)
+        words[b, :k] = ex["words"]
+        for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
+            offsets.append(len(flat))
+            flat.extend(ex["grams"][i] if i < k else (0,))
+        feats[b, :k] = ex["feats"]
+        positions.extend(b * n + i for i in ex["numbers"])
         labels.extend(ex["labels"])
     return (
-        words,
-        grams,
-        counts,
-        feats,
+        torch.from_numpy(words),
+        torch.tensor(flat, dtype=torch.long),
+        torch.tensor(offsets, dtype=torch.long),
+        torch.from_numpy(feats),
         torch.tensor(lengths),
         torch.tensor(positions, dtype=torch.long),
         torch.tensor(labels, dtype=torch.long),
@@ -196,6 +199,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     dev = [examples[i] for i in order[: cfg.dev_rows]]
     train_set = [examples[i] for i in order[cfg.dev_rows :]]
     vocab = _build_vocab(train_set, cfg.min_count)
+    _featurize(train_set, vocab, cfg)
     net = _net(cfg, len(vocab))
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
     steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
@@ -212,14 +216,14 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         total = 0.0
         for b in range(steps_per_epoch):
             chunk = [train_set[i] for i in perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]]
-            *inputs, labels = _batch(chunk, vocab, cfg)
+            *inputs, labels = _batch(chunk)
             loss = loss_fn(net(*inputs), labels)
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
             opt.step()
             sched.step()
-            total += float(loss)
+            total += loss.item()
         net.eval()
         weights = _export(net, vocab, cfg)
         tagger = Tagger(weights, vocab=vocab, buckets=cfg.buckets, layers=cfg.layers)
