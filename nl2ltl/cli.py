@@ -18,7 +18,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from ltlshield import format_spec
-
 from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
 
 __all__ = ["main"]

@@ -1,4 +1,4 @@
-"""Score a translator on a test split: ``python -m nl2ltl.evaluate --split hard --translator default``.
+"""Score a translator on a split: ``python -m nl2ltl.evaluate --split hard --translator default``.
 
 Metrics per command, averaged over the split:
 
@@ -29,8 +29,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from ltlshield import clause_from_dict, conjunction, equivalent
 
+from ltlshield import clause_from_dict, conjunction, equivalent
 from nl2ltl.schema import (
     AnswerError,
     NL2LTLError,
@@ -137,8 +137,10 @@ def evaluate(
     lat = np.array(latencies) * 1000 if latencies else np.zeros(1)
     summary: dict[str, Any] = {
         "commands": n,
-        **{k: counts[k] / n if n else 0.0 for k in
-           ("parse_ok", "schema_ok", "exact", "order_invariant", "semantic")},
+        **{
+            k: counts[k] / n if n else 0.0
+            for k in ("parse_ok", "schema_ok", "exact", "order_invariant", "semantic")
+        },
         "latency_ms_p50": float(np.percentile(lat, 50)),
         "latency_ms_p95": float(np.percentile(lat, 95)),
         "latency_ms_mean": float(lat.mean()),
@@ -154,7 +156,9 @@ def evaluate(
 
 def main(argv: Sequence[str] | None = None) -> int:
     """The command line; exit 0 ok, 2 usage or input error."""
-    p = argparse.ArgumentParser(prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(
+        prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0]
+    )
     p.add_argument("--split", required=True, help="simple, hard, operator or a JSONL file")
     p.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
     p.add_argument("--out", default=None, help="folder for summary.json and errors.jsonl")
@@ -172,8 +176,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         rows = rows[: args.limit]
     from tqdm import tqdm
 
-    bar = tqdm(total=len(rows), desc=f"{args.translator} on {args.split}", file=sys.stderr,
-               disable=None)
+    bar = tqdm(
+        total=len(rows), desc=f"{args.translator} on {args.split}", file=sys.stderr, disable=None
+    )
     summary, errors = evaluate(translator, rows, progress=lambda i, n: bar.update(1))
     bar.close()
     summary = {"split": args.split, "translator": args.translator, **summary}

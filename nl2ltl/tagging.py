@@ -18,6 +18,7 @@ paper's order.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -77,7 +78,9 @@ def tokenize(text: str) -> list[Token]:
     for m in _TOKEN.finditer(text):
         s = m.group()
         if s.isdigit():
-            out.append(Token("<num>", m.start(), m.end(), int(s), prev_word and prev_end == m.start()))
+            out.append(
+                Token("<num>", m.start(), m.end(), int(s), prev_word and prev_end == m.start())
+            )
             prev_word = False
         else:
             out.append(Token(s.lower(), m.start(), m.end()))
@@ -200,9 +203,7 @@ def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> 
         if family == "safety":
             robots = [v for r, v in g if r == "robot"]
             places = [
-                v if r in ("depot", "node") else env.num_depots + v
-                for r, v in g
-                if r != "robot"
+                v if r in ("depot", "node") else env.num_depots + v for r, v in g if r != "robot"
             ]
             for r in robots:
                 for p in places:
@@ -214,7 +215,7 @@ def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> 
                 pairs = [(a, b) for a in preds for b in succs]
             else:
                 chain = [v for _, v in g]
-                pairs = list(zip(chain, chain[1:], strict=False))
+                pairs = list(itertools.pairwise(chain))
             for a, b in pairs:
                 if a != b:
                     add({"type": "sequential", "predecessor_task_id": a, "successor_task_id": b})

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.model import NUMBER_FEATURES, Tagger, char_ngrams, number_features, word_ids
+from nl2ltl.model import NUM, NUMBER_FEATURES, UNK, Tagger, char_ngrams, number_features, word_ids
 from nl2ltl.schema import canonical_json, parse_user_message
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 
@@ -45,6 +45,7 @@ class TrainConfig:
     layers: int = 2
     buckets: int = 4096
     min_count: int = 2
+    word_dropout: float = 0.1
     threads: int = 2
 
 
@@ -115,7 +116,11 @@ def _featurize(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: T
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
 
 
-def _batch(examples: Sequence[dict[str, Any]]) -> Any:
+def _batch(
+    examples: Sequence[dict[str, Any]], *, word_dropout: float = 0.0, rng: Any = None
+) -> Any:
+    """Padded network inputs; ``word_dropout`` replaces that share of known words by the
+    unknown word, so the network also learns to read words from their n-grams and context."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -123,7 +128,9 @@ def _batch(examples: Sequence[dict[str, Any]]) -> Any:
     feats = np.zeros((len(examples), n, NUMBER_FEATURES), np.float32)
     flat: list[int] = []
     offsets: list[int] = []
-    positions, labels, lengths = [], [], []
+    positions: list[int] = []
+    labels: list[int] = []
+    lengths: list[int] = []
     for b, ex in enumerate(examples):
         k = len(ex["words"])
         lengths.append(k)
@@ -134,6 +141,9 @@ def _batch(examples: Sequence[dict[str, Any]]) -> Any:
         feats[b, :k] = ex["feats"]
         positions.extend(b * n + i for i in ex["numbers"])
         labels.extend(ex["labels"])
+    if word_dropout > 0:
+        drop = (rng.random(words.shape) < word_dropout) & (words > NUM)
+        words[drop] = UNK
     return (
         torch.from_numpy(words),
         torch.tensor(flat, dtype=torch.long),
@@ -157,7 +167,9 @@ def _export(net: Any, vocab: dict[str, int], cfg: TrainConfig) -> dict[str, np.n
     return out
 
 
-def _save(weights: dict[str, np.ndarray], vocab: dict[str, int], cfg: TrainConfig, path: Path) -> None:
+def _save(
+    weights: dict[str, np.ndarray], vocab: dict[str, int], cfg: TrainConfig, path: Path
+) -> None:
     from safetensors.numpy import save_file
 
     stored = {
@@ -208,7 +220,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     )
     loss_fn = torch.nn.CrossEntropyLoss()
     history: list[dict[str, Any]] = []
-    best = (-1.0, None)
+    best: tuple[float, dict[str, np.ndarray] | None] = (-1.0, None)
     log(f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}")
     for epoch in range(cfg.epochs):
         net.train()
@@ -216,7 +228,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         total = 0.0
         for b in range(steps_per_epoch):
             chunk = [train_set[i] for i in perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]]
-            *inputs, labels = _batch(chunk)
+            *inputs, labels = _batch(chunk, word_dropout=cfg.word_dropout, rng=rng)
             loss = loss_fn(net(*inputs), labels)
             opt.zero_grad()
             loss.backward()

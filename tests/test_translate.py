@@ -1,0 +1,183 @@
+"""The shipped translator, the evaluation script, the training script and `nl2ltl translate`."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from nl2ltl import UnknownIdError, get_translator, translate
+from nl2ltl.cli import main
+from nl2ltl.evaluate import evaluate, load_split, semantic_match
+from nl2ltl.evaluate import main as evaluate_main
+from nl2ltl.schema import Environment, chat_row
+from nl2ltl.translate import TaggerTranslator, default_weights
+
+ENV = {"num_agents": 12, "num_tasks": 30, "num_depots": 4}
+
+
+def test_the_weights_ship_inside_the_package_and_are_small():
+    """The default translator's weights are a safetensors file inside the package, under 20 MB."""
+    path = default_weights()
+    assert path.is_file() and path.suffix == ".safetensors"
+    assert path.stat().st_size < 20_000_000
+    assert path.read_bytes()[:8] != b"\x80\x04\x95"  # not a pickle
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot 3 must never enter task 5.", [{"type": "safety", "agent_id": 3, "node_id": 9}]),
+        (
+            "Task 4 must be completed before task 9.",
+            [{"type": "sequential", "predecessor_task_id": 4, "successor_task_id": 9}],
+        ),
+        ("Keep robot 2 out of depot 1.", [{"type": "safety", "agent_id": 2, "node_id": 1}]),
+        ("Good morning, team!", []),
+        ("", []),
+    ],
+)
+def test_plain_commands(text, expected):
+    """Plain commands of both families, a greeting and empty text translate as a reader would."""
+    assert translate(text, **ENV) == expected
+
+
+def test_ids_outside_the_environment_are_errors_naming_the_id():
+    """A rule naming a robot the environment lacks is refused, and the message names it."""
+    with pytest.raises(UnknownIdError, match="robot 40 does not exist"):
+        translate("Robot 40 must never enter task 5.", **ENV)
+
+
+def test_translators_by_name():
+    """default, rules and tagger:PATH are available by name; unknown names are errors."""
+    env = Environment(**ENV)
+    text = "Robot 3 must never enter task 5."
+    for name in ("default", "rules", f"tagger:{default_weights()}"):
+        assert get_translator(name).translate(text, env) == [
+            {"type": "safety", "agent_id": 3, "node_id": 9}
+        ]
+    with pytest.raises(ValueError, match="unknown translator"):
+        get_translator("gpt")
+    assert isinstance(get_translator("default"), TaggerTranslator)
+
+
+def test_evaluation_scores_and_semantic_match():
+    """The evaluator counts exact, order-invariant and semantic matches and keeps the errors."""
+    env = Environment(**ENV)
+    a = {"type": "safety", "agent_id": 3, "node_id": 9}
+    b = {"type": "sequential", "predecessor_task_id": 4, "successor_task_id": 9}
+    rows = [
+        chat_row("Robot 3 must never enter task 5.", env, [a]),
+        chat_row("Task 4 before task 9, and robot 3 must never enter task 5.", env, [a, b]),
+    ]
+    summary, errors = evaluate(get_translator("default"), rows)
+    assert summary["commands"] == 2 and summary["parse_ok"] == 1.0
+    assert summary["order_invariant"] == 1.0 and summary["exact"] == 0.5
+    assert len(errors) == 1 and errors[0]["index"] == 1
+    assert semantic_match([a, a], [a]) and not semantic_match([a], [b])
+    assert summary["latency_ms_p95"] > 0
+
+
+def test_evaluate_command_on_the_operator_set(tmp_path, capsys):
+    """python -m nl2ltl.evaluate writes summary.json and errors.jsonl for a split."""
+    assert evaluate_main(["--split", "operator", "--limit", "20", "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["commands"] == 20 and 0 <= summary["exact"] <= 1
+    assert (tmp_path / "errors.jsonl").exists()
+    assert (
+        len(load_split("operator")) >= 120 and len(load_split(str(tmp_path / "errors.jsonl"))) >= 0
+    )
+
+
+def test_cli_translate_words_ltl_json(capsys):
+    """nl2ltl translate prints clauses in words and LTL, or JSON with --json."""
+    args = ["translate", "--agents", "12", "--tasks", "30", "--depots", "4"]
+    assert main([*args, "Robot 3 must never enter task 5."]) == 0
+    out = capsys.readouterr().out
+    assert "robot 3 must never visit task 5 (node 9)" in out and "G !visit(r3,n9)" in out
+    assert main([*args, "--json", "Task 4 before task 9."]) == 0
+    assert json.loads(capsys.readouterr().out)[0]["type"] == "sequential"
+    assert main([*args, "Robot 99 must avoid task 5."]) == 2
+    assert "robot 99 does not exist" in capsys.readouterr().err
+
+
+def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, capsys):
+    """--confirm keeps only the accepted clauses and writes a spec file ltlshield can check."""
+    import io
+
+    from ltlshield import load_spec
+
+    out = tmp_path / "rules.ltl"
+    monkeypatch.setattr("sys.stdin", io.StringIO("y\nn\n"))
+    code = main(
+        [
+            "translate",
+            "--agents",
+            "12",
+            "--tasks",
+            "30",
+            "--depots",
+            "4",
+            "--confirm",
+            "-o",
+            str(out),
+            "Robot 3 must never enter task 5. Task 4 before task 9.",
+        ]
+    )
+    assert code == 0
+    entries = load_spec(out)
+    assert [str(e.formula) for e in entries] == ["G !visit(r3,n9)"]
+    monkeypatch.setattr("sys.stdin", io.StringIO("n\nn\n"))
+    assert (
+        main(
+            [
+                "translate",
+                "--agents",
+                "12",
+                "--tasks",
+                "30",
+                "--depots",
+                "4",
+                "--confirm",
+                "-o",
+                str(tmp_path / "none.ltl"),
+                "Robot 3 must never enter task 5.",
+            ]
+        )
+        == 1
+    )
+
+
+def test_training_script_runs_end_to_end(tmp_path):
+    """python -m nl2ltl.train writes loadable weights and a log (a tiny run)."""
+    pytest.importorskip("torch")
+    from nl2ltl.train import main as train_main
+
+    out = tmp_path / "t.safetensors"
+    assert (
+        train_main(
+            [
+                "--out",
+                str(out),
+                "--train-rows",
+                "150",
+                "--dev-rows",
+                "30",
+                "--epochs",
+                "1",
+                "--hidden",
+                "16",
+                "--dim",
+                "16",
+                "--buckets",
+                "256",
+            ]
+        )
+        == 0
+    )
+    log = json.loads(out.with_suffix(".json").read_text())
+    assert log["history"] and 0 <= log["best_dev_exact"] <= 1
+    assert (
+        TaggerTranslator(out).translate("Robot 1 must avoid task 2.", Environment(**ENV))
+        is not None
+    )
