@@ -42,8 +42,17 @@ def test_labels_from_spans_mark_the_first_id_of_each_group():
 def test_expansion_is_robot_major_and_in_order_of_mention():
     """Safety statements expand robot-major, precedences pred-major, chains pairwise."""
     toks = tokenize("task 5 off limits to robots 3 and 4; 1 then 2 then 7; 8 and 9 before 10")
-    labels = [L("B-task"), L("I-robot"), L("I-robot"), L("B-chain"), L("I-chain"), L("I-chain"),
-              L("B-pred"), L("I-pred"), L("I-succ")]
+    labels = [
+        L("B-task"),
+        L("I-robot"),
+        L("I-robot"),
+        L("B-chain"),
+        L("I-chain"),
+        L("I-chain"),
+        L("B-pred"),
+        L("I-pred"),
+        L("I-succ"),
+    ]
     got = expand(toks, labels, ENV)
     assert got == [
         {"type": "safety", "agent_id": 3, "node_id": 8},
@@ -66,9 +75,15 @@ def _valid(labels: list[int]) -> bool:
 
 
 @settings(max_examples=200, deadline=None)
-@given(st.integers(0, 8).flatmap(
-    lambda n: st.lists(st.lists(st.floats(-20, 0), min_size=len(LABELS), max_size=len(LABELS)),
-                       min_size=n, max_size=n)))
+@given(
+    st.integers(0, 8).flatmap(
+        lambda n: st.lists(
+            st.lists(st.floats(-20, 0), min_size=len(LABELS), max_size=len(LABELS)),
+            min_size=n,
+            max_size=n,
+        )
+    )
+)
 def test_decoding_only_returns_complete_statements(rows):
     """Whatever the scores, the decoded labels form complete statements (every output expands
     into well-formed clauses), and no valid sequence scores higher (checked by brute force on
