@@ -352,7 +352,7 @@ SAFETY = (
     ),
     _idiom(
         "safety.locked_out",
-        ["{R} {is|are:R} locked out of {P}", "lock {R} out of {P}"],
+        ["{R} {is|are:R} locked out of {P}", "keep {R} locked out of {P}"],
         ["{R} locked out of {P}"],
         marker="locked out",
     ),
@@ -507,6 +507,7 @@ PRECEDENCE = (
         "prec.once_first",
         [
             "once {A} {is|are:A} done, {B} can begin",
+            "once {A} {is|are:A} done, {B} can start",
             "once {A} {is|are:A} finished, {B} may start",
             "as soon as {A} {is|are:A} complete, {B} can start",
         ],
@@ -876,16 +877,17 @@ JOINERS = (
     _P("join.semicolon_plus", "{a}; plus, {b}", "c"),
     _P("join.comma_and", "{a}, and {b}", "fcueb"),
     _P("join.comma_and_also", "{a}, and also {b}", "fcu"),
-    _P("join.comma", "{a}, {b}", "b"),
 )
-# A rule and a distractor in one sentence (hard rows): {s} the rule, {d} the distractor.
+# A rule and a distractor in one sentence (hard rows): {s} the rule, {d} the distractor. A
+# contrast ("contrast") takes only a distractor about the rule's own things (a permission, a
+# lifted ban, tasks in any order: those with a ``check``), and a rule that has no "but" yet.
 MIXERS = (
-    _P("mix.but_after", "{s}, but {d}"),
-    _P("mix.but_before", "{d}, but {s}"),
+    _P("mix.but_after", "{s}, but {d}", accepts="contrast"),
+    _P("mix.but_before", "{d}, but {s}", accepts="contrast"),
     _P("mix.semicolon", "{d}; {s}"),
     _P("mix.and", "{d}, and {s}", "fcue"),
     _P("mix.while", "{s}, while {d}", "fcue"),
-    _P("mix.although", "although {d}, {s}", "fcue", marker="although"),
+    _P("mix.although", "although {d}, {s}", "fcue", marker="although", accepts="contrast"),
 )
 
 REASONS: Mapping[str, tuple[Phrase, ...]] = {  # no ids, and readable before or after a rule
@@ -1017,6 +1019,7 @@ NOUNS: Mapping[str, tuple[tuple[str, str, float], ...]] = {
         ("word", "task", 6),
         ("word", "job", 2),
         ("word", "delivery point", 1),
+        ("word", "delivery", 1),
         ("word", "order", 1),
         ("prefix", "T", 2),
         ("hash", "task", 0.6),
@@ -1039,6 +1042,12 @@ BRIEF_NOUNS: Mapping[str, tuple[tuple[str, str, float], ...]] = {
     "depot": (("prefix", "D", 6), ("word", "depot", 1), ("word", "hub", 1)),
     "node": (("word", "node", 1),),
 }
+PLURALS = {"delivery": "deliveries"}  # the others add "s": "tasks 3 and 4", "AGVs 1 and 2"
+
+
+def plural(word: str) -> str:
+    """The plural of a noun word: ``deliveries``, ``delivery points``, ``robots``."""
+    return PLURALS.get(word, word + "s")
 
 
 class Marked(Protocol):
@@ -1050,12 +1059,14 @@ class Marked(Protocol):
 
 
 def entries() -> Iterator[Marked]:
+    """Every idiom, frame, joiner, connector, distractor and aside of the grammar."""
     yield from SAFETY
     yield from PRECEDENCE
+    yield from LINKED
     yield from CHAIN
     for frames in FRAMES.values():
         yield from frames
-    for table in (CONNECTORS, JOINERS, GREETINGS, SIGNOFFS, DISTRACTORS):
+    for table in (CONNECTORS, JOINERS, MIXERS, GREETINGS, SIGNOFFS, DISTRACTORS):
         yield from table
     yield from ASIDES_AFTER
     yield from ASIDES_BEFORE

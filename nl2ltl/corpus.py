@@ -6,9 +6,20 @@ Every row is a pure function of ``(seed, split, index)``. A row is drawn in thre
    robots each);
 2. rule statements ("groups"): a *safety* group (robots R, forbidden places P), a *sequential*
    group (tasks A that must be done before tasks B) or a *chain* (tasks c1, c2, ... in execution
-   order), checked so that no clause repeats and the precedences have no cycle;
-3. English text from the tables below: an idiom per group, a style frame per sentence, list and
-   noun variants, and (in hard rows) distractors that state no constraint.
+   order), checked so that no clause repeats and the precedences have no cycle; two
+   precedences may share a task (a *linked pair*: "task 9 waits for task 3, and task 10 waits
+   for task 9"), and are then stated in one sentence;
+3. English text from the tables of :mod:`nl2ltl._grammar`: an idiom per group (or one for a
+   linked pair), a style frame per sentence, list and noun variants, and (in hard rows)
+   distractors that state no constraint, as sentences of their own, inside a rule's idiom
+   ("robot 11 is allowed at depot 2, but robot 12 is not") or next to a rule in its sentence.
+
+A number has one role in one group, and the numbers of a group are contiguous among the rule
+numbers of the text (role-"none" numbers may sit between them), so a tagger that opens a group
+at its first number and continues it to the next group's first number can represent every row.
+A task between two others ("task 40 goes after task 35 but before task 41") is therefore
+written as two statements that name the middle task twice ("task 40 goes after task 35, and
+task 40 goes before task 41").
 
 Besides the paper's chat rows, each row carries the character span and *role* of every number of
 its text, so that a translator can be trained to tag numbers. The answer is a function of the
@@ -35,12 +46,40 @@ import json
 import random
 import re
 import sys
-from collections.abc import Collection, Iterator, Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, Protocol, TypeVar
+from typing import Any, TypeVar
 
+from nl2ltl._grammar import (
+    ASIDES_AFTER,
+    ASIDES_BEFORE,
+    BRIEF_NOUNS,
+    CHAIN,
+    CONNECTORS,
+    DISTRACTORS,
+    END,
+    FRAMES,
+    GREETINGS,
+    IMPERATIVE,
+    JOINERS,
+    LINKED,
+    MIXERS,
+    NOUNS,
+    NUMBER_RANGES,
+    NUMBER_WORDS,
+    PRECEDENCE,
+    REASONS,
+    SAFETY,
+    SIGNOFFS,
+    ChainForm,
+    Form,
+    Marked,
+    Phrase,
+    entries,
+    plural,
+)
 from nl2ltl.schema import Environment, TranslationError, canonical_json, chat_row, clause_to_ltl
 
 __all__ = [
@@ -63,683 +102,7 @@ ROLES = ("robot", "task", "depot", "node", "pred", "succ", "chain", "none")
 _CODE = {"formal": "f", "casual": "c", "urgent": "u", "explanatory": "e", "brief": "b"}
 _PLACE_ROLES = frozenset({"task", "depot", "node"})
 
-# --------------------------------------------------------------------------------------------
-# Grammar tables. Slots in templates: {R} robots, {P} forbidden places, {A} tasks done first,
-# {B} tasks that wait; "/or" lets a list be joined with "or" (only where a negation scopes over
-# it: "must never enter task 3 or 4"); {one|many:X} picks a word by the size of list X.
-# A template that starts with a slot is a statement ("robot 3 must ..."), one that starts with
-# a verb of _IMPERATIVE a command; only statements follow "that", only commands "please".
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class _Idiom:
-    """One way to state a safety or sequential rule; ``marker`` is set iff it is held out."""
-
-    id: str
-    full: tuple[str, ...]
-    brief: tuple[str, ...] = ()
-    styles: str = "fcue"  # the non-brief styles that may use ``full``
-    marker: str | None = None
-    reasoned: bool = False  # the template gives its own reason: no explanatory frame
-
-
-def _idiom(
-    id: str,
-    full: Sequence[str],
-    brief: Sequence[str] = (),
-    *,
-    styles: str = "fcue",
-    marker: str | None = None,
-    reasoned: bool = False,
-) -> _Idiom:
-    return _Idiom(id, tuple(full), tuple(brief), styles, marker, reasoned)
-
-
-_SAFETY = (
-    _idiom(
-        "safety.never",
-        [
-            "{R} must never visit {P/or}",
-            "{R} should never go to {P/or}",
-            "{R} may never enter {P/or}",
-            "{R} can never be sent to {P/or}",
-        ],
-        ["{R}: never {P/or}", "{R} never to {P/or}"],
-    ),
-    _idiom(
-        "safety.must_not",
-        ["{R} must not enter {P/or}", "{R} must not visit {P/or}", "{R} must not go to {P/or}"],
-        ["{R} must not enter {P/or}", "{R}: must not visit {P/or}"],
-    ),
-    _idiom(
-        "safety.may_not",
-        ["{R} may not enter {P/or}", "{R} may not be sent to {P/or}", "{R} may not visit {P/or}"],
-        ["{R} may not enter {P/or}"],
-    ),
-    _idiom(
-        "safety.keep_away",
-        ["{R} must keep away from {P}", "keep {R} away from {P}", "{R} should keep away from {P}"],
-        ["{R}: keep away from {P}", "keep {R} away from {P}"],
-    ),
-    _idiom(
-        "safety.banned",
-        ["{R} {is|are:R} banned from {P}", "{R} {is|are:R} banned from entering {P}"],
-        ["{R} banned from {P}"],
-    ),
-    _idiom(
-        "safety.stay_out",
-        ["{R} must stay out of {P}", "{R} should stay out of {P}"],
-        ["{R}: stay out of {P}"],
-    ),
-    _idiom(
-        "safety.not_allowed",
-        [
-            "{R} {is|are:R} not allowed to enter {P/or}",
-            "{R} {is|are:R} not allowed at {P/or}",
-            "{R} {is|are:R} not allowed to go to {P/or}",
-        ],
-        ["{R} not allowed at {P/or}"],
-    ),
-    _idiom(
-        "safety.forbidden",
-        [
-            "{R} {is|are:R} forbidden to go to {P/or}",
-            "{R} {is|are:R} forbidden from visiting {P/or}",
-            "{R} {is|are:R} forbidden to enter {P/or}",
-        ],
-        ["{R} forbidden at {P/or}"],
-    ),
-    _idiom(
-        "safety.avoid",
-        ["{R} must avoid {P}", "{R} should avoid {P}", "{R} {has|have:R} to avoid {P}"],
-        ["{R}: avoid {P}", "{R} avoid {P}"],
-    ),
-    _idiom(
-        "safety.off_limits",
-        ["{P} {is|are:P} off limits to {R}", "{P} {is|are:P} off-limits for {R}"],
-        ["{P}: off limits to {R}", "{P} off-limits for {R}"],
-    ),
-    _idiom(
-        "safety.set_foot",
-        ["{R} should never set foot in {P/or}", "{R} must never set foot in {P/or}"],
-    ),
-    _idiom(
-        "safety.no_access",
-        ["{R} {has|have:R} no access to {P}", "no access to {P} for {R}"],
-        ["{R}: no access to {P}", "no access to {P} for {R}"],
-    ),
-    _idiom(
-        "safety.keep_clear",
-        ["keep {R} clear of {P}", "{R} must be kept clear of {P}"],
-        ["keep {R} clear of {P}"],
-    ),
-    _idiom(
-        "safety.do_not_send",
-        [
-            "do not send {R/or} to {P/or}",
-            "never send {R/or} to {P/or}",
-            "don't send {R/or} to {P/or}",
-        ],
-        ["don't send {R/or} to {P/or}"],
-    ),
-    _idiom(
-        "safety.no_circumstances",
-        [
-            "under no circumstances may {R} enter {P/or}",
-            "under no circumstances should {R} visit {P/or}",
-        ],
-        styles="fue",
-    ),
-    _idiom(
-        "safety.not_permitted",
-        ["{R} {is|are:R} not permitted to enter {P/or}", "{R} {is|are:R} not permitted at {P/or}"],
-        styles="fue",
-    ),
-    _idiom("safety.closed_to", ["{P} {is|are:P} closed to {R}"], ["{P} closed to {R}"]),
-    _idiom(
-        "safety.prohibited",
-        ["{R} {is|are:R} prohibited from entering {P/or}", "entry to {P} is prohibited for {R}"],
-        ["{R} prohibited from {P}"],
-        styles="fue",
-    ),
-    _idiom(
-        "safety.no_entry",
-        ["no entry to {P} for {R}", "there is no entry to {P} for {R}"],
-        ["no entry to {P} for {R}", "{R}: no entry to {P}"],
-    ),
-    _idiom(
-        "safety.let_near",
-        ["don't let {R} near {P}", "don't let {R} anywhere near {P}", "{R} shouldn't go near {P}"],
-        styles="c",
-    ),
-    _idiom("safety.cant_go", ["{R} can't go to {P/or}", "{R} can't go into {P/or}"], styles="c"),
-    _idiom("safety.keep_out", ["keep {R} out of {P}"], ["keep {R} out of {P}"], styles="cu"),
-    _idiom(
-        "safety.so_there",
-        [
-            "{P} {is|are:P} being repaired, so {R} must stay away from there",
-            "the floor at {P} is wet, so {R} should never go there",
-            "{P} {has a broken door|have broken doors:P}, so keep {R} out of there",
-        ],
-        styles="e",
-        reasoned=True,
-    ),
-    # held out: never in train rows
-    _idiom(
-        "safety.barred",
-        ["{R} {is|are:R} barred from {P}", "{R} {is|are:R} barred from entering {P}"],
-        ["{R} barred from {P}"],
-        marker="barred from",
-    ),
-    _idiom(
-        "safety.steer_clear",
-        [
-            "{R} must steer clear of {P}",
-            "{R} should steer clear of {P}",
-            "have {R} steer clear of {P}",
-        ],
-        ["{R}: steer clear of {P}"],
-        marker="steer clear of",
-    ),
-    _idiom(
-        "safety.no_go",
-        ["{P} {is a no-go zone|are no-go zones:P} for {R}", "treat {P} as no-go for {R}"],
-        ["{P}: no-go for {R}"],
-        marker="no-go",
-    ),
-    _idiom(
-        "safety.out_of_bounds",
-        ["{P} {is|are:P} out of bounds for {R}", "{P} {is|are:P} out of bounds to {R}"],
-        ["{P} out of bounds for {R}"],
-        marker="out of bounds",
-    ),
-    _idiom(
-        "safety.kept_out",
-        ["{R} must be kept out of {P}", "{R} {is|are:R} to be kept out of {P}"],
-        ["{R} kept out of {P}"],
-        marker="kept out of",
-    ),
-)
-
-_PRECEDENCE = (
-    _idiom(
-        "prec.before",
-        [
-            "{A} must be completed before {B}",
-            "{A} {has|have:A} to be done before {B}",
-            "finish {A} before {B}",
-            "complete {A} before starting {B}",
-        ],
-        ["{A} before {B}"],
-    ),
-    _idiom(
-        "prec.after",
-        [
-            "{B} must come after {A}",
-            "{B} can only be done after {A}",
-            "do {B} only after {A}",
-            "{B} {is|are:B} to be handled after {A}",
-        ],
-        ["{B} after {A}"],
-    ),
-    _idiom(
-        "prec.prior_to",
-        ["{A} must be finished prior to {B}", "complete {A} prior to {B}"],
-        ["{A} prior to {B}"],
-    ),
-    _idiom(
-        "prec.only_once",
-        [
-            "{B} may start only once {A} {is|are:A} done",
-            "start {B} only once {A} {is|are:A} finished",
-        ],
-        ["{B} only once {A} done"],
-    ),
-    _idiom(
-        "prec.not_until",
-        [
-            "do not start {B} until {A} {is|are:A} complete",
-            "{B} must not begin until {A} {has|have:A} been finished",
-            "don't start {B} until {A} {is|are:A} done",
-        ],
-        ["{B} not until {A} done"],
-    ),
-    _idiom(
-        "prec.first_then",
-        ["first finish {A}, then start {B}", "first complete {A}, then move on to {B}"],
-    ),
-    _idiom(
-        "prec.depends_on",
-        ["{B} {depends|depend:B} on {A}", "{B} {is|are:B} dependent on {A}"],
-        ["{B} {depends|depend:B} on {A}"],
-    ),
-    _idiom(
-        "prec.prerequisite",
-        [
-            "{A} {is a prerequisite|are prerequisites:A} for {B}",
-            "{A} {is|are:A} required before {B}",
-        ],
-        ["{A} prerequisite for {B}"],
-    ),
-    _idiom(
-        "prec.wait_for",
-        ["{B} must wait for {A}", "{B} {has|have:B} to wait for {A}"],
-        ["{B} {waits|wait:B} for {A}"],
-    ),
-    _idiom(
-        "prec.cannot_start",
-        [
-            "{B} cannot start before {A} {is|are:A} finished",
-            "{B} can't begin before {A} {is|are:A} done",
-            "{B} cannot be started before {A} {is|are:A} completed",
-        ],
-    ),
-    _idiom(
-        "prec.ahead_of",
-        ["do {A} ahead of {B}", "{A} must be handled ahead of {B}"],
-        ["{A} ahead of {B}"],
-    ),
-    _idiom(
-        "prec.precede",
-        ["{A} must precede {B}", "{A} should precede {B}"],
-        ["{A} {precedes|precede:A} {B}"],
-    ),
-    _idiom(
-        "prec.requires_first",
-        ["{B} {requires|require:B} {A} to be completed first", "{B} {needs|need:B} {A} done first"],
-        ["{B} {needs|need:B} {A} first"],
-    ),
-    _idiom(
-        "prec.blocked_until",
-        [
-            "{B} {is|are:B} blocked until {A} {is|are:A} complete",
-            "{B} {stays|stay:B} blocked until {A} {is|are:A} done",
-        ],
-        ["{B} blocked until {A} done"],
-    ),
-    _idiom(
-        "prec.wait_till",
-        ["{B} {has|have:B} to wait till {A} {is|are:A} done", "get {A} out of the way before {B}"],
-        styles="c",
-    ),
-    _idiom(
-        "prec.so_wait",
-        [
-            "{B} {uses|use:B} the output of {A}, so {it has|they have:B} to wait",
-            "{B} {needs|need:B} the parts from {A}, so {it comes|they come:B} later",
-        ],
-        styles="e",
-        reasoned=True,
-    ),
-    # held out
-    _idiom(
-        "prec.earlier_than",
-        ["{A} must be done earlier than {B}", "{A} {has|have:A} to be finished earlier than {B}"],
-        ["{A} earlier than {B}"],
-        marker="earlier than",
-    ),
-    _idiom(
-        "prec.contingent_on",
-        ["{B} {is|are:B} contingent on {A}", "starting {B} is contingent on {A} being finished"],
-        ["{B} contingent on {A}"],
-        marker="contingent on",
-    ),
-    _idiom(
-        "prec.hold_off",
-        [
-            "hold off on {B} until {A} {is|are:A} done",
-            "hold off on {B} until {A} {has|have:A} been completed",
-        ],
-        ["hold off on {B} until {A} done"],
-        marker="hold off on",
-    ),
-    _idiom(
-        "prec.in_advance_of",
-        ["finish {A} in advance of {B}", "{A} must be completed in advance of {B}"],
-        ["{A} in advance of {B}"],
-        marker="in advance of",
-    ),
-)
-
-
-@dataclass(frozen=True, slots=True)
-class _ChainForm:
-    """``prefix c1 mid c2 mid ... last cm suffix``; ``items`` says which tasks carry a noun."""
-
-    prefix: str
-    mid: str
-    last: str
-    suffix: str = ""
-    items: str = "first"  # "first": the first (the rest maybe bare), "all": every, "list": plural
-
-
-@dataclass(frozen=True, slots=True)
-class _ChainIdiom:
-    """One way to state a chain of tasks in execution order."""
-
-    id: str
-    full: tuple[_ChainForm, ...]
-    brief: tuple[_ChainForm, ...] = ()
-    styles: str = "fcue"
-    marker: str | None = None
-    min_len: int = 2
-    reasoned: bool = False
-
-
-_F = _ChainForm
-_CHAIN = (
-    _ChainIdiom(
-        "chain.then",
-        (_F("do ", ", then ", ", then "), _F("process ", ", then ", ", then ")),
-        (_F("", ", then ", ", then "),),
-    ),
-    _ChainIdiom(
-        "chain.first_finally",
-        (_F("first do ", ", then ", ", and finally "), _F("first ", ", then ", ", and finally ")),
-        min_len=3,
-    ),
-    _ChainIdiom(
-        "chain.in_that_order",
-        (_F("handle ", ", ", " and ", " in that order", "list"),),
-        (_F("", ", ", ", ", " in that order", "list"),),
-    ),
-    _ChainIdiom(
-        "chain.order_listed", (_F("complete ", ", ", " and ", " in the order listed", "list"),)
-    ),
-    _ChainIdiom(
-        "chain.in_sequence",
-        (
-            _F("run ", ", ", " and ", " in sequence", "list"),
-            _F("process ", ", ", " and ", " strictly in sequence", "list"),
-        ),
-    ),
-    _ChainIdiom("chain.followed_by", (_F("do ", ", followed by ", ", followed by ", "", "all"),)),
-    _ChainIdiom(
-        "chain.start_end", (_F("start with ", ", continue with ", ", and end with ", "", "all"),)
-    ),
-    _ChainIdiom("chain.after_that", (_F("do ", "; after that, ", "; after that, "),)),
-    _ChainIdiom("chain.sequence_is", (_F("the required sequence is ", ", ", ", ", "", "all"),)),
-    _ChainIdiom(
-        "chain.arrow",
-        (),
-        (_F("", " -> ", " -> ", "", "all"), _F("sequence: ", " -> ", " -> ", "", "all")),
-    ),
-    _ChainIdiom(
-        "chain.so_line",
-        (_F("the line is one-way, so do ", ", then ", ", then "),),
-        styles="e",
-        reasoned=True,
-    ),
-    # held out
-    _ChainIdiom(
-        "chain.and_then",
-        (_F("do ", " and then ", " and then "),),
-        (_F("", " and then ", " and then "),),
-        marker="and then",
-    ),
-    _ChainIdiom(
-        "chain.order_given",
-        (
-            _F("take ", ", ", " and ", " in the order given", "list"),
-            _F("carry out ", ", ", " and ", " in the order given", "list"),
-        ),
-        marker="in the order given",
-    ),
-    _ChainIdiom(
-        "chain.sequentially",
-        (_F("handle ", ", ", " and ", " sequentially, as listed", "list"),),
-        marker="sequentially",
-    ),
-)
-
-_IMPERATIVE = frozenset(
-    {"keep", "do", "don't", "never", "finish", "complete", "start", "first", "hold", "have"}
-    | {"treat", "get", "handle", "process", "run", "take", "carry"}
-)
-
-
-@dataclass(frozen=True, slots=True)
-class _Phrase:
-    """A frame, connector, joiner, reason or distractor; ``marker`` is set iff held out.
-
-    Frames and joiners use ``{s}`` (the rule as is), ``{S}`` (capitalised), ``{r}`` (a reason),
-    ``{a}`` / ``{b}`` (two rules). Distractors and asides use id slots ({r} robot, {t} / {t2}
-    tasks, {d} depot, {p} task or depot) and number slots ({n} reference, {k} quantity, {pct},
-    {time}, {cnt_r} / {cnt_t} counts, {c} cargo type); {w} is a number word.
-    """
-
-    id: str
-    text: str
-    styles: str = "fcueb"
-    marker: str | None = None
-    accepts: str = "any"  # frames: "any", "decl" (a statement), "imp" (a command)
-    check: str = ""  # distractors: "pair" (r, p not banned), "free" (t, t2 unordered), "idle"
-
-
-_P = _Phrase
-_FRAMES: Mapping[str, tuple[_Phrase, ...]] = {
-    "formal": (
-        _P("frame.formal.note_that", "Please note that {s}.", accepts="decl"),
-        _P("frame.formal.note", "Note: {S}."),
-        _P("frame.formal.rule", "Rule: {S}."),
-        _P("frame.formal.effective", "Effective immediately, {s}."),
-        _P("frame.formal.please", "Please {s}.", accepts="imp"),
-        _P("frame.formal.be_advised", "Be advised that {s}.", accepts="decl", marker="be advised"),
-    ),
-    "casual": (
-        _P("frame.casual.hey", "Hey, {s}, ok?"),
-        _P("frame.casual.thanks", "{S}, thanks!"),
-        _P("frame.casual.fyi", "Just so you know, {s}."),
-        _P("frame.casual.pls", "Pls {s}.", accepts="imp"),
-        _P("frame.casual.oh_and", "Oh and {s}."),
-        _P("frame.casual.quick_reminder", "Quick reminder: {s}!", marker="quick reminder"),
-    ),
-    "urgent": (
-        _P("frame.urgent.urgent", "URGENT: {S}!"),
-        _P("frame.urgent.attention", "Attention: {S}!"),
-        _P("frame.urgent.critical", "Critical: {S}."),
-        _P("frame.urgent.important", "IMPORTANT: {S}."),
-        _P("frame.urgent.top_priority", "Top priority: {S}!", marker="top priority"),
-    ),
-    "explanatory": (
-        _P("frame.explanatory.because_after", "{S}, because {r}."),
-        _P("frame.explanatory.because_before", "Because {r}, {s}."),
-        _P("frame.explanatory.since", "Since {r}, {s}."),
-        _P("frame.explanatory.reason_is", "{S}; the reason is that {r}."),
-        _P("frame.explanatory.as", "{S}, as {r}."),
-        _P("frame.explanatory.given_that", "Given that {r}, {s}.", marker="given that"),
-    ),
-    "brief": (
-        _P("frame.brief.rule", "Rule: {S}."),
-        _P("frame.brief.nb", "NB: {S}.", marker="nb:"),
-    ),
-}
-_END = {"formal": ".", "casual": ".", "urgent": "!", "explanatory": ".", "brief": "."}
-
-# Sentence connectors (before a plain sentence that follows a rule) and joiners of two rules in
-# one sentence; semicolons keep the end of one rule's list apart from the next rule.
-_CONNECTORS = (
-    _P("join.also", "Also, ", "fcue"),
-    _P("join.moreover", "Moreover, ", "fe"),
-    _P("join.in_addition", "In addition, ", "fue"),
-    _P("join.additionally", "Additionally, ", "fe"),
-    _P("join.furthermore", "Furthermore, ", "fe"),
-    _P("join.plus", "Plus, ", "c"),
-    _P("join.and", "And ", "c"),
-    _P("join.on_top", "On top of that, ", "fcue", marker="on top of that"),
-)
-_JOINERS = (
-    _P("join.semicolon_also", "{a}; also, {b}", "fcue"),
-    _P("join.semicolon", "{a}; {b}", "fcueb"),
-    _P("join.semicolon_in_addition", "{a}; in addition, {b}", "fe"),
-    _P("join.semicolon_and", "{a}; and {b}", "fcu"),
-    _P("join.semicolon_plus", "{a}; plus, {b}", "c"),
-)
-
-_REASONS: Mapping[str, tuple[_Phrase, ...]] = {  # no ids, and readable before or after a rule
-    "safety": (
-        _P("reason", "the floor is wet"),
-        _P("reason", "the area is being repainted"),
-        _P("reason", "the aisle is blocked by pallets"),
-        _P("reason", "the ramp is too steep"),
-        _P("reason", "the ceiling is too low"),
-        _P("reason", "the zone is reserved for manual picking"),
-        _P("reason", "the charging rails are faulty"),
-        _P("reason", "maintenance is under way"),
-        _P("reason", "the ramp has a {pct}% grade"),
-        _P("reason", "the aisle is only {k} cm wide"),
-        _P("reason", "the floor carries at most {k} kg"),
-    ),
-    "order": (
-        _P("reason", "the shelves have to be cleared first"),
-        _P("reason", "the parts are needed downstream"),
-        _P("reason", "that is the assembly sequence"),
-        _P("reason", "the customer asked for it"),
-        _P("reason", "the aisle would get blocked otherwise"),
-        _P("reason", "the pallets are stacked that way"),
-        _P("reason", "the truck leaves at {time}"),
-        _P("reason", "{k} pallets have to be moved out of the way"),
-    ),
-}
-
-_GREETINGS = (
-    _P("distractor.greeting", "Good morning team!", "fueb"),
-    _P("distractor.greeting", "Hi all.", "cueb"),
-    _P("distractor.greeting", "Hello everyone.", "fe"),
-    _P("distractor.greeting", "Good afternoon, everyone.", "f"),
-    _P("distractor.greeting", "Hey crew!", "c"),
-    _P("distractor.greeting", "Morning, folks.", "c"),
-)
-_SIGNOFFS = (
-    _P("distractor.signoff", "Thanks!", "cub"),
-    _P("distractor.signoff", "Thank you.", "feb"),
-    _P("distractor.signoff", "Cheers!", "c"),
-    _P("distractor.signoff", "Let me know if anything is unclear.", "fce"),
-    _P("distractor.signoff", "Stay safe out there.", "cu"),
-    _P("distractor.signoff", "Questions to the ops desk, extension {n}."),
-)
-_DISTRACTORS = (
-    _P("distractor.count", "We have {cnt_r} robots on the floor today."),
-    _P("distractor.count", "There are {cnt_t} open tasks right now."),
-    _P("distractor.count", "Only {w} depots are staffed this morning."),
-    _P("distractor.count", "{cnt_r} robots are online."),
-    _P("distractor.count", "We are running {w} robots short today."),
-    _P("distractor.time", "The shift starts at {time}."),
-    _P("distractor.time", "Please report back by {time}."),
-    _P("distractor.time", "The next briefing is at {time}."),
-    _P("distractor.time", "Lunch break starts at {time} and lasts {k} minutes."),
-    _P("distractor.quantity", "{t} needs {k} crates."),
-    _P("distractor.quantity", "{t} has {k} pallets waiting."),
-    _P("distractor.quantity", "{d} is at {pct}% capacity."),
-    _P("distractor.quantity", "{d} holds {k} boxes of cargo type {c}."),
-    _P("distractor.status", "{r} is charging at {pct}%."),
-    _P("distractor.status", "{r} is back from maintenance."),
-    _P("distractor.status", "{r} just finished {t}.", check="idle"),
-    _P("distractor.status", "The battery of {r} is at {pct}%."),
-    _P("distractor.permission", "{r} may visit {p}.", check="pair"),
-    _P("distractor.permission", "{r} is allowed to go to {p}.", check="pair"),
-    _P("distractor.permission", "{r} can use {p} as usual.", check="pair"),
-    _P("distractor.permission", "{p} is open to {r}.", check="pair"),
-    _P("distractor.preference", "{r} prefers {p}.", check="pair"),
-    _P("distractor.preference", "{r} usually starts at {d}.", check="pair"),
-    _P("distractor.preference", "It would be nice if {r} handled {t}.", check="pair"),
-    _P("distractor.lifted", "The ban on {r} at {p} has been lifted.", check="pair"),
-    _P("distractor.lifted", "{r} may enter {p} again.", check="pair"),
-    _P("distractor.lifted", "{t} no longer has to wait for {t2}.", check="free"),
-    _P("distractor.any_order", "{t} and {t2} can be done in any order.", check="free"),
-    _P("distractor.any_order", "The sequence of {t} and {t2} does not matter.", check="free"),
-    # held out
-    _P(
-        "distractor.cleared",
-        "{r} is cleared to visit {p}.",
-        check="pair",
-        marker="cleared to visit",
-    ),
-    _P(
-        "distractor.feel_free",
-        "Feel free to send {r} to {p}.",
-        check="pair",
-        marker="feel free to send",
-    ),
-)
-_ASIDES_AFTER = (
-    _P("aside.ticket", " (ticket {n})"),
-    _P("aside.memo", " as per memo {k}"),
-    _P("aside.report", " (see incident report {n})"),
-    _P("aside.change", " per change request {n}"),
-)
-_ASIDES_BEFORE = (
-    _P("aside.briefing", "As discussed at the {time} briefing, "),
-    _P("aside.check", "Following the {time} safety check, "),
-)
-_NUMBER_RANGES = {"n": (100, 10000), "k": (2, 41), "pct": (5, 100), "c": (0, 5)}
-_NUMBER_WORDS = ("two", "three", "four", "five", "six")
-
-# Nouns: (form, word, weight); forms "word" ("robot 3"), "prefix" ("R3"), "hash" ("robot #3"),
-# "no" ("robot no. 3", singular only). A word is never used for two kinds of thing.
-_Form = tuple[str, str]
-_NOUNS: Mapping[str, tuple[tuple[str, str, float], ...]] = {
-    "robot": (
-        ("word", "robot", 5),
-        ("word", "bot", 2),
-        ("word", "unit", 1.5),
-        ("word", "vehicle", 1),
-        ("word", "AGV", 1.5),
-        ("word", "agent", 1),
-        ("prefix", "R", 2),
-        ("hash", "robot", 0.6),
-        ("no", "robot", 0.4),
-    ),
-    "task": (
-        ("word", "task", 6),
-        ("word", "job", 2),
-        ("word", "delivery point", 1),
-        ("word", "order", 1),
-        ("prefix", "T", 2),
-        ("hash", "task", 0.6),
-        ("no", "task", 0.4),
-    ),
-    "depot": (
-        ("word", "depot", 6),
-        ("word", "warehouse", 1.5),
-        ("word", "base", 1),
-        ("word", "hub", 1.5),
-        ("prefix", "D", 2),
-        ("hash", "depot", 0.4),
-        ("no", "depot", 0.3),
-    ),
-    "node": (("word", "node", 1),),
-}
-_BRIEF_NOUNS: Mapping[str, tuple[tuple[str, str, float], ...]] = {
-    "robot": (("prefix", "R", 6), ("word", "robot", 1), ("word", "bot", 1), ("hash", "robot", 0.5)),
-    "task": (("prefix", "T", 6), ("word", "task", 1), ("word", "job", 1), ("hash", "task", 0.5)),
-    "depot": (("prefix", "D", 6), ("word", "depot", 1), ("word", "hub", 1)),
-    "node": (("word", "node", 1),),
-}
-
-
-class _Marked(Protocol):
-    @property
-    def id(self) -> str: ...
-
-    @property
-    def marker(self) -> str | None: ...
-
-
-def _all_entries() -> Iterator[_Marked]:
-    yield from _SAFETY
-    yield from _PRECEDENCE
-    yield from _CHAIN
-    for frames in _FRAMES.values():
-        yield from frames
-    for table in (_CONNECTORS, _JOINERS, _GREETINGS, _SIGNOFFS, _DISTRACTORS):
-        yield from table
-    yield from _ASIDES_AFTER
-    yield from _ASIDES_BEFORE
-
-
-IDIOMS: Mapping[str, str | None] = MappingProxyType({e.id: e.marker for e in _all_entries()})
+IDIOMS: Mapping[str, str | None] = MappingProxyType({e.id: e.marker for e in entries()})
 """Every idiom, frame, connector and distractor id of the grammar -> its held-out marker or None."""
 
 HELD_OUT: frozenset[str] = frozenset(m for m in IDIOMS.values() if m is not None)
@@ -841,6 +204,7 @@ class _Group:
     family: str
     first: tuple[Mention, ...]  # robots, preds or the chain
     second: tuple[Mention, ...] = ()  # places or succs
+    link: bool = False  # a precedence whose pred is the previous group's succ (a linked pair)
 
     @property
     def mentions(self) -> list[Mention]:
@@ -848,7 +212,7 @@ class _Group:
 
 
 _T = TypeVar("_T")
-_M = TypeVar("_M", bound=_Marked)
+_M = TypeVar("_M", bound=Marked)
 
 
 def _weighted(rng: random.Random, table: Sequence[tuple[_T, float]]) -> _T:
@@ -863,7 +227,7 @@ _SHAPES = {  # (first, second) list sizes and weights
         (2, 1, 2.0),
         (1, 3, 0.7),
         (3, 1, 0.7),
-        (2, 2, 0.6),
+        (2, 2, 1.0),
         (2, 3, 0.2),
         (3, 2, 0.2),
     ),
@@ -906,6 +270,8 @@ class _Plan:
             m = _weighted(rng, [(k, 3.0 if k == 3 else 1.0) for k in range(2, longest + 1)])
             tasks = rng.sample(range(env.num_tasks), m)
             return self._order(_Group("chain", tuple(("chain", t) for t in tasks)), tasks, [])
+        if family == "sequential" and budget >= 2 and rng.random() < 0.2:
+            return self._linked()
         shapes = [((a, b), w) for a, b, w in _SHAPES[level] if a * b <= budget]
         na, nb = _weighted(rng, shapes)
         if family == "sequential":
@@ -932,6 +298,23 @@ class _Plan:
         self.banned |= pairs
         self.groups.append(_Group("safety", tuple(("robot", r) for r in robots), tuple(places)))
         return len(pairs)
+
+    def _linked(self) -> int:
+        """Add two precedences a -> m and m -> c (a linked pair); their clauses, or 0."""
+        a, m, c = self.rng.sample(range(self.env.num_tasks), 3)
+        first = _Group("sequential", (("pred", a),), (("succ", m),))
+        if not self._order(first, [], [(a, m)]):
+            return 0
+        second = _Group("sequential", (("pred", m),), (("succ", c),), link=True)
+        if not self._order(second, [], [(m, c)]):
+            self.groups.pop()
+            self.after[a].discard(m)
+            return 0
+        return 2
+
+    def ordered(self) -> set[int]:
+        """The tasks that some precedence of the row orders."""
+        return {a for a, bs in self.after.items() if bs} | set().union(*self.after.values())
 
     def _order(self, group: _Group, chain: list[int], pairs: list[tuple[int, int]]) -> int:
         pairs = pairs or list(itertools.pairwise(chain))
@@ -976,17 +359,46 @@ def _capitalise(segs: list[_Seg]) -> list[_Seg]:
     return segs
 
 
+def _uncapitalise(segs: list[_Seg]) -> list[_Seg]:
+    """The segments with a capitalised first word lower-cased ("The shift ..."; not "R3")."""
+    if segs and isinstance(segs[0], str):
+        word = re.match(r"[A-Z][a-z]+\b", segs[0])
+        if word:
+            return [segs[0][0].lower() + segs[0][1:], *segs[1:]]
+    return segs
+
+
+def _num(n: int, role: str, group: int) -> _Num:
+    """A rule number, or a number of role none when ``group`` is -1."""
+    return _Num(str(n), role if group >= 0 else "none", group)
+
+
+def _slot_keys(template: str) -> list[str]:
+    """The list slots of a template in order of first use: ``["B", "A"]``."""
+    keys = [m.group(1).partition("/")[0] for m in _SLOT.finditer(template) if ":" not in m.group(1)]
+    return list(dict.fromkeys(keys))
+
+
 def _kind_of(template: str) -> str:
     if template.startswith("{"):
         return "decl"
-    return "imp" if template.split(" ", 1)[0] in _IMPERATIVE else "other"
+    return "imp" if template.split(" ", 1)[0] in IMPERATIVE else "other"
+
+
+_Slots = Mapping[str, tuple[Sequence[Mention], int]]  # slot -> (mentions, group; -1: role none)
 
 
 class _Row:
     """Renders one row: owns its random stream, environment, style and held-out policy."""
 
     def __init__(
-        self, rng: random.Random, env: Environment, style: str, level: str, held_out: str
+        self,
+        rng: random.Random,
+        env: Environment,
+        style: str,
+        level: str,
+        held_out: str,
+        plan: _Plan,
     ) -> None:
         self.rng = rng
         self.env = env
@@ -994,12 +406,13 @@ class _Row:
         self.code = _CODE[style]
         self.level = level
         self.held_out = held_out  # "never" or "require" (at least one held-out choice)
+        self.plan = plan
         self.used_held_out = False
         self.idioms: list[str] = []
         self.next_group = 0
-        nouns = _BRIEF_NOUNS if style == "brief" else _NOUNS
+        nouns = BRIEF_NOUNS if style == "brief" else NOUNS
         self.nouns = nouns
-        self.lexicon: dict[str, _Form] = {k: self._draw_form(k) for k in nouns}
+        self.lexicon: dict[str, Form] = {k: self._draw_form(k) for k in nouns}
         self.lower_prefix = style == "brief" and rng.random() < 0.25
         self.distractors: set[str] = set()  # the distractor phrases used so far
 
@@ -1012,30 +425,37 @@ class _Row:
             return list(options)
         return [o for o in options if (o.marker is not None) == (mode == "require")]
 
-    def _pick(self, options: Sequence[_M], *, mode: str = "") -> _M:
-        """An option, uniformly, among those the held-out policy allows; noted in ``idioms``."""
-        choice = self.rng.choice(self._allowed(options, mode))
+    def _choose(self, options: Sequence[_M], mode: str = "") -> _M:
+        """An option, uniformly, among those the held-out policy allows (not noted yet)."""
+        return self.rng.choice(self._allowed(options, mode))
+
+    def _note(self, choice: Marked) -> None:
         if choice.id not in self.idioms:
             self.idioms.append(choice.id)
         self.used_held_out |= choice.marker is not None
+
+    def _pick(self, options: Sequence[_M], *, mode: str = "") -> _M:
+        """An option, uniformly, among those the held-out policy allows; noted in ``idioms``."""
+        choice = self._choose(options, mode)
+        self._note(choice)
         return choice
 
-    def _draw_form(self, kind: str) -> _Form:
+    def _draw_form(self, kind: str) -> Form:
         form, word, _ = self.rng.choices(
             self.nouns[kind], weights=[w for *_, w in self.nouns[kind]]
         )[0]
         return form, word
 
-    def _form(self, kind: str) -> _Form:
+    def _form(self, kind: str) -> Form:
         if self.rng.random() < 0.15:
             return self._draw_form(kind)
         return self.lexicon[kind]
 
     # -- numbers and lists -----------------------------------------------------------------
 
-    def _item(self, form: _Form, n: int, role: str, group: int) -> list[_Seg]:
+    def _item(self, form: Form, n: int, role: str, group: int) -> list[_Seg]:
         kind, word = form
-        num = _Num(str(n), role, group)
+        num = _num(n, role, group)
         if kind == "prefix":
             return [word.lower() if self.lower_prefix else word, num]
         return [word + {"word": " ", "hash": " #", "no": " no. "}[kind], num]
@@ -1049,9 +469,13 @@ class _Row:
         oxford = "," if len(parts) > 2 and self.rng.random() < 0.3 else ""
         return [*out, *parts[-2], f"{oxford} {conj} ", *parts[-1]]
 
-    def _list(self, mentions: Sequence[Mention], group: int, *, conj: str = "and") -> list[_Seg]:
-        """``robots 3 and 7``, ``R3, R5 and R9``, ``task 13 or depot 2`` ..."""
+    def _list(
+        self, mentions: Sequence[Mention], group: int, *, conj: str = "and", bare: bool = False
+    ) -> list[_Seg]:
+        """``robots 3 and 7``, ``R3, R5 and R9``, ``task 13 or depot 2``, bare ``12 and 13``."""
         parts: list[list[_Seg]]
+        if bare:
+            return self._join([[_num(n, role, group)] for role, n in mentions], conj)
         kinds = {_kind_of_role(role) for role, _ in mentions}
         if len(kinds) > 1:
             parts = [self._item(self._form(_kind_of_role(r)), n, r, group) for r, n in mentions]
@@ -1063,7 +487,7 @@ class _Row:
             return self._item(form, n, role, group)
         if form[0] == "no":
             form = ("word", form[1])
-        nums = [_Num(str(n), role, group) for role, n in mentions]
+        nums = [_num(n, role, group) for role, n in mentions]
         if form[0] == "prefix":
             return self._join([self._item(form, n, role, group) for role, n in mentions], conj)
         if form[0] == "hash":
@@ -1072,9 +496,9 @@ class _Row:
             parts = [[num] for num in nums]
         else:
             return self._join([self._item(form, n, role, group) for role, n in mentions], conj)
-        return [form[1] + "s ", *self._join(parts, conj)]
+        return [plural(form[1]) + " ", *self._join(parts, conj)]
 
-    def _chain(self, form: _ChainForm, mentions: Sequence[Mention], group: int) -> list[_Seg]:
+    def _chain(self, form: ChainForm, mentions: Sequence[Mention], group: int) -> list[_Seg]:
         if form.items == "list":
             return [form.prefix, *self._list(mentions, group), form.suffix]
         noun = self._form("task")
@@ -1083,13 +507,11 @@ class _Row:
         for i, (role, n) in enumerate(mentions):
             if i:
                 out.append(form.last if i == len(mentions) - 1 else form.mid)
-            out += [_Num(str(n), role, group)] if bare and i else self._item(noun, n, role, group)
+            out += [_num(n, role, group)] if bare and i else self._item(noun, n, role, group)
         out.append(form.suffix)
         return out
 
-    def _fill(
-        self, template: str, slots: Mapping[str, Sequence[Mention]], group: int
-    ) -> list[_Seg]:
+    def _fill(self, template: str, slots: _Slots, bare: Collection[str] = ()) -> list[_Seg]:
         out: list[_Seg] = []
         pos = 0
         for m in _SLOT.finditer(template):
@@ -1098,11 +520,12 @@ class _Row:
             if ":" in body:
                 words, key = body.rsplit(":", 1)
                 one, many = words.split("|")
-                out.append(one if len(slots[key]) == 1 else many)
+                out.append(one if len(slots[key][0]) == 1 else many)
             else:
                 key, _, conj = body.partition("/")
-                use_or = conj == "or" and len(slots[key]) > 1 and self.rng.random() < 0.45
-                out += self._list(slots[key], group, conj="or" if use_or else "and")
+                mentions, group = slots[key]
+                use_or = conj == "or" and len(mentions) > 1 and self.rng.random() < 0.45
+                out += self._list(mentions, group, conj="or" if use_or else "and", bare=key in bare)
             pos = m.end()
         out.append(template[pos:])
         return [s for s in out if s != ""]
@@ -1119,7 +542,7 @@ class _Row:
                 hour, minute = rng.randrange(6, 23), rng.randrange(0, 60, 5)
                 out += [_Num(f"{hour:02d}"), ":", _Num(f"{minute:02d}")]
             elif key == "w":
-                out.append(rng.choice(_NUMBER_WORDS))
+                out.append(rng.choice(NUMBER_WORDS))
             elif key in ids:
                 kind, n = ids[key]
                 out += self._item(self._form(kind), n, "none", -1)
@@ -1127,10 +550,55 @@ class _Row:
                 true = env.num_agents if key == "cnt_r" else env.num_tasks
                 out.append(_Num(str(true if rng.random() < 0.6 else rng.randrange(5, 120))))
             else:
-                out.append(_Num(str(rng.randrange(*_NUMBER_RANGES[key]))))
+                out.append(_Num(str(rng.randrange(*NUMBER_RANGES[key]))))
             pos = m.end()
         out.append(text[pos:])
         return [s for s in out if s != ""]
+
+    # -- ids that state no constraint inside a rule ------------------------------------------
+
+    def _extras(self, template: str, group: _Group) -> dict[str, tuple[list[Mention], int]] | None:
+        """Ids for the ``{xR}`` / ``{xP}`` / ``{xT}`` slots of a template, or None if none fit."""
+        keys = sorted({m.group(1) for m in _SLOT.finditer(template) if m.group(1)[0] == "x"})
+        out: dict[str, tuple[list[Mention], int]] = {}
+        for key in keys:
+            for _ in range(20):
+                mention = self._extra(key, group)
+                if mention is not None:
+                    out[key] = ([mention], -1)
+                    break
+            else:
+                return None
+        return out
+
+    def _extra(self, key: str, group: _Group) -> Mention | None:
+        """One draw of an id that makes the template's side remark true under the plan."""
+        rng, env, plan = self.rng, self.env, self.plan
+        if group.family != "safety":  # "task 6 can be done any time": no rule orders it
+            t = rng.randrange(env.num_tasks)
+            return ("task", t) if t not in plan.ordered() else None
+        robots = [n for _, n in group.first]
+        nodes = {_node(role, n, env) for role, n in group.second}
+        if key == "xR":  # "robot 11 is allowed at depot 2, but robot 12 is not"
+            r = rng.randrange(env.num_agents)
+            free = r not in robots and all((r, v) not in plan.banned for v in nodes)
+            return ("robot", r) if free else None
+        kind = "task"  # xT: "let bot 8 do task 4, but keep it away from task 5"
+        if key == "xP":  # "robot 9 is fine at depot 2 but must stay out of depot 3"
+            kind = group.second[0][0] if group.second[0][0] in ("task", "depot") else "depot"
+            if rng.random() < 0.3:
+                kind = "depot" if kind == "task" else "task"
+        n = rng.randrange(env.num_tasks if kind == "task" else env.num_depots)
+        v = _node(kind, n, env)
+        free = v not in nodes and all((r, v) not in plan.banned for r in robots)
+        return (kind, n) if free else None
+
+    def _bare(self, template: str, group: _Group) -> set[str]:
+        """The precedence slots written as bare numbers ("nobody starts 12 before 11 is done")."""
+        if group.family != "sequential" or self.code == "b" or self.rng.random() >= 0.12:
+            return set()
+        keys = [k for k in _slot_keys(template) if k in ("A", "B")]
+        return set(keys) if self.rng.random() < 0.3 else {keys[-1]}
 
     # -- rules -----------------------------------------------------------------------------
 
@@ -1142,45 +610,97 @@ class _Row:
         if group.family == "chain":
             chains = [
                 c
-                for c in _CHAIN
+                for c in CHAIN
                 if (c.brief if brief else c.full)
                 and (brief or self.code in c.styles)
                 and c.min_len <= len(group.first)
             ]
-            idiom = self._pick(chains, mode=mode)
-            form = self.rng.choice(idiom.brief if brief else idiom.full)
+            chain = self._pick(chains, mode=mode)
+            form = self.rng.choice(chain.brief if brief else chain.full)
             segs = self._chain(form, group.first, index)
             kind = _kind_of(form.prefix) if form.prefix else "decl"  # "T3, then T7": no verb
-            return [s for s in segs if s != ""], kind, idiom.reasoned
-        table = _SAFETY if group.family == "safety" else _PRECEDENCE
+            return [s for s in segs if s != ""], kind, chain.reasoned
+        table = SAFETY if group.family == "safety" else PRECEDENCE
         idioms = [
-            i for i in table if (i.brief if brief else i.full) and (brief or self.code in i.styles)
+            i
+            for i in table
+            if (i.brief if brief else i.full)
+            and (brief or self.code in i.styles)
+            and not (i.hard_only and self.level == "simple")  # simple rows: rule numbers only
         ]
+        if group.family == "safety":
+            slots: dict[str, tuple[Sequence[Mention], int]] = {
+                "R": (group.first, index),
+                "P": (group.second, index),
+            }
+        else:
+            slots = {"A": (group.first, index), "B": (group.second, index)}
+        while True:  # an idiom with side ids that no id fits is dropped (safe ones always fit)
+            rule = self._choose(idioms, mode)
+            template = self.rng.choice(rule.brief if brief else rule.full)
+            extras = self._extras(template, group)
+            if extras is not None:
+                break
+            idioms = [i for i in idioms if i is not rule]
+        self._note(rule)
+        bare = self._bare(template, group)
+        segs = self._fill(template, {**slots, **extras}, bare)
+        return segs, _kind_of(template), rule.reasoned
+
+    def linked_core(
+        self, groups: Sequence[_Group], modes: Sequence[str]
+    ) -> tuple[list[_Seg], str, bool] | None:
+        """A linked pair in one idiom of :data:`LINKED` (half the time), or None."""
+        if self.rng.random() < 0.5:
+            return None
+        mode = next((m for m in ("require", "allow") if m in modes), "never")
+        brief = self.code == "b"
+        idioms = [
+            i for i in LINKED if (i.brief if brief else i.full) and (brief or self.code in i.styles)
+        ]
+        if not self._allowed(idioms, mode):
+            return None
         rule = self._pick(idioms, mode=mode)
         template = self.rng.choice(rule.brief if brief else rule.full)
-        if group.family == "safety":
-            slots = {"R": group.first, "P": group.second}
-        else:
-            slots = {"A": group.first, "B": group.second}
-        return self._fill(template, slots, index), _kind_of(template), rule.reasoned
+        first, second = groups
+        index = self.next_group
+        self.next_group += 2
+        slots = {
+            "A1": (first.first, index),
+            "B1": (first.second, index),
+            "A2": (second.first, index + 1),
+            "B2": (second.second, index + 1),
+        }
+        return self._fill(template, slots), _kind_of(template), rule.reasoned
 
     def rule_sentence(
-        self, groups: Sequence[_Group], modes: Sequence[str], first: bool
+        self, groups: Sequence[_Group], modes: Sequence[str], first: bool, mix: bool = False
     ) -> list[_Seg]:
-        """One sentence stating one or two groups, framed in the row's style."""
-        cores = [self.core(g, m) for g, m in zip(groups, modes, strict=True)]
-        segs, kind, reasoned = cores[0]
-        if len(cores) == 2:
-            joiner = self._pick([j for j in _JOINERS if self.code in j.styles])
-            a, b = joiner.text.split("{a}")[1].split("{b}")
-            segs = [*segs, a, *cores[1][0], *b]
-            reasoned = reasoned or cores[1][2]
+        """One sentence stating one or two groups, framed in the row's style.
+
+        With ``mix`` (one group, hard rows), a distractor clause joins the rule in the sentence
+        ("robot 4 may visit depot 1, but robot 7 must avoid task 3") and no frame is used.
+        """
+        linked = None
+        if len(groups) == 2 and groups[1].link:
+            linked = self.linked_core(groups, modes)
+        if linked is not None:
+            segs, kind, reasoned = linked
+        else:
+            cores = [self.core(g, m) for g, m in zip(groups, modes, strict=True)]
+            segs, kind, reasoned = cores[0]
+            if len(cores) == 2:
+                joiner = self._pick([j for j in JOINERS if self.code in j.styles])
+                a, b = joiner.text.split("{a}")[1].split("{b}")
+                segs = [*segs, a, *cores[1][0], *b]
+                reasoned = reasoned or cores[1][2]
         if self.level == "hard" and self.rng.random() < 0.2:
-            segs = [*segs, *self._numbers(self._pick(_ASIDES_AFTER).text)]
+            segs = [*segs, *self._numbers(self._pick(ASIDES_AFTER).text)]
+        clause = self._distractor_clause() if mix and not reasoned else None
         colon = any(isinstance(s, str) and ":" in s for s in segs)
         frames = [
             f
-            for f in self._allowed(_FRAMES[self.style])
+            for f in self._allowed(FRAMES[self.style])
             if f.accepts in ("any", kind)
             and f.id not in self.idioms  # a frame once per row
             and not (colon and ":" in f.text)
@@ -1188,18 +708,20 @@ class _Row:
         ]
         need_reason = self.style == "explanatory" and first and not reasoned
         framed = self.rng.random() < (0.2 if self.style == "brief" else 0.55)
-        if frames and not reasoned and (need_reason or framed):
+        if clause is not None:
+            out = _capitalise([*self._mix(segs, *clause), END[self.style]])
+        elif frames and not reasoned and (need_reason or framed):
             frame = self._pick(frames)
             out = self._frame(frame.text, segs, groups[0].family)
         else:
             prefix: list[_Seg] = []
             if not first and self.rng.random() < 0.4:
-                connectors = [c for c in _CONNECTORS if self.code in c.styles]
+                connectors = [c for c in CONNECTORS if self.code in c.styles]
                 if connectors:
                     prefix = [self._pick(connectors).text]
             if not prefix and self.level == "hard" and self.rng.random() < 0.1:
-                prefix = self._numbers(self._pick(_ASIDES_BEFORE).text)
-            out = _capitalise([*prefix, *segs, _END[self.style]])
+                prefix = self._numbers(self._pick(ASIDES_BEFORE).text)
+            out = _capitalise([*prefix, *segs, END[self.style]])
         if self.style == "urgent":
             if self.rng.random() < 0.1:
                 out = [s.upper() if isinstance(s, str) else s for s in out]
@@ -1210,6 +732,21 @@ class _Row:
                 ]
         return out
 
+    def _mix(self, rule: list[_Seg], clause: list[_Seg], contrast: bool) -> list[_Seg]:
+        """A rule and a distractor clause in one sentence, by a phrase of :data:`MIXERS`."""
+        contrast &= not any(isinstance(s, str) and re.search(r"\bbut\b", s) for s in rule)
+        mixers = [m for m in MIXERS if self.code in m.styles and (contrast or m.accepts == "any")]
+        mixer = self._pick(mixers)
+        out: list[_Seg] = []
+        for piece in re.split(r"(\{[sd]\})", mixer.text):
+            if piece == "{s}":
+                out += rule
+            elif piece == "{d}":
+                out += clause if not out else _uncapitalise(clause)
+            elif piece:
+                out.append(piece)
+        return out
+
     def _frame(self, text: str, segs: list[_Seg], family: str) -> list[_Seg]:
         out: list[_Seg] = []
         for piece in re.split(r"(\{[sSr]\})", text):
@@ -1218,7 +755,7 @@ class _Row:
             elif piece == "{S}":
                 out += _capitalise(segs)
             elif piece == "{r}":
-                reasons = _REASONS["safety" if family == "safety" else "order"]
+                reasons = REASONS["safety" if family == "safety" else "order"]
                 if self.level != "hard":
                     reasons = tuple(r for r in reasons if "{" not in r.text)
                 out += self._numbers(self.rng.choice(reasons).text)
@@ -1230,14 +767,32 @@ class _Row:
 
     def distractor(self, plan: _Plan, mode: str = "") -> list[_Seg] | None:
         """A sentence that states no constraint, with ids that contradict no rule; or None."""
-        fresh = [d for d in _DISTRACTORS if d.text not in self.distractors]  # no repeated fact
+        _, segs = self._distractor(plan, mode)
+        return None if segs is None else _capitalise(segs)
+
+    def _distractor_clause(self) -> tuple[list[_Seg], bool] | None:
+        """A distractor without its full stop, and whether it can contrast with a rule; or None.
+
+        It can when it speaks of ids a rule could have named (a permission, a lifted ban ...).
+        """
+        for _ in range(10):
+            phrase, segs = self._distractor(self.plan)
+            if segs is not None:
+                last = segs[-1]
+                assert isinstance(last, str) and last.endswith(".")
+                segs = [*segs[:-1], last[:-1]] if last != "." else segs[:-1]
+                return segs, bool(phrase.check)
+        return None
+
+    def _distractor(self, plan: _Plan, mode: str = "") -> tuple[Phrase, list[_Seg] | None]:
+        fresh = [d for d in DISTRACTORS if d.text not in self.distractors]  # no repeated fact
         phrase = self._pick(fresh, mode=mode)
         self.distractors.add(phrase.text)
         for _ in range(20):
             ids = self._draw_ids()
             if self._consistent(phrase.check, ids, plan):
-                return _capitalise(self._numbers(phrase.text, ids))
-        return None
+                return phrase, self._numbers(phrase.text, ids)
+        return phrase, None
 
     def _draw_ids(self) -> dict[str, Mention]:
         rng, env = self.rng, self.env
@@ -1263,10 +818,7 @@ class _Row:
         if check == "free":
             return t != t2 and not plan.reaches(t, t2) and not plan.reaches(t2, t)
         if check == "idle":
-            ordered = {a for a, bs in plan.after.items() if bs} | {
-                b for bs in plan.after.values() for b in bs
-            }
-            return t not in ordered and (robot, _node("task", t, env)) not in plan.banned
+            return t not in plan.ordered() and (robot, _node("task", t, env)) not in plan.banned
         return True
 
 
@@ -1309,22 +861,29 @@ def _render(
     env = _environment(rng)
     style = rng.choice(STYLES)
     plan = _plan(rng, env, level)
-    row = _Row(rng, env, style, level, held_out)
+    row = _Row(rng, env, style, level, held_out, plan)
     groups = plan.groups
     forced = rng.randrange(len(groups)) if held_out == "require" and groups else -1
     modes = [
         "require" if i == forced else ("allow" if held_out == "require" else "never")
         for i in range(len(groups))
     ]
-    # sentences of one or two groups
+    # sentences of one or two groups; a linked pair always shares a sentence
     units: list[list[int]] = []
     i = 0
     while i < len(groups):
-        pair = i + 1 < len(groups) and rng.random() < (0.4 if level == "simple" else 0.3)
+        linked = i + 1 < len(groups) and groups[i + 1].link
+        free = i + 1 < len(groups) and not (i + 2 < len(groups) and groups[i + 2].link)
+        pair = linked or (free and rng.random() < (0.4 if level == "simple" else 0.3))
         units.append([i, i + 1] if pair else [i])
         i += 2 if pair else 1
     sentences: list[list[_Seg]] = [
-        row.rule_sentence([groups[k] for k in unit], [modes[k] for k in unit], first=n == 0)
+        row.rule_sentence(
+            [groups[k] for k in unit],
+            [modes[k] for k in unit],
+            first=n == 0,
+            mix=level == "hard" and len(unit) == 1 and rng.random() < 0.15,
+        )
         for n, unit in enumerate(units)
     ]
     if level != "simple":
@@ -1343,14 +902,27 @@ def _render(
             sentences.insert(rng.randrange(len(sentences) + 1), sentence)
         code = _CODE[style]
         if rng.random() < 0.3:
-            greeting = row._pick([g for g in _GREETINGS if code in g.styles])
+            greeting = row._pick([g for g in GREETINGS if code in g.styles])
             sentences.insert(0, row._numbers(greeting.text))
         if rng.random() < 0.2:
-            signoff = row._pick([g for g in _SIGNOFFS if code in g.styles])
+            signoff = row._pick([g for g in SIGNOFFS if code in g.styles])
             sentences.append(row._numbers(signoff.text))
     segs: list[_Seg] = []
     for sentence in sentences:
         segs += [" ", *sentence] if segs else sentence
+    text, spans = _text_and_spans(segs)
+    clauses = expand(groups_from_spans(text, spans), env)
+    planned = expand([g.mentions for g in groups], env)
+    if sorted(map(canonical_json, ([c] for c in clauses))) != sorted(
+        map(canonical_json, ([c] for c in planned))
+    ):
+        raise RuntimeError(f"nl2ltl.corpus: the text {text!r} does not state its plan")
+    meta = {"style": style, "held_out": row.used_held_out, "idioms": row.idioms, "level": level}
+    return text, env, {"clauses": clauses, "spans": spans, "meta": meta}
+
+
+def _text_and_spans(segs: Sequence[_Seg]) -> tuple[str, list[dict[str, Any]]]:
+    """The text of rendered segments and the span, role and group of each of its numbers."""
     text = "".join(s if isinstance(s, str) else s.digits for s in segs)
     spans, pos = [], 0
     for seg in segs:
@@ -1364,14 +936,7 @@ def _render(
     runs = [(m.start(), m.end()) for m in re.finditer(r"\d+", text)]
     if runs != [(s["start"], s["end"]) for s in spans]:  # a table has a digit or two numbers touch
         raise RuntimeError(f"nl2ltl.corpus: spans do not match the numbers of {text!r}")
-    clauses = expand(groups_from_spans(text, spans), env)
-    planned = expand([g.mentions for g in groups], env)
-    if sorted(map(canonical_json, ([c] for c in clauses))) != sorted(
-        map(canonical_json, ([c] for c in planned))
-    ):
-        raise RuntimeError(f"nl2ltl.corpus: the text {text!r} does not state its plan")
-    meta = {"style": style, "held_out": row.used_held_out, "idioms": row.idioms, "level": level}
-    return text, env, {"clauses": clauses, "spans": spans, "meta": meta}
+    return text, spans
 
 
 def _level(rng: random.Random, split: str) -> str:

@@ -11,8 +11,9 @@ Metrics per command, averaged over the split:
 - latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``).
 
 Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
-paper's sizes), ``operator`` the hand-written commands in ``nl2ltl/data/operator_rules.jsonl``,
-or any JSONL file in the paper's chat format. Writes ``summary.json`` and ``errors.jsonl`` (every
+paper's sizes); ``operator`` and ``blind`` the hand-written commands in ``nl2ltl/data/``
+(a development set and a blind one, see docs/nl2ltl.md); or any JSONL file in the paper's chat
+format. Writes ``summary.json`` and ``errors.jsonl`` (every
 command not matched exactly) to ``--out``.
 """
 
@@ -45,13 +46,14 @@ __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
 
 def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
-    """The rows of a split: ``simple``, ``hard``, ``operator`` or a JSONL file path."""
+    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind`` or a JSONL file."""
     if name in ("simple", "hard"):
         from nl2ltl.corpus import test_split
 
         return test_split(name, seed=seed)
-    if name == "operator":
-        path = Path(str(resources.files("nl2ltl") / "data" / "operator_rules.jsonl"))
+    if name in ("operator", "blind"):
+        file = "operator_rules.jsonl" if name == "operator" else "operator_blind.jsonl"
+        path = Path(str(resources.files("nl2ltl") / "data" / file))
     else:
         path = Path(name)
     try:
@@ -159,7 +161,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0]
     )
-    p.add_argument("--split", required=True, help="simple, hard, operator or a JSONL file")
+    p.add_argument("--split", required=True, help="simple, hard, operator, blind or a JSONL file")
     p.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
     p.add_argument("--out", default=None, help="folder for summary.json and errors.jsonl")
     p.add_argument("--limit", type=int, default=None, help="only the first N commands")

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import re
 from collections import Counter
 
 import pytest
 
+import nl2ltl._grammar as grammar
 import nl2ltl.corpus as corpus_module
+from nl2ltl import tagging
 from nl2ltl.corpus import (
     HELD_OUT,
     IDIOMS,
@@ -33,7 +36,10 @@ from nl2ltl.schema import (
 )
 
 NUMBER_WORDS = "zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|twenty"
-ID_NOUNS = "robot|bot|unit|vehicle|AGV|agent|task|job|order|depot|warehouse|base|hub|node"
+ID_NOUNS = (
+    "robot|bot|unit|vehicle|AGV|agent|task|job|order|delivery|deliverie|depot|warehouse|base|hub"
+    "|node"
+)
 
 
 def text_of(row):
@@ -353,6 +359,735 @@ def test_held_out_idioms_have_a_fair_share_of_the_test_splits(tests_splits):
         for row in rows:
             seen |= markers_in(text_of(row))
     assert seen == HELD_OUT
+
+
+# -- constructions of operator English ---------------------------------------------------------
+#
+# Each example is rendered from its grammar template with fixed nouns ("robot", "task", ...,
+# or those given), plural lists written "tasks 15 and 16", and checked word for word; the
+# answer is expand() of its spans, so the roles (and the numbers of role none) are checked too.
+
+BIG = Environment(num_agents=20, num_tasks=50, num_depots=4)  # task t is node 4 + t
+
+
+class MiddleRng:
+    """Every draw in the middle: lexicon nouns, plural lists without "or", first options."""
+
+    def random(self):
+        return 0.5
+
+    def choice(self, seq):
+        return seq[0]
+
+    def choices(self, population, weights=None):
+        return [population[0]]
+
+
+_ROLE_OF_SLOT = {"A": "pred", "B": "succ", "R": "robot", "xR": "robot", "xT": "task"}
+
+
+def slots_of(spec):
+    """{"A": [8], "P": [("depot", 2)], "xR": [11], "B2": [41]} -> the slots of _Row._fill."""
+    out = {}
+    for key, values in spec.items():
+        group = -1 if key.startswith("x") else (int(key[1]) - 1 if len(key) == 2 else 0)
+        role = _ROLE_OF_SLOT.get(key.rstrip("12"))
+        out[key] = ([v if role is None else (role, v) for v in values], group)
+    return out
+
+
+def entry(idiom_id):
+    (found,) = {e for e in grammar.entries() if e.id == idiom_id}
+    return found
+
+
+def say(pieces, nouns=()):
+    """The text and spans of rule pieces, distractor pieces and literal strings."""
+    row = corpus_module._Row(
+        MiddleRng(), BIG, "formal", "hard", "never", corpus_module._Plan(MiddleRng(), BIG)
+    )
+    row.lexicon.update(dict(nouns))
+    segs = []
+    for piece in pieces:
+        if isinstance(piece, str):
+            segs.append(piece)
+        elif piece[0] == "rule":  # (kind, idiom id, template, slots[, bare slots])
+            _, idiom_id, template, spec, *bare = piece
+            assert template in entry(idiom_id).full + entry(idiom_id).brief, template
+            segs += row._fill(template, slots_of(spec), *bare)
+        elif piece[0] == "chain":  # (kind, idiom id, form, tasks, group)
+            _, idiom_id, form, tasks, group = piece
+            assert form in entry(idiom_id).full + entry(idiom_id).brief
+            segs += row._chain(form, [("chain", t) for t in tasks], group)
+        else:  # ("none", distractor text, ids): a sentence of role-"none" ids
+            _, text, ids = piece
+            assert text in {d.text for d in grammar.DISTRACTORS}, text
+            segs += row._numbers(text.removesuffix("."), ids)
+    return corpus_module._text_and_spans(corpus_module._capitalise(segs))
+
+
+def seq(a, b):
+    return {"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}
+
+
+def safe(robot, node):
+    return {"type": "safety", "agent_id": robot, "node_id": node}
+
+
+T, D = 4, 0  # node offsets of tasks and depots in BIG
+JOB, ORDER, DELIVERY = ("task", ("word", "job")), ("task", ("word", "order")), None
+TEE = ("task", ("prefix", "T"))
+DELIVERIES = ("task", ("word", "delivery"))
+BOT, UNIT = ("robot", ("word", "bot")), ("robot", ("word", "unit"))
+
+EXAMPLES = [
+    # 1. sentence-initial subordinate clauses
+    (
+        "Once task 8 is done, task 15 can begin.",
+        [
+            (
+                "rule",
+                "prec.once_first",
+                "once {A} {is|are:A} done, {B} can begin",
+                {"A": [8], "B": [15]},
+            )
+        ],
+        (),
+        [seq(8, 15)],
+    ),
+    (
+        "After T3 is finished, start T9.",
+        [
+            (
+                "rule",
+                "prec.after_first",
+                "after {A} {is|are:A} finished, start {B}",
+                {"A": [3], "B": [9]},
+            )
+        ],
+        [TEE],
+        [seq(3, 9)],
+    ),
+    (
+        "Before job 30 starts, job 29 has to be wrapped up.",
+        [
+            (
+                "rule",
+                "prec.before_first",
+                "before {B} {starts|start:B}, {A} {has|have:A} to be wrapped up",
+                {"A": [29], "B": [30]},
+            )
+        ],
+        [JOB],
+        [seq(29, 30)],
+    ),
+    (
+        "Only when job 13 is complete may job 2 begin.",
+        [
+            (
+                "rule",
+                "prec.only_when",
+                "only when {A} {is|are:A} complete may {B} begin",
+                {"A": [13], "B": [2]},
+            )
+        ],
+        [JOB],
+        [seq(13, 2)],
+    ),
+    (
+        "Until task 4 is done, nobody touches task 6.",
+        [
+            (
+                "rule",
+                "prec.until_first",
+                "until {A} {is|are:A} done, nobody touches {B}",
+                {"A": [4], "B": [6]},
+            )
+        ],
+        (),
+        [seq(4, 6)],
+    ),
+    (
+        "Once task 14 is done, tasks 15 and 16 can start.",
+        [
+            (
+                "rule",
+                "prec.once_first",
+                "once {A} {is|are:A} done, {B} can start",
+                {"A": [14], "B": [15, 16]},
+            )
+        ],
+        (),
+        [seq(14, 15), seq(14, 16)],
+    ),
+    # 2. negations that flip the order of mention
+    (
+        "Task 6 must not be started ahead of task 15.",
+        [("rule", "prec.not_ahead", "{B} must not be started ahead of {A}", {"A": [15], "B": [6]})],
+        (),
+        [seq(15, 6)],
+    ),
+    (
+        "Don't start order 31 until order 17 has shipped.",
+        [
+            (
+                "rule",
+                "prec.dont_before",
+                "don't start {B} until {A} {has|have:A} shipped",
+                {"A": [17], "B": [31]},
+            )
+        ],
+        [ORDER],
+        [seq(17, 31)],
+    ),
+    (
+        "Task 2 cannot begin before task 10 is finished.",
+        [
+            (
+                "rule",
+                "prec.dont_before",
+                "{B} cannot begin before {A} {is|are:A} finished",
+                {"A": [10], "B": [2]},
+            )
+        ],
+        (),
+        [seq(10, 2)],
+    ),
+    (
+        "Nobody starts 12 before 11 is done.",
+        [
+            (
+                "rule",
+                "prec.nobody",
+                "nobody starts {B} before {A} {is|are:A} done",
+                {"A": [11], "B": [12]},
+                {"A", "B"},
+            )
+        ],
+        (),
+        [seq(11, 12)],
+    ),
+    # 3. comparatives and verbs
+    (
+        "Delivery 12 comes later than delivery 3.",
+        [("rule", "prec.later_than", "{B} {comes|come:B} later than {A}", {"A": [3], "B": [12]})],
+        [DELIVERIES],
+        [seq(3, 12)],
+    ),
+    (
+        "Task 5 comes first, task 9 second.",
+        [
+            (
+                "rule",
+                "prec.first_second",
+                "{A} {comes|come:A} first, {B} second",
+                {"A": [5], "B": [9]},
+            )
+        ],
+        (),
+        [seq(5, 9)],
+    ),
+    (
+        "Task 3 has to be out of the way before task 4.",
+        [
+            (
+                "rule",
+                "prec.out_of_way",
+                "{A} {has|have:A} to be out of the way before {B}",
+                {"A": [3], "B": [4]},
+            )
+        ],
+        (),
+        [seq(3, 4)],
+    ),
+    (
+        "I need task 16 done before anyone starts on task 40.",
+        [
+            (
+                "rule",
+                "prec.need_done",
+                "I need {A} done before anyone starts on {B}",
+                {"A": [16], "B": [40]},
+            )
+        ],
+        (),
+        [seq(16, 40)],
+    ),
+    (
+        "Make sure delivery 26 waits for delivery 25.",
+        [
+            (
+                "rule",
+                "prec.make_sure",
+                "make sure {B} {waits|wait:B} for {A}",
+                {"A": [25], "B": [26]},
+            )
+        ],
+        [DELIVERIES],
+        [seq(25, 26)],
+    ),
+    (
+        "Task 9 requires task 3.",
+        [("rule", "prec.requires", "{B} {requires|require:B} {A}", {"A": [3], "B": [9]})],
+        (),
+        [seq(3, 9)],
+    ),
+    # 4. plural lists on both sides
+    (
+        "Tasks 6 and 7 before tasks 10 and 11.",
+        [("rule", "prec.before", "{A} before {B}", {"A": [6, 7], "B": [10, 11]})],
+        (),
+        [seq(6, 10), seq(6, 11), seq(7, 10), seq(7, 11)],
+    ),
+    (
+        "Tasks 1 and 2 before task 5.",
+        [("rule", "prec.before", "{A} before {B}", {"A": [1, 2], "B": [5]})],
+        (),
+        [seq(1, 5), seq(2, 5)],
+    ),
+    (
+        "Delivery 1 is a prerequisite for deliveries 2 and 3.",
+        [
+            (
+                "rule",
+                "prec.prerequisite",
+                "{A} {is a prerequisite|are prerequisites:A} for {B}",
+                {"A": [1], "B": [2, 3]},
+            )
+        ],
+        [DELIVERIES],
+        [seq(1, 2), seq(1, 3)],
+    ),
+    (
+        "Robots 3 and 4 must stay away from depots 1 and 2.",
+        [
+            (
+                "rule",
+                "safety.stay_away",
+                "{R} must stay away from {P}",
+                {"R": [3, 4], "P": [("depot", 1), ("depot", 2)]},
+            )
+        ],
+        (),
+        [safe(3, 1), safe(3, 2), safe(4, 1), safe(4, 2)],
+    ),
+    # 5. a task between two others: two statements that name it twice
+    (
+        "Task 40 goes after task 35, and task 40 goes before task 41.",
+        [
+            (
+                "rule",
+                "prec.link.sandwich",
+                "{B1} goes after {A1}, and {A2} goes before {B2}",
+                {"A1": [35], "B1": [40], "A2": [40], "B2": [41]},
+            )
+        ],
+        (),
+        [seq(35, 40), seq(40, 41)],
+    ),
+    # 6. contrast and ellipsis with ids of role none
+    (
+        "Robot 11 is allowed at depot 2, but robot 12 is not.",
+        [
+            (
+                "rule",
+                "safety.but_not",
+                "{xR} is allowed at {P}, but {R} {is|are:R} not",
+                {"xR": [11], "P": [("depot", 2)], "R": [12]},
+            )
+        ],
+        (),
+        [safe(12, D + 2)],
+    ),
+    (
+        "Robot 5 may visit task 9, but robot 6 must not.",
+        [
+            (
+                "rule",
+                "safety.but_not",
+                "{xR} may visit {P}, but {R} must not",
+                {"xR": [5], "P": [("task", 9)], "R": [6]},
+            )
+        ],
+        (),
+        [safe(6, T + 9)],
+    ),
+    (
+        "Robot 9 is fine at depot 2 but must stay out of depot 3.",
+        [
+            (
+                "rule",
+                "safety.fine_but",
+                "{R} {is|are:R} fine at {xP} but must stay out of {P}",
+                {"R": [9], "xP": [("depot", 2)], "P": [("depot", 3)]},
+            )
+        ],
+        (),
+        [safe(9, D + 3)],
+    ),
+    (
+        "Let bot 8 do task 4, but keep it away from task 5.",
+        [
+            (
+                "rule",
+                "safety.let_do",
+                "let {R} do {xT}, but keep {it|them:R} away from {P}",
+                {"R": [8], "xT": [4], "P": [("task", 5)]},
+            )
+        ],
+        [BOT],
+        [safe(8, T + 5)],
+    ),
+    (
+        "Unit 1 can visit anything except tasks 4 and 9.",
+        [
+            (
+                "rule",
+                "safety.except",
+                "{R} can visit anything except {P}",
+                {"R": [1], "P": [("task", 4), ("task", 9)]},
+            )
+        ],
+        [UNIT],
+        [safe(1, T + 4), safe(1, T + 9)],
+    ),
+    (
+        "Task 7 has to wait for task 3, but task 6 doesn't.",
+        [
+            (
+                "rule",
+                "prec.but_not",
+                "{B} {has|have:B} to wait for {A}, but {xT} doesn't",
+                {"B": [7], "A": [3], "xT": [6]},
+            )
+        ],
+        (),
+        [seq(3, 7)],
+    ),
+    (
+        "Robot 2 is no longer banned from depot 1.",
+        [("none", "{r} is no longer banned from {p}.", {"r": ("robot", 2), "p": ("depot", 1)})],
+        (),
+        [],
+    ),
+    (  # a distractor and a rule in one sentence
+        "Robot 4 may visit depot 1, but robot 7 must avoid task 3.",
+        [
+            ("none", "{r} may visit {p}.", {"r": ("robot", 4), "p": ("depot", 1)}),
+            ", but ",  # mix.but_before: "{d}, but {s}"
+            ("rule", "safety.avoid", "{R} must avoid {P}", {"R": [7], "P": [("task", 3)]}),
+        ],
+        (),
+        [safe(7, T + 3)],
+    ),
+    # 7. two statements in one sentence
+    (
+        "T15 then T16, and T20 then T21.",
+        [
+            ("chain", "chain.then", grammar.ChainForm("", " then ", " then "), [15, 16], 0),
+            ", and ",
+            ("chain", "chain.then", grammar.ChainForm("", " then ", " then "), [20, 21], 1),
+        ],
+        [TEE],
+        [seq(15, 16), seq(20, 21)],
+    ),
+    (
+        "Task 9 waits for task 3, and task 10 waits for task 9.",
+        [
+            (
+                "rule",
+                "prec.link.waits",
+                "{B1} waits for {A1}, and {B2} waits for {A2}",
+                {"A1": [3], "B1": [9], "A2": [9], "B2": [10]},
+            )
+        ],
+        (),
+        [seq(3, 9), seq(9, 10)],
+    ),
+    # 8. everyday verbs for safety
+    (
+        "Robot 3 can't go near depot 2.",
+        [("rule", "safety.go_near", "{R} can't go near {P}", {"R": [3], "P": [("depot", 2)]})],
+        (),
+        [safe(3, 2)],
+    ),
+    (
+        "Robot 3 has no business at task 7.",
+        [
+            (
+                "rule",
+                "safety.no_business",
+                "{R} {has|have:R} no business at {P}",
+                {"R": [3], "P": [("task", 7)]},
+            )
+        ],
+        (),
+        [safe(3, T + 7)],
+    ),
+    (
+        "Robot 3 must never be sent to depot 1.",
+        [
+            (
+                "rule",
+                "safety.never_sent",
+                "{R} must never be sent to {P/or}",
+                {"R": [3], "P": [("depot", 1)]},
+            )
+        ],
+        (),
+        [safe(3, 1)],
+    ),
+    (
+        "Keep robots 1 and 2 off task 6.",
+        [("rule", "safety.keep_off", "keep {R} off {P}", {"R": [1, 2], "P": [("task", 6)]})],
+        (),
+        [safe(1, T + 6), safe(2, T + 6)],
+    ),
+    (
+        "Route robot 5 around depot 3.",
+        [("rule", "safety.route_around", "route {R} around {P}", {"R": [5], "P": [("depot", 3)]})],
+        (),
+        [safe(5, 3)],
+    ),
+    (
+        "Robot 6 is not to enter task 2.",
+        [
+            (
+                "rule",
+                "safety.not_to",
+                "{R} {is|are:R} not to enter {P/or}",
+                {"R": [6], "P": [("task", 2)]},
+            )
+        ],
+        (),
+        [safe(6, T + 2)],
+    ),
+    (
+        "Robot 6 shouldn't go to depot 0.",
+        [
+            (
+                "rule",
+                "safety.contracted",
+                "{R} shouldn't go to {P/or}",
+                {"R": [6], "P": [("depot", 0)]},
+            )
+        ],
+        (),
+        [safe(6, 0)],
+    ),
+    (
+        "Robot 6 mustn't visit task 12.",
+        [
+            (
+                "rule",
+                "safety.contracted",
+                "{R} mustn't visit {P/or}",
+                {"R": [6], "P": [("task", 12)]},
+            )
+        ],
+        (),
+        [safe(6, T + 12)],
+    ),
+    (
+        "Robot 7 is restricted from depot 2.",
+        [
+            (
+                "rule",
+                "safety.restricted",
+                "{R} {is|are:R} restricted from {P}",
+                {"R": [7], "P": [("depot", 2)]},
+            )
+        ],
+        (),
+        [safe(7, 2)],
+    ),
+    (
+        "Robot 8 is not cleared for task 1.",
+        [
+            (
+                "rule",
+                "safety.not_cleared",
+                "{R} {is|are:R} not cleared for {P/or}",
+                {"R": [8], "P": [("task", 1)]},
+            )
+        ],
+        (),
+        [safe(8, T + 1)],
+    ),
+    # 9. pronouns inside one sentence
+    (
+        "Robot 3: keep it out of depot 2.",
+        [
+            (
+                "rule",
+                "safety.pronoun",
+                "{R}: keep {it|them:R} out of {P}",
+                {"R": [3], "P": [("depot", 2)]},
+            )
+        ],
+        (),
+        [safe(3, 2)],
+    ),
+    (
+        "As for robots 3 and 4, they must never enter task 9.",
+        [
+            (
+                "rule",
+                "safety.pronoun",
+                "as for {R}, {it|they:R} must never enter {P/or}",
+                {"R": [3, 4], "P": [("task", 9)]},
+            )
+        ],
+        (),
+        [safe(3, T + 9), safe(4, T + 9)],
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("text", "pieces", "nouns", "clauses"), EXAMPLES, ids=[e[0] for e in EXAMPLES]
+)
+def test_constructions_say_what_they_mean(text, pieces, nouns, clauses):
+    """Each construction renders as the example, and expand() of its spans is the answer."""
+    got, spans = say([*pieces, "."], nouns)
+    assert got == text
+    assert expand(groups_from_spans(got, spans), BIG) == clauses
+    groups = [s["group"] for s in spans if s["role"] != "none"]
+    assert groups == sorted(groups), "a group's numbers are contiguous"
+
+
+def test_a_number_of_role_none_is_not_a_rule_id():
+    """In a contrast, the other robot, place or task is role none and in no group."""
+    _, spans = say(
+        [
+            (
+                "rule",
+                "safety.but_not",
+                "{xR} is allowed at {P}, but {R} {is|are:R} not",
+                {"xR": [11], "P": [("depot", 2)], "R": [12]},
+            )
+        ]
+    )
+    assert [(s["role"], s["group"]) for s in spans] == [("none", -1), ("depot", 0), ("robot", 0)]
+
+
+def test_every_row_is_a_sequence_of_tagger_statements(corpus, tests_splits):
+    """The tagger's B-/I- labels of every row are admissible and expand to the answer.
+
+    Its decoder opens a statement at a group's first number and continues it up to the next
+    statement, so a group's numbers must be contiguous among the rule numbers of the text.
+    """
+    rows = all_rows(corpus) + tests_splits["simple"] + tests_splits["hard"]
+    for row in rows:
+        text, env = text_of(row), env_of(row)
+        tokens = tagging.tokenize(text)
+        labels = tagging.labels_from_spans(tokens, row["spans"])
+        state = ("", False, False)
+        for label in labels:
+            state = tagging._advance(state, label)
+            assert state is not None, text
+        assert tagging._complete(state), text
+        assert tagging.expand(tokens, labels, env) == answer_of(row), text
+
+
+NEW_RULE_IDIOMS = [
+    i
+    for i in IDIOMS
+    if i.startswith(("safety.", "prec.", "chain.", "mix."))
+    and i
+    not in {
+        *("safety.never", "safety.must_not", "safety.may_not", "safety.keep_away"),
+        *("safety.banned", "safety.stay_out", "safety.not_allowed", "safety.forbidden"),
+        *("safety.avoid", "safety.off_limits", "safety.set_foot", "safety.no_access"),
+        *("safety.keep_clear", "safety.do_not_send", "safety.no_circumstances"),
+        *("safety.not_permitted", "safety.closed_to", "safety.prohibited", "safety.no_entry"),
+        *("safety.let_near", "safety.cant_go", "safety.keep_out", "safety.so_there"),
+        *("safety.barred", "safety.steer_clear", "safety.no_go", "safety.out_of_bounds"),
+        *("safety.kept_out", "prec.before", "prec.after", "prec.prior_to", "prec.only_once"),
+        *("prec.not_until", "prec.first_then", "prec.depends_on", "prec.prerequisite"),
+        *("prec.wait_for", "prec.cannot_start", "prec.ahead_of", "prec.precede"),
+        *("prec.requires_first", "prec.blocked_until", "prec.wait_till", "prec.so_wait"),
+        *("prec.earlier_than", "prec.contingent_on", "prec.hold_off", "prec.in_advance_of"),
+        *("chain.then", "chain.first_finally", "chain.in_that_order", "chain.order_listed"),
+        *("chain.in_sequence", "chain.followed_by", "chain.start_end", "chain.after_that"),
+        *("chain.sequence_is", "chain.arrow", "chain.so_line", "chain.and_then"),
+        *("chain.order_given", "chain.sequentially"),
+    }
+]
+
+
+def test_new_constructions_have_a_fifth_held_out():
+    """About a fifth of the new rule idioms (and sentence mixers) are held out."""
+    assert len(NEW_RULE_IDIOMS) >= 40
+    share = sum(IDIOMS[i] is not None for i in NEW_RULE_IDIOMS) / len(NEW_RULE_IDIOMS)
+    assert 0.15 <= share <= 0.3
+
+
+def test_markers_are_literal_in_their_entry_and_nowhere_else():
+    """A held-out marker is in every template of its entry and in no other entry's."""
+
+    def texts(e):
+        if isinstance(e, grammar.Idiom):
+            return [*e.full, *e.brief]
+        if isinstance(e, grammar.ChainIdiom):  # its last joiner and suffix are always used
+            return [f.prefix + f.last + f.suffix for f in (*e.full, *e.brief)]
+        return [e.text]
+
+    for e in grammar.entries():
+        for text in texts(e):
+            low = text.casefold()
+            assert e.marker is None or e.marker in low, (e.id, text)
+            assert not {m for m in HELD_OUT if m in low and m != e.marker}, (e.id, text)
+
+
+def test_train_and_hard_use_the_new_constructions(corpus, tests_splits):
+    """Every new idiom that is not held out reaches train; the hard split has every one."""
+    train = {i for r in corpus["train"][1] for i in r["meta"]["idioms"]}
+    hard = {i for r in tests_splits["hard"] for i in r["meta"]["idioms"]}
+    assert {i for i in NEW_RULE_IDIOMS if IDIOMS[i] is None} <= train
+    assert set(NEW_RULE_IDIOMS) <= hard
+    share = sum(
+        any(i in NEW_RULE_IDIOMS for i in r["meta"]["idioms"]) for r in corpus["train"][1]
+    ) / len(corpus["train"][1])
+    assert 0.35 < share < 0.75  # a mix: the older idioms keep their place
+
+
+def test_contrasts_and_mixed_sentences_stay_out_of_simple_rows(tests_splits):
+    """Idioms with ids of role none, and rule-plus-distractor sentences, are for hard rows."""
+    hard_only = {e.id for e in grammar.entries() if getattr(e, "hard_only", False)}
+    assert {"safety.but_not", "safety.fine_but", "safety.let_do", "prec.but_not"} <= hard_only
+    for row in tests_splits["simple"]:
+        assert not hard_only & set(row["meta"]["idioms"])
+        assert not any(i.startswith("mix.") for i in row["meta"]["idioms"])
+    used = Counter(i for r in tests_splits["hard"] for i in r["meta"]["idioms"])
+    assert all(used[i] > 0 for i in hard_only)
+
+
+def test_linked_pairs_share_a_task_and_a_sentence(tests_splits):
+    """A linked pair names its middle task in both statements, in one sentence."""
+    found = 0
+    for row in tests_splits["hard"] + tests_splits["simple"]:
+        if not any(i.startswith("prec.link.") for i in row["meta"]["idioms"]):
+            continue
+        groups = groups_from_spans(text_of(row), row["spans"])
+        pairs = [
+            (g, h)
+            for g, h in itertools.pairwise(groups)
+            if {r for r, _ in g} == {r for r, _ in h} == {"pred", "succ"}
+            and [n for r, n in g if r == "succ"] == [n for r, n in h if r == "pred"]
+        ]
+        assert pairs, text_of(row)
+        found += 1
+    assert found > 20
+
+
+def test_generation_is_fast():
+    """2,000 hard rows (the slowest split) generate in a few seconds."""
+    import time
+
+    start = time.perf_counter()
+    generate_rows(seed=9, split="hard", count=2000)
+    assert time.perf_counter() - start < 10
 
 
 # -- files and command line --------------------------------------------------------------------
