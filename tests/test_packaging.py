@@ -1,4 +1,4 @@
-"""The wheel carries the grammar: build it, install it in a fresh venv, parse a formula there."""
+"""The wheel carries the grammar and the translator: build, install in a fresh venv, use it."""
 
 from __future__ import annotations
 
@@ -50,7 +50,8 @@ def test_wheel_contains_the_grammar_and_the_console_scripts(wheel):
 
 
 def test_installed_wheel_parses_a_formula(wheel, tmp_path):
-    """In a fresh venv with only the wheel installed, the grammar loads from the package."""
+    """In a fresh venv with only the wheel installed, the grammar and the translator weights load
+    from the package, and the three commands run."""
     env_dir = tmp_path / "venv"
     # system site-packages provide lark and numpy (no network needed); the wheel goes on top
     venv.create(env_dir, system_site_packages=True, with_pip=True)
@@ -90,3 +91,26 @@ def test_installed_wheel_parses_a_formula(wheel, tmp_path):
         check=False,
     )
     assert cli.returncode == 0 and '"states": 3' in cli.stdout
+    # the translator's weights ship inside the package and load from the installed wheel
+    nl = subprocess.run(
+        [
+            str(env_dir / "bin" / "nl2ltl"),
+            "translate",
+            "--agents", "12", "--tasks", "30", "--depots", "4", "--json",
+            "Robot 3 must never enter task 5.",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        check=False,
+    )  # fmt: skip
+    assert nl.returncode == 0, nl.stderr
+    assert '"node_id": 9' in nl.stdout
+    rs = subprocess.run(
+        [str(env_dir / "bin" / "robosched"), "run", "--tier", "1", "--instances", "1", "--quiet"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        check=False,
+    )
+    assert rs.returncode == 0 and "greedy" in rs.stdout, rs.stderr
