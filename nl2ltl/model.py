@@ -112,7 +112,7 @@ class Tagger:
             got = self._ngram_cache[word] = char_ngrams(word, self.buckets)
         return got
 
-    def embed(self, tokens: Sequence[Token]) -> np.ndarray:
+    def embed(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
         w = self.w
         ids = word_ids(tokens, self.vocab)
         x = w["word.weight"][ids]
@@ -126,6 +126,10 @@ class Tagger:
         x = x + np.add.reduceat(grams, starts, axis=0) / counts[:, None]
         feats = np.array([number_features(tokens, i) for i in range(len(tokens))], np.float32)
         out: np.ndarray = x + feats @ w["num.weight"].T + w["num.bias"]
+        if "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
+            from nl2ltl.lexicon import lexicon_features
+
+            out = out + lexicon_features(text, tokens) @ w["lex.weight"].T
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:
@@ -180,7 +184,7 @@ class Tagger:
             out[i] = h
         return np.concatenate([out[:, :hid], out[::-1, hid:]], axis=1)
 
-    def log_probs(self, tokens: Sequence[Token]) -> np.ndarray:
+    def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
         """``(numbers, len(LABELS))`` log-probabilities for the number tokens.
 
         BLAS runs single-threaded here: these matrices are tiny, and waking BLAS threads on a
@@ -194,10 +198,10 @@ class Tagger:
 
             self._blas = ThreadpoolController()
         with self._blas.limit(limits=1, user_api="blas"):
-            return self._log_probs(tokens, numbers)
+            return self._log_probs(tokens, numbers, text)
 
-    def _log_probs(self, tokens: Sequence[Token], numbers: list[int]) -> np.ndarray:
-        x = self.embed(tokens)
+    def _log_probs(self, tokens: Sequence[Token], numbers: list[int], text: str) -> np.ndarray:
+        x = self.embed(tokens, text)
         for layer in range(self.layers):
             x = self._bigru(x, f"gru.l{layer}")
         w = self.w

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from nl2ltl.lexicon import CLASSES, lexicon_features
 from nl2ltl.model import NUM, NUMBER_FEATURES, UNK, Tagger, char_ngrams, number_features, word_ids
 from nl2ltl.schema import canonical_json, parse_user_message
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
@@ -46,6 +47,7 @@ class TrainConfig:
     buckets: int = 4096
     min_count: int = 2
     word_dropout: float = 0.1
+    lexicon: bool = True
     threads: int = 2
 
 
@@ -56,6 +58,7 @@ def _rows_to_examples(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         toks = tokenize(text)
         out.append(
             {
+                "text": text,
                 "tokens": toks,
                 "labels": labels_from_spans(toks, row["spans"]),
                 "env": env,
@@ -84,6 +87,7 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
             self.word = nn.Embedding(vocab_size, cfg.dim, padding_idx=0)
             self.char = nn.EmbeddingBag(cfg.buckets + 1, cfg.dim, mode="mean", padding_idx=0)
             self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
+            self.lex = nn.Linear(len(CLASSES), cfg.dim, bias=False) if cfg.lexicon else None
             self.gru = nn.GRU(
                 cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
             )
@@ -91,9 +95,11 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, offsets, feats, lengths, positions):  # type: ignore[no-untyped-def]
+        def forward(self, words, grams, offsets, feats, lex, lengths, positions):  # type: ignore[no-untyped-def]
             chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
             x = self.word(words) + chars + self.num(feats)
+            if self.lex is not None:
+                x = x + self.lex(lex)
             packed = nn.utils.rnn.pack_padded_sequence(
                 x, lengths, batch_first=True, enforce_sorted=False
             )
@@ -114,6 +120,7 @@ def _featurize(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: T
         ex["grams"] = [[0] if t.is_number else char_ngrams(t.text, cfg.buckets) for t in toks]
         ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
+        ex["lex"] = lexicon_features(ex["text"], toks)
 
 
 def _batch(
@@ -126,6 +133,7 @@ def _batch(
     n = max(len(ex["words"]) for ex in examples)
     words = np.zeros((len(examples), n), np.int64)
     feats = np.zeros((len(examples), n, NUMBER_FEATURES), np.float32)
+    lex = np.zeros((len(examples), n, len(CLASSES)), np.float32)
     flat: list[int] = []
     offsets: list[int] = []
     positions: list[int] = []
@@ -139,6 +147,7 @@ def _batch(
             offsets.append(len(flat))
             flat.extend(ex["grams"][i] if i < k else (0,))
         feats[b, :k] = ex["feats"]
+        lex[b, :k] = ex["lex"]
         positions.extend(b * n + i for i in ex["numbers"])
         labels.extend(ex["labels"])
     if word_dropout > 0:
@@ -149,6 +158,7 @@ def _batch(
         torch.tensor(flat, dtype=torch.long),
         torch.tensor(offsets, dtype=torch.long),
         torch.from_numpy(feats),
+        torch.from_numpy(lex),
         torch.tensor(lengths),
         torch.tensor(positions, dtype=torch.long),
         torch.tensor(labels, dtype=torch.long),
@@ -191,7 +201,7 @@ def _save(
 def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
     ok = 0
     for ex in examples:
-        labels = decode(tagger.log_probs(ex["tokens"]))
+        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]))
         ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
     return ok / len(examples) if examples else 1.0
 
@@ -272,7 +282,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m nl2ltl.train", description=__doc__.splitlines()[0])
     p.add_argument("--out", required=True, help="safetensors file to write")
     for name, value in asdict(defaults).items():
-        p.add_argument(f"--{name.replace('_', '-')}", type=type(value), default=value)
+        flag = f"--{name.replace('_', '-')}"
+        if isinstance(value, bool):
+            p.add_argument(flag, action=argparse.BooleanOptionalAction, default=value)
+        else:
+            p.add_argument(flag, type=type(value), default=value)
     args = p.parse_args(argv)
     cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
     try:

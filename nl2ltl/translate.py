@@ -64,7 +64,7 @@ class TaggerTranslator:
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
             return []
-        labels = decode(self.tagger.log_probs(tokens))
+        labels = decode(self.tagger.log_probs(tokens, text))
         return check_clauses(expand(tokens, labels, env), env)
 
 
