@@ -2,7 +2,7 @@
 
 The shipped translator tags every number of a command with its role (robot, forbidden place,
 predecessor, successor, chain task or none), decodes only complete rule statements and expands
-them into the paper's clause objects; it runs on a CPU in about a millisecond.
+them into the paper's clause objects; it runs on a CPU in a few milliseconds.
 
 >>> from nl2ltl import translate
 >>> translate("Task 4 must be finished before task 9; robot 2 may not enter depot 1.",
