@@ -81,6 +81,8 @@ from nl2ltl._grammar import (
     plural,
 )
 from nl2ltl.schema import Environment, TranslationError, canonical_json, chat_row, clause_to_ltl
+from nl2ltl.tagging import Mention, node_id
+from nl2ltl.tagging import expand_statements as expand
 
 __all__ = [
     "HELD_OUT",
@@ -100,7 +102,6 @@ SPLITS = ("train", "simple", "hard")
 STYLES = ("formal", "casual", "urgent", "explanatory", "brief")
 ROLES = ("robot", "task", "depot", "node", "pred", "succ", "chain", "none")
 _CODE = {"formal": "f", "casual": "c", "urgent": "u", "explanatory": "e", "brief": "b"}
-_PLACE_ROLES = frozenset({"task", "depot", "node"})
 
 IDIOMS: Mapping[str, str | None] = MappingProxyType({e.id: e.marker for e in entries()})
 """Every idiom, frame, connector and distractor id of the grammar -> its held-out marker or None."""
@@ -111,59 +112,6 @@ HELD_OUT: frozenset[str] = frozenset(m for m in IDIOMS.values() if m is not None
 # --------------------------------------------------------------------------------------------
 # Roles and expansion
 # --------------------------------------------------------------------------------------------
-
-Mention = tuple[str, int]
-
-
-def expand(groups: Sequence[Sequence[Mention]], env: Environment) -> list[dict[str, Any]]:
-    """The clauses of rule statements given as ``(role, id)`` mentions in text order.
-
-    A safety group (robots and places) gives one clause per robot and place, robot-major; a
-    sequential group (``pred`` and ``succ`` tasks) one per pred and succ, pred-major; a chain
-    (``chain`` tasks) one per consecutive pair. The answer is the groups' clauses in order.
-
-    Args:
-        groups: per rule statement, its ``(role, id)`` mentions in order of mention; roles are
-            those of :data:`ROLES` except ``"none"``.
-        env: the environment, for the node ids of depots and tasks.
-
-    Returns:
-        The clause objects of the paper's schema.
-
-    Raises:
-        TranslationError: a group mixes families, lacks a needed role, or is a one-task chain.
-    """
-    out: list[dict[str, Any]] = []
-    for i, group in enumerate(groups):
-        roles = {role for role, _ in group}
-        ids = {role: [n for r, n in group if r == role] for role in roles}
-        if roles and roles <= {"robot"} | _PLACE_ROLES:
-            robots = ids.get("robot", [])
-            places = [_node(role, n, env) for role, n in group if role in _PLACE_ROLES]
-            if not robots or not places:
-                raise TranslationError(f"group {i}: a safety rule needs a robot and a place")
-            out += [{"type": "safety", "agent_id": r, "node_id": p} for r in robots for p in places]
-        elif roles and roles <= {"pred", "succ"}:
-            preds, succs = ids.get("pred", []), ids.get("succ", [])
-            if not preds or not succs:
-                raise TranslationError(f"group {i}: a sequential rule needs a pred and a succ")
-            out += [_sequential(a, b) for a in preds for b in succs]
-        elif roles == {"chain"}:
-            chain = ids["chain"]
-            if len(chain) < 2:
-                raise TranslationError(f"group {i}: a chain needs at least two tasks")
-            out += [_sequential(a, b) for a, b in itertools.pairwise(chain)]
-        else:
-            raise TranslationError(f"group {i}: roles {sorted(roles)} do not form one rule")
-    return out
-
-
-def _node(role: str, n: int, env: Environment) -> int:
-    return n if role in ("depot", "node") else env.num_depots + n
-
-
-def _sequential(a: int, b: int) -> dict[str, Any]:
-    return {"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}
 
 
 def groups_from_spans(text: str, spans: Sequence[Mapping[str, Any]]) -> list[list[Mention]]:
@@ -288,9 +236,9 @@ class _Plan:
             role = _weighted(rng, (("task", 0.6), ("depot", 0.37), ("node", 0.03)))
             limit = {"task": env.num_tasks, "depot": env.num_depots, "node": env.num_nodes}[role]
             n = rng.randrange(limit)
-            if _node(role, n, env) in nodes:
+            if node_id(role, n, env) in nodes:
                 return 0
-            nodes.add(_node(role, n, env))
+            nodes.add(node_id(role, n, env))
             places.append((role, n))
         pairs = {(r, v) for r in robots for v in nodes}
         if pairs & self.banned:
@@ -578,7 +526,7 @@ class _Row:
             t = rng.randrange(env.num_tasks)
             return ("task", t) if t not in plan.ordered() else None
         robots = [n for _, n in group.first]
-        nodes = {_node(role, n, env) for role, n in group.second}
+        nodes = {node_id(role, n, env) for role, n in group.second}
         if key == "xR":  # "robot 11 is allowed at depot 2, but robot 12 is not"
             r = rng.randrange(env.num_agents)
             free = r not in robots and all((r, v) not in plan.banned for v in nodes)
@@ -589,7 +537,7 @@ class _Row:
             if rng.random() < 0.3:
                 kind = "depot" if kind == "task" else "task"
         n = rng.randrange(env.num_tasks if kind == "task" else env.num_depots)
-        v = _node(kind, n, env)
+        v = node_id(kind, n, env)
         free = v not in nodes and all((r, v) not in plan.banned for r in robots)
         return (kind, n) if free else None
 
@@ -813,12 +761,12 @@ class _Row:
         env = self.env
         robot = ids["r"][1]
         if check == "pair":
-            return all((robot, _node(*ids[k], env)) not in plan.banned for k in ("p", "d", "t"))
+            return all((robot, node_id(*ids[k], env)) not in plan.banned for k in ("p", "d", "t"))
         t, t2 = ids["t"][1], ids["t2"][1]
         if check == "free":
             return t != t2 and not plan.reaches(t, t2) and not plan.reaches(t2, t)
         if check == "idle":
-            return t not in plan.ordered() and (robot, _node("task", t, env)) not in plan.banned
+            return t not in plan.ordered() and (robot, node_id("task", t, env)) not in plan.banned
         return True
 
 

@@ -26,15 +26,18 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.schema import Environment
+from nl2ltl.schema import Environment, TranslationError
 
 __all__ = [
     "LABELS",
     "ROLES",
+    "Mention",
     "Token",
     "decode",
     "expand",
+    "expand_statements",
     "labels_from_spans",
+    "node_id",
     "tokenize",
 ]
 
@@ -171,16 +174,75 @@ def decode(log_probs: np.ndarray) -> list[int]:
     return max(finals)[1] if finals else [0] * n
 
 
-def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> list[dict]:
-    """The clauses of labelled number tokens, in the paper's order.
+#: A number's ``(role, id)`` in a rule statement.
+Mention = tuple[str, int]
+_PLACE_ROLES = frozenset({"task", "depot", "node"})
 
-    Statements come in order of first mention. A safety statement gives robot-major
-    ``(robot, place)`` pairs (depot d is node d, task t is node D + t, a raw node is itself); a
-    precedence statement every (predecessor, successor) pair; a chain its consecutive pairs.
-    A repeated clause is dropped, as is a precedence of a task on itself.
+
+def node_id(role: str, n: int, env: Environment) -> int:
+    """The node of a place: depot d is node d, a raw node is itself, task t is node D + t."""
+    return n if role in ("depot", "node") else env.num_depots + n
+
+
+def _sequential(a: int, b: int) -> dict[str, Any]:
+    return {"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}
+
+
+def expand_statements(
+    groups: Sequence[Sequence[Mention]], env: Environment
+) -> list[dict[str, Any]]:
+    """The clauses of rule statements given as ``(role, id)`` mentions in text order.
+
+    The one definition of the paper's order, shared by the corpus (which computes its answers
+    with it) and the translator. A safety group (robots and places) gives one clause per robot
+    and place, robot-major; a sequential group (``pred`` and ``succ`` tasks) one per pred and
+    succ, pred-major; a chain (``chain`` tasks) one per consecutive pair. The answer is the
+    groups' clauses in order.
+
+    Args:
+        groups: per rule statement, its ``(role, id)`` mentions in order of mention; roles are
+            those of :data:`ROLES`.
+        env: the environment, for the node ids of depots and tasks.
+
+    Returns:
+        The clause objects of the paper's schema.
+
+    Raises:
+        TranslationError: a group mixes families, lacks a needed role, or is a one-task chain.
+    """
+    out: list[dict[str, Any]] = []
+    for i, group in enumerate(groups):
+        roles = {role for role, _ in group}
+        ids = {role: [n for r, n in group if r == role] for role in roles}
+        if roles and roles <= {"robot"} | _PLACE_ROLES:
+            robots = ids.get("robot", [])
+            places = [node_id(role, n, env) for role, n in group if role in _PLACE_ROLES]
+            if not robots or not places:
+                raise TranslationError(f"group {i}: a safety rule needs a robot and a place")
+            out += [{"type": "safety", "agent_id": r, "node_id": p} for r in robots for p in places]
+        elif roles and roles <= {"pred", "succ"}:
+            preds, succs = ids.get("pred", []), ids.get("succ", [])
+            if not preds or not succs:
+                raise TranslationError(f"group {i}: a sequential rule needs a pred and a succ")
+            out += [_sequential(a, b) for a in preds for b in succs]
+        elif roles == {"chain"}:
+            chain = ids["chain"]
+            if len(chain) < 2:
+                raise TranslationError(f"group {i}: a chain needs at least two tasks")
+            out += [_sequential(a, b) for a, b in itertools.pairwise(chain)]
+        else:
+            raise TranslationError(f"group {i}: roles {sorted(roles)} do not form one rule")
+    return out
+
+
+def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> list[dict]:
+    """The clauses of labelled number tokens, in the paper's order (:func:`expand_statements`).
+
+    The decoder only yields complete statements, so none is refused here. A repeated clause
+    is dropped, as is a precedence of a task on itself.
     """
     numbers = [t for t in tokens if t.is_number]
-    groups: list[list[tuple[str, int]]] = []
+    groups: list[list[Mention]] = []
     for tok, label in zip(numbers, labels, strict=True):
         if label == 0:
             continue
@@ -191,32 +253,10 @@ def expand(tokens: Sequence[Token], labels: Sequence[int], env: Environment) -> 
         groups[-1].append((role, tok.value))
     out: list[dict] = []
     seen: set[tuple] = set()
-
-    def add(clause: dict) -> None:
+    for clause in expand_statements(groups, env):
         key = tuple(sorted(clause.items()))
-        if key not in seen:
-            seen.add(key)
-            out.append(clause)
-
-    for g in groups:
-        family = _FAMILY[g[0][0]]
-        if family == "safety":
-            robots = [v for r, v in g if r == "robot"]
-            places = [
-                v if r in ("depot", "node") else env.num_depots + v for r, v in g if r != "robot"
-            ]
-            for r in robots:
-                for p in places:
-                    add({"type": "safety", "agent_id": r, "node_id": p})
-        else:
-            if family == "sequential":
-                preds = [v for r, v in g if r == "pred"]
-                succs = [v for r, v in g if r == "succ"]
-                pairs = [(a, b) for a in preds for b in succs]
-            else:
-                chain = [v for _, v in g]
-                pairs = list(itertools.pairwise(chain))
-            for a, b in pairs:
-                if a != b:
-                    add({"type": "sequential", "predecessor_task_id": a, "successor_task_id": b})
+        if key in seen or clause.get("predecessor_task_id", -1) == clause.get("successor_task_id"):
+            continue
+        seen.add(key)
+        out.append(clause)
     return out
