@@ -434,9 +434,13 @@ class Simulator:
         violations = len(verdicts) - satisfied
         completed = self._reason == "completed"
         success = completed and satisfied == len(verdicts)
-        for r in range(self._R):
-            if self.record and self._status[r] == SLEEPING:
-                self._log(r, SLEEP, self._sleep_since[r], self.time, self._at[r])
+        segments = list(self._segments)
+        if self.record:  # robots still asleep: their sleep lasts to the end (not logged twice)
+            segments += [
+                Segment(r, SLEEP, self._sleep_since[r], self.time, self._at[r])
+                for r in range(self._R)
+                if self._status[r] == SLEEPING
+            ]
         return EpisodeResult(
             success=success,
             reason=self._reason,
@@ -450,7 +454,7 @@ class Simulator:
             ltl_satisfied=satisfied,
             violations=violations,
             completion_times=tuple(self._completion),
-            segments=tuple(sorted(self._segments, key=lambda s: (s.start, s.robot, s.end))),
+            segments=tuple(sorted(segments, key=lambda s: (s.start, s.robot, s.end))),
         )
 
     # -- search support ---------------------------------------------------------------------

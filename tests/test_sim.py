@@ -328,3 +328,26 @@ def test_snapshot_restore_replays_exactly(tier):
     assert again.segments == first.segments and again.makespan == first.makespan
     assert detour.segments != first.segments
     assert again.ltl_satisfied == again.ltl_clauses
+
+
+def test_result_can_be_read_twice():
+    """result() does not change the episode: read twice, a robot still asleep at the end has
+    one closing SLEEP segment, not two."""
+    inst = Instance(
+        species_capacities=((1,),),
+        robot_species=(0, 0),
+        robot_start_depot=(0, 0),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((10,),),
+        task_positions=((0.1, 0.0), (0.9, 0.0)),
+        task_demands=((1,), (1,)),
+        clauses=("!done(t0) W done(t1)",),
+    )
+    sim = Simulator(inst, params=Params(t_max=2.0), record=True)
+    robot = sim.reset()
+    while robot is not None:
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    assert any(sim.status(r) == SLEEPING for r in range(sim.num_robots))
+    first, second = sim.result(), sim.result()
+    assert first.segments == second.segments
+    assert sum(seg.kind == 3 and seg.end == sim.time for seg in second.segments) == 1
