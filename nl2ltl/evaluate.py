@@ -147,10 +147,9 @@ def evaluate(
         "latency_ms_p95": float(np.percentile(lat, 95)),
         "latency_ms_mean": float(lat.mean()),
     }
-    held = [r for r in rows if (r.get("meta") or {}).get("held_out")]
-    if held:
+    idx = [i for i, r in enumerate(rows) if (r.get("meta") or {}).get("held_out")]
+    if idx:
         wrong = {e["index"] for e in errors}
-        idx = [i for i, r in enumerate(rows) if (r.get("meta") or {}).get("held_out")]
         summary["held_out_commands"] = len(idx)
         summary["held_out_exact"] = sum(i not in wrong for i in idx) / len(idx)
     return summary, errors
