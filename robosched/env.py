@@ -466,12 +466,6 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         sim = ep.sim
         act = self.decode_action(i)
         before = sim.tasks_done
-        if act.op == MOVE:
-            self._origin[r] = sim.node_of(r)
-            self._depart[r] = sim.time
-            self._moved[r] = True
-        else:
-            self._moved[r] = False
         self._robot = sim.step(act)
         if act.op == UNLOAD:
             self._refresh_need()
@@ -599,12 +593,7 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             )
         self._ep = ep
         self._robot = self._ego = robot
-        # what the observation needs beyond the simulator's read-only views: where each robot
-        # set out from and when (its position is interpolated while it moves, as
-        # Simulator.position does), and the remaining need, which only an UNLOAD changes
-        self._origin = np.array([ep.sim.node_of(r) for r in range(ep.R)], dtype=np.int64)
-        self._depart = np.zeros(ep.R, dtype=np.float64)
-        self._moved = np.zeros(ep.R, dtype=bool)
+        # the remaining need is cached: only an UNLOAD changes it
         self._inactive = -1  # the active fleet's capacity is recomputed when this changes
         self._active_f = np.zeros(self.num_types)
         self._refresh_need()
@@ -702,10 +691,12 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         robots[:R, :K] = inv if ep.small else np.minimum(inv, 1.0)
         dest = rel[nodes]
         robots[:R, 2 * K + 2 : 2 * K + 4] = dest
-        m = np.flatnonzero(self._moved & (busy > t + _EPS))
+        origin = np.fromiter(map(sim.origin, rr), np.int64, R)
+        m = np.flatnonzero((origin != nodes) & (busy > t + _EPS))  # moving: interpolate
         if m.size:
-            start, end = ep.xy[self._origin[m]], ep.xy[nodes[m]]
-            f = np.minimum(np.maximum((t - self._depart[m]) / (busy[m] - self._depart[m]), 0), 1)
+            depart = np.fromiter(map(sim.departed, m.tolist()), np.float64, m.size)
+            start, end = ep.xy[origin[m]], ep.xy[nodes[m]]
+            f = np.minimum(np.maximum((t - depart) / (busy[m] - depart), 0), 1)
             pos = start + f[:, None] * (end - start) - ep.xy[p]
             dest = dest.copy()
             dest[m] = np.minimum(np.maximum(pos, -1.0), 1.0)

@@ -858,6 +858,14 @@ class Simulator:
         """The node robot ``r`` is at, or travelling to."""
         return self._at[r]
 
+    def origin(self, r: int) -> int:
+        """The node robot ``r`` set out from on the move in progress (its node when not moving)."""
+        return self._origin[r]
+
+    def departed(self, r: int) -> float:
+        """When robot ``r`` started its last move."""
+        return self._depart[r]
+
     def cargo(self, r: int) -> tuple[int, int]:
         """``(type, amount)`` robot ``r`` carries; ``(-1, 0)`` when empty."""
         return self._ctype[r], self._amount[r]
