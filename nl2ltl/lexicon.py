@@ -16,7 +16,6 @@ knowledge of English, which a model trained only on generated text lacks: an uns
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
 import numpy as np
@@ -27,27 +26,9 @@ from nl2ltl.tagging import Token
 __all__ = ["CLASSES", "lexicon_features"]
 
 
-def _words(*names: str) -> re.Pattern[str]:
-    words = "|".join(w for n in names for w in getattr(rules, n).split("|"))
-    return re.compile(r"\b(?:" + words + r")\b")
-
-
-_PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = (
-    ("neg", rules._NEG),
-    ("flip", rules._FLIP_NEG),
-    ("permit", rules._PERMIT),
-    ("prefer", rules._PREFER),
-    ("lift", rules._LIFT),
-    ("chain_idiom", rules._CHAIN_IDIOM),
-    ("chain", _words("_CHAIN_WORDS")),
-    ("fwd", _words("_FWD_WORDS")),
-    ("rev", _words("_REV_WORDS")),
-    ("wait", _words("_WAIT_WORDS")),
-    ("marker", rules._MARKER),
-    ("pronoun", rules._PRONOUN),
-)
+_PATTERNS = tuple(rules.WORD_CLASSES.items())
 #: The class names, in feature order.
-CLASSES = tuple(name for name, _ in _PATTERNS)
+CLASSES = tuple(rules.WORD_CLASSES)
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:

@@ -23,6 +23,7 @@ berth", "hands off task 7", "route robot 4 around depot 1") give nothing; an eli
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from itertools import pairwise
 from types import MappingProxyType
@@ -30,7 +31,7 @@ from typing import Any
 
 from nl2ltl.schema import Environment, UnknownIdError
 
-__all__ = ["RuleTranslator"]
+__all__ = ["WORD_CLASSES", "RuleTranslator"]
 
 # ---------------------------------------------------------------------------------------------
 # Entity words. A word (or a one-letter prefix such as R3, T12, D2) followed by ids is a mention.
@@ -120,6 +121,30 @@ _ORDER = re.compile(
     r"\b(?:"
     + "|".join(re.escape(w) for w in sorted(_ORDER_WORDS, key=len, reverse=True))
     + r")\b(?!\s+to\b)"
+)
+
+
+def _any_word(words: str) -> re.Pattern[str]:
+    return re.compile(r"\b(?:" + words + r")\b")
+
+
+#: The keyword tables as named word classes, in a fixed order (:mod:`nl2ltl.lexicon` gives
+#: them to the learned translator as token features).
+WORD_CLASSES: Mapping[str, re.Pattern[str]] = MappingProxyType(
+    {
+        "neg": _NEG,
+        "flip": _FLIP_NEG,
+        "permit": _PERMIT,
+        "prefer": _PREFER,
+        "lift": _LIFT,
+        "chain_idiom": _CHAIN_IDIOM,
+        "chain": _any_word(_CHAIN_WORDS),
+        "fwd": _any_word(_FWD_WORDS),
+        "rev": _any_word(_REV_WORDS),
+        "wait": _any_word(_WAIT_WORDS),
+        "marker": _MARKER,
+        "pronoun": _PRONOUN,
+    }
 )
 
 # Sentences end at . ! ? ; or a line break; clause cuts are commas and a few conjunctions.
