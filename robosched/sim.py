@@ -28,7 +28,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections import deque
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -901,6 +901,32 @@ class Simulator:
 
     def completed(self, t: int) -> bool:
         return self._rem_total[t] == 0
+
+    # scalar views: cheap enough to call inside a policy at every decision
+
+    def remaining(self, t: int, k: int) -> int:
+        """Remaining demand of task ``t`` (a task index, not a node) for cargo type ``k``."""
+        return self._rem[t][k]
+
+    def effective(self, t: int, k: int) -> int:
+        """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
+        return self._eff[t][k]
+
+    def needing(self, k: int) -> int:
+        """The task *nodes* (a bit set) whose effective need of type ``k`` is positive."""
+        return self._need_bits[k]
+
+    def stock_of(self, d: int, k: int) -> int:
+        """Stock of type ``k`` at depot ``d``."""
+        return self._stock[d][k]
+
+    def capacity(self, r: int) -> Sequence[int]:
+        """Robot ``r``'s capacity per cargo type (read only)."""
+        return self._caps[r]
+
+    def dist(self, a: int, b: int) -> float:
+        """Euclidean distance between nodes ``a`` and ``b``."""
+        return self._dist[a][b]
 
     def nearest(self, p: int, candidates: int) -> int:
         """The node of ``candidates`` (a bit set) nearest to node ``p``; ties to the lowest id."""
