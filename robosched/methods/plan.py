@@ -16,7 +16,7 @@ back into a plan (the warm start of a search).
 >>> res = run_episode(inst, greedy, record=True)
 >>> plan = plan_from_result(res, inst)
 >>> replay = replay_plan(inst, plan)
->>> replay.success, replay.makespan <= res.makespan + 1e-9
+>>> replay.success, plan.stops == sum(s.kind == 2 and s.node >= 3 for s in res.segments)
 (True, True)
 """
 
