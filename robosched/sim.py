@@ -188,7 +188,8 @@ class SimSnapshot:
 #: The attributes that make up an episode's state (everything else is derived or fixed).
 _STATE = (
     "time", "_at", "_origin", "_depart", "_ctype", "_amount", "_busy_until", "_status",
-    "_reserve", "_rem", "_eff", "_rem_total", "_stock", "_need_bits", "_completion",
+    "_reserve", "_rem", "_eff", "_eff_total", "_rem_total", "_stock", "_need_bits",
+    "_completion",
     "_tasks_done", "_travel", "_robot_travel", "_decisions", "_sleep_on", "_sleep_every",
     "_sleep_patterns", "_sleep_atoms", "_sleep_since", "_heap", "_queue", "_robot", "_mask",
     "_ended", "_reason",
@@ -348,6 +349,7 @@ class Simulator:
         self._reserve: list[tuple[int, int, int] | None] = [None] * R
         self._rem = [list(row) for row in inst.task_demands]
         self._eff = [list(row) for row in inst.task_demands]
+        self._eff_total = [sum(row[k] for row in self._eff) for k in range(self._K)]
         self._rem_total = [sum(row) for row in inst.task_demands]
         self._stock = [list(row) for row in inst.depot_stock]
         D = self._D
@@ -655,6 +657,7 @@ class Simulator:
         row = self._eff[t]
         before = row[k] > 0
         row[k] += delta
+        self._eff_total[k] += delta
         after = row[k] > 0
         if before != after:
             self._need_bits[k] ^= 1 << (self._D + t)
@@ -912,6 +915,10 @@ class Simulator:
         """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
         return self._eff[t][k]
 
+    def effective_total(self, k: int) -> int:
+        """Effective need of type ``k`` summed over all tasks."""
+        return self._eff_total[k]
+
     def needing(self, k: int) -> int:
         """The task *nodes* (a bit set) whose effective need of type ``k`` is positive."""
         return self._need_bits[k]
@@ -927,6 +934,10 @@ class Simulator:
     def dist(self, a: int, b: int) -> float:
         """Euclidean distance between nodes ``a`` and ``b``."""
         return self._dist[a][b]
+
+    def distance_row(self, a: int) -> Sequence[float]:
+        """Distances from node ``a`` to every node (read only)."""
+        return self._dist[a]
 
     def nearest(self, p: int, candidates: int) -> int:
         """The node of ``candidates`` (a bit set) nearest to node ``p``; ties to the lowest id."""

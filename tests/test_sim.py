@@ -19,7 +19,6 @@ from robosched import (
     Action,
     Instance,
     InvalidActionError,
-    InvalidInstanceError,
     Params,
     RandomPolicy,
     SimulationError,
@@ -29,74 +28,7 @@ from robosched import (
     run_episode,
     tier_seeds,
 )
-
-
-@st.composite
-def instances(draw, *, formulas: bool = True):
-    """Small random instances with random valid clause sets (servable, acyclic)."""
-    k = draw(st.integers(1, 3))
-    n_species = draw(st.integers(1, 3))
-    caps = [draw(st.lists(st.integers(0, 3), min_size=k, max_size=k)) for _ in range(n_species)]
-    for row in caps:
-        if not any(row):
-            row[draw(st.integers(0, k - 1))] = draw(st.integers(1, 3))
-    robots = draw(st.lists(st.integers(0, n_species - 1), min_size=1, max_size=5))
-    depots = draw(st.integers(1, 3))
-    tasks = draw(st.integers(1, 6))
-    carried = [j for j in range(k) if any(caps[s][j] for s in set(robots))]
-    demands = []
-    for _ in range(tasks):
-        row = [draw(st.integers(0, 2)) if j in carried else 0 for j in range(k)]
-        if not any(row):
-            row[draw(st.sampled_from(carried))] = 1
-        demands.append(row)
-    point = st.tuples(st.floats(0, 1), st.floats(0, 1))
-    stock = [[draw(st.integers(0, 8)) for _ in range(k)] for _ in range(depots)]
-    stock[0] = [20] * k  # enough somewhere
-    base = dict(
-        species_capacities=caps,
-        robot_species=robots,
-        robot_start_depot=[draw(st.integers(0, depots - 1)) for _ in robots],
-        depot_positions=[draw(point) for _ in range(depots)],
-        depot_stock=stock,
-        task_positions=[draw(point) for _ in range(tasks)],
-        task_demands=demands,
-    )
-    clauses: list = []
-    for _ in range(draw(st.integers(0, 4))):
-        kind = draw(
-            st.sampled_from(
-                ["safety", "sequential", "formula"] if formulas else ["safety", "sequential"]
-            )
-        )
-        if kind == "safety":
-            c = SafetyClause(
-                draw(st.integers(0, len(robots) - 1)), draw(st.integers(0, depots + tasks - 1))
-            )
-        elif kind == "sequential":
-            if tasks == 1:
-                continue
-            a, b = draw(st.permutations(range(tasks)))[:2]
-            c = SequentialClause(a, b)
-        else:
-            r = draw(st.integers(0, len(robots) - 1))
-            n = draw(st.integers(0, depots + tasks - 1))
-            t = draw(st.integers(0, tasks - 1))
-            c = draw(
-                st.sampled_from(
-                    [
-                        f"G(visit(r{r}, n{n}) -> X G !visit(r{r}, n{n}))",  # at most once
-                        f"!visit(*, n{n}) W done(t{t})",
-                        f"G !visit(r{r}, *) | F done(t{t})",
-                    ]
-                )
-            )
-        try:
-            Instance(**base, clauses=[*clauses, c])
-        except InvalidInstanceError:
-            continue
-        clauses.append(c)
-    return Instance(**base, clauses=clauses)
+from tests.strategies import small_instances as instances
 
 
 def _cargo_totals(sim: Simulator) -> list[int]:

@@ -5,8 +5,8 @@ simulator. Online methods are policies (``policy(sim, robot, mask) -> Action``) 
 :func:`policy_method`; offline ones (search baselines) plan first and replay their plan in the
 same simulator.
 
->>> sorted(available_methods())[:2]
-['greedy', 'random']
+>>> sorted(available_methods())[:3]
+['greedy', 'greedy+', 'random']
 >>> get_method("greedy").online
 True
 """
@@ -21,11 +21,13 @@ from robosched.errors import UnknownMethodError
 from robosched.instance import Instance
 from robosched.masks import Action, Mask
 from robosched.methods.greedy import greedy
+from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.random import RandomPolicy
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
 
 __all__ = [
+    "GreedyPlus",
     "Method",
     "Policy",
     "RandomPolicy",
@@ -133,5 +135,37 @@ register_method(
         "random",
         lambda seed: RandomPolicy(seed=seed),
         "a uniformly random allowed action (a sanity baseline)",
+    )
+)
+register_method(
+    policy_method(
+        "greedy+",
+        lambda seed: GreedyPlus(),
+        "Greedy that loads by need, scarcity and distance and delivers most per distance",
+    )
+)
+
+
+def _rollout(
+    instance: Instance,
+    *,
+    params: Params,
+    seed: int | None,
+    budget: float | None,
+    record: bool = False,
+) -> EpisodeResult:
+    from robosched.methods.rollout import rollout_episode
+
+    return rollout_episode(
+        instance, base=GreedyPlus(), k=3, budget=budget, params=params, seed=seed, record=record
+    )
+
+
+register_method(
+    Method(
+        name="rollout",
+        solve=_rollout,
+        description="one-step lookahead over greedy+ (top 3 actions, fortified), within --budget",
+        online=True,
     )
 )

@@ -42,7 +42,7 @@ _UNLOAD = Action(UNLOAD)
 
 @dataclass(frozen=True, slots=True)
 class Stop:
-    """Deliver cargo type ``cargo`` (-1: any type the task needs) to task ``task`` (a task index)."""
+    """Deliver cargo type ``cargo`` (-1: any type the task needs) to task index ``task``."""
 
     task: int
     cargo: int = -1
@@ -123,9 +123,9 @@ class PlanPolicy:
         k, amount = sim.cargo(r)
         if amount and mask.move:  # loaded: the first stop this cargo serves that may be visited
             for s in pending:
-                if (s.cargo == k or s.cargo < 0) and mask.move >> (D + s.task) & 1:
-                    if sim.effective(s.task, k) > 0:
-                        return Action(MOVE, D + s.task)
+                serves = s.cargo == k or s.cargo < 0
+                if serves and mask.move >> (D + s.task) & 1 and sim.effective(s.task, k) > 0:
+                    return Action(MOVE, D + s.task)
             return self.fallback(sim, r, mask)
         if mask.load:  # at a depot, empty: load for the next stops, in route order
             for s in pending:
@@ -133,7 +133,7 @@ class PlanPolicy:
                     if mask.load >> want & 1:
                         return Action(LOAD, want)
             return self.fallback(sim, r, mask)
-        if mask.move and not amount and pending:  # empty: the depot best on the way to the next stop
+        if mask.move and not amount and pending:  # empty: the depot best on the way there
             depots = mask.move & ((1 << D) - 1)
             if depots:
                 s = pending[0]
@@ -180,4 +180,3 @@ def plan_from_result(result: EpisodeResult, instance: Instance) -> Plan:
         if seg.kind == UNLOAD and seg.node >= D and seg.amount > 0:
             routes[seg.robot].append(Stop(seg.node - D, seg.cargo))
     return Plan(tuple(tuple(r) for r in routes))
-

@@ -1,0 +1,137 @@
+"""``greedy+``: Greedy with the load and the destination chosen by need, scarcity and distance.
+
+Greedy loads the lowest-index type still needed anywhere, so robots haul full loads for a unit or
+two of need while the types few robots can carry pile up at the end. ``greedy+`` keeps Greedy's
+structure (unload when allowed; move empty robots to the nearest allowed node) and changes two
+choices:
+
+- **Load**: among the allowed types ``k``, the one with the best
+
+  ``scarcity(k) * useful(k) / time_to_first_delivery(k)``
+
+  where ``scarcity(k) = W_k / C_k`` is the effective need of ``k`` left in the whole instance
+  divided by the fleet's capacity for it (how many full fleet-loads of ``k`` are still to go:
+  the types that will finish last come first), ``useful(k) = min(capacity_k, W_k)`` is what this
+  load can contribute, and ``time_to_first_delivery(k)`` is the travel time to the nearest task
+  that needs ``k`` plus a small lead time.
+- **Move while loaded**: to the allowed task with the most cargo delivered per distance,
+  ``min(carried, effective need) / (distance + eps)``.
+
+Same speed class as Greedy (a few microseconds per decision). Measured at about 0.70 x Greedy's
+tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-9, not on the tier
+seeds.
+
+>>> from robosched.generate import generate_instance
+>>> from robosched.run import run_episode
+>>> from robosched.methods.greedy import greedy
+>>> inst = generate_instance(437485271, "4")
+>>> plus = run_episode(inst, GreedyPlus())
+>>> plus.success, plus.makespan < run_episode(inst, greedy).makespan
+(True, True)
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
+
+if TYPE_CHECKING:
+    from robosched.sim import Simulator
+
+__all__ = ["GreedyPlus", "greedy_plus"]
+
+_UNLOAD = Action(UNLOAD)
+
+
+class GreedyPlus:
+    """The ``greedy+`` policy (stateless apart from a per-instance cache; reusable across
+    episodes and simulator copies).
+
+    Args:
+        lead: time added to the travel time to the first delivery when scoring a load.
+        eps: distance added to every destination's distance when a loaded robot picks where to
+            deliver (keeps a very near task with little need from always winning).
+    """
+
+    __slots__ = ("_fleet", "_fleet_of", "eps", "lead")
+
+    def __init__(self, *, lead: float = 0.04, eps: float = 0.04) -> None:
+        for name, v in (("lead", lead), ("eps", eps)):
+            if isinstance(v, bool) or not isinstance(v, int | float) or not v > 0:
+                raise ValueError(f"GreedyPlus: {name} must be a number > 0, got {v!r}")
+        self.lead = float(lead)
+        self.eps = float(eps)
+        self._fleet: list[int] = []
+        self._fleet_of: object = None
+
+    def _fleet_capacity(self, sim: Simulator) -> list[int]:
+        if self._fleet_of is not sim.instance:
+            caps = sim.instance.robot_capacities
+            self._fleet = [sum(c[k] for c in caps) for k in range(sim.num_types)]
+            self._fleet_of = sim.instance
+        return self._fleet
+
+    def load_score(self, sim: Simulator, r: int, depot: int, k: int) -> float:
+        """How good loading type ``k`` at ``depot`` is for robot ``r`` now (higher is better)."""
+        total = sim.effective_total(k)
+        nodes = sim.needing(k)
+        if total <= 0 or not nodes:
+            return -math.inf
+        fleet = self._fleet_capacity(sim)[k]
+        row = sim.distance_row(depot)
+        nearest = min(row[n] for n in bits(nodes))
+        return (
+            (total / fleet)
+            * min(sim.capacity(r)[k], total)
+            / (self.lead + nearest / sim.params.speed)
+        )
+
+    def __call__(self, sim: Simulator, r: int, mask: Mask) -> Action:
+        if mask.unload:
+            return _UNLOAD
+        p = sim.node_of(r)
+        if mask.load:
+            if mask.load & (mask.load - 1) == 0:  # a single type: nothing to choose
+                return Action(LOAD, mask.load.bit_length() - 1)
+            best = max(bits(mask.load), key=lambda k: self.load_score(sim, r, p, k))
+            return Action(LOAD, best)
+        k, amount = sim.cargo(r)
+        D = sim.num_depots
+        if amount and mask.move >> D:
+            row = sim.distance_row(p)
+            eps = self.eps
+            best, best_score = -1, -1.0
+            for n in bits(mask.move >> D << D):
+                score = min(amount, sim.effective(n - D, k)) / (row[n] + eps)
+                if score > best_score:
+                    best, best_score = n, score
+            return Action(MOVE, best)
+        return Action(MOVE, sim.nearest(p, mask.move))
+
+    def ranked(self, sim: Simulator, r: int, mask: Mask) -> list[Action]:
+        """Every allowed action, best first by this policy's own scores; the first is the one
+        :meth:`__call__` takes (the candidates of a rollout over ``greedy+``)."""
+        if mask.unload:
+            return [_UNLOAD, *mask.actions()[1:]]
+        p = sim.node_of(r)
+        if mask.load:
+            scores = [(-self.load_score(sim, r, p, k), k) for k in bits(mask.load)]
+            return [Action(LOAD, k) for _, k in sorted(scores)]
+        k, amount = sim.cargo(r)
+        D = sim.num_depots
+        row = sim.distance_row(p)
+        if amount and mask.move >> D:
+            eps = self.eps
+            moves = [
+                (-min(amount, sim.effective(n - D, k)) / (row[n] + eps), n)
+                for n in bits(mask.move >> D << D)
+            ]
+        else:
+            moves = [(row[n], n) for n in bits(mask.move)]
+        return [Action(MOVE, n) for _, n in sorted(moves)]
+
+
+#: A shared instance with the default constants.
+greedy_plus = GreedyPlus()

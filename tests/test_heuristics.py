@@ -1,0 +1,103 @@
+"""greedy+ and the rollout over it: completeness, consistency of the candidate ranking, and the
+rollout's guarantee of never doing worse than its base."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from robosched import Simulator, generate_instance, run_episode, tier_seeds
+from robosched.methods import GreedyPlus, get_method
+from robosched.methods.rollout import RolloutStats, rollout_episode
+from tests.strategies import small_instances
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(inst=small_instances(formulas=False))
+def test_greedy_plus_completes_small_instances_with_paper_clauses(inst):
+    """Like Greedy, greedy+ completes every small instance with safety and sequential clauses
+    and ample stock, satisfying every clause."""
+    ample = tuple((50,) * inst.num_types for _ in range(inst.num_depots))
+    res = run_episode(dataclasses.replace(inst, depot_stock=ample), GreedyPlus())
+    assert res.success, res
+
+
+@pytest.mark.parametrize("tier", ["1", "4", "stress"])
+def test_greedy_plus_succeeds_on_tier_seeds_with_clauses(tier):
+    """100% success and LTL satisfaction on the first 10 tier seeds with the tier's clauses."""
+    for seed in tier_seeds()[:10]:
+        res = run_episode(generate_instance(seed, tier, ltl=True), GreedyPlus())
+        assert res.success and res.ltl_satisfied == res.ltl_clauses, (tier, seed)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(inst=small_instances())
+def test_ranked_is_the_mask_best_first_and_starts_with_the_policys_choice(inst):
+    """At every decision, ``ranked`` lists exactly the allowed actions and its first is the
+    action ``__call__`` takes (the rollout's candidates include the base's own choice)."""
+    policy = GreedyPlus()
+    sim = Simulator(inst)
+    robot = sim.reset()
+    while robot is not None:
+        ranked = policy.ranked(sim, robot, sim.mask)
+        choice = policy(sim, robot, sim.mask)
+        assert ranked[0] == choice
+        assert sorted(ranked) == sorted(sim.mask.actions())
+        robot = sim.step(choice)
+
+
+def test_greedy_plus_options_are_validated():
+    with pytest.raises(ValueError, match="eps must be a number > 0"):
+        GreedyPlus(eps=-1)
+    with pytest.raises(ValueError, match="lead"):
+        GreedyPlus(lead=True)
+
+
+@pytest.mark.parametrize("ltl", [False, True])
+def test_rollout_is_never_worse_than_its_base(ltl):
+    """The fortified rollout's makespan is at most greedy+'s on every instance."""
+    for seed in range(4):
+        inst = generate_instance(seed, "1", ltl=ltl)
+        base = run_episode(inst, GreedyPlus())
+        stats: list[RolloutStats] = []
+        res = rollout_episode(inst, base=GreedyPlus(), k=3, budget=30.0, stats=stats)
+        assert res.success
+        assert res.makespan <= base.makespan + 1e-9
+        assert stats[0].base_score == pytest.approx(base.makespan)
+        assert stats[0].simulations > 0 and not stats[0].budget_exhausted
+
+
+def test_rollout_with_one_candidate_is_its_base():
+    """k=1 tries only the base's action: the episode is the base's, decision for decision."""
+    inst = generate_instance(5, "1", ltl=True)
+    base = run_episode(inst, GreedyPlus())
+    res = rollout_episode(inst, base=GreedyPlus(), k=1, budget=30.0)
+    assert (res.makespan, res.travel_distance, res.decisions) == (
+        base.makespan,
+        base.travel_distance,
+        base.decisions,
+    )
+
+
+def test_rollout_out_of_budget_still_finishes_with_the_base_episode():
+    """With no time to look ahead it follows the best episode known, the base's own."""
+    inst = generate_instance(tier_seeds()[0], "4", ltl=True)
+    base = run_episode(inst, GreedyPlus())
+    stats: list[RolloutStats] = []
+    res = rollout_episode(inst, base=GreedyPlus(), budget=1e-6, stats=stats)
+    assert stats[0].budget_exhausted and res.success
+    assert res.makespan == pytest.approx(base.makespan)
+
+
+def test_registered_heuristics_run_through_the_registry():
+    inst = generate_instance(1, "1")
+    for name in ("greedy+", "rollout"):
+        res = get_method(name).solve(inst, params=Simulator(inst).params, seed=None, budget=5.0)
+        assert res.success, name
+
+
+def test_rollout_k_is_validated():
+    with pytest.raises(ValueError, match="k must be an int >= 1"):
+        rollout_episode(generate_instance(1, "1"), base=GreedyPlus(), k=0)
