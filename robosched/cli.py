@@ -69,6 +69,36 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--json", dest="json_out", help="write the summary JSON here")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
 
+    b = sub.add_parser(
+        "bench",
+        help="the paper's Tables III-V for every method; writes docs/results.md and a plot",
+        description=(
+            "Runs every method on the 30 tier seeds of each table (resumable: finished jobs "
+            "are kept in --results and skipped next time), then writes the tables into "
+            "--out between its bench markers and the plot to --plot."
+        ),
+    )
+    b.add_argument("--tables", nargs="+", default=["III", "IV", "V"], help="III, IV and/or V")
+    b.add_argument(
+        "--methods",
+        nargs="+",
+        default=None,
+        help="methods (default: every registered method but random, and the lower bound)",
+    )
+    b.add_argument("--seeds", type=int, default=30, help="first N tier seeds (default 30)")
+    b.add_argument(
+        "--budget-scale",
+        type=float,
+        default=1.0,
+        help="multiply the paper's 30/60/120/240 s budgets (default 1: the paper's)",
+    )
+    b.add_argument("--workers", type=int, default=1, help="parallel processes (default 1)")
+    b.add_argument("--results", default="docs/bench/results.jsonl", help="JSONL of finished jobs")
+    b.add_argument("--out", default="docs/results.md", help="markdown file to update")
+    b.add_argument("--plot", default="docs/bench_makespan.png", help="PNG to write")
+    b.add_argument("--report-only", action="store_true", help="run nothing; rewrite the report")
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
+
     v = sub.add_parser("render", help="draw an instance and its schedule (PNG, optional GIF)")
     _add_source(v)
     v.add_argument("--index", type=int, default=0, help="which instance of the source (default 0)")
@@ -272,6 +302,64 @@ def _progress(total: int, desc: str, *, quiet: bool) -> Any:
     return tqdm(total=total, desc=desc, unit="inst", file=sys.stderr, disable=quiet or None)
 
 
+def _bench_methods(requested: list[str] | None) -> list[str]:
+    from robosched.bench import BOUND
+
+    if requested is not None:
+        return requested
+    names = [m for m in available_methods() if m != "random"]
+    order = ["greedy", "greedy+", "rollout", "ga", "avnr", "ortools"]
+    names.sort(key=lambda m: (order.index(m) if m in order else len(order), m))
+    return [*names, BOUND]
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from robosched import bench
+
+    methods = _bench_methods(args.methods)
+    jobs = bench.make_jobs(
+        tables=args.tables, methods=methods, seeds=args.seeds, budget_scale=args.budget_scale
+    )
+    interrupted = False
+    if not args.report_only:
+        todo = len(jobs) - sum(j.key in bench.load_results(args.results) for j in jobs)
+        bar = _progress(todo, "bench", quiet=args.quiet)
+
+        def tick(job: Any, rec: dict[str, Any]) -> None:
+            bar.update(1)
+            bar.set_postfix_str(f"{job.table} tier {job.tier} {job.method} {rec['makespan']:.2f}")
+
+        try:
+            bench.run_jobs(jobs, results=args.results, workers=args.workers, progress=tick)
+        except KeyboardInterrupt:
+            interrupted = True
+            print("robosched bench: interrupted; finished jobs are kept", file=sys.stderr)
+        finally:
+            bar.close()
+    records = bench.load_results(args.results)
+    scale = args.budget_scale
+    budgets = "/".join(f"{30 * 2**i * scale:g}" for i in range(4))
+    block = (
+        f"### Baselines on the paper's tier seeds (budgets {budgets} s on tiers 1-4, "
+        f"{240 * scale:g} s stress)\n\n"
+        "Written by `robosched bench"
+        + (f" --budget-scale {scale:g}" if scale != 1 else "")
+        + (f" --seeds {args.seeds}" if args.seeds != 30 else "")
+        + "`. Makespan: mean ± sd over successful episodes (x Greedy's mean); "
+        "[n]: only n instances finished so far. Solve s: wall seconds per instance.\n\n"
+        + bench.markdown_tables(records, tables=args.tables, methods=methods, budget_scale=scale)
+        + f"\n![makespans per tier]({Path(args.plot).name})\n"
+    )
+    bench.update_markdown(args.out, block)
+    print(f"wrote {args.out}", file=sys.stderr)
+    try:
+        bench.plot_makespans(records, args.plot, methods=methods, budget_scale=scale)
+        print(f"wrote {args.plot}", file=sys.stderr)
+    except ImportError:
+        print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)
+    return 130 if interrupted else 0
+
+
 def _cmd_render(args: argparse.Namespace) -> int:
     from robosched.render import render_gif, render_schedule
 
@@ -297,7 +385,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # argparse prints its own message
         return int(exc.code or 0)
     try:
-        return {"gen": _cmd_gen, "run": _cmd_run, "render": _cmd_render}[args.command](args)
+        commands = {"gen": _cmd_gen, "run": _cmd_run, "bench": _cmd_bench, "render": _cmd_render}
+        return commands[args.command](args)
     except (_UsageError, RoboschedError, LTLShieldError, ValueError, OSError) as err:
         print(f"robosched {args.command}: {err}", file=sys.stderr)
         return 2

@@ -1,0 +1,327 @@
+"""``robosched bench``: the paper's Tables III (no clauses), IV (clauses) and V (stress).
+
+Every (table, tier, seed, method, budget) is one *job*: the instance is generated from its tier
+seed, the method solves it, and its plan is scored in the shielded simulator. Jobs run in worker
+processes; each finished job is appended at once to a JSONL results file, so an interrupted
+bench (Ctrl-C, a killed session) loses nothing, and running it again skips what is already there.
+The search methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s for stress)
+times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-method ``bound``.
+
+>>> jobs = make_jobs(tables=("V",), methods=("greedy", "rollout"), seeds=2, budget_scale=0.1)
+>>> [(j.tier, j.method, j.budget) for j in jobs][:2], len(jobs)
+([('stress', 'greedy', None), ('stress', 'rollout', 24.0)], 4)
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robosched.generate import generate_instance, tier_seeds
+from robosched.methods import available_methods, get_method
+from robosched.methods.budget import PAPER_BUDGETS
+from robosched.sim import Params
+
+__all__ = [
+    "BOUND",
+    "TABLES",
+    "Job",
+    "load_results",
+    "make_jobs",
+    "markdown_tables",
+    "plot_makespans",
+    "run_job",
+    "run_jobs",
+    "update_markdown",
+]
+
+#: The paper's tables: name -> (title, ((tier, with clauses), ...)).
+TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
+    "III": ("Table III: no clauses", tuple((t, False) for t in "1234")),
+    "IV": ("Table IV: with the tier's clauses", tuple((t, True) for t in "1234")),
+    "V": ("Table V: stress test (tier 4, 30 safety + 30 sequential)", (("stress", True),)),
+}
+#: The pseudo-method that records the instance's makespan lower bound.
+BOUND = "bound"
+#: Methods whose result does not depend on a budget.
+_UNBUDGETED = ("greedy", "greedy+", "random")
+
+_MARK_START = "<!-- robosched bench: start -->"
+_MARK_END = "<!-- robosched bench: end -->"
+
+
+@dataclass(frozen=True, slots=True)
+class Job:
+    """One instance solved by one method; ``budget`` None for methods that take none."""
+
+    table: str
+    tier: str
+    ltl: bool
+    seed: int
+    method: str
+    budget: float | None
+
+    @property
+    def key(self) -> tuple[str, str, int, str, float | None]:
+        return (self.table, self.tier, self.seed, self.method, self.budget)
+
+
+def make_jobs(
+    *,
+    tables: Sequence[str] = ("III", "IV", "V"),
+    methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
+    seeds: int = 30,
+    budget_scale: float = 1.0,
+) -> list[Job]:
+    """The jobs of a bench, instance by instance (every method of an instance together)."""
+    for t in tables:
+        if t not in TABLES:
+            raise ValueError(f"unknown table {t!r}; choose from {', '.join(TABLES)}")
+    known = set(available_methods()) | {BOUND}
+    for m in methods:
+        if m not in known:
+            raise ValueError(f"unknown method {m!r}; available: {', '.join(sorted(known))}")
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or not 1 <= seeds <= 30:
+        raise ValueError(f"seeds must be an int in 1..30 (the paper's tier seeds), got {seeds!r}")
+    if isinstance(budget_scale, bool) or not budget_scale > 0:
+        raise ValueError(f"budget_scale must be a positive number, got {budget_scale!r}")
+    out = []
+    for t in tables:
+        for tier, ltl in TABLES[t][1]:
+            budget = round(PAPER_BUDGETS[tier] * budget_scale, 6)
+            for seed in tier_seeds(seeds):
+                for m in methods:
+                    b = None if m in _UNBUDGETED else budget
+                    out.append(Job(t, tier, ltl, int(seed), m, b))
+    return out
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    """Solve one job; a JSON-ready record (the job's fields and the episode's metrics)."""
+    inst = generate_instance(job.seed, job.tier, ltl=job.ltl)
+    params = Params()
+    record: dict[str, Any] = asdict(job)
+    if job.method == BOUND:
+        from robosched.bounds import lower_bound
+
+        bound = lower_bound(inst, params=params)
+        record.update(makespan=bound.value, success=True, parts=dict(bound.parts))
+        return record
+    res = get_method(job.method).solve(inst, params=params, seed=None, budget=job.budget)
+    record.update(res.to_dict())
+    return record
+
+
+def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
+    """The records of a results file by job key (later lines win; a torn last line is skipped)."""
+    out: dict[tuple[Any, ...], dict[str, Any]] = {}
+    p = Path(path)
+    if not p.exists():
+        return out
+    for line in p.read_text(encoding="utf-8").splitlines():
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        out[(rec["table"], rec["tier"], rec["seed"], rec["method"], rec["budget"])] = rec
+    return out
+
+
+def run_jobs(
+    jobs: Iterable[Job],
+    *,
+    results: str | Path,
+    workers: int = 1,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> int:
+    """Run the jobs not yet in ``results`` (appending each record as it finishes); returns how
+    many ran. Ctrl-C stops at once and keeps every finished job (KeyboardInterrupt re-raised)."""
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers must be an int >= 1, got {workers!r}")
+    done = load_results(results)
+    todo = [j for j in jobs if j.key not in done]
+    path = Path(results)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ran = 0
+    with path.open("a", encoding="utf-8") as out:
+
+        def keep(job: Job, rec: dict[str, Any]) -> None:
+            out.write(json.dumps(rec) + "\n")
+            out.flush()
+            os.fsync(out.fileno())
+            if progress is not None:
+                progress(job, rec)
+
+        if workers == 1:
+            for job in todo:
+                keep(job, run_job(job))
+                ran += 1
+            return ran
+        pool = ProcessPoolExecutor(max_workers=workers)
+        try:
+            pending: dict[Future[dict[str, Any]], Job] = {}
+            queue = list(reversed(todo))
+            while queue or pending:
+                while queue and len(pending) < workers:
+                    job = queue.pop()
+                    pending[pool.submit(run_job, job)] = job
+                finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    keep(pending.pop(fut), fut.result())
+                    ran += 1
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown()
+    return ran
+
+
+# -- tables -----------------------------------------------------------------------------------
+
+
+def _select(
+    records: Mapping[tuple[Any, ...], dict[str, Any]], table: str, tier: str, method: str,
+    budget_scale: float,
+) -> list[dict[str, Any]]:  # fmt: skip
+    want = None if method in _UNBUDGETED else round(PAPER_BUDGETS[tier] * budget_scale, 6)
+    return [
+        r
+        for (t, ti, _, m, b), r in records.items()
+        if t == table and ti == tier and m == method and b == want
+    ]
+
+
+def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
+    if not xs:
+        return math.nan, math.nan
+    return float(np.mean(xs)), float(np.std(xs))
+
+
+def markdown_tables(
+    records: Mapping[tuple[Any, ...], dict[str, Any]],
+    *,
+    tables: Sequence[str] = ("III", "IV", "V"),
+    methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
+    budget_scale: float = 1.0,
+) -> str:
+    """Markdown: per table, makespan (mean ± sd over successes, and x Greedy) per method and
+    tier, then success rate, LTL satisfaction, distance and solving time."""
+    lines: list[str] = []
+    for t in tables:
+        title, cols = TABLES[t]
+        tiers = [tier for tier, _ in cols]
+        head = " | ".join(f"tier {x}" if x != "stress" else "stress" for x in tiers)
+        lines += [f"#### {title}", "", f"| makespan | {head} |", "|---|" + "---|" * len(tiers)]
+        greedy_mean = {
+            tier: _mean_std([r["makespan"] for r in _select(records, t, tier, "greedy", 1.0)])[0]
+            for tier in tiers
+        }
+        detail: list[str] = []
+        for m in methods:
+            cells, info = [], []
+            for tier in tiers:
+                recs = _select(records, t, tier, m, budget_scale)
+                ok = [r["makespan"] for r in recs if r.get("success")]
+                mean, std = _mean_std(ok)
+                if not recs:
+                    cells.append("")
+                    info.append("")
+                    continue
+                g = greedy_mean[tier]
+                ratio = f" ({mean / g:.3f} x)" if g == g and mean == mean else ""
+                n = f" [{len(recs)}]" if len(recs) != 30 else ""
+                cells.append(f"{mean:.2f} ± {std:.2f}{ratio}{n}")
+                if m == BOUND:
+                    info.append("")
+                    continue
+                succ = np.mean([bool(r["success"]) for r in recs])
+                clauses = sum(r["ltl_clauses"] for r in recs)
+                sat = sum(r["ltl_satisfied"] for r in recs) / clauses if clauses else 1.0
+                dist = _mean_std([r["travel_distance"] for r in recs if r.get("success")])[0]
+                secs = _mean_std([r["solve_time"] for r in recs])[0]
+                info.append(f"{100 * succ:.0f}% / {100 * sat:.0f}% / {dist:.1f} / {secs:.2f}")
+            name = "lower bound" if m == BOUND else m
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
+            if m != BOUND:
+                detail.append(f"| {name} | " + " | ".join(info) + " |")
+        lines += [
+            "",
+            f"| success / LTL sat. / distance / solve s | {head} |",
+            "|---|" + "---|" * len(tiers),
+            *detail,
+            "",
+        ]
+    return "\n".join(lines)
+
+
+def plot_makespans(
+    records: Mapping[tuple[Any, ...], dict[str, Any]],
+    path: str | Path,
+    *,
+    methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
+    budget_scale: float = 1.0,
+) -> Path:
+    """A PNG: mean makespan per tier and method, one panel per table (needs matplotlib)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(
+        1, 3, figsize=(13, 4.2), gridspec_kw={"width_ratios": [4, 4, 1.6]}, sharey=True
+    )
+    for ax, t in zip(axes, TABLES, strict=True):
+        title, cols = TABLES[t]
+        tiers = [tier for tier, _ in cols]
+        x = np.arange(len(tiers))
+        width = 0.8 / max(1, len(methods))
+        for i, m in enumerate(methods):
+            means, stds = [], []
+            for tier in tiers:
+                ok = [
+                    r["makespan"]
+                    for r in _select(records, t, tier, m, budget_scale)
+                    if r.get("success")
+                ]
+                mean, std = _mean_std(ok)
+                means.append(mean)
+                stds.append(std)
+            style: dict[str, Any] = {"hatch": "//", "fill": False} if m == BOUND else {}
+            ax.bar(
+                x + (i - (len(methods) - 1) / 2) * width, means, width, yerr=stds,
+                label="lower bound" if m == BOUND else m, capsize=2, **style,
+            )  # fmt: skip
+        ax.set_xticks(x, [f"tier {tt}" if tt != "stress" else "stress" for tt in tiers])
+        ax.set_title(title.split(":")[0] + (":" + title.split(":")[1] if t != "V" else ""),
+                     fontsize=9)  # fmt: skip
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylabel("makespan (mean ± sd over the 30 tier seeds)")
+    axes[0].legend(fontsize=8, ncol=2)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def update_markdown(path: str | Path, block: str) -> Path:
+    """Replace the bench section of a markdown file (between its markers), or append it."""
+    p = Path(path)
+    text = p.read_text(encoding="utf-8") if p.exists() else ""
+    section = f"{_MARK_START}\n{block.rstrip()}\n{_MARK_END}"
+    if _MARK_START in text and _MARK_END in text:
+        head, rest = text.split(_MARK_START, 1)
+        tail = rest.split(_MARK_END, 1)[1]
+        text = head + section + tail
+    else:
+        text = text.rstrip() + "\n\n" + section + "\n"
+    p.write_text(text, encoding="utf-8")
+    return p
