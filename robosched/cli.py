@@ -23,7 +23,7 @@ from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
 from robosched.methods import available_methods, get_method
-from robosched.run import Summary, evaluate
+from robosched.run import Summary, evaluate, summarize
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["main"]
@@ -260,21 +260,41 @@ def _cmd_run(args: argparse.Namespace) -> int:
     insts, label = _instances(args, args.instances)
     summaries = []
     per_instance: dict[str, list[dict[str, Any]]] = {}
+    interrupted = False
     for method in methods:
         bar = _progress(len(insts), f"{method.name}", quiet=args.quiet)
+        finished: list[EpisodeResult] = []
 
-        def tick(i: int, n: int, res: EpisodeResult, bar: Any = bar) -> None:
+        def tick(i: int, n: int, res: EpisodeResult, bar: Any = bar, out: list = finished) -> None:
+            out.append(res)
             bar.update(1)
             bar.set_postfix_str(f"makespan {res.makespan:.2f}")
 
-        summary, results = evaluate(
-            method, insts, params=Params(), seed=args.seed, budget=args.budget, progress=tick
-        )
-        bar.close()
-        summaries.append(summary)
-        per_instance[method.name] = [
-            {"seed": inst.seed, **res.to_dict()} for inst, res in zip(insts, results, strict=True)
-        ]
+        try:
+            evaluate(
+                method, insts, params=Params(), seed=args.seed, budget=args.budget, progress=tick
+            )
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            bar.close()
+        if finished:
+            summaries.append(summarize(method.name, finished))
+            per_instance[method.name] = [
+                {"seed": inst.seed, **res.to_dict()}
+                for inst, res in zip(insts, finished, strict=False)
+            ]
+        if interrupted:
+            done = len(finished)
+            print(
+                f"robosched run: interrupted during {method.name} after {done} of "
+                f"{len(insts)} instances; reporting the finished ones",
+                file=sys.stderr,
+            )
+            break
+    if not summaries:
+        return 130
+    names = [s.method for s in summaries]
     print(_table(label, summaries))
     if args.json_out:
         out: dict[str, Any]
@@ -293,7 +313,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             }
         Path(args.json_out).write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
         print(f"wrote {args.json_out}", file=sys.stderr)
-    return 0
+    return 130 if interrupted else 0
 
 
 def _progress(total: int, desc: str, *, quiet: bool) -> Any:

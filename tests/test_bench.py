@@ -1,0 +1,117 @@
+"""robosched bench: jobs, resumable results, interruption, tables and the CLI end to end."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import robosched.methods as methods_mod
+from robosched import bench
+from robosched.cli import main
+from robosched.methods import Method, policy_method
+from robosched.methods.greedy import greedy
+
+
+@pytest.fixture
+def flaky_method(monkeypatch):
+    """A method 'flaky' (Greedy) that raises KeyboardInterrupt on its third instance."""
+    calls = {"n": 0}
+    inner = policy_method("flaky", lambda seed: greedy)
+
+    def solve(instance, **kw):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return inner.solve(instance, **kw)
+
+    registry = dict(methods_mod._REGISTRY)
+    registry["flaky"] = Method("flaky", solve, "test", online=True)
+    monkeypatch.setattr(methods_mod, "_REGISTRY", registry)
+    return calls
+
+
+def test_jobs_cover_every_table_tier_seed_and_method_with_scaled_paper_budgets():
+    jobs = bench.make_jobs(methods=("greedy", "rollout"), seeds=3, budget_scale=0.5)
+    assert len(jobs) == (4 + 4 + 1) * 3 * 2
+    budgets = {(j.tier, j.method): j.budget for j in jobs}
+    assert budgets[("1", "rollout")] == 15.0 and budgets[("4", "rollout")] == 120.0
+    assert budgets[("stress", "rollout")] == 120.0 and budgets[("2", "greedy")] is None
+    assert all(j.ltl for j in jobs if j.table in ("IV", "V"))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"tables": ("VII",)}, "unknown table"),
+        ({"methods": ("nope",)}, "unknown method"),
+        ({"seeds": 31, "methods": ("greedy",)}, "seeds must be"),
+        ({"budget_scale": 0, "methods": ("greedy",)}, "budget_scale"),
+    ],
+)
+def test_bad_bench_options_are_named(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        bench.make_jobs(**kwargs)
+
+
+def test_results_are_resumed_not_recomputed(tmp_path):
+    """A second run over the same jobs runs nothing; the records are the first run's."""
+    path = tmp_path / "r.jsonl"
+    jobs = bench.make_jobs(tables=("III",), methods=("greedy", "greedy+"), seeds=2)
+    assert bench.run_jobs(jobs, results=path) == len(jobs) == 16
+    first = path.read_text()
+    assert bench.run_jobs(jobs, results=path, workers=2) == 0
+    assert path.read_text() == first
+    recs = bench.load_results(path)
+    assert all(r["success"] for r in recs.values())
+
+
+def test_parallel_workers_give_the_same_records_as_one(tmp_path):
+    jobs = bench.make_jobs(tables=("V",), methods=("greedy",), seeds=2)
+    bench.run_jobs(jobs, results=tmp_path / "a.jsonl")
+    bench.run_jobs(jobs, results=tmp_path / "b.jsonl", workers=2)
+    strip = lambda recs: {k: {**v, "solve_time": 0} for k, v in recs.items()}  # noqa: E731
+    assert strip(bench.load_results(tmp_path / "a.jsonl")) == strip(
+        bench.load_results(tmp_path / "b.jsonl")
+    )
+
+
+def test_interrupt_keeps_finished_jobs_and_a_torn_line_is_skipped(tmp_path, flaky_method):
+    path = tmp_path / "r.jsonl"
+    jobs = bench.make_jobs(tables=("III",), methods=("flaky",), seeds=2)
+    with pytest.raises(KeyboardInterrupt):
+        bench.run_jobs(jobs, results=path)
+    assert len(bench.load_results(path)) == 2
+    with path.open("a") as f:
+        f.write('{"table": "III", "tier"')  # a write cut off by a kill
+    assert len(bench.load_results(path)) == 2
+
+
+def test_markdown_section_is_replaced_between_its_markers(tmp_path):
+    md = tmp_path / "results.md"
+    md.write_text("# Results\n\nintro\n")
+    bench.update_markdown(md, "first")
+    bench.update_markdown(md, "second")
+    text = md.read_text()
+    assert text.count("robosched bench: start") == 1 and "second" in text and "first" not in text
+    assert text.startswith("# Results\n\nintro")
+
+
+def test_bench_cli_writes_tables_and_plot(tmp_path):
+    pytest.importorskip("matplotlib")
+    out, plot, res = tmp_path / "r.md", tmp_path / "p.png", tmp_path / "r.jsonl"
+    argv = ["bench", "--tables", "V", "--methods", "greedy", "greedy+", "--seeds", "2"]
+    argv += ["--results", str(res), "--out", str(out), "--plot", str(plot), "--quiet"]
+    assert main(argv) == 0
+    text = out.read_text()
+    assert "Table V" in text and "| greedy+ |" in text and "(1.000 x) [2]" in text
+    assert plot.stat().st_size > 5000
+    assert len(res.read_text().splitlines()) == 4
+
+
+def test_run_cli_interrupted_reports_the_finished_instances(tmp_path, flaky_method, capsys):
+    out = tmp_path / "o.json"
+    assert main(["run", "--tier", "1", "--method", "flaky", "--json", str(out), "--quiet"]) == 130
+    err = capsys.readouterr().err
+    assert "interrupted during flaky after 2 of 30 instances" in err
+    assert len(json.loads(out.read_text())["per_instance"]) == 2
