@@ -266,6 +266,7 @@ def plot_makespans(
     records: Mapping[tuple[Any, ...], dict[str, Any]],
     path: str | Path,
     *,
+    tables: Sequence[str] = ("III", "IV", "V"),
     methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
     budget_scale: float = 1.0,
 ) -> Path:
@@ -275,10 +276,12 @@ def plot_makespans(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    ratios = [len(TABLES[t][1]) + 0.6 for t in tables]
     fig, axes = plt.subplots(
-        1, 3, figsize=(13, 4.2), gridspec_kw={"width_ratios": [4, 4, 1.6]}, sharey=True
-    )
-    for ax, t in zip(axes, TABLES, strict=True):
+        1, len(tables), figsize=(1.0 + 1.2 * sum(ratios), 4.2), squeeze=False,
+        gridspec_kw={"width_ratios": ratios}, sharey=True,
+    )  # fmt: skip
+    for ax, t in zip(axes[0], tables, strict=True):
         title, cols = TABLES[t]
         tiers = [tier for tier, _ in cols]
         x = np.arange(len(tiers))
@@ -303,8 +306,8 @@ def plot_makespans(
         ax.set_title(title.split(":")[0] + (":" + title.split(":")[1] if t != "V" else ""),
                      fontsize=9)  # fmt: skip
         ax.grid(axis="y", alpha=0.3)
-    axes[0].set_ylabel("makespan (mean ± sd over the 30 tier seeds)")
-    axes[0].legend(fontsize=8, ncol=2)
+    axes[0][0].set_ylabel("makespan (mean ± sd over the tier seeds)")
+    axes[0][0].legend(fontsize=8, ncol=2)
     fig.tight_layout()
     out = Path(path)
     fig.savefig(out, dpi=110)

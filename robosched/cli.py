@@ -373,7 +373,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     bench.update_markdown(args.out, block)
     print(f"wrote {args.out}", file=sys.stderr)
     try:
-        bench.plot_makespans(records, args.plot, methods=methods, budget_scale=scale)
+        bench.plot_makespans(
+            records, args.plot, tables=args.tables, methods=methods, budget_scale=scale
+        )
         print(f"wrote {args.plot}", file=sys.stderr)
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)

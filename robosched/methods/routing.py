@@ -64,6 +64,7 @@ __all__ = [
 #: Node kinds of the model.
 START, CHUNK, COPY, END = 0, 1, 2, 3
 
+_SKIP_PENALTY = 10**12
 _METAHEURISTICS = ("guided_local_search", "simulated_annealing", "tabu_search", "greedy_descent")
 _INSTALL = "pip install 'ltlshield[baselines]'  (or: pip install ortools==9.15.6755)"
 
@@ -99,6 +100,7 @@ class RoutingConfig:
         spare_copies: depot copies per depot beyond Greedy's trips there, as a fraction of
             Greedy's trips per depot (at least 2 more per depot).
         span_cost: objective weight of the makespan (the time dimension's global span).
+        route_span_cost: objective weight of the sum of the robots' route durations.
         distance_cost: objective weight of the travel distance (in time steps; tie-break).
         unused_cost: objective weight, in simulator time units (times ``time_scale``), of each
             unit of capacity a trip starts with (the units it delivers are fixed, so this
@@ -116,6 +118,7 @@ class RoutingConfig:
     chunk: int = 0
     spare_copies: float = 0.5
     span_cost: int = 100
+    route_span_cost: int = 5
     distance_cost: int = 1
     unused_cost: float = 0.0
     metaheuristic: str = "guided_local_search"
@@ -125,9 +128,9 @@ class RoutingConfig:
     log_search: bool = False
 
     def __post_init__(self) -> None:
-        for name in ("time_scale", "chunk", "span_cost", "distance_cost"):
+        for name in ("time_scale", "chunk", "span_cost", "route_span_cost", "distance_cost"):
             v = getattr(self, name)
-            lo = 0 if name in ("distance_cost", "chunk") else 1
+            lo = 0 if name in ("distance_cost", "chunk", "route_span_cost") else 1
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"RoutingConfig.{name} must be an int >= {lo}, got {v!r}")
         for name in ("spare_copies", "replay_margin", "unused_cost"):
@@ -265,6 +268,8 @@ def build_model(
     routing.AddDimension(time_cb, horizon, horizon, True, "time")
     time_dim = routing.GetDimensionOrDie("time")
     time_dim.SetGlobalSpanCostCoefficient(config.span_cost)
+    if config.route_span_cost:  # a gradient for the search: the makespan alone is flat
+        time_dim.SetSpanCostCoefficientForAllVehicles(config.route_span_cost)
     # arc costs: distance, plus the capacity of each trip a vehicle starts (the units it could
     # have carried: the simulator makes a robot deliver its leftovers before it reloads, so a
     # trip that does not use its load sends the replay off the plan)
@@ -283,6 +288,10 @@ def build_model(
 
     chunk_nodes = [i for i in range(n) if kind[i] == CHUNK]
     chunk_index = [manager.NodeToIndex(i) for i in chunk_nodes]
+    # chunks are "optional" at a prohibitive price, so that a warm start may leave out those it
+    # cannot place and the search inserts them (a solution leaving one out is never returned)
+    for idx in chunk_index:
+        routing.AddDisjunction([idx], _SKIP_PENALTY)
     # one capacity dimension per demanded type: units delivered since the trip started
     demanded = sorted({k for (_, k) in chunks})
     for k in demanded:
@@ -383,10 +392,9 @@ def _warm_routes(
     """Greedy's trips as routes of model indices (None if they do not fit the model's nodes).
 
     A chunk goes to the first trip that delivered all of it, else to the first trip that
-    delivered some of it and has room, else to a new trip at the end of the least busy robot
-    allowed to serve it. Trips left without a chunk are dropped."""
+    delivered some of it and has room, else it is left out (the search inserts it). Trips left
+    without a chunk are dropped."""
     caps = instance.robot_capacities
-    R = instance.num_agents
     size = model.size
     free = {key: list(nodes) for key, nodes in model.chunks.items()}
     # per robot, per trip: its slots [(task, type), chunk nodes placed there] and its room left
@@ -426,23 +434,6 @@ def _warm_routes(
                 route.append(free_copies[d].pop(0))
             route.extend(nodes)
         routes.append(route)
-    dist = Simulator(instance).distance
-    D = instance.num_depots
-    for (t, _), pool in free.items():  # chunks Greedy's trips had no room for
-        for node in pool:
-            able = [r for r in range(R) if model.vehicle_allowed(node, r)]
-            if not able:
-                return None
-            r = min(able, key=lambda v: len(routes[v]))
-            depots = [
-                d
-                for d in range(D)
-                if free_copies[d] and model.vehicle_allowed(free_copies[d][0], r)
-            ]
-            if not depots:
-                return None
-            d = min(depots, key=lambda e: dist[e, D + t])
-            routes[r].extend([free_copies[d].pop(0), node])
     return [[model.manager.NodeToIndex(i) for i in route] for route in routes]
 
 
@@ -476,6 +467,15 @@ def _makespan(model: RoutingModelData, assignment: Any) -> float:
         for v in range(model.routing.vehicles())
     ]
     return max(ends) / model.scale
+
+
+def _skipped(model: RoutingModelData, assignment: Any) -> bool:
+    routing, manager = model.routing, model.manager
+    return any(
+        assignment.Value(routing.NextVar(manager.NodeToIndex(i))) == manager.NodeToIndex(i)
+        for i, k in enumerate(model.kind)
+        if k == CHUNK
+    )
 
 
 def _plan_of(model: RoutingModelData, assignment: Any) -> Plan:
@@ -541,7 +541,7 @@ def plan_routes(
         if routes is not None:
             warm = routing.ReadAssignmentFromRoutes(routes, True)
         if warm is not None:
-            warm_makespan = _makespan(model, warm)
+            warm_makespan = _makespan(model, warm)  # with the chunks it left out, if any
     keep = 2.0 * greedy_res.solve_time + config.replay_margin
     left = deadline.left() - keep
     t1 = time.perf_counter()
@@ -553,8 +553,8 @@ def plan_routes(
         else:
             solution = routing.SolveWithParameters(search)
     search_time = time.perf_counter() - t1
-    if solution is None:
-        solution = warm
+    if solution is None or _skipped(model, solution):
+        solution = None
     status_names = {
         getattr(routing, name): name for name in dir(routing) if name.startswith("ROUTING_")
     }
