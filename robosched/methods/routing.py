@@ -64,7 +64,7 @@ __all__ = [
 #: Node kinds of the model.
 START, CHUNK, COPY, END = 0, 1, 2, 3
 
-_SKIP_PENALTY = 10**12
+_SKIP_PENALTY = 10**9
 _METAHEURISTICS = ("guided_local_search", "simulated_annealing", "tabu_search", "greedy_descent")
 _INSTALL = "pip install 'ltlshield[baselines]'  (or: pip install ortools==9.15.6755)"
 
@@ -326,7 +326,7 @@ def build_model(
             if caps[r][cargo[i]] >= size[i] and (r, D + task[i]) not in forbidden
         ]
         if len(ok) < R:  # SetAllowedVehiclesForIndex's Span argument is unusable from Python
-            routing.VehicleVar(idx).SetValues(ok)
+            routing.VehicleVar(idx).SetValues([-1, *ok])
     for d in range(D):
         ok = [r for r in range(R) if (r, d) not in forbidden]
         for i in copies[d]:
@@ -392,8 +392,8 @@ def _warm_routes(
     """Greedy's trips as routes of model indices (None if they do not fit the model's nodes).
 
     A chunk goes to the first trip that delivered all of it, else to the first trip that
-    delivered some of it and has room, else it is left out (the search inserts it). Trips left
-    without a chunk are dropped."""
+    delivered some of it and has room, else to a trip of its own. Trips left without a chunk
+    are dropped."""
     caps = instance.robot_capacities
     size = model.size
     free = {key: list(nodes) for key, nodes in model.chunks.items()}
@@ -418,21 +418,55 @@ def _warm_routes(
                         amount -= size[node]
                         if amount <= 0 and whole:
                             break
+    # a chunk no trip had room for gets a trip of its own (a depot copy and the chunk), right
+    # after a trip that delivered some of it, else at the end of the least busy robot allowed
+    extra: dict[tuple[int, int], list[int]] = {}  # (robot, trip) -> chunks after it
+    for (t, k), pool in free.items():
+        for node in pool:
+            spots = [
+                (r, j)
+                for r, robot in enumerate(trips)
+                for j, (_, deliveries) in enumerate(robot)
+                if any(d[:2] == (t, k) for d in deliveries) and model.vehicle_allowed(node, r)
+            ]
+            if not spots:
+                able = [r for r in range(len(trips)) if model.vehicle_allowed(node, r)]
+                if not able:
+                    return None
+                r = min(able, key=lambda v: sum(len(x[1]) for x in trips[v]))
+                spots = [(r, len(trips[r]) - 1)]
+            extra.setdefault(spots[0], []).append(node)
+    dist = Simulator(instance).distance
+    D = instance.num_depots
     free_copies = [list(c) for c in model.copies]
+
+    def copy_for(r: int, near: int) -> int | None:
+        depots = [
+            d for d in range(D) if free_copies[d] and model.vehicle_allowed(free_copies[d][0], r)
+        ]
+        if not depots:
+            return None
+        return free_copies[min(depots, key=lambda e: dist[e, near])].pop(0)
+
     routes: list[list[int]] = []
     for r, robot in enumerate(trips):
         route: list[int] = []
-        for j, (d, _) in enumerate(robot):
-            nodes = [i for _, placed in slots[r][j] for i in placed]
-            if not nodes:
-                continue
-            if d >= 0 or route:  # a first trip loaded at the start needs no copy
-                if d < 0:
-                    d = instance.robot_start_depot[r]
-                if not free_copies[d]:
+        for j in range(-1, len(robot)):
+            if j >= 0:
+                d = robot[j][0]
+                nodes = [i for _, placed in slots[r][j] for i in placed]
+                if nodes:
+                    if d >= 0 or route:  # a first trip loaded at the start needs no copy
+                        d = d if d >= 0 else instance.robot_start_depot[r]
+                        if not free_copies[d]:
+                            return None
+                        route.append(free_copies[d].pop(0))
+                    route.extend(nodes)
+            for node in extra.get((r, j), []):
+                c = copy_for(r, D + model.task[node])
+                if c is None:
                     return None
-                route.append(free_copies[d].pop(0))
-            route.extend(nodes)
+                route.extend([c, node])
         routes.append(route)
     return [[model.manager.NodeToIndex(i) for i in route] for route in routes]
 
