@@ -565,6 +565,8 @@ def plan_routes(
     )
     search.first_solution_strategy = enums.FirstSolutionStrategy.PARALLEL_CHEAPEST_INSERTION
     search.log_search = config.log_search
+    # a time limit before closing, or OR-Tools warns that guided local search may run forever
+    search.time_limit.FromMilliseconds(max(1, int(deadline.left() * 1000)))
     routing = model.routing
     routing.CloseModelWithParameters(search)
     build_time = time.perf_counter() - t0
