@@ -49,7 +49,7 @@ def test_ranked_is_the_mask_best_first_and_starts_with_the_policys_choice(inst):
 
 
 def test_greedy_plus_options_are_validated():
-    with pytest.raises(ValueError, match="eps must be a number > 0"):
+    with pytest.raises(ValueError, match="eps must be a number >= 0"):
         GreedyPlus(eps=-1)
     with pytest.raises(ValueError, match="lead"):
         GreedyPlus(lead=True)

@@ -15,10 +15,14 @@ choices:
   load can contribute, and ``time_to_first_delivery(k)`` is the travel time to the nearest task
   that needs ``k`` plus a small lead time.
 - **Move while loaded**: to the allowed task with the most cargo delivered per distance,
-  ``min(carried, effective need) / (distance + eps)``.
+  ``min(carried, effective need) * urgency(t) / (distance + eps)``.
+- **Precedence**: ``urgency(t) = 1 + urgency * height(t)``, where ``height(t)`` is the length of
+  the longest chain of sequential clauses that waits on task ``t`` (0 for a task nothing waits
+  on). It weights both the delivery choice and the need ``W_k`` behind the load choice, so the
+  tasks that gate long chains are served first. Without clauses every weight is 1.
 
 Same speed class as Greedy (a few microseconds per decision). Measured at about 0.70 x Greedy's
-tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-9, not on the tier
+tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-19, not on the tier
 seeds.
 
 >>> from robosched.generate import generate_instance
@@ -35,14 +39,46 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+from ltlshield import SequentialClause
+from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 
 if TYPE_CHECKING:
     from robosched.sim import Simulator
 
-__all__ = ["GreedyPlus", "greedy_plus"]
+__all__ = ["GreedyPlus", "greedy_plus", "precedence_heights"]
 
 _UNLOAD = Action(UNLOAD)
+
+
+def precedence_heights(instance: Instance) -> list[int]:
+    """Per task, the length of the longest chain of sequential clauses that starts at it.
+
+    >>> from robosched.generate import generate_instance
+    >>> inst = generate_instance(437485271, "1").with_clauses(
+    ...     (SequentialClause(0, 1), SequentialClause(1, 2), SequentialClause(0, 3)))
+    >>> precedence_heights(inst)[:5]
+    [2, 1, 0, 0, 0]
+    """
+    succ: list[list[int]] = [[] for _ in range(instance.num_tasks)]
+    for c in instance.clauses:
+        if isinstance(c, SequentialClause):
+            succ[c.predecessor_task_id].append(c.successor_task_id)
+    height = [-1] * instance.num_tasks
+    for root in range(instance.num_tasks):  # iterative DFS: chains may be long
+        stack = [(root, 0)]
+        while stack:
+            t, i = stack.pop()
+            if height[t] >= 0:
+                continue
+            if i < len(succ[t]):
+                stack.append((t, i + 1))
+                u = succ[t][i]
+                if height[u] < 0:
+                    stack.append((u, 0))
+                continue
+            height[t] = max((1 + height[u] for u in succ[t]), default=0)
+    return height
 
 
 class GreedyPlus:
@@ -53,25 +89,35 @@ class GreedyPlus:
         lead: time added to the travel time to the first delivery when scoring a load.
         eps: distance added to every destination's distance when a loaded robot picks where to
             deliver (keeps a very near task with little need from always winning).
+        urgency: weight per level of precedence height (0: ignore the clauses' structure).
     """
 
-    __slots__ = ("_fleet", "_fleet_of", "eps", "lead")
+    __slots__ = ("_fleet", "_for", "_weight", "eps", "lead", "urgency")
 
-    def __init__(self, *, lead: float = 0.04, eps: float = 0.04) -> None:
-        for name, v in (("lead", lead), ("eps", eps)):
-            if isinstance(v, bool) or not isinstance(v, int | float) or not v > 0:
-                raise ValueError(f"GreedyPlus: {name} must be a number > 0, got {v!r}")
+    def __init__(self, *, lead: float = 0.04, eps: float = 0.04, urgency: float = 1.0) -> None:
+        for name, v in (("lead", lead), ("eps", eps), ("urgency", urgency)):
+            if isinstance(v, bool) or not isinstance(v, int | float) or not v >= 0:
+                raise ValueError(f"GreedyPlus: {name} must be a number >= 0, got {v!r}")
+        if not (eps > 0 and lead > 0):
+            raise ValueError(f"GreedyPlus: lead and eps must be > 0, got {lead!r}, {eps!r}")
         self.lead = float(lead)
         self.eps = float(eps)
+        self.urgency = float(urgency)
         self._fleet: list[int] = []
-        self._fleet_of: object = None
+        self._weight: list[float] = []  # per node: 1 + urgency * height; [] without clauses
+        self._for: object = None
 
-    def _fleet_capacity(self, sim: Simulator) -> list[int]:
-        if self._fleet_of is not sim.instance:
-            caps = sim.instance.robot_capacities
-            self._fleet = [sum(c[k] for c in caps) for k in range(sim.num_types)]
-            self._fleet_of = sim.instance
-        return self._fleet
+    def _prepare(self, sim: Simulator) -> None:
+        inst = sim.instance
+        if self._for is inst:
+            return
+        caps = inst.robot_capacities
+        self._fleet = [sum(c[k] for c in caps) for k in range(sim.num_types)]
+        heights = precedence_heights(inst)
+        self._weight = []
+        if any(heights) and self.urgency:
+            self._weight = [1.0] * sim.num_depots + [1.0 + self.urgency * h for h in heights]
+        self._for = inst
 
     def load_score(self, sim: Simulator, r: int, depot: int, k: int) -> float:
         """How good loading type ``k`` at ``depot`` is for robot ``r`` now (higher is better)."""
@@ -79,14 +125,21 @@ class GreedyPlus:
         nodes = sim.needing(k)
         if total <= 0 or not nodes:
             return -math.inf
-        fleet = self._fleet_capacity(sim)[k]
+        self._prepare(sim)
+        need = float(total)
+        if self._weight:
+            w, D = self._weight, sim.num_depots
+            need = sum(sim.effective(n - D, k) * w[n] for n in bits(nodes))
         row = sim.distance_row(depot)
         nearest = min(row[n] for n in bits(nodes))
-        return (
-            (total / fleet)
-            * min(sim.capacity(r)[k], total)
-            / (self.lead + nearest / sim.params.speed)
-        )
+        useful = min(sim.capacity(r)[k], total)
+        return (need / self._fleet[k]) * useful / (self.lead + nearest / sim.params.speed)
+
+    def _deliver_score(self, sim: Simulator, n: int, k: int, amount: int, dist: float) -> float:
+        q: float = min(amount, sim.effective(n - sim.num_depots, k))
+        if self._weight:
+            q *= self._weight[n]
+        return q / (dist + self.eps)
 
     def __call__(self, sim: Simulator, r: int, mask: Mask) -> Action:
         if mask.unload:
@@ -100,11 +153,11 @@ class GreedyPlus:
         k, amount = sim.cargo(r)
         D = sim.num_depots
         if amount and mask.move >> D:
+            self._prepare(sim)
             row = sim.distance_row(p)
-            eps = self.eps
             best, best_score = -1, -1.0
             for n in bits(mask.move >> D << D):
-                score = min(amount, sim.effective(n - D, k)) / (row[n] + eps)
+                score = self._deliver_score(sim, n, k, amount, row[n])
                 if score > best_score:
                     best, best_score = n, score
             return Action(MOVE, best)
@@ -123,9 +176,9 @@ class GreedyPlus:
         D = sim.num_depots
         row = sim.distance_row(p)
         if amount and mask.move >> D:
-            eps = self.eps
+            self._prepare(sim)
             moves = [
-                (-min(amount, sim.effective(n - D, k)) / (row[n] + eps), n)
+                (-self._deliver_score(sim, n, k, amount, row[n]), n)
                 for n in bits(mask.move >> D << D)
             ]
         else:
