@@ -54,6 +54,23 @@ BOUND = "bound"
 #: Methods whose result does not depend on a budget.
 _UNBUDGETED = ("greedy", "greedy+", "random")
 
+#: The paper's makespans (Tables III-V) for comparison; None: no successful episode.
+PAPER: dict[str, dict[str, tuple[float | None, ...]]] = {
+    "III": {
+        "Greedy": (22.75, 29.64, 25.58, 24.78),
+        "GA": (33.67, 56.83, 55.31, 57.11),
+        "AVNR": (25.67, 42.71, 41.88, 44.16),
+        "ALIS-WC": (19.97, 25.57, 21.45, 20.03),
+    },
+    "IV": {
+        "Greedy": (23.15, 31.54, 25.99, 25.84),
+        "GA": (38.17, 60.06, 52.45, 55.85),
+        "AVNR": (None, None, None, None),
+        "ALIS-WC": (21.18, 27.04, 22.27, 21.19),
+    },
+    "V": {"Greedy": (29.96,), "ALIS-WC": (26.28,)},
+}
+
 _MARK_START = "<!-- robosched bench: start -->"
 _MARK_END = "<!-- robosched bench: end -->"
 
@@ -252,6 +269,9 @@ def markdown_tables(
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
             if m != BOUND:
                 detail.append(f"| {name} | " + " | ".join(info) + " |")
+        for name, values in PAPER.get(t, {}).items():
+            shown = ["- (0% success)" if v is None else f"{v:.2f}" for v in values]
+            lines.append(f"| *paper: {name}* | " + " | ".join(shown) + " |")
         lines += [
             "",
             f"| success / LTL sat. / distance / solve s | {head} |",
