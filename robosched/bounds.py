@@ -43,20 +43,25 @@ The parts (each a valid bound; :func:`lower_bound` returns their maximum):
     (useful load) costs ``load_time`` and carries at most ``capacity[k]`` units; the robot's first
     trip also pays the way from its start depot to the load depot. The makespan is at least every
     robot's total (less its last UNLOAD and last return, which need not finish before it).
+    Robots that differ only in their start depot are merged into one with ``n`` times the time
+    (the per-robot LP's solutions, summed per group, satisfy it; the start is then the group's
+    nearest), which keeps the LP small (tier 4: 2-3 s).
 ``work_pure``
     Without OR-Tools: the same per-unit costs, summed over the demand of every subset of cargo
     types and shared out over the robots that can carry one of them (weaker than ``work_lp``).
 ``mip``
-    The ``work_lp`` model with integer loads, UNLOADs and deliveries, solved by SCIP (through
-    OR-Tools) within ``time_limit``; its proven dual bound (``BestBound``) is valid even when the
-    search stops early, and is at least the LP optimum once the root LP is solved.
+    The ``work_lp`` model, one robot per group, with integer loads, UNLOADs and deliveries (the
+    makespan stays continuous), solved by SCIP (through OR-Tools) within ``time_limit``; its
+    proven dual bound (``BestBound``) is valid even when the search stops early. Only for small
+    models (tier 1): on larger ones SCIP does not finish its root LP in seconds.
 
 A fractional bound is lowered by ``1e-6`` (relative) against the solvers' tolerances.
 
 How tight: on the paper's tiers the combined bound is about a third of Greedy's makespan (run
 ``benchmarks/bound_tightness.py``). The work model charges every move only its shortest possible
-length (to the nearest admissible node), which real routes are far from; Greedy's robots are busy
-nearly all the time, so most of the gap is the bound's, not Greedy's.
+length (to the nearest admissible node), which real routes are far from (Greedy's robots are busy
+nearly all the time, with moves several times that long); how the gap splits between the bound
+and Greedy is not known.
 
 >>> from robosched.generate import generate_instance, tier_seeds
 >>> b = lower_bound(generate_instance(tier_seeds()[0], tier=1), time_limit=1.0)
