@@ -101,3 +101,15 @@ def test_registered_heuristics_run_through_the_registry():
 def test_rollout_k_is_validated():
     with pytest.raises(ValueError, match="k must be an int >= 1"):
         rollout_episode(generate_instance(1, "1"), base=GreedyPlus(), k=0)
+
+
+def test_parallel_candidates_give_the_same_episode_as_serial():
+    """Helpers that mirror the episode try candidates in parallel; the result is identical."""
+    inst = generate_instance(3, "1", ltl=True)
+    serial = rollout_episode(inst, base=GreedyPlus(), k=3, budget=60.0)
+    parallel = rollout_episode(inst, base=GreedyPlus(), k=3, budget=60.0, workers=2)
+    assert (parallel.makespan, parallel.travel_distance, parallel.decisions) == (
+        serial.makespan,
+        serial.travel_distance,
+        serial.decisions,
+    )

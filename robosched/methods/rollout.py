@@ -24,9 +24,12 @@ tasks beats one that finishes fewer).
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from multiprocessing.connection import Connection
 
 from robosched.instance import Instance
 from robosched.masks import Action, Mask
@@ -70,6 +73,69 @@ def _finish(sim: Simulator, base: Policy, robot: int | None) -> tuple[float, lis
     return _score(sim), actions
 
 
+class _Mirrors:
+    """Helper processes that each keep a copy of the episode in step with the main one.
+
+    A simulator snapshot only fits the simulator that made it (the shields intern events as they
+    first see them), so a candidate cannot be shipped to another process as a snapshot. Each
+    helper instead replays the actions the main episode took (sent in a batch when needed), and
+    tries candidates from its own copy.
+    """
+
+    def __init__(
+        self, n: int, instance: Instance, params: Params | None, seed: int | None, base: Policy
+    ) -> None:
+        ctx = multiprocessing.get_context("fork")
+        self.conns: list[Connection] = []
+        self.procs = []
+        for _ in range(n):
+            mine, theirs = ctx.Pipe()
+            proc = ctx.Process(
+                target=_serve, args=(theirs, instance, params, seed, base), daemon=True
+            )
+            proc.start()
+            theirs.close()
+            self.conns.append(mine)
+            self.procs.append(proc)
+        self.sent = [0] * n
+
+    def send(self, taken: list[Action], chunks: list[list[Action]]) -> None:
+        """Catch helper ``i`` up with ``taken`` and have it try ``chunks[i]``."""
+        for i, chunk in enumerate(chunks):
+            self.conns[i].send((taken[self.sent[i] :], chunk))
+            self.sent[i] = len(taken)
+
+    def receive(self, n: int) -> list[list[tuple[float, list[Action]]]]:
+        """The outcomes of the first ``n`` helpers, in order."""
+        return [self.conns[i].recv() for i in range(n)]
+
+    def close(self) -> None:
+        for conn in self.conns:
+            with contextlib.suppress(OSError):
+                conn.send(None)
+        for proc in self.procs:
+            proc.join(timeout=1.0)
+            if proc.is_alive():
+                proc.terminate()
+
+
+def _serve(
+    conn: Connection, instance: Instance, params: Params | None, seed: int | None, base: Policy
+) -> None:
+    sim = Simulator(instance, params=params, seed=seed)
+    sim.reset()
+    while (msg := conn.recv()) is not None:
+        catch_up, candidates = msg
+        for a in catch_up:
+            sim.step(a)
+        snap = sim.snapshot()
+        out = []
+        for a in candidates:
+            out.append(_finish(sim, base, sim.step(a)))
+            sim.restore(snap)
+        conn.send(out)
+
+
 def _default_ranker(base: Policy) -> Ranker:
     ranked = getattr(base, "ranked", None)
     if callable(ranked):
@@ -93,6 +159,7 @@ def rollout_episode(
     record: bool = False,
     ranker: Ranker | None = None,
     stats: list[RolloutStats] | None = None,
+    workers: int = 1,
 ) -> EpisodeResult:
     """One episode of the fortified rollout over ``base`` (see the module docstring).
 
@@ -103,9 +170,35 @@ def rollout_episode(
         ranker: ``ranker(sim, robot, mask)`` -> allowed actions best first, the base's choice
             first; defaults to ``base.ranked`` or the base's choice then the mask's order.
         stats: if given, a :class:`RolloutStats` is appended to it.
+        workers: processes that simulate the candidates of a decision in parallel (the base
+            must be picklable); the episode is the same as with 1.
     """
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise ValueError(f"rollout: k must be an int >= 1, got {k!r}")
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"rollout: workers must be an int >= 1, got {workers!r}")
+    mirrors = None
+    if workers > 1 and k > 2:  # the main process tries one candidate, each helper another
+        mirrors = _Mirrors(min(workers, k - 1) - 1, instance, params, seed, base)
+    try:
+        return _rollout(instance, base, k, budget, params, seed, record, ranker, stats, mirrors)
+    finally:
+        if mirrors is not None:
+            mirrors.close()
+
+
+def _rollout(
+    instance: Instance,
+    base: Policy,
+    k: int,
+    budget: float | None,
+    params: Params | None,
+    seed: int | None,
+    record: bool,
+    ranker: Ranker | None,
+    stats: list[RolloutStats] | None,
+    mirrors: _Mirrors | None,
+) -> EpisodeResult:
     deadline = Deadline(resolve_budget(budget, instance))
     rank = ranker if ranker is not None else _default_ranker(base)
     start = time.perf_counter()
@@ -133,16 +226,24 @@ def rollout_episode(
             choices += 1
             snap = sim.snapshot()
             chosen = follow
-            for a in candidates:
-                if a == follow:
-                    continue
+            others = [a for a in candidates if a != follow]
+            n = 1 + (len(mirrors.conns) if mirrors is not None else 0)
+            remote = [others[i::n] for i in range(1, n) if others[i::n]]
+            if mirrors is not None and remote:  # the helpers work while this process does
+                mirrors.send(best_plan[:pos], remote)
+            tried: list[tuple[Action, tuple[float, list[Action]]]] = []
+            for a in others[::n]:
                 if deadline.expired():
                     exhausted = True
                     break
-                nxt = sim.step(a)
-                score, tail = _finish(sim, base, nxt)
-                simulations += 1
+                tried.append((a, _finish(sim, base, sim.step(a))))
                 sim.restore(snap)
+            if mirrors is not None and remote:
+                for chunk, outs in zip(remote, mirrors.receive(len(remote)), strict=True):
+                    tried.extend(zip(chunk, outs, strict=True))
+            simulations += len(tried)
+            tried.sort(key=lambda pair: others.index(pair[0]))  # serial order: same ties
+            for a, (score, tail) in tried:
                 if score < best_score - 1e-9:
                     best_score, chosen = score, a
                     best_plan = [*best_plan[:pos], a, *tail]
