@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-import robosched.methods as methods_mod
+import robosched.methods.registry as methods_mod
 from robosched import bench
 from robosched.cli import main
 from robosched.methods import Method, policy_method

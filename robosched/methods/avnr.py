@@ -44,9 +44,9 @@ import numpy as np
 
 from ltlshield import SafetyClause, SequentialClause
 from robosched.instance import Instance
-from robosched.methods import Method
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
+from robosched.methods.registry import Method
 from robosched.sim import EpisodeResult, Params
 
 __all__ = [

@@ -39,9 +39,9 @@ from dataclasses import dataclass, replace
 
 from ltlshield import SafetyClause
 from robosched.instance import Instance
-from robosched.methods import Method
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
+from robosched.methods.registry import Method
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["GA", "Chromosome", "GAConfig", "GAResult", "evolve", "paper_population", "solve"]
