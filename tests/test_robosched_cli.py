@@ -146,7 +146,10 @@ def test_spec_file_clauses_are_enforced_and_monitored(tmp_path, capsys):
     ("argv", "fragment"),
     [
         (["run", "--tier", "2", "--stress"], "--stress is the tier-4 stress test"),
-        (["run", "--tier", "1", "--method", "nope"], "no method 'nope'; available: greedy"),
+        (
+            ["run", "--tier", "1", "--method", "nope"],
+            "no method 'nope'; available: avnr, ga, greedy",
+        ),
         (["run", "--instance", "/nonexistent.json"], "cannot read"),
         (["run", "--tier", "1", "--instances", "0"], "at least 1"),
         (["gen", "--seed", "1", "--ltl", "-o", "-"], "--ltl needs --tier"),

@@ -28,6 +28,7 @@ from robosched.methods.registry import (
     policy_method,
     register_method,
 )
+from robosched.methods.routing import ORTOOLS
 from robosched.sim import EpisodeResult, Params
 
 __all__ = [
@@ -92,3 +93,4 @@ register_method(
 )
 register_method(GA)
 register_method(AVNR)
+register_method(ORTOOLS)

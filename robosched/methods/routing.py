@@ -43,10 +43,10 @@ from ltlshield import SafetyClause, SequentialClause
 from robosched.errors import RoboschedError
 from robosched.instance import Instance
 from robosched.masks import LOAD, UNLOAD
-from robosched.methods import Method
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan
+from robosched.methods.registry import Method
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
 
