@@ -80,7 +80,6 @@ from typing import Any
 
 import numpy as np
 
-from ltlshield import SafetyClause, SequentialClause
 from robosched.instance import Instance
 from robosched.sim import Params
 
@@ -190,11 +189,10 @@ class _Data:
         self.start = np.array(inst.robot_start_depot, dtype=np.int64)
         allowed = np.ones((R, D + T), dtype=bool)
         self.preds: dict[int, list[int]] = {}
-        for c in inst.clauses:
-            if isinstance(c, SafetyClause):
-                allowed[c.agent_id, c.node_id] = False
-            elif isinstance(c, SequentialClause):
-                self.preds.setdefault(c.successor_task_id, []).append(c.predecessor_task_id)
+        for r, node in inst.forbidden_visits:
+            allowed[r, node] = False
+        for a, b in inst.precedences:
+            self.preds.setdefault(b, []).append(a)
         self.allowed = allowed
         inf = math.inf
         tt = self.time[D:, D:].copy()

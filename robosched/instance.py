@@ -171,6 +171,24 @@ class Instance:
         """The node id of a task."""
         return self.num_depots + task
 
+    # -- the paper's two clause families, for planners ----------------------------------------
+
+    @property
+    def forbidden_visits(self) -> frozenset[tuple[int, int]]:
+        """``(robot, node)`` pairs that a safety clause forbids (other formulas not included)."""
+        return frozenset(
+            (c.agent_id, c.node_id) for c in self.clauses if isinstance(c, SafetyClause)
+        )
+
+    @property
+    def precedences(self) -> tuple[tuple[int, int], ...]:
+        """``(predecessor task, successor task)`` of every sequential clause, in clause order."""
+        return tuple(
+            (c.predecessor_task_id, c.successor_task_id)
+            for c in self.clauses
+            if isinstance(c, SequentialClause)
+        )
+
     def with_clauses(self, clauses: Sequence[Any]) -> Instance:
         """The same instance with another clause set (validated)."""
         return replace(self, clauses=tuple(clauses))

@@ -42,7 +42,6 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ltlshield import SafetyClause, SequentialClause
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
@@ -170,11 +169,10 @@ class _Model:
         self.start = list(instance.robot_start_depot)
         forbidden: list[set[int]] = [set() for _ in range(R)]
         pred: list[list[int]] = [[] for _ in range(T)]
-        for c in instance.clauses:
-            if isinstance(c, SafetyClause) and c.agent_id < R:
-                forbidden[c.agent_id].add(c.node_id)
-            elif isinstance(c, SequentialClause):
-                pred[c.successor_task_id].append(c.predecessor_task_id)
+        for r, node in instance.forbidden_visits:
+            forbidden[r].add(node)
+        for a, b in instance.precedences:
+            pred[b].append(a)
         self.forbidden = forbidden
         self.pred = pred
         self.has_prec = any(pred)

@@ -37,7 +37,6 @@ import random
 import time
 from dataclasses import dataclass, replace
 
-from ltlshield import SafetyClause
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
@@ -140,9 +139,8 @@ class _Space:
         self.R, self.K, self.T = R, K, T
         self.caps = instance.robot_capacities
         banned: list[set[int]] = [set() for _ in range(R)]
-        for c in instance.clauses:
-            if isinstance(c, SafetyClause) and c.agent_id < R:
-                banned[c.agent_id].add(c.node_id)
+        for r, node in instance.forbidden_visits:
+            banned[r].add(node)
         stock = instance.depot_stock
 
         def can(r: int, t: int, k: int) -> bool:

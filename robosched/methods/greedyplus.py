@@ -39,7 +39,6 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from ltlshield import SequentialClause
 from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 
@@ -54,6 +53,7 @@ _UNLOAD = Action(UNLOAD)
 def precedence_heights(instance: Instance) -> list[int]:
     """Per task, the length of the longest chain of sequential clauses that starts at it.
 
+    >>> from ltlshield import SequentialClause
     >>> from robosched.generate import generate_instance
     >>> inst = generate_instance(437485271, "1").with_clauses(
     ...     (SequentialClause(0, 1), SequentialClause(1, 2), SequentialClause(0, 3)))
@@ -61,9 +61,8 @@ def precedence_heights(instance: Instance) -> list[int]:
     [2, 1, 0, 0, 0]
     """
     succ: list[list[int]] = [[] for _ in range(instance.num_tasks)]
-    for c in instance.clauses:
-        if isinstance(c, SequentialClause):
-            succ[c.predecessor_task_id].append(c.successor_task_id)
+    for a, b in instance.precedences:
+        succ[a].append(b)
     height = [-1] * instance.num_tasks
     for root in range(instance.num_tasks):  # iterative DFS: chains may be long
         stack = [(root, 0)]

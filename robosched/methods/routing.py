@@ -39,7 +39,6 @@ from typing import Any
 
 import numpy as np
 
-from ltlshield import SafetyClause, SequentialClause
 from robosched.errors import RoboschedError
 from robosched.instance import Instance
 from robosched.masks import LOAD, UNLOAD
@@ -179,10 +178,6 @@ class RoutingModelData:
         return bool(self.routing.VehicleVar(self.manager.NodeToIndex(node)).Contains(vehicle))
 
 
-def _forbidden(instance: Instance) -> set[tuple[int, int]]:
-    return {(c.agent_id, c.node_id) for c in instance.clauses if isinstance(c, SafetyClause)}
-
-
 def build_model(
     instance: Instance,
     *,
@@ -201,7 +196,7 @@ def build_model(
     config = config if config is not None else RoutingConfig()
     D, K, R = instance.num_depots, instance.num_types, instance.num_agents
     caps = instance.robot_capacities
-    forbidden = _forbidden(instance)
+    forbidden = instance.forbidden_visits
     kind: list[int] = []
     task: list[int] = []
     cargo: list[int] = []
@@ -337,14 +332,12 @@ def build_model(
 
     # sequential clauses: B's chunks after A's last chunk plus the shortest way into B
     positions = sim.distance
-    for c in instance.clauses:
-        if not isinstance(c, SequentialClause):
-            continue
-        a_nodes = [i for k in range(K) for i in chunks.get((c.predecessor_task_id, k), [])]
-        b_nodes = [i for k in range(K) for i in chunks.get((c.successor_task_id, k), [])]
+    for pred_task, succ_task in instance.precedences:
+        a_nodes = [i for k in range(K) for i in chunks.get((pred_task, k), [])]
+        b_nodes = [i for k in range(K) for i in chunks.get((succ_task, k), [])]
         if not a_nodes or not b_nodes:
             continue
-        into = np.delete(positions[:, D + c.successor_task_id], D + c.successor_task_id)
+        into = np.delete(positions[:, D + succ_task], D + succ_task)
         lag = math.floor(float(into.min()) / params.speed * scale)
         cumuls = [time_dim.CumulVar(manager.NodeToIndex(i)) for i in a_nodes]
         done_a = solver.Max(cumuls) if len(cumuls) > 1 else cumuls[0]
