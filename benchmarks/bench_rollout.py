@@ -19,9 +19,9 @@ from robosched.methods import GreedyPlus
 from robosched.methods.rollout import RolloutStats, rollout_episode
 
 
-def _timed(fn):
+def _timed(fn, *args, **kwargs):
     start = time.perf_counter()
-    out = fn()
+    out = fn(*args, **kwargs)
     return out, time.perf_counter() - start
 
 
@@ -32,11 +32,11 @@ def main() -> None:
     rows = []
     for seed in tier_seeds(args.seeds):
         inst = generate_instance(seed, "4", ltl=True)
-        g, tg = _timed(lambda: run_episode(inst, greedy))
-        p, tp = _timed(lambda: run_episode(inst, GreedyPlus()))
+        g, tg = _timed(run_episode, inst, greedy)
+        p, tp = _timed(run_episode, inst, GreedyPlus())
         stats: list[RolloutStats] = []
-        r1, t1 = _timed(lambda: rollout_episode(inst, base=GreedyPlus(), budget=1e9, stats=stats))
-        r2, t2 = _timed(lambda: rollout_episode(inst, base=GreedyPlus(), budget=1e9, workers=2))
+        r1, t1 = _timed(rollout_episode, inst, base=GreedyPlus(), budget=1e9, stats=stats)
+        r2, t2 = _timed(rollout_episode, inst, base=GreedyPlus(), budget=1e9, workers=2)
         assert (r1.makespan, r1.decisions) == (r2.makespan, r2.decisions), "parallel differs"
         sim = Simulator(inst)
         robot = sim.reset()
