@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing
 import os
+import signal
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -137,6 +138,15 @@ def run_job(job: Job) -> dict[str, Any]:
     return record
 
 
+def _ignore_sigint() -> None:
+    """Workers leave Ctrl-C to the main process, which stops them (no worker tracebacks)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _job_of(rec: dict[str, Any]) -> Job:
+    return Job(rec["table"], rec["tier"], rec["ltl"], rec["seed"], rec["method"], rec["budget"])
+
+
 def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
     """The records of a results file by job key (later lines win; a torn last line is skipped)."""
     out: dict[tuple[Any, ...], dict[str, Any]] = {}
@@ -182,22 +192,17 @@ def run_jobs(
                 keep(job, run_job(job))
                 ran += 1
             return ran
-        pool = ProcessPoolExecutor(max_workers=workers)
+        ctx = multiprocessing.get_context("fork")
+        pool = ctx.Pool(workers, initializer=_ignore_sigint, maxtasksperchild=50)
         try:
-            pending: dict[Future[dict[str, Any]], Job] = {}
-            queue = list(reversed(todo))
-            while queue or pending:
-                while queue and len(pending) < workers:
-                    job = queue.pop()
-                    pending[pool.submit(run_job, job)] = job
-                finished, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    keep(pending.pop(fut), fut.result())
-                    ran += 1
+            for rec in pool.imap_unordered(run_job, todo):
+                keep(_job_of(rec), rec)
+                ran += 1
         except BaseException:
-            pool.shutdown(wait=False, cancel_futures=True)
+            pool.terminate()  # running jobs are abandoned; finished ones are already kept
             raise
-        pool.shutdown()
+        pool.close()
+        pool.join()
     return ran
 
 

@@ -319,6 +319,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def _progress(total: int, desc: str, *, quiet: bool) -> Any:
     from tqdm import tqdm
 
+    tqdm.monitor_interval = 0  # no monitor thread: Ctrl-C at exit stays quiet
     return tqdm(total=total, desc=desc, unit="inst", file=sys.stderr, disable=quiet or None)
 
 
