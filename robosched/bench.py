@@ -53,7 +53,7 @@ TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
 #: The pseudo-method that records the instance's makespan lower bound.
 BOUND = "bound"
 #: Methods whose result does not depend on a budget.
-_UNBUDGETED = ("greedy", "greedy+", "random")
+_UNBUDGETED = ("greedy", "greedy+", "random", BOUND)
 
 #: The paper's makespans (Tables III-V) for comparison; None: no successful episode.
 PAPER: dict[str, dict[str, tuple[float | None, ...]]] = {
@@ -158,6 +158,8 @@ def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
             rec = json.loads(line)
         except json.JSONDecodeError:
             continue
+        if rec["method"] in _UNBUDGETED:  # (older files gave the bound a budget it ignores)
+            rec["budget"] = None
         out[(rec["table"], rec["tier"], rec["seed"], rec["method"], rec["budget"])] = rec
     return out
 
@@ -211,14 +213,34 @@ def run_jobs(
 
 def _select(
     records: Mapping[tuple[Any, ...], dict[str, Any]], table: str, tier: str, method: str,
-    budget_scale: float,
+    scale: float | None,
 ) -> list[dict[str, Any]]:  # fmt: skip
-    want = None if method in _UNBUDGETED else round(PAPER_BUDGETS[tier] * budget_scale, 6)
+    want = None if scale is None else round(PAPER_BUDGETS[tier] * scale, 6)
     return [
         r
         for (t, ti, _, m, b), r in records.items()
         if t == table and ti == tier and m == method and b == want
     ]
+
+
+def _series(
+    records: Mapping[tuple[Any, ...], dict[str, Any]], table: str, methods: Sequence[str]
+) -> list[tuple[str, str, float | None]]:
+    """``(label, method, budget scale)`` of every method and budget in the table's records, the
+    paper's budget first; methods without a budget have scale None."""
+    out: list[tuple[str, str, float | None]] = []
+    for m in methods:
+        if m in _UNBUDGETED:
+            out.append(("lower bound" if m == BOUND else m, m, None))
+            continue
+        scales = {
+            round(b / PAPER_BUDGETS[ti], 6)
+            for (t, ti, _, mm, b), _r in records.items()
+            if t == table and mm == m and b is not None
+        }
+        for sc in sorted(scales, reverse=True):
+            out.append((m if sc == 1 else f"{m} (budget x{sc:g})", m, sc))
+    return out
 
 
 def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
@@ -232,10 +254,10 @@ def markdown_tables(
     *,
     tables: Sequence[str] = ("III", "IV", "V"),
     methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
-    budget_scale: float = 1.0,
 ) -> str:
-    """Markdown: per table, makespan (mean ± sd over successes, and x Greedy) per method and
-    tier, then success rate, LTL satisfaction, distance and solving time."""
+    """Markdown: per table, makespan (mean ± sd over successes, and x Greedy) per method, budget
+    and tier, then success rate, LTL satisfaction, distance and solving time. Every budget found
+    in the records gets its own row (``ga (budget x0.05)``: 5% of the paper's budgets)."""
     lines: list[str] = []
     for t in tables:
         title, cols = TABLES[t]
@@ -243,14 +265,14 @@ def markdown_tables(
         head = " | ".join(f"tier {x}" if x != "stress" else "stress" for x in tiers)
         lines += [f"#### {title}", "", f"| makespan | {head} |", "|---|" + "---|" * len(tiers)]
         greedy_mean = {
-            tier: _mean_std([r["makespan"] for r in _select(records, t, tier, "greedy", 1.0)])[0]
+            tier: _mean_std([r["makespan"] for r in _select(records, t, tier, "greedy", None)])[0]
             for tier in tiers
         }
         detail: list[str] = []
-        for m in methods:
+        for name, m, scale in _series(records, t, methods):
             cells, info = [], []
             for tier in tiers:
-                recs = _select(records, t, tier, m, budget_scale)
+                recs = _select(records, t, tier, m, scale)
                 ok = [r["makespan"] for r in recs if r.get("success")]
                 mean, std = _mean_std(ok)
                 if not recs:
@@ -270,7 +292,6 @@ def markdown_tables(
                 dist = _mean_std([r["travel_distance"] for r in recs if r.get("success")])[0]
                 secs = _mean_std([r["solve_time"] for r in recs])[0]
                 info.append(f"{100 * succ:.0f}% / {100 * sat:.0f}% / {dist:.1f} / {secs:.2f}")
-            name = "lower bound" if m == BOUND else m
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
             if m != BOUND:
                 detail.append(f"| {name} | " + " | ".join(info) + " |")
@@ -293,7 +314,6 @@ def plot_makespans(
     *,
     tables: Sequence[str] = ("III", "IV", "V"),
     methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
-    budget_scale: float = 1.0,
 ) -> Path:
     """A PNG: mean makespan per tier and method, one panel per table (needs matplotlib)."""
     import matplotlib
@@ -306,26 +326,30 @@ def plot_makespans(
         1, len(tables), figsize=(1.0 + 1.2 * sum(ratios), 4.2), squeeze=False,
         gridspec_kw={"width_ratios": ratios}, sharey=True,
     )  # fmt: skip
+    series: list[tuple[str, str, float | None]] = []
+    for t in tables:  # one colour per (method, budget) across the panels
+        series += [x for x in _series(records, t, methods) if x not in series]
+    colours = [plt.get_cmap("tab10")(i) for i in range(10)]
+    width = 0.8 / max(1, len(series))
     for ax, t in zip(axes[0], tables, strict=True):
         title, cols = TABLES[t]
         tiers = [tier for tier, _ in cols]
         x = np.arange(len(tiers))
-        width = 0.8 / max(1, len(methods))
-        for i, m in enumerate(methods):
+        for i, (label, m, scale) in enumerate(series):
             means, stds = [], []
             for tier in tiers:
-                ok = [
-                    r["makespan"]
-                    for r in _select(records, t, tier, m, budget_scale)
-                    if r.get("success")
-                ]
+                ok = [r["makespan"] for r in _select(records, t, tier, m, scale) if r["success"]]
                 mean, std = _mean_std(ok)
                 means.append(mean)
                 stds.append(std)
-            style: dict[str, Any] = {"hatch": "//", "fill": False} if m == BOUND else {}
+            style: dict[str, Any] = (
+                {"hatch": "//", "fill": False, "edgecolor": "0.3"}
+                if m == BOUND
+                else {"color": colours[i % len(colours)]}
+            )
             ax.bar(
-                x + (i - (len(methods) - 1) / 2) * width, means, width, yerr=stds,
-                label="lower bound" if m == BOUND else m, capsize=2, **style,
+                x + (i - (len(series) - 1) / 2) * width, means, width, yerr=stds,
+                label=label, capsize=2, **style,
             )  # fmt: skip
         ax.set_xticks(x, [f"tier {tt}" if tt != "stress" else "stress" for tt in tiers])
         ax.set_title(title.split(":")[0] + (":" + title.split(":")[1] if t != "V" else ""),

@@ -358,25 +358,20 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         finally:
             bar.close()
     records = bench.load_results(args.results)
-    scale = args.budget_scale
-    budgets = "/".join(f"{30 * 2**i * scale:g}" for i in range(4))
     block = (
-        f"### Baselines on the paper's tier seeds (budgets {budgets} s on tiers 1-4, "
-        f"{240 * scale:g} s stress)\n\n"
-        "Written by `robosched bench"
-        + (f" --budget-scale {scale:g}" if scale != 1 else "")
-        + (f" --seeds {args.seeds}" if args.seeds != 30 else "")
-        + "`. Makespan: mean ± sd over successful episodes (x Greedy's mean); "
-        "[n]: only n instances finished so far. Solve s: wall seconds per instance.\n\n"
-        + bench.markdown_tables(records, tables=args.tables, methods=methods, budget_scale=scale)
+        "### Baselines on the paper's tier seeds\n\n"
+        "Written by `robosched bench` from `" + str(args.results) + "`. Makespan: mean ± sd "
+        "over successful episodes (x Greedy's mean); [n]: only n instances finished so far. "
+        "The searching methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s "
+        "stress) or the fraction shown (`budget x0.05`: 1.5/3/6/12 s). Solve s: wall seconds "
+        "per instance.\n\n"
+        + bench.markdown_tables(records, tables=args.tables, methods=methods)
         + f"\n![makespans per tier]({Path(args.plot).name})\n"
     )
     bench.update_markdown(args.out, block)
     print(f"wrote {args.out}", file=sys.stderr)
     try:
-        bench.plot_makespans(
-            records, args.plot, tables=args.tables, methods=methods, budget_scale=scale
-        )
+        bench.plot_makespans(records, args.plot, tables=args.tables, methods=methods)
         print(f"wrote {args.plot}", file=sys.stderr)
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)
