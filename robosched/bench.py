@@ -323,7 +323,7 @@ def plot_makespans(
 
     ratios = [len(TABLES[t][1]) + 0.6 for t in tables]
     fig, axes = plt.subplots(
-        1, len(tables), figsize=(1.0 + 1.2 * sum(ratios), 4.2), squeeze=False,
+        1, len(tables), figsize=(1.0 + 1.2 * sum(ratios), 5.0), squeeze=False,
         gridspec_kw={"width_ratios": ratios}, sharey=True,
     )  # fmt: skip
     series: list[tuple[str, str, float | None]] = []
@@ -356,8 +356,11 @@ def plot_makespans(
                      fontsize=9)  # fmt: skip
         ax.grid(axis="y", alpha=0.3)
     axes[0][0].set_ylabel("makespan (mean ± sd over the tier seeds)")
-    axes[0][0].legend(fontsize=8, ncol=2)
-    fig.tight_layout()
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
+               frameon=False)  # fmt: skip
+    rows = (len(labels) + 3) // 4
+    fig.tight_layout(rect=(0, 0.06 * rows, 1, 1))
     out = Path(path)
     fig.savefig(out, dpi=110)
     plt.close(fig)
