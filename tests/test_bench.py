@@ -115,3 +115,17 @@ def test_run_cli_interrupted_reports_the_finished_instances(tmp_path, flaky_meth
     err = capsys.readouterr().err
     assert "interrupted during flaky after 2 of 30 instances" in err
     assert len(json.loads(out.read_text())["per_instance"]) == 2
+
+
+def test_every_method_runs_from_the_run_command_with_a_budget(tmp_path, capsys):
+    """Each registered method is one `robosched run --method` away, and keeps to --budget."""
+    out = tmp_path / "o.json"
+    argv = ["run", "--tier", "1", "--ltl", "--instances", "1", "--budget", "1", "--quiet"]
+    for m in ("greedy", "greedy+", "rollout", "ga", "avnr", "ortools"):
+        argv += ["--method", m]
+    assert main([*argv, "--json", str(out)]) == 0
+    summaries = json.loads(out.read_text())["methods"]
+    assert [s["method"] for s in summaries][-3:] == ["ga", "avnr", "ortools"]
+    for s in summaries:
+        assert s["success_rate"] == 1.0 and s["ltl_satisfaction_rate"] == 1.0, s["method"]
+        assert s["solve_time_mean"] <= 1.05, s["method"]
