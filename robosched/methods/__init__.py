@@ -13,7 +13,6 @@ See :mod:`robosched.methods.registry` to add one.
 
 from __future__ import annotations
 
-from robosched.instance import Instance
 from robosched.methods.avnr import AVNR
 from robosched.methods.ga import GA
 from robosched.methods.greedy import greedy
@@ -28,8 +27,8 @@ from robosched.methods.registry import (
     policy_method,
     register_method,
 )
+from robosched.methods.rollout import ROLLOUT
 from robosched.methods.routing import ORTOOLS
-from robosched.sim import EpisodeResult, Params
 
 __all__ = [
     "GreedyPlus",
@@ -66,31 +65,7 @@ register_method(
         "Greedy that loads by need, scarcity and distance and delivers most per distance",
     )
 )
-
-
-def _rollout(
-    instance: Instance,
-    *,
-    params: Params,
-    seed: int | None,
-    budget: float | None,
-    record: bool = False,
-) -> EpisodeResult:
-    from robosched.methods.rollout import rollout_episode
-
-    return rollout_episode(
-        instance, base=GreedyPlus(), k=3, budget=budget, params=params, seed=seed, record=record
-    )
-
-
-register_method(
-    Method(
-        name="rollout",
-        solve=_rollout,
-        description="one-step lookahead over greedy+ (top 3 actions, fortified), within --budget",
-        online=True,
-    )
-)
+register_method(ROLLOUT)
 register_method(GA)
 register_method(AVNR)
 register_method(ORTOOLS)

@@ -45,7 +45,7 @@ import numpy as np
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.registry import Method
+from robosched.methods.registry import Method, resolve_seed
 from robosched.sim import EpisodeResult, Params
 
 __all__ = [
@@ -520,10 +520,6 @@ def analytic_makespan(
     return max(finish, default=0.0)
 
 
-def _seed(seed: int | None, instance: Instance) -> int:
-    return int(seed if seed is not None else (instance.seed or 0))
-
-
 def search(
     instance: Instance,
     *,
@@ -541,7 +537,7 @@ def search(
     if not isinstance(cfg, AVNRConfig):
         raise TypeError(f"config must be an AVNRConfig, got {type(cfg).__name__}")
     clock = budget if isinstance(budget, Deadline) else Deadline(resolve_budget(budget, instance))
-    rng = random.Random(_seed(seed, instance))
+    rng = random.Random(resolve_seed(seed, instance))
     model = _Model(instance, params)
     cur = _construct(model, _requests(model, instance, rng))
     fin, broken, _ = model.schedule(cur)

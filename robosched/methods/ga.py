@@ -40,7 +40,7 @@ from dataclasses import dataclass, replace
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.registry import Method
+from robosched.methods.registry import Method, resolve_seed
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["GA", "Chromosome", "GAConfig", "GAResult", "evolve", "paper_population", "solve"]
@@ -259,10 +259,6 @@ class _OutOfTime(Exception):
     pass
 
 
-def _seed(seed: int | None, instance: Instance) -> int:
-    return int(seed if seed is not None else (instance.seed or 0))
-
-
 def evolve(
     instance: Instance,
     *,
@@ -279,7 +275,7 @@ def evolve(
     if not isinstance(cfg, GAConfig):
         raise TypeError(f"config must be a GAConfig, got {type(cfg).__name__}")
     clock = budget if isinstance(budget, Deadline) else Deadline(resolve_budget(budget, instance))
-    rng = random.Random(_seed(seed, instance))
+    rng = random.Random(resolve_seed(seed, instance))
     space = _Space(instance)
     size = cfg.population if cfg.population is not None else paper_population(instance)
     n_elite = max(1, math.ceil(cfg.elite_fraction * size))

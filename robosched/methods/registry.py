@@ -26,6 +26,7 @@ __all__ = [
     "get_method",
     "policy_method",
     "register_method",
+    "resolve_seed",
 ]
 
 
@@ -111,3 +112,8 @@ def policy_method(
         return run_episode(instance, make_policy(seed), params=params, seed=seed, record=record)
 
     return Method(name=name, solve=solve, description=description, online=True)
+
+
+def resolve_seed(seed: int | None, instance: Instance) -> int:
+    """A method's random seed: ``seed``, else the instance's own seed, else 0."""
+    return int(seed if seed is not None else (instance.seed or 0))

@@ -34,9 +34,11 @@ from multiprocessing.connection import Connection
 from robosched.instance import Instance
 from robosched.masks import Action, Mask
 from robosched.methods.budget import Deadline, resolve_budget
+from robosched.methods.greedyplus import GreedyPlus
+from robosched.methods.registry import Method
 from robosched.sim import EpisodeResult, Params, Simulator
 
-__all__ = ["RolloutStats", "rollout_episode"]
+__all__ = ["ROLLOUT", "RolloutStats", "rollout_episode"]
 
 Policy = Callable[[Simulator, int, Mask], Action]
 Ranker = Callable[[Simulator, int, Mask], list[Action]]
@@ -259,3 +261,24 @@ def _rollout(
             RolloutStats(decisions, choices, simulations, improvements, base_score, exhausted)
         )
     return result
+
+
+def _solve(
+    instance: Instance,
+    *,
+    params: Params,
+    seed: int | None,
+    budget: float | None,
+    record: bool = False,
+) -> EpisodeResult:
+    return rollout_episode(
+        instance, base=GreedyPlus(), k=3, budget=budget, params=params, seed=seed, record=record
+    )
+
+
+ROLLOUT = Method(
+    name="rollout",
+    solve=_solve,
+    description="one-step lookahead over greedy+ (top 3 actions, fortified), within --budget",
+    online=True,
+)
