@@ -305,7 +305,26 @@ def markdown_tables(
             *detail,
             "",
         ]
+        use = _budget_use(records, t, methods)
+        if use:
+            lines += ["Largest solve time / budget: " + ", ".join(use) + ".", ""]
     return "\n".join(lines)
+
+
+def _budget_use(
+    records: Mapping[tuple[Any, ...], dict[str, Any]], table: str, methods: Sequence[str]
+) -> list[str]:
+    """Per budgeted method of the table: the largest ratio of wall time to budget."""
+    out = []
+    for m in methods:
+        ratios = [
+            r["solve_time"] / b
+            for (t, _, _, mm, b), r in records.items()
+            if t == table and mm == m and b and "solve_time" in r
+        ]
+        if ratios:
+            out.append(f"{m} {max(ratios):.3f}")
+    return out
 
 
 def plot_makespans(
