@@ -446,5 +446,8 @@ def _mip(d: _Data, *, time_limit: float) -> tuple[float, bool] | None:
     if solver is None:
         return None
     solver.SetTimeLimit(int(time_limit * 1000))
+    # SCIP catches Ctrl-C by default and swallows it (the solve just stops early): leave it to
+    # Python, so that an interrupted bench or script really stops
+    solver.SetSolverSpecificParametersAsString("misc/catchctrlc = FALSE\n")
     value, optimal = _solve_mp(d, solver, integer=True)
     return None if value is None else (value, optimal)

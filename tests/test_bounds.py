@@ -10,7 +10,7 @@ import pytest
 
 from ltlshield import SafetyClause, SequentialClause
 from robosched.bounds import Bound, lower_bound
-from robosched.generate import generate_instance
+from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
 from robosched.methods.greedy import greedy
 from robosched.methods.random import RandomPolicy
@@ -150,3 +150,21 @@ def test_rejects_non_instance_and_unknown_option() -> None:
     with pytest.raises(TypeError):
         lower_bound(_line(), seed=1)  # type: ignore[call-arg]
     assert isinstance(lower_bound(_line(), mip=False), Bound)
+
+
+def test_ctrl_c_during_the_mip_is_not_swallowed_by_scip():
+    """SCIP catches SIGINT by default and just stops early; the bound turns that off, so a
+    Ctrl-C during `robosched bench` stops it. The signal lands while SCIP solves (1 s limit)."""
+    pytest.importorskip("ortools")
+    import os
+    import signal
+    import threading
+
+    from robosched import bounds
+
+    data = bounds._Data(generate_instance(tier_seeds()[0], "1"), Params())
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    with pytest.raises(KeyboardInterrupt):
+        timer.start()
+        bounds._mip(data, time_limit=1.0)
+    timer.join()
