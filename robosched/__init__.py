@@ -17,6 +17,7 @@ The package is not called ``sched``: that is a standard-library module, which wo
 from robosched.errors import (
     InvalidActionError,
     InvalidInstanceError,
+    MissingDependencyError,
     RoboschedError,
     SimulationError,
     UnknownMethodError,
@@ -76,6 +77,7 @@ __all__ = [
     "InvalidInstanceError",
     "Mask",
     "Method",
+    "MissingDependencyError",
     "Params",
     "Policy",
     "RandomPolicy",

@@ -9,6 +9,7 @@ from __future__ import annotations
 __all__ = [
     "InvalidActionError",
     "InvalidInstanceError",
+    "MissingDependencyError",
     "RoboschedError",
     "SimulationError",
     "UnknownMethodError",
@@ -35,6 +36,10 @@ class InvalidInstanceError(RoboschedError, ValueError):
 
 class InvalidActionError(RoboschedError, ValueError):
     """A policy chose an action that the current mask does not allow."""
+
+
+class MissingDependencyError(RoboschedError, ImportError):
+    """An optional dependency of a method is not installed (the message says what to install)."""
 
 
 class SimulationError(RoboschedError, RuntimeError):

@@ -39,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-from robosched.errors import RoboschedError
+from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
 from robosched.masks import LOAD, UNLOAD
 from robosched.methods.budget import Deadline, resolve_budget
@@ -66,10 +66,6 @@ START, CHUNK, COPY, END = 0, 1, 2, 3
 _SKIP_PENALTY = 10**9
 _METAHEURISTICS = ("guided_local_search", "simulated_annealing", "tabu_search", "greedy_descent")
 _INSTALL = "pip install 'ltlshield[baselines]'  (or: pip install ortools==9.15.6755)"
-
-
-class MissingDependencyError(RoboschedError, ImportError):
-    """An optional dependency of a method is not installed."""
 
 
 def _ortools() -> tuple[Any, Any]:
