@@ -182,8 +182,7 @@ class _Data:
         D, T, R, K = inst.num_depots, inst.num_tasks, inst.num_agents, inst.num_types
         self.D, self.T, self.R, self.K = D, T, R, K
         self.params = params
-        xy = np.array(inst.depot_positions + inst.task_positions, dtype=float)
-        self.time = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1)) / params.speed
+        self.time = inst.node_distances() / params.speed
         self.cap = np.array(inst.robot_capacities, dtype=np.int64).reshape(R, K)
         self.dem = np.array(inst.task_demands, dtype=np.int64).reshape(T, K)
         self.start = np.array(inst.robot_start_depot, dtype=np.int64)

@@ -343,7 +343,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     )
     interrupted = False
     if not args.report_only:
-        todo = len(jobs) - sum(j.key in bench.load_results(args.results) for j in jobs)
+        finished = bench.load_results(args.results)
+        todo = sum(j.key not in finished for j in jobs)
         bar = _progress(todo, "bench", quiet=args.quiet)
 
         def tick(job: Any, rec: dict[str, Any]) -> None:

@@ -23,6 +23,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ltlshield import (
     Atom,
     Formula,
@@ -170,6 +172,16 @@ class Instance:
     def task_node(self, task: int) -> int:
         """The node id of a task."""
         return self.num_depots + task
+
+    def node_positions(self) -> np.ndarray:
+        """``N x 2`` coordinates of every node: the depots, then the tasks."""
+        return np.array(self.depot_positions + self.task_positions, dtype=float)
+
+    def node_distances(self) -> np.ndarray:
+        """``N x N`` Euclidean distances between nodes (straight-line travel)."""
+        xy = self.node_positions()
+        out: np.ndarray = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
+        return out
 
     # -- the paper's two clause families, for planners ----------------------------------------
 

@@ -148,7 +148,7 @@ class _Schedule:
         self.instance = instance
         self.result = result
         self.D, self.T, self.R = instance.num_depots, instance.num_tasks, instance.num_agents
-        self.xy = np.array(instance.depot_positions + instance.task_positions, dtype=float)
+        self.xy = instance.node_positions()
         # SLEEP segments are logged when the robot wakes: order by start here
         segs = sorted(result.segments, key=lambda s: (s.start, s.end, s.robot))
         self.segments = segs

@@ -247,9 +247,8 @@ class Simulator:
         self._D, self._T, self._N = D, T, D + T
         self._K = instance.num_types
         self._R = instance.num_agents
-        xy = np.array(instance.depot_positions + instance.task_positions, dtype=float)
-        self.node_xy = xy
-        dist = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
+        self.node_xy = instance.node_positions()
+        dist = instance.node_distances()
         self.distance = dist
         self._dist: list[list[float]] = dist.tolist()
         # nodes by distance from each node, ties to the lowest id (a stable sort)

@@ -40,8 +40,6 @@ import random
 import time
 from dataclasses import dataclass, field, replace
 
-import numpy as np
-
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
@@ -162,8 +160,7 @@ class _Model:
         )
         self.D, self.T, self.K, self.R = D, T, K, R
         self.speed, self.lt, self.ut = params.speed, params.load_time, params.unload_time
-        xy = np.array(instance.depot_positions + instance.task_positions, dtype=float)
-        dist = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
+        dist = instance.node_distances()
         self.travel: list[list[float]] = (dist / params.speed).tolist()
         self.caps = [list(c) for c in instance.robot_capacities]
         self.start = list(instance.robot_start_depot)
