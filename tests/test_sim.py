@@ -179,10 +179,10 @@ def test_unservable_robots_become_inactive_and_deadlock_is_reported():
     assert sim.status(1) == INACTIVE
 
 
-def test_done_atoms_can_be_shielded():
-    """A formula may forbid completing a task for a while: the UNLOAD that would complete it
-    waits (the robot sleeps) until the formula allows it."""
-    inst = Instance(
+def _near_task_waits_for_far() -> Instance:
+    """Two robots, one depot, a near and a far task; the near one may only be completed after
+    the far one (``!done(t0) W done(t1)``), so a robot has to wait."""
+    return Instance(
         species_capacities=((1,),),
         robot_species=(0, 0),
         robot_start_depot=(0, 0),
@@ -190,8 +190,14 @@ def test_done_atoms_can_be_shielded():
         depot_stock=((10,),),
         task_positions=((0.1, 0.0), (0.9, 0.0)),
         task_demands=((1,), (1,)),
-        clauses=("!done(t0) W done(t1)",),  # the near task may only finish after the far one
+        clauses=("!done(t0) W done(t1)",),
     )
+
+
+def test_done_atoms_can_be_shielded():
+    """A formula may forbid completing a task for a while: the UNLOAD that would complete it
+    waits (the robot sleeps) until the formula allows it."""
+    inst = _near_task_waits_for_far()
     res = run_episode(inst, greedy, record=True)
     assert res.success
     assert res.completion_times[0] >= res.completion_times[1]
@@ -265,16 +271,7 @@ def test_snapshot_restore_replays_exactly(tier):
 def test_result_can_be_read_twice():
     """result() does not change the episode: read twice, a robot still asleep at the end has
     one closing SLEEP segment, not two."""
-    inst = Instance(
-        species_capacities=((1,),),
-        robot_species=(0, 0),
-        robot_start_depot=(0, 0),
-        depot_positions=((0.0, 0.0),),
-        depot_stock=((10,),),
-        task_positions=((0.1, 0.0), (0.9, 0.0)),
-        task_demands=((1,), (1,)),
-        clauses=("!done(t0) W done(t1)",),
-    )
+    inst = _near_task_waits_for_far()
     sim = Simulator(inst, params=Params(t_max=2.0), record=True)
     robot = sim.reset()
     while robot is not None:

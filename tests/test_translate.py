@@ -89,9 +89,13 @@ def test_evaluate_command_on_the_operator_set(tmp_path, capsys):
     )
 
 
+#: ``nl2ltl translate`` in an environment of 12 robots, 30 tasks and 4 depots.
+TRANSLATE = ["translate", "--agents", "12", "--tasks", "30", "--depots", "4"]
+
+
 def test_cli_translate_words_ltl_json(capsys):
     """nl2ltl translate prints clauses in words and LTL, or JSON with --json."""
-    args = ["translate", "--agents", "12", "--tasks", "30", "--depots", "4"]
+    args = TRANSLATE
     assert main([*args, "Robot 3 must never enter task 5."]) == 0
     out = capsys.readouterr().out
     assert "robot 3 must never visit task 5 (node 9)" in out and "G !visit(r3,n9)" in out
@@ -107,45 +111,16 @@ def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, c
 
     from ltlshield import load_spec
 
+    def confirm(out, text: str) -> int:
+        return main([*TRANSLATE, "--confirm", "-o", str(out), text])
+
     out = tmp_path / "rules.ltl"
     monkeypatch.setattr("sys.stdin", io.StringIO("y\nn\n"))
-    code = main(
-        [
-            "translate",
-            "--agents",
-            "12",
-            "--tasks",
-            "30",
-            "--depots",
-            "4",
-            "--confirm",
-            "-o",
-            str(out),
-            "Robot 3 must never enter task 5. Task 4 before task 9.",
-        ]
-    )
-    assert code == 0
+    assert confirm(out, "Robot 3 must never enter task 5. Task 4 before task 9.") == 0
     entries = load_spec(out)
     assert [str(e.formula) for e in entries] == ["G !visit(r3,n9)"]
     monkeypatch.setattr("sys.stdin", io.StringIO("n\nn\n"))
-    assert (
-        main(
-            [
-                "translate",
-                "--agents",
-                "12",
-                "--tasks",
-                "30",
-                "--depots",
-                "4",
-                "--confirm",
-                "-o",
-                str(tmp_path / "none.ltl"),
-                "Robot 3 must never enter task 5.",
-            ]
-        )
-        == 1
-    )
+    assert confirm(tmp_path / "none.ltl", "Robot 3 must never enter task 5.") == 1
 
 
 def test_training_script_runs_end_to_end(tmp_path):
