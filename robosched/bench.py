@@ -15,7 +15,6 @@ times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-
 from __future__ import annotations
 
 import json
-import math
 import multiprocessing
 import os
 import signal
@@ -29,7 +28,8 @@ import numpy as np
 from robosched.generate import generate_instance, tier_seeds
 from robosched.methods import available_methods, get_method
 from robosched.methods.budget import PAPER_BUDGETS
-from robosched.sim import Params
+from robosched.run import mean_std, summarize
+from robosched.sim import EpisodeResult, Params
 
 __all__ = [
     "BOUND",
@@ -243,12 +243,6 @@ def _series(
     return out
 
 
-def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
-    if not xs:
-        return math.nan, math.nan
-    return float(np.mean(xs)), float(np.std(xs))
-
-
 def markdown_tables(
     records: Mapping[tuple[Any, ...], dict[str, Any]],
     *,
@@ -265,7 +259,7 @@ def markdown_tables(
         head = " | ".join(f"tier {x}" if x != "stress" else "stress" for x in tiers)
         lines += [f"#### {title}", "", f"| makespan | {head} |", "|---|" + "---|" * len(tiers)]
         greedy_mean = {
-            tier: _mean_std([r["makespan"] for r in _select(records, t, tier, "greedy", None)])[0]
+            tier: mean_std([r["makespan"] for r in _select(records, t, tier, "greedy", None)])[0]
             for tier in tiers
         }
         detail: list[str] = []
@@ -273,25 +267,23 @@ def markdown_tables(
             cells, info = [], []
             for tier in tiers:
                 recs = _select(records, t, tier, m, scale)
-                ok = [r["makespan"] for r in recs if r.get("success")]
-                mean, std = _mean_std(ok)
                 if not recs:
                     cells.append("")
                     info.append("")
                     continue
+                if m == BOUND:
+                    mean, std = mean_std([r["makespan"] for r in recs])
+                else:
+                    su = summarize(m, [EpisodeResult.from_dict(r) for r in recs])
+                    mean, std = su.makespan_mean, su.makespan_std
+                    info.append(
+                        f"{100 * su.success_rate:.0f}% / {100 * su.ltl_satisfaction_rate:.0f}% / "
+                        f"{su.travel_distance_mean:.1f} / {su.solve_time_mean:.2f}"
+                    )
                 g = greedy_mean[tier]
                 ratio = f" ({mean / g:.3f} x)" if g == g and mean == mean else ""
                 n = f" [{len(recs)}]" if len(recs) != 30 else ""
                 cells.append(f"{mean:.2f} ± {std:.2f}{ratio}{n}")
-                if m == BOUND:
-                    info.append("")
-                    continue
-                succ = np.mean([bool(r["success"]) for r in recs])
-                clauses = sum(r["ltl_clauses"] for r in recs)
-                sat = sum(r["ltl_satisfied"] for r in recs) / clauses if clauses else 1.0
-                dist = _mean_std([r["travel_distance"] for r in recs if r.get("success")])[0]
-                secs = _mean_std([r["solve_time"] for r in recs])[0]
-                info.append(f"{100 * succ:.0f}% / {100 * sat:.0f}% / {dist:.1f} / {secs:.2f}")
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
             if m != BOUND:
                 detail.append(f"| {name} | " + " | ".join(info) + " |")
@@ -358,7 +350,7 @@ def plot_makespans(
             means, stds = [], []
             for tier in tiers:
                 ok = [r["makespan"] for r in _select(records, t, tier, m, scale) if r["success"]]
-                mean, std = _mean_std(ok)
+                mean, std = mean_std(ok)
                 means.append(mean)
                 stds.append(std)
             style: dict[str, Any] = (
@@ -371,8 +363,7 @@ def plot_makespans(
                 label=label, capsize=2, **style,
             )  # fmt: skip
         ax.set_xticks(x, [f"tier {tt}" if tt != "stress" else "stress" for tt in tiers])
-        ax.set_title(title.split(":")[0] + (":" + title.split(":")[1] if t != "V" else ""),
-                     fontsize=9)  # fmt: skip
+        ax.set_title(title.split(":")[0] if t == "V" else title, fontsize=9)  # V's is long
         ax.grid(axis="y", alpha=0.3)
     axes[0][0].set_ylabel("makespan (mean ± sd over the tier seeds)")
     handles, labels = axes[0][0].get_legend_handles_labels()

@@ -16,7 +16,7 @@ from robosched.sim import EpisodeResult, Params, Simulator
 if TYPE_CHECKING:
     from robosched.methods import Method, Policy
 
-__all__ = ["Summary", "evaluate", "run_episode", "summarize"]
+__all__ = ["Summary", "evaluate", "mean_std", "run_episode", "summarize"]
 
 
 def run_episode(
@@ -67,7 +67,8 @@ class Summary:
         return out
 
 
-def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
+def mean_std(xs: Sequence[float]) -> tuple[float, float]:
+    """Mean and (population) standard deviation; nan, nan for no values."""
     if not xs:
         return math.nan, math.nan
     a = np.asarray(xs, dtype=float)
@@ -77,9 +78,9 @@ def _mean_std(xs: Sequence[float]) -> tuple[float, float]:
 def summarize(method: str, results: Sequence[EpisodeResult]) -> Summary:
     """Aggregate episode results. Travel distance, like makespan, is over successful episodes."""
     ok = [r for r in results if r.success]
-    ms, ms_sd = _mean_std([r.makespan for r in ok])
-    td, td_sd = _mean_std([r.travel_distance for r in ok])
-    st, st_sd = _mean_std([r.solve_time for r in results])
+    ms, ms_sd = mean_std([r.makespan for r in ok])
+    td, td_sd = mean_std([r.travel_distance for r in ok])
+    st, st_sd = mean_std([r.solve_time for r in results])
     clauses = sum(r.ltl_clauses for r in results)
     n = len(results)
     return Summary(
@@ -91,7 +92,7 @@ def summarize(method: str, results: Sequence[EpisodeResult]) -> Summary:
         else math.nan,
         makespan_mean=ms,
         makespan_std=ms_sd,
-        makespan_all_mean=_mean_std([r.makespan for r in results])[0],
+        makespan_all_mean=mean_std([r.makespan for r in results])[0],
         travel_distance_mean=td,
         travel_distance_std=td_sd,
         solve_time_mean=st,

@@ -28,7 +28,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections import deque
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -174,6 +174,22 @@ class EpisodeResult:
             "ltl_satisfaction_rate": self.ltl_satisfaction_rate,
             "violations": self.violations,
         }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> EpisodeResult:
+        """The result back from :meth:`to_dict` (without the schedule and completion times,
+        which it does not hold); extra keys are ignored."""
+        return cls(
+            **{name: data[name] for name in _RESULT_FIELDS},
+            solve_time=float(data.get("solve_time", 0.0)),
+        )
+
+
+#: The fields :meth:`EpisodeResult.to_dict` writes that the constructor takes back.
+_RESULT_FIELDS = (
+    "success", "reason", "makespan", "end_time", "tasks_done", "num_tasks", "travel_distance",
+    "decisions", "ltl_clauses", "ltl_satisfied", "violations",
+)  # fmt: skip
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -17,6 +17,7 @@ from robosched import (
     SLEEPING,
     UNLOAD,
     Action,
+    EpisodeResult,
     Instance,
     InvalidActionError,
     Params,
@@ -280,3 +281,10 @@ def test_result_can_be_read_twice():
     first, second = sim.result(), sim.result()
     assert first.segments == second.segments
     assert sum(seg.kind == 3 and seg.end == sim.time for seg in second.segments) == 1
+
+
+def test_result_dict_round_trip():
+    """EpisodeResult.from_dict reads back to_dict (the schedule is not part of the dict)."""
+    res = run_episode(generate_instance(tier_seeds()[0], tier="1", ltl=True), greedy)
+    back = EpisodeResult.from_dict(res.to_dict())
+    assert back == dataclasses.replace(res, completion_times=())
