@@ -66,6 +66,12 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument(
         "--budget", type=float, default=None, help="seconds per instance (search methods)"
     )
+    r.add_argument(
+        "--checkpoint",
+        default=None,
+        help="for --method aliswc: a checkpoint of your own (NAME.safetensors + NAME.json; "
+        "default: the one shipped in the package)",
+    )
     r.add_argument("--json", dest="json_out", help="write the summary JSON here")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -257,6 +263,12 @@ def _cmd_gen(args: argparse.Namespace) -> int:
 def _cmd_run(args: argparse.Namespace) -> int:
     names = args.method or ["greedy"]
     methods = [get_method(n) for n in names]
+    if args.checkpoint is not None:
+        from robosched.aliswc.method import aliswc_method
+
+        if "aliswc" not in names:
+            raise _UsageError("--checkpoint goes with --method aliswc")
+        methods = [aliswc_method(args.checkpoint) if m.name == "aliswc" else m for m in methods]
     insts, label = _instances(args, args.instances)
     summaries = []
     per_instance: dict[str, list[dict[str, Any]]] = {}

@@ -13,7 +13,9 @@ Instances
     ``np_random``: ``reset(seed=s)`` makes the sequence of episodes reproducible. ``tier=None``
     draws over the paper's training ranges. ``reset(options={"instance": inst})`` plays ``inst``
     in that episode and ``reset(options={"instance_seed": s})`` (drawing envs only) the draw of
-    seed ``s``; neither consumes ``np_random``. A drawn instance whose episode ends before any
+    seed ``s``; neither consumes ``np_random``. With ``"instance"``, ``"order_seed": s`` seeds
+    the order of simultaneous decisions (the ``seed`` of :func:`robosched.run_episode`) and
+    ``"record": True`` keeps the schedule for pictures (``sim.result().segments``). A drawn instance whose episode ends before any
     decision is drawn again (up to 100 times); a fixed one raises
     :class:`~robosched.errors.SimulationError`.
 
@@ -142,7 +144,7 @@ MAX_REDRAWS = 100
 
 _EPS = 1e-9
 _STOCK_RATIO_MAX = 2.0
-_OPTION_KEYS = frozenset({"instance", "instance_seed"})
+_OPTION_KEYS = frozenset({"instance", "instance_seed", "order_seed", "record"})
 
 
 def _feature_names(k: int) -> dict[str, list[str]]:
@@ -423,11 +425,19 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             )
         if "instance" in options and "instance_seed" in options:
             raise ValueError("give reset option 'instance' or 'instance_seed', not both")
+        if {"order_seed", "record"} & set(options) and "instance" not in options:
+            raise ValueError("reset options 'order_seed' and 'record' go with 'instance'")
         if "instance" in options:
             inst = options["instance"]
             if not isinstance(inst, Instance):
                 raise ValueError(f"reset option 'instance' must be an Instance, got {inst!r}")
-            self._start(self._load(inst))
+            order = options.get("order_seed")
+            if order is not None and (isinstance(order, bool) or not isinstance(order, int)):
+                raise ValueError(f"reset option 'order_seed' must be an int, got {order!r}")
+            record = options.get("record", False)
+            if not isinstance(record, bool):
+                raise ValueError(f"reset option 'record' must be a bool, got {record!r}")
+            self._start(self._load(inst, order_seed=order, record=record))
         elif "instance_seed" in options:
             if self._instance is not None:
                 raise ValueError("reset option 'instance_seed' needs a drawing env (tier=...)")
@@ -512,10 +522,12 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             raise ValueError(f"instance_seed must be a non-negative int, got {seed!r}")
         return generate_instance(int(seed), self._tier, ltl=self.ltl)
 
-    def _load(self, inst: Instance) -> _Episode:
+    def _load(
+        self, inst: Instance, *, order_seed: int | None = None, record: bool = False
+    ) -> _Episode:
         """Build the simulator and the static features of an instance."""
         self._check_fits(inst)
-        sim = Simulator(inst, params=self.params)
+        sim = Simulator(inst, params=self.params, seed=order_seed, record=record)
         K = self.num_types
         R, D, T, N = inst.num_agents, inst.num_depots, inst.num_tasks, inst.num_nodes
         node_pad = np.concatenate([np.arange(D), self.max_depots + np.arange(T)])

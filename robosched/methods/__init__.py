@@ -3,6 +3,7 @@
 Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours) and
 ``rollout`` (a lookahead over greedy+), plus ``random``. Offline ones plan first and replay the
 plan in the same shielded simulator: ``ga`` and ``avnr`` (the paper's baselines) and ``ortools``.
+``aliswc`` is the learned policy (:mod:`robosched.aliswc`; needs torch).
 See :mod:`robosched.methods.registry` to add one.
 
 >>> sorted(available_methods())[:3]
@@ -13,6 +14,7 @@ See :mod:`robosched.methods.registry` to add one.
 
 from __future__ import annotations
 
+from robosched.aliswc.method import ALISWC
 from robosched.methods.avnr import AVNR
 from robosched.methods.ga import GA
 from robosched.methods.greedy import greedy
@@ -69,3 +71,4 @@ register_method(ROLLOUT)
 register_method(GA)
 register_method(AVNR)
 register_method(ORTOOLS)
+register_method(ALISWC)

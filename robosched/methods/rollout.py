@@ -162,6 +162,7 @@ def rollout_episode(
     ranker: Ranker | None = None,
     stats: list[RolloutStats] | None = None,
     workers: int = 1,
+    trace: list[Action] | None = None,
 ) -> EpisodeResult:
     """One episode of the fortified rollout over ``base`` (see the module docstring).
 
@@ -174,6 +175,8 @@ def rollout_episode(
         stats: if given, a :class:`RolloutStats` is appended to it.
         workers: processes that simulate the candidates of a decision in parallel (the base
             must be picklable); the episode is the same as with 1.
+        trace: if given, every action the episode took is appended to it, in order (what the
+            learned policy imitates: :mod:`robosched.aliswc`).
     """
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise ValueError(f"rollout: k must be an int >= 1, got {k!r}")
@@ -183,7 +186,9 @@ def rollout_episode(
     if workers > 1 and k > 2:  # the main process tries one candidate, each helper another
         mirrors = _Mirrors(min(workers, k - 1) - 1, instance, params, seed, base)
     try:
-        return _rollout(instance, base, k, budget, params, seed, record, ranker, stats, mirrors)
+        return _rollout(
+            instance, base, k, budget, params, seed, record, ranker, stats, mirrors, trace
+        )
     finally:
         if mirrors is not None:
             mirrors.close()
@@ -200,6 +205,7 @@ def _rollout(
     ranker: Ranker | None,
     stats: list[RolloutStats] | None,
     mirrors: _Mirrors | None,
+    trace: list[Action] | None = None,
 ) -> EpisodeResult:
     deadline = Deadline(resolve_budget(budget, instance))
     rank = ranker if ranker is not None else _default_ranker(base)
@@ -256,6 +262,8 @@ def _rollout(
             robot = sim.step(follow)
         pos += 1
     result = replace(sim.result(), solve_time=time.perf_counter() - start)
+    if trace is not None:
+        trace.extend(best_plan[:pos])  # the best-known plan always starts with what was taken
     if stats is not None:
         stats.append(
             RolloutStats(decisions, choices, simulations, improvements, base_score, exhausted)

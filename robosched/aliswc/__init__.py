@@ -1,0 +1,1 @@
+"""ALIS-WC: the learned scheduling policy (attention actor-critic, imitation then PPO)."""

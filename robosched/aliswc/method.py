@@ -1,0 +1,62 @@
+"""``aliswc`` in the method registry: the shipped checkpoint (or another) as a robosched method.
+
+Importing this module does not import torch; the network is loaded on the first episode and
+kept for the next ones (one per checkpoint path and process).
+"""
+
+from __future__ import annotations
+
+import os
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+from robosched.errors import MissingDependencyError
+from robosched.instance import Instance
+from robosched.methods.registry import Method
+from robosched.sim import EpisodeResult, Params
+
+if TYPE_CHECKING:
+    from robosched.aliswc.policy import AliswcPolicy
+
+__all__ = ["ALISWC", "aliswc_method"]
+
+
+@lru_cache(maxsize=4)
+def _policy(checkpoint: str | None) -> AliswcPolicy:
+    try:
+        import torch  # noqa: F401
+    except ImportError as err:
+        raise MissingDependencyError(
+            "the aliswc method needs torch: pip install 'ltlshield[rl]' (torch==2.13.0)"
+        ) from err
+    from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
+
+    model, _ = load_checkpoint(checkpoint or DEFAULT_CHECKPOINT)
+    return AliswcPolicy(model, greedy=True)
+
+
+def aliswc_method(
+    checkpoint: str | os.PathLike[str] | None = None, *, name: str = "aliswc"
+) -> Method:
+    """A method that plays a checkpoint greedily (default: the one shipped in the package)."""
+    path = None if checkpoint is None else os.fspath(checkpoint)
+
+    def solve(
+        instance: Instance,
+        *,
+        params: Params,
+        seed: int | None,
+        budget: float | None,
+        record: bool = False,
+    ) -> EpisodeResult:
+        return _policy(path).play(instance, params=params, seed=seed, record=record)
+
+    return Method(
+        name=name,
+        solve=solve,
+        description="the learned ALIS-WC policy (attention actor-critic; shipped checkpoint)",
+        online=True,
+    )
+
+
+ALISWC = aliswc_method()

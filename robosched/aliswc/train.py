@@ -1,0 +1,859 @@
+"""Training ALIS-WC on a CPU: imitation of the rollout expert, DAgger, then PPO.
+
+One module, read top to bottom (in the spirit of a single-file PPO):
+
+1. **Demonstrations**: fortified ``rollout`` over ``greedy+`` on instances drawn over the paper's
+   training ranges without clauses (:mod:`robosched.aliswc.expert`), in parallel workers.
+2. **Behaviour cloning**: cross-entropy of the expert's action under the masked factorised heads,
+   plus the value head regressed on the (normalised) return-to-go of the expert's episodes.
+3. **DAgger**: the current policy plays fresh instances; the expert (one-step lookahead over
+   ``greedy+``) labels a share of the states it reaches; the union is trained on.
+4. **PPO** (the paper's algorithm, section 8 of the reference problem): clipped surrogate, GAE,
+   entropy bonus, value loss on normalised returns, gradient-norm clip, a linear learning-rate
+   decay; the potential-based progress shaping (``--shaping 10``; ``--shaping 0`` is the sparse
+   ablation).
+
+Every phase is resumable: ``run_dir/state.json`` says where the run is, ``latest.safetensors``
+with ``latest.json`` hold the network and ``optim.safetensors`` the optimiser, the data sets are
+files in ``run_dir``; ``--resume`` continues a killed run where it stopped (a PPO update or BC
+epoch in progress is redone). TensorBoard logs go to ``run_dir/tb``.
+
+Rollouts run in worker processes (``--workers``); ``--ray ADDRESS`` sends the same tasks to a
+Ray cluster instead (``--ray local`` starts a local Ray instance).
+
+Seeds live in one place: ``--seed`` seeds torch, the shuffles and the instance streams below.
+
+    python -m robosched.aliswc.train --run-dir runs/aliswc --workers 2
+    python -m robosched.aliswc.train --run-dir runs/aliswc --resume
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from robosched.aliswc.data import StateBuffer
+from robosched.aliswc.expert import (
+    Demonstration,
+    load_demonstrations,
+    lookahead_label,
+    training_seeds,
+)
+from robosched.aliswc.model import (
+    ActorCritic,
+    ModelConfig,
+    action_log_prob,
+    entropy,
+    masked_log_probs,
+)
+from robosched.aliswc.policy import AliswcPolicy, load_checkpoint, save_checkpoint, with_hint
+
+__all__ = ["TrainConfig", "main", "train"]
+
+# instance streams (generator seeds over the training ranges; tier seeds are always skipped)
+DEMO_SEEDS = 0
+DAGGER_SEEDS = 1_000_000
+PPO_SEEDS = 2_000_000
+VALID_SEEDS = 9_000_000
+
+
+def _opt(default: Any, help: str, **kw: Any) -> Any:
+    return field(default=default, metadata={"help": help, **kw})
+
+
+@dataclass(frozen=True, slots=True)
+class TrainConfig:
+    """Everything a training run depends on; also the command line (``--run-dir`` ...)."""
+
+    run_dir: str = _opt("runs/aliswc", "where checkpoints, data, logs and state go")
+    seed: int = _opt(0, "seeds torch, shuffles and the instance streams")
+    workers: int = _opt(2, "rollout worker processes")
+    ray: str | None = _opt(None, "a Ray cluster address for the rollouts ('local': start one)")
+    resume: bool = _opt(False, "continue the run in run_dir where it stopped")
+    init: str | None = _opt(None, "start from this checkpoint (skips demos/BC/DAgger)")
+    tier: str | None = _opt(
+        None,
+        "draw instances with this tier's sizes (default: the paper's "
+        "training ranges); never tier seeds, never clauses",
+    )
+    # network (reference problem, section 8: d 128, 8 heads; smaller by default for CPU speed)
+    d_model: int = _opt(64, "embedding size")
+    heads: int = _opt(4, "attention heads")
+    layers: int = _opt(2, "encoder layers over the joint robot and destination set")
+    ff: int = _opt(128, "feed-forward width")
+    threads: int = _opt(2, "torch threads for the gradient steps")
+    # imitation
+    demos: int = _opt(600, "expert episodes (rollout over greedy+, k=3)")
+    bc_epochs: int = _opt(3, "behaviour-cloning epochs over the demonstrations")
+    bc_lr: float = _opt(1e-3, "behaviour-cloning learning rate (Adam)")
+    batch_size: int = _opt(256, "behaviour-cloning minibatch")
+    dagger_rounds: int = _opt(2, "DAgger rounds after BC")
+    dagger_episodes: int = _opt(32, "learner episodes per DAgger round")
+    dagger_fraction: float = _opt(0.25, "share of the learner's choice states the expert labels")
+    dagger_epochs: int = _opt(1, "epochs over all imitation data per DAgger round")
+    # PPO (the paper's values where the CPU allows)
+    ppo_updates: int = _opt(20, "PPO updates")
+    ppo_steps: int = _opt(1024, "choice transitions per worker per update")
+    lr: float = _opt(1e-4, "PPO learning rate at the start (the paper: 5e-4 from scratch)")
+    lr_final: float = _opt(1e-5, "PPO learning rate after lr_decay_updates")
+    lr_decay_updates: int = _opt(100, "updates over which the learning rate decays linearly")
+    clip: float = _opt(0.2, "PPO clip range")
+    epochs: int = _opt(4, "PPO epochs per update")
+    minibatch: int = _opt(512, "PPO minibatch")
+    gae_lambda: float = _opt(0.95, "GAE lambda")
+    gamma: float = _opt(1.0, "discount")
+    ent_coef: float = _opt(0.005, "entropy bonus")
+    vf_coef: float = _opt(0.5, "value loss weight")
+    max_grad_norm: float = _opt(40.0, "gradient-norm clip")
+    shaping: float = _opt(10.0, "lambda of the progress shaping (0: the sparse-reward ablation)")
+    # evaluation and checkpoints
+    eval_episodes: int = _opt(16, "validation episodes (training-range seeds, not tier seeds)")
+    checkpoint_every: int = _opt(5, "PPO updates between checkpoints (and evaluations)")
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if f.type in ("int", "float") and (isinstance(v, bool) or v < 0):
+                raise ValueError(f"--{f.name.replace('_', '-')} must be >= 0, got {v!r}")
+        if self.workers < 1 or self.batch_size < 1 or self.minibatch < 1 or self.threads < 1:
+            raise ValueError("--workers, --batch-size, --minibatch and --threads must be >= 1")
+        if not 0 < self.dagger_fraction <= 1:
+            raise ValueError(f"--dagger-fraction must be in (0, 1], got {self.dagger_fraction}")
+
+    def model_config(self) -> ModelConfig:
+        return ModelConfig(d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff)
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def parser(cls) -> argparse.ArgumentParser:
+        ap = argparse.ArgumentParser(
+            prog="python -m robosched.aliswc.train",
+            description="Train the ALIS-WC policy: demonstrations, BC, DAgger, PPO.",
+        )
+        for f in fields(cls):
+            flag = "--" + f.name.replace("_", "-")
+            help_ = f"{f.metadata['help']} (default: {f.default})"
+            if f.type == "bool":
+                ap.add_argument(flag, action="store_true", help=help_)
+            else:
+                kind = {"int": int, "float": float}.get(str(f.type), str)
+                ap.add_argument(flag, type=kind, default=f.default, help=help_)
+        return ap
+
+    @classmethod
+    def from_argv(cls, argv: Sequence[str] | None = None) -> TrainConfig:
+        ns = cls.parser().parse_args(argv)
+        return cls(**vars(ns))
+
+
+# -- the run's state on disk -----------------------------------------------------------------
+
+
+class Run:
+    """A run directory: state, checkpoints, optimiser, logs."""
+
+    def __init__(self, cfg: TrainConfig) -> None:
+        self.cfg = cfg
+        self.dir = Path(cfg.run_dir)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.state_file = self.dir / "state.json"
+        self.state: dict[str, Any] = {
+            "phase": "demos",
+            "bc_epoch": 0,
+            "dagger_round": 0,
+            "ppo_update": 0,
+            "env_steps": 0,
+            "wall": 0.0,
+            "ret_mean": 0.0,
+            "ret_std": 1.0,
+            "history": [],
+        }
+        self._t0 = time.perf_counter()
+        self._wall0 = 0.0
+        if cfg.resume:
+            if not self.state_file.exists():
+                raise SystemExit(f"--resume: no run to resume in {self.dir} (no state.json)")
+            self.state.update(json.loads(self.state_file.read_text()))
+            self._wall0 = float(self.state["wall"])
+            if self.state["phase"] == "done" and self.state["ppo_update"] < cfg.ppo_updates:
+                self.state["phase"] = "ppo"  # resumed with more updates: go on
+        self._writer: Any = None
+
+    @property
+    def wall(self) -> float:
+        return self._wall0 + time.perf_counter() - self._t0
+
+    def save_state(self) -> None:
+        self.state["wall"] = self.wall
+        self.state["config"] = self.cfg.to_dict()
+        tmp = self.state_file.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.state, indent=1) + "\n")
+        os.replace(tmp, self.state_file)
+
+    def log(self, tag: str, value: float, step: int) -> None:
+        if self._writer is None:
+            try:
+                from torch.utils.tensorboard import SummaryWriter
+            except ImportError:  # tensorboard is optional: the history in state.json remains
+                self._writer = False
+            else:
+                self._writer = SummaryWriter(str(self.dir / "tb"))
+        if self._writer:
+            self._writer.add_scalar(tag, value, step)
+
+    def record(self, **entry: Any) -> None:
+        entry["wall"] = round(self.wall, 1)
+        self.state["history"].append(entry)
+        step = int(entry.get("env_steps", self.state["env_steps"]))
+        for k, v in entry.items():
+            if k not in ("phase", "wall") and isinstance(v, int | float):
+                self.log(f"{entry.get('phase', 'run')}/{k}", float(v), step)
+
+    def checkpoint(self, model: ActorCritic, opt: torch.optim.Optimizer | None) -> None:
+        meta = {
+            "train": self.cfg.to_dict(),
+            "ret_mean": self.state["ret_mean"],
+            "ret_std": self.state["ret_std"],
+            "phase": self.state["phase"],
+            "ppo_update": self.state["ppo_update"],
+            "env_steps": self.state["env_steps"],
+            "wall": round(self.wall, 1),
+        }
+        save_checkpoint(self.dir / "latest", model, meta)
+        if opt is not None:
+            _save_optimizer(self.dir / "optim.safetensors", opt)
+        self.save_state()
+
+    def close(self) -> None:
+        if self._writer:
+            self._writer.close()
+
+
+def _save_optimizer(path: Path, opt: torch.optim.Optimizer) -> None:
+    from safetensors.torch import save_file
+
+    sd = opt.state_dict()
+    tensors = {
+        f"{i}.{name}": t.detach().clone().contiguous()
+        for i, st in sd["state"].items()
+        for name, t in st.items()
+        if isinstance(t, torch.Tensor)
+    }
+    tmp = path.with_suffix(".tmp")
+    save_file(tensors, str(tmp), metadata={"param_groups": json.dumps(sd["param_groups"])})
+    os.replace(tmp, path)
+
+
+def _load_optimizer(path: Path, opt: torch.optim.Optimizer) -> bool:
+    from safetensors import safe_open
+
+    if not path.exists():
+        return False
+    state: dict[int, dict[str, torch.Tensor]] = {}
+    with safe_open(str(path), framework="pt") as f:
+        groups = json.loads((f.metadata() or {})["param_groups"])
+        for key in f.keys():  # noqa: SIM118 - safe_open is not a mapping
+            i, name = key.split(".", 1)
+            state.setdefault(int(i), {})[name] = f.get_tensor(key)
+    opt.load_state_dict({"state": state, "param_groups": groups})
+    return True
+
+
+# -- workers ---------------------------------------------------------------------------------
+
+
+def _worker_init() -> None:
+    torch.set_num_threads(1)
+
+
+def _model_from(weights: dict[str, np.ndarray], mcfg: dict[str, Any]) -> ActorCritic:
+    model = ActorCritic(ModelConfig.from_dict(mcfg))
+    model.load_state_dict({k: torch.from_numpy(v) for k, v in weights.items()})
+    return model.eval()
+
+
+def play_task(task: dict[str, Any]) -> dict[str, Any]:
+    """One worker task (also what a Ray worker runs): ``kind`` is ``"demo"`` (an expert
+    episode), ``"play"`` (learner episodes; ``mode`` ``"ppo"`` samples and records
+    log-probabilities and values, ``"dagger"`` acts greedily and asks the expert for labels,
+    ``"eval"`` acts greedily and records nothing but the results)."""
+    torch.set_num_threads(1)
+    if task["kind"] == "demo":
+        from robosched.aliswc.expert import expert_demonstration
+
+        return {"demo": expert_demonstration(task["seed"], tier=task["tier"]).to_json()}
+    from robosched.generate import generate_instance
+
+    model = _model_from(task["weights"], task["model"])
+    mode = task["mode"]
+    policy = AliswcPolicy(model, greedy=mode != "ppo", seed=task["seed"])
+    cfg = model.cfg
+    buf = StateBuffer(cfg, capacity=2048)
+    rng = np.random.default_rng(task["seed"])
+    results: list[dict[str, Any]] = []
+    steps = 0
+    for j, s in enumerate(task["instances"]):
+        if mode == "ppo" and len(buf) >= task["min_states"]:
+            break
+        inst = generate_instance(int(s), task["tier"])
+        env = policy.make_env(inst)
+        env.shaping = task["shaping"]
+        obs, _ = env.reset(options={"instance": inst})
+        done = False
+        reward_acc = 0.0
+        last = -1
+        start = time.perf_counter()
+        while not done:
+            mask = obs["action_mask"]
+            if mask.sum() == 1:
+                action = int(np.flatnonzero(mask)[0])
+            elif mode == "dagger":
+                action = policy.decide(with_hint(env, obs))[0]
+                if rng.random() < task["fraction"]:
+                    label = lookahead_label(env.sim, env.robot)
+                    buf.add(obs, env.encode_action(label), episode=j)
+            else:
+                action, logp, value = policy.decide(with_hint(env, obs))
+                if mode == "ppo":
+                    if last >= 0:
+                        buf._arrays["ret"][last] = reward_acc  # reward until this choice
+                    last = buf.add(obs, action, episode=j, logp=logp, value=value)
+                    reward_acc = 0.0
+            obs, reward, done, _, info = env.step(action)
+            reward_acc += reward
+            steps += 1
+        if mode == "ppo" and last >= 0:
+            buf._arrays["ret"][last] = reward_acc
+        ep = info["episode"]
+        results.append(
+            {
+                "seed": int(s),
+                "success": ep["success"],
+                "makespan": ep["makespan"],
+                "time": time.perf_counter() - start,
+                "decisions": env.sim.decisions,
+            }
+        )
+    return {"states": buf.arrays(), "results": results, "steps": steps}
+
+
+class Executor:
+    """Runs worker tasks in local processes or on a Ray cluster (same tasks, same results)."""
+
+    def __init__(self, workers: int, ray_address: str | None) -> None:
+        self.ray: Any = None
+        self.pool: Any = None
+        if ray_address:
+            try:
+                import ray
+            except ImportError as err:
+                raise SystemExit(
+                    "--ray needs Ray: pip install 'ltlshield[ray]' (ray[default])"
+                ) from err
+            if not ray.is_initialized():
+                if ray_address == "local":
+                    ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+                else:
+                    ray.init(address=ray_address, log_to_driver=False)
+            self.ray = ray
+            self._remote = ray.remote(num_cpus=1)(play_task)
+        elif workers > 1:
+            ctx = multiprocessing.get_context("spawn")  # torch's threads do not survive fork
+            self.pool = ctx.Pool(workers, initializer=_worker_init)
+
+    def map(self, tasks: list[dict[str, Any]]) -> Iterable[dict[str, Any]]:
+        """The tasks' results, in completion order."""
+        if self.ray is not None:
+            pending = [self._remote.remote(t) for t in tasks]
+            while pending:
+                done, pending = self.ray.wait(pending, num_returns=1)
+                yield self.ray.get(done[0])
+        elif self.pool is not None:
+            yield from self.pool.imap_unordered(play_task, tasks)
+        else:
+            yield from map(play_task, tasks)
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.terminate()
+        if self.ray is not None:
+            self.ray.shutdown()
+
+
+def _weights(model: ActorCritic) -> dict[str, np.ndarray]:
+    return {k: v.detach().cpu().numpy().copy() for k, v in model.state_dict().items()}
+
+
+# -- phases ----------------------------------------------------------------------------------
+
+
+def _progress(total: int, desc: str) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="ep", file=sys.stderr, dynamic_ncols=True)
+
+
+def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
+    cfg = run.cfg
+    path = run.dir / "demos.jsonl"
+    seeds = training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
+    have = {d.seed for d in load_demonstrations(path)}
+    todo = [s for s in seeds if s not in have]
+    if todo:
+        bar = _progress(len(seeds), "demonstrations")
+        bar.update(len(seeds) - len(todo))
+        with path.open("a") as out:
+            for res in ex.map([{"kind": "demo", "seed": s, "tier": cfg.tier} for s in todo]):
+                out.write(res["demo"] + "\n")
+                out.flush()
+                bar.update()
+        bar.close()
+    wanted = set(seeds)
+    return [d for d in load_demonstrations(path) if d.seed in wanted]
+
+
+def demo_states(
+    demos: Sequence[Demonstration], mcfg: ModelConfig, shaping: float, tier: str | None = None
+) -> StateBuffer:
+    """Replay the demonstrations and keep their choice states, with the return-to-go."""
+    from robosched.env import RoboschedEnv
+    from robosched.generate import generate_instance
+
+    buf = StateBuffer(mcfg, capacity=1 << 16)
+    for j, d in enumerate(demos):
+        inst = generate_instance(d.seed, tier)
+        env = RoboschedEnv(instance=inst, shaping=shaping, invalid_action="raise")
+        obs, _ = env.reset()
+        first = len(buf)
+        rewards: list[float] = []  # per stored state: the reward from it to the next one
+        for op, arg in d.actions:
+            action = env.encode_action((op, arg))
+            if obs["action_mask"].sum() > 1:
+                buf.add(with_hint(env, obs), action, episode=j)
+                rewards.append(0.0)
+            obs, reward, done, _, _ = env.step(action)
+            if rewards:
+                rewards[-1] += reward
+        rtg = np.cumsum(np.asarray(rewards, dtype=np.float64)[::-1])[::-1]
+        buf._arrays["ret"][first : len(buf)] = rtg
+    return buf
+
+
+def _forward(model: ActorCritic, buf: StateBuffer, idx: np.ndarray) -> tuple[Any, ...]:
+    batch, action = buf.batch(idx)
+    logits = model(*batch.inputs())
+    logp = masked_log_probs(logits[:3], batch.mask)
+    return logp, action, logits[3]
+
+
+def imitation_epoch(
+    model: ActorCritic,
+    opt: torch.optim.Optimizer,
+    buf: StateBuffer,
+    run: Run,
+    rng: np.random.Generator,
+    desc: str,
+) -> dict[str, float]:
+    """One epoch of cross-entropy on the expert's actions (+ value regression where the buffer
+    has returns: the demonstrations)."""
+    from tqdm import tqdm
+
+    cfg = run.cfg
+    mean, std = run.state["ret_mean"], run.state["ret_std"]
+    batches = list(buf.buckets(cfg.batch_size, rng))
+    tot = acc = vl = 0.0
+    n = 0
+    model.train()
+    for idx in tqdm(batches, desc=desc, unit="batch", file=sys.stderr, dynamic_ncols=True):
+        logp, action, value = _forward(model, buf, idx)
+        lp = action_log_prob(logp, action)
+        loss = -lp.mean()
+        has_ret = torch.from_numpy(buf["episode"][idx] >= 0)
+        target = (buf.extra("ret", idx) - mean) / std
+        v_loss = ((value - target) ** 2 * has_ret).sum() / has_ret.sum().clamp(min=1)
+        opt.zero_grad()
+        (loss + cfg.vf_coef * v_loss).backward()
+        nn.utils.clip_grad_norm_(model.parameters(), cfg.max_grad_norm)
+        opt.step()
+        with torch.no_grad():
+            lop, ldest, lcargo = logp
+            op, dest, cargo = action
+            hit = lop.argmax(1) == op
+            hit &= torch.where(op == 0, ldest.argmax(1) == dest, True)
+            hit &= torch.where(op == 1, lcargo.argmax(1) == cargo, True)
+        tot += float(loss.detach()) * len(idx)
+        acc += float(hit.float().sum())
+        vl += float(v_loss.detach()) * len(idx)
+        n += len(idx)
+    model.eval()
+    return {"loss": tot / max(n, 1), "accuracy": acc / max(n, 1), "value_loss": vl / max(n, 1)}
+
+
+def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
+    """Greedy episodes on the validation seeds; makespan / greedy+'s."""
+    from robosched.generate import generate_instance
+    from robosched.methods.greedyplus import GreedyPlus
+    from robosched.run import run_episode
+
+    cfg = run.cfg
+    seeds = training_seeds(VALID_SEEDS, cfg.eval_episodes)
+    ref = run.state.setdefault("valid_greedy_plus", {})
+    for s in seeds:
+        if str(s) not in ref:
+            ref[str(s)] = run_episode(generate_instance(s, cfg.tier), GreedyPlus()).makespan
+    w, m = _weights(model), model.cfg.to_dict()
+    chunks = [seeds[i :: cfg.workers] for i in range(cfg.workers)]
+    tasks = [
+        {
+            "kind": "play",
+            "mode": "eval",
+            "weights": w,
+            "model": m,
+            "seed": i,
+            "instances": c,
+            "shaping": cfg.shaping,
+            "tier": cfg.tier,
+        }
+        for i, c in enumerate(chunks)
+        if c
+    ]
+    res = [r for out in ex.map(tasks) for r in out["results"]]
+    ratios = [r["makespan"] / ref[str(r["seed"])] for r in res]
+    dec = sum(r["time"] for r in res) / max(sum(r["decisions"] for r in res), 1)
+    return {
+        "ratio_greedy_plus": float(np.mean(ratios)),
+        "success": float(np.mean([r["success"] for r in res])),
+        "ms_per_decision": 1e3 * dec,
+    }
+
+
+def _gae(buf: StateBuffer, gamma: float, lam: float) -> None:
+    """Advantages and returns over each episode's choice states (``ret`` holds the reward
+    from a state to the next choice; the episode ends after its last one)."""
+    a = buf._arrays
+    ep, rew, val = buf["episode"], buf["ret"].astype(np.float64), buf["value"]
+    adv = np.zeros(len(buf))
+    nxt_v, gae = 0.0, 0.0
+    for i in range(len(buf) - 1, -1, -1):
+        if i == len(buf) - 1 or ep[i + 1] != ep[i]:
+            nxt_v, gae = 0.0, 0.0
+        delta = rew[i] + gamma * nxt_v - val[i]
+        gae = delta + gamma * lam * gae
+        adv[i] = gae
+        nxt_v = val[i]
+    a["adv"][: len(buf)] = adv
+
+
+def ppo_update(
+    model: ActorCritic,
+    opt: torch.optim.Optimizer,
+    buf: StateBuffer,
+    run: Run,
+    rng: np.random.Generator,
+) -> dict[str, float]:
+    cfg = run.cfg
+    mean, std = run.state["ret_mean"], run.state["ret_std"]
+    # values were predicted normalised: bring them to reward units for GAE
+    buf._arrays["value"][: len(buf)] = buf["value"] * std + mean
+    _gae(buf, cfg.gamma, cfg.gae_lambda)
+    returns = buf["adv"] + buf["value"]
+    ep = buf["episode"]
+    first = np.flatnonzero(np.r_[True, ep[1:] != ep[:-1]])
+    episode_return = float(returns[first].mean()) if len(first) else 0.0
+    # return normalisation: a slow running estimate
+    run.state["ret_mean"] = mean = 0.9 * mean + 0.1 * float(returns.mean())
+    run.state["ret_std"] = std = 0.9 * std + 0.1 * float(returns.std() + 1e-6)
+    buf._arrays["ret"][: len(buf)] = (returns - mean) / std
+    adv_all = buf["adv"]
+    buf._arrays["adv"][: len(buf)] = (adv_all - adv_all.mean()) / (adv_all.std() + 1e-8)
+    stats = {
+        "ret": episode_return,
+        "policy_loss": 0.0,
+        "value_loss": 0.0,
+        "entropy": 0.0,
+        "clip_frac": 0.0,
+        "approx_kl": 0.0,
+    }
+    n = 0
+    model.train()
+    for _ in range(cfg.epochs):
+        for idx in buf.buckets(cfg.minibatch, rng):
+            logp, action, value = _forward(model, buf, idx)
+            new = action_log_prob(logp, action)
+            old = buf.extra("logp", idx)
+            adv = buf.extra("adv", idx)
+            ratio = (new - old).exp()
+            pg = -torch.min(ratio * adv, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv).mean()
+            v_loss = ((value - buf.extra("ret", idx)) ** 2).mean()
+            ent = entropy(logp).mean()
+            loss = pg + cfg.vf_coef * v_loss - cfg.ent_coef * ent
+            opt.zero_grad()
+            loss.backward()
+            nn.utils.clip_grad_norm_(model.parameters(), cfg.max_grad_norm)
+            opt.step()
+            with torch.no_grad():
+                stats["policy_loss"] += float(pg)
+                stats["value_loss"] += float(v_loss)
+                stats["entropy"] += float(ent)
+                stats["clip_frac"] += float(((ratio - 1).abs() > cfg.clip).float().mean())
+                stats["approx_kl"] += float((old - new).mean())
+            n += 1
+    model.eval()
+    out = {k: v / max(n, 1) for k, v in stats.items()}
+    out["ret"] = episode_return
+    return out
+
+
+def _lr(cfg: TrainConfig, update: int) -> float:
+    f = min(update / max(cfg.lr_decay_updates, 1), 1.0)
+    return cfg.lr + f * (cfg.lr_final - cfg.lr)
+
+
+# -- the run -----------------------------------------------------------------------------------
+
+
+def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None = None) -> Path:
+    """Run (or resume) training; returns the final checkpoint's path (without suffix)."""
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    run = Run(cfg)
+    rng = np.random.default_rng([cfg.seed, run.state["bc_epoch"], run.state["ppo_update"]])
+    mcfg = cfg.model_config()
+    model = ActorCritic(mcfg)
+    latest = run.dir / "latest"
+    if cfg.resume and latest.with_suffix(".safetensors").exists():
+        model, _ = load_checkpoint(latest)
+    elif cfg.init:
+        model, meta = load_checkpoint(cfg.init)
+        run.state.update(
+            phase="ppo", ret_mean=meta.get("ret_mean", 0.0), ret_std=meta.get("ret_std", 1.0)
+        )
+    ex = Executor(cfg.workers, cfg.ray)
+    try:
+        st = run.state
+        if st["phase"] == "demos":
+            demos = collect_demos(run, ex)
+            st["phase"] = "bc"
+            run.record(
+                phase="demos",
+                episodes=len(demos),
+                expert_vs_greedy_plus=float(np.mean([d.makespan / d.base_makespan for d in demos])),
+            )
+            run.save_state()
+        imitation: StateBuffer | None = None
+        if st["phase"] in ("bc", "dagger"):
+            imitation = _imitation_data(run, mcfg)
+        if st["phase"] == "bc":
+            opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr)
+            if cfg.resume and st["bc_epoch"]:
+                _load_optimizer(run.dir / "optim.safetensors", opt)
+            assert imitation is not None
+            while st["bc_epoch"] < cfg.bc_epochs:
+                stats = imitation_epoch(
+                    model,
+                    opt,
+                    imitation,
+                    run,
+                    rng,
+                    f"BC epoch {st['bc_epoch'] + 1}/{cfg.bc_epochs}",
+                )
+                st["bc_epoch"] += 1
+                stats.update(evaluate(model, run, ex))
+                run.record(phase="bc", epoch=st["bc_epoch"], **stats)
+                run.checkpoint(model, opt)
+                _say(run, "bc", stats)
+            st["phase"] = "dagger"
+            run.checkpoint(model, opt)
+        if st["phase"] == "dagger":
+            assert imitation is not None
+            opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr * 0.3)
+            while st["dagger_round"] < cfg.dagger_rounds:
+                rnd = st["dagger_round"]
+                labels = _dagger_round(model, run, ex, rnd)
+                imitation.extend(labels)
+                np.savez(run.dir / "dagger_states.npz", **_dagger_only(imitation))
+                for e in range(cfg.dagger_epochs):
+                    stats = imitation_epoch(
+                        model, opt, imitation, run, rng, f"DAgger {rnd + 1} epoch {e + 1}"
+                    )
+                st["dagger_round"] += 1
+                stats.update(evaluate(model, run, ex), labels=len(labels))
+                run.record(phase="dagger", round=st["dagger_round"], **stats)
+                run.checkpoint(model, None)
+                _say(run, "dagger", stats)
+            st["phase"] = "ppo"
+            run.checkpoint(model, None)
+        if st["phase"] == "ppo":
+            opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+            if cfg.resume and st["ppo_update"]:
+                _load_optimizer(run.dir / "optim.safetensors", opt)
+            bar = None
+            if cfg.ppo_updates:
+                from tqdm import tqdm
+
+                bar = tqdm(
+                    total=cfg.ppo_updates,
+                    initial=st["ppo_update"],
+                    desc="PPO",
+                    unit="update",
+                    file=sys.stderr,
+                    dynamic_ncols=True,
+                )
+            while st["ppo_update"] < cfg.ppo_updates:
+                u = st["ppo_update"]
+                for g in opt.param_groups:
+                    g["lr"] = _lr(cfg, u)
+                buf, results, steps = _ppo_rollouts(model, run, ex, u)
+                stats = ppo_update(model, opt, buf, run, rng)
+                st["ppo_update"] += 1
+                st["env_steps"] += steps
+                stats.update(
+                    lr=_lr(cfg, u),
+                    transitions=len(buf),
+                    makespan=float(np.mean([r["makespan"] for r in results])),
+                    success=float(np.mean([r["success"] for r in results])),
+                )
+                if (
+                    st["ppo_update"] % cfg.checkpoint_every == 0
+                    or st["ppo_update"] == cfg.ppo_updates
+                ):
+                    stats.update(evaluate(model, run, ex))
+                    run.checkpoint(model, opt)
+                    if on_eval is not None:
+                        on_eval(stats)
+                run.record(phase="ppo", update=st["ppo_update"], env_steps=st["env_steps"], **stats)
+                if bar is not None:
+                    bar.update()
+                    bar.set_postfix(makespan=f"{stats['makespan']:.2f}")
+            if bar is not None:
+                bar.close()
+            st["phase"] = "done"
+            run.checkpoint(model, opt)
+        return latest
+    finally:
+        ex.close()
+        run.save_state()
+        run.close()
+
+
+def _say(run: Run, phase: str, stats: dict[str, Any]) -> None:
+    shown = ", ".join(f"{k} {v:.4g}" for k, v in stats.items() if isinstance(v, float | int))
+    print(f"[{run.wall:7.0f} s] {phase}: {shown}", file=sys.stderr, flush=True)
+
+
+def _imitation_data(run: Run, mcfg: ModelConfig) -> StateBuffer:
+    """The demonstrations' states (cached in ``bc_states.npz``) plus any DAgger labels."""
+    cfg = run.cfg
+    cache = run.dir / "bc_states.npz"
+    if cache.exists():
+        with np.load(cache) as z:
+            buf = StateBuffer.from_arrays(mcfg, {k: z[k] for k in z.files})
+    else:
+        seeds = training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
+        wanted = set(seeds)
+        demos = [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
+        buf = demo_states(demos, mcfg, cfg.shaping, cfg.tier)
+        rets = buf["ret"]
+        run.state["ret_mean"] = float(rets.mean())
+        run.state["ret_std"] = float(rets.std() + 1e-6)
+        np.savez(cache, **buf.arrays())
+    dagger = run.dir / "dagger_states.npz"
+    if dagger.exists() and run.state["dagger_round"]:
+        with np.load(dagger) as z:
+            buf.extend(StateBuffer.from_arrays(mcfg, {k: z[k] for k in z.files}))
+    return buf
+
+
+def _dagger_only(buf: StateBuffer) -> dict[str, np.ndarray]:
+    keep = buf["episode"] < 0
+    return {k: v[keep] for k, v in buf.arrays().items()}
+
+
+def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
+    cfg = run.cfg
+    seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
+    w, m = _weights(model), model.cfg.to_dict()
+    tasks = [
+        {
+            "kind": "play",
+            "mode": "dagger",
+            "weights": w,
+            "model": m,
+            "seed": 1000 * rnd + i,
+            "instances": [s],
+            "shaping": cfg.shaping,
+            "fraction": cfg.dagger_fraction,
+            "tier": cfg.tier,
+        }
+        for i, s in enumerate(seeds)
+    ]
+    out = StateBuffer(model.cfg, capacity=4096)
+    bar = _progress(len(tasks), f"DAgger {rnd + 1} (expert labels)")
+    for res in ex.map(tasks):
+        part = StateBuffer.from_arrays(model.cfg, res["states"])
+        part._arrays["episode"][: len(part)] = -1  # labels only: no returns to regress
+        out.extend(part)
+        bar.update()
+    bar.close()
+    return out
+
+
+def _ppo_rollouts(
+    model: ActorCritic, run: Run, ex: Executor, update: int
+) -> tuple[StateBuffer, list[dict[str, Any]], int]:
+    cfg = run.cfg
+    w, m = _weights(model), model.cfg.to_dict()
+    base = PPO_SEEDS + 100_000 * cfg.seed + 1_000 * update
+    tasks = [
+        {
+            "kind": "play",
+            "mode": "ppo",
+            "weights": w,
+            "model": m,
+            "seed": cfg.seed * 1_000_003 + 97 * update + i,
+            "instances": training_seeds(base + 100 * i, 100),
+            "shaping": cfg.shaping,
+            "min_states": cfg.ppo_steps,
+            "tier": cfg.tier,
+        }
+        for i in range(cfg.workers)
+    ]
+    buf = StateBuffer(model.cfg, capacity=cfg.ppo_steps * cfg.workers + 4096)
+    results: list[dict[str, Any]] = []
+    steps = 0
+    offset = 0
+    for res in ex.map(tasks):
+        part = StateBuffer.from_arrays(model.cfg, res["states"])
+        part._arrays["episode"][: len(part)] += offset
+        offset += 1000
+        buf.extend(part)
+        results.extend(res["results"])
+        steps += res["steps"]
+    return buf, results, steps
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    cfg = TrainConfig.from_argv(argv)
+    path = train(cfg)
+    print(f"checkpoint: {path}.safetensors (+ .json)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

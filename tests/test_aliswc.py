@@ -1,0 +1,312 @@
+"""The learned policy: masked factorised heads, batching, checkpoints, the method, training."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from robosched.aliswc.data import StateBuffer, obs_batch  # noqa: E402
+from robosched.aliswc.expert import (  # noqa: E402
+    Demonstration,
+    expert_demonstration,
+    lookahead_label,
+    training_seeds,
+)
+from robosched.aliswc.model import (  # noqa: E402
+    ActorCritic,
+    ModelConfig,
+    action_log_prob,
+    masked_log_probs,
+    split_action,
+    split_mask,
+)
+from robosched.aliswc.policy import (  # noqa: E402
+    AliswcPolicy,
+    CheckpointError,
+    load_checkpoint,
+    save_checkpoint,
+    with_hint,
+)
+from robosched.env import RoboschedEnv  # noqa: E402
+from robosched.generate import generate_instance, tier_seeds  # noqa: E402
+from robosched.sim import Simulator  # noqa: E402
+
+SMALL = ModelConfig(d_model=16, heads=2, layers=1, ff=32)
+
+
+def _model(seed: int = 0) -> ActorCritic:
+    torch.manual_seed(seed)
+    return ActorCritic(SMALL).eval()
+
+
+def _states(n_episodes: int = 1) -> tuple[StateBuffer, list[dict[str, np.ndarray]]]:
+    """Choice states of greedy-ish episodes on tier-1 instances (first allowed action)."""
+    buf, obs_list = StateBuffer(SMALL), []
+    for j, s in enumerate(training_seeds(123, n_episodes)):
+        tier = "1" if j % 2 == 0 else "2"  # two sizes: batches are cut to the larger
+        env = RoboschedEnv(instance=generate_instance(s, tier), invalid_action="raise")
+        obs, _ = env.reset()
+        done = False
+        while not done:
+            allowed = np.flatnonzero(obs["action_mask"])
+            a = int(allowed[-1])
+            if len(allowed) > 1:
+                obs = with_hint(env, obs)
+                buf.add(obs, a, episode=j)
+                obs_list.append(obs)
+            obs, _, done, _, _ = env.step(a)
+    return buf, obs_list
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.data())
+def test_masked_actions_have_probability_zero_and_the_rest_sum_to_one(data):
+    """Over random flat masks, every allowed flat action has log-probability > -inf, every
+    masked one probability 0, and the allowed ones' probabilities sum to 1."""
+    buf, obs_list = _STATES
+    i = data.draw(st.integers(0, len(obs_list) - 1))
+    obs = dict(obs_list[i])
+    n = SMALL.num_actions
+    real = np.flatnonzero(obs["action_mask"])
+    # any non-empty subset of a real state's allowed actions is a mask the heads must respect
+    keep = data.draw(st.lists(st.sampled_from(list(real)), min_size=1, unique=True))
+    mask = np.zeros(n, dtype=np.int8)
+    mask[keep] = 1
+    obs["action_mask"] = mask
+    b = obs_batch(obs, SMALL)
+    model = _model(data.draw(st.integers(0, 3)))
+    with torch.no_grad():
+        logp = masked_log_probs(model(*b.inputs())[:3], b.mask)
+        t = int(obs["task_valid"].sum())
+        probs = []
+        for a in range(n):
+            if a >= SMALL.max_depots + t and a < SMALL.max_nodes:
+                continue  # task rows cut from the batch: never allowed
+            act = split_action(torch.tensor([a]), SMALL)
+            probs.append((a, float(action_log_prob(logp, act).exp())))
+    total = sum(p for a, p in probs if mask[a])
+    assert total == pytest.approx(1.0, abs=1e-5)
+    assert all(p < 1e-12 for a, p in probs if not mask[a])
+
+
+def test_cutting_padding_rows_does_not_change_the_outputs():
+    """A state evaluated at the env's full padding and cut to its instance's rows gives the same
+    logits on the real rows and the same value (padding is masked)."""
+    buf, obs_list = _STATES
+    obs = obs_list[3]
+    model = _model()
+    f = torch.from_numpy
+    full = (
+        f(obs["robots"][None]),
+        f(obs["depots"][None]),
+        f(obs["tasks"][None]),
+        f(obs["global"][None]),
+        f(obs["robot_valid"][None]),
+        f(obs["depot_valid"][None]),
+        f(obs["task_valid"][None]),
+        obs_batch(obs, SMALL).ego,
+        f(obs["hint"][None]),
+    )
+    cut = obs_batch(obs, SMALL)
+    with torch.no_grad():
+        a = model(*full)
+        b = model(*cut.inputs())
+    t = int(obs["task_valid"].sum())
+    assert torch.allclose(a[0], b[0], atol=1e-5)
+    assert torch.allclose(a[1][:, : SMALL.max_depots + t], b[1], atol=1e-5)
+    assert torch.allclose(a[2], b[2], atol=1e-5)
+    assert torch.allclose(a[3], b[3], atol=1e-5)
+
+
+def test_a_batch_gives_each_state_the_same_outputs_as_alone():
+    """Batching states of different sizes (cut to the largest) is the same as one at a time
+    (the buffer stores row blocks in float16: the lone state is rounded the same way)."""
+    buf, obs_list = _STATES
+    model = _model()
+    idx = np.array([0, 5, len(obs_list) - 1])
+    assert len({int(r) for r in buf["rows"][idx, 2]}) == 2  # two instance sizes
+    batch, _ = buf.batch(idx)
+
+    def rounded(obs):
+        return {
+            k: v.astype(np.float16).astype(np.float32)
+            if k in ("robots", "depots", "tasks", "hint")
+            else v
+            for k, v in obs.items()
+        }
+
+    with torch.no_grad():
+        together = model(*batch.inputs())
+        for j, i in enumerate(idx):
+            alone = model(*obs_batch(rounded(obs_list[i]), SMALL).inputs())
+            assert torch.allclose(together[3][j], alone[3][0], atol=1e-5)
+            assert torch.allclose(together[2][j], alone[2][0], atol=1e-5)
+
+
+def test_split_mask_matches_the_flat_layout():
+    """op is allowed iff some action of its block is; dest and cargo are the flat slices."""
+    flat = torch.zeros(2, SMALL.num_actions, dtype=torch.bool)
+    flat[0, 3] = flat[0, SMALL.max_nodes + 2] = True
+    flat[1, -1] = True
+    m = split_mask(flat, SMALL)
+    assert m.op.tolist() == [[True, True, False], [False, False, True]]
+    assert m.dest[0, 3] and m.cargo[0, 2] and not m.dest[1].any()
+
+
+def test_the_policy_never_breaks_a_clause_and_finishes_every_task():
+    """Even an untrained network, through the masks and the shield, completes a tier-1 episode
+    with clauses and satisfies every clause (the env raises on an action outside the mask)."""
+    inst = generate_instance(tier_seeds()[0], "1", ltl=True)
+    res = AliswcPolicy(_model(), greedy=False, seed=1).play(inst)
+    assert res.success and res.ltl_satisfaction_rate == 1.0
+
+
+def test_checkpoint_round_trip_and_clear_errors(tmp_path):
+    model = _model(3)
+    stem = save_checkpoint(tmp_path / "m", model, {"note": "x"})
+    loaded, meta = load_checkpoint(stem.with_suffix(".safetensors"))
+    assert meta["note"] == "x" and meta["model"]["d_model"] == 16
+    for k, v in model.state_dict().items():
+        assert torch.equal(v, loaded.state_dict()[k])
+    with pytest.raises(CheckpointError, match="missing"):
+        load_checkpoint(tmp_path / "nothing")
+    meta_file = stem.with_suffix(".json")
+    meta_file.write_text(json.dumps({"model": {**SMALL.to_dict(), "d_model": 32}}))
+    with pytest.raises(CheckpointError, match="does not fit"):
+        load_checkpoint(stem)
+
+
+def test_model_config_rejects_bad_sizes():
+    with pytest.raises(ValueError, match="multiple of heads"):
+        ModelConfig(d_model=10, heads=4)
+    with pytest.raises(ValueError, match="positive"):
+        ModelConfig(layers=0)
+
+
+def test_expert_trace_replays_to_the_rollout_makespan_and_beats_its_base():
+    """A demonstration's actions, replayed in a fresh simulator, give the makespan it recorded,
+    which is never worse than greedy+'s."""
+    s = training_seeds(77, 1)[0]
+    d = expert_demonstration(s, tier="1")
+    assert d.makespan <= d.base_makespan + 1e-9
+    sim = Simulator(generate_instance(s, "1"))
+    sim.reset()
+    for a in d.actions:
+        sim.step(a)
+    assert sim.done and sim.result().makespan == pytest.approx(d.makespan)
+    assert Demonstration.from_json(d.to_json()) == d
+
+
+def test_lookahead_label_is_allowed_and_leaves_the_state_alone():
+    sim = Simulator(generate_instance(training_seeds(5, 1)[0], "1"))
+    r = sim.reset()
+    for _ in range(20):
+        r = sim.step(sim.mask.actions()[0])
+    before = (sim.time, sim.decisions, sim.tasks_done, sim.robot)
+    a = lookahead_label(sim, r)
+    assert a in sim.mask
+    assert (sim.time, sim.decisions, sim.tasks_done, sim.robot) == before
+
+
+def test_training_seeds_skip_the_tier_seeds():
+    first = tier_seeds()[0]
+    assert first not in training_seeds(first - 2, 5)
+    assert len(training_seeds(first - 2, 5)) == 5
+
+
+def _tiny(tmp_path, **kw):
+    from robosched.aliswc.train import TrainConfig
+
+    base = dict(
+        run_dir=str(tmp_path / "run"),
+        tier="1",
+        workers=1,
+        threads=1,
+        demos=2,
+        bc_epochs=1,
+        dagger_rounds=1,
+        dagger_episodes=1,
+        ppo_updates=1,
+        ppo_steps=32,
+        eval_episodes=1,
+        checkpoint_every=1,
+        d_model=16,
+        heads=2,
+        layers=1,
+        ff=32,
+        batch_size=64,
+        minibatch=64,
+    )
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_path):
+    """Demos, BC, DAgger and PPO run for real on tier-1 instances; the checkpoint plays an
+    episode; a resumed run with more PPO updates continues from the last one without
+    collecting the demonstrations again."""
+    from robosched.aliswc.train import train
+
+    stem = train(_tiny(tmp_path))
+    state = json.loads((tmp_path / "run" / "state.json").read_text())
+    assert state["phase"] == "done" and state["ppo_update"] == 1
+    assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger", "ppo"]
+    assert state["history"][-1]["transitions"] >= 32
+    model, meta = load_checkpoint(stem)
+    assert meta["ppo_update"] == 1
+    res = AliswcPolicy(model).play(generate_instance(tier_seeds()[1], "1", ltl=True))
+    assert res.success and res.ltl_satisfaction_rate == 1.0
+    assert (tmp_path / "run" / "tb").is_dir()
+    demos_before = (tmp_path / "run" / "demos.jsonl").read_text()
+
+    train(_tiny(tmp_path, resume=True, ppo_updates=2))
+    state = json.loads((tmp_path / "run" / "state.json").read_text())
+    assert state["ppo_update"] == 2 and state["phase"] == "done"
+    assert [h["phase"] for h in state["history"]][-1] == "ppo"
+    assert (tmp_path / "run" / "demos.jsonl").read_text() == demos_before
+
+
+def test_train_config_is_the_command_line():
+    from robosched.aliswc.train import TrainConfig
+
+    cfg = TrainConfig.from_argv(["--run-dir", "x", "--shaping", "0", "--ray", "local", "--resume"])
+    assert (cfg.run_dir, cfg.shaping, cfg.ray, cfg.resume) == ("x", 0.0, "local", True)
+    with pytest.raises(ValueError, match="dagger-fraction"):
+        TrainConfig(dagger_fraction=0)
+    with pytest.raises(ValueError, match="--lr"):
+        TrainConfig(lr=-1.0)
+
+
+def test_ray_runs_the_same_rollout_tasks_as_local_processes():
+    """The same evaluation task on a local Ray instance and in-process gives the same episode."""
+    pytest.importorskip("ray")
+    from robosched.aliswc.train import Executor, _weights
+
+    model = _model()
+    task = {
+        "kind": "play",
+        "mode": "eval",
+        "weights": _weights(model),
+        "model": SMALL.to_dict(),
+        "seed": 0,
+        "instances": training_seeds(300, 1),
+        "shaping": 10.0,
+        "tier": "1",
+    }
+    local = list(Executor(1, None).map([task]))[0]["results"][0]
+    ex = Executor(1, "local")
+    try:
+        remote = list(ex.map([task]))[0]["results"][0]
+    finally:
+        ex.close()
+    assert remote["makespan"] == local["makespan"] and remote["success"]
+
+
+_STATES = _states(2)
