@@ -15,9 +15,9 @@ Instances
     in that episode and ``reset(options={"instance_seed": s})`` (drawing envs only) the draw of
     seed ``s``; neither consumes ``np_random``. With ``"instance"``, ``"order_seed": s`` seeds
     the order of simultaneous decisions (the ``seed`` of :func:`robosched.run_episode`) and
-    ``"record": True`` keeps the schedule for pictures (``sim.result().segments``). A drawn instance whose episode ends before any
-    decision is drawn again (up to 100 times); a fixed one raises
-    :class:`~robosched.errors.SimulationError`.
+    ``"record": True`` keeps the schedule for pictures (``sim.result().segments``). A drawn
+    instance whose episode ends before any decision is drawn again (up to 100 times); a fixed
+    one raises :class:`~robosched.errors.SimulationError`.
 
 Padding
     Observations have fixed shapes: ``max_robots`` robot rows, ``max_depots`` depot rows and

@@ -70,7 +70,7 @@ def _states(n_episodes: int = 1) -> tuple[StateBuffer, list[dict[str, np.ndarray
 def test_masked_actions_have_probability_zero_and_the_rest_sum_to_one(data):
     """Over random flat masks, every allowed flat action has log-probability > -inf, every
     masked one probability 0, and the allowed ones' probabilities sum to 1."""
-    buf, obs_list = _STATES
+    _buf, obs_list = _STATES
     i = data.draw(st.integers(0, len(obs_list) - 1))
     obs = dict(obs_list[i])
     n = SMALL.num_actions
@@ -99,7 +99,7 @@ def test_masked_actions_have_probability_zero_and_the_rest_sum_to_one(data):
 def test_cutting_padding_rows_does_not_change_the_outputs():
     """A state evaluated at the env's full padding and cut to its instance's rows gives the same
     logits on the real rows and the same value (padding is masked)."""
-    buf, obs_list = _STATES
+    _buf, obs_list = _STATES
     obs = obs_list[3]
     model = _model()
     f = torch.from_numpy
@@ -300,10 +300,10 @@ def test_ray_runs_the_same_rollout_tasks_as_local_processes():
         "shaping": 10.0,
         "tier": "1",
     }
-    local = list(Executor(1, None).map([task]))[0]["results"][0]
+    local = next(iter(Executor(1, None).map([task])))["results"][0]
     ex = Executor(1, "local")
     try:
-        remote = list(ex.map([task]))[0]["results"][0]
+        remote = next(iter(ex.map([task])))["results"][0]
     finally:
         ex.close()
     assert remote["makespan"] == local["makespan"] and remote["success"]

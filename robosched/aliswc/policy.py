@@ -37,9 +37,9 @@ __all__ = [
     "DEFAULT_CHECKPOINT",
     "AliswcPolicy",
     "CheckpointError",
-    "with_hint",
     "load_checkpoint",
     "save_checkpoint",
+    "with_hint",
 ]
 
 #: The shipped checkpoint (without suffix): ``aliswc.safetensors`` and ``aliswc.json``.

@@ -32,7 +32,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import math
 import multiprocessing
 import os
 import sys
@@ -447,7 +446,7 @@ def demo_states(
             if obs["action_mask"].sum() > 1:
                 buf.add(with_hint(env, obs), action, episode=j)
                 rewards.append(0.0)
-            obs, reward, done, _, _ = env.step(action)
+            obs, reward, _done, _, _ = env.step(action)
             if rewards:
                 rewards[-1] += reward
         rtg = np.cumsum(np.asarray(rewards, dtype=np.float64)[::-1])[::-1]
@@ -687,7 +686,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                 rnd = st["dagger_round"]
                 labels = _dagger_round(model, run, ex, rnd)
                 imitation.extend(labels)
-                np.savez(run.dir / "dagger_states.npz", **_dagger_only(imitation))
+                np.savez(run.dir / "dagger_states.npz", **_dagger_only(imitation))  # type: ignore[arg-type]
                 for e in range(cfg.dagger_epochs):
                     stats = imitation_epoch(
                         model, opt, imitation, run, rng, f"DAgger {rnd + 1} epoch {e + 1}"
@@ -772,7 +771,7 @@ def _imitation_data(run: Run, mcfg: ModelConfig) -> StateBuffer:
         rets = buf["ret"]
         run.state["ret_mean"] = float(rets.mean())
         run.state["ret_std"] = float(rets.std() + 1e-6)
-        np.savez(cache, **buf.arrays())
+        np.savez(cache, **buf.arrays())  # type: ignore[arg-type]
     dagger = run.dir / "dagger_states.npz"
     if dagger.exists() and run.state["dagger_round"]:
         with np.load(dagger) as z:
