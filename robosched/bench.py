@@ -53,7 +53,7 @@ TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
 #: The pseudo-method that records the instance's makespan lower bound.
 BOUND = "bound"
 #: Methods whose result does not depend on a budget.
-_UNBUDGETED = ("greedy", "greedy+", "random", BOUND)
+_UNBUDGETED = ("greedy", "greedy+", "random", "aliswc", BOUND)
 
 #: The paper's makespans (Tables III-V) for comparison; None: no successful episode.
 PAPER: dict[str, dict[str, tuple[float | None, ...]]] = {

@@ -258,6 +258,7 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
     state = json.loads((tmp_path / "run" / "state.json").read_text())
     assert state["phase"] == "done" and state["ppo_update"] == 1
     assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger", "ppo"]
+    assert (tmp_path / "run" / "after_dagger.safetensors").exists()
     assert state["history"][-1]["transitions"] >= 32
     model, meta = load_checkpoint(stem)
     assert meta["ppo_update"] == 1
@@ -271,6 +272,35 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
     assert state["ppo_update"] == 2 and state["phase"] == "done"
     assert [h["phase"] for h in state["history"]][-1] == "ppo"
     assert (tmp_path / "run" / "demos.jsonl").read_text() == demos_before
+
+    pytest.importorskip("matplotlib")
+    from robosched.aliswc.report import plot_runs
+
+    png = plot_runs([tmp_path / "run", tmp_path / "run"], tmp_path / "curves.png")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
+    """The package ships a checkpoint within the 20 MB limit, with its command and wall time."""
+    from robosched.aliswc.policy import DEFAULT_CHECKPOINT
+
+    model, meta = load_checkpoint(DEFAULT_CHECKPOINT)
+    assert DEFAULT_CHECKPOINT.with_suffix(".safetensors").stat().st_size < 20e6
+    assert meta["provenance"]["command"].startswith("python -m robosched.aliswc.train")
+    assert meta["provenance"]["wall_seconds"]["total"] <= 2 * 3600
+    inst = generate_instance(tier_seeds()[2], "2", ltl=True)
+    res = AliswcPolicy(model).play(inst)
+    assert res.success and res.ltl_satisfaction_rate == 1.0
+
+
+def test_aliswc_is_a_registered_method():
+    from robosched.methods import get_method
+    from robosched.sim import Params
+
+    res = get_method("aliswc").solve(
+        generate_instance(tier_seeds()[0], "1", ltl=True), params=Params(), seed=None, budget=None
+    )
+    assert res.success and res.ltl_satisfaction_rate == 1.0 and res.solve_time > 0
 
 
 def test_train_config_is_the_command_line():
@@ -310,3 +340,23 @@ def test_ray_runs_the_same_rollout_tasks_as_local_processes():
 
 
 _STATES = _states(2)
+
+
+def test_deviate_below_one_leaves_greedy_plus_first_choice_and_stays_allowed():
+    """With ``deviate`` near 0 the policy takes a hinted candidate other than greedy+'s first
+    choice whenever there is one; every decision stays inside the mask (the env raises)."""
+    buf, obs_list = _STATES
+    model = _model()
+    plain, leave = AliswcPolicy(model), AliswcPolicy(model, deviate=1e-6)
+    moved = 0
+    for obs in obs_list[:40]:
+        hinted = np.flatnonzero(obs["hint"] > 0)
+        a = leave.decide(obs)[0]
+        assert obs["action_mask"][a] and obs["hint"][a] > 0
+        if len(hinted) > 1:
+            assert obs["hint"][a] < 1.0
+            moved += 1
+        assert obs["action_mask"][plain.decide(obs)[0]]
+    assert moved > 0
+    with pytest.raises(ValueError, match="deviate"):
+        AliswcPolicy(model, deviate=0)

@@ -24,6 +24,8 @@ from robosched.aliswc.model import FactoredMask, ModelConfig, split_action, spli
 
 __all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch"]
 
+#: Scored expert candidates kept per state (greedy+'s top k, the rollout's k).
+CANDIDATES = 3
 #: The per-state extras a buffer keeps, all float32.
 EXTRAS = ("ret", "logp", "value", "adv")
 
@@ -109,6 +111,10 @@ class StateBuffer:
             "ego": ((), np.int16),
             "mask": ((c.num_actions,), np.bool_),
             "hint": ((c.num_actions,), np.float16),
+            # the expert's scored candidates (flat actions, -1 when absent) and each one's
+            # regret: its score minus the best candidate's (robosched.aliswc.expert)
+            "cand": ((CANDIDATES,), np.int16),
+            "regret": ((CANDIDATES,), np.float32),
             "action": ((), np.int16),
             "episode": ((), np.int32),
         }
@@ -129,9 +135,15 @@ class StateBuffer:
         return self._arrays[name][: self.n]
 
     def add(
-        self, obs: dict[str, np.ndarray], action: int, episode: int = 0, **extras: float
+        self,
+        obs: dict[str, np.ndarray],
+        action: int,
+        episode: int = 0,
+        candidates: list[tuple[int, float]] | None = None,
+        **extras: float,
     ) -> int:
-        """Append a state; returns its index."""
+        """Append a state; returns its index. ``candidates``: the expert's scored flat actions
+        (stored as regrets; none: the action alone is the label)."""
         if self.n == self._cap:
             self._grow(2 * self._cap)
         i, a = self.n, self._arrays
@@ -145,6 +157,13 @@ class StateBuffer:
         a["hint"][i] = obs["hint"]
         a["action"][i] = action
         a["episode"][i] = episode
+        a["cand"][i] = -1
+        a["regret"][i] = 0.0
+        if candidates:
+            best = min(sc for _, sc in candidates)
+            for j, (c, sc) in enumerate(candidates[:CANDIDATES]):
+                a["cand"][i, j] = c
+                a["regret"][i, j] = sc - best
         for k, v in extras.items():
             a[k][i] = v
         self.n += 1

@@ -6,8 +6,10 @@ and the list of actions it took, one JSON line per episode; the observations are
 replaying those actions in :class:`~robosched.env.RoboschedEnv` (deterministic), so the file stays
 small (a few kB per episode) and survives changes of the observation.
 
-:func:`lookahead_label` is the expert's answer for a state the *learner* reached (the DAgger
-query): the best of ``greedy+``'s top ``k`` actions, each continued to the end with ``greedy+``.
+:func:`candidate_scores` scores ``greedy+``'s top ``k`` actions at a state, each continued to
+the end with ``greedy+`` (a one-step lookahead, as the rollout does); they label the states of the
+demonstrations and, in DAgger, the states the *learner* reaches (:func:`lookahead_label` is the
+best of them).
 
 Expert instances are drawn over the paper's training ranges, without clauses (as the paper
 trains), from seeds that are never tier seeds.
@@ -30,6 +32,7 @@ __all__ = [
     "Demonstration",
     "expert_demonstration",
     "load_demonstrations",
+    "candidate_scores",
     "lookahead_label",
     "training_seeds",
 ]
@@ -95,28 +98,36 @@ def expert_demonstration(seed: int, *, k: int = 3, tier: str | None = None) -> D
     )
 
 
-def lookahead_label(
+def candidate_scores(
     sim: Simulator, robot: int, *, k: int = 3, base: GreedyPlus | None = None
-) -> Action:
-    """The expert's action at the simulator's current state: the best of ``base``'s top ``k``
-    actions, each followed by ``base`` to the end of the episode (ties go to the higher-ranked
-    action). The simulator is left as it was."""
-    from robosched.methods.rollout import _finish, _score  # the rollout's own scoring
+) -> list[tuple[Action, float]]:
+    """``base``'s top ``k`` actions at the simulator's current state, each with the score of
+    taking it and following ``base`` to the end (the makespan on success; the rollout's
+    penalty otherwise). The simulator is left as it was. These are the labels the policy
+    learns from: which candidate is best, and by how much."""
+    from robosched.methods.rollout import _finish  # the rollout's own continuation
 
     base = base if base is not None else GreedyPlus()
-    mask = sim.mask
-    candidates = base.ranked(sim, robot, mask)[:k]
+    candidates = base.ranked(sim, robot, sim.mask)[:k]
     if len(candidates) == 1:
-        return candidates[0]
+        return [(candidates[0], 0.0)]
     snap = sim.snapshot()
-    best, best_score = candidates[0], float("inf")
+    out = []
     for a in candidates:
         score, _ = _finish(sim, base, sim.step(a))
         sim.restore(snap)
-        if score < best_score - 1e-9:
-            best, best_score = a, score
-    del _score
-    return best
+        out.append((a, score))
+    return out
+
+
+def lookahead_label(
+    sim: Simulator, robot: int, *, k: int = 3, base: GreedyPlus | None = None
+) -> Action:
+    """The expert's action at the simulator's current state (the DAgger query): the best of
+    :func:`candidate_scores` (ties go to the higher-ranked action)."""
+    scored = candidate_scores(sim, robot, k=k, base=base)
+    best = min(s for _, s in scored)
+    return next(a for a, s in scored if s <= best + 1e-9)
 
 
 def load_demonstrations(path: str | os.PathLike[str]) -> list[Demonstration]:

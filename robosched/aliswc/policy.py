@@ -112,6 +112,9 @@ class AliswcPolicy:
         model: the network (:func:`load_checkpoint`); default: the shipped checkpoint.
         greedy: take the most likely action; False samples (with ``seed``).
         threads: torch threads for inference (1: the latency the docs quote).
+        deviate: greedy decisions only: greedy+'s own first choice counts with its probability
+            times this factor against the other hinted candidates (below 1: leave greedy+ more
+            readily; 1: plain argmax). Chosen on validation instances, never on tier seeds.
     """
 
     def __init__(
@@ -121,6 +124,7 @@ class AliswcPolicy:
         greedy: bool = True,
         seed: int = 0,
         threads: int | None = 1,
+        deviate: float = 1.0,
     ) -> None:
         if model is None:
             model, _ = load_checkpoint(DEFAULT_CHECKPOINT)
@@ -128,6 +132,9 @@ class AliswcPolicy:
         self.cfg = model.cfg
         self.greedy = greedy
         self.threads = threads
+        if not deviate > 0:
+            raise ValueError(f"AliswcPolicy: deviate must be > 0, got {deviate!r}")
+        self.deviate = float(deviate)
         self._gen = torch.Generator().manual_seed(int(seed))
 
     def decide(self, obs: dict[str, np.ndarray]) -> tuple[int, float, float]:
@@ -147,7 +154,34 @@ class AliswcPolicy:
                 cargo = int(torch.multinomial(lcargo[0].exp(), 1, generator=self._gen))
         logp = float(lop[0, op]) + (float(ldest[0, dest]) if op == 0 else 0.0)
         logp += float(lcargo[0, cargo]) if op == 1 else 0.0
-        return join_action(op, dest, cargo, self.cfg), logp, value
+        action = join_action(op, dest, cargo, self.cfg)
+        if self.greedy and self.deviate != 1.0:
+            action, logp = self._reweigh(obs["hint"], (lop, ldest, lcargo), action, logp)
+        return action, logp, value
+
+    def _reweigh(
+        self, hint: np.ndarray, logps: tuple[torch.Tensor, ...], action: int, logp: float
+    ) -> tuple[int, float]:
+        """The hinted candidate with the best probability, greedy+'s first choice weighed by
+        ``deviate``; the argmax ``action`` if it is not a hinted candidate."""
+        cfg = self.cfg
+        lop, ldest, lcargo = logps
+        n, k, d = cfg.max_nodes, cfg.num_types, cfg.max_depots
+        t = ldest.shape[1] - d  # task rows of the cut layout
+        best, best_score = action, -np.inf
+        for a in np.flatnonzero(hint > 0).tolist():
+            if a < n:
+                if a >= d + t:
+                    continue
+                lp = float(lop[0, 0] + ldest[0, a])
+            elif a < n + k:
+                lp = float(lop[0, 1] + lcargo[0, a - n])
+            else:
+                lp = float(lop[0, 2])
+            score = lp + (np.log(self.deviate) if hint[a] >= 1.0 else 0.0)
+            if score > best_score:
+                best, best_score, logp = a, score, lp
+        return best, logp
 
     def play(
         self,

@@ -13,7 +13,8 @@ One module, read top to bottom (in the spirit of a single-file PPO):
    decay; the potential-based progress shaping (``--shaping 10``; ``--shaping 0`` is the sparse
    ablation).
 
-Every phase is resumable: ``run_dir/state.json`` says where the run is, ``latest.safetensors``
+``after_bc`` and ``after_dagger`` keep the network at the end of those phases (what PPO starts
+from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the run is, ``latest.safetensors``
 with ``latest.json`` hold the network and ``optim.safetensors`` the optimiser, the data sets are
 files in ``run_dir``; ``--resume`` continues a killed run where it stopped (a PPO update or BC
 epoch in progress is redone). TensorBoard logs go to ``run_dir/tb``.
@@ -49,7 +50,7 @@ from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import (
     Demonstration,
     load_demonstrations,
-    lookahead_label,
+    candidate_scores,
     training_seeds,
 )
 from robosched.aliswc.model import (
@@ -57,6 +58,7 @@ from robosched.aliswc.model import (
     ModelConfig,
     action_log_prob,
     entropy,
+    split_action,
     masked_log_probs,
 )
 from robosched.aliswc.policy import AliswcPolicy, load_checkpoint, save_checkpoint, with_hint
@@ -96,16 +98,22 @@ class TrainConfig:
     ff: int = _opt(128, "feed-forward width")
     threads: int = _opt(2, "torch threads for the gradient steps")
     # imitation
-    demos: int = _opt(600, "expert episodes (rollout over greedy+, k=3)")
-    bc_epochs: int = _opt(3, "behaviour-cloning epochs over the demonstrations")
+    demos: int = _opt(400, "expert episodes (rollout over greedy+, k=3)")
+    bc_epochs: int = _opt(4, "behaviour-cloning epochs over the demonstrations")
+    label_temperature: float = _opt(
+        0.1, "soft labels: candidate c gets weight exp(-regret(c) / T), regret in time units"
+    )
+    deviation_weight: float = _opt(
+        10.0, "extra loss weight of the states where greedy+'s first choice is not the best"
+    )
     bc_lr: float = _opt(1e-3, "behaviour-cloning learning rate (Adam)")
     batch_size: int = _opt(256, "behaviour-cloning minibatch")
-    dagger_rounds: int = _opt(2, "DAgger rounds after BC")
-    dagger_episodes: int = _opt(32, "learner episodes per DAgger round")
+    dagger_rounds: int = _opt(1, "DAgger rounds after BC")
+    dagger_episodes: int = _opt(16, "learner episodes per DAgger round")
     dagger_fraction: float = _opt(0.25, "share of the learner's choice states the expert labels")
     dagger_epochs: int = _opt(1, "epochs over all imitation data per DAgger round")
     # PPO (the paper's values where the CPU allows)
-    ppo_updates: int = _opt(20, "PPO updates")
+    ppo_updates: int = _opt(5, "PPO updates")
     ppo_steps: int = _opt(1024, "choice transitions per worker per update")
     lr: float = _opt(1e-4, "PPO learning rate at the start (the paper: 5e-4 from scratch)")
     lr_final: float = _opt(1e-5, "PPO learning rate after lr_decay_updates")
@@ -297,6 +305,11 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
         from robosched.aliswc.expert import expert_demonstration
 
         return {"demo": expert_demonstration(task["seed"], tier=task["tier"]).to_json()}
+    if task["kind"] == "states":
+        demo = Demonstration.from_json(task["demo"])
+        mcfg = ModelConfig.from_dict(task["model"])
+        buf = demo_states([demo], mcfg, task["shaping"], task["tier"], episode=task["episode"])
+        return {"states": buf.arrays()}
     from robosched.generate import generate_instance
 
     model = _model_from(task["weights"], task["model"])
@@ -325,8 +338,11 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
             elif mode == "dagger":
                 action = policy.decide(with_hint(env, obs))[0]
                 if rng.random() < task["fraction"]:
-                    label = lookahead_label(env.sim, env.robot)
-                    buf.add(obs, env.encode_action(label), episode=j)
+                    scored = candidate_scores(env.sim, env.robot)
+                    best = min(sc for _, sc in scored)
+                    label = next(a for a, sc in scored if sc <= best + 1e-9)
+                    cands = [(env.encode_action(a), sc) for a, sc in scored]
+                    buf.add(obs, env.encode_action(label), episode=j, candidates=cands)
             else:
                 action, logp, value = policy.decide(with_hint(env, obs))
                 if mode == "ppo":
@@ -428,14 +444,22 @@ def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
 
 
 def demo_states(
-    demos: Sequence[Demonstration], mcfg: ModelConfig, shaping: float, tier: str | None = None
+    demos: Sequence[Demonstration],
+    mcfg: ModelConfig,
+    shaping: float,
+    tier: str | None = None,
+    *,
+    episode: int = 0,
 ) -> StateBuffer:
-    """Replay the demonstrations and keep their choice states, with the return-to-go."""
+    """Replay the demonstrations and keep their choice states, with the return-to-go and the
+    scored candidates (:func:`~robosched.aliswc.expert.candidate_scores`; the expert's own
+    action scores the better of its continuation and the demonstration's final makespan,
+    which the expert's plan reaches from there)."""
     from robosched.env import RoboschedEnv
     from robosched.generate import generate_instance
 
-    buf = StateBuffer(mcfg, capacity=1 << 16)
-    for j, d in enumerate(demos):
+    buf = StateBuffer(mcfg, capacity=1 << 12)
+    for j, d in enumerate(demos, start=episode):
         inst = generate_instance(d.seed, tier)
         env = RoboschedEnv(instance=inst, shaping=shaping, invalid_action="raise")
         obs, _ = env.reset()
@@ -444,7 +468,14 @@ def demo_states(
         for op, arg in d.actions:
             action = env.encode_action((op, arg))
             if obs["action_mask"].sum() > 1:
-                buf.add(with_hint(env, obs), action, episode=j)
+                cands = [
+                    (env.encode_action(a), min(sc, d.makespan) if (a.op, a.arg) == (op, arg)
+                     else sc)
+                    for a, sc in candidate_scores(env.sim, env.robot)
+                ]
+                if action not in {c for c, _ in cands}:
+                    cands = [(action, d.makespan), *cands[:-1]]
+                buf.add(with_hint(env, obs), action, episode=j, candidates=cands)
                 rewards.append(0.0)
             obs, reward, _done, _, _ = env.step(action)
             if rewards:
@@ -459,6 +490,41 @@ def _forward(model: ActorCritic, buf: StateBuffer, idx: np.ndarray) -> tuple[Any
     logits = model(*batch.inputs())
     logp = masked_log_probs(logits[:3], batch.mask)
     return logp, action, logits[3]
+
+
+def _imitation_loss(
+    logp: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
+    action: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
+    buf: StateBuffer,
+    idx: np.ndarray,
+    temperature: float,
+    deviation_weight: float,
+    mcfg: ModelConfig,
+) -> torch.Tensor:
+    """Cross-entropy against soft labels over the expert's scored candidates (weight
+    ``exp(-regret / temperature)``), or against the action where a state has none.
+
+    The states where greedy+'s first choice is not the best (under 3% of them, but they are
+    all the expert knows beyond greedy+) weigh ``1 + deviation_weight``; without that the
+    network learns to copy greedy+ (docs/aliswc.md)."""
+    cand = torch.from_numpy(buf["cand"][idx].astype(np.int64))
+    regret = torch.from_numpy(buf["regret"][idx])
+    has = cand >= 0
+    weight = torch.where(has, -regret / max(temperature, 1e-6), -torch.inf)
+    target = torch.softmax(weight, dim=1).nan_to_num(0.0)
+    soft = torch.zeros(len(idx))
+    for j in range(cand.shape[1]):
+        lp = action_log_prob(logp, split_action(cand[:, j].clamp(min=0), mcfg))
+        soft = soft - torch.where(has[:, j], target[:, j] * lp, 0.0)
+    hard = -action_log_prob(logp, action)
+    # candidates are in greedy+'s order, except that an expert action outside its top k comes
+    # first: the hint's top entry marks greedy+'s own choice
+    hint = torch.from_numpy(buf["hint"][idx].astype(np.float32))
+    top = hint.argmax(1, keepdim=True)
+    top_regret = torch.where(cand == top, regret, 0.0).sum(1)
+    weight_state = 1.0 + deviation_weight * (top_regret > 0.05).float()
+    loss = torch.where(has[:, 0], soft, hard) * weight_state
+    return loss.sum() / weight_state.sum()
 
 
 def imitation_epoch(
@@ -476,13 +542,14 @@ def imitation_epoch(
     cfg = run.cfg
     mean, std = run.state["ret_mean"], run.state["ret_std"]
     batches = list(buf.buckets(cfg.batch_size, rng))
-    tot = acc = vl = 0.0
-    n = 0
+    tot = acc = vl = best = 0.0
+    n = n_scored = 0
     model.train()
     for idx in tqdm(batches, desc=desc, unit="batch", file=sys.stderr, dynamic_ncols=True):
         logp, action, value = _forward(model, buf, idx)
-        lp = action_log_prob(logp, action)
-        loss = -lp.mean()
+        loss = _imitation_loss(
+            logp, action, buf, idx, cfg.label_temperature, cfg.deviation_weight, model.cfg
+        )
         has_ret = torch.from_numpy(buf["episode"][idx] >= 0)
         target = (buf.extra("ret", idx) - mean) / std
         v_loss = ((value - target) ** 2 * has_ret).sum() / has_ret.sum().clamp(min=1)
@@ -496,12 +563,30 @@ def imitation_epoch(
             hit = lop.argmax(1) == op
             hit &= torch.where(op == 0, ldest.argmax(1) == dest, True)
             hit &= torch.where(op == 1, lcargo.argmax(1) == cargo, True)
+            nodes, k = model.cfg.max_nodes, model.cfg.num_types
+            pop = lop.argmax(1)
+            pred = torch.where(
+                pop == 0,
+                ldest.argmax(1),
+                torch.where(pop == 1, nodes + lcargo.argmax(1), nodes + k),
+            )
+            cand = torch.from_numpy(buf["cand"][idx].astype(np.int64))
+            scored = cand[:, 0] >= 0
+            match = cand == pred.unsqueeze(1)
+            reg = torch.from_numpy(buf["regret"][idx])
+            best += float((match & (reg <= 1e-6)).any(1)[scored].float().sum())
+            n_scored += int(scored.sum())
         tot += float(loss.detach()) * len(idx)
         acc += float(hit.float().sum())
         vl += float(v_loss.detach()) * len(idx)
         n += len(idx)
     model.eval()
-    return {"loss": tot / max(n, 1), "accuracy": acc / max(n, 1), "value_loss": vl / max(n, 1)}
+    return {
+        "loss": tot / max(n, 1),
+        "accuracy": acc / max(n, 1),  # the expert's own action
+        "best_candidate": best / max(n_scored, 1),  # a candidate with zero regret
+        "value_loss": vl / max(n, 1),
+    }
 
 
 def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
@@ -657,7 +742,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
             run.save_state()
         imitation: StateBuffer | None = None
         if st["phase"] in ("bc", "dagger"):
-            imitation = _imitation_data(run, mcfg)
+            imitation = _imitation_data(run, mcfg, ex)
         if st["phase"] == "bc":
             opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr)
             if cfg.resume and st["bc_epoch"]:
@@ -679,6 +764,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                 _say(run, "bc", stats)
             st["phase"] = "dagger"
             run.checkpoint(model, opt)
+            _keep(run.dir / "latest", run.dir / "after_bc")
         if st["phase"] == "dagger":
             assert imitation is not None
             opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr * 0.3)
@@ -698,6 +784,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                 _say(run, "dagger", stats)
             st["phase"] = "ppo"
             run.checkpoint(model, None)
+            _keep(run.dir / "latest", run.dir / "after_dagger")
         if st["phase"] == "ppo":
             opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
             if cfg.resume and st["ppo_update"]:
@@ -751,12 +838,20 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
         run.close()
 
 
+def _keep(src: Path, dst: Path) -> None:
+    """Copy a checkpoint pair (weights and JSON)."""
+    import shutil
+
+    for suffix in (".safetensors", ".json"):
+        shutil.copyfile(src.with_suffix(suffix), dst.with_suffix(suffix))
+
+
 def _say(run: Run, phase: str, stats: dict[str, Any]) -> None:
     shown = ", ".join(f"{k} {v:.4g}" for k, v in stats.items() if isinstance(v, float | int))
     print(f"[{run.wall:7.0f} s] {phase}: {shown}", file=sys.stderr, flush=True)
 
 
-def _imitation_data(run: Run, mcfg: ModelConfig) -> StateBuffer:
+def _imitation_data(run: Run, mcfg: ModelConfig, ex: Executor) -> StateBuffer:
     """The demonstrations' states (cached in ``bc_states.npz``) plus any DAgger labels."""
     cfg = run.cfg
     cache = run.dir / "bc_states.npz"
@@ -767,7 +862,17 @@ def _imitation_data(run: Run, mcfg: ModelConfig) -> StateBuffer:
         seeds = training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
         wanted = set(seeds)
         demos = [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
-        buf = demo_states(demos, mcfg, cfg.shaping, cfg.tier)
+        buf = StateBuffer(mcfg, capacity=1 << 16)
+        tasks = [
+            {"kind": "states", "demo": d.to_json(), "model": mcfg.to_dict(),
+             "shaping": cfg.shaping, "tier": cfg.tier, "episode": j}
+            for j, d in enumerate(demos)
+        ]
+        bar = _progress(len(tasks), "expert labels (demonstrations)")
+        for res in ex.map(tasks):
+            buf.extend(StateBuffer.from_arrays(mcfg, res["states"]))
+            bar.update()
+        bar.close()
         rets = buf["ret"]
         run.state["ret_mean"] = float(rets.mean())
         run.state["ret_std"] = float(rets.std() + 1e-6)
