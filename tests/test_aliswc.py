@@ -345,7 +345,7 @@ _STATES = _states(2)
 def test_deviate_below_one_leaves_greedy_plus_first_choice_and_stays_allowed():
     """With ``deviate`` near 0 the policy takes a hinted candidate other than greedy+'s first
     choice whenever there is one; every decision stays inside the mask (the env raises)."""
-    buf, obs_list = _STATES
+    _, obs_list = _STATES
     model = _model()
     plain, leave = AliswcPolicy(model), AliswcPolicy(model, deviate=1e-6)
     moved = 0

@@ -1,1 +1,44 @@
-"""ALIS-WC: the learned scheduling policy (attention actor-critic, imitation then PPO)."""
+"""ALIS-WC: the learned scheduling policy (attention actor-critic; imitation, DAgger, PPO).
+
+- :mod:`robosched.aliswc.model`: the network and its masked factorised heads.
+- :mod:`robosched.aliswc.policy`: checkpoints and :class:`AliswcPolicy` (decisions, episodes).
+- :mod:`robosched.aliswc.train`: ``python -m robosched.aliswc.train`` (resumable; ``--ray``).
+- :mod:`robosched.aliswc.expert`: rollout demonstrations and scored candidates.
+- :mod:`robosched.aliswc.report`: learning curves.
+- :mod:`robosched.aliswc.method`: ``robosched run --method aliswc``.
+
+Importing this package does not import torch; the names below load it on first use.
+See ``docs/aliswc.md``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = [
+    "DEFAULT_CHECKPOINT",
+    "ActorCritic",
+    "AliswcPolicy",
+    "CheckpointError",
+    "ModelConfig",
+    "load_checkpoint",
+    "save_checkpoint",
+]
+
+_LAZY = {
+    "ActorCritic": "robosched.aliswc.model",
+    "ModelConfig": "robosched.aliswc.model",
+    "AliswcPolicy": "robosched.aliswc.policy",
+    "CheckpointError": "robosched.aliswc.policy",
+    "DEFAULT_CHECKPOINT": "robosched.aliswc.policy",
+    "load_checkpoint": "robosched.aliswc.policy",
+    "save_checkpoint": "robosched.aliswc.policy",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'robosched.aliswc' has no attribute {name!r}")

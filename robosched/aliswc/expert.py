@@ -30,9 +30,9 @@ from robosched.sim import Simulator
 
 __all__ = [
     "Demonstration",
+    "candidate_scores",
     "expert_demonstration",
     "load_demonstrations",
-    "candidate_scores",
     "lookahead_label",
     "training_seeds",
 ]

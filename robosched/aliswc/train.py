@@ -14,10 +14,11 @@ One module, read top to bottom (in the spirit of a single-file PPO):
    ablation).
 
 ``after_bc`` and ``after_dagger`` keep the network at the end of those phases (what PPO starts
-from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the run is, ``latest.safetensors``
-with ``latest.json`` hold the network and ``optim.safetensors`` the optimiser, the data sets are
-files in ``run_dir``; ``--resume`` continues a killed run where it stopped (a PPO update or BC
-epoch in progress is redone). TensorBoard logs go to ``run_dir/tb``.
+from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the
+run is, ``latest.safetensors`` with ``latest.json`` hold the network and ``optim.safetensors``
+the optimiser, the data sets are files in ``run_dir``; ``--resume`` continues a killed run
+where it stopped (a PPO update or BC epoch in progress is redone). TensorBoard logs go to
+``run_dir/tb``.
 
 Rollouts run in worker processes (``--workers``); ``--ray ADDRESS`` sends the same tasks to a
 Ray cluster instead (``--ray local`` starts a local Ray instance).
@@ -49,8 +50,8 @@ from torch import nn
 from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import (
     Demonstration,
-    load_demonstrations,
     candidate_scores,
+    load_demonstrations,
     training_seeds,
 )
 from robosched.aliswc.model import (
@@ -58,8 +59,8 @@ from robosched.aliswc.model import (
     ModelConfig,
     action_log_prob,
     entropy,
-    split_action,
     masked_log_probs,
+    split_action,
 )
 from robosched.aliswc.policy import AliswcPolicy, load_checkpoint, save_checkpoint, with_hint
 
@@ -338,7 +339,7 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
             elif mode == "dagger":
                 action = policy.decide(with_hint(env, obs))[0]
                 if rng.random() < task["fraction"]:
-                    scored = candidate_scores(env.sim, env.robot)
+                    scored = candidate_scores(env.sim, _deciding(env))
                     best = min(sc for _, sc in scored)
                     label = next(a for a, sc in scored if sc <= best + 1e-9)
                     cands = [(env.encode_action(a), sc) for a, sc in scored]
@@ -366,6 +367,14 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
             }
         )
     return {"states": buf.arrays(), "results": results, "steps": steps}
+
+
+def _deciding(env: Any) -> int:
+    """The robot deciding now in a running episode of ``env``."""
+    robot = env.robot
+    if robot is None:
+        raise RuntimeError("the episode is over: no robot decides")
+    return int(robot)
 
 
 class Executor:
@@ -469,9 +478,11 @@ def demo_states(
             action = env.encode_action((op, arg))
             if obs["action_mask"].sum() > 1:
                 cands = [
-                    (env.encode_action(a), min(sc, d.makespan) if (a.op, a.arg) == (op, arg)
-                     else sc)
-                    for a, sc in candidate_scores(env.sim, env.robot)
+                    (
+                        env.encode_action(a),
+                        min(sc, d.makespan) if (a.op, a.arg) == (op, arg) else sc,
+                    )
+                    for a, sc in candidate_scores(env.sim, _deciding(env))
                 ]
                 if action not in {c for c, _ in cands}:
                     cands = [(action, d.makespan), *cands[:-1]]
@@ -658,8 +669,9 @@ def ppo_update(
     _gae(buf, cfg.gamma, cfg.gae_lambda)
     returns = buf["adv"] + buf["value"]
     ep = buf["episode"]
-    first = np.flatnonzero(np.r_[True, ep[1:] != ep[:-1]])
-    episode_return = float(returns[first].mean()) if len(first) else 0.0
+    _, per_episode = np.unique(ep, return_inverse=True)
+    rewards = np.bincount(per_episode, weights=buf["ret"].astype(np.float64))
+    episode_return = float(rewards.mean()) if len(rewards) else 0.0  # summed raw rewards
     # return normalisation: a slow running estimate
     run.state["ret_mean"] = mean = 0.9 * mean + 0.1 * float(returns.mean())
     run.state["ret_std"] = std = 0.9 * std + 0.1 * float(returns.std() + 1e-6)
@@ -864,8 +876,14 @@ def _imitation_data(run: Run, mcfg: ModelConfig, ex: Executor) -> StateBuffer:
         demos = [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
         buf = StateBuffer(mcfg, capacity=1 << 16)
         tasks = [
-            {"kind": "states", "demo": d.to_json(), "model": mcfg.to_dict(),
-             "shaping": cfg.shaping, "tier": cfg.tier, "episode": j}
+            {
+                "kind": "states",
+                "demo": d.to_json(),
+                "model": mcfg.to_dict(),
+                "shaping": cfg.shaping,
+                "tier": cfg.tier,
+                "episode": j,
+            }
             for j, d in enumerate(demos)
         ]
         bar = _progress(len(tasks), "expert labels (demonstrations)")
