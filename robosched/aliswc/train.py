@@ -770,13 +770,8 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                     f"BC epoch {st['bc_epoch'] + 1}/{cfg.bc_epochs}",
                 )
                 st["bc_epoch"] += 1
-                stats.update(evaluate(model, run, ex))
-                run.record(phase="bc", epoch=st["bc_epoch"], **stats)
-                run.checkpoint(model, opt)
-                _say(run, "bc", stats)
-            st["phase"] = "dagger"
-            run.checkpoint(model, opt)
-            _keep(run.dir / "latest", run.dir / "after_bc")
+                _round_done(run, model, opt, ex, stats, phase="bc", epoch=st["bc_epoch"])
+            _phase_done(run, model, opt, done="bc", next_phase="dagger")
         if st["phase"] == "dagger":
             assert imitation is not None
             opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr * 0.3)
@@ -790,13 +785,9 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                         model, opt, imitation, run, rng, f"DAgger {rnd + 1} epoch {e + 1}"
                     )
                 st["dagger_round"] += 1
-                stats.update(evaluate(model, run, ex), labels=len(labels))
-                run.record(phase="dagger", round=st["dagger_round"], **stats)
-                run.checkpoint(model, None)
-                _say(run, "dagger", stats)
-            st["phase"] = "ppo"
-            run.checkpoint(model, None)
-            _keep(run.dir / "latest", run.dir / "after_dagger")
+                stats["labels"] = len(labels)
+                _round_done(run, model, None, ex, stats, phase="dagger", round=st["dagger_round"])
+            _phase_done(run, model, None, done="dagger", next_phase="ppo")
         if st["phase"] == "ppo":
             opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
             if cfg.resume and st["ppo_update"]:
@@ -850,12 +841,34 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
         run.close()
 
 
-def _keep(src: Path, dst: Path) -> None:
-    """Copy a checkpoint pair (weights and JSON)."""
+def _round_done(
+    run: Run,
+    model: ActorCritic,
+    opt: torch.optim.Optimizer | None,
+    ex: Executor,
+    stats: dict[str, Any],
+    **where: Any,
+) -> None:
+    """After a BC epoch or DAgger round: validate, log, checkpoint, say so."""
+    stats.update(evaluate(model, run, ex))
+    run.record(**where, **stats)
+    run.checkpoint(model, opt)
+    _say(run, where["phase"], stats)
+
+
+def _phase_done(
+    run: Run, model: ActorCritic, opt: torch.optim.Optimizer | None, *, done: str, next_phase: str
+) -> None:
+    """Move on to the next phase, keeping the network as ``after_<done>``."""
     import shutil
 
+    run.state["phase"] = next_phase
+    run.checkpoint(model, opt)
     for suffix in (".safetensors", ".json"):
-        shutil.copyfile(src.with_suffix(suffix), dst.with_suffix(suffix))
+        shutil.copyfile(
+            (run.dir / "latest").with_suffix(suffix),
+            (run.dir / f"after_{done}").with_suffix(suffix),
+        )
 
 
 def _say(run: Run, phase: str, stats: dict[str, Any]) -> None:
