@@ -148,7 +148,7 @@ def test_spec_file_clauses_are_enforced_and_monitored(tmp_path, capsys):
         (["run", "--tier", "2", "--stress"], "--stress is the tier-4 stress test"),
         (
             ["run", "--tier", "1", "--method", "nope"],
-            "no method 'nope'; available: avnr, ga, greedy",
+            "no method 'nope'; available: aliswc, avnr, ga",
         ),
         (["run", "--instance", "/nonexistent.json"], "cannot read"),
         (["run", "--tier", "1", "--instances", "0"], "at least 1"),

@@ -7,7 +7,7 @@ plan in the same shielded simulator: ``ga`` and ``avnr`` (the paper's baselines)
 See :mod:`robosched.methods.registry` to add one.
 
 >>> sorted(available_methods())[:3]
-['avnr', 'ga', 'greedy']
+['aliswc', 'avnr', 'ga']
 >>> get_method("greedy").online, get_method("ga").online
 (True, False)
 """
