@@ -360,3 +360,35 @@ def test_deviate_below_one_leaves_greedy_plus_first_choice_and_stays_allowed():
     assert moved > 0
     with pytest.raises(ValueError, match="deviate"):
         AliswcPolicy(model, deviate=0)
+
+
+def test_hint_kinds_mark_greedy_plus_top_three():
+    """Both kinds give greedy+'s own choice 1 and only its top three anything; ``rank`` gives
+    1/2 and 1/3 to the next two, ``margin`` at most 1/2 (a tie with the first choice)."""
+    from robosched.aliswc.hints import action_hints
+    from robosched.methods.greedyplus import GreedyPlus
+
+    env = RoboschedEnv(instance=generate_instance(training_seeds(9, 1)[0], "2"))
+    obs, _ = env.reset()
+    seen = 0
+    for _ in range(200):
+        mask = env.sim.mask
+        if len(mask.actions()) > 2:
+            kw = dict(max_depots=env.max_depots, max_tasks=env.max_tasks)
+            rank = action_hints(env.sim, env.robot, mask, **kw)
+            margin = action_hints(env.sim, env.robot, mask, kind="margin", **kw)
+            first = env.encode_action(GreedyPlus()(env.sim, env.robot, mask))
+            assert rank[first] == margin[first] == 1.0
+            assert sorted(rank[rank > 0].tolist()) == pytest.approx([1 / 3, 0.5, 1.0])
+            assert np.count_nonzero(margin) <= 3 and margin.max() == 1.0
+            assert np.all(margin[np.arange(len(margin)) != first] <= 0.5)
+            seen += 1
+        allowed = np.flatnonzero(env.action_masks())
+        _, _, done, _, _ = env.step(int(allowed[0]))
+        if done:
+            break
+    assert seen > 5
+    with pytest.raises(ValueError, match="kind"):
+        action_hints(env.sim, 0, env.sim.mask, kind="x", **kw)
+    with pytest.raises(ValueError, match="hint"):
+        ModelConfig(hint="x")

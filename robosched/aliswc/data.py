@@ -132,6 +132,7 @@ class StateBuffer:
         return self.n
 
     def __getitem__(self, name: str) -> np.ndarray:
+        """The filled part of array ``name``: a view, so writing into it writes the buffer."""
         return self._arrays[name][: self.n]
 
     def add(

@@ -1,13 +1,20 @@
 """greedy+'s ranking of the allowed actions, as input features of the network.
 
 The rollout expert picks among ``greedy+``'s top three actions, so telling the network which
-actions those are (and in which order) turns imitation into learning *when to deviate from
-greedy+*, instead of rediscovering greedy+'s scores from the raw features. The hint of a flat
-action (the env's layout) is ``1 / (1 + rank)`` for ``greedy+``'s top :data:`HINT_DEPTH` and 0
-for every other action; it costs a few microseconds per decision.
+actions those are turns imitation into learning *when to deviate from greedy+*, instead of
+rediscovering greedy+'s scores from the raw features. The hint of a flat action (the env's
+layout) is, for greedy+'s top :data:`HINT_DEPTH` and 0 for every other action:
+
+- ``"rank"`` (what the shipped checkpoint reads): ``1 / (1 + rank)``;
+- ``"margin"``: 1 for greedy+'s choice and ``0.5 * closeness`` for the others (closeness: the
+  alternative's greedy+ score relative to the first choice's, 1 for a tie; near ties are where
+  a lookahead pays). It costs a few microseconds per
+decision.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -15,27 +22,57 @@ from robosched.masks import LOAD, MOVE, Mask
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import Simulator
 
-__all__ = ["HINT_DEPTH", "action_hints"]
+__all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints"]
 
 #: How many of greedy+'s ranked actions are marked (the rollout's k).
 HINT_DEPTH = 3
 _BASE = GreedyPlus()
 
 
+#: The hint kinds: ``"rank"`` (1, 1/2, 1/3 by rank) and ``"margin"`` (1, then
+#: ``0.5 * closeness``).
+HINT_KINDS = ("rank", "margin")
+
+
 def action_hints(
-    sim: Simulator, robot: int, mask: Mask, *, max_depots: int, max_tasks: int
+    sim: Simulator,
+    robot: int,
+    mask: Mask,
+    *,
+    max_depots: int,
+    max_tasks: int,
+    kind: str = "rank",
 ) -> np.ndarray:
     """The hint vector (float32, the env's flat layout) of ``robot``'s decision now."""
+    if kind not in HINT_KINDS:
+        raise ValueError(f"action_hints: kind must be one of {HINT_KINDS}, got {kind!r}")
     K = sim.num_types
     n_nodes = max_depots + max_tasks
     out = np.zeros(n_nodes + K + 1, dtype=np.float32)
     D = sim.num_depots
-    for rank, a in enumerate(_BASE.ranked(sim, robot, mask)[:HINT_DEPTH]):
+    scored = _BASE.scored(sim, robot, mask)[:HINT_DEPTH]
+    top = scored[0][1]
+    for rank, (a, score) in enumerate(scored):
         if a.op == MOVE:
             i = a.arg if a.arg < D else max_depots + a.arg - D
         elif a.op == LOAD:
             i = n_nodes + a.arg
         else:
             i = n_nodes + K
-        out[i] = 1.0 / (1 + rank)
+        if kind == "rank":
+            out[i] = 1.0 / (1 + rank)
+        else:
+            out[i] = 1.0 if rank == 0 else 0.5 * _closeness(score, top)
     return out
+
+
+def _closeness(score: float, top: float) -> float:
+    """How near an alternative's greedy+ score is to the first choice's, in [0, 1] (1: a tie).
+    Scores are positive (loads, deliveries) or minus a distance (other moves)."""
+    if not (math.isfinite(score) and math.isfinite(top)):
+        return 0.0
+    if top > 0:
+        return max(0.0, min(1.0, score / top))
+    if score < 0:  # both minus distances: the nearer, the closer to 1
+        return max(0.0, min(1.0, top / score))
+    return 1.0

@@ -64,9 +64,14 @@ class ModelConfig:
     depot_features: int = 15
     task_features: int = 21
     global_features: int = 31
+    hint: str = "rank"  # robosched.aliswc.hints.HINT_KINDS
 
     def __post_init__(self) -> None:
+        if self.hint not in ("rank", "margin"):
+            raise ValueError(f"ModelConfig.hint must be 'rank' or 'margin', got {self.hint!r}")
         for f in fields(self):
+            if f.name == "hint":
+                continue
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, int | float) or not v > 0:
                 raise ValueError(f"ModelConfig.{f.name} must be a positive number, got {v!r}")

@@ -96,11 +96,16 @@ def load_checkpoint(path: str | os.PathLike[str]) -> tuple[ActorCritic, dict[str
     return model, meta
 
 
-def with_hint(env: Any, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+def with_hint(env: Any, obs: dict[str, np.ndarray], kind: str = "rank") -> dict[str, np.ndarray]:
     """``obs`` of ``env`` (a :class:`~robosched.env.RoboschedEnv`) with the ``"hint"`` of the
     decision it shows (:func:`robosched.aliswc.hints.action_hints`)."""
     obs["hint"] = action_hints(
-        env.sim, env.robot, env.sim.mask, max_depots=env.max_depots, max_tasks=env.max_tasks
+        env.sim,
+        env.robot,
+        env.sim.mask,
+        max_depots=env.max_depots,
+        max_tasks=env.max_tasks,
+        kind=kind,
     )
     return obs
 
@@ -204,7 +209,7 @@ class AliswcPolicy:
                 if mask.sum() == 1:
                     action = int(np.flatnonzero(mask)[0])
                 else:
-                    action = self.decide(with_hint(env, obs))[0]
+                    action = self.decide(with_hint(env, obs, self.cfg.hint))[0]
                 obs, _, done, _, _ = env.step(action)
         assert isinstance(env, RoboschedEnv)
         return replace(env.sim.result(), solve_time=time.perf_counter() - start)

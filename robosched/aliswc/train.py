@@ -97,6 +97,7 @@ class TrainConfig:
     heads: int = _opt(4, "attention heads")
     layers: int = _opt(2, "encoder layers over the joint robot and destination set")
     ff: int = _opt(128, "feed-forward width")
+    hint: str = _opt("rank", "greedy+ hint features: 'rank' or 'margin' (robosched.aliswc.hints)")
     threads: int = _opt(2, "torch threads for the gradient steps")
     # imitation
     demos: int = _opt(400, "expert episodes (rollout over greedy+, k=3)")
@@ -143,7 +144,9 @@ class TrainConfig:
             raise ValueError(f"--dagger-fraction must be in (0, 1], got {self.dagger_fraction}")
 
     def model_config(self) -> ModelConfig:
-        return ModelConfig(d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff)
+        return ModelConfig(
+            d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff, hint=self.hint
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -337,7 +340,7 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
             if mask.sum() == 1:
                 action = int(np.flatnonzero(mask)[0])
             elif mode == "dagger":
-                action = policy.decide(with_hint(env, obs))[0]
+                action = policy.decide(with_hint(env, obs, cfg.hint))[0]
                 if rng.random() < task["fraction"]:
                     scored = candidate_scores(env.sim, _deciding(env))
                     best = min(sc for _, sc in scored)
@@ -345,17 +348,17 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
                     cands = [(env.encode_action(a), sc) for a, sc in scored]
                     buf.add(obs, env.encode_action(label), episode=j, candidates=cands)
             else:
-                action, logp, value = policy.decide(with_hint(env, obs))
+                action, logp, value = policy.decide(with_hint(env, obs, cfg.hint))
                 if mode == "ppo":
                     if last >= 0:
-                        buf._arrays["ret"][last] = reward_acc  # reward until this choice
+                        buf["ret"][last] = reward_acc  # reward until this choice
                     last = buf.add(obs, action, episode=j, logp=logp, value=value)
                     reward_acc = 0.0
             obs, reward, done, _, info = env.step(action)
             reward_acc += reward
             steps += 1
         if mode == "ppo" and last >= 0:
-            buf._arrays["ret"][last] = reward_acc
+            buf["ret"][last] = reward_acc
         ep = info["episode"]
         results.append(
             {
@@ -486,13 +489,13 @@ def demo_states(
                 ]
                 if action not in {c for c, _ in cands}:
                     cands = [(action, d.makespan), *cands[:-1]]
-                buf.add(with_hint(env, obs), action, episode=j, candidates=cands)
+                buf.add(with_hint(env, obs, mcfg.hint), action, episode=j, candidates=cands)
                 rewards.append(0.0)
             obs, reward, _done, _, _ = env.step(action)
             if rewards:
                 rewards[-1] += reward
         rtg = np.cumsum(np.asarray(rewards, dtype=np.float64)[::-1])[::-1]
-        buf._arrays["ret"][first : len(buf)] = rtg
+        buf["ret"][first:] = rtg
     return buf
 
 
@@ -641,7 +644,6 @@ def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
 def _gae(buf: StateBuffer, gamma: float, lam: float) -> None:
     """Advantages and returns over each episode's choice states (``ret`` holds the reward
     from a state to the next choice; the episode ends after its last one)."""
-    a = buf._arrays
     ep, rew, val = buf["episode"], buf["ret"].astype(np.float64), buf["value"]
     adv = np.zeros(len(buf))
     nxt_v, gae = 0.0, 0.0
@@ -652,7 +654,7 @@ def _gae(buf: StateBuffer, gamma: float, lam: float) -> None:
         gae = delta + gamma * lam * gae
         adv[i] = gae
         nxt_v = val[i]
-    a["adv"][: len(buf)] = adv
+    buf["adv"][:] = adv
 
 
 def ppo_update(
@@ -665,7 +667,7 @@ def ppo_update(
     cfg = run.cfg
     mean, std = run.state["ret_mean"], run.state["ret_std"]
     # values were predicted normalised: bring them to reward units for GAE
-    buf._arrays["value"][: len(buf)] = buf["value"] * std + mean
+    buf["value"][:] = buf["value"] * std + mean
     _gae(buf, cfg.gamma, cfg.gae_lambda)
     returns = buf["adv"] + buf["value"]
     ep = buf["episode"]
@@ -675,9 +677,9 @@ def ppo_update(
     # return normalisation: a slow running estimate
     run.state["ret_mean"] = mean = 0.9 * mean + 0.1 * float(returns.mean())
     run.state["ret_std"] = std = 0.9 * std + 0.1 * float(returns.std() + 1e-6)
-    buf._arrays["ret"][: len(buf)] = (returns - mean) / std
+    buf["ret"][:] = (returns - mean) / std
     adv_all = buf["adv"]
-    buf._arrays["adv"][: len(buf)] = (adv_all - adv_all.mean()) / (adv_all.std() + 1e-8)
+    buf["adv"][:] = (adv_all - adv_all.mean()) / (adv_all.std() + 1e-8)
     stats = {
         "ret": episode_return,
         "policy_loss": 0.0,
@@ -942,7 +944,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
     bar = _progress(len(tasks), f"DAgger {rnd + 1} (expert labels)")
     for res in ex.map(tasks):
         part = StateBuffer.from_arrays(model.cfg, res["states"])
-        part._arrays["episode"][: len(part)] = -1  # labels only: no returns to regress
+        part["episode"][:] = -1  # labels only: no returns to regress
         out.extend(part)
         bar.update()
     bar.close()
@@ -975,7 +977,7 @@ def _ppo_rollouts(
     offset = 0
     for res in ex.map(tasks):
         part = StateBuffer.from_arrays(model.cfg, res["states"])
-        part._arrays["episode"][: len(part)] += offset
+        part["episode"][:] += offset
         offset += 1000
         buf.extend(part)
         results.extend(res["results"])

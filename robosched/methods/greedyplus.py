@@ -165,12 +165,18 @@ class GreedyPlus:
     def ranked(self, sim: Simulator, r: int, mask: Mask) -> list[Action]:
         """Every allowed action, best first by this policy's own scores; the first is the one
         :meth:`__call__` takes (the candidates of a rollout over ``greedy+``)."""
+        return [a for a, _ in self.scored(sim, r, mask)]
+
+    def scored(self, sim: Simulator, r: int, mask: Mask) -> list[tuple[Action, float]]:
+        """:meth:`ranked` with each action's score, higher is better: the load score, the
+        delivery score of a loaded move, minus the distance of any other move; an UNLOAD
+        (always first when allowed) scores +inf and the moves after it -inf."""
         if mask.unload:
-            return [_UNLOAD, *mask.actions()[1:]]
+            return [(_UNLOAD, math.inf), *((a, -math.inf) for a in mask.actions()[1:])]
         p = sim.node_of(r)
         if mask.load:
             scores = [(-self.load_score(sim, r, p, k), k) for k in bits(mask.load)]
-            return [Action(LOAD, k) for _, k in sorted(scores)]
+            return [(Action(LOAD, k), -sc) for sc, k in sorted(scores)]
         k, amount = sim.cargo(r)
         D = sim.num_depots
         row = sim.distance_row(p)
@@ -182,7 +188,7 @@ class GreedyPlus:
             ]
         else:
             moves = [(row[n], n) for n in bits(mask.move)]
-        return [Action(MOVE, n) for _, n in sorted(moves)]
+        return [(Action(MOVE, n), -sc) for sc, n in sorted(moves)]
 
 
 #: A shared instance with the default constants.
