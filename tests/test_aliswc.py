@@ -369,7 +369,7 @@ def test_hint_kinds_mark_greedy_plus_top_three():
     from robosched.methods.greedyplus import GreedyPlus
 
     env = RoboschedEnv(instance=generate_instance(training_seeds(9, 1)[0], "2"))
-    obs, _ = env.reset()
+    env.reset()
     seen = 0
     for _ in range(200):
         mask = env.sim.mask
