@@ -30,6 +30,7 @@ from robosched.sim import Simulator
 
 __all__ = [
     "Demonstration",
+    "best_candidate",
     "candidate_scores",
     "expert_demonstration",
     "load_demonstrations",
@@ -125,7 +126,11 @@ def lookahead_label(
 ) -> Action:
     """The expert's action at the simulator's current state (the DAgger query): the best of
     :func:`candidate_scores` (ties go to the higher-ranked action)."""
-    scored = candidate_scores(sim, robot, k=k, base=base)
+    return best_candidate(candidate_scores(sim, robot, k=k, base=base))
+
+
+def best_candidate(scored: list[tuple[Action, float]]) -> Action:
+    """The lowest-scoring of :func:`candidate_scores` (ties go to the higher-ranked action)."""
     best = min(s for _, s in scored)
     return next(a for a, s in scored if s <= best + 1e-9)
 

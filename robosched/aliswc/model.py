@@ -67,8 +67,10 @@ class ModelConfig:
     hint: str = "rank"  # robosched.aliswc.hints.HINT_KINDS
 
     def __post_init__(self) -> None:
-        if self.hint not in ("rank", "margin"):
-            raise ValueError(f"ModelConfig.hint must be 'rank' or 'margin', got {self.hint!r}")
+        from robosched.aliswc.hints import HINT_KINDS
+
+        if self.hint not in HINT_KINDS:
+            raise ValueError(f"ModelConfig.hint must be one of {HINT_KINDS}, got {self.hint!r}")
         for f in fields(self):
             if f.name == "hint":
                 continue

@@ -64,12 +64,14 @@ def save_checkpoint(
     stem = _stem(path)
     stem.parent.mkdir(parents=True, exist_ok=True)
     state = {k: v.detach().contiguous() for k, v in model.state_dict().items()}
-    tmp = stem.with_name(stem.name + ".tmp")
-    save_file(state, str(tmp.with_suffix(".safetensors")))
+    # temporaries beside the pair (".tmp" then with_suffix would name the final files)
+    tmp_weights = stem.with_name(stem.name + ".tmp.safetensors")
+    tmp_meta = stem.with_name(stem.name + ".tmp.json")
+    save_file(state, str(tmp_weights))
     info = {"model": model.cfg.to_dict(), **(meta or {})}
-    tmp.with_suffix(".json").write_text(json.dumps(info, indent=1, sort_keys=True) + "\n")
-    os.replace(tmp.with_suffix(".safetensors"), stem.with_suffix(".safetensors"))
-    os.replace(tmp.with_suffix(".json"), stem.with_suffix(".json"))
+    tmp_meta.write_text(json.dumps(info, indent=1, sort_keys=True) + "\n")
+    os.replace(tmp_weights, stem.with_suffix(".safetensors"))
+    os.replace(tmp_meta, stem.with_suffix(".json"))
     return stem
 
 

@@ -50,6 +50,7 @@ from torch import nn
 from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import (
     Demonstration,
+    best_candidate,
     candidate_scores,
     load_demonstrations,
     training_seeds,
@@ -343,8 +344,7 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
                 action = policy.decide(with_hint(env, obs, cfg.hint))[0]
                 if rng.random() < task["fraction"]:
                     scored = candidate_scores(env.sim, _deciding(env))
-                    best = min(sc for _, sc in scored)
-                    label = next(a for a, sc in scored if sc <= best + 1e-9)
+                    label = best_candidate(scored)
                     cands = [(env.encode_action(a), sc) for a, sc in scored]
                     buf.add(obs, env.encode_action(label), episode=j, candidates=cands)
             else:
@@ -436,10 +436,15 @@ def _progress(total: int, desc: str) -> Any:
     return tqdm(total=total, desc=desc, unit="ep", file=sys.stderr, dynamic_ncols=True)
 
 
+def _demo_seeds(cfg: TrainConfig) -> list[int]:
+    """The demonstrations' instance seeds of a run."""
+    return training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
+
+
 def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
     cfg = run.cfg
     path = run.dir / "demos.jsonl"
-    seeds = training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
+    seeds = _demo_seeds(cfg)
     have = {d.seed for d in load_demonstrations(path)}
     todo = [s for s in seeds if s not in have]
     if todo:
@@ -886,7 +891,7 @@ def _imitation_data(run: Run, mcfg: ModelConfig, ex: Executor) -> StateBuffer:
         with np.load(cache) as z:
             buf = StateBuffer.from_arrays(mcfg, {k: z[k] for k in z.files})
     else:
-        seeds = training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos)
+        seeds = _demo_seeds(cfg)
         wanted = set(seeds)
         demos = [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
         buf = StateBuffer(mcfg, capacity=1 << 16)
