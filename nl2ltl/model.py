@@ -16,13 +16,25 @@ import json
 import zlib
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from nl2ltl.tagging import LABELS, Token
 
-__all__ = ["NUMBER_FEATURES", "Tagger", "char_ngrams", "number_features", "word_ids"]
+if TYPE_CHECKING:
+    from nl2ltl.senses import SenseTable
+
+__all__ = [
+    "NUMBER_FEATURES",
+    "Tagger",
+    "TaggerEnsemble",
+    "char_ngrams",
+    "combine",
+    "load_tagger",
+    "number_features",
+    "word_ids",
+]
 
 PAD, UNK, NUM = 0, 1, 2
 #: Surface features of a number token (see :func:`number_features`).
@@ -68,6 +80,47 @@ def _sigmoid(x: np.ndarray) -> np.ndarray:
     return out
 
 
+def _bigru_stack(x: np.ndarray, layers: Sequence[tuple[np.ndarray, ...]]) -> np.ndarray:
+    """One bidirectional GRU layer for each of M networks at once: ``x`` is ``(M, L, in)``,
+    ``layers[m]`` network m's weights as :meth:`Tagger._layer` lays them out.
+
+    The step loop is the cost at these sizes (Python, not arithmetic), so an ensemble steps all
+    its members and both directions together, with one batched matmul per token.
+    """
+    hid = int(layers[0][6])
+    count, length = x.shape[0], x.shape[1]
+    gi = np.empty((count, length, 6 * hid), np.float32)
+    for m, (w_ih_f, b_ih_f, w_ih_b, b_ih_b, *_) in enumerate(layers):
+        gi_f = x[m] @ w_ih_f.T + b_ih_f
+        gi_b = (x[m] @ w_ih_b.T + b_ih_b)[::-1]  # step i reads token length-1-i backwards
+        for k in range(3):
+            gi[m, :, 2 * k * hid : (2 * k + 1) * hid] = gi_f[:, k * hid : (k + 1) * hid]
+            gi[m, :, (2 * k + 1) * hid : (2 * k + 2) * hid] = gi_b[:, k * hid : (k + 1) * hid]
+    w_hh = np.stack([layer[4] for layer in layers])  # (M, 2H, 6H)
+    b_hh = np.stack([layer[5] for layer in layers])  # (M, 6H)
+    h = np.zeros((count, 1, 2 * hid), np.float32)
+    out = np.empty((count, length, 2 * hid), np.float32)
+    four = 4 * hid
+    for i in range(length):
+        gh = (h @ w_hh)[:, 0] + b_hh
+        g = gi[:, i]
+        rz = _sigmoid(g[:, :four] + gh[:, :four])
+        n = np.tanh(g[:, four:] + rz[:, : 2 * hid] * gh[:, four:])
+        z = rz[:, 2 * hid :]
+        h = ((1.0 - z) * n + z * h[:, 0])[:, None]
+        out[:, i] = h[:, 0]
+    return np.concatenate([out[:, :, :hid], out[:, ::-1, hid:]], axis=2)
+
+
+def _single_thread(tagger: Tagger) -> Any:
+    """BLAS limited to one thread (a threadpoolctl controller, made on first use)."""
+    if tagger._blas is None:
+        from threadpoolctl import ThreadpoolController
+
+        tagger._blas = ThreadpoolController()
+    return tagger._blas.limit(limits=1, user_api="blas")
+
+
 class Tagger:
     """The numpy forward pass of the tagging network.
 
@@ -79,9 +132,23 @@ class Tagger:
     """
 
     def __init__(
-        self, weights: dict[str, np.ndarray], *, vocab: dict[str, int], buckets: int, layers: int
+        self,
+        weights: dict[str, np.ndarray],
+        *,
+        vocab: dict[str, int],
+        buckets: int,
+        layers: int,
+        senses: SenseTable | None = None,
     ) -> None:
         self.w = {k: np.asarray(v, dtype=np.float32) for k, v in weights.items()}
+        if ("sense.weight" in self.w) != (senses is not None):
+            raise ValueError("a tagger with WordNet sense vectors needs its sense table, only it")
+        if senses is not None and len(self.w["sense.weight"]) != senses.size + 1:
+            raise ValueError(
+                f"the sense table has {senses.size} senses, the weights "
+                f"{len(self.w['sense.weight']) - 1}: rebuild one to match the other"
+            )
+        self.senses = senses
         self.vocab = vocab
         self.buckets = buckets
         self.layers = layers
@@ -92,19 +159,33 @@ class Tagger:
     @classmethod
     def load(cls, path: str | Path) -> Tagger:
         """Read a safetensors file written by ``nl2ltl.train`` (no pickle involved)."""
-        from safetensors import safe_open
-        from safetensors.numpy import load_file
+        got = load_tagger(path)
+        if not isinstance(got, Tagger):
+            raise ValueError(f"{path}: an ensemble of taggers; read it with load_tagger")
+        return got
 
-        p = Path(path)
-        with safe_open(str(p), framework="numpy") as fh:
-            meta = fh.metadata() or {}
+    @classmethod
+    def from_parts(
+        cls, weights: dict[str, np.ndarray], meta: dict[str, str], where: str = "weights"
+    ) -> Tagger:
+        """A tagger from its arrays and its safetensors metadata (as ``nl2ltl.train`` writes)."""
         try:
             vocab = json.loads(meta["vocab"])
             buckets = int(meta["buckets"])
             layers = int(meta["layers"])
         except (KeyError, ValueError) as err:
-            raise ValueError(f"{p}: not an nl2ltl tagger (metadata {err} missing)") from err
-        return cls(load_file(str(p)), vocab=vocab, buckets=buckets, layers=layers)
+            raise ValueError(f"{where}: not an nl2ltl tagger (metadata {err} missing)") from err
+        senses = None
+        if "senses" in meta:
+            from nl2ltl.senses import DEFAULT_TABLE, default_table
+
+            senses = default_table()
+            if senses.digest != meta["senses"]:
+                raise ValueError(
+                    f"{where} was trained with sense table {meta['senses']}, but {DEFAULT_TABLE} "
+                    f"is {senses.digest}: retrain the tagger or restore the table it was made with"
+                )
+        return cls(weights, vocab=vocab, buckets=buckets, layers=layers, senses=senses)
 
     def _ngrams(self, word: str) -> list[int]:
         got = self._ngram_cache.get(word)
@@ -130,6 +211,14 @@ class Tagger:
             from nl2ltl.lexicon import lexicon_features
 
             out = out + lexicon_features(text, tokens) @ w["lex.weight"].T
+        if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
+            from nl2ltl.senses import sense_bags
+
+            sense_ids, offsets, scale = sense_bags(self.senses.token_senses(tokens))
+            if len(sense_ids):
+                vecs = w["sense.weight"][sense_ids] * scale[:, None]
+                filled = np.diff([*offsets, len(sense_ids)]) > 0  # bags are contiguous: sum the
+                out[filled] += np.add.reduceat(vecs, offsets[filled], axis=0)  # non-empty ones
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:
@@ -162,27 +251,8 @@ class Tagger:
 
     def _bigru(self, x: np.ndarray, prefix: str) -> np.ndarray:
         """One bidirectional GRU layer (torch's equations), both directions in one loop."""
-        w_ih_f, b_ih_f, w_ih_b, b_ih_b, w_hh, b_hh, hid_arr = self._layer(prefix)
-        hid = int(hid_arr)
-        length = len(x)
-        gi_f = x @ w_ih_f.T + b_ih_f
-        gi_b = (x @ w_ih_b.T + b_ih_b)[::-1]  # step i reads token length-1-i backwards
-        gi = np.empty((length, 6 * hid), np.float32)
-        for g in range(3):
-            gi[:, 2 * g * hid : (2 * g + 1) * hid] = gi_f[:, g * hid : (g + 1) * hid]
-            gi[:, (2 * g + 1) * hid : (2 * g + 2) * hid] = gi_b[:, g * hid : (g + 1) * hid]
-        h = np.zeros(2 * hid, np.float32)
-        out = np.empty((length, 2 * hid), np.float32)
-        four = 4 * hid
-        for i in range(length):
-            gh = h @ w_hh + b_hh
-            g = gi[i]
-            rz = _sigmoid(g[:four] + gh[:four])
-            n = np.tanh(g[four:] + rz[: 2 * hid] * gh[four:])
-            z = rz[2 * hid :]
-            h = (1.0 - z) * n + z * h
-            out[i] = h
-        return np.concatenate([out[:, :hid], out[::-1, hid:]], axis=1)
+        out: np.ndarray = _bigru_stack(x[None], [self._layer(prefix)])[0]
+        return out
 
     def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
         """``(numbers, len(LABELS))`` log-probabilities for the number tokens.
@@ -193,20 +263,95 @@ class Tagger:
         numbers = [i for i, t in enumerate(tokens) if t.is_number]
         if not numbers:
             return np.zeros((0, len(LABELS)), np.float32)
-        if self._blas is None:
-            from threadpoolctl import ThreadpoolController
+        with _single_thread(self):
+            x = self.embed(tokens, text)
+            for layer in range(self.layers):
+                x = self._bigru(x, f"gru.l{layer}")
+            return self._head(x[numbers])
 
-            self._blas = ThreadpoolController()
-        with self._blas.limit(limits=1, user_api="blas"):
-            return self._log_probs(tokens, numbers, text)
-
-    def _log_probs(self, tokens: Sequence[Token], numbers: list[int], text: str) -> np.ndarray:
-        x = self.embed(tokens, text)
-        for layer in range(self.layers):
-            x = self._bigru(x, f"gru.l{layer}")
+    def _head(self, x: np.ndarray) -> np.ndarray:
+        """Label log-probabilities from the GRU states of the number tokens."""
         w = self.w
-        hid = np.tanh(x[numbers] @ w["head.0.weight"].T + w["head.0.bias"])
+        hid = np.tanh(x @ w["head.0.weight"].T + w["head.0.bias"])
         logits = hid @ w["head.2.weight"].T + w["head.2.bias"]
         logits = logits - logits.max(axis=1, keepdims=True)
         out: np.ndarray = logits - np.log(np.exp(logits).sum(axis=1, keepdims=True))
         return out
+
+
+class TaggerEnsemble:
+    """Several taggers (trained from different seeds) whose label distributions are averaged.
+
+    On words no member saw in training, each network's guess is partly arbitrary, and
+    networks from different seeds guess differently; the average of their probabilities
+    keeps what they agree on. Same interface as :class:`Tagger`.
+    """
+
+    def __init__(self, members: Sequence[Tagger]) -> None:
+        if not members:
+            raise ValueError("an ensemble needs at least one tagger")
+        shapes = {(m.layers, m.w["gru.l0.weight_hh"].shape) for m in members}
+        if len(shapes) != 1:
+            raise ValueError(f"ensemble members differ in GRU layers or sizes: {sorted(shapes)}")
+        self.members = tuple(members)
+        self.layers = members[0].layers
+
+    def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
+        """``(numbers, len(LABELS))``: the log of the members' mean probabilities."""
+        numbers = [i for i, t in enumerate(tokens) if t.is_number]
+        if not numbers:
+            return np.zeros((0, len(LABELS)), np.float32)
+        with _single_thread(self.members[0]):
+            x = np.stack([m.embed(tokens, text) for m in self.members])
+            for layer in range(self.layers):
+                prefix = f"gru.l{layer}"
+                x = _bigru_stack(x, [m._layer(prefix) for m in self.members])
+            stacked = np.stack([m._head(x[k, numbers]) for k, m in enumerate(self.members)])
+        top = stacked.max(axis=0)
+        out: np.ndarray = top + np.log(np.exp(stacked - top).mean(axis=0))
+        return out
+
+
+_ENSEMBLE = "nl2ltl-tagger-ensemble-1"
+
+
+def load_tagger(path: str | Path) -> Tagger | TaggerEnsemble:
+    """A tagger, or an ensemble of them, from a file of ``nl2ltl.train`` or :func:`combine`."""
+    from safetensors import safe_open
+    from safetensors.numpy import load_file
+
+    p = Path(path)
+    with safe_open(str(p), framework="numpy") as fh:
+        meta = fh.metadata() or {}
+    weights = load_file(str(p))
+    if meta.get("format") != _ENSEMBLE:
+        return Tagger.from_parts(weights, meta, str(p))
+    try:
+        metas = json.loads(meta["members"])
+    except (KeyError, ValueError) as err:
+        raise ValueError(f"{p}: an ensemble without its members' metadata ({err})") from err
+    members = []
+    for i, member_meta in enumerate(metas):
+        prefix = f"m{i}."
+        part = {k[len(prefix) :]: v for k, v in weights.items() if k.startswith(prefix)}
+        members.append(Tagger.from_parts(part, member_meta, f"{p} member {i}"))
+    return TaggerEnsemble(members)
+
+
+def combine(paths: Sequence[str | Path], out: str | Path) -> None:
+    """Write the taggers of ``paths`` (files of ``nl2ltl.train``) as one ensemble file."""
+    from safetensors import safe_open
+    from safetensors.numpy import load_file, save_file
+
+    tensors: dict[str, np.ndarray] = {}
+    metas = []
+    for i, path in enumerate(paths):
+        with safe_open(str(path), framework="numpy") as fh:
+            meta = fh.metadata() or {}
+        if meta.get("format") == _ENSEMBLE:
+            raise ValueError(f"{path}: already an ensemble; combine single taggers")
+        Tagger.from_parts(load_file(str(path)), meta, str(path))  # each must load on its own
+        metas.append(meta)
+        tensors.update({f"m{i}.{k}": v for k, v in load_file(str(path)).items()})
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    save_file(tensors, str(out), metadata={"format": _ENSEMBLE, "members": json.dumps(metas)})

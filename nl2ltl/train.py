@@ -5,7 +5,9 @@ training), trains the tagging network of :mod:`nl2ltl.model` with torch on the n
 keeps the epoch with the best exact match on a development slice of the train distribution, and
 writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
 the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes; the budget is
-60 minutes. Needs the ``nl-train`` extra (torch).
+60 minutes. Needs the ``nl-train`` extra (torch). ``--senses`` adds the WordNet sense vectors of
+:mod:`nl2ltl.senses`; ``--combine A B C --out X`` trains nothing and writes trained taggers as
+one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import numpy as np
 from nl2ltl.lexicon import CLASSES, lexicon_features
 from nl2ltl.model import NUM, NUMBER_FEATURES, UNK, Tagger, char_ngrams, number_features, word_ids
 from nl2ltl.schema import canonical_json, parse_user_message
+from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 
 __all__ = ["TrainConfig", "main", "train"]
@@ -47,7 +50,9 @@ class TrainConfig:
     buckets: int = 4096
     min_count: int = 2
     word_dropout: float = 0.1
+    class_dropout: float = 0.0
     lexicon: bool = True
+    senses: bool = False
     threads: int = 2
 
 
@@ -77,7 +82,7 @@ def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str
     return vocab
 
 
-def _net(cfg: TrainConfig, vocab_size: int) -> Any:
+def _net(cfg: TrainConfig, vocab_size: int, senses: int) -> Any:
     import torch
     from torch import nn
 
@@ -88,6 +93,9 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
             self.char = nn.EmbeddingBag(cfg.buckets + 1, cfg.dim, mode="mean", padding_idx=0)
             self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
             self.lex = nn.Linear(len(CLASSES), cfg.dim, bias=False) if cfg.lexicon else None
+            self.sense = (
+                nn.EmbeddingBag(senses + 1, cfg.dim, mode="sum", padding_idx=0) if senses else None
+            )
             self.gru = nn.GRU(
                 cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
             )
@@ -95,11 +103,15 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, offsets, feats, lex, lengths, positions):  # type: ignore[no-untyped-def]
+        def forward(self, words, grams, offsets, feats, lex, sense, lengths, positions):  # type: ignore[no-untyped-def]
             chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
             x = self.word(words) + chars + self.num(feats)
             if self.lex is not None:
                 x = x + self.lex(lex)
+            if self.sense is not None:
+                ids, sense_offsets, weights = sense
+                bags = self.sense(ids, sense_offsets, per_sample_weights=weights)
+                x = x + bags.reshape(words.shape[0], words.shape[1], -1)
             packed = nn.utils.rnn.pack_padded_sequence(
                 x, lengths, batch_first=True, enforce_sorted=False
             )
@@ -112,7 +124,12 @@ def _net(cfg: TrainConfig, vocab_size: int) -> Any:
     return Net()
 
 
-def _featurize(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: TrainConfig) -> None:
+def _featurize(
+    examples: Sequence[dict[str, Any]],
+    vocab: dict[str, int],
+    cfg: TrainConfig,
+    senses: SenseTable | None = None,
+) -> None:
     """Attach each example's network inputs once (word ids, n-gram ids, number features)."""
     for ex in examples:
         toks = ex["tokens"]
@@ -121,13 +138,21 @@ def _featurize(examples: Sequence[dict[str, Any]], vocab: dict[str, int], cfg: T
         ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
+        ex["senses"] = senses.token_senses(toks) if senses is not None else None
 
 
 def _batch(
-    examples: Sequence[dict[str, Any]], *, word_dropout: float = 0.0, rng: Any = None
+    examples: Sequence[dict[str, Any]],
+    *,
+    word_dropout: float = 0.0,
+    class_dropout: float = 0.0,
+    rng: Any = None,
 ) -> Any:
     """Padded network inputs; ``word_dropout`` replaces that share of known words by the
-    unknown word, so the network also learns to read words from their n-grams and context."""
+    unknown word, so the network also learns to read words from their n-grams and context.
+    ``class_dropout`` hides that share of the tokens that a word class covers (word and
+    n-grams both), so the network learns to read such a token from its class alone, as it
+    must for an unseen "cleared to" or "free to" (whose class is permission)."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -139,26 +164,41 @@ def _batch(
     positions: list[int] = []
     labels: list[int] = []
     lengths: list[int] = []
+    with_senses = examples[0]["senses"] is not None
+    bags: list[list[int]] = []
     for b, ex in enumerate(examples):
         k = len(ex["words"])
         lengths.append(k)
         words[b, :k] = ex["words"]
+        hide = np.zeros(k, bool)
+        if class_dropout > 0:
+            is_word = np.asarray(ex["words"]) != NUM
+            hide = ex["lex"].any(axis=1) & is_word & (rng.random(k) < class_dropout)
+            words[b, :k][hide] = UNK
         for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
             offsets.append(len(flat))
-            flat.extend(ex["grams"][i] if i < k else (0,))
+            flat.extend(ex["grams"][i] if i < k and not hide[i] else (0,))
         feats[b, :k] = ex["feats"]
         lex[b, :k] = ex["lex"]
+        if with_senses:
+            bags.extend(ex["senses"])
+            bags.extend([] for _ in range(n - k))
         positions.extend(b * n + i for i in ex["numbers"])
         labels.extend(ex["labels"])
     if word_dropout > 0:
         drop = (rng.random(words.shape) < word_dropout) & (words > NUM)
         words[drop] = UNK
+    sense = None
+    if with_senses:
+        ids, sense_offsets, weights = sense_bags(bags)
+        sense = (torch.from_numpy(ids), torch.from_numpy(sense_offsets), torch.from_numpy(weights))
     return (
         torch.from_numpy(words),
         torch.tensor(flat, dtype=torch.long),
         torch.tensor(offsets, dtype=torch.long),
         torch.from_numpy(feats),
         torch.from_numpy(lex),
+        sense,
         torch.tensor(lengths),
         torch.tensor(positions, dtype=torch.long),
         torch.tensor(labels, dtype=torch.long),
@@ -178,12 +218,20 @@ def _export(net: Any, vocab: dict[str, int], cfg: TrainConfig) -> dict[str, np.n
 
 
 def _save(
-    weights: dict[str, np.ndarray], vocab: dict[str, int], cfg: TrainConfig, path: Path
+    weights: dict[str, np.ndarray],
+    vocab: dict[str, int],
+    cfg: TrainConfig,
+    path: Path,
+    senses: SenseTable | None = None,
 ) -> None:
     from safetensors.numpy import save_file
 
     stored = {
-        k: (v.astype(np.float16) if k in ("word.weight", "char.weight") else v.astype(np.float32))
+        k: (
+            v.astype(np.float16)
+            if k in ("word.weight", "char.weight", "sense.weight")
+            else v.astype(np.float32)
+        )
         for k, v in weights.items()
     }
     meta = {
@@ -194,6 +242,8 @@ def _save(
         "labels": json.dumps(list(LABELS)),
         "config": json.dumps(asdict(cfg)),
     }
+    if senses is not None:
+        meta["senses"] = senses.digest
     path.parent.mkdir(parents=True, exist_ok=True)
     save_file(stored, str(path), metadata=meta)
 
@@ -221,8 +271,9 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     dev = [examples[i] for i in order[: cfg.dev_rows]]
     train_set = [examples[i] for i in order[cfg.dev_rows :]]
     vocab = _build_vocab(train_set, cfg.min_count)
-    _featurize(train_set, vocab, cfg)
-    net = _net(cfg, len(vocab))
+    senses = default_table() if cfg.senses else None
+    _featurize(train_set, vocab, cfg, senses)
+    net = _net(cfg, len(vocab), senses.size if senses is not None else 0)
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
     steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
     sched = torch.optim.lr_scheduler.OneCycleLR(
@@ -231,14 +282,19 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     loss_fn = torch.nn.CrossEntropyLoss()
     history: list[dict[str, Any]] = []
     best: tuple[float, dict[str, np.ndarray] | None] = (-1.0, None)
-    log(f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}")
+    log(
+        f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}"
+        + (f", {senses.size} WordNet senses" if senses is not None else "")
+    )
     for epoch in range(cfg.epochs):
         net.train()
         perm = rng.permutation(len(train_set))
         total = 0.0
         for b in range(steps_per_epoch):
             chunk = [train_set[i] for i in perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]]
-            *inputs, labels = _batch(chunk, word_dropout=cfg.word_dropout, rng=rng)
+            *inputs, labels = _batch(
+                chunk, word_dropout=cfg.word_dropout, class_dropout=cfg.class_dropout, rng=rng
+            )
             loss = loss_fn(net(*inputs), labels)
             opt.zero_grad()
             loss.backward()
@@ -248,7 +304,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             total += loss.item()
         net.eval()
         weights = _export(net, vocab, cfg)
-        tagger = Tagger(weights, vocab=vocab, buckets=cfg.buckets, layers=cfg.layers)
+        tagger = Tagger(weights, vocab=vocab, buckets=cfg.buckets, layers=cfg.layers, senses=senses)
         acc = _exact(tagger, dev)
         entry = {
             "epoch": epoch + 1,
@@ -264,7 +320,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         if acc > best[0]:
             best = (acc, weights)
     assert best[1] is not None
-    _save(best[1], vocab, cfg, out)
+    _save(best[1], vocab, cfg, out, senses)
     record = {
         "config": asdict(cfg),
         "history": history,
@@ -281,6 +337,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     defaults = TrainConfig()
     p = argparse.ArgumentParser(prog="python -m nl2ltl.train", description=__doc__.splitlines()[0])
     p.add_argument("--out", required=True, help="safetensors file to write")
+    p.add_argument(
+        "--combine",
+        nargs="+",
+        metavar="FILE",
+        help="train nothing: write these trained taggers to --out as one ensemble",
+    )
     for name, value in asdict(defaults).items():
         flag = f"--{name.replace('_', '-')}"
         if isinstance(value, bool):
@@ -288,6 +350,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         else:
             p.add_argument(flag, type=type(value), default=value)
     args = p.parse_args(argv)
+    if args.combine:
+        from nl2ltl.model import combine
+
+        try:
+            combine(args.combine, args.out)
+        except (OSError, ValueError) as err:
+            print(f"nl2ltl.train --combine: {err}", file=sys.stderr)
+            return 2
+        print(f"wrote {args.out}: an ensemble of {len(args.combine)} taggers", file=sys.stderr)
+        return 0
     cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
     try:
         import torch  # noqa: F401

@@ -24,7 +24,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
-from nl2ltl.model import Tagger
+from nl2ltl.model import load_tagger
 from nl2ltl.schema import Environment, TranslationError, check_clauses
 from nl2ltl.tagging import decode, expand, tokenize
 
@@ -56,7 +56,7 @@ class TaggerTranslator:
                 f"no translator weights at {p}: train them with 'python -m nl2ltl.train --out {p}'"
             )
         self.path = p
-        self.tagger = Tagger.load(p)
+        self.tagger = load_tagger(p)
 
     def translate(self, text: str, env: Environment) -> list[dict[str, Any]]:
         if not isinstance(text, str):

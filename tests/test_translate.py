@@ -156,3 +156,33 @@ def test_training_script_runs_end_to_end(tmp_path):
         TaggerTranslator(out).translate("Robot 1 must avoid task 2.", Environment(**ENV))
         is not None
     )
+
+
+def test_training_with_senses_and_class_dropout_and_an_ensemble_of_the_result(tmp_path):
+    """--senses and --class-dropout train; --combine writes an ensemble that loads anywhere a
+    tagger does, and an ensemble of one network twice computes what the network does."""
+    pytest.importorskip("torch")
+    import numpy as np
+
+    from nl2ltl.model import Tagger, TaggerEnsemble, load_tagger
+    from nl2ltl.tagging import tokenize
+    from nl2ltl.train import main as train_main
+
+    out = tmp_path / "s.safetensors"
+    tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
+    tiny += ["--dim", "16", "--buckets", "256", "--senses", "--class-dropout", "0.5"]
+    assert train_main(["--out", str(out), *tiny]) == 0
+    single = Tagger.load(out)
+    assert single.senses is not None
+    both = tmp_path / "ens.safetensors"
+    assert train_main(["--out", str(both), "--combine", str(out), str(out)]) == 0
+    ensemble = load_tagger(both)
+    assert isinstance(ensemble, TaggerEnsemble) and len(ensemble.members) == 2
+    text = "Robot 1 must avoid task 2, and task 3 comes before task 4."
+    toks = tokenize(text)
+    assert np.allclose(ensemble.log_probs(toks, text), single.log_probs(toks, text), atol=1e-5)
+    env = Environment(**ENV)
+    assert TaggerTranslator(both).translate(text, env) == TaggerTranslator(out).translate(text, env)
+    with pytest.raises(ValueError, match="ensemble"):
+        Tagger.load(both)
+    assert train_main(["--out", str(tmp_path / "x.safetensors"), "--combine", str(both)]) == 2
