@@ -84,8 +84,9 @@ def _bigru_stack(x: np.ndarray, layers: Sequence[tuple[np.ndarray, ...]]) -> np.
     """One bidirectional GRU layer for each of M networks at once: ``x`` is ``(M, L, in)``,
     ``layers[m]`` network m's weights as :meth:`Tagger._layer` lays them out.
 
-    The step loop is the cost at these sizes (Python, not arithmetic), so an ensemble steps all
-    its members and both directions together, with one batched matmul per token.
+    An ensemble steps all its members and both directions together, one batched matmul per
+    token, which saves the loop's Python overhead (measured: about 20% of running the members
+    one by one; the recurrent matmuls themselves remain).
     """
     hid = int(layers[0][6])
     count, length = x.shape[0], x.shape[1]
@@ -350,8 +351,9 @@ def combine(paths: Sequence[str | Path], out: str | Path) -> None:
             meta = fh.metadata() or {}
         if meta.get("format") == _ENSEMBLE:
             raise ValueError(f"{path}: already an ensemble; combine single taggers")
-        Tagger.from_parts(load_file(str(path)), meta, str(path))  # each must load on its own
+        weights = load_file(str(path))
+        Tagger.from_parts(weights, meta, str(path))  # each must load on its own
         metas.append(meta)
-        tensors.update({f"m{i}.{k}": v for k, v in load_file(str(path)).items()})
+        tensors.update({f"m{i}.{k}": v for k, v in weights.items()})
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     save_file(tensors, str(out), metadata={"format": _ENSEMBLE, "members": json.dumps(metas)})

@@ -31,7 +31,7 @@ import json
 import sys
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
@@ -101,9 +101,14 @@ class SenseTable:
     def __post_init__(self) -> None:
         object.__setattr__(self, "forms", MappingProxyType(dict(self.forms)))
         object.__setattr__(self, "exceptions", MappingProxyType(dict(self.exceptions)))
-        self.__dict__["_cache"] = {}
+        # derived lookups, filled as words are met (the table itself never changes)
+        self.__dict__["_lemmas"] = {}
+        self.__dict__["_starts"] = {}
+        self.__dict__["_heads"] = frozenset(
+            f.replace("-", "_").split("_", 1)[0] for f in self.forms if "_" in f or "-" in f
+        )
 
-    @property
+    @cached_property
     def digest(self) -> str:
         """A short hash of the contents: a tagger records the table it was trained with."""
         blob = json.dumps(
@@ -114,9 +119,9 @@ class SenseTable:
 
     def lemmas(self, word: str) -> list[str]:
         """The table's lemmas a form can be (WordNet's morphy: exceptions, then suffix rules)."""
-        got = self.__dict__["_cache"].get(word)
+        got = self.__dict__["_lemmas"].get(word)
         if got is None:
-            got = self.__dict__["_cache"][word] = tuple(
+            got = self.__dict__["_lemmas"][word] = tuple(
                 b for b in _bases(word, self.exceptions) if b in self.forms
             )
         return list(got)
@@ -144,14 +149,9 @@ class SenseTable:
 
     def _may_start(self, word: str) -> bool:
         """Can a collocation of the table start with this word (in any inflection)?"""
-        cache = self.__dict__.setdefault("_starts", {})
+        cache, heads = self.__dict__["_starts"], self.__dict__["_heads"]
         got = cache.get(word)
         if got is None:
-            heads = self.__dict__.get("_heads")
-            if heads is None:
-                heads = self.__dict__["_heads"] = {
-                    f.replace("-", "_").split("_", 1)[0] for f in self.forms if "_" in f or "-" in f
-                }
             got = cache[word] = word in heads or any(b in heads for b in self.lemmas(word))
         return bool(got)
 
