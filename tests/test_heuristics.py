@@ -93,7 +93,7 @@ def test_rollout_out_of_budget_still_finishes_with_the_base_episode():
 
 def test_registered_heuristics_run_through_the_registry():
     inst = generate_instance(1, "1")
-    for name in ("greedy+", "rollout"):
+    for name in ("greedy+", "rollout", "rollout-lite"):
         res = get_method(name).solve(inst, params=Simulator(inst).params, seed=None, budget=5.0)
         assert res.success, name
 
@@ -101,6 +101,31 @@ def test_registered_heuristics_run_through_the_registry():
 def test_rollout_k_is_validated():
     with pytest.raises(ValueError, match="k must be an int >= 1"):
         rollout_episode(generate_instance(1, "1"), base=GreedyPlus(), k=0)
+
+
+@pytest.mark.parametrize("share", [0, -0.1, 1.5, True, "half"])
+def test_rollout_share_is_validated(share):
+    with pytest.raises(ValueError, match=r"share must be a number in \(0, 1\]"):
+        rollout_episode(generate_instance(1, "1"), base=GreedyPlus(), share=share)
+
+
+@pytest.mark.parametrize("ltl", [False, True])
+def test_searching_a_share_of_decisions_is_still_never_worse_than_the_base(ltl):
+    """With ``share`` < 1 it searches about that share of its choices, stays fortified (never
+    worse than greedy+), is a function of ``share_seed``, and with share 1 is the full rollout."""
+    for seed in range(3):
+        inst = generate_instance(seed, "2", ltl=ltl)
+        base = run_episode(inst, GreedyPlus())
+        stats: list[RolloutStats] = []
+        part = rollout_episode(inst, base=GreedyPlus(), budget=60.0, share=0.2, stats=stats)
+        again = rollout_episode(inst, base=GreedyPlus(), budget=60.0, share=0.2)
+        assert part.success and part.makespan <= base.makespan + 1e-9
+        assert (part.makespan, part.decisions) == (again.makespan, again.decisions)
+        s = stats[0]
+        assert 0 < s.searched < s.choices and 0.05 < s.searched / s.choices < 0.4, s
+        full: list[RolloutStats] = []
+        rollout_episode(inst, base=GreedyPlus(), budget=60.0, share=1.0, stats=full)
+        assert full[0].searched == full[0].choices
 
 
 def test_parallel_candidates_give_the_same_episode_as_serial():

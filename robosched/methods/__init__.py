@@ -29,7 +29,7 @@ from robosched.methods.registry import (
     policy_method,
     register_method,
 )
-from robosched.methods.rollout import ROLLOUT
+from robosched.methods.rollout import ROLLOUT, ROLLOUT_LITE
 from robosched.methods.routing import ORTOOLS
 
 __all__ = [
@@ -68,6 +68,7 @@ register_method(
     )
 )
 register_method(ROLLOUT)
+register_method(ROLLOUT_LITE)
 register_method(GA)
 register_method(AVNR)
 register_method(ORTOOLS)

@@ -8,6 +8,12 @@ episode found so far as an action sequence and keeps following it unless a candi
 so its makespan is never worse than the base's from the start (the base's own episode is the
 first best-known one). When the budget runs out, it follows the best-known sequence to the end.
 
+``share`` < 1 searches only a random share of the decisions with a choice (drawn from
+``share_seed``) and follows the best-known sequence at the others. The lookahead's gain is not
+concentrated where greedy+ hesitates: searching a random 15% of decisions gains as much as
+searching the 15% where greedy+'s two best scores are closest (``docs/aliswc.md``), so the
+share trades time for makespan smoothly (``rollout-lite`` searches 5%).
+
 Scoring a finished rollout: the makespan on success; otherwise ``t_max`` plus ``t_max`` per task
 left undone (so a completed episode always beats a failed one, and a failure that finishes more
 tasks beats one that finishes fewer).
@@ -38,7 +44,11 @@ from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.registry import Method
 from robosched.sim import EpisodeResult, Params, Simulator
 
-__all__ = ["ROLLOUT", "RolloutStats", "rollout_episode"]
+__all__ = ["LITE_SHARE", "ROLLOUT", "ROLLOUT_LITE", "RolloutStats", "rollout_episode"]
+
+#: The share of decisions ``rollout-lite`` searches (chosen on training-range instances, never
+#: on tier seeds: ``benchmarks/bench_rollout_share.py``).
+LITE_SHARE = 0.05
 
 Policy = Callable[[Simulator, int, Mask], Action]
 Ranker = Callable[[Simulator, int, Mask], list[Action]]
@@ -47,7 +57,8 @@ Ranker = Callable[[Simulator, int, Mask], list[Action]]
 @dataclass(frozen=True, slots=True)
 class RolloutStats:
     """What a rollout episode did: decisions, those with a choice, simulated continuations,
-    decisions where the lookahead changed the action, and whether the budget ran out."""
+    decisions where the lookahead changed the action, whether the budget ran out, and the
+    decisions with a choice that were searched (all of them unless ``share`` < 1)."""
 
     decisions: int
     choices: int
@@ -55,6 +66,7 @@ class RolloutStats:
     improvements: int
     base_score: float
     budget_exhausted: bool
+    searched: int
 
 
 def _score(sim: Simulator) -> float:
@@ -150,6 +162,19 @@ def _default_ranker(base: Policy) -> Ranker:
     return rank
 
 
+class _Draw:
+    """Whether to search the next decision with a choice: true with probability ``share``."""
+
+    def __init__(self, share: float, seed: int) -> None:
+        import random
+
+        self.share = share
+        self.rng = random.Random(seed)
+
+    def __call__(self) -> bool:
+        return self.rng.random() < self.share
+
+
 def rollout_episode(
     instance: Instance,
     *,
@@ -163,6 +188,8 @@ def rollout_episode(
     stats: list[RolloutStats] | None = None,
     workers: int = 1,
     trace: list[Action] | None = None,
+    share: float = 1.0,
+    share_seed: int = 0,
 ) -> EpisodeResult:
     """One episode of the fortified rollout over ``base`` (see the module docstring).
 
@@ -177,17 +204,23 @@ def rollout_episode(
             must be picklable); the episode is the same as with 1.
         trace: if given, every action the episode took is appended to it, in order (what the
             learned policy imitates: :mod:`robosched.aliswc`).
+        share: the share of decisions with a choice that are searched, in (0, 1]; the others
+            follow the best-known sequence.
+        share_seed: seeds the draw of the searched decisions (the episode is a function of it).
     """
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise ValueError(f"rollout: k must be an int >= 1, got {k!r}")
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"rollout: workers must be an int >= 1, got {workers!r}")
+    if isinstance(share, bool) or not isinstance(share, int | float) or not 0 < share <= 1:
+        raise ValueError(f"rollout: share must be a number in (0, 1], got {share!r}")
     mirrors = None
     if workers > 1 and k > 2:  # the main process tries one candidate, each helper another
         mirrors = _Mirrors(min(workers, k - 1) - 1, instance, params, seed, base)
     try:
+        draw = None if share >= 1 else _Draw(float(share), share_seed)
         return _rollout(
-            instance, base, k, budget, params, seed, record, ranker, stats, mirrors, trace
+            instance, base, k, budget, params, seed, record, ranker, stats, mirrors, trace, draw
         )
     finally:
         if mirrors is not None:
@@ -206,6 +239,7 @@ def _rollout(
     stats: list[RolloutStats] | None,
     mirrors: _Mirrors | None,
     trace: list[Action] | None = None,
+    draw: _Draw | None = None,
 ) -> EpisodeResult:
     deadline = Deadline(resolve_budget(budget, instance))
     rank = ranker if ranker is not None else _default_ranker(base)
@@ -216,7 +250,7 @@ def _rollout(
     best_score, best_plan = _finish(sim, base, robot)  # the base's own episode
     base_score = best_score
     sim.restore(snap)
-    decisions = choices = simulations = improvements = 0
+    decisions = choices = simulations = improvements = searched = 0
     pos = 0  # position in best_plan of the next action
     exhausted = False
     while robot is not None:
@@ -232,6 +266,11 @@ def _rollout(
         candidates = rank(sim, robot, mask)[:k]
         if len(candidates) > 1 or candidates[0] != follow:
             choices += 1
+            if draw is not None and not draw():
+                robot = sim.step(follow)
+                pos += 1
+                continue
+            searched += 1
             snap = sim.snapshot()
             chosen = follow
             others = [a for a in candidates if a != follow]
@@ -266,7 +305,9 @@ def _rollout(
         trace.extend(best_plan[:pos])  # the best-known plan always starts with what was taken
     if stats is not None:
         stats.append(
-            RolloutStats(decisions, choices, simulations, improvements, base_score, exhausted)
+            RolloutStats(
+                decisions, choices, simulations, improvements, base_score, exhausted, searched
+            )
         )
     return result
 
@@ -284,9 +325,40 @@ def _solve(
     )
 
 
+def _solve_lite(
+    instance: Instance,
+    *,
+    params: Params,
+    seed: int | None,
+    budget: float | None,
+    record: bool = False,
+) -> EpisodeResult:
+    return rollout_episode(
+        instance,
+        base=GreedyPlus(),
+        k=3,
+        budget=budget,
+        params=params,
+        seed=seed,
+        record=record,
+        share=LITE_SHARE,
+        share_seed=seed if seed is not None else 0,
+    )
+
+
 ROLLOUT = Method(
     name="rollout",
     solve=_solve,
     description="one-step lookahead over greedy+ (top 3 actions, fortified), within --budget",
+    online=True,
+)
+
+ROLLOUT_LITE = Method(
+    name="rollout-lite",
+    solve=_solve_lite,
+    description=(
+        f"rollout's lookahead at a random {LITE_SHARE:.0%} of decisions (seeded), "
+        "the best-known plan elsewhere: a fraction of rollout's time"
+    ),
     online=True,
 )
