@@ -54,6 +54,14 @@ Reward
     ``-makespan + shaping``. ``terminated`` is True when the episode ends (success, time limit
     or deadlock); ``truncated`` is always False (the simulator's ``t_max`` ends episodes).
 
+Forced decisions
+    ``skip_forced=True`` applies every decision with a single allowed action inside the env
+    (most UNLOADs, and loads of a robot that can carry one type): :meth:`~RoboschedEnv.step`
+    and :meth:`~RoboschedEnv.reset` return only observations with a choice, and ``step``'s
+    reward is the sum over the decisions it applied. The episode is the same as stepping the
+    forced actions one by one; no observation is built for them, which is the point (the
+    learned policy's latency, ``benchmarks/bench_aliswc.py``).
+
 Info
     ``robot`` (the robot deciding now, -1 when the episode is over), ``time``, ``tasks_done``,
     ``num_tasks``, ``instance_seed`` (-1 if unknown), ``action_mask``, ``invalid_action``; at the
@@ -256,6 +264,8 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             raises :class:`~robosched.errors.InvalidActionError`).
         invalid_penalty: the reward lost for an ignored action (``"penalize"`` only).
         render_mode: must be None (the env does not render).
+        skip_forced: apply decisions with a single allowed action inside the env (see
+            "Forced decisions" in the module docstring).
 
     Raises:
         ValueError: an option is invalid, or the instance or tier does not fit the padding.
@@ -277,7 +287,11 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         invalid_action: Literal["raise", "penalize"] = "penalize",
         invalid_penalty: float = 1.0,
         render_mode: str | None = None,
+        skip_forced: bool = False,
     ) -> None:
+        if not isinstance(skip_forced, bool):
+            raise ValueError(f"skip_forced must be a bool, got {skip_forced!r}")
+        self.skip_forced = skip_forced
         if instance is not None and not isinstance(instance, Instance):
             raise ValueError(
                 f"instance must be a robosched Instance or None, got {type(instance).__name__}"
@@ -453,6 +467,13 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
                     break
             else:
                 raise SimulationError(f"{MAX_REDRAWS} drawn instances all ended at once")
+        if self.skip_forced:
+            _, info = self._apply_forced(0.0, None)
+            if info is not None:  # only forced decisions: the episode is already over
+                raise SimulationError(
+                    "the episode has no decision with a choice (every robot's action was "
+                    "forced): nothing to learn or control; use skip_forced=False to step it"
+                )
         return self._observe(), self._info(invalid=False)
 
     def step(
@@ -464,7 +485,7 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             InvalidActionError: the action is outside the mask (``invalid_action="raise"``).
             SimulationError: the episode is over (call reset).
         """
-        ep = self._episode()
+        self._episode()
         r = self._robot
         if r is None:
             raise SimulationError("the episode is over: call reset()")
@@ -473,6 +494,17 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             if self.invalid_action == "raise":
                 raise InvalidActionError(self._invalid_message(i, r))
             return self._observe(), -self.invalid_penalty, False, False, self._info(invalid=True)
+        reward, info = self._apply(i)
+        if self.skip_forced and info is None:
+            reward, info = self._apply_forced(reward, info)
+        if info is not None:
+            return self._observe(), reward, True, False, info
+        return self._observe(), reward, False, False, self._info(invalid=False)
+
+    def _apply(self, i: int) -> tuple[float, dict[str, Any] | None]:
+        """Apply the allowed flat action ``i``: its reward, and the terminal info if the
+        episode ended (None otherwise)."""
+        ep = self._episode()
         sim = ep.sim
         act = self.decode_action(i)
         before = sim.tasks_done
@@ -486,10 +518,23 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             reward += -result.makespan if result.success else -self.params.t_max
             info = self._info(invalid=False)
             info["episode"] = result.to_dict()
-            return self._observe(), float(reward), True, False, info
+            return float(reward), info
         self._ego = self._robot
         self._mask = self._flat_mask()
-        return self._observe(), float(reward), False, False, self._info(invalid=False)
+        return float(reward), None
+
+    def _apply_forced(
+        self, reward: float, info: dict[str, Any] | None
+    ) -> tuple[float, dict[str, Any] | None]:
+        """Apply decisions with a single allowed action until one has a choice or the episode
+        ends; the rewards are added to ``reward``."""
+        while info is None:
+            allowed = np.flatnonzero(self._mask)
+            if allowed.size != 1:
+                break
+            r, info = self._apply(int(allowed[0]))
+            reward += r
+        return reward, info
 
     # -- episodes --------------------------------------------------------------------------
 

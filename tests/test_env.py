@@ -285,3 +285,47 @@ def test_episode_end_and_instance_without_decisions() -> None:
     blocked = inst.with_clauses([as_formula("G !visit(r0, n1)")])
     with pytest.raises(SimulationError, match="before any robot decides"):
         RoboschedEnv(instance=blocked).reset()
+
+
+@pytest.mark.parametrize(("tier", "ltl"), [(1, False), (4, True)])
+def test_skip_forced_plays_the_same_episode_without_forced_observations(
+    tier: int, ltl: bool
+) -> None:
+    """With skip_forced, every observation has a choice, and greedy+ played through it gives
+    the episode and the total reward of stepping every decision, forced ones included."""
+    from robosched.methods import GreedyPlus
+
+    policy = GreedyPlus()
+    inst = generate_instance(SEEDS[2], tier=tier, ltl=ltl)
+    outcomes = []
+    for skip in (False, True):
+        env = RoboschedEnv(instance=inst, skip_forced=skip)
+        obs, info = env.reset()
+        done, total, steps, forced_seen = False, 0.0, 0, 0
+        while not done:
+            forced_seen += int(obs["action_mask"].sum() == 1)
+            action = env.encode_action(policy(env.sim, info["robot"], env.sim.mask))
+            obs, reward, done, _, info = env.step(action)
+            total += reward
+            steps += 1
+        outcomes.append((info["episode"], total, steps, forced_seen))
+    (plain, plain_total, plain_steps, plain_forced), (skip_ep, skip_total, steps, forced) = outcomes
+    assert skip_ep == plain and skip_total == pytest.approx(plain_total)
+    assert forced == 0 and plain_forced > 0 and steps == plain_steps - plain_forced
+
+
+def test_skip_forced_is_validated_and_an_episode_without_choices_raises() -> None:
+    with pytest.raises(ValueError, match="skip_forced must be a bool"):
+        RoboschedEnv(tier=1, skip_forced=1)  # type: ignore[arg-type]
+    inst = Instance(
+        species_capacities=((2, 0),),
+        robot_species=(0,),
+        robot_start_depot=(0,),
+        depot_positions=((0.0, 0.0),),
+        depot_stock=((9, 9),),
+        task_positions=((0.5, 0.0),),
+        task_demands=((1, 0),),
+    )
+    env = RoboschedEnv(instance=inst, max_robots=1, max_depots=1, max_tasks=1, skip_forced=True)
+    with pytest.raises(SimulationError, match="no decision with a choice"):
+        env.reset()

@@ -166,6 +166,7 @@ class _Block(nn.Module):
             self.qkv(self.norm1(x))
             .view(B, L, 3, self.heads, d // self.heads)
             .permute(2, 0, 3, 1, 4)
+            .unbind(0)
         )
         a = nn.functional.scaled_dot_product_attention(q, k, v, attn_mask=keep)
         x = x + self.out(a.transpose(1, 2).reshape(B, L, d))
@@ -242,7 +243,7 @@ class ActorCritic(nn.Module):
         g = h[:, -1]
         L, d, nh = h.shape[1], cfg.d_model, cfg.heads
         q = self.glimpse_q(self.query(torch.cat([me, g], dim=1))).view(B, nh, 1, d // nh)
-        k, v = self.glimpse_kv(h).view(B, L, 2, nh, d // nh).permute(2, 0, 3, 1, 4)
+        k, v = self.glimpse_kv(h).view(B, L, 2, nh, d // nh).permute(2, 0, 3, 1, 4).unbind(0)
         glimpse = nn.functional.scaled_dot_product_attention(q, k, v, attn_mask=keep)
         ctx = torch.cat([glimpse.reshape(B, d), me], dim=1)
         dest_tokens = h[:, R : R + Dn]

@@ -201,7 +201,7 @@ class AliswcPolicy:
         """One episode on ``instance``; ``solve_time`` is the episode's wall time."""
         from robosched.env import RoboschedEnv
 
-        env = self.make_env(instance, params)
+        env = self.make_env(instance, params, skip_forced=True)
         start = time.perf_counter()
         with _threads(self.threads):
             obs, _ = env.reset(options={"instance": instance, "order_seed": seed, "record": record})
@@ -216,8 +216,11 @@ class AliswcPolicy:
         assert isinstance(env, RoboschedEnv)
         return replace(env.sim.result(), solve_time=time.perf_counter() - start)
 
-    def make_env(self, instance: Instance | None, params: Params | None = None) -> Any:
-        """A :class:`~robosched.env.RoboschedEnv` with this network's padding."""
+    def make_env(
+        self, instance: Instance | None, params: Params | None = None, *, skip_forced: bool = False
+    ) -> Any:
+        """A :class:`~robosched.env.RoboschedEnv` with this network's padding (``skip_forced``:
+        decisions without a choice are applied inside the env, as :meth:`play` does)."""
         from robosched.env import RoboschedEnv
 
         c = self.cfg
@@ -226,6 +229,7 @@ class AliswcPolicy:
             "max_depots": c.max_depots,
             "max_tasks": c.max_tasks,
             "invalid_action": "raise",
+            "skip_forced": skip_forced,
         }
         if params is not None:
             kw["params"] = params
