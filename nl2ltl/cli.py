@@ -31,7 +31,11 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--agents", type=int, required=True, help="number of robots")
     t.add_argument("--tasks", type=int, required=True, help="number of tasks")
     t.add_argument("--depots", type=int, required=True, help="number of depots")
-    t.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
+    t.add_argument(
+        "--translator",
+        default="default",
+        help="default, rules, tagger:PATH, encoder:FOLDER, mix:A+B, hf:PATH",
+    )
     t.add_argument("--json", action="store_true", help="print the clause objects as JSON")
     t.add_argument("--confirm", action="store_true", help="accept or reject each clause")
     t.add_argument("-o", "--output", default=None, help="spec file for the accepted clauses")

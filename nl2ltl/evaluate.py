@@ -161,7 +161,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0]
     )
     p.add_argument("--split", required=True, help="simple, hard, operator, blind or a JSONL file")
-    p.add_argument("--translator", default="default", help="default, rules, tagger:PATH, hf:PATH")
+    p.add_argument(
+        "--translator",
+        default="default",
+        help="default, rules, tagger:PATH, encoder:FOLDER, mix:A+B, hf:PATH",
+    )
     p.add_argument("--out", default=None, help="folder for summary.json and errors.jsonl")
     p.add_argument("--limit", type=int, default=None, help="only the first N commands")
     p.add_argument("--threads", type=int, default=1, help="BLAS threads (latency is per core)")

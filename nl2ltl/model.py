@@ -29,6 +29,7 @@ __all__ = [
     "NUMBER_FEATURES",
     "Tagger",
     "TaggerEnsemble",
+    "TaggerMix",
     "char_ngrams",
     "combine",
     "load_tagger",
@@ -308,9 +309,35 @@ class TaggerEnsemble:
                 prefix = f"gru.l{layer}"
                 x = _bigru_stack(x, [m._layer(prefix) for m in self.members])
             stacked = np.stack([m._head(x[k, numbers]) for k, m in enumerate(self.members)])
-        top = stacked.max(axis=0)
-        out: np.ndarray = top + np.log(np.exp(stacked - top).mean(axis=0))
-        return out
+        return _log_mean_prob(stacked)
+
+
+def _log_mean_prob(stacked: np.ndarray) -> np.ndarray:
+    """The log of the mean of ``exp(stacked)`` over the first axis (computed stably)."""
+    top = stacked.max(axis=0)
+    out: np.ndarray = top + np.log(np.exp(stacked - top).mean(axis=0))
+    return out
+
+
+class TaggerMix:
+    """Taggers of any kind (the shipped one, an encoder tagger ...) with their label
+    probabilities averaged: networks that err on different words correct each other. Same
+    interface as :class:`Tagger`; the members run one after the other."""
+
+    def __init__(self, members: Sequence[Any]) -> None:
+        if len(members) < 2:
+            raise ValueError("a mix needs at least two taggers")
+        for m in members:
+            if not callable(getattr(m, "log_probs", None)):
+                raise TypeError(f"{type(m).__name__} has no log_probs: not a tagger")
+        self.members = tuple(members)
+
+    def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
+        """``(numbers, len(LABELS))``: the log of the members' mean probabilities."""
+        stacked = np.stack(
+            [np.asarray(m.log_probs(tokens, text), np.float64) for m in self.members]
+        )
+        return _log_mean_prob(stacked)
 
 
 _ENSEMBLE = "nl2ltl-tagger-ensemble-1"

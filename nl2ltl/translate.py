@@ -5,6 +5,10 @@
 has ``translate(text, env) -> list[dict]``; :func:`get_translator` builds one from a name:
 
 - ``default``: the shipped tagger; ``tagger:PATH`` the same network with other weights;
+- ``encoder:FOLDER``: a pretrained encoder fine-tuned as a tagger by
+  :mod:`nl2ltl.train_encoder` (extra ``encoder``);
+- ``mix:A+B``: the taggers ``A`` and ``B`` (each ``default``, ``tagger:PATH`` or
+  ``encoder:FOLDER``; two or more) with their label probabilities averaged;
 - ``rules``: the hand-written rule baseline (:mod:`nl2ltl.rules`);
 - ``hf:PATH``: a Hugging Face causal LM fine-tuned by :mod:`nl2ltl.finetune` (extra ``llm``).
 
@@ -24,7 +28,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
-from nl2ltl.model import load_tagger
+from nl2ltl.model import TaggerMix, load_tagger
 from nl2ltl.schema import Environment, TranslationError, check_clauses
 from nl2ltl.tagging import decode, expand, tokenize
 
@@ -47,9 +51,16 @@ class TaggerTranslator:
 
     Args:
         path: a weights file written by ``python -m nl2ltl.train``; default: the shipped one.
+        tagger: instead of ``path``, any object with the tagger interface (``log_probs``).
     """
 
-    def __init__(self, path: str | Path | None = None) -> None:
+    def __init__(self, path: str | Path | None = None, *, tagger: Any = None) -> None:
+        if tagger is not None:
+            if path is not None:
+                raise ValueError("TaggerTranslator takes a path or a tagger, not both")
+            self.path = None
+            self.tagger = tagger
+            return
         p = Path(path) if path is not None else default_weights()
         if not p.is_file():
             raise TranslationError(
@@ -83,11 +94,36 @@ def get_translator(spec: str) -> Translator:
         return RuleTranslator()
     if spec.startswith("tagger:"):
         return TaggerTranslator(spec[len("tagger:") :])
+    if spec.startswith(("encoder:", "mix:")):
+        return TaggerTranslator(tagger=_tagger(spec))
     if spec.startswith("hf:"):
         from nl2ltl.hf import HFTranslator
 
         return HFTranslator(spec[len("hf:") :])
-    raise ValueError(f"unknown translator {spec!r}: use default, rules, tagger:PATH or hf:PATH")
+    raise ValueError(
+        f"unknown translator {spec!r}: use default, rules, tagger:PATH, encoder:FOLDER, "
+        "mix:A+B or hf:PATH"
+    )
+
+
+def _tagger(spec: str) -> Any:
+    """The tagger of ``default``, ``tagger:PATH``, ``encoder:FOLDER`` or ``mix:A+B+...``."""
+    if spec == "default":
+        return _default().tagger
+    if spec.startswith("tagger:"):
+        return load_tagger(spec[len("tagger:") :])
+    if spec.startswith("encoder:"):
+        from nl2ltl.encoder import EncoderTagger
+
+        return EncoderTagger(spec[len("encoder:") :])
+    if spec.startswith("mix:"):
+        parts = spec[len("mix:") :].split("+")
+        if len(parts) < 2 or any(p.startswith("mix:") or not p for p in parts):
+            raise ValueError(f"{spec!r}: mix needs two or more taggers joined by '+', no mixes")
+        return TaggerMix([_tagger(p) for p in parts])
+    raise ValueError(
+        f"unknown tagger {spec!r} in a mix: use default, tagger:PATH or encoder:FOLDER"
+    )
 
 
 def translate(
