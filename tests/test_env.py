@@ -265,9 +265,9 @@ def test_reset_options_choose_the_instance(tier1: Instance) -> None:
     assert env.instance == other
 
 
-def test_episode_end_and_instance_without_decisions() -> None:
-    """Stepping after the end raises; a fixed instance whose episode ends at once raises."""
-    inst = Instance(
+def _one_task() -> Instance:
+    """One robot, one depot, one task: every decision of its episode is forced."""
+    return Instance(
         species_capacities=((2, 0),),
         robot_species=(0,),
         robot_start_depot=(0,),
@@ -276,6 +276,11 @@ def test_episode_end_and_instance_without_decisions() -> None:
         task_positions=((0.5, 0.0),),
         task_demands=((1, 0),),
     )
+
+
+def test_episode_end_and_instance_without_decisions() -> None:
+    """Stepping after the end raises; a fixed instance whose episode ends at once raises."""
+    inst = _one_task()
     env = RoboschedEnv(instance=inst, max_robots=1, max_depots=1, max_tasks=1)
     _, info = env.reset()
     total, info = _play(env, np.random.default_rng(0))
@@ -317,15 +322,7 @@ def test_skip_forced_plays_the_same_episode_without_forced_observations(
 def test_skip_forced_is_validated_and_an_episode_without_choices_raises() -> None:
     with pytest.raises(ValueError, match="skip_forced must be a bool"):
         RoboschedEnv(tier=1, skip_forced=1)  # type: ignore[arg-type]
-    inst = Instance(
-        species_capacities=((2, 0),),
-        robot_species=(0,),
-        robot_start_depot=(0,),
-        depot_positions=((0.0, 0.0),),
-        depot_stock=((9, 9),),
-        task_positions=((0.5, 0.0),),
-        task_demands=((1, 0),),
-    )
+    inst = _one_task()
     env = RoboschedEnv(instance=inst, max_robots=1, max_depots=1, max_tasks=1, skip_forced=True)
     with pytest.raises(SimulationError, match="no decision with a choice"):
         env.reset()

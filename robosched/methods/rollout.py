@@ -41,7 +41,7 @@ from robosched.instance import Instance
 from robosched.masks import Action, Mask
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedyplus import GreedyPlus
-from robosched.methods.registry import Method
+from robosched.methods.registry import Method, Solver
 from robosched.sim import EpisodeResult, Params, Simulator
 
 __all__ = ["LITE_SHARE", "ROLLOUT", "ROLLOUT_LITE", "RolloutStats", "rollout_episode"]
@@ -312,50 +312,43 @@ def _rollout(
     return result
 
 
-def _solve(
-    instance: Instance,
-    *,
-    params: Params,
-    seed: int | None,
-    budget: float | None,
-    record: bool = False,
-) -> EpisodeResult:
-    return rollout_episode(
-        instance, base=GreedyPlus(), k=3, budget=budget, params=params, seed=seed, record=record
-    )
+def _solver(share: float) -> Solver:
+    """The registry's solve function of the rollout over greedy+ searching ``share`` of its
+    decisions (drawn from the episode's seed)."""
 
+    def solve(
+        instance: Instance,
+        *,
+        params: Params,
+        seed: int | None,
+        budget: float | None,
+        record: bool = False,
+    ) -> EpisodeResult:
+        return rollout_episode(
+            instance,
+            base=GreedyPlus(),
+            k=3,
+            budget=budget,
+            params=params,
+            seed=seed,
+            record=record,
+            share=share,
+            share_seed=seed if seed is not None else 0,
+        )
 
-def _solve_lite(
-    instance: Instance,
-    *,
-    params: Params,
-    seed: int | None,
-    budget: float | None,
-    record: bool = False,
-) -> EpisodeResult:
-    return rollout_episode(
-        instance,
-        base=GreedyPlus(),
-        k=3,
-        budget=budget,
-        params=params,
-        seed=seed,
-        record=record,
-        share=LITE_SHARE,
-        share_seed=seed if seed is not None else 0,
-    )
+    return solve
 
 
 ROLLOUT = Method(
     name="rollout",
-    solve=_solve,
+    solve=_solver(1.0),
     description="one-step lookahead over greedy+ (top 3 actions, fortified), within --budget",
     online=True,
 )
 
 ROLLOUT_LITE = Method(
     name="rollout-lite",
-    solve=_solve_lite,
+    solve=_solver(LITE_SHARE),
     description=(
         f"rollout's lookahead at a random {LITE_SHARE:.0%} of decisions (seeded), "
         "the best-known plan elsewhere: a fraction of rollout's time"
