@@ -23,6 +23,7 @@ Train one with ``python -m nl2ltl.train_encoder`` (:mod:`nl2ltl.train_encoder`).
 from __future__ import annotations
 
 import json
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -158,7 +159,12 @@ class EncoderTagger:
             raise EncoderTaggerError(f"{p}: the weights do not fit config.json: {err}") from err
         net.eval()
         if quantize:
-            net = torch.ao.quantization.quantize_dynamic(net, {torch.nn.Linear}, dtype=torch.qint8)
+            with warnings.catch_warnings():  # torch 2.13 announces torchao as the successor
+                warnings.simplefilter("ignore", DeprecationWarning)
+                warnings.simplefilter("ignore", UserWarning)
+                net = torch.ao.quantization.quantize_dynamic(
+                    net, {torch.nn.Linear}, dtype=torch.qint8
+                )
         self.net = net
         self.path = p
         self.threads = threads
