@@ -468,7 +468,7 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             else:
                 raise SimulationError(f"{MAX_REDRAWS} drawn instances all ended at once")
         if self.skip_forced:
-            _, info = self._apply_forced(0.0, None)
+            _, info = self._apply_forced()
             if info is not None:  # only forced decisions: the episode is already over
                 raise SimulationError(
                     "the episode has no decision with a choice (every robot's action was "
@@ -496,7 +496,8 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             return self._observe(), -self.invalid_penalty, False, False, self._info(invalid=True)
         reward, info = self._apply(i)
         if self.skip_forced and info is None:
-            reward, info = self._apply_forced(reward, info)
+            more, info = self._apply_forced()
+            reward += more
         if info is not None:
             return self._observe(), reward, True, False, info
         return self._observe(), reward, False, False, self._info(invalid=False)
@@ -523,11 +524,11 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         self._mask = self._flat_mask()
         return float(reward), None
 
-    def _apply_forced(
-        self, reward: float, info: dict[str, Any] | None
-    ) -> tuple[float, dict[str, Any] | None]:
+    def _apply_forced(self) -> tuple[float, dict[str, Any] | None]:
         """Apply decisions with a single allowed action until one has a choice or the episode
-        ends; the rewards are added to ``reward``."""
+        ends: their summed reward, and the terminal info if it ended (None otherwise)."""
+        reward = 0.0
+        info: dict[str, Any] | None = None
         while info is None:
             allowed = np.flatnonzero(self._mask)
             if allowed.size != 1:
