@@ -36,7 +36,9 @@ from nl2ltl.tagging import LABELS, Token
 __all__ = [
     "EncoderTagger",
     "EncoderTaggerError",
+    "featurize",
     "is_encoder_tagger",
+    "network_inputs",
     "number_pieces",
     "save_encoder_tagger",
 ]
@@ -67,16 +69,57 @@ def number_pieces(tokens: Sequence[Token], offsets: Sequence[tuple[int, int]]) -
     return out
 
 
+def _read_config(path: Path) -> dict[str, Any] | None:
+    """The ``config.json`` of an encoder tagger folder, or None if ``path`` is not one."""
+    try:
+        meta = json.loads((path / "config.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if isinstance(meta, dict) and meta.get("nl2ltl", {}).get("format") == _FORMAT:
+        return meta
+    return None
+
+
 def is_encoder_tagger(path: str | Path) -> bool:
     """Whether ``path`` is a folder written by :func:`save_encoder_tagger`."""
-    p = Path(path)
-    if not (p / "config.json").is_file():
-        return False
-    try:
-        meta = json.loads((p / "config.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return False
-    return isinstance(meta, dict) and meta.get("nl2ltl", {}).get("format") == _FORMAT
+    return _read_config(Path(path)) is not None
+
+
+def featurize(
+    tokens: Sequence[Token], text: str, tokenizer: Any
+) -> tuple[list[int], list[int], list[list[float]]]:
+    """A command as the network reads it: its word-piece ids (cut to :data:`MAX_PIECES`), the
+    first piece of each number and each number's surface features."""
+    enc = tokenizer.encode(text)
+    pieces = number_pieces(tokens, enc.offsets[:MAX_PIECES])
+    feats = [number_features(tokens, i) for i, t in enumerate(tokens) if t.is_number]
+    return enc.ids[:MAX_PIECES], pieces, feats
+
+
+def network_inputs(commands: Sequence[tuple[Any, ...]]) -> tuple[Any, ...]:
+    """The network's inputs for a batch of :func:`featurize` results: padded ids, their mask,
+    and for every number its command's row, its first piece and its features."""
+    import torch
+
+    width = max(len(c[0]) for c in commands)
+    ids = torch.zeros(len(commands), width, dtype=torch.long)
+    mask = torch.zeros(len(commands), width, dtype=torch.long)
+    rows: list[int] = []
+    pieces: list[int] = []
+    feats: list[list[float]] = []
+    for k, (piece_ids, pos, f, *_) in enumerate(commands):
+        ids[k, : len(piece_ids)] = torch.tensor(piece_ids)
+        mask[k, : len(piece_ids)] = 1
+        rows += [k] * len(pos)
+        pieces += pos
+        feats += f
+    return (
+        ids,
+        mask,
+        torch.tensor(rows, dtype=torch.long),
+        torch.tensor(pieces, dtype=torch.long),
+        torch.tensor(feats, dtype=torch.float32).reshape(-1, NUMBER_FEATURES),
+    )
 
 
 def build_network(config: Any, hidden: int) -> Any:
@@ -142,7 +185,8 @@ class EncoderTagger:
                 "pip install 'ltlshield[encoder]'"
             ) from err
         p = Path(path)
-        if not is_encoder_tagger(p):
+        raw = _read_config(p)
+        if raw is None:
             raise EncoderTaggerError(
                 f"{p} is not an encoder tagger folder (config.json of format {_FORMAT}); "
                 "train one with python -m nl2ltl.train_encoder --out FOLDER"
@@ -150,7 +194,6 @@ class EncoderTagger:
         for name in ("model.safetensors", "tokenizer.json"):
             if not (p / name).is_file():
                 raise EncoderTaggerError(f"{p}: {name} is missing; retrain or copy the folder")
-        raw = json.loads((p / "config.json").read_text(encoding="utf-8"))
         self.info: dict[str, Any] = raw.pop("nl2ltl")
         net = build_network(BertConfig(**raw), int(self.info["head_hidden"]))
         try:
@@ -178,23 +221,12 @@ class EncoderTagger:
 
         if not any(t.is_number for t in tokens):
             return np.zeros((0, len(LABELS)), np.float32)
-        enc = self.tokenizer.encode(text)
-        ids, offsets = enc.ids[:MAX_PIECES], enc.offsets[:MAX_PIECES]
-        pieces = number_pieces(tokens, offsets)
-        feats = [number_features(tokens, i) for i, t in enumerate(tokens) if t.is_number]
+        inputs = network_inputs([featurize(tokens, text, self.tokenizer)])
         old = torch.get_num_threads()
         torch.set_num_threads(self.threads)
         try:
             with torch.inference_mode():
-                ids_t = torch.tensor([ids])
-                logits = self.net(
-                    ids_t,
-                    torch.ones_like(ids_t),
-                    torch.zeros(len(pieces), dtype=torch.long),
-                    torch.tensor(pieces),
-                    torch.tensor(feats, dtype=torch.float32).reshape(-1, NUMBER_FEATURES),
-                )
-                out: np.ndarray = torch.log_softmax(logits, dim=1).numpy()
+                out: np.ndarray = torch.log_softmax(self.net(*inputs), dim=1).numpy()
         finally:
             torch.set_num_threads(old)
         return out

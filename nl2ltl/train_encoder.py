@@ -25,8 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.encoder import MAX_PIECES, build_network, number_pieces, save_encoder_tagger
-from nl2ltl.model import NUMBER_FEATURES, number_features
+from nl2ltl.encoder import build_network, featurize, network_inputs, save_encoder_tagger
 
 __all__ = ["EncoderTrainConfig", "default_base", "main", "train_encoder"]
 
@@ -72,46 +71,22 @@ class EncoderTrainConfig:
 
 
 def _examples(rows: Sequence[dict[str, Any]], tokenizer: Any) -> list[tuple[Any, ...]]:
-    """(piece ids, number pieces, number features, labels) per row that has numbers."""
+    """(piece ids, number pieces, number features, labels, example) per row with numbers."""
     from nl2ltl.train import _rows_to_examples
 
     out = []
     for ex in _rows_to_examples(rows):
-        toks = ex["tokens"]
-        if not any(t.is_number for t in toks):
-            continue
-        enc = tokenizer.encode(ex["text"])
-        feats = [number_features(toks, i) for i, t in enumerate(toks) if t.is_number]
-        pieces = number_pieces(toks, enc.offsets[:MAX_PIECES])
-        out.append((enc.ids[:MAX_PIECES], pieces, feats, ex["labels"], ex))
+        if any(t.is_number for t in ex["tokens"]):
+            out.append((*featurize(ex["tokens"], ex["text"], tokenizer), ex["labels"], ex))
     return out
 
 
 def _batch(items: Sequence[tuple[Any, ...]]) -> tuple[Any, ...]:
+    """The network's inputs for ``items`` (:func:`_examples`), then their labels."""
     import torch
 
-    width = max(len(it[0]) for it in items)
-    ids = torch.zeros(len(items), width, dtype=torch.long)
-    mask = torch.zeros(len(items), width, dtype=torch.long)
-    rows: list[int] = []
-    pieces: list[int] = []
-    feats: list[list[float]] = []
-    labels: list[int] = []
-    for k, (piece_ids, pos, f, y, _) in enumerate(items):
-        ids[k, : len(piece_ids)] = torch.tensor(piece_ids)
-        mask[k, : len(piece_ids)] = 1
-        rows += [k] * len(pos)
-        pieces += pos
-        feats += f
-        labels += y
-    return (
-        ids,
-        mask,
-        torch.tensor(rows),
-        torch.tensor(pieces),
-        torch.tensor(feats, dtype=torch.float32).reshape(-1, NUMBER_FEATURES),
-        torch.tensor(labels),
-    )
+    labels = [y for it in items for y in it[3]]
+    return (*network_inputs(items), torch.tensor(labels, dtype=torch.long))
 
 
 def _batches(n: int, lengths: Sequence[int], size: int, rng: np.random.Generator) -> list[Any]:
@@ -136,7 +111,7 @@ class _Training:
         import torch
 
         with torch.inference_mode():
-            logits = self.net(*_batch([self.by_text[text]])[:5])
+            logits = self.net(*network_inputs([self.by_text[text]]))
         out: np.ndarray = torch.log_softmax(logits, dim=1).numpy()
         return out
 
