@@ -24,6 +24,7 @@ from nl2ltl.tagging import LABELS, Token
 
 if TYPE_CHECKING:
     from nl2ltl.senses import SenseTable
+    from nl2ltl.vectors import WordVectors
 
 __all__ = [
     "NUMBER_FEATURES",
@@ -141,8 +142,16 @@ class Tagger:
         buckets: int,
         layers: int,
         senses: SenseTable | None = None,
+        vectors: WordVectors | None = None,
     ) -> None:
         self.w = {k: np.asarray(v, dtype=np.float32) for k, v in weights.items()}
+        if ("vec.weight" in self.w) != (vectors is not None):
+            raise ValueError("a tagger with pretrained word vectors needs their table, only it")
+        if vectors is not None and self.w["vec.weight"].shape[1] != vectors.dims:
+            raise ValueError(
+                f"the word vectors have {vectors.dims} dimensions, the weights "
+                f"{self.w['vec.weight'].shape[1]}: rebuild one to match the other"
+            )
         if ("sense.weight" in self.w) != (senses is not None):
             raise ValueError("a tagger with WordNet sense vectors needs its sense table, only it")
         if senses is not None and len(self.w["sense.weight"]) != senses.size + 1:
@@ -151,6 +160,7 @@ class Tagger:
                 f"{len(self.w['sense.weight']) - 1}: rebuild one to match the other"
             )
         self.senses = senses
+        self.vectors = vectors
         self.vocab = vocab
         self.buckets = buckets
         self.layers = layers
@@ -187,7 +197,20 @@ class Tagger:
                     f"{where} was trained with sense table {meta['senses']}, but {DEFAULT_TABLE} "
                     f"is {senses.digest}: retrain the tagger or restore the table it was made with"
                 )
-        return cls(weights, vocab=vocab, buckets=buckets, layers=layers, senses=senses)
+        vectors = None
+        if "vectors" in meta:
+            from nl2ltl.vectors import DEFAULT_VECTORS, default_vectors
+
+            vectors = default_vectors()
+            if vectors.digest != meta["vectors"]:
+                raise ValueError(
+                    f"{where} was trained with word vectors {meta['vectors']}, but "
+                    f"{DEFAULT_VECTORS} is {vectors.digest}: retrain the tagger or restore the "
+                    "table it was made with"
+                )
+        return cls(
+            weights, vocab=vocab, buckets=buckets, layers=layers, senses=senses, vectors=vectors
+        )
 
     def _ngrams(self, word: str) -> list[int]:
         got = self._ngram_cache.get(word)
@@ -221,6 +244,8 @@ class Tagger:
                 vecs = w["sense.weight"][sense_ids] * scale[:, None]
                 filled = np.diff([*offsets, len(sense_ids)]) > 0  # bags are contiguous: sum the
                 out[filled] += np.add.reduceat(vecs, offsets[filled], axis=0)  # non-empty ones
+        if self.vectors is not None:  # pretrained word vectors (nl2ltl.vectors)
+            out = out + self.vectors.token_vectors(tokens) @ w["vec.weight"].T
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:

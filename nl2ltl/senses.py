@@ -44,10 +44,12 @@ __all__ = [
     "DEFAULT_TABLE",
     "SenseTable",
     "SenseTableError",
+    "base_forms",
     "build_table",
     "default_table",
     "main",
     "sense_bags",
+    "training_sentences",
 ]
 
 DEFAULT_TABLE = Path(__file__).with_name("data") / "senses.json.gz"
@@ -69,10 +71,20 @@ _NOTICE = (
 )
 
 
-def _bases(word: str, exceptions: Mapping[str, tuple[str, ...]]) -> list[str]:
-    """Every lemma a form may be, unchecked: itself, its exceptions, its detached suffixes."""
+def base_forms(
+    word: str,
+    exceptions: Mapping[str, tuple[str, ...]],
+    *,
+    extra: Sequence[tuple[str, str]] = (),
+) -> list[str]:
+    """Every lemma a form may be, unchecked: itself, its exceptions, its detached suffixes
+    (WordNet's, then ``extra``'s ``(suffix, replacement)`` pairs).
+
+    >>> base_forms("barring", {})
+    ['barring', 'barre', 'barr']
+    """
     out = [word, *exceptions.get(word, ())]
-    for suffix, repl in _SUFFIXES:
+    for suffix, repl in (*_SUFFIXES, *extra):
         if word.endswith(suffix) and len(word) > len(suffix) + 1:
             base = word[: -len(suffix)] + repl
             if base not in out:
@@ -122,7 +134,7 @@ class SenseTable:
         got = self.__dict__["_lemmas"].get(word)
         if got is None:
             got = self.__dict__["_lemmas"][word] = tuple(
-                b for b in _bases(word, self.exceptions) if b in self.forms
+                b for b in base_forms(word, self.exceptions) if b in self.forms
             )
         return list(got)
 
@@ -271,7 +283,8 @@ def build_table(
     return SenseTable(forms=forms, exceptions=exceptions, size=len(ids))
 
 
-def _training_sentences(rows: int, seed: int) -> list[list[Token]]:
+def training_sentences(rows: int, seed: int) -> list[list[Token]]:
+    """The tokens of the first ``rows`` train-split commands of corpus seed ``seed``."""
     from nl2ltl.corpus import generate_rows
     from nl2ltl.schema import parse_user_message
     from nl2ltl.tagging import tokenize
@@ -301,7 +314,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except WordNetError as err:
         print(f"nl2ltl.senses: {err}", file=sys.stderr)
         return 2
-    sentences = _training_sentences(args.train_rows, args.corpus_seed)
+    sentences = training_sentences(args.train_rows, args.corpus_seed)
     table = build_table(db, sentences, senses_per_pos=args.senses_per_pos)
     table.save(args.out)
     print(

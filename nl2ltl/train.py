@@ -5,9 +5,13 @@ training), trains the tagging network of :mod:`nl2ltl.model` with torch on the n
 keeps the epoch with the best exact match on a development slice of the train distribution, and
 writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
 the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes; the budget is
-60 minutes. Needs the ``nl-train`` extra (torch). ``--senses`` adds the WordNet sense vectors of
-:mod:`nl2ltl.senses`; ``--combine A B C --out X`` trains nothing and writes trained taggers as
-one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
+60 minutes. Needs the ``nl-train`` extra (torch).
+
+Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod:`nl2ltl.senses`;
+``--vectors`` the pretrained word vectors of :mod:`nl2ltl.vectors`, where ``--vector-dropout P``
+hides the word and n-grams of that share of the tokens that have a vector, so the network learns
+to read a word from its vector, as it must for an unseen one. ``--combine A B C --out X`` trains
+nothing and writes trained taggers as one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ from nl2ltl.model import NUM, NUMBER_FEATURES, UNK, Tagger, char_ngrams, number_
 from nl2ltl.schema import canonical_json, parse_user_message
 from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
+from nl2ltl.vectors import WordVectors, default_vectors
 
 __all__ = ["TrainConfig", "main", "train"]
 
@@ -53,6 +58,8 @@ class TrainConfig:
     class_dropout: float = 0.0
     lexicon: bool = True
     senses: bool = False
+    vectors: bool = False
+    vector_dropout: float = 0.0
     threads: int = 2
 
 
@@ -82,7 +89,7 @@ def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str
     return vocab
 
 
-def _net(cfg: TrainConfig, vocab_size: int, senses: int) -> Any:
+def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -> Any:
     import torch
     from torch import nn
 
@@ -96,6 +103,7 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int) -> Any:
             self.sense = (
                 nn.EmbeddingBag(senses + 1, cfg.dim, mode="sum", padding_idx=0) if senses else None
             )
+            self.vec = nn.Linear(vector_dims, cfg.dim, bias=False) if vector_dims else None
             self.gru = nn.GRU(
                 cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
             )
@@ -103,7 +111,7 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int) -> Any:
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, offsets, feats, lex, sense, lengths, positions):  # type: ignore[no-untyped-def]
+        def forward(self, words, grams, offsets, feats, lex, sense, vec, lengths, positions):  # type: ignore[no-untyped-def]
             chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
             x = self.word(words) + chars + self.num(feats)
             if self.lex is not None:
@@ -112,6 +120,8 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int) -> Any:
                 ids, sense_offsets, weights = sense
                 bags = self.sense(ids, sense_offsets, per_sample_weights=weights)
                 x = x + bags.reshape(words.shape[0], words.shape[1], -1)
+            if self.vec is not None:
+                x = x + self.vec(vec)
             packed = nn.utils.rnn.pack_padded_sequence(
                 x, lengths, batch_first=True, enforce_sorted=False
             )
@@ -129,6 +139,7 @@ def _featurize(
     vocab: dict[str, int],
     cfg: TrainConfig,
     senses: SenseTable | None = None,
+    vectors: WordVectors | None = None,
 ) -> None:
     """Attach each example's network inputs once (word ids, n-gram ids, number features)."""
     for ex in examples:
@@ -139,6 +150,7 @@ def _featurize(
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
+        ex["vec"] = vectors.token_vectors(toks).astype(np.float16) if vectors is not None else None
 
 
 def _batch(
@@ -146,13 +158,15 @@ def _batch(
     *,
     word_dropout: float = 0.0,
     class_dropout: float = 0.0,
+    vector_dropout: float = 0.0,
     rng: Any = None,
 ) -> Any:
     """Padded network inputs; ``word_dropout`` replaces that share of known words by the
     unknown word, so the network also learns to read words from their n-grams and context.
     ``class_dropout`` hides that share of the tokens that a word class covers (word and
     n-grams both), so the network learns to read such a token from its class alone, as it
-    must for an unseen "cleared to" or "free to" (whose class is permission)."""
+    must for an unseen "cleared to" or "free to" (whose class is permission).
+    ``vector_dropout`` does the same for the tokens that have a pretrained word vector."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -166,6 +180,12 @@ def _batch(
     lengths: list[int] = []
     with_senses = examples[0]["senses"] is not None
     bags: list[list[int]] = []
+    with_vectors = examples[0]["vec"] is not None
+    vec = (
+        np.zeros((len(examples), n, examples[0]["vec"].shape[1]), np.float32)
+        if with_vectors
+        else None
+    )
     for b, ex in enumerate(examples):
         k = len(ex["words"])
         lengths.append(k)
@@ -174,12 +194,18 @@ def _batch(
         if class_dropout > 0:
             is_word = np.asarray(ex["words"]) != NUM
             hide = ex["lex"].any(axis=1) & is_word & (rng.random(k) < class_dropout)
-            words[b, :k][hide] = UNK
+        if vector_dropout > 0 and vec is not None:
+            is_word = np.asarray(ex["words"]) != NUM
+            has = ex["vec"].any(axis=1)
+            hide = hide | (has & is_word & (rng.random(k) < vector_dropout))
+        words[b, :k][hide] = UNK
         for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
             offsets.append(len(flat))
             flat.extend(ex["grams"][i] if i < k and not hide[i] else (0,))
         feats[b, :k] = ex["feats"]
         lex[b, :k] = ex["lex"]
+        if vec is not None:
+            vec[b, :k] = ex["vec"]
         if with_senses:
             bags.extend(ex["senses"])
             bags.extend([] for _ in range(n - k))
@@ -199,6 +225,7 @@ def _batch(
         torch.from_numpy(feats),
         torch.from_numpy(lex),
         sense,
+        torch.from_numpy(vec) if vec is not None else None,
         torch.tensor(lengths),
         torch.tensor(positions, dtype=torch.long),
         torch.tensor(labels, dtype=torch.long),
@@ -223,6 +250,7 @@ def _save(
     cfg: TrainConfig,
     path: Path,
     senses: SenseTable | None = None,
+    vectors: WordVectors | None = None,
 ) -> None:
     from safetensors.numpy import save_file
 
@@ -244,6 +272,8 @@ def _save(
     }
     if senses is not None:
         meta["senses"] = senses.digest
+    if vectors is not None:
+        meta["vectors"] = vectors.digest
     path.parent.mkdir(parents=True, exist_ok=True)
     save_file(stored, str(path), metadata=meta)
 
@@ -272,8 +302,14 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     train_set = [examples[i] for i in order[cfg.dev_rows :]]
     vocab = _build_vocab(train_set, cfg.min_count)
     senses = default_table() if cfg.senses else None
-    _featurize(train_set, vocab, cfg, senses)
-    net = _net(cfg, len(vocab), senses.size if senses is not None else 0)
+    vectors = default_vectors() if cfg.vectors else None
+    _featurize(train_set, vocab, cfg, senses, vectors)
+    net = _net(
+        cfg,
+        len(vocab),
+        senses.size if senses is not None else 0,
+        vectors.dims if vectors is not None else 0,
+    )
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
     steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
     sched = torch.optim.lr_scheduler.OneCycleLR(
@@ -285,6 +321,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     log(
         f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}"
         + (f", {senses.size} WordNet senses" if senses is not None else "")
+        + (f", {len(vectors.words)} word vectors" if vectors is not None else "")
     )
     for epoch in range(cfg.epochs):
         net.train()
@@ -293,7 +330,11 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         for b in range(steps_per_epoch):
             chunk = [train_set[i] for i in perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]]
             *inputs, labels = _batch(
-                chunk, word_dropout=cfg.word_dropout, class_dropout=cfg.class_dropout, rng=rng
+                chunk,
+                word_dropout=cfg.word_dropout,
+                class_dropout=cfg.class_dropout,
+                vector_dropout=cfg.vector_dropout,
+                rng=rng,
             )
             loss = loss_fn(net(*inputs), labels)
             opt.zero_grad()
@@ -304,7 +345,14 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             total += loss.item()
         net.eval()
         weights = _export(net, vocab, cfg)
-        tagger = Tagger(weights, vocab=vocab, buckets=cfg.buckets, layers=cfg.layers, senses=senses)
+        tagger = Tagger(
+            weights,
+            vocab=vocab,
+            buckets=cfg.buckets,
+            layers=cfg.layers,
+            senses=senses,
+            vectors=vectors,
+        )
         acc = _exact(tagger, dev)
         entry = {
             "epoch": epoch + 1,
@@ -320,7 +368,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         if acc > best[0]:
             best = (acc, weights)
     assert best[1] is not None
-    _save(best[1], vocab, cfg, out, senses)
+    _save(best[1], vocab, cfg, out, senses, vectors)
     record = {
         "config": asdict(cfg),
         "history": history,
