@@ -143,6 +143,7 @@ class Tagger:
         layers: int,
         senses: SenseTable | None = None,
         vectors: WordVectors | None = None,
+        classes_mask_vectors: bool = False,
     ) -> None:
         self.w = {k: np.asarray(v, dtype=np.float32) for k, v in weights.items()}
         if ("vec.weight" in self.w) != (vectors is not None):
@@ -161,6 +162,7 @@ class Tagger:
             )
         self.senses = senses
         self.vectors = vectors
+        self.classes_mask_vectors = classes_mask_vectors
         self.vocab = vocab
         self.buckets = buckets
         self.layers = layers
@@ -209,7 +211,13 @@ class Tagger:
                     "table it was made with"
                 )
         return cls(
-            weights, vocab=vocab, buckets=buckets, layers=layers, senses=senses, vectors=vectors
+            weights,
+            vocab=vocab,
+            buckets=buckets,
+            layers=layers,
+            senses=senses,
+            vectors=vectors,
+            classes_mask_vectors=meta.get("vector_mask") == "classes",
         )
 
     def _ngrams(self, word: str) -> list[int]:
@@ -232,10 +240,13 @@ class Tagger:
         x = x + np.add.reduceat(grams, starts, axis=0) / counts[:, None]
         feats = np.array([number_features(tokens, i) for i in range(len(tokens))], np.float32)
         out: np.ndarray = x + feats @ w["num.weight"].T + w["num.bias"]
-        if "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
+        lex = None
+        if "lex.weight" in w or self.classes_mask_vectors:
             from nl2ltl.lexicon import lexicon_features
 
-            out = out + lexicon_features(text, tokens) @ w["lex.weight"].T
+            lex = lexicon_features(text, tokens)
+        if "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
+            out = out + lex @ w["lex.weight"].T
         if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
             from nl2ltl.senses import sense_bags
 
@@ -245,7 +256,10 @@ class Tagger:
                 filled = np.diff([*offsets, len(sense_ids)]) > 0  # bags are contiguous: sum the
                 out[filled] += np.add.reduceat(vecs, offsets[filled], axis=0)  # non-empty ones
         if self.vectors is not None:  # pretrained word vectors (nl2ltl.vectors)
-            out = out + self.vectors.token_vectors(tokens) @ w["vec.weight"].T
+            vecs = self.vectors.token_vectors(tokens)
+            if lex is not None and self.classes_mask_vectors:
+                vecs[lex.any(axis=1)] = 0.0  # the classes know these words' direction
+            out = out + vecs @ w["vec.weight"].T
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:

@@ -10,8 +10,11 @@ the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minute
 Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod:`nl2ltl.senses`;
 ``--vectors`` the pretrained word vectors of :mod:`nl2ltl.vectors`, where ``--vector-dropout P``
 hides the word and n-grams of that share of the tokens that have a vector, so the network learns
-to read a word from its vector, as it must for an unseen one. ``--combine A B C --out X`` trains
-nothing and writes trained taggers as one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
+to read a word from its vector, as it must for an unseen one, and ``--classes-mask-vectors``
+gives no vector to the tokens a word class covers (distributional vectors put antonyms such as
+"before" and "after" side by side; the classes know their direction). ``--combine A B C --out
+X`` trains nothing and writes trained taggers as one ensemble
+(:class:`nl2ltl.model.TaggerEnsemble`).
 """
 
 from __future__ import annotations
@@ -60,6 +63,7 @@ class TrainConfig:
     senses: bool = False
     vectors: bool = False
     vector_dropout: float = 0.0
+    classes_mask_vectors: bool = False
     threads: int = 2
 
 
@@ -150,7 +154,12 @@ def _featurize(
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
-        ex["vec"] = vectors.token_vectors(toks).astype(np.float16) if vectors is not None else None
+        ex["vec"] = None
+        if vectors is not None:
+            vec = vectors.token_vectors(toks)
+            if cfg.classes_mask_vectors:
+                vec[ex["lex"].any(axis=1)] = 0.0
+            ex["vec"] = vec.astype(np.float16)
 
 
 def _batch(
@@ -274,6 +283,8 @@ def _save(
         meta["senses"] = senses.digest
     if vectors is not None:
         meta["vectors"] = vectors.digest
+        if cfg.classes_mask_vectors:
+            meta["vector_mask"] = "classes"
     path.parent.mkdir(parents=True, exist_ok=True)
     save_file(stored, str(path), metadata=meta)
 
@@ -352,6 +363,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             layers=cfg.layers,
             senses=senses,
             vectors=vectors,
+            classes_mask_vectors=cfg.classes_mask_vectors,
         )
         acc = _exact(tagger, dev)
         entry = {

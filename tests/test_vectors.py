@@ -91,21 +91,34 @@ def test_building_from_an_encoder_embeds_every_word_once(tmp_path):
         encoder_words(tmp_path)
 
 
-def test_the_numpy_tagger_with_vectors_computes_what_the_torch_network_does():
+@pytest.mark.parametrize("masked", [False, True])
+def test_the_numpy_tagger_with_vectors_computes_what_the_torch_network_does(masked):
+    """With ``classes_mask_vectors`` too: then the tokens a word class covers get no vector."""
     torch = pytest.importorskip("torch")
     from nl2ltl.corpus import generate_rows
     from nl2ltl.train import TrainConfig, _batch, _export, _featurize, _net, _rows_to_examples
 
     table = _table()
-    cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=True)
+    cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=True, classes_mask_vectors=masked)
     examples = _rows_to_examples(generate_rows(seed=3, split="train", count=5))
+    examples[0]["tokens"] = tokenize("Robot 3 is banned from task 4; ban it.")
+    examples[0]["text"] = "Robot 3 is banned from task 4; ban it."
+    examples[0]["labels"] = [0, 0]
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg, vectors=table)
     net = _net(cfg, len(vocab), 0, table.dims).eval()
     *inputs, _ = _batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
-    tagger = Tagger(_export(net, vocab, cfg), vocab=vocab, buckets=64, layers=2, vectors=table)
+    assert bool(examples[0]["vec"][3].any()) is not masked  # "banned": a prohibition word
+    tagger = Tagger(
+        _export(net, vocab, cfg),
+        vocab=vocab,
+        buckets=64,
+        layers=2,
+        vectors=table,
+        classes_mask_vectors=masked,
+    )
     got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
     assert np.allclose(got, want, atol=1e-4)
 
