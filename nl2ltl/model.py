@@ -124,6 +124,16 @@ def _single_thread(tagger: Tagger) -> Any:
     return tagger._blas.limit(limits=1, user_api="blas")
 
 
+def _matching(table: Any, digest: str, path: Path, what: str, where: str) -> Any:
+    """``table`` (a shipped feature table) if its digest is the one a tagger was trained with."""
+    if table.digest != digest:
+        raise ValueError(
+            f"{where} was trained with {what} {digest}, but {path} is {table.digest}: "
+            "retrain the tagger or restore the table it was made with"
+        )
+    return table
+
+
 class Tagger:
     """The numpy forward pass of the tagging network.
 
@@ -189,27 +199,17 @@ class Tagger:
             layers = int(meta["layers"])
         except (KeyError, ValueError) as err:
             raise ValueError(f"{where}: not an nl2ltl tagger (metadata {err} missing)") from err
-        senses = None
+        senses = vectors = None
         if "senses" in meta:
             from nl2ltl.senses import DEFAULT_TABLE, default_table
 
-            senses = default_table()
-            if senses.digest != meta["senses"]:
-                raise ValueError(
-                    f"{where} was trained with sense table {meta['senses']}, but {DEFAULT_TABLE} "
-                    f"is {senses.digest}: retrain the tagger or restore the table it was made with"
-                )
-        vectors = None
+            senses = _matching(default_table(), meta["senses"], DEFAULT_TABLE, "sense table", where)
         if "vectors" in meta:
             from nl2ltl.vectors import DEFAULT_VECTORS, default_vectors
 
-            vectors = default_vectors()
-            if vectors.digest != meta["vectors"]:
-                raise ValueError(
-                    f"{where} was trained with word vectors {meta['vectors']}, but "
-                    f"{DEFAULT_VECTORS} is {vectors.digest}: retrain the tagger or restore the "
-                    "table it was made with"
-                )
+            vectors = _matching(
+                default_vectors(), meta["vectors"], DEFAULT_VECTORS, "word vectors", where
+            )
         return cls(
             weights,
             vocab=vocab,
