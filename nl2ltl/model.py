@@ -245,7 +245,7 @@ class Tagger:
             from nl2ltl.lexicon import lexicon_features
 
             lex = lexicon_features(text, tokens)
-        if "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
+        if lex is not None and "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
             out = out + lex @ w["lex.weight"].T
         if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
             from nl2ltl.senses import sense_bags
