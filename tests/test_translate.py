@@ -17,11 +17,14 @@ ENV = {"num_agents": 12, "num_tasks": 30, "num_depots": 4}
 
 
 def test_the_weights_ship_inside_the_package_and_are_small():
-    """The default translator's weights are a safetensors file inside the package, under 20 MB."""
-    path = default_weights()
-    assert path.is_file() and path.suffix == ".safetensors"
-    assert path.stat().st_size < 20_000_000
-    assert path.read_bytes()[:8] != b"\x80\x04\x95"  # not a pickle
+    """The default translator's weights, with the word-vector table its members read, are
+    safetensors files inside the package, under 20 MB together."""
+    from nl2ltl.vectors import DEFAULT_VECTORS
+
+    files = [default_weights(), DEFAULT_VECTORS]
+    assert all(p.is_file() and p.suffix == ".safetensors" for p in files)
+    assert sum(p.stat().st_size for p in files) < 20_000_000
+    assert all(p.read_bytes()[:8] != b"\x80\x04\x95" for p in files)  # not pickles
 
 
 @pytest.mark.parametrize(
