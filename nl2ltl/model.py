@@ -3,8 +3,11 @@
 Each token is embedded as the sum of its word vector (unknown words share one), the mean of the
 vectors of its hashed character 3- to 5-grams (so unseen words that share pieces with known ones
 land nearby) and, for numbers, a projection of a few surface features (glued to a letter as in
-"R3", size, next to a colon as in "14:30"). Two bidirectional GRU layers read the sentence; a
-small head scores every number token's label (:data:`nl2ltl.tagging.LABELS`).
+"R3", size, next to a colon as in "14:30"). Optional parts, each a projection of a table shipped
+in ``nl2ltl/data``: the word classes of :mod:`nl2ltl.lexicon`, WordNet senses
+(:mod:`nl2ltl.senses`) and pretrained word vectors (:mod:`nl2ltl.vectors`). Two bidirectional
+GRU layers read the sentence; a small head scores every number token's label
+(:data:`nl2ltl.tagging.LABELS`).
 
 The weights live in one safetensors file (no pickle); its metadata holds the vocabulary and the
 sizes. Training (``nl2ltl.train``) uses torch with the same parameter names and equations.
@@ -142,6 +145,10 @@ class Tagger:
         vocab: word -> id (ids 0, 1, 2 are padding, unknown and number).
         buckets: number of character n-gram buckets.
         layers: GRU layers.
+        senses: the WordNet sense table, for weights with ``sense.weight``.
+        vectors: the pretrained word-vector table, for weights with ``vec.weight``.
+        classes_mask_vectors: give no vector to the tokens a word class covers (as the
+            weights were trained: ``nl2ltl.train --classes-mask-vectors``).
     """
 
     def __init__(

@@ -66,6 +66,17 @@ class TrainConfig:
     classes_mask_vectors: bool = False
     threads: int = 2
 
+    def __post_init__(self) -> None:
+        for name in ("word_dropout", "class_dropout", "vector_dropout"):
+            v = getattr(self, name)
+            if not 0.0 <= v <= 1.0:
+                raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
+        if (self.vector_dropout or self.classes_mask_vectors) and not self.vectors:
+            raise ValueError(
+                "TrainConfig: vector_dropout and classes_mask_vectors act on the word vectors: "
+                "add vectors=True (--vectors)"
+            )
+
 
 def _rows_to_examples(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     out = []
@@ -420,7 +431,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 2
         print(f"wrote {args.out}: an ensemble of {len(args.combine)} taggers", file=sys.stderr)
         return 0
-    cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
+    try:
+        cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
+    except ValueError as err:
+        print(f"nl2ltl.train: {err}", file=sys.stderr)
+        return 2
     try:
         import torch  # noqa: F401
     except ImportError:

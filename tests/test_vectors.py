@@ -182,3 +182,13 @@ def test_an_ensemble_file_may_mix_a_vector_tagger_and_a_plain_one(tmp_path):
     tokens = tokenize("Robot 2 is barred from task 5 until task 3 is done.")
     mean = np.mean([np.exp(m.log_probs(tokens)) for m in map(load_tagger, paths)], axis=0)
     assert np.allclose(np.exp(ens.log_probs(tokens)), mean, atol=1e-5)
+
+
+def test_vector_options_without_vectors_are_refused_with_the_flag_to_add():
+    from nl2ltl.train import TrainConfig, main
+
+    with pytest.raises(ValueError, match=r"add vectors=True \(--vectors\)"):
+        TrainConfig(vector_dropout=0.3)
+    with pytest.raises(ValueError, match=r"vector_dropout must be in \[0, 1\]"):
+        TrainConfig(vectors=True, vector_dropout=1.5)
+    assert main(["--out", "x.safetensors", "--classes-mask-vectors"]) == 2
