@@ -6,6 +6,7 @@ For every translator and split (simple, hard by default) it prints exact match o
 rows without a held-out idiom and on the rows with one, then, for each held-out idiom of the
 corpus grammar (``nl2ltl.corpus.IDIOMS``), how many test rows use it and how many of those each
 translator gets wrong. One core, the translators one after the other on the same rows.
+``--plot FILE`` also draws those counts as bars (PNG), one panel per split.
 """
 
 from __future__ import annotations
@@ -24,11 +25,14 @@ def main() -> int:
     p.add_argument("--translator", action="append", required=True, help="a translator spec")
     p.add_argument("--split", action="append", help="simple and hard unless given")
     p.add_argument("--top", type=int, default=15, help="idioms listed, most errors first")
+    p.add_argument("--plot", help="PNG file: errors per held-out idiom, one panel per split")
+    p.add_argument("--label", action="append", help="a name per translator for the plot")
     args = p.parse_args()
     from threadpoolctl import threadpool_limits
 
     threadpool_limits(1)
     specs = args.translator
+    panels = []
     for split in args.split or ["simple", "hard"]:
         rows = load_split(split)
         uses: Counter[str] = Counter()
@@ -63,7 +67,32 @@ def main() -> int:
         for idiom in order:
             cells = " | ".join(str(wrong[s][idiom]) for s in specs)
             print(f"| {idiom} | {IDIOMS[idiom]} | {uses[idiom]} | {cells} |")
+        panels.append((split, [(IDIOMS[i], uses[i], [wrong[s][i] for s in specs]) for i in order]))
+    if args.plot:
+        _plot(panels, args.label or specs, args.plot)
     return 0
+
+
+def _plot(panels: list, labels: list[str], out: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.5 * len(panels), 6), squeeze=False)
+    for ax, (split, rows) in zip(axes[0], panels, strict=True):
+        y = np.arange(len(rows))
+        h = 0.8 / len(labels)
+        for j, label in enumerate(labels):
+            ax.barh(y + j * h, [r[2][j] for r in rows], height=h, label=label)
+        ax.set_yticks(y + 0.4 - h / 2, [f'"{r[0]}" ({r[1]} rows)' for r in rows])
+        ax.invert_yaxis()
+        ax.set_xlabel("commands wrong")
+        ax.set_title(f"{split}: errors per held-out idiom")
+        ax.legend(loc="lower right")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
 
 
 if __name__ == "__main__":
