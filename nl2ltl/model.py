@@ -38,6 +38,7 @@ __all__ = [
     "combine",
     "load_tagger",
     "number_features",
+    "token_vectors",
     "word_ids",
 ]
 
@@ -125,6 +126,19 @@ def _single_thread(tagger: Tagger) -> Any:
 
         tagger._blas = ThreadpoolController()
     return tagger._blas.limit(limits=1, user_api="blas")
+
+
+def token_vectors(
+    vectors: WordVectors, tokens: Sequence[Token], classes: np.ndarray | None = None
+) -> np.ndarray:
+    """The tokens' pretrained vectors as a tagger reads them: with ``classes`` (the tokens'
+    word classes, :func:`nl2ltl.lexicon.lexicon_features`), a token that a class covers gets
+    none, since the classes know such words' direction and the vectors put antonyms side by
+    side. Training (``nl2ltl.train``) and inference both call this."""
+    out = vectors.token_vectors(tokens)
+    if classes is not None:
+        out[classes.any(axis=1)] = 0.0
+    return out
 
 
 def _matching(table: Any, digest: str, path: Path, what: str, where: str) -> Any:
@@ -263,10 +277,8 @@ class Tagger:
                 filled = np.diff([*offsets, len(sense_ids)]) > 0  # bags are contiguous: sum the
                 out[filled] += np.add.reduceat(vecs, offsets[filled], axis=0)  # non-empty ones
         if self.vectors is not None:  # pretrained word vectors (nl2ltl.vectors)
-            vecs = self.vectors.token_vectors(tokens)
-            if lex is not None and self.classes_mask_vectors:
-                vecs[lex.any(axis=1)] = 0.0  # the classes know these words' direction
-            out = out + vecs @ w["vec.weight"].T
+            mask = lex if self.classes_mask_vectors else None
+            out = out + token_vectors(self.vectors, tokens, mask) @ w["vec.weight"].T
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:

@@ -32,7 +32,16 @@ from typing import Any
 import numpy as np
 
 from nl2ltl.lexicon import CLASSES, lexicon_features
-from nl2ltl.model import NUM, NUMBER_FEATURES, UNK, Tagger, char_ngrams, number_features, word_ids
+from nl2ltl.model import (
+    NUM,
+    NUMBER_FEATURES,
+    UNK,
+    Tagger,
+    char_ngrams,
+    number_features,
+    token_vectors,
+    word_ids,
+)
 from nl2ltl.schema import canonical_json, parse_user_message
 from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
@@ -167,10 +176,8 @@ def _featurize(
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
         ex["vec"] = None
         if vectors is not None:
-            vec = vectors.token_vectors(toks)
-            if cfg.classes_mask_vectors:
-                vec[ex["lex"].any(axis=1)] = 0.0
-            ex["vec"] = vec.astype(np.float16)
+            mask = ex["lex"] if cfg.classes_mask_vectors else None
+            ex["vec"] = token_vectors(vectors, toks, mask).astype(np.float16)
 
 
 def _batch(
@@ -200,24 +207,18 @@ def _batch(
     lengths: list[int] = []
     with_senses = examples[0]["senses"] is not None
     bags: list[list[int]] = []
-    with_vectors = examples[0]["vec"] is not None
-    vec = (
-        np.zeros((len(examples), n, examples[0]["vec"].shape[1]), np.float32)
-        if with_vectors
-        else None
-    )
+    vec = None
+    if examples[0]["vec"] is not None:
+        vec = np.zeros((len(examples), n, examples[0]["vec"].shape[1]), np.float32)
     for b, ex in enumerate(examples):
         k = len(ex["words"])
         lengths.append(k)
         words[b, :k] = ex["words"]
         hide = np.zeros(k, bool)
-        if class_dropout > 0:
-            is_word = np.asarray(ex["words"]) != NUM
-            hide = ex["lex"].any(axis=1) & is_word & (rng.random(k) < class_dropout)
-        if vector_dropout > 0 and vec is not None:
-            is_word = np.asarray(ex["words"]) != NUM
-            has = ex["vec"].any(axis=1)
-            hide = hide | (has & is_word & (rng.random(k) < vector_dropout))
+        is_word = np.asarray(ex["words"]) != NUM
+        for rate, feature in ((class_dropout, "lex"), (vector_dropout, "vec")):
+            if rate > 0 and ex[feature] is not None:  # words this feature covers, at ``rate``
+                hide |= ex[feature].any(axis=1) & is_word & (rng.random(k) < rate)
         words[b, :k][hide] = UNK
         for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
             offsets.append(len(flat))
