@@ -243,25 +243,36 @@ def _tiny(tmp_path, **kw):
         ff=32,
         batch_size=64,
         minibatch=64,
+        search_generations=1,
+        search_pairs=1,
+        search_elite=1,
+        search_instances=2,
+        search_valid=2,
     )
     base.update(kw)
     return TrainConfig(**base)
 
 
 def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_path):
-    """Demos, BC, DAgger and PPO run for real on tier-1 instances; the checkpoint plays an
-    episode; a resumed run with more PPO updates continues from the last one without
-    collecting the demonstrations again."""
+    """Demos, BC, DAgger, PPO and the scorer search run for real on tier-1 instances; the
+    checkpoint keeps the constants validation picked and plays an episode; a resumed run with
+    more PPO updates continues from the last one without collecting the demonstrations
+    again."""
     from robosched.aliswc.train import train
 
     stem = train(_tiny(tmp_path))
     state = json.loads((tmp_path / "run" / "state.json").read_text())
     assert state["phase"] == "done" and state["ppo_update"] == 1
-    assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger", "ppo"]
+    phases = ["demos", "bc", "dagger", "ppo", "search", "search"]
+    assert [h["phase"] for h in state["history"]] == phases
+    search = state["search"]
+    assert search["generation"] == 1 and len(search["valid_ratios"]) == 3  # defaults, 2 means
+    assert search["valid_ratios"][search["picked"]] == min(search["valid_ratios"])
     assert (tmp_path / "run" / "after_dagger.safetensors").exists()
-    assert state["history"][-1]["transitions"] >= 32
+    assert state["history"][3]["transitions"] >= 32
     model, meta = load_checkpoint(stem)
     assert meta["ppo_update"] == 1
+    assert dict(model.cfg.scorer) == search["constants"]
     res = AliswcPolicy(model).play(generate_instance(tier_seeds()[1], "1", ltl=True))
     assert res.success and res.ltl_satisfaction_rate == 1.0
     assert (tmp_path / "run" / "tb").is_dir()
@@ -270,7 +281,7 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
     train(_tiny(tmp_path, resume=True, ppo_updates=2))
     state = json.loads((tmp_path / "run" / "state.json").read_text())
     assert state["ppo_update"] == 2 and state["phase"] == "done"
-    assert [h["phase"] for h in state["history"]][-1] == "ppo"
+    assert [h["phase"] for h in state["history"]][-2:] == ["ppo", "search"]  # re-picked
     assert (tmp_path / "run" / "demos.jsonl").read_text() == demos_before
 
     pytest.importorskip("matplotlib")

@@ -8,13 +8,18 @@ layout) is, for greedy+'s top :data:`HINT_DEPTH` and 0 for every other action:
 - ``"rank"`` (what the shipped checkpoint reads): ``1 / (1 + rank)``;
 - ``"margin"``: 1 for greedy+'s choice and ``0.5 * closeness`` for the others (closeness: the
   alternative's greedy+ score relative to the first choice's, 1 for a tie; near ties are where
-  a lookahead pays). It costs a few microseconds per
+  a lookahead pays).
+
+The scorer is greedy+ with the constants of the checkpoint (``ModelConfig.scorer``, found by
+:mod:`robosched.aliswc.search`; greedy+'s defaults when empty). It costs a few microseconds per
 decision.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -22,11 +27,21 @@ from robosched.masks import LOAD, MOVE, Mask
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import Simulator
 
-__all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints"]
+__all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints", "hint_scorer"]
 
 #: How many of greedy+'s ranked actions are marked (the rollout's k).
 HINT_DEPTH = 3
-_BASE = GreedyPlus()
+
+
+@functools.lru_cache(maxsize=8)
+def _scorer(constants: tuple[tuple[str, float], ...]) -> GreedyPlus:
+    return GreedyPlus(**dict(constants))
+
+
+def hint_scorer(constants: Sequence[tuple[str, float]] = ()) -> GreedyPlus:
+    """The greedy+ whose ranking the hints show (one shared object per set of constants, so its
+    per-instance cache is reused across decisions)."""
+    return _scorer(tuple(sorted((str(k), float(v)) for k, v in constants)))
 
 
 #: The hint kinds: ``"rank"`` (1, 1/2, 1/3 by rank) and ``"margin"`` (1, then
@@ -42,15 +57,17 @@ def action_hints(
     max_depots: int,
     max_tasks: int,
     kind: str = "rank",
+    scorer: Sequence[tuple[str, float]] = (),
 ) -> np.ndarray:
-    """The hint vector (float32, the env's flat layout) of ``robot``'s decision now."""
+    """The hint vector (float32, the env's flat layout) of ``robot``'s decision now, ranked by
+    greedy+ with the constants ``scorer`` (:func:`hint_scorer`)."""
     if kind not in HINT_KINDS:
         raise ValueError(f"action_hints: kind must be one of {HINT_KINDS}, got {kind!r}")
     K = sim.num_types
     n_nodes = max_depots + max_tasks
     out = np.zeros(n_nodes + K + 1, dtype=np.float32)
     D = sim.num_depots
-    scored = _BASE.scored(sim, robot, mask)[:HINT_DEPTH]
+    scored = hint_scorer(scorer).scored(sim, robot, mask)[:HINT_DEPTH]
     top = scored[0][1]
     for rank, (a, score) in enumerate(scored):
         if a.op == MOVE:

@@ -65,14 +65,24 @@ class ModelConfig:
     task_features: int = 21
     global_features: int = 31
     hint: str = "rank"  # robosched.aliswc.hints.HINT_KINDS
+    #: The hint scorer's constants (``GreedyPlus`` keyword arguments, sorted by name; empty:
+    #: greedy+'s defaults). Set by the scorer search of ``robosched.aliswc.search``.
+    scorer: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:
         from robosched.aliswc.hints import HINT_KINDS
+        from robosched.methods.greedyplus import GreedyPlus
 
         if self.hint not in HINT_KINDS:
             raise ValueError(f"ModelConfig.hint must be one of {HINT_KINDS}, got {self.hint!r}")
+        scorer = tuple(sorted((str(k), float(v)) for k, v in self.scorer))
+        object.__setattr__(self, "scorer", scorer)
+        try:
+            GreedyPlus(**dict(scorer))
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"ModelConfig.scorer: {err}") from err
         for f in fields(self):
-            if f.name == "hint":
+            if f.name in ("hint", "scorer"):
                 continue
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, int | float) or not v > 0:
@@ -91,7 +101,9 @@ class ModelConfig:
         return self.max_nodes + self.num_types + 1
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        d = asdict(self)
+        d["scorer"] = dict(self.scorer)  # JSON: {"name": value}
+        return d
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> ModelConfig:
@@ -99,6 +111,9 @@ class ModelConfig:
         unknown = set(data) - known
         if unknown:
             raise ValueError(f"ModelConfig: unknown field(s) {sorted(unknown)}")
+        data = dict(data)
+        scorer = data.get("scorer", ())
+        data["scorer"] = tuple(scorer.items()) if isinstance(scorer, dict) else tuple(scorer)
         return cls(**data)
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -98,9 +99,16 @@ def load_checkpoint(path: str | os.PathLike[str]) -> tuple[ActorCritic, dict[str
     return model, meta
 
 
-def with_hint(env: Any, obs: dict[str, np.ndarray], kind: str = "rank") -> dict[str, np.ndarray]:
+def with_hint(
+    env: Any,
+    obs: dict[str, np.ndarray],
+    kind: str = "rank",
+    *,
+    scorer: Sequence[tuple[str, float]] = (),
+) -> dict[str, np.ndarray]:
     """``obs`` of ``env`` (a :class:`~robosched.env.RoboschedEnv`) with the ``"hint"`` of the
-    decision it shows (:func:`robosched.aliswc.hints.action_hints`)."""
+    decision it shows (:func:`robosched.aliswc.hints.action_hints`; ``scorer``: the hint
+    scorer's constants, a checkpoint's ``ModelConfig.scorer``)."""
     obs["hint"] = action_hints(
         env.sim,
         env.robot,
@@ -108,6 +116,7 @@ def with_hint(env: Any, obs: dict[str, np.ndarray], kind: str = "rank") -> dict[
         max_depots=env.max_depots,
         max_tasks=env.max_tasks,
         kind=kind,
+        scorer=scorer,
     )
     return obs
 
@@ -211,7 +220,9 @@ class AliswcPolicy:
                 if mask.sum() == 1:
                     action = int(np.flatnonzero(mask)[0])
                 else:
-                    action = self.decide(with_hint(env, obs, self.cfg.hint))[0]
+                    action = self.decide(
+                        with_hint(env, obs, self.cfg.hint, scorer=self.cfg.scorer)
+                    )[0]
                 obs, _, done, _, _ = env.step(action)
         assert isinstance(env, RoboschedEnv)
         return replace(env.sim.result(), solve_time=time.perf_counter() - start)

@@ -12,6 +12,10 @@ One module, read top to bottom (in the spirit of a single-file PPO):
    entropy bonus, value loss on normalised returns, gradient-norm clip, a linear learning-rate
    decay; the potential-based progress shaping (``--shaping 10``; ``--shaping 0`` is the sparse
    ablation).
+5. **Scorer search** (:mod:`robosched.aliswc.search`): the cross-entropy method over the
+   constants of the greedy+ that ranks the hints, scored by the makespan of whole episodes;
+   validation instances pick the constants the checkpoint keeps (``ModelConfig.scorer``;
+   greedy+'s defaults if nothing beats them).
 
 ``after_bc`` and ``after_dagger`` keep the network at the end of those phases (what PPO starts
 from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the
@@ -64,6 +68,7 @@ from robosched.aliswc.model import (
     split_action,
 )
 from robosched.aliswc.policy import AliswcPolicy, load_checkpoint, save_checkpoint, with_hint
+from robosched.aliswc.search import SEARCHED, constants_of, propose, scorer_task, update
 
 __all__ = ["TrainConfig", "main", "train"]
 
@@ -71,6 +76,8 @@ __all__ = ["TrainConfig", "main", "train"]
 DEMO_SEEDS = 0
 DAGGER_SEEDS = 1_000_000
 PPO_SEEDS = 2_000_000
+SEARCH_SEEDS = 3_000_000
+SEARCH_VALID_SEEDS = 8_000_000
 VALID_SEEDS = 9_000_000
 
 
@@ -133,6 +140,15 @@ class TrainConfig:
     # evaluation and checkpoints
     eval_episodes: int = _opt(16, "validation episodes (training-range seeds, not tier seeds)")
     checkpoint_every: int = _opt(5, "PPO updates between checkpoints (and evaluations)")
+    # scorer search (robosched.aliswc.search)
+    search_generations: int = _opt(
+        20, "generations of the hint scorer's search (0: keep greedy+'s constants)"
+    )
+    search_pairs: int = _opt(8, "antithetic pairs per generation (plus the mean and greedy+)")
+    search_elite: int = _opt(5, "elite candidates per cross-entropy step")
+    search_instances: int = _opt(128, "training-range instances per generation (fresh each one)")
+    search_valid: int = _opt(256, "validation instances that pick the constants kept")
+    search_std: float = _opt(0.2, "initial spread of the search vector")
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -143,6 +159,17 @@ class TrainConfig:
             raise ValueError("--workers, --batch-size, --minibatch and --threads must be >= 1")
         if not 0 < self.dagger_fraction <= 1:
             raise ValueError(f"--dagger-fraction must be in (0, 1], got {self.dagger_fraction}")
+        if self.search_generations and not (
+            self.search_pairs >= 1
+            and 1 <= self.search_elite <= 2 * self.search_pairs + 2
+            and self.search_instances >= 1
+            and self.search_valid >= 1
+        ):
+            raise ValueError(
+                "the scorer search needs --search-pairs >= 1, --search-elite between 1 and "
+                "2 * pairs + 2, and --search-instances, --search-valid >= 1 "
+                "(or --search-generations 0 to skip it)"
+            )
 
     def model_config(self) -> ModelConfig:
         return ModelConfig(
@@ -205,6 +232,9 @@ class Run:
             self._wall0 = float(self.state["wall"])
             if self.state["phase"] == "done" and self.state["ppo_update"] < cfg.ppo_updates:
                 self.state["phase"] = "ppo"  # resumed with more updates: go on
+            searched = self.state.get("search", {}).get("generation", 0)
+            if self.state["phase"] == "done" and searched < cfg.search_generations:
+                self.state["phase"] = "search"  # resumed with more generations
         self._writer: Any = None
 
     @property
@@ -306,6 +336,8 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
     log-probabilities and values, ``"dagger"`` acts greedily and asks the expert for labels,
     ``"eval"`` acts greedily and records nothing but the results)."""
     torch.set_num_threads(1)
+    if task["kind"] == "scorer":
+        return scorer_task(task)
     if task["kind"] == "demo":
         from robosched.aliswc.expert import expert_demonstration
 
@@ -341,14 +373,16 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
             if mask.sum() == 1:
                 action = int(np.flatnonzero(mask)[0])
             elif mode == "dagger":
-                action = policy.decide(with_hint(env, obs, cfg.hint))[0]
+                action = policy.decide(with_hint(env, obs, cfg.hint, scorer=cfg.scorer))[0]
                 if rng.random() < task["fraction"]:
                     scored = candidate_scores(env.sim, _deciding(env))
                     label = best_candidate(scored)
                     cands = [(env.encode_action(a), sc) for a, sc in scored]
                     buf.add(obs, env.encode_action(label), episode=j, candidates=cands)
             else:
-                action, logp, value = policy.decide(with_hint(env, obs, cfg.hint))
+                action, logp, value = policy.decide(
+                    with_hint(env, obs, cfg.hint, scorer=cfg.scorer)
+                )
                 if mode == "ppo":
                     if last >= 0:
                         buf["ret"][last] = reward_acc  # reward until this choice
@@ -494,7 +528,12 @@ def demo_states(
                 ]
                 if action not in {c for c, _ in cands}:
                     cands = [(action, d.makespan), *cands[:-1]]
-                buf.add(with_hint(env, obs, mcfg.hint), action, episode=j, candidates=cands)
+                buf.add(
+                    with_hint(env, obs, mcfg.hint, scorer=mcfg.scorer),
+                    action,
+                    episode=j,
+                    candidates=cands,
+                )
                 rewards.append(0.0)
             obs, reward, _done, _, _ = env.step(action)
             if rewards:
@@ -839,8 +878,12 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                     bar.set_postfix(makespan=f"{stats['makespan']:.2f}")
             if bar is not None:
                 bar.close()
-            st["phase"] = "done"
+            st["phase"] = "search"
             run.checkpoint(model, opt)
+        if st["phase"] == "search":
+            model = _search_scorer(model, run, ex)
+            st["phase"] = "done"
+            run.checkpoint(model, None)
         return latest
     finally:
         ex.close()
@@ -988,6 +1031,72 @@ def _ppo_rollouts(
         results.extend(res["results"])
         steps += res["steps"]
     return buf, results, steps
+
+
+def _scorer_makespans(
+    ex: Executor, candidates: np.ndarray, seeds: list[int], tier: str | None
+) -> np.ndarray:
+    """Makespans (candidates x seeds) of greedy+ with each candidate's constants."""
+    tasks = [
+        {"kind": "scorer", "index": i, "constants": constants_of(c), "seeds": seeds, "tier": tier}
+        for i, c in enumerate(candidates)
+    ]
+    out = np.empty((len(candidates), len(seeds)))
+    for res in ex.map(tasks):
+        out[res["index"]] = res["makespans"]
+    return out
+
+
+def _search_scorer(model: ActorCritic, run: Run, ex: Executor) -> ActorCritic:
+    """Phase 5: the cross-entropy search over the hint scorer's constants (resumable per
+    generation); returns the network with the constants validation picked."""
+    from tqdm import tqdm
+
+    cfg, st = run.cfg, run.state
+    n = len(SEARCHED)
+    srch = st.setdefault(
+        "search", {"generation": 0, "mean": [0.0] * n, "std": [cfg.search_std] * n, "track": []}
+    )
+    mean, std = np.array(srch["mean"]), np.array(srch["std"])
+    bar = tqdm(
+        total=cfg.search_generations,
+        initial=srch["generation"],
+        desc="scorer search",
+        unit="gen",
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
+    while srch["generation"] < cfg.search_generations:
+        g = srch["generation"]
+        rng = np.random.default_rng([cfg.seed, SEARCH_SEEDS, g])
+        seeds = training_seeds(SEARCH_SEEDS + g * cfg.search_instances, cfg.search_instances)
+        cands = propose(mean, std, pairs=cfg.search_pairs, rng=rng)
+        spans = _scorer_makespans(ex, cands, seeds, cfg.tier)
+        ratios = (spans / spans[0]).mean(axis=1)  # row 0 is greedy+ itself
+        mean, std = update(mean, std, cands, ratios, elite=cfg.search_elite)
+        srch["track"].append([float(v) for v in cands[1]])  # the mean this generation scored
+        srch.update(generation=g + 1, mean=mean.tolist(), std=std.tolist())
+        stats = {"mean_ratio": float(ratios[1]), "best_ratio": float(ratios.min())}
+        run.record(phase="search", generation=g + 1, **stats)
+        run.save_state()
+        bar.update()
+        bar.set_postfix(mean=f"{ratios[1]:.4f}", best=f"{ratios.min():.4f}")
+    bar.close()
+    # validation picks among greedy+'s defaults and every mean the search visited
+    picks = np.array([np.zeros(n), *srch["track"], mean])
+    seeds = training_seeds(SEARCH_VALID_SEEDS, cfg.search_valid)
+    spans = _scorer_makespans(ex, picks, seeds, cfg.tier)
+    ratios = (spans / spans[0]).mean(axis=1)
+    best = int(np.argmin(ratios))
+    constants = constants_of(picks[best]) if best else {}
+    srch.update(valid_ratios=ratios.tolist(), picked=best, constants=constants)
+    mcfg = dataclasses.replace(model.cfg, scorer=tuple(constants.items()))
+    tuned = ActorCritic(mcfg)
+    tuned.load_state_dict(model.state_dict())
+    stats = {"scorer_valid_ratio": float(ratios[best]), **evaluate(tuned.eval(), run, ex)}
+    run.record(phase="search", picked=best, **stats)
+    _say(run, "scorer search", stats)
+    return tuned.eval()
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -21,6 +21,14 @@ choices:
   on). It weights both the delivery choice and the need ``W_k`` behind the load choice, so the
   tasks that gate long chains are served first. Without clauses every weight is 1.
 
+- **Tunable shape** (keyword constants whose defaults are the rule above): the exponents of
+  the load score's factors (``need_power``, ``useful_power``, ``time_power``, and
+  ``fill_power`` on ``useful(k) / capacity_k``), the exponent of the delivery distance
+  (``distance_power``) and ``depot_lookahead``: with it above 0, an empty robot does not go to
+  the nearest depot but to the one whose best load scores best with the time to the first
+  delivery counted as ``depot_lookahead * (nearest needing task from the depot) + (the leg to
+  the depot)``. ALIS-WC's hint scorer searches over these (``robosched.aliswc.search``).
+
 Same speed class as Greedy (a few microseconds per decision). Measured at about 0.70 x Greedy's
 tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-19, not on the tier
 seeds.
@@ -37,7 +45,9 @@ seeds.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import TYPE_CHECKING, ClassVar
 
 from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
@@ -91,20 +101,97 @@ class GreedyPlus:
         urgency: weight per level of precedence height (0: ignore the clauses' structure).
     """
 
-    __slots__ = ("_fleet", "_for", "_weight", "eps", "lead", "urgency")
+    __slots__ = (
+        "_fleet",
+        "_for",
+        "_plain",
+        "_weight",
+        "depot_lookahead",
+        "distance_power",
+        "eps",
+        "fill_power",
+        "lead",
+        "need_power",
+        "time_power",
+        "urgency",
+        "useful_power",
+    )
 
-    def __init__(self, *, lead: float = 0.04, eps: float = 0.04, urgency: float = 1.0) -> None:
-        for name, v in (("lead", lead), ("eps", eps), ("urgency", urgency)):
-            if isinstance(v, bool) or not isinstance(v, int | float) or not v >= 0:
+    #: The keyword constants and their defaults (the rule of the module docstring).
+    DEFAULTS: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {
+            "lead": 0.04,
+            "eps": 0.04,
+            "urgency": 1.0,
+            "need_power": 1.0,
+            "useful_power": 1.0,
+            "time_power": 1.0,
+            "fill_power": 0.0,
+            "distance_power": 1.0,
+            "depot_lookahead": 0.0,
+        }
+    )
+
+    def __init__(
+        self,
+        *,
+        lead: float = 0.04,
+        eps: float = 0.04,
+        urgency: float = 1.0,
+        need_power: float = 1.0,
+        useful_power: float = 1.0,
+        time_power: float = 1.0,
+        fill_power: float = 0.0,
+        distance_power: float = 1.0,
+        depot_lookahead: float = 0.0,
+    ) -> None:
+        given = {
+            "lead": lead,
+            "eps": eps,
+            "urgency": urgency,
+            "need_power": need_power,
+            "useful_power": useful_power,
+            "time_power": time_power,
+            "fill_power": fill_power,
+            "distance_power": distance_power,
+            "depot_lookahead": depot_lookahead,
+        }
+        signed = ("fill_power",)  # the one constant that may be negative
+        for name, v in given.items():
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise ValueError(f"GreedyPlus: {name} must be a finite number, got {v!r}")
+            if name not in signed and not v >= 0:
                 raise ValueError(f"GreedyPlus: {name} must be a number >= 0, got {v!r}")
         if not (eps > 0 and lead > 0):
             raise ValueError(f"GreedyPlus: lead and eps must be > 0, got {lead!r}, {eps!r}")
         self.lead = float(lead)
         self.eps = float(eps)
         self.urgency = float(urgency)
+        self.need_power = float(need_power)
+        self.useful_power = float(useful_power)
+        self.time_power = float(time_power)
+        self.fill_power = float(fill_power)
+        self.distance_power = float(distance_power)
+        self.depot_lookahead = float(depot_lookahead)
+        # the shape constants at their defaults: the plain formulas (no pow calls)
+        self._plain = (need_power, useful_power, time_power, fill_power, distance_power) == (
+            1.0,
+            1.0,
+            1.0,
+            0.0,
+            1.0,
+        )
         self._fleet: list[int] = []
         self._weight: list[float] = []  # per node: 1 + urgency * height; [] without clauses
         self._for: object = None
+
+    def constants(self) -> dict[str, float]:
+        """The keyword constants, as ``GreedyPlus(**constants())`` takes them."""
+        return {name: getattr(self, name) for name in self.DEFAULTS}
+
+    def __repr__(self) -> str:
+        changed = {k: v for k, v in self.constants().items() if v != self.DEFAULTS[k]}
+        return "GreedyPlus(" + ", ".join(f"{k}={v!r}" for k, v in changed.items()) + ")"
 
     def _prepare(self, sim: Simulator) -> None:
         inst = sim.instance
@@ -118,8 +205,11 @@ class GreedyPlus:
             self._weight = [1.0] * sim.num_depots + [1.0 + self.urgency * h for h in heights]
         self._for = inst
 
-    def load_score(self, sim: Simulator, r: int, depot: int, k: int) -> float:
-        """How good loading type ``k`` at ``depot`` is for robot ``r`` now (higher is better)."""
+    def load_score(
+        self, sim: Simulator, r: int, depot: int, k: int, *, leg: float | None = None
+    ) -> float:
+        """How good loading type ``k`` at ``depot`` is for robot ``r`` now (higher is better);
+        ``leg``: a distance still to travel before the load (``depot_lookahead``'s depot choice)."""
         total = sim.effective_total(k)
         nodes = sim.needing(k)
         if total <= 0 or not nodes:
@@ -131,14 +221,40 @@ class GreedyPlus:
             need = sum(sim.effective(n - D, k) * w[n] for n in bits(nodes))
         row = sim.distance_row(depot)
         nearest = min(row[n] for n in bits(nodes))
-        useful = min(sim.capacity(r)[k], total)
-        return (need / self._fleet[k]) * useful / (self.lead + nearest / sim.params.speed)
+        cap = sim.capacity(r)[k]
+        useful = min(cap, total)
+        if leg is not None:
+            nearest = self.depot_lookahead * nearest + leg
+        time = self.lead + nearest / sim.params.speed
+        if self._plain:
+            return (need / self._fleet[k]) * useful / time
+        return (
+            (need / self._fleet[k]) ** self.need_power
+            * useful**self.useful_power
+            * (useful / cap) ** self.fill_power
+            / time**self.time_power
+        )
+
+    def depot_score(self, sim: Simulator, r: int, d: int, leg: float) -> float:
+        """An empty robot's score for going to depot ``d`` (``leg`` away) with
+        ``depot_lookahead`` on: its best load there, the whole trip counted."""
+        cap = sim.capacity(r)
+        return max(
+            (
+                self.load_score(sim, r, d, k, leg=leg)
+                for k in range(sim.num_types)
+                if cap[k] and sim.stock_of(d, k)
+            ),
+            default=-math.inf,
+        )
 
     def _deliver_score(self, sim: Simulator, n: int, k: int, amount: int, dist: float) -> float:
         q: float = min(amount, sim.effective(n - sim.num_depots, k))
         if self._weight:
             q *= self._weight[n]
-        return q / (dist + self.eps)
+        if self._plain:
+            return q / (dist + self.eps)
+        return q / (dist + self.eps) ** self.distance_power
 
     def __call__(self, sim: Simulator, r: int, mask: Mask) -> Action:
         if mask.unload:
@@ -160,6 +276,15 @@ class GreedyPlus:
                 if score > best_score:
                     best, best_score = n, score
             return Action(MOVE, best)
+        if self.depot_lookahead and not amount and not mask.move >> D:
+            row = sim.distance_row(p)
+            best, best_score = -1, -math.inf
+            for d in bits(mask.move):
+                score = self.depot_score(sim, r, d, row[d])
+                if score > best_score:
+                    best, best_score = d, score
+            if best >= 0:
+                return Action(MOVE, best)
         return Action(MOVE, sim.nearest(p, mask.move))
 
     def ranked(self, sim: Simulator, r: int, mask: Mask) -> list[Action]:
@@ -186,6 +311,10 @@ class GreedyPlus:
                 (-self._deliver_score(sim, n, k, amount, row[n]), n)
                 for n in bits(mask.move >> D << D)
             ]
+        elif self.depot_lookahead and not amount and not mask.move >> D:
+            moves = [(-self.depot_score(sim, r, n, row[n]), n) for n in bits(mask.move)]
+            if moves and min(moves)[0] == math.inf:  # no depot scores: the nearest, as __call__
+                moves = [(row[n], n) for n in bits(mask.move)]
         else:
             moves = [(row[n], n) for n in bits(mask.move)]
         return [(Action(MOVE, n), -sc) for sc, n in sorted(moves)]
