@@ -323,6 +323,9 @@ def test_train_config_is_the_command_line():
         TrainConfig(dagger_fraction=0)
     with pytest.raises(ValueError, match="--lr"):
         TrainConfig(lr=-1.0)
+    assert TrainConfig().search_generations == 0  # the shipped recipe does not search
+    with pytest.raises(ValueError, match="search-elite"):
+        TrainConfig(search_generations=2, search_pairs=1, search_elite=5)
 
 
 def test_ray_runs_the_same_rollout_tasks_as_local_processes():

@@ -12,10 +12,11 @@ One module, read top to bottom (in the spirit of a single-file PPO):
    entropy bonus, value loss on normalised returns, gradient-norm clip, a linear learning-rate
    decay; the potential-based progress shaping (``--shaping 10``; ``--shaping 0`` is the sparse
    ablation).
-5. **Scorer search** (:mod:`robosched.aliswc.search`): the cross-entropy method over the
-   constants of the greedy+ that ranks the hints, scored by the makespan of whole episodes;
-   validation instances pick the constants the checkpoint keeps (``ModelConfig.scorer``;
-   greedy+'s defaults if nothing beats them).
+5. **Scorer search** (:mod:`robosched.aliswc.search`, off unless ``--search-generations N``):
+   the cross-entropy method over the constants of the greedy+ that ranks the hints, scored by
+   the makespan of whole episodes; validation instances pick the constants the checkpoint
+   keeps (``ModelConfig.scorer``; greedy+'s defaults if nothing beats them). Measured gains
+   were within noise (``docs/aliswc.md``), so the shipped recipe does not run it.
 
 ``after_bc`` and ``after_dagger`` keep the network at the end of those phases (what PPO starts
 from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the
@@ -142,7 +143,7 @@ class TrainConfig:
     checkpoint_every: int = _opt(5, "PPO updates between checkpoints (and evaluations)")
     # scorer search (robosched.aliswc.search)
     search_generations: int = _opt(
-        20, "generations of the hint scorer's search (0: keep greedy+'s constants)"
+        0, "generations of the hint scorer's search (0, the default: greedy+'s constants)"
     )
     search_pairs: int = _opt(8, "antithetic pairs per generation (plus the mean and greedy+)")
     search_elite: int = _opt(5, "elite candidates per cross-entropy step")
@@ -655,7 +656,8 @@ def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
 
     cfg = run.cfg
     seeds = training_seeds(VALID_SEEDS, cfg.eval_episodes)
-    ref = run.state.setdefault("valid_greedy_plus", {})
+    # greedy+'s makespans, cached per tier (a resumed run may validate on another tier)
+    ref = run.state.setdefault("valid_greedy_plus_by_tier", {}).setdefault(str(cfg.tier), {})
     for s in seeds:
         if str(s) not in ref:
             ref[str(s)] = run_episode(generate_instance(s, cfg.tier), GreedyPlus()).makespan
@@ -881,7 +883,8 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
             st["phase"] = "search"
             run.checkpoint(model, opt)
         if st["phase"] == "search":
-            model = _search_scorer(model, run, ex)
+            if cfg.search_generations:
+                model = _search_scorer(model, run, ex)
             st["phase"] = "done"
             run.checkpoint(model, None)
         return latest
