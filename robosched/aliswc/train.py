@@ -465,10 +465,12 @@ def _weights(model: ActorCritic) -> dict[str, np.ndarray]:
 # -- phases ----------------------------------------------------------------------------------
 
 
-def _progress(total: int, desc: str) -> Any:
+def _progress(total: int, desc: str, *, unit: str = "ep", initial: int = 0) -> Any:
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=desc, unit="ep", file=sys.stderr, dynamic_ncols=True)
+    return tqdm(
+        total=total, initial=initial, desc=desc, unit=unit, file=sys.stderr, dynamic_ncols=True
+    )
 
 
 def _demo_seeds(cfg: TrainConfig) -> list[int]:
@@ -842,16 +844,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
                 _load_optimizer(run.dir / "optim.safetensors", opt)
             bar = None
             if cfg.ppo_updates:
-                from tqdm import tqdm
-
-                bar = tqdm(
-                    total=cfg.ppo_updates,
-                    initial=st["ppo_update"],
-                    desc="PPO",
-                    unit="update",
-                    file=sys.stderr,
-                    dynamic_ncols=True,
-                )
+                bar = _progress(cfg.ppo_updates, "PPO", unit="update", initial=st["ppo_update"])
             while st["ppo_update"] < cfg.ppo_updates:
                 u = st["ppo_update"]
                 for g in opt.param_groups:
@@ -1053,22 +1046,13 @@ def _scorer_makespans(
 def _search_scorer(model: ActorCritic, run: Run, ex: Executor) -> ActorCritic:
     """Phase 5: the cross-entropy search over the hint scorer's constants (resumable per
     generation); returns the network with the constants validation picked."""
-    from tqdm import tqdm
-
     cfg, st = run.cfg, run.state
     n = len(SEARCHED)
     srch = st.setdefault(
         "search", {"generation": 0, "mean": [0.0] * n, "std": [cfg.search_std] * n, "track": []}
     )
     mean, std = np.array(srch["mean"]), np.array(srch["std"])
-    bar = tqdm(
-        total=cfg.search_generations,
-        initial=srch["generation"],
-        desc="scorer search",
-        unit="gen",
-        file=sys.stderr,
-        dynamic_ncols=True,
-    )
+    bar = _progress(cfg.search_generations, "scorer search", unit="gen", initial=srch["generation"])
     while srch["generation"] < cfg.search_generations:
         g = srch["generation"]
         rng = np.random.default_rng([cfg.seed, SEARCH_SEEDS, g])
