@@ -289,6 +289,10 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
 
     png = plot_runs([tmp_path / "run", tmp_path / "run"], tmp_path / "curves.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    png = plot_runs([tmp_path / "run"], tmp_path / "by_checkpoint.png", x="checkpoint")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(ValueError, match="checkpoint"):
+        plot_runs([tmp_path / "run"], tmp_path / "x.png", x="steps")
 
 
 def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
