@@ -29,7 +29,9 @@ choices:
   delivery counted as ``depot_lookahead * (nearest needing task from the depot) + (the leg to
   the depot)``. ALIS-WC's hint scorer searches over these (``robosched.aliswc.search``).
 
-Same speed class as Greedy (a few microseconds per decision). Measured at about 0.70 x Greedy's
+Same speed class as Greedy (a few microseconds per decision). Shape constants off their
+defaults cost more: about 1.25x per tier-4 episode for the exponents and 2x with the depot
+look-ahead (0.029 and 0.045 s against 0.023 s, measured on one instance). Measured at about 0.70 x Greedy's
 tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-19, not on the tier
 seeds.
 
