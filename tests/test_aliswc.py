@@ -328,6 +328,9 @@ def test_train_config_is_the_command_line():
     with pytest.raises(ValueError, match="--lr"):
         TrainConfig(lr=-1.0)
     assert TrainConfig().search_generations == 0  # the shipped recipe does not search
+    with pytest.raises(SystemExit) as exit_:  # the command line: exit 2 with the message
+        TrainConfig.from_argv(["--search-generations", "2", "--search-elite", "50"])
+    assert exit_.value.code == 2
     with pytest.raises(ValueError, match="search-elite"):
         TrainConfig(search_generations=2, search_pairs=1, search_elite=5)
 

@@ -198,8 +198,13 @@ class TrainConfig:
 
     @classmethod
     def from_argv(cls, argv: Sequence[str] | None = None) -> TrainConfig:
-        ns = cls.parser().parse_args(argv)
-        return cls(**vars(ns))
+        """The configuration of a command line; a bad value exits 2 with its message."""
+        ap = cls.parser()
+        ns = ap.parse_args(argv)
+        try:
+            return cls(**vars(ns))
+        except ValueError as err:
+            ap.error(str(err))
 
 
 # -- the run's state on disk -----------------------------------------------------------------

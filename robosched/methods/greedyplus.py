@@ -31,9 +31,9 @@ choices:
 
 Same speed class as Greedy (a few microseconds per decision). Shape constants off their
 defaults cost more: about 1.25x per tier-4 episode for the exponents and 2x with the depot
-look-ahead (0.029 and 0.045 s against 0.023 s, measured on one instance). Measured at about 0.70 x Greedy's
-tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-19, not on the tier
-seeds.
+look-ahead (0.029 and 0.045 s against 0.023 s, measured on one instance). Measured at about
+0.71 x Greedy's tier-4 makespan (``docs/results.md``); the constants were chosen on seeds 0-19,
+not on the tier seeds.
 
 >>> from robosched.generate import generate_instance
 >>> from robosched.run import run_episode
