@@ -162,3 +162,27 @@ def test_model_config_carries_the_scorer_through_json():
     assert ModelConfig.from_dict({**ModelConfig().to_dict(), "scorer": {}}).scorer == ()
     with pytest.raises(ValueError, match="scorer"):
         ModelConfig(scorer=(("speed", 2.0),))
+
+
+def test_repeated_candidates_are_played_once():
+    """The training phase plays each distinct candidate once and gives repeated ones the same
+    makespans (generation 0's mean is greedy+ itself)."""
+    from robosched.aliswc.train import _scorer_makespans
+
+    class Counting:
+        def __init__(self):
+            self.tasks = []
+
+        def map(self, tasks):
+            self.tasks = tasks
+            return map(scorer_task, tasks)
+
+    n = len(SEARCHED)
+    cands = np.vstack([np.zeros(n), np.zeros(n), np.full(n, 0.1), np.zeros(n)])
+    seeds = training_seeds(60, 2)
+    ex = Counting()
+    out = _scorer_makespans(ex, cands, seeds, "1")
+    assert len(ex.tasks) == 2
+    for row, c in zip(out, cands, strict=True):
+        task = {"index": 0, "constants": constants_of(c), "seeds": seeds, "tier": "1"}
+        assert row.tolist() == scorer_task(task)["makespans"]

@@ -1037,15 +1037,18 @@ def _ppo_rollouts(
 def _scorer_makespans(
     ex: Executor, candidates: np.ndarray, seeds: list[int], tier: str | None
 ) -> np.ndarray:
-    """Makespans (candidates x seeds) of greedy+ with each candidate's constants."""
+    """Makespans (candidates x seeds) of greedy+ with each candidate's constants; a candidate
+    repeated (generation 0's mean is greedy+ itself, and so is the track's first mean) is
+    played once, since its episodes are the same."""
+    unique, row = np.unique(candidates, axis=0, return_inverse=True)
     tasks = [
         {"kind": "scorer", "index": i, "constants": constants_of(c), "seeds": seeds, "tier": tier}
-        for i, c in enumerate(candidates)
+        for i, c in enumerate(unique)
     ]
-    out = np.empty((len(candidates), len(seeds)))
+    out = np.empty((len(unique), len(seeds)))
     for res in ex.map(tasks):
         out[res["index"]] = res["makespans"]
-    return out
+    return out[row.reshape(-1)]
 
 
 def _search_scorer(model: ActorCritic, run: Run, ex: Executor) -> ActorCritic:

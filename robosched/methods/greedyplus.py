@@ -175,14 +175,9 @@ class GreedyPlus:
         self.fill_power = float(fill_power)
         self.distance_power = float(distance_power)
         self.depot_lookahead = float(depot_lookahead)
-        # the shape constants at their defaults: the plain formulas (no pow calls)
-        self._plain = (need_power, useful_power, time_power, fill_power, distance_power) == (
-            1.0,
-            1.0,
-            1.0,
-            0.0,
-            1.0,
-        )
+        # the score exponents at their defaults: the plain formulas (no pow calls)
+        powers = ("need_power", "useful_power", "time_power", "fill_power", "distance_power")
+        self._plain = all(given[k] == self.DEFAULTS[k] for k in powers)
         self._fleet: list[int] = []
         self._weight: list[float] = []  # per node: 1 + urgency * height; [] without clauses
         self._for: object = None
