@@ -295,6 +295,23 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
         plot_runs([tmp_path / "run"], tmp_path / "x.png", x="steps")
 
 
+def test_ppo_from_scratch_skips_imitation_and_normalises_returns_from_its_first_batch(tmp_path):
+    """``--demos 0 --hint none`` is the paper's setting (Table VI): PPO from a random network
+    with no greedy+ in the observation. No demonstration is collected, no BC or DAgger runs,
+    and the return estimate is the first batch's (finite, not the empty demos' NaN)."""
+    from robosched.aliswc.train import train
+
+    stem = train(_tiny(tmp_path, demos=0, hint="none", ppo_updates=2, search_generations=0))
+    state = json.loads((tmp_path / "run" / "state.json").read_text())
+    assert [h["phase"] for h in state["history"]] == ["ppo", "ppo"]
+    assert not (tmp_path / "run" / "demos.jsonl").exists()
+    assert np.isfinite(state["ret_mean"]) and state["ret_std"] > 0 and "ret_fresh" not in state
+    model, _ = load_checkpoint(stem)
+    assert model.cfg.hint == "none"
+    res = AliswcPolicy(model).play(generate_instance(tier_seeds()[0], "1", ltl=True))
+    assert res.success and res.ltl_satisfaction_rate == 1.0
+
+
 def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
     """The package ships a checkpoint within the 20 MB limit, with its command and wall time."""
     from robosched.aliswc.policy import DEFAULT_CHECKPOINT
@@ -409,6 +426,7 @@ def test_hint_kinds_mark_greedy_plus_top_three():
         if done:
             break
     assert seen > 5
+    assert not action_hints(env.sim, env.robot, env.sim.mask, kind="none", **kw).any()
     with pytest.raises(ValueError, match="kind"):
         action_hints(env.sim, 0, env.sim.mask, kind="x", **kw)
     with pytest.raises(ValueError, match="hint"):

@@ -8,7 +8,9 @@ layout) is, for greedy+'s top :data:`HINT_DEPTH` and 0 for every other action:
 - ``"rank"`` (what the shipped checkpoint reads): ``1 / (1 + rank)``;
 - ``"margin"``: 1 for greedy+'s choice and ``0.5 * closeness`` for the others (closeness: the
   alternative's greedy+ score relative to the first choice's, 1 for a tie; near ties are where
-  a lookahead pays).
+  a lookahead pays);
+- ``"none"``: all zeros, greedy+ is not consulted. The paper's observation, for PPO from
+  scratch (the shaping ablation of Table VI).
 
 The scorer is greedy+ with the constants of the checkpoint (``ModelConfig.scorer``, found by
 :mod:`robosched.aliswc.search`; greedy+'s defaults when empty). It costs a few microseconds per
@@ -44,9 +46,9 @@ def hint_scorer(constants: Sequence[tuple[str, float]] = ()) -> GreedyPlus:
     return _scorer(tuple(sorted((str(k), float(v)) for k, v in constants)))
 
 
-#: The hint kinds: ``"rank"`` (1, 1/2, 1/3 by rank) and ``"margin"`` (1, then
-#: ``0.5 * closeness``).
-HINT_KINDS = ("rank", "margin")
+#: The hint kinds: ``"rank"`` (1, 1/2, 1/3 by rank), ``"margin"`` (1, then
+#: ``0.5 * closeness``) and ``"none"`` (zeros: no greedy+ in the observation).
+HINT_KINDS = ("rank", "margin", "none")
 
 
 def action_hints(
@@ -66,6 +68,8 @@ def action_hints(
     K = sim.num_types
     n_nodes = max_depots + max_tasks
     out = np.zeros(n_nodes + K + 1, dtype=np.float32)
+    if kind == "none":
+        return out
     D = sim.num_depots
     scored = hint_scorer(scorer).scored(sim, robot, mask)[:HINT_DEPTH]
     top = scored[0][1]

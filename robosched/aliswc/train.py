@@ -106,10 +106,14 @@ class TrainConfig:
     heads: int = _opt(4, "attention heads")
     layers: int = _opt(2, "encoder layers over the joint robot and destination set")
     ff: int = _opt(128, "feed-forward width")
-    hint: str = _opt("rank", "greedy+ hint features: 'rank' or 'margin' (robosched.aliswc.hints)")
+    hint: str = _opt(
+        "rank", "greedy+ hint features: 'rank', 'margin' or 'none' (robosched.aliswc.hints)"
+    )
     threads: int = _opt(2, "torch threads for the gradient steps")
     # imitation
-    demos: int = _opt(400, "expert episodes (rollout over greedy+, k=3)")
+    demos: int = _opt(
+        400, "expert episodes (rollout over greedy+, k=3); 0: PPO from scratch, no BC or DAgger"
+    )
     bc_epochs: int = _opt(4, "behaviour-cloning epochs over the demonstrations")
     label_temperature: float = _opt(
         0.1, "soft labels: candidate c gets weight exp(-regret(c) / T), regret in time units"
@@ -727,9 +731,10 @@ def ppo_update(
     _, per_episode = np.unique(ep, return_inverse=True)
     rewards = np.bincount(per_episode, weights=buf["ret"].astype(np.float64))
     episode_return = float(rewards.mean()) if len(rewards) else 0.0  # summed raw rewards
-    # return normalisation: a slow running estimate
-    run.state["ret_mean"] = mean = 0.9 * mean + 0.1 * float(returns.mean())
-    run.state["ret_std"] = std = 0.9 * std + 0.1 * float(returns.std() + 1e-6)
+    # return normalisation: a slow running estimate (from scratch: the first batch's)
+    keep = 0.0 if run.state.pop("ret_fresh", False) else 0.9
+    run.state["ret_mean"] = mean = keep * mean + (1 - keep) * float(returns.mean())
+    run.state["ret_std"] = std = keep * std + (1 - keep) * float(returns.std() + 1e-6)
     buf["ret"][:] = (returns - mean) / std
     adv_all = buf["adv"]
     buf["adv"][:] = (adv_all - adv_all.mean()) / (adv_all.std() + 1e-8)
@@ -798,6 +803,11 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
     ex = Executor(cfg.workers, cfg.ray)
     try:
         st = run.state
+        if st["phase"] == "demos" and cfg.demos == 0:
+            # PPO from scratch: no demonstrations, so no BC or DAgger either; the return
+            # normalisation starts from the first batch instead of the demonstrations' returns
+            st.update(phase="ppo", ret_fresh=True)
+            run.save_state()
         if st["phase"] == "demos":
             demos = collect_demos(run, ex)
             st["phase"] = "bc"
