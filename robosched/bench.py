@@ -172,7 +172,11 @@ def run_jobs(
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
 ) -> int:
     """Run the jobs not yet in ``results`` (appending each record as it finishes); returns how
-    many ran. Ctrl-C stops at once and keeps every finished job (KeyboardInterrupt re-raised)."""
+    many ran. Ctrl-C stops at once and keeps every finished job (KeyboardInterrupt re-raised).
+
+    With one worker, ``results`` is read again whenever it grew before the next job starts, so
+    a job another bench process finished meanwhile is skipped: two processes may share one
+    results file and overlapping tables without redoing each other's work."""
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an int >= 1, got {workers!r}")
     done = load_results(results)
@@ -182,16 +186,24 @@ def run_jobs(
     ran = 0
     with path.open("a", encoding="utf-8") as out:
 
-        def keep(job: Job, rec: dict[str, Any]) -> None:
-            out.write(json.dumps(rec) + "\n")
+        def keep(job: Job, rec: dict[str, Any]) -> int:
+            line = json.dumps(rec) + "\n"
+            out.write(line)
             out.flush()
             os.fsync(out.fileno())
             if progress is not None:
                 progress(job, rec)
+            return len(line.encode("utf-8"))
 
         if workers == 1:
+            expected = path.stat().st_size  # the file's size if only this process writes
             for job in todo:
-                keep(job, run_job(job))
+                if path.stat().st_size != expected:  # another process appended: look again
+                    expected = path.stat().st_size
+                    done = load_results(path)
+                if job.key in done:
+                    continue
+                expected += keep(job, run_job(job))
                 ran += 1
             return ran
         ctx = multiprocessing.get_context("fork")

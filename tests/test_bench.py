@@ -66,6 +66,28 @@ def test_results_are_resumed_not_recomputed(tmp_path):
     assert all(r["success"] for r in recs.values())
 
 
+def test_a_job_another_process_finished_meanwhile_is_skipped(tmp_path, monkeypatch):
+    """One worker looks at the results file again before each job: what a second bench
+    process appended after this one planned its jobs is not run twice."""
+    path = tmp_path / "r.jsonl"
+    jobs = bench.make_jobs(tables=("III",), methods=("greedy",), seeds=3)[:3]
+    other = [bench.run_job(j) for j in jobs[1:]]  # the other process's records
+    real = bench.run_job
+    ran = []
+
+    def first_then_the_other_process(job):
+        ran.append(job.key)
+        rec = real(job)
+        if len(ran) == 1:
+            with path.open("a") as f:  # the other process finishes jobs 1 and 2 meanwhile
+                f.writelines(json.dumps(r) + "\n" for r in other)
+        return rec
+
+    monkeypatch.setattr(bench, "run_job", first_then_the_other_process)
+    assert bench.run_jobs(jobs, results=path) == 1
+    assert ran == [jobs[0].key] and len(bench.load_results(path)) == 3
+
+
 def test_parallel_workers_give_the_same_records_as_one(tmp_path):
     jobs = bench.make_jobs(tables=("V",), methods=("greedy",), seeds=2)
     bench.run_jobs(jobs, results=tmp_path / "a.jsonl")
