@@ -311,6 +311,15 @@ def test_ppo_from_scratch_skips_imitation_and_normalises_returns_from_its_first_
     res = AliswcPolicy(model).play(generate_instance(tier_seeds()[0], "1", ltl=True))
     assert res.success and res.ltl_satisfaction_rate == 1.0
 
+    pytest.importorskip("matplotlib")
+    from robosched.aliswc.report import main as report
+
+    run, out = str(tmp_path / "run"), tmp_path / "fig6.png"
+    assert report(["--arm", "shaped", run, run, "--arm", "sparse", run, "--out", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(SystemExit):
+        report(["--arm", "shaped", "--out", str(out)])  # an arm without runs
+
 
 def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
     """The package ships a checkpoint within the 20 MB limit, with its command and wall time."""

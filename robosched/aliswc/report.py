@@ -7,19 +7,25 @@ every phase (BC epochs, DAgger rounds, PPO checkpoints). Right: PPO's mean episo
 makespan against environment steps. With several runs (training seeds), the mean and the
 min-max band; ``--x checkpoint`` puts the validation against the checkpoint (BC epoch, DAgger
 round, PPO checkpoint) instead of the wall time, for runs timed on differently loaded machines.
+
+    python -m robosched.aliswc.report --arm shaped RUN [RUN ...] --arm sparse RUN [RUN ...]
+
+draws an ablation instead (Table VI's runs, ``benchmarks/aliswc_shaping.sh``): per arm, the
+mean and standard deviation over its seeds of the validation makespan and of the training
+episodes' sparse return, against environment steps.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-__all__ = ["load_history", "main", "plot_runs"]
+__all__ = ["load_history", "main", "plot_arms", "plot_runs"]
 
 
 def load_history(run_dir: str | Path) -> list[dict[str, Any]]:
@@ -31,15 +37,31 @@ def load_history(run_dir: str | Path) -> list[dict[str, Any]]:
     return history
 
 
-def _band(ax: Any, xs: list[np.ndarray], ys: list[np.ndarray], label: str, color: str) -> None:
+def _band(
+    ax: Any,
+    xs: list[np.ndarray],
+    ys: list[np.ndarray],
+    label: str,
+    color: str,
+    *,
+    spread: str = "range",
+    marker: str | None = "o",
+) -> None:
+    """The mean of ``ys`` over runs against the mean of ``xs``, cut to the shortest run, with a
+    band: the min-max ``"range"`` or mean +- one standard deviation (``"std"``)."""
     n = min(len(x) for x in xs)
     if n == 0:
         return
     x = np.mean([x[:n] for x in xs], axis=0)
     y = np.array([y[:n] for y in ys])
-    ax.plot(x, y.mean(axis=0), color=color, label=label, marker="o", ms=3)
+    ax.plot(x, y.mean(axis=0), color=color, label=label, marker=marker, ms=3)
     if len(ys) > 1:
-        ax.fill_between(x, y.min(axis=0), y.max(axis=0), color=color, alpha=0.2)
+        lo, hi = (
+            (y.min(axis=0), y.max(axis=0))
+            if spread == "range"
+            else (y.mean(axis=0) - y.std(axis=0), y.mean(axis=0) + y.std(axis=0))
+        )
+        ax.fill_between(x, lo, hi, color=color, alpha=0.2)
 
 
 def _label(h: dict[str, Any]) -> str:
@@ -113,9 +135,80 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
     return out
 
 
+def _smooth(y: np.ndarray, window: int) -> np.ndarray:
+    """The trailing mean over ``window`` points (fewer at the start)."""
+    c = np.cumsum(np.insert(y.astype(np.float64), 0, 0.0))
+    i = np.arange(1, len(y) + 1)
+    lo = np.maximum(i - window, 0)
+    return (c[i] - c[lo]) / (i - lo)
+
+
+def plot_arms(
+    arms: Mapping[str, Sequence[str | Path]], out: str | Path, *, smooth: int = 10
+) -> Path:
+    """The paper's Fig. 6 for PPO runs: one curve per arm (label -> its seeds' run directories),
+    mean +- one standard deviation over the seeds, against environment steps. Left: the
+    validation makespan / greedy+'s at the checkpoints. Right: the sparse return (-makespan
+    on success, -T_max otherwise) of the sampled training episodes, a trailing mean over
+    ``smooth`` updates (the shaping is left out, so both arms are on one scale)."""
+    if not arms or any(not dirs for dirs in arms.values()):
+        raise ValueError("plot_arms: give every arm at least one run directory")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    colors = ("tab:blue", "tab:orange", "tab:green", "tab:red")
+    for (label, dirs), color in zip(arms.items(), colors * len(arms), strict=False):
+        ppo = [[h for h in load_history(d) if h["phase"] == "ppo"] for d in dirs]
+        if not all(ppo):
+            raise ValueError(f"plot_arms: a run of arm {label!r} has no PPO update yet")
+        evals = [[h for h in p if "ratio_greedy_plus" in h] for p in ppo]
+        n = f"{label} ({len(dirs)} seed{'s' if len(dirs) > 1 else ''})"
+        _band(
+            left,
+            [np.array([h["env_steps"] for h in e]) for e in evals],
+            [np.array([h["ratio_greedy_plus"] for h in e]) for e in evals],
+            n,
+            color,
+            spread="std",
+        )
+        _band(
+            right,
+            [np.array([h["env_steps"] for h in p]) for p in ppo],
+            [_smooth(-np.array([h["makespan"] for h in p]), smooth) for p in ppo],
+            n,
+            color,
+            spread="std",
+            marker=None,
+        )
+    left.axhline(1.0, color="grey", ls="--", lw=1, label="greedy+")
+    left.set_ylabel("makespan / greedy+ (validation)")
+    right.set_ylabel(f"sparse return, training episodes (mean of {smooth} updates)")
+    for ax in (left, right):
+        ax.set_xlabel("environment steps")
+        ax.legend(fontsize=8)
+    fig.suptitle("PPO from scratch: progress shaping against the sparse reward (mean +- std)")
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m robosched.aliswc.report", description=__doc__)
-    ap.add_argument("runs", nargs="+", help="training run directories")
+    ap.add_argument("runs", nargs="*", help="training run directories")
+    ap.add_argument(
+        "--arm",
+        nargs="+",
+        action="append",
+        metavar=("LABEL", "RUN_DIR"),
+        help="an arm of an ablation: its label, then its seeds' run directories (repeat per "
+        "arm; draws the PPO curves of each arm instead, as the paper's Fig. 6)",
+    )
     ap.add_argument("--out", default="docs/aliswc_learning.png")
     ap.add_argument(
         "--x",
@@ -124,6 +217,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="validation against wall time, or against the checkpoint (runs timed apart)",
     )
     args = ap.parse_args(argv)
+    if args.arm:
+        if args.runs or any(len(a) < 2 for a in args.arm):
+            ap.error("--arm takes a label and at least one run directory, and no bare runs")
+        print(f"wrote {plot_arms({a[0]: a[1:] for a in args.arm}, args.out)}")
+        return 0
+    if not args.runs:
+        ap.error("give training run directories, or --arm LABEL RUN_DIR ...")
     print(f"wrote {plot_runs(args.runs, args.out, x=args.x)}")
     return 0
 
