@@ -295,6 +295,73 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
         plot_runs([tmp_path / "run"], tmp_path / "x.png", x="steps")
 
 
+class _Rollout(dict):
+    """The arrays ``_gae`` reads and writes, without a StateBuffer."""
+
+    def __len__(self) -> int:
+        return len(self["episode"])
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    lengths=st.lists(st.integers(1, 6), min_size=1, max_size=4),
+    gamma=st.sampled_from([1.0, 0.9]),
+    lam=st.sampled_from([0.95, 0.5, 0.0]),
+    data=st.data(),
+)
+def test_gae_is_the_discounted_sum_of_td_errors_within_each_episode(lengths, gamma, lam, data):
+    """adv[t] = sum_k (gamma lam)^k delta[t+k] over the rest of t's episode, with
+    delta[t] = r[t] + gamma V[t+1] - V[t] and V = 0 after an episode's last state."""
+    from robosched.aliswc.train import _gae
+
+    n = sum(lengths)
+    floats = st.floats(-5, 5, allow_nan=False, width=32)
+    rew = np.array(data.draw(st.lists(floats, min_size=n, max_size=n)), dtype=np.float32)
+    val = np.array(data.draw(st.lists(floats, min_size=n, max_size=n)), dtype=np.float32)
+    episode = np.repeat(np.arange(len(lengths)), lengths).astype(np.int32)
+    buf = _Rollout(episode=episode, ret=rew, value=val, adv=np.zeros(n, np.float32))
+    _gae(buf, gamma, lam)
+    start = 0
+    for length in lengths:
+        r, v = rew[start : start + length].astype(float), val[start : start + length].astype(float)
+        nxt = np.append(v[1:], 0.0)
+        delta = r + gamma * nxt - v
+        for t in range(length):
+            want = sum((gamma * lam) ** k * delta[t + k] for k in range(length - t))
+            assert buf["adv"][start + t] == pytest.approx(want, rel=1e-4, abs=1e-4)
+        start += length
+
+
+def test_a_ppo_update_moves_probability_towards_positive_advantages():
+    """One-state episodes, rewarded +1 on one instance and -1 on another: after an update (four
+    epochs), the actions rewarded +1 have gained log-probability and those rewarded -1 have
+    lost it (the sign of the clipped policy gradient)."""
+    from types import SimpleNamespace
+
+    from robosched.aliswc.train import TrainConfig, _forward, ppo_update
+
+    buf, _ = _states(2)
+    model = _model(1)
+    idx = np.arange(len(buf))
+    with torch.no_grad():
+        logp, action, value = _forward(model, buf, idx)
+        old = action_log_prob(logp, action).numpy().copy()
+    good = buf["episode"] == 0
+    assert 0 < good.sum() < len(buf)
+    buf["logp"][:] = old
+    buf["value"][:] = value.numpy()
+    buf["episode"][:] = idx
+    buf["ret"][:] = np.where(good, 1.0, -1.0)
+    cfg = TrainConfig(epochs=4, minibatch=64, ent_coef=0.0)
+    run = SimpleNamespace(cfg=cfg, state={"ret_mean": 0.0, "ret_std": 1.0})
+    opt = torch.optim.Adam(model.parameters(), lr=1e-3)
+    ppo_update(model, opt, buf, run, np.random.default_rng(0))
+    with torch.no_grad():
+        logp, action, _ = _forward(model, buf, idx)
+        gain = action_log_prob(logp, action).numpy() - old
+    assert gain[good].mean() > 0 > gain[~good].mean()
+
+
 def test_ppo_from_scratch_skips_imitation_and_normalises_returns_from_its_first_batch(tmp_path):
     """``--demos 0 --hint none`` is the paper's setting (Table VI): PPO from a random network
     with no greedy+ in the observation. No demonstration is collected, no BC or DAgger runs,
