@@ -14,10 +14,13 @@ times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-
 
 from __future__ import annotations
 
+import hashlib
 import json
 import multiprocessing
 import os
 import signal
+import tempfile
+import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -164,6 +167,56 @@ def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
     return out
 
 
+class _Claims:
+    """Which jobs of one results file some live process is running now: one file per job in a
+    folder of the temporary directory (shared by the processes of this machine), holding the
+    runner's pid. A claim whose process is gone is taken over."""
+
+    def __init__(self, results: Path) -> None:
+        digest = hashlib.sha1(str(results.resolve()).encode()).hexdigest()[:16]
+        self.dir = Path(tempfile.gettempdir()) / f"robosched-bench-{digest}"
+        self.dir.mkdir(exist_ok=True)
+
+    def _file(self, job: Job) -> Path:
+        return self.dir / hashlib.sha1(repr(job.key).encode()).hexdigest()[:20]
+
+    def take(self, job: Job) -> bool:
+        """Claim ``job`` for this process; False when another live process holds it."""
+        f = self._file(job)
+        try:
+            fd = os.open(f, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+        except FileExistsError:
+            if not self._stale(f):
+                return False
+            f.write_text(str(os.getpid()))
+            return True
+        with os.fdopen(fd, "w") as out:
+            out.write(str(os.getpid()))
+        return True
+
+    @staticmethod
+    def _stale(f: Path) -> bool:
+        try:
+            text, age = f.read_text().strip(), time.time() - f.stat().st_mtime
+        except OSError:
+            return True
+        if not text.isdigit():  # being written just now, or left half written long ago
+            return age > 60
+        pid = int(text)
+        if pid == os.getpid():
+            return True
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        except PermissionError:
+            return False
+        return False
+
+    def release(self, job: Job) -> None:
+        self._file(job).unlink(missing_ok=True)
+
+
 def run_jobs(
     jobs: Iterable[Job],
     *,
@@ -174,9 +227,10 @@ def run_jobs(
     """Run the jobs not yet in ``results`` (appending each record as it finishes); returns how
     many ran. Ctrl-C stops at once and keeps every finished job (KeyboardInterrupt re-raised).
 
-    With one worker, ``results`` is read again whenever it grew before the next job starts, so
-    a job another bench process finished meanwhile is skipped: two processes may share one
-    results file and overlapping tables without redoing each other's work."""
+    With one worker, several bench processes may share one results file and the same tables:
+    before each job, a process reads ``results`` again if another process has appended to it,
+    and skips the job if it is there or if another live process has claimed it (a claim file
+    in the temporary directory, removed when the job is kept)."""
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an int >= 1, got {workers!r}")
     done = load_results(results)
@@ -196,14 +250,18 @@ def run_jobs(
             return len(line.encode("utf-8"))
 
         if workers == 1:
+            claims = _Claims(path)
             expected = path.stat().st_size  # the file's size if only this process writes
             for job in todo:
                 if path.stat().st_size != expected:  # another process appended: look again
                     expected = path.stat().st_size
                     done = load_results(path)
-                if job.key in done:
+                if job.key in done or not claims.take(job):
                     continue
-                expected += keep(job, run_job(job))
+                try:
+                    expected += keep(job, run_job(job))
+                finally:
+                    claims.release(job)
                 ran += 1
             return ran
         ctx = multiprocessing.get_context("fork")

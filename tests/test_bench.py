@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
 
 import pytest
 
@@ -86,6 +88,23 @@ def test_a_job_another_process_finished_meanwhile_is_skipped(tmp_path, monkeypat
     monkeypatch.setattr(bench, "run_job", first_then_the_other_process)
     assert bench.run_jobs(jobs, results=path) == 1
     assert ran == [jobs[0].key] and len(bench.load_results(path)) == 3
+
+
+def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path):
+    """A claim held by a live process (here the test's parent) makes one worker skip that job;
+    a claim whose process is gone is taken over; claims are released once jobs are kept."""
+    path = tmp_path / "r.jsonl"
+    jobs = bench.make_jobs(tables=("III",), methods=("greedy",), seeds=3)[:3]
+    claims = bench._Claims(path)
+    claims._file(jobs[0]).write_text(str(os.getppid()))  # alive: being run elsewhere
+    child = subprocess.Popen(["true"])
+    child.wait()
+    claims._file(jobs[1]).write_text(str(child.pid))  # its process has exited
+    assert bench.run_jobs(jobs, results=path) == 2
+    assert set(bench.load_results(path)) == {jobs[1].key, jobs[2].key}
+    assert [f.name for f in claims.dir.iterdir()] == [claims._file(jobs[0]).name]
+    claims.release(jobs[0])
+    claims.dir.rmdir()
 
 
 def test_parallel_workers_give_the_same_records_as_one(tmp_path):
