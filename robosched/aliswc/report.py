@@ -127,6 +127,13 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
         twin.legend(loc="lower right", fontsize=8)
     right.set_xlabel("environment steps (PPO)")
     fig.suptitle("ALIS-WC training: imitation, DAgger, PPO")
+    return _save(fig, out)
+
+
+def _save(fig: Any, out: str | Path) -> Path:
+    """Write ``fig`` as the PNG ``out`` (making its folder) and close it."""
+    import matplotlib.pyplot as plt
+
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -185,17 +192,14 @@ def plot_arms(
         )
     left.axhline(1.0, color="grey", ls="--", lw=1, label="greedy+")
     left.set_ylabel("makespan / greedy+ (validation)")
-    right.set_ylabel(f"sparse return, training episodes (mean of {smooth} updates)")
+    right.set_ylabel("sparse return of the training episodes")
+    right.set_title(f"trailing mean over {smooth} updates", fontsize=9)
+    left.set_title("greedy decisions on the validation instances", fontsize=9)
     for ax in (left, right):
         ax.set_xlabel("environment steps")
         ax.legend(fontsize=8)
     fig.suptitle("PPO from scratch: progress shaping against the sparse reward (mean +- std)")
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
