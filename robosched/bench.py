@@ -170,12 +170,12 @@ def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
 class _Claims:
     """Which jobs of one results file some live process is running now: one file per job in a
     folder of the temporary directory (shared by the processes of this machine), holding the
-    runner's pid. A claim whose process is gone is taken over."""
+    runner's pid. A claim whose process is gone is taken over; the folder is removed when it
+    is empty."""
 
     def __init__(self, results: Path) -> None:
         digest = hashlib.sha1(str(results.resolve()).encode()).hexdigest()[:16]
         self.dir = Path(tempfile.gettempdir()) / f"robosched-bench-{digest}"
-        self.dir.mkdir(exist_ok=True)
 
     def _file(self, job: Job) -> Path:
         return self.dir / hashlib.sha1(repr(job.key).encode()).hexdigest()[:20]
@@ -183,9 +183,19 @@ class _Claims:
     def take(self, job: Job) -> bool:
         """Claim ``job`` for this process; False when another live process holds it."""
         f = self._file(job)
-        try:
-            fd = os.open(f, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
-        except FileExistsError:
+        for _ in range(3):  # another process may remove the empty folder in between
+            self.dir.mkdir(exist_ok=True)
+            try:
+                fd = os.open(f, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+                break
+            except FileNotFoundError:
+                continue
+            except FileExistsError:
+                fd = -1
+                break
+        else:
+            raise OSError(f"bench: cannot create the claim file {f}")
+        if fd < 0:
             if not self._stale(f):
                 return False
             f.write_text(str(os.getpid()))
@@ -215,6 +225,10 @@ class _Claims:
 
     def release(self, job: Job) -> None:
         self._file(job).unlink(missing_ok=True)
+        try:
+            self.dir.rmdir()
+        except OSError:  # other claims are in it (or it is gone already)
+            pass
 
 
 def run_jobs(

@@ -96,6 +96,7 @@ def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path):
     path = tmp_path / "r.jsonl"
     jobs = bench.make_jobs(tables=("III",), methods=("greedy",), seeds=3)[:3]
     claims = bench._Claims(path)
+    claims.dir.mkdir()
     claims._file(jobs[0]).write_text(str(os.getppid()))  # alive: being run elsewhere
     child = subprocess.Popen(["true"])
     child.wait()
@@ -104,7 +105,7 @@ def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path):
     assert set(bench.load_results(path)) == {jobs[1].key, jobs[2].key}
     assert [f.name for f in claims.dir.iterdir()] == [claims._file(jobs[0]).name]
     claims.release(jobs[0])
-    claims.dir.rmdir()
+    assert not claims.dir.exists()  # the last claim out removes the folder
 
 
 def test_parallel_workers_give_the_same_records_as_one(tmp_path):
