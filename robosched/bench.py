@@ -14,6 +14,7 @@ times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import multiprocessing
@@ -225,10 +226,8 @@ class _Claims:
 
     def release(self, job: Job) -> None:
         self._file(job).unlink(missing_ok=True)
-        try:
+        with contextlib.suppress(OSError):  # other claims are in it (or it is gone already)
             self.dir.rmdir()
-        except OSError:  # other claims are in it (or it is gone already)
-            pass
 
 
 def run_jobs(
