@@ -6,7 +6,8 @@ without clauses and with the tier's clause set (shield and sleep-wake), and prin
 row per arm and setting: success, makespan and travel distance as the mean +- the standard
 deviation over the training seeds (each seed's value a mean over the instances, as the paper),
 and the makespan as a multiple of Greedy's. The ``untrained`` row is each seed's network before
-its first update (the same initialisation ``train`` draws), for scale.
+its first update (the same initialisation ``train`` draws), for scale. A second table gives each
+run's makespan / greedy+'s on training's 16 validation instances (what the report plots).
 
     python benchmarks/aliswc_shaping.py runs/t6 --arms shaped sparse --tier 1
 """
@@ -23,11 +24,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import torch
 
+from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.policy import AliswcPolicy, load_checkpoint
-from robosched.aliswc.train import TrainConfig
+from robosched.aliswc.train import VALID_SEEDS, TrainConfig
 from robosched.generate import generate_instance, tier_seeds
 from robosched.methods.greedy import greedy
+from robosched.methods.greedyplus import GreedyPlus
 from robosched.run import run_episode
 
 
@@ -80,6 +83,17 @@ def main(argv: list[str] | None = None) -> int:
                 f"| {np.mean(ms) / base:.3f} |",
                 flush=True,
             )
+    # the validation instances of training (the left panel of the report's figure), per seed
+    insts = [generate_instance(s, args.tier) for s in training_seeds(VALID_SEEDS, 16)]
+    ref = [run_episode(i, GreedyPlus()).makespan for i in insts]
+    print("\n| variant | " + " | ".join(f"seed {s}" for s in args.train_seeds) + " |")
+    print("|---|" + "---:|" * len(args.train_seeds))
+    for name, models in rows.items():
+        cells = [
+            np.mean([AliswcPolicy(m).play(i).makespan / r for i, r in zip(insts, ref, strict=True)])
+            for _, m in models
+        ]
+        print(f"| {name}: validation / greedy+ | " + " | ".join(f"{c:.3f}" for c in cells) + " |")
     return 0
 
 
