@@ -660,7 +660,8 @@ def imitation_epoch(
 
 
 def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
-    """Greedy episodes on the validation seeds; makespan / greedy+'s."""
+    """Greedy episodes on the validation seeds: makespan / greedy+'s, the success rate (named
+    apart from the PPO episodes' ``success`` of the same history entry) and the decision time."""
     from robosched.generate import generate_instance
     from robosched.methods.greedyplus import GreedyPlus
     from robosched.run import run_episode
@@ -693,7 +694,7 @@ def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
     dec = sum(r["time"] for r in res) / max(sum(r["decisions"] for r in res), 1)
     return {
         "ratio_greedy_plus": float(np.mean(ratios)),
-        "success": float(np.mean([r["success"] for r in res])),
+        "valid_success": float(np.mean([r["success"] for r in res])),
         "ms_per_decision": 1e3 * dec,
     }
 
