@@ -6,7 +6,9 @@
 #
 #   bash benchmarks/aliswc_shaping.sh [RUNS_DIR] [UPDATES]
 #
-# Then: python -m robosched.aliswc.report RUNS_DIR/shaped_s* RUNS_DIR/sparse_s* ...
+# Then: python benchmarks/aliswc_shaping.py RUNS_DIR (Table VI), and the curves (Fig. 6):
+#   python -m robosched.aliswc.report --arm shaped RUNS_DIR/shaped_s{0,1,2} \
+#       --arm sparse RUNS_DIR/sparse_s{0,1,2} --out docs/aliswc_shaping.png
 set -euo pipefail
 out=${1:-runs/t6}
 updates=${2:-150}

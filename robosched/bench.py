@@ -207,6 +207,8 @@ class _Claims:
 
     @staticmethod
     def _stale(f: Path) -> bool:
+        """Whether the claim ``f`` may be taken over: its process is gone (or is this one), or
+        it has held no pid for a minute (a claimer killed between creating and writing it)."""
         try:
             text, age = f.read_text().strip(), time.time() - f.stat().st_mtime
         except OSError:
