@@ -6,8 +6,9 @@ without clauses and with the tier's clause set (shield and sleep-wake), and prin
 row per arm and setting: success, makespan and travel distance as the mean +- the standard
 deviation over the training seeds (each seed's value a mean over the instances, as the paper),
 and the makespan as a multiple of Greedy's. The ``untrained`` row is each seed's network before
-its first update (the same initialisation ``train`` draws), for scale. A second table gives each
-run's makespan / greedy+'s on training's 16 validation instances (what the report plots).
+its first update (the same initialisation ``train`` draws), for scale. A second table gives the
+last validation each run recorded (makespan / greedy+'s, what the report plots), and the
+untrained networks' on the same instances.
 
     python benchmarks/aliswc_shaping.py runs/t6 --arms shaped sparse --tier 1
 """
@@ -15,6 +16,7 @@ run's makespan / greedy+'s on training's 16 validation instances (what the repor
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -30,18 +32,23 @@ from robosched.aliswc.policy import AliswcPolicy, load_checkpoint
 from robosched.aliswc.train import VALID_SEEDS, TrainConfig
 from robosched.generate import generate_instance, tier_seeds
 from robosched.methods.greedy import greedy
-from robosched.methods.greedyplus import GreedyPlus
 from robosched.run import run_episode
 
 
-def _untrained(run_dir: Path, seed: int) -> ActorCritic:
-    """The network ``train`` starts from with this run's config and seed."""
-    import json
+def _state(run_dir: Path) -> dict:
+    return json.loads((run_dir / "state.json").read_text())
 
-    conf = json.loads((run_dir / "state.json").read_text())["config"]
-    cfg = TrainConfig(**{k: v for k, v in conf.items() if k != "resume"})
+
+def _untrained(state: dict, seed: int) -> ActorCritic:
+    """The network ``train`` starts from with a run's config (its ``state``) and ``seed``."""
+    cfg = TrainConfig(**{k: v for k, v in state["config"].items() if k != "resume"})
     torch.manual_seed(seed)
     return ActorCritic(cfg.model_config()).eval()
+
+
+def _last_validation(state: dict) -> float:
+    """The run's last validation: makespan / greedy+'s on its validation instances."""
+    return [h for h in state["history"] if "ratio_greedy_plus" in h][-1]["ratio_greedy_plus"]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -62,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
             if not (d / "latest.safetensors").exists():
                 ap.error(f"{d}: no checkpoint (run benchmarks/aliswc_shaping.sh first)")
             rows.setdefault(arm, []).append((s, load_checkpoint(d / "latest")[0]))
-    first = root / f"{args.arms[0]}_s{args.train_seeds[0]}"
+    first = _state(root / f"{args.arms[0]}_s{args.train_seeds[0]}")
     rows["untrained"] = [(s, _untrained(first, s)) for s in args.train_seeds]
     print("| setting | variant | seeds | success | makespan | travel distance | / Greedy |")
     print("|---|---|---:|---:|---:|---:|---:|")
@@ -83,17 +90,23 @@ def main(argv: list[str] | None = None) -> int:
                 f"| {np.mean(ms) / base:.3f} |",
                 flush=True,
             )
-    # the validation instances of training (the left panel of the report's figure), per seed
-    insts = [generate_instance(s, args.tier) for s in training_seeds(VALID_SEEDS, 16)]
-    ref = [run_episode(i, GreedyPlus()).makespan for i in insts]
+    # training's validation (the left panel of the report's figure), per seed: the runs' own
+    # last checkpoint from their histories; the untrained networks on the same instances,
+    # against the greedy+ makespans the runs cached for them
+    refs = first["valid_greedy_plus_by_tier"][str(first["config"]["tier"])]
+    seeds = training_seeds(VALID_SEEDS, first["config"]["eval_episodes"])
+    insts = [generate_instance(s, first["config"]["tier"]) for s in seeds]
     print("\n| variant | " + " | ".join(f"seed {s}" for s in args.train_seeds) + " |")
     print("|---|" + "---:|" * len(args.train_seeds))
-    for name, models in rows.items():
-        cells = [
-            np.mean([AliswcPolicy(m).play(i).makespan / r for i, r in zip(insts, ref, strict=True)])
-            for _, m in models
-        ]
+    for name in args.arms:
+        cells = [_last_validation(_state(root / f"{name}_s{s}")) for s in args.train_seeds]
         print(f"| {name}: validation / greedy+ | " + " | ".join(f"{c:.3f}" for c in cells) + " |")
+    pairs = list(zip(insts, (refs[str(seed)] for seed in seeds), strict=True))
+    cells = [
+        np.mean([AliswcPolicy(m).play(i).makespan / r for i, r in pairs])
+        for _, m in rows["untrained"]
+    ]
+    print("| untrained: validation / greedy+ | " + " | ".join(f"{c:.3f}" for c in cells) + " |")
     return 0
 
 
