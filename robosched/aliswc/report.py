@@ -76,13 +76,8 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
     BC epochs, DAgger rounds, PPO checkpoints in order; for runs timed on different machines)."""
     if x not in ("wall", "checkpoint"):
         raise ValueError(f"plot_runs: x must be 'wall' or 'checkpoint', got {x!r}")
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     hists = [load_history(d) for d in run_dirs]
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    fig, (left, right) = _two_panels()
     phases = ("bc", "dagger", "ppo")
     evals = [
         [h for h in hist if "ratio_greedy_plus" in h and h["phase"] in phases] for hist in hists
@@ -130,6 +125,16 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
     return _save(fig, out)
 
 
+def _two_panels() -> tuple[Any, tuple[Any, Any]]:
+    """A figure of two panels side by side, drawn without a display."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt.subplots(1, 2, figsize=(11, 4))
+
+
 def _save(fig: Any, out: str | Path) -> Path:
     """Write ``fig`` as the PNG ``out`` (making its folder) and close it."""
     import matplotlib.pyplot as plt
@@ -160,12 +165,7 @@ def plot_arms(
     ``smooth`` updates (the shaping is left out, so both arms are on one scale)."""
     if not arms or any(not dirs for dirs in arms.values()):
         raise ValueError("plot_arms: give every arm at least one run directory")
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    fig, (left, right) = _two_panels()
     colors = ("tab:blue", "tab:orange", "tab:green", "tab:red")
     for (label, dirs), color in zip(arms.items(), colors * len(arms), strict=False):
         ppo = [[h for h in load_history(d) if h["phase"] == "ppo"] for d in dirs]
