@@ -15,6 +15,7 @@ times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 import json
 import multiprocessing
@@ -147,17 +148,15 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _job_of(rec: dict[str, Any]) -> Job:
-    return Job(rec["table"], rec["tier"], rec["ltl"], rec["seed"], rec["method"], rec["budget"])
-
-
 def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
     """The records of a results file by job key (later lines win; a torn last line is skipped)."""
-    out: dict[tuple[Any, ...], dict[str, Any]] = {}
     p = Path(path)
-    if not p.exists():
-        return out
-    for line in p.read_text(encoding="utf-8").splitlines():
+    return _records(p.read_bytes()) if p.exists() else {}
+
+
+def _records(data: bytes) -> dict[tuple[Any, ...], dict[str, Any]]:
+    out: dict[tuple[Any, ...], dict[str, Any]] = {}
+    for line in data.decode("utf-8", errors="replace").splitlines():
         try:
             rec = json.loads(line)
         except json.JSONDecodeError:
@@ -166,6 +165,13 @@ def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
             rec["budget"] = None
         out[(rec["table"], rec["tier"], rec["seed"], rec["method"], rec["budget"])] = rec
     return out
+
+
+def _appended(path: Path, offset: int) -> dict[tuple[Any, ...], dict[str, Any]]:
+    """The records appended to ``path`` after its first ``offset`` bytes."""
+    with path.open("rb") as f:
+        f.seek(offset)
+        return _records(f.read())
 
 
 class _Claims:
@@ -181,8 +187,9 @@ class _Claims:
     def _file(self, job: Job) -> Path:
         return self.dir / hashlib.sha1(repr(job.key).encode()).hexdigest()[:20]
 
-    def take(self, job: Job) -> bool:
-        """Claim ``job`` for this process; False when another live process holds it."""
+    def take(self, job: Job, *, owner: int) -> bool:
+        """Claim ``job`` for the bench process ``owner``; False when another live process
+        holds it."""
         f = self._file(job)
         for _ in range(3):  # another process may remove the empty folder in between
             self.dir.mkdir(exist_ok=True)
@@ -197,18 +204,19 @@ class _Claims:
         else:
             raise OSError(f"bench: cannot create the claim file {f}")
         if fd < 0:
-            if not self._stale(f):
+            if not self._stale(f, owner):
                 return False
-            f.write_text(str(os.getpid()))
+            f.write_text(str(owner))
             return True
         with os.fdopen(fd, "w") as out:
-            out.write(str(os.getpid()))
+            out.write(str(owner))
         return True
 
     @staticmethod
-    def _stale(f: Path) -> bool:
-        """Whether the claim ``f`` may be taken over: its process is gone (or is this one), or
-        it has held no pid for a minute (a claimer killed between creating and writing it)."""
+    def _stale(f: Path, owner: int) -> bool:
+        """Whether the claim ``f`` may be taken over by ``owner``: its process is gone (or is
+        ``owner``), or it has held no pid for a minute (a claimer killed between creating and
+        writing it)."""
         try:
             text, age = f.read_text().strip(), time.time() - f.stat().st_mtime
         except OSError:
@@ -216,7 +224,7 @@ class _Claims:
         if not text.isdigit():  # being written just now, or left half written long ago
             return age > 60
         pid = int(text)
-        if pid == os.getpid():
+        if pid == owner:
             return True
         try:
             os.kill(pid, 0)
@@ -228,8 +236,36 @@ class _Claims:
 
     def release(self, job: Job) -> None:
         self._file(job).unlink(missing_ok=True)
+        self._remove_if_empty()
+
+    def release_all(self, owner: int) -> None:
+        """Drop every claim of ``owner`` (the jobs its workers abandoned when it stopped)."""
+        for f in self.dir.glob("*") if self.dir.exists() else ():
+            with contextlib.suppress(OSError):
+                if f.read_text().strip() == str(owner):
+                    f.unlink()
+        self._remove_if_empty()
+
+    def _remove_if_empty(self) -> None:
         with contextlib.suppress(OSError):  # other claims are in it (or it is gone already)
             self.dir.rmdir()
+
+
+def _run_unless_elsewhere(
+    job: Job, *, results: Path, start: int, owner: int
+) -> tuple[Job, dict[str, Any] | None]:
+    """Run ``job`` for the bench process ``owner``, unless another process is running it (its
+    claim) or has finished it since ``results`` was ``start`` bytes long: then ``(job, None)``.
+    The claim is taken before the file is read, and the other process appends its record
+    before it releases its claim, so a job cannot slip between the two checks. ``owner``
+    releases the claim once it has kept the record."""
+    claims = _Claims(results)
+    if not claims.take(job, owner=owner):
+        return job, None
+    if job.key in _appended(results, start):
+        claims.release(job)
+        return job, None
+    return job, run_job(job)
 
 
 def run_jobs(
@@ -238,58 +274,62 @@ def run_jobs(
     results: str | Path,
     workers: int = 1,
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
+    elsewhere: Callable[[Job], None] | None = None,
 ) -> int:
     """Run the jobs not yet in ``results`` (appending each record as it finishes); returns how
     many ran. Ctrl-C stops at once and keeps every finished job (KeyboardInterrupt re-raised).
 
-    With one worker, several bench processes may share one results file and the same tables:
-    before each job, a process reads ``results`` again if another process has appended to it,
-    and skips the job if it is there or if another live process has claimed it (a claim file
-    in the temporary directory, removed when the job is kept)."""
+    Several bench processes, each with any number of workers, may share one results file and
+    the same tables: before each job, a worker claims it (a claim file in the temporary
+    directory, removed when the job is kept) and reads what other processes have appended to
+    ``results`` since this run started; a job another live process has claimed or finished is
+    left to it. ``progress(job, record)`` is
+    called for each job this process keeps, ``elsewhere(job)`` for each it leaves to another
+    process (finished there meanwhile, or being run there now), so that together they count
+    every job."""
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an int >= 1, got {workers!r}")
-    done = load_results(results)
-    todo = [j for j in jobs if j.key not in done]
     path = Path(results)
     path.parent.mkdir(parents=True, exist_ok=True)
+    data = path.read_bytes() if path.exists() else b""
+    done = _records(data)
+    todo = [j for j in jobs if j.key not in done]
+    claims, owner = _Claims(path), os.getpid()
+    run = functools.partial(_run_unless_elsewhere, results=path, start=len(data), owner=owner)
     ran = 0
     with path.open("a", encoding="utf-8") as out:
 
-        def keep(job: Job, rec: dict[str, Any]) -> int:
-            line = json.dumps(rec) + "\n"
-            out.write(line)
+        def keep(job: Job, rec: dict[str, Any] | None) -> None:
+            nonlocal ran
+            if rec is None:
+                if elsewhere is not None:
+                    elsewhere(job)
+                return
+            out.write(json.dumps(rec) + "\n")
             out.flush()
             os.fsync(out.fileno())
+            claims.release(job)  # after the record is in the file (see _run_unless_elsewhere)
+            ran += 1
             if progress is not None:
                 progress(job, rec)
-            return len(line.encode("utf-8"))
 
-        if workers == 1:
-            claims = _Claims(path)
-            expected = path.stat().st_size  # the file's size if only this process writes
-            for job in todo:
-                if path.stat().st_size != expected:  # another process appended: look again
-                    expected = path.stat().st_size
-                    done = load_results(path)
-                if job.key in done or not claims.take(job):
-                    continue
-                try:
-                    expected += keep(job, run_job(job))
-                finally:
-                    claims.release(job)
-                ran += 1
-            return ran
-        ctx = multiprocessing.get_context("fork")
-        pool = ctx.Pool(workers, initializer=_ignore_sigint, maxtasksperchild=50)
         try:
-            for rec in pool.imap_unordered(run_job, todo):
-                keep(_job_of(rec), rec)
-                ran += 1
-        except BaseException:
-            pool.terminate()  # running jobs are abandoned; finished ones are already kept
-            raise
-        pool.close()
-        pool.join()
+            if workers == 1:
+                for job in todo:
+                    keep(*run(job))
+                return ran
+            ctx = multiprocessing.get_context("fork")
+            pool = ctx.Pool(workers, initializer=_ignore_sigint, maxtasksperchild=50)
+            try:
+                for job, rec in pool.imap_unordered(run, todo):
+                    keep(job, rec)
+            except BaseException:
+                pool.terminate()  # running jobs are abandoned; finished ones are already kept
+                raise
+            pool.close()
+            pool.join()
+        finally:
+            claims.release_all(owner)
     return ran
 
 

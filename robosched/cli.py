@@ -363,8 +363,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             bar.update(1)
             bar.set_postfix_str(f"{job.table} tier {job.tier} {job.method} {rec['makespan']:.2f}")
 
+        def other(job: Any) -> None:  # another bench process on the same file has this job
+            bar.update(1)
+            bar.set_postfix_str(f"{job.table} tier {job.tier} {job.method} (other process)")
+
         try:
-            bench.run_jobs(jobs, results=args.results, workers=args.workers, progress=tick)
+            bench.run_jobs(
+                jobs, results=args.results, workers=args.workers, progress=tick, elsewhere=other
+            )
         except KeyboardInterrupt:
             interrupted = True
             print("robosched bench: interrupted; finished jobs are kept", file=sys.stderr)

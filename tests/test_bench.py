@@ -86,13 +86,20 @@ def test_a_job_another_process_finished_meanwhile_is_skipped(tmp_path, monkeypat
         return rec
 
     monkeypatch.setattr(bench, "run_job", first_then_the_other_process)
-    assert bench.run_jobs(jobs, results=path) == 1
+    kept, left = [], []
+    n = bench.run_jobs(
+        jobs, results=path, progress=lambda j, r: kept.append(j), elsewhere=left.append
+    )
+    assert n == 1
     assert ran == [jobs[0].key] and len(bench.load_results(path)) == 3
+    assert kept == jobs[:1] and left == jobs[1:]  # together they count every job
 
 
-def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path):
-    """A claim held by a live process (here the test's parent) makes one worker skip that job;
-    a claim whose process is gone is taken over; claims are released once jobs are kept."""
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path, workers):
+    """A claim held by a live process (here the test's parent) makes the bench skip that job,
+    with one worker or a pool; a claim whose process is gone is taken over; claims are
+    released once jobs are kept."""
     path = tmp_path / "r.jsonl"
     jobs = bench.make_jobs(tables=("III",), methods=("greedy",), seeds=3)[:3]
     claims = bench._Claims(path)
@@ -101,11 +108,32 @@ def test_a_job_another_live_process_is_running_is_left_to_it(tmp_path):
     child = subprocess.Popen(["true"])
     child.wait()
     claims._file(jobs[1]).write_text(str(child.pid))  # its process has exited
-    assert bench.run_jobs(jobs, results=path) == 2
+    left = []
+    assert bench.run_jobs(jobs, results=path, workers=workers, elsewhere=left.append) == 2
+    assert left == jobs[:1]
     assert set(bench.load_results(path)) == {jobs[1].key, jobs[2].key}
     assert [f.name for f in claims.dir.iterdir()] == [claims._file(jobs[0]).name]
     claims.release(jobs[0])
     assert not claims.dir.exists()  # the last claim out removes the folder
+
+
+def test_an_interrupted_bench_leaves_no_claims(tmp_path, monkeypatch):
+    """Ctrl-C in the middle of a job: the finished jobs are kept and the abandoned job's claim
+    is dropped, so no folder is left in the temporary directory."""
+    path = tmp_path / "r.jsonl"
+    jobs = bench.make_jobs(tables=("III",), methods=("greedy",), seeds=2)[:2]
+    real = bench.run_job
+
+    def interrupted_at_the_second(job):
+        if job == jobs[1]:
+            raise KeyboardInterrupt
+        return real(job)
+
+    monkeypatch.setattr(bench, "run_job", interrupted_at_the_second)
+    with pytest.raises(KeyboardInterrupt):
+        bench.run_jobs(jobs, results=path)
+    assert set(bench.load_results(path)) == {jobs[0].key}
+    assert not bench._Claims(path).dir.exists()
 
 
 def test_parallel_workers_give_the_same_records_as_one(tmp_path):
