@@ -7,6 +7,11 @@ goes for" markers and pronouns. Giving the network these classes is a small dose
 knowledge of English, which a model trained only on generated text lacks: an unseen idiom such as
 "cleared to visit" still lights up the permission class.
 
+A chain idiom owns its words: "after" in "one after the other" is part of a phrase that means
+"in sequence", not the ordering word "after" (which reads its two sides backwards), so inside a
+chain idiom the ordering classes stay off. No phrase of the generated training corpus is
+changed by that rule, so the taggers trained before it read the same features there.
+
 >>> from nl2ltl.tagging import tokenize
 >>> text = "Bot 7 is cleared to visit depot 1."
 >>> feats = lexicon_features(text, tokenize(text))
@@ -29,6 +34,8 @@ __all__ = ["CLASSES", "lexicon_features"]
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
 #: The class names, in feature order.
 CLASSES = tuple(rules.WORD_CLASSES)
+#: Classes that a chain idiom's span overrides: the ordering words.
+_ORDER_CLASSES = frozenset(("fwd", "rev", "wait", "chain"))
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
@@ -39,7 +46,10 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
     lowered = text.lower()
     starts = np.array([t.start for t in tokens])
     ends = np.array([t.end for t in tokens])
-    for k, (_, pattern) in enumerate(_PATTERNS):
+    idioms = [m.span() for m in rules.WORD_CLASSES["chain_idiom"].finditer(lowered)]
+    for k, (name, pattern) in enumerate(_PATTERNS):
         for m in pattern.finditer(lowered):
+            if name in _ORDER_CLASSES and any(a <= m.start() and m.end() <= b for a, b in idioms):
+                continue  # a word of a chain idiom ("after" in "one after the other")
             out[(starts < m.end()) & (ends > m.start()), k] = 1.0
     return out

@@ -1,0 +1,56 @@
+"""The word classes given to the tagger (nl2ltl.lexicon)."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import numpy as np
+import pytest
+
+from nl2ltl import rules, translate
+from nl2ltl.corpus import generate_rows
+from nl2ltl.lexicon import CLASSES, lexicon_features
+from nl2ltl.tagging import tokenize
+
+
+def _classes_of(text: str, word: str) -> set[str]:
+    tokens = tokenize(text)
+    feats = lexicon_features(text, tokens)
+    (i,) = [i for i, t in enumerate(tokens) if text[t.start : t.end] == word]
+    return {c for c, on in zip(CLASSES, feats[i], strict=True) if on}
+
+
+def test_an_ordering_word_inside_a_chain_idiom_takes_only_the_idiom_class():
+    """ "after" in "one after the other" means "in sequence"; elsewhere it reads backwards."""
+    assert _classes_of("Do T1, T3 and T45 one after the other.", "after") == {"chain_idiom"}
+    assert "rev" in _classes_of("Do T1 after T3.", "after")
+
+
+def _plain(text: str, tokens) -> np.ndarray:
+    """Each class's matches marked independently (the features before the chain-idiom rule)."""
+    out = np.zeros((len(tokens), len(CLASSES)), np.float32)
+    low = text.lower()
+    for k, pattern in enumerate(rules.WORD_CLASSES.values()):
+        for m in re.finditer(pattern, low):
+            for i, t in enumerate(tokens):
+                if t.start < m.end() and t.end > m.start():
+                    out[i, k] = 1.0
+    return out
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_training_corpus_reads_the_same_features_as_before_the_rule(seed):
+    """The rule changes no phrase of the generated training corpus, so the shipped taggers,
+    trained before it, see the features they were trained on."""
+    for row in generate_rows(seed=seed, split="train", count=400):
+        text = json.loads(row["messages"][1]["content"])["text"]
+        tokens = tokenize(text)
+        assert np.array_equal(lexicon_features(text, tokens), _plain(text, tokens)), text
+
+
+def test_the_shipped_translator_reads_one_after_the_other_as_a_chain():
+    """A row of the simple split (held-out idiom) that the rule turned from 96 < 6, 96 < 81."""
+    text = "T96, t6, and t81 one after the other."
+    got = translate(text, num_agents=4, num_tasks=100, num_depots=2)
+    assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == [(96, 6), (6, 81)]
