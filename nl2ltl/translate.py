@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from nl2ltl.model import TaggerMix, load_tagger
+from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment, TranslationError, check_clauses
 from nl2ltl.tagging import decode, expand, tokenize
 
@@ -48,6 +49,9 @@ def default_weights() -> Path:
 
 class TaggerTranslator:
     """Numbers tagged with roles by the network, decoded into complete statements, expanded.
+
+    Ranges of ids ("robots 0 through 4") are written out as lists first
+    (:func:`nl2ltl.ranges.write_out_ranges`).
 
     Args:
         path: a weights file written by ``python -m nl2ltl.train``; default: the shipped one.
@@ -72,6 +76,7 @@ class TaggerTranslator:
     def translate(self, text: str, env: Environment) -> list[dict[str, Any]]:
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
+        text = write_out_ranges(text)  # "robots 0 through 4": a list the tagger knows
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
             return []
