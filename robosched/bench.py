@@ -167,11 +167,15 @@ def _records(data: bytes) -> dict[tuple[Any, ...], dict[str, Any]]:
     return out
 
 
-def _appended(path: Path, offset: int) -> dict[tuple[Any, ...], dict[str, Any]]:
-    """The records appended to ``path`` after its first ``offset`` bytes."""
+def _finished_since(path: Path, offset: int, job: Job) -> bool:
+    """Whether a record of ``job`` was appended to ``path`` after its first ``offset`` bytes.
+    Only the lines that name the job's seed (as ``keep`` writes them) are parsed, so a check
+    costs a read of the file's tail, not a parse of it."""
     with path.open("rb") as f:
         f.seek(offset)
-        return _records(f.read())
+        tail = f.read()
+    needle = f'"seed": {job.seed},'.encode()
+    return job.key in _records(b"\n".join(x for x in tail.splitlines() if needle in x))
 
 
 class _Claims:
@@ -262,7 +266,7 @@ def _run_unless_elsewhere(
     claims = _Claims(results)
     if not claims.take(job, owner=owner):
         return job, None
-    if job.key in _appended(results, start):
+    if _finished_since(results, start, job):
         claims.release(job)
         return job, None
     return job, run_job(job)
