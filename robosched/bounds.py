@@ -83,7 +83,7 @@ import numpy as np
 from robosched.instance import Instance
 from robosched.sim import Params
 
-__all__ = ["Bound", "lower_bound"]
+__all__ = ["Bound", "WorkBreakdown", "lower_bound", "schedule_work", "work_breakdown"]
 
 # The LP's optimum is a floating-point number within the solver's tolerances; it is lowered by
 # this much (relative) so that round-off never makes it exceed the true optimum.
@@ -344,7 +344,12 @@ def _work_lp(d: _Data) -> float | None:
 
 
 def _solve_mp(
-    d: _Data, solver: Any, *, integer: bool, groups: list[list[int]] | None = None
+    d: _Data,
+    solver: Any,
+    *,
+    integer: bool,
+    groups: list[list[int]] | None = None,
+    variables: dict[str, Any] | None = None,
 ) -> tuple[float | None, bool]:
     """Build the work model on a pywraplp solver and solve it: the optimum (the proven bound for
     a MIP), slightly lowered, and whether it is optimal.
@@ -354,7 +359,9 @@ def _solve_mp(
     here, ``e`` / ``b``: the robot's last trip ends / first trip starts here; per ``(r, k)``:
     ``L`` useful loads. ``M`` is at least each robot's work. A group of ``n`` robots (see
     :func:`_costs`) is one robot with ``n`` times the time: any per-robot solution summed over
-    the group satisfies the group's constraints.
+    the group satisfies the group's constraints. ``variables``, if given, receives the costs
+    (``costs``) and the variables by name (``f``, ``g``, ``h``, ``e``, ``b``: lists per triple;
+    ``L``: the loads), so that a caller can read the solution.
     """
     c = _costs(d, groups)
     p = d.params
@@ -418,6 +425,10 @@ def _solve_mp(
             ct.SetCoefficient(L, -p.load_time)
     solver.Objective().SetCoefficient(M, 1.0)
     solver.Objective().SetMinimization()
+    if variables is not None:
+        variables.update(
+            costs=c, f=f, g=g, h=h, e=e, b=b, L=[v for vs in loads.values() for v in vs]
+        )
     status = solver.Solve()
     if integer:
         if status not in (solver.OPTIMAL, solver.FEASIBLE, solver.NOT_SOLVED):
@@ -430,6 +441,89 @@ def _solve_mp(
     if not math.isfinite(value):
         return None, False
     return max(0.0, value - _LP_SLACK * (1.0 + abs(value))), status == solver.OPTIMAL
+
+
+@dataclass(frozen=True, slots=True)
+class WorkBreakdown:
+    """The fleet's total work in one schedule, or in the work LP's optimum, by kind.
+
+    Comparing the two says where the bound is slack: the LP charges every move only its
+    shortest admissible length, so a schedule's ``travel`` can be far above the LP's while its
+    ``trips`` and ``unloads`` are close.
+
+    Attributes:
+        trips: useful loads (a schedule: its LOADs).
+        unloads: useful UNLOADs.
+        travel: time spent moving, summed over robots.
+        handling: time spent loading and unloading, summed over robots.
+    """
+
+    trips: float
+    unloads: float
+    travel: float
+    handling: float
+
+    @property
+    def total(self) -> float:
+        return self.travel + self.handling
+
+
+def work_breakdown(instance: Instance, *, params: Params | None = None) -> WorkBreakdown | None:
+    """What the work LP's optimum (the ``work_lp`` part, robots grouped as there) assumes the
+    fleet does; None without OR-Tools. As in a schedule, a robot's last trip does not return
+    to a depot; the LP's other credit (the last UNLOAD's own duration, which need not end
+    before the makespan) is not taken off ``handling``."""
+    if not isinstance(instance, Instance):
+        raise TypeError(f"instance must be a robosched.Instance, got {type(instance).__name__}")
+    params = params if params is not None else Params()
+    try:
+        from ortools.linear_solver import pywraplp
+    except ImportError:
+        return None
+    d = _Data(instance, params)
+    if not d.triples:
+        return WorkBreakdown(0.0, 0.0, 0.0, 0.0)
+    solver = pywraplp.Solver.CreateSolver("GLOP")
+    if solver is None:
+        return None
+    v: dict[str, Any] = {}
+    if _solve_mp(d, solver, integer=False, groups=_groups(d), variables=v)[0] is None:
+        return None
+    c = v["costs"]
+
+    def values(name: str) -> np.ndarray:
+        return np.array([x.solution_value() for x in v[name]])
+
+    f, g, h, e, b = (values(n) for n in ("f", "g", "h", "e", "b"))
+    trips, unloads = float(values("L").sum()), float((f + g).sum())
+    chain = np.where(np.isfinite(c["chain"]), c["chain"] - params.unload_time, 0.0)
+    travel = f @ (c["first"] - params.unload_time) + g @ chain + (h - e) @ c["back"] + b @ c["lead"]
+    handling = trips * params.load_time + unloads * params.unload_time
+    return WorkBreakdown(trips, unloads, float(travel), float(handling))
+
+
+def schedule_work(
+    instance: Instance, segments: Any, *, params: Params | None = None
+) -> WorkBreakdown:
+    """The same breakdown for a recorded schedule of ``instance`` (``EpisodeResult.segments``):
+    its LOADs, its UNLOADs at tasks that delivered something, and the time its robots spent
+    moving and handling (drop-offs at depots are handling but not useful UNLOADs)."""
+    from robosched.masks import LOAD, MOVE, UNLOAD
+
+    params = params if params is not None else Params()
+    trips = unloads = drops = 0
+    travel = 0.0
+    for s in segments:
+        if s.kind == MOVE:
+            travel += s.end - s.start
+        elif s.kind == LOAD:
+            trips += 1
+        elif s.kind == UNLOAD and s.node >= instance.num_depots and s.amount > 0:
+            unloads += 1
+        elif s.kind == UNLOAD:
+            drops += 1
+    handling = trips * params.load_time + (unloads + drops) * params.unload_time
+    return WorkBreakdown(float(trips), float(unloads), travel, handling)
 
 
 def _mip(d: _Data, *, time_limit: float) -> tuple[float, bool] | None:

@@ -9,7 +9,7 @@ import re
 import pytest
 
 from ltlshield import SafetyClause, SequentialClause
-from robosched.bounds import Bound, lower_bound
+from robosched.bounds import Bound, WorkBreakdown, lower_bound, schedule_work, work_breakdown
 from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
 from robosched.methods.greedy import greedy
@@ -168,3 +168,33 @@ def test_ctrl_c_during_the_mip_is_not_swallowed_by_scip():
         timer.start()
         bounds._mip(data, time_limit=1.0)
     timer.join()
+
+
+@pytest.mark.skipif(not HAS_ORTOOLS, reason="the work LP needs OR-Tools")
+def test_the_work_lp_breakdown_is_exact_on_a_line_with_two_trips() -> None:
+    """Capacity 1, two units at one task: the LP and Greedy's schedule both make 2 trips and 2
+    useful UNLOADs, and the LP charges the way there twice and back once (7.5 time units)."""
+    inst = _line(species_capacities=((1, 0),), task_demands=((2, 0),))
+    lp = work_breakdown(inst)
+    assert lp is not None
+    assert (lp.trips, lp.unloads) == pytest.approx((2, 2))
+    assert lp.travel == pytest.approx(3 * 2.5)
+    assert lp.handling == pytest.approx(4 * 0.2) and lp.total == pytest.approx(8.3)
+    res = run_episode(inst, greedy, record=True)
+    assert schedule_work(inst, res.segments) == WorkBreakdown(2, 2, pytest.approx(7.5), 0.8)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_schedule_breakdown_counts_every_move_and_useful_unload(seed: int) -> None:
+    """The breakdown of a recorded schedule: its travel is the episode's distance / speed, its
+    trips its LOADs, and every demanded (task, type) pair has at least one useful UNLOAD."""
+    inst = generate_instance(seed, "1")
+    res = run_episode(inst, greedy, record=True)
+    w = schedule_work(inst, res.segments)
+    assert w.travel == pytest.approx(res.travel_distance / Params().speed)
+    assert w.trips == sum(s.kind == 1 for s in res.segments)
+    assert w.unloads >= sum(d > 0 for row in inst.task_demands for d in row)
+    lp = work_breakdown(inst) if HAS_ORTOOLS else None
+    if lp is not None:  # the LP needs an UNLOAD per demanded pair too, and moves less
+        assert lp.unloads >= sum(d > 0 for row in inst.task_demands for d in row) - 1e-6
+        assert lp.travel <= w.travel
