@@ -34,7 +34,8 @@ def main(argv: list[str] | None = None) -> int:
     params = Params()
     print(f"{args.seeds} tier seeds per tier, no clauses; fleet totals (time units), means\n")
     print(
-        "| tier | work of | makespan | trips | useful UNLOADs | travel | handling | travel / LP's |"
+        "| tier | work of | makespan (LP: its bound) | trips | useful UNLOADs | travel | handling "
+        "| travel / LP's |"
     )
     print("|---|---|---:|---:|---:|---:|---:|---:|")
     for tier in args.tiers:
