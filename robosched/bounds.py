@@ -58,10 +58,12 @@ The parts (each a valid bound; :func:`lower_bound` returns their maximum):
 A fractional bound is lowered by ``1e-6`` (relative) against the solvers' tolerances.
 
 How tight: on the paper's tiers the combined bound is about a third of Greedy's makespan (run
-``benchmarks/bound_tightness.py``). The work model charges every move only its shortest possible
-length (to the nearest admissible node), which real routes are far from (Greedy's robots are busy
-nearly all the time, with moves several times that long); how the gap splits between the bound
-and Greedy is not known.
+``benchmarks/bound_tightness.py``). :func:`work_breakdown` says what the work LP's optimum
+assumes the fleet does, and :func:`schedule_work` the same for a recorded schedule
+(``benchmarks/bound_slack.py`` compares them). The LP's trips and useful UNLOADs are close to
+real schedules', but it charges every move only its shortest possible length (to the nearest
+admissible node), and real schedules move 2-3 times as much; how that gap splits between the
+bound and the schedules is not known.
 
 >>> from robosched.generate import generate_instance, tier_seeds
 >>> b = lower_bound(generate_instance(tier_seeds()[0], tier=1), time_limit=1.0)
