@@ -75,7 +75,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
@@ -83,7 +83,7 @@ from typing import Any
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.sim import Params
+from robosched.sim import Params, Segment
 
 __all__ = ["Bound", "WorkBreakdown", "lower_bound", "schedule_work", "work_breakdown"]
 
@@ -505,7 +505,7 @@ def work_breakdown(instance: Instance, *, params: Params | None = None) -> WorkB
 
 
 def schedule_work(
-    instance: Instance, segments: Any, *, params: Params | None = None
+    instance: Instance, segments: Iterable[Segment], *, params: Params | None = None
 ) -> WorkBreakdown:
     """The same breakdown for a recorded schedule of ``instance`` (``EpisodeResult.segments``):
     its LOADs, its UNLOADs at tasks that delivered something, and the time its robots spent
