@@ -154,20 +154,23 @@ def test_rejects_non_instance_and_unknown_option() -> None:
 
 def test_ctrl_c_during_the_mip_is_not_swallowed_by_scip():
     """SCIP catches SIGINT by default and just stops early; the bound turns that off, so a
-    Ctrl-C during `robosched bench` stops it. The signal lands while SCIP solves (1 s limit)."""
+    Ctrl-C during `robosched bench` stops it. The signal is sent 0.3 s into the call, while
+    SCIP solves (it runs to its 2 s limit, then Python raises), by another process, so that a
+    busy machine would have to delay it by seconds to miss the solve (a timer thread in
+    this process once did, on a loaded CI run)."""
     pytest.importorskip("ortools")
     import os
-    import signal
-    import threading
+    import subprocess
 
     from robosched import bounds
 
     data = bounds._Data(generate_instance(tier_seeds()[0], "1"), Params())
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    with pytest.raises(KeyboardInterrupt):
-        timer.start()
-        bounds._mip(data, time_limit=1.0)
-    timer.join()
+    sender = subprocess.Popen(["sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            bounds._mip(data, time_limit=2.0)
+    finally:
+        sender.wait()
 
 
 @pytest.mark.skipif(not HAS_ORTOOLS, reason="the work LP needs OR-Tools")
