@@ -83,6 +83,7 @@ from typing import Any
 import numpy as np
 
 from robosched.instance import Instance
+from robosched.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import Params, Segment
 
 __all__ = ["Bound", "WorkBreakdown", "lower_bound", "schedule_work", "work_breakdown"]
@@ -510,8 +511,6 @@ def schedule_work(
     """The same breakdown for a recorded schedule of ``instance`` (``EpisodeResult.segments``):
     its LOADs, its UNLOADs at tasks that delivered something, and the time its robots spent
     moving and handling (drop-offs at depots are handling but not useful UNLOADs)."""
-    from robosched.masks import LOAD, MOVE, UNLOAD
-
     params = params if params is not None else Params()
     trips = unloads = drops = 0
     travel = 0.0
