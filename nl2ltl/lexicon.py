@@ -46,10 +46,11 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
     lowered = text.lower()
     starts = np.array([t.start for t in tokens])
     ends = np.array([t.end for t in tokens])
-    idioms = [m.span() for m in rules.WORD_CLASSES["chain_idiom"].finditer(lowered)]
-    for k, (name, pattern) in enumerate(_PATTERNS):
-        for m in pattern.finditer(lowered):
-            if name in _ORDER_CLASSES and any(a <= m.start() and m.end() <= b for a, b in idioms):
+    matches = {name: [m.span() for m in p.finditer(lowered)] for name, p in _PATTERNS}
+    idioms = matches["chain_idiom"]
+    for k, name in enumerate(CLASSES):
+        for a, b in matches[name]:
+            if name in _ORDER_CLASSES and any(i <= a and b <= j for i, j in idioms):
                 continue  # a word of a chain idiom ("after" in "one after the other")
-            out[(starts < m.end()) & (ends > m.start()), k] = 1.0
+            out[(starts < b) & (ends > a), k] = 1.0
     return out
