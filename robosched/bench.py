@@ -150,8 +150,11 @@ def _ignore_sigint() -> None:
 
 def load_results(path: str | Path) -> dict[tuple[Any, ...], dict[str, Any]]:
     """The records of a results file by job key (later lines win; a torn last line is skipped)."""
-    p = Path(path)
-    return _records(p.read_bytes()) if p.exists() else {}
+    return _records(_read(Path(path)))
+
+
+def _read(path: Path) -> bytes:
+    return path.read_bytes() if path.exists() else b""
 
 
 def _records(data: bytes) -> dict[tuple[Any, ...], dict[str, Any]]:
@@ -287,15 +290,14 @@ def run_jobs(
     the same tables: before each job, a worker claims it (a claim file in the temporary
     directory, removed when the job is kept) and reads what other processes have appended to
     ``results`` since this run started; a job another live process has claimed or finished is
-    left to it. ``progress(job, record)`` is
-    called for each job this process keeps, ``elsewhere(job)`` for each it leaves to another
-    process (finished there meanwhile, or being run there now), so that together they count
-    every job."""
+    left to it. ``progress(job, record)`` is called for each job this process keeps,
+    ``elsewhere(job)`` for each it leaves to another process (finished there meanwhile, or
+    being run there now), so that together they count every job."""
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an int >= 1, got {workers!r}")
     path = Path(results)
     path.parent.mkdir(parents=True, exist_ok=True)
-    data = path.read_bytes() if path.exists() else b""
+    data = _read(path)
     done = _records(data)
     todo = [j for j in jobs if j.key not in done]
     claims, owner = _Claims(path), os.getpid()
