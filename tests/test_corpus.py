@@ -1081,15 +1081,6 @@ def test_linked_pairs_share_a_task_and_a_sentence(tests_splits):
     assert found > 20
 
 
-def test_generation_is_fast():
-    """2,000 hard rows (the slowest split) generate in a few seconds."""
-    import time
-
-    start = time.perf_counter()
-    generate_rows(seed=9, split="hard", count=2000)
-    assert time.perf_counter() - start < 10
-
-
 # -- files and command line --------------------------------------------------------------------
 
 

@@ -12,6 +12,7 @@ from ltlshield import SafetyClause
 from robosched.generate import generate_instance, tier_seeds
 from robosched.methods import avnr, ga
 from robosched.methods.avnr import AVNR, NEIGHBOURHOODS, AVNRConfig, analytic_makespan, search
+from robosched.methods.budget import Deadline
 from robosched.methods.ga import GA, GAConfig, evolve
 from robosched.methods.plan import replay_plan
 from robosched.sim import Params
@@ -23,15 +24,54 @@ def _forbidden(inst):
     return {(c.agent_id, c.node_id) for c in inst.clauses if isinstance(c, SafetyClause)}
 
 
+class _SimulatedClock:
+    """A clock that moves only as the search works: ``tick`` seconds per reading, ``replay``
+    more per replay of a plan in the simulator (the searchers' one costly step)."""
+
+    def __init__(self, *, tick: float, replay: float) -> None:
+        self.now, self.tick, self.replay = 0.0, tick, replay
+
+    def __call__(self) -> float:
+        self.now += self.tick
+        return self.now
+
+
+@pytest.fixture
+def simulated_clock(monkeypatch):
+    """Deadlines read a simulated clock, and every replay by GA or AVNR advances it."""
+    clock = _SimulatedClock(tick=1e-3, replay=0.02)
+    monkeypatch.setattr(Deadline, "clock", staticmethod(clock))
+
+    def timed_replay(*args, **kwargs):
+        clock.now += clock.replay
+        return replay_plan(*args, **kwargs)
+
+    monkeypatch.setattr(ga, "replay_plan", timed_replay)
+    monkeypatch.setattr(avnr, "replay_plan", timed_replay)
+    return clock
+
+
 @pytest.mark.parametrize("module", [ga, avnr], ids=["ga", "avnr"])
 @pytest.mark.parametrize("ltl", [False, True], ids=["plain", "ltl"])
-def test_solve_succeeds_within_budget(module, ltl):
-    """solve returns a successful, clause-satisfying episode whose whole solve time (final replay
-    included) stays within 5% of a 1 s budget."""
+def test_solve_keeps_to_the_budget_when_replays_cost_the_same(module, ltl, simulated_clock):
+    """The stopping rule, on a clock that moves only with the search's own work: the whole solve
+    (final replay included) never passes a 1 s budget and leaves no more of it unused than the
+    room kept for two replays. (Wall-clock overruns on real machines are measured by
+    benchmarks/budget_overrun.py, not here: a loaded machine would make such a test flaky.)"""
     inst = generate_instance(SEED, "1", ltl=ltl)
     res = module.solve(inst, params=Params(), seed=None, budget=1.0)
     assert res.success and res.violations == 0
-    assert 0.5 < res.solve_time <= 1.05
+    assert 1.0 - 3 * simulated_clock.replay < res.solve_time <= 1.0
+
+
+@pytest.mark.parametrize("module", [ga, avnr], ids=["ga", "avnr"])
+def test_solve_on_the_real_clock_stops_near_the_budget(module):
+    """On the wall clock, solve uses its budget and ends in the same second. (A method that
+    ignored the budget would run the paper's 30 s.)"""
+    inst = generate_instance(SEED, "1", ltl=True)
+    res = module.solve(inst, params=Params(), seed=None, budget=1.0)
+    assert res.success and res.violations == 0
+    assert 0.5 < res.solve_time < 2.0
 
 
 @pytest.mark.parametrize("module", [ga, avnr], ids=["ga", "avnr"])

@@ -37,7 +37,6 @@ from __future__ import annotations
 import heapq
 import math
 import random
-import time
 from dataclasses import dataclass, field, replace
 
 from robosched.instance import Instance
@@ -628,11 +627,11 @@ def search(
     )
 
 
-def _replay_seconds(instance: Instance, params: Params, seed: int | None) -> float:
+def _replay_seconds(instance: Instance, params: Params, seed: int | None, clock: Deadline) -> float:
     """Wall time of one replay of an empty plan (Greedy throughout): the final replay's cost."""
-    start = time.perf_counter()
+    start = clock.now()
     replay_plan(instance, Plan(((),) * instance.num_agents), params=params, seed=seed)
-    return time.perf_counter() - start
+    return clock.now() - start
 
 
 def solve(
@@ -649,7 +648,7 @@ def solve(
     search stops early enough (twice a measured replay) for the final replay to fit."""
     clock = Deadline(resolve_budget(budget, instance))
     params = params if params is not None else Params()
-    reserve = 2.0 * _replay_seconds(instance, params, seed) + 0.005
+    reserve = 2.0 * _replay_seconds(instance, params, seed, clock) + 0.005
     found = search(instance, params=params, seed=seed, budget=clock, config=config, reserve=reserve)
     res = replay_plan(instance, found.plan, params=params, seed=seed, record=record)
     return replace(res, solve_time=clock.elapsed())

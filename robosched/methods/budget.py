@@ -10,6 +10,8 @@ True
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from typing import ClassVar
 
 from robosched.instance import Instance
 
@@ -38,20 +40,30 @@ def resolve_budget(budget: float | None, instance: Instance) -> float:
 
 
 class Deadline:
-    """A wall-clock deadline ``seconds`` from now (``time.perf_counter``)."""
+    """A wall-clock deadline ``seconds`` from now.
+
+    Every reading goes through :attr:`clock` (``time.perf_counter``), and the searchers time
+    their own work with :meth:`now`, so a test can put a simulated clock there and check a
+    method's stopping rule exactly, without depending on how loaded the machine is."""
 
     __slots__ = ("end", "start")
 
+    clock: ClassVar[Callable[[], float]] = time.perf_counter
+
     def __init__(self, seconds: float) -> None:
-        self.start = time.perf_counter()
+        self.start = Deadline.clock()
         self.end = self.start + float(seconds)
+
+    def now(self) -> float:
+        """The clock's reading, in seconds."""
+        return Deadline.clock()
 
     def left(self) -> float:
         """Seconds left (negative once passed)."""
-        return self.end - time.perf_counter()
+        return self.end - Deadline.clock()
 
     def expired(self) -> bool:
-        return time.perf_counter() >= self.end
+        return Deadline.clock() >= self.end
 
     def elapsed(self) -> float:
-        return time.perf_counter() - self.start
+        return Deadline.clock() - self.start

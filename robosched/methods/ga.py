@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import math
 import random
-import time
 from dataclasses import dataclass, replace
 
 from robosched.instance import Instance
@@ -290,9 +289,9 @@ def evolve(
             return cache[ch]
         if evaluations and clock.left() < 2.0 * slowest + 0.005:
             raise _OutOfTime
-        start = time.perf_counter()
+        start = clock.now()
         res = replay_plan(instance, ch.plan(), params=params, seed=seed)
-        slowest = max(slowest, time.perf_counter() - start)
+        slowest = max(slowest, clock.now() - start)
         evaluations += 1
         f = res.makespan + cfg.penalty * (T - res.tasks_done + res.violations)
         cache[ch] = f
