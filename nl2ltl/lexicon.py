@@ -21,6 +21,7 @@ changed by that rule, so the taggers trained before it read the same features th
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 import numpy as np
@@ -28,7 +29,7 @@ import numpy as np
 from nl2ltl import rules
 from nl2ltl.tagging import Token
 
-__all__ = ["CLASSES", "lexicon_features"]
+__all__ = ["CLASSES", "ellipsis_before", "lexicon_features"]
 
 
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
@@ -36,6 +37,8 @@ _PATTERNS = tuple(rules.WORD_CLASSES.items())
 CLASSES = tuple(rules.WORD_CLASSES)
 #: Classes that a chain idiom's span overrides: the ordering words.
 _ORDER_CLASSES = frozenset(("fwd", "rev", "wait", "chain"))
+#: What lets a rule go on after it is complete: "so must", "the same goes for", "neither are".
+_ELLIPSIS = re.compile(rules.WORD_CLASSES["marker"].pattern + r"|\b(?:neither|nor)\b")
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
@@ -53,4 +56,24 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
             if name in _ORDER_CLASSES and any(i <= a and b <= j for i, j in idioms):
                 continue  # a word of a chain idiom ("after" in "one after the other")
             out[(starts < b) & (ends > a), k] = 1.0
+    return out
+
+
+def ellipsis_before(text: str, tokens: Sequence[Token]) -> list[bool]:
+    """Per number token: does an ellipsis phrase ("and so must", "same for", "neither are") stand
+    between it and the number before it (so that it may extend a complete rule:
+    :func:`nl2ltl.tagging.decode`'s ``third_runs``)?
+
+    >>> from nl2ltl.tagging import tokenize
+    >>> text = "Robot 0 must avoid task 1, and so must robot 5; R2 must avoid D3."
+    >>> ellipsis_before(text, tokenize(text))
+    [False, False, True, False, False]
+    """
+    lowered = text.lower()
+    out = []
+    prev = 0
+    for t in tokens:
+        if t.is_number:
+            out.append(_ELLIPSIS.search(lowered, prev, t.start) is not None)
+            prev = t.end
     return out

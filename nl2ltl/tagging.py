@@ -5,8 +5,9 @@ forbidden place of a safety rule, the predecessor or successor of a precedence r
 chain, or none (a count, a time, an id in a sentence that states no constraint). A ``B-`` label
 opens a new rule statement, an ``I-`` label continues it. Decoding is a Viterbi search over the
 numbers that only admits label sequences forming complete statements (a safety statement has a
-robot and a place, a precedence a predecessor and a successor, a chain two tasks), so every
-output is a well-formed clause list; :func:`expand` turns the statements into clauses in the
+robot and a place, a precedence a predecessor and a successor, a chain two tasks; at most three
+runs of one kind, the third only after "so must" or "the same goes for"), so every output is a
+well-formed clause list; :func:`expand` turns the statements into clauses in the
 paper's order.
 
 >>> toks = tokenize("Robot R3 must avoid T12.")
@@ -18,6 +19,7 @@ paper's order.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 from collections.abc import Sequence
@@ -116,56 +118,87 @@ def labels_from_spans(tokens: Sequence[Token], spans: Sequence[dict[str, Any]]) 
 
 # -- constrained decoding ------------------------------------------------------------------
 
-# A decoder state: (family, a, b): family of the open statement ("" when none is open) and two
-# completeness flags. safety: a = has a robot, b = has a place; sequential: a = has a
-# predecessor, b = has a successor; chain: a = has one task, b = has two or more.
+# A decoder state: (family, a, b, last, runs): the family of the open statement ("" when none
+# is open), two completeness flags, the kind of its last mention and how many runs of one kind
+# its mentions have made so far. safety: a = has a robot, b = has a place, kinds robot and
+# place; sequential: a = has a predecessor, b = has a successor, kinds pred and succ; chain: a =
+# has one task, b = has two or more, one kind. A statement makes three runs at most: "robots 3
+# and 4 ... depot 1" is two, "robot 0 must avoid task 1, and so must robot 5" three. A fourth
+# opens a new statement, which is how "R10 is barred from D3 and R11 from D4" reads as two rules
+# (the cross product of one statement would be four). A third run is the ellipsis of "so must"
+# and "the same goes for": where the caller knows that no such phrase precedes a number, it
+# says so, and that number cannot start a third run.
+_State = tuple[str, bool, bool, str, int]
+_START: _State = ("", False, False, "", 0)
+_MAX_RUNS = 3
 
 
-def _complete(state: tuple[str, bool, bool]) -> bool:
-    family, a, b = state
+def _complete(state: _State) -> bool:
+    family, a, b = state[:3]
     return family == "" or (a and b) if family != "chain" else b
 
 
-def _advance(state: tuple[str, bool, bool], label: int) -> tuple[str, bool, bool] | None:
+def _kind(role: str) -> str:
+    return "place" if role in ("task", "depot", "node") else role
+
+
+def _advance(state: _State, label: int) -> _State | None:
     """The state after ``label``, or None if the label is not allowed here."""
     if label == 0:
         return state
     bi, role = LABELS[label].split("-", 1)
-    family = _FAMILY[role]
+    family, kind = _FAMILY[role], _kind(role)
     if bi == "B":
         if not _complete(state):
             return None
-        state = (family, False, False)
+        state = (family, False, False, kind, 1)
     elif state[0] != family:
         return None
-    _, a, b = state
+    _, a, b, last, runs = state
+    if kind != last:
+        if runs == _MAX_RUNS:
+            return None
+        runs += 1
     if family == "safety":
-        return (family, a or role == "robot", b or role != "robot")
+        return (family, a or role == "robot", b or role != "robot", kind, runs)
     if family == "sequential":
-        return (family, a or role == "pred", b or role == "succ")
-    return (family, True, a)  # chain: one task, then two or more
+        return (family, a or role == "pred", b or role == "succ", kind, runs)
+    return (family, True, a, kind, runs)  # chain: one task, then two or more
 
 
-def decode(log_probs: np.ndarray) -> list[int]:
+@functools.cache
+def _moves(state: _State, gated: bool) -> tuple[tuple[int, _State], ...]:
+    """The labels allowed after ``state``, with the states they lead to; ``gated``: this number
+    may not start a third run."""
+    out = []
+    for label in range(len(LABELS)):
+        new = _advance(state, label)
+        if new is not None and not (gated and new[4] == _MAX_RUNS > state[4]):
+            out.append((label, new))
+    return tuple(out)
+
+
+def decode(log_probs: np.ndarray, *, third_runs: Sequence[bool] | None = None) -> list[int]:
     """The most probable label sequence that forms complete statements (Viterbi).
 
     Args:
         log_probs: ``(numbers, len(LABELS))`` log-probabilities, one row per number token.
+        third_runs: per number, may it start a statement's third run (an ellipsis such as
+            "and so must robot 5" precedes it); None: every number may.
     """
     n = len(log_probs)
     if n == 0:
         return []
-    start: tuple[str, bool, bool] = ("", False, False)
-    beams: dict[tuple[str, bool, bool], tuple[float, list[int]]] = {start: (0.0, [])}
+    if third_runs is not None and len(third_runs) != n:
+        raise ValueError(f"third_runs has {len(third_runs)} entries for {n} numbers")
+    beams: dict[_State, tuple[float, list[int]]] = {_START: (0.0, [])}
     for i in range(n):
-        row = log_probs[i]
-        nxt: dict[tuple[str, bool, bool], tuple[float, list[int]]] = {}
+        row = log_probs[i].tolist()
+        gated = third_runs is not None and not third_runs[i]
+        nxt: dict[_State, tuple[float, list[int]]] = {}
         for state, (score, path) in beams.items():
-            for label in range(len(LABELS)):
-                new = _advance(state, label)
-                if new is None:
-                    continue
-                s = score + float(row[label])
+            for label, new in _moves(state, gated):
+                s = score + row[label]
                 best = nxt.get(new)
                 if best is None or s > best[0]:
                     nxt[new] = (s, [*path, label])

@@ -3,11 +3,24 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl.schema import Environment
-from nl2ltl.tagging import LABELS, _advance, _complete, decode, expand, labels_from_spans, tokenize
+from nl2ltl.corpus import generate_rows
+from nl2ltl.lexicon import ellipsis_before
+from nl2ltl.schema import Environment, parse_user_message
+from nl2ltl.tagging import (
+    _MAX_RUNS,
+    _START,
+    LABELS,
+    _advance,
+    _complete,
+    decode,
+    expand,
+    labels_from_spans,
+    tokenize,
+)
 
 ENV = Environment(num_agents=10, num_tasks=20, num_depots=3)
 
@@ -64,14 +77,33 @@ def test_expansion_is_robot_major_and_in_order_of_mention():
     ]
 
 
-def _valid(labels: list[int]) -> bool:
-    state = ("", False, False)
-    for lab in labels:
+def _valid(labels: list[int], gates: list[bool] | None = None) -> bool:
+    state = _START
+    for i, lab in enumerate(labels):
         nxt = _advance(state, lab)
         if nxt is None:
             return False
+        if gates is not None and not gates[i] and nxt[4] == _MAX_RUNS > state[4]:
+            return False
         state = nxt
     return _complete(state)
+
+
+def _runs(labels: list[int]) -> list[int]:
+    """How many runs of one kind each statement's mentions make."""
+    out: list[int] = []
+    last = ""
+    for lab in labels:
+        if lab == 0:
+            continue
+        bi, role = LABELS[lab].split("-", 1)
+        kind = "place" if role in ("task", "depot", "node") else role
+        if bi == "B":
+            out.append(1)
+        elif kind != last:
+            out[-1] += 1
+        last = kind
+    return out
 
 
 @settings(max_examples=200, deadline=None)
@@ -100,3 +132,63 @@ def test_decoding_only_returns_complete_statements(rows):
             if _valid(list(seq))
         )
         assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best[0]) < 1e-9
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.integers(1, 7).flatmap(
+        lambda n: st.tuples(
+            st.lists(
+                st.lists(st.floats(-20, 0), min_size=len(LABELS), max_size=len(LABELS)),
+                min_size=n,
+                max_size=n,
+            ),
+            st.lists(st.booleans(), min_size=n, max_size=n),
+        )
+    )
+)
+def test_a_statement_makes_three_runs_at_most_and_the_third_only_after_an_ellipsis(case):
+    """Whatever the scores, no statement's mentions make more than three runs ("R10 ... D3 and
+    R11 ... D4" is two rules), a third run starts only where the gates allow it, and no sequence
+    that obeys the gates scores higher (brute force on short inputs)."""
+    rows, gates = case
+    lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
+    labels = decode(lp, third_runs=gates)
+    assert _valid(labels, gates) and all(r <= 3 for r in _runs(labels))
+    if len(rows) <= 2:
+        import itertools
+
+        best = max(
+            sum(lp[i, lab] for i, lab in enumerate(seq))
+            for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
+            if _valid(list(seq), gates)
+        )
+        assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best) < 1e-9
+
+
+def test_decoding_with_every_gate_open_is_decoding_without_gates():
+    """third_runs=None means every number may start a third run."""
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        lp = np.log(rng.dirichlet(np.ones(len(LABELS)), size=int(rng.integers(1, 9))))
+        assert decode(lp) == decode(lp, third_runs=[True] * len(lp))
+
+
+def test_decoding_refuses_gates_of_the_wrong_length():
+    with pytest.raises(ValueError, match="third_runs has 1 entries for 2 numbers"):
+        decode(np.zeros((2, len(LABELS))), third_runs=[True])
+
+
+@pytest.mark.parametrize("split", ["train", "hard"])
+def test_the_gates_never_block_a_reading_of_the_corpus(split):
+    """Every generated row's own labels obey the gates: given them as certain scores, the decoder
+    returns them unchanged."""
+    for row in generate_rows(seed=3, split=split, count=300):
+        text, _ = parse_user_message(row["messages"][1]["content"])
+        tokens = tokenize(text)
+        gold = labels_from_spans(tokens, row["spans"])
+        if not gold:
+            continue
+        lp = np.full((len(gold), len(LABELS)), -50.0)
+        lp[np.arange(len(gold)), gold] = 0.0
+        assert decode(lp, third_runs=ellipsis_before(text, tokens)) == gold, text

@@ -45,6 +45,20 @@ def test_plain_commands(text, expected):
     assert translate(text, **ENV) == expected
 
 
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("R1 is not allowed in D3 and R2 is not allowed in D4.", [(1, 3), (2, 4)]),
+        ("Robot 0 must stay away from depot 1, and so must robot 5.", [(0, 1), (5, 1)]),
+    ],
+)
+def test_a_rule_goes_on_after_it_is_complete_only_through_an_ellipsis(text, expected):
+    """Two rules in one sentence stay two (not their cross product), while "and so must" lends
+    the first rule's place to another robot (rows of the operator development set)."""
+    got = translate(text, **ENV)
+    assert [(c["agent_id"], c["node_id"]) for c in got] == expected
+
+
 def test_ids_outside_the_environment_are_errors_naming_the_id():
     """A rule naming a robot the environment lacks is refused, and the message names it."""
     with pytest.raises(UnknownIdError, match="robot 40 does not exist"):
