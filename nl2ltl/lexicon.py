@@ -29,7 +29,7 @@ import numpy as np
 from nl2ltl import rules
 from nl2ltl.tagging import Token
 
-__all__ = ["CLASSES", "ellipsis_before", "lexicon_features"]
+__all__ = ["CLASSES", "decoder_gates", "ellipsis_before", "lexicon_features", "order_word_before"]
 
 
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
@@ -39,6 +39,9 @@ CLASSES = tuple(rules.WORD_CLASSES)
 _ORDER_CLASSES = frozenset(("fwd", "rev", "wait", "chain"))
 #: What lets a rule go on after it is complete: "so must", "the same goes for", "neither are".
 _ELLIPSIS = re.compile(rules.WORD_CLASSES["marker"].pattern + r"|\b(?:neither|nor)\b")
+#: The ordering words of every reading: forwards, backwards, "wait until" and chains.
+_ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(_ORDER_CLASSES)))
+_CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
@@ -69,11 +72,47 @@ def ellipsis_before(text: str, tokens: Sequence[Token]) -> list[bool]:
     >>> ellipsis_before(text, tokenize(text))
     [False, False, True, False, False]
     """
+    return _between_numbers(_ELLIPSIS, text, tokens)
+
+
+def order_word_before(text: str, tokens: Sequence[Token]) -> list[bool]:
+    """Per number token: does an ordering word ("before", "after", "until", "then") stand between
+    it and the number before it, with no "and", "or" or comma ahead of it there (so that the two
+    are not one list of predecessors or successors: ``joins`` of :func:`nl2ltl.tagging.decode`
+    is its negation)? "before 40 and before 41" repeats one relation over a list, so the second
+    "before" does not count.
+
+    >>> from nl2ltl.tagging import tokenize
+    >>> text = "Task 1 before task 3 and task 2 before task 4, and before task 5."
+    >>> order_word_before(text, tokenize(text))
+    [False, True, False, True, False]
+    """
     lowered = text.lower()
     out = []
     prev = 0
     for t in tokens:
         if t.is_number:
-            out.append(_ELLIPSIS.search(lowered, prev, t.start) is not None)
+            word = _ORDER_WORD.search(lowered, prev, t.start)
+            out.append(word is not None and not _CONJUNCTION.search(lowered, prev, word.start()))
+            prev = t.end
+    return out
+
+
+def decoder_gates(text: str, tokens: Sequence[Token]) -> dict[str, list[bool]]:
+    """The keyword arguments of :func:`nl2ltl.tagging.decode` that the text's words decide:
+    ``third_runs`` (:func:`ellipsis_before`) and ``joins`` (no :func:`order_word_before`)."""
+    return {
+        "third_runs": ellipsis_before(text, tokens),
+        "joins": [not w for w in order_word_before(text, tokens)],
+    }
+
+
+def _between_numbers(pattern: re.Pattern[str], text: str, tokens: Sequence[Token]) -> list[bool]:
+    lowered = text.lower()
+    out = []
+    prev = 0
+    for t in tokens:
+        if t.is_number:
+            out.append(pattern.search(lowered, prev, t.start) is not None)
             prev = t.end
     return out

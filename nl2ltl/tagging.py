@@ -167,37 +167,52 @@ def _advance(state: _State, label: int) -> _State | None:
 
 
 @functools.cache
-def _moves(state: _State, gated: bool) -> tuple[tuple[int, _State], ...]:
-    """The labels allowed after ``state``, with the states they lead to; ``gated``: this number
-    may not start a third run."""
+def _moves(state: _State, no_third: bool, no_join: bool) -> tuple[tuple[int, _State], ...]:
+    """The labels allowed after ``state``, with the states they lead to. ``no_third``: this
+    number may not start a third run; ``no_join``: it may not continue a run of predecessors or
+    successors."""
     out = []
     for label in range(len(LABELS)):
         new = _advance(state, label)
-        if new is not None and not (gated and new[4] == _MAX_RUNS > state[4]):
-            out.append((label, new))
+        if new is None or (no_third and new[4] == _MAX_RUNS > state[4]):
+            continue
+        joins = label != 0 and LABELS[label][0] == "I" and new[4] == state[4]
+        if no_join and joins and new[0] == "sequential":
+            continue
+        out.append((label, new))
     return tuple(out)
 
 
-def decode(log_probs: np.ndarray, *, third_runs: Sequence[bool] | None = None) -> list[int]:
+def decode(
+    log_probs: np.ndarray,
+    *,
+    third_runs: Sequence[bool] | None = None,
+    joins: Sequence[bool] | None = None,
+) -> list[int]:
     """The most probable label sequence that forms complete statements (Viterbi).
 
     Args:
         log_probs: ``(numbers, len(LABELS))`` log-probabilities, one row per number token.
         third_runs: per number, may it start a statement's third run (an ellipsis such as
             "and so must robot 5" precedes it); None: every number may.
+        joins: per number, may it continue the run of predecessors or successors of the number
+            before it (no ordering word such as "before" stands between them: "task 1 before
+            task 3 and task 2 before task 4" is two rules); None: every number may.
     """
     n = len(log_probs)
     if n == 0:
         return []
-    if third_runs is not None and len(third_runs) != n:
-        raise ValueError(f"third_runs has {len(third_runs)} entries for {n} numbers")
+    for name, gates in (("third_runs", third_runs), ("joins", joins)):
+        if gates is not None and len(gates) != n:
+            raise ValueError(f"{name} has {len(gates)} entries for {n} numbers")
     beams: dict[_State, tuple[float, list[int]]] = {_START: (0.0, [])}
     for i in range(n):
         row = log_probs[i].tolist()
-        gated = third_runs is not None and not third_runs[i]
+        no_third = third_runs is not None and not third_runs[i]
+        no_join = joins is not None and not joins[i]
         nxt: dict[_State, tuple[float, list[int]]] = {}
         for state, (score, path) in beams.items():
-            for label, new in _moves(state, gated):
+            for label, new in _moves(state, no_third, no_join):
                 s = score + row[label]
                 best = nxt.get(new)
                 if best is None or s > best[0]:

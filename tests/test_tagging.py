@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from nl2ltl.corpus import generate_rows
-from nl2ltl.lexicon import ellipsis_before
+from nl2ltl.lexicon import decoder_gates
 from nl2ltl.schema import Environment, parse_user_message
 from nl2ltl.tagging import (
     _MAX_RUNS,
@@ -77,13 +77,18 @@ def test_expansion_is_robot_major_and_in_order_of_mention():
     ]
 
 
-def _valid(labels: list[int], gates: list[bool] | None = None) -> bool:
+def _valid(
+    labels: list[int], gates: list[bool] | None = None, joins: list[bool] | None = None
+) -> bool:
     state = _START
     for i, lab in enumerate(labels):
         nxt = _advance(state, lab)
         if nxt is None:
             return False
         if gates is not None and not gates[i] and nxt[4] == _MAX_RUNS > state[4]:
+            return False
+        continues = lab != 0 and LABELS[lab].startswith("I-") and nxt[4] == state[4]
+        if joins is not None and not joins[i] and continues and nxt[0] == "sequential":
             return False
         state = nxt
     return _complete(state)
@@ -144,39 +149,43 @@ def test_decoding_only_returns_complete_statements(rows):
                 max_size=n,
             ),
             st.lists(st.booleans(), min_size=n, max_size=n),
+            st.lists(st.booleans(), min_size=n, max_size=n),
         )
     )
 )
-def test_a_statement_makes_three_runs_at_most_and_the_third_only_after_an_ellipsis(case):
+def test_decoding_obeys_its_gates_and_is_still_the_best_sequence_that_does(case):
     """Whatever the scores, no statement's mentions make more than three runs ("R10 ... D3 and
-    R11 ... D4" is two rules), a third run starts only where the gates allow it, and no sequence
-    that obeys the gates scores higher (brute force on short inputs)."""
-    rows, gates = case
+    R11 ... D4" is two rules), a third run starts only where ``third_runs`` allows it, a run of
+    predecessors or successors goes on only where ``joins`` allows it, and no sequence that
+    obeys the gates scores higher (brute force on short inputs)."""
+    rows, gates, joins = case
     lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
-    labels = decode(lp, third_runs=gates)
-    assert _valid(labels, gates) and all(r <= 3 for r in _runs(labels))
+    labels = decode(lp, third_runs=gates, joins=joins)
+    assert _valid(labels, gates, joins) and all(r <= 3 for r in _runs(labels))
     if len(rows) <= 2:
         import itertools
 
         best = max(
             sum(lp[i, lab] for i, lab in enumerate(seq))
             for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
-            if _valid(list(seq), gates)
+            if _valid(list(seq), gates, joins)
         )
         assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best) < 1e-9
 
 
 def test_decoding_with_every_gate_open_is_decoding_without_gates():
-    """third_runs=None means every number may start a third run."""
+    """None means every number may start a third run, and may join the run before it."""
     rng = np.random.default_rng(0)
     for _ in range(50):
         lp = np.log(rng.dirichlet(np.ones(len(LABELS)), size=int(rng.integers(1, 9))))
-        assert decode(lp) == decode(lp, third_runs=[True] * len(lp))
+        assert decode(lp) == decode(lp, third_runs=[True] * len(lp), joins=[True] * len(lp))
 
 
 def test_decoding_refuses_gates_of_the_wrong_length():
     with pytest.raises(ValueError, match="third_runs has 1 entries for 2 numbers"):
         decode(np.zeros((2, len(LABELS))), third_runs=[True])
+    with pytest.raises(ValueError, match="joins has 3 entries for 2 numbers"):
+        decode(np.zeros((2, len(LABELS))), joins=[True] * 3)
 
 
 @pytest.mark.parametrize("split", ["train", "hard"])
@@ -191,4 +200,4 @@ def test_the_gates_never_block_a_reading_of_the_corpus(split):
             continue
         lp = np.full((len(gold), len(LABELS)), -50.0)
         lp[np.arange(len(gold)), gold] = 0.0
-        assert decode(lp, third_runs=ellipsis_before(text, tokens)) == gold, text
+        assert decode(lp, **decoder_gates(text, tokens)) == gold, text

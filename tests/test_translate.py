@@ -59,6 +59,20 @@ def test_a_rule_goes_on_after_it_is_complete_only_through_an_ellipsis(text, expe
     assert [(c["agent_id"], c["node_id"]) for c in got] == expected
 
 
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Task 1 before task 3 and task 2 before task 4.", [(1, 3), (2, 4)]),
+        ("Task 4 has to be done before task 10 and before task 11.", [(4, 10), (4, 11)]),
+    ],
+)
+def test_an_ordering_word_ends_a_list_of_predecessors_unless_it_repeats_over_a_list(text, expected):
+    """Numbers with "before" between them are never one list, unless the relation is repeated
+    after "and" ("before 10 and before 11")."""
+    got = translate(text, **ENV)
+    assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == expected
+
+
 def test_ids_outside_the_environment_are_errors_naming_the_id():
     """A rule naming a robot the environment lacks is refused, and the message names it."""
     with pytest.raises(UnknownIdError, match="robot 40 does not exist"):
