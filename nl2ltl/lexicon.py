@@ -27,9 +27,9 @@ from collections.abc import Sequence
 import numpy as np
 
 from nl2ltl import rules
-from nl2ltl.tagging import Token
+from nl2ltl.tagging import Gap, Token
 
-__all__ = ["CLASSES", "decoder_gates", "ellipsis_before", "lexicon_features", "order_word_before"]
+__all__ = ["CLASSES", "lexicon_features", "number_gaps"]
 
 
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
@@ -62,57 +62,32 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
     return out
 
 
-def ellipsis_before(text: str, tokens: Sequence[Token]) -> list[bool]:
-    """Per number token: does an ellipsis phrase ("and so must", "same for", "neither are") stand
-    between it and the number before it (so that it may extend a complete rule:
-    :func:`nl2ltl.tagging.decode`'s ``third_runs``)?
+def number_gaps(text: str, tokens: Sequence[Token]) -> list[Gap]:
+    """Per number token, what stands between it and the number before it (the decoder's
+    :class:`~nl2ltl.tagging.Gap`): an ellipsis phrase, or an ordering word that is not after
+    "and", "or" or a comma. Neither ever blocks a reading of the generated corpus (a test checks
+    it): they only keep the decoder from readings that no rule is written as.
 
     >>> from nl2ltl.tagging import tokenize
-    >>> text = "Robot 0 must avoid task 1, and so must robot 5; R2 must avoid D3."
-    >>> ellipsis_before(text, tokenize(text))
-    [False, False, True, False, False]
-    """
-    return _between_numbers(_ELLIPSIS, text, tokens)
-
-
-def order_word_before(text: str, tokens: Sequence[Token]) -> list[bool]:
-    """Per number token: does an ordering word ("before", "after", "until", "then") stand between
-    it and the number before it, with no "and", "or" or comma ahead of it there (so that the two
-    are not one list of predecessors or successors: ``joins`` of :func:`nl2ltl.tagging.decode`
-    is its negation)? "before 40 and before 41" repeats one relation over a list, so the second
-    "before" does not count.
-
-    >>> from nl2ltl.tagging import tokenize
-    >>> text = "Task 1 before task 3 and task 2 before task 4, and before task 5."
-    >>> order_word_before(text, tokenize(text))
-    [False, True, False, True, False]
+    >>> text = "R0 must avoid T1, and so must R5. T1 before T3 and T2 before T4, and before T5."
+    >>> [(g.ellipsis, g.order_word) for g in number_gaps(text, tokenize(text))]
+    ... # doctest: +NORMALIZE_WHITESPACE
+    [(False, False), (False, False), (True, False), (False, False), (False, True), (False, False),
+     (False, True), (False, False)]
     """
     lowered = text.lower()
     out = []
     prev = 0
     for t in tokens:
-        if t.is_number:
-            word = _ORDER_WORD.search(lowered, prev, t.start)
-            out.append(word is not None and not _CONJUNCTION.search(lowered, prev, word.start()))
-            prev = t.end
-    return out
-
-
-def decoder_gates(text: str, tokens: Sequence[Token]) -> dict[str, list[bool]]:
-    """The keyword arguments of :func:`nl2ltl.tagging.decode` that the text's words decide:
-    ``third_runs`` (:func:`ellipsis_before`) and ``joins`` (no :func:`order_word_before`)."""
-    return {
-        "third_runs": ellipsis_before(text, tokens),
-        "joins": [not w for w in order_word_before(text, tokens)],
-    }
-
-
-def _between_numbers(pattern: re.Pattern[str], text: str, tokens: Sequence[Token]) -> list[bool]:
-    lowered = text.lower()
-    out = []
-    prev = 0
-    for t in tokens:
-        if t.is_number:
-            out.append(pattern.search(lowered, prev, t.start) is not None)
-            prev = t.end
+        if not t.is_number:
+            continue
+        gap = lowered[prev : t.start]
+        word = _ORDER_WORD.search(gap)
+        out.append(
+            Gap(
+                ellipsis=_ELLIPSIS.search(gap) is not None,
+                order_word=word is not None and not _CONJUNCTION.search(gap, 0, word.start()),
+            )
+        )
+        prev = t.end
     return out

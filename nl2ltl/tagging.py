@@ -32,7 +32,9 @@ from nl2ltl.schema import Environment, TranslationError
 
 __all__ = [
     "LABELS",
+    "OPEN_GAP",
     "ROLES",
+    "Gap",
     "Mention",
     "Token",
     "decode",
@@ -125,9 +127,8 @@ def labels_from_spans(tokens: Sequence[Token], spans: Sequence[dict[str, Any]]) 
 # has one task, b = has two or more, one kind. A statement makes three runs at most: "robots 3
 # and 4 ... depot 1" is two, "robot 0 must avoid task 1, and so must robot 5" three. A fourth
 # opens a new statement, which is how "R10 is barred from D3 and R11 from D4" reads as two rules
-# (the cross product of one statement would be four). A third run is the ellipsis of "so must"
-# and "the same goes for": where the caller knows that no such phrase precedes a number, it
-# says so, and that number cannot start a third run.
+# (the cross product of one statement would be four). What the text between two numbers says
+# (a :class:`Gap`) narrows the moves further: a third run only after an ellipsis, and so on.
 _State = tuple[str, bool, bool, str, int]
 _START: _State = ("", False, False, "", 0)
 _MAX_RUNS = 3
@@ -166,53 +167,65 @@ def _advance(state: _State, label: int) -> _State | None:
     return (family, True, a, kind, runs)  # chain: one task, then two or more
 
 
+@dataclass(frozen=True, slots=True)
+class Gap:
+    """What the text between a number and the number before it tells the decoder.
+
+    Attributes:
+        ellipsis: "and so must", "same for", "neither are": the number may start a third run
+            of mentions, extending a complete rule ("robot 0 must avoid task 1, and so must
+            robot 5").
+        order_word: an ordering word ("before", "until", "then") not after an "and", "or" or
+            comma: the two numbers are not one list of predecessors or successors ("task 1
+            before task 3 and task 2 before task 4").
+    """
+
+    ellipsis: bool = False
+    order_word: bool = False
+
+
+#: The gap that constrains nothing (``decode`` without ``gaps``).
+OPEN_GAP = Gap(ellipsis=True)
+
+
 @functools.cache
-def _moves(state: _State, no_third: bool, no_join: bool) -> tuple[tuple[int, _State], ...]:
-    """The labels allowed after ``state``, with the states they lead to. ``no_third``: this
-    number may not start a third run; ``no_join``: it may not continue a run of predecessors or
-    successors."""
+def _moves(state: _State, gap: Gap) -> tuple[tuple[int, _State], ...]:
+    """The labels allowed after ``state`` at a number behind ``gap``, with their new states."""
     out = []
     for label in range(len(LABELS)):
         new = _advance(state, label)
-        if new is None or (no_third and new[4] == _MAX_RUNS > state[4]):
+        if new is None:
             continue
-        joins = label != 0 and LABELS[label][0] == "I" and new[4] == state[4]
-        if no_join and joins and new[0] == "sequential":
-            continue
+        if LABELS[label].startswith("I-"):
+            turns = new[4] > state[4]
+            if turns and new[4] == _MAX_RUNS and not gap.ellipsis:
+                continue
+            if new[0] == "sequential" and not turns and gap.order_word:
+                continue
         out.append((label, new))
     return tuple(out)
 
 
-def decode(
-    log_probs: np.ndarray,
-    *,
-    third_runs: Sequence[bool] | None = None,
-    joins: Sequence[bool] | None = None,
-) -> list[int]:
+def decode(log_probs: np.ndarray, *, gaps: Sequence[Gap] | None = None) -> list[int]:
     """The most probable label sequence that forms complete statements (Viterbi).
 
     Args:
         log_probs: ``(numbers, len(LABELS))`` log-probabilities, one row per number token.
-        third_runs: per number, may it start a statement's third run (an ellipsis such as
-            "and so must robot 5" precedes it); None: every number may.
-        joins: per number, may it continue the run of predecessors or successors of the number
-            before it (no ordering word such as "before" stands between them: "task 1 before
-            task 3 and task 2 before task 4" is two rules); None: every number may.
+        gaps: per number, what stands between it and the number before it
+            (:func:`nl2ltl.lexicon.number_gaps`); None: :data:`OPEN_GAP` everywhere.
     """
     n = len(log_probs)
     if n == 0:
         return []
-    for name, gates in (("third_runs", third_runs), ("joins", joins)):
-        if gates is not None and len(gates) != n:
-            raise ValueError(f"{name} has {len(gates)} entries for {n} numbers")
+    if gaps is not None and len(gaps) != n:
+        raise ValueError(f"gaps has {len(gaps)} entries for {n} numbers")
     beams: dict[_State, tuple[float, list[int]]] = {_START: (0.0, [])}
     for i in range(n):
         row = log_probs[i].tolist()
-        no_third = third_runs is not None and not third_runs[i]
-        no_join = joins is not None and not joins[i]
+        gap = OPEN_GAP if gaps is None else gaps[i]
         nxt: dict[_State, tuple[float, list[int]]] = {}
         for state, (score, path) in beams.items():
-            for label, new in _moves(state, no_third, no_join):
+            for label, new in _moves(state, gap):
                 s = score + row[label]
                 best = nxt.get(new)
                 if best is None or s > best[0]:

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.lexicon import CLASSES, decoder_gates, lexicon_features
+from nl2ltl.lexicon import CLASSES, lexicon_features, number_gaps
 from nl2ltl.model import (
     NUM,
     NUMBER_FEATURES,
@@ -304,8 +304,8 @@ def _save(
 def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
     ok = 0
     for ex in examples:
-        gates = decoder_gates(ex["text"], ex["tokens"])
-        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), **gates)
+        gaps = number_gaps(ex["text"], ex["tokens"])
+        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), gaps=gaps)
         ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
     return ok / len(examples) if examples else 1.0
 

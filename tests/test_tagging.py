@@ -8,12 +8,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from nl2ltl.corpus import generate_rows
-from nl2ltl.lexicon import decoder_gates
+from nl2ltl.lexicon import number_gaps
 from nl2ltl.schema import Environment, parse_user_message
 from nl2ltl.tagging import (
     _MAX_RUNS,
     _START,
     LABELS,
+    OPEN_GAP,
+    Gap,
     _advance,
     _complete,
     decode,
@@ -77,21 +79,25 @@ def test_expansion_is_robot_major_and_in_order_of_mention():
     ]
 
 
-def _valid(
-    labels: list[int], gates: list[bool] | None = None, joins: list[bool] | None = None
-) -> bool:
+def _valid(labels: list[int], gaps: list[Gap] | None = None) -> bool:
+    """Complete statements, and (with ``gaps``) no third run without an ellipsis before it and
+    no run of predecessors or successors across an ordering word: the rules, written out."""
     state = _START
     for i, lab in enumerate(labels):
         nxt = _advance(state, lab)
         if nxt is None:
             return False
-        if gates is not None and not gates[i] and nxt[4] == _MAX_RUNS > state[4]:
-            return False
-        continues = lab != 0 and LABELS[lab].startswith("I-") and nxt[4] == state[4]
-        if joins is not None and not joins[i] and continues and nxt[0] == "sequential":
-            return False
+        if gaps is not None and LABELS[lab].startswith("I-"):
+            turns = nxt[4] > state[4]
+            if turns and nxt[4] == _MAX_RUNS and not gaps[i].ellipsis:
+                return False
+            if not turns and nxt[0] == "sequential" and gaps[i].order_word:
+                return False
         state = nxt
     return _complete(state)
+
+
+GAPS = st.builds(Gap, ellipsis=st.booleans(), order_word=st.booleans())
 
 
 def _runs(labels: list[int]) -> list[int]:
@@ -148,50 +154,51 @@ def test_decoding_only_returns_complete_statements(rows):
                 min_size=n,
                 max_size=n,
             ),
-            st.lists(st.booleans(), min_size=n, max_size=n),
-            st.lists(st.booleans(), min_size=n, max_size=n),
+            st.lists(
+                st.builds(Gap, ellipsis=st.booleans(), order_word=st.booleans()),
+                min_size=n,
+                max_size=n,
+            ),
         )
     )
 )
 def test_decoding_obeys_its_gates_and_is_still_the_best_sequence_that_does(case):
-    """Whatever the scores, no statement's mentions make more than three runs ("R10 ... D3 and
-    R11 ... D4" is two rules), a third run starts only where ``third_runs`` allows it, a run of
-    predecessors or successors goes on only where ``joins`` allows it, and no sequence that
-    obeys the gates scores higher (brute force on short inputs)."""
-    rows, gates, joins = case
+    """Whatever the scores and gaps, no statement's mentions make more than three runs ("R10 ...
+    D3 and R11 ... D4" is two rules), a third run starts only after an ellipsis, a run of
+    predecessors or successors never goes on across an ordering word, and no sequence that obeys
+    these rules scores higher (brute force on short inputs)."""
+    rows, gaps = case
     lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
-    labels = decode(lp, third_runs=gates, joins=joins)
-    assert _valid(labels, gates, joins) and all(r <= 3 for r in _runs(labels))
+    labels = decode(lp, gaps=gaps)
+    assert _valid(labels, gaps) and all(r <= 3 for r in _runs(labels))
     if len(rows) <= 2:
         import itertools
 
         best = max(
             sum(lp[i, lab] for i, lab in enumerate(seq))
             for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
-            if _valid(list(seq), gates, joins)
+            if _valid(list(seq), gaps)
         )
         assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best) < 1e-9
 
 
 def test_decoding_with_every_gate_open_is_decoding_without_gates():
-    """None means every number may start a third run, and may join the run before it."""
+    """No gaps means open gaps: every number may start a third run or join the run before it."""
     rng = np.random.default_rng(0)
     for _ in range(50):
         lp = np.log(rng.dirichlet(np.ones(len(LABELS)), size=int(rng.integers(1, 9))))
-        assert decode(lp) == decode(lp, third_runs=[True] * len(lp), joins=[True] * len(lp))
+        assert decode(lp) == decode(lp, gaps=[OPEN_GAP] * len(lp))
 
 
-def test_decoding_refuses_gates_of_the_wrong_length():
-    with pytest.raises(ValueError, match="third_runs has 1 entries for 2 numbers"):
-        decode(np.zeros((2, len(LABELS))), third_runs=[True])
-    with pytest.raises(ValueError, match="joins has 3 entries for 2 numbers"):
-        decode(np.zeros((2, len(LABELS))), joins=[True] * 3)
+def test_decoding_refuses_gaps_of_the_wrong_length():
+    with pytest.raises(ValueError, match="gaps has 1 entries for 2 numbers"):
+        decode(np.zeros((2, len(LABELS))), gaps=[OPEN_GAP])
 
 
 @pytest.mark.parametrize("split", ["train", "hard"])
-def test_the_gates_never_block_a_reading_of_the_corpus(split):
-    """Every generated row's own labels obey the gates: given them as certain scores, the decoder
-    returns them unchanged."""
+def test_the_gaps_never_block_a_reading_of_the_corpus(split):
+    """Every generated row's own labels obey the rules its gaps set: given them as certain scores,
+    the decoder returns them unchanged."""
     for row in generate_rows(seed=3, split=split, count=300):
         text, _ = parse_user_message(row["messages"][1]["content"])
         tokens = tokenize(text)
@@ -200,4 +207,4 @@ def test_the_gates_never_block_a_reading_of_the_corpus(split):
             continue
         lp = np.full((len(gold), len(LABELS)), -50.0)
         lp[np.arange(len(gold)), gold] = 0.0
-        assert decode(lp, **decoder_gates(text, tokens)) == gold, text
+        assert decode(lp, gaps=number_gaps(text, tokens)) == gold, text
