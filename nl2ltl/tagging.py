@@ -6,9 +6,9 @@ chain, or none (a count, a time, an id in a sentence that states no constraint).
 opens a new rule statement, an ``I-`` label continues it. Decoding is a Viterbi search over the
 numbers that only admits label sequences forming complete statements (a safety statement has a
 robot and a place, a precedence a predecessor and a successor, a chain two tasks; at most three
-runs of one kind, the third only after "so must" or "the same goes for"), so every output is a
-well-formed clause list; :func:`expand` turns the statements into clauses in the
-paper's order.
+runs of one kind, the third only after "so must" or "the same goes for"; no list of
+predecessors or successors across an ordering word), so every output is a well-formed clause
+list; :func:`expand` turns the statements into clauses in the paper's order.
 
 >>> toks = tokenize("Robot R3 must avoid T12.")
 >>> [t.text for t in toks]
