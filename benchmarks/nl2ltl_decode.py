@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable
 
 from nl2ltl.corpus import test_split
-from nl2ltl.lexicon import number_gaps
+from nl2ltl.lexicon import number_cues
 from nl2ltl.schema import parse_user_message
 from nl2ltl.tagging import decode, tokenize
 from nl2ltl.translate import TaggerTranslator
@@ -53,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("no command with a number in those rows")
     timed: dict[str, Callable[[], object]] = {
         "network": lambda: [tagger.log_probs(tok, text) for text, tok, _ in cases],
-        "decoder": lambda: [decode(lp, gaps=number_gaps(text, tok)) for text, tok, lp in cases],
+        "decoder": lambda: [decode(lp, cues=number_cues(text, tok)) for text, tok, lp in cases],
     }
     if args.against:
         other = _load(args.against)

@@ -27,9 +27,9 @@ from collections.abc import Sequence
 import numpy as np
 
 from nl2ltl import rules
-from nl2ltl.tagging import Gap, Token
+from nl2ltl.tagging import Cues, Token
 
-__all__ = ["CLASSES", "lexicon_features", "number_gaps"]
+__all__ = ["CLASSES", "lexicon_features", "number_cues"]
 
 
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
@@ -42,6 +42,11 @@ _ELLIPSIS = re.compile(rules.WORD_CLASSES["marker"].pattern + r"|\b(?:neither|no
 #: The ordering words of every reading: forwards, backwards, "wait until" and chains.
 _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(_ORDER_CLASSES)))
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
+#: A chain idiom within a few words, before any digit or sentence end ("... and T45 one after the
+#: other", "... and 20 strictly in sequence"), but not the noun "order" ("set foot in order 6").
+_CHAIN_IDIOM_AFTER = re.compile(
+    r"[^\d.!?;:]{0,30}?(?:" + rules.WORD_CLASSES["chain_idiom"].pattern + r")(?!\s*#?\d)"
+)
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
@@ -62,18 +67,20 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
     return out
 
 
-def number_gaps(text: str, tokens: Sequence[Token]) -> list[Gap]:
-    """Per number token, what stands between it and the number before it (the decoder's
-    :class:`~nl2ltl.tagging.Gap`): an ellipsis phrase, or an ordering word that is not after
-    "and", "or" or a comma. Neither ever blocks a reading of the generated corpus (a test checks
-    it): they only keep the decoder from readings that no rule is written as.
+def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
+    """Per number token, what the words around it tell the decoder (its
+    :class:`~nl2ltl.tagging.Cues`): an ellipsis phrase or an ordering word (not after "and", "or"
+    or a comma) between it and the number before it, a chain idiom after it. None of these ever
+    blocks a reading of the generated corpus (a test checks it): they only keep the decoder from
+    readings that no rule is written as.
 
     >>> from nl2ltl.tagging import tokenize
-    >>> text = "R0 must avoid T1, and so must R5. T1 before T3 and T2 before T4, and before T5."
-    >>> [(g.ellipsis, g.order_word) for g in number_gaps(text, tokenize(text))]
+    >>> text = "R0 must avoid T1, and so must R5. T1 before T3 and T2, T4 in that order."
+    >>> cues = number_cues(text, tokenize(text))
+    >>> [(c.ellipsis_before, c.order_word_before, c.chain_idiom_after) for c in cues]
     ... # doctest: +NORMALIZE_WHITESPACE
-    [(False, False), (False, False), (True, False), (False, False), (False, True), (False, False),
-     (False, True), (False, False)]
+    [(False, False, False), (False, False, False), (True, False, False), (False, False, False),
+     (False, True, False), (False, False, False), (False, False, True)]
     """
     lowered = text.lower()
     out = []
@@ -84,9 +91,11 @@ def number_gaps(text: str, tokens: Sequence[Token]) -> list[Gap]:
         gap = lowered[prev : t.start]
         word = _ORDER_WORD.search(gap)
         out.append(
-            Gap(
-                ellipsis=_ELLIPSIS.search(gap) is not None,
-                order_word=word is not None and not _CONJUNCTION.search(gap, 0, word.start()),
+            Cues(
+                ellipsis_before=_ELLIPSIS.search(gap) is not None,
+                order_word_before=word is not None
+                and not _CONJUNCTION.search(gap, 0, word.start()),
+                chain_idiom_after=_CHAIN_IDIOM_AFTER.match(lowered, t.end) is not None,
             )
         )
         prev = t.end

@@ -7,7 +7,8 @@ opens a new rule statement, an ``I-`` label continues it. Decoding is a Viterbi 
 numbers that only admits label sequences forming complete statements (a safety statement has a
 robot and a place, a precedence a predecessor and a successor, a chain two tasks; at most three
 runs of one kind, the third only after "so must" or "the same goes for"; no list of
-predecessors or successors across an ordering word), so every output is a well-formed clause
+predecessors or successors across an ordering word; the tasks before a chain idiom a chain),
+so every output is a well-formed clause
 list; :func:`expand` turns the statements into clauses in the paper's order.
 
 >>> toks = tokenize("Robot R3 must avoid T12.")
@@ -32,9 +33,9 @@ from nl2ltl.schema import Environment, TranslationError
 
 __all__ = [
     "LABELS",
-    "OPEN_GAP",
+    "NO_CUES",
     "ROLES",
-    "Gap",
+    "Cues",
     "Mention",
     "Token",
     "decode",
@@ -127,8 +128,8 @@ def labels_from_spans(tokens: Sequence[Token], spans: Sequence[dict[str, Any]]) 
 # has one task, b = has two or more, one kind. A statement makes three runs at most: "robots 3
 # and 4 ... depot 1" is two, "robot 0 must avoid task 1, and so must robot 5" three. A fourth
 # opens a new statement, which is how "R10 is barred from D3 and R11 from D4" reads as two rules
-# (the cross product of one statement would be four). What the text between two numbers says
-# (a :class:`Gap`) narrows the moves further: a third run only after an ellipsis, and so on.
+# (the cross product of one statement would be four). What the words around a number say (its
+# :class:`Cues`) narrow the moves further: a third run only after an ellipsis, and so on.
 _State = tuple[str, bool, bool, str, int]
 _START: _State = ("", False, False, "", 0)
 _MAX_RUNS = 3
@@ -168,70 +169,77 @@ def _advance(state: _State, label: int) -> _State | None:
 
 
 @dataclass(frozen=True, slots=True)
-class Gap:
-    """What the text between a number and the number before it tells the decoder.
+class Cues:
+    """What the words around a number tell the decoder (:func:`nl2ltl.lexicon.number_cues`).
 
     Attributes:
-        ellipsis: "and so must", "same for", "neither are": the number may start a third run
-            of mentions, extending a complete rule ("robot 0 must avoid task 1, and so must
-            robot 5").
-        order_word: an ordering word ("before", "until", "then") not after an "and", "or" or
-            comma: the two numbers are not one list of predecessors or successors ("task 1
-            before task 3 and task 2 before task 4").
+        ellipsis_before: "and so must", "same for", "neither are" stand between it and the
+            number before it: it may start a third run of mentions, extending a complete rule
+            ("robot 0 must avoid task 1, and so must robot 5").
+        order_word_before: an ordering word ("before", "until", "then"), not after an "and",
+            "or" or comma, stands between it and the number before it: the two are not one list
+            of predecessors or successors ("task 1 before task 3 and task 2 before task 4").
+        chain_idiom_after: a chain idiom ("in that order", "one after the other") follows it,
+            before any other number: it is a task of a chain ("T1, T3 and T45 one after the
+            other").
     """
 
-    ellipsis: bool = False
-    order_word: bool = False
+    ellipsis_before: bool = False
+    order_word_before: bool = False
+    chain_idiom_after: bool = False
 
 
-#: The gap that constrains nothing (``decode`` without ``gaps``).
-OPEN_GAP = Gap(ellipsis=True)
+#: The cues that constrain nothing (``decode`` without ``cues``).
+NO_CUES = Cues(ellipsis_before=True)
 
 
 @functools.cache
-def _moves(state: _State, gap: Gap) -> tuple[tuple[int, _State], ...]:
-    """The labels allowed after ``state`` at a number behind ``gap``, with their new states."""
+def _moves(state: _State, cues: Cues) -> tuple[tuple[int, _State], ...]:
+    """The labels allowed after ``state`` at a number with ``cues``, with their new states."""
     out = []
     for label in range(len(LABELS)):
         new = _advance(state, label)
-        if new is None:
+        if new is None or (cues.chain_idiom_after and not LABELS[label].endswith("-chain")):
             continue
         if LABELS[label].startswith("I-"):
             turns = new[4] > state[4]
-            if turns and new[4] == _MAX_RUNS and not gap.ellipsis:
+            if turns and new[4] == _MAX_RUNS and not cues.ellipsis_before:
                 continue
-            if new[0] == "sequential" and not turns and gap.order_word:
+            if new[0] == "sequential" and not turns and cues.order_word_before:
                 continue
         out.append((label, new))
     return tuple(out)
 
 
-def decode(log_probs: np.ndarray, *, gaps: Sequence[Gap] | None = None) -> list[int]:
+def decode(log_probs: np.ndarray, *, cues: Sequence[Cues] | None = None) -> list[int]:
     """The most probable label sequence that forms complete statements (Viterbi).
 
     Args:
         log_probs: ``(numbers, len(LABELS))`` log-probabilities, one row per number token.
-        gaps: per number, what stands between it and the number before it
-            (:func:`nl2ltl.lexicon.number_gaps`); None: :data:`OPEN_GAP` everywhere.
+        cues: per number, what the words around it say (:func:`nl2ltl.lexicon.number_cues`);
+            None: :data:`NO_CUES` for every number. Where the cues rule out every reading, they
+            are dropped.
     """
     n = len(log_probs)
     if n == 0:
         return []
-    if gaps is not None and len(gaps) != n:
-        raise ValueError(f"gaps has {len(gaps)} entries for {n} numbers")
+    if cues is not None and len(cues) != n:
+        raise ValueError(f"cues has {len(cues)} entries for {n} numbers")
     beams: dict[_State, tuple[float, list[int]]] = {_START: (0.0, [])}
     for i in range(n):
         row = log_probs[i].tolist()
-        gap = OPEN_GAP if gaps is None else gaps[i]
+        here = NO_CUES if cues is None else cues[i]
         nxt: dict[_State, tuple[float, list[int]]] = {}
         for state, (score, path) in beams.items():
-            for label, new in _moves(state, gap):
+            for label, new in _moves(state, here):
                 s = score + row[label]
                 best = nxt.get(new)
                 if best is None or s > best[0]:
                     nxt[new] = (s, [*path, label])
         beams = nxt
     finals = [(score, path) for state, (score, path) in beams.items() if _complete(state)]
+    if not finals and cues is not None:  # the cues rule out every reading ("T5 in sequence")
+        return decode(log_probs)
     return max(finals)[1] if finals else [0] * n
 
 

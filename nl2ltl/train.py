@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.lexicon import CLASSES, lexicon_features, number_gaps
+from nl2ltl.lexicon import CLASSES, lexicon_features, number_cues
 from nl2ltl.model import (
     NUM,
     NUMBER_FEATURES,
@@ -304,8 +304,8 @@ def _save(
 def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
     ok = 0
     for ex in examples:
-        gaps = number_gaps(ex["text"], ex["tokens"])
-        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), gaps=gaps)
+        gaps = number_cues(ex["text"], ex["tokens"])
+        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), cues=gaps)
         ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
     return ok / len(examples) if examples else 1.0
 

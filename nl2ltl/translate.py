@@ -28,7 +28,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
-from nl2ltl.lexicon import number_gaps
+from nl2ltl.lexicon import number_cues
 from nl2ltl.model import TaggerMix, load_tagger
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment, TranslationError, check_clauses
@@ -81,7 +81,7 @@ class TaggerTranslator:
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
             return []
-        labels = decode(self.tagger.log_probs(tokens, text), gaps=number_gaps(text, tokens))
+        labels = decode(self.tagger.log_probs(tokens, text), cues=number_cues(text, tokens))
         return check_clauses(expand(tokens, labels, env), env)
 
 

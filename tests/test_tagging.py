@@ -2,20 +2,22 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from nl2ltl.corpus import generate_rows
-from nl2ltl.lexicon import number_gaps
+from nl2ltl.lexicon import number_cues
 from nl2ltl.schema import Environment, parse_user_message
 from nl2ltl.tagging import (
     _MAX_RUNS,
     _START,
     LABELS,
-    OPEN_GAP,
-    Gap,
+    NO_CUES,
+    Cues,
     _advance,
     _complete,
     decode,
@@ -79,25 +81,33 @@ def test_expansion_is_robot_major_and_in_order_of_mention():
     ]
 
 
-def _valid(labels: list[int], gaps: list[Gap] | None = None) -> bool:
-    """Complete statements, and (with ``gaps``) no third run without an ellipsis before it and
-    no run of predecessors or successors across an ordering word: the rules, written out."""
+def _valid(labels: list[int], cues: list[Cues] | None = None) -> bool:
+    """Complete statements, and (with ``cues``) no third run without an ellipsis before it, no
+    run of predecessors or successors across an ordering word and only chain labels before a
+    chain idiom: the rules, written out."""
     state = _START
     for i, lab in enumerate(labels):
         nxt = _advance(state, lab)
         if nxt is None:
             return False
-        if gaps is not None and LABELS[lab].startswith("I-"):
+        if cues is not None and cues[i].chain_idiom_after and not LABELS[lab].endswith("-chain"):
+            return False
+        if cues is not None and LABELS[lab].startswith("I-"):
             turns = nxt[4] > state[4]
-            if turns and nxt[4] == _MAX_RUNS and not gaps[i].ellipsis:
+            if turns and nxt[4] == _MAX_RUNS and not cues[i].ellipsis_before:
                 return False
-            if not turns and nxt[0] == "sequential" and gaps[i].order_word:
+            if not turns and nxt[0] == "sequential" and cues[i].order_word_before:
                 return False
         state = nxt
     return _complete(state)
 
 
-GAPS = st.builds(Gap, ellipsis=st.booleans(), order_word=st.booleans())
+CUES = st.builds(
+    Cues,
+    ellipsis_before=st.booleans(),
+    order_word_before=st.booleans(),
+    chain_idiom_after=st.booleans(),
+)
 
 
 def _runs(labels: list[int]) -> list[int]:
@@ -135,8 +145,6 @@ def test_decoding_only_returns_complete_statements(rows):
     labels = decode(lp)
     assert len(labels) == len(rows) and _valid(labels)
     if len(rows) <= 3:
-        import itertools
-
         best = max(
             (sum(lp[i, lab] for i, lab in enumerate(seq)), seq)
             for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
@@ -155,7 +163,7 @@ def test_decoding_only_returns_complete_statements(rows):
                 max_size=n,
             ),
             st.lists(
-                st.builds(Gap, ellipsis=st.booleans(), order_word=st.booleans()),
+                st.builds(Cues, ellipsis_before=st.booleans(), order_word_before=st.booleans()),
                 min_size=n,
                 max_size=n,
             ),
@@ -163,41 +171,46 @@ def test_decoding_only_returns_complete_statements(rows):
     )
 )
 def test_decoding_obeys_its_gates_and_is_still_the_best_sequence_that_does(case):
-    """Whatever the scores and gaps, no statement's mentions make more than three runs ("R10 ...
+    """Whatever the scores and cues, no statement's mentions make more than three runs ("R10 ...
     D3 and R11 ... D4" is two rules), a third run starts only after an ellipsis, a run of
-    predecessors or successors never goes on across an ordering word, and no sequence that obeys
-    these rules scores higher (brute force on short inputs)."""
-    rows, gaps = case
+    predecessors or successors never goes on across an ordering word, a number before a chain
+    idiom is a chain's, and no sequence that obeys these rules scores higher (brute force on
+    short inputs). Where no sequence obeys the cues, they are dropped."""
+    rows, cues = case
     lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
-    labels = decode(lp, gaps=gaps)
-    assert _valid(labels, gaps) and all(r <= 3 for r in _runs(labels))
+    labels = decode(lp, cues=cues)
+    if not _valid(labels, cues):  # only when nothing obeys them: then they are dropped
+        assert labels == decode(lp)
+        if len(rows) <= 2:
+            every = itertools.product(range(len(LABELS)), repeat=len(rows))
+            assert not any(_valid(list(seq), cues) for seq in every)
+        return
+    assert all(r <= 3 for r in _runs(labels))
     if len(rows) <= 2:
-        import itertools
-
         best = max(
             sum(lp[i, lab] for i, lab in enumerate(seq))
             for seq in itertools.product(range(len(LABELS)), repeat=len(rows))
-            if _valid(list(seq), gaps)
+            if _valid(list(seq), cues)
         )
         assert abs(sum(lp[i, lab] for i, lab in enumerate(labels)) - best) < 1e-9
 
 
 def test_decoding_with_every_gate_open_is_decoding_without_gates():
-    """No gaps means open gaps: every number may start a third run or join the run before it."""
+    """No cues means open ones: every number may start a third run or join the run before it."""
     rng = np.random.default_rng(0)
     for _ in range(50):
         lp = np.log(rng.dirichlet(np.ones(len(LABELS)), size=int(rng.integers(1, 9))))
-        assert decode(lp) == decode(lp, gaps=[OPEN_GAP] * len(lp))
+        assert decode(lp) == decode(lp, cues=[NO_CUES] * len(lp))
 
 
-def test_decoding_refuses_gaps_of_the_wrong_length():
-    with pytest.raises(ValueError, match="gaps has 1 entries for 2 numbers"):
-        decode(np.zeros((2, len(LABELS))), gaps=[OPEN_GAP])
+def test_decoding_refuses_cues_of_the_wrong_length():
+    with pytest.raises(ValueError, match="cues has 1 entries for 2 numbers"):
+        decode(np.zeros((2, len(LABELS))), cues=[NO_CUES])
 
 
 @pytest.mark.parametrize("split", ["train", "hard"])
-def test_the_gaps_never_block_a_reading_of_the_corpus(split):
-    """Every generated row's own labels obey the rules its gaps set: given them as certain scores,
+def test_the_cues_never_block_a_reading_of_the_corpus(split):
+    """Every generated row's own labels obey the rules its cues set: given them as certain scores,
     the decoder returns them unchanged."""
     for row in generate_rows(seed=3, split=split, count=300):
         text, _ = parse_user_message(row["messages"][1]["content"])
@@ -207,4 +220,4 @@ def test_the_gaps_never_block_a_reading_of_the_corpus(split):
             continue
         lp = np.full((len(gold), len(LABELS)), -50.0)
         lp[np.arange(len(gold)), gold] = 0.0
-        assert decode(lp, gaps=number_gaps(text, tokens)) == gold, text
+        assert decode(lp, cues=number_cues(text, tokens)) == gold, text

@@ -73,6 +73,18 @@ def test_an_ordering_word_ends_a_list_of_predecessors_unless_it_repeats_over_a_l
     assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == expected
 
 
+def test_the_tasks_before_a_chain_idiom_form_a_chain():
+    """ "T1, T3 and T45 one after the other" is T1 < T3 < T45 (it was read as T1 before the other
+    two); the noun "order" after "in" is no chain idiom; a lone task before one gives no rule
+    and no error."""
+    env = {"num_agents": 12, "num_tasks": 50, "num_depots": 4}
+    got = translate("T1, T3 and T45 one after the other.", **env)
+    assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == [(1, 3), (3, 45)]
+    got = translate("Robot 11 should never set foot in order 6.", **env)
+    assert [(c["agent_id"], c["node_id"]) for c in got] == [(11, 10)]
+    assert translate("Do T5 in sequence.", **env) == []
+
+
 def test_ids_outside_the_environment_are_errors_naming_the_id():
     """A rule naming a robot the environment lacks is refused, and the message names it."""
     with pytest.raises(UnknownIdError, match="robot 40 does not exist"):
