@@ -42,6 +42,11 @@ _ELLIPSIS = re.compile(rules.WORD_CLASSES["marker"].pattern + r"|\b(?:neither|no
 #: The ordering words of every reading: forwards, backwards, "wait until" and chains.
 _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(_ORDER_CLASSES)))
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
+#: Only "and" or "or" between two numbers, with at most a task noun: "tasks 46 and 1", "T4 or T5".
+_AND = re.compile(
+    r"\s+(?:and|or)\s+(?:(?:tasks?|jobs?|orders?|deliver(?:y|ies)|delivery points?|pick-?ups?"
+    r"|t|no\.|number)\s*)?#?\s*"
+)
 #: A chain idiom within a few words, before any digit or sentence end ("... and T45 one after the
 #: other", "... and 20 strictly in sequence"), but not the noun "order" ("set foot in order 6").
 _CHAIN_IDIOM_AFTER = re.compile(
@@ -69,18 +74,19 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
 
 def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
     """Per number token, what the words around it tell the decoder (its
-    :class:`~nl2ltl.tagging.Cues`): an ellipsis phrase or an ordering word (not after "and", "or"
-    or a comma) between it and the number before it, a chain idiom after it. None of these ever
-    blocks a reading of the generated corpus (a test checks it): they only keep the decoder from
-    readings that no rule is written as.
+    :class:`~nl2ltl.tagging.Cues`): an ellipsis phrase, an ordering word (not after "and", "or"
+    or a comma) or a bare "and" between it and the number before it, a chain idiom after it.
+    None of these ever blocks a reading of the generated corpus (a test checks it): they only
+    keep the decoder from readings that no rule is written as.
 
     >>> from nl2ltl.tagging import tokenize
     >>> text = "R0 must avoid T1, and so must R5. T1 before T3 and T2, T4 in that order."
     >>> cues = number_cues(text, tokenize(text))
-    >>> [(c.ellipsis_before, c.order_word_before, c.chain_idiom_after) for c in cues]
+    >>> [(c.ellipsis_before, c.order_word_before, c.chain_idiom_after, c.and_before) for c in cues]
     ... # doctest: +NORMALIZE_WHITESPACE
-    [(False, False, False), (False, False, False), (True, False, False), (False, False, False),
-     (False, True, False), (False, False, False), (False, False, True)]
+    [(False, False, False, False), (False, False, False, False), (True, False, False, False),
+     (False, False, False, False), (False, True, False, False), (False, False, False, True),
+     (False, False, True, False)]
     """
     lowered = text.lower()
     out = []
@@ -96,6 +102,7 @@ def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
                 order_word_before=word is not None
                 and not _CONJUNCTION.search(gap, 0, word.start()),
                 chain_idiom_after=_CHAIN_IDIOM_AFTER.match(lowered, t.end) is not None,
+                and_before=prev > 0 and _AND.fullmatch(gap) is not None,
             )
         )
         prev = t.end

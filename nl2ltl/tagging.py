@@ -7,8 +7,8 @@ opens a new rule statement, an ``I-`` label continues it. Decoding is a Viterbi 
 numbers that only admits label sequences forming complete statements (a safety statement has a
 robot and a place, a precedence a predecessor and a successor, a chain two tasks; at most three
 runs of one kind, the third only after "so must" or "the same goes for"; no list of
-predecessors or successors across an ordering word; the tasks before a chain idiom a chain),
-so every output is a well-formed clause
+predecessors or successors across an ordering word; no turn across a bare "and"; the tasks
+before a chain idiom a chain), so every output is a well-formed clause
 list; :func:`expand` turns the statements into clauses in the paper's order.
 
 >>> toks = tokenize("Robot R3 must avoid T12.")
@@ -182,11 +182,15 @@ class Cues:
         chain_idiom_after: a chain idiom ("in that order", "one after the other") follows it,
             before any other number: it is a task of a chain ("T1, T3 and T45 one after the
             other").
+        and_before: only "and" or "or" (with at most a task noun) stands between it and the
+            number before it: the two are one list, so a statement does not turn from one kind
+            of mention to the other there ("contingent on tasks 40 and 41").
     """
 
     ellipsis_before: bool = False
     order_word_before: bool = False
     chain_idiom_after: bool = False
+    and_before: bool = False
 
 
 #: The cues that constrain nothing (``decode`` without ``cues``).
@@ -206,6 +210,8 @@ def _moves(state: _State, cues: Cues) -> tuple[tuple[int, _State], ...]:
             if turns and new[4] == _MAX_RUNS and not cues.ellipsis_before:
                 continue
             if new[0] == "sequential" and not turns and cues.order_word_before:
+                continue
+            if turns and cues.and_before:
                 continue
         out.append((label, new))
     return tuple(out)

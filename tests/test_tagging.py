@@ -83,8 +83,9 @@ def test_expansion_is_robot_major_and_in_order_of_mention():
 
 def _valid(labels: list[int], cues: list[Cues] | None = None) -> bool:
     """Complete statements, and (with ``cues``) no third run without an ellipsis before it, no
-    run of predecessors or successors across an ordering word and only chain labels before a
-    chain idiom: the rules, written out."""
+    run of predecessors or successors across an ordering word, only chain labels before a chain
+    idiom and no turn from one kind of mention to the other across a bare "and": the rules,
+    written out."""
     state = _START
     for i, lab in enumerate(labels):
         nxt = _advance(state, lab)
@@ -98,6 +99,8 @@ def _valid(labels: list[int], cues: list[Cues] | None = None) -> bool:
                 return False
             if not turns and nxt[0] == "sequential" and cues[i].order_word_before:
                 return False
+            if turns and cues[i].and_before:
+                return False
         state = nxt
     return _complete(state)
 
@@ -107,6 +110,7 @@ CUES = st.builds(
     ellipsis_before=st.booleans(),
     order_word_before=st.booleans(),
     chain_idiom_after=st.booleans(),
+    and_before=st.booleans(),
 )
 
 
@@ -174,8 +178,9 @@ def test_decoding_obeys_its_gates_and_is_still_the_best_sequence_that_does(case)
     """Whatever the scores and cues, no statement's mentions make more than three runs ("R10 ...
     D3 and R11 ... D4" is two rules), a third run starts only after an ellipsis, a run of
     predecessors or successors never goes on across an ordering word, a number before a chain
-    idiom is a chain's, and no sequence that obeys these rules scores higher (brute force on
-    short inputs). Where no sequence obeys the cues, they are dropped."""
+    idiom is a chain's, no statement turns across a bare "and", and no sequence that obeys these
+    rules scores higher (brute force on short inputs). Where no sequence obeys the cues, they
+    are dropped."""
     rows, cues = case
     lp = np.array(rows, dtype=float).reshape(len(rows), len(LABELS))
     labels = decode(lp, cues=cues)

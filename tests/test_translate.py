@@ -85,6 +85,14 @@ def test_the_tasks_before_a_chain_idiom_form_a_chain():
     assert translate("Do T5 in sequence.", **env) == []
 
 
+def test_a_bare_and_joins_a_list_and_never_turns_a_rule_around():
+    """ "tasks 40 and 41" is one list of predecessors (it was read as 40 before 10, 11 and 41)."""
+    env = {"num_agents": 12, "num_tasks": 50, "num_depots": 4}
+    got = translate("Tasks 10 and 11 are contingent on tasks 40 and 41.", **env)
+    pairs = [(c["predecessor_task_id"], c["successor_task_id"]) for c in got]
+    assert pairs == [(40, 10), (40, 11), (41, 10), (41, 11)]
+
+
 def test_ids_outside_the_environment_are_errors_naming_the_id():
     """A rule naming a robot the environment lacks is refused, and the message names it."""
     with pytest.raises(UnknownIdError, match="robot 40 does not exist"):
