@@ -1,4 +1,4 @@
-"""Word classes of everyday rule English, as token features for the tagger.
+"""Word classes of everyday rule English, as token features for the tagger and cues for its decoder.
 
 The classes are the keyword tables of the rule baseline (:mod:`nl2ltl.rules`), written by someone
 who never saw the corpus generator: prohibitions, negations, permissions, preferences, lifted
@@ -11,6 +11,9 @@ A chain idiom owns its words: "after" in "one after the other" is part of a phra
 "in sequence", not the ordering word "after" (which reads its two sides backwards), so inside a
 chain idiom the ordering classes stay off. No phrase of the generated training corpus is
 changed by that rule, so the taggers trained before it read the same features there.
+
+The same classes also give the decoder its cues (:func:`number_cues`): what the words between
+and after the numbers say about how the numbers may group into rules.
 
 >>> from nl2ltl.tagging import tokenize
 >>> text = "Bot 7 is cleared to visit depot 1."
