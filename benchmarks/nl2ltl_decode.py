@@ -1,7 +1,7 @@
 """What the constrained decoder costs next to the tagger's network, per command.
 
 On the first ``--rows`` commands of a split, the network's label scores are computed once; then,
-round after round, the decoder of this checkout (with its ellipsis gates) and the network are
+round after round, the decoder of this checkout (with its cues) and the network are
 timed on the same commands, and with ``--against PATH`` the decoder of another checkout's
 ``nl2ltl/tagging.py`` too, side by side in one process. The best round of each is reported, in
 ms per command. Pin it to one core for per-core figures: ``taskset -c 0``.

@@ -1,4 +1,4 @@
-"""Word classes of everyday rule English, as token features for the tagger and cues for its decoder.
+"""Word classes of everyday rule English: token features for the tagger, cues for its decoder.
 
 The classes are the keyword tables of the rule baseline (:mod:`nl2ltl.rules`), written by someone
 who never saw the corpus generator: prohibitions, negations, permissions, preferences, lifted
@@ -47,8 +47,7 @@ _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
 #: Only "and" or "or" between two numbers, with at most a task noun: "tasks 46 and 1", "T4 or T5".
 _AND = re.compile(
-    r"\s+(?:and|or)\s+(?:(?:tasks?|jobs?|orders?|deliver(?:y|ies)|delivery points?|pick-?ups?"
-    r"|t|no\.|number)\s*)?#?\s*"
+    rf"\s+(?:and|or)\s+(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
 )
 #: A chain idiom within a few words, before any digit or sentence end ("... and T45 one after the
 #: other", "... and 20 strictly in sequence"), but not the noun "order" ("set foot in order 6").

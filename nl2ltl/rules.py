@@ -31,12 +31,14 @@ from typing import Any
 
 from nl2ltl.schema import Environment, UnknownIdError
 
-__all__ = ["WORD_CLASSES", "RuleTranslator"]
+__all__ = ["TASK_WORDS", "WORD_CLASSES", "RuleTranslator"]
 
 # ---------------------------------------------------------------------------------------------
 # Entity words. A word (or a one-letter prefix such as R3, T12, D2) followed by ids is a mention.
 _ROBOT = r"robots?|bots?|units?|vehicles?|agvs?|amrs?|carts?"
 _TASK = r"tasks?|jobs?|orders?|deliver(?:y|ies)|pick-?ups?"
+#: The words for a task (a regular expression over lower-cased text), as the mention tables read.
+TASK_WORDS = _TASK
 _DEPOT = r"depots?|warehouses?|bases?|hubs?"
 _NODE = r"nodes?"
 _LETTERS = MappingProxyType({"r": "robot", "t": "task", "d": "depot"})

@@ -119,6 +119,8 @@ def labels_from_spans(tokens: Sequence[Token], spans: Sequence[dict[str, Any]]) 
     return out
 
 
+_PLACE_ROLES = frozenset({"task", "depot", "node"})
+
 # -- constrained decoding ------------------------------------------------------------------
 
 # A decoder state: (family, a, b, last, runs): the family of the open statement ("" when none
@@ -141,7 +143,7 @@ def _complete(state: _State) -> bool:
 
 
 def _kind(role: str) -> str:
-    return "place" if role in ("task", "depot", "node") else role
+    return "place" if role in _PLACE_ROLES else role
 
 
 def _advance(state: _State, label: int) -> _State | None:
@@ -251,7 +253,6 @@ def decode(log_probs: np.ndarray, *, cues: Sequence[Cues] | None = None) -> list
 
 #: A number's ``(role, id)`` in a rule statement.
 Mention = tuple[str, int]
-_PLACE_ROLES = frozenset({"task", "depot", "node"})
 
 
 def node_id(role: str, n: int, env: Environment) -> int:
