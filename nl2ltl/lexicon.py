@@ -24,6 +24,7 @@ and after the numbers say about how the numbers may group into rules.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Sequence
 
@@ -44,6 +45,8 @@ _ORDER_CLASSES = frozenset(("fwd", "rev", "wait", "chain"))
 _ELLIPSIS = re.compile(rules.WORD_CLASSES["marker"].pattern + r"|\b(?:neither|nor)\b")
 #: The ordering words of every reading: forwards, backwards, "wait until" and chains.
 _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(_ORDER_CLASSES)))
+#: The words that read two sides as an order ("before", "after", "until"), not a chain's "then".
+_RELATION_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in ("fwd", "rev", "wait")))
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
 #: Only "and" or "or" between two numbers, with at most a task noun: "tasks 46 and 1", "T4 or T5".
 _AND = re.compile(
@@ -53,6 +56,13 @@ _AND = re.compile(
 #: other", "... and 20 strictly in sequence"), but not the noun "order" ("set foot in order 6").
 _CHAIN_IDIOM_AFTER = re.compile(
     r"[^\d.!?;:]{0,30}?(?:" + rules.WORD_CLASSES["chain_idiom"].pattern + r")(?!\s*#?\d)"
+)
+#: Between two numbers of one written list: a comma, or "and" or "or", and at most a task noun
+#: ("Task 5, task 6 and task 7"). A comma with "and" joins clauses as often ("... clear of D2,
+#: and tasks 61 and 20 in that order"), so it does not count.
+_LIST = re.compile(
+    rf"(?:\s*,\s*|\s+(?:and|or)\s+)"
+    rf"(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
 )
 
 
@@ -77,7 +87,8 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
 def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
     """Per number token, what the words around it tell the decoder (its
     :class:`~nl2ltl.tagging.Cues`): an ellipsis phrase, an ordering word (not after "and", "or"
-    or a comma) or a bare "and" between it and the number before it, a chain idiom after it.
+    or a comma) or a bare "and" between it and the number before it, a chain idiom after it or
+    after the written list it is in.
     None of these ever blocks a reading of the generated corpus (a test checks it): they only
     keep the decoder from readings that no rule is written as.
 
@@ -87,11 +98,13 @@ def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
     >>> [(c.ellipsis_before, c.order_word_before, c.chain_idiom_after, c.and_before) for c in cues]
     ... # doctest: +NORMALIZE_WHITESPACE
     [(False, False, False, False), (False, False, False, False), (True, False, False, False),
-     (False, False, False, False), (False, True, False, False), (False, False, False, True),
+     (False, False, False, False), (False, True, False, False), (False, False, True, True),
      (False, False, True, False)]
     """
     lowered = text.lower()
     out = []
+    listed = []  # per number: is it in one written list with the number before it
+    related = []  # per number: does an ordering word stand before it
     prev = 0
     for t in tokens:
         if not t.is_number:
@@ -107,5 +120,13 @@ def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
                 and_before=prev > 0 and _AND.fullmatch(gap) is not None,
             )
         )
+        listed.append(prev > 0 and _LIST.fullmatch(gap) is not None)
+        related.append(_RELATION_WORD.search(gap) is not None)
         prev = t.end
+    # A chain idiom after a list covers the whole list: "Task 5, task 6 and task 7 ... one
+    # after another" is a chain of three. A number after "before" or "after" heads a lead-in
+    # instead ("Before task 12, 18 and 19 must be done in that order").
+    for i in range(len(out) - 1, 0, -1):
+        if out[i].chain_idiom_after and listed[i] and not related[i - 1]:
+            out[i - 1] = dataclasses.replace(out[i - 1], chain_idiom_after=True)
     return out

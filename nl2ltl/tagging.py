@@ -182,8 +182,8 @@ class Cues:
             "or" or comma, stands between it and the number before it: the two are not one list
             of predecessors or successors ("task 1 before task 3 and task 2 before task 4").
         chain_idiom_after: a chain idiom ("in that order", "one after the other") follows it,
-            before any other number: it is a task of a chain ("T1, T3 and T45 one after the
-            other").
+            before any other number, or follows the written list it is in: it is a task of a
+            chain ("T1, T3 and T45 one after the other").
         and_before: only "and" or "or" (with at most a task noun) stands between it and the
             number before it: the two are one list, so a statement does not turn from one kind
             of mention to the other there ("contingent on tasks 40 and 41").

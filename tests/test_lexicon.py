@@ -10,7 +10,7 @@ import pytest
 
 from nl2ltl import rules, translate
 from nl2ltl.corpus import generate_rows
-from nl2ltl.lexicon import CLASSES, lexicon_features
+from nl2ltl.lexicon import CLASSES, lexicon_features, number_cues
 from nl2ltl.tagging import tokenize
 
 
@@ -54,3 +54,20 @@ def test_the_shipped_translator_reads_one_after_the_other_as_a_chain():
     text = "T96, t6, and t81 one after the other."
     got = translate(text, num_agents=4, num_tasks=100, num_depots=2)
     assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == [(96, 6), (6, 81)]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Task 5, task 6 and task 7 must be done one after another.", [True, True, True]),
+        ("Before task 12, 18 and 19 must be done in that order.", [False, True, True]),
+        ("Keep R4 clear of D2, and tasks 61 and 20 in that order.", [False, False, True, True]),
+        ("R0 must avoid T1. T2, T4 in that order.", [False, False, True, True]),
+    ],
+)
+def test_a_chain_idiom_marks_the_whole_list_before_it_but_no_lead_in_or_joined_clause(
+    text, expected
+):
+    """The numbers of one written list ("5, task 6 and task 7") before a chain idiom are all the
+    chain's; a number after "before" heads a lead-in, and ", and" joins two clauses."""
+    assert [c.chain_idiom_after for c in number_cues(text, tokenize(text))] == expected

@@ -85,6 +85,14 @@ def test_the_tasks_before_a_chain_idiom_form_a_chain():
     assert translate("Do T5 in sequence.", **env) == []
 
 
+def test_a_chain_idiom_after_a_written_list_covers_the_whole_list():
+    """ "Task 5, task 6 and task 7 ... one after another" is 5 < 6 < 7 (task 6 was dropped: a
+    development-set row); a lead-in before a list stays outside the chain."""
+    env = {"num_agents": 9, "num_tasks": 15, "num_depots": 3}
+    got = translate("Task 5, task 6 and task 7 must be done one after another.", **env)
+    assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == [(5, 6), (6, 7)]
+
+
 def test_a_bare_and_joins_a_list_and_never_turns_a_rule_around():
     """ "tasks 40 and 41" is one list of predecessors (it was read as 40 before 10, 11 and 41)."""
     env = {"num_agents": 12, "num_tasks": 50, "num_depots": 4}
