@@ -987,6 +987,25 @@ DISTRACTORS = (
         marker="free to enter",
     ),
 )
+#: Permissions for the train split only, with ``generate_rows(permission_pairs=True)``: the
+#: positive forms of its negated ban idioms ("may not enter" -> "may enter"), so that the
+#: negation, not the verb, is what a ban is learned from. "cleared" is left out: a held-out
+#: permission ("cleared to visit") shares the word. Test rows never draw these.
+TRAIN_DISTRACTORS = tuple(
+    _P("distractor.permission_positive", text, check="pair")
+    for text in (
+        "{r} may enter {p}.",
+        "{r} may be sent to {p}.",
+        "{r} is allowed to enter {p}.",
+        "{r} is allowed at {p}.",
+        "{r} is allowed in {p}.",
+        "{r} is permitted to enter {p}.",
+        "{r} is permitted at {p}.",
+        "{r} can go to {p}.",
+        "{r} can go into {p}.",
+        "{r} can go near {p}.",
+    )
+)
 ASIDES_AFTER = (
     _P("aside.ticket", " (ticket {n})"),
     _P("aside.memo", " as per memo {k}"),
@@ -1066,7 +1085,7 @@ def entries() -> Iterator[Marked]:
     yield from CHAIN
     for frames in FRAMES.values():
         yield from frames
-    for table in (CONNECTORS, JOINERS, MIXERS, GREETINGS, SIGNOFFS, DISTRACTORS):
+    for table in (CONNECTORS, JOINERS, MIXERS, GREETINGS, SIGNOFFS, DISTRACTORS, TRAIN_DISTRACTORS):
         yield from table
     yield from ASIDES_AFTER
     yield from ASIDES_BEFORE

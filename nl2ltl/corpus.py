@@ -73,6 +73,7 @@ from nl2ltl._grammar import (
     REASONS,
     SAFETY,
     SIGNOFFS,
+    TRAIN_DISTRACTORS,
     ChainForm,
     Form,
     Marked,
@@ -347,6 +348,8 @@ class _Row:
         level: str,
         held_out: str,
         plan: _Plan,
+        *,
+        pairs: bool = False,
     ) -> None:
         self.rng = rng
         self.env = env
@@ -355,6 +358,7 @@ class _Row:
         self.level = level
         self.held_out = held_out  # "never" or "require" (at least one held-out choice)
         self.plan = plan
+        self.distractor_table = DISTRACTORS + TRAIN_DISTRACTORS if pairs else DISTRACTORS
         self.used_held_out = False
         self.idioms: list[str] = []
         self.next_group = 0
@@ -733,7 +737,9 @@ class _Row:
         return None
 
     def _distractor(self, plan: _Plan, mode: str = "") -> tuple[Phrase, list[_Seg] | None]:
-        fresh = [d for d in DISTRACTORS if d.text not in self.distractors]  # no repeated fact
+        fresh = [
+            d for d in self.distractor_table if d.text not in self.distractors
+        ]  # no repeated fact
         phrase = self._pick(fresh, mode=mode)
         self.distractors.add(phrase.text)
         for _ in range(20):
@@ -803,13 +809,13 @@ def _plan(rng: random.Random, env: Environment, level: str) -> _Plan:
 
 
 def _render(
-    rng: random.Random, level: str, held_out: str
+    rng: random.Random, level: str, held_out: str, *, pairs: bool = False
 ) -> tuple[str, Environment, dict[str, Any]]:
     """One row's text, environment, spans, clauses and meta (without split and index)."""
     env = _environment(rng)
     style = rng.choice(STYLES)
     plan = _plan(rng, env, level)
-    row = _Row(rng, env, style, level, held_out, plan)
+    row = _Row(rng, env, style, level, held_out, plan, pairs=pairs)
     groups = plan.groups
     forced = rng.randrange(len(groups)) if held_out == "require" and groups else -1
     modes = [
@@ -845,7 +851,7 @@ def _render(
                     extra.append(sentence)
                     break
             else:
-                return _render(rng, level, held_out)
+                return _render(rng, level, held_out, pairs=pairs)
         for sentence in extra:
             sentences.insert(rng.randrange(len(sentences) + 1), sentence)
         code = _CODE[style]
@@ -894,7 +900,12 @@ def _level(rng: random.Random, split: str) -> str:
 
 
 def generate_rows(
-    *, seed: int, split: str, count: int, exclude: Collection[str] = ()
+    *,
+    seed: int,
+    split: str,
+    count: int,
+    exclude: Collection[str] = (),
+    permission_pairs: bool = False,
 ) -> list[dict[str, Any]]:
     """The first ``count`` rows of a split's stream; a pure function of its arguments.
 
@@ -909,6 +920,10 @@ def generate_rows(
             state no constraint).
         count: how many rows.
         exclude: texts that must not be produced (those of other splits).
+        permission_pairs: train split only: distractors may also be the permissions that
+            mirror the train split's negated bans ("R3 may enter T5" beside "R3 may not enter
+            T5"; ``TRAIN_DISTRACTORS`` of the grammar). An experiment, off by default: the
+            shipped tagger was trained without them (docs/results.md).
 
     Returns:
         Chat rows (:func:`nl2ltl.schema.chat_row`) with ``ltl``, ``meta`` and ``spans`` keys.
@@ -928,6 +943,11 @@ def generate_rows(
         raise ValueError(f"split must be one of {', '.join(SPLITS)}, got {split!r}")
     if isinstance(exclude, str):
         raise ValueError("exclude must be a collection of texts, not one string")
+    if permission_pairs and split != "train":
+        raise ValueError(
+            f"permission_pairs widens the train split only, got split={split!r}: the test "
+            "splits must stay what the published figures were measured on"
+        )
     rng = random.Random(f"nl2ltl.corpus/{seed}/{split}")
     seen = set(exclude)
     rows: list[dict[str, Any]] = []
@@ -935,7 +955,7 @@ def generate_rows(
     while len(rows) < count:
         level = _level(rng, split)
         held_out = "require" if split != "train" and rng.random() < 0.35 else "never"
-        text, env, row = _render(rng, level, held_out)
+        text, env, row = _render(rng, level, held_out, pairs=permission_pairs)
         if text in seen:
             redraws += 1
             if redraws > 1000 + count:

@@ -12,7 +12,9 @@ Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod
 hides the word and n-grams of that share of the tokens that have a vector, so the network learns
 to read a word from its vector, as it must for an unseen one, and ``--classes-mask-vectors``
 gives no vector to the tokens a word class covers (distributional vectors put antonyms such as
-"before" and "after" side by side; the classes know their direction). ``--combine A B C --out
+"before" and "after" side by side; the classes know their direction). ``--permission-pairs``
+adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
+beside "may not enter"; an experiment, see docs/results.md). ``--combine A B C --out
 X`` trains nothing and writes trained taggers as one ensemble
 (:class:`nl2ltl.model.TaggerEnsemble`).
 """
@@ -73,6 +75,7 @@ class TrainConfig:
     vectors: bool = False
     vector_dropout: float = 0.0
     classes_mask_vectors: bool = False
+    permission_pairs: bool = False
     threads: int = 2
 
     def __post_init__(self) -> None:
@@ -318,7 +321,12 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
 
     torch.set_num_threads(cfg.threads)
     start = time.perf_counter()
-    rows = generate_rows(seed=cfg.corpus_seed, split="train", count=cfg.train_rows + cfg.dev_rows)
+    rows = generate_rows(
+        seed=cfg.corpus_seed,
+        split="train",
+        count=cfg.train_rows + cfg.dev_rows,
+        permission_pairs=cfg.permission_pairs,
+    )
     examples = _rows_to_examples(rows)
     rng = np.random.default_rng(cfg.seed)
     order = rng.permutation(len(examples))

@@ -12,6 +12,7 @@ import pytest
 import nl2ltl._grammar as grammar
 import nl2ltl.corpus as corpus_module
 from nl2ltl import tagging
+from nl2ltl._grammar import TRAIN_DISTRACTORS
 from nl2ltl.corpus import (
     HELD_OUT,
     IDIOMS,
@@ -1129,3 +1130,38 @@ def test_test_split_is_what_write_corpus_writes(tmp_path):
     for name in ("simple", "hard"):
         with paths[name].open(encoding="utf-8") as fh:
             assert [json.loads(line) for line in fh] == corpus_module.test_split(name, seed=0)
+
+
+_MENTION = r"(?:[a-z]+ ){0,2}(?:no\. )?#?[a-z]?\d+"  # "robot 3", "delivery point #4", "T5"
+
+
+def test_permission_pairs_widen_the_train_split_only():
+    """The experiment's permissions ("R4 is allowed in depot 3") appear in train rows only when
+    asked for, their ids state no rule (role none), and no test split can draw them."""
+    tag = "distractor.permission_positive"
+    assert not any(
+        tag in r["meta"]["idioms"] for r in generate_rows(seed=4, split="train", count=300)
+    )
+    shapes = [
+        re.compile(
+            re.escape(p.text[:-1])
+            .replace(r"\{r\}", _MENTION)
+            .replace(r"\{p\}", _MENTION),
+            re.I,
+        )
+        for p in TRAIN_DISTRACTORS
+    ]
+    paired = generate_rows(seed=4, split="train", count=300, permission_pairs=True)
+    rows = [r for r in paired if tag in r["meta"]["idioms"]]
+    assert len(rows) > 20
+    for row in rows:
+        text = json.loads(row["messages"][1]["content"])["text"]
+        roles = {s["start"]: s["role"] for s in row["spans"]}
+
+        def says_no_rule(m: re.Match[str], roles=roles) -> bool:
+            ids = [k for k in roles if m.start() <= k < m.end()]
+            return bool(ids) and all(roles[k] == "none" for k in ids)
+
+        assert any(says_no_rule(m) for shape in shapes for m in shape.finditer(text)), text
+    with pytest.raises(ValueError, match="train split only"):
+        generate_rows(seed=4, split="hard", count=1, permission_pairs=True)
