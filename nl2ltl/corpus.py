@@ -737,9 +737,8 @@ class _Row:
         return None
 
     def _distractor(self, plan: _Plan, mode: str = "") -> tuple[Phrase, list[_Seg] | None]:
-        fresh = [
-            d for d in self.distractor_table if d.text not in self.distractors
-        ]  # no repeated fact
+        # no repeated fact
+        fresh = [d for d in self.distractor_table if d.text not in self.distractors]
         phrase = self._pick(fresh, mode=mode)
         self.distractors.add(phrase.text)
         for _ in range(20):

@@ -48,10 +48,10 @@ _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(
 #: The words that read two sides as an order ("before", "after", "until"), not a chain's "then".
 _RELATION_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in ("fwd", "rev", "wait")))
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
+#: What may stand before the next id of a list of tasks: "task", "delivery point", "T", "no.", "#".
+_TASK_NOUN = rf"(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
 #: Only "and" or "or" between two numbers, with at most a task noun: "tasks 46 and 1", "T4 or T5".
-_AND = re.compile(
-    rf"\s+(?:and|or)\s+(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
-)
+_AND = re.compile(rf"\s+(?:and|or)\s+{_TASK_NOUN}")
 #: A chain idiom within a few words, before any digit or sentence end ("... and T45 one after the
 #: other", "... and 20 strictly in sequence"), but not the noun "order" ("set foot in order 6").
 _CHAIN_IDIOM_AFTER = re.compile(
@@ -60,10 +60,7 @@ _CHAIN_IDIOM_AFTER = re.compile(
 #: Between two numbers of one written list: a comma, or "and" or "or", and at most a task noun
 #: ("Task 5, task 6 and task 7"). A comma with "and" joins clauses as often ("... clear of D2,
 #: and tasks 61 and 20 in that order"), so it does not count.
-_LIST = re.compile(
-    rf"(?:\s*,\s*|\s+(?:and|or)\s+)"
-    rf"(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
-)
+_LIST = re.compile(rf"(?:\s*,\s*|\s+(?:and|or)\s+){_TASK_NOUN}")
 
 
 def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:

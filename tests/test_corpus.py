@@ -1144,9 +1144,7 @@ def test_permission_pairs_widen_the_train_split_only():
     )
     shapes = [
         re.compile(
-            re.escape(p.text[:-1])
-            .replace(r"\{r\}", _MENTION)
-            .replace(r"\{p\}", _MENTION),
+            re.escape(p.text[:-1]).replace(r"\{r\}", _MENTION).replace(r"\{p\}", _MENTION),
             re.I,
         )
         for p in TRAIN_DISTRACTORS
