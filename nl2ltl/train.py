@@ -307,8 +307,8 @@ def _save(
 def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
     ok = 0
     for ex in examples:
-        gaps = number_cues(ex["text"], ex["tokens"])
-        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), cues=gaps)
+        cues = number_cues(ex["text"], ex["tokens"])
+        labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), cues=cues)
         ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
     return ok / len(examples) if examples else 1.0
 

@@ -166,11 +166,7 @@ def test_decoding_only_returns_complete_statements(rows):
                 min_size=n,
                 max_size=n,
             ),
-            st.lists(
-                st.builds(Cues, ellipsis_before=st.booleans(), order_word_before=st.booleans()),
-                min_size=n,
-                max_size=n,
-            ),
+            st.lists(CUES, min_size=n, max_size=n),
         )
     )
 )

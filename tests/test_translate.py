@@ -87,7 +87,7 @@ def test_the_tasks_before_a_chain_idiom_form_a_chain():
 
 def test_a_chain_idiom_after_a_written_list_covers_the_whole_list():
     """ "Task 5, task 6 and task 7 ... one after another" is 5 < 6 < 7 (task 6 was dropped: a
-    development-set row); a lead-in before a list stays outside the chain."""
+    development-set row). Where the cue stops (lead-ins, ", and") is tested in test_lexicon."""
     env = {"num_agents": 9, "num_tasks": 15, "num_depots": 3}
     got = translate("Task 5, task 6 and task 7 must be done one after another.", **env)
     assert [(c["predecessor_task_id"], c["successor_task_id"]) for c in got] == [(5, 6), (6, 7)]
