@@ -792,10 +792,356 @@ CHAIN = (
     ),
 )
 
+# Train-only idioms, for ``generate_rows(wide_idioms=True)``: written by an author who saw only
+# the train split's idioms above, never the held-out ones. Every idiom of theirs with a held-out
+# marker in any template was dropped (16 of 62: natural English reaches for those first), so no
+# test row can draw these and no train row a held-out marker.
+TRAIN_SAFETY = (
+    _idiom(
+        "safety.not_authorised",
+        [
+            "{R} {is|are:R} not authorised to enter {P/or}",
+            "{R} {is|are:R} not authorized to go into {P/or}",
+        ],
+        ["{R} not authorised for {P/or}"],
+        styles="fue",
+    ),
+    _idiom(
+        "safety.exclusion_zone",
+        [
+            "{P} {is an exclusion zone|are exclusion zones:P} for {R}",
+            "{P} {is a no-entry area|are no-entry areas:P} for {R}",
+        ],
+        ["{P}: exclusion zone for {R}"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.dispatch",
+        ["do not dispatch {R/or} to {P/or}", "{R} must never be dispatched to {P/or}"],
+        ["never dispatch {R/or} to {P/or}"],
+        styles="fue",
+    ),
+    _idiom(
+        "safety.cross_into",
+        ["{R} must never cross into {P/or}", "{R} {is|are:R} never to cross into {P/or}"],
+        ["{R}: never cross into {P/or}"],
+        styles="fcu",
+    ),
+    _idiom(
+        "safety.denied_access",
+        [
+            "deny {R} access to {P}",
+            "{R} {is|are:R} denied access to {P}",
+            "{R} must be refused entry to {P}",
+        ],
+        ["{R}: access to {P} denied"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.at_no_time",
+        ["at no time may {R} enter {P/or}", "at no time should {R} be inside {P/or}"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.on_no_account",
+        [
+            "on no account should {R} go into {P/or}",
+            "on no account should {R} be dispatched to {P/or}",
+        ],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.violation",
+        [
+            "any visit by {R} to {P/or} is a violation",
+            "{R} entering {P/or} counts as a safety violation",
+        ],
+        ["{R} at {P/or}: violation"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.no_longer",
+        ["{R} may no longer enter {P/or}", "{R} {is|are:R} no longer cleared to go into {P/or}"],
+        ["{R}: no longer allowed in {P/or}"],
+        styles="fcu",
+    ),
+    _idiom(
+        "safety.no_further",
+        [
+            "{R} must go no further than the boundary of {P}",
+            "{R} may get no closer than the perimeter of {P}",
+        ],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.stop_short",
+        ["{R} must always stop short of {P}", "{R} {is|are:R} to stop short of {P} every time"],
+        ["{R}: stop short of {P}"],
+        styles="fcu",
+    ),
+    _idiom(
+        "safety.standing_ban",
+        [
+            "there is a standing ban on {R} entering {P/or}",
+            "{R} {is|are:R} under a permanent ban from {P}",
+        ],
+        ["standing ban on {R} at {P/or}"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.passive_place",
+        ["{P} must never be visited by {R/or}", "{P} may not be entered by {R/or}"],
+        ["{P}: no visits by {R/or}"],
+        styles="fu",
+    ),
+    _idiom("safety.no_no", ["{P} {is|are:P} a no-no for {R}"], ["{P} a no-no for {R}"], styles="c"),
+    _idiom(
+        "safety.remain_outside",
+        ["{R} must remain outside {P} at all times", "{R} {is|are:R} to remain outside {P}"],
+        ["{R}: remain outside {P}"],
+        styles="fe",
+    ),
+    _idiom(
+        "safety.refrain",
+        ["{R} must refrain from entering {P}", "{R} {is|are:R} to refrain from visiting {P}"],
+        styles="f",
+    ),
+    _idiom(
+        "safety.geofence",
+        ["geofence {R} out of {P}", "{R} {is|are:R} geofenced out of {P}"],
+        ["{R} geofenced out of {P}"],
+        styles="fcu",
+    ),
+    _idiom(
+        "safety.drive_into",
+        ["{R} must never drive into {P/or}", "{R} {is|are:R} not to drive into {P/or}"],
+        ["{R}: no driving into {P/or}"],
+        styles="cu",
+    ),
+    _idiom(
+        "safety.prevent",
+        ["prevent {R} from entering {P}", "{R} must be prevented from reaching {P}"],
+        ["block {R} from {P}"],
+        styles="fu",
+    ),
+    _idiom(
+        "safety.since",
+        [
+            "since {P} {holds|hold:P} hazardous goods, {R} must never go in there",
+            "since the headroom at {P} is too low for {R}, {it|they:R} must never go in there",
+        ],
+        styles="e",
+        reasoned=True,
+    ),
+    _idiom(
+        "safety.due_to",
+        [
+            "due to the low headroom at {P}, {R} {is|are:R} never to go there",
+            "owing to the hazardous goods stored at {P}, {R} must never be dispatched there",
+        ],
+        styles="e",
+        reasoned=True,
+    ),
+)
+TRAIN_PRECEDENCE = (
+    _idiom(
+        "prec.park",
+        [
+            "park {B} until {A} {has|have:A} been completed",
+            "{B} {is|are:B} parked until {A} {is|are:A} done",
+        ],
+        ["park {B} till {A} done"],
+        styles="cu",
+    ),
+    _idiom(
+        "prec.gated",
+        ["{B} {is|are:B} gated on {A}", "{B} {is|are:B} gated behind the completion of {A}"],
+        ["{B} gated on {A}"],
+        styles="fc",
+    ),
+    _idiom(
+        "prec.only_if",
+        [
+            "{B} may proceed only if {A} {has|have:A} been completed",
+            "if {A} {is|are:A} incomplete, {B} may not commence",
+        ],
+        styles="fu",
+    ),
+    _idiom(
+        "prec.unless",
+        [
+            "{B} cannot start unless {A} {has|have:A} been finished",
+            "never begin {B} unless {A} {is|are:A} done",
+        ],
+        ["no {B} unless {A} done"],
+        styles="fcu",
+    ),
+    _idiom(
+        "prec.signed_off",
+        [
+            "{A} must be signed off before {B} {starts|start:B}",
+            "{B} cannot begin until {A} {has|have:A} been signed off",
+        ],
+        ["{A} signed off before {B}"],
+        styles="fu",
+    ),
+    _idiom(
+        "prec.pending",
+        [
+            "{B} {is|are:B} held pending completion of {A}",
+            "{B} {stays|stay:B} pending until {A} {is|are:A} done",
+        ],
+        ["{B} pending {A}"],
+        styles="fc",
+    ),
+    _idiom(
+        "prec.clear_first",
+        ["clear {A} first, then pick up {B}", "get {A} cleared before you pick up {B}"],
+        ["clear {A}, then {B}"],
+        styles="c",
+    ),
+    _idiom(
+        "prec.knock_out",
+        ["knock out {A} before you get to {B}", "knock {A} out first, then get to {B}"],
+        styles="c",
+    ),
+    _idiom(
+        "prec.kick_off",
+        [
+            "don't kick off {B} till {A} {is|are:A} finished",
+            "kick off {B} once {A} {is|are:A} finished",
+        ],
+        ["no kicking off {B} till {A} done"],
+        styles="cu",
+    ),
+    _idiom(
+        "prec.green_light",
+        [
+            "{B} {gets|get:B} the green light only after {A} {is|are:A} complete",
+            "don't green-light {B} until {A} {is|are:A} finished",
+        ],
+        ["{B}: green light after {A}"],
+        styles="cu",
+    ),
+    _idiom(
+        "prec.schedule",
+        [
+            "schedule {B} to start only after {A} {has|have:A} finished",
+            "{A} must be scheduled to finish before {B} {starts|start:B}",
+        ],
+        styles="fe",
+    ),
+    _idiom(
+        "prec.precondition",
+        [
+            "completion of {A} is a precondition for starting {B}",
+            "{A} being finished is a hard precondition for {B}",
+        ],
+        ["precondition for {B}: {A} done"],
+        styles="fe",
+    ),
+    _idiom(
+        "prec.queued_behind",
+        ["{B} {is|are:B} queued behind {A}", "queue {B} behind {A}"],
+        ["{B} queued behind {A}"],
+        styles="fc",
+    ),
+    _idiom(
+        "prec.only_then",
+        [
+            "get {A} done first, and only then start {B}",
+            "{A} must be finished; only then may {B} begin",
+        ],
+        ["{A} first, only then {B}"],
+        styles="fcu",
+    ),
+    _idiom(
+        "prec.close_out",
+        [
+            "close out {A} before releasing {B}",
+            "{B} cannot be released until {A} {is|are:A} closed out",
+        ],
+        ["close out {A} before {B}"],
+        styles="fu",
+    ),
+    _idiom(
+        "prec.since_reason",
+        [
+            "since {B} {draws|draw:B} on stock staged by {A}, "
+            "{it|they:B} can only start once that work is finished",
+            "as {B} {consumes|consume:B} whatever {A} {produces|produce:A}, "
+            "{it|they:B} can only begin after that",
+        ],
+        styles="e",
+        reasoned=True,
+    ),
+    _idiom(
+        "prec.or_else",
+        [
+            "see {A} through before {B} {starts|start:B}, "
+            "or {it|they:B} will have nothing to work with",
+            "{B} must hold until {A} {is|are:A} done, "
+            "otherwise {it|they:B} will run on missing stock",
+        ],
+        styles="e",
+        reasoned=True,
+    ),
+)
+TRAIN_CHAIN = (
+    ChainIdiom(
+        "chain.next_lastly",
+        (
+            _F("begin with ", ", next ", ", and lastly ", "", "all"),
+            _F("", ", next ", ", and lastly ", "", "all"),
+        ),
+        min_len=3,
+    ),
+    ChainIdiom(
+        "chain.one_by_one",
+        (
+            _F("take ", ", ", " and ", " one by one, as written", "list"),
+            _F("work through ", ", ", " and ", " one at a time, as written", "list"),
+        ),
+        styles="fc",
+    ),
+    ChainIdiom(
+        "chain.when_done",
+        (_F("start ", "; when that's done, ", "; when that's done, ", "", "all"),),
+        styles="cu",
+    ),
+    ChainIdiom(
+        "chain.order_colon",
+        (_F("execute the following in order: ", ", ", " and ", "", "all"),),
+        (_F("order of work: ", ", ", ", ", "", "all"),),
+        styles="fu",
+    ),
+    ChainIdiom(
+        "chain.kick_off",
+        (_F("kick off with ", ", move on to ", ", and wrap up with ", "", "all"),),
+        styles="c",
+    ),
+    ChainIdiom(
+        "chain.each_before_next",
+        (
+            _F("do ", ", ", " and ", ", each one finished before the next starts", "list"),
+            _F("run ", ", ", " and ", " so that each finishes before the next begins", "list"),
+        ),
+        styles="fe",
+    ),
+    ChainIdiom(
+        "chain.succession",
+        (_F("carry out ", ", ", " and ", " in strict succession", "list"),),
+        (_F("", ", ", " and ", " in succession", "list"),),
+        styles="f",
+    ),
+)
+
 IMPERATIVE = frozenset(
     {"keep", "do", "don't", "never", "finish", "complete", "start", "first", "hold", "have"}
     | {"treat", "get", "handle", "process", "run", "take", "carry"}
     | {"let", "send", "lock", "route", "make", "ensure"}
+    | {"begin", "block", "clear", "close", "deny", "execute", "geofence", "kick", "knock"}
+    | {"park", "prevent", "queue", "schedule", "see", "work"}  # train-only idioms'
 )
 
 
@@ -1083,6 +1429,9 @@ def entries() -> Iterator[Marked]:
     yield from PRECEDENCE
     yield from LINKED
     yield from CHAIN
+    yield from TRAIN_SAFETY
+    yield from TRAIN_PRECEDENCE
+    yield from TRAIN_CHAIN
     for frames in FRAMES.values():
         yield from frames
     for table in (CONNECTORS, JOINERS, MIXERS, GREETINGS, SIGNOFFS, DISTRACTORS, TRAIN_DISTRACTORS):

@@ -73,7 +73,10 @@ from nl2ltl._grammar import (
     REASONS,
     SAFETY,
     SIGNOFFS,
+    TRAIN_CHAIN,
     TRAIN_DISTRACTORS,
+    TRAIN_PRECEDENCE,
+    TRAIN_SAFETY,
     ChainForm,
     Form,
     Marked,
@@ -350,6 +353,7 @@ class _Row:
         plan: _Plan,
         *,
         pairs: bool = False,
+        wide: bool = False,
     ) -> None:
         self.rng = rng
         self.env = env
@@ -359,6 +363,9 @@ class _Row:
         self.held_out = held_out  # "never" or "require" (at least one held-out choice)
         self.plan = plan
         self.distractor_table = DISTRACTORS + TRAIN_DISTRACTORS if pairs else DISTRACTORS
+        self.safety = SAFETY + TRAIN_SAFETY if wide else SAFETY
+        self.precedence = PRECEDENCE + TRAIN_PRECEDENCE if wide else PRECEDENCE
+        self.chains = CHAIN + TRAIN_CHAIN if wide else CHAIN
         self.used_held_out = False
         self.idioms: list[str] = []
         self.next_group = 0
@@ -562,7 +569,7 @@ class _Row:
         if group.family == "chain":
             chains = [
                 c
-                for c in CHAIN
+                for c in self.chains
                 if (c.brief if brief else c.full)
                 and (brief or self.code in c.styles)
                 and c.min_len <= len(group.first)
@@ -572,7 +579,7 @@ class _Row:
             segs = self._chain(form, group.first, index)
             kind = _kind_of(form.prefix) if form.prefix else "decl"  # "T3, then T7": no verb
             return [s for s in segs if s != ""], kind, chain.reasoned
-        table = SAFETY if group.family == "safety" else PRECEDENCE
+        table = self.safety if group.family == "safety" else self.precedence
         idioms = [
             i
             for i in table
@@ -808,13 +815,13 @@ def _plan(rng: random.Random, env: Environment, level: str) -> _Plan:
 
 
 def _render(
-    rng: random.Random, level: str, held_out: str, *, pairs: bool = False
+    rng: random.Random, level: str, held_out: str, *, pairs: bool = False, wide: bool = False
 ) -> tuple[str, Environment, dict[str, Any]]:
     """One row's text, environment, spans, clauses and meta (without split and index)."""
     env = _environment(rng)
     style = rng.choice(STYLES)
     plan = _plan(rng, env, level)
-    row = _Row(rng, env, style, level, held_out, plan, pairs=pairs)
+    row = _Row(rng, env, style, level, held_out, plan, pairs=pairs, wide=wide)
     groups = plan.groups
     forced = rng.randrange(len(groups)) if held_out == "require" and groups else -1
     modes = [
@@ -850,7 +857,7 @@ def _render(
                     extra.append(sentence)
                     break
             else:
-                return _render(rng, level, held_out, pairs=pairs)
+                return _render(rng, level, held_out, pairs=pairs, wide=wide)
         for sentence in extra:
             sentences.insert(rng.randrange(len(sentences) + 1), sentence)
         code = _CODE[style]
@@ -905,6 +912,7 @@ def generate_rows(
     count: int,
     exclude: Collection[str] = (),
     permission_pairs: bool = False,
+    wide_idioms: bool = False,
 ) -> list[dict[str, Any]]:
     """The first ``count`` rows of a split's stream; a pure function of its arguments.
 
@@ -923,6 +931,10 @@ def generate_rows(
             mirror the train split's negated bans ("R3 may enter T5" beside "R3 may not enter
             T5"; ``TRAIN_DISTRACTORS`` of the grammar). An experiment, off by default: the
             shipped tagger was trained without them (docs/results.md).
+        wide_idioms: train split only: rules may also be stated with the train-only idioms
+            (``TRAIN_SAFETY``, ``TRAIN_PRECEDENCE`` and ``TRAIN_CHAIN`` of the grammar),
+            written by an author who never saw the held-out idioms. An experiment, off by
+            default (docs/results.md).
 
     Returns:
         Chat rows (:func:`nl2ltl.schema.chat_row`) with ``ltl``, ``meta`` and ``spans`` keys.
@@ -942,11 +954,12 @@ def generate_rows(
         raise ValueError(f"split must be one of {', '.join(SPLITS)}, got {split!r}")
     if isinstance(exclude, str):
         raise ValueError("exclude must be a collection of texts, not one string")
-    if permission_pairs and split != "train":
-        raise ValueError(
-            f"permission_pairs widens the train split only, got split={split!r}: the test "
-            "splits must stay what the published figures were measured on"
-        )
+    for name, on in (("permission_pairs", permission_pairs), ("wide_idioms", wide_idioms)):
+        if on and split != "train":
+            raise ValueError(
+                f"{name} widens the train split only, got split={split!r}: the test "
+                "splits must stay what the published figures were measured on"
+            )
     rng = random.Random(f"nl2ltl.corpus/{seed}/{split}")
     seen = set(exclude)
     rows: list[dict[str, Any]] = []
@@ -954,7 +967,7 @@ def generate_rows(
     while len(rows) < count:
         level = _level(rng, split)
         held_out = "require" if split != "train" and rng.random() < 0.35 else "never"
-        text, env, row = _render(rng, level, held_out, pairs=permission_pairs)
+        text, env, row = _render(rng, level, held_out, pairs=permission_pairs, wide=wide_idioms)
         if text in seen:
             redraws += 1
             if redraws > 1000 + count:

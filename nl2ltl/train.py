@@ -14,7 +14,9 @@ to read a word from its vector, as it must for an unseen one, and ``--classes-ma
 gives no vector to the tokens a word class covers (distributional vectors put antonyms such as
 "before" and "after" side by side; the classes know their direction). ``--permission-pairs``
 adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
-beside "may not enter"; an experiment, see docs/results.md). ``--combine A B C --out
+beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
+split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an
+experiment, see docs/results.md). ``--combine A B C --out
 X`` trains nothing and writes trained taggers as one ensemble
 (:class:`nl2ltl.model.TaggerEnsemble`).
 """
@@ -76,6 +78,7 @@ class TrainConfig:
     vector_dropout: float = 0.0
     classes_mask_vectors: bool = False
     permission_pairs: bool = False
+    wide_idioms: bool = False
     threads: int = 2
 
     def __post_init__(self) -> None:
@@ -326,6 +329,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         split="train",
         count=cfg.train_rows + cfg.dev_rows,
         permission_pairs=cfg.permission_pairs,
+        wide_idioms=cfg.wide_idioms,
     )
     examples = _rows_to_examples(rows)
     rng = np.random.default_rng(cfg.seed)

@@ -323,16 +323,22 @@ def test_train_mixes_simple_and_hard_rows(corpus):
 # -- held-out idioms ---------------------------------------------------------------------------
 
 
+TRAIN_ONLY_IDIOMS = {
+    e.id for e in (*grammar.TRAIN_SAFETY, *grammar.TRAIN_PRECEDENCE, *grammar.TRAIN_CHAIN)
+}
+
+
 def markers_in(text):
     low = text.casefold()
     return {m for m in HELD_OUT if m in low}
 
 
 def test_held_out_is_the_set_of_markers():
-    """HELD_OUT holds the markers of the held-out idioms, about a fifth of each rule family."""
+    """HELD_OUT holds the markers of the held-out idioms, about a fifth of each rule family
+    (of the idioms the test splits draw: the train-only ones are not counted)."""
     assert {m for m in IDIOMS.values() if m} == HELD_OUT
     for family in ("safety.", "prec.", "chain."):
-        ids = [i for i in IDIOMS if i.startswith(family)]
+        ids = [i for i in IDIOMS if i.startswith(family) and i not in TRAIN_ONLY_IDIOMS]
         share = sum(IDIOMS[i] is not None for i in ids) / len(ids)
         assert 0.15 <= share <= 0.3, family
 
@@ -995,6 +1001,7 @@ NEW_RULE_IDIOMS = [
     i
     for i in IDIOMS
     if i.startswith(("safety.", "prec.", "chain.", "mix."))
+    and i not in TRAIN_ONLY_IDIOMS
     and i
     not in {
         *("safety.never", "safety.must_not", "safety.may_not", "safety.keep_away"),
@@ -1163,3 +1170,27 @@ def test_permission_pairs_widen_the_train_split_only():
         assert any(says_no_rule(m) for shape in shapes for m in shape.finditer(text)), text
     with pytest.raises(ValueError, match="train split only"):
         generate_rows(seed=4, split="hard", count=1, permission_pairs=True)
+
+
+def test_wide_idioms_widen_the_train_split_only():
+    """The train-only idioms reach train rows only when asked for, every one of them is drawn
+    (so every template states its plan: the generator checks each row's clauses), they carry
+    no held-out marker, and no test split can draw them."""
+    assert len(TRAIN_ONLY_IDIOMS) >= 40
+    for e in (*grammar.TRAIN_SAFETY, *grammar.TRAIN_PRECEDENCE, *grammar.TRAIN_CHAIN):
+        assert e.marker is None, e.id
+    plain = generate_rows(seed=4, split="train", count=300)
+    assert not {i for r in plain for i in r["meta"]["idioms"]} & TRAIN_ONLY_IDIOMS
+    wide = generate_rows(seed=4, split="train", count=4000, wide_idioms=True)
+    drawn = {i for r in wide for i in r["meta"]["idioms"]}
+    assert drawn >= TRAIN_ONLY_IDIOMS, sorted(TRAIN_ONLY_IDIOMS - drawn)
+    assert not any(markers_in(text_of(r)) for r in wide)
+    with pytest.raises(ValueError, match="train split only"):
+        generate_rows(seed=4, split="simple", count=1, wide_idioms=True)
+
+
+def test_rule_idiom_ids_are_unique():
+    """No two rule idioms share an id (``IDIOMS`` is keyed by it; distractors share theirs)."""
+    rules = (grammar.Idiom, grammar.ChainIdiom)
+    ids = Counter(e.id for e in grammar.entries() if isinstance(e, rules))
+    assert [i for i, n in ids.items() if n > 1] == []
