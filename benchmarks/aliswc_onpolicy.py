@@ -1,0 +1,182 @@
+"""Imitation on the policy's own states: can the network learn where greedy+ should deviate?
+
+The shipped network learned from the rollout expert's states, where greedy+'s first choice is
+the expert's at 97% of decisions, plus one small DAgger round. Along greedy+'s *own* episode it
+is a different picture (`benchmarks/aliswc_value_rank.py`): at 44-52% of decisions another of
+its top three, followed by greedy+, finishes sooner. This asks whether those states teach the
+network something that carries to instances it has not seen.
+
+1. The shipped policy (which plays greedy+'s episodes) plays ``--instances`` training-range
+   instances; every decision with a choice is labelled by the expert (greedy+'s top three,
+   each followed by greedy+ to the end: the DAgger labels of training, ``dagger_fraction`` 1).
+   ``--test`` more instances are labelled the same way and kept apart.
+2. The network is fine-tuned on the first set with the training's imitation loss (soft labels,
+   temperature 0.1, deviation weight 10) for ``--epochs`` epochs at ``--lr`` (BC's 1e-3).
+3. Offline, on the held-out instances' states: the regret of the network's pick among the
+   candidates, before and after, against greedy+'s first choice and a random candidate.
+4. Online: greedy episodes of the fine-tuned network on ``--episodes`` fresh training-range
+   instances, makespan over greedy+'s.
+
+Run:  python benchmarks/aliswc_onpolicy.py [--instances 64] [--test 16] [--episodes 32]
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import multiprocessing
+import sys
+import time
+
+import numpy as np
+import torch
+
+from robosched.aliswc.data import StateBuffer
+from robosched.aliswc.expert import training_seeds
+from robosched.aliswc.model import action_log_prob, split_action
+from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
+from robosched.aliswc.train import _forward, _imitation_loss, _weights, _worker_init, play_task
+from robosched.generate import generate_instance
+from robosched.methods.greedyplus import GreedyPlus
+from robosched.run import run_episode
+
+TRAIN_SEEDS, TEST_SEEDS, PLAY_SEEDS = 5_000_000, 5_100_000, 5_200_000
+
+
+def labelled_states(pool, model, seeds: list[int]) -> StateBuffer:  # type: ignore[no-untyped-def]
+    w, m = _weights(model), model.cfg.to_dict()
+    tasks = [
+        {
+            "kind": "play",
+            "mode": "dagger",
+            "weights": w,
+            "model": m,
+            "seed": i,
+            "instances": [s],
+            "shaping": 10.0,
+            "fraction": 1.0,
+            "tier": None,
+        }
+        for i, s in enumerate(seeds)
+    ]
+    out = StateBuffer(model.cfg, capacity=8192)
+    for res in pool.imap_unordered(play_task, tasks):
+        part = StateBuffer.from_arrays(model.cfg, res["states"])
+        part["episode"][:] = -1
+        out.extend(part)
+    return out
+
+
+def pick_regrets(model, buf: StateBuffer) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    """Mean regret of the network's pick among the candidates, of greedy+'s first, of random."""
+    idx = np.arange(len(buf))
+    cand = torch.from_numpy(buf["cand"].astype(np.int64))
+    regret = torch.from_numpy(buf["regret"])
+    scored = (cand >= 0).sum(1) > 1
+    with torch.inference_mode():
+        lps = []
+        for chunk in np.array_split(idx, max(1, len(idx) // 512)):
+            logp, _, _ = _forward(model, buf, chunk)
+            c = cand[chunk]
+            lps.append(
+                torch.stack(
+                    [
+                        torch.where(
+                            c[:, j] >= 0,
+                            action_log_prob(logp, split_action(c[:, j].clamp(min=0), model.cfg)),
+                            -torch.inf,
+                        )
+                        for j in range(c.shape[1])
+                    ],
+                    1,
+                )
+            )
+        lp = torch.cat(lps)
+    chosen = lp.argmax(1)
+    pick = regret.gather(1, chosen.unsqueeze(1)).squeeze(1)
+    hint = torch.from_numpy(buf["hint"].astype(np.float32))
+    is_first = cand == hint.argmax(1, keepdim=True)
+    first = torch.where(is_first, regret, 0.0).sum(1)
+    has = cand >= 0
+    rand = (regret * has).sum(1) / has.sum(1).clamp(min=1)
+    s = scored
+    return {
+        "states": int(s.sum()),
+        "first_not_best": float((first[s] > 1e-6).float().mean()),
+        "network": float(pick[s].mean()),
+        "greedy_plus_first": float(first[s].mean()),
+        "random": float(rand[s].mean()),
+        "network_leaves_first": float((chosen[s] != is_first.float().argmax(1)[s]).float().mean()),
+    }
+
+
+def fine_tune(model, buf: StateBuffer, epochs: int, lr: float, seed: int):  # type: ignore[no-untyped-def]
+    model = copy.deepcopy(model)
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    rng = np.random.default_rng(seed)
+    model.train()
+    for epoch in range(epochs):
+        tot, n = 0.0, 0
+        for idx in buf.buckets(256, rng):
+            logp, action, _ = _forward(model, buf, idx)
+            loss = _imitation_loss(logp, action, buf, idx, 0.1, 10.0, model.cfg)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 40.0)
+            opt.step()
+            tot += float(loss.detach()) * len(idx)
+            n += len(idx)
+        print(f"  epoch {epoch + 1}: loss {tot / max(n, 1):.4f}", file=sys.stderr, flush=True)
+    return model.eval()
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--instances", type=int, default=64)
+    p.add_argument("--test", type=int, default=16)
+    p.add_argument("--episodes", type=int, default=32)
+    p.add_argument("--epochs", type=int, default=4)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT))
+    args = p.parse_args(argv)
+    torch.set_num_threads(args.workers)
+    model, _ = load_checkpoint(args.checkpoint)
+    ctx = multiprocessing.get_context("spawn")
+    t0 = time.perf_counter()
+    with ctx.Pool(args.workers, initializer=_worker_init) as pool:
+        train = labelled_states(pool, model, training_seeds(TRAIN_SEEDS, args.instances))
+        test = labelled_states(pool, model, training_seeds(TEST_SEEDS, args.test))
+    print(f"labels: {len(train)} + {len(test)} states in {time.perf_counter() - t0:.0f} s")
+    tuned = fine_tune(model, train, args.epochs, args.lr, 0)
+    print(
+        "| network | states | greedy+'s first not best | regret: network's pick "
+        "| greedy+'s first | random | network leaves greedy+ |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for name, net in (("shipped", model), ("fine-tuned", tuned)):
+        for split, buf in (("train", train), ("held out", test)):
+            r = pick_regrets(net, buf)
+            print(
+                f"| {name}, {split} | {r['states']} | {r['first_not_best']:.3f} "
+                f"| {r['network']:.3f} | {r['greedy_plus_first']:.3f} | {r['random']:.3f} "
+                f"| {r['network_leaves_first']:.3f} |",
+                flush=True,
+            )
+    torch.set_num_threads(1)
+    policy = AliswcPolicy(tuned)
+    ratios = []
+    for s in training_seeds(PLAY_SEEDS, args.episodes):
+        inst = generate_instance(s, None)
+        ratios.append(policy.play(inst).makespan / run_episode(inst, GreedyPlus()).makespan)
+    r = np.array(ratios)
+    print(
+        f"fine-tuned, {len(r)} fresh episodes: makespan / greedy+ {r.mean():.4f} "
+        f"± {r.std(ddof=1) / np.sqrt(len(r)):.4f} (min {r.min():.3f}, max {r.max():.3f}); "
+        f"{time.perf_counter() - t0:.0f} s in all"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
