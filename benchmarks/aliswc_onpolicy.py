@@ -17,16 +17,23 @@ network something that carries to instances it has not seen.
 4. Online: greedy episodes of the fine-tuned network on ``--episodes`` fresh training-range
    instances, makespan over greedy+'s.
 
+``--hide-hints`` takes greedy+'s ranking out of the network's input (all zeros, in training
+and in play), so the network must rank the candidates itself; greedy+'s first choice is still
+known to the report. ``--labels FILE`` keeps the labelled states (``.npz``) and reuses them.
+
 Run:  python benchmarks/aliswc_onpolicy.py [--instances 64] [--test 16] [--episodes 32]
+      [--hide-hints] [--labels FILE]
 """
 
 from __future__ import annotations
 
 import argparse
 import copy
+import dataclasses
 import multiprocessing
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -67,8 +74,9 @@ def labelled_states(pool, model, seeds: list[int]) -> StateBuffer:  # type: igno
     return out
 
 
-def pick_regrets(model, buf: StateBuffer) -> dict[str, float]:  # type: ignore[no-untyped-def]
-    """Mean regret of the network's pick among the candidates, of greedy+'s first, of random."""
+def pick_regrets(model, buf: StateBuffer, first_of: np.ndarray) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    """Mean regret of the network's pick among the candidates, of greedy+'s first (the flat
+    action ``first_of`` names per state), of a random candidate."""
     idx = np.arange(len(buf))
     cand = torch.from_numpy(buf["cand"].astype(np.int64))
     regret = torch.from_numpy(buf["regret"])
@@ -94,8 +102,7 @@ def pick_regrets(model, buf: StateBuffer) -> dict[str, float]:  # type: ignore[n
         lp = torch.cat(lps)
     chosen = lp.argmax(1)
     pick = regret.gather(1, chosen.unsqueeze(1)).squeeze(1)
-    hint = torch.from_numpy(buf["hint"].astype(np.float32))
-    is_first = cand == hint.argmax(1, keepdim=True)
+    is_first = cand == torch.from_numpy(first_of.astype(np.int64)).unsqueeze(1)
     first = torch.where(is_first, regret, 0.0).sum(1)
     has = cand >= 0
     rand = (regret * has).sum(1) / has.sum(1).clamp(min=1)
@@ -139,26 +146,51 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT))
+    p.add_argument("--hide-hints", action="store_true", help="no greedy+ ranking in the input")
+    p.add_argument("--labels", help=".npz file that keeps (and, if present, gives) the labels")
     args = p.parse_args(argv)
     torch.set_num_threads(args.workers)
     model, _ = load_checkpoint(args.checkpoint)
     ctx = multiprocessing.get_context("spawn")
     t0 = time.perf_counter()
-    with ctx.Pool(args.workers, initializer=_worker_init) as pool:
-        train = labelled_states(pool, model, training_seeds(TRAIN_SEEDS, args.instances))
-        test = labelled_states(pool, model, training_seeds(TEST_SEEDS, args.test))
+    saved = Path(args.labels) if args.labels else None
+    if saved is not None and saved.exists():
+        with np.load(saved) as z:
+            split = {k.partition("/")[0]: {} for k in z.files}
+            for k in z.files:
+                name, _, field = k.partition("/")
+                split[name][field] = z[k]
+        train = StateBuffer.from_arrays(model.cfg, split["train"])
+        test = StateBuffer.from_arrays(model.cfg, split["test"])
+    else:
+        with ctx.Pool(args.workers, initializer=_worker_init) as pool:
+            train = labelled_states(pool, model, training_seeds(TRAIN_SEEDS, args.instances))
+            test = labelled_states(pool, model, training_seeds(TEST_SEEDS, args.test))
+        if saved is not None:
+            np.savez(
+                saved,
+                **{f"train/{k}": a for k, a in train.arrays().items()},
+                **{f"test/{k}": a for k, a in test.arrays().items()},
+            )
     print(f"labels: {len(train)} + {len(test)} states in {time.perf_counter() - t0:.0f} s")
+    firsts = {id(b): b["hint"].argmax(1) for b in (train, test)}
+    if args.hide_hints:
+        for b in (train, test):
+            b["hint"][:] = 0
+    start = model
     tuned = fine_tune(model, train, args.epochs, args.lr, 0)
+    if args.hide_hints:
+        tuned.cfg = dataclasses.replace(tuned.cfg, hint="none")
     print(
         "| network | states | greedy+'s first not best | regret: network's pick "
         "| greedy+'s first | random | network leaves greedy+ |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|")
-    for name, net in (("shipped", model), ("fine-tuned", tuned)):
-        for split, buf in (("train", train), ("held out", test)):
-            r = pick_regrets(net, buf)
+    for name, net in (("shipped", start), ("fine-tuned", tuned)):
+        for part, buf in (("train", train), ("held out", test)):
+            r = pick_regrets(net, buf, firsts[id(buf)])
             print(
-                f"| {name}, {split} | {r['states']} | {r['first_not_best']:.3f} "
+                f"| {name}, {part} | {r['states']} | {r['first_not_best']:.3f} "
                 f"| {r['network']:.3f} | {r['greedy_plus_first']:.3f} | {r['random']:.3f} "
                 f"| {r['network_leaves_first']:.3f} |",
                 flush=True,
