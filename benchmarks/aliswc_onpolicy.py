@@ -42,7 +42,13 @@ from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import action_log_prob, split_action
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
-from robosched.aliswc.train import _forward, _imitation_loss, _weights, _worker_init, play_task
+from robosched.aliswc.train import (
+    _forward,
+    _imitation_loss,
+    _worker_init,
+    dagger_tasks,
+    play_task,
+)
 from robosched.generate import generate_instance
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.run import run_episode
@@ -51,21 +57,7 @@ TRAIN_SEEDS, TEST_SEEDS, PLAY_SEEDS = 5_000_000, 5_100_000, 5_200_000
 
 
 def labelled_states(pool, model, seeds: list[int]) -> StateBuffer:  # type: ignore[no-untyped-def]
-    w, m = _weights(model), model.cfg.to_dict()
-    tasks = [
-        {
-            "kind": "play",
-            "mode": "dagger",
-            "weights": w,
-            "model": m,
-            "seed": i,
-            "instances": [s],
-            "shaping": 10.0,
-            "fraction": 1.0,
-            "tier": None,
-        }
-        for i, s in enumerate(seeds)
-    ]
+    tasks = dagger_tasks(model, seeds, shaping=10.0, fraction=1.0, tier=None)
     out = StateBuffer(model.cfg, capacity=8192)
     for res in pool.imap_unordered(play_task, tasks):
         part = StateBuffer.from_arrays(model.cfg, res["states"])

@@ -71,7 +71,7 @@ from robosched.aliswc.model import (
 from robosched.aliswc.policy import AliswcPolicy, load_checkpoint, save_checkpoint, with_hint
 from robosched.aliswc.search import SEARCHED, constants_of, propose, scorer_task, update
 
-__all__ = ["TrainConfig", "main", "train"]
+__all__ = ["TrainConfig", "dagger_tasks", "main", "play_task", "train"]
 
 # instance streams (generator seeds over the training ranges; tier seeds are always skipped)
 DEMO_SEEDS = 0
@@ -982,24 +982,45 @@ def _dagger_only(buf: StateBuffer) -> dict[str, np.ndarray]:
     return {k: v[keep] for k, v in buf.arrays().items()}
 
 
-def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
-    cfg = run.cfg
-    seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
+def dagger_tasks(
+    model: ActorCritic,
+    seeds: Sequence[int],
+    *,
+    shaping: float,
+    fraction: float,
+    tier: str | None,
+    first_seed: int = 0,
+) -> list[dict[str, Any]]:
+    """One :func:`play_task` per instance: the network plays it greedily and the expert labels
+    ``fraction`` of its choice states (a DAgger round's work)."""
     w, m = _weights(model), model.cfg.to_dict()
-    tasks = [
+    return [
         {
             "kind": "play",
             "mode": "dagger",
             "weights": w,
             "model": m,
-            "seed": 1000 * rnd + i,
+            "seed": first_seed + i,
             "instances": [s],
-            "shaping": cfg.shaping,
-            "fraction": cfg.dagger_fraction,
-            "tier": cfg.tier,
+            "shaping": shaping,
+            "fraction": fraction,
+            "tier": tier,
         }
         for i, s in enumerate(seeds)
     ]
+
+
+def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
+    cfg = run.cfg
+    seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
+    tasks = dagger_tasks(
+        model,
+        seeds,
+        shaping=cfg.shaping,
+        fraction=cfg.dagger_fraction,
+        tier=cfg.tier,
+        first_seed=1000 * rnd,
+    )
     out = StateBuffer(model.cfg, capacity=4096)
     bar = _progress(len(tasks), f"DAgger {rnd + 1} (expert labels)")
     for res in ex.map(tasks):
