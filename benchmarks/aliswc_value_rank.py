@@ -47,7 +47,7 @@ from robosched.aliswc.expert import candidate_scores, training_seeds
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint, with_hint
 from robosched.generate import generate_instance
 
-SEEDS = 7_000  # a block of training seeds no other benchmark uses
+SEEDS = 6_000_000  # a block of training seeds no training stream or other benchmark uses
 
 
 def predicted_makespan(policy: AliswcPolicy, env, obs, stats: tuple[float, float]) -> float:  # type: ignore[no-untyped-def]
@@ -83,9 +83,8 @@ def states_of(policy: AliswcPolicy, inst, stats, every: int):  # type: ignore[no
                             guess.append(predicted_makespan(policy, twin, tobs, stats))
                     out.append((np.array(truth), np.array(guess)))
             n += 1
-            action = policy.decide(with_hint(env, obs, policy.cfg.hint, scorer=policy.cfg.scorer))[
-                0
-            ]
+            hinted = with_hint(env, obs, policy.cfg.hint, scorer=policy.cfg.scorer)
+            action = policy.decide(hinted)[0]
         else:
             action = int(np.flatnonzero(mask)[0])
         obs, _, done, _, _ = env.step(action)
