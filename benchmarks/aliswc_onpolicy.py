@@ -2,7 +2,7 @@
 
 The shipped network learned from the rollout expert's states, where greedy+'s first choice is
 the expert's at 97% of decisions, plus one small DAgger round. Along greedy+'s *own* episode it
-is a different picture (`benchmarks/aliswc_value_rank.py`): at 44-52% of decisions another of
+is a different picture (`benchmarks/aliswc_value_rank.py`): at 35-53% of decisions another of
 its top three, followed by greedy+, finishes sooner. This asks whether those states teach the
 network something that carries to instances it has not seen.
 
@@ -34,6 +34,7 @@ import multiprocessing
 import sys
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import torch
@@ -43,10 +44,11 @@ from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import action_log_prob, split_action
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
 from robosched.aliswc.train import (
+    TrainConfig,
     _forward,
-    _imitation_loss,
     _worker_init,
     dagger_tasks,
+    imitation_epoch,
     play_task,
 )
 from robosched.generate import generate_instance
@@ -72,7 +74,8 @@ def pick_regrets(model, buf: StateBuffer, first_of: np.ndarray) -> dict[str, flo
     idx = np.arange(len(buf))
     cand = torch.from_numpy(buf["cand"].astype(np.int64))
     regret = torch.from_numpy(buf["regret"])
-    scored = (cand >= 0).sum(1) > 1
+    has = cand >= 0
+    scored = has.sum(1) > 1
     with torch.inference_mode():
         lps = []
         for chunk in np.array_split(idx, max(1, len(idx) // 512)):
@@ -82,7 +85,7 @@ def pick_regrets(model, buf: StateBuffer, first_of: np.ndarray) -> dict[str, flo
                 torch.stack(
                     [
                         torch.where(
-                            c[:, j] >= 0,
+                            has[chunk, j],
                             action_log_prob(logp, split_action(c[:, j].clamp(min=0), model.cfg)),
                             -torch.inf,
                         )
@@ -96,7 +99,6 @@ def pick_regrets(model, buf: StateBuffer, first_of: np.ndarray) -> dict[str, flo
     pick = regret.gather(1, chosen.unsqueeze(1)).squeeze(1)
     is_first = cand == torch.from_numpy(first_of.astype(np.int64)).unsqueeze(1)
     first = torch.where(is_first, regret, 0.0).sum(1)
-    has = cand >= 0
     rand = (regret * has).sum(1) / has.sum(1).clamp(min=1)
     s = scored
     return {
@@ -110,22 +112,15 @@ def pick_regrets(model, buf: StateBuffer, first_of: np.ndarray) -> dict[str, flo
 
 
 def fine_tune(model, buf: StateBuffer, epochs: int, lr: float, seed: int):  # type: ignore[no-untyped-def]
+    """A copy of ``model`` after ``epochs`` of training's own imitation epoch (its defaults:
+    soft labels at T 0.1, deviation weight 10, batch 256; no returns, so no value loss)."""
     model = copy.deepcopy(model)
     opt = torch.optim.Adam(model.parameters(), lr=lr)
     rng = np.random.default_rng(seed)
-    model.train()
+    run = SimpleNamespace(cfg=TrainConfig(), state={"ret_mean": 0.0, "ret_std": 1.0})
     for epoch in range(epochs):
-        tot, n = 0.0, 0
-        for idx in buf.buckets(256, rng):
-            logp, action, _ = _forward(model, buf, idx)
-            loss = _imitation_loss(logp, action, buf, idx, 0.1, 10.0, model.cfg)
-            opt.zero_grad()
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 40.0)
-            opt.step()
-            tot += float(loss.detach()) * len(idx)
-            n += len(idx)
-        print(f"  epoch {epoch + 1}: loss {tot / max(n, 1):.4f}", file=sys.stderr, flush=True)
+        stats = imitation_epoch(model, opt, buf, run, rng, f"epoch {epoch + 1}")
+        print(f"  epoch {epoch + 1}: loss {stats['loss']:.4f}", file=sys.stderr, flush=True)
     return model.eval()
 
 
@@ -165,11 +160,10 @@ def main(argv: list[str] | None = None) -> int:
                 **{f"test/{k}": a for k, a in test.arrays().items()},
             )
     print(f"labels: {len(train)} + {len(test)} states in {time.perf_counter() - t0:.0f} s")
-    firsts = {id(b): b["hint"].argmax(1) for b in (train, test)}
+    parts = [("train", train, train["hint"].argmax(1)), ("held out", test, test["hint"].argmax(1))]
     if args.hide_hints:
-        for b in (train, test):
+        for _, b, _ in parts:
             b["hint"][:] = 0
-    start = model
     tuned = fine_tune(model, train, args.epochs, args.lr, 0)
     if args.hide_hints:
         tuned.cfg = dataclasses.replace(tuned.cfg, hint="none")
@@ -178,9 +172,9 @@ def main(argv: list[str] | None = None) -> int:
         "| greedy+'s first | random | network leaves greedy+ |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|")
-    for name, net in (("shipped", start), ("fine-tuned", tuned)):
-        for part, buf in (("train", train), ("held out", test)):
-            r = pick_regrets(net, buf, firsts[id(buf)])
+    for name, net in (("shipped", model), ("fine-tuned", tuned)):
+        for part, buf, first in parts:
+            r = pick_regrets(net, buf, first)
             print(
                 f"| {name}, {part} | {r['states']} | {r['first_not_best']:.3f} "
                 f"| {r['network']:.3f} | {r['greedy_plus_first']:.3f} | {r['random']:.3f} "
