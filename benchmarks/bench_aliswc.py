@@ -6,10 +6,14 @@ the rollout at its full budget. Reported: milliseconds per decision (all decisio
 network call (decisions with a choice), seconds per episode, and the rollout / ALIS-WC time
 ratio, all measured in this run. ``--compare-plain`` also plays each episode the plain way (an
 observation built for every forced decision, as before ``skip_forced``), alternating with the
-shipped way, and gives the ratio of their times per decision. Run it on an idle machine: the
-timings are wall time.
+shipped way, and gives the ratio of their times per decision. ``--compare-engines`` also plays
+each episode with the torch network deciding (as before the numpy forward pass of
+``robosched.aliswc.infer``), alternating with the shipped numpy way, checks that the two make the
+same decisions, and gives the ratio of their times. Run it on an idle machine: the timings are
+wall time.
 
 Run:  python benchmarks/bench_aliswc.py [--seeds N] [--tiers 1 2 3 4] [--rollout] [--compare-plain]
+                                        [--compare-engines]
 """
 
 from __future__ import annotations
@@ -21,6 +25,9 @@ import time
 import torch
 
 from robosched import generate_instance, run_episode, tier_seeds
+from robosched.aliswc.config import join_action
+from robosched.aliswc.data import obs_batch
+from robosched.aliswc.model import masked_log_probs
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
 from robosched.methods import GreedyPlus
 from robosched.methods.rollout import rollout_episode
@@ -45,6 +52,30 @@ class _Plain(_Counting):
         return super().make_env(instance, params, skip_forced=False)
 
 
+class _Torch(_Counting):
+    """Greedy decisions of the torch network itself (one thread), as before the numpy pass."""
+
+    def decide(self, obs):  # type: ignore[no-untyped-def]
+        start = time.perf_counter()
+        b = obs_batch(obs, self.cfg)
+        with torch.inference_mode():
+            logits = self.model(*b.inputs())
+            lop, ldest, lcargo = masked_log_probs(logits[:3], b.mask)
+        op, dest, cargo = int(lop[0].argmax()), int(ldest[0].argmax()), int(lcargo[0].argmax())
+        self.seconds += time.perf_counter() - start
+        self.calls += 1
+        return join_action(op, dest, cargo, self.cfg), 0.0, float(logits[3][0])
+
+
+def _torch_episode(model, inst):  # type: ignore[no-untyped-def]
+    """ms per decision, ms per network call and (makespan, decisions) of the torch way."""
+    ref = _Torch(model, threads=1)
+    start = time.perf_counter()
+    res = ref.play(inst)
+    per_decision = 1e3 * (time.perf_counter() - start) / res.decisions
+    return per_decision, 1e3 * ref.seconds / max(ref.calls, 1), (res.makespan, res.decisions)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=3)
@@ -54,18 +85,28 @@ def main() -> None:
     ap.add_argument(
         "--compare-plain", action="store_true", help="also time the plain way (see above)"
     )
+    ap.add_argument(
+        "--compare-engines", action="store_true", help="also time torch's decisions (see above)"
+    )
     args = ap.parse_args()
     torch.set_num_threads(1)
     model, _ = load_checkpoint(args.checkpoint)
     print(
         "| tier | ms / decision | ms / network call | s / episode | greedy+ s / episode "
-        "| rollout s / episode | rollout / ALIS-WC | plain ms / decision | shipped / plain |"
+        "| rollout s / episode | rollout / ALIS-WC | plain ms / decision | shipped / plain "
+        "| torch ms / decision | torch ms / network call | shipped / torch |"
     )
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for tier in args.tiers:
         per_dec, per_call, ep_s, gp_s, ro_s, plain = [], [], [], [], [], []
-        for seed in tier_seeds(args.seeds):
+        torch_dec: list[float] = []
+        torch_call: list[float] = []
+        for i, seed in enumerate(tier_seeds(args.seeds)):
             inst = generate_instance(seed, tier, ltl=True)
+
+            runs: list[tuple[float, float, tuple[float, int]]] = []
+            if args.compare_engines and i % 2:  # alternate which way plays first
+                runs.append(_torch_episode(model, inst))
             pol = _Counting(model, threads=1)
             start = time.perf_counter()
             res = pol.play(inst)
@@ -77,6 +118,13 @@ def main() -> None:
                 again = slow.play(inst)
                 plain.append(1e3 * (time.perf_counter() - start) / again.decisions)
                 assert (again.makespan, again.decisions) == (res.makespan, res.decisions)
+            if args.compare_engines:
+                if not i % 2:
+                    runs.append(_torch_episode(model, inst))
+                dec, call, outcome = runs[0]
+                assert outcome == (res.makespan, res.decisions), "the engines disagree"
+                torch_dec.append(dec)
+                torch_call.append(call)
             per_dec.append(1e3 * t / res.decisions)
             per_call.append(1e3 * pol.seconds / max(pol.calls, 1))
             ep_s.append(t)
@@ -91,9 +139,14 @@ def main() -> None:
         ro = f"{m(ro_s):.2f}" if ro_s else "-"
         ratio = f"{m(ro_s) / m(ep_s):.1f}x" if ro_s else "-"
         pl = f"{m(plain):.2f} | {m(per_dec) / m(plain):.2f}" if plain else "- | -"
+        tc = (
+            f"{m(torch_dec):.2f} | {m(torch_call):.2f} | {m(per_dec) / m(torch_dec):.2f}"
+            if torch_dec
+            else "- | - | -"
+        )
         print(
             f"| {tier} | {m(per_dec):.2f} | {m(per_call):.2f} | {m(ep_s):.2f} | "
-            f"{m(gp_s):.3f} | {ro} | {ratio} | {pl} |"
+            f"{m(gp_s):.3f} | {ro} | {ratio} | {pl} | {tc} |"
         )
 
 

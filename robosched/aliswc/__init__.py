@@ -2,12 +2,14 @@
 
 - :mod:`robosched.aliswc.model`: the network and its masked factorised heads.
 - :mod:`robosched.aliswc.policy`: checkpoints and :class:`AliswcPolicy` (decisions, episodes).
+- :mod:`robosched.aliswc.infer`: the network's forward pass in numpy (decisions without torch).
 - :mod:`robosched.aliswc.train`: ``python -m robosched.aliswc.train`` (resumable; ``--ray``).
 - :mod:`robosched.aliswc.expert`: rollout demonstrations and scored candidates.
 - :mod:`robosched.aliswc.report`: learning curves.
 - :mod:`robosched.aliswc.method`: ``robosched run --method aliswc``.
 
-Importing this package does not import torch; the names below load it on first use.
+Importing this package does not import torch, and playing a checkpoint greedily does not need
+it; the names below load their module on first use.
 See ``docs/aliswc.md``.
 """
 
@@ -21,17 +23,21 @@ __all__ = [
     "AliswcPolicy",
     "CheckpointError",
     "ModelConfig",
+    "NumpyActorCritic",
     "load_checkpoint",
+    "load_network",
     "save_checkpoint",
 ]
 
 _LAZY = {
     "ActorCritic": "robosched.aliswc.model",
-    "ModelConfig": "robosched.aliswc.model",
+    "ModelConfig": "robosched.aliswc.config",
+    "NumpyActorCritic": "robosched.aliswc.infer",
     "AliswcPolicy": "robosched.aliswc.policy",
     "CheckpointError": "robosched.aliswc.policy",
     "DEFAULT_CHECKPOINT": "robosched.aliswc.policy",
     "load_checkpoint": "robosched.aliswc.policy",
+    "load_network": "robosched.aliswc.policy",
     "save_checkpoint": "robosched.aliswc.policy",
 }
 

@@ -20,7 +20,9 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from robosched.aliswc.model import FactoredMask, ModelConfig, split_action, split_mask
+from robosched.aliswc.config import ModelConfig
+from robosched.aliswc.infer import cut_hint, ego_index
+from robosched.aliswc.model import FactoredMask, split_action, split_mask
 
 __all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch"]
 
@@ -28,11 +30,6 @@ __all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch"]
 CANDIDATES = 3
 #: The per-state extras a buffer keeps, all float32.
 EXTRAS = ("ret", "logp", "value", "adv")
-
-
-def ego_index(obs: dict[str, np.ndarray], num_types: int) -> int:
-    """The deciding robot's row in an observation (its ``is_self`` column)."""
-    return int(np.argmax(obs["robots"][:, 2 * num_types + 10]))
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,12 +61,6 @@ class Batch:
         )
 
 
-def _cut_hint(hint: np.ndarray, cfg: ModelConfig, tasks: int) -> np.ndarray:
-    """A flat-layout hint (B, num_actions) cut to ``tasks`` task rows."""
-    d, n = cfg.max_depots, cfg.max_nodes
-    return np.concatenate([hint[:, : d + tasks], hint[:, n:]], axis=1)
-
-
 def obs_batch(obs: dict[str, np.ndarray], cfg: ModelConfig) -> Batch:
     """One observation (with its ``"hint"``: :func:`robosched.aliswc.hints.action_hints`) as a
     batch of one, cut to its instance's real rows."""
@@ -85,7 +76,7 @@ def obs_batch(obs: dict[str, np.ndarray], cfg: ModelConfig) -> Batch:
         depot_valid=f(obs["depot_valid"][None]),
         task_valid=f(obs["task_valid"][None, :t]),
         ego=torch.tensor([ego_index(obs, cfg.num_types)]),
-        hint=f(_cut_hint(obs["hint"][None].astype(np.float32), cfg, t)),
+        hint=f(cut_hint(obs["hint"][None].astype(np.float32), cfg, t)),
         mask=split_mask(f(obs["action_mask"][None].astype(bool)), cfg, tasks=t),
     )
 
@@ -210,7 +201,7 @@ class StateBuffer:
             depot_valid=f(valid_d),
             task_valid=f(valid_t),
             ego=f(a["ego"][idx].astype(np.int64)),
-            hint=f(_cut_hint(a["hint"][idx].astype(np.float32), self.cfg, t)),
+            hint=f(cut_hint(a["hint"][idx].astype(np.float32), self.cfg, t)),
             mask=split_mask(f(a["mask"][idx]), self.cfg, tasks=t),
         )
         return batch, split_action(f(a["action"][idx].astype(np.int64)), self.cfg)

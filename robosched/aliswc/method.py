@@ -1,7 +1,8 @@
 """``aliswc`` in the method registry: the shipped checkpoint (or another) as a robosched method.
 
-Importing this module does not import torch; the network is loaded on the first episode and
-kept for the next ones (one per checkpoint path and process).
+The network is read with numpy (:func:`robosched.aliswc.policy.load_network`), so playing it
+needs no torch. It is loaded on the first episode and kept for the next ones (one per
+checkpoint path and process).
 """
 
 from __future__ import annotations
@@ -10,7 +11,6 @@ import os
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
 from robosched.methods.registry import Method
 from robosched.sim import EpisodeResult, Params
@@ -23,16 +23,10 @@ __all__ = ["ALISWC", "aliswc_method"]
 
 @lru_cache(maxsize=4)
 def _policy(checkpoint: str | None) -> AliswcPolicy:
-    try:
-        import torch  # noqa: F401
-    except ImportError as err:
-        raise MissingDependencyError(
-            "the aliswc method needs torch: pip install 'ltlshield[rl]' (torch==2.13.0)"
-        ) from err
-    from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_checkpoint
+    from robosched.aliswc.policy import DEFAULT_CHECKPOINT, AliswcPolicy, load_network
 
-    model, _ = load_checkpoint(checkpoint or DEFAULT_CHECKPOINT)
-    return AliswcPolicy(model, greedy=True)
+    net, _ = load_network(checkpoint or DEFAULT_CHECKPOINT)
+    return AliswcPolicy(net, greedy=True)
 
 
 def aliswc_method(

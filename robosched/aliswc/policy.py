@@ -7,38 +7,42 @@ and what the run measured). The checkpoint that ships with the package
 
 Only decisions with a choice reach the network: a robot with a single allowed action takes it
 (most UNLOADs, for instance), which is also what the training data holds.
+
+Greedy decisions run the numpy copy of the network (:mod:`robosched.aliswc.infer`), so playing a
+checkpoint needs no torch: :func:`load_network` reads one with numpy, and importing this module
+does not import torch. Sampled decisions (``greedy=False``, which PPO's rollouts use) run the
+torch network itself, so a training run draws the same actions from its seed as before.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import time
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import torch
 
-from robosched.aliswc.data import obs_batch
+from robosched.aliswc.config import ModelConfig, join_action
 from robosched.aliswc.hints import action_hints
-from robosched.aliswc.model import (
-    ActorCritic,
-    ModelConfig,
-    join_action,
-    masked_log_probs,
-)
+from robosched.aliswc.infer import NumpyActorCritic, masked_log_softmax, observation
 from robosched.errors import RoboschedError
 from robosched.instance import Instance
 from robosched.sim import EpisodeResult, Params
+
+if TYPE_CHECKING:
+    from robosched.aliswc.model import ActorCritic
 
 __all__ = [
     "DEFAULT_CHECKPOINT",
     "AliswcPolicy",
     "CheckpointError",
     "load_checkpoint",
+    "load_network",
     "save_checkpoint",
     "with_hint",
 ]
@@ -76,10 +80,8 @@ def save_checkpoint(
     return stem
 
 
-def load_checkpoint(path: str | os.PathLike[str]) -> tuple[ActorCritic, dict[str, Any]]:
-    """The network of a checkpoint (in eval mode) and its JSON metadata."""
-    from safetensors.torch import load_file
-
+def _checkpoint_files(path: str | os.PathLike[str]) -> tuple[Path, dict[str, Any]]:
+    """A checkpoint's weights file and its JSON metadata (both checked to exist)."""
     stem = _stem(path)
     weights, meta_file = stem.with_suffix(".safetensors"), stem.with_suffix(".json")
     for f in (weights, meta_file):
@@ -88,15 +90,46 @@ def load_checkpoint(path: str | os.PathLike[str]) -> tuple[ActorCritic, dict[str
                 f"checkpoint file {f} is missing: a checkpoint is NAME.safetensors plus "
                 "NAME.json (train one with python -m robosched.aliswc.train)"
             )
-    meta = json.loads(meta_file.read_text())
+    return weights, json.loads(meta_file.read_text())
+
+
+def load_checkpoint(path: str | os.PathLike[str]) -> tuple[ActorCritic, dict[str, Any]]:
+    """The torch network of a checkpoint (in eval mode) and its JSON metadata."""
+    from safetensors.torch import load_file
+
+    from robosched.aliswc.model import ActorCritic
+
+    weights, meta = _checkpoint_files(path)
     try:
         cfg = ModelConfig.from_dict(meta["model"])
         model = ActorCritic(cfg)
         model.load_state_dict(load_file(str(weights)))
     except (KeyError, ValueError, RuntimeError) as err:
-        raise CheckpointError(f"checkpoint {stem} does not fit the network: {err}") from err
+        raise CheckpointError(f"checkpoint {_stem(path)} does not fit the network: {err}") from err
     model.eval()
     return model, meta
+
+
+def load_network(path: str | os.PathLike[str]) -> tuple[NumpyActorCritic, dict[str, Any]]:
+    """The numpy network of a checkpoint (:mod:`robosched.aliswc.infer`; no torch needed) and
+    its JSON metadata."""
+    from safetensors.numpy import load_file
+
+    from robosched.aliswc.infer import _shapes
+
+    weights, meta = _checkpoint_files(path)
+    try:
+        cfg = ModelConfig.from_dict(meta["model"])
+        arrays = load_file(str(weights))
+        want = _shapes(cfg)
+        got = {k: tuple(v.shape) for k, v in arrays.items()}
+        if got != want:
+            wrong = sorted(k for k in set(want) | set(got) if want.get(k) != got.get(k))
+            raise ValueError(f"weights missing, extra or of another shape: {wrong[:5]}")
+        net = NumpyActorCritic(arrays, cfg)
+    except (KeyError, ValueError) as err:
+        raise CheckpointError(f"checkpoint {_stem(path)} does not fit the network: {err}") from err
+    return net, meta
 
 
 def with_hint(
@@ -125,9 +158,13 @@ class AliswcPolicy:
     """Decisions of a trained network (greedy: the most likely allowed action, or sampled).
 
     Args:
-        model: the network (:func:`load_checkpoint`); default: the shipped checkpoint.
-        greedy: take the most likely action; False samples (with ``seed``).
-        threads: torch threads for inference (1: the latency the docs quote).
+        model: the network: a :class:`~robosched.aliswc.infer.NumpyActorCritic`
+            (:func:`load_network`) or a torch ``ActorCritic`` (:func:`load_checkpoint`, needed
+            to sample); default: the shipped checkpoint, read with numpy.
+        greedy: take the most likely action (in numpy, on a copy of the weights made now);
+            False samples with the torch network (with ``seed``).
+        threads: BLAS (and, to sample, torch) threads for inference (1: the latency the docs
+            quote; None: leave them as they are).
         deviate: greedy decisions only: greedy+'s own first choice counts with its probability
             times this factor against the other hinted candidates (below 1: leave greedy+ more
             readily; 1: plain argmax). Chosen on validation instances, never on tier seeds.
@@ -135,68 +172,112 @@ class AliswcPolicy:
 
     def __init__(
         self,
-        model: ActorCritic | None = None,
+        model: ActorCritic | NumpyActorCritic | None = None,
         *,
         greedy: bool = True,
         seed: int = 0,
         threads: int | None = 1,
         deviate: float = 1.0,
     ) -> None:
-        if model is None:
-            model, _ = load_checkpoint(DEFAULT_CHECKPOINT)
-        self.model = model.eval()
-        self.cfg = model.cfg
-        self.greedy = greedy
-        self.threads = threads
         if not deviate > 0:
             raise ValueError(f"AliswcPolicy: deviate must be > 0, got {deviate!r}")
+        if threads is not None and (isinstance(threads, bool) or not threads >= 1):
+            raise ValueError(f"AliswcPolicy: threads must be None or >= 1, got {threads!r}")
+        if model is None:
+            model, _ = load_network(DEFAULT_CHECKPOINT)
+        self.model: ActorCritic | None = None
+        if isinstance(model, NumpyActorCritic):
+            if not greedy:
+                raise ValueError(
+                    "AliswcPolicy: sampling (greedy=False) runs the torch network; pass the "
+                    "ActorCritic of load_checkpoint instead of a NumpyActorCritic"
+                )
+            self.net = model
+        else:
+            import torch
+
+            self.model = model.eval()
+            self.net = NumpyActorCritic.from_model(model)
+            self._gen = torch.Generator().manual_seed(int(seed))
+        self.cfg = self.net.cfg
+        self.greedy = greedy
+        self.threads = threads
         self.deviate = float(deviate)
-        self._gen = torch.Generator().manual_seed(int(seed))
+        self._blas: Any = None
 
     def decide(self, obs: dict[str, np.ndarray]) -> tuple[int, float, float]:
         """``(flat action, its log-probability, the value)`` for one observation with a choice
         (and its ``"hint"``: :func:`with_hint`)."""
+        if not self.greedy:
+            return self._sample(obs)
+        o = observation(obs, self.cfg)
+        with self._limit():
+            op_l, dest_l, cargo_l, value = self.net.forward(o)
+        lop = masked_log_softmax(op_l, o.op_mask)
+        ldest = masked_log_softmax(dest_l, o.dest_mask)
+        lcargo = masked_log_softmax(cargo_l, o.cargo_mask)
+        op, dest, cargo = int(lop.argmax()), int(ldest.argmax()), int(lcargo.argmax())
+        logp = float(lop[op]) + (float(ldest[dest]) if op == 0 else 0.0)
+        logp += float(lcargo[cargo]) if op == 1 else 0.0
+        action = join_action(op, dest, cargo, self.cfg)
+        if self.deviate != 1.0:
+            action, logp = self._reweigh(o.hint, (lop, ldest, lcargo), action, logp)
+        return action, logp, value
+
+    def _limit(self) -> Any:
+        """BLAS limited to ``threads`` (a threadpoolctl controller, made on first use)."""
+        if self.threads is None:
+            return contextlib.nullcontext()
+        if self._blas is None:
+            from threadpoolctl import ThreadpoolController
+
+            self._blas = ThreadpoolController()
+        return self._blas.limit(limits=self.threads, user_api="blas")
+
+    def _sample(self, obs: dict[str, np.ndarray]) -> tuple[int, float, float]:
+        """A sampled decision of the torch network (PPO's rollouts)."""
+        import torch
+
+        from robosched.aliswc.data import obs_batch
+        from robosched.aliswc.model import masked_log_probs
+
+        assert self.model is not None  # __init__ refuses to sample without it
         b = obs_batch(obs, self.cfg)
         with torch.inference_mode():
             logits = self.model(*b.inputs())
             lop, ldest, lcargo = masked_log_probs(logits[:3], b.mask)
             value = float(logits[3][0])
-            if self.greedy:
-                op = int(lop[0].argmax())
-                dest, cargo = int(ldest[0].argmax()), int(lcargo[0].argmax())
-            else:
-                op = int(torch.multinomial(lop[0].exp(), 1, generator=self._gen))
-                dest = int(torch.multinomial(ldest[0].exp(), 1, generator=self._gen))
-                cargo = int(torch.multinomial(lcargo[0].exp(), 1, generator=self._gen))
+            op = int(torch.multinomial(lop[0].exp(), 1, generator=self._gen))
+            dest = int(torch.multinomial(ldest[0].exp(), 1, generator=self._gen))
+            cargo = int(torch.multinomial(lcargo[0].exp(), 1, generator=self._gen))
         logp = float(lop[0, op]) + (float(ldest[0, dest]) if op == 0 else 0.0)
         logp += float(lcargo[0, cargo]) if op == 1 else 0.0
-        action = join_action(op, dest, cargo, self.cfg)
-        if self.greedy and self.deviate != 1.0:
-            action, logp = self._reweigh(obs["hint"], (lop, ldest, lcargo), action, logp)
-        return action, logp, value
+        return join_action(op, dest, cargo, self.cfg), logp, value
 
     def _reweigh(
-        self, hint: np.ndarray, logps: tuple[torch.Tensor, ...], action: int, logp: float
+        self,
+        hint: np.ndarray,
+        logps: tuple[np.ndarray, np.ndarray, np.ndarray],
+        action: int,
+        logp: float,
     ) -> tuple[int, float]:
         """The hinted candidate with the best probability, greedy+'s first choice weighed by
-        ``deviate``; the argmax ``action`` if it is not a hinted candidate."""
+        ``deviate``; the argmax ``action`` if it is not a hinted candidate. ``hint`` is in the
+        cut layout (:class:`~robosched.aliswc.infer.Observation`); the result is a flat action."""
         cfg = self.cfg
         lop, ldest, lcargo = logps
-        n, k, d = cfg.max_nodes, cfg.num_types, cfg.max_depots
-        t = ldest.shape[1] - d  # task rows of the cut layout
+        k, dn = cfg.num_types, ldest.shape[0]
         best, best_score = action, -np.inf
         for a in np.flatnonzero(hint > 0).tolist():
-            if a < n:
-                if a >= d + t:
-                    continue
-                lp = float(lop[0, 0] + ldest[0, a])
-            elif a < n + k:
-                lp = float(lop[0, 1] + lcargo[0, a - n])
+            if a < dn:
+                lp, flat = float(lop[0] + ldest[a]), a
+            elif a < dn + k:
+                lp, flat = float(lop[1] + lcargo[a - dn]), cfg.max_nodes + a - dn
             else:
-                lp = float(lop[0, 2])
+                lp, flat = float(lop[2]), cfg.max_nodes + k
             score = lp + (np.log(self.deviate) if hint[a] >= 1.0 else 0.0)
             if score > best_score:
-                best, best_score, logp = a, score, lp
+                best, best_score, logp = flat, score, lp
         return best, logp
 
     def play(
@@ -212,7 +293,7 @@ class AliswcPolicy:
 
         env = self.make_env(instance, params, skip_forced=True)
         start = time.perf_counter()
-        with _threads(self.threads):
+        with _torch_threads(self.threads) if not self.greedy else contextlib.nullcontext():
             obs, _ = env.reset(options={"instance": instance, "order_seed": seed, "record": record})
             done = False
             while not done:
@@ -255,17 +336,21 @@ class AliswcPolicy:
         return RoboschedEnv(**kw)
 
 
-class _threads:
-    """Temporarily set torch's intra-op threads."""
+class _torch_threads:
+    """Temporarily set torch's intra-op threads (sampled decisions run the torch network)."""
 
     def __init__(self, n: int | None) -> None:
         self.n = n
         self.old = 0
 
     def __enter__(self) -> None:
+        import torch
+
         self.old = torch.get_num_threads()
         if self.n:
             torch.set_num_threads(self.n)
 
     def __exit__(self, *exc: object) -> None:
+        import torch
+
         torch.set_num_threads(self.old)
