@@ -15,7 +15,12 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from robosched.aliswc.data import obs_batch  # noqa: E402
-from robosched.aliswc.infer import NumpyActorCritic, masked_log_softmax, observation  # noqa: E402
+from robosched.aliswc.infer import (  # noqa: E402
+    NumpyActorCritic,
+    masked_log_softmax,
+    observation,
+    weight_shapes,
+)
 from robosched.aliswc.model import ActorCritic, ModelConfig, masked_log_probs  # noqa: E402
 from robosched.aliswc.policy import (  # noqa: E402
     DEFAULT_CHECKPOINT,
@@ -87,6 +92,13 @@ def test_numpy_forward_equals_the_torch_network_on_random_weights(seed, tier, i)
     assert (b.mask.op[0].numpy() == o.op_mask).all()
     assert (b.mask.dest[0].numpy() == o.dest_mask).all()
     assert (b.mask.cargo[0].numpy() == o.cargo_mask).all()
+
+
+def test_weight_shapes_name_every_weight_of_the_torch_network():
+    """The numpy side knows the torch network's weights by name and shape, for any sizes."""
+    for cfg in (SMALL, ModelConfig()):
+        state = ActorCritic(cfg).state_dict()
+        assert weight_shapes(cfg) == {k: tuple(v.shape) for k, v in state.items()}
 
 
 def test_the_shipped_checkpoint_decides_the_same_in_numpy_and_torch():

@@ -38,6 +38,7 @@ __all__ = [
     "ego_index",
     "masked_log_softmax",
     "observation",
+    "weight_shapes",
 ]
 
 _NEG = np.float32(-1e9)  # the torch heads' fill value for masked entries
@@ -175,7 +176,7 @@ class NumpyActorCritic:
     def random(cls, cfg: ModelConfig, *, seed: int = 0) -> NumpyActorCritic:
         """A network with random weights of the right shapes (for tests and examples)."""
         rng = np.random.default_rng(seed)
-        return cls({k: rng.normal(0, 0.3, s) for k, s in _shapes(cfg).items()}, cfg)
+        return cls({k: rng.normal(0, 0.3, s) for k, s in weight_shapes(cfg).items()}, cfg)
 
     # -- layers ----------------------------------------------------------------------------
 
@@ -262,8 +263,9 @@ class NumpyActorCritic:
         return op, dest, cargo, v
 
 
-def _shapes(cfg: ModelConfig) -> dict[str, tuple[int, ...]]:
-    """The shape of every weight of the network (as ``ActorCritic.state_dict()`` has them)."""
+def weight_shapes(cfg: ModelConfig) -> dict[str, tuple[int, ...]]:
+    """The shape of every weight of the network of ``cfg``, by the names of
+    ``ActorCritic.state_dict()`` (a test checks the two agree)."""
     d, K, ff = cfg.d_model, cfg.num_types, cfg.ff
     out: dict[str, tuple[int, ...]] = {}
 

@@ -29,7 +29,12 @@ import numpy as np
 
 from robosched.aliswc.config import ModelConfig, join_action
 from robosched.aliswc.hints import action_hints
-from robosched.aliswc.infer import NumpyActorCritic, masked_log_softmax, observation
+from robosched.aliswc.infer import (
+    NumpyActorCritic,
+    masked_log_softmax,
+    observation,
+    weight_shapes,
+)
 from robosched.errors import RoboschedError
 from robosched.instance import Instance
 from robosched.sim import EpisodeResult, Params
@@ -115,13 +120,11 @@ def load_network(path: str | os.PathLike[str]) -> tuple[NumpyActorCritic, dict[s
     its JSON metadata."""
     from safetensors.numpy import load_file
 
-    from robosched.aliswc.infer import _shapes
-
     weights, meta = _checkpoint_files(path)
     try:
         cfg = ModelConfig.from_dict(meta["model"])
         arrays = load_file(str(weights))
-        want = _shapes(cfg)
+        want = weight_shapes(cfg)
         got = {k: tuple(v.shape) for k, v in arrays.items()}
         if got != want:
             wrong = sorted(k for k in set(want) | set(got) if want.get(k) != got.get(k))
