@@ -930,6 +930,10 @@ class Simulator:
         """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
         return self._eff[t][k]
 
+    def remaining_total(self) -> int:
+        """Remaining demand summed over all tasks and types."""
+        return sum(self._rem_total)
+
     def effective_total(self, k: int) -> int:
         """Effective need of type ``k`` summed over all tasks."""
         return self._eff_total[k]

@@ -128,6 +128,28 @@ def test_searching_a_share_of_decisions_is_still_never_worse_than_the_base(ltl):
         assert full[0].searched == full[0].choices
 
 
+@pytest.mark.parametrize("value", [-0.1, 1, 1.5, True, "late"])
+def test_rollout_search_from_is_validated(value):
+    with pytest.raises(ValueError, match=r"search_from must be a number in \[0, 1\)"):
+        rollout_episode(generate_instance(1, "1"), base=GreedyPlus(), search_from=value)
+
+
+def test_searching_only_the_end_game_searches_fewer_decisions_and_stays_fortified():
+    """The later the end game starts, the fewer decisions are searched; every such episode is
+    never worse than greedy+'s, and ``search_from`` 0 is the full rollout."""
+    inst = generate_instance(2, "2", ltl=True)
+    base = run_episode(inst, GreedyPlus())
+    runs = []
+    for start in (0.0, 0.5, 0.9):
+        stats: list[RolloutStats] = []
+        res = rollout_episode(inst, base=GreedyPlus(), budget=60.0, search_from=start, stats=stats)
+        assert res.success and res.makespan <= base.makespan + 1e-9
+        runs.append((res.makespan, stats[0]))
+    assert runs[0][1].searched == runs[0][1].choices
+    assert runs[0][1].searched > runs[1][1].searched > runs[2][1].searched > 0
+    assert rollout_episode(inst, base=GreedyPlus(), budget=60.0).makespan == runs[0][0]
+
+
 def test_parallel_candidates_give_the_same_episode_as_serial():
     """Helpers that mirror the episode try candidates in parallel; the result is identical."""
     inst = generate_instance(3, "1", ltl=True)

@@ -12,7 +12,10 @@ first best-known one). When the budget runs out, it follows the best-known seque
 ``share_seed``) and follows the best-known sequence at the others. The lookahead's gain is not
 concentrated where greedy+ hesitates: searching a random 15% of decisions gains as much as
 searching the 15% where greedy+'s two best scores are closest (``docs/aliswc.md``), so the
-share trades time for makespan smoothly (``rollout-lite`` searches 5%).
+share trades time for makespan smoothly (``rollout-lite`` searches 5%). ``search_from`` > 0
+searches only the end game, the decisions made once that share of the instance's demand has been
+delivered: its continuations are short, so it costs a small part of the full rollout's time
+(``benchmarks/rollout_tail.py``).
 
 Scoring a finished rollout: the makespan on success; otherwise ``t_max`` plus ``t_max`` per task
 left undone (so a completed episode always beats a failed one, and a failure that finishes more
@@ -190,6 +193,7 @@ def rollout_episode(
     trace: list[Action] | None = None,
     share: float = 1.0,
     share_seed: int = 0,
+    search_from: float = 0.0,
 ) -> EpisodeResult:
     """One episode of the fortified rollout over ``base`` (see the module docstring).
 
@@ -207,6 +211,9 @@ def rollout_episode(
         share: the share of decisions with a choice that are searched, in (0, 1]; the others
             follow the best-known sequence.
         share_seed: seeds the draw of the searched decisions (the episode is a function of it).
+        search_from: search only once this share of the instance's total demand has been
+            delivered, in [0, 1) (0: from the first decision); the decisions before follow the
+            best-known sequence. With ``share`` < 1, a random share of the decisions after it.
     """
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise ValueError(f"rollout: k must be an int >= 1, got {k!r}")
@@ -214,13 +221,31 @@ def rollout_episode(
         raise ValueError(f"rollout: workers must be an int >= 1, got {workers!r}")
     if isinstance(share, bool) or not isinstance(share, int | float) or not 0 < share <= 1:
         raise ValueError(f"rollout: share must be a number in (0, 1], got {share!r}")
+    if (
+        isinstance(search_from, bool)
+        or not isinstance(search_from, int | float)
+        or not 0 <= search_from < 1
+    ):
+        raise ValueError(f"rollout: search_from must be a number in [0, 1), got {search_from!r}")
     mirrors = None
     if workers > 1 and k > 2:  # the main process tries one candidate, each helper another
         mirrors = _Mirrors(min(workers, k - 1) - 1, instance, params, seed, base)
     try:
         draw = None if share >= 1 else _Draw(float(share), share_seed)
         return _rollout(
-            instance, base, k, budget, params, seed, record, ranker, stats, mirrors, trace, draw
+            instance,
+            base,
+            k,
+            budget,
+            params,
+            seed,
+            record,
+            ranker,
+            stats,
+            mirrors,
+            trace,
+            draw,
+            float(search_from),
         )
     finally:
         if mirrors is not None:
@@ -240,12 +265,15 @@ def _rollout(
     mirrors: _Mirrors | None,
     trace: list[Action] | None = None,
     draw: _Draw | None = None,
+    search_from: float = 0.0,
 ) -> EpisodeResult:
     deadline = Deadline(resolve_budget(budget, instance))
     rank = ranker if ranker is not None else _default_ranker(base)
     start = time.perf_counter()
     sim = Simulator(instance, params=params, seed=seed, record=record)
     robot = sim.reset()
+    # the end game starts once the remaining demand is at most this much
+    end_game = sim.remaining_total() * (1.0 - search_from)
     snap = sim.snapshot()
     best_score, best_plan = _finish(sim, base, robot)  # the base's own episode
     base_score = best_score
@@ -266,7 +294,9 @@ def _rollout(
         candidates = rank(sim, robot, mask)[:k]
         if len(candidates) > 1 or candidates[0] != follow:
             choices += 1
-            if draw is not None and not draw():
+            if (search_from and sim.remaining_total() > end_game) or (
+                draw is not None and not draw()
+            ):
                 robot = sim.step(follow)
                 pos += 1
                 continue
