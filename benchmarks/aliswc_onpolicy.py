@@ -17,12 +17,16 @@ network something that carries to instances it has not seen.
 4. Online: greedy episodes of the fine-tuned network on ``--episodes`` fresh training-range
    instances, makespan over greedy+'s.
 
+``--label-from X`` labels (and so trains and tests on) only the end game: the states once a share
+X of the demand is delivered, where most of the rollout's gain over greedy+ lies
+(``benchmarks/rollout_tail.py``).
+
 ``--hide-hints`` takes greedy+'s ranking out of the network's input (all zeros, in training
 and in play), so the network must rank the candidates itself; greedy+'s first choice is still
 known to the report. ``--labels FILE`` keeps the labelled states (``.npz``) and reuses them.
 
 Run:  python benchmarks/aliswc_onpolicy.py [--instances 64] [--test 16] [--episodes 32]
-      [--hide-hints] [--labels FILE]
+      [--hide-hints] [--labels FILE] [--label-from X]
 """
 
 from __future__ import annotations
@@ -58,8 +62,8 @@ from robosched.run import run_episode
 TRAIN_SEEDS, TEST_SEEDS, PLAY_SEEDS = 5_000_000, 5_100_000, 5_200_000
 
 
-def labelled_states(pool, model, seeds: list[int]) -> StateBuffer:  # type: ignore[no-untyped-def]
-    tasks = dagger_tasks(model, seeds, shaping=10.0, fraction=1.0, tier=None)
+def labelled_states(pool, model, seeds: list[int], label_from: float = 0.0) -> StateBuffer:  # type: ignore[no-untyped-def]
+    tasks = dagger_tasks(model, seeds, shaping=10.0, fraction=1.0, tier=None, label_from=label_from)
     out = StateBuffer(model.cfg, capacity=8192)
     for res in pool.imap_unordered(play_task, tasks):
         part = StateBuffer.from_arrays(model.cfg, res["states"])
@@ -135,6 +139,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT))
     p.add_argument("--hide-hints", action="store_true", help="no greedy+ ranking in the input")
     p.add_argument("--labels", help=".npz file that keeps (and, if present, gives) the labels")
+    p.add_argument(
+        "--label-from", type=float, default=0.0, help="label only the end game (see above)"
+    )
     args = p.parse_args(argv)
     torch.set_num_threads(args.workers)
     model, _ = load_checkpoint(args.checkpoint)
@@ -151,8 +158,10 @@ def main(argv: list[str] | None = None) -> int:
         test = StateBuffer.from_arrays(model.cfg, split["test"])
     else:
         with ctx.Pool(args.workers, initializer=_worker_init) as pool:
-            train = labelled_states(pool, model, training_seeds(TRAIN_SEEDS, args.instances))
-            test = labelled_states(pool, model, training_seeds(TEST_SEEDS, args.test))
+            seeds = training_seeds(TRAIN_SEEDS, args.instances)
+            train = labelled_states(pool, model, seeds, args.label_from)
+            test_seeds = training_seeds(TEST_SEEDS, args.test)
+            test = labelled_states(pool, model, test_seeds, args.label_from)
         if saved is not None:
             np.savez(
                 saved,

@@ -428,6 +428,24 @@ def test_train_config_is_the_command_line():
         TrainConfig(search_generations=2, search_pairs=1, search_elite=5)
 
 
+def test_dagger_can_label_only_the_end_game():
+    """With ``label_from`` the expert labels only the states once that share of the demand is
+    delivered: fewer than without it, but some; a share of 1 or more is refused."""
+    from robosched.aliswc.train import dagger_tasks, play_task
+
+    model = _model()
+    seeds = training_seeds(310, 1)
+    counts = []
+    for label_from in (0.0, 0.8):
+        (task,) = dagger_tasks(
+            model, seeds, shaping=10.0, fraction=1.0, tier="1", label_from=label_from
+        )
+        counts.append(len(StateBuffer.from_arrays(SMALL, play_task(task)["states"])))
+    assert counts[0] > counts[1] > 0
+    with pytest.raises(ValueError, match="label_from"):
+        dagger_tasks(model, seeds, shaping=10.0, fraction=1.0, tier="1", label_from=1.0)
+
+
 def test_ray_runs_the_same_rollout_tasks_as_local_processes():
     """The same evaluation task on a local Ray instance and in-process gives the same episode."""
     pytest.importorskip("ray")

@@ -374,6 +374,9 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
         env = policy.make_env(inst)
         env.shaping = task["shaping"]
         obs, _ = env.reset(options={"instance": inst})
+        # DAgger labels only the end game when label_from > 0: the states once that share of
+        # the demand is delivered (benchmarks/aliswc_onpolicy.py --label-from)
+        end_game = env.sim.remaining_total() * (1.0 - task.get("label_from", 0.0))
         done = False
         reward_acc = 0.0
         last = -1
@@ -384,7 +387,7 @@ def play_task(task: dict[str, Any]) -> dict[str, Any]:
                 action = int(np.flatnonzero(mask)[0])
             elif mode == "dagger":
                 action = policy.decide(with_hint(env, obs, cfg.hint, scorer=cfg.scorer))[0]
-                if rng.random() < task["fraction"]:
+                if env.sim.remaining_total() <= end_game and rng.random() < task["fraction"]:
                     scored = candidate_scores(env.sim, _deciding(env))
                     label = best_candidate(scored)
                     cands = [(env.encode_action(a), sc) for a, sc in scored]
@@ -990,9 +993,13 @@ def dagger_tasks(
     fraction: float,
     tier: str | None,
     first_seed: int = 0,
+    label_from: float = 0.0,
 ) -> list[dict[str, Any]]:
     """One :func:`play_task` per instance: the network plays it greedily and the expert labels
-    ``fraction`` of its choice states (a DAgger round's work)."""
+    ``fraction`` of its choice states (a DAgger round's work); with ``label_from`` > 0, only
+    of those made once that share of the demand has been delivered."""
+    if not 0 <= label_from < 1:
+        raise ValueError(f"dagger_tasks: label_from must be in [0, 1), got {label_from!r}")
     w, m = _weights(model), model.cfg.to_dict()
     return [
         {
@@ -1005,6 +1012,7 @@ def dagger_tasks(
             "shaping": shaping,
             "fraction": fraction,
             "tier": tier,
+            "label_from": label_from,
         }
         for i, s in enumerate(seeds)
     ]
