@@ -215,11 +215,8 @@ class NumpyActorCritic:
 
     # -- the network -----------------------------------------------------------------------
 
-    def forward(
-        self, obs: Observation, *, value: bool = True
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-        """Unmasked logits ``(op (3,), dest (depots + T,), cargo (K,))`` and the value
-        (``value=False``: skip the value head, return nan)."""
+    def forward(self, obs: Observation) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """Unmasked logits ``(op (3,), dest (depots + T,), cargo (K,))`` and the value."""
         cfg = self.cfg
         d, K, R = cfg.d_model, cfg.num_types, obs.robots.shape[0]
         dn = obs.depots.shape[0] + obs.tasks.shape[0]
@@ -256,11 +253,9 @@ class NumpyActorCritic:
         per_type = obs.glob[6 : 6 + 5 * K]
         cargo = self._mlp(np.concatenate([ctx, per_type, obs.robots[obs.ego]]), self.cargo_head)
         cargo = cargo + hw[1] * hint_cargo
-        v = math.nan
-        if value:
-            pooled = (h if valid is None else h[valid]).mean(0)
-            v = float(self._mlp(np.concatenate([pooled, g, me]), self.value_head)[0])
-        return op, dest, cargo, v
+        pooled = (h if valid is None else h[valid]).mean(0)
+        value = float(self._mlp(np.concatenate([pooled, g, me]), self.value_head)[0])
+        return op, dest, cargo, value
 
 
 def weight_shapes(cfg: ModelConfig) -> dict[str, tuple[int, ...]]:

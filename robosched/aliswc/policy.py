@@ -220,8 +220,7 @@ class AliswcPolicy:
         ldest = masked_log_softmax(dest_l, o.dest_mask)
         lcargo = masked_log_softmax(cargo_l, o.cargo_mask)
         op, dest, cargo = int(lop.argmax()), int(ldest.argmax()), int(lcargo.argmax())
-        logp = float(lop[op]) + (float(ldest[dest]) if op == 0 else 0.0)
-        logp += float(lcargo[cargo]) if op == 1 else 0.0
+        logp = _joint_logp((lop, ldest, lcargo), op, dest, cargo)
         action = join_action(op, dest, cargo, self.cfg)
         if self.deviate != 1.0:
             action, logp = self._reweigh(o.hint, (lop, ldest, lcargo), action, logp)
@@ -253,8 +252,7 @@ class AliswcPolicy:
             op = int(torch.multinomial(lop[0].exp(), 1, generator=self._gen))
             dest = int(torch.multinomial(ldest[0].exp(), 1, generator=self._gen))
             cargo = int(torch.multinomial(lcargo[0].exp(), 1, generator=self._gen))
-        logp = float(lop[0, op]) + (float(ldest[0, dest]) if op == 0 else 0.0)
-        logp += float(lcargo[0, cargo]) if op == 1 else 0.0
+        logp = _joint_logp((lop[0], ldest[0], lcargo[0]), op, dest, cargo)
         return join_action(op, dest, cargo, self.cfg), logp, value
 
     def _reweigh(
@@ -337,6 +335,19 @@ class AliswcPolicy:
                     f"{c.max_tasks} (its padding): retrain with a larger padding"
                 )
         return RoboschedEnv(**kw)
+
+
+def _joint_logp(logps: tuple[Any, Any, Any], op: int, dest: int, cargo: int) -> float:
+    """The log-probability of a head choice from the heads' log-probability vectors (numpy
+    arrays or torch rows): the operation's, plus the destination's for a MOVE or the cargo
+    type's for a LOAD."""
+    lop, ldest, lcargo = logps
+    out = float(lop[op])
+    if op == 0:
+        out += float(ldest[dest])
+    elif op == 1:
+        out += float(lcargo[cargo])
+    return out
 
 
 class _torch_threads:
