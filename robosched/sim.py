@@ -888,6 +888,13 @@ class Simulator:
         """``(type, amount)`` robot ``r`` carries; ``(-1, 0)`` when empty."""
         return self._ctype[r], self._amount[r]
 
+    def reserved(self, r: int) -> int:
+        """How much of robot ``r``'s cargo its move in progress has reserved for the task it is
+        travelling to (0 when it is not moving to a task that needs its cargo); the rest of
+        its cargo is still free for other tasks."""
+        res = self._reserve[r]
+        return res[2] if res is not None else 0
+
     def status(self, r: int) -> int:
         """READY, BUSY, SLEEPING or INACTIVE."""
         return self._status[r]

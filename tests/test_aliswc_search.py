@@ -33,6 +33,8 @@ TUNED = {
     "fill_power": 0.5,
     "distance_power": 1.4,
     "depot_lookahead": 0.5,
+    "supply": 0.8,
+    "rivalry": 1.5,
 }
 
 
@@ -50,12 +52,13 @@ def test_the_defaults_are_greedy_plus_itself():
     st.lists(st.floats(-1.0, 1.0), min_size=len(SEARCHED), max_size=len(SEARCHED)),
 )
 def test_vector_and_constants_invert_each_other(x):
-    """Wherever the map is one-to-one (powers >= 0, a look-ahead that is on), vector_of undoes
-    constants_of, and every vector gives constants GreedyPlus accepts."""
+    """Wherever the map is one-to-one (powers >= 0, look-ahead and coordination on), vector_of
+    undoes constants_of, and every vector gives constants GreedyPlus accepts."""
     x = np.array(x)
     c = constants_of(x)
     GreedyPlus(**c)
-    x[SEARCHED.index("depot_lookahead")] = abs(x[SEARCHED.index("depot_lookahead")])
+    for name in ("depot_lookahead", "supply", "rivalry"):  # clipped at 0: one-to-one above
+        x[SEARCHED.index(name)] = abs(x[SEARCHED.index(name)])
     np.testing.assert_allclose(vector_of(constants_of(x)), x, atol=1e-12)
 
 

@@ -9,35 +9,45 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from robosched import Simulator, generate_instance, run_episode, tier_seeds
+from robosched.masks import bits
 from robosched.methods import GreedyPlus, get_method
+from robosched.methods.greedyplus import COORDINATED
 from robosched.methods.rollout import RolloutStats, rollout_episode
 from tests.strategies import small_instances
 
+#: greedy+ and greedy+c (its coordination terms on): every property below holds for both.
+BOTH = pytest.mark.parametrize(
+    "make", [GreedyPlus, lambda: GreedyPlus(**COORDINATED)], ids=["greedy+", "greedy+c"]
+)
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+@BOTH
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(inst=small_instances(formulas=False))
-def test_greedy_plus_completes_small_instances_with_paper_clauses(inst):
+def test_greedy_plus_completes_small_instances_with_paper_clauses(make, inst):
     """Like Greedy, greedy+ completes every small instance with safety and sequential clauses
     and ample stock, satisfying every clause."""
     ample = tuple((50,) * inst.num_types for _ in range(inst.num_depots))
-    res = run_episode(dataclasses.replace(inst, depot_stock=ample), GreedyPlus())
+    res = run_episode(dataclasses.replace(inst, depot_stock=ample), make())
     assert res.success, res
 
 
+@BOTH
 @pytest.mark.parametrize("tier", ["1", "4", "stress"])
-def test_greedy_plus_succeeds_on_tier_seeds_with_clauses(tier):
+def test_greedy_plus_succeeds_on_tier_seeds_with_clauses(make, tier):
     """100% success and LTL satisfaction on the first 10 tier seeds with the tier's clauses."""
     for seed in tier_seeds()[:10]:
-        res = run_episode(generate_instance(seed, tier, ltl=True), GreedyPlus())
+        res = run_episode(generate_instance(seed, tier, ltl=True), make())
         assert res.success and res.ltl_satisfied == res.ltl_clauses, (tier, seed)
 
 
+@BOTH
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(inst=small_instances())
-def test_ranked_is_the_mask_best_first_and_starts_with_the_policys_choice(inst):
+def test_ranked_is_the_mask_best_first_and_starts_with_the_policys_choice(make, inst):
     """At every decision, ``ranked`` lists exactly the allowed actions and its first is the
     action ``__call__`` takes (the rollout's candidates include the base's own choice)."""
-    policy = GreedyPlus()
+    policy = make()
     sim = Simulator(inst)
     robot = sim.reset()
     while robot is not None:
@@ -53,6 +63,73 @@ def test_greedy_plus_options_are_validated():
         GreedyPlus(eps=-1)
     with pytest.raises(ValueError, match="lead"):
         GreedyPlus(lead=True)
+    with pytest.raises(ValueError, match="supply must be a number >= 0"):
+        GreedyPlus(supply=-0.5)
+    with pytest.raises(ValueError, match="rivalry"):
+        GreedyPlus(rivalry=float("inf"))
+
+
+def _decisions(inst, policy):
+    """Every decision of ``policy``'s episode on ``inst``: (simulator, robot, mask), live."""
+    sim = Simulator(inst)
+    robot = sim.reset()
+    while robot is not None:
+        yield sim, robot, sim.mask
+        robot = sim.step(policy(sim, robot, sim.mask))
+
+
+def test_reserved_cargo_is_what_a_move_to_a_task_set_aside():
+    """A robot's reserved amount is part of its cargo, and only a robot on its way to a task
+    holds one (so free cargo, ``cargo - reserved``, is never negative)."""
+    inst = generate_instance(tier_seeds()[0], "2")
+    seen = 0
+    for sim, _, _ in _decisions(inst, GreedyPlus(**COORDINATED)):
+        for o in range(sim.num_robots):
+            kind, amount = sim.cargo(o)
+            assert 0 <= sim.reserved(o) <= amount
+            if sim.reserved(o):
+                assert sim.node_of(o) >= sim.num_depots and kind >= 0
+                seen += 1
+    assert seen > 0
+
+
+def test_supply_only_lowers_the_load_scores_of_types_other_robots_carry_free():
+    """With ``supply`` on, a load score is never above greedy+'s, and equals it for every type
+    that no other robot carries unreserved."""
+    plain, coord = GreedyPlus(), GreedyPlus(supply=1.0)
+    inst = generate_instance(tier_seeds()[1], "3")
+    lowered = 0
+    for sim, r, mask in _decisions(inst, plain):
+        for k in bits(mask.load):
+            free = sum(
+                sim.cargo(o)[1] - sim.reserved(o)
+                for o in range(sim.num_robots)
+                if o != r and sim.cargo(o)[0] == k
+            )
+            p = sim.node_of(r)
+            a, b = plain.load_score(sim, r, p, k), coord.load_score(sim, r, p, k)
+            assert b <= a
+            if free == 0:
+                assert b == a
+            lowered += b < a
+    assert lowered > 0
+
+
+def test_rivalry_changes_no_delivery_that_no_other_robot_could_make():
+    """A loaded robot whose cargo type no other robot carries delivers where greedy+ would."""
+    plain, coord = GreedyPlus(), GreedyPlus(rivalry=1.0)
+    inst = generate_instance(tier_seeds()[2], "4")
+    alone = rivals = 0
+    for sim, r, mask in _decisions(inst, coord):
+        k, amount = sim.cargo(r)
+        if not amount or mask.unload or not mask.move >> sim.num_depots:
+            continue
+        if any(o != r and sim.cargo(o)[0] == k for o in range(sim.num_robots)):
+            rivals += 1
+        else:
+            assert coord(sim, r, mask) == plain(sim, r, mask)
+            alone += 1
+    assert alone > 0 and rivals > 0
 
 
 @pytest.mark.parametrize("ltl", [False, True])
@@ -93,7 +170,7 @@ def test_rollout_out_of_budget_still_finishes_with_the_base_episode():
 
 def test_registered_heuristics_run_through_the_registry():
     inst = generate_instance(1, "1")
-    for name in ("greedy+", "rollout", "rollout-lite"):
+    for name in ("greedy+", "greedy+c", "rollout", "rollout-lite"):
         res = get_method(name).solve(inst, params=Simulator(inst).params, seed=None, budget=5.0)
         assert res.success, name
 

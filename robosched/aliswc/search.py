@@ -4,8 +4,9 @@ Imitating the rollout expert teaches the network to copy greedy+ (``docs/aliswc.
 expert's gain lies in deviations that nothing in the state predicts. What *can* be learned from
 the makespan alone is a better heuristic to read hints from. The scorer behind the hints is
 :class:`~robosched.methods.greedyplus.GreedyPlus`, whose shape constants (the exponents of its
-load and delivery scores, its lead and distance offsets, and how far an empty robot looks past
-the depot it picks) this module searches, with the makespan of whole episodes as the only
+load and delivery scores, its lead and distance offsets, how far an empty robot looks past
+the depot it picks, and the strengths of its two coordination terms, ``supply`` and
+``rivalry``) this module searches, with the makespan of whole episodes as the only
 signal:
 
 - a search vector ``x`` maps to constants by :func:`constants_of` (``x = 0`` is greedy+'s
@@ -55,9 +56,12 @@ SEARCHED = (
     "fill_power",
     "distance_power",
     "depot_lookahead",
+    "supply",
+    "rivalry",
 )
 _LOG_SCALED = ("lead", "eps")
 _SHIFTED = ("need_power", "useful_power", "time_power", "distance_power")
+_CLIPPED = ("depot_lookahead", "supply", "rivalry")  # 0 is off; the vector's x <= 0 too
 
 
 def constants_of(x: Sequence[float] | np.ndarray) -> dict[str, float]:
@@ -73,8 +77,8 @@ def constants_of(x: Sequence[float] | np.ndarray) -> dict[str, float]:
             out[name] = d * math.exp(v)
         elif name in _SHIFTED:
             out[name] = max(0.0, d + v)
-        elif name == "depot_lookahead":
-            out[name] = max(0.0, v)  # below 0: off (the nearest depot)
+        elif name in _CLIPPED:
+            out[name] = max(0.0, v)  # below 0: off (the nearest depot, no coordination)
         else:
             out[name] = d + v
     return out
@@ -94,7 +98,7 @@ def vector_of(constants: Mapping[str, float]) -> np.ndarray:
             if not v > 0:
                 raise ValueError(f"vector_of: {name} must be > 0, got {v!r}")
             x[i] = math.log(v / d)
-        elif name == "depot_lookahead":
+        elif name in _CLIPPED:
             x[i] = v
         else:
             x[i] = v - d

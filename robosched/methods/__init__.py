@@ -1,7 +1,8 @@
 """Scheduling methods, by name: the registry that ``robosched run --method NAME`` reads.
 
-Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours) and
-``rollout`` (a lookahead over greedy+), plus ``random``. Offline ones plan first and replay the
+Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours),
+``greedy+c`` (greedy+ with its coordination terms on) and ``rollout`` (a lookahead over greedy+),
+plus ``random``. Offline ones plan first and replay the
 plan in the same shielded simulator: ``ga`` and ``avnr`` (the paper's baselines) and ``ortools``.
 ``aliswc`` is the learned policy (:mod:`robosched.aliswc`; needs torch).
 See :mod:`robosched.methods.registry` to add one.
@@ -18,7 +19,7 @@ from robosched.aliswc.method import ALISWC
 from robosched.methods.avnr import AVNR
 from robosched.methods.ga import GA
 from robosched.methods.greedy import greedy
-from robosched.methods.greedyplus import GreedyPlus
+from robosched.methods.greedyplus import COORDINATED, GreedyPlus
 from robosched.methods.random import RandomPolicy
 from robosched.methods.registry import (
     Method,
@@ -65,6 +66,14 @@ register_method(
         "greedy+",
         lambda seed: GreedyPlus(),
         "Greedy that loads by need, scarcity and distance and delivers most per distance",
+    )
+)
+register_method(
+    policy_method(
+        "greedy+c",
+        lambda seed: GreedyPlus(**COORDINATED),
+        "greedy+ that counts other robots' free cargo as supply and delivers where it is better"
+        " placed than the other carriers",
     )
 )
 register_method(ROLLOUT)

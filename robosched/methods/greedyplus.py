@@ -21,6 +21,20 @@ choices:
   on). It weights both the delivery choice and the need ``W_k`` behind the load choice, so the
   tasks that gate long chains are served first. Without clauses every weight is 1.
 
+- **Coordination** (two keyword constants, off by default; ``greedy+c`` turns both on). In
+  the end game greedy+ loses most of what a rollout over it gains: robots carry leftover cargo
+  to far tasks while others were better placed (``docs/baselines.md``). Two terms look at the
+  other robots:
+
+  - ``supply``: the cargo of type ``k`` that other robots carry and have not yet reserved for a
+    task is counted, times ``supply``, as already on its way, so the load score sees only the
+    need it leaves uncovered (``W_k`` and ``useful(k)`` shrink by it);
+  - ``rivalry``: a loaded robot's delivery score is multiplied by ``((d' + eps) / (d +
+    eps)) ** rivalry``, where ``d`` is its distance to the task and ``d'`` the distance to it
+    from the nearest other robot carrying the same type (from where that robot is, or is
+    travelling to). A task this robot is better placed for than the other carriers wins over
+    one they will reach anyway.
+
 - **Tunable shape** (keyword constants whose defaults are the rule above): the exponents of
   the load score's factors (``need_power``, ``useful_power``, ``time_power``, and
   ``fill_power`` on ``useful(k) / capacity_k``), the exponent of the delivery distance
@@ -47,7 +61,7 @@ not on the tier seeds.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from types import MappingProxyType
 from typing import TYPE_CHECKING, ClassVar
 
@@ -57,9 +71,11 @@ from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 if TYPE_CHECKING:
     from robosched.sim import Simulator
 
-__all__ = ["GreedyPlus", "greedy_plus", "precedence_heights"]
+__all__ = ["COORDINATED", "GreedyPlus", "greedy_plus", "precedence_heights"]
 
 _UNLOAD = Action(UNLOAD)
+#: The least uncovered need ``supply`` leaves a type (its load score stays finite and ordered).
+_COVERED = 1e-3
 
 
 def precedence_heights(instance: Instance) -> list[int]:
@@ -114,6 +130,8 @@ class GreedyPlus:
         "fill_power",
         "lead",
         "need_power",
+        "rivalry",
+        "supply",
         "time_power",
         "urgency",
         "useful_power",
@@ -131,6 +149,8 @@ class GreedyPlus:
             "fill_power": 0.0,
             "distance_power": 1.0,
             "depot_lookahead": 0.0,
+            "supply": 0.0,
+            "rivalry": 0.0,
         }
     )
 
@@ -146,6 +166,8 @@ class GreedyPlus:
         fill_power: float = 0.0,
         distance_power: float = 1.0,
         depot_lookahead: float = 0.0,
+        supply: float = 0.0,
+        rivalry: float = 0.0,
     ) -> None:
         given = {
             "lead": lead,
@@ -157,6 +179,8 @@ class GreedyPlus:
             "fill_power": fill_power,
             "distance_power": distance_power,
             "depot_lookahead": depot_lookahead,
+            "supply": supply,
+            "rivalry": rivalry,
         }
         signed = ("fill_power",)  # the one constant that may be negative
         for name, v in given.items():
@@ -175,6 +199,8 @@ class GreedyPlus:
         self.fill_power = float(fill_power)
         self.distance_power = float(distance_power)
         self.depot_lookahead = float(depot_lookahead)
+        self.supply = float(supply)
+        self.rivalry = float(rivalry)
         # the score exponents at their defaults: the plain formulas (no pow calls)
         powers = ("need_power", "useful_power", "time_power", "fill_power", "distance_power")
         self._plain = all(given[k] == self.DEFAULTS[k] for k in powers)
@@ -219,7 +245,12 @@ class GreedyPlus:
         row = sim.distance_row(depot)
         nearest = min(row[n] for n in bits(nodes))
         cap = sim.capacity(r)[k]
-        useful = min(cap, total)
+        useful: float = min(cap, total)
+        if self.supply:
+            # what other robots carry unreserved is on its way: only the rest is this load's
+            uncovered = max(total - self.supply * _free_cargo(sim, r, k), _COVERED)
+            need *= uncovered / total
+            useful = min(cap, uncovered)
         if leg is not None:
             nearest = self.depot_lookahead * nearest + leg
         time = self.lead + nearest / sim.params.speed
@@ -245,13 +276,36 @@ class GreedyPlus:
             default=-math.inf,
         )
 
-    def _deliver_score(self, sim: Simulator, n: int, k: int, amount: int, dist: float) -> float:
+    def _deliver_score(
+        self,
+        sim: Simulator,
+        n: int,
+        k: int,
+        amount: int,
+        dist: float,
+        rivals: list[Sequence[float]] | None = None,
+    ) -> float:
         q: float = min(amount, sim.effective(n - sim.num_depots, k))
         if self._weight:
             q *= self._weight[n]
         if self._plain:
-            return q / (dist + self.eps)
-        return q / (dist + self.eps) ** self.distance_power
+            score = q / (dist + self.eps)
+        else:
+            score = q / (dist + self.eps) ** self.distance_power
+        if rivals:
+            other = min(row[n] for row in rivals)
+            score *= ((other + self.eps) / (dist + self.eps)) ** self.rivalry
+        return score
+
+    def _rivals(self, sim: Simulator, r: int, k: int) -> list[Sequence[float]] | None:
+        """The distance rows of the other robots carrying type ``k`` (``rivalry`` on)."""
+        if not self.rivalry:
+            return None
+        return [
+            sim.distance_row(sim.node_of(o))
+            for o in range(sim.num_robots)
+            if o != r and sim.cargo(o)[0] == k and sim.cargo(o)[1] > 0
+        ]
 
     def __call__(self, sim: Simulator, r: int, mask: Mask) -> Action:
         if mask.unload:
@@ -267,9 +321,10 @@ class GreedyPlus:
         if amount and mask.move >> D:
             self._prepare(sim)
             row = sim.distance_row(p)
+            rivals = self._rivals(sim, r, k)
             best, best_score = -1, -1.0
             for n in bits(mask.move >> D << D):
-                score = self._deliver_score(sim, n, k, amount, row[n])
+                score = self._deliver_score(sim, n, k, amount, row[n], rivals)
                 if score > best_score:
                     best, best_score = n, score
             return Action(MOVE, best)
@@ -304,8 +359,9 @@ class GreedyPlus:
         row = sim.distance_row(p)
         if amount and mask.move >> D:
             self._prepare(sim)
+            rivals = self._rivals(sim, r, k)
             moves = [
-                (-self._deliver_score(sim, n, k, amount, row[n]), n)
+                (-self._deliver_score(sim, n, k, amount, row[n], rivals), n)
                 for n in bits(mask.move >> D << D)
             ]
         elif self.depot_lookahead and not amount and not mask.move >> D:
@@ -316,6 +372,19 @@ class GreedyPlus:
             moves = [(row[n], n) for n in bits(mask.move)]
         return [(Action(MOVE, n), -sc) for sc, n in sorted(moves)]
 
+
+def _free_cargo(sim: Simulator, r: int, k: int) -> int:
+    """Cargo of type ``k`` that the robots other than ``r`` carry and have not reserved."""
+    return sum(
+        sim.cargo(o)[1] - sim.reserved(o)
+        for o in range(sim.num_robots)
+        if o != r and sim.cargo(o)[0] == k
+    )
+
+
+#: ``greedy+c``'s constants: greedy+ with both coordination terms on, at the strengths chosen on
+#: training-range instances (never tier seeds) by ``benchmarks/greedy_coord.py``.
+COORDINATED: Mapping[str, float] = MappingProxyType({"supply": 1.0, "rivalry": 1.0})
 
 #: A shared instance with the default constants.
 greedy_plus = GreedyPlus()
