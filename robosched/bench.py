@@ -57,8 +57,17 @@ TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
 }
 #: The pseudo-method that records the instance's makespan lower bound.
 BOUND = "bound"
+
+
 #: Methods whose result does not depend on a budget.
-_UNBUDGETED = ("greedy", "greedy+", "random", "aliswc", BOUND)
+def _unbudgeted(method: str) -> bool:
+    """Whether ``method`` takes no budget (the bound, and every registered method that says
+    so); an unknown name counts as budgeted, as its records say."""
+    if method == BOUND:
+        return True
+    known = available_methods().get(method)
+    return known is not None and not known.budgeted
+
 
 #: The paper's makespans (Tables III-V) for comparison; None: no successful episode.
 PAPER: dict[str, dict[str, tuple[float | None, ...]]] = {
@@ -122,7 +131,7 @@ def make_jobs(
             budget = round(PAPER_BUDGETS[tier] * budget_scale, 6)
             for seed in tier_seeds(seeds):
                 for m in methods:
-                    b = None if m in _UNBUDGETED else budget
+                    b = None if _unbudgeted(m) else budget
                     out.append(Job(t, tier, ltl, int(seed), m, b))
     return out
 
@@ -164,7 +173,7 @@ def _records(data: bytes) -> dict[tuple[Any, ...], dict[str, Any]]:
             rec = json.loads(line)
         except json.JSONDecodeError:
             continue
-        if rec["method"] in _UNBUDGETED:  # (older files gave the bound a budget it ignores)
+        if _unbudgeted(rec["method"]):  # (older files gave the bound a budget it ignores)
             rec["budget"] = None
         out[(rec["table"], rec["tier"], rec["seed"], rec["method"], rec["budget"])] = rec
     return out
@@ -361,7 +370,7 @@ def _series(
     paper's budget first; methods without a budget have scale None."""
     out: list[tuple[str, str, float | None]] = []
     for m in methods:
-        if m in _UNBUDGETED:
+        if _unbudgeted(m):
             out.append(("lower bound" if m == BOUND else m, m, None))
             continue
         scales = {

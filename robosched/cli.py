@@ -341,7 +341,17 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
     if requested is not None:
         return requested
     names = [m for m in available_methods() if m != "random"]
-    order = ["greedy", "greedy+", "rollout", "rollout-lite", "ga", "avnr", "ortools", "aliswc"]
+    order = [
+        "greedy",
+        "greedy+",
+        "greedy+c",
+        "rollout",
+        "rollout-lite",
+        "ga",
+        "avnr",
+        "ortools",
+        "aliswc",
+    ]
     names.sort(key=lambda m: (order.index(m) if m in order else len(order), m))
     return [*names, BOUND]
 

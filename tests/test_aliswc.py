@@ -36,6 +36,7 @@ from robosched.aliswc.policy import (  # noqa: E402
 )
 from robosched.env import RoboschedEnv  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402
+from robosched.run import run_episode  # noqa: E402
 from robosched.sim import Simulator  # noqa: E402
 
 SMALL = ModelConfig(d_model=16, heads=2, layers=1, ff=32)
@@ -399,6 +400,20 @@ def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
     inst = generate_instance(tier_seeds()[2], "2", ltl=True)
     res = AliswcPolicy(model).play(inst)
     assert res.success and res.ltl_satisfaction_rate == 1.0
+
+
+def test_the_shipped_policy_plays_its_hint_scorers_episodes():
+    """The shipped network follows the scorer its checkpoint names (the constants the scorer
+    search picked): on tier seeds, with clauses, its episodes are that scorer's own."""
+    from robosched.aliswc.policy import DEFAULT_CHECKPOINT, load_network
+    from robosched.methods.greedyplus import GreedyPlus
+
+    net, meta = load_network(DEFAULT_CHECKPOINT)
+    scorer = GreedyPlus(**meta["model"]["scorer"])
+    policy = AliswcPolicy(net)
+    for seed in tier_seeds()[:3]:
+        inst = generate_instance(seed, "1", ltl=True)
+        assert policy.play(inst).makespan == run_episode(inst, scorer).makespan, seed
 
 
 def test_aliswc_is_a_registered_method():

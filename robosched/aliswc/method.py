@@ -50,6 +50,7 @@ def aliswc_method(
         solve=solve,
         description="the learned ALIS-WC policy (attention actor-critic; shipped checkpoint)",
         online=True,
+        budgeted=False,
     )
 
 

@@ -60,12 +60,15 @@ class Method:
             ``record`` keeps the schedule for pictures.
         description: one line for ``robosched run --help``.
         online: decides inside the simulator (its solve time is the episode's wall time).
+        budgeted: uses ``budget`` (a search that stops in time); ``robosched bench`` gives
+            such a method the paper's budgets, and the others none.
     """
 
     name: str
     solve: Solver
     description: str = ""
     online: bool = True
+    budgeted: bool = True
 
 
 _REGISTRY: dict[str, Method] = {}
@@ -111,7 +114,7 @@ def policy_method(
     ) -> EpisodeResult:
         return run_episode(instance, make_policy(seed), params=params, seed=seed, record=record)
 
-    return Method(name=name, solve=solve, description=description, online=True)
+    return Method(name=name, solve=solve, description=description, online=True, budgeted=False)
 
 
 def resolve_seed(seed: int | None, instance: Instance) -> int:
