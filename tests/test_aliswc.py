@@ -435,7 +435,7 @@ def test_train_config_is_the_command_line():
         TrainConfig(dagger_fraction=0)
     with pytest.raises(ValueError, match="--lr"):
         TrainConfig(lr=-1.0)
-    assert TrainConfig().search_generations == 0  # the shipped recipe does not search
+    assert TrainConfig().search_generations == 20  # the shipped recipe searches the scorer
     with pytest.raises(SystemExit) as exit_:  # the command line: exit 2 with the message
         TrainConfig.from_argv(["--search-generations", "2", "--search-elite", "50"])
     assert exit_.value.code == 2

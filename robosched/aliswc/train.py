@@ -12,11 +12,13 @@ One module, read top to bottom (in the spirit of a single-file PPO):
    entropy bonus, value loss on normalised returns, gradient-norm clip, a linear learning-rate
    decay; the potential-based progress shaping (``--shaping 10``; ``--shaping 0`` is the sparse
    ablation).
-5. **Scorer search** (:mod:`robosched.aliswc.search`, off unless ``--search-generations N``):
-   the cross-entropy method over the constants of the greedy+ that ranks the hints, scored by
-   the makespan of whole episodes; validation instances pick the constants the checkpoint
-   keeps (``ModelConfig.scorer``; greedy+'s defaults if nothing beats them). Measured gains
-   were within noise (``docs/aliswc.md``), so the shipped recipe does not run it.
+5. **Scorer search** (:mod:`robosched.aliswc.search`, ``--search-generations 20`` by default;
+   0 skips it): the cross-entropy method over the constants of the greedy+ that ranks the
+   hints, its coordination terms included, scored by the makespan of whole episodes;
+   validation instances pick the constants the checkpoint keeps (``ModelConfig.scorer``;
+   greedy+'s defaults if nothing beats them). The network follows its hints, so this is where
+   the shipped policy gets below greedy+ (``docs/aliswc.md``). Skipped with ``--hint none``,
+   where the network never sees a scorer.
 
 ``after_bc`` and ``after_dagger`` keep the network at the end of those phases (what PPO starts
 from, and what each phase buys). Every phase is resumable: ``run_dir/state.json`` says where the
@@ -147,7 +149,7 @@ class TrainConfig:
     checkpoint_every: int = _opt(5, "PPO updates between checkpoints (and evaluations)")
     # scorer search (robosched.aliswc.search)
     search_generations: int = _opt(
-        0, "generations of the hint scorer's search (0, the default: greedy+'s constants)"
+        20, "generations of the hint scorer's search (0: keep greedy+'s constants)"
     )
     search_pairs: int = _opt(8, "antithetic pairs per generation (plus the mean and greedy+)")
     search_elite: int = _opt(5, "elite candidates per cross-entropy step")
@@ -895,7 +897,7 @@ def train(cfg: TrainConfig, *, on_eval: Callable[[dict[str, Any]], None] | None 
             st["phase"] = "search"
             run.checkpoint(model, opt)
         if st["phase"] == "search":
-            if cfg.search_generations:
+            if cfg.search_generations and cfg.hint != "none":  # no hints: a scorer changes nothing
                 model = _search_scorer(model, run, ex)
             st["phase"] = "done"
             run.checkpoint(model, None)
