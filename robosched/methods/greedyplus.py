@@ -35,6 +35,10 @@ choices:
     travelling to). A task this robot is better placed for than the other carriers wins over
     one they will reach anyway.
 
+  Both look at every other robot once per load or delivery decision: ``greedy+c`` takes
+  1.2-1.7x greedy+'s time per episode, for 0.94-0.98x its makespan on every tier
+  (``benchmarks/greedy_coord.py``).
+
 - **Tunable shape** (keyword constants whose defaults are the rule above): the exponents of
   the load score's factors (``need_power``, ``useful_power``, ``time_power``, and
   ``fill_power`` on ``useful(k) / capacity_k``), the exponent of the delivery distance
