@@ -56,6 +56,17 @@ def test_bad_bench_options_are_named(kwargs, message):
         bench.make_jobs(**kwargs)
 
 
+def test_only_the_methods_that_take_a_budget_get_one():
+    """Policies (greedy, greedy+, greedy+c, aliswc) and the bound run without a budget; the
+    searching methods get the paper's, scaled."""
+    methods = ("greedy", "greedy+", "greedy+c", "aliswc", "rollout", "ortools", bench.BOUND)
+    jobs = bench.make_jobs(tables=("III",), methods=methods, seeds=1, budget_scale=0.5)
+    budget = {(j.tier, j.method): j.budget for j in jobs}
+    for m in ("greedy", "greedy+", "greedy+c", "aliswc", bench.BOUND):
+        assert budget["4", m] is None, m
+    assert budget["4", "rollout"] == budget["4", "ortools"] == 120.0
+
+
 def test_results_are_resumed_not_recomputed(tmp_path):
     """A second run over the same jobs runs nothing; the records are the first run's."""
     path = tmp_path / "r.jsonl"
