@@ -4,8 +4,8 @@ Plays each checkpoint greedily on the first ``--seeds`` tier seeds of the chosen
 (``stress``: Table V, tier 4 with 30 + 30 clauses; ``1``-``4`` with or without clauses:
 Tables IV and III), beside Greedy and greedy+ on the same instances, and prints one markdown
 row per checkpoint: mean makespan / Greedy's mean makespan (the ratio the bench tables give),
-success and LTL satisfaction,
-and on how many instances the episode is greedy+'s exactly.
+success and LTL satisfaction, and on how many instances the episode is greedy+'s exactly and
+its own hint scorer's exactly (greedy+ with the checkpoint's ``ModelConfig.scorer``).
 
     python benchmarks/aliswc_seeds.py robosched/aliswc/weights/aliswc runs/seed1/latest \
         runs/seed2/latest
@@ -44,25 +44,30 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if not 1 <= args.seeds <= 30:
         ap.error("--seeds must be between 1 and 30")
-    policies = {c: AliswcPolicy(load_checkpoint(c)[0]) for c in args.checkpoints}
-    print("| setting | checkpoint | makespan / Greedy | success | LTL | = greedy+ |")
-    print("|---|---|---:|---:|---:|---:|")
+    models = {c: load_checkpoint(c)[0] for c in args.checkpoints}
+    policies = {c: AliswcPolicy(m) for c, m in models.items()}
+    scorers = {c: GreedyPlus(**dict(m.cfg.scorer)) for c, m in models.items()}
+    print("| setting | checkpoint | makespan / Greedy | success | LTL | = greedy+ | = its scorer |")
+    print("|---|---|---:|---:|---:|---:|---:|")
     for name in args.settings:
         tier, ltl = SETTINGS[name]
         insts = [generate_instance(s, tier, ltl=ltl) for s in tier_seeds(args.seeds)]
         base = [run_episode(i, greedy).makespan for i in insts]
         plus = [run_episode(i, GreedyPlus()).makespan for i in insts]
-        print(f"| {name} | greedy+ | {np.mean(plus) / np.mean(base):.3f} | | | |", flush=True)
+        print(f"| {name} | greedy+ | {np.mean(plus) / np.mean(base):.3f} | | | | |", flush=True)
         for ckpt, policy in policies.items():
             res = [policy.play(i) for i in insts]
             ratio = np.mean([r.makespan for r in res]) / np.mean(base)
             ok = np.mean([r.success for r in res])
             sat = np.mean([r.ltl_satisfaction_rate for r in res])
             same = sum(r.makespan == p for r, p in zip(res, plus, strict=True))
-            print(
-                f"| {name} | {ckpt} | {ratio:.3f} | {ok:.0%} | {sat:.0%} | {same}/{len(res)} |",
-                flush=True,
+            own = sum(
+                r.makespan == run_episode(i, scorers[ckpt]).makespan
+                for r, i in zip(res, insts, strict=True)
             )
+            n = len(res)
+            cells = f"{ratio:.3f} | {ok:.0%} | {sat:.0%} | {same}/{n} | {own}/{n}"
+            print(f"| {name} | {ckpt} | {cells} |", flush=True)
     return 0
 
 
