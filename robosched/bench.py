@@ -59,7 +59,6 @@ TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
 BOUND = "bound"
 
 
-#: Methods whose result does not depend on a budget.
 def _unbudgeted(method: str) -> bool:
     """Whether ``method`` takes no budget (the bound, and every registered method that says
     so); an unknown name counts as budgeted, as its records say."""

@@ -189,3 +189,19 @@ def test_repeated_candidates_are_played_once():
     for row, c in zip(out, cands, strict=True):
         task = {"index": 0, "constants": constants_of(c), "seeds": seeds, "tier": "1"}
         assert row.tolist() == scorer_task(task)["makespans"]
+
+
+def test_a_search_state_of_another_length_is_refused_with_what_to_do(tmp_path):
+    """A run whose state holds a search over fewer constants (from before the coordination
+    terms) is not resumed with a wrong vector: the error names both lengths and a new run dir."""
+    from types import SimpleNamespace
+
+    from robosched.aliswc.train import TrainConfig, _search_scorer
+
+    run = SimpleNamespace(
+        cfg=TrainConfig(run_dir=str(tmp_path)),
+        dir=tmp_path,
+        state={"search": {"generation": 3, "mean": [0.0] * 8, "std": [0.2] * 8, "track": []}},
+    )
+    with pytest.raises(ValueError, match=rf"over 8 constants.*searches {len(SEARCHED)}.*run-dir"):
+        _search_scorer(None, run, None)  # type: ignore[arg-type]

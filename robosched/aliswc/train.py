@@ -1101,6 +1101,12 @@ def _search_scorer(model: ActorCritic, run: Run, ex: Executor) -> ActorCritic:
     srch = st.setdefault(
         "search", {"generation": 0, "mean": [0.0] * n, "std": [cfg.search_std] * n, "track": []}
     )
+    if len(srch["mean"]) != n:
+        raise ValueError(
+            f"{run.dir}/state.json holds a scorer search over {len(srch['mean'])} constants, "
+            f"this version searches {n} ({', '.join(SEARCHED)}): start the search in a new "
+            "--run-dir (--init the checkpoint to search from)"
+        )
     mean, std = np.array(srch["mean"]), np.array(srch["std"])
     bar = _progress(cfg.search_generations, "scorer search", unit="gen", initial=srch["generation"])
     while srch["generation"] < cfg.search_generations:

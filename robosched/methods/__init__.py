@@ -2,9 +2,9 @@
 
 Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours),
 ``greedy+c`` (greedy+ with its coordination terms on) and ``rollout`` (a lookahead over greedy+),
-plus ``random``. Offline ones plan first and replay the
-plan in the same shielded simulator: ``ga`` and ``avnr`` (the paper's baselines) and ``ortools``.
-``aliswc`` is the learned policy (:mod:`robosched.aliswc`; needs torch).
+plus ``random``. Offline ones plan first and replay the plan in the same shielded simulator:
+``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy
+(:mod:`robosched.aliswc`).
 See :mod:`robosched.methods.registry` to add one.
 
 >>> sorted(available_methods())[:3]
