@@ -157,20 +157,25 @@ def test_ctrl_c_during_the_mip_is_not_swallowed_by_scip():
     Ctrl-C during `robosched bench` stops it. The signal is sent 0.3 s into the call, while
     SCIP solves (it runs to its 2 s limit, then Python raises), by another process, so that a
     busy machine would have to delay it by seconds to miss the solve (a timer thread in
-    this process once did, on a loaded CI run)."""
+    this process once did, on a loaded CI run). Python's own handler is put in place for the
+    call: a test run started in the background by a non-interactive shell (`pytest &`)
+    inherits SIGINT ignored, Python keeps it so, and then no Ctrl-C reaches anyone."""
     pytest.importorskip("ortools")
     import os
+    import signal
     import subprocess
 
     from robosched import bounds
 
     data = bounds._Data(generate_instance(tier_seeds()[0], "1"), Params())
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     sender = subprocess.Popen(["sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
     try:
         with pytest.raises(KeyboardInterrupt):
             bounds._mip(data, time_limit=2.0)
     finally:
         sender.wait()
+        signal.signal(signal.SIGINT, previous)
 
 
 @pytest.mark.skipif(not HAS_ORTOOLS, reason="the work LP needs OR-Tools")
