@@ -233,10 +233,18 @@ class GreedyPlus:
         self._for = inst
 
     def load_score(
-        self, sim: Simulator, r: int, depot: int, k: int, *, leg: float | None = None
+        self,
+        sim: Simulator,
+        r: int,
+        depot: int,
+        k: int,
+        *,
+        leg: float | None = None,
+        free: Sequence[int] | None = None,
     ) -> float:
         """How good loading type ``k`` at ``depot`` is for robot ``r`` now (higher is better);
-        ``leg``: a distance still to travel before the load (``depot_lookahead``'s depot choice)."""
+        ``leg``: a distance still to travel before the load (``depot_lookahead``'s depot choice);
+        ``free``: :func:`_free_cargo` of this decision, if already computed (``supply`` on)."""
         total = sim.effective_total(k)
         nodes = sim.needing(k)
         if total <= 0 or not nodes:
@@ -252,7 +260,9 @@ class GreedyPlus:
         useful: float = min(cap, total)
         if self.supply:
             # what other robots carry unreserved is on its way: only the rest is this load's
-            uncovered = max(total - self.supply * _free_cargo(sim, r, k), _COVERED)
+            if free is None:
+                free = _free_cargo(sim, r)
+            uncovered = max(total - self.supply * free[k], _COVERED)
             need *= uncovered / total
             useful = min(cap, uncovered)
         if leg is not None:
@@ -267,13 +277,15 @@ class GreedyPlus:
             / time**self.time_power
         )
 
-    def depot_score(self, sim: Simulator, r: int, d: int, leg: float) -> float:
+    def depot_score(
+        self, sim: Simulator, r: int, d: int, leg: float, *, free: Sequence[int] | None = None
+    ) -> float:
         """An empty robot's score for going to depot ``d`` (``leg`` away) with
         ``depot_lookahead`` on: its best load there, the whole trip counted."""
         cap = sim.capacity(r)
         return max(
             (
-                self.load_score(sim, r, d, k, leg=leg)
+                self.load_score(sim, r, d, k, leg=leg, free=free)
                 for k in range(sim.num_types)
                 if cap[k] and sim.stock_of(d, k)
             ),
@@ -301,6 +313,10 @@ class GreedyPlus:
             score *= ((other + self.eps) / (dist + self.eps)) ** self.rivalry
         return score
 
+    def _free(self, sim: Simulator, r: int) -> list[int] | None:
+        """:func:`_free_cargo` for a decision whose load scores need it (``supply`` on)."""
+        return _free_cargo(sim, r) if self.supply else None
+
     def _rivals(self, sim: Simulator, r: int, k: int) -> list[Sequence[float]] | None:
         """The distance rows of the other robots carrying type ``k`` (``rivalry`` on)."""
         if not self.rivalry:
@@ -318,7 +334,8 @@ class GreedyPlus:
         if mask.load:
             if mask.load & (mask.load - 1) == 0:  # a single type: nothing to choose
                 return Action(LOAD, mask.load.bit_length() - 1)
-            best = max(bits(mask.load), key=lambda k: self.load_score(sim, r, p, k))
+            free = self._free(sim, r)
+            best = max(bits(mask.load), key=lambda k: self.load_score(sim, r, p, k, free=free))
             return Action(LOAD, best)
         k, amount = sim.cargo(r)
         D = sim.num_depots
@@ -334,9 +351,10 @@ class GreedyPlus:
             return Action(MOVE, best)
         if self.depot_lookahead and not amount and not mask.move >> D:
             row = sim.distance_row(p)
+            free = self._free(sim, r)
             best, best_score = -1, -math.inf
             for d in bits(mask.move):
-                score = self.depot_score(sim, r, d, row[d])
+                score = self.depot_score(sim, r, d, row[d], free=free)
                 if score > best_score:
                     best, best_score = d, score
             if best >= 0:
@@ -356,7 +374,8 @@ class GreedyPlus:
             return [(_UNLOAD, math.inf), *((a, -math.inf) for a in mask.actions()[1:])]
         p = sim.node_of(r)
         if mask.load:
-            scores = [(-self.load_score(sim, r, p, k), k) for k in bits(mask.load)]
+            free = self._free(sim, r)
+            scores = [(-self.load_score(sim, r, p, k, free=free), k) for k in bits(mask.load)]
             return [(Action(LOAD, k), -sc) for sc, k in sorted(scores)]
         k, amount = sim.cargo(r)
         D = sim.num_depots
@@ -369,7 +388,8 @@ class GreedyPlus:
                 for n in bits(mask.move >> D << D)
             ]
         elif self.depot_lookahead and not amount and not mask.move >> D:
-            moves = [(-self.depot_score(sim, r, n, row[n]), n) for n in bits(mask.move)]
+            free = self._free(sim, r)
+            moves = [(-self.depot_score(sim, r, n, row[n], free=free), n) for n in bits(mask.move)]
             if moves and min(moves)[0] == math.inf:  # no depot scores: the nearest, as __call__
                 moves = [(row[n], n) for n in bits(mask.move)]
         else:
@@ -377,13 +397,15 @@ class GreedyPlus:
         return [(Action(MOVE, n), -sc) for sc, n in sorted(moves)]
 
 
-def _free_cargo(sim: Simulator, r: int, k: int) -> int:
-    """Cargo of type ``k`` that the robots other than ``r`` carry and have not reserved."""
-    return sum(
-        sim.cargo(o)[1] - sim.reserved(o)
-        for o in range(sim.num_robots)
-        if o != r and sim.cargo(o)[0] == k
-    )
+def _free_cargo(sim: Simulator, r: int) -> list[int]:
+    """Per cargo type, what the robots other than ``r`` carry and have not reserved for a task
+    (one pass over the fleet, once per decision)."""
+    free = [0] * sim.num_types
+    for o in range(sim.num_robots):
+        kind, amount = sim.cargo(o)
+        if o != r and kind >= 0:
+            free[kind] += amount - sim.reserved(o)
+    return free
 
 
 #: ``greedy+c``'s constants: greedy+ with both coordination terms on, at the strengths chosen on
