@@ -36,7 +36,7 @@ choices:
     one they will reach anyway.
 
   Both look at every other robot once per load or delivery decision: ``greedy+c`` takes
-  1.2-1.7x greedy+'s time per episode, for 0.94-0.98x its makespan on every tier
+  1.1-1.7x greedy+'s time per episode, for 0.94-0.98x its makespan on every tier
   (``benchmarks/greedy_coord.py``).
 
 - **Tunable shape** (keyword constants whose defaults are the rule above): the exponents of
