@@ -12,7 +12,10 @@ Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod
 hides the word and n-grams of that share of the tokens that have a vector, so the network learns
 to read a word from its vector, as it must for an unseen one, and ``--classes-mask-vectors``
 gives no vector to the tokens a word class covers (distributional vectors put antonyms such as
-"before" and "after" side by side; the classes know their direction). ``--permission-pairs``
+"before" and "after" side by side; the classes know their direction), and ``--neighbour-swap P``
+puts, in that share of the words a class does not cover, one of the word's nearest neighbours
+in the vector table (an English word the corpus never had; an experiment, see
+docs/results.md). ``--permission-pairs``
 adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
 beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
 split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an
@@ -51,7 +54,7 @@ from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 from nl2ltl.vectors import WordVectors, default_vectors
 
-__all__ = ["TrainConfig", "main", "train"]
+__all__ = ["Swap", "TrainConfig", "main", "neighbour_swaps", "train"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,19 +80,22 @@ class TrainConfig:
     vectors: bool = False
     vector_dropout: float = 0.0
     classes_mask_vectors: bool = False
+    neighbour_swap: float = 0.0
     permission_pairs: bool = False
     wide_idioms: bool = False
     threads: int = 2
 
     def __post_init__(self) -> None:
-        for name in ("word_dropout", "class_dropout", "vector_dropout"):
+        for name in ("word_dropout", "class_dropout", "vector_dropout", "neighbour_swap"):
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
-        if (self.vector_dropout or self.classes_mask_vectors) and not self.vectors:
+        if (self.vector_dropout or self.classes_mask_vectors or self.neighbour_swap) and not (
+            self.vectors
+        ):
             raise ValueError(
-                "TrainConfig: vector_dropout and classes_mask_vectors act on the word vectors: "
-                "add vectors=True (--vectors)"
+                "TrainConfig: vector_dropout, classes_mask_vectors and neighbour_swap act on the "
+                "word vectors: add vectors=True (--vectors)"
             )
 
 
@@ -107,6 +113,63 @@ def _rows_to_examples(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 "answer": row["messages"][2]["content"],
             }
         )
+    return out
+
+
+@dataclass(frozen=True, slots=True)
+class Swap:
+    """A word that may stand in for a training word: its network inputs."""
+
+    word: str
+    word_id: int
+    grams: tuple[int, ...]
+    vector: np.ndarray
+
+
+def neighbour_swaps(
+    words: Sequence[str],
+    vectors: WordVectors,
+    vocab: dict[str, int],
+    buckets: int,
+    *,
+    count: int = 5,
+    min_cosine: float = 0.65,
+) -> dict[str, list[Swap]]:
+    """For each of ``words``, its ``count`` nearest words in the vector table (cosine at least
+    ``min_cosine``), leaving out words that a word class covers (the classes carry the rules'
+    direction, and the vectors put "before" next to "after").
+
+    Training with ``neighbour_swap`` puts such a neighbour in a training word's place, with
+    the neighbour's word id, n-grams and vector: the sentence then holds an English word the
+    corpus never had, as a held-out phrasing does, and the label stays the same.
+    """
+    if count < 1 or not -1.0 <= min_cosine <= 1.0:
+        raise ValueError(
+            f"neighbour_swaps: count must be at least 1 and min_cosine in [-1, 1], got "
+            f"{count!r} and {min_cosine!r}"
+        )
+    table = vectors.matrix.astype(np.float32)
+    unit = table / (np.linalg.norm(table, axis=1, keepdims=True) + 1e-9)
+    free = np.array([not lexicon_features(w, tokenize(w)).any() for w in vectors.words])
+    out: dict[str, list[Swap]] = {}
+    for word in sorted(set(words)):
+        row = vectors.row(word)
+        if row is None:
+            continue
+        cos = unit @ unit[row]
+        cos[~free] = -2.0
+        cos[row] = -2.0
+        best = np.argsort(-cos, kind="stable")[:count]
+        out[word] = [
+            Swap(
+                word=vectors.words[i],
+                word_id=vocab.get(vectors.words[i], UNK),
+                grams=tuple(char_ngrams(vectors.words[i], buckets)),
+                vector=table[i].astype(np.float16),
+            )
+            for i in best
+            if cos[i] >= min_cosine and vectors.words[i] != word
+        ]
     return out
 
 
@@ -170,8 +233,10 @@ def _featurize(
     cfg: TrainConfig,
     senses: SenseTable | None = None,
     vectors: WordVectors | None = None,
+    swaps: dict[str, list[Swap]] | None = None,
 ) -> None:
-    """Attach each example's network inputs once (word ids, n-gram ids, number features)."""
+    """Attach each example's network inputs once (word ids, n-gram ids, number features, and
+    with ``swaps`` the tokens that :func:`neighbour_swaps` may replace)."""
     for ex in examples:
         toks = ex["tokens"]
         ex["words"] = word_ids(toks, vocab)
@@ -181,9 +246,17 @@ def _featurize(
         ex["lex"] = lexicon_features(ex["text"], toks)
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
         ex["vec"] = None
+        ex["swaps"] = None
         if vectors is not None:
             mask = ex["lex"] if cfg.classes_mask_vectors else None
             ex["vec"] = token_vectors(vectors, toks, mask).astype(np.float16)
+        if swaps is not None:
+            covered = ex["lex"].any(axis=1)
+            ex["swaps"] = [
+                (i, swaps[t.text])
+                for i, t in enumerate(toks)
+                if not t.is_number and not covered[i] and swaps.get(t.text)
+            ]
 
 
 def _batch(
@@ -192,6 +265,7 @@ def _batch(
     word_dropout: float = 0.0,
     class_dropout: float = 0.0,
     vector_dropout: float = 0.0,
+    neighbour_swap: float = 0.0,
     rng: Any = None,
 ) -> Any:
     """Padded network inputs; ``word_dropout`` replaces that share of known words by the
@@ -199,7 +273,10 @@ def _batch(
     ``class_dropout`` hides that share of the tokens that a word class covers (word and
     n-grams both), so the network learns to read such a token from its class alone, as it
     must for an unseen "cleared to" or "free to" (whose class is permission).
-    ``vector_dropout`` does the same for the tokens that have a pretrained word vector."""
+    ``vector_dropout`` does the same for the tokens that have a pretrained word vector.
+    ``neighbour_swap`` replaces that share of the words that have neighbours
+    (:func:`neighbour_swaps`, attached by :func:`_featurize`) by one of them, drawn at
+    random."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -226,13 +303,21 @@ def _batch(
             if rate > 0 and ex[feature] is not None:  # words this feature covers, at ``rate``
                 hide |= ex[feature].any(axis=1) & is_word & (rng.random(k) < rate)
         words[b, :k][hide] = UNK
-        for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
-            offsets.append(len(flat))
-            flat.extend(ex["grams"][i] if i < k and not hide[i] else (0,))
-        feats[b, :k] = ex["feats"]
-        lex[b, :k] = ex["lex"]
+        grams = list(ex["grams"])
         if vec is not None:
             vec[b, :k] = ex["vec"]
+        if neighbour_swap > 0 and ex["swaps"] and vec is not None:
+            for i, options in ex["swaps"]:
+                if not hide[i] and rng.random() < neighbour_swap:
+                    swap = options[int(rng.integers(len(options)))]
+                    words[b, i] = swap.word_id
+                    grams[i] = swap.grams
+                    vec[b, i] = swap.vector
+        for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
+            offsets.append(len(flat))
+            flat.extend(grams[i] if i < k and not hide[i] else (0,))
+        feats[b, :k] = ex["feats"]
+        lex[b, :k] = ex["lex"]
         if with_senses:
             bags.extend(ex["senses"])
             bags.extend([] for _ in range(n - k))
@@ -339,7 +424,16 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     vocab = _build_vocab(train_set, cfg.min_count)
     senses = default_table() if cfg.senses else None
     vectors = default_vectors() if cfg.vectors else None
-    _featurize(train_set, vocab, cfg, senses, vectors)
+    swaps = None
+    if cfg.neighbour_swap > 0 and vectors is not None:
+        swaps = neighbour_swaps(
+            [t.text for ex in train_set for t in ex["tokens"] if not t.is_number],
+            vectors,
+            vocab,
+            cfg.buckets,
+        )
+        log(f"neighbour swaps for {sum(bool(v) for v in swaps.values())} words")
+    _featurize(train_set, vocab, cfg, senses, vectors, swaps)
     net = _net(
         cfg,
         len(vocab),
@@ -370,6 +464,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
                 word_dropout=cfg.word_dropout,
                 class_dropout=cfg.class_dropout,
                 vector_dropout=cfg.vector_dropout,
+                neighbour_swap=cfg.neighbour_swap,
                 rng=rng,
             )
             loss = loss_fn(net(*inputs), labels)

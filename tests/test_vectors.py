@@ -192,3 +192,67 @@ def test_vector_options_without_vectors_are_refused_with_the_flag_to_add():
     with pytest.raises(ValueError, match=r"vector_dropout must be in \[0, 1\]"):
         TrainConfig(vectors=True, vector_dropout=1.5)
     assert main(["--out", "x.safetensors", "--classes-mask-vectors"]) == 2
+
+
+def _swap_table() -> WordVectors:
+    """Robot and machine are close; "before" (an ordering word) is closer still."""
+    words = ("robot", "machine", "before", "zebra")
+    matrix = np.array([[1, 0, 0], [0.9, 0.3, 0], [0.99, 0.1, 0], [0, 0, 1]], np.float32)
+    return WordVectors(words=words, matrix=matrix)
+
+
+def test_neighbour_swaps_skip_class_words_far_words_and_the_word_itself():
+    from nl2ltl.train import neighbour_swaps
+
+    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3}
+    swaps = neighbour_swaps(["robot", "zebra", "unknownword"], _swap_table(), vocab, 64)
+    assert [s.word for s in swaps["robot"]] == ["machine"]  # not "before": a word class's
+    assert swaps["robot"][0].word_id == 1  # "machine" is not in the vocabulary
+    assert swaps["zebra"] == []  # nothing within the cosine bound
+    assert "unknownword" not in swaps  # no vector, no neighbours
+    with pytest.raises(ValueError, match="count must be at least 1"):
+        neighbour_swaps(["robot"], _swap_table(), vocab, 64, count=0)
+
+
+def test_a_neighbour_swap_replaces_only_free_words_and_keeps_numbers_and_labels():
+    """With ``neighbour_swap=1`` every word that has neighbours and no word class takes a
+    neighbour's word id, n-grams and vector; numbers, class words and labels are untouched."""
+    pytest.importorskip("torch")
+    from nl2ltl.model import char_ngrams
+    from nl2ltl.train import (
+        TrainConfig,
+        _batch,
+        _featurize,
+        neighbour_swaps,
+    )
+
+    table = _swap_table()
+    cfg = TrainConfig(buckets=64, vectors=True, neighbour_swap=1.0)
+    text = "Robot 3 must visit task 4 before task 5; the robot waits."
+    tokens = tokenize(text)
+    examples = [{"text": text, "tokens": tokens, "labels": [0, 0, 0], "env": None, "answer": ""}]
+    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "machine": 4, "before": 5}
+    swaps = neighbour_swaps([t.text for t in tokens], table, vocab, 64)
+    _featurize(examples, vocab, cfg, vectors=table, swaps=swaps)
+    plain = _batch(examples)
+    swapped = _batch(examples, neighbour_swap=1.0, rng=np.random.default_rng(0))
+    words, vec = swapped[0].numpy()[0], swapped[6].numpy()[0]
+    machine = table.matrix[1].astype(np.float32)
+    for i, t in enumerate(tokens):
+        if t.text == "robot":
+            assert words[i] == 4 and np.array_equal(vec[i], machine)
+        else:
+            assert words[i] == plain[0].numpy()[0, i]
+    grams, offsets = swapped[1].numpy(), swapped[2].numpy()
+    assert list(grams[offsets[0] : offsets[1]]) == char_ngrams("machine", 64)
+    assert np.array_equal(swapped[9].numpy(), plain[9].numpy())  # the labels
+    assert np.array_equal(swapped[8].numpy(), plain[8].numpy())  # the number positions
+
+
+def test_neighbour_swap_needs_the_word_vectors():
+    from nl2ltl.train import TrainConfig
+
+    with pytest.raises(ValueError, match=r"neighbour_swap act on the word vectors"):
+        TrainConfig(neighbour_swap=0.3)
+    with pytest.raises(ValueError, match=r"neighbour_swap must be in \[0, 1\]"):
+        TrainConfig(vectors=True, neighbour_swap=2.0)
