@@ -33,7 +33,7 @@ import numpy as np
 from nl2ltl import rules
 from nl2ltl.tagging import Cues, Token
 
-__all__ = ["CLASSES", "lexicon_features", "number_cues"]
+__all__ = ["CLASSES", "RULE_ROLES", "lexicon_features", "number_cues", "rule_roles"]
 
 
 _PATTERNS = tuple(rules.WORD_CLASSES.items())
@@ -78,6 +78,36 @@ def lexicon_features(text: str, tokens: Sequence[Token]) -> np.ndarray:
             if name in _ORDER_CLASSES and any(i <= a and b <= j for i, j in idioms):
                 continue  # a word of a chain idiom ("after" in "one after the other")
             out[(starts < b) & (ends > a), k] = 1.0
+    return out
+
+
+#: The roles :func:`rule_roles` marks, one column each.
+RULE_ROLES = ("robot", "place", "pred", "succ")
+_RULES = rules.RuleTranslator()
+
+
+def rule_roles(text: str, tokens: Sequence[Token]) -> np.ndarray:
+    """``(tokens, len(RULE_ROLES))`` 0/1: the roles the rule baseline gives each number's id
+    (:meth:`nl2ltl.rules.RuleTranslator.roles`), so a tagger can learn where to trust the
+    baseline's reading of the whole command: its clause splits, lists and follow-ups. An id
+    written twice in two roles ("robot 3 ... task 3") lights both on both numbers.
+
+    >>> from nl2ltl.tagging import tokenize
+    >>> text = "Keep robot 2 out of depot 1; task 7 before task 2."
+    >>> tokens = tokenize(text)
+    >>> feats = rule_roles(text, tokens)
+    >>> [feats[i].astype(int).tolist() for i, t in enumerate(tokens) if t.is_number]
+    [[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1]]
+    """
+    out = np.zeros((len(tokens), len(RULE_ROLES)), np.float32)
+    if not any(t.is_number for t in tokens):
+        return out
+    got = _RULES.roles(text)
+    for i, t in enumerate(tokens):
+        if t.value is not None:
+            for k, role in enumerate(RULE_ROLES):
+                if (role, t.value) in got:
+                    out[i, k] = 1.0
     return out
 
 

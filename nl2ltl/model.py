@@ -268,6 +268,10 @@ class Tagger:
             lex = lexicon_features(text, tokens)
         if lex is not None and "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
             out = out + lex @ w["lex.weight"].T
+        if "rule.weight" in w:  # the rule baseline's roles of the ids (nl2ltl.lexicon)
+            from nl2ltl.lexicon import rule_roles
+
+            out = out + rule_roles(text, tokens) @ w["rule.weight"].T
         if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
             from nl2ltl.senses import sense_bags
 

@@ -386,6 +386,29 @@ class RuleTranslator:
             UnknownIdError: a rule names a robot, task, depot or node the environment lacks
                 (ids are checked in the statements that give clauses).
         """
+        return [dict(c) for c in dict.fromkeys(_freeze(_check(c, env)) for c in self._raw(text))]
+
+    def roles(self, text: str) -> frozenset[tuple[str, int]]:
+        """The roles the rules give the ids of a command, unchecked against any environment.
+
+        Returns:
+            ``(role, id)`` pairs, role ``"robot"``, ``"place"`` (a task, depot or node kept
+            away from), ``"pred"`` or ``"succ"``; a learned tagger may read them as features
+            (``nl2ltl.lexicon.rule_roles``).
+
+        >>> sorted(RuleTranslator().roles("R3 must avoid T5. Task 9 only after task 4."))
+        [('place', 5), ('pred', 4), ('robot', 3), ('succ', 9)]
+        """
+        out: set[tuple[str, int]] = set()
+        for c in self._raw(text):
+            if c["type"] == "sequential":
+                out.update((("pred", c["predecessor_task_id"]), ("succ", c["successor_task_id"])))
+            else:
+                out.update((("robot", c["agent_id"]), ("place", c["node"][1])))
+        return frozenset(out)
+
+    def _raw(self, text: str) -> list[dict[str, Any]]:
+        """The clauses of the statements in order, places still (kind, id), ids unchecked."""
         clauses: list[dict[str, Any]] = []
         robots: list[int] = []
         places: list[tuple[str, int]] = []
@@ -396,7 +419,7 @@ class RuleTranslator:
                 new, last_safety = self._statement(p, robots, places, last_safety, n > 0)
                 robots, places = p.robots or robots, p.places or places
                 clauses.extend(new)
-        return [dict(c) for c in dict.fromkeys(_freeze(_check(c, env)) for c in clauses)]
+        return clauses
 
     def _statement(
         self,

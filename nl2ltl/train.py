@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.lexicon import CLASSES, lexicon_features, number_cues
+from nl2ltl.lexicon import CLASSES, RULE_ROLES, lexicon_features, number_cues, rule_roles
 from nl2ltl.model import (
     NUM,
     NUMBER_FEATURES,
@@ -81,6 +81,7 @@ class TrainConfig:
     vector_dropout: float = 0.0
     classes_mask_vectors: bool = False
     neighbour_swap: float = 0.0
+    rule_roles: bool = False
     permission_pairs: bool = False
     wide_idioms: bool = False
     threads: int = 2
@@ -193,6 +194,7 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -
             self.char = nn.EmbeddingBag(cfg.buckets + 1, cfg.dim, mode="mean", padding_idx=0)
             self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
             self.lex = nn.Linear(len(CLASSES), cfg.dim, bias=False) if cfg.lexicon else None
+            self.rule = nn.Linear(len(RULE_ROLES), cfg.dim, bias=False) if cfg.rule_roles else None
             self.sense = (
                 nn.EmbeddingBag(senses + 1, cfg.dim, mode="sum", padding_idx=0) if senses else None
             )
@@ -204,7 +206,7 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, offsets, feats, lex, sense, vec, lengths, positions):  # type: ignore[no-untyped-def]
+        def forward(self, words, grams, offsets, feats, lex, sense, vec, roles, lengths, positions):  # type: ignore[no-untyped-def]
             chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
             x = self.word(words) + chars + self.num(feats)
             if self.lex is not None:
@@ -215,6 +217,8 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -
                 x = x + bags.reshape(words.shape[0], words.shape[1], -1)
             if self.vec is not None:
                 x = x + self.vec(vec)
+            if self.rule is not None:
+                x = x + self.rule(roles)
             packed = nn.utils.rnn.pack_padded_sequence(
                 x, lengths, batch_first=True, enforce_sorted=False
             )
@@ -244,6 +248,7 @@ def _featurize(
         ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
+        ex["roles"] = rule_roles(ex["text"], toks) if cfg.rule_roles else None
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
         ex["vec"] = None
         ex["swaps"] = None
@@ -290,6 +295,9 @@ def _batch(
     lengths: list[int] = []
     with_senses = examples[0]["senses"] is not None
     bags: list[list[int]] = []
+    roles = None
+    if examples[0].get("roles") is not None:
+        roles = np.zeros((len(examples), n, len(RULE_ROLES)), np.float32)
     vec = None
     if examples[0]["vec"] is not None:
         vec = np.zeros((len(examples), n, examples[0]["vec"].shape[1]), np.float32)
@@ -318,6 +326,8 @@ def _batch(
             flat.extend(grams[i] if i < k and not hide[i] else (0,))
         feats[b, :k] = ex["feats"]
         lex[b, :k] = ex["lex"]
+        if roles is not None:
+            roles[b, :k] = ex["roles"]
         if with_senses:
             bags.extend(ex["senses"])
             bags.extend([] for _ in range(n - k))
@@ -338,6 +348,7 @@ def _batch(
         torch.from_numpy(lex),
         sense,
         torch.from_numpy(vec) if vec is not None else None,
+        torch.from_numpy(roles) if roles is not None else None,
         torch.tensor(lengths),
         torch.tensor(positions, dtype=torch.long),
         torch.tensor(labels, dtype=torch.long),

@@ -71,3 +71,40 @@ def test_a_chain_idiom_marks_the_whole_list_before_it_but_no_lead_in_or_joined_c
     """The numbers of one written list ("5, task 6 and task 7") before a chain idiom are all the
     chain's; a number after "before" heads a lead-in, and ", and" joins two clauses."""
     assert [c.chain_idiom_after for c in number_cues(text, tokenize(text))] == expected
+
+
+@pytest.mark.parametrize("seed", [11])
+def test_rule_roles_mark_exactly_the_ids_of_the_rule_baselines_clauses(seed):
+    """Every id of a clause the baseline gives lights its role on that number, and a number
+    whose id no clause names lights nothing."""
+    from nl2ltl.lexicon import RULE_ROLES, rule_roles
+    from nl2ltl.schema import parse_user_message
+
+    for row in generate_rows(seed=seed, split="hard", count=150):
+        text, _ = parse_user_message(row["messages"][1]["content"])
+        tokens = tokenize(text)
+        feats = rule_roles(text, tokens)
+        got = rules.RuleTranslator().roles(text)
+        assert feats.shape == (len(tokens), len(RULE_ROLES))
+        for i, t in enumerate(tokens):
+            lit = {RULE_ROLES[k] for k in np.flatnonzero(feats[i])}
+            assert lit == ({r for r, v in got if v == t.value} if t.is_number else set())
+
+
+def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does():
+    torch = pytest.importorskip("torch")
+    from nl2ltl.model import Tagger
+    from nl2ltl.train import TrainConfig, _batch, _export, _featurize, _net, _rows_to_examples
+
+    cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True)
+    examples = _rows_to_examples(generate_rows(seed=3, split="train", count=6))
+    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
+    _featurize(examples, vocab, cfg)
+    assert any(ex["roles"].any() for ex in examples)
+    net = _net(cfg, len(vocab), 0).eval()
+    *inputs, _ = _batch(examples)
+    with torch.no_grad():
+        want = torch.log_softmax(net(*inputs), dim=1).numpy()
+    tagger = Tagger(_export(net, vocab, cfg), vocab=vocab, buckets=64, layers=2)
+    got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
+    assert np.allclose(got, want, atol=1e-4)

@@ -245,8 +245,8 @@ def test_a_neighbour_swap_replaces_only_free_words_and_keeps_numbers_and_labels(
             assert words[i] == plain[0].numpy()[0, i]
     grams, offsets = swapped[1].numpy(), swapped[2].numpy()
     assert list(grams[offsets[0] : offsets[1]]) == char_ngrams("machine", 64)
-    assert np.array_equal(swapped[9].numpy(), plain[9].numpy())  # the labels
-    assert np.array_equal(swapped[8].numpy(), plain[8].numpy())  # the number positions
+    assert np.array_equal(swapped[10].numpy(), plain[10].numpy())  # the labels
+    assert np.array_equal(swapped[9].numpy(), plain[9].numpy())  # the number positions
 
 
 def test_neighbour_swap_needs_the_word_vectors():
