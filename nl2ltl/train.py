@@ -15,7 +15,10 @@ gives no vector to the tokens a word class covers (distributional vectors put an
 "before" and "after" side by side; the classes know their direction), and ``--neighbour-swap P``
 puts, in that share of the words a class does not cover, one of the word's nearest neighbours
 in the vector table (an English word the corpus never had; an experiment, see
-docs/results.md). ``--permission-pairs``
+docs/results.md). ``--rule-roles`` adds, for each number, the roles the rule baseline's
+reading of the whole command gives its id (robot, place, predecessor, successor;
+:func:`nl2ltl.lexicon.rule_roles`), so the network learns where to trust the baseline's clause
+splits, lists and follow-ups. ``--permission-pairs``
 adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
 beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
 split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an

@@ -1,0 +1,76 @@
+"""Translators on fresh draws of the corpus's test splits: exact matches and missed rules.
+
+    python benchmarks/nl2ltl_draws.py --seed 6 --seed 7 --translator default \\
+        --translator tagger:runs/x.safetensors
+
+A draw is ``nl2ltl.corpus.test_split(name, seed=S)``: other rows than the test splits (seed 0),
+the same generator and the same held-out idioms. Choosing between models on a draw nobody has
+read keeps the test splits out of the choice. For every translator, split and seed it prints
+the exact matches and the rows with a *missed rule* (a reference clause absent from the
+prediction; a reversed order counts): the unsafe error, since an operator must notice a rule
+that is not there, while a spurious one is rejected at ``--confirm``. Then the totals per
+translator. One core, the translators one after the other on the same rows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections import defaultdict
+from typing import Any
+
+from nl2ltl.evaluate import load_split
+from nl2ltl.schema import NL2LTLError, canonical_json, parse_user_message
+from nl2ltl.translate import get_translator
+
+
+def score(translator: Any, rows: list[dict[str, Any]]) -> tuple[int, int]:
+    """(exact matches, rows with a missed rule) of ``translator`` on ``rows``."""
+    exact = missed = 0
+    for row in rows:
+        text, env = parse_user_message(row["messages"][1]["content"])
+        answer = row["messages"][2]["content"]
+        try:
+            pred = translator.translate(text, env)
+        except NL2LTLError:
+            pred = []
+        exact += canonical_json(pred) == answer
+        got = {json.dumps(c, sort_keys=True) for c in pred}
+        missed += any(json.dumps(c, sort_keys=True) not in got for c in json.loads(answer))
+    return exact, missed
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--translator", action="append", required=True, help="a translator spec")
+    p.add_argument("--seed", action="append", type=int, required=True, help="a draw's seed")
+    p.add_argument("--split", action="append", help="simple and hard unless given")
+    args = p.parse_args()
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+    translators = {spec: get_translator(spec) for spec in args.translator}
+    totals: dict[str, list[int]] = defaultdict(lambda: [0, 0, 0])
+    print("| translator | split | seed | rows | exact | missed-rule rows |")
+    print("|---|---|---:|---:|---:|---:|")
+    for seed in args.seed:
+        for split in args.split or ["simple", "hard"]:
+            rows = load_split(split, seed=seed)
+            for spec, translator in translators.items():
+                exact, missed = score(translator, rows)
+                t = totals[spec]
+                t[0], t[1], t[2] = t[0] + len(rows), t[1] + exact, t[2] + missed
+                print(
+                    f"| {spec} | {split} | {seed} | {len(rows)} | "
+                    f"{exact} ({exact / len(rows):.2%}) | {missed} |",
+                    flush=True,
+                )
+    print("\n| translator | rows | exact | missed-rule rows |\n|---|---:|---:|---:|")
+    for spec, (n, exact, missed) in totals.items():
+        print(f"| {spec} | {n} | {exact} ({exact / n:.2%}) | {missed} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
