@@ -245,3 +245,34 @@ def test_training_with_senses_and_class_dropout_and_an_ensemble_of_the_result(tm
     with pytest.raises(ValueError, match="ensemble"):
         Tagger.load(both)
     assert train_main(["--out", str(tmp_path / "x.safetensors"), "--combine", str(both)]) == 2
+
+
+def test_training_with_rule_roles_and_neighbour_swaps_end_to_end(tmp_path):
+    """--rule-roles writes a network that reads the rule baseline's roles (its ``rule.weight``)
+    and --vectors --neighbour-swap trains; both load and translate like any tagger."""
+    pytest.importorskip("torch")
+    from nl2ltl.model import Tagger
+    from nl2ltl.train import main as train_main
+
+    tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
+    tiny += ["--dim", "16", "--buckets", "256", "--threads", "1"]
+    roles, swapped = tmp_path / "r.safetensors", tmp_path / "v.safetensors"
+    assert train_main(["--out", str(roles), *tiny, "--rule-roles"]) == 0
+    assert train_main(["--out", str(swapped), *tiny, "--vectors", "--neighbour-swap", "0.3"]) == 0
+    assert "rule.weight" in Tagger.load(roles).w and "rule.weight" not in Tagger.load(swapped).w
+    assert json.loads(swapped.with_suffix(".json").read_text())["config"]["neighbour_swap"] == 0.3
+    env = Environment(**ENV)
+    for path in (roles, swapped):
+        assert isinstance(TaggerTranslator(path).translate("Robot 1 must avoid task 2.", env), list)
+
+
+def test_the_shipped_default_reads_the_rule_roles_in_its_first_member():
+    """The default is the ensemble its provenance file describes: member 0 trained with
+    --rule-roles, member 1 with the word vectors."""
+    from nl2ltl.model import load_tagger
+
+    ens = load_tagger(default_weights())
+    record = json.loads(default_weights().with_suffix(".json").read_text())
+    assert [m["config"].get("rule_roles", False) for m in record["members"]] == [True, False]
+    assert "rule.weight" in ens.members[0].w and ens.members[0].vectors is None
+    assert "rule.weight" not in ens.members[1].w and ens.members[1].vectors is not None
