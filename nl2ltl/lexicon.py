@@ -15,6 +15,10 @@ changed by that rule, so the taggers trained before it read the same features th
 The same classes also give the decoder its cues (:func:`number_cues`): what the words between
 and after the numbers say about how the numbers may group into rules.
 
+Beyond its keywords, the baseline's reading of the whole command can be a feature too
+(:func:`rule_roles`): the role its clauses give each number's id, which the shipped
+translator's first member reads.
+
 >>> from nl2ltl.tagging import tokenize
 >>> text = "Bot 7 is cleared to visit depot 1."
 >>> feats = lexicon_features(text, tokenize(text))
