@@ -163,6 +163,8 @@ class Tagger:
         vectors: the pretrained word-vector table, for weights with ``vec.weight``.
         classes_mask_vectors: give no vector to the tokens a word class covers (as the
             weights were trained: ``nl2ltl.train --classes-mask-vectors``).
+        rule_roles_by_kind: read the rule roles of weights with ``rule.weight`` by kind of
+            mention (``nl2ltl.train --rule-roles-by-kind``).
     """
 
     def __init__(
@@ -175,6 +177,7 @@ class Tagger:
         senses: SenseTable | None = None,
         vectors: WordVectors | None = None,
         classes_mask_vectors: bool = False,
+        rule_roles_by_kind: bool = False,
     ) -> None:
         self.w = {k: np.asarray(v, dtype=np.float32) for k, v in weights.items()}
         if ("vec.weight" in self.w) != (vectors is not None):
@@ -194,6 +197,7 @@ class Tagger:
         self.senses = senses
         self.vectors = vectors
         self.classes_mask_vectors = classes_mask_vectors
+        self.rule_roles_by_kind = rule_roles_by_kind
         self.vocab = vocab
         self.buckets = buckets
         self.layers = layers
@@ -239,6 +243,7 @@ class Tagger:
             senses=senses,
             vectors=vectors,
             classes_mask_vectors=meta.get("vector_mask") == "classes",
+            rule_roles_by_kind=meta.get("rule_roles") == "by_kind",
         )
 
     def _ngrams(self, word: str) -> list[int]:
@@ -271,7 +276,8 @@ class Tagger:
         if "rule.weight" in w:  # the rule baseline's roles of the ids (nl2ltl.lexicon)
             from nl2ltl.lexicon import rule_roles
 
-            out = out + rule_roles(text, tokens) @ w["rule.weight"].T
+            roles = rule_roles(text, tokens, by_kind=self.rule_roles_by_kind)
+            out = out + roles @ w["rule.weight"].T
         if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
             from nl2ltl.senses import sense_bags
 

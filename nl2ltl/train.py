@@ -18,7 +18,8 @@ in the vector table (an English word the corpus never had; an experiment, see
 docs/results.md). ``--rule-roles`` adds, for each number, the roles the rule baseline's
 reading of the whole command gives its id (robot, place, predecessor, successor;
 :func:`nl2ltl.lexicon.rule_roles`), so the network learns where to trust the baseline's clause
-splits, lists and follow-ups. ``--permission-pairs``
+splits, lists and follow-ups; with ``--rule-roles-by-kind`` a role lights only the numbers the
+baseline reads as a mention of its kind (an experiment). ``--permission-pairs``
 adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
 beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
 split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an
@@ -85,6 +86,7 @@ class TrainConfig:
     classes_mask_vectors: bool = False
     neighbour_swap: float = 0.0
     rule_roles: bool = False
+    rule_roles_by_kind: bool = False
     permission_pairs: bool = False
     wide_idioms: bool = False
     threads: int = 2
@@ -94,6 +96,11 @@ class TrainConfig:
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
+        if self.rule_roles_by_kind and not self.rule_roles:
+            raise ValueError(
+                "TrainConfig: rule_roles_by_kind refines the rule roles: add rule_roles=True "
+                "(--rule-roles)"
+            )
         if (self.vector_dropout or self.classes_mask_vectors or self.neighbour_swap) and not (
             self.vectors
         ):
@@ -251,7 +258,9 @@ def _featurize(
         ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
-        ex["roles"] = rule_roles(ex["text"], toks) if cfg.rule_roles else None
+        ex["roles"] = (
+            rule_roles(ex["text"], toks, by_kind=cfg.rule_roles_by_kind) if cfg.rule_roles else None
+        )
         ex["senses"] = senses.token_senses(toks) if senses is not None else None
         ex["vec"] = None
         ex["swaps"] = None
@@ -402,6 +411,8 @@ def _save(
         meta["vectors"] = vectors.digest
         if cfg.classes_mask_vectors:
             meta["vector_mask"] = "classes"
+    if cfg.rule_roles_by_kind:
+        meta["rule_roles"] = "by_kind"
     path.parent.mkdir(parents=True, exist_ok=True)
     save_file(stored, str(path), metadata=meta)
 
@@ -498,6 +509,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             senses=senses,
             vectors=vectors,
             classes_mask_vectors=cfg.classes_mask_vectors,
+            rule_roles_by_kind=cfg.rule_roles_by_kind,
         )
         acc = _exact(tagger, dev)
         entry = {

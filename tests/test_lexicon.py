@@ -91,12 +91,41 @@ def test_rule_roles_mark_exactly_the_ids_of_the_rule_baselines_clauses(seed):
             assert lit == ({r for r, v in got if v == t.value} if t.is_number else set())
 
 
-def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does():
+def test_rule_roles_by_kind_light_a_subset_and_only_numbers_the_baseline_reads_as_mentions():
+    from nl2ltl.lexicon import rule_roles
+    from nl2ltl.schema import parse_user_message
+
+    for row in generate_rows(seed=12, split="hard", count=150):
+        text, _ = parse_user_message(row["messages"][1]["content"])
+        tokens = tokenize(text)
+        plain, by_kind = rule_roles(text, tokens), rule_roles(text, tokens, by_kind=True)
+        assert np.all(by_kind <= plain)
+        spans = rules.mention_kinds(text)
+        for i, t in enumerate(tokens):
+            if by_kind[i].any():
+                assert any(a <= t.start < b for a, b, _ in spans)
+    text = "Robot 3 must avoid task 3; bring 3 pallets."
+    tokens = tokenize(text)
+    feats = rule_roles(text, tokens, by_kind=True)
+    rows = [feats[i].astype(int).tolist() for i, t in enumerate(tokens) if t.is_number]
+    assert rows == [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 0]]
+
+
+@pytest.mark.parametrize("by_kind", [False, True])
+def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does(by_kind, tmp_path):
     torch = pytest.importorskip("torch")
     from nl2ltl.model import Tagger
-    from nl2ltl.train import TrainConfig, _batch, _export, _featurize, _net, _rows_to_examples
+    from nl2ltl.train import (
+        TrainConfig,
+        _batch,
+        _export,
+        _featurize,
+        _net,
+        _rows_to_examples,
+        _save,
+    )
 
-    cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True)
+    cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True, rule_roles_by_kind=by_kind)
     examples = _rows_to_examples(generate_rows(seed=3, split="train", count=6))
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg)
@@ -105,6 +134,16 @@ def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does()
     *inputs, _ = _batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
-    tagger = Tagger(_export(net, vocab, cfg), vocab=vocab, buckets=64, layers=2)
+    weights = _export(net, vocab, cfg)
+    tagger = Tagger(weights, vocab=vocab, buckets=64, layers=2, rule_roles_by_kind=by_kind)
     got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
     assert np.allclose(got, want, atol=1e-4)
+    _save(weights, vocab, cfg, tmp_path / "t.safetensors")
+    assert Tagger.load(tmp_path / "t.safetensors").rule_roles_by_kind is by_kind  # in the file
+
+
+def test_rule_roles_by_kind_needs_the_rule_roles():
+    from nl2ltl.train import TrainConfig
+
+    with pytest.raises(ValueError, match=r"add rule_roles=True \(--rule-roles\)"):
+        TrainConfig(rule_roles_by_kind=True)
