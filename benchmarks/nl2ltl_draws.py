@@ -20,25 +20,21 @@ import sys
 from collections import defaultdict
 from typing import Any
 
-from nl2ltl.evaluate import load_split
-from nl2ltl.schema import NL2LTLError, canonical_json, parse_user_message
+from nl2ltl.evaluate import evaluate, load_split
 from nl2ltl.translate import get_translator
 
 
+def missed_rule(error: dict[str, Any]) -> bool:
+    """Whether an error row of :func:`nl2ltl.evaluate.evaluate` lacks a reference clause."""
+    got = {json.dumps(c, sort_keys=True) for c in error["predicted"] or []}
+    return any(json.dumps(c, sort_keys=True) not in got for c in error["expected"])
+
+
 def score(translator: Any, rows: list[dict[str, Any]]) -> tuple[int, int]:
-    """(exact matches, rows with a missed rule) of ``translator`` on ``rows``."""
-    exact = missed = 0
-    for row in rows:
-        text, env = parse_user_message(row["messages"][1]["content"])
-        answer = row["messages"][2]["content"]
-        try:
-            pred = translator.translate(text, env)
-        except NL2LTLError:
-            pred = []
-        exact += canonical_json(pred) == answer
-        got = {json.dumps(c, sort_keys=True) for c in pred}
-        missed += any(json.dumps(c, sort_keys=True) not in got for c in json.loads(answer))
-    return exact, missed
+    """(exact matches, rows with a missed rule) of ``translator`` on ``rows``; an exact row
+    misses nothing, so only the errors are read."""
+    summary, errors = evaluate(translator, rows)
+    return round(summary["exact"] * len(rows)), sum(map(missed_rule, errors))
 
 
 def main() -> int:
