@@ -308,7 +308,7 @@ def _batch(
     with_senses = examples[0]["senses"] is not None
     bags: list[list[int]] = []
     roles = None
-    if examples[0].get("roles") is not None:
+    if examples[0]["roles"] is not None:
         roles = np.zeros((len(examples), n, len(RULE_ROLES)), np.float32)
     vec = None
     if examples[0]["vec"] is not None:
