@@ -19,7 +19,9 @@ docs/results.md). ``--rule-roles`` adds, for each number, the roles the rule bas
 reading of the whole command gives its id (robot, place, predecessor, successor;
 :func:`nl2ltl.lexicon.rule_roles`), so the network learns where to trust the baseline's clause
 splits, lists and follow-ups; with ``--rule-roles-by-kind`` a role lights only the numbers the
-baseline reads as a mention of its kind (an experiment). ``--permission-pairs``
+baseline reads as a mention of its kind (an experiment), and ``--blank-words P`` hides that
+share of the words no class covers (word, n-grams and vector), so the network learns to fall
+back on the classes and the rule roles when the wording is new. ``--permission-pairs``
 adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
 beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
 split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an
@@ -85,6 +87,7 @@ class TrainConfig:
     vector_dropout: float = 0.0
     classes_mask_vectors: bool = False
     neighbour_swap: float = 0.0
+    blank_words: float = 0.0
     rule_roles: bool = False
     rule_roles_by_kind: bool = False
     permission_pairs: bool = False
@@ -92,7 +95,13 @@ class TrainConfig:
     threads: int = 2
 
     def __post_init__(self) -> None:
-        for name in ("word_dropout", "class_dropout", "vector_dropout", "neighbour_swap"):
+        for name in (
+            "word_dropout",
+            "class_dropout",
+            "vector_dropout",
+            "neighbour_swap",
+            "blank_words",
+        ):
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
@@ -283,6 +292,7 @@ def _batch(
     class_dropout: float = 0.0,
     vector_dropout: float = 0.0,
     neighbour_swap: float = 0.0,
+    blank_words: float = 0.0,
     rng: Any = None,
 ) -> Any:
     """Padded network inputs; ``word_dropout`` replaces that share of known words by the
@@ -293,7 +303,10 @@ def _batch(
     ``vector_dropout`` does the same for the tokens that have a pretrained word vector.
     ``neighbour_swap`` replaces that share of the words that have neighbours
     (:func:`neighbour_swaps`, attached by :func:`_featurize`) by one of them, drawn at
-    random."""
+    random. ``blank_words`` hides that share of the words that no class covers (word,
+    n-grams and vector): the network then meets wording it cannot read, as it does in an
+    unseen idiom, and learns to fall back on the classes, the numbers' surroundings and the
+    rule roles."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -322,10 +335,16 @@ def _batch(
         for rate, feature in ((class_dropout, "lex"), (vector_dropout, "vec")):
             if rate > 0 and ex[feature] is not None:  # words this feature covers, at ``rate``
                 hide |= ex[feature].any(axis=1) & is_word & (rng.random(k) < rate)
+        blank = np.zeros(k, bool)
+        if blank_words > 0:  # wording no class covers, word, n-grams and vector all hidden
+            letters = np.array([any(c.isalpha() for c in t.text) for t in ex["tokens"]])
+            blank = ~ex["lex"].any(axis=1) & is_word & letters & (rng.random(k) < blank_words)
+            hide |= blank
         words[b, :k][hide] = UNK
         grams = list(ex["grams"])
         if vec is not None:
             vec[b, :k] = ex["vec"]
+            vec[b, :k][blank] = 0.0
         if neighbour_swap > 0 and ex["swaps"] and vec is not None:
             for i, options in ex["swaps"]:
                 if not hide[i] and rng.random() < neighbour_swap:
@@ -490,6 +509,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
                 class_dropout=cfg.class_dropout,
                 vector_dropout=cfg.vector_dropout,
                 neighbour_swap=cfg.neighbour_swap,
+                blank_words=cfg.blank_words,
                 rng=rng,
             )
             loss = loss_fn(net(*inputs), labels)

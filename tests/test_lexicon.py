@@ -147,3 +147,39 @@ def test_rule_roles_by_kind_needs_the_rule_roles():
 
     with pytest.raises(ValueError, match=r"add rule_roles=True \(--rule-roles\)"):
         TrainConfig(rule_roles_by_kind=True)
+
+
+def test_blank_words_hide_only_words_no_class_covers_and_keep_numbers_and_labels():
+    """With ``blank_words=1`` every word with letters that no word class covers loses its word
+    id, n-grams and vector; class words, numbers, punctuation and labels are untouched."""
+    pytest.importorskip("torch")
+    from nl2ltl.model import UNK
+    from nl2ltl.train import TrainConfig, _batch, _featurize
+    from nl2ltl.vectors import WordVectors
+
+    table = WordVectors(words=("robot", "never", "zebra"), matrix=np.eye(3, dtype=np.float16))
+    text = "Robot 3 must never visit the zebra pen, task 4."
+    tokens = tokenize(text)
+    examples = [{"text": text, "tokens": tokens, "labels": [0, 0], "env": None, "answer": ""}]
+    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "never": 4, "zebra": 5, ",": 6}
+    _featurize(examples, vocab, TrainConfig(buckets=64, vectors=True), vectors=table)
+    plain = _batch(examples)
+    blank = _batch(examples, blank_words=1.0, rng=np.random.default_rng(0))
+    covered = examples[0]["lex"].any(axis=1)
+    assert covered.any() and not covered.all()
+
+    def bags(batch):  # the n-gram bag of each position
+        grams, offsets = batch[1].tolist(), [*batch[2].tolist(), len(batch[1])]
+        return [grams[a:b] for a, b in zip(offsets, offsets[1:])]
+
+    words, vec = blank[0].numpy()[0], blank[6].numpy()
+    for i, t in enumerate(tokens):
+        hidden = not covered[i] and not t.is_number and any(c.isalpha() for c in t.text)
+        if hidden:
+            assert words[i] == UNK and bags(blank)[i] == [0] and not vec[0, i].any()
+        else:
+            assert words[i] == plain[0].numpy()[0, i] and bags(blank)[i] == bags(plain)[i]
+    assert any(t.text == "zebra" for t in tokens)  # a word no class covers, so it was hidden
+    assert np.array_equal(blank[10].numpy(), plain[10].numpy())  # the labels
+    with pytest.raises(ValueError, match=r"blank_words must be in \[0, 1\]"):
+        TrainConfig(blank_words=1.5)
