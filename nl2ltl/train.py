@@ -2,8 +2,9 @@
 
 Generates the training corpus (``nl2ltl.corpus``, train split only: held-out idioms never reach
 training), trains the tagging network of :mod:`nl2ltl.model` with torch on the numbers' roles,
-keeps the epoch with the best exact match on a development slice of the train distribution, and
-writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
+logs each epoch's exact match on a development slice of the train distribution, keeps the last
+epoch's weights (or, with ``--average-from E``, the mean of the weights of epochs E to the last:
+stochastic weight averaging, an experiment), and writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
 the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes; the budget is
 60 minutes. Needs the ``nl-train`` extra (torch).
 
@@ -92,6 +93,7 @@ class TrainConfig:
     rule_roles_by_kind: bool = False
     permission_pairs: bool = False
     wide_idioms: bool = False
+    average_from: int = 0
     threads: int = 2
 
     def __post_init__(self) -> None:
@@ -105,6 +107,11 @@ class TrainConfig:
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
+        if not 0 <= self.average_from <= self.epochs:
+            raise ValueError(
+                f"TrainConfig: average_from must be an epoch in 1..{self.epochs} (epochs), or 0 "
+                f"to keep the last epoch; got {self.average_from!r}"
+            )
         if self.rule_roles_by_kind and not self.rule_roles:
             raise ValueError(
                 "TrainConfig: rule_roles_by_kind refines the rule roles: add rule_roles=True "
@@ -389,7 +396,7 @@ def _batch(
 def _export(net: Any, vocab: dict[str, int], cfg: TrainConfig) -> dict[str, np.ndarray]:
     out: dict[str, np.ndarray] = {}
     for name, tensor in net.state_dict().items():
-        arr = tensor.detach().cpu().numpy()
+        arr = tensor.detach().cpu().numpy().copy()  # a copy: the live tensor goes on training
         if name.startswith("gru."):
             base, layer = name[4:].rsplit("_l", 1)  # weight_ih_l0_reverse -> weight_ih, 0_reverse
             k, _, rev = layer.partition("_")
@@ -491,7 +498,21 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     )
     loss_fn = torch.nn.CrossEntropyLoss()
     history: list[dict[str, Any]] = []
-    best: tuple[float, dict[str, np.ndarray] | None] = (-1.0, None)
+    averaged: list[dict[str, np.ndarray]] = []
+
+    def dev_exact(weights: dict[str, np.ndarray]) -> float:
+        tagger = Tagger(
+            weights,
+            vocab=vocab,
+            buckets=cfg.buckets,
+            layers=cfg.layers,
+            senses=senses,
+            vectors=vectors,
+            classes_mask_vectors=cfg.classes_mask_vectors,
+            rule_roles_by_kind=cfg.rule_roles_by_kind,
+        )
+        return _exact(tagger, dev)
+
     log(
         f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}"
         + (f", {senses.size} WordNet senses" if senses is not None else "")
@@ -521,17 +542,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             total += loss.item()
         net.eval()
         weights = _export(net, vocab, cfg)
-        tagger = Tagger(
-            weights,
-            vocab=vocab,
-            buckets=cfg.buckets,
-            layers=cfg.layers,
-            senses=senses,
-            vectors=vectors,
-            classes_mask_vectors=cfg.classes_mask_vectors,
-            rule_roles_by_kind=cfg.rule_roles_by_kind,
-        )
-        acc = _exact(tagger, dev)
+        acc = dev_exact(weights)
         entry = {
             "epoch": epoch + 1,
             "loss": total / steps_per_epoch,
@@ -543,14 +554,18 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             f"epoch {epoch + 1}/{cfg.epochs}  loss {entry['loss']:.4f}  dev exact {acc:.4f}  "
             f"{entry['seconds']:.0f} s"
         )
-        if acc > best[0]:
-            best = (acc, weights)
-    assert best[1] is not None
-    _save(best[1], vocab, cfg, out, senses, vectors)
+        if cfg.average_from and epoch + 1 >= cfg.average_from:
+            averaged.append(weights)
+    kept, kept_exact = weights, history[-1]["dev_exact"]
+    if averaged:  # the mean of the last epochs' weights (stochastic weight averaging)
+        kept = {k: np.mean([w[k] for w in averaged], axis=0) for k in averaged[0]}
+        kept_exact = dev_exact(kept)
+        log(f"average of epochs {cfg.average_from}-{cfg.epochs}: dev exact {kept_exact:.4f}")
+    _save(kept, vocab, cfg, out, senses, vectors)
     record = {
         "config": asdict(cfg),
         "history": history,
-        "best_dev_exact": best[0],
+        "dev_exact": kept_exact,
         "seconds": time.perf_counter() - start,
         "bytes": out.stat().st_size,
     }
@@ -598,7 +613,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     rec = train(cfg, Path(args.out), log=lambda m: print(m, file=sys.stderr, flush=True))
     print(
-        f"wrote {args.out} ({rec['bytes'] / 1e6:.1f} MB): dev exact {rec['best_dev_exact']:.4f} "
+        f"wrote {args.out} ({rec['bytes'] / 1e6:.1f} MB): dev exact {rec['dev_exact']:.4f} "
         f"in {rec['seconds']:.0f} s",
         file=sys.stderr,
     )

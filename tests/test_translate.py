@@ -210,7 +210,7 @@ def test_training_script_runs_end_to_end(tmp_path):
         == 0
     )
     log = json.loads(out.with_suffix(".json").read_text())
-    assert log["history"] and 0 <= log["best_dev_exact"] <= 1
+    assert log["history"] and log["dev_exact"] == log["history"][-1]["dev_exact"]  # the last
     assert (
         TaggerTranslator(out).translate("Robot 1 must avoid task 2.", Environment(**ENV))
         is not None
@@ -276,3 +276,28 @@ def test_the_shipped_default_reads_the_rule_roles_in_its_first_member():
     assert [m["config"].get("rule_roles", False) for m in record["members"]] == [True, False]
     assert "rule.weight" in ens.members[0].w and ens.members[0].vectors is None
     assert "rule.weight" not in ens.members[1].w and ens.members[1].vectors is not None
+
+
+def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkeypatch):
+    """--average-from E writes the mean of the weights of epochs E to the last (to the float16
+    of the embeddings), not the last epoch's; an epoch outside the run is refused."""
+    pytest.importorskip("torch")
+    import numpy as np
+
+    from nl2ltl import train as train_mod
+    from nl2ltl.model import Tagger
+
+    seen = []
+    export = train_mod._export
+    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
+    tiny = ["--train-rows", "120", "--dev-rows", "20", "--epochs", "3", "--hidden", "8"]
+    tiny += ["--dim", "8", "--buckets", "64", "--threads", "1", "--average-from", "2"]
+    out = tmp_path / "a.safetensors"
+    assert train_mod.main(["--out", str(out), *tiny]) == 0
+    assert len(seen) == 3
+    saved = Tagger.load(out).w
+    for name in ("gru.l0.weight_hh", "head.2.bias", "word.weight"):
+        want = (seen[1][name] + seen[2][name]) / 2
+        assert np.allclose(saved[name], want, rtol=2e-3, atol=1e-3), name
+        assert not np.allclose(seen[1][name], seen[2][name])  # the epochs differ
+    assert train_mod.main(["--out", str(out), *tiny[:-1], "4"]) == 2
