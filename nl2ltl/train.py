@@ -4,9 +4,10 @@ Generates the training corpus (``nl2ltl.corpus``, train split only: held-out idi
 training), trains the tagging network of :mod:`nl2ltl.model` with torch on the numbers' roles,
 logs each epoch's exact match on a development slice of the train distribution, keeps the last
 epoch's weights (or, with ``--average-from E``, the mean of the weights of epochs E to the last:
-stochastic weight averaging, an experiment), and writes the weights as safetensors (float16 embeddings, float32 elsewhere) with the vocabulary in
-the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes; the budget is
-60 minutes. Needs the ``nl-train`` extra (torch).
+stochastic weight averaging, an experiment), and writes them as safetensors (float16
+embeddings, float32 elsewhere) with the vocabulary in the metadata, plus a JSON log beside it.
+A run on 2 CPU cores takes a few minutes; the budget is 60 minutes. Needs the ``nl-train``
+extra (torch).
 
 Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod:`nl2ltl.senses`;
 ``--vectors`` the pretrained word vectors of :mod:`nl2ltl.vectors`, where ``--vector-dropout P``
@@ -107,6 +108,8 @@ class TrainConfig:
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
+        if self.epochs < 1:
+            raise ValueError(f"TrainConfig: epochs must be at least 1, got {self.epochs!r}")
         if not 0 <= self.average_from <= self.epochs:
             raise ValueError(
                 f"TrainConfig: average_from must be an epoch in 1..{self.epochs} (epochs), or 0 "

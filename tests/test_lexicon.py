@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import re
 
@@ -170,7 +171,7 @@ def test_blank_words_hide_only_words_no_class_covers_and_keep_numbers_and_labels
 
     def bags(batch):  # the n-gram bag of each position
         grams, offsets = batch[1].tolist(), [*batch[2].tolist(), len(batch[1])]
-        return [grams[a:b] for a, b in zip(offsets, offsets[1:])]
+        return [grams[a:b] for a, b in itertools.pairwise(offsets)]
 
     words, vec = blank[0].numpy()[0], blank[6].numpy()
     for i, t in enumerate(tokens):
