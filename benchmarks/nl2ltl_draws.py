@@ -9,7 +9,8 @@ read keeps the test splits out of the choice. For every translator, split and se
 the exact matches and the rows with a *missed rule* (a reference clause absent from the
 prediction; a reversed order counts): the unsafe error, since an operator must notice a rule
 that is not there, while a spurious one is rejected at ``--confirm``. Then the totals per
-translator. One core, the translators one after the other on the same rows.
+translator and split, with the 95% interval of the exact match. One core, the translators
+one after the other on the same rows.
 """
 
 from __future__ import annotations
@@ -47,25 +48,44 @@ def main() -> int:
 
     threadpool_limits(1)
     translators = {spec: get_translator(spec) for spec in args.translator}
-    totals: dict[str, list[int]] = defaultdict(lambda: [0, 0, 0])
+    totals: dict[tuple[str, str], list[int]] = defaultdict(lambda: [0, 0, 0])
     print("| translator | split | seed | rows | exact | missed-rule rows |")
     print("|---|---|---:|---:|---:|---:|")
+    splits = args.split or ["simple", "hard"]
     for seed in args.seed:
-        for split in args.split or ["simple", "hard"]:
+        for split in splits:
             rows = load_split(split, seed=seed)
             for spec, translator in translators.items():
                 exact, missed = score(translator, rows)
-                t = totals[spec]
-                t[0], t[1], t[2] = t[0] + len(rows), t[1] + exact, t[2] + missed
+                for key in ((spec, split), (spec, "all")):
+                    t = totals[key]
+                    t[0], t[1], t[2] = t[0] + len(rows), t[1] + exact, t[2] + missed
                 print(
                     f"| {spec} | {split} | {seed} | {len(rows)} | "
                     f"{exact} ({exact / len(rows):.2%}) | {missed} |",
                     flush=True,
                 )
-    print("\n| translator | rows | exact | missed-rule rows |\n|---|---:|---:|---:|")
-    for spec, (n, exact, missed) in totals.items():
-        print(f"| {spec} | {n} | {exact} ({exact / n:.2%}) | {missed} |")
+    print(
+        "\n| translator | split | rows | exact | 95% interval | missed-rule rows |"
+        "\n|---|---|---:|---:|---:|---:|"
+    )
+    for spec, split in ((t, s) for t in translators for s in [*splits, "all"]):
+        n, exact, missed = totals[spec, split]
+        low, high = interval(exact, n)
+        print(
+            f"| {spec} | {split} | {n} | {exact} ({exact / n:.2%}) | "
+            f"{low:.2%}-{high:.2%} | {missed} |"
+        )
     return 0
+
+
+def interval(successes: int, trials: int) -> tuple[float, float]:
+    """The 95% Wilson score interval of a rate (scipy's): the draws are independent rows of
+    one distribution, so it bounds the translator's exact match on that distribution."""
+    from scipy.stats import binomtest
+
+    ci = binomtest(successes, trials).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(ci.low), float(ci.high)
 
 
 if __name__ == "__main__":
