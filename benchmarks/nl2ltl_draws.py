@@ -69,7 +69,8 @@ def main() -> int:
         "\n| translator | split | rows | exact | 95% interval | missed-rule rows |"
         "\n|---|---|---:|---:|---:|---:|"
     )
-    for spec, split in ((t, s) for t in translators for s in [*splits, "all"]):
+    rows_of = [*splits, "all"] if len(splits) > 1 else splits
+    for spec, split in ((t, s) for t in translators for s in rows_of):
         n, exact, missed = totals[spec, split]
         low, high = interval(exact, n)
         print(
