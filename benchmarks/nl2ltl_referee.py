@@ -1,0 +1,106 @@
+"""The rule baseline as a referee where the default ensemble hesitates, on fresh draws.
+
+    python benchmarks/nl2ltl_referee.py --seed 12 --seed 13
+
+For every row of the draws (``nl2ltl.corpus.test_split(name, seed=S)``, simple and hard) it
+computes the default's answer, its *confidence* (the smallest probability of a chosen label
+over the command's numbers), each member's own answer and the rule baseline's. Then, per split:
+
+- *back-off*: exact match when the baseline's answer replaces the ensemble's on the rows whose
+  confidence is below each threshold;
+- *tie-break*: exact match when, on the rows where the two members' answers differ, the one
+  the baseline agrees with is taken (if exactly one is);
+- how many rows, and how many of the errors, each threshold flags.
+
+One core. Nothing here is shipped: it measures whether the baseline could help (see
+docs/results.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+import numpy as np
+
+from nl2ltl.evaluate import load_split
+from nl2ltl.lexicon import number_cues
+from nl2ltl.ranges import write_out_ranges
+from nl2ltl.schema import canonical_json, parse_user_message
+from nl2ltl.tagging import decode, tokenize
+from nl2ltl.translate import TaggerTranslator, get_translator
+
+THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+
+
+def answer(translator: Any, text: str, env: Any) -> str | None:
+    """The canonical JSON of a translator's clauses, or None where it raised."""
+    try:
+        return canonical_json(translator.translate(text, env))
+    except Exception:  # an id outside the environment, an unparsable answer: not exact
+        return None
+
+
+def confidence(tagger: Any, text: str) -> float:
+    """The smallest probability of a chosen label over the numbers (1.0 with no number)."""
+    text = write_out_ranges(text)
+    tokens = tokenize(text)
+    if not any(t.is_number for t in tokens):
+        return 1.0
+    log_probs = tagger.log_probs(tokens, text)
+    labels = decode(log_probs, cues=number_cues(text, tokens))
+    return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seed", action="append", type=int, required=True, help="a draw's seed")
+    args = p.parse_args()
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+    default = get_translator("default")
+    assert isinstance(default, TaggerTranslator)
+    members = [TaggerTranslator(tagger=m) for m in default.tagger.members]
+    rules = get_translator("rules")
+    print(
+        "| split | rows | default | tie-break | members differ | "
+        + " | ".join(f"back-off < {t}" for t in THRESHOLDS)
+        + " |"
+    )
+    print("|---|---:|---:|---:|---:|" + "---:|" * len(THRESHOLDS))
+    flags = []
+    for split in ("simple", "hard"):
+        ok, rule_ok, tie_ok, conf, differ = [], [], [], [], 0
+        for seed in args.seed:
+            for row in load_split(split, seed=seed):
+                text, env = parse_user_message(row["messages"][1]["content"])
+                ref = row["messages"][2]["content"]
+                mine, theirs = answer(default, text, env), answer(rules, text, env)
+                own = [answer(m, text, env) for m in members]
+                pick = mine
+                if len(set(own)) > 1:
+                    differ += 1
+                    agree = [o for o in own if o == theirs]
+                    pick = agree[0] if len(agree) == 1 else mine
+                ok.append(mine == ref)
+                rule_ok.append(theirs == ref)
+                tie_ok.append(pick == ref)
+                conf.append(confidence(default.tagger, text))
+        good, base, c = np.array(ok), np.array(rule_ok), np.array(conf)
+        backs = [np.where(c < t, base, good).mean() for t in THRESHOLDS]
+        print(
+            f"| {split} | {len(good)} | {good.mean():.2%} | {np.mean(tie_ok):.2%} | {differ} | "
+            + " | ".join(f"{b:.2%}" for b in backs)
+            + " |"
+        )
+        flags += [(split, t, (c < t).mean(), (c < t)[~good].mean()) for t in THRESHOLDS]
+    print("\n| split | confidence below | rows flagged | errors flagged |\n|---|---:|---:|---:|")
+    for split, t, rows, errors in flags:
+        print(f"| {split} | {t} | {rows:.1%} | {errors:.1%} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
