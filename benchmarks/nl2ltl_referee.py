@@ -3,8 +3,9 @@
     python benchmarks/nl2ltl_referee.py --seed 12 --seed 13
 
 For every row of the draws (``nl2ltl.corpus.test_split(name, seed=S)``, simple and hard) it
-computes the default's answer, its *confidence* (the smallest probability of a chosen label
-over the command's numbers), each member's own answer and the rule baseline's. Then, per split:
+computes the default's answer, its confidence (``TaggerTranslator.confidence``: the smallest
+probability of a chosen label over the command's numbers), each member's own answer and the
+rule baseline's. Then, per split:
 
 - *back-off*: exact match when the baseline's answer replaces the ensemble's on the rows whose
   confidence is below each threshold;
@@ -25,10 +26,7 @@ from typing import Any
 import numpy as np
 
 from nl2ltl.evaluate import load_split
-from nl2ltl.lexicon import number_cues
-from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import canonical_json, parse_user_message
-from nl2ltl.tagging import decode, tokenize
 from nl2ltl.translate import TaggerTranslator, get_translator
 
 THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
@@ -40,17 +38,6 @@ def answer(translator: Any, text: str, env: Any) -> str | None:
         return canonical_json(translator.translate(text, env))
     except Exception:  # an id outside the environment, an unparsable answer: not exact
         return None
-
-
-def confidence(tagger: Any, text: str) -> float:
-    """The smallest probability of a chosen label over the numbers (1.0 with no number)."""
-    text = write_out_ranges(text)
-    tokens = tokenize(text)
-    if not any(t.is_number for t in tokens):
-        return 1.0
-    log_probs = tagger.log_probs(tokens, text)
-    labels = decode(log_probs, cues=number_cues(text, tokens))
-    return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
 
 
 def main() -> int:
@@ -87,7 +74,7 @@ def main() -> int:
                 ok.append(mine == ref)
                 rule_ok.append(theirs == ref)
                 tie_ok.append(pick == ref)
-                conf.append(confidence(default.tagger, text))
+                conf.append(default.confidence(text))
         good, base, c = np.array(ok), np.array(rule_ok), np.array(conf)
         backs = [np.where(c < t, base, good).mean() for t in THRESHOLDS]
         print(

@@ -6,7 +6,10 @@
 
 ``--confirm`` asks the operator to accept or reject each proposed clause (the human in the loop
 of the paper) and writes the accepted ones as a spec file that ``ltlshield check --spec`` and
-``robosched run --spec`` read. Exit status: 0 ok, 1 nothing accepted, 2 usage or input error.
+``robosched run --spec`` read. When the shipped translator is unsure of a command (its
+``confidence`` is below ``nl2ltl.translate.UNSURE_BELOW``), a note on standard error asks for a
+second look: a rule it missed has no clause to reject. Exit status: 0 ok, 1 nothing accepted,
+2 usage or input error.
 """
 
 from __future__ import annotations
@@ -58,14 +61,17 @@ def _translate(args: argparse.Namespace) -> int:
 
     text = sys.stdin.read() if args.text == "-" else args.text
     env = Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
-    clauses = get_translator(args.translator).translate(text, env)
+    translator = get_translator(args.translator)
+    clauses = translator.translate(text, env)
     if args.json and not args.confirm:
         print(json.dumps(clauses, indent=1))
+        _second_look(translator, text)
         return 0
     if not clauses:
         print("no constraint found in the text", file=sys.stderr)
     for i, c in enumerate(clauses, 1):
         print(f"{i}. {clause_in_words(c, env)}\n   {clause_to_ltl(c)}")
+    _second_look(translator, text)
     if not args.confirm:
         if args.output:
             _write(args.output, clauses, text)
@@ -82,6 +88,22 @@ def _translate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(accepted, indent=1))
     return 0
+
+
+def _second_look(translator: object, text: str) -> None:
+    """Warn (standard error) when a tagger translator is unsure of its reading."""
+    from nl2ltl.translate import UNSURE_BELOW
+
+    confidence = getattr(translator, "confidence", None)
+    if confidence is None:
+        return
+    value = confidence(text)
+    if value < UNSURE_BELOW:
+        print(
+            f"note: the translator is unsure of this command (confidence {value:.2f} < "
+            f"{UNSURE_BELOW}): re-read it, a rule may be missing or the wrong way round",
+            file=sys.stderr,
+        )
 
 
 def _write(path: str, clauses: Sequence[dict], text: str) -> None:

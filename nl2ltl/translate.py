@@ -28,13 +28,25 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
+import numpy as np
+
 from nl2ltl.lexicon import number_cues
 from nl2ltl.model import TaggerMix, load_tagger
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment, TranslationError, check_clauses
-from nl2ltl.tagging import decode, expand, tokenize
+from nl2ltl.tagging import Token, decode, expand, tokenize
 
-__all__ = ["TaggerTranslator", "Translator", "default_weights", "get_translator", "translate"]
+__all__ = [
+    "UNSURE_BELOW",
+    "TaggerTranslator",
+    "Translator",
+    "default_weights",
+    "get_translator",
+    "translate",
+]
+
+#: A :meth:`TaggerTranslator.confidence` below this marks a command for a second look.
+UNSURE_BELOW = 0.5
 
 
 class Translator(Protocol):
@@ -75,14 +87,34 @@ class TaggerTranslator:
         self.tagger = load_tagger(p)
 
     def translate(self, text: str, env: Environment) -> list[dict[str, Any]]:
+        tokens, _, labels = self._read(text)
+        if not labels:
+            return []
+        return check_clauses(expand(tokens, labels, env), env)
+
+    def confidence(self, text: str) -> float:
+        """How sure the tagger is of its reading: the smallest probability of a label the
+        decoder chose, over the command's numbers (1.0 for a command without numbers).
+
+        Below :data:`UNSURE_BELOW`, a second look is worth it: on fresh draws of the corpus
+        such commands are about 5% of the simple ones and hold about 80% of their errors
+        (``benchmarks/nl2ltl_referee.py``).
+        """
+        _, log_probs, labels = self._read(text)
+        if not labels:
+            return 1.0
+        return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
+
+    def _read(self, text: str) -> tuple[list[Token], np.ndarray, list[int]]:
+        """The tokens, the tagger's label log-probabilities and the decoded labels."""
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
         text = write_out_ranges(text)  # "robots 0 through 4": a list the tagger knows
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
-            return []
-        labels = decode(self.tagger.log_probs(tokens, text), cues=number_cues(text, tokens))
-        return check_clauses(expand(tokens, labels, env), env)
+            return tokens, np.zeros((0, 0)), []
+        log_probs = np.asarray(self.tagger.log_probs(tokens, text))
+        return tokens, log_probs, decode(log_probs, cues=number_cues(text, tokens))
 
 
 @lru_cache(maxsize=1)

@@ -301,3 +301,57 @@ def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkey
         assert np.allclose(saved[name], want, rtol=2e-3, atol=1e-3), name
         assert not np.allclose(seen[1][name], seen[2][name])  # the epochs differ
     assert train_mod.main(["--out", str(out), *tiny[:-1], "4"]) == 2
+
+
+class _FixedTagger:
+    """A tagger whose numbers get ``probs`` of their labels (rows of ``len(LABELS)``)."""
+
+    def __init__(self, probs):
+        import numpy as np
+
+        self.log_probs_ = np.log(np.asarray(probs, dtype=np.float64))
+
+    def log_probs(self, tokens, text=""):
+        return self.log_probs_
+
+
+def _probs(choices):
+    """Label rows for the numbers: each puts ``p`` on label ``name`` and spreads the rest."""
+    from nl2ltl.tagging import LABELS
+
+    rows = []
+    for name, p in choices:
+        row = [(1 - p) / (len(LABELS) - 1)] * len(LABELS)
+        row[LABELS.index(name)] = p
+        rows.append(row)
+    return rows
+
+
+def test_confidence_is_the_least_probable_label_the_decoder_chose():
+    tagger = _FixedTagger(_probs([("B-robot", 0.9), ("I-task", 0.6)]))
+    tr = TaggerTranslator(tagger=tagger)
+    text = "Robot 3 must never enter task 5."
+    assert tr.translate(text, Environment(**ENV)) == [
+        {"type": "safety", "agent_id": 3, "node_id": 9}
+    ]
+    assert tr.confidence(text) == pytest.approx(0.6)
+    assert tr.confidence("no numbers here") == 1.0
+
+
+def test_cli_asks_for_a_second_look_only_when_the_translator_is_unsure(monkeypatch, capsys):
+    """A note on standard error, also with --json (standard output stays the JSON)."""
+    import sys
+
+    from nl2ltl.translate import UNSURE_BELOW
+
+    module = sys.modules["nl2ltl.translate"]  # the package's ``translate`` is the function
+    text = "Robot 3 must never enter task 5."
+    for p, warned in ((UNSURE_BELOW - 0.1, True), (0.99, False)):
+        tr = TaggerTranslator(tagger=_FixedTagger(_probs([("B-robot", 0.99), ("I-task", p)])))
+        monkeypatch.setattr(module, "get_translator", lambda spec, tr=tr: tr)
+        for extra in ([], ["--json"]):
+            assert main([*TRANSLATE, *extra, text]) == 0
+            got = capsys.readouterr()
+            assert ("translator is unsure" in got.err) is warned
+            if extra:
+                assert json.loads(got.out)[0]["agent_id"] == 3
