@@ -1,4 +1,4 @@
-"""The rule baseline as a referee where the default ensemble hesitates, on fresh draws.
+"""Who should decide where the default ensemble hesitates: the rule baseline, or a member.
 
     python benchmarks/nl2ltl_referee.py --seed 12 --seed 13
 
@@ -11,9 +11,11 @@ rule baseline's. Then, per split:
   confidence is below each threshold;
 - *tie-break*: exact match when, on the rows where the two members' answers differ, the one
   the baseline agrees with is taken (if exactly one is);
-- how many rows, and how many of the errors, each threshold flags.
+- how many rows, and how many of the errors, each threshold flags;
+- *weights*: exact match when the members' probabilities are mixed as ``w p0 + (1 - w) p1``
+  instead of the shipped equal weights, for several weights ``w`` of member 0.
 
-One core. Nothing here is shipped: it measures whether the baseline could help (see
+One core. Nothing here is shipped: it measures whether another referee could help (see
 docs/results.md).
 """
 
@@ -30,6 +32,26 @@ from nl2ltl.schema import canonical_json, parse_user_message
 from nl2ltl.translate import TaggerTranslator, get_translator
 
 THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+WEIGHTS = (0.0, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 1.0)
+
+
+class Weighted:
+    """Two taggers mixed with weight ``w`` on the first; each runs once per command, and the
+    mixtures for other weights reuse its output."""
+
+    def __init__(self, members: Any) -> None:
+        self.members = tuple(members)
+        self.w = 0.5
+        self._text: str | None = None
+        self._probs: tuple[np.ndarray, np.ndarray] = (np.zeros(0), np.zeros(0))
+
+    def log_probs(self, tokens: Any, text: str = "") -> np.ndarray:
+        if text != self._text:
+            first, second = (np.exp(m.log_probs(tokens, text)) for m in self.members)
+            self._text, self._probs = text, (first, second)
+        first, second = self._probs
+        out: np.ndarray = np.log(self.w * first + (1 - self.w) * second + 1e-30)
+        return out
 
 
 def answer(translator: Any, text: str, env: Any) -> str | None:
@@ -50,6 +72,8 @@ def main() -> int:
     default = get_translator("default")
     assert isinstance(default, TaggerTranslator)
     members = [TaggerTranslator(tagger=m) for m in default.tagger.members]
+    weighted = Weighted(default.tagger.members)
+    mixed = TaggerTranslator(tagger=weighted)
     rules = get_translator("rules")
     print(
         "| split | rows | default | tie-break | members differ | "
@@ -57,9 +81,10 @@ def main() -> int:
         + " |"
     )
     print("|---|---:|---:|---:|---:|" + "---:|" * len(THRESHOLDS))
-    flags = []
+    flags, by_weight = [], []
     for split in ("simple", "hard"):
         ok, rule_ok, tie_ok, conf, differ = [], [], [], [], 0
+        weight_ok = np.zeros(len(WEIGHTS), int)
         for seed in args.seed:
             for row in load_split(split, seed=seed):
                 text, env = parse_user_message(row["messages"][1]["content"])
@@ -75,6 +100,9 @@ def main() -> int:
                 rule_ok.append(theirs == ref)
                 tie_ok.append(pick == ref)
                 conf.append(default.confidence(text))
+                for j, w in enumerate(WEIGHTS):
+                    weighted.w = w
+                    weight_ok[j] += answer(mixed, text, env) == ref
         good, base, c = np.array(ok), np.array(rule_ok), np.array(conf)
         backs = [np.where(c < t, base, good).mean() for t in THRESHOLDS]
         print(
@@ -83,9 +111,14 @@ def main() -> int:
             + " |"
         )
         flags += [(split, t, (c < t).mean(), (c < t)[~good].mean()) for t in THRESHOLDS]
+        by_weight.append((split, len(good), weight_ok))
     print("\n| split | confidence below | rows flagged | errors flagged |\n|---|---:|---:|---:|")
     for split, t, rows, errors in flags:
         print(f"| {split} | {t} | {rows:.1%} | {errors:.1%} |")
+    print("\n| split | rows | " + " | ".join(f"w = {w}" for w in WEIGHTS) + " |")
+    print("|---|---:|" + "---:|" * len(WEIGHTS))
+    for split, n, counts in by_weight:
+        print(f"| {split} | {n} | " + " | ".join(str(int(k)) for k in counts) + " |")
     return 0
 
 
