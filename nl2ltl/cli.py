@@ -57,21 +57,25 @@ def _ask(prompt: str, read: Callable[[], str], write: Callable[[str], object]) -
 
 
 def _translate(args: argparse.Namespace) -> int:
-    from nl2ltl.translate import get_translator
+    from nl2ltl.translate import TaggerTranslator, get_translator
 
     text = sys.stdin.read() if args.text == "-" else args.text
     env = Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
     translator = get_translator(args.translator)
-    clauses = translator.translate(text, env)
+    confidence = None
+    if isinstance(translator, TaggerTranslator):
+        clauses, confidence = translator.translate_with_confidence(text, env)
+    else:
+        clauses = translator.translate(text, env)
     if args.json and not args.confirm:
         print(json.dumps(clauses, indent=1))
-        _second_look(translator, text)
+        _second_look(confidence)
         return 0
     if not clauses:
         print("no constraint found in the text", file=sys.stderr)
     for i, c in enumerate(clauses, 1):
         print(f"{i}. {clause_in_words(c, env)}\n   {clause_to_ltl(c)}")
-    _second_look(translator, text)
+    _second_look(confidence)
     if not args.confirm:
         if args.output:
             _write(args.output, clauses, text)
@@ -90,17 +94,13 @@ def _translate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _second_look(translator: object, text: str) -> None:
+def _second_look(confidence: float | None) -> None:
     """Warn (standard error) when a tagger translator is unsure of its reading."""
     from nl2ltl.translate import UNSURE_BELOW
 
-    confidence = getattr(translator, "confidence", None)
-    if confidence is None:
-        return
-    value = confidence(text)
-    if value < UNSURE_BELOW:
+    if confidence is not None and confidence < UNSURE_BELOW:
         print(
-            f"note: the translator is unsure of this command (confidence {value:.2f} < "
+            f"note: the translator is unsure of this command (confidence {confidence:.2f} < "
             f"{UNSURE_BELOW}): re-read it, a rule may be missing or the wrong way round",
             file=sys.stderr,
         )

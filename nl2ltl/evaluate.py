@@ -8,7 +8,10 @@ Metrics per command, averaged over the split:
 - ``order_invariant``: the same multiset of clauses;
 - ``semantic``: the conjunction of the predicted clauses is equivalent to the reference's,
   decided by ltlshield (the same rules, however written);
-- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``).
+- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``);
+- for a tagger translator, ``unsure_commands``: the share of commands whose confidence is below
+  :data:`nl2ltl.translate.UNSURE_BELOW` (where ``nl2ltl translate`` asks for a second look),
+  and ``unsure_errors``: the share of the errors among them.
 
 Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
 paper's sizes); ``operator`` and ``blind`` the hand-written commands in ``nl2ltl/data/``
@@ -40,7 +43,7 @@ from nl2ltl.schema import (
     check_clauses,
     parse_user_message,
 )
-from nl2ltl.translate import Translator, get_translator
+from nl2ltl.translate import UNSURE_BELOW, TaggerTranslator, Translator, get_translator
 
 __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
@@ -96,14 +99,21 @@ def evaluate(
         reference = json.loads(row["messages"][2]["content"])
         pred: list[dict[str, Any]] | None = None
         problem = ""
+        unsure = None
         start = time.perf_counter()
         try:
-            pred = translator.translate(text, env)
+            if isinstance(translator, TaggerTranslator):
+                pred, confidence = translator.translate_with_confidence(text, env)
+                unsure = confidence < UNSURE_BELOW
+            else:
+                pred = translator.translate(text, env)
         except AnswerError as err:
             problem = f"unparsable answer: {err}"
         except TranslationError as err:
             problem = f"translation error: {err}"
         latencies.append(time.perf_counter() - start)
+        if unsure is not None:
+            counts["unsure"] += unsure
         if pred is not None:
             counts["parse_ok"] += 1
             try:
@@ -130,6 +140,7 @@ def evaluate(
                     "expected": reference,
                     "predicted": pred,
                     "problem": problem,
+                    "unsure": unsure,
                     "meta": row.get("meta"),
                 }
             )
@@ -147,6 +158,11 @@ def evaluate(
         "latency_ms_p95": float(np.percentile(lat, 95)),
         "latency_ms_mean": float(lat.mean()),
     }
+    if isinstance(translator, TaggerTranslator) and n:  # the second-look note's reach
+        summary["unsure_commands"] = counts["unsure"] / n
+        summary["unsure_errors"] = (
+            sum(bool(e["unsure"]) for e in errors) / len(errors) if errors else 0.0
+        )
     idx = [i for i, r in enumerate(rows) if (r.get("meta") or {}).get("held_out")]
     if idx:
         wrong = {e["index"] for e in errors}

@@ -101,9 +101,15 @@ class TaggerTranslator:
         (``benchmarks/nl2ltl_referee.py``).
         """
         _, log_probs, labels = self._read(text)
-        if not labels:
-            return 1.0
-        return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
+        return _confidence(log_probs, labels)
+
+    def translate_with_confidence(
+        self, text: str, env: Environment
+    ) -> tuple[list[dict[str, Any]], float]:
+        """:meth:`translate` and :meth:`confidence` from one reading of the command."""
+        tokens, log_probs, labels = self._read(text)
+        clauses = check_clauses(expand(tokens, labels, env), env) if labels else []
+        return clauses, _confidence(log_probs, labels)
 
     def _read(self, text: str) -> tuple[list[Token], np.ndarray, list[int]]:
         """The tokens, the tagger's label log-probabilities and the decoded labels."""
@@ -115,6 +121,13 @@ class TaggerTranslator:
             return tokens, np.zeros((0, 0)), []
         log_probs = np.asarray(self.tagger.log_probs(tokens, text))
         return tokens, log_probs, decode(log_probs, cues=number_cues(text, tokens))
+
+
+def _confidence(log_probs: np.ndarray, labels: list[int]) -> float:
+    """The smallest probability of the chosen labels (1.0 when there are none)."""
+    if not labels:
+        return 1.0
+    return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
 
 
 @lru_cache(maxsize=1)

@@ -355,3 +355,22 @@ def test_cli_asks_for_a_second_look_only_when_the_translator_is_unsure(monkeypat
             assert ("translator is unsure" in got.err) is warned
             if extra:
                 assert json.loads(got.out)[0]["agent_id"] == 3
+
+
+def test_evaluation_counts_the_commands_and_errors_a_second_look_would_catch():
+    """With a tagger translator, the summary says how many commands fall below UNSURE_BELOW
+    and how many of the errors are among them; each error says whether it was flagged."""
+    from nl2ltl.translate import UNSURE_BELOW
+
+    env = Environment(**ENV)
+    right = {"type": "safety", "agent_id": 3, "node_id": 9}
+    wrong = {"type": "safety", "agent_id": 3, "node_id": 10}
+    text = "Robot 3 must never enter task 5."
+    rows = [chat_row(text, env, [right]), chat_row(text, env, [wrong])]
+    for p, flagged in ((UNSURE_BELOW - 0.1, 1.0), (0.99, 0.0)):
+        tr = TaggerTranslator(tagger=_FixedTagger(_probs([("B-robot", 0.99), ("I-task", p)])))
+        summary, errors = evaluate(tr, rows)
+        assert summary["exact"] == 0.5 and len(errors) == 1
+        assert summary["unsure_commands"] == flagged and summary["unsure_errors"] == flagged
+        assert errors[0]["unsure"] is bool(flagged)
+    assert "unsure_commands" not in evaluate(get_translator("rules"), rows)[0]
