@@ -8,7 +8,8 @@ Metrics per command, averaged over the split:
 - ``order_invariant``: the same multiset of clauses;
 - ``semantic``: the conjunction of the predicted clauses is equivalent to the reference's,
   decided by ltlshield (the same rules, however written);
-- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``);
+- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``, or of
+  ``translate_with_confidence`` for a tagger translator: the same work);
 - for a tagger translator, ``unsure_commands``: the share of commands whose confidence is below
   :data:`nl2ltl.translate.UNSURE_BELOW` (where ``nl2ltl translate`` asks for a second look),
   and ``unsure_errors``: the share of the errors among them.

@@ -87,10 +87,7 @@ class TaggerTranslator:
         self.tagger = load_tagger(p)
 
     def translate(self, text: str, env: Environment) -> list[dict[str, Any]]:
-        tokens, _, labels = self._read(text)
-        if not labels:
-            return []
-        return check_clauses(expand(tokens, labels, env), env)
+        return self.translate_with_confidence(text, env)[0]
 
     def confidence(self, text: str) -> float:
         """How sure the tagger is of its reading: the smallest probability of a label the
