@@ -252,7 +252,12 @@ class Tagger:
             got = self._ngram_cache[word] = char_ngrams(word, self.buckets)
         return got
 
-    def embed(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
+    def embed(
+        self, tokens: Sequence[Token], text: str = "", shared: dict[Any, np.ndarray] | None = None
+    ) -> np.ndarray:
+        """The tokens' input vectors. ``shared`` holds the features that depend only on the
+        command (word classes, rule roles), so that an ensemble's members compute them once."""
+        shared = {} if shared is None else shared
         w = self.w
         ids = word_ids(tokens, self.vocab)
         x = w["word.weight"][ids]
@@ -270,14 +275,18 @@ class Tagger:
         if "lex.weight" in w or self.classes_mask_vectors:
             from nl2ltl.lexicon import lexicon_features
 
-            lex = lexicon_features(text, tokens)
+            if "lex" not in shared:
+                shared["lex"] = lexicon_features(text, tokens)
+            lex = shared["lex"]
         if lex is not None and "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
             out = out + lex @ w["lex.weight"].T
         if "rule.weight" in w:  # the rule baseline's roles of the ids (nl2ltl.lexicon)
             from nl2ltl.lexicon import rule_roles
 
-            roles = rule_roles(text, tokens, by_kind=self.rule_roles_by_kind)
-            out = out + roles @ w["rule.weight"].T
+            key = ("rule_roles", self.rule_roles_by_kind)
+            if key not in shared:
+                shared[key] = rule_roles(text, tokens, by_kind=self.rule_roles_by_kind)
+            out = out + shared[key] @ w["rule.weight"].T
         if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
             from nl2ltl.senses import sense_bags
 
@@ -372,7 +381,8 @@ class TaggerEnsemble:
         if not numbers:
             return np.zeros((0, len(LABELS)), np.float32)
         with _single_thread(self.members[0]):
-            x = np.stack([m.embed(tokens, text) for m in self.members])
+            shared: dict[Any, np.ndarray] = {}  # the command's features, for every member
+            x = np.stack([m.embed(tokens, text, shared) for m in self.members])
             for layer in range(self.layers):
                 prefix = f"gru.l{layer}"
                 x = _bigru_stack(x, [m._layer(prefix) for m in self.members])
