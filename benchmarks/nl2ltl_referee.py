@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from nl2ltl.evaluate import load_split
-from nl2ltl.schema import canonical_json, parse_user_message
+from nl2ltl.schema import NL2LTLError, canonical_json, parse_user_message
 from nl2ltl.translate import TaggerTranslator, get_translator
 
 THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
@@ -58,8 +58,17 @@ def answer(translator: Any, text: str, env: Any) -> str | None:
     """The canonical JSON of a translator's clauses, or None where it raised."""
     try:
         return canonical_json(translator.translate(text, env))
-    except Exception:  # an id outside the environment, an unparsable answer: not exact
+    except NL2LTLError:  # an id outside the environment, an unparsable answer: not exact
         return None
+
+
+def read(translator: TaggerTranslator, text: str, env: Any) -> tuple[str | None, float]:
+    """:func:`answer` and the confidence of a tagger translator, from one reading."""
+    try:
+        clauses, confidence = translator.translate_with_confidence(text, env)
+    except NL2LTLError:  # the reading is kept by no one: read again for the confidence
+        return None, translator.confidence(text)
+    return canonical_json(clauses), confidence
 
 
 def main() -> int:
@@ -89,7 +98,7 @@ def main() -> int:
             for row in load_split(split, seed=seed):
                 text, env = parse_user_message(row["messages"][1]["content"])
                 ref = row["messages"][2]["content"]
-                mine, theirs = answer(default, text, env), answer(rules, text, env)
+                (mine, confidence), theirs = read(default, text, env), answer(rules, text, env)
                 own = [answer(m, text, env) for m in members]
                 pick = mine
                 if len(set(own)) > 1:
@@ -99,7 +108,7 @@ def main() -> int:
                 ok.append(mine == ref)
                 rule_ok.append(theirs == ref)
                 tie_ok.append(pick == ref)
-                conf.append(default.confidence(text))
+                conf.append(confidence)
                 for j, w in enumerate(WEIGHTS):
                     weighted.w = w
                     weight_ok[j] += answer(mixed, text, env) == ref
