@@ -13,7 +13,10 @@ rule baseline's. Then, per split:
   the baseline agrees with is taken (if exactly one is);
 - how many rows, and how many of the errors, each threshold flags;
 - *weights*: exact match when the members' probabilities are mixed as ``w p0 + (1 - w) p1``
-  instead of the shipped equal weights, for several weights ``w`` of member 0.
+  instead of the shipped equal weights, for several weights ``w`` of member 0;
+- *prior*: exact match and missed-rule rows when every label whose role the baseline gives the
+  number (:func:`nl2ltl.lexicon.rule_roles`) gains ``delta`` in log-probability before decoding,
+  a soft vote of the baseline on top of the roles member 0 already reads.
 
 One core. Nothing here is shipped: it measures whether another referee could help (see
 docs/results.md).
@@ -22,17 +25,33 @@ docs/results.md).
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from typing import Any
 
 import numpy as np
+from nl2ltl_draws import missed_rule  # this script's folder is on the path when it runs
 
 from nl2ltl.evaluate import load_split
+from nl2ltl.lexicon import RULE_ROLES, rule_roles
 from nl2ltl.schema import NL2LTLError, canonical_json, parse_user_message
+from nl2ltl.tagging import LABELS
 from nl2ltl.translate import TaggerTranslator, get_translator
 
 THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 WEIGHTS = (0.0, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 1.0)
+DELTAS = (0.0, 0.5, 1.0, 2.0, 3.0, 5.0)
+#: The baseline's role (a column of ``rule_roles``) that backs each role of a label: a place
+#: backs the task, depot and node labels; a chain's tasks are predecessors and successors.
+_BACKS = {
+    "robot": ("robot",),
+    "task": ("place",),
+    "depot": ("place",),
+    "node": ("place",),
+    "pred": ("pred",),
+    "succ": ("succ",),
+    "chain": ("pred", "succ"),
+}
 
 
 class Weighted:
@@ -52,6 +71,40 @@ class Weighted:
         first, second = self._probs
         out: np.ndarray = np.log(self.w * first + (1 - self.w) * second + 1e-30)
         return out
+
+
+class Prior:
+    """A tagger whose labels gain ``delta`` in log-probability where the rule baseline gives
+    the number that label's role; the tagger runs once per command."""
+
+    def __init__(self, tagger: Any) -> None:
+        self.tagger = tagger
+        self.delta = 0.0
+        self._text: str | None = None
+        self._base = np.zeros(0)
+        self._bias = np.zeros(0)
+        columns = [
+            [RULE_ROLES.index(r) for r in _BACKS[label.split("-", 1)[1]]] if i else []
+            for i, label in enumerate(LABELS)
+        ]
+        self._backs = np.zeros((len(RULE_ROLES), len(LABELS)), np.float32)
+        for label, cols in enumerate(columns):
+            self._backs[cols, label] = 1.0
+
+    def log_probs(self, tokens: Any, text: str = "") -> np.ndarray:
+        if text != self._text:
+            numbers = [i for i, t in enumerate(tokens) if t.is_number]
+            self._base = np.asarray(self.tagger.log_probs(tokens, text))
+            roles = rule_roles(text, tokens)[numbers]
+            self._text, self._bias = text, np.minimum(roles @ self._backs, 1.0)
+        out = self._base + self.delta * self._bias
+        return out - np.logaddexp.reduce(out, axis=1, keepdims=True)
+
+
+def missed(reference: str, got: str | None) -> bool:
+    """Whether a reference clause is absent from the answer (a reversed order counts)."""
+    predicted = None if got is None else json.loads(got)
+    return missed_rule({"expected": json.loads(reference), "predicted": predicted})
 
 
 def answer(translator: Any, text: str, env: Any) -> str | None:
@@ -84,16 +137,19 @@ def main() -> int:
     weighted = Weighted(default.tagger.members)
     mixed = TaggerTranslator(tagger=weighted)
     rules = get_translator("rules")
+    prior = Prior(default.tagger)
+    primed = TaggerTranslator(tagger=prior)
     print(
         "| split | rows | default | tie-break | members differ | "
         + " | ".join(f"back-off < {t}" for t in THRESHOLDS)
         + " |"
     )
     print("|---|---:|---:|---:|---:|" + "---:|" * len(THRESHOLDS))
-    flags, by_weight = [], []
+    flags, by_weight, by_delta = [], [], []
     for split in ("simple", "hard"):
         ok, rule_ok, tie_ok, conf, differ = [], [], [], [], 0
         weight_ok = np.zeros(len(WEIGHTS), int)
+        delta_ok, delta_missed = np.zeros(len(DELTAS), int), np.zeros(len(DELTAS), int)
         for seed in args.seed:
             for row in load_split(split, seed=seed):
                 text, env = parse_user_message(row["messages"][1]["content"])
@@ -112,6 +168,11 @@ def main() -> int:
                 for j, w in enumerate(WEIGHTS):
                     weighted.w = w
                     weight_ok[j] += answer(mixed, text, env) == ref
+                for j, delta in enumerate(DELTAS):
+                    prior.delta = delta
+                    got = answer(primed, text, env)
+                    delta_ok[j] += got == ref
+                    delta_missed[j] += got != ref and missed(ref, got)
         good, base, c = np.array(ok), np.array(rule_ok), np.array(conf)
         backs = [np.where(c < t, base, good).mean() for t in THRESHOLDS]
         print(
@@ -121,6 +182,7 @@ def main() -> int:
         )
         flags += [(split, t, (c < t).mean(), (c < t)[~good].mean()) for t in THRESHOLDS]
         by_weight.append((split, len(good), weight_ok))
+        by_delta.append((split, len(good), delta_ok, delta_missed))
     print("\n| split | confidence below | rows flagged | errors flagged |\n|---|---:|---:|---:|")
     for split, t, rows, errors in flags:
         print(f"| {split} | {t} | {rows:.1%} | {errors:.1%} |")
@@ -128,6 +190,12 @@ def main() -> int:
     print("|---|---:|" + "---:|" * len(WEIGHTS))
     for split, n, counts in by_weight:
         print(f"| {split} | {n} | " + " | ".join(str(int(k)) for k in counts) + " |")
+    print("\nexact / missed-rule rows with the baseline's prior")
+    print("| split | rows | " + " | ".join(f"delta = {d}" for d in DELTAS) + " |")
+    print("|---|---:|" + "---:|" * len(DELTAS))
+    for split, n, exact, miss in by_delta:
+        cells = " | ".join(f"{int(e)} / {int(m)}" for e, m in zip(exact, miss, strict=True))
+        print(f"| {split} | {n} | {cells} |")
     return 0
 
 

@@ -36,3 +36,46 @@ def test_a_missed_rule_is_a_reference_clause_absent_from_the_prediction():
     assert draws.missed_rule({"expected": [rule], "predicted": [flipped]})  # reversed
     assert draws.missed_rule({"expected": [rule], "predicted": None})  # no answer
     assert not draws.missed_rule({"expected": [rule], "predicted": [extra, rule]})  # spurious
+
+
+_REFEREE_PATH = _PATH.with_name("nl2ltl_referee.py")
+
+
+def _referee():
+    import sys
+
+    sys.path.insert(0, str(_REFEREE_PATH.parent))  # it imports nl2ltl_draws, as when it runs
+    spec = importlib.util.spec_from_file_location("nl2ltl_referee", _REFEREE_PATH)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_baselines_prior_leaves_the_tagger_alone_at_delta_0_and_decides_at_a_large_delta():
+    import numpy as np
+
+    from nl2ltl.tagging import LABELS, tokenize
+    from nl2ltl.translate import get_translator
+
+    referee = _referee()
+    tagger = get_translator("default").tagger
+    # a held-out phrasing the baseline reads as a ban: robot 12 may not visit warehouse 0
+    text = "Treat warehouse 0 as no-go for robot 12."
+    tokens = tokenize(text)
+    prior = referee.Prior(tagger)
+    base = np.asarray(tagger.log_probs(tokens, text))
+    np.testing.assert_allclose(prior.log_probs(tokens, text), base, atol=1e-5)
+    prior.delta = 50.0
+    shifted = prior.log_probs(tokens, text)
+    assert np.allclose(np.exp(shifted).sum(axis=1), 1.0, atol=1e-5)
+    place, robot = (LABELS[j].split("-")[1] for j in shifted.argmax(axis=1))
+    assert place in {"task", "depot", "node"} and robot == "robot"
+
+
+def test_a_referee_answer_misses_a_rule_when_a_reference_clause_is_absent():
+    referee = _referee()
+    rule = '[{"predecessor_task_id":1,"successor_task_id":2,"type":"sequential"}]'
+    assert referee.missed(rule, None)
+    assert referee.missed(rule, "[]")
+    assert not referee.missed(rule, rule)
