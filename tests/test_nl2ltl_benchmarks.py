@@ -1,8 +1,10 @@
-"""The helpers of benchmarks/nl2ltl_draws.py: missed rules and the interval of a rate."""
+"""The helpers of benchmarks/nl2ltl_draws.py (missed rules, the interval of a rate) and of
+benchmarks/nl2ltl_referee.py (the rule baseline's prior)."""
 
 from __future__ import annotations
 
 import importlib.util
+import sys
 from pathlib import Path
 
 import pytest
@@ -11,10 +13,21 @@ from hypothesis import strategies as st
 
 pytest.importorskip("scipy")
 _PATH = Path(__file__).resolve().parents[1] / "benchmarks" / "nl2ltl_draws.py"
-_SPEC = importlib.util.spec_from_file_location("nl2ltl_draws", _PATH)
-assert _SPEC is not None and _SPEC.loader is not None
-draws = importlib.util.module_from_spec(_SPEC)
-_SPEC.loader.exec_module(draws)
+
+
+def _load(name: str):
+    """A script of benchmarks/ as a module; its folder on the path, as when it runs."""
+    if str(_PATH.parent) not in sys.path:
+        sys.path.insert(0, str(_PATH.parent))
+    spec = importlib.util.spec_from_file_location(name, _PATH.with_name(f"{name}.py"))
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+draws = _load("nl2ltl_draws")
+referee = _load("nl2ltl_referee")
 
 
 @settings(deadline=None)  # the first call imports scipy.stats
@@ -38,27 +51,12 @@ def test_a_missed_rule_is_a_reference_clause_absent_from_the_prediction():
     assert not draws.missed_rule({"expected": [rule], "predicted": [extra, rule]})  # spurious
 
 
-_REFEREE_PATH = _PATH.with_name("nl2ltl_referee.py")
-
-
-def _referee():
-    import sys
-
-    sys.path.insert(0, str(_REFEREE_PATH.parent))  # it imports nl2ltl_draws, as when it runs
-    spec = importlib.util.spec_from_file_location("nl2ltl_referee", _REFEREE_PATH)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_baselines_prior_leaves_the_tagger_alone_at_delta_0_and_decides_at_a_large_delta():
     import numpy as np
 
     from nl2ltl.tagging import LABELS, tokenize
     from nl2ltl.translate import get_translator
 
-    referee = _referee()
     tagger = get_translator("default").tagger
     # a held-out phrasing the baseline reads as a ban: robot 12 may not visit warehouse 0
     text = "Treat warehouse 0 as no-go for robot 12."
@@ -74,7 +72,6 @@ def test_the_baselines_prior_leaves_the_tagger_alone_at_delta_0_and_decides_at_a
 
 
 def test_a_referee_answer_misses_a_rule_when_a_reference_clause_is_absent():
-    referee = _referee()
     rule = '[{"predecessor_task_id":1,"successor_task_id":2,"type":"sequential"}]'
     assert referee.missed(rule, None)
     assert referee.missed(rule, "[]")
