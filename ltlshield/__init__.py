@@ -37,7 +37,15 @@ from ltlshield.normal import canonical, canonical_set, canonical_text, conjuncti
 from ltlshield.parse import as_formula, parse, parse_atom
 from ltlshield.printer import to_string
 from ltlshield.shield import Decision, EventBatch, Shield, Snapshot, StepResult
-from ltlshield.spec import SpecEntry, format_spec, load_spec, parse_spec
+from ltlshield.spec import (
+    SpecEntry,
+    SpecEnvironment,
+    format_spec,
+    load_spec,
+    load_spec_environment,
+    parse_spec,
+    spec_environment,
+)
 from ltlshield.syntax import (
     FALSE,
     TRUE,
@@ -95,6 +103,7 @@ __all__ = [
     "Snapshot",
     "SpecCheck",
     "SpecEntry",
+    "SpecEnvironment",
     "SpecError",
     "SpecTooLargeError",
     "StepResult",
@@ -124,6 +133,7 @@ __all__ = [
     "family",
     "format_spec",
     "load_spec",
+    "load_spec_environment",
     "nnf",
     "parse",
     "parse_atom",
@@ -131,6 +141,7 @@ __all__ = [
     "parse_spec",
     "parse_trace",
     "simplify",
+    "spec_environment",
     "temporal_class",
     "to_string",
     "visit",

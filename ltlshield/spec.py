@@ -7,13 +7,22 @@
     !done(t5) U done(t4)        # task 4 before task 5
 
 An entry without a label is named ``line<N>``.
+
+A spec may say which environment its ids were written for, in a comment line::
+
+    # environment: num_agents=9 num_tasks=15 num_depots=3
+
+Node ids depend on it (depot ``d`` is node ``d``, task ``t`` is node ``num_depots + t``), so
+the same file names other places in an environment with another number of depots. A scheduler
+that reads the line (:func:`spec_environment`) can refuse a spec written for other sizes;
+``nl2ltl translate`` writes it, and ``robosched run --spec`` checks it.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from ltlshield.errors import FormulaSyntaxError, SpecError
@@ -21,9 +30,19 @@ from ltlshield.parse import as_formula, parse
 from ltlshield.printer import to_string
 from ltlshield.syntax import Formula
 
-__all__ = ["SpecEntry", "format_spec", "load_spec", "parse_spec"]
+__all__ = [
+    "SpecEntry",
+    "SpecEnvironment",
+    "format_spec",
+    "load_spec",
+    "load_spec_environment",
+    "parse_spec",
+    "spec_environment",
+]
 
 _LABEL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_.\-]*)\s*:")
+_ENVIRONMENT = re.compile(r"\s*#\s*environment\s*:(.*)\Z")
+_SIZE = re.compile(r"([a-z_]+)=(\d+)\Z")
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,6 +52,33 @@ class SpecEntry:
     name: str
     formula: Formula
     line: int
+
+
+@dataclass(frozen=True, slots=True)
+class SpecEnvironment:
+    """The sizes a spec's ids were written for: robots, tasks and depots (ids are zero-based).
+
+    >>> SpecEnvironment(9, 15, 3).line()
+    '# environment: num_agents=9 num_tasks=15 num_depots=3'
+    """
+
+    num_agents: int
+    num_tasks: int
+    num_depots: int
+
+    def __post_init__(self) -> None:
+        for name in _SIZES:
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"{name} must be an int of at least 1, got {value!r}")
+
+    def line(self) -> str:
+        """The comment line that records these sizes in a spec file."""
+        sizes = " ".join(f"{name}={getattr(self, name)}" for name in _SIZES)
+        return f"# environment: {sizes}"
+
+
+_SIZES = tuple(f.name for f in fields(SpecEnvironment))
 
 
 def _strip_comment(line: str) -> str:
@@ -89,21 +135,73 @@ def parse_spec(text: str, *, source: str = "<spec>") -> tuple[SpecEntry, ...]:
     return tuple(entries)
 
 
-def load_spec(path: str | Path) -> tuple[SpecEntry, ...]:
-    """Read and parse a spec file (UTF-8)."""
+def spec_environment(text: str, *, source: str = "<spec>") -> SpecEnvironment | None:
+    """The environment a spec's ``# environment:`` line records, or None if it has none.
+
+    Raises:
+        SpecError: the line lacks a size, has an unknown one or is not ``name=N`` pairs, or two
+            such lines disagree (the message names the line).
+
+    >>> spec_environment("# environment: num_agents=9 num_tasks=15 num_depots=3\\nG !b")
+    SpecEnvironment(num_agents=9, num_tasks=15, num_depots=3)
+    """
+    found: tuple[SpecEnvironment, int] | None = None
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        m = _ENVIRONMENT.match(raw)
+        if not m:
+            continue
+        where = f"{source}:{lineno}"
+        sizes: dict[str, int] = {}
+        for pair in m.group(1).split():
+            got = _SIZE.match(pair)
+            if not got or got.group(1) not in _SIZES:
+                raise SpecError(
+                    f"{where}: {pair!r} is not a size of the environment line: write "
+                    + " ".join(f"{name}=N" for name in _SIZES)
+                )
+            sizes[got.group(1)] = int(got.group(2))
+        missing = [name for name in _SIZES if name not in sizes]
+        if missing:
+            raise SpecError(f"{where}: the environment line lacks {', '.join(missing)}")
+        try:
+            env = SpecEnvironment(**sizes)
+        except ValueError as err:
+            raise SpecError(f"{where}: {err}") from None
+        if found is not None and found[0] != env:
+            raise SpecError(f"{where}: a second environment line disagrees with line {found[1]}")
+        found = found or (env, lineno)
+    return None if found is None else found[0]
+
+
+def _read(path: str | Path) -> str:
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        return p.read_text(encoding="utf-8")
     except OSError as err:
         raise SpecError(f"cannot read spec file {str(p)!r}: {err.strerror or err}") from None
-    return parse_spec(text, source=str(p))
+
+
+def load_spec(path: str | Path) -> tuple[SpecEntry, ...]:
+    """Read and parse a spec file (UTF-8)."""
+    return parse_spec(_read(path), source=str(path))
+
+
+def load_spec_environment(path: str | Path) -> SpecEnvironment | None:
+    """Read a spec file's environment line (:func:`spec_environment`)."""
+    return spec_environment(_read(path), source=str(path))
 
 
 def format_spec(
-    formulas: Iterable[str | Formula | tuple[str, str | Formula]], *, header: str = ""
+    formulas: Iterable[str | Formula | tuple[str, str | Formula]],
+    *,
+    header: str = "",
+    environment: SpecEnvironment | None = None,
 ) -> str:
-    """The text of a spec file for formulas or ``(name, formula)`` pairs."""
+    """The text of a spec file for formulas or ``(name, formula)`` pairs, after the ``header``
+    comment and the ``environment`` line, if given."""
     lines = [f"# {h}" if h else "#" for h in header.splitlines()] if header else []
+    if environment is not None:
+        lines.append(environment.line())
     for item in formulas:
         if isinstance(item, tuple):
             name, f = item

@@ -2,14 +2,21 @@
 
     nl2ltl translate --agents 36 --tasks 100 --depots 6 "Robot 3 must never enter task 12."
     nl2ltl translate --agents 36 --tasks 100 --depots 6 --json "..."
-    nl2ltl translate --agents 36 --tasks 100 --depots 6 --confirm -o rules.ltl "..."
+    nl2ltl translate --tier 1 --confirm -o rules.ltl "..."
+    robosched run --tier 1 --spec rules.ltl
+
+The environment (how many robots, tasks and depots: a task's node id depends on the number of
+depots) is given by the three sizes, by a tier of the paper (``--tier``) or by an instance file
+of ``robosched gen`` (``--instance``).
 
 ``--confirm`` asks the operator to accept or reject each proposed clause (the human in the loop
 of the paper) and writes the accepted ones as a spec file that ``ltlshield check --spec`` and
-``robosched run --spec`` read. When the shipped translator is unsure of a command (its
-``confidence`` is below ``nl2ltl.translate.UNSURE_BELOW``), a note on standard error asks for a
-second look: a rule it missed has no clause to reject. Exit status: 0 ok, 1 nothing accepted,
-2 usage or input error.
+``robosched run --spec`` read. The file records the environment, so that ``robosched run``
+refuses it for instances of other sizes, where its node ids would name other places.
+
+When the shipped translator is unsure of a command (its ``confidence`` is below
+``nl2ltl.translate.UNSURE_BELOW``), a note on standard error asks for a second look: a rule it
+missed has no clause to reject. Exit status: 0 ok, 1 nothing accepted, 2 usage or input error.
 """
 
 from __future__ import annotations
@@ -20,7 +27,7 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from ltlshield import format_spec
+from ltlshield import SpecEnvironment, format_spec
 from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
 
 __all__ = ["main"]
@@ -31,9 +38,14 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     t = sub.add_parser("translate", help="translate a command into clauses")
     t.add_argument("text", help="the command ('-' reads standard input)")
-    t.add_argument("--agents", type=int, required=True, help="number of robots")
-    t.add_argument("--tasks", type=int, required=True, help="number of tasks")
-    t.add_argument("--depots", type=int, required=True, help="number of depots")
+    t.add_argument("--agents", type=int, help="number of robots")
+    t.add_argument("--tasks", type=int, help="number of tasks")
+    t.add_argument("--depots", type=int, help="number of depots")
+    where = t.add_mutually_exclusive_group()
+    where.add_argument(
+        "--tier", choices=["1", "2", "3", "4", "stress"], help="the sizes of a tier of the paper"
+    )
+    where.add_argument("--instance", help="the sizes of an instance file of 'robosched gen'")
     t.add_argument(
         "--translator",
         default="default",
@@ -56,11 +68,44 @@ def _ask(prompt: str, read: Callable[[], str], write: Callable[[str], object]) -
         write("please answer y or n\n")
 
 
+class _UsageError(ValueError):
+    """The command line is inconsistent; the message says what to give instead."""
+
+
+def _environment(args: argparse.Namespace) -> Environment:
+    """The sizes from ``--agents/--tasks/--depots``, ``--tier`` or ``--instance`` (one way)."""
+    sizes = {"--agents": args.agents, "--tasks": args.tasks, "--depots": args.depots}
+    given = [name for name, value in sizes.items() if value is not None]
+    if args.tier or args.instance:
+        if given:
+            source = "--tier" if args.tier else "--instance"
+            raise _UsageError(f"{source} sets the sizes: drop {', '.join(given)}")
+        if args.tier:
+            from robosched import TIERS
+
+            r = TIERS[args.tier]
+            return Environment(
+                num_agents=r.species[0] * r.robots_per_species[0],
+                num_tasks=r.tasks[0],
+                num_depots=r.depots[0],
+            )
+        from robosched import load_instance
+
+        inst = load_instance(args.instance)
+        return Environment(
+            num_agents=inst.num_agents, num_tasks=inst.num_tasks, num_depots=inst.num_depots
+        )
+    if len(given) < len(sizes):
+        missing = ", ".join(name for name in sizes if name not in given)
+        raise _UsageError(f"give the environment: {missing} (or --tier N, or --instance FILE)")
+    return Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
+
+
 def _translate(args: argparse.Namespace) -> int:
     from nl2ltl.translate import TaggerTranslator, get_translator
 
+    env = _environment(args)
     text = sys.stdin.read() if args.text == "-" else args.text
-    env = Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
     translator = get_translator(args.translator)
     confidence = None
     if isinstance(translator, TaggerTranslator):
@@ -78,7 +123,7 @@ def _translate(args: argparse.Namespace) -> int:
     _second_look(confidence)
     if not args.confirm:
         if args.output:
-            _write(args.output, clauses, text)
+            _write(args.output, clauses, text, env)
         return 0
     accepted = []
     for i, c in enumerate(clauses, 1):
@@ -88,7 +133,7 @@ def _translate(args: argparse.Namespace) -> int:
     if not accepted:
         print("nothing accepted; no file written", file=sys.stderr)
         return 1
-    _write(out, accepted, text)
+    _write(out, accepted, text, env)
     if args.json:
         print(json.dumps(accepted, indent=1))
     return 0
@@ -106,9 +151,10 @@ def _second_look(confidence: float | None) -> None:
         )
 
 
-def _write(path: str, clauses: Sequence[dict], text: str) -> None:
+def _write(path: str, clauses: Sequence[dict], text: str, env: Environment) -> None:
     header = "accepted by the operator from: " + " ".join(text.split())[:200]
-    body = format_spec([clause_to_ltl(c) for c in clauses], header=header)
+    sizes = SpecEnvironment(env.num_agents, env.num_tasks, env.num_depots)
+    body = format_spec([clause_to_ltl(c) for c in clauses], header=header, environment=sizes)
     Path(path).write_text(body, encoding="utf-8")
     print(f"wrote {path}: {len(clauses)} clauses (ltlshield check --spec {path})", file=sys.stderr)
 

@@ -18,7 +18,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from ltlshield import ClauseError, LTLShieldError, clause_from_formula, load_spec
+from ltlshield import (
+    ClauseError,
+    LTLShieldError,
+    clause_from_formula,
+    load_spec,
+    load_spec_environment,
+)
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
@@ -172,6 +178,19 @@ def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instan
 
 def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
     entries = load_spec(path)
+    written_for = load_spec_environment(path)
+    if written_for is not None:
+        for inst in insts:
+            sizes = (inst.num_agents, inst.num_tasks, inst.num_depots)
+            if sizes != (written_for.num_agents, written_for.num_tasks, written_for.num_depots):
+                raise _UsageError(
+                    f"{path} was written for {written_for.num_agents} robots, "
+                    f"{written_for.num_tasks} tasks and {written_for.num_depots} depots, but "
+                    f"{_name(inst)} has {sizes[0]}, {sizes[1]} and {sizes[2]}: its node ids would "
+                    "name other places there. Write the rules for these instances (nl2ltl "
+                    "translate --tier N or --instance FILE), or delete the file's environment "
+                    "line to enforce its ids as they are"
+                )
     extra: list[Any] = []
     for e in entries:
         try:

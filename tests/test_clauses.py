@@ -10,6 +10,7 @@ from ltlshield import (
     ClauseError,
     SafetyClause,
     SequentialClause,
+    SpecEnvironment,
     SpecError,
     canonical_text,
     clause_from_dict,
@@ -17,6 +18,7 @@ from ltlshield import (
     enforced_precedence,
     format_spec,
     parse_spec,
+    spec_environment,
 )
 
 ids = st.integers(0, 500)
@@ -98,3 +100,38 @@ def test_format_spec_round_trips():
     spec = parse_spec(text)
     assert [e.name for e in spec] == ["r1", "line3"]
     assert str(spec[1].formula) == "!done(t5) U done(t4)"
+
+
+@given(st.integers(1, 500), st.integers(1, 500), st.integers(1, 500))
+def test_a_specs_environment_line_round_trips_and_is_a_comment_to_the_formulas(a, t, d):
+    """format_spec's environment line is what spec_environment reads; parse_spec skips it."""
+    env = SpecEnvironment(a, t, d)
+    text = format_spec(["G !visit(r0,n1)"], header="accepted", environment=env)
+    assert spec_environment(text) == env
+    assert [str(e.formula) for e in parse_spec(text)] == ["G !visit(r0,n1)"]
+
+
+def test_a_spec_without_an_environment_line_has_none():
+    assert spec_environment(format_spec(["G !visit(r0,n1)"], header="environment")) is None
+
+
+@pytest.mark.parametrize(
+    "line, fragment",
+    [
+        ("# environment: num_agents=9 num_tasks=15", "lacks num_depots"),
+        ("# environment: num_agents=9 num_tasks=15 num_depots=3 robots=2", "'robots=2' is not"),
+        ("# environment: num_agents=9 num_tasks=15 num_depots=x", "'num_depots=x' is not"),
+        ("# environment: num_agents=0 num_tasks=15 num_depots=3", "at least 1, got 0"),
+    ],
+)
+def test_a_malformed_environment_line_is_a_spec_error_naming_the_line(line, fragment):
+    with pytest.raises(SpecError, match=fragment) as info:
+        spec_environment(f"G !a\n{line}\n", source="rules.ltl")
+    assert str(info.value).startswith("rules.ltl:2: ")
+
+
+def test_two_environment_lines_must_agree():
+    one = SpecEnvironment(9, 15, 3).line()
+    assert spec_environment(f"{one}\n{one}\n") == SpecEnvironment(9, 15, 3)
+    with pytest.raises(SpecError, match="disagrees with line 1"):
+        spec_environment(f"{one}\n{SpecEnvironment(9, 15, 4).line()}\n")

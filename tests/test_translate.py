@@ -182,6 +182,35 @@ def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, c
     assert confirm(tmp_path / "none.ltl", "Robot 3 must never enter task 5.") == 1
 
 
+def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down(
+    tmp_path, monkeypatch, capsys
+):
+    """--tier and --instance give the sizes (a task's node id depends on the depots), and the
+    spec file records them; giving sizes two ways, or too few, is a usage error."""
+    import io
+
+    from ltlshield import SpecEnvironment, load_spec, load_spec_environment
+    from robosched import generate_instance
+
+    text = "Robot 3 must never enter task 5."
+    out = tmp_path / "tier1.ltl"
+    monkeypatch.setattr("sys.stdin", io.StringIO("y\n"))
+    assert main(["translate", "--tier", "1", "--confirm", "-o", str(out), text]) == 0
+    assert [str(e.formula) for e in load_spec(out)] == ["G !visit(r3,n8)"]  # 3 depots in tier 1
+    assert load_spec_environment(out) == SpecEnvironment(9, 15, 3)
+    capsys.readouterr()
+    instance = tmp_path / "inst.json"
+    instance.write_text(generate_instance(5, tier=2).to_json())
+    assert main(["translate", "--instance", str(instance), "--json", text]) == 0
+    assert json.loads(capsys.readouterr().out) == [
+        {"type": "safety", "agent_id": 3, "node_id": 9}  # 4 depots in tier 2
+    ]
+    assert main(["translate", "--tier", "1", "--agents", "3", text]) == 2
+    assert "--tier sets the sizes: drop --agents" in capsys.readouterr().err
+    assert main(["translate", "--agents", "3", text]) == 2
+    assert "give the environment: --tasks, --depots" in capsys.readouterr().err
+
+
 def test_training_script_runs_end_to_end(tmp_path):
     """python -m nl2ltl.train writes loadable weights and a log (a tiny run)."""
     pytest.importorskip("torch")
