@@ -11,6 +11,7 @@ from ltlshield.automaton import Automaton, Edge, Verdict, compile
 from ltlshield.classify import Classification, classify, equivalent, family, temporal_class
 from ltlshield.clauses import (
     Clause,
+    Environment,
     SafetyClause,
     SequentialClause,
     clause_from_dict,
@@ -39,7 +40,7 @@ from ltlshield.printer import to_string
 from ltlshield.shield import Decision, EventBatch, Shield, Snapshot, StepResult
 from ltlshield.spec import (
     SpecEntry,
-    SpecEnvironment,
+    environment_line,
     format_spec,
     load_spec,
     load_spec_environment,
@@ -83,6 +84,7 @@ __all__ = [
     "Const",
     "Decision",
     "Edge",
+    "Environment",
     "Equiv",
     "EventBatch",
     "Finally",
@@ -103,7 +105,6 @@ __all__ = [
     "Snapshot",
     "SpecCheck",
     "SpecEntry",
-    "SpecEnvironment",
     "SpecError",
     "SpecTooLargeError",
     "StepResult",
@@ -129,6 +130,7 @@ __all__ = [
     "conjunction",
     "done",
     "enforced_precedence",
+    "environment_line",
     "equivalent",
     "family",
     "format_spec",

@@ -29,6 +29,7 @@ from ltlshield.syntax import Atom, Formula, Globally, Not, Until, WeakUntil
 
 __all__ = [
     "Clause",
+    "Environment",
     "SafetyClause",
     "SequentialClause",
     "clause_from_dict",
@@ -57,6 +58,38 @@ def _check_id(value: object, what: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         raise ClauseError(f"{what} id must be a non-negative int, got {value!r}")
     return value
+
+
+@dataclass(frozen=True, slots=True)
+class Environment:
+    """The sizes clause ids refer to: robots, tasks and depots (ids are zero-based).
+
+    Node ids depend on it: depot ``d`` is node ``d`` and task ``t`` is node ``num_depots + t``.
+
+    >>> Environment(num_agents=9, num_tasks=15, num_depots=3).num_nodes
+    18
+    """
+
+    num_agents: int
+    num_tasks: int
+    num_depots: int
+
+    def __post_init__(self) -> None:
+        for name in ("num_agents", "num_tasks", "num_depots"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"{name} must be an int >= 1, got {value!r}")
+
+    @property
+    def num_nodes(self) -> int:
+        return self.num_depots + self.num_tasks
+
+    def to_dict(self) -> dict[str, int]:
+        return {
+            "num_agents": self.num_agents,
+            "num_tasks": self.num_tasks,
+            "num_depots": self.num_depots,
+        }
 
 
 @dataclass(frozen=True, slots=True)

@@ -14,17 +14,19 @@ A spec may say which environment its ids were written for, in a comment line::
 
 Node ids depend on it (depot ``d`` is node ``d``, task ``t`` is node ``num_depots + t``), so
 the same file names other places in an environment with another number of depots. A scheduler
-that reads the line (:func:`spec_environment`) can refuse a spec written for other sizes;
-``nl2ltl translate`` writes it, and ``robosched run --spec`` checks it.
+that reads the line (:func:`spec_environment` gives an :class:`~ltlshield.Environment`) can
+refuse a spec written for other sizes; ``nl2ltl translate`` writes it, and ``robosched run
+--spec`` checks it.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 
+from ltlshield.clauses import Environment
 from ltlshield.errors import FormulaSyntaxError, SpecError
 from ltlshield.parse import as_formula, parse
 from ltlshield.printer import to_string
@@ -32,7 +34,7 @@ from ltlshield.syntax import Formula
 
 __all__ = [
     "SpecEntry",
-    "SpecEnvironment",
+    "environment_line",
     "format_spec",
     "load_spec",
     "load_spec_environment",
@@ -54,31 +56,18 @@ class SpecEntry:
     line: int
 
 
-@dataclass(frozen=True, slots=True)
-class SpecEnvironment:
-    """The sizes a spec's ids were written for: robots, tasks and depots (ids are zero-based).
+#: The sizes of an environment line, in the order it is written.
+_SIZES = ("num_agents", "num_tasks", "num_depots")
 
-    >>> SpecEnvironment(9, 15, 3).line()
+
+def environment_line(environment: Environment) -> str:
+    """The comment line that records an environment in a spec file.
+
+    >>> environment_line(Environment(num_agents=9, num_tasks=15, num_depots=3))
     '# environment: num_agents=9 num_tasks=15 num_depots=3'
     """
-
-    num_agents: int
-    num_tasks: int
-    num_depots: int
-
-    def __post_init__(self) -> None:
-        for name in _SIZES:
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ValueError(f"{name} must be an int of at least 1, got {value!r}")
-
-    def line(self) -> str:
-        """The comment line that records these sizes in a spec file."""
-        sizes = " ".join(f"{name}={getattr(self, name)}" for name in _SIZES)
-        return f"# environment: {sizes}"
-
-
-_SIZES = tuple(f.name for f in fields(SpecEnvironment))
+    sizes = " ".join(f"{name}={getattr(environment, name)}" for name in _SIZES)
+    return f"# environment: {sizes}"
 
 
 def _strip_comment(line: str) -> str:
@@ -135,7 +124,7 @@ def parse_spec(text: str, *, source: str = "<spec>") -> tuple[SpecEntry, ...]:
     return tuple(entries)
 
 
-def spec_environment(text: str, *, source: str = "<spec>") -> SpecEnvironment | None:
+def spec_environment(text: str, *, source: str = "<spec>") -> Environment | None:
     """The environment a spec's ``# environment:`` line records, or None if it has none.
 
     Raises:
@@ -143,9 +132,9 @@ def spec_environment(text: str, *, source: str = "<spec>") -> SpecEnvironment | 
             such lines disagree (the message names the line).
 
     >>> spec_environment("# environment: num_agents=9 num_tasks=15 num_depots=3\\nG !b")
-    SpecEnvironment(num_agents=9, num_tasks=15, num_depots=3)
+    Environment(num_agents=9, num_tasks=15, num_depots=3)
     """
-    found: tuple[SpecEnvironment, int] | None = None
+    found: tuple[Environment, int] | None = None
     for lineno, raw in enumerate(text.splitlines(), start=1):
         m = _ENVIRONMENT.match(raw)
         if not m:
@@ -164,7 +153,7 @@ def spec_environment(text: str, *, source: str = "<spec>") -> SpecEnvironment | 
         if missing:
             raise SpecError(f"{where}: the environment line lacks {', '.join(missing)}")
         try:
-            env = SpecEnvironment(**sizes)
+            env = Environment(**sizes)
         except ValueError as err:
             raise SpecError(f"{where}: {err}") from None
         if found is not None and found[0] != env:
@@ -186,7 +175,7 @@ def load_spec(path: str | Path) -> tuple[SpecEntry, ...]:
     return parse_spec(_read(path), source=str(path))
 
 
-def load_spec_environment(path: str | Path) -> SpecEnvironment | None:
+def load_spec_environment(path: str | Path) -> Environment | None:
     """Read a spec file's environment line (:func:`spec_environment`)."""
     return spec_environment(_read(path), source=str(path))
 
@@ -195,13 +184,13 @@ def format_spec(
     formulas: Iterable[str | Formula | tuple[str, str | Formula]],
     *,
     header: str = "",
-    environment: SpecEnvironment | None = None,
+    environment: Environment | None = None,
 ) -> str:
     """The text of a spec file for formulas or ``(name, formula)`` pairs, after the ``header``
     comment and the ``environment`` line, if given."""
     lines = [f"# {h}" if h else "#" for h in header.splitlines()] if header else []
     if environment is not None:
-        lines.append(environment.line())
+        lines.append(environment_line(environment))
     for item in formulas:
         if isinstance(item, tuple):
             name, f = item

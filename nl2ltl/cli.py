@@ -27,7 +27,7 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from ltlshield import SpecEnvironment, format_spec
+from ltlshield import format_spec
 from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
 
 __all__ = ["main"]
@@ -153,8 +153,7 @@ def _second_look(confidence: float | None) -> None:
 
 def _write(path: str, clauses: Sequence[dict], text: str, env: Environment) -> None:
     header = "accepted by the operator from: " + " ".join(text.split())[:200]
-    sizes = SpecEnvironment(env.num_agents, env.num_tasks, env.num_depots)
-    body = format_spec([clause_to_ltl(c) for c in clauses], header=header, environment=sizes)
+    body = format_spec([clause_to_ltl(c) for c in clauses], header=header, environment=env)
     Path(path).write_text(body, encoding="utf-8")
     print(f"wrote {path}: {len(clauses)} clauses (ltlshield check --spec {path})", file=sys.stderr)
 

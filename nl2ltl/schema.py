@@ -1,8 +1,10 @@
 """The paper's data format (reference problem, section 9): environments, clause objects, chat rows.
 
-A clause object is exactly one of ``{"type": "safety", "agent_id": r, "node_id": v}`` (robot r
-never visits node v; depot d is node d, task t is node D + t) and ``{"type": "sequential",
-"predecessor_task_id": a, "successor_task_id": b}`` (task a is completed before task b). A chat
+An environment (:class:`ltlshield.Environment`, re-exported here) is the sizes a command is
+read against. A clause object is exactly one of ``{"type": "safety", "agent_id": r,
+"node_id": v}`` (robot r never visits node v; depot d is node d, task t is node D + t) and
+``{"type": "sequential", "predecessor_task_id": a, "successor_task_id": b}`` (task a is
+completed before task b). A chat
 row is a system prompt, a user message (the JSON text of the environment and the command) and the
 assistant's answer (the JSON list of clause objects).
 
@@ -18,10 +20,9 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
-from ltlshield import ClauseError, clause_from_dict, to_string
+from ltlshield import ClauseError, Environment, clause_from_dict, to_string
 
 __all__ = [
     "SYSTEM_PROMPT",
@@ -78,37 +79,6 @@ class UnknownIdError(TranslationError):
         rng = f"{kind}s 0..{limit - 1}" if limit else f"no {kind}s"
         prefix = f"{where}: " if where else ""
         super().__init__(f"{prefix}{kind} {id} does not exist (the environment has {rng})")
-
-
-def _count(name: str, value: Any, *, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ValueError(f"{name} must be an int >= {minimum}, got {value!r}")
-    return value
-
-
-@dataclass(frozen=True, slots=True)
-class Environment:
-    """The sizes a command is read against: robots, tasks and depots (ids are zero-based)."""
-
-    num_agents: int
-    num_tasks: int
-    num_depots: int
-
-    def __post_init__(self) -> None:
-        _count("num_agents", self.num_agents, minimum=1)
-        _count("num_tasks", self.num_tasks, minimum=1)
-        _count("num_depots", self.num_depots, minimum=1)
-
-    @property
-    def num_nodes(self) -> int:
-        return self.num_depots + self.num_tasks
-
-    def to_dict(self) -> dict[str, int]:
-        return {
-            "num_agents": self.num_agents,
-            "num_tasks": self.num_tasks,
-            "num_depots": self.num_depots,
-        }
 
 
 def canonical_json(clauses: Sequence[Mapping[str, Any]]) -> str:

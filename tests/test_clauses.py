@@ -8,14 +8,15 @@ from hypothesis import strategies as st
 
 from ltlshield import (
     ClauseError,
+    Environment,
     SafetyClause,
     SequentialClause,
-    SpecEnvironment,
     SpecError,
     canonical_text,
     clause_from_dict,
     clause_from_formula,
     enforced_precedence,
+    environment_line,
     format_spec,
     parse_spec,
     spec_environment,
@@ -105,7 +106,7 @@ def test_format_spec_round_trips():
 @given(st.integers(1, 500), st.integers(1, 500), st.integers(1, 500))
 def test_a_specs_environment_line_round_trips_and_is_a_comment_to_the_formulas(a, t, d):
     """format_spec's environment line is what spec_environment reads; parse_spec skips it."""
-    env = SpecEnvironment(a, t, d)
+    env = Environment(a, t, d)
     text = format_spec(["G !visit(r0,n1)"], header="accepted", environment=env)
     assert spec_environment(text) == env
     assert [str(e.formula) for e in parse_spec(text)] == ["G !visit(r0,n1)"]
@@ -121,7 +122,7 @@ def test_a_spec_without_an_environment_line_has_none():
         ("# environment: num_agents=9 num_tasks=15", "lacks num_depots"),
         ("# environment: num_agents=9 num_tasks=15 num_depots=3 robots=2", "'robots=2' is not"),
         ("# environment: num_agents=9 num_tasks=15 num_depots=x", "'num_depots=x' is not"),
-        ("# environment: num_agents=0 num_tasks=15 num_depots=3", "at least 1, got 0"),
+        ("# environment: num_agents=0 num_tasks=15 num_depots=3", ">= 1, got 0"),
     ],
 )
 def test_a_malformed_environment_line_is_a_spec_error_naming_the_line(line, fragment):
@@ -131,7 +132,7 @@ def test_a_malformed_environment_line_is_a_spec_error_naming_the_line(line, frag
 
 
 def test_two_environment_lines_must_agree():
-    one = SpecEnvironment(9, 15, 3).line()
-    assert spec_environment(f"{one}\n{one}\n") == SpecEnvironment(9, 15, 3)
+    one = environment_line(Environment(9, 15, 3))
+    assert spec_environment(f"{one}\n{one}\n") == Environment(9, 15, 3)
     with pytest.raises(SpecError, match="disagrees with line 1"):
-        spec_environment(f"{one}\n{SpecEnvironment(9, 15, 4).line()}\n")
+        spec_environment(f"{one}\n{environment_line(Environment(9, 15, 4))}\n")

@@ -175,14 +175,14 @@ def test_spec_errors_name_the_entry(tmp_path, capsys):
 def test_a_spec_written_for_other_sizes_is_refused(tmp_path, capsys):
     """A spec whose environment line has other sizes than the instances is a usage error: its
     node ids would name other places. The same rules written for tier 1 run."""
-    from ltlshield import SpecEnvironment, format_spec
+    from ltlshield import Environment, format_spec
 
     spec = tmp_path / "rules.ltl"
-    spec.write_text(format_spec(["G !visit(r3, n9)"], environment=SpecEnvironment(12, 30, 4)))
+    spec.write_text(format_spec(["G !visit(r3, n9)"], environment=Environment(12, 30, 4)))
     assert main(["run", "--tier", "1", "--spec", str(spec), "--quiet"]) == 2
     err = capsys.readouterr().err
     assert "written for 12 robots, 30 tasks and 4 depots" in err and "has 9, 15 and 3" in err
-    spec.write_text(format_spec(["G !visit(r3, n8)"], environment=SpecEnvironment(9, 15, 3)))
+    spec.write_text(format_spec(["G !visit(r3, n8)"], environment=Environment(9, 15, 3)))
     assert main(["run", "--tier", "1", "--spec", str(spec), "--instances", "2", "--quiet"]) == 0
 
 

@@ -189,7 +189,7 @@ def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down
     spec file records them; giving sizes two ways, or too few, is a usage error."""
     import io
 
-    from ltlshield import SpecEnvironment, load_spec, load_spec_environment
+    from ltlshield import load_spec, load_spec_environment
     from robosched import generate_instance
 
     text = "Robot 3 must never enter task 5."
@@ -197,7 +197,7 @@ def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down
     monkeypatch.setattr("sys.stdin", io.StringIO("y\n"))
     assert main(["translate", "--tier", "1", "--confirm", "-o", str(out), text]) == 0
     assert [str(e.formula) for e in load_spec(out)] == ["G !visit(r3,n8)"]  # 3 depots in tier 1
-    assert load_spec_environment(out) == SpecEnvironment(9, 15, 3)
+    assert load_spec_environment(out) == Environment(9, 15, 3)
     capsys.readouterr()
     instance = tmp_path / "inst.json"
     instance.write_text(generate_instance(5, tier=2).to_json())
