@@ -80,18 +80,12 @@ def _environment(args: argparse.Namespace) -> Environment:
         if given:
             source = "--tier" if args.tier else "--instance"
             raise _UsageError(f"{source} sets the sizes: drop {', '.join(given)}")
-        if args.tier:
-            from robosched import TIERS
+        from robosched import generate_instance, load_instance, tier_seeds
 
-            r = TIERS[args.tier]
-            return Environment(
-                num_agents=r.species[0] * r.robots_per_species[0],
-                num_tasks=r.tasks[0],
-                num_depots=r.depots[0],
-            )
-        from robosched import load_instance
-
-        inst = load_instance(args.instance)
+        if args.tier:  # a tier's sizes are fixed: those of its first instance
+            inst = generate_instance(tier_seeds(1)[0], tier=args.tier)
+        else:
+            inst = load_instance(args.instance)
         return Environment(
             num_agents=inst.num_agents, num_tasks=inst.num_tasks, num_depots=inst.num_depots
         )
