@@ -40,6 +40,8 @@ __all__ = [
 ]
 
 _ID = re.compile(r"([a-z]?)(\d+)\Z")
+#: The atoms whose arguments are ids: ``visit(rI, nJ)`` and ``done(tK)``.
+_ID_ATOMS = (("visit", 2), ("done", 1))
 
 
 def visit(robot: int | str, node: int | str) -> Atom:
@@ -90,6 +92,36 @@ class Environment:
             "num_tasks": self.num_tasks,
             "num_depots": self.num_depots,
         }
+
+    def ids_outside(self, formula: Formula | str) -> tuple[str, ...]:
+        """What the ``visit(rI, nJ)`` and ``done(tK)`` atoms of ``formula`` name that this
+        environment lacks, one message per id, in the order of the formula's text; other atoms
+        and wildcards are not checked.
+
+        >>> env = Environment(num_agents=4, num_tasks=10, num_depots=2)
+        >>> for problem in env.ids_outside("G !visit(r7, n3) & F done(t12)"):
+        ...     print(problem)
+        robot 7 does not exist (the environment has robots 0..3)
+        task 12 does not exist (the environment has tasks 0..9)
+        """
+        limits = {"r": ("robot", self.num_agents), "n": ("node", self.num_nodes)}
+        limits["t"] = ("task", self.num_tasks)
+        found: dict[tuple[str, int], str] = {}
+        for atom in as_formula(formula).walk():
+            if not isinstance(atom, Atom) or (atom.name, len(atom.args)) not in _ID_ATOMS:
+                continue
+            for arg in atom.args:
+                m = _ID.match(arg)
+                if not m or m.group(1) not in limits:
+                    continue
+                kind, limit = limits[m.group(1)]
+                value = int(m.group(2))
+                if value >= limit:
+                    found[kind, value] = (
+                        f"{kind} {value} does not exist (the environment has {kind}s "
+                        f"0..{limit - 1})"
+                    )
+        return tuple(found.values())
 
 
 @dataclass(frozen=True, slots=True)

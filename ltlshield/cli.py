@@ -2,10 +2,12 @@
 
 ``ltlshield check FORMULA`` prints the canonical formula, its family, temporal class,
 satisfiability, validity and automaton size; ``--trace`` runs a trace; ``--dot``, ``--hoa`` and
-``--json`` write machine formats; ``--spec FILE`` checks a spec file (each formula, then the set).
+``--json`` write machine formats; ``--spec FILE`` checks a spec file (each formula, then the set,
+and, if the file has an ``# environment:`` line, that every robot, node and task id exists).
 
-Exit status: 0 the check passes; 1 a formula is unsatisfiable, the spec inconsistent or the trace
-violates; 2 usage or syntax error. Diagnostics go to stderr; no traceback reaches the user.
+Exit status: 0 the check passes; 1 a formula is unsatisfiable, the spec inconsistent, an id
+outside the spec's environment or the trace violates; 2 usage or syntax error. Diagnostics go to
+stderr; no traceback reaches the user.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ from ltlshield.events import parse_trace
 from ltlshield.normal import canonical_text
 from ltlshield.parse import parse
 from ltlshield.shield import Shield
-from ltlshield.spec import load_spec, parse_spec
+from ltlshield.spec import parse_spec, read_spec_text, spec_environment
 
 __all__ = ["main"]
 
@@ -201,13 +203,15 @@ def _print_report(report: dict[str, Any]) -> None:
 def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     if args.dot or args.hoa:
         raise _Usage("ltlshield check: --dot and --hoa take one FORMULA, not --spec")
-    entries = (
-        parse_spec(stdin.read(), source="<stdin>") if args.spec == "-" else load_spec(args.spec)
-    )
+    source = "<stdin>" if args.spec == "-" else args.spec
+    text = stdin.read() if args.spec == "-" else read_spec_text(args.spec)
+    entries = parse_spec(text, source=source)
+    environment = spec_environment(text, source=source)
     rows: list[dict[str, Any]] = []
     status = EXIT_OK
     for e in entries:
         info = classify(compile(e.formula, max_states=args.max_states))
+        outside = environment.ids_outside(e.formula) if environment else ()
         rows.append(
             {
                 "name": e.name,
@@ -218,15 +222,17 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
                 "satisfiable": info.satisfiable,
                 "valid": info.valid,
                 "states": info.states,
+                "ids_outside": list(outside),
             }
         )
-        if not info.satisfiable:
+        if not info.satisfiable or outside:
             status = EXIT_FAIL
     result = check_spec(entries, exclusive=not args.concurrent)
     if not result.consistent:
         status = EXIT_FAIL
     report: dict[str, Any] = {
         "spec": args.spec,
+        "environment": environment.to_dict() if environment else None,
         "clauses": rows,
         "consistent": result.consistent,
         "conflict": [str(c) for c in result.conflict],
@@ -257,6 +263,15 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
             f"{_yes(r['satisfiable']):<3}  {r['states']:<6}  {r['formula']}"
         )
     print()
+    if environment:
+        env = environment
+        print(
+            f"environment: {env.num_agents} robots, {env.num_tasks} tasks, {env.num_depots} "
+            f"depots (nodes 0..{env.num_nodes - 1})"
+        )
+        for r in rows:
+            for problem in r["ids_outside"]:
+                print(f"  {source}:{r['line']}: {r['name']}: {problem}")
     if result.consistent:
         print(f"consistent: {len(rows)} clauses can hold together ({result.reason})")
     else:

@@ -39,6 +39,7 @@ __all__ = [
     "load_spec",
     "load_spec_environment",
     "parse_spec",
+    "read_spec_text",
     "spec_environment",
 ]
 
@@ -162,7 +163,9 @@ def spec_environment(text: str, *, source: str = "<spec>") -> Environment | None
     return None if found is None else found[0]
 
 
-def _read(path: str | Path) -> str:
+def read_spec_text(path: str | Path) -> str:
+    """The text of a spec file (UTF-8), for :func:`parse_spec` and :func:`spec_environment`
+    from one reading; a file that cannot be read is a :class:`SpecError`."""
     p = Path(path)
     try:
         return p.read_text(encoding="utf-8")
@@ -172,12 +175,12 @@ def _read(path: str | Path) -> str:
 
 def load_spec(path: str | Path) -> tuple[SpecEntry, ...]:
     """Read and parse a spec file (UTF-8)."""
-    return parse_spec(_read(path), source=str(path))
+    return parse_spec(read_spec_text(path), source=str(path))
 
 
 def load_spec_environment(path: str | Path) -> Environment | None:
     """Read a spec file's environment line (:func:`spec_environment`)."""
-    return spec_environment(_read(path), source=str(path))
+    return spec_environment(read_spec_text(path), source=str(path))
 
 
 def format_spec(

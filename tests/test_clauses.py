@@ -136,3 +136,14 @@ def test_two_environment_lines_must_agree():
     assert spec_environment(f"{one}\n{one}\n") == Environment(9, 15, 3)
     with pytest.raises(SpecError, match="disagrees with line 1"):
         spec_environment(f"{one}\n{environment_line(Environment(9, 15, 4))}\n")
+
+
+@given(st.integers(1, 50), st.integers(1, 50), st.integers(1, 50), ids, ids, ids)
+def test_an_environment_names_exactly_the_ids_it_lacks(a, t, d, robot, node, task):
+    """ids_outside reports a robot, node or task id exactly when it is at least the count."""
+    env = Environment(a, t, d)
+    problems = env.ids_outside(f"G !visit(r{robot},n{node}) & F done(t{task})")
+    assert any(p.startswith(f"robot {robot} ") for p in problems) == (robot >= a)
+    assert any(p.startswith(f"node {node} ") for p in problems) == (node >= t + d)
+    assert any(p.startswith(f"task {task} ") for p in problems) == (task >= t)
+    assert env.ids_outside("G !visit(*, n0) & F plain & F other(r999)") == ()

@@ -152,3 +152,24 @@ def test_state_budget_stops_a_huge_automaton():
     code, _, err = run(["check", formula, "--max-states", "500"])
     assert code == 2 and "more than 500 states" in err and "Traceback" not in err
     assert run(["check", formula, "--max-states", "5000", "--json"])[0] == 0
+
+
+def test_spec_ids_are_checked_against_its_environment_line(tmp_path):
+    """With an environment line, every robot, node and task id the environment lacks is named
+    with its file, line and clause, and the check fails (exit 1); without one, nothing is."""
+    spec = tmp_path / "rules.ltl"
+    rules = "ok: G !visit(r3,n9)\nbad: G !visit(r40,n40)\nlate: !done(t31) U done(t4)\n"
+    spec.write_text("# environment: num_agents=12 num_tasks=30 num_depots=4\n" + rules)
+    code, out, _ = run(["check", "--spec", str(spec)])
+    assert code == 1
+    assert "environment: 12 robots, 30 tasks, 4 depots (nodes 0..33)" in out
+    assert f"{spec}:3: bad: robot 40 does not exist (the environment has robots 0..11)" in out
+    assert f"{spec}:3: bad: node 40 does not exist" in out
+    assert f"{spec}:4: late: task 31 does not exist" in out
+    code, out, _ = run(["check", "--spec", "-", "--json"], stdin=spec.read_text())
+    report = json.loads(out)
+    assert report["environment"] == {"num_agents": 12, "num_tasks": 30, "num_depots": 4}
+    assert [len(c["ids_outside"]) for c in report["clauses"]] == [0, 2, 1]
+    spec.write_text(rules)
+    code, out, _ = run(["check", "--spec", str(spec)])
+    assert code == 0 and "environment" not in out
