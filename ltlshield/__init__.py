@@ -45,6 +45,7 @@ from ltlshield.spec import (
     load_spec,
     load_spec_environment,
     parse_spec,
+    read_spec_text,
     spec_environment,
 )
 from ltlshield.syntax import (
@@ -142,6 +143,7 @@ __all__ = [
     "parse_event",
     "parse_spec",
     "parse_trace",
+    "read_spec_text",
     "simplify",
     "spec_environment",
     "temporal_class",

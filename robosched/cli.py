@@ -22,8 +22,9 @@ from ltlshield import (
     ClauseError,
     LTLShieldError,
     clause_from_formula,
-    load_spec,
-    load_spec_environment,
+    parse_spec,
+    read_spec_text,
+    spec_environment,
 )
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
@@ -177,8 +178,8 @@ def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instan
 
 
 def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
-    entries = load_spec(path)
-    written_for = load_spec_environment(path)
+    text = read_spec_text(path)
+    entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
     if written_for is not None:
         for inst in insts:
             sizes = (inst.num_agents, inst.num_tasks, inst.num_depots)
