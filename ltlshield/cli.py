@@ -264,10 +264,10 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
         )
     print()
     if environment:
-        env = environment
+        sizes = environment
         print(
-            f"environment: {env.num_agents} robots, {env.num_tasks} tasks, {env.num_depots} "
-            f"depots (nodes 0..{env.num_nodes - 1})"
+            f"environment: {sizes.num_agents} robots, {sizes.num_tasks} tasks, "
+            f"{sizes.num_depots} depots (nodes 0..{sizes.num_nodes - 1})"
         )
         for r in rows:
             for problem in r["ids_outside"]:

@@ -20,6 +20,7 @@ from typing import Any
 
 from ltlshield import (
     ClauseError,
+    Environment,
     LTLShieldError,
     clause_from_formula,
     parse_spec,
@@ -182,15 +183,15 @@ def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
     entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
     if written_for is not None:
         for inst in insts:
-            sizes = (inst.num_agents, inst.num_tasks, inst.num_depots)
-            if sizes != (written_for.num_agents, written_for.num_tasks, written_for.num_depots):
+            has = Environment(inst.num_agents, inst.num_tasks, inst.num_depots)
+            if has != written_for:
                 raise _UsageError(
                     f"{path} was written for {written_for.num_agents} robots, "
                     f"{written_for.num_tasks} tasks and {written_for.num_depots} depots, but "
-                    f"{_name(inst)} has {sizes[0]}, {sizes[1]} and {sizes[2]}: its node ids would "
-                    "name other places there. Write the rules for these instances (nl2ltl "
-                    "translate --tier N or --instance FILE), or delete the file's environment "
-                    "line to enforce its ids as they are"
+                    f"{_name(inst)} has {has.num_agents}, {has.num_tasks} and {has.num_depots}: "
+                    "its node ids would name other places there. Write the rules for these "
+                    "instances (nl2ltl translate --tier N or --instance FILE), or delete the "
+                    "file's environment line to enforce its ids as they are"
                 )
     extra: list[Any] = []
     for e in entries:
