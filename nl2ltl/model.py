@@ -81,42 +81,36 @@ def word_ids(tokens: Sequence[Token], vocab: dict[str, int]) -> list[int]:
     return [NUM if t.is_number else vocab.get(t.text, UNK) for t in tokens]
 
 
-def _sigmoid(x: np.ndarray) -> np.ndarray:
-    out: np.ndarray = 0.5 * (1.0 + np.tanh(0.5 * x))
-    return out
-
-
 def _bigru_stack(x: np.ndarray, layers: Sequence[tuple[np.ndarray, ...]]) -> np.ndarray:
-    """One bidirectional GRU layer for each of M networks at once: ``x`` is ``(M, L, in)``,
-    ``layers[m]`` network m's weights as :meth:`Tagger._layer` lays them out.
+    """One bidirectional GRU layer (torch's equations) for each of M networks at once: ``x``
+    is ``(M, L, in)``, ``layers[m]`` network m's weights as :meth:`Tagger._layer` lays them out.
 
-    An ensemble steps all its members and both directions together, one batched matmul per
-    token, which saves the loop's Python overhead (measured: about 20% of running the members
-    one by one; the recurrent matmuls themselves remain).
+    Every direction of every network is one row of a batch of 2M: each step is one batched
+    ``(2M, 1, H) @ (2M, H, 3H)`` matmul. Stepping them together saves the loop's Python
+    overhead (about 20% against running the members one by one), and keeping the directions
+    apart, rather than in one block matrix over ``[h_f h_b]``, skips that matrix's zero half
+    (with the step's fewer operations, about 1.4x on a layer of the shipped ensemble).
     """
-    hid = int(layers[0][6])
-    count, length = x.shape[0], x.shape[1]
-    gi = np.empty((count, length, 6 * hid), np.float32)
-    for m, (w_ih_f, b_ih_f, w_ih_b, b_ih_b, *_) in enumerate(layers):
-        gi_f = x[m] @ w_ih_f.T + b_ih_f
-        gi_b = (x[m] @ w_ih_b.T + b_ih_b)[::-1]  # step i reads token length-1-i backwards
-        for k in range(3):
-            gi[m, :, 2 * k * hid : (2 * k + 1) * hid] = gi_f[:, k * hid : (k + 1) * hid]
-            gi[m, :, (2 * k + 1) * hid : (2 * k + 2) * hid] = gi_b[:, k * hid : (k + 1) * hid]
-    w_hh = np.stack([layer[4] for layer in layers])  # (M, 2H, 6H)
-    b_hh = np.stack([layer[5] for layer in layers])  # (M, 6H)
-    h = np.zeros((count, 1, 2 * hid), np.float32)
-    out = np.empty((count, length, 2 * hid), np.float32)
-    four = 4 * hid
-    for i in range(length):
-        gh = (h @ w_hh)[:, 0] + b_hh
-        g = gi[:, i]
-        rz = _sigmoid(g[:, :four] + gh[:, :four])
-        n = np.tanh(g[:, four:] + rz[:, : 2 * hid] * gh[:, four:])
-        z = rz[:, 2 * hid :]
-        h = ((1.0 - z) * n + z * h[:, 0])[:, None]
-        out[:, i] = h[:, 0]
-    return np.concatenate([out[:, :, :hid], out[:, ::-1, hid:]], axis=2)
+    hid = layers[0][2].shape[1]
+    length = x.shape[1]
+    gi = np.empty((2 * len(layers), length, 3 * hid), np.float32)
+    for m, (w_ih, b_ih, *_) in enumerate(layers):
+        gi[2 * m] = x[m] @ w_ih[0] + b_ih[0]
+        gi[2 * m + 1] = (x[m] @ w_ih[1] + b_ih[1])[::-1]  # step i reads token L-1-i backwards
+    w_hh = np.concatenate([layer[2] for layer in layers])  # (2M, H, 3H)
+    b_hh = np.concatenate([layer[3] for layer in layers])  # (2M, 1, 3H)
+    h = np.zeros((len(gi), 1, hid), np.float32)
+    out = np.empty((len(gi), length, hid), np.float32)
+    two, one = 2 * hid, np.float32(1.0)
+    with np.errstate(over="ignore"):  # exp(-a) = inf for a < -88: the sigmoid is then 0
+        for i in range(length):
+            gh = h @ w_hh + b_hh
+            g = gi[:, i : i + 1]
+            rz = one / (one + np.exp(-(g[..., :two] + gh[..., :two])))  # sigmoid: r, z
+            n = np.tanh(g[..., two:] + rz[..., :hid] * gh[..., two:])
+            h = n + rz[..., hid:] * (h - n)  # (1 - z) n + z h, in fewer operations
+            out[:, i] = h[:, 0]
+    return np.concatenate([out[0::2], out[1::2, ::-1]], axis=2)
 
 
 def _single_thread(tagger: Tagger) -> Any:
@@ -301,30 +295,21 @@ class Tagger:
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:
-        """A bidirectional layer's weights rearranged so one matmul steps both directions.
-
-        Gate columns are laid out ``[r_f r_b z_f z_b n_f n_b]`` and the state is ``[h_f h_b]``,
-        so the recurrent weights form one block matrix and every gate is a contiguous slice.
+        """A bidirectional layer's weights, forwards then backwards on a first axis of 2:
+        input weights ``(2, in, 3H)`` and biases ``(2, 3H)``, recurrent weights ``(2, H, 3H)``
+        and biases ``(2, 1, 3H)``, gates in torch's order ``[r z n]`` (:func:`_bigru_stack`).
         """
         got = self._layers.get(prefix)
         if got is not None:
             return got
-        w = self.w
-        f = [w[f"{prefix}.{n}"] for n in ("weight_ih", "weight_hh", "bias_ih", "bias_hh")]
-        b = [w[f"{prefix}.{n}_reverse"] for n in ("weight_ih", "weight_hh", "bias_ih", "bias_hh")]
-        hid = f[1].shape[1]
-
-        def interleave(a: np.ndarray, c: np.ndarray) -> np.ndarray:  # (..., 3H) twice -> 6H
-            parts = []
-            for g in range(3):
-                parts += [a[..., g * hid : (g + 1) * hid], c[..., g * hid : (g + 1) * hid]]
-            return np.concatenate(parts, axis=-1)
-
-        w_hh = np.zeros((2 * hid, 6 * hid), np.float32)
-        zeros = np.zeros((hid, 3 * hid), np.float32)
-        w_hh[:hid] = interleave(f[1].T, zeros)
-        w_hh[hid:] = interleave(zeros, b[1].T)
-        got = (f[0], f[2], b[0], b[2], w_hh, interleave(f[3], b[3]), np.asarray(hid))
+        names = ("weight_ih", "bias_ih", "weight_hh", "bias_hh")
+        f, b = ([self.w[f"{prefix}.{n}{suffix}"] for n in names] for suffix in ("", "_reverse"))
+        got = (
+            np.stack([f[0].T, b[0].T]),
+            np.stack([f[1], b[1]]),
+            np.stack([f[2].T, b[2].T]),
+            np.stack([f[3], b[3]])[:, None],
+        )
         self._layers[prefix] = got
         return got
 

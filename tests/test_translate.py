@@ -403,3 +403,33 @@ def test_evaluation_counts_the_commands_and_errors_a_second_look_would_catch():
         assert summary["unsure_commands"] == flagged and summary["unsure_errors"] == flagged
         assert errors[0]["unsure"] is bool(flagged)
     assert "unsure_commands" not in evaluate(get_translator("rules"), rows)[0]
+
+
+@pytest.mark.parametrize("members, length", [(1, 1), (1, 9), (2, 9)])
+def test_the_numpy_gru_steps_every_member_and_direction_as_torchs_gru(members, length):
+    """_bigru_stack, with its gates split per direction and its rearranged sigmoid and update,
+    gives torch.nn.GRU's outputs (bidirectional, one layer) for each member of an ensemble."""
+    torch = pytest.importorskip("torch")
+    import types
+
+    import numpy as np
+
+    from nl2ltl.model import Tagger, _bigru_stack
+
+    torch.manual_seed(length)
+    grus = [torch.nn.GRU(5, 4, bidirectional=True, batch_first=True) for _ in range(members)]
+    layers = []
+    for gru in grus:
+        weights = {
+            f"gru.l0.{name.replace('_l0', '')}": p.detach().numpy() * 3  # saturate some gates
+            for name, p in gru.named_parameters()
+        }
+        layers.append(Tagger._layer(types.SimpleNamespace(w=weights, _layers={}), "gru.l0"))
+        with torch.no_grad():
+            for p in gru.parameters():
+                p.mul_(3)
+    x = torch.randn(members, length, 5)
+    got = _bigru_stack(x.numpy(), layers)
+    for m, gru in enumerate(grus):
+        want = gru(x[m : m + 1])[0][0].detach().numpy()
+        np.testing.assert_allclose(got[m], want, atol=1e-5)
