@@ -76,3 +76,13 @@ def test_a_referee_answer_misses_a_rule_when_a_reference_clause_is_absent():
     assert referee.missed(rule, None)
     assert referee.missed(rule, "[]")
     assert not referee.missed(rule, rule)
+
+
+def test_the_gru_benchmark_compares_two_checkouts_on_the_same_commands(capsys):
+    """Against this checkout's own model.py, the two networks give the same scores."""
+    gru = _load("nl2ltl_gru")
+    model = Path(__file__).resolve().parents[1] / "nl2ltl" / "model.py"
+    assert gru.main(["--against", str(model), "--rows", "5", "--rounds", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "this checkout / other:" in out
+    assert "largest difference of a log-probability: 0.00e+00" in out
