@@ -488,7 +488,12 @@ class Shield:
         return StepResult(self._events[ev], tuple(violated), tuple(changed))
 
     def verdicts(self) -> dict[ClauseId, Verdict]:
-        """The verdict of every clause on the events recorded so far."""
+        """The verdict of every clause on the events recorded so far.
+
+        Before the first event each clause is in its automaton's initial state, which never
+        accepts (the empty trace is not a trace), so even ``G !a`` reads *currently violated*
+        until one event is recorded; ask :meth:`allows` or :meth:`check` what may happen next.
+        """
         return {
             m.cid: m.template.dfa.verdict(self._states[slot])
             for slot, m in enumerate(self._monitors)
