@@ -17,6 +17,7 @@ import importlib.util
 import sys
 import time
 from collections.abc import Callable
+from typing import Any
 
 from nl2ltl.corpus import test_split
 from nl2ltl.lexicon import number_cues
@@ -25,14 +26,16 @@ from nl2ltl.tagging import decode, tokenize
 from nl2ltl.translate import TaggerTranslator
 
 
-def _load(path: str) -> Callable:
-    spec = importlib.util.spec_from_file_location("other_tagging", path)
+def load_other(path: str, name: str) -> Any:
+    """A module of another checkout, by file path, as ``name`` (it imports the rest of nl2ltl
+    from this checkout)."""
+    spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:
         raise SystemExit(f"cannot load {path}")
     module = importlib.util.module_from_spec(spec)
-    sys.modules["other_tagging"] = module
+    sys.modules[name] = module
     spec.loader.exec_module(module)
-    return module.decode
+    return module
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,7 +59,7 @@ def main(argv: list[str] | None = None) -> int:
         "decoder": lambda: [decode(lp, cues=number_cues(text, tok)) for text, tok, lp in cases],
     }
     if args.against:
-        other = _load(args.against)
+        other = load_other(args.against, "other_tagging").decode
         timed["other decoder"] = lambda: [other(lp) for _, _, lp in cases]
     best = dict.fromkeys(timed, float("inf"))
     for _ in range(args.rounds):

@@ -13,29 +13,16 @@ Run:  git worktree add /tmp/old HEAD~1
 from __future__ import annotations
 
 import argparse
-import importlib.util
-import sys
 import time
-from typing import Any
 
 import numpy as np
+from nl2ltl_decode import load_other  # this script's folder is on the path when it runs
 
 from nl2ltl.corpus import test_split
 from nl2ltl.model import load_tagger
 from nl2ltl.schema import parse_user_message
 from nl2ltl.tagging import tokenize
 from nl2ltl.translate import default_weights
-
-
-def _load(path: str) -> Any:
-    """Another checkout's model module (it imports the rest of nl2ltl from this one)."""
-    spec = importlib.util.spec_from_file_location("other_model", path)
-    if spec is None or spec.loader is None:
-        raise SystemExit(f"cannot load {path}")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["other_model"] = module
-    spec.loader.exec_module(module)
-    return module
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -47,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     taggers = {
         "this checkout": load_tagger(default_weights()),
-        "other": _load(args.against).load_tagger(default_weights()),
+        "other": load_other(args.against, "other_model").load_tagger(default_weights()),
     }
     cases = []
     for row in test_split(args.split, seed=0)[: args.rows]:
