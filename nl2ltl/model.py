@@ -81,9 +81,10 @@ def word_ids(tokens: Sequence[Token], vocab: dict[str, int]) -> list[int]:
     return [NUM if t.is_number else vocab.get(t.text, UNK) for t in tokens]
 
 
-def _bigru_stack(x: np.ndarray, layers: Sequence[tuple[np.ndarray, ...]]) -> np.ndarray:
+def _bigru_stack(x: np.ndarray, stack: tuple[np.ndarray, ...]) -> np.ndarray:
     """One bidirectional GRU layer (torch's equations) for each of M networks at once: ``x``
-    is ``(M, L, in)``, ``layers[m]`` network m's weights as :meth:`Tagger._layer` lays them out.
+    is ``(M, L, in)``, ``stack`` the networks' weights as :meth:`Tagger._layer` lays them out
+    for one, concatenated on the first axis for M (:meth:`TaggerEnsemble._stack`).
 
     Every direction of every network is one row of a batch of 2M: each step is one batched
     ``(2M, 1, H) @ (2M, H, 3H)`` matmul. Stepping them together saves the loop's Python
@@ -91,14 +92,13 @@ def _bigru_stack(x: np.ndarray, layers: Sequence[tuple[np.ndarray, ...]]) -> np.
     apart, rather than in one block matrix over ``[h_f h_b]``, skips that matrix's zero half
     (with the step's fewer operations, about 1.4x on a layer of the shipped ensemble).
     """
-    hid = layers[0][2].shape[1]
+    w_ih, b_ih, w_hh, b_hh = stack  # (2M, in, 3H), (2M, 3H), (2M, H, 3H), (2M, 1, 3H)
+    hid = w_hh.shape[1]
     length = x.shape[1]
-    gi = np.empty((2 * len(layers), length, 3 * hid), np.float32)
-    for m, (w_ih, b_ih, *_) in enumerate(layers):
-        gi[2 * m] = x[m] @ w_ih[0] + b_ih[0]
-        gi[2 * m + 1] = (x[m] @ w_ih[1] + b_ih[1])[::-1]  # step i reads token L-1-i backwards
-    w_hh = np.concatenate([layer[2] for layer in layers])  # (2M, H, 3H)
-    b_hh = np.concatenate([layer[3] for layer in layers])  # (2M, 1, 3H)
+    gi = np.empty((len(w_ih), length, 3 * hid), np.float32)
+    for k in range(len(w_ih)):  # row 2m: network m forwards; row 2m + 1: backwards
+        g = x[k // 2] @ w_ih[k] + b_ih[k]
+        gi[k] = g if k % 2 == 0 else g[::-1]  # step i reads token L-1-i backwards
     h = np.zeros((len(gi), 1, hid), np.float32)
     out = np.empty((len(gi), length, hid), np.float32)
     two, one = 2 * hid, np.float32(1.0)
@@ -315,7 +315,7 @@ class Tagger:
 
     def _bigru(self, x: np.ndarray, prefix: str) -> np.ndarray:
         """One bidirectional GRU layer (torch's equations), both directions in one loop."""
-        out: np.ndarray = _bigru_stack(x[None], [self._layer(prefix)])[0]
+        out: np.ndarray = _bigru_stack(x[None], self._layer(prefix))[0]
         return out
 
     def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
@@ -359,6 +359,15 @@ class TaggerEnsemble:
             raise ValueError(f"ensemble members differ in GRU layers or sizes: {sorted(shapes)}")
         self.members = tuple(members)
         self.layers = members[0].layers
+        self._stacks: dict[str, tuple[np.ndarray, ...]] = {}
+
+    def _stack(self, prefix: str) -> tuple[np.ndarray, ...]:
+        """The members' weights of one GRU layer, concatenated once for :func:`_bigru_stack`."""
+        got = self._stacks.get(prefix)
+        if got is None:
+            parts = zip(*(m._layer(prefix) for m in self.members), strict=True)
+            got = self._stacks[prefix] = tuple(np.concatenate(p) for p in parts)
+        return got
 
     def log_probs(self, tokens: Sequence[Token], text: str = "") -> np.ndarray:
         """``(numbers, len(LABELS))``: the log of the members' mean probabilities."""
@@ -369,8 +378,7 @@ class TaggerEnsemble:
             shared: dict[Any, np.ndarray] = {}  # the command's features, for every member
             x = np.stack([m.embed(tokens, text, shared) for m in self.members])
             for layer in range(self.layers):
-                prefix = f"gru.l{layer}"
-                x = _bigru_stack(x, [m._layer(prefix) for m in self.members])
+                x = _bigru_stack(x, self._stack(f"gru.l{layer}"))
             stacked = np.stack([m._head(x[k, numbers]) for k, m in enumerate(self.members)])
         return _log_mean_prob(stacked)
 

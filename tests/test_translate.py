@@ -429,7 +429,7 @@ def test_the_numpy_gru_steps_every_member_and_direction_as_torchs_gru(members, l
             for p in gru.parameters():
                 p.mul_(3)
     x = torch.randn(members, length, 5)
-    got = _bigru_stack(x.numpy(), layers)
+    got = _bigru_stack(x.numpy(), tuple(np.concatenate(p) for p in zip(*layers, strict=True)))
     for m, gru in enumerate(grus):
         want = gru(x[m : m + 1])[0][0].detach().numpy()
         np.testing.assert_allclose(got[m], want, atol=1e-5)
