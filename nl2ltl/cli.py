@@ -96,16 +96,11 @@ def _environment(args: argparse.Namespace) -> Environment:
 
 
 def _translate(args: argparse.Namespace) -> int:
-    from nl2ltl.translate import TaggerTranslator, get_translator
+    from nl2ltl.translate import get_translator, translate_with_confidence
 
     env = _environment(args)
     text = sys.stdin.read() if args.text == "-" else args.text
-    translator = get_translator(args.translator)
-    confidence = None
-    if isinstance(translator, TaggerTranslator):
-        clauses, confidence = translator.translate_with_confidence(text, env)
-    else:
-        clauses = translator.translate(text, env)
+    clauses, confidence = translate_with_confidence(get_translator(args.translator), text, env)
     if args.json and not args.confirm:
         print(json.dumps(clauses, indent=1))
         _second_look(confidence)

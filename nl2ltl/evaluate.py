@@ -44,7 +44,13 @@ from nl2ltl.schema import (
     check_clauses,
     parse_user_message,
 )
-from nl2ltl.translate import UNSURE_BELOW, TaggerTranslator, Translator, get_translator
+from nl2ltl.translate import (
+    UNSURE_BELOW,
+    TaggerTranslator,
+    Translator,
+    get_translator,
+    translate_with_confidence,
+)
 
 __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
@@ -103,11 +109,9 @@ def evaluate(
         unsure = None
         start = time.perf_counter()
         try:
-            if isinstance(translator, TaggerTranslator):
-                pred, confidence = translator.translate_with_confidence(text, env)
+            pred, confidence = translate_with_confidence(translator, text, env)
+            if confidence is not None:
                 unsure = confidence < UNSURE_BELOW
-            else:
-                pred = translator.translate(text, env)
         except AnswerError as err:
             problem = f"unparsable answer: {err}"
         except TranslationError as err:

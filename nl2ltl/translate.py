@@ -43,6 +43,7 @@ __all__ = [
     "default_weights",
     "get_translator",
     "translate",
+    "translate_with_confidence",
 ]
 
 #: A :meth:`TaggerTranslator.confidence` below this marks a command for a second look.
@@ -118,6 +119,16 @@ class TaggerTranslator:
             return tokens, np.zeros((0, 0)), []
         log_probs = np.asarray(self.tagger.log_probs(tokens, text))
         return tokens, log_probs, decode(log_probs, cues=number_cues(text, tokens))
+
+
+def translate_with_confidence(
+    translator: Translator, text: str, env: Environment
+) -> tuple[list[dict[str, Any]], float | None]:
+    """Any translator's clauses, with :meth:`TaggerTranslator.confidence` when it is a tagger
+    translator (None for the others, which have no confidence), from one reading."""
+    if isinstance(translator, TaggerTranslator):
+        return translator.translate_with_confidence(text, env)
+    return translator.translate(text, env), None
 
 
 def _confidence(log_probs: np.ndarray, labels: list[int]) -> float:
