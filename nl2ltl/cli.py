@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -133,8 +134,9 @@ def _second_look(confidence: float | None) -> None:
     from nl2ltl.translate import UNSURE_BELOW
 
     if confidence is not None and confidence < UNSURE_BELOW:
+        shown = math.floor(confidence * 100) / 100  # rounded down: 0.4996 is not "0.50 < 0.5"
         print(
-            f"note: the translator is unsure of this command (confidence {confidence:.2f} < "
+            f"note: the translator is unsure of this command (confidence {shown:.2f} < "
             f"{UNSURE_BELOW}): re-read it, a rule may be missing or the wrong way round",
             file=sys.stderr,
         )

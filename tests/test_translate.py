@@ -384,6 +384,11 @@ def test_cli_asks_for_a_second_look_only_when_the_translator_is_unsure(monkeypat
             assert ("translator is unsure" in got.err) is warned
             if extra:
                 assert json.loads(got.out)[0]["agent_id"] == 3
+    # just under the bound, the note never shows the bound itself ("0.50 < 0.5")
+    tr = TaggerTranslator(tagger=_FixedTagger(_probs([("B-robot", 0.99), ("I-task", 0.4996)])))
+    monkeypatch.setattr(module, "get_translator", lambda spec, tr=tr: tr)
+    assert main([*TRANSLATE, text]) == 0
+    assert "(confidence 0.49 < 0.5)" in capsys.readouterr().err
 
 
 def test_evaluation_counts_the_commands_and_errors_a_second_look_would_catch():
