@@ -159,6 +159,12 @@ class Tagger:
             weights were trained: ``nl2ltl.train --classes-mask-vectors``).
         rule_roles_by_kind: read the rule roles of weights with ``rule.weight`` by kind of
             mention (``nl2ltl.train --rule-roles-by-kind``).
+
+    A word's character n-grams are read as the mean of their buckets' rows, over the buckets
+    that training used: ``weights["char.trained"]`` (written by ``nl2ltl.train``) marks them.
+    A bucket no training token hit keeps its random initial row, and reading it would add
+    one network's own noise to every unseen word that hashes there (10-60% of the n-grams of
+    the test splits' unseen words). Weights without the mark read every bucket.
     """
 
     def __init__(
@@ -173,7 +179,16 @@ class Tagger:
         classes_mask_vectors: bool = False,
         rule_roles_by_kind: bool = False,
     ) -> None:
-        self.w = {k: np.asarray(v, dtype=np.float32) for k, v in weights.items()}
+        trained = weights.get("char.trained")
+        self.w = {
+            k: np.asarray(v, dtype=np.float32) for k, v in weights.items() if k != "char.trained"
+        }
+        self._trained = None if trained is None else np.asarray(trained).astype(bool)
+        if self._trained is not None and self._trained.shape != (buckets + 1,):
+            raise ValueError(
+                f"char.trained marks {self._trained.shape} n-gram buckets, the tagger has "
+                f"{buckets} (+1 for padding): the weights file is damaged; retrain it"
+            )
         if ("vec.weight" in self.w) != (vectors is not None):
             raise ValueError("a tagger with pretrained word vectors needs their table, only it")
         if vectors is not None and self.w["vec.weight"].shape[1] != vectors.dims:
@@ -241,9 +256,14 @@ class Tagger:
         )
 
     def _ngrams(self, word: str) -> list[int]:
+        """The word's n-gram buckets that training used (all of them for weights without
+        ``char.trained``); ``[0]``, the zero padding row, when it has none."""
         got = self._ngram_cache.get(word)
         if got is None:
-            got = self._ngram_cache[word] = char_ngrams(word, self.buckets)
+            got = char_ngrams(word, self.buckets)
+            if self._trained is not None:
+                got = [g for g in got if self._trained[g]] or [0]
+            self._ngram_cache[word] = got
         return got
 
     def embed(

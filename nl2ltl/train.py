@@ -62,7 +62,7 @@ from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 from nl2ltl.vectors import WordVectors, default_vectors
 
-__all__ = ["Swap", "TrainConfig", "main", "neighbour_swaps", "train"]
+__all__ = ["Swap", "TrainConfig", "main", "neighbour_swaps", "train", "trained_ngrams"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -396,6 +396,25 @@ def _batch(
     )
 
 
+def trained_ngrams(
+    examples: Sequence[dict[str, Any]],
+    buckets: int,
+    swaps: dict[str, list[Swap]] | None = None,
+) -> np.ndarray:
+    """``(buckets + 1,)`` uint8: 1 for the character n-gram buckets that the featurised
+    ``examples`` (and the neighbours they may be swapped for) use; 0 for the rest and for the
+    padding row 0. Only those rows are trained; :class:`nl2ltl.model.Tagger` reads no other."""
+    used = np.zeros(buckets + 1, np.uint8)
+    for ex in examples:
+        for grams in ex["grams"]:
+            used[grams] = 1
+    for options in (swaps or {}).values():
+        for swap in options:
+            used[list(swap.grams)] = 1
+    used[0] = 0
+    return used
+
+
 def _export(net: Any, vocab: dict[str, int], cfg: TrainConfig) -> dict[str, np.ndarray]:
     out: dict[str, np.ndarray] = {}
     for name, tensor in net.state_dict().items():
@@ -415,7 +434,9 @@ def _save(
     path: Path,
     senses: SenseTable | None = None,
     vectors: WordVectors | None = None,
+    trained: np.ndarray | None = None,
 ) -> None:
+    """Write a tagger; ``trained`` (:func:`trained_ngrams`) is stored as ``char.trained``."""
     from safetensors.numpy import save_file
 
     stored = {
@@ -426,6 +447,8 @@ def _save(
         )
         for k, v in weights.items()
     }
+    if trained is not None:
+        stored["char.trained"] = np.asarray(trained, np.uint8)
     meta = {
         "format": "nl2ltl-tagger-1",
         "vocab": json.dumps(vocab),
@@ -488,6 +511,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         )
         log(f"neighbour swaps for {sum(bool(v) for v in swaps.values())} words")
     _featurize(train_set, vocab, cfg, senses, vectors, swaps)
+    trained = trained_ngrams(train_set, cfg.buckets, swaps)
     net = _net(
         cfg,
         len(vocab),
@@ -505,7 +529,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
 
     def dev_exact(weights: dict[str, np.ndarray]) -> float:
         tagger = Tagger(
-            weights,
+            {**weights, "char.trained": trained},
             vocab=vocab,
             buckets=cfg.buckets,
             layers=cfg.layers,
@@ -564,7 +588,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         kept = {k: np.mean([w[k] for w in averaged], axis=0) for k in averaged[0]}
         kept_exact = dev_exact(kept)
         log(f"average of epochs {cfg.average_from}-{cfg.epochs}: dev exact {kept_exact:.4f}")
-    _save(kept, vocab, cfg, out, senses, vectors)
+    _save(kept, vocab, cfg, out, senses, vectors, trained)
     record = {
         "config": asdict(cfg),
         "history": history,

@@ -332,6 +332,61 @@ def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkey
     assert train_mod.main(["--out", str(out), *tiny[:-1], "4"]) == 2
 
 
+def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_no_other(
+    tmp_path, monkeypatch
+):
+    """``char.trained`` marks the n-gram buckets whose rows training moved, and only those:
+    the others keep their random initial rows. The tagger's readings do not depend on those
+    rows (redrawing them changes no log-probability, even of words training never saw), while
+    a tagger without the mark reads them (so the check can fail)."""
+    pytest.importorskip("torch")
+    import numpy as np
+
+    from nl2ltl import train as train_mod
+    from nl2ltl.model import Tagger
+    from nl2ltl.tagging import tokenize
+
+    seen = []
+    export = train_mod._export
+    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
+    tiny = ["--train-rows", "120", "--dev-rows", "20", "--epochs", "2", "--hidden", "8"]
+    tiny += ["--dim", "8", "--buckets", "2048", "--threads", "1", "--lr", "0.01"]
+    out = tmp_path / "m.safetensors"
+    assert train_mod.main(["--out", str(out), *tiny]) == 0
+    cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
+    initial = train_mod._net(cfg, len(Tagger.load(out).vocab), 0).char.weight.detach().numpy()
+    final = seen[-1]["char.weight"]
+    tagger = Tagger.load(out)
+    marked = tagger._trained
+    assert marked is not None and not marked[0] and 0 < marked.sum() < 2048
+    moved = np.abs(final - initial).max(axis=1) > 0
+    assert np.array_equal(moved, marked)
+
+    text = "Robot 1 is persona non grata at task 2; zxqv task 3 before task 4."
+    toks = tokenize(text)
+    redrawn = dict(tagger.w, **{"char.trained": marked.astype(np.uint8)})
+    rng = np.random.default_rng(0)
+    redrawn["char.weight"] = np.where(
+        marked[:, None], tagger.w["char.weight"], rng.normal(size=tagger.w["char.weight"].shape)
+    )
+    redrawn["char.weight"][0] = 0.0
+    other = Tagger(redrawn, vocab=tagger.vocab, buckets=2048, layers=2)
+    assert np.array_equal(other.log_probs(toks, text), tagger.log_probs(toks, text))
+    unmarked = {k: v for k, v in redrawn.items() if k != "char.trained"}
+    blind = Tagger(unmarked, vocab=tagger.vocab, buckets=2048, layers=2)
+    plain = Tagger(dict(tagger.w), vocab=tagger.vocab, buckets=2048, layers=2)
+    assert not np.allclose(blind.log_probs(toks, text), plain.log_probs(toks, text))
+
+
+def test_a_mark_of_the_wrong_size_is_refused_with_what_to_do():
+    import numpy as np
+
+    from nl2ltl.model import Tagger
+
+    with pytest.raises(ValueError, match="damaged; retrain it"):
+        Tagger({"char.trained": np.ones(10, np.uint8)}, vocab={}, buckets=64, layers=2)
+
+
 class _FixedTagger:
     """A tagger whose numbers get ``probs`` of their labels (rows of ``len(LABELS)``)."""
 
