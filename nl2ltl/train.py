@@ -439,7 +439,7 @@ def _save(
     """Write a tagger; ``trained`` (:func:`trained_ngrams`) is stored as ``char.trained``."""
     from safetensors.numpy import save_file
 
-    stored = {
+    stored: dict[str, np.ndarray] = {
         k: (
             v.astype(np.float16)
             if k in ("word.weight", "char.weight", "sense.weight")
