@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import site
 import subprocess
 import sys
+import sysconfig
 import venv
 import zipfile
 from pathlib import Path
@@ -53,9 +55,26 @@ def test_installed_wheel_parses_a_formula(wheel, tmp_path):
     """In a fresh venv with only the wheel installed, the grammar and the translator weights load
     from the package, and the three commands run."""
     env_dir = tmp_path / "venv"
-    # system site-packages provide lark and numpy (no network needed); the wheel goes on top
-    venv.create(env_dir, system_site_packages=True, with_pip=True)
+    venv.create(env_dir, with_pip=True)
     py = env_dir / "bin" / "python"
+    # The running interpreter's packages provide lark and numpy (no network needed), whether it
+    # is a system Python or itself a venv: its site directories go on the new venv's path as
+    # plain entries, after the venv's own, so the wheel comes first and the outer .pth files
+    # (an editable install of this checkout) are not read.
+    own = subprocess.run(
+        [str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.strip()
+    outer = dict.fromkeys(
+        [
+            *site.getsitepackages(),
+            sysconfig.get_paths()["purelib"],
+            sysconfig.get_paths()["platlib"],
+        ]
+    )
+    (Path(own) / "outer-site.pth").write_text("".join(f"{d}\n" for d in outer))
     subprocess.run(
         [
             str(py),
