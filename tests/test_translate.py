@@ -307,6 +307,20 @@ def test_the_shipped_default_reads_the_rule_roles_in_its_first_member():
     assert "rule.weight" not in ens.members[1].w and ens.members[1].vectors is not None
 
 
+def _train_tiny(tmp_path, monkeypatch, *flags):
+    """Train a tiny tagger with ``flags`` (a few seconds); the path written and every epoch's
+    exported weights, in order."""
+    from nl2ltl import train as train_mod
+
+    seen = []
+    export = train_mod._export
+    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
+    tiny = ["--train-rows", "120", "--dev-rows", "20", "--hidden", "8", "--dim", "8"]
+    out = tmp_path / "tiny.safetensors"
+    assert train_mod.main(["--out", str(out), *tiny, "--threads", "1", *flags]) == 0
+    return out, seen
+
+
 def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkeypatch):
     """--average-from E writes the mean of the weights of epochs E to the last (to the float16
     of the embeddings), not the last epoch's; an epoch outside the run is refused."""
@@ -316,20 +330,15 @@ def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkey
     from nl2ltl import train as train_mod
     from nl2ltl.model import Tagger
 
-    seen = []
-    export = train_mod._export
-    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
-    tiny = ["--train-rows", "120", "--dev-rows", "20", "--epochs", "3", "--hidden", "8"]
-    tiny += ["--dim", "8", "--buckets", "64", "--threads", "1", "--average-from", "2"]
-    out = tmp_path / "a.safetensors"
-    assert train_mod.main(["--out", str(out), *tiny]) == 0
+    tiny = ["--epochs", "3", "--buckets", "64", "--average-from", "2"]
+    out, seen = _train_tiny(tmp_path, monkeypatch, *tiny)
     assert len(seen) == 3
     saved = Tagger.load(out).w
     for name in ("gru.l0.weight_hh", "head.2.bias", "word.weight"):
         want = (seen[1][name] + seen[2][name]) / 2
         assert np.allclose(saved[name], want, rtol=2e-3, atol=1e-3), name
         assert not np.allclose(seen[1][name], seen[2][name])  # the epochs differ
-    assert train_mod.main(["--out", str(out), *tiny[:-1], "4"]) == 2
+    assert train_mod.main(["--out", str(out), "--epochs", "3", "--average-from", "4"]) == 2
 
 
 def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_no_other(
@@ -346,13 +355,7 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
     from nl2ltl.model import Tagger
     from nl2ltl.tagging import tokenize
 
-    seen = []
-    export = train_mod._export
-    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
-    tiny = ["--train-rows", "120", "--dev-rows", "20", "--epochs", "2", "--hidden", "8"]
-    tiny += ["--dim", "8", "--buckets", "2048", "--threads", "1", "--lr", "0.01"]
-    out = tmp_path / "m.safetensors"
-    assert train_mod.main(["--out", str(out), *tiny]) == 0
+    out, seen = _train_tiny(tmp_path, monkeypatch, "--epochs", "2", "--buckets", "2048")
     cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
     initial = train_mod._net(cfg, len(Tagger.load(out).vocab), 0).char.weight.detach().numpy()
     final = seen[-1]["char.weight"]
