@@ -31,6 +31,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "NUMBER_FEATURES",
+    "TRAINED_NGRAMS",
     "Tagger",
     "TaggerEnsemble",
     "TaggerMix",
@@ -45,6 +46,8 @@ __all__ = [
 PAD, UNK, NUM = 0, 1, 2
 #: Surface features of a number token (see :func:`number_features`).
 NUMBER_FEATURES = 8
+#: The weights' entry marking the n-gram buckets that training used (see :class:`Tagger`).
+TRAINED_NGRAMS = "char.trained"
 
 
 def char_ngrams(word: str, buckets: int) -> list[int]:
@@ -179,14 +182,14 @@ class Tagger:
         classes_mask_vectors: bool = False,
         rule_roles_by_kind: bool = False,
     ) -> None:
-        trained = weights.get("char.trained")
+        trained = weights.get(TRAINED_NGRAMS)
         self.w = {
-            k: np.asarray(v, dtype=np.float32) for k, v in weights.items() if k != "char.trained"
+            k: np.asarray(v, dtype=np.float32) for k, v in weights.items() if k != TRAINED_NGRAMS
         }
         self._trained = None if trained is None else np.asarray(trained).astype(bool)
         if self._trained is not None and self._trained.shape != (buckets + 1,):
             raise ValueError(
-                f"char.trained marks {self._trained.shape} n-gram buckets, the tagger has "
+                f"{TRAINED_NGRAMS} marks {self._trained.shape} n-gram buckets, the tagger has "
                 f"{buckets} (+1 for padding): the weights file is damaged; retrain it"
             )
         if ("vec.weight" in self.w) != (vectors is not None):

@@ -50,6 +50,7 @@ from nl2ltl.lexicon import CLASSES, RULE_ROLES, lexicon_features, number_cues, r
 from nl2ltl.model import (
     NUM,
     NUMBER_FEATURES,
+    TRAINED_NGRAMS,
     UNK,
     Tagger,
     char_ngrams,
@@ -448,7 +449,7 @@ def _save(
         for k, v in weights.items()
     }
     if trained is not None:
-        stored["char.trained"] = np.asarray(trained, np.uint8)
+        stored[TRAINED_NGRAMS] = np.asarray(trained, np.uint8)
     meta = {
         "format": "nl2ltl-tagger-1",
         "vocab": json.dumps(vocab),
@@ -529,7 +530,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
 
     def dev_exact(weights: dict[str, np.ndarray]) -> float:
         tagger = Tagger(
-            {**weights, "char.trained": trained},
+            {**weights, TRAINED_NGRAMS: trained},
             vocab=vocab,
             buckets=cfg.buckets,
             layers=cfg.layers,
