@@ -352,14 +352,14 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
     import numpy as np
 
     from nl2ltl import train as train_mod
-    from nl2ltl.model import Tagger
+    from nl2ltl.model import TRAINED_NGRAMS, Tagger
     from nl2ltl.tagging import tokenize
 
     out, seen = _train_tiny(tmp_path, monkeypatch, "--epochs", "2", "--buckets", "2048")
-    cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
-    initial = train_mod._net(cfg, len(Tagger.load(out).vocab), 0).char.weight.detach().numpy()
-    final = seen[-1]["char.weight"]
     tagger = Tagger.load(out)
+    cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
+    initial = train_mod._net(cfg, len(tagger.vocab), 0).char.weight.detach().numpy()
+    final = seen[-1]["char.weight"]
     marked = tagger._trained
     assert marked is not None and not marked[0] and 0 < marked.sum() < 2048
     moved = np.abs(final - initial).max(axis=1) > 0
@@ -367,7 +367,7 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
 
     text = "Robot 1 is persona non grata at task 2; zxqv task 3 before task 4."
     toks = tokenize(text)
-    redrawn = dict(tagger.w, **{"char.trained": marked.astype(np.uint8)})
+    redrawn = dict(tagger.w, **{TRAINED_NGRAMS: marked.astype(np.uint8)})
     rng = np.random.default_rng(0)
     redrawn["char.weight"] = np.where(
         marked[:, None], tagger.w["char.weight"], rng.normal(size=tagger.w["char.weight"].shape)
@@ -375,7 +375,7 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
     redrawn["char.weight"][0] = 0.0
     other = Tagger(redrawn, vocab=tagger.vocab, buckets=2048, layers=2)
     assert np.array_equal(other.log_probs(toks, text), tagger.log_probs(toks, text))
-    unmarked = {k: v for k, v in redrawn.items() if k != "char.trained"}
+    unmarked = {k: v for k, v in redrawn.items() if k != TRAINED_NGRAMS}
     blind = Tagger(unmarked, vocab=tagger.vocab, buckets=2048, layers=2)
     plain = Tagger(dict(tagger.w), vocab=tagger.vocab, buckets=2048, layers=2)
     assert not np.allclose(blind.log_probs(toks, text), plain.log_probs(toks, text))
@@ -384,10 +384,10 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
 def test_a_mark_of_the_wrong_size_is_refused_with_what_to_do():
     import numpy as np
 
-    from nl2ltl.model import Tagger
+    from nl2ltl.model import TRAINED_NGRAMS, Tagger
 
     with pytest.raises(ValueError, match="damaged; retrain it"):
-        Tagger({"char.trained": np.ones(10, np.uint8)}, vocab={}, buckets=64, layers=2)
+        Tagger({TRAINED_NGRAMS: np.ones(10, np.uint8)}, vocab={}, buckets=64, layers=2)
 
 
 class _FixedTagger:
