@@ -167,7 +167,7 @@ class Tagger:
     that training used: ``weights["char.trained"]`` (written by ``nl2ltl.train``) marks them.
     A bucket no training token hit keeps its random initial row, and reading it would add
     one network's own noise to every unseen word that hashes there (10-60% of the n-grams of
-    the test splits' unseen words). Weights without the mark read every bucket.
+    the simple split's unseen words). Weights without the mark read every bucket.
     """
 
     def __init__(
