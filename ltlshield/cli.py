@@ -21,6 +21,7 @@ from typing import Any, TextIO
 from ltlshield.automaton import Automaton, compile
 from ltlshield.classify import classify
 from ltlshield.consistency import check_spec
+from ltlshield.console import quiet_broken_pipe
 from ltlshield.errors import (
     AutomatonTooLargeError,
     FormulaSyntaxError,
@@ -90,6 +91,7 @@ def _build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+@quiet_broken_pipe
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = _build_parser()
@@ -119,6 +121,8 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None) -> i
     except KeyboardInterrupt:
         print("ltlshield: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        raise  # the reader went away: quiet_broken_pipe ends the command silently
     except Exception as err:
         print(f"ltlshield: internal error: {type(err).__name__}: {err}", file=sys.stderr)
         print("please report this with the command you ran", file=sys.stderr)

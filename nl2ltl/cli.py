@@ -29,6 +29,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from ltlshield import format_spec
+from ltlshield.console import quiet_broken_pipe
 from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
 
 __all__ = ["main"]
@@ -149,6 +150,7 @@ def _write(path: str, clauses: Sequence[dict], text: str, env: Environment) -> N
     print(f"wrote {path}: {len(clauses)} clauses (ltlshield check --spec {path})", file=sys.stderr)
 
 
+@quiet_broken_pipe
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = _parser()
@@ -158,6 +160,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     try:
         return _translate(args)
+    except BrokenPipeError:
+        raise  # the reader went away: quiet_broken_pipe ends the command silently
     except (NL2LTLError, ValueError, OSError, ImportError) as err:
         print(f"nl2ltl {args.command}: {err}", file=sys.stderr)
         return 2

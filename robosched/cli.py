@@ -27,6 +27,7 @@ from ltlshield import (
     read_spec_text,
     spec_environment,
 )
+from ltlshield.console import quiet_broken_pipe
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
@@ -445,6 +446,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
     return 0
 
 
+@quiet_broken_pipe
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = _parser()
@@ -455,6 +457,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         commands = {"gen": _cmd_gen, "run": _cmd_run, "bench": _cmd_bench, "render": _cmd_render}
         return commands[args.command](args)
+    except BrokenPipeError:
+        raise  # the reader went away: quiet_broken_pipe ends the command silently
     except (_UsageError, RoboschedError, LTLShieldError, ValueError, OSError) as err:
         print(f"robosched {args.command}: {err}", file=sys.stderr)
         return 2
