@@ -50,6 +50,17 @@ class _Usage(Exception):
     pass
 
 
+def _state_budget(text: str) -> int:
+    """``--max-states``: an int of at least 1 (a usage error otherwise, never an internal one)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {value}")
+    return value
+
+
 def _build_parser() -> argparse.ArgumentParser:
     from ltlshield import __version__
 
@@ -79,7 +90,7 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     check.add_argument(
         "--max-states",
-        type=int,
+        type=_state_budget,
         default=200_000,
         metavar="N",
         help="give up when an automaton needs more than N states (default 200000)",

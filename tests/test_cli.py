@@ -154,6 +154,15 @@ def test_state_budget_stops_a_huge_automaton():
     assert run(["check", formula, "--max-states", "5000", "--json"])[0] == 0
 
 
+@pytest.mark.parametrize("value", ["0", "-3", "many"])
+def test_a_state_budget_below_one_is_a_usage_error(value):
+    """--max-states 0 (or any value that is no int >= 1) is exit 2 naming the allowed range."""
+    code, _, err = run(["check", "G a", "--max-states", value])
+    assert code == 2
+    assert "argument --max-states: expected an integer >= 1" in err
+    assert "internal error" not in err
+
+
 def test_spec_ids_are_checked_against_its_environment_line(tmp_path):
     """With an environment line, every robot, node and task id the environment lacks is named
     with its file, line and clause, and the check fails (exit 1); without one, nothing is."""
