@@ -25,7 +25,7 @@ from typing import Any
 from ltlshield.errors import ClauseError
 from ltlshield.normal import simplify
 from ltlshield.parse import as_formula
-from ltlshield.syntax import Atom, Formula, Globally, Not, Until, WeakUntil
+from ltlshield.syntax import ID_PREFIXES, Atom, Formula, Globally, Not, Until, WeakUntil
 
 __all__ = [
     "Clause",
@@ -40,8 +40,6 @@ __all__ = [
 ]
 
 _ID = re.compile(r"([a-z]?)(\d+)\Z")
-#: The atoms whose arguments are ids: ``visit(rI, nJ)`` and ``done(tK)``.
-_ID_ATOMS = (("visit", 2), ("done", 1))
 
 
 def visit(robot: int | str, node: int | str) -> Atom:
@@ -108,7 +106,7 @@ class Environment:
         limits["t"] = ("task", self.num_tasks)
         found: dict[tuple[str, int], str] = {}
         for atom in as_formula(formula).walk():
-            if not isinstance(atom, Atom) or (atom.name, len(atom.args)) not in _ID_ATOMS:
+            if not isinstance(atom, Atom) or (atom.name, len(atom.args)) not in ID_PREFIXES:
                 continue
             for arg in atom.args:
                 m = _ID.match(arg)
@@ -205,8 +203,8 @@ def clause_from_dict(obj: Mapping[str, Any]) -> Clause:
 
 
 def _arg_id(arg: str, prefix: str, where: str) -> int:
-    m = _ID.match(arg)
-    if not m or m.group(1) not in ("", prefix):
+    m = _ID.match(arg)  # a bare number was prefixed when the atom was made (ID_PREFIXES)
+    if not m or m.group(1) != prefix:
         raise ClauseError(f"{where}: argument {arg!r} is not an id like {prefix}3 or 3")
     return int(m.group(2))
 

@@ -12,11 +12,13 @@ True
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 __all__ = [
     "FALSE",
+    "ID_PREFIXES",
     "TRUE",
     "WILDCARD",
     "And",
@@ -44,6 +46,12 @@ __all__ = [
 WILDCARD = "*"
 _IDENT = re.compile(r"[a-z_][A-Za-z0-9_]*\Z")
 _ARG = re.compile(r"[A-Za-z0-9_.\-]+\Z")
+#: The scheduler's domain atoms and the kind of id each argument names: ``visit(rI, nJ)`` (robot,
+#: node) and ``done(tK)`` (task). A bare number there is that kind's id, so ``visit(3, 12)`` *is*
+#: ``visit(r3, n12)`` in every function: formulas, events, shields and clause objects agree.
+ID_PREFIXES: Mapping[tuple[str, int], tuple[str, ...]] = MappingProxyType(
+    {("visit", 2): ("r", "n"), ("done", 1): ("t",)}
+)
 _KEYWORDS = frozenset({"true", "false", "xor"})
 
 
@@ -111,12 +119,23 @@ TRUE = Const(True)
 FALSE = Const(False)
 
 
+def _prefixed(args: tuple[str, ...], prefixes: tuple[str, ...]) -> tuple[str, ...]:
+    return tuple(
+        p + a if isinstance(a, str) and a.isascii() and a.isdecimal() else a
+        for a, p in zip(args, prefixes, strict=True)
+    )
+
+
 @dataclass(frozen=True, slots=True)
 class Atom(Formula):
     """An atomic proposition: ``a``, ``"any text"`` or a domain atom ``visit(r3, n12)``.
 
     ``args`` is empty for a plain atom. An argument ``*`` is a wildcard: the atom is then a
     *pattern* that matches every atom of the same name and arity whose other arguments agree.
+    In the domain atoms ``visit`` and ``done`` a bare number is an id (:data:`ID_PREFIXES`):
+
+    >>> Atom("visit", ("3", "12"))
+    Atom(name='visit', args=('r3', 'n12'))
     """
 
     name: str
@@ -124,6 +143,9 @@ class Atom(Formula):
     _hash: int = field(default=0, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        prefixes = ID_PREFIXES.get((self.name, len(self.args))) if self.args else None
+        if prefixes is not None:
+            object.__setattr__(self, "args", _prefixed(self.args, prefixes))
         object.__setattr__(self, "_hash", hash(("Atom", self.name, self.args)))
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"atom name must be a non-empty string, got {self.name!r}")

@@ -7,19 +7,25 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ltlshield import (
+    Atom,
     ClauseError,
     Environment,
     SafetyClause,
     SequentialClause,
+    Shield,
     SpecError,
     canonical_text,
     clause_from_dict,
     clause_from_formula,
+    done,
     enforced_precedence,
     environment_line,
     format_spec,
+    parse,
+    parse_atom,
     parse_spec,
     spec_environment,
+    visit,
 )
 
 ids = st.integers(0, 500)
@@ -147,3 +153,25 @@ def test_an_environment_names_exactly_the_ids_it_lacks(a, t, d, robot, node, tas
     assert any(p.startswith(f"node {node} ") for p in problems) == (node >= t + d)
     assert any(p.startswith(f"task {task} ") for p in problems) == (task >= t)
     assert env.ids_outside("G !visit(*, n0) & F plain & F other(r999)") == ()
+
+
+@given(st.integers(0, 500), st.integers(0, 500), st.integers(0, 500))
+def test_bare_numbers_in_domain_atoms_are_ids_everywhere(robot, node, task):
+    """visit(3,12) is visit(r3,n12) and done(5) is done(t5) in formulas, events, the shield and
+    clause objects: one meaning, whichever way the atom was written."""
+    bare = f"G !visit({robot},{node})"
+    assert parse(bare) == parse(f"G !visit(r{robot},n{node})")
+    assert parse_atom(f"visit({robot}, {node})") == visit(robot, node)
+    assert parse_atom(f"done({task})") == done(task)
+    assert Atom("visit", (str(robot), str(node))) == visit(robot, node)
+    assert clause_from_formula(bare) == SafetyClause(robot, node)
+    shield = Shield({"x": bare})
+    assert not shield.allows(visit(robot, node))
+    assert not shield.allows(f"visit({robot},{node})")
+    assert shield.allows(visit(robot + 1, node))
+
+
+def test_bare_numbers_keep_wildcards_and_other_atoms_alone():
+    """Only visit/2 and done/1 read bare numbers as ids; wildcards and other atoms stay."""
+    assert str(parse("visit(*, 7) U done(2)")) == "visit(*,n7) U done(t2)"
+    assert str(parse("at(3, 4) & visit(3)")) == "at(3,4) & visit(3)"
