@@ -31,6 +31,7 @@ from ltlshield.errors import (
     SpecError,
     SpecTooLargeError,
     TraceError,
+    UnknownAtomWarning,
     UnknownClauseError,
 )
 from ltlshield.events import as_event, parse_event, parse_trace
@@ -69,6 +70,7 @@ from ltlshield.syntax import (
     WeakUntil,
     Xor,
 )
+from ltlshield.vocabulary import Vocabulary
 
 __version__ = "0.1.0"
 
@@ -112,9 +114,11 @@ __all__ = [
     "StrongNext",
     "StrongRelease",
     "TraceError",
+    "UnknownAtomWarning",
     "UnknownClauseError",
     "Until",
     "Verdict",
+    "Vocabulary",
     "WeakUntil",
     "Xor",
     "__version__",

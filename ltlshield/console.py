@@ -43,7 +43,7 @@ def quiet_broken_pipe(main: Callable[_P, int]) -> Callable[_P, int]:
 
 
 def _detach_stdout() -> None:
-    if sys.stdout is not sys.__stdout__:  # a replaced stream (a test's capture): not ours to close
+    if sys.stdout is None or sys.stdout is not sys.__stdout__:  # a test's capture: not ours
         return
     try:
         fd = sys.stdout.fileno()

@@ -15,6 +15,7 @@ __all__ = [
     "SpecError",
     "SpecTooLargeError",
     "TraceError",
+    "UnknownAtomWarning",
     "UnknownClauseError",
 ]
 
@@ -102,3 +103,12 @@ class SpecTooLargeError(LTLShieldError):
 
 class AutomatonTooLargeError(LTLShieldError):
     """Compiling a formula explored more states than the ``max_states`` it was given."""
+
+
+class UnknownAtomWarning(UserWarning):
+    """A clause mentions an atom that no event can carry, so the clause can never fire.
+
+    :class:`~ltlshield.shield.Shield` warns when given a ``vocabulary`` that lacks a clause's
+    atom; :class:`~ltlshield.gym.ShieldWrapper` warns when no label has produced any atom of a
+    clause after a number of steps. The usual cause is a misspelt atom (``at(lave)``).
+    """

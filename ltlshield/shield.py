@@ -19,6 +19,7 @@ True
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Hashable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -26,11 +27,12 @@ from typing import Any
 import numpy as np
 
 from ltlshield.automaton import Automaton, Verdict, compile
-from ltlshield.errors import ShieldError, UnknownClauseError
+from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
 from ltlshield.events import Event, EventLike, as_event
 from ltlshield.parse import as_formula
 from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Binary, Formula, NAry, Unary
+from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = ["ClauseId", "Decision", "EventBatch", "Shield", "Snapshot", "StepResult"]
 
@@ -247,6 +249,10 @@ class Shield:
         clauses: formulas (text or :class:`~ltlshield.syntax.Formula`), clause objects (anything
             with ``to_formula()``), spec entries, or a mapping from your own ids to those. Without
             a mapping, ids are ``0, 1, ...`` in order (a spec entry's id is its name).
+        vocabulary: the atoms events can carry (a :class:`~ltlshield.vocabulary.Vocabulary`,
+            or atoms and their texts, patterns such as ``visit(*, *)`` allowed). A clause that
+            mentions an atom outside it could never fire, so adding one warns, once per clause,
+            with an :class:`~ltlshield.errors.UnknownAtomWarning` naming clause and atoms.
 
     Events are atoms, atom texts, event texts (``"a, b"``) or iterables of atoms; see
     :mod:`ltlshield.events`. The shield holds the only mutable state. Queries change nothing a
@@ -255,8 +261,14 @@ class Shield:
     task completions), not from unbounded values such as time stamps.
     """
 
-    def __init__(self, clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike] = ()) -> None:
+    def __init__(
+        self,
+        clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike] = (),
+        *,
+        vocabulary: Vocabulary | VocabularyLike | None = None,
+    ) -> None:
         self._token = object()  # identifies this shield's event batches
+        self._vocabulary = None if vocabulary is None else Vocabulary.of(vocabulary)
         self._templates: dict[Formula, _Template] = {}
         self._monitors: list[_Monitor | None] = []
         self._states: list[int] = []  # slot -> DFA state
@@ -283,15 +295,27 @@ class Shield:
         self._next_auto = 0
         if isinstance(clauses, Mapping):
             for cid, c in clauses.items():
-                self.add(c, id=cid)
+                self._add(c, cid)
         else:
             for c in clauses:
-                self.add(c)
+                self._add(c, None)
 
     # -- clause set -------------------------------------------------------------------------
 
     def add(self, clause: ClauseLike, *, id: ClauseId | None = None) -> ClauseId:
         """Add a clause, monitored from now on; returns its id. Other monitors are untouched."""
+        return self._add(clause, id)
+
+    @property
+    def vocabulary(self) -> Vocabulary | None:
+        """The atoms events can carry, when the shield was given them."""
+        return self._vocabulary
+
+    def atoms_seen(self) -> frozenset[Atom]:
+        """Every atom of the events asked about or recorded so far."""
+        return frozenset().union(*self._events)
+
+    def _add(self, clause: ClauseLike, id: ClauseId | None) -> ClauseId:
         if isinstance(clause, SpecEntry):
             formula = clause.formula
             if id is None:
@@ -315,6 +339,17 @@ class Shield:
                 f"clause {id!r} ({formula}) is unsatisfiable: no trace satisfies it, so the shield "
                 "could never allow anything; fix or drop it (ltlshield check tells why)"
             )
+        if self._vocabulary is not None:
+            outside = self._vocabulary.outside(formula)
+            if outside:
+                warnings.warn(
+                    f"clause {id!r} ({formula}) mentions "
+                    f"{', '.join(map(self._vocabulary.explain, outside))}, which no event of the "
+                    "vocabulary carries, so the clause can never fire; fix its spelling, or add "
+                    "the atom to the vocabulary",
+                    UnknownAtomWarning,
+                    stacklevel=3,  # the caller of Shield() or add()
+                )
         # template variables are sorted by name; map each back to the real atom
         real = tuple(atoms[int(a.name[1:])] for a in template.dfa.atoms)
         slot = len(self._monitors)
