@@ -43,10 +43,11 @@ def quiet_broken_pipe(main: Callable[_P, int]) -> Callable[_P, int]:
 
 
 def _detach_stdout() -> None:
-    if sys.stdout is None or sys.stdout is not sys.__stdout__:  # a test's capture: not ours
+    stream = sys.__stdout__
+    if stream is None or sys.stdout is not stream:  # a replaced stream (a test's capture): not ours
         return
     try:
-        fd = sys.stdout.fileno()
+        fd = stream.fileno()
     except (AttributeError, OSError, ValueError):  # no file behind it: nothing to detach
         return
     devnull = os.open(os.devnull, os.O_WRONLY)
