@@ -32,7 +32,7 @@ from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
 from robosched.methods import available_methods, get_method
-from robosched.run import Summary, evaluate, summarize
+from robosched.run import Summary, evaluate, summarize, unmet_labels
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["main"]
@@ -135,7 +135,11 @@ def _add_source(p: argparse.ArgumentParser) -> None:
     p.add_argument("--spec", help="add the clauses of an ltlshield spec file to every instance")
 
 
-def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instance], str]:
+def _instances(
+    args: argparse.Namespace, limit: int | None
+) -> tuple[list[Instance], str, list[tuple[str, ...]]]:
+    """The instances, a line that says where they come from, and the labels of each one's
+    clauses (a spec entry's ``name:``; ``clauses[i]`` for the instance's own)."""
     if not (args.tier or args.instance or args.benchmark or args.stress):
         raise _UsageError(
             "say where the instances come from: --tier N, --instance FILE, "
@@ -173,13 +177,19 @@ def _instances(args: argparse.Namespace, limit: int | None) -> tuple[list[Instan
         if limit < 1:
             raise _UsageError("--instances must be at least 1")
         insts = insts[:limit]
+    names: tuple[str, ...] = ()
     if args.spec:
-        insts = _add_spec(insts, args.spec)
+        insts, names = _add_spec(insts, args.spec)
         label += f" + spec {args.spec}"
-    return insts, label
+    labels = [
+        (*(f"clauses[{i}]" for i in range(len(inst.clauses) - len(names))), *names)
+        for inst in insts
+    ]
+    return insts, label, labels
 
 
-def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
+def _add_spec(insts: list[Instance], path: str) -> tuple[list[Instance], tuple[str, ...]]:
+    """The instances with a spec file's clauses appended, and the names of its entries."""
     text = read_spec_text(path)
     entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
     if written_for is not None:
@@ -214,7 +224,7 @@ def _add_spec(insts: list[Instance], path: str) -> list[Instance]:
                         f"{one.reason}"
                     ) from one
             raise _UsageError(f"{path}: does not fit {_name(inst)}: {err.reason}") from err
-    return out
+    return out, tuple(e.name for e in entries)
 
 
 def _name(inst: Instance) -> str:
@@ -262,6 +272,10 @@ def _table(label: str, summaries: Sequence[Summary]) -> str:
         f"{n} instances; makespan and distance over successful episodes; "
         "solve time = wall seconds per episode"
     )
+    for s in summaries:  # the success rate alone does not say which goal failed
+        if s.unmet:
+            counts = ", ".join(f"{name} in {k} of {s.instances}" for name, k in s.unmet)
+            lines.append(f"{s.method}: clauses unmet: {counts} episodes")
     return "\n".join(lines)
 
 
@@ -291,7 +305,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if "aliswc" not in names:
             raise _UsageError("--checkpoint goes with --method aliswc")
         methods = [aliswc_method(args.checkpoint) if m.name == "aliswc" else m for m in methods]
-    insts, label = _instances(args, args.instances)
+    insts, label, clause_labels = _instances(args, args.instances)
     summaries = []
     per_instance: dict[str, list[dict[str, Any]]] = {}
     interrupted = False
@@ -313,10 +327,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         finally:
             bar.close()
         if finished:
-            summaries.append(summarize(method.name, finished))
+            summaries.append(summarize(method.name, finished, clause_labels=clause_labels))
             per_instance[method.name] = [
-                {"seed": inst.seed, **res.to_dict()}
-                for inst, res in zip(insts, finished, strict=False)
+                {"seed": inst.seed, **res.to_dict(), "unmet": list(unmet_labels(res, labels))}
+                for inst, labels, res in zip(insts, clause_labels, finished, strict=False)
             ]
         if interrupted:
             done = len(finished)
@@ -432,7 +446,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 def _cmd_render(args: argparse.Namespace) -> int:
     from robosched.render import render_gif, render_schedule
 
-    insts, _ = _instances(args, None)
+    insts, _, _ = _instances(args, None)
     if not 0 <= args.index < len(insts):
         raise _UsageError(f"--index must be 0..{len(insts) - 1}")
     inst = insts[args.index]

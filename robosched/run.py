@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
@@ -16,7 +17,7 @@ from robosched.sim import EpisodeResult, Params, Simulator
 if TYPE_CHECKING:
     from robosched.methods import Method, Policy
 
-__all__ = ["Summary", "evaluate", "mean_std", "run_episode", "summarize"]
+__all__ = ["Summary", "evaluate", "mean_std", "run_episode", "summarize", "unmet_labels"]
 
 
 def run_episode(
@@ -42,6 +43,8 @@ class Summary:
 
     ``makespan_mean``/``makespan_std`` are over successful episodes (nan if none);
     ``makespan_all_mean`` counts a failure as ``t_max``, as the paper's RL rows do.
+    ``unmet`` holds ``(label, episodes)`` for every clause some episode left unsatisfied, the
+    most frequent first (labels as :func:`unmet_labels` gives them).
     """
 
     method: str
@@ -58,12 +61,14 @@ class Summary:
     ltl_satisfaction_rate: float
     violations: int
     decisions_mean: float
+    unmet: tuple[tuple[str, int], ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {}
         for name in self.__dataclass_fields__:
             v = getattr(self, name)
             out[name] = None if isinstance(v, float) and math.isnan(v) else v
+        out["unmet"] = dict(self.unmet)
         return out
 
 
@@ -75,14 +80,33 @@ def mean_std(xs: Sequence[float]) -> tuple[float, float]:
     return float(a.mean()), float(a.std())
 
 
-def summarize(method: str, results: Sequence[EpisodeResult]) -> Summary:
-    """Aggregate episode results. Travel distance, like makespan, is over successful episodes."""
+def unmet_labels(result: EpisodeResult, labels: Sequence[str] = ()) -> tuple[str, ...]:
+    """The labels of the clauses ``result`` left unsatisfied: ``labels[i]`` names clause ``i``
+    of its instance (a spec file's ``name:``), and a clause past the end of ``labels`` is named
+    by its position, ``clauses[i]``."""
+    return tuple(labels[i] if i < len(labels) else f"clauses[{i}]" for i in result.unmet_clauses)
+
+
+def summarize(
+    method: str,
+    results: Sequence[EpisodeResult],
+    *,
+    clause_labels: Sequence[Sequence[str]] | None = None,
+) -> Summary:
+    """Aggregate episode results. Travel distance, like makespan, is over successful episodes.
+
+    ``clause_labels[j]``, if given, names the clauses of episode ``j``'s instance (see
+    :func:`unmet_labels`); ``Summary.unmet`` counts the episodes that leave each label unmet.
+    """
     ok = [r for r in results if r.success]
     ms, ms_sd = mean_std([r.makespan for r in ok])
     td, td_sd = mean_std([r.travel_distance for r in ok])
     st, st_sd = mean_std([r.solve_time for r in results])
     clauses = sum(r.ltl_clauses for r in results)
     n = len(results)
+    unmet: Counter[str] = Counter()
+    for j, r in enumerate(results):
+        unmet.update(set(unmet_labels(r, clause_labels[j] if clause_labels else ())))
     return Summary(
         method=method,
         instances=n,
@@ -100,6 +124,7 @@ def summarize(method: str, results: Sequence[EpisodeResult]) -> Summary:
         ltl_satisfaction_rate=sum(r.ltl_satisfied for r in results) / clauses if clauses else 1.0,
         violations=sum(r.violations for r in results),
         decisions_mean=float(np.mean([r.decisions for r in results])) if n else math.nan,
+        unmet=tuple(sorted(unmet.items(), key=lambda item: (-item[1], item[0]))),
     )
 
 

@@ -118,8 +118,11 @@ class EpisodeResult:
 
     Attributes:
         success: every task completed within ``t_max`` and every clause satisfied.
-        reason: ``"completed"``, ``"time limit"`` or ``"deadlock"`` (no robot can ever act again).
-        makespan: completion time of the last task on success, ``t_max`` otherwise.
+        reason: ``"completed"`` (the success), ``"clauses unmet"`` (every task completed, but
+            ``unmet_clauses`` are not satisfied), ``"time limit"`` or ``"deadlock"`` (no robot
+            can ever act again).
+        makespan: completion time of the last task when every task is completed, ``t_max``
+            otherwise.
         end_time: the clock when the episode ended.
         tasks_done / num_tasks: tasks completed.
         travel_distance: summed over robots (counted when a move is decided).
@@ -128,6 +131,7 @@ class EpisodeResult:
         ltl_clauses / ltl_satisfied: the instance's clauses and how many the trace satisfies.
         violations: clauses the trace violates (broken by some event, or left unmet at the end,
             such as an ``F`` goal); ``ltl_clauses - ltl_satisfied``.
+        unmet_clauses: the positions in the instance's ``clauses`` of those violated clauses.
         completion_times: per task, the time it was completed (nan if never).
         segments: the schedule, if recorded, sorted by start time (then robot). Segments still
             running when the episode ends (the last UNLOAD, robots on their way) extend past
@@ -145,6 +149,7 @@ class EpisodeResult:
     ltl_clauses: int
     ltl_satisfied: int
     violations: int
+    unmet_clauses: tuple[int, ...] = ()
     completion_times: tuple[float, ...] = field(repr=False, default=())
     segments: tuple[Segment, ...] = field(repr=False, default=())
     solve_time: float = 0.0
@@ -173,6 +178,7 @@ class EpisodeResult:
             "ltl_satisfied": self.ltl_satisfied,
             "ltl_satisfaction_rate": self.ltl_satisfaction_rate,
             "violations": self.violations,
+            "unmet_clauses": list(self.unmet_clauses),
         }
 
     @classmethod
@@ -181,6 +187,7 @@ class EpisodeResult:
         which it does not hold); extra keys are ignored."""
         return cls(
             **{name: data[name] for name in _RESULT_FIELDS},
+            unmet_clauses=tuple(data.get("unmet_clauses", ())),
             solve_time=float(data.get("solve_time", 0.0)),
         )
 
@@ -446,11 +453,13 @@ class Simulator:
                 "the episode is still running (or not started): reset(), then step until step() "
                 "returns None"
             )
+        # ids are positions in instance.clauses; a sequential clause's monitor (its user-level
+        # formula) overrides its enforced form
         verdicts = {**self._shield.verdicts(), **self._monitor.verdicts()}
-        satisfied = sum(v.satisfied for v in verdicts.values())
-        violations = len(verdicts) - satisfied
+        unmet = tuple(i for i in range(len(verdicts)) if not verdicts[i].satisfied)
         completed = self._reason == "completed"
-        success = completed and satisfied == len(verdicts)
+        success = completed and not unmet
+        reason = "clauses unmet" if completed and unmet else self._reason
         segments = list(self._segments)
         if self.record:  # robots still asleep: their sleep lasts to the end (not logged twice)
             segments += [
@@ -460,7 +469,7 @@ class Simulator:
             ]
         return EpisodeResult(
             success=success,
-            reason=self._reason,
+            reason=reason,
             makespan=self.time if completed else self.params.t_max,
             end_time=self.time,
             tasks_done=self._tasks_done,
@@ -468,8 +477,9 @@ class Simulator:
             travel_distance=self._travel,
             decisions=self._decisions,
             ltl_clauses=len(verdicts),
-            ltl_satisfied=satisfied,
-            violations=violations,
+            ltl_satisfied=len(verdicts) - len(unmet),
+            violations=len(unmet),
+            unmet_clauses=unmet,
             completion_times=tuple(self._completion),
             segments=tuple(sorted(segments, key=lambda s: (s.start, s.robot, s.end))),
         )

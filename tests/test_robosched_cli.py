@@ -142,6 +142,25 @@ def test_spec_file_clauses_are_enforced_and_monitored(tmp_path, capsys):
     assert all(p["ltl_satisfied"] >= 3 for p in data["per_instance"])  # only the F goal may fail
 
 
+def test_unmet_goals_are_named_by_their_spec_labels(tmp_path, capsys):
+    """An F goal the method does not meet is named by its spec label in the table and in the
+    JSON, per episode and counted over episodes; its episode's reason is not "completed"."""
+    spec = tmp_path / "goals.ltl"
+    spec.write_text("far_goal: F visit(r0, n14)\nmet: F done(t3)\nkeep_out: G !visit(r2, n4)\n")
+    out = tmp_path / "s.json"
+    argv = ["run", "--tier", "1", "--ltl", "--spec", str(spec), "--instances", "3", "--quiet"]
+    assert main([*argv, "--json", str(out)]) == 0
+    table = capsys.readouterr().out
+    assert "greedy: clauses unmet: far_goal in 2 of 3 episodes" in table
+    data = json.loads(out.read_text())
+    assert data["unmet"] == {"far_goal": 2}
+    episodes = data["per_instance"]
+    assert all(e["tasks_done"] == e["num_tasks"] for e in episodes)
+    assert [e["reason"] for e in episodes] == ["completed", "clauses unmet", "clauses unmet"]
+    assert [e["unmet"] for e in episodes] == [[], ["far_goal"], ["far_goal"]]
+    assert episodes[1]["unmet_clauses"] == [4]  # after the tier's 4 clauses, the spec's first
+
+
 @pytest.mark.parametrize(
     ("argv", "fragment"),
     [

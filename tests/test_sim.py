@@ -76,7 +76,8 @@ def test_random_masked_policies_keep_every_invariant(inst, policy_seed, order_se
     if res.reason == "completed":
         assert res.ltl_satisfied == res.ltl_clauses
         assert res.success
-    assert res.reason in ("completed", "time limit", "deadlock")
+    assert res.reason in ("completed", "clauses unmet", "time limit", "deadlock")
+    assert len(res.unmet_clauses) == res.violations
     assert 0 <= res.tasks_done <= res.num_tasks
 
 
@@ -178,6 +179,26 @@ def test_unservable_robots_become_inactive_and_deadlock_is_reported():
     res = sim.result()
     assert not res.success and res.reason == "deadlock" and res.makespan == sim.params.t_max
     assert sim.status(1) == INACTIVE
+
+
+def test_a_goal_left_unmet_is_named_and_the_episode_is_not_completed():
+    """Every task done but an F goal never reached: the result says "clauses unmet", not
+    "completed", and lists the goal's position among the instance's clauses; it survives
+    to_dict/from_dict."""
+    inst = Instance(
+        species_capacities=((1,),),
+        robot_species=(0,),
+        robot_start_depot=(0,),
+        depot_positions=((0.0, 0.0), (1.0, 1.0)),
+        depot_stock=((5,), (5,)),
+        task_positions=((0.3, 0.0),),
+        task_demands=((1,),),
+        clauses=("F done(t0)", "F visit(r0, n1)"),  # met; never: greedy has no reason to go
+    )
+    res = run_episode(inst, greedy)
+    assert (res.tasks_done, res.success, res.reason) == (1, False, "clauses unmet")
+    assert (res.unmet_clauses, res.violations, res.ltl_satisfied) == ((1,), 1, 1)
+    assert EpisodeResult.from_dict(res.to_dict()).unmet_clauses == (1,)
 
 
 def _near_task_waits_for_far() -> Instance:
