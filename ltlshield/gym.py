@@ -37,9 +37,10 @@ except ImportError as err:  # the optional extra is missing
         "ltlshield.gym needs Gymnasium, an optional extra: pip install 'ltlshield[gym]'"
     ) from err
 
-from ltlshield.errors import ShieldError
+from ltlshield.errors import ShieldError, UnknownAtomWarning
 from ltlshield.events import EventLike
 from ltlshield.shield import ClauseId, ClauseLike, Shield
+from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = [
     "AllActionsBlockedError",
@@ -113,6 +114,12 @@ class ShieldWrapper(gymnasium.Wrapper):
         on_blocked_action: when the agent takes a blocked action anyway: ``"replace"`` it with
             a random allowed one (from the wrapper's generator, seeded by ``reset(seed=...)``),
             or ``"raise"`` a :class:`BlockedActionError`.
+        vocabulary: the atoms labels can produce, given to the :class:`Shield` it builds, which
+            warns at once about a clause that mentions an atom outside it.
+        warn_unseen_after: after this many steps (counted over all episodes), warn with an
+            :class:`~ltlshield.errors.UnknownAtomWarning` about every clause none of whose
+            atoms any label has produced so far: such a clause has never been able to block
+            anything, usually because ``label`` spells its atoms otherwise. ``None``: never.
 
     Raises:
         TypeError: the action space is not ``Discrete`` or a callback is not callable.
@@ -129,6 +136,8 @@ class ShieldWrapper(gymnasium.Wrapper):
         on_all_blocked: Literal["raise", "warn", "stay"] = "raise",
         stay_action: int | None = None,
         on_blocked_action: Literal["raise", "replace"] = "replace",
+        vocabulary: Vocabulary | VocabularyLike | None = None,
+        warn_unseen_after: int | None = 1000,
     ) -> None:
         super().__init__(env)
         space = env.action_space
@@ -153,7 +162,24 @@ class ShieldWrapper(gymnasium.Wrapper):
                 raise ValueError(f"stay_action must be an action of {space}, got {stay_action!r}")
         elif stay_action is not None:
             raise ValueError("stay_action is only used with on_all_blocked='stay'")
-        self._shield = clauses if isinstance(clauses, Shield) else Shield(clauses)
+        if warn_unseen_after is not None and (
+            isinstance(warn_unseen_after, bool)
+            or not isinstance(warn_unseen_after, int)
+            or warn_unseen_after < 1
+        ):
+            raise ValueError(
+                f"warn_unseen_after must be an int >= 1 or None, got {warn_unseen_after!r}"
+            )
+        if isinstance(clauses, Shield):
+            if vocabulary is not None:
+                raise ValueError(
+                    "give the vocabulary to the Shield you built: Shield(clauses, vocabulary=...)"
+                )
+            self._shield = clauses
+        else:
+            self._shield = Shield(clauses, vocabulary=vocabulary)
+        self._warn_unseen_after = warn_unseen_after
+        self._steps_taken = 0
         self._label = label
         self._observe = observe
         self._on_all_blocked = on_all_blocked
@@ -210,10 +236,28 @@ class ShieldWrapper(gymnasium.Wrapper):
         else:
             event = self._observe(self.env.unwrapped, obs, info)
         result = self._shield.step(event)
+        self._steps_taken += 1
+        if self._steps_taken == self._warn_unseen_after:
+            self._warn_unseen()
         self._update(done=terminated or truncated)
         return obs, reward, terminated, truncated, self._info(info, replaced, result.violated)
 
     # -- internals --------------------------------------------------------------------------
+
+    def _warn_unseen(self) -> None:
+        """Warn about each clause none of whose atoms any label or recorded event has carried."""
+        seen = Vocabulary(self._shield.atoms_seen())
+        for cid in self._shield.ids:
+            formula = self._shield.formula(cid)
+            atoms = sorted(formula.atoms(), key=str)
+            if atoms and not any(seen.covers(a) for a in atoms):
+                warnings.warn(
+                    f"after {self._steps_taken} steps no label has produced any atom of clause "
+                    f"{cid!r} ({formula}): {', '.join(map(seen.explain, atoms))}; check that "
+                    "label() spells atoms as the clause does (warn_unseen_after=None: no check)",
+                    UnknownAtomWarning,
+                    stacklevel=3,
+                )
 
     def _current_mask(self, what: str) -> np.ndarray:
         if self._mask is None:

@@ -39,7 +39,7 @@ class Vocabulary:
     ``visit(*, n7)`` is covered by ``visit(r1, n7)``).
     """
 
-    __slots__ = ("_atoms", "_concrete", "_patterns")
+    __slots__ = ("_atoms", "_by_arg", "_concrete", "_patterns")
 
     def __init__(self, atoms: VocabularyLike) -> None:
         if isinstance(atoms, str | Atom):
@@ -48,9 +48,15 @@ class Vocabulary:
         self._atoms = items
         self._concrete = frozenset(a for a in items if not a.is_pattern)
         self._patterns: dict[tuple[str, int], list[Atom]] = {}
+        # concrete atoms by (name, arity, position, value), and by (name, arity, -1, ""): a clause
+        # pattern such as visit(*, n7) looks up the atoms that agree on its first concrete argument
+        self._by_arg: dict[tuple[str, int, int, str], list[Atom]] = {}
         for a in items:
             if a.is_pattern:
                 self._patterns.setdefault((a.name, len(a.args)), []).append(a)
+            else:
+                for key in _keys(a):
+                    self._by_arg.setdefault(key, []).append(a)
 
     @classmethod
     def of(cls, value: Vocabulary | VocabularyLike) -> Vocabulary:
@@ -77,7 +83,10 @@ class Vocabulary:
         if any(_overlap(atom, p) for p in self._patterns.get(key, ())):
             return True
         if atom.is_pattern:
-            return any(_overlap(atom, a) for a in self._concrete if a.name == atom.name)
+            first = next((i for i, arg in enumerate(atom.args) if arg != WILDCARD), -1)
+            value = "" if first < 0 else atom.args[first]
+            candidates = self._by_arg.get((atom.name, len(atom.args), first, value), ())
+            return any(_overlap(atom, a) for a in candidates)
         return False
 
     def outside(self, formula: Formula | str) -> tuple[Atom, ...]:
@@ -94,6 +103,11 @@ class Vocabulary:
         """``atom``, with the vocabulary atoms it was probably meant to be."""
         near = self.close_matches(atom)
         return f"{atom} (did you mean {' or '.join(near)}?)" if near else str(atom)
+
+
+def _keys(atom: Atom) -> list[tuple[str, int, int, str]]:
+    n = len(atom.args)
+    return [(atom.name, n, -1, ""), *((atom.name, n, i, arg) for i, arg in enumerate(atom.args))]
 
 
 def _overlap(a: Atom, b: Atom) -> bool:

@@ -18,7 +18,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from ltlshield import Shield, ShieldError, classify  # noqa: E402
+from ltlshield import Shield, ShieldError, UnknownAtomWarning, classify  # noqa: E402
 from ltlshield.gym import (  # noqa: E402
     AllActionsBlockedError,
     AllActionsBlockedWarning,
@@ -293,6 +293,11 @@ def test_passes_env_checker(example):
             "stay_action must be an action of Discrete(8), got 8",
         ),
         ({"stay_action": 0}, ValueError, "stay_action is only used with on_all_blocked='stay'"),
+        (
+            {"warn_unseen_after": 0},
+            ValueError,
+            "warn_unseen_after must be an int >= 1 or None, got 0",
+        ),
     ],
 )
 def test_rejects_bad_options(kwargs, error, message):
@@ -335,3 +340,44 @@ def test_example_main_runs(example, capsys):
     assert example.main(["--episodes", "3", "--seed", "1"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("shielded:") and "  rules broken: none\nunshielded:" in out
+
+
+def lava_label(env: LetterEnv, action: int) -> str:
+    """A labelling function with a typo: the clause says at(lava), the label at(lave)."""
+    return "at(lave)" if int(action) == 1 else ("at(door)" if int(action) == 2 else "")
+
+
+def _unknown_atom_warnings(env: ShieldWrapper, steps: int) -> list[str]:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        env.reset(seed=0)
+        for t in range(steps):
+            _, _, terminated, truncated, _ = env.step(t % 8)
+            if terminated or truncated:
+                env.reset()
+    return [str(w.message) for w in caught if issubclass(w.category, UnknownAtomWarning)]
+
+
+def test_a_clause_no_label_ever_produced_is_warned_about_once_after_n_steps():
+    """After warn_unseen_after steps, each clause none of whose atoms a label produced gets one
+    warning naming it and the label atom it probably meant; clauses that labels reach do not."""
+    env = ShieldWrapper(
+        LetterEnv(), {"lava": "G !at(lava)", "door": "F at(door)"}, lava_label, warn_unseen_after=5
+    )
+    assert _unknown_atom_warnings(env, 4) == []
+    assert _unknown_atom_warnings(env, 30) == [
+        "after 5 steps no label has produced any atom of clause 'lava' (G !at(lava)): at(lava) "
+        "(did you mean at(lave)?); check that label() spells atoms as the clause does "
+        "(warn_unseen_after=None: no check)"
+    ]
+    quiet = ShieldWrapper(LetterEnv(), ["G !at(lava)"], lava_label, warn_unseen_after=None)
+    assert _unknown_atom_warnings(quiet, 30) == []
+
+
+def test_the_vocabulary_reaches_the_shield_the_wrapper_builds():
+    """The wrapper's vocabulary warns when it builds the shield; with a built Shield, an error."""
+    with pytest.warns(UnknownAtomWarning, match=r"clause 0 \(G !at\(lava\)\) mentions at\(lava\)"):
+        env = ShieldWrapper(LetterEnv(), ["G !at(lava)"], lava_label, vocabulary=["at(lave)"])
+    assert env.shield.vocabulary is not None
+    with pytest.raises(ValueError, match=r"^give the vocabulary to the Shield you built"):
+        ShieldWrapper(LetterEnv(), Shield(["G !a"]), letter, vocabulary=["a"])
