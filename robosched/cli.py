@@ -28,6 +28,7 @@ from ltlshield import (
     spec_environment,
 )
 from ltlshield.console import quiet_broken_pipe
+from robosched.console import LINE_INTERVAL, Progress
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
@@ -83,6 +84,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     r.add_argument("--json", dest="json_out", help="write the summary JSON here")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_progress_every(r)
 
     b = sub.add_parser(
         "bench",
@@ -113,6 +115,7 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--plot", default="docs/bench_makespan.png", help="PNG to write")
     b.add_argument("--report-only", action="store_true", help="run nothing; rewrite the report")
     b.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_progress_every(b)
 
     v = sub.add_parser("render", help="draw an instance and its schedule (PNG, optional GIF)")
     _add_source(v)
@@ -122,6 +125,24 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("-o", "--output", required=True, help="PNG file to write")
     v.add_argument("--gif", default=None, help="also write an animated GIF of the run")
     return p
+
+
+def _add_progress_every(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--progress-every",
+        type=_seconds,
+        default=LINE_INTERVAL,
+        metavar="SECONDS",
+        help="where stderr is not a terminal (a log, nohup): a progress line at most every "
+        f"SECONDS (default {LINE_INTERVAL:g}; 0: after every step) and one at the end",
+    )
+
+
+def _seconds(text: str) -> float:
+    value = float(text)  # a ValueError: argparse says the value is invalid
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 seconds, got {text}")
+    return value
 
 
 def _add_source(p: argparse.ArgumentParser) -> None:
@@ -310,7 +331,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     per_instance: dict[str, list[dict[str, Any]]] = {}
     interrupted = False
     for method in methods:
-        bar = _progress(len(insts), f"{method.name}", quiet=args.quiet)
+        bar = _progress(args, len(insts), method.name, unit="episodes")
         finished: list[EpisodeResult] = []
 
         def tick(i: int, n: int, res: EpisodeResult, bar: Any = bar, out: list = finished) -> None:
@@ -364,11 +385,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 130 if interrupted else 0
 
 
-def _progress(total: int, desc: str, *, quiet: bool) -> Any:
-    from tqdm import tqdm
-
-    tqdm.monitor_interval = 0  # no monitor thread: Ctrl-C at exit stays quiet
-    return tqdm(total=total, desc=desc, unit="inst", file=sys.stderr, disable=quiet or None)
+def _progress(args: argparse.Namespace, total: int, desc: str, *, unit: str) -> Progress:
+    return Progress(
+        total,
+        desc,
+        prog=f"robosched {args.command}",
+        unit=unit,
+        quiet=args.quiet,
+        every=args.progress_every,
+    )
 
 
 def _bench_methods(requested: list[str] | None) -> list[str]:
@@ -403,7 +428,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     if not args.report_only:
         finished = bench.load_results(args.results)
         todo = sum(j.key not in finished for j in jobs)
-        bar = _progress(todo, "bench", quiet=args.quiet)
+        bar = _progress(args, todo, "", unit="jobs")
 
         def tick(job: Any, rec: dict[str, Any]) -> None:
             bar.update(1)
