@@ -25,6 +25,7 @@ the *monitor* holds the user-level formulas and gives the satisfaction rate at t
 
 from __future__ import annotations
 
+import functools
 import heapq
 import math
 from collections import deque
@@ -40,8 +41,11 @@ from ltlshield import (
     SafetyClause,
     SequentialClause,
     Shield,
+    Vocabulary,
     as_formula,
+    done,
     enforced_precedence,
+    visit,
 )
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.instance import Instance
@@ -236,6 +240,14 @@ def _enforced(clause: SafetyClause | SequentialClause | Formula, depots: int) ->
     return clause
 
 
+@functools.lru_cache(maxsize=16)
+def _vocabulary(robots: int, nodes: int, tasks: int) -> Vocabulary:
+    """Every event atom an instance of these sizes can produce: each robot's move to each node
+    and each task's completion (built once per size, about 15 ms at tier 4)."""
+    moves = (visit(r, n) for r in range(robots) for n in range(nodes))
+    return Vocabulary([*moves, *(done(t) for t in range(tasks))])
+
+
 def _arg_id(arg: str) -> int | None:
     return None if arg == "*" else int(arg.lstrip("rnt"))
 
@@ -290,8 +302,10 @@ class Simulator:
 
     def _build_shields(self) -> None:
         inst = self.instance
-        self._shield = Shield()
-        self._monitor = Shield()
+        # a clause on an atom no event of this instance carries warns (UnknownAtomWarning)
+        vocabulary = _vocabulary(self._R, self._N, self._T)
+        self._shield = Shield(vocabulary=vocabulary)
+        self._monitor = Shield(vocabulary=vocabulary)
         enforced: list[Formula] = []
         monitored: list[Formula] = []
         for i, c in enumerate(inst.clauses):

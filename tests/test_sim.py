@@ -309,3 +309,21 @@ def test_result_dict_round_trip():
     res = run_episode(generate_instance(tier_seeds()[0], tier="1", ltl=True), greedy)
     back = EpisodeResult.from_dict(res.to_dict())
     assert back == dataclasses.replace(res, completion_times=())
+
+
+def test_the_shields_know_the_instances_vocabulary():
+    """Both shields of a simulator hold the instance's vocabulary (every robot-node move and task
+    completion), and every atom an episode shows them lies inside it, but for the moves of the
+    virtual robot R the simulator asks about nodes that only robot wildcards name."""
+    inst = generate_instance(tier_seeds()[0], tier=1, ltl=True)
+    sim = Simulator(inst)
+    robot = sim.reset()
+    while robot is not None:
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    for shield in (sim._shield, sim._monitor):
+        vocab = shield.vocabulary
+        assert vocab is not None
+        assert len(vocab) == inst.num_agents * (inst.num_depots + inst.num_tasks) + inst.num_tasks
+        virtual = f"r{inst.num_agents}"
+        seen = [a for a in shield.atoms_seen() if a.args[0] != virtual]
+        assert seen and all(vocab.covers(atom) for atom in seen)
