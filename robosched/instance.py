@@ -78,6 +78,48 @@ def _rows(value: Any, where: str, *, width: int | None, length: int | None = Non
     return list(value)
 
 
+def _one_each(
+    value: Any, where: str, *, width: int | None, counted_by: str, count: int, item: str
+) -> list[Any]:
+    """A list with one entry per ``item``, of which the list ``counted_by`` has ``count``. The
+    shorter of the two lacks entries, so the error names it."""
+    rows = _rows(value, where, width=None)
+    if len(rows) > count:
+        raise _fail(
+            counted_by,
+            f"has {count} entries, but {where} has {len(rows)}: both need one entry per {item}; "
+            f"give every {item} its entry in {counted_by} (or drop the extra ones from {where})",
+        )
+    if len(rows) < count:
+        raise _fail(
+            where, f"must have {count} entries, one per {item} of {counted_by}, got {len(rows)}"
+        )
+    return _rows(rows, where, width=width)
+
+
+#: The count fields of an instance file and the lists that have one entry per counted item.
+_COUNTED = {
+    "num_agents": ("robot_species", "robot_start_depot"),
+    "num_species": ("species_capacities",),
+    "num_tasks": ("task_positions", "task_demands"),
+    "num_depots": ("depot_positions", "depot_stock"),
+}
+
+
+def _check_counted_lists(data: Mapping[str, Any]) -> None:
+    """Where the lists of a count field disagree in length, the count says which one is wrong."""
+    for key, names in _COUNTED.items():
+        n = data.get(key)
+        if isinstance(n, bool) or not isinstance(n, int):
+            continue
+        lengths = {name: len(data[name]) for name in names if isinstance(data[name], list)}
+        if n not in lengths.values():
+            continue  # no list agrees with the count: the count itself is blamed, later
+        for name, length in lengths.items():
+            if length != n:
+                raise _fail(name, f"must have {n} entries ({key} is {n}), got {length}")
+
+
 def parse_clause(obj: Any, where: str = "clause") -> Clause:
     """A clause from its JSON form: a paper clause object, ``{"type": "ltl", "formula": ...}``,
     or a formula's text."""
@@ -249,6 +291,7 @@ class Instance:
         unknown = set(data) - set(required) - set(optional) - set(counts)
         if unknown:
             raise _fail(sorted(unknown)[0], f"unknown field (known: {', '.join(required)}, ...)")
+        _check_counted_lists(data)
         clauses = data.get("clauses") or []
         clauses = _rows(clauses, "clauses", width=None)
         kwargs: dict[str, Any] = {k: data[k] for k in required}
@@ -323,11 +366,25 @@ def _validate(inst: Instance) -> dict[str, Any]:
         for i, p in enumerate(depots)
     )
     n_depots = len(depots)
-    start = _rows(inst.robot_start_depot, "robot_start_depot", width=None, length=n_robots)
+    start = _one_each(
+        inst.robot_start_depot,
+        "robot_start_depot",
+        width=None,
+        counted_by="robot_species",
+        count=n_robots,
+        item="robot",
+    )
     out["robot_start_depot"] = tuple(
         _int(v, f"robot_start_depot[{i}]", hi=n_depots - 1) for i, v in enumerate(start)
     )
-    stock = _rows(inst.depot_stock, "depot_stock", width=k, length=n_depots)
+    stock = _one_each(
+        inst.depot_stock,
+        "depot_stock",
+        width=k,
+        counted_by="depot_positions",
+        count=n_depots,
+        item="depot",
+    )
     out["depot_stock"] = tuple(
         tuple(_int(v, f"depot_stock[{d}][{j}]") for j, v in enumerate(row))
         for d, row in enumerate(stock)
@@ -340,7 +397,14 @@ def _validate(inst: Instance) -> dict[str, Any]:
         for i, p in enumerate(tasks)
     )
     n_tasks = len(tasks)
-    demands = _rows(inst.task_demands, "task_demands", width=k, length=n_tasks)
+    demands = _one_each(
+        inst.task_demands,
+        "task_demands",
+        width=k,
+        counted_by="task_positions",
+        count=n_tasks,
+        item="task",
+    )
     out["task_demands"] = tuple(
         tuple(_int(v, f"task_demands[{t}][{j}]") for j, v in enumerate(row))
         for t, row in enumerate(demands)

@@ -202,6 +202,48 @@ def test_malformed_instances_name_the_field(changes, field, fragment):
     assert fragment in str(info.value)
 
 
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        (
+            {"robot_species": [0, 1]},
+            "invalid instance: robot_species: has 2 entries, but robot_start_depot has 3: both "
+            "need one entry per robot; give every robot its entry in robot_species (or drop the "
+            "extra ones from robot_start_depot)",
+        ),
+        (
+            {"robot_species": [0, 1], "num_agents": 3},
+            "invalid instance: robot_species: must have 3 entries (num_agents is 3), got 2",
+        ),
+        (
+            {"robot_start_depot": [0, 1]},
+            "invalid instance: robot_start_depot: must have 3 entries, one per robot of "
+            "robot_species, got 2",
+        ),
+        (
+            {"robot_start_depot": [0, 1, 0, 0], "num_agents": 3},
+            "invalid instance: robot_start_depot: must have 3 entries (num_agents is 3), got 4",
+        ),
+        (
+            {"task_positions": [[0.5, 0.5]]},
+            "invalid instance: task_positions: has 1 entries, but task_demands has 2: both need "
+            "one entry per task; give every task its entry in task_positions (or drop the extra "
+            "ones from task_demands)",
+        ),
+        (
+            {"depot_positions": [[0.0, 0.0]], "num_depots": 2},
+            "invalid instance: depot_positions: must have 2 entries (num_depots is 2), got 1",
+        ),
+    ],
+)
+def test_a_list_short_of_robots_tasks_or_depots_is_the_one_blamed(changes, message):
+    """When two lists with one entry per robot (task, depot) disagree in length, the error names
+    the one short of entries, or the one the file's count field disagrees with."""
+    with pytest.raises(InvalidInstanceError) as info:
+        Instance.from_dict(small(**changes))
+    assert str(info.value) == message
+
+
 def test_missing_field_and_bad_files(tmp_path):
     """A missing field, a non-object and unreadable or invalid files all name the problem."""
     data = small()
