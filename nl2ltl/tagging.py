@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.schema import Environment, TranslationError
+from nl2ltl.schema import Environment, TranslationError, UnknownIdError
 
 __all__ = [
     "LABELS",
@@ -256,8 +256,21 @@ Mention = tuple[str, int]
 
 
 def node_id(role: str, n: int, env: Environment) -> int:
-    """The node of a place: depot d is node d, a raw node is itself, task t is node D + t."""
-    return n if role in ("depot", "node") else env.num_depots + n
+    """The node of a place: depot d is node d, a raw node is itself, task t is node D + t.
+
+    The id is checked as the kind of place it names: a depot id past the depots would be a
+    task's node (depot 7 of three depots is task 4) and a task id past the tasks no node, so
+    either is refused here, where the kind is still known, not after it is lost in the node id.
+
+    Raises:
+        UnknownIdError: the environment has no such depot, task or node.
+    """
+    limits = {"depot": env.num_depots, "task": env.num_tasks, "node": env.num_nodes}
+    if role not in limits:
+        raise ValueError(f"a place is a depot, a task or a node, not a {role!r}")
+    if not 0 <= n < limits[role]:
+        raise UnknownIdError(role, n, limits[role])
+    return env.num_depots + n if role == "task" else n
 
 
 def _sequential(a: int, b: int) -> dict[str, Any]:
@@ -284,6 +297,8 @@ def expand_statements(
         The clause objects of the paper's schema.
 
     Raises:
+        UnknownIdError: a place names a depot, task or node the environment lacks
+            (:func:`node_id`).
         TranslationError: a group mixes families, lacks a needed role, or is a one-task chain.
     """
     out: list[dict[str, Any]] = []

@@ -35,6 +35,7 @@ X`` trains nothing and writes trained taggers as one ensemble
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 import time
@@ -58,7 +59,7 @@ from nl2ltl.model import (
     token_vectors,
     word_ids,
 )
-from nl2ltl.schema import canonical_json, parse_user_message
+from nl2ltl.schema import UnknownIdError, canonical_json, parse_user_message
 from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 from nl2ltl.vectors import WordVectors, default_vectors
@@ -475,7 +476,9 @@ def _exact(tagger: Tagger, examples: Sequence[dict[str, Any]]) -> float:
     for ex in examples:
         cues = number_cues(ex["text"], ex["tokens"])
         labels = decode(tagger.log_probs(ex["tokens"], ex["text"]), cues=cues)
-        ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
+        # A number misread as a place the environment lacks raises: a miss.
+        with contextlib.suppress(UnknownIdError):
+            ok += canonical_json(expand(ex["tokens"], labels, ex["env"])) == ex["answer"]
     return ok / len(examples) if examples else 1.0
 
 

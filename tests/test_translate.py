@@ -48,7 +48,7 @@ def test_plain_commands(text, expected):
 @pytest.mark.parametrize(
     ("text", "expected"),
     [
-        ("R1 is not allowed in D3 and R2 is not allowed in D4.", [(1, 3), (2, 4)]),
+        ("R1 is not allowed in D2 and R2 is not allowed in D3.", [(1, 2), (2, 3)]),
         ("Robot 0 must stay away from depot 1, and so must robot 5.", [(0, 1), (5, 1)]),
     ],
 )
