@@ -1,6 +1,8 @@
 """The ``robosched`` command line: ``gen``, ``run`` and ``render``.
 
-Exit status: 0 ok, 2 usage or input error (a message on stderr, never a traceback).
+Exit status: 0 ok, 2 usage or input error (a message on stderr, never a traceback), 130 after
+Ctrl-C and 143 (128 + SIGTERM) after SIGTERM; ``run`` and ``bench`` stop at either one as they
+are, report what finished and write its JSON (``"interrupted": true``) or results.
 
     robosched gen --seed 437485271 --tier 4 --ltl -o inst.json
     robosched run --tier 4 --ltl --method greedy --json out.json
@@ -28,7 +30,13 @@ from ltlshield import (
     spec_environment,
 )
 from ltlshield.console import quiet_broken_pipe
-from robosched.console import LINE_INTERVAL, Progress
+from robosched.console import (
+    LINE_INTERVAL,
+    Progress,
+    exit_status,
+    sigterm_interrupts,
+    stop_reason,
+)
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
@@ -329,7 +337,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     insts, label, clause_labels = _instances(args, args.instances)
     summaries = []
     per_instance: dict[str, list[dict[str, Any]]] = {}
-    interrupted = False
+    interrupted: KeyboardInterrupt | None = None  # Ctrl-C, or SIGTERM (console.Terminated)
     for method in methods:
         bar = _progress(args, len(insts), method.name, unit="episodes")
         finished: list[EpisodeResult] = []
@@ -343,8 +351,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
             evaluate(
                 method, insts, params=Params(), seed=args.seed, budget=args.budget, progress=tick
             )
-        except KeyboardInterrupt:
-            interrupted = True
+        except KeyboardInterrupt as stop:
+            interrupted = stop
         finally:
             bar.close()
         if finished:
@@ -356,13 +364,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if interrupted:
             done = len(finished)
             print(
-                f"robosched run: interrupted during {method.name} after {done} of "
+                f"robosched run: {stop_reason(interrupted)} during {method.name} after {done} of "
                 f"{len(insts)} instances; reporting the finished ones",
                 file=sys.stderr,
             )
             break
     if not summaries:
-        return 130
+        return exit_status(interrupted)
     names = [s.method for s in summaries]
     print(_table(label, summaries))
     if args.json_out:
@@ -380,9 +388,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
                     {**s.to_dict(), "per_instance": per_instance[s.method]} for s in summaries
                 ],
             }
+        out["interrupted"] = interrupted is not None  # then only the finished episodes
         Path(args.json_out).write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
         print(f"wrote {args.json_out}", file=sys.stderr)
-    return 130 if interrupted else 0
+    return exit_status(interrupted)
 
 
 def _progress(args: argparse.Namespace, total: int, desc: str, *, unit: str) -> Progress:
@@ -424,7 +433,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     jobs = bench.make_jobs(
         tables=args.tables, methods=methods, seeds=args.seeds, budget_scale=args.budget_scale
     )
-    interrupted = False
+    interrupted: KeyboardInterrupt | None = None
     if not args.report_only:
         finished = bench.load_results(args.results)
         todo = sum(j.key not in finished for j in jobs)
@@ -442,9 +451,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             bench.run_jobs(
                 jobs, results=args.results, workers=args.workers, progress=tick, elsewhere=other
             )
-        except KeyboardInterrupt:
-            interrupted = True
-            print("robosched bench: interrupted; finished jobs are kept", file=sys.stderr)
+        except KeyboardInterrupt as stop:
+            interrupted = stop
+            print(f"robosched bench: {stop_reason(stop)}; finished jobs are kept", file=sys.stderr)
         finally:
             bar.close()
     records = bench.load_results(args.results)
@@ -465,7 +474,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         print(f"wrote {args.plot}", file=sys.stderr)
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)
-    return 130 if interrupted else 0
+    return exit_status(interrupted)
 
 
 def _cmd_render(args: argparse.Namespace) -> int:
@@ -495,7 +504,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     try:
         commands = {"gen": _cmd_gen, "run": _cmd_run, "bench": _cmd_bench, "render": _cmd_render}
-        return commands[args.command](args)
+        with sigterm_interrupts():  # SIGTERM stops a command as Ctrl-C does, not at once
+            return commands[args.command](args)
     except BrokenPipeError:
         raise  # the reader went away: quiet_broken_pipe ends the command silently
     except (_UsageError, RoboschedError, LTLShieldError, ValueError, OSError) as err:
@@ -504,6 +514,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ImportError as err:
         print(f"robosched {args.command}: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("robosched: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as stop:
+        print(f"robosched: {stop_reason(stop)}", file=sys.stderr)
+        return exit_status(stop)

@@ -37,6 +37,7 @@ __all__ = [
     "Terminated",
     "exit_status",
     "sigterm_interrupts",
+    "stop_reason",
 ]
 
 #: The exit status after Ctrl-C: 128 + SIGINT.
@@ -185,6 +186,14 @@ def sigterm_interrupts() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
-def exit_status(stop: KeyboardInterrupt) -> int:
-    """143 after SIGTERM (:class:`Terminated`), 130 after Ctrl-C."""
+def exit_status(stop: KeyboardInterrupt | None) -> int:
+    """A command's exit status: 143 after SIGTERM (:class:`Terminated`), 130 after Ctrl-C, 0 if
+    nothing stopped it."""
+    if stop is None:
+        return 0
     return EXIT_TERMINATED if isinstance(stop, Terminated) else EXIT_INTERRUPTED
+
+
+def stop_reason(stop: KeyboardInterrupt) -> str:
+    """What stopped a command, for its message: ``terminated (SIGTERM)`` or ``interrupted``."""
+    return "terminated (SIGTERM)" if isinstance(stop, Terminated) else "interrupted"

@@ -3,12 +3,21 @@
 from __future__ import annotations
 
 import io
+import json
+import os
 import re
+import signal
+import subprocess
+import sys
+import threading
 
 import pytest
 
+import robosched.methods.registry as methods_mod
 from robosched.cli import main
-from robosched.console import Progress
+from robosched.console import EXIT_TERMINATED, Progress
+from robosched.methods import Method, policy_method
+from robosched.methods.greedy import greedy
 
 RUN = ["run", "--tier", "1", "--method", "greedy", "--instances", "3"]
 
@@ -106,3 +115,89 @@ def test_a_negative_interval_is_refused(capsys):
         Progress(1, "x", prog="p", unit="u", every=-1)
     assert main([*RUN, "--progress-every", "-1"]) == 2
     assert "argument --progress-every: must be >= 0 seconds, got -1" in capsys.readouterr().err
+
+
+@pytest.fixture
+def sigterm_on_third(monkeypatch):
+    """A method 'doomed' (Greedy) whose third instance sends SIGTERM to its own process."""
+    inner = policy_method("doomed", lambda seed: greedy)
+    calls = {"n": 0}
+
+    def solve(instance, **kw):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            os.kill(os.getpid(), signal.SIGTERM)
+        return inner.solve(instance, **kw)
+
+    registry = dict(methods_mod._REGISTRY)
+    registry["doomed"] = Method("doomed", solve, "test", online=True)
+    monkeypatch.setattr(methods_mod, "_REGISTRY", registry)
+
+
+def test_sigterm_reports_the_finished_episodes_and_exits_143(tmp_path, sigterm_on_third, capsys):
+    """SIGTERM stops run as Ctrl-C does: the finished episodes are in the table and the JSON,
+    which says it is partial, the status is 143, and the previous handler is back afterwards."""
+    before = signal.getsignal(signal.SIGTERM)
+    out = tmp_path / "o.json"
+    argv = ["run", "--tier", "1", "--method", "greedy", "--method", "doomed", "--quiet"]
+    assert main([*argv, "--json", str(out)]) == EXIT_TERMINATED
+    assert signal.getsignal(signal.SIGTERM) is before
+    captured = capsys.readouterr()
+    assert "terminated (SIGTERM) during doomed after 2 of 30 instances" in captured.err
+    assert "doomed" in captured.out and "greedy" in captured.out
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True
+    assert [(m["method"], len(m["per_instance"])) for m in data["methods"]] == [
+        ("greedy", 30),
+        ("doomed", 2),
+    ]
+
+
+def test_a_complete_run_says_it_was_not_interrupted(tmp_path):
+    """The JSON of a run that finished marks it complete."""
+    out = tmp_path / "o.json"
+    assert main([*RUN, "--quiet", "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["interrupted"] is False
+
+
+def test_sigterm_to_a_running_command_keeps_its_finished_episodes(tmp_path):
+    """A real `robosched run` process sent SIGTERM mid-run (as `kill`, a CI timeout or a batch
+    system would) writes the table and the JSON of the episodes that finished, and exits 143."""
+    out = tmp_path / "o.json"
+    argv = ["run", "--tier", "4", "--method", "rollout-lite", "--json", str(out)]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "robosched", *argv, "--progress-every", "0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    watchdog = threading.Timer(60, proc.kill)  # a hung child fails the test, not the session
+    watchdog.start()
+    try:
+        assert proc.stderr is not None
+        for line in proc.stderr:  # the progress lines say when episodes have finished
+            if line.startswith("robosched run: rollout-lite 2/30 episodes"):
+                break
+        else:
+            pytest.fail("the run ended before its second episode")
+        proc.send_signal(signal.SIGTERM)
+        stdout, stderr = proc.communicate(timeout=30)
+    finally:
+        watchdog.cancel()
+    assert proc.returncode == EXIT_TERMINATED, stderr
+    assert "terminated (SIGTERM) during rollout-lite" in stderr
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True
+    assert 2 <= data["instances"] == len(data["per_instance"]) < 30
+    assert f"{data['instances']} instances;" in stdout
+
+
+def test_sigterm_stops_a_bench_with_its_finished_jobs_kept_and_reported(tmp_path, sigterm_on_third):
+    """bench, sent SIGTERM, keeps the jobs that finished, writes its report of them and exits
+    143."""
+    res, md = tmp_path / "r.jsonl", tmp_path / "r.md"
+    argv = ["bench", "--tables", "III", "--methods", "doomed", "--seeds", "3", "--quiet"]
+    argv += ["--results", str(res), "--out", str(md), "--plot", str(tmp_path / "p.png")]
+    assert main(argv) == EXIT_TERMINATED
+    assert len(res.read_text().splitlines()) == 2
+    assert "| doomed |" in md.read_text()
