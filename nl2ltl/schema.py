@@ -136,7 +136,7 @@ def parse_answer(text: str) -> list[dict[str, Any]]:
     if not isinstance(data, list):
         raise AnswerError("the answer must be a JSON list of clause objects")
     out = []
-    for i, obj in enumerate(data):
+    for i, obj in enumerate(data, 1):  # numbered from 1, as `nl2ltl translate` prints them
         try:
             out.append(clause_from_dict(obj).to_dict())
         except ClauseError as err:
@@ -145,9 +145,13 @@ def parse_answer(text: str) -> list[dict[str, Any]]:
 
 
 def check_clauses(clauses: Iterable[Mapping[str, Any]], env: Environment) -> list[dict[str, Any]]:
-    """The clauses, validated against the schema and the environment's ids."""
+    """The clauses, validated against the schema and the environment's ids.
+
+    An error names the clause by its place in ``clauses`` counted from 1, as ``nl2ltl
+    translate`` numbers the clauses it prints.
+    """
     out = []
-    for i, obj in enumerate(clauses):
+    for i, obj in enumerate(clauses, 1):
         where = f"clause {i}"
         try:
             c = clause_from_dict(obj).to_dict()
