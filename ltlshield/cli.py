@@ -32,7 +32,6 @@ from ltlshield.errors import (
 from ltlshield.events import parse_trace
 from ltlshield.normal import canonical_text
 from ltlshield.parse import parse
-from ltlshield.shield import Shield
 from ltlshield.spec import parse_spec, read_spec_text, spec_environment
 
 __all__ = ["main"]
@@ -254,6 +253,8 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
         "reason": result.reason,
     }
     if args.trace is not None:
+        from ltlshield.shield import Shield  # numpy, only for a spec's trace
+
         shield = Shield(entries)
         steps = []
         for i, ev in enumerate(parse_trace(args.trace), start=1):

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from ltlshield.automaton import Automaton, compile
 from ltlshield.classify import family
@@ -22,9 +23,11 @@ from ltlshield.errors import SpecTooLargeError
 from ltlshield.events import Event
 from ltlshield.normal import simplify
 from ltlshield.parse import as_formula
-from ltlshield.shield import ClauseId, ClauseLike
 from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula, Globally, Not, Until
+
+if TYPE_CHECKING:  # the shield (and numpy) load only when a caller needs them
+    from ltlshield.shield import ClauseId, ClauseLike
 
 __all__ = ["SpecCheck", "check_spec"]
 

@@ -1,14 +1,22 @@
 """Text to formulas, with the grammar of ``grammar/ltl.lark``.
 
-The grammar is read once, on first use, from the installed package (a wheel carries a copy) or from
-the source checkout. Parsing is LALR(1) with the tree built during the parse, so neither long inputs
-nor deeply nested parentheses recurse.
+The parser is made once, on first use. Lark's analysis of the grammar takes a few tenths of a
+second, more than the rest of ``ltlshield check``, so its result ships beside the grammar as
+``ltl.lalr`` (a wheel carries both in ``ltlshield/_grammar/``). The table records the SHA-256 of
+the grammar text and the lark version it was made with; when either differs, the parser is
+built from the grammar instead, as before. ``python grammar/build_parser.py`` remakes the
+table, and a test fails while it is stale. Parsing is LALR(1) with the tree built during the
+parse, so neither long inputs nor deeply nested parentheses recurse.
 """
 
 from __future__ import annotations
 
 import functools
+import hashlib
+import io
+import json
 from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +45,7 @@ from ltlshield.syntax import (
     Xor,
 )
 
-__all__ = ["MAX_DEPTH", "as_formula", "grammar_text", "parse", "parse_atom"]
+__all__ = ["MAX_DEPTH", "as_formula", "grammar_text", "parse", "parse_atom", "parser_table"]
 
 #: Deepest operator nesting accepted. Deeper formulas are rejected with a clear error rather than
 #: risking Python's recursion limit in the passes that walk them.
@@ -74,18 +82,47 @@ _TOKEN_NAMES = {
 }
 
 
+def _grammar_file(name: str) -> Traversable | None:
+    """``name`` from the installed package's ``_grammar/`` or the checkout's ``grammar/``."""
+    packaged = resources.files("ltlshield").joinpath("_grammar", name)
+    if packaged.is_file():
+        return packaged
+    checkout = Path(__file__).resolve().parent.parent / "grammar" / name
+    return checkout if checkout.is_file() else None
+
+
 def grammar_text() -> str:
     """The text of ``ltl.lark``, from the installed package or from the checkout."""
-    packaged = resources.files("ltlshield").joinpath("_grammar", "ltl.lark")
-    if packaged.is_file():
-        return packaged.read_text(encoding="utf-8")
-    checkout = Path(__file__).resolve().parent.parent / "grammar" / "ltl.lark"
-    if checkout.is_file():
-        return checkout.read_text(encoding="utf-8")
-    raise FileNotFoundError(
-        "ltl.lark not found: neither in the installed package (ltlshield/_grammar/) nor in the "
-        f"checkout ({checkout}); reinstall ltlshield"
-    )
+    found = _grammar_file("ltl.lark")
+    if found is None:
+        raise FileNotFoundError(
+            "ltl.lark not found: neither in the installed package (ltlshield/_grammar/) nor in "
+            "the checkout's grammar/ folder; reinstall ltlshield"
+        )
+    return found.read_text(encoding="utf-8")
+
+
+_LARK_OPTIONS: dict[str, Any] = {
+    "parser": "lalr",
+    "lexer": "contextual",
+    "maybe_placeholders": False,
+    "propagate_positions": False,
+}
+
+
+def _table_header(grammar: str) -> bytes:
+    """What a parser table must have been made from: this grammar text and this lark."""
+    digest = hashlib.sha256(grammar.encode("utf-8")).hexdigest()
+    return json.dumps({"grammar_sha256": digest, "lark": lark.__version__}).encode() + b"\n"
+
+
+def parser_table() -> bytes:
+    """The parser of the current grammar, serialised for ``ltl.lalr`` (a header line, then
+    lark's own :meth:`lark.Lark.save` of it)."""
+    grammar = grammar_text()
+    out = io.BytesIO()
+    Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS).save(out)
+    return _table_header(grammar) + out.getvalue()
 
 
 class _Build(Transformer[Token, Formula]):
@@ -172,17 +209,16 @@ class _BadToken(Exception):
 
 
 @functools.cache
-def _parser(start: str) -> Lark:
+def _parser() -> Lark:
     # Cached per process: the grammar is immutable, so this is a compiled constant, not state.
-    return Lark(
-        grammar_text(),
-        start=start,
-        parser="lalr",
-        lexer="contextual",
-        transformer=_Build(),
-        maybe_placeholders=False,
-        propagate_positions=False,
-    )
+    grammar = grammar_text()
+    table = _grammar_file("ltl.lalr")
+    if table is not None:
+        data = table.read_bytes()
+        header, _, body = data.partition(b"\n")
+        if header + b"\n" == _table_header(grammar):
+            return Lark.load(io.BytesIO(body))
+    return Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS)
 
 
 def _expected(names: set[str] | frozenset[str] | None) -> tuple[str, ...]:
@@ -216,7 +252,7 @@ def parse(text: str) -> Formula:
     if not isinstance(text, str):
         raise TypeError(f"parse() takes a str, got {type(text).__name__}")
     try:
-        formula: Formula = _parser("start").parse(text)  # type: ignore[assignment]
+        formula: Formula = _parser().parse(text)  # type: ignore[assignment]
     except lark.exceptions.UnexpectedCharacters as err:
         pos = err.pos_in_stream or 0
         ch = text[pos] if pos < len(text) else ""

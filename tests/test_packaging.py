@@ -43,6 +43,7 @@ def test_wheel_contains_the_grammar_and_the_console_scripts(wheel):
     with zipfile.ZipFile(wheel) as zf:
         names = zf.namelist()
         assert "ltlshield/_grammar/ltl.lark" in names
+        assert "ltlshield/_grammar/ltl.lalr" in names
         entry = next(n for n in names if n.endswith("entry_points.txt"))
         scripts = zf.read(entry).decode()
     for script in ("ltlshield = ltlshield.cli:main", "nl2ltl = ", "robosched = "):
