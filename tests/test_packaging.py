@@ -96,6 +96,8 @@ def test_installed_wheel_parses_a_formula(wheel, tmp_path):
         "assert ltlshield.__file__.startswith(sys.prefix), ltlshield.__file__; "
         "from importlib import resources; "
         "assert resources.files('ltlshield').joinpath('_grammar', 'ltl.lark').is_file(); "
+        "from ltlshield.parse import _parser; "
+        "assert _parser().source_path == '<deserialized>', 'the shipped table was not used'; "
         "print(ltlshield.compile('G !visit(r3, n12)').num_states)"
     )
     proc = subprocess.run(
