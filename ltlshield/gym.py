@@ -34,7 +34,8 @@ try:
     from gymnasium.spaces import Discrete
 except ImportError as err:  # the optional extra is missing
     raise ImportError(
-        "ltlshield.gym needs Gymnasium, an optional extra: pip install 'ltlshield[gym]'"
+        "ltlshield.gym needs Gymnasium, an optional extra: pip install '.[gym]' in the "
+        "ltlshield checkout (or pip install 'gymnasium>=1,<2')"
     ) from err
 
 from ltlshield.errors import ShieldError, UnknownAtomWarning

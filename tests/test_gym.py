@@ -331,7 +331,10 @@ def test_missing_gymnasium_says_how_to_install(monkeypatch):
     """Without Gymnasium, importing ltlshield.gym says to install the gym extra."""
     monkeypatch.setitem(sys.modules, "gymnasium", None)
     monkeypatch.delitem(sys.modules, "ltlshield.gym")
-    with pytest.raises(ImportError, match=r"pip install 'ltlshield\[gym\]'$"):
+    with pytest.raises(
+        ImportError,
+        match=r"pip install '\.\[gym\]' in the ltlshield checkout \(or pip install 'gymnasium>=1,<2'\)$",
+    ):
         importlib.import_module("ltlshield.gym")
 
 
