@@ -333,7 +333,8 @@ def test_missing_gymnasium_says_how_to_install(monkeypatch):
     monkeypatch.delitem(sys.modules, "ltlshield.gym")
     with pytest.raises(
         ImportError,
-        match=r"pip install '\.\[gym\]' in the ltlshield checkout \(or pip install 'gymnasium>=1,<2'\)$",
+        match=r"pip install '\.\[gym\]' in the ltlshield checkout "
+        r"\(or pip install 'gymnasium>=1,<2'\)$",
     ):
         importlib.import_module("ltlshield.gym")
 
