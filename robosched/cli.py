@@ -40,7 +40,7 @@ from robosched.console import (
 from robosched.errors import InvalidInstanceError, RoboschedError
 from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
 from robosched.instance import Instance, load_instance
-from robosched.methods import available_methods, get_method
+from robosched.methods import available_methods, get_method, load_plugin
 from robosched.run import Summary, evaluate, summarize, unmet_labels
 from robosched.sim import EpisodeResult, Params
 
@@ -64,7 +64,10 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--ltl", action="store_true", help="attach the tier's clause set")
     g.add_argument("-o", "--output", required=True, help="file to write ('-' for stdout)")
 
-    methods = ", ".join(f"{m.name} ({m.description})" for m in available_methods().values())
+    try:
+        methods = ", ".join(f"{m.name} ({m.description})" for m in available_methods().values())
+    except RoboschedError as err:  # a broken plugin: say so here, and let every command run
+        methods = f"not listed, {err}"
     r = sub.add_parser(
         "run",
         help="run methods on instances and print the paper's table",
@@ -77,6 +80,7 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         help="method to run (repeat to compare several; default greedy)",
     )
+    _add_plugin(r)
     r.add_argument("--instances", type=int, default=None, help="use the first K instances")
     r.add_argument(
         "--seed", type=int, default=None, help="decision-order seed (default: per instance)"
@@ -110,6 +114,7 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         help="methods (default: every registered method but random, and the lower bound)",
     )
+    _add_plugin(b)
     b.add_argument("--seeds", type=int, default=30, help="first N tier seeds (default 30)")
     b.add_argument(
         "--budget-scale",
@@ -129,6 +134,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_source(v)
     v.add_argument("--index", type=int, default=0, help="which instance of the source (default 0)")
     v.add_argument("--method", default="greedy", help="method whose schedule is drawn")
+    _add_plugin(v)
     v.add_argument("--time", type=float, default=None, help="draw the map at this time")
     v.add_argument("-o", "--output", required=True, help="PNG file to write")
     v.add_argument("--gif", default=None, help="also write an animated GIF of the run")
@@ -151,6 +157,18 @@ def _seconds(text: str) -> float:
     if not value >= 0:
         raise argparse.ArgumentTypeError(f"must be >= 0 seconds, got {text}")
     return value
+
+
+def _add_plugin(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--plugin",
+        action="append",
+        default=[],
+        metavar="MODULE",
+        help="import a module that registers methods (a module name, or a .py file's path) "
+        "before methods are looked up; repeatable. Installed packages' entry points of the "
+        "group robosched.methods need none",
+    )
 
 
 def _add_source(p: argparse.ArgumentParser) -> None:
@@ -326,6 +344,8 @@ def _cmd_gen(args: argparse.Namespace) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    for module in args.plugin:
+        load_plugin(module)
     names = args.method or ["greedy"]
     methods = [get_method(n) for n in names]
     if args.checkpoint is not None:
@@ -429,6 +449,8 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
 def _cmd_bench(args: argparse.Namespace) -> int:
     from robosched import bench
 
+    for module in args.plugin:
+        load_plugin(module)
     methods = _bench_methods(args.methods)
     jobs = bench.make_jobs(
         tables=args.tables, methods=methods, seeds=args.seeds, budget_scale=args.budget_scale
@@ -484,6 +506,8 @@ def _cmd_render(args: argparse.Namespace) -> int:
     if not 0 <= args.index < len(insts):
         raise _UsageError(f"--index must be 0..{len(insts) - 1}")
     inst = insts[args.index]
+    for module in args.plugin:
+        load_plugin(module)
     method = get_method(args.method)
     res = method.solve(inst, params=Params(), seed=None, budget=None, record=True)
     path = render_schedule(inst, res, args.output, time=args.time)

@@ -10,6 +10,7 @@ __all__ = [
     "InvalidActionError",
     "InvalidInstanceError",
     "MissingDependencyError",
+    "PluginError",
     "RoboschedError",
     "SimulationError",
     "UnknownMethodError",
@@ -40,6 +41,11 @@ class InvalidActionError(RoboschedError, ValueError):
 
 class MissingDependencyError(RoboschedError, ImportError):
     """An optional dependency of a method is not installed (the message says what to install)."""
+
+
+class PluginError(RoboschedError):
+    """A method plugin (an entry point of the ``robosched.methods`` group, or a ``--plugin``
+    module) cannot be loaded; the message names it and says why."""
 
 
 class SimulationError(RoboschedError, RuntimeError):

@@ -5,7 +5,8 @@ Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`
 plus ``random``. Offline ones plan first and replay the plan in the same shielded simulator:
 ``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy
 (:mod:`robosched.aliswc`).
-See :mod:`robosched.methods.registry` to add one.
+See :mod:`robosched.methods.registry` to add one, from this package or from another (an entry
+point of the group ``robosched.methods``, or a module ``robosched run --plugin`` imports).
 
 >>> sorted(available_methods())[:3]
 ['aliswc', 'avnr', 'ga']
@@ -27,6 +28,7 @@ from robosched.methods.registry import (
     Solver,
     available_methods,
     get_method,
+    load_plugin,
     policy_method,
     register_method,
 )
@@ -42,6 +44,7 @@ __all__ = [
     "available_methods",
     "get_method",
     "greedy",
+    "load_plugin",
     "policy_method",
     "register_method",
 ]
