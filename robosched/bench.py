@@ -6,6 +6,8 @@ processes; each finished job is appended at once to a JSONL results file, so an 
 bench (Ctrl-C, a killed session) loses nothing, and running it again skips what is already there.
 The search methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s for stress)
 times ``budget_scale``. The lower bound (:mod:`robosched.bounds`) is the pseudo-method ``bound``.
+A bench writes where :func:`outputs` says: a folder of the user's (``runs/bench`` by default),
+or, only when asked, the tracked files of this checkout's ``docs/``.
 
 >>> jobs = make_jobs(tables=("V",), methods=("greedy", "rollout"), seeds=2, budget_scale=0.1)
 >>> [(j.tier, j.method, j.budget) for j in jobs][:2], len(jobs)
@@ -38,11 +40,14 @@ from robosched.sim import EpisodeResult, Params
 
 __all__ = [
     "BOUND",
+    "DEFAULT_OUT",
     "TABLES",
     "Job",
+    "Outputs",
     "load_results",
     "make_jobs",
     "markdown_tables",
+    "outputs",
     "plot_makespans",
     "run_job",
     "run_jobs",
@@ -84,6 +89,12 @@ PAPER: dict[str, dict[str, tuple[float | None, ...]]] = {
     },
     "V": {"Greedy": (29.96,), "ALIS-WC": (26.28,)},
 }
+
+#: Where a bench writes unless told: a folder of the current directory, which git ignores
+#: (``runs/`` holds this project's runs), never the package's sources or its docs.
+DEFAULT_OUT = Path("runs", "bench")
+#: The checkout that this package was imported from: its docs are rewritten on request only.
+_CHECKOUT = Path(__file__).resolve().parents[1]
 
 _MARK_START = "<!-- robosched bench: start -->"
 _MARK_END = "<!-- robosched bench: end -->"
@@ -133,6 +144,46 @@ def make_jobs(
                     b = None if _unbudgeted(m) else budget
                     out.append(Job(t, tier, ltl, int(seed), m, b))
     return out
+
+
+@dataclass(frozen=True, slots=True)
+class Outputs:
+    """The files of a bench: its finished jobs, the tables and the plot.
+
+    Attributes:
+        results: JSONL, one finished job a line; the next bench on it resumes from it.
+        report: markdown; the bench rewrites its section between the bench markers.
+        plot: PNG of the makespans.
+    """
+
+    results: Path
+    report: Path
+    plot: Path
+
+
+def outputs(out: str | Path | None = None, *, update_docs: bool = False) -> Outputs:
+    """Where a bench writes: ``results.jsonl``, ``results.md`` and ``makespan.png`` in the folder
+    ``out`` (default :data:`DEFAULT_OUT`), or, with ``update_docs``, the tracked files of the
+    checkout this package comes from (``docs/bench/results.jsonl``, the bench section of
+    ``docs/results.md``, ``docs/bench_makespan.png``). Nothing is created or read here.
+
+    >>> outputs("my-bench").report.as_posix()
+    'my-bench/results.md'
+    """
+    if update_docs:
+        if out is not None:
+            raise ValueError("a bench writes either into a folder or into the docs, not both")
+        docs = _CHECKOUT / "docs"
+        if not (docs / "results.md").is_file():
+            raise ValueError(
+                f"no docs/results.md in {_CHECKOUT}: the docs are rewritten only in a checkout "
+                "of the repository (an installed package has none)"
+            )
+        return Outputs(
+            docs / "bench" / "results.jsonl", docs / "results.md", docs / "bench_makespan.png"
+        )
+    folder = Path(out) if out is not None else DEFAULT_OUT
+    return Outputs(folder / "results.jsonl", folder / "results.md", folder / "makespan.png")
 
 
 def run_job(job: Job) -> dict[str, Any]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -100,11 +101,13 @@ def _parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser(
         "bench",
-        help="the paper's Tables III-V for every method; writes docs/results.md and a plot",
+        help="the paper's Tables III-V for every method: results, tables and a plot",
         description=(
             "Runs every method on the 30 tier seeds of each table (resumable: finished jobs "
-            "are kept in --results and skipped next time), then writes the tables into "
-            "--out between its bench markers and the plot to --plot."
+            "are kept in DIR/results.jsonl and skipped next time), then writes the tables "
+            "to DIR/results.md and the plot to DIR/makespan.png. DIR is --out, by default "
+            "runs/bench in the current directory; the tracked docs change only with "
+            "--update-docs."
         ),
     )
     b.add_argument("--tables", nargs="+", default=["III", "IV", "V"], help="III, IV and/or V")
@@ -123,9 +126,19 @@ def _parser() -> argparse.ArgumentParser:
         help="multiply the paper's 30/60/120/240 s budgets (default 1: the paper's)",
     )
     b.add_argument("--workers", type=int, default=1, help="parallel processes (default 1)")
-    b.add_argument("--results", default="docs/bench/results.jsonl", help="JSONL of finished jobs")
-    b.add_argument("--out", default="docs/results.md", help="markdown file to update")
-    b.add_argument("--plot", default="docs/bench_makespan.png", help="PNG to write")
+    where = b.add_mutually_exclusive_group()
+    where.add_argument(
+        "--out",
+        metavar="DIR",
+        default=None,
+        help="folder of the results, tables and plot (default runs/bench)",
+    )
+    where.add_argument(
+        "--update-docs",
+        action="store_true",
+        help="use this checkout's tracked files instead: docs/bench/results.jsonl, the bench "
+        "section of docs/results.md and docs/bench_makespan.png",
+    )
     b.add_argument("--report-only", action="store_true", help="run nothing; rewrite the report")
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_progress_every(b)
@@ -449,6 +462,7 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
 def _cmd_bench(args: argparse.Namespace) -> int:
     from robosched import bench
 
+    paths = bench.outputs(args.out, update_docs=args.update_docs)
     for module in args.plugin:
         load_plugin(module)
     methods = _bench_methods(args.methods)
@@ -457,7 +471,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     )
     interrupted: KeyboardInterrupt | None = None
     if not args.report_only:
-        finished = bench.load_results(args.results)
+        finished = bench.load_results(paths.results)
         todo = sum(j.key not in finished for j in jobs)
         bar = _progress(args, todo, "", unit="jobs")
 
@@ -471,32 +485,39 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
         try:
             bench.run_jobs(
-                jobs, results=args.results, workers=args.workers, progress=tick, elsewhere=other
+                jobs, results=paths.results, workers=args.workers, progress=tick, elsewhere=other
             )
         except KeyboardInterrupt as stop:
             interrupted = stop
             print(f"robosched bench: {stop_reason(stop)}; finished jobs are kept", file=sys.stderr)
         finally:
             bar.close()
-    records = bench.load_results(args.results)
+    records = bench.load_results(paths.results)
+    data = _link(paths.results, paths.report)
     block = (
         "### Baselines on the paper's tier seeds\n\n"
-        "Written by `robosched bench` from `" + str(args.results) + "`. Makespan: mean ± sd "
+        f"Written by `robosched bench` from [`{data}`]({data}). Makespan: mean ± sd "
         "over successful episodes (x Greedy's mean); [n]: only n instances finished so far. "
         "The searching methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s "
         "stress) or the fraction shown (`budget x0.05`: 1.5/3/6/12 s). Solve s: wall seconds "
         "per instance.\n\n"
         + bench.markdown_tables(records, tables=args.tables, methods=methods)
-        + f"\n![makespans per tier]({Path(args.plot).name})\n"
+        + f"\n![makespans per tier]({_link(paths.plot, paths.report)})\n"
     )
-    bench.update_markdown(args.out, block)
-    print(f"wrote {args.out}", file=sys.stderr)
+    paths.report.parent.mkdir(parents=True, exist_ok=True)
+    bench.update_markdown(paths.report, block)
+    print(f"wrote {paths.report}", file=sys.stderr)
     try:
-        bench.plot_makespans(records, args.plot, tables=args.tables, methods=methods)
-        print(f"wrote {args.plot}", file=sys.stderr)
+        bench.plot_makespans(records, paths.plot, tables=args.tables, methods=methods)
+        print(f"wrote {paths.plot}", file=sys.stderr)
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)
     return exit_status(interrupted)
+
+
+def _link(path: Path, page: Path) -> str:
+    """``path`` as a markdown link from the file ``page``."""
+    return Path(os.path.relpath(path, page.parent)).as_posix()
 
 
 def _cmd_render(args: argparse.Namespace) -> int:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -13,6 +14,8 @@ from robosched import bench
 from robosched.cli import main
 from robosched.methods import Method, policy_method
 from robosched.methods.greedy import greedy
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
@@ -180,14 +183,44 @@ def test_markdown_section_is_replaced_between_its_markers(tmp_path):
 
 def test_bench_cli_writes_tables_and_plot(tmp_path):
     pytest.importorskip("matplotlib")
-    out, plot, res = tmp_path / "r.md", tmp_path / "p.png", tmp_path / "r.jsonl"
+    folder = tmp_path / "b"
     argv = ["bench", "--tables", "V", "--methods", "greedy", "greedy+", "--seeds", "2"]
-    argv += ["--results", str(res), "--out", str(out), "--plot", str(plot), "--quiet"]
-    assert main(argv) == 0
-    text = out.read_text()
+    assert main([*argv, "--out", str(folder), "--quiet"]) == 0
+    text = (folder / "results.md").read_text()
     assert "Table V" in text and "| greedy+ |" in text and "(1.000 x) [2]" in text
-    assert plot.stat().st_size > 5000
-    assert len(res.read_text().splitlines()) == 4
+    assert "from [`results.jsonl`](results.jsonl)" in text and "](makespan.png)" in text
+    assert (folder / "makespan.png").stat().st_size > 5000
+    assert len((folder / "results.jsonl").read_text().splitlines()) == 4
+
+
+def test_a_default_bench_writes_in_runs_bench_and_leaves_the_docs_alone(tmp_path, monkeypatch):
+    """Without --out or --update-docs a bench writes into runs/bench of the current directory:
+    no docs/ there, and the checkout's tracked results, tables and plot are untouched."""
+    docs = bench.outputs(update_docs=True)
+    before = {p: p.stat().st_mtime_ns for p in (docs.results, docs.report, docs.plot)}
+    monkeypatch.chdir(tmp_path)
+    assert main(["bench", "--tables", "V", "--methods", "greedy", "--seeds", "1", "--quiet"]) == 0
+    written = {p.name for p in (tmp_path / "runs" / "bench").iterdir()}
+    assert written - {"makespan.png"} == {"results.jsonl", "results.md"}  # a plot if matplotlib
+    assert [p.name for p in tmp_path.iterdir()] == ["runs"]
+    assert {p: p.stat().st_mtime_ns for p in before} == before
+
+
+def test_bench_outputs_are_a_folder_or_on_request_the_checkouts_docs(tmp_path, capsys):
+    """outputs(): runs/bench by default, any folder, or the tracked docs files; never both."""
+    default = Path("runs", "bench")
+    assert bench.outputs() == bench.Outputs(
+        default / "results.jsonl", default / "results.md", default / "makespan.png"
+    )
+    assert bench.outputs(tmp_path).results == tmp_path / "results.jsonl"
+    docs = bench.outputs(update_docs=True)
+    assert docs.report == REPO / "docs" / "results.md"
+    assert docs.results == REPO / "docs" / "bench" / "results.jsonl"
+    assert docs.plot == REPO / "docs" / "bench_makespan.png"
+    with pytest.raises(ValueError, match="either into a folder or into the docs"):
+        bench.outputs(tmp_path, update_docs=True)
+    assert main(["bench", "--out", str(tmp_path), "--update-docs", "--report-only"]) == 2
+    assert "not allowed with argument" in capsys.readouterr().err
 
 
 def test_run_cli_interrupted_reports_the_finished_instances(tmp_path, flaky_method, capsys):

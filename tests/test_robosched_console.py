@@ -195,9 +195,18 @@ def test_sigterm_to_a_running_command_keeps_its_finished_episodes(tmp_path):
 def test_sigterm_stops_a_bench_with_its_finished_jobs_kept_and_reported(tmp_path, sigterm_on_third):
     """bench, sent SIGTERM, keeps the jobs that finished, writes its report of them and exits
     143."""
-    res, md = tmp_path / "r.jsonl", tmp_path / "r.md"
     argv = ["bench", "--tables", "III", "--methods", "doomed", "--seeds", "3", "--quiet"]
-    argv += ["--results", str(res), "--out", str(md), "--plot", str(tmp_path / "p.png")]
-    assert main(argv) == EXIT_TERMINATED
-    assert len(res.read_text().splitlines()) == 2
-    assert "| doomed |" in md.read_text()
+    assert main([*argv, "--out", str(tmp_path)]) == EXIT_TERMINATED
+    assert len((tmp_path / "results.jsonl").read_text().splitlines()) == 2
+    assert "| doomed |" in (tmp_path / "results.md").read_text()
+
+
+def test_outside_a_terminal_bench_prints_progress_lines(tmp_path, capsys):
+    """bench counts its jobs in the same lines as run counts episodes."""
+    argv = ["bench", "--tables", "V", "--methods", "greedy", "--seeds", "2", "--out", str(tmp_path)]
+    assert main([*argv, "--progress-every", "0"]) == 0
+    lines = [x for x in capsys.readouterr().err.splitlines() if x.startswith("robosched bench: ")]
+    assert [re.sub(r"[\d.]+ s", "T", x) for x in lines] == [
+        "robosched bench: 1/2 jobs, T elapsed, about T left",
+        "robosched bench: 2/2 jobs in T",
+    ]
