@@ -37,7 +37,15 @@ from ltlshield import (
 )
 from robosched.errors import InvalidInstanceError
 
-__all__ = ["Clause", "Instance", "clause_to_dict", "load_instance", "parse_clause"]
+__all__ = [
+    "OPTIONAL_FIELDS",
+    "REQUIRED_FIELDS",
+    "Clause",
+    "Instance",
+    "clause_to_dict",
+    "load_instance",
+    "parse_clause",
+]
 
 #: A clause of an instance: one of the paper's two families, or any formula over its atoms.
 Clause = SafetyClause | SequentialClause | Formula
@@ -97,6 +105,27 @@ def _one_each(
     return _rows(rows, where, width=width)
 
 
+#: The fields an instance file must have, and those it may have (docs/robosched.md describes
+#: them all: a test checks it).
+REQUIRED_FIELDS = (
+    "species_capacities",
+    "robot_species",
+    "robot_start_depot",
+    "depot_positions",
+    "depot_stock",
+    "task_positions",
+    "task_demands",
+)
+OPTIONAL_FIELDS = (
+    "task_durations",
+    "clauses",
+    "seed",
+    "tier",
+    "num_agents",
+    "num_species",
+    "num_tasks",
+    "num_depots",
+)
 #: The count fields of an instance file and the lists that have one entry per counted item.
 _COUNTED = {
     "num_agents": ("robot_species", "robot_start_depot"),
@@ -274,33 +303,24 @@ class Instance:
         """Read an instance; every field is checked, and an error names the first bad one."""
         if not isinstance(data, Mapping):
             raise _fail("<instance>", f"must be a JSON object, got {type(data).__name__}")
-        required = (
-            "species_capacities",
-            "robot_species",
-            "robot_start_depot",
-            "depot_positions",
-            "depot_stock",
-            "task_positions",
-            "task_demands",
-        )
-        optional = ("task_durations", "clauses", "seed", "tier")
-        counts = ("num_agents", "num_species", "num_tasks", "num_depots")
-        for key in required:
+        for key in REQUIRED_FIELDS:
             if key not in data:
                 raise _fail(key, "is missing")
-        unknown = set(data) - set(required) - set(optional) - set(counts)
+        unknown = set(data) - set(REQUIRED_FIELDS) - set(OPTIONAL_FIELDS)
         if unknown:
-            raise _fail(sorted(unknown)[0], f"unknown field (known: {', '.join(required)}, ...)")
+            raise _fail(
+                sorted(unknown)[0], f"unknown field (known: {', '.join(REQUIRED_FIELDS)}, ...)"
+            )
         _check_counted_lists(data)
         clauses = data.get("clauses") or []
         clauses = _rows(clauses, "clauses", width=None)
-        kwargs: dict[str, Any] = {k: data[k] for k in required}
+        kwargs: dict[str, Any] = {k: data[k] for k in REQUIRED_FIELDS}
         kwargs["task_durations"] = data.get("task_durations") or ()
         kwargs["clauses"] = tuple(parse_clause(c, f"clauses[{i}]") for i, c in enumerate(clauses))
         kwargs["seed"] = data.get("seed")
         kwargs["tier"] = data.get("tier")
         inst = cls(**kwargs)
-        for key in counts:
+        for key in _COUNTED:
             if key in data and data[key] != getattr(inst, key):
                 raise _fail(key, f"says {data[key]!r}, but the instance has {getattr(inst, key)}")
         return inst

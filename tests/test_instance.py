@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -14,13 +15,17 @@ from robosched import (
     Instance,
     InvalidInstanceError,
     generate_instance,
+    greedy,
     load_benchmark,
     load_instance,
+    run_episode,
     tier_clauses,
     tier_seeds,
 )
+from robosched.instance import OPTIONAL_FIELDS, REQUIRED_FIELDS
 
 BENCHMARK = Path(__file__).resolve().parents[1] / "data" / "alis-wc" / "evaluation_benchmarks.json"
+DOC = Path(__file__).resolve().parents[1] / "docs" / "robosched.md"
 
 
 def small(**changes):
@@ -268,3 +273,32 @@ def test_instances_are_immutable():
     inst = Instance(**small())
     with pytest.raises(AttributeError):
         inst.robot_species = (0,)  # type: ignore[misc]
+
+
+def _instance_files_section() -> str:
+    text = DOC.read_text(encoding="utf-8")
+    return text.split("\n## Instance files\n", 1)[1].split("\n## ", 1)[0]
+
+
+def test_the_documented_instance_file_loads_and_runs(tmp_path):
+    """The JSON example of docs/robosched.md is a valid instance file that has every field, and
+    Greedy completes it satisfying its clauses."""
+    (example,) = re.findall(r"```json\n(.*?)```", _instance_files_section(), flags=re.S)
+    path = tmp_path / "example.json"
+    path.write_text(example, encoding="utf-8")
+    inst = load_instance(path)
+    assert set(json.loads(example)) == {*REQUIRED_FIELDS, *OPTIONAL_FIELDS}
+    assert Instance.from_json(inst.to_json()) == inst
+    result = run_episode(inst, greedy)
+    assert result.success and result.ltl_satisfied == len(inst.clauses) == 4
+
+
+def test_every_instance_field_is_documented_as_required_or_not():
+    """The schema table of docs/robosched.md has one row per field load_instance accepts, and
+    says "required" exactly for the fields a file must have."""
+    rows = re.findall(r"^\| `(\w+)` \| [^|]+ \| ([^|]+) \|", _instance_files_section(), flags=re.M)
+    documented = dict(rows)
+    assert len(documented) == len(rows)  # no field twice
+    assert set(documented) == {*REQUIRED_FIELDS, *OPTIONAL_FIELDS}
+    assert {f for f, req in documented.items() if req.strip() == "required"} == set(REQUIRED_FIELDS)
+    assert set(generate_instance(1, tier="1", ltl=True).to_dict()) == set(documented)
