@@ -11,21 +11,29 @@ them into the paper's clause objects; it runs on a CPU in a few milliseconds.
  {'type': 'safety', 'agent_id': 2, 'node_id': 1}]
 """
 
-from nl2ltl.schema import (
-    SYSTEM_PROMPT,
-    AnswerError,
-    Environment,
-    NL2LTLError,
-    TranslationError,
-    UnknownIdError,
-    canonical_json,
-    chat_row,
-    check_clauses,
-    clause_in_words,
-    clause_to_ltl,
-    parse_answer,
-)
-from nl2ltl.translate import TaggerTranslator, Translator, get_translator, translate
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # what `from nl2ltl import X` gives; imported on first use (below)
+    from nl2ltl.schema import (
+        SYSTEM_PROMPT,
+        AnswerError,
+        Environment,
+        NL2LTLError,
+        TranslationError,
+        UnknownIdError,
+        canonical_json,
+        chat_row,
+        check_clauses,
+        clause_in_words,
+        clause_to_ltl,
+        parse_answer,
+    )
+    from nl2ltl.translate import TaggerTranslator, Translator, get_translator, translate
 
 __all__ = [
     "SYSTEM_PROMPT",
@@ -45,3 +53,52 @@ __all__ = [
     "parse_answer",
     "translate",
 ]
+
+#: The module of each public name. ``import nl2ltl`` loads none of them (PEP 562): the
+#: translator loads numpy and its weights, which ``nl2ltl --help`` and the corpus do without.
+_MODULE_OF = {
+    "SYSTEM_PROMPT": "nl2ltl.schema",
+    "AnswerError": "nl2ltl.schema",
+    "Environment": "nl2ltl.schema",
+    "NL2LTLError": "nl2ltl.schema",
+    "TranslationError": "nl2ltl.schema",
+    "UnknownIdError": "nl2ltl.schema",
+    "canonical_json": "nl2ltl.schema",
+    "chat_row": "nl2ltl.schema",
+    "check_clauses": "nl2ltl.schema",
+    "clause_in_words": "nl2ltl.schema",
+    "clause_to_ltl": "nl2ltl.schema",
+    "parse_answer": "nl2ltl.schema",
+    "TaggerTranslator": "nl2ltl.translate",
+    "Translator": "nl2ltl.translate",
+    "get_translator": "nl2ltl.translate",
+    "translate": "nl2ltl.translate",
+}
+
+
+def __getattr__(name: str) -> Any:
+    module = _MODULE_OF.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # found directly from now on
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
+
+
+class _Package(types.ModuleType):
+    """This package, whose name ``translate`` is the function, not its module of that name."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        # Importing the submodule nl2ltl.translate binds it on the package as ``translate``,
+        # which would hide the function from ``from nl2ltl import translate``. Imported
+        # eagerly, the function was bound after the module; lazily, the binding is skipped.
+        if name == "translate" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

@@ -27,10 +27,15 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ltlshield import format_spec
 from ltlshield.console import quiet_broken_pipe
-from nl2ltl.schema import Environment, NL2LTLError, clause_in_words, clause_to_ltl
+
+if TYPE_CHECKING:
+    from nl2ltl.schema import Environment
+
+# The clause schema, the translators and robosched are imported by the command that needs them,
+# so that `nl2ltl --help` and a usage error answer at once.
 
 __all__ = ["main"]
 
@@ -76,6 +81,8 @@ class _UsageError(ValueError):
 
 def _environment(args: argparse.Namespace) -> Environment:
     """The sizes from ``--agents/--tasks/--depots``, ``--tier`` or ``--instance`` (one way)."""
+    from nl2ltl.schema import Environment
+
     sizes = {"--agents": args.agents, "--tasks": args.tasks, "--depots": args.depots}
     given = [name for name, value in sizes.items() if value is not None]
     if args.tier or args.instance:
@@ -98,9 +105,11 @@ def _environment(args: argparse.Namespace) -> Environment:
 
 
 def _translate(args: argparse.Namespace) -> int:
+    env = _environment(args)  # a usage error first, before the translator loads
+
+    from nl2ltl.schema import clause_in_words, clause_to_ltl
     from nl2ltl.translate import get_translator, translate_with_confidence
 
-    env = _environment(args)
     text = sys.stdin.read() if args.text == "-" else args.text
     clauses, confidence = translate_with_confidence(get_translator(args.translator), text, env)
     if args.json and not args.confirm:
@@ -144,6 +153,9 @@ def _second_look(confidence: float | None) -> None:
 
 
 def _write(path: str, clauses: Sequence[dict], text: str, env: Environment) -> None:
+    from ltlshield import format_spec
+    from nl2ltl.schema import clause_to_ltl
+
     header = "accepted by the operator from: " + " ".join(text.split())[:200]
     body = format_spec([clause_to_ltl(c) for c in clauses], header=header, environment=env)
     Path(path).write_text(body, encoding="utf-8")
@@ -158,6 +170,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return int(exc.code or 0)
+    from nl2ltl.schema import NL2LTLError
+
     try:
         return _translate(args)
     except BrokenPipeError:

@@ -25,11 +25,12 @@ import itertools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from nl2ltl.schema import Environment, TranslationError, UnknownIdError
+
+if TYPE_CHECKING:  # an annotation only: the corpus tokenizes and expands without numpy
+    import numpy as np
 
 __all__ = [
     "LABELS",

@@ -26,15 +26,17 @@ from __future__ import annotations
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
-import numpy as np
-
-from nl2ltl.lexicon import number_cues
-from nl2ltl.model import TaggerMix, load_tagger
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment, TranslationError, check_clauses
 from nl2ltl.tagging import Token, decode, expand, tokenize
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy and the network (nl2ltl.model, nl2ltl.lexicon) are imported by the tagger translator
+# when it is built or reads, so that the rule baseline and a command's start-up go without them.
 
 __all__ = [
     "UNSURE_BELOW",
@@ -79,6 +81,8 @@ class TaggerTranslator:
             self.path = None
             self.tagger = tagger
             return
+        from nl2ltl.model import load_tagger
+
         p = Path(path) if path is not None else default_weights()
         if not p.is_file():
             raise TranslationError(
@@ -111,6 +115,10 @@ class TaggerTranslator:
 
     def _read(self, text: str) -> tuple[list[Token], np.ndarray, list[int]]:
         """The tokens, the tagger's label log-probabilities and the decoded labels."""
+        import numpy as np
+
+        from nl2ltl.lexicon import number_cues
+
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
         text = write_out_ranges(text)  # "robots 0 through 4": a list the tagger knows
@@ -133,6 +141,8 @@ def translate_with_confidence(
 
 def _confidence(log_probs: np.ndarray, labels: list[int]) -> float:
     """The smallest probability of the chosen labels (1.0 when there are none)."""
+    import numpy as np
+
     if not labels:
         return 1.0
     return float(np.exp(log_probs[np.arange(len(labels)), labels]).min())
@@ -167,6 +177,8 @@ def get_translator(spec: str) -> Translator:
 
 def _tagger(spec: str) -> Any:
     """The tagger of ``default``, ``tagger:PATH``, ``encoder:FOLDER`` or ``mix:A+B+...``."""
+    from nl2ltl.model import TaggerMix, load_tagger
+
     if spec == "default":
         return _default().tagger
     if spec.startswith("tagger:"):
