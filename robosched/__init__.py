@@ -12,7 +12,14 @@ a registry that ``robosched run`` reads.
 (True, 1.0)
 
 The package is not called ``sched``: that is a standard-library module, which would shadow it.
+
+Importing the package loads only its errors: every other name is imported from its module on first
+use (PEP 562), so that ``import robosched.cli`` and ``robosched --help`` load no simulator, no
+methods and no numpy.
 """
+
+import importlib
+from typing import TYPE_CHECKING, Any
 
 from robosched.errors import (
     InvalidActionError,
@@ -23,42 +30,111 @@ from robosched.errors import (
     SimulationError,
     UnknownMethodError,
 )
-from robosched.generate import (
-    NUM_TYPES,
-    TIERS,
-    TRAINING_RANGES,
-    Ranges,
-    generate_instance,
-    load_benchmark,
-    tier_clauses,
-    tier_ranges,
-    tier_seeds,
-)
-from robosched.instance import Clause, Instance, load_instance
-from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
-from robosched.methods import (
-    Method,
-    Policy,
-    RandomPolicy,
-    available_methods,
-    get_method,
-    greedy,
-    load_plugin,
-    policy_method,
-    register_method,
-)
-from robosched.run import Summary, evaluate, run_episode, summarize
-from robosched.sim import (
-    BUSY,
-    INACTIVE,
-    READY,
-    SLEEPING,
-    EpisodeResult,
-    Params,
-    Segment,
-    SimSnapshot,
-    Simulator,
-)
+
+if TYPE_CHECKING:
+    from robosched.generate import (
+        NUM_TYPES,
+        TIERS,
+        TRAINING_RANGES,
+        Ranges,
+        generate_instance,
+        load_benchmark,
+        tier_clauses,
+        tier_ranges,
+        tier_seeds,
+    )
+    from robosched.instance import Clause, Instance, load_instance
+    from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
+    from robosched.methods import (
+        Method,
+        Policy,
+        RandomPolicy,
+        available_methods,
+        get_method,
+        greedy,
+        load_plugin,
+        policy_method,
+        register_method,
+    )
+    from robosched.run import Summary, evaluate, run_episode, summarize
+    from robosched.sim import (
+        BUSY,
+        INACTIVE,
+        READY,
+        SLEEPING,
+        EpisodeResult,
+        Params,
+        Segment,
+        SimSnapshot,
+        Simulator,
+    )
+
+#: The module of each public name that is imported on first use.
+_LAZY: dict[str, str] = {
+    **dict.fromkeys(
+        (
+            "NUM_TYPES",
+            "TIERS",
+            "TRAINING_RANGES",
+            "Ranges",
+            "generate_instance",
+            "load_benchmark",
+            "tier_clauses",
+            "tier_ranges",
+            "tier_seeds",
+        ),
+        "robosched.generate",
+    ),
+    **dict.fromkeys(("Clause", "Instance", "load_instance"), "robosched.instance"),
+    **dict.fromkeys(("LOAD", "MOVE", "UNLOAD", "Action", "Mask"), "robosched.masks"),
+    **dict.fromkeys(
+        (
+            "Method",
+            "Policy",
+            "RandomPolicy",
+            "available_methods",
+            "get_method",
+            "greedy",
+            "load_plugin",
+            "policy_method",
+            "register_method",
+        ),
+        "robosched.methods",
+    ),
+    **dict.fromkeys(("Summary", "evaluate", "run_episode", "summarize"), "robosched.run"),
+    **dict.fromkeys(
+        (
+            "BUSY",
+            "INACTIVE",
+            "READY",
+            "SLEEPING",
+            "EpisodeResult",
+            "Params",
+            "Segment",
+            "SimSnapshot",
+            "Simulator",
+        ),
+        "robosched.sim",
+    ),
+}
+#: Submodules that importing the package used to load, still reachable as attributes.
+_SUBMODULES = frozenset({"generate", "instance", "masks", "methods", "run", "sim"})
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+    elif name in _SUBMODULES:
+        value = importlib.import_module(f"robosched.{name}")
+    else:
+        raise AttributeError(f"module 'robosched' has no attribute {name!r}")
+    globals()[name] = value  # the next lookup finds it without this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
+
 
 __all__ = [
     "BUSY",

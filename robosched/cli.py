@@ -17,20 +17,12 @@ import json
 import math
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from ltlshield import (
-    ClauseError,
-    Environment,
-    LTLShieldError,
-    clause_from_formula,
-    parse_spec,
-    read_spec_text,
-    spec_environment,
-)
 from ltlshield.console import quiet_broken_pipe
+from ltlshield.errors import LTLShieldError
 from robosched.console import (
     LINE_INTERVAL,
     Progress,
@@ -39,21 +31,38 @@ from robosched.console import (
     stop_reason,
 )
 from robosched.errors import InvalidInstanceError, RoboschedError
-from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
-from robosched.instance import Instance, load_instance
-from robosched.methods import available_methods, get_method, load_plugin
-from robosched.run import Summary, evaluate, summarize, unmet_labels
-from robosched.sim import EpisodeResult, Params
+
+if TYPE_CHECKING:  # each command imports what it runs, so that --help answers at once
+    from robosched.instance import Instance
+    from robosched.run import Summary
+    from robosched.sim import EpisodeResult
 
 __all__ = ["main"]
+
+#: The keys of robosched.generate.TIERS, named here so the parser needs no generator.
+_TIER_NAMES = ("1", "2", "3", "4", "stress")
 
 
 class _UsageError(Exception):
     pass
 
 
+class _Parser(argparse.ArgumentParser):
+    """A parser whose description may be written only when its help is shown (``describe``):
+    listing the methods imports them all, which no other use of the parser needs."""
+
+    def __init__(self, *args: Any, describe: Callable[[], str] | None = None, **kw: Any) -> None:
+        super().__init__(*args, **kw)
+        self._describe = describe
+
+    def format_help(self) -> str:
+        if self._describe is not None:
+            self.description, self._describe = self._describe(), None
+        return super().format_help()
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="robosched",
         description="The ALIS-WC multi-robot logistics simulator: instances, runs, pictures.",
     )
@@ -61,18 +70,14 @@ def _parser() -> argparse.ArgumentParser:
 
     g = sub.add_parser("gen", help="write an instance (JSON) drawn by the paper's generator")
     g.add_argument("--seed", type=int, required=True, help="instance seed")
-    g.add_argument("--tier", choices=sorted(TIERS), help="tier sizes (default: training ranges)")
+    g.add_argument("--tier", choices=_TIER_NAMES, help="tier sizes (default: training ranges)")
     g.add_argument("--ltl", action="store_true", help="attach the tier's clause set")
     g.add_argument("-o", "--output", required=True, help="file to write ('-' for stdout)")
 
-    try:
-        methods = ", ".join(f"{m.name} ({m.description})" for m in available_methods().values())
-    except RoboschedError as err:  # a broken plugin: say so here, and let every command run
-        methods = f"not listed, {err}"
     r = sub.add_parser(
         "run",
         help="run methods on instances and print the paper's table",
-        description=f"Methods: {methods}.",
+        describe=_describe_methods,
     )
     _add_source(r)
     r.add_argument(
@@ -184,6 +189,16 @@ def _add_plugin(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _describe_methods() -> str:
+    from robosched.methods import available_methods
+
+    try:
+        methods = ", ".join(f"{m.name} ({m.description})" for m in available_methods().values())
+    except RoboschedError as err:  # a broken plugin: say so here, and let every command run
+        methods = f"not listed, {err}"
+    return f"Methods: {methods}."
+
+
 def _add_source(p: argparse.ArgumentParser) -> None:
     src = p.add_mutually_exclusive_group()  # --stress alone means the tier-4 stress test
     src.add_argument("--tier", choices=["1", "2", "3", "4"], help="the paper's 30 tier seeds")
@@ -200,6 +215,9 @@ def _instances(
 ) -> tuple[list[Instance], str, list[tuple[str, ...]]]:
     """The instances, a line that says where they come from, and the labels of each one's
     clauses (a spec entry's ``name:``; ``clauses[i]`` for the instance's own)."""
+    from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
+    from robosched.instance import load_instance
+
     if not (args.tier or args.instance or args.benchmark or args.stress):
         raise _UsageError(
             "say where the instances come from: --tier N, --instance FILE, "
@@ -250,6 +268,15 @@ def _instances(
 
 def _add_spec(insts: list[Instance], path: str) -> tuple[list[Instance], tuple[str, ...]]:
     """The instances with a spec file's clauses appended, and the names of its entries."""
+    from ltlshield import (
+        ClauseError,
+        Environment,
+        clause_from_formula,
+        parse_spec,
+        read_spec_text,
+        spec_environment,
+    )
+
     text = read_spec_text(path)
     entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
     if written_for is not None:
@@ -342,6 +369,8 @@ def _table(label: str, summaries: Sequence[Summary]) -> str:
 def _cmd_gen(args: argparse.Namespace) -> int:
     if args.ltl and not args.tier:
         raise _UsageError("--ltl needs --tier: the training ranges have no clause counts")
+    from robosched.generate import generate_instance
+
     inst = generate_instance(args.seed, tier=args.tier, ltl=args.ltl)
     text = inst.to_json(indent=1)
     if args.output == "-":
@@ -357,6 +386,10 @@ def _cmd_gen(args: argparse.Namespace) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from robosched.methods import get_method, load_plugin
+    from robosched.run import evaluate, summarize, unmet_labels
+    from robosched.sim import Params
+
     for module in args.plugin:
         load_plugin(module)
     names = args.method or ["greedy"]
@@ -440,6 +473,7 @@ def _progress(args: argparse.Namespace, total: int, desc: str, *, unit: str) -> 
 
 def _bench_methods(requested: list[str] | None) -> list[str]:
     from robosched.bench import BOUND
+    from robosched.methods import available_methods
 
     if requested is not None:
         return requested
@@ -461,6 +495,7 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
 
 def _cmd_bench(args: argparse.Namespace) -> int:
     from robosched import bench
+    from robosched.methods import load_plugin
 
     paths = bench.outputs(args.out, update_docs=args.update_docs)
     for module in args.plugin:
@@ -521,7 +556,9 @@ def _link(path: Path, page: Path) -> str:
 
 
 def _cmd_render(args: argparse.Namespace) -> int:
+    from robosched.methods import get_method, load_plugin
     from robosched.render import render_gif, render_schedule
+    from robosched.sim import Params
 
     insts, _, _ = _instances(args, None)
     if not 0 <= args.index < len(insts):
