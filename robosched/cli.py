@@ -101,7 +101,7 @@ def _parser() -> argparse.ArgumentParser:
         "default: the one shipped in the package)",
     )
     r.add_argument("--json", dest="json_out", help="write the summary JSON here")
-    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--quiet", action="store_true", help="no progress bar or lines")
     _add_progress_every(r)
 
     b = sub.add_parser(
@@ -145,7 +145,7 @@ def _parser() -> argparse.ArgumentParser:
         "section of docs/results.md and docs/bench_makespan.png",
     )
     b.add_argument("--report-only", action="store_true", help="run nothing; rewrite the report")
-    b.add_argument("--quiet", action="store_true", help="no progress bar")
+    b.add_argument("--quiet", action="store_true", help="no progress bar or lines")
     _add_progress_every(b)
 
     v = sub.add_parser("render", help="draw an instance and its schedule (PNG, optional GIF)")
