@@ -86,7 +86,7 @@ def _report(checkouts: dict[str, Path], runs: int) -> None:
     print(head + (f"{'ratio':>8}" if len(names) == 2 else ""))
     for label, argv in COMMANDS:
         times: dict[str, list[float]] = {name: [] for name in names}
-        for name, path in checkouts.items():  # warm the file cache and .pyc files once
+        for path in checkouts.values():  # warm the file cache and .pyc files once
             _time_once(argv, path)
         for _ in range(runs):
             for name, path in checkouts.items():

@@ -9,8 +9,9 @@ False
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from ltlshield.lazy import lazy_package
 
 if TYPE_CHECKING:  # what `from ltlshield import X` gives; imported on first use (below)
     from ltlshield.automaton import (
@@ -200,12 +201,6 @@ __all__ = [
     "visit",
 ]
 
-# Two functions share their name with their module: imported here, the function is bound after
-# the module, as `from ltlshield import parse, classify` expects (a lazy name would lose to the
-# submodule, which the import system binds on the package once anything imports it).
-from ltlshield.classify import classify
-from ltlshield.parse import parse
-
 #: The module of each public name. ``import ltlshield`` loads none of them, so a command that
 #: needs the parser alone does not pay for numpy or the shield.
 _MODULE_OF = {
@@ -289,14 +284,5 @@ _MODULE_OF = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    module = _MODULE_OF.get(name)
-    if module is None:
-        raise AttributeError(f"module 'ltlshield' has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value  # the next lookup is an ordinary attribute
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+# `parse` and `classify` are functions named like their modules: they stay the functions
+lazy_package(__name__, _MODULE_OF, functions=("classify", "parse"))

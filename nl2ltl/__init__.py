@@ -13,10 +13,9 @@ them into the paper's clause objects; it runs on a CPU in a few milliseconds.
 
 from __future__ import annotations
 
-import importlib
-import sys
-import types
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from ltlshield.lazy import lazy_package
 
 if TYPE_CHECKING:  # what `from nl2ltl import X` gives; imported on first use (below)
     from nl2ltl.schema import (
@@ -76,29 +75,5 @@ _MODULE_OF = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    module = _MODULE_OF.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value  # found directly from now on
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
-
-
-class _Package(types.ModuleType):
-    """This package, whose name ``translate`` is the function, not its module of that name."""
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        # Importing the submodule nl2ltl.translate binds it on the package as ``translate``,
-        # which would hide the function from ``from nl2ltl import translate``. Imported
-        # eagerly, the function was bound after the module; lazily, the binding is skipped.
-        if name == "translate" and isinstance(value, types.ModuleType):
-            return
-        super().__setattr__(name, value)
-
-
-sys.modules[__name__].__class__ = _Package
+# `translate` is a function named like its module: it stays the function
+lazy_package(__name__, _MODULE_OF, functions=("translate",))

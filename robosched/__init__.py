@@ -18,9 +18,9 @@ use (PEP 562), so that ``import robosched.cli`` and ``robosched --help`` load no
 methods and no numpy.
 """
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
+from ltlshield.lazy import lazy_package
 from robosched.errors import (
     InvalidActionError,
     InvalidInstanceError,
@@ -121,21 +121,6 @@ _LAZY: dict[str, str] = {
 _SUBMODULES = frozenset({"generate", "instance", "masks", "methods", "run", "sim"})
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        value = getattr(importlib.import_module(_LAZY[name]), name)
-    elif name in _SUBMODULES:
-        value = importlib.import_module(f"robosched.{name}")
-    else:
-        raise AttributeError(f"module 'robosched' has no attribute {name!r}")
-    globals()[name] = value  # the next lookup finds it without this function
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
-
-
 __all__ = [
     "BUSY",
     "INACTIVE",
@@ -184,3 +169,5 @@ __all__ = [
     "tier_ranges",
     "tier_seeds",
 ]
+
+lazy_package(__name__, _LAZY, submodules=_SUBMODULES)

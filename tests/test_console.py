@@ -19,9 +19,7 @@ COMMANDS = [
 @pytest.mark.parametrize("argv", COMMANDS, ids=lambda a: a[1])
 def test_closed_stdout_ends_the_command_silently(argv: list[str]) -> None:
     """With standard output closed before the first write, nothing reaches stderr; status 141."""
-    proc = subprocess.Popen(
-        [sys.executable, *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE
-    )
+    proc = subprocess.Popen([sys.executable, *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     assert proc.stdout is not None and proc.stderr is not None
     proc.stdout.close()  # the reader is gone before the command has written anything
     err = proc.stderr.read().decode()

@@ -61,3 +61,22 @@ def test_the_command_line_loads_neither_numpy_nor_the_shield():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout
     assert out.strip() == "[]"
+
+
+def test_importing_the_package_loads_nothing_and_keeps_functions_named_like_modules():
+    """`import ltlshield.console` (what nl2ltl's and robosched's CLIs import) loads no other
+    module, and `parse`/`classify` stay the functions after their submodules are imported."""
+    code = (
+        "import sys, ltlshield.console; "
+        "print(sorted(m for m in sys.modules if m.startswith(('ltlshield.', 'lark', 'numpy')))); "
+        "import ltlshield.parse, ltlshield.classify; "
+        "from ltlshield import parse, classify; "
+        "print(parse.__module__, classify.__module__, parse('G a'))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
+    assert out.splitlines() == [
+        "['ltlshield.console', 'ltlshield.lazy']",
+        "ltlshield.parse ltlshield.classify G a",
+    ]
