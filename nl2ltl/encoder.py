@@ -182,7 +182,7 @@ class EncoderTagger:
         except ImportError as err:
             raise EncoderTaggerError(
                 "an encoder tagger needs torch, transformers and tokenizers: "
-                "pip install 'ltlshield[encoder]'"
+                "pip install '.[encoder]' in the ltlshield checkout"
             ) from err
         p = Path(path)
         raw = _read_config(p)

@@ -640,7 +640,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         import torch  # noqa: F401
     except ImportError:
-        print("nl2ltl.train needs torch: pip install 'ltlshield[nl-train]'", file=sys.stderr)
+        print(
+            "nl2ltl.train needs torch: pip install '.[nl-train]' in the ltlshield checkout",
+            file=sys.stderr,
+        )
         return 2
     rec = train(cfg, Path(args.out), log=lambda m: print(m, file=sys.stderr, flush=True))
     print(

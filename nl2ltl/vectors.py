@@ -263,8 +263,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         import torch  # noqa: F401
         import transformers  # noqa: F401
     except ImportError:
-        print("nl2ltl.vectors needs torch and transformers: pip install 'ltlshield[encoder]'",
-              file=sys.stderr)  # fmt: skip
+        print("nl2ltl.vectors needs torch and transformers: pip install '.[encoder]' in the "
+              "ltlshield checkout", file=sys.stderr)  # fmt: skip
         return 2
     from nl2ltl.train_encoder import default_base
 

@@ -130,7 +130,8 @@ try:
     from gymnasium import spaces
 except ImportError as err:  # pragma: no cover - depends on the installation
     raise ImportError(
-        "robosched.env needs gymnasium: pip install 'ltlshield[gym]' (gymnasium>=1.0)"
+        "robosched.env needs gymnasium: pip install '.[gym]' in the ltlshield checkout "
+        "(gymnasium>=1.0)"
     ) from err
 
 from robosched.errors import InvalidActionError, SimulationError

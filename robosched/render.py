@@ -9,10 +9,10 @@ rendered time is hatched in orange and noted "blocked". Other formulas are liste
 The Gantt chart has one row per robot and one colour per segment kind (MOVE, LOAD, UNLOAD,
 SLEEP), a vertical line at the rendered time, the makespan and the tasks' completion times.
 
-matplotlib is an optional dependency (``pip install 'ltlshield[viz]'``): it is imported inside
-the functions, which draw on a :class:`matplotlib.figure.Figure` with the Agg canvas and never
-touch pyplot's global state or the backend setting. The episode must have been run with
-``record=True``, which keeps its :class:`~robosched.sim.Segment` list::
+matplotlib is an optional dependency (``pip install '.[viz]'`` in the ltlshield checkout): it is
+imported inside the functions, which draw on a :class:`matplotlib.figure.Figure` with the Agg
+canvas and never touch pyplot's global state or the backend setting. The episode must have been
+run with ``record=True``, which keeps its :class:`~robosched.sim.Segment` list::
 
     from robosched.generate import generate_instance, tier_seeds
     from robosched.methods import greedy
@@ -45,7 +45,7 @@ if TYPE_CHECKING:
 
 __all__ = ["render_gif", "render_schedule"]
 
-_MPL_MISSING = "robosched render needs matplotlib: pip install 'ltlshield[viz]'"
+_MPL_MISSING = "robosched render needs matplotlib: pip install '.[viz]' in the ltlshield checkout"
 
 #: Segment kinds of the Gantt chart, in legend order, with their names and colours.
 _KINDS = (

@@ -142,11 +142,11 @@ def test_paths_and_inputs_are_validated(tier1, tmp_path):
 
 
 def test_missing_matplotlib_names_the_extra(tier1, tmp_path, monkeypatch):
-    """Without matplotlib, both functions raise ImportError pointing at ltlshield[viz]."""
+    """Without matplotlib, both functions raise ImportError saying to install the viz extra."""
     inst, res = tier1
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     for render, name in ((render_schedule, "x.png"), (render_gif, "x.gif")):
-        with pytest.raises(ImportError, match=r"pip install 'ltlshield\[viz\]'"):
+        with pytest.raises(ImportError, match=r"pip install '\.\[viz\]' in the ltlshield checkout"):
             render(inst, res, tmp_path / name)
 
 

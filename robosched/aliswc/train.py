@@ -440,7 +440,7 @@ class Executor:
                 import ray
             except ImportError as err:
                 raise SystemExit(
-                    "--ray needs Ray: pip install 'ltlshield[ray]' (ray[default])"
+                    "--ray needs Ray: pip install '.[ray]' in the ltlshield checkout (ray[default])"
                 ) from err
             if not ray.is_initialized():
                 if ray_address == "local":

@@ -26,7 +26,8 @@ The model (built by :func:`build_model`):
 :func:`solve` runs Greedy (recorded), turns its deliveries into routes of the model as the first
 solution, improves it with guided local search until the budget (minus the replay) is spent, and
 replays the solver's routes as a :class:`~robosched.methods.plan.Plan` in the shielded simulator.
-OR-Tools is an optional dependency (``pip install 'ltlshield[baselines]'``), imported lazily.
+OR-Tools is an optional dependency (``pip install '.[baselines]'`` in the ltlshield checkout),
+imported lazily.
 """
 
 from __future__ import annotations
@@ -65,7 +66,9 @@ START, CHUNK, COPY, END = 0, 1, 2, 3
 
 _SKIP_PENALTY = 10**9
 _METAHEURISTICS = ("guided_local_search", "simulated_annealing", "tabu_search", "greedy_descent")
-_INSTALL = "pip install 'ltlshield[baselines]'  (or: pip install ortools==9.15.6755)"
+_INSTALL = (
+    "pip install '.[baselines]' in the ltlshield checkout (or: pip install ortools==9.15.6755)"
+)
 
 
 def _ortools() -> tuple[Any, Any]:
