@@ -20,6 +20,13 @@ ROOT = Path(__file__).resolve().parent.parent
 TABLE = ROOT / "grammar" / "ltl.lalr"
 
 
+def _fresh_interpreter(code: str) -> str:
+    """What ``code`` prints when run in a new interpreter (nothing imported yet)."""
+    return subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
+
+
 def _header() -> dict[str, str]:
     return json.loads(TABLE.read_bytes().partition(b"\n")[0])
 
@@ -57,10 +64,7 @@ def test_the_command_line_loads_neither_numpy_nor_the_shield():
         "heavy = ('numpy', 'ltlshield.shield', 'ltlshield.gym'); "
         "print(sorted(m for m in heavy if m in sys.modules))"
     )
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True
-    ).stdout
-    assert out.strip() == "[]"
+    assert _fresh_interpreter(code).strip() == "[]"
 
 
 def test_importing_the_package_loads_nothing_and_keeps_functions_named_like_modules():
@@ -73,10 +77,7 @@ def test_importing_the_package_loads_nothing_and_keeps_functions_named_like_modu
         "from ltlshield import parse, classify; "
         "print(parse.__module__, classify.__module__, parse('G a'))"
     )
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True
-    ).stdout
-    assert out.splitlines() == [
+    assert _fresh_interpreter(code).splitlines() == [
         "['ltlshield.console', 'ltlshield.lazy']",
         "ltlshield.parse ltlshield.classify G a",
     ]
