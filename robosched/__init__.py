@@ -28,6 +28,7 @@ from robosched.errors import (
     PluginError,
     RoboschedError,
     SimulationError,
+    SourceError,
     UnknownMethodError,
 )
 
@@ -151,6 +152,7 @@ __all__ = [
     "SimSnapshot",
     "SimulationError",
     "Simulator",
+    "SourceError",
     "Summary",
     "UnknownMethodError",
     "available_methods",

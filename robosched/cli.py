@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import sys
 from collections.abc import Callable, Sequence
@@ -30,12 +29,11 @@ from robosched.console import (
     sigterm_interrupts,
     stop_reason,
 )
-from robosched.errors import InvalidInstanceError, RoboschedError
+from robosched.errors import RoboschedError
 
 if TYPE_CHECKING:  # each command imports what it runs, so that --help answers at once
-    from robosched.instance import Instance
-    from robosched.run import Summary
     from robosched.sim import EpisodeResult
+    from robosched.sources import Source
 
 __all__ = ["main"]
 
@@ -210,160 +208,19 @@ def _add_source(p: argparse.ArgumentParser) -> None:
     p.add_argument("--spec", help="add the clauses of an ltlshield spec file to every instance")
 
 
-def _instances(
-    args: argparse.Namespace, limit: int | None
-) -> tuple[list[Instance], str, list[tuple[str, ...]]]:
-    """The instances, a line that says where they come from, and the labels of each one's
-    clauses (a spec entry's ``name:``; ``clauses[i]`` for the instance's own)."""
-    from robosched.generate import TIERS, generate_instance, load_benchmark, tier_seeds
-    from robosched.instance import load_instance
+def _source(args: argparse.Namespace, limit: int | None) -> Source:
+    """The instances the options of :func:`_add_source` name (``limit``: ``--instances``)."""
+    from robosched.sources import load_source
 
-    if not (args.tier or args.instance or args.benchmark or args.stress):
-        raise _UsageError(
-            "say where the instances come from: --tier N, --instance FILE, "
-            "--benchmark FILE or --stress"
-        )
-    if args.stress and args.tier not in (None, "4"):
-        raise _UsageError("--stress is the tier-4 stress test; drop --tier or use --tier 4")
-    if args.tier or (args.stress and not args.instance and not args.benchmark):
-        tier = "stress" if args.stress else args.tier
-        seeds = tier_seeds(limit if limit is not None else 30)
-        insts = [generate_instance(s, tier=tier, ltl=args.ltl) for s in seeds]
-        size = TIERS[tier]
-        label = (
-            f"tier {tier} (D={size.depots[0]}, species={size.species[0]}, "
-            f"robots={size.species[0] * size.robots_per_species[0]}, T={size.tasks[0]})"
-        )
-        if args.ltl or args.stress:
-            label += f", LTL {size.safety} safety + {size.sequential} sequential"
-    elif args.instance:
-        if args.stress:
-            raise _UsageError("--stress applies to --tier; an instance file carries its clauses")
-        insts = [load_instance(args.instance)]
-        label = f"instance {args.instance}"
-        if not args.ltl and insts[0].clauses:
-            label += " (its clauses ignored: add --ltl)"
-            insts = [insts[0].with_clauses(())]
-    else:
-        if args.stress:
-            raise _UsageError("--stress applies to --tier")
-        insts = load_benchmark(args.benchmark)
-        if not args.ltl:
-            insts = [i.with_clauses(()) for i in insts]
-        label = f"benchmark {args.benchmark}" + (" with its clauses" if args.ltl else "")
-    if limit is not None:
-        if limit < 1:
-            raise _UsageError("--instances must be at least 1")
-        insts = insts[:limit]
-    names: tuple[str, ...] = ()
-    if args.spec:
-        insts, names = _add_spec(insts, args.spec)
-        label += f" + spec {args.spec}"
-    labels = [
-        (*(f"clauses[{i}]" for i in range(len(inst.clauses) - len(names))), *names)
-        for inst in insts
-    ]
-    return insts, label, labels
-
-
-def _add_spec(insts: list[Instance], path: str) -> tuple[list[Instance], tuple[str, ...]]:
-    """The instances with a spec file's clauses appended, and the names of its entries."""
-    from ltlshield import (
-        ClauseError,
-        Environment,
-        clause_from_formula,
-        parse_spec,
-        read_spec_text,
-        spec_environment,
+    return load_source(
+        tier=args.tier,
+        instance=args.instance,
+        benchmark=args.benchmark,
+        ltl=args.ltl,
+        stress=args.stress,
+        spec=args.spec,
+        limit=limit,
     )
-
-    text = read_spec_text(path)
-    entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
-    if written_for is not None:
-        for inst in insts:
-            has = Environment(inst.num_agents, inst.num_tasks, inst.num_depots)
-            if has != written_for:
-                raise _UsageError(
-                    f"{path} was written for {written_for.num_agents} robots, "
-                    f"{written_for.num_tasks} tasks and {written_for.num_depots} depots, but "
-                    f"{_name(inst)} has {has.num_agents}, {has.num_tasks} and {has.num_depots}: "
-                    "its node ids would name other places there. Write the rules for these "
-                    "instances (nl2ltl translate --tier N or --instance FILE), or delete the "
-                    "file's environment line to enforce its ids as they are"
-                )
-    extra: list[Any] = []
-    for e in entries:
-        try:
-            extra.append(clause_from_formula(e.formula))
-        except ClauseError:
-            extra.append(e.formula)  # any other formula over visit/done is enforced as written
-    out = []
-    for inst in insts:
-        try:
-            out.append(inst.with_clauses((*inst.clauses, *extra)))
-        except InvalidInstanceError as err:
-            for entry, clause in zip(entries, extra, strict=True):  # name the entry at fault
-                try:
-                    inst.with_clauses((*inst.clauses, clause))
-                except InvalidInstanceError as one:
-                    raise _UsageError(
-                        f"{path}:{entry.line}: {entry.name}: does not fit {_name(inst)}: "
-                        f"{one.reason}"
-                    ) from one
-            raise _UsageError(f"{path}: does not fit {_name(inst)}: {err.reason}") from err
-    return out, tuple(e.name for e in entries)
-
-
-def _name(inst: Instance) -> str:
-    return f"instance seed {inst.seed}" if inst.seed is not None else "the instance"
-
-
-def _pct(x: float) -> str:
-    return "-" if math.isnan(x) else f"{100 * x:.2f}%"
-
-
-def _pm(mean: float, std: float, digits: int = 2) -> str:
-    return "-" if math.isnan(mean) else f"{mean:.{digits}f} ± {std:.{digits}f}"
-
-
-def _table(label: str, summaries: Sequence[Summary]) -> str:
-    head = (
-        "Method",
-        "Succ. rate",
-        "Task fini. rate",
-        "Makespan",
-        "Trav. dist.",
-        "Solv. time (s)",
-        "LTL sat.",
-    )
-    rows = [
-        (
-            s.method,
-            _pct(s.success_rate),
-            _pct(s.task_completion_rate),
-            _pm(s.makespan_mean, s.makespan_std),
-            _pm(s.travel_distance_mean, s.travel_distance_std),
-            _pm(s.solve_time_mean, s.solve_time_std, 3),
-            _pct(s.ltl_satisfaction_rate),
-        )
-        for s in summaries
-    ]
-    widths = [max(len(r[i]) for r in (head, *rows)) for i in range(len(head))]
-    lines = [label, "  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True))]
-    lines.append("  ".join("-" * w for w in widths))
-    lines.extend(
-        "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows
-    )
-    n = summaries[0].instances if summaries else 0
-    lines.append(
-        f"{n} instances; makespan and distance over successful episodes; "
-        "solve time = wall seconds per episode"
-    )
-    for s in summaries:  # the success rate alone does not say which goal failed
-        if s.unmet:
-            counts = ", ".join(f"{name} in {k} of {s.instances}" for name, k in s.unmet)
-            lines.append(f"{s.method}: clauses unmet: {counts} episodes")
-    return "\n".join(lines)
 
 
 def _cmd_gen(args: argparse.Namespace) -> int:
@@ -389,6 +246,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from robosched.methods import get_method, load_plugin
     from robosched.run import evaluate, summarize, unmet_labels
     from robosched.sim import Params
+    from robosched.table import format_table
 
     for module in args.plugin:
         load_plugin(module)
@@ -400,7 +258,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if "aliswc" not in names:
             raise _UsageError("--checkpoint goes with --method aliswc")
         methods = [aliswc_method(args.checkpoint) if m.name == "aliswc" else m for m in methods]
-    insts, label, clause_labels = _instances(args, args.instances)
+    source = _source(args, args.instances)
+    insts, label, clause_labels = source.instances, source.label, source.clause_labels
     summaries = []
     per_instance: dict[str, list[dict[str, Any]]] = {}
     interrupted: KeyboardInterrupt | None = None  # Ctrl-C, or SIGTERM (console.Terminated)
@@ -438,7 +297,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if not summaries:
         return exit_status(interrupted)
     names = [s.method for s in summaries]
-    print(_table(label, summaries))
+    print(format_table(label, summaries))
     if args.json_out:
         out: dict[str, Any]
         if len(summaries) == 1:
@@ -560,7 +419,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
     from robosched.render import render_gif, render_schedule
     from robosched.sim import Params
 
-    insts, _, _ = _instances(args, None)
+    insts = _source(args, None).instances
     if not 0 <= args.index < len(insts):
         raise _UsageError(f"--index must be 0..{len(insts) - 1}")
     inst = insts[args.index]

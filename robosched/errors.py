@@ -13,6 +13,7 @@ __all__ = [
     "PluginError",
     "RoboschedError",
     "SimulationError",
+    "SourceError",
     "UnknownMethodError",
 ]
 
@@ -50,6 +51,12 @@ class PluginError(RoboschedError):
 
 class SimulationError(RoboschedError, RuntimeError):
     """The simulator was used out of order (e.g. stepped after the episode ended)."""
+
+
+class SourceError(RoboschedError, ValueError):
+    """A command's instances cannot be had as asked (:func:`robosched.sources.load_source`): no
+    source is named, its options do not go together, or a spec file does not fit the instances.
+    The message names the options as the command line spells them."""
 
 
 class UnknownMethodError(RoboschedError, KeyError):
