@@ -23,7 +23,8 @@ import numpy as np
 
 from ltlshield import SafetyClause, SequentialClause
 from robosched.errors import InvalidInstanceError
-from robosched.instance import Instance, _check_servable, _find_cycle
+from robosched.instance import Instance
+from robosched.validate import check_servable, find_cycle
 
 __all__ = [
     "NUM_TYPES",
@@ -185,7 +186,7 @@ def tier_clauses(
         if c in chosen:
             continue
         try:
-            _check_servable(inst.task_demands, caps, inst.depot_stock, [*chosen, c], depots=D)
+            check_servable(inst.task_demands, caps, inst.depot_stock, [*chosen, c], depots=D)
         except InvalidInstanceError:
             continue
         chosen.append(c)
@@ -201,7 +202,7 @@ def tier_clauses(
             continue
         a, b = (int(ids[0]), int(ids[1])) if rng.random() < 0.5 else (int(ids[1]), int(ids[0]))
         succ.setdefault(a, []).append(b)
-        if _find_cycle(succ):
+        if find_cycle(succ):
             succ[a].pop()
             continue
         used.add(pair)

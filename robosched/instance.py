@@ -17,7 +17,6 @@ True
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -26,7 +25,6 @@ from typing import Any
 import numpy as np
 
 from ltlshield import (
-    Atom,
     Formula,
     LTLShieldError,
     SafetyClause,
@@ -36,6 +34,7 @@ from ltlshield import (
     to_string,
 )
 from robosched.errors import InvalidInstanceError
+from robosched.validate import validate
 
 __all__ = [
     "OPTIONAL_FIELDS",
@@ -49,60 +48,6 @@ __all__ = [
 
 #: A clause of an instance: one of the paper's two families, or any formula over its atoms.
 Clause = SafetyClause | SequentialClause | Formula
-
-_INT_TABLES = ("species_capacities", "task_demands", "depot_stock")
-
-
-def _fail(where: str, reason: str) -> InvalidInstanceError:
-    return InvalidInstanceError(where, reason)
-
-
-def _int(value: Any, where: str, *, lo: int = 0, hi: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise _fail(where, f"must be an int, got {type(value).__name__} {value!r}")
-    if value < lo or (hi is not None and value > hi):
-        rng = f"{lo}..{hi}" if hi is not None else f">= {lo}"
-        raise _fail(where, f"must be {rng}, got {value}")
-    return value
-
-
-def _float(value: Any, where: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise _fail(where, f"must be a finite number, got {value!r}")
-    return float(value)
-
-
-def _rows(value: Any, where: str, *, width: int | None, length: int | None = None) -> list[Any]:
-    if isinstance(value, str | bytes) or not isinstance(value, Sequence):
-        raise _fail(where, f"must be a list, got {type(value).__name__}")
-    if length is not None and len(value) != length:
-        raise _fail(where, f"must have {length} entries, got {len(value)}")
-    if width is not None:
-        for i, row in enumerate(value):
-            if isinstance(row, str | bytes) or not isinstance(row, Sequence):
-                raise _fail(f"{where}[{i}]", f"must be a list, got {type(row).__name__}")
-            if len(row) != width:
-                raise _fail(f"{where}[{i}]", f"must have {width} entries, got {len(row)}")
-    return list(value)
-
-
-def _one_each(
-    value: Any, where: str, *, width: int | None, counted_by: str, count: int, item: str
-) -> list[Any]:
-    """A list with one entry per ``item``, of which the list ``counted_by`` has ``count``. The
-    shorter of the two lacks entries, so the error names it."""
-    rows = _rows(value, where, width=None)
-    if len(rows) > count:
-        raise _fail(
-            counted_by,
-            f"has {count} entries, but {where} has {len(rows)}: both need one entry per {item}; "
-            f"give every {item} its entry in {counted_by} (or drop the extra ones from {where})",
-        )
-    if len(rows) < count:
-        raise _fail(
-            where, f"must have {count} entries, one per {item} of {counted_by}, got {len(rows)}"
-        )
-    return _rows(rows, where, width=width)
 
 
 #: The fields an instance file must have, and those it may have (docs/robosched.md describes
@@ -146,7 +91,9 @@ def _check_counted_lists(data: Mapping[str, Any]) -> None:
             continue  # no list agrees with the count: the count itself is blamed, later
         for name, length in lengths.items():
             if length != n:
-                raise _fail(name, f"must have {n} entries ({key} is {n}), got {length}")
+                raise InvalidInstanceError(
+                    name, f"must have {n} entries ({key} is {n}), got {length}"
+                )
 
 
 def parse_clause(obj: Any, where: str = "clause") -> Clause:
@@ -157,13 +104,22 @@ def parse_clause(obj: Any, where: str = "clause") -> Clause:
             return as_formula(obj)
         if isinstance(obj, Mapping) and obj.get("type") == "ltl":
             if set(obj) != {"type", "formula"} or not isinstance(obj["formula"], str):
-                raise _fail(where, 'an \'ltl\' clause is {"type": "ltl", "formula": TEXT}')
+                raise InvalidInstanceError(
+                    where, 'an \'ltl\' clause is {"type": "ltl", "formula": TEXT}'
+                )
             return as_formula(obj["formula"])
         if isinstance(obj, SafetyClause | SequentialClause | Formula):
             return obj
         return clause_from_dict(obj)
     except LTLShieldError as err:
-        raise _fail(where, str(err)) from err
+        raise InvalidInstanceError(where, str(err)) from err
+
+
+def _parse_clauses(value: Any) -> tuple[Clause, ...]:
+    """The ``clauses`` field, a list of clauses in any form :func:`parse_clause` reads."""
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence):
+        raise InvalidInstanceError("clauses", f"must be a list, got {type(value).__name__}")
+    return tuple(parse_clause(c, f"clauses[{i}]") for i, c in enumerate(value))
 
 
 def clause_to_dict(clause: Clause) -> dict[str, Any]:
@@ -205,7 +161,7 @@ class Instance:
     tier: str | None = None
 
     def __post_init__(self) -> None:
-        norm = _validate(self)
+        norm = validate(self, parse_clauses=_parse_clauses)
         for name, value in norm.items():
             object.__setattr__(self, name, value)
 
@@ -302,27 +258,30 @@ class Instance:
     def from_dict(cls, data: Mapping[str, Any]) -> Instance:
         """Read an instance; every field is checked, and an error names the first bad one."""
         if not isinstance(data, Mapping):
-            raise _fail("<instance>", f"must be a JSON object, got {type(data).__name__}")
+            raise InvalidInstanceError(
+                "<instance>", f"must be a JSON object, got {type(data).__name__}"
+            )
         for key in REQUIRED_FIELDS:
             if key not in data:
-                raise _fail(key, "is missing")
+                raise InvalidInstanceError(key, "is missing")
         unknown = set(data) - set(REQUIRED_FIELDS) - set(OPTIONAL_FIELDS)
         if unknown:
-            raise _fail(
+            raise InvalidInstanceError(
                 sorted(unknown)[0], f"unknown field (known: {', '.join(REQUIRED_FIELDS)}, ...)"
             )
         _check_counted_lists(data)
-        clauses = data.get("clauses") or []
-        clauses = _rows(clauses, "clauses", width=None)
+        clauses = _parse_clauses(data.get("clauses") or [])
         kwargs: dict[str, Any] = {k: data[k] for k in REQUIRED_FIELDS}
         kwargs["task_durations"] = data.get("task_durations") or ()
-        kwargs["clauses"] = tuple(parse_clause(c, f"clauses[{i}]") for i, c in enumerate(clauses))
+        kwargs["clauses"] = clauses
         kwargs["seed"] = data.get("seed")
         kwargs["tier"] = data.get("tier")
         inst = cls(**kwargs)
         for key in _COUNTED:
             if key in data and data[key] != getattr(inst, key):
-                raise _fail(key, f"says {data[key]!r}, but the instance has {getattr(inst, key)}")
+                raise InvalidInstanceError(
+                    key, f"says {data[key]!r}, but the instance has {getattr(inst, key)}"
+                )
         return inst
 
     def to_json(self, *, indent: int | None = None) -> str:
@@ -333,7 +292,7 @@ class Instance:
         try:
             data = json.loads(text)
         except json.JSONDecodeError as err:
-            raise _fail("<json>", f"not valid JSON: {err}") from err
+            raise InvalidInstanceError("<json>", f"not valid JSON: {err}") from err
         return cls.from_dict(data)
 
 
@@ -343,235 +302,8 @@ def load_instance(path: str | Path) -> Instance:
     try:
         text = p.read_text(encoding="utf-8")
     except OSError as err:
-        raise _fail(str(p), f"cannot read: {err.strerror or err}") from err
+        raise InvalidInstanceError(str(p), f"cannot read: {err.strerror or err}") from err
     try:
         return Instance.from_json(text)
     except InvalidInstanceError as err:
         raise InvalidInstanceError(f"{p}: {err.field}", err.reason) from err
-
-
-# -- validation -----------------------------------------------------------------------------
-
-
-def _validate(inst: Instance) -> dict[str, Any]:
-    """Check every field; return the normalised (tuple) values."""
-    out: dict[str, Any] = {}
-    caps = _rows(inst.species_capacities, "species_capacities", width=None)
-    if not caps:
-        raise _fail("species_capacities", "needs at least one species")
-    k = len(_rows(caps[0], "species_capacities[0]", width=None))
-    if k == 0:
-        raise _fail("species_capacities[0]", "needs at least one cargo type")
-    caps = _rows(caps, "species_capacities", width=k)
-    out["species_capacities"] = tuple(
-        tuple(_int(v, f"species_capacities[{s}][{j}]") for j, v in enumerate(row))
-        for s, row in enumerate(caps)
-    )
-    for s, row in enumerate(out["species_capacities"]):
-        if not any(row):
-            raise _fail(f"species_capacities[{s}]", "a species must carry something")
-    n_species = len(caps)
-    species = _rows(inst.robot_species, "robot_species", width=None)
-    if not species:
-        raise _fail("robot_species", "needs at least one robot")
-    out["robot_species"] = tuple(
-        _int(v, f"robot_species[{i}]", hi=n_species - 1) for i, v in enumerate(species)
-    )
-    n_robots = len(species)
-    depots = _rows(inst.depot_positions, "depot_positions", width=2)
-    if not depots:
-        raise _fail("depot_positions", "needs at least one depot")
-    out["depot_positions"] = tuple(
-        (_float(p[0], f"depot_positions[{i}][0]"), _float(p[1], f"depot_positions[{i}][1]"))
-        for i, p in enumerate(depots)
-    )
-    n_depots = len(depots)
-    start = _one_each(
-        inst.robot_start_depot,
-        "robot_start_depot",
-        width=None,
-        counted_by="robot_species",
-        count=n_robots,
-        item="robot",
-    )
-    out["robot_start_depot"] = tuple(
-        _int(v, f"robot_start_depot[{i}]", hi=n_depots - 1) for i, v in enumerate(start)
-    )
-    stock = _one_each(
-        inst.depot_stock,
-        "depot_stock",
-        width=k,
-        counted_by="depot_positions",
-        count=n_depots,
-        item="depot",
-    )
-    out["depot_stock"] = tuple(
-        tuple(_int(v, f"depot_stock[{d}][{j}]") for j, v in enumerate(row))
-        for d, row in enumerate(stock)
-    )
-    tasks = _rows(inst.task_positions, "task_positions", width=2)
-    if not tasks:
-        raise _fail("task_positions", "needs at least one task")
-    out["task_positions"] = tuple(
-        (_float(p[0], f"task_positions[{i}][0]"), _float(p[1], f"task_positions[{i}][1]"))
-        for i, p in enumerate(tasks)
-    )
-    n_tasks = len(tasks)
-    demands = _one_each(
-        inst.task_demands,
-        "task_demands",
-        width=k,
-        counted_by="task_positions",
-        count=n_tasks,
-        item="task",
-    )
-    out["task_demands"] = tuple(
-        tuple(_int(v, f"task_demands[{t}][{j}]") for j, v in enumerate(row))
-        for t, row in enumerate(demands)
-    )
-    for t, row in enumerate(out["task_demands"]):
-        if not any(row):
-            raise _fail(f"task_demands[{t}]", "a task must demand something")
-    if inst.task_durations:
-        durations = _rows(inst.task_durations, "task_durations", width=None, length=n_tasks)
-        out["task_durations"] = tuple(
-            _float(v, f"task_durations[{t}]") for t, v in enumerate(durations)
-        )
-    else:
-        out["task_durations"] = (0.0,) * n_tasks
-    if inst.seed is not None:
-        _int(inst.seed, "seed")
-    if inst.tier is not None and not isinstance(inst.tier, str):
-        raise _fail("tier", f"must be a string or null, got {inst.tier!r}")
-    clauses = _rows(inst.clauses, "clauses", width=None)
-    out["clauses"] = tuple(parse_clause(c, f"clauses[{i}]") for i, c in enumerate(clauses))
-    _check_clauses(
-        out["clauses"],
-        robots=n_robots,
-        depots=n_depots,
-        tasks=n_tasks,
-        start=out["robot_start_depot"],
-    )
-    caps_of_robot = [out["species_capacities"][s] for s in out["robot_species"]]
-    _check_servable(
-        out["task_demands"],
-        caps_of_robot,
-        out["depot_stock"],
-        [c for c in out["clauses"] if isinstance(c, SafetyClause)],
-        depots=n_depots,
-    )
-    return out
-
-
-def _atom_ids(atom: Atom, where: str, *, robots: int, nodes: int, tasks: int) -> None:
-    spec = {"visit": (("r", robots), ("n", nodes)), "done": (("t", tasks),)}
-    if atom.name not in spec or len(atom.args) != len(spec[atom.name]):
-        raise _fail(
-            where,
-            f"atom {atom} is not a scheduler atom; use visit(rI, nJ) (robot I moves to node J) "
-            "or done(tK) (task K is completed), '*' for any",
-        )
-    for arg, (prefix, limit) in zip(atom.args, spec[atom.name], strict=True):
-        if arg == "*":
-            continue
-        digits = arg[1:] if arg[:1] == prefix else arg
-        if not digits.isdigit():
-            raise _fail(where, f"atom {atom}: argument {arg!r} is not an id like {prefix}3")
-        if int(digits) >= limit:
-            what = {"r": "robot", "n": "node", "t": "task"}[prefix]
-            raise _fail(where, f"atom {atom}: {what} {int(digits)} does not exist (0..{limit - 1})")
-
-
-def _check_clauses(
-    clauses: tuple[Clause, ...], *, robots: int, depots: int, tasks: int, start: tuple[int, ...]
-) -> None:
-    nodes = depots + tasks
-    succ: dict[int, list[int]] = {}
-    for i, c in enumerate(clauses):
-        where = f"clauses[{i}]"
-        if isinstance(c, SafetyClause):
-            if c.agent_id >= robots:
-                raise _fail(
-                    f"{where}.agent_id", f"robot {c.agent_id} does not exist (0..{robots - 1})"
-                )
-            if c.node_id >= nodes:
-                raise _fail(f"{where}.node_id", f"node {c.node_id} does not exist (0..{nodes - 1})")
-            if c.node_id == start[c.agent_id]:
-                raise _fail(
-                    where,
-                    f"robot {c.agent_id} starts at depot {c.node_id}, which this clause forbids",
-                )
-        elif isinstance(c, SequentialClause):
-            a, b = c.predecessor_task_id, c.successor_task_id
-            for key, t in (("predecessor_task_id", a), ("successor_task_id", b)):
-                if t >= tasks:
-                    raise _fail(f"{where}.{key}", f"task {t} does not exist (0..{tasks - 1})")
-            if a == b:
-                raise _fail(where, f"task {a} cannot precede itself")
-            succ.setdefault(a, []).append(b)
-        else:
-            for atom in sorted(c.atoms(), key=str):
-                _atom_ids(atom, where, robots=robots, nodes=nodes, tasks=tasks)
-    cycle = _find_cycle(succ)
-    if cycle:
-        path = " before ".join(f"task {t}" for t in cycle)
-        raise _fail(
-            "clauses", f"the sequential clauses form a cycle ({path}): no order satisfies it"
-        )
-
-
-def _find_cycle(succ: dict[int, list[int]]) -> list[int]:
-    """A cycle of the precedence graph as a closed path, or []."""
-    colour: dict[int, int] = {}
-    for root in succ:
-        if colour.get(root):
-            continue
-        stack = [(root, iter(succ.get(root, ())))]
-        path = [root]
-        colour[root] = 1
-        while stack:
-            node, it = stack[-1]
-            nxt = next(it, None)
-            if nxt is None:
-                colour[node] = 2
-                stack.pop()
-                path.pop()
-            elif colour.get(nxt) == 1:
-                return [*path[path.index(nxt) :], nxt]
-            elif not colour.get(nxt):
-                colour[nxt] = 1
-                stack.append((nxt, iter(succ.get(nxt, ()))))
-                path.append(nxt)
-    return []
-
-
-def _check_servable(
-    demands: Sequence[Sequence[int]],
-    caps: Sequence[Sequence[int]],
-    stock: Sequence[Sequence[int]],
-    safety: Sequence[SafetyClause],
-    *,
-    depots: int,
-) -> None:
-    """Every demanded unit must have a robot that can carry its type, load it somewhere, and visit
-    the task (safety clauses only; formulas are not analysed here)."""
-    banned: dict[int, set[int]] = {}
-    for c in safety:
-        banned.setdefault(c.agent_id, set()).add(c.node_id)
-    for t, row in enumerate(demands):
-        for k, need in enumerate(row):
-            if not need:
-                continue
-            ok = any(
-                cap[k] > 0
-                and depots + t not in banned.get(r, ())
-                and any(stock[d][k] > 0 and d not in banned.get(r, ()) for d in range(depots))
-                for r, cap in enumerate(caps)
-            )
-            if not ok:
-                raise _fail(
-                    f"task_demands[{t}][{k}]",
-                    f"task {t} needs cargo type {k}, but no robot that carries type {k} may "
-                    "visit it and load that type at some depot (check capacities, stock and "
-                    "safety clauses)",
-                )

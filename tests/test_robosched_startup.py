@@ -11,11 +11,12 @@ import pytest
 import robosched
 from robosched import cli
 
-#: What `robosched --help` has no use for: the generator, the simulator, the methods, and the
-#: libraries that bars, pictures, learning and routing need.
+#: What `robosched --help` has no use for: the generator, the instances and their validation,
+#: the simulator, the methods, and the libraries that bars, pictures, learning and routing need.
 HEAVY = (
     "robosched.generate",
     "robosched.instance",
+    "robosched.validate",
     "robosched.sim",
     "robosched.run",
     "robosched.methods",

@@ -1,0 +1,331 @@
+"""The checks an instance must pass, and the normal form of its fields.
+
+:func:`validate` is what :class:`~robosched.instance.Instance` runs when it is built. It checks
+the fields in this order and raises :class:`~robosched.errors.InvalidInstanceError` naming the
+first bad one (``task_demands[3][2]``, ``clauses[1].node_id``, ...):
+
+- ``species_capacities``: at least one species and one cargo type, rows of equal width, ints
+  ``>= 0``, every species able to carry something;
+- ``robot_species``: at least one robot, each of an existing species;
+- ``depot_positions``: at least one depot, each a point of two finite numbers;
+- ``robot_start_depot`` and ``depot_stock``: one entry per robot and per depot (of two lists that
+  disagree, the shorter is blamed), existing depots, one int ``>= 0`` per cargo type;
+- ``task_positions`` and ``task_demands``: at least one task, points as above, one int ``>= 0``
+  per cargo type, every task demanding something;
+- ``task_durations`` (one finite number per task), ``seed`` (an int ``>= 0``) and ``tier`` (a
+  string), each where given;
+- the clauses: existing robots, nodes and tasks; no robot forbidden its start depot; no task
+  before itself and no cycle of sequential clauses; formulas only over ``visit(rI, nJ)`` and
+  ``done(tK)`` atoms;
+- that every demanded unit can be served: some robot carries its type, may load it at a depot
+  that stocks it, and may visit the task (safety clauses only; formulas are not analysed).
+
+:func:`check_servable` and :func:`find_cycle` also serve the generator, which draws only clause
+sets that pass them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
+
+from ltlshield import Atom, SafetyClause, SequentialClause
+from robosched.errors import InvalidInstanceError
+
+if TYPE_CHECKING:  # the instance module imports this one
+    from robosched.instance import Clause, Instance
+
+__all__ = ["check_servable", "find_cycle", "validate"]
+
+
+def _fail(where: str, reason: str) -> InvalidInstanceError:
+    return InvalidInstanceError(where, reason)
+
+
+def _int(value: Any, where: str, *, lo: int = 0, hi: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise _fail(where, f"must be an int, got {type(value).__name__} {value!r}")
+    if value < lo or (hi is not None and value > hi):
+        rng = f"{lo}..{hi}" if hi is not None else f">= {lo}"
+        raise _fail(where, f"must be {rng}, got {value}")
+    return value
+
+
+def _float(value: Any, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise _fail(where, f"must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _rows(value: Any, where: str, *, width: int | None, length: int | None = None) -> list[Any]:
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence):
+        raise _fail(where, f"must be a list, got {type(value).__name__}")
+    if length is not None and len(value) != length:
+        raise _fail(where, f"must have {length} entries, got {len(value)}")
+    if width is not None:
+        for i, row in enumerate(value):
+            if isinstance(row, str | bytes) or not isinstance(row, Sequence):
+                raise _fail(f"{where}[{i}]", f"must be a list, got {type(row).__name__}")
+            if len(row) != width:
+                raise _fail(f"{where}[{i}]", f"must have {width} entries, got {len(row)}")
+    return list(value)
+
+
+def _one_each(
+    value: Any, where: str, *, width: int | None, counted_by: str, count: int, item: str
+) -> list[Any]:
+    """A list with one entry per ``item``, of which the list ``counted_by`` has ``count``. The
+    shorter of the two lacks entries, so the error names it."""
+    rows = _rows(value, where, width=None)
+    if len(rows) > count:
+        raise _fail(
+            counted_by,
+            f"has {count} entries, but {where} has {len(rows)}: both need one entry per {item}; "
+            f"give every {item} its entry in {counted_by} (or drop the extra ones from {where})",
+        )
+    if len(rows) < count:
+        raise _fail(
+            where, f"must have {count} entries, one per {item} of {counted_by}, got {len(rows)}"
+        )
+    return _rows(rows, where, width=width)
+
+
+def validate(
+    inst: Instance, *, parse_clauses: Callable[[Any], tuple[Clause, ...]]
+) -> dict[str, Any]:
+    """Check every field of ``inst``; return the normalised (tuple) values by field name.
+
+    Args:
+        inst: the instance as built, its fields as given (lists, dicts, text clauses, ...).
+        parse_clauses: reads the ``clauses`` field into clause objects, raising
+            :class:`~robosched.errors.InvalidInstanceError` for a bad one; the instance module
+            passes its own, so that this module does not import it.
+
+    Raises:
+        InvalidInstanceError: naming the first bad field, in the order the module lists.
+    """
+    out: dict[str, Any] = {}
+    caps = _rows(inst.species_capacities, "species_capacities", width=None)
+    if not caps:
+        raise _fail("species_capacities", "needs at least one species")
+    k = len(_rows(caps[0], "species_capacities[0]", width=None))
+    if k == 0:
+        raise _fail("species_capacities[0]", "needs at least one cargo type")
+    caps = _rows(caps, "species_capacities", width=k)
+    out["species_capacities"] = tuple(
+        tuple(_int(v, f"species_capacities[{s}][{j}]") for j, v in enumerate(row))
+        for s, row in enumerate(caps)
+    )
+    for s, row in enumerate(out["species_capacities"]):
+        if not any(row):
+            raise _fail(f"species_capacities[{s}]", "a species must carry something")
+    n_species = len(caps)
+    species = _rows(inst.robot_species, "robot_species", width=None)
+    if not species:
+        raise _fail("robot_species", "needs at least one robot")
+    out["robot_species"] = tuple(
+        _int(v, f"robot_species[{i}]", hi=n_species - 1) for i, v in enumerate(species)
+    )
+    n_robots = len(species)
+    depots = _rows(inst.depot_positions, "depot_positions", width=2)
+    if not depots:
+        raise _fail("depot_positions", "needs at least one depot")
+    out["depot_positions"] = tuple(
+        (_float(p[0], f"depot_positions[{i}][0]"), _float(p[1], f"depot_positions[{i}][1]"))
+        for i, p in enumerate(depots)
+    )
+    n_depots = len(depots)
+    start = _one_each(
+        inst.robot_start_depot,
+        "robot_start_depot",
+        width=None,
+        counted_by="robot_species",
+        count=n_robots,
+        item="robot",
+    )
+    out["robot_start_depot"] = tuple(
+        _int(v, f"robot_start_depot[{i}]", hi=n_depots - 1) for i, v in enumerate(start)
+    )
+    stock = _one_each(
+        inst.depot_stock,
+        "depot_stock",
+        width=k,
+        counted_by="depot_positions",
+        count=n_depots,
+        item="depot",
+    )
+    out["depot_stock"] = tuple(
+        tuple(_int(v, f"depot_stock[{d}][{j}]") for j, v in enumerate(row))
+        for d, row in enumerate(stock)
+    )
+    tasks = _rows(inst.task_positions, "task_positions", width=2)
+    if not tasks:
+        raise _fail("task_positions", "needs at least one task")
+    out["task_positions"] = tuple(
+        (_float(p[0], f"task_positions[{i}][0]"), _float(p[1], f"task_positions[{i}][1]"))
+        for i, p in enumerate(tasks)
+    )
+    n_tasks = len(tasks)
+    demands = _one_each(
+        inst.task_demands,
+        "task_demands",
+        width=k,
+        counted_by="task_positions",
+        count=n_tasks,
+        item="task",
+    )
+    out["task_demands"] = tuple(
+        tuple(_int(v, f"task_demands[{t}][{j}]") for j, v in enumerate(row))
+        for t, row in enumerate(demands)
+    )
+    for t, row in enumerate(out["task_demands"]):
+        if not any(row):
+            raise _fail(f"task_demands[{t}]", "a task must demand something")
+    if inst.task_durations:
+        durations = _rows(inst.task_durations, "task_durations", width=None, length=n_tasks)
+        out["task_durations"] = tuple(
+            _float(v, f"task_durations[{t}]") for t, v in enumerate(durations)
+        )
+    else:
+        out["task_durations"] = (0.0,) * n_tasks
+    if inst.seed is not None:
+        _int(inst.seed, "seed")
+    if inst.tier is not None and not isinstance(inst.tier, str):
+        raise _fail("tier", f"must be a string or null, got {inst.tier!r}")
+    out["clauses"] = parse_clauses(inst.clauses)
+    _check_clauses(
+        out["clauses"],
+        robots=n_robots,
+        depots=n_depots,
+        tasks=n_tasks,
+        start=out["robot_start_depot"],
+    )
+    caps_of_robot = [out["species_capacities"][s] for s in out["robot_species"]]
+    check_servable(
+        out["task_demands"],
+        caps_of_robot,
+        out["depot_stock"],
+        [c for c in out["clauses"] if isinstance(c, SafetyClause)],
+        depots=n_depots,
+    )
+    return out
+
+
+def _atom_ids(atom: Atom, where: str, *, robots: int, nodes: int, tasks: int) -> None:
+    spec = {"visit": (("r", robots), ("n", nodes)), "done": (("t", tasks),)}
+    if atom.name not in spec or len(atom.args) != len(spec[atom.name]):
+        raise _fail(
+            where,
+            f"atom {atom} is not a scheduler atom; use visit(rI, nJ) (robot I moves to node J) "
+            "or done(tK) (task K is completed), '*' for any",
+        )
+    for arg, (prefix, limit) in zip(atom.args, spec[atom.name], strict=True):
+        if arg == "*":
+            continue
+        digits = arg[1:] if arg[:1] == prefix else arg
+        if not digits.isdigit():
+            raise _fail(where, f"atom {atom}: argument {arg!r} is not an id like {prefix}3")
+        if int(digits) >= limit:
+            what = {"r": "robot", "n": "node", "t": "task"}[prefix]
+            raise _fail(where, f"atom {atom}: {what} {int(digits)} does not exist (0..{limit - 1})")
+
+
+def _check_clauses(
+    clauses: tuple[Clause, ...], *, robots: int, depots: int, tasks: int, start: tuple[int, ...]
+) -> None:
+    nodes = depots + tasks
+    succ: dict[int, list[int]] = {}
+    for i, c in enumerate(clauses):
+        where = f"clauses[{i}]"
+        if isinstance(c, SafetyClause):
+            if c.agent_id >= robots:
+                raise _fail(
+                    f"{where}.agent_id", f"robot {c.agent_id} does not exist (0..{robots - 1})"
+                )
+            if c.node_id >= nodes:
+                raise _fail(f"{where}.node_id", f"node {c.node_id} does not exist (0..{nodes - 1})")
+            if c.node_id == start[c.agent_id]:
+                raise _fail(
+                    where,
+                    f"robot {c.agent_id} starts at depot {c.node_id}, which this clause forbids",
+                )
+        elif isinstance(c, SequentialClause):
+            a, b = c.predecessor_task_id, c.successor_task_id
+            for key, t in (("predecessor_task_id", a), ("successor_task_id", b)):
+                if t >= tasks:
+                    raise _fail(f"{where}.{key}", f"task {t} does not exist (0..{tasks - 1})")
+            if a == b:
+                raise _fail(where, f"task {a} cannot precede itself")
+            succ.setdefault(a, []).append(b)
+        else:
+            for atom in sorted(c.atoms(), key=str):
+                _atom_ids(atom, where, robots=robots, nodes=nodes, tasks=tasks)
+    cycle = find_cycle(succ)
+    if cycle:
+        path = " before ".join(f"task {t}" for t in cycle)
+        raise _fail(
+            "clauses", f"the sequential clauses form a cycle ({path}): no order satisfies it"
+        )
+
+
+def find_cycle(succ: dict[int, list[int]]) -> list[int]:
+    """A cycle of the precedence graph ``succ`` (task -> the tasks it must precede) as a closed
+    path, ``[a, b, a]``, or ``[]`` when there is none."""
+    colour: dict[int, int] = {}
+    for root in succ:
+        if colour.get(root):
+            continue
+        stack = [(root, iter(succ.get(root, ())))]
+        path = [root]
+        colour[root] = 1
+        while stack:
+            node, it = stack[-1]
+            nxt = next(it, None)
+            if nxt is None:
+                colour[node] = 2
+                stack.pop()
+                path.pop()
+            elif colour.get(nxt) == 1:
+                return [*path[path.index(nxt) :], nxt]
+            elif not colour.get(nxt):
+                colour[nxt] = 1
+                stack.append((nxt, iter(succ.get(nxt, ()))))
+                path.append(nxt)
+    return []
+
+
+def check_servable(
+    demands: Sequence[Sequence[int]],
+    caps: Sequence[Sequence[int]],
+    stock: Sequence[Sequence[int]],
+    safety: Sequence[SafetyClause],
+    *,
+    depots: int,
+) -> None:
+    """Every demanded unit must have a robot that can carry its type, load it somewhere, and visit
+    the task (safety clauses only; formulas are not analysed here).
+
+    Raises:
+        InvalidInstanceError: naming ``task_demands[t][k]``, the first unit no robot can serve.
+    """
+    banned: dict[int, set[int]] = {}
+    for c in safety:
+        banned.setdefault(c.agent_id, set()).add(c.node_id)
+    for t, row in enumerate(demands):
+        for k, need in enumerate(row):
+            if not need:
+                continue
+            ok = any(
+                cap[k] > 0
+                and depots + t not in banned.get(r, ())
+                and any(stock[d][k] > 0 and d not in banned.get(r, ()) for d in range(depots))
+                for r, cap in enumerate(caps)
+            )
+            if not ok:
+                raise _fail(
+                    f"task_demands[{t}][{k}]",
+                    f"task {t} needs cargo type {k}, but no robot that carries type {k} may "
+                    "visit it and load that type at some depot (check capacities, stock and "
+                    "safety clauses)",
+                )
