@@ -5,12 +5,9 @@ Each check runs in a fresh interpreter, whose ``sys.modules`` shows what an impo
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-import textwrap
-
 import pytest
+
+from tests.fresh import modules_loaded_by
 
 #: What a command that translates with the shipped tagger needs, and no other.
 HEAVY = ("numpy", "torch", "safetensors", "transformers", "nl2ltl.translate", "nl2ltl.model")
@@ -18,14 +15,8 @@ HEAVY = ("numpy", "torch", "safetensors", "transformers", "nl2ltl.translate", "n
 
 def _loaded(code: str) -> list[str]:
     """The modules of :data:`HEAVY` that ``code`` loads, run in a fresh interpreter."""
-    script = textwrap.dedent(code) + textwrap.dedent(f"""
-        import json, sys
-        print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))
-        """)
-    proc = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, timeout=60, check=True
-    )
-    return json.loads(proc.stdout.splitlines()[-1])
+    loaded = modules_loaded_by(code)
+    return [m for m in HEAVY if m in loaded]
 
 
 RUN = """

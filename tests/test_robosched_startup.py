@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-
 import pytest
 
 import robosched
 from robosched import cli
+from tests.fresh import modules_loaded_by
 
 #: What `robosched --help` has no use for: the generator, the instances and their validation,
 #: the simulator, the methods, and the libraries that bars, pictures, learning and routing need.
@@ -28,23 +25,6 @@ HEAVY = (
     "matplotlib",
     "gymnasium",
 )
-
-
-def _loaded(code: str) -> tuple[set[str], set[str]]:
-    """The modules a fresh interpreter has after ltlshield's own light modules (whose start-up
-    is ltlshield's business), and the ones ``code`` loads beyond those."""
-    script = (
-        "import json, sys\n"
-        "import ltlshield.console, ltlshield.errors\n"
-        "base = set(sys.modules)\n"
-        f"{code}\n"
-        "print(json.dumps([sorted(sys.modules), sorted(set(sys.modules) - base)]))\n"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, check=True
-    ).stdout
-    every, new = json.loads(out.splitlines()[-1])
-    return set(every), set(new)
 
 
 def _heavy(modules: set[str]) -> list[str]:
@@ -66,9 +46,9 @@ def test_the_command_line_and_its_help_load_no_simulator_methods_or_numpy(code):
     """Importing robosched.cli, and the help of the commands that list no methods, load neither
     the simulator, the generator nor the methods, nor numpy, tqdm, torch, OR-Tools, matplotlib
     or gymnasium."""
-    every, new = _loaded(code)
-    assert _heavy(every) == []
-    assert not any(m.split(".")[0] == "numpy" for m in new)
+    loaded = modules_loaded_by(code)
+    assert _heavy(loaded) == []
+    assert not any(m.split(".")[0] == "numpy" for m in loaded)
 
 
 def test_run_help_still_lists_every_method(capsys):

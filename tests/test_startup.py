@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import lark
@@ -14,17 +12,11 @@ from hypothesis import given, settings
 from lark import Lark
 
 from ltlshield.parse import _LARK_OPTIONS, _Build, _parser, grammar_text
+from tests.fresh import modules_loaded_by
 from tests.strategies import formulas
 
 ROOT = Path(__file__).resolve().parent.parent
 TABLE = ROOT / "grammar" / "ltl.lalr"
-
-
-def _fresh_interpreter(code: str) -> str:
-    """What ``code`` prints when run in a new interpreter (nothing imported yet)."""
-    return subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True
-    ).stdout
 
 
 def _header() -> dict[str, str]:
@@ -59,25 +51,23 @@ def test_the_table_parses_as_the_grammar_does(formula):
 
 def test_the_command_line_loads_neither_numpy_nor_the_shield():
     """`ltlshield check FORMULA` needs the parser and the compiler, not numpy or the shield."""
-    code = (
-        "import sys, ltlshield.cli; "
-        "heavy = ('numpy', 'ltlshield.shield', 'ltlshield.gym'); "
-        "print(sorted(m for m in heavy if m in sys.modules))"
-    )
-    assert _fresh_interpreter(code).strip() == "[]"
+    loaded = modules_loaded_by("import ltlshield.cli")
+    assert sorted(m for m in ("numpy", "ltlshield.shield", "ltlshield.gym") if m in loaded) == []
 
 
 def test_importing_the_package_loads_nothing_and_keeps_functions_named_like_modules():
     """`import ltlshield.console` (what nl2ltl's and robosched's CLIs import) loads no other
     module, and `parse`/`classify` stay the functions after their submodules are imported."""
-    code = (
-        "import sys, ltlshield.console; "
-        "print(sorted(m for m in sys.modules if m.startswith(('ltlshield.', 'lark', 'numpy')))); "
-        "import ltlshield.parse, ltlshield.classify; "
-        "from ltlshield import parse, classify; "
-        "print(parse.__module__, classify.__module__, parse('G a'))"
-    )
-    assert _fresh_interpreter(code).splitlines() == [
-        "['ltlshield.console', 'ltlshield.lazy']",
-        "ltlshield.parse ltlshield.classify G a",
+    loaded = modules_loaded_by("import ltlshield.console")
+    assert sorted(m for m in loaded if m.startswith(("ltlshield.", "lark", "numpy"))) == [
+        "ltlshield.console",
+        "ltlshield.lazy",
     ]
+    modules_loaded_by(
+        """
+        import ltlshield.parse, ltlshield.classify
+        from ltlshield import parse, classify
+        assert (parse.__module__, classify.__module__) == ("ltlshield.parse", "ltlshield.classify")
+        assert str(parse("G a")) == "G a"
+        """
+    )
