@@ -39,7 +39,7 @@ __all__ = [
     "visit",
 ]
 
-_ID = re.compile(r"([a-z]?)(\d+)\Z")
+_ID = re.compile(r"([a-z])(\d+)\Z")  # bare numbers are prefixed when an atom is made
 
 
 def visit(robot: int | str, node: int | str) -> Atom:
@@ -203,7 +203,7 @@ def clause_from_dict(obj: Mapping[str, Any]) -> Clause:
 
 
 def _arg_id(arg: str, prefix: str, where: str) -> int:
-    m = _ID.match(arg)  # a bare number was prefixed when the atom was made (ID_PREFIXES)
+    m = _ID.match(arg)
     if not m or m.group(1) != prefix:
         raise ClauseError(f"{where}: argument {arg!r} is not an id like {prefix}3 or 3")
     return int(m.group(2))

@@ -223,8 +223,8 @@ def _atom_ids(atom: Atom, where: str, *, robots: int, nodes: int, tasks: int) ->
     for arg, (prefix, limit) in zip(atom.args, spec[atom.name], strict=True):
         if arg == "*":
             continue
-        digits = arg[1:] if arg[:1] == prefix else arg
-        if not digits.isdigit():
+        digits = arg[1:]  # a bare number was prefixed when the atom was made
+        if arg[:1] != prefix or not digits.isdigit():
             raise _fail(where, f"atom {atom}: argument {arg!r} is not an id like {prefix}3")
         if int(digits) >= limit:
             what = {"r": "robot", "n": "node", "t": "task"}[prefix]
