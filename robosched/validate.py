@@ -72,6 +72,17 @@ def _rows(value: Any, where: str, *, width: int | None, length: int | None = Non
     return list(value)
 
 
+def _points(value: Any, where: str, *, item: str) -> tuple[tuple[float, float], ...]:
+    """At least one point of two finite numbers per ``item`` (a depot or a task)."""
+    rows = _rows(value, where, width=2)
+    if not rows:
+        raise _fail(where, f"needs at least one {item}")
+    return tuple(
+        (_float(p[0], f"{where}[{i}][0]"), _float(p[1], f"{where}[{i}][1]"))
+        for i, p in enumerate(rows)
+    )
+
+
 def _one_each(
     value: Any, where: str, *, width: int | None, counted_by: str, count: int, item: str
 ) -> list[Any]:
@@ -128,14 +139,8 @@ def validate(
         _int(v, f"robot_species[{i}]", hi=n_species - 1) for i, v in enumerate(species)
     )
     n_robots = len(species)
-    depots = _rows(inst.depot_positions, "depot_positions", width=2)
-    if not depots:
-        raise _fail("depot_positions", "needs at least one depot")
-    out["depot_positions"] = tuple(
-        (_float(p[0], f"depot_positions[{i}][0]"), _float(p[1], f"depot_positions[{i}][1]"))
-        for i, p in enumerate(depots)
-    )
-    n_depots = len(depots)
+    out["depot_positions"] = _points(inst.depot_positions, "depot_positions", item="depot")
+    n_depots = len(out["depot_positions"])
     start = _one_each(
         inst.robot_start_depot,
         "robot_start_depot",
@@ -159,14 +164,8 @@ def validate(
         tuple(_int(v, f"depot_stock[{d}][{j}]") for j, v in enumerate(row))
         for d, row in enumerate(stock)
     )
-    tasks = _rows(inst.task_positions, "task_positions", width=2)
-    if not tasks:
-        raise _fail("task_positions", "needs at least one task")
-    out["task_positions"] = tuple(
-        (_float(p[0], f"task_positions[{i}][0]"), _float(p[1], f"task_positions[{i}][1]"))
-        for i, p in enumerate(tasks)
-    )
-    n_tasks = len(tasks)
+    out["task_positions"] = _points(inst.task_positions, "task_positions", item="task")
+    n_tasks = len(out["task_positions"])
     demands = _one_each(
         inst.task_demands,
         "task_demands",
