@@ -27,6 +27,8 @@ from ltlshield.normal import nnf, simplify
 from ltlshield.syntax import (
     And,
     Atom,
+    Bounded,
+    BoundedFinally,
     Const,
     Finally,
     Formula,
@@ -39,6 +41,7 @@ from ltlshield.syntax import (
     StrongRelease,
     Until,
     WeakUntil,
+    bounded,
 )
 
 __all__ = ["BDD", "RawDFA", "build_minimal_dfa"]
@@ -234,6 +237,16 @@ class _Builder:
             return self.obligation(f.arg, False)
         if isinstance(f, StrongNext):
             return self.obligation(f.arg, True)
+        if isinstance(f, Bounded):  # F[lo..hi] a = X[lo] (a | X F[0..hi-lo-1] a), nexts as f's
+            if f.lo > 0:
+                return self.obligation(f.shifted(), f.strong)
+            if f.hi is None:
+                return self._u(bounded(type(f), f.arg, 0, None))
+            now = self._u(f.arg)
+            if f.hi == 0:
+                return now
+            rest = self.obligation(bounded(type(f), f.arg, 0, f.hi - 1, strong=f.strong), f.strong)
+            return self.disj(now, rest) if isinstance(f, BoundedFinally) else self.conj(now, rest)
         if isinstance(f, Finally):  # F a = a | X[!] F a
             return self.disj(self._u(f.arg), self.obligation(f, True))
         if isinstance(f, Globally):  # G a = a & X G a

@@ -22,6 +22,9 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
+    Bounded,
+    BoundedFinally,
+    BoundedGlobally,
     Const,
     Equiv,
     Finally,
@@ -38,6 +41,7 @@ from ltlshield.syntax import (
     Until,
     WeakUntil,
     Xor,
+    bounded,
 )
 
 __all__ = ["canonical", "canonical_set", "canonical_text", "conjunction", "nnf", "simplify"]
@@ -95,6 +99,12 @@ def _nnf(f: Formula, neg: bool) -> Formula:
         return StrongNext(_nnf(f.arg, True)) if neg else Next(_nnf(f.arg, False))
     if isinstance(f, StrongNext):
         return Next(_nnf(f.arg, True)) if neg else StrongNext(_nnf(f.arg, False))
+    if isinstance(f, Bounded):
+        if not neg:
+            return type(f)(_nnf(f.arg, False), f.lo, f.hi, f.strong)
+        # !F[lo..hi] f = G[lo..hi!] !f: each weak next of the chain turns strong, and back
+        dual = BoundedGlobally if isinstance(f, BoundedFinally) else BoundedFinally
+        return dual(_nnf(f.arg, True), f.lo, f.hi, not f.strong)
     if isinstance(f, Finally):
         return Globally(_nnf(f.arg, True)) if neg else Finally(_nnf(f.arg, False))
     if isinstance(f, Globally):
@@ -196,6 +206,8 @@ def _simp(f: Formula, *, sort: bool) -> Formula:
         return type(f)(a)
     if isinstance(f, Until | WeakUntil | Release | StrongRelease):
         return _simp_temporal(f, rec(f.left), rec(f.right))
+    if isinstance(f, Bounded):
+        return _simp_bounded(f, rec(f.arg))
     raise TypeError(f"not a formula node: {f!r}")
 
 
@@ -234,6 +246,24 @@ def _simp_temporal(f: Formula, a: Formula, b: Formula) -> Formula:
     if b == TRUE:
         return Finally(a) if not isinstance(a, Finally) else a
     return StrongRelease(a, b)
+
+
+def _simp_bounded(f: Bounded, a: Formula) -> Formula:
+    lo, hi, strong = f.lo, f.hi, f.strong
+    if not isinstance(a, Const):
+        return bounded(type(f), a, lo, hi, strong=strong)
+    # Over a constant only the chain of nexts is left: whether the trace is long enough.
+    # X[k] c (weak) holds if the trace ends before step k; X[k!] c needs step k.
+    last = lo if hi is None else hi
+    finally_ = isinstance(f, BoundedFinally)
+    if a.value == finally_:  # F[..] true, G[..] false: settled at step lo
+        if strong:
+            return bounded(BoundedFinally, TRUE, lo, lo, strong=True) if finally_ else FALSE
+        return TRUE if finally_ else bounded(BoundedFinally, FALSE, lo, lo)
+    # F[..] false, G[..] true: the whole window counts
+    if strong:
+        return FALSE if finally_ else bounded(BoundedFinally, TRUE, last, last, strong=True)
+    return bounded(BoundedFinally, FALSE, last, last) if finally_ else TRUE
 
 
 def _simp_nary(cls: type[NAry], args: list[Formula], *, sort: bool) -> Formula:

@@ -10,6 +10,8 @@ from ltlshield.syntax import (
     And,
     Atom,
     Binary,
+    Bounded,
+    BoundedFinally,
     Const,
     Equiv,
     Finally,
@@ -54,7 +56,7 @@ _BINARY_OPS: dict[type[Binary], tuple[str, int]] = {
 def _level(f: Formula) -> int:
     if isinstance(f, Atom | Const):
         return _ATOM
-    if isinstance(f, Unary):
+    if isinstance(f, Unary | Bounded):
         return _UNARY
     if isinstance(f, And):
         return _AND
@@ -77,6 +79,16 @@ def to_string(formula: Formula) -> str:
     return _fmt(formula)
 
 
+def _bounds(f: Bounded) -> str:
+    """``X[3]``, ``X[3!]``, ``F[2..5]``, ``G[2..!]`` ... (Spot's spelling)."""
+    bang = "!" if f.strong else ""
+    if isinstance(f, BoundedFinally) and f.lo == f.hi:
+        return f"X[{f.lo}{bang}]"
+    op = "F" if isinstance(f, BoundedFinally) else "G"
+    hi = "" if f.hi is None else str(f.hi)
+    return f"{op}[{f.lo}..{hi}{bang}]"
+
+
 def _wrap(text: str, inner: int, need: int) -> str:
     return text if inner >= need else f"({text})"
 
@@ -90,6 +102,9 @@ def _fmt(f: Formula) -> str:
         op = _UNARY_OPS[type(f)]
         arg = _fmt(f.arg)
         return op + _wrap(arg, _level(f.arg), _UNARY)
+    if isinstance(f, Bounded):
+        arg = _wrap(_fmt(f.arg), _level(f.arg), _UNARY)
+        return f"{_bounds(f)} {arg}"
     if isinstance(f, And | Or):
         level = _level(f)
         sep = " & " if isinstance(f, And) else " | "

@@ -31,7 +31,7 @@ from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
 from ltlshield.events import Event, EventLike, as_event
 from ltlshield.parse import as_formula
 from ltlshield.spec import SpecEntry
-from ltlshield.syntax import Atom, Binary, Formula, NAry, Unary
+from ltlshield.syntax import Atom, Formula
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = ["ClauseId", "Decision", "EventBatch", "Shield", "Snapshot", "StepResult"]
@@ -233,13 +233,7 @@ def _shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
 def _rename(f: Formula, mapping: Mapping[Atom, Atom]) -> Formula:
     if isinstance(f, Atom):
         return mapping[f]
-    if isinstance(f, Unary):
-        return type(f)(_rename(f.arg, mapping))
-    if isinstance(f, Binary):
-        return type(f)(_rename(f.left, mapping), _rename(f.right, mapping))
-    if isinstance(f, NAry):
-        return type(f)(tuple(_rename(a, mapping) for a in f.args))
-    return f
+    return f.with_children(tuple(_rename(c, mapping) for c in f.children()))
 
 
 class Shield:

@@ -24,6 +24,9 @@ __all__ = [
     "And",
     "Atom",
     "Binary",
+    "Bounded",
+    "BoundedFinally",
+    "BoundedGlobally",
     "Const",
     "Equiv",
     "Finally",
@@ -41,6 +44,7 @@ __all__ = [
     "Until",
     "WeakUntil",
     "Xor",
+    "bounded",
 ]
 
 WILDCARD = "*"
@@ -63,6 +67,10 @@ class Formula:
     def children(self) -> tuple[Formula, ...]:
         """The direct operands, in order."""
         return ()
+
+    def with_children(self, children: tuple[Formula, ...]) -> Formula:
+        """The same operator over other operands (``children()`` order); leaves return self."""
+        return self
 
     def walk(self) -> Iterator[Formula]:
         """Every node of the tree, parents before children (iterative: safe for deep trees)."""
@@ -205,6 +213,9 @@ class Unary(Formula):
     def children(self) -> tuple[Formula, ...]:
         return (self.arg,)
 
+    def with_children(self, children: tuple[Formula, ...]) -> Formula:
+        return type(self)(*children)
+
     def __hash__(self) -> int:  # cached: children's hashes are computed once
         return self._hash
 
@@ -225,6 +236,9 @@ class Binary(Formula):
 
     def children(self) -> tuple[Formula, ...]:
         return (self.left, self.right)
+
+    def with_children(self, children: tuple[Formula, ...]) -> Formula:
+        return type(self)(*children)
 
     def __hash__(self) -> int:
         return self._hash
@@ -247,6 +261,9 @@ class NAry(Formula):
 
     def children(self) -> tuple[Formula, ...]:
         return self.args
+
+    def with_children(self, children: tuple[Formula, ...]) -> Formula:
+        return type(self)(tuple(children))
 
     def __hash__(self) -> int:
         return self._hash
@@ -337,3 +354,106 @@ class StrongRelease(Binary):
     """``f M g``: f R g, and f does hold at some step."""
 
     __slots__ = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Bounded(Formula):
+    """Base of Spot's bounded operators ``F[lo..hi]`` and ``G[lo..hi]`` (``X[n]`` is ``F[n..n]``).
+
+    ``hi`` is ``None`` for an open range (``F[2..] f``). They abbreviate chains of next operators,
+    exactly as Spot defines them; ``strong`` (written ``!]``) makes every one of those nexts
+    strong. :meth:`expanded` gives the chain. Read at step ``i`` of a trace whose last step is
+    ``n``:
+
+    * ``F[lo..hi] f``: ``f`` holds at some step of ``[i+lo, i+hi]``, or the trace ends before
+      ``i+hi``. Strong ``F[lo..hi!] f``: ``f`` holds at some step of ``[i+lo, min(i+hi, n)]``.
+    * ``G[lo..hi] f``: ``f`` holds at every step of ``[i+lo, min(i+hi, n)]``. Strong
+      ``G[lo..hi!] f``: the same, and the trace lasts until ``i+hi``.
+    * ``X[k] f`` = ``F[k..k] f`` = ``G[k..k] f``: ``f`` at step ``i+k``, or (weak) the trace ends
+      before it; ``X[k!] f`` requires step ``i+k``.
+    * An open range: ``F[lo..] f`` = ``X[lo] F f``, ``G[lo..] f`` = ``X[lo] G f`` (weak or
+      strong nexts, as above).
+    """
+
+    arg: Formula
+    lo: int
+    hi: int | None = None
+    strong: bool = False
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        lo, hi = self.lo, self.hi
+        if isinstance(lo, bool) or not isinstance(lo, int) or lo < 0:
+            raise ValueError(f"{type(self).__name__}: lo must be an int >= 0, got {lo!r}")
+        if hi is not None and (isinstance(hi, bool) or not isinstance(hi, int) or hi < lo):
+            raise ValueError(
+                f"{type(self).__name__}: hi must be None or an int >= lo ({lo}), got {hi!r}"
+            )
+        if not isinstance(self.strong, bool):
+            raise ValueError(f"{type(self).__name__}: strong must be a bool")
+        object.__setattr__(
+            self, "_hash", hash((type(self).__name__, self.arg, lo, hi, self.strong))
+        )
+
+    def children(self) -> tuple[Formula, ...]:
+        return (self.arg,)
+
+    def with_children(self, children: tuple[Formula, ...]) -> Formula:
+        (arg,) = children
+        return type(self)(arg, self.lo, self.hi, self.strong)
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self) -> tuple[type, tuple[Formula, int, int | None, bool]]:
+        return (type(self), (self.arg, self.lo, self.hi, self.strong))
+
+    def shifted(self) -> Formula:
+        """What must hold one step later when ``lo > 0``: the same window, one step closer."""
+        if self.lo == 0:
+            raise ValueError("shifted() needs lo > 0")
+        hi = None if self.hi is None else self.hi - 1
+        return bounded(type(self), self.arg, self.lo - 1, hi, strong=self.strong)
+
+    def expanded(self) -> Formula:
+        """The chain of nexts this operator abbreviates (Spot's definition)."""
+        nxt: type[Unary] = StrongNext if self.strong else Next
+        whole: type[Unary] = Finally if isinstance(self, BoundedFinally) else Globally
+        join: type[NAry] = Or if isinstance(self, BoundedFinally) else And
+        if self.hi is None:
+            out: Formula = whole(self.arg)
+        else:
+            out = self.arg
+            for _ in range(self.hi - self.lo):
+                out = join((self.arg, nxt(out)))
+        for _ in range(self.lo):
+            out = nxt(out)
+        return out
+
+
+class BoundedFinally(Bounded):
+    """``F[lo..hi] f`` (and ``X[n] f``, which is ``F[n..n] f``): see :class:`Bounded`."""
+
+    __slots__ = ()
+
+
+class BoundedGlobally(Bounded):
+    """``G[lo..hi] f``: see :class:`Bounded`."""
+
+    __slots__ = ()
+
+
+def bounded(
+    cls: type[Bounded], arg: Formula, lo: int, hi: int | None, *, strong: bool = False
+) -> Formula:
+    """``cls(arg, lo, hi, strong)`` in its simplest spelling: ``F[0..0] f`` is ``f``,
+    ``F[0..] f`` is ``F f``, ``X[1] f`` is ``X f``, and ``G[k..k]`` is ``X[k]`` (``F[k..k]``)."""
+    if hi == 0:
+        return arg
+    if lo == 0 and hi is None:
+        return Finally(arg) if cls is BoundedFinally else Globally(arg)
+    if lo == hi:
+        if lo == 1:
+            return StrongNext(arg) if strong else Next(arg)
+        cls = BoundedFinally
+    return cls(arg, lo, hi, strong)

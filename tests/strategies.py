@@ -11,6 +11,8 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
+    BoundedFinally,
+    BoundedGlobally,
     Equiv,
     Finally,
     Formula,
@@ -51,6 +53,14 @@ def formulas(
             st.builds(lambda op, f: op(f), st.sampled_from(UNARY), children),
             st.builds(
                 lambda op, left, right: op(left, right), st.sampled_from(BINARY), children, children
+            ),
+            st.builds(
+                lambda op, f, lo, span, strong: op(f, lo, None if span < 0 else lo + span, strong),
+                st.sampled_from((BoundedFinally, BoundedGlobally)),
+                children,
+                st.integers(0, 3),
+                st.integers(-1, 3),
+                st.booleans(),
             ),
             st.builds(
                 lambda op, fs: op(tuple(fs)),

@@ -23,6 +23,8 @@ from ltlshield.automaton import Automaton
 from ltlshield.syntax import (
     And,
     Atom,
+    BoundedFinally,
+    BoundedGlobally,
     Const,
     Equiv,
     Finally,
@@ -122,6 +124,23 @@ def _truth(f: Formula, trace: Trace, memo: dict[Formula, tuple[bool, ...]]) -> t
             out = tuple(
                 any(a[j] and all(b[k] for k in range(i, j + 1)) for j in range(i, n)) for i in pos
             )
+    elif isinstance(f, BoundedFinally | BoundedGlobally):
+        # the window [i+lo, i+hi] (hi None: to the end), cut at the last step n-1; weak: the
+        # trace may end before the window does (F) or its steps are all that count (G); strong:
+        # F needs a witness inside the trace, G needs the trace to last to i+hi (i+lo if open)
+        a = sub(f.arg)
+        lo, hi, strong = f.lo, f.hi, f.strong
+        reach = [i + (lo if hi is None else hi) for i in pos]  # the step the window closes at
+        inside = [range(i + lo, n if hi is None else min(i + hi + 1, n)) for i in pos]
+        if isinstance(f, BoundedFinally):
+            found = [any(a[j] for j in inside[i]) for i in pos]
+            if hi is None:  # X[lo] F a: weak also holds when step i+lo does not exist
+                out = tuple(found[i] or (not strong and i + lo > n - 1) for i in pos)
+            else:
+                out = tuple(found[i] or (not strong and reach[i] > n - 1) for i in pos)
+        else:
+            every = [all(a[j] for j in inside[i]) for i in pos]
+            out = tuple(every[i] and (not strong or reach[i] <= n - 1) for i in pos)
     else:
         raise TypeError(f"unknown formula node {f!r}")
     memo[f] = out
