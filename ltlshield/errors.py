@@ -7,7 +7,9 @@ Messages say what went wrong, where, and what to do about it.
 from __future__ import annotations
 
 __all__ = [
+    "AutomatonTooLargeError",
     "ClauseError",
+    "CompileTimeoutError",
     "FormulaSyntaxError",
     "FormulaTooDeepError",
     "LTLShieldError",
@@ -103,6 +105,10 @@ class SpecTooLargeError(LTLShieldError):
 
 class AutomatonTooLargeError(LTLShieldError):
     """Compiling a formula explored more states than the ``max_states`` it was given."""
+
+
+class CompileTimeoutError(LTLShieldError):
+    """Compiling a formula took longer than the ``timeout`` it was given."""
 
 
 class UnknownAtomWarning(UserWarning):
