@@ -8,8 +8,11 @@ other's automata, and it spends most of its time in sympy simplifying edge label
 Two conventions differ between the tools and are adjusted for here:
 
 * Syntax: ltlshield's weak ``X`` is the peer's ``WX`` and ltlshield's ``X[!]`` is the peer's ``X``;
-  the peer has no ``W``, ``M`` or ``xor``, so they are rewritten; ``U``/``R`` bind tighter than
-  ``&`` in the peer, so every operator is fully parenthesised.
+  the peer has no ``W``, ``M`` or ``xor``, so they are rewritten, nor Spot's bounded operators
+  (``F[lo..hi]``, ``G[lo..hi]``, ``X[n]``, weak or strong), which are written as the chain of
+  nexts they abbreviate (:meth:`~ltlshield.syntax.Bounded.expanded`: weak nexts become ``WX``,
+  strong ones ``X``); ``U``/``R`` bind tighter than ``&`` in the peer, so every operator is fully
+  parenthesised.
 * The empty trace: MONA decides it per formula (``G a`` accepts it, ``F a`` does not), while
   ltlshield excludes it. Languages are compared on non-empty words only, and the peer's state
   count is that of the minimal complete DFA of its language minus the empty trace.
@@ -28,6 +31,7 @@ from ltlshield.syntax import (
     And,
     Atom,
     Binary,
+    Bounded,
     Const,
     Equiv,
     Finally,
@@ -74,6 +78,8 @@ def to_peer(f: Formula, names: Mapping[Atom, str]) -> str:
     if isinstance(f, And | Or):
         sep = " & " if isinstance(f, And) else " | "
         return "(" + sep.join(to_peer(g, names) for g in f.args) + ")"
+    if isinstance(f, Bounded):  # F[lo..hi], G[lo..hi], X[n]: the chain of nexts they stand for
+        return to_peer(f.expanded(), names)
     if isinstance(f, Unary):
         unary = {Not: "!", Next: "WX", StrongNext: "X", Finally: "F", Globally: "G"}
         return f"{unary[type(f)]}({to_peer(f.arg, names)})"
@@ -121,10 +127,16 @@ class PeerDFA:
 
 
 def run_mona(program: str, timeout_s: float = 60) -> str:
-    """MONA's raw output for ``program``, written to a private temporary file."""
+    """MONA's raw output for ``program``, written to a private temporary file.
+
+    Comment lines are left out: ltlf2dfa's program starts with the formula as a comment, and
+    MONA's lexer rejects a comment longer than its token limit (YYLMAX: "token too large"), which
+    the text of a formula of a few hundred conjuncts exceeds.
+    """
+    program = "\n".join(line for line in program.splitlines() if not line.lstrip().startswith("#"))
     with tempfile.TemporaryDirectory(prefix="ltlshield-peer-") as tmp:
         path = Path(tmp) / "formula.mona"
-        path.write_text(program, encoding="utf-8")
+        path.write_text(program + "\n", encoding="utf-8")
         done = subprocess.run(
             ["mona", "-q", "-u", "-w", str(path)],
             capture_output=True,
@@ -247,3 +259,171 @@ def bounded_disagreements(
             if ours.accepting[q] != (r in peer.accepting)
         ]
     return bad
+
+
+# ---------------------------------------------------------------------------------------------
+# The same comparison over cubes, for many atoms (no enumeration of the 2^k letters)
+#
+# Both automata's edges become cubes over one bit order, MONA's variable order (bit j is
+# ``peer.variables[j]``; atoms of ours that MONA does not list come after): a cube is
+# ``(care, value)`` and a letter ``L`` is in it when ``L & care == value``. Two cubes meet when
+# they agree where both care; ``value1 | value2`` is then a letter of both.
+
+CubeEdge = tuple[int, int, int]  # care, value, target
+
+_CARE = str.maketrans("01X", "110")
+_VALUE = str.maketrans("01X", "010")
+
+
+@dataclass
+class CubeView:
+    """Both automata's edges as cubes over one bit order; ``event`` reads a letter back."""
+
+    ours: Automaton
+    peer: PeerDFA
+    atom_of_bit: dict[int, Atom]
+    _our_bit: tuple[int, ...]  # our BDD variable i -> the shared bit
+    _ours: dict[int, list[CubeEdge]]
+    _peer: dict[int, list[CubeEdge]]
+
+    @classmethod
+    def of(cls, ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> CubeView:
+        position = {v: j for j, v in enumerate(peer.variables)}
+        extra = len(peer.variables)
+        our_bit = []
+        for a in ours.atoms:
+            j = position.get(names[a])
+            if j is None:
+                j, extra = extra, extra + 1
+            our_bit.append(j)
+        atom_of_bit = {j: a for a, j in zip(ours.atoms, our_bit, strict=True)}
+        by_name = {n: a for a, n in names.items()}
+        for v, j in position.items():
+            if j not in atom_of_bit and v in by_name:
+                atom_of_bit[j] = by_name[v]
+        return cls(ours, peer, atom_of_bit, tuple(our_bit), {}, {})
+
+    def our_edges(self, q: int) -> list[CubeEdge]:
+        """The paths of our state's decision diagram, as cubes."""
+        got = self._ours.get(q)
+        if got is None:
+            a = self.ours
+            # The automaton's own walk (Automaton.edges) merges cubes, which is quadratic in their
+            # number; this is its plain path listing.
+            var, lo, hi, bit_of = a._var, a._lo, a._hi, self._our_bit
+            got = []
+            stack = [(a._roots[q], 0, 0)]
+            while stack:
+                r, care, value = stack.pop()
+                if r < 0:
+                    got.append((care, value, ~r))
+                    continue
+                bit = 1 << bit_of[var[r]]
+                stack.append((hi[r], care | bit, value | bit))
+                stack.append((lo[r], care | bit, value))
+            self._ours[q] = got
+        return got
+
+    def peer_edges(self, q: int) -> list[CubeEdge]:
+        """MONA's guards of a state, as cubes."""
+        got = self._peer.get(q)
+        if got is None:
+            got = [
+                (
+                    int(g.translate(_CARE)[::-1] or "0", 2),
+                    int(g.translate(_VALUE)[::-1] or "0", 2),
+                    t,
+                )
+                for g, t in self.peer.edges[q]
+            ]
+            self._peer[q] = got
+        return got
+
+    def event(self, letter: int) -> frozenset[Atom]:
+        return frozenset(a for j, a in self.atom_of_bit.items() if letter >> j & 1)
+
+
+def _meet(e1: CubeEdge, e2: CubeEdge) -> int | None:
+    """A letter in both cubes, or None when they are disjoint."""
+    c1, v1, _ = e1
+    c2, v2, _ = e2
+    return None if (v1 ^ v2) & c1 & c2 else v1 | v2
+
+
+def first_disagreement_cubes(
+    ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]
+) -> list[frozenset[Atom]] | None:
+    """:func:`first_disagreement` over cubes: a shortest non-empty word where the languages
+    differ, or None. Its cost is in edges, not letters, so it also serves hundreds of atoms."""
+    view = CubeView.of(ours, peer, names)
+    parent: dict[tuple[int, int], tuple[tuple[int, int] | None, int]] = {}
+    start = (ours.initial, peer.initial)
+    frontier = [start]
+    first = True
+    while frontier:
+        following = []
+        for pair in frontier:
+            q, r = pair
+            for e1 in view.our_edges(q):
+                for e2 in view.peer_edges(r):
+                    letter = _meet(e1, e2)
+                    if letter is None:
+                        continue
+                    nxt = (e1[2], e2[2])
+                    if nxt in parent:
+                        continue
+                    parent[nxt] = (None if first else pair, letter)
+                    if ours.accepting[nxt[0]] != (nxt[1] in peer.accepting):
+                        word = []
+                        at: tuple[int, int] | None = nxt
+                        while at is not None:
+                            back, bits = parent[at]
+                            word.append(view.event(bits))
+                            at = back
+                        return word[::-1]
+                    following.append(nxt)
+        frontier, first = following, False
+    return None
+
+
+def peer_states_nonempty_cubes(ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> int:
+    """:func:`peer_states_nonempty` over cubes (``ours`` only fixes the bit order)."""
+    view = CubeView.of(ours, peer, names)
+    fresh = -1
+
+    def edges(q: int) -> list[CubeEdge]:
+        return view.peer_edges(peer.initial if q == fresh else q)
+
+    reach, seen = [fresh], {fresh}
+    todo = [fresh]
+    while todo:
+        for _, _, t in edges(todo.pop()):
+            if t not in seen:
+                seen.add(t)
+                reach.append(t)
+                todo.append(t)
+
+    def same_moves(s: int, t: int, block: Mapping[int, int]) -> bool:
+        return all(
+            block[e1[2]] == block[e2[2]] or _meet(e1, e2) is None
+            for e1 in edges(s)
+            for e2 in edges(t)
+        )
+
+    block = {q: int(q != fresh and q in peer.accepting) for q in reach}
+    count = len(set(block.values()))
+    while True:
+        new: dict[int, int] = {}
+        reps: list[int] = []  # one state per new block
+        for q in reach:
+            for rep in reps:
+                if block[rep] == block[q] and same_moves(q, rep, block):
+                    new[q] = new[rep]
+                    break
+            else:
+                new[q] = len(reps)
+                reps.append(q)
+        block = new
+        if len(reps) == count:
+            return count
+        count = len(reps)

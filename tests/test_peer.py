@@ -1,28 +1,48 @@
 """Differential tests against the peer tool, ltlf2dfa + MONA (see tests/peer.py for how).
 
 Same language on non-empty words, and the same minimal state count, for random and hand-picked
-formulas.
+formulas, every node type of the syntax included (Spot's bounded operators are given to the peer
+as the chains of nexts they abbreviate). Each comparison is made twice, letter by letter and over
+cubes (the benchmarks' way for many atoms), so the two checks also check each other.
 """
 
 from __future__ import annotations
 
+import inspect
 import itertools
 import shutil
 from typing import Any
 
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import Phase, example, given, settings
 
 import ltlshield
-from ltlshield import parse
-from ltlshield.syntax import Formula
+from ltlshield import parse, syntax
+from ltlshield.syntax import (
+    FALSE,
+    And,
+    Atom,
+    BoundedFinally,
+    BoundedGlobally,
+    Finally,
+    Formula,
+    Globally,
+    Implies,
+    Not,
+    Or,
+    StrongNext,
+    Until,
+    WeakUntil,
+)
 from tests.peer import (
     bounded_disagreements,
     first_disagreement,
+    first_disagreement_cubes,
     letters_of,
     peer_automaton,
     peer_names,
     peer_states_nonempty,
+    peer_states_nonempty_cubes,
     to_peer,
 )
 from tests.strategies import formulas
@@ -61,6 +81,54 @@ def check_against_peer(parser: Any, f: Formula) -> None:
     assert word is None, (where, [sorted(map(str, e)) for e in word])
     expected = peer_states_nonempty(peer, [p for _, _, p in letters])
     assert ours.num_states == expected, (where, ours.num_states, expected)
+    assert first_disagreement_cubes(ours, peer, names) is None, where
+    assert peer_states_nonempty_cubes(ours, peer, names) == expected, where
+
+
+a, b, c = Atom("a"), Atom("b"), Atom("c")
+
+
+def F(arg: Formula, lo: int, hi: int | None, strong: bool = False) -> Formula:
+    """``F[lo..hi] arg`` (``X[lo] arg`` when ``lo == hi``), exactly this node."""
+    return BoundedFinally(arg, lo, hi, strong)
+
+
+def G(arg: Formula, lo: int, hi: int | None, strong: bool = False) -> Formula:
+    """``G[lo..hi] arg``, exactly this node."""
+    return BoundedGlobally(arg, lo, hi, strong)
+
+
+#: Spot's bounded operators, built as nodes (the grammar for them is written elsewhere).
+BOUNDED = [
+    F(a, 3, 3),  # X[3] a
+    F(a, 2, 2, True),  # X[2!] a
+    F(a, 1, 3),
+    F(a, 1, 3, True),
+    F(a, 0, 0),
+    F(a, 0, 2),
+    F(a, 2, None),
+    F(a, 2, None, True),
+    G(a, 0, 2),
+    G(a, 0, 2, True),
+    G(a, 1, None),
+    G(a, 1, None, True),  # G[1..!] a
+    G(a, 3, 3),
+    G(a, 2, 4, True),
+    F(FALSE, 2, 2),  # the trace is shorter than 3 steps
+    F(FALSE, 2, 2, True),
+    Globally(Implies(a, F(b, 0, 2, True))),  # G(a -> F[0..2!] b)
+    Globally(Implies(a, F(b, 0, 2))),
+    Globally(Implies(a, F(b, 1, 3, True))),
+    Not(F(a, 1, 2)),
+    Not(G(a, 1, 2, True)),
+    Until(F(a, 1, 3), b),
+    WeakUntil(G(a, 0, 2), b),
+    G(Implies(a, StrongNext(b)), 1, 3),
+    F(G(a, 0, 1, True), 1, 2),
+    G(F(a, 0, 1), 0, 2, True),
+    Or((F(And((a, b)), 2, 4), G(Not(c), 1, 2))),
+    And((F(a, 2, 5), G(b, 0, 2), Finally(c))),
+]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -83,6 +151,24 @@ def test_translation_text(text: str, expected: str) -> None:
     """The translation maps next operators as documented and parenthesises every operator."""
     f = parse(text)
     assert to_peer(f, peer_names(sorted(f.atoms(), key=str))) == expected
+
+
+@pytest.mark.parametrize(
+    ("f", "expected"),
+    [
+        (F(a, 3, 3), "WX(WX(WX(p0)))"),
+        (F(a, 2, 2, True), "X(X(p0))"),
+        (F(a, 1, 3), "WX((p0 | WX((p0 | WX(p0)))))"),
+        (F(a, 1, 3, True), "X((p0 | X((p0 | X(p0)))))"),
+        (G(a, 0, 2, True), "(p0 & X((p0 & X(p0))))"),
+        (G(a, 1, None, True), "X(G(p0))"),
+        (F(a, 2, None), "WX(WX(F(p0)))"),
+    ],
+    ids=str,
+)
+def test_translation_of_bounded_operators(f: Formula, expected: str) -> None:
+    """A bounded operator reaches the peer as its chain of nexts: weak ``WX``, strong ``X``."""
+    assert to_peer(f, {a: "p0"}) == expected
 
 
 @pytest.mark.parametrize(
@@ -113,6 +199,89 @@ def test_hand_picked_formulas_match_peer(peer_parser: Any, text: str) -> None:
     check_against_peer(peer_parser, parse(text))
 
 
+@pytest.mark.parametrize("f", BOUNDED, ids=str)
+def test_bounded_operators_match_peer(peer_parser: Any, f: Formula) -> None:
+    """Spot's bounded operators, weak and strong, open and closed, alone and nested, match."""
+    check_against_peer(peer_parser, f)
+
+
+def _node_classes() -> list[type[Formula]]:
+    """Every concrete node class of ``ltlshield.syntax`` (the ones no other class extends)."""
+    classes = [
+        cls
+        for _, cls in inspect.getmembers(syntax, inspect.isclass)
+        if issubclass(cls, Formula) and cls.__module__ == syntax.__name__
+    ]
+    return [cls for cls in classes if not any(o is not cls and issubclass(o, cls) for o in classes)]
+
+
+def test_random_formulas_reach_every_node_type() -> None:
+    """The formulas the agreement test below draws contain every node type of the syntax, and
+    every form of the bounded operators (weak or strong, closed or open range).
+
+    A fixed stream of draws, without shrinking, so the check is quick and always the same.
+    """
+    seen: set[tuple[object, ...]] = set()
+
+    @settings(max_examples=400, derandomize=True, database=None, phases=[Phase.generate])
+    @given(f=formulas())
+    def draw(f: Formula) -> None:
+        for n in f.walk():
+            seen.add((type(n),))
+            if isinstance(n, BoundedFinally | BoundedGlobally):
+                seen.add((type(n), n.hi is None, n.strong))
+
+    draw()
+    wanted = {(cls,) for cls in _node_classes()} | {
+        (cls, open_range, strong)
+        for cls in (BoundedFinally, BoundedGlobally)
+        for open_range in (False, True)
+        for strong in (False, True)
+    }
+    assert not wanted - seen, sorted(map(str, wanted - seen))
+
+
+def test_cube_comparison_finds_a_difference(peer_parser: Any) -> None:
+    """The cube comparison reports a shortest word where the languages differ, as the letter one
+    does, and the peer's size from cubes is the one from letters."""
+    ours = ltlshield.compile("F a & G b")
+    names = peer_names(ours.atoms)
+    peer = peer_dfa(peer_parser, f"(F({names[a]}) & F({names[b]}))")
+    letters = letters_of(ours.atoms, names)
+    word = first_disagreement(ours, peer, letters)
+    assert word is not None
+    got = first_disagreement_cubes(ours, peer, names)
+    assert got is not None and len(got) == len(word)
+    assert ours.accepts(got) != (peer_run(peer, names, got) in peer.accepting)
+    expected = peer_states_nonempty(peer, [p for _, _, p in letters])
+    assert peer_states_nonempty_cubes(ours, peer, names) == expected
+
+
+def test_cube_comparison_on_many_atoms(peer_parser: Any) -> None:
+    """Sixty atoms (2^60 letters, beyond the letter-by-letter check): ``G !p1 & ... & G !p60``
+    and ``G !p1 & ... & F p60`` against the peer."""
+    atoms = [Atom(f"p{i}") for i in range(1, 61)]
+    safety = And(tuple(Globally(Not(p)) for p in atoms))
+    ours = ltlshield.compile(safety)
+    names = peer_names(ours.atoms)
+    peer = peer_dfa(peer_parser, to_peer(safety, names))
+    assert first_disagreement_cubes(ours, peer, names) is None
+    assert ours.num_states == peer_states_nonempty_cubes(ours, peer, names) == 3
+    other = And((*safety.args[:-1], Finally(atoms[-1])))
+    peer = peer_dfa(peer_parser, to_peer(other, names))
+    word = first_disagreement_cubes(ours, peer, names)
+    assert word is not None and len(word) == 1
+    assert ours.accepts(word) != (peer_run(peer, names, word) in peer.accepting)
+
+
+def peer_run(peer: Any, names: dict[Atom, str], word: list[frozenset[Atom]]) -> int:
+    """The peer's state after ``word``."""
+    q = peer.initial
+    for event in word:
+        q = peer.step(q, frozenset(names[x] for x in event))
+    return q
+
+
 @settings(
     max_examples=400,
     deadline=None,
@@ -120,8 +289,18 @@ def test_hand_picked_formulas_match_peer(peer_parser: Any, text: str) -> None:
 @given(f=formulas())
 @example(f=parse("(a M b) W !c"))
 @example(f=parse("!(X[!] a <-> (b R X c))"))
+@example(f=G(Implies(a, F(b, 0, 2, True)), 1, None))
+@example(f=Not(F(G(a, 2, None, True), 1, 3)))
 def test_random_formulas_match_peer(peer_parser: Any, f: Formula) -> None:
     """A random formula has the peer's language on non-empty words and the same minimal size."""
+    check_against_peer(peer_parser, f)
+
+
+@pytest.mark.slow
+@settings(max_examples=3000, deadline=None)
+@given(f=formulas(max_leaves=14))
+def test_random_larger_formulas_match_peer(peer_parser: Any, f: Formula) -> None:
+    """The same for more and larger random formulas (half a minute; run with -m slow)."""
     check_against_peer(peer_parser, f)
 
 
