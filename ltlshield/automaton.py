@@ -18,7 +18,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from ltlshield.compiler import RawDFA, build_minimal_dfa, terminals
+from ltlshield.bdd import terminals
+from ltlshield.compiler import RawDFA, build_minimal_dfa
 from ltlshield.errors import TraceError
 from ltlshield.events import EventLike, as_event
 from ltlshield.parse import as_formula

@@ -2,28 +2,40 @@
 
 How it works (see ``docs/design.md`` for the longer story):
 
-1. The formula is simplified and put in negation normal form. Every subformula gets an integer id.
+1. The formula is simplified, put in negation normal form and rewritten by the finite-trace laws
+   of :mod:`ltlshield.finite` (``G F f`` and ``F G f`` are conditions on the last step). Every
+   subformula gets an integer id.
 2. ``unfold(f)`` rewrites ``f`` by the expansion laws (``a U b = b | (a & X[!](a U b))``,
    ``G a = a & X(G a)`` ...) as a multi-terminal BDD over the formula's atoms (a fixed order). Its
    terminals are *leaves* ``(next, end)``: what the rest of the trace must satisfy if it goes on,
    and whether it may end here. ``&`` and ``|`` are BDD ``apply`` operations that combine leaves.
-3. ``next`` is a positive Boolean combination of obligations (subformulas), kept as the antichain
-   of its minimal true sets. In negation normal form every such combination is monotone, and a
-   monotone function has exactly one such antichain, so equal states get equal keys and the
-   construction terminates. A leaf is exactly a DFA state: the state after a letter.
+3. ``next`` is a positive Boolean combination of obligations (subformulas), kept as a DNF: a set
+   of obligation sets, none of which implies another (syntactic implication,
+   :mod:`ltlshield.implication`, so ``F(p & F q) | F q`` is kept as ``F q``), and no obligation
+   of a set implied by another of the same set. Equal keys are equal functions; the construction
+   terminates because obligations are subformulas. A leaf is exactly a DFA state.
 4. The transition BDD of a state is the disjunction, over its obligation sets, of the conjunction
    of their unfoldings; its terminals are the successor states. Edge labels are therefore
    symbolic: nothing is enumerated over atoms a state does not test.
 5. Moore's partition refinement, with BDD signatures, gives the minimal complete DFA.
+
+Every walk is iterative and long conjunctions are combined as balanced trees, so a conjunction
+of thousands of clauses compiles in time close to linear. ``max_states`` and ``timeout`` bound
+the work; exceeding either raises an error that names the bound.
 """
 
 from __future__ import annotations
 
+import time
 from collections import deque
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 
-from ltlshield.errors import AutomatonTooLargeError
+from ltlshield.bdd import BDD, copy, terminals
+from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
+from ltlshield.finite import finite_rewrite
+from ltlshield.implication import Implication
 from ltlshield.normal import nnf, simplify
+from ltlshield.printer import to_string
 from ltlshield.syntax import (
     And,
     Atom,
@@ -44,53 +56,13 @@ from ltlshield.syntax import (
     bounded,
 )
 
-__all__ = ["BDD", "RawDFA", "build_minimal_dfa"]
+__all__ = ["BDD", "RawDFA", "build_minimal_dfa", "prepare", "terminals"]
 
-# A state: antichain of obligation sets (frozenset of frozensets of subformula ids)
+# A state: a DNF of obligations (frozenset of frozensets of subformula ids)
 StateKey = frozenset[frozenset[int]]
+Leaf = tuple[StateKey, bool]
 
-
-class BDD:
-    """A table of hash-consed multi-terminal BDD nodes.
-
-    A reference is an ``int``: ``r >= 0`` is an internal node (``var[r]``, ``lo[r]``, ``hi[r]``),
-    ``r < 0`` is the terminal ``~r``. Structurally equal functions get the same reference.
-    """
-
-    __slots__ = ("_unique", "hi", "lo", "var")
-
-    def __init__(self) -> None:
-        self.var: list[int] = []
-        self.lo: list[int] = []
-        self.hi: list[int] = []
-        self._unique: dict[tuple[int, int, int], int] = {}
-
-    def mk(self, var: int, lo: int, hi: int) -> int:
-        if lo == hi:
-            return lo
-        key = (var, lo, hi)
-        ref = self._unique.get(key)
-        if ref is None:
-            ref = len(self.var)
-            self.var.append(var)
-            self.lo.append(lo)
-            self.hi.append(hi)
-            self._unique[key] = ref
-        return ref
-
-    def relabel(self, root: int, leaf: list[int], memo: dict[int, int]) -> int:
-        """The BDD of ``root`` with terminal ``t`` replaced by terminal ``leaf[t]``."""
-        if root < 0:
-            return ~leaf[~root]
-        got = memo.get(root)
-        if got is None:
-            got = self.mk(
-                self.var[root],
-                self.relabel(self.lo[root], leaf, memo),
-                self.relabel(self.hi[root], leaf, memo),
-            )
-            memo[root] = got
-        return got
+_CHECK_EVERY = 4096  # BDD steps between two looks at the clock
 
 
 class RawDFA:
@@ -113,21 +85,54 @@ class RawDFA:
         self.bdd = bdd
 
 
-Leaf = tuple[StateKey, bool]
+class _Budget:
+    """The bounds of one compilation: explored states and wall-clock time."""
+
+    __slots__ = ("deadline", "formula", "max_states", "timeout")
+
+    def __init__(self, formula: Formula, max_states: int | None, timeout: float | None) -> None:
+        self.formula = formula
+        self.max_states = max_states
+        self.timeout = timeout
+        self.deadline = None if timeout is None else time.monotonic() + timeout
+
+    def _name(self) -> str:
+        text = to_string(self.formula)
+        return text if len(text) <= 80 else text[:77] + "..."
+
+    def states(self, explored: int) -> None:
+        if self.max_states is not None and explored > self.max_states:
+            raise AutomatonTooLargeError(
+                f"compiling {self._name()} explored more than {self.max_states:,} states; "
+                "raise max_states (ltlshield check --max-states), or split the formula into "
+                "several clauses"
+            )
+
+    def clock(self) -> None:
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise CompileTimeoutError(
+                f"compiling {self._name()} took longer than {self.timeout:g} s; raise timeout "
+                "(ltlshield check --timeout), or split the formula into several clauses"
+            )
 
 
 class _Builder:
     """Progression of one formula. All state lives here, for the duration of one compile.
 
     ``unfold(f)`` is a multi-terminal BDD over the atoms whose terminals are *leaves*: a leaf
-    ``(next, end)`` says what the rest of the trace must satisfy if it goes on (``next``, an
-    antichain of obligation sets) and whether the trace may end here (``end``). A leaf is exactly a
-    DFA state, so the terminals of a state's transition BDD are its successors.
+    ``(next, end)`` says what the rest of the trace must satisfy if it goes on (``next``, a DNF
+    of obligation sets) and whether the trace may end here (``end``). A leaf is exactly a DFA
+    state, so the terminals of a state's transition BDD are its successors.
     """
 
-    def __init__(self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD) -> None:
+    def __init__(
+        self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD, budget: _Budget
+    ) -> None:
         self.var_of = {a: i for i, a in enumerate(atoms)}
         self.bdd = bdd
+        self.budget = budget
+        self.steps = 0
+        self.implies = Implication()
         self.ids: dict[Formula, int] = {}
         self.nodes: list[Formula] = []
         self.leaves: list[Leaf] = []
@@ -136,6 +141,9 @@ class _Builder:
         self._conj: dict[frozenset[int], int] = {}
         self._and: dict[tuple[int, int], int] = {}
         self._or: dict[tuple[int, int], int] = {}
+        self._reduced: dict[frozenset[int], frozenset[int]] = {}
+        self._atoms_of: dict[int, frozenset[Atom]] = {}
+        self._covers: dict[tuple[frozenset[int], frozenset[int]], bool] = {}
         self.true_id = self.intern(Const(True))
         self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
         self.top = self.leaf((frozenset({frozenset()}), True))  # anything goes: true
@@ -158,44 +166,155 @@ class _Builder:
             self.leaves.append(value)
         return ~got
 
+    # -- obligation sets ----------------------------------------------------------------------
+
+    def _atoms(self, i: int) -> frozenset[Atom]:
+        got = self._atoms_of.get(i)
+        if got is None:
+            got = self._atoms_of[i] = self.nodes[i].atoms()
+        return got
+
+    def _may_imply(self, f: int, g: int) -> bool:
+        """A cheap filter: the rules prove ``f -> g`` only through a shared subformula, so
+        formulas over disjoint atoms are not tried (losing at most a reduction, never a state)."""
+        af, ag = self._atoms(f), self._atoms(g)
+        return not af or not ag or not af.isdisjoint(ag)
+
+    def _reduce(self, s: frozenset[int]) -> frozenset[int]:
+        """``s`` without the obligations another of ``s`` implies (the same conjunction)."""
+        if len(s) < 2:
+            return s
+        got = self._reduced.get(s)
+        if got is None:
+            nodes, implies = self.nodes, self.implies
+            items = sorted(s)
+            by_atom: dict[Atom, list[int]] = {}
+            free: list[int] = []
+            for f in items:
+                fa = self._atoms(f)
+                if not fa:
+                    free.append(f)
+                for a in fa:
+                    by_atom.setdefault(a, []).append(f)
+            kept = []
+            for g in items:
+                ga = self._atoms(g)
+                near = set(items) if not ga else set(free).union(*(by_atom[a] for a in ga))
+                near.discard(g)
+                if not any(
+                    implies(nodes[f], nodes[g]) and (f < g or not implies(nodes[g], nodes[f]))
+                    for f in sorted(near)
+                ):
+                    kept.append(g)
+            got = self._reduced[s] = frozenset(kept)
+        return got
+
+    def _covered(self, t: frozenset[int], s: frozenset[int]) -> bool:
+        """Whether the conjunction of ``t`` implies that of ``s`` (so ``t | s`` is ``s``)."""
+        if s <= t:
+            return True
+        key = (t, s)
+        got = self._covers.get(key)
+        if got is None:
+            nodes, implies, may = self.nodes, self.implies, self._may_imply
+            got = all(
+                g in t or any(may(f, g) and implies(nodes[f], nodes[g]) for f in t) for g in s
+            )
+            self._covers[key] = got
+        return got
+
+    def dnf(self, sets: Iterable[frozenset[int]]) -> StateKey:
+        """The DNF of ``sets`` with every redundant set and obligation removed."""
+        candidates = sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s)))
+        if len(candidates) < 2:
+            return frozenset(candidates)
+        kept: list[frozenset[int]] = []
+        for i, t in enumerate(candidates):
+            # t goes if another set is implied by it; of two equivalent sets the first stays
+            if not any(
+                j != i and self._covered(t, s) and (j < i or not self._covered(s, t))
+                for j, s in enumerate(candidates)
+            ):
+                kept.append(t)
+        return frozenset(kept)
+
     # -- BDD operations ---------------------------------------------------------------------
 
-    def _apply(self, u: int, v: int, conj: bool) -> int:
+    def _apply(self, u0: int, v0: int, conj: bool) -> int:
+        """``u & v`` (``conj``) or ``u | v``, combining leaves; iterative."""
         zero, one = (self.bottom, self.top) if conj else (self.top, self.bottom)
-        if u == zero or v == zero:
-            return zero
-        if u == one:
-            return v
-        if v == one or u == v:
-            return u
-        if u > v:
-            u, v = v, u  # commutative: one memo entry per pair
         memo = self._and if conj else self._or
-        got = memo.get((u, v))
+        bdd = self.bdd
+        var, lo, hi = bdd.var, bdd.lo, bdd.hi
+
+        def quick(u: int, v: int) -> int | None:
+            if u == zero or v == zero:
+                return zero
+            if u == one:
+                return v
+            if v == one or u == v:
+                return u
+            return memo.get((u, v) if u < v else (v, u))
+
+        got = quick(u0, v0)
         if got is not None:
             return got
-        bdd = self.bdd
-        if u < 0 and v < 0:
-            (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
-            if conj:
-                got = self.leaf((_antichain(a | b for a in n1 for b in n2), e1 and e2))
-            else:
-                got = self.leaf((_antichain(n1 | n2), e1 or e2))
-        else:
-            vu = bdd.var[u] if u >= 0 else 1 << 30
-            vv = bdd.var[v] if v >= 0 else 1 << 30
-            var = min(vu, vv)
-            ulo, uhi = (bdd.lo[u], bdd.hi[u]) if vu == var else (u, u)
-            vlo, vhi = (bdd.lo[v], bdd.hi[v]) if vv == var else (v, v)
-            got = bdd.mk(var, self._apply(ulo, vlo, conj), self._apply(uhi, vhi, conj))
-        memo[(u, v)] = got
-        return got
+        tasks: list[tuple[int, int, int]] = [(u0, v0, -1)]  # (u, v, -1) to do, (u, v, var) to join
+        results: list[int] = []
+        while tasks:
+            u, v, x = tasks.pop()
+            if u > v:
+                u, v = v, u
+            if x >= 0:
+                h = results.pop()
+                low = results.pop()
+                got = bdd.mk(x, low, h)
+                memo[(u, v)] = got
+                results.append(got)
+                continue
+            got = quick(u, v)
+            if got is not None:
+                results.append(got)
+                continue
+            self.steps += 1
+            if self.steps % _CHECK_EVERY == 0:
+                self.budget.clock()
+            if u < 0 and v < 0:
+                (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
+                if conj:
+                    got = self.leaf((self.dnf(a | b for a in n1 for b in n2), e1 and e2))
+                else:
+                    got = self.leaf((self.dnf(n1 | n2), e1 or e2))
+                memo[(u, v)] = got
+                results.append(got)
+                continue
+            vu = var[u] if u >= 0 else 1 << 30
+            vv = var[v] if v >= 0 else 1 << 30
+            x = min(vu, vv)
+            ulo, uhi = (lo[u], hi[u]) if vu == x else (u, u)
+            vlo, vhi = (lo[v], hi[v]) if vv == x else (v, v)
+            tasks.append((u, v, x))
+            tasks.append((uhi, vhi, -1))
+            tasks.append((ulo, vlo, -1))
+        return results[-1]
 
     def conj(self, u: int, v: int) -> int:
         return self._apply(u, v, True)
 
     def disj(self, u: int, v: int) -> int:
         return self._apply(u, v, False)
+
+    def _fold(self, refs: Sequence[int], op: Callable[[int, int], int], unit: int) -> int:
+        """``op`` over ``refs`` as a balanced tree: n operands cost n log n, not n squared."""
+        layer = list(refs)
+        if not layer:
+            return unit
+        while len(layer) > 1:
+            nxt = [op(layer[k], layer[k + 1]) for k in range(0, len(layer) - 1, 2)]
+            if len(layer) % 2:
+                nxt.append(layer[-1])
+            layer = nxt
+        return layer[0]
 
     def obligation(self, f: Formula, strong: bool) -> int:
         """``X f`` (``strong=False``) or ``X[!] f`` as a leaf."""
@@ -224,15 +343,9 @@ class _Builder:
             assert isinstance(f.arg, Atom)
             return self.bdd.mk(self.var_of[f.arg], self.top, self.bottom)
         if isinstance(f, And):
-            out = self.top
-            for a in f.args:
-                out = self.conj(out, self._u(a))
-            return out
+            return self._fold([self._u(a) for a in f.args], self.conj, self.top)
         if isinstance(f, Or):
-            out = self.bottom
-            for a in f.args:
-                out = self.disj(out, self._u(a))
-            return out
+            return self._fold([self._u(a) for a in f.args], self.disj, self.bottom)
         if isinstance(f, Next):
             return self.obligation(f.arg, False)
         if isinstance(f, StrongNext):
@@ -268,49 +381,45 @@ class _Builder:
     def transitions(self, state: StateKey) -> int:
         """The transition BDD of a state: the disjunction over its obligation sets of their
         conjunctions. Its terminals are the successor states (leaves)."""
-        out = self.bottom
+        parts = []
         for obligations in state:
             got = self._conj.get(obligations)
             if got is None:
-                got = self.top
-                for i in sorted(obligations):
-                    got = self.conj(got, self.unfold(i))
+                got = self._fold([self.unfold(i) for i in sorted(obligations)], self.conj, self.top)
                 self._conj[obligations] = got
-            out = self.disj(out, got)
-        return out
+            parts.append(got)
+        return self._fold(parts, self.disj, self.bottom)
 
 
-def _antichain(sets: Iterable[frozenset[int]]) -> StateKey:
-    ordered = sorted(set(sets), key=len)
-    kept: list[frozenset[int]] = []
-    for s in ordered:
-        if not any(k <= s for k in kept):
-            kept.append(s)
-    return frozenset(kept)
+def prepare(formula: Formula) -> Formula:
+    """The formula the construction starts from: simplified, in negation normal form, with the
+    finite-trace rewrites of :mod:`ltlshield.finite` applied."""
+    return simplify(finite_rewrite(nnf(simplify(formula))))
 
 
-def build_minimal_dfa(formula: Formula, *, max_states: int | None = None) -> RawDFA:
+def build_minimal_dfa(
+    formula: Formula, *, max_states: int | None = None, timeout: float | None = None
+) -> RawDFA:
     """Compile ``formula`` to its minimal complete DFA over its atoms (finite non-empty traces).
 
     Raises:
         AutomatonTooLargeError: more than ``max_states`` states were explored (before
             minimisation).
+        CompileTimeoutError: the compilation took longer than ``timeout`` seconds.
     """
-    prepared = nnf(simplify(formula))
+    budget = _Budget(formula, max_states, timeout)
+    prepared = prepare(formula)
     atoms = tuple(sorted(formula.atoms(), key=str))
     bdd = BDD()
-    builder = _Builder(prepared, atoms, bdd)
+    builder = _Builder(prepared, atoms, bdd, budget)
     # DFA states are leaves; explore them breadth-first from the initial one.
     initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
     roots: list[int] = []
     by_next: dict[StateKey, int] = {}
     q = 0
     while q < len(builder.leaves):  # leaves grow while we explore
-        if max_states is not None and q >= max_states:
-            raise AutomatonTooLargeError(
-                f"compiling {formula} explored more than {max_states:,} states; "
-                "raise max_states, or split the formula into several clauses"
-            )
+        budget.states(q + 1)
+        budget.clock()
         nxt, _ = builder.leaves[q]
         root = by_next.get(nxt)
         if root is None:
@@ -319,16 +428,22 @@ def build_minimal_dfa(formula: Formula, *, max_states: int | None = None) -> Raw
         roots.append(root)
         q += 1
     accepting = [end for _, end in builder.leaves]
-    return _minimise(atoms, initial, accepting, roots, bdd)
+    return _minimise(atoms, initial, accepting, roots, bdd, budget)
 
 
 def _minimise(
-    atoms: tuple[Atom, ...], initial: int, accepting: list[bool], roots: list[int], bdd: BDD
+    atoms: tuple[Atom, ...],
+    initial: int,
+    accepting: list[bool],
+    roots: list[int],
+    bdd: BDD,
+    budget: _Budget,
 ) -> RawDFA:
     n = len(roots)
     block = [1 if a else 0 for a in accepting]
     num_blocks = len(set(block))
     while True:
+        budget.clock()
         memo: dict[int, int] = {}
         sig_index: dict[tuple[int, int], int] = {}
         new_block = []
@@ -359,38 +474,6 @@ def _minimise(
     new_acc: list[bool] = [False] * len(order)
     for b, new_id in order.items():
         q = rep[b]
-        new_roots[new_id] = _copy(bdd, out, roots[q], leaf, copy_memo)
+        new_roots[new_id] = copy(bdd, out, roots[q], leaf, copy_memo)
         new_acc[new_id] = accepting[q]
     return RawDFA(atoms, 0, new_acc, new_roots, out)
-
-
-def terminals(bdd: BDD, root: int) -> list[int]:
-    """The terminals reachable from ``root`` (a state's successors), sorted."""
-    seen: set[int] = set()
-    out: list[int] = []
-    stack = [root]
-    while stack:
-        r = stack.pop()
-        if r in seen:
-            continue
-        seen.add(r)
-        if r < 0:
-            out.append(~r)
-        else:
-            stack.append(bdd.hi[r])
-            stack.append(bdd.lo[r])
-    return sorted(out)
-
-
-def _copy(src: BDD, dst: BDD, root: int, leaf: list[int], memo: dict[int, int]) -> int:
-    if root < 0:
-        return ~leaf[~root]
-    got = memo.get(root)
-    if got is None:
-        got = dst.mk(
-            src.var[root],
-            _copy(src, dst, src.lo[root], leaf, memo),
-            _copy(src, dst, src.hi[root], leaf, memo),
-        )
-        memo[root] = got
-    return got

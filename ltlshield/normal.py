@@ -103,8 +103,8 @@ def _nnf(f: Formula, neg: bool) -> Formula:
         if not neg:
             return type(f)(_nnf(f.arg, False), f.lo, f.hi, f.strong)
         # !F[lo..hi] f = G[lo..hi!] !f: each weak next of the chain turns strong, and back
-        dual = BoundedGlobally if isinstance(f, BoundedFinally) else BoundedFinally
-        return dual(_nnf(f.arg, True), f.lo, f.hi, not f.strong)
+        flip: type[Bounded] = BoundedGlobally if isinstance(f, BoundedFinally) else BoundedFinally
+        return flip(_nnf(f.arg, True), f.lo, f.hi, not f.strong)
     if isinstance(f, Finally):
         return Globally(_nnf(f.arg, True)) if neg else Finally(_nnf(f.arg, False))
     if isinstance(f, Globally):
