@@ -334,13 +334,17 @@ def _verdicts(accepting: Sequence[bool], succ: Sequence[frozenset[int]]) -> tupl
     return tuple(out)
 
 
-def compile(formula: str | Formula, *, max_states: int | None = None) -> Automaton:  # noqa: A001
+def compile(  # noqa: A001
+    formula: str | Formula, *, max_states: int | None = None, timeout: float | None = None
+) -> Automaton:
     """Compile a formula (or its text) to its minimal complete DFA.
 
     Args:
         formula: the formula or its text.
         max_states: stop with :class:`~ltlshield.errors.AutomatonTooLargeError` when more states
             than this are explored (the default, None, sets no bound).
+        timeout: stop with :class:`~ltlshield.errors.CompileTimeoutError` after this many
+            seconds (the default, None, sets no bound).
 
     >>> compile("G !visit(r3, n12)").num_states
     3
@@ -349,5 +353,9 @@ def compile(formula: str | Formula, *, max_states: int | None = None) -> Automat
         isinstance(max_states, bool) or not isinstance(max_states, int) or max_states < 1
     ):
         raise ValueError(f"max_states must be a positive int or None, got {max_states!r}")
+    if timeout is not None and (
+        isinstance(timeout, bool) or not isinstance(timeout, int | float) or not timeout > 0
+    ):
+        raise ValueError(f"timeout must be a positive number of seconds or None, got {timeout!r}")
     f = as_formula(formula)
-    return Automaton._from_raw(f, build_minimal_dfa(f, max_states=max_states))
+    return Automaton._from_raw(f, build_minimal_dfa(f, max_states=max_states, timeout=timeout))

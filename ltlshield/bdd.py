@@ -54,23 +54,28 @@ def copy(src: BDD, dst: BDD, root: int, leaf: Sequence[int], memo: dict[int, int
     got = memo.get(root)
     if got is not None:
         return got
-    var, lo, hi = src.var, src.lo, src.hi
+    var, lo, hi, mk = src.var, src.lo, src.hi, dst.mk
     stack = [root]
     while stack:
         r = stack[-1]
-        if r in memo:
-            stack.pop()
-            continue
         rl, rh = lo[r], hi[r]
-        nl = ~leaf[~rl] if rl < 0 else memo.get(rl)
-        nh = ~leaf[~rh] if rh < 0 else memo.get(rh)
-        if nl is None or nh is None:
+        nl: int | None
+        nh: int | None
+        if rl < 0:
+            nl = ~leaf[~rl]
+        else:
+            nl = memo.get(rl)
             if nl is None:
                 stack.append(rl)
+                continue
+        if rh < 0:
+            nh = ~leaf[~rh]
+        else:
+            nh = memo.get(rh)
             if nh is None:
                 stack.append(rh)
-            continue
-        memo[r] = dst.mk(var[r], nl, nh)
+                continue
+        memo[r] = mk(var[r], nl, nh)
         stack.pop()
     return memo[root]
 

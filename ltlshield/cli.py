@@ -24,6 +24,7 @@ from ltlshield.consistency import check_spec
 from ltlshield.console import quiet_broken_pipe
 from ltlshield.errors import (
     AutomatonTooLargeError,
+    CompileTimeoutError,
     FormulaSyntaxError,
     LTLShieldError,
     SpecError,
@@ -57,6 +58,17 @@ def _state_budget(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {value}")
+    return value
+
+
+def _seconds(text: str) -> float:
+    """``--timeout``: a number of seconds above 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds > 0, got {text!r}")
     return value
 
 
@@ -94,6 +106,13 @@ def _build_parser() -> argparse.ArgumentParser:
         metavar="N",
         help="give up when an automaton needs more than N states (default 200000)",
     )
+    check.add_argument(
+        "--timeout",
+        type=_seconds,
+        default=60.0,
+        metavar="S",
+        help="give up when compiling one formula takes more than S seconds (default 60)",
+    )
     fmt = check.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print a JSON object")
     fmt.add_argument("--dot", action="store_true", help="print the automaton as Graphviz DOT")
@@ -116,7 +135,13 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None) -> i
         return EXIT_USAGE
     except SystemExit as err:  # --help / --version
         return int(err.code or 0)
-    except (FormulaSyntaxError, SpecError, TraceError, AutomatonTooLargeError) as err:
+    except (
+        FormulaSyntaxError,
+        SpecError,
+        TraceError,
+        AutomatonTooLargeError,
+        CompileTimeoutError,
+    ) as err:
         print(f"ltlshield: {err}", file=sys.stderr)
         return EXIT_USAGE
     except LTLShieldError as err:
@@ -148,7 +173,7 @@ def _check(args: argparse.Namespace, stdin: TextIO) -> int:
         raise _Usage("ltlshield check: missing FORMULA (or --spec FILE); '-' reads stdin")
     text = stdin.read() if args.formula == "-" else args.formula
     formula = parse(text)
-    dfa = compile(formula, max_states=args.max_states)
+    dfa = compile(formula, max_states=args.max_states, timeout=args.timeout)
     if args.dot:
         sys.stdout.write(dfa.to_dot())
     elif args.hoa:
@@ -224,7 +249,7 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     rows: list[dict[str, Any]] = []
     status = EXIT_OK
     for e in entries:
-        info = classify(compile(e.formula, max_states=args.max_states))
+        info = classify(compile(e.formula, max_states=args.max_states, timeout=args.timeout))
         outside = environment.ids_outside(e.formula) if environment else ()
         rows.append(
             {
@@ -241,7 +266,7 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
         )
         if not info.satisfiable or outside:
             status = EXIT_FAIL
-    result = check_spec(entries, exclusive=not args.concurrent)
+    result = check_spec(entries, exclusive=not args.concurrent, max_states=args.max_states)
     if not result.consistent:
         status = EXIT_FAIL
     report: dict[str, Any] = {

@@ -62,7 +62,8 @@ __all__ = ["BDD", "RawDFA", "build_minimal_dfa", "prepare", "terminals"]
 StateKey = frozenset[frozenset[int]]
 Leaf = tuple[StateKey, bool]
 
-_CHECK_EVERY = 4096  # BDD steps between two looks at the clock
+_CHECK_EVERY = 256  # leaf combinations between two looks at the clock
+RECURSION_ATOMS = 200  # formulas with more atoms use the iterative BDD operations
 
 
 class RawDFA:
@@ -88,11 +89,12 @@ class RawDFA:
 class _Budget:
     """The bounds of one compilation: explored states and wall-clock time."""
 
-    __slots__ = ("deadline", "formula", "max_states", "timeout")
+    __slots__ = ("deadline", "formula", "limit", "max_states", "timeout")
 
     def __init__(self, formula: Formula, max_states: int | None, timeout: float | None) -> None:
         self.formula = formula
         self.max_states = max_states
+        self.limit = max_states if max_states is not None else float("inf")
         self.timeout = timeout
         self.deadline = None if timeout is None else time.monotonic() + timeout
 
@@ -101,7 +103,7 @@ class _Budget:
         return text if len(text) <= 80 else text[:77] + "..."
 
     def states(self, explored: int) -> None:
-        if self.max_states is not None and explored > self.max_states:
+        if explored > self.limit:
             raise AutomatonTooLargeError(
                 f"compiling {self._name()} explored more than {self.max_states:,} states; "
                 "raise max_states (ltlshield check --max-states), or split the formula into "
@@ -129,6 +131,9 @@ class _Builder:
         self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD, budget: _Budget
     ) -> None:
         self.var_of = {a: i for i, a in enumerate(atoms)}
+        # Recursion in BDD operations goes one frame per variable: past this many atoms the
+        # iterative versions are used, whatever Python's recursion limit.
+        self._apply = self._apply_iter if len(atoms) > RECURSION_ATOMS else self._apply_rec
         self.bdd = bdd
         self.budget = budget
         self.steps = 0
@@ -141,13 +146,18 @@ class _Builder:
         self._conj: dict[frozenset[int], int] = {}
         self._and: dict[tuple[int, int], int] = {}
         self._or: dict[tuple[int, int], int] = {}
-        self._reduced: dict[frozenset[int], frozenset[int]] = {}
         self._atoms_of: dict[int, frozenset[Atom]] = {}
-        self._covers: dict[tuple[frozenset[int], frozenset[int]], bool] = {}
+        # obligation id -> the obligations it implies (itself included); see _register
+        self._up: dict[int, frozenset[int]] = {}
+        self._up_of: dict[frozenset[int], frozenset[int]] = {}
+        self._reduced: dict[frozenset[int], frozenset[int]] = {}
+        self._inside_of: dict[int, frozenset[Formula]] = {}  # eventuality -> those inside it
+        self._implied = False  # whether any obligation implies another
         self.true_id = self.intern(Const(True))
         self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
         self.top = self.leaf((frozenset({frozenset()}), True))  # anything goes: true
         self.root = self.intern(formula)
+        self._register(self.root)
 
     def intern(self, f: Formula) -> int:
         got = self.ids.get(f)
@@ -174,11 +184,44 @@ class _Builder:
             got = self._atoms_of[i] = self.nodes[i].atoms()
         return got
 
-    def _may_imply(self, f: int, g: int) -> bool:
-        """A cheap filter: the rules prove ``f -> g`` only through a shared subformula, so
-        formulas over disjoint atoms are not tried (losing at most a reduction, never a state)."""
-        af, ag = self._atoms(f), self._atoms(g)
-        return not af or not ag or not af.isdisjoint(ag)
+    def _register(self, i: int) -> None:
+        """Note obligation ``i``; relate it to the others once pruning is on."""
+        if i in self._up:
+            return
+        self._up[i] = frozenset((i,))
+        self._relate(i)
+
+    def _relate(self, i: int) -> None:
+        """Record which known eventualities eventuality ``i`` implies, and which imply it.
+
+        Only an eventuality and the eventualities inside it are compared: redundant disjuncts
+        come from eventualities inside eventualities (unfolding ``F(p & F q)`` leaves both it
+        and ``F q`` pending, and the first implies the second).
+        """
+        f = self.nodes[i]
+        if not isinstance(f, _EVENTUAL):
+            return
+        implies, nodes, up, ids = self.implies, self.nodes, self._up, self.ids
+        below = frozenset(g for c in f.children() for g in c.walk() if isinstance(g, _EVENTUAL))
+        pairs = [(i, ids[g]) for g in below if ids.get(g) in self._inside_of]
+        pairs += [(j, i) for j, inner in self._inside_of.items() if f in inner]
+        self._inside_of[i] = below
+        for outer, inner_id in pairs:
+            for a, b in ((outer, inner_id), (inner_id, outer)):
+                if implies(nodes[a], nodes[b]):
+                    up[a] = up[a] | {b}
+                    self._implied = True
+                    self._up_of.clear()
+                    self._reduced.clear()
+
+    def _up_set(self, t: frozenset[int]) -> frozenset[int]:
+        """Every obligation the conjunction of ``t`` is known to imply."""
+        got = self._up_of.get(t)
+        if got is None:
+            up = self._up
+            got = frozenset().union(*(up.get(f, (f,)) for f in t)) if t else t
+            self._up_of[t] = got
+        return got
 
     def _reduce(self, s: frozenset[int]) -> frozenset[int]:
         """``s`` without the obligations another of ``s`` implies (the same conjunction)."""
@@ -186,116 +229,139 @@ class _Builder:
             return s
         got = self._reduced.get(s)
         if got is None:
-            nodes, implies = self.nodes, self.implies
-            items = sorted(s)
-            by_atom: dict[Atom, list[int]] = {}
-            free: list[int] = []
-            for f in items:
-                fa = self._atoms(f)
-                if not fa:
-                    free.append(f)
-                for a in fa:
-                    by_atom.setdefault(a, []).append(f)
-            kept = []
-            for g in items:
-                ga = self._atoms(g)
-                near = set(items) if not ga else set(free).union(*(by_atom[a] for a in ga))
-                near.discard(g)
-                if not any(
-                    implies(nodes[f], nodes[g]) and (f < g or not implies(nodes[g], nodes[f]))
-                    for f in sorted(near)
-                ):
-                    kept.append(g)
-            got = self._reduced[s] = frozenset(kept)
-        return got
-
-    def _covered(self, t: frozenset[int], s: frozenset[int]) -> bool:
-        """Whether the conjunction of ``t`` implies that of ``s`` (so ``t | s`` is ``s``)."""
-        if s <= t:
-            return True
-        key = (t, s)
-        got = self._covers.get(key)
-        if got is None:
-            nodes, implies, may = self.nodes, self.implies, self._may_imply
-            got = all(
-                g in t or any(may(f, g) and implies(nodes[f], nodes[g]) for f in t) for g in s
-            )
-            self._covers[key] = got
+            up = self._up
+            kept = [
+                g
+                for g in s
+                if not any(f != g and g in up[f] and (f < g or f not in up[g]) for f in s)
+            ]
+            got = self._reduced[s] = s if len(kept) == len(s) else frozenset(kept)
         return got
 
     def dnf(self, sets: Iterable[frozenset[int]]) -> StateKey:
-        """The DNF of ``sets`` with every redundant set and obligation removed."""
-        candidates = sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s)))
-        if len(candidates) < 2:
-            return frozenset(candidates)
-        kept: list[frozenset[int]] = []
-        for i, t in enumerate(candidates):
-            # t goes if another set is implied by it; of two equivalent sets the first stays
-            if not any(
-                j != i and self._covered(t, s) and (j < i or not self._covered(s, t))
-                for j, s in enumerate(candidates)
-            ):
+        """The DNF of ``sets`` without redundant sets (and, once some obligation is known to
+        imply another, without redundant obligations)."""
+        if not self._implied:
+            kept: list[frozenset[int]] = []
+            for t in sorted(set(sets), key=len):
+                if not any(k <= t for k in kept):
+                    kept.append(t)
+            return frozenset(kept)
+        kept = []
+        for t in sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s))):
+            if not any(k <= t for k in kept):
                 kept.append(t)
-        return frozenset(kept)
+        if len(kept) < 2:
+            return frozenset(kept)
+        # t goes if its conjunction implies another set's; of two equivalent sets the first stays
+        ups = [self._up_set(t) for t in kept]
+        return frozenset(
+            t
+            for i, t in enumerate(kept)
+            if not any(
+                j != i and s <= ups[i] and (j < i or not t <= ups[j]) for j, s in enumerate(kept)
+            )
+        )
 
     # -- BDD operations ---------------------------------------------------------------------
 
-    def _apply(self, u0: int, v0: int, conj: bool) -> int:
-        """``u & v`` (``conj``) or ``u | v``, combining leaves; iterative."""
+    def _combine(self, u: int, v: int, conj: bool) -> int:
+        """Two leaves (``u < v < 0``) combined: the product (``conj``) or union of their DNFs."""
+        self.steps += 1
+        if self.steps % _CHECK_EVERY == 0:
+            self.budget.clock()
+        (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
+        if conj:
+            return self.leaf((self.dnf([a | b for a in n1 for b in n2]), e1 and e2))
+        return self.leaf((self.dnf(n1 | n2), e1 or e2))
+
+    def _apply_rec(self, u: int, v: int, conj: bool) -> int:
+        """``u & v`` (``conj``) or ``u | v``, combining leaves; recursive, one frame per
+        variable (used while the formula has few atoms: it is the faster of the two)."""
         zero, one = (self.bottom, self.top) if conj else (self.top, self.bottom)
+        if u == zero or v == zero:
+            return zero
+        if u == one:
+            return v
+        if v == one or u == v:
+            return u
+        if u > v:
+            u, v = v, u
         memo = self._and if conj else self._or
-        bdd = self.bdd
-        var, lo, hi = bdd.var, bdd.lo, bdd.hi
-
-        def quick(u: int, v: int) -> int | None:
-            if u == zero or v == zero:
-                return zero
-            if u == one:
-                return v
-            if v == one or u == v:
-                return u
-            return memo.get((u, v) if u < v else (v, u))
-
-        got = quick(u0, v0)
+        got = memo.get((u, v))
         if got is not None:
             return got
+        if v < 0:
+            got = self._combine(u, v, conj)
+        else:
+            bdd = self.bdd
+            vu = bdd.var[u] if u >= 0 else 1 << 30
+            vv = bdd.var[v]
+            x = min(vu, vv)
+            ulo, uhi = (bdd.lo[u], bdd.hi[u]) if vu == x else (u, u)
+            vlo, vhi = (bdd.lo[v], bdd.hi[v]) if vv == x else (v, v)
+            got = bdd.mk(x, self._apply_rec(ulo, vlo, conj), self._apply_rec(uhi, vhi, conj))
+        memo[(u, v)] = got
+        return got
+
+    def _apply_iter(self, u0: int, v0: int, conj: bool) -> int:
+        """``u & v`` (``conj``) or ``u | v``, combining leaves; iterative, for any number of
+        variables."""
+        zero, one = (self.bottom, self.top) if conj else (self.top, self.bottom)
+        if u0 == zero or v0 == zero:
+            return zero
+        if u0 == one:
+            return v0
+        if v0 == one or u0 == v0:
+            return u0
+        memo = self._and if conj else self._or
+        got = memo.get((u0, v0) if u0 < v0 else (v0, u0))
+        if got is not None:
+            return got
+        bdd = self.bdd
+        var, lo, hi = bdd.var, bdd.lo, bdd.hi
         tasks: list[tuple[int, int, int]] = [(u0, v0, -1)]  # (u, v, -1) to do, (u, v, var) to join
         results: list[int] = []
+        push, pop, emit = tasks.append, tasks.pop, results.append
         while tasks:
-            u, v, x = tasks.pop()
-            if u > v:
-                u, v = v, u
+            u, v, x = pop()
             if x >= 0:
                 h = results.pop()
-                low = results.pop()
-                got = bdd.mk(x, low, h)
+                got = bdd.mk(x, results.pop(), h)
                 memo[(u, v)] = got
-                results.append(got)
+                emit(got)
                 continue
-            got = quick(u, v)
+            if u == zero or v == zero:
+                emit(zero)
+                continue
+            if u == one:
+                emit(v)
+                continue
+            if v == one or u == v:
+                emit(u)
+                continue
+            if u > v:
+                u, v = v, u
+            got = memo.get((u, v))
             if got is not None:
-                results.append(got)
+                emit(got)
                 continue
-            self.steps += 1
-            if self.steps % _CHECK_EVERY == 0:
-                self.budget.clock()
-            if u < 0 and v < 0:
-                (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
-                if conj:
-                    got = self.leaf((self.dnf(a | b for a in n1 for b in n2), e1 and e2))
-                else:
-                    got = self.leaf((self.dnf(n1 | n2), e1 or e2))
+            if v < 0:  # both leaves (u < v < 0)
+                got = self._combine(u, v, conj)
                 memo[(u, v)] = got
-                results.append(got)
+                emit(got)
                 continue
-            vu = var[u] if u >= 0 else 1 << 30
-            vv = var[v] if v >= 0 else 1 << 30
-            x = min(vu, vv)
-            ulo, uhi = (lo[u], hi[u]) if vu == x else (u, u)
-            vlo, vhi = (lo[v], hi[v]) if vv == x else (v, v)
-            tasks.append((u, v, x))
-            tasks.append((uhi, vhi, -1))
-            tasks.append((ulo, vlo, -1))
+            if u < 0:  # a leaf and a node: split on the node's variable
+                x = var[v]
+                push((u, v, x))
+                push((u, hi[v], -1))
+                push((u, lo[v], -1))
+                continue
+            vu, vv = var[u], var[v]
+            x = vu if vu < vv else vv
+            push((u, v, x))
+            push((hi[u] if vu == x else u, hi[v] if vv == x else v, -1))
+            push((lo[u] if vu == x else u, lo[v] if vv == x else v, -1))
         return results[-1]
 
     def conj(self, u: int, v: int) -> int:
@@ -306,9 +372,12 @@ class _Builder:
 
     def _fold(self, refs: Sequence[int], op: Callable[[int, int], int], unit: int) -> int:
         """``op`` over ``refs`` as a balanced tree: n operands cost n log n, not n squared."""
+        if len(refs) <= 8:  # a short list: in order (combining with the unit is free)
+            out = unit
+            for r in refs:
+                out = op(out, r)
+            return out
         layer = list(refs)
-        if not layer:
-            return unit
         while len(layer) > 1:
             nxt = [op(layer[k], layer[k + 1]) for k in range(0, len(layer) - 1, 2)]
             if len(layer) % 2:
@@ -319,6 +388,7 @@ class _Builder:
     def obligation(self, f: Formula, strong: bool) -> int:
         """``X f`` (``strong=False``) or ``X[!] f`` as a leaf."""
         i = self.intern(f)
+        self._register(i)
         # X[!] true only says "a next step exists": no obligation needed. X false is kept: it
         # holds exactly at the last step, and its obligation leads to the dead state.
         nxt = frozenset() if i == self.true_id else frozenset((i,))
@@ -391,10 +461,15 @@ class _Builder:
         return self._fold(parts, self.disj, self.bottom)
 
 
+_EVENTUAL = (Finally, Until, StrongRelease)
+
+
 def prepare(formula: Formula) -> Formula:
-    """The formula the construction starts from: simplified, in negation normal form, with the
-    finite-trace rewrites of :mod:`ltlshield.finite` applied."""
-    return simplify(finite_rewrite(nnf(simplify(formula))))
+    """The formula the construction starts from: simplified, in negation normal form, and
+    rewritten by the finite-trace laws of :mod:`ltlshield.finite`."""
+    normal = nnf(simplify(formula))
+    rewritten = finite_rewrite(normal)
+    return normal if rewritten is normal else simplify(rewritten)
 
 
 def build_minimal_dfa(
@@ -412,62 +487,74 @@ def build_minimal_dfa(
     atoms = tuple(sorted(formula.atoms(), key=str))
     bdd = BDD()
     builder = _Builder(prepared, atoms, bdd, budget)
-    # DFA states are leaves; explore them breadth-first from the initial one.
+    # DFA states are leaves; explore those reachable from the initial one, breadth-first (the
+    # other leaves are partial results of BDD operations).
     initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
-    roots: list[int] = []
-    by_next: dict[StateKey, int] = {}
-    q = 0
-    while q < len(builder.leaves):  # leaves grow while we explore
-        budget.states(q + 1)
-        budget.clock()
+    states = [initial]
+    roots: dict[int, int] = {}
+    succ: dict[int, list[int]] = {}
+    by_next: dict[StateKey, tuple[int, list[int]]] = {}
+    seen = {initial}
+    for q in states:  # states grow while we explore
+        if len(states) % 64 == 0:
+            budget.clock()
         nxt, _ = builder.leaves[q]
-        root = by_next.get(nxt)
-        if root is None:
+        got = by_next.get(nxt)
+        if got is None:
             root = builder.transitions(nxt)
-            by_next[nxt] = root
-        roots.append(root)
-        q += 1
+            got = by_next[nxt] = (root, terminals(bdd, root))
+        roots[q], succ[q] = got
+        for t in got[1]:
+            if t not in seen:
+                seen.add(t)
+                states.append(t)
+                budget.states(len(states))
     accepting = [end for _, end in builder.leaves]
-    return _minimise(atoms, initial, accepting, roots, bdd, budget)
+    return _minimise(atoms, states, accepting, roots, succ, bdd, budget)
 
 
 def _minimise(
     atoms: tuple[Atom, ...],
-    initial: int,
+    states: list[int],
     accepting: list[bool],
-    roots: list[int],
+    roots: dict[int, int],
+    succ: dict[int, list[int]],
     bdd: BDD,
     budget: _Budget,
 ) -> RawDFA:
-    n = len(roots)
-    block = [1 if a else 0 for a in accepting]
-    num_blocks = len(set(block))
+    """Moore refinement over ``states`` (leaf ids; the first is initial), then the quotient
+    renumbered breadth-first from the initial state."""
+    block = [1 if a else 0 for a in accepting]  # by leaf id; only those of states are read
+    num_blocks = len({block[q] for q in states})
     while True:
         budget.clock()
         memo: dict[int, int] = {}
         sig_index: dict[tuple[int, int], int] = {}
-        new_block = []
-        for q in range(n):
+        new_block = list(block)
+        for k, q in enumerate(states):
+            if k % 1024 == 1023:
+                budget.clock()
             sig = (block[q], bdd.relabel(roots[q], block, memo))
-            new_block.append(sig_index.setdefault(sig, len(sig_index)))
+            new_block[q] = sig_index.setdefault(sig, len(sig_index))
         block = new_block
         if len(sig_index) == num_blocks:
             break
         num_blocks = len(sig_index)
 
     # Renumber blocks in breadth-first order from the initial state, for stable output.
+    initial = states[0]
     order: dict[int, int] = {block[initial]: 0}
     rep: dict[int, int] = {block[initial]: initial}
     queue = deque([initial])
     while queue:
         q = queue.popleft()
-        for t in terminals(bdd, roots[q]):
+        for t in succ[q]:
             b = block[t]
             if b not in order:
                 order[b] = len(order)
                 rep[b] = t
                 queue.append(t)
-    leaf = [order.get(block[q], 0) for q in range(n)]
+    leaf = [order.get(b, 0) for b in block]
     out = BDD()
     copy_memo: dict[int, int] = {}
     new_roots: list[int] = [0] * len(order)

@@ -91,14 +91,15 @@ def _at_last(b: Formula) -> Formula:
 
 def finite_rewrite(f: Formula) -> Formula:
     """``f`` with ``G F g`` and ``F G g`` read as conditions on the last step, merged per
-    ``&``/``|`` (``f`` in NNF; the result too)."""
+    ``&``/``|`` (``f`` in NNF; the result too). A formula with nothing to rewrite is returned
+    as it is (the same object)."""
     if isinstance(f, Const | Atom | Not):
         return f
     if isinstance(f, And | Or):
         args = [finite_rewrite(a) for a in f.args]
         ends = [b for b in map(ending, args) if b is not None]
         if len(ends) < 2:
-            return type(f)(tuple(args))
+            return _same(f, args)
         merged = _at_last(type(f)(tuple(ends)))
         rest = [a for a in args if ending(a) is None]
         return merged if not rest else type(f)((*rest, merged))
@@ -111,5 +112,12 @@ def finite_rewrite(f: Formula) -> Formula:
         split = And if isinstance(f, Globally) else Or
         if isinstance(inner, split) and any(isinstance(a, other) for a in inner.args):
             return finite_rewrite(split(tuple(type(f)(a) for a in inner.args)))
-        return type(f)(inner)
-    return f.with_children(tuple(finite_rewrite(c) for c in f.children()))
+        return _same(f, [inner])
+    return _same(f, [finite_rewrite(c) for c in f.children()])
+
+
+def _same(f: Formula, children: list[Formula]) -> Formula:
+    """``f`` itself when no child changed, else ``f`` over the new children."""
+    if all(c is d for c, d in zip(children, f.children(), strict=True)):
+        return f
+    return f.with_children(tuple(children))
