@@ -9,13 +9,14 @@ bounds the states explored before minimisation), which does not depend on the ma
 from __future__ import annotations
 
 import itertools
+from unittest import mock
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ltlshield
-from ltlshield import parse
+from ltlshield import compiler, parse
 from ltlshield.cli import main
 from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import at_end, finite_rewrite
@@ -24,8 +25,6 @@ from ltlshield.normal import nnf
 from ltlshield.syntax import Atom, Finally, Formula, Globally, Or
 from tests.strategies import formulas, traces
 from tests.test_differential import holds
-
-settings.register_profile("reductions", max_examples=150, deadline=None)
 
 
 def _every_position(f: Formula, g: Formula, trace: list[frozenset[Atom]]) -> bool:
@@ -125,13 +124,13 @@ def test_a_thousand_clauses_on_the_command_line(capsys: pytest.CaptureFixture[st
 
 
 def test_the_state_bound_names_itself() -> None:
-    with pytest.raises(AutomatonTooLargeError, match="more than 20 states.*--max-states"):
+    with pytest.raises(AutomatonTooLargeError, match=r"more than 20 states.*--max-states"):
         ltlshield.compile(" & ".join(f"F p{i}" for i in range(8)), max_states=20)
 
 
 def test_the_time_bound_names_itself() -> None:
     text = " & ".join(f"F p{i}" for i in range(14))  # 2^14 states: far more than 1 ms of work
-    with pytest.raises(CompileTimeoutError, match="longer than 0.001 s.*--timeout"):
+    with pytest.raises(CompileTimeoutError, match=r"longer than 0\.001 s.*--timeout"):
         ltlshield.compile(text, timeout=0.001)
 
 
@@ -145,3 +144,15 @@ def test_the_time_bound_on_the_command_line(capsys: pytest.CaptureFixture[str]) 
 def test_a_bad_time_bound_is_refused(bad: object) -> None:
     with pytest.raises(ValueError, match="timeout must be a positive number"):
         ltlshield.compile("a", timeout=bad)  # type: ignore[arg-type]
+
+
+@settings(max_examples=100, deadline=None)
+@given(formulas(max_leaves=7), st.lists(traces(max_size=5), min_size=1, max_size=4))
+def test_the_iterative_bdd_operations_agree_with_the_reference(
+    f: Formula, words: list[list[frozenset[Atom]]]
+) -> None:
+    """Formulas past RECURSION_ATOMS atoms take the iterative apply: forced here on small ones."""
+    with mock.patch.object(compiler, "RECURSION_ATOMS", 0):
+        dfa = ltlshield.compile(f)
+    for word in words:
+        assert dfa.accepts(word) == holds(f, word)
