@@ -8,7 +8,6 @@ bounds the states explored before minimisation), which does not depend on the ma
 
 from __future__ import annotations
 
-import itertools
 from unittest import mock
 
 import pytest
@@ -22,9 +21,9 @@ from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import at_end, finite_rewrite
 from ltlshield.implication import Implication
 from ltlshield.normal import nnf
-from ltlshield.syntax import Atom, Finally, Formula, Globally, Or
+from ltlshield.syntax import Atom, Finally, Formula, Globally, Or, StrongRelease, Until
 from tests.strategies import formulas, traces
-from tests.test_differential import holds
+from tests.test_differential import _truth, holds
 
 
 def _every_position(f: Formula, g: Formula, trace: list[frozenset[Atom]]) -> bool:
@@ -59,19 +58,24 @@ def test_finite_rewrite_keeps_the_meaning(f: Formula, trace: list[frozenset[Atom
 
 
 @settings(max_examples=300, deadline=None)
-@given(formulas(max_leaves=5), formulas(max_leaves=5))
-def test_implication_is_sound(f: Formula, g: Formula) -> None:
-    """When the test says f implies g, g holds wherever f does, on every short trace."""
+@given(
+    formulas(max_leaves=5),
+    formulas(max_leaves=5),
+    st.lists(traces(max_size=4), min_size=6, max_size=6),
+)
+def test_implication_is_sound(f: Formula, g: Formula, words: list[list[frozenset[Atom]]]) -> None:
+    """When the test says f implies g, g holds wherever f does."""
     f, g = nnf(f), nnf(g)
     implies = Implication()
-    for pair in ((f, g), (f, Or((f, g))), (Finally(f), Finally(Or((f, g))))):
+    pairs = [(f, g), (f, Or((f, g))), (Finally(f), Finally(Or((f, g))))]
+    # what the compiler asks: an eventuality against the eventualities inside it
+    inner = [h for h in f.walk() if isinstance(h, Finally | Until | StrongRelease) and h != f]
+    pairs += [p for h in inner for p in ((f, h), (h, f))]
+    for pair in pairs:
         if implies(*pair):
-            letters = [frozenset(s) for s in itertools.product(*[[(), (a,)] for a in "abc"])]
-            events = [frozenset(Atom(x) for part in s for x in part) for s in letters]
-            for n in (1, 2, 3):
-                for trace in itertools.product(events, repeat=n):
-                    for i in range(n):
-                        assert not holds(pair[0], list(trace), i) or holds(pair[1], list(trace), i)
+            for word in words:
+                here, there = _truth(pair[0], word, {}), _truth(pair[1], word, {})
+                assert all(there[i] for i in range(len(word)) if here[i]), (pair, word)
 
 
 def test_implication_knows_the_chain_of_eventualities() -> None:
