@@ -1,4 +1,4 @@
-"""Text to formulas, with the grammar of ``grammar/ltl.lark``.
+"""Text to formulas, with the grammar of ``grammar/ltl.lark`` (Spot's LTL syntax).
 
 The parser is made once, on first use. Lark's analysis of the grammar takes a few tenths of a
 second, more than the rest of ``ltlshield check``, so its result ships beside the grammar as
@@ -7,6 +7,11 @@ the grammar text and the lark version it was made with; when either differs, the
 built from the grammar instead, as before. ``python grammar/build_parser.py`` remakes the
 table, and a test fails while it is stale. Parsing is LALR(1) with the tree built during the
 parse, so neither long inputs nor deeply nested parentheses recurse.
+
+Before lark sees a text, :func:`blank_comments` turns its ``/* comments */`` into form feeds
+(comments nest, which no regular expression matches); lines and columns do not move. Errors
+name what Spot's syntax would have wanted: a PSL or SERE construct, Spot's ``S`` operator or a
+malformed ``F[n..m]`` is reported as such, with what to write instead.
 """
 
 from __future__ import annotations
@@ -15,6 +20,8 @@ import functools
 import hashlib
 import io
 import json
+import re
+from collections.abc import Collection
 from importlib import resources
 from importlib.resources.abc import Traversable
 from pathlib import Path
@@ -29,6 +36,8 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
+    BoundedFinally,
+    BoundedGlobally,
     Equiv,
     Finally,
     Formula,
@@ -45,7 +54,15 @@ from ltlshield.syntax import (
     Xor,
 )
 
-__all__ = ["MAX_DEPTH", "as_formula", "grammar_text", "parse", "parse_atom", "parser_table"]
+__all__ = [
+    "MAX_DEPTH",
+    "as_formula",
+    "blank_comments",
+    "grammar_text",
+    "parse",
+    "parse_atom",
+    "parser_table",
+]
 
 #: Deepest operator nesting accepted. Deeper formulas are rejected with a clear error rather than
 #: risking Python's recursion limit in the passes that walk them.
@@ -62,14 +79,21 @@ _TOKEN_NAMES = {
     "_RELEASE": "'R'",
     "_STRONG_RELEASE": "'M'",
     "_NOT": "'!'",
-    "_STRONG_NEXT": "'X[!]'",
     "_NEXT": "'X'",
+    "_STRONG_NEXT": "'Ⓧ'",
     "_FINALLY": "'F'",
     "_GLOBALLY": "'G'",
+    "XREP": "'X['",
+    "FREP": "'F['",
+    "GREP": "'G['",
+    "BNUM": "a number",
+    "BSEP": "'..'",
+    "BINF": "'$'",
+    "BCLOSE": "']'",
+    "BSTRONG": "'!]'",
+    "_POST_NEG": "'=0'",
+    "_POST_POS": "'=1'",
     "TRUE": "'true'",
-    "ONE": "'1'",
-    "ZERO": "'0'",
-    "_CARET": "'^'",
     "FALSE": "'false'",
     "NAME": "an atom",
     "STRING": "a quoted atom",
@@ -80,6 +104,31 @@ _TOKEN_NAMES = {
     "COMMA": "','",
     "$END": "end of input",
 }
+_WINDOW_TERMINALS = frozenset({"BNUM", "BSEP", "BINF", "BCLOSE", "BSTRONG"})
+_ARG_TERMINALS = frozenset({"ARG", "WILDCARD", "COMMA"})
+_CONSTANTS = frozenset({"TRUE", "FALSE"})
+_BOUNDS_HELP = (
+    "write X[n] f, X[n!] f, X[!] f, F[n..m] f or G[n..m] f (the separator may be .. : , or "
+    "to; F[n..] f, F[n..$] f and F[n..inf] f have no upper bound; ! before ] makes it strong)"
+)
+
+_ARROW = r"(?:-?->|\u2192|\u27f6|=>|\u21d2|\u27f9)"
+#: Spot's PSL and SERE tokens (scantl.ll), each with what it is; matched where lark stopped.
+_PSL = [
+    (re.compile(r"\{|\}"), "a SERE brace"),
+    (re.compile(r"first_match(?![a-zA-Z0-9_.])"), "a SERE operator"),
+    (re.compile(r"##"), "an SVA delay"),
+    (re.compile(r"(?:\[\]|[\u25a1\u2b1c\u25fb]|\|)" + _ARROW + r"|[\u21a6\u2907]"), "a PSL suffix"),
+    (re.compile(r"(?:<>|[\u25c7\u22c4\u2662])" + _ARROW), "a PSL suffix"),
+    (re.compile(r";"), "SERE concatenation"),
+    (re.compile(r":"), "SERE fusion"),
+    (re.compile(r"\[(?:\*|\+\]|:\*|:\+\]|=|-?->|\u2192|\u27f6)"), "a SERE repetition"),
+]
+_LONE_S = re.compile(r"S(?![a-zA-Z0-9_.])")
+_CONSTANT_THEN_WORD = re.compile(
+    r"(?:1|0|[tT][rR][uU][eE]|[fF][aA][lL][sS][eE])[ \t\n\r\f]*([UWRVMS][a-zA-Z0-9_.]*)"
+)
+_LETTER_BEFORE = re.compile(r"(?:^|[^a-zA-Z0-9_.])([XFG])([ \t\n\r\f]*)\Z")
 
 
 def _grammar_file(name: str) -> Traversable | None:
@@ -123,6 +172,90 @@ def parser_table() -> bytes:
     out = io.BytesIO()
     Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS).save(out)
     return _table_header(grammar) + out.getvalue()
+
+
+# What the comment scanner looks for outside comments: a quoted atom, the two operators that
+# contain a '/' (so "\/*" is "or" then "*", as in Spot), a stray form feed, a comment.
+_OUTSIDE = re.compile(r'"|/\\|\\/|\f|/\*+')
+_STRING_REST = re.compile(r'(?:[^"\\]|\\[\s\S])*"')
+# Inside a comment, Spot's lexer rules in their order of precedence (flex's longest match): a
+# nested opening, a closing, a '/' with what follows it on its line, stars with what follows
+# them, anything else.
+_INSIDE = re.compile(r"(/\*+)|(\*+/)|/[^*\n\r]*|\*+[^*/\n\r]*|[^*/]+")
+
+
+def blank_comments(text: str) -> str:
+    """``text`` with every ``/* comment */`` (they nest) replaced by form feeds, character for
+    character, newlines kept: the text lark lexes, with the same lines and columns.
+
+    A form feed already in the text outside a quoted atom becomes a NUL, which no terminal
+    accepts: Spot does not take it for whitespace either.
+
+    Raises:
+        FormulaSyntaxError: a comment is not closed.
+
+    >>> blank_comments("a /* b /* c */ */ & d").replace("\\f", "~")
+    'a ~~~~~~~~~~~~~~~ & d'
+    """
+    if "/*" not in text and "\f" not in text:
+        return text
+    out: list[str] = []
+    pos = 0
+    while (found := _OUTSIDE.search(text, pos)) is not None:
+        lexeme = found.group()
+        out.append(text[pos : found.start()])
+        pos = found.end()
+        if lexeme == '"':
+            rest = _STRING_REST.match(text, pos)
+            if rest is None:  # unclosed: the parser reports it at the quote
+                pos = found.start()
+                break
+            out.append(text[found.start() : rest.end()])
+            pos = rest.end()
+        elif lexeme == "\f":
+            out.append("\0")
+        elif lexeme.startswith("/*"):
+            pos = _skip_comment(text, found.start(), found.end())
+            out.append(re.sub(r"[^\n\r]", "\f", text[found.start() : pos]))
+        else:
+            out.append(lexeme)
+    out.append(text[pos:])
+    return "".join(out)
+
+
+def _skip_comment(text: str, start: int, pos: int) -> int:
+    """Where the comment opened at ``start`` (its opening ends at ``pos``) ends."""
+    level = 1
+    while pos < len(text):
+        m = _INSIDE.match(text, pos)
+        assert m is not None  # the last alternative matches any character but '*' and '/'
+        if m.group(1):
+            level += 1
+        elif m.group(2):
+            level -= 1
+            if level == 0:
+                return m.end()
+        pos = m.end()
+    stuck = re.compile(r"/\*+/").search(text, start)  # an opening that looks like a comment
+    hint = (
+        f" (as in Spot, the stars right after '/' all belong to the opening, so "
+        f"{stuck.group()!r} opens a comment and does not close it: write '/* */')"
+        if stuck is not None
+        else ""
+    )
+    line, column = _position(text, start)
+    raise FormulaSyntaxError(
+        f"unclosed comment: this '/*' has no matching '*/'{hint}",
+        text=text,
+        line=line,
+        column=column,
+    )
+
+
+def _position(text: str, offset: int) -> tuple[int, int]:
+    """1-based line and column of ``text[offset]``."""
+    line = text.count("\n", 0, offset) + 1
+    return line, offset - (text.rfind("\n", 0, offset) + 1) + 1
 
 
 class _Build(Transformer[Token, Formula]):
@@ -173,8 +306,15 @@ class _Build(Transformer[Token, Formula]):
     def globally(self, c: list[Formula]) -> Formula:
         return Globally(c[0])
 
+    def window(self, c: list[Token]) -> _Window:
+        return _window(c)
+
+    def bounded(self, c: list[Any]) -> Formula:
+        window: _Window = c[0]
+        return window.over(c[1])
+
     def constant(self, c: list[Token]) -> Formula:
-        return TRUE if c[0].type in ("TRUE", "ONE") else FALSE
+        return TRUE if c[0].type == "TRUE" else FALSE
 
     def plain_atom(self, c: list[Token]) -> Formula:
         return Atom(str(c[0]))
@@ -191,6 +331,79 @@ class _Build(Transformer[Token, Formula]):
 
     def arg(self, c: list[Token]) -> str:
         return str(c[0])
+
+
+class _Window:
+    """The bounds of ``X[n]``, ``F[n..m]``, ``G[n..m]`` or ``X[!]``, checked."""
+
+    __slots__ = ("hi", "kind", "lo", "strong")
+
+    def __init__(self, kind: str, lo: int, hi: int | None, strong: bool) -> None:
+        self.kind, self.lo, self.hi, self.strong = kind, lo, hi, strong
+
+    def over(self, f: Formula) -> Formula:
+        if self.kind == "X!":
+            return StrongNext(f)
+        cls = BoundedGlobally if self.kind == "G" else BoundedFinally
+        return cls(f, self.lo, self.hi, self.strong)
+
+
+def _window(c: list[Token]) -> _Window:
+    """Spot's rules for the bracket after X, F or G (parsetl.yy), built exactly as written:
+    ``X[n]`` is ``F[n..n]``, a reversed range is swapped, ``X[!]`` is the strong next."""
+    opener, op = c[0], str(c[0])[0]
+    lo: int | None = None
+    hi: int | None = None
+    sep = unbounded = strong = False
+    for tok in c[1:]:
+        if tok.type == "BNUM":
+            if sep:
+                hi = int(tok)
+            else:
+                lo = int(tok)
+        elif tok.type == "BSEP":
+            sep = True
+        elif tok.type == "BINF":
+            unbounded = True
+        elif tok.type == "BSTRONG":
+            strong = True
+    bang = "!" if strong else ""
+    if op == "X":
+        if not sep and lo is not None:
+            return _Window("F", lo, lo, strong)
+        if not sep and strong:
+            return _Window("X!", 0, 0, True)
+        if sep:
+            span = f"{'n' if lo is None else lo}..{'m' if hi is None else hi}"
+            reason = (
+                f"X[n] takes one number, not a range: for some step of {span} write "
+                f"F[{span}{bang}] f, for every step of it G[{span}{bang}] f"
+            )
+        else:
+            reason = (
+                "X[n] needs a number: write X[3] f (f three steps later), X[3!] f (and the "
+                "trace lasts that long) or X[!] f (the strong next)"
+            )
+        raise _BadToken(opener, reason)
+    if lo is None and sep:
+        upper = "" if hi is None else str(hi)
+        raise _BadToken(opener, f"{op}[..m] needs its first bound: write {op}[0..{upper}{bang}] f")
+    if lo is None:
+        raise _BadToken(
+            opener,
+            f"{op}[n:m{bang}] expects two parameters: write {op}[n..m{bang}] f, "
+            f"e.g. {op}[0..3{bang}] f",
+        )
+    if not sep:
+        same = f" (X[{lo}{bang}] f is the same)" if op == "F" else ""
+        raise _BadToken(
+            opener,
+            f"{op}[n:m{bang}] expects two parameters: write {op}[{lo}..{lo}{bang}] f for step "
+            f"{lo} alone{same}, or {op}[{lo}..{bang}] f for step {lo} and every later one",
+        )
+    if hi is not None and hi < lo:  # Spot swaps a reversed range
+        lo, hi = hi, lo
+    return _Window(op, lo, None if unbounded else hi, strong)
 
 
 def _unescape(body: str) -> str:
@@ -221,7 +434,7 @@ def _parser() -> Lark:
     return Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS)
 
 
-def _expected(names: set[str] | frozenset[str] | None) -> tuple[str, ...]:
+def _expected(names: Collection[str] | None) -> tuple[str, ...]:
     if not names:
         return ()
     return tuple(sorted({_TOKEN_NAMES.get(n, repr(n)) for n in names}))
@@ -230,14 +443,9 @@ def _expected(names: set[str] | frozenset[str] | None) -> tuple[str, ...]:
 def _describe(token: Token) -> str:
     if token.type == "$END":
         return "unexpected end of input"
-    if token.type == "ARG":  # a word that is no atom: it starts with a digit or upper-case letter
-        return (
-            f"unexpected {str(token)!r}: atoms start with a lower-case letter or '_' "
-            "(upper-case letters are operators: X F G U W R V M)"
-        )
     if token.type in ("NAME", "STRING"):
         return f"unexpected atom {str(token)!r}"
-    return f"unexpected {_TOKEN_NAMES.get(token.type, repr(str(token)))}"
+    return f"unexpected {str(token)!r}"
 
 
 def parse(text: str) -> Formula:
@@ -248,47 +456,21 @@ def parse(text: str) -> Formula:
 
     >>> str(parse("[] ! visit(r3, n12)"))
     'G !visit(r3,n12)'
+    >>> str(parse("F[2..5] p=0 * X[3!] q /* Spot's syntax */"))
+    'F[2..5] !p & X[3!] q'
     """
     if not isinstance(text, str):
         raise TypeError(f"parse() takes a str, got {type(text).__name__}")
+    source = blank_comments(text)
     try:
-        formula: Formula = _parser().parse(text)  # type: ignore[assignment]
-    except lark.exceptions.UnexpectedCharacters as err:
-        pos = err.pos_in_stream or 0
-        ch = text[pos] if pos < len(text) else ""
-        raise FormulaSyntaxError(
-            f"unexpected character {ch!r}",
-            text=text,
-            line=err.line,
-            column=err.column,
-            expected=_expected(err.allowed),
-        ) from None
-    except lark.exceptions.UnexpectedEOF as err:
-        line, col = _end_position(text)
-        reason = "empty formula" if not text.strip() else "unexpected end of input"
-        raise FormulaSyntaxError(
-            reason, text=text, line=line, column=col, expected=_expected(set(err.expected))
-        ) from None
-    except lark.exceptions.UnexpectedToken as err:
-        tok = err.token
-        if tok.type == "$END":
-            line, col = _end_position(text)
-        else:
-            line, col = tok.line or 1, tok.column or 1
-        reason = "empty formula" if not text.strip() else _describe(tok)
-        raise FormulaSyntaxError(
-            reason, text=text, line=line, column=col, expected=_expected(err.expected)
-        ) from None
+        formula: Formula = _parser().parse(source)  # type: ignore[assignment]
+    except lark.exceptions.UnexpectedInput as err:
+        raise _syntax_error(text, source, err) from None
     except _BadToken as err:
-        raise FormulaSyntaxError(
-            err.reason, text=text, line=err.token.line or 1, column=err.token.column or 1
-        ) from None
+        raise _token_error(text, err) from None
     except lark.exceptions.VisitError as err:  # pragma: no cover - defensive
-        inner = err.orig_exc
-        if isinstance(inner, _BadToken):
-            raise FormulaSyntaxError(
-                inner.reason, text=text, line=inner.token.line or 1, column=inner.token.column or 1
-            ) from None
+        if isinstance(err.orig_exc, _BadToken):
+            raise _token_error(text, err.orig_exc) from None
         raise
     depth = formula.depth()
     if depth > MAX_DEPTH:
@@ -300,6 +482,80 @@ def parse(text: str) -> Formula:
             column=1,
         )
     return formula
+
+
+def _token_error(text: str, err: _BadToken) -> FormulaSyntaxError:
+    return FormulaSyntaxError(
+        err.reason, text=text, line=err.token.line or 1, column=err.token.column or 1
+    )
+
+
+def _syntax_error(
+    text: str, source: str, err: lark.exceptions.UnexpectedInput
+) -> FormulaSyntaxError:
+    """The error for where lark stopped, named as Spot's syntax sees it."""
+    if isinstance(err, lark.exceptions.UnexpectedCharacters):
+        pos: int = err.pos_in_stream or 0
+        expected: Collection[str] = err.allowed or ()
+        ch = text[pos] if pos < len(text) else ""
+        reason = f"unexpected character {ch!r}"
+    elif isinstance(err, lark.exceptions.UnexpectedToken) and err.token.type != "$END":
+        pos = err.token.start_pos or 0
+        expected = err.expected or ()
+        reason = _describe(err.token)
+    else:  # the end of the input (UnexpectedEOF, or the $END token)
+        expected = getattr(err, "expected", None) or ()
+        line, column = _end_position(text)
+        empty = not source.strip(" \t\n\r\f")
+        reason = "empty formula" if empty else "unexpected end of input"
+        if set(expected) & _WINDOW_TERMINALS:
+            reason += f": the bracket is not closed; {_BOUNDS_HELP}"
+        return FormulaSyntaxError(
+            reason, text=text, line=line, column=column, expected=_expected(expected)
+        )
+    accepted = set(expected)
+    line, column = _position(source, pos)
+    if accepted & _WINDOW_TERMINALS:
+        reason += f" in the bounds of an X, F or G: {_BOUNDS_HELP}"
+    elif psl := (not accepted & _ARG_TERMINALS) and _psl_at(source, pos):
+        reason = f"PSL/SERE is not supported (ltlshield reads LTL only): {psl}"
+        expected = ()
+    elif _LONE_S.match(source, pos):
+        reason = (
+            "Spot's strict-until operator 'S' is not supported: it has no meaning in LTL over "
+            "finite traces (ltlshield reads U, W, R and M)"
+        )
+        expected = ()
+    elif (accepted & _CONSTANTS) and (glued := _CONSTANT_THEN_WORD.match(source, pos)):
+        word = glued.group(1)
+        line, column = _position(source, glued.start(1))
+        reason = (
+            f"unexpected atom {word!r}: after a constant, Spot's lexer reads {word!r} as one "
+            f"atom; write {word[0] + ' ' + word[1:]!r} for the operator {word[0]}"
+        )
+        expected = ()
+    elif source.startswith('"', pos) and _STRING_REST.match(source, pos + 1) is None:
+        reason = "unclosed quoted atom: this '\"' has no closing '\"'"
+        expected = ()
+    elif source.startswith("[", pos) and (
+        (letter := _LETTER_BEFORE.search(source, 0, pos)) and "\f" in letter.group(2)
+    ):
+        op = letter.group(1)
+        reason = (
+            f"unexpected '[': a comment cannot come between {op} and its '[' (Spot reads "
+            f"{op} and then a stray '['): write {op}[...] or {op} [...]"
+        )
+    return FormulaSyntaxError(
+        reason, text=text, line=line, column=column, expected=_expected(expected)
+    )
+
+
+def _psl_at(source: str, pos: int) -> str:
+    """What the PSL or SERE token at ``source[pos]`` is, quoted; empty if there is none."""
+    for pattern, what in _PSL:
+        if found := pattern.match(source, pos):
+            return f"{found.group()!r} is {what}"
+    return ""
 
 
 def _end_position(text: str) -> tuple[int, int]:

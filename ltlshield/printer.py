@@ -1,4 +1,4 @@
-"""Formulas to text that parses back to the same formula.
+"""Formulas to text in Spot's syntax (``grammar/ltl.lark``) that parses back to the same formula.
 
 The printer writes the fewest parentheses the grammar's precedence allows, and always parenthesises
 an ``And``/``Or`` operand that is itself the same n-ary operator (otherwise it would flatten).
@@ -68,7 +68,8 @@ def _level(f: Formula) -> int:
 
 
 def to_string(formula: Formula) -> str:
-    """The text of ``formula`` in ltlshield syntax.
+    """The text of ``formula`` in Spot's syntax; atoms the lexer would misread (``"F"``,
+    ``"true"``, ``"a b"``) are quoted.
 
     >>> from ltlshield.parse import parse
     >>> to_string(parse("(a U b) U c"))

@@ -48,7 +48,13 @@ __all__ = [
 ]
 
 WILDCARD = "*"
-_IDENT = re.compile(r"[a-z_][A-Za-z0-9_]*\Z")
+#: A bare atom, as Spot's lexer reads one (grammar/ltl.lark's NAME): it may not start with F, G
+#: or X unless a digit follows ("X1" is an atom, "Xa" is X a), and a whole word that is a keyword
+#: (true and false in any case, xor, first_match, the lone letters U W R V M S) is no atom.
+_IDENT = re.compile(
+    r"(?!(?:[tT][rR][uU][eE]|[fF][aA][lL][sS][eE]|xor|first_match|[USRVWM])\Z)"
+    r"(?:[a-zA-EH-WYZ_.]|[FGX][0-9])[a-zA-Z0-9_.]*\Z"
+)
 _ARG = re.compile(r"[A-Za-z0-9_.\-]+\Z")
 #: The scheduler's domain atoms and the kind of id each argument names: ``visit(rI, nJ)`` (robot,
 #: node) and ``done(tK)`` (task). A bare number there is that kind's id, so ``visit(3, 12)`` *is*
@@ -56,7 +62,6 @@ _ARG = re.compile(r"[A-Za-z0-9_.\-]+\Z")
 ID_PREFIXES: Mapping[tuple[str, int], tuple[str, ...]] = MappingProxyType(
     {("visit", 2): ("r", "n"), ("done", 1): ("t",)}
 )
-_KEYWORDS = frozenset({"true", "false", "xor"})
 
 
 class Formula:
@@ -188,8 +193,10 @@ class Atom(Formula):
 
     @property
     def needs_quotes(self) -> bool:
-        """Whether the printer must write this plain atom between double quotes."""
-        return not self.args and (not _IDENT.match(self.name) or self.name in _KEYWORDS)
+        """Whether the printer must write this plain atom between double quotes: when its name
+        is no bare atom of the syntax (``Abc``, ``a.b`` and ``X1`` are; ``F``, ``U``, ``TRUE``,
+        ``xor``, ``first_match``, ``1a`` and ``a b`` are not)."""
+        return not self.args and not _IDENT.match(self.name)
 
     def __str__(self) -> str:
         if self.args:
