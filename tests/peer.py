@@ -23,8 +23,9 @@ from __future__ import annotations
 import subprocess
 import tempfile
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ltlshield.automaton import Automaton
 from ltlshield.syntax import (
@@ -103,6 +104,11 @@ def to_peer(f: Formula, names: Mapping[Atom, str]) -> str:
 # MONA's raw automaton
 
 
+#: Up to this many variables :meth:`PeerDFA.step` reads a state's moves from a table of every
+#: letter (filled once per state); beyond, it scans the state's guards.
+TABLE_VARIABLES = 14
+
+
 @dataclass(frozen=True)
 class PeerDFA:
     """MONA's automaton, started after its dummy first step: ``initial`` reads the empty trace.
@@ -114,16 +120,53 @@ class PeerDFA:
     initial: int
     accepting: frozenset[int]
     edges: Mapping[int, tuple[tuple[str, int], ...]]
+    _tables: dict[int, list[int]] = field(default_factory=dict, repr=False, compare=False)
 
     def step(self, q: int, true_names: frozenset[str]) -> int:
-        bits = ["1" if v in true_names else "0" for v in self.variables]
+        if len(self.variables) <= TABLE_VARIABLES:
+            bits = sum(1 << j for j, v in enumerate(self.variables) if v in true_names)
+            table = self._tables.get(q)
+            if table is None:
+                table = self._tables[q] = self._table(q)
+            return table[bits]
+        bits_text = ["1" if v in true_names else "0" for v in self.variables]
         hits = {
             t
             for guard, t in self.edges[q]
-            if all(g in ("X", b) for g, b in zip(guard, bits, strict=True))
+            if all(g in ("X", b) for g, b in zip(guard, bits_text, strict=True))
         }
         assert len(hits) == 1, f"MONA state {q} on {sorted(true_names)}: targets {hits}"
         return hits.pop()
+
+    def _table(self, q: int) -> list[int]:
+        """The target of every letter (bit ``j``: ``variables[j]``); the guards must partition."""
+        table = [-1] * (1 << len(self.variables))
+        full = (1 << len(self.variables)) - 1
+        for care, value, t in guard_cubes(self.edges[q]):
+            free = full & ~care
+            sub = free
+            while True:  # every letter of the cube: value | each subset of the free bits
+                letter = value | sub
+                assert table[letter] == -1, f"MONA state {q}: guards overlap on {letter:b}"
+                table[letter] = t
+                if sub == 0:
+                    break
+                sub = (sub - 1) & free
+        assert -1 not in table, f"MONA state {q}: guards leave letters out"
+        return table
+
+
+_CARE = str.maketrans("01X", "110")
+_VALUE = str.maketrans("01X", "010")
+
+
+def guard_cubes(edges: Sequence[tuple[str, int]]) -> list[tuple[int, int, int]]:
+    """MONA's guards as ``(care, value, target)``: bit ``j`` is variable ``j``; a letter ``L``
+    is in the guard when ``L & care == value``."""
+    return [
+        (int(g.translate(_CARE)[::-1] or "0", 2), int(g.translate(_VALUE)[::-1] or "0", 2), t)
+        for g, t in edges
+    ]
 
 
 def run_mona(program: str, timeout_s: float = 60) -> str:
@@ -264,27 +307,22 @@ def bounded_disagreements(
 # ---------------------------------------------------------------------------------------------
 # The same comparison over cubes, for many atoms (no enumeration of the 2^k letters)
 #
-# Both automata's edges become cubes over one bit order, MONA's variable order (bit j is
+# Both automata's moves become cubes over one bit order, MONA's variable order (bit j is
 # ``peer.variables[j]``; atoms of ours that MONA does not list come after): a cube is
-# ``(care, value)`` and a letter ``L`` is in it when ``L & care == value``. Two cubes meet when
-# they agree where both care; ``value1 | value2`` is then a letter of both.
+# ``(care, value)`` and a letter ``L`` is in it when ``L & care == value``.
 
-CubeEdge = tuple[int, int, int]  # care, value, target
-
-_CARE = str.maketrans("01X", "110")
-_VALUE = str.maketrans("01X", "010")
+CubeEdge = tuple[int, int, int]  # care, value, target (or a label)
 
 
 @dataclass
 class CubeView:
-    """Both automata's edges as cubes over one bit order; ``event`` reads a letter back."""
+    """Both automata's moves over one bit order; ``event`` reads a letter back as atoms."""
 
     ours: Automaton
     peer: PeerDFA
     atom_of_bit: dict[int, Atom]
-    _our_bit: tuple[int, ...]  # our BDD variable i -> the shared bit
-    _ours: dict[int, list[CubeEdge]]
-    _peer: dict[int, list[CubeEdge]]
+    our_bit: tuple[int, ...]  # our decision-diagram variable i -> the shared bit
+    _peer: dict[int, list[CubeEdge]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> CubeView:
@@ -301,53 +339,45 @@ class CubeView:
         for v, j in position.items():
             if j not in atom_of_bit and v in by_name:
                 atom_of_bit[j] = by_name[v]
-        return cls(ours, peer, atom_of_bit, tuple(our_bit), {}, {})
-
-    def our_edges(self, q: int) -> list[CubeEdge]:
-        """The paths of our state's decision diagram, as cubes."""
-        got = self._ours.get(q)
-        if got is None:
-            a = self.ours
-            # The automaton's own walk (Automaton.edges) merges cubes, which is quadratic in their
-            # number; this is its plain path listing.
-            var, lo, hi, bit_of = a._var, a._lo, a._hi, self._our_bit
-            got = []
-            stack = [(a._roots[q], 0, 0)]
-            while stack:
-                r, care, value = stack.pop()
-                if r < 0:
-                    got.append((care, value, ~r))
-                    continue
-                bit = 1 << bit_of[var[r]]
-                stack.append((hi[r], care | bit, value | bit))
-                stack.append((lo[r], care | bit, value))
-            self._ours[q] = got
-        return got
+        return cls(ours, peer, atom_of_bit, tuple(our_bit))
 
     def peer_edges(self, q: int) -> list[CubeEdge]:
         """MONA's guards of a state, as cubes."""
         got = self._peer.get(q)
         if got is None:
-            got = [
-                (
-                    int(g.translate(_CARE)[::-1] or "0", 2),
-                    int(g.translate(_VALUE)[::-1] or "0", 2),
-                    t,
-                )
-                for g, t in self.peer.edges[q]
-            ]
-            self._peer[q] = got
+            got = self._peer[q] = guard_cubes(self.peer.edges[q])
         return got
+
+    def moves(self, q: int, r: int) -> dict[tuple[int, int], int]:
+        """The product's moves from ``(q, r)``: each successor pair with a letter leading there.
+
+        Our state's decision diagram is walked with the peer's cubes still possible on each path
+        (each test of a variable drops the cubes that fix it the other way), so the cost follows
+        the diagram, not the product of both edge lists.
+        """
+        a = self.ours
+        # The automaton's private diagram arrays (Automaton.edges would merge the cubes first,
+        # which is quadratic in their number).
+        var, lo, hi, our_bit = a._var, a._lo, a._hi, self.our_bit
+        out: dict[tuple[int, int], int] = {}
+        stack = [(a._roots[q], self.peer_edges(r), 0)]
+        while stack:
+            node, cubes, ones = stack.pop()
+            if node < 0:
+                for _, value, t in cubes:
+                    out.setdefault((~node, t), ones | value)
+                continue
+            bit = 1 << our_bit[var[node]]
+            low = [e for e in cubes if not e[0] & e[1] & bit]
+            high = [e for e in cubes if not e[0] & bit or e[1] & bit]
+            if high:
+                stack.append((hi[node], high, ones | bit))
+            if low:
+                stack.append((lo[node], low, ones))
+        return out
 
     def event(self, letter: int) -> frozenset[Atom]:
         return frozenset(a for j, a in self.atom_of_bit.items() if letter >> j & 1)
-
-
-def _meet(e1: CubeEdge, e2: CubeEdge) -> int | None:
-    """A letter in both cubes, or None when they are disjoint."""
-    c1, v1, _ = e1
-    c2, v2, _ = e2
-    return None if (v1 ^ v2) & c1 & c2 else v1 | v2
 
 
 def first_disagreement_cubes(
@@ -357,37 +387,61 @@ def first_disagreement_cubes(
     differ, or None. Its cost is in edges, not letters, so it also serves hundreds of atoms."""
     view = CubeView.of(ours, peer, names)
     parent: dict[tuple[int, int], tuple[tuple[int, int] | None, int]] = {}
-    start = (ours.initial, peer.initial)
-    frontier = [start]
+    frontier: list[tuple[int, int]] = [(ours.initial, peer.initial)]
     first = True
     while frontier:
         following = []
         for pair in frontier:
-            q, r = pair
-            for e1 in view.our_edges(q):
-                for e2 in view.peer_edges(r):
-                    letter = _meet(e1, e2)
-                    if letter is None:
-                        continue
-                    nxt = (e1[2], e2[2])
-                    if nxt in parent:
-                        continue
-                    parent[nxt] = (None if first else pair, letter)
-                    if ours.accepting[nxt[0]] != (nxt[1] in peer.accepting):
-                        word = []
-                        at: tuple[int, int] | None = nxt
-                        while at is not None:
-                            back, bits = parent[at]
-                            word.append(view.event(bits))
-                            at = back
-                        return word[::-1]
-                    following.append(nxt)
+            for nxt, letter in view.moves(*pair).items():
+                if nxt in parent:
+                    continue
+                parent[nxt] = (None if first else pair, letter)
+                if ours.accepting[nxt[0]] != (nxt[1] in peer.accepting):
+                    word = []
+                    at: tuple[int, int] | None = nxt
+                    while at is not None:
+                        at, bits = parent[at]
+                        word.append(view.event(bits))
+                    return word[::-1]
+                following.append(nxt)
         frontier, first = following, False
     return None
 
 
+def _diagram(cubes: list[CubeEdge], unique: dict[tuple[Any, ...], int]) -> int:
+    """The reduced ordered decision diagram (lowest bit first) of the labelling ``cubes`` give
+    (disjoint cubes covering every letter, each with a label), hash-consed in ``unique``: two
+    labellings are the same function exactly when they get the same id."""
+    results: list[int] = []
+    stack: list[tuple[bool, Any]] = [(True, cubes)]
+    while stack:
+        expand, item = stack.pop()
+        if not expand:
+            high, low = results.pop(), results.pop()
+            results.append(
+                low if low == high else unique.setdefault((item, low, high), len(unique))
+            )
+            continue
+        labels = {label for _, _, label in item}
+        if len(labels) == 1:
+            results.append(unique.setdefault(("leaf", labels.pop()), len(unique)))
+            continue
+        cared = 0
+        for care, _, _ in item:
+            cared |= care
+        assert cared, "overlapping cubes"
+        bit = cared & -cared
+        keep = ~bit
+        low = [(c & keep, v, lab) for c, v, lab in item if not c & v & bit]
+        high = [(c & keep, v & keep, lab) for c, v, lab in item if not c & bit or v & bit]
+        stack += [(False, bit), (True, high), (True, low)]
+    (root,) = results
+    return root
+
+
 def peer_states_nonempty_cubes(ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> int:
-    """:func:`peer_states_nonempty` over cubes (``ours`` only fixes the bit order)."""
+    """:func:`peer_states_nonempty` over cubes (``ours`` only fixes the bit order): Moore
+    refinement where a state's moves, by block of the target, are one decision diagram."""
     view = CubeView.of(ours, peer, names)
     fresh = -1
 
@@ -402,28 +456,16 @@ def peer_states_nonempty_cubes(ours: Automaton, peer: PeerDFA, names: Mapping[At
                 seen.add(t)
                 reach.append(t)
                 todo.append(t)
-
-    def same_moves(s: int, t: int, block: Mapping[int, int]) -> bool:
-        return all(
-            block[e1[2]] == block[e2[2]] or _meet(e1, e2) is None
-            for e1 in edges(s)
-            for e2 in edges(t)
-        )
-
     block = {q: int(q != fresh and q in peer.accepting) for q in reach}
     count = len(set(block.values()))
     while True:
-        new: dict[int, int] = {}
-        reps: list[int] = []  # one state per new block
-        for q in reach:
-            for rep in reps:
-                if block[rep] == block[q] and same_moves(q, rep, block):
-                    new[q] = new[rep]
-                    break
-            else:
-                new[q] = len(reps)
-                reps.append(q)
-        block = new
-        if len(reps) == count:
+        unique: dict[tuple[Any, ...], int] = {}
+        sigs = {
+            q: (block[q], _diagram([(c, v, block[t]) for c, v, t in edges(q)], unique))
+            for q in reach
+        }
+        ids: dict[tuple[int, int], int] = {}
+        block = {q: ids.setdefault(sigs[q], len(ids)) for q in reach}
+        if len(ids) == count:
             return count
-        count = len(reps)
+        count = len(ids)
