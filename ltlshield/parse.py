@@ -112,23 +112,25 @@ _BOUNDS_HELP = (
     "to; F[n..] f, F[n..$] f and F[n..inf] f have no upper bound; ! before ] makes it strong)"
 )
 
+# The patterns below are compiled on first use (_re): most texts have no comment and no error.
+_re = functools.cache(re.compile)
 _ARROW = r"(?:-?->|\u2192|\u27f6|=>|\u21d2|\u27f9)"
 #: Spot's PSL and SERE tokens (scantl.ll), each with what it is; matched where lark stopped.
 _PSL = [
-    (re.compile(r"\{|\}"), "a SERE brace"),
-    (re.compile(r"first_match(?![a-zA-Z0-9_.])"), "a SERE operator"),
-    (re.compile(r"##"), "an SVA delay"),
-    (re.compile(r"(?:\[\]|[\u25a1\u2b1c\u25fb]|\|)" + _ARROW + r"|[\u21a6\u2907]"), "a PSL suffix"),
-    (re.compile(r"(?:<>|[\u25c7\u22c4\u2662])" + _ARROW), "a PSL suffix"),
-    (re.compile(r";"), "SERE concatenation"),
-    (re.compile(r":"), "SERE fusion"),
-    (re.compile(r"\[(?:\*|\+\]|:\*|:\+\]|=|-?->|\u2192|\u27f6)"), "a SERE repetition"),
+    (r"\{|\}", "a SERE brace"),
+    (r"first_match(?![a-zA-Z0-9_.])", "a SERE operator"),
+    (r"##", "an SVA delay"),
+    (r"(?:\[\]|[\u25a1\u2b1c\u25fb]|\|)" + _ARROW + r"|[\u21a6\u2907]", "a PSL suffix"),
+    (r"(?:<>|[\u25c7\u22c4\u2662])" + _ARROW, "a PSL suffix"),
+    (r";", "SERE concatenation"),
+    (r":", "SERE fusion"),
+    (r"\[(?:\*|\+\]|:\*|:\+\]|=|-?->|\u2192|\u27f6)", "a SERE repetition"),
 ]
-_LONE_S = re.compile(r"S(?![a-zA-Z0-9_.])")
-_CONSTANT_THEN_WORD = re.compile(
+_LONE_S = r"S(?![a-zA-Z0-9_.])"
+_CONSTANT_THEN_WORD = (
     r"(?:1|0|[tT][rR][uU][eE]|[fF][aA][lL][sS][eE])[ \t\n\r\f]*([UWRVMS][a-zA-Z0-9_.]*)"
 )
-_LETTER_BEFORE = re.compile(r"(?:^|[^a-zA-Z0-9_.])([XFG])([ \t\n\r\f]*)\Z")
+_LETTER_BEFORE = r"(?:^|[^a-zA-Z0-9_.])([XFG])([ \t\n\r\f]*)\Z"
 
 
 def _grammar_file(name: str) -> Traversable | None:
@@ -176,12 +178,12 @@ def parser_table() -> bytes:
 
 # What the comment scanner looks for outside comments: a quoted atom, the two operators that
 # contain a '/' (so "\/*" is "or" then "*", as in Spot), a stray form feed, a comment.
-_OUTSIDE = re.compile(r'"|/\\|\\/|\f|/\*+')
-_STRING_REST = re.compile(r'(?:[^"\\]|\\[\s\S])*"')
+_OUTSIDE = r'"|/\\|\\/|\f|/\*+'
+_STRING_REST = r'(?:[^"\\]|\\[\s\S])*"'
 # Inside a comment, Spot's lexer rules in their order of precedence (flex's longest match): a
 # nested opening, a closing, a '/' with what follows it on its line, stars with what follows
 # them, anything else.
-_INSIDE = re.compile(r"(/\*+)|(\*+/)|/[^*\n\r]*|\*+[^*/\n\r]*|[^*/]+")
+_INSIDE = r"(/\*+)|(\*+/)|/[^*\n\r]*|\*+[^*/\n\r]*|[^*/]+"
 
 
 def blank_comments(text: str) -> str:
@@ -201,12 +203,12 @@ def blank_comments(text: str) -> str:
         return text
     out: list[str] = []
     pos = 0
-    while (found := _OUTSIDE.search(text, pos)) is not None:
+    while (found := _re(_OUTSIDE).search(text, pos)) is not None:
         lexeme = found.group()
         out.append(text[pos : found.start()])
         pos = found.end()
         if lexeme == '"':
-            rest = _STRING_REST.match(text, pos)
+            rest = _re(_STRING_REST).match(text, pos)
             if rest is None:  # unclosed: the parser reports it at the quote
                 pos = found.start()
                 break
@@ -227,7 +229,7 @@ def _skip_comment(text: str, start: int, pos: int) -> int:
     """Where the comment opened at ``start`` (its opening ends at ``pos``) ends."""
     level = 1
     while pos < len(text):
-        m = _INSIDE.match(text, pos)
+        m = _re(_INSIDE).match(text, pos)
         assert m is not None  # the last alternative matches any character but '*' and '/'
         if m.group(1):
             level += 1
@@ -236,7 +238,7 @@ def _skip_comment(text: str, start: int, pos: int) -> int:
             if level == 0:
                 return m.end()
         pos = m.end()
-    stuck = re.compile(r"/\*+/").search(text, start)  # an opening that looks like a comment
+    stuck = re.search(r"/\*+/", text[start:])  # an opening that looks like a comment
     hint = (
         f" (as in Spot, the stars right after '/' all belong to the opening, so "
         f"{stuck.group()!r} opens a comment and does not close it: write '/* */')"
@@ -354,19 +356,19 @@ def _window(c: list[Token]) -> _Window:
     opener, op = c[0], str(c[0])[0]
     lo: int | None = None
     hi: int | None = None
-    sep = unbounded = strong = False
-    for tok in c[1:]:
-        if tok.type == "BNUM":
-            if sep:
-                hi = int(tok)
-            else:
-                lo = int(tok)
-        elif tok.type == "BSEP":
+    sep = unbounded = False
+    strong = c[-1].type == "BSTRONG"
+    for tok in c[1:-1]:  # the grammar takes any sequence: [n] [sep [m | $]] is checked here
+        if tok.type == "BNUM" and not sep and lo is None:
+            lo = int(tok)
+        elif tok.type == "BSEP" and not sep:
             sep = True
-        elif tok.type == "BINF":
+        elif tok.type == "BNUM" and sep and hi is None and not unbounded:
+            hi = int(tok)
+        elif tok.type == "BINF" and sep and hi is None and not unbounded:
             unbounded = True
-        elif tok.type == "BSTRONG":
-            strong = True
+        else:
+            raise _BadToken(tok, f"unexpected {str(tok)!r} in the bounds of {op}: {_BOUNDS_HELP}")
     bang = "!" if strong else ""
     if op == "X":
         if not sep and lo is not None:
@@ -520,13 +522,13 @@ def _syntax_error(
     elif psl := (not accepted & _ARG_TERMINALS) and _psl_at(source, pos):
         reason = f"PSL/SERE is not supported (ltlshield reads LTL only): {psl}"
         expected = ()
-    elif _LONE_S.match(source, pos):
+    elif _re(_LONE_S).match(source, pos):
         reason = (
             "Spot's strict-until operator 'S' is not supported: it has no meaning in LTL over "
             "finite traces (ltlshield reads U, W, R and M)"
         )
         expected = ()
-    elif (accepted & _CONSTANTS) and (glued := _CONSTANT_THEN_WORD.match(source, pos)):
+    elif (accepted & _CONSTANTS) and (glued := _re(_CONSTANT_THEN_WORD).match(source, pos)):
         word = glued.group(1)
         line, column = _position(source, glued.start(1))
         reason = (
@@ -534,11 +536,11 @@ def _syntax_error(
             f"atom; write {word[0] + ' ' + word[1:]!r} for the operator {word[0]}"
         )
         expected = ()
-    elif source.startswith('"', pos) and _STRING_REST.match(source, pos + 1) is None:
+    elif source.startswith('"', pos) and _re(_STRING_REST).match(source, pos + 1) is None:
         reason = "unclosed quoted atom: this '\"' has no closing '\"'"
         expected = ()
     elif source.startswith("[", pos) and (
-        (letter := _LETTER_BEFORE.search(source, 0, pos)) and "\f" in letter.group(2)
+        (letter := _re(_LETTER_BEFORE).search(source, 0, pos)) and "\f" in letter.group(2)
     ):
         op = letter.group(1)
         reason = (
@@ -553,7 +555,7 @@ def _syntax_error(
 def _psl_at(source: str, pos: int) -> str:
     """What the PSL or SERE token at ``source[pos]`` is, quoted; empty if there is none."""
     for pattern, what in _PSL:
-        if found := pattern.match(source, pos):
+        if found := _re(pattern).match(source, pos):
             return f"{found.group()!r} is {what}"
     return ""
 
