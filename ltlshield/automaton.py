@@ -19,7 +19,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ltlshield.bdd import terminals
-from ltlshield.compiler import RawDFA, build_minimal_dfa
+from ltlshield.compiler import build_minimal_dfa
+from ltlshield.dfa import RawDFA
 from ltlshield.errors import TraceError
 from ltlshield.events import EventLike, as_event
 from ltlshield.parse import as_formula

@@ -27,10 +27,10 @@ the work; exceeding either raises an error that names the bound.
 from __future__ import annotations
 
 import time
-from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 
-from ltlshield.bdd import BDD, copy, terminals
+from ltlshield.bdd import BDD, terminals
+from ltlshield.dfa import RawDFA, minimise, product
 from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import finite_rewrite
 from ltlshield.implication import Implication
@@ -64,26 +64,6 @@ Leaf = tuple[StateKey, bool]
 
 _CHECK_EVERY = 256  # leaf combinations between two looks at the clock
 RECURSION_ATOMS = 200  # formulas with more atoms use the iterative BDD operations
-
-
-class RawDFA:
-    """The minimal DFA as plain tables (the :class:`~ltlshield.automaton.Automaton` wraps it)."""
-
-    __slots__ = ("accepting", "atoms", "bdd", "initial", "roots")
-
-    def __init__(
-        self,
-        atoms: tuple[Atom, ...],
-        initial: int,
-        accepting: list[bool],
-        roots: list[int],
-        bdd: BDD,
-    ) -> None:
-        self.atoms = atoms
-        self.initial = initial
-        self.accepting = accepting
-        self.roots = roots
-        self.bdd = bdd
 
 
 class _Budget:
@@ -192,17 +172,18 @@ class _Builder:
         self._relate(i)
 
     def _relate(self, i: int) -> None:
-        """Record which known eventualities eventuality ``i`` implies, and which imply it.
+        """Record which known temporal obligations obligation ``i`` implies, and which imply it.
 
-        Only an eventuality and the eventualities inside it are compared: redundant disjuncts
-        come from eventualities inside eventualities (unfolding ``F(p & F q)`` leaves both it
-        and ``F q`` pending, and the first implies the second).
+        Only a temporal obligation and those inside it are compared: redundancy comes from
+        nesting. Unfolding ``F(p & F q)`` leaves it and ``F q`` pending as two disjuncts, and the
+        first implies the second; ``p R (q R r)`` leaves it and ``q R r`` pending together, and
+        the first implies the second, which is then dropped from the set.
         """
         f = self.nodes[i]
-        if not isinstance(f, _EVENTUAL):
+        if not isinstance(f, _TEMPORAL):
             return
         implies, nodes, up, ids = self.implies, self.nodes, self._up, self.ids
-        below = frozenset(g for c in f.children() for g in c.walk() if isinstance(g, _EVENTUAL))
+        below = frozenset(g for c in f.children() for g in c.walk() if isinstance(g, _TEMPORAL))
         pairs = [(i, ids[g]) for g in below if ids.get(g) in self._inside_of]
         pairs += [(j, i) for j, inner in self._inside_of.items() if f in inner]
         self._inside_of[i] = below
@@ -461,7 +442,7 @@ class _Builder:
         return self._fold(parts, self.disj, self.bottom)
 
 
-_EVENTUAL = (Finally, Until, StrongRelease)
+_TEMPORAL = (Finally, Globally, Until, WeakUntil, Release, StrongRelease)
 
 
 def prepare(formula: Formula) -> Formula:
@@ -472,6 +453,15 @@ def prepare(formula: Formula) -> Formula:
     return normal if rewritten is normal else simplify(rewritten)
 
 
+#: A conjunction (disjunction) whose direct construction passes this many states is built
+#: instead as the product of its operands' minimal DFAs, minimised after each product.
+DIRECT_STATES = 400
+
+
+class _TooManyStates(Exception):
+    """The direct construction passed its cap: decompose instead."""
+
+
 def build_minimal_dfa(
     formula: Formula, *, max_states: int | None = None, timeout: float | None = None
 ) -> RawDFA:
@@ -479,14 +469,37 @@ def build_minimal_dfa(
 
     Raises:
         AutomatonTooLargeError: more than ``max_states`` states were explored (before
-            minimisation).
+            minimisation), by one construction or product.
         CompileTimeoutError: the compilation took longer than ``timeout`` seconds.
     """
     budget = _Budget(formula, max_states, timeout)
-    prepared = prepare(formula)
     atoms = tuple(sorted(formula.atoms(), key=str))
+    return _build(prepare(formula), atoms, budget)
+
+
+def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
+    """``f`` directly while that stays small; an ``&``/``|`` otherwise by products.
+
+    The direct construction is the faster for small automata. For large ones a state of a
+    conjunction holds every combination of its operands' pending obligations, while the product
+    pairs the operands' minimal states, each pair one BDD apply.
+    """
+    if not isinstance(f, And | Or):
+        return _explore(f, atoms, budget, cap=None)
+    try:
+        return _explore(f, atoms, budget, cap=DIRECT_STATES)
+    except _TooManyStates:
+        pass
+    out = _build(f.args[0], atoms, budget)
+    for arg in f.args[1:]:
+        out = product(out, _build(arg, atoms, budget), conj=isinstance(f, And), budget=budget)
+    return out
+
+
+def _explore(f: Formula, atoms: tuple[Atom, ...], budget: _Budget, *, cap: int | None) -> RawDFA:
+    """The direct construction: progression from ``f``, then minimisation."""
     bdd = BDD()
-    builder = _Builder(prepared, atoms, bdd, budget)
+    builder = _Builder(f, atoms, bdd, budget)
     # DFA states are leaves; explore those reachable from the initial one, breadth-first (the
     # other leaves are partial results of BDD operations).
     initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
@@ -495,6 +508,7 @@ def build_minimal_dfa(
     succ: dict[int, list[int]] = {}
     by_next: dict[StateKey, tuple[int, list[int]]] = {}
     seen = {initial}
+    limit = cap if cap is not None else float("inf")
     for q in states:  # states grow while we explore
         if len(states) % 64 == 0:
             budget.clock()
@@ -509,58 +523,7 @@ def build_minimal_dfa(
                 seen.add(t)
                 states.append(t)
                 budget.states(len(states))
+                if len(states) > limit:
+                    raise _TooManyStates
     accepting = [end for _, end in builder.leaves]
-    return _minimise(atoms, states, accepting, roots, succ, bdd, budget)
-
-
-def _minimise(
-    atoms: tuple[Atom, ...],
-    states: list[int],
-    accepting: list[bool],
-    roots: dict[int, int],
-    succ: dict[int, list[int]],
-    bdd: BDD,
-    budget: _Budget,
-) -> RawDFA:
-    """Moore refinement over ``states`` (leaf ids; the first is initial), then the quotient
-    renumbered breadth-first from the initial state."""
-    block = [1 if a else 0 for a in accepting]  # by leaf id; only those of states are read
-    num_blocks = len({block[q] for q in states})
-    while True:
-        budget.clock()
-        memo: dict[int, int] = {}
-        sig_index: dict[tuple[int, int], int] = {}
-        new_block = list(block)
-        for k, q in enumerate(states):
-            if k % 1024 == 1023:
-                budget.clock()
-            sig = (block[q], bdd.relabel(roots[q], block, memo))
-            new_block[q] = sig_index.setdefault(sig, len(sig_index))
-        block = new_block
-        if len(sig_index) == num_blocks:
-            break
-        num_blocks = len(sig_index)
-
-    # Renumber blocks in breadth-first order from the initial state, for stable output.
-    initial = states[0]
-    order: dict[int, int] = {block[initial]: 0}
-    rep: dict[int, int] = {block[initial]: initial}
-    queue = deque([initial])
-    while queue:
-        q = queue.popleft()
-        for t in succ[q]:
-            b = block[t]
-            if b not in order:
-                order[b] = len(order)
-                rep[b] = t
-                queue.append(t)
-    leaf = [order.get(b, 0) for b in block]
-    out = BDD()
-    copy_memo: dict[int, int] = {}
-    new_roots: list[int] = [0] * len(order)
-    new_acc: list[bool] = [False] * len(order)
-    for b, new_id in order.items():
-        q = rep[b]
-        new_roots[new_id] = copy(bdd, out, roots[q], leaf, copy_memo)
-        new_acc[new_id] = accepting[q]
-    return RawDFA(atoms, 0, new_acc, new_roots, out)
+    return minimise(atoms, states, accepting, roots, succ, bdd, budget)

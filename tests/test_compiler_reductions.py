@@ -160,3 +160,21 @@ def test_the_iterative_bdd_operations_agree_with_the_reference(
         dfa = ltlshield.compile(f)
     for word in words:
         assert dfa.accepts(word) == holds(f, word)
+
+
+@settings(max_examples=150, deadline=None)
+@given(formulas(max_leaves=8), st.lists(traces(max_size=5), min_size=1, max_size=4))
+def test_products_agree_with_the_reference(f: Formula, words: list[list[frozenset[Atom]]]) -> None:
+    """Large conjunctions and disjunctions are built as products: forced here on small ones."""
+    with mock.patch.object(compiler, "DIRECT_STATES", 1):
+        dfa = ltlshield.compile(f)
+    for word in words:
+        assert dfa.accepts(word) == holds(f, word)
+    assert dfa.num_states == ltlshield.compile(f).num_states  # minimal either way
+
+
+def test_a_large_conjunction_is_built_as_a_product() -> None:
+    gh_q = " & ".join(f"(F p{i} | G p{i + 1})" for i in range(1, 9))
+    with mock.patch.object(compiler, "product", wraps=compiler.product) as spy:
+        assert ltlshield.compile(gh_q).num_states == 1394
+    assert spy.call_count == 7
