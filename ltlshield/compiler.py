@@ -131,7 +131,8 @@ class _Builder:
         self._up: dict[int, frozenset[int]] = {}
         self._up_of: dict[frozenset[int], frozenset[int]] = {}
         self._reduced: dict[frozenset[int], frozenset[int]] = {}
-        self._inside_of: dict[int, frozenset[Formula]] = {}  # eventuality -> those inside it
+        self._inside_of: dict[int, frozenset[Formula]] = {}  # obligation -> temporal ones inside
+        self._windows: dict[tuple[type, Formula], list[int]] = {}  # bounded ones, by operand
         self._implied = False  # whether any obligation implies another
         self.true_id = self.intern(Const(True))
         self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
@@ -180,6 +181,9 @@ class _Builder:
         the first implies the second, which is then dropped from the set.
         """
         f = self.nodes[i]
+        if isinstance(f, Bounded):
+            self._relate_window(i, f)
+            return
         if not isinstance(f, _TEMPORAL):
             return
         implies, nodes, up, ids = self.implies, self.nodes, self._up, self.ids
@@ -194,6 +198,20 @@ class _Builder:
                     self._implied = True
                     self._up_of.clear()
                     self._reduced.clear()
+
+    def _relate_window(self, i: int, f: Bounded) -> None:
+        """A window (``F[lo..hi] a``) against the other windows of the same operator over the
+        same ``a``: unfolding ``G(req -> F[0..9] ack)`` leaves one shifted window pending per
+        request, and the tightest makes the others redundant."""
+        same = self._windows.setdefault((type(f), f.arg), [])
+        for j in same:
+            for a, b in ((i, j), (j, i)):
+                if self.implies(self.nodes[a], self.nodes[b]):
+                    self._up[a] = self._up[a] | {b}
+                    self._implied = True
+                    self._up_of.clear()
+                    self._reduced.clear()
+        same.append(i)
 
     def _up_set(self, t: frozenset[int]) -> frozenset[int]:
         """Every obligation the conjunction of ``t`` is known to imply."""

@@ -13,6 +13,9 @@ from __future__ import annotations
 
 from ltlshield.syntax import (
     And,
+    Bounded,
+    BoundedFinally,
+    BoundedGlobally,
     Const,
     Finally,
     Formula,
@@ -102,7 +105,48 @@ class Implication:
             return self(f.arg, g.arg)
         if isinstance(f, Finally) and isinstance(g, Finally):
             return self(f.arg, g.arg)
+        if isinstance(f, Bounded) or isinstance(g, Bounded):
+            return self._windows(f, g)
         return False
+
+    def _windows(self, f: Formula, g: Formula) -> bool:
+        """Bounded operators (:class:`~ltlshield.syntax.Bounded`), read by their windows."""
+        if isinstance(f, BoundedFinally) and isinstance(g, BoundedFinally):
+            # a witness in a smaller window is one in the larger; a weak F also holds when the
+            # trace ends before its window does (before its start, when open): then g must too
+            return (
+                (f.strong or (not g.strong and _last(f) <= _last(g)))
+                and g.lo <= f.lo
+                and _ends_by(f.hi, g.hi)
+                and self(f.arg, g.arg)
+            )
+        if isinstance(f, BoundedGlobally) and isinstance(g, BoundedGlobally):
+            # every step of a larger window covers a smaller one; a strong G needs the trace to
+            # reach the end of its window (its start, when open)
+            return (
+                f.lo <= g.lo
+                and _ends_by(g.hi, f.hi)
+                and (not g.strong or (f.strong and _last(g) <= _last(f)))
+                and self(f.arg, g.arg)
+            )
+        if isinstance(f, BoundedFinally) and isinstance(g, Finally):
+            return f.strong and self(f.arg, g)  # a witness in the window is a witness
+        if isinstance(f, Globally) and isinstance(g, BoundedGlobally):
+            return not g.strong and self(f.arg, g.arg)
+        return False
+
+
+def _last(f: Bounded) -> int:
+    """The last next of the chain ``f`` abbreviates: its window's end, or start when open.
+    A weak ``f`` holds when the trace ends before it, a strong one needs the trace to reach it
+    (G) or a witness (F)."""
+    return f.lo if f.hi is None else f.hi
+
+
+def _ends_by(hi: int | None, other: int | None) -> bool:
+    """Whether a window ending at ``hi`` ends no later than one ending at ``other`` (None:
+    open)."""
+    return other is None or (hi is not None and hi <= other)
 
 
 def _goal(f: Finally | Until | WeakUntil | StrongRelease) -> Formula:

@@ -8,6 +8,7 @@ bounds the states explored before minimisation), which does not depend on the ma
 
 from __future__ import annotations
 
+import itertools
 from unittest import mock
 
 import pytest
@@ -21,7 +22,17 @@ from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import at_end, finite_rewrite
 from ltlshield.implication import Implication
 from ltlshield.normal import nnf
-from ltlshield.syntax import Atom, Finally, Formula, Globally, Or, StrongRelease, Until
+from ltlshield.syntax import (
+    Atom,
+    BoundedFinally,
+    BoundedGlobally,
+    Finally,
+    Formula,
+    Globally,
+    Or,
+    StrongRelease,
+    Until,
+)
 from tests.strategies import formulas, traces
 from tests.test_differential import _truth, holds
 
@@ -178,3 +189,32 @@ def test_a_large_conjunction_is_built_as_a_product() -> None:
     with mock.patch.object(compiler, "product", wraps=compiler.product) as spy:
         assert ltlshield.compile(gh_q).num_states == 1394
     assert spy.call_count == 7
+
+
+def test_implication_between_windows_is_sound() -> None:
+    """Every pair of windows over one atom (lo 0..3, span 0..3 or open, weak or strong), on
+    every trace of up to 6 steps."""
+    a = Atom("a")
+    windows = [
+        cls(a, lo, None if span < 0 else lo + span, strong)
+        for cls in (BoundedFinally, BoundedGlobally)
+        for lo in range(4)
+        for span in range(-1, 4)
+        for strong in (False, True)
+    ]
+    words = [
+        [frozenset({a}) if bit else frozenset() for bit in bits]
+        for n in range(1, 7)
+        for bits in itertools.product((0, 1), repeat=n)
+    ]
+    truth = {w: [_truth(w, word, {}) for word in words] for w in windows}
+    implies = Implication()
+    for f, g in itertools.product(windows, windows):
+        if implies(f, g):
+            for here, there in zip(truth[f], truth[g], strict=True):
+                assert all(t for h, t in zip(here, there, strict=True) if h), (f, g)
+
+
+def test_a_deadline_per_request_keeps_only_the_tightest() -> None:
+    # one pending window per request would be 2^n states; the tightest one is all that counts
+    assert ltlshield.compile("G(req -> F[0..30!] ack)", max_states=40).num_states == 33
