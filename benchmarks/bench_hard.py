@@ -13,6 +13,8 @@ For each family and n (until ``--max-n``):
   yet: column ``in``), median of ``--repeats`` runs, in a forked child that is killed after
   ``--timeout`` seconds per run (and held to ``--memory-gb``), so a hang never stops the run. A
   first run under a second counts as warm-up. A family stops once ours fails twice in a row.
+  The peer is held to ``--mona-timeout`` and the same memory (MONA runs out of memory on some
+  chains of a few dozen nexts: ``timeout``/``memory`` in its columns).
 * the peer: ltlf2dfa's MONA program for the same formula (``gen ms``: ltlf2dfa's parse and program
   text) and MONA's run on it (``mona ms``: ``mona -q -u -w``, process start included), medians,
   via tests/peer.py. ``ratio`` is ours / MONA's run, ``ratio+gen`` ours / (gen + MONA).
@@ -67,6 +69,7 @@ from ltlshield.syntax import (
     WeakUntil,
 )
 from tests.peer import (
+    MonaOutOfMemory,
     PeerDFA,
     first_disagreement,
     first_disagreement_cubes,
@@ -462,12 +465,18 @@ def measure_peer(
                 lambda: base.MonaProgram(parser(peer_text)).mona_program(), args.mona_timeout
             )
             t1 = time.perf_counter()
-            out = run_mona(program, args.mona_timeout)
+            memory = int(args.memory_gb * 2**30) if args.memory_gb else None
+            out = run_mona(program, args.mona_timeout, memory_bytes=memory)
             t2 = time.perf_counter()
-        except (_Alarm, subprocess.TimeoutExpired):
-            row.peer_status = "timeout"
+        except (_Alarm, subprocess.TimeoutExpired, MonaOutOfMemory) as err:
+            if monas:  # a later repeat failed: keep what the earlier ones measured
+                break
+            row.peer_status = "memory" if isinstance(err, MonaOutOfMemory) else "timeout"
             return None
-        except Exception as err:  # e.g. MONA out of memory, ltlf2dfa's recursion
+        except subprocess.CalledProcessError as err:
+            row.peer_status = f"error: MONA exit {err.returncode}: {(err.stdout or '')[-100:]!r}"
+            return None
+        except Exception as err:  # e.g. ltlf2dfa's recursion
             row.peer_status = f"error: {type(err).__name__}: {str(err)[:120]}"
             return None
         gens.append(t1 - t0)
@@ -735,7 +744,9 @@ def arg_parser() -> argparse.ArgumentParser:
     ap.add_argument("--repeats", type=int, default=3, help="timed runs per measurement (median)")
     ap.add_argument("--budget", type=float, default=5.0, help="stop repeating after this long")
     ap.add_argument("--warmup-s", type=float, default=1.0, help="a first run under this: warm-up")
-    ap.add_argument("--memory-gb", type=float, default=8.0, help="ours' address space (0: none)")
+    ap.add_argument(
+        "--memory-gb", type=float, default=6.0, help="address space of ours and MONA (0: none)"
+    )
     ap.add_argument("--json", metavar="OUT", help="also write the rows and summary as JSON")
     ap.add_argument("--smoke", action="store_true", help="tiny n only, one run each (seconds)")
     ap.add_argument("--list", action="store_true", help="print the families and exit")

@@ -20,6 +20,7 @@ Two conventions differ between the tools and are adjusted for here:
 
 from __future__ import annotations
 
+import resource
 import subprocess
 import tempfile
 from collections.abc import Mapping, Sequence
@@ -169,14 +170,25 @@ def guard_cubes(edges: Sequence[tuple[str, int]]) -> list[tuple[int, int, int]]:
     ]
 
 
-def run_mona(program: str, timeout_s: float = 60) -> str:
+class MonaOutOfMemory(RuntimeError):
+    """MONA stopped for want of memory (its own message, or killed under ``memory_bytes``)."""
+
+
+def run_mona(program: str, timeout_s: float = 60, *, memory_bytes: int | None = None) -> str:
     """MONA's raw output for ``program``, written to a private temporary file.
 
     Comment lines are left out: ltlf2dfa's program starts with the formula as a comment, and
     MONA's lexer rejects a comment longer than its token limit (YYLMAX: "token too large"), which
-    the text of a formula of a few hundred conjuncts exceeds.
+    the text of a formula of a few hundred conjuncts exceeds. With ``memory_bytes`` MONA's
+    address space is limited to that (it needs gigabytes for some formulas of a few dozen
+    nexts); running out raises :class:`MonaOutOfMemory`.
     """
     program = "\n".join(line for line in program.splitlines() if not line.lstrip().startswith("#"))
+
+    def limit() -> None:
+        if memory_bytes is not None:
+            resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+
     with tempfile.TemporaryDirectory(prefix="ltlshield-peer-") as tmp:
         path = Path(tmp) / "formula.mona"
         path.write_text(program + "\n", encoding="utf-8")
@@ -185,8 +197,14 @@ def run_mona(program: str, timeout_s: float = 60) -> str:
             capture_output=True,
             text=True,
             timeout=timeout_s,
-            check=True,
+            check=False,
+            preexec_fn=limit if memory_bytes is not None else None,
         )
+    if "out of memory" in done.stdout[-500:] + done.stderr[-500:]:
+        raise MonaOutOfMemory(f"MONA ran out of memory (limit {memory_bytes} bytes)")
+    if done.returncode == -9 and memory_bytes is not None:
+        raise MonaOutOfMemory(f"MONA was killed (SIGKILL), limit {memory_bytes} bytes")
+    done.check_returncode()
     return done.stdout
 
 
