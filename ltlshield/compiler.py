@@ -508,9 +508,11 @@ def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
         return _explore(f, atoms, budget, cap=DIRECT_STATES)
     except _TooManyStates:
         pass
-    out = _build(f.args[0], atoms, budget)
-    for arg in f.args[1:]:
-        out = product(out, _build(arg, atoms, budget), conj=isinstance(f, And), budget=budget)
+    # smallest first: the early products, which later ones multiply, stay small
+    parts = sorted((_build(a, atoms, budget) for a in f.args), key=lambda d: len(d.roots))
+    out = parts[0]
+    for part in parts[1:]:
+        out = product(out, part, conj=isinstance(f, And), budget=budget)
     return out
 
 
