@@ -450,6 +450,21 @@ def _with_alarm(fn: Callable[[], Any], seconds: float) -> Any:
         signal.signal(signal.SIGALRM, old)
 
 
+def _one_line(text: str, limit: int = 120) -> str:
+    return " ".join(text.split())[:limit]
+
+
+def _generate(parser: Any, base: Any, peer_text: str) -> str:
+    """ltlf2dfa's MONA program; its parser recurses once per level of nesting (a chain of a
+    couple of hundred nexts passes Python's default limit), so the limit is raised meanwhile."""
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 20_000))
+    try:
+        return base.MonaProgram(parser(peer_text)).mona_program()
+    finally:
+        sys.setrecursionlimit(old)
+
+
 def measure_peer(
     peer_text: str, parser: Any, base: Any, args: argparse.Namespace, row: Row
 ) -> PeerDFA | None:
@@ -461,9 +476,7 @@ def measure_peer(
     while len(monas) < args.repeats and (not monas or spent < args.budget):
         try:
             t0 = time.perf_counter()
-            program = _with_alarm(
-                lambda: base.MonaProgram(parser(peer_text)).mona_program(), args.mona_timeout
-            )
+            program = _with_alarm(lambda: _generate(parser, base, peer_text), args.mona_timeout)
             t1 = time.perf_counter()
             memory = int(args.memory_gb * 2**30) if args.memory_gb else None
             out = run_mona(program, args.mona_timeout, memory_bytes=memory)
@@ -474,10 +487,10 @@ def measure_peer(
             row.peer_status = "memory" if isinstance(err, MonaOutOfMemory) else "timeout"
             return None
         except subprocess.CalledProcessError as err:
-            row.peer_status = f"error: MONA exit {err.returncode}: {(err.stdout or '')[-100:]!r}"
+            row.peer_status = f"error: MONA exit {err.returncode}: {_one_line(err.stdout or '')}"
             return None
         except Exception as err:  # e.g. ltlf2dfa's recursion
-            row.peer_status = f"error: {type(err).__name__}: {str(err)[:120]}"
+            row.peer_status = f"error: {type(err).__name__}: {_one_line(str(err))}"
             return None
         gens.append(t1 - t0)
         monas.append(t2 - t1)
@@ -528,7 +541,7 @@ def _child(
     except MemoryError:
         conn.send(("failed", "memory"))
     except BaseException as err:
-        conn.send(("failed", f"error: {type(err).__name__}: {err}"[:200]))
+        conn.send(("failed", f"error: {type(err).__name__}: {_one_line(str(err))}"))
         traceback.print_exc(file=sys.stderr)
     finally:
         conn.close()
