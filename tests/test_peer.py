@@ -98,7 +98,7 @@ def G(arg: Formula, lo: int, hi: int | None, strong: bool = False) -> Formula:
     return BoundedGlobally(arg, lo, hi, strong)
 
 
-#: Spot's bounded operators, built as nodes (the grammar for them is written elsewhere).
+#: Spot's bounded operators, built as nodes (so the table does not depend on the grammar).
 BOUNDED = [
     F(a, 3, 3),  # X[3] a
     F(a, 2, 2, True),  # X[2!] a
@@ -203,6 +203,28 @@ def test_hand_picked_formulas_match_peer(peer_parser: Any, text: str) -> None:
 def test_bounded_operators_match_peer(peer_parser: Any, f: Formula) -> None:
     """Spot's bounded operators, weak and strong, open and closed, alone and nested, match."""
     check_against_peer(peer_parser, f)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "X[3] a",
+        "X[2!] a",
+        "F[1..3] a",
+        "F[1..3!] a",
+        "G[0..2] a",
+        "G[1..!] a",
+        "F[2..] a",
+        "G[2..4!] a",
+        "G(a -> F[0..2!] b)",
+        "!X[2] false",
+        "a U F[1..2!] b",
+        "G[0..3] (a -> X[!] b) & F[1..2] c",
+    ],
+)
+def test_bounded_operators_from_text_match_peer(peer_parser: Any, text: str) -> None:
+    """The same written in Spot's syntax, as the grammar reads it."""
+    check_against_peer(peer_parser, parse(text))
 
 
 def _node_classes() -> list[type[Formula]]:
