@@ -323,7 +323,8 @@ class Family:
         top = self.max_n if max_n is None else max_n
         if not self.geometric:
             return list(range(self.start, top + 1))
-        out, k = [], 0
+        out: list[int] = []
+        k = 0
         while True:
             n = (1, 2, 5)[k % 3] * 10 ** (k // 3)
             if n > top:

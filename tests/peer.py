@@ -435,9 +435,9 @@ def _diagram(cubes: list[CubeEdge], unique: dict[tuple[Any, ...], int]) -> int:
     while stack:
         expand, item = stack.pop()
         if not expand:
-            high, low = results.pop(), results.pop()
+            hi_id, lo_id = results.pop(), results.pop()
             results.append(
-                low if low == high else unique.setdefault((item, low, high), len(unique))
+                lo_id if lo_id == hi_id else unique.setdefault((item, lo_id, hi_id), len(unique))
             )
             continue
         labels = {label for _, _, label in item}
