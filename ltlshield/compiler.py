@@ -108,7 +108,7 @@ class _Builder:
     """
 
     def __init__(
-        self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD, budget: _Budget
+        self, formula: Formula, atoms: tuple[Atom, ...], bdd: BDD, budget: _Budget, *, prune: bool
     ) -> None:
         self.var_of = {a: i for i, a in enumerate(atoms)}
         # Recursion in BDD operations goes one frame per variable: past this many atoms the
@@ -138,6 +138,7 @@ class _Builder:
         self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
         self.top = self.leaf((frozenset({frozenset()}), True))  # anything goes: true
         self.root = self.intern(formula)
+        self._prune = prune
         self._register(self.root)
 
     def intern(self, f: Formula) -> int:
@@ -170,24 +171,26 @@ class _Builder:
         if i in self._up:
             return
         self._up[i] = frozenset((i,))
-        self._relate(i)
+        if self._prune:
+            self._relate(i)
 
     def _relate(self, i: int) -> None:
-        """Record which known temporal obligations obligation ``i`` implies, and which imply it.
+        """Record which known obligations obligation ``i`` implies, and which imply it.
 
-        Only a temporal obligation and those inside it are compared: redundancy comes from
+        Only an obligation and the obligations inside it are compared: redundancy comes from
         nesting. Unfolding ``F(p & F q)`` leaves it and ``F q`` pending as two disjuncts, and the
         first implies the second; ``p R (q R r)`` leaves it and ``q R r`` pending together, and
-        the first implies the second, which is then dropped from the set.
+        the first implies the second, which is then dropped from the set; so do the positions of
+        a chain of nexts, ``ack | X[!](ack | X[!] ack)`` and ``ack | X[!] ack``.
         """
         f = self.nodes[i]
         if isinstance(f, Bounded):
             self._relate_window(i, f)
             return
-        if not isinstance(f, _TEMPORAL):
+        if isinstance(f, Const):
             return
         implies, nodes, up, ids = self.implies, self.nodes, self._up, self.ids
-        below = frozenset(g for c in f.children() for g in c.walk() if isinstance(g, _TEMPORAL))
+        below = frozenset(g for c in f.children() for g in c.walk())
         pairs = [(i, ids[g]) for g in below if ids.get(g) in self._inside_of]
         pairs += [(j, i) for j, inner in self._inside_of.items() if f in inner]
         self._inside_of[i] = below
@@ -460,9 +463,6 @@ class _Builder:
         return self._fold(parts, self.disj, self.bottom)
 
 
-_TEMPORAL = (Finally, Globally, Until, WeakUntil, Release, StrongRelease)
-
-
 def prepare(formula: Formula) -> Formula:
     """The formula the construction starts from: simplified, in negation normal form, and
     rewritten by the finite-trace laws of :mod:`ltlshield.finite`."""
@@ -471,7 +471,10 @@ def prepare(formula: Formula) -> Formula:
     return normal if rewritten is normal else simplify(rewritten)
 
 
-#: A conjunction (disjunction) whose direct construction passes this many states is built
+#: A formula whose construction passes this many states is built again, relating its
+#: obligations by implication (small automata are faster to build without).
+PLAIN_STATES = 32
+#: A conjunction (disjunction) whose construction passes this many states even so is built
 #: instead as the product of its operands' minimal DFAs, minimised after each product.
 DIRECT_STATES = 400
 
@@ -496,16 +499,24 @@ def build_minimal_dfa(
 
 
 def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
-    """``f`` directly while that stays small; an ``&``/``|`` otherwise by products.
+    """``f`` directly while that stays small, then with pruning by implication, and an
+    ``&``/``|`` by products once even that grows large.
 
-    The direct construction is the faster for small automata. For large ones a state of a
-    conjunction holds every combination of its operands' pending obligations, while the product
-    pairs the operands' minimal states, each pair one BDD apply.
+    Most formulas need a few dozen states, where relating obligations costs more than it saves,
+    and a formula without a temporal operator inside another has nothing to relate. For large
+    automata a state of a conjunction holds every combination of its operands' pending
+    obligations, while the product pairs the operands' minimal states, each pair one BDD apply.
     """
+    prune = _nests(f)
+    if prune:
+        try:
+            return _explore(f, atoms, budget, cap=PLAIN_STATES, prune=False)
+        except _TooManyStates:
+            pass
     if not isinstance(f, And | Or):
-        return _explore(f, atoms, budget, cap=None)
+        return _explore(f, atoms, budget, cap=None, prune=prune)
     try:
-        return _explore(f, atoms, budget, cap=DIRECT_STATES)
+        return _explore(f, atoms, budget, cap=DIRECT_STATES, prune=prune)
     except _TooManyStates:
         pass
     # smallest first: the early products, which later ones multiply, stay small
@@ -516,10 +527,27 @@ def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
     return out
 
 
-def _explore(f: Formula, atoms: tuple[Atom, ...], budget: _Budget, *, cap: int | None) -> RawDFA:
-    """The direct construction: progression from ``f``, then minimisation."""
+_OBLIGING = (Next, StrongNext, Bounded, Finally, Globally, Until, WeakUntil, Release, StrongRelease)
+
+
+def _nests(f: Formula) -> bool:
+    """Whether some temporal operator of ``f`` has another below it (one pass, bottom-up)."""
+    holds: dict[Formula, bool] = {}  # node -> whether it is or holds a temporal operator
+    for node in reversed(list(f.walk())):  # children before parents
+        inner = any(holds[c] for c in node.children())
+        if inner and isinstance(node, _OBLIGING):
+            return True
+        holds[node] = inner or isinstance(node, _OBLIGING)
+    return False
+
+
+def _explore(
+    f: Formula, atoms: tuple[Atom, ...], budget: _Budget, *, cap: int | None, prune: bool
+) -> RawDFA:
+    """The direct construction: progression from ``f`` (pruning the obligation sets by
+    implication, with ``prune``), then minimisation."""
     bdd = BDD()
-    builder = _Builder(f, atoms, bdd, budget)
+    builder = _Builder(f, atoms, bdd, budget, prune=prune)
     # DFA states are leaves; explore those reachable from the initial one, breadth-first (the
     # other leaves are partial results of BDD operations).
     initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
