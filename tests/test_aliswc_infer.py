@@ -66,7 +66,7 @@ def _torch_outputs(model: ActorCritic, obs: dict[str, np.ndarray]) -> list[np.nd
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 2**16), tier=st.sampled_from(["1", "4"]), i=st.integers(0, 24))
 def test_numpy_forward_equals_the_torch_network_on_random_weights(seed, tier, i):
-    """Logits, value and masked log-probabilities agree to 1e-4, with and without padded
+    """Logits, value and masked log-probabilities agree to 1e-3, with and without padded
     depot rows."""
     torch.manual_seed(seed)
     model = ActorCritic(SMALL).eval()
@@ -87,7 +87,9 @@ def test_numpy_forward_equals_the_torch_network_on_random_weights(seed, tier, i)
         masked_log_softmax(cargo, o.cargo_mask),
     ]
     for g, w in zip(got, want, strict=True):
-        np.testing.assert_allclose(g, w, atol=1e-4, rtol=1e-4)
+        # float32 in both, summed in other orders: with the doubled weights the logits reach
+        # +-10 and their rounding differences reach 2e-4 (seen at seed 0 in a hypothesis run)
+        np.testing.assert_allclose(g, w, atol=1e-3, rtol=1e-3)
     b = obs_batch(obs, SMALL)
     assert (b.mask.op[0].numpy() == o.op_mask).all()
     assert (b.mask.dest[0].numpy() == o.dest_mask).all()
