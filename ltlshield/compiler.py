@@ -463,12 +463,19 @@ class _Builder:
         return self._fold(parts, self.disj, self.bottom)
 
 
-def prepare(formula: Formula) -> Formula:
-    """The formula the construction starts from: simplified, in negation normal form, and
-    rewritten by the finite-trace laws of :mod:`ltlshield.finite`."""
+def prepare(formula: Formula) -> tuple[Formula, bool]:
+    """The formula the construction starts from: simplified, in negation normal form, and,
+    where it holds several ``G F g`` / ``F G g``, rewritten by the finite-trace laws of
+    :mod:`ltlshield.finite`; and whether a temporal operator of it has another below it."""
     normal = nnf(simplify(formula))
+    _, nests, recurrences = _shape(normal)
+    if recurrences < 2:  # one G F g alone is two obligations: nothing to merge
+        return normal, nests
     rewritten = finite_rewrite(normal)
-    return normal if rewritten is normal else simplify(rewritten)
+    if rewritten is normal:
+        return normal, nests
+    rewritten = simplify(rewritten)
+    return rewritten, _shape(rewritten)[1]
 
 
 #: A formula whose construction passes this many states is built again, relating its
@@ -495,10 +502,13 @@ def build_minimal_dfa(
     """
     budget = _Budget(formula, max_states, timeout)
     atoms = tuple(sorted(formula.atoms(), key=str))
-    return _build(prepare(formula), atoms, budget)
+    prepared, nests = prepare(formula)
+    return _build(prepared, atoms, budget, nests=nests)
 
 
-def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
+def _build(
+    f: Formula, atoms: tuple[Atom, ...], budget: _Budget, *, nests: bool | None = None
+) -> RawDFA:
     """``f`` directly while that stays small, then with pruning by implication, and an
     ``&``/``|`` by products once even that grows large.
 
@@ -507,7 +517,7 @@ def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
     automata a state of a conjunction holds every combination of its operands' pending
     obligations, while the product pairs the operands' minimal states, each pair one BDD apply.
     """
-    prune = _nests(f)
+    prune = _shape(f)[1] if nests is None else nests
     if prune:
         try:
             return _explore(f, atoms, budget, cap=PLAIN_STATES, prune=False)
@@ -530,15 +540,22 @@ def _build(f: Formula, atoms: tuple[Atom, ...], budget: _Budget) -> RawDFA:
 _OBLIGING = (Next, StrongNext, Bounded, Finally, Globally, Until, WeakUntil, Release, StrongRelease)
 
 
-def _nests(f: Formula) -> bool:
-    """Whether some temporal operator of ``f`` has another below it (one pass, bottom-up)."""
-    holds: dict[Formula, bool] = {}  # node -> whether it is or holds a temporal operator
-    for node in reversed(list(f.walk())):  # children before parents
-        inner = any(holds[c] for c in node.children())
-        if inner and isinstance(node, _OBLIGING):
-            return True
-        holds[node] = inner or isinstance(node, _OBLIGING)
-    return False
+def _shape(f: Formula) -> tuple[bool, bool, int]:
+    """One pass over ``f``: whether it holds a temporal operator, whether one has another below
+    it, and how many ``G F g`` / ``F G g`` it holds."""
+    below = False
+    nests = False
+    recurrences = 0
+    for c in f.children():
+        c_below, c_nests, c_rec = _shape(c)
+        below = below or c_below
+        nests = nests or c_nests
+        recurrences += c_rec
+    here = isinstance(f, _OBLIGING)
+    if here and isinstance(f, Finally | Globally):
+        other = Globally if isinstance(f, Finally) else Finally
+        recurrences += isinstance(f.arg, other)
+    return here or below, nests or (here and below), recurrences
 
 
 def _explore(
