@@ -189,18 +189,14 @@ class _Builder:
             return
         if isinstance(f, Const):
             return
-        implies, nodes, up, ids = self.implies, self.nodes, self._up, self.ids
+        ids = self.ids
         below = frozenset(g for c in f.children() for g in c.walk())
         pairs = [(i, ids[g]) for g in below if ids.get(g) in self._inside_of]
         pairs += [(j, i) for j, inner in self._inside_of.items() if f in inner]
         self._inside_of[i] = below
         for outer, inner_id in pairs:
-            for a, b in ((outer, inner_id), (inner_id, outer)):
-                if implies(nodes[a], nodes[b]):
-                    up[a] = up[a] | {b}
-                    self._implied = True
-                    self._up_of.clear()
-                    self._reduced.clear()
+            self._compare(outer, inner_id)
+            self._compare(inner_id, outer)
 
     def _relate_window(self, i: int, f: Bounded) -> None:
         """A window (``F[lo..hi] a``) against the other windows of the same operator over the
@@ -208,13 +204,17 @@ class _Builder:
         request, and the tightest makes the others redundant."""
         same = self._windows.setdefault((type(f), f.arg), [])
         for j in same:
-            for a, b in ((i, j), (j, i)):
-                if self.implies(self.nodes[a], self.nodes[b]):
-                    self._up[a] = self._up[a] | {b}
-                    self._implied = True
-                    self._up_of.clear()
-                    self._reduced.clear()
+            self._compare(i, j)
+            self._compare(j, i)
         same.append(i)
+
+    def _compare(self, a: int, b: int) -> None:
+        """Record ``a -> b`` when the implication test shows it (caches that read it reset)."""
+        if self.implies(self.nodes[a], self.nodes[b]):
+            self._up[a] = self._up[a] | {b}
+            self._implied = True
+            self._up_of.clear()
+            self._reduced.clear()
 
     def _up_set(self, t: frozenset[int]) -> frozenset[int]:
         """Every obligation the conjunction of ``t`` is known to imply."""
