@@ -27,14 +27,14 @@ the work; exceeding either raises an error that names the bound.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 
 from ltlshield.bdd import BDD, terminals
 from ltlshield.dfa import RawDFA, minimise, product
 from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import finite_rewrite
-from ltlshield.implication import Implication
 from ltlshield.normal import nnf, simplify
+from ltlshield.obligations import Obligations, StateKey
 from ltlshield.printer import to_string
 from ltlshield.syntax import (
     And,
@@ -58,8 +58,6 @@ from ltlshield.syntax import (
 
 __all__ = ["BDD", "RawDFA", "build_minimal_dfa", "prepare", "terminals"]
 
-# A state: a DNF of obligations (frozenset of frozensets of subformula ids)
-StateKey = frozenset[frozenset[int]]
 Leaf = tuple[StateKey, bool]
 
 _CHECK_EVERY = 256  # leaf combinations between two looks at the clock
@@ -117,7 +115,6 @@ class _Builder:
         self.bdd = bdd
         self.budget = budget
         self.steps = 0
-        self.implies = Implication()
         self.ids: dict[Formula, int] = {}
         self.nodes: list[Formula] = []
         self.leaves: list[Leaf] = []
@@ -126,20 +123,12 @@ class _Builder:
         self._conj: dict[frozenset[int], int] = {}
         self._and: dict[tuple[int, int], int] = {}
         self._or: dict[tuple[int, int], int] = {}
-        self._atoms_of: dict[int, frozenset[Atom]] = {}
-        # obligation id -> the obligations it implies (itself included); see _register
-        self._up: dict[int, frozenset[int]] = {}
-        self._up_of: dict[frozenset[int], frozenset[int]] = {}
-        self._reduced: dict[frozenset[int], frozenset[int]] = {}
-        self._inside_of: dict[int, frozenset[Formula]] = {}  # obligation -> temporal ones inside
-        self._windows: dict[tuple[type, Formula], list[int]] = {}  # bounded ones, by operand
-        self._implied = False  # whether any obligation implies another
         self.true_id = self.intern(Const(True))
         self.bottom = self.leaf((frozenset(), False))  # no continuation, may not end: false
         self.top = self.leaf((frozenset({frozenset()}), True))  # anything goes: true
+        self.obligations = Obligations(self.nodes, self.ids, prune=prune)
         self.root = self.intern(formula)
-        self._prune = prune
-        self._register(self.root)
+        self.obligations.register(self.root)
 
     def intern(self, f: Formula) -> int:
         got = self.ids.get(f)
@@ -158,113 +147,6 @@ class _Builder:
             self.leaves.append(value)
         return ~got
 
-    # -- obligation sets ----------------------------------------------------------------------
-
-    def _atoms(self, i: int) -> frozenset[Atom]:
-        got = self._atoms_of.get(i)
-        if got is None:
-            got = self._atoms_of[i] = self.nodes[i].atoms()
-        return got
-
-    def _register(self, i: int) -> None:
-        """Note obligation ``i``; relate it to the others once pruning is on."""
-        if i in self._up:
-            return
-        self._up[i] = frozenset((i,))
-        if self._prune:
-            self._relate(i)
-
-    def _relate(self, i: int) -> None:
-        """Record which known obligations obligation ``i`` implies, and which imply it.
-
-        Only an obligation and the obligations inside it are compared: redundancy comes from
-        nesting. Unfolding ``F(p & F q)`` leaves it and ``F q`` pending as two disjuncts, and the
-        first implies the second; ``p R (q R r)`` leaves it and ``q R r`` pending together, and
-        the first implies the second, which is then dropped from the set; so do the positions of
-        a chain of nexts, ``ack | X[!](ack | X[!] ack)`` and ``ack | X[!] ack``.
-        """
-        f = self.nodes[i]
-        if isinstance(f, Bounded):
-            self._relate_window(i, f)
-            return
-        if isinstance(f, Const):
-            return
-        ids = self.ids
-        below = frozenset(g for c in f.children() for g in c.walk())
-        pairs = [(i, ids[g]) for g in below if ids.get(g) in self._inside_of]
-        pairs += [(j, i) for j, inner in self._inside_of.items() if f in inner]
-        self._inside_of[i] = below
-        for outer, inner_id in pairs:
-            self._compare(outer, inner_id)
-            self._compare(inner_id, outer)
-
-    def _relate_window(self, i: int, f: Bounded) -> None:
-        """A window (``F[lo..hi] a``) against the other windows of the same operator over the
-        same ``a``: unfolding ``G(req -> F[0..9] ack)`` leaves one shifted window pending per
-        request, and the tightest makes the others redundant."""
-        same = self._windows.setdefault((type(f), f.arg), [])
-        for j in same:
-            self._compare(i, j)
-            self._compare(j, i)
-        same.append(i)
-
-    def _compare(self, a: int, b: int) -> None:
-        """Record ``a -> b`` when the implication test shows it (caches that read it reset)."""
-        if self.implies(self.nodes[a], self.nodes[b]):
-            self._up[a] = self._up[a] | {b}
-            self._implied = True
-            self._up_of.clear()
-            self._reduced.clear()
-
-    def _up_set(self, t: frozenset[int]) -> frozenset[int]:
-        """Every obligation the conjunction of ``t`` is known to imply."""
-        got = self._up_of.get(t)
-        if got is None:
-            up = self._up
-            got = frozenset().union(*(up.get(f, (f,)) for f in t)) if t else t
-            self._up_of[t] = got
-        return got
-
-    def _reduce(self, s: frozenset[int]) -> frozenset[int]:
-        """``s`` without the obligations another of ``s`` implies (the same conjunction)."""
-        if len(s) < 2:
-            return s
-        got = self._reduced.get(s)
-        if got is None:
-            up = self._up
-            kept = [
-                g
-                for g in s
-                if not any(f != g and g in up[f] and (f < g or f not in up[g]) for f in s)
-            ]
-            got = self._reduced[s] = s if len(kept) == len(s) else frozenset(kept)
-        return got
-
-    def dnf(self, sets: Iterable[frozenset[int]]) -> StateKey:
-        """The DNF of ``sets`` without redundant sets (and, once some obligation is known to
-        imply another, without redundant obligations)."""
-        if not self._implied:
-            kept: list[frozenset[int]] = []
-            for t in sorted(set(sets), key=len):
-                if not any(k <= t for k in kept):
-                    kept.append(t)
-            return frozenset(kept)
-        kept = []
-        for t in sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s))):
-            if not any(k <= t for k in kept):
-                kept.append(t)
-        if len(kept) < 2:
-            return frozenset(kept)
-        # t goes if its conjunction implies another set's; of two equivalent sets the first stays
-        ups = [self._up_set(t) for t in kept]
-        return frozenset(
-            t
-            for i, t in enumerate(kept)
-            if not any(
-                j != i and s <= ups[i] and (j < i or not t <= ups[j]) for j, s in enumerate(kept)
-            )
-        )
-
     # -- BDD operations ---------------------------------------------------------------------
 
     def _combine(self, u: int, v: int, conj: bool) -> int:
@@ -274,8 +156,8 @@ class _Builder:
             self.budget.clock()
         (n1, e1), (n2, e2) = self.leaves[~u], self.leaves[~v]
         if conj:
-            return self.leaf((self.dnf([a | b for a in n1 for b in n2]), e1 and e2))
-        return self.leaf((self.dnf(n1 | n2), e1 or e2))
+            return self.leaf((self.obligations.dnf([a | b for a in n1 for b in n2]), e1 and e2))
+        return self.leaf((self.obligations.dnf(n1 | n2), e1 or e2))
 
     def _apply_rec(self, u: int, v: int, conj: bool) -> int:
         """``u & v`` (``conj``) or ``u | v``, combining leaves; recursive, one frame per
@@ -390,7 +272,7 @@ class _Builder:
     def obligation(self, f: Formula, strong: bool) -> int:
         """``X f`` (``strong=False``) or ``X[!] f`` as a leaf."""
         i = self.intern(f)
-        self._register(i)
+        self.obligations.register(i)
         # X[!] true only says "a next step exists": no obligation needed. X false is kept: it
         # holds exactly at the last step, and its obligation leads to the dead state.
         nxt = frozenset() if i == self.true_id else frozenset((i,))
