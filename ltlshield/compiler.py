@@ -455,7 +455,9 @@ def _explore(
     succ: dict[int, list[int]] = {}
     by_next: dict[StateKey, tuple[int, list[int]]] = {}
     seen = {initial}
-    limit = cap if cap is not None else float("inf")
+    # A capped attempt gives way to the next strategy rather than report the caller's bound:
+    # only the last one (cap None) may raise AutomatonTooLargeError.
+    limit = float("inf") if cap is None else min(cap, budget.limit)
     for q in states:  # states grow while we explore
         if len(states) % 64 == 0:
             budget.clock()
@@ -469,8 +471,9 @@ def _explore(
             if t not in seen:
                 seen.add(t)
                 states.append(t)
-                budget.states(len(states))
                 if len(states) > limit:
                     raise _TooManyStates
+                if cap is None:
+                    budget.states(len(states))
     accepting = [end for _, end in builder.leaves]
     return minimise(atoms, states, accepting, roots, succ, bdd, budget)

@@ -218,3 +218,9 @@ def test_implication_between_windows_is_sound() -> None:
 def test_a_deadline_per_request_keeps_only_the_tightest() -> None:
     # one pending window per request would be 2^n states; the tightest one is all that counts
     assert ltlshield.compile("G(req -> F[0..30!] ack)", max_states=40).num_states == 33
+
+
+def test_the_state_bound_is_held_by_the_construction_that_finishes() -> None:
+    """Without pruning this explores 66 states; with it, 10: a bound of 20 holds, since the
+    first attempt gives way instead of failing."""
+    assert ltlshield.compile("G(req -> F[0..6!] ack)", max_states=20).num_states == 9
