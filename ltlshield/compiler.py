@@ -10,18 +10,23 @@ How it works (see ``docs/design.md`` for the longer story):
    terminals are *leaves* ``(next, end)``: what the rest of the trace must satisfy if it goes on,
    and whether it may end here. ``&`` and ``|`` are BDD ``apply`` operations that combine leaves.
 3. ``next`` is a positive Boolean combination of obligations (subformulas), kept as a DNF: a set
-   of obligation sets, none of which implies another (syntactic implication,
-   :mod:`ltlshield.implication`, so ``F(p & F q) | F q`` is kept as ``F q``), and no obligation
-   of a set implied by another of the same set. Equal keys are equal functions; the construction
-   terminates because obligations are subformulas. A leaf is exactly a DFA state.
+   of obligation sets without supersets (:mod:`ltlshield.obligations`). Where obligations nest,
+   syntactic implication (:mod:`ltlshield.implication`) also removes the sets and obligations
+   others imply, so ``F(p & F q) | F q`` is kept as ``F q``. The construction terminates because
+   obligations are subformulas. A leaf is exactly a DFA state.
 4. The transition BDD of a state is the disjunction, over its obligation sets, of the conjunction
-   of their unfoldings; its terminals are the successor states. Edge labels are therefore
-   symbolic: nothing is enumerated over atoms a state does not test.
-5. Moore's partition refinement, with BDD signatures, gives the minimal complete DFA.
+   of their unfoldings; its terminals are the successor states. Only states reachable from the
+   initial one are explored. Edge labels are symbolic: nothing is enumerated over atoms a state
+   does not test.
+5. Moore's partition refinement, with BDD signatures, gives the minimal complete DFA
+   (:mod:`ltlshield.dfa`).
 
-Every walk is iterative and long conjunctions are combined as balanced trees, so a conjunction
-of thousands of clauses compiles in time close to linear. ``max_states`` and ``timeout`` bound
-the work; exceeding either raises an error that names the bound.
+The strategy (:func:`_build`): directly while the automaton stays small; with pruning by
+implication once it passes ``PLAIN_STATES``; a conjunction or disjunction that passes
+``DIRECT_STATES`` as the product of its operands' minimal DFAs. BDD operations recurse one frame
+per variable up to ``RECURSION_ATOMS`` atoms and are iterative past it, and long conjunctions are
+combined as balanced trees, so thousands of conjoined clauses compile in time close to linear.
+``max_states`` and ``timeout`` bound the work; exceeding either raises an error that names it.
 """
 
 from __future__ import annotations
