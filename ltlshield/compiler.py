@@ -34,8 +34,8 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 
-from ltlshield.bdd import BDD, terminals
-from ltlshield.dfa import RawDFA, minimise, product
+from ltlshield.bdd import BDD
+from ltlshield.dfa import RawDFA, TooManyStates, explore, minimise, product
 from ltlshield.errors import AutomatonTooLargeError, CompileTimeoutError
 from ltlshield.finite import finite_rewrite
 from ltlshield.normal import nnf, simplify
@@ -61,7 +61,7 @@ from ltlshield.syntax import (
     bounded,
 )
 
-__all__ = ["BDD", "RawDFA", "build_minimal_dfa", "prepare", "terminals"]
+__all__ = ["build_minimal_dfa", "prepare"]
 
 Leaf = tuple[StateKey, bool]
 
@@ -126,6 +126,7 @@ class _Builder:
         self._leaf_ids: dict[Leaf, int] = {}
         self._unfold: dict[int, int] = {}
         self._conj: dict[frozenset[int], int] = {}
+        self._transitions: dict[StateKey, int] = {}
         self._and: dict[tuple[int, int], int] = {}
         self._or: dict[tuple[int, int], int] = {}
         self.true_id = self.intern(Const(True))
@@ -339,15 +340,21 @@ class _Builder:
 
     def transitions(self, state: StateKey) -> int:
         """The transition BDD of a state: the disjunction over its obligation sets of their
-        conjunctions. Its terminals are the successor states (leaves)."""
-        parts = []
-        for obligations in state:
-            got = self._conj.get(obligations)
-            if got is None:
-                got = self._fold([self.unfold(i) for i in sorted(obligations)], self.conj, self.top)
-                self._conj[obligations] = got
-            parts.append(got)
-        return self._fold(parts, self.disj, self.bottom)
+        conjunctions. Its terminals are the successor states (leaves). Memoised: leaves that
+        differ only in acceptance move alike."""
+        got = self._transitions.get(state)
+        if got is None:
+            parts = []
+            for obligations in state:
+                conj = self._conj.get(obligations)
+                if conj is None:
+                    conj = self._fold(
+                        [self.unfold(i) for i in sorted(obligations)], self.conj, self.top
+                    )
+                    self._conj[obligations] = conj
+                parts.append(conj)
+            got = self._transitions[state] = self._fold(parts, self.disj, self.bottom)
+        return got
 
 
 def prepare(formula: Formula) -> tuple[Formula, bool]:
@@ -371,10 +378,6 @@ PLAIN_STATES = 32
 #: A conjunction (disjunction) whose construction passes this many states even so is built
 #: instead as the product of its operands' minimal DFAs, minimised after each product.
 DIRECT_STATES = 400
-
-
-class _TooManyStates(Exception):
-    """The direct construction passed its cap: decompose instead."""
 
 
 def build_minimal_dfa(
@@ -408,13 +411,13 @@ def _build(
     if prune:
         try:
             return _explore(f, atoms, budget, cap=PLAIN_STATES, prune=False)
-        except _TooManyStates:
+        except TooManyStates:
             pass
     if not isinstance(f, And | Or):
         return _explore(f, atoms, budget, cap=None, prune=prune)
     try:
         return _explore(f, atoms, budget, cap=DIRECT_STATES, prune=prune)
-    except _TooManyStates:
+    except TooManyStates:
         pass
     # smallest first: the early products, which later ones multiply, stay small
     parts = sorted((_build(a, atoms, budget) for a in f.args), key=lambda d: len(d.roots))
@@ -452,33 +455,11 @@ def _explore(
     implication, with ``prune``), then minimisation."""
     bdd = BDD()
     builder = _Builder(f, atoms, bdd, budget, prune=prune)
-    # DFA states are leaves; explore those reachable from the initial one, breadth-first (the
-    # other leaves are partial results of BDD operations).
+    # DFA states are leaves; explore those reachable from the initial one (the other leaves
+    # are partial results of BDD operations).
     initial = ~builder.leaf((frozenset({frozenset({builder.root})}), False))
-    states = [initial]
-    roots: dict[int, int] = {}
-    succ: dict[int, list[int]] = {}
-    by_next: dict[StateKey, tuple[int, list[int]]] = {}
-    seen = {initial}
-    # A capped attempt gives way to the next strategy rather than report the caller's bound:
-    # only the last one (cap None) may raise AutomatonTooLargeError.
-    limit = float("inf") if cap is None else min(cap, budget.limit)
-    for q in states:  # states grow while we explore
-        if len(states) % 64 == 0:
-            budget.clock()
-        nxt, _ = builder.leaves[q]
-        got = by_next.get(nxt)
-        if got is None:
-            root = builder.transitions(nxt)
-            got = by_next[nxt] = (root, terminals(bdd, root))
-        roots[q], succ[q] = got
-        for t in got[1]:
-            if t not in seen:
-                seen.add(t)
-                states.append(t)
-                if len(states) > limit:
-                    raise _TooManyStates
-                if cap is None:
-                    budget.states(len(states))
+    states, roots, succ = explore(
+        initial, lambda q: builder.transitions(builder.leaves[q][0]), bdd, budget, cap=cap
+    )
     accepting = [end for _, end in builder.leaves]
     return minimise(atoms, states, accepting, roots, succ, bdd, budget)

@@ -9,16 +9,19 @@ numbers, so their product is a BDD ``apply`` per pair of states.
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from typing import Protocol
 
 from ltlshield.bdd import BDD, copy, terminals
 from ltlshield.syntax import Atom
 
-__all__ = ["Budget", "RawDFA", "minimise", "product"]
+__all__ = ["Budget", "RawDFA", "TooManyStates", "explore", "minimise", "product"]
 
 
 class Budget(Protocol):
     """What the operations report their work to (the compiler's bounds)."""
+
+    limit: float  # the most states one exploration may reach
 
     def states(self, explored: int) -> None: ...
 
@@ -43,6 +46,50 @@ class RawDFA:
         self.accepting = accepting
         self.roots = roots
         self.bdd = bdd
+
+
+class TooManyStates(Exception):
+    """An exploration passed its cap (the caller then tries another construction)."""
+
+
+def explore(
+    initial: int,
+    transitions: Callable[[int], int],
+    bdd: BDD,
+    budget: Budget,
+    *,
+    cap: int | None = None,
+) -> tuple[list[int], dict[int, int], dict[int, list[int]]]:
+    """The states reachable from ``initial``, breadth-first: ``transitions(q)`` is the root of
+    state ``q``'s transition BDD in ``bdd``, whose terminals are its successors.
+
+    Returns the states (``initial`` first), each one's root and its sorted successors. Past
+    ``cap`` states, or the budget's ``max_states`` if lower, raises :class:`TooManyStates`: a
+    capped exploration is a first try, and only an uncapped one reports the budget.
+    """
+    limit = float("inf") if cap is None else min(cap, budget.limit)
+    states = [initial]
+    roots: dict[int, int] = {}
+    succ: dict[int, list[int]] = {}
+    succ_of: dict[int, list[int]] = {}  # by root: states of equal transitions share it
+    seen = {initial}
+    for q in states:  # states grow while we explore
+        if len(states) % 64 == 0:
+            budget.clock()
+        root = roots[q] = transitions(q)
+        got = succ_of.get(root)
+        if got is None:
+            got = succ_of[root] = terminals(bdd, root)
+        succ[q] = got
+        for t in got:
+            if t not in seen:
+                seen.add(t)
+                states.append(t)
+                if len(states) > limit:
+                    raise TooManyStates
+                if cap is None:
+                    budget.states(len(states))
+    return states, roots, succ
 
 
 def product(a: RawDFA, b: RawDFA, *, conj: bool, budget: Budget) -> RawDFA:
@@ -91,21 +138,11 @@ def product(a: RawDFA, b: RawDFA, *, conj: bool, budget: Budget) -> RawDFA:
             tasks.append((alo[u] if xu == x else u, blo[v] if xv == x else v, -1))
         return out[-1]
 
-    states = [pid(a.initial, b.initial)]
-    roots: dict[int, int] = {}
-    succ: dict[int, list[int]] = {}
-    seen = {states[0]}
-    for s in states:  # states grow while we explore
-        if len(states) % 64 == 0:
-            budget.clock()
+    def transitions(s: int) -> int:
         p, q = pairs[s]
-        root = roots[s] = apply(a.roots[p], b.roots[q])
-        succ[s] = terminals(bdd, root)
-        for t in succ[s]:
-            if t not in seen:
-                seen.add(t)
-                states.append(t)
-                budget.states(len(states))
+        return apply(a.roots[p], b.roots[q])
+
+    states, roots, succ = explore(pid(a.initial, b.initial), transitions, bdd, budget)
     both = [(a.accepting[p], b.accepting[q]) for p, q in pairs]
     accepting = [x and y if conj else x or y for x, y in both]
     return minimise(a.atoms, states, accepting, roots, succ, bdd, budget)
