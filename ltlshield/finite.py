@@ -97,11 +97,12 @@ def finite_rewrite(f: Formula) -> Formula:
         return f
     if isinstance(f, And | Or):
         args = [finite_rewrite(a) for a in f.args]
-        ends = [b for b in map(ending, args) if b is not None]
+        found = [(a, ending(a)) for a in args]
+        ends = [b for _, b in found if b is not None]
         if len(ends) < 2:
             return _same(f, args)
         merged = _at_last(type(f)(tuple(ends)))
-        rest = [a for a in args if ending(a) is None]
+        rest = [a for a, b in found if b is None]
         return merged if not rest else type(f)((*rest, merged))
     if isinstance(f, Finally | Globally):
         inner = finite_rewrite(f.arg)
