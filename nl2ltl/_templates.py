@@ -157,13 +157,13 @@ class Templates:
 
     def entries(self) -> Iterator[Marked]:
         """Every idiom, frame, joiner, connector, distractor and aside (not the reasons)."""
-        yield from (*self.safety, *self.precedence, *self.linked, *self.chain)
-        yield from (*self.train_safety, *self.train_precedence, *self.train_chain)
-        for frames in self.frames.values():
-            yield from frames
-        yield from (*self.connectors, *self.joiners, *self.mixers, *self.greetings)
-        yield from (*self.signoffs, *self.distractors, *self.train_distractors)
-        yield from (*self.asides_after, *self.asides_before)
+        groups: list[Sequence[Marked]] = [self.safety, self.precedence, self.linked, self.chain]
+        groups += [self.train_safety, self.train_precedence, self.train_chain]
+        groups += self.frames.values()
+        groups += [self.connectors, self.joiners, self.mixers, self.greetings, self.signoffs]
+        groups += [self.distractors, self.train_distractors, self.asides_after, self.asides_before]
+        for group in groups:
+            yield from group
 
 
 def load_templates(path: str | Path | None = None) -> Templates:
@@ -249,9 +249,9 @@ _PHRASES = {
     "asides_after": _Kind(None),
     "asides_before": _Kind(None),
 }
-_NESTED = {"frames": _STYLES, "reasons": ("safety", "order")}  # [frames.formal] ...
-_GROUPS = (*_RULES, *_CHAINS, "imperative", *_PHRASES, "end", "numbers", "nouns")
-_GROUPS = (*_GROUPS, "brief_nouns", "plurals")
+_NESTED = {"frames": _STYLES, "reasons": ("safety", "order")}
+_GROUPS = (*_RULES, *_CHAINS, "imperative", *_PHRASES, "end", "numbers", "nouns", "brief_nouns")
+_GROUPS = (*_GROUPS, "plurals")
 _NOUN_KINDS = ("robot", "task", "depot", "node")
 _NOUN_FORMS = ("word", "prefix", "hash", "no")
 
@@ -272,14 +272,15 @@ class _Reader:
         for name in _GROUPS:
             if name not in data:
                 raise self.fail(f"[{name}]", "missing group: the file must have every group")
+        rules = {name: self.idioms(name, data[name]) for name in _RULES}
+        chains = {name: self.chains(name, data[name]) for name in _CHAINS}
         numbers = self.table("[numbers]", data["numbers"], ("ranges", "words"), ("ranges", "words"))
         ranges = self.ranges(numbers["ranges"])
         phrases: dict[str, Any] = {}
         for name, kind in _PHRASES.items():
-            slots = kind.slots
-            if slots is None:
-                slots = (*_NUMBERS, *ranges, *(_IDS if kind.ids else ()))
-            if name in _NESTED:
+            slots = (*_NUMBERS, *ranges, *(_IDS if kind.ids else ()))
+            slots = slots if kind.slots is None else kind.slots
+            if name in _NESTED:  # [frames.formal] ...
                 parts = self.table(f"[{name}]", data[name], _NESTED[name], _NESTED[name])
                 phrases[name] = MappingProxyType(
                     {k: self.phrases(f"[{name}.{k}]", v, kind, slots) for k, v in parts.items()}
@@ -289,8 +290,6 @@ class _Reader:
         imperative = self.table("[imperative]", data["imperative"], ("words",), ("words",))
         end = self.table("[end]", data["end"], _STYLES, _STYLES)
         plurals = self.table("[plurals]", data["plurals"], ())
-        rules = {name: self.idioms(name, data[name]) for name in _RULES}
-        chains = {name: self.chains(name, data[name]) for name in _CHAINS}
         templates = Templates(
             safety=rules["safety"],
             precedence=rules["precedence"],
@@ -301,13 +300,13 @@ class _Reader:
             train_chain=chains["train_chain"],
             imperative=frozenset(self.strings("[imperative]", "words", imperative["words"])),
             **phrases,
-            end=MappingProxyType({s: self.string("[end]", s, end[s]) for s in _STYLES}),
+            end=MappingProxyType({k: self.string("[end]", k, end[k]) for k in _STYLES}),
             number_ranges=ranges,
             number_words=self.strings("[numbers]", "words", numbers["words"]),
             nouns=self.nouns("[nouns]", data["nouns"]),
             brief_nouns=self.nouns("[brief_nouns]", data["brief_nouns"]),
             plurals=MappingProxyType(
-                {w: self.string("[plurals]", w, p) for w, p in plurals.items()}
+                {k: self.string("[plurals]", k, v) for k, v in plurals.items()}
             ),
         )
         self.unique_ids(templates)
@@ -374,7 +373,8 @@ class _Reader:
                     f"{text!r} has an unknown placeholder {slot}; "
                     f"this group's are {', '.join(known) or 'none'}",
                 )
-        if "{" in _SLOT.sub("", text) or "}" in _SLOT.sub("", text):
+        rest = _SLOT.sub("", text)
+        if "{" in rest or "}" in rest:
             raise self.fail(where, f"{text!r} has a brace that opens or closes no placeholder")
         return [canon(slot) for slot in found]
 
@@ -529,7 +529,9 @@ class _Reader:
         out = {}
         for kind in _NOUN_KINDS:
             rows = table[kind]
-            for row in rows if isinstance(rows, list) and rows else [None]:
+            if not isinstance(rows, list) or not rows:
+                raise self.fail(where, f"{kind} must be a non-empty array of [form, word, weight]")
+            for row in rows:
                 ok = isinstance(row, list) and len(row) == 3 and row[0] in _NOUN_FORMS
                 ok = ok and isinstance(row[1], str) and bool(row[1])
                 ok = ok and isinstance(row[2], int | float) and not isinstance(row[2], bool)

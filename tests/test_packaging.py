@@ -44,6 +44,7 @@ def test_wheel_contains_the_grammar_and_the_console_scripts(wheel):
         names = zf.namelist()
         assert "ltlshield/_grammar/ltl.lark" in names
         assert "ltlshield/_grammar/ltl.lalr" in names
+        assert "nl2ltl/data/templates.toml" in names  # the corpus generator's templates
         entry = next(n for n in names if n.endswith("entry_points.txt"))
         scripts = zf.read(entry).decode()
     for script in ("ltlshield = ltlshield.cli:main", "nl2ltl = ", "robosched = "):
@@ -136,3 +137,16 @@ def test_installed_wheel_parses_a_formula(wheel, tmp_path):
         check=False,
     )
     assert rs.returncode == 0 and "greedy" in rs.stdout, rs.stderr
+    # the corpus generator reads its templates from the installed package
+    corpus = subprocess.run(
+        [
+            *(str(py), "-m", "nl2ltl.corpus", "--out", str(tmp_path / "corpus")),
+            *("--train", "2", "--simple", "2", "--hard", "2"),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        check=False,
+    )
+    assert corpus.returncode == 0, corpus.stderr
+    assert len((tmp_path / "corpus" / "hard.jsonl").read_text().splitlines()) == 2
