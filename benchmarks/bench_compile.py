@@ -44,8 +44,9 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
 
 import ltlshield
-from ltlshield import parse, to_string
+from ltlshield import parse
 from ltlshield.automaton import Automaton
+from ltlshield.printer import to_string
 from ltlshield.syntax import (
     FALSE,
     TRUE,

@@ -48,7 +48,8 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
 
 import ltlshield
-from ltlshield import parse, to_string
+from ltlshield import parse
+from ltlshield.printer import to_string
 from ltlshield.syntax import (
     TRUE,
     And,

@@ -9,37 +9,48 @@ objects; the formulas are::
 
 Node ids follow the paper: depot ``d`` is node ``d`` and task ``t`` is node ``D + t``.
 
+This module is the scheduler's one clause vocabulary: :func:`visit` and :func:`done` build its
+atoms, :func:`atom_ids` reads their ids back, :meth:`Environment.unknown_ids` checks ids against
+the sizes of an environment, and :func:`precedence_cycle` finds an order no schedule can keep.
+
 >>> SequentialClause(1, 4).to_formula().__str__()
 '!done(t4) U done(t1)'
 >>> clause_from_formula("G !visit(r3, n12)")
 SafetyClause(agent_id=3, node_id=12)
+>>> atom_ids(visit(3, "*"))
+(3, None)
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Hashable, Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 from ltlshield.errors import ClauseError
 from ltlshield.normal import simplify
 from ltlshield.parse import as_formula
-from ltlshield.syntax import ID_PREFIXES, Atom, Formula, Globally, Not, Until, WeakUntil
+from ltlshield.syntax import ID_PREFIXES, WILDCARD, Atom, Formula, Globally, Not, Until, WeakUntil
 
 __all__ = [
     "Clause",
     "Environment",
     "SafetyClause",
     "SequentialClause",
+    "UnknownId",
+    "atom_ids",
     "clause_from_dict",
     "clause_from_formula",
     "done",
     "enforced_precedence",
+    "precedence_cycle",
     "visit",
 ]
 
 _ID = re.compile(r"([a-z])(\d+)\Z")  # bare numbers are prefixed when an atom is made
+#: The kind of id each prefix names.
+_KINDS = {"r": "robot", "n": "node", "t": "task"}
 
 
 def visit(robot: int | str, node: int | str) -> Atom:
@@ -58,6 +69,64 @@ def _check_id(value: object, what: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         raise ClauseError(f"{what} id must be a non-negative int, got {value!r}")
     return value
+
+
+def atom_ids(atom: Atom) -> tuple[int | None, ...]:
+    """The ids a scheduler atom names, one per argument: ``(robot, node)`` for ``visit(rI, nJ)``,
+    ``(task,)`` for ``done(tK)``; None stands for the wildcard ``*``.
+
+    Raises:
+        ClauseError: ``atom`` is no ``visit`` or ``done`` atom, or an argument is no id of its
+            position's kind (``r3`` or ``3`` for a robot).
+
+    >>> atom_ids(visit(3, 12)), atom_ids(done(5)), atom_ids(visit("*", 7))
+    ((3, 12), (5,), (None, 7))
+    """
+    prefixes = ID_PREFIXES.get((atom.name, len(atom.args)))
+    if prefixes is None:
+        raise ClauseError(
+            f"{atom} is not a scheduler atom; use visit(rI, nJ) (robot I moves to node J) "
+            "or done(tK) (task K is completed), '*' for any"
+        )
+    return tuple(
+        _arg_id(arg, prefix, atom) for arg, prefix in zip(atom.args, prefixes, strict=True)
+    )
+
+
+def _arg_id(arg: str, prefix: str, atom: Atom) -> int | None:
+    if arg == WILDCARD:
+        return None
+    m = _ID.match(arg)
+    if not m or m.group(1) != prefix:
+        raise ClauseError(
+            f"{atom}: argument {arg!r} is not a {_KINDS[prefix]} id like {prefix}3 or 3"
+        )
+    return int(m.group(2))
+
+
+@dataclass(frozen=True, slots=True)
+class UnknownId:
+    """An id that a clause names and its environment lacks.
+
+    Attributes:
+        kind: ``"robot"``, ``"node"`` or ``"task"``.
+        id: the id.
+        limit: how many of that kind the environment has (ids ``0..limit-1`` exist).
+        field: the clause object's field that names it (``"agent_id"``, ...); ``""`` in a formula.
+        atom: the atom that names it, in a formula; None for a clause object.
+    """
+
+    kind: str
+    id: int
+    limit: int
+    field: str = ""
+    atom: Atom | None = None
+
+    def __str__(self) -> str:
+        return (
+            f"{self.kind} {self.id} does not exist (the environment has {self.kind}s "
+            f"0..{self.limit - 1})"
+        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -91,10 +160,38 @@ class Environment:
             "num_depots": self.num_depots,
         }
 
-    def ids_outside(self, formula: Formula | str) -> tuple[str, ...]:
-        """What the ``visit(rI, nJ)`` and ``done(tK)`` atoms of ``formula`` name that this
-        environment lacks, one message per id, in the order of the formula's text; other atoms
-        and wildcards are not checked.
+    def unknown_ids(self, clause: Clause | str) -> tuple[UnknownId, ...]:
+        """The ids ``clause`` names that this environment lacks.
+
+        For a clause object, its fields in order (robot before node, predecessor before
+        successor). For a formula, the ids of its ``visit`` and ``done`` atoms, once each, in the
+        order of the formula's text; other atoms, wildcards and arguments that are no id of
+        their position's kind are not checked (:func:`atom_ids` rejects those).
+
+        >>> env = Environment(num_agents=4, num_tasks=10, num_depots=2)
+        >>> [(u.kind, u.id, u.field) for u in env.unknown_ids(SafetyClause(7, 3))]
+        [('robot', 7, 'agent_id')]
+        """
+        if isinstance(clause, SafetyClause | SequentialClause):
+            return tuple(self._unknown_fields(clause))
+        found: dict[tuple[str, int], UnknownId] = {}
+        for atom in as_formula(clause).walk():
+            if not isinstance(atom, Atom):
+                continue
+            for arg, prefix in zip(
+                atom.args, ID_PREFIXES.get((atom.name, len(atom.args)), ()), strict=False
+            ):
+                m = _ID.match(arg)
+                if not m or m.group(1) != prefix:
+                    continue
+                kind, value = _KINDS[prefix], int(m.group(2))
+                limit = self._limit(kind)
+                if value >= limit and (kind, value) not in found:
+                    found[kind, value] = UnknownId(kind, value, limit, atom=atom)
+        return tuple(found.values())
+
+    def ids_outside(self, formula: Clause | str) -> tuple[str, ...]:
+        """What :meth:`unknown_ids` finds, one message per id.
 
         >>> env = Environment(num_agents=4, num_tasks=10, num_depots=2)
         >>> for problem in env.ids_outside("G !visit(r7, n3) & F done(t12)"):
@@ -102,24 +199,24 @@ class Environment:
         robot 7 does not exist (the environment has robots 0..3)
         task 12 does not exist (the environment has tasks 0..9)
         """
-        limits = {"r": ("robot", self.num_agents), "n": ("node", self.num_nodes)}
-        limits["t"] = ("task", self.num_tasks)
-        found: dict[tuple[str, int], str] = {}
-        for atom in as_formula(formula).walk():
-            if not isinstance(atom, Atom) or (atom.name, len(atom.args)) not in ID_PREFIXES:
-                continue
-            for arg in atom.args:
-                m = _ID.match(arg)
-                if not m or m.group(1) not in limits:
-                    continue
-                kind, limit = limits[m.group(1)]
-                value = int(m.group(2))
-                if value >= limit:
-                    found[kind, value] = (
-                        f"{kind} {value} does not exist (the environment has {kind}s "
-                        f"0..{limit - 1})"
-                    )
-        return tuple(found.values())
+        return tuple(map(str, self.unknown_ids(formula)))
+
+    def _limit(self, kind: str) -> int:
+        return {"robot": self.num_agents, "node": self.num_nodes, "task": self.num_tasks}[kind]
+
+    def _unknown_fields(self, clause: SafetyClause | SequentialClause) -> list[UnknownId]:
+        if isinstance(clause, SafetyClause):
+            named = [("robot", "agent_id", clause.agent_id), ("node", "node_id", clause.node_id)]
+        else:
+            named = [
+                ("task", "predecessor_task_id", clause.predecessor_task_id),
+                ("task", "successor_task_id", clause.successor_task_id),
+            ]
+        return [
+            UnknownId(kind, value, self._limit(kind), field=name)
+            for kind, name, value in named
+            if value >= self._limit(kind)
+        ]
 
 
 @dataclass(frozen=True, slots=True)
@@ -166,7 +263,9 @@ class SequentialClause:
         }
 
 
-Clause = SafetyClause | SequentialClause
+#: A scheduler rule: a clause object of one of the paper's two families, or any formula over
+#: ``visit(rI, nJ)`` and ``done(tK)`` atoms.
+Clause = SafetyClause | SequentialClause | Formula
 
 
 def enforced_precedence(predecessor_task: int, successor_node: int) -> Formula:
@@ -174,7 +273,7 @@ def enforced_precedence(predecessor_task: int, successor_node: int) -> Formula:
     return WeakUntil(Not(visit("*", successor_node)), done(predecessor_task))
 
 
-def clause_from_dict(obj: Mapping[str, Any]) -> Clause:
+def clause_from_dict(obj: Mapping[str, Any]) -> SafetyClause | SequentialClause:
     """A clause object of the paper's schema; unknown or missing keys are errors."""
     if not isinstance(obj, Mapping):
         raise ClauseError(f"a clause is a JSON object, got {type(obj).__name__}")
@@ -202,14 +301,16 @@ def clause_from_dict(obj: Mapping[str, Any]) -> Clause:
     return SafetyClause(*args) if kind == "safety" else SequentialClause(*args)
 
 
-def _arg_id(arg: str, prefix: str, where: str) -> int:
-    m = _ID.match(arg)
-    if not m or m.group(1) != prefix:
-        raise ClauseError(f"{where}: argument {arg!r} is not an id like {prefix}3 or 3")
-    return int(m.group(2))
+def _ids(atom: Atom, formula: Formula) -> tuple[int, ...]:
+    """The ids of a clause's concrete atom (:func:`atom_ids`), the formula named in an error."""
+    try:
+        ids = atom_ids(atom)
+    except ClauseError as err:
+        raise ClauseError(f"{formula}: {err}") from None
+    return tuple(i for i in ids if i is not None)
 
 
-def clause_from_formula(formula: str | Formula) -> Clause:
+def clause_from_formula(formula: str | Formula) -> SafetyClause | SequentialClause:
     """The clause object of a safety (``G !visit(r, n)``) or sequential (``!done(tB) U done(tA)``)
     formula; any other formula is a :class:`ClauseError`."""
     f = simplify(as_formula(formula))
@@ -221,8 +322,8 @@ def clause_from_formula(formula: str | Formula) -> Clause:
         and len(f.arg.arg.args) == 2
         and not f.arg.arg.is_pattern
     ):
-        r, n = f.arg.arg.args
-        return SafetyClause(_arg_id(r, "r", str(f)), _arg_id(n, "n", str(f)))
+        r, n = _ids(f.arg.arg, f)
+        return SafetyClause(r, n)
     if (
         isinstance(f, Until)
         and isinstance(f.left, Not)
@@ -235,9 +336,42 @@ def clause_from_formula(formula: str | Formula) -> Clause:
         and not f.left.arg.is_pattern
         and not f.right.is_pattern
     ):
-        b = _arg_id(f.left.arg.args[0], "t", str(f))
-        a = _arg_id(f.right.args[0], "t", str(f))
+        (b,) = _ids(f.left.arg, f)
+        (a,) = _ids(f.right, f)
         return SequentialClause(a, b)
     raise ClauseError(
         f"{f} is not a scheduler clause: expected 'G !visit(rA, nV)' or '!done(tB) U done(tA)'"
     )
+
+
+_Node = TypeVar("_Node", bound=Hashable)
+
+
+def precedence_cycle(pairs: Iterable[tuple[_Node, _Node]]) -> tuple[_Node, ...]:
+    """A shortest cycle of the precedence graph whose edges are ``pairs`` (``(a, b)``: a comes
+    before b), as a closed path ``(a, b, a)``; ``()`` when the graph has none, so that some order
+    keeps every pair.
+
+    Of the shortest cycles it gives the one through the first node, in the order of the nodes'
+    text, and from there the first found by breadth-first search in that order.
+
+    >>> precedence_cycle([(1, 2), (2, 3), (3, 1), (3, 4)])
+    (1, 2, 3, 1)
+    >>> precedence_cycle([(1, 2), (2, 3)])
+    ()
+    """
+    edges = sorted(dict.fromkeys(pairs), key=lambda e: (str(e[0]), str(e[1])))
+    if not edges:
+        return ()
+    import networkx as nx  # here, not at the top: most commands never look for a cycle
+
+    graph = nx.DiGraph(edges)  # each node's successors in the order of their text
+    if nx.is_directed_acyclic_graph(graph):
+        return ()
+    best: list[_Node] = []
+    for start in sorted(graph, key=str):
+        paths = nx.single_source_shortest_path(graph, start)  # in breadth-first order
+        last = next((u for u in paths if graph.has_edge(u, start)), None)
+        if last is not None and (not best or len(paths[last]) + 1 < len(best)):
+            best = [*paths[last], start]
+    return tuple(best)

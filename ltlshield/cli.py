@@ -33,7 +33,7 @@ from ltlshield.errors import (
 from ltlshield.events import parse_trace
 from ltlshield.normal import canonical_text
 from ltlshield.parse import parse
-from ltlshield.spec import parse_spec, read_spec_text, spec_environment
+from ltlshield.spec import read_spec
 
 __all__ = ["main"]
 
@@ -243,9 +243,8 @@ def _check_spec(args: argparse.Namespace, stdin: TextIO) -> int:
     if args.dot or args.hoa:
         raise _Usage("ltlshield check: --dot and --hoa take one FORMULA, not --spec")
     source = "<stdin>" if args.spec == "-" else args.spec
-    text = stdin.read() if args.spec == "-" else read_spec_text(args.spec)
-    entries = parse_spec(text, source=source)
-    environment = spec_environment(text, source=source)
+    spec = read_spec(text=stdin.read(), source=source) if args.spec == "-" else read_spec(source)
+    entries, environment = spec.entries, spec.environment
     rows: list[dict[str, Any]] = []
     status = EXIT_OK
     for e in entries:

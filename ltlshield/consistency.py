@@ -15,10 +15,12 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import TYPE_CHECKING
 
 from ltlshield.automaton import Automaton, compile
 from ltlshield.classify import family
+from ltlshield.clauses import precedence_cycle
 from ltlshield.errors import SpecTooLargeError
 from ltlshield.events import Event
 from ltlshield.normal import simplify
@@ -27,7 +29,8 @@ from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula, Globally, Not, Until
 
 if TYPE_CHECKING:  # the shield (and numpy) load only when a caller needs them
-    from ltlshield.shield import ClauseId, ClauseLike
+    from ltlshield.results import ClauseId
+    from ltlshield.shield import ClauseLike
 
 __all__ = ["SpecCheck", "check_spec"]
 
@@ -147,41 +150,12 @@ def _check_graph(
                 False, ids, f"{atom} must happen (one clause) and never happen (another)"
             )
     if exclusive:
-        cycle = _shortest_cycle(edges)
+        cycle = precedence_cycle((a, b) for a, after in edges.items() for b in after)
         if cycle:
-            ids = tuple(entries[k][0] for k in sorted(cycle))
+            clauses = (edges[a][b] for a, b in pairwise(cycle))
+            ids = tuple(entries[k][0] for k in sorted(clauses))
             return SpecCheck(False, ids, "precedence cycle: each task must come before the next")
     return SpecCheck(True, reason="no precedence cycle and no required atom is forbidden")
-
-
-def _shortest_cycle(edges: dict[Atom, dict[Atom, int]]) -> list[int] | None:
-    """Clause indices of a shortest directed cycle (breadth-first search from every node)."""
-    best: list[int] | None = None
-    for start in sorted(edges, key=str):
-        parent: dict[Atom, tuple[Atom, int]] = {}
-        queue = deque([start])
-        seen = {start}
-        found: tuple[Atom, int] | None = None
-        while queue and found is None:
-            u = queue.popleft()
-            for v, clause in sorted(edges.get(u, {}).items(), key=lambda kv: str(kv[0])):
-                if v == start:
-                    found = (u, clause)
-                    break
-                if v not in seen:
-                    seen.add(v)
-                    parent[v] = (u, clause)
-                    queue.append(v)
-        if found is None:
-            continue
-        u, clause = found
-        path = [clause]
-        while u != start:
-            u, c = parent[u]
-            path.append(c)
-        if best is None or len(path) < len(best):
-            best = path
-    return best
 
 
 # ---------------------------------------------------------------------------------------------

@@ -40,7 +40,8 @@ except ImportError as err:  # the optional extra is missing
 
 from ltlshield.errors import ShieldError, UnknownAtomWarning
 from ltlshield.events import EventLike
-from ltlshield.shield import ClauseId, ClauseLike, Shield
+from ltlshield.results import ClauseId
+from ltlshield.shield import ClauseLike, Shield
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = [

@@ -20,8 +20,7 @@ True
 from __future__ import annotations
 
 import warnings
-from collections.abc import Hashable, Iterable, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 import numpy as np
@@ -29,211 +28,17 @@ import numpy as np
 from ltlshield.automaton import Automaton, Verdict, compile
 from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
 from ltlshield.events import Event, EventLike, as_event
+from ltlshield.monitor import Monitor, Template, pattern_key, shape
 from ltlshield.parse import as_formula
+from ltlshield.results import ClauseId, Decision, EventBatch, Snapshot, StepResult
 from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
-__all__ = ["ClauseId", "Decision", "EventBatch", "Shield", "Snapshot", "StepResult"]
+__all__ = ["ClauseLike", "Shield"]
 
-ClauseId = Hashable
-ClauseLike = str | Formula | Any  # Any: objects with .to_formula() (clause objects)
-
-#: Clauses with at most this many atoms get exact wake-up sets (all letters are enumerated).
-_EXACT_WAKE_ATOMS = 12
-
-
-@dataclass(frozen=True, slots=True)
-class Decision:
-    """The shield's answer about one event.
-
-    Attributes:
-        event: the event asked about.
-        allowed: true iff after the event every clause (not already violated) can still be met.
-        blocked_by: ids of the clauses that block it, in the order they were added.
-        permanent: the event stays blocked in every state a blocking clause can still reach
-            (exact per clause; an interplay of several clauses is not searched).
-        wake_on: atoms whose occurrence brings the event closer to being allowed by a blocking
-            clause (each is needed by some such event); empty when ``permanent``. A scheduler can
-            put whoever wanted the event to sleep until one of them occurs.
-        wake_on_any: an event that mentions none of the blocking clauses' atoms would also bring
-            it closer (rare: clauses that count steps with ``X``).
-    """
-
-    event: Event
-    allowed: bool
-    blocked_by: tuple[ClauseId, ...] = ()
-    permanent: bool = False
-    wake_on: frozenset[Atom] = frozenset()
-    wake_on_any: bool = False
-
-
-@dataclass(frozen=True, slots=True)
-class StepResult:
-    """What recording one event did.
-
-    Attributes:
-        event: the event recorded.
-        violated: clauses that this event violated for good (they are reported, and ignored by
-            later queries, since nothing can repair them).
-        changed: clauses whose monitor changed state.
-    """
-
-    event: Event
-    violated: tuple[ClauseId, ...] = ()
-    changed: tuple[ClauseId, ...] = ()
-
-    @property
-    def ok(self) -> bool:
-        return not self.violated
-
-
-@dataclass(frozen=True, slots=True)
-class Snapshot:
-    """A copy of a shield's monitor states, for :meth:`Shield.restore`."""
-
-    version: int
-    states: list[int] = field(repr=False)
-    counts: np.ndarray = field(repr=False)
-    dead: frozenset[int]
-    default_dead: frozenset[int]
-    unstable: frozenset[int]
-    violations: tuple[tuple[int, ClauseId], ...]
-    steps: int
-
-
-@dataclass(frozen=True, slots=True, eq=False)
-class EventBatch:
-    """Events interned by one shield, for fast repeated :meth:`Shield.mask` calls."""
-
-    shield_token: object = field(repr=False)
-    ids: np.ndarray = field(repr=False)
-    events: tuple[Event, ...]
-
-    def __len__(self) -> int:
-        return len(self.events)
-
-
-_FAR = 1 << 30  # distance of an event that can never be unblocked
-
-
-class _Template:
-    """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
-
-    __slots__ = ("_dead_after", "_dist", "_wake", "dfa", "stable")
-
-    def __init__(self, dfa: Automaton) -> None:
-        self.dfa = dfa
-        self._dist: dict[int, list[int]] = {}
-        self._wake: dict[tuple[int, int], tuple[int, bool]] = {}
-        # states whose successor on the empty letter is themselves
-        self.stable = tuple(dfa.step_letter(q, 0) == q for q in range(dfa.num_states))
-        self._dead_after: list[dict[int, bool]] = [{} for _ in range(dfa.num_states)]
-
-    def dead_after(self, state: int, letter: int) -> bool:
-        known = self._dead_after[state]
-        got = known.get(letter)
-        if got is None:
-            got = known[letter] = self.dfa.is_dead(self.dfa.step_letter(state, letter))
-        return got
-
-    def distance(self, letter: int) -> list[int]:
-        """For each state, the fewest events after which ``letter`` is allowed (``_FAR``: never)."""
-        got = self._dist.get(letter)
-        if got is None:
-            dfa = self.dfa
-            n = dfa.num_states
-            got = [_FAR] * n
-            for q in range(n):
-                if not dfa.is_dead(q) and not self.dead_after(q, letter):
-                    got[q] = 0
-            succ = [dfa.successors(q) for q in range(n)]
-            changed = True
-            while changed:  # Bellman-Ford on a small graph
-                changed = False
-                for q in range(n):
-                    if got[q] and not dfa.is_dead(q):
-                        best = min((got[t] for t in succ[q]), default=_FAR) + 1
-                        if best < got[q]:
-                            got[q] = best
-                            changed = True
-            self._dist[letter] = got
-        return got
-
-    def permanent(self, state: int, letter: int) -> bool:
-        """``letter`` is blocked in every state reachable from ``state``."""
-        return self.distance(letter)[state] >= _FAR
-
-    def wake(self, state: int, letter: int) -> tuple[int, bool]:
-        """Which atoms' occurrence brings ``letter`` closer to being allowed.
-
-        Returns (bitmask of the atoms some such event needs, whether an event mentioning none of
-        the clause's atoms does). "Closer" means fewer events to go (see :meth:`distance`).
-        """
-        key = (state, letter)
-        got = self._wake.get(key)
-        if got is not None:
-            return got
-        dist = self.distance(letter)
-        here = dist[state]
-
-        def progresses(lt: int) -> bool:
-            return dist[self.dfa.step_letter(state, lt)] < here
-
-        n = len(self.dfa.atoms)
-        needed = 0
-        if n <= _EXACT_WAKE_ATOMS:
-            for lt in range(1, 1 << n):
-                if progresses(lt):
-                    for i in range(n):
-                        bit = 1 << i
-                        if lt & bit and not progresses(lt & ~bit):
-                            needed |= bit
-        else:  # large clause: the positive literals of the progressing cubes
-            for edge in self.dfa.edges(state):
-                for cube in edge.cubes:
-                    lt = sum(1 << v for v, val in cube if val)
-                    if progresses(lt):
-                        for v, val in cube:
-                            if val and not progresses(lt & ~(1 << v)):
-                                needed |= 1 << v
-        got = (needed, progresses(0))
-        self._wake[key] = got
-        return got
-
-
-class _Monitor:
-    """A clause's immutable parts; its state lives in ``Shield._states`` (cheap snapshots)."""
-
-    __slots__ = ("atoms", "cid", "formula", "template")
-
-    def __init__(self, cid: ClauseId, formula: Formula, template: _Template, atoms: tuple) -> None:
-        self.cid = cid
-        self.formula = formula
-        self.template = template
-        self.atoms: tuple[Atom, ...] = atoms  # real atom of each template variable
-
-
-def _pattern_key(atom: Atom) -> tuple[str, int, int, str]:
-    for i, arg in enumerate(atom.args):
-        if arg != "*":
-            return (atom.name, len(atom.args), i, arg)
-    return (atom.name, len(atom.args), -1, "")
-
-
-def _shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
-    """The formula with its atoms renamed ``_0, _1, ...`` by first occurrence, and the atoms."""
-    order: dict[Atom, Atom] = {}
-    for node in formula.walk():
-        if isinstance(node, Atom) and node not in order:
-            order[node] = Atom(f"_{len(order)}")
-    return _rename(formula, order), tuple(order)
-
-
-def _rename(f: Formula, mapping: Mapping[Atom, Atom]) -> Formula:
-    if isinstance(f, Atom):
-        return mapping[f]
-    return f.with_children(tuple(_rename(c, mapping) for c in f.children()))
+#: What a shield enforces: a formula or its text, or an object with ``.to_formula()`` (a clause).
+ClauseLike = str | Formula | Any
 
 
 class Shield:
@@ -263,8 +68,8 @@ class Shield:
     ) -> None:
         self._token = object()  # identifies this shield's event batches
         self._vocabulary = None if vocabulary is None else Vocabulary.of(vocabulary)
-        self._templates: dict[Formula, _Template] = {}
-        self._monitors: list[_Monitor | None] = []
+        self._templates: dict[Formula, Template] = {}
+        self._monitors: list[Monitor | None] = []
         self._states: list[int] = []  # slot -> DFA state
         self._dead: set[int] = set()  # slots whose clause is violated for good
         self._slot_of: dict[ClauseId, int] = {}
@@ -323,11 +128,11 @@ class Shield:
             self._next_auto += 1
         if id in self._slot_of:
             raise ShieldError(f"a clause with id {id!r} already exists; remove it first")
-        shape, atoms = _shape(formula)
-        template = self._templates.get(shape)
+        shaped, atoms = shape(formula)
+        template = self._templates.get(shaped)
         if template is None:
-            template = _Template(compile(shape))
-            self._templates[shape] = template
+            template = Template(compile(shaped))
+            self._templates[shaped] = template
         if template.dfa.is_dead(template.dfa.initial):
             raise ShieldError(
                 f"clause {id!r} ({formula}) is unsatisfiable: no trace satisfies it, so the shield "
@@ -347,7 +152,7 @@ class Shield:
         # template variables are sorted by name; map each back to the real atom
         real = tuple(atoms[int(a.name[1:])] for a in template.dfa.atoms)
         slot = len(self._monitors)
-        mon = _Monitor(id, formula, template, real)
+        mon = Monitor(id, formula, template, real)
         self._monitors.append(mon)
         self._states.append(template.dfa.initial)
         self._slot_of[id] = slot
@@ -355,11 +160,11 @@ class Shield:
         for bit_index, atom in enumerate(real):
             bit = 1 << bit_index
             if atom.is_pattern:
-                self._by_pattern.setdefault(_pattern_key(atom), []).append((atom, slot, bit))
+                self._by_pattern.setdefault(pattern_key(atom), []).append((atom, slot, bit))
             else:
                 self._by_atom.setdefault(atom, []).append((slot, bit))
         for ev_id, ev in enumerate(self._events):
-            letter = self._letter_for(slot, ev)
+            letter = mon.letter(ev)
             if letter:
                 self._touch[ev_id][slot] = letter
                 self._slot_events[slot][ev_id] = letter
@@ -379,7 +184,7 @@ class Shield:
         self._slot_events[slot] = {}
         for atom in mon.atoms:
             if atom.is_pattern:
-                key = _pattern_key(atom)
+                key = pattern_key(atom)
                 self._by_pattern[key] = [x for x in self._by_pattern[key] if x[1] != slot]
             else:
                 self._by_atom[atom] = [x for x in self._by_atom[atom] if x[0] != slot]
@@ -590,15 +395,6 @@ class Shield:
                 f"no clause with id {id!r}; known ids: {list(self._slot_of)[:10]}"
             ) from None
 
-    def _letter_for(self, slot: int, ev: Event) -> int:
-        mon = self._monitors[slot]
-        assert mon is not None
-        letter = 0
-        for i, a in enumerate(mon.atoms):
-            if (a.is_pattern and any(a.matches(e) for e in ev)) or a in ev:
-                letter |= 1 << i
-        return letter
-
     def _intern(self, event: EventLike) -> int:
         # fast paths: the same object or text asked again
         try:
@@ -653,7 +449,7 @@ class Shield:
     def _count(self, ev: int) -> int:
         return len(self._killed_by(self._touch[ev]))
 
-    def _set_contribution(self, slot: int, mon: _Monitor, state: int, *, add: bool) -> None:
+    def _set_contribution(self, slot: int, mon: Monitor, state: int, *, add: bool) -> None:
         if slot in self._dead:
             return
         tpl = mon.template

@@ -14,15 +14,21 @@ A spec may say which environment its ids were written for, in a comment line::
 
 Node ids depend on it (depot ``d`` is node ``d``, task ``t`` is node ``num_depots + t``), so
 the same file names other places in an environment with another number of depots. A scheduler
-that reads the line (:func:`spec_environment` gives an :class:`~ltlshield.Environment`) can
-refuse a spec written for other sizes; ``nl2ltl translate`` writes it, and ``robosched run
---spec`` checks it.
+that reads the line (:attr:`Spec.environment` is an :class:`~ltlshield.Environment`) can refuse
+a spec written for other sizes; ``nl2ltl translate`` writes it, and ``robosched run --spec``
+checks it.
+
+:func:`read_spec` reads a file (or its text) into a :class:`Spec`; :func:`format_spec` writes one.
+
+>>> spec = read_spec(text="# environment: num_agents=9 num_tasks=15 num_depots=3\\na: G !b")
+>>> [(e.name, str(e.formula)) for e in spec], spec.environment.num_nodes
+([('a', 'G !b')], 18)
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -32,16 +38,7 @@ from ltlshield.parse import as_formula, parse
 from ltlshield.printer import to_string
 from ltlshield.syntax import Formula
 
-__all__ = [
-    "SpecEntry",
-    "environment_line",
-    "format_spec",
-    "load_spec",
-    "load_spec_environment",
-    "parse_spec",
-    "read_spec_text",
-    "spec_environment",
-]
+__all__ = ["Spec", "SpecEntry", "format_spec", "read_spec"]
 
 _LABEL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_.\-]*)\s*:")
 _ENVIRONMENT = re.compile(r"\s*#\s*environment\s*:(.*)\Z")
@@ -57,14 +54,59 @@ class SpecEntry:
     line: int
 
 
+@dataclass(frozen=True, slots=True)
+class Spec:
+    """A spec file: its entries, in file order, and the environment its ids were written for
+    (None without an ``# environment:`` line). Iterating a spec gives its entries, so a spec is
+    what :class:`~ltlshield.Shield` and :func:`~ltlshield.check_spec` take."""
+
+    entries: tuple[SpecEntry, ...]
+    environment: Environment | None = None
+
+    def __iter__(self) -> Iterator[SpecEntry]:
+        return iter(self.entries)
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+
+def read_spec(
+    path: str | Path | None = None, *, text: str | None = None, source: str | None = None
+) -> Spec:
+    """Read a spec file (UTF-8), or the ``text`` of one.
+
+    Args:
+        path: the file; leave it out when giving ``text``.
+        text: the spec's text, read from elsewhere (standard input, a string).
+        source: the name error messages give the spec; the path by default, else ``<spec>``.
+
+    Raises:
+        SpecError: the file cannot be read, a line does not parse (the message has file, line,
+            column and a caret), a label is used twice, or the environment line is malformed.
+        TypeError: both or neither of ``path`` and ``text`` were given.
+
+    >>> [(e.name, str(e.formula)) for e in read_spec(text="a: G !b\\n\\n# note\\nF c")]
+    [('a', 'G !b'), ('line4', 'F c')]
+    """
+    if (path is None) == (text is None):
+        raise TypeError("read_spec takes a path or text=, exactly one of them")
+    if path is not None:
+        text = _read_text(path)
+        source = str(path) if source is None else source
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    source = "<spec>" if source is None else source
+    return Spec(_entries(text, source), _environment(text, source))
+
+
 #: The sizes of an environment line, in the order it is written.
 _SIZES = ("num_agents", "num_tasks", "num_depots")
 
 
-def environment_line(environment: Environment) -> str:
+def _environment_line(environment: Environment) -> str:
     """The comment line that records an environment in a spec file.
 
-    >>> environment_line(Environment(num_agents=9, num_tasks=15, num_depots=3))
+    >>> _environment_line(Environment(num_agents=9, num_tasks=15, num_depots=3))
     '# environment: num_agents=9 num_tasks=15 num_depots=3'
     """
     sizes = " ".join(f"{name}={getattr(environment, name)}" for name in _SIZES)
@@ -87,16 +129,9 @@ def _strip_comment(line: str) -> str:
     return line
 
 
-def parse_spec(text: str, *, source: str = "<spec>") -> tuple[SpecEntry, ...]:
-    """Parse the text of a spec file.
-
-    Raises:
-        SpecError: a line does not parse (the message has file, line, column and a caret) or a
-            label is used twice.
-
-    >>> [(e.name, str(e.formula)) for e in parse_spec("a: G !b\\n\\n# note\\nF c")]
-    [('a', 'G !b'), ('line4', 'F c')]
-    """
+def _entries(text: str, source: str) -> tuple[SpecEntry, ...]:
+    """The formulas of a spec's text; a line that does not parse or a label used twice is a
+    :class:`SpecError`."""
     entries: list[SpecEntry] = []
     names: dict[str, int] = {}
     for lineno, raw in enumerate(text.splitlines(), start=1):
@@ -125,16 +160,10 @@ def parse_spec(text: str, *, source: str = "<spec>") -> tuple[SpecEntry, ...]:
     return tuple(entries)
 
 
-def spec_environment(text: str, *, source: str = "<spec>") -> Environment | None:
-    """The environment a spec's ``# environment:`` line records, or None if it has none.
-
-    Raises:
-        SpecError: the line lacks a size, has an unknown one or is not ``name=N`` pairs, or two
-            such lines disagree (the message names the line).
-
-    >>> spec_environment("# environment: num_agents=9 num_tasks=15 num_depots=3\\nG !b")
-    Environment(num_agents=9, num_tasks=15, num_depots=3)
-    """
+def _environment(text: str, source: str) -> Environment | None:
+    """The environment a spec's ``# environment:`` line records, or None if it has none; a line
+    that lacks a size, has an unknown one or is not ``name=N`` pairs, or two such lines that
+    disagree, are a :class:`SpecError` naming the line."""
     found: tuple[Environment, int] | None = None
     for lineno, raw in enumerate(text.splitlines(), start=1):
         m = _ENVIRONMENT.match(raw)
@@ -163,24 +192,12 @@ def spec_environment(text: str, *, source: str = "<spec>") -> Environment | None
     return None if found is None else found[0]
 
 
-def read_spec_text(path: str | Path) -> str:
-    """The text of a spec file (UTF-8), for :func:`parse_spec` and :func:`spec_environment`
-    from one reading; a file that cannot be read is a :class:`SpecError`."""
+def _read_text(path: str | Path) -> str:
     p = Path(path)
     try:
         return p.read_text(encoding="utf-8")
     except OSError as err:
         raise SpecError(f"cannot read spec file {str(p)!r}: {err.strerror or err}") from None
-
-
-def load_spec(path: str | Path) -> tuple[SpecEntry, ...]:
-    """Read and parse a spec file (UTF-8)."""
-    return parse_spec(read_spec_text(path), source=str(path))
-
-
-def load_spec_environment(path: str | Path) -> Environment | None:
-    """Read a spec file's environment line (:func:`spec_environment`)."""
-    return spec_environment(read_spec_text(path), source=str(path))
 
 
 def format_spec(
@@ -190,10 +207,15 @@ def format_spec(
     environment: Environment | None = None,
 ) -> str:
     """The text of a spec file for formulas or ``(name, formula)`` pairs, after the ``header``
-    comment and the ``environment`` line, if given."""
+    comment and the ``environment`` line, if given; :func:`read_spec` reads it back.
+
+    >>> print(format_spec([("r1", "G !visit(r3,n12)")], environment=Environment(9, 15, 3)), end="")
+    # environment: num_agents=9 num_tasks=15 num_depots=3
+    r1: G !visit(r3,n12)
+    """
     lines = [f"# {h}" if h else "#" for h in header.splitlines()] if header else []
     if environment is not None:
-        lines.append(environment_line(environment))
+        lines.append(_environment_line(environment))
     for item in formulas:
         if isinstance(item, tuple):
             name, f = item

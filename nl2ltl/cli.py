@@ -153,7 +153,7 @@ def _second_look(confidence: float | None) -> None:
 
 
 def _write(path: str, clauses: Sequence[dict], text: str, env: Environment) -> None:
-    from ltlshield import format_spec
+    from ltlshield.spec import format_spec
     from nl2ltl.schema import clause_to_ltl
 
     header = "accepted by the operator from: " + " ".join(text.split())[:200]

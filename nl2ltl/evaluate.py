@@ -35,7 +35,9 @@ from typing import Any
 
 import numpy as np
 
-from ltlshield import clause_from_dict, conjunction, equivalent
+from ltlshield.classify import equivalent
+from ltlshield.clauses import clause_from_dict
+from ltlshield.normal import conjunction
 from nl2ltl.schema import (
     AnswerError,
     NL2LTLError,

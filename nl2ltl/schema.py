@@ -22,7 +22,9 @@ import json
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
-from ltlshield import ClauseError, Environment, clause_from_dict, to_string
+from ltlshield import ClauseError, Environment
+from ltlshield.clauses import clause_from_dict
+from ltlshield.printer import to_string
 
 __all__ = [
     "SYSTEM_PROMPT",
@@ -154,19 +156,13 @@ def check_clauses(clauses: Iterable[Mapping[str, Any]], env: Environment) -> lis
     for i, obj in enumerate(clauses, 1):
         where = f"clause {i}"
         try:
-            c = clause_from_dict(obj).to_dict()
+            clause = clause_from_dict(obj)
         except ClauseError as err:
             raise AnswerError(f"{where}: {err}") from err
-        if c["type"] == "safety":
-            if c["agent_id"] >= env.num_agents:
-                raise UnknownIdError("robot", c["agent_id"], env.num_agents, where=where)
-            if c["node_id"] >= env.num_nodes:
-                raise UnknownIdError("node", c["node_id"], env.num_nodes, where=where)
-        else:
-            for key in ("predecessor_task_id", "successor_task_id"):
-                if c[key] >= env.num_tasks:
-                    raise UnknownIdError("task", c[key], env.num_tasks, where=where)
-        out.append(c)
+        if unknown := env.unknown_ids(clause):
+            first = unknown[0]
+            raise UnknownIdError(first.kind, first.id, first.limit, where=where)
+        out.append(clause.to_dict())
     return out
 
 

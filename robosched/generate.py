@@ -22,9 +22,10 @@ from typing import Any
 import numpy as np
 
 from ltlshield import SafetyClause, SequentialClause
+from ltlshield.clauses import precedence_cycle
 from robosched.errors import InvalidInstanceError
 from robosched.instance import Instance
-from robosched.validate import check_servable, find_cycle
+from robosched.validate import check_servable
 
 __all__ = [
     "NUM_TYPES",
@@ -192,7 +193,7 @@ def tier_clauses(
         chosen.append(c)
     order: list[SequentialClause] = []
     used: set[frozenset[int]] = set()
-    succ: dict[int, list[int]] = {}
+    pairs: list[tuple[int, int]] = []
     tries = 0
     while len(order) < sequential and tries < 10 * sequential:
         tries += 1
@@ -201,9 +202,9 @@ def tier_clauses(
         if pair in used:
             continue
         a, b = (int(ids[0]), int(ids[1])) if rng.random() < 0.5 else (int(ids[1]), int(ids[0]))
-        succ.setdefault(a, []).append(b)
-        if find_cycle(succ):
-            succ[a].pop()
+        pairs.append((a, b))
+        if precedence_cycle(pairs):
+            pairs.pop()
             continue
         used.add(pair)
         order.append(SequentialClause(a, b))

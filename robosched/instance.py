@@ -1,8 +1,9 @@
 """Problem instances: immutable values that hold everything a run needs; they round-trip via JSON.
 
 Node ids follow the paper: depot ``d`` is node ``d``, task ``t`` is node ``D + t``. Clauses are
-ltlshield clause objects (:class:`~ltlshield.SafetyClause`, :class:`~ltlshield.SequentialClause`)
-or any LTL formula over ``visit(rI, nJ)`` and ``done(tK)`` atoms.
+ltlshield's :data:`~ltlshield.Clause`: clause objects (:class:`~ltlshield.SafetyClause`,
+:class:`~ltlshield.SequentialClause`) or any LTL formula over ``visit(rI, nJ)`` and ``done(tK)``
+atoms.
 
 >>> inst = Instance(
 ...     species_capacities=((2, 0),), robot_species=(0,), robot_start_depot=(0,),
@@ -24,15 +25,10 @@ from typing import Any
 
 import numpy as np
 
-from ltlshield import (
-    Formula,
-    LTLShieldError,
-    SafetyClause,
-    SequentialClause,
-    as_formula,
-    clause_from_dict,
-    to_string,
-)
+from ltlshield import Clause, Formula, LTLShieldError, SafetyClause, SequentialClause
+from ltlshield.clauses import clause_from_dict
+from ltlshield.parse import as_formula
+from ltlshield.printer import to_string
 from robosched.errors import InvalidInstanceError
 from robosched.validate import validate
 
@@ -45,10 +41,6 @@ __all__ = [
     "load_instance",
     "parse_clause",
 ]
-
-#: A clause of an instance: one of the paper's two families, or any formula over its atoms.
-Clause = SafetyClause | SequentialClause | Formula
-
 
 #: The fields an instance file must have, and those it may have (docs/robosched.md describes
 #: them all: a test checks it).

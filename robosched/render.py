@@ -34,7 +34,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ltlshield import SafetyClause, SequentialClause, to_string
+from ltlshield import SafetyClause, SequentialClause
+from ltlshield.printer import to_string
 from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import SLEEP, EpisodeResult

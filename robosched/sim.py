@@ -35,18 +35,9 @@ from typing import Any
 
 import numpy as np
 
-from ltlshield import (
-    Atom,
-    Formula,
-    SafetyClause,
-    SequentialClause,
-    Shield,
-    Vocabulary,
-    as_formula,
-    done,
-    enforced_precedence,
-    visit,
-)
+from ltlshield import Atom, Formula, SafetyClause, SequentialClause, Shield, Vocabulary, done, visit
+from ltlshield.clauses import enforced_precedence
+from ltlshield.parse import as_formula
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.instance import Instance
 from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits, has_work, options

@@ -127,17 +127,11 @@ def load_source(
 
 def _add_spec(insts: list[Instance], path: str) -> tuple[list[Instance], tuple[str, ...]]:
     """The instances with a spec file's clauses appended, and the names of its entries."""
-    from ltlshield import (
-        ClauseError,
-        Environment,
-        clause_from_formula,
-        parse_spec,
-        read_spec_text,
-        spec_environment,
-    )
+    from ltlshield import ClauseError, Environment, read_spec
+    from ltlshield.clauses import clause_from_formula
 
-    text = read_spec_text(path)
-    entries, written_for = parse_spec(text, source=path), spec_environment(text, source=path)
+    spec = read_spec(path)
+    entries, written_for = spec.entries, spec.environment
     if written_for is not None:
         for inst in insts:
             has = Environment(inst.num_agents, inst.num_tasks, inst.num_depots)

@@ -20,8 +20,8 @@ first bad one (``task_demands[3][2]``, ``clauses[1].node_id``, ...):
 - that every demanded unit can be served: some robot carries its type, may load it at a depot
   that stocks it, and may visit the task (safety clauses only; formulas are not analysed).
 
-:func:`check_servable` and :func:`find_cycle` also serve the generator, which draws only clause
-sets that pass them.
+:func:`check_servable` also serves the generator, which draws only clause sets that pass it (and
+:func:`ltlshield.clauses.precedence_cycle`, which finds the cycles here).
 """
 
 from __future__ import annotations
@@ -30,13 +30,14 @@ import math
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
-from ltlshield import Atom, SafetyClause, SequentialClause
+from ltlshield import ClauseError, Environment, SafetyClause, SequentialClause
+from ltlshield.clauses import UnknownId, atom_ids, precedence_cycle
 from robosched.errors import InvalidInstanceError
 
 if TYPE_CHECKING:  # the instance module imports this one
     from robosched.instance import Clause, Instance
 
-__all__ = ["check_servable", "find_cycle", "validate"]
+__all__ = ["check_servable", "validate"]
 
 
 def _fail(where: str, reason: str) -> InvalidInstanceError:
@@ -211,39 +212,16 @@ def validate(
     return out
 
 
-def _atom_ids(atom: Atom, where: str, *, robots: int, nodes: int, tasks: int) -> None:
-    spec = {"visit": (("r", robots), ("n", nodes)), "done": (("t", tasks),)}
-    if atom.name not in spec or len(atom.args) != len(spec[atom.name]):
-        raise _fail(
-            where,
-            f"atom {atom} is not a scheduler atom; use visit(rI, nJ) (robot I moves to node J) "
-            "or done(tK) (task K is completed), '*' for any",
-        )
-    for arg, (prefix, limit) in zip(atom.args, spec[atom.name], strict=True):
-        if arg == "*":
-            continue
-        digits = arg[1:]  # a bare number was prefixed when the atom was made
-        if arg[:1] != prefix or not digits.isdigit():
-            raise _fail(where, f"atom {atom}: argument {arg!r} is not an id like {prefix}3")
-        if int(digits) >= limit:
-            what = {"r": "robot", "n": "node", "t": "task"}[prefix]
-            raise _fail(where, f"atom {atom}: {what} {int(digits)} does not exist (0..{limit - 1})")
-
-
 def _check_clauses(
     clauses: tuple[Clause, ...], *, robots: int, depots: int, tasks: int, start: tuple[int, ...]
 ) -> None:
-    nodes = depots + tasks
-    succ: dict[int, list[int]] = {}
+    env = Environment(num_agents=robots, num_tasks=tasks, num_depots=depots)
+    pairs: list[tuple[int, int]] = []
     for i, c in enumerate(clauses):
         where = f"clauses[{i}]"
+        if isinstance(c, SafetyClause | SequentialClause) and (unknown := env.unknown_ids(c)):
+            raise _fail(f"{where}.{unknown[0].field}", _missing(unknown[0]))
         if isinstance(c, SafetyClause):
-            if c.agent_id >= robots:
-                raise _fail(
-                    f"{where}.agent_id", f"robot {c.agent_id} does not exist (0..{robots - 1})"
-                )
-            if c.node_id >= nodes:
-                raise _fail(f"{where}.node_id", f"node {c.node_id} does not exist (0..{nodes - 1})")
             if c.node_id == start[c.agent_id]:
                 raise _fail(
                     where,
@@ -251,16 +229,18 @@ def _check_clauses(
                 )
         elif isinstance(c, SequentialClause):
             a, b = c.predecessor_task_id, c.successor_task_id
-            for key, t in (("predecessor_task_id", a), ("successor_task_id", b)):
-                if t >= tasks:
-                    raise _fail(f"{where}.{key}", f"task {t} does not exist (0..{tasks - 1})")
             if a == b:
                 raise _fail(where, f"task {a} cannot precede itself")
-            succ.setdefault(a, []).append(b)
+            pairs.append((a, b))
         else:
             for atom in sorted(c.atoms(), key=str):
-                _atom_ids(atom, where, robots=robots, nodes=nodes, tasks=tasks)
-    cycle = find_cycle(succ)
+                try:
+                    atom_ids(atom)
+                except ClauseError as err:
+                    raise _fail(where, f"atom {err}") from None
+                if unknown := env.unknown_ids(atom):
+                    raise _fail(where, f"atom {atom}: {_missing(unknown[0])}")
+    cycle = precedence_cycle(pairs)
     if cycle:
         path = " before ".join(f"task {t}" for t in cycle)
         raise _fail(
@@ -268,30 +248,8 @@ def _check_clauses(
         )
 
 
-def find_cycle(succ: dict[int, list[int]]) -> list[int]:
-    """A cycle of the precedence graph ``succ`` (task -> the tasks it must precede) as a closed
-    path, ``[a, b, a]``, or ``[]`` when there is none."""
-    colour: dict[int, int] = {}
-    for root in succ:
-        if colour.get(root):
-            continue
-        stack = [(root, iter(succ.get(root, ())))]
-        path = [root]
-        colour[root] = 1
-        while stack:
-            node, it = stack[-1]
-            nxt = next(it, None)
-            if nxt is None:
-                colour[node] = 2
-                stack.pop()
-                path.pop()
-            elif colour.get(nxt) == 1:
-                return [*path[path.index(nxt) :], nxt]
-            elif not colour.get(nxt):
-                colour[nxt] = 1
-                stack.append((nxt, iter(succ.get(nxt, ()))))
-                path.append(nxt)
-    return []
+def _missing(unknown: UnknownId) -> str:
+    return f"{unknown.kind} {unknown.id} does not exist (0..{unknown.limit - 1})"
 
 
 def check_servable(

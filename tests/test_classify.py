@@ -6,7 +6,8 @@ import json
 
 import pytest
 
-from ltlshield import Verdict, classify, compile, equivalent
+from ltlshield import Verdict, classify, compile
+from ltlshield.classify import equivalent
 
 
 @pytest.mark.parametrize(
@@ -118,7 +119,7 @@ def test_hoa_export_parses_with_an_independent_reader(text):
 
 def test_compile_budget():
     """compile(max_states=N) raises AutomatonTooLargeError past N; bad budgets are rejected."""
-    from ltlshield import AutomatonTooLargeError
+    from ltlshield.errors import AutomatonTooLargeError
 
     with pytest.raises(AutomatonTooLargeError, match="more than 10 states"):
         compile("F a & F b & F c & F d", max_states=10)

@@ -14,19 +14,15 @@ from ltlshield import (
     SequentialClause,
     Shield,
     SpecError,
-    canonical_text,
-    clause_from_dict,
-    clause_from_formula,
     done,
-    enforced_precedence,
-    environment_line,
-    format_spec,
     parse,
-    parse_atom,
-    parse_spec,
-    spec_environment,
+    read_spec,
     visit,
 )
+from ltlshield.clauses import clause_from_dict, clause_from_formula, enforced_precedence
+from ltlshield.normal import canonical_text
+from ltlshield.parse import parse_atom
+from ltlshield.spec import format_spec
 
 ids = st.integers(0, 500)
 clauses = st.one_of(st.builds(SafetyClause, ids, ids), st.builds(SequentialClause, ids, ids))
@@ -84,9 +80,9 @@ def test_other_formulas_are_not_clauses(text):
 
 def test_spec_files_have_labels_comments_and_line_names():
     """A spec file: one formula per line, '#' comments (not inside quotes), optional labels."""
-    spec = parse_spec(
-        '# header\nsafe_1: G !visit(r3, n12)   # never\n\n!done(t5) U done(t4)\nq: F "a # b"\n'
-    )
+    spec = read_spec(
+        text='# header\nsafe_1: G !visit(r3, n12)   # never\n\n!done(t5) U done(t4)\nq: F "a # b"\n'
+    ).entries
     assert [(e.name, e.line) for e in spec] == [("safe_1", 2), ("line4", 4), ("q", 5)]
     assert canonical_text(spec[2].formula) == 'F "a # b"'
 
@@ -94,32 +90,34 @@ def test_spec_files_have_labels_comments_and_line_names():
 def test_spec_errors_name_the_line_and_column():
     """A bad line is a SpecError with file, line, column and a caret."""
     with pytest.raises(SpecError) as info:
-        parse_spec("G !a\nok: F (b\n", source="rules.ltl")
+        read_spec(text="G !a\nok: F (b\n", source="rules.ltl")
     assert str(info.value).startswith("rules.ltl:2:9: unexpected end of input")
     assert "^" in str(info.value)
     with pytest.raises(SpecError, match="already used on line 1"):
-        parse_spec("x: a\nx: b\n")
+        read_spec(text="x: a\nx: b\n")
 
 
 def test_format_spec_round_trips():
-    """format_spec writes what parse_spec reads."""
+    """format_spec writes what read_spec reads."""
     text = format_spec([("r1", "G !visit(r3,n12)"), "!done(t5) U done(t4)"], header="accepted")
-    spec = parse_spec(text)
+    spec = read_spec(text=text).entries
     assert [e.name for e in spec] == ["r1", "line3"]
     assert str(spec[1].formula) == "!done(t5) U done(t4)"
 
 
 @given(st.integers(1, 500), st.integers(1, 500), st.integers(1, 500))
 def test_a_specs_environment_line_round_trips_and_is_a_comment_to_the_formulas(a, t, d):
-    """format_spec's environment line is what spec_environment reads; parse_spec skips it."""
+    """format_spec's environment line is what read_spec reads; the formulas skip it."""
     env = Environment(a, t, d)
     text = format_spec(["G !visit(r0,n1)"], header="accepted", environment=env)
-    assert spec_environment(text) == env
-    assert [str(e.formula) for e in parse_spec(text)] == ["G !visit(r0,n1)"]
+    assert read_spec(text=text).environment == env
+    assert [str(e.formula) for e in read_spec(text=text).entries] == ["G !visit(r0,n1)"]
 
 
 def test_a_spec_without_an_environment_line_has_none():
-    assert spec_environment(format_spec(["G !visit(r0,n1)"], header="environment")) is None
+    assert (
+        read_spec(text=format_spec(["G !visit(r0,n1)"], header="environment")).environment is None
+    )
 
 
 @pytest.mark.parametrize(
@@ -133,15 +131,15 @@ def test_a_spec_without_an_environment_line_has_none():
 )
 def test_a_malformed_environment_line_is_a_spec_error_naming_the_line(line, fragment):
     with pytest.raises(SpecError, match=fragment) as info:
-        spec_environment(f"G !a\n{line}\n", source="rules.ltl")
+        read_spec(text=f"G !a\n{line}\n", source="rules.ltl")
     assert str(info.value).startswith("rules.ltl:2: ")
 
 
 def test_two_environment_lines_must_agree():
-    one = environment_line(Environment(9, 15, 3))
-    assert spec_environment(f"{one}\n{one}\n") == Environment(9, 15, 3)
+    one = format_spec([], environment=Environment(9, 15, 3))
+    assert read_spec(text=f"{one}{one}").environment == Environment(9, 15, 3)
     with pytest.raises(SpecError, match="disagrees with line 1"):
-        spec_environment(f"{one}\n{environment_line(Environment(9, 15, 4))}\n")
+        read_spec(text=one + format_spec([], environment=Environment(9, 15, 4)))
 
 
 @given(st.integers(1, 50), st.integers(1, 50), st.integers(1, 50), ids, ids, ids)

@@ -8,8 +8,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlshield import SpecTooLargeError, check_spec, compile
+from ltlshield import check_spec, compile
 from ltlshield.consistency import _check_search
+from ltlshield.errors import SpecTooLargeError
 from ltlshield.parse import as_formula
 from tests.strategies import formulas
 

@@ -12,7 +12,7 @@ gymnasium = pytest.importorskip("gymnasium")
 
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
-from ltlshield import as_formula  # noqa: E402
+from ltlshield.parse import as_formula  # noqa: E402
 from robosched.env import ENV_ID, RoboschedEnv  # noqa: E402
 from robosched.errors import InvalidActionError, SimulationError  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402

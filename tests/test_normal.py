@@ -5,18 +5,10 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings
 
-from ltlshield import (
-    Atom,
-    Not,
-    canonical,
-    canonical_set,
-    canonical_text,
-    equivalent,
-    nnf,
-    parse,
-    simplify,
-)
-from ltlshield.syntax import Equiv, Implies, Xor
+from ltlshield import Atom, parse
+from ltlshield.classify import equivalent
+from ltlshield.normal import canonical, canonical_set, canonical_text, nnf, simplify
+from ltlshield.syntax import Equiv, Implies, Not, Xor
 from tests.strategies import formulas
 
 

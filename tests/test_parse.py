@@ -6,15 +6,16 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlshield import (
+from ltlshield import Atom, FormulaSyntaxError, parse
+from ltlshield.errors import FormulaTooDeepError
+from ltlshield.parse import parse_atom
+from ltlshield.printer import to_string
+from ltlshield.syntax import (
     FALSE,
     TRUE,
     And,
-    Atom,
     Equiv,
     Finally,
-    FormulaSyntaxError,
-    FormulaTooDeepError,
     Globally,
     Implies,
     Next,
@@ -26,9 +27,6 @@ from ltlshield import (
     Until,
     WeakUntil,
     Xor,
-    parse,
-    parse_atom,
-    to_string,
 )
 from tests.strategies import formulas
 

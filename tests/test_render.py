@@ -15,7 +15,7 @@ pytest.importorskip("matplotlib")
 
 from PIL import Image
 
-from ltlshield import as_formula
+from ltlshield.parse import as_formula
 from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
 from robosched.masks import MOVE

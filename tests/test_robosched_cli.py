@@ -194,7 +194,8 @@ def test_spec_errors_name_the_entry(tmp_path, capsys):
 def test_a_spec_written_for_other_sizes_is_refused(tmp_path, capsys):
     """A spec whose environment line has other sizes than the instances is a usage error: its
     node ids would name other places. The same rules written for tier 1 run."""
-    from ltlshield import Environment, format_spec
+    from ltlshield import Environment
+    from ltlshield.spec import format_spec
 
     spec = tmp_path / "rules.ltl"
     spec.write_text(format_spec(["G !visit(r3, n9)"], environment=Environment(12, 30, 4)))

@@ -9,18 +9,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlshield import (
-    Atom,
-    Shield,
-    ShieldError,
-    UnknownClauseError,
-    Verdict,
-    classify,
-    compile,
-    enforced_precedence,
-    parse,
-    visit,
-)
+from ltlshield import Atom, Shield, ShieldError, Verdict, classify, compile, parse, visit
+from ltlshield.clauses import enforced_precedence
+from ltlshield.errors import UnknownClauseError
 from tests.strategies import ATOM_NAMES, formulas, traces
 
 ALL_EVENTS = [

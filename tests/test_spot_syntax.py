@@ -16,7 +16,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlshield import FormulaSyntaxError, parse, to_string
+from ltlshield import FormulaSyntaxError, parse
+from ltlshield.printer import to_string
 from ltlshield.syntax import (
     _IDENT,
     FALSE,

@@ -168,7 +168,7 @@ def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, c
     """--confirm keeps only the accepted clauses and writes a spec file ltlshield can check."""
     import io
 
-    from ltlshield import load_spec
+    from ltlshield import read_spec
 
     def confirm(out, text: str) -> int:
         return main([*TRANSLATE, "--confirm", "-o", str(out), text])
@@ -176,7 +176,7 @@ def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, c
     out = tmp_path / "rules.ltl"
     monkeypatch.setattr("sys.stdin", io.StringIO("y\nn\n"))
     assert confirm(out, "Robot 3 must never enter task 5. Task 4 before task 9.") == 0
-    entries = load_spec(out)
+    entries = read_spec(out)
     assert [str(e.formula) for e in entries] == ["G !visit(r3,n9)"]
     monkeypatch.setattr("sys.stdin", io.StringIO("n\nn\n"))
     assert confirm(tmp_path / "none.ltl", "Robot 3 must never enter task 5.") == 1
@@ -189,15 +189,15 @@ def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down
     spec file records them; giving sizes two ways, or too few, is a usage error."""
     import io
 
-    from ltlshield import load_spec, load_spec_environment
+    from ltlshield import read_spec
     from robosched import generate_instance
 
     text = "Robot 3 must never enter task 5."
     out = tmp_path / "tier1.ltl"
     monkeypatch.setattr("sys.stdin", io.StringIO("y\n"))
     assert main(["translate", "--tier", "1", "--confirm", "-o", str(out), text]) == 0
-    assert [str(e.formula) for e in load_spec(out)] == ["G !visit(r3,n8)"]  # 3 depots in tier 1
-    assert load_spec_environment(out) == Environment(9, 15, 3)
+    assert [str(e.formula) for e in read_spec(out)] == ["G !visit(r3,n8)"]  # 3 depots in tier 1
+    assert read_spec(out).environment == Environment(9, 15, 3)
     capsys.readouterr()
     instance = tmp_path / "inst.json"
     instance.write_text(generate_instance(5, tier=2).to_json())

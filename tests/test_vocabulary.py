@@ -8,7 +8,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlshield import Atom, Shield, UnknownAtomWarning, Vocabulary, parse_atom
+from ltlshield import Atom, Shield, UnknownAtomWarning, Vocabulary
+from ltlshield.parse import parse_atom
 
 names = st.sampled_from(["at", "has", "visit"])
 values = st.sampled_from(["a", "b", "n1", "n2", "*"])
