@@ -1,7 +1,7 @@
 """Rewriting passes: negation normal form, simplification and the canonical form.
 
-Each pass returns an equivalent formula (under the finite-trace semantics of
-:mod:`ltlshield.semantics`); none changes the language.
+Each pass returns an equivalent formula (under the finite-trace semantics that
+``tests/test_differential.py`` writes out); none changes the language.
 
 * :func:`nnf` pushes negations down to atoms, eliminating ``->``, ``<->`` and ``xor``.
 * :func:`simplify` folds constants and applies the usual identities (``F F a = F a``,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from ltlshield import SafetyClause, SequentialClause
+from ltlshield import SafetyClause, SequentialClause, done, visit
 from ltlshield.syntax import (
     FALSE,
     TRUE,
@@ -136,9 +136,9 @@ def small_instances(draw, *, formulas: bool = True):
             c = draw(
                 st.sampled_from(
                     [
-                        f"G(visit(r{r}, n{n}) -> X G !visit(r{r}, n{n}))",  # at most once
-                        f"!visit(*, n{n}) W done(t{t})",
-                        f"G !visit(r{r}, *) | F done(t{t})",
+                        f"G({visit(r, n)} -> X G !{visit(r, n)})",  # at most once
+                        f"!{visit('*', n)} W {done(t)}",
+                        f"G !{visit(r, '*')} | F {done(t)}",
                     ]
                 )
             )

@@ -146,7 +146,7 @@ def test_two_environment_lines_must_agree():
 def test_an_environment_names_exactly_the_ids_it_lacks(a, t, d, robot, node, task):
     """ids_outside reports a robot, node or task id exactly when it is at least the count."""
     env = Environment(a, t, d)
-    problems = env.ids_outside(f"G !visit(r{robot},n{node}) & F done(t{task})")
+    problems = env.ids_outside(f"G !{visit(robot, node)} & F {done(task)}")
     assert any(p.startswith(f"robot {robot} ") for p in problems) == (robot >= a)
     assert any(p.startswith(f"node {node} ") for p in problems) == (node >= t + d)
     assert any(p.startswith(f"task {task} ") for p in problems) == (task >= t)

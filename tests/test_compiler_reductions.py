@@ -23,6 +23,7 @@ from ltlshield.finite import at_end, finite_rewrite
 from ltlshield.implication import Implication
 from ltlshield.normal import nnf
 from ltlshield.syntax import (
+    And,
     Atom,
     BoundedFinally,
     BoundedGlobally,
@@ -57,7 +58,7 @@ def _with_recurrences(draw: st.DrawFn) -> Formula:
         for p in parts
     ]
     rest = draw(formulas(max_leaves=4))
-    op = draw(st.sampled_from([lambda fs: ltlshield.And(fs), Or]))
+    op = draw(st.sampled_from([And, Or]))
     return op((*wrapped, rest))
 
 

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlshield import check_spec, compile
+from ltlshield import check_spec, compile, done, visit
 from ltlshield.consistency import _check_search
 from ltlshield.errors import SpecTooLargeError
 from ltlshield.parse import as_formula
@@ -64,8 +64,8 @@ def test_required_and_forbidden_atom_conflict():
 
 def test_sixty_tier_clauses_are_checked_at_once():
     """The stress tier's 60 clauses are decided by the graph, not a product search."""
-    spec = [f"G !visit(r{i}, n{i + 6})" for i in range(30)]
-    spec += [f"!done(t{i + 1}) U done(t{i})" for i in range(30)]
+    spec = [f"G !{visit(i, i + 6)}" for i in range(30)]
+    spec += [f"!{done(i + 1)} U {done(i)}" for i in range(30)]
     assert check_spec(spec).consistent
 
 

@@ -202,6 +202,6 @@ def test_unknown_and_duplicate_ids_and_unsatisfiable_clauses_are_errors():
 
 def test_clauses_of_one_shape_share_one_automaton():
     """Never-visit clauses for many robot-node pairs compile one automaton between them."""
-    shield = Shield([f"G !visit(r{r}, n{n})" for r in range(5) for n in range(5)])
+    shield = Shield([f"G !{visit(r, n)}" for r in range(5) for n in range(5)])
     assert len({id(shield.automaton(i)) for i in shield.ids}) == 1
     assert shield.mask([visit(r, 0) for r in range(6)]).tolist() == [False] * 5 + [True]
