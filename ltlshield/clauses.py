@@ -1,4 +1,5 @@
-"""The scheduler's clause objects and their formulas, both ways.
+"""The scheduler's clause vocabulary: its atoms and their ids, the clause objects and their
+formulas (both ways), the environment ids are checked against, and precedence cycles.
 
 The natural-language interface of the paper (reference problem, section 9) writes rules as JSON
 objects; the formulas are::
@@ -9,9 +10,10 @@ objects; the formulas are::
 
 Node ids follow the paper: depot ``d`` is node ``d`` and task ``t`` is node ``D + t``.
 
-This module is the scheduler's one clause vocabulary: :func:`visit` and :func:`done` build its
-atoms, :func:`atom_ids` reads their ids back, :meth:`Environment.unknown_ids` checks ids against
-the sizes of an environment, and :func:`precedence_cycle` finds an order no schedule can keep.
+:func:`visit` and :func:`done` build the atoms, :func:`atom_ids` reads their ids back,
+:meth:`Environment.unknown_ids` checks ids against the sizes of an environment, and
+:func:`precedence_cycle` finds precedences that no order can keep; nl2ltl, robosched and
+``ltlshield check`` check ids and cycles through these.
 
 >>> SequentialClause(1, 4).to_formula().__str__()
 '!done(t4) U done(t1)'
@@ -113,14 +115,12 @@ class UnknownId:
         id: the id.
         limit: how many of that kind the environment has (ids ``0..limit-1`` exist).
         field: the clause object's field that names it (``"agent_id"``, ...); ``""`` in a formula.
-        atom: the atom that names it, in a formula; None for a clause object.
     """
 
     kind: str
     id: int
     limit: int
     field: str = ""
-    atom: Atom | None = None
 
     def __str__(self) -> str:
         return (
@@ -187,7 +187,7 @@ class Environment:
                 kind, value = _KINDS[prefix], int(m.group(2))
                 limit = self._limit(kind)
                 if value >= limit and (kind, value) not in found:
-                    found[kind, value] = UnknownId(kind, value, limit, atom=atom)
+                    found[kind, value] = UnknownId(kind, value, limit)
         return tuple(found.values())
 
     def ids_outside(self, formula: Clause | str) -> tuple[str, ...]:

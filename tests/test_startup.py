@@ -71,3 +71,21 @@ def test_importing_the_package_loads_nothing_and_keeps_functions_named_like_modu
         assert str(parse("G a")) == "G a"
         """
     )
+
+
+def test_every_public_name_resolves_to_its_modules_object():
+    """Each name of `ltlshield.__all__` is the object of the module that defines it; networkx
+    loads only when a cycle is looked for, not with the package or a shield."""
+    loaded = modules_loaded_by(
+        """
+        import importlib
+        import ltlshield
+        for name in ltlshield.__all__:
+            if name != "__version__":
+                module = importlib.import_module(ltlshield._MODULE_OF[name])
+                assert getattr(ltlshield, name) is getattr(module, name), name
+        assert set(ltlshield.__all__) <= set(dir(ltlshield))
+        ltlshield.Shield(["G !visit(r3, n12)"]).allows("visit(r3, n12)")
+        """
+    )
+    assert "networkx" not in loaded
