@@ -136,7 +136,13 @@ def pattern_key(atom: Atom) -> tuple[str, int, int, str]:
 
 
 def shape(formula: Formula) -> tuple[Formula, tuple[Atom, ...]]:
-    """The formula with its atoms renamed ``_0, _1, ...`` by first occurrence, and the atoms."""
+    """The formula with its atoms renamed ``_0, _1, ...`` by first occurrence, and the atoms.
+
+    >>> from ltlshield.parse import parse
+    >>> shaped, atoms = shape(parse("G !visit(r3, n12) | F done(t1)"))
+    >>> str(shaped), [str(a) for a in atoms]
+    ('G !_0 | F _1', ['visit(r3,n12)', 'done(t1)'])
+    """
     order: dict[Atom, Atom] = {}
     for node in formula.walk():
         if isinstance(node, Atom) and node not in order:
