@@ -9,18 +9,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlshield import (
-    Atom,
-    Shield,
-    ShieldError,
-    UnknownClauseError,
-    Verdict,
-    classify,
-    compile,
-    enforced_precedence,
-    parse,
-    visit,
-)
+from ltlshield import Atom, Shield, ShieldError, Verdict, classify, compile, parse, visit
+from ltlshield.clauses import enforced_precedence
+from ltlshield.errors import UnknownClauseError
 from tests.strategies import ATOM_NAMES, formulas, traces
 
 ALL_EVENTS = [
@@ -211,6 +202,6 @@ def test_unknown_and_duplicate_ids_and_unsatisfiable_clauses_are_errors():
 
 def test_clauses_of_one_shape_share_one_automaton():
     """Never-visit clauses for many robot-node pairs compile one automaton between them."""
-    shield = Shield([f"G !visit(r{r}, n{n})" for r in range(5) for n in range(5)])
+    shield = Shield([f"G !{visit(r, n)}" for r in range(5) for n in range(5)])
     assert len({id(shield.automaton(i)) for i in shield.ids}) == 1
     assert shield.mask([visit(r, 0) for r in range(6)]).tolist() == [False] * 5 + [True]
