@@ -26,7 +26,7 @@ import torch
 
 from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import load_demonstrations
-from robosched.aliswc.hints import _closeness
+from robosched.aliswc.hints import closeness
 from robosched.aliswc.model import masked_log_probs
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, load_checkpoint
 from robosched.generate import generate_instance
@@ -45,7 +45,7 @@ def closeness_per_state(demos_file: Path, n_states: int) -> np.ndarray:
         for op, arg in d.actions:
             if r is not None and len(sim.mask.actions()) > 1:
                 scored = base.scored(sim, r, sim.mask)
-                out.append(_closeness(scored[1][1], scored[0][1]))
+                out.append(closeness(scored[1][1], scored[0][1]))
             r = sim.step(Action(op, arg))
         if len(out) >= n_states:
             break

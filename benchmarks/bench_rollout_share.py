@@ -21,7 +21,7 @@ import time
 
 from robosched import generate_instance, run_episode
 from robosched.aliswc.expert import training_seeds
-from robosched.aliswc.hints import _closeness
+from robosched.aliswc.hints import closeness
 from robosched.methods import GreedyPlus
 from robosched.methods.rollout import RolloutStats, rollout_episode
 
@@ -41,7 +41,7 @@ class _ClosestRanker:
         if len(scored) == 1:
             return [scored[0][0]]
         self.choices += 1
-        if _closeness(scored[1][1], scored[0][1]) >= self.threshold:
+        if closeness(scored[1][1], scored[0][1]) >= self.threshold:
             self.searched += 1
             return [a for a, _ in scored[:3]]
         return [scored[0][0]]
@@ -118,7 +118,7 @@ def _gate_threshold(insts: list, base: GreedyPlus, share: float) -> float:  # ty
         while r is not None:
             scored = base.scored(sim, r, sim.mask)
             if len(scored) > 1:
-                close.append(_closeness(scored[1][1], scored[0][1]))
+                close.append(closeness(scored[1][1], scored[0][1]))
             r = sim.step(scored[0][0])
     close.sort(reverse=True)
     return close[min(int(share * len(close)), len(close) - 1)]
