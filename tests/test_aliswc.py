@@ -295,9 +295,17 @@ def test_training_runs_every_phase_and_resume_continues_where_it_stopped(tmp_pat
     with pytest.raises(ValueError, match="checkpoint"):
         plot_runs([tmp_path / "run"], tmp_path / "x.png", x="steps")
 
+    from robosched.aliswc.report import main as report
+
+    run, out = str(tmp_path / "run"), tmp_path / "fig6.png"
+    assert report(["--arm", "shaped", run, run, "--arm", "sparse", run, "--out", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(SystemExit):
+        report(["--arm", "shaped", "--out", str(out)])  # an arm without runs
+
 
 class _Rollout(dict):
-    """The arrays ``_gae`` reads and writes, without a StateBuffer."""
+    """The arrays ``gae`` reads and writes, without a StateBuffer."""
 
     def __len__(self) -> int:
         return len(self["episode"])
@@ -313,7 +321,7 @@ class _Rollout(dict):
 def test_gae_is_the_discounted_sum_of_td_errors_within_each_episode(lengths, gamma, lam, data):
     """adv[t] = sum_k (gamma lam)^k delta[t+k] over the rest of t's episode, with
     delta[t] = r[t] + gamma V[t+1] - V[t] and V = 0 after an episode's last state."""
-    from robosched.aliswc.train import _gae
+    from robosched.aliswc.training.ppo import gae
 
     n = sum(lengths)
     floats = st.floats(-5, 5, allow_nan=False, width=32)
@@ -321,7 +329,7 @@ def test_gae_is_the_discounted_sum_of_td_errors_within_each_episode(lengths, gam
     val = np.array(data.draw(st.lists(floats, min_size=n, max_size=n)), dtype=np.float32)
     episode = np.repeat(np.arange(len(lengths)), lengths).astype(np.int32)
     buf = _Rollout(episode=episode, ret=rew, value=val, adv=np.zeros(n, np.float32))
-    _gae(buf, gamma, lam)
+    gae(buf, gamma, lam)
     start = 0
     for length in lengths:
         r, v = rew[start : start + length].astype(float), val[start : start + length].astype(float)
@@ -339,13 +347,15 @@ def test_a_ppo_update_moves_probability_towards_positive_advantages():
     lost it (the sign of the clipped policy gradient)."""
     from types import SimpleNamespace
 
-    from robosched.aliswc.train import TrainConfig, _forward, ppo_update
+    from robosched.aliswc.data import policy_outputs
+    from robosched.aliswc.train import TrainConfig
+    from robosched.aliswc.training.ppo import ppo_update
 
     buf, _ = _states(2)
     model = _model(1)
     idx = np.arange(len(buf))
     with torch.no_grad():
-        logp, action, value = _forward(model, buf, idx)
+        logp, action, value = policy_outputs(model, buf, idx)
         old = action_log_prob(logp, action).numpy().copy()
     good = buf["episode"] == 0
     assert 0 < good.sum() < len(buf)
@@ -358,35 +368,9 @@ def test_a_ppo_update_moves_probability_towards_positive_advantages():
     opt = torch.optim.Adam(model.parameters(), lr=1e-3)
     ppo_update(model, opt, buf, run, np.random.default_rng(0))
     with torch.no_grad():
-        logp, action, _ = _forward(model, buf, idx)
+        logp, action, _ = policy_outputs(model, buf, idx)
         gain = action_log_prob(logp, action).numpy() - old
     assert gain[good].mean() > 0 > gain[~good].mean()
-
-
-def test_ppo_from_scratch_skips_imitation_and_normalises_returns_from_its_first_batch(tmp_path):
-    """``--demos 0 --hint none`` is the paper's setting (Table VI): PPO from a random network
-    with no greedy+ in the observation. No demonstration is collected, no BC or DAgger runs,
-    and the return estimate is the first batch's (finite, not the empty demos' NaN)."""
-    from robosched.aliswc.train import train
-
-    stem = train(_tiny(tmp_path, demos=0, hint="none", ppo_updates=2, search_generations=0))
-    state = json.loads((tmp_path / "run" / "state.json").read_text())
-    assert [h["phase"] for h in state["history"]] == ["ppo", "ppo"]
-    assert not (tmp_path / "run" / "demos.jsonl").exists()
-    assert np.isfinite(state["ret_mean"]) and state["ret_std"] > 0 and "ret_fresh" not in state
-    model, _ = load_checkpoint(stem)
-    assert model.cfg.hint == "none"
-    res = AliswcPolicy(model).play(generate_instance(tier_seeds()[0], "1", ltl=True))
-    assert res.success and res.ltl_satisfaction_rate == 1.0
-
-    pytest.importorskip("matplotlib")
-    from robosched.aliswc.report import main as report
-
-    run, out = str(tmp_path / "run"), tmp_path / "fig6.png"
-    assert report(["--arm", "shaped", run, run, "--arm", "sparse", run, "--out", str(out)]) == 0
-    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    with pytest.raises(SystemExit):
-        report(["--arm", "shaped", "--out", str(out)])  # an arm without runs
 
 
 def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
@@ -426,11 +410,26 @@ def test_aliswc_is_a_registered_method():
     assert res.success and res.ltl_satisfaction_rate == 1.0 and res.solve_time > 0
 
 
+def test_resuming_a_run_that_is_not_there_exits_2_and_says_so(tmp_path, capsys):
+    from robosched.aliswc.train import main
+
+    assert main(["--run-dir", str(tmp_path / "none"), "--resume", "--workers", "1"]) == 2
+    assert "no run to resume" in capsys.readouterr().err
+
+
 def test_train_config_is_the_command_line():
     from robosched.aliswc.train import TrainConfig
 
-    cfg = TrainConfig.from_argv(["--run-dir", "x", "--shaping", "0", "--ray", "local", "--resume"])
-    assert (cfg.run_dir, cfg.shaping, cfg.ray, cfg.resume) == ("x", 0.0, "local", True)
+    cfg = TrainConfig.from_argv(["--run-dir", "x", "--shaping", "0", "--tier", "1", "--resume"])
+    assert (cfg.run_dir, cfg.shaping, cfg.tier, cfg.resume) == ("x", 0.0, "1", True)
+    with pytest.raises(TypeError):
+        TrainConfig("x")  # type: ignore[misc]  # keyword-only
+    with pytest.raises(TypeError):
+        TrainConfig(ray="local")  # type: ignore[call-arg]  # an unknown option
+    with pytest.raises(ValueError, match="--demos must be >= 1"):
+        TrainConfig(demos=0)
+    with pytest.raises(ValueError, match="--tier"):
+        TrainConfig(tier="stress")
     with pytest.raises(ValueError, match="dagger-fraction"):
         TrainConfig(dagger_fraction=0)
     with pytest.raises(ValueError, match="--lr"):
@@ -441,49 +440,6 @@ def test_train_config_is_the_command_line():
     assert exit_.value.code == 2
     with pytest.raises(ValueError, match="search-elite"):
         TrainConfig(search_generations=2, search_pairs=1, search_elite=5)
-
-
-def test_dagger_can_label_only_the_end_game():
-    """With ``label_from`` the expert labels only the states once that share of the demand is
-    delivered: fewer than without it, but some; a share of 1 or more is refused."""
-    from robosched.aliswc.train import dagger_tasks, play_task
-
-    model = _model()
-    seeds = training_seeds(310, 1)
-    counts = []
-    for label_from in (0.0, 0.8):
-        (task,) = dagger_tasks(
-            model, seeds, shaping=10.0, fraction=1.0, tier="1", label_from=label_from
-        )
-        counts.append(len(StateBuffer.from_arrays(SMALL, play_task(task)["states"])))
-    assert counts[0] > counts[1] > 0
-    with pytest.raises(ValueError, match="label_from"):
-        dagger_tasks(model, seeds, shaping=10.0, fraction=1.0, tier="1", label_from=1.0)
-
-
-def test_ray_runs_the_same_rollout_tasks_as_local_processes():
-    """The same evaluation task on a local Ray instance and in-process gives the same episode."""
-    pytest.importorskip("ray")
-    from robosched.aliswc.train import Executor, _weights
-
-    model = _model()
-    task = {
-        "kind": "play",
-        "mode": "eval",
-        "weights": _weights(model),
-        "model": SMALL.to_dict(),
-        "seed": 0,
-        "instances": training_seeds(300, 1),
-        "shaping": 10.0,
-        "tier": "1",
-    }
-    local = next(iter(Executor(1, None).map([task])))["results"][0]
-    ex = Executor(1, "local")
-    try:
-        remote = next(iter(ex.map([task])))["results"][0]
-    finally:
-        ex.close()
-    assert remote["makespan"] == local["makespan"] and remote["success"]
 
 
 _STATES = _states(2)

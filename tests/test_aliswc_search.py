@@ -170,7 +170,7 @@ def test_model_config_carries_the_scorer_through_json():
 def test_repeated_candidates_are_played_once():
     """The training phase plays each distinct candidate once and gives repeated ones the same
     makespans (generation 0's mean is greedy+ itself)."""
-    from robosched.aliswc.train import _scorer_makespans
+    from robosched.aliswc.training.scorer_search import scorer_makespans
 
     class Counting:
         def __init__(self):
@@ -184,7 +184,7 @@ def test_repeated_candidates_are_played_once():
     cands = np.vstack([np.zeros(n), np.zeros(n), np.full(n, 0.1), np.zeros(n)])
     seeds = training_seeds(60, 2)
     ex = Counting()
-    out = _scorer_makespans(ex, cands, seeds, "1")
+    out = scorer_makespans(ex, cands, seeds, "1")
     assert len(ex.tasks) == 2
     for row, c in zip(out, cands, strict=True):
         task = {"index": 0, "constants": constants_of(c), "seeds": seeds, "tier": "1"}
@@ -196,7 +196,8 @@ def test_a_search_state_of_another_length_is_refused_with_what_to_do(tmp_path):
     terms) is not resumed with a wrong vector: the error names both lengths and a new run dir."""
     from types import SimpleNamespace
 
-    from robosched.aliswc.train import TrainConfig, _search_scorer
+    from robosched.aliswc.train import TrainConfig
+    from robosched.aliswc.training.scorer_search import search_scorer
 
     run = SimpleNamespace(
         cfg=TrainConfig(run_dir=str(tmp_path)),
@@ -204,4 +205,4 @@ def test_a_search_state_of_another_length_is_refused_with_what_to_do(tmp_path):
         state={"search": {"generation": 3, "mean": [0.0] * 8, "std": [0.2] * 8, "track": []}},
     )
     with pytest.raises(ValueError, match=rf"over 8 constants.*searches {len(SEARCHED)}.*run-dir"):
-        _search_scorer(None, run, None)  # type: ignore[arg-type]
+        search_scorer(None, run, None)  # type: ignore[arg-type]

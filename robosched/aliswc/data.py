@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -22,9 +22,12 @@ from torch import Tensor
 
 from robosched.aliswc.config import ModelConfig
 from robosched.aliswc.infer import cut_hint, ego_index
-from robosched.aliswc.model import FactoredMask, split_action, split_mask
+from robosched.aliswc.model import FactoredMask, masked_log_probs, split_action, split_mask
 
-__all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch"]
+if TYPE_CHECKING:
+    from robosched.aliswc.model import ActorCritic
+
+__all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch", "policy_outputs"]
 
 #: Scored expert candidates kept per state (greedy+'s top k, the rollout's k).
 CANDIDATES = 3
@@ -220,3 +223,17 @@ class StateBuffer:
         chunks = [order[i : i + batch_size] for i in range(0, self.n, batch_size)]
         for j in rng.permutation(len(chunks)):
             yield chunks[j]
+
+
+_Heads = tuple[Tensor, Tensor, Tensor]
+
+
+def policy_outputs(
+    model: ActorCritic, buf: StateBuffer, idx: np.ndarray
+) -> tuple[_Heads, _Heads, Tensor]:
+    """The network on the states ``idx`` of ``buf``: the masked log-probabilities of its three
+    heads, the actions taken (split per head) and the values."""
+    batch, action = buf.batch(idx)
+    logits = model(*batch.inputs())
+    logp = masked_log_probs(logits[:3], batch.mask)
+    return logp, action, logits[3]

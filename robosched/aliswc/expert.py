@@ -21,6 +21,7 @@ import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from robosched.generate import generate_instance, tier_seeds
 from robosched.masks import Action
@@ -28,10 +29,14 @@ from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.rollout import rollout_episode
 from robosched.sim import Simulator
 
+if TYPE_CHECKING:
+    from robosched.env import RoboschedEnv
+
 __all__ = [
     "Demonstration",
     "best_candidate",
     "candidate_scores",
+    "deciding_robot",
     "expert_demonstration",
     "load_demonstrations",
     "lookahead_label",
@@ -119,6 +124,14 @@ def candidate_scores(
         sim.restore(snap)
         out.append((a, score))
     return out
+
+
+def deciding_robot(env: RoboschedEnv) -> int:
+    """The robot deciding now in a running episode of ``env`` (whose candidates are scored)."""
+    robot = env.robot
+    if robot is None:
+        raise RuntimeError("the episode is over: no robot decides")
+    return int(robot)
 
 
 def lookahead_label(

@@ -20,7 +20,8 @@ signal:
   visited and of greedy+'s defaults, so a search that finds nothing ships greedy+.
 
 Pure functions of numpy arrays; :func:`scorer_task` is the worker task (what
-``robosched.aliswc.train`` sends to its processes or to Ray).
+the training run sends to its worker processes; the phase itself is
+:mod:`robosched.aliswc.training.scorer_search`).
 
 >>> constants_of(np.zeros(len(SEARCHED))) == {k: GreedyPlus.DEFAULTS[k] for k in SEARCHED}
 True

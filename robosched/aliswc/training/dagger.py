@@ -1,0 +1,116 @@
+"""Phase 3, DAgger: the expert labels the states the network itself reaches.
+
+Each round the current network plays fresh training-range instances greedily; the expert
+(one-step lookahead over greedy+, :func:`~robosched.aliswc.expert.candidate_scores`) labels a
+share (``dagger_fraction``) of its choice states; the labels join the imitation data
+(``run_dir/dagger_states.npz``) and the network trains on the union
+(:func:`~robosched.aliswc.training.imitation.imitation_epoch`). Labels carry no return, so the
+value head does not train on them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import torch
+
+from robosched.aliswc.data import StateBuffer
+from robosched.aliswc.expert import training_seeds
+from robosched.aliswc.model import ActorCritic
+from robosched.aliswc.training.evaluate import checkpoint_round
+from robosched.aliswc.training.imitation import imitation_epoch
+from robosched.aliswc.training.run import Run, progress
+from robosched.aliswc.training.workers import weights_of
+
+if TYPE_CHECKING:
+    from robosched.aliswc.training.workers import Executor
+
+__all__ = ["dagger", "dagger_tasks"]
+
+#: The first generator seed of DAgger's instances (tier seeds are skipped).
+DAGGER_SEEDS = 1_000_000
+
+
+def dagger_tasks(
+    model: ActorCritic,
+    seeds: Sequence[int],
+    *,
+    shaping: float,
+    fraction: float,
+    tier: str | None,
+    first_seed: int = 0,
+) -> list[dict[str, Any]]:
+    """One worker task per instance: the network plays it greedily and the expert labels
+    ``fraction`` of its choice states (a DAgger round's work)."""
+    w, m = weights_of(model), model.cfg.to_dict()
+    return [
+        {
+            "kind": "play",
+            "mode": "dagger",
+            "weights": w,
+            "model": m,
+            "seed": first_seed + i,
+            "instances": [s],
+            "shaping": shaping,
+            "fraction": fraction,
+            "tier": tier,
+        }
+        for i, s in enumerate(seeds)
+    ]
+
+
+def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
+    """Round ``rnd``'s labelled states."""
+    cfg = run.cfg
+    seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
+    tasks = dagger_tasks(
+        model,
+        seeds,
+        shaping=cfg.shaping,
+        fraction=cfg.dagger_fraction,
+        tier=cfg.tier,
+        first_seed=1000 * rnd,
+    )
+    out = StateBuffer(model.cfg, capacity=4096)
+    bar = progress(len(tasks), f"DAgger {rnd + 1} (expert labels)")
+    for res in ex.map(tasks):
+        part = StateBuffer.from_arrays(model.cfg, res["states"])
+        part["episode"][:] = -1  # labels only: no returns to regress
+        out.extend(part)
+        bar.update()
+    bar.close()
+    return out
+
+
+def _labels_only(buf: StateBuffer) -> dict[str, np.ndarray]:
+    keep = buf["episode"] < 0
+    return {k: v[keep] for k, v in buf.arrays().items()}
+
+
+def dagger(
+    model: ActorCritic,
+    run: Run,
+    ex: Executor,
+    imitation: StateBuffer,
+    rng: np.random.Generator,
+) -> None:
+    """The DAgger rounds the run has left (validated and checkpointed after each), then on to
+    PPO with the network kept as ``after_dagger``."""
+    cfg, st = run.cfg, run.state
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.bc_lr * 0.3)
+    while st["dagger_round"] < cfg.dagger_rounds:
+        rnd = st["dagger_round"]
+        labels = _dagger_round(model, run, ex, rnd)
+        imitation.extend(labels)
+        np.savez(run.dir / "dagger_states.npz", **_labels_only(imitation))  # type: ignore[arg-type]
+        stats: dict[str, Any] = {}
+        for e in range(cfg.dagger_epochs):
+            stats = imitation_epoch(
+                model, opt, imitation, run, rng, f"DAgger {rnd + 1} epoch {e + 1}"
+            )
+        st["dagger_round"] += 1
+        stats["labels"] = len(labels)
+        checkpoint_round(run, model, None, ex, stats, phase="dagger", round=st["dagger_round"])
+    run.finish_phase(model, None, done="dagger", next_phase="ppo")

@@ -1,0 +1,157 @@
+"""The rollouts of a training run, as tasks for worker processes.
+
+A task is a plain dict (what a worker process receives); :func:`play_task` runs one:
+
+- ``"demo"``: an expert episode (:func:`~robosched.aliswc.expert.expert_demonstration`);
+- ``"states"``: a demonstration replayed into labelled states
+  (:func:`~robosched.aliswc.training.demos.demo_states`);
+- ``"scorer"``: greedy+ episodes with a candidate's constants
+  (:func:`~robosched.aliswc.search.scorer_task`);
+- ``"play"``: learner episodes. Mode ``"ppo"`` samples and records log-probabilities and
+  values, ``"dagger"`` acts greedily and asks the expert for labels, ``"eval"`` acts greedily
+  and records nothing but the results.
+
+:class:`Executor` runs tasks in spawned processes (torch's threads do not survive a fork), or
+in this process with one worker; the same tasks give the same results either way.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+import torch
+
+from robosched.aliswc.config import ModelConfig
+from robosched.aliswc.data import StateBuffer
+from robosched.aliswc.expert import (
+    Demonstration,
+    best_candidate,
+    candidate_scores,
+    deciding_robot,
+)
+from robosched.aliswc.model import ActorCritic
+from robosched.aliswc.policy import AliswcPolicy, with_hint
+from robosched.aliswc.search import scorer_task
+
+__all__ = ["Executor", "play_task", "weights_of"]
+
+
+def weights_of(model: ActorCritic) -> dict[str, np.ndarray]:
+    """The network's weights as numpy arrays (what a task carries to a worker)."""
+    return {k: v.detach().cpu().numpy().copy() for k, v in model.state_dict().items()}
+
+
+def _model_from(weights: dict[str, np.ndarray], mcfg: dict[str, Any]) -> ActorCritic:
+    model = ActorCritic(ModelConfig.from_dict(mcfg))
+    model.load_state_dict({k: torch.from_numpy(v) for k, v in weights.items()})
+    return model.eval()
+
+
+def play_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one worker task (its ``kind`` says which; see the module's docstring)."""
+    torch.set_num_threads(1)
+    if task["kind"] == "scorer":
+        return scorer_task(task)
+    if task["kind"] == "demo":
+        from robosched.aliswc.expert import expert_demonstration
+
+        return {"demo": expert_demonstration(task["seed"], tier=task["tier"]).to_json()}
+    if task["kind"] == "states":
+        from robosched.aliswc.training.demos import demo_states
+
+        demo = Demonstration.from_json(task["demo"])
+        mcfg = ModelConfig.from_dict(task["model"])
+        buf = demo_states([demo], mcfg, task["shaping"], task["tier"], episode=task["episode"])
+        return {"states": buf.arrays()}
+    return _play(task)
+
+
+def _play(task: dict[str, Any]) -> dict[str, Any]:
+    """Learner episodes on ``task["instances"]``; in mode ``"ppo"`` until ``min_states``
+    choice states are recorded."""
+    from robosched.generate import generate_instance
+
+    model = _model_from(task["weights"], task["model"])
+    mode = task["mode"]
+    policy = AliswcPolicy(model, greedy=mode != "ppo", seed=task["seed"])
+    cfg = model.cfg
+    buf = StateBuffer(cfg, capacity=2048)
+    rng = np.random.default_rng(task["seed"])
+    results: list[dict[str, Any]] = []
+    steps = 0
+    for j, s in enumerate(task["instances"]):
+        if mode == "ppo" and len(buf) >= task["min_states"]:
+            break
+        inst = generate_instance(int(s), task["tier"])
+        env = policy.make_env(inst)
+        env.shaping = task["shaping"]
+        obs, _ = env.reset(options={"instance": inst})
+        done = False
+        reward_acc = 0.0
+        last = -1
+        start = time.perf_counter()
+        while not done:
+            mask = obs["action_mask"]
+            if mask.sum() == 1:
+                action = int(np.flatnonzero(mask)[0])
+            elif mode == "dagger":
+                action = policy.decide(with_hint(env, obs, cfg.hint, scorer=cfg.scorer))[0]
+                if rng.random() < task["fraction"]:
+                    scored = candidate_scores(env.sim, deciding_robot(env))
+                    label = best_candidate(scored)
+                    cands = [(env.encode_action(a), sc) for a, sc in scored]
+                    buf.add(obs, env.encode_action(label), episode=j, candidates=cands)
+            else:
+                action, logp, value = policy.decide(
+                    with_hint(env, obs, cfg.hint, scorer=cfg.scorer)
+                )
+                if mode == "ppo":
+                    if last >= 0:
+                        buf["ret"][last] = reward_acc  # reward until this choice
+                    last = buf.add(obs, action, episode=j, logp=logp, value=value)
+                    reward_acc = 0.0
+            obs, reward, done, _, info = env.step(action)
+            reward_acc += reward
+            steps += 1
+        if mode == "ppo" and last >= 0:
+            buf["ret"][last] = reward_acc
+        ep = info["episode"]
+        results.append(
+            {
+                "seed": int(s),
+                "success": ep["success"],
+                "makespan": ep["makespan"],
+                "time": time.perf_counter() - start,
+                "decisions": env.sim.decisions,
+            }
+        )
+    return {"states": buf.arrays(), "results": results, "steps": steps}
+
+
+def _worker_init() -> None:
+    torch.set_num_threads(1)
+
+
+class Executor:
+    """Runs worker tasks in local processes (in this process with one worker)."""
+
+    def __init__(self, workers: int) -> None:
+        self.pool: Any = None
+        if workers > 1:
+            ctx = multiprocessing.get_context("spawn")  # torch's threads do not survive fork
+            self.pool = ctx.Pool(workers, initializer=_worker_init)
+
+    def map(self, tasks: list[dict[str, Any]]) -> Iterable[dict[str, Any]]:
+        """The tasks' results, in completion order."""
+        if self.pool is not None:
+            yield from self.pool.imap_unordered(play_task, tasks)
+        else:
+            yield from map(play_task, tasks)
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.terminate()
