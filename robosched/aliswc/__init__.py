@@ -3,7 +3,9 @@
 - :mod:`robosched.aliswc.model`: the network and its masked factorised heads.
 - :mod:`robosched.aliswc.policy`: checkpoints and :class:`AliswcPolicy` (decisions, episodes).
 - :mod:`robosched.aliswc.infer`: the network's forward pass in numpy (decisions without torch).
-- :mod:`robosched.aliswc.train`: ``python -m robosched.aliswc.train`` (resumable; ``--ray``).
+- :mod:`robosched.aliswc.train`: :func:`~robosched.aliswc.train.train` and
+  ``python -m robosched.aliswc.train`` (resumable); one module per phase in
+  :mod:`robosched.aliswc.training`.
 - :mod:`robosched.aliswc.expert`: rollout demonstrations and scored candidates.
 - :mod:`robosched.aliswc.report`: learning curves.
 - :mod:`robosched.aliswc.method`: ``robosched run --method aliswc``.

@@ -134,7 +134,7 @@ class TrainConfig:
             )
 
     def model_config(self) -> ModelConfig:
-        """The network a run from scratch builds (greedy+'s rank hints, greedy+'s scorer)."""
+        """The network a new run builds (without ``--init``): greedy+'s rank hints and scorer."""
         return ModelConfig(d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff)
 
     def to_dict(self) -> dict[str, Any]:
