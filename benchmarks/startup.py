@@ -32,8 +32,14 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("ltlshield --help", ["-m", "ltlshield", "--help"]),
     ("nl2ltl --help", ["-m", "nl2ltl", "--help"]),
     (
-        "nl2ltl translate --tier 1",
-        ["-m", "nl2ltl", "translate", "--tier", "1", "Robot 3 must never enter task 5."],
+        "nl2ltl translate (tier 1's sizes)",
+        [
+            "-m",
+            "nl2ltl",
+            "translate",
+            *("--agents", "9", "--tasks", "15", "--depots", "3"),
+            "Robot 3 must never enter task 5.",
+        ],
     ),
     ("robosched --help", ["-m", "robosched", "--help"]),
 ]

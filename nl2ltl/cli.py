@@ -2,12 +2,14 @@
 
     nl2ltl translate --agents 36 --tasks 100 --depots 6 "Robot 3 must never enter task 12."
     nl2ltl translate --agents 36 --tasks 100 --depots 6 --json "..."
-    nl2ltl translate --tier 1 --confirm -o rules.ltl "..."
+    robosched gen --tier 1 --seed 1 -o inst.json
+    nl2ltl translate --instance inst.json --confirm -o rules.ltl "..."
     robosched run --tier 1 --spec rules.ltl
 
 The environment (how many robots, tasks and depots: a task's node id depends on the number of
-depots) is given by the three sizes, by a tier of the paper (``--tier``) or by an instance file
-of ``robosched gen`` (``--instance``).
+depots) is given by the three sizes or by an instance file (``--instance``, the JSON that
+``robosched gen`` writes: its ``num_agents``, ``num_tasks`` and ``num_depots``, or the lengths of
+its robot, task and depot lists).
 
 ``--confirm`` asks the operator to accept or reject each proposed clause (the human in the loop
 of the paper) and writes the accepted ones as a spec file that ``ltlshield check --spec`` and
@@ -34,8 +36,8 @@ from ltlshield.console import quiet_broken_pipe
 if TYPE_CHECKING:
     from nl2ltl.schema import Environment
 
-# The clause schema, the translators and robosched are imported by the command that needs them,
-# so that `nl2ltl --help` and a usage error answer at once.
+# The clause schema and the translators are imported by the command that needs them, so that
+# `nl2ltl --help` and a usage error answer at once.
 
 __all__ = ["main"]
 
@@ -48,11 +50,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--agents", type=int, help="number of robots")
     t.add_argument("--tasks", type=int, help="number of tasks")
     t.add_argument("--depots", type=int, help="number of depots")
-    where = t.add_mutually_exclusive_group()
-    where.add_argument(
-        "--tier", choices=["1", "2", "3", "4", "stress"], help="the sizes of a tier of the paper"
-    )
-    where.add_argument("--instance", help="the sizes of an instance file of 'robosched gen'")
+    t.add_argument("--instance", help="the sizes of an instance file of 'robosched gen'")
     t.add_argument(
         "--translator",
         default="default",
@@ -80,28 +78,57 @@ class _UsageError(ValueError):
 
 
 def _environment(args: argparse.Namespace) -> Environment:
-    """The sizes from ``--agents/--tasks/--depots``, ``--tier`` or ``--instance`` (one way)."""
+    """The sizes from ``--agents/--tasks/--depots`` or ``--instance`` (one way)."""
     from nl2ltl.schema import Environment
 
     sizes = {"--agents": args.agents, "--tasks": args.tasks, "--depots": args.depots}
     given = [name for name, value in sizes.items() if value is not None]
-    if args.tier or args.instance:
+    if args.instance:
         if given:
-            source = "--tier" if args.tier else "--instance"
-            raise _UsageError(f"{source} sets the sizes: drop {', '.join(given)}")
-        from robosched import generate_instance, load_instance, tier_seeds
-
-        if args.tier:  # a tier's sizes are fixed: those of its first instance
-            inst = generate_instance(tier_seeds(1)[0], tier=args.tier)
-        else:
-            inst = load_instance(args.instance)
-        return Environment(
-            num_agents=inst.num_agents, num_tasks=inst.num_tasks, num_depots=inst.num_depots
-        )
+            raise _UsageError(f"--instance sets the sizes: drop {', '.join(given)}")
+        return Environment(**_instance_sizes(args.instance))
     if len(given) < len(sizes):
         missing = ", ".join(name for name in sizes if name not in given)
-        raise _UsageError(f"give the environment: {missing} (or --tier N, or --instance FILE)")
+        raise _UsageError(f"give the environment: {missing} (or --instance FILE)")
     return Environment(num_agents=args.agents, num_tasks=args.tasks, num_depots=args.depots)
+
+
+#: An instance file's size fields, and the list each size is the length of when it is absent.
+_SIZES = {
+    "num_agents": "robot_species",
+    "num_tasks": "task_positions",
+    "num_depots": "depot_positions",
+}
+
+
+def _instance_sizes(path: str | Path) -> dict[str, int]:
+    """The numbers of robots, tasks and depots of an instance file (the JSON of ``robosched
+    gen``): its ``num_agents``, ``num_tasks`` and ``num_depots``, or else the lengths of its
+    ``robot_species``, ``task_positions`` and ``depot_positions`` lists.
+
+    Raises:
+        OSError: the file cannot be read.
+        ValueError: it is not JSON, or not an object with those sizes.
+    """
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{p}: not an instance file (not JSON: {err})") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"{p}: not an instance file (a JSON object of 'robosched gen')")
+    out = {}
+    for size, items in _SIZES.items():
+        value = data.get(size)
+        if value is None and isinstance(data.get(items), list):
+            value = len(data[items])
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(
+                f"{p}: an instance file needs {size} (a count) or its {items} list; "
+                "write one with 'robosched gen'"
+            )
+        out[size] = value
+    return out
 
 
 def _translate(args: argparse.Namespace) -> int:

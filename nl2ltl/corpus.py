@@ -73,10 +73,6 @@ from nl2ltl._grammar import (
     REASONS,
     SAFETY,
     SIGNOFFS,
-    TRAIN_CHAIN,
-    TRAIN_DISTRACTORS,
-    TRAIN_PRECEDENCE,
-    TRAIN_SAFETY,
     ChainForm,
     Form,
     Marked,
@@ -351,9 +347,6 @@ class _Row:
         level: str,
         held_out: str,
         plan: _Plan,
-        *,
-        pairs: bool = False,
-        wide: bool = False,
     ) -> None:
         self.rng = rng
         self.env = env
@@ -362,10 +355,6 @@ class _Row:
         self.level = level
         self.held_out = held_out  # "never" or "require" (at least one held-out choice)
         self.plan = plan
-        self.distractor_table = DISTRACTORS + TRAIN_DISTRACTORS if pairs else DISTRACTORS
-        self.safety = SAFETY + TRAIN_SAFETY if wide else SAFETY
-        self.precedence = PRECEDENCE + TRAIN_PRECEDENCE if wide else PRECEDENCE
-        self.chains = CHAIN + TRAIN_CHAIN if wide else CHAIN
         self.used_held_out = False
         self.idioms: list[str] = []
         self.next_group = 0
@@ -569,7 +558,7 @@ class _Row:
         if group.family == "chain":
             chains = [
                 c
-                for c in self.chains
+                for c in CHAIN
                 if (c.brief if brief else c.full)
                 and (brief or self.code in c.styles)
                 and c.min_len <= len(group.first)
@@ -579,7 +568,7 @@ class _Row:
             segs = self._chain(form, group.first, index)
             kind = _kind_of(form.prefix) if form.prefix else "decl"  # "T3, then T7": no verb
             return [s for s in segs if s != ""], kind, chain.reasoned
-        table = self.safety if group.family == "safety" else self.precedence
+        table = SAFETY if group.family == "safety" else PRECEDENCE
         idioms = [
             i
             for i in table
@@ -745,7 +734,7 @@ class _Row:
 
     def _distractor(self, plan: _Plan, mode: str = "") -> tuple[Phrase, list[_Seg] | None]:
         # no repeated fact
-        fresh = [d for d in self.distractor_table if d.text not in self.distractors]
+        fresh = [d for d in DISTRACTORS if d.text not in self.distractors]
         phrase = self._pick(fresh, mode=mode)
         self.distractors.add(phrase.text)
         for _ in range(20):
@@ -815,13 +804,13 @@ def _plan(rng: random.Random, env: Environment, level: str) -> _Plan:
 
 
 def _render(
-    rng: random.Random, level: str, held_out: str, *, pairs: bool = False, wide: bool = False
+    rng: random.Random, level: str, held_out: str
 ) -> tuple[str, Environment, dict[str, Any]]:
     """One row's text, environment, spans, clauses and meta (without split and index)."""
     env = _environment(rng)
     style = rng.choice(STYLES)
     plan = _plan(rng, env, level)
-    row = _Row(rng, env, style, level, held_out, plan, pairs=pairs, wide=wide)
+    row = _Row(rng, env, style, level, held_out, plan)
     groups = plan.groups
     forced = rng.randrange(len(groups)) if held_out == "require" and groups else -1
     modes = [
@@ -857,7 +846,7 @@ def _render(
                     extra.append(sentence)
                     break
             else:
-                return _render(rng, level, held_out, pairs=pairs, wide=wide)
+                return _render(rng, level, held_out)
         for sentence in extra:
             sentences.insert(rng.randrange(len(sentences) + 1), sentence)
         code = _CODE[style]
@@ -911,8 +900,6 @@ def generate_rows(
     split: str,
     count: int,
     exclude: Collection[str] = (),
-    permission_pairs: bool = False,
-    wide_idioms: bool = False,
 ) -> list[dict[str, Any]]:
     """The first ``count`` rows of a split's stream; a pure function of its arguments.
 
@@ -927,14 +914,6 @@ def generate_rows(
             state no constraint).
         count: how many rows.
         exclude: texts that must not be produced (those of other splits).
-        permission_pairs: train split only: distractors may also be the permissions that
-            mirror the train split's negated bans ("R3 may enter T5" beside "R3 may not enter
-            T5"; ``TRAIN_DISTRACTORS`` of the grammar). An experiment, off by default: the
-            shipped tagger was trained without them (docs/results.md).
-        wide_idioms: train split only: rules may also be stated with the train-only idioms
-            (``TRAIN_SAFETY``, ``TRAIN_PRECEDENCE`` and ``TRAIN_CHAIN`` of the grammar),
-            written by an author who never saw the held-out idioms. An experiment, off by
-            default (docs/results.md).
 
     Returns:
         Chat rows (:func:`nl2ltl.schema.chat_row`) with ``ltl``, ``meta`` and ``spans`` keys.
@@ -954,12 +933,6 @@ def generate_rows(
         raise ValueError(f"split must be one of {', '.join(SPLITS)}, got {split!r}")
     if isinstance(exclude, str):
         raise ValueError("exclude must be a collection of texts, not one string")
-    for name, on in (("permission_pairs", permission_pairs), ("wide_idioms", wide_idioms)):
-        if on and split != "train":
-            raise ValueError(
-                f"{name} widens the train split only, got split={split!r}: the test "
-                "splits must stay what the published figures were measured on"
-            )
     rng = random.Random(f"nl2ltl.corpus/{seed}/{split}")
     seen = set(exclude)
     rows: list[dict[str, Any]] = []
@@ -967,7 +940,7 @@ def generate_rows(
     while len(rows) < count:
         level = _level(rng, split)
         held_out = "require" if split != "train" and rng.random() < 0.35 else "never"
-        text, env, row = _render(rng, level, held_out, pairs=permission_pairs, wide=wide_idioms)
+        text, env, row = _render(rng, level, held_out)
         if text in seen:
             redraws += 1
             if redraws > 1000 + count:

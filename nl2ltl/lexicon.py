@@ -31,7 +31,6 @@ from __future__ import annotations
 import dataclasses
 import re
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
@@ -91,14 +90,11 @@ RULE_ROLES = ("robot", "place", "pred", "succ")
 _RULES = rules.RuleTranslator()
 
 
-def rule_roles(text: str, tokens: Sequence[Token], *, by_kind: bool = False) -> np.ndarray:
+def rule_roles(text: str, tokens: Sequence[Token]) -> np.ndarray:
     """``(tokens, len(RULE_ROLES))`` 0/1: the roles the rule baseline gives each number's id
     (:meth:`nl2ltl.rules.RuleTranslator.roles`), so a tagger can learn where to trust the
     baseline's reading of the whole command: its clause splits, lists and follow-ups. An id
-    written twice in two roles ("robot 3 ... task 3") lights both on both numbers, unless
-    ``by_kind``: then a role lights only the numbers that the baseline reads as a mention of
-    its kind (:func:`nl2ltl.rules.mention_kinds`), and a number it reads as no mention ("3
-    pallets") lights nothing.
+    written twice in two roles ("robot 3 ... task 3") lights both on both numbers.
 
     >>> from nl2ltl.tagging import tokenize
     >>> text = "Keep robot 2 out of depot 1; task 7 before task 2."
@@ -110,19 +106,12 @@ def rule_roles(text: str, tokens: Sequence[Token], *, by_kind: bool = False) -> 
     out = np.zeros((len(tokens), len(RULE_ROLES)), np.float32)
     if not any(t.is_number for t in tokens):
         return out
-    got = _RULES.roles(text, by_kind=by_kind)
-    spans = rules.mention_kinds(text) if by_kind else []
+    got = _RULES.roles(text)
     for i, t in enumerate(tokens):
         if t.value is None:
             continue
-        key: tuple[Any, ...] = (t.value,)
-        if by_kind:
-            kind = next((kind for a, b, kind in spans if a <= t.start < b), None)
-            if kind is None:
-                continue
-            key = (kind, t.value)
         for k, role in enumerate(RULE_ROLES):
-            if (role, *key) in got:
+            if (role, t.value) in got:
                 out[i, k] = 1.0
     return out
 

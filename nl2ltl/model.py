@@ -3,14 +3,14 @@
 Each token is embedded as the sum of its word vector (unknown words share one), the mean of the
 vectors of its hashed character 3- to 5-grams (so unseen words that share pieces with known ones
 land nearby) and, for numbers, a projection of a few surface features (glued to a letter as in
-"R3", size, next to a colon as in "14:30"). Optional parts, each a projection of a table shipped
-in ``nl2ltl/data``: the word classes of :mod:`nl2ltl.lexicon`, WordNet senses
-(:mod:`nl2ltl.senses`) and pretrained word vectors (:mod:`nl2ltl.vectors`). Two bidirectional
-GRU layers read the sentence; a small head scores every number token's label
+"R3", size, next to a colon as in "14:30"). Optional parts, each a projection: the word classes of
+:mod:`nl2ltl.lexicon`, the rule baseline's roles of the ids (:func:`nl2ltl.lexicon.rule_roles`)
+and pretrained word vectors (:mod:`nl2ltl.vectors`, a table shipped in ``nl2ltl/data``). Two
+bidirectional GRU layers read the sentence; a small head scores every number token's label
 (:data:`nl2ltl.tagging.LABELS`).
 
 The weights live in one safetensors file (no pickle); its metadata holds the vocabulary and the
-sizes. Training (``nl2ltl.train``) uses torch with the same parameter names and equations.
+sizes. Training (``nl2ltl.training.train``) uses torch with the same parameter names and equations.
 """
 
 from __future__ import annotations
@@ -26,7 +26,6 @@ import numpy as np
 from nl2ltl.tagging import LABELS, Token
 
 if TYPE_CHECKING:
-    from nl2ltl.senses import SenseTable
     from nl2ltl.vectors import WordVectors
 
 __all__ = [
@@ -39,7 +38,6 @@ __all__ = [
     "combine",
     "load_tagger",
     "number_features",
-    "token_vectors",
     "word_ids",
 ]
 
@@ -125,19 +123,6 @@ def _single_thread(tagger: Tagger) -> Any:
     return tagger._blas.limit(limits=1, user_api="blas")
 
 
-def token_vectors(
-    vectors: WordVectors, tokens: Sequence[Token], classes: np.ndarray | None = None
-) -> np.ndarray:
-    """The tokens' pretrained vectors as a tagger reads them: with ``classes`` (the tokens'
-    word classes, :func:`nl2ltl.lexicon.lexicon_features`), a token that a class covers gets
-    none, since the classes know such words' direction and the vectors put antonyms side by
-    side. Training (``nl2ltl.train``) and inference both call this."""
-    out = vectors.token_vectors(tokens)
-    if classes is not None:
-        out[classes.any(axis=1)] = 0.0
-    return out
-
-
 def _matching(table: Any, digest: str, path: Path, what: str, where: str) -> Any:
     """``table`` (a shipped feature table) if its digest is the one a tagger was trained with."""
     if table.digest != digest:
@@ -156,12 +141,7 @@ class Tagger:
         vocab: word -> id (ids 0, 1, 2 are padding, unknown and number).
         buckets: number of character n-gram buckets.
         layers: GRU layers.
-        senses: the WordNet sense table, for weights with ``sense.weight``.
         vectors: the pretrained word-vector table, for weights with ``vec.weight``.
-        classes_mask_vectors: give no vector to the tokens a word class covers (as the
-            weights were trained: ``nl2ltl.train --classes-mask-vectors``).
-        rule_roles_by_kind: read the rule roles of weights with ``rule.weight`` by kind of
-            mention (``nl2ltl.train --rule-roles-by-kind``).
 
     A word's character n-grams are read as the mean of their buckets' rows, over the buckets
     that training used: ``weights["char.trained"]`` (written by ``nl2ltl.train``) marks them.
@@ -177,10 +157,7 @@ class Tagger:
         vocab: dict[str, int],
         buckets: int,
         layers: int,
-        senses: SenseTable | None = None,
         vectors: WordVectors | None = None,
-        classes_mask_vectors: bool = False,
-        rule_roles_by_kind: bool = False,
     ) -> None:
         trained = weights.get(TRAINED_NGRAMS)
         self.w = {
@@ -199,17 +176,7 @@ class Tagger:
                 f"the word vectors have {vectors.dims} dimensions, the weights "
                 f"{self.w['vec.weight'].shape[1]}: rebuild one to match the other"
             )
-        if ("sense.weight" in self.w) != (senses is not None):
-            raise ValueError("a tagger with WordNet sense vectors needs its sense table, only it")
-        if senses is not None and len(self.w["sense.weight"]) != senses.size + 1:
-            raise ValueError(
-                f"the sense table has {senses.size} senses, the weights "
-                f"{len(self.w['sense.weight']) - 1}: rebuild one to match the other"
-            )
-        self.senses = senses
         self.vectors = vectors
-        self.classes_mask_vectors = classes_mask_vectors
-        self.rule_roles_by_kind = rule_roles_by_kind
         self.vocab = vocab
         self.buckets = buckets
         self.layers = layers
@@ -236,11 +203,7 @@ class Tagger:
             layers = int(meta["layers"])
         except (KeyError, ValueError) as err:
             raise ValueError(f"{where}: not an nl2ltl tagger (metadata {err} missing)") from err
-        senses = vectors = None
-        if "senses" in meta:
-            from nl2ltl.senses import DEFAULT_TABLE, default_table
-
-            senses = _matching(default_table(), meta["senses"], DEFAULT_TABLE, "sense table", where)
+        vectors = None
         if "vectors" in meta:
             from nl2ltl.vectors import DEFAULT_VECTORS, default_vectors
 
@@ -252,10 +215,7 @@ class Tagger:
             vocab=vocab,
             buckets=buckets,
             layers=layers,
-            senses=senses,
             vectors=vectors,
-            classes_mask_vectors=meta.get("vector_mask") == "classes",
-            rule_roles_by_kind=meta.get("rule_roles") == "by_kind",
         )
 
     def _ngrams(self, word: str) -> list[int]:
@@ -288,33 +248,20 @@ class Tagger:
         x = x + np.add.reduceat(grams, starts, axis=0) / counts[:, None]
         feats = np.array([number_features(tokens, i) for i in range(len(tokens))], np.float32)
         out: np.ndarray = x + feats @ w["num.weight"].T + w["num.bias"]
-        lex = None
-        if "lex.weight" in w or self.classes_mask_vectors:
+        if "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
             from nl2ltl.lexicon import lexicon_features
 
             if "lex" not in shared:
                 shared["lex"] = lexicon_features(text, tokens)
-            lex = shared["lex"]
-        if lex is not None and "lex.weight" in w:  # word classes of rule English (nl2ltl.lexicon)
-            out = out + lex @ w["lex.weight"].T
+            out = out + shared["lex"] @ w["lex.weight"].T
         if "rule.weight" in w:  # the rule baseline's roles of the ids (nl2ltl.lexicon)
             from nl2ltl.lexicon import rule_roles
 
-            key = ("rule_roles", self.rule_roles_by_kind)
-            if key not in shared:
-                shared[key] = rule_roles(text, tokens, by_kind=self.rule_roles_by_kind)
-            out = out + shared[key] @ w["rule.weight"].T
-        if self.senses is not None:  # WordNet sense vectors (nl2ltl.senses)
-            from nl2ltl.senses import sense_bags
-
-            sense_ids, offsets, scale = sense_bags(self.senses.token_senses(tokens))
-            if len(sense_ids):
-                vecs = w["sense.weight"][sense_ids] * scale[:, None]
-                filled = np.diff([*offsets, len(sense_ids)]) > 0  # bags are contiguous: sum the
-                out[filled] += np.add.reduceat(vecs, offsets[filled], axis=0)  # non-empty ones
+            if "rule_roles" not in shared:
+                shared["rule_roles"] = rule_roles(text, tokens)
+            out = out + shared["rule_roles"] @ w["rule.weight"].T
         if self.vectors is not None:  # pretrained word vectors (nl2ltl.vectors)
-            mask = lex if self.classes_mask_vectors else None
-            out = out + token_vectors(self.vectors, tokens, mask) @ w["vec.weight"].T
+            out = out + self.vectors.token_vectors(tokens) @ w["vec.weight"].T
         return out
 
     def _layer(self, prefix: str) -> tuple[np.ndarray, ...]:

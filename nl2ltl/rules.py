@@ -31,7 +31,7 @@ from typing import Any
 
 from nl2ltl.schema import Environment, UnknownIdError
 
-__all__ = ["TASK_WORDS", "WORD_CLASSES", "RuleTranslator", "mention_kinds"]
+__all__ = ["TASK_WORDS", "WORD_CLASSES", "RuleTranslator"]
 
 # ---------------------------------------------------------------------------------------------
 # Entity words. A word (or a one-letter prefix such as R3, T12, D2) followed by ids is a mention.
@@ -256,13 +256,6 @@ def _groups(text: str) -> tuple[_Group, ...]:
     return tuple(merged)
 
 
-def mention_kinds(text: str) -> list[tuple[int, int, str]]:
-    """``(start, end, kind)`` of each run of ids the rules read as one kind of mention in
-    ``text`` (robot, task, depot or node; "3 pallets" or "14:00" are none), offsets into
-    ``text`` itself."""
-    return [(g.start, g.end, g.kind) for g in _groups(text.lower())]
-
-
 def _start(g: _Group) -> int:
     return g.start
 
@@ -395,31 +388,27 @@ class RuleTranslator:
         """
         return [dict(c) for c in dict.fromkeys(_freeze(_check(c, env)) for c in self._raw(text))]
 
-    def roles(self, text: str, *, by_kind: bool = False) -> frozenset[tuple[Any, ...]]:
+    def roles(self, text: str) -> frozenset[tuple[str, int]]:
         """The roles the rules give the ids of a command, unchecked against any environment.
 
         Args:
             text: the command.
-            by_kind: also say the kind of mention each id is (robot, task, depot or node).
 
         Returns:
-            ``(role, id)`` pairs, or ``(role, kind, id)`` with ``by_kind``; role ``"robot"``,
-            ``"place"`` (a task, depot or node kept away from), ``"pred"`` or ``"succ"``. A
-            learned tagger may read them as features (``nl2ltl.lexicon.rule_roles``).
+            ``(role, id)`` pairs; role ``"robot"``, ``"place"`` (a task, depot or node kept
+            away from), ``"pred"`` or ``"succ"``. A learned tagger may read them as features
+            (``nl2ltl.lexicon.rule_roles``).
 
         >>> sorted(RuleTranslator().roles("R3 must avoid T5. Task 9 only after task 4."))
         [('place', 5), ('pred', 4), ('robot', 3), ('succ', 9)]
-        >>> sorted(RuleTranslator().roles("R3 must avoid D3.", by_kind=True))
-        [('place', 'depot', 3), ('robot', 'robot', 3)]
         """
-        out: set[tuple[Any, ...]] = set()
+        out: set[tuple[str, int]] = set()
         for c in self._raw(text):
             if c["type"] == "sequential":
-                pred, succ = c["predecessor_task_id"], c["successor_task_id"]
-                out.update((("pred", "task", pred), ("succ", "task", succ)))
+                out.update((("pred", c["predecessor_task_id"]), ("succ", c["successor_task_id"])))
             else:
-                out.update((("robot", "robot", c["agent_id"]), ("place", *c["node"])))
-        return frozenset(out if by_kind else {(role, i) for role, _, i in out})
+                out.update((("robot", c["agent_id"]), ("place", c["node"][1])))
+        return frozenset(out)
 
     def _raw(self, text: str) -> list[dict[str, Any]]:
         """The clauses of the statements in order, places still (kind, id), ids unchecked."""

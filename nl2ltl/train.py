@@ -3,33 +3,18 @@
 Generates the training corpus (``nl2ltl.corpus``, train split only: held-out idioms never reach
 training), trains the tagging network of :mod:`nl2ltl.model` with torch on the numbers' roles,
 logs each epoch's exact match on a development slice of the train distribution, keeps the last
-epoch's weights (or, with ``--average-from E``, the mean of the weights of epochs E to the last:
-stochastic weight averaging, an experiment), and writes them as safetensors (float16
-embeddings, float32 elsewhere) with the vocabulary in the metadata, plus a JSON log beside it.
-A run on 2 CPU cores takes a few minutes; the budget is 60 minutes. Needs the ``nl-train``
-extra (torch).
+epoch's weights, and writes them as safetensors (float16 embeddings, float32 elsewhere) with the
+vocabulary in the metadata, plus a JSON log beside it. A run on 2 CPU cores takes a few minutes;
+the budget is 60 minutes. Needs the ``nl-train`` extra (torch).
 
-Options beyond the defaults: ``--senses`` adds the WordNet sense vectors of :mod:`nl2ltl.senses`;
-``--vectors`` the pretrained word vectors of :mod:`nl2ltl.vectors`, where ``--vector-dropout P``
-hides the word and n-grams of that share of the tokens that have a vector, so the network learns
-to read a word from its vector, as it must for an unseen one, and ``--classes-mask-vectors``
-gives no vector to the tokens a word class covers (distributional vectors put antonyms such as
-"before" and "after" side by side; the classes know their direction), and ``--neighbour-swap P``
-puts, in that share of the words a class does not cover, one of the word's nearest neighbours
-in the vector table (an English word the corpus never had; an experiment, see
-docs/results.md). ``--rule-roles`` adds, for each number, the roles the rule baseline's
-reading of the whole command gives its id (robot, place, predecessor, successor;
+Options beyond the defaults: ``--vectors`` adds the pretrained word vectors of
+:mod:`nl2ltl.vectors`, where ``--vector-dropout P`` hides the word and n-grams of that share of
+the tokens that have a vector, so the network learns to read a word from its vector, as it must
+for an unseen one. ``--rule-roles`` adds, for each number, the roles the rule baseline's reading
+of the whole command gives its id (robot, place, predecessor, successor;
 :func:`nl2ltl.lexicon.rule_roles`), so the network learns where to trust the baseline's clause
-splits, lists and follow-ups; with ``--rule-roles-by-kind`` a role lights only the numbers the
-baseline reads as a mention of its kind (an experiment), and ``--blank-words P`` hides that
-share of the words no class covers (word, n-grams and vector), so the network learns to fall
-back on the classes and the rule roles when the wording is new. ``--permission-pairs``
-adds to the train split's distractors the permissions that mirror its negated bans ("may enter"
-beside "may not enter"; an experiment, see docs/results.md). ``--wide-idioms`` lets the train
-split also state rules with the grammar's train-only idioms (``TRAIN_SAFETY`` ...; an
-experiment, see docs/results.md). ``--combine A B C --out
-X`` trains nothing and writes trained taggers as one ensemble
-(:class:`nl2ltl.model.TaggerEnsemble`).
+splits, lists and follow-ups. ``--combine A B C --out X`` trains nothing and writes trained
+taggers as one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
 """
 
 from __future__ import annotations
@@ -56,15 +41,13 @@ from nl2ltl.model import (
     Tagger,
     char_ngrams,
     number_features,
-    token_vectors,
     word_ids,
 )
 from nl2ltl.schema import UnknownIdError, canonical_json, parse_user_message
-from nl2ltl.senses import SenseTable, default_table, sense_bags
 from nl2ltl.tagging import LABELS, decode, expand, labels_from_spans, tokenize
 from nl2ltl.vectors import WordVectors, default_vectors
 
-__all__ = ["Swap", "TrainConfig", "main", "neighbour_swaps", "train", "trained_ngrams"]
+__all__ = ["TrainConfig", "main", "train", "trained_ngrams"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,50 +67,22 @@ class TrainConfig:
     buckets: int = 4096
     min_count: int = 2
     word_dropout: float = 0.1
-    class_dropout: float = 0.0
     lexicon: bool = True
-    senses: bool = False
     vectors: bool = False
     vector_dropout: float = 0.0
-    classes_mask_vectors: bool = False
-    neighbour_swap: float = 0.0
-    blank_words: float = 0.0
     rule_roles: bool = False
-    rule_roles_by_kind: bool = False
-    permission_pairs: bool = False
-    wide_idioms: bool = False
-    average_from: int = 0
     threads: int = 2
 
     def __post_init__(self) -> None:
-        for name in (
-            "word_dropout",
-            "class_dropout",
-            "vector_dropout",
-            "neighbour_swap",
-            "blank_words",
-        ):
+        for name in ("word_dropout", "vector_dropout"):
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
         if self.epochs < 1:
             raise ValueError(f"TrainConfig: epochs must be at least 1, got {self.epochs!r}")
-        if not 0 <= self.average_from <= self.epochs:
+        if self.vector_dropout and not self.vectors:
             raise ValueError(
-                f"TrainConfig: average_from must be an epoch in 1..{self.epochs} (epochs), or 0 "
-                f"to keep the last epoch; got {self.average_from!r}"
-            )
-        if self.rule_roles_by_kind and not self.rule_roles:
-            raise ValueError(
-                "TrainConfig: rule_roles_by_kind refines the rule roles: add rule_roles=True "
-                "(--rule-roles)"
-            )
-        if (self.vector_dropout or self.classes_mask_vectors or self.neighbour_swap) and not (
-            self.vectors
-        ):
-            raise ValueError(
-                "TrainConfig: vector_dropout, classes_mask_vectors and neighbour_swap act on the "
-                "word vectors: add vectors=True (--vectors)"
+                "TrainConfig: vector_dropout acts on the word vectors: add vectors=True (--vectors)"
             )
 
 
@@ -148,63 +103,6 @@ def _rows_to_examples(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-@dataclass(frozen=True, slots=True)
-class Swap:
-    """A word that may stand in for a training word: its network inputs."""
-
-    word: str
-    word_id: int
-    grams: tuple[int, ...]
-    vector: np.ndarray
-
-
-def neighbour_swaps(
-    words: Sequence[str],
-    vectors: WordVectors,
-    vocab: dict[str, int],
-    buckets: int,
-    *,
-    count: int = 5,
-    min_cosine: float = 0.65,
-) -> dict[str, list[Swap]]:
-    """For each of ``words``, its ``count`` nearest words in the vector table (cosine at least
-    ``min_cosine``), leaving out words that a word class covers (the classes carry the rules'
-    direction, and the vectors put "before" next to "after").
-
-    Training with ``neighbour_swap`` puts such a neighbour in a training word's place, with
-    the neighbour's word id, n-grams and vector: the sentence then holds an English word the
-    corpus never had, as a held-out phrasing does, and the label stays the same.
-    """
-    if count < 1 or not -1.0 <= min_cosine <= 1.0:
-        raise ValueError(
-            f"neighbour_swaps: count must be at least 1 and min_cosine in [-1, 1], got "
-            f"{count!r} and {min_cosine!r}"
-        )
-    table = vectors.matrix.astype(np.float32)
-    unit = table / (np.linalg.norm(table, axis=1, keepdims=True) + 1e-9)
-    free = np.array([not lexicon_features(w, tokenize(w)).any() for w in vectors.words])
-    out: dict[str, list[Swap]] = {}
-    for word in sorted(set(words)):
-        row = vectors.row(word)
-        if row is None:
-            continue
-        cos = unit @ unit[row]
-        cos[~free] = -2.0
-        cos[row] = -2.0
-        best = np.argsort(-cos, kind="stable")[:count]
-        out[word] = [
-            Swap(
-                word=vectors.words[i],
-                word_id=vocab.get(vectors.words[i], UNK),
-                grams=tuple(char_ngrams(vectors.words[i], buckets)),
-                vector=table[i].astype(np.float16),
-            )
-            for i in best
-            if cos[i] >= min_cosine and vectors.words[i] != word
-        ]
-    return out
-
-
 def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str, int]:
     counts = Counter(t.text for ex in examples for t in ex["tokens"] if not t.is_number)
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2}
@@ -214,7 +112,7 @@ def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str
     return vocab
 
 
-def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -> Any:
+def _net(cfg: TrainConfig, vocab_size: int, vector_dims: int = 0) -> Any:
     import torch
     from torch import nn
 
@@ -226,9 +124,6 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -
             self.num = nn.Linear(NUMBER_FEATURES, cfg.dim)
             self.lex = nn.Linear(len(CLASSES), cfg.dim, bias=False) if cfg.lexicon else None
             self.rule = nn.Linear(len(RULE_ROLES), cfg.dim, bias=False) if cfg.rule_roles else None
-            self.sense = (
-                nn.EmbeddingBag(senses + 1, cfg.dim, mode="sum", padding_idx=0) if senses else None
-            )
             self.vec = nn.Linear(vector_dims, cfg.dim, bias=False) if vector_dims else None
             self.gru = nn.GRU(
                 cfg.dim, cfg.hidden, num_layers=cfg.layers, bidirectional=True, batch_first=True
@@ -237,15 +132,11 @@ def _net(cfg: TrainConfig, vocab_size: int, senses: int, vector_dims: int = 0) -
                 nn.Linear(2 * cfg.hidden, cfg.dim), nn.Tanh(), nn.Linear(cfg.dim, len(LABELS))
             )
 
-        def forward(self, words, grams, offsets, feats, lex, sense, vec, roles, lengths, positions):  # type: ignore[no-untyped-def]
+        def forward(self, words, grams, offsets, feats, lex, vec, roles, lengths, positions):  # type: ignore[no-untyped-def]
             chars = self.char(grams, offsets).reshape(words.shape[0], words.shape[1], -1)
             x = self.word(words) + chars + self.num(feats)
             if self.lex is not None:
                 x = x + self.lex(lex)
-            if self.sense is not None:
-                ids, sense_offsets, weights = sense
-                bags = self.sense(ids, sense_offsets, per_sample_weights=weights)
-                x = x + bags.reshape(words.shape[0], words.shape[1], -1)
             if self.vec is not None:
                 x = x + self.vec(vec)
             if self.rule is not None:
@@ -266,12 +157,10 @@ def _featurize(
     examples: Sequence[dict[str, Any]],
     vocab: dict[str, int],
     cfg: TrainConfig,
-    senses: SenseTable | None = None,
     vectors: WordVectors | None = None,
-    swaps: dict[str, list[Swap]] | None = None,
 ) -> None:
-    """Attach each example's network inputs once (word ids, n-gram ids, number features, and
-    with ``swaps`` the tokens that :func:`neighbour_swaps` may replace)."""
+    """Attach each example's network inputs once (word ids, n-gram ids, number features, word
+    classes, and as configured rule roles and word vectors)."""
     for ex in examples:
         toks = ex["tokens"]
         ex["words"] = word_ids(toks, vocab)
@@ -279,46 +168,22 @@ def _featurize(
         ex["feats"] = [number_features(toks, i) for i in range(len(toks))]
         ex["numbers"] = [i for i, t in enumerate(toks) if t.is_number]
         ex["lex"] = lexicon_features(ex["text"], toks)
-        ex["roles"] = (
-            rule_roles(ex["text"], toks, by_kind=cfg.rule_roles_by_kind) if cfg.rule_roles else None
-        )
-        ex["senses"] = senses.token_senses(toks) if senses is not None else None
-        ex["vec"] = None
-        ex["swaps"] = None
-        if vectors is not None:
-            mask = ex["lex"] if cfg.classes_mask_vectors else None
-            ex["vec"] = token_vectors(vectors, toks, mask).astype(np.float16)
-        if swaps is not None:
-            covered = ex["lex"].any(axis=1)
-            ex["swaps"] = [
-                (i, swaps[t.text])
-                for i, t in enumerate(toks)
-                if not t.is_number and not covered[i] and swaps.get(t.text)
-            ]
+        ex["roles"] = rule_roles(ex["text"], toks) if cfg.rule_roles else None
+        ex["vec"] = None if vectors is None else vectors.token_vectors(toks).astype(np.float16)
 
 
 def _batch(
     examples: Sequence[dict[str, Any]],
     *,
     word_dropout: float = 0.0,
-    class_dropout: float = 0.0,
     vector_dropout: float = 0.0,
-    neighbour_swap: float = 0.0,
-    blank_words: float = 0.0,
     rng: Any = None,
 ) -> Any:
     """Padded network inputs; ``word_dropout`` replaces that share of known words by the
     unknown word, so the network also learns to read words from their n-grams and context.
-    ``class_dropout`` hides that share of the tokens that a word class covers (word and
-    n-grams both), so the network learns to read such a token from its class alone, as it
-    must for an unseen "cleared to" or "free to" (whose class is permission).
-    ``vector_dropout`` does the same for the tokens that have a pretrained word vector.
-    ``neighbour_swap`` replaces that share of the words that have neighbours
-    (:func:`neighbour_swaps`, attached by :func:`_featurize`) by one of them, drawn at
-    random. ``blank_words`` hides that share of the words that no class covers (word,
-    n-grams and vector): the network then meets wording it cannot read, as it does in an
-    unseen idiom, and learns to fall back on the classes, the numbers' surroundings and the
-    rule roles."""
+    ``vector_dropout`` hides that share of the tokens that have a pretrained word vector (word
+    and n-grams both), so the network learns to read such a token from its vector alone, as it
+    must for an unseen word."""
     import torch
 
     n = max(len(ex["words"]) for ex in examples)
@@ -330,8 +195,6 @@ def _batch(
     positions: list[int] = []
     labels: list[int] = []
     lengths: list[int] = []
-    with_senses = examples[0]["senses"] is not None
-    bags: list[list[int]] = []
     roles = None
     if examples[0]["roles"] is not None:
         roles = np.zeros((len(examples), n, len(RULE_ROLES)), np.float32)
@@ -343,27 +206,13 @@ def _batch(
         lengths.append(k)
         words[b, :k] = ex["words"]
         hide = np.zeros(k, bool)
-        is_word = np.asarray(ex["words"]) != NUM
-        for rate, feature in ((class_dropout, "lex"), (vector_dropout, "vec")):
-            if rate > 0 and ex[feature] is not None:  # words this feature covers, at ``rate``
-                hide |= ex[feature].any(axis=1) & is_word & (rng.random(k) < rate)
-        blank = np.zeros(k, bool)
-        if blank_words > 0:  # wording no class covers, word, n-grams and vector all hidden
-            letters = np.array([any(c.isalpha() for c in t.text) for t in ex["tokens"]])
-            blank = ~ex["lex"].any(axis=1) & is_word & letters & (rng.random(k) < blank_words)
-            hide |= blank
+        if vector_dropout > 0 and ex["vec"] is not None:  # words with a vector, at that rate
+            is_word = np.asarray(ex["words"]) != NUM
+            hide |= ex["vec"].any(axis=1) & is_word & (rng.random(k) < vector_dropout)
         words[b, :k][hide] = UNK
-        grams = list(ex["grams"])
+        grams = ex["grams"]
         if vec is not None:
             vec[b, :k] = ex["vec"]
-            vec[b, :k][blank] = 0.0
-        if neighbour_swap > 0 and ex["swaps"] and vec is not None:
-            for i, options in ex["swaps"]:
-                if not hide[i] and rng.random() < neighbour_swap:
-                    swap = options[int(rng.integers(len(options)))]
-                    words[b, i] = swap.word_id
-                    grams[i] = swap.grams
-                    vec[b, i] = swap.vector
         for i in range(n):  # one n-gram bag per (row, position); padding positions get [0]
             offsets.append(len(flat))
             flat.extend(grams[i] if i < k and not hide[i] else (0,))
@@ -371,25 +220,17 @@ def _batch(
         lex[b, :k] = ex["lex"]
         if roles is not None:
             roles[b, :k] = ex["roles"]
-        if with_senses:
-            bags.extend(ex["senses"])
-            bags.extend([] for _ in range(n - k))
         positions.extend(b * n + i for i in ex["numbers"])
         labels.extend(ex["labels"])
     if word_dropout > 0:
         drop = (rng.random(words.shape) < word_dropout) & (words > NUM)
         words[drop] = UNK
-    sense = None
-    if with_senses:
-        ids, sense_offsets, weights = sense_bags(bags)
-        sense = (torch.from_numpy(ids), torch.from_numpy(sense_offsets), torch.from_numpy(weights))
     return (
         torch.from_numpy(words),
         torch.tensor(flat, dtype=torch.long),
         torch.tensor(offsets, dtype=torch.long),
         torch.from_numpy(feats),
         torch.from_numpy(lex),
-        sense,
         torch.from_numpy(vec) if vec is not None else None,
         torch.from_numpy(roles) if roles is not None else None,
         torch.tensor(lengths),
@@ -398,21 +239,14 @@ def _batch(
     )
 
 
-def trained_ngrams(
-    examples: Sequence[dict[str, Any]],
-    buckets: int,
-    swaps: dict[str, list[Swap]] | None = None,
-) -> np.ndarray:
+def trained_ngrams(examples: Sequence[dict[str, Any]], buckets: int) -> np.ndarray:
     """``(buckets + 1,)`` uint8: 1 for the character n-gram buckets that the featurised
-    ``examples`` (and the neighbours they may be swapped for) use; 0 for the rest and for the
-    padding row 0. Only those rows are trained; :class:`nl2ltl.model.Tagger` reads no other."""
+    ``examples`` use; 0 for the rest and for the padding row 0. Only those rows are trained;
+    :class:`nl2ltl.model.Tagger` reads no other."""
     used = np.zeros(buckets + 1, np.uint8)
     for ex in examples:
         for grams in ex["grams"]:
             used[grams] = 1
-    for options in (swaps or {}).values():
-        for swap in options:
-            used[list(swap.grams)] = 1
     used[0] = 0
     return used
 
@@ -434,7 +268,6 @@ def _save(
     vocab: dict[str, int],
     cfg: TrainConfig,
     path: Path,
-    senses: SenseTable | None = None,
     vectors: WordVectors | None = None,
     trained: np.ndarray | None = None,
 ) -> None:
@@ -442,11 +275,7 @@ def _save(
     from safetensors.numpy import save_file
 
     stored: dict[str, np.ndarray] = {
-        k: (
-            v.astype(np.float16)
-            if k in ("word.weight", "char.weight", "sense.weight")
-            else v.astype(np.float32)
-        )
+        k: (v.astype(np.float16) if k in ("word.weight", "char.weight") else v.astype(np.float32))
         for k, v in weights.items()
     }
     if trained is not None:
@@ -459,14 +288,8 @@ def _save(
         "labels": json.dumps(list(LABELS)),
         "config": json.dumps(asdict(cfg)),
     }
-    if senses is not None:
-        meta["senses"] = senses.digest
     if vectors is not None:
         meta["vectors"] = vectors.digest
-        if cfg.classes_mask_vectors:
-            meta["vector_mask"] = "classes"
-    if cfg.rule_roles_by_kind:
-        meta["rule_roles"] = "by_kind"
     path.parent.mkdir(parents=True, exist_ok=True)
     save_file(stored, str(path), metadata=meta)
 
@@ -490,38 +313,17 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
 
     torch.set_num_threads(cfg.threads)
     start = time.perf_counter()
-    rows = generate_rows(
-        seed=cfg.corpus_seed,
-        split="train",
-        count=cfg.train_rows + cfg.dev_rows,
-        permission_pairs=cfg.permission_pairs,
-        wide_idioms=cfg.wide_idioms,
-    )
+    rows = generate_rows(seed=cfg.corpus_seed, split="train", count=cfg.train_rows + cfg.dev_rows)
     examples = _rows_to_examples(rows)
     rng = np.random.default_rng(cfg.seed)
     order = rng.permutation(len(examples))
     dev = [examples[i] for i in order[: cfg.dev_rows]]
     train_set = [examples[i] for i in order[cfg.dev_rows :]]
     vocab = _build_vocab(train_set, cfg.min_count)
-    senses = default_table() if cfg.senses else None
     vectors = default_vectors() if cfg.vectors else None
-    swaps = None
-    if cfg.neighbour_swap > 0 and vectors is not None:
-        swaps = neighbour_swaps(
-            [t.text for ex in train_set for t in ex["tokens"] if not t.is_number],
-            vectors,
-            vocab,
-            cfg.buckets,
-        )
-        log(f"neighbour swaps for {sum(bool(v) for v in swaps.values())} words")
-    _featurize(train_set, vocab, cfg, senses, vectors, swaps)
-    trained = trained_ngrams(train_set, cfg.buckets, swaps)
-    net = _net(
-        cfg,
-        len(vocab),
-        senses.size if senses is not None else 0,
-        vectors.dims if vectors is not None else 0,
-    )
+    _featurize(train_set, vocab, cfg, vectors)
+    trained = trained_ngrams(train_set, cfg.buckets)
+    net = _net(cfg, len(vocab), vectors.dims if vectors is not None else 0)
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
     steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
     sched = torch.optim.lr_scheduler.OneCycleLR(
@@ -529,7 +331,6 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     )
     loss_fn = torch.nn.CrossEntropyLoss()
     history: list[dict[str, Any]] = []
-    averaged: list[dict[str, np.ndarray]] = []
 
     def dev_exact(weights: dict[str, np.ndarray]) -> float:
         tagger = Tagger(
@@ -537,16 +338,12 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             vocab=vocab,
             buckets=cfg.buckets,
             layers=cfg.layers,
-            senses=senses,
             vectors=vectors,
-            classes_mask_vectors=cfg.classes_mask_vectors,
-            rule_roles_by_kind=cfg.rule_roles_by_kind,
         )
         return _exact(tagger, dev)
 
     log(
         f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}"
-        + (f", {senses.size} WordNet senses" if senses is not None else "")
         + (f", {len(vectors.words)} word vectors" if vectors is not None else "")
     )
     for epoch in range(cfg.epochs):
@@ -558,10 +355,7 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             *inputs, labels = _batch(
                 chunk,
                 word_dropout=cfg.word_dropout,
-                class_dropout=cfg.class_dropout,
                 vector_dropout=cfg.vector_dropout,
-                neighbour_swap=cfg.neighbour_swap,
-                blank_words=cfg.blank_words,
                 rng=rng,
             )
             loss = loss_fn(net(*inputs), labels)
@@ -585,18 +379,11 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
             f"epoch {epoch + 1}/{cfg.epochs}  loss {entry['loss']:.4f}  dev exact {acc:.4f}  "
             f"{entry['seconds']:.0f} s"
         )
-        if cfg.average_from and epoch + 1 >= cfg.average_from:
-            averaged.append(weights)
-    kept, kept_exact = weights, history[-1]["dev_exact"]
-    if averaged:  # the mean of the last epochs' weights (stochastic weight averaging)
-        kept = {k: np.mean([w[k] for w in averaged], axis=0) for k in averaged[0]}
-        kept_exact = dev_exact(kept)
-        log(f"average of epochs {cfg.average_from}-{cfg.epochs}: dev exact {kept_exact:.4f}")
-    _save(kept, vocab, cfg, out, senses, vectors, trained)
+    _save(weights, vocab, cfg, out, vectors, trained)
     record = {
         "config": asdict(cfg),
         "history": history,
-        "dev_exact": kept_exact,
+        "dev_exact": history[-1]["dev_exact"],
         "seconds": time.perf_counter() - start,
         "bytes": out.stat().st_size,
     }

@@ -42,7 +42,6 @@ from typing import Any
 
 import numpy as np
 
-from nl2ltl.senses import base_forms
 from nl2ltl.tagging import Token
 
 __all__ = [
@@ -58,8 +57,30 @@ __all__ = [
 
 DEFAULT_VECTORS = Path(__file__).with_name("data") / "vectors.safetensors"
 _FORMAT = "nl2ltl-vectors-1"
-#: Suffixes tried after WordNet's (an adverb's base is its adjective).
-_EXTRA_SUFFIXES = (("ally", "al"), ("ily", "y"), ("ly", ""))
+#: The ``(suffix, replacement)`` pairs tried in turn on a word outside the table: WordNet's
+#: detachment rules (its ``morphy``, all parts of speech together), then an adverb's base is
+#: its adjective.
+_SUFFIXES = (
+    ("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"), ("men", "man"),
+    ("ies", "y"), ("es", "e"), ("es", ""), ("s", ""), ("ed", "e"), ("ed", ""), ("ing", "e"),
+    ("ing", ""), ("er", ""), ("est", ""), ("er", "e"), ("est", "e"),
+    ("ally", "al"), ("ily", "y"), ("ly", ""),
+)  # fmt: skip
+
+
+def base_forms(word: str) -> list[str]:
+    """Every base a form may have, unchecked: itself, then each detached suffix's (once).
+
+    >>> base_forms("barring")
+    ['barring', 'barre', 'barr']
+    """
+    out = [word]
+    for suffix, repl in _SUFFIXES:
+        if word.endswith(suffix) and len(word) > len(suffix) + 1:
+            base = word[: -len(suffix)] + repl
+            if base not in out:
+                out.append(base)
+    return out
 
 
 class WordVectorsError(ValueError):
@@ -117,7 +138,7 @@ class WordVectors:
         low = word.lower()
         got = index.get(low)
         if got is None:
-            for base in base_forms(low, {}, extra=_EXTRA_SUFFIXES):
+            for base in base_forms(low):
                 got = index.get(base)
                 if got is None and len(base) > 2 and base[-1] == base[-2] not in "aeiou":
                     got = index.get(base[:-1])  # a doubled consonant: "banned" -> "bann" -> "ban"

@@ -147,7 +147,7 @@ def _add_spec(insts: list[Instance], path: str) -> tuple[list[Instance], tuple[s
                     f"{written_for.num_tasks} tasks and {written_for.num_depots} depots, but "
                     f"{_name(inst)} has {has.num_agents}, {has.num_tasks} and {has.num_depots}: "
                     "its node ids would name other places there. Write the rules for these "
-                    "instances (nl2ltl translate --tier N or --instance FILE), or delete the "
+                    "instances (nl2ltl translate --instance FILE), or delete the "
                     "file's environment line to enforce its ids as they are"
                 )
     extra: list[Any] = []

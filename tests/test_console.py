@@ -11,7 +11,13 @@ from ltlshield.console import EXIT_BROKEN_PIPE, quiet_broken_pipe
 
 COMMANDS = [
     ["-m", "ltlshield", "check", "G !visit(r3,n12)", "--trace", "visit(r1,n2); visit(r3,n12)"],
-    ["-m", "nl2ltl", "translate", "--tier", "1", "Robot 2 must never enter task 5."],
+    [
+        "-m",
+        "nl2ltl",
+        "translate",
+        *("--agents", "9", "--tasks", "15", "--depots", "3"),
+        "R2 avoids T5.",
+    ],
     ["-m", "robosched", "gen", "--tier", "1", "--seed", "3", "-o", "-"],
 ]
 

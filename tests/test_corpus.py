@@ -12,7 +12,6 @@ import pytest
 import nl2ltl._grammar as grammar
 import nl2ltl.corpus as corpus_module
 from nl2ltl import tagging
-from nl2ltl._grammar import TRAIN_DISTRACTORS
 from nl2ltl.corpus import (
     HELD_OUT,
     IDIOMS,
@@ -1140,53 +1139,6 @@ def test_test_split_is_what_write_corpus_writes(tmp_path):
 
 
 _MENTION = r"(?:[a-z]+ ){0,2}(?:no\. )?#?[a-z]?\d+"  # "robot 3", "delivery point #4", "T5"
-
-
-def test_permission_pairs_widen_the_train_split_only():
-    """The experiment's permissions ("R4 is allowed in depot 3") appear in train rows only when
-    asked for, their ids state no rule (role none), and no test split can draw them."""
-    tag = "distractor.permission_positive"
-    assert not any(
-        tag in r["meta"]["idioms"] for r in generate_rows(seed=4, split="train", count=300)
-    )
-    shapes = [
-        re.compile(
-            re.escape(p.text[:-1]).replace(r"\{r\}", _MENTION).replace(r"\{p\}", _MENTION),
-            re.I,
-        )
-        for p in TRAIN_DISTRACTORS
-    ]
-    paired = generate_rows(seed=4, split="train", count=300, permission_pairs=True)
-    rows = [r for r in paired if tag in r["meta"]["idioms"]]
-    assert len(rows) > 20
-    for row in rows:
-        text = json.loads(row["messages"][1]["content"])["text"]
-        roles = {s["start"]: s["role"] for s in row["spans"]}
-
-        def says_no_rule(m: re.Match[str], roles=roles) -> bool:
-            ids = [k for k in roles if m.start() <= k < m.end()]
-            return bool(ids) and all(roles[k] == "none" for k in ids)
-
-        assert any(says_no_rule(m) for shape in shapes for m in shape.finditer(text)), text
-    with pytest.raises(ValueError, match="train split only"):
-        generate_rows(seed=4, split="hard", count=1, permission_pairs=True)
-
-
-def test_wide_idioms_widen_the_train_split_only():
-    """The train-only idioms reach train rows only when asked for, every one of them is drawn
-    (so every template states its plan: the generator checks each row's clauses), they carry
-    no held-out marker, and no test split can draw them."""
-    assert len(TRAIN_ONLY_IDIOMS) >= 40
-    for e in (*grammar.TRAIN_SAFETY, *grammar.TRAIN_PRECEDENCE, *grammar.TRAIN_CHAIN):
-        assert e.marker is None, e.id
-    plain = generate_rows(seed=4, split="train", count=300)
-    assert not {i for r in plain for i in r["meta"]["idioms"]} & TRAIN_ONLY_IDIOMS
-    wide = generate_rows(seed=4, split="train", count=4000, wide_idioms=True)
-    drawn = {i for r in wide for i in r["meta"]["idioms"]}
-    assert drawn >= TRAIN_ONLY_IDIOMS, sorted(TRAIN_ONLY_IDIOMS - drawn)
-    assert not any(markers_in(text_of(r)) for r in wide)
-    with pytest.raises(ValueError, match="train split only"):
-        generate_rows(seed=4, split="simple", count=1, wide_idioms=True)
 
 
 def test_rule_idiom_ids_are_unique():

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 import json
 import re
 
@@ -92,28 +91,7 @@ def test_rule_roles_mark_exactly_the_ids_of_the_rule_baselines_clauses(seed):
             assert lit == ({r for r, v in got if v == t.value} if t.is_number else set())
 
 
-def test_rule_roles_by_kind_light_a_subset_and_only_numbers_the_baseline_reads_as_mentions():
-    from nl2ltl.lexicon import rule_roles
-    from nl2ltl.schema import parse_user_message
-
-    for row in generate_rows(seed=12, split="hard", count=150):
-        text, _ = parse_user_message(row["messages"][1]["content"])
-        tokens = tokenize(text)
-        plain, by_kind = rule_roles(text, tokens), rule_roles(text, tokens, by_kind=True)
-        assert np.all(by_kind <= plain)
-        spans = rules.mention_kinds(text)
-        for i, t in enumerate(tokens):
-            if by_kind[i].any():
-                assert any(a <= t.start < b for a, b, _ in spans)
-    text = "Robot 3 must avoid task 3; bring 3 pallets."
-    tokens = tokenize(text)
-    feats = rule_roles(text, tokens, by_kind=True)
-    rows = [feats[i].astype(int).tolist() for i, t in enumerate(tokens) if t.is_number]
-    assert rows == [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 0]]
-
-
-@pytest.mark.parametrize("by_kind", [False, True])
-def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does(by_kind, tmp_path):
+def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does(tmp_path):
     torch = pytest.importorskip("torch")
     from nl2ltl.model import Tagger
     from nl2ltl.train import (
@@ -126,61 +104,18 @@ def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does(b
         _save,
     )
 
-    cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True, rule_roles_by_kind=by_kind)
+    cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True)
     examples = _rows_to_examples(generate_rows(seed=3, split="train", count=6))
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg)
     assert any(ex["roles"].any() for ex in examples)
-    net = _net(cfg, len(vocab), 0).eval()
+    net = _net(cfg, len(vocab)).eval()
     *inputs, _ = _batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
     weights = _export(net, vocab, cfg)
-    tagger = Tagger(weights, vocab=vocab, buckets=64, layers=2, rule_roles_by_kind=by_kind)
+    tagger = Tagger(weights, vocab=vocab, buckets=64, layers=2)
     got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
     assert np.allclose(got, want, atol=1e-4)
     _save(weights, vocab, cfg, tmp_path / "t.safetensors")
-    assert Tagger.load(tmp_path / "t.safetensors").rule_roles_by_kind is by_kind  # in the file
-
-
-def test_rule_roles_by_kind_needs_the_rule_roles():
-    from nl2ltl.train import TrainConfig
-
-    with pytest.raises(ValueError, match=r"add rule_roles=True \(--rule-roles\)"):
-        TrainConfig(rule_roles_by_kind=True)
-
-
-def test_blank_words_hide_only_words_no_class_covers_and_keep_numbers_and_labels():
-    """With ``blank_words=1`` every word with letters that no word class covers loses its word
-    id, n-grams and vector; class words, numbers, punctuation and labels are untouched."""
-    pytest.importorskip("torch")
-    from nl2ltl.model import UNK
-    from nl2ltl.train import TrainConfig, _batch, _featurize
-    from nl2ltl.vectors import WordVectors
-
-    table = WordVectors(words=("robot", "never", "zebra"), matrix=np.eye(3, dtype=np.float16))
-    text = "Robot 3 must never visit the zebra pen, task 4."
-    tokens = tokenize(text)
-    examples = [{"text": text, "tokens": tokens, "labels": [0, 0], "env": None, "answer": ""}]
-    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "never": 4, "zebra": 5, ",": 6}
-    _featurize(examples, vocab, TrainConfig(buckets=64, vectors=True), vectors=table)
-    plain = _batch(examples)
-    blank = _batch(examples, blank_words=1.0, rng=np.random.default_rng(0))
-    covered = examples[0]["lex"].any(axis=1)
-    assert covered.any() and not covered.all()
-
-    def bags(batch):  # the n-gram bag of each position
-        grams, offsets = batch[1].tolist(), [*batch[2].tolist(), len(batch[1])]
-        return [grams[a:b] for a, b in itertools.pairwise(offsets)]
-
-    words, vec = blank[0].numpy()[0], blank[6].numpy()
-    for i, t in enumerate(tokens):
-        hidden = not covered[i] and not t.is_number and any(c.isalpha() for c in t.text)
-        if hidden:
-            assert words[i] == UNK and bags(blank)[i] == [0] and not vec[0, i].any()
-        else:
-            assert words[i] == plain[0].numpy()[0, i] and bags(blank)[i] == bags(plain)[i]
-    assert any(t.text == "zebra" for t in tokens)  # a word no class covers, so it was hidden
-    assert np.array_equal(blank[10].numpy(), plain[10].numpy())  # the labels
-    with pytest.raises(ValueError, match=r"blank_words must be in \[0, 1\]"):
-        TrainConfig(blank_words=1.5)
+    assert "rule.weight" in Tagger.load(tmp_path / "t.safetensors").w  # in the file

@@ -182,11 +182,11 @@ def test_cli_confirm_writes_a_spec_that_ltlshield_reads(tmp_path, monkeypatch, c
     assert confirm(tmp_path / "none.ltl", "Robot 3 must never enter task 5.") == 1
 
 
-def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down(
+def test_cli_takes_the_environment_from_an_instance_and_writes_it_down(
     tmp_path, monkeypatch, capsys
 ):
-    """--tier and --instance give the sizes (a task's node id depends on the depots), and the
-    spec file records them; giving sizes two ways, or too few, is a usage error."""
+    """--instance gives the sizes (a task's node id depends on the depots), and the spec file
+    records them; giving sizes two ways, or too few, is a usage error."""
     import io
 
     from ltlshield import load_spec, load_spec_environment
@@ -194,8 +194,10 @@ def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down
 
     text = "Robot 3 must never enter task 5."
     out = tmp_path / "tier1.ltl"
+    tier1 = tmp_path / "tier1.json"
+    tier1.write_text(generate_instance(1, tier="1").to_json())
     monkeypatch.setattr("sys.stdin", io.StringIO("y\n"))
-    assert main(["translate", "--tier", "1", "--confirm", "-o", str(out), text]) == 0
+    assert main(["translate", "--instance", str(tier1), "--confirm", "-o", str(out), text]) == 0
     assert [str(e.formula) for e in load_spec(out)] == ["G !visit(r3,n8)"]  # 3 depots in tier 1
     assert load_spec_environment(out) == Environment(9, 15, 3)
     capsys.readouterr()
@@ -205,10 +207,30 @@ def test_cli_takes_the_environment_from_a_tier_or_an_instance_and_writes_it_down
     assert json.loads(capsys.readouterr().out) == [
         {"type": "safety", "agent_id": 3, "node_id": 9}  # 4 depots in tier 2
     ]
-    assert main(["translate", "--tier", "1", "--agents", "3", text]) == 2
-    assert "--tier sets the sizes: drop --agents" in capsys.readouterr().err
+    assert main(["translate", "--instance", str(tier1), "--agents", "3", text]) == 2
+    assert "--instance sets the sizes: drop --agents" in capsys.readouterr().err
     assert main(["translate", "--agents", "3", text]) == 2
     assert "give the environment: --tasks, --depots" in capsys.readouterr().err
+
+
+def test_an_instance_file_gives_its_counts_or_the_lengths_of_its_lists(tmp_path, capsys):
+    """Without the count fields the sizes are the lengths of the robot, task and depot lists;
+    a file with neither, or not JSON, is refused with what to write instead."""
+    lists = tmp_path / "lists.json"
+    lists.write_text(
+        json.dumps({"robot_species": [0] * 4, "task_positions": [[0, 0]] * 7,
+                    "depot_positions": [[1, 1]] * 2})
+    )  # fmt: skip
+    assert main(["translate", "--instance", str(lists), "--json", "Robot 3 avoids task 5."]) == 0
+    assert json.loads(capsys.readouterr().out) == [{"type": "safety", "agent_id": 3, "node_id": 7}]
+    bare = tmp_path / "bare.json"
+    bare.write_text(json.dumps({"num_agents": 4, "num_tasks": 7}))
+    assert main(["translate", "--instance", str(bare), "Robot 3 avoids task 5."]) == 2
+    assert "needs num_depots (a count) or its depot_positions list" in capsys.readouterr().err
+    bare.write_text("not json")
+    assert main(["translate", "--instance", str(bare), "Robot 3 avoids task 5."]) == 2
+    assert "not an instance file (not JSON" in capsys.readouterr().err
+    assert main(["translate", "--instance", str(tmp_path / "none.json"), "x"]) == 2
 
 
 def test_training_script_runs_end_to_end(tmp_path):
@@ -246,8 +268,8 @@ def test_training_script_runs_end_to_end(tmp_path):
     )
 
 
-def test_training_with_senses_and_class_dropout_and_an_ensemble_of_the_result(tmp_path):
-    """--senses and --class-dropout train; --combine writes an ensemble that loads anywhere a
+def test_training_with_vector_dropout_and_an_ensemble_of_the_result(tmp_path):
+    """--vectors --vector-dropout trains; --combine writes an ensemble that loads anywhere a
     tagger does, and an ensemble of one network twice computes what the network does."""
     pytest.importorskip("torch")
     import numpy as np
@@ -258,10 +280,10 @@ def test_training_with_senses_and_class_dropout_and_an_ensemble_of_the_result(tm
 
     out = tmp_path / "s.safetensors"
     tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
-    tiny += ["--dim", "16", "--buckets", "256", "--senses", "--class-dropout", "0.5"]
+    tiny += ["--dim", "16", "--buckets", "256", "--vectors", "--vector-dropout", "0.5"]
     assert train_main(["--out", str(out), *tiny]) == 0
     single = Tagger.load(out)
-    assert single.senses is not None
+    assert single.vectors is not None
     both = tmp_path / "ens.safetensors"
     assert train_main(["--out", str(both), "--combine", str(out), str(out)]) == 0
     ensemble = load_tagger(both)
@@ -276,22 +298,22 @@ def test_training_with_senses_and_class_dropout_and_an_ensemble_of_the_result(tm
     assert train_main(["--out", str(tmp_path / "x.safetensors"), "--combine", str(both)]) == 2
 
 
-def test_training_with_rule_roles_and_neighbour_swaps_end_to_end(tmp_path):
+def test_training_with_rule_roles_and_vectors_end_to_end(tmp_path):
     """--rule-roles writes a network that reads the rule baseline's roles (its ``rule.weight``)
-    and --vectors --neighbour-swap trains; both load and translate like any tagger."""
+    and --vectors one that reads the word vectors; both load and translate like any tagger."""
     pytest.importorskip("torch")
     from nl2ltl.model import Tagger
     from nl2ltl.train import main as train_main
 
     tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
     tiny += ["--dim", "16", "--buckets", "256", "--threads", "1"]
-    roles, swapped = tmp_path / "r.safetensors", tmp_path / "v.safetensors"
+    roles, vectors = tmp_path / "r.safetensors", tmp_path / "v.safetensors"
     assert train_main(["--out", str(roles), *tiny, "--rule-roles"]) == 0
-    assert train_main(["--out", str(swapped), *tiny, "--vectors", "--neighbour-swap", "0.3"]) == 0
-    assert "rule.weight" in Tagger.load(roles).w and "rule.weight" not in Tagger.load(swapped).w
-    assert json.loads(swapped.with_suffix(".json").read_text())["config"]["neighbour_swap"] == 0.3
+    assert train_main(["--out", str(vectors), *tiny, "--vectors"]) == 0
+    assert "rule.weight" in Tagger.load(roles).w and "rule.weight" not in Tagger.load(vectors).w
+    assert json.loads(vectors.with_suffix(".json").read_text())["config"]["vectors"] is True
     env = Environment(**ENV)
-    for path in (roles, swapped):
+    for path in (roles, vectors):
         assert isinstance(TaggerTranslator(path).translate("Robot 1 must avoid task 2.", env), list)
 
 
@@ -321,26 +343,6 @@ def _train_tiny(tmp_path, monkeypatch, *flags):
     return out, seen
 
 
-def test_average_from_saves_the_mean_of_the_last_epochs_weights(tmp_path, monkeypatch):
-    """--average-from E writes the mean of the weights of epochs E to the last (to the float16
-    of the embeddings), not the last epoch's; an epoch outside the run is refused."""
-    pytest.importorskip("torch")
-    import numpy as np
-
-    from nl2ltl import train as train_mod
-    from nl2ltl.model import Tagger
-
-    tiny = ["--epochs", "3", "--buckets", "64", "--average-from", "2"]
-    out, seen = _train_tiny(tmp_path, monkeypatch, *tiny)
-    assert len(seen) == 3
-    saved = Tagger.load(out).w
-    for name in ("gru.l0.weight_hh", "head.2.bias", "word.weight"):
-        want = (seen[1][name] + seen[2][name]) / 2
-        assert np.allclose(saved[name], want, rtol=2e-3, atol=1e-3), name
-        assert not np.allclose(seen[1][name], seen[2][name])  # the epochs differ
-    assert train_mod.main(["--out", str(out), "--epochs", "3", "--average-from", "4"]) == 2
-
-
 def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_no_other(
     tmp_path, monkeypatch
 ):
@@ -358,7 +360,7 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
     out, seen = _train_tiny(tmp_path, monkeypatch, "--epochs", "2", "--buckets", "2048")
     tagger = Tagger.load(out)
     cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
-    initial = train_mod._net(cfg, len(tagger.vocab), 0).char.weight.detach().numpy()
+    initial = train_mod._net(cfg, len(tagger.vocab)).char.weight.detach().numpy()
     final = seen[-1]["char.weight"]
     marked = tagger._trained
     assert marked is not None and not marked[0] and 0 < marked.sum() < 2048

@@ -91,33 +91,30 @@ def test_building_from_an_encoder_embeds_every_word_once(tmp_path):
         encoder_words(tmp_path)
 
 
-@pytest.mark.parametrize("masked", [False, True])
-def test_the_numpy_tagger_with_vectors_computes_what_the_torch_network_does(masked):
-    """With ``classes_mask_vectors`` too: then the tokens a word class covers get no vector."""
+def test_the_numpy_tagger_with_vectors_computes_what_the_torch_network_does():
     torch = pytest.importorskip("torch")
     from nl2ltl.corpus import generate_rows
     from nl2ltl.train import TrainConfig, _batch, _export, _featurize, _net, _rows_to_examples
 
     table = _table()
-    cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=True, classes_mask_vectors=masked)
+    cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=True)
     examples = _rows_to_examples(generate_rows(seed=3, split="train", count=5))
     examples[0]["tokens"] = tokenize("Robot 3 is banned from task 4; ban it.")
     examples[0]["text"] = "Robot 3 is banned from task 4; ban it."
     examples[0]["labels"] = [0, 0]
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg, vectors=table)
-    net = _net(cfg, len(vocab), 0, table.dims).eval()
+    net = _net(cfg, len(vocab), table.dims).eval()
     *inputs, _ = _batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
-    assert bool(examples[0]["vec"][3].any()) is not masked  # "banned": a prohibition word
+    assert examples[0]["vec"][3].any()  # "banned" -> "ban"
     tagger = Tagger(
         _export(net, vocab, cfg),
         vocab=vocab,
         buckets=64,
         layers=2,
         vectors=table,
-        classes_mask_vectors=masked,
     )
     got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
     assert np.allclose(got, want, atol=1e-4)
@@ -166,7 +163,7 @@ def test_an_ensemble_file_may_mix_a_vector_tagger_and_a_plain_one(tmp_path):
     paths = []
     for i, with_vectors in enumerate((True, False)):
         cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=with_vectors, seed=i)
-        net = _net(cfg, len(vocab), 0, vectors.dims if with_vectors else 0)
+        net = _net(cfg, len(vocab), vectors.dims if with_vectors else 0)
         paths.append(tmp_path / f"m{i}.safetensors")
         _save(
             _export(net, vocab, cfg),
@@ -191,68 +188,4 @@ def test_vector_options_without_vectors_are_refused_with_the_flag_to_add():
         TrainConfig(vector_dropout=0.3)
     with pytest.raises(ValueError, match=r"vector_dropout must be in \[0, 1\]"):
         TrainConfig(vectors=True, vector_dropout=1.5)
-    assert main(["--out", "x.safetensors", "--classes-mask-vectors"]) == 2
-
-
-def _swap_table() -> WordVectors:
-    """Robot and machine are close; "before" (an ordering word) is closer still."""
-    words = ("robot", "machine", "before", "zebra")
-    matrix = np.array([[1, 0, 0], [0.9, 0.3, 0], [0.99, 0.1, 0], [0, 0, 1]], np.float32)
-    return WordVectors(words=words, matrix=matrix)
-
-
-def test_neighbour_swaps_skip_class_words_far_words_and_the_word_itself():
-    from nl2ltl.train import neighbour_swaps
-
-    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3}
-    swaps = neighbour_swaps(["robot", "zebra", "unknownword"], _swap_table(), vocab, 64)
-    assert [s.word for s in swaps["robot"]] == ["machine"]  # not "before": a word class's
-    assert swaps["robot"][0].word_id == 1  # "machine" is not in the vocabulary
-    assert swaps["zebra"] == []  # nothing within the cosine bound
-    assert "unknownword" not in swaps  # no vector, no neighbours
-    with pytest.raises(ValueError, match="count must be at least 1"):
-        neighbour_swaps(["robot"], _swap_table(), vocab, 64, count=0)
-
-
-def test_a_neighbour_swap_replaces_only_free_words_and_keeps_numbers_and_labels():
-    """With ``neighbour_swap=1`` every word that has neighbours and no word class takes a
-    neighbour's word id, n-grams and vector; numbers, class words and labels are untouched."""
-    pytest.importorskip("torch")
-    from nl2ltl.model import char_ngrams
-    from nl2ltl.train import (
-        TrainConfig,
-        _batch,
-        _featurize,
-        neighbour_swaps,
-    )
-
-    table = _swap_table()
-    cfg = TrainConfig(buckets=64, vectors=True, neighbour_swap=1.0)
-    text = "Robot 3 must visit task 4 before task 5; the robot waits."
-    tokens = tokenize(text)
-    examples = [{"text": text, "tokens": tokens, "labels": [0, 0, 0], "env": None, "answer": ""}]
-    vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "machine": 4, "before": 5}
-    swaps = neighbour_swaps([t.text for t in tokens], table, vocab, 64)
-    _featurize(examples, vocab, cfg, vectors=table, swaps=swaps)
-    plain = _batch(examples)
-    swapped = _batch(examples, neighbour_swap=1.0, rng=np.random.default_rng(0))
-    words, vec = swapped[0].numpy()[0], swapped[6].numpy()[0]
-    machine = table.matrix[1].astype(np.float32)
-    for i, t in enumerate(tokens):
-        if t.text == "robot":
-            assert words[i] == 4 and np.array_equal(vec[i], machine)
-        else:
-            assert words[i] == plain[0].numpy()[0, i]
-    grams, offsets = swapped[1].numpy(), swapped[2].numpy()
-    assert list(grams[offsets[0] : offsets[1]]) == char_ngrams("machine", 64)
-    assert np.array_equal(swapped[10].numpy(), plain[10].numpy())  # the labels
-    assert np.array_equal(swapped[9].numpy(), plain[9].numpy())  # the number positions
-
-
-def test_neighbour_swap_needs_the_word_vectors():
-    from nl2ltl.train import TrainConfig
-
-    with pytest.raises(ValueError, match=r"neighbour_swap act on the word vectors"):
-        TrainConfig(neighbour_swap=0.3)
-    with pytest.raises(ValueError, match=r"neighbour_swap must be in \[0, 1\]"):
-        TrainConfig(vectors=True, neighbour_swap=2.0)
+    assert main(["--out", "x.safetensors", "--vector-dropout", "0.3"]) == 2
