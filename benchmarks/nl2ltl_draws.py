@@ -21,12 +21,13 @@ import sys
 from collections import defaultdict
 from typing import Any
 
-from nl2ltl.evaluate import evaluate, load_split
+from nl2ltl.training.evaluate import evaluate, load_split
 from nl2ltl.translate import get_translator
 
 
 def missed_rule(error: dict[str, Any]) -> bool:
-    """Whether an error row of :func:`nl2ltl.evaluate.evaluate` lacks a reference clause."""
+    """Whether an error row of :func:`nl2ltl.training.evaluate.evaluate` lacks a reference
+    clause."""
     got = {json.dumps(c, sort_keys=True) for c in error["predicted"] or []}
     return any(json.dumps(c, sort_keys=True) not in got for c in error["expected"])
 

@@ -16,7 +16,7 @@ import sys
 from collections import Counter
 
 from nl2ltl.corpus import IDIOMS
-from nl2ltl.evaluate import evaluate, load_split
+from nl2ltl.training.evaluate import evaluate, load_split
 from nl2ltl.translate import get_translator
 
 

@@ -32,10 +32,10 @@ from typing import Any
 import numpy as np
 from nl2ltl_draws import missed_rule  # this script's folder is on the path when it runs
 
-from nl2ltl.evaluate import load_split
 from nl2ltl.lexicon import RULE_ROLES, rule_roles
 from nl2ltl.schema import NL2LTLError, canonical_json, parse_user_message
 from nl2ltl.tagging import LABELS
+from nl2ltl.training.evaluate import load_split
 from nl2ltl.translate import TaggerTranslator, get_translator
 
 THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)

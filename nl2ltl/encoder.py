@@ -17,7 +17,7 @@ A trained encoder tagger is a folder (:func:`save_encoder_tagger`):
 
 Inference runs the linear layers with int8 weights (``torch.ao.quantization.quantize_dynamic``),
 about twice as fast on one core. It needs the ``encoder`` extra (torch, transformers, tokenizers).
-Train one with ``python -m nl2ltl.train_encoder`` (:mod:`nl2ltl.train_encoder`).
+Train one with ``python -m nl2ltl.training.train_encoder`` (:mod:`nl2ltl.training.train_encoder`).
 """
 
 from __future__ import annotations
@@ -189,7 +189,7 @@ class EncoderTagger:
         if raw is None:
             raise EncoderTaggerError(
                 f"{p} is not an encoder tagger folder (config.json of format {_FORMAT}); "
-                "train one with python -m nl2ltl.train_encoder --out FOLDER"
+                "train one with python -m nl2ltl.training.train_encoder --out FOLDER"
             )
         for name in ("model.safetensors", "tokenizer.json"):
             if not (p / name).is_file():

@@ -1,7 +1,7 @@
 """A Hugging Face causal language model as an nl2ltl translator, and the prompt it is trained on.
 
 :func:`build_prompt` is the single place where a command becomes model input, used both by
-:mod:`nl2ltl.finetune` (training) and by :class:`HFTranslator` (inference), so the two agree.
+:mod:`nl2ltl.llm.finetune` (training) and by :class:`HFTranslator` (inference), so the two agree.
 
 The prompt is the paper's chat: the system prompt :data:`~nl2ltl.schema.SYSTEM_PROMPT`, the user
 message :func:`~nl2ltl.schema.user_message` (JSON of the environment and the command), and the
@@ -41,7 +41,7 @@ __all__ = [
     "torch_dtype",
 ]
 
-#: The three role markers of the fallback chat format (added as special tokens by nl2ltl.tiny).
+#: The three role markers of the fallback chat format (added as special tokens by nl2ltl.llm.tiny).
 FALLBACK_SPECIAL_TOKENS = ("<|system|>", "<|user|>", "<|assistant|>")
 
 #: The fallback chat format, for tokenizers without a chat template; ``{answer}`` is followed by
@@ -114,7 +114,7 @@ def check_model_dir(path: str | Path) -> Path:
     if not (folder / "config.json").is_file():
         raise FileNotFoundError(
             f"{str(folder)!r} has no config.json: not a Hugging Face model folder "
-            "(build a tiny one with: python -m nl2ltl.tiny --out DIR)"
+            "(build a tiny one with: python -m nl2ltl.llm.tiny --out DIR)"
         )
     return folder
 
@@ -171,7 +171,7 @@ class HFTranslator:
 
     Args:
         path: a local model folder (``config.json``, weights, tokenizer), e.g. the ``--out`` of
-            :mod:`nl2ltl.finetune`.
+            :mod:`nl2ltl.llm.finetune`.
         max_new_tokens: the longest answer generated, in tokens.
         device: ``"cpu"``, ``"cuda"``, ``"cuda:1"``...; by default CUDA when available.
         dtype: the dtype the weights are loaded in.

@@ -137,14 +137,15 @@ class Tagger:
     """The numpy forward pass of the tagging network.
 
     Args:
-        weights: parameter arrays by name (as written by ``nl2ltl.train``).
+        weights: parameter arrays by name (as written by ``nl2ltl.training.train``).
         vocab: word -> id (ids 0, 1, 2 are padding, unknown and number).
         buckets: number of character n-gram buckets.
         layers: GRU layers.
         vectors: the pretrained word-vector table, for weights with ``vec.weight``.
 
     A word's character n-grams are read as the mean of their buckets' rows, over the buckets
-    that training used: ``weights["char.trained"]`` (written by ``nl2ltl.train``) marks them.
+    that training used: ``weights["char.trained"]`` (written by ``nl2ltl.training.train``) marks
+    them.
     A bucket no training token hit keeps its random initial row, and reading it would add
     one network's own noise to every unseen word that hashes there (10-60% of the n-grams of
     the simple split's unseen words). Weights without the mark read every bucket.
@@ -186,7 +187,7 @@ class Tagger:
 
     @classmethod
     def load(cls, path: str | Path) -> Tagger:
-        """Read a safetensors file written by ``nl2ltl.train`` (no pickle involved)."""
+        """Read a safetensors file written by ``nl2ltl.training.train`` (no pickle involved)."""
         got = load_tagger(path)
         if not isinstance(got, Tagger):
             raise ValueError(f"{path}: an ensemble of taggers; read it with load_tagger")
@@ -196,7 +197,8 @@ class Tagger:
     def from_parts(
         cls, weights: dict[str, np.ndarray], meta: dict[str, str], where: str = "weights"
     ) -> Tagger:
-        """A tagger from its arrays and its safetensors metadata (as ``nl2ltl.train`` writes)."""
+        """A tagger from its arrays and its safetensors metadata (as ``nl2ltl.training.train``
+        writes them)."""
         try:
             vocab = json.loads(meta["vocab"])
             buckets = int(meta["buckets"])
@@ -385,7 +387,8 @@ _ENSEMBLE = "nl2ltl-tagger-ensemble-1"
 
 
 def load_tagger(path: str | Path) -> Tagger | TaggerEnsemble:
-    """A tagger, or an ensemble of them, from a file of ``nl2ltl.train`` or :func:`combine`."""
+    """A tagger, or an ensemble of them, from a file of ``nl2ltl.training.train`` or
+    :func:`combine`."""
     from safetensors import safe_open
     from safetensors.numpy import load_file
 
@@ -408,7 +411,7 @@ def load_tagger(path: str | Path) -> Tagger | TaggerEnsemble:
 
 
 def combine(paths: Sequence[str | Path], out: str | Path) -> None:
-    """Write the taggers of ``paths`` (files of ``nl2ltl.train``) as one ensemble file."""
+    """Write the taggers of ``paths`` (files of ``nl2ltl.training.train``) as one ensemble file."""
     from safetensors import safe_open
     from safetensors.numpy import load_file, save_file
 

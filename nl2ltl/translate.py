@@ -6,11 +6,11 @@ has ``translate(text, env) -> list[dict]``; :func:`get_translator` builds one fr
 
 - ``default``: the shipped tagger; ``tagger:PATH`` the same network with other weights;
 - ``encoder:FOLDER``: a pretrained encoder fine-tuned as a tagger by
-  :mod:`nl2ltl.train_encoder` (extra ``encoder``);
+  :mod:`nl2ltl.training.train_encoder` (extra ``encoder``);
 - ``mix:A+B``: the taggers ``A`` and ``B`` (each ``default``, ``tagger:PATH`` or
   ``encoder:FOLDER``; two or more) with their label probabilities averaged;
 - ``rules``: the hand-written rule baseline (:mod:`nl2ltl.rules`);
-- ``hf:PATH``: a Hugging Face causal LM fine-tuned by :mod:`nl2ltl.finetune` (extra ``llm``).
+- ``hf:PATH``: a Hugging Face causal LM fine-tuned by :mod:`nl2ltl.llm.finetune` (extra ``llm``).
 
 Ids outside the environment are never returned: the rule is reported as
 :class:`~nl2ltl.schema.UnknownIdError`, which names the id.
@@ -70,7 +70,8 @@ class TaggerTranslator:
     (:func:`nl2ltl.ranges.write_out_ranges`).
 
     Args:
-        path: a weights file written by ``python -m nl2ltl.train``; default: the shipped one.
+        path: a weights file written by ``python -m nl2ltl.training.train``; default: the
+            shipped one.
         tagger: instead of ``path``, any object with the tagger interface (``log_probs``).
     """
 
@@ -86,7 +87,8 @@ class TaggerTranslator:
         p = Path(path) if path is not None else default_weights()
         if not p.is_file():
             raise TranslationError(
-                f"no translator weights at {p}: train them with 'python -m nl2ltl.train --out {p}'"
+                f"no translator weights at {p}: train them with "
+                f"'python -m nl2ltl.training.train --out {p}'"
             )
         self.path = p
         self.tagger = load_tagger(p)

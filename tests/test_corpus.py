@@ -9,8 +9,8 @@ from collections import Counter
 
 import pytest
 
-import nl2ltl._grammar as grammar
 import nl2ltl.corpus as corpus_module
+import nl2ltl.corpus._grammar as grammar
 from nl2ltl import tagging
 from nl2ltl.corpus import (
     HELD_OUT,
@@ -24,6 +24,10 @@ from nl2ltl.corpus import (
     main,
     write_corpus,
 )
+from nl2ltl.corpus.generate import _text_and_spans
+from nl2ltl.corpus.plan import Plan
+from nl2ltl.corpus.sentence import RowWriter
+from nl2ltl.corpus.wording import capitalise
 from nl2ltl.schema import (
     SYSTEM_PROMPT,
     Environment,
@@ -409,9 +413,7 @@ def entry(idiom_id):
 
 def say(pieces, nouns=()):
     """The text and spans of rule pieces, distractor pieces and literal strings."""
-    row = corpus_module._Row(
-        MiddleRng(), BIG, "formal", "hard", "never", corpus_module._Plan(MiddleRng(), BIG)
-    )
+    row = RowWriter(MiddleRng(), BIG, "formal", "hard", "never", Plan(MiddleRng(), BIG))
     row.lexicon.update(dict(nouns))
     segs = []
     for piece in pieces:
@@ -428,8 +430,8 @@ def say(pieces, nouns=()):
         else:  # ("none", distractor text, ids): a sentence of role-"none" ids
             _, text, ids = piece
             assert text in {d.text for d in grammar.DISTRACTORS}, text
-            segs += row._numbers(text.removesuffix("."), ids)
-    return corpus_module._text_and_spans(corpus_module._capitalise(segs))
+            segs += row.numbers(text.removesuffix("."), ids)
+    return _text_and_spans(capitalise(segs))
 
 
 def seq(a, b):

@@ -19,11 +19,11 @@ from nl2ltl.encoder import (
     is_encoder_tagger,
     number_pieces,
 )
+from nl2ltl.llm.tiny import build_tiny_bert
 from nl2ltl.model import TaggerMix
 from nl2ltl.schema import Environment
 from nl2ltl.tagging import LABELS, tokenize
-from nl2ltl.tiny import build_tiny_bert
-from nl2ltl.train_encoder import EncoderTrainConfig, train_encoder
+from nl2ltl.training.train_encoder import EncoderTrainConfig, train_encoder
 from nl2ltl.translate import get_translator
 
 

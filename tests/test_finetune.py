@@ -1,4 +1,4 @@
-"""nl2ltl.finetune, nl2ltl.hf and nl2ltl.tiny: the fine-tuning pipeline on a tiny offline model."""
+"""nl2ltl.llm and nl2ltl.hf: the fine-tuning pipeline on a tiny offline model."""
 
 from __future__ import annotations
 
@@ -13,8 +13,11 @@ pytest.importorskip("torch")
 pytest.importorskip("transformers")
 pytest.importorskip("peft")
 
-from nl2ltl import finetune as ft
 from nl2ltl.hf import FALLBACK_FORMAT, HFTranslator, build_prompt
+from nl2ltl.llm import finetune as ft
+from nl2ltl.llm.config import FinetuneConfig
+from nl2ltl.llm.data import IGNORE_INDEX, ChatExample, collate, encode_example, read_chat_jsonl
+from nl2ltl.llm.tiny import build_tiny_model
 from nl2ltl.schema import (
     SYSTEM_PROMPT,
     AnswerError,
@@ -23,7 +26,6 @@ from nl2ltl.schema import (
     chat_row,
     user_message,
 )
-from nl2ltl.tiny import build_tiny_model
 
 
 def _s(agent: int, node: int) -> dict[str, Any]:
@@ -100,9 +102,9 @@ def _run(work: Path, method: str) -> Path:
     return out
 
 
-def _example(i: int) -> ft.ChatExample:
+def _example(i: int) -> ChatExample:
     text, env, clauses = ROWS[i]
-    return ft.ChatExample(text, env, json.dumps(clauses, sort_keys=True, separators=(",", ":")))
+    return ChatExample(text, env, json.dumps(clauses, sort_keys=True, separators=(",", ":")))
 
 
 def test_tiny_template_renders_fallback_format(tokenizer: Any) -> None:
@@ -139,29 +141,29 @@ def test_encode_labels_only_the_answer(tokenizer: Any) -> None:
     """Every label before the assistant's answer is -100; the labelled tokens are the answer
     and eos."""
     example = _example(6)
-    enc = ft.encode_example(tokenizer, example)
+    enc = encode_example(tokenizer, example)
     assert enc is not None
     prompt = build_prompt(tokenizer, example.text, example.env)
     n_prompt = len(tokenizer(prompt, add_special_tokens=False)["input_ids"])
     assert len(enc.labels) == len(enc.input_ids)
-    assert enc.labels[:n_prompt] == [ft.IGNORE_INDEX] * n_prompt
+    assert enc.labels[:n_prompt] == [IGNORE_INDEX] * n_prompt
     assert enc.input_ids[:n_prompt] == tokenizer(prompt, add_special_tokens=False)["input_ids"]
-    assert ft.IGNORE_INDEX not in enc.labels[n_prompt:]
+    assert IGNORE_INDEX not in enc.labels[n_prompt:]
     assert enc.labels[n_prompt:] == enc.input_ids[n_prompt:]
     assert tokenizer.decode(enc.labels[n_prompt:]) == example.answer + tokenizer.eos_token
-    assert ft.encode_example(tokenizer, example, max_length=n_prompt) is None
+    assert encode_example(tokenizer, example, max_length=n_prompt) is None
 
 
 def test_collate_masks_padding(tokenizer: Any) -> None:
     """Collated padding has attention 0 and label -100; real tokens keep their ids and labels."""
-    short, long_ = (ft.encode_example(tokenizer, _example(i)) for i in (5, 6))
+    short, long_ = (encode_example(tokenizer, _example(i)) for i in (5, 6))
     assert short is not None and long_ is not None and len(short.input_ids) < len(long_.input_ids)
-    batch = ft.collate([short, long_], pad_id=tokenizer.pad_token_id)
+    batch = collate([short, long_], pad_id=tokenizer.pad_token_id)
     n = len(short.input_ids)
     assert batch["input_ids"].shape == (2, len(long_.input_ids))
     assert batch["input_ids"][0, :n].tolist() == short.input_ids
     assert batch["labels"][0, :n].tolist() == short.labels
-    assert set(batch["labels"][0, n:].tolist()) == {ft.IGNORE_INDEX}
+    assert set(batch["labels"][0, n:].tolist()) == {IGNORE_INDEX}
     assert batch["attention_mask"][0].tolist() == [1] * n + [0] * (len(long_.input_ids) - n)
     assert batch["attention_mask"][1].tolist() == [1] * len(long_.input_ids)
 
@@ -174,19 +176,19 @@ def test_read_chat_jsonl_names_the_bad_line(tmp_path: Path) -> None:
     path = tmp_path / "rows.jsonl"
     path.write_text(json.dumps(good) + "\n" + json.dumps(bad) + "\n", encoding="utf-8")
     with pytest.raises(ValueError, match=r"rows\.jsonl:2"):
-        ft.read_chat_jsonl(path)
+        read_chat_jsonl(path)
 
 
 def test_default_learning_rate_depends_on_method() -> None:
     """Without --lr the paper's rates apply: 1e-5 for full fine-tuning, 1e-4 for LoRA."""
     common = {"model": "m", "train": "t", "out": "o"}
-    assert ft.FinetuneConfig(method="full", **common).learning_rate == 1e-5
-    assert ft.FinetuneConfig(method="lora", **common).learning_rate == 1e-4
-    assert ft.FinetuneConfig(method="lora", lr=3e-4, **common).learning_rate == 3e-4
+    assert FinetuneConfig(method="full", **common).learning_rate == 1e-5
+    assert FinetuneConfig(method="lora", **common).learning_rate == 1e-4
+    assert FinetuneConfig(method="lora", lr=3e-4, **common).learning_rate == 3e-4
     with pytest.raises(ValueError, match="method"):
-        ft.FinetuneConfig(method="qlora", **common)
+        FinetuneConfig(method="qlora", **common)
     with pytest.raises(ValueError, match="grad_accum"):
-        ft.FinetuneConfig(method="full", grad_accum=0, **common)
+        FinetuneConfig(method="full", grad_accum=0, **common)
 
 
 def test_main_usage_errors_exit_2(work: Path, tmp_path: Path, capsys: Any) -> None:

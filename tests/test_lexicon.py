@@ -94,26 +94,20 @@ def test_rule_roles_mark_exactly_the_ids_of_the_rule_baselines_clauses(seed):
 def test_the_numpy_tagger_with_rule_roles_computes_what_the_torch_network_does(tmp_path):
     torch = pytest.importorskip("torch")
     from nl2ltl.model import Tagger
-    from nl2ltl.train import (
-        TrainConfig,
-        _batch,
-        _export,
-        _featurize,
-        _net,
-        _rows_to_examples,
-        _save,
-    )
+    from nl2ltl.training.examples import rows_to_examples
+    from nl2ltl.training.network import export_weights, make_batch, network
+    from nl2ltl.training.train import TrainConfig, _featurize, _save
 
     cfg = TrainConfig(dim=8, hidden=8, buckets=64, rule_roles=True)
-    examples = _rows_to_examples(generate_rows(seed=3, split="train", count=6))
+    examples = rows_to_examples(generate_rows(seed=3, split="train", count=6))
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg)
     assert any(ex["roles"].any() for ex in examples)
-    net = _net(cfg, len(vocab)).eval()
-    *inputs, _ = _batch(examples)
+    net = network(cfg, len(vocab)).eval()
+    *inputs, _ = make_batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
-    weights = _export(net, vocab, cfg)
+    weights = export_weights(net)
     tagger = Tagger(weights, vocab=vocab, buckets=64, layers=2)
     got = np.concatenate([tagger.log_probs(ex["tokens"], ex["text"]) for ex in examples])
     assert np.allclose(got, want, atol=1e-4)

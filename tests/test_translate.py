@@ -8,9 +8,9 @@ import pytest
 
 from nl2ltl import UnknownIdError, get_translator, translate
 from nl2ltl.cli import main
-from nl2ltl.evaluate import evaluate, load_split, semantic_match
-from nl2ltl.evaluate import main as evaluate_main
 from nl2ltl.schema import Environment, chat_row
+from nl2ltl.training.evaluate import evaluate, load_split, semantic_match
+from nl2ltl.training.evaluate import main as evaluate_main
 from nl2ltl.translate import TaggerTranslator, default_weights
 
 ENV = {"num_agents": 12, "num_tasks": 30, "num_depots": 4}
@@ -138,7 +138,7 @@ def test_evaluation_scores_and_semantic_match():
 
 
 def test_evaluate_command_on_the_operator_set(tmp_path, capsys):
-    """python -m nl2ltl.evaluate writes summary.json and errors.jsonl for a split."""
+    """python -m nl2ltl.training.evaluate writes summary.json and errors.jsonl for a split."""
     assert evaluate_main(["--split", "operator", "--limit", "20", "--out", str(tmp_path)]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["commands"] == 20 and 0 <= summary["exact"] <= 1
@@ -234,9 +234,9 @@ def test_an_instance_file_gives_its_counts_or_the_lengths_of_its_lists(tmp_path,
 
 
 def test_training_script_runs_end_to_end(tmp_path):
-    """python -m nl2ltl.train writes loadable weights and a log (a tiny run)."""
+    """python -m nl2ltl.training.train writes loadable weights and a log (a tiny run)."""
     pytest.importorskip("torch")
-    from nl2ltl.train import main as train_main
+    from nl2ltl.training.train import main as train_main
 
     out = tmp_path / "t.safetensors"
     assert (
@@ -276,7 +276,7 @@ def test_training_with_vector_dropout_and_an_ensemble_of_the_result(tmp_path):
 
     from nl2ltl.model import Tagger, TaggerEnsemble, load_tagger
     from nl2ltl.tagging import tokenize
-    from nl2ltl.train import main as train_main
+    from nl2ltl.training.train import main as train_main
 
     out = tmp_path / "s.safetensors"
     tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
@@ -303,7 +303,7 @@ def test_training_with_rule_roles_and_vectors_end_to_end(tmp_path):
     and --vectors one that reads the word vectors; both load and translate like any tagger."""
     pytest.importorskip("torch")
     from nl2ltl.model import Tagger
-    from nl2ltl.train import main as train_main
+    from nl2ltl.training.train import main as train_main
 
     tiny = ["--train-rows", "150", "--dev-rows", "30", "--epochs", "1", "--hidden", "16"]
     tiny += ["--dim", "16", "--buckets", "256", "--threads", "1"]
@@ -332,11 +332,11 @@ def test_the_shipped_default_reads_the_rule_roles_in_its_first_member():
 def _train_tiny(tmp_path, monkeypatch, *flags):
     """Train a tiny tagger with ``flags`` (a few seconds); the path written and every epoch's
     exported weights, in order."""
-    from nl2ltl import train as train_mod
+    from nl2ltl.training import train as train_mod
 
     seen = []
-    export = train_mod._export
-    monkeypatch.setattr(train_mod, "_export", lambda *a: seen.append(export(*a)) or seen[-1])
+    export = train_mod.export_weights
+    monkeypatch.setattr(train_mod, "export_weights", lambda *a: seen.append(export(*a)) or seen[-1])
     tiny = ["--train-rows", "120", "--dev-rows", "20", "--hidden", "8", "--dim", "8"]
     out = tmp_path / "tiny.safetensors"
     assert train_mod.main(["--out", str(out), *tiny, "--threads", "1", *flags]) == 0
@@ -353,14 +353,14 @@ def test_training_marks_exactly_the_ngram_rows_it_changed_and_the_tagger_reads_n
     pytest.importorskip("torch")
     import numpy as np
 
-    from nl2ltl import train as train_mod
     from nl2ltl.model import TRAINED_NGRAMS, Tagger
     from nl2ltl.tagging import tokenize
+    from nl2ltl.training import train as train_mod
 
     out, seen = _train_tiny(tmp_path, monkeypatch, "--epochs", "2", "--buckets", "2048")
     tagger = Tagger.load(out)
     cfg = train_mod.TrainConfig(dim=8, hidden=8, buckets=2048)
-    initial = train_mod._net(cfg, len(tagger.vocab)).char.weight.detach().numpy()
+    initial = train_mod.network(cfg, len(tagger.vocab)).char.weight.detach().numpy()
     final = seen[-1]["char.weight"]
     marked = tagger._trained
     assert marked is not None and not marked[0] and 0 < marked.sum() < 2048

@@ -54,7 +54,9 @@ def test_bad_tables_and_files_say_what_is_wrong(tmp_path):
     from safetensors.numpy import save_file
 
     save_file({"x": np.zeros(2, np.float32)}, str(tmp_path / "other.safetensors"))
-    with pytest.raises(WordVectorsError, match=r"rebuild it with python -m nl2ltl\.vectors"):
+    with pytest.raises(
+        WordVectorsError, match=r"rebuild it with python -m nl2ltl\.training\.vectors"
+    ):
         WordVectors.load(tmp_path / "other.safetensors")
 
 
@@ -75,8 +77,8 @@ def test_building_from_an_encoder_embeds_every_word_once(tmp_path):
     pytest.importorskip("torch")
     pytest.importorskip("transformers")
     from nl2ltl.corpus import generate_rows
-    from nl2ltl.tiny import build_tiny_bert
-    from nl2ltl.vectors import build_vectors, encoder_words
+    from nl2ltl.llm.tiny import build_tiny_bert
+    from nl2ltl.training.vectors import build_vectors, encoder_words
 
     texts = [r["messages"][1]["content"] for r in generate_rows(seed=5, split="train", count=60)]
     base = build_tiny_bert(tmp_path / "bert", texts)
@@ -94,23 +96,25 @@ def test_building_from_an_encoder_embeds_every_word_once(tmp_path):
 def test_the_numpy_tagger_with_vectors_computes_what_the_torch_network_does():
     torch = pytest.importorskip("torch")
     from nl2ltl.corpus import generate_rows
-    from nl2ltl.train import TrainConfig, _batch, _export, _featurize, _net, _rows_to_examples
+    from nl2ltl.training.examples import rows_to_examples
+    from nl2ltl.training.network import export_weights, make_batch, network
+    from nl2ltl.training.train import TrainConfig, _featurize
 
     table = _table()
     cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=True)
-    examples = _rows_to_examples(generate_rows(seed=3, split="train", count=5))
+    examples = rows_to_examples(generate_rows(seed=3, split="train", count=5))
     examples[0]["tokens"] = tokenize("Robot 3 is banned from task 4; ban it.")
     examples[0]["text"] = "Robot 3 is banned from task 4; ban it."
     examples[0]["labels"] = [0, 0]
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, cfg, vectors=table)
-    net = _net(cfg, len(vocab), table.dims).eval()
-    *inputs, _ = _batch(examples)
+    net = network(cfg, len(vocab), table.dims).eval()
+    *inputs, _ = make_batch(examples)
     with torch.no_grad():
         want = torch.log_softmax(net(*inputs), dim=1).numpy()
     assert examples[0]["vec"][3].any()  # "banned" -> "ban"
     tagger = Tagger(
-        _export(net, vocab, cfg),
+        export_weights(net),
         vocab=vocab,
         buckets=64,
         layers=2,
@@ -124,13 +128,15 @@ def test_vector_dropout_hides_only_words_that_have_a_vector():
     pytest.importorskip("torch")
     from nl2ltl.corpus import generate_rows
     from nl2ltl.model import NUM, UNK
-    from nl2ltl.train import TrainConfig, _batch, _featurize, _rows_to_examples
+    from nl2ltl.training.examples import rows_to_examples
+    from nl2ltl.training.network import make_batch
+    from nl2ltl.training.train import TrainConfig, _featurize
 
     table = _table()
-    examples = _rows_to_examples(generate_rows(seed=3, split="train", count=8))
+    examples = rows_to_examples(generate_rows(seed=3, split="train", count=8))
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     _featurize(examples, vocab, TrainConfig(buckets=64, vectors=True), vectors=table)
-    words = _batch(examples, vector_dropout=1.0, rng=np.random.default_rng(0))[0].numpy()
+    words = make_batch(examples, vector_dropout=1.0, rng=np.random.default_rng(0))[0].numpy()
     for b, ex in enumerate(examples):
         for i, t in enumerate(ex["tokens"]):
             has = table.row(t.text) is not None and not t.is_number
@@ -156,17 +162,18 @@ def test_an_ensemble_file_may_mix_a_vector_tagger_and_a_plain_one(tmp_path):
     records the table's digest, and the ensemble is the mean of the members' probabilities."""
     pytest.importorskip("torch")
     from nl2ltl.model import TaggerEnsemble, combine, load_tagger
-    from nl2ltl.train import TrainConfig, _export, _net, _save
+    from nl2ltl.training.network import export_weights, network
+    from nl2ltl.training.train import TrainConfig, _save
 
     vectors = default_vectors()
     vocab = {"<pad>": 0, "<unk>": 1, "<num>": 2, "robot": 3, "task": 4}
     paths = []
     for i, with_vectors in enumerate((True, False)):
         cfg = TrainConfig(dim=8, hidden=8, buckets=64, vectors=with_vectors, seed=i)
-        net = _net(cfg, len(vocab), vectors.dims if with_vectors else 0)
+        net = network(cfg, len(vocab), vectors.dims if with_vectors else 0)
         paths.append(tmp_path / f"m{i}.safetensors")
         _save(
-            _export(net, vocab, cfg),
+            export_weights(net),
             vocab,
             cfg,
             paths[-1],
@@ -182,7 +189,7 @@ def test_an_ensemble_file_may_mix_a_vector_tagger_and_a_plain_one(tmp_path):
 
 
 def test_vector_options_without_vectors_are_refused_with_the_flag_to_add():
-    from nl2ltl.train import TrainConfig, main
+    from nl2ltl.training.train import TrainConfig, main
 
     with pytest.raises(ValueError, match=r"add vectors=True \(--vectors\)"):
         TrainConfig(vector_dropout=0.3)

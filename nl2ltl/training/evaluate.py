@@ -1,4 +1,4 @@
-"""Score a translator on a split: ``python -m nl2ltl.evaluate --split hard --translator default``.
+"""Score a translator on a split: ``python -m nl2ltl.training.evaluate --split hard``.
 
 Metrics per command, averaged over the split:
 
@@ -179,7 +179,7 @@ def evaluate(
 def main(argv: Sequence[str] | None = None) -> int:
     """The command line; exit 0 ok, 2 usage or input error."""
     p = argparse.ArgumentParser(
-        prog="python -m nl2ltl.evaluate", description=__doc__.splitlines()[0]
+        prog="python -m nl2ltl.training.evaluate", description=__doc__.splitlines()[0]
     )
     p.add_argument("--split", required=True, help="simple, hard, operator, blind or a JSONL file")
     p.add_argument(

@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m nl2ltl.finetune --model PATH --method full|lora --train FILE.jsonl --out DIR
+    python -m nl2ltl.llm.finetune --model PATH --method full|lora --train FILE.jsonl --out DIR
         [--eval FILE.jsonl] [--epochs E] [--lr LR] [--batch-size 1] [--grad-accum 4]
         [--max-steps N] [--max-length L] [--seed S]
         [--lora-r 8] [--lora-alpha 32] [--lora-dropout 0.05]
@@ -13,10 +13,10 @@ The defaults are the paper's: full fine-tuning at learning rate 1e-5, LoRA (r 8,
 linear layer) at 1e-4, one epoch, batch 1 with 4 steps of gradient accumulation; AdamW with a
 linear decay of the learning rate.
 
-Every row becomes the text :func:`nl2ltl.hf.build_prompt` renders (the same prompt
-:class:`~nl2ltl.hf.HFTranslator` gives the model) and the loss is taken on the answer only: the
-prompt's tokens are labelled -100. ``--out`` receives the model (for LoRA: the adapter merged into
-the base weights, so ``HFTranslator(OUT)`` loads it like any model; the adapter alone goes to
+Every row (:mod:`nl2ltl.llm.data`) becomes the text :func:`nl2ltl.hf.build_prompt` renders (the same
+prompt :class:`~nl2ltl.hf.HFTranslator` gives the model) and the loss is taken on the answer only:
+the prompt's tokens are labelled -100. ``--out`` receives the model (for LoRA: the adapter merged
+into the base weights, so ``HFTranslator(OUT)`` loads it like any model; the adapter alone goes to
 ``OUT/adapter``), the tokenizer and ``train_log.json`` (config, loss per optimizer step, eval loss,
 wall time).
 """
@@ -31,252 +31,22 @@ import random
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-from nl2ltl.hf import build_prompt, check_model_dir, load_causal_lm
-from nl2ltl.schema import (
-    SYSTEM_PROMPT,
-    AnswerError,
-    Environment,
-    NL2LTLError,
-    check_clauses,
-    parse_answer,
-    parse_user_message,
+from nl2ltl.hf import check_model_dir, load_causal_lm
+from nl2ltl.llm.config import DTYPES, METHODS, FinetuneConfig
+from nl2ltl.llm.data import (
+    IGNORE_INDEX,
+    ChatExample,
+    Encoded,
+    collate,
+    encode_example,
+    read_chat_jsonl,
 )
 
-__all__ = [
-    "DEFAULT_LR",
-    "IGNORE_INDEX",
-    "ChatExample",
-    "Encoded",
-    "FinetuneConfig",
-    "collate",
-    "encode_example",
-    "finetune",
-    "main",
-    "read_chat_jsonl",
-]
-
-#: The label of a token that is not trained on (the ignore_index of torch's cross entropy).
-IGNORE_INDEX = -100
-
-#: The paper's learning rates, by method.
-DEFAULT_LR = {"full": 1e-5, "lora": 1e-4}
-
-METHODS = ("full", "lora")
-DTYPES = ("float32", "bfloat16")
-
-
-@dataclass(frozen=True, slots=True)
-class ChatExample:
-    """One chat row: the command, its environment and the assistant's answer (JSON text)."""
-
-    text: str
-    env: Environment
-    answer: str
-
-
-@dataclass(frozen=True, slots=True)
-class Encoded:
-    """A tokenized example: the ids of prompt and answer, and labels (-100 on the prompt)."""
-
-    input_ids: list[int]
-    labels: list[int]
-
-
-def read_chat_jsonl(path: str | Path) -> tuple[list[ChatExample], int]:
-    """The examples of a chat JSONL file in the paper's format, each answer checked.
-
-    A row is ``{"messages": [system, user, assistant], ...}``; the user turn is parsed with
-    :func:`~nl2ltl.schema.parse_user_message`, the answer with
-    :func:`~nl2ltl.schema.parse_answer` and checked against the environment.
-
-    Returns:
-        The examples, and how many rows had a system prompt other than
-        :data:`~nl2ltl.schema.SYSTEM_PROMPT` (training uses SYSTEM_PROMPT, as inference does).
-
-    Raises:
-        FileNotFoundError: no such file.
-        ValueError: a row is not in the format (the message names the line).
-    """
-    file = Path(path)
-    if not file.is_file():
-        raise FileNotFoundError(f"data file {str(file)!r} does not exist")
-    examples: list[ChatExample] = []
-    other_system = 0
-    with file.open(encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            where = f"{file}:{lineno}"
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError as err:
-                raise ValueError(f"{where}: not valid JSON: {err}") from err
-            messages = row.get("messages") if isinstance(row, dict) else None
-            if not isinstance(messages, list):
-                raise ValueError(f"{where}: a chat row needs a 'messages' list")
-            by_role: dict[str, str] = {}
-            for m in messages:
-                if not isinstance(m, dict) or not isinstance(m.get("content"), str):
-                    raise ValueError(f"{where}: a message needs a 'role' and a string 'content'")
-                by_role.setdefault(str(m.get("role")), m["content"])
-            if "user" not in by_role or "assistant" not in by_role:
-                raise ValueError(f"{where}: a chat row needs a user and an assistant message")
-            try:
-                text, env = parse_user_message(by_role["user"])
-                check_clauses(parse_answer(by_role["assistant"]), env)
-            except NL2LTLError as err:
-                raise ValueError(f"{where}: {err}") from err
-            if by_role.get("system", SYSTEM_PROMPT) != SYSTEM_PROMPT:
-                other_system += 1
-            examples.append(ChatExample(text, env, by_role["assistant"]))
-    if not examples:
-        raise ValueError(f"{file}: no rows")
-    return examples, other_system
-
-
-def encode_example(
-    tokenizer: Any, example: ChatExample, *, max_length: int | None = None
-) -> Encoded | None:
-    """The token ids and labels of an example; the prompt's labels are :data:`IGNORE_INDEX`.
-
-    The prompt (``build_prompt(tokenizer, text, env)``) and the rest of the training text (the
-    answer and the end of the assistant's turn) are tokenized apart and joined, so the boundary
-    between them is exact and the prompt's ids are those the model sees at inference.
-
-    Args:
-        tokenizer: a transformers tokenizer.
-        example: the chat row.
-        max_length: the longest sequence kept, in tokens; None for no limit.
-
-    Returns:
-        The encoding, or None when it is longer than ``max_length`` (it is not cut, since a
-        truncated answer would teach the model not to close its list).
-    """
-    prompt = build_prompt(tokenizer, example.text, example.env)
-    full = build_prompt(tokenizer, example.text, example.env, answer=example.answer)
-    if not full.startswith(prompt):  # build_prompt guarantees it; a tokenizer subclass may not
-        raise AnswerError("the training text does not start with the prompt")
-    prompt_ids = list(tokenizer(prompt, add_special_tokens=False)["input_ids"])
-    answer_ids = list(tokenizer(full[len(prompt) :], add_special_tokens=False)["input_ids"])
-    ids = prompt_ids + answer_ids
-    if max_length is not None and len(ids) > max_length:
-        return None
-    return Encoded(ids, [IGNORE_INDEX] * len(prompt_ids) + answer_ids)
-
-
-def collate(batch: Sequence[Encoded], *, pad_id: int) -> dict[str, Any]:
-    """A padded batch (right padding): ``input_ids``, ``attention_mask`` and ``labels`` tensors.
-
-    Padding positions have attention 0 and label :data:`IGNORE_INDEX`.
-    """
-    import torch
-
-    if not batch:
-        raise ValueError("an empty batch")
-    width = max(len(e.input_ids) for e in batch)
-    ids = torch.full((len(batch), width), pad_id, dtype=torch.long)
-    labels = torch.full((len(batch), width), IGNORE_INDEX, dtype=torch.long)
-    mask = torch.zeros((len(batch), width), dtype=torch.long)
-    for row, e in enumerate(batch):
-        n = len(e.input_ids)
-        ids[row, :n] = torch.tensor(e.input_ids, dtype=torch.long)
-        labels[row, :n] = torch.tensor(e.labels, dtype=torch.long)
-        mask[row, :n] = 1
-    return {"input_ids": ids, "attention_mask": mask, "labels": labels}
-
-
-def _check_int(name: str, value: Any, *, minimum: int, optional: bool = False) -> None:
-    if optional and value is None:
-        return
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ValueError(f"{name} must be an int >= {minimum}, got {value!r}")
-
-
-def _check_float(name: str, value: Any, *, low: float, high: float = math.inf) -> None:
-    ok = isinstance(value, int | float) and not isinstance(value, bool)
-    if not ok or not (low <= value <= high) or math.isnan(value):
-        raise ValueError(f"{name} must be a number in [{low}, {high}], got {value!r}")
-
-
-@dataclass(frozen=True, kw_only=True)
-class FinetuneConfig:
-    """The settings of a fine-tuning run (the command line's options), validated on creation.
-
-    Attributes:
-        model: the base model folder.
-        method: ``"full"`` (every weight) or ``"lora"`` (low-rank adapters, merged at the end).
-        train: the training chat JSONL file.
-        out: the folder the result is written to.
-        eval: a chat JSONL file whose answer loss is reported after training, or None.
-        epochs: passes over the training set (unless ``max_steps`` is reached first).
-        lr: the peak learning rate; None for :data:`DEFAULT_LR` of the method.
-        batch_size: examples per forward pass.
-        grad_accum: forward passes per optimizer step.
-        max_steps: stop after this many optimizer steps (more epochs are run if needed).
-        max_length: longer examples are skipped, in tokens.
-        seed: seeds the shuffling, LoRA's initialisation and dropout.
-        lora_r, lora_alpha, lora_dropout: the adapters' rank, scale and dropout.
-        warmup_steps: steps of linear warm-up before the linear decay.
-        max_grad_norm: gradients are clipped to this norm (0 turns clipping off).
-        device: ``"cpu"``, ``"cuda"``...; None for CUDA when available.
-        dtype: the dtype the model's weights are trained in.
-        gradient_checkpointing: trade compute for memory (large models).
-        log_every: a progress line every this many steps (and at the first and last).
-    """
-
-    model: str
-    method: str
-    train: str
-    out: str
-    eval: str | None = None
-    epochs: int = 1
-    lr: float | None = None
-    batch_size: int = 1
-    grad_accum: int = 4
-    max_steps: int | None = None
-    max_length: int = 1024
-    seed: int = 0
-    lora_r: int = 8
-    lora_alpha: int = 32
-    lora_dropout: float = 0.05
-    warmup_steps: int = 0
-    max_grad_norm: float = 1.0
-    device: str | None = None
-    dtype: str = "float32"
-    gradient_checkpointing: bool = False
-    log_every: int = 10
-
-    def __post_init__(self) -> None:
-        if self.method not in METHODS:
-            raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
-        if self.dtype not in DTYPES:
-            raise ValueError(f"dtype must be one of {DTYPES}, got {self.dtype!r}")
-        for name in ("model", "train", "out"):
-            if not isinstance(getattr(self, name), str) or not getattr(self, name):
-                raise ValueError(f"{name} must be a non-empty path")
-        _check_int("epochs", self.epochs, minimum=1)
-        _check_int("batch_size", self.batch_size, minimum=1)
-        _check_int("grad_accum", self.grad_accum, minimum=1)
-        _check_int("max_steps", self.max_steps, minimum=1, optional=True)
-        _check_int("max_length", self.max_length, minimum=2)
-        _check_int("seed", self.seed, minimum=0)
-        _check_int("lora_r", self.lora_r, minimum=1)
-        _check_int("lora_alpha", self.lora_alpha, minimum=1)
-        _check_int("warmup_steps", self.warmup_steps, minimum=0)
-        _check_int("log_every", self.log_every, minimum=1)
-        if self.lr is not None:
-            _check_float("lr", self.lr, low=0.0, high=1.0)
-        _check_float("lora_dropout", self.lora_dropout, low=0.0, high=1.0)
-        _check_float("max_grad_norm", self.max_grad_norm, low=0.0)
-
-    @property
-    def learning_rate(self) -> float:
-        """The learning rate used: ``lr``, or the paper's default for the method."""
-        return DEFAULT_LR[self.method] if self.lr is None else self.lr
+__all__ = ["finetune", "main"]
 
 
 def _log(message: str) -> None:
@@ -484,7 +254,7 @@ def finetune(config: FinetuneConfig) -> dict[str, Any]:
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog="python -m nl2ltl.finetune",
+        prog="python -m nl2ltl.llm.finetune",
         description="Fine-tune a Hugging Face causal LM on nl2ltl chat JSONL (full or LoRA).",
     )
     p.add_argument("--model", required=True, help="base model folder (with config.json)")
@@ -520,7 +290,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """The ``python -m nl2ltl.finetune`` command.
+    """The ``python -m nl2ltl.llm.finetune`` command.
 
     Returns:
         0 on success, 2 on a usage error (bad option, missing file, not a model folder,

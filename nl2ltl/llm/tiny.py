@@ -1,10 +1,10 @@
 """A tiny, randomly initialised Qwen3 model and a locally trained tokenizer, built offline.
 
-``python -m nl2ltl.tiny --out DIR [--train FILE.jsonl] [--vocab 2000] [--seed 0]`` writes a
+``python -m nl2ltl.llm.tiny --out DIR [--train FILE.jsonl] [--vocab 2000] [--seed 0]`` writes a
 Hugging Face model folder (``config.json``, weights, tokenizer, chat template) that loads with
 ``AutoModelForCausalLM`` / ``AutoTokenizer`` like any other. Its answers are garbage until it is
-fine-tuned; it exists so tests, and users without a model hub, can run :mod:`nl2ltl.finetune` and
-:class:`nl2ltl.hf.HFTranslator` end to end on a CPU in seconds.
+fine-tuned; it exists so tests, and users without a model hub, can run
+:mod:`nl2ltl.llm.finetune` and :class:`nl2ltl.hf.HFTranslator` end to end on a CPU in seconds.
 
 The tokenizer is a byte-level BPE trained with the ``tokenizers`` library on the message texts of
 a chat JSONL file (or, without one, on a built-in sample of chat rows). Its special tokens are the
@@ -202,7 +202,7 @@ def build_tiny_bert(
     out: str | Path, texts: Iterable[str], *, vocab: int = 600, seed: int = 0
 ) -> Path:
     """Write a tiny random BERT encoder with a word-piece tokenizer trained on ``texts``: a
-    stand-in for a pretrained encoder (:mod:`nl2ltl.train_encoder` ``--base``) in tests."""
+    stand-in for a pretrained encoder (:mod:`nl2ltl.training.train_encoder` ``--base``) in tests."""
     import torch
     from tokenizers import (
         Tokenizer,
@@ -247,9 +247,9 @@ def build_tiny_bert(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """The ``python -m nl2ltl.tiny`` command; exit status 2 on usage errors."""
+    """The ``python -m nl2ltl.llm.tiny`` command; exit status 2 on usage errors."""
     parser = argparse.ArgumentParser(
-        prog="python -m nl2ltl.tiny",
+        prog="python -m nl2ltl.llm.tiny",
         description="Build a tiny random Qwen3 model and a local BPE tokenizer (no downloads).",
     )
     parser.add_argument("--out", required=True, help="model folder to write")
@@ -263,9 +263,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         folder = build_tiny_model(args.out, train=args.train, vocab=args.vocab, seed=args.seed)
     except (FileNotFoundError, ValueError, TypeError) as err:
-        print(f"nl2ltl.tiny: error: {err}", file=sys.stderr)
+        print(f"nl2ltl.llm.tiny: error: {err}", file=sys.stderr)
         return 2
-    print(f"nl2ltl.tiny: wrote {folder}", file=sys.stderr)
+    print(f"nl2ltl.llm.tiny: wrote {folder}", file=sys.stderr)
     return 0
 
 
