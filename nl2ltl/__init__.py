@@ -9,6 +9,16 @@ them into the paper's clause objects; it runs on a CPU in a few milliseconds.
 ...           num_agents=12, num_tasks=30, num_depots=4)  # doctest: +NORMALIZE_WHITESPACE
 [{'type': 'sequential', 'predecessor_task_id': 4, 'successor_task_id': 9},
  {'type': 'safety', 'agent_id': 2, 'node_id': 1}]
+
+The package's top-level modules are the runtime: the clause schema (:mod:`~nl2ltl.schema`),
+tokens and decoding (:mod:`~nl2ltl.tagging`), ranges of ids (:mod:`~nl2ltl.ranges`), the rule
+baseline (:mod:`~nl2ltl.rules`) and its word classes (:mod:`~nl2ltl.lexicon`), the network
+(:mod:`~nl2ltl.model`) and its word vectors (:mod:`~nl2ltl.vectors`), the optional encoder and
+language-model translators (:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the translators by name
+(:mod:`~nl2ltl.translate`) and the command line (:mod:`~nl2ltl.cli`). Above it, and never read
+by it: :mod:`nl2ltl.corpus` (the generated corpus), :mod:`nl2ltl.training` (the taggers'
+training, the word-vector builder, the evaluation) and :mod:`nl2ltl.llm` (fine-tuning language
+models).
 """
 
 from __future__ import annotations

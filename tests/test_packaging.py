@@ -48,6 +48,9 @@ def test_wheel_contains_the_grammar_and_the_console_scripts(wheel):
         scripts = zf.read(entry).decode()
     for script in ("ltlshield = ltlshield.cli:main", "nl2ltl = ", "robosched = "):
         assert script in scripts
+    for sub in ("corpus", "training", "llm"):  # nl2ltl's subpackages, and its data
+        assert f"nl2ltl/{sub}/__init__.py" in names
+    assert {"nl2ltl/weights/tagger.safetensors", "nl2ltl/data/vectors.safetensors"} <= set(names)
     packaged = zipfile.ZipFile(wheel).read("ltlshield/_grammar/ltl.lark").decode()
     assert packaged == (ROOT / "grammar" / "ltl.lark").read_text()
 

@@ -97,7 +97,7 @@ def build_vectors(
 
 def _corpus_words(rows: int, seed: int) -> set[str]:
     """The words of the first ``rows`` train-split commands of corpus seed ``seed``."""
-    out = set()
+    out: set[str] = set()
     for row in generate_rows(seed=seed, split="train", count=rows):
         text, _ = parse_user_message(row["messages"][1]["content"])
         out.update(t.text for t in tokenize(text) if not t.is_number)
