@@ -66,8 +66,7 @@ def test_a_module_imports_only_the_layers_below_its_own_and_never_robosched(modu
     bad = sorted(
         m
         for m in GRAPH[module]
-        if m.startswith("robosched")
-        or (m != "nl2ltl" and _layer(m) not in ALLOWED[_layer(module)])
+        if m.startswith("robosched") or (m != "nl2ltl" and _layer(m) not in ALLOWED[_layer(module)])
     )
     assert bad == [], f"{module} ({_layer(module)}) imports {bad}"
 

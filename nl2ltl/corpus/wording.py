@@ -66,6 +66,7 @@ SLOT = re.compile(r"\{([^{}]+)\}")
 
 
 def capitalise(segs: list[Seg]) -> list[Seg]:
+    """The segments with their first letter upper-cased (none when a number comes first)."""
     for i, seg in enumerate(segs):
         if isinstance(seg, Num):
             return segs
@@ -96,6 +97,8 @@ def slot_keys(template: str) -> list[str]:
 
 
 def template_kind(template: str) -> str:
+    """How a template starts: ``"decl"`` (with a slot), ``"imp"`` (an imperative verb) or
+    ``"other"``; a frame accepts some kinds only."""
     if template.startswith("{"):
         return "decl"
     return "imp" if template.split(" ", 1)[0] in IMPERATIVE else "other"
