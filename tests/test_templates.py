@@ -7,8 +7,8 @@ from importlib import resources
 
 import pytest
 
-import nl2ltl._grammar as grammar
-from nl2ltl._templates import ChainForm, TemplateError, load_templates, parse_templates
+import nl2ltl.corpus._grammar as grammar
+from nl2ltl.corpus._templates import ChainForm, TemplateError, load_templates, parse_templates
 
 SHIPPED = resources.files("nl2ltl").joinpath("data", "templates.toml").read_text(encoding="utf-8")
 

@@ -9,7 +9,7 @@ below. A file that does not check raises :class:`TemplateError`, naming the grou
 >>> parse_templates(text.replace("{R} must never visit {P/or}", "{R} must never visit {Q}"))
 Traceback (most recent call last):
 ...
-nl2ltl._templates.TemplateError: templates.toml: [[safety]] entry 1 ("safety.never"): \
+nl2ltl.corpus._templates.TemplateError: templates.toml: [[safety]] entry 1 ("safety.never"): \
 '{R} must never visit {Q}' has an unknown placeholder {Q}; this group's are {R}, {P}, {xR}, \
 {xP}, {xT}, {R/or}, {P/or}, {one|many:R}, {one|many:P}
 
