@@ -1,9 +1,9 @@
 """The grammar of :mod:`nl2ltl.corpus`: idioms, frames, joiners, distractors and nouns.
 
 The templates are data, in ``nl2ltl/data/templates.toml`` (its header explains the groups, keys
-and placeholders, :mod:`nl2ltl.corpus._templates` what an entry is and how the file is checked). This
-module reads the shipped file once, when it is imported (a few milliseconds; only the corpus
-generator imports it), and gives each group the name the generator uses.
+and placeholders; :mod:`nl2ltl.corpus._templates` says what an entry is and how the file is
+checked). This module reads the shipped file once, when it is imported (a few milliseconds; only
+the corpus generator imports it), and gives each group the name the generator uses.
 """
 
 from __future__ import annotations
