@@ -5,9 +5,9 @@ shipped checkpoint, or ``--checkpoint``, torch limited to one thread), greedy+, 
 the rollout at its full budget. Reported: milliseconds per decision (all decisions) and per
 network call (decisions with a choice), seconds per episode, and the rollout / ALIS-WC time
 ratio, all measured in this run. ``--compare-plain`` also plays each episode the plain way (an
-observation built for every forced decision, as before ``skip_forced``), alternating with the
+observation built for every forced decision, ``skip_forced`` off), alternating with the
 shipped way, and gives the ratio of their times per decision. ``--compare-engines`` also plays
-each episode with the torch network deciding (as before the numpy forward pass of
+each episode with the torch network deciding (instead of the numpy forward pass of
 ``robosched.aliswc.infer``), alternating with the shipped numpy way, checks that the two make the
 same decisions, and gives the ratio of their times. Run it on an idle machine: the timings are
 wall time.
@@ -53,7 +53,7 @@ class _Plain(_Counting):
 
 
 class _Torch(_Counting):
-    """Greedy decisions of the torch network itself (one thread), as before the numpy pass."""
+    """Greedy decisions of the torch network itself (one thread), instead of the numpy pass."""
 
     def decide(self, obs):  # type: ignore[no-untyped-def]
         start = time.perf_counter()

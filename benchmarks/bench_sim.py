@@ -8,7 +8,7 @@ Measured side by side in one run, on the 30 tier seeds:
 * a trivial policy (the first allowed action: UNLOAD, else the lowest LOAD type, else the
   lowest-id MOVE) without clauses: decisions per second of the simulator itself, masks included.
 
-Goals (issue 3): a 10-clause episode in at most 0.05 s (the paper reports 4.08 s), the stress
+Goals: a 10-clause episode in at most 0.05 s (the paper reports 4.08 s), the stress
 setting at most 1.5x that, and at least 50,000 decisions per second.
 
 Run:  python benchmarks/bench_sim.py [--repeats N] [--json OUT]

@@ -1,6 +1,6 @@
 """How well the search methods keep to ``--budget``: whole solve time over the budget.
 
-The issue asks that no search method overrun its budget by more than 5%. Wall time depends on
+No search method should overrun its budget by more than 5%. Wall time depends on
 how loaded the machine is, so this is measured here and not in the unit tests (those check each
 stopping rule on a simulated clock, ``tests/test_ga_avnr.py``).
 
