@@ -30,7 +30,7 @@ from robosched.aliswc.hints import _closeness
 from robosched.aliswc.model import masked_log_probs
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, load_checkpoint
 from robosched.generate import generate_instance
-from robosched.masks import Action
+from robosched.sim.masks import Action
 from robosched.methods import GreedyPlus
 from robosched.sim import Simulator
 

@@ -22,7 +22,7 @@ import statistics
 import time
 
 from robosched import Action, Simulator, generate_instance, greedy, tier_seeds
-from robosched.masks import LOAD, MOVE, UNLOAD
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
 PAPER_GREEDY_TIER4_S = 4.08  # Table IV, Greedy solving time at tier 4 with clauses
 

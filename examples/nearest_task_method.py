@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 
 from robosched import LOAD, MOVE, UNLOAD, Action, Mask, Simulator, policy_method, register_method
-from robosched.masks import bits
+from robosched.sim.masks import bits
 
 __all__ = ["METHOD", "nearest_task"]
 

@@ -45,7 +45,7 @@ if TYPE_CHECKING:
         tier_seeds,
     )
     from robosched.instance import Clause, Instance, load_instance
-    from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
+    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
     from robosched.methods import (
         Method,
         Policy,
@@ -87,7 +87,7 @@ _LAZY: dict[str, str] = {
         "robosched.generate",
     ),
     **dict.fromkeys(("Clause", "Instance", "load_instance"), "robosched.instance"),
-    **dict.fromkeys(("LOAD", "MOVE", "UNLOAD", "Action", "Mask"), "robosched.masks"),
+    **dict.fromkeys(("LOAD", "MOVE", "UNLOAD", "Action", "Mask"), "robosched.sim.masks"),
     **dict.fromkeys(
         (
             "Method",
@@ -119,7 +119,7 @@ _LAZY: dict[str, str] = {
     ),
 }
 #: Submodules that importing the package used to load, still reachable as attributes.
-_SUBMODULES = frozenset({"generate", "instance", "masks", "methods", "run", "sim"})
+_SUBMODULES = frozenset({"generate", "instance", "methods", "run", "sim"})
 
 
 __all__ = [

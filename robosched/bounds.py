@@ -83,7 +83,7 @@ from typing import Any
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.masks import LOAD, MOVE, UNLOAD
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import Params, Segment
 
 __all__ = ["Bound", "WorkBreakdown", "lower_bound", "schedule_work", "work_breakdown"]

@@ -35,7 +35,7 @@ Actions
     - ``max_nodes + k``: LOAD cargo type ``k``; ``max_nodes + K``: UNLOAD.
 
     :meth:`~RoboschedEnv.encode_action` / :meth:`~RoboschedEnv.decode_action` convert from and to
-    the simulator's :class:`~robosched.masks.Action`. :meth:`~RoboschedEnv.action_masks` gives
+    the simulator's :class:`~robosched.sim.masks.Action`. :meth:`~RoboschedEnv.action_masks` gives
     the bool mask of the current decision (the sb3-contrib ``MaskablePPO`` convention); it is
     also ``info["action_mask"]`` and, as int8, ``obs["action_mask"]``. A random masked agent:
     ``env.action_space.sample(mask=env.action_masks().astype(np.int8))``.
@@ -137,7 +137,7 @@ except ImportError as err:  # pragma: no cover - depends on the installation
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import NUM_TYPES, TIERS, TRAINING_RANGES, _tier_key, generate_instance
 from robosched.instance import Instance
-from robosched.masks import LOAD, MOVE, UNLOAD, Action
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action
 from robosched.sim import INACTIVE, Params, Simulator
 
 __all__ = ["ENV_ID", "UNIT", "RoboschedEnv"]

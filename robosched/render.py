@@ -36,7 +36,7 @@ import numpy as np
 
 from ltlshield import SafetyClause, SequentialClause, to_string
 from robosched.instance import Instance
-from robosched.masks import LOAD, MOVE, UNLOAD
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import SLEEP, EpisodeResult
 
 if TYPE_CHECKING:

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from robosched import Simulator, generate_instance, run_episode, tier_seeds
-from robosched.masks import bits
+from robosched.sim.masks import bits
 from robosched.methods import GreedyPlus, get_method
 from robosched.methods.greedyplus import COORDINATED
 from robosched.methods.rollout import RolloutStats, rollout_episode

@@ -18,7 +18,7 @@ from PIL import Image
 from ltlshield import as_formula
 from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
-from robosched.masks import MOVE
+from robosched.sim.masks import MOVE
 from robosched.methods import greedy
 from robosched.render import _Schedule, render_gif, render_schedule
 from robosched.run import run_episode

@@ -320,7 +320,7 @@ def test_the_shields_know_the_instances_vocabulary():
     robot = sim.reset()
     while robot is not None:
         robot = sim.step(greedy(sim, robot, sim.mask))
-    for shield in (sim._shield, sim._monitor):
+    for shield in (sim.shield_view.shield, sim.shield_view.monitor):
         vocab = shield.vocabulary
         assert vocab is not None
         assert len(vocab) == inst.num_agents * (inst.num_depots + inst.num_tasks) + inst.num_tasks

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robosched.generate import generate_instance, tier_seeds
-from robosched.masks import Action
+from robosched.sim.masks import Action
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.rollout import rollout_episode
 from robosched.sim import Simulator

@@ -25,7 +25,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from robosched.masks import LOAD, MOVE, Mask
+from robosched.sim.masks import LOAD, MOVE, Mask
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import Simulator
 

@@ -43,7 +43,7 @@ __all__ = [
     "split_mask",
 ]
 
-#: The operation head's order: MOVE, LOAD, UNLOAD (robosched.masks' op codes are the same).
+#: The operation head's order: MOVE, LOAD, UNLOAD (robosched.sim.masks' op codes are the same).
 OPS = 3
 _NEG = -1e9
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
 
 if TYPE_CHECKING:
     from robosched.sim import Simulator

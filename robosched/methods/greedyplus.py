@@ -70,7 +70,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, ClassVar
 
 from robosched.instance import Instance
-from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 
 if TYPE_CHECKING:
     from robosched.sim import Simulator

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from robosched.instance import Instance
-from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 from robosched.methods.greedy import greedy
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params

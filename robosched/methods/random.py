@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from robosched.masks import Action, Mask
+from robosched.sim.masks import Action, Mask
 
 if TYPE_CHECKING:
     from robosched.sim import Simulator

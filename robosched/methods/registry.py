@@ -33,7 +33,7 @@ from typing import Protocol
 
 from robosched.errors import PluginError, UnknownMethodError
 from robosched.instance import Instance
-from robosched.masks import Action, Mask
+from robosched.sim.masks import Action, Mask
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
 

@@ -41,7 +41,7 @@ from dataclasses import dataclass, replace
 from multiprocessing.connection import Connection
 
 from robosched.instance import Instance
-from robosched.masks import Action, Mask
+from robosched.sim.masks import Action, Mask
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.registry import Method, Solver

@@ -42,7 +42,7 @@ import numpy as np
 
 from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
-from robosched.masks import LOAD, UNLOAD
+from robosched.sim.masks import LOAD, UNLOAD
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan

@@ -7,7 +7,7 @@ to decide may take, kept as bit sets so that a policy's query costs nanoseconds.
 The pipeline, for the deciding robot ``r`` and the set ``reach`` of nodes it may move to:
 
 1. allocation filter: a task's *effective* need is its remaining need minus the cargo other robots
-   are carrying toward it (the simulator keeps it up to date, see ``Simulator.effective_need``);
+   are carrying toward it (the episode state keeps it up to date, see ``Simulator.effective_need``);
 2. feasibility mask: what the robot can physically do that contributes to some reachable task's
    effective need (see :func:`options`);
 3. sequential shield: nodes the shield blocks now are not in ``reach``, so a blocked task needs
@@ -25,7 +25,9 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 if TYPE_CHECKING:
-    from robosched.sim import Simulator
+    from robosched.sim.layout import Layout
+    from robosched.sim.shielding import ShieldView
+    from robosched.sim.state import EpisodeState
 
 __all__ = ["LOAD", "MOVE", "OPS", "UNLOAD", "Action", "Mask", "bits", "has_work", "options"]
 
@@ -140,8 +142,11 @@ def _unpack(x: int, n: int) -> np.ndarray:
     return np.unpackbits(raw, bitorder="little")[:n].astype(bool)
 
 
-def options(sim: Simulator, r: int, reach: int, *, strict: bool) -> Mask | None:
-    """The feasibility mask of robot ``r`` given the nodes ``reach`` it may move to.
+def options(
+    s: EpisodeState, layout: Layout, shield: ShieldView, r: int, reach: int, *, strict: bool
+) -> Mask | None:
+    """The feasibility mask of robot ``r`` in state ``s``, given the nodes ``reach`` it may move
+    to.
 
     The caller has already decided that the robot has work (:func:`has_work`) somewhere it may
     ever go; a robot without it is inactive, whatever it carries.
@@ -150,25 +155,26 @@ def options(sim: Simulator, r: int, reach: int, *, strict: bool) -> Mask | None:
     formula may forbid ``done(tK)`` for a while); without it, only a permanent block counts.
     Returns None when the set is empty.
     """
-    p = sim._at[r]
-    need = sim._need_bits
-    a = sim._amount[r]
+    p = s.at[r]
+    need = s.need_bits
+    a = s.amount[r]
+    D = layout.D
     if a:
-        k = sim._ctype[r]
+        k = s.ctype[r]
         useful = need[k] & reach
         if useful:
             if useful >> p & 1:
-                if sim._unload_blocked(r, p, k, strict=strict):
+                if shield.unload_blocked(s, r, p, k, strict=strict):
                     return None
                 return Mask(unload=True)
             return Mask(move=useful)
-        if p < sim._D:
+        if p < D:
             return Mask(unload=True)
-        moves = reach & sim._depot_bits & ~(1 << p)
+        moves = reach & layout.depot_bits & ~(1 << p)
         return Mask(move=moves) if moves else None
-    types = sim._types[r]
-    if p < sim._D:
-        stock = sim._stock[p]
+    types = layout.types[r]
+    if p < D:
+        stock = s.stock[p]
         loads = 0
         for k in types:
             if stock[k] and need[k] & reach:
@@ -176,16 +182,16 @@ def options(sim: Simulator, r: int, reach: int, *, strict: bool) -> Mask | None:
         if loads:
             return Mask(load=loads)
         moves = 0
-        for d in bits(reach & sim._depot_bits & ~(1 << p)):
-            stock = sim._stock[d]
+        for d in bits(reach & layout.depot_bits & ~(1 << p)):
+            stock = s.stock[d]
             if any(stock[k] and need[k] & reach for k in types):
                 moves |= 1 << d
         return Mask(move=moves) if moves else None
-    moves = reach & sim._depot_bits
+    moves = reach & layout.depot_bits
     return Mask(move=moves) if moves else None
 
 
-def has_work(sim: Simulator, r: int, reach: int) -> bool:
+def has_work(s: EpisodeState, layout: Layout, r: int, reach: int) -> bool:
     """Does some node of ``reach`` effectively need a cargo type robot ``r`` can carry?"""
-    need = sim._need_bits
-    return any(need[k] & reach for k in sim._types[r])
+    need = s.need_bits
+    return any(need[k] & reach for k in layout.types[r])

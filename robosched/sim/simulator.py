@@ -1,0 +1,541 @@
+"""The event-driven simulator of the reference problem (sections 3-5), shielded by ltlshield.
+
+Each robot has a time at which it is next ready; the clock jumps to the earliest. Arrivals are
+processed first, then every ready robot decides once, in an order shuffled by a generator seeded
+per instance, each seeing the changes of those before it. A decision asks the robot's
+:class:`~robosched.sim.masks.Mask`; an empty mask puts the robot to sleep (the shield blocks it
+only for now: it is woken when an atom of the blocking clauses' ``wake_on`` occurs) or makes it
+inactive (nothing it could ever do helps).
+
+Events of the LTL trace, one atom per step: ``visit(rI, nJ)`` when robot I starts a move to node J,
+``done(tK)`` when task K's last unit is unloaded (see :mod:`robosched.sim.shielding`).
+
+The episode's state is one value, :class:`~robosched.sim.state.EpisodeState`; the simulator
+drives it with the instance's :class:`~robosched.sim.layout.Layout` and its
+:class:`~robosched.sim.shielding.ShieldView`.
+
+>>> from robosched.generate import generate_instance, tier_seeds
+>>> from robosched.methods import greedy
+>>> sim = Simulator(generate_instance(tier_seeds()[0], tier=1, ltl=True))
+>>> robot = sim.reset()
+>>> while robot is not None:
+...     robot = sim.step(greedy(sim, robot, sim.mask))
+>>> r = sim.result()
+>>> r.success, r.ltl_satisfied == r.ltl_clauses, round(r.makespan, 2) > 0
+(True, True, True)
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ltlshield import Atom, Shield
+from robosched.errors import InvalidActionError, SimulationError
+from robosched.instance import Instance
+from robosched.sim.layout import Layout
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits, has_work, options
+from robosched.sim.params import Params
+from robosched.sim.results import SLEEP, EpisodeResult, Segment
+from robosched.sim.shielding import ShieldView
+from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState
+
+__all__ = ["SimSnapshot", "Simulator"]
+
+_EPS = 1e-9
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SimSnapshot:
+    """A copy of a simulator's episode (see :meth:`Simulator.snapshot`): a copy of its state,
+    its shields' states, the decision-order generator's state and the length of the recorded
+    schedule (which only grows)."""
+
+    state: EpisodeState = field(repr=False)
+    shields: Any = field(repr=False)
+    rng: Any = field(repr=False)
+    segments: int = 0
+
+
+class Simulator:
+    """One episode of an instance. Drive it with :meth:`reset` and :meth:`step`.
+
+    Args:
+        instance: the instance (its clauses are enforced and monitored).
+        params: physical constants.
+        seed: seeds the order of simultaneous decisions; defaults to the instance's seed.
+        record: keep the schedule (:class:`Segment` list) for rendering.
+    """
+
+    def __init__(
+        self,
+        instance: Instance,
+        *,
+        params: Params | None = None,
+        seed: int | None = None,
+        record: bool = False,
+    ) -> None:
+        if not isinstance(instance, Instance):
+            raise TypeError(f"instance must be a robosched.Instance, got {type(instance).__name__}")
+        self.instance = instance
+        self.params = params if params is not None else Params()
+        if not isinstance(self.params, Params):
+            raise TypeError("params must be a robosched.Params")
+        self.seed = int(seed if seed is not None else (instance.seed or 0))
+        self.record = bool(record)
+        #: the instance's fixed tables
+        self.layout = layout = Layout.of(instance)
+        self.node_xy = layout.node_xy
+        self.distance = layout.distance
+        self._dist = layout.dist
+        #: the shields as the simulator asks them (read it; stepping them breaks the episode)
+        self.shield_view = ShieldView(instance, layout)
+        self._state: EpisodeState | None = None
+        self._rng = np.random.default_rng(self.seed)
+        self._segments: list[Segment] = []
+
+    # -- episode ----------------------------------------------------------------------------
+
+    def reset(self) -> int | None:
+        """Start the episode; return the first robot to decide (None if it ended at once)."""
+        self.shield_view.reset()
+        self._rng = np.random.default_rng(self.seed)
+        self._segments = []
+        self._state = s = EpisodeState.start(self.instance, self._rng)
+        self._advance(s)
+        return s.robot
+
+    @property
+    def state(self) -> EpisodeState:
+        """The episode's state (read it; changing it breaks the episode)."""
+        if self._state is None:
+            raise SimulationError("no episode yet: call reset()")
+        return self._state
+
+    @property
+    def time(self) -> float:
+        """The clock."""
+        return self.state.time
+
+    @property
+    def robot(self) -> int | None:
+        """The robot that must decide now (None when the episode is over)."""
+        return None if self._state is None else self._state.robot
+
+    @property
+    def mask(self) -> Mask:
+        """The actions the deciding robot may take."""
+        s = self._state
+        if s is None or s.mask is None:
+            raise SimulationError("no robot is deciding: call reset(), or the episode is over")
+        return s.mask
+
+    @property
+    def done(self) -> bool:
+        return self._state is not None and self._state.ended
+
+    def step(self, action: Action | tuple[int, int]) -> int | None:
+        """Execute the deciding robot's action; return the next robot to decide, or None."""
+        s = self._state
+        if s is None or s.robot is None or s.mask is None:
+            raise SimulationError("the episode is over (or not started): call reset()")
+        r, mask = s.robot, s.mask
+        if action not in mask:
+            raise InvalidActionError(
+                f"robot {r} cannot take {action!r} now; allowed: "
+                f"{', '.join(map(str, mask.actions()))}"
+            )
+        op, arg = action
+        s.robot = s.mask = None
+        s.decisions += 1
+        self._execute(s, r, int(op), int(arg))
+        if not s.ended:
+            self._advance(s)
+        return s.robot
+
+    def result(self) -> EpisodeResult:
+        """The outcome; the episode must be over."""
+        s = self._state
+        if s is None or not s.ended:
+            raise SimulationError(
+                "the episode is still running (or not started): reset(), then step until step() "
+                "returns None"
+            )
+        verdicts = self.shield_view.verdicts()  # ids are positions in instance.clauses
+        unmet = tuple(i for i in range(len(verdicts)) if not verdicts[i].satisfied)
+        completed = s.reason == "completed"
+        success = completed and not unmet
+        reason = "clauses unmet" if completed and unmet else s.reason
+        segments = list(self._segments)
+        if self.record:  # robots still asleep: their sleep lasts to the end (not logged twice)
+            segments += [
+                Segment(r, SLEEP, s.sleepers.since[r], s.time, s.at[r])
+                for r in range(self.layout.R)
+                if s.status[r] == SLEEPING
+            ]
+        return EpisodeResult(
+            success=success,
+            reason=reason,
+            makespan=s.time if completed else self.params.t_max,
+            end_time=s.time,
+            tasks_done=s.tasks_done,
+            num_tasks=self.layout.T,
+            travel_distance=s.travel,
+            decisions=s.decisions,
+            ltl_clauses=len(verdicts),
+            ltl_satisfied=len(verdicts) - len(unmet),
+            violations=len(unmet),
+            unmet_clauses=unmet,
+            completion_times=tuple(s.completion),
+            segments=tuple(sorted(segments, key=lambda g: (g.start, g.robot, g.end))),
+        )
+
+    # -- search support ---------------------------------------------------------------------
+
+    def snapshot(self) -> SimSnapshot:
+        """The whole episode, for :meth:`restore` (lookahead search, rollouts).
+
+        Cheap: a copy of the state (flat lists), two shield snapshots and the generator state;
+        the recorded schedule is append-only, so only its length is kept.
+        """
+        if self._state is None:
+            raise SimulationError("call reset() before snapshot()")
+        return SimSnapshot(
+            self._state.copy(),
+            self.shield_view.snapshot(),
+            self._rng.bit_generator.state,
+            len(self._segments),
+        )
+
+    def restore(self, snap: SimSnapshot) -> None:
+        """Return to a snapshot of this simulator (any number of times)."""
+        if not isinstance(snap, SimSnapshot):
+            raise TypeError("restore() takes a snapshot made by Simulator.snapshot()")
+        self.shield_view.restore(snap.shields)
+        self._state = snap.state.copy()
+        self._rng.bit_generator.state = snap.rng
+        del self._segments[snap.segments :]
+
+    # -- the event loop ---------------------------------------------------------------------
+
+    def _advance(self, s: EpisodeState) -> None:
+        """Run until some robot must decide (sets ``robot``/``mask``) or the episode ends."""
+        heap, queue = s.heap, s.queue
+        t_max = self.params.t_max
+        D = self.layout.D
+        while True:
+            while queue:
+                r = queue.popleft()
+                mask = self._decide(s, r)
+                if mask is not None:
+                    s.robot, s.mask = r, mask
+                    return
+            if not heap:
+                self._end(s, "deadlock")
+                return
+            t = heap[0][0]
+            if t > t_max:
+                s.time = t_max
+                self._end(s, "time limit")
+                return
+            s.time = t
+            batch = []
+            while heap and heap[0][0] <= t + _EPS:
+                batch.append(heapq.heappop(heap)[1])
+            at, amount = s.at, s.amount
+            for r in batch:  # arrivals before decisions
+                if amount[r] and at[r] < D and s.origin[r] != at[r]:
+                    s.stock[at[r]][s.ctype[r]] += amount[r]
+                    amount[r] = 0
+                    s.ctype[r] = -1
+                s.origin[r] = at[r]
+                s.status[r] = READY
+            if len(batch) > 1:
+                batch.sort()
+                queue.extend(batch[i] for i in self._rng.permutation(len(batch)))
+            else:
+                queue.extend(batch)
+
+    def _end(self, s: EpisodeState, reason: str) -> None:
+        s.ended = True
+        s.reason = reason
+        s.robot = s.mask = None
+
+    def _decide(self, s: EpisodeState, r: int) -> Mask | None:
+        """The mask of robot ``r``, or None after putting it to sleep or making it inactive."""
+        layout, view = self.layout, self.shield_view
+        res = s.reserve[r]
+        if res is not None:
+            s.reserve[r] = None
+            s.add_effective(res[0], res[1], res[2], layout.D)
+        if not view.shielded:
+            if not has_work(s, layout, r, layout.all_bits):
+                s.status[r] = INACTIVE
+                return None
+            return options(s, layout, view, r, layout.all_bits, strict=True)
+        here = 1 << s.at[r]  # where it stands needs no visit: it may unload there
+        reach = view.reach(r) | here
+        work_now = has_work(s, layout, r, reach)
+        if work_now:
+            mask = options(s, layout, view, r, reach, strict=True)
+            if mask is not None:
+                return mask
+        reach_cap, wake, wake_any = view.reach_cap(s, r)
+        reach_cap |= here
+        if not has_work(s, layout, r, reach_cap):
+            s.status[r] = INACTIVE
+            return None
+        if not work_now:  # its work is all behind blocks: take cargo back, go to a depot
+            mask = options(s, layout, view, r, reach, strict=True)
+            if mask is not None:
+                return mask
+        if options(s, layout, view, r, reach_cap, strict=False) is None:
+            s.status[r] = INACTIVE
+        else:
+            self._sleep(s, r, wake, wake_any)
+        return None
+
+    def _execute(self, s: EpisodeState, r: int, op: int, arg: int) -> None:
+        now = s.time
+        p = s.at[r]
+        D = self.layout.D
+        view = self.shield_view
+        if op == MOVE:
+            d = self._dist[p][arg]
+            s.travel += d
+            s.robot_travel[r] += d
+            dur = d / self.params.speed
+            a = s.amount[r]
+            if a and arg >= D:
+                t, k = arg - D, s.ctype[r]
+                q = min(a, s.eff[t][k])
+                if q > 0:
+                    s.reserve[r] = (t, k, q)
+                    s.add_effective(t, k, -q, D)
+            s.at[r] = arg
+            s.origin[r] = p
+            s.depart[r] = now
+            self._finish_op(s, r, now + dur, MOVE, arg, p)
+            if view.shielded:
+                bit = 1 << arg
+                touch, mon = view.touch_bits[r], view.monitor_bits[r]
+                atom = view.visit(r, arg) if (touch | mon) & bit else None
+                self._record(s, atom if touch & bit else None, atom if mon & bit else None)
+            return
+        if op == LOAD:
+            stock = s.stock[p]
+            amount = min(self.layout.caps[r][arg], stock[arg])
+            stock[arg] -= amount
+            s.ctype[r] = arg
+            s.amount[r] = amount
+            self._finish_op(s, r, now + self.params.load_time, LOAD, p, p, arg, amount)
+            return
+        k, a = s.ctype[r], s.amount[r]
+        if p < D:  # drop-off back to stock
+            s.stock[p][k] += a
+            s.amount[r], s.ctype[r] = 0, -1
+            self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, a)
+            return
+        t = p - D
+        q = min(a, s.rem[t][k])
+        s.rem[t][k] -= q
+        s.rem_total[t] -= q
+        s.add_effective(t, k, -q, D)
+        s.amount[r] = a - q
+        if a == q:
+            s.ctype[r] = -1
+        self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, q)
+        if s.rem_total[t] == 0:
+            s.completion[t] = now
+            s.tasks_done += 1
+            if view.shielded:
+                atom = view.done_atoms[t]
+                self._record(
+                    s,
+                    atom if t in view.done_touched else None,
+                    atom if t in view.monitor_done else None,
+                )
+            if s.tasks_done == self.layout.T:
+                self._end(s, "completed")
+
+    def _finish_op(
+        self,
+        s: EpisodeState,
+        r: int,
+        until: float,
+        kind: int,
+        node: int,
+        origin: int,
+        cargo: int = -1,
+        amount: int = 0,
+    ) -> None:
+        s.busy_until[r] = until
+        s.status[r] = BUSY
+        heapq.heappush(s.heap, (until, r))
+        if self.record:
+            if kind == MOVE:
+                cargo, amount = s.ctype[r], s.amount[r]
+            self._segments.append(Segment(r, kind, s.time, until, node, origin, cargo, amount))
+
+    # -- sleep-wake -------------------------------------------------------------------------
+
+    def _record(self, s: EpisodeState, enforced: Atom | None, monitored: Atom | None) -> None:
+        """Append one event to the trace; sleepers waiting for it wake up."""
+        self.shield_view.step(enforced, monitored)
+        if s.sleepers:
+            for r in s.sleepers.woken_by(enforced):
+                self._wake(s, r)
+
+    def _sleep(self, s: EpisodeState, r: int, wake: Iterable[Atom], wake_any: bool) -> None:
+        s.status[r] = SLEEPING
+        s.sleepers.add(r, wake, wake_any, s.time)
+
+    def _wake(self, s: EpisodeState, r: int) -> None:
+        s.sleepers.remove(r)
+        if self.record:
+            self._segments.append(Segment(r, SLEEP, s.sleepers.since[r], s.time, s.at[r]))
+        s.status[r] = READY
+        s.queue.append(r)
+
+    # -- read-only views (for policies, observations and rendering) -------------------------
+
+    @property
+    def num_robots(self) -> int:
+        return self.layout.R
+
+    @property
+    def num_nodes(self) -> int:
+        return self.layout.N
+
+    @property
+    def num_depots(self) -> int:
+        return self.layout.D
+
+    @property
+    def num_tasks(self) -> int:
+        return self.layout.T
+
+    @property
+    def num_types(self) -> int:
+        return self.layout.K
+
+    @property
+    def decisions(self) -> int:
+        return self.state.decisions
+
+    @property
+    def tasks_done(self) -> int:
+        return self.state.tasks_done
+
+    def node_of(self, r: int) -> int:
+        """The node robot ``r`` is at, or travelling to."""
+        return self.state.at[r]
+
+    def origin(self, r: int) -> int:
+        """The node robot ``r`` set out from on the move in progress (its node when not moving)."""
+        return self.state.origin[r]
+
+    def departed(self, r: int) -> float:
+        """When robot ``r`` started its last move."""
+        return self.state.depart[r]
+
+    def cargo(self, r: int) -> tuple[int, int]:
+        """``(type, amount)`` robot ``r`` carries; ``(-1, 0)`` when empty."""
+        s = self.state
+        return s.ctype[r], s.amount[r]
+
+    def reserved(self, r: int) -> int:
+        """How much of robot ``r``'s cargo its move in progress has reserved for the task it is
+        travelling to (0 when it is not moving to a task that needs its cargo); the rest of
+        its cargo is still free for other tasks."""
+        res = self.state.reserve[r]
+        return res[2] if res is not None else 0
+
+    def status(self, r: int) -> int:
+        """READY, BUSY, SLEEPING or INACTIVE."""
+        return self.state.status[r]
+
+    def busy_until(self, r: int) -> float:
+        return self.state.busy_until[r]
+
+    def position(self, r: int) -> np.ndarray:
+        """Robot ``r``'s point in the workspace now (interpolated while it travels)."""
+        s = self.state
+        a, b = s.origin[r], s.at[r]
+        if a == b or s.busy_until[r] <= s.depart[r]:
+            return self.node_xy[b].copy()
+        f = (s.time - s.depart[r]) / (s.busy_until[r] - s.depart[r])
+        f = min(max(f, 0.0), 1.0)
+        out: np.ndarray = self.node_xy[a] + f * (self.node_xy[b] - self.node_xy[a])
+        return out
+
+    def remaining_need(self) -> np.ndarray:
+        """``T x K`` remaining demand."""
+        return np.array(self.state.rem, dtype=np.int64).reshape(self.layout.T, self.layout.K)
+
+    def effective_need(self) -> np.ndarray:
+        """``T x K`` remaining demand minus the cargo robots carry toward each task."""
+        return np.array(self.state.eff, dtype=np.int64).reshape(self.layout.T, self.layout.K)
+
+    def stock(self) -> np.ndarray:
+        """``D x K`` depot stock."""
+        return np.array(self.state.stock, dtype=np.int64).reshape(self.layout.D, self.layout.K)
+
+    def completed(self, t: int) -> bool:
+        return self.state.rem_total[t] == 0
+
+    # scalar views: cheap enough to call inside a policy at every decision
+
+    def remaining(self, t: int, k: int) -> int:
+        """Remaining demand of task ``t`` (a task index, not a node) for cargo type ``k``."""
+        return self.state.rem[t][k]
+
+    def effective(self, t: int, k: int) -> int:
+        """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
+        return self.state.eff[t][k]
+
+    def remaining_total(self) -> int:
+        """Remaining demand summed over all tasks and types."""
+        return sum(self.state.rem_total)
+
+    def effective_total(self, k: int) -> int:
+        """Effective need of type ``k`` summed over all tasks."""
+        return self.state.eff_total[k]
+
+    def needing(self, k: int) -> int:
+        """The task *nodes* (a bit set) whose effective need of type ``k`` is positive."""
+        return self.state.need_bits[k]
+
+    def stock_of(self, d: int, k: int) -> int:
+        """Stock of type ``k`` at depot ``d``."""
+        return self.state.stock[d][k]
+
+    def capacity(self, r: int) -> Sequence[int]:
+        """Robot ``r``'s capacity per cargo type (read only)."""
+        return self.layout.caps[r]
+
+    def dist(self, a: int, b: int) -> float:
+        """Euclidean distance between nodes ``a`` and ``b``."""
+        return self._dist[a][b]
+
+    def distance_row(self, a: int) -> Sequence[float]:
+        """Distances from node ``a`` to every node (read only)."""
+        return self._dist[a]
+
+    def nearest(self, p: int, candidates: int) -> int:
+        """The node of ``candidates`` (a bit set) nearest to node ``p``; ties to the lowest id."""
+        if candidates.bit_count() <= 8:
+            row = self._dist[p]
+            return min(bits(candidates), key=lambda n: (row[n], n))
+        for n in self.layout.order[p]:
+            if candidates >> n & 1:
+                return n
+        raise ValueError("no candidate node")
+
+    def shield(self) -> Shield:
+        """The enforcement shield (read it; stepping it yourself breaks the episode)."""
+        return self.shield_view.shield
