@@ -1,198 +1,29 @@
-"""A Gymnasium environment over the event-driven simulator, one step per robot decision.
-
-:class:`RoboschedEnv` wraps :class:`robosched.sim.Simulator` for learned policies (masked PPO with
-factorised operation / destination / cargo heads) and for users' own agents. Every call of
-:meth:`~RoboschedEnv.step` is one decision of one robot: the simulator runs until some robot must
-decide (reference problem, section 3) and the observation is built for that robot.
-
-Instances
-    ``instance=`` plays one fixed instance in every episode (its decision order is seeded by the
-    instance's seed, as :func:`robosched.run_episode` does, so the same actions give the same
-    episode). Otherwise each :meth:`~RoboschedEnv.reset` draws
-    ``generate_instance(seed, tier, ltl=ltl)`` with ``seed`` taken from the env's own
-    ``np_random``: ``reset(seed=s)`` makes the sequence of episodes reproducible. ``tier=None``
-    draws over the paper's training ranges. ``reset(options={"instance": inst})`` plays ``inst``
-    in that episode and ``reset(options={"instance_seed": s})`` (drawing envs only) the draw of
-    seed ``s``; neither consumes ``np_random``. With ``"instance"``, ``"order_seed": s`` seeds
-    the order of simultaneous decisions (the ``seed`` of :func:`robosched.run_episode`) and
-    ``"record": True`` keeps the schedule for pictures (``sim.result().segments``). A drawn
-    instance whose episode ends before any decision is drawn again (up to 100 times); a fixed
-    one raises :class:`~robosched.errors.SimulationError`.
-
-Padding
-    Observations have fixed shapes: ``max_robots`` robot rows, ``max_depots`` depot rows and
-    ``max_tasks`` task rows; rows past the instance's sizes are zero and marked invalid in
-    ``robot_valid`` / ``depot_valid`` / ``task_valid``. An instance larger than the padding
-    raises ``ValueError`` naming the size (a tier that cannot fit already at construction). The
-    number of cargo types ``K`` is not padded: it is the fixed instance's, or 5 for draws.
-
-Actions
-    ``Discrete(max_depots + max_tasks + K + 1)``, a flat index in the padded layout:
-
-    - ``i < max_depots``: MOVE to depot ``i`` (real node ``i``);
-    - ``max_depots <= i < max_depots + max_tasks``: MOVE to task ``j = i - max_depots``
-      (real node ``D + j``);
-    - ``max_nodes + k``: LOAD cargo type ``k``; ``max_nodes + K``: UNLOAD.
-
-    :meth:`~RoboschedEnv.encode_action` / :meth:`~RoboschedEnv.decode_action` convert from and to
-    the simulator's :class:`~robosched.sim.masks.Action`. :meth:`~RoboschedEnv.action_masks` gives
-    the bool mask of the current decision (the sb3-contrib ``MaskablePPO`` convention); it is
-    also ``info["action_mask"]`` and, as int8, ``obs["action_mask"]``. A random masked agent:
-    ``env.action_space.sample(mask=env.action_masks().astype(np.int8))``.
-
-    An action outside the mask is ignored by default (``invalid_action="penalize"``): nothing
-    happens, the same robot decides again, the reward is ``-invalid_penalty`` and
-    ``info["invalid_action"]`` is True. That is what lets Gymnasium's ``check_env``, which steps
-    unmasked ``action_space.sample()`` actions, pass. ``invalid_action="raise"`` makes such an
-    action raise :class:`~robosched.errors.InvalidActionError` (a ``ValueError``) naming the
-    action, the robot and the allowed actions: use it to catch a policy that ignores the mask.
-
-Reward
-    The paper's sparse reward at the terminal step, ``-makespan`` on success and ``-t_max``
-    otherwise, plus ``shaping * (change of the fraction of tasks completed)`` at every step.
-    Over an episode the shaping telescopes: a successful episode returns
-    ``-makespan + shaping``. ``terminated`` is True when the episode ends (success, time limit
-    or deadlock); ``truncated`` is always False (the simulator's ``t_max`` ends episodes).
-
-Forced decisions
-    ``skip_forced=True`` applies every decision with a single allowed action inside the env
-    (most UNLOADs, and loads of a robot that can carry one type): :meth:`~RoboschedEnv.step`
-    and :meth:`~RoboschedEnv.reset` return only observations with a choice, and ``step``'s
-    reward is the sum over the decisions it applied. The episode is the same as stepping the
-    forced actions one by one; no observation is built for them, which is the point (the
-    learned policy's latency, ``benchmarks/bench_aliswc.py``).
-
-Info
-    ``robot`` (the robot deciding now, -1 when the episode is over), ``time``, ``tasks_done``,
-    ``num_tasks``, ``instance_seed`` (-1 if unknown), ``action_mask``, ``invalid_action``; at the
-    terminal step also ``episode``, the :class:`~robosched.sim.EpisodeResult` as ``to_dict()``.
-
-Observation
-    A ``spaces.Dict``; every Box is float32 with finite bounds, every value is clipped into them.
-    Ego-centric: offsets are relative to the deciding robot's node (``ego``). Units: quantities
-    (cargo, capacity, demand, stock) are divided by ``UNIT = 5`` (the paper's largest capacity);
-    times by ``t_max``; offsets ``dx, dy`` are in workspace units (the unit square), clipped to
-    [-1, 1]. Columns (``env.feature_names`` lists them by key):
-
-    - ``robots`` ``(max_robots, 2K + 13)``: ``inv_k`` (amount carried if of type ``k``, / UNIT),
-      ``cap_k`` (/ UNIT), ``dx, dy`` (current position, interpolated while moving), ``dest_dx,
-      dest_dy`` (the node it is at or travelling to), ``moving``, ``busy`` (time until it is
-      next ready / t_max), ``status_ready, status_busy, status_sleeping, status_inactive``,
-      ``is_self``, ``t`` (time / t_max), ``t_left`` ((t_max - time) / t_max);
-    - ``depots`` ``(max_depots, 2K + 5)``: ``dx, dy``, ``load_k`` (stock / the ego's capacity,
-      clipped to 1: the share of a full load available; 0 for a type it cannot carry),
-      ``stock_ratio_k`` (stock / initial stock, clipped to [0, 2]: returned cargo can raise it),
-      ``id`` (d / (max_depots - 1)), ``travel`` (travel time from the ego's node / t_max),
-      ``here``;
-    - ``tasks`` ``(max_tasks, 3K + 6)``: ``dx, dy``, ``remaining_k``, ``demand_k`` (original),
-      ``effective_k`` (remaining minus cargo robots carry toward it, clipped at 0), all / UNIT
-      and clipped to 1, ``duration`` (/ 5, the generator's range, clipped to [0, 1]),
-      ``travel``, ``done``, ``here``;
-    - ``global`` ``(5K + 6,)``: ``t``, ``t_left``, ``done_fraction``, ``robots``, ``depots``,
-      ``tasks`` (sizes / padding), ``need_k`` (remaining need summed over tasks / (UNIT *
-      max_tasks)), ``effective_need_k`` (the same for effective need), ``need_ratio_k`` (remaining
-      / initial need), ``fleet_cap_k`` (total capacity of the fleet / (UNIT * max_robots)),
-      ``active_cap_k`` (the same over robots not inactive);
-    - ``robot_valid``, ``depot_valid``, ``task_valid``: MultiBinary, 1 for real rows;
-    - ``action_mask``: MultiBinary over the flat actions.
-
-    The terminal observation is built for the robot that decided last, with an all-zero
-    ``action_mask``.
-
-The env is registered as ``"robosched/Logistics-v0"`` when this module is imported
-(``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it).
-
->>> from robosched.generate import generate_instance, tier_seeds
->>> env = RoboschedEnv(instance=generate_instance(tier_seeds()[0], tier=1))
->>> obs, info = env.reset(seed=0)
->>> obs["robots"].shape, obs["tasks"].shape, env.num_actions
-((36, 23), (100, 21), 112)
->>> total, done = 0.0, False
->>> while not done:
-...     action = int(np.flatnonzero(env.action_masks())[0])
-...     obs, reward, done, truncated, info = env.step(action)
-...     total += reward
->>> info["episode"]["success"], round(total, 6) == round(10.0 - info["episode"]["makespan"], 6)
-(True, True)
-"""
+"""The Gymnasium environment class, one step per robot decision (see :mod:`robosched.env`)."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from itertools import chain
 from typing import Any, Literal
 
 import numpy as np
 
-try:
-    import gymnasium as gym
-    from gymnasium import spaces
-except ImportError as err:  # pragma: no cover - depends on the installation
-    raise ImportError(
-        "robosched.env needs gymnasium: pip install '.[gym]' in the ltlshield checkout "
-        "(gymnasium>=1.0)"
-    ) from err
+import gymnasium as gym
+from gymnasium import spaces
 
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import NUM_TYPES, TIERS, TRAINING_RANGES, _tier_key, generate_instance
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action
-from robosched.sim import INACTIVE, Params, Simulator
+from robosched.env.observation import Observer, feature_names, observation_box
+from robosched.sim import LOAD, MOVE, UNLOAD, Action, Params, Simulator
 
-__all__ = ["ENV_ID", "UNIT", "RoboschedEnv"]
+__all__ = ["ENV_ID", "RoboschedEnv"]
 
 #: The id under which the env is registered with Gymnasium.
 ENV_ID = "robosched/Logistics-v0"
-#: Quantities in observations are divided by this (the paper's largest capacity).
-UNIT = 5.0
-#: Task durations are divided by this (the generator draws them in [0, 5)).
-DURATION_SCALE = 5.0
 #: Draws of a drawing env before reset gives up on instances that end at once.
 MAX_REDRAWS = 100
 
-_EPS = 1e-9
-_STOCK_RATIO_MAX = 2.0
 _OPTION_KEYS = frozenset({"instance", "instance_seed", "order_seed", "record"})
-
-
-def _feature_names(k: int) -> dict[str, list[str]]:
-    ks = range(k)
-    return {
-        "robots": [f"inv_{i}" for i in ks]
-        + [f"cap_{i}" for i in ks]
-        + ["dx", "dy", "dest_dx", "dest_dy", "moving", "busy"]
-        + ["status_ready", "status_busy", "status_sleeping", "status_inactive"]
-        + ["is_self", "t", "t_left"],
-        "depots": ["dx", "dy"]
-        + [f"load_{i}" for i in ks]
-        + [f"stock_ratio_{i}" for i in ks]
-        + ["id", "travel", "here"],
-        "tasks": ["dx", "dy"]
-        + [f"remaining_{i}" for i in ks]
-        + [f"demand_{i}" for i in ks]
-        + [f"effective_{i}" for i in ks]
-        + ["duration", "travel", "done", "here"],
-        "global": ["t", "t_left", "done_fraction", "robots", "depots", "tasks"]
-        + [f"need_{i}" for i in ks]
-        + [f"effective_need_{i}" for i in ks]
-        + [f"need_ratio_{i}" for i in ks]
-        + [f"fleet_cap_{i}" for i in ks]
-        + [f"active_cap_{i}" for i in ks],
-    }
-
-
-def _box(names: list[str], rows: int | None) -> spaces.Box:
-    """A float32 Box over columns ``names``: offsets in [-1, 1], stock ratios in [0, 2], the rest
-    in [0, 1]."""
-    low = np.array([-1.0 if n.endswith(("dx", "dy")) else 0.0 for n in names], dtype=np.float32)
-    high = np.array(
-        [_STOCK_RATIO_MAX if n.startswith("stock_ratio") else 1.0 for n in names], dtype=np.float32
-    )
-    if rows is not None:
-        low = np.tile(low, (rows, 1))
-        high = np.tile(high, (rows, 1))
-    return spaces.Box(low=low, high=high, dtype=np.float32)
 
 
 def _positive_int(name: str, value: Any) -> int:
@@ -208,39 +39,6 @@ def _number(name: str, value: Any, *, minimum: float = 0.0) -> float:
     if not math.isfinite(v) or v < minimum:
         raise ValueError(f"{name} must be a finite number >= {minimum:g}, got {value!r}")
     return v
-
-
-@dataclass(slots=True)
-class _Episode:
-    """Per-episode constants: sizes, layout maps and the static parts of the observation."""
-
-    instance: Instance
-    sim: Simulator
-    R: int
-    D: int
-    T: int
-    N: int
-    seed: int
-    node_pad: np.ndarray  # real node -> padded index
-    pad_node: np.ndarray  # padded index -> real node, -1 for padding
-    xy: np.ndarray  # N x 2 node coordinates (float64)
-    rel: np.ndarray  # N x N x 2: clipped offset of node n from node p (float32)
-    here: np.ndarray  # N x N x 4: offset dx, dy, travel time / t_max, here flag (float32)
-    onehot: np.ndarray  # (K + 1) x K: row k one-hot, row -1 (empty) all zero
-    small: bool  # capacities and demands <= UNIT: quantities need no clipping
-    inv_tmax: float
-    arange: np.ndarray  # 0..R-1
-    inv_cap: np.ndarray  # R x K: 1 / capacity, 0 where the capacity is 0
-    inv_stock0: np.ndarray  # D x K: 1 / max(initial stock, 1)
-    inv_need0: np.ndarray  # K: 1 / initial total need, 0 where none
-    caps: np.ndarray  # R x K capacity (float64)
-    robots: np.ndarray  # padded robot rows with the static columns filled
-    depots: np.ndarray  # padded depot rows with the static columns filled
-    tasks: np.ndarray  # padded task rows with the static columns filled
-    glob: np.ndarray  # the global vector with the static entries filled
-    robot_valid: np.ndarray
-    depot_valid: np.ndarray
-    task_valid: np.ndarray
 
 
 class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
@@ -341,22 +139,22 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             self._check_sizes(what, hi, ranges.depots[1], ranges.tasks[1], "can have")
         K = self.num_types
         self.num_actions = self.max_nodes + K + 1
-        self.feature_names = _feature_names(K)
+        self.feature_names = feature_names(K)
         names = self.feature_names
         self.action_space: spaces.Discrete = spaces.Discrete(self.num_actions)
         subspaces: dict[str, spaces.Space[Any]] = {
-            "robots": _box(names["robots"], self.max_robots),
-            "depots": _box(names["depots"], self.max_depots),
-            "tasks": _box(names["tasks"], self.max_tasks),
-            "global": _box(names["global"], None),
+            "robots": observation_box(names["robots"], self.max_robots),
+            "depots": observation_box(names["depots"], self.max_depots),
+            "tasks": observation_box(names["tasks"], self.max_tasks),
+            "global": observation_box(names["global"], None),
             "robot_valid": spaces.MultiBinary(self.max_robots),
             "depot_valid": spaces.MultiBinary(self.max_depots),
             "task_valid": spaces.MultiBinary(self.max_tasks),
             "action_mask": spaces.MultiBinary(self.num_actions),
         }
         self.observation_space = spaces.Dict(subspaces)
-        self._fixed: _Episode | None = None
-        self._ep: _Episode | None = None
+        self._fixed: Observer | None = None
+        self._ep: Observer | None = None
         self._robot: int | None = None
         self._ego = 0
         self._mask = np.zeros(self.num_actions, dtype=bool)
@@ -511,8 +309,8 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         act = self.decode_action(i)
         before = sim.tasks_done
         self._robot = sim.step(act)
-        if act.op == UNLOAD:
-            self._refresh_need()
+        if act.op == UNLOAD:  # the remaining need is cached: only an UNLOAD changes it
+            ep.refresh_need()
         reward = self.shaping * (sim.tasks_done - before) / ep.T
         if self._robot is None:
             self._mask = np.zeros(self.num_actions, dtype=bool)
@@ -540,7 +338,7 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
 
     # -- episodes --------------------------------------------------------------------------
 
-    def _episode(self) -> _Episode:
+    def _episode(self) -> Observer:
         if self._ep is None:
             raise SimulationError("no episode yet: call reset()")
         return self._ep
@@ -571,76 +369,21 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
 
     def _load(
         self, inst: Instance, *, order_seed: int | None = None, record: bool = False
-    ) -> _Episode:
+    ) -> Observer:
         """Build the simulator and the static features of an instance."""
         self._check_fits(inst)
         sim = Simulator(inst, params=self.params, seed=order_seed, record=record)
-        K = self.num_types
-        R, D, T, N = inst.num_agents, inst.num_depots, inst.num_tasks, inst.num_nodes
-        node_pad = np.concatenate([np.arange(D), self.max_depots + np.arange(T)])
-        pad_node = np.full(self.max_nodes, -1, dtype=np.int64)
-        pad_node[node_pad] = np.arange(N)
-        xy = sim.node_xy
-        rel = np.clip(xy[None, :, :] - xy[:, None, :], -1.0, 1.0).astype(np.float32)
-        tm = self.params.t_max
-        here = np.zeros((N, N, 4), dtype=np.float32)
-        here[:, :, 0:2] = rel
-        here[:, :, 2] = np.clip(sim.distance / self.params.speed / tm, 0.0, 1.0)
-        here[:, :, 3] = np.eye(N)
-        caps = np.asarray(inst.robot_capacities, dtype=np.float64).reshape(R, K)
-        inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
-        demand = np.asarray(inst.task_demands, dtype=np.float64).reshape(T, K)
-        durations = np.asarray(inst.task_durations or (0.0,) * T, dtype=np.float64)
-        stock0 = np.asarray(inst.depot_stock, dtype=np.float64).reshape(D, K)
-        need0 = demand.sum(axis=0)
-        names = self.feature_names
-        robots = np.zeros((self.max_robots, len(names["robots"])), dtype=np.float32)
-        robots[:R, K : 2 * K] = np.minimum(caps / UNIT, 1.0)
-        depots = np.zeros((self.max_depots, len(names["depots"])), dtype=np.float32)
-        depots[:D, 2 + 2 * K] = np.arange(D) / max(self.max_depots - 1, 1)
-        tasks = np.zeros((self.max_tasks, len(names["tasks"])), dtype=np.float32)
-        tasks[:T, 2 + K : 2 + 2 * K] = np.minimum(demand / UNIT, 1.0)
-        tasks[:T, 2 + 3 * K] = np.clip(durations / DURATION_SCALE, 0.0, 1.0)
-        glob = np.zeros(len(names["global"]), dtype=np.float32)
-        glob[3:6] = (R / self.max_robots, D / self.max_depots, T / self.max_tasks)
-        glob[6 + 3 * K : 6 + 4 * K] = np.minimum(caps.sum(axis=0) / (UNIT * self.max_robots), 1)
-
-        def valid(n: int, size: int) -> np.ndarray:
-            out = np.zeros(size, dtype=np.int8)
-            out[:n] = 1
-            return out
-
-        return _Episode(
-            instance=inst,
-            sim=sim,
-            R=R,
-            D=D,
-            T=T,
-            N=N,
-            seed=-1 if inst.seed is None else int(inst.seed),
-            node_pad=node_pad,
-            pad_node=pad_node,
-            xy=xy,
-            rel=rel,
-            here=here,
-            onehot=np.eye(K + 1, K),
-            small=bool(caps.max(initial=0) <= UNIT and demand.max(initial=0) <= UNIT),
-            inv_tmax=1.0 / tm,
-            arange=np.arange(R),
-            inv_cap=inv_cap,
-            inv_stock0=1.0 / np.maximum(stock0, 1.0),
-            inv_need0=np.divide(1.0, need0, out=np.zeros_like(need0), where=need0 > 0),
-            caps=caps,
-            robots=robots,
-            depots=depots,
-            tasks=tasks,
-            glob=glob,
-            robot_valid=valid(R, self.max_robots),
-            depot_valid=valid(D, self.max_depots),
-            task_valid=valid(T, self.max_tasks),
+        return Observer(
+            inst,
+            sim,
+            params=self.params,
+            max_robots=self.max_robots,
+            max_depots=self.max_depots,
+            max_tasks=self.max_tasks,
+            num_types=self.num_types,
         )
 
-    def _start(self, ep: _Episode, *, redraw: bool = False) -> bool:
+    def _start(self, ep: Observer, *, redraw: bool = False) -> bool:
         """Reset the episode's simulator; False (with ``redraw``) if it ended at once."""
         robot = ep.sim.reset()
         if robot is None:
@@ -652,23 +395,9 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
             )
         self._ep = ep
         self._robot = self._ego = robot
-        # the remaining need is cached: only an UNLOAD changes it
-        self._inactive = -1  # the active fleet's capacity is recomputed when this changes
-        self._active_f = np.zeros(self.num_types)
-        self._refresh_need()
+        ep.start()
         self._mask = self._flat_mask()
         return True
-
-    def _refresh_need(self) -> None:
-        """Cache the remaining-need parts of the observation (only an UNLOAD changes them)."""
-        ep = self._episode()
-        rem = ep.sim.remaining_need().astype(np.float64)
-        self._rem_f = np.minimum(rem / UNIT, 1.0).astype(np.float32)
-        self._done_f = (rem.sum(axis=1) == 0).astype(np.float32)
-        need = rem.sum(axis=0)
-        self._need_f = np.concatenate(
-            [np.minimum(need / (UNIT * self.max_tasks), 1.0), np.minimum(need * ep.inv_need0, 1.0)]
-        )
 
     # -- actions ---------------------------------------------------------------------------
 
@@ -730,83 +459,4 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         }
 
     def _observe(self) -> dict[str, np.ndarray]:
-        ep = self._episode()
-        sim = ep.sim
-        K, R, D, T = self.num_types, ep.R, ep.D, ep.T
-        t = sim.time
-        e = self._ego
-        p = sim.node_of(e)
-        rr = range(R)
-        nodes = np.fromiter(map(sim.node_of, rr), np.int64, R)
-        cargo = np.fromiter(chain.from_iterable(map(sim.cargo, rr)), np.int64, 2 * R)
-        status_list = list(map(sim.status, rr))
-        busy = np.fromiter(map(sim.busy_until, rr), np.float64, R)
-        eff = np.maximum(sim.effective_need(), 0) * (1.0 / UNIT)
-        clock = min(max(t / self.params.t_max, 0.0), 1.0)
-        rel = ep.rel[p]
-
-        robots = ep.robots.copy()
-        inv = ep.onehot[cargo[0::2]] * (cargo[1::2, None] * (1.0 / UNIT))
-        robots[:R, :K] = inv if ep.small else np.minimum(inv, 1.0)
-        dest = rel[nodes]
-        robots[:R, 2 * K + 2 : 2 * K + 4] = dest
-        origin = np.fromiter(map(sim.origin, rr), np.int64, R)
-        m = np.flatnonzero((origin != nodes) & (busy > t + _EPS))  # moving: interpolate
-        if m.size:
-            depart = np.fromiter(map(sim.departed, m.tolist()), np.float64, m.size)
-            start, end = ep.xy[origin[m]], ep.xy[nodes[m]]
-            f = np.minimum(np.maximum((t - depart) / (busy[m] - depart), 0), 1)
-            pos = start + f[:, None] * (end - start) - ep.xy[p]
-            dest = dest.copy()
-            dest[m] = np.minimum(np.maximum(pos, -1.0), 1.0)
-            robots[m, 2 * K + 4] = 1.0
-        robots[:R, 2 * K : 2 * K + 2] = dest
-        robots[:R, 2 * K + 5] = np.minimum(np.maximum(busy - t, 0.0) * ep.inv_tmax, 1.0)
-        robots[ep.arange, np.add(status_list, 2 * K + 6)] = 1.0
-        robots[e, 2 * K + 10] = 1.0
-        robots[:R, 2 * K + 11 : 2 * K + 13] = (clock, 1.0 - clock)
-
-        stock = sim.stock()
-        depots = ep.depots.copy()
-        depots[:D, 2 : 2 + K] = np.minimum(stock * ep.inv_cap[e], 1.0)
-        depots[:D, 2 + K : 2 + 2 * K] = np.minimum(stock * ep.inv_stock0, _STOCK_RATIO_MAX)
-
-        tasks = ep.tasks.copy()
-        tasks[:T, 2 : 2 + K] = self._rem_f
-        tasks[:T, 2 + 2 * K : 2 + 3 * K] = eff if ep.small else np.minimum(eff, 1.0)
-        tasks[:T, 4 + 3 * K] = self._done_f
-        # offsets and travel times from the ego's node, one gather for depots and tasks
-        here = ep.here[p]
-        depots[:D, 0:2] = here[:D, 0:2]
-        depots[:D, 3 + 2 * K] = here[:D, 2]
-        depots[:D, 4 + 2 * K] = here[:D, 3]
-        tasks[:T, 0:2] = here[D:, 0:2]
-        tasks[:T, 3 + 3 * K] = here[D:, 2]
-        tasks[:T, 5 + 3 * K] = here[D:, 3]
-
-        glob = ep.glob.copy()
-        glob[0:3] = (clock, 1.0 - clock, sim.tasks_done / T)
-        glob[6 : 6 + K] = self._need_f[:K]
-        glob[6 + K : 6 + 2 * K] = np.minimum(eff.sum(axis=0) * (UNIT / self.max_tasks), 1.0)
-        glob[6 + 2 * K : 6 + 3 * K] = self._need_f[K:]
-        inactive = status_list.count(INACTIVE)
-        if inactive != self._inactive:
-            self._inactive = inactive
-            active = ep.caps[np.not_equal(status_list, INACTIVE)].sum(axis=0)
-            self._active_f = np.minimum(active / (UNIT * self.max_robots), 1.0)
-        glob[6 + 4 * K :] = self._active_f
-
-        return {
-            "robots": robots,
-            "depots": depots,
-            "tasks": tasks,
-            "global": glob,
-            "robot_valid": ep.robot_valid.copy(),
-            "depot_valid": ep.depot_valid.copy(),
-            "task_valid": ep.task_valid.copy(),
-            "action_mask": self._mask.astype(np.int8),
-        }
-
-
-if ENV_ID not in gym.registry:
-    gym.register(id=ENV_ID, entry_point="robosched.env:RoboschedEnv")
+        return self._episode().observe(self._ego, self._mask)
