@@ -30,9 +30,9 @@ from robosched.aliswc.hints import _closeness
 from robosched.aliswc.model import masked_log_probs
 from robosched.aliswc.policy import DEFAULT_CHECKPOINT, load_checkpoint
 from robosched.generate import generate_instance
-from robosched.sim.masks import Action
 from robosched.methods import GreedyPlus
 from robosched.sim import Simulator
+from robosched.sim.masks import Action
 
 
 def closeness_per_state(demos_file: Path, n_states: int) -> np.ndarray:

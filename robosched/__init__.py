@@ -45,7 +45,6 @@ if TYPE_CHECKING:
         tier_seeds,
     )
     from robosched.instance import Clause, Instance, load_instance
-    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
     from robosched.methods import (
         Method,
         Policy,
@@ -69,6 +68,7 @@ if TYPE_CHECKING:
         SimSnapshot,
         Simulator,
     )
+    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
 
 #: The module of each public name that is imported on first use.
 _LAZY: dict[str, str] = {

@@ -83,8 +83,8 @@ from typing import Any
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import Params, Segment
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
 __all__ = ["Bound", "WorkBreakdown", "lower_bound", "schedule_work", "work_breakdown"]
 

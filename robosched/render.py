@@ -36,8 +36,8 @@ import numpy as np
 
 from ltlshield import SafetyClause, SequentialClause, to_string
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import SLEEP, EpisodeResult
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

@@ -17,10 +17,10 @@ from robosched.env import ENV_ID, RoboschedEnv  # noqa: E402
 from robosched.errors import InvalidActionError, SimulationError  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402
 from robosched.instance import Instance  # noqa: E402
-from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action  # noqa: E402
 from robosched.methods import greedy  # noqa: E402
 from robosched.run import run_episode  # noqa: E402
 from robosched.sim import SLEEPING  # noqa: E402
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action  # noqa: E402
 
 SEEDS = tier_seeds(3)
 

@@ -9,10 +9,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from robosched import Simulator, generate_instance, run_episode, tier_seeds
-from robosched.sim.masks import bits
 from robosched.methods import GreedyPlus, get_method
 from robosched.methods.greedyplus import COORDINATED
 from robosched.methods.rollout import RolloutStats, rollout_episode
+from robosched.sim.masks import bits
 from tests.strategies import small_instances
 
 #: greedy+ and greedy+c (its coordination terms on): every property below holds for both.

@@ -18,11 +18,11 @@ from PIL import Image
 from ltlshield import as_formula
 from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
-from robosched.sim.masks import MOVE
 from robosched.methods import greedy
 from robosched.render import _Schedule, render_gif, render_schedule
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params
+from robosched.sim.masks import MOVE
 
 ROOT = Path(__file__).resolve().parents[1]
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

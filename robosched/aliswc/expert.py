@@ -23,10 +23,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robosched.generate import generate_instance, tier_seeds
-from robosched.sim.masks import Action
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.rollout import rollout_episode
 from robosched.sim import Simulator
+from robosched.sim.masks import Action
 
 __all__ = [
     "Demonstration",

@@ -25,9 +25,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from robosched.sim.masks import LOAD, MOVE, Mask
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import Simulator
+from robosched.sim.masks import LOAD, MOVE, Mask
 
 __all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints", "hint_scorer"]
 

@@ -5,15 +5,14 @@ from __future__ import annotations
 import math
 from typing import Any, Literal
 
-import numpy as np
-
 import gymnasium as gym
+import numpy as np
 from gymnasium import spaces
 
+from robosched.env.observation import Observer, feature_names, observation_box
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import NUM_TYPES, TIERS, TRAINING_RANGES, _tier_key, generate_instance
 from robosched.instance import Instance
-from robosched.env.observation import Observer, feature_names, observation_box
 from robosched.sim import LOAD, MOVE, UNLOAD, Action, Params, Simulator
 
 __all__ = ["ENV_ID", "RoboschedEnv"]

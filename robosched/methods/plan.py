@@ -27,10 +27,10 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 from robosched.methods.greedy import greedy
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits
 
 if TYPE_CHECKING:
     from robosched.sim import Simulator

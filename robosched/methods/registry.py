@@ -33,9 +33,9 @@ from typing import Protocol
 
 from robosched.errors import PluginError, UnknownMethodError
 from robosched.instance import Instance
-from robosched.sim.masks import Action, Mask
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim.masks import Action, Mask
 
 __all__ = [
     "Method",

@@ -41,11 +41,11 @@ from dataclasses import dataclass, replace
 from multiprocessing.connection import Connection
 
 from robosched.instance import Instance
-from robosched.sim.masks import Action, Mask
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.registry import Method, Solver
 from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim.masks import Action, Mask
 
 __all__ = ["LITE_SHARE", "ROLLOUT", "ROLLOUT_LITE", "RolloutStats", "rollout_episode"]
 

@@ -42,13 +42,13 @@ import numpy as np
 
 from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, UNLOAD
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan
 from robosched.methods.registry import Method
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim.masks import LOAD, UNLOAD
 
 __all__ = [
     "ORTOOLS",
