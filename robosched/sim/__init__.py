@@ -19,8 +19,8 @@ from robosched.sim.masks import LOAD, MOVE, OPS, UNLOAD, Action, Mask, bits
 from robosched.sim.params import Params
 from robosched.sim.results import SLEEP, EpisodeResult, Segment
 from robosched.sim.shielding import ShieldView
-from robosched.sim.simulator import SimSnapshot, Simulator
-from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState
+from robosched.sim.simulator import Simulator
+from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState, SimSnapshot
 
 __all__ = [
     "BUSY",

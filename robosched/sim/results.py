@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from robosched.sim.state import EpisodeState
 
 __all__ = ["SLEEP", "EpisodeResult", "Segment"]
 
@@ -98,6 +101,36 @@ class EpisodeResult:
             "violations": self.violations,
             "unmet_clauses": list(self.unmet_clauses),
         }
+
+    @classmethod
+    def of_episode(
+        cls,
+        s: EpisodeState,
+        verdicts: Mapping[int, Any],
+        *,
+        t_max: float,
+        segments: Iterable[Segment] = (),
+    ) -> EpisodeResult:
+        """The outcome of the ended episode in state ``s``, given every clause's verdict (by
+        position in the instance's clauses) and the recorded schedule."""
+        unmet = tuple(i for i in range(len(verdicts)) if not verdicts[i].satisfied)
+        completed = s.reason == "completed"
+        return cls(
+            success=completed and not unmet,
+            reason="clauses unmet" if completed and unmet else s.reason,
+            makespan=s.time if completed else t_max,
+            end_time=s.time,
+            tasks_done=s.tasks_done,
+            num_tasks=len(s.completion),
+            travel_distance=s.travel,
+            decisions=s.decisions,
+            ltl_clauses=len(verdicts),
+            ltl_satisfied=len(verdicts) - len(unmet),
+            violations=len(unmet),
+            unmet_clauses=unmet,
+            completion_times=tuple(s.completion),
+            segments=tuple(sorted(segments, key=lambda g: (g.start, g.robot, g.end))),
+        )
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> EpisodeResult:

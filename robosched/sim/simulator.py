@@ -29,8 +29,6 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
@@ -42,23 +40,11 @@ from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits, has_work
 from robosched.sim.params import Params
 from robosched.sim.results import SLEEP, EpisodeResult, Segment
 from robosched.sim.shielding import ShieldView
-from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState
+from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState, SimSnapshot
 
-__all__ = ["SimSnapshot", "Simulator"]
+__all__ = ["Simulator"]
 
 _EPS = 1e-9
-
-
-@dataclass(frozen=True, slots=True, eq=False)
-class SimSnapshot:
-    """A copy of a simulator's episode (see :meth:`Simulator.snapshot`): a copy of its state,
-    its shields' states, the decision-order generator's state and the length of the recorded
-    schedule (which only grows)."""
-
-    state: EpisodeState = field(repr=False)
-    shields: Any = field(repr=False)
-    rng: Any = field(repr=False)
-    segments: int = 0
 
 
 class Simulator:
@@ -165,11 +151,6 @@ class Simulator:
                 "the episode is still running (or not started): reset(), then step until step() "
                 "returns None"
             )
-        verdicts = self.shield_view.verdicts()  # ids are positions in instance.clauses
-        unmet = tuple(i for i in range(len(verdicts)) if not verdicts[i].satisfied)
-        completed = s.reason == "completed"
-        success = completed and not unmet
-        reason = "clauses unmet" if completed and unmet else s.reason
         segments = list(self._segments)
         if self.record:  # robots still asleep: their sleep lasts to the end (not logged twice)
             segments += [
@@ -177,21 +158,8 @@ class Simulator:
                 for r in range(self.layout.R)
                 if s.status[r] == SLEEPING
             ]
-        return EpisodeResult(
-            success=success,
-            reason=reason,
-            makespan=s.time if completed else self.params.t_max,
-            end_time=s.time,
-            tasks_done=s.tasks_done,
-            num_tasks=self.layout.T,
-            travel_distance=s.travel,
-            decisions=s.decisions,
-            ltl_clauses=len(verdicts),
-            ltl_satisfied=len(verdicts) - len(unmet),
-            violations=len(unmet),
-            unmet_clauses=unmet,
-            completion_times=tuple(s.completion),
-            segments=tuple(sorted(segments, key=lambda g: (g.start, g.robot, g.end))),
+        return EpisodeResult.of_episode(
+            s, self.shield_view.verdicts(), t_max=self.params.t_max, segments=segments
         )
 
     # -- search support ---------------------------------------------------------------------

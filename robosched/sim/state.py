@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +19,7 @@ from robosched.instance import Instance
 from robosched.sim.masks import Mask
 from robosched.sim.sleep import Sleepers
 
-__all__ = ["BUSY", "INACTIVE", "READY", "SLEEPING", "EpisodeState"]
+__all__ = ["BUSY", "INACTIVE", "READY", "SLEEPING", "EpisodeState", "SimSnapshot"]
 
 #: Robot status codes.
 READY, BUSY, SLEEPING, INACTIVE = 0, 1, 2, 3
@@ -167,3 +168,15 @@ class EpisodeState:
         after = row[k] > 0
         if before != after:
             self.need_bits[k] ^= 1 << (depots + t)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SimSnapshot:
+    """A copy of a simulator's episode (see :meth:`~robosched.sim.Simulator.snapshot`): a copy
+    of its state, its shields' states, the decision-order generator's state and the length of
+    the recorded schedule (which only grows)."""
+
+    state: EpisodeState = field(repr=False)
+    shields: Any = field(repr=False)
+    rng: Any = field(repr=False)
+    segments: int = 0
