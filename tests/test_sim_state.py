@@ -1,0 +1,73 @@
+"""The episode state is a value: its copy equals it and shares nothing that changes."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import deque
+
+import pytest
+
+from robosched import Simulator, generate_instance, greedy, tier_seeds
+from robosched.sim import EpisodeState
+from robosched.sim.shielding import atom_arg_id
+from robosched.sim.sleep import Sleepers
+
+_CONTAINERS = (list, dict, set, deque)
+
+
+def _mid_episode(tier: int, steps: int) -> Simulator:
+    sim = Simulator(generate_instance(tier_seeds()[0], tier=tier, ltl=True))
+    robot = sim.reset()
+    for _ in range(steps):
+        assert robot is not None
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    return sim
+
+
+def _containers(value: object) -> list[object]:
+    """Every mutable container reachable from ``value`` (lists of lists, sets in dicts)."""
+    if isinstance(value, Sleepers):
+        return [c for name in Sleepers.__slots__ for c in _containers(getattr(value, name))]
+    if not isinstance(value, _CONTAINERS):
+        return []
+    inner = value.values() if isinstance(value, dict) else value
+    return [value, *(c for item in inner for c in _containers(item))]
+
+
+@pytest.mark.parametrize("tier", [1, 3])
+def test_a_copy_equals_the_state_and_shares_no_mutable_container(tier):
+    """Every field of the copy equals the state's, and no list, set, dict or deque of the copy
+    is one of the state's."""
+    s = _mid_episode(tier, 150).state
+    c = s.copy()
+    for f in dataclasses.fields(EpisodeState):
+        a, b = getattr(s, f.name), getattr(c, f.name)
+        if isinstance(a, Sleepers):
+            assert all(getattr(a, n) == getattr(b, n) for n in Sleepers.__slots__)
+        else:
+            assert a == b, f.name
+    ids: set[int] = set()
+    for f in dataclasses.fields(EpisodeState):
+        ids |= {id(x) for x in _containers(getattr(s, f.name))}
+    for f in dataclasses.fields(EpisodeState):
+        assert not any(id(x) in ids for x in _containers(getattr(c, f.name))), f.name
+
+
+def test_changing_a_copy_leaves_the_episode_alone():
+    """Stepping after a snapshot does not change the snapshot's state."""
+    sim = _mid_episode(2, 50)
+    snap = sim.snapshot()
+    before = snap.state.copy()
+    robot = sim.robot
+    while robot is not None:
+        robot = sim.step(greedy(sim, robot, sim.mask))
+    assert snap.state.time == before.time and snap.state.rem == before.rem
+    assert snap.state.at == before.at and snap.state.heap == before.heap
+
+
+@pytest.mark.parametrize(
+    ("arg", "expected"), [("r3", 3), ("n12", 12), ("t0", 0), ("*", None), ("r10", 10)]
+)
+def test_atom_arg_id_reads_the_number_an_argument_names(arg, expected):
+    """An event atom's argument names a robot, node or task by number; ``*`` names none."""
+    assert atom_arg_id(arg) == expected
