@@ -99,9 +99,14 @@ Observation
     The terminal observation is built for the robot that decided last, with an all-zero
     ``action_mask``.
 
-The env is registered as ``"robosched/Logistics-v0"`` when this module is imported
+Modules: :mod:`~robosched.env.environment` holds the env class (options, episodes, the flat
+action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, and the
+builder that reads the simulator's state).
+
+The env is registered as ``"robosched/Logistics-v0"`` when this package is imported
 (``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it).
 
+>>> import numpy as np
 >>> from robosched.generate import generate_instance, tier_seeds
 >>> env = RoboschedEnv(instance=generate_instance(tier_seeds()[0], tier=1))
 >>> obs, info = env.reset(seed=0)
