@@ -55,6 +55,12 @@ class Simulator:
         params: physical constants.
         seed: seeds the order of simultaneous decisions; defaults to the instance's seed.
         record: keep the schedule (:class:`Segment` list) for rendering.
+
+    Attributes:
+        layout: the instance's fixed tables (:class:`~robosched.sim.layout.Layout`).
+        shield_view: its shields as the simulator asks them
+            (:class:`~robosched.sim.shielding.ShieldView`).
+        state: the episode's :class:`~robosched.sim.state.EpisodeState` (a property).
     """
 
     def __init__(
@@ -73,16 +79,18 @@ class Simulator:
             raise TypeError("params must be a robosched.Params")
         self.seed = int(seed if seed is not None else (instance.seed or 0))
         self.record = bool(record)
-        #: the instance's fixed tables
         self.layout = layout = Layout.of(instance)
         self.node_xy = layout.node_xy
         self.distance = layout.distance
+        # the sizes and distances policies ask for at every decision, one lookup away
+        self._R, self._N, self._D, self._T = layout.R, layout.N, layout.D, layout.T
+        self._K = layout.K
         self._dist = layout.dist
-        #: the shields as the simulator asks them (read it; stepping them breaks the episode)
         self.shield_view = ShieldView(instance, layout)
-        self._state: EpisodeState | None = None
         self._rng = np.random.default_rng(self.seed)
         self._segments: list[Segment] = []
+        self._started = False  # until reset(), the state is the one at time 0, undecided
+        self._state = EpisodeState.start(instance, np.random.default_rng(self.seed))
 
     # -- episode ----------------------------------------------------------------------------
 
@@ -92,42 +100,41 @@ class Simulator:
         self._rng = np.random.default_rng(self.seed)
         self._segments = []
         self._state = s = EpisodeState.start(self.instance, self._rng)
+        self._started = True
         self._advance(s)
         return s.robot
 
     @property
     def state(self) -> EpisodeState:
         """The episode's state (read it; changing it breaks the episode)."""
-        if self._state is None:
-            raise SimulationError("no episode yet: call reset()")
         return self._state
 
     @property
     def time(self) -> float:
         """The clock."""
-        return self.state.time
+        return self._state.time
 
     @property
     def robot(self) -> int | None:
         """The robot that must decide now (None when the episode is over)."""
-        return None if self._state is None else self._state.robot
+        return self._state.robot
 
     @property
     def mask(self) -> Mask:
         """The actions the deciding robot may take."""
         s = self._state
-        if s is None or s.mask is None:
+        if s.mask is None:
             raise SimulationError("no robot is deciding: call reset(), or the episode is over")
         return s.mask
 
     @property
     def done(self) -> bool:
-        return self._state is not None and self._state.ended
+        return self._state.ended
 
     def step(self, action: Action | tuple[int, int]) -> int | None:
         """Execute the deciding robot's action; return the next robot to decide, or None."""
         s = self._state
-        if s is None or s.robot is None or s.mask is None:
+        if s.robot is None or s.mask is None:
             raise SimulationError("the episode is over (or not started): call reset()")
         r, mask = s.robot, s.mask
         if action not in mask:
@@ -146,7 +153,7 @@ class Simulator:
     def result(self) -> EpisodeResult:
         """The outcome; the episode must be over."""
         s = self._state
-        if s is None or not s.ended:
+        if not s.ended:
             raise SimulationError(
                 "the episode is still running (or not started): reset(), then step until step() "
                 "returns None"
@@ -170,7 +177,7 @@ class Simulator:
         Cheap: a copy of the state (flat lists), two shield snapshots and the generator state;
         the recorded schedule is append-only, so only its length is kept.
         """
-        if self._state is None:
+        if not self._started:
             raise SimulationError("call reset() before snapshot()")
         return SimSnapshot(
             self._state.copy(),
@@ -373,66 +380,66 @@ class Simulator:
 
     @property
     def num_robots(self) -> int:
-        return self.layout.R
+        return self._R
 
     @property
     def num_nodes(self) -> int:
-        return self.layout.N
+        return self._N
 
     @property
     def num_depots(self) -> int:
-        return self.layout.D
+        return self._D
 
     @property
     def num_tasks(self) -> int:
-        return self.layout.T
+        return self._T
 
     @property
     def num_types(self) -> int:
-        return self.layout.K
+        return self._K
 
     @property
     def decisions(self) -> int:
-        return self.state.decisions
+        return self._state.decisions
 
     @property
     def tasks_done(self) -> int:
-        return self.state.tasks_done
+        return self._state.tasks_done
 
     def node_of(self, r: int) -> int:
         """The node robot ``r`` is at, or travelling to."""
-        return self.state.at[r]
+        return self._state.at[r]
 
     def origin(self, r: int) -> int:
         """The node robot ``r`` set out from on the move in progress (its node when not moving)."""
-        return self.state.origin[r]
+        return self._state.origin[r]
 
     def departed(self, r: int) -> float:
         """When robot ``r`` started its last move."""
-        return self.state.depart[r]
+        return self._state.depart[r]
 
     def cargo(self, r: int) -> tuple[int, int]:
         """``(type, amount)`` robot ``r`` carries; ``(-1, 0)`` when empty."""
-        s = self.state
+        s = self._state
         return s.ctype[r], s.amount[r]
 
     def reserved(self, r: int) -> int:
         """How much of robot ``r``'s cargo its move in progress has reserved for the task it is
         travelling to (0 when it is not moving to a task that needs its cargo); the rest of
         its cargo is still free for other tasks."""
-        res = self.state.reserve[r]
+        res = self._state.reserve[r]
         return res[2] if res is not None else 0
 
     def status(self, r: int) -> int:
         """READY, BUSY, SLEEPING or INACTIVE."""
-        return self.state.status[r]
+        return self._state.status[r]
 
     def busy_until(self, r: int) -> float:
-        return self.state.busy_until[r]
+        return self._state.busy_until[r]
 
     def position(self, r: int) -> np.ndarray:
         """Robot ``r``'s point in the workspace now (interpolated while it travels)."""
-        s = self.state
+        s = self._state
         a, b = s.origin[r], s.at[r]
         if a == b or s.busy_until[r] <= s.depart[r]:
             return self.node_xy[b].copy()
@@ -443,44 +450,44 @@ class Simulator:
 
     def remaining_need(self) -> np.ndarray:
         """``T x K`` remaining demand."""
-        return np.array(self.state.rem, dtype=np.int64).reshape(self.layout.T, self.layout.K)
+        return np.array(self._state.rem, dtype=np.int64).reshape(self.layout.T, self.layout.K)
 
     def effective_need(self) -> np.ndarray:
         """``T x K`` remaining demand minus the cargo robots carry toward each task."""
-        return np.array(self.state.eff, dtype=np.int64).reshape(self.layout.T, self.layout.K)
+        return np.array(self._state.eff, dtype=np.int64).reshape(self.layout.T, self.layout.K)
 
     def stock(self) -> np.ndarray:
         """``D x K`` depot stock."""
-        return np.array(self.state.stock, dtype=np.int64).reshape(self.layout.D, self.layout.K)
+        return np.array(self._state.stock, dtype=np.int64).reshape(self.layout.D, self.layout.K)
 
     def completed(self, t: int) -> bool:
-        return self.state.rem_total[t] == 0
+        return self._state.rem_total[t] == 0
 
     # scalar views: cheap enough to call inside a policy at every decision
 
     def remaining(self, t: int, k: int) -> int:
         """Remaining demand of task ``t`` (a task index, not a node) for cargo type ``k``."""
-        return self.state.rem[t][k]
+        return self._state.rem[t][k]
 
     def effective(self, t: int, k: int) -> int:
         """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
-        return self.state.eff[t][k]
+        return self._state.eff[t][k]
 
     def remaining_total(self) -> int:
         """Remaining demand summed over all tasks and types."""
-        return sum(self.state.rem_total)
+        return sum(self._state.rem_total)
 
     def effective_total(self, k: int) -> int:
         """Effective need of type ``k`` summed over all tasks."""
-        return self.state.eff_total[k]
+        return self._state.eff_total[k]
 
     def needing(self, k: int) -> int:
         """The task *nodes* (a bit set) whose effective need of type ``k`` is positive."""
-        return self.state.need_bits[k]
+        return self._state.need_bits[k]
 
     def stock_of(self, d: int, k: int) -> int:
         """Stock of type ``k`` at depot ``d``."""
-        return self.state.stock[d][k]
+        return self._state.stock[d][k]
 
     def capacity(self, r: int) -> Sequence[int]:
         """Robot ``r``'s capacity per cargo type (read only)."""
