@@ -45,7 +45,6 @@ if TYPE_CHECKING:
         tier_seeds,
     )
     from robosched.instance import Clause, Instance, load_instance
-    from robosched.masks import LOAD, MOVE, UNLOAD, Action, Mask
     from robosched.methods import (
         Method,
         Policy,
@@ -69,6 +68,7 @@ if TYPE_CHECKING:
         SimSnapshot,
         Simulator,
     )
+    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
 
 #: The module of each public name that is imported on first use.
 _LAZY: dict[str, str] = {
@@ -87,7 +87,7 @@ _LAZY: dict[str, str] = {
         "robosched.generate",
     ),
     **dict.fromkeys(("Clause", "Instance", "load_instance"), "robosched.instance"),
-    **dict.fromkeys(("LOAD", "MOVE", "UNLOAD", "Action", "Mask"), "robosched.masks"),
+    **dict.fromkeys(("LOAD", "MOVE", "UNLOAD", "Action", "Mask"), "robosched.sim.masks"),
     **dict.fromkeys(
         (
             "Method",
@@ -119,7 +119,7 @@ _LAZY: dict[str, str] = {
     ),
 }
 #: Submodules that importing the package used to load, still reachable as attributes.
-_SUBMODULES = frozenset({"generate", "instance", "masks", "methods", "run", "sim"})
+_SUBMODULES = frozenset({"generate", "instance", "methods", "run", "sim"})
 
 
 __all__ = [

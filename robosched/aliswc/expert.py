@@ -24,10 +24,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from robosched.generate import generate_instance, tier_seeds
-from robosched.masks import Action
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.methods.rollout import rollout_episode
 from robosched.sim import Simulator
+from robosched.sim.masks import Action
 
 if TYPE_CHECKING:
     from robosched.env import RoboschedEnv
