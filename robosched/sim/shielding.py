@@ -126,7 +126,7 @@ class ShieldView:
         self._visit_atoms: dict[tuple[int, int], Atom] = {}
         self._batches: list[Any] = [None] * (R + 1)  # index R: the virtual robot
         #: per task, its completion atom
-        self.done_atoms = [Atom("done", (f"t{t}",)) for t in range(layout.T)]
+        self.done_atoms = [done(t) for t in range(layout.T)]
         self._drop_caches()
 
     # -- the trace --------------------------------------------------------------------------
@@ -162,7 +162,7 @@ class ShieldView:
         """The atom ``visit(rR, nN)`` (interned)."""
         atom = self._visit_atoms.get((r, n))
         if atom is None:
-            atom = self._visit_atoms[(r, n)] = Atom("visit", (f"r{r}", f"n{n}"))
+            atom = self._visit_atoms[(r, n)] = visit(r, n)
         return atom
 
     def step(self, enforced: Atom | None, monitored: Atom | None) -> None:
