@@ -102,7 +102,7 @@ class TaggerTranslator:
 
         Below :data:`UNSURE_BELOW`, a second look is worth it: on fresh draws of the corpus
         such commands are about 5% of the simple ones and hold about 80% of their errors
-        (``benchmarks/nl2ltl_referee.py``).
+        (``docs/experiments.md``).
         """
         _, log_probs, labels = self._read(text)
         return _confidence(log_probs, labels)

@@ -10,7 +10,7 @@ round, PPO checkpoint) instead of the wall time, for runs timed on differently l
 
     python -m robosched.aliswc.report --arm shaped RUN [RUN ...] --arm sparse RUN [RUN ...]
 
-draws an ablation instead (Table VI's runs, ``benchmarks/aliswc_shaping.sh``): per arm, the
+draws an ablation instead (Table VI's runs, one run directory per seed): per arm, the
 mean and standard deviation over its seeds of the validation makespan and of the training
 episodes' sparse return, against environment steps.
 """

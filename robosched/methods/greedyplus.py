@@ -37,7 +37,7 @@ choices:
 
   Both look at every other robot once per load or delivery decision: ``greedy+c`` takes
   1.1-1.7x greedy+'s time per episode, for 0.94-0.98x its makespan on every tier
-  (``benchmarks/greedy_coord.py``).
+  (``docs/experiments.md``).
 
 - **Tunable shape** (keyword constants whose defaults are the rule above): the exponents of
   the load score's factors (``need_power``, ``useful_power``, ``time_power``, and
@@ -409,7 +409,7 @@ def _free_cargo(sim: Simulator, r: int) -> list[int]:
 
 
 #: ``greedy+c``'s constants: greedy+ with both coordination terms on, at the strengths chosen on
-#: training-range instances (never tier seeds) by ``benchmarks/greedy_coord.py``.
+#: training-range instances (never tier seeds); the study is in ``docs/experiments.md``.
 COORDINATED: Mapping[str, float] = MappingProxyType({"supply": 1.0, "rivalry": 1.0})
 
 #: A shared instance with the default constants.

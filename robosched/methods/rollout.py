@@ -11,11 +11,11 @@ first best-known one). When the budget runs out, it follows the best-known seque
 ``share`` < 1 searches only a random share of the decisions with a choice (drawn from
 ``share_seed``) and follows the best-known sequence at the others. The lookahead's gain is not
 concentrated where greedy+ hesitates: searching a random 15% of decisions gains as much as
-searching the 15% where greedy+'s two best scores are closest (``docs/aliswc.md``), so the
+searching the 15% where greedy+'s two best scores are closest (``docs/experiments.md``), so the
 share trades time for makespan smoothly (``rollout-lite`` searches 5%). ``search_from`` > 0
 searches only the end game, the decisions made once that share of the instance's demand has been
 delivered: its continuations are short, so it costs a small part of the full rollout's time
-(``benchmarks/rollout_tail.py``).
+(``docs/experiments.md``).
 
 Scoring a finished rollout: the makespan on success; otherwise ``t_max`` plus ``t_max`` per task
 left undone (so a completed episode always beats a failed one, and a failure that finishes more
@@ -50,7 +50,7 @@ from robosched.sim.masks import Action, Mask
 __all__ = ["LITE_SHARE", "ROLLOUT", "ROLLOUT_LITE", "RolloutStats", "rollout_episode"]
 
 #: The share of decisions ``rollout-lite`` searches (chosen on training-range instances, never
-#: on tier seeds: ``benchmarks/bench_rollout_share.py``).
+#: on tier seeds; the study is in ``docs/experiments.md``).
 LITE_SHARE = 0.05
 
 Policy = Callable[[Simulator, int, Mask], Action]
