@@ -13,7 +13,6 @@ are, report what finished and write its JSON (``"interrupted": true``) or result
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 from collections.abc import Callable, Sequence
@@ -244,7 +243,7 @@ def _cmd_gen(args: argparse.Namespace) -> int:
 
 def _cmd_run(args: argparse.Namespace) -> int:
     from robosched.methods import get_method, load_plugin
-    from robosched.run import evaluate, summarize, unmet_labels
+    from robosched.run import Report, evaluate, summarize
     from robosched.sim import Params
     from robosched.table import format_table
 
@@ -260,8 +259,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         methods = [aliswc_method(args.checkpoint) if m.name == "aliswc" else m for m in methods]
     source = _source(args, args.instances)
     insts, label, clause_labels = source.instances, source.label, source.clause_labels
+    seeds = [inst.seed for inst in insts]
     summaries = []
-    per_instance: dict[str, list[dict[str, Any]]] = {}
     interrupted: KeyboardInterrupt | None = None  # Ctrl-C, or SIGTERM (console.Terminated)
     for method in methods:
         bar = _progress(args, len(insts), method.name, unit="episodes")
@@ -281,11 +280,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         finally:
             bar.close()
         if finished:
-            summaries.append(summarize(method.name, finished, clause_labels=clause_labels))
-            per_instance[method.name] = [
-                {"seed": inst.seed, **res.to_dict(), "unmet": list(unmet_labels(res, labels))}
-                for inst, labels, res in zip(insts, clause_labels, finished, strict=False)
-            ]
+            summaries.append(
+                summarize(method.name, finished, clause_labels=clause_labels, seeds=seeds)
+            )
         if interrupted:
             done = len(finished)
             print(
@@ -296,25 +293,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
             break
     if not summaries:
         return exit_status(interrupted)
-    names = [s.method for s in summaries]
     print(format_table(label, summaries))
     if args.json_out:
-        out: dict[str, Any]
-        if len(summaries) == 1:
-            out = {
-                **summaries[0].to_dict(),
-                "source": label,
-                "per_instance": per_instance[names[0]],
-            }
-        else:
-            out = {
-                "source": label,
-                "methods": [
-                    {**s.to_dict(), "per_instance": per_instance[s.method]} for s in summaries
-                ],
-            }
-        out["interrupted"] = interrupted is not None  # then only the finished episodes
-        Path(args.json_out).write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
+        report = Report(label, tuple(summaries), interrupted=interrupted is not None)
+        Path(args.json_out).write_text(report.to_json() + "\n", encoding="utf-8")
         print(f"wrote {args.json_out}", file=sys.stderr)
     return exit_status(interrupted)
 

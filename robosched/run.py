@@ -1,12 +1,22 @@
-"""Running episodes: one (:func:`run_episode`) or many with a summary (:func:`evaluate`)."""
+"""Running episodes: one (:func:`run_episode`) or many with a summary (:func:`evaluate`).
+
+What ``robosched run`` reports, and the schema of its ``--json``, is a :class:`Report`: the
+source, one :class:`Summary` per method (its aggregate metrics and its :class:`Episode` list) and
+whether a stop cut the run short. Its shape is the same for one method as for several::
+
+    {"source": "tier 1 ...", "methods": [{"method": "greedy", "instances": 30, ...,
+      "unmet": {}, "per_instance": [{"seed": 437485271, "success": true, ...}, ...]}],
+     "interrupted": false}
+"""
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections import Counter
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -15,9 +25,18 @@ from robosched.instance import Instance
 from robosched.sim import EpisodeResult, Params, Simulator
 
 if TYPE_CHECKING:
-    from robosched.methods import Method, Policy
+    from robosched.methods.spec import Method, Policy
 
-__all__ = ["Summary", "evaluate", "mean_std", "run_episode", "summarize", "unmet_labels"]
+__all__ = [
+    "Episode",
+    "Report",
+    "Summary",
+    "evaluate",
+    "mean_std",
+    "run_episode",
+    "summarize",
+    "unmet_labels",
+]
 
 
 def run_episode(
@@ -38,13 +57,27 @@ def run_episode(
 
 
 @dataclass(frozen=True, slots=True)
+class Episode:
+    """One instance's episode as a :class:`Summary` lists it: the instance's seed, the result,
+    and the labels of the clauses it left unmet (see :func:`unmet_labels`)."""
+
+    seed: int | None
+    result: EpisodeResult
+    unmet: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"seed": self.seed, **self.result.to_dict(), "unmet": list(self.unmet)}
+
+
+@dataclass(frozen=True, slots=True)
 class Summary:
     """Aggregate metrics over episodes (reference problem, section 6).
 
     ``makespan_mean``/``makespan_std`` are over successful episodes (nan if none);
     ``makespan_all_mean`` counts a failure as ``t_max``, as the paper's RL rows do.
     ``unmet`` holds ``(label, episodes)`` for every clause some episode left unsatisfied, the
-    most frequent first (labels as :func:`unmet_labels` gives them).
+    most frequent first (labels as :func:`unmet_labels` gives them). ``episodes`` are the
+    episodes summarized, in order (``per_instance`` in :meth:`to_dict`).
     """
 
     method: str
@@ -62,14 +95,41 @@ class Summary:
     violations: int
     decisions_mean: float
     unmet: tuple[tuple[str, int], ...] = ()
+    episodes: tuple[Episode, ...] = field(default=(), repr=False)
 
     def to_dict(self) -> dict[str, Any]:
+        """The metrics (nan as None), ``unmet`` as a mapping, and ``per_instance``: each
+        episode's :meth:`Episode.to_dict`."""
         out: dict[str, Any] = {}
         for name in self.__dataclass_fields__:
+            if name == "episodes":
+                continue
             v = getattr(self, name)
             out[name] = None if isinstance(v, float) and math.isnan(v) else v
         out["unmet"] = dict(self.unmet)
+        out["per_instance"] = [e.to_dict() for e in self.episodes]
         return out
+
+
+@dataclass(frozen=True, slots=True)
+class Report:
+    """What ``robosched run`` reports: the instances' ``source`` (a label), one summary per
+    method run, and whether a stop (Ctrl-C, SIGTERM) ``interrupted`` the run, in which case the
+    summaries hold only the finished episodes. :meth:`to_json` is the ``--json`` file."""
+
+    source: str
+    summaries: tuple[Summary, ...]
+    interrupted: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "source": self.source,
+            "methods": [s.to_dict() for s in self.summaries],
+            "interrupted": self.interrupted,
+        }
+
+    def to_json(self, *, indent: int | None = 1) -> str:
+        return json.dumps(self.to_dict(), indent=indent)
 
 
 def mean_std(xs: Sequence[float]) -> tuple[float, float]:
@@ -92,11 +152,13 @@ def summarize(
     results: Sequence[EpisodeResult],
     *,
     clause_labels: Sequence[Sequence[str]] | None = None,
+    seeds: Sequence[int | None] | None = None,
 ) -> Summary:
     """Aggregate episode results. Travel distance, like makespan, is over successful episodes.
 
     ``clause_labels[j]``, if given, names the clauses of episode ``j``'s instance (see
     :func:`unmet_labels`); ``Summary.unmet`` counts the episodes that leave each label unmet.
+    ``seeds[j]``, if given, is the seed of episode ``j``'s instance (its :class:`Episode`).
     """
     ok = [r for r in results if r.success]
     ms, ms_sd = mean_std([r.makespan for r in ok])
@@ -105,8 +167,11 @@ def summarize(
     clauses = sum(r.ltl_clauses for r in results)
     n = len(results)
     unmet: Counter[str] = Counter()
+    episodes = []
     for j, r in enumerate(results):
-        unmet.update(set(unmet_labels(r, clause_labels[j] if clause_labels else ())))
+        labels = unmet_labels(r, clause_labels[j] if clause_labels else ())
+        unmet.update(set(labels))
+        episodes.append(Episode(seeds[j] if seeds else None, r, labels))
     return Summary(
         method=method,
         instances=n,
@@ -125,6 +190,7 @@ def summarize(
         violations=sum(r.violations for r in results),
         decisions_mean=float(np.mean([r.decisions for r in results])) if n else math.nan,
         unmet=tuple(sorted(unmet.items(), key=lambda item: (-item[1], item[0]))),
+        episodes=tuple(episodes),
     )
 
 
@@ -148,4 +214,4 @@ def evaluate(
         results.append(res)
         if progress is not None:
             progress(i + 1, len(instances), res)
-    return summarize(method.name, results), results
+    return summarize(method.name, results, seeds=[i.seed for i in instances]), results

@@ -135,7 +135,7 @@ def test_playing_the_shipped_checkpoint_needs_no_torch():
     code = (
         "import sys; sys.modules['torch'] = None\n"
         "from robosched.generate import generate_instance, tier_seeds\n"
-        "from robosched.methods.registry import get_method\n"
+        "from robosched.methods import get_method\n"
         "from robosched.sim import Params\n"
         "inst = generate_instance(tier_seeds(1)[0], '1', ltl=True)\n"
         "r = get_method('aliswc').solve(inst, params=Params(), seed=None, budget=None)\n"

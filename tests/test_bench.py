@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-import robosched.methods.registry as methods_mod
+import robosched.methods.builtin as methods_mod
 from robosched import bench
 from robosched.cli import main
 from robosched.methods import Method, policy_method
@@ -30,9 +30,9 @@ def flaky_method(monkeypatch):
             raise KeyboardInterrupt
         return inner.solve(instance, **kw)
 
-    registry = dict(methods_mod._REGISTRY)
-    registry["flaky"] = Method("flaky", solve, "test", online=True)
-    monkeypatch.setattr(methods_mod, "_REGISTRY", registry)
+    registry = methods_mod.DEFAULT_REGISTRY.copy()
+    registry.register(Method("flaky", solve, "test", online=True))
+    monkeypatch.setattr(methods_mod, "DEFAULT_REGISTRY", registry)
     return calls
 
 
@@ -228,7 +228,8 @@ def test_run_cli_interrupted_reports_the_finished_instances(tmp_path, flaky_meth
     assert main(["run", "--tier", "1", "--method", "flaky", "--json", str(out), "--quiet"]) == 130
     err = capsys.readouterr().err
     assert "interrupted during flaky after 2 of 30 instances" in err
-    assert len(json.loads(out.read_text())["per_instance"]) == 2
+    (summary,) = json.loads(out.read_text())["methods"]
+    assert len(summary["per_instance"]) == 2
 
 
 def test_every_method_runs_from_the_run_command_with_a_budget(tmp_path, capsys):

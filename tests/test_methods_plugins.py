@@ -10,7 +10,7 @@ import pytest
 
 from robosched import PluginError, get_method, load_plugin
 from robosched.cli import main
-from robosched.methods import available_methods, registry
+from robosched.methods import available_methods, builtin
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "nearest_task_method.py"
 FAKE_MODULE = '''
@@ -28,12 +28,11 @@ METHOD = policy_method("ignored", lambda seed: greedy, "greedy, from a plugin pa
 @pytest.fixture
 def fresh_registry(monkeypatch):
     """The registry as robosched ships it; plugins loaded by a test leave it afterwards."""
-    monkeypatch.setattr(registry, "_REGISTRY", dict(registry._REGISTRY))
-    monkeypatch.setattr(registry, "_LOADED_ENTRY_POINTS", set())
+    monkeypatch.setattr(builtin, "DEFAULT_REGISTRY", builtin.DEFAULT_REGISTRY.copy())
     modules = ("nearest_task_method", "robosched_fake_plugin", "robosched_fake_missing")
     for name in modules:
         sys.modules.pop(name, None)
-    yield registry
+    yield builtin.DEFAULT_REGISTRY
     for name in modules:
         sys.modules.pop(name, None)
 
@@ -57,7 +56,7 @@ def test_the_example_method_runs_through_the_cli(plugin, fresh_registry, monkeyp
     out = tmp_path / "s.json"
     argv = ["run", "--tier", "1", "--instances", "3", "--plugin", plugin]
     assert main([*argv, "--method", "nearest-task", "--quiet", "--json", str(out)]) == 0
-    data = json.loads(out.read_text())
+    (data,) = json.loads(out.read_text())["methods"]
     assert (data["method"], data["instances"], data["success_rate"]) == ("nearest-task", 3, 1.0)
 
 
@@ -94,7 +93,7 @@ def test_entry_points_declare_methods_of_installed_packages(
     out = tmp_path / "s.json"
     argv = ["run", "--tier", "1", "--instances", "2", "--method", "far-first", "--quiet"]
     assert main([*argv, "--json", str(out)]) == 0
-    assert json.loads(out.read_text())["success_rate"] == 1.0
+    assert json.loads(out.read_text())["methods"][0]["success_rate"] == 1.0
 
 
 def test_a_broken_entry_point_is_named_not_a_traceback(
@@ -122,7 +121,7 @@ def test_an_entry_point_may_not_take_a_built_in_name(fresh_registry, monkeypatch
     """An entry point named like a registered method is refused, not silently shadowed."""
     clash = "greedy = robosched_fake_plugin:METHOD"
     monkeypatch.syspath_prepend(str(_distribution(tmp_path, "fake-clash", clash, FAKE_MODULE)))
-    assert get_method("greedy") is fresh_registry._REGISTRY["greedy"]
+    assert get_method("greedy") is fresh_registry.get("greedy")
     with pytest.raises(PluginError, match="a method named 'greedy' is already registered"):
         available_methods()
 

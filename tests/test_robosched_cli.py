@@ -56,7 +56,7 @@ def test_run_tier_prints_the_table_and_writes_the_summary(tmp_path, capsys):
     table = capsys.readouterr().out
     for col in ("Succ. rate", "Task fini. rate", "Makespan", "Trav. dist.", "LTL sat.", "greedy"):
         assert col in table
-    data = json.loads(out.read_text())
+    (data,) = json.loads(out.read_text())["methods"]
     assert set(data) >= SUMMARY_KEYS
     assert data["instances"] == 4 and data["success_rate"] == 1.0
     assert data["ltl_satisfaction_rate"] == 1.0 and len(data["per_instance"]) == 4
@@ -102,7 +102,7 @@ def test_run_several_methods_and_instance_and_benchmark_sources(tmp_path, capsys
         )
         == 0
     )
-    assert json.loads((tmp_path / "b.json").read_text())["instances"] == 3
+    assert json.loads((tmp_path / "b.json").read_text())["methods"][0]["instances"] == 3
 
 
 def test_run_stress(capsys):
@@ -137,7 +137,7 @@ def test_spec_file_clauses_are_enforced_and_monitored(tmp_path, capsys):
         )
         == 0
     )
-    data = json.loads(out.read_text())
+    (data,) = json.loads(out.read_text())["methods"]
     assert all(p["ltl_clauses"] == 4 for p in data["per_instance"])
     assert all(p["ltl_satisfied"] >= 3 for p in data["per_instance"])  # only the F goal may fail
 
@@ -152,7 +152,7 @@ def test_unmet_goals_are_named_by_their_spec_labels(tmp_path, capsys):
     assert main([*argv, "--json", str(out)]) == 0
     table = capsys.readouterr().out
     assert "greedy: clauses unmet: far_goal in 2 of 3 episodes" in table
-    data = json.loads(out.read_text())
+    (data,) = json.loads(out.read_text())["methods"]
     assert data["unmet"] == {"far_goal": 2}
     episodes = data["per_instance"]
     assert all(e["tasks_done"] == e["num_tasks"] for e in episodes)

@@ -13,7 +13,7 @@ import threading
 
 import pytest
 
-import robosched.methods.registry as methods_mod
+import robosched.methods.builtin as methods_mod
 from robosched.cli import main
 from robosched.console import EXIT_TERMINATED, Progress
 from robosched.methods import Method, policy_method
@@ -129,9 +129,9 @@ def sigterm_on_third(monkeypatch):
             os.kill(os.getpid(), signal.SIGTERM)
         return inner.solve(instance, **kw)
 
-    registry = dict(methods_mod._REGISTRY)
-    registry["doomed"] = Method("doomed", solve, "test", online=True)
-    monkeypatch.setattr(methods_mod, "_REGISTRY", registry)
+    registry = methods_mod.DEFAULT_REGISTRY.copy()
+    registry.register(Method("doomed", solve, "test", online=True))
+    monkeypatch.setattr(methods_mod, "DEFAULT_REGISTRY", registry)
 
 
 def test_sigterm_reports_the_finished_episodes_and_exits_143(tmp_path, sigterm_on_third, capsys):
@@ -186,8 +186,9 @@ def test_sigterm_to_a_running_command_keeps_its_finished_episodes(tmp_path):
         watchdog.cancel()
     assert proc.returncode == EXIT_TERMINATED, stderr
     assert "terminated (SIGTERM) during rollout-lite" in stderr
-    data = json.loads(out.read_text())
-    assert data["interrupted"] is True
+    report = json.loads(out.read_text())
+    assert report["interrupted"] is True
+    (data,) = report["methods"]
     assert 2 <= data["instances"] == len(data["per_instance"]) < 30
     assert f"{data['instances']} instances;" in stdout
 

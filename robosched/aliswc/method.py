@@ -12,7 +12,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from robosched.instance import Instance
-from robosched.methods.registry import Method
+from robosched.methods.spec import Method
 from robosched.sim import EpisodeResult, Params
 
 if TYPE_CHECKING:

@@ -5,9 +5,16 @@ Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`
 plus ``random``. Offline ones plan first and replay the plan in the same shielded simulator:
 ``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy
 (:mod:`robosched.aliswc`).
+
+The modules point one way: :mod:`~robosched.methods.spec` says what a method is, the methods
+build on it, :mod:`~robosched.methods.registry` looks methods up and loads plugins, and
+:mod:`~robosched.methods.builtin` alone imports every method to build the default registry.
+This package imports each public name from its module on first use (PEP 562), so importing a
+method's module loads neither the registry nor the other methods.
 See :mod:`robosched.methods.registry` to add one, from this package or from another (an entry
 point of the group ``robosched.methods``, or a module ``robosched run --plugin`` imports).
 
+>>> from robosched.methods import available_methods, get_method
 >>> sorted(available_methods())[:3]
 ['aliswc', 'avnr', 'ga']
 >>> get_method("greedy").online, get_method("ga").online
@@ -16,24 +23,29 @@ point of the group ``robosched.methods``, or a module ``robosched run --plugin``
 
 from __future__ import annotations
 
-from robosched.aliswc.method import ALISWC
-from robosched.methods.avnr import AVNR
-from robosched.methods.ga import GA
-from robosched.methods.greedy import greedy
-from robosched.methods.greedyplus import COORDINATED, GreedyPlus
-from robosched.methods.random import RandomPolicy
-from robosched.methods.registry import (
-    Method,
-    Policy,
-    Solver,
-    available_methods,
-    get_method,
-    load_plugin,
-    policy_method,
-    register_method,
-)
-from robosched.methods.rollout import ROLLOUT, ROLLOUT_LITE
-from robosched.methods.routing import ORTOOLS
+from typing import TYPE_CHECKING
+
+from ltlshield.lazy import lazy_package
+
+if TYPE_CHECKING:
+    from robosched.methods.builtin import available_methods, get_method, register_method
+    from robosched.methods.greedy import greedy
+    from robosched.methods.greedyplus import GreedyPlus
+    from robosched.methods.random import RandomPolicy
+    from robosched.methods.registry import load_plugin, policy_method
+    from robosched.methods.spec import Method, Policy, Solver
+
+#: The module of each public name, imported on first use.
+_LAZY: dict[str, str] = {
+    **dict.fromkeys(
+        ("available_methods", "get_method", "register_method"), "robosched.methods.builtin"
+    ),
+    "greedy": "robosched.methods.greedy",
+    "GreedyPlus": "robosched.methods.greedyplus",
+    "RandomPolicy": "robosched.methods.random",
+    **dict.fromkeys(("load_plugin", "policy_method"), "robosched.methods.registry"),
+    **dict.fromkeys(("Method", "Policy", "Solver"), "robosched.methods.spec"),
+}
 
 __all__ = [
     "GreedyPlus",
@@ -49,39 +61,4 @@ __all__ = [
     "register_method",
 ]
 
-
-register_method(
-    policy_method(
-        "greedy",
-        lambda seed: greedy,
-        "the paper's Greedy: unload, else load the lowest type, else move to the nearest node",
-    )
-)
-register_method(
-    policy_method(
-        "random",
-        lambda seed: RandomPolicy(seed=seed),
-        "a uniformly random allowed action (a sanity baseline)",
-    )
-)
-register_method(
-    policy_method(
-        "greedy+",
-        lambda seed: GreedyPlus(),
-        "Greedy that loads by need, scarcity and distance and delivers most per distance",
-    )
-)
-register_method(
-    policy_method(
-        "greedy+c",
-        lambda seed: GreedyPlus(**COORDINATED),
-        "greedy+ that counts other robots' free cargo as supply and delivers where it is better"
-        " placed than the other carriers",
-    )
-)
-register_method(ROLLOUT)
-register_method(ROLLOUT_LITE)
-register_method(GA)
-register_method(AVNR)
-register_method(ORTOOLS)
-register_method(ALISWC)
+lazy_package(__name__, _LAZY, functions=("greedy",))

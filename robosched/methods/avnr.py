@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, replace
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.registry import Method, resolve_seed
+from robosched.methods.spec import Method, resolve_seed
 from robosched.sim import EpisodeResult, Params
 
 __all__ = [

@@ -39,7 +39,7 @@ from dataclasses import dataclass, replace
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.registry import Method, resolve_seed
+from robosched.methods.spec import Method, resolve_seed
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["GA", "Chromosome", "GAConfig", "GAResult", "evolve", "paper_population", "solve"]

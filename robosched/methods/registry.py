@@ -1,9 +1,12 @@
-"""The method registry: what ``robosched run --method NAME`` and ``robosched bench`` read.
+"""Looking methods up by name: a :class:`Registry`, and loading other packages' methods.
 
-A method turns an instance into an :class:`~robosched.EpisodeResult` scored in the shielded
-simulator. Online methods are policies (``policy(sim, robot, mask) -> Action``) wrapped by
-:func:`policy_method`; offline ones (search baselines) plan first and replay their plan in the
-same simulator (:mod:`robosched.methods.plan`).
+A method (:class:`~robosched.methods.spec.Method`) turns an instance into an
+:class:`~robosched.sim.EpisodeResult` scored in the shielded simulator. Online methods are
+policies (``policy(sim, robot, mask) -> Action``) wrapped by :func:`policy_method`; offline ones
+(search baselines) plan first and replay their plan in the same simulator
+(:mod:`robosched.methods.plan`). The registry that ``robosched run --method NAME`` and
+``robosched bench`` read, with the methods robosched ships, is
+:data:`robosched.methods.builtin.DEFAULT_REGISTRY`.
 
 Methods of other packages plug in two ways, without a launcher script:
 
@@ -12,10 +15,12 @@ Methods of other packages plug in two ways, without a launcher script:
       [project.entry-points."robosched.methods"]
       nearest-task = "my_package.methods:METHOD"
 
-  names a :class:`Method` (its name becomes the entry point's) or a policy function. It is
-  loaded when a method of that name is looked up, or when every method is listed;
-- a module that calls :func:`register_method` when imported, loaded by :func:`load_plugin`
-  (``robosched run --plugin MODULE_OR_FILE.py``); ``examples/nearest_task_method.py`` is one.
+  names a :class:`~robosched.methods.spec.Method` (its name becomes the entry point's) or a
+  policy function. It is loaded when a method of that name is looked up, or when every method
+  is listed;
+- a module that calls :func:`robosched.methods.register_method` when imported, loaded by
+  :func:`load_plugin` (``robosched run --plugin MODULE_OR_FILE.py``);
+  ``examples/nearest_task_method.py`` is one.
 """
 
 from __future__ import annotations
@@ -25,160 +30,123 @@ import importlib.metadata
 import importlib.util
 import inspect
 import sys
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from collections.abc import Callable, Iterable
+from dataclasses import replace
 from pathlib import Path
 from types import ModuleType
-from typing import Protocol
 
 from robosched.errors import PluginError, UnknownMethodError
 from robosched.instance import Instance
-from robosched.masks import Action, Mask
+from robosched.methods.spec import Method, Policy
 from robosched.run import run_episode
-from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim import EpisodeResult, Params
 
-__all__ = [
-    "Method",
-    "Policy",
-    "Solver",
-    "available_methods",
-    "get_method",
-    "load_plugin",
-    "policy_method",
-    "register_method",
-    "resolve_seed",
-]
+__all__ = ["ENTRY_POINT_GROUP", "Registry", "load_plugin", "policy_method"]
 
-
-class Policy(Protocol):
-    """Chooses the deciding robot's action from its mask."""
-
-    def __call__(self, sim: Simulator, robot: int, mask: Mask, /) -> Action: ...
-
-
-class Solver(Protocol):
-    """Solves one instance; the result is scored in the shielded simulator."""
-
-    def __call__(
-        self,
-        instance: Instance,
-        *,
-        params: Params,
-        seed: int | None,
-        budget: float | None,
-        record: bool = False,
-    ) -> EpisodeResult: ...
-
-
-@dataclass(frozen=True, slots=True)
-class Method:
-    """A registered method.
-
-    Attributes:
-        name: the ``--method`` name.
-        solve: ``solve(instance, *, params, seed, budget, record=False) -> EpisodeResult``;
-            ``record`` keeps the schedule for pictures.
-        description: one line for ``robosched run --help``.
-        online: decides inside the simulator (its solve time is the episode's wall time).
-        budgeted: uses ``budget`` (a search that stops in time); ``robosched bench`` gives
-            such a method the paper's budgets, and the others none.
-    """
-
-    name: str
-    solve: Solver
-    description: str = ""
-    online: bool = True
-    budgeted: bool = True
-
-
-_REGISTRY: dict[str, Method] = {}
 #: The entry point group that other packages' methods are declared in.
 ENTRY_POINT_GROUP = "robosched.methods"
-#: The names of the entry points already loaded into the registry.
-_LOADED_ENTRY_POINTS: set[str] = set()
 
 
-def register_method(method: Method, *, replace: bool = False) -> Method:
-    """Add a method to the registry (``replace=True`` to overwrite one)."""
-    if not isinstance(method, Method):
-        raise TypeError("register_method takes a robosched.methods.Method")
-    if method.name in _REGISTRY and not replace:
-        raise ValueError(f"a method named {method.name!r} is already registered")
-    _REGISTRY[method.name] = method
-    return method
+class Registry:
+    """Methods by name: those registered, and those the entry points of :data:`ENTRY_POINT_GROUP`
+    declare, loaded when looked up."""
 
+    __slots__ = ("_loaded_entry_points", "_methods")
 
-def get_method(name: str) -> Method:
-    """The registered method called ``name``, or the one an entry point of that name declares.
+    def __init__(self, methods: Iterable[Method] = ()) -> None:
+        self._methods: dict[str, Method] = {}
+        #: The names of the entry points already loaded into the registry.
+        self._loaded_entry_points: set[str] = set()
+        for method in methods:
+            self.register(method)
 
-    Raises:
-        UnknownMethodError: no method and no entry point has that name.
-        PluginError: the entry point of that name cannot be loaded.
-    """
-    method = _REGISTRY.get(name)
-    if method is not None:
+    def copy(self) -> Registry:
+        """Another registry with the same methods, which registering in leaves this one as is."""
+        other = Registry()
+        other._methods = dict(self._methods)
+        other._loaded_entry_points = set(self._loaded_entry_points)
+        return other
+
+    def register(self, method: Method, *, replace: bool = False) -> Method:
+        """Add a method to the registry (``replace=True`` to overwrite one)."""
+        if not isinstance(method, Method):
+            raise TypeError("register_method takes a robosched.methods.Method")
+        if method.name in self._methods and not replace:
+            raise ValueError(f"a method named {method.name!r} is already registered")
+        self._methods[method.name] = method
         return method
-    entry_points = _entry_points()
-    for ep in entry_points:
-        if ep.name == name:
-            return _load_entry_point(ep)
-    known = sorted({*_REGISTRY, *(ep.name for ep in entry_points)})
-    raise UnknownMethodError(f"no method {name!r}; available: {', '.join(known)}")
 
+    def get(self, name: str) -> Method:
+        """The registered method called ``name``, or the one an entry point of that name declares.
 
-def available_methods() -> dict[str, Method]:
-    """Every method, by name: those registered and those the entry points declare.
+        Raises:
+            UnknownMethodError: no method and no entry point has that name.
+            PluginError: the entry point of that name cannot be loaded.
+        """
+        method = self._methods.get(name)
+        if method is not None:
+            return method
+        entry_points = _entry_points()
+        for ep in entry_points:
+            if ep.name == name:
+                return self._load_entry_point(ep)
+        known = sorted({*self._methods, *(ep.name for ep in entry_points)})
+        raise UnknownMethodError(f"no method {name!r}; available: {', '.join(known)}")
 
-    Raises:
-        PluginError: an entry point cannot be loaded.
-    """
-    for ep in _entry_points():
-        if ep.name not in _LOADED_ENTRY_POINTS:
-            _load_entry_point(ep)
-    return dict(_REGISTRY)
+    def available(self) -> dict[str, Method]:
+        """Every method, by name: those registered and those the entry points declare.
+
+        Raises:
+            PluginError: an entry point cannot be loaded.
+        """
+        for ep in _entry_points():
+            if ep.name not in self._loaded_entry_points:
+                self._load_entry_point(ep)
+        return dict(self._methods)
+
+    def _load_entry_point(self, ep: importlib.metadata.EntryPoint) -> Method:
+        """Register the method an entry point declares, under the entry point's name."""
+        dist = getattr(ep, "dist", None)
+        where = (
+            f"the method plugin {ep.name!r} ({ep.value}, entry point group {ENTRY_POINT_GROUP}"
+            + (f", package {dist.name}" if dist is not None else "")
+            + ")"
+        )
+        try:
+            obj = ep.load()
+        except Exception as err:  # a plugin's own bug, whatever it is: name it, no traceback
+            raise PluginError(
+                f"{where} failed to load: {type(err).__name__}: {err}; fix or uninstall that "
+                "package"
+            ) from err
+        if isinstance(obj, Method):
+            method = obj if obj.name == ep.name else replace(obj, name=ep.name)
+        elif callable(obj):
+            summary = (inspect.getdoc(obj) or "").split("\n", 1)[0]
+            method = policy_method(ep.name, lambda seed: obj, summary)
+        else:
+            raise PluginError(
+                f"{where} is a {type(obj).__name__}, not a robosched.methods.Method or a policy "
+                "function policy(sim, robot, mask) -> Action"
+            )
+        known = self._methods.get(ep.name)
+        if known is not None and known != method:  # not the same method its module registered
+            raise PluginError(
+                f"{where}: a method named {ep.name!r} is already registered; give the entry "
+                "point another name"
+            )
+        self._methods[ep.name] = known or method
+        self._loaded_entry_points.add(ep.name)
+        return self._methods[ep.name]
 
 
 def _entry_points() -> tuple[importlib.metadata.EntryPoint, ...]:
     return tuple(importlib.metadata.entry_points(group=ENTRY_POINT_GROUP))
 
 
-def _load_entry_point(ep: importlib.metadata.EntryPoint) -> Method:
-    """Register the method an entry point declares, under the entry point's name."""
-    dist = getattr(ep, "dist", None)
-    where = (
-        f"the method plugin {ep.name!r} ({ep.value}, entry point group {ENTRY_POINT_GROUP}"
-        + (f", package {dist.name}" if dist is not None else "")
-        + ")"
-    )
-    try:
-        obj = ep.load()
-    except Exception as err:  # a plugin's own bug, whatever it is: name the plugin, no traceback
-        raise PluginError(
-            f"{where} failed to load: {type(err).__name__}: {err}; fix or uninstall that package"
-        ) from err
-    if isinstance(obj, Method):
-        method = obj if obj.name == ep.name else replace(obj, name=ep.name)
-    elif callable(obj):
-        summary = (inspect.getdoc(obj) or "").split("\n", 1)[0]
-        method = policy_method(ep.name, lambda seed: obj, summary)
-    else:
-        raise PluginError(
-            f"{where} is a {type(obj).__name__}, not a robosched.methods.Method or a policy "
-            "function policy(sim, robot, mask) -> Action"
-        )
-    known = _REGISTRY.get(ep.name)
-    if known is not None and known != method:  # not the same method its module registered
-        raise PluginError(
-            f"{where}: a method named {ep.name!r} is already registered; give the entry point "
-            "another name"
-        )
-    _REGISTRY[ep.name] = known or method
-    _LOADED_ENTRY_POINTS.add(ep.name)
-    return _REGISTRY[ep.name]
-
-
 def load_plugin(module: str) -> ModuleType:
-    """Import a module that registers methods when imported (:func:`register_method`).
+    """Import a module that registers methods when imported
+    (:func:`robosched.methods.register_method`).
 
     Args:
         module: a module name importable from here (installed, or on ``PYTHONPATH``), such as
@@ -248,7 +216,3 @@ def policy_method(
 
     return Method(name=name, solve=solve, description=description, online=True, budgeted=False)
 
-
-def resolve_seed(seed: int | None, instance: Instance) -> int:
-    """A method's random seed: ``seed``, else the instance's own seed, else 0."""
-    return int(seed if seed is not None else (instance.seed or 0))

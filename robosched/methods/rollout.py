@@ -44,7 +44,7 @@ from robosched.instance import Instance
 from robosched.masks import Action, Mask
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedyplus import GreedyPlus
-from robosched.methods.registry import Method, Solver
+from robosched.methods.spec import Method, Solver
 from robosched.sim import EpisodeResult, Params, Simulator
 
 __all__ = ["LITE_SHARE", "ROLLOUT", "ROLLOUT_LITE", "RolloutStats", "rollout_episode"]

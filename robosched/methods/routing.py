@@ -46,7 +46,7 @@ from robosched.masks import LOAD, UNLOAD
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.registry import Method
+from robosched.methods.spec import Method
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params, Simulator
 
