@@ -215,4 +215,3 @@ def policy_method(
         return run_episode(instance, make_policy(seed), params=params, seed=seed, record=record)
 
     return Method(name=name, solve=solve, description=description, online=True, budgeted=False)
-
