@@ -28,7 +28,8 @@ from ltlshield.syntax import (
     WeakUntil,
     Xor,
 )
-from robosched import Instance, InvalidInstanceError
+from robosched import Instance
+from robosched.errors import InvalidInstanceError
 
 ATOM_NAMES = ("a", "b", "c")
 

@@ -11,17 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlshield import SafetyClause, SequentialClause, parse
-from robosched import (
-    Instance,
-    InvalidInstanceError,
-    generate_instance,
-    greedy,
-    load_benchmark,
-    load_instance,
-    run_episode,
-    tier_clauses,
-    tier_seeds,
-)
+from robosched import Instance, generate_instance, greedy, load_instance, run_episode, tier_seeds
+from robosched.errors import InvalidInstanceError
+from robosched.generate import load_benchmark, tier_clauses
 from robosched.instance import OPTIONAL_FIELDS, REQUIRED_FIELDS
 
 BENCHMARK = Path(__file__).resolve().parents[1] / "data" / "alis-wc" / "evaluation_benchmarks.json"

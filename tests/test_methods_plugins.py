@@ -8,9 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from robosched import PluginError, get_method, load_plugin
+from robosched import get_method
 from robosched.cli import main
-from robosched.methods import available_methods, builtin
+from robosched.errors import PluginError
+from robosched.methods import available_methods, builtin, load_plugin
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "nearest_task_method.py"
 FAKE_MODULE = '''

@@ -1,4 +1,4 @@
-"""robosched's methods, registry and runner import one way: spec <- methods <- registry <- builtin."""
+"""robosched imports one way: spec <- methods <- registry <- builtin, and run below the registry."""
 
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ import dataclasses
 
 import pytest
 
-from robosched import SourceError
+from robosched.errors import SourceError
 from robosched.sources import load_source
 
 

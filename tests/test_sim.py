@@ -11,24 +11,22 @@ from hypothesis import strategies as st
 
 from ltlshield import SafetyClause, SequentialClause
 from robosched import (
-    INACTIVE,
     LOAD,
     MOVE,
-    SLEEPING,
     UNLOAD,
     Action,
     EpisodeResult,
     Instance,
-    InvalidActionError,
     Params,
-    RandomPolicy,
-    SimulationError,
     Simulator,
     generate_instance,
     greedy,
     run_episode,
     tier_seeds,
 )
+from robosched.errors import InvalidActionError, SimulationError
+from robosched.methods import RandomPolicy
+from robosched.sim import INACTIVE, SLEEPING
 from tests.strategies import small_instances as instances
 
 
