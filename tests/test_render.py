@@ -20,7 +20,8 @@ from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
 from robosched.masks import MOVE
 from robosched.methods import greedy
-from robosched.render import _Schedule, render_gif, render_schedule
+from robosched.render import render_gif, render_schedule
+from robosched.render.schedule import _Schedule
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params
 
