@@ -335,7 +335,7 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from robosched import bench
+    from robosched import bench, benchreport
     from robosched.methods import load_plugin
 
     paths = bench.outputs(args.out, update_docs=args.update_docs)
@@ -377,14 +377,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         "The searching methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s "
         "stress) or the fraction shown (`budget x0.05`: 1.5/3/6/12 s). Solve s: wall seconds "
         "per instance.\n\n"
-        + bench.markdown_tables(records, tables=args.tables, methods=methods)
+        + benchreport.markdown_tables(records, tables=args.tables, methods=methods)
         + f"\n![makespans per tier]({_link(paths.plot, paths.report)})\n"
     )
     paths.report.parent.mkdir(parents=True, exist_ok=True)
-    bench.update_markdown(paths.report, block)
+    benchreport.update_markdown(paths.report, block)
     print(f"wrote {paths.report}", file=sys.stderr)
     try:
-        bench.plot_makespans(records, paths.plot, tables=args.tables, methods=methods)
+        benchreport.plot_makespans(records, paths.plot, tables=args.tables, methods=methods)
         print(f"wrote {paths.plot}", file=sys.stderr)
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)

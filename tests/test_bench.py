@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 import robosched.methods.builtin as methods_mod
-from robosched import bench
+from robosched import bench, benchreport
 from robosched.cli import main
 from robosched.methods import Method, policy_method
 from robosched.methods.greedy import greedy
@@ -174,8 +174,8 @@ def test_interrupt_keeps_finished_jobs_and_a_torn_line_is_skipped(tmp_path, flak
 def test_markdown_section_is_replaced_between_its_markers(tmp_path):
     md = tmp_path / "results.md"
     md.write_text("# Results\n\nintro\n")
-    bench.update_markdown(md, "first")
-    bench.update_markdown(md, "second")
+    benchreport.update_markdown(md, "first")
+    benchreport.update_markdown(md, "second")
     text = md.read_text()
     assert text.count("robosched bench: start") == 1 and "second" in text and "first" not in text
     assert text.startswith("# Results\n\nintro")
