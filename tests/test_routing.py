@@ -10,14 +10,8 @@ pytest.importorskip("ortools")
 from ltlshield import SafetyClause
 from robosched.generate import generate_instance, tier_seeds
 from robosched.methods.greedy import greedy
-from robosched.methods.routing import (
-    CHUNK,
-    COPY,
-    ORTOOLS,
-    RoutingConfig,
-    build_model,
-    plan_routes,
-)
+from robosched.methods.routing import ORTOOLS, plan_routes
+from robosched.methods.vrp import CHUNK, COPY, RoutingConfig, build_model
 from robosched.run import run_episode
 from robosched.sim import Params
 
