@@ -43,7 +43,7 @@ from multiprocessing.connection import Connection
 from robosched.instance import Instance
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedyplus import GreedyPlus
-from robosched.methods.registry import Method, Solver
+from robosched.methods.spec import Method, Solver
 from robosched.sim import EpisodeResult, Params, Simulator
 from robosched.sim.masks import Action, Mask
 
