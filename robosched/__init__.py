@@ -33,10 +33,10 @@ from robosched.errors import RoboschedError
 if TYPE_CHECKING:
     from robosched.generate import generate_instance, tier_seeds
     from robosched.instance import Instance, load_instance
-    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
     from robosched.methods import get_method, greedy, policy_method, register_method
     from robosched.run import Summary, evaluate, run_episode
     from robosched.sim import EpisodeResult, Params, Simulator
+    from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask
 
 #: The module of each public name that is imported on first use.
 _LAZY: dict[str, str] = {

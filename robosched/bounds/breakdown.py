@@ -13,8 +13,8 @@ import numpy as np
 from robosched.bounds.data import _Data, _groups
 from robosched.bounds.work import _solve_mp
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim import Params, Segment
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
 __all__ = ["WorkBreakdown", "schedule_work", "work_breakdown"]
 

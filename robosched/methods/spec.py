@@ -14,8 +14,8 @@ from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:
     from robosched.instance import Instance
-    from robosched.sim.masks import Action, Mask
     from robosched.sim import EpisodeResult, Params, Simulator
+    from robosched.sim.masks import Action, Mask
 
 __all__ = ["Method", "Policy", "Solver", "resolve_seed"]
 

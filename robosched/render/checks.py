@@ -12,8 +12,8 @@ from typing import Any
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.sim.masks import MOVE
 from robosched.sim import EpisodeResult
+from robosched.sim.masks import MOVE
 
 __all__: list[str] = []
 

@@ -11,12 +11,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.render.checks import _check_inputs, _out_path, _positive, _real, _require_matplotlib
 from robosched.render.map import _formula_title, _map_legend, _MapArtists
 from robosched.render.schedule import _EPS, _Schedule
 from robosched.render.style import _figure, _Style, _title
 from robosched.sim import SLEEP, EpisodeResult
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

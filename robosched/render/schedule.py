@@ -11,8 +11,8 @@ import numpy as np
 from ltlshield import SafetyClause, SequentialClause
 from ltlshield.printer import to_string
 from robosched.instance import Instance
-from robosched.sim.masks import MOVE
 from robosched.sim import EpisodeResult
+from robosched.sim.masks import MOVE
 
 __all__: list[str] = []
 
