@@ -326,22 +326,16 @@ def test_train_mixes_simple_and_hard_rows(corpus):
 # -- held-out idioms ---------------------------------------------------------------------------
 
 
-TRAIN_ONLY_IDIOMS = {
-    e.id for e in (*grammar.TRAIN_SAFETY, *grammar.TRAIN_PRECEDENCE, *grammar.TRAIN_CHAIN)
-}
-
-
 def markers_in(text):
     low = text.casefold()
     return {m for m in HELD_OUT if m in low}
 
 
 def test_held_out_is_the_set_of_markers():
-    """HELD_OUT holds the markers of the held-out idioms, about a fifth of each rule family
-    (of the idioms the test splits draw: the train-only ones are not counted)."""
+    """HELD_OUT holds the markers of the held-out idioms, about a fifth of each rule family."""
     assert {m for m in IDIOMS.values() if m} == HELD_OUT
     for family in ("safety.", "prec.", "chain."):
-        ids = [i for i in IDIOMS if i.startswith(family) and i not in TRAIN_ONLY_IDIOMS]
+        ids = [i for i in IDIOMS if i.startswith(family)]
         share = sum(IDIOMS[i] is not None for i in ids) / len(ids)
         assert 0.15 <= share <= 0.3, family
 
@@ -1002,7 +996,6 @@ NEW_RULE_IDIOMS = [
     i
     for i in IDIOMS
     if i.startswith(("safety.", "prec.", "chain.", "mix."))
-    and i not in TRAIN_ONLY_IDIOMS
     and i
     not in {
         *("safety.never", "safety.must_not", "safety.may_not", "safety.keep_away"),

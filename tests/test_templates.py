@@ -8,7 +8,8 @@ from importlib import resources
 import pytest
 
 import nl2ltl.corpus._grammar as grammar
-from nl2ltl.corpus._templates import ChainForm, TemplateError, load_templates, parse_templates
+from nl2ltl.corpus._entries import ChainForm
+from nl2ltl.corpus._templates import TemplateError, load_templates, parse_templates
 
 SHIPPED = resources.files("nl2ltl").joinpath("data", "templates.toml").read_text(encoding="utf-8")
 
@@ -25,7 +26,7 @@ def test_the_shipped_file_is_the_grammar_the_generator_reads():
     assert shipped == grammar._SHIPPED
     assert shipped.safety[0].id == "safety.never"
     assert shipped.chain[0].full[0] == ChainForm("do ", ", then ", ", then ")
-    assert shipped.train_distractors[0].check == "pair"  # a group's key is its phrases' default
+    assert shipped.reasons["safety"][0].id == "reason"  # a group's key is its phrases' default
     assert dict(shipped.number_ranges)["n"] == (100, 10000)
 
 

@@ -1,24 +1,18 @@
 """The grammar of :mod:`nl2ltl.corpus`: idioms, frames, joiners, distractors and nouns.
 
 The templates are data, in ``nl2ltl/data/templates.toml`` (its header explains the groups, keys
-and placeholders; :mod:`nl2ltl.corpus._templates` says what an entry is and how the file is
-checked). This module reads the shipped file once, when it is imported (a few milliseconds; only
-the corpus generator imports it), and gives each group the name the generator uses.
+and placeholders; :mod:`nl2ltl.corpus._entries` says what an entry is, and
+:mod:`nl2ltl.corpus._templates` how the file is checked). This module reads the shipped file
+once, when it is imported (a few milliseconds; only the corpus generator imports it), and gives
+each group the name the generator uses.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 
-from nl2ltl.corpus._templates import (
-    ChainForm,
-    ChainIdiom,
-    Form,
-    Idiom,
-    Marked,
-    Phrase,
-    load_templates,
-)
+from nl2ltl.corpus._entries import ChainForm, ChainIdiom, Form, Idiom, Marked, Phrase
+from nl2ltl.corpus._templates import load_templates
 
 __all__ = [
     "ASIDES_AFTER",
@@ -42,10 +36,6 @@ __all__ = [
     "REASONS",
     "SAFETY",
     "SIGNOFFS",
-    "TRAIN_CHAIN",
-    "TRAIN_DISTRACTORS",
-    "TRAIN_PRECEDENCE",
-    "TRAIN_SAFETY",
     "ChainForm",
     "ChainIdiom",
     "Form",
@@ -62,10 +52,6 @@ SAFETY = _SHIPPED.safety
 PRECEDENCE = _SHIPPED.precedence
 LINKED = _SHIPPED.linked  # two precedences that share a task, in one sentence
 CHAIN = _SHIPPED.chain
-# the train-only idioms of ``generate_rows(wide_idioms=True)``
-TRAIN_SAFETY = _SHIPPED.train_safety
-TRAIN_PRECEDENCE = _SHIPPED.train_precedence
-TRAIN_CHAIN = _SHIPPED.train_chain
 IMPERATIVE = _SHIPPED.imperative  # the first words of a template that is a command
 FRAMES = _SHIPPED.frames
 END = _SHIPPED.end
@@ -76,7 +62,6 @@ REASONS = _SHIPPED.reasons
 GREETINGS = _SHIPPED.greetings
 SIGNOFFS = _SHIPPED.signoffs
 DISTRACTORS = _SHIPPED.distractors
-TRAIN_DISTRACTORS = _SHIPPED.train_distractors  # with ``generate_rows(permission_pairs=True)``
 ASIDES_AFTER = _SHIPPED.asides_after
 ASIDES_BEFORE = _SHIPPED.asides_before
 NUMBER_RANGES = _SHIPPED.number_ranges

@@ -1,9 +1,10 @@
-"""The templates file of the corpus grammar: its entries, and how the file is read and checked.
+"""The templates file of the corpus grammar: its groups, and how the file is read and checked.
 
 ``nl2ltl/data/templates.toml`` holds the idioms, frames, joiners, distractors and nouns of
 :mod:`nl2ltl.corpus` (its header explains the groups, keys and placeholders);
 :func:`load_templates` reads a file into :class:`Templates`, whose entries are the frozen values
-below. A file that does not check raises :class:`TemplateError`, naming the group and the entry:
+of :mod:`nl2ltl.corpus._entries`. A file that does not check raises :class:`TemplateError`,
+naming the group and the entry:
 
 >>> text = resources.files("nl2ltl").joinpath("data", "templates.toml").read_text()
 >>> parse_templates(text.replace("{R} must never visit {P/or}", "{R} must never visit {Q}"))
@@ -28,17 +29,12 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, Protocol
+from typing import Any
 
+from nl2ltl.corpus._entries import ChainForm, ChainIdiom, Idiom, Marked, Phrase
 from nl2ltl.schema import NL2LTLError
 
 __all__ = [
-    "ChainForm",
-    "ChainIdiom",
-    "Form",
-    "Idiom",
-    "Marked",
-    "Phrase",
     "TemplateError",
     "Templates",
     "load_templates",
@@ -50,78 +46,6 @@ class TemplateError(NL2LTLError, ValueError):
     """A templates file that does not check; the message names the group and the entry."""
 
 
-@dataclass(frozen=True, slots=True)
-class Idiom:
-    """One way to state a safety or sequential rule; ``marker`` is set iff it is held out."""
-
-    id: str
-    full: tuple[str, ...]
-    brief: tuple[str, ...] = ()
-    styles: str = "fcue"  # the non-brief styles that may use ``full``
-    marker: str | None = None
-    reasoned: bool = False  # the template gives its own reason: no explanatory frame
-
-    @property
-    def hard_only(self) -> bool:
-        """Whether the templates name ids that state no constraint (``{xR}`` ...)."""
-        return any("{x" in t for t in (*self.full, *self.brief))
-
-
-@dataclass(frozen=True, slots=True)
-class ChainForm:
-    """``prefix c1 mid c2 mid ... last cm suffix``; ``items`` says which tasks carry a noun."""
-
-    prefix: str
-    mid: str
-    last: str
-    suffix: str = ""
-    items: str = "first"  # "first": the first (the rest maybe bare), "all": every, "list": plural
-
-
-@dataclass(frozen=True, slots=True)
-class ChainIdiom:
-    """One way to state a chain of tasks in execution order."""
-
-    id: str
-    full: tuple[ChainForm, ...]
-    brief: tuple[ChainForm, ...] = ()
-    styles: str = "fcue"
-    marker: str | None = None
-    min_len: int = 2
-    reasoned: bool = False
-
-
-@dataclass(frozen=True, slots=True)
-class Phrase:
-    """A frame, connector, joiner, reason or distractor; ``marker`` is set iff held out.
-
-    Frames and joiners use ``{s}`` (the rule as is), ``{S}`` (capitalised), ``{r}`` (a reason),
-    ``{a}`` / ``{b}`` (two rules). Distractors and asides use id slots ({r} robot, {t} / {t2}
-    tasks, {d} depot, {p} task or depot) and number slots ({n} reference, {k} quantity, {pct},
-    {time}, {cnt_r} / {cnt_t} counts, {c} cargo type); {w} is a number word.
-    """
-
-    id: str
-    text: str
-    styles: str = "fcueb"
-    marker: str | None = None
-    accepts: str = "any"  # frames: "any", "decl" (a statement), "imp" (a command)
-    check: str = ""  # distractors: "pair" (r, p not banned), "free" (t, t2 unordered), "idle"
-
-
-class Marked(Protocol):
-    """An entry the held-out policy chooses among: its id and its marker (None: not held out)."""
-
-    @property
-    def id(self) -> str: ...
-
-    @property
-    def marker(self) -> str | None: ...
-
-
-#: A noun of ids: (form, word); forms "word" ("robot 3"), "prefix" ("R3"), "hash" ("robot #3"),
-#: "no" ("robot no. 3", singular only).
-Form = tuple[str, str]
 _Nouns = Mapping[str, tuple[tuple[str, str, float], ...]]
 
 
@@ -133,9 +57,6 @@ class Templates:
     precedence: tuple[Idiom, ...]
     linked: tuple[Idiom, ...]
     chain: tuple[ChainIdiom, ...]
-    train_safety: tuple[Idiom, ...]
-    train_precedence: tuple[Idiom, ...]
-    train_chain: tuple[ChainIdiom, ...]
     imperative: frozenset[str]
     frames: Mapping[str, tuple[Phrase, ...]]
     connectors: tuple[Phrase, ...]
@@ -145,7 +66,6 @@ class Templates:
     greetings: tuple[Phrase, ...]
     signoffs: tuple[Phrase, ...]
     distractors: tuple[Phrase, ...]
-    train_distractors: tuple[Phrase, ...]
     asides_after: tuple[Phrase, ...]
     asides_before: tuple[Phrase, ...]
     end: Mapping[str, str]
@@ -158,10 +78,9 @@ class Templates:
     def entries(self) -> Iterator[Marked]:
         """Every idiom, frame, joiner, connector, distractor and aside (not the reasons)."""
         groups: list[Sequence[Marked]] = [self.safety, self.precedence, self.linked, self.chain]
-        groups += [self.train_safety, self.train_precedence, self.train_chain]
         groups += self.frames.values()
         groups += [self.connectors, self.joiners, self.mixers, self.greetings, self.signoffs]
-        groups += [self.distractors, self.train_distractors, self.asides_after, self.asides_before]
+        groups += [self.distractors, self.asides_after, self.asides_before]
         for group in groups:
             yield from group
 
@@ -203,10 +122,7 @@ _RULES = {
     "safety": (("R", "P"), ("xR", "xP", "xT")),
     "precedence": (("A", "B"), ("xT",)),
     "linked": (("A1", "B1", "A2", "B2"), ()),
-    "train_safety": (("R", "P"), ("xR", "xP", "xT")),
-    "train_precedence": (("A", "B"), ("xT",)),
 }
-_CHAINS = ("chain", "train_chain")
 _RULE_KEYS = ("id", "full", "brief", "styles", "marker", "reasoned")
 _PHRASE_KEYS = ("id", "text", "styles", "accepts", "check", "marker")
 #: Number placeholders the generator fills itself ([numbers] ranges add theirs), and the ids
@@ -245,12 +161,11 @@ _PHRASES = {
     "greetings": _Kind(),
     "signoffs": _Kind(None),
     "distractors": _Kind(None, checks=_CHECKS, ids=True),
-    "train_distractors": _Kind(None, checks=_CHECKS, ids=True),
     "asides_after": _Kind(None),
     "asides_before": _Kind(None),
 }
 _NESTED = {"frames": _STYLES, "reasons": ("safety", "order")}
-_GROUPS = (*_RULES, *_CHAINS, "imperative", *_PHRASES, "end", "numbers", "nouns", "brief_nouns")
+_GROUPS = (*_RULES, "chain", "imperative", *_PHRASES, "end", "numbers", "nouns", "brief_nouns")
 _GROUPS = (*_GROUPS, "plurals")
 _NOUN_KINDS = ("robot", "task", "depot", "node")
 _NOUN_FORMS = ("word", "prefix", "hash", "no")
@@ -273,7 +188,6 @@ class _Reader:
             if name not in data:
                 raise self.fail(f"[{name}]", "missing group: the file must have every group")
         rules = {name: self.idioms(name, data[name]) for name in _RULES}
-        chains = {name: self.chains(name, data[name]) for name in _CHAINS}
         numbers = self.table("[numbers]", data["numbers"], ("ranges", "words"), ("ranges", "words"))
         ranges = self.ranges(numbers["ranges"])
         phrases: dict[str, Any] = {}
@@ -294,10 +208,7 @@ class _Reader:
             safety=rules["safety"],
             precedence=rules["precedence"],
             linked=rules["linked"],
-            chain=chains["chain"],
-            train_safety=rules["train_safety"],
-            train_precedence=rules["train_precedence"],
-            train_chain=chains["train_chain"],
+            chain=self.chains("chain", data["chain"]),
             imperative=frozenset(self.strings("[imperative]", "words", imperative["words"])),
             **phrases,
             end=MappingProxyType({k: self.string("[end]", k, end[k]) for k in _STYLES}),
