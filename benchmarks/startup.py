@@ -88,7 +88,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def _report(checkouts: dict[str, Path], runs: int) -> None:
     names = list(checkouts)
-    head = f"{'command':<28}" + "".join(f"{name + ' (s)':>14}" for name in names)
+    width = max(len(label) for label, _ in COMMANDS) + 2
+    head = f"{'command':<{width}}" + "".join(f"{name + ' (s)':>14}" for name in names)
     print(head + (f"{'ratio':>8}" if len(names) == 2 else ""))
     for label, argv in COMMANDS:
         times: dict[str, list[float]] = {name: [] for name in names}
@@ -98,7 +99,7 @@ def _report(checkouts: dict[str, Path], runs: int) -> None:
             for name, path in checkouts.items():
                 times[name].append(_time_once(argv, path))
         medians = [statistics.median(times[name]) for name in names]
-        row = f"{label:<28}" + "".join(f"{m:>14.3f}" for m in medians)
+        row = f"{label:<{width}}" + "".join(f"{m:>14.3f}" for m in medians)
         if len(names) == 2:
             row += f"{medians[0] / medians[1]:>8.2f}"
         print(row, flush=True)
