@@ -1,9 +1,10 @@
 """Formulas written in random Spot spellings, compiled from their text, against ltlf2dfa + MONA.
 
-The spelling generator is the one of ``tests/test_spot_syntax.py`` (every operator spelling,
-unicode, Wring's ``=0``/``=1``, ``*``/``+``, comments, bounded operators with every separator):
-there it is checked that the text parses to the formula; here that what the text compiles to is
-the peer's automaton for the formula, so the syntax and the compiler are checked end to end.
+The spelling generator is ``tests/spot_spellings.py`` (every operator spelling, unicode,
+Wring's ``=0``/``=1``, ``*``/``+``, comments, bounded operators with every separator):
+``tests/test_spot_syntax_roundtrip.py`` checks that the text parses to the formula; here that
+what the text compiles to is the peer's automaton for the formula, so the syntax and the
+compiler are checked end to end.
 """
 
 from __future__ import annotations
@@ -19,8 +20,8 @@ from hypothesis import strategies as st
 import ltlshield
 from ltlshield.syntax import Formula
 from tests.peer import first_disagreement, letters_of, peer_automaton, peer_names, to_peer
+from tests.spot_spellings import NAMES, render
 from tests.strategies import formulas
-from tests.test_spot_syntax import NAMES, render
 
 ltlf_parser = pytest.importorskip("ltlf2dfa.parser.ltlf")
 ltlf_base = pytest.importorskip("ltlf2dfa.base")
