@@ -100,4 +100,4 @@ _MODULE_OF = {
 }
 
 # `parse` and `classify` are functions named like their modules: they stay the functions
-lazy_package(__name__, _MODULE_OF, functions=("classify", "parse"))
+lazy_package(__name__, _MODULE_OF)

@@ -1,16 +1,15 @@
 """Packages whose public names are imported on first use (PEP 562).
 
 ``ltlshield``, ``nl2ltl`` and ``robosched`` re-export names from their modules. Importing them all
-when the package is imported made every command pay for numpy, the shield, the translator and
-the simulator, even ``--help``. :func:`lazy_package` instead gives a package a module-level
-``__getattr__`` that imports a name's module when the name is first read, and then keeps the
-value, so the next lookup is an ordinary attribute.
+with the package would make every command pay for numpy, the shield, the translator and the
+simulator, even ``--help``. :func:`lazy_package` gives a package a module-level ``__getattr__``
+that imports a name's module when the name is first read, and then keeps the value, so the next
+lookup is an ordinary attribute.
 
-A function may share its name with its module (``ltlshield.parse.parse``). Imported eagerly,
-the function was bound after the module; lazily, the import system binds the submodule on the
-package once anything imports it, which would hide the function from
-``from ltlshield import parse``. The names given as ``functions`` are therefore never rebound to
-their submodule.
+A function may share its name with its module (``ltlshield.parse.parse``). The import system
+binds a submodule on its package once anything imports it, which would hide the function from
+``from ltlshield import parse``; so a public name defined in the submodule of the same name is
+never rebound to that submodule.
 """
 
 from __future__ import annotations
@@ -25,7 +24,7 @@ __all__ = ["lazy_package"]
 
 
 class _LazyPackage(types.ModuleType):
-    """A package module whose ``functions`` keep their value when a submodule of that name loads."""
+    """A package module whose public names keep their value when a submodule of that name loads."""
 
     def __setattr__(self, name: str, value: Any) -> None:
         if isinstance(value, types.ModuleType) and name in self.__dict__.get("_LAZY_FUNCTIONS", ()):
@@ -38,7 +37,6 @@ def lazy_package(
     module_of: Mapping[str, str],
     *,
     submodules: Iterable[str] = (),
-    functions: Iterable[str] = (),
 ) -> None:
     """Make package ``name`` import each public name from ``module_of[name]`` on first use.
 
@@ -46,7 +44,6 @@ def lazy_package(
         name: the package (its ``__name__``; it must be in ``sys.modules``).
         module_of: public name -> the module that defines it.
         submodules: submodules also reachable as attributes (``robosched.sim``).
-        functions: public names that are also the names of submodules (see above).
     """
     package = sys.modules[name]
     lazy = dict(module_of)
@@ -67,5 +64,6 @@ def lazy_package(
 
     hooks: dict[str, Callable[..., Any]] = {"__getattr__": __getattr__, "__dir__": __dir__}
     vars(package).update(hooks)
-    vars(package)["_LAZY_FUNCTIONS"] = frozenset(functions)
+    # names that are also their defining submodule's name (see above)
+    vars(package)["_LAZY_FUNCTIONS"] = frozenset(a for a, m in lazy.items() if m == f"{name}.{a}")
     package.__class__ = _LazyPackage

@@ -86,4 +86,4 @@ _MODULE_OF = {
 
 
 # `translate` is a function named like its module: it stays the function
-lazy_package(__name__, _MODULE_OF, functions=("translate",))
+lazy_package(__name__, _MODULE_OF)

@@ -61,4 +61,4 @@ __all__ = [
     "register_method",
 ]
 
-lazy_package(__name__, _LAZY, functions=("greedy",))
+lazy_package(__name__, _LAZY)
