@@ -119,7 +119,7 @@ def syntax_error(
         reason = _describe(err.token)
     else:  # the end of the input (UnexpectedEOF, or the $END token)
         expected = getattr(err, "expected", None) or ()
-        line, column = _end_position(text)
+        line, column = _position(text, len(text))
         empty = not source.strip(" \t\n\r\f")
         reason = "empty formula" if empty else "unexpected end of input"
         if set(expected) & _WINDOW_TERMINALS:
@@ -170,8 +170,3 @@ def _psl_at(source: str, pos: int) -> str:
         if found := _re(pattern).match(source, pos):
             return f"{found.group()!r} is {what}"
     return ""
-
-
-def _end_position(text: str) -> tuple[int, int]:
-    lines = text.split("\n")
-    return len(lines), len(lines[-1]) + 1

@@ -57,7 +57,6 @@ from ltlshield.syntax import (
 __all__ = [
     "MAX_DEPTH",
     "as_formula",
-    "blank_comments",
     "grammar_text",
     "parse",
     "parse_atom",
@@ -108,7 +107,7 @@ def parser_table() -> bytes:
     lark's own :meth:`lark.Lark.save` of it)."""
     grammar = grammar_text()
     out = io.BytesIO()
-    Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS).save(out)
+    _lark(grammar).save(out)
     return _table_header(grammar) + out.getvalue()
 
 
@@ -285,6 +284,11 @@ def _parser() -> Lark:
         header, _, body = data.partition(b"\n")
         if header + b"\n" == _table_header(grammar):
             return Lark.load(io.BytesIO(body))
+    return _lark(grammar)
+
+
+def _lark(grammar: str) -> Lark:
+    """The parser the shipped table is made from, and the one built when the table is stale."""
     return Lark(grammar, start="start", transformer=_Build(), **_LARK_OPTIONS)
 
 
