@@ -40,6 +40,7 @@ __all__ = [
     "clause_to_dict",
     "load_instance",
     "parse_clause",
+    "resolve_seed",
 ]
 
 #: The fields an instance file must have, and those it may have (docs/robosched.md describes
@@ -299,3 +300,9 @@ def load_instance(path: str | Path) -> Instance:
         return Instance.from_json(text)
     except InvalidInstanceError as err:
         raise InvalidInstanceError(f"{p}: {err.field}", err.reason) from err
+
+
+def resolve_seed(seed: int | None, instance: Instance) -> int:
+    """The seed of a run on ``instance``: ``seed``, else the instance's own seed, else 0 (the
+    simulator's order of simultaneous decisions and the searching methods' generators)."""
+    return int(seed if seed is not None else (instance.seed or 0))

@@ -41,12 +41,12 @@ import math
 import random
 from dataclasses import dataclass, field, replace
 
-from robosched.instance import Instance
+from robosched.instance import Instance, resolve_seed
 from robosched.methods.avnrmodel import AVNRConfig, Request, Routes, _Model, analytic_makespan
 from robosched.methods.avnrmoves import _MOVES, NEIGHBOURHOODS, Move
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.spec import Method, resolve_seed
+from robosched.methods.spec import Method
 from robosched.sim import EpisodeResult, Params
 
 __all__ = [

@@ -36,10 +36,10 @@ import math
 import random
 from dataclasses import dataclass, replace
 
-from robosched.instance import Instance
+from robosched.instance import Instance, resolve_seed
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
-from robosched.methods.spec import Method, resolve_seed
+from robosched.methods.spec import Method
 from robosched.sim import EpisodeResult, Params
 
 __all__ = ["GA", "Chromosome", "GAConfig", "GAResult", "evolve", "paper_population", "solve"]

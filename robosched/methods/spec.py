@@ -17,7 +17,7 @@ if TYPE_CHECKING:
     from robosched.sim import EpisodeResult, Params, Simulator
     from robosched.sim.masks import Action, Mask
 
-__all__ = ["Method", "Policy", "Solver", "resolve_seed"]
+__all__ = ["Method", "Policy", "Solver"]
 
 
 class Policy(Protocol):
@@ -59,8 +59,3 @@ class Method:
     description: str = ""
     online: bool = True
     budgeted: bool = True
-
-
-def resolve_seed(seed: int | None, instance: Instance) -> int:
-    """A method's random seed: ``seed``, else the instance's own seed, else 0."""
-    return int(seed if seed is not None else (instance.seed or 0))

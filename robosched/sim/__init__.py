@@ -3,6 +3,8 @@
 Modules, one concept each:
 
 - :mod:`~robosched.sim.simulator`: :class:`Simulator`, which drives one episode event by event;
+- :mod:`~robosched.sim.views`: what policies, observations and pictures read of the episode
+  (sizes, robots, demand, stock, distances), the simulator's read-only side;
 - :mod:`~robosched.sim.state`: :class:`EpisodeState`, everything an episode changes, a value
   whose copy is the snapshot (:class:`SimSnapshot` adds the shields' and generator's states);
 - :mod:`~robosched.sim.layout`: :class:`Layout`, an instance's fixed tables;

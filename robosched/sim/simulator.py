@@ -28,26 +28,27 @@ drives it with the instance's :class:`~robosched.sim.layout.Layout` and its
 from __future__ import annotations
 
 import heapq
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 
 import numpy as np
 
-from ltlshield import Atom, Shield
+from ltlshield import Atom
 from robosched.errors import InvalidActionError, SimulationError
-from robosched.instance import Instance
+from robosched.instance import Instance, resolve_seed
 from robosched.sim.layout import Layout
-from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, bits, has_work, options
+from robosched.sim.masks import LOAD, MOVE, UNLOAD, Action, Mask, has_work, options
 from robosched.sim.params import Params
 from robosched.sim.results import SLEEP, EpisodeResult, Segment
 from robosched.sim.shielding import ShieldView
 from robosched.sim.state import BUSY, INACTIVE, READY, SLEEPING, EpisodeState, SimSnapshot
+from robosched.sim.views import SimulatorViews
 
 __all__ = ["Simulator"]
 
 _EPS = 1e-9
 
 
-class Simulator:
+class Simulator(SimulatorViews):
     """One episode of an instance. Drive it with :meth:`reset` and :meth:`step`.
 
     Args:
@@ -77,19 +78,15 @@ class Simulator:
         self.params = params if params is not None else Params()
         if not isinstance(self.params, Params):
             raise TypeError("params must be a robosched.Params")
-        self.seed = int(seed if seed is not None else (instance.seed or 0))
+        self.seed = resolve_seed(seed, instance)
         self.record = bool(record)
         self.layout = layout = Layout.of(instance)
         self.node_xy = layout.node_xy
         self.distance = layout.distance
-        # the sizes and distances policies ask for at every decision, one lookup away
-        self._R, self._N, self._D, self._T = layout.R, layout.N, layout.D, layout.T
-        self._K = layout.K
-        self._dist = layout.dist
+        self._dist = layout.dist  # policies ask for distances at every decision: one lookup away
         self.shield_view = ShieldView(instance, layout)
         self._rng = np.random.default_rng(self.seed)
         self._segments: list[Segment] = []
-        self._started = False  # until reset(), the state is the one at time 0, undecided
         self._state = EpisodeState.start(instance, np.random.default_rng(self.seed))
 
     # -- episode ----------------------------------------------------------------------------
@@ -100,7 +97,6 @@ class Simulator:
         self._rng = np.random.default_rng(self.seed)
         self._segments = []
         self._state = s = EpisodeState.start(self.instance, self._rng)
-        self._started = True
         self._advance(s)
         return s.robot
 
@@ -161,9 +157,7 @@ class Simulator:
         segments = list(self._segments)
         if self.record:  # robots still asleep: their sleep lasts to the end (not logged twice)
             segments += [
-                Segment(r, SLEEP, s.sleepers.since[r], s.time, s.at[r])
-                for r in range(self.layout.R)
-                if s.status[r] == SLEEPING
+                self._sleep_segment(s, r) for r in range(self.layout.R) if s.status[r] == SLEEPING
             ]
         return EpisodeResult.of_episode(
             s, self.shield_view.verdicts(), t_max=self.params.t_max, segments=segments
@@ -177,10 +171,11 @@ class Simulator:
         Cheap: a copy of the state (flat lists), two shield snapshots and the generator state;
         the recorded schedule is append-only, so only its length is kept.
         """
-        if not self._started:
+        s = self._state
+        if s.robot is None and not s.ended:  # reset() leaves a robot deciding or the end
             raise SimulationError("call reset() before snapshot()")
         return SimSnapshot(
-            self._state.copy(),
+            s.copy(),
             self.shield_view.snapshot(),
             self._rng.bit_generator.state,
             len(self._segments),
@@ -372,145 +367,11 @@ class Simulator:
     def _wake(self, s: EpisodeState, r: int) -> None:
         s.sleepers.remove(r)
         if self.record:
-            self._segments.append(Segment(r, SLEEP, s.sleepers.since[r], s.time, s.at[r]))
+            self._segments.append(self._sleep_segment(s, r))
         s.status[r] = READY
         s.queue.append(r)
 
-    # -- read-only views (for policies, observations and rendering) -------------------------
-
-    @property
-    def num_robots(self) -> int:
-        return self._R
-
-    @property
-    def num_nodes(self) -> int:
-        return self._N
-
-    @property
-    def num_depots(self) -> int:
-        return self._D
-
-    @property
-    def num_tasks(self) -> int:
-        return self._T
-
-    @property
-    def num_types(self) -> int:
-        return self._K
-
-    @property
-    def decisions(self) -> int:
-        return self._state.decisions
-
-    @property
-    def tasks_done(self) -> int:
-        return self._state.tasks_done
-
-    def node_of(self, r: int) -> int:
-        """The node robot ``r`` is at, or travelling to."""
-        return self._state.at[r]
-
-    def origin(self, r: int) -> int:
-        """The node robot ``r`` set out from on the move in progress (its node when not moving)."""
-        return self._state.origin[r]
-
-    def departed(self, r: int) -> float:
-        """When robot ``r`` started its last move."""
-        return self._state.depart[r]
-
-    def cargo(self, r: int) -> tuple[int, int]:
-        """``(type, amount)`` robot ``r`` carries; ``(-1, 0)`` when empty."""
-        s = self._state
-        return s.ctype[r], s.amount[r]
-
-    def reserved(self, r: int) -> int:
-        """How much of robot ``r``'s cargo its move in progress has reserved for the task it is
-        travelling to (0 when it is not moving to a task that needs its cargo); the rest of
-        its cargo is still free for other tasks."""
-        res = self._state.reserve[r]
-        return res[2] if res is not None else 0
-
-    def status(self, r: int) -> int:
-        """READY, BUSY, SLEEPING or INACTIVE."""
-        return self._state.status[r]
-
-    def busy_until(self, r: int) -> float:
-        return self._state.busy_until[r]
-
-    def position(self, r: int) -> np.ndarray:
-        """Robot ``r``'s point in the workspace now (interpolated while it travels)."""
-        s = self._state
-        a, b = s.origin[r], s.at[r]
-        if a == b or s.busy_until[r] <= s.depart[r]:
-            return self.node_xy[b].copy()
-        f = (s.time - s.depart[r]) / (s.busy_until[r] - s.depart[r])
-        f = min(max(f, 0.0), 1.0)
-        out: np.ndarray = self.node_xy[a] + f * (self.node_xy[b] - self.node_xy[a])
-        return out
-
-    def remaining_need(self) -> np.ndarray:
-        """``T x K`` remaining demand."""
-        return np.array(self._state.rem, dtype=np.int64).reshape(self.layout.T, self.layout.K)
-
-    def effective_need(self) -> np.ndarray:
-        """``T x K`` remaining demand minus the cargo robots carry toward each task."""
-        return np.array(self._state.eff, dtype=np.int64).reshape(self.layout.T, self.layout.K)
-
-    def stock(self) -> np.ndarray:
-        """``D x K`` depot stock."""
-        return np.array(self._state.stock, dtype=np.int64).reshape(self.layout.D, self.layout.K)
-
-    def completed(self, t: int) -> bool:
-        return self._state.rem_total[t] == 0
-
-    # scalar views: cheap enough to call inside a policy at every decision
-
-    def remaining(self, t: int, k: int) -> int:
-        """Remaining demand of task ``t`` (a task index, not a node) for cargo type ``k``."""
-        return self._state.rem[t][k]
-
-    def effective(self, t: int, k: int) -> int:
-        """Remaining demand of task ``t`` for type ``k`` minus the cargo on its way there."""
-        return self._state.eff[t][k]
-
-    def remaining_total(self) -> int:
-        """Remaining demand summed over all tasks and types."""
-        return sum(self._state.rem_total)
-
-    def effective_total(self, k: int) -> int:
-        """Effective need of type ``k`` summed over all tasks."""
-        return self._state.eff_total[k]
-
-    def needing(self, k: int) -> int:
-        """The task *nodes* (a bit set) whose effective need of type ``k`` is positive."""
-        return self._state.need_bits[k]
-
-    def stock_of(self, d: int, k: int) -> int:
-        """Stock of type ``k`` at depot ``d``."""
-        return self._state.stock[d][k]
-
-    def capacity(self, r: int) -> Sequence[int]:
-        """Robot ``r``'s capacity per cargo type (read only)."""
-        return self.layout.caps[r]
-
-    def dist(self, a: int, b: int) -> float:
-        """Euclidean distance between nodes ``a`` and ``b``."""
-        return self._dist[a][b]
-
-    def distance_row(self, a: int) -> Sequence[float]:
-        """Distances from node ``a`` to every node (read only)."""
-        return self._dist[a]
-
-    def nearest(self, p: int, candidates: int) -> int:
-        """The node of ``candidates`` (a bit set) nearest to node ``p``; ties to the lowest id."""
-        if candidates.bit_count() <= 8:
-            row = self._dist[p]
-            return min(bits(candidates), key=lambda n: (row[n], n))
-        for n in self.layout.order[p]:
-            if candidates >> n & 1:
-                return n
-        raise ValueError("no candidate node")
-
-    def shield(self) -> Shield:
-        """The enforcement shield (read it; stepping it yourself breaks the episode)."""
-        return self.shield_view.shield
+    @staticmethod
+    def _sleep_segment(s: EpisodeState, r: int) -> Segment:
+        """Robot ``r``'s sleep, from when it fell asleep to now."""
+        return Segment(r, SLEEP, s.sleepers.since[r], s.time, s.at[r])
