@@ -198,16 +198,7 @@ class _Builder:
         """``u & v`` (``conj``) or ``u | v``, combining leaves; iterative, for any number of
         variables."""
         zero, one = (self.bottom, self.top) if conj else (self.top, self.bottom)
-        if u0 == zero or v0 == zero:
-            return zero
-        if u0 == one:
-            return v0
-        if v0 == one or u0 == v0:
-            return u0
         memo = self._and if conj else self._or
-        got = memo.get((u0, v0) if u0 < v0 else (v0, u0))
-        if got is not None:
-            return got
         bdd = self.bdd
         var, lo, hi = bdd.var, bdd.lo, bdd.hi
         tasks: list[tuple[int, int, int]] = [(u0, v0, -1)]  # (u, v, -1) to do, (u, v, var) to join
@@ -232,9 +223,9 @@ class _Builder:
                 continue
             if u > v:
                 u, v = v, u
-            got = memo.get((u, v))
-            if got is not None:
-                emit(got)
+            cached = memo.get((u, v))
+            if cached is not None:
+                emit(cached)
                 continue
             if v < 0:  # both leaves (u < v < 0)
                 got = self._combine(u, v, conj)

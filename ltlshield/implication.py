@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from ltlshield.syntax import (
     And,
+    Binary,
     Bounded,
     BoundedFinally,
     BoundedGlobally,
@@ -30,6 +31,19 @@ from ltlshield.syntax import (
 )
 
 __all__ = ["Implication"]
+
+#: ``(type of f, type of g)`` whose operators are monotone in both operands, so that ``f``
+#: implies ``g`` when each operand of ``f`` implies the same operand of ``g``.
+_MONOTONE: frozenset[tuple[type[Binary], type[Binary]]] = frozenset(
+    {
+        (Until, Until),
+        (WeakUntil, WeakUntil),
+        (Release, Release),
+        (StrongRelease, StrongRelease),
+        (Until, WeakUntil),
+        (StrongRelease, Release),
+    }
+)
 
 
 class Implication:
@@ -92,12 +106,8 @@ class Implication:
             kept = g.left if isinstance(g, WeakUntil) else g.right
             if self(f.arg, kept):
                 return True  # G a implies a W b and b R a
-        # the same operator, operand by operand (monotone in both)
-        if type(f) is type(g) and isinstance(f, Until | WeakUntil | Release | StrongRelease):
-            return self(f.left, g.left) and self(f.right, g.right)  # type: ignore[attr-defined]
-        if isinstance(f, Until) and isinstance(g, WeakUntil):
-            return self(f.left, g.left) and self(f.right, g.right)
-        if isinstance(f, StrongRelease) and isinstance(g, Release):
+        # operators monotone in both operands, compared operand by operand
+        if isinstance(f, Binary) and isinstance(g, Binary) and (type(f), type(g)) in _MONOTONE:
             return self(f.left, g.left) and self(f.right, g.right)
         if isinstance(g, Next | StrongNext) and isinstance(f, Next | StrongNext):
             if isinstance(g, StrongNext) and isinstance(f, Next):

@@ -120,15 +120,10 @@ class Obligations:
         """The DNF of ``sets`` without redundant sets (and, once some obligation is known to
         imply another, without redundant obligations)."""
         if not self._implied:
-            kept: list[frozenset[int]] = []
-            for t in sorted(set(sets), key=len):
-                if not any(k <= t for k in kept):
-                    kept.append(t)
-            return frozenset(kept)
-        kept = []
-        for t in sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s))):
-            if not any(k <= t for k in kept):
-                kept.append(t)
+            return frozenset(_without_supersets(sorted(set(sets), key=len)))
+        kept = _without_supersets(
+            sorted({self._reduce(s) for s in sets}, key=lambda s: (len(s), sorted(s)))
+        )
         if len(kept) < 2:
             return frozenset(kept)
         # t goes if its conjunction implies another set's; of two equivalent sets the first stays
@@ -140,3 +135,12 @@ class Obligations:
                 j != i and s <= ups[i] and (j < i or not t <= ups[j]) for j, s in enumerate(kept)
             )
         )
+
+
+def _without_supersets(ordered: Iterable[frozenset[int]]) -> list[frozenset[int]]:
+    """The sets of ``ordered`` (shortest first) that contain no set kept before them."""
+    kept: list[frozenset[int]] = []
+    for t in ordered:
+        if not any(k <= t for k in kept):
+            kept.append(t)
+    return kept
