@@ -98,12 +98,19 @@ def atom_ids(atom: Atom) -> tuple[int | None, ...]:
 def _arg_id(arg: str, prefix: str, atom: Atom) -> int | None:
     if arg == WILDCARD:
         return None
-    m = _ID.match(arg)
-    if not m or m.group(1) != prefix:
+    value = _id_value(arg, prefix)
+    if value is None:
         raise ClauseError(
             f"{atom}: argument {arg!r} is not a {_KINDS[prefix]} id like {prefix}3 or 3"
         )
-    return int(m.group(2))
+    return value
+
+
+def _id_value(arg: str, prefix: str) -> int | None:
+    """The number ``arg`` names as an id of ``prefix``'s kind (``r3`` or ``3`` for a robot), or
+    None when it is no such id."""
+    m = _ID.match(arg)
+    return int(m.group(2)) if m and m.group(1) == prefix else None
 
 
 @dataclass(frozen=True, slots=True)
@@ -181,12 +188,12 @@ class Environment:
             for arg, prefix in zip(
                 atom.args, ID_PREFIXES.get((atom.name, len(atom.args)), ()), strict=False
             ):
-                m = _ID.match(arg)
-                if not m or m.group(1) != prefix:
+                value = _id_value(arg, prefix)
+                if value is None:
                     continue
-                kind, value = _KINDS[prefix], int(m.group(2))
+                kind = _KINDS[prefix]
                 limit = self._limit(kind)
-                if value >= limit and (kind, value) not in found:
+                if value >= limit:
                     found[kind, value] = UnknownId(kind, value, limit)
         return tuple(found.values())
 

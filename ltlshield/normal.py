@@ -101,7 +101,7 @@ def _nnf(f: Formula, neg: bool) -> Formula:
         return Next(_nnf(f.arg, True)) if neg else StrongNext(_nnf(f.arg, False))
     if isinstance(f, Bounded):
         if not neg:
-            return type(f)(_nnf(f.arg, False), f.lo, f.hi, f.strong)
+            return f.with_children((_nnf(f.arg, False),))
         # !F[lo..hi] f = G[lo..hi!] !f: each weak next of the chain turns strong, and back
         flip: type[Bounded] = BoundedGlobally if isinstance(f, BoundedFinally) else BoundedFinally
         return flip(_nnf(f.arg, True), f.lo, f.hi, not f.strong)
