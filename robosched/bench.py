@@ -60,13 +60,11 @@ TABLES: dict[str, tuple[str, tuple[tuple[str, bool], ...]]] = {
 BOUND = "bound"
 
 
-def _unbudgeted(method: str) -> bool:
-    """Whether ``method`` takes no budget (the bound, and every registered method that says
-    so); an unknown name counts as budgeted, as its records say."""
-    if method == BOUND:
-        return True
-    known = available_methods().get(method)
-    return known is not None and not known.budgeted
+def unbudgeted_names() -> frozenset[str]:
+    """The methods that take no budget: the bound, and every registered method that says so;
+    an unknown name counts as budgeted, as its records say. Each call reads the registry, so
+    callers take the set once, not once per record or job."""
+    return frozenset({BOUND}) | {n for n, m in available_methods().items() if not m.budgeted}
 
 
 #: Where a bench writes unless told: a folder of the current directory, which git ignores
@@ -111,13 +109,14 @@ def make_jobs(
         raise ValueError(f"seeds must be an int in 1..30 (the paper's tier seeds), got {seeds!r}")
     if isinstance(budget_scale, bool) or not budget_scale > 0:
         raise ValueError(f"budget_scale must be a positive number, got {budget_scale!r}")
+    unbudgeted = unbudgeted_names()
     out = []
     for t in tables:
         for tier, ltl in TABLES[t][1]:
             budget = round(PAPER_BUDGETS[tier] * budget_scale, 6)
             for seed in tier_seeds(seeds):
                 for m in methods:
-                    b = None if _unbudgeted(m) else budget
+                    b = None if m in unbudgeted else budget
                     out.append(Job(t, tier, ltl, int(seed), m, b))
     return out
 
@@ -193,13 +192,14 @@ def _read(path: Path) -> bytes:
 
 
 def _records(data: bytes) -> dict[tuple[Any, ...], dict[str, Any]]:
+    unbudgeted = unbudgeted_names()
     out: dict[tuple[Any, ...], dict[str, Any]] = {}
     for line in data.decode("utf-8", errors="replace").splitlines():
         try:
             rec = json.loads(line)
         except json.JSONDecodeError:
             continue
-        if _unbudgeted(rec["method"]):  # (older files gave the bound a budget it ignores)
+        if rec["method"] in unbudgeted:  # (older files gave the bound a budget it ignores)
             rec["budget"] = None
         out[(rec["table"], rec["tier"], rec["seed"], rec["method"], rec["budget"])] = rec
     return out

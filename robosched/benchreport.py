@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from robosched.bench import BOUND, TABLES, _unbudgeted
+from robosched.bench import BOUND, TABLES, unbudgeted_names
 from robosched.methods.budget import PAPER_BUDGETS
 from robosched.run import mean_std, summarize
 from robosched.sim import EpisodeResult
@@ -58,9 +58,10 @@ def _series(
 ) -> list[tuple[str, str, float | None]]:
     """``(label, method, budget scale)`` of every method and budget in the table's records, the
     paper's budget first; methods without a budget have scale None."""
+    unbudgeted = unbudgeted_names()
     out: list[tuple[str, str, float | None]] = []
     for m in methods:
-        if _unbudgeted(m):
+        if m in unbudgeted:
             out.append(("lower bound" if m == BOUND else m, m, None))
             continue
         scales = {
