@@ -22,7 +22,7 @@ from robosched.methods.plan import Plan, Stop, replay_plan
 from robosched.methods.spec import Method
 from robosched.methods.vrp import CHUNK, RoutingConfig, RoutingModelData, _ortools, build_model
 from robosched.run import run_episode
-from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim import EpisodeResult, Params
 from robosched.sim.masks import LOAD, UNLOAD
 
 __all__ = ["ORTOOLS", "RoutingOutcome", "plan_routes", "solve"]
@@ -98,7 +98,7 @@ def _warm_routes(
                 r = min(able, key=lambda v: sum(len(x[1]) for x in trips[v]))
                 spots = [(r, len(trips[r]) - 1)]
             extra.setdefault(spots[0], []).append(node)
-    dist = Simulator(instance).distance
+    dist = instance.node_distances()
     D = instance.num_depots
     free_copies = [list(c) for c in model.copies]
 

@@ -38,7 +38,7 @@ import numpy as np
 
 from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
-from robosched.sim import Params, Simulator
+from robosched.sim import Params
 
 __all__ = [
     "CHUNK",
@@ -231,9 +231,9 @@ def build_model(
 
     # matrices over model nodes, in model-node order (index -> node is the identity but for the
     # starts/ends, which the callbacks map themselves)
-    sim = Simulator(instance, params=params)
+    distance = instance.node_distances()
     at = np.array(where)
-    dist = sim.distance[np.maximum(at, 0)][:, np.maximum(at, 0)]
+    dist = distance[np.maximum(at, 0)][:, np.maximum(at, 0)]
     dist[at < 0, :] = 0.0
     dist[:, at < 0] = 0.0
     scale = config.time_scale
@@ -321,7 +321,7 @@ def build_model(
                 routing.VehicleVar(idx).SetValues([-1, *ok])
 
     # sequential clauses: B's chunks after A's last chunk plus the shortest way into B
-    positions = sim.distance
+    positions = distance
     for pred_task, succ_task in instance.precedences:
         a_nodes = [i for k in range(K) for i in chunks.get((pred_task, k), [])]
         b_nodes = [i for k in range(K) for i in chunks.get((succ_task, k), [])]
