@@ -104,8 +104,17 @@ class ShieldView:
                 self.monitor.add(user, id=i)
         #: some clause is enforced
         self.shielded = len(self.shield) > 0
-        atoms = [f.atoms() for f in enforced]
-        own, shared, done_touched = _touch_sets(layout, atoms)
+        own: list[set[int]] = [set() for _ in range(R)]
+        shared: set[int] = set()
+        done_touched: set[int] = set()
+        self._clause_nodes = []  # per clause, the nodes of its visit atoms
+        for f in enforced:
+            c_own, c_shared, c_done = _touch_sets(layout, [f.atoms()])
+            self._clause_nodes.append(set().union(c_shared, *c_own))
+            for r in range(R):
+                own[r] |= c_own[r]
+            shared |= c_shared
+            done_touched |= c_done
         #: the tasks whose completion some enforced clause mentions
         self.done_touched = done_touched
         self._own = [sorted(x) for x in own]
@@ -114,10 +123,6 @@ class ShieldView:
         self._shared_bits = _bitset(shared)
         #: per robot, the nodes whose visit some enforced clause mentions
         self.touch_bits = [b | self._shared_bits for b in self._own_bits]
-        self._clause_nodes = []  # per clause, the nodes of its visit atoms
-        for clause_atoms in atoms:
-            c_own, c_shared, _ = _touch_sets(layout, [clause_atoms])
-            self._clause_nodes.append(set().union(c_shared, *c_own))
         mon_own, mon_shared, mon_done = _touch_sets(layout, [f.atoms() for f in monitored])
         #: per robot, the nodes whose visit some monitored clause mentions
         self.monitor_bits = [_bitset(x) | _bitset(mon_shared) for x in mon_own]
