@@ -45,14 +45,12 @@ class _Schedule:
         self.end_time = float(result.end_time)
         self.horizon = max(self.end_time, max(s.end for s in segs))
         self.forbidden: dict[int, list[int]] = {}
-        self.precedence: list[tuple[int, int]] = []
+        self.precedence = instance.precedences
         self.formulas: list[str] = []
         for c in instance.clauses:
             if isinstance(c, SafetyClause):
                 self.forbidden.setdefault(c.node_id, []).append(c.agent_id)
-            elif isinstance(c, SequentialClause):
-                self.precedence.append((c.predecessor_task_id, c.successor_task_id))
-            else:
+            elif not isinstance(c, SequentialClause):
                 self.formulas.append(to_string(c))
         D = self.D
         self.clause_tasks = sorted(
