@@ -1,22 +1,24 @@
 """The report of ``robosched bench``: its markdown tables (:func:`markdown_tables`), beside the
-paper's makespans, the makespan plot (:func:`plot_makespans`) and the report's section of a
-markdown file (:func:`update_markdown`), all read from the records of :mod:`robosched.bench`.
+paper's makespans, the makespan plot (:func:`plot_makespans`), the report's section around them
+(:func:`report_section`) and its place in a markdown file (:func:`update_markdown`), all read
+from the records of :mod:`robosched.bench`.
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from robosched.bench import BOUND, TABLES, unbudgeted_names
+from robosched.bench import BOUND, TABLES, Outputs, unbudgeted_names
 from robosched.methods.budget import PAPER_BUDGETS
 from robosched.run import mean_std, summarize
 from robosched.sim import EpisodeResult
 
-__all__ = ["PAPER", "markdown_tables", "plot_makespans", "update_markdown"]
+__all__ = ["PAPER", "markdown_tables", "plot_makespans", "report_section", "update_markdown"]
 
 
 #: The paper's makespans (Tables III-V) for comparison; None: no successful episode.
@@ -206,6 +208,34 @@ def plot_makespans(
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def report_section(
+    records: Mapping[tuple[Any, ...], dict[str, Any]],
+    paths: Outputs,
+    *,
+    tables: Sequence[str] = ("III", "IV", "V"),
+    methods: Sequence[str] = ("greedy", "ga", "avnr", "ortools", BOUND),
+) -> str:
+    """The bench section of the report ``paths.report``: a heading, what the numbers are, the
+    :func:`markdown_tables` and the plot, with the results file and the plot linked from the
+    report's folder."""
+    data = _link(paths.results, paths.report)
+    return (
+        "### Baselines on the paper's tier seeds\n\n"
+        f"Written by `robosched bench` from [`{data}`]({data}). Makespan: mean ± sd "
+        "over successful episodes (x Greedy's mean); [n]: only n instances finished so far. "
+        "The searching methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s "
+        "stress) or the fraction shown (`budget x0.05`: 1.5/3/6/12 s). Solve s: wall seconds "
+        "per instance.\n\n"
+        + markdown_tables(records, tables=tables, methods=methods)
+        + f"\n![makespans per tier]({_link(paths.plot, paths.report)})\n"
+    )
+
+
+def _link(path: Path, page: Path) -> str:
+    """``path`` as a markdown link from the file ``page``."""
+    return Path(os.path.relpath(path, page.parent)).as_posix()
 
 
 def update_markdown(path: str | Path, block: str) -> Path:

@@ -13,7 +13,6 @@ are, report what finished and write its JSON (``"interrupted": true``) or result
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -369,17 +368,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         finally:
             bar.close()
     records = bench.load_results(paths.results)
-    data = _link(paths.results, paths.report)
-    block = (
-        "### Baselines on the paper's tier seeds\n\n"
-        f"Written by `robosched bench` from [`{data}`]({data}). Makespan: mean ± sd "
-        "over successful episodes (x Greedy's mean); [n]: only n instances finished so far. "
-        "The searching methods get the paper's budgets (30/60/120/240 s on tiers 1-4, 240 s "
-        "stress) or the fraction shown (`budget x0.05`: 1.5/3/6/12 s). Solve s: wall seconds "
-        "per instance.\n\n"
-        + benchreport.markdown_tables(records, tables=args.tables, methods=methods)
-        + f"\n![makespans per tier]({_link(paths.plot, paths.report)})\n"
-    )
+    block = benchreport.report_section(records, paths, tables=args.tables, methods=methods)
     paths.report.parent.mkdir(parents=True, exist_ok=True)
     benchreport.update_markdown(paths.report, block)
     print(f"wrote {paths.report}", file=sys.stderr)
@@ -389,11 +378,6 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     except ImportError:
         print("robosched bench: no plot (pip install matplotlib)", file=sys.stderr)
     return exit_status(interrupted)
-
-
-def _link(path: Path, page: Path) -> str:
-    """``path`` as a markdown link from the file ``page``."""
-    return Path(os.path.relpath(path, page.parent)).as_posix()
 
 
 def _cmd_render(args: argparse.Namespace) -> int:
