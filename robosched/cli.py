@@ -1,4 +1,4 @@
-"""The ``robosched`` command line: ``gen``, ``run`` and ``render``.
+"""The ``robosched`` command line: ``gen``, ``run``, ``bench`` and ``render``.
 
 Exit status: 0 ok, 2 usage or input error (a message on stderr, never a traceback), 130 after
 Ctrl-C and 143 (128 + SIGTERM) after SIGTERM; ``run`` and ``bench`` stop at either one as they
@@ -7,6 +7,7 @@ are, report what finished and write its JSON (``"interrupted": true``) or result
     robosched gen --seed 437485271 --tier 4 --ltl -o inst.json
     robosched run --tier 4 --ltl --method greedy --json out.json
     robosched run --benchmark evaluation_benchmarks.json --ltl --method greedy
+    robosched bench --tables III --methods greedy ga --seeds 3 --budget-scale 0.05 --out runs/b
     robosched render --tier 1 --ltl -o schedule.png --gif run.gif
 """
 
