@@ -90,8 +90,9 @@ Observation
       ``travel``, ``done``, ``here``;
     - ``global`` ``(5K + 6,)``: ``t``, ``t_left``, ``done_fraction``, ``robots``, ``depots``,
       ``tasks`` (sizes / padding), ``need_k`` (remaining need summed over tasks / (UNIT *
-      max_tasks)), ``effective_need_k`` (the same for effective need), ``need_ratio_k`` (remaining
-      / initial need), ``fleet_cap_k`` (total capacity of the fleet / (UNIT * max_robots)),
+      max_tasks)), ``effective_need_k`` (effective need, clipped at 0 per task, summed over
+      tasks / max_tasks, clipped to 1: not divided by UNIT), ``need_ratio_k`` (remaining /
+      initial need), ``fleet_cap_k`` (total capacity of the fleet / (UNIT * max_robots)),
       ``active_cap_k`` (the same over robots not inactive);
     - ``robot_valid``, ``depot_valid``, ``task_valid``: MultiBinary, 1 for real rows;
     - ``action_mask``: MultiBinary over the flat actions.
