@@ -1,10 +1,7 @@
 """Scheduling methods, by name: the registry that ``robosched run --method NAME`` reads.
 
-Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours),
-``greedy+c`` (greedy+ with its coordination terms on) and ``rollout`` (a lookahead over greedy+),
-plus ``random``. Offline ones plan first and replay the plan in the same shielded simulator:
-``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy
-(:mod:`robosched.aliswc`).
+The methods robosched ships, online and offline, are listed in :mod:`robosched.methods.builtin`;
+``aliswc`` is the learned policy (:mod:`robosched.aliswc`).
 
 The modules point one way: :mod:`~robosched.methods.spec` says what a method is, the methods
 build on it, :mod:`~robosched.methods.registry` looks methods up and loads plugins, and
