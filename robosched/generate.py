@@ -80,11 +80,11 @@ def tier_seeds(count: int = 30) -> tuple[int, ...]:
 
 def tier_ranges(tier: int | str | None) -> Ranges:
     """The generator's ranges for a tier (1-4, ``"stress"``) or the training ranges (None)."""
-    key = _tier_key(tier)
+    key = tier_key(tier)
     return TRAINING_RANGES if key is None else TIERS[key]
 
 
-def _tier_key(tier: int | str | None) -> str | None:
+def tier_key(tier: int | str | None) -> str | None:
     if tier is None:
         return None
     key = str(tier)
@@ -104,7 +104,7 @@ def generate_instance(seed: int, tier: int | str | None = None, *, ltl: bool = F
     if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
         raise ValueError(f"seed must be a non-negative int, got {seed!r}")
     seed = int(seed)
-    key = _tier_key(tier)
+    key = tier_key(tier)
     if ltl and key is None:
         raise ValueError("ltl=True needs a tier: the training ranges have no clause counts")
     ranges = TRAINING_RANGES if key is None else TIERS[key]

@@ -167,12 +167,12 @@ def test_ctrl_c_during_the_mip_is_not_swallowed_by_scip():
 
     from robosched import bounds
 
-    data = bounds._Data(generate_instance(tier_seeds()[0], "1"), Params())
+    data = bounds.Data(generate_instance(tier_seeds()[0], "1"), Params())
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     sender = subprocess.Popen(["sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
     try:
         with pytest.raises(KeyboardInterrupt):
-            bounds._mip(data, time_limit=2.0)
+            bounds.mip_bound(data, time_limit=2.0)
     finally:
         sender.wait()
         signal.signal(signal.SIGINT, previous)

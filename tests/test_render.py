@@ -20,7 +20,7 @@ from robosched.generate import generate_instance, tier_seeds
 from robosched.instance import Instance
 from robosched.methods import greedy
 from robosched.render import render_gif, render_schedule
-from robosched.render.schedule import _Schedule
+from robosched.render.schedule import Schedule
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params
 from robosched.sim.masks import MOVE
@@ -197,7 +197,7 @@ def test_large_instance_renders(tmp_path):
 def test_positions_interpolate_moves(tier1):
     """A robot halfway through a MOVE is drawn halfway between its origin and destination."""
     inst, res = tier1
-    sch = _Schedule(inst, res)
+    sch = Schedule(inst, res)
     move = next(s for s in res.segments if s.kind == MOVE and s.end - s.start > 0.5)
     xy, at = sch.positions((move.start + move.end) / 2)
     mid = (sch.xy[move.origin] + sch.xy[move.node]) / 2
@@ -212,7 +212,7 @@ def test_positions_interpolate_moves(tier1):
 def test_task_states_follow_completions_and_precedence(tier1):
     """Tasks count as done from their completion time; a successor is blocked until then."""
     inst, res = tier1
-    sch = _Schedule(inst, res)
+    sch = Schedule(inst, res)
     assert sch.precedence
     a, b = sch.precedence[0]
     before = res.completion_times[a] - 1e-6

@@ -111,7 +111,7 @@ def candidate_scores(
     taking it and following ``base`` to the end (the makespan on success; the rollout's
     penalty otherwise). The simulator is left as it was. These are the labels the policy
     learns from: which candidate is best, and by how much."""
-    from robosched.methods.rollout import _finish  # the rollout's own continuation
+    from robosched.methods.rollout import finish  # the rollout's own continuation
 
     base = base if base is not None else GreedyPlus()
     candidates = base.ranked(sim, robot, sim.mask)[:k]
@@ -120,7 +120,7 @@ def candidate_scores(
     snap = sim.snapshot()
     out = []
     for a in candidates:
-        score, _ = _finish(sim, base, sim.step(a))
+        score, _ = finish(sim, base, sim.step(a))
         sim.restore(snap)
         out.append((a, score))
     return out

@@ -84,9 +84,9 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from robosched.bounds.breakdown import WorkBreakdown, schedule_work, work_breakdown
-from robosched.bounds.data import _Data
-from robosched.bounds.earliest import _earliest
-from robosched.bounds.work import _mip, _work_lp, _work_pure
+from robosched.bounds.data import Data
+from robosched.bounds.earliest import earliest_bound
+from robosched.bounds.work import mip_bound, work_lp_bound, work_pure_bound
 from robosched.instance import Instance
 from robosched.sim import Params
 
@@ -155,13 +155,15 @@ def lower_bound(
     if not isinstance(mip, bool):
         raise TypeError(f"mip must be a bool, got {mip!r}")
     start = time.perf_counter()
-    data = _Data(instance, params)
-    parts = {"earliest": _earliest(data)}
-    lp = _work_lp(data)
-    parts["work_lp" if lp is not None else "work_pure"] = lp if lp is not None else _work_pure(data)
+    data = Data(instance, params)
+    parts = {"earliest": earliest_bound(data)}
+    lp = work_lp_bound(data)
+    parts["work_lp" if lp is not None else "work_pure"] = (
+        lp if lp is not None else work_pure_bound(data)
+    )
     optimal = False
     if mip:
-        res = _mip(data, time_limit=float(time_limit))
+        res = mip_bound(data, time_limit=float(time_limit))
         if res is not None:
             parts["mip"], optimal = res
     best = max(parts, key=lambda n: parts[n])

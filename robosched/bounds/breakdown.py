@@ -10,8 +10,8 @@ from typing import Any
 
 import numpy as np
 
-from robosched.bounds.data import _Data, _groups
-from robosched.bounds.work import _solve_mp
+from robosched.bounds.data import Data, groups
+from robosched.bounds.work import solve_mp
 from robosched.instance import Instance
 from robosched.sim import Params, Segment
 from robosched.sim.masks import LOAD, MOVE, UNLOAD
@@ -56,14 +56,14 @@ def work_breakdown(instance: Instance, *, params: Params | None = None) -> WorkB
         from ortools.linear_solver import pywraplp
     except ImportError:
         return None
-    d = _Data(instance, params)
+    d = Data(instance, params)
     if not d.triples:
         return WorkBreakdown(0.0, 0.0, 0.0, 0.0)
     solver = pywraplp.Solver.CreateSolver("GLOP")
     if solver is None:
         return None
     v: dict[str, Any] = {}
-    if _solve_mp(d, solver, integer=False, groups=_groups(d), variables=v)[0] is None:
+    if solve_mp(d, solver, integer=False, groups=groups(d), variables=v)[0] is None:
         return None
     c = v["costs"]
 

@@ -1,4 +1,4 @@
-"""The quantities every makespan bound of :mod:`robosched.bounds` is built from (:class:`_Data`),
+"""The quantities every makespan bound of :mod:`robosched.bounds` is built from (:class:`Data`),
 and the per-triple costs of the work models, with robots grouped by all but their start depot.
 """
 
@@ -14,7 +14,7 @@ from robosched.sim import Params
 __all__: list[str] = []
 
 
-class _Data:
+class Data:
     """The per-robot, per-(task, type) quantities every bound is built from (times, not
     distances)."""
 
@@ -61,7 +61,7 @@ class _Data:
         return [r for r in range(self.R) if self.cap[r, k] > 0 and self.allowed[r, self.D + t]]
 
 
-def _costs(d: _Data, groups: list[list[int]] | None = None) -> dict[str, np.ndarray]:
+def costs(d: Data, groups: list[list[int]] | None = None) -> dict[str, np.ndarray]:
     """Per triple: the cost of a trip's first useful UNLOAD there (``first``), of a later one
     (``chain``), of the return to a depot after the trip's last (``back``), the extra way of the
     robot's very first trip (``lead``), and how many units one UNLOAD delivers at most (``per``).
@@ -93,7 +93,7 @@ def _costs(d: _Data, groups: list[list[int]] | None = None) -> dict[str, np.ndar
     }
 
 
-def _groups(d: _Data) -> list[list[int]]:
+def groups(d: Data) -> list[list[int]]:
     """Robots that differ only in their start depot, grouped."""
     by: dict[bytes, list[int]] = {}
     for r in range(d.R):

@@ -8,12 +8,12 @@ import math
 
 import numpy as np
 
-from robosched.bounds.data import _Data
+from robosched.bounds.data import Data
 
 __all__: list[str] = []
 
 
-def _earliest(d: _Data) -> float:
+def earliest_bound(d: Data) -> float:
     """Earliest first-delivery times, propagated along the sequential clauses."""
     p, D = d.params, d.D
     release = np.zeros(d.T)  # lower bound on each task's completion without precedence

@@ -1,6 +1,6 @@
 """The work bounds of :mod:`robosched.bounds`: ``work_pure`` (no solver), ``work_lp`` (the
 fractional work model, GLOP) and ``mip`` (the integer model, SCIP), all built by
-:func:`_solve_mp`.
+:func:`solve_mp`.
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from robosched.bounds.data import _costs, _Data, _groups
+from robosched.bounds.data import Data, costs, groups
 
 __all__: list[str] = []
 
@@ -23,12 +23,12 @@ _LP_SLACK = 1e-6
 _MIP_MAX_TRIPLES = 1000
 
 
-def _work_pure(d: _Data) -> float:
+def work_pure_bound(d: Data) -> float:
     """Per-unit costs summed over every subset of types, shared out over the robots that can
     carry one of them: ``M * |R'| >= work(K') - sum_{r in R'} (unload_time + max back_r)``."""
     if not d.triples:
         return 0.0
-    c = _costs(d)
+    c = costs(d)
     p = d.params
     unit = np.minimum(c["first"], c["chain"]) / c["per"] + p.load_time / c["cap"]
     best_unit = np.full((d.T, d.K), math.inf)
@@ -46,7 +46,7 @@ def _work_pure(d: _Data) -> float:
     return out
 
 
-def _work_lp(d: _Data) -> float | None:
+def work_lp_bound(d: Data) -> float | None:
     """The fractional work bound (GLOP), or None when OR-Tools is not installed."""
     try:
         from ortools.linear_solver import pywraplp
@@ -57,11 +57,11 @@ def _work_lp(d: _Data) -> float | None:
     solver = pywraplp.Solver.CreateSolver("GLOP")
     if solver is None:
         return None
-    return _solve_mp(d, solver, integer=False, groups=_groups(d))[0]
+    return solve_mp(d, solver, integer=False, groups=groups(d))[0]
 
 
-def _solve_mp(
-    d: _Data,
+def solve_mp(
+    d: Data,
     solver: Any,
     *,
     integer: bool,
@@ -75,12 +75,12 @@ def _solve_mp(
     that are the first of their trip / a later one, ``h`` trips whose last useful UNLOAD is
     here, ``e`` / ``b``: the robot's last trip ends / first trip starts here; per ``(r, k)``:
     ``L`` useful loads. ``M`` is at least each robot's work. A group of ``n`` robots (see
-    :func:`_costs`) is one robot with ``n`` times the time: any per-robot solution summed over
+    :func:`costs`) is one robot with ``n`` times the time: any per-robot solution summed over
     the group satisfies the group's constraints. ``variables``, if given, receives the costs
     (``costs``) and the variables by name (``f``, ``g``, ``h``, ``e``, ``b``: lists per triple;
     ``L``: the loads), so that a caller can read the solution.
     """
-    c = _costs(d, groups)
+    c = costs(d, groups)
     p = d.params
     inf = solver.infinity()
     n = len(c["t"])
@@ -160,7 +160,7 @@ def _solve_mp(
     return max(0.0, value - _LP_SLACK * (1.0 + abs(value))), status == solver.OPTIMAL
 
 
-def _mip(d: _Data, *, time_limit: float) -> tuple[float, bool] | None:
+def mip_bound(d: Data, *, time_limit: float) -> tuple[float, bool] | None:
     """The integer work model, one robot per group; None without SCIP or when it is too big to
     solve its root LP within seconds (it would then only prove 0)."""
     if len(d.triples) > _MIP_MAX_TRIPLES:
@@ -176,5 +176,5 @@ def _mip(d: _Data, *, time_limit: float) -> tuple[float, bool] | None:
     # SCIP catches Ctrl-C by default and swallows it (the solve just stops early): leave it to
     # Python, so that an interrupted bench or script really stops
     solver.SetSolverSpecificParametersAsString("misc/catchctrlc = FALSE\n")
-    value, optimal = _solve_mp(d, solver, integer=True)
+    value, optimal = solve_mp(d, solver, integer=True)
     return None if value is None else (value, optimal)

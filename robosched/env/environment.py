@@ -11,7 +11,7 @@ from gymnasium import spaces
 
 from robosched.env.observation import Observer, feature_names, observation_box
 from robosched.errors import InvalidActionError, SimulationError
-from robosched.generate import NUM_TYPES, TIERS, TRAINING_RANGES, _tier_key, generate_instance
+from robosched.generate import NUM_TYPES, TIERS, TRAINING_RANGES, generate_instance, tier_key
 from robosched.instance import Instance
 from robosched.sim import LOAD, MOVE, UNLOAD, Action, Params, Simulator
 
@@ -101,7 +101,7 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
                 "give either instance= (a fixed instance brings its own clauses) or tier=/ltl= "
                 "(drawn instances), not both"
             )
-        self._tier = _tier_key(tier) if instance is None else None
+        self._tier = tier_key(tier) if instance is None else None
         if instance is None and ltl and self._tier is None:
             raise ValueError("ltl=True needs a tier: the training ranges have no clause counts")
         if params is None:

@@ -42,8 +42,8 @@ import random
 from dataclasses import dataclass, field, replace
 
 from robosched.instance import Instance
-from robosched.methods.avnrmodel import AVNRConfig, Request, Routes, _Model, analytic_makespan
-from robosched.methods.avnrmoves import _MOVES, NEIGHBOURHOODS, Move
+from robosched.methods.avnrmodel import AVNRConfig, Model, Request, Routes, analytic_makespan
+from robosched.methods.avnrmoves import MOVES, NEIGHBOURHOODS, Move
 from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.plan import Plan, Stop, replay_plan
 from robosched.methods.spec import Method, resolve_seed
@@ -89,7 +89,7 @@ class AVNRResult:
     stats: AVNRStats
 
 
-def _requests(model: _Model, instance: Instance, rng: random.Random) -> list[Request]:
+def _requests(model: Model, instance: Instance, rng: random.Random) -> list[Request]:
     """Every request of the instance, tasks in precedence order (shuffled within a level).
 
     A demand ``(t, k)`` is one request when some robot that may serve it carries it whole,
@@ -122,7 +122,7 @@ def _requests(model: _Model, instance: Instance, rng: random.Random) -> list[Req
     return out
 
 
-def _construct(model: _Model, requests: list[Request]) -> Routes:
+def _construct(model: Model, requests: list[Request]) -> Routes:
     """Each request, in order, to the capable robot whose analytic finish time ends lowest
     (ties: the smallest growth, then the lowest robot id)."""
     routes: Routes = [[] for _ in range(model.R)]
@@ -141,7 +141,7 @@ def _construct(model: _Model, requests: list[Request]) -> Routes:
     return routes
 
 
-def _plan(model: _Model, routes: Routes) -> Plan:
+def _plan(model: Model, routes: Routes) -> Plan:
     _, _, order = model.schedule(routes)
     return Plan(
         tuple(
@@ -169,7 +169,7 @@ def search(
         raise TypeError(f"config must be an AVNRConfig, got {type(cfg).__name__}")
     clock = budget if isinstance(budget, Deadline) else Deadline(resolve_budget(budget, instance))
     rng = random.Random(resolve_seed(seed, instance))
-    model = _Model(instance, params)
+    model = Model(instance, params)
     cur = _construct(model, _requests(model, instance, rng))
     fin, broken, _ = model.schedule(cur)
     cur_obj = model.objective(fin, broken, cfg)
@@ -199,7 +199,7 @@ def search(
         focus = max(range(model.R), key=fin.__getitem__)
         move = None
         for _ in range(5):
-            move = _MOVES[n](model, cur, rng, focus)
+            move = MOVES[n](model, cur, rng, focus)
             if move is not None:
                 break
         if move is None:
@@ -236,7 +236,7 @@ def search(
         if stale >= cfg.shake_after:  # shaking: random moves away from the best solution
             cur = [list(r) for r in best]
             for _ in range(cfg.shake_moves * level):
-                shake = _MOVES[rng.randrange(2)](model, cur, rng, -1)
+                shake = MOVES[rng.randrange(2)](model, cur, rng, -1)
                 for r, route in (shake or {}).items():
                     cur[r] = route
             fin, broken, _ = model.schedule(cur)

@@ -1,7 +1,7 @@
 """AVNR's solutions and their analytic schedule (:mod:`robosched.methods.avnr`).
 
 A solution gives each robot an ordered list of single-request trips (:class:`Request`);
-:class:`_Model` computes, with the simulator's constants, when each robot serves its requests and
+:class:`Model` computes, with the simulator's constants, when each robot serves its requests and
 the objective the search minimises (options in :class:`AVNRConfig`); :func:`analytic_makespan`
 is its makespan.
 """
@@ -77,7 +77,7 @@ class AVNRConfig:
             raise ValueError(f"AVNRConfig.min_weight must be positive, got {self.min_weight!r}")
 
 
-class _Model:
+class Model:
     """Analytic schedule of request routes on one instance (the simulator's constants)."""
 
     def __init__(self, instance: Instance, params: Params) -> None:
@@ -268,7 +268,7 @@ def analytic_makespan(
     params: Params | None = None,
 ) -> float:
     """The analytic makespan (last delivery) of request ``routes`` (one list per robot)."""
-    model = _Model(instance, params if params is not None else Params())
+    model = Model(instance, params if params is not None else Params())
     if len(routes) != model.R:
         raise ValueError(f"analytic_makespan: {len(routes)} routes for {model.R} robots")
     finish, _, _ = model.schedule([list(r) for r in routes])

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import random
 
-from robosched.methods.avnrmodel import Request, Routes, _Model
+from robosched.methods.avnrmodel import Model, Request, Routes
 
 __all__ = ["NEIGHBOURHOODS"]
 
@@ -27,11 +27,11 @@ def _robot(routes: Routes, rng: random.Random, focus: int, least: int) -> int:
     return rng.choice(ok) if ok else -1
 
 
-def _fits(model: _Model, r: int, qs: list[Request]) -> bool:
+def _fits(model: Model, r: int, qs: list[Request]) -> bool:
     return all(model.eligible(r, q) for q in qs)
 
 
-def _relocate(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
+def _relocate(model: Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
     """Move one request to another position, in its route or another robot's."""
     a = _robot(routes, rng, focus, 1)
     if a < 0:
@@ -47,7 +47,7 @@ def _relocate(model: _Model, routes: Routes, rng: random.Random, focus: int) -> 
     return {a: rest, b: [*routes[b][:j], q, *routes[b][j:]]}
 
 
-def _swap(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
+def _swap(model: Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
     """Exchange two requests (of one route or of two)."""
     a = _robot(routes, rng, focus, 1)
     if a < 0:
@@ -69,7 +69,7 @@ def _swap(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move
     return {a: ra, b: rb}
 
 
-def _two_opt(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
+def _two_opt(model: Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
     """Reverse a stretch of one route."""
     a = _robot(routes, rng, focus, 2)
     if a < 0:
@@ -80,7 +80,7 @@ def _two_opt(model: _Model, routes: Routes, rng: random.Random, focus: int) -> M
     return None if new == route else {a: new}
 
 
-def _or_opt(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
+def _or_opt(model: Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
     """Move a chain of 2-3 consecutive requests elsewhere, in its route or another robot's."""
     a = _robot(routes, rng, focus, 2)
     if a < 0:
@@ -98,7 +98,7 @@ def _or_opt(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Mo
     return {a: rest, b: routes[b][:j] + chain + routes[b][j:]}
 
 
-def _cross(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
+def _cross(model: Model, routes: Routes, rng: random.Random, focus: int) -> Move | None:
     """Exchange a stretch of 1-3 requests of one route with a stretch of 1-3 of another."""
     a = _robot(routes, rng, focus, 1)
     others = [r for r in range(model.R) if routes[r] and r != a]
@@ -114,4 +114,4 @@ def _cross(model: _Model, routes: Routes, rng: random.Random, focus: int) -> Mov
     return {a: ra[:i] + sb + ra[i + la :], b: rb[:j] + sa + rb[j + lb :]}
 
 
-_MOVES = (_relocate, _swap, _two_opt, _or_opt, _cross)
+MOVES = (_relocate, _swap, _two_opt, _or_opt, _cross)

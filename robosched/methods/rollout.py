@@ -80,7 +80,7 @@ def _score(sim: Simulator) -> float:
     return t_max + t_max * (sim.num_tasks - sim.tasks_done)
 
 
-def _finish(sim: Simulator, base: Policy, robot: int | None) -> tuple[float, list[Action]]:
+def finish(sim: Simulator, base: Policy, robot: int | None) -> tuple[float, list[Action]]:
     """Run ``base`` to the end from the current state; its score and the actions it took."""
     actions: list[Action] = []
     while robot is not None:
@@ -148,7 +148,7 @@ def _serve(
         snap = sim.snapshot()
         out = []
         for a in candidates:
-            out.append(_finish(sim, base, sim.step(a)))
+            out.append(finish(sim, base, sim.step(a)))
             sim.restore(snap)
         conn.send(out)
 
@@ -275,7 +275,7 @@ def _rollout(
     # the end game starts once the remaining demand is at most this much
     end_game = sim.remaining_total() * (1.0 - search_from)
     snap = sim.snapshot()
-    best_score, best_plan = _finish(sim, base, robot)  # the base's own episode
+    best_score, best_plan = finish(sim, base, robot)  # the base's own episode
     base_score = best_score
     sim.restore(snap)
     decisions = choices = simulations = improvements = searched = 0
@@ -313,7 +313,7 @@ def _rollout(
                 if deadline.expired():
                     exhausted = True
                     break
-                tried.append((a, _finish(sim, base, sim.step(a))))
+                tried.append((a, finish(sim, base, sim.step(a))))
                 sim.restore(snap)
             if mirrors is not None and remote:
                 for chunk, outs in zip(remote, mirrors.receive(len(remote)), strict=True):

@@ -20,7 +20,7 @@ from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan
 from robosched.methods.spec import Method
-from robosched.methods.vrp import CHUNK, RoutingConfig, RoutingModelData, _ortools, build_model
+from robosched.methods.vrp import CHUNK, RoutingConfig, RoutingModelData, build_model, load_ortools
 from robosched.run import run_episode
 from robosched.sim import EpisodeResult, Params
 from robosched.sim.masks import LOAD, UNLOAD
@@ -202,7 +202,7 @@ def plan_routes(
 ) -> RoutingOutcome:
     """Run Greedy, build the model, search until ``budget`` seconds (or ``deadline``) minus the
     time kept for the replay, and return the solver's plan."""
-    pywrapcp, enums = _ortools()
+    pywrapcp, enums = load_ortools()
     config = config if config is not None else RoutingConfig()
     params = params if params is not None else Params()
     if deadline is None:

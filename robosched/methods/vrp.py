@@ -24,7 +24,7 @@ The model (built by :func:`build_model`):
   clause exactly). Other formulas are not modelled; the replay's shield enforces them.
 
 OR-Tools is an optional dependency (``pip install '.[baselines]'`` in the ltlshield checkout),
-imported lazily (:func:`_ortools`).
+imported lazily (:func:`load_ortools`).
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ _INSTALL = (
 )
 
 
-def _ortools() -> tuple[Any, Any]:
+def load_ortools() -> tuple[Any, Any]:
     try:
         from ortools.constraint_solver import (  # type: ignore[import-untyped]
             pywrapcp,
@@ -181,7 +181,7 @@ def build_model(
         copies_per_depot: depot copies per depot (default: as many as there are chunks of the
             instance divided by the depots, plus 2).
     """
-    pywrapcp, _ = _ortools()
+    pywrapcp, _ = load_ortools()
     params = params if params is not None else Params()
     config = config if config is not None else RoutingConfig()
     D, K, R = instance.num_depots, instance.num_types, instance.num_agents

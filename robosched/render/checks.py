@@ -21,14 +21,14 @@ __all__: list[str] = []
 _MPL_MISSING = "robosched render needs matplotlib: pip install '.[viz]' in the ltlshield checkout"
 
 
-def _require_matplotlib() -> None:
+def require_matplotlib() -> None:
     try:
         import matplotlib  # noqa: F401
     except ImportError as err:
         raise ImportError(_MPL_MISSING) from err
 
 
-def _real(name: str, value: Any) -> float:
+def real(name: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
         raise TypeError(f"{name} must be a number, got {type(value).__name__} {value!r}")
     out = float(value)
@@ -37,15 +37,15 @@ def _real(name: str, value: Any) -> float:
     return out
 
 
-def _positive(name: str, value: Any, *, upper: float | None = None) -> float:
-    out = _real(name, value)
+def positive(name: str, value: Any, *, upper: float | None = None) -> float:
+    out = real(name, value)
     if out <= 0 or (upper is not None and out > upper):
         rng = f"in (0, {upper:g}]" if upper is not None else "positive"
         raise ValueError(f"{name} must be {rng}, got {value!r}")
     return out
 
 
-def _count(name: str, value: Any, *, minimum: int) -> int:
+def count(name: str, value: Any, *, minimum: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int | np.integer):
         raise TypeError(f"{name} must be an int, got {type(value).__name__} {value!r}")
     if value < minimum:
@@ -53,7 +53,7 @@ def _count(name: str, value: Any, *, minimum: int) -> int:
     return int(value)
 
 
-def _out_path(path: Any, suffix: str) -> Path:
+def out_path(path: Any, suffix: str) -> Path:
     if not isinstance(path, str | os.PathLike):
         raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
     out = Path(path)
@@ -62,7 +62,7 @@ def _out_path(path: Any, suffix: str) -> Path:
     return out
 
 
-def _check_inputs(instance: Any, result: Any) -> None:
+def check_inputs(instance: Any, result: Any) -> None:
     if not isinstance(instance, Instance):
         raise TypeError(f"instance must be a robosched.Instance, got {type(instance).__name__}")
     if not isinstance(result, EpisodeResult):

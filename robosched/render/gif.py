@@ -11,10 +11,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.render.checks import _check_inputs, _count, _out_path, _positive, _require_matplotlib
-from robosched.render.map import _formula_title, _map_legend, _MapArtists
-from robosched.render.schedule import _Schedule
-from robosched.render.style import _figure, _Style, _title
+from robosched.render.checks import check_inputs, count, out_path, positive, require_matplotlib
+from robosched.render.map import MapArtists, formula_title, map_legend
+from robosched.render.schedule import Schedule
+from robosched.render.style import Style, figure, summary_title
 from robosched.sim import EpisodeResult
 
 if TYPE_CHECKING:
@@ -108,23 +108,23 @@ def render_gif(
         ValueError: the result has no recorded segments or belongs to another instance, the
             path does not end in ``.gif``, or ``frames`` / ``fps`` / ``dpi`` is out of range.
     """
-    _require_matplotlib()
-    _check_inputs(instance, result)
-    out = _out_path(path, ".gif")
-    n = _count("frames", frames, minimum=2)
-    fps_ = _positive("fps", fps, upper=100)
-    dpi_ = _positive("dpi", dpi, upper=600)
-    sch = _Schedule(instance, result)
-    fig = _figure((6.6, 7.4))
+    require_matplotlib()
+    check_inputs(instance, result)
+    out = out_path(path, ".gif")
+    n = count("frames", frames, minimum=2)
+    fps_ = positive("fps", fps, upper=100)
+    dpi_ = positive("dpi", dpi, upper=600)
+    sch = Schedule(instance, result)
+    fig = figure((6.6, 7.4))
     fig.set_dpi(dpi_)
     ax = fig.add_subplot()
-    style = _Style(sch, map_inches=6.2)
+    style = Style(sch, map_inches=6.2)
     # ids in the circles only where they are legible (at least ~5.5 pixels high)
     legible = style.robot_font * dpi_ / 72 >= 5.5
-    artists = _MapArtists(ax, sch, style, robot_labels=legible)
-    _map_legend(ax, sch, style, ncol=4, robot_labels=legible)
-    _formula_title(ax, sch)
-    fig.suptitle(_title(sch), fontsize=8)
+    artists = MapArtists(ax, sch, style, robot_labels=legible)
+    map_legend(ax, sch, style, ncol=4, robot_labels=legible)
+    formula_title(ax, sch)
+    fig.suptitle(summary_title(sch), fontsize=8)
     artists.update(0.0)
     engine = fig.get_layout_engine()
     if engine is not None:  # lay out once (two passes settle it): every frame has one geometry

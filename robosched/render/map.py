@@ -1,5 +1,5 @@
 """The map of a run (Fig. 5 of the ALIS-WC paper): depots, tasks by status, robots, their routes,
-precedence arrows and safety marks (:class:`_MapArtists`), its legend and the list of the
+precedence arrows and safety marks (:class:`MapArtists`), its legend and the list of the
 other formulas above it.
 """
 
@@ -10,19 +10,19 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from robosched.render.schedule import _arrowheads, _Schedule
+from robosched.render.schedule import Schedule, arrowheads
 from robosched.render.style import (
-    _BLOCKED,
-    _DEPOT,
-    _DONE,
-    _PENDING,
-    _PRECEDENCE,
-    _SAFETY,
-    _WAITING,
-    _rgba,
-    _spread,
-    _Style,
-    _text_on,
+    BLOCKED,
+    DEPOT,
+    DONE,
+    PENDING,
+    PRECEDENCE,
+    SAFETY,
+    WAITING,
+    Style,
+    rgba,
+    spread,
+    text_on,
 )
 
 if TYPE_CHECKING:
@@ -35,7 +35,7 @@ __all__: list[str] = []
 _MAX_FORMULA_LINES = 6
 
 
-class _MapArtists:
+class MapArtists:
     """The map of one axes: static parts drawn once, :meth:`update` moves the rest to a time.
 
     ``dynamic`` lists the artists a frame redraws: those :meth:`update` changes, and the markers
@@ -43,9 +43,7 @@ class _MapArtists:
     drawn once as a background. ``robot_labels`` False leaves out the ids in the robot circles.
     """
 
-    def __init__(
-        self, ax: Axes, sch: _Schedule, style: _Style, *, robot_labels: bool = True
-    ) -> None:
+    def __init__(self, ax: Axes, sch: Schedule, style: Style, *, robot_labels: bool = True) -> None:
         from matplotlib.collections import Collection, LineCollection, PolyCollection
         from matplotlib.patches import FancyArrowPatch
 
@@ -79,7 +77,7 @@ class _MapArtists:
                     tuple(task[b]),
                     arrowstyle="-|>",
                     mutation_scale=11,
-                    color=_PRECEDENCE,
+                    color=PRECEDENCE,
                     linewidth=1.4,
                     shrinkA=shrink,
                     shrinkB=shrink,
@@ -92,7 +90,7 @@ class _MapArtists:
             task[:, 1],
             s=style.task_size,
             marker="s",
-            facecolors=_PENDING,
+            facecolors=PENDING,
             edgecolors="#333333",
             linewidths=0.8,
             zorder=3,
@@ -102,7 +100,7 @@ class _MapArtists:
             dep[:, 1],
             s=style.depot_size,
             marker="^",
-            color=_DEPOT,
+            color=DEPOT,
             edgecolors="#7f0000",
             linewidths=0.8,
             zorder=3,
@@ -151,13 +149,13 @@ class _MapArtists:
                     s=[sizes[i] for i in idx],
                     marker=m,
                     facecolors="none",
-                    edgecolors=_SAFETY,
+                    edgecolors=SAFETY,
                     hatch="/////",
                     linewidths=1.1,
                     zorder=4,
                 )
             ax.scatter(
-                pts[:, 0], pts[:, 1], s=0.45 * style.task_size, marker="x", color=_SAFETY,
+                pts[:, 0], pts[:, 1], s=0.45 * style.task_size, marker="x", color=SAFETY,
                 linewidths=1.3, zorder=5,
             )  # fmt: skip
             off = 0.5 * math.sqrt(style.task_size) * style.pt + 0.003
@@ -170,7 +168,7 @@ class _MapArtists:
                     ha="right",
                     va="bottom",
                     fontsize=style.label_font - 1,
-                    color=_SAFETY,
+                    color=SAFETY,
                     zorder=6,
                 )
         # precedence-blocked tasks: orange hatching and a note, shown per time
@@ -180,7 +178,7 @@ class _MapArtists:
             s=style.task_size,
             marker="s",
             facecolors="none",
-            edgecolors=_BLOCKED,
+            edgecolors=BLOCKED,
             hatch="\\\\\\\\",
             linewidths=1.1,
             zorder=4,
@@ -197,7 +195,7 @@ class _MapArtists:
                 ha="right",
                 va="top",
                 fontsize=style.label_font - 1,
-                color=_BLOCKED,
+                color=BLOCKED,
                 zorder=6,
                 visible=False,
             )
@@ -221,7 +219,7 @@ class _MapArtists:
                 va="center",
                 fontsize=style.robot_font,
                 fontweight="bold",
-                color=_text_on(style.colours[r]),
+                color=text_on(style.colours[r]),
                 zorder=8,
             )
             for r in range(sch.R if robot_labels else 0)
@@ -259,20 +257,20 @@ class _MapArtists:
         self.routes.set_color(route_colours)
         keep = np.ones(len(sch.mv_start), dtype=bool) if whole_route else sch.mv_start < t
         a, b = sch.mv_a[keep][passed], sch.mv_b[keep][passed]
-        self.heads.set_verts(list(_arrowheads(a, b, style.arrow)))
+        self.heads.set_verts(list(arrowheads(a, b, style.arrow)))
         self.heads.set_facecolor(colours[passed].tolist())
         done = sch.done(t)
         waiting = sch.waiting(done)
         fill = np.where(done, 0, 1)
         fill[list(waiting)] = 2
-        palette = np.array([_rgba(_DONE), _rgba(_PENDING), _rgba(_WAITING)])
+        palette = np.array([rgba(DONE), rgba(PENDING), rgba(WAITING)])
         self.tasks.set_facecolor(palette[fill].tolist())
         idx = sorted(waiting)
         self.waiting.set_offsets(sch.xy[sch.D + np.array(idx, dtype=int)].reshape(-1, 2))
         for b, note in self.notes.items():
             note.set_visible(b in waiting)
         xy, at = sch.positions(t)
-        xy = _spread(xy, at, style)
+        xy = spread(xy, at, style)
         self.robots.set_offsets(xy)
         for r, label in enumerate(self.labels):
             label.set_position((xy[r, 0], xy[r, 1]))
@@ -280,17 +278,17 @@ class _MapArtists:
         self.clock.set_text(f"{when}   tasks done {int(done.sum())}/{sch.T}")
 
 
-def _map_legend(
-    ax: Axes, sch: _Schedule, style: _Style, *, ncol: int, robot_labels: bool = True
+def map_legend(
+    ax: Axes, sch: Schedule, style: Style, *, ncol: int, robot_labels: bool = True
 ) -> None:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
     sq = math.sqrt(style.task_size) * 0.75
     handles: list[Any] = [
-        Line2D([], [], ls="", marker="^", ms=sq, mfc=_DEPOT, mec="#7f0000", label="depot"),
-        Line2D([], [], ls="", marker="s", ms=sq, mfc=_PENDING, mec="#333333", label="task pending"),
-        Line2D([], [], ls="", marker="s", ms=sq, mfc=_DONE, mec="#333333", label="task done"),
+        Line2D([], [], ls="", marker="^", ms=sq, mfc=DEPOT, mec="#7f0000", label="depot"),
+        Line2D([], [], ls="", marker="s", ms=sq, mfc=PENDING, mec="#333333", label="task pending"),
+        Line2D([], [], ls="", marker="s", ms=sq, mfc=DONE, mec="#333333", label="task done"),
         Line2D(
             [],
             [],
@@ -305,13 +303,13 @@ def _map_legend(
     ]
     if sch.precedence:
         handles.append(
-            Line2D([], [], lw=1.4, color=_PRECEDENCE, marker=">", ms=5, label="A before B")
+            Line2D([], [], lw=1.4, color=PRECEDENCE, marker=">", ms=5, label="A before B")
         )
         handles.append(
-            Patch(fc=_WAITING, ec=_BLOCKED, hatch="\\\\\\\\", label="blocked (predecessor)")
+            Patch(fc=WAITING, ec=BLOCKED, hatch="\\\\\\\\", label="blocked (predecessor)")
         )
     if sch.forbidden:
-        handles.append(Patch(fc="white", ec=_SAFETY, hatch="/////", label="forbidden (safety)"))
+        handles.append(Patch(fc="white", ec=SAFETY, hatch="/////", label="forbidden (safety)"))
     ax.legend(
         handles=handles,
         loc="upper center",
@@ -324,7 +322,7 @@ def _map_legend(
     )
 
 
-def _formula_title(ax: Axes, sch: _Schedule) -> None:
+def formula_title(ax: Axes, sch: Schedule) -> None:
     """List the clauses that are neither safety nor sequential above the map (they have no
     picture of their own)."""
     if not sch.formulas:

@@ -11,10 +11,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from robosched.instance import Instance
-from robosched.render.checks import _check_inputs, _out_path, _positive, _real, _require_matplotlib
-from robosched.render.map import _formula_title, _map_legend, _MapArtists
-from robosched.render.schedule import _EPS, _Schedule
-from robosched.render.style import _figure, _Style, _title
+from robosched.render.checks import check_inputs, out_path, positive, real, require_matplotlib
+from robosched.render.map import MapArtists, formula_title, map_legend
+from robosched.render.schedule import EPS, Schedule
+from robosched.render.style import Style, figure, summary_title
 from robosched.sim import SLEEP, EpisodeResult
 from robosched.sim.masks import LOAD, MOVE, UNLOAD
 
@@ -34,7 +34,7 @@ _KINDS = (
 )
 
 
-def _gantt(ax: Axes, sch: _Schedule, style: _Style, t: float) -> None:
+def _gantt(ax: Axes, sch: Schedule, style: Style, t: float) -> None:
     from matplotlib.collections import PolyCollection
     from matplotlib.patches import Patch, Rectangle
 
@@ -123,31 +123,31 @@ def render_schedule(
         ValueError: the result has no recorded segments or belongs to another instance, the
             path does not end in ``.png``, or ``time`` / ``dpi`` is out of range.
     """
-    _require_matplotlib()
-    _check_inputs(instance, result)
-    out = _out_path(path, ".png")
-    dpi_ = _positive("dpi", dpi, upper=600)
+    require_matplotlib()
+    check_inputs(instance, result)
+    out = out_path(path, ".png")
+    dpi_ = positive("dpi", dpi, upper=600)
     if title is not None and not isinstance(title, str):
         raise TypeError(f"title must be a str or None, got {type(title).__name__}")
-    sch = _Schedule(instance, result)
+    sch = Schedule(instance, result)
     if time is None:
         t = sch.end_time
     else:
-        t = _real("time", time)
-        if not 0 <= t <= sch.horizon + _EPS:
+        t = real("time", time)
+        if not 0 <= t <= sch.horizon + EPS:
             raise ValueError(f"time must be in [0, {sch.horizon:.4g}] (the run's span), got {t:g}")
     height = max(6.4, min(15.0, 2.6 + 0.17 * sch.R))
-    fig = _figure((15.0, height))
+    fig = figure((15.0, height))
     grid = fig.add_gridspec(1, 2, width_ratios=[1.0, 1.1])
     ax_map = fig.add_subplot(grid[0, 0])
     ax_gantt = fig.add_subplot(grid[0, 1])
-    style = _Style(sch, map_inches=min(6.2, height - 1.6))
-    artists = _MapArtists(ax_map, sch, style)
+    style = Style(sch, map_inches=min(6.2, height - 1.6))
+    artists = MapArtists(ax_map, sch, style)
     artists.update(t, whole_route=time is None)
-    _map_legend(ax_map, sch, style, ncol=4)
-    _formula_title(ax_map, sch)
+    map_legend(ax_map, sch, style, ncol=4)
+    formula_title(ax_map, sch)
     _gantt(ax_gantt, sch, style, t)
     ax_gantt.set_title("schedule", fontsize=10, pad=14)
-    fig.suptitle(title if title is not None else _title(sch), fontsize=11)
+    fig.suptitle(title if title is not None else summary_title(sch), fontsize=11)
     fig.savefig(out, format="png", dpi=dpi_)
     return out

@@ -1,4 +1,4 @@
-"""A recorded run indexed for queries at any time (:class:`_Schedule`): where each robot is, the
+"""A recorded run indexed for queries at any time (:class:`Schedule`): where each robot is, the
 routes travelled so far, which tasks are done or blocked; and the arrowheads along a route.
 """
 
@@ -17,10 +17,10 @@ from robosched.sim.masks import MOVE
 __all__: list[str] = []
 
 
-_EPS = 1e-9
+EPS = 1e-9
 
 
-class _Schedule:
+class Schedule:
     """A recorded run, indexed for queries at any time: positions, routes, task states."""
 
     def __init__(self, instance: Instance, result: EpisodeResult) -> None:
@@ -85,7 +85,7 @@ class _Schedule:
             frac = np.ones(len(self.mv_start))
         else:
             keep = self.mv_start < t
-            dur = np.maximum(self.mv_end - self.mv_start, _EPS)
+            dur = np.maximum(self.mv_end - self.mv_start, EPS)
             frac = np.clip((t - self.mv_start) / dur, 0.0, 1.0)
         a, b, f = self.mv_a[keep], self.mv_b[keep], frac[keep]
         lines = np.stack([a, a + f[:, None] * (b - a)], axis=1)
@@ -94,7 +94,7 @@ class _Schedule:
     def done(self, t: float) -> np.ndarray:
         """Per task: completed by time ``t``."""
         with np.errstate(invalid="ignore"):
-            out: np.ndarray = self.completion <= t + _EPS
+            out: np.ndarray = self.completion <= t + EPS
         return out
 
     def waiting(self, done: np.ndarray) -> dict[int, list[int]]:
@@ -111,7 +111,7 @@ class _Schedule:
 _ARROW_AT = 0.6
 
 
-def _arrowheads(a: np.ndarray, b: np.ndarray, size: float) -> np.ndarray:
+def arrowheads(a: np.ndarray, b: np.ndarray, size: float) -> np.ndarray:
     """Triangles ``(M, 3, 2)`` pointing from ``a`` to ``b``, at ``_ARROW_AT`` of the way."""
     d = b - a
     n = np.linalg.norm(d, axis=1, keepdims=True)

@@ -1,5 +1,5 @@
 """What the map and the Gantt chart share: the colours, marker sizes scaled to the instance
-(:class:`_Style`), robots spread around the node they stand at, the figure and its title.
+(:class:`Style`), robots spread around the node they stand at, the figure and its title.
 """
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from robosched.render.schedule import _Schedule
+from robosched.render.schedule import Schedule
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -18,25 +18,25 @@ if TYPE_CHECKING:
 __all__: list[str] = []
 
 
-_DONE = "#7ccf7c"  # task fill: completed
+DONE = "#7ccf7c"  # task fill: completed
 
 
-_PENDING = "#ffffff"  # task fill: not completed yet
+PENDING = "#ffffff"  # task fill: not completed yet
 
 
-_WAITING = "#fde3c8"  # task fill: not completed, a predecessor is not done
+WAITING = "#fde3c8"  # task fill: not completed, a predecessor is not done
 
 
-_SAFETY = "#d62728"  # safety marks
+SAFETY = "#d62728"  # safety marks
 
 
-_BLOCKED = "#e67e22"  # precedence-blocked hatching and notes
+BLOCKED = "#e67e22"  # precedence-blocked hatching and notes
 
 
-_PRECEDENCE = "#5b2c83"  # precedence arrows
+PRECEDENCE = "#5b2c83"  # precedence arrows
 
 
-_DEPOT = "#e31a1c"
+DEPOT = "#e31a1c"
 
 
 #: Above this many tasks the map leaves out task labels; above this many robots, robot labels
@@ -57,10 +57,10 @@ def _robot_colours(n: int) -> np.ndarray:
     return np.array(colormaps["turbo"](np.linspace(0.04, 0.96, n)))
 
 
-class _Style:
+class Style:
     """Marker sizes and label choices scaled to the instance's size."""
 
-    def __init__(self, sch: _Schedule, map_inches: float) -> None:
+    def __init__(self, sch: Schedule, map_inches: float) -> None:
         x0, y0 = sch.xy.min(axis=0)
         x1, y1 = sch.xy.max(axis=0)
         span = max(x1 - x0, y1 - y0, 1e-6)
@@ -87,7 +87,7 @@ class _Style:
         self.node_radius = 0.5 * math.sqrt(max(self.task_size, self.depot_size)) * self.pt
 
 
-def _spread(xy: np.ndarray, at: np.ndarray, style: _Style) -> np.ndarray:
+def spread(xy: np.ndarray, at: np.ndarray, style: Style) -> np.ndarray:
     """Robots standing at a node are placed on a small ring around it, so that neither hides
     the node nor each other; moving robots stay where they are."""
     out = xy.copy()
@@ -108,19 +108,19 @@ def _spread(xy: np.ndarray, at: np.ndarray, style: _Style) -> np.ndarray:
     return out
 
 
-def _rgba(colour: str) -> tuple[float, float, float, float]:
+def rgba(colour: str) -> tuple[float, float, float, float]:
     from matplotlib.colors import to_rgba
 
     return to_rgba(colour)
 
 
-def _text_on(rgba: np.ndarray) -> str:
+def text_on(rgba: np.ndarray) -> str:
     """Black or white, whichever reads better on the colour."""
     r, g, b = rgba[:3]
     return "black" if 0.299 * r + 0.587 * g + 0.114 * b > 0.55 else "white"
 
 
-def _title(sch: _Schedule) -> str:
+def summary_title(sch: Schedule) -> str:
     inst, res = sch.instance, sch.result
     bits = []
     if inst.tier is not None:
@@ -133,7 +133,7 @@ def _title(sch: _Schedule) -> str:
     return "  ·  ".join(bits)
 
 
-def _figure(size: tuple[float, float]) -> Figure:
+def figure(size: tuple[float, float]) -> Figure:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
