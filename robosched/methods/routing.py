@@ -20,9 +20,9 @@ from robosched.methods.budget import Deadline, resolve_budget
 from robosched.methods.greedy import greedy
 from robosched.methods.plan import Plan, Stop, replay_plan
 from robosched.methods.spec import Method
-from robosched.methods.vrp import CHUNK, RoutingConfig, RoutingModelData, _ortools, build_model
+from robosched.methods.vrp import CHUNK, RoutingConfig, RoutingModelData, build_model, load_ortools
 from robosched.run import run_episode
-from robosched.sim import EpisodeResult, Params, Simulator
+from robosched.sim import EpisodeResult, Params
 from robosched.sim.masks import LOAD, UNLOAD
 
 __all__ = ["ORTOOLS", "RoutingOutcome", "plan_routes", "solve"]
@@ -98,7 +98,7 @@ def _warm_routes(
                 r = min(able, key=lambda v: sum(len(x[1]) for x in trips[v]))
                 spots = [(r, len(trips[r]) - 1)]
             extra.setdefault(spots[0], []).append(node)
-    dist = Simulator(instance).distance
+    dist = instance.node_distances()
     D = instance.num_depots
     free_copies = [list(c) for c in model.copies]
 
@@ -202,7 +202,7 @@ def plan_routes(
 ) -> RoutingOutcome:
     """Run Greedy, build the model, search until ``budget`` seconds (or ``deadline``) minus the
     time kept for the replay, and return the solver's plan."""
-    pywrapcp, enums = _ortools()
+    pywrapcp, enums = load_ortools()
     config = config if config is not None else RoutingConfig()
     params = params if params is not None else Params()
     if deadline is None:

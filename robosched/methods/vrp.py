@@ -24,7 +24,7 @@ The model (built by :func:`build_model`):
   clause exactly). Other formulas are not modelled; the replay's shield enforces them.
 
 OR-Tools is an optional dependency (``pip install '.[baselines]'`` in the ltlshield checkout),
-imported lazily (:func:`_ortools`).
+imported lazily (:func:`load_ortools`).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ import numpy as np
 
 from robosched.errors import MissingDependencyError
 from robosched.instance import Instance
-from robosched.sim import Params, Simulator
+from robosched.sim import Params
 
 __all__ = [
     "CHUNK",
@@ -62,7 +62,7 @@ _INSTALL = (
 )
 
 
-def _ortools() -> tuple[Any, Any]:
+def load_ortools() -> tuple[Any, Any]:
     try:
         from ortools.constraint_solver import (  # type: ignore[import-untyped]
             pywrapcp,
@@ -181,7 +181,7 @@ def build_model(
         copies_per_depot: depot copies per depot (default: as many as there are chunks of the
             instance divided by the depots, plus 2).
     """
-    pywrapcp, _ = _ortools()
+    pywrapcp, _ = load_ortools()
     params = params if params is not None else Params()
     config = config if config is not None else RoutingConfig()
     D, K, R = instance.num_depots, instance.num_types, instance.num_agents
@@ -231,9 +231,9 @@ def build_model(
 
     # matrices over model nodes, in model-node order (index -> node is the identity but for the
     # starts/ends, which the callbacks map themselves)
-    sim = Simulator(instance, params=params)
+    distance = instance.node_distances()
     at = np.array(where)
-    dist = sim.distance[np.maximum(at, 0)][:, np.maximum(at, 0)]
+    dist = distance[np.maximum(at, 0)][:, np.maximum(at, 0)]
     dist[at < 0, :] = 0.0
     dist[:, at < 0] = 0.0
     scale = config.time_scale
@@ -321,7 +321,7 @@ def build_model(
                 routing.VehicleVar(idx).SetValues([-1, *ok])
 
     # sequential clauses: B's chunks after A's last chunk plus the shortest way into B
-    positions = sim.distance
+    positions = distance
     for pred_task, succ_task in instance.precedences:
         a_nodes = [i for k in range(K) for i in chunks.get((pred_task, k), [])]
         b_nodes = [i for k in range(K) for i in chunks.get((succ_task, k), [])]
