@@ -183,6 +183,8 @@ def build_model(
     """
     pywrapcp, _ = load_ortools()
     params = params if params is not None else Params()
+    if not isinstance(params, Params):
+        raise TypeError("params must be a robosched.Params")
     config = config if config is not None else RoutingConfig()
     D, K, R = instance.num_depots, instance.num_types, instance.num_agents
     caps = instance.robot_capacities
