@@ -10,7 +10,25 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol
 
-__all__ = ["ChainForm", "ChainIdiom", "Form", "Idiom", "Marked", "Phrase"]
+__all__ = [
+    "CODE",
+    "FULL_LETTERS",
+    "LETTERS",
+    "STYLES",
+    "ChainForm",
+    "ChainIdiom",
+    "Form",
+    "Idiom",
+    "Marked",
+    "Phrase",
+]
+
+STYLES = ("formal", "casual", "urgent", "explanatory", "brief")
+#: Each style's letter, as the grammar's ``styles`` strings list them.
+CODE = {"formal": "f", "casual": "c", "urgent": "u", "explanatory": "e", "brief": "b"}
+#: The letters of every style, and of the styles that write ``full`` templates (not brief).
+LETTERS = "".join(CODE[style] for style in STYLES)
+FULL_LETTERS = "".join(CODE[style] for style in STYLES if style != "brief")
 
 
 @dataclass(frozen=True, slots=True)
@@ -20,7 +38,7 @@ class Idiom:
     id: str
     full: tuple[str, ...]
     brief: tuple[str, ...] = ()
-    styles: str = "fcue"  # the non-brief styles that may use ``full``
+    styles: str = FULL_LETTERS  # the non-brief styles that may use ``full``
     marker: str | None = None
     reasoned: bool = False  # the template gives its own reason: no explanatory frame
 
@@ -48,7 +66,7 @@ class ChainIdiom:
     id: str
     full: tuple[ChainForm, ...]
     brief: tuple[ChainForm, ...] = ()
-    styles: str = "fcue"
+    styles: str = FULL_LETTERS
     marker: str | None = None
     min_len: int = 2
     reasoned: bool = False
@@ -66,7 +84,7 @@ class Phrase:
 
     id: str
     text: str
-    styles: str = "fcueb"
+    styles: str = LETTERS
     marker: str | None = None
     accepts: str = "any"  # frames: "any", "decl" (a statement), "imp" (a command)
     check: str = ""  # distractors: "pair" (r, p not banned), "free" (t, t2 unordered), "idle"

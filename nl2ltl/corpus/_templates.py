@@ -31,7 +31,16 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-from nl2ltl.corpus._entries import ChainForm, ChainIdiom, Idiom, Marked, Phrase
+from nl2ltl.corpus._entries import (
+    FULL_LETTERS,
+    LETTERS,
+    STYLES,
+    ChainForm,
+    ChainIdiom,
+    Idiom,
+    Marked,
+    Phrase,
+)
 from nl2ltl.schema import NL2LTLError
 
 __all__ = [
@@ -115,7 +124,6 @@ def parse_templates(text: str, *, source: str = "templates.toml") -> Templates:
 # What each group may hold
 # --------------------------------------------------------------------------------------------
 
-_STYLES = ("formal", "casual", "urgent", "explanatory", "brief")
 _SLOT = re.compile(r"\{([^{}]*)\}")
 #: Rule groups: the lists every template names, and the ids that state no constraint.
 _RULES = {
@@ -142,10 +150,12 @@ def _choice(slot: str) -> str:
 @dataclass(frozen=True, slots=True)
 class _Kind:
     """What the phrases of a group may hold: placeholders (None: numbers, and with ``ids`` the
-    distractors' ids), those a phrase holds once, its first words, ``accepts`` and ``check``."""
+    distractors' ids), those a phrase holds once, whether it holds the rule once as ``{s}`` or
+    ``{S}``, its first words, ``accepts`` and ``check``."""
 
     slots: tuple[str, ...] | None = ()
     once: tuple[str, ...] = ()
+    rule_once: bool = False
     starts: str = ""
     accepts: tuple[str, ...] = ("any",)
     checks: tuple[str, ...] = ("",)
@@ -153,7 +163,7 @@ class _Kind:
 
 
 _PHRASES = {
-    "frames": _Kind(("s", "S", "r"), accepts=("any", "decl", "imp")),
+    "frames": _Kind(("s", "S", "r"), rule_once=True, accepts=("any", "decl", "imp")),
     "connectors": _Kind(),
     "joiners": _Kind(("a", "b"), once=("a", "b"), starts="{a}"),
     "mixers": _Kind(("s", "d"), once=("s", "d"), accepts=("any", "contrast")),
@@ -164,9 +174,18 @@ _PHRASES = {
     "asides_after": _Kind(None),
     "asides_before": _Kind(None),
 }
-_NESTED = {"frames": _STYLES, "reasons": ("safety", "order")}
-_GROUPS = (*_RULES, "chain", "imperative", *_PHRASES, "end", "numbers", "nouns", "brief_nouns")
-_GROUPS = (*_GROUPS, "plurals")
+_NESTED = {"frames": STYLES, "reasons": ("safety", "order")}
+_GROUPS = (
+    *_RULES,
+    "chain",
+    "imperative",
+    *_PHRASES,
+    "end",
+    "numbers",
+    "nouns",
+    "brief_nouns",
+    "plurals",
+)
 _NOUN_KINDS = ("robot", "task", "depot", "node")
 _NOUN_FORMS = ("word", "prefix", "hash", "no")
 
@@ -202,7 +221,7 @@ class _Reader:
             else:
                 phrases[name] = self.phrases(f"[{name}]", data[name], kind, slots)
         imperative = self.table("[imperative]", data["imperative"], ("words",), ("words",))
-        end = self.table("[end]", data["end"], _STYLES, _STYLES)
+        end = self.table("[end]", data["end"], STYLES, STYLES)
         plurals = self.table("[plurals]", data["plurals"], ())
         templates = Templates(
             safety=rules["safety"],
@@ -211,7 +230,7 @@ class _Reader:
             chain=self.chains("chain", data["chain"]),
             imperative=frozenset(self.strings("[imperative]", "words", imperative["words"])),
             **phrases,
-            end=MappingProxyType({k: self.string("[end]", k, end[k]) for k in _STYLES}),
+            end=MappingProxyType({k: self.string("[end]", k, end[k]) for k in STYLES}),
             number_ranges=ranges,
             number_words=self.strings("[numbers]", "words", numbers["words"]),
             nouns=self.nouns("[nouns]", data["nouns"]),
@@ -327,7 +346,7 @@ class _Reader:
                     self.string(where, "id", e["id"]),
                     full,
                     brief,
-                    self.styles(where, e.get("styles", "fcue"), "fcue"),
+                    self.styles(where, e.get("styles", FULL_LETTERS), FULL_LETTERS),
                     self.marker(where, e.get("marker"), (*full, *brief)),
                     self.flag(where, "reasoned", e.get("reasoned", False)),
                 )
@@ -356,7 +375,7 @@ class _Reader:
                     self.string(where, "id", e["id"]),
                     full,
                     brief,
-                    self.styles(where, e.get("styles", "fcue"), "fcue"),
+                    self.styles(where, e.get("styles", FULL_LETTERS), FULL_LETTERS),
                     self.marker(where, e.get("marker"), written),
                     min_len,
                     self.flag(where, "reasoned", e.get("reasoned", False)),
@@ -400,7 +419,7 @@ class _Reader:
                     raise self.fail(name, f"{text!r} must hold {{{slot}}} once")
             if not text.startswith(kind.starts):
                 raise self.fail(name, f"{text!r} must start with {kind.starts}")
-            if where.startswith("[frames.") and found.count("{s}") + found.count("{S}") != 1:
+            if kind.rule_once and found.count("{s}") + found.count("{S}") != 1:
                 raise self.fail(name, f"{text!r} must hold the rule once, as {{s}} or {{S}}")
             accepts, check = fields.get("accepts", "any"), fields.get("check", "")
             if accepts not in kind.accepts:
@@ -411,7 +430,7 @@ class _Reader:
                 Phrase(
                     self.string(name, "id", fields["id"]),
                     text,
-                    self.styles(name, fields.get("styles", "fcueb"), "fcueb"),
+                    self.styles(name, fields.get("styles", LETTERS), LETTERS),
                     self.marker(name, fields.get("marker"), (text,)),
                     accepts,
                     check,

@@ -15,6 +15,7 @@ from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, TypeVar
 
+from nl2ltl.corpus._entries import CODE, STYLES
 from nl2ltl.corpus._grammar import (
     BRIEF_NOUNS,
     IMPERATIVE,
@@ -45,9 +46,6 @@ __all__ = [
     "uncapitalise",
 ]
 
-STYLES = ("formal", "casual", "urgent", "explanatory", "brief")
-#: Each style's letter, as the grammar's ``styles`` strings list them.
-CODE = {"formal": "f", "casual": "c", "urgent": "u", "explanatory": "e", "brief": "b"}
 
 _M = TypeVar("_M", bound=Marked)
 
