@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
+from typing import Protocol, TypeVar
 
 from nl2ltl.corpus._grammar import (
     ASIDES_AFTER,
@@ -38,6 +39,21 @@ from nl2ltl.tagging import Mention, node_id
 __all__ = ["RowWriter"]
 
 _EMPHASIS = re.compile(r"\b(never|not|must)\b")
+_T = TypeVar("_T")
+_T_co = TypeVar("_T_co", covariant=True)
+
+
+class _Templated(Protocol[_T_co]):
+    """An idiom with ``full`` templates for the ``styles`` it names, and ``brief`` ones."""
+
+    @property
+    def full(self) -> tuple[_T_co, ...]: ...
+
+    @property
+    def brief(self) -> tuple[_T_co, ...]: ...
+
+    @property
+    def styles(self) -> str: ...
 
 
 class RowWriter(Wording):
@@ -90,21 +106,22 @@ class RowWriter(Wording):
 
     # -- rules -----------------------------------------------------------------------------
 
+    def _templates(self, idiom: _Templated[_T]) -> tuple[_T, ...]:
+        """The idiom's templates of the row's style: ``brief`` for brief rows, else ``full``."""
+        return idiom.brief if self.code == "b" else idiom.full
+
+    def _usable(self, idiom: _Templated[object]) -> bool:
+        """Whether the idiom has templates of the row's style (brief, or full it allows)."""
+        return bool(self._templates(idiom)) and (self.code == "b" or self.code in idiom.styles)
+
     def core(self, group: Group, mode: str) -> tuple[list[Seg], str, bool]:
         """A rule statement without frame: its segments, template kind, and whether reasoned."""
         index = self.next_group
         self.next_group += 1
-        brief = self.code == "b"
         if group.family == "chain":
-            chains = [
-                c
-                for c in CHAIN
-                if (c.brief if brief else c.full)
-                and (brief or self.code in c.styles)
-                and c.min_len <= len(group.first)
-            ]
+            chains = [c for c in CHAIN if self._usable(c) and c.min_len <= len(group.first)]
             chain = self.pick(chains, mode=mode)
-            form = self.rng.choice(chain.brief if brief else chain.full)
+            form = self.rng.choice(self._templates(chain))
             segs = self._chain(form, group.first, index)
             kind = template_kind(form.prefix) if form.prefix else "decl"  # "T3, then T7": no verb
             return [s for s in segs if s != ""], kind, chain.reasoned
@@ -112,8 +129,7 @@ class RowWriter(Wording):
         idioms = [
             i
             for i in table
-            if (i.brief if brief else i.full)
-            and (brief or self.code in i.styles)
+            if self._usable(i)
             and not (i.hard_only and self.level == "simple")  # simple rows: rule numbers only
         ]
         if group.family == "safety":
@@ -125,7 +141,7 @@ class RowWriter(Wording):
             slots = {"A": (group.first, index), "B": (group.second, index)}
         while True:  # an idiom with side ids that no id fits is dropped (safe ones always fit)
             rule = self._choose(idioms, mode)
-            template = self.rng.choice(rule.brief if brief else rule.full)
+            template = self.rng.choice(self._templates(rule))
             extras = self._extras(template, group)
             if extras is not None:
                 break
@@ -142,14 +158,11 @@ class RowWriter(Wording):
         if self.rng.random() < 0.5:
             return None
         mode = next((m for m in ("require", "allow") if m in modes), "never")
-        brief = self.code == "b"
-        idioms = [
-            i for i in LINKED if (i.brief if brief else i.full) and (brief or self.code in i.styles)
-        ]
+        idioms = [i for i in LINKED if self._usable(i)]
         if not self._allowed(idioms, mode):
             return None
         rule = self.pick(idioms, mode=mode)
-        template = self.rng.choice(rule.brief if brief else rule.full)
+        template = self.rng.choice(self._templates(rule))
         first, second = groups
         index = self.next_group
         self.next_group += 2
