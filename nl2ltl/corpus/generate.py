@@ -132,7 +132,7 @@ def _render(
         for j in range(count):
             mode = "require" if held_out == "require" and not groups and j == 0 else ""
             for _ in range(10):  # another phrase when no ids fit this one
-                sentence = row.distractor(plan, mode)
+                sentence = row.distractor(mode)
                 if sentence is not None:
                     extra.append(sentence)
                     break

@@ -24,7 +24,7 @@ from nl2ltl.corpus._grammar import (
     SAFETY,
     Phrase,
 )
-from nl2ltl.corpus.plan import Group, Plan
+from nl2ltl.corpus.plan import Group
 from nl2ltl.corpus.wording import (
     SLOT,
     Seg,
@@ -266,9 +266,9 @@ class RowWriter(Wording):
 
     # -- distractors -----------------------------------------------------------------------
 
-    def distractor(self, plan: Plan, mode: str = "") -> list[Seg] | None:
+    def distractor(self, mode: str = "") -> list[Seg] | None:
         """A sentence that states no constraint, with ids that contradict no rule; or None."""
-        _, segs = self._distractor(plan, mode)
+        _, segs = self._distractor(mode)
         return None if segs is None else capitalise(segs)
 
     def _distractor_clause(self) -> tuple[list[Seg], bool] | None:
@@ -277,7 +277,7 @@ class RowWriter(Wording):
         It can when it speaks of ids a rule could have named (a permission, a lifted ban ...).
         """
         for _ in range(10):
-            phrase, segs = self._distractor(self.plan)
+            phrase, segs = self._distractor()
             if segs is not None:
                 last = segs[-1]
                 assert isinstance(last, str) and last.endswith(".")
@@ -285,14 +285,14 @@ class RowWriter(Wording):
                 return segs, bool(phrase.check)
         return None
 
-    def _distractor(self, plan: Plan, mode: str = "") -> tuple[Phrase, list[Seg] | None]:
+    def _distractor(self, mode: str = "") -> tuple[Phrase, list[Seg] | None]:
         # no repeated fact
         fresh = [d for d in DISTRACTORS if d.text not in self.distractors]
         phrase = self.pick(fresh, mode=mode)
         self.distractors.add(phrase.text)
         for _ in range(20):
             ids = self._draw_ids()
-            if self._consistent(phrase.check, ids, plan):
+            if self._consistent(phrase.check, ids):
                 return phrase, self.numbers(phrase.text, ids)
         return phrase, None
 
@@ -310,9 +310,9 @@ class RowWriter(Wording):
             "p": ("task", rng.randrange(env.num_tasks)) if rng.random() < 0.7 else depot,
         }
 
-    def _consistent(self, check: str, ids: Mapping[str, Mention], plan: Plan) -> bool:
+    def _consistent(self, check: str, ids: Mapping[str, Mention]) -> bool:
         """Whether a distractor on these ids contradicts none of the row's rules."""
-        env = self.env
+        env, plan = self.env, self.plan
         robot = ids["r"][1]
         if check == "pair":
             return all((robot, node_id(*ids[k], env)) not in plan.banned for k in ("p", "d", "t"))
