@@ -14,11 +14,19 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from nl2ltl import tagging
 from nl2ltl.corpus._grammar import GREETINGS, SIGNOFFS, entries
 from nl2ltl.corpus.plan import Plan, weighted
 from nl2ltl.corpus.sentence import RowWriter
 from nl2ltl.corpus.wording import CODE, STYLES, Num, Seg
-from nl2ltl.schema import Environment, TranslationError, canonical_json, chat_row, clause_to_ltl
+from nl2ltl.schema import (
+    Environment,
+    TranslationError,
+    canonical_json,
+    chat_row,
+    clause_to_ltl,
+    parse_user_message,
+)
 from nl2ltl.tagging import Mention
 from nl2ltl.tagging import expand_statements as expand
 
@@ -37,7 +45,7 @@ __all__ = [
 ]
 
 SPLITS = ("train", "simple", "hard")
-ROLES = ("robot", "task", "depot", "node", "pred", "succ", "chain", "none")
+ROLES = (*tagging.ROLES, "none")
 
 IDIOMS: Mapping[str, str | None] = MappingProxyType({e.id: e.marker for e in entries()})
 """Every idiom, frame, connector and distractor id of the grammar -> its held-out marker or None."""
@@ -259,7 +267,7 @@ def _non_negative(name: str, value: Any) -> int:
 
 
 def _text(row: Mapping[str, Any]) -> str:
-    return str(json.loads(row["messages"][1]["content"])["text"])
+    return parse_user_message(row["messages"][1]["content"])[0]
 
 
 def write_corpus(
