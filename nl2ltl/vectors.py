@@ -36,7 +36,7 @@ import numpy as np
 
 from nl2ltl.tagging import Token
 
-__all__ = ["DEFAULT_VECTORS", "WordVectors", "WordVectorsError", "base_forms", "default_vectors"]
+__all__ = ["DEFAULT_VECTORS", "WordVectors", "WordVectorsError", "default_vectors"]
 
 DEFAULT_VECTORS = Path(__file__).with_name("data") / "vectors.safetensors"
 _FORMAT = "nl2ltl-vectors-1"
@@ -51,10 +51,10 @@ _SUFFIXES = (
 )  # fmt: skip
 
 
-def base_forms(word: str) -> list[str]:
+def _base_forms(word: str) -> list[str]:
     """Every base a form may have, unchecked: itself, then each detached suffix's (once).
 
-    >>> base_forms("barring")
+    >>> _base_forms("barring")
     ['barring', 'barre', 'barr']
     """
     out = [word]
@@ -121,7 +121,7 @@ class WordVectors:
         low = word.lower()
         got = index.get(low)
         if got is None:
-            for base in base_forms(low):
+            for base in _base_forms(low):
                 got = index.get(base)
                 if got is None and len(base) > 2 and base[-1] == base[-2] not in "aeiou":
                     got = index.get(base[:-1])  # a doubled consonant: "banned" -> "bann" -> "ban"

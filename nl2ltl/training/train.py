@@ -45,7 +45,7 @@ from nl2ltl.training.examples import exact_match, rows_to_examples
 from nl2ltl.training.network import export_weights, make_batch, network
 from nl2ltl.vectors import WordVectors, default_vectors
 
-__all__ = ["TrainConfig", "main", "train", "trained_ngrams"]
+__all__ = ["TrainConfig", "main", "train"]
 
 
 def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str, int]:
