@@ -29,7 +29,7 @@ from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import Simulator
 from robosched.sim.masks import LOAD, MOVE, Mask
 
-__all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints", "closeness", "hint_scorer"]
+__all__ = ["HINT_DEPTH", "HINT_KINDS", "action_hints", "hint_scorer"]
 
 #: How many of greedy+'s ranked actions are marked (the rollout's k).
 HINT_DEPTH = 3
@@ -83,11 +83,11 @@ def action_hints(
         if kind == "rank":
             out[i] = 1.0 / (1 + rank)
         else:
-            out[i] = 1.0 if rank == 0 else 0.5 * closeness(score, top)
+            out[i] = 1.0 if rank == 0 else 0.5 * _closeness(score, top)
     return out
 
 
-def closeness(score: float, top: float) -> float:
+def _closeness(score: float, top: float) -> float:
     """How near an alternative's greedy+ score is to the first choice's, in [0, 1] (1: a tie).
     Scores are positive (loads, deliveries) or minus a distance (other moves)."""
     if not (math.isfinite(score) and math.isfinite(top)):

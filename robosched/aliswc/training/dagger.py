@@ -27,13 +27,13 @@ from robosched.aliswc.training.workers import weights_of
 if TYPE_CHECKING:
     from robosched.aliswc.training.workers import Executor
 
-__all__ = ["dagger", "dagger_tasks"]
+__all__ = ["dagger"]
 
 #: The first generator seed of DAgger's instances (tier seeds are skipped).
 DAGGER_SEEDS = 1_000_000
 
 
-def dagger_tasks(
+def _dagger_tasks(
     model: ActorCritic,
     seeds: Sequence[int],
     *,
@@ -65,7 +65,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
     """Round ``rnd``'s labelled states."""
     cfg = run.cfg
     seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
-    tasks = dagger_tasks(
+    tasks = _dagger_tasks(
         model,
         seeds,
         shaping=cfg.shaping,
