@@ -10,8 +10,7 @@ value head does not train on them.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import torch
@@ -22,10 +21,7 @@ from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.training.evaluate import checkpoint_round
 from robosched.aliswc.training.imitation import imitation_epoch
 from robosched.aliswc.training.run import Run, progress
-from robosched.aliswc.training.workers import weights_of
-
-if TYPE_CHECKING:
-    from robosched.aliswc.training.workers import Executor
+from robosched.aliswc.training.workers import Executor, play_tasks
 
 __all__ = ["dagger"]
 
@@ -33,45 +29,18 @@ __all__ = ["dagger"]
 DAGGER_SEEDS = 1_000_000
 
 
-def _dagger_tasks(
-    model: ActorCritic,
-    seeds: Sequence[int],
-    *,
-    shaping: float,
-    fraction: float,
-    tier: str | None,
-    first_seed: int = 0,
-) -> list[dict[str, Any]]:
-    """One worker task per instance: the network plays it greedily and the expert labels
-    ``fraction`` of its choice states (a DAgger round's work)."""
-    w, m = weights_of(model), model.cfg.to_dict()
-    return [
-        {
-            "kind": "play",
-            "mode": "dagger",
-            "weights": w,
-            "model": m,
-            "seed": first_seed + i,
-            "instances": [s],
-            "shaping": shaping,
-            "fraction": fraction,
-            "tier": tier,
-        }
-        for i, s in enumerate(seeds)
-    ]
-
-
 def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
     """Round ``rnd``'s labelled states."""
     cfg = run.cfg
     seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
-    tasks = _dagger_tasks(
+    # one task per instance: the network plays it greedily, the expert labels a share
+    tasks = play_tasks(
         model,
-        seeds,
+        mode="dagger",
+        jobs=[(1000 * rnd + i, [s]) for i, s in enumerate(seeds)],
         shaping=cfg.shaping,
-        fraction=cfg.dagger_fraction,
         tier=cfg.tier,
-        first_seed=1000 * rnd,
+        fraction=cfg.dagger_fraction,
     )
     out = StateBuffer(model.cfg, capacity=4096)
     bar = progress(len(tasks), f"DAgger {rnd + 1} (expert labels)")

@@ -7,7 +7,7 @@ on them (computed once per run and kept in its state).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import torch
@@ -15,10 +15,7 @@ import torch
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.training.run import Run
-from robosched.aliswc.training.workers import weights_of
-
-if TYPE_CHECKING:
-    from robosched.aliswc.training.workers import Executor
+from robosched.aliswc.training.workers import Executor, play_tasks
 
 __all__ = ["VALID_SEEDS", "checkpoint_round", "evaluate"]
 
@@ -40,22 +37,14 @@ def evaluate(model: ActorCritic, run: Run, ex: Executor) -> dict[str, float]:
     for s in seeds:
         if str(s) not in ref:
             ref[str(s)] = run_episode(generate_instance(s, cfg.tier), GreedyPlus()).makespan
-    w, m = weights_of(model), model.cfg.to_dict()
     chunks = [seeds[i :: cfg.workers] for i in range(cfg.workers)]
-    tasks = [
-        {
-            "kind": "play",
-            "mode": "eval",
-            "weights": w,
-            "model": m,
-            "seed": i,
-            "instances": c,
-            "shaping": cfg.shaping,
-            "tier": cfg.tier,
-        }
-        for i, c in enumerate(chunks)
-        if c
-    ]
+    tasks = play_tasks(
+        model,
+        mode="eval",
+        jobs=[(i, c) for i, c in enumerate(chunks) if c],
+        shaping=cfg.shaping,
+        tier=cfg.tier,
+    )
     res = [r for out in ex.map(tasks) for r in out["results"]]
     ratios = [r["makespan"] / ref[str(r["seed"])] for r in res]
     dec = sum(r["time"] for r in res) / max(sum(r["decisions"] for r in res), 1)

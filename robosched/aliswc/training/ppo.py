@@ -19,7 +19,7 @@ One update, top to bottom:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import torch
@@ -31,10 +31,7 @@ from robosched.aliswc.model import ActorCritic, action_log_prob, entropy
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.evaluate import evaluate
 from robosched.aliswc.training.run import Run, load_optimizer, progress
-from robosched.aliswc.training.workers import weights_of
-
-if TYPE_CHECKING:
-    from robosched.aliswc.training.workers import Executor
+from robosched.aliswc.training.workers import Executor, play_tasks
 
 __all__ = ["gae", "learning_rate", "ppo", "ppo_update", "rollouts"]
 
@@ -48,22 +45,18 @@ def rollouts(
     """Update ``update``'s sampled episodes: their choice states (episodes numbered apart per
     worker), the episodes' results and the number of env steps."""
     cfg = run.cfg
-    w, m = weights_of(model), model.cfg.to_dict()
     base = PPO_SEEDS + 100_000 * cfg.seed + 1_000 * update
-    tasks = [
-        {
-            "kind": "play",
-            "mode": "ppo",
-            "weights": w,
-            "model": m,
-            "seed": cfg.seed * 1_000_003 + 97 * update + i,
-            "instances": training_seeds(base + 100 * i, 100),
-            "shaping": cfg.shaping,
-            "min_states": cfg.ppo_steps,
-            "tier": cfg.tier,
-        }
-        for i in range(cfg.workers)
-    ]
+    tasks = play_tasks(
+        model,
+        mode="ppo",
+        jobs=[
+            (cfg.seed * 1_000_003 + 97 * update + i, training_seeds(base + 100 * i, 100))
+            for i in range(cfg.workers)
+        ],
+        shaping=cfg.shaping,
+        tier=cfg.tier,
+        min_states=cfg.ppo_steps,
+    )
     buf = StateBuffer(model.cfg, capacity=cfg.ppo_steps * cfg.workers + 4096)
     results: list[dict[str, Any]] = []
     steps = 0

@@ -1,6 +1,7 @@
 """The rollouts of a training run, as tasks for worker processes.
 
-A task is a plain dict (what a worker process receives); :func:`play_task` runs one:
+A task is a plain dict (what a worker process receives); :func:`play_task` runs one
+(:func:`play_tasks` builds the ``"play"`` ones):
 
 - ``"demo"``: an expert episode (:func:`~robosched.aliswc.expert.expert_demonstration`);
 - ``"states"``: a demonstration replayed into labelled states
@@ -19,7 +20,7 @@ from __future__ import annotations
 
 import multiprocessing
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -37,7 +38,9 @@ from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.policy import AliswcPolicy, with_hint
 from robosched.aliswc.search import scorer_task
 
-__all__ = ["Executor", "play_task", "weights_of"]
+__all__ = ["Executor", "play_task", "play_tasks", "weights_of"]
+
+_PLAY_MODES = ("ppo", "dagger", "eval")
 
 
 def weights_of(model: ActorCritic) -> dict[str, np.ndarray]:
@@ -49,6 +52,53 @@ def _model_from(weights: dict[str, np.ndarray], mcfg: dict[str, Any]) -> ActorCr
     model = ActorCritic(ModelConfig.from_dict(mcfg))
     model.load_state_dict({k: torch.from_numpy(v) for k, v in weights.items()})
     return model.eval()
+
+
+def play_tasks(
+    model: ActorCritic,
+    *,
+    mode: str,
+    jobs: Iterable[tuple[int, Sequence[int]]],
+    shaping: float,
+    tier: str | None,
+    min_states: int | None = None,
+    fraction: float | None = None,
+) -> list[dict[str, Any]]:
+    """One ``"play"`` task per ``(seed, instances)`` job, all with the network's current weights.
+
+    ``min_states`` (mode ``"ppo"``: choice states to record) and ``fraction`` (mode
+    ``"dagger"``: the share of choice states the expert labels) are given in their mode only.
+
+    Raises:
+        ValueError: an unknown mode, or ``min_states`` / ``fraction`` given or missing against
+            the mode.
+    """
+    if mode not in _PLAY_MODES:
+        raise ValueError(f"play_tasks: mode must be one of {_PLAY_MODES}, got {mode!r}")
+    if (min_states is None) == (mode == "ppo"):
+        raise ValueError(f"play_tasks: min_states is given in mode 'ppo' only (mode {mode!r})")
+    if (fraction is None) == (mode == "dagger"):
+        raise ValueError(f"play_tasks: fraction is given in mode 'dagger' only (mode {mode!r})")
+    own: dict[str, Any] = {}
+    if mode == "ppo":
+        own["min_states"] = min_states
+    if mode == "dagger":
+        own["fraction"] = fraction
+    w, m = weights_of(model), model.cfg.to_dict()
+    return [
+        {
+            "kind": "play",
+            "mode": mode,
+            "weights": w,
+            "model": m,
+            "seed": seed,
+            "instances": instances,
+            "shaping": shaping,
+            **own,
+            "tier": tier,
+        }
+        for seed, instances in jobs
+    ]
 
 
 def play_task(task: dict[str, Any]) -> dict[str, Any]:
