@@ -45,6 +45,12 @@ def _demo_seeds(run: Run) -> list[int]:
     return training_seeds(DEMO_SEEDS + 10_000 * run.cfg.seed, run.cfg.demos)
 
 
+def _held_demos(run: Run) -> list[Demonstration]:
+    """The demonstrations of the run's seeds that ``demos.jsonl`` holds, in file order."""
+    wanted = set(_demo_seeds(run))
+    return [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
+
+
 def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
     """The run's demonstrations, collecting those ``demos.jsonl`` does not hold yet."""
     cfg = run.cfg
@@ -61,8 +67,7 @@ def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
                 out.flush()
                 bar.update()
         bar.close()
-    wanted = set(seeds)
-    return [d for d in load_demonstrations(path) if d.seed in wanted]
+    return _held_demos(run)
 
 
 def demo_states(
@@ -125,8 +130,7 @@ def imitation_data(run: Run, mcfg: ModelConfig, ex: Executor) -> StateBuffer:
         with np.load(cache) as z:
             buf = StateBuffer.from_arrays(mcfg, {k: z[k] for k in z.files})
     else:
-        wanted = set(_demo_seeds(run))
-        demos = [d for d in load_demonstrations(run.dir / "demos.jsonl") if d.seed in wanted]
+        demos = _held_demos(run)
         buf = StateBuffer(mcfg, capacity=1 << 16)
         tasks = [
             {
