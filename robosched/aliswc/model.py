@@ -38,6 +38,7 @@ __all__ = [
     "action_log_prob",
     "entropy",
     "join_action",
+    "join_actions",
     "masked_log_probs",
     "split_action",
     "split_mask",
@@ -77,6 +78,13 @@ def split_action(flat: Tensor, cfg: ModelConfig) -> tuple[Tensor, Tensor, Tensor
     dest = torch.where(op == 0, flat, 0)
     cargo = torch.where(op == 1, flat - n, 0)
     return op, dest, cargo
+
+
+def join_actions(op: Tensor, dest: Tensor, cargo: Tensor, cfg: ModelConfig) -> Tensor:
+    """Head choices as flat actions (the env's layout): :func:`join_action` on tensors, the
+    inverse of :func:`split_action`."""
+    n, k = cfg.max_nodes, cfg.num_types
+    return torch.where(op == 0, dest, torch.where(op == 1, n + cargo, n + k))
 
 
 def _mlp(i: int, h: int, o: int) -> nn.Sequential:

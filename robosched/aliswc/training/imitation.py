@@ -18,7 +18,7 @@ from torch import nn
 
 from robosched.aliswc.config import ModelConfig
 from robosched.aliswc.data import StateBuffer, policy_outputs
-from robosched.aliswc.model import ActorCritic, action_log_prob, split_action
+from robosched.aliswc.model import ActorCritic, action_log_prob, join_actions, split_action
 from robosched.aliswc.training.evaluate import checkpoint_round
 from robosched.aliswc.training.run import Run, load_optimizer
 
@@ -31,8 +31,10 @@ __all__ = ["behaviour_cloning", "imitation_epoch", "imitation_loss"]
 def imitation_loss(
     logp: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
     action: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
-    buf: StateBuffer,
-    idx: np.ndarray,
+    cand: torch.Tensor,
+    regret: torch.Tensor,
+    hint: torch.Tensor,
+    *,
     temperature: float,
     deviation_weight: float,
     mcfg: ModelConfig,
@@ -40,22 +42,22 @@ def imitation_loss(
     """Cross-entropy against soft labels over the expert's scored candidates (weight
     ``exp(-regret / temperature)``), or against the action where a state has none.
 
+    ``cand``, ``regret`` and ``hint`` are the batch's rows of the buffer's columns of those
+    names (``cand`` as int64, ``hint`` as float32).
+
     The states where greedy+'s first choice is not the best (under 3% of them, but they are
     all the expert knows beyond greedy+) weigh ``1 + deviation_weight``; without that the
     network learns to copy greedy+ (docs/aliswc.md)."""
-    cand = torch.from_numpy(buf["cand"][idx].astype(np.int64))
-    regret = torch.from_numpy(buf["regret"][idx])
     has = cand >= 0
     weight = torch.where(has, -regret / max(temperature, 1e-6), -torch.inf)
     target = torch.softmax(weight, dim=1).nan_to_num(0.0)
-    soft = torch.zeros(len(idx))
+    soft = torch.zeros(len(cand))
     for j in range(cand.shape[1]):
         lp = action_log_prob(logp, split_action(cand[:, j].clamp(min=0), mcfg))
         soft = soft - torch.where(has[:, j], target[:, j] * lp, 0.0)
     hard = -action_log_prob(logp, action)
     # candidates are in greedy+'s order, except that an expert action outside its top k comes
     # first: the hint's top entry marks greedy+'s own choice
-    hint = torch.from_numpy(buf["hint"][idx].astype(np.float32))
     top = hint.argmax(1, keepdim=True)
     top_regret = torch.where(cand == top, regret, 0.0).sum(1)
     weight_state = 1.0 + deviation_weight * (top_regret > 0.05).float()
@@ -83,8 +85,18 @@ def imitation_epoch(
     model.train()
     for idx in tqdm(batches, desc=desc, unit="batch", file=sys.stderr, dynamic_ncols=True):
         logp, action, value = policy_outputs(model, buf, idx)
+        cand = torch.from_numpy(buf["cand"][idx].astype(np.int64))
+        regret = torch.from_numpy(buf["regret"][idx])
+        hint = torch.from_numpy(buf["hint"][idx].astype(np.float32))
         loss = imitation_loss(
-            logp, action, buf, idx, cfg.label_temperature, cfg.deviation_weight, model.cfg
+            logp,
+            action,
+            cand,
+            regret,
+            hint,
+            temperature=cfg.label_temperature,
+            deviation_weight=cfg.deviation_weight,
+            mcfg=model.cfg,
         )
         has_ret = torch.from_numpy(buf["episode"][idx] >= 0)
         target = (buf.extra("ret", idx) - mean) / std
@@ -99,18 +111,10 @@ def imitation_epoch(
             hit = lop.argmax(1) == op
             hit &= torch.where(op == 0, ldest.argmax(1) == dest, True)
             hit &= torch.where(op == 1, lcargo.argmax(1) == cargo, True)
-            nodes, k = model.cfg.max_nodes, model.cfg.num_types
-            pop = lop.argmax(1)
-            pred = torch.where(
-                pop == 0,
-                ldest.argmax(1),
-                torch.where(pop == 1, nodes + lcargo.argmax(1), nodes + k),
-            )
-            cand = torch.from_numpy(buf["cand"][idx].astype(np.int64))
+            pred = join_actions(lop.argmax(1), ldest.argmax(1), lcargo.argmax(1), model.cfg)
             scored = cand[:, 0] >= 0
             match = cand == pred.unsqueeze(1)
-            reg = torch.from_numpy(buf["regret"][idx])
-            best += float((match & (reg <= 1e-6)).any(1)[scored].float().sum())
+            best += float((match & (regret <= 1e-6)).any(1)[scored].float().sum())
             n_scored += int(scored.sum())
         tot += float(loss.detach()) * len(idx)
         acc += float(hit.float().sum())
