@@ -41,7 +41,6 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.policy import load_checkpoint
 from robosched.aliswc.training.config import TrainConfig
@@ -82,15 +81,12 @@ def train(cfg: TrainConfig) -> Path:
                 expert_vs_greedy_plus=float(np.mean([d.makespan / d.base_makespan for d in demos])),
             )
             run.save_state()
-        imitation: StateBuffer | None = None
         if st["phase"] in ("bc", "dagger"):
             imitation = imitation_data(run, mcfg, ex)
-        if st["phase"] == "bc":
-            assert imitation is not None
-            behaviour_cloning(model, run, ex, imitation, rng)
-        if st["phase"] == "dagger":
-            assert imitation is not None
-            dagger(model, run, ex, imitation, rng)
+            if st["phase"] == "bc":
+                behaviour_cloning(model, run, ex, imitation, rng)  # moves on to "dagger"
+            if st["phase"] == "dagger":
+                dagger(model, run, ex, imitation, rng)
         if st["phase"] == "ppo":
             ppo(model, run, ex, rng)
         if st["phase"] == "search":
