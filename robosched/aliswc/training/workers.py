@@ -182,10 +182,6 @@ def _play(task: dict[str, Any]) -> dict[str, Any]:
     return {"states": buf.arrays(), "results": results, "steps": steps}
 
 
-def _worker_init() -> None:
-    torch.set_num_threads(1)
-
-
 class Executor:
     """Runs worker tasks in local processes (in this process with one worker)."""
 
@@ -193,7 +189,7 @@ class Executor:
         self.pool: Any = None
         if workers > 1:
             ctx = multiprocessing.get_context("spawn")  # torch's threads do not survive fork
-            self.pool = ctx.Pool(workers, initializer=_worker_init)
+            self.pool = ctx.Pool(workers)
 
     def map(self, tasks: list[dict[str, Any]]) -> Iterable[dict[str, Any]]:
         """The tasks' results, in completion order."""
