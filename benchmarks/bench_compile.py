@@ -71,6 +71,7 @@ from tests.peer import (
     PeerDFA,
     first_disagreement,
     letters_of,
+    mona_program,
     peer_names,
     peer_states_nonempty,
     read_mona,
@@ -251,8 +252,7 @@ def measure(
     peer_text = to_peer(f, names)
 
     def raw() -> PeerDFA:
-        program = base.MonaProgram(parser(peer_text)).mona_program()
-        return read_mona(run_mona(program, args.peer_timeout))
+        return read_mona(run_mona(mona_program(parser, base, peer_text), args.peer_timeout))
 
     mona_s, _ = median_time(raw, args.repeats, budget_s=args.peer_budget)
     peer = raw()

@@ -60,6 +60,7 @@ from tests.peer import (
     first_disagreement,
     first_disagreement_cubes,
     letters_of,
+    mona_program,
     peer_names,
     peer_states_nonempty,
     peer_states_nonempty_cubes,
@@ -134,17 +135,6 @@ def _one_line(text: str, limit: int = 120) -> str:
     return " ".join(text.split())[:limit]
 
 
-def _generate(parser: Any, base: Any, peer_text: str) -> str:
-    """ltlf2dfa's MONA program; its parser recurses once per level of nesting (a chain of a
-    couple of hundred nexts passes Python's default limit), so the limit is raised meanwhile."""
-    old = sys.getrecursionlimit()
-    sys.setrecursionlimit(max(old, 20_000))
-    try:
-        return base.MonaProgram(parser(peer_text)).mona_program()
-    finally:
-        sys.setrecursionlimit(old)
-
-
 def measure_peer(
     peer_text: str, parser: Any, base: Any, args: argparse.Namespace, row: Row
 ) -> PeerDFA | None:
@@ -156,7 +146,7 @@ def measure_peer(
     while len(monas) < args.repeats and (not monas or spent < args.budget):
         try:
             t0 = time.perf_counter()
-            program = _with_alarm(lambda: _generate(parser, base, peer_text), args.mona_timeout)
+            program = _with_alarm(lambda: mona_program(parser, base, peer_text), args.mona_timeout)
             t1 = time.perf_counter()
             memory = int(args.memory_gb * 2**30) if args.memory_gb else None
             out = run_mona(program, args.mona_timeout, memory_bytes=memory)

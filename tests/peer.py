@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import resource
 import subprocess
+import sys
 import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -56,10 +57,22 @@ from ltlshield.syntax import (
 Letter = tuple[int, frozenset[Atom], frozenset[str]]
 
 
+def mona_program(parser: Any, base: Any, text: str) -> str:
+    """ltlf2dfa's MONA program for ``text`` (peer syntax). Its parser recurses once per level of
+    nesting (a chain of a couple of hundred nexts passes Python's default limit), so the limit is
+    raised meanwhile."""
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 20_000))
+    try:
+        program: str = base.MonaProgram(parser(text)).mona_program()
+        return program
+    finally:
+        sys.setrecursionlimit(old)
+
+
 def peer_automaton(parser: object, base: object, text: str, timeout_s: float = 60) -> PeerDFA:
     """The peer's automaton for ``text`` (peer syntax): ltlf2dfa's MONA program, run privately."""
-    program = base.MonaProgram(parser(text)).mona_program()  # type: ignore[attr-defined,operator]
-    return read_mona(run_mona(program, timeout_s))
+    return read_mona(run_mona(mona_program(parser, base, text), timeout_s))
 
 
 # ---------------------------------------------------------------------------------------------
