@@ -10,12 +10,13 @@ the language's.
 
 For each family and n (until ``--max-n``):
 
-* ours: ``ltlshield.compile(text)`` (the formula's node where the grammar cannot read its text
-  yet: column ``in``), median of ``--repeats`` runs, in a forked child that is killed after
-  ``--timeout`` seconds per run (and held to ``--memory-gb``), so a hang never stops the run. A
-  first run under a second counts as warm-up. A family stops once ours fails twice in a row.
-  The peer is held to ``--mona-timeout`` and the same memory (MONA runs out of memory on some
-  chains of a few dozen nexts: ``timeout``/``memory`` in its columns).
+* ours: ``ltlshield.compile(text)`` (the formula's node where the text nests deeper than the
+  parser reads, as deadline-x does from n = 100: column ``in``), median of ``--repeats`` runs, in
+  a forked child that is killed after ``--timeout`` seconds per run (and held to
+  ``--memory-gb``), so a hang never stops the run. A first run under a second counts as warm-up.
+  A family stops once ours fails twice in a row. The peer is held to ``--mona-timeout`` and the
+  same memory (MONA runs out of memory on some chains of a few dozen nexts: ``timeout``/``memory``
+  in its columns).
 * the peer: ltlf2dfa's MONA program for the same formula (``gen ms``: ltlf2dfa's parse and program
   text) and MONA's run on it (``mona ms``: ``mona -q -u -w``, process start included), medians,
   via tests/peer.py. ``ratio`` is ours / MONA's run, ``ratio+gen`` ours / (gen + MONA).
@@ -40,7 +41,7 @@ import subprocess
 import sys
 import time
 import traceback
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -53,7 +54,7 @@ from hard_families import FAMILIES, Family
 import ltlshield
 from ltlshield import parse
 from ltlshield.printer import to_string
-from ltlshield.syntax import Formula
+from ltlshield.syntax import Atom, Formula
 from tests.peer import (
     MonaOutOfMemory,
     PeerDFA,
@@ -82,7 +83,7 @@ class Row:
     n: int
     formula: str
     atoms: int
-    input: str  # "text": compile(text); "node": the grammar cannot read the text yet
+    input: str  # "text": compile(text); "node": compile(node), the text nests too deep to parse
     ours_ms: float | None = None  # None: see ours_status
     ours_runs: int = 0
     ours_status: str = "ok"  # ok, timeout, memory, error: ...
@@ -173,7 +174,11 @@ def measure_peer(
 
 
 def _child(
-    conn: Any, subject: str | Formula, f: Formula, peer: PeerDFA | None, args: argparse.Namespace
+    conn: Any,
+    subject: str | Formula,
+    names: Mapping[Atom, str],
+    peer: PeerDFA | None,
+    args: argparse.Namespace,
 ) -> None:
     """In the forked child: compile (timed runs, one message each), then compare with the peer."""
     try:
@@ -196,7 +201,6 @@ def _child(
         conn.send(("compiled", statistics.median(samples), len(samples), ours.num_states))
         if peer is None:
             return
-        names = peer_names(sorted(f.atoms(), key=str))
         if len(ours.atoms) <= LETTER_CHECK_ATOMS:
             how = "letters"
             letters = letters_of(ours.atoms, names)
@@ -218,12 +222,16 @@ def _child(
 
 
 def measure_ours(
-    subject: str | Formula, f: Formula, peer: PeerDFA | None, args: argparse.Namespace, row: Row
+    subject: str | Formula,
+    names: Mapping[Atom, str],
+    peer: PeerDFA | None,
+    args: argparse.Namespace,
+    row: Row,
 ) -> None:
     """Our compile in a forked child (killed after ``--timeout`` s per run), then the check."""
     ctx = multiprocessing.get_context("fork")
     recv, send = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(send, subject, f, peer, args), daemon=True)
+    proc = ctx.Process(target=_child, args=(send, subject, names, peer, args), daemon=True)
     proc.start()
     send.close()
     try:
@@ -267,10 +275,9 @@ def measure_ours(
         recv.close()
 
 
-def subject_of(f: Formula) -> tuple[str | Formula, str]:
+def subject_of(f: Formula, text: str) -> tuple[str | Formula, str]:
     """What ``compile`` is given: the formula's text when it parses back to the same formula,
-    else the node itself (bounded operators, until the grammar reads them)."""
-    text = to_string(f)
+    else the node itself (a text that nests deeper than the parser reads)."""
     try:
         same = parse(text) == f
     except Exception:
@@ -280,12 +287,12 @@ def subject_of(f: Formula) -> tuple[str | Formula, str]:
 
 def measure(family: Family, n: int, parser: Any, base: Any, args: argparse.Namespace) -> Row:
     f = family.make(n)
-    subject, kind = subject_of(f)
     text = to_string(f)
+    subject, kind = subject_of(f, text)
     row = Row(family=family.name, n=n, formula=text, atoms=len(f.atoms()), input=kind)
     names = peer_names(sorted(f.atoms(), key=str))
     peer = measure_peer(to_peer(f, names), parser, base, args, row)
-    measure_ours(subject, f, peer, args, row)
+    measure_ours(subject, names, peer, args, row)
     return row
 
 
