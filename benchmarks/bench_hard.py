@@ -58,13 +58,9 @@ from ltlshield.syntax import Atom, Formula
 from tests.peer import (
     MonaOutOfMemory,
     PeerDFA,
-    first_disagreement,
-    first_disagreement_cubes,
-    letters_of,
+    compare,
     mona_program,
     peer_names,
-    peer_states_nonempty,
-    peer_states_nonempty_cubes,
     read_mona,
     run_mona,
     to_peer,
@@ -201,15 +197,9 @@ def _child(
         conn.send(("compiled", statistics.median(samples), len(samples), ours.num_states))
         if peer is None:
             return
-        if len(ours.atoms) <= LETTER_CHECK_ATOMS:
-            how = "letters"
-            letters = letters_of(ours.atoms, names)
-            peer_states = peer_states_nonempty(peer, [x for _, _, x in letters])
-            word = first_disagreement(ours, peer, letters)
-        else:
-            how = "cubes"
-            peer_states = peer_states_nonempty_cubes(ours, peer, names)
-            word = first_disagreement_cubes(ours, peer, names)
+        cubes = len(ours.atoms) > LETTER_CHECK_ATOMS
+        how = "cubes" if cubes else "letters"
+        peer_states, word = compare(ours, peer, names, cubes=cubes)
         witness = None if word is None else [sorted(map(str, e)) for e in word]
         conn.send(("checked", how, peer_states, word is None, witness))
     except MemoryError:

@@ -500,3 +500,25 @@ def peer_states_nonempty_cubes(ours: Automaton, peer: PeerDFA, names: Mapping[At
         if len(ids) == count:
             return count
         count = len(ids)
+
+
+# ---------------------------------------------------------------------------------------------
+# Both comparisons behind one call
+
+
+def compare(
+    ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str], *, cubes: bool
+) -> tuple[int, list[frozenset[Atom]] | None]:
+    """The peer's state count over non-empty traces and a shortest non-empty word on which the
+    languages differ (None: the same language), letter by letter or, with ``cubes``, over cubes
+    (no enumeration of the letters, for many atoms)."""
+    if cubes:
+        return (
+            peer_states_nonempty_cubes(ours, peer, names),
+            first_disagreement_cubes(ours, peer, names),
+        )
+    letters = letters_of(ours.atoms, names)
+    return (
+        peer_states_nonempty(peer, [p for _, _, p in letters]),
+        first_disagreement(ours, peer, letters),
+    )

@@ -36,6 +36,7 @@ from ltlshield.syntax import (
 )
 from tests.peer import (
     bounded_disagreements,
+    compare,
     first_disagreement,
     first_disagreement_cubes,
     letters_of,
@@ -77,12 +78,12 @@ def check_against_peer(parser: Any, f: Formula) -> None:
     where = f"ltlshield {f} | peer {text} | atoms {names}"
     bad = bounded_disagreements(ours, peer, letters, MAX_WORD_LENGTH)
     assert not bad, (where, f"{len(bad)} words differ, e.g.", bad[:5])
-    word = first_disagreement(ours, peer, letters)
+    expected, word = compare(ours, peer, names, cubes=False)
     assert word is None, (where, [sorted(map(str, e)) for e in word])
-    expected = peer_states_nonempty(peer, [p for _, _, p in letters])
     assert ours.num_states == expected, (where, ours.num_states, expected)
-    assert first_disagreement_cubes(ours, peer, names) is None, where
-    assert peer_states_nonempty_cubes(ours, peer, names) == expected, where
+    cube_states, cube_word = compare(ours, peer, names, cubes=True)
+    assert cube_word is None, where
+    assert cube_states == expected, where
 
 
 a, b, c = Atom("a"), Atom("b"), Atom("c")
