@@ -52,21 +52,11 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
-    Equiv,
     Finally,
     Formula,
-    Globally,
-    Implies,
-    Next,
-    Not,
     Or,
-    Release,
-    StrongNext,
-    StrongRelease,
-    Until,
-    WeakUntil,
-    Xor,
 )
+from tests.operators import BINARY, UNARY
 from tests.peer import (
     PeerDFA,
     first_disagreement,
@@ -115,21 +105,8 @@ DWYER: list[tuple[str, str]] = [
     ("response-chain/global", "G (p -> F (s & X[!] F t))"),
 ]
 
-_UNARY_OPS: tuple[Callable[[Formula], Formula], ...] = (
-    Not,
-    Next,
-    StrongNext,
-    Finally,
-    Globally,
-)
 _BINARY_OPS: tuple[Callable[[Formula, Formula], Formula], ...] = (
-    Implies,
-    Equiv,
-    Xor,
-    Until,
-    WeakUntil,
-    Release,
-    StrongRelease,
+    *BINARY,
     lambda a, b: And((a, b)),
     lambda a, b: Or((a, b)),
 )
@@ -146,7 +123,7 @@ def random_formula(rng: random.Random, size: int, atoms: Sequence[str]) -> Formu
     )
     shape = rng.choice(shapes)
     if shape == "unary":
-        return rng.choice(_UNARY_OPS)(random_formula(rng, size - 1, atoms))
+        return rng.choice(UNARY)(random_formula(rng, size - 1, atoms))
     if shape == "binary":
         k = rng.randint(1, size - 2)
         left, right = random_formula(rng, k, atoms), random_formula(rng, size - 1 - k, atoms)

@@ -11,6 +11,7 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from ltlshield.normal import conjunction
 from ltlshield.syntax import (
     TRUE,
     And,
@@ -30,6 +31,7 @@ from ltlshield.syntax import (
     Until,
     WeakUntil,
 )
+from tests.operators import UNARY
 
 
 def p(i: int) -> Atom:
@@ -38,10 +40,6 @@ def p(i: int) -> Atom:
 
 def q(i: int) -> Atom:
     return Atom(f"q{i}")
-
-
-def conj(fs: Sequence[Formula]) -> Formula:
-    return fs[0] if len(fs) == 1 else And(tuple(fs))
 
 
 def disj(fs: Sequence[Formula]) -> Formula:
@@ -99,27 +97,27 @@ def ccj_beta(n: int) -> Formula:
 
 def ccj_beta_prime(n: int) -> Formula:
     def run(x: Atom) -> Formula:  # x & X!x & X!X!x & ...
-        return Finally(conj([nexts(x, k, strong=True) for k in range(n)]))
+        return Finally(conjunction([nexts(x, k, strong=True) for k in range(n)]))
 
     return And((run(Atom("p")), run(Atom("q"))))
 
 
 def gh_q(n: int) -> Formula:
-    return conj([Or((Finally(p(i)), Globally(p(i + 1)))) for i in range(1, n + 1)])
+    return conjunction([Or((Finally(p(i)), Globally(p(i + 1)))) for i in range(1, n + 1)])
 
 
 def gh_r(n: int) -> Formula:
-    return conj([Or((gf(p(i)), fg(p(i + 1)))) for i in range(1, n + 1)])
+    return conjunction([Or((gf(p(i)), fg(p(i + 1)))) for i in range(1, n + 1)])
 
 
 def gf_implies(n: int) -> Formula:
-    left = conj([gf(p(i)) for i in range(1, n + 1)])
-    right = conj([gf(q(i)) for i in range(1, n + 1)])
+    left = conjunction([gf(p(i)) for i in range(1, n + 1)])
+    right = conjunction([gf(q(i)) for i in range(1, n + 1)])
     return Implies(left, right)
 
 
 def gf_equiv(n: int) -> Formula:
-    return Equiv(conj([gf(p(i)) for i in range(1, n + 1)]), gf(Atom("z")))
+    return Equiv(conjunction([gf(p(i)) for i in range(1, n + 1)]), gf(Atom("z")))
 
 
 def gxf_and(n: int) -> Formula:
@@ -160,7 +158,7 @@ def rv_counter(n: int) -> Formula:
         Globally(Implies(And((b, c)), Next(Or((m, c))))),
         Globally(Implies(Not(And((b, c))), Next(Or((m, Not(c)))))),
     ]
-    return conj(marker + zero + add)
+    return conjunction(marker + zero + add)
 
 
 def nth_last(n: int) -> Formula:
@@ -175,7 +173,7 @@ def x_copy(n: int) -> Formula:
     ``G(s -> AND_i (X^i b <-> X^(n+i) b))``."""
     s, b = Atom("s"), Atom("b")
     same = [Equiv(nexts(b, i), nexts(b, n + i)) for i in range(1, n + 1)]
-    return Globally(Implies(s, conj(same)))
+    return Globally(Implies(s, conjunction(same)))
 
 
 def deadline(n: int) -> Formula:
@@ -200,16 +198,9 @@ def window(n: int) -> Formula:
 
 def safety(n: int) -> Formula:
     """``G !p1 & ... & G !pn``: n safety clauses, as a shield with n rules would hold them."""
-    return conj([Globally(Not(p(i))) for i in range(1, n + 1)])
+    return conjunction([Globally(Not(p(i))) for i in range(1, n + 1)])
 
 
-_RANDOM_UNARY: tuple[Callable[[Formula], Formula], ...] = (
-    Not,
-    Next,
-    StrongNext,
-    Finally,
-    Globally,
-)
 _RANDOM_BINARY: tuple[Callable[[Formula, Formula], Formula], ...] = (
     Implies,
     Until,
@@ -224,7 +215,7 @@ def _random_tree(rng: random.Random, size: int, atoms: Sequence[Atom]) -> Formul
     if size == 1:
         return rng.choice(atoms)
     if size == 2 or rng.random() < 0.3:
-        return rng.choice(_RANDOM_UNARY)(_random_tree(rng, size - 1, atoms))
+        return rng.choice(UNARY)(_random_tree(rng, size - 1, atoms))
     k = rng.randint(1, size - 2)
     left = _random_tree(rng, k, atoms)
     return rng.choice(_RANDOM_BINARY)(left, _random_tree(rng, size - 1 - k, atoms))
@@ -289,11 +280,11 @@ def nest(op: Callable[[Formula, Formula], Formula], side: str) -> Maker:
 
 
 _LIST = [
-    Family("and-f", "F p1 & F p2 & ... & F pn", each(Finally, conj), 12),
+    Family("and-f", "F p1 & F p2 & ... & F pn", each(Finally, conjunction), 12),
     Family("or-g", "G p1 | G p2 | ... | G pn", each(Globally, disj), 12),
-    Family("and-gf", "GF p1 & ... & GF pn", each(gf, conj), 12),
+    Family("and-gf", "GF p1 & ... & GF pn", each(gf, conjunction), 12),
     Family("or-gf", "GF p1 | ... | GF pn", each(gf, disj), 12),
-    Family("and-fg", "FG p1 & ... & FG pn", each(fg, conj), 12),
+    Family("and-fg", "FG p1 & ... & FG pn", each(fg, conjunction), 12),
     Family("or-fg", "FG p1 | ... | FG pn", each(fg, disj), 12),
     Family("u-left", "(((p1 U p2) U p3) ... U pn)", nest(Until, "left"), 12, 2, smoke=(2, 3)),
     Family("u-right", "p1 U (p2 U (... U pn))", nest(Until, "right"), 12, 2, smoke=(2, 3)),

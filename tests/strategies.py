@@ -13,28 +13,14 @@ from ltlshield.syntax import (
     Atom,
     BoundedFinally,
     BoundedGlobally,
-    Equiv,
-    Finally,
     Formula,
-    Globally,
-    Implies,
-    Next,
-    Not,
     Or,
-    Release,
-    StrongNext,
-    StrongRelease,
-    Until,
-    WeakUntil,
-    Xor,
 )
 from robosched import Instance
 from robosched.errors import InvalidInstanceError
+from tests.operators import BINARY, UNARY
 
 ATOM_NAMES = ("a", "b", "c")
-
-UNARY = (Not, Next, StrongNext, Finally, Globally)
-BINARY = (Implies, Equiv, Xor, Until, WeakUntil, Release, StrongRelease)
 
 
 def atoms(names: tuple[str, ...] = ATOM_NAMES) -> st.SearchStrategy[Atom]:

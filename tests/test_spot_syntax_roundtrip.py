@@ -22,21 +22,10 @@ from ltlshield.syntax import (
     Atom,
     BoundedFinally,
     BoundedGlobally,
-    Equiv,
-    Finally,
     Formula,
-    Globally,
-    Implies,
-    Next,
-    Not,
     Or,
-    Release,
-    StrongNext,
-    StrongRelease,
-    Until,
-    WeakUntil,
-    Xor,
 )
+from tests.operators import BINARY, UNARY
 from tests.spot_spellings import NAMES, render
 from tests.strategies import formulas
 from tests.test_spot_syntax import a, b
@@ -70,7 +59,7 @@ def _random_tree(r: random.Random, leaves: list[Formula], depth: int) -> Formula
     kind = r.randrange(5)
     sub = [_random_tree(r, leaves, depth - 1) for _ in range(3)]
     if kind == 0:
-        return r.choice([Not, Next, StrongNext, Finally, Globally])(sub[0])
+        return r.choice(UNARY)(sub[0])
     if kind == 1:
         lo = r.randrange(4)
         hi = r.choice([None, lo, lo + r.randrange(4)])
@@ -78,8 +67,7 @@ def _random_tree(r: random.Random, leaves: list[Formula], depth: int) -> Formula
         return cls(sub[0], lo, hi, r.random() < 0.5)
     if kind == 2:
         return r.choice([And, Or])(tuple(sub[: r.randrange(2, 4)]))
-    ops = [Implies, Equiv, Xor, Until, WeakUntil, Release, StrongRelease]
-    return r.choice(ops)(sub[0], sub[1])
+    return r.choice(BINARY)(sub[0], sub[1])
 
 
 # -- the printer writes Spot's syntax back ---------------------------------------------------
