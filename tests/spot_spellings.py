@@ -9,7 +9,6 @@ import random
 import re
 
 from ltlshield.syntax import (
-    _IDENT,
     And,
     Atom,
     Binary,
@@ -111,7 +110,7 @@ def _atom(f: Atom, r: random.Random) -> str:
     if f.args:
         args = [part for arg in f.args for part in (",", arg)][1:]
         return _join(r, f.name, "(", *args, ")")
-    if _IDENT.match(f.name) and r.random() < 0.7:
+    if not f.needs_quotes and r.random() < 0.7:
         return f.name
     return '"' + f.name.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
