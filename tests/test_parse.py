@@ -28,7 +28,6 @@ from ltlshield.syntax import (
     WeakUntil,
     Xor,
 )
-from tests.strategies import formulas
 
 a, b, c = Atom("a"), Atom("b"), Atom("c")
 
@@ -172,21 +171,6 @@ def test_parse_atom_rejects_formulas():
     assert parse_atom("visit(r1, n2)") == Atom("visit", ("r1", "n2"))
     with pytest.raises(FormulaSyntaxError, match="expected a single atom"):
         parse_atom("a & b")
-
-
-@settings(max_examples=400, deadline=None)
-@given(formulas(max_leaves=12))
-def test_printer_output_parses_back_to_the_same_formula(f):
-    """parse(to_string(f)) == f for every formula, including nested n-ary operators."""
-    assert parse(to_string(f)) == f
-
-
-@pytest.mark.parametrize(
-    "atom", [Atom("true"), Atom("xor"), Atom("a b"), Atom('q"x'), Atom("Upper"), Atom("1")]
-)
-def test_atoms_that_need_quotes_round_trip(atom):
-    """Plain atoms that are keywords or not identifiers are printed quoted."""
-    assert parse(to_string(atom)) == atom
 
 
 @settings(max_examples=300, deadline=None)

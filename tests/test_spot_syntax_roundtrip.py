@@ -105,6 +105,9 @@ def test_printed_formulas_parse_back_including_bounded_ones(f):
         ("Xa", True),
         ("a b", True),
         ("a\nb", True),
+        ("Upper", False),
+        ("1", True),
+        ('q"x', True),
     ],
 )
 def test_atoms_are_quoted_exactly_when_the_lexer_would_misread_them(name, quoted):
