@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from ltlshield import FormulaSyntaxError, parse
+from ltlshield import parse
 from ltlshield.syntax import (
     FALSE,
     TRUE,
@@ -208,6 +208,7 @@ TABLE: list[tuple[str, Formula]] = [
     ("X a U b", Until(Next(a), b)),
     ("!a U b", Until(Not(a), b)),
     ("G[1..2] a U b", Until(G_(1, 2, a), b)),
+    ("X1 & F0 & G1", And((Atom("X1"), Atom("F0"), Atom("G1")))),
 ]
 
 
@@ -215,12 +216,3 @@ TABLE: list[tuple[str, Formula]] = [
 def test_each_spelling_gives_its_formula(text, expected):
     """Spot's spellings, each with the formula Spot reads."""
     assert parse(text) == expected
-
-
-def test_the_misreadings_are_fixed():
-    """X1, F0, G1 are atoms (not X true, F false, G true); any case of true is the constant;
-    first_match is PSL, not an atom."""
-    assert parse("X1 & F0 & G1") == And((Atom("X1"), Atom("F0"), Atom("G1")))
-    assert parse("tRuE") == TRUE and parse("FaLsE") == FALSE
-    with pytest.raises(FormulaSyntaxError, match="PSL/SERE is not supported"):
-        parse("first_match")

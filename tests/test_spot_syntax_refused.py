@@ -37,6 +37,7 @@ from ltlshield import FormulaSyntaxError, parse
         ("first_match(a ; b)", "'first_match'", 1),
         ("G (a -> first_match(b))", "'first_match'", 9),
         ("X []-> a", "'[]->'", 3),
+        ("first_match", "'first_match'", 1),
     ],
 )
 def test_psl_and_sere_are_refused_at_the_construct(text, construct, column):
