@@ -1,4 +1,5 @@
-"""Fixtures shared by the test modules: the corpus generator's rows, made once per session."""
+"""Fixtures shared by the test modules: the corpus generator's rows, made once per session, and
+the peer tool's parser."""
 
 from __future__ import annotations
 
@@ -25,3 +26,10 @@ def corpus(tmp_path_factory):
 def tests_splits():
     """Larger simple and hard splits, for shares and rare cases."""
     return {split: generate_rows(seed=11, split=split, count=1000) for split in ("simple", "hard")}
+
+
+@pytest.fixture(scope="module")
+def peer_parser():
+    """ltlf2dfa's parser (building it takes tens of milliseconds, so once per module). The
+    modules that use it skip themselves where ltlf2dfa or MONA is missing."""
+    return pytest.importorskip("ltlf2dfa.parser.ltlf").LTLfParser()

@@ -34,6 +34,7 @@ from ltlshield.syntax import (
     Until,
     WeakUntil,
 )
+from tests.operators import F_, G_
 from tests.peer import (
     bounded_disagreements,
     compare,
@@ -48,18 +49,12 @@ from tests.peer import (
 )
 from tests.strategies import formulas
 
-ltlf_parser = pytest.importorskip("ltlf2dfa.parser.ltlf")
+pytest.importorskip("ltlf2dfa.parser.ltlf")  # peer_parser, from conftest.py
 ltlf_base = pytest.importorskip("ltlf2dfa.base")
 
 pytestmark = pytest.mark.skipif(shutil.which("mona") is None, reason="MONA is not installed")
 
 MAX_WORD_LENGTH = 4
-
-
-@pytest.fixture(scope="module")
-def peer_parser() -> Any:
-    """ltlf2dfa's parser (building it takes tens of milliseconds, so once per module)."""
-    return ltlf_parser.LTLfParser()
 
 
 def peer_dfa(parser: Any, text: str) -> Any:
@@ -89,46 +84,36 @@ def check_against_peer(parser: Any, f: Formula) -> None:
 a, b, c = Atom("a"), Atom("b"), Atom("c")
 
 
-def F(arg: Formula, lo: int, hi: int | None, strong: bool = False) -> Formula:
-    """``F[lo..hi] arg`` (``X[lo] arg`` when ``lo == hi``), exactly this node."""
-    return BoundedFinally(arg, lo, hi, strong)
-
-
-def G(arg: Formula, lo: int, hi: int | None, strong: bool = False) -> Formula:
-    """``G[lo..hi] arg``, exactly this node."""
-    return BoundedGlobally(arg, lo, hi, strong)
-
-
 #: Spot's bounded operators, built as nodes (so the table does not depend on the grammar).
 BOUNDED = [
-    F(a, 3, 3),  # X[3] a
-    F(a, 2, 2, True),  # X[2!] a
-    F(a, 1, 3),
-    F(a, 1, 3, True),
-    F(a, 0, 0),
-    F(a, 0, 2),
-    F(a, 2, None),
-    F(a, 2, None, True),
-    G(a, 0, 2),
-    G(a, 0, 2, True),
-    G(a, 1, None),
-    G(a, 1, None, True),  # G[1..!] a
-    G(a, 3, 3),
-    G(a, 2, 4, True),
-    F(FALSE, 2, 2),  # the trace is shorter than 3 steps
-    F(FALSE, 2, 2, True),
-    Globally(Implies(a, F(b, 0, 2, True))),  # G(a -> F[0..2!] b)
-    Globally(Implies(a, F(b, 0, 2))),
-    Globally(Implies(a, F(b, 1, 3, True))),
-    Not(F(a, 1, 2)),
-    Not(G(a, 1, 2, True)),
-    Until(F(a, 1, 3), b),
-    WeakUntil(G(a, 0, 2), b),
-    G(Implies(a, StrongNext(b)), 1, 3),
-    F(G(a, 0, 1, True), 1, 2),
-    G(F(a, 0, 1), 0, 2, True),
-    Or((F(And((a, b)), 2, 4), G(Not(c), 1, 2))),
-    And((F(a, 2, 5), G(b, 0, 2), Finally(c))),
+    F_(3, 3, a),  # X[3] a
+    F_(2, 2, a, True),  # X[2!] a
+    F_(1, 3, a),
+    F_(1, 3, a, True),
+    F_(0, 0, a),
+    F_(0, 2, a),
+    F_(2, None, a),
+    F_(2, None, a, True),
+    G_(0, 2, a),
+    G_(0, 2, a, True),
+    G_(1, None, a),
+    G_(1, None, a, True),  # G[1..!] a
+    G_(3, 3, a),
+    G_(2, 4, a, True),
+    F_(2, 2, FALSE),  # the trace is shorter than 3 steps
+    F_(2, 2, FALSE, True),
+    Globally(Implies(a, F_(0, 2, b, True))),  # G(a -> F[0..2!] b)
+    Globally(Implies(a, F_(0, 2, b))),
+    Globally(Implies(a, F_(1, 3, b, True))),
+    Not(F_(1, 2, a)),
+    Not(G_(1, 2, a, True)),
+    Until(F_(1, 3, a), b),
+    WeakUntil(G_(0, 2, a), b),
+    G_(1, 3, Implies(a, StrongNext(b))),
+    F_(1, 2, G_(0, 1, a, True)),
+    G_(0, 2, F_(0, 1, a), True),
+    Or((F_(2, 4, And((a, b))), G_(1, 2, Not(c)))),
+    And((F_(2, 5, a), G_(0, 2, b), Finally(c))),
 ]
 
 
@@ -157,13 +142,13 @@ def test_translation_text(text: str, expected: str) -> None:
 @pytest.mark.parametrize(
     ("f", "expected"),
     [
-        (F(a, 3, 3), "WX(WX(WX(p0)))"),
-        (F(a, 2, 2, True), "X(X(p0))"),
-        (F(a, 1, 3), "WX((p0 | WX((p0 | WX(p0)))))"),
-        (F(a, 1, 3, True), "X((p0 | X((p0 | X(p0)))))"),
-        (G(a, 0, 2, True), "(p0 & X((p0 & X(p0))))"),
-        (G(a, 1, None, True), "X(G(p0))"),
-        (F(a, 2, None), "WX(WX(F(p0)))"),
+        (F_(3, 3, a), "WX(WX(WX(p0)))"),
+        (F_(2, 2, a, True), "X(X(p0))"),
+        (F_(1, 3, a), "WX((p0 | WX((p0 | WX(p0)))))"),
+        (F_(1, 3, a, True), "X((p0 | X((p0 | X(p0)))))"),
+        (G_(0, 2, a, True), "(p0 & X((p0 & X(p0))))"),
+        (G_(1, None, a, True), "X(G(p0))"),
+        (F_(2, None, a), "WX(WX(F(p0)))"),
     ],
     ids=str,
 )
@@ -312,8 +297,8 @@ def peer_run(peer: Any, names: dict[Atom, str], word: list[frozenset[Atom]]) -> 
 @given(f=formulas())
 @example(f=parse("(a M b) W !c"))
 @example(f=parse("!(X[!] a <-> (b R X c))"))
-@example(f=G(Implies(a, F(b, 0, 2, True)), 1, None))
-@example(f=Not(F(G(a, 2, None, True), 1, 3)))
+@example(f=G_(1, None, Implies(a, F_(0, 2, b, True))))
+@example(f=Not(F_(1, 3, G_(2, None, a, True))))
 def test_random_formulas_match_peer(peer_parser: Any, f: Formula) -> None:
     """A random formula has the peer's language on non-empty words and the same minimal size."""
     check_against_peer(peer_parser, f)

@@ -23,15 +23,10 @@ from tests.peer import first_disagreement, letters_of, peer_automaton, peer_name
 from tests.spot_spellings import NAMES, render
 from tests.strategies import formulas
 
-ltlf_parser = pytest.importorskip("ltlf2dfa.parser.ltlf")
+pytest.importorskip("ltlf2dfa.parser.ltlf")  # peer_parser, from conftest.py
 ltlf_base = pytest.importorskip("ltlf2dfa.base")
 
 pytestmark = pytest.mark.skipif(shutil.which("mona") is None, reason="MONA is not installed")
-
-
-@pytest.fixture(scope="module")
-def peer_parser() -> Any:
-    return ltlf_parser.LTLfParser()
 
 
 _FORMULAS = st.lists(st.sampled_from(NAMES), min_size=1, max_size=3, unique=True).flatmap(

@@ -16,8 +16,6 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
-    BoundedFinally,
-    BoundedGlobally,
     Equiv,
     Finally,
     Formula,
@@ -33,16 +31,9 @@ from ltlshield.syntax import (
     WeakUntil,
     Xor,
 )
+from tests.operators import F_, G_
 
 a, b, c, d, p, q = (Atom(n) for n in "abcdpq")
-
-
-def F_(lo: int, hi: int | None, f: Formula, strong: bool = False) -> Formula:
-    return BoundedFinally(f, lo, hi, strong)
-
-
-def G_(lo: int, hi: int | None, f: Formula, strong: bool = False) -> Formula:
-    return BoundedGlobally(f, lo, hi, strong)
 
 
 # --------------------------------------------------------------------------------------------
