@@ -2,51 +2,24 @@
 
 from __future__ import annotations
 
-import ast
-from pathlib import Path
-
 import pytest
 
 from tests.fresh import modules_loaded_by
+from tests.imports import import_graph, reachable
 
-ROOT = Path(__file__).resolve().parents[1]
 #: The modules whose imports must not go round in a circle.
 LAYERED = ("robosched.run", "robosched.methods", "robosched.aliswc.method")
-
-
-def _imports() -> dict[str, set[str]]:
-    """robosched module -> the robosched modules it imports anywhere (type-only imports too)."""
-    modules = {}
-    for path in (ROOT / "robosched").rglob("*.py"):
-        parts = path.relative_to(ROOT).with_suffix("").parts
-        modules[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
-    graph: dict[str, set[str]] = {}
-    for name, path in modules.items():
-        found = set()
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.Import):
-                found.update(a.name for a in node.names)
-            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
-                found.add(node.module)
-                found.update(f"{node.module}.{a.name}" for a in node.names)
-        graph[name] = {m for m in found if m in modules and m != name}
-    return graph
 
 
 def test_the_methods_and_the_runner_import_no_circle():
     """No import among the runner, the methods and the learned policy's method leads back to
     where it started; only the package's own __init__ (lazy) names the modules above it."""
-    graph = _imports()
+    graph = import_graph("robosched")
     layered = {m for m in graph if m.startswith(LAYERED) and m != "robosched.methods"}
+    within = {m: {t for t in graph[m] if t in layered and t != m} for m in graph}
 
     def reach(start: str) -> set[str]:
-        seen, todo = set(), [start]
-        while todo:
-            for nxt in graph[todo.pop()] - seen:
-                if nxt in layered:
-                    seen.add(nxt)
-                    todo.append(nxt)
-        return seen
+        return reachable(within, start)
 
     assert [m for m in sorted(layered) if m in reach(m)] == []
     assert "robosched.methods.registry" not in reach("robosched.run")
