@@ -34,8 +34,8 @@ from ltlshield.syntax import (
     StrongRelease,
     Until,
 )
+from tests.reference import holds, truths
 from tests.strategies import formulas, traces
-from tests.test_differential import _truth, holds
 
 
 def _every_position(f: Formula, g: Formula, trace: list[frozenset[Atom]]) -> bool:
@@ -86,7 +86,7 @@ def test_implication_is_sound(f: Formula, g: Formula, words: list[list[frozenset
     for pair in pairs:
         if implies(*pair):
             for word in words:
-                here, there = _truth(pair[0], word, {}), _truth(pair[1], word, {})
+                here, there = truths(pair[0], word, {}), truths(pair[1], word, {})
                 assert all(there[i] for i in range(len(word)) if here[i]), (pair, word)
 
 
@@ -208,7 +208,7 @@ def test_implication_between_windows_is_sound() -> None:
         for n in range(1, 7)
         for bits in itertools.product((0, 1), repeat=n)
     ]
-    truth = {w: [_truth(w, word, {}) for word in words] for w in windows}
+    truth = {w: [truths(w, word, {}) for word in words] for w in windows}
     implies = Implication()
     for f, g in itertools.product(windows, windows):
         if implies(f, g):
