@@ -67,7 +67,7 @@ def test_the_package_exports_every_public_name_on_first_use():
     for name in robosched.__all__:
         assert getattr(robosched, name) is not None, name
     assert set(robosched.__all__) <= set(dir(robosched))
-    assert robosched.sim.Simulator is Simulator  # submodules the package used to load
+    assert robosched.sim.Simulator is Simulator  # a submodule is an attribute of the package too
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         _ = robosched.nope
 
