@@ -32,7 +32,6 @@ import math
 import pstats
 import random
 import shutil
-import signal
 import statistics
 import sys
 import time
@@ -42,6 +41,9 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # timing, however it is run
+
+from timing import RunTimeout, alarm, another_run
 
 import ltlshield
 from ltlshield import parse
@@ -166,33 +168,20 @@ def same_language(ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> 
 # Timing
 
 
-class PeerTimeout(Exception):
-    """A peer run took longer than ``--peer-timeout``."""
-
-
-def _on_alarm(signum: int, frame: Any) -> None:
-    raise PeerTimeout
-
-
 def median_time(
     fn: Callable[[], object], repeats: int, *, budget_s: float = math.inf, timeout_s: float = 0
 ) -> tuple[float, int]:
     """Median seconds over up to ``repeats`` runs (fewer once ``budget_s`` is spent).
 
-    With ``timeout_s`` each run is interrupted after that many seconds (``PeerTimeout``).
+    With ``timeout_s`` each run is interrupted after that many seconds (``RunTimeout``).
     """
     samples: list[float] = []
     spent = 0.0
-    while len(samples) < repeats and (not samples or spent < budget_s):
-        if timeout_s:
-            signal.setitimer(signal.ITIMER_REAL, timeout_s)
-        try:
+    while another_run(len(samples), repeats, spent, budget_s):
+        with alarm(timeout_s):
             t0 = time.perf_counter()
             fn()
             dt = time.perf_counter() - t0
-        finally:
-            if timeout_s:
-                signal.setitimer(signal.ITIMER_REAL, 0)
         samples.append(dt)
         spent += dt
     return statistics.median(samples), len(samples)
@@ -248,7 +237,7 @@ def measure(
             timeout_s=args.peer_timeout,
         )
         peer_ms = peer_s * 1000
-    except PeerTimeout:
+    except RunTimeout:
         peer_ms, runs = None, 0
     return Row(
         family=family,
@@ -379,7 +368,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     unknown = set(wanted) - set(all_families)
     if unknown:
         ap.error(f"unknown families {sorted(unknown)}; choose from {sorted(all_families)}")
-    signal.signal(signal.SIGALRM, _on_alarm)
     parser = LTLfParser()
     rows: list[Row] = []
     for family in wanted:

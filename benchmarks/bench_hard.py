@@ -35,21 +35,21 @@ import json
 import multiprocessing
 import resource
 import shutil
-import signal
 import statistics
 import subprocess
 import sys
 import time
 import traceback
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # hard_families, however it is run
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # hard_families, timing, however run
 
 from hard_families import FAMILIES, Family
+from timing import RunTimeout, alarm, another_run
 
 import ltlshield
 from ltlshield import parse
@@ -109,25 +109,6 @@ class Row:
         return {**asdict(self), "ratio": self.ratio, "ratio_gen": self.ratio_gen}
 
 
-class _Alarm(Exception):
-    pass
-
-
-def _on_alarm(signum: int, frame: Any) -> None:
-    raise _Alarm
-
-
-def _with_alarm(fn: Callable[[], Any], seconds: float) -> Any:
-    """``fn()``, interrupted after ``seconds`` (``_Alarm``)."""
-    old = signal.signal(signal.SIGALRM, _on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        return fn()
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-
-
 def _one_line(text: str, limit: int = 120) -> str:
     return " ".join(text.split())[:limit]
 
@@ -140,15 +121,16 @@ def measure_peer(
     monas: list[float] = []
     peer = None
     spent = 0.0
-    while len(monas) < args.repeats and (not monas or spent < args.budget):
+    while another_run(len(monas), args.repeats, spent, args.budget):
         try:
             t0 = time.perf_counter()
-            program = _with_alarm(lambda: mona_program(parser, base, peer_text), args.mona_timeout)
+            with alarm(args.mona_timeout):
+                program = mona_program(parser, base, peer_text)
             t1 = time.perf_counter()
             memory = int(args.memory_gb * 2**30) if args.memory_gb else None
             out = run_mona(program, args.mona_timeout, memory_bytes=memory)
             t2 = time.perf_counter()
-        except (_Alarm, subprocess.TimeoutExpired, MonaOutOfMemory) as err:
+        except (RunTimeout, subprocess.TimeoutExpired, MonaOutOfMemory) as err:
             if monas:  # a later repeat failed: keep what the earlier ones measured
                 break
             row.peer_status = "memory" if isinstance(err, MonaOutOfMemory) else "timeout"
@@ -187,7 +169,7 @@ def _child(
         samples = [] if first < args.warmup_s else [first]
         spent = first
         conn.send(("run", first))
-        while len(samples) < args.repeats and (not samples or spent < args.budget):
+        while another_run(len(samples), args.repeats, spent, args.budget):
             t0 = time.perf_counter()
             ltlshield.compile(subject)
             dt = time.perf_counter() - t0
