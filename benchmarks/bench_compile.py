@@ -32,7 +32,6 @@ import math
 import pstats
 import random
 import shutil
-import signal
 import statistics
 import sys
 import time
@@ -42,6 +41,9 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # timing, however it is run
+
+from timing import RunTimeout, alarm, another_run
 
 import ltlshield
 from ltlshield import parse
@@ -52,25 +54,16 @@ from ltlshield.syntax import (
     TRUE,
     And,
     Atom,
-    Equiv,
     Finally,
     Formula,
-    Globally,
-    Implies,
-    Next,
-    Not,
     Or,
-    Release,
-    StrongNext,
-    StrongRelease,
-    Until,
-    WeakUntil,
-    Xor,
 )
+from tests.operators import BINARY, UNARY
 from tests.peer import (
     PeerDFA,
     first_disagreement,
     letters_of,
+    mona_program,
     peer_names,
     peer_states_nonempty,
     read_mona,
@@ -114,21 +107,8 @@ DWYER: list[tuple[str, str]] = [
     ("response-chain/global", "G (p -> F (s & X[!] F t))"),
 ]
 
-_UNARY_OPS: tuple[Callable[[Formula], Formula], ...] = (
-    Not,
-    Next,
-    StrongNext,
-    Finally,
-    Globally,
-)
 _BINARY_OPS: tuple[Callable[[Formula, Formula], Formula], ...] = (
-    Implies,
-    Equiv,
-    Xor,
-    Until,
-    WeakUntil,
-    Release,
-    StrongRelease,
+    *BINARY,
     lambda a, b: And((a, b)),
     lambda a, b: Or((a, b)),
 )
@@ -145,7 +125,7 @@ def random_formula(rng: random.Random, size: int, atoms: Sequence[str]) -> Formu
     )
     shape = rng.choice(shapes)
     if shape == "unary":
-        return rng.choice(_UNARY_OPS)(random_formula(rng, size - 1, atoms))
+        return rng.choice(UNARY)(random_formula(rng, size - 1, atoms))
     if shape == "binary":
         k = rng.randint(1, size - 2)
         left, right = random_formula(rng, k, atoms), random_formula(rng, size - 1 - k, atoms)
@@ -188,33 +168,20 @@ def same_language(ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str]) -> 
 # Timing
 
 
-class PeerTimeout(Exception):
-    """A peer run took longer than ``--peer-timeout``."""
-
-
-def _on_alarm(signum: int, frame: Any) -> None:
-    raise PeerTimeout
-
-
 def median_time(
     fn: Callable[[], object], repeats: int, *, budget_s: float = math.inf, timeout_s: float = 0
 ) -> tuple[float, int]:
     """Median seconds over up to ``repeats`` runs (fewer once ``budget_s`` is spent).
 
-    With ``timeout_s`` each run is interrupted after that many seconds (``PeerTimeout``).
+    With ``timeout_s`` each run is interrupted after that many seconds (``RunTimeout``).
     """
     samples: list[float] = []
     spent = 0.0
-    while len(samples) < repeats and (not samples or spent < budget_s):
-        if timeout_s:
-            signal.setitimer(signal.ITIMER_REAL, timeout_s)
-        try:
+    while another_run(len(samples), repeats, spent, budget_s):
+        with alarm(timeout_s):
             t0 = time.perf_counter()
             fn()
             dt = time.perf_counter() - t0
-        finally:
-            if timeout_s:
-                signal.setitimer(signal.ITIMER_REAL, 0)
         samples.append(dt)
         spent += dt
     return statistics.median(samples), len(samples)
@@ -251,8 +218,7 @@ def measure(
     peer_text = to_peer(f, names)
 
     def raw() -> PeerDFA:
-        program = base.MonaProgram(parser(peer_text)).mona_program()
-        return read_mona(run_mona(program, args.peer_timeout))
+        return read_mona(run_mona(mona_program(parser, base, peer_text), args.peer_timeout))
 
     mona_s, _ = median_time(raw, args.repeats, budget_s=args.peer_budget)
     peer = raw()
@@ -271,7 +237,7 @@ def measure(
             timeout_s=args.peer_timeout,
         )
         peer_ms = peer_s * 1000
-    except PeerTimeout:
+    except RunTimeout:
         peer_ms, runs = None, 0
     return Row(
         family=family,
@@ -402,7 +368,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     unknown = set(wanted) - set(all_families)
     if unknown:
         ap.error(f"unknown families {sorted(unknown)}; choose from {sorted(all_families)}")
-    signal.signal(signal.SIGALRM, _on_alarm)
     parser = LTLfParser()
     rows: list[Row] = []
     for family in wanted:

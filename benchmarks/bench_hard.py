@@ -10,12 +10,13 @@ the language's.
 
 For each family and n (until ``--max-n``):
 
-* ours: ``ltlshield.compile(text)`` (the formula's node where the grammar cannot read its text
-  yet: column ``in``), median of ``--repeats`` runs, in a forked child that is killed after
-  ``--timeout`` seconds per run (and held to ``--memory-gb``), so a hang never stops the run. A
-  first run under a second counts as warm-up. A family stops once ours fails twice in a row.
-  The peer is held to ``--mona-timeout`` and the same memory (MONA runs out of memory on some
-  chains of a few dozen nexts: ``timeout``/``memory`` in its columns).
+* ours: ``ltlshield.compile(text)`` (the formula's node where the text nests deeper than the
+  parser reads, as deadline-x does from n = 100: column ``in``), median of ``--repeats`` runs, in
+  a forked child that is killed after ``--timeout`` seconds per run (and held to
+  ``--memory-gb``), so a hang never stops the run. A first run under a second counts as warm-up.
+  A family stops once ours fails twice in a row. The peer is held to ``--mona-timeout`` and the
+  same memory (MONA runs out of memory on some chains of a few dozen nexts: ``timeout``/``memory``
+  in its columns).
 * the peer: ltlf2dfa's MONA program for the same formula (``gen ms``: ltlf2dfa's parse and program
   text) and MONA's run on it (``mona ms``: ``mona -q -u -w``, process start included), medians,
   via tests/peer.py. ``ratio`` is ours / MONA's run, ``ratio+gen`` ours / (gen + MONA).
@@ -34,35 +35,32 @@ import json
 import multiprocessing
 import resource
 import shutil
-import signal
 import statistics
 import subprocess
 import sys
 import time
 import traceback
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the repository's tests/ helpers
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # hard_families, however it is run
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # hard_families, timing, however run
 
 from hard_families import FAMILIES, Family
+from timing import RunTimeout, alarm, another_run
 
 import ltlshield
 from ltlshield import parse
 from ltlshield.printer import to_string
-from ltlshield.syntax import Formula
+from ltlshield.syntax import Atom, Formula
 from tests.peer import (
     MonaOutOfMemory,
     PeerDFA,
-    first_disagreement,
-    first_disagreement_cubes,
-    letters_of,
+    compare,
+    mona_program,
     peer_names,
-    peer_states_nonempty,
-    peer_states_nonempty_cubes,
     read_mona,
     run_mona,
     to_peer,
@@ -81,7 +79,7 @@ class Row:
     n: int
     formula: str
     atoms: int
-    input: str  # "text": compile(text); "node": the grammar cannot read the text yet
+    input: str  # "text": compile(text); "node": compile(node), the text nests too deep to parse
     ours_ms: float | None = None  # None: see ours_status
     ours_runs: int = 0
     ours_status: str = "ok"  # ok, timeout, memory, error: ...
@@ -111,38 +109,8 @@ class Row:
         return {**asdict(self), "ratio": self.ratio, "ratio_gen": self.ratio_gen}
 
 
-class _Alarm(Exception):
-    pass
-
-
-def _on_alarm(signum: int, frame: Any) -> None:
-    raise _Alarm
-
-
-def _with_alarm(fn: Callable[[], Any], seconds: float) -> Any:
-    """``fn()``, interrupted after ``seconds`` (``_Alarm``)."""
-    old = signal.signal(signal.SIGALRM, _on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        return fn()
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-
-
 def _one_line(text: str, limit: int = 120) -> str:
     return " ".join(text.split())[:limit]
-
-
-def _generate(parser: Any, base: Any, peer_text: str) -> str:
-    """ltlf2dfa's MONA program; its parser recurses once per level of nesting (a chain of a
-    couple of hundred nexts passes Python's default limit), so the limit is raised meanwhile."""
-    old = sys.getrecursionlimit()
-    sys.setrecursionlimit(max(old, 20_000))
-    try:
-        return base.MonaProgram(parser(peer_text)).mona_program()
-    finally:
-        sys.setrecursionlimit(old)
 
 
 def measure_peer(
@@ -153,15 +121,16 @@ def measure_peer(
     monas: list[float] = []
     peer = None
     spent = 0.0
-    while len(monas) < args.repeats and (not monas or spent < args.budget):
+    while another_run(len(monas), args.repeats, spent, args.budget):
         try:
             t0 = time.perf_counter()
-            program = _with_alarm(lambda: _generate(parser, base, peer_text), args.mona_timeout)
+            with alarm(args.mona_timeout):
+                program = mona_program(parser, base, peer_text)
             t1 = time.perf_counter()
             memory = int(args.memory_gb * 2**30) if args.memory_gb else None
             out = run_mona(program, args.mona_timeout, memory_bytes=memory)
             t2 = time.perf_counter()
-        except (_Alarm, subprocess.TimeoutExpired, MonaOutOfMemory) as err:
+        except (RunTimeout, subprocess.TimeoutExpired, MonaOutOfMemory) as err:
             if monas:  # a later repeat failed: keep what the earlier ones measured
                 break
             row.peer_status = "memory" if isinstance(err, MonaOutOfMemory) else "timeout"
@@ -183,7 +152,11 @@ def measure_peer(
 
 
 def _child(
-    conn: Any, subject: str | Formula, f: Formula, peer: PeerDFA | None, args: argparse.Namespace
+    conn: Any,
+    subject: str | Formula,
+    names: Mapping[Atom, str],
+    peer: PeerDFA | None,
+    args: argparse.Namespace,
 ) -> None:
     """In the forked child: compile (timed runs, one message each), then compare with the peer."""
     try:
@@ -196,7 +169,7 @@ def _child(
         samples = [] if first < args.warmup_s else [first]
         spent = first
         conn.send(("run", first))
-        while len(samples) < args.repeats and (not samples or spent < args.budget):
+        while another_run(len(samples), args.repeats, spent, args.budget):
             t0 = time.perf_counter()
             ltlshield.compile(subject)
             dt = time.perf_counter() - t0
@@ -206,16 +179,9 @@ def _child(
         conn.send(("compiled", statistics.median(samples), len(samples), ours.num_states))
         if peer is None:
             return
-        names = peer_names(sorted(f.atoms(), key=str))
-        if len(ours.atoms) <= LETTER_CHECK_ATOMS:
-            how = "letters"
-            letters = letters_of(ours.atoms, names)
-            peer_states = peer_states_nonempty(peer, [x for _, _, x in letters])
-            word = first_disagreement(ours, peer, letters)
-        else:
-            how = "cubes"
-            peer_states = peer_states_nonempty_cubes(ours, peer, names)
-            word = first_disagreement_cubes(ours, peer, names)
+        cubes = len(ours.atoms) > LETTER_CHECK_ATOMS
+        how = "cubes" if cubes else "letters"
+        peer_states, word = compare(ours, peer, names, cubes=cubes)
         witness = None if word is None else [sorted(map(str, e)) for e in word]
         conn.send(("checked", how, peer_states, word is None, witness))
     except MemoryError:
@@ -228,12 +194,16 @@ def _child(
 
 
 def measure_ours(
-    subject: str | Formula, f: Formula, peer: PeerDFA | None, args: argparse.Namespace, row: Row
+    subject: str | Formula,
+    names: Mapping[Atom, str],
+    peer: PeerDFA | None,
+    args: argparse.Namespace,
+    row: Row,
 ) -> None:
     """Our compile in a forked child (killed after ``--timeout`` s per run), then the check."""
     ctx = multiprocessing.get_context("fork")
     recv, send = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(send, subject, f, peer, args), daemon=True)
+    proc = ctx.Process(target=_child, args=(send, subject, names, peer, args), daemon=True)
     proc.start()
     send.close()
     try:
@@ -277,10 +247,9 @@ def measure_ours(
         recv.close()
 
 
-def subject_of(f: Formula) -> tuple[str | Formula, str]:
+def subject_of(f: Formula, text: str) -> tuple[str | Formula, str]:
     """What ``compile`` is given: the formula's text when it parses back to the same formula,
-    else the node itself (bounded operators, until the grammar reads them)."""
-    text = to_string(f)
+    else the node itself (a text that nests deeper than the parser reads)."""
     try:
         same = parse(text) == f
     except Exception:
@@ -290,12 +259,12 @@ def subject_of(f: Formula) -> tuple[str | Formula, str]:
 
 def measure(family: Family, n: int, parser: Any, base: Any, args: argparse.Namespace) -> Row:
     f = family.make(n)
-    subject, kind = subject_of(f)
     text = to_string(f)
+    subject, kind = subject_of(f, text)
     row = Row(family=family.name, n=n, formula=text, atoms=len(f.atoms()), input=kind)
     names = peer_names(sorted(f.atoms(), key=str))
     peer = measure_peer(to_peer(f, names), parser, base, args, row)
-    measure_ours(subject, f, peer, args, row)
+    measure_ours(subject, names, peer, args, row)
     return row
 
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import resource
 import subprocess
+import sys
 import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -56,10 +57,22 @@ from ltlshield.syntax import (
 Letter = tuple[int, frozenset[Atom], frozenset[str]]
 
 
+def mona_program(parser: Any, base: Any, text: str) -> str:
+    """ltlf2dfa's MONA program for ``text`` (peer syntax). Its parser recurses once per level of
+    nesting (a chain of a couple of hundred nexts passes Python's default limit), so the limit is
+    raised meanwhile."""
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 20_000))
+    try:
+        program: str = base.MonaProgram(parser(text)).mona_program()
+        return program
+    finally:
+        sys.setrecursionlimit(old)
+
+
 def peer_automaton(parser: object, base: object, text: str, timeout_s: float = 60) -> PeerDFA:
     """The peer's automaton for ``text`` (peer syntax): ltlf2dfa's MONA program, run privately."""
-    program = base.MonaProgram(parser(text)).mona_program()  # type: ignore[attr-defined,operator]
-    return read_mona(run_mona(program, timeout_s))
+    return read_mona(run_mona(mona_program(parser, base, text), timeout_s))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -487,3 +500,25 @@ def peer_states_nonempty_cubes(ours: Automaton, peer: PeerDFA, names: Mapping[At
         if len(ids) == count:
             return count
         count = len(ids)
+
+
+# ---------------------------------------------------------------------------------------------
+# Both comparisons behind one call
+
+
+def compare(
+    ours: Automaton, peer: PeerDFA, names: Mapping[Atom, str], *, cubes: bool
+) -> tuple[int, list[frozenset[Atom]] | None]:
+    """The peer's state count over non-empty traces and a shortest non-empty word on which the
+    languages differ (None: the same language), letter by letter or, with ``cubes``, over cubes
+    (no enumeration of the letters, for many atoms)."""
+    if cubes:
+        return (
+            peer_states_nonempty_cubes(ours, peer, names),
+            first_disagreement_cubes(ours, peer, names),
+        )
+    letters = letters_of(ours.atoms, names)
+    return (
+        peer_states_nonempty(peer, [p for _, _, p in letters]),
+        first_disagreement(ours, peer, letters),
+    )

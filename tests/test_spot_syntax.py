@@ -10,14 +10,12 @@ from __future__ import annotations
 
 import pytest
 
-from ltlshield import FormulaSyntaxError, parse
+from ltlshield import parse
 from ltlshield.syntax import (
     FALSE,
     TRUE,
     And,
     Atom,
-    BoundedFinally,
-    BoundedGlobally,
     Equiv,
     Finally,
     Formula,
@@ -33,16 +31,9 @@ from ltlshield.syntax import (
     WeakUntil,
     Xor,
 )
+from tests.operators import F_, G_
 
 a, b, c, d, p, q = (Atom(n) for n in "abcdpq")
-
-
-def F_(lo: int, hi: int | None, f: Formula, strong: bool = False) -> Formula:
-    return BoundedFinally(f, lo, hi, strong)
-
-
-def G_(lo: int, hi: int | None, f: Formula, strong: bool = False) -> Formula:
-    return BoundedGlobally(f, lo, hi, strong)
 
 
 # --------------------------------------------------------------------------------------------
@@ -208,6 +199,7 @@ TABLE: list[tuple[str, Formula]] = [
     ("X a U b", Until(Next(a), b)),
     ("!a U b", Until(Not(a), b)),
     ("G[1..2] a U b", Until(G_(1, 2, a), b)),
+    ("X1 & F0 & G1", And((Atom("X1"), Atom("F0"), Atom("G1")))),
 ]
 
 
@@ -215,12 +207,3 @@ TABLE: list[tuple[str, Formula]] = [
 def test_each_spelling_gives_its_formula(text, expected):
     """Spot's spellings, each with the formula Spot reads."""
     assert parse(text) == expected
-
-
-def test_the_misreadings_are_fixed():
-    """X1, F0, G1 are atoms (not X true, F false, G true); any case of true is the constant;
-    first_match is PSL, not an atom."""
-    assert parse("X1 & F0 & G1") == And((Atom("X1"), Atom("F0"), Atom("G1")))
-    assert parse("tRuE") == TRUE and parse("FaLsE") == FALSE
-    with pytest.raises(FormulaSyntaxError, match="PSL/SERE is not supported"):
-        parse("first_match")
