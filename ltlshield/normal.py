@@ -200,15 +200,23 @@ def _simp(f: Formula, *, sort: bool) -> Formula:
             return FALSE
         return type(f)(a)
     if isinstance(f, Finally | Globally):
-        a = rec(f.arg)
-        if isinstance(a, Const) or type(a) is type(f):
-            return a
-        return type(f)(a)
+        return _simp_eventually_always(type(f), rec(f.arg))
     if isinstance(f, Until | WeakUntil | Release | StrongRelease):
         return _simp_temporal(f, rec(f.left), rec(f.right))
     if isinstance(f, Bounded):
-        return _simp_bounded(f, rec(f.arg))
+        g = _simp_bounded(f, rec(f.arg))
+        if isinstance(g, Finally | Globally):  # F[0..] f is F f: F's own rules apply to it
+            return _simp_eventually_always(type(g), g.arg)
+        return g
     raise TypeError(f"not a formula node: {f!r}")
+
+
+def _simp_eventually_always(cls: type[Finally | Globally], a: Formula) -> Formula:
+    """``F a`` or ``G a`` (``cls``) over a simplified ``a``: ``F true`` is true, ``F F a`` is
+    ``F a``, and the same for ``G``."""
+    if isinstance(a, Const) or type(a) is cls:
+        return a
+    return cls(a)
 
 
 def _simp_temporal(f: Formula, a: Formula, b: Formula) -> Formula:

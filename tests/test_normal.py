@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 
 from ltlshield import Atom, parse
 from ltlshield.classify import equivalent
@@ -38,6 +38,8 @@ def test_simplify_and_canonical_are_equivalent_and_never_larger(f):
 
 @settings(max_examples=200, deadline=None)
 @given(formulas(max_leaves=7))
+@example(parse("F[0..] F a"))  # found by hypothesis: F[0..] spelt F is one more F to merge
+@example(parse("G[0..] G a"))
 def test_canonical_is_idempotent(f):
     """canonical(canonical(f)) == canonical(f), and its text parses back to it."""
     c = canonical(f)
