@@ -59,17 +59,8 @@ from ltlshield.syntax import (
     Or,
 )
 from tests.operators import BINARY, UNARY
-from tests.peer import (
-    PeerDFA,
-    first_disagreement,
-    letters_of,
-    mona_program,
-    peer_names,
-    peer_states_nonempty,
-    read_mona,
-    run_mona,
-    to_peer,
-)
+from tests.peer import PeerDFA, mona_program, peer_names, read_mona, run_mona, to_peer
+from tests.peer_compare import first_disagreement, letters_of, peer_states_nonempty
 
 GOAL_RATIO = 10.0
 

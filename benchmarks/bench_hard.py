@@ -58,13 +58,13 @@ from ltlshield.syntax import Atom, Formula
 from tests.peer import (
     MonaOutOfMemory,
     PeerDFA,
-    compare,
     mona_program,
     peer_names,
     read_mona,
     run_mona,
     to_peer,
 )
+from tests.peer_compare import compare
 
 #: Up to this many atoms the agreement check lists every letter; beyond, it works over cubes.
 LETTER_CHECK_ATOMS = 8

@@ -35,17 +35,15 @@ from ltlshield.syntax import (
     WeakUntil,
 )
 from tests.operators import F_, G_
-from tests.peer import (
+from tests.peer import peer_automaton, peer_names, to_peer
+from tests.peer_compare import (
     bounded_disagreements,
     compare,
     first_disagreement,
     first_disagreement_cubes,
     letters_of,
-    peer_automaton,
-    peer_names,
     peer_states_nonempty,
     peer_states_nonempty_cubes,
-    to_peer,
 )
 from tests.strategies import formulas
 

@@ -19,7 +19,8 @@ from hypothesis import strategies as st
 
 import ltlshield
 from ltlshield.syntax import Formula
-from tests.peer import first_disagreement, letters_of, peer_automaton, peer_names, to_peer
+from tests.peer import peer_automaton, peer_names, to_peer
+from tests.peer_compare import first_disagreement, letters_of
 from tests.spot_spellings import NAMES, render
 from tests.strategies import formulas
 
