@@ -34,7 +34,7 @@ if TYPE_CHECKING:  # what `from ltlshield import X` gives; imported on first use
         UnknownAtomWarning,
     )
     from ltlshield.parse import parse
-    from ltlshield.results import Decision
+    from ltlshield.results import Decision, ShieldState
     from ltlshield.shield import Shield
     from ltlshield.spec import read_spec
     from ltlshield.syntax import Atom, Formula
@@ -56,6 +56,7 @@ __all__ = [
     "SequentialClause",
     "Shield",
     "ShieldError",
+    "ShieldState",
     "SpecError",
     "UnknownAtomWarning",
     "Verdict",
@@ -92,6 +93,7 @@ _MODULE_OF = {
     "UnknownAtomWarning": "ltlshield.errors",
     "parse": "ltlshield.parse",
     "Decision": "ltlshield.results",
+    "ShieldState": "ltlshield.results",
     "Shield": "ltlshield.shield",
     "read_spec": "ltlshield.spec",
     "Atom": "ltlshield.syntax",

@@ -39,6 +39,9 @@ class Verdict(enum.Enum):
     PERMANENTLY_VIOLATED = "permanently violated"
     CURRENTLY_SATISFIED = "currently satisfied"
     CURRENTLY_VIOLATED = "currently violated"
+    #: a shield's verdict only: the trace does not satisfy the clause, and no continuation
+    #: satisfies it together with the clauses added before it (while those are enforced)
+    JOINTLY_VIOLATED = "jointly violated"
 
     @property
     def final(self) -> bool:

@@ -12,6 +12,7 @@ __all__ = [
     "CompileTimeoutError",
     "FormulaSyntaxError",
     "FormulaTooDeepError",
+    "JointBudgetWarning",
     "LTLShieldError",
     "ShieldError",
     "SpecError",
@@ -118,3 +119,8 @@ class UnknownAtomWarning(UserWarning):
     atom; :class:`~ltlshield.gym.ShieldWrapper` warns when no label has produced any atom of a
     clause after a number of steps. The usual cause is a misspelt atom (``at(lave)``).
     """
+
+
+class JointBudgetWarning(UserWarning):
+    """A group of interacting clauses was too large to decide jointly within the shield's
+    ``joint_budget`` of product states; for it the shield answered per clause (weaker)."""

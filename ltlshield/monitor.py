@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from ltlshield.automaton import Automaton
+from ltlshield.automaton import Automaton, Cube
 from ltlshield.events import Event
 from ltlshield.results import ClauseId
 from ltlshield.syntax import Atom, Formula
@@ -26,7 +26,21 @@ _FAR = 1 << 30  # distance of an event that can never be unblocked
 class Template:
     """A compiled automaton shared by all clauses of the same shape, with per-state caches."""
 
-    __slots__ = ("_dead_after", "_dist", "_wake", "dfa", "stable")
+    #: codes of :meth:`after`
+    OK, DEAD, OWES = 0, 1, 2
+
+    __slots__ = (
+        "_after",
+        "_dead_after",
+        "_dist",
+        "_edges",
+        "_wake",
+        "accept_distance",
+        "dfa",
+        "idle_closed",
+        "settled",
+        "stable",
+    )
 
     def __init__(self, dfa: Automaton) -> None:
         self.dfa = dfa
@@ -35,12 +49,55 @@ class Template:
         # states whose successor on the empty letter is themselves
         self.stable = tuple(dfa.step_letter(q, 0) == q for q in range(dfa.num_states))
         self._dead_after: list[dict[int, bool]] = [{} for _ in range(dfa.num_states)]
+        self._edges: dict[int, tuple[tuple[int, tuple[Cube, ...]], ...]] = {}
+        n = dfa.num_states
+        idle_ok = [not dfa.accepting[q] or dfa.accepting[dfa.step_letter(q, 0)] for q in range(n)]
+        #: every accepting state stays accepting on the empty letter
+        self.idle_closed = all(idle_ok)
+        # settled: accepting, and every accepting state reachable from here stays accepting on
+        # the empty letter, so the clause is met now and after any number of empty events
+        bad = [not ok for ok in idle_ok]  # reaches an accepting state the empty letter leaves
+        changed = True
+        while changed:
+            changed = False
+            for q in range(n):
+                if not bad[q] and any(bad[t] for t in dfa.successors(q)):
+                    bad[q] = changed = True
+        self.settled = tuple(dfa.accepting[q] and not bad[q] for q in range(n))
+        self._after: list[dict[int, int]] = [{} for _ in range(n)]
+        #: per state, the fewest events to an accepting state (``_FAR``: none)
+        self.accept_distance = _accept_distance(dfa)
 
     def dead_after(self, state: int, letter: int) -> bool:
         known = self._dead_after[state]
         got = known.get(letter)
         if got is None:
             got = known[letter] = self.dfa.is_dead(self.dfa.step_letter(state, letter))
+        return got
+
+    def after(self, state: int, letter: int) -> int:
+        """What ``letter`` leaves the clause: :attr:`DEAD`, :attr:`OWES` (live, not settled) or
+        :attr:`OK` (settled: met now and after any number of empty events)."""
+        known = self._after[state]
+        got = known.get(letter)
+        if got is None:
+            t = self.dfa.step_letter(state, letter)
+            if self.dfa.is_dead(t):
+                got = self.DEAD
+            else:
+                got = self.OK if self.settled[t] else self.OWES
+            known[letter] = got
+        return got
+
+    def live_edges(self, state: int) -> tuple[tuple[int, tuple[Cube, ...]], ...]:
+        """The edges out of ``state`` to states that are not dead: (target, cubes)."""
+        got = self._edges.get(state)
+        if got is None:
+            dfa = self.dfa
+            got = tuple(
+                (e.target, e.cubes) for e in dfa.edges(state) if not dfa.is_dead(e.target)
+            )
+            self._edges[state] = got
         return got
 
     def distance(self, letter: int) -> list[int]:
@@ -106,6 +163,22 @@ class Template:
         got = (needed, progresses(0))
         self._wake[key] = got
         return got
+
+
+def _accept_distance(dfa: Automaton) -> tuple[int, ...]:
+    n = dfa.num_states
+    got = [0 if dfa.accepting[q] else _FAR for q in range(n)]
+    succ = [dfa.successors(q) for q in range(n)]
+    changed = True
+    while changed:
+        changed = False
+        for q in range(n):
+            if got[q]:
+                best = min((got[t] for t in succ[q]), default=_FAR) + 1
+                if best < got[q]:
+                    got[q] = best
+                    changed = True
+    return tuple(got)
 
 
 class Monitor:

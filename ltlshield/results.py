@@ -15,7 +15,7 @@ from ltlshield.syntax import Atom
 if TYPE_CHECKING:  # numpy loads with the shield that fills these arrays
     import numpy as np
 
-__all__ = ["ClauseId", "Decision", "EventBatch", "Snapshot", "StepResult"]
+__all__ = ["ClauseId", "Decision", "EventBatch", "ShieldState", "Snapshot", "StepResult"]
 
 #: A clause's id in a shield: its position, a spec entry's name, or the caller's own key.
 ClauseId = Hashable
@@ -28,9 +28,11 @@ class Decision:
     Attributes:
         event: the event asked about.
         allowed: true iff after the event every clause (not already violated) can still be met.
-        blocked_by: ids of the clauses that block it, in the order they were added.
-        permanent: the event stays blocked in every state a blocking clause can still reach
-            (exact per clause; an interplay of several clauses is not searched).
+        blocked_by: ids of the clauses that block it, in the order they were added: each clause
+            that blocks it alone or, when none does, a minimal set that blocks it together
+            (without any one of them the rest would allow it).
+        permanent: the event stays blocked in every state the blocking clauses can still reach
+            (for a set that blocks together: in every state they can reach together).
         wake_on: atoms whose occurrence brings the event closer to being allowed by a blocking
             clause (each is needed by some such event); empty when ``permanent``. A scheduler can
             put whoever wanted the event to sleep until one of them occurs.
@@ -55,15 +57,41 @@ class StepResult:
         violated: clauses that this event violated for good (they are reported, and ignored by
             later queries, since nothing can repair them).
         changed: clauses whose monitor changed state.
+        jointly: clauses that, after this event, can no longer be met together with the clauses
+            added before them (jointly violated: ignored by later queries while that lasts).
+        affected: clauses about whose events answers may have changed (the groups of the
+            changed clauses; every clause when a clause left the conjunction or groups are tied
+            by the end of the trace). A caller caching answers re-asks these.
     """
 
     event: Event
     violated: tuple[ClauseId, ...] = ()
     changed: tuple[ClauseId, ...] = ()
+    jointly: tuple[ClauseId, ...] = ()
+    affected: tuple[ClauseId, ...] = ()
 
     @property
     def ok(self) -> bool:
-        return not self.violated
+        return not self.violated and not self.jointly
+
+
+@dataclass(frozen=True, slots=True)
+class ShieldState:
+    """The state of every monitor of one shield, as an immutable, hashable value.
+
+    Made by :attr:`Shield.state <ltlshield.shield.Shield.state>` and
+    :meth:`Shield.successor <ltlshield.shield.Shield.successor>`; equal states have equal
+    futures, so a search planner can key its visited set on them.
+
+    Attributes:
+        states: each clause's automaton state, by slot.
+        ignored: slots of the clauses the state no longer enforces (violated before it).
+    """
+
+    shield_token: object = field(repr=False, compare=False)
+    version: int = field(repr=False)
+    states: tuple[int, ...]
+    ignored: frozenset[int] = frozenset()
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,9 +101,12 @@ class Snapshot:
     version: int
     states: list[int] = field(repr=False)
     counts: np.ndarray = field(repr=False)
+    needs: np.ndarray = field(repr=False)
     dead: frozenset[int]
+    excluded: frozenset[int]
     default_dead: frozenset[int]
     unstable: frozenset[int]
+    unsettled: frozenset[int]
     violations: tuple[tuple[int, ClauseId], ...]
     steps: int
 

@@ -1,10 +1,17 @@
 """The runtime shield: one monitor per clause, queried by any scheduler, search or RL agent.
 
-The shield never builds the product of its clauses. It keeps one DFA state per clause and an index
-from atoms to the clauses that mention them, so a query costs work in proportion to the clauses its
-event touches. Events a caller asks about are interned: the shield keeps, for each, how many
-clauses it would kill, and updates those counts only when a monitor changes state. A mask over a
-pre-interned batch of events (:meth:`Shield.batch`) is then one numpy gather.
+An event is allowed iff after it some finite continuation satisfies every clause together (the
+*joint* answer; ``joint=False`` asks each clause alone, which is weaker: ``G(p -> G !q)`` and
+``F q`` each allow ``p``, after which they cannot both hold).
+
+The shield never builds the product of all its clauses. It keeps one DFA state per clause and an
+index from atoms to the clauses that mention them, so a query costs work in proportion to the
+clauses its event touches. Events a caller asks about are interned: the shield keeps, for each,
+how many clauses it would kill alone and how many it would leave owing something, and updates
+those counts only when a monitor changes state. When nothing is owed the joint answer is the
+per-clause one, and a mask over a pre-interned batch of events (:meth:`Shield.batch`) is one numpy
+gather. Otherwise only the groups of clauses that share atoms are decided together
+(:mod:`ltlshield.conjunction`), memoised by the groups' states.
 
 >>> shield = Shield(["G !visit(r3, n12)", "!visit(*, n7) W done(t1)"])
 >>> shield.allows("visit(r3, n12)"), shield.allows("visit(r1, n7)"), shield.allows("visit(r1, n2)")
@@ -15,6 +22,13 @@ pre-interned batch of events (:meth:`Shield.batch`) is then one numpy gather.
 >>> _ = shield.step("done(t1)")
 >>> shield.allows("visit(r1, n7)")
 True
+
+Joint dead ends are blocked too, and the clauses that block together are named:
+
+>>> shield = Shield(["G(p -> G !q)", "F q"])
+>>> d = shield.check("p")
+>>> d.allowed, d.blocked_by, d.permanent
+(False, (0, 1), False)
 """
 
 from __future__ import annotations
@@ -26,11 +40,14 @@ from typing import Any
 import numpy as np
 
 from ltlshield.automaton import Automaton, Verdict, compile
+from ltlshield.conjunction import Conjunction
 from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
-from ltlshield.events import Event, EventLike, as_event
-from ltlshield.monitor import Monitor, Template, pattern_key, shape
+from ltlshield.eventindex import EventIndex
+from ltlshield.events import EventLike
+from ltlshield.joint import FAR
+from ltlshield.monitor import Monitor, Template, shape
 from ltlshield.parse import as_formula
-from ltlshield.results import ClauseId, Decision, EventBatch, Snapshot, StepResult
+from ltlshield.results import ClauseId, Decision, EventBatch, ShieldState, Snapshot, StepResult
 from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
@@ -52,12 +69,26 @@ class Shield:
             or atoms and their texts, patterns such as ``visit(*, *)`` allowed). A clause that
             mentions an atom outside it could never fire, so adding one warns, once per clause,
             with an :class:`~ltlshield.errors.UnknownAtomWarning` naming clause and atoms.
+        joint: answer for the conjunction (the default): an event is allowed iff after it some
+            finite continuation satisfies every clause. ``False`` answers per clause: an event is
+            allowed iff no clause alone is then unsatisfiable, which is cheaper and weaker.
+        joint_budget: the most product states one group of interacting clauses may explore; past
+            it the shield answers per clause for that group and warns once
+            (:class:`~ltlshield.errors.JointBudgetWarning`).
 
-    Events are atoms, atom texts, event texts (``"a, b"``) or iterables of atoms; see
-    :mod:`ltlshield.events`. The shield holds the only mutable state. Queries change nothing a
-    caller can observe; they do intern the events asked about, which the shield keeps for its
-    life (a few hundred bytes each), so label events from a fixed vocabulary (robot-node moves,
-    task completions), not from unbounded values such as time stamps.
+    Raises:
+        ShieldError: a clause is unsatisfiable, or (``joint``) the clauses cannot all hold on any
+            trace; the message names a minimal set of them.
+
+    Events are atoms, atom texts, event texts (``"a, b"``), or sets, lists or tuples of atoms or
+    their texts; see :mod:`ltlshield.events`. The shield holds the only mutable state. Queries
+    change nothing a caller can observe; they do intern the events asked about, which the shield
+    keeps for its life (a few hundred bytes each), so label events from a fixed vocabulary
+    (robot-node moves, task completions), not from unbounded values such as time stamps.
+
+    A clause that can no longer be met together with the clauses added before it (which happens
+    only when a blocked event is recorded) is *jointly violated*: reported by :meth:`step` and
+    :meth:`verdicts`, and ignored by later queries while the conflict lasts.
     """
 
     def __init__(
@@ -65,32 +96,34 @@ class Shield:
         clauses: Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike] = (),
         *,
         vocabulary: Vocabulary | VocabularyLike | None = None,
+        joint: bool = True,
+        joint_budget: int = 100_000,
     ) -> None:
-        self._token = object()  # identifies this shield's event batches
+        if not isinstance(joint, bool):
+            raise TypeError(f"joint must be True or False, got {joint!r}")
+        if isinstance(joint_budget, bool) or not isinstance(joint_budget, int) or joint_budget < 1:
+            raise ValueError(f"joint_budget must be a positive int, got {joint_budget!r}")
+        self._token = object()  # identifies this shield's event batches and states
         self._vocabulary = None if vocabulary is None else Vocabulary.of(vocabulary)
         self._templates: dict[Formula, Template] = {}
         self._monitors: list[Monitor | None] = []
         self._states: list[int] = []  # slot -> DFA state
         self._dead: set[int] = set()  # slots whose clause is violated for good
+        self._excluded: set[int] = set()  # slots jointly violated: ignored while that lasts
         self._slot_of: dict[ClauseId, int] = {}
-        self._by_atom: dict[Atom, list[tuple[int, int]]] = {}
-        # patterns keyed by (name, arity, position, value) of their first concrete argument, or
-        # (name, arity, -1, "") when every argument is a wildcard: an event atom looks up only
-        # the patterns that can match it
-        self._by_pattern: dict[tuple[str, int, int, str], list[tuple[Atom, int, int]]] = {}
+        self._index = EventIndex()
         self._version = 0
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
-        # interned events
-        self._event_ids: dict[Event, int] = {}
-        self._text_ids: dict[Any, int] = {}
-        self._events: list[Event] = []
-        self._touch: list[dict[int, int]] = []  # event id -> {slot: letter}
-        self._slot_events: list[dict[int, int]] = []  # slot -> {event id: letter}
-        self._counts = np.zeros(64, dtype=np.int32)
+        self._counts = np.zeros(64, dtype=np.int32)  # event id -> clauses it kills alone
+        self._needs = np.zeros(64, dtype=np.int32)  # event id -> clauses it leaves owing
         self._default_dead: set[int] = set()
         self._unstable: set[int] = set()
+        self._unsettled: set[int] = set()  # enforced slots that owe something
         self._decisions: dict[int, Decision] = {}  # event id -> check() answer, while valid
+        self._joint_ok: dict[int, bool] = {}  # event id -> joint answer, while valid
+        self._joint_decided: set[int] = set()  # cached decisions that read several clauses
+        self._conj = Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
         self._next_auto = 0
         if isinstance(clauses, Mapping):
             for cid, c in clauses.items():
@@ -98,12 +131,25 @@ class Shield:
         else:
             for c in clauses:
                 self._add(c, None)
+        self._check_satisfiable(None)
 
     # -- clause set -------------------------------------------------------------------------
 
     def add(self, clause: ClauseLike, *, id: ClauseId | None = None) -> ClauseId:
-        """Add a clause, monitored from now on; returns its id. Other monitors are untouched."""
-        return self._add(clause, id)
+        """Add a clause, monitored from now on; returns its id. Other monitors are untouched.
+
+        Raises:
+            ShieldError: the clause is unsatisfiable, or cannot hold together with the others
+                after the events recorded so far (nothing is added then).
+        """
+        cid = self._add(clause, id)
+        self._check_satisfiable(cid)
+        return cid
+
+    @property
+    def joint(self) -> bool:
+        """Whether answers are for the conjunction (see the class docstring)."""
+        return self._conj is not None
 
     @property
     def vocabulary(self) -> Vocabulary | None:
@@ -112,7 +158,7 @@ class Shield:
 
     def atoms_seen(self) -> frozenset[Atom]:
         """Every atom of the events asked about or recorded so far."""
-        return frozenset().union(*self._events)
+        return self._index.atoms_seen()
 
     def _add(self, clause: ClauseLike, id: ClauseId | None) -> ClauseId:
         if isinstance(clause, SpecEntry):
@@ -156,22 +202,29 @@ class Shield:
         self._monitors.append(mon)
         self._states.append(template.dfa.initial)
         self._slot_of[id] = slot
-        self._slot_events.append({})
-        for bit_index, atom in enumerate(real):
-            bit = 1 << bit_index
-            if atom.is_pattern:
-                self._by_pattern.setdefault(pattern_key(atom), []).append((atom, slot, bit))
-            else:
-                self._by_atom.setdefault(atom, []).append((slot, bit))
-        for ev_id, ev in enumerate(self._events):
-            letter = mon.letter(ev)
-            if letter:
-                self._touch[ev_id][slot] = letter
-                self._slot_events[slot][ev_id] = letter
-        self._version += 1
-        self._decisions.clear()
+        self._index.add_clause(slot, mon)
+        self._clauses_changed()
         self._refresh_slot(slot, None)
         return id
+
+    def _check_satisfiable(self, added: ClauseId | None) -> None:
+        """Raise if the enforced clauses cannot all be met now (undoing ``added``)."""
+        conj = self._conj
+        if conj is None or not self._slot_of or not self._unsettled:
+            return
+        if conj.first(self._states, self._ignored()) < FAR:
+            return
+        slots = sorted(self._enforced_slots())
+        conflict = conj.minimise(slots, self._states)
+        ids = [self._monitors[s].cid for s in conflict]  # type: ignore[union-attr]
+        texts = "; ".join(f"{cid!r}: {self.formula(cid)}" for cid in ids)
+        if added is not None:
+            self.remove(added)
+        when = f"after the {self._steps} events recorded" if self._steps else "on any trace"
+        raise ShieldError(
+            f"clauses {tuple(ids)} cannot all hold {when} ({texts}), so the shield could never "
+            "allow anything; fix or drop one of them (ltlshield check tells why)"
+        )
 
     def remove(self, id: ClauseId) -> None:
         """Stop monitoring a clause. Other monitors are untouched."""
@@ -179,23 +232,16 @@ class Shield:
         mon = self._monitors[slot]
         assert mon is not None
         self._set_contribution(slot, mon, self._states[slot], add=False)
-        for ev_id in self._slot_events[slot]:
-            self._touch[ev_id].pop(slot, None)
-        self._slot_events[slot] = {}
-        for atom in mon.atoms:
-            if atom.is_pattern:
-                key = pattern_key(atom)
-                self._by_pattern[key] = [x for x in self._by_pattern[key] if x[1] != slot]
-            else:
-                self._by_atom[atom] = [x for x in self._by_atom[atom] if x[0] != slot]
+        self._index.remove_clause(slot, mon)
         self._default_dead.discard(slot)
         self._unstable.discard(slot)
+        self._unsettled.discard(slot)
         self._dead.discard(slot)
+        self._excluded.discard(slot)
         self._states[slot] = -1
         self._monitors[slot] = None
         del self._slot_of[id]
-        self._version += 1
-        self._decisions.clear()
+        self._clauses_changed()
 
     @property
     def ids(self) -> tuple[ClauseId, ...]:
@@ -223,14 +269,25 @@ class Shield:
     # -- queries ----------------------------------------------------------------------------
 
     def allows(self, event: EventLike) -> bool:
-        """True iff after ``event`` every clause not already violated can still be satisfied."""
+        """True iff after ``event`` the clauses not already violated can still be satisfied
+        (together; each alone with ``joint=False``)."""
         ev = self._intern(event)
         if self._counts[ev]:
             return False
         if self._default_dead:
-            touch = self._touch[ev]
-            return all(s in touch for s in self._default_dead)
-        return True
+            touch = self._index.touch[ev]
+            if not all(s in touch for s in self._default_dead):
+                return False
+        if self._conj is None or not (self._unsettled or self._needs[ev]):
+            return True
+        return self._joint_allows(ev)
+
+    def _joint_allows(self, ev: int) -> bool:
+        got = self._joint_ok.get(ev)
+        if got is None:
+            assert self._conj is not None
+            got = self._joint_ok[ev] = self._conj.event_ok(self._index.touch[ev], self._ignored())
+        return got
 
     def check(self, event: EventLike) -> Decision:
         """Whether ``event`` is allowed, and if not, by which clauses, for how long, until what."""
@@ -243,11 +300,16 @@ class Shield:
         return decision
 
     def _decide(self, ev: int) -> Decision:
-        touch = self._touch[ev]
+        touch = self._index.touch[ev]
         blocking = self._killed_by(touch)
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
         if not blocking:
-            return Decision(self._events[ev], True)
+            if self._conj is None or not (self._unsettled or self._needs[ev]):
+                return Decision(self._index.events[ev], True)
+            self._joint_decided.add(ev)
+            if self._joint_allows(ev):
+                return Decision(self._index.events[ev], True)
+            return self._decide_jointly(ev)
         blocking.sort()
         permanent = False
         wake: set[Atom] = set()
@@ -262,7 +324,7 @@ class Shield:
             wake_any = wake_any or any_event
             wake.update(a for i, a in enumerate(mon.atoms) if needed >> i & 1)
         return Decision(
-            event=self._events[ev],
+            event=self._index.events[ev],
             allowed=False,
             blocked_by=tuple(self._monitors[s].cid for s, _ in blocking),  # type: ignore[union-attr]
             permanent=permanent,
@@ -270,11 +332,28 @@ class Shield:
             wake_on_any=False if permanent else wake_any,
         )
 
+    def _decide_jointly(self, ev: int) -> Decision:
+        conj = self._conj
+        assert conj is not None
+        touch = self._index.touch[ev]
+        slots = conj.blocking_set(touch, self._ignored())
+        permanent, wake, wake_any = conj.explain(slots, touch)
+        return Decision(
+            event=self._index.events[ev],
+            allowed=False,
+            blocked_by=tuple(self._monitors[s].cid for s in slots),  # type: ignore[union-attr]
+            permanent=permanent,
+            wake_on=frozenset(wake),
+            wake_on_any=wake_any,
+        )
+
     def batch(self, events: Iterable[EventLike]) -> EventBatch:
         """Intern ``events`` once; pass the batch to :meth:`mask` as often as you like."""
         ids = [self._intern(e) for e in events]
         return EventBatch(
-            self._token, np.asarray(ids, dtype=np.intp), tuple(self._events[i] for i in ids)
+            self._token,
+            np.asarray(ids, dtype=np.intp),
+            tuple(self._index.events[i] for i in ids),
         )
 
     def mask(self, events: EventBatch | Iterable[EventLike]) -> np.ndarray:
@@ -287,10 +366,16 @@ class Shield:
             ids = np.asarray([self._intern(e) for e in events], dtype=np.intp)
         out: np.ndarray = self._counts[ids] == 0
         if self._default_dead:
+            touches = self._index.touch
             for k, ev in enumerate(ids.tolist()):
                 if out[k]:
-                    touch = self._touch[ev]
+                    touch = touches[ev]
                     out[k] = all(s in touch for s in self._default_dead)
+        if self._conj is not None:
+            ask = out if self._unsettled else out & (self._needs[ids] > 0)
+            if ask.any():
+                for k in np.flatnonzero(ask).tolist():
+                    out[k] = self._joint_allows(int(ids[k]))
         return out
 
     # -- recording --------------------------------------------------------------------------
@@ -298,11 +383,12 @@ class Shield:
     def step(self, event: EventLike) -> StepResult:
         """Record an event: every monitor advances. A violation is recorded and reported."""
         ev = self._intern(event)
-        touch = self._touch[ev]
-        if not touch and not self._unstable:  # no monitor moves: the common case in a simulator
+        touch = self._index.touch[ev]
+        if not touch and not self._unstable and not self._excluded:
+            # no monitor moves: the common case in a simulator
             self._steps += 1
-            return StepResult(self._events[ev])
-        slots = set(touch) | self._unstable
+            return StepResult(self._index.events[ev])
+        slots = set(touch) | self._unstable | self._excluded
         violated: list[ClauseId] = []
         changed: list[ClauseId] = []
         for slot in sorted(slots):
@@ -318,8 +404,58 @@ class Shield:
             if mon.template.dfa.is_dead(new):
                 violated.append(mon.cid)
                 self._violations.append((self._steps, mon.cid))
+        jointly: tuple[ClauseId, ...] = ()
+        affected: tuple[ClauseId, ...] = tuple(changed)
+        if self._conj is not None and changed:
+            jointly = self._resolve()
+            affected = self._affected(changed, whole=bool(violated or jointly))
         self._steps += 1
-        return StepResult(self._events[ev], tuple(violated), tuple(changed))
+        return StepResult(self._index.events[ev], tuple(violated), tuple(changed), jointly, affected)
+
+    def _affected(self, changed: list[ClauseId], *, whole: bool) -> tuple[ClauseId, ...]:
+        """The clauses whose answers may differ after ``changed`` moved: their groups, or all
+        clauses when groups are tied by the end of the trace or a clause left the conjunction
+        (``whole``)."""
+        conj = self._conj
+        assert conj is not None
+        struct = conj.structure(self._ignored())
+        if whole or struct.rigid:
+            return self.ids
+        out: set[int] = set()
+        for cid in changed:
+            slot = self._slot_of[cid]
+            ci = struct.comp_of.get(slot)
+            out.update(struct.comps[ci][0] if ci is not None else (slot,))
+        return tuple(self._monitors[s].cid for s in sorted(out))  # type: ignore[union-attr]
+
+    def _resolve(self) -> tuple[ClauseId, ...]:
+        """After a step: if the enforced clauses cannot all be met, set aside the fewest, latest
+        added, that restore it (jointly violated); readmit those that can be met again."""
+        conj = self._conj
+        assert conj is not None
+        if not self._excluded and (
+            not self._unsettled or conj.first(self._states, self._ignored()) < FAR
+        ):
+            return ()
+        order = [s for s, m in enumerate(self._monitors) if m is not None and s not in self._dead]
+        _, dropped = conj.keepable(order)
+        newly = [s for s in dropped if s not in self._excluded]
+        back = [s for s in self._excluded if s not in dropped]
+        for slot in newly:
+            mon = self._monitors[slot]
+            assert mon is not None
+            self._set_contribution(slot, mon, self._states[slot], add=False)
+            self._excluded.add(slot)
+            self._default_dead.discard(slot)
+            self._unstable.discard(slot)
+            self._unsettled.discard(slot)
+            self._violations.append((self._steps, mon.cid))
+        for slot in back:
+            self._excluded.discard(slot)
+            self._refresh_slot(slot, None)
+        if newly or back:
+            self._states_changed()
+        return tuple(self._monitors[s].cid for s in newly)  # type: ignore[union-attr]
 
     def verdicts(self) -> dict[ClauseId, Verdict]:
         """The verdict of every clause on the events recorded so far.
@@ -327,16 +463,22 @@ class Shield:
         Before the first event each clause is in its automaton's initial state, which never
         accepts (the empty trace is not a trace), so even ``G !a`` reads *currently violated*
         until one event is recorded; ask :meth:`allows` or :meth:`check` what may happen next.
+        A jointly violated clause that the trace does not satisfy now reads
+        :attr:`~ltlshield.automaton.Verdict.JOINTLY_VIOLATED`.
         """
-        return {
-            m.cid: m.template.dfa.verdict(self._states[slot])
-            for slot, m in enumerate(self._monitors)
-            if m is not None
-        }
+        out = {}
+        for slot, m in enumerate(self._monitors):
+            if m is None:
+                continue
+            verdict = m.template.dfa.verdict(self._states[slot])
+            if slot in self._excluded and not verdict.satisfied:
+                verdict = Verdict.JOINTLY_VIOLATED
+            out[m.cid] = verdict
+        return out
 
     @property
     def violations(self) -> tuple[tuple[int, ClauseId], ...]:
-        """``(step index, clause id)`` of every violation recorded, in order."""
+        """``(step index, clause id)`` of every violation recorded, alone or joint, in order."""
         return tuple(self._violations)
 
     @property
@@ -346,23 +488,94 @@ class Shield:
 
     def reset(self) -> None:
         """Put every monitor back to its initial state and forget recorded events."""
+        excluded, self._excluded = self._excluded, set()
         for slot, mon in enumerate(self._monitors):
-            if mon is not None:
+            if mon is None:
+                continue
+            if slot in excluded:  # its counts were taken out when it was set aside
+                self._states[slot] = mon.template.dfa.initial
+                self._refresh_slot(slot, None)
+            else:
                 self._refresh_slot(slot, self._states[slot], mon.template.dfa.initial)
+        self._states_changed()
         self._violations.clear()
         self._steps = 0
 
     # -- search support ---------------------------------------------------------------------
 
+    @property
+    def state(self) -> ShieldState:
+        """The monitors' states now, as an immutable, hashable value (see :meth:`successor`)."""
+        return ShieldState(self._token, self._version, tuple(self._states), self._ignored())
+
+    def successor(self, state: ShieldState, event: EventLike) -> ShieldState:
+        """The state after ``event`` from ``state``; pure: the shield itself does not move."""
+        self._own(state)
+        touch = self._index.touch[self._intern(event)]
+        states = list(state.states)
+        for slot, mon in enumerate(self._monitors):
+            if mon is None:
+                continue
+            q = states[slot]
+            letter = touch.get(slot, 0)
+            if letter or not mon.template.stable[q]:
+                states[slot] = mon.template.dfa.step_letter(q, letter)
+        return ShieldState(self._token, self._version, tuple(states), state.ignored)
+
+    def dead(self, state: ShieldState) -> bool:
+        """No finite continuation from ``state`` satisfies every clause it enforces (together;
+        alone with ``joint=False``). An event is allowed iff its successor is not dead."""
+        return self.distance(state) is None
+
+    def satisfied(self, state: ShieldState) -> bool:
+        """The trace that led to ``state`` satisfies every clause it enforces: a goal."""
+        self._own(state)
+        return all(
+            m.template.dfa.accepting[state.states[s]]
+            for s, m in enumerate(self._monitors)
+            if m is not None and s not in state.ignored
+        )
+
+    def distance(self, state: ShieldState) -> int | None:
+        """The fewest further events after which every enforced clause accepts: 0 iff
+        :meth:`satisfied`, ``None`` iff :meth:`dead`. Events are any sets of atoms, so for a
+        planner whose world allows fewer, this is a lower bound: an admissible heuristic."""
+        self._own(state)
+        states = state.states
+        live = [
+            (s, m) for s, m in enumerate(self._monitors) if m is not None and s not in state.ignored
+        ]
+        if any(m.template.dfa.is_dead(states[s]) for s, m in live):
+            return None
+        if self._conj is None:  # each clause alone: the farthest one
+            far = 0
+            for s, m in live:
+                far = max(far, m.template.accept_distance[states[s]])
+            return far
+        got = self._conj.first(states, state.ignored)
+        return None if got >= FAR else got
+
+    def _own(self, state: ShieldState) -> None:
+        if not isinstance(state, ShieldState) or state.shield_token is not self._token:
+            raise ShieldError("this state was made by another shield; use its state property")
+        if state.version != self._version:
+            raise ShieldError(
+                "this state was taken before clauses were added or removed; take shield.state again"
+            )
+
     def snapshot(self) -> Snapshot:
         """The monitor states (cheap: a tuple and an array copy)."""
+        n = len(self._index.events)
         return Snapshot(
             version=self._version,
             states=self._states.copy(),
-            counts=self._counts[: len(self._events)].copy(),
+            counts=self._counts[:n].copy(),
+            needs=self._needs[:n].copy(),
             dead=frozenset(self._dead),
+            excluded=frozenset(self._excluded),
             default_dead=frozenset(self._default_dead),
             unstable=frozenset(self._unstable),
+            unsettled=frozenset(self._unsettled),
             violations=tuple(self._violations),
             steps=self._steps,
         )
@@ -375,13 +588,16 @@ class Shield:
             )
         self._states[:] = snap.states
         self._dead = set(snap.dead)
+        self._excluded = set(snap.excluded)
         n = len(snap.counts)
         self._counts[:n] = snap.counts
-        for ev in range(n, len(self._events)):  # events interned after the snapshot
-            self._counts[ev] = self._count(ev)
+        self._needs[:n] = snap.needs
+        for ev in range(n, len(self._index.events)):  # events interned after the snapshot
+            self._count(ev)
         self._default_dead = set(snap.default_dead)
-        self._decisions.clear()
+        self._states_changed()
         self._unstable = set(snap.unstable)
+        self._unsettled = set(snap.unsettled)
         self._violations = list(snap.violations)
         self._steps = snap.steps
 
@@ -395,68 +611,84 @@ class Shield:
                 f"no clause with id {id!r}; known ids: {list(self._slot_of)[:10]}"
             ) from None
 
+    def _ignored(self) -> frozenset[int]:
+        if not self._dead and not self._excluded:
+            return frozenset()
+        return frozenset(self._dead | self._excluded)
+
+    def _enforced_slots(self) -> list[int]:
+        return [
+            s
+            for s, m in enumerate(self._monitors)
+            if m is not None and s not in self._dead and s not in self._excluded
+        ]
+
+    def _clauses_changed(self) -> None:
+        self._version += 1
+        self._decisions.clear()
+        self._joint_ok.clear()
+        if self._conj is not None:
+            self._conj.clauses_changed()
+
+    def _states_changed(self) -> None:
+        """Drop every cached answer (a clause left or rejoined the conjunction)."""
+        self._decisions.clear()
+        self._joint_ok.clear()
+        self._joint_decided.clear()
+        if self._conj is not None:
+            self._conj.states_changed()
+
     def _intern(self, event: EventLike) -> int:
-        # fast paths: the same object or text asked again
-        try:
-            got = self._text_ids.get(event)  # type: ignore[arg-type]
-        except TypeError:  # unhashable iterable
-            got = None
+        got = self._index.lookup(event)
         if got is not None:
             return got
-        ev = as_event(event)
-        got = self._event_ids.get(ev)
-        if got is None:
-            got = len(self._events)
-            self._events.append(ev)
-            self._event_ids[ev] = got
-            touch: dict[int, int] = {}
-            for atom in ev:
-                for slot, bit in self._by_atom.get(atom, ()):
-                    touch[slot] = touch.get(slot, 0) | bit
-                if self._by_pattern:
-                    for pattern, slot, bit in self._patterns_for(atom):
-                        if pattern.matches(atom):
-                            touch[slot] = touch.get(slot, 0) | bit
-            self._touch.append(touch)
-            for slot, letter in touch.items():
-                self._slot_events[slot][got] = letter
+        got, new = self._index.intern(event)
+        if new:
             if got >= len(self._counts):
-                self._counts = np.concatenate([self._counts, np.zeros_like(self._counts)])
-            self._counts[got] = self._count(got)
-        if isinstance(event, str | Atom | frozenset):
-            self._text_ids[event] = got
+                grow = np.zeros_like(self._counts)
+                self._counts = np.concatenate([self._counts, grow])
+                self._needs = np.concatenate([self._needs, grow])
+            self._count(got)
         return got
 
-    def _patterns_for(self, atom: Atom) -> Iterable[tuple[Atom, int, int]]:
-        name, n = atom.name, len(atom.args)
-        get = self._by_pattern.get
-        found = list(get((name, n, -1, ""), ()))
-        for i, arg in enumerate(atom.args):
-            found.extend(get((name, n, i, arg), ()))
-        return found
-
     def _killed_by(self, touch: dict[int, int]) -> list[tuple[int, int]]:
-        """The (slot, letter) pairs of touched, live clauses that the event would kill now."""
-        states, dead, monitors = self._states, self._dead, self._monitors
+        """The (slot, letter) pairs of touched, enforced clauses that the event would kill now."""
+        states, dead, excluded, monitors = self._states, self._dead, self._excluded, self._monitors
         return [
             (slot, letter)
             for slot, letter in touch.items()
             if (mon := monitors[slot]) is not None
             and slot not in dead
+            and slot not in excluded
             and mon.template.dead_after(states[slot], letter)
         ]
 
-    def _count(self, ev: int) -> int:
-        return len(self._killed_by(self._touch[ev]))
+    def _count(self, ev: int) -> None:
+        """Fill an event's counts from scratch."""
+        kills = owes = 0
+        states, monitors = self._states, self._monitors
+        for slot, letter in self._index.touch[ev].items():
+            mon = monitors[slot]
+            if mon is None or slot in self._dead or slot in self._excluded:
+                continue
+            after = mon.template.after(states[slot], letter)
+            kills += after == Template.DEAD
+            owes += after == Template.OWES
+        self._counts[ev] = kills
+        self._needs[ev] = owes
 
     def _set_contribution(self, slot: int, mon: Monitor, state: int, *, add: bool) -> None:
-        if slot in self._dead:
+        if slot in self._dead or slot in self._excluded:
             return
-        tpl = mon.template
+        after = mon.template.after
         delta = 1 if add else -1
-        for ev, letter in self._slot_events[slot].items():
-            if tpl.dead_after(state, letter):
-                self._counts[ev] += delta
+        counts, needs = self._counts, self._needs
+        for ev, letter in self._index.slot_events[slot].items():
+            got = after(state, letter)
+            if got == Template.DEAD:
+                counts[ev] += delta
+            elif got == Template.OWES:
+                needs[ev] += delta
 
     def _refresh_slot(self, slot: int, old: int | None, new: int | None = None) -> None:
         """Move a monitor to ``new`` (or register it, when ``old`` is None) and update counts."""
@@ -465,9 +697,10 @@ class Shield:
         # answers about the events this clause reads are stale; if it is or was killed by the
         # empty letter, every answer is (check() consults such clauses for all events)
         was_default_dead = slot in self._default_dead
+        was_settled = not self._unsettled
         decisions = self._decisions
         if decisions:
-            for ev in self._slot_events[slot]:
+            for ev in self._index.slot_events[slot]:
                 decisions.pop(ev, None)
         if old is not None:
             self._set_contribution(slot, mon, old, add=False)
@@ -480,14 +713,30 @@ class Shield:
             self._dead.add(slot)
         else:
             self._dead.discard(slot)
+        if slot in self._excluded:
+            return
         self._set_contribution(slot, mon, state, add=True)
         if not violated and tpl.dead_after(state, 0):
             self._default_dead.add(slot)
         else:
             self._default_dead.discard(slot)
-        if was_default_dead or slot in self._default_dead:
-            decisions.clear()
         if not violated and not tpl.stable[state]:
             self._unstable.add(slot)
         else:
             self._unstable.discard(slot)
+        if not violated and not tpl.settled[state]:
+            self._unsettled.add(slot)
+        else:
+            self._unsettled.discard(slot)
+        if was_default_dead or slot in self._default_dead:
+            decisions.clear()
+        if self._conj is not None:
+            # joint answers read the clause's group; answers taken while nothing was owed
+            # (per clause) are stale once something is
+            self._joint_ok.clear()
+            self._conj.states_changed()
+            for ev in self._joint_decided:
+                decisions.pop(ev, None)
+            self._joint_decided.clear()
+            if was_settled and self._unsettled:
+                decisions.clear()

@@ -18,7 +18,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from ltlshield import Shield, ShieldError, UnknownAtomWarning, classify  # noqa: E402
+from ltlshield import Shield, ShieldError, UnknownAtomWarning, check_spec, classify  # noqa: E402
 from ltlshield.gym import (  # noqa: E402
     AllActionsBlockedError,
     AllActionsBlockedWarning,
@@ -92,7 +92,7 @@ def example():
 # the shield refuses unsatisfiable clauses at add(), so draw satisfiable ones
 clause_lists = st.lists(
     formulas(max_leaves=6).filter(lambda f: classify(f).satisfiable), min_size=1, max_size=3
-)
+).filter(lambda cs: check_spec(cs, exclusive=False).consistent)  # else Shield() refuses them
 
 
 @settings(max_examples=40, deadline=None)

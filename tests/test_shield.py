@@ -83,8 +83,9 @@ satisfiable_formulas = formulas(max_leaves=6).filter(lambda f: classify(f).satis
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(st.lists(satisfiable_formulas, min_size=1, max_size=3), traces(max_size=5))
 def test_shield_answers_match_brute_force(clauses, trace):
-    """allows/check/mask agree with the per-clause automata at every step of a random trace."""
-    shield = Shield(clauses)
+    """With joint=False, allows/check/mask agree with the per-clause automata at every step
+    of a random trace."""
+    shield = Shield(clauses, joint=False)
     dfas = [compile(f) for f in clauses]
     states = [d.initial for d in dfas]
     for event in trace:
@@ -131,18 +132,29 @@ def test_restore_returns_to_the_snapshot(clauses, before, after):
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(st.lists(satisfiable_formulas, min_size=2, max_size=4), traces(), satisfiable_formulas)
 def test_add_and_remove_leave_other_monitors_alone(clauses, trace, extra):
-    """Adding then removing a clause at run time changes no other clause's verdict or mask."""
-    shield = Shield(clauses)
-    for e in trace:
-        shield.step(e)
-    before = (shield.verdicts(), shield.mask(ALL_EVENTS).tolist())
-    cid = shield.add(extra, id="extra")
-    assert shield.verdicts()["extra"] is compile(extra).verdict(compile(extra).initial)
-    # the mask is now the conjunction with the new clause's own mask
-    alone = Shield([extra]).mask(ALL_EVENTS)
-    assert shield.mask(ALL_EVENTS).tolist() == (np.array(before[1]) & alone).tolist()
-    shield.remove(cid)
-    assert (shield.verdicts(), shield.mask(ALL_EVENTS).tolist()) == before
+    """Adding then removing a clause at run time changes no other clause's verdict or mask; per
+    clause, the mask with the new clause is the old mask and the new clause's own."""
+    for joint in (False, True):
+        try:
+            shield = Shield(clauses, joint=joint)
+        except ShieldError:  # jointly unsatisfiable: refused (checked elsewhere)
+            assert joint
+            continue
+        for e in trace:
+            shield.step(e)
+        before = (shield.verdicts(), shield.mask(ALL_EVENTS).tolist())
+        try:
+            cid = shield.add(extra, id="extra")
+        except ShieldError:  # cannot hold with the others now: nothing was added
+            assert joint and "extra" not in shield
+            assert (shield.verdicts(), shield.mask(ALL_EVENTS).tolist()) == before
+            continue
+        assert shield.verdicts()["extra"] is compile(extra).verdict(compile(extra).initial)
+        if not joint:
+            alone = Shield([extra]).mask(ALL_EVENTS)
+            assert shield.mask(ALL_EVENTS).tolist() == (np.array(before[1]) & alone).tolist()
+        shield.remove(cid)
+        assert (shield.verdicts(), shield.mask(ALL_EVENTS).tolist()) == before
 
 
 def test_precedence_blocks_until_its_predecessor_is_done():
