@@ -225,10 +225,16 @@ class Model:
     def __post_init__(self) -> None:
         self.states = self.oracle.initial
 
+    #: clauses taken out of the shield (their ids are kept by the others)
+    removed: set[int] = field(default_factory=set)
+
+    @property
+    def present(self) -> list[int]:
+        return [i for i in range(len(self.oracle.formulas)) if i not in self.removed]
+
     @property
     def enforced(self) -> list[int]:
-        n = len(self.oracle.formulas)
-        return [i for i in range(n) if i not in self.dead and i not in self.excluded]
+        return [i for i in self.present if i not in self.dead and i not in self.excluded]
 
     def allows(self, event: Event) -> bool:
         return self.oracle.allows(self.enforced, self.states, event)
@@ -251,30 +257,45 @@ class Model:
         step = len(self.trace)
         self.states = o.step(self.states, event)
         self.trace.append(event)
-        violated = [i for i in range(len(o.formulas)) if i not in self.dead and o.dead(i, self.states[i])]
+        violated = [i for i in self.present if i not in self.dead and o.dead(i, self.states[i])]
         self.dead.update(violated)
         self.violations.extend((step, i) for i in violated)
-        newly: list[int] = []
-        if self.excluded or o.distance(self.enforced, self.states) is None:
-            kept: list[int] = []
-            dropped: list[int] = []
-            for i in range(len(o.formulas)):
-                if i in self.dead:
-                    continue
-                if o.distance([*kept, i], self.states) is not None:
-                    kept.append(i)
-                else:
-                    dropped.append(i)
-            newly = [i for i in dropped if i not in self.excluded]
-            self.excluded = set(dropped)
-            self.violations.extend((step, i) for i in newly)
+        newly = self._resolve()
+        self.violations.extend((step, i) for i in newly)
         return violated, newly
 
-    def verdicts(self) -> list[Verdict]:
-        out = []
-        for i, (d, q) in enumerate(zip(self.oracle.dfas, self.states, strict=True)):
-            v = d.verdict(q)
+    def remove(self, i: int) -> list[int]:
+        """Take clause ``i`` out; returns the clauses newly set aside (the kept ones are decided
+        again, so a clause set aside only because of ``i`` rejoins)."""
+        self.removed.add(i)
+        self.dead.discard(i)
+        self.excluded.discard(i)
+        return self._resolve()
+
+    def _resolve(self) -> list[int]:
+        """Greedy in the order the clauses were added: keep each live clause that can be met
+        with those kept before it; the rest are set aside. Returns those newly set aside."""
+        o = self.oracle
+        if not self.excluded and o.distance(self.enforced, self.states) is not None:
+            return []
+        kept: list[int] = []
+        dropped: list[int] = []
+        for i in self.present:
+            if i in self.dead:
+                continue
+            if o.distance([*kept, i], self.states) is not None:
+                kept.append(i)
+            else:
+                dropped.append(i)
+        newly = [i for i in dropped if i not in self.excluded]
+        self.excluded = set(dropped)
+        return newly
+
+    def verdicts(self) -> dict[int, Verdict]:
+        out = {}
+        for i in self.present:
+            v = self.oracle.dfas[i].verdict(self.states[i])
             if i in self.excluded and not v.satisfied:
                 v = Verdict.JOINTLY_VIOLATED
-            out.append(v)
+            out[i] = v
         return out

@@ -7,9 +7,10 @@ no longer be met with those added before them."""
 from __future__ import annotations
 
 import itertools
+import re
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 
 from ltlshield import Shield, ShieldError, Verdict, check_spec, classify, parse
@@ -62,7 +63,7 @@ def _literal(names: tuple[str, ...]) -> st.SearchStrategy[Formula]:
 @st.composite
 def clauses(draw, names: tuple[str, ...], max_leaves: int) -> Formula:
     """A random formula, or a constraining shape filled with literals or random formulas."""
-    if draw(st.booleans()):
+    if draw(st.integers(0, 2)) == 0:
         return draw(formulas(names, max_leaves=max_leaves))
     parts = st.one_of(_literal(names), formulas(names, max_leaves=2, constants=False))
     shape = draw(st.sampled_from(SHAPES))
@@ -147,7 +148,7 @@ def record(shield: Shield, model: Model, event) -> None:
     assert list(res.jointly) == newly
     assert shield.state.states == expected_states
     assert shield.state.ignored == frozenset(model.dead | model.excluded)
-    assert [shield.verdicts()[i] for i in range(len(model.states))] == model.verdicts()
+    assert shield.verdicts() == model.verdicts()
     assert list(shield.violations) == model.violations
 
 
@@ -179,6 +180,7 @@ def run_against_oracle(clauses, trace_codes, *, upto: int) -> None:
 
 
 TRACE_CODES = st.lists(st.integers(0, 63), max_size=5)
+_P = 1  # the code of the event {p} over the atoms p, q
 _HEALTH = [HealthCheck.filter_too_much, HealthCheck.too_slow]
 
 
@@ -226,6 +228,49 @@ def test_add_is_refused_exactly_when_the_oracle_finds_no_continuation(clauses, c
     check_answers(shield, model, upto=1)
 
 
+@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
+@example(["G(p -> G !q)", "F q"], [_P], 0, [])
+@settings(max_examples=30, deadline=None, suppress_health_check=_HEALTH)
+@given(clause_sets(min_clauses=2), TRACE_CODES, st.integers(0, 3), TRACE_CODES)
+def test_remove_readmits_what_it_was_set_aside_for(clauses, before, which, after):
+    """After remove(), the clauses left are decided again as after a step (greedy in the order
+    added): one set aside only because of the removed clause rejoins at once. Every answer
+    agrees with the oracle before and after removing, and on the events that follow."""
+    try:
+        shield = Shield(clauses)
+        o = _oracle(clauses)
+        model = Model(o)
+        for c in before:
+            record(shield, model, o.events[c % len(o.events)])
+        which %= len(clauses)
+        shield.remove(which)
+        model.remove(which)
+        for c in [*after, None]:
+            assert shield.verdicts() == model.verdicts()
+            assert shield.state.ignored == frozenset(model.dead | model.excluded)
+            check_answers(shield, model, upto=1)
+            if c is not None:
+                record(shield, model, o.events[c % len(o.events)])
+    except ShieldError:
+        assume(False)
+    except TooLarge:
+        assume(False)
+
+
+@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
+def test_remove_readmits_the_clause_it_conflicted_with():
+    """G(p -> G !q) and F q: recording p sets F q aside; removing the first clause leaves F q
+    alone, which can be met again, so it is enforced at once (q is owed, G !q cannot be added)."""
+    shield = Shield(["G(p -> G !q)", "F q"])
+    assert shield.step("p").jointly == (1,)
+    shield.remove(0)
+    assert shield.verdicts() == {1: Verdict.CURRENTLY_VIOLATED}
+    assert shield.state.ignored == frozenset()
+    assert (shield.distance(shield.state), shield.satisfied(shield.state)) == (1, False)
+    with pytest.raises(ShieldError, match="cannot all hold"):
+        shield.add("G !q")
+
+
 @pytest.mark.slow
 @settings(max_examples=1500, deadline=None, suppress_health_check=_HEALTH)
 @given(clause_sets(max_clauses=4, max_leaves=6), st.lists(st.integers(0, 63), max_size=7))
@@ -252,28 +297,65 @@ END_OF_TRACE = [
     ["G(p -> G !q)", "F q"],
     ["F v(*,n1)", "G !v(r1,n1)", "G(v(*,n1) -> X false)"],
     ["G(v(*,n1) -> X[!] v(r1,n1))", "G(v(r1,n1) -> X false)", "F v(*,n1)"],
+    # clauses sharing no atom, tied only by the end of the trace
+    ["X[!] a", "G(b -> X false)"],
+    ["F[0..2!] a", "G(b -> X false)", "X[!] true"],
+    ["a & G(a -> X[!] !a) & G(!a -> X a)", "G(c -> X false)"],  # even lengths, then c ends
+    ["a & G(a -> X[!] !a) & G(!a -> X a)", "b & G(b -> X false | X[!] (!b & X[!] (!b & X b)))"],
+    # patterns and their instances in different clauses
+    ["G !v(r1,n1)", "F v(*,n1)", "G(v(*,n1) -> X false)"],
+    ["G !v(r1,n1)", "F(v(*,n1) & v(r1,*))"],
+    ["G(v(r1,*) -> G !v(*,n1))", "F v(*,n1)"],
 ]
+
+#: clause sets, each satisfiable, that no trace satisfies together
+REFUSED = [
+    ["X[!] a", "X false"],
+    ["F[0..2] a", "X[!] X[!] true", "G !a"],
+    ["X[!] a", "X false | X[!] X false", "G(a -> X[!] true)"],
+    ["a & G(a -> X[!] !a) & G(!a -> X a)", "b & G(b -> X !b) & G(!b -> X[!] b)"],  # even, odd
+    ["G !v(*,n1)", "F v(r1,n1)"],
+    ["G(v(r1,n1) -> X false)", "v(r1,n1)", "X[!] v(*,n1)", "G !v(zz9,n1)", "G !v(r2,n1)"],
+]
+
+
+def _exhaustive(clauses, length: int, upto: int) -> None:
+    o = _oracle(clauses)
+    for n in range(length + 1):
+        for trace in itertools.product(range(len(o.events)), repeat=n):
+            run_against_oracle(clauses, list(trace), upto=upto)
 
 
 @pytest.mark.parametrize("clauses", END_OF_TRACE, ids=" ; ".join)
 def test_end_of_trace_cases_match_the_oracle(clauses):
-    """Clause sets tied by the end of the trace (weak and strong next, bounded F and G): every
-    answer agrees with the oracle after each trace of up to two events."""
-    o = _oracle(clauses)
-    for n in range(3):
-        for trace in itertools.product(range(len(o.events)), repeat=n):
-            run_against_oracle(clauses, list(trace), upto=2)
+    """Clause sets tied by the end of the trace (weak and strong next, bounded F and G, groups
+    sharing no atom) or by patterns: every answer agrees with the oracle after each trace of at
+    most one event."""
+    _exhaustive(clauses, 1, 2)
 
 
-def test_refused_sets_are_refused():
+@pytest.mark.slow
+@pytest.mark.parametrize("clauses", END_OF_TRACE, ids=" ; ".join)
+def test_end_of_trace_cases_match_the_oracle_long(clauses):
+    """test_end_of_trace_cases_match_the_oracle after every trace of at most three events."""
+    _exhaustive(clauses, 3, 2)
+
+
+@pytest.mark.parametrize("clauses", REFUSED, ids=" ; ".join)
+def test_refused_sets_are_refused(clauses):
     """Clause sets with no common trace, whose clauses are each satisfiable, are refused at
-    construction; the oracle and check_spec agree that no trace satisfies them."""
-    for clauses in (["X[!] a", "X false"], ["F[0..2] a", "X[!] X[!] true", "G !a"]):
-        o = _oracle(clauses)
-        assert o.distance(range(len(clauses)), o.initial) is None
-        with pytest.raises(ShieldError, match="cannot all hold"):
-            Shield(clauses)
-        assert not check_spec(clauses, exclusive=False).consistent
+    construction, naming a minimal conflict; the oracle and check_spec agree that no trace
+    satisfies them, and without any one clause of the conflict the rest are accepted."""
+    o = _oracle(clauses)
+    assert all(o.distance([i], o.initial) is not None for i in range(len(clauses)))
+    assert o.distance(range(len(clauses)), o.initial) is None
+    with pytest.raises(ShieldError, match="cannot all hold") as err:
+        Shield(clauses)
+    assert not check_spec(clauses, exclusive=False).consistent
+    named = [int(i) for i in re.search(r"clauses \(([^)]*)\)", str(err.value))[1].split(",") if i]
+    assert named and o.distance(named, o.initial) is None
+    for i in named:
+        Shield([c for j, c in enumerate(clauses) if j in named and j != i])
 
 
 def test_the_issue_example():
