@@ -221,12 +221,12 @@ class Model:
     #: the step from which each clause reads the trace (clauses added later start later)
     starts: list[int] = field(default_factory=list)
     violations: list[tuple[int, int]] = field(default_factory=list)
-
-    def __post_init__(self) -> None:
-        self.states = self.oracle.initial
-
     #: clauses taken out of the shield (their ids are kept by the others)
     removed: set[int] = field(default_factory=set)
+
+    def __post_init__(self) -> None:
+        if not self.states:
+            self.states = self.oracle.initial
 
     @property
     def present(self) -> list[int]:
@@ -235,6 +235,18 @@ class Model:
     @property
     def enforced(self) -> list[int]:
         return [i for i in self.present if i not in self.dead and i not in self.excluded]
+
+    def copy(self) -> Model:
+        return Model(
+            oracle=self.oracle,
+            states=self.states,
+            dead=set(self.dead),
+            excluded=set(self.excluded),
+            trace=list(self.trace),
+            starts=list(self.starts),
+            violations=list(self.violations),
+            removed=set(self.removed),
+        )
 
     def allows(self, event: Event) -> bool:
         return self.oracle.allows(self.enforced, self.states, event)

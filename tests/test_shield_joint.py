@@ -172,7 +172,8 @@ def run_against_oracle(clauses, trace_codes, *, upto: int) -> None:
     model = Model(o)
     try:
         for code in [*trace_codes, None]:
-            check_answers(shield, model, upto=upto)
+            if code is None or code < 48:  # else no queries: cached answers must stay right
+                check_answers(shield, model, upto=upto)
             if code is not None:
                 record(shield, model, o.events[code % len(o.events)])
     except TooLarge:
@@ -184,7 +185,7 @@ _P = 1  # the code of the event {p} over the atoms p, q
 _HEALTH = [HealthCheck.filter_too_much, HealthCheck.too_slow]
 
 
-@settings(max_examples=50, deadline=None, suppress_health_check=_HEALTH)
+@settings(max_examples=100, deadline=None, suppress_health_check=_HEALTH)
 @given(clause_sets(), TRACE_CODES)
 def test_joint_answers_match_the_oracle(clauses, codes):
     """At every step of a random trace (blocked events recorded too) every answer of the joint
@@ -407,40 +408,38 @@ def test_jointly_violated_clause_rejoins_when_it_can_be_met():
 @settings(max_examples=40, deadline=None, suppress_health_check=_HEALTH)
 @given(clause_sets(), TRACE_CODES, TRACE_CODES)
 def test_snapshot_restore_and_reset_round_trip(clauses, before, after):
-    """restore() returns verdicts, violations, state and every answer (jointly violated
-    clauses included) to the snapshot; reset() to a fresh shield's."""
+    """restore() returns the shield to the snapshot, jointly violated clauses included: every
+    answer matches the oracle's copy taken then (also for events first asked about after the
+    snapshot), and it goes on as the oracle does; reset() is a fresh shield's start."""
     try:
-        shield = Shield(clauses)
         o = _oracle(clauses)
-    except ShieldError:
+        shield = Shield(clauses)
+    except (ShieldError, TooLarge):
         assume(False)
         return
-
-    def view():
-        return (
-            shield.verdicts(),
-            shield.violations,
-            shield.state,
-            shield.mask(o.events).tolist(),
-            [shield.check(e) for e in o.events],
-            [shield.distance(shield.successor(shield.state, e)) for e in o.events],
-        )
-
-    fresh = view()
-    for c in before:
-        shield.step(o.events[c % len(o.events)])
-    snap = shield.snapshot()
-    saved = view()
-    for c in after:
-        shield.step(o.events[c % len(o.events)])
-    shield.restore(snap)
-    assert view() == saved
-    for c in after:  # and it goes on as if never left
-        shield.step(o.events[c % len(o.events)])
-    shield.restore(snap)
-    assert view() == saved
-    shield.reset()
-    assert view()[:1] + view()[2:] == fresh[:1] + fresh[2:] and shield.violations == ()
+    model = Model(o)
+    try:
+        for c in before:  # no queries: the events asked about below are interned later
+            ev = o.events[c % len(o.events)]
+            shield.step(ev)
+            model.record(ev)
+        snap, saved = shield.snapshot(), model.copy()
+        for _ in range(2):  # the second time from the restored shield
+            for c in after:
+                check_answers(shield, model, upto=0)
+                record(shield, model, o.events[c % len(o.events)])
+            shield.restore(snap)
+            model = saved.copy()
+            assert shield.verdicts() == model.verdicts()
+            assert list(shield.violations) == model.violations and shield.steps == len(before)
+            check_answers(shield, model, upto=0)
+        shield.reset()
+        model = Model(o)
+        assert shield.violations == () and shield.steps == 0
+        assert shield.verdicts() == model.verdicts()
+        check_answers(shield, model, upto=0)
+    except TooLarge:
+        assume(False)
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=_HEALTH)
@@ -504,6 +503,36 @@ def test_joint_answers_are_stricter_than_per_clause_ones(clauses, codes):
         if c is not None:
             joint.step(o.events[c % len(o.events)])
             alone.step(o.events[c % len(o.events)])
+
+
+def _mentions(shield: Shield, cid, event) -> bool:
+    return any(a == x or a.matches(x) for a in shield.formula(cid).atoms() for x in event)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=_HEALTH)
+@given(clause_sets(min_clauses=2), TRACE_CODES, st.booleans())
+def test_affected_names_every_clause_whose_answers_changed(clauses, codes, joint):
+    """An event whose answer changes at a step mentions an atom of a clause in
+    StepResult.affected, or was or is blocked by one, or affected is every clause: a caller
+    that re-asks those events keeps a cache of answers right."""
+    try:
+        shield = Shield(clauses, joint=joint)
+        o = _oracle(clauses)
+    except (ShieldError, TooLarge):
+        assume(False)
+        return
+    for c in codes:
+        before = [shield.check(e) for e in o.events]
+        res = shield.step(o.events[c % len(o.events)])
+        aff = set(res.affected)
+        for e, old in zip(o.events, before, strict=True):
+            new = shield.check(e)
+            if old.allowed == new.allowed or aff == set(shield.ids):
+                continue
+            assert any(_mentions(shield, i, e) for i in aff) or aff & {
+                *old.blocked_by,
+                *new.blocked_by,
+            }, f"{sorted(map(str, e))} changed, affected {res.affected}"
 
 
 # -- a clause whose own atoms imply each other ------------------------------------------------
