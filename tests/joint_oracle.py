@@ -46,9 +46,7 @@ def universe(formulas: Iterable[Formula]) -> tuple[Atom, ...]:
 
 
 def all_events(atoms: Sequence[Atom]) -> list[Event]:
-    return [
-        frozenset(a for i, a in enumerate(atoms) if m >> i & 1) for m in range(1 << len(atoms))
-    ]
+    return [frozenset(a for i, a in enumerate(atoms) if m >> i & 1) for m in range(1 << len(atoms))]
 
 
 def expand(event: Event, patterns: Iterable[Atom]) -> Event:
@@ -85,8 +83,11 @@ class Oracle:
     def _successors(self, members: tuple[int, ...], u: States) -> list[States]:
         out = set()
         for k in range(len(self.events)):
-            v = tuple(self.dfas[i].step_letter(q, self._table[i][k]) for i, q in zip(members, u))
-            if not any(self.dfas[i].is_dead(q) for i, q in zip(members, v)):
+            v = tuple(
+                self.dfas[i].step_letter(q, self._table[i][k])
+                for i, q in zip(members, u, strict=True)
+            )
+            if not any(self.dfas[i].is_dead(q) for i, q in zip(members, v, strict=True)):
                 out.add(v)
         return sorted(out)
 
@@ -103,10 +104,10 @@ class Oracle:
         return got
 
     def _accepting(self, members: tuple[int, ...], u: States) -> bool:
-        return all(self.dfas[i].accepting[q] for i, q in zip(members, u))
+        return all(self.dfas[i].accepting[q] for i, q in zip(members, u, strict=True))
 
     def _bfs(self, members: tuple[int, ...], start: States) -> int | None:
-        if any(self.dfas[i].is_dead(q) for i, q in zip(members, start)):
+        if any(self.dfas[i].is_dead(q) for i, q in zip(members, start, strict=True)):
             return None
         dist = {start: 0}
         queue = deque([start])
@@ -126,7 +127,7 @@ class Oracle:
         """A shortest continuation after which every clause in ``members`` accepts."""
         members = tuple(sorted(members))
         start = tuple(states[i] for i in members)
-        if any(self.dfas[i].is_dead(q) for i, q in zip(members, start)):
+        if any(self.dfas[i].is_dead(q) for i, q in zip(members, start, strict=True)):
             return None
         parent: dict[States, tuple[States, int] | None] = {start: None}
         queue = deque([start])
@@ -140,10 +141,11 @@ class Oracle:
                 return out[::-1]
             for k in range(len(self.events)):
                 v = tuple(
-                    self.dfas[i].step_letter(q, self._table[i][k]) for i, q in zip(members, u)
+                    self.dfas[i].step_letter(q, self._table[i][k])
+                    for i, q in zip(members, u, strict=True)
                 )
                 if v not in parent and not any(
-                    self.dfas[i].is_dead(q) for i, q in zip(members, v)
+                    self.dfas[i].is_dead(q) for i, q in zip(members, v, strict=True)
                 ):
                     parent[v] = (u, k)
                     queue.append(v)
@@ -170,7 +172,7 @@ class Oracle:
         out = []
         for u in seen:
             full = list(states)
-            for i, q in zip(members, u):
+            for i, q in zip(members, u, strict=True):
                 full[i] = q
             out.append(tuple(full))
         return out
