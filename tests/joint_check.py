@@ -89,8 +89,9 @@ def oracle_for(clauses) -> Oracle:
 
 def check_answers(shield: Shield, model: Model, *, upto: int) -> None:
     """Every answer of ``shield`` in its current state against the oracle: allows, check, mask,
-    blocked_by (each blocking alone, or a minimal joint set), permanent, the planner API; witness
-    continuations re-judged by the reference evaluator, refusals searched there up to ``upto``."""
+    blocked_by (each blocking alone, or a minimal joint set), permanent, wake_on, the planner
+    API; witness continuations re-judged by the reference evaluator, refusals searched there up
+    to ``upto`` events."""
     o = model.oracle
     enforced = model.enforced
     mask = shield.mask(o.events).tolist()
@@ -123,6 +124,10 @@ def check_answers(shield: Shield, model: Model, *, upto: int) -> None:
         if alone:
             assert blocked == alone
             assert dec.permanent == any(o.permanent([i], model.states, e) for i in alone)
+            if not dec.permanent:
+                wakes = [o.wake([i], model.states, e) for i in alone]
+                assert dec.wake_on == {a for w, _ in wakes for a in w}
+                assert dec.wake_on_any == any(x for _, x in wakes)
             continue
         assert len(blocked) >= 2 and blocked == sorted(blocked)
         assert set(blocked) <= set(enforced)
@@ -131,6 +136,8 @@ def check_answers(shield: Shield, model: Model, *, upto: int) -> None:
             rest = [j for j in blocked if j != i]
             assert o.allows(rest, model.states, e), f"blocked_by {blocked} is not minimal"
         assert dec.permanent == o.permanent(blocked, model.states, e)
+        wake, wake_any = (set(), False) if dec.permanent else o.wake(blocked, model.states, e)
+        assert (dec.wake_on, dec.wake_on_any) == (wake, wake_any)
 
 
 def record(shield: Shield, model: Model, event) -> None:

@@ -182,6 +182,45 @@ class Oracle:
         members = tuple(members)
         return not any(self.allows(members, u, event) for u in self.reachable(members, states))
 
+    def wake(self, members: Iterable[int], states: States, event: Event) -> tuple[set[Atom], bool]:
+        """For ``event`` blocked (not for good) by ``members``: the atoms some event needs to
+        bring it closer to being allowed by them (fewer events to a state that allows it), and
+        whether an event making none of their atoms true does. Events are compared by the truth
+        values they give the clauses' atoms; dropping an atom an event needs (or one another
+        of its atoms implies) leaves it no closer."""
+        members = tuple(sorted(members))
+        reach = self.reachable(members, states)
+        key = {u: tuple(u[i] for i in members) for u in reach}
+        succ = {key[u]: {key_of(self.step(u, e), members) for e in self.events} for u in reach}
+        dist = {key[u]: 0 for u in reach if self.allows(members, u, event)}
+        queue = deque(dist)
+        pred: dict[States, list[States]] = {k: [] for k in succ}
+        for k, vs in succ.items():
+            for v in vs:
+                pred.setdefault(v, []).append(k)
+        while queue:
+            v = queue.popleft()
+            for k in pred.get(v, ()):
+                if k not in dist:
+                    dist[k] = dist[v] + 1
+                    queue.append(k)
+        far = 1 << 30
+        here = dist.get(key_of(states, members), far)
+        atoms = {a for i in members for a in self.formulas[i].atoms()}
+        patterns = [a for a in atoms if a.is_pattern]
+        closer: dict[frozenset[Atom], bool] = {}
+        for e in self.events:
+            truth = frozenset(a for a in expand(e, patterns) if a in atoms)
+            closer[truth] = dist.get(key_of(self.step(states, e), members), far) < here
+        wake = {
+            a
+            for truth, ok in closer.items()
+            if ok
+            for a in truth
+            if not closer.get(truth - {a}, False)
+        }
+        return wake, closer.get(frozenset(), False)
+
     def satisfies(
         self, members: Iterable[int], trace: Sequence[Event], starts: Sequence[int] = ()
     ) -> bool:
@@ -192,6 +231,10 @@ class Oracle:
         return all(
             holds(self.formulas[i], seen[starts[i] if i < len(starts) else 0 :]) for i in members
         )
+
+
+def key_of(states: States, members: Sequence[int]) -> States:
+    return tuple(states[i] for i in members)
 
 
 def no_short_witness(
