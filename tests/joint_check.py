@@ -87,14 +87,21 @@ def oracle_for(clauses) -> Oracle:
     return Oracle(fs, universe(fs))
 
 
-def check_answers(shield: Shield, model: Model, *, upto: int) -> None:
+def check_answers(shield: Shield, model: Model, *, upto: int, first: int = 0) -> None:
     """Every answer of ``shield`` in its current state against the oracle: allows, check, mask,
     blocked_by (each blocking alone, or a minimal joint set), permanent, wake_on, the planner
     API; witness continuations re-judged by the reference evaluator, refusals searched there up
-    to ``upto`` events."""
+    to ``upto`` events. ``first`` picks what is asked first (0: mask, 1: allows, 2: check), so
+    each can fill the shield's caches for the others."""
     o = model.oracle
     enforced = model.enforced
+    if first == 1:
+        early = [shield.allows(e) for e in o.events]
+    elif first == 2:
+        early = [shield.check(e).allowed for e in o.events]
     mask = shield.mask(o.events).tolist()
+    if first:
+        assert early == mask
     assert shield.mask(shield.batch(o.events)).tolist() == mask
     state = shield.state
     dist = model.distance()
@@ -174,7 +181,7 @@ def run_against_oracle(clauses, trace_codes, *, upto: int) -> None:
     try:
         for code in [*trace_codes, None]:
             if code is None or code < 48:  # else no queries: cached answers must stay right
-                check_answers(shield, model, upto=upto)
+                check_answers(shield, model, upto=upto, first=(code or 0) // 16)
             if code is not None:
                 record(shield, model, o.events[code % len(o.events)])
     except TooLarge:

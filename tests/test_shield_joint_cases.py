@@ -52,6 +52,7 @@ END_OF_TRACE = [
     ["F[0..2!] a", "G(b -> X false)", "X[!] true"],
     ["a & G(a -> X[!] !a) & G(!a -> X a)", "G(c -> X false)"],  # even lengths, then c ends
     ["a & G(a -> X[!] !a) & G(!a -> X a)", "b & G(b -> X false | X[!] (!b & X[!] (!b & X b)))"],
+    ["X[!] X[!] X[!] b", "G(a -> X X false)"],  # an elastic group's distance bounds the end
     # patterns and their instances in different clauses
     ["G !v(r1,n1)", "F v(*,n1)", "G(v(*,n1) -> X false)"],
     ["G !v(r1,n1)", "F(v(*,n1) & v(r1,*))"],
@@ -207,3 +208,21 @@ def test_per_clause_shield_refuses_what_a_clause_alone_cannot_survive():
     assert not Model(oracle_for(clauses)).allows(frozenset())
     assert Shield(clauses).check("").allowed is False  # the joint shield refuses it
     assert not Shield(clauses, joint=False).allows("")
+
+
+def test_ids_are_named_in_the_order_the_clauses_were_added():
+    """With the caller's own ids, blocked_by and jointly name clauses in the order they were
+    added, not sorted; the clause set aside is the later one of the conflict."""
+    shield = Shield({"z": "G(p -> G !q)", "m": "G !r", "a": "F q"})
+    assert shield.check("p").blocked_by == ("z", "a")
+    assert shield.step("p").jointly == ("a",)
+    assert shield.verdicts() == {
+        "z": Verdict.CURRENTLY_SATISFIED,
+        "m": Verdict.CURRENTLY_SATISFIED,
+        "a": Verdict.JOINTLY_VIOLATED,
+    }
+    shield = Shield({"z": "F q", "a": "G(p -> G !q)"})
+    assert shield.check("p").blocked_by == ("z", "a")
+    assert shield.step("p").jointly == ("a",)
+    assert shield.verdicts()["a"] is Verdict.CURRENTLY_SATISFIED  # the trace p satisfies it
+    assert shield.allows("q")  # only F q is enforced
