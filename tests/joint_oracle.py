@@ -327,7 +327,9 @@ class Model:
         self.removed.add(i)
         self.dead.discard(i)
         self.excluded.discard(i)
-        return self._resolve()
+        newly = self._resolve()
+        self.violations.extend((len(self.trace), j) for j in newly)  # before the next event
+        return newly
 
     def _resolve(self) -> list[int]:
         """Greedy in the order the clauses were added: keep each live clause that can be met

@@ -9,7 +9,7 @@ Explicit cases are in tests/test_shield_joint_cases.py."""
 from __future__ import annotations
 
 import pytest
-from hypothesis import assume, example, given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from ltlshield import Shield, ShieldError
@@ -72,33 +72,58 @@ def test_add_is_refused_exactly_when_the_oracle_finds_no_continuation(clauses, c
     check_answers(shield, model, upto=1)
 
 
-@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
-@example(["G(p -> G !q)", "F q"], [_P], 0, [])
+def _remove_after(clauses, before, which, after, *, skip_if_set_aside: bool = False) -> Model:
+    """Record ``before``, remove clause ``which``, record ``after``: every answer agrees with
+    the oracle, which decides the clauses left again as after a step (greedy in the order
+    added). Returns the oracle's model as it was just before the removal."""
+    shield = Shield(clauses)
+    o = oracle_for(clauses)
+    model = Model(o)
+    for c in before:
+        record(shield, model, o.events[c % len(o.events)])
+    if skip_if_set_aside:
+        assume(not model.excluded)
+    then = model.copy()
+    which %= len(clauses)
+    shield.remove(which)
+    model.remove(which)
+    for c in [*after, None]:
+        assert shield.verdicts() == model.verdicts()
+        assert shield.state.ignored == frozenset(model.dead | model.excluded)
+        check_answers(shield, model, upto=1)
+        if c is not None:
+            record(shield, model, o.events[c % len(o.events)])
+    return then
+
+
 @settings(max_examples=30, deadline=None, suppress_health_check=HEALTH)
 @given(clause_sets(min_clauses=2), TRACE_CODES, st.integers(0, 3), TRACE_CODES)
-def test_remove_readmits_what_it_was_set_aside_for(clauses, before, which, after):
-    """After remove(), the clauses left are decided again as after a step (greedy in the order
-    added): one set aside only because of the removed clause rejoins at once. Every answer
-    agrees with the oracle before and after removing, and on the events that follow."""
+def test_remove_keeps_the_other_answers(clauses, before, which, after):
+    """With no clause set aside, remove() leaves the others' answers as the oracle has them
+    without the removed clause, then and on the events that follow."""
     try:
-        shield = Shield(clauses)
-        o = oracle_for(clauses)
-        model = Model(o)
-        for c in before:
-            record(shield, model, o.events[c % len(o.events)])
-        which %= len(clauses)
-        shield.remove(which)
-        model.remove(which)
-        for c in [*after, None]:
-            assert shield.verdicts() == model.verdicts()
-            assert shield.state.ignored == frozenset(model.dead | model.excluded)
-            check_answers(shield, model, upto=1)
-            if c is not None:
-                record(shield, model, o.events[c % len(o.events)])
-    except ShieldError:
+        _remove_after(clauses, before, which, after, skip_if_set_aside=True)
+    except (ShieldError, TooLarge):
         assume(False)
-    except TooLarge:
-        assume(False)
+
+
+#: (clauses, events before, clause removed, events after) that set a clause aside, then remove
+#: the clause it conflicts with (or another one)
+REMOVALS = [
+    (["G(p -> G !q)", "F q"], [_P], 0, []),
+    (["G(p -> G !q)", "F q"], [_P], 0, [_P, 0, 2]),
+    (["G[0..1!] c", "G(!a -> X[!] c)", "F[0..2] !c"], [3, 2], 1, [1, 1, 0, 0]),
+    (["G[0..2] v(r1,*)", "G(v(r1,n1) -> X v(r1,n1))", "F !v(r1,n1)"], [3], 1, []),
+    (["F b", "G(a -> X false)", "G(a -> X[!] c)"], [1], 0, [0, 2]),
+]
+
+
+@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
+@pytest.mark.parametrize(("clauses", "before", "which", "after"), REMOVALS)
+def test_remove_readmits_what_it_was_set_aside_for(clauses, before, which, after):
+    """After remove(), a clause set aside only because of the removed clause rejoins at once;
+    every answer agrees with the oracle then and on the events that follow."""
+    assert _remove_after(clauses, before, which, after).excluded
 
 
 @pytest.mark.slow
