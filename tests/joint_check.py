@@ -46,6 +46,9 @@ SHAPES = (
     "F({0} & X false)",
     "X[!] X[!] true",
     "X X false",
+    "G({0} -> X X false)",
+    "{0} & G({0} -> X[!] !{0}) & G(!{0} -> X {0})",  # even lengths, from {0} on
+    "G({0} -> X false | X[!] X[!] {1})",  # lengths fixed modulo 2 after {0}
 )
 
 
@@ -66,8 +69,9 @@ def clauses(draw, names: tuple[str, ...], max_leaves: int) -> Formula:
 
 @st.composite
 def clause_sets(draw, *, min_clauses: int = 1, max_clauses: int = 3, max_leaves: int = 5):
-    """A list of 1..``max_clauses`` individually satisfiable formulas over 2 or 3 atoms, in one
-    of :data:`VARIANTS`."""
+    """A list of ``min_clauses``..``max_clauses`` formulas over 2 or 3 atoms, each satisfiable
+    with its atoms read as independent, renamed by one of :data:`VARIANTS` (so a pattern and its
+    instance may then make one of them unsatisfiable over events)."""
     names = draw(st.sampled_from((("a", "b"), ("a", "b", "c"))))
     mapping = draw(st.sampled_from(VARIANTS))
     sat = clauses(names, max_leaves).filter(lambda f: classify(f).satisfiable)
