@@ -15,7 +15,16 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from ltlshield.errors import JointBudgetWarning
-from ltlshield.joint import FAR, JointBudgetError, Product, State, first_common, groups, shape_of
+from ltlshield.joint import (
+    FAR,
+    JointBudgetError,
+    Lengths,
+    Product,
+    State,
+    first_common,
+    groups,
+    shape_of,
+)
 from ltlshield.monitor import Monitor
 from ltlshield.syntax import Atom
 
@@ -39,7 +48,15 @@ class Structure:
 class _Idle:
     """What the empty event does to every group of a structure, in the shield's current state."""
 
-    bad: tuple[int, ...]  # groups the empty event leaves unsatisfiable
+    bad: frozenset[int]  # groups the empty event leaves unsatisfiable
+    # groups whose lengths are every length from some d on: the largest d first (a few)
+    top: tuple[tuple[int, int], ...]
+    # groups whose lengths are not of that form, and their lengths
+    rigid: dict[int, Lengths]
+    complete: bool  # top holds every such group
+
+
+_TOP = 4
 
 
 class Conjunction:
@@ -84,9 +101,7 @@ class Conjunction:
         """The groups of the clauses not in ``ignored``."""
         got = self._structs.get(ignored)
         if got is None:
-            slots = [
-                s for s, m in enumerate(self._monitors) if m is not None and s not in ignored
-            ]
+            slots = [s for s, m in enumerate(self._monitors) if m is not None and s not in ignored]
             got = self._structure_of(slots)
             if len(self._structs) > 64:
                 self._structs.clear()
@@ -95,7 +110,7 @@ class Conjunction:
 
     def _structure_of(self, slots: Sequence[int]) -> Structure:
         parts = groups([self._monitor(s).atoms for s in slots])
-        comps = []
+        comps: list[tuple[tuple[int, ...], Product]] = []
         comp_of: dict[int, int] = {}
         for part in sorted(parts):
             members = tuple(slots[i] for i in part)
@@ -117,7 +132,7 @@ class Conjunction:
 
     def _first(self, struct: Structure, states: Sequence[int], override: dict[int, State]) -> int:
         at_least = 0
-        sets = []
+        sets: list[Lengths] = []
         for ci, (slots, prod) in enumerate(struct.comps):
             u = override.get(ci)
             if u is None:
@@ -125,10 +140,13 @@ class Conjunction:
             d = prod.distance(u)
             if d >= FAR:
                 return FAR
-            if prod.elastic:
-                at_least = max(at_least, d)
+            lengths = None if prod.elastic else prod.lengths(u)
+            up = d if lengths is None else lengths.upward
+            if up is None:
+                assert lengths is not None
+                sets.append(lengths)
             else:
-                sets.append(prod.lengths(u))
+                at_least = max(at_least, up)
         return first_common(sets, at_least=at_least) if sets else at_least
 
     def event_ok(self, touch: dict[int, int], ignored: frozenset[int]) -> bool:
@@ -144,14 +162,33 @@ class Conjunction:
         idle = self._idle_of(struct, ignored)
         if any(c not in touched for c in idle.bad):
             return False
-        after = {c: self._after(struct.comps[c][0], touch) for c in touched}
+        comps = struct.comps
         if not struct.rigid:
-            return all(struct.comps[c][1].distance(u) < FAR for c, u in after.items())
-        # groups tied by the end of the trace: the others take the empty event
-        for ci, (slots, _) in enumerate(struct.comps):
-            if ci not in after:
-                after[ci] = self._after(slots, {})
-        return self._first(struct, self._states, after) < FAR
+            return all(comps[c][1].distance(self._after(comps[c][0], touch)) < FAR for c in touched)
+        # groups tied by the end of the trace: the untouched ones take the empty event
+        rest = [d for d, c in idle.top if c not in touched]
+        if not rest and not idle.complete:
+            after = {c: self._after(comps[c][0], touch) for c in touched}
+            for ci, (slots, _) in enumerate(comps):
+                if ci not in after:
+                    after[ci] = self._after(slots, {})
+            return self._first(struct, self._states, after) < FAR
+        at_least = rest[0] if rest else 0
+        sets = [lengths for c, lengths in idle.rigid.items() if c not in touched]
+        for c in touched:
+            slots, prod = comps[c]
+            u = self._after(slots, touch)
+            d = prod.distance(u)
+            if d >= FAR:
+                return False
+            lengths = None if prod.elastic else prod.lengths(u)
+            up = d if lengths is None else lengths.upward
+            if up is None:
+                assert lengths is not None
+                sets.append(lengths)
+            else:
+                at_least = max(at_least, up)
+        return not sets or first_common(sets, at_least=at_least) < FAR
 
     def _after(self, slots: Sequence[int], touch: dict[int, int]) -> State:
         states = self._states
@@ -164,13 +201,27 @@ class Conjunction:
 
     def _idle_of(self, struct: Structure, ignored: frozenset[int]) -> _Idle:
         got = self._idle.get(ignored)
-        if got is None:
-            bad = tuple(
-                ci
-                for ci, (slots, prod) in enumerate(struct.comps)
-                if prod.distance(self._after(slots, {})) >= FAR
-            )
-            got = self._idle[ignored] = _Idle(bad)
+        if got is not None:
+            return got
+        bad = set()
+        ups: list[tuple[int, int]] = []
+        rigid: dict[int, Lengths] = {}
+        for ci, (slots, prod) in enumerate(struct.comps):
+            u = self._after(slots, {})
+            d = prod.distance(u)
+            if d >= FAR:
+                bad.add(ci)
+            elif struct.rigid:
+                lengths = None if prod.elastic else prod.lengths(u)
+                up = d if lengths is None else lengths.upward
+                if up is None:
+                    assert lengths is not None
+                    rigid[ci] = lengths
+                else:
+                    ups.append((up, ci))
+        ups.sort(reverse=True)
+        got = _Idle(frozenset(bad), tuple(ups[:_TOP]), rigid, len(ups) <= _TOP)
+        self._idle[ignored] = got
         return got
 
     # -- subsets: minimal conflicts, what to drop ------------------------------------------------
@@ -231,7 +282,9 @@ class Conjunction:
 
     # -- what blocks, for how long, until what ---------------------------------------------------
 
-    def explain(self, blocking: Sequence[int], touch: dict[int, int]) -> tuple[bool, set[Atom], bool]:
+    def explain(
+        self, blocking: Sequence[int], touch: dict[int, int]
+    ) -> tuple[bool, set[Atom], bool]:
         """For an event the clauses ``blocking`` block jointly: (permanent, wake atoms, wake on
         any event), with the meaning of :class:`~ltlshield.results.Decision`."""
         try:
@@ -239,7 +292,9 @@ class Conjunction:
         except JointBudgetError:
             return False, set(), True
 
-    def _explain(self, blocking: Sequence[int], touch: dict[int, int]) -> tuple[bool, set[Atom], bool]:
+    def _explain(
+        self, blocking: Sequence[int], touch: dict[int, int]
+    ) -> tuple[bool, set[Atom], bool]:
         slots = list(blocking)
         prod = self.product(slots)
         mons = [self._monitor(s) for s in slots]
@@ -277,7 +332,9 @@ class Conjunction:
         implied = shape_of([m.template for m in mons], [m.atoms for m in mons])[0][2]
 
         def consistent(assign: int) -> bool:
-            return all(not (assign >> a & 1) or implied[a] & ~assign == 0 for a in range(len(order)))
+            return all(
+                not (assign >> a & 1) or implied[a] & ~assign == 0 for a in range(len(order))
+            )
 
         def progresses(assign: int) -> bool:
             if not consistent(assign):

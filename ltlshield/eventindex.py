@@ -9,6 +9,7 @@ too: asking again about the same text costs one dictionary lookup.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Iterable
 from typing import Any
 
@@ -102,10 +103,8 @@ class EventIndex:
         if isinstance(event, str | Atom | frozenset):
             self._text_ids[event] = ev_id
         elif isinstance(event, set | list | tuple):
-            try:
+            with contextlib.suppress(TypeError):  # unhashable elements: not remembered
                 self._text_ids[_frozen(event)] = ev_id
-            except TypeError:
-                pass
 
     def _patterns_for(self, atom: Atom) -> Iterable[tuple[Atom, int, int]]:
         name, n = atom.name, len(atom.args)

@@ -72,11 +72,14 @@ class Lengths:
         return self.cycle[(n - h) % len(self.cycle)]
 
     @property
-    def elastic(self) -> bool:
-        """Every length from the smallest one on (or none)."""
-        return self.cycle == (True,) and not any(self.head) or self.cycle == (False,) and not any(
-            self.head
-        )
+    def upward(self) -> int | None:
+        """``d`` when the set is every length from ``d`` on (:data:`FAR` when empty), else None."""
+        d = self.first()
+        if d >= FAR:
+            return FAR
+        if all(self.head[d:]) and all(self.cycle):
+            return d
+        return None
 
     def first(self) -> int:
         """The smallest length, :data:`FAR` for the empty set."""
@@ -187,9 +190,7 @@ def shape_of(
     for real in atoms:
         varmaps.append(tuple(index.setdefault(a, len(index)) for a in real))
     order = list(index)
-    imp = tuple(
-        sum(1 << j for j, b in enumerate(order) if implies(a, b)) for a in order
-    )
+    imp = tuple(sum(1 << j for j, b in enumerate(order) if implies(a, b)) for a in order)
     return (tuple(id(t) for t in templates), tuple(varmaps), imp), order
 
 

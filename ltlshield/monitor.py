@@ -84,8 +84,10 @@ class Template:
             t = self.dfa.step_letter(state, letter)
             if self.dfa.is_dead(t):
                 got = self.DEAD
+            elif self.settled[t]:
+                got = self.OK
             else:
-                got = self.OK if self.settled[t] else self.OWES
+                got = self.OWES
             known[letter] = got
         return got
 
@@ -94,9 +96,7 @@ class Template:
         got = self._edges.get(state)
         if got is None:
             dfa = self.dfa
-            got = tuple(
-                (e.target, e.cubes) for e in dfa.edges(state) if not dfa.is_dead(e.target)
-            )
+            got = tuple((e.target, e.cubes) for e in dfa.edges(state) if not dfa.is_dead(e.target))
             self._edges[state] = got
         return got
 

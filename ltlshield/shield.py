@@ -123,7 +123,9 @@ class Shield:
         self._decisions: dict[int, Decision] = {}  # event id -> check() answer, while valid
         self._joint_ok: dict[int, bool] = {}  # event id -> joint answer, while valid
         self._joint_decided: set[int] = set()  # cached decisions that read several clauses
-        self._conj = Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
+        self._conj = (
+            Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
+        )
         self._next_auto = 0
         if isinstance(clauses, Mapping):
             for cid, c in clauses.items():
@@ -410,7 +412,9 @@ class Shield:
             jointly = self._resolve()
             affected = self._affected(changed, whole=bool(violated or jointly))
         self._steps += 1
-        return StepResult(self._index.events[ev], tuple(violated), tuple(changed), jointly, affected)
+        return StepResult(
+            self._index.events[ev], tuple(violated), tuple(changed), jointly, affected
+        )
 
     def _affected(self, changed: list[ClauseId], *, whole: bool) -> tuple[ClauseId, ...]:
         """The clauses whose answers may differ after ``changed`` moved: their groups, or all

@@ -9,7 +9,17 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ltlshield import Atom, Shield, ShieldError, Verdict, classify, compile, parse, visit
+from ltlshield import (
+    Atom,
+    Shield,
+    ShieldError,
+    Verdict,
+    check_spec,
+    classify,
+    compile,
+    parse,
+    visit,
+)
 from ltlshield.clauses import enforced_precedence
 from ltlshield.errors import UnknownClauseError
 from tests.strategies import ATOM_NAMES, formulas, traces
@@ -78,6 +88,10 @@ def _brute_decision(dfas, states, event):
 
 
 satisfiable_formulas = formulas(max_leaves=6).filter(lambda f: classify(f).satisfiable)
+#: clause sets some trace satisfies together (a joint shield refuses the others)
+satisfiable_sets = st.lists(satisfiable_formulas, min_size=1, max_size=3).filter(
+    lambda cs: check_spec(cs, exclusive=False).consistent
+)
 
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
@@ -115,7 +129,7 @@ def test_shield_answers_match_brute_force(clauses, trace):
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
-@given(st.lists(satisfiable_formulas, min_size=1, max_size=3), traces(), traces())
+@given(satisfiable_sets, traces(), traces())
 def test_restore_returns_to_the_snapshot(clauses, before, after):
     """After restore(), every verdict and mask is as it was at snapshot()."""
     shield = Shield(clauses)

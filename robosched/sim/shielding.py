@@ -90,18 +90,14 @@ class ShieldView:
         R = layout.R
         # a clause on an atom no event of this instance carries warns (UnknownAtomWarning)
         vocabulary = _vocabulary(R, layout.N, layout.T)
-        self.shield = Shield(vocabulary=vocabulary)
-        self.monitor = Shield(vocabulary=vocabulary)
         enforced: list[Formula] = []
-        monitored: list[Formula] = []
+        monitored: dict[int, Formula] = {}
         for i, c in enumerate(instance.clauses):
-            f = _formula(_enforced(c, layout.D))
-            enforced.append(f)
-            self.shield.add(f, id=i)
+            enforced.append(_formula(_enforced(c, layout.D)))
             if isinstance(c, SequentialClause):  # others are enforced as written: read the shield
-                user = c.to_formula()
-                monitored.append(user)
-                self.monitor.add(user, id=i)
+                monitored[i] = c.to_formula()
+        self.shield = Shield(dict(enumerate(enforced)), vocabulary=vocabulary)
+        self.monitor = Shield(monitored, vocabulary=vocabulary)
         #: some clause is enforced
         self.shielded = len(self.shield) > 0
         own: list[set[int]] = [set() for _ in range(R)]
@@ -123,7 +119,7 @@ class ShieldView:
         self._shared_bits = _bitset(shared)
         #: per robot, the nodes whose visit some enforced clause mentions
         self.touch_bits = [b | self._shared_bits for b in self._own_bits]
-        mon_own, mon_shared, mon_done = _touch_sets(layout, [f.atoms() for f in monitored])
+        mon_own, mon_shared, mon_done = _touch_sets(layout, [f.atoms() for f in monitored.values()])
         #: per robot, the nodes whose visit some monitored clause mentions
         self.monitor_bits = [_bitset(x) | _bitset(mon_shared) for x in mon_own]
         #: the tasks whose completion some monitored clause mentions
@@ -177,7 +173,7 @@ class ShieldView:
         if res.changed:
             self._gen += 1
             nodes: set[int] = set()
-            for cid in res.changed:
+            for cid in res.affected:  # the changed clauses and those decided with them
                 nodes |= self._clause_nodes[cid]  # type: ignore[call-overload]  # ids: positions
             self._changes.append(nodes)
         self.monitor.step(EMPTY if monitored is None else monitored)
