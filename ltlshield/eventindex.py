@@ -29,7 +29,9 @@ class EventIndex:
         # (name, arity, -1, "") when every argument is a wildcard
         self._by_pattern: dict[tuple[str, int, int, str], list[tuple[Atom, int, int]]] = {}
         self._ids: dict[Event, int] = {}
-        self._text_ids: dict[Any, int] = {}
+        #: the forms callers passed (texts, atoms, frozensets, tuples) -> event id
+        self.text_ids: dict[Any, int] = {}
+        self._many_ids: dict[frozenset[Any], int] = {}  # sets and lists, by their elements
         #: event id -> the event
         self.events: list[Event] = []
         #: event id -> {slot: letter} of the clauses it touches
@@ -66,10 +68,11 @@ class EventIndex:
 
     def lookup(self, event: EventLike) -> int | None:
         """The id of an event asked about before in this very form (text, atom, set of texts)."""
+        kind = type(event)
         try:
-            if isinstance(event, set | list | tuple):
-                return self._text_ids.get(_frozen(event))
-            return self._text_ids.get(event)  # type: ignore[arg-type]
+            if kind is set or kind is list:
+                return self._many_ids.get(frozenset(event))  # type: ignore[arg-type]
+            return self.text_ids.get(event)  # type: ignore[arg-type]
         except TypeError:  # unhashable elements
             return None
 
@@ -100,11 +103,13 @@ class EventIndex:
         return got, new
 
     def _remember(self, event: EventLike, ev_id: int) -> None:
-        if isinstance(event, str | Atom | frozenset):
-            self._text_ids[event] = ev_id
-        elif isinstance(event, set | list | tuple):
+        kind = type(event)
+        if kind is set or kind is list:
             with contextlib.suppress(TypeError):  # unhashable elements: not remembered
-                self._text_ids[_frozen(event)] = ev_id
+                self._many_ids[frozenset(event)] = ev_id  # type: ignore[arg-type]
+        elif isinstance(event, str | Atom | frozenset | tuple):
+            with contextlib.suppress(TypeError):
+                self.text_ids[event] = ev_id
 
     def _patterns_for(self, atom: Atom) -> Iterable[tuple[Atom, int, int]]:
         name, n = atom.name, len(atom.args)
@@ -116,9 +121,3 @@ class EventIndex:
 
     def atoms_seen(self) -> frozenset[Atom]:
         return frozenset().union(*self.events)
-
-
-def _frozen(event: Any) -> tuple[str, frozenset[Any]]:
-    """The key of a set or list of atoms or texts (tagged, so it cannot collide with an event
-    given as a frozenset)."""
-    return ("many", frozenset(event))

@@ -112,6 +112,7 @@ class Shield:
         self._excluded: set[int] = set()  # slots jointly violated: ignored while that lasts
         self._slot_of: dict[ClauseId, int] = {}
         self._index = EventIndex()
+        self._text_ids = self._index.text_ids
         self._version = 0
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
@@ -123,6 +124,7 @@ class Shield:
         self._decisions: dict[int, Decision] = {}  # event id -> check() answer, while valid
         self._joint_ok: dict[int, bool] = {}  # event id -> joint answer, while valid
         self._joint_decided: set[int] = set()  # cached decisions that read several clauses
+        self._batch_masks: dict[EventBatch, np.ndarray] = {}  # joint masks, while valid
         self._conj = (
             Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
         )
@@ -376,8 +378,16 @@ class Shield:
         if self._conj is not None:
             ask = out if self._unsettled else out & (self._needs[ids] > 0)
             if ask.any():
+                batch = events if isinstance(events, EventBatch) else None
+                known = self._batch_masks.get(batch) if batch is not None else None
+                if known is not None:
+                    return known.copy()
                 for k in np.flatnonzero(ask).tolist():
                     out[k] = self._joint_allows(int(ids[k]))
+                if batch is not None:
+                    if len(self._batch_masks) > 256:
+                        self._batch_masks.clear()
+                    self._batch_masks[batch] = out.copy()
         return out
 
     # -- recording --------------------------------------------------------------------------
@@ -630,20 +640,27 @@ class Shield:
     def _clauses_changed(self) -> None:
         self._version += 1
         self._decisions.clear()
-        self._joint_ok.clear()
+        self._forget_joint()
         if self._conj is not None:
             self._conj.clauses_changed()
+
+    def _forget_joint(self) -> None:
+        self._joint_ok.clear()
+        self._batch_masks.clear()
 
     def _states_changed(self) -> None:
         """Drop every cached answer (a clause left or rejoined the conjunction)."""
         self._decisions.clear()
-        self._joint_ok.clear()
+        self._forget_joint()
         self._joint_decided.clear()
         if self._conj is not None:
             self._conj.states_changed()
 
     def _intern(self, event: EventLike) -> int:
-        got = self._index.lookup(event)
+        if type(event) is str:  # the commonest form, asked again: one dictionary lookup
+            got = self._text_ids.get(event)
+        else:
+            got = self._index.lookup(event)
         if got is not None:
             return got
         got, new = self._index.intern(event)
@@ -737,7 +754,7 @@ class Shield:
         if self._conj is not None:
             # joint answers read the clause's group; answers taken while nothing was owed
             # (per clause) are stale once something is
-            self._joint_ok.clear()
+            self._forget_joint()
             self._conj.states_changed()
             for ev in self._joint_decided:
                 decisions.pop(ev, None)
