@@ -657,10 +657,8 @@ class Shield:
             self._conj.states_changed()
 
     def _intern(self, event: EventLike) -> int:
-        if type(event) is str:  # the commonest form, asked again: one dictionary lookup
-            got = self._text_ids.get(event)
-        else:
-            got = self._index.lookup(event)
+        # the commonest form, a text asked again, is one dictionary lookup
+        got = self._text_ids.get(event) if type(event) is str else self._index.lookup(event)
         if got is not None:
             return got
         got, new = self._index.intern(event)
