@@ -123,12 +123,44 @@ class Conjunction:
     # -- questions about states ---------------------------------------------------------------
 
     def first(self, states: Sequence[int], ignored: frozenset[int]) -> int:
-        """The fewest further events after which every clause not ignored accepts (FAR: none)."""
+        """The fewest further events after which every clause not ignored accepts (FAR: none).
+
+        Exact when every group's product fits the budget; otherwise, for such a group, its
+        farthest clause's own distance (a lower bound), with a warning."""
+        return self._first(self.structure(ignored), states, {})
+
+    def live(self, states: Sequence[int], ignored: frozenset[int]) -> bool:
+        """Whether some continuation makes every clause not ignored accept."""
+        return self._live(self.structure(ignored), states)
+
+    def _live(self, struct: Structure, states: Sequence[int]) -> bool:
+        if struct.rigid:
+            return self._first(struct, states, {}) < FAR
+        for slots, prod in struct.comps:
+            if not self._group_live(prod, tuple(states[s] for s in slots)):
+                return False
+        return True
+
+    def _group_live(self, prod: Product, u: State) -> bool:
         try:
-            return self._first(self.structure(ignored), states, {})
+            return prod.live(u)
         except JointBudgetError as err:
             self._warn(err)
-            return 0
+            return True
+
+    def _group_lengths(self, prod: Product, u: State) -> tuple[int | None, Lengths | None]:
+        """A group's lengths as (d, None) for every length from d on (FAR: none), or
+        (None, the set)."""
+        try:
+            d = prod.distance(u)
+            if d >= FAR:
+                return FAR, None
+            lengths = None if prod.elastic else prod.lengths(u)
+        except JointBudgetError as err:
+            self._warn(err)
+            return (prod.lower_bound(u) if prod.live(u) else FAR), None
+        up = d if lengths is None else lengths.upward
+        return (up, None) if up is not None else (None, lengths)
 
     def _first(self, struct: Structure, states: Sequence[int], override: dict[int, State]) -> int:
         at_least = 0
@@ -137,15 +169,12 @@ class Conjunction:
             u = override.get(ci)
             if u is None:
                 u = tuple(states[s] for s in slots)
-            d = prod.distance(u)
-            if d >= FAR:
+            up, lengths = self._group_lengths(prod, u)
+            if up is not None and up >= FAR:
                 return FAR
-            lengths = None if prod.elastic else prod.lengths(u)
-            up = d if lengths is None else lengths.upward
-            if up is None:
-                assert lengths is not None
+            if lengths is not None:
                 sets.append(lengths)
-            else:
+            elif up is not None:
                 at_least = max(at_least, up)
         return first_common(sets, at_least=at_least) if sets else at_least
 
@@ -153,7 +182,7 @@ class Conjunction:
         """After an event with these letters (slot -> letter), can every clause still be met?"""
         try:
             return self._event_ok(self.structure(ignored), touch, ignored)
-        except JointBudgetError as err:
+        except JointBudgetError as err:  # a period too long to intersect
             self._warn(err)
             return True
 
@@ -164,7 +193,9 @@ class Conjunction:
             return False
         comps = struct.comps
         if not struct.rigid:
-            return all(comps[c][1].distance(self._after(comps[c][0], touch)) < FAR for c in touched)
+            return all(
+                self._group_live(comps[c][1], self._after(comps[c][0], touch)) for c in touched
+            )
         # groups tied by the end of the trace: the untouched ones take the empty event
         rest = [d for d, c in idle.top if c not in touched]
         if not rest and not idle.complete:
@@ -177,16 +208,12 @@ class Conjunction:
         sets = [lengths for c, lengths in idle.rigid.items() if c not in touched]
         for c in touched:
             slots, prod = comps[c]
-            u = self._after(slots, touch)
-            d = prod.distance(u)
-            if d >= FAR:
+            up, lengths = self._group_lengths(prod, self._after(slots, touch))
+            if up is not None and up >= FAR:
                 return False
-            lengths = None if prod.elastic else prod.lengths(u)
-            up = d if lengths is None else lengths.upward
-            if up is None:
-                assert lengths is not None
+            if lengths is not None:
                 sets.append(lengths)
-            else:
+            elif up is not None:
                 at_least = max(at_least, up)
         return not sets or first_common(sets, at_least=at_least) < FAR
 
@@ -208,17 +235,17 @@ class Conjunction:
         rigid: dict[int, Lengths] = {}
         for ci, (slots, prod) in enumerate(struct.comps):
             u = self._after(slots, {})
-            d = prod.distance(u)
-            if d >= FAR:
+            if not struct.rigid:
+                if not self._group_live(prod, u):
+                    bad.add(ci)
+                continue
+            up, lengths = self._group_lengths(prod, u)
+            if up is not None and up >= FAR:
                 bad.add(ci)
-            elif struct.rigid:
-                lengths = None if prod.elastic else prod.lengths(u)
-                up = d if lengths is None else lengths.upward
-                if up is None:
-                    assert lengths is not None
-                    rigid[ci] = lengths
-                else:
-                    ups.append((up, ci))
+            elif lengths is not None:
+                rigid[ci] = lengths
+            elif up is not None:
+                ups.append((up, ci))
         ups.sort(reverse=True)
         got = _Idle(frozenset(bad), tuple(ups[:_TOP]), rigid, len(ups) <= _TOP)
         self._idle[ignored] = got
@@ -226,9 +253,9 @@ class Conjunction:
 
     # -- subsets: minimal conflicts, what to drop ------------------------------------------------
 
-    def subset_first(self, slots: Sequence[int], states: Sequence[int]) -> int:
-        """:meth:`first` for just these clauses, in these states (indexed by slot)."""
-        return self._first(self._structure_of(sorted(slots)), states, {})
+    def subset_live(self, slots: Sequence[int], states: Sequence[int] | dict[int, int]) -> bool:
+        """:meth:`live` for just these clauses, in these states (indexed by slot)."""
+        return self._live(self._structure_of(sorted(slots)), states)  # type: ignore[arg-type]
 
     def states_after(self, touch: dict[int, int]) -> dict[int, int]:
         """Every clause's state after an event with these letters, by slot."""
@@ -248,8 +275,9 @@ class Conjunction:
         failing += [
             c
             for c in sorted(touched)
-            if struct.comps[c][1].distance(tuple(after_states[s] for s in struct.comps[c][0]))
-            >= FAR
+            if not self._group_live(
+                struct.comps[c][1], tuple(after_states[s] for s in struct.comps[c][0])
+            )
         ]
         if failing:
             candidates = sorted(struct.comps[failing[0]][0])
@@ -263,7 +291,7 @@ class Conjunction:
         keep = list(candidates)
         for s in reversed(candidates):
             trial = [x for x in keep if x != s]
-            if trial and self.subset_first(trial, states) >= FAR:  # type: ignore[arg-type]
+            if trial and not self.subset_live(trial, states):
                 keep = trial
         return keep
 
@@ -274,7 +302,7 @@ class Conjunction:
         kept: list[int] = []
         dropped: list[int] = []
         for s in order:
-            if self.subset_first([*kept, s], self._states) < FAR:
+            if self.subset_live([*kept, s], self._states):
                 kept.append(s)
             else:
                 dropped.append(s)
@@ -305,7 +333,7 @@ class Conjunction:
             v = tuple(
                 m.template.dfa.step_letter(q, lt) for m, q, lt in zip(mons, u, letters, strict=True)
             )
-            return not prod.has_dead(v) and prod.distance(v) < FAR
+            return not prod.has_dead(v) and prod.live(v)
 
         reach = prod.reachable(cur)
         ok = [u for u in reach if allowed_from(u)]

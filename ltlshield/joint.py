@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import heapq
 from collections import deque
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from math import lcm
 from typing import TYPE_CHECKING
@@ -32,11 +32,13 @@ from ltlshield.errors import ShieldError
 from ltlshield.syntax import WILDCARD, Atom
 
 if TYPE_CHECKING:
+    from ltlshield.automaton import Cube
     from ltlshield.monitor import Template
 
 __all__ = ["JointBudgetError", "Lengths", "Product", "first_common", "groups", "shape_of"]
 
 FAR = 1 << 30  # the distance of a state from which no continuation is accepted
+_WITNESS_BUDGET = 4000  # states a witness search visits before exploring the whole product
 
 State = tuple[int, ...]
 
@@ -190,8 +192,24 @@ def shape_of(
     for real in atoms:
         varmaps.append(tuple(index.setdefault(a, len(index)) for a in real))
     order = list(index)
-    imp = tuple(sum(1 << j for j, b in enumerate(order) if implies(a, b)) for a in order)
-    return (tuple(id(t) for t in templates), tuple(varmaps), imp), order
+    imp = [0] * len(order)
+    patterns = [(j, b) for j, b in enumerate(order) if b.is_pattern]
+    if patterns:
+        # atoms by (name, arity, position, value), to find what each pattern contains
+        by_value: dict[tuple[str, int, int, str], list[int]] = {}
+        by_kind: dict[tuple[str, int], list[int]] = {}
+        for i, a in enumerate(order):
+            by_kind.setdefault((a.name, len(a.args)), []).append(i)
+            for pos, v in enumerate(a.args):
+                by_value.setdefault((a.name, len(a.args), pos, v), []).append(i)
+        for j, b in patterns:
+            fixed = [(pos, v) for pos, v in enumerate(b.args) if v != WILDCARD]
+            key = (b.name, len(b.args))
+            cands = by_value.get((*key, *fixed[0]), []) if fixed else by_kind.get(key, [])
+            for i in cands:
+                if implies(order[i], b):
+                    imp[i] |= 1 << j
+    return (tuple(id(t) for t in templates), tuple(varmaps), tuple(imp)), order
 
 
 class Product:
@@ -214,14 +232,20 @@ class Product:
         self.templates = tuple(templates)
         self.varmaps = tuple(varmaps)
         self._imp = tuple(implied)
-        n = len(implied)
-        self._imp_by = tuple(sum(1 << a for a in range(n) if implied[a] >> b & 1) for b in range(n))
+        imp_by = [0] * len(implied)
+        for a, mask in enumerate(implied):
+            while mask:
+                low = mask & -mask
+                imp_by[low.bit_length() - 1] |= 1 << a
+                mask ^= low
+        self._imp_by = tuple(imp_by)
         self._budget = budget
         #: every accepted state stays accepted on the empty event, so a state's lengths are every
         #: length from its distance on
         self.elastic = all(t.idle_closed for t in self.templates)
         self._succ: dict[State, tuple[State, ...]] = {}
         self._dist: dict[State, int] = {}
+        self._live: dict[State, bool] = {}
         self._lengths: dict[State, Lengths] = {}
 
     # -- the graph --------------------------------------------------------------------------
@@ -271,6 +295,94 @@ class Product:
         rec(0, 0, 0, ())
         got = self._succ[st] = tuple(sorted(out))
         return got
+
+    def _lazy_successors(self, st: State) -> Iterator[State]:
+        """The successors of ``st``, the most promising first: each clause tries its edges
+        nearest to acceptance first. Lazy, so a witness is found without listing them all."""
+        parts = [t.live_edges(q) for t, q in zip(self.templates, st, strict=True)]
+        vm, imp, imp_by, k = self.varmaps, self._imp, self._imp_by, len(parts)
+        seen: set[State] = set()
+        stack: list[tuple[int, int, int, State, Iterator[tuple[int, Cube]]]] = []
+
+        def options(i: int) -> Iterator[tuple[int, Cube]]:
+            for target, cubes in parts[i]:
+                for cube in cubes:
+                    yield target, cube
+
+        stack.append((0, 0, 0, (), options(0)))
+        while stack:
+            i, true, false, acc, it = stack[-1]
+            for target, cube in it:
+                m = vm[i]
+                t, f = true, false
+                for var, val in cube:
+                    a = m[var]
+                    b = 1 << a
+                    if val:
+                        if f & b or imp[a] & f:
+                            break
+                        t |= b
+                    else:
+                        if t & b or imp_by[a] & t:
+                            break
+                        f |= b
+                else:
+                    nxt = (*acc, target)
+                    if i + 1 == k:
+                        if nxt not in seen:
+                            seen.add(nxt)
+                            yield nxt
+                        continue
+                    stack.append((i + 1, t, f, nxt, options(i + 1)))
+                    break
+            else:
+                stack.pop()
+
+    def live(self, st: State) -> bool:
+        """Some continuation from ``st`` makes every clause accept.
+
+        A depth-first search for a witness, the most promising successors first, decides the
+        common cases without listing the product; past a few thousand states it gives way to the
+        full exploration of :meth:`distance`."""
+        known = self._dist.get(st)
+        if known is not None:
+            return known < FAR
+        got = self._live.get(st)
+        if got is not None:
+            return got
+        if self.has_dead(st):
+            return False
+        if self.settled(st) or self.accepting(st):
+            return True
+        visited = {st}
+        path = [st]
+        gens = [self._lazy_successors(st)]
+        while gens:
+            if len(visited) > _WITNESS_BUDGET:
+                return self.distance(st) < FAR
+            nxt = next(gens[-1], None)
+            if nxt is None:
+                gens.pop()
+                path.pop()
+                continue
+            if nxt in visited:
+                continue
+            known_live = self._live.get(nxt)
+            if known_live is None and nxt in self._dist:
+                known_live = self._dist[nxt] < FAR
+            if known_live is False:
+                continue
+            visited.add(nxt)
+            if known_live or self.accepting(nxt):
+                for u in path:
+                    self._live[u] = True
+                self._live[nxt] = True
+                return True
+            path.append(nxt)
+            gens.append(self._lazy_successors(nxt))
+        for u in visited:  # everything reachable was seen: none accepts
+            self._live[u] = False
+        return False
 
     def _explore(self, st: State) -> None:
         """Explore everything reachable from ``st``; record each state's distance."""
@@ -323,6 +435,10 @@ class Product:
             self._explore(st)
             got = self._dist[st]
         return got
+
+    def lower_bound(self, st: State) -> int:
+        """The farthest clause's own distance to acceptance: no continuation is shorter."""
+        return max(t.accept_distance[q] for t, q in zip(self.templates, st, strict=True))
 
     def lengths(self, st: State) -> Lengths:
         """Every continuation length after which every clause accepts."""

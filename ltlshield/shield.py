@@ -125,6 +125,8 @@ class Shield:
         self._joint_ok: dict[int, bool] = {}  # event id -> joint answer, while valid
         self._joint_decided: set[int] = set()  # cached decisions that read several clauses
         self._batch_masks: dict[EventBatch, np.ndarray] = {}  # joint masks, while valid
+        # per (ignored slots, group): the group's clause ids, for StepResult.affected
+        self._group_ids: dict[tuple[frozenset[int], int], tuple[ClauseId, ...]] = {}
         self._conj = (
             Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
         )
@@ -216,7 +218,7 @@ class Shield:
         conj = self._conj
         if conj is None or not self._slot_of or not self._unsettled:
             return
-        if conj.first(self._states, self._ignored()) < FAR:
+        if conj.live(self._states, self._ignored()):
             return
         slots = sorted(self._enforced_slots())
         conflict = conj.minimise(slots, self._states)
@@ -432,24 +434,39 @@ class Shield:
         (``whole``)."""
         conj = self._conj
         assert conj is not None
-        struct = conj.structure(self._ignored())
+        ignored = self._ignored()
+        struct = conj.structure(ignored)
         if whole or struct.rigid:
             return self.ids
         out: set[int] = set()
+        groups: set[int] = set()
         for cid in changed:
             slot = self._slot_of[cid]
             ci = struct.comp_of.get(slot)
-            out.update(struct.comps[ci][0] if ci is not None else (slot,))
-        return tuple(self._monitors[s].cid for s in sorted(out))  # type: ignore[union-attr]
+            if ci is None:
+                out.add(slot)
+            else:
+                groups.add(ci)
+        if len(groups) == 1 and not out:  # the common case: one group, its ids made once
+            (ci,) = groups
+            key = (ignored, ci)
+            got = self._group_ids.get(key)
+            if got is None:
+                got = self._group_ids[key] = self._ids_of(struct.comps[ci][0])
+            return got
+        for ci in groups:
+            out.update(struct.comps[ci][0])
+        return self._ids_of(sorted(out))
+
+    def _ids_of(self, slots: Iterable[int]) -> tuple[ClauseId, ...]:
+        return tuple(self._monitors[s].cid for s in slots)  # type: ignore[union-attr]
 
     def _resolve(self) -> tuple[ClauseId, ...]:
         """After a step: if the enforced clauses cannot all be met, set aside the fewest, latest
         added, that restore it (jointly violated); readmit those that can be met again."""
         conj = self._conj
         assert conj is not None
-        if not self._excluded and (
-            not self._unsettled or conj.first(self._states, self._ignored()) < FAR
-        ):
+        if not self._excluded and (not self._unsettled or conj.live(self._states, self._ignored())):
             return ()
         order = [s for s, m in enumerate(self._monitors) if m is not None and s not in self._dead]
         _, dropped = conj.keepable(order)
@@ -639,6 +656,7 @@ class Shield:
 
     def _clauses_changed(self) -> None:
         self._version += 1
+        self._group_ids.clear()
         self._decisions.clear()
         self._forget_joint()
         if self._conj is not None:
@@ -657,8 +675,12 @@ class Shield:
             self._conj.states_changed()
 
     def _intern(self, event: EventLike) -> int:
-        # the commonest form, a text asked again, is one dictionary lookup
-        got = self._text_ids.get(event) if type(event) is str else self._index.lookup(event)
+        # the commonest forms, a text or an atom asked again, are one dictionary lookup
+        kind = type(event)
+        if kind is str or kind is Atom:
+            got = self._text_ids.get(event)
+        else:
+            got = self._index.lookup(event)
         if got is not None:
             return got
         got, new = self._index.intern(event)
