@@ -36,7 +36,7 @@ from dataclasses import dataclass
 from ltlshield import Shield, ShieldState
 from ltlshield.shield import ClauseLike
 
-__all__ = ["HEURISTICS", "MAP", "RULES", "GridMap", "Plan", "main", "plan"]
+__all__ = ["HEURISTICS", "MAP", "RULES", "GridMap", "Plan", "estimator", "main", "plan"]
 
 Cell = tuple[int, int]  # (row, column)
 Node = tuple[Cell, ShieldState]
@@ -123,7 +123,10 @@ class GridMap:
     def cells(self) -> list[Cell]:
         """Every free cell, row by row."""
         return [
-            (r, c) for r in range(len(self.rows)) for c in range(len(self.rows[0])) if self.free((r, c))
+            (r, c)
+            for r in range(len(self.rows))
+            for c in range(len(self.rows[0]))
+            if self.free((r, c))
         ]
 
     def render(self, path: Iterable[Cell] = ()) -> str:
@@ -172,10 +175,8 @@ def plan(
         ValueError: an unknown heuristic.
         ltlshield.ShieldError: the rules cannot all hold on any trace.
     """
-    if heuristic not in HEURISTICS:
-        raise ValueError(f"heuristic must be one of {', '.join(HEURISTICS)}; got {heuristic!r}")
     shield = Shield(rules)
-    estimate = _estimator(grid, shield, heuristic)
+    estimate = estimator(grid, shield, heuristic)
     first = shield.successor(shield.state, grid.event(grid.start))
     root: Node = (grid.start, first)
     h0 = estimate(root)
@@ -218,9 +219,15 @@ def _walk_back(parent: Mapping[Node, Node | None], node: Node) -> tuple[Cell, ..
     return tuple(reversed(path))
 
 
-def _estimator(grid: GridMap, shield: Shield, heuristic: str) -> Callable[[Node], int | None]:
-    """The heuristic as a function of a node: a lower bound on the moves left, None if no path
-    from the node satisfies the rules."""
+def estimator(grid: GridMap, shield: Shield, heuristic: str) -> Callable[[Node], int | None]:
+    """A heuristic of :data:`HEURISTICS` as a function of a node ``(cell, shield state)``: a
+    lower bound on the moves left to a goal, None when no path from the node meets the rules.
+
+    Raises:
+        ValueError: an unknown heuristic.
+    """
+    if heuristic not in HEURISTICS:
+        raise ValueError(f"heuristic must be one of {', '.join(HEURISTICS)}; got {heuristic!r}")
     if heuristic == "none":
         return lambda node: None if shield.dead(node[1]) else 0
     if heuristic == "shield":
