@@ -43,6 +43,7 @@ ALL_EVENTS = [
     frozenset(Atom(n) for n, on in zip(ATOM_NAMES, bits, strict=True) if on)
     for bits in itertools.product((0, 1), repeat=len(ATOM_NAMES))
 ]
+RULE_DFAS = {name: compile(f) for name, f in astar.RULES.items()}
 LIMITED = settings(deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 
 # -- the planner ---------------------------------------------------------------------------------
@@ -60,6 +61,14 @@ def _read_rules(trace):
         "never C": not at["c"],
         "no D before A": not at["d"] or (bool(at["a"]) and at["a"][0] <= at["d"][0]),
     }
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.frozensets(st.sampled_from("abcd")), min_size=1, max_size=7))
+def test_reading_the_trace_agrees_with_the_automata(trace):
+    """The direct reading of the rules and their automata accept the same traces."""
+    read = _read_rules(trace)
+    assert {name: dfa.accepts(trace) for name, dfa in RULE_DFAS.items()} == read
 
 
 def _shortest_by_flags(grid):
@@ -149,7 +158,7 @@ def test_example_map_path_is_shortest_and_meets_every_rule():
         _assert_walk(grid, got.path)
         assert got.length == shortest
         trace = _trace(grid, got.path)
-        assert all(compile(f).accepts(trace) for f in astar.RULES.values())
+        assert all(dfa.accepts(trace) for dfa in RULE_DFAS.values())
         assert all(_read_rules(trace).values())
     assert found["grid"].expansions < found["shield"].expansions <= found["none"].expansions
     # the rules bind: "A then B" alone has a shorter path, which breaks the two others
@@ -177,7 +186,7 @@ def _check_random_map(grid):
         assert got is not None and got.length == shortest
         _assert_walk(grid, got.path)
         trace = _trace(grid, got.path)
-        assert all(compile(f).accepts(trace) for f in astar.RULES.values())
+        assert all(dfa.accepts(trace) for dfa in RULE_DFAS.values())
         assert all(_read_rules(trace).values())
 
 
@@ -198,9 +207,15 @@ def test_random_maps_planner_agrees_with_brute_force_sweep(grid):
     _check_random_map(grid)
 
 
-consistent_rules = st.lists(
-    formulas(max_leaves=6).filter(lambda f: classify(f).satisfiable), min_size=1, max_size=3
-).filter(lambda fs: check_spec(fs, exclusive=False).consistent)
+def _rule_sets(max_leaves=6, max_size=3):
+    return st.lists(
+        formulas(max_leaves=max_leaves).filter(lambda f: classify(f).satisfiable),
+        min_size=1,
+        max_size=max_size,
+    ).filter(lambda fs: check_spec(fs, exclusive=False).consistent)
+
+
+consistent_rules = _rule_sets()
 
 
 def _check_random_rules(grid, rules):
@@ -338,12 +353,18 @@ def _answers(shield):
     return shield.state, shield.verdicts(), shield.mask(ALL_EVENTS).tolist(), shield.steps
 
 
-@settings(LIMITED, max_examples=60)
-@given(consistent_rules, traces(max_size=6))
-def test_successor_folded_over_a_trace_is_the_stepped_state(rules, trace):
-    """Folding ``successor`` over a trace gives the state ``step`` reaches, as long as every
-    event was allowed; the monitors' states agree after a blocked event too (only the set of
-    clauses the stepped shield no longer enforces differs)."""
+def api_cases(*, max_leaves=6, max_size=3, max_trace=5):
+    """Clauses that can hold together, a trace to step, a few events to probe with
+    ``successor`` from each state, and a set of events a planner's world allows."""
+    return st.tuples(
+        _rule_sets(max_leaves, max_size),
+        traces(max_size=max_trace),
+        st.lists(st.sampled_from(ALL_EVENTS), max_size=3),
+        st.sets(st.sampled_from(ALL_EVENTS), min_size=1),
+    )
+
+
+def _check_fold(rules, trace, probe, world):
     shield = Shield(rules)
     folded = shield.state
     allowed_so_far = True
@@ -356,44 +377,29 @@ def test_successor_folded_over_a_trace_is_the_stepped_state(rules, trace):
             assert folded == shield.state
 
 
-@settings(LIMITED, max_examples=60)
-@given(consistent_rules, traces(max_size=5), st.lists(st.sampled_from(ALL_EVENTS), max_size=4))
-def test_planner_queries_are_pure(rules, trace, probe):
-    """``successor``, ``dead``, ``satisfied`` and ``distance`` change nothing the shield
-    answers: its state, verdicts, mask and step count are the same after them."""
+def _check_pure(rules, trace, probe, world):
     shield = Shield(rules)
-    for event in trace:
+    for event in [*trace, None]:
         before = _answers(shield)
         q = shield.state
         for e in probe:
             q = shield.successor(q, e)
             shield.dead(q), shield.satisfied(q), shield.distance(q)
         assert _answers(shield) == before
-        shield.step(event)
+        if event is not None:
+            shield.step(event)
 
 
-@settings(LIMITED, max_examples=60)
-@given(consistent_rules, traces(max_size=5))
-def test_dead_successor_is_a_blocked_event(rules, trace):
-    """At every step, for every event: ``dead(successor(state, e))`` iff not ``allows(e)``."""
+def _check_dead(rules, trace, probe, world):
     shield = Shield(rules)
-    for event in trace:
+    for event in [*trace, None]:
         for e in ALL_EVENTS:
             assert shield.dead(shield.successor(shield.state, e)) == (not shield.allows(e))
-        shield.step(event)
+        if event is not None:
+            shield.step(event)
 
 
-@settings(LIMITED, max_examples=60)
-@given(
-    consistent_rules,
-    traces(max_size=5),
-    st.lists(st.sampled_from(ALL_EVENTS), max_size=3),
-    st.sets(st.sampled_from(ALL_EVENTS), min_size=1),
-)
-def test_distance_is_the_shortest_continuation(rules, trace, probe, world):
-    """``distance`` is 0 iff ``satisfied`` and None iff ``dead``; it equals the fewest events
-    after which every enforced clause's DFA accepts, over all events, and is at most that
-    number over a smaller set of events (admissible for a planner whose world allows fewer)."""
+def _check_distance(rules, trace, probe, world):
     shield = Shield(rules)
     dfas = [compile(r) for r in rules]
     states = [d.initial for d in dfas]
@@ -416,6 +422,48 @@ def test_distance_is_the_shortest_continuation(rules, trace, probe, world):
         if event is not None:
             shield.step(event)
             states = [d.step(s, event) for d, s in zip(dfas, states, strict=True)]
+
+
+@settings(LIMITED, max_examples=30)
+@given(api_cases())
+def test_successor_folded_over_a_trace_is_the_stepped_state(case):
+    """Folding ``successor`` over a trace gives the state ``step`` reaches, as long as every
+    event was allowed; the monitors' states agree after a blocked event too (only the set of
+    clauses the stepped shield no longer enforces differs)."""
+    _check_fold(*case)
+
+
+@settings(LIMITED, max_examples=30)
+@given(api_cases())
+def test_planner_queries_are_pure(case):
+    """``successor``, ``dead``, ``satisfied`` and ``distance`` change nothing the shield
+    answers: its state, verdicts, mask and step count are the same after them."""
+    _check_pure(*case)
+
+
+@settings(LIMITED, max_examples=30)
+@given(api_cases())
+def test_dead_successor_is_a_blocked_event(case):
+    """At every step, for every event: ``dead(successor(state, e))`` iff not ``allows(e)``."""
+    _check_dead(*case)
+
+
+@settings(LIMITED, max_examples=30)
+@given(api_cases())
+def test_distance_is_the_shortest_continuation(case):
+    """``distance`` is 0 iff ``satisfied`` and None iff ``dead``; it equals the fewest events
+    after which every enforced clause's DFA accepts, over all events, and is at most that
+    number over a smaller set of events (admissible for a planner whose world allows fewer)."""
+    _check_distance(*case)
+
+
+@pytest.mark.slow
+@settings(LIMITED, max_examples=800)
+@given(api_cases(max_leaves=8, max_size=4, max_trace=8))
+def test_planner_api_sweep(case):
+    """The four properties above, on more and larger clause sets and traces."""
+    for check in (_check_fold, _check_pure, _check_dead, _check_distance):
+        check(*case)
 
 
 # -- the docs ------------------------------------------------------------------------------------
