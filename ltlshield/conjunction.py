@@ -15,7 +15,16 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from ltlshield.errors import JointBudgetWarning
-from ltlshield.joint import FAR, JointBudgetError, Product, State, first_common, groups, shape_of
+from ltlshield.joint import (
+    FAR,
+    JointBudgetError,
+    Lengths,
+    Product,
+    State,
+    first_common,
+    groups,
+    shape_of,
+)
 from ltlshield.monitor import Monitor
 from ltlshield.syntax import Atom
 
@@ -39,7 +48,15 @@ class Structure:
 class _Idle:
     """What the empty event does to every group of a structure, in the shield's current state."""
 
-    bad: tuple[int, ...]  # groups the empty event leaves unsatisfiable
+    bad: frozenset[int]  # groups the empty event leaves unsatisfiable
+    # groups whose lengths are every length from some d on: the largest d first (a few)
+    top: tuple[tuple[int, int], ...]
+    # groups whose lengths are not of that form, and their lengths
+    rigid: dict[int, Lengths]
+    complete: bool  # top holds every such group
+
+
+_TOP = 4
 
 
 class Conjunction:
@@ -84,9 +101,7 @@ class Conjunction:
         """The groups of the clauses not in ``ignored``."""
         got = self._structs.get(ignored)
         if got is None:
-            slots = [
-                s for s, m in enumerate(self._monitors) if m is not None and s not in ignored
-            ]
+            slots = [s for s, m in enumerate(self._monitors) if m is not None and s not in ignored]
             got = self._structure_of(slots)
             if len(self._structs) > 64:
                 self._structs.clear()
@@ -95,7 +110,7 @@ class Conjunction:
 
     def _structure_of(self, slots: Sequence[int]) -> Structure:
         parts = groups([self._monitor(s).atoms for s in slots])
-        comps = []
+        comps: list[tuple[tuple[int, ...], Product]] = []
         comp_of: dict[int, int] = {}
         for part in sorted(parts):
             members = tuple(slots[i] for i in part)
@@ -108,34 +123,66 @@ class Conjunction:
     # -- questions about states ---------------------------------------------------------------
 
     def first(self, states: Sequence[int], ignored: frozenset[int]) -> int:
-        """The fewest further events after which every clause not ignored accepts (FAR: none)."""
+        """The fewest further events after which every clause not ignored accepts (FAR: none).
+
+        Exact when every group's product fits the budget; otherwise, for such a group, its
+        farthest clause's own distance (a lower bound), with a warning."""
+        return self._first(self.structure(ignored), states, {})
+
+    def live(self, states: Sequence[int], ignored: frozenset[int]) -> bool:
+        """Whether some continuation makes every clause not ignored accept."""
+        return self._live(self.structure(ignored), states)
+
+    def _live(self, struct: Structure, states: Sequence[int]) -> bool:
+        if struct.rigid:
+            return self._first(struct, states, {}) < FAR
+        for slots, prod in struct.comps:
+            if not self._group_live(prod, tuple(states[s] for s in slots)):
+                return False
+        return True
+
+    def _group_live(self, prod: Product, u: State) -> bool:
         try:
-            return self._first(self.structure(ignored), states, {})
+            return prod.live(u)
         except JointBudgetError as err:
             self._warn(err)
-            return 0
+            return True
+
+    def _group_lengths(self, prod: Product, u: State) -> tuple[int | None, Lengths | None]:
+        """A group's lengths as (d, None) for every length from d on (FAR: none), or
+        (None, the set)."""
+        try:
+            d = prod.distance(u)
+            if d >= FAR:
+                return FAR, None
+            lengths = None if prod.elastic else prod.lengths(u)
+        except JointBudgetError as err:
+            self._warn(err)
+            return (prod.lower_bound(u) if prod.live(u) else FAR), None
+        up = d if lengths is None else lengths.upward
+        return (up, None) if up is not None else (None, lengths)
 
     def _first(self, struct: Structure, states: Sequence[int], override: dict[int, State]) -> int:
         at_least = 0
-        sets = []
+        sets: list[Lengths] = []
         for ci, (slots, prod) in enumerate(struct.comps):
             u = override.get(ci)
             if u is None:
                 u = tuple(states[s] for s in slots)
-            d = prod.distance(u)
-            if d >= FAR:
+            up, lengths = self._group_lengths(prod, u)
+            if up is not None and up >= FAR:
                 return FAR
-            if prod.elastic:
-                at_least = max(at_least, d)
-            else:
-                sets.append(prod.lengths(u))
+            if lengths is not None:
+                sets.append(lengths)
+            elif up is not None:
+                at_least = max(at_least, up)
         return first_common(sets, at_least=at_least) if sets else at_least
 
     def event_ok(self, touch: dict[int, int], ignored: frozenset[int]) -> bool:
         """After an event with these letters (slot -> letter), can every clause still be met?"""
         try:
             return self._event_ok(self.structure(ignored), touch, ignored)
-        except JointBudgetError as err:
+        except JointBudgetError as err:  # a period too long to intersect
             self._warn(err)
             return True
 
@@ -144,14 +191,31 @@ class Conjunction:
         idle = self._idle_of(struct, ignored)
         if any(c not in touched for c in idle.bad):
             return False
-        after = {c: self._after(struct.comps[c][0], touch) for c in touched}
+        comps = struct.comps
         if not struct.rigid:
-            return all(struct.comps[c][1].distance(u) < FAR for c, u in after.items())
-        # groups tied by the end of the trace: the others take the empty event
-        for ci, (slots, _) in enumerate(struct.comps):
-            if ci not in after:
-                after[ci] = self._after(slots, {})
-        return self._first(struct, self._states, after) < FAR
+            return all(
+                self._group_live(comps[c][1], self._after(comps[c][0], touch)) for c in touched
+            )
+        # groups tied by the end of the trace: the untouched ones take the empty event
+        rest = [d for d, c in idle.top if c not in touched]
+        if not rest and not idle.complete:
+            after = {c: self._after(comps[c][0], touch) for c in touched}
+            for ci, (slots, _) in enumerate(comps):
+                if ci not in after:
+                    after[ci] = self._after(slots, {})
+            return self._first(struct, self._states, after) < FAR
+        at_least = rest[0] if rest else 0
+        sets = [lengths for c, lengths in idle.rigid.items() if c not in touched]
+        for c in touched:
+            slots, prod = comps[c]
+            up, lengths = self._group_lengths(prod, self._after(slots, touch))
+            if up is not None and up >= FAR:
+                return False
+            if lengths is not None:
+                sets.append(lengths)
+            elif up is not None:
+                at_least = max(at_least, up)
+        return not sets or first_common(sets, at_least=at_least) < FAR
 
     def _after(self, slots: Sequence[int], touch: dict[int, int]) -> State:
         states = self._states
@@ -164,20 +228,34 @@ class Conjunction:
 
     def _idle_of(self, struct: Structure, ignored: frozenset[int]) -> _Idle:
         got = self._idle.get(ignored)
-        if got is None:
-            bad = tuple(
-                ci
-                for ci, (slots, prod) in enumerate(struct.comps)
-                if prod.distance(self._after(slots, {})) >= FAR
-            )
-            got = self._idle[ignored] = _Idle(bad)
+        if got is not None:
+            return got
+        bad = set()
+        ups: list[tuple[int, int]] = []
+        rigid: dict[int, Lengths] = {}
+        for ci, (slots, prod) in enumerate(struct.comps):
+            u = self._after(slots, {})
+            if not struct.rigid:
+                if not self._group_live(prod, u):
+                    bad.add(ci)
+                continue
+            up, lengths = self._group_lengths(prod, u)
+            if up is not None and up >= FAR:
+                bad.add(ci)
+            elif lengths is not None:
+                rigid[ci] = lengths
+            elif up is not None:
+                ups.append((up, ci))
+        ups.sort(reverse=True)
+        got = _Idle(frozenset(bad), tuple(ups[:_TOP]), rigid, len(ups) <= _TOP)
+        self._idle[ignored] = got
         return got
 
     # -- subsets: minimal conflicts, what to drop ------------------------------------------------
 
-    def subset_first(self, slots: Sequence[int], states: Sequence[int]) -> int:
-        """:meth:`first` for just these clauses, in these states (indexed by slot)."""
-        return self._first(self._structure_of(sorted(slots)), states, {})
+    def subset_live(self, slots: Sequence[int], states: Sequence[int] | dict[int, int]) -> bool:
+        """:meth:`live` for just these clauses, in these states (indexed by slot)."""
+        return self._live(self._structure_of(sorted(slots)), states)  # type: ignore[arg-type]
 
     def states_after(self, touch: dict[int, int]) -> dict[int, int]:
         """Every clause's state after an event with these letters, by slot."""
@@ -197,8 +275,9 @@ class Conjunction:
         failing += [
             c
             for c in sorted(touched)
-            if struct.comps[c][1].distance(tuple(after_states[s] for s in struct.comps[c][0]))
-            >= FAR
+            if not self._group_live(
+                struct.comps[c][1], tuple(after_states[s] for s in struct.comps[c][0])
+            )
         ]
         if failing:
             candidates = sorted(struct.comps[failing[0]][0])
@@ -212,7 +291,7 @@ class Conjunction:
         keep = list(candidates)
         for s in reversed(candidates):
             trial = [x for x in keep if x != s]
-            if trial and self.subset_first(trial, states) >= FAR:  # type: ignore[arg-type]
+            if trial and not self.subset_live(trial, states):
                 keep = trial
         return keep
 
@@ -223,7 +302,7 @@ class Conjunction:
         kept: list[int] = []
         dropped: list[int] = []
         for s in order:
-            if self.subset_first([*kept, s], self._states) < FAR:
+            if self.subset_live([*kept, s], self._states):
                 kept.append(s)
             else:
                 dropped.append(s)
@@ -231,7 +310,9 @@ class Conjunction:
 
     # -- what blocks, for how long, until what ---------------------------------------------------
 
-    def explain(self, blocking: Sequence[int], touch: dict[int, int]) -> tuple[bool, set[Atom], bool]:
+    def explain(
+        self, blocking: Sequence[int], touch: dict[int, int]
+    ) -> tuple[bool, set[Atom], bool]:
         """For an event the clauses ``blocking`` block jointly: (permanent, wake atoms, wake on
         any event), with the meaning of :class:`~ltlshield.results.Decision`."""
         try:
@@ -239,7 +320,9 @@ class Conjunction:
         except JointBudgetError:
             return False, set(), True
 
-    def _explain(self, blocking: Sequence[int], touch: dict[int, int]) -> tuple[bool, set[Atom], bool]:
+    def _explain(
+        self, blocking: Sequence[int], touch: dict[int, int]
+    ) -> tuple[bool, set[Atom], bool]:
         slots = list(blocking)
         prod = self.product(slots)
         mons = [self._monitor(s) for s in slots]
@@ -250,7 +333,7 @@ class Conjunction:
             v = tuple(
                 m.template.dfa.step_letter(q, lt) for m, q, lt in zip(mons, u, letters, strict=True)
             )
-            return not prod.has_dead(v) and prod.distance(v) < FAR
+            return not prod.has_dead(v) and prod.live(v)
 
         reach = prod.reachable(cur)
         ok = [u for u in reach if allowed_from(u)]
@@ -277,7 +360,9 @@ class Conjunction:
         implied = shape_of([m.template for m in mons], [m.atoms for m in mons])[0][2]
 
         def consistent(assign: int) -> bool:
-            return all(not (assign >> a & 1) or implied[a] & ~assign == 0 for a in range(len(order)))
+            return all(
+                not (assign >> a & 1) or implied[a] & ~assign == 0 for a in range(len(order))
+            )
 
         def progresses(assign: int) -> bool:
             if not consistent(assign):
