@@ -8,6 +8,7 @@ from hypothesis import HealthCheck, assume
 from hypothesis import strategies as st
 
 from ltlshield import Shield, ShieldError, check_spec, classify, parse
+from ltlshield.results import EventBatch
 from ltlshield.syntax import Atom, Formula
 from tests.joint_oracle import Model, Oracle, TooLarge, no_short_witness, universe
 from tests.strategies import formulas
@@ -91,12 +92,15 @@ def oracle_for(clauses) -> Oracle:
     return Oracle(fs, universe(fs))
 
 
-def check_answers(shield: Shield, model: Model, *, upto: int, first: int = 0) -> None:
+def check_answers(
+    shield: Shield, model: Model, *, upto: int, first: int = 0, batch: EventBatch | None = None
+) -> None:
     """Every answer of ``shield`` in its current state against the oracle: allows, check, mask,
     blocked_by (each blocking alone, or a minimal joint set), permanent, wake_on, the planner
     API; witness continuations re-judged by the reference evaluator, refusals searched there up
     to ``upto`` events. ``first`` picks what is asked first (0: mask, 1: allows, 2: check), so
-    each can fill the shield's caches for the others."""
+    each can fill the shield's caches for the others; ``batch`` (the oracle's events, interned
+    once for the shield's life) is masked too, so answers kept for it must stay right."""
     o = model.oracle
     enforced = model.enforced
     if first == 1:
@@ -107,6 +111,8 @@ def check_answers(shield: Shield, model: Model, *, upto: int, first: int = 0) ->
     if first:
         assert early == mask
     assert shield.mask(shield.batch(o.events)).tolist() == mask
+    if batch is not None:
+        assert shield.mask(batch).tolist() == mask == shield.mask(batch).tolist()
     state = shield.state
     dist = model.distance()
     assert shield.distance(state) == dist
@@ -182,10 +188,11 @@ def run_against_oracle(clauses, trace_codes, *, upto: int) -> None:
     assert consistent, "accepted a clause set no trace satisfies"
     assert check_spec(clauses, exclusive=False).consistent
     model = Model(o)
+    batch = shield.batch(o.events)
     try:
         for code in [*trace_codes, None]:
             if code is None or code < 48:  # else no queries: cached answers must stay right
-                check_answers(shield, model, upto=upto, first=(code or 0) // 16)
+                check_answers(shield, model, upto=upto, first=(code or 0) // 16, batch=batch)
             if code is not None:
                 record(shield, model, o.events[code % len(o.events)])
     except TooLarge:

@@ -61,15 +61,16 @@ def test_add_is_refused_exactly_when_the_oracle_finds_no_continuation(clauses, c
     except (ShieldError, TooLarge):
         assume(False)
         return
-    before = (shield.verdicts(), shield.mask(o.events).tolist(), shield.violations)
+    batch = shield.batch(o.events)
+    before = (shield.verdicts(), shield.mask(batch).tolist(), shield.violations)
     try:
         shield.add(extra[0], id=n)
     except ShieldError:
         assert not fits, "refused a clause that can be met with the others"
-        assert (shield.verdicts(), shield.mask(o.events).tolist(), shield.violations) == before
+        assert (shield.verdicts(), shield.mask(batch).tolist(), shield.violations) == before
         return
     assert fits, "added a clause that cannot be met with the others"
-    check_answers(shield, model, upto=1)
+    check_answers(shield, model, upto=1, batch=batch)
 
 
 def _remove_after(clauses, before, which, after, *, skip_if_set_aside: bool = False) -> Model:
@@ -85,12 +86,14 @@ def _remove_after(clauses, before, which, after, *, skip_if_set_aside: bool = Fa
         assume(not model.excluded)
     then = model.copy()
     which %= len(clauses)
+    batch = shield.batch(o.events)
+    check_answers(shield, model, upto=0, batch=batch)
     shield.remove(which)
     model.remove(which)
     for c in [*after, None]:
         assert shield.verdicts() == model.verdicts()
         assert shield.state.ignored == frozenset(model.dead | model.excluded)
-        check_answers(shield, model, upto=1)
+        check_answers(shield, model, upto=1, batch=batch)
         if c is not None:
             record(shield, model, o.events[c % len(o.events)])
     return then
@@ -153,20 +156,21 @@ def test_snapshot_restore_and_reset_round_trip(clauses, before, after):
             shield.step(ev)
             model.record(ev)
         snap, saved = shield.snapshot(), model.copy()
+        batch = shield.batch(o.events)  # interned after the snapshot, masked across restores
         for _ in range(2):  # the second time from the restored shield
             for c in after:
-                check_answers(shield, model, upto=0)
+                check_answers(shield, model, upto=0, batch=batch)
                 record(shield, model, o.events[c % len(o.events)])
             shield.restore(snap)
             model = saved.copy()
             assert shield.verdicts() == model.verdicts()
             assert list(shield.violations) == model.violations and shield.steps == len(before)
-            check_answers(shield, model, upto=0)
+            check_answers(shield, model, upto=0, batch=batch)
         shield.reset()
         model = Model(o)
         assert shield.violations == () and shield.steps == 0
         assert shield.verdicts() == model.verdicts()
-        check_answers(shield, model, upto=0)
+        check_answers(shield, model, upto=0, batch=batch)
     except TooLarge:
         assume(False)
 
