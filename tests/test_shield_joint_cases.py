@@ -110,18 +110,25 @@ def test_refused_sets_are_refused(clauses):
 
 
 def test_the_issue_example():
-    """G(p -> G !q) with F q: p is blocked by both together, not for good; recorded anyway, F q
-    is jointly violated, reported, and ignored afterwards; q brings it back."""
+    """G(p -> G !q) with F q: p is blocked by both together, not for good, until q; recorded
+    anyway, F q is jointly violated, reported, and ignored afterwards; q, recorded though the
+    first clause forbids it alone, kills that clause and satisfies F q, which rejoins."""
     shield = Shield(["G(p -> G !q)", "F q"])
     d = shield.check("p")
     assert (d.allowed, d.blocked_by, d.permanent) == (False, (0, 1), False)
+    assert d.wake_on == {parse("q")} and not d.wake_on_any
     assert shield.allows("q") and shield.allows("")
     res = shield.step("p")
     assert res.jointly == (1,) and res.violated == () and not res.ok
     assert shield.verdicts()[1] is Verdict.JOINTLY_VIOLATED
     assert shield.violations == ((0, 1),)
     assert shield.allows("p") and not shield.allows("q")  # q would kill clause 0 alone
-    assert shield.check("q").blocked_by == (0,)
+    d = shield.check("q")
+    assert (d.blocked_by, d.permanent) == ((0,), True)
+    res = shield.step("q")
+    assert (res.violated, res.jointly) == ((0,), ())
+    assert shield.verdicts() == {0: Verdict.PERMANENTLY_VIOLATED, 1: Verdict.PERMANENTLY_SATISFIED}
+    assert shield.violations == ((0, 1), (1, 0))
 
 
 def _event(text: str) -> frozenset[Atom]:
