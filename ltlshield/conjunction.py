@@ -63,9 +63,16 @@ class Conjunction:
     """Joint answers over the shield's monitors (see the module docstring)."""
 
     def __init__(
-        self, monitors: list[Monitor | None], states: list[int], *, budget: int = 100_000
+        self,
+        monitors: list[Monitor | None],
+        states: list[int],
+        *,
+        budget: int = 100_000,
+        per_clause: bool = False,
     ) -> None:
         self._monitors = monitors
+        # every clause its own group, never tied by the end of the trace: each judged alone
+        self._per_clause = per_clause
         self._states = states
         self._budget = budget
         self._products: dict[object, Product] = {}
@@ -109,7 +116,10 @@ class Conjunction:
         return got
 
     def _structure_of(self, slots: Sequence[int]) -> Structure:
-        parts = groups([self._monitor(s).atoms for s in slots])
+        if self._per_clause:
+            parts = [[i] for i in range(len(slots))]
+        else:
+            parts = groups([self._monitor(s).atoms for s in slots])
         comps: list[tuple[tuple[int, ...], Product]] = []
         comp_of: dict[int, int] = {}
         for part in sorted(parts):
@@ -117,7 +127,7 @@ class Conjunction:
             for s in members:
                 comp_of[s] = len(comps)
             comps.append((members, self.product(members)))
-        rigid = any(not p.elastic for _, p in comps)
+        rigid = not self._per_clause and any(not p.elastic for _, p in comps)
         return Structure(tuple(comps), comp_of, rigid)
 
     # -- questions about states ---------------------------------------------------------------
@@ -283,6 +293,9 @@ class Conjunction:
             candidates = sorted(struct.comps[failing[0]][0])
         else:  # a tie through the end of the trace
             candidates = sorted(s for s in struct.comp_of)
+        alone = [s for s in candidates if not self.subset_live([s], after_states)]
+        if alone:  # each blocks it by itself: name them all
+            return alone
         return self.minimise(candidates, after_states)
 
     def minimise(self, candidates: list[int], states: Sequence[int] | dict[int, int]) -> list[int]:

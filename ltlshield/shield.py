@@ -44,7 +44,7 @@ from ltlshield.conjunction import Conjunction
 from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
 from ltlshield.eventindex import EventIndex
 from ltlshield.events import EventLike
-from ltlshield.joint import FAR
+from ltlshield.joint import FAR, implies
 from ltlshield.monitor import Monitor, Template, shape
 from ltlshield.parse import as_formula
 from ltlshield.results import ClauseId, Decision, EventBatch, ShieldState, Snapshot, StepResult
@@ -127,8 +127,12 @@ class Shield:
         self._batch_masks: dict[EventBatch, np.ndarray] = {}  # joint masks, while valid
         # per (ignored slots, group): the group's clause ids, for StepResult.affected
         self._group_ids: dict[tuple[frozenset[int], int], tuple[ClauseId, ...]] = {}
-        self._conj = (
-            Conjunction(self._monitors, self._states, budget=joint_budget) if joint else None
+        self._joint = joint
+        # slots whose clause has atoms that imply each other (v(r1,n1) holds, so v(*,n1) does):
+        # its automaton alone reads them as independent, so its answers come from its product
+        self._self_implied: set[int] = set()
+        self._conj = Conjunction(
+            self._monitors, self._states, budget=joint_budget, per_clause=not joint
         )
         self._next_auto = 0
         if isinstance(clauses, Mapping):
@@ -155,7 +159,7 @@ class Shield:
     @property
     def joint(self) -> bool:
         """Whether answers are for the conjunction (see the class docstring)."""
-        return self._conj is not None
+        return self._joint
 
     @property
     def vocabulary(self) -> Vocabulary | None:
@@ -208,6 +212,8 @@ class Shield:
         self._monitors.append(mon)
         self._states.append(template.dfa.initial)
         self._slot_of[id] = slot
+        if any(implies(a, b) for a in real for b in real):
+            self._self_implied.add(slot)
         self._index.add_clause(slot, mon)
         self._clauses_changed()
         self._refresh_slot(slot, None)
@@ -216,12 +222,18 @@ class Shield:
     def _check_satisfiable(self, added: ClauseId | None) -> None:
         """Raise if the enforced clauses cannot all be met now (undoing ``added``)."""
         conj = self._conj
-        if conj is None or not self._slot_of or not self._unsettled:
+        if not self._slot_of or not self._unsettled:
             return
-        if conj.live(self._states, self._ignored()):
-            return
-        slots = sorted(self._enforced_slots())
-        conflict = conj.minimise(slots, self._states)
+        if self._joint:
+            if conj.live(self._states, self._ignored()):
+                return
+            conflict = conj.minimise(sorted(self._enforced_slots()), self._states)
+        else:  # each clause alone: only those whose atoms imply each other need their product
+            conflict = [
+                s for s in sorted(self._unsettled) if not conj.subset_live([s], self._states)
+            ][:1]
+            if not conflict:
+                return
         ids = [self._monitors[s].cid for s in conflict]  # type: ignore[union-attr]
         texts = "; ".join(f"{cid!r}: {self.formula(cid)}" for cid in ids)
         if added is not None:
@@ -244,10 +256,13 @@ class Shield:
         self._unsettled.discard(slot)
         self._dead.discard(slot)
         self._excluded.discard(slot)
+        self._self_implied.discard(slot)
         self._states[slot] = -1
         self._monitors[slot] = None
         del self._slot_of[id]
         self._clauses_changed()
+        if self._excluded:  # those set aside because of the removed clause rejoin
+            self._resolve()
 
     @property
     def ids(self) -> tuple[ClauseId, ...]:
@@ -284,14 +299,13 @@ class Shield:
             touch = self._index.touch[ev]
             if not all(s in touch for s in self._default_dead):
                 return False
-        if self._conj is None or not (self._unsettled or self._needs[ev]):
+        if not (self._unsettled or self._needs[ev]):
             return True
         return self._joint_allows(ev)
 
     def _joint_allows(self, ev: int) -> bool:
         got = self._joint_ok.get(ev)
         if got is None:
-            assert self._conj is not None
             got = self._joint_ok[ev] = self._conj.event_ok(self._index.touch[ev], self._ignored())
         return got
 
@@ -310,7 +324,7 @@ class Shield:
         blocking = self._killed_by(touch)
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
         if not blocking:
-            if self._conj is None or not (self._unsettled or self._needs[ev]):
+            if not (self._unsettled or self._needs[ev]):
                 return Decision(self._index.events[ev], True)
             self._joint_decided.add(ev)
             if self._joint_allows(ev):
@@ -323,6 +337,13 @@ class Shield:
         for slot, letter in blocking:
             mon = self._monitors[slot]
             assert mon is not None
+            if slot in self._self_implied:  # its automaton alone over-counts its letters
+                alone_permanent, alone_wake, alone_any = self._conj.explain([slot], touch)
+                permanent = permanent or alone_permanent
+                if not alone_permanent:
+                    wake.update(alone_wake)
+                    wake_any = wake_any or alone_any
+                continue
             if mon.template.permanent(self._states[slot], letter):
                 permanent = True
                 continue
@@ -340,7 +361,6 @@ class Shield:
 
     def _decide_jointly(self, ev: int) -> Decision:
         conj = self._conj
-        assert conj is not None
         touch = self._index.touch[ev]
         slots = conj.blocking_set(touch, self._ignored())
         permanent, wake, wake_any = conj.explain(slots, touch)
@@ -377,7 +397,7 @@ class Shield:
                 if out[k]:
                     touch = touches[ev]
                     out[k] = all(s in touch for s in self._default_dead)
-        if self._conj is not None:
+        if self._unsettled or self._self_implied or self._joint:
             ask = out if self._unsettled else out & (self._needs[ids] > 0)
             if ask.any():
                 batch = events if isinstance(events, EventBatch) else None
@@ -420,7 +440,7 @@ class Shield:
                 self._violations.append((self._steps, mon.cid))
         jointly: tuple[ClauseId, ...] = ()
         affected: tuple[ClauseId, ...] = tuple(changed)
-        if self._conj is not None and changed:
+        if self._joint and changed:
             jointly = self._resolve()
             affected = self._affected(changed, whole=bool(violated or jointly))
         self._steps += 1
@@ -433,7 +453,6 @@ class Shield:
         clauses when groups are tied by the end of the trace or a clause left the conjunction
         (``whole``)."""
         conj = self._conj
-        assert conj is not None
         ignored = self._ignored()
         struct = conj.structure(ignored)
         if whole or struct.rigid:
@@ -465,7 +484,6 @@ class Shield:
         """After a step: if the enforced clauses cannot all be met, set aside the fewest, latest
         added, that restore it (jointly violated); readmit those that can be met again."""
         conj = self._conj
-        assert conj is not None
         if not self._excluded and (not self._unsettled or conj.live(self._states, self._ignored())):
             return ()
         order = [s for s, m in enumerate(self._monitors) if m is not None and s not in self._dead]
@@ -578,7 +596,7 @@ class Shield:
         ]
         if any(m.template.dfa.is_dead(states[s]) for s, m in live):
             return None
-        if self._conj is None:  # each clause alone: the farthest one
+        if not self._joint:  # each clause alone: the farthest one
             far = 0
             for s, m in live:
                 far = max(far, m.template.accept_distance[states[s]])
@@ -659,8 +677,7 @@ class Shield:
         self._group_ids.clear()
         self._decisions.clear()
         self._forget_joint()
-        if self._conj is not None:
-            self._conj.clauses_changed()
+        self._conj.clauses_changed()
 
     def _forget_joint(self) -> None:
         self._joint_ok.clear()
@@ -671,8 +688,7 @@ class Shield:
         self._decisions.clear()
         self._forget_joint()
         self._joint_decided.clear()
-        if self._conj is not None:
-            self._conj.states_changed()
+        self._conj.states_changed()
 
     def _intern(self, event: EventLike) -> int:
         # the commonest forms, a text or an atom asked again, are one dictionary lookup
@@ -714,7 +730,7 @@ class Shield:
                 continue
             after = mon.template.after(states[slot], letter)
             kills += after == Template.DEAD
-            owes += after == Template.OWES
+            owes += self._owes(slot, after)
         self._counts[ev] = kills
         self._needs[ev] = owes
 
@@ -724,12 +740,28 @@ class Shield:
         after = mon.template.after
         delta = 1 if add else -1
         counts, needs = self._counts, self._needs
+        reasoned = self._joint
+        if slot in self._self_implied:  # every event it reads is decided on its product
+            for ev, letter in self._index.slot_events[slot].items():
+                if after(state, letter) == Template.DEAD:
+                    counts[ev] += delta
+                else:
+                    needs[ev] += delta
+            return
         for ev, letter in self._index.slot_events[slot].items():
             got = after(state, letter)
             if got == Template.DEAD:
                 counts[ev] += delta
-            elif got == Template.OWES:
+            elif reasoned and got == Template.OWES:
                 needs[ev] += delta
+
+    def _owes(self, slot: int, after: int) -> bool:
+        """Whether an event that leaves the clause so must be decided by the conjunction."""
+        if after == Template.DEAD:
+            return False
+        if slot in self._self_implied:
+            return True
+        return self._joint and after == Template.OWES
 
     def _refresh_slot(self, slot: int, old: int | None, new: int | None = None) -> None:
         """Move a monitor to ``new`` (or register it, when ``old`` is None) and update counts."""
@@ -765,13 +797,15 @@ class Shield:
             self._unstable.add(slot)
         else:
             self._unstable.discard(slot)
-        if not violated and not tpl.settled[state]:
+        if not violated and (
+            slot in self._self_implied or (self._joint and not tpl.settled[state])
+        ):
             self._unsettled.add(slot)
         else:
             self._unsettled.discard(slot)
         if was_default_dead or slot in self._default_dead:
             decisions.clear()
-        if self._conj is not None:
+        if self._joint or self._self_implied:
             # joint answers read the clause's group; answers taken while nothing was owed
             # (per clause) are stale once something is
             self._forget_joint()
