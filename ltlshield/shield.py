@@ -323,6 +323,18 @@ class Shield:
         touch = self._index.touch[ev]
         blocking = self._killed_by(touch)
         blocking.extend((s, 0) for s in self._default_dead if s not in touch)
+        if blocking and self._self_implied:  # those its automaton alone does not see blocking
+            named = {s for s, _ in blocking}
+            after = self._conj.states_after(touch)
+            blocking.extend(
+                (s, touch[s])
+                for s in self._self_implied
+                if s in touch
+                and s not in named
+                and s not in self._dead
+                and s not in self._excluded
+                and not self._conj.subset_live([s], after)
+            )
         if not blocking:
             if not (self._unsettled or self._needs[ev]):
                 return Decision(self._index.events[ev], True)

@@ -121,7 +121,6 @@ REMOVALS = [
 ]
 
 
-@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
 @pytest.mark.parametrize(("clauses", "before", "which", "after"), REMOVALS)
 def test_remove_readmits_what_it_was_set_aside_for(clauses, before, which, after):
     """After remove(), a clause set aside only because of the removed clause rejoins at once;

@@ -15,7 +15,6 @@ from tests.joint_check import check_answers, oracle_for, run_against_oracle
 from tests.joint_oracle import Model
 
 
-@pytest.mark.xfail(strict=True, reason="remove() does not readmit clauses set aside jointly")
 def test_remove_readmits_the_clause_it_conflicted_with():
     """G(p -> G !q) and F q: recording p sets F q aside; removing the first clause leaves F q
     alone, which can be met again, so it is enforced at once (q is owed, G !q cannot be added)."""
@@ -174,7 +173,6 @@ def test_per_clause_shield_allows_the_joint_dead_end():
 # atoms as independent, so they miss what the implication forbids.
 
 
-@pytest.mark.xfail(strict=True, reason="per-clause permanence ignores v(r1,n1) => v(*,n1)")
 def test_a_clause_whose_atoms_imply_each_other_blocks_for_good():
     """After an event without v(r1,n1), G(!v(r1,n1) -> X !v(*,n1)) forbids v(*,n1), hence
     v(r1,n1), at every later step: v(r1,n1) is blocked for good and nothing wakes it."""
@@ -189,7 +187,6 @@ def test_a_clause_whose_atoms_imply_each_other_blocks_for_good():
     assert (d.allowed, d.blocked_by, d.permanent, d.wake_on) == (False, (0,), True, frozenset())
 
 
-@pytest.mark.xfail(strict=True, reason="blocking alone is decided on the clause's automaton only")
 def test_a_clause_whose_atoms_imply_each_other_blocks_alone():
     """v(r1,n1) now makes each clause unsatisfiable alone (each then needs v(*,n1) at every
     later step, so the trace can never end), so both are named."""
@@ -199,7 +196,6 @@ def test_a_clause_whose_atoms_imply_each_other_blocks_alone():
     assert Shield(clauses).check("v(r1,n1)").blocked_by == (0, 1)
 
 
-@pytest.mark.xfail(strict=True, reason="joint=False reads a clause's atoms as independent")
 def test_per_clause_shield_refuses_what_a_clause_alone_cannot_survive():
     """After the empty event, G(!v(r1,n1) -> X[!] !v(*,n1)) needs a step without v(*,n1),
     hence without v(r1,n1), which needs another: no finite trace, so even per clause the
