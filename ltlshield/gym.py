@@ -40,6 +40,7 @@ except ImportError as err:  # the optional extra is missing
 
 from ltlshield.errors import ShieldError, UnknownAtomWarning
 from ltlshield.events import EventLike
+from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel, WorldModelError
 from ltlshield.results import ClauseId
 from ltlshield.shield import ClauseLike, Shield
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
@@ -102,6 +103,12 @@ class ShieldWrapper(gymnasium.Wrapper):
     ``violations`` (``(step, clause id)`` pairs this episode) and ``verdicts`` (clause id ->
     :class:`~ltlshield.automaton.Verdict`). At a terminal state the mask is reported as is.
 
+    With ``lookahead=k`` (``k >= 1``) and a ``model`` of the world, an action the shield allows
+    is also blocked when no run of ``k`` further actions the model offers keeps the clauses
+    satisfiable (or ends the episode with every clause met): see :mod:`ltlshield.lookahead`.
+    ``blocked`` lists such an action as blocked by ``(LOOKAHEAD,)``
+    (:data:`ltlshield.lookahead.LOOKAHEAD`).
+
     Args:
         env: an environment whose action space is ``Discrete``.
         clauses: a :class:`~ltlshield.shield.Shield`, or anything its constructor accepts.
@@ -122,10 +129,18 @@ class ShieldWrapper(gymnasium.Wrapper):
             :class:`~ltlshield.errors.UnknownAtomWarning` about every clause none of whose
             atoms any label has produced so far: such a clause has never been able to block
             anything, usually because ``label`` spells its atoms otherwise. ``None``: never.
+        lookahead: how many further actions to search after each action (0: none, the
+            shield's own answer).
+        model: what actions cause, for ``lookahead >= 1``: a
+            :class:`~ltlshield.lookahead.WorldModel` with ``world_of`` (the world value of the
+            unwrapped env), or :class:`~ltlshield.lookahead.EnvCopies` (deep copies of the
+            wrapped env, stepped). Its event for each action must be the label's.
 
     Raises:
         TypeError: the action space is not ``Discrete`` or a callback is not callable.
         ValueError: an option has an unknown value, or ``stay_action`` does not fit.
+        WorldModelError: (in ``reset`` and ``step``) the model leaves out an action, answers
+            one outside the action space, or gives an action another event than ``label``.
     """
 
     def __init__(
@@ -140,6 +155,8 @@ class ShieldWrapper(gymnasium.Wrapper):
         on_blocked_action: Literal["raise", "replace"] = "replace",
         vocabulary: Vocabulary | VocabularyLike | None = None,
         warn_unseen_after: int | None = 1000,
+        lookahead: int = 0,
+        model: WorldModel | EnvCopies | None = None,
     ) -> None:
         super().__init__(env)
         space = env.action_space
@@ -172,6 +189,22 @@ class ShieldWrapper(gymnasium.Wrapper):
             raise ValueError(
                 f"warn_unseen_after must be an int >= 1 or None, got {warn_unseen_after!r}"
             )
+        if isinstance(lookahead, bool) or not isinstance(lookahead, int) or lookahead < 0:
+            raise ValueError(f"lookahead must be an int >= 0, got {lookahead!r}")
+        if model is not None and not isinstance(model, WorldModel | EnvCopies):
+            raise TypeError(f"model must be a WorldModel or EnvCopies, got {model!r}")
+        if lookahead and model is None:
+            raise ValueError(
+                "lookahead needs a model of what actions cause: model=WorldModel(...) or "
+                "model=EnvCopies(label)"
+            )
+        if model is not None and not lookahead:
+            raise ValueError("model is only used with lookahead >= 1")
+        if isinstance(model, WorldModel) and model.world_of is None:
+            raise ValueError(
+                "a WorldModel in ShieldWrapper needs world_of, the world value of the env: "
+                "WorldModel(outcomes, world_of=...)"
+            )
         if isinstance(clauses, Shield):
             if vocabulary is not None:
                 raise ValueError(
@@ -192,11 +225,22 @@ class ShieldWrapper(gymnasium.Wrapper):
         self._events: list[EventLike] = []
         self._blocked: dict[int, tuple[ClauseId, ...]] = {}
         self._mask: np.ndarray | None = None  # None until reset, and after all were blocked
+        self._model = model
+        self._lookahead = (
+            None
+            if model is None
+            else Lookahead(self._shield, model, depth=lookahead, actions=self._actions)
+        )
 
     @property
     def shield(self) -> Shield:
         """The shield that judges the episode."""
         return self._shield
+
+    @property
+    def lookahead(self) -> Lookahead | None:
+        """The lookahead that refines the mask (None without ``lookahead=``)."""
+        return self._lookahead
 
     def action_masks(self) -> np.ndarray:
         """A bool array over the actions (index ``i`` is action ``start + i``): true = allowed."""
@@ -272,8 +316,10 @@ class ShieldWrapper(gymnasium.Wrapper):
         env = self.env.unwrapped
         self._events = [self._label(env, a) for a in self._actions]
         mask = self._shield.mask(self._events)
+        if self._lookahead is not None and not done:
+            self._look_ahead(mask)  # blocks more of mask, in place
         self._blocked = {
-            self._actions[i]: self._shield.check(self._events[i]).blocked_by
+            self._actions[i]: self._shield.check(self._events[i]).blocked_by or (LOOKAHEAD,)
             for i in np.flatnonzero(~mask).tolist()
         }
         if not done and not mask.any():
@@ -294,6 +340,35 @@ class ShieldWrapper(gymnasium.Wrapper):
                 assert self._stay is not None  # checked in __init__
                 mask[self._stay - self._actions.start] = True
         self._mask = mask
+
+    def _look_ahead(self, mask: np.ndarray) -> None:
+        """Clear ``mask[i]`` where the lookahead blocks action i (the shield allowing it)."""
+        look = self._lookahead
+        assert look is not None  # the caller checks
+        model = self._model
+        if isinstance(model, WorldModel):
+            assert model.world_of is not None  # checked in __init__
+            world = model.world_of(self.env.unwrapped)
+        else:
+            world = self.env  # EnvCopies: copies of the env this wrapper wraps
+        shield = self._shield
+        state = shield.state
+        answers = {a.action: a for a in look.decide(world, state=state)}
+        for i, action in enumerate(self._actions):
+            answer = answers.get(action)
+            if answer is None:
+                raise WorldModelError(
+                    f"the model offers no outcome for action {action} in world {world!r}; "
+                    "a ShieldWrapper's model must answer every action of the action space"
+                )
+            label = self._events[i]
+            if shield.successor(state, label) != shield.successor(state, answer.event):
+                raise WorldModelError(
+                    f"the model and label disagree about action {action}: the model says "
+                    f"{answer.event!r}, label says {label!r}; make them agree"
+                )
+            if not answer.allowed:
+                mask[i] = False
 
     def _info(
         self,
