@@ -248,6 +248,7 @@ class Lookahead:
         # does (hi == lo + 1 once a search failed, so lo is then the longest)
         self._memo: dict[tuple[ShieldState, Hashable], tuple[int, int]] = {}
         self._children: dict[Hashable, list[_Child]] = {}
+        self._dead: dict[ShieldState, bool] = {}
 
     @property
     def depth(self) -> int:
@@ -263,6 +264,7 @@ class Lookahead:
         """Forget the memo (needed only when the model's answers change)."""
         self._memo.clear()
         self._children.clear()
+        self._dead.clear()
 
     def decide(self, world: Any, *, state: ShieldState | None = None) -> tuple[Answer, ...]:
         """One :class:`Answer` for each action the model offers in ``world``, in declared order.
@@ -279,16 +281,17 @@ class Lookahead:
         """
         shield = self._shield
         start = shield.state if state is None else state
-        if len(self._memo) + len(self._children) * len(self._actions) > self._cache_size:
+        size = len(self._memo) + len(self._dead) + len(self._children) * len(self._actions)
+        if size > self._cache_size:
             self.clear()
         key = self._key(world)
         path: set[tuple[ShieldState, Hashable]] = set()
-        if key is not None and not shield.dead(start):
+        if key is not None and not self._is_dead(start):
             path.add((start, key))
         answers = []
         for action, event, after, done in self._expand(world, key):
             s = shield.successor(start, event)
-            if shield.dead(s):
+            if self._is_dead(s):
                 answers.append(Answer(action, event, False, False, None, done))
                 continue
             reach = self._reach(s, after, done, self._depth, path) if self._depth else 0
@@ -333,7 +336,7 @@ class Lookahead:
         try:
             for _, event, after, ends in self._expand(world, key):
                 nxt = shield.successor(s, event)
-                if shield.dead(nxt):
+                if self._is_dead(nxt):
                     continue
                 got = self._reach(nxt, after, ends, remaining - 1, path)
                 if got < 0:
@@ -348,6 +351,12 @@ class Lookahead:
             lo, hi = self._memo.get(node, (0, _FOREVER))
             self._memo[node] = (max(lo, best), hi) if best >= remaining else (best, best + 1)
         return best
+
+    def _is_dead(self, s: ShieldState) -> bool:
+        got = self._dead.get(s)
+        if got is None:
+            got = self._dead[s] = self._shield.dead(s)
+        return got
 
     def _key(self, world: Any) -> Hashable | None:
         model = self._model
