@@ -118,10 +118,11 @@ def _outcome(w: DoorKeyWorld, action: Actions) -> Outcome:
     elif action == Actions.drop:
         if kind == EMPTY and carrying is not None:
             cells, carrying = w.with_cell(fx, fy, bytes((*carrying, 0))), None
-    elif action == Actions.toggle and kind == DOOR:
-        if state != LOCKED or carrying == (KEY, colour):
-            cells = w.with_cell(fx, fy, bytes((kind, colour, CLOSED if state == OPEN else OPEN)))
-            event = TOGGLE
+    elif (
+        action == Actions.toggle and kind == DOOR and (state != LOCKED or carrying == (KEY, colour))
+    ):
+        cells = w.with_cell(fx, fy, bytes((kind, colour, CLOSED if state == OPEN else OPEN)))
+        event = TOGGLE
     left = None if w.steps_left is None else w.steps_left - 1
     after = DoorKeyWorld(cells, w.height, agent, direction, carrying, left)
     return Outcome(event, after, terminated or left == 0)
@@ -142,15 +143,20 @@ def label(env: Any, action: int) -> str:
         return PICK
     if action == Actions.toggle and front.type == "door":
         held = env.carrying
-        if not front.is_locked or (held is not None and held.type == "key" and held.color == front.color):
+        if not front.is_locked or (
+            held is not None and held.type == "key" and held.color == front.color
+        ):
             return TOGGLE
     return ""
 
 
-def make_env(depth: int = 0, form: str = "world") -> ShieldWrapper:
+def make_env(depth: int = 0, form: str = "world", **kwargs: Any) -> ShieldWrapper:
     """DoorKey-5x5 shielded by the deadline; ``depth`` >= 1 looks ahead with the model ``form``
-    (``"world"``: :func:`doorkey_model`, ``"copies"``: deep copies of the environment)."""
-    env = gymnasium.make(ENV_ID)
+    (``"world"``: :func:`doorkey_model`, ``"copies"``: deep copies of the environment);
+    ``kwargs`` go to ``gymnasium.make`` (``max_steps=...``)."""
+    if form not in ("world", "copies"):
+        raise ValueError(f"form must be 'world' or 'copies', got {form!r}")
+    env = gymnasium.make(ENV_ID, **kwargs)
     if not depth:
         return ShieldWrapper(env, [DEADLINE], label)
     model = doorkey_model() if form == "world" else EnvCopies(label, key=world_of)

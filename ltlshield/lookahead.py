@@ -15,13 +15,14 @@ there is a sequence of actions ``a = a0, a1, ..., aj`` the model offers, with ``
   trace then satisfies every clause (:meth:`~ltlshield.shield.Shield.satisfied`); an action
   after which the episode ends with a clause unmet is blocked at every ``k >= 1``.
 
-Depth 0 is the shield's own answer. A state that is merely :meth:`~ltlshield.shield.Shield.satisfied`
-is not a goal while the episode goes on: ``X`` is weak, so right after ``pick(key)`` the trace
-satisfies the deadline above (it could end there) although the world must go on and miss it.
+Depth 0 is the shield's own answer. A state that is merely
+:meth:`~ltlshield.shield.Shield.satisfied` is not a goal while the episode goes on: ``X`` is
+weak, so right after ``pick(key)`` the trace satisfies the deadline above (it could end there)
+although the world must go on and miss it.
 
-The answer is exact for the model: with ``k`` at least the number of steps the rules can leave an
-obligation open (3 for a deadline of ``X X X``), an action the lookahead allows always has an
-allowed continuation, so an agent that keeps to the mask is never cornered by that deadline.
+Depth ``k`` sees ``k`` actions ahead and no further: an agent that keeps to the mask can still be
+cornered by an obligation that takes longer than that to discharge. Choose ``k`` at least as long
+as the rules keep an obligation open (3 for a deadline of ``X X X``).
 
 **Search.** Depth-first, with two prunes that do not change the answer: the outcome of a world
 state is kept (``(shield state, world)`` -> the longest run of allowed actions found, or the proof
@@ -375,7 +376,9 @@ class Lookahead:
         try:
             hash(got)
         except TypeError as err:
-            raise WorldModelError(f"EnvCopies.key must return a hashable value, got {got!r}") from err
+            raise WorldModelError(
+                f"EnvCopies.key must return a hashable value, got {got!r}"
+            ) from err
         return got
 
     def _expand(self, world: Any, key: Hashable | None) -> list[_Child]:
