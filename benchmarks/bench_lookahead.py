@@ -5,7 +5,9 @@ The wrapper shields DoorKey with the deadline of ``examples/doorkey_deadline.py`
 takes allowed actions. For each depth ``k`` (0: the shield alone) and each model form it times
 ``env.step`` (the environment's step, the labels, the shield's mask and the lookahead), over
 ``--episodes`` seeded episodes from a fresh wrapper (so the memo starts empty), and reports the
-median over ``--repeats`` of the mean microseconds per step. The forms:
+median over ``--repeats`` of the mean microseconds per step. Times are the thread's CPU time,
+which other jobs on a shared machine disturb less than wall time does, and the repeats take the
+settings in turn, so that a busy spell touches them all. The forms:
 
 * ``world``: the DoorKey world model without a clock (its worlds recur: the memo and the loop
   prune work across steps and episodes of one layout);
@@ -77,9 +79,9 @@ def run(env, episodes: int) -> tuple[float, int]:
             while not done:
                 mask = info.get("action_mask") if isinstance(env, ShieldWrapper) else None
                 action = int(rng.integers(7) if mask is None else rng.choice(np.flatnonzero(mask)))
-                t0 = time.perf_counter_ns()
+                t0 = time.thread_time_ns()
                 _, _, terminated, truncated, info = env.step(action)
-                spent += time.perf_counter_ns() - t0
+                spent += time.thread_time_ns() - t0
                 steps += 1
                 done = terminated or truncated
             cornered += len(caught) > before
@@ -93,24 +95,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=3, help="timed runs; the median is shown")
     args = parser.parse_args(argv)
     dk = load_example()
-    bare = statistics.median(
-        run(gymnasium.make(dk.ENV_ID), args.episodes)[0] for _ in range(args.repeats)
-    )
-    print(f"DoorKey-5x5, {args.episodes} episodes, median of {args.repeats}: us per step")
-    print(f"bare env step: {bare:.0f} us\n")
+    settings = [(0, "bare"), (0, FORMS[0])]
+    settings += [(k, form) for k in args.depths if k for form in FORMS]
+    times: dict[tuple[int, str], list[float]] = {s: [] for s in settings}
+    cornered: dict[tuple[int, str], int] = {}
+    for _ in range(args.repeats):
+        for depth, form in settings:
+            env = gymnasium.make(dk.ENV_ID) if form == "bare" else make(dk, depth, form)
+            us, cornered[depth, form] = run(env, args.episodes)
+            times[depth, form].append(us)
+    med = {s: statistics.median(v) for s, v in times.items()}
+    print(f"DoorKey-5x5, {args.episodes} episodes, median of {args.repeats}: CPU us per step")
+    print(f"bare env step: {med[0, 'bare']:.0f} us\n")
     print("| k | " + " | ".join(f"{f} (us)" for f in FORMS) + " | cornered |")
     print("|---|" + "---|" * len(FORMS) + "---|")
     for depth in args.depths:
-        cells, cornered = [], None
-        for form in FORMS if depth else FORMS[:1]:
-            times = []
-            for _ in range(args.repeats):
-                us, n = run(make(dk, depth, form), args.episodes)
-                times.append(us)
-                cornered = n
-            cells.append(f"{statistics.median(times):.0f}")
-        cells += ["(same)"] * (len(FORMS) - len(cells))
-        print(f"| {depth} | " + " | ".join(cells) + f" | {cornered}/{args.episodes} |")
+        forms = FORMS if depth else FORMS[:1]
+        cells = [f"{med[depth, f]:.0f}" for f in forms] + ["(same)"] * (len(FORMS) - len(forms))
+        shown = cornered[depth, forms[0]]
+        print(f"| {depth} | " + " | ".join(cells) + f" | {shown}/{args.episodes} |")
     return 0
 
 
