@@ -11,7 +11,8 @@ The package gives what a user of the toolkit needs; the rest lives in its module
 :mod:`ltlshield.classify` (families, temporal classes, equivalence), :mod:`ltlshield.events`
 (events and traces), :mod:`ltlshield.clauses` (clause objects and their ids),
 :mod:`ltlshield.spec` (spec files), :mod:`ltlshield.results` (what a shield answers),
-:mod:`ltlshield.errors` (every error), :mod:`ltlshield.printer` and :mod:`ltlshield.gym`.
+:mod:`ltlshield.errors` (every error), :mod:`ltlshield.printer`, :mod:`ltlshield.lookahead`
+(searching a world model ahead of the shield) and :mod:`ltlshield.gym`.
 """
 
 from __future__ import annotations

@@ -37,7 +37,8 @@ the :class:`Lookahead` (at most ``cache_size`` entries, then it starts over).
 - :class:`EnvCopies`: the world is an environment; each action is tried on a ``copy.deepcopy``
   of it (``step`` as in Gymnasium), its event given by ``label(env, action)`` before the step.
   With ``key(env)`` (a hashable summary that fixes what the environment does next) the search
-  is memoised; without one it is a plain tree search, ``len(actions) ** depth`` copies.
+  is memoised; without one it is a plain tree search, which stops at the first run it finds but
+  may make ``n + n**2 + ... + n**(depth + 1)`` copies for ``n`` actions.
 
 >>> from ltlshield import Shield
 >>> shield = Shield(["G(pick -> (X open | X X open))"])

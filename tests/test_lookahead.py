@@ -33,15 +33,14 @@ clause_lists = st.lists(
 ).filter(lambda cs: check_spec(cs, exclusive=False).consistent)
 
 # a toy world: world -> action -> (event, next world, done); an action left out is not offered
-tables = st.dictionaries(
-    st.sampled_from(list(WORLDS)),
-    st.dictionaries(
-        st.sampled_from(ACTIONS),
-        st.tuples(events(), st.sampled_from(list(WORLDS)), st.sampled_from([False, False, True])),
-        min_size=1,
-    ),
-    min_size=len(WORLDS),
-    max_size=len(WORLDS),
+toy_outcomes = st.tuples(
+    events(), st.sampled_from(list(WORLDS)), st.sampled_from([False, False, True])
+)
+tables = st.fixed_dictionaries(
+    {w: st.dictionaries(st.sampled_from(ACTIONS), toy_outcomes, min_size=1) for w in WORLDS}
+)
+full_tables = st.fixed_dictionaries(
+    {w: st.fixed_dictionaries({a: toy_outcomes for a in ACTIONS}) for w in WORLDS}
 )
 
 
@@ -107,6 +106,42 @@ def test_answers_match_brute_force_enumeration(clauses, table, depth, seed):
         s = shield.successor(s, event)
         if done or shield.dead(s):
             break
+
+
+class TableEnv:
+    """A toy world as an object with ``step``, for EnvCopies: ``w`` is the world."""
+
+    def __init__(self, table, w):
+        self.table, self.w = table, w
+
+    def step(self, action):
+        _, self.w, done = self.table[self.w][action]
+        return self.w, 0.0, done, False, {}
+
+
+@settings(max_examples=60, deadline=None)
+@given(clause_lists, full_tables)
+def test_both_model_forms_match_brute_force(clauses, table):
+    """On toy worlds that offer every action, deep copies of an env (memoised by a key, and
+    not) answer as the world model does and as enumerating every action sequence does."""
+    shield = Shield(clauses)
+
+    def label(env, action):
+        return env.table[env.w][action][0]
+
+    looks = [
+        Lookahead(shield, model, depth=2, actions=ACTIONS)
+        for model in (
+            toy_model(table),
+            EnvCopies(label, key=lambda env: env.w),
+            EnvCopies(label),
+        )
+    ]
+    for w in WORLDS:
+        want = brute_answers(shield, table, shield.state, w, 2)
+        worlds = (w, TableEnv(table, w), TableEnv(table, w))
+        for look, world in zip(looks, worlds, strict=True):
+            assert [(a.action, a.allowed, a.reach) for a in look.decide(world)] == want
 
 
 @settings(max_examples=60, deadline=None)
