@@ -80,13 +80,6 @@ def clause_sets(draw, *, min_clauses: int = 1, max_clauses: int = 3, max_leaves:
     return [_rename(f, mapping) for f in raw]
 
 
-def self_implying(f: Formula) -> bool:
-    """Some atom of ``f`` implies another (a pattern and an atom or narrower pattern it
-    matches)."""
-    atoms = f.atoms()
-    return any(p.is_pattern and p != a and p.matches(a) for p in atoms for a in atoms)
-
-
 def oracle_for(clauses) -> Oracle:
     fs = tuple(parse(c) if isinstance(c, str) else c for c in clauses)
     return Oracle(fs, universe(fs))
@@ -133,11 +126,6 @@ def check_answers(
         assert no_short_witness(o, enforced, [*model.trace, e], upto, model.starts)
         alone = model.alone(e)
         blocked = list(dec.blocked_by)
-        if alone and any(self_implying(o.formulas[i]) for i in enforced):
-            # per-clause answers read a clause's own atoms as independent (see
-            # test_a_clause_whose_atoms_imply_each_other_blocks_alone): only a subset is named
-            assert blocked and set(blocked) <= set(alone)
-            continue
         if alone:
             assert blocked == alone
             assert dec.permanent == any(o.permanent([i], model.states, e) for i in alone)

@@ -21,7 +21,6 @@ from tests.joint_check import (
     oracle_for,
     record,
     run_against_oracle,
-    self_implying,
 )
 from tests.joint_oracle import Model, TooLarge
 
@@ -203,7 +202,7 @@ def test_successor_equals_stepping(clauses, codes):
 @given(clause_sets(), TRACE_CODES)
 def test_joint_answers_are_stricter_than_per_clause_ones(clauses, codes):
     """Whatever the joint shield allows, the per-clause shield allows, while no clause is set
-    aside jointly; a single clause (its atoms independent) gets the same answers from both."""
+    aside jointly; a single clause gets the same answers from both."""
     try:
         joint = Shield(clauses)
         o = oracle_for(clauses)
@@ -211,7 +210,7 @@ def test_joint_answers_are_stricter_than_per_clause_ones(clauses, codes):
         assume(False)
         return
     alone = Shield(clauses, joint=False)
-    same = len(clauses) == 1 and not self_implying(o.formulas[0])
+    same = len(clauses) == 1
     for c in [*codes, None]:
         if joint.state.ignored - {i for i, v in joint.verdicts().items() if v.final}:
             break  # a clause was set aside: the joint shield no longer enforces it

@@ -1,6 +1,6 @@
 """The joint shield on explicit cases, each held to the brute-force oracle: clause sets tied by
 the end of the trace, refused sets, the jointly violated clause of the issue example and its
-readmission, and the per-clause answers that read a clause's own atoms as independent."""
+readmission (after a step or a removal), and clauses whose own atoms imply each other."""
 
 from __future__ import annotations
 
@@ -175,9 +175,9 @@ def test_per_clause_shield_allows_the_joint_dead_end():
 
 
 # -- a clause whose own atoms imply each other ------------------------------------------------
-# ``v(r1,n1)`` makes ``v(*,n1)`` true. The joint products honour that; the per-clause answers
-# (which atoms kill a clause alone, permanence, wake-up atoms, joint=False) read one clause's
-# atoms as independent, so they miss what the implication forbids.
+# ``v(r1,n1)`` makes ``v(*,n1)`` true, so a letter with the instance and without the pattern is
+# no event. Which clauses block alone, permanence, wake-up atoms and joint=False answers must
+# leave such letters out, as the joint products do.
 
 
 def test_a_clause_whose_atoms_imply_each_other_blocks_for_good():
