@@ -213,6 +213,18 @@ def test_per_clause_shield_refuses_what_a_clause_alone_cannot_survive():
     assert not Shield(clauses, joint=False).allows("")
 
 
+@pytest.mark.xfail(strict=True, reason="only self-implying clauses the event touches are named")
+def test_an_untouched_clause_whose_atoms_imply_each_other_blocks_alone_too():
+    """The empty event kills b alone, and leaves G(!v(r1,n1) -> X[!] !v(*,n1)) owing steps
+    without v(*,n1) for ever (no finite trace): both block it alone, though it makes no atom of
+    the first clause true."""
+    clauses = ["G(!v(r1,n1) -> X[!] !v(*,n1))", "b"]
+    assert Model(oracle_for(clauses)).alone(frozenset()) == [0, 1]
+    shield = Shield(clauses)
+    assert shield.check("b").blocked_by == (0,)  # b leaves only the first clause blocking
+    assert shield.check("").blocked_by == (0, 1)
+
+
 def test_ids_are_named_in_the_order_the_clauses_were_added():
     """With the caller's own ids, blocked_by and jointly name clauses in the order they were
     added, not sorted; the clause set aside is the later one of the conflict."""
