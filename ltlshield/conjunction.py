@@ -139,6 +139,40 @@ class Conjunction:
         farthest clause's own distance (a lower bound), with a warning."""
         return self._first(self.structure(ignored), states, {})
 
+    def distance(self, states: Sequence[int], ignored: frozenset[int]) -> int | None:
+        """:meth:`first`, but ``None`` when there is none; per clause, the farthest clause's own
+        distance."""
+        live = [(s, m) for s, m in enumerate(self._monitors) if m is not None and s not in ignored]
+        if any(m.template.dfa.is_dead(states[s]) for s, m in live):
+            return None
+        if self._per_clause:  # each clause alone: the farthest one
+            far = 0
+            for s, m in live:
+                far = max(far, m.template.accept_distance[states[s]])
+            return far
+        got = self.first(states, ignored)
+        return None if got >= FAR else got
+
+    def accepting(self, states: Sequence[int], ignored: frozenset[int]) -> bool:
+        """Whether every clause not ignored accepts in these states."""
+        return all(
+            m.template.dfa.accepting[states[s]]
+            for s, m in enumerate(self._monitors)
+            if m is not None and s not in ignored
+        )
+
+    def successor(self, states: Sequence[int], touch: dict[int, int]) -> tuple[int, ...]:
+        """Every clause's state after an event with these letters (slot -> letter), by slot."""
+        out = list(states)
+        for slot, mon in enumerate(self._monitors):
+            if mon is None:
+                continue
+            q = out[slot]
+            letter = touch.get(slot, 0)
+            if letter or not mon.template.stable[q]:
+                out[slot] = mon.template.dfa.step_letter(q, letter)
+        return tuple(out)
+
     def live(self, states: Sequence[int], ignored: frozenset[int]) -> bool:
         """Whether some continuation makes every clause not ignored accept."""
         return self._live(self.structure(ignored), states)

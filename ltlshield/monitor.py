@@ -1,6 +1,6 @@
 """The per-clause machinery of a shield: an automaton shared by every clause of one shape, with
 its per-state caches (is a letter fatal, how far is it from being allowed, which atoms bring it
-closer), and a clause's immutable parts.
+closer), a clause's immutable parts, and the templates of a shield, one per shape.
 
 Clauses that differ only in their atoms (``G !visit(r3, n12)`` and ``G !visit(r1, n2)``) have one
 shape (``G !_0``): :func:`shape` renames the atoms, and the shield compiles each shape once.
@@ -10,12 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from ltlshield.automaton import Automaton, Cube
+from ltlshield.automaton import Automaton, Cube, compile
+from ltlshield.errors import ShieldError
 from ltlshield.events import Event
 from ltlshield.results import ClauseId
 from ltlshield.syntax import Atom, Formula
 
-__all__ = ["Monitor", "Template", "pattern_key", "shape"]
+__all__ = ["Monitor", "Template", "Templates", "pattern_key", "shape"]
 
 #: Clauses with at most this many atoms get exact wake-up sets (all letters are enumerated).
 _EXACT_WAKE_ATOMS = 12
@@ -199,6 +200,33 @@ class Monitor:
             if (a.is_pattern and any(a.matches(e) for e in event)) or a in event:
                 letter |= 1 << i
         return letter
+
+
+class Templates:
+    """The template of every clause shape a shield has seen, each compiled once."""
+
+    def __init__(self) -> None:
+        self._by_shape: dict[Formula, Template] = {}
+
+    def monitor(self, cid: ClauseId, formula: Formula) -> Monitor:
+        """A monitor for a clause, its shape compiled on first sight.
+
+        Raises:
+            ShieldError: the clause is unsatisfiable.
+        """
+        shaped, atoms = shape(formula)
+        template = self._by_shape.get(shaped)
+        if template is None:
+            template = Template(compile(shaped))
+            self._by_shape[shaped] = template
+        if template.dfa.is_dead(template.dfa.initial):
+            raise ShieldError(
+                f"clause {cid!r} ({formula}) is unsatisfiable: no trace satisfies it, so the "
+                "shield could never allow anything; fix or drop it (ltlshield check tells why)"
+            )
+        # template variables are sorted by name; map each back to the real atom
+        real = tuple(atoms[int(a.name[1:])] for a in template.dfa.atoms)
+        return Monitor(cid, formula, template, real)
 
 
 def pattern_key(atom: Atom) -> tuple[str, int, int, str]:
