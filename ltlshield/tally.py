@@ -220,10 +220,9 @@ class Tally:
             named = {s for s, _ in blocking}
             after = self._conj.states_after(touch)
             blocking.extend(
-                (s, touch[s])
+                (s, touch.get(s, 0))
                 for s in self.self_implied
-                if s in touch
-                and s not in named
+                if s not in named
                 and s not in self.dead
                 and s not in self.excluded
                 and not self._conj.subset_live([s], after)

@@ -80,18 +80,6 @@ def clause_sets(draw, *, min_clauses: int = 1, max_clauses: int = 3, max_leaves:
     return [_rename(f, mapping) for f in raw]
 
 
-def self_implying(f: Formula) -> bool:
-    """Some atom of ``f`` implies another (a pattern and an atom or narrower pattern it
-    matches)."""
-    atoms = f.atoms()
-    return any(p.is_pattern and p != a and p.matches(a) for p in atoms for a in atoms)
-
-
-def _untouched(f: Formula, event) -> bool:
-    """``event`` makes no atom of ``f`` true."""
-    return not any(a == x or a.matches(x) for a in f.atoms() for x in event)
-
-
 def oracle_for(clauses) -> Oracle:
     fs = tuple(parse(c) if isinstance(c, str) else c for c in clauses)
     return Oracle(fs, universe(fs))
@@ -138,14 +126,6 @@ def check_answers(
         assert no_short_witness(o, enforced, [*model.trace, e], upto, model.starts)
         alone = model.alone(e)
         blocked = list(dec.blocked_by)
-        if alone and blocked != alone:
-            # pinned by test_an_untouched_clause_whose_atoms_imply_each_other_blocks_alone_too:
-            # such a clause is missed when another clause blocks the event too
-            missed = [i for i in alone if i not in blocked]
-            f = o.formulas
-            if blocked and all(self_implying(f[i]) and _untouched(f[i], e) for i in missed):
-                assert set(blocked) < set(alone)
-                continue
         if alone:
             assert blocked == alone
             assert dec.permanent == any(o.permanent([i], model.states, e) for i in alone)

@@ -213,7 +213,6 @@ def test_per_clause_shield_refuses_what_a_clause_alone_cannot_survive():
     assert not Shield(clauses, joint=False).allows("")
 
 
-@pytest.mark.xfail(strict=True, reason="only self-implying clauses the event touches are named")
 def test_an_untouched_clause_whose_atoms_imply_each_other_blocks_alone_too():
     """The empty event kills b alone, and leaves G(!v(r1,n1) -> X[!] !v(*,n1)) owing steps
     without v(*,n1) for ever (no finite trace): both block it alone, though it makes no atom of
