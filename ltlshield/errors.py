@@ -6,8 +6,14 @@ Messages say what went wrong, where, and what to do about it.
 
 from __future__ import annotations
 
+from collections.abc import Hashable
+from typing import Any
+
 __all__ = [
+    "AllActionsBlockedError",
+    "AllActionsBlockedWarning",
     "AutomatonTooLargeError",
+    "BlockedActionError",
     "ClauseError",
     "CompileTimeoutError",
     "FormulaSyntaxError",
@@ -91,6 +97,39 @@ class TraceError(LTLShieldError, ValueError):
 
 class ShieldError(LTLShieldError):
     """A shield was used in a way it does not support."""
+
+
+class AllActionsBlockedError(ShieldError):
+    """Every action is blocked in the current state (a shielding wrapper's
+    ``on_all_blocked="raise"``).
+
+    Attributes:
+        blocked: for each action, the ids of the clauses that block it.
+    """
+
+    def __init__(self, message: str, *, blocked: dict[Any, tuple[Hashable, ...]]) -> None:
+        super().__init__(message)
+        self.blocked = blocked
+
+
+class BlockedActionError(ShieldError):
+    """The agent took a blocked action (a shielding wrapper's ``on_blocked_action="raise"``);
+    nothing was stepped.
+
+    Attributes:
+        action: the action taken.
+        blocked_by: ids of the clauses that block it.
+    """
+
+    def __init__(self, message: str, *, action: Any, blocked_by: tuple[Hashable, ...]) -> None:
+        super().__init__(message)
+        self.action = action
+        self.blocked_by = blocked_by
+
+
+class AllActionsBlockedWarning(UserWarning):
+    """Every action was blocked, and a shielding wrapper's ``on_all_blocked="warn"`` allowed
+    them all."""
 
 
 class UnknownClauseError(ShieldError, KeyError):

@@ -38,7 +38,13 @@ except ImportError as err:  # the optional extra is missing
         "ltlshield checkout (or pip install 'gymnasium>=1,<2')"
     ) from err
 
-from ltlshield.errors import ShieldError, UnknownAtomWarning
+from ltlshield.errors import (
+    AllActionsBlockedError,
+    AllActionsBlockedWarning,
+    BlockedActionError,
+    ShieldError,
+    UnknownAtomWarning,
+)
 from ltlshield.events import EventLike
 from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel, WorldModelError
 from ltlshield.results import ClauseId
@@ -59,36 +65,6 @@ _ON_ALL_BLOCKED = ("raise", "warn", "stay")
 _ON_BLOCKED_ACTION = ("raise", "replace")
 # The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
 _RNG_SALT = 0x5E1D
-
-
-class AllActionsBlockedError(ShieldError):
-    """Every action is blocked in the current state (with ``on_all_blocked="raise"``).
-
-    Attributes:
-        blocked: for each action, the ids of the clauses that block it.
-    """
-
-    def __init__(self, message: str, *, blocked: dict[int, tuple[ClauseId, ...]]) -> None:
-        super().__init__(message)
-        self.blocked = blocked
-
-
-class BlockedActionError(ShieldError):
-    """The agent took a blocked action (with ``on_blocked_action="raise"``); nothing was stepped.
-
-    Attributes:
-        action: the action taken.
-        blocked_by: ids of the clauses that block it.
-    """
-
-    def __init__(self, message: str, *, action: int, blocked_by: tuple[ClauseId, ...]) -> None:
-        super().__init__(message)
-        self.action = action
-        self.blocked_by = blocked_by
-
-
-class AllActionsBlockedWarning(UserWarning):
-    """Every action was blocked, and ``on_all_blocked="warn"`` allowed them all."""
 
 
 class ShieldWrapper(gymnasium.Wrapper):
