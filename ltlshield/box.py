@@ -25,9 +25,9 @@ def safe_box(allowed: np.ndarray) -> tuple[np.ndarray, ...]:
     axis per dimension): every combination of kept values is allowed.
 
     The box is grown around the allowed combination whose values take part in the fewest
-    blocked combinations, by dropping, one at a time, the value with the largest share of blocked
-    combinations among those it is in within the box, then putting back every dropped value that fits.
-    When nothing is allowed every mask is all false.
+    blocked combinations, by dropping, one at a time, the value with the largest share of
+    blocked combinations among those it is in within the box, then putting back every dropped
+    value that fits. When nothing is allowed every mask is all false.
     """
     allowed = np.asarray(allowed, dtype=bool)
     if allowed.ndim == 0 or 0 in allowed.shape:

@@ -1,8 +1,8 @@
-"""Shield a Gymnasium environment with a ``Discrete`` action space (the optional ``gym`` extra).
+"""Shield a Gymnasium environment (the optional ``gym`` extra).
 
-:class:`ShieldWrapper` asks ``label(env, action)`` which event each action would cause in the
-current state, masks the actions the shield blocks, and records one event per step, so the trace
-the clauses judge is the episode itself.
+:class:`ShieldWrapper` asks which event each action would cause in the current state, masks the
+actions the shield blocks, and records one event per step, so the trace the clauses judge is the
+episode itself. ``mode="monitor"`` changes nothing and counts what the shield would have done.
 
 Example (a 4x4 FrozenLake; actions 0 left, 1 down, 2 right, 3 up; the cell below (0, 1) is a hole):
 
@@ -15,29 +15,31 @@ Example (a 4x4 FrozenLake; actions 0 left, 1 down, 2 right, 3 up; the cell below
 >>> env = ShieldWrapper(gymnasium.make("FrozenLake-v1", is_slippery=False), ["G !hole"], label)
 >>> obs, info = env.reset(seed=0)
 >>> obs, reward, terminated, truncated, info = env.step(2)
->>> info["action_mask"], info["shield"]["blocked"]
-(array([1, 0, 1, 1], dtype=int8), {1: (0,)})
->>> env.action_masks()
-array([ True, False,  True,  True])
+>>> info["action_mask"], info["shield"]
+(array([1, 0, 1, 1], dtype=int8), {'replaced': None, 'violated': ()})
+>>> env.action_masks(), env.blocked()
+(array([ True, False,  True,  True]), {1: (0,)})
 """
 
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any, Literal, SupportsFloat
 
 import numpy as np
 
 try:
     import gymnasium
-    from gymnasium.spaces import Discrete
+    from gymnasium.utils import RecordConstructorArgs
 except ImportError as err:  # the optional extra is missing
     raise ImportError(
         "ltlshield.gym needs Gymnasium, an optional extra: pip install '.[gym]' in the "
         "ltlshield checkout (or pip install 'gymnasium>=1,<2')"
     ) from err
 
+from ltlshield.actions import ActionSet
+from ltlshield.counters import Counters, RuleCounts
 from ltlshield.errors import (
     AllActionsBlockedError,
     AllActionsBlockedWarning,
@@ -55,50 +57,73 @@ __all__ = [
     "AllActionsBlockedError",
     "AllActionsBlockedWarning",
     "BlockedActionError",
+    "RuleCounts",
     "ShieldWrapper",
+    "mask_fn",
 ]
 
-Label = Callable[[Any, int], EventLike]
+Label = Callable[[Any, Any], EventLike]
+Labels = Callable[[Any], Sequence[EventLike]]
 Observe = Callable[[Any, Any, dict[str, Any]], EventLike]
 
+_MODES = ("enforce", "monitor")
 _ON_ALL_BLOCKED = ("raise", "warn", "stay")
 _ON_BLOCKED_ACTION = ("raise", "replace")
+_INFO = ("counts", "full")
 # The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
 _RNG_SALT = 0x5E1D
 
 
-class ShieldWrapper(gymnasium.Wrapper):
+class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
     """Mask the actions that would break a clause, and record the episode as the shield's trace.
 
-    After ``reset`` and each ``step`` the wrapper asks ``label`` for the event of every action,
-    and an action is allowed iff :meth:`Shield.allows` its event. The mask is returned by
-    :meth:`action_masks` (bool, the SB3-contrib ``MaskablePPO`` convention) and put in
+    After ``reset`` and each ``step`` the wrapper labels every action with the event it would
+    cause, and an action is allowed iff :meth:`Shield.allows` its event. The mask is returned by
+    :meth:`action_masks` (bool, SB3-contrib's ``MaskablePPO`` convention) and put in
     ``info["action_mask"]`` (int8, so ``env.action_space.sample(mask=info["action_mask"])``
-    works). ``info["shield"]`` holds ``blocked`` (action -> ids of the clauses blocking it),
-    ``replaced`` (``(requested, executed)`` or None), ``violated`` (clauses this step violated),
-    ``violations`` (``(step, clause id)`` pairs this episode) and ``verdicts`` (clause id ->
-    :class:`~ltlshield.automaton.Verdict`). At a terminal state the mask is reported as is.
+    works). ``info["shield"]`` holds ``replaced`` (``(requested, executed)`` or None) and
+    ``violated`` (clauses this step violated, or left unsatisfiable together); at the step
+    that ends an episode also ``episode`` and ``total``, each ``{clause id: RuleCounts}``
+    (:class:`~ltlshield.counters.RuleCounts`: actions blocked, actions replaced, violations).
+    With ``info="full"`` every step also has ``blocked`` (action -> ids of the clauses blocking
+    it), ``violations`` (``(step, clause id)`` pairs this episode) and ``verdicts`` (clause id
+    -> :class:`~ltlshield.automaton.Verdict`). At a terminal state the mask is reported as is.
+
+    A ``MultiDiscrete`` space (one-dimensional, at most 4,096 joint actions) is labelled per
+    joint action (a tuple of ints, in C order); its masks are per dimension, a box of values
+    every combination of which is allowed (:mod:`ltlshield.actions`).
+
+    Put the shield outside every wrapper that changes the action space, so that the actions it
+    labels and masks are the agent's; :func:`mask_fn` checks that.
 
     With ``lookahead=k`` (``k >= 1``) and a ``model`` of the world, an action the shield allows
     is also blocked when no run of ``k`` further actions the model offers keeps the clauses
     satisfiable (or ends the episode with every clause met): see :mod:`ltlshield.lookahead`.
-    ``blocked`` lists such an action as blocked by ``(LOOKAHEAD,)``
-    (:data:`ltlshield.lookahead.LOOKAHEAD`).
+    Such an action is blocked by ``(LOOKAHEAD,)`` (:data:`ltlshield.lookahead.LOOKAHEAD`).
 
     Args:
-        env: an environment whose action space is ``Discrete``.
+        env: an environment whose action space is ``Discrete`` or ``MultiDiscrete``.
         clauses: a :class:`~ltlshield.shield.Shield`, or anything its constructor accepts.
         label: ``label(env, action)`` is the event ``action`` would cause now; ``env`` is the
             unwrapped environment, so its attributes describe the current state.
-        observe: ``observe(env, obs, info)`` is the event to record after a step, when it
-            can differ from the prediction; by default the label of the action taken.
-        on_all_blocked: when every action is blocked: ``"raise"`` an
+        labels: instead of ``label``: ``labels(env)`` is the events of all actions at once, in
+            the order of the action space (the faster form).
+        mode: ``"enforce"`` masks and keeps blocked actions from running; ``"monitor"``
+            changes no action and masks none (:meth:`action_masks` is all true, for an
+            unshielded baseline), and counts what enforcing would have blocked and what was
+            violated.
+        on_all_blocked: (enforce) when every action is blocked: ``"raise"`` an
             :class:`AllActionsBlockedError`, ``"warn"`` and allow all, or ``"stay"``: allow
             ``stay_action`` only.
         stay_action: the action ``"stay"`` allows; required by it and rejected otherwise.
-        on_blocked_action: when the agent takes a blocked action anyway: ``"replace"`` it with
-            a random allowed one (from the wrapper's generator, seeded by ``reset(seed=...)``),
-            or ``"raise"`` a :class:`BlockedActionError`.
+        on_blocked_action: (enforce) when the agent takes a blocked action anyway:
+            ``"replace"`` it with a random allowed one (from the wrapper's generator, seeded
+            by ``reset(seed=...)``; reported in ``info["shield"]["replaced"]``, so a learner
+            can store what ran), or ``"raise"`` a :class:`BlockedActionError`.
+        info: ``"counts"`` (the default, cheap) or ``"full"`` (also ``blocked``, ``violations``
+            and ``verdicts`` at every step).
+        observe: ``observe(env, obs, info)`` is the event to record after a step, when it
+            can differ from the prediction; by default the label of the action taken.
         vocabulary: the atoms labels can produce, given to the :class:`Shield` it builds, which
             warns at once about a clause that mentions an atom outside it.
         warn_unseen_after: after this many steps (counted over all episodes), warn with an
@@ -106,14 +131,14 @@ class ShieldWrapper(gymnasium.Wrapper):
             atoms any label has produced so far: such a clause has never been able to block
             anything, usually because ``label`` spells its atoms otherwise. ``None``: never.
         lookahead: how many further actions to search after each action (0: none, the
-            shield's own answer).
+            shield's own answer; ``Discrete`` spaces only).
         model: what actions cause, for ``lookahead >= 1``: a
             :class:`~ltlshield.lookahead.WorldModel` with ``world_of`` (the world value of the
             unwrapped env), or :class:`~ltlshield.lookahead.EnvCopies` (deep copies of the
             wrapped env, stepped). Its event for each action must be the label's.
 
     Raises:
-        TypeError: the action space is not ``Discrete`` or a callback is not callable.
+        TypeError: the action space is neither, or a callback is not callable.
         ValueError: an option has an unknown value, or ``stay_action`` does not fit.
         WorldModelError: (in ``reset`` and ``step``) the model leaves out an action, answers
             one outside the action space, or gives an action another event than ``label``.
@@ -123,37 +148,48 @@ class ShieldWrapper(gymnasium.Wrapper):
         self,
         env: gymnasium.Env,
         clauses: Shield | Iterable[ClauseLike] | Mapping[ClauseId, ClauseLike],
-        label: Label,
+        label: Label | None = None,
         *,
-        observe: Observe | None = None,
+        labels: Labels | None = None,
+        mode: Literal["enforce", "monitor"] = "enforce",
         on_all_blocked: Literal["raise", "warn", "stay"] = "raise",
-        stay_action: int | None = None,
+        stay_action: Any = None,
         on_blocked_action: Literal["raise", "replace"] = "replace",
+        info: Literal["counts", "full"] = "counts",
+        observe: Observe | None = None,
         vocabulary: Vocabulary | VocabularyLike | None = None,
         warn_unseen_after: int | None = 1000,
         lookahead: int = 0,
         model: WorldModel | EnvCopies | None = None,
     ) -> None:
-        super().__init__(env)
+        RecordConstructorArgs.__init__(
+            self,
+            clauses=clauses,
+            label=label,
+            labels=labels,
+            mode=mode,
+            on_all_blocked=on_all_blocked,
+            stay_action=stay_action,
+            on_blocked_action=on_blocked_action,
+            info=info,
+            observe=observe,
+            vocabulary=vocabulary,
+            warn_unseen_after=warn_unseen_after,
+            lookahead=lookahead,
+            model=model,
+        )
+        gymnasium.Wrapper.__init__(self, env)
+        self._actions = ActionSet(env.action_space)
+        _check_callbacks(label, labels, observe)
+        _check_choice("mode", mode, _MODES)
+        _check_choice("on_all_blocked", on_all_blocked, _ON_ALL_BLOCKED)
+        _check_choice("on_blocked_action", on_blocked_action, _ON_BLOCKED_ACTION)
+        _check_choice("info", info, _INFO)
         space = env.action_space
-        if not isinstance(space, Discrete):
-            raise TypeError(f"ShieldWrapper needs a Discrete action space, got {space}")
-        if not callable(label):
-            raise TypeError(f"label must be callable as label(env, action), got {label!r}")
-        if observe is not None and not callable(observe):
-            raise TypeError(f"observe must be callable as observe(env, obs, info), got {observe!r}")
-        if on_all_blocked not in _ON_ALL_BLOCKED:
-            raise ValueError(
-                f"on_all_blocked must be 'raise', 'warn' or 'stay', got {on_all_blocked!r}"
-            )
-        if on_blocked_action not in _ON_BLOCKED_ACTION:
-            raise ValueError(
-                f"on_blocked_action must be 'raise' or 'replace', got {on_blocked_action!r}"
-            )
         if on_all_blocked == "stay":
             if stay_action is None:
                 raise ValueError("on_all_blocked='stay' needs stay_action, the action to allow")
-            if isinstance(stay_action, bool) or not space.contains(stay_action):
+            if isinstance(stay_action, bool) or not _contains(space, stay_action):
                 raise ValueError(f"stay_action must be an action of {space}, got {stay_action!r}")
         elif stay_action is not None:
             raise ValueError("stay_action is only used with on_all_blocked='stay'")
@@ -165,22 +201,7 @@ class ShieldWrapper(gymnasium.Wrapper):
             raise ValueError(
                 f"warn_unseen_after must be an int >= 1 or None, got {warn_unseen_after!r}"
             )
-        if isinstance(lookahead, bool) or not isinstance(lookahead, int) or lookahead < 0:
-            raise ValueError(f"lookahead must be an int >= 0, got {lookahead!r}")
-        if model is not None and not isinstance(model, WorldModel | EnvCopies):
-            raise TypeError(f"model must be a WorldModel or EnvCopies, got {model!r}")
-        if lookahead and model is None:
-            raise ValueError(
-                "lookahead needs a model of what actions cause: model=WorldModel(...) or "
-                "model=EnvCopies(label)"
-            )
-        if model is not None and not lookahead:
-            raise ValueError("model is only used with lookahead >= 1")
-        if isinstance(model, WorldModel) and model.world_of is None:
-            raise ValueError(
-                "a WorldModel in ShieldWrapper needs world_of, the world value of the env: "
-                "WorldModel(outcomes, world_of=...)"
-            )
+        _check_lookahead(lookahead, model, multi=self._actions.multi)
         if isinstance(clauses, Shield):
             if vocabulary is not None:
                 raise ValueError(
@@ -189,23 +210,29 @@ class ShieldWrapper(gymnasium.Wrapper):
             self._shield = clauses
         else:
             self._shield = Shield(clauses, vocabulary=vocabulary)
+        self._label = label
+        self._labels = labels
+        self._observe = observe
+        self._monitor = mode == "monitor"
+        self._full_info = info == "full"
+        self._on_all_blocked = on_all_blocked
+        self._stay = None if stay_action is None else self._actions.index(stay_action)
+        self._on_blocked_action = on_blocked_action
         self._warn_unseen_after = warn_unseen_after
         self._steps_taken = 0
-        self._label = label
-        self._observe = observe
-        self._on_all_blocked = on_all_blocked
-        self._stay = None if stay_action is None else int(stay_action)
-        self._on_blocked_action = on_blocked_action
-        self._actions = range(int(space.start), int(space.start + space.n))
         self._rng = np.random.default_rng()
-        self._events: list[EventLike] = []
-        self._blocked: dict[int, tuple[ClauseId, ...]] = {}
-        self._mask: np.ndarray | None = None  # None until reset, and after all were blocked
+        self._counters = Counters(self._shield.ids)
+        self._events: Sequence[EventLike] = ()
+        self._allowed = np.ones(len(self._actions), dtype=bool)  # the shield's answer per action
+        self._blocked: dict[int, tuple[ClauseId, ...]] = {}  # by action index
+        self._mask: np.ndarray | None = None  # action_masks(); None until reset
+        self._sample_mask: Any = None
+        self._ended: str | None = None  # "terminated" or "truncated" once the episode is over
         self._model = model
         self._lookahead = (
             None
             if model is None
-            else Lookahead(self._shield, model, depth=lookahead, actions=self._actions)
+            else Lookahead(self._shield, model, depth=lookahead, actions=self._actions.actions)
         )
 
     @property
@@ -214,13 +241,30 @@ class ShieldWrapper(gymnasium.Wrapper):
         return self._shield
 
     @property
+    def mode(self) -> str:
+        """``"enforce"`` or ``"monitor"``."""
+        return "monitor" if self._monitor else "enforce"
+
+    @property
     def lookahead(self) -> Lookahead | None:
         """The lookahead that refines the mask (None without ``lookahead=``)."""
         return self._lookahead
 
     def action_masks(self) -> np.ndarray:
-        """A bool array over the actions (index ``i`` is action ``start + i``): true = allowed."""
+        """The mask MaskablePPO reads: a bool array over the actions (index ``i`` is action
+        ``start + i``), true = allowed; for ``MultiDiscrete`` the per-dimension masks,
+        concatenated. All true in monitor mode."""
         return self._current_mask("action_masks").copy()
+
+    def blocked(self) -> dict[Any, tuple[ClauseId, ...]]:
+        """Each action the shield blocks now -> the ids of the clauses that block it."""
+        self._current_mask("blocked")
+        return {self._actions.actions[i]: ids for i, ids in self._blocked.items()}
+
+    def counts(self) -> dict[str, dict[ClauseId, RuleCounts]]:
+        """Per rule, what the wrapper did: ``{"episode": ..., "total": ...}``, each
+        ``{clause id: RuleCounts}``; the episode is the one under way (or just ended)."""
+        return {"episode": self._counters.episode(), "total": self._counters.total()}
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -230,41 +274,64 @@ class ShieldWrapper(gymnasium.Wrapper):
         if seed is not None:
             self._rng = np.random.default_rng([seed, _RNG_SALT])
         self._shield.reset()
+        self._counters.set_ids(self._shield.ids)
+        self._counters.end_episode()
+        self._ended = None
         self._update(done=False)
         return obs, self._info(info, None, ())
 
     def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
-        """Step with ``action`` (or its replacement) and record the event it caused."""
-        mask = self._current_mask("step")
-        if not self.action_space.contains(action):
+        """Step with ``action`` (or, enforcing, its replacement) and record the event it caused."""
+        self._current_mask("step")
+        if self._ended is not None:
+            raise ShieldError(
+                f"the episode was {self._ended} after step {self._shield.steps}; call reset() "
+                "before step()"
+            )
+        if not _contains(self.action_space, action):
             raise ValueError(f"action {action!r} is not in {self.action_space}")
-        index = int(action) - self._actions.start
+        actions = self._actions
+        index = actions.index(action)
         replaced = None
-        if not mask[index]:
-            blocked_by = self._blocked.get(int(action), ())
-            allowed = np.flatnonzero(mask)
-            if self._on_blocked_action == "raise" or not allowed.size:
-                raise BlockedActionError(
-                    f"action {int(action)} is blocked by clauses {blocked_by}; "
-                    "choose one where action_masks() is true",
-                    action=int(action),
-                    blocked_by=blocked_by,
-                )
-            index = int(self._rng.choice(allowed))
-            replaced = (int(action), self._actions[index])
-        obs, reward, terminated, truncated, info = self.env.step(self._actions[index])
+        if not self._monitor and not self._allowed[index]:
+            index, replaced = self._replace(action, index)
+        obs, reward, terminated, truncated, info = self.env.step(actions.env_action(index))
         if self._observe is None:
             event = self._events[index]
         else:
             event = self._observe(self.env.unwrapped, obs, info)
         result = self._shield.step(event)
+        if result.violated or result.jointly:
+            self._counters.violate(result.violated + result.jointly)
         self._steps_taken += 1
         if self._steps_taken == self._warn_unseen_after:
             self._warn_unseen()
-        self._update(done=terminated or truncated)
-        return obs, reward, terminated, truncated, self._info(info, replaced, result.violated)
+        done = bool(terminated or truncated)
+        if done:
+            self._ended = "terminated" if terminated else "truncated"
+        self._update(done=done)
+        out = self._info(info, replaced, result.violated + result.jointly)
+        if done:
+            out["shield"]["episode"] = self._counters.episode()
+            out["shield"]["total"] = self._counters.total()
+        return obs, reward, terminated, truncated, out
 
     # -- internals --------------------------------------------------------------------------
+
+    def _replace(self, action: Any, index: int) -> tuple[int, tuple[Any, Any]]:
+        """The allowed action to run in place of a blocked one (or raise)."""
+        blocked_by = self._blocked.get(index, ())
+        choices = np.flatnonzero(self._actions.in_box(self._mask) & self._allowed)
+        if self._on_blocked_action == "raise" or not choices.size:
+            raise BlockedActionError(
+                f"action {_show(action)} is blocked by clauses {blocked_by}; "
+                "choose one where action_masks() is true",
+                action=action,
+                blocked_by=blocked_by,
+            )
+        self._counters.replace(blocked_by)
+        new = int(self._rng.choice(choices))
+        return new, (_show(action), self._actions.actions[new])
 
     def _warn_unseen(self) -> None:
         """Warn about each clause none of whose atoms any label or recorded event has carried."""
@@ -286,36 +353,79 @@ class ShieldWrapper(gymnasium.Wrapper):
             raise ShieldError(f"call reset() before {what}()")
         return self._mask
 
+    def _label_all(self) -> Sequence[EventLike]:
+        """The event of every action in the current state, from ``labels`` or ``label``."""
+        env = self.env.unwrapped
+        actions = self._actions.actions
+        if self._labels is not None:
+            try:
+                events = self._labels(env)
+            except Exception as err:
+                err.add_note(f"(raised by labels(env), labelling {self.action_space})")
+                raise
+            if len(events) != len(actions):
+                raise ValueError(
+                    f"labels(env) gave {len(events)} events for the {len(actions)} actions of "
+                    f"{self.action_space}; give one per action, in the space's order"
+                )
+            return events
+        label = self._label
+        assert label is not None  # one of the two is given (checked in __init__)
+        out = []
+        action = None
+        try:
+            for action in actions:
+                out.append(label(env, action))
+        except Exception as err:
+            err.add_note(
+                f"(raised by label(env, action) labelling action {action!r} of "
+                f"{self.action_space}, after step {self._shield.steps} of the episode)"
+            )
+            raise
+        return out
+
     def _update(self, *, done: bool) -> None:
         """Label every action in the new state and compute the mask."""
         self._mask = None
-        env = self.env.unwrapped
-        self._events = [self._label(env, a) for a in self._actions]
-        mask = self._shield.mask(self._events)
+        self._events = events = self._label_all()
+        allowed = self._shield.mask(events)
         if self._lookahead is not None and not done:
-            self._look_ahead(mask)  # blocks more of mask, in place
-        self._blocked = {
-            self._actions[i]: self._shield.check(self._events[i]).blocked_by or (LOOKAHEAD,)
-            for i in np.flatnonzero(~mask).tolist()
-        }
-        if not done and not mask.any():
-            shown = ", ".join(f"{a} by {ids}" for a, ids in list(self._blocked.items())[:4])
-            message = (
-                f"all {len(mask)} actions are blocked after step {self._shield.steps} "
-                f"({shown}{', ...' if len(mask) > 4 else ''})"
+            self._look_ahead(allowed)  # blocks more of allowed, in place
+        blocked: dict[int, tuple[ClauseId, ...]] = {}
+        if not allowed.all():
+            check = self._shield.check
+            for i in np.flatnonzero(~allowed).tolist():
+                blocked[i] = check(events[i]).blocked_by or (LOOKAHEAD,)
+            self._counters.block(blocked.values())
+        self._blocked = blocked
+        self._allowed = allowed
+        if self._monitor:
+            allowed = np.ones_like(allowed)
+        elif not done and not allowed.any():
+            allowed = self._all_blocked(allowed)
+        self._mask, self._sample_mask = self._actions.masks(allowed)
+
+    def _all_blocked(self, allowed: np.ndarray) -> np.ndarray:
+        actions = self._actions.actions
+        shown = ", ".join(f"{actions[i]} by {ids}" for i, ids in list(self._blocked.items())[:4])
+        message = (
+            f"all {len(allowed)} actions are blocked after step {self._shield.steps} "
+            f"({shown}{', ...' if len(allowed) > 4 else ''})"
+        )
+        if self._on_all_blocked == "raise":
+            raise AllActionsBlockedError(
+                message + "; allow one with on_all_blocked='stay' or 'warn'",
+                blocked={actions[i]: ids for i, ids in self._blocked.items()},
             )
-            if self._on_all_blocked == "raise":
-                raise AllActionsBlockedError(
-                    message + "; allow one with on_all_blocked='stay' or 'warn'",
-                    blocked=dict(self._blocked),
-                )
-            if self._on_all_blocked == "warn":
-                warnings.warn(message + "; allowing all", AllActionsBlockedWarning, stacklevel=3)
-                mask[:] = True
-            else:
-                assert self._stay is not None  # checked in __init__
-                mask[self._stay - self._actions.start] = True
-        self._mask = mask
+        allowed = allowed.copy()
+        if self._on_all_blocked == "warn":
+            warnings.warn(message + "; allowing all", AllActionsBlockedWarning, stacklevel=4)
+            allowed[:] = True
+        else:
+            assert self._stay is not None  # checked in __init__
+            allowed[self._stay] = True
+        self._allowed = allowed
+        return allowed
 
     def _look_ahead(self, mask: np.ndarray) -> None:
         """Clear ``mask[i]`` where the lookahead blocks action i (the shield allowing it)."""
@@ -330,7 +440,7 @@ class ShieldWrapper(gymnasium.Wrapper):
         shield = self._shield
         state = shield.state
         answers = {a.action: a for a in look.decide(world, state=state)}
-        for i, action in enumerate(self._actions):
+        for i, action in enumerate(self._actions.actions):
             answer = answers.get(action)
             if answer is None:
                 raise WorldModelError(
@@ -349,17 +459,98 @@ class ShieldWrapper(gymnasium.Wrapper):
     def _info(
         self,
         info: dict[str, Any],
-        replaced: tuple[int, int] | None,
+        replaced: tuple[Any, Any] | None,
         violated: tuple[ClauseId, ...],
     ) -> dict[str, Any]:
-        assert self._mask is not None  # set by _update
         out = dict(info)
-        out["action_mask"] = self._mask.astype(np.int8)
-        out["shield"] = {
-            "blocked": dict(self._blocked),
-            "replaced": replaced,
-            "violated": violated,
-            "violations": self._shield.violations,
-            "verdicts": self._shield.verdicts(),
-        }
+        out["action_mask"] = self._sample_mask
+        shield: dict[str, Any] = {"replaced": replaced, "violated": violated}
+        if self._full_info:
+            shield["blocked"] = self.blocked()
+            shield["violations"] = self._shield.violations
+            shield["verdicts"] = self._shield.verdicts()
+        out["shield"] = shield
         return out
+
+
+def mask_fn(env: gymnasium.Env) -> np.ndarray:
+    """The mask of the :class:`ShieldWrapper` in ``env``'s stack of wrappers, checked against
+    ``env``'s own action space: the ``mask_fn`` of SB3-contrib's ``ActionMasker(env, mask_fn)``.
+
+    Raises:
+        ShieldError: no ShieldWrapper wraps ``env``, or a wrapper between ``env`` and it changed
+            the action space, so the mask is not over ``env``'s actions.
+    """
+    outer, inner, between = env, env, []
+    while not isinstance(inner, ShieldWrapper):
+        if not isinstance(inner, gymnasium.Wrapper):
+            raise ShieldError(
+                f"no ShieldWrapper in {outer}: wrap the env with ShieldWrapper(...) first"
+            )
+        between.append(type(inner).__name__)
+        inner = inner.env
+    if inner.action_space != outer.action_space:
+        raise ShieldError(
+            f"the shield masks the actions of {inner.action_space}, but {outer} takes actions "
+            f"of {outer.action_space}: {', '.join(between)} changed the action space; put "
+            "ShieldWrapper outside every wrapper that changes actions, labelling the actions "
+            "the agent picks"
+        )
+    return inner.action_masks()
+
+
+def _show(action: Any) -> Any:
+    """An action as labels see it: an int, or a tuple of ints for MultiDiscrete."""
+    if isinstance(action, np.ndarray):
+        return tuple(int(v) for v in action.tolist())
+    return int(action)
+
+
+def _contains(space: gymnasium.Space[Any], action: Any) -> bool:
+    if isinstance(action, tuple):
+        action = np.asarray(action, dtype=np.int64)
+    try:
+        return bool(space.contains(action))
+    except (TypeError, ValueError):
+        return False
+
+
+def _check_choice(name: str, value: Any, choices: tuple[str, ...]) -> None:
+    if value not in choices:
+        shown = ", ".join(f"'{c}'" for c in choices[:-1]) + f" or '{choices[-1]}'"
+        raise ValueError(f"{name} must be {shown}, got {value!r}")
+
+
+def _check_callbacks(label: Any, labels: Any, observe: Any) -> None:
+    if (label is None) == (labels is None):
+        raise TypeError(
+            "give exactly one of label(env, action) (one action at a time) and labels(env) "
+            "(every action at once)"
+        )
+    if label is not None and not callable(label):
+        raise TypeError(f"label must be callable as label(env, action), got {label!r}")
+    if labels is not None and not callable(labels):
+        raise TypeError(f"labels must be callable as labels(env), got {labels!r}")
+    if observe is not None and not callable(observe):
+        raise TypeError(f"observe must be callable as observe(env, obs, info), got {observe!r}")
+
+
+def _check_lookahead(lookahead: Any, model: Any, *, multi: bool) -> None:
+    if isinstance(lookahead, bool) or not isinstance(lookahead, int) or lookahead < 0:
+        raise ValueError(f"lookahead must be an int >= 0, got {lookahead!r}")
+    if model is not None and not isinstance(model, WorldModel | EnvCopies):
+        raise TypeError(f"model must be a WorldModel or EnvCopies, got {model!r}")
+    if lookahead and model is None:
+        raise ValueError(
+            "lookahead needs a model of what actions cause: model=WorldModel(...) or "
+            "model=EnvCopies(label)"
+        )
+    if model is not None and not lookahead:
+        raise ValueError("model is only used with lookahead >= 1")
+    if lookahead and multi:
+        raise ValueError("lookahead works on Discrete action spaces only")
+    if isinstance(model, WorldModel) and model.world_of is None:
+        raise ValueError(
+            "a WorldModel in ShieldWrapper needs world_of, the world value of the env: "
+            "WorldModel(outcomes, world_of=...)"
+        )

@@ -54,6 +54,9 @@ from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = ["ClauseLike", "Shield"]
 
+# Up to this many events a mask asks allows() for each (cheaper than the array operations).
+_FEW = 16
+
 #: What a shield enforces: a formula or its text, or an object with ``.to_formula()`` (a clause).
 ClauseLike = str | Formula | Any
 
@@ -290,6 +293,9 @@ class Shield:
                 raise ShieldError("this event batch was made by another shield; call batch() here")
             ids = events.ids
         else:
+            events = events if isinstance(events, list | tuple) else list(events)
+            if len(events) <= _FEW:
+                return np.array([self.allows(e) for e in events], dtype=bool)
             ids = np.asarray([self._intern(e) for e in events], dtype=np.intp)
         tally = self._tally
         out: np.ndarray = tally.counts[ids] == 0

@@ -110,7 +110,7 @@ def test_mask_matches_shield_allows(clauses, seed, start):
             assert env.action_masks().tolist() == allowed
             assert info["action_mask"].tolist() == [int(ok) for ok in allowed]
             blocked = [a for a, ok in zip(actions, allowed, strict=True) if not ok]
-            assert sorted(info["shield"]["blocked"]) == blocked
+            assert sorted(env.blocked()) == blocked
             action = actions[int(rng.choice(np.flatnonzero(allowed)))]
             reference.step(letter(env.unwrapped, action))
             _, _, _, _, info = env.step(action)
@@ -160,7 +160,7 @@ def test_all_blocked_warn():
     with pytest.warns(AllActionsBlockedWarning, match="; allowing all$"):
         _, _, _, _, info = env.step(2)
     assert info["action_mask"].tolist() == [1] * 8
-    assert len(info["shield"]["blocked"]) == 8
+    assert len(env.blocked()) == 8
 
 
 def test_all_blocked_stay():
@@ -172,7 +172,7 @@ def test_all_blocked_stay():
     assert env.action_masks().tolist() == [True] + [False] * 7
     _, _, _, _, info = env.step(0)  # the empty event: G(b -> X a) is violated
     assert info["shield"]["violated"] == (0,)
-    assert info["shield"]["violations"] == ((1, 0),)
+    assert env.shield.violations == ((1, 0),)
 
 
 def test_no_all_blocked_handling_at_terminal_state():
@@ -211,8 +211,9 @@ def test_blocked_action_raise():
 
 
 def test_info_has_action_mask_and_shield():
-    """Reset and step infos keep the env's keys and add an int8 action_mask and the shield view."""
-    env = ShieldWrapper(LetterEnv(), {"no-a": "G !a"}, letter)
+    """Reset and step infos keep the env's keys and add an int8 action_mask and, with
+    info='full', the shield's whole view."""
+    env = ShieldWrapper(LetterEnv(), {"no-a": "G !a"}, letter, info="full")
     _, info = env.reset(seed=0)
     assert info["base"] is True
     for _ in range(2):
@@ -310,10 +311,12 @@ def test_rejects_bad_options(kwargs, error, message):
 
 
 def test_rejects_non_discrete_action_space():
-    """A non-Discrete action space is a TypeError."""
+    """An action space that is neither Discrete nor MultiDiscrete is a TypeError."""
     env = LetterEnv()
     env.action_space = gymnasium.spaces.Box(0.0, 1.0, (2,))
-    with pytest.raises(TypeError, match=r"^ShieldWrapper needs a Discrete action space, got Box"):
+    with pytest.raises(
+        TypeError, match=r"^the shield needs a Discrete or MultiDiscrete action space, got Box"
+    ):
         ShieldWrapper(env, ["G !a"], letter)
 
 

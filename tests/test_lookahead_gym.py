@@ -139,7 +139,7 @@ def test_info_names_lookahead_blocks(doorkey):
         _, info = env.reset(seed=seed)
         done = False
         while not done:
-            for action, by in info["shield"]["blocked"].items():
+            for action, by in env.blocked().items():
                 decision = env.shield.check(doorkey.label(env.unwrapped, action))
                 assert by == ((LOOKAHEAD,) if decision.allowed else decision.blocked_by)
                 marked += by == (LOOKAHEAD,) and action == 3  # pickup
@@ -207,14 +207,14 @@ def test_wrapper_masks_with_the_lookahead(corridor):
     near = corridor(lookahead=1)
     near.reset(seed=0)
     _, _, _, _, info = near.step(0)  # to the key
-    assert info["action_mask"].tolist() == [1, 1, 1] and info["shield"]["blocked"] == {}
+    assert info["action_mask"].tolist() == [1, 1, 1] and near.blocked() == {}
     for model in (None, EnvCopies(lambda env, a: "pick" if env.cell == 0 and a == 2 else "")):
         kwargs = {} if model is None else {"model": model}
         far = corridor(lookahead=2, **kwargs)
         far.reset(seed=0)
         _, _, _, _, info = far.step(0)
         assert info["action_mask"].tolist() == [1, 1, 0]
-        assert info["shield"]["blocked"] == {2: (LOOKAHEAD,)}
+        assert far.blocked() == {2: (LOOKAHEAD,)}
         assert far.lookahead is not None and far.lookahead.depth == 2
 
 
