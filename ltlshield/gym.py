@@ -321,7 +321,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
     def _replace(self, action: Any, index: int) -> tuple[int, tuple[Any, Any]]:
         """The allowed action to run in place of a blocked one (or raise)."""
         blocked_by = self._blocked.get(index, ())
-        choices = np.flatnonzero(self._actions.in_box(self._mask) & self._allowed)
+        choices = np.flatnonzero(self._actions.in_box(self._current_mask("step")) & self._allowed)
         if self._on_blocked_action == "raise" or not choices.size:
             raise BlockedActionError(
                 f"action {_show(action)} is blocked by clauses {blocked_by}; "
