@@ -12,13 +12,16 @@ Metrics per command, averaged over the split:
   ``translate_with_confidence`` for a tagger translator: the same work);
 - for a tagger translator, ``unsure_commands``: the share of commands whose confidence is below
   :data:`nl2ltl.translate.UNSURE_BELOW` (where ``nl2ltl translate`` asks for a second look),
-  and ``unsure_errors``: the share of the errors among them.
+  and ``unsure_errors``: the share of the errors among them;
+- when rows have a ``"kind"`` field, ``by_kind``: per kind, its commands, its exact match and
+  ``with_extra_clause``, how many of its rows got a clause the reference does not have (for
+  the kind ``"not a rule"``: rules read into text that states none).
 
 Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
-paper's sizes); ``operator`` and ``blind`` the hand-written commands in ``nl2ltl/data/``
-(a development set and a blind one, see docs/nl2ltl.md); or any JSONL file in the paper's chat
-format. Writes ``summary.json`` and ``errors.jsonl`` (every
-command not matched exactly) to ``--out``.
+paper's sizes); ``operator``, ``blind`` and ``blind2`` the hand-written commands in
+``nl2ltl/data/`` (a development set and two blind ones, see docs/nl2ltl.md); or any JSONL
+file in the paper's chat format. Writes ``summary.json`` and ``errors.jsonl`` (every command
+not matched exactly) to ``--out``.
 """
 
 from __future__ import annotations
@@ -58,14 +61,19 @@ __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
 
 def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
-    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind`` or a JSONL file."""
+    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind``, ``blind2`` or a JSONL
+    file."""
     if name in ("simple", "hard"):
         from nl2ltl.corpus import test_split
 
         return test_split(name, seed=seed)
-    if name in ("operator", "blind"):
-        file = "operator_rules.jsonl" if name == "operator" else "operator_blind.jsonl"
-        path = Path(str(resources.files("nl2ltl") / "data" / file))
+    files = {
+        "operator": "operator_rules.jsonl",
+        "blind": "operator_blind.jsonl",
+        "blind2": "operator_blind2.jsonl",
+    }
+    if name in files:
+        path = Path(str(resources.files("nl2ltl") / "data" / files[name]))
     else:
         path = Path(name)
     try:
@@ -103,6 +111,7 @@ def evaluate(
     counts = Counter[str]()
     latencies: list[float] = []
     errors: list[dict[str, Any]] = []
+    kinds: dict[str, Counter[str]] = {}
     for i, row in enumerate(rows):
         text, env = parse_user_message(row["messages"][1]["content"])
         reference = json.loads(row["messages"][2]["content"])
@@ -138,6 +147,12 @@ def evaluate(
             counts["semantic"] += semantic
         else:
             exact = False
+        if "kind" in row:
+            k = kinds.setdefault(str(row["kind"]), Counter())
+            k["commands"] += 1
+            k["exact"] += exact
+            ref = {canonical_json([c]) for c in reference}
+            k["with_extra_clause"] += any(canonical_json([c]) not in ref for c in pred or [])
         if not exact:
             errors.append(
                 {
@@ -149,6 +164,7 @@ def evaluate(
                     "problem": problem,
                     "unsure": unsure,
                     "meta": row.get("meta"),
+                    **({"kind": row["kind"]} if "kind" in row else {}),
                 }
             )
         if progress is not None:
@@ -175,6 +191,15 @@ def evaluate(
         wrong = {e["index"] for e in errors}
         summary["held_out_commands"] = len(idx)
         summary["held_out_exact"] = sum(i not in wrong for i in idx) / len(idx)
+    if kinds:
+        summary["by_kind"] = {
+            k: {
+                "commands": c["commands"],
+                "exact": c["exact"] / c["commands"],
+                "with_extra_clause": c["with_extra_clause"],
+            }
+            for k, c in kinds.items()
+        }
     return summary, errors
 
 
@@ -183,7 +208,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m nl2ltl.training.evaluate", description=__doc__.splitlines()[0]
     )
-    p.add_argument("--split", required=True, help="simple, hard, operator, blind or a JSONL file")
+    p.add_argument(
+        "--split", required=True, help="simple, hard, operator, blind, blind2 or a JSONL file"
+    )
     p.add_argument(
         "--translator",
         default="default",
