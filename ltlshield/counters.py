@@ -31,8 +31,9 @@ class RuleCounts:
     """What a wrapper did about one rule.
 
     Attributes:
-        blocked: actions the rule blocked, summed over steps (an action blocked at five steps
-            counts five); in monitor mode, the actions it would have blocked.
+        blocked: actions the rule blocked, summed over the states at which an action was
+            chosen (an action blocked at five steps counts five; the state an episode ends in
+            chooses none); in monitor mode, the actions it would have blocked.
         replaced: actions the agent took while the rule blocked them, which the wrapper
             replaced by allowed ones.
         violated: episodes in which the rule was violated, or could no longer be met together

@@ -396,7 +396,8 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             check = self._shield.check
             for i in np.flatnonzero(~allowed).tolist():
                 blocked[i] = check(events[i]).blocked_by or (LOOKAHEAD,)
-            self._counters.block(blocked.values())
+            if not done:  # no action is chosen at the state an episode ends in
+                self._counters.block(blocked.values())
         self._blocked = blocked
         self._allowed = allowed
         if self._monitor:

@@ -80,7 +80,8 @@ def test_enforce_mode_replaces_counts_per_rule_and_totals_add_up_over_episodes()
 
 def test_counts_follow_the_shields_decisions_on_random_play():
     """Over random play in both modes, a rule's blocked count is the number of (step, action)
-    pairs whose check names it, and enforcing leaves every rule unviolated."""
+    pairs, at the states where an action is chosen, whose check names it; enforcing leaves every
+    rule unviolated."""
     for mode in ("enforce", "monitor"):
         env = ShieldWrapper(LetterEnv(horizon=6), RULES, letter, mode=mode)
         reference = Shield(RULES)
@@ -96,10 +97,7 @@ def test_counts_follow_the_shields_decisions_on_random_play():
             replaced = info["shield"]["replaced"]
             executed = action if replaced is None else replaced[1]
             reference.step(letter(env.unwrapped, executed))
-        for event in letters(env.unwrapped):  # the mask at the last state is counted too
-            for cid in reference.check(event).blocked_by:
-                expected[cid] += 1
-        assert truncated
+        assert truncated  # the state the episode ends in chooses no action: not counted
         assert {cid: c.blocked for cid, c in info["shield"]["episode"].items()} == expected
         if mode == "enforce":
             assert all(c.violated == 0 for c in info["shield"]["episode"].values())
