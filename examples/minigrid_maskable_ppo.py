@@ -75,7 +75,8 @@ class LavaCount(gymnasium.Wrapper):
 
 def make_env(setting: str | None) -> gymnasium.Env:
     """The env of a setting (None: no shield): LavaCount on the bare env, the shield (if any)
-    outside it, then the image observation and SB3's Monitor, which change no actions."""
+    outside it, then the agent's 7x7 view as the observation (ImgObsWrapper, for an MLP) and
+    SB3's Monitor, which change no actions."""
     env: gymnasium.Env = LavaCount(gymnasium.make(ENV_ID))
     if setting in ("shield on", "monitor"):
         mode = "enforce" if setting == "shield on" else "monitor"
@@ -85,7 +86,7 @@ def make_env(setting: str | None) -> gymnasium.Env:
 
 @dataclass(frozen=True, slots=True)
 class Result:
-    """One setting's measurements (see the table's legend in :func:`main`)."""
+    """One setting's measurements (the legend of :func:`table` says what each is)."""
 
     setting: str
     steps_per_s: float
@@ -132,7 +133,7 @@ def evaluate(
     """Share of ``episodes`` that reach the goal and how many entered lava, acting greedily
     (with the shield's mask when ``shield``)."""
     env = make_env("shield on" if shield else None)
-    reached = lava = 0
+    reached = 0
     for episode in range(episodes):
         obs, _ = env.reset(seed=seed + episode)
         done = False
