@@ -5,3 +5,5 @@ import importlib.util
 collect_ignore = []
 if importlib.util.find_spec("gymnasium") is None:
     collect_ignore.append("ltlshield/gym.py")
+if importlib.util.find_spec("pettingzoo") is None:
+    collect_ignore.append("ltlshield/pettingzoo")

@@ -12,7 +12,8 @@ The package gives what a user of the toolkit needs; the rest lives in its module
 (events and traces), :mod:`ltlshield.clauses` (clause objects and their ids),
 :mod:`ltlshield.spec` (spec files), :mod:`ltlshield.results` (what a shield answers),
 :mod:`ltlshield.errors` (every error), :mod:`ltlshield.printer`, :mod:`ltlshield.lookahead`
-(searching a world model ahead of the shield) and :mod:`ltlshield.gym`.
+(searching a world model ahead of the shield), :mod:`ltlshield.gym` and
+:mod:`ltlshield.pettingzoo`.
 """
 
 from __future__ import annotations
