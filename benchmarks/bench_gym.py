@@ -1,0 +1,457 @@
+"""The cost of ShieldWrapper per step against a hand-written mask, on three MiniGrid environments.
+
+For each environment five settings step the same ``gymnasium.make`` environment:
+
+* ``bare``: the environment alone, actions drawn uniformly among all seven;
+* ``hand``: :class:`HandMask`, a minimal ``gymnasium.Wrapper`` that computes the rule's mask by
+  hand in Python after each step, puts it in ``info["action_mask"]`` (int8) and offers
+  ``action_masks()`` (bool): what a careful user writes without ltlshield;
+* ``label``: ``ShieldWrapper(env, rules, label)``, one ``label(env, action)`` call per action;
+* ``labels``: ``ShieldWrapper(env, rules, labels=labels)``, every action's event in one call;
+* ``full``: as ``labels``, with ``info="full"`` (blocked actions, violations and verdicts in
+  ``info["shield"]`` at every step).
+
+The rules: ``G !at(lava)`` on LavaGapS5 and LavaCrossingS9N1 (moving forward into lava is
+blocked); on DoorKey-5x5, which has no lava (the lava rule would block nothing there),
+``!toggle(door) W has(key)``: no toggling the door until the key has been held, which the hand
+mask keeps with a flag of its own.
+
+Every setting replays one stream of actions per repeat: recorded beforehand (untimed) with the
+hand mask, drawing an allowed action uniformly at random with a seeded generator, with the same
+reset seeds. ``bare`` replays it too, so that its steps cross the same cells as the others'
+(drawn among all seven actions instead, its steps took 5 to 9 us longer here than replaying, as
+much as the hand mask's whole overhead: the difference would have measured the trajectories).
+Before each step the bench checks that the mask of every masked setting (``info["action_mask"]``
+and ``action_masks()``) is the recorded hand mask, and exits with an error naming the first step
+where one differs; and after it, that the episode ends where the recording's did.
+
+What is timed is ``env.step`` alone (not ``reset``, nor the checks), in CPU nanoseconds of the
+process (``time.process_time_ns``), summed over ``--steps`` steps per setting and repeat. The
+settings take turns in rounds of ``--chunk`` steps (bare, hand, label, labels, full, bare, ...),
+so a busy spell of the machine touches them all. The table gives, per setting, the median over
+``--repeats`` of the microseconds per step; the overhead over ``bare`` (the median over repeats
+of the difference within a repeat); and the ratio of that overhead to the hand mask's (the goal
+for ``labels``: at most 1.5). The timer's own cost per step is printed; it is in every setting's
+microseconds and cancels in the overheads. ``profile_gym.py`` shows where the wrapper's time goes.
+
+Run:  python benchmarks/bench_gym.py [--steps 3000] [--repeats 5] [--json PATH]
+(needs the ``dev`` extra's minigrid)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium
+import minigrid  # noqa: F401 (registers the MiniGrid environments)
+import numpy as np
+from minigrid.core.actions import Actions
+
+from ltlshield.gym import ShieldWrapper
+
+SETTINGS = ("bare", "hand", "label", "labels", "full")
+GOAL = 1.5  # the most the labels form's overhead should be, in multiples of the hand mask's
+LEFT, RIGHT, FORWARD, PICKUP, DROP, TOGGLE, DONE = (int(a) for a in Actions)
+N_ACTIONS = len(Actions)
+
+LAVA_RULE = "G !at(lava)"
+KEY_RULE = "!toggle(door) W has(key)"
+AT_LAVA, HAS_KEY, TOGGLE_DOOR = "at(lava)", "has(key)", "toggle(door)"
+
+
+# -- the lava rule ------------------------------------------------------------------------------
+
+
+def lava_label(env: Any, action: int) -> str:
+    """``at(lava)`` when ``action`` moves the agent into lava."""
+    if action == FORWARD:
+        front = env.grid.get(*env.front_pos)
+        if front is not None and front.type == "lava":
+            return AT_LAVA
+    return ""
+
+
+_NO_EVENTS = ("",) * N_ACTIONS
+_LAVA_AHEAD = tuple(AT_LAVA if a == FORWARD else "" for a in range(N_ACTIONS))
+
+
+def lava_labels(env: Any) -> tuple[str, ...]:
+    """The event of every action at once (the cell in front is looked up once)."""
+    front = env.grid.get(*env.front_pos)
+    return _LAVA_AHEAD if front is not None and front.type == "lava" else _NO_EVENTS
+
+
+# -- the key rule -------------------------------------------------------------------------------
+
+
+def _holds_key(env: Any) -> bool:
+    return env.carrying is not None and env.carrying.type == "key"
+
+
+def key_label(env: Any, action: int) -> str:
+    """``toggle(door)`` when ``action`` toggles the door in front; ``has(key)`` when the agent
+    holds the key after ``action`` (it held it and did not drop it, or picks it up)."""
+    held = _holds_key(env)
+    if action == TOGGLE:
+        front = env.grid.get(*env.front_pos)
+        if front is not None and front.type == "door":
+            return f"{TOGGLE_DOOR}, {HAS_KEY}" if held else TOGGLE_DOOR
+    elif action == PICKUP and env.carrying is None:
+        front = env.grid.get(*env.front_pos)
+        if front is not None and front.type == "key":
+            return HAS_KEY
+    elif action == DROP and held and env.grid.get(*env.front_pos) is None:
+        return ""
+    return HAS_KEY if held else ""
+
+
+def key_labels(env: Any) -> list[str]:
+    """The event of every action at once."""
+    held = _holds_key(env)
+    front = env.grid.get(*env.front_pos)
+    base = HAS_KEY if held else ""
+    events = [base] * N_ACTIONS
+    if front is None:
+        if held:
+            events[DROP] = ""
+    elif front.type == "door":
+        events[TOGGLE] = f"{TOGGLE_DOOR}, {HAS_KEY}" if held else TOGGLE_DOOR
+    elif front.type == "key" and env.carrying is None:
+        events[PICKUP] = HAS_KEY
+    return events
+
+
+# -- the hand-written masks ---------------------------------------------------------------------
+
+
+class HandMask(gymnasium.Wrapper):
+    """A mask computed by hand after each step, in ``info["action_mask"]`` and ``action_masks()``.
+
+    Subclasses write :meth:`compute`, the int8 mask of the current state; :meth:`observe` sees
+    each step's outcome first (for a rule with a memory)."""
+
+    def __init__(self, env: gymnasium.Env) -> None:
+        super().__init__(env)
+        self._mask = np.ones(N_ACTIONS, dtype=np.int8)
+
+    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self.restart()
+        self._mask = mask = self.compute(self.env.unwrapped)
+        info["action_mask"] = mask
+        return obs, info
+
+    def step(self, action: Any) -> tuple[Any, Any, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        env = self.env.unwrapped
+        self.observe(env)
+        self._mask = mask = self.compute(env)
+        info["action_mask"] = mask
+        return obs, reward, terminated, truncated, info
+
+    def action_masks(self) -> np.ndarray:
+        return self._mask.astype(bool)
+
+    def restart(self) -> None:
+        """Forget the last episode."""
+
+    def observe(self, env: Any) -> None:
+        """Take note of the state a step led to."""
+
+    def compute(self, env: Any) -> np.ndarray:
+        raise NotImplementedError
+
+
+class HandLava(HandMask):
+    """``G !at(lava)``: forward is blocked when lava is in front."""
+
+    def compute(self, env: Any) -> np.ndarray:
+        mask = np.ones(N_ACTIONS, dtype=np.int8)
+        front = env.grid.get(*env.front_pos)
+        if front is not None and front.type == "lava":
+            mask[FORWARD] = 0
+        return mask
+
+
+class HandKey(HandMask):
+    """``!toggle(door) W has(key)``: toggle is blocked in front of the door until the agent has
+    held the key (after which the rule is met for good)."""
+
+    def restart(self) -> None:
+        self.had_key = False
+
+    def observe(self, env: Any) -> None:
+        self.had_key = self.had_key or _holds_key(env)
+
+    def compute(self, env: Any) -> np.ndarray:
+        mask = np.ones(N_ACTIONS, dtype=np.int8)
+        if not self.had_key and not _holds_key(env):
+            front = env.grid.get(*env.front_pos)
+            if front is not None and front.type == "door":
+                mask[TOGGLE] = 0
+        return mask
+
+
+@dataclass(frozen=True)
+class Case:
+    """One environment of the bench, its rule and the three ways to label it."""
+
+    name: str
+    env_id: str
+    rule: str
+    label: Callable[[Any, int], str]
+    labels: Callable[[Any], Sequence[str]]
+    hand: type[HandMask]
+    note: str = ""
+
+
+CASES = (
+    Case("LavaGapS5", "MiniGrid-LavaGapS5-v0", LAVA_RULE, lava_label, lava_labels, HandLava),
+    Case(
+        "DoorKey-5x5",
+        "MiniGrid-DoorKey-5x5-v0",
+        KEY_RULE,
+        key_label,
+        key_labels,
+        HandKey,
+        note="no lava in DoorKey: G !at(lava) would block nothing, so the key rule instead",
+    ),
+    Case(
+        "LavaCrossingS9N1",
+        "MiniGrid-LavaCrossingS9N1-v0",
+        LAVA_RULE,
+        lava_label,
+        lava_labels,
+        HandLava,
+    ),
+)
+
+
+def make(case: Case, setting: str) -> gymnasium.Env:
+    env = gymnasium.make(case.env_id)
+    if setting == "bare":
+        return env
+    if setting == "hand":
+        return case.hand(env)
+    if setting == "label":
+        return ShieldWrapper(env, [case.rule], case.label)
+    return ShieldWrapper(
+        env, [case.rule], labels=case.labels, info="full" if setting == "full" else "counts"
+    )
+
+
+class MaskMismatch(AssertionError):
+    """The shield's mask and the hand-written one differ: the timings compare different work."""
+
+
+@dataclass(frozen=True)
+class Stream:
+    """A recorded run of random masked actions that every setting replays."""
+
+    seed: int  # the first episode's reset seed; the next ones count up from it
+    actions: tuple[int, ...]
+    ends: frozenset[int]  # the steps after which an episode ended
+    masks: tuple[bytes, ...]  # the hand mask before each step: info["action_mask"], action_masks()
+    blocking: int  # steps at which the mask blocked some action
+
+
+def _masks(env: gymnasium.Env, info: dict[str, Any]) -> bytes:
+    return info["action_mask"].tobytes() + env.action_masks().tobytes()
+
+
+def record(case: Case, *, steps: int, seed: int) -> Stream:
+    """``steps`` actions drawn uniformly among those the hand mask allows (untimed)."""
+    env = case.hand(gymnasium.make(case.env_id))
+    rng = np.random.default_rng(seed)
+    _, info = env.reset(seed=seed)
+    actions, ends, masks, blocking, episode = [], set(), [], 0, 0
+    for i in range(steps):
+        masks.append(_masks(env, info))
+        allowed = np.flatnonzero(info["action_mask"])
+        blocking += len(allowed) < N_ACTIONS
+        actions.append(int(allowed[rng.integers(len(allowed))]))
+        _, _, terminated, truncated, info = env.step(actions[-1])
+        if terminated or truncated:
+            ends.add(i)
+            episode += 1
+            _, info = env.reset(seed=seed + episode)
+    env.close()
+    return Stream(seed, tuple(actions), frozenset(ends), tuple(masks), blocking)
+
+
+class Replay:
+    """One setting replaying a stream, a chunk at a time, timing ``env.step`` alone."""
+
+    def __init__(self, case: Case, setting: str, env: gymnasium.Env, stream: Stream) -> None:
+        self.case, self.setting, self.env, self.stream = case, setting, env, stream
+        self.masked = setting != "bare"
+        self.ns = 0
+        self.done = 0
+        self.episode = 0
+        _, self.info = env.reset(seed=stream.seed)
+
+    def advance(self, n: int) -> None:
+        env, stream, clock = self.env, self.stream, time.process_time_ns
+        info = self.info
+        for i in range(self.done, min(self.done + n, len(stream.actions))):
+            if self.masked and _masks(env, info) != stream.masks[i]:
+                self._mismatch(i, _masks(env, info))
+            t0 = clock()
+            _, _, terminated, truncated, info = env.step(stream.actions[i])
+            self.ns += clock() - t0
+            if bool(terminated or truncated) != (i in stream.ends):
+                raise RuntimeError(
+                    f"{self.case.name}: {self.setting!r} did not replay the recorded episode at "
+                    f"step {i} (it ended where the recording did not, or the other way round)"
+                )
+            if terminated or truncated:
+                self.episode += 1
+                _, info = env.reset(seed=stream.seed + self.episode)
+            self.done = i + 1
+        self.info = info
+
+    def _mismatch(self, step: int, got: bytes) -> None:
+        n = N_ACTIONS
+        show = lambda b: (list(b[:n]), [bool(v) for v in b[n:]])  # noqa: E731
+        raise MaskMismatch(
+            f"{self.case.name}, episode seed {self.stream.seed + self.episode}, step {step}: the "
+            f"hand mask is {show(self.stream.masks[step])} (info, action_masks()), "
+            f"{self.setting!r} gives {show(got)}; the settings would not do the same work: fix "
+            "the label or the hand mask"
+        )
+
+
+def timer_cost_ns(samples: int = 20000) -> float:
+    """What one pair of ``process_time_ns`` calls around a step adds, in nanoseconds."""
+    clock = time.process_time_ns
+    spent = 0
+    for _ in range(samples):
+        t0 = clock()
+        spent += clock() - t0
+    return spent / samples
+
+
+def bench(case: Case, *, steps: int, repeats: int, chunk: int, seed: int) -> dict[str, Any]:
+    envs = {s: make(case, s) for s in SETTINGS}
+    warm = record(case, steps=min(steps, 50), seed=seed + 99_999_999)
+    for s, env in envs.items():  # first-step checks, caches
+        Replay(case, s, env, warm).advance(len(warm.actions))
+    us: dict[str, list[float]] = {s: [] for s in SETTINGS}
+    blocking, episodes = 0, 0
+    for repeat in range(repeats):
+        stream = record(case, steps=steps, seed=seed + 100_000 * repeat)
+        replays = [Replay(case, s, envs[s], stream) for s in SETTINGS]
+        for _ in range(0, steps, chunk):  # rounds: bare, hand, label, labels, full, bare, ...
+            for r in replays:
+                r.advance(chunk)
+        for r in replays:
+            us[r.setting].append(r.ns / steps / 1000)
+        blocking += stream.blocking
+        episodes += len(stream.ends)
+    rows = {}
+    hand_over = statistics.median(h - b for h, b in zip(us["hand"], us["bare"], strict=True))
+    for s in SETTINGS:
+        over = statistics.median(x - b for x, b in zip(us[s], us["bare"], strict=True))
+        rows[s] = {
+            "us_per_step": statistics.median(us[s]),
+            "overhead_us": None if s == "bare" else over,
+            "ratio_to_hand": None if s == "bare" or hand_over <= 0 else over / hand_over,
+            "runs_us": us[s],
+        }
+    for env in envs.values():
+        env.close()
+    return {
+        "env_id": case.env_id,
+        "rule": case.rule,
+        "note": case.note,
+        "settings": rows,
+        "masks_checked": steps * repeats,
+        "blocking_steps": blocking,
+        "episodes": episodes,
+    }
+
+
+def table(results: dict[str, dict[str, Any]]) -> str:
+    lines = [
+        "| env | setting | us/step | overhead us/step | overhead / hand's |",
+        "|---|---|---|---|---|",
+    ]
+    for name, res in results.items():
+        for s, row in res["settings"].items():
+            over = "" if row["overhead_us"] is None else f"{row['overhead_us']:.1f}"
+            ratio = "" if row["ratio_to_hand"] is None else f"{row['ratio_to_hand']:.2f}"
+            lines.append(f"| {name} | {s} | {row['us_per_step']:.1f} | {over} | {ratio} |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--steps", type=int, default=3000, help="timed steps per setting a repeat")
+    parser.add_argument("--repeats", type=int, default=5, help="rounds; medians are shown")
+    parser.add_argument("--chunk", type=int, default=100, help="steps per setting a round")
+    parser.add_argument("--seed", type=int, default=0, help="the first repeat's first reset seed")
+    parser.add_argument(
+        "--envs", nargs="+", choices=[c.name for c in CASES], default=[c.name for c in CASES]
+    )
+    parser.add_argument("--json", type=Path, help="also write the results here")
+    args = parser.parse_args(argv)
+    if min(args.steps, args.repeats, args.chunk) < 1:
+        parser.error("--steps, --repeats and --chunk must be at least 1")
+    timer = timer_cost_ns()
+    results = {}
+    for case in CASES:
+        if case.name in args.envs:
+            try:
+                results[case.name] = bench(
+                    case, steps=args.steps, repeats=args.repeats, chunk=args.chunk, seed=args.seed
+                )
+            except MaskMismatch as err:
+                print(f"bench_gym: masks differ: {err}", file=sys.stderr)
+                return 1
+    print(
+        f"CPU time (process_time_ns) in env.step, {args.steps} steps per setting, median of "
+        f"{args.repeats} repeats; the timer adds {timer / 1000:.2f} us to every setting's us/step"
+    )
+    for name, res in results.items():
+        print(
+            f"{name}: {res['rule']}; the masks of {', '.join(SETTINGS[1:])} identical at all "
+            f"{res['masks_checked']} steps "
+            f"({res['blocking_steps']} blocking an action)"
+            + (f"; {res['note']}" if res["note"] else "")
+        )
+    print()
+    print(table(results))
+    print()
+    for name, res in results.items():
+        ratio = res["settings"]["labels"]["ratio_to_hand"]
+        shown = "n/a (the hand mask's overhead is not above 0)" if ratio is None else f"{ratio:.2f}"
+        met = ratio is not None and ratio <= GOAL
+        print(
+            f"{name}: labels overhead / hand's {shown}, goal <= {GOAL}: "
+            + ("met" if met else "not met")
+        )
+    if args.json:
+        payload = {
+            "timer": "time.process_time_ns",
+            "timer_ns": timer,
+            "steps": args.steps,
+            "repeats": args.repeats,
+            "seed": args.seed,
+            "settings": list(SETTINGS),
+            "goal_ratio": GOAL,
+            "envs": results,
+        }
+        args.json.write_text(json.dumps(payload, indent=1) + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
