@@ -189,7 +189,12 @@ def cprofile(case: bg.Case, setting: str, stream: bg.Stream, top: int) -> None:
         if fn == "step" and where.startswith("gymnasium/wrappers/common.py"):
             # the inner env's step: the one ShieldWrapper.step calls
             inner += sum(c[3] for k, c in callers.items() if k[0].endswith("ltlshield/gym.py"))
-        if "minigrid" not in path:
+        if "minigrid" in path:
+            continue
+        if path == "~":  # a builtin: count only its calls from outside MiniGrid
+            outside = [c for k, c in callers.items() if "minigrid" not in k[0]]
+            calls, tot, cum = (sum(c[i] for c in outside) for i in (1, 2, 3))
+        if calls:
             rows.append((tot, cum, calls, f"{where}:{line}({fn})"))
     print(f"\n{case.name}, {setting}: cProfile of ShieldWrapper.step over {n} steps")
     print(
