@@ -204,8 +204,16 @@ def translate(
 ) -> list[dict[str, Any]]:
     """The clause objects of ``text`` for an environment of that size (the shipped model).
 
+    The message is read as a whole (:func:`nl2ltl.discourse.read_message`): statements that
+    are not hard rules give no clause, and later statements correct or withdraw earlier ones.
+
     Raises:
-        UnknownIdError: a rule names a robot, task, depot or node the environment lacks.
+        UnknownIdError: a rule names a robot, task, depot or node the environment lacks; the
+            message names the statement.
     """
+    from nl2ltl.discourse import read_message
+
     env = Environment(num_agents=num_agents, num_tasks=num_tasks, num_depots=num_depots)
-    return _default().translate(text, env)
+    reading = read_message(text, env, translator=_default())
+    reading.raise_errors()
+    return list(reading.clauses)

@@ -2,14 +2,17 @@
 
 Metrics per command, averaged over the split:
 
-- ``parse_ok``: the translator returned clauses (no error, no unparsable answer);
-- ``schema_ok``: they are valid clause objects with ids inside the environment;
-- ``exact``: canonical JSON equal to the reference (sorted keys, compact; order matters);
+- ``parse_ok``: the translator read every statement (no error, no unparsable answer);
+- ``schema_ok``: that, and the clauses are valid clause objects with ids inside the environment;
+- ``exact``: canonical JSON equal to the reference (sorted keys, compact; order matters). The
+  clauses are those of the message reading (:func:`nl2ltl.discourse.read_message`): a statement
+  the translator refuses is left out and the others still count;
 - ``order_invariant``: the same multiset of clauses;
 - ``semantic``: the conjunction of the predicted clauses is equivalent to the reference's,
   decided by ltlshield (the same rules, however written);
-- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``, or of
-  ``translate_with_confidence`` for a tagger translator: the same work);
+- latency p50 / p95 / mean per command, in milliseconds (wall time of ``read_message``, which
+  splits the message, classifies its statements and runs the translator once per rule
+  statement, on the statements up to it);
 - for a tagger translator, ``unsure_commands``: the share of commands whose confidence is below
   :data:`nl2ltl.translate.UNSURE_BELOW` (where ``nl2ltl translate`` asks for a second look),
   and ``unsure_errors``: the share of the errors among them;
@@ -41,10 +44,10 @@ import numpy as np
 from ltlshield.classify import equivalent
 from ltlshield.clauses import clause_from_dict
 from ltlshield.normal import conjunction
+from nl2ltl.discourse import read_message
 from nl2ltl.schema import (
     AnswerError,
     NL2LTLError,
-    TranslationError,
     canonical_json,
     check_clauses,
     parse_user_message,
@@ -54,7 +57,6 @@ from nl2ltl.translate import (
     TaggerTranslator,
     Translator,
     get_translator,
-    translate_with_confidence,
 )
 
 __all__ = ["evaluate", "load_split", "main", "semantic_match"]
@@ -115,44 +117,35 @@ def evaluate(
     for i, row in enumerate(rows):
         text, env = parse_user_message(row["messages"][1]["content"])
         reference = json.loads(row["messages"][2]["content"])
-        pred: list[dict[str, Any]] | None = None
-        problem = ""
-        unsure = None
         start = time.perf_counter()
-        try:
-            pred, confidence = translate_with_confidence(translator, text, env)
-            if confidence is not None:
-                unsure = confidence < UNSURE_BELOW
-        except AnswerError as err:
-            problem = f"unparsable answer: {err}"
-        except TranslationError as err:
-            problem = f"translation error: {err}"
+        reading = read_message(text, env, translator=translator)
         latencies.append(time.perf_counter() - start)
-        if unsure is not None:
-            counts["unsure"] += unsure
-        if pred is not None:
-            counts["parse_ok"] += 1
-            try:
-                check_clauses(pred, env)
-                counts["schema_ok"] += 1
-            except NL2LTLError as err:
-                problem = f"schema: {err}"
-            exact = canonical_json(pred) == canonical_json(reference)
-            unordered = Counter(canonical_json([c]) for c in pred) == Counter(
-                canonical_json([c]) for c in reference
-            )
-            semantic = not problem and semantic_match(pred, reference)
-            counts["exact"] += exact
-            counts["order_invariant"] += unordered
-            counts["semantic"] += semantic
-        else:
-            exact = False
+        pred = list(reading.clauses)
+        problem = ""
+        if reading.errors:
+            err = reading.errors[0].error
+            kind = "unparsable answer" if isinstance(err, AnswerError) else "translation error"
+            problem = f"{kind}: {err}"
+        unsure = None if reading.confidence is None else reading.confidence < UNSURE_BELOW
+        counts["unsure"] += bool(unsure)
+        counts["parse_ok"] += not reading.errors
+        try:
+            check_clauses(pred, env)
+            counts["schema_ok"] += not reading.errors
+        except NL2LTLError as err:
+            problem = f"schema: {err}"
+        exact = canonical_json(pred) == canonical_json(reference)
+        counts["exact"] += exact
+        counts["order_invariant"] += Counter(canonical_json([c]) for c in pred) == Counter(
+            canonical_json([c]) for c in reference
+        )
+        counts["semantic"] += not problem.startswith("schema") and semantic_match(pred, reference)
         if "kind" in row:
             k = kinds.setdefault(str(row["kind"]), Counter())
             k["commands"] += 1
             k["exact"] += exact
             ref = {canonical_json([c]) for c in reference}
-            k["with_extra_clause"] += any(canonical_json([c]) not in ref for c in pred or [])
+            k["with_extra_clause"] += any(canonical_json([c]) not in ref for c in pred)
         if not exact:
             errors.append(
                 {

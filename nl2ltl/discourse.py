@@ -1,0 +1,470 @@
+"""An operator's message read as a whole: which statements are rules, what later ones correct.
+
+:func:`read_message` is the path every caller of :func:`nl2ltl.translate` takes:
+
+1. The message is cut into statements and each is classified
+   (:func:`nl2ltl.statements.split_statements`): a question, a hypothetical, a preference, a
+   report, a time window or a manner remark is set aside with its reason and never reaches the
+   translator.
+2. A statement that corrects or withdraws an earlier one (:mod:`nl2ltl.corrections`) is
+   applied to the rule statements before it: it cancels them, replaces or narrows their ids,
+   restates them, or turns their precedences around.
+3. The rule statements that are left are read by the translator together, in their order and
+   with their own words between them, so a follow-up ("Same for unit 7", "keep it away from task
+   5 too") still reads the statement it follows. Each clause is credited to the statement that
+   completes it: the first statement from which on every longer run of the statements gives it.
+   A statement the translator refuses (an id the environment lacks) is left out with its error,
+   which names it, and the others are read without it.
+4. Clause-level corrections follow: a reversed statement's precedences are swapped, and a
+   statement that lifts a ban stated earlier in the message ("robot 3 may enter depot 1 again")
+   withdraws those clauses.
+
+Every statement ends up in exactly one place of the :class:`Reading`: it gave clauses
+(``sources``), it was set aside (``skipped``, with a :class:`~nl2ltl.statements.Reason`), it
+corrected another (``corrections``) or it could not be read (``errors``).
+
+>>> from nl2ltl.rules import RuleTranslator
+>>> env = Environment(num_agents=12, num_tasks=30, num_depots=4)
+>>> r = read_message("Robot 6 must stay out of depot 2 - no, depot 3. Is task 4 done?", env,
+...                  translator=RuleTranslator())
+>>> r.clauses, [(s.statement.number, str(s.reason)) for s in r.skipped]
+(({'type': 'safety', 'agent_id': 6, 'node_id': 3},), [(3, 'question')])
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids
+from nl2ltl.rules import WORD_CLASSES
+from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.statements import Reason, Statement, mentions, split_statements
+
+__all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
+
+
+@dataclass(frozen=True, slots=True)
+class Skipped:
+    """A statement that gave no clause, and why."""
+
+    statement: Statement
+    reason: Reason
+
+
+@dataclass(frozen=True, slots=True)
+class Correction:
+    """A statement that changed earlier ones.
+
+    Attributes:
+        statement: the correcting statement.
+        action: ``cancel``, ``replace``, ``narrow``, ``restate``, ``reverse`` or ``lift``
+            (:mod:`nl2ltl.corrections`; ``lift``: a lifted ban withdrew clauses stated earlier).
+        targets: the statements it changed.
+        detail: what it did, in words.
+    """
+
+    statement: Statement
+    action: str
+    targets: tuple[Statement, ...]
+    detail: str
+
+
+@dataclass(frozen=True, slots=True)
+class Misread:
+    """A statement the translator refused; ``error`` names the statement and the problem."""
+
+    statement: Statement
+    error: NL2LTLError
+
+
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """What a message says, statement by statement.
+
+    Attributes:
+        clauses: the clause objects, in the order their statements were first stated.
+        sources: for each clause, the statement it comes from.
+        statements: every statement of the message.
+        skipped: the statements that gave no clause, with the reason, in message order.
+        corrections: the corrections and withdrawals applied, in message order.
+        errors: the statements the translator refused.
+        confidence: the tagger's confidence in its reading of the rule statements
+            (:meth:`nl2ltl.translate.TaggerTranslator.confidence`), None for other translators.
+    """
+
+    clauses: tuple[dict[str, Any], ...]
+    sources: tuple[Statement, ...]
+    statements: tuple[Statement, ...]
+    skipped: tuple[Skipped, ...] = ()
+    corrections: tuple[Correction, ...] = ()
+    errors: tuple[Misread, ...] = ()
+    confidence: float | None = None
+
+    def raise_errors(self) -> None:
+        """Raise the first statement's error, if any (it names the statement)."""
+        if self.errors:
+            raise self.errors[0].error
+
+    def to_dict(self) -> dict[str, Any]:
+        """The reading as JSON-ready data."""
+        return {
+            "clauses": [dict(c) for c in self.clauses],
+            "sources": [s.number for s in self.sources],
+            "skipped": [
+                {"statement": s.statement.number, "text": s.statement.text, "reason": str(s.reason)}
+                for s in self.skipped
+            ],
+            "corrections": [
+                {
+                    "statement": c.statement.number,
+                    "text": c.statement.text,
+                    "action": c.action,
+                    "targets": [t.number for t in c.targets],
+                    "detail": c.detail,
+                }
+                for c in self.corrections
+            ],
+            "errors": [
+                {"statement": e.statement.number, "text": e.statement.text, "error": str(e.error)}
+                for e in self.errors
+            ],
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class _Slot:
+    """A rule statement on its way to the translator: its text as corrected so far."""
+
+    statement: Statement
+    text: str
+    reversed: bool = False
+    changed_by: tuple[Statement, ...] = field(default=())
+
+
+def read_message(text: str, env: Environment, *, translator: Any = None) -> Reading:
+    """Read an operator's message (see the module's docstring).
+
+    Args:
+        text: the message.
+        env: the environment its ids refer to.
+        translator: what reads the rule statements (anything with ``translate(text, env)``);
+            None: the shipped default (:func:`nl2ltl.translate.get_translator`).
+
+    Returns:
+        The :class:`Reading`. A statement the translator refuses is in ``errors``; nothing is
+        raised for it (:meth:`Reading.raise_errors` does).
+    """
+    if not isinstance(env, Environment):
+        raise TypeError(f"env must be an Environment, got {type(env).__name__}")
+    from nl2ltl.translate import get_translator
+
+    reader = get_translator("default") if translator is None else translator
+    if not callable(getattr(reader, "translate", None)):
+        raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
+    statements = split_statements(text)
+    slots: list[_Slot] = []
+    skipped: list[Skipped] = []
+    corrections: list[Correction] = []
+    for s in statements:
+        directive = parse_directive(s.text)
+        if directive is not None:
+            done = _apply(directive, s, slots, skipped)
+            if done is not None:
+                corrections.append(done)
+            elif directive.kind == "restate" and s.reason is None:
+                slots.append(_Slot(s, s.text))  # "Correction: ..." with nothing before it
+            else:
+                skipped.append(Skipped(s, Reason.UNRESOLVED))
+        elif s.reason is not None:
+            skipped.append(Skipped(s, s.reason))
+        else:
+            slots.append(_Slot(s, s.text))
+
+    clauses, owners, errors, confidence = _read_slots(
+        slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
+    )
+    if any(_lifted_pairs(slot.text, env) & {_key(c) for c in clauses} for slot in slots):
+        clauses, owners, errors, confidence = _read_slots(
+            slots, text, len(statements), env, reader, exact=True
+        )  # which ban came first decides what the lift withdraws
+
+    out: list[tuple[dict[str, Any], _Slot]] = []
+    for c, owner in zip(clauses, owners, strict=True):
+        if owner.reversed:
+            if c["type"] != "sequential":
+                continue  # a safety rule has no other way round: withdrawn
+            c = {**c, "predecessor_task_id": c["successor_task_id"],
+                 "successor_task_id": c["predecessor_task_id"]}  # fmt: skip
+        out.append((c, owner))
+    gave = {id(o) for _, o in out}
+    for slot in _kept(slots, errors):
+        if id(slot) in gave:
+            continue
+        lifted = _lift(slot, out, env)
+        if lifted is not None:
+            out = [(c, o) for c, o in out if _key(c) not in lifted[0]]
+            corrections.append(lifted[1])
+        else:
+            skipped.append(Skipped(slot.statement, _no_clause_reason(slot.text)))
+    seen: set[tuple[Any, ...]] = set()
+    final: list[tuple[dict[str, Any], _Slot]] = []
+    for c, o in out:
+        if _key(c) not in seen and c.get("predecessor_task_id", -1) != c.get("successor_task_id"):
+            seen.add(_key(c))
+            final.append((c, o))
+    return Reading(
+        clauses=tuple(c for c, _ in final),
+        sources=tuple(o.statement for _, o in final),
+        statements=statements,
+        skipped=tuple(sorted(skipped, key=lambda k: k.statement.number)),
+        corrections=tuple(sorted(corrections, key=lambda k: k.statement.number)),
+        errors=tuple(errors),
+        confidence=confidence,
+    )
+
+
+def _read_slots(
+    slots: list[_Slot], text: str, total: int, env: Environment, reader: Any, *, exact: bool
+) -> tuple[list[dict[str, Any]], list[_Slot], list[Misread], float | None]:
+    """The translator's clauses of the rule statements, the statement each is credited to, the
+    statements it refused and its confidence.
+
+    The statements are read together once; each clause is credited to the last statement that
+    names its ids (all of them if one does, else any). Where the credit decides clauses (a
+    reversal, a lifted ban) or a statement is refused, they are read run by run instead: the
+    first statement, the first two, and so on, a refused statement left out of the runs after
+    it; a clause is then credited to the first statement from which on every run gives it.
+    """
+    from nl2ltl.translate import translate_with_confidence
+
+    if not slots:
+        return [], [], [], None
+    if not exact:
+        try:
+            got, conf = translate_with_confidence(reader, _join(text, slots, total), env)
+        except (TranslationError, AnswerError):
+            pass  # find the statement it came from, run by run
+        else:
+            named = [_ids_named(slot.text, env) for slot in slots]
+            return got, [slots[_credit_by_ids(c, named, env)] for c in got], [], conf
+    kept: list[_Slot] = []
+    runs: list[list[dict[str, Any]]] = []
+    errors: list[Misread] = []
+    confidence: float | None = None
+    for slot in slots:
+        try:
+            got, conf = translate_with_confidence(reader, _join(text, [*kept, slot], total), env)
+        except (TranslationError, AnswerError) as err:
+            errors.append(Misread(slot.statement, _naming(err, slot.statement)))
+            continue
+        kept.append(slot)
+        runs.append(got)
+        confidence = conf
+    clauses = runs[-1] if runs else []
+    return clauses, [kept[_credit(c, runs)] for c in clauses], errors, confidence
+
+
+def _kept(slots: list[_Slot], errors: list[Misread]) -> list[_Slot]:
+    refused = {e.statement.number for e in errors}
+    return [s for s in slots if s.statement.number not in refused]
+
+
+_DIGITS = re.compile(r"(?<![\w#.:])#?(\d+)\b(?![:.]\d|\s*%)")
+
+
+def _ids_named(text: str, env: Environment) -> set[tuple[str, int]]:
+    """The ``(kind, id)`` a statement names: its mentions, and bare numbers after a mention
+    taking its kind ("task 8, then 9"); a task or depot also as its node."""
+    found = mentions(text)
+    out: set[tuple[str, int]] = set()
+    for m in found:
+        out.update((m.kind, i) for i in m.ids)
+    for d in _DIGITS.finditer(text):
+        before = [m for m in found if m.start <= d.start()]
+        if before and before[-1].end <= d.start():
+            out.add((before[-1].kind, int(d.group(1))))
+    nodes = {("node", i + env.num_depots) for k, i in out if k == "task"}
+    nodes |= {("node", i) for k, i in out if k in ("depot", "node")}
+    return out | nodes
+
+
+def _clause_ids(clause: dict[str, Any]) -> list[tuple[str, int]]:
+    if clause["type"] == "sequential":
+        return [("task", clause["predecessor_task_id"]), ("task", clause["successor_task_id"])]
+    return [("robot", clause["agent_id"]), ("node", clause["node_id"])]
+
+
+def _credit_by_ids(
+    clause: dict[str, Any], named: list[set[tuple[str, int]]], env: Environment
+) -> int:
+    """The last statement that names all of the clause's ids, else the last naming any, else
+    the last statement."""
+    ids = _clause_ids(clause)
+    for test in (all, any):
+        hits = [k for k, n in enumerate(named) if test(i in n for i in ids)]
+        if hits:
+            return hits[-1]
+    return len(named) - 1
+
+
+def _key(clause: dict[str, Any]) -> tuple[Any, ...]:
+    return tuple(sorted(clause.items()))
+
+
+def _credit(clause: dict[str, Any], runs: list[list[dict[str, Any]]]) -> int:
+    """The first run from which on every run has ``clause`` (the last run has it)."""
+    k = len(runs) - 1
+    key = _key(clause)
+    while k > 0 and key in {_key(c) for c in runs[k - 1]}:
+        k -= 1
+    return k
+
+
+def _join(text: str, slots: list[_Slot], total: int) -> str:
+    """The rule statements' texts as one message: with the words between them where they were
+    neighbours, else after a full stop. Unchanged and all kept, that is the message itself."""
+    if not slots:
+        return ""
+    parts = [text[: slots[0].statement.start]] if slots[0].statement.number == 1 else []
+    for a, b in zip(slots, slots[1:], strict=False):
+        parts.append(a.text)
+        if b.statement.number == a.statement.number + 1:
+            parts.append(text[a.statement.end : b.statement.start])
+        else:
+            parts.append(" " if re.search(r"[.!?;:]\W*$", a.text) else ". ")
+    parts.append(slots[-1].text)
+    if slots[-1].statement.number == total:
+        parts.append(text[slots[-1].statement.end :])
+    return "".join(parts)
+
+
+def _naming(err: NL2LTLError, s: Statement) -> NL2LTLError:
+    """``err`` again, its message naming the statement it came from."""
+    if isinstance(err, UnknownIdError):
+        named: NL2LTLError = UnknownIdError(err.kind, err.id, err.limit, where=str(s))
+    elif isinstance(err, AnswerError):
+        named = AnswerError(f"{s}: {err}")
+    else:
+        named = TranslationError(f"{s}: {err}")
+    named.__cause__ = err
+    return named
+
+
+# -- corrections ----------------------------------------------------------------------------
+
+
+def _apply(
+    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped]
+) -> Correction | None:
+    """Apply a directive to the rule statements before it (in place); None if it finds none."""
+    if not slots:
+        return None
+    if d.kind == "cancel":
+        targets = _cancel_targets(d, slots)
+        if not targets:
+            return None
+        for t in targets:
+            slots.remove(t)
+            skipped.append(Skipped(t.statement, Reason.CANCELLED))
+        return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
+    if d.kind == "reverse":
+        k = len(slots) - 1
+        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
+    if d.kind == "restate":
+        ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+        sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        k = sharing[-1] if sharing else len(slots) - 1
+        old = slots[k]
+        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+    for k in range(len(slots) - 1, -1, -1):
+        old = slots[k]
+        if d.kind == "replace":
+            new = replace_ids(old.text, d.new, d.body, d.old)
+        else:
+            new = narrow_ids(old.text, d.new)
+        if new is None:
+            continue
+        if new == "":
+            del slots[k]
+            skipped.append(Skipped(old.statement, Reason.CANCELLED))
+            return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+    return None
+
+
+def _ids_of(text: str) -> set[tuple[bool, int]]:
+    return {(m.kind == "robot", i) for m in mentions(text) for i in m.ids}
+
+
+def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
+    """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    found = []
+    for t in slots:
+        ms = mentions(t.text)
+        if named and not named <= _ids_of(t.text):
+            continue
+        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
+            continue
+        robots = any(m.kind == "robot" for m in ms)
+        if d.family == "safety" and not robots:
+            continue
+        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
+            continue
+        found.append(t)
+    if d.every or not found:
+        return found
+    return [found[0] if d.first else found[-1]]
+
+
+#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
+#: "after all", "is now allowed", "lifted".
+_LIFT = re.compile(
+    WORD_CLASSES["lift"].pattern
+    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+)
+
+
+def _lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses (as :func:`_key`) a statement lifts the ban of, if it says so plainly
+    ("robot 3 may enter depot 1 again"); empty if it lifts none."""
+    low = text.lower()
+    if not _LIFT.search(low) or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+        return set()
+    ms = mentions(text)
+    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
+    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    return {_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes}
+
+
+def _lift(
+    slot: _Slot, out: list[tuple[dict[str, Any], _Slot]], env: Environment
+) -> tuple[set[tuple[Any, ...]], Correction] | None:
+    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
+    lifts none."""
+    pairs = _lifted_pairs(slot.text, env)
+    gone = {
+        _key(c) for c, o in out if o.statement.number < slot.statement.number and _key(c) in pairs
+    }
+    if not gone:
+        return None
+    targets = tuple(dict.fromkeys(o.statement for c, o in out if _key(c) in gone))
+    n = len(gone)
+    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
+
+
+def _no_clause_reason(text: str) -> Reason:
+    """Why a statement the translator read gave no clause."""
+    low = text.lower()
+    if not mentions(text):
+        return Reason.NO_IDS
+    if WORD_CLASSES["lift"].search(low):
+        return Reason.LIFTED
+    if WORD_CLASSES["permit"].search(low) and not WORD_CLASSES["neg"].search(low):
+        return Reason.PERMISSION
+    return Reason.NO_RULE
