@@ -10,11 +10,17 @@ them into the paper's clause objects; it runs on a CPU in a few milliseconds.
 [{'type': 'sequential', 'predecessor_task_id': 4, 'successor_task_id': 9},
  {'type': 'safety', 'agent_id': 2, 'node_id': 1}]
 
+:func:`translate` reads a message as a whole (:func:`read_message`): statements that are not
+hard rules (questions, hypotheticals, preferences, reports, time windows, remarks on manner) give
+no clause, and later statements correct or withdraw earlier ones; the :class:`Reading` says
+which statement gave what, and why the others gave nothing (a :class:`Reason`).
+
 The package's top-level modules are the runtime: the clause schema (:mod:`~nl2ltl.schema`),
 tokens and decoding (:mod:`~nl2ltl.tagging`), ranges of ids (:mod:`~nl2ltl.ranges`), the rule
-baseline (:mod:`~nl2ltl.rules`) and its word classes (:mod:`~nl2ltl.lexicon`), the network
-(:mod:`~nl2ltl.model`) and its word vectors (:mod:`~nl2ltl.vectors`), the optional encoder and
-language-model translators (:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the translators by name
+baseline (:mod:`~nl2ltl.rules`) and its word classes (:mod:`~nl2ltl.lexicon`), the message
+reading (:mod:`~nl2ltl.statements`, :mod:`~nl2ltl.corrections`, :mod:`~nl2ltl.discourse`), the
+network (:mod:`~nl2ltl.model`) and its word vectors (:mod:`~nl2ltl.vectors`), the optional
+encoder and language-model translators (:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the translators by name
 (:mod:`~nl2ltl.translate`) and the command line (:mod:`~nl2ltl.cli`). Above it, and never read
 by it: :mod:`nl2ltl.corpus` (the generated corpus), :mod:`nl2ltl.training` (the taggers'
 training, the word-vector builder, the evaluation) and :mod:`nl2ltl.llm` (fine-tuning language
@@ -28,6 +34,7 @@ from typing import TYPE_CHECKING
 from ltlshield.lazy import lazy_package
 
 if TYPE_CHECKING:  # what `from nl2ltl import X` gives; imported on first use (below)
+    from nl2ltl.discourse import Reading, read_message
     from nl2ltl.schema import (
         SYSTEM_PROMPT,
         AnswerError,
@@ -42,6 +49,7 @@ if TYPE_CHECKING:  # what `from nl2ltl import X` gives; imported on first use (b
         clause_to_ltl,
         parse_answer,
     )
+    from nl2ltl.statements import Reason
     from nl2ltl.translate import TaggerTranslator, Translator, get_translator, translate
 
 __all__ = [
@@ -49,6 +57,8 @@ __all__ = [
     "AnswerError",
     "Environment",
     "NL2LTLError",
+    "Reading",
+    "Reason",
     "TaggerTranslator",
     "TranslationError",
     "Translator",
@@ -60,6 +70,7 @@ __all__ = [
     "clause_to_ltl",
     "get_translator",
     "parse_answer",
+    "read_message",
     "translate",
 ]
 
@@ -78,6 +89,9 @@ _MODULE_OF = {
     "clause_in_words": "nl2ltl.schema",
     "clause_to_ltl": "nl2ltl.schema",
     "parse_answer": "nl2ltl.schema",
+    "Reading": "nl2ltl.discourse",
+    "read_message": "nl2ltl.discourse",
+    "Reason": "nl2ltl.statements",
     "TaggerTranslator": "nl2ltl.translate",
     "Translator": "nl2ltl.translate",
     "get_translator": "nl2ltl.translate",

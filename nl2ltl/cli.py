@@ -2,6 +2,7 @@
 
     nl2ltl translate --agents 36 --tasks 100 --depots 6 "Robot 3 must never enter task 12."
     nl2ltl translate --agents 36 --tasks 100 --depots 6 --json "..."
+    nl2ltl translate --agents 36 --tasks 100 --depots 6 --reading "..."
     robosched gen --tier 1 --seed 1 -o inst.json
     nl2ltl translate --instance inst.json --confirm -o rules.ltl "..."
     robosched run --tier 1 --spec rules.ltl
@@ -16,9 +17,19 @@ of the paper) and writes the accepted ones as a spec file that ``ltlshield check
 ``robosched run --spec`` read. The file records the environment, so that ``robosched run``
 refuses it for instances of other sizes, where its node ids would name other places.
 
+The message is read as a whole (:func:`nl2ltl.discourse.read_message`). The statements that
+gave no clause are listed with the reason ("not translated:", after the clauses; on standard
+error with ``--json``), and so are the corrections applied ("corrections:"); ``--confirm``
+shows them before it asks about the clauses. ``--reading`` prints all of it as one JSON object
+(``clauses``, ``sources``, ``skipped``, ``corrections``, ``errors``); ``--json`` still prints
+the plain list of clause objects. A statement the translator refuses (an id the environment
+lacks) is named on standard error, the others are still shown (and offered), and the exit
+status is 2.
+
 When the shipped translator is unsure of a command (its ``confidence`` is below
 ``nl2ltl.translate.UNSURE_BELOW``), a note on standard error asks for a second look: a rule it
-missed has no clause to reject. Exit status: 0 ok, 1 nothing accepted, 2 usage or input error.
+missed has no clause to reject. Exit status: 0 ok, 1 nothing accepted, 2 usage or input error
+(a statement that could not be read included).
 """
 
 from __future__ import annotations
@@ -29,11 +40,12 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TextIO
 
 from ltlshield.console import quiet_broken_pipe
 
 if TYPE_CHECKING:
+    from nl2ltl.discourse import Reading
     from nl2ltl.schema import Environment
 
 # The clause schema and the translators are imported by the command that needs them, so that
@@ -57,6 +69,12 @@ def _parser() -> argparse.ArgumentParser:
         help="default, rules, tagger:PATH, encoder:FOLDER, mix:A+B, hf:PATH",
     )
     t.add_argument("--json", action="store_true", help="print the clause objects as JSON")
+    t.add_argument(
+        "--reading",
+        action="store_true",
+        help="print the whole reading as JSON: clauses, their statements, the statements "
+        "that gave none and why, corrections and errors",
+    )
     t.add_argument("--confirm", action="store_true", help="accept or reject each clause")
     t.add_argument("-o", "--output", default=None, help="spec file for the accepted clauses")
     return p
@@ -132,26 +150,40 @@ def _instance_sizes(path: str | Path) -> dict[str, int]:
 
 
 def _translate(args: argparse.Namespace) -> int:
+    if args.reading and args.confirm:
+        raise _UsageError("--reading prints the reading; with --confirm, use --json")
     env = _environment(args)  # a usage error first, before the translator loads
 
+    from nl2ltl.discourse import read_message
     from nl2ltl.schema import clause_in_words, clause_to_ltl
-    from nl2ltl.translate import get_translator, translate_with_confidence
+    from nl2ltl.translate import get_translator
 
     text = sys.stdin.read() if args.text == "-" else args.text
-    clauses, confidence = translate_with_confidence(get_translator(args.translator), text, env)
+    reading = read_message(text, env, translator=get_translator(args.translator))
+    clauses = list(reading.clauses)
+    status = 2 if reading.errors else 0
+    if args.reading:
+        print(json.dumps(reading.to_dict(), indent=1))
+        _errors(reading)
+        _second_look(reading.confidence)
+        return status
     if args.json and not args.confirm:
         print(json.dumps(clauses, indent=1))
-        _second_look(confidence)
-        return 0
+        _notes(reading, sys.stderr)
+        _errors(reading)
+        _second_look(reading.confidence)
+        return status
     if not clauses:
         print("no constraint found in the text", file=sys.stderr)
     for i, c in enumerate(clauses, 1):
         print(f"{i}. {clause_in_words(c, env)}\n   {clause_to_ltl(c)}")
-    _second_look(confidence)
+    _notes(reading, sys.stdout)
+    _errors(reading)
+    _second_look(reading.confidence)
     if not args.confirm:
         if args.output:
             _write(args.output, clauses, text, env)
-        return 0
+        return status
     accepted = []
     for i, c in enumerate(clauses, 1):
         if _ask(f"accept clause {i}? [y/N] ", sys.stdin.readline, sys.stderr.write):
@@ -159,11 +191,34 @@ def _translate(args: argparse.Namespace) -> int:
     out = args.output or "accepted.ltl"
     if not accepted:
         print("nothing accepted; no file written", file=sys.stderr)
-        return 1
+        return status or 1
     _write(out, accepted, text, env)
     if args.json:
         print(json.dumps(accepted, indent=1))
-    return 0
+    return status
+
+
+def _notes(reading: Reading, stream: TextIO) -> None:
+    """The statements that gave no clause, with the reason, and the corrections applied."""
+    if reading.skipped:
+        print("not translated:", file=stream)
+        for k in reading.skipped:
+            print(f"  {k.statement}: {k.reason.words}", file=stream)
+    if reading.corrections:
+        print("corrections:", file=stream)
+        for c in reading.corrections:
+            targets = ", ".join(str(t.number) for t in c.targets)
+            s = "s" if len(c.targets) > 1 else ""
+            print(f"  {c.statement}: {c.action} statement{s} {targets}: {c.detail}", file=stream)
+
+
+def _errors(reading: Reading) -> None:
+    """Each statement the translator refused, on standard error (the others were read)."""
+    for e in reading.errors:
+        print(f"nl2ltl translate: {e.error}", file=sys.stderr)
+    if reading.errors:
+        print("nl2ltl translate: the other statements were read; fix the statement(s) above "
+              "and translate again", file=sys.stderr)  # fmt: skip
 
 
 def _second_look(confidence: float | None) -> None:

@@ -16,6 +16,11 @@ something of its own. The kinds, and what each does to the rule statements befor
   and a task, depot or node replaces any place. The target keeps its place in the message.
 - ``narrow`` ("- not robot 4", "actually, except robot 4"): those ids are taken out of the
   target's mention that holds them; a mention left empty withdraws the target.
+- ``widen`` ("Robot 5 too.", "Add depot 2 to that."): a statement of nothing but ids and
+  "too", "as well" or "add" puts them into the last mention of their kind in the target, the
+  latest rule statement with one ("Robot 3 must avoid depot 1. Robot 5 too." reads as "robots 3
+  and 5 must avoid depot 1"). Other follow-ups ("Same for unit 7", "Also robot 5") are left to
+  the translator, which reads the statements together.
 - ``restate`` ("Correction: robot 4 must avoid depot 3", "no, task 6 before task 5"): a whole
   rule after a correction word replaces the target (the latest rule statement sharing an id with
   it, else the latest rule statement), in the target's place.
@@ -41,9 +46,16 @@ from typing import Literal
 
 from nl2ltl.statements import Mention, mentions
 
-__all__ = ["Directive", "narrow_ids", "parse_directive", "replace_ids", "write_mention"]
+__all__ = [
+    "Directive",
+    "narrow_ids",
+    "parse_directive",
+    "replace_ids",
+    "widen_ids",
+    "write_mention",
+]
 
-Kind = Literal["cancel", "replace", "narrow", "restate", "reverse"]
+Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
 _INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\s,.]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
@@ -71,9 +83,14 @@ _CANCEL_WEAK = re.compile(
 )
 _CANCEL_PASSIVE = re.compile(
     r"\b(?:that|this|it|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request))\s+(?:is|was|has been)\s+(?:cancel+ed|void"
-    r"|withdrawn|off|scrapped|dropped)\b|\b(?:that|this|the (?:last|previous) (?:one|rule))"
-    r" (?:no longer applies|doesn'?t apply)"
+    r"|ordering|sequence|constraint|line|request))\s+(?:(?:is|was|has been)\s+(?:cancel+ed|void"
+    r"|withdrawn|off|scrapped|dropped)\b|no longer applies|(?:doesn'?t|does not) apply)"
+)
+#: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
+_WIDEN = re.compile(r"\b(?:too|as well|add|added|include|included)\b")
+_WIDEN_WORDS = re.compile(
+    r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
+    r"|them)|is|are|please)\b"
 )
 _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
@@ -83,10 +100,14 @@ _REVERSE = re.compile(
 )
 _ALL = re.compile(r"\b(?:all|everything|every|both|each)\b")
 _FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
-_BAN = re.compile(r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-                  r"|avoid\w*|block|lock-?out)\b")
-_ORDERING = re.compile(r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-                       r"|dependency|before|after)\b")
+_BAN = re.compile(
+    r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
+    r"|avoid\w*|block|lock-?out)\b"
+)
+_ORDERING = re.compile(
+    r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
+    r"|dependency|before|after)\b"
+)
 _PLACE_WORD = {
     "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
     "task": re.compile(r"\b(?:tasks?|jobs?|deliver(?:y|ies))\b(?!\s*#?\d)"),
@@ -114,11 +135,12 @@ class Directive:
     """What a correcting statement asks for.
 
     Attributes:
-        kind: ``cancel``, ``replace``, ``narrow``, ``restate`` or ``reverse``.
+        kind: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate`` or ``reverse``.
         body: the statement's text after its correction words (lower-cased): for ``restate``
             the rule that stands in the target's place, for ``replace`` and ``narrow`` where
             ``new`` and ``old`` point.
-        new: the mentions that come in (``replace``) or go out (``narrow``) of the target.
+        new: the mentions that come in (``replace``, ``widen``) or go out (``narrow``) of the
+            target.
         old: the mentions they replace, when the statement says ("..., not depot 2").
         every: a cancel of every matching statement ("everything about robot 4").
         first: a cancel of the first matching statement ("the first rule").
@@ -160,6 +182,9 @@ def parse_directive(text: str) -> Directive | None:
         return _cancel(low)
     strong = _STRONG.match(low)
     cue = strong or _WEAK.match(low)
+    widen = cue is None and _WIDEN.search(low) and mentions(low)
+    if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
+        return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         narrow = _NARROW.match(low)
         if narrow and mentions(low) and _only_ids(low[narrow.end() :]):
@@ -218,8 +243,10 @@ def _cancel(low: str) -> Directive:
 
 
 def _plural(kind: str, n: int) -> str:
-    return kind if n == 1 else {"robot": "robots", "task": "tasks", "depot": "depots"}.get(
-        kind, "nodes"
+    return (
+        kind
+        if n == 1
+        else {"robot": "robots", "task": "tasks", "depot": "depots"}.get(kind, "nodes")
     )
 
 
@@ -255,6 +282,36 @@ def replace_ids(
             at = min(k for k, i in enumerate(spot.ids) if i in gone)
             ids[at:at] = [i for m in incoming for i in m.ids]
             words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
+        edits.append((spot.start, spot.end, words))
+    return rewrite(text, edits)
+
+
+def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
+    """``text`` with the ids of ``more`` added to the last mention of their kind (robots to
+    robots, places to places), or None if it has none."""
+    edits: list[tuple[int, int, str]] = []
+    targets = mentions(text)
+    for robots in (True, False):
+        extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
+        same = [m for m in targets if (m.kind == "robot") == robots]
+        if not extra:
+            continue
+        if not same:
+            return None
+        spot = same[-1]
+        kind = (
+            spot.kind
+            if all(m.kind == spot.kind for m in more if (m.kind == "robot") == robots)
+            else None
+        )
+        if kind is None:  # "avoid depot 1. Task 5 too.": a list of two kinds of place
+            words = (
+                text[spot.start : spot.end]
+                + " and "
+                + " and ".join(write_mention(m.kind, m.ids) for m in more if m.is_place)
+            )
+        else:
+            words = write_mention(kind, tuple(dict.fromkeys((*spot.ids, *extra))))
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)
 

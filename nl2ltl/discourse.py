@@ -33,11 +33,12 @@ corrected another (``corrections``) or it could not be read (``errors``).
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids
+from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
 from nl2ltl.statements import Reason, Statement, mentions, split_statements
@@ -59,7 +60,8 @@ class Correction:
 
     Attributes:
         statement: the correcting statement.
-        action: ``cancel``, ``replace``, ``narrow``, ``restate``, ``reverse`` or ``lift``
+        action: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate``, ``reverse`` or
+            ``lift``
             (:mod:`nl2ltl.corrections`; ``lift``: a lifted ban withdrew clauses stated earlier).
         targets: the statements it changed.
         detail: what it did, in words.
@@ -328,7 +330,7 @@ def _join(text: str, slots: list[_Slot], total: int) -> str:
     if not slots:
         return ""
     parts = [text[: slots[0].statement.start]] if slots[0].statement.number == 1 else []
-    for a, b in zip(slots, slots[1:], strict=False):
+    for a, b in itertools.pairwise(slots):
         parts.append(a.text)
         if b.statement.number == a.statement.number + 1:
             parts.append(text[a.statement.end : b.statement.start])
@@ -384,6 +386,8 @@ def _apply(
         old = slots[k]
         if d.kind == "replace":
             new = replace_ids(old.text, d.new, d.body, d.old)
+        elif d.kind == "widen":
+            new = widen_ids(old.text, d.new)
         else:
             new = narrow_ids(old.text, d.new)
         if new is None:

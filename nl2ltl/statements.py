@@ -38,7 +38,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from nl2ltl.rules import TASK_WORDS
 
@@ -53,7 +53,7 @@ __all__ = [
 ]
 
 
-class Reason(str, Enum):
+class Reason(StrEnum):
     """Why a statement gave no clause."""
 
     QUESTION = "question"
@@ -75,6 +75,27 @@ class Reason(str, Enum):
 
     def __str__(self) -> str:
         return self.value
+
+    @property
+    def words(self) -> str:
+        """The reason in a few words, for people."""
+        return _WORDS[self]
+
+
+_WORDS = {
+    Reason.QUESTION: "a question",
+    Reason.HYPOTHETICAL: "a hypothetical or a condition",
+    Reason.PREFERENCE: "a preference, not a hard rule",
+    Reason.REPORT: "a report of what happened",
+    Reason.TIME_WINDOW: "a time window or schedule (clauses hold at all times)",
+    Reason.MANNER: "a remark on manner or speed",
+    Reason.NO_IDS: "names no robot, task, depot or node",
+    Reason.PERMISSION: "a permission",
+    Reason.LIFTED: "a lifted ban",
+    Reason.NO_RULE: "no rule found in it",
+    Reason.CANCELLED: "withdrawn by a later statement",
+    Reason.UNRESOLVED: "a correction that matches no earlier rule",
+}
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,7 +203,10 @@ CORRECTION_START = re.compile(
     r"|(?:the )?other way (?:round|around)|swap\b|flip\b|reverse\b)"
 )
 
-_LEAD = r"^(?:(?:ok|okay|so|and|also|now|hey|hi|btw|by the way|oh|one more thing|quick question)\b[\s,:;!-]*)*"
+_LEAD = (
+    r"^(?:(?:ok|okay|so|and|also|now|hey|hi|btw|by the way|oh|one more thing|quick question)"
+    r"\b[\s,:;!-]*)*"
+)
 _INTERROGATIVE = re.compile(
     _LEAD + r"(?:quick question\b|question\b|is|are|was|were|am|can|could|should|would|will|shall"
     r"|do|does|did|has|have|had|may|might|must|why|what|when|where|which|who|whom|whose|how"
@@ -195,8 +219,10 @@ _REQUEST = re.compile(
     r"(?:please\s+|kindly\s+|just\s+|also\s+)*(?!tell|check|confirm|let me|say|find|see|explain"
     r"|remind|look|verify|think|know|clarify|help me|remember)\w+"
 )
-_TAG = re.compile(r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
-                  r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$")
+_TAG = re.compile(
+    r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
+    r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$"
+)
 _INDIRECT_QUESTION = re.compile(
     _LEAD + r"(?:i (?:was )?wonder(?:ing)?|do you know|does anyone know|can someone tell me"
     r"|i'?m not sure (?:if|whether)|not sure (?:if|whether))\b"
@@ -291,7 +317,8 @@ _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fi
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*"
-    r"|,\s*(?=(?:no,|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b|correction\b))",
+    r"|,\s*(?=(?:no,|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
+    r"|correction\b))",
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
@@ -325,7 +352,7 @@ def _clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.HYPOTHETICAL
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
-    past = _PAST_TIME.search(low) and _PAST_VERB.search(low) or _INCIDENT.search(low)
+    past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
     return None
@@ -416,9 +443,9 @@ def _scopes_over_sentence(reason: Reason | None, clause: str) -> bool:
     return reason in (Reason.PREFERENCE, Reason.HYPOTHETICAL)
 
 
-def _clauses(text: str, a: int, b: int, reason_of_whole: Reason | None) -> list[
-    tuple[int, int, Reason | None]
-]:
+def _clauses(
+    text: str, a: int, b: int, reason_of_whole: Reason | None
+) -> list[tuple[int, int, Reason | None]]:
     """A statement as one piece with its reason, or cut into clauses where only some of them
     are not rules and those name ids of their own."""
     if reason_of_whole is not None or CORRECTION_START.match(_lower(text[a:b])):
@@ -464,7 +491,8 @@ def split_statements(text: str) -> tuple[Statement, ...]:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     out: list[Statement] = []
     for a, b in _sentences(text):
-        for x, y in _soft_cuts(text, a, b):
+        lead = _HYPOTHETICAL_LEAD.match(_lower(text[a:b]))  # "Suppose ...; then ...": one
+        for x, y in [(a, b)] if lead else _soft_cuts(text, a, b):
             for c, d, reason in _clauses(text, x, y, _sentence_reason(_lower(text[x:y]))):
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
     return tuple(out)
