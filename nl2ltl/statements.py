@@ -494,5 +494,6 @@ def split_statements(text: str) -> tuple[Statement, ...]:
         lead = _HYPOTHETICAL_LEAD.match(_lower(text[a:b]))  # "Suppose ...; then ...": one
         for x, y in [(a, b)] if lead else _soft_cuts(text, a, b):
             for c, d, reason in _clauses(text, x, y, _sentence_reason(_lower(text[x:y]))):
+                c, d = _strip(text, c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
     return tuple(out)
