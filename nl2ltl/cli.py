@@ -173,7 +173,7 @@ def _translate(args: argparse.Namespace) -> int:
         _errors(reading)
         _second_look(reading.confidence)
         return status
-    if not clauses:
+    if not clauses and not reading.errors:
         print("no constraint found in the text", file=sys.stderr)
     for i, c in enumerate(clauses, 1):
         print(f"{i}. {clause_in_words(c, env)}\n   {clause_to_ltl(c)}")
@@ -216,7 +216,7 @@ def _errors(reading: Reading) -> None:
     """Each statement the translator refused, on standard error (the others were read)."""
     for e in reading.errors:
         print(f"nl2ltl translate: {e.error}", file=sys.stderr)
-    if reading.errors:
+    if reading.errors and len(reading.statements) > len(reading.errors):
         print("nl2ltl translate: the other statements were read; fix the statement(s) above "
               "and translate again", file=sys.stderr)  # fmt: skip
 

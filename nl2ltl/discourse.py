@@ -36,7 +36,7 @@ from __future__ import annotations
 import itertools
 import re
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Protocol
 
 from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
 from nl2ltl.rules import WORD_CLASSES
@@ -44,6 +44,13 @@ from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationErro
 from nl2ltl.statements import Reason, Statement, mentions, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
+
+
+class Translator(Protocol):
+    """What reads the rule statements (:class:`nl2ltl.translate.Translator`: this module sits
+    below :mod:`nl2ltl.translate`, whose ``translate`` reads messages through it)."""
+
+    def translate(self, text: str, env: Environment) -> list[dict[str, Any]]: ...
 
 
 @dataclass(frozen=True, slots=True)
@@ -145,14 +152,15 @@ class _Slot:
     changed_by: tuple[Statement, ...] = field(default=())
 
 
-def read_message(text: str, env: Environment, *, translator: Any = None) -> Reading:
+def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
     """Read an operator's message (see the module's docstring).
 
     Args:
         text: the message.
         env: the environment its ids refer to.
-        translator: what reads the rule statements (anything with ``translate(text, env)``);
-            None: the shipped default (:func:`nl2ltl.translate.get_translator`).
+        translator: what reads the rule statements: anything with ``translate(text, env)``,
+            such as ``nl2ltl.get_translator("default")``; its ``translate_with_confidence``,
+            where it has one, gives the reading's confidence.
 
     Returns:
         The :class:`Reading`. A statement the translator refuses is in ``errors``; nothing is
@@ -160,9 +168,7 @@ def read_message(text: str, env: Environment, *, translator: Any = None) -> Read
     """
     if not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment, got {type(env).__name__}")
-    from nl2ltl.translate import get_translator
-
-    reader = get_translator("default") if translator is None else translator
+    reader = translator
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
     statements = split_statements(text)
@@ -228,7 +234,7 @@ def read_message(text: str, env: Environment, *, translator: Any = None) -> Read
 
 
 def _read_slots(
-    slots: list[_Slot], text: str, total: int, env: Environment, reader: Any, *, exact: bool
+    slots: list[_Slot], text: str, total: int, env: Environment, reader: Translator, *, exact: bool
 ) -> tuple[list[dict[str, Any]], list[_Slot], list[Misread], float | None]:
     """The translator's clauses of the rule statements, the statement each is credited to, the
     statements it refused and its confidence.
@@ -239,13 +245,11 @@ def _read_slots(
     first statement, the first two, and so on, a refused statement left out of the runs after
     it; a clause is then credited to the first statement from which on every run gives it.
     """
-    from nl2ltl.translate import translate_with_confidence
-
     if not slots:
         return [], [], [], None
     if not exact:
         try:
-            got, conf = translate_with_confidence(reader, _join(text, slots, total), env)
+            got, conf = _translate(reader, _join(text, slots, total), env)
         except (TranslationError, AnswerError):
             pass  # find the statement it came from, run by run
         else:
@@ -257,7 +261,7 @@ def _read_slots(
     confidence: float | None = None
     for slot in slots:
         try:
-            got, conf = translate_with_confidence(reader, _join(text, [*kept, slot], total), env)
+            got, conf = _translate(reader, _join(text, [*kept, slot], total), env)
         except (TranslationError, AnswerError) as err:
             errors.append(Misread(slot.statement, _naming(err, slot.statement)))
             continue
@@ -266,6 +270,17 @@ def _read_slots(
         confidence = conf
     clauses = runs[-1] if runs else []
     return clauses, [kept[_credit(c, runs)] for c in clauses], errors, confidence
+
+
+def _translate(
+    reader: Translator, text: str, env: Environment
+) -> tuple[list[dict[str, Any]], float | None]:
+    """The translator's clauses and, where it has one, its confidence."""
+    with_confidence = getattr(reader, "translate_with_confidence", None)
+    if callable(with_confidence):
+        clauses, confidence = with_confidence(text, env)
+        return clauses, confidence
+    return reader.translate(text, env), None
 
 
 def _kept(slots: list[_Slot], errors: list[Misread]) -> list[_Slot]:

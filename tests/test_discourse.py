@@ -11,7 +11,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl import Reason, UnknownIdError, read_message, translate
+from nl2ltl import Reason, UnknownIdError, get_translator, translate
+from nl2ltl import read_message as _read_message
 from nl2ltl.cli import main
 from nl2ltl.discourse import Reading
 from nl2ltl.rules import RuleTranslator
@@ -20,6 +21,13 @@ from nl2ltl.training.evaluate import evaluate
 from tests.messages import ENV, NOT_RULES, RULES
 
 E = Environment(**ENV)
+
+
+def read_message(text: str, env: Environment, **kw) -> Reading:
+    """The shipped translator's reading of a message (another ``translator=`` if given)."""
+    return _read_message(text, env, translator=kw.pop("translator", get_translator("default")))
+
+
 TRANSLATE = ["translate", "--agents", "12", "--tasks", "30", "--depots", "4"]
 
 

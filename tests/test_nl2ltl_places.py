@@ -93,9 +93,10 @@ def test_a_place_keeps_the_kind_the_text_names_and_an_id_past_its_kind_is_refuse
 )
 def test_cli_refuses_a_place_past_its_kind_by_that_kind(name, command, message, capsys):
     """`nl2ltl translate` for 3 depots and 15 tasks (tier 1's sizes) refuses depot 3 and task
-    700 as such with every translator, instead of reading depot 3 as task 0's node."""
+    700 as such with every translator, instead of reading depot 3 as task 0's node; the error
+    names the statement it comes from."""
     sizes = ["--agents", "9", "--tasks", "15", "--depots", "3"]
     assert main(["translate", *sizes, "--translator", name, command]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert captured.err == f"nl2ltl translate: {message}\n"
+    assert captured.err == f'nl2ltl translate: statement 1 ("{command}"): {message}\n'

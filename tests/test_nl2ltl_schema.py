@@ -62,12 +62,14 @@ def test_an_id_outside_the_environment_is_named_by_its_clause_counted_from_one(b
     assert str(err.value) == message
 
 
-def test_cli_names_the_clause_it_refuses_as_it_would_have_printed_it(capsys):
-    """`nl2ltl translate` prints clauses from "1."; its refusal of the second says "clause 2"."""
+def test_cli_names_the_statement_it_refuses_and_prints_the_others(capsys):
+    """`nl2ltl translate` prints the clauses of the statements it could read from "1."; its
+    refusal of the second statement names it by number and text."""
     text = "Task 4 must be finished before task 9; robot 40 may not enter depot 1."
     assert main(["translate", "--agents", "12", "--tasks", "30", "--depots", "4", text]) == 2
     captured = capsys.readouterr()
-    assert captured.out == ""
-    assert captured.err == (
-        "nl2ltl translate: clause 2: robot 40 does not exist (the environment has robots 0..11)\n"
+    assert captured.out == "1. task 4 must be completed before task 9\n   !done(t9) U done(t4)\n"
+    assert captured.err.splitlines()[0] == (
+        'nl2ltl translate: statement 2 ("robot 40 may not enter depot 1."): robot 40 does not '
+        "exist (the environment has robots 0..11)"
     )
