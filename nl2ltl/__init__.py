@@ -18,10 +18,11 @@ which statement gave what, and why the others gave nothing (a :class:`Reason`).
 The package's top-level modules are the runtime: the clause schema (:mod:`~nl2ltl.schema`),
 tokens and decoding (:mod:`~nl2ltl.tagging`), ranges of ids (:mod:`~nl2ltl.ranges`), the rule
 baseline (:mod:`~nl2ltl.rules`) and its word classes (:mod:`~nl2ltl.lexicon`), the message
-reading (:mod:`~nl2ltl.statements`, :mod:`~nl2ltl.corrections`, :mod:`~nl2ltl.discourse`), the
-network (:mod:`~nl2ltl.model`) and its word vectors (:mod:`~nl2ltl.vectors`), the optional
-encoder and language-model translators (:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the
-translators by name (:mod:`~nl2ltl.translate`) and the command line (:mod:`~nl2ltl.cli`).
+reading (:mod:`~nl2ltl.mentions`, :mod:`~nl2ltl.statements`, :mod:`~nl2ltl.corrections`,
+:mod:`~nl2ltl.discourse`), the network (:mod:`~nl2ltl.model`) and its word vectors
+(:mod:`~nl2ltl.vectors`), the optional encoder and language-model translators
+(:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the translators by name (:mod:`~nl2ltl.translate`)
+and the command line (:mod:`~nl2ltl.cli`).
 Above it, and never read by it: :mod:`nl2ltl.corpus` (the generated corpus),
 :mod:`nl2ltl.training` (the taggers' training, the word-vector builder, the evaluation) and
 :mod:`nl2ltl.llm` (fine-tuning language models).

@@ -44,7 +44,7 @@ import re
 from dataclasses import dataclass
 from typing import Literal
 
-from nl2ltl.statements import Mention, mentions
+from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "Directive",

@@ -39,9 +39,10 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
+from nl2ltl.mentions import mentions
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
-from nl2ltl.statements import Reason, Statement, mentions, split_statements
+from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from nl2ltl.statements import Reason, classify, mentions, split_statements
+from nl2ltl.mentions import mentions
+from nl2ltl.statements import Reason, classify, split_statements
 from tests.messages import NOT_RULES
 
 #: Hard rules that look like one of the kinds above and are not.
