@@ -4,7 +4,7 @@ Two views of the same replayed steps (``bench_gym.py``'s recorded random masked 
 
 * ``--hooks`` (the default): timers around the wrapper's main pieces only (the inner env's step,
   ``_update``, ``_label_all``, ``Shield.mask``, ``Shield.check``, ``Counters.block``,
-  ``ActionSet.masks``, ``Shield.step``, ``_contains``, ``_info``), in wall nanoseconds
+  ``ActionSet.masks``, ``Shield.step``, ``ActionSet.find``, ``_info``), in wall nanoseconds
   (``time.perf_counter_ns``), each piece's mean microseconds per step. A piece's time includes
   the pieces it calls (indented below it); "own lines" is what is left of its parent. The hooks
   cost what one empty hooked call costs (printed), once per piece and call. The pieces run as
@@ -39,7 +39,7 @@ from ltlshield.shield import Shield
 PIECES: tuple[tuple[Any, str, str | None], ...] = (
     (lgym.ShieldWrapper, "step", None),
     (None, "inner env.step", "ShieldWrapper.step"),
-    (lgym, "_contains", "ShieldWrapper.step"),
+    (ActionSet, "find", "ShieldWrapper.step"),
     (Shield, "step", "ShieldWrapper.step"),
     (lgym.ShieldWrapper, "_update", "ShieldWrapper.step"),
     (lgym.ShieldWrapper, "_label_all", "ShieldWrapper._update"),

@@ -22,6 +22,7 @@ __all__ = ["ActionSet"]
 
 #: The most joint actions a MultiDiscrete space may have: each is labelled at every step.
 MAX_ACTIONS = 4096
+_INTS = (int, np.int64, np.int32, np.intp)
 
 
 class ActionSet:
@@ -62,6 +63,19 @@ class ActionSet:
 
     def __len__(self) -> int:
         return len(self.actions)
+
+    def find(self, action: Any) -> int | None:
+        """The index of ``action``, or None when it is not an action of the space."""
+        if not self.multi and type(action) in _INTS:  # the common case, without space.contains
+            index = int(action) - self.start  # type: ignore[operator]
+            return index if 0 <= index < self.shape[0] else None
+        if isinstance(action, tuple):
+            action = np.asarray(action, dtype=np.int64)
+        try:
+            inside = bool(self.space.contains(action))
+        except (TypeError, ValueError):
+            return None
+        return self.index(action) if inside else None
 
     def index(self, action: Any) -> int:
         """The index of an action of the space (which the caller checked it contains)."""

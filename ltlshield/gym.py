@@ -72,6 +72,8 @@ _ON_BLOCKED_ACTION = ("raise", "replace")
 _INFO = ("counts", "full")
 # The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
 _RNG_SALT = 0x5E1D
+_MEMO_MAX = 1024  # label tuples memoised per shield revision
+_Masks = tuple[np.ndarray, dict[int, tuple[ClauseId, ...]], np.ndarray, Any]
 
 
 class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
@@ -180,6 +182,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         )
         gymnasium.Wrapper.__init__(self, env)
         self._actions = ActionSet(env.action_space)
+        self._unwrapped = env.unwrapped  # what labels see (looked up once: a chain of properties)
         _check_callbacks(label, labels, observe)
         _check_choice("mode", mode, _MODES)
         _check_choice("on_all_blocked", on_all_blocked, _ON_ALL_BLOCKED)
@@ -189,7 +192,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         if on_all_blocked == "stay":
             if stay_action is None:
                 raise ValueError("on_all_blocked='stay' needs stay_action, the action to allow")
-            if isinstance(stay_action, bool) or not _contains(space, stay_action):
+            if isinstance(stay_action, bool) or self._actions.find(stay_action) is None:
                 raise ValueError(f"stay_action must be an action of {space}, got {stay_action!r}")
         elif stay_action is not None:
             raise ValueError("stay_action is only used with on_all_blocked='stay'")
@@ -229,6 +232,10 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._sample_mask: Any = None
         self._ended: str | None = None  # "terminated" or "truncated" once the episode is over
         self._model = model
+        # the masks of the events labelled under one shield revision (no lookahead: its answers
+        # depend on the world too): label tuple -> (allowed, blocked, action_masks, info mask)
+        self._memo: dict[tuple[Any, ...], _Masks] = {}
+        self._memo_revision = -1
         self._lookahead = (
             None
             if model is None
@@ -282,16 +289,17 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
 
     def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
         """Step with ``action`` (or, enforcing, its replacement) and record the event it caused."""
-        self._current_mask("step")
+        if self._mask is None:
+            self._current_mask("step")  # raises
         if self._ended is not None:
             raise ShieldError(
                 f"the episode was {self._ended} after step {self._shield.steps}; call reset() "
                 "before step()"
             )
-        if not _contains(self.action_space, action):
-            raise ValueError(f"action {action!r} is not in {self.action_space}")
         actions = self._actions
-        index = actions.index(action)
+        index = actions.find(action)
+        if index is None:
+            raise ValueError(f"action {action!r} is not in {self.action_space}")
         replaced = None
         if not self._monitor and not self._allowed[index]:
             index, replaced = self._replace(action, index)
@@ -299,10 +307,11 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         if self._observe is None:
             event = self._events[index]
         else:
-            event = self._observe(self.env.unwrapped, obs, info)
+            event = self._observe(self._unwrapped, obs, info)
         result = self._shield.step(event)
-        if result.violated or result.jointly:
-            self._counters.violate(result.violated + result.jointly)
+        violated = result.violated + result.jointly
+        if violated:
+            self._counters.violate(violated)
         self._steps_taken += 1
         if self._steps_taken == self._warn_unseen_after:
             self._warn_unseen()
@@ -310,7 +319,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         if done:
             self._ended = "terminated" if terminated else "truncated"
         self._update(done=done)
-        out = self._info(info, replaced, result.violated + result.jointly)
+        out = self._info(info, replaced, violated)
         if done:
             out["shield"]["episode"] = self._counters.episode()
             out["shield"]["total"] = self._counters.total()
@@ -355,7 +364,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
 
     def _label_all(self) -> Sequence[EventLike]:
         """The event of every action in the current state, from ``labels`` or ``label``."""
-        env = self.env.unwrapped
+        env = self._unwrapped
         actions = self._actions.actions
         if self._labels is not None:
             try:
@@ -385,9 +394,28 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         return out
 
     def _update(self, *, done: bool) -> None:
-        """Label every action in the new state and compute the mask."""
+        """Label every action in the new state and compute the mask (or find it memoised: the
+        same labels under the same shield revision have the same masks)."""
         self._mask = None
         self._events = events = self._label_all()
+        key = None
+        if self._lookahead is None and not done:
+            try:
+                key = tuple(events)
+                hash(key)
+            except TypeError:  # labels as unhashable collections of atoms: no memo
+                key = None
+            else:
+                revision = self._shield.revision
+                if revision != self._memo_revision:
+                    self._memo.clear()
+                    self._memo_revision = revision
+                known = self._memo.get(key)
+                if known is not None:
+                    self._allowed, self._blocked, self._mask, self._sample_mask = known
+                    if self._blocked:
+                        self._counters.block(self._blocked.values())
+                    return
         allowed = self._shield.mask(events)
         if self._lookahead is not None and not done:
             self._look_ahead(allowed)  # blocks more of allowed, in place
@@ -404,7 +432,12 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             allowed = np.ones_like(allowed)
         elif not done and not allowed.any():
             allowed = self._all_blocked(allowed)
+            key = None  # warned (or staying) at every such step: not memoised
         self._mask, self._sample_mask = self._actions.masks(allowed)
+        if key is not None:
+            if len(self._memo) >= _MEMO_MAX:
+                self._memo.clear()
+            self._memo[key] = (self._allowed, self._blocked, self._mask, self._sample_mask)
 
     def _all_blocked(self, allowed: np.ndarray) -> np.ndarray:
         actions = self._actions.actions
@@ -435,7 +468,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         model = self._model
         if isinstance(model, WorldModel):
             assert model.world_of is not None  # checked in __init__
-            world = model.world_of(self.env.unwrapped)
+            world = model.world_of(self._unwrapped)
         else:
             world = self.env  # EnvCopies: copies of the env this wrapper wraps
         shield = self._shield
@@ -464,7 +497,10 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         violated: tuple[ClauseId, ...],
     ) -> dict[str, Any]:
         out = dict(info)
-        out["action_mask"] = self._sample_mask
+        mask = self._sample_mask  # a copy: infos share no object (gymnasium's check_env)
+        out["action_mask"] = (
+            tuple(m.copy() for m in mask) if isinstance(mask, tuple) else mask.copy()
+        )
         shield: dict[str, Any] = {"replaced": replaced, "violated": violated}
         if self._full_info:
             shield["blocked"] = self.blocked()
@@ -505,15 +541,6 @@ def _show(action: Any) -> Any:
     if isinstance(action, np.ndarray):
         return tuple(int(v) for v in action.tolist())
     return int(action)
-
-
-def _contains(space: gymnasium.Space[Any], action: Any) -> bool:
-    if isinstance(action, tuple):
-        action = np.asarray(action, dtype=np.int64)
-    try:
-        return bool(space.contains(action))
-    except (TypeError, ValueError):
-        return False
 
 
 def _check_choice(name: str, value: Any, choices: tuple[str, ...]) -> None:

@@ -115,6 +115,8 @@ class Shield:
         self._index = EventIndex()
         self._text_ids = self._index.text_ids
         self._version = 0
+        self._revision = 0  # bumped whenever an answer of allows/check/mask may change
+        self._quiet: dict[int, StepResult] = {}  # event id -> the result of a step moving nothing
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
         # per (ignored slots, group): the group's clause ids, for StepResult.affected
@@ -329,9 +331,12 @@ class Shield:
         touch = self._index.touch[ev]
         tally = self._tally
         if not touch and not tally.unstable and not tally.excluded:
-            # no monitor moves: the common case in a simulator
+            # no monitor moves: the common case in a simulator (its result, immutable, is kept)
             self._steps += 1
-            return StepResult(self._index.events[ev])
+            quiet = self._quiet.get(ev)
+            if quiet is None:
+                quiet = self._quiet[ev] = StepResult(self._index.events[ev])
+            return quiet
         slots = set(touch) | tally.unstable | tally.excluded
         violated: list[ClauseId] = []
         changed: list[ClauseId] = []
@@ -348,6 +353,8 @@ class Shield:
             if mon.template.dfa.is_dead(new):
                 violated.append(mon.cid)
                 self._violations.append((self._steps, mon.cid))
+        if changed:
+            self._revision += 1
         jointly: tuple[ClauseId, ...] = ()
         affected: tuple[ClauseId, ...] = tuple(changed)
         if self._joint and changed:
@@ -424,6 +431,14 @@ class Shield:
         return tuple(self._violations)
 
     @property
+    def revision(self) -> int:
+        """A number that changes whenever an answer of :meth:`allows`, :meth:`check` or
+        :meth:`mask` may change: after a step that moved some monitor, a reset, a restore, or a
+        clause added or removed. Under one revision the same events get the same answers, so a
+        caller may key a cache of masks on it (as :class:`~ltlshield.gym.ShieldWrapper` does)."""
+        return self._revision
+
+    @property
     def steps(self) -> int:
         """Number of events recorded."""
         return self._steps
@@ -433,6 +448,7 @@ class Shield:
         self._tally.reset()
         self._violations.clear()
         self._steps = 0
+        self._revision += 1
 
     # -- search support ---------------------------------------------------------------------
 
@@ -487,6 +503,7 @@ class Shield:
         self._tally.restore(snap)
         self._violations = list(snap.violations)
         self._steps = snap.steps
+        self._revision += 1
 
     # -- internals --------------------------------------------------------------------------
 
@@ -500,6 +517,7 @@ class Shield:
 
     def _clauses_changed(self) -> None:
         self._version += 1
+        self._revision += 1
         self._group_ids.clear()
         self._tally.clauses_changed()
         self._conj.clauses_changed()

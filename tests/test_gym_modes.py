@@ -308,3 +308,62 @@ def test_counts_come_back_as_immutable_values():
     assert counts == RuleCounts(blocked=4)
     with pytest.raises(AttributeError):
         counts.blocked = 0  # type: ignore[misc]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.integers(0, 7), min_size=1, max_size=30), st.booleans())
+def test_memoised_masks_are_the_masks_the_shield_gives_now(actions, monitor):
+    """The wrapper reuses the masks of labels it saw under the same shield revision; after any
+    sequence of steps its mask, blocked actions and info mask are what a fresh query of the
+    shield gives, and the counters count blocked actions at every step, memoised or not."""
+    shield = Shield(RULES)
+    env = ShieldWrapper(
+        LetterEnv(horizon=6), shield, letter, mode="monitor" if monitor else "enforce"
+    )
+    env.reset(seed=1)
+    expected = dict.fromkeys(RULES, 0)
+
+    def count_blocked() -> np.ndarray:
+        events = letters(env.unwrapped)
+        allowed = shield.mask(events)
+        for i in np.flatnonzero(~allowed):
+            for cid in shield.check(events[i]).blocked_by:
+                expected[cid] += 1
+        return allowed
+
+    done = False
+    for action in actions:
+        allowed = count_blocked()
+        assert np.array_equal(env.action_masks(), allowed | monitor)
+        assert set(env.blocked()) == {a for a, ok in enumerate(allowed) if not ok}
+        _, _, terminated, truncated, info = env.step(action)
+        assert np.array_equal(info["action_mask"], env.action_masks().astype(np.int8))
+        done = terminated or truncated
+        if done:
+            break
+    if not done:  # the state reached counts its blocked actions too
+        count_blocked()
+        assert {c: n.blocked for c, n in env.counts()["episode"].items()} == expected
+
+
+def test_revision_changes_exactly_when_an_answer_may_change():
+    """Shield.revision stays put over steps that move no monitor and changes after a step that
+    moves one, a reset, a restore, and a clause added or removed."""
+    shield = Shield({"no-a": "G !a"})
+    shield.step("b")  # the first event moves the monitor out of its initial state
+    r0 = shield.revision
+    shield.step("b")
+    shield.step("c")
+    assert shield.revision == r0
+    snap = shield.snapshot()
+    shield.step("a")
+    r1 = shield.revision
+    assert r1 != r0
+    shield.restore(snap)
+    assert shield.revision != r1
+    r2 = shield.revision
+    shield.add("G !c", id="no-c")
+    assert shield.revision != r2
+    r3 = shield.revision
+    shield.reset()
+    assert shield.revision != r3
