@@ -4,7 +4,6 @@ MiniGrid's step then does (the timings themselves are not checked)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import os
 import subprocess
@@ -13,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
+from tests.scripts import load_script
 
 pytest.importorskip("minigrid")
 gymnasium = pytest.importorskip("gymnasium")
@@ -47,11 +48,7 @@ def _run(*args: str, head: tuple[str, ...] = ()) -> subprocess.CompletedProcess[
 
 
 def _bench_module():
-    spec = importlib.util.spec_from_file_location("bench_gym", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
+    return load_script(SCRIPT, "bench_gym")
 
 
 def test_a_tiny_run_reports_every_setting_of_every_env(tmp_path: Path) -> None:

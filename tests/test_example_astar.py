@@ -10,10 +10,8 @@ and a breadth-first search over the product of the clauses' DFAs.
 from __future__ import annotations
 
 import builtins
-import importlib.util
 import itertools
 import re
-import sys
 from collections import deque
 from pathlib import Path
 
@@ -22,6 +20,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from ltlshield import Atom, Shield, check_spec, classify, compile
+from tests.scripts import load_script
 from tests.strategies import ATOM_NAMES, formulas, traces
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,15 +28,7 @@ EXAMPLE = ROOT / "examples" / "ltl_astar.py"
 DOC = ROOT / "docs" / "ltlshield.md"
 
 
-def _load_example():
-    spec = importlib.util.spec_from_file_location("ltl_astar_example", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
-
-
-astar = _load_example()
+astar = load_script(EXAMPLE, "ltl_astar_example")
 
 ALL_EVENTS = [
     frozenset(Atom(n) for n, on in zip(ATOM_NAMES, bits, strict=True) if on)

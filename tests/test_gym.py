@@ -11,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.scripts import script_module
+
 gymnasium = pytest.importorskip("gymnasium")
 
 from gymnasium.spaces import Discrete  # noqa: E402
@@ -79,14 +81,8 @@ def masked_episode(env: ShieldWrapper, seed: int) -> list[dict]:
 
 @pytest.fixture(scope="module")
 def example():
-    spec = importlib.util.spec_from_file_location("gridworld_shield", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    try:
-        spec.loader.exec_module(module)
+    with script_module(EXAMPLE, "gridworld_shield") as module:
         yield module
-    finally:
-        del sys.modules[spec.name]
 
 
 # the shield refuses unsatisfiable clauses at add(), so draw satisfiable ones

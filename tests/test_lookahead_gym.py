@@ -5,8 +5,6 @@ lookahead options on a small corridor."""
 from __future__ import annotations
 
 import copy
-import importlib.util
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +17,7 @@ from ltlshield.lookahead import (
     WorldModel,
     WorldModelError,
 )
+from tests.scripts import script_module
 
 # -- MiniGrid DoorKey, through the Gymnasium wrapper ----------------------------------------
 
@@ -30,14 +29,8 @@ SHORT = 150  # steps in the episodes of the fast tests (MiniGrid's own limit is 
 def doorkey():
     pytest.importorskip("gymnasium")
     pytest.importorskip("minigrid")
-    spec = importlib.util.spec_from_file_location("doorkey_deadline", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    try:
-        spec.loader.exec_module(module)
+    with script_module(EXAMPLE, "doorkey_deadline") as module:
         yield module
-    finally:
-        del sys.modules[spec.name]
 
 
 def random_states(doorkey, count, seed):

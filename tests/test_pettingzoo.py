@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.scripts import script_module
+
 pytest.importorskip("pettingzoo")
 pytest.importorskip("pygame")  # the envs below draw with it
 
@@ -712,14 +714,8 @@ def test_missing_pettingzoo_says_how_to_install(monkeypatch):
 
 @pytest.fixture
 def example():
-    spec = importlib.util.spec_from_file_location("pettingzoo_shield", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    try:
-        spec.loader.exec_module(module)
+    with script_module(EXAMPLE, "pettingzoo_shield") as module:
         yield module
-    finally:
-        del sys.modules[spec.name]
 
 
 def test_example_main_runs(example, capsys):

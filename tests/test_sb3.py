@@ -11,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.scripts import script_module
+
 gymnasium = pytest.importorskip("gymnasium")
 pytest.importorskip("stable_baselines3")
 sb3_contrib = pytest.importorskip("sb3_contrib")
@@ -288,14 +290,8 @@ def test_missing_sb3_says_how_to_install(monkeypatch):
 @pytest.fixture(scope="module")
 def example():
     pytest.importorskip("minigrid")
-    spec = importlib.util.spec_from_file_location("minigrid_maskable_ppo", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    try:
-        spec.loader.exec_module(module)
+    with script_module(EXAMPLE, "minigrid_maskable_ppo") as module:
         yield module
-    finally:
-        del sys.modules[spec.name]
 
 
 def test_example_main_runs(example, capsys):
