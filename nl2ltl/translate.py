@@ -28,7 +28,7 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
-from nl2ltl.ranges import write_out_ranges
+from nl2ltl.normalise import normalise
 from nl2ltl.schema import Environment, TranslationError, check_clauses
 from nl2ltl.tagging import Token, decode, expand, tokenize
 
@@ -66,8 +66,9 @@ def default_weights() -> Path:
 class TaggerTranslator:
     """Numbers tagged with roles by the network, decoded into complete statements, expanded.
 
-    Ranges of ids ("robots 0 through 4") are written out as lists first
-    (:func:`nl2ltl.ranges.write_out_ranges`).
+    The text is normalised first (:func:`nl2ltl.normalise.normalise`): number words that name
+    ids become digits, times lose their numbers, misspelt id nouns are spelt right, ranges and
+    sets of ids ("robots 0 through 4", "every robot except 2") are written out as lists.
 
     Args:
         path: a weights file written by ``python -m nl2ltl.training.train``; default: the
@@ -111,19 +112,22 @@ class TaggerTranslator:
         self, text: str, env: Environment
     ) -> tuple[list[dict[str, Any]], float]:
         """:meth:`translate` and :meth:`confidence` from one reading of the command."""
-        tokens, log_probs, labels = self._read(text)
+        tokens, log_probs, labels = self._read(text, env)
         clauses = check_clauses(expand(tokens, labels, env), env) if labels else []
         return clauses, _confidence(log_probs, labels)
 
-    def _read(self, text: str) -> tuple[list[Token], np.ndarray, list[int]]:
-        """The tokens, the tagger's label log-probabilities and the decoded labels."""
+    def _read(
+        self, text: str, env: Environment | None = None
+    ) -> tuple[list[Token], np.ndarray, list[int]]:
+        """The tokens, the tagger's label log-probabilities and the decoded labels, of the text
+        as :func:`nl2ltl.normalise.normalise` puts it (for ``env``, where it is known)."""
         import numpy as np
 
         from nl2ltl.lexicon import number_cues
 
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
-        text = write_out_ranges(text)  # "robots 0 through 4": a list the tagger knows
+        text = normalise(text, env)  # "robot twelve", "15:00", "taks 3", ranges and sets ...
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
             return tokens, np.zeros((0, 0)), []

@@ -1,0 +1,445 @@
+"""Text normalisation before tagging (nl2ltl.normalise): each rewrite on its own, and what the
+shipped translator reads from the rewritten text."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl import translate
+from nl2ltl.normalise import (
+    SPAN_WORD,
+    TIME_WORD,
+    digits_for_number_words,
+    fix_spelling,
+    neutralise_times,
+    normalise,
+    read_only_then,
+    split_relative_orders,
+)
+from nl2ltl.schema import Environment
+
+SIZES = {"num_agents": 20, "num_tasks": 40, "num_depots": 5}
+ENV = Environment(**SIZES)
+
+
+def _read(text: str) -> list[str]:
+    """The shipped translator's clauses, short: "r3!d1" (a ban on depot 1), "r3!t5" (on task
+    5), "4<9" (task 4 before task 9)."""
+    out = []
+    for c in translate(text, **SIZES):
+        if c["type"] == "safety":
+            n = c["node_id"]
+            place = f"d{n}" if n < SIZES["num_depots"] else f"t{n - SIZES['num_depots']}"
+            out.append(f"r{c['agent_id']}!{place}")
+        else:
+            out.append(f"{c['predecessor_task_id']}<{c['successor_task_id']}")
+    return out
+
+
+# -- number words ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot twelve stays home.", "Robot 12 stays home."),
+        ("send bot zero to hub four", "send bot 0 to hub 4"),
+        ("Job twenty-three, then job forty one", "Job 23, then job 41"),
+        ("TASK SEVENTEEN", "TASK 17"),
+        ("task one hundred and five", "task 105"),
+        ("task nine hundred ninety-nine", "task 999"),
+        ("robot number eight", "robot 8"),
+        ("depot no. two", "depot 2"),
+        ("warehouse #three", "warehouse #3"),
+        ("Robots six, seven and eleven", "Robots 6, 7 and 11"),
+        ("units 4, five or 6", "units 4, 5 or 6"),
+        ("robot two and robot nine", "robot 2 and robot 9"),
+        ("tasks one through four", "tasks 1 through 4"),
+        ("dep three", "dep 3"),
+        ("deliveries eighteen and nineteen", "deliveries 18 and 19"),
+    ],
+)
+def test_a_number_word_after_an_id_noun_or_in_its_list_becomes_digits(text, expected):
+    """The number words that name ids (after a noun of robots, tasks or depots, and the items of
+    the list it heads) are written as digits, whatever their case."""
+    assert digits_for_number_words(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "One of the robots is slow.",
+        "No one goes near depot 1 at one point.",
+        "We have three robots and twelve tasks.",
+        "The first rule still holds; the second one is new.",
+        "Do the tasks one by one.",
+        "Robots two at a time, please.",
+        "Task 3 and one more task are late.",
+        "Robot 4 takes two of them.",
+        "Send robot 3 to one of the depots.",
+        "Task four hours late.",
+        "The order two robots asked for.",
+        "task 5 and another one",
+        "robot a hundred",
+    ],
+)
+def test_a_number_word_that_is_no_id_stays_a_word(text):
+    """Counts, pronouns ("one of", "no one"), ordinals and number words followed by a unit, an
+    id noun or a word that makes them a count are left as they are."""
+    assert digits_for_number_words(text) == text
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot twelve must never enter depot three.", ["r12!d3"]),
+        ("Keep unit zero away from job nineteen.", ["r0!t19"]),
+        ("Job seven has to be wrapped up before job eleven.", ["7<11"]),
+        ("Bot nine is banned from task twenty-three.", ["r9!t23"]),
+        ("Robots two, three and five must avoid depot one.", ["r2!d1", "r3!d1", "r5!d1"]),
+        ("AGV eleven shall not go to hub four.", ["r11!d4"]),
+        ("Robot 4 must avoid task thirty-nine.", ["r4!t39"]),
+        ("Task fourteen comes after task six.", ["6<14"]),
+        ("One of the robots must avoid depot 1.", []),
+        ("We have twelve robots today.", []),
+    ],
+)
+def test_the_translator_reads_ids_written_as_words(text, expected):
+    """Rules whose ids are number words translate as the same rules with digits; a number word
+    that is no id gives no clause."""
+    assert _read(text) == expected
+
+
+# -- times ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("avoid task 5 from 15:00 to 17:00.", f"avoid task 5 {TIME_WORD}."),
+        ("between 14:30 and 16:00, keep out", f"{TIME_WORD}, keep out"),
+        ("avoid depot 1 from 9 to 11", f"avoid depot 1 {TIME_WORD}"),
+        ("not before 6 pm", f"not {TIME_WORD}"),
+        ("closed at 3pm", f"closed {TIME_WORD}"),
+        ("open until 9.30 a.m. Robot 4", f"open {TIME_WORD}. Robot 4"),
+        ("the 9-11am slot", f"the {TIME_WORD} slot"),
+        ("the 14:00-15:00 slot", f"the {TIME_WORD} slot"),
+        ("around 7 o'clock", TIME_WORD),
+        ("for 2 hours", f"for {SPAN_WORD}"),
+        ("for the next 3 hours", f"for {SPAN_WORD}"),
+        ("in 45 mins", f"in {SPAN_WORD}"),
+        ("a 2-3 day wait", f"a {SPAN_WORD} wait"),
+        ("until the 5th", TIME_WORD),
+        ("by 3 June", TIME_WORD),
+        ("after March 12", TIME_WORD),
+        ("after lunch", TIME_WORD),
+        ("before the break", TIME_WORD),
+        ("until the night shift", TIME_WORD),
+    ],
+)
+def test_a_time_a_date_or_a_duration_loses_its_numbers(text, expected):
+    """Clock times, hour spans, dates, durations and named times become a phrase without
+    numbers, with the preposition that would read as an order ("until", "after")."""
+    assert neutralise_times(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Keep tasks from 9 to 11 clear.",
+        "Robots between 2 and 4 avoid depot 1.",
+        "Task 12 until 14:00",
+        "robots 2 to 5 pallets",
+        "Robots 1-3 avoid depot 2.",
+        "Task 33 second.",
+        "Robot 2 may 3",
+        "The 3rd robot waits.",
+        "Depot 1 is at 40% capacity.",
+        "Robot 3 must avoid aisle 7.",
+    ],
+)
+def test_numbers_that_may_be_ids_are_not_taken_for_times(text):
+    """A span after an id noun, an id before "until", a bare range and a count keep their
+    numbers: only an hour span, a clock time or a number with a time unit is a time. (The id
+    12 before "until 14:00" keeps its digits; the clock time alone goes.)"""
+    out = neutralise_times(text)
+    kept = re.findall(r"\d+", out)
+    assert kept == re.findall(r"\d+", text)[: len(kept)] and kept
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot 3 must avoid task 5 from 15:00 to 17:00.", ["r3!t5"]),
+        ("Robot 3 is serviced from 15:00 to 17:00.", []),
+        ("Unit 6 must keep out of depot 1 from 9 to 11.", ["r6!d1"]),
+        ("Robot 6 must avoid job 2 after 9am.", ["r6!t2"]),
+        ("Robot 5 must avoid depot 2 until 6 pm.", ["r5!d2"]),
+        ("Robot 1 must not enter task 12 until 14:00.", ["r1!t12"]),
+        ("Robot 4 must keep out of depot 3 for the next 3 hours.", ["r4!d3"]),
+        ("Between 10:30 and 12:00 bot 8 stays clear of task 16.", ["r8!t16"]),
+        ("Robot 2 charges at depot 4 around 7 pm.", []),
+        ("Task 2 before task 6, and the truck leaves at 13:15.", ["2<6"]),
+        ("From the 5th, task 3 has to follow task 1.", ["1<3"]),
+    ],
+)
+def test_no_time_reaches_the_tagger_as_an_id(text, expected):
+    """The numbers of times, dates and durations give no id of any clause, and the rules next
+    to them are read as without them."""
+    assert _read(text) == expected
+
+
+# -- spelling -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("taks 3", "task 3"),
+        ("Tsk 3", "Task 3"),
+        ("tasl 3", "task 3"),
+        ("TAKS 3", "TASK 3"),
+        ("tasks 3 and 4", "tasks 3 and 4"),
+        ("tsaks 3 and 4", "tasks 3 and 4"),
+        ("deopt 2", "depot 2"),
+        ("dpot #2", "depot #2"),
+        ("robto 3", "robot 3"),
+        ("rbt 3", "robot 3"),
+        ("robt no. 3", "robot no. 3"),
+        ("warehosue 1", "warehouse 1"),
+        ("task 3 befor task 5", "task 3 before task 5"),
+        ("task 3 bfore task 5", "task 3 before task 5"),
+        ("T3 b4 T5", "T3 before T5"),
+        ("b4 starting task 5, finish task 2", "before starting task 5, finish task 2"),
+        ("task 5 aftr task 3", "task 5 after task 3"),
+        ("task 5 afer task 3", "task 5 after task 3"),
+        ("hold task 5 untill task 3 is done", "hold task 5 until task 3 is done"),
+        ("task 3 preceeds task 5", "task 3 precedes task 5"),
+        ("taks three", "task three"),
+    ],
+)
+def test_a_misspelt_id_noun_or_ordering_word_is_spelt_right(text, expected):
+    """A word that is no English word, within an edit or two of an id noun or an ordering word
+    (or a shorthand), is that word, in the case it was written in."""
+    assert fix_spelling(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the desk 2 is free",
+        "a tack 3 mm long",
+        "ask 3 people",
+        "the dept 4 head",
+        "aisle B4 is wet",
+        "taks are hard",
+        "the taks 5 robots did",
+        "we befor the others",
+        "robut is not a word but no id follows",
+        "Rodney 4 ever",
+    ],
+)
+def test_english_words_and_words_before_no_id_are_left_alone(text):
+    """English words near an id noun ("desk", "tack", "ask", "dept") stay, and a misspelt id
+    noun is only respelt before an id, an ordering word only before a number."""
+    assert fix_spelling(text) == text
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot 3 must never enter tsk 5.", ["r3!t5"]),
+        ("Robot 3 must never enter deopt 2.", ["r3!d2"]),
+        ("Task 3 befor task 5.", ["3<5"]),
+        ("Task 3 bfore task 5.", ["3<5"]),
+        ("Task 3 b4 task 5.", ["3<5"]),
+        ("do taks 3 befor taks 5 pls", ["3<5"]),
+        ("taks 9 aftr taks 4", ["4<9"]),
+        ("r9 must avoid t3", ["r9!t3"]),
+        ("r9 must avoid dep 2", ["r9!d2"]),
+        ("keep r4 away from d1 pls", ["r4!d1"]),
+        ("robot 3 shouldnt enter dpt 2", ["r3!d2"]),
+        ("R2 CANT GO TO TSK 7", ["r2!t7"]),
+        ("rbt 6 stay out of dpot 4", ["r6!d4"]),
+    ],
+)
+def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
+    """Misspelt id nouns and ordering words, and the short forms "r9", "t3", "dep 2", read as
+    the rules they spell, in lower case and upper case."""
+    assert _read(text) == expected
+
+
+# -- sets with an exception -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robots 0 to 5 except 2 must avoid depot 1.", [f"r{r}!d1" for r in (0, 1, 3, 4, 5)]),
+        (
+            "Robots 10 through 15, but not robot 13, must stay out of task 4.",
+            [f"r{r}!t4" for r in (10, 11, 12, 14, 15)],
+        ),
+        (
+            "All robots other than 2 and 6 must avoid depot 3.",
+            [f"r{r}!d3" for r in range(20) if r not in (2, 6)],
+        ),
+        (
+            "Every robot except robots 0 through 9 must avoid task 7.",
+            [f"r{r}!t7" for r in range(10, 20)],
+        ),
+        ("Tasks 3-7 apart from 5 are off limits for robot 2.", [f"r2!t{t}" for t in (3, 4, 6, 7)]),
+        ("Robot 4 must stay away from any depot except depot 1.", ["r4!d0", "r4!d2", "r4!d3", "r4!d4"]),
+        ("Keep R1-R4 out of D2, except R3.", ["r1!d2", "r2!d2", "r4!d2"]),
+        (
+            "Every robot must avoid depot 1, except for robots 3 and 4.",
+            [f"r{r}!d1" for r in range(20) if r not in (3, 4)],
+        ),
+        ("Robot 4 may enter any depot except depot 1.", ["r4!d1"]),
+        ("No robot except 3 goes near depot 1 today.", []),
+    ],
+)
+def test_the_translator_reads_a_set_with_an_exception_as_the_ids_it_keeps(text, expected):
+    """A range, a list or a whole kind less an exception is read as the ids it keeps; a
+    permission over such a set ("may enter any depot except depot 1") bans what it leaves out,
+    as the tagger reads it unrewritten."""
+    assert _read(text) == expected
+
+
+# -- relative clauses and "only then" ------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Task 8 precedes task 9, which precedes task 10.", ["8<9", "9<10"]),
+        ("Job 8 goes before job 9, which in turn goes before job 10.", ["8<9", "9<10"]),
+        ("Task 1 comes before task 2, that in turn comes before task 3.", ["1<2", "2<3"]),
+        (
+            "Task 8 must be done before task 9, which must be done before task 10, which must "
+            "be done before task 11.",
+            ["8<9", "9<10", "10<11"],
+        ),
+        ("T4 precedes T5 which precedes T6.", ["4<5", "5<6"]),
+        ("Task 20 waits for task 12, which waits for task 7.", ["12<20", "7<12"]),
+        ("Do task 3 before tasks 4 and 5, which both come before task 6.", ["3<4", "3<5", "4<6", "5<6"]),
+        ("Task 2 is done before task 6, which is followed by task 9.", ["2<6", "6<9"]),
+        ("Robot 3, which has a weak battery, must avoid task 5.", ["r3!t5"]),
+    ],
+)
+def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
+    """In "A precedes B, which precedes C" the relative clause is about B (B < C, not A < C),
+    down a chain of any length; a relative clause that orders nothing is left alone."""
+    assert _read(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Finish task 1 first; only then may tasks 2, 3 and 4 start.", ["1<2", "1<3", "1<4"]),
+        ("Get job 6 done first, and only then start job 7.", ["6<7"]),
+        ("Complete T10 first. Only then can T11 and T12 begin.", ["10<11", "10<12"]),
+        ("Task 5 has to be finished; then and only then may task 8 start.", ["5<8"]),
+        ("Once task 3 is done, task 4 may start.", ["3<4"]),
+        ("Once job 3 is finished, jobs 4 and 5 may begin.", ["3<4", "3<5"]),
+        ("As soon as task 12 is done, task 13 can begin.", ["12<13"]),
+    ],
+)
+def test_only_then_orders_the_tasks_before_it_first(text, expected):
+    """"X first; only then Y" is X before each task of Y; "once X is done, Y may start" is read
+    as it is."""
+    assert _read(text) == expected
+
+
+def test_only_then_after_no_task_is_left_alone():
+    """"Only then" after a robot's action is a condition on the robot, not an order of tasks."""
+    text = "Robot 3 must charge first; only then may it enter task 2."
+    assert read_only_then(text) == text
+    assert split_relative_orders(text) == text
+
+
+# -- passives -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Depot 2 is not to be entered by robot 9.", ["r9!d2"]),
+        ("Task 5 must not be visited by robots 1 and 2.", ["r1!t5", "r2!t5"]),
+        ("Task 4 must be preceded by task 3.", ["3<4"]),
+        ("Task 6 is to be completed before task 7.", ["6<7"]),
+        ("Hub 3 must never be used by unit 7.", ["r7!d3"]),
+        ("Job 9 may not be serviced by bot 1.", ["r1!t9"]),
+        ("Task 12 is preceded by task 11.", ["11<12"]),
+        ("Tasks 14 and 15 must be preceded by task 13.", ["13<14", "13<15"]),
+    ],
+)
+def test_passives_are_read_as_they_are(text, expected):
+    """Passive bans and orders need no rewrite: the tagger reads them as their active forms."""
+    assert normalise(text, ENV) == text
+    assert _read(text) == expected
+
+
+# -- the whole -----------------------------------------------------------------------------
+
+_FRAGMENTS = st.sampled_from(
+    [
+        "robot 3",
+        "robots 2 to 4",
+        "task twelve",
+        "depot 1",
+        "except 3",
+        "every robot",
+        "other than robot 2",
+        "from 9 to 11",
+        "at 14:00",
+        "for 2 hours",
+        "which precedes task 5",
+        "only then",
+        "first;",
+        "befor",
+        "taks 7",
+        "must avoid",
+        "may",
+        "one of the",
+        ",",
+        ".",
+        "and",
+    ]
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_FRAGMENTS, max_size=12))
+def test_normalising_names_no_id_the_text_does_not_name(parts):
+    """Every number of the normalised text is a number of the text, a number word's value, an
+    id inside a range written in the text, or an id of the environment where the text names a
+    set over a whole kind; and normalising twice changes nothing more."""
+    text = " ".join(parts)
+    out = normalise(text, ENV)
+    named = {int(n) for n in re.findall(r"\d+", text)} | {12}
+    lo, hi = min(named), max(named)
+    whole_kind = bool(re.search(r"\b(?:every|all|any)\b", text))
+    for n in map(int, re.findall(r"\d+", out)):
+        assert n in named or lo <= n <= hi or (whole_kind and n < ENV.num_agents)
+    assert normalise(out, ENV) == out
+
+
+def test_without_the_environment_a_set_over_a_whole_kind_is_left_as_written():
+    """The ids of "every robot" are the environment's, so without one the set stays words."""
+    text = "Every robot other than 2 must avoid depot 1."
+    assert normalise(text) == text
+    assert normalise(text, ENV).startswith("Robots 0, 1, 3, 4")
+
+
+def test_normalise_refuses_what_is_no_text_or_no_environment():
+    """A text that is not a string, or an environment that is not one, is a TypeError saying
+    what it got."""
+    with pytest.raises(TypeError, match="text must be a str, got int"):
+        normalise(3)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="env must be an Environment or None, got dict"):
+        normalise("robot 3", SIZES)  # type: ignore[arg-type]
