@@ -94,7 +94,7 @@ _AMPM = r"(?:[ap]\.m\.(?=\s+(?-i:[a-z]))|[ap]\.m(?=\.)|[ap]m\b|o'?clock\b)"
 _CLOCK = rf"(?:\d{{1,2}}:\d{{2}}(?:\s*{_AMPM})?|\d{{1,2}}\.\d{{2}}\s*{_AMPM}|\d{{1,2}}\s*{_AMPM})"
 _HOUR = r"(?:[01]?\d|2[0-4])(?!\d|:|\.\d)"
 _TIME_PREP = (
-    r"(?:(?:starting|beginning|ending|effective|open|closed)\s+)?"
+    r"(?:(?:starting|beginning|ending|effective)\s+)?"
     r"(?:from|at|by|until|till|til|before|after|since|around|about|as of|past|on|no later than)"
 )
 _UNTIL = r"\s*(?:-|–|\bto\b|\btill\b|\btil\b|\buntil\b|\band\b)\s*"
@@ -168,12 +168,13 @@ def neutralise_times(text: str) -> str:
 
 # -- 2. spelling ------------------------------------------------------------------------------
 
-#: The words respelt, each a noun that heads ids or an ordering word, and their role.
+#: The words respelt: nouns that head ids.
 _KIND_VOCAB = (
     "robot robots task tasks depot depots vehicle vehicles warehouse warehouses delivery"
     " deliveries node nodes"
 ).split()
-_ORDER_VOCAB = "before after until precede precedes following".split()
+#: Ordering words and "never", respelt only before a number in their sentence.
+_CUE_VOCAB = "before after until precede precedes following never".split()
 #: Shorthands one edit cannot reach, and what they stand for.
 _SHORTHANDS = {
     "tsk": "task",
@@ -184,6 +185,12 @@ _SHORTHANDS = {
     "dpts": "depots",
     "bfr": "before",
     "b4": "before",
+    # contractions written without their apostrophe
+    **{f"{w}nt": f"{w}n't" for w in "do does did is are was were could would should must need".split()},
+    "cant": "can't",
+    "wont": "won't",
+    "shant": "shan't",
+    "musnt": "mustn't",
 }
 _NUMBER_WORD = (
     r"zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen"
@@ -226,34 +233,39 @@ def _distance(a: str, b: str) -> int:
     return prev[-1]
 
 
+@functools.lru_cache(maxsize=4096)
 def _nearest(word: str) -> str | None:
-    """The one word of the vocabulary within reach of ``word``, or None."""
+    """The one word of the vocabulary within reach of ``word`` (lower case), or None."""
     if word in _SHORTHANDS:
         return _SHORTHANDS[word]
-    if len(word) < 4:
+    if len(word) < 4 or word in _KIND_VOCAB or word in _CUE_VOCAB or word in _english():
         return None
     reach = 1 if len(word) < 6 else 2
     best: list[tuple[int, str]] = []
-    for target in (*_KIND_VOCAB, *_ORDER_VOCAB):
+    for target in (*_KIND_VOCAB, *_CUE_VOCAB):
         if abs(len(target) - len(word)) <= reach:
             d = _distance(word, target)
             if 0 < d <= reach:
                 best.append((d, target))
     if not best:
         return None
-    best.sort()
-    if len(best) > 1 and best[1][0] == best[0][0]:
+    nearest = [t for d, t in best if d == min(best)[0]]
+    if len({_stem(t) for t in nearest}) > 1:
         return None  # two words within the same reach: no telling which was meant
-    return best[0][1]
+    # one word in two forms ("taks": "task" by a swap, "tasks" by an insert): the one as long
+    return min(nearest, key=lambda t: (abs(len(t) - len(word)), len(t)))
+
+
+def _stem(word: str) -> str:
+    """``word`` less a plural or verb ending: "tasks" and "task", "deliveries" and "delivery"."""
+    return re.sub(r"(?:ies|y|s)$", "", word)
 
 
 def _respelt(m: re.Match[str]) -> str:
     word = m[0]
     low = word.lower()
-    if low in _KIND_VOCAB or low in _ORDER_VOCAB:
-        return word
     target = _nearest(low)
-    if target is None or (low not in _SHORTHANDS and low in _english()):
+    if target is None:
         return word
     text, end = m.string, m.end()
     if target in _KIND_VOCAB:
@@ -295,7 +307,7 @@ _UNDER_100 = rf"(?:(?:{'|'.join(_TENS)}|fourty)(?:[-\s](?:{_W1}))?|{'|'.join(_TE
 _SPELT = rf"(?:(?:{_W1})\s+hundred(?:\s+(?:and\s+)?{_UNDER_100})?|{_UNDER_100}|zero)\b"
 #: What makes a number word a count or a manner, not an id: "tasks one by one", "two of them".
 _NOT_ID = (
-    rf"(?!\s*(?:-\s*)?(?:{_NOUN}|{_UNIT}|of|more|less|fewer|other|others|another|after|by"
+    rf"(?!\s*(?:-\s*)?(?:{_NOUN}|{_UNIT}|of|more|less|fewer|other(?!\s+than)|others|another|after|by"
     r"|at a time|each|else|apiece|extra|too|times|percent|%)\b)"
 )
 _ITEM = re.compile(rf"(?:(?P<word>{_SPELT})|(?P<digits>\d+\b)){_NOT_ID}", re.IGNORECASE)
@@ -358,7 +370,7 @@ _ORDER_IN_CLAUSE = (
     r"|prerequisite for)"
 )
 _RELATIVE = re.compile(
-    rf"(?P<ante>{_TASKS})\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b\s*,?|\s+itself\b)?"
+    rf"(?P<ante>{_TASKS})\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
     rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?)\d)",
     re.IGNORECASE,

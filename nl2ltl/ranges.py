@@ -219,6 +219,10 @@ def _list_text(m: re.Match[str], kept: list[int], head: str | None) -> str:
 def _write_out_set(text: str, env: Environment | None) -> str | None:
     """``text`` with its first set that has an exception written out, or None if it has none."""
     for exc in _EXCEPTION.finditer(text):
+        negated = _negated_set(text, exc, env)
+        if negated is not None:
+            start, written, end = negated
+            return text[:start] + written + text[end:]
         if _permits(text, exc.start()):
             continue
         found = _listed_set(text, exc) or _quantified_set(text, exc, env)
@@ -228,6 +232,55 @@ def _write_out_set(text: str, env: Environment | None) -> str | None:
             tail = "" if exc["lead"] else exc["trail"] or ""
             return text[:start] + written + tail + text[exc.end() :]
     return None
+
+
+_NONE_OF = re.compile(
+    rf"\b(?:(?P<no>no)\s+(?:other\s+)?(?P<noun>{_ANY_NOUN})|(?P<nobody>nobody|no\s+one|none))\s*,?\s*$",
+    re.IGNORECASE,
+)
+#: What follows "no robot except 3": a modal or "is allowed" (negated after it), or a verb in
+#: the present ("goes", "enters"; "never" goes before it).
+_NEGATABLE = re.compile(
+    r"\s*(?:(?P<modal>may|can|could|shall|should|will|must|might|is|are)\b"
+    r"(?=\s+(?:ever\s+)?(?:allowed|permitted|cleared|\w+)\b)"
+    r"|(?P<verb>(?!is\b|was\b|has\b|does\b)[a-z]+[^s\W]s)\b)",
+    re.IGNORECASE,
+)
+
+
+def _negated_set(
+    text: str, exc: re.Match[str], env: Environment | None
+) -> tuple[int, str, int] | None:
+    """"No robot except 3 may enter depot 1" as "Robots 0, 1, 2, 4 ... may not enter depot 1":
+    the start and end of what is rewritten, and what it becomes; None where the exception does
+    not follow "no <noun>", "nobody" or "none", or no modal or verb in the present follows it
+    ("no robot except 3 went there" is a report, left to be read as it is)."""
+    if env is None:
+        return None
+    head = _NONE_OF.search(text, _sentence_start(text, exc.start()), exc.start())
+    if head is None:
+        return None
+    kind = _kind(head["noun"]) if head["noun"] else _named_kind(exc)
+    after = _NEGATABLE.match(text, exc.end())
+    if kind is None or after is None:
+        return None
+    size = {
+        "robot": env.num_agents,
+        "task": env.num_tasks,
+        "depot": env.num_depots,
+        "node": env.num_nodes,
+    }[kind]
+    kept = _kept(list(range(size)), kind, exc)
+    if kept is None:
+        return None
+    noun = _plural(head["noun"]) if head["noun"] else kind + "s"
+    if text[head.start()].isupper():
+        noun = noun[0].upper() + noun[1:]
+    if after["modal"]:
+        verb = f" {after['modal']} not"
+    else:
+        verb = f" never {after['verb']}"
+    return head.start(), f"{noun} {_listed([str(n) for n in kept])}{verb}", after.end()
 
 
 def _sentence_start(text: str, at: int) -> int:
@@ -253,9 +306,12 @@ def _listed_set(text: str, exc: re.Match[str]) -> tuple[int, str] | None:
     if not lists:
         return None
     last = lists[-1]
-    detached = text[last.end() : exc.start()].strip(" ,") != ""
+    kind = _named_kind(exc)
+    # "R1-R4 out of D2, except R3": the exception goes with the robots, not the depot before it
+    detached = text[last.end() : exc.start()].strip(" ,") != "" or (
+        kind is not None and {k for k, _ in _mentions(last[0])} != {kind}
+    )
     if detached:
-        kind = _named_kind(exc)
         same = [m for m in lists if {k for k, _ in _mentions(m[0])} == {kind}]
         if kind is None or not same:
             return None

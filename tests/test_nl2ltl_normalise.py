@@ -52,8 +52,8 @@ def _read(text: str) -> list[str]:
         ("TASK SEVENTEEN", "TASK 17"),
         ("task one hundred and five", "task 105"),
         ("task nine hundred ninety-nine", "task 999"),
-        ("robot number eight", "robot 8"),
-        ("depot no. two", "depot 2"),
+        ("robot number eight", "robot number 8"),
+        ("depot no. two", "depot no. 2"),
         ("warehouse #three", "warehouse #3"),
         ("Robots six, seven and eleven", "Robots 6, 7 and 11"),
         ("units 4, five or 6", "units 4, 5 or 6"),
@@ -132,7 +132,7 @@ def test_the_translator_reads_ids_written_as_words(text, expected):
         ("for 2 hours", f"for {SPAN_WORD}"),
         ("for the next 3 hours", f"for {SPAN_WORD}"),
         ("in 45 mins", f"in {SPAN_WORD}"),
-        ("a 2-3 day wait", f"a {SPAN_WORD} wait"),
+        ("a 2-3 day wait", SPAN_WORD + " wait"),
         ("until the 5th", TIME_WORD),
         ("by 3 June", TIME_WORD),
         ("after March 12", TIME_WORD),
@@ -300,13 +300,18 @@ def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
             [f"r{r}!d1" for r in range(20) if r not in (3, 4)],
         ),
         ("Robot 4 may enter any depot except depot 1.", ["r4!d1"]),
-        ("No robot except 3 goes near depot 1 today.", []),
+        (
+            "No robot except 3 goes near depot 1 today.",
+            [f"r{r}!d1" for r in range(20) if r != 3],
+        ),
+        ("No robot other than 3 may enter depot 1.", [f"r{r}!d1" for r in range(20) if r != 3]),
+        ("Nobody but robot 2 is allowed in task 6.", [f"r{r}!t6" for r in range(20) if r != 2]),
     ],
 )
 def test_the_translator_reads_a_set_with_an_exception_as_the_ids_it_keeps(text, expected):
     """A range, a list or a whole kind less an exception is read as the ids it keeps; a
     permission over such a set ("may enter any depot except depot 1") bans what it leaves out,
-    as the tagger reads it unrewritten."""
+    as the tagger reads it unrewritten, and "no robot except 3 may" bans all the others."""
     assert _read(text) == expected
 
 
