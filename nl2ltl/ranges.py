@@ -83,7 +83,15 @@ _LETTER_RANGE = re.compile(
 )
 
 
+#: The longest list written with commas ("robots 0, 1, 2 and 3"); a longer one is written with
+#: "and" between each two ids, which the tagger reads as one list however long (with commas,
+#: it reads a long run of tasks as a chain).
+MAX_COMMA_LIST = 8
+
+
 def _listed(items: list[str]) -> str:
+    if len(items) > MAX_COMMA_LIST:
+        return " and ".join(items)
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 

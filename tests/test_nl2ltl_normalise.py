@@ -438,7 +438,8 @@ def test_without_the_environment_a_set_over_a_whole_kind_is_left_as_written():
     """The ids of "every robot" are the environment's, so without one the set stays words."""
     text = "Every robot other than 2 must avoid depot 1."
     assert normalise(text) == text
-    assert normalise(text, ENV).startswith("Robots 0, 1, 3, 4")
+    subject = normalise(text, ENV).split(" must ")[0]
+    assert re.findall(r"\d+", subject) == [str(r) for r in range(ENV.num_agents) if r != 2]
 
 
 def test_normalise_refuses_what_is_no_text_or_no_environment():
