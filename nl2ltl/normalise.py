@@ -49,8 +49,9 @@ from __future__ import annotations
 import functools
 import re
 
-from nl2ltl.ranges import ID_NOUNS, write_out_ranges, write_out_sets
+from nl2ltl.ranges import ID_NOUNS, write_out_ranges
 from nl2ltl.schema import Environment
+from nl2ltl.sets import write_out_sets
 
 __all__ = [
     "SPAN_WORD",
@@ -377,14 +378,30 @@ _RELATIVE = re.compile(
 )
 
 
+#: A relative clause of an order inside its sentence, about the sentence's first tasks: "Task
+#: 9, which must follow task 8, comes before task 10."
+_EMBEDDED = re.compile(
+    rf"(?P<lead>^\s*|[.;:!?\n]\s*)(?P<ante>{_TASKS})\s*,\s*(?:which|that)\b"
+    rf"(?P<body>[^,.;!?]*?\b{_ORDER_IN_CLAUSE}\b[^,.;!?]*?"
+    rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?)\d+[^,.;!?]*?)\s*,\s*(?P<rest>(?!and\b|or\b)\w)",
+    re.IGNORECASE,
+)
+
+
 def split_relative_orders(text: str) -> str:
     """``text`` with each relative clause of an order about a task made its own statement.
 
     >>> split_relative_orders("T1 comes before T2, which comes before T3.")
     'T1 comes before T2; T2 comes before T3.'
+    >>> split_relative_orders("Task 9, which must follow task 8, comes before task 10.")
+    'Task 9 must follow task 8; task 9 comes before task 10.'
     >>> split_relative_orders("Robot 3, which has a weak battery, avoids task 5.")
     'Robot 3, which has a weak battery, avoids task 5.'
     """
+    text = _EMBEDDED.sub(
+        lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
+        text,
+    )
     return _RELATIVE.sub(lambda m: f"{m['ante']}; {_lower_first(m['ante'])}", text)
 
 

@@ -9,7 +9,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl import translate
 from nl2ltl.normalise import (
     SPAN_WORD,
     TIME_WORD,
@@ -21,23 +20,9 @@ from nl2ltl.normalise import (
     split_relative_orders,
 )
 from nl2ltl.schema import Environment
+from tests.nl2ltl_short import SIZES, read_short
 
-SIZES = {"num_agents": 20, "num_tasks": 40, "num_depots": 5}
 ENV = Environment(**SIZES)
-
-
-def _read(text: str) -> list[str]:
-    """The shipped translator's clauses, short: "r3!d1" (a ban on depot 1), "r3!t5" (on task
-    5), "4<9" (task 4 before task 9)."""
-    out = []
-    for c in translate(text, **SIZES):
-        if c["type"] == "safety":
-            n = c["node_id"]
-            place = f"d{n}" if n < SIZES["num_depots"] else f"t{n - SIZES['num_depots']}"
-            out.append(f"r{c['agent_id']}!{place}")
-        else:
-            out.append(f"{c['predecessor_task_id']}<{c['successor_task_id']}")
-    return out
 
 
 # -- number words ---------------------------------------------------------------------------
@@ -111,7 +96,7 @@ def test_a_number_word_that_is_no_id_stays_a_word(text):
 def test_the_translator_reads_ids_written_as_words(text, expected):
     """Rules whose ids are number words translate as the same rules with digits; a number word
     that is no id gives no clause."""
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 # -- times ----------------------------------------------------------------------------------
@@ -190,7 +175,7 @@ def test_numbers_that_may_be_ids_are_not_taken_for_times(text):
 def test_no_time_reaches_the_tagger_as_an_id(text, expected):
     """The numbers of times, dates and durations give no id of any clause, and the rules next
     to them are read as without them."""
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 # -- spelling -------------------------------------------------------------------------------
@@ -270,49 +255,7 @@ def test_english_words_and_words_before_no_id_are_left_alone(text):
 def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
     """Misspelt id nouns and ordering words, and the short forms "r9", "t3", "dep 2", read as
     the rules they spell, in lower case and upper case."""
-    assert _read(text) == expected
-
-
-# -- sets with an exception -----------------------------------------------------------------
-
-
-@pytest.mark.parametrize(
-    ("text", "expected"),
-    [
-        ("Robots 0 to 5 except 2 must avoid depot 1.", [f"r{r}!d1" for r in (0, 1, 3, 4, 5)]),
-        (
-            "Robots 10 through 15, but not robot 13, must stay out of task 4.",
-            [f"r{r}!t4" for r in (10, 11, 12, 14, 15)],
-        ),
-        (
-            "All robots other than 2 and 6 must avoid depot 3.",
-            [f"r{r}!d3" for r in range(20) if r not in (2, 6)],
-        ),
-        (
-            "Every robot except robots 0 through 9 must avoid task 7.",
-            [f"r{r}!t7" for r in range(10, 20)],
-        ),
-        ("Tasks 3-7 apart from 5 are off limits for robot 2.", [f"r2!t{t}" for t in (3, 4, 6, 7)]),
-        ("Robot 4 must stay away from any depot except depot 1.", ["r4!d0", "r4!d2", "r4!d3", "r4!d4"]),
-        ("Keep R1-R4 out of D2, except R3.", ["r1!d2", "r2!d2", "r4!d2"]),
-        (
-            "Every robot must avoid depot 1, except for robots 3 and 4.",
-            [f"r{r}!d1" for r in range(20) if r not in (3, 4)],
-        ),
-        ("Robot 4 may enter any depot except depot 1.", ["r4!d1"]),
-        (
-            "No robot except 3 goes near depot 1 today.",
-            [f"r{r}!d1" for r in range(20) if r != 3],
-        ),
-        ("No robot other than 3 may enter depot 1.", [f"r{r}!d1" for r in range(20) if r != 3]),
-        ("Nobody but robot 2 is allowed in task 6.", [f"r{r}!t6" for r in range(20) if r != 2]),
-    ],
-)
-def test_the_translator_reads_a_set_with_an_exception_as_the_ids_it_keeps(text, expected):
-    """A range, a list or a whole kind less an exception is read as the ids it keeps; a
-    permission over such a set ("may enter any depot except depot 1") bans what it leaves out,
-    as the tagger reads it unrewritten, and "no robot except 3 may" bans all the others."""
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 # -- relative clauses and "only then" ------------------------------------------------------
@@ -339,7 +282,7 @@ def test_the_translator_reads_a_set_with_an_exception_as_the_ids_it_keeps(text, 
 def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
     """In "A precedes B, which precedes C" the relative clause is about B (B < C, not A < C),
     down a chain of any length; a relative clause that orders nothing is left alone."""
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 @pytest.mark.parametrize(
@@ -357,7 +300,7 @@ def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
 def test_only_then_orders_the_tasks_before_it_first(text, expected):
     """"X first; only then Y" is X before each task of Y; "once X is done, Y may start" is read
     as it is."""
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 def test_only_then_after_no_task_is_left_alone():
@@ -386,7 +329,7 @@ def test_only_then_after_no_task_is_left_alone():
 def test_passives_are_read_as_they_are(text, expected):
     """Passive bans and orders need no rewrite: the tagger reads them as their active forms."""
     assert normalise(text, ENV) == text
-    assert _read(text) == expected
+    assert read_short(text) == expected
 
 
 # -- the whole -----------------------------------------------------------------------------
@@ -432,14 +375,6 @@ def test_normalising_names_no_id_the_text_does_not_name(parts):
     for n in map(int, re.findall(r"\d+", out)):
         assert n in named or lo <= n <= hi or (whole_kind and n < ENV.num_agents)
     assert normalise(out, ENV) == out
-
-
-def test_without_the_environment_a_set_over_a_whole_kind_is_left_as_written():
-    """The ids of "every robot" are the environment's, so without one the set stays words."""
-    text = "Every robot other than 2 must avoid depot 1."
-    assert normalise(text) == text
-    subject = normalise(text, ENV).split(" must ")[0]
-    assert re.findall(r"\d+", subject) == [str(r) for r in range(ENV.num_agents) if r != 2]
 
 
 def test_normalise_refuses_what_is_no_text_or_no_environment():
