@@ -184,6 +184,8 @@ _SHORTHANDS = {
     "rbts": "robots",
     "dpt": "depot",
     "dpts": "depots",
+    "dep": "depot",
+    "deps": "depots",
     "bfr": "before",
     "b4": "before",
     # contractions written without their apostrophe
@@ -207,7 +209,14 @@ _ID_AFTER = re.compile(
 #: After an ordering word: a number later in its sentence.
 _NUMBER_AHEAD = re.compile(rf"[^.!?;\n]*?(?:\d|\b(?:{_NUMBER_WORD})\b)", re.IGNORECASE)
 #: After "b4": an id within three words ("T3 b4 T5", "b4 starting task 5"), not "aisle B4.".
-_ID_AHEAD = re.compile(rf"(?:\s+\w+){{0,2}}?\s+(?:(?:{_NOUN})\s*#?\d|[rtd]-?\d)", re.IGNORECASE)
+#: After "b4": an id within three words ("T3 b4 T5", "b4 starting tsk 5"), not "aisle B4.": a
+#: short form, or a word that is (or is respelt as) a noun of ids before a number.
+_ID_AHEAD = re.compile(
+    rf"(?:\s+\w+){{0,2}}?\s+(?:(?P<noun>[^\W\d_]+)\.?\s*#?(?:\d|(?:{_NUMBER_WORD})\b)|[rtd]-?\d)",
+    re.IGNORECASE,
+)
+#: An abbreviation's dot before an id ("dep. 2"), which would end the sentence.
+_ABBREVIATION = re.compile(r"\b(?P<word>dep|dpt|tsk|rbt)\.(?=\s*#?\d)", re.IGNORECASE)
 _WORD = re.compile(r"\b[^\W\d_]{3,}\b|\bb4\b", re.IGNORECASE)
 
 
@@ -273,7 +282,8 @@ def _respelt(m: re.Match[str]) -> str:
         if not _ID_AFTER.match(text, end):
             return word
     elif low == "b4":
-        if not _ID_AHEAD.match(text, end):
+        ahead = _ID_AHEAD.match(text, end)
+        if ahead is None or not _names_ids(ahead["noun"]):
             return word
     elif not _NUMBER_AHEAD.match(text, end):
         return word
@@ -282,13 +292,22 @@ def _respelt(m: re.Match[str]) -> str:
     return target.capitalize() if word[0].isupper() else target
 
 
+def _names_ids(noun: str | None) -> bool:
+    """Whether ``noun`` (None for a short form like "T5") is a noun of ids, as written or as
+    respelt."""
+    if noun is None or noun.lower() in ("r", "t", "d"):
+        return True
+    low = noun.lower()
+    return re.fullmatch(_NOUN, low) is not None or _nearest(low) in _KIND_VOCAB
+
+
 def fix_spelling(text: str) -> str:
     """``text`` with misspelt id nouns and ordering words spelt right (see the module).
 
     >>> fix_spelling("Do taks 3 befor tsk 5; the desk 2 stays.")
     'Do task 3 before task 5; the desk 2 stays.'
     """
-    return _WORD.sub(_respelt, text)
+    return _WORD.sub(_respelt, _ABBREVIATION.sub(r"\g<word>", text))
 
 
 # -- 3. number words ------------------------------------------------------------------------

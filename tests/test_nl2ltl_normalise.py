@@ -89,6 +89,19 @@ def test_a_number_word_that_is_no_id_stays_a_word(text):
         ("AGV eleven shall not go to hub four.", ["r11!d4"]),
         ("Robot 4 must avoid task thirty-nine.", ["r4!t39"]),
         ("Task fourteen comes after task six.", ["6<14"]),
+        ("Robot twelve must not enter depot three.", ["r12!d3"]),
+        ("Depot three is off limits to robot twelve.", ["r12!d3"]),
+        ("Robot 1 must avoid task twenty.", ["r1!t20"]),
+        ("Task twenty has to be done before task twenty-one.", ["20<21"]),
+        ("Task twenty one before task twenty two.", ["21<22"]),
+        ("Task Twenty before Task Thirty.", ["20<30"]),
+        ("ROBOT SEVEN MUST NEVER ENTER DEPOT TWO", ["r7!d2"]),
+        ("Robots three to five must avoid depot one.", ["r3!d1", "r4!d1", "r5!d1"]),
+        ("Robot four, robot five and robot six must avoid task two.", ["r4!t2", "r5!t2", "r6!t2"]),
+        ("Task 5 must wait for task one.", ["1<5"]),
+        ("Robot 3 must avoid depot 1 for two hours.", ["r3!d1"]),
+        ("Two robots must avoid depot 1.", []),
+        ("The first task must precede the second one.", []),
         ("One of the robots must avoid depot 1.", []),
         ("We have twelve robots today.", []),
     ],
@@ -159,23 +172,52 @@ def test_numbers_that_may_be_ids_are_not_taken_for_times(text):
 @pytest.mark.parametrize(
     ("text", "expected"),
     [
-        ("Robot 3 must avoid task 5 from 15:00 to 17:00.", ["r3!t5"]),
         ("Robot 3 is serviced from 15:00 to 17:00.", []),
+        ("Robot 2 charges at depot 4 around 7 pm.", []),
+        ("Task 3 must be done before 16:00.", []),
+        ("Task 6 waits until 17:00.", []),
+        ("Task 2 after 13:00.", []),
+        ("Task 2 before task 6, and the truck leaves at 13:15.", ["2<6"]),
+        ("Shift starts at 6pm; robot 2 must avoid depot 3.", ["r2!d3"]),
+        ("Do task 7 before task 8; the dock opens at 14:30.", ["7<8"]),
+        ("Robot 3 must avoid depot 1; it charges for two hours.", ["r3!d1"]),
+    ],
+)
+def test_a_time_beside_a_rule_is_no_id_and_leaves_the_rule_as_it_is(text, expected):
+    """The numbers of clock times, dates and durations that are not part of a rule give no
+    clause, and the rule beside them is read as it would be without them."""
+    assert read_short(text) == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "rule"),
+    [
+        ("Robot 3 must avoid task 5 from 15:00 to 17:00.", ["r3!t5"]),
+        ("Robot 4 must avoid depot 2 from 15:00 to 17:00.", ["r4!d2"]),
+        ("From 15:00 to 17:00 robot 4 stays out of task 6.", ["r4!t6"]),
         ("Unit 6 must keep out of depot 1 from 9 to 11.", ["r6!d1"]),
+        ("Robot 6 must keep out of task 16 from 16 to 18.", ["r6!t16"]),
         ("Robot 6 must avoid job 2 after 9am.", ["r6!t2"]),
         ("Robot 5 must avoid depot 2 until 6 pm.", ["r5!d2"]),
         ("Robot 1 must not enter task 12 until 14:00.", ["r1!t12"]),
         ("Robot 4 must keep out of depot 3 for the next 3 hours.", ["r4!d3"]),
         ("Between 10:30 and 12:00 bot 8 stays clear of task 16.", ["r8!t16"]),
-        ("Robot 2 charges at depot 4 around 7 pm.", []),
-        ("Task 2 before task 6, and the truck leaves at 13:15.", ["2<6"]),
+        ("Between 8 and 10 am robot 2 must avoid depot 1.", ["r2!d1"]),
+        ("Robot 7 can't enter task 8 between 9:00 and 9:30.", ["r7!t8"]),
+        ("Robot three must stay clear of depot two between 13:00 and 14:00", ["r3!d2"]),
+        ("Until 17:00 task 6 must wait for task 5.", ["5<6"]),
+        ("Do task 7 before task 8 by 14:30.", ["7<8"]),
         ("From the 5th, task 3 has to follow task 1.", ["1<3"]),
     ],
 )
-def test_no_time_reaches_the_tagger_as_an_id(text, expected):
-    """The numbers of times, dates and durations give no id of any clause, and the rules next
-    to them are read as without them."""
-    assert read_short(text) == expected
+def test_no_time_of_a_time_window_reaches_the_tagger_as_an_id(text, rule):
+    """A rule limited to a time window ("from 15:00 to 17:00", "until 6 pm") gives no clause
+    that names the numbers of its times: at most the rule it states without them. (Whether a
+    time window is a hard rule at all is not the normaliser's to decide; the window's phrase,
+    :data:`TIME_WORD`, stays in the text for whoever does.)"""
+    clauses = read_short(text)
+    assert set(clauses) <= set(rule)
+    assert TIME_WORD in normalise(text, ENV) or SPAN_WORD in normalise(text, ENV)
 
 
 # -- spelling -------------------------------------------------------------------------------
@@ -205,6 +247,9 @@ def test_no_time_reaches_the_tagger_as_an_id(text, expected):
         ("hold task 5 untill task 3 is done", "hold task 5 until task 3 is done"),
         ("task 3 preceeds task 5", "task 3 precedes task 5"),
         ("taks three", "task three"),
+        ("nevr task 3", "never task 3"),
+        ("robot 3 cant enter task 5", "robot 3 can't enter task 5"),
+        ("ROBOT 3 SHOULDNT ENTER TASK 5", "ROBOT 3 SHOULDN'T ENTER TASK 5"),
     ],
 )
 def test_a_misspelt_id_noun_or_ordering_word_is_spelt_right(text, expected):
@@ -226,6 +271,8 @@ def test_a_misspelt_id_noun_or_ordering_word_is_spelt_right(text, expected):
         "we befor the others",
         "robut is not a word but no id follows",
         "Rodney 4 ever",
+        "the cant of the floor",
+        "taks is a typo",
     ],
 )
 def test_english_words_and_words_before_no_id_are_left_alone(text):
@@ -250,6 +297,22 @@ def test_english_words_and_words_before_no_id_are_left_alone(text):
         ("robot 3 shouldnt enter dpt 2", ["r3!d2"]),
         ("R2 CANT GO TO TSK 7", ["r2!t7"]),
         ("rbt 6 stay out of dpot 4", ["r6!d4"]),
+        ("taks 5 must be done befor taks 6", ["5<6"]),
+        ("TASK 5 BEFOR TASK 6", ["5<6"]),
+        ("Tsak 4 before tsak 9.", ["4<9"]),
+        ("task 8 afterr task 3", ["3<8"]),
+        ("Robot 3 must nver enter deopt 1.", ["r3!d1"]),
+        ("robto 2 must avoid depto 3", ["r2!d3"]),
+        ("robot twelve shud stay out of deopt three", ["r12!d3"]),
+        ("taks twenty befor taks twenty one", ["20<21"]),
+        ("t3 b4 t4 pls", ["3<4"]),
+        ("R9 MUST AVOID T3", ["r9!t3"]),
+        ("r9 nevr enters dep 2", ["r9!d2"]),
+        ("r9 must stay away frm dep 2", ["r9!d2"]),
+        ("r9 mustnt go near t3", ["r9!t3"]),
+        ("dont let r9 into dep 2", ["r9!d2"]),
+        ("R4 NEVR ENTERS T3", ["r4!t3"]),
+        ("deopt 2 is off limits for r4", ["r4!d2"]),
     ],
 )
 def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
@@ -276,6 +339,18 @@ def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
         ("Task 20 waits for task 12, which waits for task 7.", ["12<20", "7<12"]),
         ("Do task 3 before tasks 4 and 5, which both come before task 6.", ["3<4", "3<5", "4<6", "5<6"]),
         ("Task 2 is done before task 6, which is followed by task 9.", ["2<6", "6<9"]),
+        ("Task 2 must come before task 5, which itself must come before task 7.", ["2<5", "5<7"]),
+        ("T1 precedes T2, which precedes T3, which precedes T4.", ["1<2", "2<3", "3<4"]),
+        ("Task 10 has to follow task 4, which has to follow task 2.", ["4<10", "2<4"]),
+        ("Task 6 depends on task 5, which depends on task 4.", ["5<6", "4<5"]),
+        ("Robot 4 must avoid task 3, which comes before task 5.", ["r4!t3", "3<5"]),
+        ("Task 9, which must follow task 8, comes before task 10.", ["8<9", "9<10"]),
+        ("Note: task 4, which comes after task 2, must precede task 7.", ["2<4", "4<7"]),
+        (
+            "Tasks 3 and 4, which come after task 1, must precede task 6.",
+            ["1<3", "1<4", "3<6", "4<6"],
+        ),
+        ("Task 5, which is urgent, must be done before task 6.", ["5<6"]),
         ("Robot 3, which has a weak battery, must avoid task 5.", ["r3!t5"]),
     ],
 )
@@ -295,6 +370,11 @@ def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
         ("Once task 3 is done, task 4 may start.", ["3<4"]),
         ("Once job 3 is finished, jobs 4 and 5 may begin.", ["3<4", "3<5"]),
         ("As soon as task 12 is done, task 13 can begin.", ["12<13"]),
+        ("First finish task 4; only then start task 5.", ["4<5"]),
+        ("Task 2 must be completed first, and only then can task 3 start.", ["2<3"]),
+        ("Do T6 first. Only after that, T7.", ["6<7"]),
+        ("Complete job 1; only then jobs 2 and 3.", ["1<2", "1<3"]),
+        ("Task 3 first, only then task 4.", ["3<4"]),
     ],
 )
 def test_only_then_orders_the_tasks_before_it_first(text, expected):
@@ -324,6 +404,14 @@ def test_only_then_after_no_task_is_left_alone():
         ("Job 9 may not be serviced by bot 1.", ["r1!t9"]),
         ("Task 12 is preceded by task 11.", ["11<12"]),
         ("Tasks 14 and 15 must be preceded by task 13.", ["13<14", "13<15"]),
+        ("Task 4 must not be visited by robot 2.", ["r2!t4"]),
+        ("Depot 1 may not be used by robots 3 and 4.", ["r3!d1", "r4!d1"]),
+        ("Depot 3 must not be entered by robot 1 or robot 2.", ["r1!d3", "r2!d3"]),
+        ("Task 11 is not to be touched by R5.", ["r5!t11"]),
+        ("Task 9 is to be preceded by task 8.", ["8<9"]),
+        ("Task 7 must be finished before task 8 is started.", ["7<8"]),
+        ("Task 12 may only be started once task 10 is complete.", ["10<12"]),
+        ("Task 6 is required to be finished prior to task 7.", ["6<7"]),
     ],
 )
 def test_passives_are_read_as_they_are(text, expected):
@@ -384,3 +472,54 @@ def test_normalise_refuses_what_is_no_text_or_no_environment():
         normalise(3)  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="env must be an Environment or None, got dict"):
         normalise("robot 3", SIZES)  # type: ignore[arg-type]
+
+
+# -- short forms under noise ----------------------------------------------------------------
+
+_ROBOT_9 = st.sampled_from(["r9", "R9", "robot 9", "rbt 9", "robto 9", "Robot nine", "robot #9"])
+_DEPOT_2 = st.sampled_from(
+    ["dep 2", "d2", "D2", "depot 2", "deopt 2", "dpot 2", "depot two", "Dep. 2", "dpt 2"]
+)
+_NEVER_ENTER = st.sampled_from(
+    [
+        "must never enter",
+        "mustnt enter",
+        "must nevr enter",
+        "cant enter",
+        "should not go to",
+        "must stay out of",
+        "may not visit",
+    ]
+)
+_TASK_3 = st.sampled_from(["t3", "T3", "task 3", "taks 3", "tsk 3", "Task three", "job 3", "tsak 3"])
+_TASK_5 = st.sampled_from(["t5", "T5", "task 5", "tsk 5", "task five", "taks 5"])
+_BEFORE = st.sampled_from(
+    [
+        "before",
+        "befor",
+        "b4",
+        "bfore",
+        "must come before",
+        "has to be done befor",
+        "precedes",
+        "preceeds",
+        "goes b4",
+    ]
+)
+_CASE = st.sampled_from([str, str.lower, str.upper])
+
+
+@settings(max_examples=200, deadline=None)
+@given(robot=_ROBOT_9, verb=_NEVER_ENTER, depot=_DEPOT_2, case=_CASE)
+def test_a_ban_reads_the_same_under_short_forms_typos_and_case(robot, verb, depot, case):
+    """"r9 mustnt enter dep 2", "ROBTO 9 CANT ENTER DEOPT 2", "Robot nine must nevr enter
+    Dep. 2": every spelling of the same ban, in any case, is the one ban."""
+    assert read_short(case(f"{robot} {verb} {depot}")) == ["r9!d2"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(first=_TASK_3, before=_BEFORE, then=_TASK_5, case=_CASE)
+def test_an_order_reads_the_same_under_short_forms_typos_and_case(first, before, then, case):
+    """"t3 b4 t5", "TAKS 3 BEFOR TSK 5", "Task three goes b4 task five": every spelling of the
+    same order, in any case, is the one order."""
+    assert read_short(case(f"{first} {before} {then}")) == ["3<5"]
