@@ -194,7 +194,7 @@ _NEGATABLE = re.compile(
 def _negated_set(
     text: str, exc: re.Match[str], env: Environment | None
 ) -> tuple[int, str, int] | None:
-    """"No robot except 3 may enter depot 1" as "Robots 0, 1, 2, 4 ... may not enter depot 1":
+    """ "No robot except 3 may enter depot 1" as "Robots 0, 1, 2, 4 ... may not enter depot 1":
     the start and end of what is rewritten, and what it becomes; None where the exception
     follows no "no <noun>", "nobody" or "none", or no modal or verb in the present follows
     that."""
@@ -301,7 +301,7 @@ _EVERYONE_BEFORE = re.compile(
 def _quantified_set(
     text: str, exc: re.Match[str], env: Environment | None
 ) -> tuple[int, str] | None:
-    """"every robot", "all depots", "any task", "the robots" or "everyone" before the exception,
+    """ "every robot", "all depots", "any task", "the robots" or "everyone" before the exception,
     as the environment's ids."""
     if env is None:
         return None
@@ -314,8 +314,10 @@ def _quantified_set(
     elif quantified:
         q = quantified[-1]
         q_start, q_end, kind, noun = q.start(), q.end(), _kind(q["noun"]), q["noun"]
-    elif bare is not None and _plural(bare["noun"]) == bare["noun"] and _WHOLE.search(
-        text, start, bare.start()
+    elif (
+        bare is not None
+        and _plural(bare["noun"]) == bare["noun"]
+        and _WHOLE.search(text, start, bare.start())
     ):
         noun = bare["noun"]
         q_start, q_end, kind = bare.start(), bare.start() + len(noun), _kind(noun)

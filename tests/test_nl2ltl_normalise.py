@@ -1,5 +1,7 @@
-"""Text normalisation before tagging (nl2ltl.normalise): each rewrite on its own, and what the
-shipped translator reads from the rewritten text."""
+"""Text normalisation before tagging (nl2ltl.normalise, and the modules of its rewrites:
+nl2ltl.times, nl2ltl.spelling, nl2ltl.number_words, nl2ltl.orders): each rewrite on its own, and
+what the shipped translator reads from the rewritten text. Sets with an exception are in
+test_nl2ltl_sets.py."""
 
 from __future__ import annotations
 
@@ -9,17 +11,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl.normalise import (
-    SPAN_WORD,
-    TIME_WORD,
-    digits_for_number_words,
-    fix_spelling,
-    neutralise_times,
-    normalise,
-    read_only_then,
-    split_relative_orders,
-)
+from nl2ltl.normalise import normalise
+from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.orders import read_only_then, split_relative_orders
 from nl2ltl.schema import Environment
+from nl2ltl.spelling import fix_spelling
+from nl2ltl.times import SPAN_WORD, TIME_WORD, neutralise_times
 from tests.nl2ltl_short import SIZES, read_short
 
 ENV = Environment(**SIZES)
@@ -337,7 +334,10 @@ def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
         ),
         ("T4 precedes T5 which precedes T6.", ["4<5", "5<6"]),
         ("Task 20 waits for task 12, which waits for task 7.", ["12<20", "7<12"]),
-        ("Do task 3 before tasks 4 and 5, which both come before task 6.", ["3<4", "3<5", "4<6", "5<6"]),
+        (
+            "Do task 3 before tasks 4 and 5, which both come before task 6.",
+            ["3<4", "3<5", "4<6", "5<6"],
+        ),
         ("Task 2 is done before task 6, which is followed by task 9.", ["2<6", "6<9"]),
         ("Task 2 must come before task 5, which itself must come before task 7.", ["2<5", "5<7"]),
         ("T1 precedes T2, which precedes T3, which precedes T4.", ["1<2", "2<3", "3<4"]),
@@ -378,13 +378,13 @@ def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
     ],
 )
 def test_only_then_orders_the_tasks_before_it_first(text, expected):
-    """"X first; only then Y" is X before each task of Y; "once X is done, Y may start" is read
+    """ "X first; only then Y" is X before each task of Y; "once X is done, Y may start" is read
     as it is."""
     assert read_short(text) == expected
 
 
 def test_only_then_after_no_task_is_left_alone():
-    """"Only then" after a robot's action is a condition on the robot, not an order of tasks."""
+    """ "Only then" after a robot's action is a condition on the robot, not an order of tasks."""
     text = "Robot 3 must charge first; only then may it enter task 2."
     assert read_only_then(text) == text
     assert split_relative_orders(text) == text
@@ -491,7 +491,9 @@ _NEVER_ENTER = st.sampled_from(
         "may not visit",
     ]
 )
-_TASK_3 = st.sampled_from(["t3", "T3", "task 3", "taks 3", "tsk 3", "Task three", "job 3", "tsak 3"])
+_TASK_3 = st.sampled_from(
+    ["t3", "T3", "task 3", "taks 3", "tsk 3", "Task three", "job 3", "tsak 3"]
+)
 _TASK_5 = st.sampled_from(["t5", "T5", "task 5", "tsk 5", "task five", "taks 5"])
 _BEFORE = st.sampled_from(
     [
@@ -512,7 +514,7 @@ _CASE = st.sampled_from([str, str.lower, str.upper])
 @settings(max_examples=200, deadline=None)
 @given(robot=_ROBOT_9, verb=_NEVER_ENTER, depot=_DEPOT_2, case=_CASE)
 def test_a_ban_reads_the_same_under_short_forms_typos_and_case(robot, verb, depot, case):
-    """"r9 mustnt enter dep 2", "ROBTO 9 CANT ENTER DEOPT 2", "Robot nine must nevr enter
+    """ "r9 mustnt enter dep 2", "ROBTO 9 CANT ENTER DEOPT 2", "Robot nine must nevr enter
     Dep. 2": every spelling of the same ban, in any case, is the one ban."""
     assert read_short(case(f"{robot} {verb} {depot}")) == ["r9!d2"]
 
@@ -520,6 +522,6 @@ def test_a_ban_reads_the_same_under_short_forms_typos_and_case(robot, verb, depo
 @settings(max_examples=200, deadline=None)
 @given(first=_TASK_3, before=_BEFORE, then=_TASK_5, case=_CASE)
 def test_an_order_reads_the_same_under_short_forms_typos_and_case(first, before, then, case):
-    """"t3 b4 t5", "TAKS 3 BEFOR TSK 5", "Task three goes b4 task five": every spelling of the
+    """ "t3 b4 t5", "TAKS 3 BEFOR TSK 5", "Task three goes b4 task five": every spelling of the
     same order, in any case, is the one order."""
     assert read_short(case(f"{first} {before} {then}")) == ["3<5"]

@@ -51,7 +51,10 @@ def _others(*spared: int, place: str) -> list[str]:
         ("Robots, except robot 4, must avoid depot 1.", _others(4, place="d1")),
         ("Everyone except robot 4 must avoid depot 2.", _others(4, place="d2")),
         ("All except robot 4 must avoid depot 2.", _others(4, place="d2")),
-        ("Robot 4 must stay away from any depot except depot 1.", ["r4!d0", "r4!d2", "r4!d3", "r4!d4"]),
+        (
+            "Robot 4 must stay away from any depot except depot 1.",
+            ["r4!d0", "r4!d2", "r4!d3", "r4!d4"],
+        ),
         ("Robot 2 must avoid all depots except depot 0.", ["r2!d1", "r2!d2", "r2!d3", "r2!d4"]),
         ("Robot 3 must avoid depots except depot 2.", ["r3!d0", "r3!d1", "r3!d3", "r3!d4"]),
         ("Every robot must avoid depot 1, except for robots 3 and 4.", _others(3, 4, place="d1")),
@@ -78,7 +81,7 @@ def test_the_translator_reads_a_set_with_an_exception_as_the_ids_it_keeps(text, 
     ],
 )
 def test_a_permission_over_a_set_bans_what_it_leaves_out(text, expected):
-    """"May enter any depot except depot 1" bans depot 1, as the tagger reads it unrewritten."""
+    """ "May enter any depot except depot 1" bans depot 1, as the tagger reads it unrewritten."""
     assert read_short(text) == expected
 
 
@@ -123,8 +126,10 @@ def test_the_ids_of_an_exception_are_exactly_the_ids_spared(form, spared):
     """For any robots spared, in any of the forms of a set with an exception, the translator
     bans depot 1 to every other robot of the environment and to none of those spared."""
     ids = sorted(spared)
-    ex = "robot " + listed([str(r) for r in ids]) if len(ids) == 1 else "robots " + listed(
-        [str(r) for r in ids]
+    ex = (
+        "robot " + listed([str(r) for r in ids])
+        if len(ids) == 1
+        else "robots " + listed([str(r) for r in ids])
     )
     assert read_short(form.format(ex=ex)) == _others(*ids, place="d1")
 
@@ -162,7 +167,7 @@ def test_a_long_list_is_written_with_and_between_its_ids():
 
 
 def test_every_task_but_one_is_read_as_bans_not_as_a_chain():
-    """"Every task except task 4" in an environment of 40 tasks is 39 bans."""
+    """ "Every task except task 4" in an environment of 40 tasks is 39 bans."""
     assert read_short("Robot 3 must avoid every task except task 4.") == [
         f"r3!t{t}" for t in range(40) if t != 4
     ]
