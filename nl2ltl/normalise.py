@@ -14,11 +14,11 @@ In order:
 3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
    becomes "robot 12";
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
-5. sets named by what they leave out become the lists of what they keep, with the
+5. relative clauses of an order, "only then" and one task ordered against two become plain
+   orders (:mod:`nl2ltl.orders`): "task 8 precedes task 9, which precedes task 10";
+6. sets named by what they leave out become the lists of what they keep, with the
    environment's sizes (:mod:`nl2ltl.sets`): "every robot except 2 and 6", "robots 0 to 5
-   except 2", "no robot other than 3 may";
-6. relative clauses of an order and "only then" become plain orders (:mod:`nl2ltl.orders`):
-   "task 8 precedes task 9, which precedes task 10".
+   except 2", "no robot other than 3 may" (last, as the orders may split a sentence in two).
 
 Passives ("depot 2 is not to be entered by robot 9", "task 4 must be preceded by task 3") and
 "once task 3 is done, task 4 may start" are read right by the tagger as they are, so they are not
@@ -33,7 +33,7 @@ rewritten.
 from __future__ import annotations
 
 from nl2ltl.number_words import digits_for_number_words
-from nl2ltl.orders import read_only_then, split_relative_orders
+from nl2ltl.orders import read_only_then, split_relative_orders, split_two_orders
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -55,8 +55,24 @@ def normalise(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    for _ in range(_ROUNDS):  # one rewrite can make work for an earlier one: "befor." and
+        out = _round(text, env)  # "only then" make "befor before", whose "befor" is respelt
+        if out == text:
+            break
+        text = out
+    return text
+
+
+def _round(text: str, env: Environment | None) -> str:
+    """Each rewrite once, in order."""
     text = neutralise_times(text)
     text = fix_spelling(text)
     text = digits_for_number_words(text)
-    text = write_out_sets(write_out_ranges(text), env)
-    return read_only_then(split_relative_orders(text))
+    text = write_out_ranges(text)
+    text = split_two_orders(read_only_then(split_relative_orders(text)))
+    return write_out_sets(text, env)
+
+
+#: How many rounds of the rewrites at most, each on the text of the last (most texts take one,
+#: and a second that finds nothing to rewrite).
+_ROUNDS = 4

@@ -5,18 +5,23 @@
   "task 8 precedes task 9; task 9 precedes task 10" (8 < 9 and 9 < 10, not 8 < 10), and "task
   9, which must follow task 8, comes before task 10" reads "task 9 must follow task 8; task 9
   comes before task 10".
-- "Only then" after a task (:func:`read_only_then`) is the ordering word it stands for:
-  "finish task 1 first; only then may tasks 2, 3 and 4 start" reads "finish task 1 before tasks
-  2, 3 and 4 start".
+- "Only then" after a task, and "only when" a task is done (:func:`read_only_then`), are the
+  ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
+  reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
+  start" reads "task 4 before task 6 start".
+- A task ordered against two others in one clause (:func:`split_two_orders`) is two statements
+  about it: "task 7 comes after task 2 but before task 9" reads "task 7 comes after task 2;
+  task 7 before task 9" (the tagger would read task 7 and task 9 as one list).
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_only_then", "split_relative_orders"]
+__all__ = ["read_only_then", "split_relative_orders", "split_two_orders"]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
@@ -80,10 +85,60 @@ _ONLY_THEN = re.compile(
 )
 
 
+#: "Only when task 4 is done may task 6 start": the condition first, then the task it holds.
+_ONLY_WHEN = re.compile(
+    rf"\bonly\s+(?:when|once|after|if)\s+(?P<first>{_TASKS})\s+"
+    r"(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished|complete|completed|over)\b"
+    r"\s*,?\s*(?:(?:may|can|could|should|shall|will|must|do|does|is|are|would)\s+)?"
+    rf"(?=(?P<then>{_TASKS}))",
+    re.IGNORECASE,
+)
+
+
 def read_only_then(text: str) -> str:
-    """``text`` with "X first; only then Y" read as "X before Y", where X and Y are tasks.
+    """``text`` with "X first; only then Y" and "only when X is done may Y" read as "X before
+    Y", where X and Y are tasks.
 
     >>> read_only_then("Finish task 1 first; only then may tasks 2, 3 and 4 start.")
     'Finish task 1 before tasks 2, 3 and 4 start.'
+    >>> read_only_then("Only once job 2 is complete can job 9 be started.")
+    'job 2 before job 9 be started.'
     """
+    text = _until_stable(_ONLY_WHEN, lambda m: f"{_lower_first(m['first'])} before ", text)
     return _ONLY_THEN.sub(lambda m: f"{m['pre']} before ", text)
+
+
+_ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
+#: One task ordered against two: "task 7 comes after task 2 but before task 9", "task 12 must
+#: follow task 10 and precede task 14".
+_TWO_ORDERS = re.compile(
+    rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS})"
+    rf"\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
+    rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS})",
+    re.IGNORECASE,
+)
+
+
+def split_two_orders(text: str) -> str:
+    """``text`` with a task ordered against two others in one clause written as two statements
+    about it.
+
+    >>> split_two_orders("Task 7 comes after task 2 but before task 9.")
+    'Task 7 comes after task 2; task 7 before task 9.'
+    """
+    return _until_stable(
+        _TWO_ORDERS, lambda m: f"{m['subject']}{m['first']}; {_lower_first(m['subject'])} ", text
+    )
+
+
+def _until_stable(
+    pattern: re.Pattern[str], rewrite: Callable[[re.Match[str]], str], text: str
+) -> str:
+    """``text`` rewritten by ``pattern`` until it no longer matches: a rewrite can make the
+    next match ("after A but before B but before C")."""
+    for _ in range(text.count(" ") + 1):
+        out = pattern.sub(rewrite, text)
+        if out == text:
+            break
+        text = out
+    return text

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from nl2ltl.normalise import normalise
 from nl2ltl.number_words import digits_for_number_words
-from nl2ltl.orders import read_only_then, split_relative_orders
+from nl2ltl.orders import read_only_then, split_relative_orders, split_two_orders
 from nl2ltl.schema import Environment
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.times import SPAN_WORD, TIME_WORD, neutralise_times
@@ -375,6 +375,11 @@ def test_a_relative_clause_orders_the_task_it_refers_to(text, expected):
         ("Do T6 first. Only after that, T7.", ["6<7"]),
         ("Complete job 1; only then jobs 2 and 3.", ["1<2", "1<3"]),
         ("Task 3 first, only then task 4.", ["3<4"]),
+        ("Only when task 4 is finished may task 6 begin.", ["4<6"]),
+        ("Only once job 2 is complete can job 9 be started.", ["2<9"]),
+        ("Only after task 3 is done can tasks 5 and 7 start.", ["3<5", "3<7"]),
+        ("Only if task 1 has been completed may task 2 start.", ["1<2"]),
+        ("Task 8 can begin only after task 2 is finished.", ["2<8"]),
     ],
 )
 def test_only_then_orders_the_tasks_before_it_first(text, expected):
@@ -383,11 +388,32 @@ def test_only_then_orders_the_tasks_before_it_first(text, expected):
     assert read_short(text) == expected
 
 
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Task 7 comes after task 2 but before task 9.", ["2<7", "7<9"]),
+        ("Task 12 must follow task 10 and precede task 14.", ["10<12", "12<14"]),
+        ("Task 6 goes before task 8 but after task 1.", ["6<8", "1<6"]),
+        ("Job 4 runs after job 1 and before job 6.", ["1<4", "4<6"]),
+        ("Task 1 must be done before task 2 and before task 3.", ["1<2", "1<3"]),
+    ],
+)
+def test_a_task_ordered_against_two_others_is_before_one_and_after_the_other(text, expected):
+    """ "Task 7 comes after task 2 but before task 9" is 2 < 7 and 7 < 9: task 7 is the subject
+    of both orders, not one of a list with task 9."""
+    assert read_short(text) == expected
+
+
 def test_only_then_after_no_task_is_left_alone():
-    """ "Only then" after a robot's action is a condition on the robot, not an order of tasks."""
-    text = "Robot 3 must charge first; only then may it enter task 2."
-    assert read_only_then(text) == text
-    assert split_relative_orders(text) == text
+    """ "Only then" or "only when" about a robot's action is a condition on the robot, not an
+    order of tasks."""
+    for text in (
+        "Robot 3 must charge first; only then may it enter task 2.",
+        "Only when robot 3 is charged may it enter task 2.",
+    ):
+        assert read_only_then(text) == text
+        assert split_relative_orders(text) == text
+        assert split_two_orders(text) == text
 
 
 # -- passives -------------------------------------------------------------------------------
@@ -435,7 +461,9 @@ _FRAGMENTS = st.sampled_from(
         "at 14:00",
         "for 2 hours",
         "which precedes task 5",
+        "but before task 9",
         "only then",
+        "only when task 4 is done",
         "first;",
         "befor",
         "taks 7",
