@@ -11,7 +11,8 @@ them into the paper's clause objects; it runs on a CPU in a few milliseconds.
  {'type': 'safety', 'agent_id': 2, 'node_id': 1}]
 
 The package's top-level modules are the runtime: the clause schema (:mod:`~nl2ltl.schema`),
-tokens and decoding (:mod:`~nl2ltl.tagging`), ranges of ids (:mod:`~nl2ltl.ranges`), the rule
+tokens and decoding (:mod:`~nl2ltl.tagging`), the text put into the tagger's words first
+(:mod:`~nl2ltl.normalise`, with ranges of ids in :mod:`~nl2ltl.ranges`), the rule
 baseline (:mod:`~nl2ltl.rules`) and its word classes (:mod:`~nl2ltl.lexicon`), the network
 (:mod:`~nl2ltl.model`) and its word vectors (:mod:`~nl2ltl.vectors`), the optional encoder and
 language-model translators (:mod:`~nl2ltl.encoder`, :mod:`~nl2ltl.hf`), the translators by name
