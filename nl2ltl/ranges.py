@@ -3,14 +3,19 @@
 Operators name runs of ids by their ends. The corpus generator never does, so a tagger trained
 on it has no role for the ids in between: they are not in the text. Writing the range out as the
 list it stands for ("robots 0, 1, 2, 3 and 4") turns it into a construction the tagger knows, and
-the rest of the translator is unchanged.
+the rest of the translator is unchanged. (Sets named by what they leave out, "every robot
+except 2", are :mod:`nl2ltl.sets`.)
 
-A range is written out only where it cannot be a quantity or a time:
+A range is written out only where it cannot be a quantity or a time (:func:`write_out_ranges`):
 
 - a plural noun of robots, tasks, depots or nodes, then ``A to|through|thru|-|– B``
-  ("robots 9 to 12", "jobs 40 through 45", "depots #1-#3");
+  ("robots 9 to 12", "jobs 40 through 45", "depots #1-#3"), or ``from A to B`` and ``between A
+  and B`` ("robots from 3 to 5");
 - or one prefix letter on both ends: ``R9-R12``, ``T40 to T45``;
 - ``A < B``, at most :data:`MAX_RANGE` ids, and no unit after ``B`` ("tasks 3-4 hours" stays).
+
+A list of more than :data:`MAX_COMMA_LIST` ids is written with "and" between each two
+(:func:`listed`).
 
 >>> write_out_ranges("Robots 0 through 4 must avoid depot 2.")
 'Robots 0, 1, 2, 3 and 4 must avoid depot 2.'
@@ -21,11 +26,23 @@ A range is written out only where it cannot be a quantity or a time:
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping, Sequence
+from types import MappingProxyType
 
-__all__ = ["MAX_RANGE", "write_out_ranges"]
+__all__ = ["ID_NOUNS", "MAX_COMMA_LIST", "MAX_RANGE", "listed", "write_out_ranges"]
 
-#: The longest range written out; a longer one is left as it is (more likely not a range of ids).
+#: The longest range or set written out; a longer one is left as it is.
 MAX_RANGE = 50
+
+#: The nouns that head ids, per kind of id (regular expressions, singular and plural).
+ID_NOUNS: Mapping[str, str] = MappingProxyType(
+    {
+        "robot": r"robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?|carts?",
+        "task": r"tasks?|jobs?|orders?|delivery points?|deliver(?:y|ies)|pick-?ups?",
+        "depot": r"depots?|warehouses?|bases?|hubs?",
+        "node": r"nodes?",
+    }
+)
 
 _PLURALS = (
     r"robots|bots|units|vehicles|agvs|amrs|agents|carts"
@@ -38,8 +55,9 @@ _UNIT = (
     r"|pallets?|boxes|crates|items|units|times|percent)\b))"
 )
 _NOUN_RANGE = re.compile(
-    rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|nos?\.\s*)?)(?P<hash>#?)(?P<a>\d+)"
-    rf"{_TO}#?(?P<b>\d+)\b{_UNIT}",
+    rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|nos?\.\s*)?)"
+    rf"(?:(?P<from>from|between)\s+)?(?P<hash>#?)(?P<a>\d+)"
+    rf"(?(from)\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b|\band\b)\s*|{_TO})#?(?P<b>\d+)\b{_UNIT}",
     re.IGNORECASE,
 )
 _LETTER_RANGE = re.compile(
@@ -47,8 +65,24 @@ _LETTER_RANGE = re.compile(
 )
 
 
-def _listed(items: list[str]) -> str:
-    return ", ".join(items[:-1]) + " and " + items[-1]
+#: The longest list written with commas ("robots 0, 1, 2 and 3"); a longer one is written with
+#: "and" between each two ids, which the tagger reads as one list however long (with commas,
+#: it reads a long run of tasks as a chain).
+MAX_COMMA_LIST = 8
+
+
+def listed(items: Sequence[str]) -> str:
+    """``items`` written as an English list: "0, 1 and 2", or "0 and 1 and ... and 9" when
+    there are more than :data:`MAX_COMMA_LIST`.
+
+    >>> listed(["R1", "R2", "R4"])
+    'R1, R2 and R4'
+    """
+    if not items:
+        raise ValueError("listed() needs at least one item")
+    if len(items) > MAX_COMMA_LIST:
+        return " and ".join(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def _ids(m: re.Match[str]) -> range | None:
@@ -60,14 +94,14 @@ def _noun(m: re.Match[str]) -> str:
     ids = _ids(m)
     if ids is None:
         return m[0]
-    return m["noun"] + m["sep"] + _listed([m["hash"] + str(i) for i in ids])
+    return m["noun"] + m["sep"] + listed([m["hash"] + str(i) for i in ids])
 
 
 def _letter(m: re.Match[str]) -> str:
     ids = _ids(m)
     if ids is None:
         return m[0]
-    return _listed([m["letter"] + m["dash"] + str(i) for i in ids])
+    return listed([m["letter"] + m["dash"] + str(i) for i in ids])
 
 
 def write_out_ranges(text: str) -> str:

@@ -1,0 +1,78 @@
+"""An operator's text put into the words the tagger knows, before it is tagged.
+
+The tagger (:mod:`nl2ltl.translate`) reads the roles of the numbers in a text, and it learned
+them from generated English. Operators write some things the generator never does; each is
+rewritten into an equivalent the tagger reads right. Every rewrite is a pattern over words and
+numbers, each keeps the meaning, and none adds an id the text does not name (other than the
+environment's ids of a set such as "every robot except 2") or a rule the text does not state.
+In order:
+
+1. times, dates and durations lose their numbers (:mod:`nl2ltl.times`): "from 15:00 to 17:00"
+   becomes "for a while";
+2. misspelt id nouns and ordering words are spelt right (:mod:`nl2ltl.spelling`): "taks 3
+   befor tsk 5" becomes "task 3 before task 5";
+3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
+   becomes "robot 12";
+4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
+5. relative clauses of an order, "only then" and one task ordered against two become plain
+   orders (:mod:`nl2ltl.orders`): "task 8 precedes task 9, which precedes task 10";
+6. sets named by what they leave out become the lists of what they keep, with the
+   environment's sizes (:mod:`nl2ltl.sets`): "every robot except 2 and 6", "robots 0 to 5
+   except 2", "no robot other than 3 may" (last, as the orders may split a sentence in two).
+
+Passives ("depot 2 is not to be entered by robot 9", "task 4 must be preceded by task 3") and
+"once task 3 is done, task 4 may start" are read right by the tagger as they are, so they are not
+rewritten.
+
+>>> normalise("Robot twelve must stay out of deopt 3 from 15:00 to 17:00.")
+'Robot 12 must stay out of depot 3 for a while.'
+>>> normalise("Task 8 precedes task 9, which in turn precedes task 10.")
+'Task 8 precedes task 9; task 9 precedes task 10.'
+"""
+
+from __future__ import annotations
+
+from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.orders import read_only_then, split_relative_orders, split_two_orders
+from nl2ltl.ranges import write_out_ranges
+from nl2ltl.schema import Environment
+from nl2ltl.sets import write_out_sets
+from nl2ltl.spelling import fix_spelling
+from nl2ltl.times import neutralise_times
+
+__all__ = ["normalise"]
+
+
+def normalise(text: str, env: Environment | None = None) -> str:
+    """``text`` with each rewrite of the module applied in turn (see the module).
+
+    Args:
+        text: one statement, or a message of several.
+        env: the environment's sizes, for "every robot except ..."; without them a set over a
+            whole kind loses its exception (:mod:`nl2ltl.sets`).
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    if env is not None and not isinstance(env, Environment):
+        raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    for _ in range(_ROUNDS):  # one rewrite can make work for an earlier one: "befor." and
+        out = _round(text, env)  # "only then" make "befor before", whose "befor" is respelt
+        if out == text:
+            break
+        text = out
+    return text
+
+
+def _round(text: str, env: Environment | None) -> str:
+    """Each rewrite once, in order."""
+    text = neutralise_times(text)
+    text = fix_spelling(text)
+    text = digits_for_number_words(text)
+    text = write_out_ranges(text)
+    text = split_two_orders(read_only_then(split_relative_orders(text)))
+    return write_out_sets(text, env)
+
+
+#: How many rounds of the rewrites at most, each on the text of the last (most texts take one,
+#: and a second that finds nothing to rewrite).
+_ROUNDS = 4
