@@ -40,6 +40,8 @@ from typing import Any, Protocol
 
 from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
 from nl2ltl.mentions import mentions
+from nl2ltl.normalise import normalise
+from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
 from nl2ltl.statements import Reason, Statement, split_statements
@@ -177,7 +179,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
     for s in statements:
-        directive = parse_directive(s.text)
+        directive = parse_directive(digits_for_number_words(s.text))  # "make that robot twelve"
         if directive is not None:
             done = _apply(directive, s, slots, skipped)
             if done is not None:
@@ -194,7 +196,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
     )
-    if any(_lifted_pairs(slot.text, env) & {_key(c) for c in clauses} for slot in slots):
+    lifts = {id(slot): _lifted_pairs(normalise(slot.text, env), env) for slot in slots}
+    if any(lifts[id(slot)] & {_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
@@ -216,7 +219,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             out = [(c, o) for c, o in out if _key(c) not in lifted[0]]
             corrections.append(lifted[1])
         else:
-            skipped.append(Skipped(slot.statement, _no_clause_reason(slot.text)))
+            skipped.append(Skipped(slot.statement, _no_clause_reason(normalise(slot.text, env))))
     seen: set[tuple[Any, ...]] = set()
     final: list[tuple[dict[str, Any], _Slot]] = []
     for c, o in out:
@@ -254,7 +257,7 @@ def _read_slots(
         except (TranslationError, AnswerError):
             pass  # find the statement it came from, run by run
         else:
-            named = [_ids_named(slot.text, env) for slot in slots]
+            named = [_ids_named(normalise(slot.text, env), env) for slot in slots]
             return got, [slots[_credit_by_ids(c, named, env)] for c in got], [], conf
     kept: list[_Slot] = []
     runs: list[list[dict[str, Any]]] = []
@@ -400,12 +403,13 @@ def _apply(
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
+        base = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         if d.kind == "replace":
-            new = replace_ids(old.text, d.new, d.body, d.old)
+            new = replace_ids(base, d.new, d.body, d.old)
         elif d.kind == "widen":
-            new = widen_ids(old.text, d.new)
+            new = widen_ids(base, d.new)
         else:
-            new = narrow_ids(old.text, d.new)
+            new = narrow_ids(base, d.new)
         if new is None:
             continue
         if new == "":
@@ -418,7 +422,8 @@ def _apply(
 
 
 def _ids_of(text: str) -> set[tuple[bool, int]]:
-    return {(m.kind == "robot", i) for m in mentions(text) for i in m.ids}
+    """The ids ``text`` names, robots told from places (number words read as digits)."""
+    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 
 def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
@@ -426,7 +431,7 @@ def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
     for t in slots:
-        ms = mentions(t.text)
+        ms = mentions(digits_for_number_words(t.text))
         if named and not named <= _ids_of(t.text):
             continue
         if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
@@ -467,7 +472,7 @@ def _lift(
 ) -> tuple[set[tuple[Any, ...]], Correction] | None:
     """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
     lifts none."""
-    pairs = _lifted_pairs(slot.text, env)
+    pairs = _lifted_pairs(normalise(slot.text, env), env)
     gone = {
         _key(c) for c, o in out if o.statement.number < slot.statement.number and _key(c) in pairs
     }

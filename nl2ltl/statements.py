@@ -41,6 +41,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from nl2ltl.mentions import mentions
+from nl2ltl.number_words import digits_for_number_words
 
 __all__ = [
     "CORRECTION_START",
@@ -268,6 +269,18 @@ _WINDOW_FRAGMENT = re.compile(
 )
 
 
+def _has_numbers(text: str) -> bool:
+    """Whether ``text`` holds a number, in digits or as a number word after an id noun."""
+    return bool(re.search(r"\d", text)) or digits_for_number_words(text) != text
+
+
+def _names_ids(text: str) -> bool:
+    """Whether ``text`` names a robot, task, depot or node ("robot 3", "robot three")."""
+    return bool(mentions(text)) or (
+        _has_numbers(text) and bool(mentions(digits_for_number_words(text)))
+    )
+
+
 def _lower(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
@@ -352,11 +365,11 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     for x, y in pieces[1:]:
         piece = text[x:y]
         prev = text[out[-1][0] : out[-1][1]]
-        if text[out[-1][1] : x].strip() == "," and not re.search(r"\d", prev):
+        if text[out[-1][1] : x].strip() == "," and not _has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
-        own = bool(re.search(r"\d", piece)) and not piece[:1].isdigit()
-        own = own and (bool(mentions(prev)) or classify(prev) is not None)
+        own = _has_numbers(piece) and not piece[:1].isdigit()
+        own = own and (_names_ids(prev) or classify(prev) is not None)
         if own or CORRECTION_START.match(_lower(piece)) or classify(piece) is Reason.QUESTION:
             out.append((x, y))
         else:
@@ -388,7 +401,7 @@ def _clauses(
     reasons = [_clause_reason(_lower(text[x:y]), whole) for x, y in parts]
     if not any(reasons):
         return [(a, b, None)]
-    named = [bool(mentions(text[x:y])) for x, y in parts]
+    named = [_names_ids(text[x:y]) for x, y in parts]
     first = next(r for r in reasons if r)
     hedged_whole = any(
         _scopes_over_sentence(r, _lower(text[x:y]))

@@ -150,6 +150,20 @@ def test_a_later_statement_corrects_or_withdraws_an_earlier_one(text, clauses, a
     assert all(t.number < c.statement.number for c in reading.corrections for t in c.targets)
 
 
+def test_corrections_read_ids_written_as_number_words():
+    """A correction or a cancel that names its ids in words finds them, in words or digits."""
+    text = "Robot six must stay out of depot two - no, depot three."
+    assert translate(text, **ENV) == [_safety(6, 3)]
+    assert translate("Robot ten must avoid depot 2. Make that robot eleven.", **ENV) == [
+        _safety(11, 2)
+    ]
+    text = "Robot four must avoid depot one. Robot 5 must avoid task 3. Disregard robot four."
+    assert translate(text, **ENV) == [_safety(5, 7)]
+    reading = read_message("Robot four prefers depot two, but robot three must avoid depot 2.", E)
+    assert list(reading.clauses) == [_safety(3, 2)]
+    assert [k.reason for k in reading.skipped] == [Reason.PREFERENCE]
+
+
 def test_a_correction_with_nothing_to_correct_changes_nothing_and_says_so():
     """A correction first in a message, or one that names no earlier rule, is reported as
     unresolved; a restated rule with nothing before it is a rule."""
