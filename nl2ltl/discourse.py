@@ -153,6 +153,8 @@ class _Slot:
     text: str
     reversed: bool = False
     changed_by: tuple[Statement, ...] = field(default=())
+    #: ``text`` as the translator reads it (:func:`nl2ltl.normalise.normalise`), for the ids
+    normal: str = ""
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -193,11 +195,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         else:
             slots.append(_Slot(s, s.text))
 
+    slots = [replace(slot, normal=normalise(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
     )
-    lifts = {id(slot): _lifted_pairs(normalise(slot.text, env), env) for slot in slots}
-    if any(lifts[id(slot)] & {_key(c) for c in clauses} for slot in slots):
+    if any(_lifted_pairs(slot.normal, env) & {_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
@@ -219,7 +221,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             out = [(c, o) for c, o in out if _key(c) not in lifted[0]]
             corrections.append(lifted[1])
         else:
-            skipped.append(Skipped(slot.statement, _no_clause_reason(normalise(slot.text, env))))
+            skipped.append(Skipped(slot.statement, _no_clause_reason(slot.normal)))
     seen: set[tuple[Any, ...]] = set()
     final: list[tuple[dict[str, Any], _Slot]] = []
     for c, o in out:
@@ -257,7 +259,7 @@ def _read_slots(
         except (TranslationError, AnswerError):
             pass  # find the statement it came from, run by run
         else:
-            named = [_ids_named(normalise(slot.text, env), env) for slot in slots]
+            named = [_ids_named(slot.normal, env) for slot in slots]
             return got, [slots[_credit_by_ids(c, named, env)] for c in got], [], conf
     kept: list[_Slot] = []
     runs: list[list[dict[str, Any]]] = []
@@ -472,7 +474,7 @@ def _lift(
 ) -> tuple[set[tuple[Any, ...]], Correction] | None:
     """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
     lifts none."""
-    pairs = _lifted_pairs(normalise(slot.text, env), env)
+    pairs = _lifted_pairs(slot.normal, env)
     gone = {
         _key(c) for c, o in out if o.statement.number < slot.statement.number and _key(c) in pairs
     }
