@@ -40,10 +40,11 @@ from typing import Any, Protocol
 
 from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
 from nl2ltl.mentions import mentions
-from nl2ltl.normalise import normalise
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.ranges import write_out_ranges
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.sets import write_out_sets
 from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -153,7 +154,7 @@ class _Slot:
     text: str
     reversed: bool = False
     changed_by: tuple[Statement, ...] = field(default=())
-    #: ``text`` as the translator reads it (:func:`nl2ltl.normalise.normalise`), for the ids
+    #: ``text`` with its ids as digits and lists (:func:`_with_ids_written_out`)
     normal: str = ""
 
 
@@ -195,7 +196,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         else:
             slots.append(_Slot(s, s.text))
 
-    slots = [replace(slot, normal=normalise(slot.text, env)) for slot in slots]
+    slots = [replace(slot, normal=_with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
     )
@@ -276,6 +277,13 @@ def _read_slots(
         confidence = conf
     clauses = runs[-1] if runs else []
     return clauses, [kept[_credit(c, runs)] for c in clauses], errors, confidence
+
+
+def _with_ids_written_out(text: str, env: Environment) -> str:
+    """``text`` with the ids it names in words or as a set written as digits and lists ("robot
+    twelve", "every robot except 2"), the rewrites of :mod:`nl2ltl.normalise` that change ids
+    (the others need no word list, so a translator without one loads none)."""
+    return write_out_sets(write_out_ranges(digits_for_number_words(text)), env)
 
 
 def _translate(

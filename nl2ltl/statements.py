@@ -169,7 +169,7 @@ _HYPOTHETICAL_LEAD = re.compile(
 )
 #: A condition or supposition inside a clause.
 _HYPOTHETICAL = re.compile(
-    r"(?<!know )(?<!ask )(?<!see )(?<!check )(?<!wonder )(?<!sure )(?<!tell me )\bif\b"
+    r"(?<!know )(?<!ask )(?<!see )(?<!check )(?<!wonder )(?<!sure )(?<!tell me )(?<!only )\bif\b"
     r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
     r"|need be|needed|necessary|feasible|convenient|so)\b)"
     r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to)\b"
@@ -370,7 +370,10 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
             continue
         own = _has_numbers(piece) and not piece[:1].isdigit()
         own = own and (_names_ids(prev) or classify(prev) is not None)
-        if own or CORRECTION_START.match(_lower(piece)) or classify(piece) is Reason.QUESTION:
+        reason = classify(piece)
+        remark = not _has_numbers(piece) and reason is not None  # "; it charges for two hours"
+        remark = remark and not _scopes_over_sentence(reason, _lower(piece))
+        if own or remark or CORRECTION_START.match(_lower(piece)) or reason is Reason.QUESTION:
             out.append((x, y))
         else:
             out[-1] = (out[-1][0], y)  # "T10, T11 - one after the other": one statement

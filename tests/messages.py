@@ -57,6 +57,7 @@ NOT_RULES = {
         "Task 9 has to be finished by 14:30.",
         "Robot 11 is scheduled for task 20 at 9am.",
         "Robot 3 must avoid depot 1, but only until 17:00.",
+        "Robot 3 must avoid depot 1 for two hours.",
     ],
     Reason.MANNER: [
         "Go slowly through depot 2.",

@@ -96,7 +96,7 @@ def test_a_number_word_that_is_no_id_stays_a_word(text):
         ("Robots three to five must avoid depot one.", ["r3!d1", "r4!d1", "r5!d1"]),
         ("Robot four, robot five and robot six must avoid task two.", ["r4!t2", "r5!t2", "r6!t2"]),
         ("Task 5 must wait for task one.", ["1<5"]),
-        ("Robot 3 must avoid depot 1 for two hours.", ["r3!d1"]),
+        ("Robot 3 must avoid depot 1, which takes two hours to clean.", ["r3!d1"]),
         ("Two robots must avoid depot 1.", []),
         ("The first task must precede the second one.", []),
         ("One of the robots must avoid depot 1.", []),

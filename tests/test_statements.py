@@ -22,6 +22,7 @@ RULES = [
     "Once task 4 is done, task 5 can start.",
     "Unless task 3 is done, task 4 cannot start.",
     "Robot 27 should not be dispatched to base 3.",
+    "Only if task 1 has been completed may task 2 start.",
 ]
 
 
@@ -70,6 +71,10 @@ def test_rules_that_look_like_those_kinds_stay_rules(text):
             "Although robot 4 prefers T9, unit 1 is barred from base 4!",
             [("Although robot 4 prefers T9,", "preference"),
              ("unit 1 is barred from base 4!", None)],
+        ),
+        (
+            "Robot 3 must avoid depot 1; it charges for two hours.",
+            [("Robot 3 must avoid depot 1", None), ("it charges for two hours.", "time window")],
         ),
         (
             "Robot 3 must avoid depot 1; can robot 4 use depot 2?",
