@@ -7,14 +7,17 @@
    report, a time window or a manner remark is set aside with its reason and never reaches the
    translator.
 2. A statement that corrects or withdraws an earlier one (:mod:`nl2ltl.corrections`) is
-   applied to the rule statements before it: it cancels them, replaces or narrows their ids,
-   restates them, or turns their precedences around.
-3. The rule statements that are left are read by the translator together, in their order and
-   with their own words between them, so a follow-up ("Same for unit 7", "keep it away from task
-   5 too") still reads the statement it follows. Each clause is credited to the statement that
-   completes it: the first statement from which on every longer run of the statements gives it.
-   A statement the translator refuses (an id the environment lacks) is left out with its error,
-   which names it, and the others are read without it.
+   applied to the rule statements before it: it cancels them, replaces, narrows or widens their
+   ids, restates them, or turns their precedences around.
+3. The rule statements that are left are read by the translator together, once, in their order
+   and with their own words between them, so a follow-up ("Same for unit 7", "keep it away from
+   task 5 too") still reads the statement it follows. Each clause is credited to the last
+   statement that names all of its ids (else any of them). Where the credit decides clauses (a
+   reversal, a lifted ban that names a clause) or the translator refuses the text, the
+   statements are read run by run instead (the first, the first two, ...): a clause then
+   belongs to the first statement from which on every run gives it, and a statement the
+   translator refuses (an id the environment lacks) is left out of the runs after it, with its
+   error, which names it.
 4. Clause-level corrections follow: a reversed statement's precedences are swapped, and a
    statement that lifts a ban stated earlier in the message ("robot 3 may enter depot 1 again")
    withdraws those clauses.
