@@ -209,9 +209,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         )  # which ban came first decides what the lift withdraws
 
     out: list[tuple[dict[str, Any], _Slot]] = []
+    withdrawn: set[int] = set()
     for c, owner in zip(clauses, owners, strict=True):
         if owner.reversed:
             if c["type"] != "sequential":
+                withdrawn.add(id(owner))
                 continue  # a safety rule has no other way round: withdrawn
             c = {**c, "predecessor_task_id": c["successor_task_id"],
                  "successor_task_id": c["predecessor_task_id"]}  # fmt: skip
@@ -221,7 +223,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if id(slot) in gave:
             continue
         lifted = _lift(slot, out, env)
-        if lifted is not None:
+        if id(slot) in withdrawn:
+            skipped.append(Skipped(slot.statement, Reason.CANCELLED))
+        elif lifted is not None:
             out = [(c, o) for c, o in out if _key(c) not in lifted[0]]
             corrections.append(lifted[1])
         else:

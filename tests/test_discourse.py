@@ -164,6 +164,18 @@ def test_corrections_read_ids_written_as_number_words():
     assert [k.reason for k in reading.skipped] == [Reason.PREFERENCE]
 
 
+def test_a_reversed_safety_rule_is_withdrawn_and_reported_so():
+    """A ban has no other way round: "I had them backwards" withdraws it, and says so."""
+    reading = read_message(
+        "Task 2 before task 3. Robot 3 must avoid depot 1. I had them backwards.", E
+    )
+    assert list(reading.clauses) == [_order(2, 3)]
+    assert [(k.statement.number, k.reason) for k in reading.skipped] == [(2, Reason.CANCELLED)]
+    assert [(c.action, [t.number for t in c.targets]) for c in reading.corrections] == [
+        ("reverse", [2])
+    ]
+
+
 def test_a_correction_with_nothing_to_correct_changes_nothing_and_says_so():
     """A correction first in a message, or one that names no earlier rule, is reported as
     unresolved; a restated rule with nothing before it is a rule."""
