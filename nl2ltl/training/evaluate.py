@@ -18,8 +18,8 @@ Metrics per command, averaged over the split:
   the kind ``"not a rule"``: rules read into text that states none).
 
 Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
-paper's sizes); ``operator``, ``blind`` and ``blind2`` the hand-written commands in
-``nl2ltl/data/`` (a development set and two blind ones, see docs/nl2ltl.md); or any JSONL
+paper's sizes); ``operator``, ``blind``, ``blind2`` and ``blind3`` the hand-written commands in
+``nl2ltl/data/`` (a development set and three blind ones, see docs/nl2ltl.md); or any JSONL
 file in the paper's chat format. Writes ``summary.json`` and ``errors.jsonl`` (every command
 not matched exactly) to ``--out``.
 """
@@ -61,8 +61,8 @@ __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
 
 def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
-    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind``, ``blind2`` or a JSONL
-    file."""
+    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind``, ``blind2``, ``blind3``
+    or a JSONL file."""
     if name in ("simple", "hard"):
         from nl2ltl.corpus import test_split
 
@@ -71,6 +71,7 @@ def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
         "operator": "operator_rules.jsonl",
         "blind": "operator_blind.jsonl",
         "blind2": "operator_blind2.jsonl",
+        "blind3": "operator_blind3.jsonl",
     }
     if name in files:
         path = Path(str(resources.files("nl2ltl") / "data" / files[name]))
@@ -209,7 +210,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         prog="python -m nl2ltl.training.evaluate", description=__doc__.splitlines()[0]
     )
     p.add_argument(
-        "--split", required=True, help="simple, hard, operator, blind, blind2 or a JSONL file"
+        "--split",
+        required=True,
+        help="simple, hard, operator, blind, blind2, blind3 or a JSONL file",
     )
     p.add_argument(
         "--translator",
