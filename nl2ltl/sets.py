@@ -309,8 +309,10 @@ def _quantified_set(
     quantified = list(_QUANTIFIED.finditer(text, start, exc.start()))
     bare = _PLURAL_BEFORE.search(text, start, exc.start())
     everyone = _EVERYONE_BEFORE.search(text, start, exc.start())
-    if everyone is not None and _named_kind(exc) is not None:
-        q_start, q_end, kind, noun = everyone.start(), everyone.end(), _named_kind(exc), None
+    named = _named_kind(exc)
+    noun: str | None
+    if everyone is not None and named is not None:
+        q_start, q_end, kind, noun = everyone.start(), everyone.end(), named, None
     elif quantified:
         q = quantified[-1]
         q_start, q_end, kind, noun = q.start(), q.end(), _kind(q["noun"]), q["noun"]

@@ -33,8 +33,8 @@ _KIND_VOCAB = (
 #: Ordering words and "never", respelt only before a number in their sentence.
 _CUE_VOCAB = ("before", "after", "until", "precede", "precedes", "following", "never")
 #: Words whose "n't" is written without its apostrophe ("dont", "mustnt").
-_APOSTROPHE_NT = ("do", "does", "did", "is", "are", "was", "were", "could", "would", "should")
-_APOSTROPHE_NT += ("must", "need")
+_APOSTROPHE_NT: tuple[str, ...] = ("do", "does", "did", "is", "are", "was", "were", "could")
+_APOSTROPHE_NT += ("would", "should", "must", "need")
 #: Shorthands one edit cannot reach, and what they stand for.
 _SHORTHANDS = {
     "tsk": "task",
