@@ -35,6 +35,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from nl2ltl import rules
+from nl2ltl.ranges import ID_NOUNS
 from nl2ltl.tagging import Cues, Token
 
 __all__ = ["CLASSES", "RULE_ROLES", "lexicon_features", "number_cues", "rule_roles"]
@@ -52,6 +53,13 @@ _ORDER_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in sorted(
 #: The words that read two sides as an order ("before", "after", "until"), not a chain's "then".
 _RELATION_WORD = re.compile("|".join(rules.WORD_CLASSES[c].pattern for c in ("fwd", "rev", "wait")))
 _CONJUNCTION = re.compile(r"\b(?:and|or)\b|,")
+# The noun of ids right before a number ("robot 3", "job #100", "task no. 4", "R3", "dep. 2").
+_NOUN_BEFORE = re.compile(
+    r"(?:\b(?:"
+    + "|".join(f"(?P<{kind}>{words})" for kind, words in ID_NOUNS.items())
+    + r")\s*(?:number\s*|no\.\s*)?#?\s*"
+    + r"|\b(?P<robot_letter>r)|\b(?P<task_letter>t)|\b(?P<depot_letter>d|dep\.?\s*))$"
+)
 #: What may stand before the next id of a list of tasks: "task", "delivery point", "T", "no.", "#".
 _TASK_NOUN = rf"(?:(?:{rules.TASK_WORDS}|delivery points?|t|no\.|number)\s*)?#?\s*"
 #: Only "and" or "or" between two numbers, with at most a task noun: "tasks 46 and 1", "T4 or T5".
@@ -143,8 +151,10 @@ def number_cues(text: str, tokens: Sequence[Token]) -> list[Cues]:
             continue
         gap = lowered[prev : t.start]
         word = _ORDER_WORD.search(gap)
+        noun = _NOUN_BEFORE.search(gap)
         out.append(
             Cues(
+                noun=None if noun is None else str(noun.lastgroup).removesuffix("_letter"),
                 ellipsis_before=_ELLIPSIS.search(gap) is not None,
                 order_word_before=word is not None
                 and not _CONJUNCTION.search(gap, 0, word.start()),

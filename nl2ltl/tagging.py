@@ -188,16 +188,29 @@ class Cues:
         and_before: only "and" or "or" (with at most a task noun) stands between it and the
             number before it: the two are one list, so a statement does not turn from one kind
             of mention to the other there ("contingent on tasks 40 and 41").
+        noun: the kind of id the noun right before it names ("robot", "task", "depot",
+            "node"; "R3", "T12", "D2" too), or None: a number so named is that kind of id or
+            none at all ("job 100" is never a robot or a depot).
     """
 
     ellipsis_before: bool = False
     order_word_before: bool = False
     chain_idiom_after: bool = False
     and_before: bool = False
+    noun: str | None = None
 
 
 #: The cues that constrain nothing (``decode`` without ``cues``).
 NO_CUES = Cues(ellipsis_before=True)
+
+
+#: The roles a number may take after a noun of each kind of id.
+_NOUN_ROLES = {
+    "robot": frozenset({"robot"}),
+    "task": frozenset({"task", "pred", "succ", "chain"}),
+    "depot": frozenset({"depot"}),
+    "node": frozenset({"node"}),
+}
 
 
 @functools.cache
@@ -207,6 +220,8 @@ def _moves(state: _State, cues: Cues) -> tuple[tuple[int, _State], ...]:
     for label in range(len(LABELS)):
         new = _advance(state, label)
         if new is None or (cues.chain_idiom_after and not LABELS[label].endswith("-chain")):
+            continue
+        if cues.noun is not None and label and LABELS[label][2:] not in _NOUN_ROLES[cues.noun]:
             continue
         if LABELS[label].startswith("I-"):
             turns = new[4] > state[4]

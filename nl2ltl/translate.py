@@ -29,8 +29,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from nl2ltl.normalise import normalise
-from nl2ltl.schema import Environment, TranslationError, check_clauses
-from nl2ltl.tagging import Token, decode, expand, tokenize
+from nl2ltl.schema import Environment, TranslationError, UnknownIdError, check_clauses
+from nl2ltl.tagging import Cues, Token, decode, expand, tokenize
 
 if TYPE_CHECKING:
     import numpy as np
@@ -105,22 +105,24 @@ class TaggerTranslator:
         such commands are about 5% of the simple ones and hold about 80% of their errors
         (``docs/experiments.md``).
         """
-        _, log_probs, labels = self._read(text)
+        _, log_probs, labels, _ = self._read(text)
         return _confidence(log_probs, labels)
 
     def translate_with_confidence(
         self, text: str, env: Environment
     ) -> tuple[list[dict[str, Any]], float]:
         """:meth:`translate` and :meth:`confidence` from one reading of the command."""
-        tokens, log_probs, labels = self._read(text, env)
+        tokens, log_probs, labels, cues = self._read(text, env)
+        _check_named_ids(tokens, labels, cues, env)
         clauses = check_clauses(expand(tokens, labels, env), env) if labels else []
         return clauses, _confidence(log_probs, labels)
 
     def _read(
         self, text: str, env: Environment | None = None
-    ) -> tuple[list[Token], np.ndarray, list[int]]:
-        """The tokens, the tagger's label log-probabilities and the decoded labels, of the text
-        as :func:`nl2ltl.normalise.normalise` puts it (for ``env``, where it is known)."""
+    ) -> tuple[list[Token], np.ndarray, list[int], list[Cues]]:
+        """The tokens, the tagger's label log-probabilities, the decoded labels and the cues of
+        the numbers, of the text as :func:`nl2ltl.normalise.normalise` puts it (for ``env``,
+        where it is known)."""
         import numpy as np
 
         from nl2ltl.lexicon import number_cues
@@ -130,9 +132,10 @@ class TaggerTranslator:
         text = normalise(text, env)  # "robot twelve", "15:00", "taks 3", ranges and sets ...
         tokens = tokenize(text)
         if not any(t.is_number for t in tokens):
-            return tokens, np.zeros((0, 0)), []
+            return tokens, np.zeros((0, 0)), [], []
         log_probs = np.asarray(self.tagger.log_probs(tokens, text))
-        return tokens, log_probs, decode(log_probs, cues=number_cues(text, tokens))
+        cues = number_cues(text, tokens)
+        return tokens, log_probs, decode(log_probs, cues=cues), cues
 
 
 def translate_with_confidence(
@@ -143,6 +146,24 @@ def translate_with_confidence(
     if isinstance(translator, TaggerTranslator):
         return translator.translate_with_confidence(text, env)
     return translator.translate(text, env), None
+
+
+def _check_named_ids(
+    tokens: list[Token], labels: list[int], cues: list[Cues], env: Environment
+) -> None:
+    """A number its noun names as an id ("job 100") that the tagger read as no id at all is
+    still an id: if the environment lacks it, the command names something that does not exist,
+    which is an error, not a number to pass over."""
+    sizes = {
+        "robot": env.num_agents,
+        "task": env.num_tasks,
+        "depot": env.num_depots,
+        "node": env.num_nodes,
+    }
+    numbers = [t for t in tokens if t.is_number]
+    for token, label, cue in zip(numbers, labels, cues, strict=True):
+        if label == 0 and cue.noun is not None and token.value >= sizes[cue.noun]:  # type: ignore[operator]
+            raise UnknownIdError(cue.noun, token.value, sizes[cue.noun])  # type: ignore[arg-type]
 
 
 def _confidence(log_probs: np.ndarray, labels: list[int]) -> float:

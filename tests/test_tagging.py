@@ -222,3 +222,32 @@ def test_the_cues_never_block_a_reading_of_the_corpus(split):
         lp = np.full((len(gold), len(LABELS)), -50.0)
         lp[np.arange(len(gold)), gold] = 0.0
         assert decode(lp, cues=number_cues(text, tokens)) == gold, text
+
+
+def test_a_number_named_by_a_noun_takes_only_that_nouns_roles():
+    """After "robot", "job", "depot" (or "R3", "T12", "D2") a number is that kind of id or none:
+    the decoder never reads "R3" as a depot, even where the network would."""
+    text = "Treat job 100 as no-go for R3 and R15!"
+    tokens = tokenize(text)
+    cues = number_cues(text, tokens)
+    assert [c.noun for c in cues] == ["task", "robot", "robot"]
+    # log-probabilities that favour reading R3 as a depot and job 100 as no id
+    lp = np.full((3, len(LABELS)), -10.0)
+    lp[0, LABELS.index("none")] = 0.0
+    lp[0, LABELS.index("B-task")] = -1.0
+    lp[1, LABELS.index("B-depot")] = 0.0
+    lp[1, LABELS.index("B-robot")] = -2.0
+    lp[2, LABELS.index("B-robot")] = 0.0
+    lp[2, LABELS.index("I-robot")] = -1.0
+    roles = [LABELS[i] for i in decode(lp, cues=cues)]
+    assert "B-depot" not in roles and "I-depot" not in roles
+
+
+def test_a_named_id_the_environment_lacks_is_an_error_not_skipped():
+    """ "job 100" with 23 tasks is refused, naming the task, whatever the tagger makes of it."""
+    from nl2ltl import UnknownIdError, translate
+
+    with pytest.raises(UnknownIdError, match="task 100 does not exist"):
+        translate(
+            "Treat job 100 as no-go for R3 and R15!", num_agents=30, num_tasks=23, num_depots=4
+        )
