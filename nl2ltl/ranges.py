@@ -49,7 +49,7 @@ _PLURALS = (
     r"|tasks|jobs|orders|deliveries|delivery points|pick-?ups"
     r"|depots|warehouses|bases|hubs|nodes"
 )
-_TO = r"\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b)\s*"
+_TO = r"\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
 _UNIT = (
     r"(?!\s*(?::\d|%|(?:am|pm|h|hrs?|hours?|mins?|minutes?|s|secs?|seconds?|kg|m|km"
     r"|pallets?|boxes|crates|items|units|times|percent)\b))"
@@ -58,6 +58,23 @@ _NOUN_RANGE = re.compile(
     rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|nos?\.\s*)?)"
     rf"(?:(?P<from>from|between)\s+)?(?P<hash>#?)(?P<a>\d+)"
     rf"(?(from)\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b|\band\b)\s*|{_TO})#?(?P<b>\d+)\b{_UNIT}",
+    re.IGNORECASE,
+)
+#: "from robot 3 to robot 6", "robot 3 through robot 6": a range with its noun at both ends.
+_TWO_NOUN_RANGE = re.compile(
+    r"\b(?:(?P<from>from)\s+)?(?P<noun>robot|bot|unit|vehicle|agv|amr|agent|cart|task|job|order|delivery|delivery point|pick-?up"
+    r"|depot|warehouse|base|hub|node)s?\s+(?P<hash>#?)(?P<a>\d+)"
+    r"(?(from)\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
+    r"|\s*(?:-|–|\bup\s+to\b|\bthrough\b|\bthru\b)\s*)"
+    rf"(?P=noun)s?\s+#?(?P<b>\d+)\b{_UNIT}",
+    re.IGNORECASE,
+)
+#: "except 2 through 4", "other than 5-7": a range that an exception leaves out, its noun
+#: before the exception.
+_EXCEPT_RANGE = re.compile(
+    r"\b(?P<word>except(?:\s+for)?|other\s+than|apart\s+from|aside\s+from|excluding|but\s+not"
+    r"|save\s+for|minus|not\s+including)\s+(?P<hash>#?)(?P<a>\d+)"
+    rf"(?:{_TO})#?(?P<b>\d+)\b{_UNIT}",
     re.IGNORECASE,
 )
 _LETTER_RANGE = re.compile(
@@ -104,6 +121,27 @@ def _letter(m: re.Match[str]) -> str:
     return listed([m["letter"] + m["dash"] + str(i) for i in ids])
 
 
+def _two_nouns(m: re.Match[str]) -> str:
+    ids = _ids(m)
+    if ids is None:
+        return m[0]
+    noun = m["noun"]
+    plural = noun if noun.lower().endswith("s") else noun + "s"
+    start = (m["from"] + " ") if m["from"] and m["from"][0].isupper() else ""
+    if start:  # "From robot 3 to robot 6, ...": the sentence's capital goes with the noun
+        plural, start = plural[0].upper() + plural[1:], ""
+    return start + plural + " " + listed([m["hash"] + str(i) for i in ids])
+
+
+def _exception(m: re.Match[str]) -> str:
+    ids = _ids(m)
+    if ids is None:
+        return m[0]
+    return m["word"] + " " + listed([m["hash"] + str(i) for i in ids])
+
+
 def write_out_ranges(text: str) -> str:
     """``text`` with every range of ids written out as the list of its ids (see the module)."""
+    text = _TWO_NOUN_RANGE.sub(_two_nouns, text)
+    text = _EXCEPT_RANGE.sub(_exception, text)
     return _LETTER_RANGE.sub(_letter, _NOUN_RANGE.sub(_noun, text))

@@ -356,6 +356,79 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:
+            break
+        text = out
+    return _write_out_whole_sets(text, env)
+
+
+#: "all robots", "every robot", "each of the robots", "any depot": every id of a kind (robots
+#: and depots only: "all tasks" is rarely a rule's set of places).
+_WHOLE_SET = re.compile(
+    r"\b(?P<q>all|every|each|any)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:single\s+)?"
+    r"(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?|depots?|warehouses?|hubs?)\b"
+    r"(?!\s*(?:#?\d|-|,\s*(?:except|but|other|apart|aside|excluding|save)))",
+    re.IGNORECASE,
+)
+#: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
+#: subject of its sentence.
+_NO_WHOLE = re.compile(
+    r"(?:^|(?<=[.!?;:\n])\s*|^\s*(?:and|also|so|but|oh|ok|okay)\s+)"
+    r"(?P<head>no\s+(?:single\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?)"
+    r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)",
+    re.IGNORECASE,
+)
+
+
+def _write_out_whole_sets(text: str, env: Environment | None) -> str:
+    """``text`` with each set over a whole kind and no exception ("all robots must avoid depot
+    1", "no robot may enter depot 2", "robot 3 must stay out of every depot") written out as
+    the environment's ids of that kind; left as written without an environment, in a sentence
+    that grants a permission, after a negation ("not all robots") or past :data:`MAX_RANGE`."""
+    if env is None:
+        return text
+    for _ in range(8):
+        out = _write_out_whole_set(text, env)
+        if out is None:
             return text
         text = out
     return text
+
+
+def _write_out_whole_set(text: str, env: Environment) -> str | None:
+    for m in _NO_WHOLE.finditer(text):
+        noun = m["noun"] or m["noun2"]
+        after = _NEGATABLE.match(text, m.end())
+        if after is None or _negative_beyond(text, after.end()):
+            continue  # "no robot may not ...", "no robot needs to avoid ...": not a plain ban
+        kind = _kind(noun)
+        n = _size(env, kind)
+        if not 0 < n <= MAX_RANGE:
+            continue
+        plural = _plural(noun)
+        if text[m.start("head")].isupper():
+            plural = plural[0].upper() + plural[1:]
+        modal = {"is": "are"}.get(after["modal"] or "", after["modal"])
+        verb = f" {modal} not" if modal else f" never {after['verb']}"
+        written = f"{plural} {listed([str(i) for i in range(n)])}{verb}"
+        return text[: m.start("head")] + written + text[after.end() :]
+    for m in _WHOLE_SET.finditer(text):
+        if _NOT_BEFORE.search(text, 0, m.start()) or _permits(text, m.start()):
+            continue
+        kind = _kind(m["noun"])
+        n = _size(env, kind)
+        if not 0 < n <= MAX_RANGE:
+            continue
+        plural = _plural(m["noun"])
+        if text[m.start()].isupper():
+            plural = plural[0].upper() + plural[1:]
+        return text[: m.start()] + f"{plural} {listed([str(i) for i in range(n)])}" + text[m.end() :]
+    return None
+
+
+def _negative_beyond(text: str, at: int) -> bool:
+    """Whether the rest of the sentence from ``at`` is itself negative or a ban, so that "no
+    robot" before it does not make a plain ban of it."""
+    end = _SENTENCE_END.search(text, at)
+    rest = text[at : end.start() if end else len(text)]
+    return re.search(r"\b(?:not|never|avoid\w*|stay\w*|keep\w*|out|away|banned|barred)\b|n't",
+                     rest, re.IGNORECASE) is not None
