@@ -79,7 +79,7 @@ _CANCEL_STRONG = re.compile(
 _CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
     r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
-    r"|previous|above|earlier)\b)"
+    r"|previous|above|earlier|rule|item|point|line|number|no\.|#)\b)"
 )
 _CANCEL_PASSIVE = re.compile(
     r"\b(?:that|this|it|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
@@ -98,7 +98,7 @@ _REVERSE = re.compile(
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switched (?:them|those|it) (?:round|around)|inverted)\b"
 )
-_ALL = re.compile(r"\b(?:all|everything|every|both|each)\b")
+_ALL = re.compile(r"(?<!after )(?<!at )\b(?:all|everything|every|both|each)\b")
 _FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
 _BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
@@ -106,7 +106,7 @@ _BAN = re.compile(
 )
 _ORDERING = re.compile(
     r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-    r"|dependency|before|after)\b"
+    r"|dependency|before|after(?!\s+all))\b"
 )
 _PLACE_WORD = {
     "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
@@ -123,6 +123,30 @@ _RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
     r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
     r"|prior to|ahead of|allowed|may|can)\b|n't\b"
+)
+#: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
+#: though", "except robot 4, forgot to say").
+_NARROW_TAIL = re.compile(
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the (?:list|rule|ban|last (?:one|rule)"
+    r"|above|order))\b|\b(?:out|though|tho|either|forgot to (?:say|mention)|i forgot|sorry"
+    r"|please|as well)\b"
+)
+#: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
+_ONLY = re.compile(r"\b(?:just|only|solely)\b")
+#: "instead" at the end of a restated rule ("robot 1 must avoid depot 3 instead").
+_INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
+#: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
+_ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include)\b")
+#: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
+_RELATION = re.compile(
+    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
+    r"|into|in|out of|away from|to|for|on)\s+"
+)
+#: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
+_ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
+_ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
+_ORDINAL = re.compile(
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
 )
 _FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then)\b"
@@ -146,6 +170,10 @@ class Directive:
         first: a cancel of the first matching statement ("the first rule").
         family: the kind of rule a cancel names: ``"safety"``, ``"sequential"`` or ``""``.
         place_kinds: the kinds of place a cancel names without ids ("the depot ban").
+        item: the number of the rule a cancel names ("delete rule 2", "the second rule"): the
+            item so numbered in a list of the message, else the rule stated in that place.
+        whole: a replace whose new ids stand for every old one of their kind in the target's
+            list ("actually just task 2"), not only for the last mention.
     """
 
     kind: Kind
@@ -156,6 +184,8 @@ class Directive:
     first: bool = False
     family: str = ""
     place_kinds: tuple[str, ...] = ()
+    item: int | None = None
+    whole: bool = False
 
 
 def _lower(text: str) -> str:
@@ -174,6 +204,11 @@ def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text).strip()
     low = low[_INTERJECTION.match(low).end() :]  # type: ignore[union-attr]
+    weak = _WEAK.match(low)
+    if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
+        rest = low[weak.end() :].lstrip(" ,")
+        if _CANCEL_STRONG.match(rest) or _CANCEL_WEAK.match(rest):
+            low = rest
     digits = bool(re.search(r"\d", low))
     if _REVERSE.search(low) and (not digits or _STRONG.match(low) or low.startswith("i had")):
         return Directive("reverse", body=low)
@@ -186,11 +221,9 @@ def parse_directive(text: str) -> Directive | None:
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        narrow = _NARROW.match(low)
-        if narrow and mentions(low) and _only_ids(low[narrow.end() :]):
-            return Directive("narrow", body=low, new=mentions(low))
-        return None
+        return _narrowing(low)
     body = low[cue.end() :].strip()
+    also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
         body = body[_INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
         more = _STRONG.match(body) or _WEAK.match(body)
@@ -201,9 +234,11 @@ def parse_directive(text: str) -> Directive | None:
     found = mentions(body)
     if not found:
         return None
-    narrow = _NARROW.match(body)
-    if narrow and _only_ids(body[narrow.end() :]):
-        return Directive("narrow", body=body, new=found)
+    narrowed = _narrowing(body)
+    if narrowed is not None:
+        return narrowed
+    if (also or _ALSO.search(body)) and _only_ids(_WIDEN_WORDS.sub(" ", body)):
+        return Directive("widen", body=body, new=found)  # "actually also robot 8"
     old = _OLD.search(body)
     if old:
         at = old.end()
@@ -218,9 +253,32 @@ def parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=body, new=news, old=olds)
         return None
     if _only_ids(body):
-        return Directive("replace", body=body, new=found)
-    if strong and _RULE_WORD.search(body):
-        return Directive("restate", body=body, new=found)
+        return Directive("replace", body=body, new=found, whole=bool(_ONLY.search(body)))
+    relation = _RELATION.match(body)
+    if relation and _only_ids(body[relation.end() :]):
+        return Directive("replace", body=body, new=found)  # "no wait, after task 2"
+    if (strong or _INSTEAD.search(body)) and _RULE_WORD.search(body):
+        return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+def _narrowing(body: str) -> Directive | None:
+    """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
+    "not task 5, task 6" as a replace; None for anything else."""
+    narrow = _NARROW.match(body)
+    found = mentions(body)
+    if not narrow or not found:
+        return None
+    rest = body[narrow.end() :]
+    if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
+        cut = re.search(r"\bbut\b|,|\binstead\b", rest)
+        if cut:
+            olds = mentions(rest[: cut.start()])
+            news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
+            if olds and news and _only_ids(rest[cut.end() :]):
+                return Directive("replace", body=body, new=news, old=olds)
+    if _only_ids(_NARROW_TAIL.sub(" ", rest)):
+        return Directive("narrow", body=body, new=found)
     return None
 
 
@@ -231,6 +289,9 @@ def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
 def _cancel(low: str) -> Directive:
     family = "safety" if _BAN.search(low) else "sequential" if _ORDERING.search(low) else ""
     places = tuple(k for k, p in _PLACE_WORD.items() if p.search(low))
+    item, ordinal = _ITEM.search(low), _ORDINAL.search(low)
+    if item or ordinal:
+        family = ""  # "delete rule 2": the number says which, whatever its kind
     return Directive(
         "cancel",
         body=low,
@@ -239,6 +300,7 @@ def _cancel(low: str) -> Directive:
         first=bool(_FIRST.search(low)),
         family=family,
         place_kinds=places,
+        item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
     )
 
 
@@ -258,10 +320,18 @@ def write_mention(kind: str, ids: tuple[int, ...]) -> str:
 
 
 def replace_ids(
-    text: str, new: tuple[Mention, ...], new_text: str, old: tuple[Mention, ...] = ()
+    text: str,
+    new: tuple[Mention, ...],
+    new_text: str,
+    old: tuple[Mention, ...] = (),
+    *,
+    whole: bool = False,
 ) -> str | None:
     """``text`` with the mentions ``new`` (found in ``new_text``) put in, or None if ``text``
-    has no mention they could replace (see ``replace`` in the module's docstring)."""
+    has no mention they could replace (see ``replace`` in the module's docstring). Without
+    ``old``, the mention replaced is the last of its kind that shares an id with the new ones
+    ("tasks 1 and 2 before task 6 - sorry, tasks 1 and 3"), else the last of its kind; with
+    ``whole``, the list of mentions it ends ("task 1 or task 2") goes with it."""
     targets = mentions(text)
     edits: list[tuple[int, int, str]] = []
     for robots in (True, False):
@@ -275,7 +345,14 @@ def replace_ids(
             same = [m for m in same if gone & set(m.ids)]
         if not same:
             return None
-        spot = same[-1]
+        coming = {i for m in incoming for i in m.ids}
+        sharing = [m for m in same if coming & set(m.ids)] if not outgoing else []
+        spot = sharing[-1] if sharing else same[-1]
+        if whole and not outgoing:
+            k = same.index(spot)
+            while k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : same[k].start]):
+                k -= 1
+            spot = Mention(spot.kind, spot.ids, same[k].start, spot.end)
         words = new_text[incoming[0].start : incoming[-1].end]
         if outgoing and not set(spot.ids) <= gone:  # "robots 3, 4 and 5 - robot 6, not 4"
             ids = [i for i in spot.ids if i not in gone]
@@ -284,6 +361,10 @@ def replace_ids(
             words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)
+
+
+#: What joins the mentions of one list ("task 1 or task 2", "depot 1, and depot 2").
+_LIST_GLUE = re.compile(r"\s*(?:,\s*)?(?:(?:and|or|nor)\s+)?(?:(?:to|into|from|in)\s+)?", re.I)
 
 
 def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
@@ -327,9 +408,33 @@ def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
             out |= drop & set(m.ids)
             ids = tuple(i for i in m.ids if i not in drop)
             if not ids:
-                return ""
+                return _without_clause(text, m)
             edits.append((m.start, m.end, write_mention(m.kind, ids)))
     return rewrite(text, edits) if edits else None
+
+
+#: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
+_RULE_JOIN = re.compile(
+    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)",
+    re.I,
+)
+
+
+def _without_clause(text: str, gone: Mention) -> str:
+    """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
+    where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
+    pieces, pos = [], 0
+    for j in _RULE_JOIN.finditer(text):
+        pieces.append((pos, j.start(), j.end()))
+        pos = j.end()
+    pieces.append((pos, len(text), len(text)))
+    if len(pieces) < 2 or not all(_RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
+        return ""
+    keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
+    if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):
+        return ""
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "." if out else ""
 
 
 def rewrite(text: str, edits: list[tuple[int, int, str]]) -> str:

@@ -159,6 +159,13 @@ class _Slot:
     changed_by: tuple[Statement, ...] = field(default=())
     #: ``text`` with its ids as digits and lists (:func:`_with_ids_written_out`)
     normal: str = ""
+    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
+    item: int | None = None
+
+
+#: The number of an item of a numbered list, as a statement of its own ("2.") or before one
+#: ("2) Task 5 before task 6."): not an id, and what "delete rule 2" names.
+_ITEM_MARK = re.compile(r"^\s*\(?(\d{1,2})[.)]\s*")
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -184,20 +191,28 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     slots: list[_Slot] = []
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
+    item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
-        directive = parse_directive(digits_for_number_words(s.text))  # "make that robot twelve"
+        mark = _ITEM_MARK.match(s.text)
+        if mark and mark.end() == len(s.text):
+            skipped.append(Skipped(s, Reason.NO_IDS))  # "2.": the number of the next item
+            item = int(mark[1])
+            continue
+        own, item = (int(mark[1]) if mark else item), None
+        body = s.text[mark.end() :] if mark else s.text
+        directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
         if directive is not None:
             done = _apply(directive, s, slots, skipped)
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:
-                slots.append(_Slot(s, s.text))  # "Correction: ..." with nothing before it
+                slots.append(_Slot(s, body, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
         else:
-            slots.append(_Slot(s, s.text))
+            slots.append(_Slot(s, body, item=own))
 
     slots = [replace(slot, normal=_with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
@@ -403,6 +418,12 @@ def _apply(
         targets = _cancel_targets(d, slots)
         if not targets:
             return None
+        narrowed = _narrowed_by_cancel(d, targets)
+        if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
+            k = slots.index(targets[0])
+            old = slots[k]
+            slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
+            return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
         for t in targets:
             slots.remove(t)
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
@@ -422,7 +443,7 @@ def _apply(
         old = slots[k]
         base = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         if d.kind == "replace":
-            new = replace_ids(base, d.new, d.body, d.old)
+            new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
         elif d.kind == "widen":
             new = widen_ids(base, d.new)
         else:
@@ -443,8 +464,25 @@ def _ids_of(text: str) -> set[tuple[bool, int]]:
     return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 
+def _narrowed_by_cancel(d: Directive, targets: list[_Slot]) -> str | None:
+    """The text of the one target of a cancel whose ids (all robots, or all places) are only
+    some of those of the target's mention that holds them: the target without them; None
+    where the cancel withdraws its targets whole."""
+    if len(targets) != 1 or d.every or not d.new:
+        return None
+    if len({m.kind == "robot" for m in d.new}) != 1:
+        return None
+    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
+    return out or None
+
+
 def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
     """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
+        listed = [t for t in slots if t.item is not None]
+        if listed:
+            return [t for t in listed if t.item == d.item][:1]
+        return [slots[d.item - 1]] if 0 < d.item <= len(slots) else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
     for t in slots:

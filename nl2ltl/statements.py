@@ -206,6 +206,21 @@ _INCIDENT = re.compile(
     r" over|overheated|wandered into|strayed into)\b"
 )
 #: A rule laid down in the present, which a report before it does not undo.
+#: A robot as the subject of a verb in the past ("Robot 7 entered depot 2 at 3am", "R4 used to
+#: be banned from D1"): a report, or a former rule, unless the statement lays one down as well.
+_PAST_SUBJECT = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
+    r"(?:(?:just|also|again|accidentally|apparently|twice|already|briefly|somehow)\s+)*"
+    r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped|got"
+    r"|was|were|used to|has been|had been|had|ended up|passed|tried|parked|stopped|crashed"
+    r"|collided|finished|completed|picked up|dropped off|spent|returned)\b",
+    re.IGNORECASE,
+)
+#: Thanks or an acknowledgement that only names ids ("Thanks for the update on robot 4").
+_ACKNOWLEDGEMENT = re.compile(
+    r"^(?:(?:ok|okay|great|perfect|cool)\b[\s,!.]*)?(?:thanks|thank you|thx|cheers|ta|noted"
+    r"|got it|understood|acknowledged|roger)\b"
+)
 _OBLIGATION = re.compile(
     r"\b(?:must|mustn't|has to|have to|needs? to|should|shall|is to|are to|from now on"
     r"|going forward|henceforth|until further notice|from today|never|don't|do not|may not"
@@ -223,7 +238,12 @@ _TIME_WINDOW = re.compile(
     rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
     rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
     rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
-    r"|\b(?:for|during|in) the next \d+\s*(?:min(?:ute)?s?|h(?:ou)?rs?)\b"
+    rf"|\b(?:from|between)\s+\d{{1,2}}(?:[:.]\d{{2}})?\s*(?:to|until|till|and|-)\s*{_CLOCK}"
+    r"|\b(?:for|during|in|over) the next (?:\d+|few|a few|couple of|a couple of|one|two|three"
+    r"|four|five|six|ten|twelve|twenty|thirty|forty-five)\s*(?:min(?:ute)?s?|h(?:ou)?rs?|days?)\b"
+    r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
+    r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
+    r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
     r"|\bfor (?:an?|one|two|three|four|\d+) (?:more )?(?:hours?|minutes?|mins?)\b"
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
@@ -296,6 +316,7 @@ def _clause_reason(low: str, whole: str) -> Reason | None:
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
+    past = past or _PAST_SUBJECT.search(low) or _ACKNOWLEDGEMENT.match(low.strip())
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
     return None
