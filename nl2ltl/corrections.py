@@ -117,7 +117,23 @@ _OLD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 _NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
-    r"|take out)\b"
+    r"|take out|take|exclude|strike)\b"
+)
+#: "Robot 5 is exempt": the ids leave the rule they were named in.
+_EXEMPT = re.compile(
+    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
+    r"|not affected|not part of (?:that|this|it))\b"
+)
+#: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
+_RULE_VERB = re.compile(
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
+)
+#: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
+#: not robot 9"): words that say which, not a rule.
+_WHICH_RULE = re.compile(
+    r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
+    r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
 )
 _RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
@@ -127,13 +143,16 @@ _RULE_WORD = re.compile(
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
 #: though", "except robot 4, forgot to say").
 _NARROW_TAIL = re.compile(
-    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the (?:list|rule|ban|last (?:one|rule)"
-    r"|above|order))\b|\b(?:out|though|tho|either|forgot to (?:say|mention)|i forgot|sorry"
-    r"|please|as well)\b"
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|last (?:one"
+    r"|rule)|above|order|one))?\b|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|i forgot|sorry|please|as well|actually)\b"
 )
 #: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
 _ONLY = re.compile(r"\b(?:just|only|solely)\b")
 #: "instead" at the end of a restated rule ("robot 1 must avoid depot 3 instead").
+#: An apology before a whole rule: the rule it stands for replaces the one just stated ("Sorry,
+#: task 10 before 12"), unlike "actually", which adds one.
+_SORRY = re.compile(r"(?:sorry|apologies|my bad|my mistake|oops|typo)\b")
 _INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
 #: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
 _ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include)\b")
@@ -221,7 +240,7 @@ def parse_directive(text: str) -> Directive | None:
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        return _narrowing(low)
+        return _narrowing(low) or _exempting(low) or _x_not_y(low)
     body = low[cue.end() :].strip()
     also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
@@ -257,9 +276,37 @@ def parse_directive(text: str) -> Directive | None:
     relation = _RELATION.match(body)
     if relation and _only_ids(body[relation.end() :]):
         return Directive("replace", body=body, new=found)  # "no wait, after task 2"
-    if (strong or _INSTEAD.search(body)) and _RULE_WORD.search(body):
+    sorry = _SORRY.match(low) is not None and not _ALSO.search(body)
+    if (strong or sorry or _INSTEAD.search(body)) and _RULE_WORD.search(body):
         return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
+
+
+def _exempting(body: str) -> Directive | None:
+    """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
+    exempt = _EXEMPT.search(body)
+    found = mentions(body)
+    if exempt and found and _only_ids(_NARROW_TAIL.sub(" ", body[: exempt.start()] + " "
+                                                       + body[exempt.end() :])):
+        return Directive("narrow", body=body, new=found)
+    return None
+
+
+def _x_not_y(body: str) -> Directive | None:
+    """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
+    "not" replace those after it, where nothing else states a rule; None otherwise."""
+    old = re.search(r"(?:,\s*|\s+)(?:and\s+)?not\s+", body)
+    if old is None:
+        return None
+    news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
+    if not news or not olds or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}:
+        return None
+    rest = _WHICH_RULE.sub(" ", body)
+    for m in reversed(mentions(rest)):
+        rest = rest[: m.start] + " " + rest[m.end :]
+    if _RULE_VERB.search(rest) or not _only_ids(_WHICH_RULE.sub(" ", body).replace(" not ", " ")):
+        return None
+    return Directive("replace", body=body, new=news, old=_shifted(olds, old.end()))
 
 
 def _narrowing(body: str) -> Directive | None:
@@ -408,14 +455,30 @@ def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
             out |= drop & set(m.ids)
             ids = tuple(i for i in m.ids if i not in drop)
             if not ids:
+                listed = _without_list_member(text, m)
+                if listed is not None:  # "task 4 and task 5" less task 5
+                    return narrow_ids(listed, gone) or listed
                 return _without_clause(text, m)
             edits.append((m.start, m.end, write_mention(m.kind, ids)))
     return rewrite(text, edits) if edits else None
 
 
+def _without_list_member(text: str, gone: Mention) -> str | None:
+    """``text`` without the mention ``gone`` where it is one of a list of mentions of its kind
+    ("task 4 and task 5", "depot 1, depot 2 or depot 3"); None where it stands alone."""
+    same = [m for m in mentions(text) if (m.kind == "robot") == (gone.kind == "robot")]
+    k = next(i for i, m in enumerate(same) if m.start == gone.start)
+    if k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : gone.start]):
+        return text[: same[k - 1].end] + text[gone.end :]
+    if k + 1 < len(same) and _LIST_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
+        return text[: gone.start] + text[same[k + 1].start :]
+    return None
+
+
 #: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
 _RULE_JOIN = re.compile(
-    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)",
+    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
+    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)",
     re.I,
 )
 

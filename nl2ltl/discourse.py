@@ -428,14 +428,15 @@ def _apply(
             slots.remove(t)
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
+    rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
     if d.kind == "reverse":
-        k = len(slots) - 1
+        k = rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
-        k = sharing[-1] if sharing else len(slots) - 1
+        k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
         old = slots[k]
         slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
@@ -482,11 +483,14 @@ def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
         listed = [t for t in slots if t.item is not None]
         if listed:
             return [t for t in listed if t.item == d.item][:1]
-        return [slots[d.item - 1]] if 0 < d.item <= len(slots) else []
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
     for t in slots:
         ms = mentions(digits_for_number_words(t.text))
+        if not ms:
+            continue  # "Good morning!": no rule to withdraw
         if named and not named <= _ids_of(t.text):
             continue
         if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
@@ -510,11 +514,22 @@ _LIFT = re.compile(
 )
 
 
+#: A correction word before a permission: the permission takes back a ban stated before it.
+_AMENDING = re.compile(
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|exception)\b[\s,:!-]*"
+)
+
+
 def _lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     """The safety clauses (as :func:`_key`) a statement lifts the ban of, if it says so plainly
     ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
-    if not _LIFT.search(low) or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+    plain = _LIFT.search(low) is not None
+    if not plain and _AMENDING.match(low) and WORD_CLASSES["permit"].search(low):
+        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
+    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
         return set()
     ms = mentions(text)
     robots = {i for m in ms if m.kind == "robot" for i in m.ids}

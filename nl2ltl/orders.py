@@ -21,7 +21,7 @@ from collections.abc import Callable
 
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_only_then", "split_relative_orders", "split_two_orders"]
+__all__ = ["read_inverted_orders", "read_only_then", "split_relative_orders", "split_two_orders"]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
@@ -37,7 +37,8 @@ _ORDER_IN_CLAUSE = (
     r"|prerequisite for)"
 )
 _RELATIVE = re.compile(
-    rf"(?P<ante>{_TASKS})\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
+    rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
+    r"|complete|completed))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
     rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?)\d)",
     re.IGNORECASE,
@@ -68,7 +69,9 @@ def split_relative_orders(text: str) -> str:
         lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
         text,
     )
-    return _RELATIVE.sub(lambda m: f"{m['ante']}; {_lower_first(m['ante'])}", text)
+    return _RELATIVE.sub(
+        lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text
+    )
 
 
 def _lower_first(s: str) -> str:
@@ -106,6 +109,47 @@ def read_only_then(text: str) -> str:
     """
     text = _until_stable(_ONLY_WHEN, lambda m: f"{_lower_first(m['first'])} before ", text)
     return _ONLY_THEN.sub(lambda m: f"{m['pre']} before ", text)
+
+
+#: "Before task 9 comes task 8", "after task 3 comes task 1": the order with its tasks swapped
+#: round the verb.
+_INVERTED = re.compile(
+    rf"\b(?P<word>before|after)\s+(?P<a>{_TASKS})\s*,?\s+(?:comes|goes|must\s+come"
+    rf"|has\s+to\s+come|should\s+come|you\s+do|we\s+do|do)\s+(?P<b>{_TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 20 comes first, task 21 second and task 22 last": places in a sequence.
+_PLACES = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:(?:comes|goes|is|must\s+be|should\s+be|runs)\s+)?first\s*,\s*"
+    rf"(?:then\s+)?(?P<b>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?second"
+    rf"(?:\s*,?\s*(?:and\s+|then\s+)?(?P<c>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?"
+    r"(?:third|last))?\b",
+    re.IGNORECASE,
+)
+#: Arrows between tasks that the tagger reads as "->".
+_ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
+
+
+def read_inverted_orders(text: str) -> str:
+    """``text`` with "before A comes B" read as "B before A", "after A comes B" as "A before
+    B", places in a sequence ("A first, B second and C last") as a chain, and arrows as
+    ``->``.
+
+    >>> read_inverted_orders("Before task 9 comes task 8.")
+    'task 8 before task 9.'
+    >>> read_inverted_orders("Task 20 comes first, task 21 second and task 22 last.")
+    'Task 20, then task 21, then task 22.'
+    """
+    text = _ARROW.sub(" -> ", text)
+
+    def inverted(m: re.Match[str]) -> str:
+        a, b = _lower_first(m["a"]), _lower_first(m["b"])
+        return f"{b} before {a}" if m["word"].lower() == "before" else f"{a} before {b}"
+
+    text = _INVERTED.sub(inverted, text)
+    return _PLACES.sub(
+        lambda m: f"{m['a']}, then {m['b']}" + (f", then {m['c']}" if m["c"] else ""), text
+    )
 
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"

@@ -49,7 +49,7 @@ _PLURALS = (
     r"|tasks|jobs|orders|deliveries|delivery points|pick-?ups"
     r"|depots|warehouses|bases|hubs|nodes"
 )
-_TO = r"\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
+_TO = r"\s*(?:-|–|\.\.\.?|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
 _UNIT = (
     r"(?!\s*(?::\d|%|(?:am|pm|h|hrs?|hours?|mins?|minutes?|s|secs?|seconds?|kg|m|km"
     r"|pallets?|boxes|crates|items|units|times|percent)\b))"

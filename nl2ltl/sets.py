@@ -366,7 +366,8 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
 _WHOLE_SET = re.compile(
     r"\b(?P<q>all|every|each|any)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:single\s+)?"
     r"(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?|depots?|warehouses?|hubs?)\b"
-    r"(?!\s*(?:#?\d|-|,\s*(?:except|but|other|apart|aside|excluding|save)))",
+    r"(?!\s*(?:#?\d|-|,\s*(?:except|but|other|apart|aside|excluding|save)"
+    r"|(?:from|numbered|above|over|below|under|with|that|which|who)\b))",
     re.IGNORECASE,
 )
 #: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
@@ -394,7 +395,25 @@ def _write_out_whole_sets(text: str, env: Environment | None) -> str:
     return text
 
 
+#: "every robot from 5 onwards", "robots 10 and up": the ids of a kind from one on.
+_OPEN_RANGE = re.compile(
+    r"\b(?:(?:all|every|each|any)\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?"
+    r"|depots?|warehouses?|hubs?)\s+(?:from\s+|numbered\s+)?#?(?P<a>\d+)\s*(?:onwards?|and\s+up"
+    r"|and\s+above|and\s+higher|or\s+higher|or\s+above|upwards?|and\s+over|and\s+beyond)\b",
+    re.IGNORECASE,
+)
+
+
 def _write_out_whole_set(text: str, env: Environment) -> str | None:
+    for m in _OPEN_RANGE.finditer(text):
+        kind = _kind(m["noun"])
+        n, a = _size(env, kind), int(m["a"])
+        if not a < n or n - a > MAX_RANGE:
+            continue
+        plural = _plural(m["noun"])
+        if text[m.start()].isupper():
+            plural = plural[0].upper() + plural[1:]
+        return text[: m.start()] + f"{plural} {listed([str(i) for i in range(a, n)])}" + text[m.end() :]
     for m in _NO_WHOLE.finditer(text):
         noun = m["noun"] or m["noun2"]
         after = _NEGATABLE.match(text, m.end())

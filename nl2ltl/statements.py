@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 from nl2ltl.mentions import mentions
@@ -172,7 +172,8 @@ _HYPOTHETICAL = re.compile(
     r"(?<!know )(?<!ask )(?<!see )(?<!check )(?<!wonder )(?<!sure )(?<!tell me )(?<!only )\bif\b"
     r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
     r"|need be|needed|necessary|feasible|convenient|so)\b)"
-    r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to)\b"
+    r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
+    r"|(?:might|may|could) (?:need|have) to)\b"
     r"|\b(?:\d+|it|they|we|that|this one|he|she)\s+(?:would|'d)\s+(?!like|prefer|rather|love"
     r"|be (?:nice|good|great|better|ideal))\w+"
 )
@@ -186,7 +187,10 @@ _PREFERENCE = re.compile(
     r"|requirement|preference)|(?:try|trying|attempt) to|if it'?s not too much trouble"
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
-    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list)\b"
+    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
+    r"|i think|i guess|i suppose|i'?d say|(?:might|may) want|at some point|let'?s discuss"
+    r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
+    r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )
 _PAST_TIME = re.compile(
     r"\b(?:yesterday|last (?:night|week|shift|time|month|year|monday|tuesday|wednesday|thursday"
@@ -211,15 +215,26 @@ _INCIDENT = re.compile(
 _PAST_SUBJECT = re.compile(
     r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
     r"(?:(?:just|also|again|accidentally|apparently|twice|already|briefly|somehow)\s+)*"
-    r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped|got"
-    r"|was|were|used to|has been|had been|had|ended up|passed|tried|parked|stopped|crashed"
-    r"|collided|finished|completed|picked up|dropped off|spent|returned)\b",
+    r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
+    r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
+    r"|collided|picked up|dropped off|spent|returned)\b(?!\s+(?:banned|barred|forbidden))",
     re.IGNORECASE,
 )
 #: Thanks or an acknowledgement that only names ids ("Thanks for the update on robot 4").
 _ACKNOWLEDGEMENT = re.compile(
     r"^(?:(?:ok|okay|great|perfect|cool)\b[\s,!.]*)?(?:thanks|thank you|thx|cheers|ta|noted"
     r"|got it|understood|acknowledged|roger)\b"
+)
+#: A rule said to have held once ("was supposed to", "used to"), not one laid down.
+_FORMER = re.compile(
+    r"\b(?:was|were) (?:supposed|meant|told|asked) to\b|\bused to\b|\bshould have\b"
+)
+#: A rule laid down now, in so many words (stricter than :data:`_OBLIGATION`: "avoid", "keep"
+#: and "should" also describe what a robot did or was meant to do).
+_PRESENT_RULE = re.compile(
+    r"\b(?:must|mustn't|has to|have to|needs? to|shall|is to|are to|from now on|going forward"
+    r"|henceforth|until further notice|from today|may not|cannot|can't|never|don't|do not)\b"
+    r"|\b(?:is|are) (?:not allowed|banned|barred|forbidden|prohibited|off limits|off-limits)\b"
 )
 _OBLIGATION = re.compile(
     r"\b(?:must|mustn't|has to|have to|needs? to|should|shall|is to|are to|from now on"
@@ -244,6 +259,10 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
     r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
     r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
+    r"|\b(?:on|every) (?:mondays?|tuesdays?|wednesdays?|thursdays?|fridays?|saturdays?|sundays?"
+    r"|weekdays|weekends|public holidays)\b|\b(?:later today|later on|next (?:week|month|monday"
+    r"|tuesday|wednesday|thursday|friday|saturday|sunday))\b"
+    r"|\b(?:will be \w+ing|(?:is|are) going to|the plan is for|(?:we|i) plan to|is due to)\b"
     r"|\bfor (?:an?|one|two|three|four|\d+) (?:more )?(?:hours?|minutes?|mins?)\b"
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
@@ -289,6 +308,25 @@ _WINDOW_FRAGMENT = re.compile(
 )
 
 
+#: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
+#: being cleaned"): a window, not a rule for all time.
+_WHILE_STATE = re.compile(
+    r"\b(?:while|whilst|as long as|for as long as|whenever)\s+(?:the|it|it'?s|its|we'?re|there)"
+    r"\b[^.;!?\d]{0,40}?\b(?:is|are|'s|'re|being|gets?|remains?"
+    r"|stays?)\b"
+)
+#: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
+_SKIP_PERMISSION = re.compile(
+    r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
+    r"|is welcome to|gets to)\s+(?:also\s+)?skip\b"
+)
+#: A ban said to be needed no more ("robot 3 doesn't have to avoid depot 2 anymore").
+_NOT_NEEDED = re.compile(
+    r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t) (?:(?:have|need|needs)"
+    r" to )?(?:avoid|stay|keep|skip)\b"
+)
+
+
 def _has_numbers(text: str) -> bool:
     """Whether ``text`` holds a number, in digits or as a number word after an id noun."""
     return bool(re.search(r"\d", text)) or digits_for_number_words(text) != text
@@ -316,9 +354,18 @@ def _clause_reason(low: str, whole: str) -> Reason | None:
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
-    past = past or _PAST_SUBJECT.search(low) or _ACKNOWLEDGEMENT.match(low.strip())
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
+    if _ACKNOWLEDGEMENT.match(low.strip()) and not _OBLIGATION.search(whole):
+        return Reason.REPORT
+    if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
+        return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
+    if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
+        return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
+    if _SKIP_PERMISSION.search(low):
+        return Reason.PERMISSION
+    if _NOT_NEEDED.search(low) and not _PRESENT_RULE.search(_NOT_NEEDED.sub(" ", low)):
+        return Reason.LIFTED
     return None
 
 
@@ -333,6 +380,8 @@ def _sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if _HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
+    if _WHILE_STATE.search(low):
+        return Reason.TIME_WINDOW
     return None
 
 
@@ -401,6 +450,34 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     return out
 
 
+#: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
+_CANCEL_THEN = re.compile(
+    r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"
+    r"|cancel|strike|undo|delete|drop|never ?mind)(?:\s+(?:that|this|it|the last (?:one|rule)))?"
+    r"\s*[,;:]\s*",
+    re.IGNORECASE,
+)
+
+
+def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """``pieces`` with each that opens with a withdrawal and goes on to name ids cut after the
+    withdrawal ("Forget that, robot 8 must avoid task 3")."""
+    out = []
+    for x, y in pieces:
+        m = _CANCEL_THEN.match(text[x:y])
+        rest = text[x + m.end() : y] if m else ""
+        if m and _names_ids(rest) and not _LIFT_WORDS.search(_lower(rest)):
+            out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
+        else:
+            out.append((x, y))
+    return out
+
+
+#: A permission after a withdrawal ("never mind, robot 2 can go to task 4 after all"): the
+#: withdrawal's own words, not a statement of their own.
+_LIFT_WORDS = re.compile(r"\b(?:can|may|is allowed|are allowed|is fine|after all|again)\b")
+
+
 def _scopes_over_sentence(reason: Reason | None, clause: str) -> bool:
     """Whether a clause that names no ids makes its whole sentence not a rule: a hedge or a
     condition does ("..., if possible"), and so does a bare time window ("..., but only until
@@ -459,8 +536,21 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     out: list[Statement] = []
     for a, b in _sentences(text):
         lead = _HYPOTHETICAL_LEAD.match(_lower(text[a:b]))  # "Suppose ...; then ...": one
-        for x, y in [(a, b)] if lead else _soft_cuts(text, a, b):
+        for x, y in [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b)):
             for c, d, reason in _clauses(text, x, y, _sentence_reason(_lower(text[x:y]))):
                 c, d = _strip(text, c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
+    for k in range(len(out) - 1):  # "Robot 7 came back from repair. It must avoid depot 2."
+        if out[k].reason is Reason.REPORT and out[k + 1].reason is None:
+            if _PRONOUN_RULE.match(_lower(out[k + 1].text)):
+                out[k] = replace(out[k], reason=None)  # the rule needs the report's robot
     return tuple(out)
+
+
+#: A rule whose subject is a pronoun ("It must stay out of depot 2", "so from now on it must
+#: ..."): it names its robot only in the statement before it.
+_PRONOUN_RULE = re.compile(
+    r"^(?:(?:so|and|therefore|hence|thus|now|from now on|going forward|then)\b[\s,]*)*"
+    r"(?:it|they|he|she|this robot|that robot|the robot|this one|that one|both)\b(?!\s+(?:is|was)"
+    r"\s+(?:fine|ok|okay|back|fixed|repaired))"
+)
