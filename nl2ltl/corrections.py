@@ -69,11 +69,14 @@ _STRONG = re.compile(
 )
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 _WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo)\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
+    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|wrong (?:robot|depot|task|one|number"
+    r"|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
 )
 _CANCEL_STRONG = re.compile(
-    r"(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw|take (?:that|it|this)"
+    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw"
+    r"|don'?t (?:worry|bother)"
+    r" about|take (?:that|it|this)"
     r" back|i take (?:that|it|this) back|ignore what i said)\b(?!\s+about\s+\w+ing\b)"
 )
 _CANCEL_WEAK = re.compile(
@@ -96,7 +99,8 @@ _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
-    r"|switched (?:them|those|it) (?:round|around)|inverted)\b"
+    r"|switched (?:them|those|it) (?:round|around)|inverted|reverse (?:that|it|this|those|them"
+    r"|the order))\b"
 )
 _ALL = re.compile(r"(?<!after )(?<!at )\b(?:all|everything|every|both|each)\b")
 _FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
@@ -143,8 +147,8 @@ _RULE_WORD = re.compile(
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
 #: though", "except robot 4, forgot to say").
 _NARROW_TAIL = re.compile(
-    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|last (?:one"
-    r"|rule)|above|order|one))?\b|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
+    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually)\b"
 )
 #: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
@@ -168,7 +172,8 @@ _ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
 )
 _FILLER = re.compile(
-    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then)\b"
+    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then|sorry"
+    r"|oops|my bad|my mistake|apologies)\b"
     r"|[\s,.;:!?()'\"-]"
 )
 

@@ -202,7 +202,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
         if directive is not None:
-            done = _apply(directive, s, slots, skipped)
+            done = _apply(directive, s, slots, skipped, env)
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:
@@ -409,7 +409,7 @@ def _naming(err: NL2LTLError, s: Statement) -> NL2LTLError:
 
 
 def _apply(
-    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped]
+    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped], env: Environment
 ) -> Correction | None:
     """Apply a directive to the rule statements before it (in place); None if it finds none."""
     if not slots:
@@ -442,13 +442,17 @@ def _apply(
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
-        base = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
-        if d.kind == "replace":
-            new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
-        elif d.kind == "widen":
-            new = widen_ids(base, d.new)
-        else:
-            new = narrow_ids(base, d.new)
+        new = None
+        plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
+        for base in dict.fromkeys((plain, _with_ids_written_out(old.text, env))):
+            if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+            elif d.kind == "widen":
+                new = widen_ids(base, d.new)
+            else:
+                new = narrow_ids(base, d.new)
+            if new is not None:
+                break
         if new is None:
             continue
         if new == "":

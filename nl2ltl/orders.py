@@ -40,7 +40,7 @@ _RELATIVE = re.compile(
     rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
     r"|complete|completed))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
-    rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?)\d)",
+    rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?|(?<=\s))\d)",
     re.IGNORECASE,
 )
 
@@ -55,6 +55,14 @@ _EMBEDDED = re.compile(
 )
 
 
+#: "Task 1 precedes 2, which precedes 3": a bare task id before "which", named as a task.
+_BARE_BEFORE_WHICH = re.compile(
+    rf"(?<=\d)(?P<word>\s+(?:precedes?|before|after|follows?|than|for|on)\s+)(?P<n>\d+)"
+    r"(?=\s*,?\s*(?:which|that)\b)",
+    re.IGNORECASE,
+)
+
+
 def split_relative_orders(text: str) -> str:
     """``text`` with each relative clause of an order about a task made its own statement.
 
@@ -65,6 +73,7 @@ def split_relative_orders(text: str) -> str:
     >>> split_relative_orders("Robot 3, which has a weak battery, avoids task 5.")
     'Robot 3, which has a weak battery, avoids task 5.'
     """
+    text = _BARE_BEFORE_WHICH.sub(lambda m: f"{m['word']}task {m['n']}", text)
     text = _EMBEDDED.sub(
         lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
         text,
@@ -121,9 +130,23 @@ _INVERTED = re.compile(
 #: "Task 20 comes first, task 21 second and task 22 last": places in a sequence.
 _PLACES = re.compile(
     rf"(?P<a>{_TASKS})\s+(?:(?:comes|goes|is|must\s+be|should\s+be|runs)\s+)?first\s*,\s*"
-    rf"(?:then\s+)?(?P<b>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?second"
+    rf"(?:then\s+)?(?P<b>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?(?:second|next)"
     rf"(?:\s*,?\s*(?:and\s+|then\s+)?(?P<c>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?"
     r"(?:third|last))?\b",
+    re.IGNORECASE,
+)
+#: "Task 10 needs to be done first, then task 11": the first of a chain.
+_FIRST_THEN = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:needs?\s+to|has\s+to|must|should)\s+(?:be\s+)?(?:done|completed"
+    r"|finished|happen|come|go|run)\s+first\s*,\s*(?:and\s+)?then\b",
+    re.IGNORECASE,
+)
+#: "Task 3 before task 4, and that one before task 5": the task just named, again.
+_THAT_ONE = re.compile(
+    rf"(?P<prev>{_TASKS})(?P<sep>\s*,\s*(?:and\s+)?|\s*;\s*|\s+and\s+)"
+    r"(?:that one|this one|the latter|the second one|that task|this task)\s+"
+    r"(?=(?:(?:must|has\s+to|should|needs\s+to)\s+)?(?:(?:come|go|be\s+done|happen)\s+)?"
+    r"(?:before|after|precedes?|follows?)\b)",
     re.IGNORECASE,
 )
 #: Arrows between tasks that the tagger reads as "->".
@@ -147,9 +170,14 @@ def read_inverted_orders(text: str) -> str:
         return f"{b} before {a}" if m["word"].lower() == "before" else f"{a} before {b}"
 
     text = _INVERTED.sub(inverted, text)
-    return _PLACES.sub(
-        lambda m: f"{m['a']}, then {m['b']}" + (f", then {m['c']}" if m["c"] else ""), text
-    )
+    def places(m: re.Match[str]) -> str:
+        if any(re.search(r",|\b(?:and|or)\b", t or "") for t in (m["a"], m["b"], m["c"])):
+            return m[0]  # "T91 first, T11 and T74 second": the tagger reads that as written
+        return f"{m['a']}, then {m['b']}" + (f", then {m['c']}" if m["c"] else "")
+
+    text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
+    text = _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{_lower_first(m['prev'])} ", text)
+    return _PLACES.sub(places, text)
 
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"

@@ -217,7 +217,8 @@ _PAST_SUBJECT = re.compile(
     r"(?:(?:just|also|again|accidentally|apparently|twice|already|briefly|somehow)\s+)*"
     r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
     r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
-    r"|collided|picked up|dropped off|spent|returned)\b(?!\s+(?:banned|barred|forbidden))",
+    r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t)\b"
+    r"(?!\s+(?:banned|barred|forbidden))",
     re.IGNORECASE,
 )
 #: Thanks or an acknowledgement that only names ids ("Thanks for the update on robot 4").
@@ -311,9 +312,11 @@ _WINDOW_FRAGMENT = re.compile(
 #: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
 #: being cleaned"): a window, not a rule for all time.
 _WHILE_STATE = re.compile(
-    r"\b(?:while|whilst|as long as|for as long as|whenever)\s+(?:the|it|it'?s|its|we'?re|there)"
-    r"\b[^.;!?\d]{0,40}?\b(?:is|are|'s|'re|being|gets?|remains?"
-    r"|stays?)\b"
+    r"\b(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)\b"
+    r"[^.;!?\d]{0,30}?(?:\b(?:is|are|gets?|remains?|stays?)\b|'s|'re)\s+(?:still\s+)?"
+    r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
+    r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
+    r"|slippery|cleaned|repaired|crowded|congested)\b"
 )
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
@@ -323,7 +326,8 @@ _SKIP_PERMISSION = re.compile(
 #: A ban said to be needed no more ("robot 3 doesn't have to avoid depot 2 anymore").
 _NOT_NEEDED = re.compile(
     r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t) (?:(?:have|need|needs)"
-    r" to )?(?:avoid|stay|keep|skip)\b"
+    r" to )?(?:avoid|stay|keep|skip)\b|\b(?:isn'?t|is not|aren'?t|are not|not) (?:required|obliged"
+    r"|forced|obligated) to (?:avoid|stay|keep|skip)\b"
 )
 
 
