@@ -99,7 +99,8 @@ _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
-    r"|switched (?:them|those|it) (?:round|around)|inverted|reverse (?:that|it|this|those|them"
+    r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
+    r"|inverted|reverse (?:that|it|this|those|them"
     r"|the order))\b"
 )
 _ALL = re.compile(r"(?<!after )(?<!at )\b(?:all|everything|every|both|each)\b")
@@ -444,7 +445,8 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
                 + " and ".join(write_mention(m.kind, m.ids) for m in more if m.is_place)
             )
         else:
-            words = write_mention(kind, tuple(dict.fromkeys((*spot.ids, *extra))))
+            ids = tuple(dict.fromkeys((*spot.ids, *extra)))
+            words = write_mention(kind, tuple(sorted(ids)) if robots else ids)  # robot by robot
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)
 

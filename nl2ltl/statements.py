@@ -187,7 +187,9 @@ _PREFERENCE = re.compile(
     r"|requirement|preference)|(?:try|trying|attempt) to|if it'?s not too much trouble"
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
-    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
+    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps|hopefully"
+    r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
+    r"|avoid|stay|skip|use|enter|visit)"
     r"|i think|i guess|i suppose|i'?d say|(?:might|may) want|at some point|let'?s discuss"
     r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
@@ -217,7 +219,8 @@ _PAST_SUBJECT = re.compile(
     r"(?:(?:just|also|again|accidentally|apparently|twice|already|briefly|somehow)\s+)*"
     r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
     r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
-    r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t)\b"
+    r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t"
+    r"|(?:has|have) been \w+ing)\b"
     r"(?!\s+(?:banned|barred|forbidden))",
     re.IGNORECASE,
 )
@@ -260,6 +263,7 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
     r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
     r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
+    r"|\bover the (?:weekend|holidays?|break|night)\b|\bthis weekend\b"
     r"|\b(?:on|every) (?:mondays?|tuesdays?|wednesdays?|thursdays?|fridays?|saturdays?|sundays?"
     r"|weekdays|weekends|public holidays)\b|\b(?:later today|later on|next (?:week|month|monday"
     r"|tuesday|wednesday|thursday|friday|saturday|sunday))\b"
@@ -323,6 +327,16 @@ _SKIP_PERMISSION = re.compile(
     r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
     r"|is welcome to|gets to)\s+(?:also\s+)?skip\b"
 )
+#: A permission in words the tagger does not know as one ("robots 2 and 3 are welcome in depot
+#: 1", "robot 9 isn't banned from depot 1"); with "again", "no longer" ... it lifts a ban stated
+#: before it, which the message reading withdraws, so it is left to that.
+_PERMISSION_WORDS = re.compile(
+    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
+    r"|forbidden|prohibited|restricted|blocked)\b"
+)
+_LIFT_CUE = re.compile(
+    r"\b(?:again|anymore|any more|any longer|no longer|after all|now|lifted|back)\b"
+)
 #: A ban said to be needed no more ("robot 3 doesn't have to avoid depot 2 anymore").
 _NOT_NEEDED = re.compile(
     r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t) (?:(?:have|need|needs)"
@@ -366,7 +380,9 @@ def _clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
     if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
         return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
-    if _SKIP_PERMISSION.search(low):
+    if _SKIP_PERMISSION.search(low) or (
+        _PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low)
+    ):
         return Reason.PERMISSION
     if _NOT_NEEDED.search(low) and not _PRESENT_RULE.search(_NOT_NEEDED.sub(" ", low)):
         return Reason.LIFTED
