@@ -374,7 +374,7 @@ def _clause_reason(low: str, whole: str) -> Reason | None:
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
-    if _ACKNOWLEDGEMENT.match(low.strip()) and not _OBLIGATION.search(whole):
+    if _ACKNOWLEDGEMENT.match(low.strip()) and _names_ids(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT
     if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
