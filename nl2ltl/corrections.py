@@ -228,7 +228,9 @@ def _only_ids(text: str) -> bool:
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text).strip()
-    low = low[_INTERJECTION.match(low).end() :]  # type: ignore[union-attr]
+    lead = _INTERJECTION.match(low).end()  # type: ignore[union-attr]
+    apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
+    low = low[lead:]
     weak = _WEAK.match(low)
     if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
         rest = low[weak.end() :].lstrip(" ,")
@@ -246,7 +248,11 @@ def parse_directive(text: str) -> Directive | None:
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        return _narrowing(low) or _exempting(low) or _x_not_y(low)
+        found = _narrowing(low) or _exempting(low) or _x_not_y(low)
+        if found is None and apology and mentions(low) and _RULE_WORD.search(low):
+            if not _ALSO.search(low) and not _only_ids(low):
+                return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
+        return found
     body = low[cue.end() :].strip()
     also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
@@ -282,7 +288,7 @@ def parse_directive(text: str) -> Directive | None:
     relation = _RELATION.match(body)
     if relation and _only_ids(body[relation.end() :]):
         return Directive("replace", body=body, new=found)  # "no wait, after task 2"
-    sorry = _SORRY.match(low) is not None and not _ALSO.search(body)
+    sorry = (apology or _SORRY.match(low) is not None) and not _ALSO.search(body)
     if (strong or sorry or _INSTEAD.search(body)) and _RULE_WORD.search(body):
         return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
@@ -402,10 +408,12 @@ def replace_ids(
         sharing = [m for m in same if coming & set(m.ids)] if not outgoing else []
         spot = sharing[-1] if sharing else same[-1]
         if whole and not outgoing:
-            k = same.index(spot)
+            k = j = same.index(spot)
             while k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : same[k].start]):
                 k -= 1
-            spot = Mention(spot.kind, spot.ids, same[k].start, spot.end)
+            while j + 1 < len(same) and _LIST_GLUE.fullmatch(text[same[j].end : same[j + 1].start]):
+                j += 1
+            spot = Mention(spot.kind, spot.ids, same[k].start, same[j].end)
         words = new_text[incoming[0].start : incoming[-1].end]
         if outgoing and not set(spot.ids) <= gone:  # "robots 3, 4 and 5 - robot 6, not 4"
             ids = [i for i in spot.ids if i not in gone]

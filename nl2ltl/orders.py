@@ -33,7 +33,7 @@ _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-
 #: in turn has to wait for", "which is followed by".
 _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
-    r"|depends on|waits? for|waiting for|waits? on|requires?|blocks|unlocks|enables"
+    r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
     r"|prerequisite for)"
 )
 _RELATIVE = re.compile(
