@@ -48,6 +48,7 @@ from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "Directive",
+    "rule_spans",
     "narrow_ids",
     "parse_directive",
     "replace_ids",
@@ -59,7 +60,8 @@ Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
 _INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\s,.]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
-    r"|so|ugh)\b)*"
+    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
+    r"|having thought about it)\b)*"
 )
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
@@ -103,7 +105,19 @@ _REVERSE = re.compile(
     r"|inverted|reverse (?:that|it|this|those|them"
     r"|the order))\b"
 )
-_ALL = re.compile(r"(?<!after )(?<!at )\b(?:all|everything|every|both|each)\b")
+_ALL = re.compile(
+    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
+    r"|rules|bans|instructions|restrictions|orderings))\b"
+)
+#: "the last rule", "the first one" of a statement that joins several rules: only that one.
+_PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
+#: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
+_CHANGE = re.compile(
+    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
+    r"\s+(?P<new>.+?)[\s.!]*$"
+)
+#: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
+_ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 _FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
 _BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
@@ -199,6 +213,8 @@ class Directive:
             item so numbered in a list of the message, else the rule stated in that place.
         whole: a replace whose new ids stand for every old one of their kind in the target's
             list ("actually just task 2"), not only for the last mention.
+        part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
+            statement that joins several rules, only that rule goes.
     """
 
     kind: Kind
@@ -211,6 +227,7 @@ class Directive:
     place_kinds: tuple[str, ...] = ()
     item: int | None = None
     whole: bool = False
+    part: str = ""
 
 
 def _lower(text: str) -> str:
@@ -242,6 +259,13 @@ def parse_directive(text: str) -> Directive | None:
     cancel = _CANCEL_STRONG.match(low) or _CANCEL_WEAK.match(low)
     if cancel or _CANCEL_PASSIVE.search(low):
         return _cancel(low)
+    change = _CHANGE.match(low)
+    if change:  # "change robot 3 to robot 4"
+        olds, news = mentions(change["old"]), mentions(change["new"])
+        if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
+            at = change.start("new")
+            return Directive("replace", body=low, new=_shifted(news, at),
+                             old=_shifted(olds, change.start("old")))  # fmt: skip
     strong = _STRONG.match(low)
     cue = strong or _WEAK.match(low)
     widen = cue is None and _WIDEN.search(low) and mentions(low)
@@ -264,6 +288,8 @@ def parse_directive(text: str) -> Directive | None:
         body = body[more.end() :].strip()
     found = mentions(body)
     if not found:
+        if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
+            return Directive("reverse", body=body)
         return None
     narrowed = _narrowing(body)
     if narrowed is not None:
@@ -348,7 +374,7 @@ def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
 def _cancel(low: str) -> Directive:
     family = "safety" if _BAN.search(low) else "sequential" if _ORDERING.search(low) else ""
     places = tuple(k for k, p in _PLACE_WORD.items() if p.search(low))
-    item, ordinal = _ITEM.search(low), _ORDINAL.search(low)
+    item, ordinal, part = _ITEM.search(low), _ORDINAL.search(low), _PART.search(low)
     if item or ordinal:
         family = ""  # "delete rule 2": the number says which, whatever its kind
     return Directive(
@@ -360,6 +386,7 @@ def _cancel(low: str) -> Directive:
         family=family,
         place_kinds=places,
         item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
+        part=part[1] if part else "",
     )
 
 
@@ -493,9 +520,24 @@ def _without_list_member(text: str, gone: Mention) -> str | None:
 #: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
 _RULE_JOIN = re.compile(
     r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
-    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)",
+    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|\s+and\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
+    r"|should|needs|comes|goes|is|before|after|precedes|follows))",
     re.I,
 )
+
+
+def rule_spans(text: str) -> list[tuple[int, int]]:
+    """Where ``text`` states rules of their own, joined in one sentence ("robot 2 must avoid
+    depot 1 and task 4 must precede task 5"): one span per rule, or one for the whole text."""
+    pieces, pos = [], 0
+    for j in _RULE_JOIN.finditer(text):
+        pieces.append((pos, j.start()))
+        pos = j.end()
+    pieces.append((pos, len(text)))
+    good = len(pieces) > 1 and all(
+        mentions(text[a:b]) and _RULE_WORD.search(text[a:b].lower()) for a, b in pieces
+    )
+    return pieces if good else [(0, len(text))]
 
 
 def _without_clause(text: str, gone: Mention) -> str:

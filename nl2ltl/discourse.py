@@ -41,7 +41,14 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
-from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
+from nl2ltl.corrections import (
+    Directive,
+    narrow_ids,
+    parse_directive,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+)
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
@@ -418,7 +425,7 @@ def _apply(
         targets = _cancel_targets(d, slots)
         if not targets:
             return None
-        narrowed = _narrowed_by_cancel(d, targets)
+        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets)
         if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
             k = slots.index(targets[0])
             old = slots[k]
@@ -479,6 +486,20 @@ def _narrowed_by_cancel(d: Directive, targets: list[_Slot]) -> str | None:
         return None
     out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
     return out or None
+
+
+def _part_cancelled(d: Directive, targets: list[_Slot]) -> str | None:
+    """The text of a cancel's one target without its first or last rule, where the cancel
+    names "the first rule" / "the last one" and the target joins several; else None."""
+    if not d.part or d.new or len(targets) != 1:
+        return None
+    text = targets[0].text
+    spans = rule_spans(text)
+    if len(spans) < 2:
+        return None
+    keep = spans[1:] if d.part == "first" else spans[:-1]
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "."
 
 
 def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:

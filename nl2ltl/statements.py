@@ -293,7 +293,7 @@ _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*"
     r"|,\s*(?=(?:no,|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|correction\b))",
+    r"|correction\b|(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
