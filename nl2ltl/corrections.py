@@ -92,10 +92,14 @@ _CANCEL_PASSIVE = re.compile(
     r"|withdrawn|off|scrapped|dropped)\b|no longer applies|(?:doesn'?t|does not) apply)"
 )
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
-_WIDEN = re.compile(r"\b(?:too|as well|add|added|include|included)\b")
+_WIDEN = re.compile(
+    r"\b(?:too|as well|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
+)
 _WIDEN_WORDS = re.compile(
     r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
-    r"|them)|is|are|please)\b"
+    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
+    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh)\b"
 )
 _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"

@@ -149,6 +149,37 @@ _THAT_ONE = re.compile(
     r"(?:before|after|precedes?|follows?)\b)",
     re.IGNORECASE,
 )
+#: "First task 6, second task 2, third task 8": places named before their tasks.
+_PLACES_FIRST = re.compile(
+    rf"(?:^|(?<=[.;:!?\n]))\s*(?:(?:do|and|then|so)\s+)?\bfirst(?:ly)?\s*,?\s+(?P<a>{_TASKS})\s*,?\s+(?:then\s+)?second(?:ly)?\s*,?\s+(?P<b>{_TASKS})"
+    rf"(?:\s*,?\s+(?:and\s+)?(?:third(?:ly)?|last(?:ly)?|finally)\s*,?\s+(?P<c>{_TASKS}))?",
+    re.IGNORECASE,
+)
+#: "Task 2 goes first, followed by task 4 and then task 6".
+_FIRST_FOLLOWED = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:goes|comes|is done|runs|happens)\s+first\s*,\s*(?:followed by|then)\s+"
+    rf"(?P<b>{_TASKS})(?:\s*,?\s*(?:and\s+)?(?:then|followed by|finally|after that)\s+(?P<c>{_TASKS}))?",
+    re.IGNORECASE,
+)
+#: "Task 11 before task 12, then task 13": the "then" goes on from the last task.
+_BEFORE_THEN = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:before|precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s*,\s*"
+    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}))",
+    re.IGNORECASE,
+)
+#: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.
+_REPEATED = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s+"
+    rf"(?=(?P=w)\s+{_TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 3 is needed for task 4": the first task is done before the second.
+_NEEDED_FOR = re.compile(
+    r"\b(?:is|are)\s+(?:needed|required|necessary)\s+(?:for|by)\b(?=\s+(?:(?:"
+    + _TASK_NOUN
+    + r")\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
 #: Arrows between tasks that the tagger reads as "->".
 _ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
 
@@ -173,11 +204,18 @@ def read_inverted_orders(text: str) -> str:
     def places(m: re.Match[str]) -> str:
         if any(re.search(r",|\b(?:and|or)\b", t or "") for t in (m["a"], m["b"], m["c"])):
             return m[0]  # "T91 first, T11 and T74 second": the tagger reads that as written
-        return f"{m['a']}, then {m['b']}" + (f", then {m['c']}" if m["c"] else "")
+        b, c = _lower_first(m["b"]), m["c"] and _lower_first(m["c"])
+        return f"{m['a']}, then {b}" + (f", then {c}" if c else "")
 
     text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
-    text = _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{_lower_first(m['prev'])} ", text)
-    return _PLACES.sub(places, text)
+    text = _NEEDED_FOR.sub("must be done before", text)
+    text = _until_stable(
+        _REPEATED, lambda m: f"{m['a']} {m['w']} {m['b']}; {_lower_first(m['b'])} ", text
+    )
+    text = _BEFORE_THEN.sub(lambda m: f"{m['a']}, then {_lower_first(m['b'])}, then ", text)
+    for pattern in (_PLACES, _PLACES_FIRST, _FIRST_FOLLOWED):
+        text = pattern.sub(places, text)
+    return _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{_lower_first(m['prev'])} ", text)
 
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"

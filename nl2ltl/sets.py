@@ -180,7 +180,9 @@ _NONE_OF = rf"\b(?:no\s+(?:other\s+)?(?P<noun>{_ANY_NOUN})|nobody|no\s+one|none)
 _NONE_BEFORE = re.compile(rf"{_NONE_OF}\s*,?\s*$", re.IGNORECASE)
 #: A negated set as the subject of its sentence, its exception at the end ("no robot may
 #: enter depot 1 except robot 3").
-_NONE_FIRST = re.compile(rf"\s*(?:(?:but|and|so)\s+)?{_NONE_OF}", re.IGNORECASE)
+_NONE_FIRST = re.compile(
+    rf"\s*(?:(?:but|and|so|also|plus|finally|oh|then|remember)\s*,?\s+)*{_NONE_OF}", re.IGNORECASE
+)
 #: What follows "no robot except 3": a modal or "is" (negated after it), or a verb in the
 #: present ("goes", "enters"; "never" goes before it). A verb in the past ("went", "has
 #: entered") is a report, left as written.
@@ -220,7 +222,7 @@ def _negated_set(
     if kept is None:
         return None
     noun = _plural(head["noun"]) if head["noun"] else kind + "s"
-    first = head.start() + len(head[0]) - len(head[0].lstrip())
+    first = head.start() + re.search(r"\b(?:no|nobody|none)\b", head[0], re.I).start()  # type: ignore[union-attr]
     if text[first].isupper():
         noun = noun[0].upper() + noun[1:]
     verb = f" {after['modal']} not" if after["modal"] else f" never {after['verb']}"
@@ -373,7 +375,7 @@ _WHOLE_SET = re.compile(
 #: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
 #: subject of its sentence.
 _NO_WHOLE = re.compile(
-    r"(?:^|(?<=[.!?;:\n])\s*|^\s*(?:and|also|so|but|oh|ok|okay)\s+)"
+    r"(?:^|(?<=[.!?;:\n])\s*)(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember)\s*,?\s+)*"
     r"(?P<head>no\s+(?:single\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?)"
     r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)",
     re.IGNORECASE,

@@ -91,6 +91,20 @@ CORRECTIONS = [
     ("Task 1 before task 2. Reverse that.", "2<1"),
     ("Task 5 must be done before task 3. Switch them around.", "3<5"),
     ("Robot 4 must avoid task 10. Wrong robot, I meant robot 12.", "r12!t10"),
+    # "change X to Y", and an ordering word alone turning the order round
+    ("Robot 2 must avoid task 6. Change robot 2 to robot 13.", "r13!t6"),
+    ("Task 16 after task 19. Sorry, I mean before.", "16<19"),
+    # "the last rule" of a sentence that joins two rules, and a cancel inside a sentence
+    ("Robot 6 must avoid depot 2 and task 8 must precede task 9. Delete the last rule.", "r6!d2"),
+    ("Task 20 before task 25, scratch that, task 21 before task 25.", "21<25"),
+    ("Robot 10 must avoid depot 1. On second thought, forget it.", ""),
+    # "my notes on robot 3" withdraws every statement about it
+    ("Robot 3 must avoid task 1. Robot 5 must avoid task 2. Robot 3 must avoid depot 0. "
+     "Ignore my notes on robot 3.", "r5!t2"),
+    # follow-ups that repeat the rule for more robots
+    ("Robot 1 must not enter depot 2. Nor may robot 8.", "r1!d2 r8!d2"),
+    ("Robot 4 must avoid task 3. Robot 9, same rule.", "r4!t3 r9!t3"),
+    ("Robot 6 must stay out of depot 1. That goes for robot 2 as well.", "r2!d1 r6!d1"),
 ]
 
 
@@ -177,6 +191,8 @@ def test_a_cancel_without_a_rule_before_it_gives_nothing():
         ("Robots 2 and up must avoid task 1.", "Robots 2, 3 and 4 must avoid task 1."),
         ("All robots may use depot 1.", "All robots may use depot 1."),
         ("Not all robots must avoid depot 0.", "Not all robots must avoid depot 0."),
+        ("Also, no robot may use depot 1 except robot 2.",
+         "Also, robots 0, 1, 3 and 4 may not use depot 1."),
         ("No robot needs to avoid depot 1.", "No robot needs to avoid depot 1."),
     ],
 )
@@ -229,6 +245,11 @@ def test_orders_written_the_other_way_round_or_by_places_become_plain_orders(tex
         ("After task 9 comes task 2, and after task 2 comes task 20.", "9<2 2<20"),
         ("Task 15 first, task 16 next and task 17 last.", "15<16 16<17"),
         ("Tasks 7 \u2192 8 \u2192 9.", "7<8 8<9"),
+        ("First task 3, second task 9, third task 1.", "3<9 9<1"),
+        ("Task 5 goes first, followed by task 8 and then task 2.", "5<8 8<2"),
+        ("Complete task 6 before task 7, then task 10.", "6<7 7<10"),
+        ("Task 11 precedes task 12 precedes task 13.", "11<12 12<13"),
+        ("Task 2 is needed for task 3.", "2<3"),
     ],
 )
 def test_chains_in_unusual_words_give_their_neighbouring_pairs(text, spec):
