@@ -48,10 +48,10 @@ from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "Directive",
-    "rule_spans",
     "narrow_ids",
     "parse_directive",
     "replace_ids",
+    "rule_spans",
     "widen_ids",
     "write_mention",
 ]
@@ -167,7 +167,8 @@ _RULE_WORD = re.compile(
 #: though", "except robot 4, forgot to say").
 _NARROW_TAIL = re.compile(
     r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
-    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
+    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually)\b"
 )
 #: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
@@ -276,11 +277,11 @@ def parse_directive(text: str) -> Directive | None:
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        found = _narrowing(low) or _exempting(low) or _x_not_y(low)
-        if found is None and apology and mentions(low) and _RULE_WORD.search(low):
-            if not _ALSO.search(low) and not _only_ids(low):
-                return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
-        return found
+        plain = _narrowing(low) or _exempting(low) or _x_not_y(low)
+        rule = plain is None and apology and mentions(low) and _RULE_WORD.search(low)
+        if rule and not _ALSO.search(low) and not _only_ids(low):
+            return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
+        return plain
     body = low[cue.end() :].strip()
     also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
@@ -328,8 +329,11 @@ def _exempting(body: str) -> Directive | None:
     """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
     exempt = _EXEMPT.search(body)
     found = mentions(body)
-    if exempt and found and _only_ids(_NARROW_TAIL.sub(" ", body[: exempt.start()] + " "
-                                                       + body[exempt.end() :])):
+    if (
+        exempt
+        and found
+        and _only_ids(_NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
+    ):
         return Directive("narrow", body=body, new=found)
     return None
 
@@ -341,7 +345,11 @@ def _x_not_y(body: str) -> Directive | None:
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
-    if not news or not olds or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}:
+    if (
+        not news
+        or not olds
+        or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
+    ):
         return None
     rest = _WHICH_RULE.sub(" ", body)
     for m in reversed(mentions(rest)):

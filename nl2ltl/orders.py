@@ -57,7 +57,7 @@ _EMBEDDED = re.compile(
 
 #: "Task 1 precedes 2, which precedes 3": a bare task id before "which", named as a task.
 _BARE_BEFORE_WHICH = re.compile(
-    rf"(?<=\d)(?P<word>\s+(?:precedes?|before|after|follows?|than|for|on)\s+)(?P<n>\d+)"
+    r"(?<=\d)(?P<word>\s+(?:precedes?|before|after|follows?|than|for|on)\s+)(?P<n>\d+)"
     r"(?=\s*,?\s*(?:which|that)\b)",
     re.IGNORECASE,
 )
@@ -78,9 +78,7 @@ def split_relative_orders(text: str) -> str:
         lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
         text,
     )
-    return _RELATIVE.sub(
-        lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text
-    )
+    return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
 
 
 def _lower_first(s: str) -> str:
@@ -158,7 +156,8 @@ _PLACES_FIRST = re.compile(
 #: "Task 2 goes first, followed by task 4 and then task 6".
 _FIRST_FOLLOWED = re.compile(
     rf"(?P<a>{_TASKS})\s+(?:goes|comes|is done|runs|happens)\s+first\s*,\s*(?:followed by|then)\s+"
-    rf"(?P<b>{_TASKS})(?:\s*,?\s*(?:and\s+)?(?:then|followed by|finally|after that)\s+(?P<c>{_TASKS}))?",
+    rf"(?P<b>{_TASKS})(?:\s*,?\s*(?:and\s+)?(?:then|followed by|finally|after that)\s+"
+    rf"(?P<c>{_TASKS}))?",
     re.IGNORECASE,
 )
 #: "Task 11 before task 12, then task 13": the "then" goes on from the last task.
@@ -201,6 +200,7 @@ def read_inverted_orders(text: str) -> str:
         return f"{b} before {a}" if m["word"].lower() == "before" else f"{a} before {b}"
 
     text = _INVERTED.sub(inverted, text)
+
     def places(m: re.Match[str]) -> str:
         if any(re.search(r",|\b(?:and|or)\b", t or "") for t in (m["a"], m["b"], m["c"])):
             return m[0]  # "T91 first, T11 and T74 second": the tagger reads that as written

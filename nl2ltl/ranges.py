@@ -62,7 +62,8 @@ _NOUN_RANGE = re.compile(
 )
 #: "from robot 3 to robot 6", "robot 3 through robot 6": a range with its noun at both ends.
 _TWO_NOUN_RANGE = re.compile(
-    r"\b(?:(?P<from>from)\s+)?(?P<noun>robot|bot|unit|vehicle|agv|amr|agent|cart|task|job|order|delivery|delivery point|pick-?up"
+    r"\b(?:(?P<from>from)\s+)?(?P<noun>robot|bot|unit|vehicle|agv|amr|agent|cart|task|job|order"
+    r"|delivery|delivery point|pick-?up"
     r"|depot|warehouse|base|hub|node)s?\s+(?P<hash>#?)(?P<a>\d+)"
     r"(?(from)\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
     r"|\s*(?:-|–|\bup\s+to\b|\bthrough\b|\bthru\b)\s*)"

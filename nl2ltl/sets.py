@@ -415,7 +415,11 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
         plural = _plural(m["noun"])
         if text[m.start()].isupper():
             plural = plural[0].upper() + plural[1:]
-        return text[: m.start()] + f"{plural} {listed([str(i) for i in range(a, n)])}" + text[m.end() :]
+        return (
+            text[: m.start()]
+            + f"{plural} {listed([str(i) for i in range(a, n)])}"
+            + text[m.end() :]
+        )
     for m in _NO_WHOLE.finditer(text):
         noun = m["noun"] or m["noun2"]
         after = _NEGATABLE.match(text, m.end())
@@ -442,7 +446,9 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
         plural = _plural(m["noun"])
         if text[m.start()].isupper():
             plural = plural[0].upper() + plural[1:]
-        return text[: m.start()] + f"{plural} {listed([str(i) for i in range(n)])}" + text[m.end() :]
+        return (
+            text[: m.start()] + f"{plural} {listed([str(i) for i in range(n)])}" + text[m.end() :]
+        )
     return None
 
 
@@ -451,5 +457,11 @@ def _negative_beyond(text: str, at: int) -> bool:
     robot" before it does not make a plain ban of it."""
     end = _SENTENCE_END.search(text, at)
     rest = text[at : end.start() if end else len(text)]
-    return re.search(r"\b(?:not|never|avoid\w*|stay\w*|keep\w*|out|away|banned|barred)\b|n't",
-                     rest, re.IGNORECASE) is not None
+    return (
+        re.search(
+            r"\b(?:not|never|avoid\w*|stay\w*|keep\w*|out|away|banned|barred)\b|n't",
+            rest,
+            re.IGNORECASE,
+        )
+        is not None
+    )

@@ -187,7 +187,8 @@ _PREFERENCE = re.compile(
     r"|requirement|preference)|(?:try|trying|attempt) to|if it'?s not too much trouble"
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
-    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps|hopefully"
+    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
+    r"|hopefully"
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
     r"|i think|i guess|i suppose|i'?d say|(?:might|may) want|at some point|let'?s discuss"
@@ -339,7 +340,8 @@ _LIFT_CUE = re.compile(
 )
 #: A ban said to be needed no more ("robot 3 doesn't have to avoid depot 2 anymore").
 _NOT_NEEDED = re.compile(
-    r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t) (?:(?:have|need|needs)"
+    r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t)"
+    r" (?:(?:have|need|needs)"
     r" to )?(?:avoid|stay|keep|skip)\b|\b(?:isn'?t|is not|aren'?t|are not|not) (?:required|obliged"
     r"|forced|obligated) to (?:avoid|stay|keep|skip)\b"
 )
@@ -563,9 +565,10 @@ def split_statements(text: str) -> tuple[Statement, ...]:
                 c, d = _strip(text, c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
     for k in range(len(out) - 1):  # "Robot 7 came back from repair. It must avoid depot 2."
-        if out[k].reason is Reason.REPORT and out[k + 1].reason is None:
-            if _PRONOUN_RULE.match(_lower(out[k + 1].text)):
-                out[k] = replace(out[k], reason=None)  # the rule needs the report's robot
+        report, rule = out[k], out[k + 1]
+        pronoun = rule.reason is None and _PRONOUN_RULE.match(_lower(rule.text))
+        if report.reason is Reason.REPORT and pronoun:  # the rule needs the report's robot
+            out[k] = replace(report, reason=None)
     return tuple(out)
 
 

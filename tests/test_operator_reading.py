@@ -72,18 +72,29 @@ CORRECTIONS = [
     ("Robot 6 must avoid task 5. Task 2 before task 8. Actually scratch the first rule.", "2<8"),
     ("Robot 0 must avoid task 6. Scratch that, robot 0 must avoid task 7.", "r0!t7"),
     # "after all" is a lift, not an ordering
-    ("Robot 7 must avoid depot 1. Robot 7 must avoid depot 2. Never mind, robot 7 may use "
-     "depot 2 after all.", "r7!d1"),
+    (
+        "Robot 7 must avoid depot 1. Robot 7 must avoid depot 2. Never mind, robot 7 may use "
+        "depot 2 after all.",
+        "r7!d1",
+    ),
     # a numbered list: "rule 2" is its item 2; without a list, the second rule stated
-    ("Rules:\n1. Task 3 before task 4.\n2. Robot 5 must avoid depot 2.\n3. Task 8 before task 9."
-     "\nDelete rule 2.", "3<4 8<9"),
-    ("Task 3 before task 4. Robot 5 must avoid depot 2. Task 8 before task 9. "
-     "Delete the second rule.", "3<4 8<9"),
+    (
+        "Rules:\n1. Task 3 before task 4.\n2. Robot 5 must avoid depot 2.\n3. Task 8 before task 9."
+        "\nDelete rule 2.",
+        "3<4 8<9",
+    ),
+    (
+        "Task 3 before task 4. Robot 5 must avoid depot 2. Task 8 before task 9. "
+        "Delete the second rule.",
+        "3<4 8<9",
+    ),
     # chatter is never what "the first rule" or "the last one" names
     ("Hello there! Robot 2 must avoid task 1. Task 5 before task 6. Drop the first rule.", "5<6"),
     # a permission after a correction word lifts the ban just stated for that robot
-    ("No robot may enter depot 1. Actually, robot 3 is allowed in depot 1.",
-     "r0!d1 r1!d1 r2!d1 r4!d1"),
+    (
+        "No robot may enter depot 1. Actually, robot 3 is allowed in depot 1.",
+        "r0!d1 r1!d1 r2!d1 r4!d1",
+    ),
     # an exemption is a narrowing; so is an exception after a set over a whole kind
     ("Robots 2 and 3 must avoid task 4. Robot 3 is exempt.", "r2!t4"),
     ("All robots must stay out of depot 2. Except robot 1.", "r0!d2 r2!d2 r3!d2 r4!d2"),
@@ -99,8 +110,11 @@ CORRECTIONS = [
     ("Task 20 before task 25, scratch that, task 21 before task 25.", "21<25"),
     ("Robot 10 must avoid depot 1. On second thought, forget it.", ""),
     # "my notes on robot 3" withdraws every statement about it
-    ("Robot 3 must avoid task 1. Robot 5 must avoid task 2. Robot 3 must avoid depot 0. "
-     "Ignore my notes on robot 3.", "r5!t2"),
+    (
+        "Robot 3 must avoid task 1. Robot 5 must avoid task 2. Robot 3 must avoid depot 0. "
+        "Ignore my notes on robot 3.",
+        "r5!t2",
+    ),
     # follow-ups that repeat the rule for more robots
     ("Robot 1 must not enter depot 2. Nor may robot 8.", "r1!d2 r8!d2"),
     ("Robot 4 must avoid task 3. Robot 9, same rule.", "r4!t3 r9!t3"),
@@ -176,7 +190,9 @@ def test_a_report_stays_when_the_rule_after_it_names_its_robot_by_a_pronoun():
 
 
 def test_a_cancel_without_a_rule_before_it_gives_nothing():
-    r = read_message("Don't worry about robot 4 and task 2.", E, translator=get_translator("default"))
+    r = read_message(
+        "Don't worry about robot 4 and task 2.", E, translator=get_translator("default")
+    )
     assert r.clauses == () and [s.reason for s in r.skipped] == [Reason.UNRESOLVED]
 
 
@@ -191,13 +207,15 @@ def test_a_cancel_without_a_rule_before_it_gives_nothing():
         ("Robots 2 and up must avoid task 1.", "Robots 2, 3 and 4 must avoid task 1."),
         ("All robots may use depot 1.", "All robots may use depot 1."),
         ("Not all robots must avoid depot 0.", "Not all robots must avoid depot 0."),
-        ("Also, no robot may use depot 1 except robot 2.",
-         "Also, robots 0, 1, 3 and 4 may not use depot 1."),
+        (
+            "Also, no robot may use depot 1 except robot 2.",
+            "Also, robots 0, 1, 3 and 4 may not use depot 1.",
+        ),
         ("No robot needs to avoid depot 1.", "No robot needs to avoid depot 1."),
     ],
 )
 def test_a_set_over_a_whole_kind_is_written_out_as_the_environments_ids(text, written):
-    """"all robots", "no robot may", "every depot" and open ranges become lists; a
+    """ "all robots", "no robot may", "every depot" and open ranges become lists; a
     permission, a negated set and a double negative stay as written."""
     assert write_out_sets(text, SMALL) == written
 
@@ -208,14 +226,17 @@ def test_a_set_over_a_whole_kind_is_written_out_as_the_environments_ids(text, wr
         ("Robots 4 up to 6 must avoid depot 1.", "Robots 4, 5 and 6 must avoid depot 1."),
         ("From robot 2 to robot 4, all must avoid T3.", "Robots 2, 3 and 4, all must avoid T3."),
         ("robot 7 through robot 9", "robots 7, 8 and 9"),
-        ("Every robot except 1 through 3 must avoid D0.", "Every robot except 1, 2 and 3 must avoid D0."),
+        (
+            "Every robot except 1 through 3 must avoid D0.",
+            "Every robot except 1, 2 and 3 must avoid D0.",
+        ),
         ("Robots 5..7 must avoid depot 2.", "Robots 5, 6 and 7 must avoid depot 2."),
         ("Send robot 3 to robot 6.", "Send robot 3 to robot 6."),
         ("Tasks 3 up to 5 hours.", "Tasks 3 up to 5 hours."),
     ],
 )
 def test_more_ways_of_writing_a_range_are_written_out(text, written):
-    """"up to", a noun at both ends, ".." and a range after an exception are ranges; a
+    """ "up to", a noun at both ends, ".." and a range after an exception are ranges; a
     quantity and "robot 3 to robot 6" without "from" are not."""
     assert write_out_ranges(text) == written
 
@@ -229,8 +250,10 @@ def test_more_ways_of_writing_a_range_are_written_out(text, written):
         ("T1 comes first, T2 and T3 second.", "T1 comes first, T2 and T3 second."),
         ("Task 3 \u2192 task 4 => task 5", "Task 3 -> task 4 -> task 5"),
         ("Task 2 must be done first, then task 3.", "Task 2, then task 3."),
-        ("Task 6 before task 7, and that one before task 8.",
-         "Task 6 before task 7, and task 7 before task 8."),
+        (
+            "Task 6 before task 7, and that one before task 8.",
+            "Task 6 before task 7, and task 7 before task 8.",
+        ),
     ],
 )
 def test_orders_written_the_other_way_round_or_by_places_become_plain_orders(text, written):
