@@ -328,7 +328,7 @@ def parse_directive(text: str) -> Directive | None:
 def _exempting(body: str) -> Directive | None:
     """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
     exempt = _EXEMPT.search(body)
-    found = mentions(body)
+    found = mentions(body) if exempt else ()
     if (
         exempt
         and found
@@ -341,7 +341,7 @@ def _exempting(body: str) -> Directive | None:
 def _x_not_y(body: str) -> Directive | None:
     """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
     "not" replace those after it, where nothing else states a rule; None otherwise."""
-    old = re.search(r"(?:,\s*|\s+)(?:and\s+)?not\s+", body)
+    old = _NOT_IDS.search(body)
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
@@ -359,11 +359,18 @@ def _x_not_y(body: str) -> Directive | None:
     return Directive("replace", body=body, new=news, old=_shifted(olds, old.end()))
 
 
+#: "..., not robot 9", "... and not depot 3": "not" right before ids.
+_NOT_IDS = re.compile(
+    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
+    r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
+)
+
+
 def _narrowing(body: str) -> Directive | None:
     """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
     "not task 5, task 6" as a replace; None for anything else."""
     narrow = _NARROW.match(body)
-    found = mentions(body)
+    found = mentions(body) if narrow else ()
     if not narrow or not found:
         return None
     rest = body[narrow.end() :]

@@ -183,6 +183,13 @@ _NEEDED_FOR = re.compile(
 _ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
 
 
+#: Words one of which each pattern of :func:`read_inverted_orders` needs.
+_HINTS = (
+    "before", "after", "first", "needed", "required", "necessary", "then", "that one",
+    "this one", "the latter", "the second one", "that task", "this task", "precede",
+)  # fmt: skip
+
+
 def read_inverted_orders(text: str) -> str:
     """``text`` with "before A comes B" read as "B before A", "after A comes B" as "A before
     B", places in a sequence ("A first, B second and C last") as a chain, and arrows as
@@ -193,6 +200,9 @@ def read_inverted_orders(text: str) -> str:
     >>> read_inverted_orders("Task 20 comes first, task 21 second and task 22 last.")
     'Task 20, then task 21, then task 22.'
     """
+    low = text.lower()
+    if not any(w in low for w in _HINTS) and not _ARROW.search(text):
+        return text  # none of the patterns can match (a cheap test first)
     text = _ARROW.sub(" -> ", text)
 
     def inverted(m: re.Match[str]) -> str:

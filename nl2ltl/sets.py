@@ -406,7 +406,15 @@ _OPEN_RANGE = re.compile(
 )
 
 
+#: The words without which none of the whole-set patterns can match (a cheap test first).
+_WHOLE_HINT = re.compile(
+    r"\b(?:all|every|each|any|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b", re.I
+)
+
+
 def _write_out_whole_set(text: str, env: Environment) -> str | None:
+    if not _WHOLE_HINT.search(text):
+        return None
     for m in _OPEN_RANGE.finditer(text):
         kind = _kind(m["noun"])
         n, a = _size(env, kind), int(m["a"])
