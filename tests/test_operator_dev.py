@@ -29,7 +29,7 @@ def test_every_answer_is_valid_in_its_environment(name):
         assert set(row) == {"messages", "source", "kind"} and row["kind"] in KINDS, i
         system, user, assistant = row["messages"]
         assert system["content"] == SYSTEM_PROMPT, i
-        text, env = parse_user_message(user["content"])
+        _text, env = parse_user_message(user["content"])
         clauses = json.loads(assistant["content"])
         assert all(list(c) in KEYS for c in clauses), i
         assert canonical_json(check_clauses(clauses, env)) == canonical_json(clauses), i
