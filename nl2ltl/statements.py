@@ -537,7 +537,7 @@ def _clauses(
     for (x, y), r, n in zip(parts, reasons, named, strict=True):
         if r is not None and not n:
             r = None  # "..., and go slowly": names nothing, stays with the rule beside it
-        if out and r is None and not n and out[-1][2] is not None:
+        if out and r is None and not _has_numbers(text[x:y]) and out[-1][2] is not None:
             out[-1] = (out[-1][0], y, out[-1][2])  # "... yesterday but didn't": the report's
         elif out and out[-1][2] is None and r is None:
             out[-1] = (out[-1][0], y, None)

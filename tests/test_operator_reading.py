@@ -278,3 +278,22 @@ def test_orders_written_the_other_way_round_or_by_places_become_plain_orders(tex
 def test_chains_in_unusual_words_give_their_neighbouring_pairs(text, spec):
     assert normalise(text) != text
     assert _read(text) == _clauses(spec, E)
+
+
+def test_no_rule_of_the_corpus_sits_in_a_statement_set_aside_or_read_as_a_correction():
+    """The cues never take a generated rule: no statement they set aside or read as a
+    correction holds a number with a rule's role (train rows, and the hard test split)."""
+    from nl2ltl.corpus import test_split
+    from nl2ltl.corpus.generate import generate_rows
+    from nl2ltl.corrections import parse_directive
+    from nl2ltl.number_words import digits_for_number_words
+    from nl2ltl.schema import parse_user_message
+    from nl2ltl.statements import split_statements
+
+    rows = generate_rows(seed=0, split="train", count=3000) + test_split("hard")
+    for row in rows:
+        text, _ = parse_user_message(row["messages"][1]["content"])
+        starts = [s["start"] for s in row["spans"] if s["role"] != "none"]
+        for s in split_statements(text):
+            aside = s.reason is not None or parse_directive(digits_for_number_words(s.text))
+            assert not (aside and any(s.start <= at < s.end for at in starts)), (text, s.text)
