@@ -65,7 +65,8 @@ _INTERJECTION = re.compile(
 )
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
-    r"(?:no(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|i mean|i meant|make (?:that|it)"
+    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|edit(?=\s*:)|i mean|i meant"
+    r"|make (?:that|it)"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read)|or rather|rather)\b[\s,:!.-]*"
 )
@@ -79,7 +80,8 @@ _CANCEL_STRONG = re.compile(
     r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
     r" about|take (?:that|it|this)"
-    r" back|i take (?:that|it|this) back|ignore what i said)\b(?!\s+about\s+\w+ing\b)"
+    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
+    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
 )
 _CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"

@@ -542,7 +542,7 @@ _LIFT = re.compile(
 #: A correction word before a permission: the permission takes back a ban stated before it.
 _AMENDING = re.compile(
     r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
-    r"|exception)\b[\s,:!-]*"
+    r"|exception|update|edit)\b[\s,:!-]*"
 )
 
 

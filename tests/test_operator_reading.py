@@ -119,6 +119,15 @@ CORRECTIONS = [
     ("Robot 1 must not enter depot 2. Nor may robot 8.", "r1!d2 r8!d2"),
     ("Robot 4 must avoid task 3. Robot 9, same rule.", "r4!t3 r9!t3"),
     ("Robot 6 must stay out of depot 1. That goes for robot 2 as well.", "r2!d1 r6!d1"),
+    # "Edit:", a doubled "no", "that's wrong" and a permission after "Update:"
+    ("Robot 12 must avoid task 8.\nEdit: robot 12 must avoid task 9.", "r12!t9"),
+    ("Task 3 comes before task 14. No no, task 14 comes before task 3.", "14<3"),
+    ("Robot 5 must not use depot 3. Hang on, that's wrong. Robot 5 must not use depot 1.", "r5!d1"),
+    (
+        "Robot 11 must avoid task 2. Robot 11 must avoid task 4. Update: robot 11 may enter "
+        "task 2.",
+        "r11!t4",
+    ),
 ]
 
 
