@@ -144,6 +144,11 @@ _NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
     r"|take out|take|exclude|strike)\b"
 )
+#: "Correction on the first rule: add robot 8": which rule, before what the correction says.
+_ABOUT_RULE = re.compile(
+    r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
+    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
+)
 #: "Robot 5 is exempt": the ids leave the rule they were named in.
 _EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
@@ -285,6 +290,7 @@ def parse_directive(text: str) -> Directive | None:
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
         return plain
     body = low[cue.end() :].strip()
+    body = body[_ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
     also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
         body = body[_INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
@@ -322,7 +328,7 @@ def parse_directive(text: str) -> Directive | None:
     if relation and _only_ids(body[relation.end() :]):
         return Directive("replace", body=body, new=found)  # "no wait, after task 2"
     sorry = (apology or _SORRY.match(low) is not None) and not _ALSO.search(body)
-    if (strong or sorry or _INSTEAD.search(body)) and _RULE_WORD.search(body):
+    if (strong or sorry or _INSTEAD.search(body)) and _RULE_VERB.search(body):
         return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
 
@@ -476,6 +482,14 @@ def replace_ids(
 _LIST_GLUE = re.compile(r"\s*(?:,\s*)?(?:(?:and|or|nor)\s+)?(?:(?:to|into|from|in)\s+)?", re.I)
 
 
+#: An exception word right before a mention: the ids it names are left out, not the rule's.
+_EXCEPTED = re.compile(
+    r"\b(?:except(?:\s+for)?|but\s+not|other\s+than|apart\s+from|aside\s+from|excluding|save"
+    r"\s+for|not)\s*$",
+    re.I,
+)
+
+
 def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
     """``text`` with the ids of ``more`` added to the last mention of their kind (robots to
     robots, places to places), or None if it has none."""
@@ -484,6 +498,8 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
     for robots in (True, False):
         extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
         same = [m for m in targets if (m.kind == "robot") == robots]
+        kept = [m for m in same if not _EXCEPTED.search(text, 0, m.start)]
+        same = kept or same  # "robots 4 to 7 except robot 6. Add robot 8.": not the exception
         if not extra:
             continue
         if not same:

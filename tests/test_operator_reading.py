@@ -128,6 +128,12 @@ CORRECTIONS = [
         "task 2.",
         "r11!t4",
     ),
+    # a correction that names its rule and only adds ids widens the rule, not its exception
+    (
+        "Robots 1 to 4 must avoid depot 3, except robot 2. Task 5 before task 6. Correction on "
+        "the first rule: add robot 9.",
+        "r1!d3 r3!d3 r4!d3 r9!d3 5<6",
+    ),
 ]
 
 
