@@ -51,6 +51,7 @@ __all__ = [
     "narrow_ids",
     "parse_directive",
     "replace_ids",
+    "rule_spans",
     "widen_ids",
     "write_mention",
 ]
@@ -59,27 +60,33 @@ Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
 _INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\s,.]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
-    r"|so|ugh)\b)*"
+    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
+    r"|having thought about it)\b)*"
 )
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
-    r"(?:no(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|i mean|i meant|make (?:that|it)"
+    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|edit(?=\s*:)|i mean|i meant"
+    r"|make (?:that|it)"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read)|or rather|rather)\b[\s,:!.-]*"
 )
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 _WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo)\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
+    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|wrong (?:robot|depot|task|one|number"
+    r"|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
 )
 _CANCEL_STRONG = re.compile(
-    r"(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw|take (?:that|it|this)"
-    r" back|i take (?:that|it|this) back|ignore what i said)\b(?!\s+about\s+\w+ing\b)"
+    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw"
+    r"|don'?t (?:worry|bother)"
+    r" about|take (?:that|it|this)"
+    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
+    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
 )
 _CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
     r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
-    r"|previous|above|earlier)\b)"
+    r"|previous|above|earlier|rule|item|point|line|number|no\.|#)\b)"
 )
 _CANCEL_PASSIVE = re.compile(
     r"\b(?:that|this|it|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
@@ -87,18 +94,36 @@ _CANCEL_PASSIVE = re.compile(
     r"|withdrawn|off|scrapped|dropped)\b|no longer applies|(?:doesn'?t|does not) apply)"
 )
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
-_WIDEN = re.compile(r"\b(?:too|as well|add|added|include|included)\b")
+_WIDEN = re.compile(
+    r"\b(?:too|as well|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
+)
 _WIDEN_WORDS = re.compile(
     r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
-    r"|them)|is|are|please)\b"
+    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
+    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh)\b"
 )
 _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
-    r"|switched (?:them|those|it) (?:round|around)|inverted)\b"
+    r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
+    r"|inverted|reverse (?:that|it|this|those|them"
+    r"|the order))\b"
 )
-_ALL = re.compile(r"\b(?:all|everything|every|both|each)\b")
+_ALL = re.compile(
+    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
+    r"|rules|bans|instructions|restrictions|orderings))\b"
+)
+#: "the last rule", "the first one" of a statement that joins several rules: only that one.
+_PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
+#: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
+_CHANGE = re.compile(
+    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
+    r"\s+(?P<new>.+?)[\s.!]*$"
+)
+#: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
+_ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 _FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
 _BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
@@ -106,7 +131,7 @@ _BAN = re.compile(
 )
 _ORDERING = re.compile(
     r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-    r"|dependency|before|after)\b"
+    r"|dependency|before|after(?!\s+all))\b"
 )
 _PLACE_WORD = {
     "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
@@ -117,15 +142,65 @@ _OLD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 _NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
-    r"|take out)\b"
+    r"|take out|take|exclude|strike)\b"
+)
+#: "Correction on the first rule: add robot 8": which rule, before what the correction says.
+_ABOUT_RULE = re.compile(
+    r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
+    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
+)
+#: "Robot 5 is exempt": the ids leave the rule they were named in.
+_EXEMPT = re.compile(
+    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
+    r"|not affected|not part of (?:that|this|it))\b"
+)
+#: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
+_RULE_VERB = re.compile(
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
+)
+#: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
+#: not robot 9"): words that say which, not a rule.
+_WHICH_RULE = re.compile(
+    r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
+    r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
 )
 _RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
     r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
     r"|prior to|ahead of|allowed|may|can)\b|n't\b"
 )
+#: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
+#: though", "except robot 4, forgot to say").
+_NARROW_TAIL = re.compile(
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
+    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
+    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|i forgot|sorry|please|as well|actually)\b"
+)
+#: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
+_ONLY = re.compile(r"\b(?:just|only|solely)\b")
+#: "instead" at the end of a restated rule ("robot 1 must avoid depot 3 instead").
+#: An apology before a whole rule: the rule it stands for replaces the one just stated ("Sorry,
+#: task 10 before 12"), unlike "actually", which adds one.
+_SORRY = re.compile(r"(?:sorry|apologies|my bad|my mistake|oops|typo)\b")
+_INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
+#: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
+_ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include)\b")
+#: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
+_RELATION = re.compile(
+    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
+    r"|into|in|out of|away from|to|for|on)\s+"
+)
+#: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
+_ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
+_ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
+_ORDINAL = re.compile(
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
+)
 _FILLER = re.compile(
-    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then)\b"
+    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then|sorry"
+    r"|oops|my bad|my mistake|apologies)\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -146,6 +221,12 @@ class Directive:
         first: a cancel of the first matching statement ("the first rule").
         family: the kind of rule a cancel names: ``"safety"``, ``"sequential"`` or ``""``.
         place_kinds: the kinds of place a cancel names without ids ("the depot ban").
+        item: the number of the rule a cancel names ("delete rule 2", "the second rule"): the
+            item so numbered in a list of the message, else the rule stated in that place.
+        whole: a replace whose new ids stand for every old one of their kind in the target's
+            list ("actually just task 2"), not only for the last mention.
+        part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
+            statement that joins several rules, only that rule goes.
     """
 
     kind: Kind
@@ -156,6 +237,9 @@ class Directive:
     first: bool = False
     family: str = ""
     place_kinds: tuple[str, ...] = ()
+    item: int | None = None
+    whole: bool = False
+    part: str = ""
 
 
 def _lower(text: str) -> str:
@@ -173,24 +257,41 @@ def _only_ids(text: str) -> bool:
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text).strip()
-    low = low[_INTERJECTION.match(low).end() :]  # type: ignore[union-attr]
+    lead = _INTERJECTION.match(low).end()  # type: ignore[union-attr]
+    apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
+    low = low[lead:]
+    weak = _WEAK.match(low)
+    if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
+        rest = low[weak.end() :].lstrip(" ,")
+        if _CANCEL_STRONG.match(rest) or _CANCEL_WEAK.match(rest):
+            low = rest
     digits = bool(re.search(r"\d", low))
     if _REVERSE.search(low) and (not digits or _STRONG.match(low) or low.startswith("i had")):
         return Directive("reverse", body=low)
     cancel = _CANCEL_STRONG.match(low) or _CANCEL_WEAK.match(low)
     if cancel or _CANCEL_PASSIVE.search(low):
         return _cancel(low)
+    change = _CHANGE.match(low)
+    if change:  # "change robot 3 to robot 4"
+        olds, news = mentions(change["old"]), mentions(change["new"])
+        if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
+            at = change.start("new")
+            return Directive("replace", body=low, new=_shifted(news, at),
+                             old=_shifted(olds, change.start("old")))  # fmt: skip
     strong = _STRONG.match(low)
     cue = strong or _WEAK.match(low)
     widen = cue is None and _WIDEN.search(low) and mentions(low)
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        narrow = _NARROW.match(low)
-        if narrow and mentions(low) and _only_ids(low[narrow.end() :]):
-            return Directive("narrow", body=low, new=mentions(low))
-        return None
+        plain = _narrowing(low) or _exempting(low) or _x_not_y(low)
+        rule = plain is None and apology and mentions(low) and _RULE_WORD.search(low)
+        if rule and not _ALSO.search(low) and not _only_ids(low):
+            return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
+        return plain
     body = low[cue.end() :].strip()
+    body = body[_ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
+    also = _ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
         body = body[_INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
         more = _STRONG.match(body) or _WEAK.match(body)
@@ -200,10 +301,14 @@ def parse_directive(text: str) -> Directive | None:
         body = body[more.end() :].strip()
     found = mentions(body)
     if not found:
+        if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
+            return Directive("reverse", body=body)
         return None
-    narrow = _NARROW.match(body)
-    if narrow and _only_ids(body[narrow.end() :]):
-        return Directive("narrow", body=body, new=found)
+    narrowed = _narrowing(body)
+    if narrowed is not None:
+        return narrowed
+    if (also or _ALSO.search(body)) and _only_ids(_WIDEN_WORDS.sub(" ", body)):
+        return Directive("widen", body=body, new=found)  # "actually also robot 8"
     old = _OLD.search(body)
     if old:
         at = old.end()
@@ -218,9 +323,74 @@ def parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=body, new=news, old=olds)
         return None
     if _only_ids(body):
-        return Directive("replace", body=body, new=found)
-    if strong and _RULE_WORD.search(body):
-        return Directive("restate", body=body, new=found)
+        return Directive("replace", body=body, new=found, whole=bool(_ONLY.search(body)))
+    relation = _RELATION.match(body)
+    if relation and _only_ids(body[relation.end() :]):
+        return Directive("replace", body=body, new=found)  # "no wait, after task 2"
+    sorry = (apology or _SORRY.match(low) is not None) and not _ALSO.search(body)
+    if (strong or sorry or _INSTEAD.search(body)) and _RULE_VERB.search(body):
+        return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+def _exempting(body: str) -> Directive | None:
+    """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
+    exempt = _EXEMPT.search(body)
+    found = mentions(body) if exempt else ()
+    if (
+        exempt
+        and found
+        and _only_ids(_NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
+    ):
+        return Directive("narrow", body=body, new=found)
+    return None
+
+
+def _x_not_y(body: str) -> Directive | None:
+    """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
+    "not" replace those after it, where nothing else states a rule; None otherwise."""
+    old = _NOT_IDS.search(body)
+    if old is None:
+        return None
+    news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
+    if (
+        not news
+        or not olds
+        or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
+    ):
+        return None
+    rest = _WHICH_RULE.sub(" ", body)
+    for m in reversed(mentions(rest)):
+        rest = rest[: m.start] + " " + rest[m.end :]
+    if _RULE_VERB.search(rest) or not _only_ids(_WHICH_RULE.sub(" ", body).replace(" not ", " ")):
+        return None
+    return Directive("replace", body=body, new=news, old=_shifted(olds, old.end()))
+
+
+#: "..., not robot 9", "... and not depot 3": "not" right before ids.
+_NOT_IDS = re.compile(
+    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
+    r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
+)
+
+
+def _narrowing(body: str) -> Directive | None:
+    """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
+    "not task 5, task 6" as a replace; None for anything else."""
+    narrow = _NARROW.match(body)
+    found = mentions(body) if narrow else ()
+    if not narrow or not found:
+        return None
+    rest = body[narrow.end() :]
+    if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
+        cut = re.search(r"\bbut\b|,|\binstead\b", rest)
+        if cut:
+            olds = mentions(rest[: cut.start()])
+            news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
+            if olds and news and _only_ids(rest[cut.end() :]):
+                return Directive("replace", body=body, new=news, old=olds)
+    if _only_ids(_NARROW_TAIL.sub(" ", rest)):
+        return Directive("narrow", body=body, new=found)
     return None
 
 
@@ -231,6 +401,9 @@ def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
 def _cancel(low: str) -> Directive:
     family = "safety" if _BAN.search(low) else "sequential" if _ORDERING.search(low) else ""
     places = tuple(k for k, p in _PLACE_WORD.items() if p.search(low))
+    item, ordinal, part = _ITEM.search(low), _ORDINAL.search(low), _PART.search(low)
+    if item or ordinal:
+        family = ""  # "delete rule 2": the number says which, whatever its kind
     return Directive(
         "cancel",
         body=low,
@@ -239,6 +412,8 @@ def _cancel(low: str) -> Directive:
         first=bool(_FIRST.search(low)),
         family=family,
         place_kinds=places,
+        item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
+        part=part[1] if part else "",
     )
 
 
@@ -258,10 +433,18 @@ def write_mention(kind: str, ids: tuple[int, ...]) -> str:
 
 
 def replace_ids(
-    text: str, new: tuple[Mention, ...], new_text: str, old: tuple[Mention, ...] = ()
+    text: str,
+    new: tuple[Mention, ...],
+    new_text: str,
+    old: tuple[Mention, ...] = (),
+    *,
+    whole: bool = False,
 ) -> str | None:
     """``text`` with the mentions ``new`` (found in ``new_text``) put in, or None if ``text``
-    has no mention they could replace (see ``replace`` in the module's docstring)."""
+    has no mention they could replace (see ``replace`` in the module's docstring). Without
+    ``old``, the mention replaced is the last of its kind that shares an id with the new ones
+    ("tasks 1 and 2 before task 6 - sorry, tasks 1 and 3"), else the last of its kind; with
+    ``whole``, the list of mentions it ends ("task 1 or task 2") goes with it."""
     targets = mentions(text)
     edits: list[tuple[int, int, str]] = []
     for robots in (True, False):
@@ -275,7 +458,16 @@ def replace_ids(
             same = [m for m in same if gone & set(m.ids)]
         if not same:
             return None
-        spot = same[-1]
+        coming = {i for m in incoming for i in m.ids}
+        sharing = [m for m in same if coming & set(m.ids)] if not outgoing else []
+        spot = sharing[-1] if sharing else same[-1]
+        if whole and not outgoing:
+            k = j = same.index(spot)
+            while k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : same[k].start]):
+                k -= 1
+            while j + 1 < len(same) and _LIST_GLUE.fullmatch(text[same[j].end : same[j + 1].start]):
+                j += 1
+            spot = Mention(spot.kind, spot.ids, same[k].start, same[j].end)
         words = new_text[incoming[0].start : incoming[-1].end]
         if outgoing and not set(spot.ids) <= gone:  # "robots 3, 4 and 5 - robot 6, not 4"
             ids = [i for i in spot.ids if i not in gone]
@@ -286,6 +478,18 @@ def replace_ids(
     return rewrite(text, edits)
 
 
+#: What joins the mentions of one list ("task 1 or task 2", "depot 1, and depot 2").
+_LIST_GLUE = re.compile(r"\s*(?:,\s*)?(?:(?:and|or|nor)\s+)?(?:(?:to|into|from|in)\s+)?", re.I)
+
+
+#: An exception word right before a mention: the ids it names are left out, not the rule's.
+_EXCEPTED = re.compile(
+    r"\b(?:except(?:\s+for)?|but\s+not|other\s+than|apart\s+from|aside\s+from|excluding|save"
+    r"\s+for|not)\s*$",
+    re.I,
+)
+
+
 def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
     """``text`` with the ids of ``more`` added to the last mention of their kind (robots to
     robots, places to places), or None if it has none."""
@@ -294,6 +498,8 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
     for robots in (True, False):
         extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
         same = [m for m in targets if (m.kind == "robot") == robots]
+        kept = [m for m in same if not _EXCEPTED.search(text, 0, m.start)]
+        same = kept or same  # "robots 4 to 7 except robot 6. Add robot 8.": not the exception
         if not extra:
             continue
         if not same:
@@ -311,7 +517,8 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
                 + " and ".join(write_mention(m.kind, m.ids) for m in more if m.is_place)
             )
         else:
-            words = write_mention(kind, tuple(dict.fromkeys((*spot.ids, *extra))))
+            ids = tuple(dict.fromkeys((*spot.ids, *extra)))
+            words = write_mention(kind, tuple(sorted(ids)) if robots else ids)  # robot by robot
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)
 
@@ -327,9 +534,64 @@ def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
             out |= drop & set(m.ids)
             ids = tuple(i for i in m.ids if i not in drop)
             if not ids:
-                return ""
+                listed = _without_list_member(text, m)
+                if listed is not None:  # "task 4 and task 5" less task 5
+                    return narrow_ids(listed, gone) or listed
+                return _without_clause(text, m)
             edits.append((m.start, m.end, write_mention(m.kind, ids)))
     return rewrite(text, edits) if edits else None
+
+
+def _without_list_member(text: str, gone: Mention) -> str | None:
+    """``text`` without the mention ``gone`` where it is one of a list of mentions of its kind
+    ("task 4 and task 5", "depot 1, depot 2 or depot 3"); None where it stands alone."""
+    same = [m for m in mentions(text) if (m.kind == "robot") == (gone.kind == "robot")]
+    k = next(i for i, m in enumerate(same) if m.start == gone.start)
+    if k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : gone.start]):
+        return text[: same[k - 1].end] + text[gone.end :]
+    if k + 1 < len(same) and _LIST_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
+        return text[: gone.start] + text[same[k + 1].start :]
+    return None
+
+
+#: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
+_RULE_JOIN = re.compile(
+    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
+    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|\s+and\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
+    r"|should|needs|comes|goes|is|before|after|precedes|follows))",
+    re.I,
+)
+
+
+def rule_spans(text: str) -> list[tuple[int, int]]:
+    """Where ``text`` states rules of their own, joined in one sentence ("robot 2 must avoid
+    depot 1 and task 4 must precede task 5"): one span per rule, or one for the whole text."""
+    pieces, pos = [], 0
+    for j in _RULE_JOIN.finditer(text):
+        pieces.append((pos, j.start()))
+        pos = j.end()
+    pieces.append((pos, len(text)))
+    good = len(pieces) > 1 and all(
+        mentions(text[a:b]) and _RULE_WORD.search(text[a:b].lower()) for a, b in pieces
+    )
+    return pieces if good else [(0, len(text))]
+
+
+def _without_clause(text: str, gone: Mention) -> str:
+    """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
+    where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
+    pieces, pos = [], 0
+    for j in _RULE_JOIN.finditer(text):
+        pieces.append((pos, j.start(), j.end()))
+        pos = j.end()
+    pieces.append((pos, len(text), len(text)))
+    if len(pieces) < 2 or not all(_RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
+        return ""
+    keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
+    if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):
+        return ""
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "." if out else ""
 
 
 def rewrite(text: str, edits: list[tuple[int, int, str]]) -> str:

@@ -41,7 +41,14 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
-from nl2ltl.corrections import Directive, narrow_ids, parse_directive, replace_ids, widen_ids
+from nl2ltl.corrections import (
+    Directive,
+    narrow_ids,
+    parse_directive,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+)
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
@@ -159,6 +166,13 @@ class _Slot:
     changed_by: tuple[Statement, ...] = field(default=())
     #: ``text`` with its ids as digits and lists (:func:`_with_ids_written_out`)
     normal: str = ""
+    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
+    item: int | None = None
+
+
+#: The number of an item of a numbered list, as a statement of its own ("2.") or before one
+#: ("2) Task 5 before task 6."): not an id, and what "delete rule 2" names.
+_ITEM_MARK = re.compile(r"^\s*\(?(\d{1,2})[.)]\s*")
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -184,20 +198,28 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     slots: list[_Slot] = []
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
+    item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
-        directive = parse_directive(digits_for_number_words(s.text))  # "make that robot twelve"
+        mark = _ITEM_MARK.match(s.text)
+        if mark and mark.end() == len(s.text):
+            skipped.append(Skipped(s, Reason.NO_IDS))  # "2.": the number of the next item
+            item = int(mark[1])
+            continue
+        own, item = (int(mark[1]) if mark else item), None
+        body = s.text[mark.end() :] if mark else s.text
+        directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
         if directive is not None:
-            done = _apply(directive, s, slots, skipped)
+            done = _apply(directive, s, slots, skipped, env)
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:
-                slots.append(_Slot(s, s.text))  # "Correction: ..." with nothing before it
+                slots.append(_Slot(s, body, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
         else:
-            slots.append(_Slot(s, s.text))
+            slots.append(_Slot(s, body, item=own))
 
     slots = [replace(slot, normal=_with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
@@ -394,7 +416,7 @@ def _naming(err: NL2LTLError, s: Statement) -> NL2LTLError:
 
 
 def _apply(
-    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped]
+    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped], env: Environment
 ) -> Correction | None:
     """Apply a directive to the rule statements before it (in place); None if it finds none."""
     if not slots:
@@ -403,30 +425,41 @@ def _apply(
         targets = _cancel_targets(d, slots)
         if not targets:
             return None
+        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets)
+        if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
+            k = slots.index(targets[0])
+            old = slots[k]
+            slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
+            return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
         for t in targets:
             slots.remove(t)
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
+    rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
     if d.kind == "reverse":
-        k = len(slots) - 1
+        k = rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
-        k = sharing[-1] if sharing else len(slots) - 1
+        k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
         old = slots[k]
         slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
-        base = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
-        if d.kind == "replace":
-            new = replace_ids(base, d.new, d.body, d.old)
-        elif d.kind == "widen":
-            new = widen_ids(base, d.new)
-        else:
-            new = narrow_ids(base, d.new)
+        new = None
+        plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
+        for base in dict.fromkeys((plain, _with_ids_written_out(old.text, env))):
+            if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+            elif d.kind == "widen":
+                new = widen_ids(base, d.new)
+            else:
+                new = narrow_ids(base, d.new)
+            if new is not None:
+                break
         if new is None:
             continue
         if new == "":
@@ -443,12 +476,46 @@ def _ids_of(text: str) -> set[tuple[bool, int]]:
     return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 
+def _narrowed_by_cancel(d: Directive, targets: list[_Slot]) -> str | None:
+    """The text of the one target of a cancel whose ids (all robots, or all places) are only
+    some of those of the target's mention that holds them: the target without them; None
+    where the cancel withdraws its targets whole."""
+    if len(targets) != 1 or d.every or not d.new:
+        return None
+    if len({m.kind == "robot" for m in d.new}) != 1:
+        return None
+    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
+    return out or None
+
+
+def _part_cancelled(d: Directive, targets: list[_Slot]) -> str | None:
+    """The text of a cancel's one target without its first or last rule, where the cancel
+    names "the first rule" / "the last one" and the target joins several; else None."""
+    if not d.part or d.new or len(targets) != 1:
+        return None
+    text = targets[0].text
+    spans = rule_spans(text)
+    if len(spans) < 2:
+        return None
+    keep = spans[1:] if d.part == "first" else spans[:-1]
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "."
+
+
 def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
     """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
+        listed = [t for t in slots if t.item is not None]
+        if listed:
+            return [t for t in listed if t.item == d.item][:1]
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
     for t in slots:
         ms = mentions(digits_for_number_words(t.text))
+        if not ms:
+            continue  # "Good morning!": no rule to withdraw
         if named and not named <= _ids_of(t.text):
             continue
         if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
@@ -472,11 +539,22 @@ _LIFT = re.compile(
 )
 
 
+#: A correction word before a permission: the permission takes back a ban stated before it.
+_AMENDING = re.compile(
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|exception|update|edit)\b[\s,:!-]*"
+)
+
+
 def _lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     """The safety clauses (as :func:`_key`) a statement lifts the ban of, if it says so plainly
     ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
-    if not _LIFT.search(low) or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+    plain = _LIFT.search(low) is not None
+    if not plain and _AMENDING.match(low) and WORD_CLASSES["permit"].search(low):
+        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
+    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
         return set()
     ms = mentions(text)
     robots = {i for m in ms if m.kind == "robot" for i in m.ids}

@@ -21,7 +21,7 @@ from collections.abc import Callable
 
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_only_then", "split_relative_orders", "split_two_orders"]
+__all__ = ["read_inverted_orders", "read_only_then", "split_relative_orders", "split_two_orders"]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
@@ -33,13 +33,14 @@ _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-
 #: in turn has to wait for", "which is followed by".
 _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
-    r"|depends on|waits? for|waiting for|waits? on|requires?|blocks|unlocks|enables"
+    r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
     r"|prerequisite for)"
 )
 _RELATIVE = re.compile(
-    rf"(?P<ante>{_TASKS})\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
+    rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
+    r"|complete|completed))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
-    rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?)\d)",
+    rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?|(?<=\s))\d)",
     re.IGNORECASE,
 )
 
@@ -54,6 +55,14 @@ _EMBEDDED = re.compile(
 )
 
 
+#: "Task 1 precedes 2, which precedes 3": a bare task id before "which", named as a task.
+_BARE_BEFORE_WHICH = re.compile(
+    r"(?<=\d)(?P<word>\s+(?:precedes?|before|after|follows?|than|for|on)\s+)(?P<n>\d+)"
+    r"(?=\s*,?\s*(?:which|that)\b)",
+    re.IGNORECASE,
+)
+
+
 def split_relative_orders(text: str) -> str:
     """``text`` with each relative clause of an order about a task made its own statement.
 
@@ -64,11 +73,12 @@ def split_relative_orders(text: str) -> str:
     >>> split_relative_orders("Robot 3, which has a weak battery, avoids task 5.")
     'Robot 3, which has a weak battery, avoids task 5.'
     """
+    text = _BARE_BEFORE_WHICH.sub(lambda m: f"{m['word']}task {m['n']}", text)
     text = _EMBEDDED.sub(
         lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
         text,
     )
-    return _RELATIVE.sub(lambda m: f"{m['ante']}; {_lower_first(m['ante'])}", text)
+    return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
 
 
 def _lower_first(s: str) -> str:
@@ -106,6 +116,116 @@ def read_only_then(text: str) -> str:
     """
     text = _until_stable(_ONLY_WHEN, lambda m: f"{_lower_first(m['first'])} before ", text)
     return _ONLY_THEN.sub(lambda m: f"{m['pre']} before ", text)
+
+
+#: "Before task 9 comes task 8", "after task 3 comes task 1": the order with its tasks swapped
+#: round the verb.
+_INVERTED = re.compile(
+    rf"\b(?P<word>before|after)\s+(?P<a>{_TASKS})\s*,?\s+(?:comes|goes|must\s+come"
+    rf"|has\s+to\s+come|should\s+come|you\s+do|we\s+do|do)\s+(?P<b>{_TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 20 comes first, task 21 second and task 22 last": places in a sequence.
+_PLACES = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:(?:comes|goes|is|must\s+be|should\s+be|runs)\s+)?first\s*,\s*"
+    rf"(?:then\s+)?(?P<b>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?(?:second|next)"
+    rf"(?:\s*,?\s*(?:and\s+|then\s+)?(?P<c>{_TASKS})\s+(?:(?:comes|goes|is|runs)\s+)?"
+    r"(?:third|last))?\b",
+    re.IGNORECASE,
+)
+#: "Task 10 needs to be done first, then task 11": the first of a chain.
+_FIRST_THEN = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:needs?\s+to|has\s+to|must|should)\s+(?:be\s+)?(?:done|completed"
+    r"|finished|happen|come|go|run)\s+first\s*,\s*(?:and\s+)?then\b",
+    re.IGNORECASE,
+)
+#: "Task 3 before task 4, and that one before task 5": the task just named, again.
+_THAT_ONE = re.compile(
+    rf"(?P<prev>{_TASKS})(?P<sep>\s*,\s*(?:and\s+)?|\s*;\s*|\s+and\s+)"
+    r"(?:that one|this one|the latter|the second one|that task|this task)\s+"
+    r"(?=(?:(?:must|has\s+to|should|needs\s+to)\s+)?(?:(?:come|go|be\s+done|happen)\s+)?"
+    r"(?:before|after|precedes?|follows?)\b)",
+    re.IGNORECASE,
+)
+#: "First task 6, second task 2, third task 8": places named before their tasks.
+_PLACES_FIRST = re.compile(
+    rf"(?:^|(?<=[.;:!?\n]))\s*(?:(?:do|and|then|so)\s+)?\bfirst(?:ly)?\s*,?\s+(?P<a>{_TASKS})\s*,?\s+(?:then\s+)?second(?:ly)?\s*,?\s+(?P<b>{_TASKS})"
+    rf"(?:\s*,?\s+(?:and\s+)?(?:third(?:ly)?|last(?:ly)?|finally)\s*,?\s+(?P<c>{_TASKS}))?",
+    re.IGNORECASE,
+)
+#: "Task 2 goes first, followed by task 4 and then task 6".
+_FIRST_FOLLOWED = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:goes|comes|is done|runs|happens)\s+first\s*,\s*(?:followed by|then)\s+"
+    rf"(?P<b>{_TASKS})(?:\s*,?\s*(?:and\s+)?(?:then|followed by|finally|after that)\s+"
+    rf"(?P<c>{_TASKS}))?",
+    re.IGNORECASE,
+)
+#: "Task 11 before task 12, then task 13": the "then" goes on from the last task.
+_BEFORE_THEN = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?:before|precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s*,\s*"
+    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}))",
+    re.IGNORECASE,
+)
+#: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.
+_REPEATED = re.compile(
+    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s+"
+    rf"(?=(?P=w)\s+{_TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 3 is needed for task 4": the first task is done before the second.
+_NEEDED_FOR = re.compile(
+    r"\b(?:is|are)\s+(?:needed|required|necessary)\s+(?:for|by)\b(?=\s+(?:(?:"
+    + _TASK_NOUN
+    + r")\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
+#: Arrows between tasks that the tagger reads as "->".
+_ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
+
+
+#: Words one of which each pattern of :func:`read_inverted_orders` needs.
+_HINTS = (
+    "before", "after", "first", "needed", "required", "necessary", "then", "that one",
+    "this one", "the latter", "the second one", "that task", "this task", "precede",
+)  # fmt: skip
+
+
+def read_inverted_orders(text: str) -> str:
+    """``text`` with "before A comes B" read as "B before A", "after A comes B" as "A before
+    B", places in a sequence ("A first, B second and C last") as a chain, and arrows as
+    ``->``.
+
+    >>> read_inverted_orders("Before task 9 comes task 8.")
+    'task 8 before task 9.'
+    >>> read_inverted_orders("Task 20 comes first, task 21 second and task 22 last.")
+    'Task 20, then task 21, then task 22.'
+    """
+    low = text.lower()
+    if not any(w in low for w in _HINTS) and not _ARROW.search(text):
+        return text  # none of the patterns can match (a cheap test first)
+    text = _ARROW.sub(" -> ", text)
+
+    def inverted(m: re.Match[str]) -> str:
+        a, b = _lower_first(m["a"]), _lower_first(m["b"])
+        return f"{b} before {a}" if m["word"].lower() == "before" else f"{a} before {b}"
+
+    text = _INVERTED.sub(inverted, text)
+
+    def places(m: re.Match[str]) -> str:
+        if any(re.search(r",|\b(?:and|or)\b", t or "") for t in (m["a"], m["b"], m["c"])):
+            return m[0]  # "T91 first, T11 and T74 second": the tagger reads that as written
+        b, c = _lower_first(m["b"]), m["c"] and _lower_first(m["c"])
+        return f"{m['a']}, then {b}" + (f", then {c}" if c else "")
+
+    text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
+    text = _NEEDED_FOR.sub("must be done before", text)
+    text = _until_stable(
+        _REPEATED, lambda m: f"{m['a']} {m['w']} {m['b']}; {_lower_first(m['b'])} ", text
+    )
+    text = _BEFORE_THEN.sub(lambda m: f"{m['a']}, then {_lower_first(m['b'])}, then ", text)
+    for pattern in (_PLACES, _PLACES_FIRST, _FIRST_FOLLOWED):
+        text = pattern.sub(places, text)
+    return _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{_lower_first(m['prev'])} ", text)
 
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
