@@ -15,6 +15,7 @@ from types import MappingProxyType
 from typing import Any
 
 from nl2ltl import tagging
+from nl2ltl.corpus import message
 from nl2ltl.corpus._grammar import GREETINGS, SIGNOFFS, entries
 from nl2ltl.corpus.plan import Plan, weighted
 from nl2ltl.corpus.sentence import RowWriter
@@ -47,8 +48,11 @@ __all__ = [
 SPLITS = ("train", "simple", "hard")
 ROLES = (*tagging.ROLES, "none")
 
-IDIOMS: Mapping[str, str | None] = MappingProxyType({e.id: e.marker for e in entries()})
-"""Every idiom, frame, connector and distractor id of the grammar -> its held-out marker or None."""
+IDIOMS: Mapping[str, str | None] = MappingProxyType(
+    {e.id: e.marker for e in [*entries(), *message.entries()]}
+)
+"""Every idiom, frame, connector and distractor id of the grammar, and every idiom of a message
+kind (:mod:`nl2ltl.corpus.message`) -> its held-out marker or None."""
 
 HELD_OUT: frozenset[str] = frozenset(m for m in IDIOMS.values() if m is not None)
 """The strings (matched case-insensitively) of the held-out idioms: never in a train row's text."""
@@ -102,43 +106,70 @@ def _plan(rng: random.Random, env: Environment, level: str) -> Plan:
     return plan
 
 
+def _units(
+    rng: random.Random, row: RowWriter, plan: Plan, level: str, held_out: str, alone: bool
+) -> list[message.Unit]:
+    """The row's units of the message kinds (:mod:`nl2ltl.corpus.message`)."""
+    if level == "simple":
+        count = 1 if alone else 0
+    elif level == "hard":
+        count = weighted(rng, ((0, 0.5), (1, 0.35), (2, 0.15)))
+    else:
+        count = 0
+    units: list[message.Unit] = []
+    for j in range(count):
+        mode = ""
+        if held_out == "require" and j == 0 and (alone or rng.random() < 0.5):
+            mode = "require"
+        unit = message.draw_unit(row, plan, mode=mode)
+        if unit is not None:
+            units.append(unit)
+    return units
+
+
 def _render(
     rng: random.Random, level: str, held_out: str
 ) -> tuple[str, Environment, dict[str, Any]]:
     """One row's text, environment, spans, clauses and meta (without split and index)."""
     env = _environment(rng)
     style = rng.choice(STYLES)
-    plan = _plan(rng, env, level)
+    alone = level == "simple" and rng.random() < 0.25  # a simple row of one message kind
+    plan = Plan(rng, env) if alone else _plan(rng, env, level)
     row = RowWriter(rng, env, style, level, held_out, plan)
     groups = plan.groups
+    units = _units(rng, row, plan, level, held_out, alone)
+    if alone and not units:
+        return _render(rng, level, held_out)
     forced = rng.randrange(len(groups)) if held_out == "require" and groups else -1
     modes = [
         "require" if i == forced else ("allow" if held_out == "require" else "never")
         for i in range(len(groups))
     ]
     # sentences of one or two groups; a linked pair always shares a sentence
-    units: list[list[int]] = []
+    pieces: list[list[int]] = []
     i = 0
     while i < len(groups):
         linked = i + 1 < len(groups) and groups[i + 1].link
         free = i + 1 < len(groups) and not (i + 2 < len(groups) and groups[i + 2].link)
         pair = linked or (free and rng.random() < (0.4 if level == "simple" else 0.3))
-        units.append([i, i + 1] if pair else [i])
+        pieces.append([i, i + 1] if pair else [i])
         i += 2 if pair else 1
-    sentences: list[list[Seg]] = [
+    sentences: list[list[Seg] | message.Unit] = [
         row.rule_sentence(
-            [groups[k] for k in unit],
-            [modes[k] for k in unit],
+            [groups[k] for k in piece],
+            [modes[k] for k in piece],
             first=n == 0,
-            mix=level == "hard" and len(unit) == 1 and rng.random() < 0.15,
+            mix=level == "hard" and len(piece) == 1 and rng.random() < 0.15,
         )
-        for n, unit in enumerate(units)
+        for n, piece in enumerate(pieces)
     ]
+    for unit in units:
+        sentences.insert(rng.randrange(len(sentences) + 1), unit)
     if level != "simple":
-        count = weighted(rng, ((1, 0.4), (2, 0.4), (3, 0.2))) if groups else rng.randint(2, 4)
+        count = weighted(rng, ((1, 0.4), (2, 0.4), (3, 0.2))) if groups or units else rng.randint(2, 4)
         extra: list[list[Seg]] = []
         for j in range(count):
-            mode = "require" if held_out == "require" and not groups and j == 0 else ""
+            mode = "require" if held_out == "require" and not groups and not units and j == 0 else ""
             for _ in range(10):  # another phrase when no ids fit this one
                 sentence = row.distractor(mode)
                 if sentence is not None:
@@ -156,17 +187,61 @@ def _render(
             signoff = row.pick([g for g in SIGNOFFS if code in g.styles])
             sentences.append(row.numbers(signoff.text))
     segs: list[Seg] = []
+    tagged: list[list[Mention]] = []
+    final: list[list[Mention]] = []
+    reversed_: list[bool] = []
     for sentence in sentences:
-        segs += [" ", *sentence] if segs else sentence
+        if isinstance(sentence, message.Unit):
+            body: list[Seg] = [s for block in sentence.sentences for s in block]
+            tagged += [list(t) for t in sentence.tagged]
+            final += [list(t) for t in sentence.final]
+            reversed_ += list(sentence.reversed_)
+        else:
+            body = sentence
+            found = _groups_of(body)
+            tagged += found
+            final += found
+            reversed_ += [False] * len(found)
+        segs += [" ", *body] if segs else body
     text, spans = _text_and_spans(segs)
-    clauses = expand(groups_from_spans(text, spans), env)
-    planned = expand([g.mentions for g in groups], env)
+    clauses = expand(final, env)
+    planned = expand([g.mentions for g in groups] + [list(t) for u in units for t in u.final], env)
     if sorted(map(canonical_json, ([c] for c in clauses))) != sorted(
         map(canonical_json, ([c] for c in planned))
+    ) or expand(groups_from_spans(text, spans), env) != expand(
+        [t for t, u in zip(tagged, _unit_flags(sentences), strict=True) if not u], env
     ):
         raise RuntimeError(f"nl2ltl.corpus: the text {text!r} does not state its plan")
-    meta = {"style": style, "held_out": row.used_held_out, "idioms": row.idioms, "level": level}
+    meta = {
+        "style": style,
+        "held_out": row.used_held_out,
+        "idioms": row.idioms,
+        "level": level,
+        "kinds": [u.kind for u in units],
+        "tagged": [[[role, n] for role, n in t] for t in tagged],
+        "reversed": [k for k, r in enumerate(reversed_) if r],
+    }
     return text, env, {"clauses": clauses, "spans": spans, "meta": meta}
+
+
+def _groups_of(segs: Sequence[Seg]) -> list[list[Mention]]:
+    """The rule statements of a sentence's numbers, in order of first mention."""
+    found: dict[int, list[Mention]] = {}
+    for s in segs:
+        if isinstance(s, Num) and s.role != "none":
+            found.setdefault(s.group, []).append((s.role, int(s.digits)))
+    return list(found.values())
+
+
+def _unit_flags(sentences: Sequence[list[Seg] | message.Unit]) -> list[bool]:
+    """Per tagged statement of the row, whether a unit of a message kind states it."""
+    out: list[bool] = []
+    for s in sentences:
+        if isinstance(s, message.Unit):
+            out += [True] * len(s.tagged)
+        else:
+            out += [False] * len(_groups_of(s))
+    return out
 
 
 def _text_and_spans(segs: Sequence[Seg]) -> tuple[str, list[dict[str, Any]]]:
