@@ -10,6 +10,7 @@ from collections import Counter
 import pytest
 
 import nl2ltl.corpus as corpus_module
+from nl2ltl.corpus.message import SIMPLE_KINDS
 from nl2ltl.corpus import (
     SPLITS,
     STYLES,
@@ -87,18 +88,24 @@ def test_all_styles_in_every_split(corpus):
 
 
 def test_simple_rows_are_short_and_clean(tests_splits):
-    """Simple rows state 1-2 clauses with no distractors or other numbers."""
+    """Simple rows state 1-2 clauses with no distractors or other numbers; a row of a message
+    kind (whose numbers have role none in the spans) is of a kind simple rows may hold."""
     for row in tests_splits["simple"]:
         assert 1 <= len(answer_of(row)) <= 2
-        assert all(s["role"] != "none" for s in row["spans"])
+        if row["meta"]["kinds"]:
+            assert set(row["meta"]["kinds"]) <= set(SIMPLE_KINDS)
+        else:
+            assert all(s["role"] != "none" for s in row["spans"])
         assert not any(i.startswith(("distractor.", "aside.")) for i in row["meta"]["idioms"])
 
 
 def test_hard_rows_have_distractors_and_more_clauses(tests_splits):
-    """Hard rows have distractors, 2-6 clauses (or none), some [] rows, more clauses on average."""
+    """Hard rows have distractors, 2-6 clauses (or none; more with a message kind), some []
+    rows, more clauses on average."""
     hard, simple = tests_splits["hard"], tests_splits["simple"]
     sizes = [len(answer_of(r)) for r in hard]
-    assert all(n == 0 or 2 <= n <= 6 for n in sizes)
+    assert all(n == 0 or 2 <= n <= 6 for n, r in zip(sizes, hard) if not r["meta"]["kinds"])
+    assert all(n == 0 or n >= 2 for n in sizes)
     assert 0 < sizes.count(0) < 0.06 * len(hard)
     assert all(any(i.startswith("distractor.") for i in r["meta"]["idioms"]) for r in hard)
     with_numbers = sum(any(s["role"] == "none" for s in r["spans"]) for r in hard)

@@ -84,8 +84,11 @@ def test_spans_cover_exactly_the_digit_runs(corpus):
 
 
 def test_expand_of_the_spans_is_the_answer(corpus):
-    """expand(groups_from_spans(text, spans)) reproduces the assistant answer exactly."""
+    """expand(groups_from_spans(text, spans)) reproduces the assistant answer exactly, in the
+    rows without a message kind (whose spans give their numbers role none)."""
     for row in all_rows(corpus):
+        if row["meta"]["kinds"]:
+            continue
         clauses = expand(groups_from_spans(text_of(row), row["spans"]), env_of(row))
         assert canonical_json(clauses) == row["messages"][2]["content"]
 
@@ -117,9 +120,11 @@ def test_answers_have_no_repeats_self_loops_or_cycles(corpus):
 
 
 def test_ids_are_written_in_digits(corpus):
-    """Number words never follow an id noun: ids are always digits."""
+    """Number words never follow an id noun outside the number-words kind: ids are digits."""
     pattern = re.compile(rf"\b(?:{ID_NOUNS})s? (?:{NUMBER_WORDS})\b", re.IGNORECASE)
     for row in all_rows(corpus):
+        if "number_words" in row["meta"]["kinds"]:
+            continue
         assert not pattern.search(text_of(row)), text_of(row)
 
 
@@ -190,7 +195,7 @@ def test_every_row_is_a_sequence_of_tagger_statements(corpus, tests_splits):
     statement, so a group's numbers must be contiguous among the rule numbers of the text.
     """
     rows = all_rows(corpus) + tests_splits["simple"] + tests_splits["hard"]
-    for row in rows:
+    for row in (r for r in rows if not r["meta"]["kinds"]):  # the others: test_corpus_message
         text, env = text_of(row), env_of(row)
         tokens = tagging.tokenize(text)
         labels = tagging.labels_from_spans(tokens, row["spans"])

@@ -86,7 +86,8 @@ def rows_to_examples(
     rows: Sequence[dict[str, Any]], *, dropped: Counter[str] | None = None
 ) -> list[dict[str, Any]]:
     """Per corpus row: the text its tagger reads, tokens, the numbers' labels, environment and
-    the answer (JSON) of that text's rule statements.
+    the answer (JSON) of that text's rule statements. A row of which the tagger reads nothing
+    (every statement set aside or withdrawn) gives no example.
 
     Args:
         rows: corpus rows (:func:`nl2ltl.corpus.generate_rows`).
@@ -98,6 +99,8 @@ def rows_to_examples(
         text, env = parse_user_message(row["messages"][1]["content"])
         statements = _statements(row, text)
         view = tagger_view(text, env)
+        if not view.strip():  # the message reading leaves the tagger nothing to read
+            continue
         plain = view == text and not row["meta"].get("kinds")
         spans = row["spans"] if plain else _match(view, statements)
         toks = tokenize(view)
