@@ -10,7 +10,6 @@ from collections import Counter
 import pytest
 
 import nl2ltl.corpus as corpus_module
-from nl2ltl.corpus.message import SIMPLE_KINDS
 from nl2ltl.corpus import (
     SPLITS,
     STYLES,
@@ -18,6 +17,7 @@ from nl2ltl.corpus import (
     main,
     write_corpus,
 )
+from nl2ltl.corpus.message import SIMPLE_KINDS
 from tests.corpus_rows import all_rows, answer_of, text_of
 
 # -- determinism and arguments -----------------------------------------------------------------
@@ -104,7 +104,9 @@ def test_hard_rows_have_distractors_and_more_clauses(tests_splits):
     rows, more clauses on average."""
     hard, simple = tests_splits["hard"], tests_splits["simple"]
     sizes = [len(answer_of(r)) for r in hard]
-    assert all(n == 0 or 2 <= n <= 6 for n, r in zip(sizes, hard) if not r["meta"]["kinds"])
+    assert all(
+        n == 0 or 2 <= n <= 6 for n, r in zip(sizes, hard, strict=True) if not r["meta"]["kinds"]
+    )
     assert all(n == 0 or n >= 2 for n in sizes)
     assert 0 < sizes.count(0) < 0.06 * len(hard)
     assert all(any(i.startswith("distractor.") for i in r["meta"]["idioms"]) for r in hard)

@@ -79,10 +79,12 @@ def test_held_out_message_idioms_never_reach_train_rows():
 def test_each_split_holds_the_kinds_of_its_level():
     """Simple rows hold only the kinds of one or two clauses and no other numbers; hard rows
     all of them, corrections and statements that state no rule among them."""
-    simple = Counter(k for r in generate_rows(seed=4, split="simple", count=800)
-                     for k in r["meta"]["kinds"])
-    hard = Counter(k for r in generate_rows(seed=4, split="hard", count=800)
-                   for k in r["meta"]["kinds"])
+    simple = Counter(
+        k for r in generate_rows(seed=4, split="simple", count=800) for k in r["meta"]["kinds"]
+    )
+    hard = Counter(
+        k for r in generate_rows(seed=4, split="hard", count=800) for k in r["meta"]["kinds"]
+    )
     assert set(simple) == set(SIMPLE_KINDS)
     assert set(hard) == set(KINDS)
 
@@ -96,12 +98,17 @@ def test_number_in_words_is_read_back_by_the_normaliser():
 def test_the_tagger_reads_a_message_as_the_message_reading_leaves_it():
     """A correction is read in its corrected form, a statement set aside not at all, a
     reversal as written, and the rest normalised."""
-    assert tagger_view(
-        "Robot 6 must stay out of depot 2 - no, depot 3. Is task 4 done?", ENV
-    ) == "Robot 6 must stay out of depot 3"
-    assert tagger_view("Robot twelve must avoid depot 1. Scratch that. Task 4 before task 9.",
-                       ENV) == "Task 4 before task 9."
-    assert tagger_view("Task 4 before task 9. I had them backwards.", ENV) == "Task 4 before task 9."
+    assert (
+        tagger_view("Robot 6 must stay out of depot 2 - no, depot 3. Is task 4 done?", ENV)
+        == "Robot 6 must stay out of depot 3"
+    )
+    assert (
+        tagger_view("Robot twelve must avoid depot 1. Scratch that. Task 4 before task 9.", ENV)
+        == "Task 4 before task 9."
+    )
+    assert (
+        tagger_view("Task 4 before task 9. I had them backwards.", ENV) == "Task 4 before task 9."
+    )
     assert tagger_view("Robots 0 to 5 except 2 must never enter depot 1.", ENV) == (
         "Robots 0, 1, 3, 4 and 5 must never enter depot 1."
     )
@@ -122,8 +129,9 @@ def test_training_examples_give_back_each_rows_tagged_statements():
             continue
         (ex,) = examples
         assert ex["text"] == tagger_view(text_of(row), env_of(row))
-        want = expand_statements([[(r, n) for r, n in s] for s in row["meta"]["tagged"]],
-                                 env_of(row))
+        want = expand_statements(
+            [[(r, n) for r, n in s] for s in row["meta"]["tagged"]], env_of(row)
+        )
         got = json.loads(ex["answer"])
         assert sorted(map(canonical_json, ([c] for c in got))) == sorted(
             map(canonical_json, ([c] for c in want))

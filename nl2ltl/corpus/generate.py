@@ -166,10 +166,11 @@ def _render(
     for unit in units:
         sentences.insert(rng.randrange(len(sentences) + 1), unit)
     if level != "simple":
-        count = weighted(rng, ((1, 0.4), (2, 0.4), (3, 0.2))) if groups or units else rng.randint(2, 4)
+        some = groups or units
+        count = weighted(rng, ((1, 0.4), (2, 0.4), (3, 0.2))) if some else rng.randint(2, 4)
         extra: list[list[Seg]] = []
         for j in range(count):
-            mode = "require" if held_out == "require" and not groups and not units and j == 0 else ""
+            mode = "require" if held_out == "require" and not some and j == 0 else ""
             for _ in range(10):  # another phrase when no ids fit this one
                 sentence = row.distractor(mode)
                 if sentence is not None:
@@ -190,14 +191,14 @@ def _render(
     tagged: list[list[Mention]] = []
     final: list[list[Mention]] = []
     reversed_: list[bool] = []
-    for sentence in sentences:
-        if isinstance(sentence, message.Unit):
-            body: list[Seg] = [s for block in sentence.sentences for s in block]
-            tagged += [list(t) for t in sentence.tagged]
-            final += [list(t) for t in sentence.final]
-            reversed_ += list(sentence.reversed_)
+    for said in sentences:
+        if isinstance(said, message.Unit):
+            body: list[Seg] = [s for block in said.sentences for s in block]
+            tagged += [list(t) for t in said.tagged]
+            final += [list(t) for t in said.final]
+            reversed_ += list(said.reversed_)
         else:
-            body = sentence
+            body = said
             found = _groups_of(body)
             tagged += found
             final += found

@@ -82,7 +82,11 @@ KINDS: dict[str, tuple[MessageIdiom, ...]] = {
     ),
     "times": (
         _i("message.times.briefing", "At the {time} briefing we agreed: {rule}."),
-        _i("message.times.sent", "{Rule} (sent {time}).", "{Rule}. Task {k} takes about {k2} minutes to clear."),
+        _i(
+            "message.times.sent",
+            "{Rule} (sent {time}).",
+            "{Rule}. Task {k} takes about {k2} minutes to clear.",
+        ),
         _i("message.times.standup", "Following the {time} stand-up, {rule}.", marker="stand-up"),
         _i("message.times.logged", "{Rule} - logged at {time}.", marker="logged at"),
     ),
@@ -125,8 +129,11 @@ KINDS: dict[str, tuple[MessageIdiom, ...]] = {
             "Finish {A} first; only then start {B}.",
             "{A} has to be done, and only then can {B} begin.",
         ),
-        _i("message.only_then.after_that", "{A} comes first, and only after that {B}.",
-           marker="only after that"),
+        _i(
+            "message.only_then.after_that",
+            "{A} comes first, and only after that {B}.",
+            marker="only after that",
+        ),
     ),
     "passive": (
         _i(
@@ -136,32 +143,67 @@ KINDS: dict[str, tuple[MessageIdiom, ...]] = {
             "{B} must be preceded by {A}.",
         ),
         _i("message.passive.avoided", "{P} is to be avoided by {R}.", marker="to be avoided by"),
-        _i("message.passive.preceded", "{B} is to be preceded by {A}.",
-           marker="is to be preceded by"),
+        _i(
+            "message.passive.preceded",
+            "{B} is to be preceded by {A}.",
+            marker="is to be preceded by",
+        ),
     ),
     "not_a_rule": (
-        _i("message.not_a_rule.question", "Can {r} use {p}?", "Is {t} done yet?",
-           "Why is {t} waiting for {t2}?"),
-        _i("message.not_a_rule.hypothetical", "If {r} breaks down, send it to {d}.",
-           "Say we closed {d}, {r} would have to wait."),
-        _i("message.not_a_rule.preference", "Ideally {r} avoids {p}.",
-           "Preferably {t} goes before {t2}.", "If possible, keep {r} away from {d}."),
-        _i("message.not_a_rule.report", "Last night {r} scraped the door of {d}.",
-           "Yesterday {r} got stuck at {p}."),
-        _i("message.not_a_rule.window", "{r} must stay out of {d} until noon.",
-           "From {time} to {time2} {r} must not enter {d}.", "{r} must avoid {p} for two hours."),
-        _i("message.not_a_rule.manner", "Go slowly through {d}.",
-           "{r} should take it easy around {p}."),
-        _i("message.not_a_rule.any_chance", "Any chance {r} could take {t}?",
-           marker="any chance"),
-        _i("message.not_a_rule.supposing", "Supposing {r} loses power near {p}, what then?",
-           marker="supposing"),
-        _i("message.not_a_rule.great", "It would be great if {r} skipped {p}.",
-           marker="would be great"),
-        _i("message.not_a_rule.earlier", "Earlier today {r} bumped into a shelf at {d}.",
-           marker="earlier today"),
-        _i("message.not_a_rule.night", "During the night shift {r} must not use {d}.",
-           marker="night shift"),
+        _i(
+            "message.not_a_rule.question",
+            "Can {r} use {p}?",
+            "Is {t} done yet?",
+            "Why is {t} waiting for {t2}?",
+        ),
+        _i(
+            "message.not_a_rule.hypothetical",
+            "If {r} breaks down, send it to {d}.",
+            "Say we closed {d}, {r} would have to wait.",
+        ),
+        _i(
+            "message.not_a_rule.preference",
+            "Ideally {r} avoids {p}.",
+            "Preferably {t} goes before {t2}.",
+            "If possible, keep {r} away from {d}.",
+        ),
+        _i(
+            "message.not_a_rule.report",
+            "Last night {r} scraped the door of {d}.",
+            "Yesterday {r} got stuck at {p}.",
+        ),
+        _i(
+            "message.not_a_rule.window",
+            "{r} must stay out of {d} until noon.",
+            "From {time} to {time2} {r} must not enter {d}.",
+            "{r} must avoid {p} for two hours.",
+        ),
+        _i(
+            "message.not_a_rule.manner",
+            "Go slowly through {d}.",
+            "{r} should take it easy around {p}.",
+        ),
+        _i("message.not_a_rule.any_chance", "Any chance {r} could take {t}?", marker="any chance"),
+        _i(
+            "message.not_a_rule.supposing",
+            "Supposing {r} loses power near {p}, what then?",
+            marker="supposing",
+        ),
+        _i(
+            "message.not_a_rule.great",
+            "It would be great if {r} skipped {p}.",
+            marker="would be great",
+        ),
+        _i(
+            "message.not_a_rule.earlier",
+            "Earlier today {r} bumped into a shelf at {d}.",
+            marker="earlier today",
+        ),
+        _i(
+            "message.not_a_rule.night",
+            "During the night shift {r} must not use {d}.",
+            marker="night shift",
+        ),
         _i("message.not_a_rule.gently", "Have {r} move gently past {p}.", marker="gently"),
     ),
     "replace": (
@@ -171,13 +213,19 @@ KINDS: dict[str, tuple[MessageIdiom, ...]] = {
     ),
     "reverse": (
         _i("message.reverse.backwards", "{Order}. I had them backwards."),
-        _i("message.reverse.other_way", "{Order}. It's the other way round.",
-           marker="other way round"),
+        _i(
+            "message.reverse.other_way",
+            "{Order}. It's the other way round.",
+            marker="other way round",
+        ),
     ),
     "cancel": (
         _i("message.cancel.scratch", "{Rule}. Scratch that.", "{Rule}. Delete the last rule."),
-        _i("message.cancel.disregard", "{Rule}. Disregard my note on {r}.",
-           marker="disregard my note"),
+        _i(
+            "message.cancel.disregard",
+            "{Rule}. Disregard my note on {r}.",
+            marker="disregard my note",
+        ),
     ),
     "widen": (
         _i("message.widen.too", "{Rule}. {new} too."),
@@ -208,10 +256,11 @@ _HARD_WEIGHTS = (
 )
 
 _ONES = (
-    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
-    "fifteen sixteen seventeen eighteen nineteen"
-).split()
-_TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
+    *("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"),
+    *("ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen"),
+    *("seventeen", "eighteen", "nineteen"),
+)
+_TENS = ["_", "_", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"]
 _NOUN = {"robot": "robot", "task": "task", "depot": "depot"}
 _PLURAL_NOUNS = {"robot": ("robots", "units", "bots"), "task": ("tasks",)}
 _SLOT = re.compile(r"\{([A-Za-z0-9:]+)\}")
@@ -239,11 +288,15 @@ class _Drawer:
     def say(self, mentions: Sequence[Mention], *, words: bool = False) -> list[Seg]:
         """A list of ids as the row writes them (role none), or each id in words."""
         if words:
-            parts = [[f"{_NOUN[_kind(role)]} {number_in_words(n)}"] for role, n in mentions]
-            return self.w._join(parts, "and")  # noqa: SLF001
-        return self.w._list(mentions, -1)  # noqa: SLF001
+            parts: list[list[Seg]] = [
+                [f"{_NOUN[_kind(role)]} {number_in_words(n)}"] for role, n in mentions
+            ]
+            return self.w._join(parts, "and")
+        return self.w._list(mentions, -1)
 
-    def place(self, *, avoid: set[int] = frozenset(), kinds=("task", "depot")) -> Mention | None:
+    def place(
+        self, *, avoid: frozenset[int] = frozenset(), kinds=("task", "depot")
+    ) -> Mention | None:
         kind = self.rng.choice(kinds)
         limit = self.env.num_tasks if kind == "task" else self.env.num_depots
         n = self.rng.randrange(limit)
@@ -304,7 +357,11 @@ class _Drawer:
             return None
         r, p = got
         mentions = [("robot", r), p]
-        return self.rng.choice(_SAFETY), mentions, {"R": self.say([("robot", r)]), "P": self.say([p])}
+        return (
+            self.rng.choice(_SAFETY),
+            mentions,
+            {"R": self.say([("robot", r)]), "P": self.say([p])},
+        )
 
     # -- the kinds ------------------------------------------------------------------------------
 
@@ -312,7 +369,11 @@ class _Drawer:
         env, rng = self.env, self.rng
         tens = idiom.marker is not None
         template = rng.choice(idiom.templates)
-        pick = (lambda lim: rng.randrange(21, lim)) if tens else (lambda lim: rng.randrange(min(lim, 20)))
+        pick = (
+            (lambda lim: rng.randrange(21, lim))
+            if tens
+            else (lambda lim: rng.randrange(min(lim, 20)))
+        )
         if "{R}" in template:
             kind = rng.choice(("task", "depot")) if not tens else "task"
             limit = env.num_tasks if kind == "task" else env.num_depots
@@ -326,8 +387,10 @@ class _Drawer:
             if not self.safety([r], [(kind, n)]):
                 return None
             tagged = list(_tagged_order(template, [("robot", r), (kind, n)]))
-            segs = self.fill(template + ".", {"R": self.say([("robot", r)], words=True),
-                                              "P": self.say([(kind, n)], words=True)})
+            segs = self.fill(
+                template + ".",
+                {"R": self.say([("robot", r)], words=True), "P": self.say([(kind, n)], words=True)},
+            )
             return Unit(self.block(capitalise(segs)), (tuple(tagged),), (tuple(tagged),))
         if tens and env.num_tasks <= 22:
             return None
@@ -338,8 +401,10 @@ class _Drawer:
             return None
         first_a = template.index("{A}") < template.index("{B}")
         tagged = [("pred", a), ("succ", b)] if first_a else [("succ", b), ("pred", a)]
-        segs = self.fill(template + ".", {"A": self.say([("task", a)], words=True),
-                                          "B": self.say([("task", b)], words=True)})
+        segs = self.fill(
+            template + ".",
+            {"A": self.say([("task", a)], words=True), "B": self.say([("task", b)], words=True)},
+        )
         return Unit(self.block(capitalise(segs)), (tuple(tagged),), (tuple(tagged),))
 
     def times(self, idiom: MessageIdiom) -> Unit | None:
@@ -350,8 +415,16 @@ class _Drawer:
         rule = self.fill(template, slots)
         text = self.rng.choice(idiom.templates)
         k = self.rng.randrange(self.env.num_tasks)
-        segs = self.fill(text, {"rule": rule, "Rule": capitalise(rule), "time": self.time(),
-                                "k": [Num(str(k))], "k2": [Num(str(self.rng.randrange(10, 90, 5)))]})
+        segs = self.fill(
+            text,
+            {
+                "rule": rule,
+                "Rule": capitalise(rule),
+                "time": self.time(),
+                "k": [Num(str(k))],
+                "k2": [Num(str(self.rng.randrange(10, 90, 5)))],
+            },
+        )
         tagged = _tagged_order(template, mentions)
         return Unit(self.block(capitalise(segs)), (tagged,), (tagged,))
 
@@ -377,9 +450,16 @@ class _Drawer:
         if not self.safety(robots, [p]):
             return None
         noun = rng.choice(_PLURAL_NOUNS["robot"])
-        segs = self.fill(text, {"N": [noun], "LO": [Num(str(lo))] if "{LO}" in text else [],
-                                "HI": [Num(str(hi))] if "{LO}" in text else [],
-                                "X": [Num(str(x))], "P": self.say([p])})
+        segs = self.fill(
+            text,
+            {
+                "N": [noun],
+                "LO": [Num(str(lo))] if "{LO}" in text else [],
+                "HI": [Num(str(hi))] if "{LO}" in text else [],
+                "X": [Num(str(x))],
+                "P": self.say([p]),
+            },
+        )
         tagged = (*(("robot", r) for r in robots), p)
         return Unit(self.block(capitalise(segs)), (tagged,), (tagged,))
 
@@ -388,7 +468,9 @@ class _Drawer:
         if not self.order([(a, b), (b, c)]):
             return None
         text = self.rng.choice(idiom.templates)
-        segs = self.fill(text, {k: self.say([("task", v)]) for k, v in (("A", a), ("B", b), ("C", c))})
+        segs = self.fill(
+            text, {k: self.say([("task", v)]) for k, v in (("A", a), ("B", b), ("C", c))}
+        )
         if text.startswith("{C}"):  # "C waits for B, which waits for A"
             tagged = ((("succ", c), ("pred", b)), (("succ", b), ("pred", a)))
         else:
@@ -399,8 +481,10 @@ class _Drawer:
         a, b = self.rng.sample(range(self.env.num_tasks), 2)
         if not self.order([(a, b)]):
             return None
-        segs = self.fill(self.rng.choice(idiom.templates),
-                         {"A": self.say([("task", a)]), "B": self.say([("task", b)])})
+        segs = self.fill(
+            self.rng.choice(idiom.templates),
+            {"A": self.say([("task", a)]), "B": self.say([("task", b)])},
+        )
         tagged = (("pred", a), ("succ", b))
         return Unit(self.block(capitalise(segs)), (tagged,), (tagged,))
 
@@ -429,9 +513,13 @@ class _Drawer:
         d = rng.randrange(env.num_depots)
         p = ("task", t) if rng.random() < 0.6 else ("depot", d)
         slots = {
-            "r": self.say([("robot", r)]), "p": self.say([p]), "d": self.say([("depot", d)]),
-            "t": self.say([("task", t)]), "t2": self.say([("task", t2)]),
-            "time": self.time(), "time2": self.time(),
+            "r": self.say([("robot", r)]),
+            "p": self.say([p]),
+            "d": self.say([("depot", d)]),
+            "t": self.say([("task", t)]),
+            "t2": self.say([("task", t2)]),
+            "time": self.time(),
+            "time2": self.time(),
         }
         aside = capitalise(self.fill(rng.choice(idiom.templates), slots))
         if rng.random() < 0.5:
@@ -451,7 +539,7 @@ class _Drawer:
             return None
         r, p = got
         if self.rng.random() < 0.5:  # the place is corrected
-            w = self.place(avoid={node_id(*p, self.env)}, kinds=(p[0],))
+            w = self.place(avoid=frozenset({node_id(*p, self.env)}), kinds=(p[0],))
             if w is None:
                 return None
             written, new, old = [("robot", r), w], p, w
@@ -465,7 +553,9 @@ class _Drawer:
         template = self.rng.choice(_SAFETY)
         rule = self.fill(template, {"R": self.say([written[0]]), "P": self.say([written[1]])})
         text = self.rng.choice(idiom.templates)
-        segs = self.fill(text, {"Rule:W": capitalise(rule), "new": self.say([new]), "W": self.say([old])})
+        segs = self.fill(
+            text, {"Rule:W": capitalise(rule), "new": self.say([new]), "W": self.say([old])}
+        )
         tagged = _tagged_order(template, [("robot", r), p])
         return Unit(self.block(segs), (tagged,), (tagged,))
 
@@ -488,8 +578,10 @@ class _Drawer:
         r, p = got
         template = self.rng.choice(_SAFETY)
         rule = self.fill(template, {"R": self.say([("robot", r)]), "P": self.say([p])})
-        segs = self.fill(self.rng.choice(idiom.templates),
-                         {"Rule": capitalise(rule), "r": self.say([("robot", r)])})
+        segs = self.fill(
+            self.rng.choice(idiom.templates),
+            {"Rule": capitalise(rule), "r": self.say([("robot", r)])},
+        )
         return Unit(self.block(segs), (), ())
 
     def widen(self, idiom: MessageIdiom) -> Unit | None:
@@ -502,8 +594,10 @@ class _Drawer:
             return None
         template = self.rng.choice(_SAFETY[:2])
         rule = self.fill(template, {"R": self.say([("robot", r)]), "P": self.say([p])})
-        segs = self.fill(self.rng.choice(idiom.templates),
-                         {"Rule": capitalise(rule), "new": capitalise(self.say([("robot", r2)]))})
+        segs = self.fill(
+            self.rng.choice(idiom.templates),
+            {"Rule": capitalise(rule), "new": capitalise(self.say([("robot", r2)]))},
+        )
         tagged = (("robot", r), ("robot", r2), p)
         return Unit(self.block(segs), (tagged,), (tagged,))
 
@@ -516,9 +610,13 @@ class _Drawer:
         if p is None or not self.safety(keep, [p]):
             return None
         template = rng.choice(_SAFETY[:2])
-        rule = self.fill(template, {"R": self.say([("robot", x) for x in robots]), "P": self.say([p])})
-        segs = self.fill(rng.choice(idiom.templates),
-                         {"Rule": capitalise(rule), "gone": self.say([("robot", gone)])})
+        rule = self.fill(
+            template, {"R": self.say([("robot", x) for x in robots]), "P": self.say([p])}
+        )
+        segs = self.fill(
+            rng.choice(idiom.templates),
+            {"Rule": capitalise(rule), "gone": self.say([("robot", gone)])},
+        )
         tagged = (*(("robot", x) for x in keep), p)
         return Unit(self.block(segs), (tagged,), (tagged,))
 
@@ -546,17 +644,21 @@ def draw_unit(w: Wording, plan: Plan, *, mode: str = "") -> Unit | None:
     table = [(k, 1.0) for k in SIMPLE_KINDS] if w.level == "simple" else list(_HARD_WEIGHTS)
     for _ in range(10):
         kind = rng.choices([k for k, _ in table], weights=[x for _, x in table])[0]
-        idiom = w._choose(KINDS[kind], mode)  # noqa: SLF001
+        idiom = w._choose(KINDS[kind], mode)
         draw: Callable[[MessageIdiom], Unit | None] = getattr(_Drawer(w, plan, mode), kind)
         unit = draw(idiom)
         if unit is not None:
-            w._note(idiom)  # noqa: SLF001
-            return Unit(unit.sentences, unit.tagged, unit.final, kind,
-                        unit.reversed_ or (False,) * len(unit.tagged))
+            w._note(idiom)
+            return Unit(
+                unit.sentences,
+                unit.tagged,
+                unit.final,
+                kind,
+                unit.reversed_ or (False,) * len(unit.tagged),
+            )
     return None
 
 
 def entries() -> list[MessageIdiom]:
     """Every idiom of every kind."""
     return [i for idioms in KINDS.values() for i in idioms]
-

@@ -20,8 +20,13 @@ from collections.abc import Sequence
 from typing import Any
 
 from nl2ltl.lexicon import number_cues
-from nl2ltl.schema import Environment, NL2LTLError, UnknownIdError, canonical_json
-from nl2ltl.schema import parse_user_message
+from nl2ltl.schema import (
+    Environment,
+    NL2LTLError,
+    UnknownIdError,
+    canonical_json,
+    parse_user_message,
+)
 from nl2ltl.tagging import Mention, decode, expand, expand_statements, labels_from_spans, tokenize
 
 __all__ = ["exact_match", "rows_to_examples", "tagger_view"]
@@ -66,9 +71,9 @@ def _match(view: str, statements: list[list[Mention]]) -> list[dict[str, Any]] |
     spans = []
     k = 0
     for tok in tokenize(view):
-        if not tok.is_number:
-            continue
         v = tok.value
+        if v is None:
+            continue
         if k < len(left) and not left[k].total() and k + 1 < len(left) and left[k + 1][v]:
             k += 1
         if k < len(left) and left[k][v]:
