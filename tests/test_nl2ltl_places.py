@@ -28,11 +28,12 @@ TRANSLATORS = ("default", "rules")
 
 @functools.cache
 def _mentions() -> list[tuple[str, Environment, dict[str, Any]]]:
-    """The depot and task mentions of corpus commands: text, environment and the span."""
+    """The depot and task mentions of corpus commands: text, environment and the span; of the
+    rows without a message kind, whose every id is written in digits."""
     rows = generate_rows(seed=0, split="simple", count=150)
     rows += generate_rows(seed=0, split="hard", count=50)
     out = []
-    for row in rows:
+    for row in (r for r in rows if not r["meta"]["kinds"]):
         text, env = parse_user_message(row["messages"][1]["content"])
         out += [(text, env, s) for s in row["spans"] if s["role"] in ("depot", "task")]
     return out

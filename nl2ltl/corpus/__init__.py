@@ -35,12 +35,20 @@ tagged numbers alone (:func:`groups_from_spans` then :func:`expand`):
 [{'type': 'sequential', 'predecessor_task_id': 8, 'successor_task_id': 9},
  {'type': 'sequential', 'predecessor_task_id': 9, 'successor_task_id': 10}]
 
+Besides the rule idioms, rows hold the kinds of an operator's message that the translator reads
+through its message reading and normalisation (:mod:`~nl2ltl.corpus.message`: number words,
+times of day, exceptions, relative clauses, "only then", passives, statements that state no
+rule, corrections and withdrawals); ``meta["kinds"]`` names them, ``meta["tagged"]`` gives the
+rule statements the tagger reads of the row and ``meta["reversed"]`` those the message reading
+turns around afterwards, and the numbers of a message kind have role "none" in the spans.
+
 Idioms whose ``marker`` string is in :data:`HELD_OUT` never occur in train rows; about a third of
 the simple and hard test rows use at least one of them (``meta["held_out"]``).
 
 The modules: :mod:`~nl2ltl.corpus.generate` (rows, splits, files, ``python -m nl2ltl.corpus``),
 :mod:`~nl2ltl.corpus.plan` (rule statements), :mod:`~nl2ltl.corpus.sentence` and
-:mod:`~nl2ltl.corpus.wording` (their English), :mod:`~nl2ltl.corpus._grammar` (the tables).
+:mod:`~nl2ltl.corpus.wording` (their English), :mod:`~nl2ltl.corpus.message` (the message
+kinds), :mod:`~nl2ltl.corpus._grammar` (the tables).
 """
 
 from nl2ltl.corpus.generate import (
