@@ -33,6 +33,13 @@ def _vocabulary(robots: int, nodes: int, tasks: int) -> Vocabulary:
     return Vocabulary([*moves, *(done(t) for t in range(tasks))])
 
 
+@functools.lru_cache(maxsize=16)
+def _done_atoms(tasks: int) -> tuple[Atom, ...]:
+    """Each task's completion atom, built once per task count: building them was a quarter of a
+    tier-4 simulator's construction (1.0 ms), which a drawing environment pays every episode."""
+    return tuple(done(t) for t in range(tasks))
+
+
 def _enforced(clause: SafetyClause | SequentialClause | Formula, depots: int) -> Any:
     if isinstance(clause, SequentialClause):
         return enforced_precedence(clause.predecessor_task_id, depots + clause.successor_task_id)
@@ -127,7 +134,7 @@ class ShieldView:
         self._visit_atoms: dict[tuple[int, int], Atom] = {}
         self._batches: list[Any] = [None] * (R + 1)  # index R: the virtual robot
         #: per task, its completion atom
-        self.done_atoms = [done(t) for t in range(layout.T)]
+        self.done_atoms = _done_atoms(layout.T)
         self._drop_caches()
 
     # -- the trace --------------------------------------------------------------------------
