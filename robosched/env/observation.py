@@ -74,6 +74,14 @@ class Observer:
     becomes inactive (the active fleet's capacity) are cached: :meth:`refresh_need` after an
     UNLOAD, :meth:`start` at the start of each episode.
 
+    Its tables (read them, never write) are shared with the vector env's batched builder
+    (:mod:`robosched.env.batch`), which copies them into its own arrays once per episode:
+    ``here`` (``N x N x 4``: offset, travel time / t_max and here flag of each node from each
+    node), ``xy`` (node coordinates), ``caps`` / ``inv_cap`` (per robot and type),
+    ``inv_stock0`` (per depot and type), ``inv_need0`` (per type), and ``static_robots``,
+    ``static_depots``, ``static_tasks``, ``static_global``: the padded arrays with only the
+    columns that never change filled; ``robot_valid`` / ``depot_valid`` / ``task_valid``.
+
     Args:
         instance: the episode's instance; ``sim`` its simulator.
         params: the simulator's physical constants.
@@ -110,7 +118,7 @@ class Observer:
         self.pad_node = np.full(max_depots + max_tasks, -1, dtype=np.int64)
         self.pad_node[self.node_pad] = np.arange(N)
         xy = sim.node_xy
-        self._xy = xy  # N x 2 node coordinates (float64)
+        self.xy = xy  # N x 2 node coordinates (float64)
         # N x N x 2: clipped offset of node n from node p (float32)
         self._rel = rel = np.clip(xy[None, :, :] - xy[:, None, :], -1.0, 1.0).astype(np.float32)
         tm = params.t_max
@@ -119,11 +127,11 @@ class Observer:
         here[:, :, 0:2] = rel
         here[:, :, 2] = np.clip(sim.distance / params.speed / tm, 0.0, 1.0)
         here[:, :, 3] = np.eye(N)
-        self._here = here
+        self.here = here
         caps = np.asarray(inst.robot_capacities, dtype=np.float64).reshape(R, K)
-        self._caps = caps  # R x K capacity (float64)
+        self.caps = caps  # R x K capacity (float64)
         # R x K: 1 / capacity, 0 where the capacity is 0
-        self._inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
+        self.inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
         demand = np.asarray(inst.task_demands, dtype=np.float64).reshape(T, K)
         durations = np.asarray(inst.task_durations or (0.0,) * T, dtype=np.float64)
         stock0 = np.asarray(inst.depot_stock, dtype=np.float64).reshape(D, K)
@@ -140,18 +148,19 @@ class Observer:
         glob = np.zeros(len(names["global"]), dtype=np.float32)
         glob[3:6] = (R / max_robots, D / max_depots, T / max_tasks)
         glob[6 + 3 * K : 6 + 4 * K] = np.minimum(caps.sum(axis=0) / (UNIT * max_robots), 1)
-        self._robots, self._depots, self._tasks, self._glob = robots, depots, tasks, glob
+        self.static_robots, self.static_depots = robots, depots
+        self.static_tasks, self.static_global = tasks, glob
         self._onehot = np.eye(K + 1, K)  # row k one-hot, row -1 (empty) all zero
         # capacities and demands <= UNIT: quantities need no clipping
         self._small = bool(caps.max(initial=0) <= UNIT and demand.max(initial=0) <= UNIT)
         self._inv_tmax = 1.0 / tm
         self._arange = np.arange(R)
-        self._inv_stock0 = 1.0 / np.maximum(stock0, 1.0)  # D x K: 1 / max(initial stock, 1)
+        self.inv_stock0 = 1.0 / np.maximum(stock0, 1.0)  # D x K: 1 / max(initial stock, 1)
         # K: 1 / initial total need, 0 where none
-        self._inv_need0 = np.divide(1.0, need0, out=np.zeros_like(need0), where=need0 > 0)
-        self._robot_valid = _valid(R, max_robots)
-        self._depot_valid = _valid(D, max_depots)
-        self._task_valid = _valid(T, max_tasks)
+        self.inv_need0 = np.divide(1.0, need0, out=np.zeros_like(need0), where=need0 > 0)
+        self.robot_valid = _valid(R, max_robots)
+        self.depot_valid = _valid(D, max_depots)
+        self.task_valid = _valid(T, max_tasks)
         self._inactive = -1
         self._active_f = np.zeros(K)
         self._rem_f = self._done_f = self._need_f = np.zeros(0, dtype=np.float32)
@@ -171,7 +180,7 @@ class Observer:
         self._need_f = np.concatenate(
             [
                 np.minimum(need / (UNIT * self.max_tasks), 1.0),
-                np.minimum(need * self._inv_need0, 1.0),
+                np.minimum(need * self.inv_need0, 1.0),
             ]
         )
 
@@ -192,7 +201,7 @@ class Observer:
         rel = self._rel[p]
         small = self._small
 
-        robots = self._robots.copy()
+        robots = self.static_robots.copy()
         inv = self._onehot[ctype] * (amount[:, None] * (1.0 / UNIT))
         robots[:R, :K] = inv if small else np.minimum(inv, 1.0)
         dest = rel[nodes]
@@ -201,7 +210,7 @@ class Observer:
         m = np.flatnonzero((origin != nodes) & (busy > t + _EPS))  # moving: interpolate
         if m.size:
             depart = np.fromiter(map(s.depart.__getitem__, m.tolist()), np.float64, m.size)
-            xy = self._xy
+            xy = self.xy
             start, end = xy[origin[m]], xy[nodes[m]]
             f = np.minimum(np.maximum((t - depart) / (busy[m] - depart), 0), 1)
             pos = start + f[:, None] * (end - start) - xy[p]
@@ -215,16 +224,16 @@ class Observer:
         robots[:R, 2 * K + 11 : 2 * K + 13] = (clock, 1.0 - clock)
 
         stock = sim.stock()
-        depots = self._depots.copy()
-        depots[:D, 2 : 2 + K] = np.minimum(stock * self._inv_cap[ego], 1.0)
-        depots[:D, 2 + K : 2 + 2 * K] = np.minimum(stock * self._inv_stock0, _STOCK_RATIO_MAX)
+        depots = self.static_depots.copy()
+        depots[:D, 2 : 2 + K] = np.minimum(stock * self.inv_cap[ego], 1.0)
+        depots[:D, 2 + K : 2 + 2 * K] = np.minimum(stock * self.inv_stock0, _STOCK_RATIO_MAX)
 
-        tasks = self._tasks.copy()
+        tasks = self.static_tasks.copy()
         tasks[:T, 2 : 2 + K] = self._rem_f
         tasks[:T, 2 + 2 * K : 2 + 3 * K] = eff if small else np.minimum(eff, 1.0)
         tasks[:T, 4 + 3 * K] = self._done_f
         # offsets and travel times from the ego's node, one gather for depots and tasks
-        here = self._here[p]
+        here = self.here[p]
         depots[:D, 0:2] = here[:D, 0:2]
         depots[:D, 3 + 2 * K] = here[:D, 2]
         depots[:D, 4 + 2 * K] = here[:D, 3]
@@ -232,7 +241,7 @@ class Observer:
         tasks[:T, 3 + 3 * K] = here[D:, 2]
         tasks[:T, 5 + 3 * K] = here[D:, 3]
 
-        glob = self._glob.copy()
+        glob = self.static_global.copy()
         glob[0:3] = (clock, 1.0 - clock, s.tasks_done / T)
         glob[6 : 6 + K] = self._need_f[:K]
         glob[6 + K : 6 + 2 * K] = np.minimum(eff.sum(axis=0) * (UNIT / self.max_tasks), 1.0)
@@ -240,7 +249,7 @@ class Observer:
         inactive = status_list.count(INACTIVE)
         if inactive != self._inactive:
             self._inactive = inactive
-            active = self._caps[np.not_equal(status_list, INACTIVE)].sum(axis=0)
+            active = self.caps[np.not_equal(status_list, INACTIVE)].sum(axis=0)
             self._active_f = np.minimum(active / (UNIT * self.max_robots), 1.0)
         glob[6 + 4 * K :] = self._active_f
 
@@ -249,8 +258,8 @@ class Observer:
             "depots": depots,
             "tasks": tasks,
             "global": glob,
-            "robot_valid": self._robot_valid.copy(),
-            "depot_valid": self._depot_valid.copy(),
-            "task_valid": self._task_valid.copy(),
+            "robot_valid": self.robot_valid.copy(),
+            "depot_valid": self.depot_valid.copy(),
+            "task_valid": self.task_valid.copy(),
             "action_mask": mask.astype(np.int8),
         }
