@@ -20,6 +20,9 @@ from robosched.sim import LOAD, MOVE, UNLOAD, Action, EpisodeState, Mask, Params
 
 __all__ = ["RoboschedVectorEnv"]
 
+#: what a step touched: (envs, robots) that acted, (envs, depots), (envs, tasks)
+_Touched = tuple[list[int], list[int], list[int], list[int], list[int], list[int]]
+
 _INFO_KEYS = (
     "robot",
     "time",
@@ -233,95 +236,24 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         if self.invalid_action == "raise" and not allowed.all():
             i = int(np.flatnonzero(~allowed)[0])
             raise InvalidActionError(self._invalid_message(i, int(acts[i])))
-        rewards = np.zeros(n)
+        touched: _Touched = ([], [], [], [], [], [])
+        rewards, ended = self._advance(acts.tolist(), allowed.tolist(), touched)
         terminated = np.zeros(n, dtype=bool)
+        terminated[ended] = True
         invalid = ~allowed
-        actors: tuple[list[int], list[int]] = ([], [])
-        depots: tuple[list[int], list[int]] = ([], [])
-        tasks: tuple[list[int], list[int]] = ([], [])
-        need: list[int] = []
-        ended: list[int] = []
-        eps = self._eps
-        robots = self._robots
-        pending = self._pending
-        shaping = self.shaping
-        skip_forced = self.skip_forced
-        for i, a in enumerate(acts.tolist()):
-            if invalid[i]:
-                rewards[i] = -self.invalid_penalty
-                continue
-            ep: _Episode = eps[i]  # type: ignore[assignment]
-            s = ep.state
-            sim = ep.sim
-            D = ep.depots
-            pend = pending[i]
-            act: Action = ep.actions[a]  # type: ignore[assignment]
-            total = 0.0
-            more = 0.0
-            first = True
-            while True:
-                r = s.robot
-                p = s.at[r]  # type: ignore[index]
-                before = s.tasks_done
-                nxt = sim.step(act)
-                reward = shaping * (s.tasks_done - before) / ep.tasks
-                actors[0].append(i)
-                actors[1].append(r)  # type: ignore[arg-type]
-                op, arg = act
-                if op == MOVE:
-                    if arg >= D:
-                        tasks[0].append(i)
-                        tasks[1].append(arg - D)
-                    else:
-                        depots[0].append(i)
-                        depots[1].append(arg)
-                elif p >= D:  # an UNLOAD at a task
-                    tasks[0].append(i)
-                    tasks[1].append(p - D)
-                    need.append(i)
-                if p < D:  # LOAD, UNLOAD or the drop-off of an arrival at this depot
-                    depots[0].append(i)
-                    depots[1].append(p)
-                res = s.reserve[r]  # type: ignore[index]
-                pend[r] = -1 if res is None else res[0]  # type: ignore[index]
-                if nxt is None:
-                    result = sim.result()
-                    reward += -result.makespan if result.success else -self.params.t_max
-                    ended.append(i)
-                else:
-                    t = pend[nxt]
-                    if t >= 0:  # deciding releases the cargo its move reserved
-                        pend[nxt] = -1
-                        tasks[0].append(i)
-                        tasks[1].append(t)
-                    robots[i] = nxt
-                if first:
-                    total = float(reward)
-                    first = False
-                else:
-                    more += float(reward)
-                if nxt is None or not skip_forced:
-                    break
-                act = _forced(s.mask)  # type: ignore[arg-type]
-                if act is None:
-                    break
-            rewards[i] = total + more if skip_forced else total
-            if nxt is None:
-                terminated[i] = True
-            else:
-                self._mask_bytes[i] = self._mask_of(ep, s.mask)  # type: ignore[arg-type]
         batch = self._batch
-        batch.update(robots, actors, depots, tasks, need, pending)
+        ai, ar, di, dr, ti, tr = touched
+        batch.update(self._robots, (ai, ar), (di, dr), (ti, tr), self._pending)
         infos: dict[str, Any] = {}
         if ended:
             final_obs = np.full(n, None, dtype=object)
             final_info: dict[str, Any] = {}
             for i in ended:
-                ep = eps[i]  # type: ignore[assignment]
+                ep = self._episode(i)
                 ob = ep.ob
                 ob.start()
                 nothing = np.zeros(self.num_actions, dtype=bool)
-                final_obs[i] = ob.observe(robots[i], nothing)
+                final_obs[i] = ob.observe(self._robots[i], nothing)
                 info = self._info(i, invalid=False, mask=nothing)
                 info["episode"] = ep.sim.result().to_dict()
                 final_info = self._add_info(final_info, info, i)
@@ -333,7 +265,95 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         batch.refresh()
         self._unpack_masks()
         infos.update(self._infos(invalid))
-        return self._obs(), rewards, terminated, np.zeros(n, dtype=bool), infos
+        return self._obs(), np.array(rewards), terminated, np.zeros(n, dtype=bool), infos
+
+    def _advance(
+        self, acts: list[int], allowed: list[bool], touched: _Touched
+    ) -> tuple[list[float], list[int]]:
+        """Step every env's simulator with its action (the allowed ones); record in ``touched``
+        the robots that acted and the depot and task rows their actions may have changed.
+        Returns the rewards and the envs whose episode ended."""
+        eps: list[_Episode] = self._eps  # type: ignore[assignment]
+        robots, pending, masks = self._robots, self._pending, self._mask_bytes
+        ai, ar, di, dr, ti, tr = touched
+        shaping, penalty, t_max = self.shaping, self.invalid_penalty, self.params.t_max
+        skip_forced = self.skip_forced
+        md, mn, unload_bit, nbytes = (
+            self.max_depots,
+            self.max_nodes,
+            self.num_actions - 1,
+            self._mask_len,
+        )
+        rewards: list[float] = []
+        ended: list[int] = []
+        for i, a in enumerate(acts):
+            if not allowed[i]:
+                rewards.append(-penalty)
+                continue
+            ep = eps[i]
+            s, sim, D, pend = ep.state, ep.sim, ep.depots, pending[i]
+            act = ep.actions[a]
+            total = more = 0.0
+            first = True
+            while True:
+                r = s.robot
+                p = s.at[r]  # type: ignore[index]
+                before = s.tasks_done
+                nxt = sim.step(act)  # type: ignore[arg-type]
+                reward = shaping * (s.tasks_done - before) / ep.tasks
+                ai.append(i)
+                ar.append(r)  # type: ignore[arg-type]
+                op, arg = act  # type: ignore[misc]
+                if op == MOVE:
+                    if arg >= D:  # cargo it carries there is taken off the task's need
+                        ti.append(i)
+                        tr.append(arg - D)
+                    else:  # a zero-length move would drop its cargo there at once
+                        di.append(i)
+                        dr.append(arg)
+                elif p >= D:  # an UNLOAD at a task
+                    ti.append(i)
+                    tr.append(p - D)
+                if p < D:  # a LOAD or UNLOAD here, or the drop-off of its arrival here
+                    di.append(i)
+                    dr.append(p)
+                res = s.reserve[r]  # type: ignore[index]
+                pend[r] = -1 if res is None else res[0]  # type: ignore[index]
+                if nxt is None:
+                    result = sim.result()
+                    reward += -result.makespan if result.success else -t_max
+                    ended.append(i)
+                    break
+                t = pend[nxt]
+                if t >= 0:  # deciding gives back the need its move took
+                    pend[nxt] = -1
+                    ti.append(i)
+                    tr.append(t)
+                robots[i] = nxt
+                if first:
+                    total, first = float(reward), False
+                else:
+                    more += float(reward)
+                if not skip_forced:
+                    break
+                act = _forced(s.mask)  # type: ignore[arg-type]
+                if act is None:
+                    break
+            if nxt is None:
+                if first:
+                    total = float(reward)
+                else:
+                    more += float(reward)
+            else:
+                m: Mask = s.mask  # type: ignore[assignment]
+                move = m.move
+                if D != md:
+                    move = (move & ((1 << D) - 1)) | ((move >> D) << md)
+                bits = move | (m.load << mn) | (m.unload << unload_bit)
+                masks[i] = bits.to_bytes(nbytes, "little")
+            # the single env adds the forced decisions' rewards up first, then to the choice's
+            rewards.append(total + more if skip_forced else total)
+        return rewards, ended
 
     # -- episodes ----------------------------------------------------------------------------
 
