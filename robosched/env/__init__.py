@@ -134,8 +134,13 @@ except ImportError as err:  # pragma: no cover - depends on the installation
 
 from robosched.env.environment import ENV_ID, RoboschedEnv
 from robosched.env.observation import UNIT
+from robosched.env.vector import RoboschedVectorEnv
 
-__all__ = ["ENV_ID", "UNIT", "RoboschedEnv"]
+__all__ = ["ENV_ID", "UNIT", "RoboschedEnv", "RoboschedVectorEnv"]
 
 if ENV_ID not in gym.registry:
-    gym.register(id=ENV_ID, entry_point="robosched.env:RoboschedEnv")
+    gym.register(
+        id=ENV_ID,
+        entry_point="robosched.env:RoboschedEnv",
+        vector_entry_point="robosched.env:RoboschedVectorEnv",
+    )

@@ -37,15 +37,23 @@ _INFO_KEYS = (
 class _Episode:
     """One env's episode: its observer (simulator and tables), state and flat action table."""
 
-    __slots__ = ("actions", "depots", "ob", "sim", "state", "tasks")
+    __slots__ = ("actions", "depots", "fast", "ob", "pending", "sim", "state", "tasks")
 
     def __init__(self, ob: Observer, actions: list[Action | None]) -> None:
         self.ob = ob
         self.sim = ob.sim
-        self.state: EpisodeState = ob.sim.state
         self.depots = ob.D
         self.tasks = ob.T
         self.actions = actions
+        self.start()
+
+    def start(self) -> None:
+        """The simulator has reset: a new state, nothing reserved."""
+        self.state: EpisodeState = self.sim.state
+        #: per robot, the task its move in progress took cargo off the need of (-1: none)
+        self.pending = [-1] * self.ob.R
+        #: what a step reads, in one tuple
+        self.fast = (self.state, self.sim.step, self.depots, self.tasks, self.pending, self.actions)
 
 
 class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
@@ -290,19 +298,18 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             if not allowed[i]:
                 rewards.append(-penalty)
                 continue
-            ep = eps[i]
-            s, sim, D, pend = ep.state, ep.sim, ep.depots, pending[i]
-            act = ep.actions[a]
+            s, step, D, T, pend, table = eps[i].fast
+            act = table[a]
             total = more = 0.0
             first = True
             while True:
-                r = s.robot
-                p = s.at[r]  # type: ignore[index]
+                r: int = s.robot  # type: ignore[assignment]
+                p = s.at[r]
                 before = s.tasks_done
-                nxt = sim.step(act)  # type: ignore[arg-type]
-                reward = shaping * (s.tasks_done - before) / ep.tasks
+                nxt = step(act)
+                reward = shaping * (s.tasks_done - before) / T
                 ai.append(i)
-                ar.append(r)  # type: ignore[arg-type]
+                ar.append(r)
                 op, arg = act  # type: ignore[misc]
                 if op == MOVE:
                     if arg >= D:  # cargo it carries there is taken off the task's need
@@ -317,34 +324,29 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 if p < D:  # a LOAD or UNLOAD here, or the drop-off of its arrival here
                     di.append(i)
                     dr.append(p)
-                res = s.reserve[r]  # type: ignore[index]
-                pend[r] = -1 if res is None else res[0]  # type: ignore[index]
+                res = s.reserve[r]
+                pend[r] = -1 if res is None else res[0]
                 if nxt is None:
-                    result = sim.result()
+                    result = eps[i].sim.result()
                     reward += -result.makespan if result.success else -t_max
                     ended.append(i)
-                    break
-                t = pend[nxt]
-                if t >= 0:  # deciding gives back the need its move took
-                    pend[nxt] = -1
-                    ti.append(i)
-                    tr.append(t)
-                robots[i] = nxt
+                else:
+                    t = pend[nxt]
+                    if t >= 0:  # deciding gives back the need its move took
+                        pend[nxt] = -1
+                        ti.append(i)
+                        tr.append(t)
+                    robots[i] = nxt
                 if first:
                     total, first = float(reward), False
                 else:
                     more += float(reward)
-                if not skip_forced:
+                if nxt is None or not skip_forced:
                     break
                 act = _forced(s.mask)  # type: ignore[arg-type]
                 if act is None:
                     break
-            if nxt is None:
-                if first:
-                    total = float(reward)
-                else:
-                    more += float(reward)
-            else:
+            if nxt is not None:
                 m: Mask = s.mask  # type: ignore[assignment]
                 move = m.move
                 if D != md:
@@ -389,13 +391,13 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             else:
                 raise SimulationError(f"{MAX_REDRAWS} drawn instances all ended at once")
         assert ep is not None and robot is not None
-        ep.state = ep.sim.state
+        ep.start()
         ep.ob.start()
         if self.skip_forced:
             robot = self._apply_forced(ep, robot)
         self._eps[i] = ep
         self._robots[i] = robot
-        self._pending[i] = [-1] * ep.ob.R
+        self._pending[i] = ep.pending
         self._mask_bytes[i] = self._mask_of(ep, ep.state.mask)  # type: ignore[arg-type]
         self._batch.load(i, ep.ob, robot, tables=not same)
 
