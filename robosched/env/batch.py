@@ -224,9 +224,9 @@ class BatchObserver:
             old_status = old.reshape(-1)[changed]
             new_status = status.reshape(-1)[changed]
             old[...] = status
+            # (an arrival's origin stays stale: origins are read only while a robot moves, and
+            # it moves again only by acting, which re-reads it)
             at = self._at[changed]
-            # a robot that arrived (or never moved) stands where it was going
-            self._origin[changed] = at
             # an arrival at a depot with cargo returns the cargo to its stock: re-read both
             drop = changed[
                 (old_status == BUSY) & (self._amount[changed] > 0) & (at < self._depots_of[changed])
