@@ -100,12 +100,37 @@ Observation
     The terminal observation is built for the robot that decided last, with an all-zero
     ``action_mask``.
 
+Vector env
+    :class:`RoboschedVectorEnv` steps ``num_envs`` episodes in lockstep, with the single env's
+    options, and returns each observation key as one array ``(num_envs, ...)``, the masks as
+    ``action_masks()`` ``(num_envs, num_actions)``, rewards and flags as ``(num_envs,)`` arrays
+    and the infos batched as Gymnasium batches them (each key with its ``_key`` mask). Env by
+    env it gives exactly the single env's observations, masks, rewards and infos: a test steps
+    it beside Gymnasium's ``SyncVectorEnv`` over single envs and compares every array, bit for
+    bit. ``reset(seed=s)`` seeds env ``i`` with ``s + i``, as ``SyncVectorEnv`` does.
+
+    Auto-reset is Gymnasium's ``SAME_STEP`` mode (``metadata["autoreset_mode"]``): the step
+    that ends an env's episode returns the first observation of its next one; the final
+    observation is in ``infos["final_obs"][i]`` and the final info, ``"episode"`` included, in
+    ``infos["final_info"]`` (masks ``infos["_final_obs"]``, ``infos["_final_info"]``). An
+    episode's last reward and ``terminated`` come with that step, as a PPO loop expects.
+
+    The arrays are built in place: each episode's tables are copied into the batch once, a step
+    re-reads from the simulators only the robots, depots and tasks it changed, and the columns
+    that follow the deciding robot and the clock are recomputed for all envs in one pass
+    (:mod:`~robosched.env.batch`). ``copy=False`` returns the buffers themselves, overwritten by
+    the next step (``copy=True``, the default, returns copies). ``reset`` takes no options.
+
 Modules: :mod:`~robosched.env.environment` holds the env class (options, episodes, the flat
 action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, and the
-builder that reads the simulator's state).
+builder that reads the simulator's state), :mod:`~robosched.env.vector` the vector env and
+:mod:`~robosched.env.batch` its batched observations.
 
 The env is registered as ``"robosched/Logistics-v0"`` when this package is imported
-(``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it).
+(``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it), with the vector
+env as its vector entry point: ``gymnasium.make_vec("robosched/Logistics-v0", num_envs=64,
+tier=4)`` makes a :class:`RoboschedVectorEnv` (``vectorization_mode="sync"``: Gymnasium's
+``SyncVectorEnv`` over single envs).
 
 >>> import numpy as np
 >>> from robosched.generate import generate_instance, tier_seeds
@@ -120,6 +145,13 @@ The env is registered as ``"robosched/Logistics-v0"`` when this package is impor
 ...     total += reward
 >>> info["episode"]["success"], round(total, 6) == round(10.0 - info["episode"]["makespan"], 6)
 (True, True)
+>>> envs = RoboschedVectorEnv(4, tier=1)
+>>> obs, infos = envs.reset(seed=0)
+>>> obs["tasks"].shape, envs.action_masks().shape
+((4, 100, 21), (4, 112))
+>>> obs, rewards, terminated, truncated, infos = envs.step(envs.action_masks().argmax(axis=1))
+>>> rewards.shape, infos["robot"].shape
+((4,), (4,))
 """
 
 from __future__ import annotations

@@ -127,8 +127,11 @@ class BatchObserver:
         if tables:
             pad = ob.node_pad
             here = self._here[i]
-            here[...] = 0.0
-            here[np.ix_(pad, np.arange(4), pad)] = ob.here.transpose(0, 2, 1)
+            if ob.N == MN:  # no padding: the padded layout is the instance's
+                here[...] = ob.here.transpose(0, 2, 1)
+            else:
+                here[...] = 0.0
+                here[np.ix_(pad, np.arange(4), pad)] = ob.here.transpose(0, 2, 1)
             nodes = slice(i * MN, i * MN + MN)
             self._x[nodes] = 0.0
             self._y[nodes] = 0.0
@@ -386,7 +389,9 @@ class BatchObserver:
         rem, eff = both[:, :K], both[:, K:]
         i_, t_ = np.asarray(ti, np.intp), np.asarray(tj, np.intp)
         tm = t_ * n + i_  # task-major rows
-        self._rem.reshape(MT * n, K)[tm] = rem
+        rem_rows = self._rem.reshape(MT * n, K)
+        unloaded = not np.array_equal(rem_rows[tm], rem)  # only an UNLOAD changes the need
+        rem_rows[tm] = rem
         eff_f = np.maximum(eff, 0) * (1.0 / UNIT)
         self._eff.reshape(MT * n, K)[tm] = eff_f
         tf = self._tasks_f
@@ -395,9 +400,10 @@ class BatchObserver:
         tf[rows, 2 + 2 * K : 2 + 3 * K] = np.minimum(eff_f, 1.0)
         tf[rows, 4 + 3 * K] = rem.sum(axis=1) == 0
         glob = self.glob
-        need = self._rem.sum(axis=0).astype(np.float64)
-        glob[:, 6 : 6 + K] = np.minimum(need / (UNIT * MT), 1.0)
-        glob[:, 6 + 2 * K : 6 + 3 * K] = np.minimum(need * self._inv_need0, 1.0)
+        if unloaded:
+            need = self._rem.sum(axis=0).astype(np.float64)
+            glob[:, 6 : 6 + K] = np.minimum(need / (UNIT * MT), 1.0)
+            glob[:, 6 + 2 * K : 6 + 3 * K] = np.minimum(need * self._inv_need0, 1.0)
         if K > 1:  # numpy adds row after row of a non-contiguous axis, as the single env does
             total = self._eff.sum(axis=0)
         else:  # one type: a contiguous sum (numpy sums those pairwise), as the single env's
