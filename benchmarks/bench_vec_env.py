@@ -9,7 +9,10 @@ uniformly random masked actions:
   ``copy=True``;
 * ``simulators``: ``--envs`` bare ``Simulator`` episodes, drawn and started as the envs draw
   theirs, stepped with no observation at all: what any env over this simulator must spend,
-  whose ratio to ``single`` bounds the vector env's.
+  whose ratio to ``single`` bounds the vector env's;
+* ``simulators, no draws``: the same with the instances drawn and their simulators built
+  beforehand (an episode's end resets its simulator): the simulator's steps alone, so that the
+  difference to ``simulators`` is what drawing and building an episode costs per step.
 
 What is timed is the env's own work, in CPU time of the process (``time.process_time_ns``):
 ``step`` and ``reset`` (and, for ``simulators``, drawing the instance, building the simulator,
@@ -42,7 +45,7 @@ from robosched.sim import Simulator
 from robosched.sim.masks import bits
 
 GOAL = 20.0  # vector env steps/s over the single env's, with 64 envs at tier 4
-SETTINGS = ("single", "vector", "vector (copy)", "simulators")
+SETTINGS = ("single", "vector", "vector (copy)", "simulators", "simulators, no draws")
 
 
 class Runner:
@@ -113,18 +116,25 @@ class Vector(Runner):
 class Simulators(Runner):
     """Bare simulators: drawn as the envs draw their instances, no observations."""
 
-    def __init__(self, envs: int, tier: Any, ltl: bool, seed: int) -> None:
+    def __init__(self, envs: int, tier: Any, ltl: bool, seed: int, *, draw: bool = True) -> None:
         super().__init__()
-        self.tier, self.ltl = tier_key(tier), ltl
+        self.tier, self.ltl, self.draw = tier_key(tier), ltl, draw
         self.draws = np.random.default_rng(seed)
         self.rng = np.random.default_rng(seed + 1)
         clock = time.process_time_ns()
         self.sims = [self._start() for _ in range(envs)]
         self.ns += time.process_time_ns() - clock
 
+    def _restart(self, sim: Simulator) -> Simulator:
+        if not self.draw and sim.reset() is not None:
+            return sim
+        return self._start()
+
     def _start(self) -> Simulator:
         while True:
-            inst = generate_instance(int(self.draws.integers(0, 2**31 - 1)), self.tier, ltl=self.ltl)
+            inst = generate_instance(
+                int(self.draws.integers(0, 2**31 - 1)), self.tier, ltl=self.ltl
+            )
             sim = Simulator(inst)
             if sim.reset() is not None:
                 return sim
@@ -137,7 +147,7 @@ class Simulators(Runner):
             t0 = clock()
             for i, sim in enumerate(sims):
                 if sim.step(actions[i]) is None:
-                    sims[i] = self._start()
+                    sims[i] = self._restart(sim)
                     self.episodes += 1
             spent += clock() - t0
             self.steps += len(sims)
@@ -185,9 +195,12 @@ def report(runners: dict[str, Runner], envs: int, tier: str) -> dict[str, Any]:
     ratio = rows["vector"]["ratio_to_single"]
     verdict = "met" if ratio >= GOAL else "not met"
     print(f"vector / single: {ratio:.1f}x (goal >= {GOAL:g}x: {verdict})")
+    sims, steps_only = rows["simulators"], rows["simulators, no draws"]
     print(
-        f"bare simulators / single: {rows['simulators']['ratio_to_single']:.1f}x "
-        "(the most any env over this simulator can reach)"
+        f"bare simulators / single: {sims['ratio_to_single']:.1f}x (the most any env over "
+        f"this simulator can reach): {steps_only['us_per_step']:.2f} us a step, "
+        f"{sims['us_per_step'] - steps_only['us_per_step']:.2f} us a step to draw and build "
+        "episodes"
     )
     return rows
 
@@ -210,6 +223,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "vector": lambda: Vector(args.envs, tier, args.ltl, args.seed, copy=False),
         "vector (copy)": lambda: Vector(args.envs, tier, args.ltl, args.seed, copy=True),
         "simulators": lambda: Simulators(args.envs, tier, args.ltl, args.seed),
+        "simulators, no draws": lambda: Simulators(
+            args.envs, tier, args.ltl, args.seed, draw=False
+        ),
     }
     runners = {name: make[name]() for name in SETTINGS}
     interleaved(runners, args.seconds, args.round)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,12 +45,21 @@ class Config:
     seed: int = 0
 
 
+ROWS = ("global", "robots", "depots", "tasks")
+
+
 class Agent(nn.Module):
-    def __init__(self, envs: RoboschedVectorEnv, hidden: int) -> None:
+    def __init__(self, envs: RoboschedVectorEnv, hidden: int, obs: dict[str, np.ndarray]) -> None:
         super().__init__()
         space, h = envs.single_observation_space, hidden
         self.self_col = envs.feature_names["robots"].index("is_self")
-        width = {k: space[k].shape[-1] for k in ("global", "robots", "depots", "tasks")}
+        width = {k: space[k].shape[-1] for k in ROWS}
+        # inputs scaled by their spread over the first observations' real rows (travel times
+        # are fractions of t_max, about 0.003)
+        valid = {"robots": "robot_valid", "depots": "depot_valid", "tasks": "task_valid"}
+        for k in ROWS:
+            x = obs[k] if k == "global" else obs[k][obs[valid[k]].astype(bool)]
+            self.register_buffer(f"scale_{k}", torch.tensor(1 / np.maximum(x.std(0), 0.05)))
         self.ctx = nn.Sequential(
             nn.Linear(width["global"] + width["robots"], h), nn.Tanh(), nn.Linear(h, h), nn.Tanh()
         )
@@ -59,26 +68,26 @@ class Agent(nn.Module):
         self.ops = nn.Linear(h, envs.num_types + 1)  # LOAD each type, UNLOAD
 
     def forward(self, obs: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
-        robots = obs["robots"]
-        ego = (robots * robots[..., self.self_col : self.self_col + 1]).sum(1)
-        c = self.ctx(torch.cat([obs["global"], ego], -1))
-        nodes = torch.cat([self.depot(obs["depots"]), self.task(obs["tasks"])], 1)
+        x = {k: obs[k] * getattr(self, f"scale_{k}") for k in ROWS}
+        ego = (x["robots"] * obs["robots"][..., self.self_col : self.self_col + 1]).sum(1)
+        c = self.ctx(torch.cat([x["global"], ego], -1))
+        nodes = torch.cat([self.depot(x["depots"]), self.task(x["tasks"])], 1)
         moves = self.score(torch.tanh(nodes + c[:, None])).squeeze(-1)
         logits = torch.cat([moves, self.ops(c)], -1).masked_fill(obs["action_mask"] == 0, -1e9)
         return logits, self.value(c).squeeze(-1)
 
 
-def train(cfg: Config) -> list[dict[str, float]]:
-    """Train; one dict per iteration: mean loss, mean makespan of the episodes that ended."""
+def train(cfg: Config) -> Iterator[dict[str, float]]:
+    """Train, yielding after each iteration its mean loss and the episodes that ended in it."""
     torch.manual_seed(cfg.seed)
     envs = RoboschedVectorEnv(cfg.num_envs, tier=cfg.tier, copy=False)
-    agent = Agent(envs, cfg.hidden)
+    obs_np, _ = envs.reset(seed=cfg.seed)
+    agent = Agent(envs, cfg.hidden, obs_np)
     opt = torch.optim.Adam(agent.parameters(), lr=cfg.lr, eps=1e-5)
     S, N = cfg.num_steps, cfg.num_envs
-    obs_np, _ = envs.reset(seed=cfg.seed)
     buf = {k: torch.zeros((S, N, *v.shape[1:])) for k, v in obs_np.items()}
     actions, logps, rewards, dones, values = (torch.zeros(S, N) for _ in range(5))
-    next_done, history = torch.zeros(N), []
+    next_done = torch.zeros(N)
     for _ in range(cfg.iterations):
         makespans: list[float] = []
         for step in range(S):  # the rollout: one forward pass for all envs per step
@@ -125,14 +134,11 @@ def train(cfg: Config) -> list[dict[str, float]]:
                 nn.utils.clip_grad_norm_(agent.parameters(), 0.5)
                 opt.step()
                 losses.append(loss.item())
-        history.append(
-            {
-                "loss": float(np.mean(losses)),
-                "makespan": float(np.mean(makespans)) if makespans else float("nan"),
-                "episodes": float(len(makespans)),
-            }
-        )
-    return history
+        yield {
+            "loss": float(np.mean(losses)),
+            "makespan": float(np.mean(makespans)) if makespans else float("nan"),
+            "episodes": float(len(makespans)),
+        }
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -141,7 +147,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         ap.add_argument(f"--{f.name.replace('_', '-')}", type=type(f.default), default=f.default)
     cfg = Config(**vars(ap.parse_args(argv)))
     for i, row in enumerate(train(cfg)):
-        print(f"iteration {i}: loss {row['loss']:.4f}, mean makespan {row['makespan']:.2f}")
+        print(
+            f"iteration {i}: loss {row['loss']:.4f}, {row['episodes']:.0f} episodes, "
+            f"mean makespan {row['makespan']:.2f}",
+            flush=True,
+        )
     return 0
 
 

@@ -34,15 +34,23 @@ def _run(*args: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_a_tiny_run_reports_every_setting(tmp_path: Path) -> None:
-    """Four settings in the table and the JSON, each with steps, CPU time and its ratio to the
+    """Five settings in the table and the JSON, each with steps, CPU time and its ratio to the
     single env (1 for itself); the vector settings count every env's steps."""
     out = tmp_path / "vec.json"
-    done = _run("--envs", "3", "--tier", "1", "--seconds", "0.3", "--round", "0.1", "--json", str(out))
+    done = _run(
+        "--envs", "3", "--tier", "1", "--seconds", "0.3", "--round", "0.1", "--json", str(out)
+    )
     assert done.returncode == 0, done.stdout + done.stderr
     payload = json.loads(out.read_text(encoding="utf-8"))
     assert (payload["tier"], payload["envs"], payload["goal_ratio"]) == ("1", 3, 20.0)
     rows = payload["settings"]
-    assert list(rows) == ["single", "vector", "vector (copy)", "simulators"]
+    assert list(rows) == [
+        "single",
+        "vector",
+        "vector (copy)",
+        "simulators",
+        "simulators, no draws",
+    ]
     for name, row in rows.items():
         assert row["steps"] > 0 and row["cpu_s"] >= 0.3 and row["steps_per_s"] > 0, name
     assert rows["single"]["ratio_to_single"] == pytest.approx(1.0)
@@ -50,7 +58,7 @@ def test_a_tiny_run_reports_every_setting(tmp_path: Path) -> None:
     assert payload["ratio"] == rows["vector"]["ratio_to_single"]
     table = [line for line in done.stdout.splitlines() if line.startswith("| ")]
     assert table[0] == "| setting (tier 1, 3 envs) | steps/s | us/step | / single |"
-    assert len(table) == 1 + 4
+    assert len(table) == 1 + 5
     verdict = "met" if payload["ratio"] >= 20 else "not met"
     assert f"(goal >= 20x: {verdict})" in done.stdout
 

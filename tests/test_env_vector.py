@@ -102,7 +102,8 @@ def _lockstep(
         wild = rng.random(n) < invalid
         actions[wild] = rng.integers(0, vec.num_actions, int(wild.sum()))
         got, want = vec.step(actions), ref.step(actions)
-        for name, x, y in zip(("obs", "reward", "terminated", "truncated", "info"), got, want):
+        names = ("obs", "reward", "terminated", "truncated", "info")
+        for name, x, y in zip(names, got, want, strict=True):
             _same(x, y, f"step {step} {name}")
         ended += int(got[2].sum())
     return ended, vec
@@ -198,7 +199,10 @@ def test_an_action_outside_the_mask_raises_before_any_env_steps() -> None:
 @pytest.mark.parametrize(
     ("actions", "message"),
     [
-        (np.zeros(2, dtype=np.int64), r"3 int indices \(one per env\), got an array of shape \(2,\)"),
+        (
+            np.zeros(2, dtype=np.int64),
+            r"3 int indices \(one per env\), got an array of shape \(2,\)",
+        ),
         (np.zeros(3), r"dtype float64"),
         (np.array([0, 0, 10_000]), r"env 2: action 10000 is out of range 0\.\.111"),
     ],

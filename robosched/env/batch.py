@@ -344,11 +344,18 @@ class BatchObserver:
     def _read_actors(self, ai: list[int], aj: list[int]) -> np.ndarray:
         """Re-read the robots that acted; their flat rows."""
         states, pads = self._states, self._pad
-        rows = []
+        rows: list[float] = []
         for i, j in zip(ai, aj, strict=True):
             s = states[i]
             pm = pads[i]
-            rows += (pm[s.at[j]], pm[s.origin[j]], s.depart[j], s.busy_until[j], s.ctype[j], s.amount[j])
+            rows += (
+                pm[s.at[j]],
+                pm[s.origin[j]],
+                s.depart[j],
+                s.busy_until[j],
+                s.ctype[j],
+                s.amount[j],
+            )
         v = np.array(rows).reshape(len(ai), 6)
         f = np.asarray(ai, np.intp) * self.MR + np.asarray(aj, np.intp)
         self._at[f] = v[:, 0]
@@ -408,7 +415,10 @@ class BatchObserver:
             total = self._eff.sum(axis=0)
         else:  # one type: a contiguous sum (numpy sums those pairwise), as the single env's
             total = np.array(
-                [np.ascontiguousarray(self._eff[: int(self._T[i]), i]).sum(axis=0) for i in range(n)]
+                [
+                    np.ascontiguousarray(self._eff[: int(self._T[i]), i]).sum(axis=0)
+                    for i in range(n)
+                ]
             ).reshape(n, K)
         glob[:, 6 + K : 6 + 2 * K] = np.minimum(total * (UNIT / MT), 1.0)
 

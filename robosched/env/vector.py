@@ -282,7 +282,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         the robots that acted and the depot and task rows their actions may have changed.
         Returns the rewards and the envs whose episode ended."""
         eps: list[_Episode] = self._eps  # type: ignore[assignment]
-        robots, pending, masks = self._robots, self._pending, self._mask_bytes
+        robots, masks = self._robots, self._mask_bytes
         ai, ar, di, dr, ti, tr = touched
         shaping, penalty, t_max = self.shaping, self.invalid_penalty, self.params.t_max
         skip_forced = self.skip_forced
@@ -298,7 +298,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             if not allowed[i]:
                 rewards.append(-penalty)
                 continue
-            s, step, D, T, pend, table = eps[i].fast
+            s, step, nd, T, pend, table = eps[i].fast
             act = table[a]
             total = more = 0.0
             first = True
@@ -306,22 +306,22 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 r: int = s.robot  # type: ignore[assignment]
                 p = s.at[r]
                 before = s.tasks_done
-                nxt = step(act)
+                nxt = step(act)  # type: ignore[arg-type]
                 reward = shaping * (s.tasks_done - before) / T
                 ai.append(i)
                 ar.append(r)
                 op, arg = act  # type: ignore[misc]
                 if op == MOVE:
-                    if arg >= D:  # cargo it carries there is taken off the task's need
+                    if arg >= nd:  # cargo it carries there is taken off the task's need
                         ti.append(i)
-                        tr.append(arg - D)
+                        tr.append(arg - nd)
                     else:  # a zero-length move would drop its cargo there at once
                         di.append(i)
                         dr.append(arg)
-                elif p >= D:  # an UNLOAD at a task
+                elif p >= nd:  # an UNLOAD at a task
                     ti.append(i)
-                    tr.append(p - D)
-                if p < D:  # a LOAD or UNLOAD here, or the drop-off of its arrival here
+                    tr.append(p - nd)
+                if p < nd:  # a LOAD or UNLOAD here, or the drop-off of its arrival here
                     di.append(i)
                     dr.append(p)
                 res = s.reserve[r]
@@ -349,8 +349,8 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             if nxt is not None:
                 m: Mask = s.mask  # type: ignore[assignment]
                 move = m.move
-                if D != md:
-                    move = (move & ((1 << D) - 1)) | ((move >> D) << md)
+                if nd != md:
+                    move = (move & ((1 << nd) - 1)) | ((move >> nd) << md)
                 bits = move | (m.load << mn) | (m.unload << unload_bit)
                 masks[i] = bits.to_bytes(nbytes, "little")
             # the single env adds the forced decisions' rewards up first, then to the choice's
@@ -482,10 +482,10 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
     def _mask_of(self, ep: _Episode, m: Mask) -> bytes:
         """The flat padded mask of ``m`` as little-endian bit bytes."""
         move = m.move
-        D = ep.depots
+        nd = ep.depots
         md = self.max_depots
-        if D != md:
-            move = (move & ((1 << D) - 1)) | ((move >> D) << md)
+        if nd != md:
+            move = (move & ((1 << nd) - 1)) | ((move >> nd) << md)
         flat = move | (m.load << self.max_nodes) | (int(m.unload) << (self.num_actions - 1))
         return flat.to_bytes(self._mask_len, "little")
 
@@ -498,7 +498,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
 
     def _obs(self) -> dict[str, np.ndarray]:
         b = self._batch
-        obs = {
+        obs: dict[str, np.ndarray] = {
             "robots": b.robots,
             "depots": b.depots,
             "tasks": b.tasks,
