@@ -7,7 +7,7 @@ auto-resets in the same step (SAME_STEP), so ``terminated`` marks the step whose
 episode, as CleanRL's loop expects. Rewards are scaled by ``reward_scale`` (a makespan is tens
 of time units).
 
-Run:  python examples/ppo_vector_env.py [--tier 1] [--iterations 100] [--num-envs 16]
+Run:  python examples/ppo_vector_env.py [--tier 1] [--iterations 50] [--num-envs 64]
 (needs torch: ``pip install -e '.[rl]'``)
 """
 
@@ -29,14 +29,14 @@ from robosched.env import RoboschedVectorEnv
 @dataclass(frozen=True)
 class Config:
     tier: int = 1
-    num_envs: int = 16
-    num_steps: int = 64  # steps per env and rollout
-    iterations: int = 100
-    lr: float = 3e-4
+    num_envs: int = 64
+    num_steps: int = 128  # steps per env and rollout
+    iterations: int = 50
+    lr: float = 1e-3
     gamma: float = 0.99
     gae_lambda: float = 0.95
     epochs: int = 4
-    minibatches: int = 4
+    minibatches: int = 8
     clip: float = 0.2
     ent_coef: float = 0.01
     vf_coef: float = 0.5
@@ -54,12 +54,13 @@ class Agent(nn.Module):
         space, h = envs.single_observation_space, hidden
         self.self_col = envs.feature_names["robots"].index("is_self")
         width = {k: space[k].shape[-1] for k in ROWS}
-        # inputs scaled by their spread over the first observations' real rows (travel times
-        # are fractions of t_max, about 0.003)
+        # each input column divided by its spread over the first observations' real rows
+        # (travel times are fractions of t_max, a few thousandths); constant ones are kept
         valid = {"robots": "robot_valid", "depots": "depot_valid", "tasks": "task_valid"}
         for k in ROWS:
-            x = obs[k] if k == "global" else obs[k][obs[valid[k]].astype(bool)]
-            self.register_buffer(f"scale_{k}", torch.tensor(1 / np.maximum(x.std(0), 0.05)))
+            std = (obs[k] if k == "global" else obs[k][obs[valid[k]].astype(bool)]).std(0)
+            scale = np.where(std > 1e-6, 1 / np.maximum(std, 1e-6), 1.0).astype(np.float32)
+            self.register_buffer(f"scale_{k}", torch.from_numpy(scale))
         self.ctx = nn.Sequential(
             nn.Linear(width["global"] + width["robots"], h), nn.Tanh(), nn.Linear(h, h), nn.Tanh()
         )

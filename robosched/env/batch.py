@@ -96,7 +96,8 @@ class BatchObserver:
         self._rem = np.zeros((MT, n, K), np.int64)  # task-major, see the module docstring
         self._eff = np.zeros((MT, n, K))  # max(effective need, 0) / UNIT
         self._ego = np.zeros(n, np.intp)
-        self._time = np.zeros(n)
+        #: each env's clock (read it)
+        self.time = np.zeros(n)
         self._done = np.zeros(n)  # fraction of tasks done
         self._tmp = np.zeros((n, MR))
         # index helpers
@@ -186,7 +187,7 @@ class BatchObserver:
         self._task_rows([i] * T, list(range(T)))
         self._ego[i] = ego
         self.robots[i, ego, 2 * K + 10] = 1.0
-        self._time[i] = s.time
+        self.time[i] = s.time
         self._done[i] = s.tasks_done / T
 
     # -- after a step of every env --------------------------------------------------------------
@@ -270,7 +271,7 @@ class BatchObserver:
         rf[self._robot_base + ego, c] = 1.0
         self._ego = ego
         clock = np.array([(s.time, s.tasks_done) for s in states])
-        self._time[:] = clock[:, 0]
+        self.time[:] = clock[:, 0]
         np.divide(clock[:, 1], self._T, out=self._done)
 
     def refresh(self) -> None:
@@ -278,7 +279,7 @@ class BatchObserver:
         (call after :meth:`update` and any :meth:`load`)."""
         n, K, MR, MD, MN = self.n, self.K, self.MR, self.MD, self.MN
         E = self._envs
-        t = self._time
+        t = self.time
         clock = np.minimum(np.maximum(t / self.params.t_max, 0.0), 1.0)
         ego = self._ego
         at = self._at.reshape(n, MR)

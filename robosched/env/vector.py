@@ -163,6 +163,9 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._rngs: list[np.random.Generator | None] = [None] * n
         self._eps: list[_Episode | None] = [None] * n
         self._robots = [0] * n  # the deciding robot (or the last one, at the end)
+        self._num_tasks = np.zeros(n, dtype=np.int64)
+        self._seeds = np.zeros(n, dtype=np.int64)
+        self._results: dict[int, Any] = {}  # the results of the episodes that just ended
         self._pending: list[list[int]] = [[] for _ in range(n)]
         self._mask_bytes = [b""] * n
         self._mask_len = (self.num_actions + 7) // 8
@@ -263,7 +266,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 nothing = np.zeros(self.num_actions, dtype=bool)
                 final_obs[i] = ob.observe(self._robots[i], nothing)
                 info = self._info(i, invalid=False, mask=nothing)
-                info["episode"] = ep.sim.result().to_dict()
+                info["episode"] = self._results.pop(i).to_dict()
                 final_info = self._add_info(final_info, info, i)
                 self._start(i)
             mask = np.zeros(n, dtype=bool)
@@ -327,7 +330,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 res = s.reserve[r]
                 pend[r] = -1 if res is None else res[0]
                 if nxt is None:
-                    result = eps[i].sim.result()
+                    result = self._results[i] = eps[i].sim.result()
                     reward += -result.makespan if result.success else -t_max
                     ended.append(i)
                 else:
@@ -398,6 +401,8 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._eps[i] = ep
         self._robots[i] = robot
         self._pending[i] = ep.pending
+        self._num_tasks[i] = ep.tasks
+        self._seeds[i] = ep.ob.seed
         self._mask_bytes[i] = self._mask_of(ep, ep.state.mask)  # type: ignore[arg-type]
         self._batch.load(i, ep.ob, robot, tables=not same)
 
@@ -531,10 +536,10 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         eps: list[_Episode] = self._eps  # type: ignore[assignment]
         infos: dict[str, Any] = {
             "robot": np.array(self._robots, dtype=np.int64),
-            "time": np.array([ep.state.time for ep in eps], dtype=np.float64),
+            "time": self._batch.time.copy(),
             "tasks_done": np.array([ep.state.tasks_done for ep in eps], dtype=np.int64),
-            "num_tasks": np.array([ep.tasks for ep in eps], dtype=np.int64),
-            "instance_seed": np.array([ep.ob.seed for ep in eps], dtype=np.int64),
+            "num_tasks": self._num_tasks.copy(),
+            "instance_seed": self._seeds.copy(),
             "action_mask": self._mask.astype(bool),
             "invalid_action": invalid.copy(),
         }
