@@ -100,6 +100,7 @@ class BatchObserver:
         self.time = np.zeros(n)
         self._done = np.zeros(n)  # fraction of tasks done
         self._tmp = np.zeros((n, MR))
+        self._frac = np.zeros((n, MR))  # the share of its move a robot has done (finite)
         # index helpers
         self._envs = np.arange(n)
         self._robot_base = self._envs * MR
@@ -291,25 +292,26 @@ class BatchObserver:
         dx, dy = flat[idx], flat[idx + MN]  # the robots' nodes, (n, MR) each
         robots = self.robots
         c = 2 * K
-        robots[:, :, c] = dx
-        robots[:, :, c + 1] = dy
         robots[:, :, c + 2] = dx
         robots[:, :, c + 3] = dy
         busy = self._busy.reshape(n, MR)
-        moving = (self._origin.reshape(n, MR) != at) & (busy > (t + _EPS)[:, None])
+        origin = self._origin.reshape(n, MR)
+        moving = (origin != at) & (busy > (t + _EPS)[:, None])
         robots[:, :, c + 4] = moving
-        fm = np.flatnonzero(moving)
-        if fm.size:  # where a moving robot is now, interpolated
-            env = self._robot_env[fm]
-            base = self._node_base[env]
-            a, o, e = base + self._at[fm], base + self._origin[fm], base + p[env]
-            depart, until = self._depart[fm], self._busy[fm]
-            f = np.minimum(np.maximum((t[env] - depart) / (until - depart), 0), 1)
-            rf = self._robots_f
-            for col, xy in ((c, self._x), (c + 1, self._y)):
+        if moving.any():  # where a moving robot is now, interpolated (most robots move)
+            depart = self._depart.reshape(n, MR)
+            f = np.divide(t[:, None] - depart, busy - depart, out=self._frac, where=moving)
+            np.minimum(np.maximum(f, 0, out=f), 1, out=f)
+            nb = self._node_base[:, None]
+            a, o, e = nb + at, nb + origin, self._node_base + p
+            for col, xy, node in ((c, self._x, dx), (c + 1, self._y, dy)):
                 start = xy[o]
-                pos = start + f * (xy[a] - start) - xy[e]
-                rf[fm, col] = np.minimum(np.maximum(pos, -1.0), 1.0)
+                pos = start + f * (xy[a] - start) - xy[e][:, None]
+                np.minimum(np.maximum(pos, -1.0, out=pos), 1.0, out=pos)
+                robots[:, :, col] = np.where(moving, pos, node)
+        else:
+            robots[:, :, c] = dx
+            robots[:, :, c + 1] = dy
         left = np.subtract(busy, t[:, None], out=self._tmp)
         np.maximum(left, 0.0, out=left)
         np.multiply(left, 1.0 / self.params.t_max, out=left)
