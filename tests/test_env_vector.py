@@ -27,6 +27,7 @@ from robosched.env import ENV_ID, RoboschedEnv, RoboschedVectorEnv  # noqa: E402
 from robosched.errors import InvalidActionError, SimulationError  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402
 from robosched.instance import Instance  # noqa: E402
+from robosched.sim import Params  # noqa: E402
 from tests.strategies import small_instances  # noqa: E402
 
 
@@ -118,6 +119,8 @@ def _lockstep(
         (3, 1200, {"tier": None}),  # the training ranges: sizes differ, rows are padded
         (2, 1400, {"tier": 3, "ltl": True, "invalid_action": "raise"}),
         (3, 900, {"instance": COMPLETION_ORDER}),
+        (3, 900, {"tier": 1, "params": Params(load_time=0.0, unload_time=0.0)}),
+        (3, 600, {"tier": 2, "params": Params(load_time=0.0), "skip_forced": True}),
         (2, 900, {"instance": _one_type(generate_instance(tier_seeds()[0], tier=2))}),
         (3, 700, {"instance": generate_instance(tier_seeds()[0], tier=2, ltl=True)}),
         (
@@ -138,6 +141,8 @@ def _lockstep(
         "training-ranges",
         "raise",
         "completion-order",
+        "instant-load",
+        "instant-load-skip-forced",
         "one-type",
         "fixed",
         "padded",

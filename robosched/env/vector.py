@@ -16,7 +16,7 @@ from robosched.env.observation import Observer
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import generate_instance, tier_key
 from robosched.instance import Instance
-from robosched.sim import LOAD, MOVE, UNLOAD, Action, EpisodeState, Mask, Params, Simulator
+from robosched.sim import BUSY, LOAD, MOVE, UNLOAD, Action, EpisodeState, Mask, Params, Simulator
 
 __all__ = ["RoboschedVectorEnv"]
 
@@ -314,21 +314,27 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 ai.append(i)
                 ar.append(r)
                 op, arg = act  # type: ignore[misc]
+                res = s.reserve[r]
+                pend[r] = -1 if res is None else res[0]
                 if op == MOVE:
-                    if arg >= nd:  # cargo it carries there is taken off the task's need
+                    if res is not None:  # the cargo it carries is taken off the task's need
                         ti.append(i)
                         tr.append(arg - nd)
-                    else:  # a zero-length move would drop its cargo there at once
+                    elif arg < nd and (skip_forced or s.status[r] != BUSY):
+                        # it arrived (at once, or during the forced decisions that follow) and
+                        # returned its cargo there
                         di.append(i)
                         dr.append(arg)
                 elif p >= nd:  # an UNLOAD at a task
                     ti.append(i)
                     tr.append(p - nd)
-                if p < nd:  # a LOAD or UNLOAD here, or the drop-off of its arrival here
+                else:  # a LOAD or UNLOAD at a depot
                     di.append(i)
                     dr.append(p)
-                res = s.reserve[r]
-                pend[r] = -1 if res is None else res[0]
+                if skip_forced and p < nd and op == MOVE:
+                    # it may have arrived here with cargo earlier in this step, unseen
+                    di.append(i)
+                    dr.append(p)
                 if nxt is None:
                     result = self._results[i] = eps[i].sim.result()
                     reward += -result.makespan if result.success else -t_max
