@@ -2,14 +2,17 @@
 
 Metrics per command, averaged over the split:
 
-- ``parse_ok``: the translator returned clauses (no error, no unparsable answer);
-- ``schema_ok``: they are valid clause objects with ids inside the environment;
-- ``exact``: canonical JSON equal to the reference (sorted keys, compact; order matters);
+- ``parse_ok``: the translator read every statement (no error, no unparsable answer);
+- ``schema_ok``: that, and the clauses are valid clause objects with ids inside the environment;
+- ``exact``: canonical JSON equal to the reference (sorted keys, compact; order matters). The
+  clauses are those of the message reading (:func:`nl2ltl.discourse.read_message`): a statement
+  the translator refuses is left out and the others still count;
 - ``order_invariant``: the same multiset of clauses;
 - ``semantic``: the conjunction of the predicted clauses is equivalent to the reference's,
   decided by ltlshield (the same rules, however written);
-- latency p50 / p95 / mean per command, in milliseconds (wall time of ``translate``, or of
-  ``translate_with_confidence`` for a tagger translator: the same work);
+- latency p50 / p95 / mean per command, in milliseconds (wall time of ``read_message``, which
+  splits the message, classifies its statements and runs the translator once per rule
+  statement, on the statements up to it);
 - for a tagger translator, ``unsure_commands``: the share of commands whose confidence is below
   :data:`nl2ltl.translate.UNSURE_BELOW` (where ``nl2ltl translate`` asks for a second look),
   and ``unsure_errors``: the share of the errors among them;
@@ -18,8 +21,8 @@ Metrics per command, averaged over the split:
   the kind ``"not a rule"``: rules read into text that states none).
 
 Splits: ``simple`` and ``hard`` are the corpus's test splits (``nl2ltl.corpus``, seed 0, the
-paper's sizes); ``operator``, ``blind`` and ``blind2`` the hand-written commands in
-``nl2ltl/data/`` (a development set and two blind ones, see docs/nl2ltl.md); or any JSONL
+paper's sizes); ``operator``, ``blind``, ``blind2`` and ``blind3`` the hand-written commands in
+``nl2ltl/data/`` (a development set and three blind ones, see docs/nl2ltl.md); or any JSONL
 file in the paper's chat format. Writes ``summary.json`` and ``errors.jsonl`` (every command
 not matched exactly) to ``--out``.
 """
@@ -41,10 +44,10 @@ import numpy as np
 from ltlshield.classify import equivalent
 from ltlshield.clauses import clause_from_dict
 from ltlshield.normal import conjunction
+from nl2ltl.discourse import read_message
 from nl2ltl.schema import (
     AnswerError,
     NL2LTLError,
-    TranslationError,
     canonical_json,
     check_clauses,
     parse_user_message,
@@ -54,15 +57,14 @@ from nl2ltl.translate import (
     TaggerTranslator,
     Translator,
     get_translator,
-    translate_with_confidence,
 )
 
 __all__ = ["evaluate", "load_split", "main", "semantic_match"]
 
 
 def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
-    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind``, ``blind2`` or a JSONL
-    file."""
+    """The rows of a split: ``simple``, ``hard``, ``operator``, ``blind``, ``blind2``, ``blind3``
+    or a JSONL file."""
     if name in ("simple", "hard"):
         from nl2ltl.corpus import test_split
 
@@ -71,6 +73,7 @@ def load_split(name: str, *, seed: int = 0) -> list[dict[str, Any]]:
         "operator": "operator_rules.jsonl",
         "blind": "operator_blind.jsonl",
         "blind2": "operator_blind2.jsonl",
+        "blind3": "operator_blind3.jsonl",
     }
     if name in files:
         path = Path(str(resources.files("nl2ltl") / "data" / files[name]))
@@ -115,44 +118,35 @@ def evaluate(
     for i, row in enumerate(rows):
         text, env = parse_user_message(row["messages"][1]["content"])
         reference = json.loads(row["messages"][2]["content"])
-        pred: list[dict[str, Any]] | None = None
-        problem = ""
-        unsure = None
         start = time.perf_counter()
-        try:
-            pred, confidence = translate_with_confidence(translator, text, env)
-            if confidence is not None:
-                unsure = confidence < UNSURE_BELOW
-        except AnswerError as err:
-            problem = f"unparsable answer: {err}"
-        except TranslationError as err:
-            problem = f"translation error: {err}"
+        reading = read_message(text, env, translator=translator)
         latencies.append(time.perf_counter() - start)
-        if unsure is not None:
-            counts["unsure"] += unsure
-        if pred is not None:
-            counts["parse_ok"] += 1
-            try:
-                check_clauses(pred, env)
-                counts["schema_ok"] += 1
-            except NL2LTLError as err:
-                problem = f"schema: {err}"
-            exact = canonical_json(pred) == canonical_json(reference)
-            unordered = Counter(canonical_json([c]) for c in pred) == Counter(
-                canonical_json([c]) for c in reference
-            )
-            semantic = not problem and semantic_match(pred, reference)
-            counts["exact"] += exact
-            counts["order_invariant"] += unordered
-            counts["semantic"] += semantic
-        else:
-            exact = False
+        pred = list(reading.clauses)
+        problem = ""
+        if reading.errors:
+            err = reading.errors[0].error
+            kind = "unparsable answer" if isinstance(err, AnswerError) else "translation error"
+            problem = f"{kind}: {err}"
+        unsure = None if reading.confidence is None else reading.confidence < UNSURE_BELOW
+        counts["unsure"] += bool(unsure)
+        counts["parse_ok"] += not reading.errors
+        try:
+            check_clauses(pred, env)
+            counts["schema_ok"] += not reading.errors
+        except NL2LTLError as err:
+            problem = f"schema: {err}"
+        exact = canonical_json(pred) == canonical_json(reference)
+        counts["exact"] += exact
+        counts["order_invariant"] += Counter(canonical_json([c]) for c in pred) == Counter(
+            canonical_json([c]) for c in reference
+        )
+        counts["semantic"] += not problem.startswith("schema") and semantic_match(pred, reference)
         if "kind" in row:
             k = kinds.setdefault(str(row["kind"]), Counter())
             k["commands"] += 1
             k["exact"] += exact
             ref = {canonical_json([c]) for c in reference}
-            k["with_extra_clause"] += any(canonical_json([c]) not in ref for c in pred or [])
+            k["with_extra_clause"] += any(canonical_json([c]) not in ref for c in pred)
         if not exact:
             errors.append(
                 {
@@ -209,7 +203,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         prog="python -m nl2ltl.training.evaluate", description=__doc__.splitlines()[0]
     )
     p.add_argument(
-        "--split", required=True, help="simple, hard, operator, blind, blind2 or a JSONL file"
+        "--split",
+        required=True,
+        help="simple, hard, operator, blind, blind2, blind3 or a JSONL file",
     )
     p.add_argument(
         "--translator",
