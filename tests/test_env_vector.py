@@ -177,12 +177,20 @@ def test_tier_4_episodes_match_the_single_envs(options: dict) -> None:
 @given(small_instances())
 def test_small_instances_with_any_clauses_match(inst) -> None:
     """Random small instances (one to three cargo types, padding on every axis, safety,
-    sequential and free LTL clauses) give the single envs' outputs."""
+    sequential and free LTL clauses, nodes that may coincide) give the single envs' outputs,
+    also with forced decisions skipped and loads that take no time."""
+    pad = {"max_robots": 5, "max_depots": 3, "max_tasks": 6}
     try:
-        RoboschedEnv(instance=inst, max_robots=5, max_depots=3, max_tasks=6).reset()
+        RoboschedEnv(instance=inst, **pad).reset()
     except SimulationError:
         assume(False)  # an instance whose episode ends before any decision
-    _lockstep(2, 60, instance=inst, max_robots=5, max_depots=3, max_tasks=6, invalid=0.1)
+    _lockstep(2, 60, instance=inst, invalid=0.1, **pad)
+    instant = {"skip_forced": True, "params": Params(load_time=0.0), **pad}
+    try:
+        RoboschedEnv(instance=inst, **instant).reset()
+    except SimulationError:
+        return  # every decision of the episode is forced
+    _lockstep(2, 40, instance=inst, **instant)
 
 
 def test_an_action_outside_the_mask_raises_before_any_env_steps() -> None:
