@@ -400,8 +400,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             else:
                 raise SimulationError(f"{MAX_REDRAWS} drawn instances all ended at once")
         assert ep is not None and robot is not None
-        ep.start()
-        ep.ob.start()
+        ep.start()  # (the observer's own caches are filled only for the final observation)
         if self.skip_forced:
             robot = self._apply_forced(ep, robot)
         self._eps[i] = ep
