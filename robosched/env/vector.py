@@ -490,7 +490,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         )
 
     def _mask_of(self, ep: _Episode, m: Mask) -> bytes:
-        """The flat padded mask of ``m`` as little-endian bit bytes."""
+        """The flat padded mask of ``m`` as little-endian bit bytes (``_advance`` inlines it)."""
         move = m.move
         nd = ep.depots
         md = self.max_depots
