@@ -123,8 +123,9 @@ Vector env
 
 Modules: :mod:`~robosched.env.environment` holds the env class (options, episodes, the flat
 action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, and the
-builder that reads the simulator's state), :mod:`~robosched.env.vector` the vector env and
-:mod:`~robosched.env.batch` its batched observations.
+builder that reads the simulator's state), :mod:`~robosched.env.vector` the vector env,
+:mod:`~robosched.env.batch` its batched observations and :mod:`~robosched.env.slots` one env's
+episode in it (with the flat actions and masks of its layout).
 
 The env is registered as ``"robosched/Logistics-v0"`` when this package is imported
 (``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it), with the vector

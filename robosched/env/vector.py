@@ -13,10 +13,11 @@ from gymnasium.vector.utils import batch_space
 from robosched.env.batch import BatchObserver
 from robosched.env.environment import MAX_REDRAWS, RoboschedEnv
 from robosched.env.observation import Observer
+from robosched.env.slots import Episode, action_table, forced, mask_bytes
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import generate_instance, tier_key
 from robosched.instance import Instance
-from robosched.sim import BUSY, LOAD, MOVE, UNLOAD, Action, EpisodeState, Mask, Params, Simulator
+from robosched.sim import BUSY, MOVE, Action, Mask, Params, Simulator
 
 __all__ = ["RoboschedVectorEnv"]
 
@@ -32,28 +33,6 @@ _INFO_KEYS = (
     "action_mask",
     "invalid_action",
 )
-
-
-class _Episode:
-    """One env's episode: its observer (simulator and tables), state and flat action table."""
-
-    __slots__ = ("actions", "depots", "fast", "ob", "pending", "sim", "state", "tasks")
-
-    def __init__(self, ob: Observer, actions: list[Action | None]) -> None:
-        self.ob = ob
-        self.sim = ob.sim
-        self.depots = ob.D
-        self.tasks = ob.T
-        self.actions = actions
-        self.start()
-
-    def start(self) -> None:
-        """The simulator has reset: a new state, nothing reserved."""
-        self.state: EpisodeState = self.sim.state
-        #: per robot, the task its move in progress took cargo off the need of (-1: none)
-        self.pending = [-1] * self.ob.R
-        #: what a step reads, in one tuple
-        self.fast = (self.state, self.sim.step, self.depots, self.tasks, self.pending, self.actions)
 
 
 class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
@@ -161,7 +140,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             params=self.params,
         )
         self._rngs: list[np.random.Generator | None] = [None] * n
-        self._eps: list[_Episode | None] = [None] * n
+        self._eps: list[Episode | None] = [None] * n
         self._robots = [0] * n  # the deciding robot (or the last one, at the end)
         self._num_tasks = np.zeros(n, dtype=np.int64)
         self._seeds = np.zeros(n, dtype=np.int64)
@@ -284,7 +263,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         """Step every env's simulator with its action (the allowed ones); record in ``touched``
         the robots that acted and the depot and task rows their actions may have changed.
         Returns the rewards and the envs whose episode ended."""
-        eps: list[_Episode] = self._eps  # type: ignore[assignment]
+        eps: list[Episode] = self._eps  # type: ignore[assignment]
         robots, masks = self._robots, self._mask_bytes
         ai, ar, di, dr, ti, tr = touched
         shaping, penalty, t_max = self.shaping, self.invalid_penalty, self.params.t_max
@@ -352,7 +331,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                     more += float(reward)
                 if nxt is None or not skip_forced:
                     break
-                act = _forced(s.mask)  # type: ignore[arg-type]
+                act = forced(s.mask)  # type: ignore[arg-type]
                 if act is None:
                     break
             if nxt is not None:
@@ -361,14 +340,14 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 if nd != md:
                     move = (move & ((1 << nd) - 1)) | ((move >> nd) << md)
                 bits = move | (m.load << mn) | (m.unload << unload_bit)
-                masks[i] = bits.to_bytes(nbytes, "little")
+                masks[i] = bits.to_bytes(nbytes, "little")  # slots.mask_bytes, inlined
             # the single env adds the forced decisions' rewards up first, then to the choice's
             rewards.append(total + more if skip_forced else total)
         return rewards, ended
 
     # -- episodes ----------------------------------------------------------------------------
 
-    def _episode(self, i: int) -> _Episode:
+    def _episode(self, i: int) -> Episode:
         ep = self._eps[i]
         if ep is None:
             raise SimulationError("no episode yet: call reset()")
@@ -408,10 +387,16 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._pending[i] = ep.pending
         self._num_tasks[i] = ep.tasks
         self._seeds[i] = ep.ob.seed
-        self._mask_bytes[i] = self._mask_of(ep, ep.state.mask)  # type: ignore[arg-type]
+        self._mask_bytes[i] = mask_bytes(
+            ep.state.mask,  # type: ignore[arg-type]
+            ep.depots,
+            max_depots=self.max_depots,
+            max_nodes=self.max_nodes,
+            num_types=self.num_types,
+        )
         self._batch.load(i, ep.ob, robot, tables=not same)
 
-    def _episode_of(self, inst: Instance) -> _Episode:
+    def _episode_of(self, inst: Instance) -> Episode:
         sim = Simulator(inst, params=self.params)
         ob = Observer(
             inst,
@@ -425,15 +410,21 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         key = (ob.D, ob.T)
         table = self._action_tables.get(key)
         if table is None:
-            table = self._action_tables[key] = self._action_table(ob.D, ob.T)
-        return _Episode(ob, table)
+            table = self._action_tables[key] = action_table(
+                ob.D,
+                ob.T,
+                max_depots=self.max_depots,
+                max_tasks=self.max_tasks,
+                num_types=self.num_types,
+            )
+        return Episode(ob, table)
 
-    def _apply_forced(self, ep: _Episode, robot: int) -> int:
+    def _apply_forced(self, ep: Episode, robot: int) -> int:
         """Apply the forced decisions at the start of an episode (their rewards are not the
         agent's, as in the single env's reset)."""
         s = ep.state
         while True:
-            act = _forced(s.mask)  # type: ignore[arg-type]
+            act = forced(s.mask)  # type: ignore[arg-type]
             if act is None:
                 return robot
             nxt = ep.sim.step(act)
@@ -445,23 +436,6 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             robot = nxt
 
     # -- actions -----------------------------------------------------------------------------
-
-    def _action_table(self, D: int, T: int) -> list[Action | None]:
-        """The simulator action of each flat index for an instance of ``D`` depots and ``T``
-        tasks (None for padding slots)."""
-        md, mn, K = self.max_depots, self.max_nodes, self.num_types
-        table: list[Action | None] = []
-        for i in range(self.num_actions):
-            if i < md:
-                table.append(Action(MOVE, i) if i < D else None)
-            elif i < mn:
-                t = i - md
-                table.append(Action(MOVE, D + t) if t < T else None)
-            elif i < mn + K:
-                table.append(Action(LOAD, i - mn))
-            else:
-                table.append(Action(UNLOAD))
-        return table
 
     def _actions(self, actions: Any) -> np.ndarray:
         a = np.asarray(actions)
@@ -488,16 +462,6 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             f"env {i}: action {a} is not allowed for robot {self._robots[i]} at time "
             f"{ep.sim.time:.4f}; allowed: {shown} (use envs.action_masks())"
         )
-
-    def _mask_of(self, ep: _Episode, m: Mask) -> bytes:
-        """The flat padded mask of ``m`` as little-endian bit bytes (``_advance`` inlines it)."""
-        move = m.move
-        nd = ep.depots
-        md = self.max_depots
-        if nd != md:
-            move = (move & ((1 << nd) - 1)) | ((move >> nd) << md)
-        flat = move | (m.load << self.max_nodes) | (int(m.unload) << (self.num_actions - 1))
-        return flat.to_bytes(self._mask_len, "little")
 
     def _unpack_masks(self) -> None:
         raw = np.frombuffer(b"".join(self._mask_bytes), np.uint8).reshape(self.num_envs, -1)
@@ -538,7 +502,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         """Every env's info, batched as Gymnasium's vector envs batch them (each key with its
         ``_key`` mask)."""
         n = self.num_envs
-        eps: list[_Episode] = self._eps  # type: ignore[assignment]
+        eps: list[Episode] = self._eps  # type: ignore[assignment]
         infos: dict[str, Any] = {
             "robot": np.array(self._robots, dtype=np.int64),
             "time": self._batch.time.copy(),
@@ -552,15 +516,3 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         for key in _INFO_KEYS:
             infos[f"_{key}"] = every.copy()
         return infos
-
-
-def _forced(m: Mask) -> Action | None:
-    """The only allowed action of ``m``, or None when there is a choice."""
-    count = int(m.unload) + m.load.bit_count() + m.move.bit_count()
-    if count != 1:
-        return None
-    if m.unload:
-        return Action(UNLOAD)
-    if m.load:
-        return Action(LOAD, m.load.bit_length() - 1)
-    return Action(MOVE, m.move.bit_length() - 1)
