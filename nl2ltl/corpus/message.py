@@ -15,8 +15,9 @@ The numbers of a unit are written with role "none" in the row's spans, since a s
 may stand for several ids ("robots 0 to 5") or for none of them (a corrected id); a row's
 ``meta["tagged"]`` gives what the tagger is to read instead.
 
-Every kind has train idioms and held-out ones (:data:`KINDS`, in :mod:`nl2ltl.corpus._kinds`; ``marker`` set): a held-out idiom
-never occurs in a train row, and its marker is a string no train row holds.
+Every kind has train idioms and held-out ones (:data:`KINDS`, in :mod:`nl2ltl.corpus._kinds`;
+``marker`` set): a held-out idiom never occurs in a train row, and its marker is a string no
+train row holds.
 """
 
 from __future__ import annotations
