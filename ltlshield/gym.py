@@ -225,7 +225,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._steps_taken = 0
         self._rng = np.random.default_rng()
         self._counters = Counters(self._shield.ids)
-        self._events: Sequence[EventLike] = ()
+        self._events: Sequence[EventLike] | None = ()  # None: not labelled (all settled)
         self._allowed = np.ones(len(self._actions), dtype=bool)  # the shield's answer per action
         self._blocked: dict[int, tuple[ClauseId, ...]] = {}  # by action index
         self._mask: np.ndarray | None = None  # action_masks(); None until reset
@@ -236,6 +236,10 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         # depend on the world too): label tuple -> (allowed, blocked, action_masks, info mask)
         self._memo: dict[tuple[Any, ...], _Masks] = {}
         self._memo_revision = -1
+        self._settled_revision = -1  # _settled()'s answer holds for this shield revision
+        self._settled_now = False
+        every = np.ones(len(self._actions), dtype=bool)
+        self._free: _Masks = (every, {}, *self._actions.masks(every))  # nothing blocked
         self._lookahead = (
             None
             if model is None
@@ -305,7 +309,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             index, replaced = self._replace(action, index)
         obs, reward, terminated, truncated, info = self.env.step(actions.env_action(index))
         if self._observe is None:
-            event = self._events[index]
+            event = "" if self._events is None else self._events[index]
         else:
             event = self._observe(self._unwrapped, obs, info)
         result = self._shield.step(event)
@@ -397,6 +401,12 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         """Label every action in the new state and compute the mask (or find it memoised: the
         same labels under the same shield revision have the same masks)."""
         self._mask = None
+        if not done and self._settled():
+            # every clause's verdict is final: no event can be blocked or change one, so no
+            # action is labelled (the step records the empty event)
+            self._events = None
+            self._allowed, self._blocked, self._mask, self._sample_mask = self._free
+            return
         self._events = events = self._label_all()
         key = None
         if self._lookahead is None and not done:
@@ -438,6 +448,20 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             if len(self._memo) >= _MEMO_MAX:
                 self._memo.clear()
             self._memo[key] = (self._allowed, self._blocked, self._mask, self._sample_mask)
+
+    def _settled(self) -> bool:
+        """Whether every clause's verdict is final (decided once per shield revision)."""
+        revision = self._shield.revision
+        if revision != self._settled_revision:
+            self._settled_revision = revision
+            verdicts = self._shield.verdicts().values()
+            self._settled_now = (
+                self._observe is None
+                and self._lookahead is None
+                and bool(verdicts)
+                and all(v.final for v in verdicts)
+            )
+        return self._settled_now
 
     def _all_blocked(self, allowed: np.ndarray) -> np.ndarray:
         actions = self._actions.actions
@@ -481,6 +505,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
                     f"the model offers no outcome for action {action} in world {world!r}; "
                     "a ShieldWrapper's model must answer every action of the action space"
                 )
+            assert self._events is not None  # a shield with a lookahead always labels
             label = self._events[i]
             if shield.successor(state, label) != shield.successor(state, answer.event):
                 raise WorldModelError(

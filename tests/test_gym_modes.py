@@ -367,3 +367,26 @@ def test_revision_changes_exactly_when_an_answer_may_change():
     r3 = shield.revision
     shield.reset()
     assert shield.revision != r3
+
+
+def test_once_every_verdict_is_final_no_action_is_labelled_and_none_is_blocked():
+    """After ``!b U a`` is met for good (a happened), no event can block or change anything:
+    the wrapper stops calling label, masks nothing, and records the empty event; before, it
+    labels every action at every step."""
+    calls = []
+
+    def counting(env, action):
+        calls.append(action)
+        return letter(env, action)
+
+    env = ShieldWrapper(LetterEnv(horizon=6), {"a-first": "!b U a"}, counting)
+    env.reset(seed=0)
+    assert len(calls) == 8 and not env.action_masks().all()  # b is blocked until a
+    env.step(1)  # a: the clause is permanently satisfied
+    assert env.shield.verdicts()["a-first"].final
+    labelled = len(calls)
+    for action in (2, 3, 0):
+        _, _, terminated, truncated, info = env.step(action)
+        assert info["action_mask"].all() and env.blocked() == {}
+    assert len(calls) == labelled
+    assert env.shield.steps == 4 and env.shield.violations == ()
