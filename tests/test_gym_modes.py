@@ -386,7 +386,7 @@ def test_once_every_verdict_is_final_no_action_is_labelled_and_none_is_blocked()
     assert env.shield.verdicts()["a-first"].final
     labelled = len(calls)
     for action in (2, 3, 0):
-        _, _, terminated, truncated, info = env.step(action)
+        *_, info = env.step(action)
         assert info["action_mask"].all() and env.blocked() == {}
     assert len(calls) == labelled
     assert env.shield.steps == 4 and env.shield.violations == ()
