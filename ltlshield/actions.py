@@ -109,7 +109,3 @@ class ActionSet:
         for part in parts[1:]:
             out = np.logical_and.outer(out, part)
         return out.reshape(-1)
-
-    def mask_size(self) -> int:
-        """The length of :meth:`sb3_mask`."""
-        return sum(self.shape)

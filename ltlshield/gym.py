@@ -235,9 +235,8 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         # the masks of the events labelled under one shield revision (no lookahead: its answers
         # depend on the world too): label tuple -> (allowed, blocked, action_masks, info mask)
         self._memo: dict[tuple[Any, ...], _Masks] = {}
-        self._memo_revision = -1
-        self._settled_revision = -1  # _settled()'s answer holds for this shield revision
-        self._settled_now = False
+        self._revision = -1  # the shield revision the memo and _settled were decided under
+        self._settled = False  # every clause's verdict is final (_all_final)
         every = np.ones(len(self._actions), dtype=bool)
         self._free: _Masks = (every, {}, *self._actions.masks(every))  # nothing blocked
         self._lookahead = (
@@ -401,31 +400,30 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         """Label every action in the new state and compute the mask (or find it memoised: the
         same labels under the same shield revision have the same masks)."""
         self._mask = None
-        if not done and self._settled():
+        revision = self._shield.revision
+        if revision != self._revision:  # answers may have changed: forget what was decided
+            self._revision = revision
+            self._memo.clear()
+            self._settled = self._all_final()
+        if self._settled and not done:
             # every clause's verdict is final: no event can be blocked or change one, so no
             # action is labelled (the step records the empty event)
             self._events = None
             self._allowed, self._blocked, self._mask, self._sample_mask = self._free
             return
         self._events = events = self._label_all()
-        key = None
+        key: tuple[Any, ...] | None = None
         if self._lookahead is None and not done:
+            key = tuple(events)
             try:
-                key = tuple(events)
-                hash(key)
-            except TypeError:  # labels as unhashable collections of atoms: no memo
-                key = None
-            else:
-                revision = self._shield.revision
-                if revision != self._memo_revision:
-                    self._memo.clear()
-                    self._memo_revision = revision
                 known = self._memo.get(key)
-                if known is not None:
-                    self._allowed, self._blocked, self._mask, self._sample_mask = known
-                    if self._blocked:
-                        self._counters.block(self._blocked.values())
-                    return
+            except TypeError:  # labels as unhashable collections of atoms: no memo
+                key = known = None
+            if known is not None:
+                self._allowed, self._blocked, self._mask, self._sample_mask = known
+                if self._blocked:
+                    self._counters.block(self._blocked.values())
+                return
         allowed = self._shield.mask(events)
         if self._lookahead is not None and not done:
             self._look_ahead(allowed)  # blocks more of allowed, in place
@@ -449,19 +447,16 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
                 self._memo.clear()
             self._memo[key] = (self._allowed, self._blocked, self._mask, self._sample_mask)
 
-    def _settled(self) -> bool:
-        """Whether every clause's verdict is final (decided once per shield revision)."""
-        revision = self._shield.revision
-        if revision != self._settled_revision:
-            self._settled_revision = revision
-            verdicts = self._shield.verdicts().values()
-            self._settled_now = (
-                self._observe is None
-                and self._lookahead is None
-                and bool(verdicts)
-                and all(v.final for v in verdicts)
-            )
-        return self._settled_now
+    def _all_final(self) -> bool:
+        """Whether every clause's verdict is final, so that no event can matter (never with an
+        ``observe`` function or a lookahead, whose events and answers the shield does not see)."""
+        verdicts = self._shield.verdicts().values()
+        return (
+            self._observe is None
+            and self._lookahead is None
+            and bool(verdicts)
+            and all(v.final for v in verdicts)
+        )
 
     def _all_blocked(self, allowed: np.ndarray) -> np.ndarray:
         actions = self._actions.actions
