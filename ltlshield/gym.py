@@ -49,6 +49,7 @@ from ltlshield.errors import (
 )
 from ltlshield.events import EventLike
 from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel, WorldModelError
+from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
 from ltlshield.shield import ClauseLike, Shield
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
@@ -184,10 +185,10 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._actions = ActionSet(env.action_space)
         self._unwrapped = env.unwrapped  # what labels see (looked up once: a chain of properties)
         _check_callbacks(label, labels, observe)
-        _check_choice("mode", mode, _MODES)
-        _check_choice("on_all_blocked", on_all_blocked, _ON_ALL_BLOCKED)
-        _check_choice("on_blocked_action", on_blocked_action, _ON_BLOCKED_ACTION)
-        _check_choice("info", info, _INFO)
+        check_choice("mode", mode, _MODES)
+        check_choice("on_all_blocked", on_all_blocked, _ON_ALL_BLOCKED)
+        check_choice("on_blocked_action", on_blocked_action, _ON_BLOCKED_ACTION)
+        check_choice("info", info, _INFO)
         space = env.action_space
         if on_all_blocked == "stay":
             if stay_action is None:
@@ -561,12 +562,6 @@ def _show(action: Any) -> Any:
     if isinstance(action, np.ndarray):
         return tuple(int(v) for v in action.tolist())
     return int(action)
-
-
-def _check_choice(name: str, value: Any, choices: tuple[str, ...]) -> None:
-    if value not in choices:
-        shown = ", ".join(f"'{c}'" for c in choices[:-1]) + f" or '{choices[-1]}'"
-        raise ValueError(f"{name} must be {shown}, got {value!r}")
 
 
 def _check_callbacks(label: Any, labels: Any, observe: Any) -> None:

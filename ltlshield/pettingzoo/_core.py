@@ -12,6 +12,7 @@ from gymnasium.spaces import Dict, Discrete, Space
 from ltlshield.counters import Counters, RuleCounts
 from ltlshield.errors import ShieldError
 from ltlshield.events import Event, EventLike, as_event
+from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
 from ltlshield.shield import ClauseLike, Shield
 
@@ -57,10 +58,7 @@ class Core:
         if labels is not None and not callable(labels):
             raise TypeError(f"labels must be callable as labels(env, agent), got {labels!r}")
         for name, value in options.items():
-            choices = _CHOICES[name]
-            if value not in choices:
-                shown = " or ".join(map(repr, choices))
-                raise ValueError(f"{name} must be {shown}, got {value!r}")
+            check_choice(name, value, _CHOICES[name])
         self.owner = owner
         self.shield = clauses if isinstance(clauses, Shield) else Shield(clauses)
         self.counters = Counters(self.shield.ids)
