@@ -48,7 +48,7 @@ from ltlshield.errors import (
     UnknownAtomWarning,
 )
 from ltlshield.events import EventLike
-from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel, WorldModelError
+from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel
 from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
 from ltlshield.shield import ClauseLike, Shield
@@ -143,7 +143,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
     Raises:
         TypeError: the action space is neither, or a callback is not callable.
         ValueError: an option has an unknown value, or ``stay_action`` does not fit.
-        WorldModelError: (in ``reset`` and ``step``) the model leaves out an action, answers
+        ~ltlshield.lookahead.WorldModelError: (in ``reset`` and ``step``) the model leaves out an action, answers
             one outside the action space, or gives an action another event than ``label``.
     """
 
@@ -483,33 +483,14 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
 
     def _look_ahead(self, mask: np.ndarray) -> None:
         """Clear ``mask[i]`` where the lookahead blocks action i (the shield allowing it)."""
-        look = self._lookahead
-        assert look is not None  # the caller checks
-        model = self._model
+        look, model = self._lookahead, self._model
+        assert look is not None and self._events is not None  # the caller checks; it labels
         if isinstance(model, WorldModel):
             assert model.world_of is not None  # checked in __init__
             world = model.world_of(self._unwrapped)
         else:
             world = self.env  # EnvCopies: copies of the env this wrapper wraps
-        shield = self._shield
-        state = shield.state
-        answers = {a.action: a for a in look.decide(world, state=state)}
-        for i, action in enumerate(self._actions.actions):
-            answer = answers.get(action)
-            if answer is None:
-                raise WorldModelError(
-                    f"the model offers no outcome for action {action} in world {world!r}; "
-                    "a ShieldWrapper's model must answer every action of the action space"
-                )
-            assert self._events is not None  # a shield with a lookahead always labels
-            label = self._events[i]
-            if shield.successor(state, label) != shield.successor(state, answer.event):
-                raise WorldModelError(
-                    f"the model and label disagree about action {action}: the model says "
-                    f"{answer.event!r}, label says {label!r}; make them agree"
-                )
-            if not answer.allowed:
-                mask[i] = False
+        mask &= look.mask_labelled(world, self._events)
 
     def _info(
         self,

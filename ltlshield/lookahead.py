@@ -60,7 +60,7 @@ the :class:`Lookahead` (at most ``cache_size`` entries, then it starts over).
 from __future__ import annotations
 
 import copy
-from collections.abc import Callable, Hashable, Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Final
 
@@ -306,6 +306,34 @@ class Lookahead:
         out = np.zeros(len(self._actions), dtype=bool)
         for answer in self.decide(world, state=state):
             out[self._index[answer.action]] = answer.allowed
+        return out
+
+    def mask_labelled(self, world: Any, labels: Sequence[EventLike]) -> np.ndarray:
+        """:meth:`mask` for a caller that labels the actions itself (a wrapper's ``label``):
+        ``labels[i]`` is its event for the i-th declared action, from the shield's current
+        state.
+
+        Raises:
+            WorldModelError: the model offers no outcome for some declared action, or its
+                event for one leads the shield elsewhere than the label's.
+        """
+        shield = self._shield
+        state = shield.state
+        answers = {a.action: a for a in self.decide(world, state=state)}
+        out = np.zeros(len(self._actions), dtype=bool)
+        for i, (action, label) in enumerate(zip(self._actions, labels, strict=True)):
+            answer = answers.get(action)
+            if answer is None:
+                raise WorldModelError(
+                    f"the model offers no outcome for action {action} in world {world!r}; "
+                    "a ShieldWrapper's model must answer every action of the action space"
+                )
+            if shield.successor(state, label) != shield.successor(state, answer.event):
+                raise WorldModelError(
+                    f"the model and label disagree about action {action}: the model says "
+                    f"{answer.event!r}, label says {label!r}; make them agree"
+                )
+            out[i] = answer.allowed
         return out
 
     # -- search -----------------------------------------------------------------------------
