@@ -143,8 +143,9 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
     Raises:
         TypeError: the action space is neither, or a callback is not callable.
         ValueError: an option has an unknown value, or ``stay_action`` does not fit.
-        ~ltlshield.lookahead.WorldModelError: (in ``reset`` and ``step``) the model leaves out an action, answers
-            one outside the action space, or gives an action another event than ``label``.
+        ~ltlshield.lookahead.WorldModelError: (in ``reset`` and ``step``) the model leaves out
+            an action, answers one outside the action space, or gives an action another event
+            than ``label``.
     """
 
     def __init__(
