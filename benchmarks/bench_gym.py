@@ -28,11 +28,24 @@ where one differs; and after it, that the episode ends where the recording's did
 What is timed is ``env.step`` alone (not ``reset``, nor the checks), in CPU nanoseconds of the
 process (``time.process_time_ns``), summed over ``--steps`` steps per setting and repeat. The
 settings take turns in rounds of ``--chunk`` steps (bare, hand, label, labels, full, bare, ...),
-so a busy spell of the machine touches them all. The table gives, per setting, the median over
-``--repeats`` of the microseconds per step; the overhead over ``bare`` (the median over repeats
-of the difference within a repeat); and the ratio of that overhead to the hand mask's (the goal
-for ``labels``: at most 1.5). The timer's own cost per step is printed; it is in every setting's
-microseconds and cancels in the overheads. ``profile_gym.py`` shows where the wrapper's time goes.
+so a busy spell of the machine touches them all. Every setting's environment is
+``InnerClock(gymnasium.make(...))`` under its wrapper (``bare``: alone), which also times
+MiniGrid's own step inside each step.
+
+The table gives, per setting, the median over ``--repeats`` of the microseconds per step, and
+two measures of what the setting adds to ``bare``, each with its ratio to the hand mask's (the
+goal for ``labels``: at most 1.5):
+
+* *own work*: the step's time minus MiniGrid's step inside it, less the same for ``bare`` (what
+  the clock layer itself costs), the median over repeats. This is the work the wrapper does, free
+  of MiniGrid's variance; it leaves out any slowing of MiniGrid's own step by the wrapper's use
+  of the caches. The goal is judged on it.
+* *difference*: the step's time minus ``bare``'s (the median over repeats of the difference
+  within a repeat). It includes that slowing too, but it is the difference of two numbers near
+  100 us whose spread on a shared machine is several microseconds, as large as the overheads.
+
+The timer's own cost per reading is printed; it cancels in both measures.
+``profile_gym.py`` shows where the wrapper's time goes.
 
 Run:  python benchmarks/bench_gym.py [--steps 3000] [--repeats 5] [--json PATH]
 (needs the ``dev`` extra's minigrid)
@@ -141,17 +154,18 @@ class HandMask(gymnasium.Wrapper):
     def __init__(self, env: gymnasium.Env) -> None:
         super().__init__(env)
         self._mask = np.ones(N_ACTIONS, dtype=np.int8)
+        self._base = env.unwrapped  # looked up once, as ShieldWrapper does
 
     def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
         self.restart()
-        self._mask = mask = self.compute(self.env.unwrapped)
+        self._mask = mask = self.compute(self._base)
         info["action_mask"] = mask
         return obs, info
 
     def step(self, action: Any) -> tuple[Any, Any, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
-        env = self.env.unwrapped
+        env = self._base
         self.observe(env)
         self._mask = mask = self.compute(env)
         info["action_mask"] = mask
@@ -235,8 +249,23 @@ CASES = (
 )
 
 
+class InnerClock(gymnasium.Wrapper):
+    """Times the step of the environment it wraps (MiniGrid's, below every setting's wrapper)."""
+
+    def __init__(self, env: gymnasium.Env) -> None:
+        super().__init__(env)
+        self.ns = 0
+
+    def step(self, action: Any) -> tuple[Any, Any, bool, bool, dict[str, Any]]:
+        clock = time.process_time_ns
+        t0 = clock()
+        out = self.env.step(action)
+        self.ns += clock() - t0
+        return out
+
+
 def make(case: Case, setting: str) -> gymnasium.Env:
-    env = gymnasium.make(case.env_id)
+    env = InnerClock(gymnasium.make(case.env_id))
     if setting == "bare":
         return env
     if setting == "hand":
@@ -293,7 +322,12 @@ class Replay:
     def __init__(self, case: Case, setting: str, env: gymnasium.Env, stream: Stream) -> None:
         self.case, self.setting, self.env, self.stream = case, setting, env, stream
         self.masked = setting != "bare"
-        self.ns = 0
+        self.ns = 0  # in env.step
+        inner = env
+        while not isinstance(inner, InnerClock):
+            inner = inner.env  # type: ignore[attr-defined]
+        self.clock = inner
+        self.inner_ns0 = inner.ns  # its count when this replay began
         self.done = 0
         self.episode = 0
         _, self.info = env.reset(seed=stream.seed)
@@ -345,6 +379,7 @@ def bench(case: Case, *, steps: int, repeats: int, chunk: int, seed: int) -> dic
     for s, env in envs.items():  # first-step checks, caches
         Replay(case, s, env, warm).advance(len(warm.actions))
     us: dict[str, list[float]] = {s: [] for s in SETTINGS}
+    own: dict[str, list[float]] = {s: [] for s in SETTINGS}  # us/step outside MiniGrid's step
     blocking, episodes = 0, 0
     for repeat in range(repeats):
         stream = record(case, steps=steps, seed=seed + 100_000 * repeat)
@@ -354,17 +389,25 @@ def bench(case: Case, *, steps: int, repeats: int, chunk: int, seed: int) -> dic
                 r.advance(chunk)
         for r in replays:
             us[r.setting].append(r.ns / steps / 1000)
+            own[r.setting].append((r.ns - (r.clock.ns - r.inner_ns0)) / steps / 1000)
         blocking += stream.blocking
         episodes += len(stream.ends)
     rows = {}
-    hand_over = statistics.median(h - b for h, b in zip(us["hand"], us["bare"], strict=True))
+
+    def added(times: dict[str, list[float]], s: str) -> float:
+        return statistics.median(x - b for x, b in zip(times[s], times["bare"], strict=True))
+
+    hand_over, hand_own = added(us, "hand"), added(own, "hand")
     for s in SETTINGS:
-        over = statistics.median(x - b for x, b in zip(us[s], us["bare"], strict=True))
+        over, work = added(us, s), added(own, s)
         rows[s] = {
             "us_per_step": statistics.median(us[s]),
+            "own_us": None if s == "bare" else work,
+            "own_ratio_to_hand": None if s == "bare" or hand_own <= 0 else work / hand_own,
             "overhead_us": None if s == "bare" else over,
             "ratio_to_hand": None if s == "bare" or hand_over <= 0 else over / hand_over,
             "runs_us": us[s],
+            "runs_own_us": own[s],
         }
     for env in envs.values():
         env.close()
@@ -381,14 +424,23 @@ def bench(case: Case, *, steps: int, repeats: int, chunk: int, seed: int) -> dic
 
 def table(results: dict[str, dict[str, Any]]) -> str:
     lines = [
-        "| env | setting | us/step | overhead us/step | overhead / hand's |",
-        "|---|---|---|---|---|",
+        "| env | setting | us/step | own work us/step | / hand's | difference us/step | / hand's |",
+        "|---|---|---:|---:|---:|---:|---:|",
     ]
+
+    def show(value: float | None, digits: int) -> str:
+        return "" if value is None else f"{value:.{digits}f}"
+
     for name, res in results.items():
         for s, row in res["settings"].items():
-            over = "" if row["overhead_us"] is None else f"{row['overhead_us']:.1f}"
-            ratio = "" if row["ratio_to_hand"] is None else f"{row['ratio_to_hand']:.2f}"
-            lines.append(f"| {name} | {s} | {row['us_per_step']:.1f} | {over} | {ratio} |")
+            cells = (
+                f"{row['us_per_step']:.1f}",
+                show(row["own_us"], 1),
+                show(row["own_ratio_to_hand"], 2),
+                show(row["overhead_us"], 1),
+                show(row["ratio_to_hand"], 2),
+            )
+            lines.append(f"| {name} | {s} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -418,7 +470,8 @@ def main(argv: list[str] | None = None) -> int:
                 return 1
     print(
         f"CPU time (process_time_ns) in env.step, {args.steps} steps per setting, median of "
-        f"{args.repeats} repeats; the timer adds {timer / 1000:.2f} us to every setting's us/step"
+        f"{args.repeats} repeats; one timer reading costs {timer / 1000:.2f} us (it cancels in "
+        "both measures of what a setting adds)"
     )
     for name, res in results.items():
         print(
@@ -431,12 +484,14 @@ def main(argv: list[str] | None = None) -> int:
     print(table(results))
     print()
     for name, res in results.items():
-        ratio = res["settings"]["labels"]["ratio_to_hand"]
-        shown = "n/a (the hand mask's overhead is not above 0)" if ratio is None else f"{ratio:.2f}"
+        labels = res["settings"]["labels"]
+        ratio, diff = labels["own_ratio_to_hand"], labels["ratio_to_hand"]
+        shown = "n/a (the hand mask's own work is not above 0)" if ratio is None else f"{ratio:.2f}"
         met = ratio is not None and ratio <= GOAL
         print(
-            f"{name}: labels overhead / hand's {shown}, goal <= {GOAL}: "
+            f"{name}: labels' own work / hand's {shown}, goal <= {GOAL}: "
             + ("met" if met else "not met")
+            + ("" if diff is None else f" (difference of step times / hand's: {diff:.2f})")
         )
     if args.json:
         payload = {

@@ -3,13 +3,13 @@
 Two views of the same replayed steps (``bench_gym.py``'s recorded random masked actions):
 
 * ``--hooks`` (the default): timers around the wrapper's main pieces only (the inner env's step,
-  ``_update``, ``_label_all``, ``Shield.mask``, ``Shield.check``, ``Counters.block``,
-  ``ActionSet.masks``, ``Shield.step``, ``ActionSet.find``, ``_info``), in wall nanoseconds
-  (``time.perf_counter_ns``), each piece's mean microseconds per step. A piece's time includes
-  the pieces it calls (indented below it); "own lines" is what is left of its parent. The hooks
-  cost what one empty hooked call costs (printed), once per piece and call. The pieces run as
-  they do in a real loop, right after MiniGrid's step, which leaves the caches cold: each takes
-  two to three times what it takes in a tight ``timeit`` loop.
+  ``LabelledMasks.update``, its ``_label_all``, ``Shield.mask``, ``Shield.check``,
+  ``Counters.block``, ``ActionSet.masks``, ``Shield.step``, ``ActionSet.find``, ``_info``), in wall
+  nanoseconds (``time.perf_counter_ns``), each piece's mean microseconds per step. A piece's time
+  includes the pieces it calls (indented below it); "own lines" is what is left of its parent. The
+  hooks cost what one empty hooked call costs (printed), once per piece and call. The pieces run as
+  they do in a real loop, right after MiniGrid's step, which leaves the caches cold: each takes two
+  to three times what it takes in a tight ``timeit`` loop.
 * ``--cprofile``: cProfile over the same steps, the wrapper's calls (not MiniGrid's) by total
   time. cProfile hooks every call, so MiniGrid's several hundred calls a step and the wrapper's
   few dozen are all inflated; read the shares, not the microseconds.
@@ -33,6 +33,7 @@ import gymnasium
 import ltlshield.gym as lgym
 from ltlshield.actions import ActionSet
 from ltlshield.counters import Counters
+from ltlshield.masking import LabelledMasks
 from ltlshield.shield import Shield
 
 # (owner, attribute, parent): the parent's time includes the piece's; None: the inner env's step
@@ -41,12 +42,12 @@ PIECES: tuple[tuple[Any, str, str | None], ...] = (
     (None, "inner env.step", "ShieldWrapper.step"),
     (ActionSet, "find", "ShieldWrapper.step"),
     (Shield, "step", "ShieldWrapper.step"),
-    (lgym.ShieldWrapper, "_update", "ShieldWrapper.step"),
-    (lgym.ShieldWrapper, "_label_all", "ShieldWrapper._update"),
-    (Shield, "mask", "ShieldWrapper._update"),
-    (Shield, "check", "ShieldWrapper._update"),
-    (Counters, "block", "ShieldWrapper._update"),
-    (ActionSet, "masks", "ShieldWrapper._update"),
+    (LabelledMasks, "update", "ShieldWrapper.step"),
+    (LabelledMasks, "_label_all", "LabelledMasks.update"),
+    (Shield, "mask", "LabelledMasks.update"),
+    (Shield, "check", "LabelledMasks.update"),
+    (Counters, "block", "LabelledMasks.update"),
+    (ActionSet, "masks", "LabelledMasks.update"),
     (lgym.ShieldWrapper, "_info", "ShieldWrapper.step"),
 )
 TOP = "ShieldWrapper.step"
@@ -119,7 +120,7 @@ def hook_cost_ns(samples: int = 100_000) -> float:
 
 
 def make(case: bg.Case, setting: str, spent: Spent) -> lgym.ShieldWrapper:
-    env = Inner(gymnasium.make(case.env_id), spent)
+    env = Inner(bg.InnerClock(gymnasium.make(case.env_id)), spent)  # bg.Replay needs the clock
     if setting == "label":
         return lgym.ShieldWrapper(env, [case.rule], case.label)
     full = "full" if setting == "full" else "counts"

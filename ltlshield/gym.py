@@ -48,7 +48,8 @@ from ltlshield.errors import (
     UnknownAtomWarning,
 )
 from ltlshield.events import EventLike
-from ltlshield.lookahead import LOOKAHEAD, EnvCopies, Lookahead, WorldModel
+from ltlshield.lookahead import EnvCopies, Lookahead, WorldModel
+from ltlshield.masking import LabelledMasks
 from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
 from ltlshield.shield import ClauseLike, Shield
@@ -73,8 +74,6 @@ _ON_BLOCKED_ACTION = ("raise", "replace")
 _INFO = ("counts", "full")
 # The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
 _RNG_SALT = 0x5E1D
-_MEMO_MAX = 1024  # label tuples memoised per shield revision
-_Masks = tuple[np.ndarray, dict[int, tuple[ClauseId, ...]], np.ndarray, Any]
 
 
 class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
@@ -184,7 +183,6 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         )
         gymnasium.Wrapper.__init__(self, env)
         self._actions = ActionSet(env.action_space)
-        self._unwrapped = env.unwrapped  # what labels see (looked up once: a chain of properties)
         _check_callbacks(label, labels, observe)
         check_choice("mode", mode, _MODES)
         check_choice("on_all_blocked", on_all_blocked, _ON_ALL_BLOCKED)
@@ -215,37 +213,40 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             self._shield = clauses
         else:
             self._shield = Shield(clauses, vocabulary=vocabulary)
-        self._label = label
-        self._labels = labels
-        self._observe = observe
         self._monitor = mode == "monitor"
         self._full_info = info == "full"
-        self._on_all_blocked = on_all_blocked
-        self._stay = None if stay_action is None else self._actions.index(stay_action)
         self._on_blocked_action = on_blocked_action
+        self._observe = observe
         self._warn_unseen_after = warn_unseen_after
         self._steps_taken = 0
         self._rng = np.random.default_rng()
         self._counters = Counters(self._shield.ids)
-        self._events: Sequence[EventLike] | None = ()  # None: not labelled (all settled)
-        self._allowed = np.ones(len(self._actions), dtype=bool)  # the shield's answer per action
-        self._blocked: dict[int, tuple[ClauseId, ...]] = {}  # by action index
-        self._mask: np.ndarray | None = None  # action_masks(); None until reset
-        self._sample_mask: Any = None
-        self._ended: str | None = None  # "terminated" or "truncated" once the episode is over
-        self._model = model
-        # the masks of the events labelled under one shield revision (no lookahead: its answers
-        # depend on the world too): label tuple -> (allowed, blocked, action_masks, info mask)
-        self._memo: dict[tuple[Any, ...], _Masks] = {}
-        self._revision = -1  # the shield revision the memo and _settled were decided under
-        self._settled = False  # every clause's verdict is final (_all_final)
-        every = np.ones(len(self._actions), dtype=bool)
-        self._free: _Masks = (every, {}, *self._actions.masks(every))  # nothing blocked
+        # None while an episode runs; why step() may not be called otherwise
+        self._ended: str | None = "not reset"
+        self._unwrapped = env.unwrapped  # what observe sees (looked up once)
         self._lookahead = (
             None
             if model is None
             else Lookahead(self._shield, model, depth=lookahead, actions=self._actions.actions)
         )
+        self._masks = LabelledMasks(
+            self._shield,
+            self._actions,
+            self._counters,
+            env=env,
+            label=label,
+            labels=labels,
+            observed=observe is not None,
+            monitor=self._monitor,
+            on_all_blocked=on_all_blocked,
+            stay=None if stay_action is None else self._actions.index(stay_action),
+            lookahead=self._lookahead,
+            model=model,
+        )
+        self._started = False  # reset() has given the masks of a state
+        # Discrete: an int action's index is action - start (no call to ActionSet.find)
+        self._start = None if self._actions.multi else int(self._actions.start)
+        self._n = len(self._actions)
 
     @property
     def shield(self) -> Shield:
@@ -266,12 +267,14 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         """The mask MaskablePPO reads: a bool array over the actions (index ``i`` is action
         ``start + i``), true = allowed; for ``MultiDiscrete`` the per-dimension masks,
         concatenated. All true in monitor mode."""
-        return self._current_mask("action_masks").copy()
+        self._check_started("action_masks")
+        return self._masks.mask.copy()
 
     def blocked(self) -> dict[Any, tuple[ClauseId, ...]]:
         """Each action the shield blocks now -> the ids of the clauses that block it."""
-        self._current_mask("blocked")
-        return {self._actions.actions[i]: ids for i, ids in self._blocked.items()}
+        self._check_started("blocked")
+        actions = self._actions.actions
+        return {actions[i]: ids for i, ids in self._masks.blocked.items()}
 
     def counts(self) -> dict[str, dict[ClauseId, RuleCounts]]:
         """Per rule, what the wrapper did: ``{"episode": ..., "total": ...}``, each
@@ -288,54 +291,80 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._shield.reset()
         self._counters.set_ids(self._shield.ids)
         self._counters.end_episode()
+        self._started = False
+        self._masks.update(done=False)
+        self._started = True
         self._ended = None
-        self._update(done=False)
         return obs, self._info(info, None, ())
 
     def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
         """Step with ``action`` (or, enforcing, its replacement) and record the event it caused."""
-        if self._mask is None:
-            self._current_mask("step")  # raises
         if self._ended is not None:
-            raise ShieldError(
-                f"the episode was {self._ended} after step {self._shield.steps}; call reset() "
-                "before step()"
-            )
-        actions = self._actions
-        index = actions.find(action)
-        if index is None:
-            raise ValueError(f"action {action!r} is not in {self.action_space}")
-        replaced = None
-        if not self._monitor and not self._allowed[index]:
-            index, replaced = self._replace(action, index)
-        obs, reward, terminated, truncated, info = self.env.step(actions.env_action(index))
-        if self._observe is None:
-            event = "" if self._events is None else self._events[index]
+            self._refuse_step()
+        masks = self._masks
+        start = self._start
+        if type(action) is int and start is not None and 0 <= action - start < self._n:
+            index = action - start  # the common case: a plain int of a Discrete space
         else:
+            found = self._actions.find(action)
+            if found is None:
+                raise ValueError(f"action {action!r} is not in {self.action_space}")
+            index = found
+        replaced = None
+        if not self._monitor and not masks.allowed[index]:
+            index, replaced = self._replace(action, index)
+        obs, reward, terminated, truncated, info = self.env.step(
+            index + start if start is not None else self._actions.env_action(index)
+        )
+        if self._observe is not None:
             event = self._observe(self._unwrapped, obs, info)
+        else:
+            events = masks.events
+            event = "" if events is None else events[index]
         result = self._shield.step(event)
-        violated = result.violated + result.jointly
+        violated = result.violated + result.jointly if result.violated or result.jointly else ()
         if violated:
             self._counters.violate(violated)
         self._steps_taken += 1
         if self._steps_taken == self._warn_unseen_after:
             self._warn_unseen()
-        done = bool(terminated or truncated)
-        if done:
+        if terminated or truncated:
             self._ended = "terminated" if terminated else "truncated"
-        self._update(done=done)
-        out = self._info(info, replaced, violated)
-        if done:
+            self._update(done=True)
+            out = self._info(info, replaced, violated)
             out["shield"]["episode"] = self._counters.episode()
             out["shield"]["total"] = self._counters.total()
-        return obs, reward, terminated, truncated, out
+            return obs, reward, terminated, truncated, out
+        self._update(done=False)
+        return obs, reward, terminated, truncated, self._info(info, replaced, violated)
 
     # -- internals --------------------------------------------------------------------------
 
+    def _update(self, *, done: bool) -> None:
+        """The masks of the state the step led to (none to trust if labelling raised)."""
+        try:
+            self._masks.update(done=done)
+        except BaseException:
+            self._started = False
+            self._ended = "not reset"
+            raise
+
+    def _check_started(self, what: str) -> None:
+        if not self._started:
+            raise ShieldError(f"call reset() before {what}()")
+
+    def _refuse_step(self) -> None:
+        self._check_started("step")
+        raise ShieldError(
+            f"the episode was {self._ended} after step {self._shield.steps}; call reset() "
+            "before step()"
+        )
+
     def _replace(self, action: Any, index: int) -> tuple[int, tuple[Any, Any]]:
         """The allowed action to run in place of a blocked one (or raise)."""
-        blocked_by = self._blocked.get(index, ())
-        choices = np.flatnonzero(self._actions.in_box(self._current_mask("step")) & self._allowed)
+        masks = self._masks
+        blocked_by = masks.blocked.get(index, ())
+        choices = np.flatnonzero(self._actions.in_box(masks.mask) & masks.allowed)
         if self._on_blocked_action == "raise" or not choices.size:
             raise BlockedActionError(
                 f"action {_show(action)} is blocked by clauses {blocked_by}; "
@@ -362,146 +391,16 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
                     stacklevel=3,
                 )
 
-    def _current_mask(self, what: str) -> np.ndarray:
-        if self._mask is None:
-            raise ShieldError(f"call reset() before {what}()")
-        return self._mask
-
-    def _label_all(self) -> Sequence[EventLike]:
-        """The event of every action in the current state, from ``labels`` or ``label``."""
-        env = self._unwrapped
-        actions = self._actions.actions
-        if self._labels is not None:
-            try:
-                events = self._labels(env)
-            except Exception as err:
-                err.add_note(f"(raised by labels(env), labelling {self.action_space})")
-                raise
-            if len(events) != len(actions):
-                raise ValueError(
-                    f"labels(env) gave {len(events)} events for the {len(actions)} actions of "
-                    f"{self.action_space}; give one per action, in the space's order"
-                )
-            return events
-        label = self._label
-        assert label is not None  # one of the two is given (checked in __init__)
-        out = []
-        action = None
-        try:
-            for action in actions:
-                out.append(label(env, action))
-        except Exception as err:
-            err.add_note(
-                f"(raised by label(env, action) labelling action {action!r} of "
-                f"{self.action_space}, after step {self._shield.steps} of the episode)"
-            )
-            raise
-        return out
-
-    def _update(self, *, done: bool) -> None:
-        """Label every action in the new state and compute the mask (or find it memoised: the
-        same labels under the same shield revision have the same masks)."""
-        self._mask = None
-        revision = self._shield.revision
-        if revision != self._revision:  # answers may have changed: forget what was decided
-            self._revision = revision
-            self._memo.clear()
-            self._settled = self._all_final()
-        if self._settled and not done:
-            # every clause's verdict is final: no event can be blocked or change one, so no
-            # action is labelled (the step records the empty event)
-            self._events = None
-            self._allowed, self._blocked, self._mask, self._sample_mask = self._free
-            return
-        self._events = events = self._label_all()
-        key: tuple[Any, ...] | None = None
-        if self._lookahead is None and not done:
-            key = tuple(events)
-            try:
-                known = self._memo.get(key)
-            except TypeError:  # labels as unhashable collections of atoms: no memo
-                key = known = None
-            if known is not None:
-                self._allowed, self._blocked, self._mask, self._sample_mask = known
-                if self._blocked:
-                    self._counters.block(self._blocked.values())
-                return
-        allowed = self._shield.mask(events)
-        if self._lookahead is not None and not done:
-            self._look_ahead(allowed)  # blocks more of allowed, in place
-        blocked: dict[int, tuple[ClauseId, ...]] = {}
-        if not allowed.all():
-            check = self._shield.check
-            for i in np.flatnonzero(~allowed).tolist():
-                blocked[i] = check(events[i]).blocked_by or (LOOKAHEAD,)
-            if not done:  # no action is chosen at the state an episode ends in
-                self._counters.block(blocked.values())
-        self._blocked = blocked
-        self._allowed = allowed
-        if self._monitor:
-            allowed = np.ones_like(allowed)
-        elif not done and not allowed.any():
-            allowed = self._all_blocked(allowed)
-            key = None  # warned (or staying) at every such step: not memoised
-        self._mask, self._sample_mask = self._actions.masks(allowed)
-        if key is not None:
-            if len(self._memo) >= _MEMO_MAX:
-                self._memo.clear()
-            self._memo[key] = (self._allowed, self._blocked, self._mask, self._sample_mask)
-
-    def _all_final(self) -> bool:
-        """Whether every clause's verdict is final, so that no event can matter (never with an
-        ``observe`` function or a lookahead, whose events and answers the shield does not see)."""
-        verdicts = self._shield.verdicts().values()
-        return (
-            self._observe is None
-            and self._lookahead is None
-            and bool(verdicts)
-            and all(v.final for v in verdicts)
-        )
-
-    def _all_blocked(self, allowed: np.ndarray) -> np.ndarray:
-        actions = self._actions.actions
-        shown = ", ".join(f"{actions[i]} by {ids}" for i, ids in list(self._blocked.items())[:4])
-        message = (
-            f"all {len(allowed)} actions are blocked after step {self._shield.steps} "
-            f"({shown}{', ...' if len(allowed) > 4 else ''})"
-        )
-        if self._on_all_blocked == "raise":
-            raise AllActionsBlockedError(
-                message + "; allow one with on_all_blocked='stay' or 'warn'",
-                blocked={actions[i]: ids for i, ids in self._blocked.items()},
-            )
-        allowed = allowed.copy()
-        if self._on_all_blocked == "warn":
-            warnings.warn(message + "; allowing all", AllActionsBlockedWarning, stacklevel=4)
-            allowed[:] = True
-        else:
-            assert self._stay is not None  # checked in __init__
-            allowed[self._stay] = True
-        self._allowed = allowed
-        return allowed
-
-    def _look_ahead(self, mask: np.ndarray) -> None:
-        """Clear ``mask[i]`` where the lookahead blocks action i (the shield allowing it)."""
-        look, model = self._lookahead, self._model
-        assert look is not None and self._events is not None  # the caller checks; it labels
-        if isinstance(model, WorldModel):
-            assert model.world_of is not None  # checked in __init__
-            world = model.world_of(self._unwrapped)
-        else:
-            world = self.env  # EnvCopies: copies of the env this wrapper wraps
-        mask &= look.mask_labelled(world, self._events)
-
     def _info(
         self,
         info: dict[str, Any],
         replaced: tuple[Any, Any] | None,
         violated: tuple[ClauseId, ...],
     ) -> dict[str, Any]:
-        out = dict(info)
-        mask = self._sample_mask  # a copy: infos share no object (gymnasium's check_env)
-        out["action_mask"] = (
+        """The env's ``info`` with the shield's entries added (in place, as gymnasium's own
+        wrappers add theirs)."""
+        mask = self._masks.sample_mask  # a copy: infos share no object (gymnasium's check_env)
+        info["action_mask"] = (
             tuple(m.copy() for m in mask) if isinstance(mask, tuple) else mask.copy()
         )
         shield: dict[str, Any] = {"replaced": replaced, "violated": violated}
@@ -509,8 +408,8 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             shield["blocked"] = self.blocked()
             shield["violations"] = self._shield.violations
             shield["verdicts"] = self._shield.verdicts()
-        out["shield"] = shield
-        return out
+        info["shield"] = shield
+        return info
 
 
 def mask_fn(env: gymnasium.Env) -> np.ndarray:

@@ -116,6 +116,9 @@ class Shield:
         self._text_ids = self._index.text_ids
         self._version = 0
         self._revision = 0  # bumped whenever an answer of allows/check/mask may change
+        # a revision at which every monitor was in its initial state (reset has nothing to do
+        # while the revision stays there: nothing moved since)
+        self._initial_revision = -1
         self._quiet: dict[int, StepResult] = {}  # event id -> the result of a step moving nothing
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
@@ -433,9 +436,10 @@ class Shield:
     @property
     def revision(self) -> int:
         """A number that changes whenever an answer of :meth:`allows`, :meth:`check` or
-        :meth:`mask` may change: after a step that moved some monitor, a reset, a restore, or a
-        clause added or removed. Under one revision the same events get the same answers, so a
-        caller may key a cache of masks on it (as :class:`~ltlshield.gym.ShieldWrapper` does)."""
+        :meth:`mask` may change: after a step that moved some monitor, a reset after one, a
+        restore, or a clause added or removed. Under one revision the same events get the same
+        answers, so a caller may look up a cache of masks only when it moves (as
+        :class:`~ltlshield.gym.ShieldWrapper` does, keyed on :attr:`state`)."""
         return self._revision
 
     @property
@@ -445,10 +449,12 @@ class Shield:
 
     def reset(self) -> None:
         """Put every monitor back to its initial state and forget recorded events."""
-        self._tally.reset()
         self._violations.clear()
         self._steps = 0
-        self._revision += 1
+        if self._revision != self._initial_revision:  # a monitor may have moved since
+            self._tally.reset()
+            self._revision += 1
+            self._initial_revision = self._revision
 
     # -- search support ---------------------------------------------------------------------
 

@@ -69,15 +69,21 @@ def test_a_tiny_run_reports_every_setting_of_every_env(tmp_path: Path) -> None:
         assert list(res["settings"]) == settings, name
         assert res["masks_checked"] == 48
         rows = res["settings"]
-        assert rows["bare"]["overhead_us"] is None and rows["bare"]["ratio_to_hand"] is None
+        for key in ("overhead_us", "ratio_to_hand", "own_us", "own_ratio_to_hand"):
+            assert rows["bare"][key] is None, key
         for s, row in rows.items():
             assert len(row["runs_us"]) == 2 and all(us > 0 for us in row["runs_us"]), (name, s)
+            # MiniGrid's step is inside the setting's step: what is left of it is smaller
+            assert all(
+                0 < own < us for own, us in zip(row["runs_own_us"], row["runs_us"], strict=True)
+            ), (name, s)
             assert row["us_per_step"] > 0
-        if rows["hand"]["ratio_to_hand"] is not None:  # None when noise leaves it <= 0
-            assert rows["hand"]["ratio_to_hand"] == pytest.approx(1.0)
+        for key in ("ratio_to_hand", "own_ratio_to_hand"):
+            if rows["hand"][key] is not None:  # None when noise leaves it <= 0
+                assert rows["hand"][key] == pytest.approx(1.0)
     table = [line for line in done.stdout.splitlines() if line.startswith("| ")]
     assert len(table) == 1 + 3 * 5  # the header and a row per env and setting
-    assert table[0] == "| env | setting | us/step | overhead us/step | overhead / hand's |"
+    assert table[0].startswith("| env | setting | us/step | own work us/step | / hand's |")
     assert done.stdout.count("goal <= 1.5") == 3
 
 

@@ -310,15 +310,48 @@ def test_counts_come_back_as_immutable_values():
         counts.blocked = 0  # type: ignore[misc]
 
 
+def _texts(env: LetterEnv) -> tuple[str, ...]:
+    return tuple(", ".join(atoms) for atoms in letters(env))
+
+
+_INTERNED: dict[tuple[str, ...], tuple[str, ...]] = {}
+_IN_PLACE: list[str] = []
+
+
+def _interned(env: LetterEnv) -> tuple[str, ...]:
+    """The same tuple object for the same events (the wrapper skips hashing it again)."""
+    texts = _texts(env)
+    return _INTERNED.setdefault(texts, texts)
+
+
+def _in_place(env: LetterEnv) -> list[str]:
+    """One list object, rewritten at every call."""
+    _IN_PLACE[:] = _texts(env)
+    return _IN_PLACE
+
+
+LABEL_FORMS = {
+    "label, lists of atoms (unhashable: no memo)": {"label": letter},
+    "labels, new tuples of texts": {"labels": _texts},
+    "labels, one tuple object per content": {"labels": _interned},
+    "labels, one list rewritten in place": {"labels": _in_place},
+}
+
+
+@pytest.mark.parametrize("form", LABEL_FORMS)
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.integers(0, 7), min_size=1, max_size=30), st.booleans())
-def test_memoised_masks_are_the_masks_the_shield_gives_now(actions, monitor):
+def test_memoised_masks_are_the_masks_the_shield_gives_now(form, actions, monitor):
     """The wrapper reuses the masks of labels it saw under the same shield revision; after any
     sequence of steps its mask, blocked actions and info mask are what a fresh query of the
-    shield gives, and the counters count blocked actions at every step, memoised or not."""
+    shield gives, and the counters count blocked actions at every step, memoised or not,
+    whatever form the labels come in."""
     shield = Shield(RULES)
     env = ShieldWrapper(
-        LetterEnv(horizon=6), shield, letter, mode="monitor" if monitor else "enforce"
+        LetterEnv(horizon=6),
+        shield,
+        mode="monitor" if monitor else "enforce",
+        **LABEL_FORMS[form],
     )
     env.reset(seed=1)
     expected = dict.fromkeys(RULES, 0)
@@ -331,24 +364,22 @@ def test_memoised_masks_are_the_masks_the_shield_gives_now(actions, monitor):
                 expected[cid] += 1
         return allowed
 
-    done = False
     for action in actions:
         allowed = count_blocked()
         assert np.array_equal(env.action_masks(), allowed | monitor)
         assert set(env.blocked()) == {a for a, ok in enumerate(allowed) if not ok}
         _, _, terminated, truncated, info = env.step(action)
         assert np.array_equal(info["action_mask"], env.action_masks().astype(np.int8))
-        done = terminated or truncated
-        if done:
-            break
-    if not done:  # the state reached counts its blocked actions too
-        count_blocked()
-        assert {c: n.blocked for c, n in env.counts()["episode"].items()} == expected
+        if terminated or truncated:  # the next episode starts in a state memoised before
+            env.reset()
+            expected = dict.fromkeys(RULES, 0)
+    count_blocked()  # the state reached counts its blocked actions too
+    assert {c: n.blocked for c, n in env.counts()["episode"].items()} == expected
 
 
 def test_revision_changes_exactly_when_an_answer_may_change():
     """Shield.revision stays put over steps that move no monitor and changes after a step that
-    moves one, a reset, a restore, and a clause added or removed."""
+    moves one, a reset after such a step, a restore, and a clause added or removed."""
     shield = Shield({"no-a": "G !a"})
     shield.step("b")  # the first event moves the monitor out of its initial state
     r0 = shield.revision
@@ -366,7 +397,13 @@ def test_revision_changes_exactly_when_an_answer_may_change():
     assert shield.revision != r2
     r3 = shield.revision
     shield.reset()
-    assert shield.revision != r3
+    r4 = shield.revision
+    assert r4 != r3
+    shield.reset()  # nothing moved since the last reset: every answer is the same
+    assert shield.revision == r4
+    shield.step("b")
+    shield.reset()
+    assert shield.revision != r4
 
 
 def test_once_every_verdict_is_final_no_action_is_labelled_and_none_is_blocked():
