@@ -3,7 +3,7 @@
 Two views of the same replayed steps (``bench_gym.py``'s recorded random masked actions):
 
 * ``--hooks`` (the default): timers around the wrapper's main pieces only (the inner env's step,
-  ``LabelledMasks.update``, its ``_label_all``, ``Shield.mask``, ``Shield.check``,
+  ``LabelledMasks.update``, the ``labels`` function, ``Shield.mask``, ``Shield.check``,
   ``Counters.block``, ``ActionSet.masks``, ``Shield.step``, ``ActionSet.find``, ``_info``), in wall
   nanoseconds (``time.perf_counter_ns``), each piece's mean microseconds per step. A piece's time
   includes the pieces it calls (indented below it); "own lines" is what is left of its parent. The
@@ -43,7 +43,7 @@ PIECES: tuple[tuple[Any, str, str | None], ...] = (
     (ActionSet, "find", "ShieldWrapper.step"),
     (Shield, "step", "ShieldWrapper.step"),
     (LabelledMasks, "update", "ShieldWrapper.step"),
-    (LabelledMasks, "_label_all", "LabelledMasks.update"),
+    (None, "labels(env)", "LabelledMasks.update"),
     (Shield, "mask", "LabelledMasks.update"),
     (Shield, "check", "LabelledMasks.update"),
     (Counters, "block", "LabelledMasks.update"),
@@ -124,7 +124,8 @@ def make(case: bg.Case, setting: str, spent: Spent) -> lgym.ShieldWrapper:
     if setting == "label":
         return lgym.ShieldWrapper(env, [case.rule], case.label)
     full = "full" if setting == "full" else "counts"
-    return lgym.ShieldWrapper(env, [case.rule], labels=case.labels, info=full)
+    labels = spent.hook(case.labels, "labels(env)")
+    return lgym.ShieldWrapper(env, [case.rule], labels=labels, info=full)
 
 
 def hooks(case: bg.Case, setting: str, stream: bg.Stream) -> dict[str, float]:

@@ -335,19 +335,27 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             out["shield"]["episode"] = self._counters.episode()
             out["shield"]["total"] = self._counters.total()
             return obs, reward, terminated, truncated, out
-        self._update(done=False)
+        try:
+            masks.update(done=False)
+        except BaseException:
+            self._lost_masks()
+            raise
         return obs, reward, terminated, truncated, self._info(info, replaced, violated)
 
     # -- internals --------------------------------------------------------------------------
 
     def _update(self, *, done: bool) -> None:
-        """The masks of the state the step led to (none to trust if labelling raised)."""
+        """The masks of the state the step led to."""
         try:
             self._masks.update(done=done)
         except BaseException:
-            self._started = False
-            self._ended = "not reset"
+            self._lost_masks()
             raise
+
+    def _lost_masks(self) -> None:
+        """Labelling raised: no mask is known until the next reset."""
+        self._started = False
+        self._ended = "not reset"
 
     def _check_started(self, what: str) -> None:
         if not self._started:

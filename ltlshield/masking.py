@@ -67,6 +67,7 @@ class LabelledMasks:
         "_memos",
         "_model",
         "_monitor",
+        "_n",
         "_observed",
         "_on_all_blocked",
         "_revision",
@@ -104,6 +105,7 @@ class LabelledMasks:
         self._env = env  # what EnvCopies copies: the env the wrapper wraps
         self._unwrapped = env.unwrapped  # what labels see (a chain of properties: looked up once)
         self._space = env.action_space
+        self._n = len(actions)
         self._label = label
         self._labels = labels
         self._observed = observed  # an observe function records the events, not the labels
@@ -143,7 +145,21 @@ class LabelledMasks:
             self.events = self._last = None
             self.allowed, self.blocked, self.mask, self.sample_mask = self._free
             return
-        self.events = events = self._label_all()
+        labels = self._labels
+        if labels is None:
+            events = self._label_each()
+        else:  # the faster form, inline
+            try:
+                events = labels(self._unwrapped)
+            except Exception as err:
+                err.add_note(f"(raised by labels(env), labelling {self._space})")
+                raise
+            if len(events) != self._n:
+                raise ValueError(
+                    f"labels(env) gave {len(events)} events for the {self._n} actions of "
+                    f"{self._space}; give one per action, in the space's order"
+                )
+        self.events = events
         key: tuple[Any, ...] | None = None
         if self._lookahead is None and not done:
             if events is self._last:  # the last step's tuple, unchanged: its masks stand
@@ -190,28 +206,15 @@ class LabelledMasks:
             self._memo[key] = (allowed, blocked, self.mask, self.sample_mask)
             self._last = key if key is events else None
 
-    def _label_all(self) -> Sequence[EventLike]:
-        """The event of every action in the current state, from ``labels`` or ``label``."""
+    def _label_each(self) -> list[EventLike]:
+        """The event of every action in the current state, one ``label`` call each."""
         env = self._unwrapped
-        actions = self._actions.actions
-        if self._labels is not None:
-            try:
-                events = self._labels(env)
-            except Exception as err:
-                err.add_note(f"(raised by labels(env), labelling {self._space})")
-                raise
-            if len(events) != len(actions):
-                raise ValueError(
-                    f"labels(env) gave {len(events)} events for the {len(actions)} actions of "
-                    f"{self._space}; give one per action, in the space's order"
-                )
-            return events
         label = self._label
-        assert label is not None  # one of the two is given (the wrapper checks)
+        assert label is not None  # one of label and labels is given (the wrapper checks)
         out = []
         action = None
         try:
-            for action in actions:
+            for action in self._actions.actions:
                 out.append(label(env, action))
         except Exception as err:
             err.add_note(

@@ -120,6 +120,8 @@ class Shield:
         # while the revision stays there: nothing moved since)
         self._initial_revision = -1
         self._quiet: dict[int, StepResult] = {}  # event id -> the result of a step moving nothing
+        # the texts among those, while the clauses stay the same (a new clause may watch them)
+        self._quiet_texts: dict[str, StepResult] = {}
         self._steps = 0
         self._violations: list[tuple[int, ClauseId]] = []
         # per (ignored slots, group): the group's clause ids, for StepResult.affected
@@ -330,15 +332,22 @@ class Shield:
 
     def step(self, event: EventLike) -> StepResult:
         """Record an event: every monitor advances. A violation is recorded and reported."""
+        tally = self._tally
+        if type(event) is str:  # a text seen before that moves no monitor: one lookup
+            quiet = self._quiet_texts.get(event)
+            if quiet is not None and not tally.unstable and not tally.excluded:
+                self._steps += 1
+                return quiet
         ev = self._intern(event)
         touch = self._index.touch[ev]
-        tally = self._tally
         if not touch and not tally.unstable and not tally.excluded:
             # no monitor moves: the common case in a simulator (its result, immutable, is kept)
             self._steps += 1
             quiet = self._quiet.get(ev)
             if quiet is None:
                 quiet = self._quiet[ev] = StepResult(self._index.events[ev])
+            if type(event) is str:
+                self._quiet_texts[event] = quiet
             return quiet
         slots = set(touch) | tally.unstable | tally.excluded
         violated: list[ClauseId] = []
@@ -522,6 +531,7 @@ class Shield:
             ) from None
 
     def _clauses_changed(self) -> None:
+        self._quiet_texts.clear()
         self._version += 1
         self._revision += 1
         self._group_ids.clear()

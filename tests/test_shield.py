@@ -171,6 +171,27 @@ def test_add_and_remove_leave_other_monitors_alone(clauses, trace, extra):
         assert (shield.verdicts(), shield.mask(ALL_EVENTS).tolist()) == before
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(["", "a", "b", "a, b", "c"]), max_size=8))
+def test_a_text_that_moved_nothing_is_judged_anew_by_a_clause_added_later(before):
+    """Texts recorded while no clause watched them are remembered as moving nothing; once a
+    clause on their atoms is added, the same text moves it (a violation is reported), and once
+    it is removed again, the text moves nothing."""
+    shield = Shield({"c-never": "G !c"})
+    for text in before:
+        if text != "c":
+            shield.step(text)
+    shield.step("a")
+    assert shield.step("a").violated == ()
+    shield.add("G !a", id="no-a")
+    shield.step("b")  # the new monitor leaves its initial state
+    got = shield.step("a")
+    assert got.violated == ("no-a",) and got.changed == ("no-a",)
+    shield.remove("no-a")
+    assert shield.step("a").changed == ()
+    assert shield.step("c").violated == ("c-never",)
+
+
 def test_precedence_blocks_until_its_predecessor_is_done():
     """The scheduler's enforced precedence: moves to B sleep until done(A), then wake."""
     shield = Shield({"t1<t2": enforced_precedence(1, 7), "no r3 at n12": "G !visit(r3, n12)"})
