@@ -311,7 +311,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
                 raise ValueError(f"action {action!r} is not in {self.action_space}")
             index = found
         replaced = None
-        if not self._monitor and not masks.allowed[index]:
+        if index in masks.denied and not self._monitor:
             index, replaced = self._replace(action, index)
         obs, reward, terminated, truncated, info = self.env.step(
             index + start if start is not None else self._actions.env_action(index)

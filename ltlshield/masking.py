@@ -39,8 +39,8 @@ Labels = Callable[[Any], Sequence[EventLike]]
 _MEMO_MAX = 256  # label tuples memoised per shield state
 _STATES_MAX = 64  # shield states memoised
 # allowed (the shield's answer per action), blocked (action index -> clause ids), the bool mask
-# of action_masks() and the int8 one of info["action_mask"]
-_Masks = tuple[np.ndarray, dict[int, tuple[ClauseId, ...]], np.ndarray, Any]
+# of action_masks(), the int8 one of info["action_mask"], and the indices not allowed
+_Masks = tuple[np.ndarray, dict[int, tuple[ClauseId, ...]], np.ndarray, Any, frozenset[int]]
 
 
 class LabelledMasks:
@@ -49,8 +49,9 @@ class LabelledMasks:
     After :meth:`update`, ``events`` is each action's event (None when nothing was labelled
     because every verdict is final), ``allowed`` the shield's answer per action (bool),
     ``blocked`` each blocked action's index -> the ids of the clauses blocking it
-    (``(LOOKAHEAD,)`` for the lookahead's), ``mask`` the bool mask and ``sample_mask`` the int8
-    one (both all true in monitor mode). Blocked actions are counted in ``counters`` at every
+    (``(LOOKAHEAD,)`` for the lookahead's), ``denied`` the indices ``allowed`` is false at (a
+    set, faster to ask than the array), ``mask`` the bool mask and ``sample_mask`` the int8 one
+    (both all true in monitor mode). Blocked actions are counted in ``counters`` at every
     state an action is chosen in.
     """
 
@@ -78,6 +79,7 @@ class LabelledMasks:
         "_unwrapped",
         "allowed",
         "blocked",
+        "denied",
         "events",
         "mask",
         "sample_mask",
@@ -121,9 +123,9 @@ class LabelledMasks:
         self._revision = -1  # the shield revision _memo and _settled were looked up at
         self._settled = False  # every clause's verdict is final (_all_final)
         every = np.ones(len(actions), dtype=bool)
-        self._free: _Masks = (every, {}, *actions.masks(every))  # nothing blocked
+        self._free: _Masks = (every, {}, *actions.masks(every), frozenset())  # nothing blocked
         self.events: Sequence[EventLike] | None = ()
-        self.allowed, self.blocked, self.mask, self.sample_mask = self._free
+        self.allowed, self.blocked, self.mask, self.sample_mask, self.denied = self._free
 
     def update(self, *, done: bool) -> None:
         """Label every action in the env's state now and decide its masks (or find them
@@ -143,9 +145,10 @@ class LabelledMasks:
         if self._settled and not done:
             # every verdict is final: no event can be blocked or change one, nothing to label
             self.events = self._last = None
-            self.allowed, self.blocked, self.mask, self.sample_mask = self._free
+            self.allowed, self.blocked, self.mask, self.sample_mask, self.denied = self._free
             return
         labels = self._labels
+        events: Sequence[EventLike]
         if labels is None:
             events = self._label_each()
         else:  # the faster form, inline
@@ -172,7 +175,7 @@ class LabelledMasks:
             except TypeError:  # labels as unhashable collections of atoms: no memo
                 key = known = None
             if known is not None:
-                self.allowed, self.blocked, self.mask, self.sample_mask = known
+                self.allowed, self.blocked, self.mask, self.sample_mask, self.denied = known
                 self._last = key if key is events else None
                 if self.blocked:
                     self._counters.block(self.blocked.values())
@@ -197,13 +200,14 @@ class LabelledMasks:
             allowed = self._all_blocked(allowed)
             key = None  # warned (or staying) at every such step: not memoised
         self.allowed = allowed
+        self.denied = frozenset(np.flatnonzero(~allowed).tolist())
         shown = np.ones_like(allowed) if self._monitor else allowed
         self.mask, self.sample_mask = self._actions.masks(shown)
         self._last = None
         if key is not None:
             if len(self._memo) >= _MEMO_MAX:
                 self._memo.clear()
-            self._memo[key] = (allowed, blocked, self.mask, self.sample_mask)
+            self._memo[key] = (allowed, blocked, self.mask, self.sample_mask, self.denied)
             self._last = key if key is events else None
 
     def _label_each(self) -> list[EventLike]:
