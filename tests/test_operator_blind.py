@@ -1,16 +1,21 @@
-"""The second blind set of operator messages: well-formed rows, answers inside their environments,
-every kind covered."""
+"""The blind sets of operator messages (blind2, blind3), written by people who never saw the code:
+well-formed rows, answers inside their environments, every kind covered, each a split of the
+evaluator. Only their shape is checked here: their texts are never looked at while building the
+translator."""
 
 from __future__ import annotations
 
 import json
 from collections import Counter
+from dataclasses import dataclass
 from pathlib import Path
+
+import pytest
 
 import nl2ltl
 from nl2ltl.schema import SYSTEM_PROMPT, canonical_json, check_clauses, parse_user_message
 
-BLIND2 = Path(nl2ltl.__file__).parent / "data" / "operator_blind2.jsonl"
+DATA = Path(nl2ltl.__file__).parent / "data"
 KINDS = {
     "briefing",
     "ranges",
@@ -21,41 +26,75 @@ KINDS = {
     "corrections",
     "long mixed",
 }
+KEYS = (["type", "agent_id", "node_id"], ["type", "predecessor_task_id", "successor_task_id"])
 
 
-def _rows():
-    return [json.loads(line) for line in BLIND2.read_text(encoding="utf-8").splitlines() if line]
+@dataclass(frozen=True)
+class BlindSet:
+    split: str
+    min_rows: int
+    # blind2's answers are in canonical form; blind3's were written with json.dumps (keys in the
+    # schema's order, spaces after separators): exact match compares canonical forms
+    canonical: bool
+
+    @property
+    def rows(self) -> list[dict]:
+        path = DATA / f"operator_{self.split}.jsonl"
+        return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line]
 
 
-def test_every_answer_is_valid_in_its_environment():
-    """Each row is a chat row whose answer is canonical and names only ids its environment has."""
+SETS = [BlindSet("blind2", 160, canonical=True), BlindSet("blind3", 165, canonical=False)]
+each_set = pytest.mark.parametrize("blind", SETS, ids=[s.split for s in SETS])
+
+
+@each_set
+def test_every_answer_is_valid_in_its_environment(blind: BlindSet):
+    """Each row is a chat row whose answer names only ids its environment has, with no clause
+    repeated and no text twice."""
     texts = set()
-    for i, row in enumerate(_rows(), 1):
+    for i, row in enumerate(blind.rows, 1):
+        assert set(row) == {"messages", "source", "kind"}, i
         system, user, assistant = row["messages"]
         assert [m["role"] for m in row["messages"]] == ["system", "user", "assistant"], i
         assert system["content"] == SYSTEM_PROMPT, i
-        assert row["source"] == "operator-blind2", i
+        assert row["source"] == f"operator-{blind.split}", i
         text, env = parse_user_message(user["content"])
         assert 3 <= env.num_agents <= 30 and 5 <= env.num_tasks <= 60, i
         assert 1 <= env.num_depots <= 6, i
         clauses = json.loads(assistant["content"])
-        assert canonical_json(check_clauses(clauses, env)) == assistant["content"], i
+        checked = canonical_json(check_clauses(clauses, env))
+        if blind.canonical:
+            assert checked == assistant["content"], i
+        else:
+            assert assistant["content"] == json.dumps(clauses), i
+            assert all(list(c) in KEYS for c in clauses), i
+            assert checked == canonical_json(clauses), i
         assert len({canonical_json([c]) for c in clauses}) == len(clauses), i  # no repeats
         assert text not in texts, i
         texts.add(text)
 
 
-def test_each_kind_has_at_least_twenty_rows():
-    counts = Counter(row["kind"] for row in _rows())
+@each_set
+def test_each_kind_has_at_least_twenty_rows(blind: BlindSet):
+    counts = Counter(row["kind"] for row in blind.rows)
     assert set(counts) == KINDS
-    assert min(counts.values()) >= 20 and sum(counts.values()) >= 160
+    assert min(counts.values()) >= 20 and sum(counts.values()) >= blind.min_rows
 
 
-def test_not_a_rule_rows_are_half_empty_half_mixed():
+@each_set
+def test_not_a_rule_rows_are_half_empty_half_mixed(blind: BlindSet):
     """About half of the "not a rule" rows state no rule at all; the rest mix in a real one."""
-    answers = [row["messages"][2]["content"] for row in _rows() if row["kind"] == "not a rule"]
+    answers = [r["messages"][2]["content"] for r in blind.rows if r["kind"] == "not a rule"]
     empty = sum(a == "[]" for a in answers)
     assert 0.4 <= empty / len(answers) <= 0.6
+
+
+@each_set
+def test_the_set_is_a_split_of_the_evaluator(blind: BlindSet):
+    from nl2ltl.training.evaluate import load_split
+
+    rows = load_split(blind.split)
+    assert len(rows) == len(blind.rows) and all("kind" in r for r in rows)
 
 
 class _Fixed:
@@ -100,10 +139,3 @@ def test_the_evaluator_breaks_exact_match_down_by_kind(tmp_path):
     assert [e["kind"] for e in errors] == ["ranges", "not a rule", "not a rule"]
     plain = [{k: v for k, v in r.items() if k != "kind"} for r in rows]
     assert "by_kind" not in evaluate(_Fixed(answers), plain)[0]
-
-
-def test_blind2_is_a_split():
-    from nl2ltl.training.evaluate import load_split
-
-    rows = load_split("blind2")
-    assert len(rows) == len(_rows()) and all("kind" in r for r in rows)
