@@ -291,8 +291,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._shield.reset()
         self._counters.set_ids(self._shield.ids)
         self._counters.end_episode()
-        self._started = False
-        self._masks.update(done=False)
+        self._update(done=False)
         self._started = True
         self._ended = None
         return obs, self._info(info, None, ())

@@ -273,6 +273,31 @@ def test_an_error_in_label_names_the_action_being_labelled():
         env.reset(seed=0)
 
 
+@pytest.mark.parametrize("when", ["reset", "step"])
+def test_after_labels_raised_no_mask_is_trusted_until_the_next_reset(when):
+    """When labels raise in a reset or a step, mid-episode, the wrapper knows no mask: step(),
+    action_masks() and blocked() say to call reset() (and work again after it)."""
+    fail = []
+
+    def labels(env):
+        if fail:
+            raise RuntimeError("the label's own bug")
+        return letters(env)
+
+    env = ShieldWrapper(LetterEnv(horizon=6), RULES, labels=labels)
+    env.reset(seed=0)
+    env.step(0)
+    fail.append(True)
+    with pytest.raises(RuntimeError, match="own bug"):
+        env.reset() if when == "reset" else env.step(0)
+    for call in (lambda: env.step(0), env.action_masks, env.blocked):
+        with pytest.raises(ShieldError, match=r"^call reset\(\) before"):
+            call()
+    fail.clear()
+    env.reset()
+    env.step(0)
+
+
 def test_step_after_the_episode_ended_without_reset_is_an_error():
     env = ShieldWrapper(LetterEnv(horizon=1), RULES, letter)
     env.reset(seed=0)
