@@ -27,7 +27,15 @@ from robosched.aliswc.model import FactoredMask, masked_log_probs, split_action,
 if TYPE_CHECKING:
     from robosched.aliswc.model import ActorCritic
 
-__all__ = ["Batch", "StateBuffer", "ego_index", "obs_batch", "policy_outputs"]
+__all__ = [
+    "Batch",
+    "StateBuffer",
+    "ego_index",
+    "ego_indices",
+    "obs_batch",
+    "policy_outputs",
+    "vector_batch",
+]
 
 #: Scored expert candidates kept per state (greedy+'s top k, the rollout's k).
 CANDIDATES = 3
@@ -81,6 +89,36 @@ def obs_batch(obs: dict[str, np.ndarray], cfg: ModelConfig) -> Batch:
         ego=torch.tensor([ego_index(obs, cfg.num_types)]),
         hint=f(cut_hint(obs["hint"][None].astype(np.float32), cfg, t)),
         mask=split_mask(f(obs["action_mask"][None].astype(bool)), cfg, tasks=t),
+    )
+
+
+def ego_indices(robots: np.ndarray, num_types: int) -> np.ndarray:
+    """The deciding robot's row of each observation of a batch (``robots``: ``(B, rows, F)``)."""
+    return np.argmax(robots[:, :, 2 * num_types + 10], axis=1)
+
+
+def vector_batch(
+    obs: dict[str, np.ndarray], rows: np.ndarray, hint: np.ndarray, cfg: ModelConfig
+) -> Batch:
+    """The observations ``rows`` of a :class:`~robosched.env.RoboschedVectorEnv` batch (with
+    their ``hint`` rows, the flat layout) as one :class:`Batch` cut to their largest instance:
+    row ``j`` gives the network the same input as :func:`obs_batch` of env ``rows[j]``'s
+    observation alone."""
+    rv, dv, tv = obs["robot_valid"][rows], obs["depot_valid"][rows], obs["task_valid"][rows]
+    r, t = int(rv.sum(1).max()), int(tv.sum(1).max())
+    robots = obs["robots"][rows, :r]
+    f = torch.from_numpy
+    return Batch(
+        robots=f(np.ascontiguousarray(robots, dtype=np.float32)),
+        depots=f(np.ascontiguousarray(obs["depots"][rows], dtype=np.float32)),
+        tasks=f(np.ascontiguousarray(obs["tasks"][rows, :t], dtype=np.float32)),
+        glob=f(np.ascontiguousarray(obs["global"][rows], dtype=np.float32)),
+        robot_valid=f(np.ascontiguousarray(rv[:, :r])),
+        depot_valid=f(np.ascontiguousarray(dv)),
+        task_valid=f(np.ascontiguousarray(tv[:, :t])),
+        ego=f(ego_indices(robots, cfg.num_types).astype(np.int64)),
+        hint=f(cut_hint(hint.astype(np.float32), cfg, t)),
+        mask=split_mask(f(obs["action_mask"][rows].astype(bool)), cfg, tasks=t),
     )
 
 
@@ -163,6 +201,48 @@ class StateBuffer:
             a[k][i] = v
         self.n += 1
         return i
+
+    def add_rows(
+        self,
+        obs: dict[str, np.ndarray],
+        rows: np.ndarray,
+        actions: np.ndarray,
+        hint: np.ndarray,
+        episode: np.ndarray,
+        **extras: np.ndarray,
+    ) -> np.ndarray:
+        """Append the observations ``rows`` of a vector env's batch ``obs`` (their ``hint``,
+        ``actions``, ``episode`` and ``extras`` rows given in the same order); returns their
+        indices. No candidates: the action is the label."""
+        m = len(rows)
+        while self.n + m > self._cap:
+            self._grow(2 * self._cap)
+        i = np.arange(self.n, self.n + m)
+        a = self._arrays
+        a["robots"][i] = obs["robots"][rows]
+        a["depots"][i] = obs["depots"][rows]
+        a["tasks"][i] = obs["tasks"][rows]
+        a["glob"][i] = obs["global"][rows]
+        a["rows"][i] = np.stack(
+            [obs[k][rows].sum(1) for k in ("robot_valid", "depot_valid", "task_valid")], axis=1
+        )
+        a["ego"][i] = ego_indices(obs["robots"][rows], self.cfg.num_types)
+        a["mask"][i] = obs["action_mask"][rows].astype(bool)
+        a["hint"][i] = hint
+        a["action"][i] = actions
+        a["episode"][i] = episode
+        a["cand"][i] = -1
+        a["regret"][i] = 0.0
+        for k, v in extras.items():
+            a[k][i] = v
+        self.n += m
+        return i
+
+    def take(self, idx: np.ndarray) -> StateBuffer:
+        """A new buffer of the states ``idx``, in that order."""
+        return StateBuffer.from_arrays(
+            self.cfg, {k: a[: self.n][idx] for k, a in self._arrays.items()}
+        )
 
     def extend(self, other: StateBuffer) -> None:
         """Append every state of ``other``."""

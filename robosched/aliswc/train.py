@@ -45,7 +45,7 @@ from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.policy import load_checkpoint
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.dagger import dagger
-from robosched.aliswc.training.demos import collect_demos, imitation_data
+from robosched.aliswc.training.demos import collect_demos, greedy_plus_demos, imitation_data
 from robosched.aliswc.training.imitation import behaviour_cloning
 from robosched.aliswc.training.ppo import ppo
 from robosched.aliswc.training.run import Run, RunStateError
@@ -73,13 +73,13 @@ def train(cfg: TrainConfig) -> Path:
     ex = Executor(cfg.workers)
     try:
         if st["phase"] == "demos":
-            demos = collect_demos(run, ex)
+            if cfg.teacher == "greedy+":
+                run.record(phase="demos", **greedy_plus_demos(run, mcfg))
+            else:
+                demos = collect_demos(run, ex)
+                ratio = float(np.mean([d.makespan / d.base_makespan for d in demos]))
+                run.record(phase="demos", episodes=len(demos), expert_vs_greedy_plus=ratio)
             st["phase"] = "bc"
-            run.record(
-                phase="demos",
-                episodes=len(demos),
-                expert_vs_greedy_plus=float(np.mean([d.makespan / d.base_makespan for d in demos])),
-            )
             run.save_state()
         if st["phase"] in ("bc", "dagger"):
             imitation = imitation_data(run, mcfg, ex)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Any, Literal
 
 import numpy as np
@@ -56,13 +56,21 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             arrays are the env's own buffers, overwritten in place by the next ``step`` or
             ``reset``: copy what you keep (a training loop that stores observations into its own
             tensors copies them anyway).
+        seeds: the generator seeds of the drawn instances, taken in turn by whichever env
+            starts an episode (at ``reset``, env 0 first, and at each auto-reset), instead of
+            the envs' own random draws; ``reset(seed=...)`` then seeds nothing but the action
+            space. A training loop uses it to keep to its own instance streams (never tier
+            seeds, say). A stream that runs out raises :class:`~robosched.errors.SimulationError`
+            at the episode that needs a seed: give more seeds than episodes (an endless
+            iterator is fine).
         **the rest**: the options of :class:`~robosched.env.RoboschedEnv` (``instance``,
             ``tier``, ``ltl``, ``params``, ``shaping``, ``max_robots``, ``max_depots``,
             ``max_tasks``, ``invalid_action``, ``invalid_penalty``, ``render_mode``,
             ``skip_forced``), checked as it checks them; each env follows them.
 
     Raises:
-        ValueError: an option is invalid, or the instance or tier does not fit the padding.
+        ValueError: an option is invalid, or the instance or tier does not fit the padding,
+            or ``seeds`` is given with a fixed ``instance``.
     """
 
     metadata: dict[str, Any] = {  # noqa: RUF012
@@ -87,6 +95,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         render_mode: str | None = None,
         skip_forced: bool = False,
         copy: bool = True,
+        seeds: Iterable[int] | None = None,
     ) -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, int | np.integer) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive int, got {num_envs!r}")
@@ -107,6 +116,9 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             render_mode=render_mode,
             skip_forced=skip_forced,
         )
+        if seeds is not None and instance is not None:
+            raise ValueError("seeds draws instances: give it without a fixed instance")
+        self._seed_stream: Iterator[int] | None = None if seeds is None else iter(seeds)
         self.num_envs = n = int(num_envs)
         self.copy = copy
         self.render_mode = None
@@ -371,7 +383,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             if rng is None:
                 rng = self._rngs[i] = seeding.np_random()[0]
             for _ in range(MAX_REDRAWS):
-                s = int(rng.integers(0, 2**31 - 1))
+                s = self._next_seed(rng)
                 ep = self._episode_of(generate_instance(s, self._tier, ltl=self.ltl))
                 robot = ep.sim.reset()
                 if robot is not None:
@@ -395,6 +407,18 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             num_types=self.num_types,
         )
         self._batch.load(i, ep.ob, robot, tables=not same)
+
+    def _next_seed(self, rng: np.random.Generator) -> int:
+        """The generator seed of the next drawn instance (the stream's, or a random one)."""
+        if self._seed_stream is None:
+            return int(rng.integers(0, 2**31 - 1))
+        try:
+            return int(next(self._seed_stream))
+        except StopIteration:
+            raise SimulationError(
+                "RoboschedVectorEnv: the seeds stream ran out: give more seeds than the "
+                "episodes the envs start (an endless iterator is fine)"
+            ) from None
 
     def _episode_of(self, inst: Instance) -> Episode:
         sim = Simulator(inst, params=self.params)

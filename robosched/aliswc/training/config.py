@@ -15,10 +15,13 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 from robosched.aliswc.config import ModelConfig
+from robosched.aliswc.hints import HINT_KINDS
 from robosched.errors import RoboschedError
 
 __all__ = ["TrainConfig", "TrainConfigError"]
 
+#: The experts a run may imitate (``--teacher``).
+TEACHERS = ("rollout", "greedy+")
 #: The tiers whose sizes a run may draw its instances with (``--tier``).
 TIERS = ("1", "2", "3", "4")
 
@@ -41,7 +44,10 @@ class TrainConfig:
 
     run_dir: str = _opt("runs/aliswc", "where checkpoints, data, logs and state go")
     seed: int = _opt(0, "seeds torch, shuffles and the instance streams")
-    workers: int = _opt(2, "rollout worker processes")
+    workers: int = _opt(
+        2, "worker processes of the rollout expert's demonstrations and labels and of validation"
+    )
+    envs: int = _opt(64, "envs of the vector env that DAgger's and PPO's batched rollouts step")
     resume: bool = _opt(False, "continue the run in run_dir where it stopped")
     init: str | None = _opt(None, "start from this checkpoint (skips demos/BC/DAgger)")
     tier: str | None = _opt(
@@ -54,9 +60,19 @@ class TrainConfig:
     heads: int = _opt(4, "attention heads")
     layers: int = _opt(2, "encoder layers over the joint robot and destination set")
     ff: int = _opt(128, "feed-forward width")
+    hint: str = _opt(
+        "rank",
+        "what the network reads of greedy+: 'rank' (its top 3 actions), 'margin', or 'none' "
+        "(the network decides alone)",
+    )
     threads: int = _opt(2, "torch threads for the gradient steps")
     # imitation
-    demos: int = _opt(400, "expert episodes (rollout over greedy+, k=3)")
+    teacher: str = _opt(
+        "rollout",
+        "the expert imitated: 'rollout' (over greedy+, k=3; scored candidates, labelled in "
+        "workers) or 'greedy+' (its own choices: hard labels, cheap, batched)",
+    )
+    demos: int = _opt(400, "expert episodes")
     bc_epochs: int = _opt(4, "behaviour-cloning epochs over the demonstrations")
     label_temperature: float = _opt(
         0.1, "soft labels: candidate c gets weight exp(-regret(c) / T), regret in time units"
@@ -72,7 +88,9 @@ class TrainConfig:
     dagger_epochs: int = _opt(1, "epochs over all imitation data per DAgger round")
     # PPO (the paper's values where the CPU allows)
     ppo_updates: int = _opt(5, "PPO updates")
-    ppo_steps: int = _opt(1024, "choice transitions per worker per update")
+    ppo_steps: int = _opt(
+        2048, "choice transitions per update, at least (whole episodes, one per env at least)"
+    )
     lr: float = _opt(1e-4, "PPO learning rate at the start (the paper: 5e-4 from scratch)")
     lr_final: float = _opt(1e-5, "PPO learning rate after lr_decay_updates")
     lr_decay_updates: int = _opt(100, "updates over which the learning rate decays linearly")
@@ -109,7 +127,20 @@ class TrainConfig:
                 raise TrainConfigError(f"{_flag(f.name)} must be True or False, got {v!r}")
             elif f.type == "str" and not (isinstance(v, str) and v):
                 raise TrainConfigError(f"{_flag(f.name)} must be a non-empty path, got {v!r}")
-        positive = ("workers", "threads", "demos", "batch_size", "minibatch", "checkpoint_every")
+        for name, kinds in (("hint", HINT_KINDS), ("teacher", TEACHERS)):
+            if getattr(self, name) not in kinds:
+                raise TrainConfigError(
+                    f"{_flag(name)} must be one of {', '.join(kinds)}, got {getattr(self, name)!r}"
+                )
+        positive = (
+            "workers",
+            "envs",
+            "threads",
+            "demos",
+            "batch_size",
+            "minibatch",
+            "checkpoint_every",
+        )
         for name in positive:
             if getattr(self, name) < 1:
                 raise TrainConfigError(f"{_flag(name)} must be >= 1, got {getattr(self, name)!r}")
@@ -134,8 +165,11 @@ class TrainConfig:
             )
 
     def model_config(self) -> ModelConfig:
-        """The network a new run builds (without ``--init``): greedy+'s rank hints and scorer."""
-        return ModelConfig(d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff)
+        """The network a new run builds (without ``--init``): its sizes and hints (greedy+'s
+        default scorer)."""
+        return ModelConfig(
+            d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff, hint=self.hint
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

@@ -1,8 +1,11 @@
 """Phase 3, DAgger: the expert labels the states the network itself reaches.
 
 Each round the current network plays fresh training-range instances greedily; the expert
-(one-step lookahead over greedy+, :func:`~robosched.aliswc.expert.candidate_scores`) labels a
-share (``dagger_fraction``) of its choice states; the labels join the imitation data
+labels a share (``dagger_fraction``) of its choice states: with ``--teacher greedy+``,
+greedy+'s choice, in the batched rollouts of :mod:`~robosched.aliswc.training.collect` (one
+forward pass per step for all envs); with ``--teacher rollout``, the one-step lookahead over
+greedy+ (:func:`~robosched.aliswc.expert.candidate_scores`), in worker processes, since it
+continues each candidate from a snapshot of the episode; the labels join the imitation data
 (``run_dir/dagger_states.npz``) and the network trains on the union
 (:func:`~robosched.aliswc.training.imitation.imitation_epoch`). Labels carry no return, so the
 value head does not train on them.
@@ -18,6 +21,7 @@ import torch
 from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic
+from robosched.aliswc.training.collect import collect, make_envs
 from robosched.aliswc.training.evaluate import checkpoint_round
 from robosched.aliswc.training.imitation import imitation_epoch
 from robosched.aliswc.training.run import Run, progress
@@ -32,7 +36,33 @@ DAGGER_SEEDS = 1_000_000
 def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> StateBuffer:
     """Round ``rnd``'s labelled states."""
     cfg = run.cfg
-    seeds = training_seeds(DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd, cfg.dagger_episodes)
+    base = DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd
+    if cfg.teacher == "greedy+":  # batched: one forward pass per step for all envs
+        envs = make_envs(
+            model.cfg,
+            envs=min(cfg.envs, cfg.dagger_episodes),
+            seeds=iter(training_seeds(base, cfg.dagger_episodes + 2 * cfg.envs)),
+            tier=cfg.tier,
+            shaping=cfg.shaping,
+        )
+        got = collect(
+            model,
+            envs,
+            mode="dagger",
+            episodes=cfg.dagger_episodes,
+            fraction=cfg.dagger_fraction,
+            seed=cfg.seed * 1_000_003 + rnd,
+        )
+        run.say(
+            f"DAgger {rnd + 1} rollouts",
+            {
+                "labels": len(got.states),
+                "makespan": float(np.mean([r["makespan"] for r in got.results])),
+                "states_per_s": len(got.states) / max(got.seconds, 1e-9),
+            },
+        )
+        return got.states
+    seeds = training_seeds(base, cfg.dagger_episodes)
     # one task per instance: the network plays it greedily, the expert labels a share
     tasks = play_tasks(
         model,

@@ -34,7 +34,7 @@ from robosched.aliswc.training.run import Run, progress
 if TYPE_CHECKING:
     from robosched.aliswc.training.workers import Executor
 
-__all__ = ["collect_demos", "demo_states", "imitation_data"]
+__all__ = ["collect_demos", "demo_states", "greedy_plus_demos", "imitation_data"]
 
 #: The first generator seed of the demonstrations' instances (tier seeds are skipped).
 DEMO_SEEDS = 0
@@ -68,6 +68,37 @@ def collect_demos(run: Run, ex: Executor) -> list[Demonstration]:
                 bar.update()
         bar.close()
     return _held_demos(run)
+
+
+def greedy_plus_demos(run: Run, mcfg: ModelConfig) -> dict[str, float]:
+    """Phase 1 with ``--teacher greedy+``: greedy+ plays the run's demonstration seeds in the
+    batched vector env (:func:`~robosched.aliswc.training.collect.collect`, mode
+    ``"teacher"``); every choice state, its action and return-to-go go straight to
+    ``bc_states.npz`` (which also sets the run's return normalisation). Returns what the
+    history records."""
+    from robosched.aliswc.training.collect import collect, make_envs
+
+    cfg = run.cfg
+    seeds = _demo_seeds(run)
+    # the envs that finish after the last recorded episode starts draw further seeds: the
+    # stream goes on past the run's seeds (never tier seeds), unrecorded
+    stream = iter(training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos + 2 * cfg.envs))
+    envs = make_envs(
+        mcfg, envs=min(cfg.envs, cfg.demos), seeds=stream, tier=cfg.tier, shaping=cfg.shaping
+    )
+    got = collect(None, envs, mode="teacher", cfg=mcfg, episodes=len(seeds))
+    buf = got.states
+    rets = buf["ret"]
+    run.state["ret_mean"] = float(rets.mean())
+    run.state["ret_std"] = float(rets.std() + 1e-6)
+    np.savez(run.dir / "bc_states.npz", **buf.arrays())  # type: ignore[arg-type]
+    return {
+        "episodes": len(got.results),
+        "states": len(buf),
+        "makespan": float(np.mean([r["makespan"] for r in got.results])),
+        "success": float(np.mean([r["success"] for r in got.results])),
+        "seconds": got.seconds,
+    }
 
 
 def demo_states(

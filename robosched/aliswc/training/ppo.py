@@ -2,8 +2,10 @@
 
 One update, top to bottom:
 
-1. **Rollouts.** Each worker plays fresh training-range instances, sampling from the network,
-   until it holds ``ppo_steps`` choice states; a state keeps the reward until the next choice
+1. **Rollouts.** ``envs`` envs of a vector env play fresh training-range instances, the
+   network sampling for all of them in one forward pass per step
+   (:mod:`~robosched.aliswc.training.collect`), until ``ppo_steps`` choice states are held
+   (whole episodes, one per env at least); a state keeps the reward until the next choice
    (the env's progress shaping, ``shaping``, included), the action's log-probability and the
    value the network predicted.
 2. **Advantages.** GAE over each episode's choice states (``gamma``, ``gae_lambda``), on values
@@ -28,10 +30,11 @@ from torch import nn
 from robosched.aliswc.data import StateBuffer, policy_outputs
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic, action_log_prob, entropy
+from robosched.aliswc.training.collect import collect, make_envs
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.evaluate import evaluate
 from robosched.aliswc.training.run import Run, load_optimizer, progress
-from robosched.aliswc.training.workers import Executor, play_tasks
+from robosched.aliswc.training.workers import Executor
 
 __all__ = ["gae", "learning_rate", "ppo", "ppo_update", "rollouts"]
 
@@ -40,35 +43,25 @@ PPO_SEEDS = 2_000_000
 
 
 def rollouts(
-    model: ActorCritic, run: Run, ex: Executor, update: int
+    model: ActorCritic, run: Run, update: int
 ) -> tuple[StateBuffer, list[dict[str, Any]], int]:
-    """Update ``update``'s sampled episodes: their choice states (episodes numbered apart per
-    worker), the episodes' results and the number of env steps."""
+    """Update ``update``'s sampled episodes, from the batched rollouts of
+    :func:`~robosched.aliswc.training.collect.collect` (one forward pass per step for all
+    ``--envs``): their choice states grouped by episode, the episodes' results and the number
+    of choice decisions stepped."""
     cfg = run.cfg
     base = PPO_SEEDS + 100_000 * cfg.seed + 1_000 * update
-    tasks = play_tasks(
-        model,
-        mode="ppo",
-        jobs=[
-            (cfg.seed * 1_000_003 + 97 * update + i, training_seeds(base + 100 * i, 100))
-            for i in range(cfg.workers)
-        ],
-        shaping=cfg.shaping,
+    envs = make_envs(
+        model.cfg,
+        envs=cfg.envs,
+        seeds=iter(training_seeds(base, 1_000)),
         tier=cfg.tier,
-        min_states=cfg.ppo_steps,
+        shaping=cfg.shaping,
     )
-    buf = StateBuffer(model.cfg, capacity=cfg.ppo_steps * cfg.workers + 4096)
-    results: list[dict[str, Any]] = []
-    steps = 0
-    offset = 0
-    for res in ex.map(tasks):
-        part = StateBuffer.from_arrays(model.cfg, res["states"])
-        part["episode"][:] += offset
-        offset += 1000
-        buf.extend(part)
-        results.extend(res["results"])
-        steps += res["steps"]
-    return buf, results, steps
+    got = collect(
+        model, envs, mode="ppo", min_states=cfg.ppo_steps, seed=cfg.seed * 1_000_003 + 97 * update
+    )
+    return got.states, list(got.results), got.steps
 
 
 def gae(buf: StateBuffer, gamma: float, lam: float) -> None:
@@ -162,7 +155,7 @@ def ppo(model: ActorCritic, run: Run, ex: Executor, rng: np.random.Generator) ->
         u = st["ppo_update"]
         for g in opt.param_groups:
             g["lr"] = learning_rate(cfg, u)
-        buf, results, steps = rollouts(model, run, ex, u)
+        buf, results, steps = rollouts(model, run, u)
         stats = ppo_update(model, opt, buf, run, rng)
         st["ppo_update"] += 1
         st["env_steps"] += steps
