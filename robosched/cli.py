@@ -95,7 +95,7 @@ def _parser() -> argparse.ArgumentParser:
         "--checkpoint",
         default=None,
         help="for --method aliswc: a checkpoint of your own (NAME.safetensors + NAME.json; "
-        "default: the one shipped in the package)",
+        "default: the one shipped in the package; aliswc-hinted keeps its own)",
     )
     r.add_argument("--json", dest="json_out", help="write the summary JSON here")
     r.add_argument("--quiet", action="store_true", help="no progress bar or lines")
@@ -329,6 +329,7 @@ def _bench_methods(requested: list[str] | None) -> list[str]:
         "avnr",
         "ortools",
         "aliswc",
+        "aliswc-hinted",
     ]
     names.sort(key=lambda m: (order.index(m) if m in order else len(order), m))
     return [*names, BOUND]

@@ -167,7 +167,7 @@ def test_unmet_goals_are_named_by_their_spec_labels(tmp_path, capsys):
         (["run", "--tier", "2", "--stress"], "--stress is the tier-4 stress test"),
         (
             ["run", "--tier", "1", "--method", "nope"],
-            "no method 'nope'; available: aliswc, avnr, ga",
+            "no method 'nope'; available: aliswc, aliswc-hinted, avnr",
         ),
         (["run", "--instance", "/nonexistent.json"], "cannot read"),
         (["run", "--tier", "1", "--instances", "0"], "at least 1"),

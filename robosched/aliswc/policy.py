@@ -2,8 +2,9 @@
 
 A checkpoint is two files side by side: ``NAME.safetensors`` (the weights, read without pickle)
 and ``NAME.json`` (the :class:`~robosched.aliswc.model.ModelConfig`, the training configuration
-and what the run measured). The checkpoint that ships with the package
-(:data:`DEFAULT_CHECKPOINT`) is what ``robosched run --method aliswc`` uses.
+and what the run measured). Two ship with the package: :data:`DEFAULT_CHECKPOINT`, the network
+deciding alone (``robosched run --method aliswc``), and :data:`HINTED_CHECKPOINT`, which reads
+greedy+'s ranking (``--method aliswc-hinted``).
 
 Only decisions with a choice reach the network: a robot with a single allowed action takes it
 (most UNLOADs, for instance), which is also what the training data holds.
@@ -44,6 +45,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "DEFAULT_CHECKPOINT",
+    "HINTED_CHECKPOINT",
     "AliswcPolicy",
     "CheckpointError",
     "load_checkpoint",
@@ -52,8 +54,12 @@ __all__ = [
     "with_hint",
 ]
 
-#: The shipped checkpoint (without suffix): ``aliswc.safetensors`` and ``aliswc.json``.
+#: The shipped checkpoint (without suffix): ``aliswc.safetensors`` and ``aliswc.json``, the
+#: network deciding alone (``ModelConfig.hint`` ``"none"``; ``--method aliswc``).
 DEFAULT_CHECKPOINT = Path(__file__).with_name("weights") / "aliswc"
+#: The shipped hinted checkpoint: the network reads greedy+'s ranking by its searched scorer
+#: (``ModelConfig.hint`` ``"rank"``; ``--method aliswc-hinted``).
+HINTED_CHECKPOINT = Path(__file__).with_name("weights") / "aliswc_hinted"
 
 
 class CheckpointError(RoboschedError):

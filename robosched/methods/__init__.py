@@ -1,7 +1,8 @@
 """Scheduling methods, by name: the registry that ``robosched run --method NAME`` reads.
 
 The methods robosched ships, online and offline, are listed in :mod:`robosched.methods.builtin`;
-``aliswc`` is the learned policy (:mod:`robosched.aliswc`).
+``aliswc`` is the learned policy and ``aliswc-hinted`` the learned policy reading greedy+'s
+ranking (:mod:`robosched.aliswc`).
 
 The modules point one way: :mod:`~robosched.methods.spec` says what a method is, the methods
 build on it, :mod:`~robosched.methods.registry` looks methods up and loads plugins, and
@@ -13,7 +14,7 @@ point of the group ``robosched.methods``, or a module ``robosched run --plugin``
 
 >>> from robosched.methods import available_methods, get_method
 >>> sorted(available_methods())[:3]
-['aliswc', 'avnr', 'ga']
+['aliswc', 'aliswc-hinted', 'avnr']
 >>> get_method("greedy").online, get_method("ga").online
 (True, False)
 """

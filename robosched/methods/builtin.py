@@ -8,12 +8,13 @@ and plugins (:func:`register_method`) use.
 Online methods decide inside the simulator: ``greedy`` (the paper's), ``greedy+`` (ours),
 ``greedy+c`` (greedy+ with its coordination terms on) and ``rollout`` (a lookahead over greedy+),
 plus ``random``. Offline ones plan first and replay the plan in the same shielded simulator:
-``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy.
+``ga`` and ``avnr`` (the paper's baselines) and ``ortools``. ``aliswc`` is the learned policy
+(the network deciding alone) and ``aliswc-hinted`` the network reading greedy+'s ranking.
 """
 
 from __future__ import annotations
 
-from robosched.aliswc.method import ALISWC
+from robosched.aliswc.method import ALISWC, ALISWC_HINTED
 from robosched.methods.avnr import AVNR
 from robosched.methods.ga import GA
 from robosched.methods.greedy import greedy
@@ -57,6 +58,7 @@ DEFAULT_REGISTRY = Registry(
         AVNR,
         ORTOOLS,
         ALISWC,
+        ALISWC_HINTED,
     )
 )
 
