@@ -137,9 +137,7 @@ def table(rows: Sequence[dict[str, Any]]) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--tiers", nargs="+", default=["1", "4"], choices=["1", "2", "3", "4"])
-    ap.add_argument(
-        "--sizes", nargs="+", type=_size, default=[(32, 1), (64, 1), (64, 2), (128, 1)]
-    )
+    ap.add_argument("--sizes", nargs="+", type=_size, default=[(32, 1), (64, 1), (64, 2), (128, 1)])
     ap.add_argument("--envs", type=int, default=16, help="envs (and episodes) per measurement")
     ap.add_argument("--run-dir", default="/tmp/bench_aliswc_train", help="scratch run directory")
     ap.add_argument("--json", help="write the rows here")

@@ -229,6 +229,7 @@ def _tiny(tmp_path, **kw):
         run_dir=str(tmp_path / "run"),
         tier="1",
         workers=1,
+        envs=2,
         threads=1,
         demos=2,
         bc_epochs=1,
@@ -373,26 +374,30 @@ def test_a_ppo_update_moves_probability_towards_positive_advantages():
     assert gain[good].mean() > 0 > gain[~good].mean()
 
 
-def test_the_shipped_checkpoint_loads_and_records_how_it_was_made():
-    """The package ships a checkpoint within the 20 MB limit, with its command and wall time."""
-    from robosched.aliswc.policy import DEFAULT_CHECKPOINT
+@pytest.mark.parametrize("which", ["DEFAULT_CHECKPOINT", "HINTED_CHECKPOINT"])
+def test_the_shipped_checkpoints_load_and_record_how_they_were_made(which):
+    """The package ships two checkpoints within the 20 MB limit, each with its command, seed
+    and wall time, and each plays a tier-2 episode with clauses to success."""
+    from robosched.aliswc import policy
 
-    model, meta = load_checkpoint(DEFAULT_CHECKPOINT)
-    assert DEFAULT_CHECKPOINT.with_suffix(".safetensors").stat().st_size < 20e6
+    stem = getattr(policy, which)
+    model, meta = load_checkpoint(stem)
+    assert stem.with_suffix(".safetensors").stat().st_size < 20e6
     assert meta["provenance"]["command"].startswith("python -m robosched.aliswc.train")
+    assert meta["provenance"]["seed"] == 0
     assert meta["provenance"]["wall_seconds"]["total"] <= 2 * 3600
     inst = generate_instance(tier_seeds()[2], "2", ltl=True)
     res = AliswcPolicy(model).play(inst)
     assert res.success and res.ltl_satisfaction_rate == 1.0
 
 
-def test_the_shipped_policy_plays_its_hint_scorers_episodes():
-    """The shipped network follows the scorer its checkpoint names (the constants the scorer
-    search picked): on tier seeds, with clauses, its episodes are that scorer's own."""
-    from robosched.aliswc.policy import DEFAULT_CHECKPOINT, load_network
+def test_the_shipped_hinted_policy_plays_its_hint_scorers_episodes():
+    """The shipped hinted network follows the scorer its checkpoint names (the constants the
+    scorer search picked): on tier seeds, with clauses, its episodes are that scorer's own."""
+    from robosched.aliswc.policy import HINTED_CHECKPOINT, load_network
     from robosched.methods.greedyplus import GreedyPlus
 
-    net, meta = load_network(DEFAULT_CHECKPOINT)
+    net, meta = load_network(HINTED_CHECKPOINT)
     scorer = GreedyPlus(**meta["model"]["scorer"])
     policy = AliswcPolicy(net)
     for seed in tier_seeds()[:3]:

@@ -165,7 +165,9 @@ def test_dagger_labels_are_greedy_plus_choices_on_the_networks_states():
         want = flat_action(teacher(sim, int(infos["robot"][0]), sim.mask), sim.num_depots, NO_HINT)
         assert int(labelled["action"][j]) == want
         assert np.array_equal(labelled["mask"][j], obs["action_mask"][0].astype(bool))
-        obs, _, done, _, infos = envs.step(greedy_actions(model, obs, np.zeros((1, NO_HINT.num_actions))))
+        obs, _, done, _, infos = envs.step(
+            greedy_actions(model, obs, np.zeros((1, NO_HINT.num_actions)))
+        )
         if done[0]:
             break
 
@@ -267,7 +269,5 @@ def test_a_training_run_with_the_greedy_plus_teacher_uses_the_batched_rollouts(t
     assert not (tmp_path / "run" / "demos.jsonl").exists()
     model, _ = load_checkpoint(stem)
     assert model.cfg.hint == "none"
-    buf = StateBuffer.from_arrays(
-        model.cfg, dict(np.load(tmp_path / "run" / "bc_states.npz"))
-    )
+    buf = StateBuffer.from_arrays(model.cfg, dict(np.load(tmp_path / "run" / "bc_states.npz")))
     assert len(buf) > 0 and not buf["hint"].any()

@@ -24,6 +24,7 @@ from robosched.aliswc.infer import (  # noqa: E402
 from robosched.aliswc.model import ActorCritic, ModelConfig, masked_log_probs  # noqa: E402
 from robosched.aliswc.policy import (  # noqa: E402
     DEFAULT_CHECKPOINT,
+    HINTED_CHECKPOINT,
     AliswcPolicy,
     CheckpointError,
     load_checkpoint,
@@ -103,11 +104,12 @@ def test_weight_shapes_name_every_weight_of_the_torch_network():
         assert weight_shapes(cfg) == {k: tuple(v.shape) for k, v in state.items()}
 
 
-def test_the_shipped_checkpoint_decides_the_same_in_numpy_and_torch():
+@pytest.mark.parametrize("stem", [DEFAULT_CHECKPOINT, HINTED_CHECKPOINT], ids=["alone", "hinted"])
+def test_the_shipped_checkpoints_decide_the_same_in_numpy_and_torch(stem):
     """Through a whole tier-2 episode (with clauses), every greedy decision of the numpy
-    network is the torch network's argmax."""
-    model, _ = load_checkpoint(DEFAULT_CHECKPOINT)
-    net, meta = load_network(DEFAULT_CHECKPOINT)
+    network is the torch network's argmax, for both shipped checkpoints."""
+    model, _ = load_checkpoint(stem)
+    net, meta = load_network(stem)
     assert net.cfg == model.cfg == ModelConfig.from_dict(meta["model"])
     policy = AliswcPolicy(net)
     inst = generate_instance(tier_seeds(1)[0], "2", ltl=True)

@@ -8,7 +8,7 @@
   :mod:`robosched.aliswc.training`.
 - :mod:`robosched.aliswc.expert`: rollout demonstrations and scored candidates.
 - :mod:`robosched.aliswc.report`: learning curves.
-- :mod:`robosched.aliswc.method`: ``robosched run --method aliswc``.
+- :mod:`robosched.aliswc.method`: ``robosched run --method aliswc`` (and ``aliswc-hinted``).
 
 Importing this package does not import torch, and playing a checkpoint greedily does not need
 it; the names below load their module on first use.
@@ -21,6 +21,7 @@ from typing import Any
 
 __all__ = [
     "DEFAULT_CHECKPOINT",
+    "HINTED_CHECKPOINT",
     "ActorCritic",
     "AliswcPolicy",
     "CheckpointError",
@@ -38,6 +39,7 @@ _LAZY = {
     "AliswcPolicy": "robosched.aliswc.policy",
     "CheckpointError": "robosched.aliswc.policy",
     "DEFAULT_CHECKPOINT": "robosched.aliswc.policy",
+    "HINTED_CHECKPOINT": "robosched.aliswc.policy",
     "load_checkpoint": "robosched.aliswc.policy",
     "load_network": "robosched.aliswc.policy",
     "save_checkpoint": "robosched.aliswc.policy",

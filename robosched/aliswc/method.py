@@ -10,8 +10,8 @@ checkpoint path and process).
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from functools import lru_cache
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from robosched.instance import Instance
