@@ -42,7 +42,7 @@ from robosched.aliswc.config import ModelConfig
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic
 from robosched.aliswc.policy import AliswcPolicy
-from robosched.aliswc.training.collect import collect, make_envs
+from robosched.aliswc.training.collect import collect, make_envs, seed_stream
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.ppo import ppo_update
 from robosched.aliswc.training.run import Run
@@ -68,8 +68,8 @@ def measure(tier: str, d: int, layers: int, envs: int, run_dir: Path) -> dict[st
     torch.manual_seed(0)
     mcfg = ModelConfig(d_model=d, layers=layers, ff=2 * d, hint="none")
     model = ActorCritic(mcfg).eval()
-    seeds = training_seeds(BENCH_SEEDS, envs + 4 * envs)
-    vec = make_envs(mcfg, envs=envs, seeds=iter(seeds), tier=tier)
+    seeds = training_seeds(BENCH_SEEDS, envs)
+    vec = make_envs(mcfg, envs=envs, seeds=seed_stream(BENCH_SEEDS), tier=tier)
     # one whole episode per env: min_states 1 starts one in every env at the reset only
     got = collect(model, vec, mode="ppo", min_states=1, seed=0)
     batched = len(got.states) / got.seconds

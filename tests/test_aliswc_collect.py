@@ -27,6 +27,7 @@ from robosched.aliswc.training.collect import (  # noqa: E402
     flat_action,
     greedy_actions,
     make_envs,
+    seed_stream,
 )
 from robosched.errors import SimulationError  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402
@@ -172,6 +173,17 @@ def test_dagger_labels_are_greedy_plus_choices_on_the_networks_states():
             break
 
 
+def test_the_seed_stream_skips_the_tier_seeds_and_does_not_end():
+    """Envs that step on after their recorded episode start further episodes: the stream the
+    training gives them goes on past any count, never through a tier seed."""
+    import itertools
+
+    t = tier_seeds()[0]
+    got = list(itertools.islice(seed_stream(t - 2), 5000))
+    assert got[:4] == [t - 2, t - 1, t + 1, t + 2]
+    assert not set(got) & set(tier_seeds()) and len(set(got)) == 5000
+
+
 def test_collect_refuses_options_against_its_mode():
     model = _model(NO_HINT)
     envs = _envs(NO_HINT, 1)
@@ -233,15 +245,10 @@ def test_the_shipped_methods_resolve_to_the_network_alone_and_the_hinted_network
         assert res.success and res.ltl_satisfaction_rate == 1.0, name
 
 
-def test_a_training_run_with_the_greedy_plus_teacher_uses_the_batched_rollouts(tmp_path):
-    """``--teacher greedy+ --hint none``: demonstrations, BC, a DAgger round and a PPO update
-    run on tier-1 instances through the batched collector (no demos.jsonl, no scorer search),
-    and the checkpoint reads no hints."""
-    from robosched.aliswc.policy import load_checkpoint
-    from robosched.aliswc.train import train
+def _greedy_plus_run(tmp_path, **kw):
     from robosched.aliswc.training.config import TrainConfig
 
-    cfg = TrainConfig(
+    base = dict(
         run_dir=str(tmp_path / "run"),
         workers=1,
         threads=1,
@@ -257,17 +264,45 @@ def test_a_training_run_with_the_greedy_plus_teacher_uses_the_batched_rollouts(t
         bc_epochs=1,
         dagger_rounds=1,
         dagger_episodes=4,
-        ppo_updates=1,
+        ppo_updates=0,
         ppo_steps=32,
         eval_episodes=2,
     )
-    stem = train(cfg)
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def test_a_training_run_with_the_greedy_plus_teacher_uses_the_batched_rollouts(tmp_path):
+    """``--teacher greedy+ --hint none``: demonstrations, BC and a DAgger round run on tier-1
+    instances through the batched collector (no demos.jsonl, no scorer search), the stored
+    states carry no hints, and the checkpoint reads none."""
+    from robosched.aliswc.policy import load_checkpoint
+    from robosched.aliswc.train import train
+
+    stem = train(_greedy_plus_run(tmp_path))
     state = json.loads((tmp_path / "run" / "state.json").read_text())
-    assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger", "ppo"]
-    assert state["history"][0]["episodes"] == 4 and state["history"][2]["labels"] > 0
-    assert state["history"][3]["transitions"] >= 32
+    assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger"]
+    assert state["phase"] == "done" and state["history"][0]["episodes"] == 4
+    assert state["history"][2]["labels"] > 0
     assert not (tmp_path / "run" / "demos.jsonl").exists()
     model, _ = load_checkpoint(stem)
     assert model.cfg.hint == "none"
-    buf = StateBuffer.from_arrays(model.cfg, dict(np.load(tmp_path / "run" / "bc_states.npz")))
+    with np.load(tmp_path / "run" / "bc_states.npz") as z:
+        buf = StateBuffer.from_arrays(model.cfg, {k: z[k] for k in z.files})
     assert len(buf) > 0 and not buf["hint"].any()
+
+
+def test_a_finished_run_resumed_with_more_dagger_rounds_and_ppo_runs_just_those(tmp_path):
+    """A finished run without PPO, resumed with one more DAgger round and a PPO update (the
+    batched sampled rollouts), runs just those two."""
+    from dataclasses import replace
+
+    from robosched.aliswc.train import train
+
+    cfg = _greedy_plus_run(tmp_path)
+    train(cfg)
+    train(replace(cfg, resume=True, dagger_rounds=2, ppo_updates=1))
+    state = json.loads((tmp_path / "run" / "state.json").read_text())
+    assert [h["phase"] for h in state["history"]] == ["demos", "bc", "dagger", "dagger", "ppo"]
+    assert state["history"][4]["transitions"] >= 32 and state["dagger_round"] == 2
+    assert state["phase"] == "done" and state["ppo_update"] == 1

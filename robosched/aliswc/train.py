@@ -24,7 +24,8 @@
 search). ``after_bc`` and ``after_dagger`` keep the network at the end of those phases. Every
 phase is resumable (:mod:`~robosched.aliswc.training.run`): ``--resume`` continues a killed run
 where it stopped (a PPO update or BC epoch in progress is redone), and a finished run resumed
-with more ``--ppo-updates`` or ``--search-generations`` goes on with them.
+with more ``--ppo-updates`` or ``--search-generations`` goes on with them (with more
+``--dagger-rounds`` too, while it has made no PPO update).
 
 Seeds live in one place: ``--seed`` seeds torch, the shuffles and the instance streams.
 

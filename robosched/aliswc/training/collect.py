@@ -29,7 +29,7 @@ until the last recorded episode ends. States are returned grouped by episode, in
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,10 +46,19 @@ from robosched.aliswc.model import (
     masked_log_probs,
 )
 from robosched.env import RoboschedVectorEnv
+from robosched.generate import tier_seeds
 from robosched.methods.greedyplus import GreedyPlus
 from robosched.sim import LOAD, MOVE, Action
 
-__all__ = ["MODES", "Rollouts", "collect", "flat_action", "greedy_actions", "make_envs"]
+__all__ = [
+    "MODES",
+    "Rollouts",
+    "collect",
+    "flat_action",
+    "greedy_actions",
+    "make_envs",
+    "seed_stream",
+]
 
 #: The collection modes (see the module docstring).
 MODES = ("ppo", "dagger", "teacher", "eval")
@@ -65,6 +74,17 @@ class Rollouts:
     results: tuple[dict[str, Any], ...]
     steps: int
     seconds: float
+
+
+def seed_stream(start: int) -> Iterator[int]:
+    """Generator seeds from ``start`` on, skipping the tier seeds, without end (the envs that
+    step on after their recorded episode start more episodes than are recorded)."""
+    banned = set(tier_seeds())
+    s = start
+    while True:
+        if s not in banned:
+            yield s
+        s += 1
 
 
 def make_envs(

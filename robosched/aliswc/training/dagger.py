@@ -21,7 +21,7 @@ import torch
 from robosched.aliswc.data import StateBuffer
 from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic
-from robosched.aliswc.training.collect import collect, make_envs
+from robosched.aliswc.training.collect import collect, make_envs, seed_stream
 from robosched.aliswc.training.evaluate import checkpoint_round
 from robosched.aliswc.training.imitation import imitation_epoch
 from robosched.aliswc.training.run import Run, progress
@@ -41,7 +41,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
         envs = make_envs(
             model.cfg,
             envs=min(cfg.envs, cfg.dagger_episodes),
-            seeds=iter(training_seeds(base, cfg.dagger_episodes + 2 * cfg.envs)),
+            seeds=seed_stream(base),
             tier=cfg.tier,
             shaping=cfg.shaping,
         )

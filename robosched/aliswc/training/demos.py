@@ -76,13 +76,13 @@ def greedy_plus_demos(run: Run, mcfg: ModelConfig) -> dict[str, float]:
     ``"teacher"``); every choice state, its action and return-to-go go straight to
     ``bc_states.npz`` (which also sets the run's return normalisation). Returns what the
     history records."""
-    from robosched.aliswc.training.collect import collect, make_envs
+    from robosched.aliswc.training.collect import collect, make_envs, seed_stream
 
     cfg = run.cfg
     seeds = _demo_seeds(run)
     # the envs that finish after the last recorded episode starts draw further seeds: the
     # stream goes on past the run's seeds (never tier seeds), unrecorded
-    stream = iter(training_seeds(DEMO_SEEDS + 10_000 * cfg.seed, cfg.demos + 2 * cfg.envs))
+    stream = seed_stream(DEMO_SEEDS + 10_000 * cfg.seed)
     envs = make_envs(
         mcfg, envs=min(cfg.envs, cfg.demos), seeds=stream, tier=cfg.tier, shaping=cfg.shaping
     )

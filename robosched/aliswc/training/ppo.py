@@ -28,9 +28,8 @@ import torch
 from torch import nn
 
 from robosched.aliswc.data import StateBuffer, policy_outputs
-from robosched.aliswc.expert import training_seeds
 from robosched.aliswc.model import ActorCritic, action_log_prob, entropy
-from robosched.aliswc.training.collect import collect, make_envs
+from robosched.aliswc.training.collect import collect, make_envs, seed_stream
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.evaluate import evaluate
 from robosched.aliswc.training.run import Run, load_optimizer, progress
@@ -54,7 +53,7 @@ def rollouts(
     envs = make_envs(
         model.cfg,
         envs=cfg.envs,
-        seeds=iter(training_seeds(base, 1_000)),
+        seeds=seed_stream(base),
         tier=cfg.tier,
         shaping=cfg.shaping,
     )

@@ -59,6 +59,10 @@ class Run:
                 )
             self.state.update(json.loads(self.state_file.read_text()))
             self._wall0 = float(self.state["wall"])
+            more_rounds = self.state["dagger_round"] < cfg.dagger_rounds
+            past = self.state["phase"] in ("ppo", "search", "done")
+            if past and more_rounds and self.state["ppo_update"] == 0:
+                self.state["phase"] = "dagger"  # resumed with more DAgger rounds, before PPO
             if self.state["phase"] == "done" and self.state["ppo_update"] < cfg.ppo_updates:
                 self.state["phase"] = "ppo"  # resumed with more updates: go on
             searched = self.state.get("search", {}).get("generation", 0)
