@@ -4,9 +4,11 @@
 
 Left: the validation makespan as a multiple of ``greedy+``'s against training wall time, through
 every phase (BC epochs, DAgger rounds, PPO checkpoints). Right: PPO's mean episode return and
-makespan against environment steps. With several runs (training seeds), the mean and the
-min-max band; ``--x checkpoint`` puts the validation against the checkpoint (BC epoch, DAgger
-round, PPO checkpoint) instead of the wall time, for runs timed on differently loaded machines.
+makespan against environment steps, or, for a run without PPO, how often the network took the
+expert's action in each BC epoch and DAgger round. With several runs (training seeds), the
+mean and the min-max band; ``--x checkpoint`` puts the validation against the checkpoint (BC
+epoch, DAgger round, PPO checkpoint) instead of the wall time, for runs timed on differently
+loaded machines.
 
     python -m robosched.aliswc.report --arm shaped RUN [RUN ...] --arm sparse RUN [RUN ...]
 
@@ -105,7 +107,7 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
         left.set_xticks(xs0, [_label(h) for h in evals[0]], rotation=45, fontsize=7)
         left.set_xlabel("checkpoint")
     else:
-        left.set_xlabel("training wall time (min, 2 CPU cores)")
+        left.set_xlabel("training wall time (min)")
     left.set_ylabel("makespan / greedy+ (validation)")
     left.legend(fontsize=8)
     ppo = [[h for h in hist if h["phase"] == "ppo"] for hist in hists]
@@ -120,7 +122,19 @@ def plot_runs(run_dirs: Sequence[str | Path], out: str | Path, *, x: str = "wall
         twin.set_ylabel("mean makespan (PPO episodes)")
         right.legend(loc="upper left", fontsize=8)
         twin.legend(loc="lower right", fontsize=8)
-    right.set_xlabel("environment steps (PPO)")
+        right.set_xlabel("environment steps (PPO)")
+    else:  # imitation only: how often the network took the expert's action while it trained
+        fit = [[h for h in e if "accuracy" in h] for e in evals]
+        _band(
+            right,
+            [at(e) for e in fit],
+            [np.array([h["accuracy"] for h in e]) for e in fit],
+            "the expert's action (training batches)",
+            "tab:purple",
+        )
+        right.set_ylabel("agreement with the expert")
+        right.set_xlabel(left.get_xlabel())
+        right.legend(fontsize=8)
     fig.suptitle("ALIS-WC training: imitation, DAgger, PPO")
     return _save(fig, out)
 
