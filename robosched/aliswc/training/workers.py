@@ -8,9 +8,12 @@ A task is a plain dict (what a worker process receives); :func:`play_task` runs 
   (:func:`~robosched.aliswc.training.demos.demo_states`);
 - ``"scorer"``: greedy+ episodes with a candidate's constants
   (:func:`~robosched.aliswc.search.scorer_task`);
-- ``"play"``: learner episodes. Mode ``"ppo"`` samples and records log-probabilities and
-  values, ``"dagger"`` acts greedily and asks the expert for labels, ``"eval"`` acts greedily
-  and records nothing but the results.
+- ``"play"``: learner episodes, one decision per forward pass. Mode ``"ppo"`` samples and
+  records log-probabilities and values (training's PPO runs the batched rollouts of
+  :mod:`~robosched.aliswc.training.collect`; this is the per-env reference of
+  ``benchmarks/bench_aliswc_train.py``), ``"dagger"`` acts greedily and asks the rollout expert
+  for labels (``--teacher rollout``), ``"eval"`` acts greedily and records nothing but the
+  results (validation, whose time per decision is that of a batch of one).
 
 :class:`Executor` runs tasks in spawned processes (torch's threads do not survive a fork), or
 in this process with one worker; the same tasks give the same results either way.
