@@ -14,7 +14,13 @@ import nl2ltl
 from nl2ltl.schema import SYSTEM_PROMPT, canonical_json, check_clauses, parse_user_message
 
 DATA = Path(nl2ltl.__file__).parent / "data"
-SETS = ["operator_dev.jsonl", "operator_dev2.jsonl", "operator_dev3.jsonl", "operator_dev4.jsonl"]
+SETS = [
+    "operator_dev.jsonl",
+    "operator_dev2.jsonl",
+    "operator_dev3.jsonl",
+    "operator_dev4.jsonl",
+    "operator_dev5.jsonl",
+]
 KINDS = {"corrections", "long mixed", "ranges", "chains", "not a rule"}
 KEYS = (["type", "agent_id", "node_id"], ["type", "predecessor_task_id", "successor_task_id"])
 
