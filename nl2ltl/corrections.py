@@ -44,6 +44,14 @@ import re
 from dataclasses import dataclass
 from typing import Literal
 
+from nl2ltl.edits import (
+    RULE_WORD,
+    narrow_ids,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+    write_mention,
+)
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
@@ -165,11 +173,6 @@ _WHICH_RULE = re.compile(
     r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
     r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
 )
-_RULE_WORD = re.compile(
-    r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
-    r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
-    r"|prior to|ahead of|allowed|may|can)\b|n't\b"
-)
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
 #: though", "except robot 4, forgot to say").
 _NARROW_TAIL = re.compile(
@@ -285,7 +288,7 @@ def parse_directive(text: str) -> Directive | None:
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low)
-        rule = plain is None and apology and mentions(low) and _RULE_WORD.search(low)
+        rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not _ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
         return plain
@@ -415,187 +418,3 @@ def _cancel(low: str) -> Directive:
         item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
         part=part[1] if part else "",
     )
-
-
-def _plural(kind: str, n: int) -> str:
-    return (
-        kind
-        if n == 1
-        else {"robot": "robots", "task": "tasks", "depot": "depots"}.get(kind, "nodes")
-    )
-
-
-def write_mention(kind: str, ids: tuple[int, ...]) -> str:
-    """A mention in plain words: ``robot 3``, ``tasks 4 and 5``, ``depots 0, 1 and 2``."""
-    words = [str(i) for i in ids]
-    listed = words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
-    return f"{_plural(kind, len(ids))} {listed}"
-
-
-def replace_ids(
-    text: str,
-    new: tuple[Mention, ...],
-    new_text: str,
-    old: tuple[Mention, ...] = (),
-    *,
-    whole: bool = False,
-) -> str | None:
-    """``text`` with the mentions ``new`` (found in ``new_text``) put in, or None if ``text``
-    has no mention they could replace (see ``replace`` in the module's docstring). Without
-    ``old``, the mention replaced is the last of its kind that shares an id with the new ones
-    ("tasks 1 and 2 before task 6 - sorry, tasks 1 and 3"), else the last of its kind; with
-    ``whole``, the list of mentions it ends ("task 1 or task 2") goes with it."""
-    targets = mentions(text)
-    edits: list[tuple[int, int, str]] = []
-    for robots in (True, False):
-        incoming = [m for m in new if (m.kind == "robot") == robots]
-        if not incoming:
-            continue
-        outgoing = [m for m in old if (m.kind == "robot") == robots]
-        same = [m for m in targets if (m.kind == "robot") == robots]
-        if outgoing:
-            gone = {i for m in outgoing for i in m.ids}
-            same = [m for m in same if gone & set(m.ids)]
-        if not same:
-            return None
-        coming = {i for m in incoming for i in m.ids}
-        sharing = [m for m in same if coming & set(m.ids)] if not outgoing else []
-        spot = sharing[-1] if sharing else same[-1]
-        if whole and not outgoing:
-            k = j = same.index(spot)
-            while k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : same[k].start]):
-                k -= 1
-            while j + 1 < len(same) and _LIST_GLUE.fullmatch(text[same[j].end : same[j + 1].start]):
-                j += 1
-            spot = Mention(spot.kind, spot.ids, same[k].start, same[j].end)
-        words = new_text[incoming[0].start : incoming[-1].end]
-        if outgoing and not set(spot.ids) <= gone:  # "robots 3, 4 and 5 - robot 6, not 4"
-            ids = [i for i in spot.ids if i not in gone]
-            at = min(k for k, i in enumerate(spot.ids) if i in gone)
-            ids[at:at] = [i for m in incoming for i in m.ids]
-            words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
-        edits.append((spot.start, spot.end, words))
-    return rewrite(text, edits)
-
-
-#: What joins the mentions of one list ("task 1 or task 2", "depot 1, and depot 2").
-_LIST_GLUE = re.compile(r"\s*(?:,\s*)?(?:(?:and|or|nor)\s+)?(?:(?:to|into|from|in)\s+)?", re.I)
-
-
-#: An exception word right before a mention: the ids it names are left out, not the rule's.
-_EXCEPTED = re.compile(
-    r"\b(?:except(?:\s+for)?|but\s+not|other\s+than|apart\s+from|aside\s+from|excluding|save"
-    r"\s+for|not)\s*$",
-    re.I,
-)
-
-
-def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
-    """``text`` with the ids of ``more`` added to the last mention of their kind (robots to
-    robots, places to places), or None if it has none."""
-    edits: list[tuple[int, int, str]] = []
-    targets = mentions(text)
-    for robots in (True, False):
-        extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
-        same = [m for m in targets if (m.kind == "robot") == robots]
-        kept = [m for m in same if not _EXCEPTED.search(text, 0, m.start)]
-        same = kept or same  # "robots 4 to 7 except robot 6. Add robot 8.": not the exception
-        if not extra:
-            continue
-        if not same:
-            return None
-        spot = same[-1]
-        kind = (
-            spot.kind
-            if all(m.kind == spot.kind for m in more if (m.kind == "robot") == robots)
-            else None
-        )
-        if kind is None:  # "avoid depot 1. Task 5 too.": a list of two kinds of place
-            words = (
-                text[spot.start : spot.end]
-                + " and "
-                + " and ".join(write_mention(m.kind, m.ids) for m in more if m.is_place)
-            )
-        else:
-            ids = tuple(dict.fromkeys((*spot.ids, *extra)))
-            words = write_mention(kind, tuple(sorted(ids)) if robots else ids)  # robot by robot
-        edits.append((spot.start, spot.end, words))
-    return rewrite(text, edits)
-
-
-def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
-    """``text`` with the ids of ``gone`` taken out of the mentions that hold them; None if no
-    mention holds them, ``""`` if a mention is left empty (the statement is withdrawn)."""
-    out = set()
-    edits: list[tuple[int, int, str]] = []
-    for m in mentions(text):
-        drop = {i for g in gone if (g.kind == "robot") == (m.kind == "robot") for i in g.ids}
-        if drop & set(m.ids):
-            out |= drop & set(m.ids)
-            ids = tuple(i for i in m.ids if i not in drop)
-            if not ids:
-                listed = _without_list_member(text, m)
-                if listed is not None:  # "task 4 and task 5" less task 5
-                    return narrow_ids(listed, gone) or listed
-                return _without_clause(text, m)
-            edits.append((m.start, m.end, write_mention(m.kind, ids)))
-    return rewrite(text, edits) if edits else None
-
-
-def _without_list_member(text: str, gone: Mention) -> str | None:
-    """``text`` without the mention ``gone`` where it is one of a list of mentions of its kind
-    ("task 4 and task 5", "depot 1, depot 2 or depot 3"); None where it stands alone."""
-    same = [m for m in mentions(text) if (m.kind == "robot") == (gone.kind == "robot")]
-    k = next(i for i, m in enumerate(same) if m.start == gone.start)
-    if k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : gone.start]):
-        return text[: same[k - 1].end] + text[gone.end :]
-    if k + 1 < len(same) and _LIST_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
-        return text[: gone.start] + text[same[k + 1].start :]
-    return None
-
-
-#: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
-_RULE_JOIN = re.compile(
-    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
-    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|\s+and\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
-    r"|should|needs|comes|goes|is|before|after|precedes|follows))",
-    re.I,
-)
-
-
-def rule_spans(text: str) -> list[tuple[int, int]]:
-    """Where ``text`` states rules of their own, joined in one sentence ("robot 2 must avoid
-    depot 1 and task 4 must precede task 5"): one span per rule, or one for the whole text."""
-    pieces, pos = [], 0
-    for j in _RULE_JOIN.finditer(text):
-        pieces.append((pos, j.start()))
-        pos = j.end()
-    pieces.append((pos, len(text)))
-    good = len(pieces) > 1 and all(
-        mentions(text[a:b]) and _RULE_WORD.search(text[a:b].lower()) for a, b in pieces
-    )
-    return pieces if good else [(0, len(text))]
-
-
-def _without_clause(text: str, gone: Mention) -> str:
-    """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
-    where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
-    pieces, pos = [], 0
-    for j in _RULE_JOIN.finditer(text):
-        pieces.append((pos, j.start(), j.end()))
-        pos = j.end()
-    pieces.append((pos, len(text), len(text)))
-    if len(pieces) < 2 or not all(_RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
-        return ""
-    keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
-    if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):
-        return ""
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-    return out[0].upper() + out[1:] + "." if out else ""
-
-
-def rewrite(text: str, edits: list[tuple[int, int, str]]) -> str:
-    """``text`` with each ``(start, end, words)`` span replaced (spans do not overlap)."""
-    for start, end, words in sorted(edits, reverse=True):
-        text = text[:start] + words + text[end:]
-    return text

@@ -38,23 +38,23 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import Any, Protocol
 
-from nl2ltl.corrections import (
-    Directive,
-    narrow_ids,
-    parse_directive,
-    replace_ids,
-    rule_spans,
-    widen_ids,
+from nl2ltl.amend import (
+    Slot,
+    apply_directive,
+    clause_key,
+    lift_bans,
+    lifted_pairs,
+    no_clause_reason,
+    with_ids_written_out,
 )
+from nl2ltl.corrections import parse_directive
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
-from nl2ltl.ranges import write_out_ranges
-from nl2ltl.rules import WORD_CLASSES
+from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
-from nl2ltl.sets import write_out_sets
 from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -65,109 +65,6 @@ class Translator(Protocol):
     below :mod:`nl2ltl.translate`, whose ``translate`` reads messages through it)."""
 
     def translate(self, text: str, env: Environment) -> list[dict[str, Any]]: ...
-
-
-@dataclass(frozen=True, slots=True)
-class Skipped:
-    """A statement that gave no clause, and why."""
-
-    statement: Statement
-    reason: Reason
-
-
-@dataclass(frozen=True, slots=True)
-class Correction:
-    """A statement that changed earlier ones.
-
-    Attributes:
-        statement: the correcting statement.
-        action: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate``, ``reverse`` or
-            ``lift``
-            (:mod:`nl2ltl.corrections`; ``lift``: a lifted ban withdrew clauses stated earlier).
-        targets: the statements it changed.
-        detail: what it did, in words.
-    """
-
-    statement: Statement
-    action: str
-    targets: tuple[Statement, ...]
-    detail: str
-
-
-@dataclass(frozen=True, slots=True)
-class Misread:
-    """A statement the translator refused; ``error`` names the statement and the problem."""
-
-    statement: Statement
-    error: NL2LTLError
-
-
-@dataclass(frozen=True, slots=True)
-class Reading:
-    """What a message says, statement by statement.
-
-    Attributes:
-        clauses: the clause objects, in the order their statements were first stated.
-        sources: for each clause, the statement it comes from.
-        statements: every statement of the message.
-        skipped: the statements that gave no clause, with the reason, in message order.
-        corrections: the corrections and withdrawals applied, in message order.
-        errors: the statements the translator refused.
-        confidence: the tagger's confidence in its reading of the rule statements
-            (:meth:`nl2ltl.translate.TaggerTranslator.confidence`), None for other translators.
-    """
-
-    clauses: tuple[dict[str, Any], ...]
-    sources: tuple[Statement, ...]
-    statements: tuple[Statement, ...]
-    skipped: tuple[Skipped, ...] = ()
-    corrections: tuple[Correction, ...] = ()
-    errors: tuple[Misread, ...] = ()
-    confidence: float | None = None
-
-    def raise_errors(self) -> None:
-        """Raise the first statement's error, if any (it names the statement)."""
-        if self.errors:
-            raise self.errors[0].error
-
-    def to_dict(self) -> dict[str, Any]:
-        """The reading as JSON-ready data."""
-        return {
-            "clauses": [dict(c) for c in self.clauses],
-            "sources": [s.number for s in self.sources],
-            "skipped": [
-                {"statement": s.statement.number, "text": s.statement.text, "reason": str(s.reason)}
-                for s in self.skipped
-            ],
-            "corrections": [
-                {
-                    "statement": c.statement.number,
-                    "text": c.statement.text,
-                    "action": c.action,
-                    "targets": [t.number for t in c.targets],
-                    "detail": c.detail,
-                }
-                for c in self.corrections
-            ],
-            "errors": [
-                {"statement": e.statement.number, "text": e.statement.text, "error": str(e.error)}
-                for e in self.errors
-            ],
-        }
-
-
-@dataclass(frozen=True, slots=True)
-class _Slot:
-    """A rule statement on its way to the translator: its text as corrected so far."""
-
-    statement: Statement
-    text: str
-    reversed: bool = False
-    changed_by: tuple[Statement, ...] = field(default=())
-    #: ``text`` with its ids as digits and lists (:func:`_with_ids_written_out`)
-    normal: str = ""
-    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
-    item: int | None = None
 
 
 #: The number of an item of a numbered list, as a statement of its own ("2.") or before one
@@ -195,7 +92,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
     statements = split_statements(text)
-    slots: list[_Slot] = []
+    slots: list[Slot] = []
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
     item: int | None = None  # the number of a list item written as a statement of its own
@@ -209,28 +106,28 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
         if directive is not None:
-            done = _apply(directive, s, slots, skipped, env)
+            done = apply_directive(directive, s, slots, skipped, env)
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:
-                slots.append(_Slot(s, body, item=own))  # "Correction: ..." with nothing before
+                slots.append(Slot(s, body, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
         else:
-            slots.append(_Slot(s, body, item=own))
+            slots.append(Slot(s, body, item=own))
 
-    slots = [replace(slot, normal=_with_ids_written_out(slot.text, env)) for slot in slots]
+    slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
     )
-    if any(_lifted_pairs(slot.normal, env) & {_key(c) for c in clauses} for slot in slots):
+    if any(lifted_pairs(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
 
-    out: list[tuple[dict[str, Any], _Slot]] = []
+    out: list[tuple[dict[str, Any], Slot]] = []
     withdrawn: set[int] = set()
     for c, owner in zip(clauses, owners, strict=True):
         if owner.reversed:
@@ -244,19 +141,21 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     for slot in _kept(slots, errors):
         if id(slot) in gave:
             continue
-        lifted = _lift(slot, out, env)
+        lifted = lift_bans(slot, out, env)
         if id(slot) in withdrawn:
             skipped.append(Skipped(slot.statement, Reason.CANCELLED))
         elif lifted is not None:
-            out = [(c, o) for c, o in out if _key(c) not in lifted[0]]
+            out = [(c, o) for c, o in out if clause_key(c) not in lifted[0]]
             corrections.append(lifted[1])
         else:
-            skipped.append(Skipped(slot.statement, _no_clause_reason(slot.normal)))
+            skipped.append(Skipped(slot.statement, no_clause_reason(slot.normal)))
     seen: set[tuple[Any, ...]] = set()
-    final: list[tuple[dict[str, Any], _Slot]] = []
+    final: list[tuple[dict[str, Any], Slot]] = []
     for c, o in out:
-        if _key(c) not in seen and c.get("predecessor_task_id", -1) != c.get("successor_task_id"):
-            seen.add(_key(c))
+        if clause_key(c) not in seen and c.get("predecessor_task_id", -1) != c.get(
+            "successor_task_id"
+        ):
+            seen.add(clause_key(c))
             final.append((c, o))
     return Reading(
         clauses=tuple(c for c, _ in final),
@@ -270,8 +169,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
 
 
 def _read_slots(
-    slots: list[_Slot], text: str, total: int, env: Environment, reader: Translator, *, exact: bool
-) -> tuple[list[dict[str, Any]], list[_Slot], list[Misread], float | None]:
+    slots: list[Slot], text: str, total: int, env: Environment, reader: Translator, *, exact: bool
+) -> tuple[list[dict[str, Any]], list[Slot], list[Misread], float | None]:
     """The translator's clauses of the rule statements, the statement each is credited to, the
     statements it refused and its confidence.
 
@@ -291,7 +190,7 @@ def _read_slots(
         else:
             named = [_ids_named(slot.normal, env) for slot in slots]
             return got, [slots[_credit_by_ids(c, named, env)] for c in got], [], conf
-    kept: list[_Slot] = []
+    kept: list[Slot] = []
     runs: list[list[dict[str, Any]]] = []
     errors: list[Misread] = []
     confidence: float | None = None
@@ -308,13 +207,6 @@ def _read_slots(
     return clauses, [kept[_credit(c, runs)] for c in clauses], errors, confidence
 
 
-def _with_ids_written_out(text: str, env: Environment) -> str:
-    """``text`` with the ids it names in words or as a set written as digits and lists ("robot
-    twelve", "every robot except 2"), the rewrites of :mod:`nl2ltl.normalise` that change ids
-    (the others need no word list, so a translator without one loads none)."""
-    return write_out_sets(write_out_ranges(digits_for_number_words(text)), env)
-
-
 def _translate(
     reader: Translator, text: str, env: Environment
 ) -> tuple[list[dict[str, Any]], float | None]:
@@ -326,7 +218,7 @@ def _translate(
     return reader.translate(text, env), None
 
 
-def _kept(slots: list[_Slot], errors: list[Misread]) -> list[_Slot]:
+def _kept(slots: list[Slot], errors: list[Misread]) -> list[Slot]:
     refused = {e.statement.number for e in errors}
     return [s for s in slots if s.statement.number not in refused]
 
@@ -369,20 +261,16 @@ def _credit_by_ids(
     return len(named) - 1
 
 
-def _key(clause: dict[str, Any]) -> tuple[Any, ...]:
-    return tuple(sorted(clause.items()))
-
-
 def _credit(clause: dict[str, Any], runs: list[list[dict[str, Any]]]) -> int:
     """The first run from which on every run has ``clause`` (the last run has it)."""
     k = len(runs) - 1
-    key = _key(clause)
-    while k > 0 and key in {_key(c) for c in runs[k - 1]}:
+    key = clause_key(clause)
+    while k > 0 and key in {clause_key(c) for c in runs[k - 1]}:
         k -= 1
     return k
 
 
-def _join(text: str, slots: list[_Slot], total: int) -> str:
+def _join(text: str, slots: list[Slot], total: int) -> str:
     """The rule statements' texts as one message: with the words between them where they were
     neighbours, else after a full stop. Unchanged and all kept, that is the message itself."""
     if not slots:
@@ -410,181 +298,3 @@ def _naming(err: NL2LTLError, s: Statement) -> NL2LTLError:
         named = TranslationError(f"{s}: {err}")
     named.__cause__ = err
     return named
-
-
-# -- corrections ----------------------------------------------------------------------------
-
-
-def _apply(
-    d: Directive, s: Statement, slots: list[_Slot], skipped: list[Skipped], env: Environment
-) -> Correction | None:
-    """Apply a directive to the rule statements before it (in place); None if it finds none."""
-    if not slots:
-        return None
-    if d.kind == "cancel":
-        targets = _cancel_targets(d, slots)
-        if not targets:
-            return None
-        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets)
-        if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
-            k = slots.index(targets[0])
-            old = slots[k]
-            slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
-            return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
-        for t in targets:
-            slots.remove(t)
-            skipped.append(Skipped(t.statement, Reason.CANCELLED))
-        return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
-    rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
-    if d.kind == "reverse":
-        k = rules[-1] if rules else len(slots) - 1
-        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
-        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
-    if d.kind == "restate":
-        ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
-        sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
-        k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
-        old = slots[k]
-        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
-        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
-    for k in range(len(slots) - 1, -1, -1):
-        old = slots[k]
-        new = None
-        plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
-        for base in dict.fromkeys((plain, _with_ids_written_out(old.text, env))):
-            if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
-            elif d.kind == "widen":
-                new = widen_ids(base, d.new)
-            else:
-                new = narrow_ids(base, d.new)
-            if new is not None:
-                break
-        if new is None:
-            continue
-        if new == "":
-            del slots[k]
-            skipped.append(Skipped(old.statement, Reason.CANCELLED))
-            return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
-        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
-        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
-    return None
-
-
-def _ids_of(text: str) -> set[tuple[bool, int]]:
-    """The ids ``text`` names, robots told from places (number words read as digits)."""
-    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
-
-
-def _narrowed_by_cancel(d: Directive, targets: list[_Slot]) -> str | None:
-    """The text of the one target of a cancel whose ids (all robots, or all places) are only
-    some of those of the target's mention that holds them: the target without them; None
-    where the cancel withdraws its targets whole."""
-    if len(targets) != 1 or d.every or not d.new:
-        return None
-    if len({m.kind == "robot" for m in d.new}) != 1:
-        return None
-    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
-    return out or None
-
-
-def _part_cancelled(d: Directive, targets: list[_Slot]) -> str | None:
-    """The text of a cancel's one target without its first or last rule, where the cancel
-    names "the first rule" / "the last one" and the target joins several; else None."""
-    if not d.part or d.new or len(targets) != 1:
-        return None
-    text = targets[0].text
-    spans = rule_spans(text)
-    if len(spans) < 2:
-        return None
-    keep = spans[1:] if d.part == "first" else spans[:-1]
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-    return out[0].upper() + out[1:] + "."
-
-
-def _cancel_targets(d: Directive, slots: list[_Slot]) -> list[_Slot]:
-    """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
-    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
-        listed = [t for t in slots if t.item is not None]
-        if listed:
-            return [t for t in listed if t.item == d.item][:1]
-        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
-        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
-    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
-    found = []
-    for t in slots:
-        ms = mentions(digits_for_number_words(t.text))
-        if not ms:
-            continue  # "Good morning!": no rule to withdraw
-        if named and not named <= _ids_of(t.text):
-            continue
-        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
-            continue
-        robots = any(m.kind == "robot" for m in ms)
-        if d.family == "safety" and not robots:
-            continue
-        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
-            continue
-        found.append(t)
-    if d.every or not found:
-        return found
-    return [found[0] if d.first else found[-1]]
-
-
-#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
-#: "after all", "is now allowed", "lifted".
-_LIFT = re.compile(
-    WORD_CLASSES["lift"].pattern
-    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
-)
-
-
-#: A correction word before a permission: the permission takes back a ban stated before it.
-_AMENDING = re.compile(
-    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
-    r"|exception|update|edit)\b[\s,:!-]*"
-)
-
-
-def _lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
-    """The safety clauses (as :func:`_key`) a statement lifts the ban of, if it says so plainly
-    ("robot 3 may enter depot 1 again"); empty if it lifts none."""
-    low = text.lower()
-    plain = _LIFT.search(low) is not None
-    if not plain and _AMENDING.match(low) and WORD_CLASSES["permit"].search(low):
-        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
-        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
-    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
-        return set()
-    ms = mentions(text)
-    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
-    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
-    return {_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes}
-
-
-def _lift(
-    slot: _Slot, out: list[tuple[dict[str, Any], _Slot]], env: Environment
-) -> tuple[set[tuple[Any, ...]], Correction] | None:
-    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
-    lifts none."""
-    pairs = _lifted_pairs(slot.normal, env)
-    gone = {
-        _key(c) for c, o in out if o.statement.number < slot.statement.number and _key(c) in pairs
-    }
-    if not gone:
-        return None
-    targets = tuple(dict.fromkeys(o.statement for c, o in out if _key(c) in gone))
-    n = len(gone)
-    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
-
-
-def _no_clause_reason(text: str) -> Reason:
-    """Why a statement the translator read gave no clause."""
-    low = text.lower()
-    if not mentions(text):
-        return Reason.NO_IDS
-    if WORD_CLASSES["lift"].search(low):
-        return Reason.LIFTED
-    if WORD_CLASSES["permit"].search(low) and not WORD_CLASSES["neg"].search(low):
-        return Reason.PERMISSION
-    return Reason.NO_RULE

@@ -1,0 +1,241 @@
+"""Corrections and withdrawals applied to the rule statements before them in a message.
+
+A :class:`Slot` is a rule statement on its way to the translator, with its text as corrected so
+far. :func:`apply_directive` applies one statement's :class:`~nl2ltl.corrections.Directive`
+to the slots before it: a cancel withdraws the statements it names (or only the ids or the
+rule of a sentence it names), a replace, narrow or widen edits the ids of the latest statement
+it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the target's place and a reverse marks
+the target's precedences to be turned around. :func:`lift_bans` finds the bans a permission
+stated later takes back ("robot 3 may enter depot 1 again").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from nl2ltl.corrections import Directive
+from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids
+from nl2ltl.mentions import mentions
+from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.ranges import write_out_ranges
+from nl2ltl.reading import Correction, Skipped
+from nl2ltl.rules import WORD_CLASSES
+from nl2ltl.schema import Environment
+from nl2ltl.sets import write_out_sets
+from nl2ltl.statements import Reason, Statement
+
+__all__ = [
+    "Slot",
+    "apply_directive",
+    "clause_key",
+    "lift_bans",
+    "lifted_pairs",
+    "no_clause_reason",
+    "with_ids_written_out",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class Slot:
+    """A rule statement on its way to the translator: its text as corrected so far."""
+
+    statement: Statement
+    text: str
+    reversed: bool = False
+    changed_by: tuple[Statement, ...] = field(default=())
+    #: ``text`` with its ids as digits and lists (:func:`with_ids_written_out`)
+    normal: str = ""
+    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
+    item: int | None = None
+
+
+def with_ids_written_out(text: str, env: Environment) -> str:
+    """``text`` with the ids it names in words or as a set written as digits and lists ("robot
+    twelve", "every robot except 2"), the rewrites of :mod:`nl2ltl.normalise` that change ids
+    (the others need no word list, so a translator without one loads none)."""
+    return write_out_sets(write_out_ranges(digits_for_number_words(text)), env)
+
+
+def clause_key(clause: dict[str, Any]) -> tuple[Any, ...]:
+    return tuple(sorted(clause.items()))
+
+
+def apply_directive(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped], env: Environment
+) -> Correction | None:
+    """Apply a directive to the rule statements before it (in place); None if it finds none."""
+    if not slots:
+        return None
+    if d.kind == "cancel":
+        targets = _cancel_targets(d, slots)
+        if not targets:
+            return None
+        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets)
+        if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
+            k = slots.index(targets[0])
+            old = slots[k]
+            slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
+            return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
+        for t in targets:
+            slots.remove(t)
+            skipped.append(Skipped(t.statement, Reason.CANCELLED))
+        return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
+    rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "reverse":
+        k = rules[-1] if rules else len(slots) - 1
+        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
+    if d.kind == "restate":
+        ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+        sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
+        old = slots[k]
+        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+    for k in range(len(slots) - 1, -1, -1):
+        old = slots[k]
+        new = None
+        plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
+        for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
+            if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+            elif d.kind == "widen":
+                new = widen_ids(base, d.new)
+            else:
+                new = narrow_ids(base, d.new)
+            if new is not None:
+                break
+        if new is None:
+            continue
+        if new == "":
+            del slots[k]
+            skipped.append(Skipped(old.statement, Reason.CANCELLED))
+            return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+    return None
+
+
+def _ids_of(text: str) -> set[tuple[bool, int]]:
+    """The ids ``text`` names, robots told from places (number words read as digits)."""
+    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+
+
+def _narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
+    """The text of the one target of a cancel whose ids (all robots, or all places) are only
+    some of those of the target's mention that holds them: the target without them; None
+    where the cancel withdraws its targets whole."""
+    if len(targets) != 1 or d.every or not d.new:
+        return None
+    if len({m.kind == "robot" for m in d.new}) != 1:
+        return None
+    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
+    return out or None
+
+
+def _part_cancelled(d: Directive, targets: list[Slot]) -> str | None:
+    """The text of a cancel's one target without its first or last rule, where the cancel
+    names "the first rule" / "the last one" and the target joins several; else None."""
+    if not d.part or d.new or len(targets) != 1:
+        return None
+    text = targets[0].text
+    spans = rule_spans(text)
+    if len(spans) < 2:
+        return None
+    keep = spans[1:] if d.part == "first" else spans[:-1]
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "."
+
+
+def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
+    """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
+        listed = [t for t in slots if t.item is not None]
+        if listed:
+            return [t for t in listed if t.item == d.item][:1]
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
+    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    found = []
+    for t in slots:
+        ms = mentions(digits_for_number_words(t.text))
+        if not ms:
+            continue  # "Good morning!": no rule to withdraw
+        if named and not named <= _ids_of(t.text):
+            continue
+        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
+            continue
+        robots = any(m.kind == "robot" for m in ms)
+        if d.family == "safety" and not robots:
+            continue
+        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
+            continue
+        found.append(t)
+    if d.every or not found:
+        return found
+    return [found[0] if d.first else found[-1]]
+
+
+#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
+#: "after all", "is now allowed", "lifted".
+_LIFT = re.compile(
+    WORD_CLASSES["lift"].pattern
+    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+)
+
+
+#: A correction word before a permission: the permission takes back a ban stated before it.
+_AMENDING = re.compile(
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|exception|update|edit)\b[\s,:!-]*"
+)
+
+
+def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
+    plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
+    low = text.lower()
+    plain = _LIFT.search(low) is not None
+    if not plain and _AMENDING.match(low) and WORD_CLASSES["permit"].search(low):
+        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
+    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+        return set()
+    ms = mentions(text)
+    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
+    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    return {
+        clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
+    }
+
+
+def lift_bans(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> tuple[set[tuple[Any, ...]], Correction] | None:
+    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
+    lifts none."""
+    pairs = lifted_pairs(slot.normal, env)
+    gone = {
+        clause_key(c)
+        for c, o in out
+        if o.statement.number < slot.statement.number and clause_key(c) in pairs
+    }
+    if not gone:
+        return None
+    targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
+    n = len(gone)
+    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
+
+
+def no_clause_reason(text: str) -> Reason:
+    """Why a statement the translator read gave no clause."""
+    low = text.lower()
+    if not mentions(text):
+        return Reason.NO_IDS
+    if WORD_CLASSES["lift"].search(low):
+        return Reason.LIFTED
+    if WORD_CLASSES["permit"].search(low) and not WORD_CLASSES["neg"].search(low):
+        return Reason.PERMISSION
+    return Reason.NO_RULE

@@ -1,0 +1,370 @@
+"""Why a statement of a message is not a hard rule: the kinds of :class:`Reason`, the cue
+words of each, and :func:`classify`, which reads one statement for them.
+
+A statement is a hard rule, which the translator reads, or one of the kinds of :class:`Reason`
+that state no rule the clause schema can hold:
+
+- a question ("Can robot 3 use depot 2?"), but not a polite request ("Could you make sure
+  task 4 waits for task 9?") nor a rule with a tag ("..., ok?");
+- a hypothetical ("Say we closed depot 2, ...", "If robot 5 breaks down, ...", "robot 6 would
+  ...");
+- a preference ("preferably", "ideally", "if possible", "nice to have", "not a hard
+  requirement");
+- a report of what happened ("Last night robot 6 scraped the door of depot 2"), unless the
+  statement also lays down a rule ("..., so from now on robot 6 must stay out of depot 2");
+- a time window or schedule ("after lunch", "from 15:00 to 17:00", "by noon", "scheduled"):
+  the clauses hold at all times, so a rule for a window is not one of them;
+- a manner or speed remark ("go slowly through depot 2"), unless it also bans an entry;
+- a permission ("robot 2 can skip task 4", "robots 2 and 3 are welcome in depot 1") or a ban
+  said to be needed no more ("robot 3 doesn't have to avoid depot 2").
+
+The cues are matched on lower-cased text with straight quotes (:func:`lower_text`).
+:func:`sentence_reason` reads what makes a whole sentence not a rule (a question, a leading
+condition, a state the rule lasts for), :func:`clause_reason` what makes one clause of it not a
+rule; :mod:`nl2ltl.statements` decides which clauses of a sentence a reason covers.
+
+>>> classify("Could you make sure task 22 waits for task 9?") is None
+True
+>>> classify("Is depot 2 open?")
+<Reason.QUESTION: 'question'>
+"""
+
+from __future__ import annotations
+
+import re
+from enum import StrEnum
+
+from nl2ltl.mentions import mentions
+from nl2ltl.number_words import digits_for_number_words
+
+__all__ = [
+    "CORRECTION_START",
+    "HYPOTHETICAL_LEAD",
+    "Reason",
+    "classify",
+    "clause_reason",
+    "has_numbers",
+    "lower_text",
+    "names_ids",
+    "sentence_reason",
+]
+
+
+class Reason(StrEnum):
+    """Why a statement gave no clause."""
+
+    QUESTION = "question"
+    HYPOTHETICAL = "hypothetical"
+    PREFERENCE = "preference"
+    REPORT = "report"
+    TIME_WINDOW = "time window"
+    MANNER = "manner"
+    #: names no robot, task, depot or node: a greeting, a count, a reason, a sign-off
+    NO_IDS = "no ids"
+    PERMISSION = "permission"
+    LIFTED = "lifted ban"
+    #: names ids, but the translator read no rule in it
+    NO_RULE = "no rule"
+    #: withdrawn by a later statement of the message
+    CANCELLED = "cancelled"
+    #: a correction that names nothing it could apply to
+    UNRESOLVED = "unresolved correction"
+
+    def __str__(self) -> str:
+        return self.value
+
+    @property
+    def words(self) -> str:
+        """The reason in a few words, for people."""
+        return _WORDS[self]
+
+
+_WORDS = {
+    Reason.QUESTION: "a question",
+    Reason.HYPOTHETICAL: "a hypothetical or a condition",
+    Reason.PREFERENCE: "a preference, not a hard rule",
+    Reason.REPORT: "a report of what happened",
+    Reason.TIME_WINDOW: "a time window or schedule (clauses hold at all times)",
+    Reason.MANNER: "a remark on manner or speed",
+    Reason.NO_IDS: "names no robot, task, depot or node",
+    Reason.PERMISSION: "a permission",
+    Reason.LIFTED: "a lifted ban",
+    Reason.NO_RULE: "no rule found in it",
+    Reason.CANCELLED: "withdrawn by a later statement",
+    Reason.UNRESOLVED: "a correction that matches no earlier rule",
+}
+
+
+# -- cues ----------------------------------------------------------------------------------------
+# Text is lower-cased (and curly quotes made straight) before these are matched.
+
+#: A statement that corrects or withdraws an earlier one starts so (after an "oh", "oops" ...).
+CORRECTION_START = re.compile(
+    r"^(?:(?:oh|oops|whoops|hmm|ah|er|um|wait|sorry|apologies|my bad|my mistake|ugh|and|but)"
+    r"\b[\s,!.:-]*)*"
+    r"(?:no\b(?!\s+(?:robots?|bots?|units?|one|entry|access|go|longer|need)\b)|nope\b|correction\b"
+    r"|actually\b|i mean\b|i meant\b|make (?:that|it)\b|change (?:that|it) to\b"
+    r"|that should (?:be|read|say)\b|should (?:be|have been|read)\b|rather\b|or rather\b"
+    r"|scratch\b|strike\b|forget\b|disregard\b|ignore\b|never ?mind\b|cancel\b|delete\b"
+    r"|remove\b|drop\b|undo\b|retract\b|withdraw\b|take (?:that|it) back\b|i take\b"
+    r"|i had\b|(?:it'?s|its|that'?s) (?:the )?(?:other way|opposite|reverse)"
+    r"|(?:the )?other way (?:round|around)|swap\b|flip\b|reverse\b)"
+)
+
+_LEAD = (
+    r"^(?:(?:ok|okay|so|and|also|now|hey|hi|btw|by the way|oh|one more thing|quick question)"
+    r"\b[\s,:;!-]*)*"
+)
+_INTERROGATIVE = re.compile(
+    _LEAD + r"(?:quick question\b|question\b|is|are|was|were|am|can|could|should|would|will|shall"
+    r"|do|does|did|has|have|had|may|might|must|why|what|when|where|which|who|whom|whose|how"
+    r"|isn't|aren't|can't|couldn't|shouldn't|won't|wouldn't|doesn't|don't|didn't|hasn't|haven't"
+    r"|any (?:chance|reason|idea|update|news)|anyone|anybody|does anyone)\b"
+)
+#: "Could you make sure ...": a request, read as the rule it asks for.
+_REQUEST = re.compile(
+    _LEAD + r"(?:can|could|would|will)\s+(?:you|we|someone|somebody|you guys|y'all)\s+"
+    r"(?:please\s+|kindly\s+|just\s+|also\s+)*(?!tell|check|confirm|let me|say|find|see|explain"
+    r"|remind|look|verify|think|know|clarify|help me|remember)\w+"
+)
+_TAG = re.compile(
+    r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
+    r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$"
+)
+_INDIRECT_QUESTION = re.compile(
+    _LEAD + r"(?:i (?:was )?wonder(?:ing)?|do you know|does anyone know|can someone tell me"
+    r"|i'?m not sure (?:if|whether)|not sure (?:if|whether))\b"
+)
+
+#: A condition or supposition that leads a sentence: the rest depends on it.
+HYPOTHETICAL_LEAD = re.compile(
+    r"^(?:(?:and|but|also|so|now|ok|okay|hmm|just|oh|one more thing)\b[\s,:]*)*"
+    r"(?:if(?!\s+(?:possible|at all possible|(?:you|we) can|feasible|convenient)\b)"
+    r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if|in case"
+    r"|in the event (?:that|of)|hypothetically|in theory|theoretically|were|should(?= \w+ \d)"
+    r"|provided(?: that)?|on the off chance)\b"
+)
+#: A condition or supposition inside a clause.
+_HYPOTHETICAL = re.compile(
+    r"(?<!know )(?<!ask )(?<!see )(?<!check )(?<!wonder )(?<!sure )(?<!tell me )(?<!only )\bif\b"
+    r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
+    r"|need be|needed|necessary|feasible|convenient|so)\b)"
+    r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
+    r"|(?:might|may|could) (?:need|have) to)\b"
+    r"|\b(?:\d+|it|they|we|that|this one|he|she)\s+(?:would|'d)\s+(?!like|prefer|rather|love"
+    r"|be (?:nice|good|great|better|ideal))\w+"
+)
+_PREFERENCE = re.compile(
+    r"\b(?:preferabl[ey]|preferred|prefers?|ideally|if (?:at all )?possible|wherever possible"
+    r"|where possible|whenever possible|when possible|as far as possible|as much as possible"
+    r"|if (?:you|we) can|if feasible|if convenient|nice to have|nice-to-have"
+    r"|(?:would|'d) be (?:nice|good|great|better|ideal|helpful)|not (?:a|an) (?:hard|strict|firm"
+    r"|absolute) (?:rule|requirement|constraint|must)|not (?:strictly )?(?:required|mandatory"
+    r"|essential)|no hard (?:rule|requirement)|optional(?:ly)?|soft (?:rule|constraint"
+    r"|requirement|preference)|(?:try|trying|attempt) to|if it'?s not too much trouble"
+    r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
+    r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
+    r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
+    r"|hopefully"
+    r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
+    r"|avoid|stay|skip|use|enter|visit)"
+    r"|i think|i guess|i suppose|i'?d say|(?:might|may) want|at some point|let'?s discuss"
+    r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
+    r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
+)
+_PAST_TIME = re.compile(
+    r"\b(?:yesterday|last (?:night|week|shift|time|month|year|monday|tuesday|wednesday|thursday"
+    r"|friday|saturday|sunday|evening|run)|earlier (?:today|this (?:morning|week|shift))"
+    r"|ago|previously|the other day|over the weekend|on (?:monday|tuesday"
+    r"|wednesday|thursday|friday|saturday|sunday)|during the (?:night|last|previous) shift"
+    r"|overnight|just now)\b"
+)
+_PAST_VERB = re.compile(
+    r"\b(?:was|were|went|entered|visited|scraped|bumped|hit|crashed|collided|broke|got|stalled"
+    r"|stopped|ran|drove|did|had|finished|completed|delivered|dropped|spilled|failed|caused"
+    r"|damaged|blocked|tripped|reported|happened|came|left|took|wandered|strayed|knocked"
+    r"|skipped|missed|lost|overheated|died|rolled|backed)\b"
+)
+_INCIDENT = re.compile(
+    r"\b(?:scraped|bumped into|crashed|collided|broke down|got stuck|tripped|spilled|knocked"
+    r" over|overheated|wandered into|strayed into)\b"
+)
+#: A rule laid down in the present, which a report before it does not undo.
+#: A robot as the subject of a verb in the past ("Robot 7 entered depot 2 at 3am", "R4 used to
+#: be banned from D1"): a report, or a former rule, unless the statement lays one down as well.
+_PAST_SUBJECT = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
+    r"(?:(?:just|also|again|accidentally|apparently|twice|already|briefly|somehow)\s+)*"
+    r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
+    r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
+    r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t"
+    r"|(?:has|have) been \w+ing)\b"
+    r"(?!\s+(?:banned|barred|forbidden))",
+    re.IGNORECASE,
+)
+#: Thanks or an acknowledgement that only names ids ("Thanks for the update on robot 4").
+_ACKNOWLEDGEMENT = re.compile(
+    r"^(?:(?:ok|okay|great|perfect|cool)\b[\s,!.]*)?(?:thanks|thank you|thx|cheers|ta|noted"
+    r"|got it|understood|acknowledged|roger)\b"
+)
+#: A rule said to have held once ("was supposed to", "used to"), not one laid down.
+_FORMER = re.compile(
+    r"\b(?:was|were) (?:supposed|meant|told|asked) to\b|\bused to\b|\bshould have\b"
+)
+#: A rule laid down now, in so many words (stricter than :data:`_OBLIGATION`: "avoid", "keep"
+#: and "should" also describe what a robot did or was meant to do).
+_PRESENT_RULE = re.compile(
+    r"\b(?:must|mustn't|has to|have to|needs? to|shall|is to|are to|from now on|going forward"
+    r"|henceforth|until further notice|from today|may not|cannot|can't|never|don't|do not)\b"
+    r"|\b(?:is|are) (?:not allowed|banned|barred|forbidden|prohibited|off limits|off-limits)\b"
+)
+_OBLIGATION = re.compile(
+    r"\b(?:must|mustn't|has to|have to|needs? to|should|shall|is to|are to|from now on"
+    r"|going forward|henceforth|until further notice|from today|never|don't|do not|may not"
+    r"|cannot|can't|keep|stay|avoid)\b|\b(?:is|are) (?:not allowed|banned|barred|forbidden"
+    r"|prohibited|off limits|off-limits)\b"
+)
+_CLOCK = (
+    r"(?:\d{1,2}[:.]\d{2}(?:\s*(?:am|pm|h|hrs)\b)?|\d{1,2}\s*(?:am|pm|o'?clock)\b"
+    r"|\d{3,4}\s*h(?:rs|ours)?\b|noon|midday|midnight|lunch(?:time)?|the (?:lunch |coffee )?break"
+    r"|(?:the )?shift change|(?:the )?end of (?:the )?(?:shift|day)|tonight|tomorrow|dawn"
+    r"|this (?:afternoon|evening)|the (?:morning|afternoon|evening|night) shift)"
+)
+_TIME_WINDOW = re.compile(
+    rf"\b(?:from|between)\s+(?:about\s+)?{_CLOCK}\s*(?:to|until|till|and|-|through)\s*{_CLOCK}"
+    rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
+    rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
+    rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
+    rf"|\b(?:from|between)\s+\d{{1,2}}(?:[:.]\d{{2}})?\s*(?:to|until|till|and|-)\s*{_CLOCK}"
+    r"|\b(?:for|during|in|over) the next (?:\d+|few|a few|couple of|a couple of|one|two|three"
+    r"|four|five|six|ten|twelve|twenty|thirty|forty-five)\s*(?:min(?:ute)?s?|h(?:ou)?rs?|days?)\b"
+    r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
+    r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
+    r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
+    r"|\bover the (?:weekend|holidays?|break|night)\b|\bthis weekend\b"
+    r"|\b(?:on|every) (?:mondays?|tuesdays?|wednesdays?|thursdays?|fridays?|saturdays?|sundays?"
+    r"|weekdays|weekends|public holidays)\b|\b(?:later today|later on|next (?:week|month|monday"
+    r"|tuesday|wednesday|thursday|friday|saturday|sunday))\b"
+    r"|\b(?:will be \w+ing|(?:is|are) going to|the plan is for|(?:we|i) plan to|is due to)\b"
+    r"|\bfor (?:an?|one|two|three|four|\d+) (?:more )?(?:hours?|minutes?|mins?)\b"
+    r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
+    r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
+)
+_MANNER = re.compile(
+    r"\b(?:slow(?:ly|er)?|slow down|carefully|careful|cautious(?:ly)?|gently|(?:reduced|low"
+    r"|lower|half|top|full|walking|crawl(?:ing)?) (?:speed|pace)|speed (?:limit|up|down)"
+    r"|go easy|take it easy|easy around|quietly|no faster than|max(?:imum)? speed|km/h|mph"
+    r"|don'?t rush|no rushing|no speeding|honk|beep|lights on|in reverse|single file"
+    r"|one at a time)\b"
+)
+#: A ban on entering a place, which a manner remark beside it does not make softer.
+_ENTRY_BAN = re.compile(
+    r"\b(?:avoid\w*|stay(?:s|ing)? (?:out|away|clear)|keep\w* (?:\w+ ){0,6}?(?:out|away|clear)"
+    r"|banned|barred|forbidden|prohibited|off limits|off-limits|no-go|locked out"
+    r"|(?:must|may|should|shall) not (?:enter|visit|go)|never (?:enter|visit|go)"
+    r"|not (?:allowed|permitted) (?:in|at|into|near|to)|mustn't|can'?t (?:enter|go|visit))\b"
+)
+
+#: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
+#: being cleaned"): a window, not a rule for all time.
+_WHILE_STATE = re.compile(
+    r"\b(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)\b"
+    r"[^.;!?\d]{0,30}?(?:\b(?:is|are|gets?|remains?|stays?)\b|'s|'re)\s+(?:still\s+)?"
+    r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
+    r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
+    r"|slippery|cleaned|repaired|crowded|congested)\b"
+)
+#: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
+_SKIP_PERMISSION = re.compile(
+    r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
+    r"|is welcome to|gets to)\s+(?:also\s+)?skip\b"
+)
+#: A permission in words the tagger does not know as one ("robots 2 and 3 are welcome in depot
+#: 1", "robot 9 isn't banned from depot 1"); with "again", "no longer" ... it lifts a ban stated
+#: before it, which the message reading withdraws, so it is left to that.
+_PERMISSION_WORDS = re.compile(
+    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
+    r"|forbidden|prohibited|restricted|blocked)\b"
+)
+_LIFT_CUE = re.compile(
+    r"\b(?:again|anymore|any more|any longer|no longer|after all|now|lifted|back)\b"
+)
+#: A ban said to be needed no more ("robot 3 doesn't have to avoid depot 2 anymore").
+_NOT_NEEDED = re.compile(
+    r"\b(?:doesn'?t|does not|don'?t|do not|no longer|needn'?t|need not|won'?t)"
+    r" (?:(?:have|need|needs)"
+    r" to )?(?:avoid|stay|keep|skip)\b|\b(?:isn'?t|is not|aren'?t|are not|not) (?:required|obliged"
+    r"|forced|obligated) to (?:avoid|stay|keep|skip)\b"
+)
+
+
+def has_numbers(text: str) -> bool:
+    """Whether ``text`` holds a number, in digits or as a number word after an id noun."""
+    return bool(re.search(r"\d", text)) or digits_for_number_words(text) != text
+
+
+def names_ids(text: str) -> bool:
+    """Whether ``text`` names a robot, task, depot or node ("robot 3", "robot three")."""
+    return bool(mentions(text)) or (
+        has_numbers(text) and bool(mentions(digits_for_number_words(text)))
+    )
+
+
+def lower_text(text: str) -> str:
+    return text.lower().replace("\u2019", "'").replace("\u2018", "'")
+
+
+def clause_reason(low: str, whole: str) -> Reason | None:
+    """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
+    if _TIME_WINDOW.search(low):
+        return Reason.TIME_WINDOW
+    if _PREFERENCE.search(low):
+        return Reason.PREFERENCE
+    if _HYPOTHETICAL.search(low):
+        return Reason.HYPOTHETICAL
+    if _MANNER.search(low) and not _ENTRY_BAN.search(low):
+        return Reason.MANNER
+    past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
+    if past and not _OBLIGATION.search(whole):
+        return Reason.REPORT
+    if _ACKNOWLEDGEMENT.match(low.strip()) and names_ids(low) and not _OBLIGATION.search(whole):
+        return Reason.REPORT
+    if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
+        return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
+    if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
+        return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
+    if _SKIP_PERMISSION.search(low) or (
+        _PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low)
+    ):
+        return Reason.PERMISSION
+    if _NOT_NEEDED.search(low) and not _PRESENT_RULE.search(_NOT_NEEDED.sub(" ", low)):
+        return Reason.LIFTED
+    return None
+
+
+def sentence_reason(low: str) -> Reason | None:
+    """The reason a whole sentence is not a rule, whatever its clauses say."""
+    low = low.strip()
+    if _INDIRECT_QUESTION.match(low):
+        return Reason.QUESTION
+    if low.rstrip("\"') ").endswith("?"):
+        if _TAG.search(low) or _REQUEST.match(low):
+            return None  # "..., ok?" and "Could you make sure ...?" ask for the rule they state
+        return Reason.QUESTION
+    if HYPOTHETICAL_LEAD.match(low):
+        return Reason.HYPOTHETICAL
+    if _WHILE_STATE.search(low):
+        return Reason.TIME_WINDOW
+    return None
+
+
+def classify(text: str) -> Reason | None:
+    """Why a statement is not a hard rule, or None when it may be one.
+
+    >>> classify("Could you make sure task 22 waits for task 9?") is None
+    True
+    >>> classify("Robots 1-3 get new batteries after lunch."), classify("Go slowly past D2.")
+    (<Reason.TIME_WINDOW: 'time window'>, <Reason.MANNER: 'manner'>)
+    """
+    low = lower_text(text)
+    return sentence_reason(low) or clause_reason(low, low)
