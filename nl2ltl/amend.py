@@ -21,6 +21,7 @@ from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
+from nl2ltl.reasons import FINE
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -72,7 +73,7 @@ def apply_directive(
         targets = _cancel_targets(d, slots)
         if not targets:
             return None
-        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets)
+        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets, slots)
         if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
             k = slots.index(targets[0])
             old = slots[k]
@@ -83,8 +84,9 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
-    if d.kind == "reverse":
-        k = rules[-1] if rules else len(slots) - 1
+    if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
+        orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
+        k = orders[-1] if orders else rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "restate":
@@ -101,6 +103,8 @@ def apply_directive(
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+                if new is not None and d.more:  # "make that depot 1 and robot 6 too"
+                    new = widen_ids(new, d.more) or new
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
             else:
@@ -135,18 +139,33 @@ def _narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
     return out or None
 
 
-def _part_cancelled(d: Directive, targets: list[Slot]) -> str | None:
-    """The text of a cancel's one target without its first or last rule, where the cancel
-    names "the first rule" / "the last one" and the target joins several; else None."""
-    if not d.part or d.new or len(targets) != 1:
+def _orders_only(text: str) -> bool:
+    """Whether ``text`` names tasks and no robots: a statement of precedences."""
+    ms = mentions(digits_for_number_words(text))
+    return bool(ms) and all(m.kind == "task" for m in ms)
+
+
+def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str | None:
+    """The text of a cancel's one target without one of its rules, where the cancel names "the
+    first rule" / "the last one" (or "the second one" with fewer rule statements than that) and
+    the target joins several; else None."""
+    if d.new or len(targets) != 1:
         return None
     text = targets[0].text
     spans = rule_spans(text)
-    if len(spans) < 2:
+    at = {"first": 0, "last": len(spans) - 1}.get(d.part)
+    if at is None and d.item is not None and d.item > _rule_count(slots):
+        at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
+    if len(spans) < 2 or at is None or at >= len(spans):
         return None
-    keep = spans[1:] if d.part == "first" else spans[:-1]
+    keep = spans[:at] + spans[at + 1 :]
     out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
     return out[0].upper() + out[1:] + "."
+
+
+def _rule_count(slots: list[Slot]) -> int:
+    """How many of ``slots`` name ids (the rule statements a cancel can count)."""
+    return sum(1 for t in slots if mentions(digits_for_number_words(t.text)))
 
 
 def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
@@ -156,6 +175,8 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if listed:
             return [t for t in listed if t.item == d.item][:1]
         rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        if len(rules) < d.item and rules and len(rule_spans(rules[-1].text)) >= d.item:
+            return rules[-1:]  # "delete the second one": the second rule of the last sentence
         return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
@@ -189,7 +210,8 @@ _LIFT = re.compile(
 #: A correction word before a permission: the permission takes back a ban stated before it.
 _AMENDING = re.compile(
     r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
-    r"|exception|update|edit)\b[\s,:!-]*"
+    r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
+    r"|having thought about it|thinking about it)\b[\s,:!-]*"
 )
 
 
@@ -198,7 +220,8 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
     plain = _LIFT.search(low) is not None
-    if not plain and _AMENDING.match(low) and WORD_CLASSES["permit"].search(low):
+    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
+    if not plain and _AMENDING.match(low) and permit:
         low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
         plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
     if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
@@ -215,7 +238,8 @@ def lift_bans(
     slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
 ) -> tuple[set[tuple[Any, ...]], Correction] | None:
     """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
-    lifts none."""
+    lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
+    is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
     pairs = lifted_pairs(slot.normal, env)
     gone = {
         clause_key(c)

@@ -132,7 +132,9 @@ _CHANGE = re.compile(
 )
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
 _ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
-_FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
+_FIRST = re.compile(
+    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point)\b"
+)
 _BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
     r"|avoid\w*|block|lock-?out)\b"
@@ -179,7 +181,8 @@ _NARROW_TAIL = re.compile(
     r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
-    r"|i forgot|sorry|please|as well|actually)\b"
+    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
 #: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
 _ONLY = re.compile(r"\b(?:just|only|solely)\b")
@@ -208,6 +211,27 @@ _FILLER = re.compile(
 )
 
 
+#: Words that name the rule a correction is for ("also robot 5 for the depot rule", "not robot
+#: 4 on that ban"): no ids of their own.
+_DESCRIPTION = re.compile(
+    r"\b(?:for|to|on|in|of|from)\s+(?:the|that|this|my)\s+(?:(?:depot|task|safety|ordering|order"
+    r"|precedence|first|second|third|last|previous|earlier|other|same)\s+)*(?:rule|ban|one|bans"
+    r"|rules|restriction|list|order(?:ing)?|chain|sequence|instruction|note)\b"
+)
+#: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
+#: stated was for.
+_MEANT_FOR = re.compile(
+    r"^(?:(?:ignore|scratch|forget|disregard) (?:that|this|it)\s*[,;:-]?\s*)?"
+    r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
+    r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
+)
+#: "robot 4 should be robot 5": the first ids, then the ones in their place.
+_SHOULD_BE = re.compile(
+    r"^(?P<old>.+?)\s+(?:should|ought to|needs to|has to)\s+(?:be|have been|read|say)\s+"
+    r"(?P<new>.+?)[\s.!]*$"
+)
+
+
 @dataclass(frozen=True, slots=True)
 class Directive:
     """What a correcting statement asks for.
@@ -230,6 +254,8 @@ class Directive:
             list ("actually just task 2"), not only for the last mention.
         part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
             statement that joins several rules, only that rule goes.
+        more: for a replace, the mentions that join the target besides ("make that depot 1 and
+            robot 6 too": depot 1 replaces, robot 6 widens).
     """
 
     kind: Kind
@@ -243,6 +269,7 @@ class Directive:
     item: int | None = None
     whole: bool = False
     part: str = ""
+    more: tuple[Mention, ...] = ()
 
 
 def _lower(text: str) -> str:
@@ -250,8 +277,9 @@ def _lower(text: str) -> str:
 
 
 def _only_ids(text: str) -> bool:
-    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too")."""
-    rest = text
+    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
+    words that name the rule it corrects ("for the depot rule")."""
+    rest = _DESCRIPTION.sub(" ", text)
     for m in reversed(mentions(text)):
         rest = rest[: m.start] + " " + rest[m.end :]
     return not _FILLER.sub("", rest).strip()
@@ -270,12 +298,17 @@ def parse_directive(text: str) -> Directive | None:
             low = rest
     digits = bool(re.search(r"\d", low))
     if _REVERSE.search(low) and (not digits or _STRONG.match(low) or low.startswith("i had")):
-        return Directive("reverse", body=low)
+        family = "sequential" if _ORDERING.search(low) else ""
+        return Directive("reverse", body=low, family=family)  # "reverse the chain": an order
+    meant = _MEANT_FOR.match(low.rstrip(" .!"))
+    if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
+        news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
+        return Directive("replace", body=low, new=news)
     cancel = _CANCEL_STRONG.match(low) or _CANCEL_WEAK.match(low)
     if cancel or _CANCEL_PASSIVE.search(low):
         return _cancel(low)
-    change = _CHANGE.match(low)
-    if change:  # "change robot 3 to robot 4"
+    change = _CHANGE.match(low) or _SHOULD_BE.match(low)
+    if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
             at = change.start("new")
@@ -284,10 +317,10 @@ def parse_directive(text: str) -> Directive | None:
     strong = _STRONG.match(low)
     cue = strong or _WEAK.match(low)
     widen = cue is None and _WIDEN.search(low) and mentions(low)
-    if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
+    if widen and _only_ids(_WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        plain = _narrowing(low) or _exempting(low) or _x_not_y(low)
+        plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not _ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
@@ -310,7 +343,12 @@ def parse_directive(text: str) -> Directive | None:
     narrowed = _narrowing(body)
     if narrowed is not None:
         return narrowed
-    if (also or _ALSO.search(body)) and _only_ids(_WIDEN_WORDS.sub(" ", body)):
+    mixed = _replace_and_widen(body, found)
+    if mixed is not None:
+        return mixed
+    if (also or _ALSO.search(body)) and _only_ids(
+        _WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", body))
+    ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
     old = _OLD.search(body)
     if old:
@@ -333,6 +371,51 @@ def parse_directive(text: str) -> Directive | None:
     sorry = (apology or _SORRY.match(low) is not None) and not _ALSO.search(body)
     if (strong or sorry or _INSTEAD.search(body)) and _RULE_VERB.search(body):
         return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
+    """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
+    "also" ..., a widen by those with it; None unless the correction holds both."""
+    if len(found) < 2 or not _only_ids(_WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", body))):
+        return None
+    added = []
+    for k, m in enumerate(found):
+        after = body[m.end : found[k + 1].start if k + 1 < len(found) else len(body)]
+        before = body[found[k - 1].end if k else 0 : m.start]
+        added.append(
+            bool(re.search(r"\b(?:too|as well)\b", after))
+            or bool(re.search(r"\b(?:also|plus|add|include)\b", before) and k)
+        )
+    if all(added) or not any(added):
+        return None
+    new = tuple(m for m, a in zip(found, added, strict=True) if not a)
+    more = tuple(m for m, a in zip(found, added, strict=True) if a)
+    return Directive("replace", body=body, new=new, more=more)
+
+
+_INSTEAD_LEAD = re.compile(
+    r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$"
+)
+
+
+def _instead(body: str) -> Directive | None:
+    """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
+    replace; None for anything else."""
+    lead = re.match(
+        r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
+    )
+    if lead and _only_ids(lead["old"]) and _only_ids(lead["new"]):
+        news, olds = mentions(lead["new"]), mentions(lead["old"])
+        if news and olds:
+            return Directive("replace", body=body, new=_shifted(news, lead.start("new")), old=olds)
+    tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
+    if tail and _only_ids(body[: tail.start()]) and _only_ids(body[tail.end() :]):
+        news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
+        if news and olds:
+            return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
+    if _INSTEAD.search(body) and mentions(body) and _only_ids(_INSTEAD.sub(" ", body)):
+        return Directive("replace", body=body, new=mentions(body))
     return None
 
 

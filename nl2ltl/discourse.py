@@ -54,6 +54,7 @@ from nl2ltl.corrections import parse_directive
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
+from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
 from nl2ltl.statements import Reason, Statement, split_statements
 
@@ -95,6 +96,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     slots: list[Slot] = []
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
+    permits: list[Slot] = []
     item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
@@ -105,6 +107,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         own, item = (int(mark[1]) if mark else item), None
         body = s.text[mark.end() :] if mark else s.text
         directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
+        if directive is None:  # "robot 7 must avoid it too": the place of the rule before
+            body = resolve_references(body, [t.text for t in slots])
         if directive is not None:
             done = apply_directive(directive, s, slots, skipped, env)
             if done is not None:
@@ -113,6 +117,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 slots.append(Slot(s, body, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
+        elif s.reason is Reason.PERMISSION:  # it may lift a ban stated before it
+            permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
         else:
@@ -149,6 +155,17 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             corrections.append(lifted[1])
         else:
             skipped.append(Skipped(slot.statement, no_clause_reason(slot.normal)))
+    for permit in permits:  # "Actually, depot 3 is fine for it": a lift, else a permission
+        lifted = lift_bans(permit, out, env)
+        if lifted is not None:
+            out = [(c, o) for c, o in out if clause_key(c) not in lifted[0]]
+            corrections.append(lifted[1])
+        else:
+            skipped.append(Skipped(permit.statement, Reason.PERMISSION))
+    left = {id(o) for _, o in out}
+    for slot in slots:  # a statement whose every ban was lifted is withdrawn
+        if id(slot) in gave and id(slot) not in left:
+            skipped.append(Skipped(slot.statement, Reason.CANCELLED))
     seen: set[tuple[Any, ...]] = set()
     final: list[tuple[dict[str, Any], Slot]] = []
     for c, o in out:

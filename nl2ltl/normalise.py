@@ -38,6 +38,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.orders import (
     read_inverted_orders,
     read_only_then,
+    read_shared_orders,
     split_relative_orders,
     split_two_orders,
 )
@@ -76,7 +77,8 @@ def _round(text: str, env: Environment | None) -> str:
     text = fix_spelling(text)
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
-    text = split_two_orders(read_only_then(split_relative_orders(read_inverted_orders(text))))
+    text = read_inverted_orders(read_shared_orders(text))
+    text = split_two_orders(read_only_then(split_relative_orders(text)))
     return write_out_sets(text, env)
 
 

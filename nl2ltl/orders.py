@@ -9,6 +9,12 @@
   ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
   reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
   start" reads "task 4 before task 6 start".
+- An order shared by more tasks than its clause names (:func:`read_shared_orders`) is written
+  out for each: "task 4 must precede task 10, and so must task 7" reads "task 4 must precede
+  task 10; task 7 must precede task 10", "neither task 8 nor task 9 may start before task 7"
+  reads "task 8 and task 9 may not start before task 7", "task 5 first, then tasks 6 and 7"
+  reads "task 5 before tasks 6 and 7", and a second order joined by ", and" ("task 3 precedes
+  tasks 4 and 5, and task 5 precedes task 7") is a statement of its own.
 - A task ordered against two others in one clause (:func:`split_two_orders`) is two statements
   about it: "task 7 comes after task 2 but before task 9" reads "task 7 comes after task 2;
   task 7 before task 9" (the tagger would read task 7 and task 9 as one list).
@@ -21,7 +27,13 @@ from collections.abc import Callable
 
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_inverted_orders", "read_only_then", "split_relative_orders", "split_two_orders"]
+__all__ = [
+    "read_inverted_orders",
+    "read_only_then",
+    "read_shared_orders",
+    "split_relative_orders",
+    "split_two_orders",
+]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
@@ -261,4 +273,61 @@ def _until_stable(
         if out == text:
             break
         text = out
+    return text
+
+
+#: "..., and so must task 7", "..., as does task 7": the order of the clause, for another task.
+_SO_DOES = re.compile(
+    rf"(?P<subject>{_TASKS})(?P<rest>[^.;:!?]*?\b{_ORDER_IN_CLAUSE}\b[^.;:!?]*?{_TASKS})"
+    r"\s*,?\s*(?:and\s+so|as|and\s+(?:likewise|the\s+same\s+(?:goes|holds)\s+for))\s+"
+    r"(?:(?:does|do|must|should|has\s+to|have\s+to|needs\s+to|need\s+to|is|are|has|have|can)\s+)?"
+    rf"(?P<other>{_TASKS})(?P<tail>\s*(?:too|as well)?)(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "Neither task 8 nor task 9 may start before task 7": both, with the negation after the verb.
+_NEITHER = re.compile(
+    rf"\bneither\s+(?P<a>{_TASKS})\s+nor\s+(?P<b>{_TASKS})\s+(?P<modal>may|can|must|should|shall"
+    r"|is\s+to|are\s+to|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?=(?:be\s+)?\w+\s+"
+    r"(?:before|until|till|prior\s+to|ahead\s+of)\b)",
+    re.IGNORECASE,
+)
+#: "Do task 5 first, then tasks 6 and 7": one task before a list of them (not a chain).
+_FIRST_THEN_LIST = re.compile(
+    rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:is\s+)?(?:done\s+)?)first"
+    rf"\s*,\s*(?:and\s+)?then\s+(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})"
+    r"(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: ", and task 6 precedes task 7" after an order: a second order, a statement of its own.
+_AND_ORDER = re.compile(
+    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})\s*,\s*and\s+(?=(?:{_TASKS})\s+(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed)\s+)?(?:precedes?|follows?|before|after"
+    r"|comes?\s+(?:before|after)|goes\s+(?:before|after)|waits?\s+(?:for|on)|depends?\s+on)\b)",
+    re.IGNORECASE,
+)
+
+
+def read_shared_orders(text: str) -> str:
+    """``text`` with an order shared by more tasks than its clause names written out for each
+    (see the module).
+
+    >>> read_shared_orders("Task 4 must precede task 10, and so must task 7.")
+    'Task 4 must precede task 10; task 7 must precede task 10.'
+    >>> read_shared_orders("Neither task 8 nor task 9 may start before task 7.")
+    'task 8 and task 9 may not start before task 7.'
+    """
+    low = text.lower()
+    if "neither" in low:
+        text = _NEITHER.sub(
+            lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text
+        )
+    if "first" in low:
+        text = _FIRST_THEN_LIST.sub(lambda m: f"{m['a']} before {_lower_first(m['b'])}", text)
+    if " so " in low or " as " in low or "likewise" in low or "same" in low:
+        text = _SO_DOES.sub(
+            lambda m: f"{m['subject']}{m['rest']}; {_lower_first(m['other'])}{m['rest']}", text
+        )
+    if ", and" in low:
+        ordered = re.search(_ORDER_IN_CLAUSE, low) is not None
+        text = _AND_ORDER.sub(lambda m: m["head"] + "; ", text) if ordered else text
     return text

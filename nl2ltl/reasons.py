@@ -39,6 +39,7 @@ from nl2ltl.number_words import digits_for_number_words
 
 __all__ = [
     "CORRECTION_START",
+    "FINE",
     "HYPOTHETICAL_LEAD",
     "Reason",
     "classify",
@@ -46,6 +47,7 @@ __all__ = [
     "has_numbers",
     "lower_text",
     "names_ids",
+    "said_fine",
     "sentence_reason",
 ]
 
@@ -286,6 +288,17 @@ _PERMISSION_WORDS = re.compile(
     r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
     r"|forbidden|prohibited|restricted|blocked)\b"
 )
+#: A place or a robot said to be fine ("it's fine for robot 1 to use depot 2", "depot 3 is fine
+#: for robot 1", "robot 1 is fine in depot 2"): a permission, whatever words go with it (the
+#: tagger would read the ids as a ban). After a correction word it lifts a ban stated before it.
+FINE = re.compile(
+    r"\b(?:it'?s|it is|that'?s|that is|it'?d be|it would be)\s+(?:totally\s+|perfectly\s+|also\s+)?"
+    r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are)\s+(?:totally\s+|perfectly\s+"
+    r"|also\s+)?(?:fine|ok|okay|alright|all right)\s+(?:to|in|there|for|with)\b"
+)
+#: A ban beside a place said to be fine ("robot 2 is fine at depot 1 but must stay out of depot
+#: 2", "..., but not robot 9"): the statement is read as the rule it also states.
+_BAN_BESIDE = re.compile(r"\bnot\b|n't\b|\bnever\b|\bmust\b|\bavoid|\bstay\b|\bkeep\b")
 _LIFT_CUE = re.compile(
     r"\b(?:again|anymore|any more|any longer|no longer|after all|now|lifted|back)\b"
 )
@@ -314,6 +327,13 @@ def lower_text(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
+def said_fine(low: str, whole: str) -> bool:
+    """Whether the clause ``low`` says a place is fine for a robot and its statement ``whole``
+    states no ban beside it: a permission, also after a correction word ("Actually, depot 2 is
+    fine for robot 5")."""
+    return FINE.search(low) is not None and not _BAN_BESIDE.search(whole)
+
+
 def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
     if _TIME_WINDOW.search(low):
@@ -333,8 +353,10 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
     if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
         return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
-    if _SKIP_PERMISSION.search(low) or (
-        _PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low)
+    if (
+        _SKIP_PERMISSION.search(low)
+        or said_fine(low, whole)
+        or (_PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low))
     ):
         return Reason.PERMISSION
     if _NOT_NEEDED.search(low) and not _PRESENT_RULE.search(_NOT_NEEDED.sub(" ", low)):

@@ -37,6 +37,7 @@ from nl2ltl.reasons import (
     has_numbers,
     lower_text,
     names_ids,
+    said_fine,
     sentence_reason,
 )
 
@@ -165,11 +166,20 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
     for x, y in pieces:
         m = _CANCEL_THEN.match(text[x:y])
         rest = text[x + m.end() : y] if m else ""
-        if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)):
+        meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
+        if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
         else:
             out.append((x, y))
     return out
+
+
+#: What the rule just withdrawn was for ("ignore that, it was meant for robot 9"): the
+#: withdrawal's own words, which make it a correction of ids.
+_MEANT = re.compile(
+    r"(?:it|that|this)(?:\s+(?:one|rule|ban))?\s+(?:was|is|should be|should have been)\s+"
+    r"(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\b"
+)
 
 
 #: A permission after a withdrawal ("never mind, robot 2 can go to task 4 after all"): the
@@ -191,6 +201,8 @@ def _clauses(
 ) -> list[tuple[int, int, Reason | None]]:
     """A statement as one piece with its reason, or cut into clauses where only some of them
     are not rules and those name ids of their own."""
+    if reason_of_whole is None and said_fine(lower_text(text[a:b]), lower_text(text[a:b])):
+        return [(a, b, Reason.PERMISSION)]  # "Actually, depot 2 is fine for robot 5"
     if reason_of_whole is not None or CORRECTION_START.match(lower_text(text[a:b])):
         return [(a, b, reason_of_whole)]
     whole = lower_text(text[a:b])

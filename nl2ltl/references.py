@@ -1,0 +1,84 @@
+"""Words of a statement that point back at a place or a robot named in an earlier statement.
+
+"Robot 4 must never enter depot 2. Robot 7 must not go there either.": the second statement
+names its robot but not its place; "there" is depot 2. :func:`resolve_references` writes the
+place (or robot) in for the word, so the statement reads as the rule it states and the
+message reading can edit, credit and lift it like any other.
+
+- A place: "there", "that depot", "that place", "the same depot", and "it" or "them" right
+  after a verb of entry ("avoid it", "keep out of it"), in a statement that names a robot and
+  no place ("stay safe out there" is left as it is).
+- A robot: "it", "them" after "fine for", "allowed for" ... ("depot 3 is fine for it"), in a
+  statement that names no robot.
+
+The word stands for the last mention of its kind in the latest earlier statement that has one
+("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
+must avoid depot 1; it is closed"), and without an earlier mention nothing is written in.
+
+>>> resolve_references("Robot 7 must not go there either.", ["Robot 4 must never enter depot 2."])
+'Robot 7 must not go to depot 2 either.'
+>>> resolve_references("Robot 3 must avoid it as well.", ["Robot 2 must keep out of task 5."])
+'Robot 3 must avoid task 5 as well.'
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from nl2ltl.mentions import Mention, mentions
+
+__all__ = ["resolve_references"]
+
+#: Where a word stands for a place: "there", "that depot", "the same place", "avoid it".
+_PLACE_REF = re.compile(
+    r"(?P<motion>\b(?:go|goes|going|get|gets|drive|drives|head|heads|travel|travels|come|comes"
+    r"|wander|wanders|send|sent|be sent|return|returns)\s+)?(?<!out )(?<!over )(?<!up )(?<!down )"
+    r"(?<!in )\bthere\b(?!\s+(?:is|are|was|were|will|has|have)\b)"
+    r"|\b(?:that|this|the same)\s+(?:depot|place|spot|area|zone|location|task|station|one)\b"
+    r"(?!\s*#?\d)"
+    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into)\s+)(?:it|them)\b"
+    r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
+    re.IGNORECASE,
+)
+#: Where a word stands for a robot: "for it", "for them".
+_ROBOT_REF = re.compile(
+    r"\b(?:fine|ok|okay|alright|all right|allowed|permitted|open|cleared)\s+for\s+(?:it|them)\b",
+    re.IGNORECASE,
+)
+
+
+def _last(earlier: Sequence[str], robots: bool) -> tuple[str, Mention] | None:
+    """The last mention of robots (or of places) in the latest earlier text with one."""
+    for text in reversed(earlier):
+        found = [m for m in mentions(text) if (m.kind == "robot") == robots]
+        if found:
+            return text, found[-1]
+    return None
+
+
+def resolve_references(text: str, earlier: Sequence[str]) -> str:
+    """``text`` with its words that point back at a place or a robot replaced by the mention
+    they stand for, from the ``earlier`` statements' texts (see the module)."""
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    own = mentions(text)
+    if not any(m.kind == "robot" for m in own) and _ROBOT_REF.search(text):
+        last = _last(earlier, robots=True)
+        if last is not None:
+            words = last[0][last[1].start : last[1].end]
+            text = _ROBOT_REF.sub(lambda m: m[0].rsplit(None, 1)[0] + " " + words, text, count=1)
+    robots = any(m.kind == "robot" for m in own)
+    if robots and not any(m.is_place for m in own) and _PLACE_REF.search(text):
+        last = _last(earlier, robots=False)
+        if last is not None:
+            words = last[0][last[1].start : last[1].end]
+
+            def place(m: re.Match[str]) -> str:
+                if m[0].lower().endswith("there"):
+                    lead = m["motion"] or ""
+                    return f"{lead}to {words}" if lead else f"in {words}"
+                return (m["verb"] or "") + words
+
+            text = _PLACE_REF.sub(place, text, count=1)
+    return text

@@ -1,0 +1,175 @@
+"""Message readings of corrections, back-references, permissions and shared orders, through the
+shipped translator: each test states the reading it checks. The messages are not those of the
+development sets (``nl2ltl/data/operator_dev*.jsonl``)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl import Environment, Reason, get_translator, read_message
+from nl2ltl.mentions import mentions
+from nl2ltl.orders import read_shared_orders
+from nl2ltl.reasons import classify
+from nl2ltl.references import resolve_references
+
+E = Environment(num_agents=12, num_tasks=30, num_depots=4)
+
+
+def _short(clause: dict) -> str:
+    if clause["type"] == "safety":
+        node = clause["node_id"]
+        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
+        return f"r{clause['agent_id']}!{place}"
+    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+
+
+def _read(text: str) -> str:
+    reading = read_message(text, E, translator=get_translator("default"))
+    return " ".join(_short(c) for c in reading.clauses)
+
+
+def _every_statement_once(text: str) -> None:
+    reading = read_message(text, E, translator=get_translator("default"))
+    placed = [s.number for s in reading.sources]
+    placed = list(dict.fromkeys(placed))
+    placed += [k.statement.number for k in reading.skipped]
+    placed += [c.statement.number for c in reading.corrections]
+    placed += [e.statement.number for e in reading.errors]
+    assert sorted(placed) == [s.number for s in reading.statements], text
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a place named by "there" / "it" / "that depot" is the place of the rule before
+        ("Robot 2 must keep out of depot 3. Robot 6 must never go there.", "r2!d3 r6!d3"),
+        ("Robot 1 must avoid task 9. Robot 8 has to avoid it too.", "r1!t9 r8!t9"),
+        (
+            "Keep robot 4 out of depots 1 and 2. Keep robot 5 away from that depot too.",
+            "r4!d1 r4!d2 r5!d1 r5!d2",
+        ),
+        # a correction that replaces one kind of id and adds another
+        ("Robot 3 must never enter task 2. Make that task 7 and robot 9 too.", "r3!t7 r9!t7"),
+        ("Robot 1 must avoid depot 3. No, depot 0, and robot 2 as well.", "r1!d0 r2!d0"),
+        # "the second one" of a sentence that joins two rules, with one rule statement
+        (
+            "Robot 5 must avoid depot 0, and robot 6 must avoid depot 1. Scratch the second one.",
+            "r5!d0",
+        ),
+        # "reverse the chain": the latest statement of precedences, not the ban after it
+        (
+            "Task 7, then task 8. Robot 1 must avoid depot 2. Reverse the order, please.",
+            "8<7 r1!d2",
+        ),
+        # replaced ids without a correction word in front
+        ("Robot 3 must never enter task 11. Robot 4 instead.", "r4!t11"),
+        ("Robot 3 must never enter task 11. Instead of task 11, task 14.", "r3!t14"),
+        ("Robots 1 and 2 must avoid depot 3. Robot 2 should be robot 7.", "r1!d3 r7!d3"),
+        ("Robot 0 must stay away from task 6. Scratch that, it was meant for robot 10.", "r10!t6"),
+        # words after a narrowing or a widening that name only the rule
+        ("Robots 6 to 9 must avoid depot 2. Not robot 8, btw.", "r6!d2 r7!d2 r9!d2"),
+        (
+            "Robot 2 must avoid depot 1. Task 4 before task 5. Add robot 3 to the depot rule.",
+            "r2!d1 r3!d1 4<5",
+        ),
+        ("Task 2 before task 5. Task 6 before task 8. Delete the first ordering.", "6<8"),
+    ],
+)
+def test_a_correction_or_back_reference_gives_the_final_intent(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a place said to be fine gives no clause ...
+        ("It's fine for robot 6 to use depot 1.", ""),
+        ("Depot 2 is fine for robot 3.", ""),
+        # ... and after a correction word it lifts the ban stated before it
+        ("Robot 4 must avoid depot 1. On second thought, robot 4 is fine there.", ""),
+        ("Robot 9 must avoid depots 1 and 2. Actually, depot 2 is fine for it.", "r9!d1"),
+        # a ban beside it is still read ("is fine at ... but must stay out of ...")
+        ("Robot 2 is fine at depot 1 but must stay out of depot 3.", "r2!d3"),
+    ],
+)
+def test_a_place_said_to_be_fine_is_a_permission_never_a_ban(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_a_statement_whose_every_ban_is_lifted_is_withdrawn():
+    reading = read_message("Robot 3 must avoid depot 1. Robot 3 may enter depot 1 again.", E,
+                           translator=get_translator("default"))  # fmt: skip
+    assert reading.clauses == ()
+    assert [(k.statement.number, k.reason) for k in reading.skipped] == [(1, Reason.CANCELLED)]
+    assert [(c.statement.number, c.action) for c in reading.corrections] == [(2, "lift")]
+
+
+def test_a_permission_with_nothing_to_lift_is_reported_as_a_permission():
+    reading = read_message("Actually, depot 2 is fine for robot 5.", E,
+                           translator=get_translator("default"))  # fmt: skip
+    assert reading.clauses == ()
+    assert [k.reason for k in reading.skipped] == [Reason.PERMISSION]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Task 6 must precede task 12, and so must task 8.", "6<12 8<12"),
+        ("Task 10 comes after task 2, as does task 11.", "2<10 2<11"),
+        ("Neither task 4 nor task 5 may start before task 3.", "3<4 3<5"),
+        ("Finish task 9 first, then tasks 10 and 11.", "9<10 9<11"),
+        ("Task 1 precedes tasks 2 and 3, and task 3 precedes task 4.", "1<2 1<3 3<4"),
+        # a list of subjects before ", and" is not cut
+        ("Tasks 12, 13, and 14 after task 11.", "11<12 11<13 11<14"),
+    ],
+)
+def test_an_order_shared_by_more_tasks_gives_each_its_pairs(text, want):
+    assert _read(text) == want
+
+
+def test_a_statement_that_names_its_place_or_no_robot_keeps_its_words():
+    before = ["Robot 4 must never enter depot 2."]
+    for text in ("Robot 7 must avoid depot 3 there.", "Stay safe out there.",
+                 "There is a spill near task 5.", "Robot 7 is over there."):  # fmt: skip
+        assert resolve_references(text, before) == text
+    assert resolve_references("Robot 7 must not go there.", []) == "Robot 7 must not go there."
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=1, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    other=st.integers(0, 11),
+    word=st.sampled_from(["there", "it", "that depot"]),
+)
+def test_a_back_reference_names_the_earlier_place_and_nothing_else(robots, depot, other, word):
+    earlier = f"Robots {', '.join(map(str, robots))} must keep out of depot {depot}."
+    verb = "go" if word == "there" else "avoid"
+    text = resolve_references(f"Robot {other} must not {verb} {word} either.", [earlier])
+    got = [(m.kind, m.ids) for m in mentions(text)]
+    assert got == [("robot", (other,)), ("depot", (depot,))]
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    tasks=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    form=st.sampled_from(["so must", "so does", "as must", "as does"]),
+)
+def test_writing_out_a_shared_order_adds_no_task(tasks, form):
+    a, b, c = tasks
+    lead = "and " if form.startswith("so") else ""
+    text = f"Task {a} must precede task {b}, {lead}{form} task {c}."
+    out = read_shared_orders(text)
+    assert set(map(int, re.findall(r"\d+", out))) == {a, b, c}
+    assert out.count(f"task {b}") == 2  # the order, once for each task
+
+
+def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
+    assert classify("It is fine for robot 3 to use depot 2.") is Reason.PERMISSION
+    assert classify("Robot 3 is fine in depot 2 but must never enter depot 1.") is None
