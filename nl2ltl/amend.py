@@ -15,9 +15,9 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from nl2ltl.corrections import Directive
-from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids
-from nl2ltl.mentions import mentions
+from nl2ltl.corrections import BARE_KIND, Directive
+from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids, write_mention
+from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
@@ -86,6 +86,8 @@ def apply_directive(
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
         orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
+        if d.first:  # "reverse the first one": of the statements of precedences, if any
+            orders = [k for k in rules if _orders_only(slots[k].text)][:1] or rules[:1]
         k = orders[-1] if orders else rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
@@ -101,7 +103,9 @@ def apply_directive(
         new = None
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
-            if d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+            if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
+                new = _replace_bare(base, d)  # "make it 13"
+            elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
@@ -120,6 +124,22 @@ def apply_directive(
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
         return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
     return None
+
+
+def _replace_bare(text: str, d: Directive) -> str | None:
+    """``text`` with the bare numbers of ``d`` ("make it 13", "13, not 3") in place of the ids of
+    the mention that holds the old one, else of its last mention, as ids of that mention's kind;
+    None where it has no such mention."""
+    found = mentions(text)
+    gone = {i for m in d.old for i in m.ids}
+    spots = [m for m in found if gone & set(m.ids)] if gone else found[-1:]
+    if not spots:
+        return None
+    kind = spots[-1].kind
+    words = write_mention(kind, tuple(i for m in d.new for i in m.ids))
+    new = mentions(words)
+    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
+    return replace_ids(text, new, words, old)
 
 
 def _ids_of(text: str) -> set[tuple[bool, int]]:

@@ -55,6 +55,7 @@ from nl2ltl.edits import (
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
+    "BARE_KIND",
     "Directive",
     "narrow_ids",
     "parse_directive",
@@ -67,9 +68,10 @@ __all__ = [
 Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
 _INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\s,.]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
+    r"^(?:[-\u2013\u2014\s,.(]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
-    r"|having thought about it)\b)*"
+    r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
+    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
 )
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
@@ -97,13 +99,15 @@ _CANCEL_WEAK = re.compile(
     r"|previous|above|earlier|rule|item|point|line|number|no\.|#)\b)"
 )
 _CANCEL_PASSIVE = re.compile(
-    r"\b(?:that|this|it|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request))\s+(?:(?:is|was|has been)\s+(?:cancel+ed|void"
-    r"|withdrawn|off|scrapped|dropped)\b|no longer applies|(?:doesn'?t|does not) apply)"
+    r"\b(?:that|this|it|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
+    r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
+    r"|ordering|sequence|constraint|line|request)s?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
+    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|lifted|removed)\b|no longer appl(?:y|ies)"
+    r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 _WIDEN = re.compile(
-    r"\b(?:too|as well|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
     r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
 )
 _WIDEN_WORDS = re.compile(
@@ -116,7 +120,8 @@ _REVERSE = re.compile(
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
-    r"|inverted|reverse (?:that|it|this|those|them"
+    r"|inverted|reverse the (?:first|second|last|previous) (?:one|rule|order(?:ing)?)"
+    r"|reverse (?:that|it|this|those|them"
     r"|the order))\b"
 )
 _ALL = re.compile(
@@ -163,6 +168,9 @@ _ABOUT_RULE = re.compile(
 _EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
     r"|not affected|not part of (?:that|this|it))\b"
+    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right)(?=[\s,.!]*(?:though|tho|actually|after all"
+    r"|$))|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
+    r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
 )
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 _RULE_VERB = re.compile(
@@ -205,8 +213,8 @@ _ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
 )
 _FILLER = re.compile(
-    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then|sorry"
-    r"|oops|my bad|my mistake|apologies)\b"
+    r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx)\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -290,6 +298,7 @@ def parse_directive(text: str) -> Directive | None:
     low = _lower(text).strip()
     lead = _INTERJECTION.match(low).end()  # type: ignore[union-attr]
     apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
+    lead_words = low[:lead]
     low = low[lead:]
     weak = _WEAK.match(low)
     if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
@@ -299,7 +308,8 @@ def parse_directive(text: str) -> Directive | None:
     digits = bool(re.search(r"\d", low))
     if _REVERSE.search(low) and (not digits or _STRONG.match(low) or low.startswith("i had")):
         family = "sequential" if _ORDERING.search(low) else ""
-        return Directive("reverse", body=low, family=family)  # "reverse the chain": an order
+        first = bool(_FIRST.search(low) or re.search(r"\bthe first one\b", low))
+        return Directive("reverse", body=low, family=family, first=first)  # "reverse the chain"
     meant = _MEANT_FOR.match(low.rstrip(" .!"))
     if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
         news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
@@ -321,6 +331,10 @@ def parse_directive(text: str) -> Directive | None:
         return Directive("widen", body=low, new=mentions(low))
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
+        if plain is None and apology and not mentions(low):
+            plain = _bare(low)  # "oops, 2 not 3"
+        if plain is None and _SELF_INTERRUPT.search(lead_words):
+            plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not _ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
@@ -339,7 +353,7 @@ def parse_directive(text: str) -> Directive | None:
     if not found:
         if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
             return Directive("reverse", body=body)
-        return None
+        return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
     narrowed = _narrowing(body)
     if narrowed is not None:
         return narrowed
@@ -360,6 +374,9 @@ def parse_directive(text: str) -> Directive | None:
             news = _shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
+            head = body[: old.start()].strip(" ,")
+            if len(news) > 1 and olds and _RULE_VERB.search(_mentions_out(head)):
+                return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
@@ -372,6 +389,51 @@ def parse_directive(text: str) -> Directive | None:
     if (strong or sorry or _INSTEAD.search(body)) and _RULE_VERB.search(body):
         return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
+
+
+#: Numbers without a noun after a correction word ("make it 13", "13, not 3"): the new id and,
+#: maybe, the old one.
+_BARE = re.compile(
+    r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
+    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
+)
+#: The kind of a mention read from bare numbers: that of the mention it replaces in the target.
+BARE_KIND = "same"
+
+
+def _bare(body: str) -> Directive | None:
+    """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
+    the target (:data:`BARE_KIND`); None for anything else."""
+    bare = _BARE.match(body)
+    if bare is None:
+        return None
+    fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
+    stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
+    return Directive("replace", body=body, new=fresh, old=stale)
+
+
+def _mentions_out(text: str) -> str:
+    """``text`` with its mentions taken out (what else it says)."""
+    for m in reversed(mentions(text)):
+        text = text[: m.start] + " " + text[m.end :]
+    return text
+
+
+#: Words with which a writer stops to correct themself ("wait", "hang on", "oops").
+_SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|oops|whoops|hmm+|ugh|er+|um+)\b")
+
+
+def _rule_not_ids(body: str) -> Directive | None:
+    """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
+    restated; None for anything else."""
+    old = _NOT_IDS.search(body)
+    if old is None or not _only_ids(body[old.end() :]):
+        return None
+    head = body[: old.start()].strip(" ,")
+    news = mentions(head)
+    if len(news) < 2 or not _RULE_VERB.search(_mentions_out(head)):
+        return None
+    return Directive("restate", body=head + ".", new=news)
 
 
 def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:

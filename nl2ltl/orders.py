@@ -278,8 +278,10 @@ def _until_stable(
 
 #: "..., and so must task 7", "..., as does task 7": the order of the clause, for another task.
 _SO_DOES = re.compile(
-    rf"(?P<subject>{_TASKS})(?P<rest>[^.;:!?]*?\b{_ORDER_IN_CLAUSE}\b[^.;:!?]*?{_TASKS})"
-    r"\s*,?\s*(?:and\s+so|as|and\s+(?:likewise|the\s+same\s+(?:goes|holds)\s+for))\s+"
+    rf"(?P<subject>{_TASKS})(?P<rest>[^.;:!?]*?\b{_ORDER_IN_CLAUSE}\b[^.;:!?]*?{_TASKS}"
+    r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed))?)"
+    r"\s*[,;]?\s*(?:and\s+so|as|(?:and\s+)?(?:likewise\s+for|likewise|(?:the\s+)?same\s+(?:goes\s+"
+    r"|holds\s+|applies\s+)?for))\s+"
     r"(?:(?:does|do|must|should|has\s+to|have\s+to|needs\s+to|need\s+to|is|are|has|have|can)\s+)?"
     rf"(?P<other>{_TASKS})(?P<tail>\s*(?:too|as well)?)(?=\s*(?:[.;!?]|$))",
     re.IGNORECASE,
@@ -293,14 +295,24 @@ _NEITHER = re.compile(
 )
 #: "Do task 5 first, then tasks 6 and 7": one task before a list of them (not a chain).
 _FIRST_THEN_LIST = re.compile(
-    rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:is\s+)?(?:done\s+)?)first"
-    rf"\s*,\s*(?:and\s+)?then\s+(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})"
-    r"(?=\s*(?:[.;!?]|$))",
+    rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:must|should|has\s+to"
+    r"|needs\s+to)\s+)?(?:be\s+|is\s+)?(?:done\s+|completed\s+|finished\s+)?first\s*,\s*(?:and\s+)?"
+    rf"then\s+(?:(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})(?=\s*(?:[.;!?]|$))"
+    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})+)\s+(?:in\s+any\s+order|in\s+either\s+order"
+    r"|in\s+parallel|together|at\s+the\s+same\s+time)\b)",
     re.IGNORECASE,
 )
-#: ", and task 6 precedes task 7" after an order: a second order, a statement of its own.
+#: "Task 20 first, and task 21 only after that": the first task before the second.
+_FIRST_AFTER_THAT = re.compile(
+    rf"(?P<a>{_TASKS})\s+first\s*,\s*(?:and\s+)?(?:then\s+)?(?P<b>{_TASKS})\s+(?:only\s+)?"
+    r"(?:after\s+that|afterwards|after\s+it)\b",
+    re.IGNORECASE,
+)
+#: ", and task 6 precedes task 7" (or ", task 6 precedes task 7") after an order: a second
+#: order, a statement of its own.
 _AND_ORDER = re.compile(
-    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})\s*,\s*and\s+(?=(?:{_TASKS})\s+(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
+    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})\s*,\s*(?:and\s+)?(?=(?:{_TASKS})\s+"
+    r"(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
     r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed)\s+)?(?:precedes?|follows?|before|after"
     r"|comes?\s+(?:before|after)|goes\s+(?:before|after)|waits?\s+(?:for|on)|depends?\s+on)\b)",
     re.IGNORECASE,
@@ -322,12 +334,15 @@ def read_shared_orders(text: str) -> str:
             lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text
         )
     if "first" in low:
-        text = _FIRST_THEN_LIST.sub(lambda m: f"{m['a']} before {_lower_first(m['b'])}", text)
-    if " so " in low or " as " in low or "likewise" in low or "same" in low:
+        text = _FIRST_THEN_LIST.sub(
+            lambda m: f"{m['a']} before {_lower_first(m['b'] or m['c'])}", text
+        )
+        text = _FIRST_AFTER_THAT.sub(lambda m: f"{m['a']} before {_lower_first(m['b'])}", text)
+    if " so " in low or " as " in low or "likewise" in low or "same " in low:
         text = _SO_DOES.sub(
             lambda m: f"{m['subject']}{m['rest']}; {_lower_first(m['other'])}{m['rest']}", text
         )
-    if ", and" in low:
+    if "," in low:
         ordered = re.search(_ORDER_IN_CLAUSE, low) is not None
         text = _AND_ORDER.sub(lambda m: m["head"] + "; ", text) if ordered else text
     return text

@@ -77,6 +77,28 @@ def _every_statement_once(text: str) -> None:
             "r2!d1 r3!d1 4<5",
         ),
         ("Task 2 before task 5. Task 6 before task 8. Delete the first ordering.", "6<8"),
+        # a correction inside parentheses, after "..." or after ", no wait,"
+        ("Robot 5 must keep out of task 20 (no, task 21).", "r5!t21"),
+        ("Robot 5 must keep out of task 20... no, task 21.", "r5!t21"),
+        ("Robot 5 must keep out of task 20, no wait, task 21.", "r5!t21"),
+        # bare numbers take the kind of the mention they replace
+        ("Robot 7 must never enter task 4. Make it 14.", "r7!t14"),
+        ("Robot 7 must never enter depot 3. Oops, 2 not 3.", "r7!d2"),
+        # a whole rule, then the ids it is not about
+        ("Task 1 before task 9. Hang on, task 2 before task 9, not task 1.", "2<9"),
+        # the rule a reversal names
+        ("Task 11 before task 12. Task 13 before task 14. Reverse the first one.", "12<11 13<14"),
+        # a passive withdrawal of several rules, a lifted ban by name
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Both of those are cancelled.",
+            "",
+        ),
+        ("Robot 10 must avoid depot 3. Update: the depot 3 ban is lifted.", ""),
+        # ids left out by saying they are fine or need not
+        ("Robots 3 and 4 must avoid task 8. Robot 4 is fine though.", "r3!t8"),
+        ("Robots 3 and 4 must avoid task 8. Robot 3 doesn't need to.", "r4!t8"),
+        ("Robot 6 must avoid depot 2. Robot 7 also.", "r6!d2 r7!d2"),
+        ("Robot 6 must avoid depot 2. Make that robot 8 actually.", "r8!d2"),
     ],
 )
 def test_a_correction_or_back_reference_gives_the_final_intent(text, want):
@@ -125,6 +147,10 @@ def test_a_permission_with_nothing_to_lift_is_reported_as_a_permission():
         ("Neither task 4 nor task 5 may start before task 3.", "3<4 3<5"),
         ("Finish task 9 first, then tasks 10 and 11.", "9<10 9<11"),
         ("Task 1 precedes tasks 2 and 3, and task 3 precedes task 4.", "1<2 1<3 3<4"),
+        ("Task 5 must be done first, then task 6 and task 7 in any order.", "5<6 5<7"),
+        ("Task 20 first, and task 21 only after that.", "20<21"),
+        ("Task 8 must not begin until task 4 is finished; the same goes for task 9.", "4<8 4<9"),
+        ("Task 2 before task 3, task 4 before task 5.", "2<3 4<5"),
         # a list of subjects before ", and" is not cut
         ("Tasks 12, 13, and 14 after task 11.", "11<12 11<13 11<14"),
     ],
