@@ -98,9 +98,12 @@ def apply_directive(
         old = slots[k]
         slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+    named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
         new = None
+        if named and not named <= _ids_of(old.text):
+            continue  # "robot 10, same rule as robot 11": the rule that names robot 11
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):

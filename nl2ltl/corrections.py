@@ -76,7 +76,8 @@ _INTERJECTION = re.compile(
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|edit(?=\s*:)|i mean|i meant"
-    r"|make (?:that|it)"
+    r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
+    r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read)|or rather|rather)\b[\s,:!.-]*"
 )
@@ -233,6 +234,11 @@ _MEANT_FOR = re.compile(
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
 )
+#: "Robot 10, same rule as robot 11": more ids for the rule that names the others.
+_SAME_AS = re.compile(
+    r"^(?P<new>.+?)\s*[,:;-]?\s*(?:gets\s+|has\s+|follows\s+)?(?:the\s+)?same\s+(?:rule|ban"
+    r"|restriction|thing|deal|order(?:ing)?)?\s*as\s+(?P<ref>.+?)[\s.!]*$"
+)
 #: "robot 4 should be robot 5": the first ids, then the ones in their place.
 _SHOULD_BE = re.compile(
     r"^(?P<old>.+?)\s+(?:should|ought to|needs to|has to)\s+(?:be|have been|read|say)\s+"
@@ -326,6 +332,10 @@ def parse_directive(text: str) -> Directive | None:
                              old=_shifted(olds, change.start("old")))  # fmt: skip
     strong = _STRONG.match(low)
     cue = strong or _WEAK.match(low)
+    same = _SAME_AS.match(low)
+    if same and _only_ids(same["new"]) and _only_ids(same["ref"]) and mentions(same["new"]):
+        refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
+        return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
     widen = cue is None and _WIDEN.search(low) and mentions(low)
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))

@@ -70,7 +70,8 @@ class Translator(Protocol):
 
 #: The number of an item of a numbered list, as a statement of its own ("2.") or before one
 #: ("2) Task 5 before task 6."): not an id, and what "delete rule 2" names.
-_ITEM_MARK = re.compile(r"^\s*\(?(\d{1,2})[.)]\s*")
+#: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
+_ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})[.)](?=\s|$)\s*")
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:

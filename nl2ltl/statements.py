@@ -77,6 +77,7 @@ _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
+    r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
     r"|correction\b|(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
     re.IGNORECASE,
@@ -139,7 +140,8 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
-        own = has_numbers(piece) and not piece[:1].isdigit()
+        item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
+        own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
@@ -173,6 +175,10 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         else:
             out.append((x, y))
     return out
+
+
+#: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
+_INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s+\D")
 
 
 #: What the rule just withdrawn was for ("ignore that, it was meant for robot 9"): the

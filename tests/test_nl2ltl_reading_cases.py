@@ -99,6 +99,23 @@ def _every_statement_once(text: str) -> None:
         ("Robots 3 and 4 must avoid task 8. Robot 3 doesn't need to.", "r4!t8"),
         ("Robot 6 must avoid depot 2. Robot 7 also.", "r6!d2 r7!d2"),
         ("Robot 6 must avoid depot 2. Make that robot 8 actually.", "r8!d2"),
+        # "X, same rule as Y": X joins the rule that names Y
+        (
+            "Robot 4 must avoid depot 1. Task 2 before task 3. Robot 9, same rule as robot 4.",
+            "r4!d1 r9!d1 2<3",
+        ),
+        # the items of a list after a heading, or inside one sentence, are numbered
+        ("Rules: 1. Robot 1 must avoid depot 0. 2. Task 3 before task 4. Delete rule 1.", "3<4"),
+        (
+            "Notes: 1) robot 2 must avoid depot 3, 2) task 6 then task 7, 3) robot 5 must avoid "
+            "task 8. Scratch number 2.",
+            "r2!d3 r5!t8",
+        ),
+        (
+            "Robot 3 must avoid task 2. Task 4 before task 5. Make the second rule task 4 before "
+            "task 6.",
+            "r3!t2 4<6",
+        ),
     ],
 )
 def test_a_correction_or_back_reference_gives_the_final_intent(text, want):
@@ -193,7 +210,7 @@ def test_writing_out_a_shared_order_adds_no_task(tasks, form):
     text = f"Task {a} must precede task {b}, {lead}{form} task {c}."
     out = read_shared_orders(text)
     assert set(map(int, re.findall(r"\d+", out))) == {a, b, c}
-    assert out.count(f"task {b}") == 2  # the order, once for each task
+    assert len(re.findall(rf"\btask {b}\b", out)) == 2  # the order, once for each task
 
 
 def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
