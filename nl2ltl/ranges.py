@@ -145,4 +145,31 @@ def write_out_ranges(text: str) -> str:
     """``text`` with every range of ids written out as the list of its ids (see the module)."""
     text = _TWO_NOUN_RANGE.sub(_two_nouns, text)
     text = _EXCEPT_RANGE.sub(_exception, text)
-    return _LETTER_RANGE.sub(_letter, _NOUN_RANGE.sub(_noun, text))
+    text = _LETTER_RANGE.sub(_letter, _NOUN_RANGE.sub(_noun, text))
+    return _later_ranges(text)
+
+
+#: A range after another id of a list ("robots 0-2 and 9-11": the second range, its noun
+#: before the first).
+_LATER_RANGE = re.compile(
+    rf"(?<=\d)(?P<glue>\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or)\s+)(?P<hash>#?)(?P<a>\d+)"
+    rf"\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b)\s*#?(?P<b>\d+)\b{_UNIT}",
+    re.IGNORECASE,
+)
+#: A list of ids after a plural noun, up to where a later range starts.
+_LIST_SO_FAR = re.compile(rf"\b(?:{_PLURALS})\s+#?\d+(?:\s*,\s*(?:and\s+|or\s+)?#?\d+|\s+(?:and|or)"
+                          r"\s+#?\d+)*$", re.IGNORECASE)  # fmt: skip
+
+
+def _later_ranges(text: str) -> str:
+    """``text`` with each range that goes on a list of ids after a plural noun written out."""
+    for _ in range(text.count("-") + text.lower().count(" to ") + text.count("through") + 1):
+        for m in _LATER_RANGE.finditer(text):
+            ids = _ids(m)
+            if ids is not None and _LIST_SO_FAR.search(text, 0, m.start()):
+                listed_ids = listed([m["hash"] + str(i) for i in ids])
+                text = text[: m.start()] + m["glue"] + listed_ids + text[m.end() :]
+                break
+        else:
+            break
+    return text

@@ -344,6 +344,20 @@ def _quantified_set(
     return q_start, f"{written} {listed([str(n) for n in kept])}" + between * detached
 
 
+#: "Only robot 1 may enter depot 3": no robot other than robot 1 may.
+_ONLY_MAY = re.compile(
+    r"\b(?P<only>only)\s+(?P<who>(?:robots?|bots?|units?|agvs?|r)\s*#?\d+(?:(?:\s*,\s*(?:and\s+)?"
+    r"|\s+(?:and|or)\s+)(?:(?:robots?|bots?|units?|agvs?|r)\s*)?#?\d+)*)\s+(?:may|can|is allowed to"
+    r"|are allowed to)\s+(?=(?:ever\s+)?(?:enter|visit|use|go\s+(?:in)?to|access|be\s+in)\b)",
+    re.IGNORECASE,
+)
+
+
+def _only_may(m: re.Match[str]) -> str:
+    lead = "No" if m["only"][0].isupper() else "no"
+    return f"{lead} robot other than {m['who']} may "
+
+
 def write_out_sets(text: str, env: Environment | None = None) -> str:
     """``text`` with every set that has an exception written out as the ids it keeps (see the
     module); ``env`` gives the ids of "every robot", "all tasks", "any depot".
@@ -355,6 +369,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:

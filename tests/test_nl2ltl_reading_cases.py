@@ -216,3 +216,19 @@ def test_writing_out_a_shared_order_adds_no_task(tasks, form):
 def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
     assert classify("It is fine for robot 3 to use depot 2.") is Reason.PERMISSION
     assert classify("Robot 3 is fine in depot 2 but must never enter depot 1.") is None
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a second range of a list after its noun
+        ("Robots 0-1 and 10-11 must avoid depot 2.", "r0!d2 r1!d2 r10!d2 r11!d2"),
+        # "only robot 1 may enter": every other robot is banned
+        ("Only robot 3 may enter depot 0.", " ".join(f"r{r}!d0" for r in range(12) if r != 3)),
+        # a hedge with "maybe", a window "for the next hour": no clause
+        ("Maybe robot 4 should avoid depot 2.", ""),
+        ("Robot 2 can't use depot 1 for the next hour.", ""),
+    ],
+)
+def test_sets_ranges_hedges_and_windows_of_operators(text, want):
+    assert _read(text) == want
