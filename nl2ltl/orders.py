@@ -319,6 +319,55 @@ _AND_ORDER = re.compile(
 )
 
 
+#: "those", "both", "they" before an order: the tasks of the list just named ("tasks 3, 4 and
+#: 5, and those before task 6", "tasks 21 and 22 can run in parallel, but both must finish
+#: before task 23").
+_PLURAL_REF = re.compile(
+    r"\b(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
+    r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five))(?:\s+tasks)?\s+"
+    r"(?=(?:(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|will|can)\s+)?(?:(?:all|both)\s+)?"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|start|begin"
+    r"|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",
+    re.IGNORECASE,
+)
+_MANY_TASKS = re.compile(
+    rf"\b(?:{_TASK_NOUN})s\s+{_TASK_LIST}|\b(?:{_TASK_NOUN})\s+#?\d+(?:\s*,?\s*(?:and|or)\s+"
+    rf"(?:{_TASK_NOUN})\s+#?\d+)+|\bt-?\d+(?:\s*,?\s*(?:and|or)\s+t-?\d+)+",
+    re.IGNORECASE,
+)
+#: "Task 8 has two prerequisites: task 6 and task 7", "the prerequisites for task 14 are tasks
+#: 12 and 13": the prerequisites before the task.
+_PREREQUISITES = re.compile(
+    rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
+    rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})"
+    rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
+    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS}))",
+    re.IGNORECASE,
+)
+#: Verbs of an order the tagger does not know, as the one it does: "task 1 unblocks task 2".
+_PRECEDES_VERB = re.compile(
+    r"\b(?:unblocks|frees\s+up|opens\s+up|clears\s+the\s+way\s+for|feeds\s+into|leads\s+into"
+    rf"|must\s+unblock)(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
+
+
+def _plural_refs(text: str) -> str:
+    """``text`` with "those", "both" ... before an order written as the tasks of the list just
+    named in its sentence."""
+    for _ in range(3):
+        for m in _PLURAL_REF.finditer(text):
+            start = max(text.rfind(c, 0, m.start()) for c in ".!?\n") + 1
+            lists = list(_MANY_TASKS.finditer(text, start, m.start()))
+            if lists:
+                words = _lower_first(lists[-1][0])
+                text = text[: m.start()] + words + " " + text[m.end() :]
+                break
+        else:
+            break
+    return text
+
+
 def read_shared_orders(text: str) -> str:
     """``text`` with an order shared by more tasks than its clause names written out for each
     (see the module).
@@ -329,6 +378,13 @@ def read_shared_orders(text: str) -> str:
     'task 8 and task 9 may not start before task 7.'
     """
     low = text.lower()
+    if "prerequisite" in low or "dependenc" in low or "predecessor" in low:
+        text = _PREREQUISITES.sub(
+            lambda m: f"{m['a'] or m['c']} before {_lower_first(m['b'] or m['d'])}", text
+        )
+    text = _PRECEDES_VERB.sub("precedes", text)
+    if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
+        text = _plural_refs(text)
     if "neither" in low:
         text = _NEITHER.sub(
             lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text

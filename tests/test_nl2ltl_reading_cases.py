@@ -168,6 +168,13 @@ def test_a_permission_with_nothing_to_lift_is_reported_as_a_permission():
         ("Task 20 first, and task 21 only after that.", "20<21"),
         ("Task 8 must not begin until task 4 is finished; the same goes for task 9.", "4<8 4<9"),
         ("Task 2 before task 3, task 4 before task 5.", "2<3 4<5"),
+        # "those", "both" before an order: the list just named
+        ("Task 1 comes before tasks 2 and 3, and those before task 4.", "1<2 1<3 2<4 3<4"),
+        ("Tasks 5 and 6 may run together, but both must finish before task 7.", "5<7 6<7"),
+        # prerequisites named after their task, an order verb the tagger lacks
+        ("Task 9 has two prerequisites: task 3 and task 4.", "3<9 4<9"),
+        ("The prerequisites for task 20 are tasks 18 and 19.", "18<20 19<20"),
+        ("Task 11 unblocks task 12, which unblocks task 13.", "11<12 12<13"),
         # a list of subjects before ", and" is not cut
         ("Tasks 12, 13, and 14 after task 11.", "11<12 11<13 11<14"),
     ],
