@@ -311,7 +311,7 @@ _FIRST_AFTER_THAT = re.compile(
 #: ", and task 6 precedes task 7" (or ", task 6 precedes task 7") after an order: a second
 #: order, a statement of its own.
 _AND_ORDER = re.compile(
-    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})\s*,\s*(?:and\s+)?(?=(?:{_TASKS})\s+"
+    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})(?:\s*,\s*(?:and\s+)?|\s+and\s+)(?=(?:{_TASKS})\s+"
     r"(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
     r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed)\s+)?(?:precedes?|follows?|before|after"
     r"|comes?\s+(?:before|after)|goes\s+(?:before|after)|waits?\s+(?:for|on)|depends?\s+on)\b)",
@@ -348,6 +348,21 @@ _PREREQUISITES = re.compile(
 _PRECEDES_VERB = re.compile(
     r"\b(?:unblocks|frees\s+up|opens\s+up|clears\s+the\s+way\s+for|feeds\s+into|leads\s+into"
     rf"|must\s+unblock)(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
+
+
+#: "..., start on task 11, and after that task 12": the chain goes on from the last task.
+_AND_AFTER_THAT = re.compile(
+    rf"(?P<b>{_TASKS})\s*,\s*(?:and\s+)?(?:after\s+that|afterwards|after\s+this|thereafter)\s*,?\s+"
+    rf"(?P<c>{_TASKS})(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "cannot start any earlier than (the completion of) task 5": before it (a plain "earlier
+#: than" the tagger reads as it is).
+_EARLIER_THAN = re.compile(
+    r"(?<!\bno )\b(?:any\s+(?:earlier|sooner)\s+than\s+(?:the\s+(?:completion|end|finish)\s+of\s+)?"
+    r"|(?:earlier|sooner)\s+than\s+the\s+(?:completion|end|finish)\s+of\s+)",
     re.IGNORECASE,
 )
 
@@ -398,7 +413,9 @@ def read_shared_orders(text: str) -> str:
         text = _SO_DOES.sub(
             lambda m: f"{m['subject']}{m['rest']}; {_lower_first(m['other'])}{m['rest']}", text
         )
-    if "," in low:
+    text = _AND_AFTER_THAT.sub(lambda m: f"{m['b']}; {_lower_first(m['b'])} before {m['c']}", text)
+    text = _EARLIER_THAN.sub("before ", text)
+    if "," in low or " and " in low:
         ordered = re.search(_ORDER_IN_CLAUSE, low) is not None
         text = _AND_ORDER.sub(lambda m: m["head"] + "; ", text) if ordered else text
     return text

@@ -175,6 +175,11 @@ def test_a_permission_with_nothing_to_lift_is_reported_as_a_permission():
         ("Task 9 has two prerequisites: task 3 and task 4.", "3<9 4<9"),
         ("The prerequisites for task 20 are tasks 18 and 19.", "18<20 19<20"),
         ("Task 11 unblocks task 12, which unblocks task 13.", "11<12 12<13"),
+        ("Once task 2 is done, start task 3, and after that task 4.", "2<3 3<4"),
+        ("Task 6 precedes task 7 and task 8 precedes task 9.", "6<7 8<9"),
+        ("Task 15 cannot begin any earlier than the completion of task 14.", "14<15"),
+        # a plain "earlier than" is read as written
+        ("Job 12 must be done earlier than job 13.", "12<13"),
         # a list of subjects before ", and" is not cut
         ("Tasks 12, 13, and 14 after task 11.", "11<12 11<13 11<14"),
     ],
