@@ -108,6 +108,8 @@ def apply_directive(
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
                 new = _replace_bare(base, d)  # "make it 13"
+            elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
+                new = _narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
@@ -145,6 +147,17 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     return replace_ids(text, new, words, old)
 
 
+def _narrow_bare(text: str, d: Directive) -> str | None:
+    """``text`` less the bare numbers of ``d`` ("except 2"), as ids of the first mention that
+    holds them all, robots before places; None where no mention holds them."""
+    ids = {i for m in d.new for i in m.ids}
+    found = sorted(mentions(text), key=lambda m: m.kind != "robot")
+    holder = next((m for m in found if ids <= set(m.ids)), None)
+    if holder is None:
+        return None
+    return narrow_ids(text, (Mention(holder.kind, tuple(sorted(ids)), 0, 0),))
+
+
 def _ids_of(text: str) -> set[tuple[bool, int]]:
     """The ids ``text`` names, robots told from places (number words read as digits)."""
     return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
@@ -179,11 +192,25 @@ def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str
     at = {"first": 0, "last": len(spans) - 1}.get(d.part)
     if at is None and d.item is not None and d.item > _rule_count(slots):
         at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
+    if at is None and (d.place_kinds or d.family) and len(spans) > 1:
+        fits = [k for k, (a, b) in enumerate(spans) if _fits(d, text[a:b])]
+        at = fits[0] if len(fits) == 1 else None  # "scratch the depot part" of two rules
     if len(spans) < 2 or at is None or at >= len(spans):
         return None
     keep = spans[:at] + spans[at + 1 :]
     out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
     return out[0].upper() + out[1:] + "."
+
+
+def _fits(d: Directive, text: str) -> bool:
+    """Whether the rule ``text`` fits a cancel's description (its kinds of place and of rule)."""
+    ms = mentions(digits_for_number_words(text))
+    robots = any(m.kind == "robot" for m in ms)
+    if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
+        return False
+    if d.family == "safety" and not robots:
+        return False
+    return not (d.family == "sequential" and robots)
 
 
 def _rule_count(slots: list[Slot]) -> int:
@@ -193,6 +220,13 @@ def _rule_count(slots: list[Slot]) -> int:
 
 def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
     """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    if d.items:  # "delete rules 1 and 3", "forget the last two rules"
+        listed = [t for t in slots if t.item is not None]
+        if listed and all(n > 0 for n in d.items):
+            return [t for t in listed if t.item in d.items]
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        picked = [rules[n - 1 if n > 0 else n] for n in d.items if -len(rules) <= n <= len(rules)]
+        return list(dict.fromkeys(t for n, t in zip(d.items, picked, strict=False) if n))
     if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
         listed = [t for t in slots if t.item is not None]
         if listed:
@@ -242,7 +276,7 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
     plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
-    plain = _LIFT.search(low) is not None
+    plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
     permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
     if not plain and _AMENDING.match(low) and permit:
         low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]

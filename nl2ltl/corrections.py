@@ -79,12 +79,13 @@ _STRONG = re.compile(
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
-    r"|should (?:be|have been|read)|or rather|rather)\b[\s,:!.-]*"
+    r"|should (?:be|have been|read)|or rather|rather|let me correct (?:that|this|myself)"
+    r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 _WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|wrong (?:robot|depot|task|one|number"
-    r"|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
+    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|auto-?correct(?:ed)?|wrong (?:robot"
+    r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
 )
 _CANCEL_STRONG = re.compile(
@@ -97,24 +98,27 @@ _CANCEL_STRONG = re.compile(
 _CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
     r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
-    r"|previous|above|earlier|rule|item|point|line|number|no\.|#)\b)"
+    r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
 _CANCEL_PASSIVE = re.compile(
     r"\b(?:that|this|it|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request)s?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
-    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|lifted|removed)\b|no longer appl(?:y|ies)"
+    r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
+    r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
+    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|removed)\b|no longer appl(?:y|ies)"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 _WIDEN = re.compile(
     r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
+    r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
     r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
 )
 _WIDEN_WORDS = re.compile(
     r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
     r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
-    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh)\b"
+    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
 )
 _REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
@@ -209,6 +213,16 @@ _RELATION = re.compile(
 )
 #: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
 _ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
+#: "delete rules 1 and 3", "items 2, 4": several items of a list.
+_ITEMS = re.compile(
+    r"\b(?:rules|items|points|lines|numbers|nos\.)\s*#?(\d+)((?:\s*(?:,|and|&)\s*#?\d+)+)\b"
+)
+#: "the last two rules", "the first 2 ones": that many rule statements from one end.
+_COUNTED = re.compile(
+    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4) (?:rules|ones|items|bans"
+    r"|instructions|notes|lines|orderings)\b"
+)
+_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 _ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 _ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
@@ -270,6 +284,8 @@ class Directive:
             statement that joins several rules, only that rule goes.
         more: for a replace, the mentions that join the target besides ("make that depot 1 and
             robot 6 too": depot 1 replaces, robot 6 widens).
+        items: for a cancel of several rules, their numbers ("delete rules 1 and 3"), or from
+            the end, -1 the last ("the last two rules": -2 and -1).
     """
 
     kind: Kind
@@ -284,6 +300,7 @@ class Directive:
     whole: bool = False
     part: str = ""
     more: tuple[Mention, ...] = ()
+    items: tuple[int, ...] = ()
 
 
 def _lower(text: str) -> str:
@@ -306,6 +323,12 @@ def parse_directive(text: str) -> Directive | None:
     apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
     lead_words = low[:lead]
     low = low[lead:]
+    star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
+    if star and mentions(low) and _only_ids(low[star.end() :]):
+        return Directive("replace", body=low, new=mentions(low))
+    tail = _TRAILING_APOLOGY.search(low)
+    if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
+        low, apology = low[: tail.start()], True
     weak = _WEAK.match(low)
     if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
         rest = low[weak.end() :].lstrip(" ,")
@@ -323,7 +346,8 @@ def parse_directive(text: str) -> Directive | None:
     cancel = _CANCEL_STRONG.match(low) or _CANCEL_WEAK.match(low)
     if cancel or _CANCEL_PASSIVE.search(low):
         return _cancel(low)
-    change = _CHANGE.match(low) or _SHOULD_BE.match(low)
+    change = _CHANGE.match(low) or _SHOULD_BE.match(low) or _SAID_MEANT.match(low)
+    change = change or _WAS_WRONG.match(low)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
@@ -337,10 +361,27 @@ def parse_directive(text: str) -> Directive | None:
         refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
         return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
     widen = cue is None and _WIDEN.search(low) and mentions(low)
+    tasks = any(m.kind == "task" for m in mentions(low))
+    if widen and tasks and _SAME_WIDEN.search(low):
+        widen = False  # "; the same goes for task 6": an order of its own, for the translator
     if widen and _only_ids(_WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
+    if cue is None and re.search(r"\band\W*$", lead_words) and _only_ids(low):
+        found = mentions(low)  # "And robot 5.": robots for the rule just stated
+        if found and all(m.kind == "robot" for m in found):
+            return Directive("widen", body=low, new=found)
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
+        if plain is None and not mentions(low):
+            plain = _bare_narrowing(low)  # "- except 2"
+        if plain is None and apology and mentions(low) and _only_ids(low):
+            plain = Directive("replace", body=low, new=mentions(low))  # "depot 2, sorry"
+        instead = _INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
+        if plain is None and instead and not _ALSO.search(low) and not _only_ids(low):
+            body = _INSTEAD.sub("", low).replace(
+                " .", "."
+            )  # "robot 4 should avoid depot 2 instead"
+            return Directive("restate", body=body, new=mentions(low))
         if plain is None and apology and not mentions(low):
             plain = _bare(low)  # "oops, 2 not 3"
         if plain is None and _SELF_INTERRUPT.search(lead_words):
@@ -359,6 +400,11 @@ def parse_directive(text: str) -> Directive | None:
             break
         strong = strong or _STRONG.match(body)
         body = body[more.end() :].strip()
+    wrong = _WAS_WRONG.match(body) or _SAID_MEANT.match(body)
+    if wrong and _only_ids(wrong["old"]) and _only_ids(wrong["new"]):
+        olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
+        if olds and news:
+            return Directive("replace", body=body, new=_shifted(news, wrong.start("new")), old=olds)
     found = mentions(body)
     if not found:
         if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
@@ -409,6 +455,37 @@ _BARE = re.compile(
 )
 #: The kind of a mention read from bare numbers: that of the mention it replaces in the target.
 BARE_KIND = "same"
+
+
+#: The words of a widening that also state an order of tasks ("the same goes for task 6").
+_SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
+#: An apology at the end of a correction ("depot 2, sorry").
+_TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologies|typo)[\s.!]*$")
+#: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
+_SAID_MEANT = re.compile(
+    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+but\s+(?:i\s+)?(?:meant|mean|wanted)\s+"
+    r"(?P<new>.+?)[\s.!]*$"
+)
+#: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
+_WAS_WRONG = re.compile(
+    r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
+    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was)\s+)?(?P<new>.+?)[\s.!]*$"
+)
+#: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
+_BARE_NARROW = re.compile(
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding)\s+"
+    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
+)
+
+
+def _bare_narrowing(body: str) -> Directive | None:
+    """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
+    None for anything else."""
+    bare = _BARE_NARROW.match(body)
+    if bare is None:
+        return None
+    ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
+    return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 
 def _bare(body: str) -> Directive | None:
@@ -560,8 +637,17 @@ def _cancel(low: str) -> Directive:
     family = "safety" if _BAN.search(low) else "sequential" if _ORDERING.search(low) else ""
     places = tuple(k for k, p in _PLACE_WORD.items() if p.search(low))
     item, ordinal, part = _ITEM.search(low), _ORDINAL.search(low), _PART.search(low)
-    if item or ordinal:
+    items = _ITEMS.search(low)
+    counted = _COUNTED.search(low)
+    if item or ordinal or items or counted:
         family = ""  # "delete rule 2": the number says which, whatever its kind
+    if items:
+        numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
+    elif counted:
+        n = _COUNTS[counted["n"]]
+        numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
+    else:
+        numbers = ()
     return Directive(
         "cancel",
         body=low,
@@ -572,4 +658,5 @@ def _cancel(low: str) -> Directive:
         place_kinds=places,
         item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
         part=part[1] if part else "",
+        items=numbers,
     )

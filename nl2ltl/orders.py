@@ -323,7 +323,8 @@ _AND_ORDER = re.compile(
 #: 5, and those before task 6", "tasks 21 and 22 can run in parallel, but both must finish
 #: before task 23").
 _PLURAL_REF = re.compile(
-    r"\b(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
+    r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bthen\s)|(?<=\bso\s))"
+    r"(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
     r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five))(?:\s+tasks)?\s+"
     r"(?=(?:(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|will|can)\s+)?(?:(?:all|both)\s+)?"
     r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|start|begin"

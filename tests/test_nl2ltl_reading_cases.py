@@ -93,7 +93,11 @@ def _every_statement_once(text: str) -> None:
             "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Both of those are cancelled.",
             "",
         ),
-        ("Robot 10 must avoid depot 3. Update: the depot 3 ban is lifted.", ""),
+        (
+            "Robot 10 must avoid depot 3. Task 1 before task 2. "
+            "The rule about robot 10 is cancelled.",
+            "1<2",
+        ),
         # ids left out by saying they are fine or need not
         ("Robots 3 and 4 must avoid task 8. Robot 4 is fine though.", "r3!t8"),
         ("Robots 3 and 4 must avoid task 8. Robot 3 doesn't need to.", "r4!t8"),
@@ -243,4 +247,58 @@ def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
     ],
 )
 def test_sets_ranges_hedges_and_windows_of_operators(text, want):
+    assert _read(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 6 must avoid depot 0. Hmm, robot 6 should avoid depot 3 instead.", "r6!d3"),
+        ("Robot 6 must avoid depot 0. Let me correct that: depot 3.", "r6!d3"),
+        ("Robot 6 must avoid depot 0. Depot 3, sorry.", "r6!d3"),
+        ("Robot 6 must avoid depot 0. *depot 3", "r6!d3"),
+        ("Robot 6 must avoid depot 0. Ugh, autocorrect: depot 3.", "r6!d3"),
+        ("Robot 6 must avoid depot 0. I said depot 0 but I meant depot 3.", "r6!d3"),
+        ("Robot 6 must avoid task 1. Correction: task 1 was wrong, it's task 11.", "r6!t11"),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid task 2. Task 3 before task 4. "
+            "Forget the last two rules.",
+            "r1!d1",
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid task 2. Task 3 before task 4. "
+            "Delete rules 1 and 3.",
+            "r2!t2",
+        ),
+        ("Robot 1 must avoid depot 1. And robot 2. And robot 3.", "r1!d1 r2!d1 r3!d1"),
+        ("Robot 1 must avoid depot 1. Extend that to robot 4.", "r1!d1 r4!d1"),
+        ("Robot 1 must avoid depot 1. Apply the same to robot 4.", "r1!d1 r4!d1"),
+        ("Robots 4, 5, 6 must avoid depot 2 - except 5.", "r4!d2 r6!d2"),
+        (
+            "Robot 2 must avoid depot 1 and task 5 must come before task 6. "
+            "Scratch the depot part.",
+            "5<6",
+        ),
+        ("Robot 9 must stay out of depot 2. Robot 9 is fine there actually.", ""),
+    ],
+)
+def test_more_ways_of_correcting_a_rule_give_the_final_intent(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a bullet is not a correction
+        ("Rules:\n* robot 2 never goes into depot 1\n* task 6 waits for task 5", "r2!d1 5<6"),
+        # a lifted ban beside a rule leaves the rule
+        ("Do task 7 and then task 8, but the ban on robot 3 at task 9 has been lifted.", "7<8"),
+        # "both" after its own list is no back-reference
+        ("Tasks 11 and 12 must both be done before task 13.", "11<13 12<13"),
+        # "same for" a task is left to the order it states
+        ("Task 5 must not begin until task 4 is finished; the same goes for task 6.", "4<5 4<6"),
+    ],
+)
+def test_words_that_look_like_corrections_but_are_not(text, want):
     assert _read(text) == want
