@@ -158,7 +158,17 @@ _PLACE_WORD = {
     "task": re.compile(r"\b(?:tasks?|jobs?|deliver(?:y|ies))\b(?!\s*#?\d)"),
 }
 #: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.
-_OLD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
+_OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
+
+
+def _old_word(body: str) -> re.Match[str] | None:
+    """ "not" (or "instead of" ...) right before ids, where the old ids follow ("..., not depot
+    2"), not the "not" of a rule ("must not go to task 4")."""
+    for m in _OLD_WORD.finditer(body):
+        after = mentions(body[m.end() :])
+        if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
+            return m
+    return None
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 _NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
@@ -205,7 +215,7 @@ _ONLY = re.compile(r"\b(?:just|only|solely)\b")
 _SORRY = re.compile(r"(?:sorry|apologies|my bad|my mistake|oops|typo)\b")
 _INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
 #: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
-_ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include)\b")
+_ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include|either)\b")
 #: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
 _RELATION = re.compile(
     r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
@@ -420,7 +430,7 @@ def parse_directive(text: str) -> Directive | None:
         _WIDEN_WORDS.sub(" ", _DESCRIPTION.sub(" ", body))
     ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
-    old = _OLD.search(body)
+    old = _old_word(body)
     if old:
         at = old.end()
         after = body[at:]
@@ -436,8 +446,8 @@ def parse_directive(text: str) -> Directive | None:
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
-    if _only_ids(body):
-        return Directive("replace", body=body, new=found, whole=bool(_ONLY.search(body)))
+    if _only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
+        return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
     relation = _RELATION.match(body)
     if relation and _only_ids(body[relation.end() :]):
         return Directive("replace", body=body, new=found)  # "no wait, after task 2"

@@ -280,6 +280,16 @@ def test_sets_ranges_hedges_and_windows_of_operators(text, want):
             "5<6",
         ),
         ("Robot 9 must stay out of depot 2. Robot 9 is fine there actually.", ""),
+        # "make that" after a list with a noun per id replaces the list
+        ("Robot 1 must avoid depot 1 and depot 2. Make that depot 3.", "r1!d3"),
+        ("Robot 1 and robot 2 must avoid task 9. Make that robot 5 and robot 6.", "r5!t9 r6!t9"),
+        # an apology before a rule with "either" adds the rule
+        (
+            "Robot 3 must not go to task 1. Sorry, robot 3 must not go to task 2 either.",
+            "r3!t1 r3!t2",
+        ),
+        # the "not" of a rule names no old ids
+        ("Robot 4 must avoid task 6. Sorry, I meant job 16, not job 6.", "r4!t16"),
     ],
 )
 def test_more_ways_of_correcting_a_rule_give_the_final_intent(text, want):
