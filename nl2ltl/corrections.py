@@ -75,7 +75,9 @@ _INTERJECTION = re.compile(
 )
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 _STRONG = re.compile(
-    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|edit(?=\s*:)|i mean|i meant"
+    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
+    r"[\s.!]*$)|nope"
+    r"|correction|edit(?=\s*:)|i mean|i meant"
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
@@ -89,7 +91,7 @@ _WEAK = re.compile(
     r"\b[\s,:]*)?"
 )
 _CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw"
+    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
     r" about|take (?:that|it|this)"
     r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
@@ -169,6 +171,8 @@ def _old_word(body: str) -> re.Match[str] | None:
         if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
             return m
     return None
+
+
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 _NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
@@ -339,6 +343,14 @@ def parse_directive(text: str) -> Directive | None:
     tail = _TRAILING_APOLOGY.search(low)
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
+    never = _NEVER_MIND_IDS.match(low)
+    if never and mentions(never["rest"]) and _only_ids(never["rest"]):
+        news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
+        return Directive("replace", body=low, new=news)
+    found = mentions(low)
+    one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
+    if re.search(r"\balso\W*$", lead_words) and found and one_kind and _only_ids(low):
+        return Directive("widen", body=low, new=found)  # "oh also robot 5"
     weak = _WEAK.match(low)
     if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
         rest = low[weak.end() :].lstrip(" ,")
@@ -467,6 +479,10 @@ _BARE = re.compile(
 BARE_KIND = "same"
 
 
+#: "never mind, depot 2": not a withdrawal but the ids meant.
+_NEVER_MIND_IDS = re.compile(
+    r"^(?:never ?mind|nvm|no wait|(?:scratch|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
+)
 #: The words of a widening that also state an order of tasks ("the same goes for task 6").
 _SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
 #: An apology at the end of a correction ("depot 2, sorry").

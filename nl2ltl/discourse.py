@@ -56,6 +56,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -70,6 +71,13 @@ class Translator(Protocol):
 
 #: The number of an item of a numbered list, as a statement of its own ("2.") or before one
 #: ("2) Task 5 before task 6."): not an id, and what "delete rule 2" names.
+#: A word before a number that may be a misspelt id noun or shorthand ("dep 3", "robto 5"),
+#: which :func:`nl2ltl.spelling.fix_spelling` respells (a cheap test first).
+_NOT_SPELT = re.compile(
+    r"\b(?!(?:robots?|tasks?|depots?|nodes?|jobs?|orders?|units?|bots?|agvs?|and|or|to)\b)"
+    r"[a-z]{2,9}\s*#?\d",
+    re.IGNORECASE,
+)
 #: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})[.)](?=\s|$)\s*")
 
@@ -107,6 +115,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             continue
         own, item = (int(mark[1]) if mark else item), None
         body = s.text[mark.end() :] if mark else s.text
+        if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
+            body = fix_spelling(body)
         directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
             body = resolve_references(body, [t.text for t in slots])

@@ -17,7 +17,7 @@ from nl2ltl.rules import TASK_WORDS
 __all__ = ["Mention", "mentions"]
 
 _NOUNS = {
-    "robot": r"robots?|bots?|units?|vehicles?|agvs?|amrs?|carts?",
+    "robot": r"robots?|bots?|units?|vehicles?|agvs?|amrs?|carts?|agents?",
     "task": rf"delivery points?|{TASK_WORDS}",
     "depot": r"depots?|warehouses?|bases?|hubs?",
     "node": r"nodes?",
@@ -27,8 +27,8 @@ _ONE_ID = rf"#?\d+\b(?:\s*(?:-|to|through|thru)\s*#?\d+\b)?{_NOT_QTY}"
 _IDS = rf"{_ONE_ID}(?:(?:\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or)\s+){_ONE_ID})*"
 _MENTION = re.compile(
     r"\b(?:" + "|".join(f"(?P<{k}>{v})" for k, v in _NOUNS.items()) + r")"
-    rf"\s*(?:number\s+|no\.\s*)?(?P<ids>{_IDS})"
-    r"|\b(?P<letter>[rtd])-?(?P<lid>\d+)\b(?:\s*(?:-|to|through)\s*(?P=letter)?-?(?P<lend>\d+)\b)?",
+    rf"\s*(?:number\s+|no\.\s*|-\s*)?(?P<ids>{_IDS})"
+    r"|\b(?P<letter>[rtd])[-#]?(?P<lid>\d+)\b(?:\s*(?:-|to|through)\s*(?P=letter)?-?(?P<lend>\d+)\b)?",
     re.IGNORECASE,
 )
 _LETTER_KIND = {"r": "robot", "t": "task", "d": "depot"}

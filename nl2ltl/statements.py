@@ -78,6 +78,8 @@ _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
+    r"|,?\s+(?=no\s+wait\b)"
+    r"|,\s*(?=no\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+\s*(?:[.!]|$))"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
     r"|correction\b|(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
     re.IGNORECASE,
@@ -156,7 +158,8 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"
-    r"|cancel|strike|undo|delete|drop|never ?mind)(?:\s+(?:that|this|it|the last (?:one|rule)))?"
+    r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
+    r"(?:\s+(?:that|this|it|the last (?:one|rule)))?"
     r"\s*[,;:]\s*",
     re.IGNORECASE,
 )
@@ -170,11 +173,20 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         m = _CANCEL_THEN.match(text[x:y])
         rest = text[x + m.end() : y] if m else ""
         meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
+        meant = meant or _ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
         if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
         else:
             out.append((x, y))
     return out
+
+
+#: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
+_ONLY_IDS_REST = re.compile(
+    r"^\s*(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?\d+"
+    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
+    re.IGNORECASE,
+)
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").

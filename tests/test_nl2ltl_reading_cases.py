@@ -280,6 +280,14 @@ def test_sets_ranges_hedges_and_windows_of_operators(text, want):
             "5<6",
         ),
         ("Robot 9 must stay out of depot 2. Robot 9 is fine there actually.", ""),
+        # misspelt or short id nouns in a correction, typed fast
+        ("Robot 4 must avoid depot 1 - no, dep 3.", "r4!d3"),
+        ("Robot 4 must avoid depot 1. Make that robto 5.", "r5!d1"),
+        ("Robot 4 must avoid depot 1. nvm, depot 2.", "r4!d2"),
+        ("robot 4 must avoid depot 1 no wait depot 2", "r4!d2"),
+        ("robot 4 must avoid depot 1, no depot 2", "r4!d2"),
+        ("Robot 4 must avoid depot 1. Oh also robot 5", "r4!d1 r5!d1"),
+        ("Agent 3 must avoid depot 1. Make that agent 4.", "r4!d1"),
         # "make that" after a list with a noun per id replaces the list
         ("Robot 1 must avoid depot 1 and depot 2. Make that depot 3.", "r1!d3"),
         ("Robot 1 and robot 2 must avoid task 9. Make that robot 5 and robot 6.", "r5!t9 r6!t9"),
@@ -306,9 +314,24 @@ def test_more_ways_of_correcting_a_rule_give_the_final_intent(text, want):
         ("Do task 7 and then task 8, but the ban on robot 3 at task 9 has been lifted.", "7<8"),
         # "both" after its own list is no back-reference
         ("Tasks 11 and 12 must both be done before task 13.", "11<13 12<13"),
+        # "no task 58 before task 27" is a rule, "also, A then B then C" a chain
+        ("Task 27 must not come before task 29; no task 8 before task 27.", "29<27 27<8"),
+        (
+            "Keep robot 5 out of depot 1; also, task 0 then task 13 then task 25!",
+            "r5!d1 0<13 13<25",
+        ),
         # "same for" a task is left to the order it states
         ("Task 5 must not begin until task 4 is finished; the same goes for task 6.", "4<5 4<6"),
     ],
 )
 def test_words_that_look_like_corrections_but_are_not(text, want):
     assert _read(text) == want
+
+
+def test_a_mention_may_join_its_noun_and_id_with_a_dash_or_hash_and_agents_are_robots():
+    assert [(m.kind, m.ids) for m in mentions("D#2, depot-3, agent 4, R-5")] == [
+        ("depot", (2,)),
+        ("depot", (3,)),
+        ("robot", (4,)),
+        ("robot", (5,)),
+    ]
