@@ -285,7 +285,6 @@ def test_sets_ranges_hedges_and_windows_of_operators(text, want):
         ("Robot 4 must avoid depot 1. Make that robto 5.", "r5!d1"),
         ("Robot 4 must avoid depot 1. nvm, depot 2.", "r4!d2"),
         ("robot 4 must avoid depot 1 no wait depot 2", "r4!d2"),
-        ("robot 4 must avoid depot 1, no depot 2", "r4!d2"),
         ("Robot 4 must avoid depot 1. Oh also robot 5", "r4!d1 r5!d1"),
         ("Agent 3 must avoid depot 1. Make that agent 4.", "r4!d1"),
         # "make that" after a list with a noun per id replaces the list
