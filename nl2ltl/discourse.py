@@ -50,7 +50,7 @@ from nl2ltl.amend import (
     no_clause_reason,
     with_ids_written_out,
 )
-from nl2ltl.corrections import parse_directive
+from nl2ltl.corrections import Directive, parse_directive
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
@@ -118,6 +118,12 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
         directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
+        aside = skipped[-1].statement if skipped and skipped[-1].reason in _ASIDE else None
+        right_after = aside is not None and aside.number == s.number - 1
+        if right_after and directive is not None and _bare_cancel(directive):
+            assert aside is not None  # "Can robot 6 use depot 1? Scratch that.": the question
+            corrections.append(Correction(s, "cancel", (aside,), "withdrawn (no rule)"))
+            continue
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
             body = resolve_references(body, [t.text for t in slots])
         if directive is not None:
@@ -194,6 +200,26 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         errors=tuple(errors),
         confidence=confidence,
     )
+
+
+#: The reasons of a statement set aside that a bare "scratch that" right after it withdraws.
+_ASIDE = frozenset(
+    {
+        Reason.QUESTION,
+        Reason.HYPOTHETICAL,
+        Reason.PREFERENCE,
+        Reason.REPORT,
+        Reason.TIME_WINDOW,
+        Reason.MANNER,
+        Reason.PERMISSION,
+    }
+)
+
+
+def _bare_cancel(d: Directive) -> bool:
+    """Whether a cancel names nothing but "that" ("scratch that", "forget it")."""
+    described = d.new or d.item is not None or d.items or d.family or d.place_kinds
+    return d.kind == "cancel" and not (described or d.every or d.first or d.part)
 
 
 def _read_slots(

@@ -46,7 +46,7 @@ _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-
 _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
     r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
-    r"|prerequisite for)"
+    r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(
     rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
@@ -175,7 +175,7 @@ _FIRST_FOLLOWED = re.compile(
 #: "Task 11 before task 12, then task 13": the "then" goes on from the last task.
 _BEFORE_THEN = re.compile(
     rf"(?P<a>{_TASKS})\s+(?:before|precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s*,\s*"
-    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}))",
+    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}|#?\d+\b))",
     re.IGNORECASE,
 )
 #: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.

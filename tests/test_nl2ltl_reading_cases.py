@@ -184,6 +184,8 @@ def test_a_permission_with_nothing_to_lift_is_reported_as_a_permission():
         ("Task 15 cannot begin any earlier than the completion of task 14.", "14<15"),
         # a plain "earlier than" is read as written
         ("Job 12 must be done earlier than job 13.", "12<13"),
+        ("Task 21 goes before task 22, then 23, then 24.", "21<22 22<23 23<24"),
+        ("Task 12 is gated on task 11, which is gated on task 10.", "11<12 10<11"),
         # a list of subjects before ", and" is not cut
         ("Tasks 12, 13, and 14 after task 11.", "11<12 11<13 11<14"),
     ],
@@ -334,3 +336,21 @@ def test_a_mention_may_join_its_noun_and_id_with_a_dash_or_hash_and_agents_are_r
         ("robot", (4,)),
         ("robot", (5,)),
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a bare withdrawal right after a statement set aside withdraws that statement ...
+        ("Robot 2 must avoid depot 1. Can robot 3 use depot 2? Scratch that.", "r2!d1"),
+        ("Robot 2 must avoid depot 1. Ideally robot 3 avoids depot 2. Forget that.", "r2!d1"),
+        # ... and right after a rule, the rule
+        (
+            "Robot 2 must avoid depot 1. Is depot 2 open? Robot 4 must avoid task 3. Scratch that.",
+            "r2!d1",
+        ),
+    ],
+)
+def test_a_bare_withdrawal_takes_back_the_statement_just_made(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
