@@ -68,7 +68,8 @@ __all__ = [
 Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
 _INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\s,.(]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
+    r"|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
@@ -145,7 +146,8 @@ _CHANGE = re.compile(
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
 _ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 _FIRST = re.compile(
-    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point)\b"
+    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|bullet)\b"
 )
 _BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
@@ -188,7 +190,8 @@ _EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
     r"|not affected|not part of (?:that|this|it))\b"
     r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right)(?=[\s,.!]*(?:though|tho|actually|after all"
-    r"|$))|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
+    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
+    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
 )
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
@@ -209,6 +212,7 @@ _NARROW_TAIL = re.compile(
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
 #: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
@@ -333,13 +337,13 @@ def _only_ids(text: str) -> bool:
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text).strip()
+    star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
+    if star and mentions(low) and _only_ids(low[star.end() :]):
+        return Directive("replace", body=low, new=mentions(low))
     lead = _INTERJECTION.match(low).end()  # type: ignore[union-attr]
     apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
     lead_words = low[:lead]
     low = low[lead:]
-    star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
-    if star and mentions(low) and _only_ids(low[star.end() :]):
-        return Directive("replace", body=low, new=mentions(low))
     tail = _TRAILING_APOLOGY.search(low)
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
@@ -432,7 +436,7 @@ def parse_directive(text: str) -> Directive | None:
         if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
             return Directive("reverse", body=body)
         return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
-    narrowed = _narrowing(body)
+    narrowed = _narrowing(body) or _exempting(body)  # "actually robot 6 is fine"
     if narrowed is not None:
         return narrowed
     mixed = _replace_and_widen(body, found)

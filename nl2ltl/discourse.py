@@ -79,7 +79,7 @@ _NOT_SPELT = re.compile(
     re.IGNORECASE,
 )
 #: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
-_ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})[.)](?=\s|$)\s*")
+_ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:

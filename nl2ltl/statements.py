@@ -147,13 +147,22 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
-        if own or remark or CORRECTION_START.match(lower_text(piece)) or reason is Reason.QUESTION:
+        again = CORRECTION_START.match(lower_text(prev)) and _BARE_CANCEL.match(lower_text(piece))
+        if again:  # "actually robot 6 is fine, ignore that one": one correction
+            out[-1] = (out[-1][0], y)
+        elif (
+            own or remark or CORRECTION_START.match(lower_text(piece)) or reason is Reason.QUESTION
+        ):
             out.append((x, y))
         else:
             out[-1] = (out[-1][0], y)  # "T10, T11 - one after the other": one statement
     return out
 
 
+#: A withdrawal of no more than "that" ("ignore that one"), after a correction: its own words.
+_BARE_CANCEL = re.compile(
+    r"(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?[\s.!]*$"
+)
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"

@@ -354,3 +354,31 @@ def test_a_mention_may_join_its_noun_and_id_with_a_dash_or_hash_and_agents_are_r
 def test_a_bare_withdrawal_takes_back_the_statement_just_made(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # bullets, time stamps and "N -" item marks before the words of a statement
+        (
+            "Notes:\n\u2022 Robot 2 never goes into depot 0.\n\u2022 Task 7 waits for task 6.\n"
+            "\u2022 Scratch the first bullet.",
+            "6<7",
+        ),
+        ("[06:45] Robot 1 must stay out of depot 2. [06:50] Correction: depot 3.", "r1!d3"),
+        (
+            "Summary: 1 - robot 1 avoids task 2. 2 - task 3 before task 4. 3 - robot 5 avoids "
+            "depot 0. Delete rule 3.",
+            "r1!t2 3<4",
+        ),
+        # a correction that ends in a bare withdrawal is one correction
+        (
+            "Robot 4: keep out of depot 1. Robot 6: keep out of depot 2. Actually robot 6 is fine, "
+            "ignore that one.",
+            "r4!d1",
+        ),
+    ],
+)
+def test_the_marks_of_a_written_list_or_log_are_not_read_as_rules(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
