@@ -79,6 +79,15 @@ def apply_directive(
             old = slots[k]
             slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
             return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
+        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1:
+            for t in list(targets):  # "everything about robot 3": out of a list, else withdrawn
+                rest = narrow_ids(digits_for_number_words(t.text), d.new)
+                if rest:
+                    k = slots.index(t)
+                    slots[k] = replace(t, text=rest, changed_by=(*t.changed_by, s))
+                    targets.remove(t)
+            if not targets:
+                return Correction(s, "narrow", (), "ids taken out")
         for t in targets:
             slots.remove(t)
             skipped.append(Skipped(t.statement, Reason.CANCELLED))

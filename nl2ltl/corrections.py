@@ -208,7 +208,8 @@ _WHICH_RULE = re.compile(
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
 #: though", "except robot 4, forgot to say").
 _NARROW_TAIL = re.compile(
-    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|chain"
+    r"|sequence|order(?:ing)?|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
@@ -399,7 +400,7 @@ def parse_directive(text: str) -> Directive | None:
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         if plain is None and not mentions(low):
-            plain = _bare_narrowing(low)  # "- except 2"
+            plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and apology and mentions(low) and _only_ids(low):
             plain = Directive("replace", body=low, new=mentions(low))  # "depot 2, sorry"
         instead = _INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
@@ -508,10 +509,17 @@ _BARE_NARROW = re.compile(
 )
 
 
+#: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.
+_BARE_EXEMPT = re.compile(
+    r"^(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:is|are)\s+(?:exempt(?:ed)?|excluded"
+    r"|not included|fine|ok|okay)(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+)
+
+
 def _bare_narrowing(body: str) -> Directive | None:
     """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
     None for anything else."""
-    bare = _BARE_NARROW.match(body)
+    bare = _BARE_NARROW.match(body) or _BARE_EXEMPT.match(body)
     if bare is None:
         return None
     ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))

@@ -106,6 +106,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
     permits: list[Slot] = []
+    undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
@@ -124,10 +125,20 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             assert aside is not None  # "Can robot 6 use depot 1? Scratch that.": the question
             corrections.append(Correction(s, "cancel", (aside,), "withdrawn (no rule)"))
             continue
+        last = corrections[-1] if corrections else None
+        just_corrected = last is not None and last.statement.number == s.number - 1
+        if just_corrected and undo is not None and directive and _bare_cancel(directive):
+            assert last is not None  # "Robot 8 too. Scratch that.": the correction goes
+            slots[:], skipped[:] = undo
+            corrections.append(Correction(s, "cancel", (last.statement,), "correction undone"))
+            undo = None
+            continue
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
             body = resolve_references(body, [t.text for t in slots])
         if directive is not None:
+            before = (list(slots), list(skipped))
             done = apply_directive(directive, s, slots, skipped, env)
+            undo = before if done is not None and done.action in _UNDOABLE else None
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:
@@ -214,6 +225,10 @@ _ASIDE = frozenset(
         Reason.PERMISSION,
     }
 )
+
+
+#: The corrections a bare "scratch that" right after them undoes.
+_UNDOABLE = frozenset({"replace", "narrow", "widen", "restate"})
 
 
 def _bare_cancel(d: Directive) -> bool:

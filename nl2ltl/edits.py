@@ -170,7 +170,13 @@ def _without_list_member(text: str, gone: Mention) -> str | None:
         return text[: same[k - 1].end] + text[gone.end :]
     if k + 1 < len(same) and _LIST_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
         return text[: gone.start] + text[same[k + 1].start :]
+    if 0 < k < len(same) - 1 and _CHAIN_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
+        return text[: gone.start] + text[same[k + 1].start :]  # "task 3, then task 4, then 5"
     return None
+
+
+#: What joins the tasks of a chain ("task 3, then task 4").
+_CHAIN_GLUE = re.compile(r"\s*,?\s*(?:and\s+)?then\s+|\s*(?:->|\u2192)\s*", re.I)
 
 
 #: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").

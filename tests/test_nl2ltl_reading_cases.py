@@ -382,3 +382,26 @@ def test_a_bare_withdrawal_takes_back_the_statement_just_made(text, want):
 def test_the_marks_of_a_written_list_or_log_are_not_read_as_rules(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "scratch that" right after a correction undoes the correction
+        ("Robot 7 must not enter depot 1. Robot 8 too. Actually, scratch that.", "r7!d1"),
+        ("Robot 7 must not enter depot 1. Make that depot 2. Scratch that.", "r7!d1"),
+        # "everything about robot 3" takes robot 3 out of a list, else withdraws
+        (
+            "Robots 2 and 3 must avoid depot 1. Robot 3 must avoid depot 2. "
+            "Disregard everything about robot 3.",
+            "r2!d1",
+        ),
+        # a task left out of a chain joins its neighbours
+        ("Task 3, then task 4, then task 5. Drop task 4 from the chain.", "3<5"),
+        # bare numbers said to be exempt
+        ("Robots 1, 2, 3 must avoid depot 1. 2 is exempt.", "r1!d1 r3!d1"),
+    ],
+)
+def test_undoing_and_narrowing_across_statements(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
