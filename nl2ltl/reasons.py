@@ -141,7 +141,8 @@ _INDIRECT_QUESTION = re.compile(
 #: A condition or supposition that leads a sentence: the rest depends on it.
 HYPOTHETICAL_LEAD = re.compile(
     r"^(?:(?:and|but|also|so|now|ok|okay|hmm|just|oh|one more thing)\b[\s,:]*)*"
-    r"(?:if(?!\s+(?:possible|at all possible|(?:you|we) can|feasible|convenient)\b)"
+    r"(?:if(?!\s+(?:possible|at all possible|(?:you|we) can|feasible|convenient"
+    r"|(?:anyone|anybody|someone|you) (?:asks?|wonders?)|in doubt)\b)"
     r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if|in case"
     r"|in the event (?:that|of)|hypothetically|in theory|theoretically|were|should(?= \w+ \d)"
     r"|provided(?: that)?|on the off chance)\b"
@@ -150,7 +151,8 @@ HYPOTHETICAL_LEAD = re.compile(
 _HYPOTHETICAL = re.compile(
     r"(?<!know )(?<!ask )(?<!see )(?<!check )(?<!wonder )(?<!sure )(?<!tell me )(?<!only )\bif\b"
     r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
-    r"|need be|needed|necessary|feasible|convenient|so)\b)"
+    r"|need be|needed|necessary|feasible|convenient|so|(?:anyone|anybody|someone|you) (?:asks?"
+    r"|wonders?)|in doubt)\b)"
     r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
     r"|(?:might|may|could) (?:need|have) to)\b"
     r"|\b(?:\d+|it|they|we|that|this one|he|she)\s+(?:would|'d)\s+(?!like|prefer|rather|love"
@@ -170,7 +172,8 @@ _PREFERENCE = re.compile(
     r"|hopefully|maybe|possibly|probably"
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
-    r"|i think|i guess|i suppose|i'?d say|(?:might|may) want|at some point|let'?s discuss"
+    r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
+    r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
     r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )

@@ -231,6 +231,13 @@ def test_writing_out_a_shared_order_adds_no_task(tasks, form):
     assert len(re.findall(rf"\btask {b}\b", out)) == 2  # the order, once for each task
 
 
+def test_asides_about_asking_and_clarity_leave_the_rule_a_rule():
+    assert classify("If anyone asks, robot 3 must avoid depot 2.") is None
+    assert classify("Robot 3 must avoid depot 2, I think that's clear.") is None
+    assert classify("If robot 5 breaks down, robot 6 must avoid depot 1.") is Reason.HYPOTHETICAL
+    assert classify("I think robot 3 should avoid depot 2.") is Reason.PREFERENCE
+
+
 def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
     assert classify("It is fine for robot 3 to use depot 2.") is Reason.PERMISSION
     assert classify("Robot 3 is fine in depot 2 but must never enter depot 1.") is None
