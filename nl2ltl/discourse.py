@@ -134,7 +134,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             undo = None
             continue
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
-            body = resolve_references(body, [t.text for t in slots])
+            said = [t.text for t in statements[: s.number - 1]]
+            body = resolve_references(body, [t.text for t in slots], said=said)
         if directive is not None:
             before = (list(slots), list(skipped))
             done = apply_directive(directive, s, slots, skipped, env)

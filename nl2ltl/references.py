@@ -8,8 +8,10 @@ message reading can edit, credit and lift it like any other.
 - A place: "there", "that depot", "that place", "the same depot", and "it" or "them" right
   after a verb of entry ("avoid it", "keep out of it"), in a statement that names a robot and
   no place ("stay safe out there" is left as it is).
-- A robot: "it", "them" after "fine for", "allowed for" ... ("depot 3 is fine for it"), in a
-  statement that names no robot.
+- A robot: "it", "them" after "fine for", "allowed for" ... ("depot 3 is fine for it"), and
+  "it" / "they" as the subject of a rule or "keep it out of" ("Robot 6 broke down. Keep it out
+  of depot 2."), in a statement that names no robot; the subject or object is the robot of the
+  statement just before, when that names robots in one mention.
 
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
@@ -41,6 +43,17 @@ _PLACE_REF = re.compile(
     r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
     re.IGNORECASE,
 )
+#: A robot as the subject of a rule ("It must stay out of depot 1", "They must both avoid ...")
+#: or its object ("keep it out of depot 2").
+_ROBOT_PRONOUN = re.compile(
+    r"^(?P<lead>(?:(?:so|and|then|now|from now on|going forward|also)\b[\s,]*)*)"
+    r"(?P<p>it|they|this robot|that robot|the robot|this one|that one)\b(?=\s+(?:must|should|has to"
+    r"|have to|needs? to|may not|can'?t|cannot|is not|isn'?t|are not|aren'?t|will not|won'?t"
+    r"|shall|never|mustn'?t|shouldn'?t|also|both|too)\b)"
+    r"|(?P<verb>\b(?:keep|send|let|route|take|move|get)\s+)(?P<o>it|them)\b(?=\s+(?:out|away|clear"
+    r"|off|from|to|into|near)\b)",
+    re.IGNORECASE,
+)
 #: Where a word stands for a robot: "for it", "for them".
 _ROBOT_REF = re.compile(
     r"\b(?:fine|ok|okay|alright|all right|allowed|permitted|open|cleared)\s+for\s+(?:it|them)\b",
@@ -57,19 +70,36 @@ def _last(earlier: Sequence[str], robots: bool) -> tuple[str, Mention] | None:
     return None
 
 
-def resolve_references(text: str, earlier: Sequence[str]) -> str:
+def resolve_references(
+    text: str, earlier: Sequence[str], *, said: Sequence[str] | None = None
+) -> str:
     """``text`` with its words that point back at a place or a robot replaced by the mention
-    they stand for, from the ``earlier`` statements' texts (see the module)."""
+    they stand for, from the ``earlier`` rule statements' texts (see the module); a robot as
+    the subject or object of a rule ("It must avoid depot 1") is the robot of the statement just
+    before it, the last of ``said`` (every earlier statement, a report too), where that names
+    robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     own = mentions(text)
+    if said and not any(m.kind == "robot" for m in own):
+        before = [m for m in mentions(said[-1]) if m.kind == "robot"]
+        pronoun = _ROBOT_PRONOUN.search(text)
+        if len(before) == 1 and pronoun:
+            words = said[-1][before[0].start : before[0].end]
+            if pronoun["p"]:
+                start, end = pronoun.start("p"), pronoun.end("p")
+                words = words[0].upper() + words[1:] if start == 0 else words
+            else:
+                start, end = pronoun.start("o"), pronoun.end("o")
+            text = text[:start] + words + text[end:]
+            own = mentions(text)
     if not any(m.kind == "robot" for m in own) and _ROBOT_REF.search(text):
         last = _last(earlier, robots=True)
         if last is not None:
             words = last[0][last[1].start : last[1].end]
             text = _ROBOT_REF.sub(lambda m: m[0].rsplit(None, 1)[0] + " " + words, text, count=1)
-    robots = any(m.kind == "robot" for m in own)
-    if robots and not any(m.is_place for m in own) and _PLACE_REF.search(text):
+    named = any(m.kind == "robot" for m in own)
+    if named and not any(m.is_place for m in own) and _PLACE_REF.search(text):
         last = _last(earlier, robots=False)
         if last is not None:
             words = last[0][last[1].start : last[1].end]

@@ -412,3 +412,21 @@ def test_the_marks_of_a_written_list_or_log_are_not_read_as_rules(text, want):
 def test_undoing_and_narrowing_across_statements(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a robot as the subject or object of a rule is the robot of the statement before
+        (
+            "Robot 5 came back from the shop this morning. "
+            "It must stay out of depot 1 from now on.",
+            "r5!d1",
+        ),
+        ("Robot 6 broke down near depot 2 yesterday. Keep it out of depot 2.", "r6!d2"),
+        # "it" after a statement with no robot keeps its words
+        ("Task 9 is urgent. It must be done before task 10.", "9<10"),
+    ],
+)
+def test_a_pronoun_robot_is_the_robot_named_just_before(text, want):
+    assert _read(text) == want
