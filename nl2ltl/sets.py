@@ -353,6 +353,15 @@ _ONLY_MAY = re.compile(
 )
 
 
+#: An exception in parentheses after a set ("robots 5, 6, 7 and 8 (but not 7)"): read as one
+#: set off by commas.
+_BRACKETED_EXCEPTION = re.compile(
+    r"\s*\(\s*((?:but\s+not|except(?:\s+for)?|apart\s+from|other\s+than|excluding|not)\s+[^()]*?)"
+    r"\s*\)",
+    re.IGNORECASE,
+)
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -370,6 +379,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
+    text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:
@@ -415,15 +425,16 @@ def _write_out_whole_sets(text: str, env: Environment | None) -> str:
 #: "every robot from 5 onwards", "robots 10 and up": the ids of a kind from one on.
 _OPEN_RANGE = re.compile(
     r"\b(?:(?:all|every|each|any)\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?"
-    r"|depots?|warehouses?|hubs?)\s+(?:from\s+|numbered\s+)?#?(?P<a>\d+)\s*(?:onwards?|and\s+up"
-    r"|and\s+above|and\s+higher|or\s+higher|or\s+above|upwards?|and\s+over|and\s+beyond)\b",
+    r"|depots?|warehouses?|hubs?)\s+(?:from\s+|numbered\s+)?#?(?P<a>\d+)\s*(?:(?:onwards?|and\s+up"
+    r"|and\s+above|and\s+higher|or\s+higher|or\s+above|upwards?|and\s+over|and\s+beyond)\b"
+    r"|\+(?!\s*\d))",
     re.IGNORECASE,
 )
 
 
 #: The words without which none of the whole-set patterns can match (a cheap test first).
 _WHOLE_HINT = re.compile(
-    r"\b(?:all|every|each|any|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b", re.I
+    r"\b(?:all|every|each|any|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b|\d\+", re.I
 )
 
 

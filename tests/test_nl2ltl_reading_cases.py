@@ -250,6 +250,8 @@ def test_a_fine_place_is_set_aside_only_without_a_ban_beside_it():
         ("Robots 0-1 and 10-11 must avoid depot 2.", "r0!d2 r1!d2 r10!d2 r11!d2"),
         # "only robot 1 may enter": every other robot is banned
         ("Only robot 3 may enter depot 0.", " ".join(f"r{r}!d0" for r in range(12) if r != 3)),
+        ("Robots 9+ must avoid depot 2.", "r9!d2 r10!d2 r11!d2"),
+        ("Robots 5, 6, 7 and 8 (but not 7) must stay out of depot 1.", "r5!d1 r6!d1 r8!d1"),
         # a hedge with "maybe", a window "for the next hour": no clause
         ("Maybe robot 4 should avoid depot 2.", ""),
         ("Robot 2 can't use depot 1 for the next hour.", ""),
