@@ -100,10 +100,14 @@ def apply_directive(
         k = orders[-1] if orders else rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
+    aimed = _aimed(d, slots, rules)
+    if d.target is not None and aimed is None:
+        return None  # "rule 4: ..." with no rule 4
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
+        k = aimed if aimed is not None else k
         old = slots[k]
         slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
@@ -111,6 +115,8 @@ def apply_directive(
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
         new = None
+        if aimed is not None and k != aimed:
+            continue  # "correction on the first rule: ..."
         if named and not named <= _ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
@@ -154,6 +160,18 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     new = mentions(words)
     old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
     return replace_ids(text, new, words, old)
+
+
+def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
+    """The index of the slot a correction names by number ("rule 1: ...", "the first rule"),
+    the item so numbered where the message numbers its rules; None if it names none."""
+    if d.target is None:
+        return None
+    listed = [k for k, t in enumerate(slots) if t.item is not None]
+    if listed and d.target > 0:
+        return next((k for k in listed if slots[k].item == d.target), None)
+    n = d.target - 1 if d.target > 0 else d.target
+    return rules[n] if -len(rules) <= n < len(rules) else None
 
 
 def _narrow_bare(text: str, d: Directive) -> str | None:

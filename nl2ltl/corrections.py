@@ -41,7 +41,7 @@ True
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from nl2ltl.edits import (
@@ -82,7 +82,8 @@ _STRONG = re.compile(
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
-    r"|should (?:be|have been|read)|or rather|rather|let me correct (?:that|this|myself)"
+    r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
+    r"|fix(?: that)?"
     r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
@@ -130,7 +131,7 @@ _REVERSE = re.compile(
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
     r"|inverted|reverse the (?:first|second|last|previous) (?:one|rule|order(?:ing)?)"
     r"|reverse (?:that|it|this|those|them"
-    r"|the order))\b"
+    r"|the order(?:ing)?|the chain|the sequence))\b"
 )
 _ALL = re.compile(
     r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
@@ -305,6 +306,9 @@ class Directive:
             robot 6 too": depot 1 replaces, robot 6 widens).
         items: for a cancel of several rules, their numbers ("delete rules 1 and 3"), or from
             the end, -1 the last ("the last two rules": -2 and -1).
+        target: for a replace, narrow, widen or restate, the rule it names ("correction on the
+            first rule: ..."): the list's item so numbered, else the rule stated in that place;
+            -1 for the last.
     """
 
     kind: Kind
@@ -320,6 +324,7 @@ class Directive:
     part: str = ""
     more: tuple[Mention, ...] = ()
     items: tuple[int, ...] = ()
+    target: int | None = None
 
 
 def _lower(text: str) -> str:
@@ -335,8 +340,34 @@ def _only_ids(text: str) -> bool:
     return not _FILLER.sub("", rest).strip()
 
 
+#: Which rule a correction is for ("correction on the first rule: ...", "rule 1: make that
+#: robot 5", "in the second rule, ..."): its number, or -1 for the last.
+_RULE_REF = re.compile(
+    r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
+    r"|fourth|fifth|last|previous)\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
+)
+_PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    found = _parse_directive(text)
+    if found is not None and found.kind in ("cancel", "reverse"):
+        return found
+    low = _lower(text)
+    ref = _RULE_REF.search(low)
+    if ref is None:
+        return found
+    aimed = _parse_directive(low[: ref.start()] + " " + low[ref.end() :])
+    if aimed is None or aimed.kind in ("cancel", "reverse"):
+        return found
+    target = int(ref["n"]) if ref["n"] else _PLACES_IN_LIST.get(ref["ord"], -1)
+    return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
+
+
+def _parse_directive(text: str) -> Directive | None:
+    """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
     if star and mentions(low) and _only_ids(low[star.end() :]):

@@ -432,3 +432,45 @@ def test_undoing_and_narrowing_across_statements(text, want):
 )
 def test_a_pronoun_robot_is_the_robot_named_just_before(text, want):
     assert _read(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a correction that names its rule by place or number edits that rule
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. "
+            "Correction on the first rule: add robot 8.",
+            "r1!d1 r8!d1 r2!d2",
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. "
+            "In the first rule, make that depot 3.",
+            "r1!d3 r2!d2",
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. "
+            "The first rule should say depot 3.",
+            "r1!d3 r2!d2",
+        ),
+        (
+            "1. Robot 1 must avoid depot 1. 2. Robot 2 must avoid depot 2. "
+            "3. Task 1 before task 2. "
+            "Rule 1: make that robot 5.",
+            "r5!d1 r2!d2 1<2",
+        ),
+        (
+            "1. Robot 1 must avoid depot 1. 2. Robot 2 must avoid depot 2. "
+            "Fix rule 1: depot 0 not depot 1.",
+            "r1!d0 r2!d2",
+        ),
+        (
+            "Robot 1 must avoid depot 1. Task 3 before task 4. Robot 2 must avoid depot 2. "
+            "Reverse the ordering.",
+            "r1!d1 4<3 r2!d2",
+        ),
+    ],
+)
+def test_a_correction_that_names_its_rule_edits_that_rule(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
