@@ -10,7 +10,8 @@ In order:
 1. times, dates and durations lose their numbers (:mod:`nl2ltl.times`): "from 15:00 to 17:00"
    becomes "for a while";
 2. misspelt id nouns and ordering words are spelt right (:mod:`nl2ltl.spelling`): "taks 3
-   befor tsk 5" becomes "task 3 before task 5";
+   befor tsk 5" becomes "task 3 before task 5", and a permission taken away is the ban it
+   states (:mod:`nl2ltl.negations`): "can no longer use" becomes "must not use";
 3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
    becomes "robot 12";
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
@@ -34,6 +35,7 @@ rewritten.
 
 from __future__ import annotations
 
+from nl2ltl.negations import read_lost_permissions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.orders import (
     read_inverted_orders,
@@ -74,7 +76,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
 def _round(text: str, env: Environment | None) -> str:
     """Each rewrite once, in order."""
     text = neutralise_times(text)
-    text = fix_spelling(text)
+    text = read_lost_permissions(fix_spelling(text))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
     text = read_inverted_orders(read_shared_orders(text))

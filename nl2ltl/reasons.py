@@ -203,7 +203,9 @@ _PAST_SUBJECT = re.compile(
     r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
     r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
     r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t"
-    r"|(?:has|have) been \w+ing)\b"
+    r"|(?:has|have) been \w+ing|(?:has|have) been (?:re)?(?:assigned|moved|sent|transferred"
+    r"|relocated|repaired|fixed|serviced|upgraded|charged|parked|deployed|switched|reset|rebooted"
+    r"|returned))\b"
     r"(?!\s+(?:banned|barred|forbidden))",
     re.IGNORECASE,
 )

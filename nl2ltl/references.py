@@ -30,7 +30,7 @@ from collections.abc import Sequence
 
 from nl2ltl.mentions import Mention, mentions
 
-__all__ = ["resolve_references"]
+__all__ = ["pronoun_robot", "resolve_references"]
 
 #: Where a word stands for a place: "there", "that depot", "the same place", "avoid it".
 _PLACE_REF = re.compile(
@@ -59,6 +59,13 @@ _ROBOT_REF = re.compile(
     r"\b(?:fine|ok|okay|alright|all right|allowed|permitted|open|cleared)\s+for\s+(?:it|them)\b",
     re.IGNORECASE,
 )
+
+
+def pronoun_robot(text: str) -> bool:
+    """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
+    ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
+    own = mentions(text)
+    return not any(m.kind == "robot" for m in own) and _ROBOT_PRONOUN.search(text) is not None
 
 
 def _last(earlier: Sequence[str], robots: bool) -> tuple[str, Mention] | None:

@@ -28,6 +28,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.mentions import mentions
 from nl2ltl.reasons import (
     CORRECTION_START,
     HYPOTHETICAL_LEAD,
@@ -40,6 +41,7 @@ from nl2ltl.reasons import (
     said_fine,
     sentence_reason,
 )
+from nl2ltl.references import pronoun_robot
 
 __all__ = [
     "CORRECTION_START",
@@ -283,6 +285,9 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     for k in range(len(out) - 1):  # "Robot 7 came back from repair. It must avoid depot 2."
         report, rule = out[k], out[k + 1]
         pronoun = rule.reason is None and _PRONOUN_RULE.match(lower_text(rule.text))
+        robots = [m for m in mentions(report.text) if m.kind == "robot"]
+        if len(robots) == 1 and pronoun_robot(rule.text):
+            continue  # the message reading writes the robot in ("Robot 8 ...; it must ...")
         if report.reason is Reason.REPORT and pronoun:  # the rule needs the report's robot
             out[k] = replace(report, reason=None)
     return tuple(out)

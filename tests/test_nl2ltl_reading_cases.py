@@ -474,3 +474,20 @@ def test_a_pronoun_robot_is_the_robot_named_just_before(text, want):
 def test_a_correction_that_names_its_rule_edits_that_rule(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a permission taken away is the ban it states
+        ("Robot 6 can no longer use depot 1.", "r6!d1"),
+        ("Robot 6 is no longer allowed in depot 1.", "r6!d1"),
+        ("Robot 6 no longer has access to task 3.", "r6!t3"),
+        # a lifted ban stays lifted
+        ("Robot 6 is no longer banned from depot 1.", ""),
+        # a report of a robot's new duty is no rule, the pronoun rule after it is
+        ("Robot 8 has been reassigned to depot 3 duties; it must not go to depot 2.", "r8!d2"),
+    ],
+)
+def test_lost_permissions_and_duties(text, want):
+    assert _read(text) == want
