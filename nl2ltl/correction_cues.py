@@ -1,0 +1,370 @@
+"""The words that mark a statement as a correction or a withdrawal, and the words around its
+ids, which :func:`nl2ltl.corrections.parse_directive` reads (lower-cased text, straight quotes).
+
+Each pattern names one cue: the interjections before a correction ("oh", "wait", "on second
+thought"), strong and weak correction words ("no, ...", "make that ...", "sorry, ..."), the
+words of a withdrawal, a widening, a narrowing and a reversal, the words that say which rule a
+correction is for ("the first rule", "rule 2") and the filler that says nothing more.
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = [
+    "ABOUT_RULE",
+    "ALL",
+    "ALSO",
+    "BAN",
+    "BARE",
+    "BARE_EXEMPT",
+    "BARE_NARROW",
+    "CANCEL_PASSIVE",
+    "CANCEL_STRONG",
+    "CANCEL_WEAK",
+    "CHANGE",
+    "COUNTED",
+    "COUNTS",
+    "DESCRIPTION",
+    "EXEMPT",
+    "FILLER",
+    "FIRST",
+    "INSTEAD",
+    "INSTEAD_LEAD",
+    "INTERJECTION",
+    "ITEM",
+    "ITEMS",
+    "MEANT_FOR",
+    "NARROW",
+    "NARROW_TAIL",
+    "NEVER_MIND_IDS",
+    "NOT_IDS",
+    "OLD_WORD",
+    "ONLY",
+    "ORDERING",
+    "ORDER_ONLY",
+    "ORDINAL",
+    "ORDINALS",
+    "PART",
+    "PLACES_IN_LIST",
+    "PLACE_WORD",
+    "RELATION",
+    "REVERSE",
+    "RULE_REF",
+    "RULE_VERB",
+    "SAID_MEANT",
+    "SAME_AS",
+    "SAME_WIDEN",
+    "SELF_INTERRUPT",
+    "SHOULD_BE",
+    "SORRY",
+    "STRONG",
+    "TRAILING_APOLOGY",
+    "WAS_WRONG",
+    "WEAK",
+    "WHICH_RULE",
+    "WIDEN",
+    "WIDEN_WORDS",
+]
+
+INTERJECTION = re.compile(
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
+    r"|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
+    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
+    r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
+    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
+)
+
+#: Words that correct what was just said, with ids after them ("no, depot 3").
+STRONG = re.compile(
+    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
+    r"[\s.!]*$)|nope"
+    r"|correction|edit(?=\s*:)|i mean|i meant"
+    r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
+    r"(?: (?:read|say|be|into))?"
+    r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
+    r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
+    r"|fix(?: that)?"
+    r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
+)
+
+#: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
+WEAK = re.compile(
+    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|auto-?correct(?:ed)?|wrong (?:robot"
+    r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
+    r"\b[\s,:]*)?"
+)
+
+CANCEL_STRONG = re.compile(
+    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
+    r"|don'?t (?:worry|bother)"
+    r" about|take (?:that|it|this)"
+    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
+    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
+)
+
+CANCEL_WEAK = re.compile(
+    r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
+    r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
+    r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
+)
+
+CANCEL_PASSIVE = re.compile(
+    r"\b(?:that|this|it|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
+    r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
+    r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
+    r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
+    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|removed)\b|no longer appl(?:y|ies)"
+    r"|(?:doesn'?t|does not|don'?t|do not) apply)"
+)
+
+#: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
+WIDEN = re.compile(
+    r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
+    r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
+    r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
+)
+
+WIDEN_WORDS = re.compile(
+    r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
+    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
+    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
+)
+
+REVERSE = re.compile(
+    r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
+    r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
+    r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
+    r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
+    r"|inverted|reverse the (?:first|second|last|previous) (?:one|rule|order(?:ing)?)"
+    r"|reverse (?:that|it|this|those|them"
+    r"|the order(?:ing)?|the chain|the sequence))\b"
+)
+
+ALL = re.compile(
+    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
+    r"|rules|bans|instructions|restrictions|orderings))\b"
+)
+
+#: "the last rule", "the first one" of a statement that joins several rules: only that one.
+PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
+
+#: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
+CHANGE = re.compile(
+    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
+    r"\s+(?P<new>.+?)[\s.!]*$"
+)
+
+#: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
+ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
+
+FIRST = re.compile(
+    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|bullet)\b"
+)
+
+BAN = re.compile(
+    r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
+    r"|avoid\w*|block|lock-?out)\b"
+)
+
+ORDERING = re.compile(
+    r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
+    r"|dependency|before|after(?!\s+all))\b"
+)
+
+PLACE_WORD = {
+    "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
+    "task": re.compile(r"\b(?:tasks?|jobs?|deliver(?:y|ies))\b(?!\s*#?\d)"),
+}
+
+#: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.
+OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
+
+#: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
+NARROW = re.compile(
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
+    r"|take out|take|exclude|strike)\b"
+)
+
+#: "Correction on the first rule: add robot 8": which rule, before what the correction says.
+ABOUT_RULE = re.compile(
+    r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
+    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
+)
+
+#: "Robot 5 is exempt": the ids leave the rule they were named in.
+EXEMPT = re.compile(
+    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
+    r"|not affected|not part of (?:that|this|it))\b"
+    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right)(?=[\s,.!]*(?:though|tho|actually|after all"
+    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
+    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
+    r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
+)
+
+#: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
+RULE_VERB = re.compile(
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
+)
+
+#: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
+#: not robot 9"): words that say which, not a rule.
+WHICH_RULE = re.compile(
+    r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
+    r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
+)
+
+#: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
+#: though", "except robot 4, forgot to say").
+NARROW_TAIL = re.compile(
+    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|chain"
+    r"|sequence|order(?:ing)?|(?:last|first"
+    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
+    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)(?: one| rule| part)?"
+    r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
+)
+
+#: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
+ONLY = re.compile(r"\b(?:just|only|solely)\b")
+
+#: "instead" at the end of a restated rule ("robot 1 must avoid depot 3 instead").
+#: An apology before a whole rule: the rule it stands for replaces the one just stated ("Sorry,
+#: task 10 before 12"), unlike "actually", which adds one.
+SORRY = re.compile(r"(?:sorry|apologies|my bad|my mistake|oops|typo)\b")
+
+INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
+
+#: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
+ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include|either)\b")
+
+#: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
+RELATION = re.compile(
+    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
+    r"|into|in|out of|away from|to|for|on)\s+"
+)
+
+#: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
+ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
+
+#: "delete rules 1 and 3", "items 2, 4": several items of a list.
+ITEMS = re.compile(
+    r"\b(?:rules|items|points|lines|numbers|nos\.)\s*#?(\d+)((?:\s*(?:,|and|&)\s*#?\d+)+)\b"
+)
+
+#: "the last two rules", "the first 2 ones": that many rule statements from one end.
+COUNTED = re.compile(
+    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4) (?:rules|ones|items|bans"
+    r"|instructions|notes|lines|orderings)\b"
+)
+
+COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+
+ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
+
+ORDINAL = re.compile(
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
+)
+
+FILLER = re.compile(
+    r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx)\b"
+    r"|[\s,.;:!?()'\"-]"
+)
+
+#: Words that name the rule a correction is for ("also robot 5 for the depot rule", "not robot
+#: 4 on that ban"): no ids of their own.
+DESCRIPTION = re.compile(
+    r"\b(?:for|to|on|in|of|from)\s+(?:the|that|this|my)\s+(?:(?:depot|task|safety|ordering|order"
+    r"|precedence|first|second|third|last|previous|earlier|other|same)\s+)*(?:rule|ban|one|bans"
+    r"|rules|restriction|list|order(?:ing)?|chain|sequence|instruction|note)\b"
+)
+
+#: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
+#: stated was for.
+MEANT_FOR = re.compile(
+    r"^(?:(?:ignore|scratch|forget|disregard) (?:that|this|it)\s*[,;:-]?\s*)?"
+    r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
+    r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
+)
+
+#: "Robot 10, same rule as robot 11": more ids for the rule that names the others.
+SAME_AS = re.compile(
+    r"^(?P<new>.+?)\s*[,:;-]?\s*(?:gets\s+|has\s+|follows\s+)?(?:the\s+)?same\s+(?:rule|ban"
+    r"|restriction|thing|deal|order(?:ing)?)?\s*as\s+(?P<ref>.+?)[\s.!]*$"
+)
+
+#: "robot 4 should be robot 5": the first ids, then the ones in their place.
+SHOULD_BE = re.compile(
+    r"^(?P<old>.+?)\s+(?:should|ought to|needs to|has to)\s+(?:be|have been|read|say)\s+"
+    r"(?P<new>.+?)[\s.!]*$"
+)
+
+#: Which rule a correction is for ("correction on the first rule: ...", "rule 1: make that
+#: robot 5", "in the second rule, ..."): its number, or -1 for the last.
+RULE_REF = re.compile(
+    r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
+    r"|fourth|fifth|last|previous)\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
+)
+
+PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
+
+#: Numbers without a noun after a correction word ("make it 13", "13, not 3"): the new id and,
+#: maybe, the old one.
+BARE = re.compile(
+    r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
+    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
+)
+
+#: "never mind, depot 2": not a withdrawal but the ids meant.
+NEVER_MIND_IDS = re.compile(
+    r"^(?:never ?mind|nvm|no wait|(?:scratch|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
+)
+
+#: The words of a widening that also state an order of tasks ("the same goes for task 6").
+SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
+
+#: An apology at the end of a correction ("depot 2, sorry").
+TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologies|typo)[\s.!]*$")
+
+#: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
+SAID_MEANT = re.compile(
+    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+but\s+(?:i\s+)?(?:meant|mean|wanted)\s+"
+    r"(?P<new>.+?)[\s.!]*$"
+)
+
+#: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
+WAS_WRONG = re.compile(
+    r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
+    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was)\s+)?(?P<new>.+?)[\s.!]*$"
+)
+
+#: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
+BARE_NARROW = re.compile(
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding)\s+"
+    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
+)
+
+#: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.
+BARE_EXEMPT = re.compile(
+    r"^(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:is|are)\s+(?:exempt(?:ed)?|excluded"
+    r"|not included|fine|ok|okay)(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+)
+
+#: Words with which a writer stops to correct themself ("wait", "hang on", "oops").
+SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|oops|whoops|hmm+|ugh|er+|um+)\b")
+
+INSTEAD_LEAD = re.compile(
+    r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$"
+)
+
+#: "..., not robot 9", "... and not depot 3": "not" right before ids.
+NOT_IDS = re.compile(
+    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
+    r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
+)
