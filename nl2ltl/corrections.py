@@ -41,12 +41,22 @@ True
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
+from nl2ltl import correction_cues as cues
+from nl2ltl.edits import (
+    RULE_WORD,
+    narrow_ids,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+    write_mention,
+)
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
+    "BARE_KIND",
     "Directive",
     "narrow_ids",
     "parse_directive",
@@ -58,151 +68,15 @@ __all__ = [
 
 Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
 
-_INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\s,.]|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
-    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
-    r"|having thought about it)\b)*"
-)
-#: Words that correct what was just said, with ids after them ("no, depot 3").
-_STRONG = re.compile(
-    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b)|nope|correction|edit(?=\s*:)|i mean|i meant"
-    r"|make (?:that|it)"
-    r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
-    r"|should (?:be|have been|read)|or rather|rather)\b[\s,:!.-]*"
-)
-#: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
-_WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|wrong (?:robot|depot|task|one|number"
-    r"|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
-    r"\b[\s,:]*)?"
-)
-_CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|undo|retract|withdraw"
-    r"|don'?t (?:worry|bother)"
-    r" about|take (?:that|it|this)"
-    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
-    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
-)
-_CANCEL_WEAK = re.compile(
-    r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
-    r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
-    r"|previous|above|earlier|rule|item|point|line|number|no\.|#)\b)"
-)
-_CANCEL_PASSIVE = re.compile(
-    r"\b(?:that|this|it|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request))\s+(?:(?:is|was|has been)\s+(?:cancel+ed|void"
-    r"|withdrawn|off|scrapped|dropped)\b|no longer applies|(?:doesn'?t|does not) apply)"
-)
-#: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
-_WIDEN = re.compile(
-    r"\b(?:too|as well|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
-    r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
-)
-_WIDEN_WORDS = re.compile(
-    r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
-    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
-    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh)\b"
-)
-_REVERSE = re.compile(
-    r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
-    r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
-    r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
-    r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
-    r"|inverted|reverse (?:that|it|this|those|them"
-    r"|the order))\b"
-)
-_ALL = re.compile(
-    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
-    r"|rules|bans|instructions|restrictions|orderings))\b"
-)
-#: "the last rule", "the first one" of a statement that joins several rules: only that one.
-_PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
-#: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
-_CHANGE = re.compile(
-    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
-    r"\s+(?P<new>.+?)[\s.!]*$"
-)
-#: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
-_ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
-_FIRST = re.compile(r"\bfirst (?:rule|one|note|instruction|line|ban)\b")
-_BAN = re.compile(
-    r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-    r"|avoid\w*|block|lock-?out)\b"
-)
-_ORDERING = re.compile(
-    r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-    r"|dependency|before|after(?!\s+all))\b"
-)
-_PLACE_WORD = {
-    "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
-    "task": re.compile(r"\b(?:tasks?|jobs?|deliver(?:y|ies))\b(?!\s*#?\d)"),
-}
-#: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.
-_OLD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
-#: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
-_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
-    r"|take out|take|exclude|strike)\b"
-)
-#: "Correction on the first rule: add robot 8": which rule, before what the correction says.
-_ABOUT_RULE = re.compile(
-    r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
-    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
-)
-#: "Robot 5 is exempt": the ids leave the rule they were named in.
-_EXEMPT = re.compile(
-    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
-    r"|not affected|not part of (?:that|this|it))\b"
-)
-#: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
-_RULE_VERB = re.compile(
-    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
-    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
-)
-#: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
-#: not robot 9"): words that say which, not a rule.
-_WHICH_RULE = re.compile(
-    r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
-    r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
-)
-_RULE_WORD = re.compile(
-    r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
-    r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
-    r"|prior to|ahead of|allowed|may|can)\b|n't\b"
-)
-#: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
-#: though", "except robot 4, forgot to say").
-_NARROW_TAIL = re.compile(
-    r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|(?:last|first"
-    r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
-    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
-    r"|i forgot|sorry|please|as well|actually)\b"
-)
-#: "just task 2", "only robots 1 and 2": the new ids stand for all of the old ones of their kind.
-_ONLY = re.compile(r"\b(?:just|only|solely)\b")
-#: "instead" at the end of a restated rule ("robot 1 must avoid depot 3 instead").
-#: An apology before a whole rule: the rule it stands for replaces the one just stated ("Sorry,
-#: task 10 before 12"), unlike "actually", which adds one.
-_SORRY = re.compile(r"(?:sorry|apologies|my bad|my mistake|oops|typo)\b")
-_INSTEAD = re.compile(r"\binstead\b(?!\s+of)")
-#: More ids after a correction word ("actually also robot 8", "sorry, robot 5 too").
-_ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include)\b")
-#: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
-_RELATION = re.compile(
-    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
-    r"|into|in|out of|away from|to|for|on)\s+"
-)
-#: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
-_ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
-_ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
-_ORDINAL = re.compile(
-    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
-)
-_FILLER = re.compile(
-    r"\b(?:and|or|the|too|also|as well|please|instead|just|only|i mean|i meant|that is|then|sorry"
-    r"|oops|my bad|my mistake|apologies)\b"
-    r"|[\s,.;:!?()'\"-]"
-)
+
+def _old_word(body: str) -> re.Match[str] | None:
+    """ "not" (or "instead of" ...) right before ids, where the old ids follow ("..., not depot
+    2"), not the "not" of a rule ("must not go to task 4")."""
+    for m in cues.OLD_WORD.finditer(body):
+        after = mentions(body[m.end() :])
+        if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
+            return m
+    return None
 
 
 @dataclass(frozen=True, slots=True)
@@ -227,6 +101,13 @@ class Directive:
             list ("actually just task 2"), not only for the last mention.
         part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
             statement that joins several rules, only that rule goes.
+        more: for a replace, the mentions that join the target besides ("make that depot 1 and
+            robot 6 too": depot 1 replaces, robot 6 widens).
+        items: for a cancel of several rules, their numbers ("delete rules 1 and 3"), or from
+            the end, -1 the last ("the last two rules": -2 and -1).
+        target: for a replace, narrow, widen or restate, the rule it names ("correction on the
+            first rule: ..."): the list's item so numbered, else the rule stated in that place;
+            -1 for the last.
     """
 
     kind: Kind
@@ -240,6 +121,9 @@ class Directive:
     item: int | None = None
     whole: bool = False
     part: str = ""
+    more: tuple[Mention, ...] = ()
+    items: tuple[int, ...] = ()
+    target: int | None = None
 
 
 def _lower(text: str) -> str:
@@ -247,69 +131,145 @@ def _lower(text: str) -> str:
 
 
 def _only_ids(text: str) -> bool:
-    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too")."""
-    rest = text
+    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
+    words that name the rule it corrects ("for the depot rule")."""
+    rest = cues.DESCRIPTION.sub(" ", text)
     for m in reversed(mentions(text)):
         rest = rest[: m.start] + " " + rest[m.end :]
-    return not _FILLER.sub("", rest).strip()
+    return not cues.FILLER.sub("", rest).strip()
 
 
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    found = _parse_directive(text)
+    if found is not None and found.kind in ("cancel", "reverse"):
+        return found
+    low = _lower(text)
+    ref = cues.RULE_REF.search(low)
+    if ref is None:
+        return found
+    aimed = _parse_directive(low[: ref.start()] + " " + low[ref.end() :])
+    if aimed is None or aimed.kind in ("cancel", "reverse"):
+        return found
+    target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)
+    return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
+
+
+def _parse_directive(text: str) -> Directive | None:
+    """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
-    lead = _INTERJECTION.match(low).end()  # type: ignore[union-attr]
-    apology = _SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
+    star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
+    if star and mentions(low) and _only_ids(low[star.end() :]):
+        return Directive("replace", body=low, new=mentions(low))
+    lead = cues.INTERJECTION.match(low).end()  # type: ignore[union-attr]
+    apology = cues.SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
+    lead_words = low[:lead]
     low = low[lead:]
-    weak = _WEAK.match(low)
+    tail = cues.TRAILING_APOLOGY.search(low)
+    if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
+        low, apology = low[: tail.start()], True
+    never = cues.NEVER_MIND_IDS.match(low)
+    if never and mentions(never["rest"]) and _only_ids(never["rest"]):
+        news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
+        return Directive("replace", body=low, new=news)
+    found = mentions(low)
+    one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
+    if re.search(r"\balso\W*$", lead_words) and found and one_kind and _only_ids(low):
+        return Directive("widen", body=low, new=found)  # "oh also robot 5"
+    weak = cues.WEAK.match(low)
     if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
         rest = low[weak.end() :].lstrip(" ,")
-        if _CANCEL_STRONG.match(rest) or _CANCEL_WEAK.match(rest):
+        if cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest):
             low = rest
     digits = bool(re.search(r"\d", low))
-    if _REVERSE.search(low) and (not digits or _STRONG.match(low) or low.startswith("i had")):
-        return Directive("reverse", body=low)
-    cancel = _CANCEL_STRONG.match(low) or _CANCEL_WEAK.match(low)
-    if cancel or _CANCEL_PASSIVE.search(low):
+    if cues.REVERSE.search(low) and (
+        not digits or cues.STRONG.match(low) or low.startswith("i had")
+    ):
+        family = "sequential" if cues.ORDERING.search(low) else ""
+        first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
+        return Directive("reverse", body=low, family=family, first=first)  # "reverse the chain"
+    meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
+    if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
+        news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
+        return Directive("replace", body=low, new=news)
+    cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
+    if cancel or cues.CANCEL_PASSIVE.search(low):
         return _cancel(low)
-    change = _CHANGE.match(low)
-    if change:  # "change robot 3 to robot 4"
+    change = cues.CHANGE.match(low) or cues.SHOULD_BE.match(low) or cues.SAID_MEANT.match(low)
+    change = change or cues.WAS_WRONG.match(low)
+    if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
             at = change.start("new")
             return Directive("replace", body=low, new=_shifted(news, at),
                              old=_shifted(olds, change.start("old")))  # fmt: skip
-    strong = _STRONG.match(low)
-    cue = strong or _WEAK.match(low)
-    widen = cue is None and _WIDEN.search(low) and mentions(low)
-    if widen and _only_ids(_WIDEN_WORDS.sub(" ", low)):
+    strong = cues.STRONG.match(low)
+    cue = strong or cues.WEAK.match(low)
+    same = cues.SAME_AS.match(low)
+    if same and _only_ids(same["new"]) and _only_ids(same["ref"]) and mentions(same["new"]):
+        refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
+        return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
+    widen = cue is None and cues.WIDEN.search(low) and mentions(low)
+    tasks = any(m.kind == "task" for m in mentions(low))
+    if widen and tasks and cues.SAME_WIDEN.search(low):
+        widen = False  # "; the same goes for task 6": an order of its own, for the translator
+    if widen and _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
+    if cue is None and re.search(r"\band\W*$", lead_words) and _only_ids(low):
+        found = mentions(low)  # "And robot 5.": robots for the rule just stated
+        if found and all(m.kind == "robot" for m in found):
+            return Directive("widen", body=low, new=found)
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        plain = _narrowing(low) or _exempting(low) or _x_not_y(low)
-        rule = plain is None and apology and mentions(low) and _RULE_WORD.search(low)
-        if rule and not _ALSO.search(low) and not _only_ids(low):
+        plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
+        if plain is None and not mentions(low):
+            plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
+        if plain is None and apology and mentions(low) and _only_ids(low):
+            plain = Directive("replace", body=low, new=mentions(low))  # "depot 2, sorry"
+        instead = cues.INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
+        if plain is None and instead and not cues.ALSO.search(low) and not _only_ids(low):
+            body = cues.INSTEAD.sub("", low).replace(
+                " .", "."
+            )  # "robot 4 should avoid depot 2 instead"
+            return Directive("restate", body=body, new=mentions(low))
+        if plain is None and apology and not mentions(low):
+            plain = _bare(low)  # "oops, 2 not 3"
+        if plain is None and cues.SELF_INTERRUPT.search(lead_words):
+            plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
+        rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
+        if rule and not cues.ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
         return plain
     body = low[cue.end() :].strip()
-    body = body[_ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
-    also = _ALSO.search(body)  # before "also" goes with the interjections
+    body = body[cues.ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
+    also = cues.ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
-        body = body[_INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
-        more = _STRONG.match(body) or _WEAK.match(body)
+        body = body[cues.INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
+        more = cues.STRONG.match(body) or cues.WEAK.match(body)
         if more is None or not more.end():
             break
-        strong = strong or _STRONG.match(body)
+        strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
+    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body)
+    if wrong and _only_ids(wrong["old"]) and _only_ids(wrong["new"]):
+        olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
+        if olds and news:
+            return Directive("replace", body=body, new=_shifted(news, wrong.start("new")), old=olds)
     found = mentions(body)
     if not found:
-        if _ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
+        if cues.ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
             return Directive("reverse", body=body)
-        return None
-    narrowed = _narrowing(body)
+        return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
+    narrowed = _narrowing(body) or _exempting(body)  # "actually robot 6 is fine"
     if narrowed is not None:
         return narrowed
-    if (also or _ALSO.search(body)) and _only_ids(_WIDEN_WORDS.sub(" ", body)):
+    mixed = _replace_and_widen(body, found)
+    if mixed is not None:
+        return mixed
+    if (also or cues.ALSO.search(body)) and _only_ids(
+        cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))
+    ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
-    old = _OLD.search(body)
+    old = _old_word(body)
     if old:
         at = old.end()
         after = body[at:]
@@ -319,28 +279,118 @@ def parse_directive(text: str) -> Directive | None:
             news = _shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
+            head = body[: old.start()].strip(" ,")
+            if len(news) > 1 and olds and cues.RULE_VERB.search(_mentions_out(head)):
+                return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
-    if _only_ids(body):
-        return Directive("replace", body=body, new=found, whole=bool(_ONLY.search(body)))
-    relation = _RELATION.match(body)
+    if _only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
+        return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
+    relation = cues.RELATION.match(body)
     if relation and _only_ids(body[relation.end() :]):
         return Directive("replace", body=body, new=found)  # "no wait, after task 2"
-    sorry = (apology or _SORRY.match(low) is not None) and not _ALSO.search(body)
-    if (strong or sorry or _INSTEAD.search(body)) and _RULE_VERB.search(body):
-        return Directive("restate", body=_INSTEAD.sub("", body).replace(" .", "."), new=found)
+    sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
+    if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
+        return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+#: The kind of a mention read from bare numbers: that of the mention it replaces in the target.
+BARE_KIND = "same"
+
+
+def _bare_narrowing(body: str) -> Directive | None:
+    """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
+    None for anything else."""
+    bare = cues.BARE_NARROW.match(body) or cues.BARE_EXEMPT.match(body)
+    if bare is None:
+        return None
+    ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
+    return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
+
+
+def _bare(body: str) -> Directive | None:
+    """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
+    the target (:data:`BARE_KIND`); None for anything else."""
+    bare = cues.BARE.match(body)
+    if bare is None:
+        return None
+    fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
+    stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
+    return Directive("replace", body=body, new=fresh, old=stale)
+
+
+def _mentions_out(text: str) -> str:
+    """``text`` with its mentions taken out (what else it says)."""
+    for m in reversed(mentions(text)):
+        text = text[: m.start] + " " + text[m.end :]
+    return text
+
+
+def _rule_not_ids(body: str) -> Directive | None:
+    """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
+    restated; None for anything else."""
+    old = cues.NOT_IDS.search(body)
+    if old is None or not _only_ids(body[old.end() :]):
+        return None
+    head = body[: old.start()].strip(" ,")
+    news = mentions(head)
+    if len(news) < 2 or not cues.RULE_VERB.search(_mentions_out(head)):
+        return None
+    return Directive("restate", body=head + ".", new=news)
+
+
+def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
+    """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
+    "also" ..., a widen by those with it; None unless the correction holds both."""
+    if len(found) < 2 or not _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
+        return None
+    added = []
+    for k, m in enumerate(found):
+        after = body[m.end : found[k + 1].start if k + 1 < len(found) else len(body)]
+        before = body[found[k - 1].end if k else 0 : m.start]
+        added.append(
+            bool(re.search(r"\b(?:too|as well)\b", after))
+            or bool(re.search(r"\b(?:also|plus|add|include)\b", before) and k)
+        )
+    if all(added) or not any(added):
+        return None
+    new = tuple(m for m, a in zip(found, added, strict=True) if not a)
+    more = tuple(m for m, a in zip(found, added, strict=True) if a)
+    return Directive("replace", body=body, new=new, more=more)
+
+
+def _instead(body: str) -> Directive | None:
+    """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
+    replace; None for anything else."""
+    lead = re.match(
+        r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
+    )
+    if lead and _only_ids(lead["old"]) and _only_ids(lead["new"]):
+        news, olds = mentions(lead["new"]), mentions(lead["old"])
+        if news and olds:
+            return Directive("replace", body=body, new=_shifted(news, lead.start("new")), old=olds)
+    tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
+    if tail and _only_ids(body[: tail.start()]) and _only_ids(body[tail.end() :]):
+        news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
+        if news and olds:
+            return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
+    if cues.INSTEAD.search(body) and mentions(body) and _only_ids(cues.INSTEAD.sub(" ", body)):
+        return Directive("replace", body=body, new=mentions(body))
     return None
 
 
 def _exempting(body: str) -> Directive | None:
     """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
-    exempt = _EXEMPT.search(body)
+    exempt = cues.EXEMPT.search(body)
     found = mentions(body) if exempt else ()
     if (
         exempt
         and found
-        and _only_ids(_NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
+        and _only_ids(
+            cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :])
+        )
     ):
         return Directive("narrow", body=body, new=found)
     return None
@@ -349,7 +399,7 @@ def _exempting(body: str) -> Directive | None:
 def _x_not_y(body: str) -> Directive | None:
     """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
     "not" replace those after it, where nothing else states a rule; None otherwise."""
-    old = _NOT_IDS.search(body)
+    old = cues.NOT_IDS.search(body)
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
@@ -359,25 +409,20 @@ def _x_not_y(body: str) -> Directive | None:
         or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
     ):
         return None
-    rest = _WHICH_RULE.sub(" ", body)
+    rest = cues.WHICH_RULE.sub(" ", body)
     for m in reversed(mentions(rest)):
         rest = rest[: m.start] + " " + rest[m.end :]
-    if _RULE_VERB.search(rest) or not _only_ids(_WHICH_RULE.sub(" ", body).replace(" not ", " ")):
+    if cues.RULE_VERB.search(rest) or not _only_ids(
+        cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
+    ):
         return None
     return Directive("replace", body=body, new=news, old=_shifted(olds, old.end()))
-
-
-#: "..., not robot 9", "... and not depot 3": "not" right before ids.
-_NOT_IDS = re.compile(
-    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
-    r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
-)
 
 
 def _narrowing(body: str) -> Directive | None:
     """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
     "not task 5, task 6" as a replace; None for anything else."""
-    narrow = _NARROW.match(body)
+    narrow = cues.NARROW.match(body)
     found = mentions(body) if narrow else ()
     if not narrow or not found:
         return None
@@ -389,7 +434,7 @@ def _narrowing(body: str) -> Directive | None:
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
             if olds and news and _only_ids(rest[cut.end() :]):
                 return Directive("replace", body=body, new=news, old=olds)
-    if _only_ids(_NARROW_TAIL.sub(" ", rest)):
+    if _only_ids(cues.NARROW_TAIL.sub(" ", rest)):
         return Directive("narrow", body=body, new=found)
     return None
 
@@ -399,203 +444,29 @@ def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
 
 
 def _cancel(low: str) -> Directive:
-    family = "safety" if _BAN.search(low) else "sequential" if _ORDERING.search(low) else ""
-    places = tuple(k for k, p in _PLACE_WORD.items() if p.search(low))
-    item, ordinal, part = _ITEM.search(low), _ORDINAL.search(low), _PART.search(low)
-    if item or ordinal:
+    family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
+    places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
+    item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
+    items = cues.ITEMS.search(low)
+    counted = cues.COUNTED.search(low)
+    if item or ordinal or items or counted:
         family = ""  # "delete rule 2": the number says which, whatever its kind
+    if items:
+        numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
+    elif counted:
+        n = cues.COUNTS[counted["n"]]
+        numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
+    else:
+        numbers = ()
     return Directive(
         "cancel",
         body=low,
         new=mentions(low),
-        every=bool(_ALL.search(low)),
-        first=bool(_FIRST.search(low)),
+        every=bool(cues.ALL.search(low)),
+        first=bool(cues.FIRST.search(low)),
         family=family,
         place_kinds=places,
-        item=int(item[1]) if item else _ORDINALS[ordinal[1]] if ordinal else None,
+        item=int(item[1]) if item else cues.ORDINALS[ordinal[1]] if ordinal else None,
         part=part[1] if part else "",
+        items=numbers,
     )
-
-
-def _plural(kind: str, n: int) -> str:
-    return (
-        kind
-        if n == 1
-        else {"robot": "robots", "task": "tasks", "depot": "depots"}.get(kind, "nodes")
-    )
-
-
-def write_mention(kind: str, ids: tuple[int, ...]) -> str:
-    """A mention in plain words: ``robot 3``, ``tasks 4 and 5``, ``depots 0, 1 and 2``."""
-    words = [str(i) for i in ids]
-    listed = words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
-    return f"{_plural(kind, len(ids))} {listed}"
-
-
-def replace_ids(
-    text: str,
-    new: tuple[Mention, ...],
-    new_text: str,
-    old: tuple[Mention, ...] = (),
-    *,
-    whole: bool = False,
-) -> str | None:
-    """``text`` with the mentions ``new`` (found in ``new_text``) put in, or None if ``text``
-    has no mention they could replace (see ``replace`` in the module's docstring). Without
-    ``old``, the mention replaced is the last of its kind that shares an id with the new ones
-    ("tasks 1 and 2 before task 6 - sorry, tasks 1 and 3"), else the last of its kind; with
-    ``whole``, the list of mentions it ends ("task 1 or task 2") goes with it."""
-    targets = mentions(text)
-    edits: list[tuple[int, int, str]] = []
-    for robots in (True, False):
-        incoming = [m for m in new if (m.kind == "robot") == robots]
-        if not incoming:
-            continue
-        outgoing = [m for m in old if (m.kind == "robot") == robots]
-        same = [m for m in targets if (m.kind == "robot") == robots]
-        if outgoing:
-            gone = {i for m in outgoing for i in m.ids}
-            same = [m for m in same if gone & set(m.ids)]
-        if not same:
-            return None
-        coming = {i for m in incoming for i in m.ids}
-        sharing = [m for m in same if coming & set(m.ids)] if not outgoing else []
-        spot = sharing[-1] if sharing else same[-1]
-        if whole and not outgoing:
-            k = j = same.index(spot)
-            while k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : same[k].start]):
-                k -= 1
-            while j + 1 < len(same) and _LIST_GLUE.fullmatch(text[same[j].end : same[j + 1].start]):
-                j += 1
-            spot = Mention(spot.kind, spot.ids, same[k].start, same[j].end)
-        words = new_text[incoming[0].start : incoming[-1].end]
-        if outgoing and not set(spot.ids) <= gone:  # "robots 3, 4 and 5 - robot 6, not 4"
-            ids = [i for i in spot.ids if i not in gone]
-            at = min(k for k, i in enumerate(spot.ids) if i in gone)
-            ids[at:at] = [i for m in incoming for i in m.ids]
-            words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
-        edits.append((spot.start, spot.end, words))
-    return rewrite(text, edits)
-
-
-#: What joins the mentions of one list ("task 1 or task 2", "depot 1, and depot 2").
-_LIST_GLUE = re.compile(r"\s*(?:,\s*)?(?:(?:and|or|nor)\s+)?(?:(?:to|into|from|in)\s+)?", re.I)
-
-
-#: An exception word right before a mention: the ids it names are left out, not the rule's.
-_EXCEPTED = re.compile(
-    r"\b(?:except(?:\s+for)?|but\s+not|other\s+than|apart\s+from|aside\s+from|excluding|save"
-    r"\s+for|not)\s*$",
-    re.I,
-)
-
-
-def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
-    """``text`` with the ids of ``more`` added to the last mention of their kind (robots to
-    robots, places to places), or None if it has none."""
-    edits: list[tuple[int, int, str]] = []
-    targets = mentions(text)
-    for robots in (True, False):
-        extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
-        same = [m for m in targets if (m.kind == "robot") == robots]
-        kept = [m for m in same if not _EXCEPTED.search(text, 0, m.start)]
-        same = kept or same  # "robots 4 to 7 except robot 6. Add robot 8.": not the exception
-        if not extra:
-            continue
-        if not same:
-            return None
-        spot = same[-1]
-        kind = (
-            spot.kind
-            if all(m.kind == spot.kind for m in more if (m.kind == "robot") == robots)
-            else None
-        )
-        if kind is None:  # "avoid depot 1. Task 5 too.": a list of two kinds of place
-            words = (
-                text[spot.start : spot.end]
-                + " and "
-                + " and ".join(write_mention(m.kind, m.ids) for m in more if m.is_place)
-            )
-        else:
-            ids = tuple(dict.fromkeys((*spot.ids, *extra)))
-            words = write_mention(kind, tuple(sorted(ids)) if robots else ids)  # robot by robot
-        edits.append((spot.start, spot.end, words))
-    return rewrite(text, edits)
-
-
-def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
-    """``text`` with the ids of ``gone`` taken out of the mentions that hold them; None if no
-    mention holds them, ``""`` if a mention is left empty (the statement is withdrawn)."""
-    out = set()
-    edits: list[tuple[int, int, str]] = []
-    for m in mentions(text):
-        drop = {i for g in gone if (g.kind == "robot") == (m.kind == "robot") for i in g.ids}
-        if drop & set(m.ids):
-            out |= drop & set(m.ids)
-            ids = tuple(i for i in m.ids if i not in drop)
-            if not ids:
-                listed = _without_list_member(text, m)
-                if listed is not None:  # "task 4 and task 5" less task 5
-                    return narrow_ids(listed, gone) or listed
-                return _without_clause(text, m)
-            edits.append((m.start, m.end, write_mention(m.kind, ids)))
-    return rewrite(text, edits) if edits else None
-
-
-def _without_list_member(text: str, gone: Mention) -> str | None:
-    """``text`` without the mention ``gone`` where it is one of a list of mentions of its kind
-    ("task 4 and task 5", "depot 1, depot 2 or depot 3"); None where it stands alone."""
-    same = [m for m in mentions(text) if (m.kind == "robot") == (gone.kind == "robot")]
-    k = next(i for i, m in enumerate(same) if m.start == gone.start)
-    if k > 0 and _LIST_GLUE.fullmatch(text[same[k - 1].end : gone.start]):
-        return text[: same[k - 1].end] + text[gone.end :]
-    if k + 1 < len(same) and _LIST_GLUE.fullmatch(text[gone.end : same[k + 1].start]):
-        return text[: gone.start] + text[same[k + 1].start :]
-    return None
-
-
-#: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
-_RULE_JOIN = re.compile(
-    r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
-    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|\s+and\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
-    r"|should|needs|comes|goes|is|before|after|precedes|follows))",
-    re.I,
-)
-
-
-def rule_spans(text: str) -> list[tuple[int, int]]:
-    """Where ``text`` states rules of their own, joined in one sentence ("robot 2 must avoid
-    depot 1 and task 4 must precede task 5"): one span per rule, or one for the whole text."""
-    pieces, pos = [], 0
-    for j in _RULE_JOIN.finditer(text):
-        pieces.append((pos, j.start()))
-        pos = j.end()
-    pieces.append((pos, len(text)))
-    good = len(pieces) > 1 and all(
-        mentions(text[a:b]) and _RULE_WORD.search(text[a:b].lower()) for a, b in pieces
-    )
-    return pieces if good else [(0, len(text))]
-
-
-def _without_clause(text: str, gone: Mention) -> str:
-    """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
-    where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
-    pieces, pos = [], 0
-    for j in _RULE_JOIN.finditer(text):
-        pieces.append((pos, j.start(), j.end()))
-        pos = j.end()
-    pieces.append((pos, len(text), len(text)))
-    if len(pieces) < 2 or not all(_RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
-        return ""
-    keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
-    if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):
-        return ""
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-    return out[0].upper() + out[1:] + "." if out else ""
-
-
-def rewrite(text: str, edits: list[tuple[int, int, str]]) -> str:
-    """``text`` with each ``(start, end, words)`` span replaced (spans do not overlap)."""
-    for start, end, words in sorted(edits, reverse=True):
-        text = text[:start] + words + text[end:]
-    return text

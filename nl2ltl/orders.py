@@ -9,6 +9,12 @@
   ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
   reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
   start" reads "task 4 before task 6 start".
+- An order shared by more tasks than its clause names (:func:`read_shared_orders`) is written
+  out for each: "task 4 must precede task 10, and so must task 7" reads "task 4 must precede
+  task 10; task 7 must precede task 10", "neither task 8 nor task 9 may start before task 7"
+  reads "task 8 and task 9 may not start before task 7", "task 5 first, then tasks 6 and 7"
+  reads "task 5 before tasks 6 and 7", and a second order joined by ", and" ("task 3 precedes
+  tasks 4 and 5, and task 5 precedes task 7") is a statement of its own.
 - A task ordered against two others in one clause (:func:`split_two_orders`) is two statements
   about it: "task 7 comes after task 2 but before task 9" reads "task 7 comes after task 2;
   task 7 before task 9" (the tagger would read task 7 and task 9 as one list).
@@ -21,7 +27,13 @@ from collections.abc import Callable
 
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_inverted_orders", "read_only_then", "split_relative_orders", "split_two_orders"]
+__all__ = [
+    "read_inverted_orders",
+    "read_only_then",
+    "read_shared_orders",
+    "split_relative_orders",
+    "split_two_orders",
+]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
@@ -34,7 +46,7 @@ _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-
 _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
     r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
-    r"|prerequisite for)"
+    r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(
     rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
@@ -163,7 +175,7 @@ _FIRST_FOLLOWED = re.compile(
 #: "Task 11 before task 12, then task 13": the "then" goes on from the last task.
 _BEFORE_THEN = re.compile(
     rf"(?P<a>{_TASKS})\s+(?:before|precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s*,\s*"
-    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}))",
+    rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}|#?\d+\b))",
     re.IGNORECASE,
 )
 #: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.
@@ -261,4 +273,150 @@ def _until_stable(
         if out == text:
             break
         text = out
+    return text
+
+
+#: "..., and so must task 7", "..., as does task 7": the order of the clause, for another task.
+_SO_DOES = re.compile(
+    rf"(?P<subject>{_TASKS})(?P<rest>[^.;:!?]*?\b{_ORDER_IN_CLAUSE}\b[^.;:!?]*?{_TASKS}"
+    r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed))?)"
+    r"\s*[,;]?\s*(?:and\s+so|as|(?:and\s+)?(?:likewise\s+for|likewise|(?:the\s+)?same\s+(?:goes\s+"
+    r"|holds\s+|applies\s+)?for))\s+"
+    r"(?:(?:does|do|must|should|has\s+to|have\s+to|needs\s+to|need\s+to|is|are|has|have|can)\s+)?"
+    rf"(?P<other>{_TASKS})(?P<tail>\s*(?:too|as well)?)(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "Neither task 8 nor task 9 may start before task 7": both, with the negation after the verb.
+_NEITHER = re.compile(
+    rf"\bneither\s+(?P<a>{_TASKS})\s+nor\s+(?P<b>{_TASKS})\s+(?P<modal>may|can|must|should|shall"
+    r"|is\s+to|are\s+to|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?=(?:be\s+)?\w+\s+"
+    r"(?:before|until|till|prior\s+to|ahead\s+of)\b)",
+    re.IGNORECASE,
+)
+#: "Do task 5 first, then tasks 6 and 7": one task before a list of them (not a chain).
+_FIRST_THEN_LIST = re.compile(
+    rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:must|should|has\s+to"
+    r"|needs\s+to)\s+)?(?:be\s+|is\s+)?(?:done\s+|completed\s+|finished\s+)?first\s*,\s*(?:and\s+)?"
+    rf"then\s+(?:(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})(?=\s*(?:[.;!?]|$))"
+    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})+)\s+(?:in\s+any\s+order|in\s+either\s+order"
+    r"|in\s+parallel|together|at\s+the\s+same\s+time)\b)",
+    re.IGNORECASE,
+)
+#: "Task 20 first, and task 21 only after that": the first task before the second.
+_FIRST_AFTER_THAT = re.compile(
+    rf"(?P<a>{_TASKS})\s+first\s*,\s*(?:and\s+)?(?:then\s+)?(?P<b>{_TASKS})\s+(?:only\s+)?"
+    r"(?:after\s+that|afterwards|after\s+it)\b",
+    re.IGNORECASE,
+)
+#: ", and task 6 precedes task 7" (or ", task 6 precedes task 7") after an order: a second
+#: order, a statement of its own.
+_AND_ORDER = re.compile(
+    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})(?:\s*,\s*(?:and\s+)?|\s+and\s+)(?=(?:{_TASKS})\s+"
+    r"(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed)\s+)?(?:precedes?|follows?|before|after"
+    r"|comes?\s+(?:before|after)|goes\s+(?:before|after)|waits?\s+(?:for|on)|depends?\s+on)\b)",
+    re.IGNORECASE,
+)
+
+
+#: "those", "both", "they" before an order: the tasks of the list just named ("tasks 3, 4 and
+#: 5, and those before task 6", "tasks 21 and 22 can run in parallel, but both must finish
+#: before task 23").
+_PLURAL_REF = re.compile(
+    r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bthen\s)|(?<=\bso\s))"
+    r"(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
+    r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five))(?:\s+tasks)?\s+"
+    r"(?=(?:(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|will|can)\s+)?(?:(?:all|both)\s+)?"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|start|begin"
+    r"|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",
+    re.IGNORECASE,
+)
+_MANY_TASKS = re.compile(
+    rf"\b(?:{_TASK_NOUN})s\s+{_TASK_LIST}|\b(?:{_TASK_NOUN})\s+#?\d+(?:\s*,?\s*(?:and|or)\s+"
+    rf"(?:{_TASK_NOUN})\s+#?\d+)+|\bt-?\d+(?:\s*,?\s*(?:and|or)\s+t-?\d+)+",
+    re.IGNORECASE,
+)
+#: "Task 8 has two prerequisites: task 6 and task 7", "the prerequisites for task 14 are tasks
+#: 12 and 13": the prerequisites before the task.
+_PREREQUISITES = re.compile(
+    rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
+    rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})"
+    rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
+    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS}))",
+    re.IGNORECASE,
+)
+#: Verbs of an order the tagger does not know, as the one it does: "task 1 unblocks task 2".
+_PRECEDES_VERB = re.compile(
+    r"\b(?:unblocks|frees\s+up|opens\s+up|clears\s+the\s+way\s+for|feeds\s+into|leads\s+into"
+    rf"|must\s+unblock)(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
+
+
+#: "..., start on task 11, and after that task 12": the chain goes on from the last task.
+_AND_AFTER_THAT = re.compile(
+    rf"(?P<b>{_TASKS})\s*,\s*(?:and\s+)?(?:after\s+that|afterwards|after\s+this|thereafter)\s*,?\s+"
+    rf"(?P<c>{_TASKS})(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "cannot start any earlier than (the completion of) task 5": before it (a plain "earlier
+#: than" the tagger reads as it is).
+_EARLIER_THAN = re.compile(
+    r"(?<!\bno )\b(?:any\s+(?:earlier|sooner)\s+than\s+(?:the\s+(?:completion|end|finish)\s+of\s+)?"
+    r"|(?:earlier|sooner)\s+than\s+the\s+(?:completion|end|finish)\s+of\s+)",
+    re.IGNORECASE,
+)
+
+
+def _plural_refs(text: str) -> str:
+    """``text`` with "those", "both" ... before an order written as the tasks of the list just
+    named in its sentence."""
+    for _ in range(3):
+        for m in _PLURAL_REF.finditer(text):
+            start = max(text.rfind(c, 0, m.start()) for c in ".!?\n") + 1
+            lists = list(_MANY_TASKS.finditer(text, start, m.start()))
+            if lists:
+                words = _lower_first(lists[-1][0])
+                text = text[: m.start()] + words + " " + text[m.end() :]
+                break
+        else:
+            break
+    return text
+
+
+def read_shared_orders(text: str) -> str:
+    """``text`` with an order shared by more tasks than its clause names written out for each
+    (see the module).
+
+    >>> read_shared_orders("Task 4 must precede task 10, and so must task 7.")
+    'Task 4 must precede task 10; task 7 must precede task 10.'
+    >>> read_shared_orders("Neither task 8 nor task 9 may start before task 7.")
+    'task 8 and task 9 may not start before task 7.'
+    """
+    low = text.lower()
+    if "prerequisite" in low or "dependenc" in low or "predecessor" in low:
+        text = _PREREQUISITES.sub(
+            lambda m: f"{m['a'] or m['c']} before {_lower_first(m['b'] or m['d'])}", text
+        )
+    text = _PRECEDES_VERB.sub("precedes", text)
+    if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
+        text = _plural_refs(text)
+    if "neither" in low:
+        text = _NEITHER.sub(
+            lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text
+        )
+    if "first" in low:
+        text = _FIRST_THEN_LIST.sub(
+            lambda m: f"{m['a']} before {_lower_first(m['b'] or m['c'])}", text
+        )
+        text = _FIRST_AFTER_THAT.sub(lambda m: f"{m['a']} before {_lower_first(m['b'])}", text)
+    if " so " in low or " as " in low or "likewise" in low or "same " in low:
+        text = _SO_DOES.sub(
+            lambda m: f"{m['subject']}{m['rest']}; {_lower_first(m['other'])}{m['rest']}", text
+        )
+    text = _AND_AFTER_THAT.sub(lambda m: f"{m['b']}; {_lower_first(m['b'])} before {m['c']}", text)
+    text = _EARLIER_THAN.sub("before ", text)
+    if "," in low or " and " in low:
+        ordered = re.search(_ORDER_IN_CLAUSE, low) is not None
+        text = _AND_ORDER.sub(lambda m: m["head"] + "; ", text) if ordered else text
     return text

@@ -1,0 +1,349 @@
+"""Corrections and withdrawals applied to the rule statements before them in a message.
+
+A :class:`Slot` is a rule statement on its way to the translator, with its text as corrected so
+far. :func:`apply_directive` applies one statement's :class:`~nl2ltl.corrections.Directive`
+to the slots before it: a cancel withdraws the statements it names (or only the ids or the
+rule of a sentence it names), a replace, narrow or widen edits the ids of the latest statement
+it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the target's place and a reverse marks
+the target's precedences to be turned around. :func:`lift_bans` finds the bans a permission
+stated later takes back ("robot 3 may enter depot 1 again").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from nl2ltl.corrections import BARE_KIND, Directive
+from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids, write_mention
+from nl2ltl.mentions import Mention, mentions
+from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.ranges import write_out_ranges
+from nl2ltl.reading import Correction, Skipped
+from nl2ltl.reasons import FINE
+from nl2ltl.rules import WORD_CLASSES
+from nl2ltl.schema import Environment
+from nl2ltl.sets import write_out_sets
+from nl2ltl.statements import Reason, Statement
+
+__all__ = [
+    "Slot",
+    "apply_directive",
+    "clause_key",
+    "lift_bans",
+    "lifted_pairs",
+    "no_clause_reason",
+    "with_ids_written_out",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class Slot:
+    """A rule statement on its way to the translator: its text as corrected so far."""
+
+    statement: Statement
+    text: str
+    reversed: bool = False
+    changed_by: tuple[Statement, ...] = field(default=())
+    #: ``text`` with its ids as digits and lists (:func:`with_ids_written_out`)
+    normal: str = ""
+    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
+    item: int | None = None
+
+
+def with_ids_written_out(text: str, env: Environment) -> str:
+    """``text`` with the ids it names in words or as a set written as digits and lists ("robot
+    twelve", "every robot except 2"), the rewrites of :mod:`nl2ltl.normalise` that change ids
+    (the others need no word list, so a translator without one loads none)."""
+    return write_out_sets(write_out_ranges(digits_for_number_words(text)), env)
+
+
+def clause_key(clause: dict[str, Any]) -> tuple[Any, ...]:
+    return tuple(sorted(clause.items()))
+
+
+def apply_directive(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped], env: Environment
+) -> Correction | None:
+    """Apply a directive to the rule statements before it (in place); None if it finds none."""
+    if not slots:
+        return None
+    if d.kind == "cancel":
+        targets = _cancel_targets(d, slots)
+        if not targets:
+            return None
+        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets, slots)
+        if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
+            k = slots.index(targets[0])
+            old = slots[k]
+            slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
+            return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
+        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1:
+            for t in list(targets):  # "everything about robot 3": out of a list, else withdrawn
+                rest = narrow_ids(digits_for_number_words(t.text), d.new)
+                if rest:
+                    k = slots.index(t)
+                    slots[k] = replace(t, text=rest, changed_by=(*t.changed_by, s))
+                    targets.remove(t)
+            if not targets:
+                return Correction(s, "narrow", (), "ids taken out")
+        for t in targets:
+            slots.remove(t)
+            skipped.append(Skipped(t.statement, Reason.CANCELLED))
+        return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
+    rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
+        orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
+        if d.first:  # "reverse the first one": of the statements of precedences, if any
+            orders = [k for k in rules if _orders_only(slots[k].text)][:1] or rules[:1]
+        k = orders[-1] if orders else rules[-1] if rules else len(slots) - 1
+        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
+    aimed = _aimed(d, slots, rules)
+    if d.target is not None and aimed is None:
+        return None  # "rule 4: ..." with no rule 4
+    if d.kind == "restate":
+        ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+        sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
+        k = aimed if aimed is not None else k
+        old = slots[k]
+        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+    named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
+    for k in range(len(slots) - 1, -1, -1):
+        old = slots[k]
+        new = None
+        if aimed is not None and k != aimed:
+            continue  # "correction on the first rule: ..."
+        if named and not named <= _ids_of(old.text):
+            continue  # "robot 10, same rule as robot 11": the rule that names robot 11
+        plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
+        for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
+            if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
+                new = _replace_bare(base, d)  # "make it 13"
+            elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
+                new = _narrow_bare(base, d)  # "- except 2"
+            elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+                if new is not None and d.more:  # "make that depot 1 and robot 6 too"
+                    new = widen_ids(new, d.more) or new
+            elif d.kind == "widen":
+                new = widen_ids(base, d.new)
+            else:
+                new = narrow_ids(base, d.new)
+            if new is not None:
+                break
+        if new is None:
+            continue
+        if new == "":
+            del slots[k]
+            skipped.append(Skipped(old.statement, Reason.CANCELLED))
+            return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+    return None
+
+
+def _replace_bare(text: str, d: Directive) -> str | None:
+    """``text`` with the bare numbers of ``d`` ("make it 13", "13, not 3") in place of the ids of
+    the mention that holds the old one, else of its last mention, as ids of that mention's kind;
+    None where it has no such mention."""
+    found = mentions(text)
+    gone = {i for m in d.old for i in m.ids}
+    spots = [m for m in found if gone & set(m.ids)] if gone else found[-1:]
+    if not spots:
+        return None
+    kind = spots[-1].kind
+    words = write_mention(kind, tuple(i for m in d.new for i in m.ids))
+    new = mentions(words)
+    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
+    return replace_ids(text, new, words, old)
+
+
+def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
+    """The index of the slot a correction names by number ("rule 1: ...", "the first rule"),
+    the item so numbered where the message numbers its rules; None if it names none."""
+    if d.target is None:
+        return None
+    listed = [k for k, t in enumerate(slots) if t.item is not None]
+    if listed and d.target > 0:
+        return next((k for k in listed if slots[k].item == d.target), None)
+    n = d.target - 1 if d.target > 0 else d.target
+    return rules[n] if -len(rules) <= n < len(rules) else None
+
+
+def _narrow_bare(text: str, d: Directive) -> str | None:
+    """``text`` less the bare numbers of ``d`` ("except 2"), as ids of the first mention that
+    holds them all, robots before places; None where no mention holds them."""
+    ids = {i for m in d.new for i in m.ids}
+    found = sorted(mentions(text), key=lambda m: m.kind != "robot")
+    holder = next((m for m in found if ids <= set(m.ids)), None)
+    if holder is None:
+        return None
+    return narrow_ids(text, (Mention(holder.kind, tuple(sorted(ids)), 0, 0),))
+
+
+def _ids_of(text: str) -> set[tuple[bool, int]]:
+    """The ids ``text`` names, robots told from places (number words read as digits)."""
+    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+
+
+def _narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
+    """The text of the one target of a cancel whose ids (all robots, or all places) are only
+    some of those of the target's mention that holds them: the target without them; None
+    where the cancel withdraws its targets whole."""
+    if len(targets) != 1 or d.every or not d.new:
+        return None
+    if len({m.kind == "robot" for m in d.new}) != 1:
+        return None
+    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
+    return out or None
+
+
+def _orders_only(text: str) -> bool:
+    """Whether ``text`` names tasks and no robots: a statement of precedences."""
+    ms = mentions(digits_for_number_words(text))
+    return bool(ms) and all(m.kind == "task" for m in ms)
+
+
+def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str | None:
+    """The text of a cancel's one target without one of its rules, where the cancel names "the
+    first rule" / "the last one" (or "the second one" with fewer rule statements than that) and
+    the target joins several; else None."""
+    if d.new or len(targets) != 1:
+        return None
+    text = targets[0].text
+    spans = rule_spans(text)
+    at = {"first": 0, "last": len(spans) - 1}.get(d.part)
+    if at is None and d.item is not None and d.item > _rule_count(slots):
+        at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
+    if at is None and (d.place_kinds or d.family) and len(spans) > 1:
+        fits = [k for k, (a, b) in enumerate(spans) if _fits(d, text[a:b])]
+        at = fits[0] if len(fits) == 1 else None  # "scratch the depot part" of two rules
+    if len(spans) < 2 or at is None or at >= len(spans):
+        return None
+    keep = spans[:at] + spans[at + 1 :]
+    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return out[0].upper() + out[1:] + "."
+
+
+def _fits(d: Directive, text: str) -> bool:
+    """Whether the rule ``text`` fits a cancel's description (its kinds of place and of rule)."""
+    ms = mentions(digits_for_number_words(text))
+    robots = any(m.kind == "robot" for m in ms)
+    if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
+        return False
+    if d.family == "safety" and not robots:
+        return False
+    return not (d.family == "sequential" and robots)
+
+
+def _rule_count(slots: list[Slot]) -> int:
+    """How many of ``slots`` name ids (the rule statements a cancel can count)."""
+    return sum(1 for t in slots if mentions(digits_for_number_words(t.text)))
+
+
+def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
+    """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
+    if d.items:  # "delete rules 1 and 3", "forget the last two rules"
+        listed = [t for t in slots if t.item is not None]
+        if listed and all(n > 0 for n in d.items):
+            return [t for t in listed if t.item in d.items]
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        picked = [rules[n - 1 if n > 0 else n] for n in d.items if -len(rules) <= n <= len(rules)]
+        return list(dict.fromkeys(t for n, t in zip(d.items, picked, strict=False) if n))
+    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
+        listed = [t for t in slots if t.item is not None]
+        if listed:
+            return [t for t in listed if t.item == d.item][:1]
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        if len(rules) < d.item and rules and len(rule_spans(rules[-1].text)) >= d.item:
+            return rules[-1:]  # "delete the second one": the second rule of the last sentence
+        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
+    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    found = []
+    for t in slots:
+        ms = mentions(digits_for_number_words(t.text))
+        if not ms:
+            continue  # "Good morning!": no rule to withdraw
+        if named and not named <= _ids_of(t.text):
+            continue
+        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
+            continue
+        robots = any(m.kind == "robot" for m in ms)
+        if d.family == "safety" and not robots:
+            continue
+        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
+            continue
+        found.append(t)
+    if d.every or not found:
+        return found
+    return [found[0] if d.first else found[-1]]
+
+
+#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
+#: "after all", "is now allowed", "lifted".
+_LIFT = re.compile(
+    WORD_CLASSES["lift"].pattern
+    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+)
+
+
+#: A correction word before a permission: the permission takes back a ban stated before it.
+_AMENDING = re.compile(
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
+    r"|having thought about it|thinking about it)\b[\s,:!-]*"
+)
+
+
+def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
+    plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
+    low = text.lower()
+    plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
+    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
+    if not plain and _AMENDING.match(low) and permit:
+        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
+    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+        return set()
+    ms = mentions(text)
+    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
+    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    return {
+        clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
+    }
+
+
+def lift_bans(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> tuple[set[tuple[Any, ...]], Correction] | None:
+    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
+    lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
+    is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
+    pairs = lifted_pairs(slot.normal, env)
+    gone = {
+        clause_key(c)
+        for c, o in out
+        if o.statement.number < slot.statement.number and clause_key(c) in pairs
+    }
+    if not gone:
+        return None
+    targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
+    n = len(gone)
+    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
+
+
+def no_clause_reason(text: str) -> Reason:
+    """Why a statement the translator read gave no clause."""
+    low = text.lower()
+    if not mentions(text):
+        return Reason.NO_IDS
+    if WORD_CLASSES["lift"].search(low):
+        return Reason.LIFTED
+    if WORD_CLASSES["permit"].search(low) and not WORD_CLASSES["neg"].search(low):
+        return Reason.PERMISSION
+    return Reason.NO_RULE

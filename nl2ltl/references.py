@@ -1,0 +1,121 @@
+"""Words of a statement that point back at a place or a robot named in an earlier statement.
+
+"Robot 4 must never enter depot 2. Robot 7 must not go there either.": the second statement
+names its robot but not its place; "there" is depot 2. :func:`resolve_references` writes the
+place (or robot) in for the word, so the statement reads as the rule it states and the
+message reading can edit, credit and lift it like any other.
+
+- A place: "there", "that depot", "that place", "the same depot", and "it" or "them" right
+  after a verb of entry ("avoid it", "keep out of it"), in a statement that names a robot and
+  no place ("stay safe out there" is left as it is).
+- A robot: "it", "them" after "fine for", "allowed for" ... ("depot 3 is fine for it"), and
+  "it" / "they" as the subject of a rule or "keep it out of" ("Robot 6 broke down. Keep it out
+  of depot 2."), in a statement that names no robot; the subject or object is the robot of the
+  statement just before, when that names robots in one mention.
+
+The word stands for the last mention of its kind in the latest earlier statement that has one
+("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
+must avoid depot 1; it is closed"), and without an earlier mention nothing is written in.
+
+>>> resolve_references("Robot 7 must not go there either.", ["Robot 4 must never enter depot 2."])
+'Robot 7 must not go to depot 2 either.'
+>>> resolve_references("Robot 3 must avoid it as well.", ["Robot 2 must keep out of task 5."])
+'Robot 3 must avoid task 5 as well.'
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from nl2ltl.mentions import Mention, mentions
+
+__all__ = ["pronoun_robot", "resolve_references"]
+
+#: Where a word stands for a place: "there", "that depot", "the same place", "avoid it".
+_PLACE_REF = re.compile(
+    r"(?P<motion>\b(?:go|goes|going|get|gets|drive|drives|head|heads|travel|travels|come|comes"
+    r"|wander|wanders|send|sent|be sent|return|returns)\s+)?(?<!out )(?<!over )(?<!up )(?<!down )"
+    r"(?<!in )\bthere\b(?!\s+(?:is|are|was|were|will|has|have)\b)"
+    r"|\b(?:that|this|the same)\s+(?:depot|place|spot|area|zone|location|task|station|one)\b"
+    r"(?!\s*#?\d)"
+    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into)\s+)(?:it|them)\b"
+    r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
+    re.IGNORECASE,
+)
+#: A robot as the subject of a rule ("It must stay out of depot 1", "They must both avoid ...")
+#: or its object ("keep it out of depot 2").
+_ROBOT_PRONOUN = re.compile(
+    r"^(?P<lead>(?:(?:so|and|then|now|from now on|going forward|also)\b[\s,]*)*)"
+    r"(?P<p>it|they|this robot|that robot|the robot|this one|that one)\b(?=\s+(?:must|should|has to"
+    r"|have to|needs? to|may not|can'?t|cannot|is not|isn'?t|are not|aren'?t|will not|won'?t"
+    r"|shall|never|mustn'?t|shouldn'?t|also|both|too)\b)"
+    r"|(?P<verb>\b(?:keep|send|let|route|take|move|get)\s+)(?P<o>it|them)\b(?=\s+(?:out|away|clear"
+    r"|off|from|to|into|near)\b)",
+    re.IGNORECASE,
+)
+#: Where a word stands for a robot: "for it", "for them".
+_ROBOT_REF = re.compile(
+    r"\b(?:fine|ok|okay|alright|all right|allowed|permitted|open|cleared)\s+for\s+(?:it|them)\b",
+    re.IGNORECASE,
+)
+
+
+def pronoun_robot(text: str) -> bool:
+    """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
+    ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
+    own = mentions(text)
+    return not any(m.kind == "robot" for m in own) and _ROBOT_PRONOUN.search(text) is not None
+
+
+def _last(earlier: Sequence[str], robots: bool) -> tuple[str, Mention] | None:
+    """The last mention of robots (or of places) in the latest earlier text with one."""
+    for text in reversed(earlier):
+        found = [m for m in mentions(text) if (m.kind == "robot") == robots]
+        if found:
+            return text, found[-1]
+    return None
+
+
+def resolve_references(
+    text: str, earlier: Sequence[str], *, said: Sequence[str] | None = None
+) -> str:
+    """``text`` with its words that point back at a place or a robot replaced by the mention
+    they stand for, from the ``earlier`` rule statements' texts (see the module); a robot as
+    the subject or object of a rule ("It must avoid depot 1") is the robot of the statement just
+    before it, the last of ``said`` (every earlier statement, a report too), where that names
+    robots in one mention."""
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    own = mentions(text)
+    if said and not any(m.kind == "robot" for m in own):
+        before = [m for m in mentions(said[-1]) if m.kind == "robot"]
+        pronoun = _ROBOT_PRONOUN.search(text)
+        if len(before) == 1 and pronoun:
+            words = said[-1][before[0].start : before[0].end]
+            if pronoun["p"]:
+                start, end = pronoun.start("p"), pronoun.end("p")
+                words = words[0].upper() + words[1:] if start == 0 else words
+            else:
+                start, end = pronoun.start("o"), pronoun.end("o")
+            text = text[:start] + words + text[end:]
+            own = mentions(text)
+    if not any(m.kind == "robot" for m in own) and _ROBOT_REF.search(text):
+        last = _last(earlier, robots=True)
+        if last is not None:
+            words = last[0][last[1].start : last[1].end]
+            text = _ROBOT_REF.sub(lambda m: m[0].rsplit(None, 1)[0] + " " + words, text, count=1)
+    named = any(m.kind == "robot" for m in own)
+    if named and not any(m.is_place for m in own) and _PLACE_REF.search(text):
+        last = _last(earlier, robots=False)
+        if last is not None:
+            words = last[0][last[1].start : last[1].end]
+
+            def place(m: re.Match[str]) -> str:
+                if m[0].lower().endswith("there"):
+                    lead = m["motion"] or ""
+                    return f"{lead}to {words}" if lead else f"in {words}"
+                return (m["verb"] or "") + words
+
+            text = _PLACE_REF.sub(place, text, count=1)
+    return text
