@@ -422,6 +422,37 @@ def test_resuming_a_run_that_is_not_there_exits_2_and_says_so(tmp_path, capsys):
     assert "no run to resume" in capsys.readouterr().err
 
 
+def test_demos_0_starts_ppo_from_a_random_network(tmp_path):
+    """``--demos 0`` skips demonstrations, labels, BC and DAgger: the history holds PPO
+    updates only, with finite losses; the return scale is the first batch's (finite, not the
+    default 1); the checkpoint is written and plays an episode; resuming adds updates."""
+    from robosched.aliswc.train import main
+
+    run_dir = tmp_path / "run"
+    argv = ["--run-dir", str(run_dir), "--demos", "0", "--hint", "none", "--tier", "1"]
+    argv += ["--workers", "1", "--envs", "2", "--threads", "1", "--ppo-steps", "32"]
+    argv += ["--eval-episodes", "1", "--checkpoint-every", "1", "--d-model", "16"]
+    argv += ["--heads", "2", "--layers", "1", "--ff", "32", "--minibatch", "64"]
+    assert main([*argv, "--ppo-updates", "2"]) == 0
+    state = json.loads((run_dir / "state.json").read_text())
+    assert state["phase"] == "done" and state["ppo_update"] == 2
+    assert [h["phase"] for h in state["history"]] == ["ppo", "ppo"]
+    for h in state["history"]:
+        for key in ("policy_loss", "value_loss", "entropy", "ret", "ratio_greedy_plus"):
+            assert np.isfinite(h[key]), (key, h)
+    assert np.isfinite(state["ret_mean"]) and state["ret_mean"] != 0.0
+    assert np.isfinite(state["ret_std"]) and state["ret_std"] > 0
+    assert "ret_fresh" not in state
+    for name in ("bc_states.npz", "demos.jsonl", "after_bc.safetensors"):
+        assert not (run_dir / name).exists()
+    model, meta = load_checkpoint(run_dir / "latest")
+    assert meta["ppo_update"] == 2 and model.cfg.hint == "none"
+    assert AliswcPolicy(model).play(generate_instance(tier_seeds()[0], "1")).success
+    assert main([*argv, "--ppo-updates", "3", "--resume"]) == 0
+    state = json.loads((run_dir / "state.json").read_text())
+    assert state["ppo_update"] == 3 and len(state["history"]) == 3
+
+
 def test_train_config_is_the_command_line():
     from robosched.aliswc.train import TrainConfig
 
@@ -431,8 +462,8 @@ def test_train_config_is_the_command_line():
         TrainConfig("x")  # type: ignore[misc]  # keyword-only
     with pytest.raises(TypeError):
         TrainConfig(ray="local")  # type: ignore[call-arg]  # an unknown option
-    with pytest.raises(ValueError, match="--demos must be >= 1"):
-        TrainConfig(demos=0)
+    with pytest.raises(ValueError, match="--demos must be >= 0"):
+        TrainConfig(demos=-1)
     with pytest.raises(ValueError, match="--tier"):
         TrainConfig(tier="stress")
     with pytest.raises(ValueError, match="dagger-fraction"):

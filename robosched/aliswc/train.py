@@ -20,6 +20,7 @@
    the constants the checkpoint keeps. The network follows its hints, so this is where the
    shipped policy gets below greedy+ (``docs/aliswc.md``).
 
+``--demos 0`` starts at phase 4 from a random network (the paper's PPO from scratch).
 ``--init CHECKPOINT`` starts at phase 4 from a checkpoint (``--ppo-updates 0`` runs only the
 search). ``after_bc`` and ``after_dagger`` keep the network at the end of those phases. Every
 phase is resumable (:mod:`~robosched.aliswc.training.run`): ``--resume`` continues a killed run
@@ -73,6 +74,11 @@ def train(cfg: TrainConfig) -> Path:
         st.update(phase="ppo", ret_mean=meta.get("ret_mean", 0.0), ret_std=meta.get("ret_std", 1.0))
     ex = Executor(cfg.workers)
     try:
+        if st["phase"] == "demos" and cfg.demos == 0:
+            # PPO from a random network: no demonstrations, so no labels, BC or DAgger; the
+            # return normalisation is the first PPO batch's (there are no expert returns)
+            st.update(phase="ppo", ret_fresh=True)
+            run.save_state()
         if st["phase"] == "demos":
             if cfg.teacher == "greedy+":
                 run.record(phase="demos", **greedy_plus_demos(run, mcfg))

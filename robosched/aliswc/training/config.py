@@ -72,7 +72,9 @@ class TrainConfig:
         "the expert imitated: 'rollout' (over greedy+, k=3; scored candidates, labelled in "
         "workers) or 'greedy+' (its own choices: hard labels, cheap, batched)",
     )
-    demos: int = _opt(400, "expert episodes")
+    demos: int = _opt(
+        400, "expert episodes (0: PPO from a random network, no labels, BC or DAgger)"
+    )
     bc_epochs: int = _opt(4, "behaviour-cloning epochs over the demonstrations")
     label_temperature: float = _opt(
         0.1, "soft labels: candidate c gets weight exp(-regret(c) / T), regret in time units"
@@ -136,7 +138,6 @@ class TrainConfig:
             "workers",
             "envs",
             "threads",
-            "demos",
             "batch_size",
             "minibatch",
             "checkpoint_every",

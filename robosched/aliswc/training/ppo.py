@@ -32,7 +32,7 @@ from robosched.aliswc.model import ActorCritic, action_log_prob, entropy
 from robosched.aliswc.training.collect import collect, make_envs, seed_stream
 from robosched.aliswc.training.config import TrainConfig
 from robosched.aliswc.training.evaluate import evaluate
-from robosched.aliswc.training.run import Run, load_optimizer, progress
+from robosched.aliswc.training.run import Run, RunStateError, load_optimizer, progress
 from robosched.aliswc.training.workers import Executor
 
 __all__ = ["gae", "learning_rate", "ppo", "ppo_update", "rollouts"]
@@ -98,10 +98,16 @@ def ppo_update(
     _, per_episode = np.unique(buf["episode"], return_inverse=True)
     rewards = np.bincount(per_episode, weights=buf["ret"].astype(np.float64))
     episode_return = float(rewards.mean()) if len(rewards) else 0.0  # summed raw rewards
-    # return normalisation: a slow running estimate
-    keep = 0.9
+    # return normalisation: a slow running estimate; from a random network (``ret_fresh``,
+    # no demonstrations' returns to start from) the first batch's own
+    keep = 0.0 if run.state.pop("ret_fresh", False) else 0.9
     run.state["ret_mean"] = mean = keep * mean + (1 - keep) * float(returns.mean())
     run.state["ret_std"] = std = keep * std + (1 - keep) * float(returns.std() + 1e-6)
+    if not (np.isfinite(mean) and np.isfinite(std) and std > 0):
+        raise RunStateError(
+            f"PPO update {run.state['ppo_update']}: the return scale is not finite and positive "
+            f"(mean {mean}, std {std}); the run's state.json holds it: start the run afresh"
+        )
     buf["ret"][:] = (returns - mean) / std
     adv_all = buf["adv"]
     buf["adv"][:] = (adv_all - adv_all.mean()) / (adv_all.std() + 1e-8)
