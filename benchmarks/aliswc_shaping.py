@@ -254,11 +254,13 @@ def report(args: argparse.Namespace) -> str:
     rows = [head, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for arm, c in cells.items():
         trained = arm != "untrained"
-        steps = f"{int(np.mean(c['steps'])):,} ({min(c['steps']):,}-{max(c['steps']):,})"
+        steps = "0"
+        if trained:
+            steps = f"{int(np.mean(c['steps'])):,} ({min(c['steps']):,}-{max(c['steps']):,})"
         rows.append(
             f"| {arm} | {len(args.seeds)} | {_pm(c['valid_greedy'])} "
             f"| {_pm(c['valid_greedy_plus'])} | {_pm(c['tier_0'])} | {_pm(c['tier_1'])} "
-            f"| {np.mean(c['success_1']):.0%} | {steps if trained else 0} "
+            f"| {np.mean(c['success_1']):.0%} | {steps} "
             f"| {'-'.join(map(str, sorted(set(c['updates'])))) if trained else 0} "
             f"| {_pm([w / 60 for w in c['wall']], '{:.1f}') if trained else '-'} |"
         )
@@ -266,7 +268,9 @@ def report(args: argparse.Namespace) -> str:
     per_seed.append("|---|" + "---:|" * len(args.seeds))
     for arm, c in cells.items():
         per_seed.append(
-            f"| {arm}: validation / Greedy | " + " | ".join(f"{v:.3f}" for v in c["valid_greedy"])
+            f"| {arm}: validation / Greedy | "
+            + " | ".join(f"{v:.3f}" for v in c["valid_greedy"])
+            + " |"
         )
     table = "\n".join(rows + per_seed) + "\n"
     if args.table:
@@ -306,6 +310,7 @@ def plot(runs: dict[str, dict[int, Path]], out: str) -> None:
     left.set_ylabel("validation makespan / greedy+ (16 instances)")
     right.set_ylabel("sparse return (-makespan) of the training episodes")
     for ax in (left, right):
+        ax.xaxis.set_major_formatter(lambda v, _: f"{v / 1e3:.0f}k")
         ax.set_xlabel("environment steps (choice decisions)")
         ax.legend(fontsize=8)
     fig.suptitle("PPO from scratch at tier 1: progress shaping (lambda 10) against sparse")
