@@ -74,6 +74,7 @@ _ON_BLOCKED_ACTION = ("raise", "replace")
 _INFO = ("counts", "full")
 # The env seeds its own generator with the same reset seed; the salt keeps the two streams apart.
 _RNG_SALT = 0x5E1D
+_NOT_RESET = "not reset"
 
 
 class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
@@ -221,8 +222,9 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._steps_taken = 0
         self._rng = np.random.default_rng()
         self._counters = Counters(self._shield.ids)
-        # None while an episode runs; why step() may not be called otherwise
-        self._ended: str | None = "not reset"
+        # None while an episode runs; why step() may not be called otherwise (_NOT_RESET: no
+        # mask is known, before the first reset or after labelling raised)
+        self._ended: str | None = _NOT_RESET
         self._unwrapped = env.unwrapped  # what observe sees (looked up once)
         self._lookahead = (
             None
@@ -243,7 +245,6 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             lookahead=self._lookahead,
             model=model,
         )
-        self._started = False  # reset() has given the masks of a state
         # Discrete: an int action's index is action - start (no call to ActionSet.find)
         self._start = None if self._actions.multi else int(self._actions.start)
         self._n = len(self._actions)
@@ -292,7 +293,6 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         self._counters.set_ids(self._shield.ids)
         self._counters.end_episode()
         self._update(done=False)
-        self._started = True
         self._ended = None
         return obs, self._info(info, None, ())
 
@@ -334,11 +334,7 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
             out["shield"]["episode"] = self._counters.episode()
             out["shield"]["total"] = self._counters.total()
             return obs, reward, terminated, truncated, out
-        try:
-            masks.update(done=False)
-        except BaseException:
-            self._lost_masks()
-            raise
+        self._update(done=False)
         return obs, reward, terminated, truncated, self._info(info, replaced, violated)
 
     # -- internals --------------------------------------------------------------------------
@@ -347,17 +343,12 @@ class ShieldWrapper(gymnasium.Wrapper, RecordConstructorArgs):
         """The masks of the state the step led to."""
         try:
             self._masks.update(done=done)
-        except BaseException:
-            self._lost_masks()
+        except BaseException:  # labelling raised: no mask is known until the next reset
+            self._ended = _NOT_RESET
             raise
 
-    def _lost_masks(self) -> None:
-        """Labelling raised: no mask is known until the next reset."""
-        self._started = False
-        self._ended = "not reset"
-
     def _check_started(self, what: str) -> None:
-        if not self._started:
+        if self._ended == _NOT_RESET:
             raise ShieldError(f"call reset() before {what}()")
 
     def _refuse_step(self) -> None:

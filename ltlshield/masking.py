@@ -163,24 +163,23 @@ class LabelledMasks:
                     f"{self._space}; give one per action, in the space's order"
                 )
         self.events = events
-        key: tuple[Any, ...] | None = None
-        if self._lookahead is None and not done:
-            if events is self._last:  # the last step's tuple, unchanged: its masks stand
-                if self.blocked:
-                    self._counters.block(self.blocked.values())
-                return
+        if self._lookahead is not None or done:  # answers the memo cannot hold
+            self._decide(events, None, done=done)
+            return
+        if events is not self._last:  # else the last step's tuple, unchanged: its masks stand
             key = tuple(events)
             try:
                 known = self._memo.get(key)
             except TypeError:  # labels as unhashable collections of atoms: no memo
-                key = known = None
-            if known is not None:
-                self.allowed, self.blocked, self.mask, self.sample_mask, self.denied = known
-                self._last = key if key is events else None
-                if self.blocked:
-                    self._counters.block(self.blocked.values())
+                self._decide(events, None, done=False)
                 return
-        self._decide(events, key, done=done)
+            if known is None:
+                self._decide(events, key, done=False)
+                return
+            self.allowed, self.blocked, self.mask, self.sample_mask, self.denied = known
+            self._last = key if key is events else None
+        if self.blocked:
+            self._counters.block(self.blocked.values())
 
     def _decide(
         self, events: Sequence[EventLike], key: tuple[Any, ...] | None, *, done: bool
