@@ -26,8 +26,8 @@ TINY = ("--steps", "24", "--repeats", "2", "--chunk", "10")
 BROKEN_HAND = """
 import os, sys
 sys.path.insert(0, os.path.dirname(sys.argv[1]))
-import bench_gym
-bench_gym.HandLava.compute = lambda self, env: bench_gym.np.ones(7, dtype=bench_gym.np.int8)
+import bench_gym, gym_cases
+gym_cases.HandLava.compute = lambda self, env: gym_cases.np.ones(7, dtype=gym_cases.np.int8)
 raise SystemExit(bench_gym.main(sys.argv[2:]))
 """
 
@@ -47,8 +47,8 @@ def _run(*args: str, head: tuple[str, ...] = ()) -> subprocess.CompletedProcess[
     )
 
 
-def _bench_module():
-    return load_script(SCRIPT, "bench_gym")
+def _cases_module():
+    return load_script(SCRIPT.parent / "gym_cases.py", "gym_cases")
 
 
 def test_a_tiny_run_reports_every_setting_of_every_env(tmp_path: Path) -> None:
@@ -102,7 +102,7 @@ def test_the_labels_predict_what_minigrid_does(case_index: int) -> None:
     """On random walks over every action, label(env, a) is labels(env)[a] for every action, and
     the atoms of the action taken are what MiniGrid's step then did: at(lava) iff the agent
     stands in lava, has(key) iff it holds the key, toggle(door) iff it toggled the door."""
-    bg = _bench_module()
+    bg = _cases_module()
     case = bg.CASES[case_index]
     env = gymnasium.make(case.env_id)
     rng = np.random.default_rng(case_index)
@@ -121,7 +121,7 @@ def test_the_labels_predict_what_minigrid_does(case_index: int) -> None:
             _, _, terminated, truncated, _ = env.step(action)
             here = u.grid.get(*u.agent_pos)
             assert ("at(lava)" in atoms) == (here is not None and here.type == "lava")
-            assert ("has(key)" in atoms) == bg._holds_key(u)
+            assert ("has(key)" in atoms) == bg.holds_key(u)
             assert ("toggle(door)" in atoms) == toggled
             if terminated or truncated:
                 break
