@@ -140,14 +140,15 @@ def generate_instance(seed: int, tier: int | str | None = None, *, ltl: bool = F
     species = [s for s in range(n_species) for _ in range(per_species[s])]
     start = [int(rng.integers(0, n_depots)) for _ in species]
     inst = Instance(
-        species_capacities=tuple(tuple(int(v) for v in row) for row in cap),
+        # (tolist: the numbers as Python ints and floats)
+        species_capacities=tuple(map(tuple, cap.tolist())),
         robot_species=tuple(species),
         robot_start_depot=tuple(start),
-        depot_positions=tuple((float(x), float(y)) for x, y in depot_xy),
-        depot_stock=tuple(tuple(int(v) for v in row) for row in stock),
-        task_positions=tuple((float(x), float(y)) for x, y in task_xy),
-        task_demands=tuple(tuple(int(v) for v in row) for row in demand),
-        task_durations=tuple(float(v) for v in durations[:, 0]),
+        depot_positions=tuple(map(tuple, depot_xy.tolist())),
+        depot_stock=tuple(map(tuple, stock.tolist())),
+        task_positions=tuple(map(tuple, task_xy.tolist())),
+        task_demands=tuple(map(tuple, demand.tolist())),
+        task_durations=tuple(durations[:, 0].tolist()),
         seed=seed,
         tier=key,
     )

@@ -27,6 +27,7 @@ first bad one (``task_demands[3][2]``, ``clauses[1].node_id``, ...):
 from __future__ import annotations
 
 import math
+from itertools import chain
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -59,12 +60,29 @@ def _float(value: Any, where: str) -> float:
     return float(value)
 
 
+def _int_rows(rows: list[Any], where: str) -> tuple[tuple[int, ...], ...]:
+    """Rows of ints ``>= 0`` (``where[i][j]`` names item ``j`` of row ``i``): a table of plain
+    ints passes in one test, any other goes row by row, for the message."""
+    items = list(chain.from_iterable(rows))
+    if set(map(type, items)) <= {int} and min(items, default=0) >= 0:
+        return tuple(map(tuple, rows))
+    return tuple(_ints(row, f"{where}[{i}]") for i, row in enumerate(rows))
+
+
+def _ints(row: Any, where: str, *, hi: int | None = None) -> tuple[int, ...]:
+    """``row``'s items checked by :func:`_int` (``where[j]`` names item ``j``). A row of plain
+    ints in range passes in one test; any other goes item by item, for the message."""
+    if all(type(v) is int and v >= 0 for v in row) and (hi is None or max(row, default=0) <= hi):
+        return tuple(row)
+    return tuple(_int(v, f"{where}[{j}]", hi=hi) for j, v in enumerate(row))
+
+
 def _rows(value: Any, where: str, *, width: int | None, length: int | None = None) -> list[Any]:
     if isinstance(value, str | bytes) or not isinstance(value, Sequence):
         raise _fail(where, f"must be a list, got {type(value).__name__}")
     if length is not None and len(value) != length:
         raise _fail(where, f"must have {length} entries, got {len(value)}")
-    if width is not None:
+    if width is not None and not all(type(row) is tuple and len(row) == width for row in value):
         for i, row in enumerate(value):
             if isinstance(row, str | bytes) or not isinstance(row, Sequence):
                 raise _fail(f"{where}[{i}]", f"must be a list, got {type(row).__name__}")
@@ -78,6 +96,13 @@ def _points(value: Any, where: str, *, item: str) -> tuple[tuple[float, float], 
     rows = _rows(value, where, width=2)
     if not rows:
         raise _fail(where, f"needs at least one {item}")
+    finite = math.isfinite
+    if all(
+        type(p) is tuple and type(p[0]) is float and type(p[1]) is float  # noqa: E721
+        and finite(p[0]) and finite(p[1])
+        for p in rows
+    ):
+        return tuple(rows)
     return tuple(
         (_float(p[0], f"{where}[{i}][0]"), _float(p[1], f"{where}[{i}][1]"))
         for i, p in enumerate(rows)
@@ -125,10 +150,7 @@ def validate(
     if k == 0:
         raise _fail("species_capacities[0]", "needs at least one cargo type")
     caps = _rows(caps, "species_capacities", width=k)
-    out["species_capacities"] = tuple(
-        tuple(_int(v, f"species_capacities[{s}][{j}]") for j, v in enumerate(row))
-        for s, row in enumerate(caps)
-    )
+    out["species_capacities"] = _int_rows(caps, "species_capacities")
     for s, row in enumerate(out["species_capacities"]):
         if not any(row):
             raise _fail(f"species_capacities[{s}]", "a species must carry something")
@@ -136,9 +158,7 @@ def validate(
     species = _rows(inst.robot_species, "robot_species", width=None)
     if not species:
         raise _fail("robot_species", "needs at least one robot")
-    out["robot_species"] = tuple(
-        _int(v, f"robot_species[{i}]", hi=n_species - 1) for i, v in enumerate(species)
-    )
+    out["robot_species"] = _ints(species, "robot_species", hi=n_species - 1)
     n_robots = len(species)
     out["depot_positions"] = _points(inst.depot_positions, "depot_positions", item="depot")
     n_depots = len(out["depot_positions"])
@@ -150,9 +170,7 @@ def validate(
         count=n_robots,
         item="robot",
     )
-    out["robot_start_depot"] = tuple(
-        _int(v, f"robot_start_depot[{i}]", hi=n_depots - 1) for i, v in enumerate(start)
-    )
+    out["robot_start_depot"] = _ints(start, "robot_start_depot", hi=n_depots - 1)
     stock = _one_each(
         inst.depot_stock,
         "depot_stock",
@@ -161,10 +179,7 @@ def validate(
         count=n_depots,
         item="depot",
     )
-    out["depot_stock"] = tuple(
-        tuple(_int(v, f"depot_stock[{d}][{j}]") for j, v in enumerate(row))
-        for d, row in enumerate(stock)
-    )
+    out["depot_stock"] = _int_rows(stock, "depot_stock")
     out["task_positions"] = _points(inst.task_positions, "task_positions", item="task")
     n_tasks = len(out["task_positions"])
     demands = _one_each(
@@ -175,18 +190,18 @@ def validate(
         count=n_tasks,
         item="task",
     )
-    out["task_demands"] = tuple(
-        tuple(_int(v, f"task_demands[{t}][{j}]") for j, v in enumerate(row))
-        for t, row in enumerate(demands)
-    )
+    out["task_demands"] = _int_rows(demands, "task_demands")
     for t, row in enumerate(out["task_demands"]):
         if not any(row):
             raise _fail(f"task_demands[{t}]", "a task must demand something")
     if inst.task_durations:
         durations = _rows(inst.task_durations, "task_durations", width=None, length=n_tasks)
-        out["task_durations"] = tuple(
-            _float(v, f"task_durations[{t}]") for t, v in enumerate(durations)
-        )
+        if all(type(v) is float for v in durations) and all(map(math.isfinite, durations)):
+            out["task_durations"] = tuple(durations)
+        else:
+            out["task_durations"] = tuple(
+                _float(v, f"task_durations[{t}]") for t, v in enumerate(durations)
+            )
     else:
         out["task_durations"] = (0.0,) * n_tasks
     if inst.seed is not None:
@@ -269,16 +284,23 @@ def check_servable(
     banned: dict[int, set[int]] = {}
     for c in safety:
         banned.setdefault(c.agent_id, set()).add(c.node_id)
+    # the types each robot can load at some depot it may visit; robots without a ban serve
+    # every task alike, so their types are pooled
+    stocked = [{d for d in range(depots) if stock[d][k] > 0} for k in range(len(stock[0]))]
+    free: set[int] = set()
+    limited: list[tuple[set[int], set[int]]] = []  # (types, banned nodes) of banned robots
+    for r, cap in enumerate(caps):
+        ban = banned.get(r)
+        if ban is None:
+            free.update(k for k, c in enumerate(cap) if c > 0 and stocked[k])
+        else:
+            limited.append(({k for k, c in enumerate(cap) if c > 0 and stocked[k] - ban}, ban))
     for t, row in enumerate(demands):
         for k, need in enumerate(row):
-            if not need:
+            if not need or k in free:
                 continue
-            ok = any(
-                cap[k] > 0
-                and depots + t not in banned.get(r, ())
-                and any(stock[d][k] > 0 and d not in banned.get(r, ()) for d in range(depots))
-                for r, cap in enumerate(caps)
-            )
+            node = depots + t
+            ok = any(k in types and node not in ban for types, ban in limited)
             if not ok:
                 raise _fail(
                     f"task_demands[{t}][{k}]",
