@@ -27,8 +27,8 @@ first bad one (``task_demands[3][2]``, ``clauses[1].node_id``, ...):
 from __future__ import annotations
 
 import math
-from itertools import chain
 from collections.abc import Callable, Sequence
+from itertools import chain
 from typing import TYPE_CHECKING, Any
 
 from ltlshield import ClauseError, Environment, SafetyClause, SequentialClause
@@ -98,8 +98,11 @@ def _points(value: Any, where: str, *, item: str) -> tuple[tuple[float, float], 
         raise _fail(where, f"needs at least one {item}")
     finite = math.isfinite
     if all(
-        type(p) is tuple and type(p[0]) is float and type(p[1]) is float  # noqa: E721
-        and finite(p[0]) and finite(p[1])
+        type(p) is tuple
+        and type(p[0]) is float
+        and type(p[1]) is float
+        and finite(p[0])
+        and finite(p[1])
         for p in rows
     ):
         return tuple(rows)
