@@ -200,7 +200,10 @@ class Instance:
     def node_distances(self) -> np.ndarray:
         """``N x N`` Euclidean distances between nodes (straight-line travel)."""
         xy = self.node_positions()
-        out: np.ndarray = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
+        dx = xy[:, None, 0] - xy[None, :, 0]
+        dy = xy[:, None, 1] - xy[None, :, 1]
+        # dx * dx + dy * dy: the sum of squares in the order a sum over the pair adds it
+        out: np.ndarray = np.sqrt(dx * dx + dy * dy)
         return out
 
     # -- the paper's two clause families, for planners ----------------------------------------

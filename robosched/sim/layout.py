@@ -8,7 +8,28 @@ import numpy as np
 
 from robosched.instance import Instance
 
-__all__ = ["Layout"]
+__all__ = ["Layout", "NodeOrder"]
+
+
+class NodeOrder:
+    """Per node ``p``, every node by distance from ``p``, ties to the lowest id (``order[p]``, a
+    list: read it, never change it). A row is sorted when it is first read: most episodes read
+    few rows, or none."""
+
+    __slots__ = ("_distance", "_rows")
+
+    def __init__(self, distance: np.ndarray) -> None:
+        self._distance = distance
+        self._rows: list[list[int] | None] = [None] * len(distance)
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    def __getitem__(self, p: int) -> list[int]:
+        row = self._rows[p]
+        if row is None:  # a stable sort: ties to the lowest id
+            row = self._rows[p] = np.argsort(self._distance[p], kind="stable").tolist()
+        return row
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -35,7 +56,7 @@ class Layout:
     node_xy: np.ndarray
     distance: np.ndarray
     dist: list[list[float]]
-    order: list[list[int]]
+    order: NodeOrder
     caps: list[list[int]]
     types: list[list[int]]
     depot_bits: int
@@ -56,8 +77,7 @@ class Layout:
             node_xy=instance.node_positions(),
             distance=dist,
             dist=dist.tolist(),
-            # a stable sort: ties to the lowest id
-            order=np.argsort(dist, axis=1, kind="stable").tolist(),
+            order=NodeOrder(dist),
             caps=caps,
             types=[[k for k, c in enumerate(cap) if c > 0] for cap in caps],
             depot_bits=(1 << D) - 1,

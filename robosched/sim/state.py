@@ -88,9 +88,10 @@ class EpisodeState:
         R, K, D = instance.num_agents, instance.num_types, instance.num_depots
         at = [int(d) for d in instance.robot_start_depot]
         eff = [list(row) for row in instance.task_demands]
+        columns = list(zip(*instance.task_demands, strict=True))  # per type, each task's demand
         need_bits = [0] * K
-        for t, row in enumerate(instance.task_demands):
-            for k, v in enumerate(row):
+        for k, col in enumerate(columns):
+            for t, v in enumerate(col):
                 if v > 0:
                     need_bits[k] |= 1 << (D + t)
         queue: deque[int] = deque(range(R))
@@ -109,7 +110,7 @@ class EpisodeState:
             rem=[list(row) for row in instance.task_demands],
             rem_total=[sum(row) for row in instance.task_demands],
             eff=eff,
-            eff_total=[sum(row[k] for row in eff) for k in range(K)],
+            eff_total=[sum(col) for col in columns],
             need_bits=need_bits,
             stock=[list(row) for row in instance.depot_stock],
             completion=[math.nan] * instance.num_tasks,
