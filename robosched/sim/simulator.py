@@ -85,6 +85,10 @@ class Simulator(SimulatorViews):
         self.distance = layout.distance
         self._dist = layout.dist  # policies ask for distances at every decision: one lookup away
         self.shield_view = ShieldView(instance, layout)
+        # what every step reads, one attribute away
+        self._D = layout.D
+        self._speed = self.params.speed
+        self._shielded = self.shield_view.shielded
         self._rng = np.random.default_rng(self.seed)
         self._segments: list[Segment] = []
         self._state = EpisodeState.start(instance, np.random.default_rng(self.seed))
@@ -133,15 +137,27 @@ class Simulator(SimulatorViews):
         if s.robot is None or s.mask is None:
             raise SimulationError("the episode is over (or not started): call reset()")
         r, mask = s.robot, s.mask
-        if action not in mask:
+        if isinstance(action, tuple) and len(action) == 2:
+            op, arg = action
+        else:
+            op = arg = None
+        if type(op) is int and type(arg) is int:  # what `action in mask` asks, inlined
+            if op == UNLOAD:
+                allowed = mask.unload
+            else:
+                allowed = arg >= 0 and bool(
+                    (mask.move if op == MOVE else mask.load if op == LOAD else 0) >> arg & 1
+                )
+        else:
+            allowed = action in mask
+        if not allowed:
             raise InvalidActionError(
                 f"robot {r} cannot take {action!r} now; allowed: "
                 f"{', '.join(map(str, mask.actions()))}"
             )
-        op, arg = action
         s.robot = s.mask = None
         s.decisions += 1
-        self._execute(s, r, int(op), int(arg))
+        self._execute(s, r, int(op), int(arg))  # type: ignore[arg-type]
         if not s.ended:
             self._advance(s)
         return s.robot
@@ -272,13 +288,12 @@ class Simulator(SimulatorViews):
     def _execute(self, s: EpisodeState, r: int, op: int, arg: int) -> None:
         now = s.time
         p = s.at[r]
-        D = self.layout.D
-        view = self.shield_view
+        D = self._D
         if op == MOVE:
             d = self._dist[p][arg]
             s.travel += d
             s.robot_travel[r] += d
-            dur = d / self.params.speed
+            until = now + d / self._speed
             a = s.amount[r]
             if a and arg >= D:
                 t, k = arg - D, s.ctype[r]
@@ -289,8 +304,13 @@ class Simulator(SimulatorViews):
             s.at[r] = arg
             s.origin[r] = p
             s.depart[r] = now
-            self._finish_op(s, r, now + dur, MOVE, arg, p)
-            if view.shielded:
+            s.busy_until[r] = until
+            s.status[r] = BUSY
+            heapq.heappush(s.heap, (until, r))
+            if self.record:
+                self._segments.append(Segment(r, MOVE, now, until, arg, p, s.ctype[r], s.amount[r]))
+            if self._shielded:
+                view = self.shield_view
                 bit = 1 << arg
                 touch, mon = view.touch_bits[r], view.monitor_bits[r]
                 atom = view.visit(r, arg) if (touch | mon) & bit else None
@@ -302,13 +322,13 @@ class Simulator(SimulatorViews):
             stock[arg] -= amount
             s.ctype[r] = arg
             s.amount[r] = amount
-            self._finish_op(s, r, now + self.params.load_time, LOAD, p, p, arg, amount)
+            self._finish_op(s, r, now + self.params.load_time, LOAD, p, arg, amount)
             return
         k, a = s.ctype[r], s.amount[r]
         if p < D:  # drop-off back to stock
             s.stock[p][k] += a
             s.amount[r], s.ctype[r] = 0, -1
-            self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, a)
+            self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, k, a)
             return
         t = p - D
         q = min(a, s.rem[t][k])
@@ -318,11 +338,12 @@ class Simulator(SimulatorViews):
         s.amount[r] = a - q
         if a == q:
             s.ctype[r] = -1
-        self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, q)
+        self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, k, q)
         if s.rem_total[t] == 0:
             s.completion[t] = now
             s.tasks_done += 1
-            if view.shielded:
+            if self._shielded:
+                view = self.shield_view
                 atom = view.done_atoms[t]
                 self._record(
                     s,
@@ -333,23 +354,15 @@ class Simulator(SimulatorViews):
                 self._end(s, "completed")
 
     def _finish_op(
-        self,
-        s: EpisodeState,
-        r: int,
-        until: float,
-        kind: int,
-        node: int,
-        origin: int,
-        cargo: int = -1,
-        amount: int = 0,
+        self, s: EpisodeState, r: int, until: float, kind: int, node: int, cargo: int, amount: int
     ) -> None:
+        """Robot ``r`` is busy at ``node`` until ``until`` with a LOAD or UNLOAD (a MOVE does
+        the same inline)."""
         s.busy_until[r] = until
         s.status[r] = BUSY
         heapq.heappush(s.heap, (until, r))
         if self.record:
-            if kind == MOVE:
-                cargo, amount = s.ctype[r], s.amount[r]
-            self._segments.append(Segment(r, kind, s.time, until, node, origin, cargo, amount))
+            self._segments.append(Segment(r, kind, s.time, until, node, node, cargo, amount))
 
     # -- sleep-wake -------------------------------------------------------------------------
 
