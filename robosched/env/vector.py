@@ -12,17 +12,15 @@ from gymnasium.vector.utils import batch_space
 
 from robosched.env.batch import BatchObserver
 from robosched.env.environment import MAX_REDRAWS, RoboschedEnv
+from robosched.env.lockstep import Rules, Touched, advance
 from robosched.env.observation import Observer
 from robosched.env.slots import Episode, action_table, forced, mask_bytes
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import generate_instance, tier_key
 from robosched.instance import Instance
-from robosched.sim import BUSY, MOVE, Action, Mask, Params, Simulator
+from robosched.sim import Action, EpisodeResult, Params, Simulator
 
 __all__ = ["RoboschedVectorEnv"]
-
-#: what a step touched: (envs, robots) that acted, (envs, depots), (envs, tasks)
-_Touched = tuple[list[int], list[int], list[int], list[int], list[int], list[int]]
 
 _INFO_KEYS = (
     "robot",
@@ -156,10 +154,18 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._robots = [0] * n  # the deciding robot (or the last one, at the end)
         self._num_tasks = np.zeros(n, dtype=np.int64)
         self._seeds = np.zeros(n, dtype=np.int64)
-        self._results: dict[int, Any] = {}  # the results of the episodes that just ended
+        self._results: dict[int, EpisodeResult] = {}  # the results of the episodes that just ended
         self._pending: list[list[int]] = [[] for _ in range(n)]
         self._mask_bytes = [b""] * n
-        self._mask_len = (self.num_actions + 7) // 8
+        self._rules = Rules(
+            shaping=self.shaping,
+            penalty=self.invalid_penalty,
+            t_max=self.params.t_max,
+            skip_forced=self.skip_forced,
+            max_depots=self.max_depots,
+            max_nodes=self.max_nodes,
+            num_actions=self.num_actions,
+        )
         self._mask = np.zeros((n, self.num_actions), np.int8)
         self._action_tables: dict[tuple[int, int], list[Action | None]] = {}
         self._started = False
@@ -238,14 +244,29 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         if self.invalid_action == "raise" and not allowed.all():
             i = int(np.flatnonzero(~allowed)[0])
             raise InvalidActionError(self._invalid_message(i, int(acts[i])))
-        touched: _Touched = ([], [], [], [], [], [])
-        rewards, ended = self._advance(acts.tolist(), allowed.tolist(), touched)
+        touched = Touched()
+        rewards, ended = advance(
+            self._eps,  # type: ignore[arg-type]
+            acts.tolist(),
+            allowed.tolist(),
+            self._rules,
+            robots=self._robots,
+            masks=self._mask_bytes,
+            results=self._results,
+            touched=touched,
+        )
         terminated = np.zeros(n, dtype=bool)
         terminated[ended] = True
         invalid = ~allowed
         batch = self._batch
-        ai, ar, di, dr, ti, tr = touched
-        batch.update(self._robots, (ai, ar), (di, dr), (ti, tr), self._pending)
+        t = touched
+        batch.update(
+            self._robots,
+            (t.actor_envs, t.actors),
+            (t.depot_envs, t.depots),
+            (t.task_envs, t.tasks),
+            self._pending,
+        )
         infos: dict[str, Any] = {}
         if ended:
             final_obs = np.full(n, None, dtype=object)
@@ -268,94 +289,6 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._unpack_masks()
         infos.update(self._infos(invalid))
         return self._obs(), np.array(rewards), terminated, np.zeros(n, dtype=bool), infos
-
-    def _advance(
-        self, acts: list[int], allowed: list[bool], touched: _Touched
-    ) -> tuple[list[float], list[int]]:
-        """Step every env's simulator with its action (the allowed ones); record in ``touched``
-        the robots that acted and the depot and task rows their actions may have changed.
-        Returns the rewards and the envs whose episode ended."""
-        eps: list[Episode] = self._eps  # type: ignore[assignment]
-        robots, masks = self._robots, self._mask_bytes
-        ai, ar, di, dr, ti, tr = touched
-        shaping, penalty, t_max = self.shaping, self.invalid_penalty, self.params.t_max
-        skip_forced = self.skip_forced
-        md, mn, unload_bit, nbytes = (
-            self.max_depots,
-            self.max_nodes,
-            self.num_actions - 1,
-            self._mask_len,
-        )
-        rewards: list[float] = []
-        ended: list[int] = []
-        for i, a in enumerate(acts):
-            if not allowed[i]:
-                rewards.append(-penalty)
-                continue
-            s, step, nd, T, pend, table = eps[i].fast
-            act = table[a]
-            total = more = 0.0
-            first = True
-            while True:
-                r: int = s.robot  # type: ignore[assignment]
-                p = s.at[r]
-                before = s.tasks_done
-                nxt = step(act)  # type: ignore[arg-type]
-                reward = shaping * (s.tasks_done - before) / T
-                ai.append(i)
-                ar.append(r)
-                op, arg = act  # type: ignore[misc]
-                res = s.reserve[r]
-                pend[r] = -1 if res is None else res[0]
-                if op == MOVE:
-                    if res is not None:  # the cargo it carries is taken off the task's need
-                        ti.append(i)
-                        tr.append(arg - nd)
-                    elif arg < nd and (skip_forced or s.status[r] != BUSY):
-                        # it arrived (at once, or during the forced decisions that follow) and
-                        # returned its cargo there
-                        di.append(i)
-                        dr.append(arg)
-                elif p >= nd:  # an UNLOAD at a task
-                    ti.append(i)
-                    tr.append(p - nd)
-                else:  # a LOAD or UNLOAD at a depot
-                    di.append(i)
-                    dr.append(p)
-                if skip_forced and p < nd and op == MOVE:
-                    # it may have arrived here with cargo earlier in this step, unseen
-                    di.append(i)
-                    dr.append(p)
-                if nxt is None:
-                    result = self._results[i] = eps[i].sim.result()
-                    reward += -result.makespan if result.success else -t_max
-                    ended.append(i)
-                else:
-                    t = pend[nxt]
-                    if t >= 0:  # deciding gives back the need its move took
-                        pend[nxt] = -1
-                        ti.append(i)
-                        tr.append(t)
-                    robots[i] = nxt
-                if first:
-                    total, first = float(reward), False
-                else:
-                    more += float(reward)
-                if nxt is None or not skip_forced:
-                    break
-                act = forced(s.mask)  # type: ignore[arg-type]
-                if act is None:
-                    break
-            if nxt is not None:
-                m: Mask = s.mask  # type: ignore[assignment]
-                move = m.move
-                if nd != md:
-                    move = (move & ((1 << nd) - 1)) | ((move >> nd) << md)
-                bits = move | (m.load << mn) | (m.unload << unload_bit)
-                masks[i] = bits.to_bytes(nbytes, "little")  # slots.mask_bytes, inlined
-            # the single env adds the forced decisions' rewards up first, then to the choice's
-            rewards.append(total + more if skip_forced else total)
-        return rewards, ended
 
     # -- episodes ----------------------------------------------------------------------------
 
