@@ -88,6 +88,7 @@ class Simulator(SimulatorViews):
         # what every step reads, one attribute away
         self._D = layout.D
         self._speed = self.params.speed
+        self._t_max = self.params.t_max
         self._shielded = self.shield_view.shielded
         self._rng = np.random.default_rng(self.seed)
         self._segments: list[Segment] = []
@@ -211,12 +212,11 @@ class Simulator(SimulatorViews):
     def _advance(self, s: EpisodeState) -> None:
         """Run until some robot must decide (sets ``robot``/``mask``) or the episode ends."""
         heap, queue = s.heap, s.queue
-        t_max = self.params.t_max
-        D = self.layout.D
+        t_max, D, decide = self._t_max, self._D, self._decide
         while True:
             while queue:
                 r = queue.popleft()
-                mask = self._decide(s, r)
+                mask = decide(s, r)
                 if mask is not None:
                     s.robot, s.mask = r, mask
                     return
@@ -258,11 +258,13 @@ class Simulator(SimulatorViews):
         if res is not None:
             s.reserve[r] = None
             s.add_effective(res[0], res[1], res[2], layout.D)
-        if not view.shielded:
-            if not has_work(s, layout, r, layout.all_bits):
-                s.status[r] = INACTIVE
-                return None
-            return options(s, layout, view, r, layout.all_bits, strict=True)
+        if not self._shielded:  # every node reachable: has_work is a type with some need
+            need = s.need_bits
+            for k in layout.types[r]:
+                if need[k]:
+                    return options(s, layout, view, r, layout.all_bits, strict=True)
+            s.status[r] = INACTIVE
+            return None
         here = 1 << s.at[r]  # where it stands needs no visit: it may unload there
         reach = view.reach(r) | here
         work_now = has_work(s, layout, r, reach)
