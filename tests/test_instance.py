@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 from pathlib import Path
@@ -294,3 +295,52 @@ def test_every_instance_field_is_documented_as_required_or_not():
     assert set(documented) == {*REQUIRED_FIELDS, *OPTIONAL_FIELDS}
     assert {f for f, req in documented.items() if req.strip() == "required"} == set(REQUIRED_FIELDS)
     assert set(generate_instance(1, tier="1", ltl=True).to_dict()) == set(documented)
+
+
+_BAD_INT = (-1, True, 1.0, "1")  # out of range, a bool, a float, text
+_TABLES = ("species_capacities", "depot_stock", "task_demands")
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    table=st.sampled_from(_TABLES),
+    row=st.integers(0, 10**6),
+    col=st.integers(0, 4),
+    bad=st.sampled_from(_BAD_INT),
+)
+def test_a_bad_item_in_a_table_of_tuples_is_named(table, row, col, bad):
+    """Tables given as tuples of plain ints pass in one test, and one bad item among them is
+    still refused and named by its row and column, as in a table given as lists."""
+    inst = generate_instance(7, tier=2)
+    rows = [list(r) for r in getattr(inst, table)]
+    i = row % len(rows)
+    rows[i][col] = bad
+    for form in (tuple, list):
+        with pytest.raises(InvalidInstanceError) as info:
+            dataclasses.replace(inst, **{table: form(form(r) for r in rows)})
+        assert info.value.field == f"{table}[{i}][{col}]"
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), 1, "x"])
+def test_points_of_tuples_need_two_finite_floats(bad):
+    """Points given as tuples of floats pass in one test; an int is taken (as a float), a
+    non-finite number or text is named."""
+    inst = generate_instance(7, tier=2)
+    points = [list(p) for p in inst.task_positions]
+    points[3][1] = bad
+    if bad == 1:
+        moved = dataclasses.replace(inst, task_positions=tuple(map(tuple, points)))
+        assert moved.task_positions[3] == (inst.task_positions[3][0], 1.0)
+        assert type(moved.task_positions[3][1]) is float
+        return
+    with pytest.raises(InvalidInstanceError) as info:
+        dataclasses.replace(inst, task_positions=tuple(map(tuple, points)))
+    assert info.value.field == "task_positions[3][1]"
+
+
+def test_tables_as_lists_or_tuples_give_equal_instances():
+    """The normal form does not depend on how the tables were given."""
+    inst = generate_instance(11, tier=3, ltl=True)
+    listed = Instance.from_dict(json.loads(json.dumps(inst.to_dict())))
+    assert listed == inst
+    assert all(type(r) is tuple for r in listed.task_demands + listed.depot_positions)

@@ -5,10 +5,12 @@ from __future__ import annotations
 import dataclasses
 from collections import deque
 
+import numpy as np
 import pytest
 
 from robosched import Simulator, generate_instance, greedy, tier_seeds
 from robosched.sim import EpisodeState
+from robosched.sim.layout import Layout
 from robosched.sim.sleep import Sleepers
 
 _CONTAINERS = (list, dict, set, deque)
@@ -62,3 +64,19 @@ def test_changing_a_copy_leaves_the_episode_alone():
         robot = sim.step(greedy(sim, robot, sim.mask))
     assert snap.state.time == before.time and snap.state.rem == before.rem
     assert snap.state.at == before.at and snap.state.heap == before.heap
+
+
+def test_node_order_is_every_node_by_distance_ties_to_the_lowest_id():
+    """Layout.order[p], sorted when first read: every node by distance from p (a stable sort of
+    the distance row), the same list when read again; distances are the Euclidean ones."""
+    inst = generate_instance(3, tier=1)
+    layout = Layout.of(inst)
+    xy = inst.node_positions()
+    assert np.array_equal(layout.distance, np.sqrt(((xy[:, None] - xy[None]) ** 2).sum(-1)))
+    assert len(layout.order) == layout.N
+    for p in range(layout.N):
+        row = layout.order[p]
+        assert sorted(row) == list(range(layout.N))
+        keys = [(layout.dist[p][n], n) for n in row]
+        assert keys == sorted(keys)
+        assert layout.order[p] is row
