@@ -16,15 +16,16 @@ pytest.importorskip("gymnasium")
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "benchmarks" / "bench_vec_env.py"
+PROFILE = ROOT / "benchmarks" / "profile_vec_env.py"
 
 
-def _run(*args: str) -> subprocess.CompletedProcess[str]:
+def _run(*args: str, script: Path = SCRIPT) -> subprocess.CompletedProcess[str]:
     env = {
         **os.environ,
         "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
     }
     return subprocess.run(
-        [sys.executable, str(SCRIPT), *args],
+        [sys.executable, str(script), *args],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -68,3 +69,15 @@ def test_bad_options_are_refused() -> None:
     done = _run("--envs", "0")
     assert done.returncode == 2
     assert "must be positive" in done.stderr
+
+
+def test_the_profile_times_every_piece_of_a_step() -> None:
+    """profile_vec_env.py at tiny settings: one row per timed piece, each a share of ``step``
+    (itself 100%), the simulators' steps inside the stepping loop's time."""
+    done = _run("--envs", "2", "--tier", "1", "--steps", "20", script=PROFILE)
+    assert done.returncode == 0, done.stdout + done.stderr
+    rows = [line.split(" | ") for line in done.stdout.splitlines() if line.startswith("| ")]
+    pieces = {r[0].lstrip("| .").strip(): float(r[1]) for r in rows[1:]}
+    assert len(pieces) == 12 and rows[1][2].startswith("100.0%")
+    assert 0 < pieces["Simulator.step"] <= pieces["lockstep.advance"] <= pieces["step"]
+    assert pieces["BatchObserver._task_rows"] <= pieces["BatchObserver.update"]

@@ -124,6 +124,7 @@ Vector env
 Modules: :mod:`~robosched.env.environment` holds the env class (options, episodes, the flat
 action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, and the
 builder that reads the simulator's state), :mod:`~robosched.env.vector` the vector env,
+:mod:`~robosched.env.lockstep` its step of every env's simulator (and the rows it changed),
 :mod:`~robosched.env.batch` its batched observations and :mod:`~robosched.env.slots` one env's
 episode in it (with the flat actions and masks of its layout).
 
