@@ -2,7 +2,7 @@
 
 ``generate_instance(seed)`` consumes one ``numpy.random.default_rng(seed)`` in exactly the order of
 the reference implementation, so it rebuilds the instances of the paper's benchmark file from
-their seeds (``load_benchmark``). Tier clause sets are drawn from ``default_rng(seed + 1000)``;
+their seeds (``load_benchmark``). Clause sets are drawn from ``default_rng(seed + 1000)``;
 unlike the reference, duplicates, cycles and clauses that leave some demand unservable are
 rejected and drawn again.
 
@@ -34,6 +34,7 @@ __all__ = [
     "Ranges",
     "generate_instance",
     "load_benchmark",
+    "clause_counts",
     "tier_clauses",
     "tier_ranges",
     "tier_seeds",
@@ -68,6 +69,21 @@ TIERS: dict[str, Ranges] = {
 }
 
 
+def clause_counts(ranges: Ranges, tasks: int) -> tuple[int, int]:
+    """The safety and sequential clause counts of an instance with ``tasks`` tasks drawn with
+    ``ranges``: a tier's own counts, or over the training ranges the tiers' counts as a function
+    of the task count, ``1 + round(tasks / 25)`` each (15 tasks: 2, 40: 3, 65: 4, 100: 5, as
+    tiers 1-4 have).
+
+    >>> clause_counts(TRAINING_RANGES, 40), clause_counts(TIERS["4"], 100)
+    ((3, 3), (5, 5))
+    """
+    if ranges.safety or ranges.sequential:
+        return ranges.safety, ranges.sequential
+    n = 1 + round(tasks / 25)
+    return n, n
+
+
 def tier_seeds(count: int = 30) -> tuple[int, ...]:
     """The paper's evaluation seeds: ``default_rng(1000)``, then ``count`` draws in [0, 2^31 - 1).
 
@@ -99,14 +115,13 @@ def generate_instance(seed: int, tier: int | str | None = None, *, ltl: bool = F
     Args:
         seed: the instance seed (also seeds the simulator's decision order).
         tier: 1-4, ``"stress"`` or None for the paper's training ranges.
-        ltl: attach the tier's clause set (always attached for ``"stress"``).
+        ltl: attach a clause set, of the tier's counts or, over the training ranges, of
+            :func:`clause_counts` (always attached for ``"stress"``).
     """
     if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
         raise ValueError(f"seed must be a non-negative int, got {seed!r}")
     seed = int(seed)
     key = tier_key(tier)
-    if ltl and key is None:
-        raise ValueError("ltl=True needs a tier: the training ranges have no clause counts")
     ranges = TRAINING_RANGES if key is None else TIERS[key]
     rng = np.random.default_rng(seed)
     while True:
@@ -152,9 +167,8 @@ def generate_instance(seed: int, tier: int | str | None = None, *, ltl: bool = F
         tier=key,
     )
     if key == "stress" or ltl:
-        inst = inst.with_clauses(
-            tier_clauses(inst, safety=ranges.safety, sequential=ranges.sequential)
-        )
+        safety, sequential = clause_counts(ranges, n_tasks)
+        inst = inst.with_clauses(tier_clauses(inst, safety=safety, sequential=sequential))
     return inst
 
 

@@ -235,7 +235,6 @@ def test_options_are_validated(tier1: Instance) -> None:
     """Bad constructor and reset options raise ValueError with the option's name."""
     bad: list[tuple[dict[str, Any], str]] = [
         ({"instance": tier1, "tier": 1}, "not both"),
-        ({"ltl": True}, "needs a tier"),
         ({"tier": 7}, "tier"),
         ({"shaping": -1.0}, "shaping"),
         ({"max_tasks": 0}, "max_tasks"),

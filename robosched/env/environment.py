@@ -49,8 +49,8 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
         instance: play this instance in every episode (mutually exclusive with ``tier``/``ltl``).
         tier: draw instances of this tier (1-4 or ``"stress"``); None (and no ``instance``)
             draws over the paper's training ranges.
-        ltl: attach the tier's clause set to drawn instances (needs a tier; ``"stress"`` always
-            has clauses).
+        ltl: attach a clause set to drawn instances (the tier's counts, or over the training
+            ranges :func:`~robosched.generate.clause_counts`; ``"stress"`` always has clauses).
         params: physical constants of the simulator (default :class:`~robosched.sim.Params`).
         shaping: lambda of the progress shaping (reward ``shaping`` times the change of the
             fraction of tasks completed); 0 disables it.
@@ -102,8 +102,6 @@ class RoboschedEnv(gym.Env[dict[str, Any], np.int64]):
                 "(drawn instances), not both"
             )
         self._tier = tier_key(tier) if instance is None else None
-        if instance is None and ltl and self._tier is None:
-            raise ValueError("ltl=True needs a tier: the training ranges have no clause counts")
         if params is None:
             params = Params()
         if not isinstance(params, Params):

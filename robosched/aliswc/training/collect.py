@@ -93,13 +93,16 @@ def make_envs(
     envs: int,
     seeds: Any,
     tier: str | None = None,
+    ltl: bool = False,
     shaping: float = 10.0,
 ) -> RoboschedVectorEnv:
     """A vector env with the network's padding that skips forced decisions and draws its
-    instances from ``seeds`` (an iterator of generator seeds, endless or long enough)."""
+    instances from ``seeds`` (an iterator of generator seeds, endless or long enough), with
+    clause sets when ``ltl``."""
     return RoboschedVectorEnv(
         envs,
         tier=tier,
+        ltl=ltl,
         shaping=shaping,
         max_robots=cfg.max_robots,
         max_depots=cfg.max_depots,

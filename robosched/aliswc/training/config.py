@@ -53,7 +53,7 @@ class TrainConfig:
     tier: str | None = _opt(
         None,
         "draw instances with this tier's sizes (default: the paper's "
-        "training ranges); never tier seeds, never clauses",
+        "training ranges); never tier seeds, clauses only with --dagger-clauses",
     )
     # network (reference problem, section 8: d 128, 8 heads; smaller by default for CPU speed)
     d_model: int = _opt(64, "embedding size")
@@ -88,6 +88,11 @@ class TrainConfig:
     dagger_episodes: int = _opt(16, "learner episodes per DAgger round")
     dagger_fraction: float = _opt(0.25, "share of the learner's choice states the expert labels")
     dagger_epochs: int = _opt(1, "epochs over all imitation data per DAgger round")
+    dagger_clauses: bool = _opt(
+        False,
+        "DAgger's instances carry clause sets (robosched.generate.clause_counts), so the "
+        "network is taught at the masks and orders clauses make",
+    )
     # PPO (the paper's values where the CPU allows)
     ppo_updates: int = _opt(5, "PPO updates")
     ppo_steps: int = _opt(

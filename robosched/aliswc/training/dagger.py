@@ -1,6 +1,7 @@
 """Phase 3, DAgger: the expert labels the states the network itself reaches.
 
-Each round the current network plays fresh training-range instances greedily; the expert
+Each round the current network plays fresh training-range instances greedily (with clause
+sets under ``--dagger-clauses``); the expert
 labels a share (``dagger_fraction``) of its choice states: with ``--teacher greedy+``,
 greedy+'s choice, in the batched rollouts of :mod:`~robosched.aliswc.training.collect` (one
 forward pass per step for all envs); with ``--teacher rollout``, the one-step lookahead over
@@ -43,6 +44,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
             envs=min(cfg.envs, cfg.dagger_episodes),
             seeds=seed_stream(base),
             tier=cfg.tier,
+            ltl=cfg.dagger_clauses,
             shaping=cfg.shaping,
         )
         got = collect(
@@ -70,6 +72,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
         jobs=[(1000 * rnd + i, [s]) for i, s in enumerate(seeds)],
         shaping=cfg.shaping,
         tier=cfg.tier,
+        ltl=cfg.dagger_clauses,
         fraction=cfg.dagger_fraction,
     )
     out = StateBuffer(model.cfg, capacity=4096)

@@ -64,6 +64,7 @@ def play_tasks(
     jobs: Iterable[tuple[int, Sequence[int]]],
     shaping: float,
     tier: str | None,
+    ltl: bool = False,
     min_states: int | None = None,
     fraction: float | None = None,
 ) -> list[dict[str, Any]]:
@@ -99,6 +100,7 @@ def play_tasks(
             "shaping": shaping,
             **own,
             "tier": tier,
+            "ltl": ltl,
         }
         for seed, instances in jobs
     ]
@@ -139,7 +141,7 @@ def _play(task: dict[str, Any]) -> dict[str, Any]:
     for j, s in enumerate(task["instances"]):
         if mode == "ppo" and len(buf) >= task["min_states"]:
             break
-        inst = generate_instance(int(s), task["tier"])
+        inst = generate_instance(int(s), task["tier"], ltl=task["ltl"])
         env = policy.make_env(inst)
         env.shaping = task["shaping"]
         obs, _ = env.reset(options={"instance": inst})
