@@ -292,6 +292,26 @@ def test_a_training_run_with_the_greedy_plus_teacher_uses_the_batched_rollouts(t
     assert len(buf) > 0 and not buf["hint"].any()
 
 
+def test_dagger_clauses_plays_the_rounds_on_instances_with_clause_sets(tmp_path, monkeypatch):
+    """``--dagger-clauses``: every instance DAgger's batched rounds play carries a clause set,
+    and the round still labels states."""
+    from robosched.aliswc.train import train
+    from robosched.aliswc.training import dagger
+
+    built = []
+
+    def recording(*args, **kw):
+        envs = make_envs(*args, **kw)
+        built.append(envs)
+        return envs
+
+    monkeypatch.setattr(dagger, "make_envs", recording)
+    train(_greedy_plus_run(tmp_path, dagger_clauses=True))
+    state = json.loads((tmp_path / "run" / "state.json").read_text())
+    assert state["history"][2]["phase"] == "dagger" and state["history"][2]["labels"] > 0
+    assert built and all(inst.clauses for envs in built for inst in envs.instances)
+
+
 def test_a_finished_run_resumed_with_more_dagger_rounds_and_ppo_runs_just_those(tmp_path):
     """A finished run without PPO, resumed with one more DAgger round and a PPO update (the
     batched sampled rollouts), runs just those two."""

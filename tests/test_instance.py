@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from ltlshield import SafetyClause, SequentialClause, parse
 from robosched import Instance, generate_instance, greedy, load_instance, run_episode, tier_seeds
 from robosched.errors import InvalidInstanceError
-from robosched.generate import load_benchmark, tier_clauses
+from robosched.generate import TRAINING_RANGES, clause_counts, load_benchmark, tier_clauses
 from robosched.instance import OPTIONAL_FIELDS, REQUIRED_FIELDS
 
 BENCHMARK = Path(__file__).resolve().parents[1] / "data" / "alis-wc" / "evaluation_benchmarks.json"
@@ -84,6 +84,30 @@ def test_tier_without_ltl_has_no_clauses_and_same_layout():
     s = tier_seeds()[3]
     a, b = generate_instance(s, tier=3), generate_instance(s, tier=3, ltl=True)
     assert a.clauses == () and a == b.with_clauses(())
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 2**31 - 2))
+def test_training_range_clause_sets_are_sized_like_the_tiers(seed):
+    """Over the training ranges ltl=True adds a clause set of 1 + round(tasks / 25) safety and
+    as many sequential clauses at most (the count tiers 1-4 have at their task counts), no
+    duplicate, and the instance itself is the one drawn without clauses."""
+    bare, inst = generate_instance(seed), generate_instance(seed, ltl=True)
+    assert bare == inst.with_clauses(())
+    safety, sequential = clause_counts(TRAINING_RANGES, inst.num_tasks)
+    assert safety == sequential == 1 + round(inst.num_tasks / 25)
+    kinds = [isinstance(c, SafetyClause) for c in inst.clauses]
+    assert 0 < kinds.count(True) <= safety and kinds.count(False) <= sequential
+    assert len(set(inst.clauses)) == len(inst.clauses)
+
+
+def test_the_tiers_clause_counts_follow_their_task_counts():
+    """The training ranges' rule gives each tier's own counts at the tier's task count."""
+    from robosched.generate import TIERS
+
+    for key in ("1", "2", "3", "4"):
+        tier = TIERS[key]
+        assert clause_counts(TRAINING_RANGES, tier.tasks[0]) == (tier.safety, tier.sequential)
 
 
 def test_clause_draws_reject_unservable_demand():
