@@ -68,7 +68,11 @@ def _parser() -> argparse.ArgumentParser:
     g = sub.add_parser("gen", help="write an instance (JSON) drawn by the paper's generator")
     g.add_argument("--seed", type=int, required=True, help="instance seed")
     g.add_argument("--tier", choices=_TIER_NAMES, help="tier sizes (default: training ranges)")
-    g.add_argument("--ltl", action="store_true", help="attach a clause set (the tier's counts; without --tier, sized by the task count)")
+    g.add_argument(
+        "--ltl",
+        action="store_true",
+        help="attach a clause set (the tier's counts; without --tier, sized by the tasks)",
+    )
     g.add_argument("-o", "--output", required=True, help="file to write ('-' for stdout)")
 
     r = sub.add_parser(

@@ -32,6 +32,10 @@ def test_gen_writes_a_loadable_instance(tmp_path, capsys):
     assert "16 robots" in capsys.readouterr().err
     assert main(["gen", "--seed", "3", "-o", "-"]) == 0
     assert Instance.from_json(capsys.readouterr().out).seed == 3
+    # over the training ranges, --ltl draws a clause set sized by the task count
+    assert main(["gen", "--seed", "3", "--ltl", "-o", "-"]) == 0
+    drawn = Instance.from_json(capsys.readouterr().out)
+    assert 0 < len(drawn.clauses) <= 2 * (1 + round(drawn.num_tasks / 25))
 
 
 def test_run_tier_prints_the_table_and_writes_the_summary(tmp_path, capsys):
@@ -171,7 +175,6 @@ def test_unmet_goals_are_named_by_their_spec_labels(tmp_path, capsys):
         ),
         (["run", "--instance", "/nonexistent.json"], "cannot read"),
         (["run", "--tier", "1", "--instances", "0"], "at least 1"),
-        (["gen", "--seed", "1", "--ltl", "-o", "-"], "--ltl needs --tier"),
         (["render", "--tier", "1", "--index", "40", "-o", "x.png"], "--index must be 0..29"),
     ],
 )
