@@ -118,16 +118,22 @@ CANCEL_PASSIVE = re.compile(
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 
+#: "Robot 11 mustn't either": the negated rule just stated, for more ids.
+_NOT_EITHER = (
+    r"(?:mustn't|must not|can't|cannot|may not|shouldn't|should not|(?:is|are)(?:n't| not) allowed"
+    r")(?:\s+(?:to\s+)?(?:go|enter|visit|use))?(?:\s+(?:there|it|in|in there))?\s+either"
+)
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 WIDEN = re.compile(
-    r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    rf"\b(?:{_NOT_EITHER}|too|as well|also|add|added|include|included|likewise|ditto"
+    r"|same (?:rule|here|again)"
     r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
     r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
     r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
 )
 
 WIDEN_WORDS = re.compile(
-    r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
+    rf"\b(?:{_NOT_EITHER}|too|as well|add|added|include|included|to (?:that|it|the list"
     r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
     r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
 )

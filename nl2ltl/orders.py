@@ -345,12 +345,64 @@ _PREREQUISITES = re.compile(
     rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS}))",
     re.IGNORECASE,
 )
-#: Verbs of an order the tagger does not know, as the one it does: "task 1 unblocks task 2".
+#: Verbs of an order the tagger does not know, after the task that goes first, as the one it
+#: does: "task 1 unblocks task 2", "tasks 14 and 15 feed into task 20", "task 8 blocks task 9"
+#: (task 9 waits for it), "task 3 must unlock task 4".
 _PRECEDES_VERB = re.compile(
-    r"\b(?:unblocks|frees\s+up|opens\s+up|clears\s+the\s+way\s+for|feeds\s+into|leads\s+into"
-    rf"|must\s+unblock)(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+    rf"(?P<a>{_TASKS})(?P<modal>\s+(?:(?:must|should|will|has\s+to|have\s+to|needs?\s+to|is\s+to"
+    r"|are\s+to|can|may|shall)\s+)?(?:(?:also|still|first|always)\s+)?)"
+    r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
+    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?\s+into|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
+    rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
     re.IGNORECASE,
 )
+#: The same verbs in the passive, and others the tagger reads backwards there, as "follows":
+#: "task 27 is unlocked by task 26", "task 9 must be enabled by task 8".
+_PASSIVE_ORDER = re.compile(
+    r"\b(?P<aux>(?:(?:must|should|will|can|may|shall|has\s+to|have\s+to|needs?\s+to|is\s+to"
+    r"|are\s+to)\s+(?:only\s+)?be)|is|are|gets|get)\s+(?:only\s+)?"
+    r"(?:unlocked|unblocked|enabled|freed\s+up|opened\s+up|released|triggered|fed|cleared)\s+by"
+    rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+    re.IGNORECASE,
+)
+
+
+def _precedes(m: re.Match[str]) -> str:
+    third = any(m[f"s{k}"] for k in range(1, 9)) and not m["modal"].strip()
+    return f"{m['a']}{m['modal']}{'precedes' if third else 'precede'}"
+
+
+def _follows(m: re.Match[str]) -> str:
+    aux = m["aux"].lower()
+    if aux in ("is", "gets"):
+        return "follows"
+    if aux in ("are", "get"):
+        return "follow"
+    return m["aux"][: -len("be")].rstrip() + " follow"
+
+
+#: "Task 19 is preceded by task 18, and task 18 by task 17": a second order that leaves out
+#: the words of the first ("gapping"), the words written in.
+_GAPPED = re.compile(
+    rf"(?P<a>{_TASKS})(?P<verb>\s+[^\d.;:!?,]{{0,40}}?\b(?P<prep>by|before|after|for|on|ahead\s+of"
+    rf"|prior\s+to|than))\s+(?P<b>{_TASKS})(?P<sep>\s*,\s*(?:and\s+)?|\s+and\s+|\s*;\s*(?:and\s+)?)"
+    rf"(?P<c>{_TASKS})\s+(?P=prep)\s+(?P<d>{_TASKS})(?=\s*(?:[.;!?,]|$))",
+    re.IGNORECASE,
+)
+_PASSIVE_VERB = re.compile(r"\b(?P<w>preceded|followed)\s+by$", re.IGNORECASE)
+
+
+def _gapped(m: re.Match[str]) -> str:
+    if not re.search(_ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
+        return m[0]
+    c, d = _lower_first(m["c"]), _lower_first(m["d"])
+    passive = _PASSIVE_VERB.search(m["verb"])
+    if passive:  # "..., and task 18 by task 17": written actively (two passives in one
+        word = "precedes" if passive["w"].lower() == "preceded" else "follows"  # sentence
+        second = f"{d} {word} {c}"  # the tagger reads the first backwards)
+    else:
+        second = f"{c}{m['verb']} {d}"
+    return f"{m['a']}{m['verb']} {m['b']}; {second}"
 
 
 #: "..., start on task 11, and after that task 12": the chain goes on from the last task.
@@ -398,7 +450,8 @@ def read_shared_orders(text: str) -> str:
         text = _PREREQUISITES.sub(
             lambda m: f"{m['a'] or m['c']} before {_lower_first(m['b'] or m['d'])}", text
         )
-    text = _PRECEDES_VERB.sub("precedes", text)
+    text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
+    text = _GAPPED.sub(_gapped, text)
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
         text = _plural_refs(text)
     if "neither" in low:

@@ -39,6 +39,7 @@ from nl2ltl.number_words import digits_for_number_words
 
 __all__ = [
     "CORRECTION_START",
+    "DEADLINE",
     "FINE",
     "HYPOTHETICAL_LEAD",
     "Reason",
@@ -283,6 +284,24 @@ _WHILE_STATE = re.compile(
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
 )
+#: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
+#: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
+#: task 8 is done" (an order) are not events of this kind.
+_UNTIL_EVENT = re.compile(
+    r"\b(?:until|till|til)\s+(?:the|it|its|it's|this|that|those|these|our|they|we|someone"
+    r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
+    r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
+    r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
+    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
+)
+#: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
+#: an order of tasks it softens the deadline only, not the order before it (a schedule of its
+#: own; :mod:`nl2ltl.statements` cuts it off).
+DEADLINE = re.compile(
+    r"^(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible|if (?:we|you) can"
+    r"|where possible|whenever possible)\s*,?\s+(?:by|no later than|before|not after)\s+"
+    rf"(?:about\s+|around\s+)?{_CLOCK}[\s.!]*$"
+)
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
     r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
@@ -382,7 +401,7 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low):
+    if _WHILE_STATE.search(low) or _UNTIL_EVENT.search(low):
         return Reason.TIME_WINDOW
     return None
 

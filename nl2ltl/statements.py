@@ -31,6 +31,7 @@ from dataclasses import dataclass, replace
 from nl2ltl.mentions import mentions
 from nl2ltl.reasons import (
     CORRECTION_START,
+    DEADLINE,
     HYPOTHETICAL_LEAD,
     Reason,
     classify,
@@ -216,10 +217,22 @@ _MEANT = re.compile(
 _LIFT_WORDS = re.compile(r"\b(?:can|may|is allowed|are allowed|is fine|after all|again)\b")
 
 
+#: The comma before a hedged deadline that ends a sentence (:data:`nl2ltl.reasons.DEADLINE`).
+_DEADLINE_CUT = re.compile(
+    r",\s*(?=(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible"
+    r"|if (?:we|you) can|where possible|whenever possible)\s*,?\s+(?:by|no later than|before"
+    r"|not after)\s+[^,;]*$)",
+    re.IGNORECASE,
+)
+
+
 def _scopes_over_sentence(reason: Reason | None, clause: str) -> bool:
     """Whether a clause that names no ids makes its whole sentence not a rule: a hedge or a
     condition does ("..., if possible"), and so does a bare time window ("..., but only until
-    17:00"); a remark on manner or a report beside a rule does not."""
+    17:00"); a remark on manner or a report beside a rule does not, nor does a hedged deadline
+    cut off an order ("..., ideally by 10:30")."""
+    if DEADLINE.match(clause.strip()):
+        return False
     if reason is Reason.TIME_WINDOW:
         return _WINDOW_FRAGMENT.match(clause.strip()) is not None
     return reason in (Reason.PREFERENCE, Reason.HYPOTHETICAL)
@@ -236,6 +249,10 @@ def _clauses(
         return [(a, b, reason_of_whole)]
     whole = lower_text(text[a:b])
     parts = [(x, y) for x, y in _spans(text, _CLAUSE_CUT, a, b) if x < y]
+    deadline = _DEADLINE_CUT.search(text, *parts[-1])
+    tasks = deadline and [m for m in mentions(text[a : deadline.start()]) if m.kind == "task"]
+    if deadline and tasks and len(tasks) >= 2:  # "task 4 before task 6, ideally by 10:30"
+        parts[-1:] = [(parts[-1][0], deadline.start()), (deadline.end(), parts[-1][1])]
     lead = _SUBORDINATE_LEAD.match(text, parts[0][0], parts[0][1])
     if lead:
         parts[:1] = [(parts[0][0], lead.end()), (lead.end(), parts[0][1])]
@@ -253,7 +270,7 @@ def _clauses(
         return [(a, b, first)]
     out: list[tuple[int, int, Reason | None]] = []
     for (x, y), r, n in zip(parts, reasons, named, strict=True):
-        if r is not None and not n:
+        if r is not None and not n and not DEADLINE.match(lower_text(text[x:y]).strip()):
             r = None  # "..., and go slowly": names nothing, stays with the rule beside it
         if out and r is None and not has_numbers(text[x:y]) and out[-1][2] is not None:
             out[-1] = (out[-1][0], y, out[-1][2])  # "... yesterday but didn't": the report's
