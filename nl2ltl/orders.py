@@ -337,12 +337,14 @@ _MANY_TASKS = re.compile(
     re.IGNORECASE,
 )
 #: "Task 8 has two prerequisites: task 6 and task 7", "the prerequisites for task 14 are tasks
-#: 12 and 13": the prerequisites before the task.
+#: 12 and 13", "task 28's prerequisite is task 27": the prerequisites before the task.
 _PREREQUISITES = re.compile(
     rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
     rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})"
     rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
-    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS}))",
+    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS})"
+    rf"|(?P<f>{_TASKS})'s\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+"
+    rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS}))",
     re.IGNORECASE,
 )
 #: Verbs of an order the tagger does not know, after the task that goes first, as the one it
@@ -365,6 +367,14 @@ _PASSIVE_ORDER = re.compile(
     rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
     re.IGNORECASE,
 )
+
+
+#: Words one of which :data:`_PRECEDES_VERB` or :data:`_PASSIVE_ORDER` needs.
+_ORDER_VERB_HINTS = (
+    "block", "lock", "free", "open", "clear", "feed", "fed", "lead", "gate", "enabl", "releas",
+    "trigger",
+)  # fmt: skip
+_NUMBER = re.compile(r"\d+")
 
 
 def _precedes(m: re.Match[str]) -> str:
@@ -448,10 +458,15 @@ def read_shared_orders(text: str) -> str:
     low = text.lower()
     if "prerequisite" in low or "dependenc" in low or "predecessor" in low:
         text = _PREREQUISITES.sub(
-            lambda m: f"{m['a'] or m['c']} before {_lower_first(m['b'] or m['d'])}", text
+            lambda m: (
+                f"{m['a'] or m['c'] or m['e']} before {_lower_first(m['b'] or m['d'] or m['f'])}"
+            ),
+            text,
         )
-    text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
-    text = _GAPPED.sub(_gapped, text)
+    if any(w in low for w in _ORDER_VERB_HINTS):
+        text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
+    if len(_NUMBER.findall(text)) >= 4:  # a gapped order names four tasks
+        text = _GAPPED.sub(_gapped, text)
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
         text = _plural_refs(text)
     if "neither" in low:

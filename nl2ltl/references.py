@@ -13,6 +13,11 @@ message reading can edit, credit and lift it like any other.
   of depot 2."), in a statement that names no robot; the subject or object is the robot of the
   statement just before, when that names robots in one mention.
 
+- An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
+  as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
+  that", "next" ...), where the statement names one mention of tasks and nothing else, and the
+  one before names tasks and nothing else.
+
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
 must avoid depot 1; it is closed"), and without an earlier mention nothing is written in.
@@ -61,6 +66,30 @@ _ROBOT_REF = re.compile(
 )
 
 
+#: "Then (do) task 5", "after that, task 7": an order going on from the last task named.
+_THEN_LEAD = re.compile(
+    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by"
+    r"|once (?:that'?s|that is|it'?s|it is) (?:done|finished|complete))\s*,?\s*"
+    r"(?:(?:you\s+|we\s+)?(?:do|start(?:\s+on)?|begin|comes?|goes?|run|finish|complete)\s+)?"
+    r"(?=(?:the\s+)?(?:tasks?|jobs?|t)\s*-?#?\d)",
+    re.IGNORECASE,
+)
+
+
+def _then_from_before(text: str, said: Sequence[str]) -> str:
+    """``text`` with a leading "then" written as the last task of the statement before it."""
+    lead = _THEN_LEAD.match(text)
+    if lead is None or not said or len(mentions(text)) != 1:
+        return text  # "Then task 4 before task 5": an order of its own
+    before = mentions(said[-1])
+    tasks = [m for m in before if m.kind == "task"]
+    if not tasks or len(tasks) != len(before):
+        return text  # "Robot 2 must avoid task 3. Then ...": not an order going on
+    last = said[-1][tasks[-1].start : tasks[-1].end]
+    last = last[0].upper() + last[1:]
+    return f"{last} before {text[lead.end() :]}"
+
+
 def pronoun_robot(text: str) -> bool:
     """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
     ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
@@ -87,6 +116,7 @@ def resolve_references(
     robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    text = _then_from_before(text, said or ())
     own = mentions(text)
     if said and not any(m.kind == "robot" for m in own):
         before = [m for m in mentions(said[-1]) if m.kind == "robot"]

@@ -99,7 +99,8 @@ _SUBORDINATE_LEAD = re.compile(r"(?:although|though|even though|whereas|while)\b
 _WINDOW_FRAGMENT = re.compile(
     r"^(?:(?:only|just|and|but|at least|not|that'?s|this is|it'?s|which is|the (?:ban|rule"
     r"|restriction) (?:is|holds|applies))\s+)*(?:from|between|until|till|til|before|after|by"
-    r"|starting|since|for|during|in the next|not before|no later than)\b"
+    r"|starting|since|for|during|in the next|not before|no later than|this (?:afternoon|evening"
+    r"|morning)|tonight|today)\b"
 )
 
 

@@ -1,0 +1,187 @@
+"""Readings of chains of tasks and of long messages that mix rules with what is not one,
+through the shipped translator: each test states the reading it checks. The messages are not
+those of the development sets (``nl2ltl/data/operator_dev*.jsonl``)."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl import Environment, Reason, get_translator, read_message
+from nl2ltl.mentions import mentions
+from nl2ltl.normalise import normalise
+from nl2ltl.reasons import classify
+
+E = Environment(num_agents=12, num_tasks=30, num_depots=4)
+
+
+def _short(clause: dict) -> str:
+    if clause["type"] == "safety":
+        node = clause["node_id"]
+        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
+        return f"r{clause['agent_id']}!{place}"
+    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+
+
+def _read(text: str) -> str:
+    reading = read_message(text, E, translator=get_translator("default"))
+    return " ".join(_short(c) for c in reading.clauses)
+
+
+def _reasons(text: str) -> list[Reason]:
+    reading = read_message(text, E, translator=get_translator("default"))
+    return [k.reason for k in reading.skipped]
+
+
+def _task_ids(text: str) -> set[int]:
+    return {i for m in mentions(text) if m.kind == "task" for i in m.ids}
+
+
+_VERBS = ["unblocks", "unlocks", "blocks", "frees up", "opens up", "feeds into", "leads into"]
+_PASSIVES = ["unlocked", "unblocked", "enabled", "freed up", "released", "triggered"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    verb=st.sampled_from(_VERBS),
+    modal=st.sampled_from(["", "must ", "has to ", "will "]),
+)
+def test_a_verb_of_order_puts_its_subject_first_in_any_number(ids, verb, modal):
+    a, b, c = ids
+    base = verb.replace("s ", " ").removesuffix("s") if modal else verb
+    assert _read(f"Task {a} {modal}{base} task {b}.") == f"{a}<{b}"
+    plural = verb.replace("s ", " ").removesuffix("s")  # "tasks 3 and 4 feed into task 9"
+    assert _read(f"Tasks {a} and {c} {plural} task {b}.") == f"{a}<{b} {c}<{b}"
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    verb=st.sampled_from(_PASSIVES),
+    aux=st.sampled_from(["is", "gets", "must be", "can only be"]),
+)
+def test_the_passive_of_a_verb_of_order_puts_the_agent_first(ids, verb, aux):
+    a, b = ids
+    assert _read(f"Task {b} {aux} {verb} by task {a}.") == f"{a}<{b}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    verb=st.sampled_from(["must be done before", "has to come after", "is preceded by"]),
+    sep=st.sampled_from([", and ", "; ", " and "]),
+)
+def test_a_second_order_that_leaves_out_its_verb_takes_the_first_ones(ids, verb, sep):
+    a, b, c, d = ids
+    first, second = (f"{a}<{b}", f"{c}<{d}")
+    if "after" in verb or "preceded" in verb:
+        first, second = (f"{b}<{a}", f"{d}<{c}")
+    prep = verb.rsplit(None, 1)[1]
+    assert _read(f"Task {a} {verb} task {b}{sep}task {c} {prep} task {d}.") == f"{first} {second}"
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    form=st.sampled_from(
+        [
+            "Tasks {a} and {c} feed into task {b}.",
+            "Task {b} is unlocked by task {a} and task {c}.",
+            "Task {b} is preceded by task {a}, and task {a} by task {c}.",
+            "Task {b}'s prerequisite is task {a}.",
+            "Task {a} must unblock task {b}; task {b} must unblock task {c}.",
+        ]
+    ),
+)
+def test_rewriting_an_order_adds_no_task(ids, form):
+    a, b, c = ids
+    text = form.format(a=a, b=b, c=c)
+    assert _task_ids(normalise(text, E)) == _task_ids(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # an order that goes on from the last task of the statement before
+        ("Start with task 6. Then task 2. After that, tasks 8 and 9.", "6<2 2<8 2<9"),
+        ("Task 12 goes first. Next, job 13.", "12<13"),
+        # ... but not from a ban, nor when the statement is an order of its own
+        ("Robot 1 must avoid task 4. Then task 6 before task 7.", "r1!t4 6<7"),
+        ("Task 3 before task 5. Then robot 2 must keep out of depot 0.", "3<5 r2!d0"),
+        # "X's prerequisite is Y"
+        ("Job 22's prerequisite is job 20.", "20<22"),
+    ],
+)
+def test_orders_across_statements_and_possessives(text, want):
+    assert _read(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want", "reasons"),
+    [
+        # a rule that lasts until an event is a window: no clause
+        (
+            "Robot 6 must stay out of depot 1 until the spill is mopped up.",
+            "",
+            [Reason.TIME_WINDOW],
+        ),
+        ("Keep robot 2 away from depot 3 till it has been repaired.", "", [Reason.TIME_WINDOW]),
+        # "until further notice" and "until task N is done" are not such events
+        ("Robot 6 must stay out of depot 1 until further notice.", "r6!d1", []),
+        ("Task 9 may not begin until task 4 is finished.", "4<9", []),
+        # a hedged deadline after an order softens the deadline, not the order
+        (
+            "Task 11 must be finished before task 15, preferably by 14:00.",
+            "11<15",
+            [Reason.TIME_WINDOW],
+        ),
+        # a hedge with no deadline still scopes over its sentence
+        ("Task 11 must be finished before task 15, if possible.", "", [Reason.PREFERENCE]),
+        # a window written after ", but only", or as "only this afternoon"
+        (
+            "Robot 7 must avoid depot 2, but only this evening. Robot 8 must avoid depot 2.",
+            "r8!d2",
+            [Reason.TIME_WINDOW],
+        ),
+        ("Robot 9 must avoid depot 0 just for today.", "", [Reason.TIME_WINDOW]),
+        # ... but "tonight" alone names the shift the rules are for
+        ("Plan for tonight: task 3, then task 1.", "3<1", []),
+        # bare hours of a span and a time of day with "at"
+        ("Robot 3 must keep out of depot 1 from 8 to 4.", "", [Reason.TIME_WINDOW]),
+        ("Robots from 2 to 4 must keep out of depot 1.", "r2!d1 r3!d1 r4!d1", []),
+        # a plan of what a robot will do is not a ban
+        ("Robot 10 will go to depot 3 at 11:15 to charge.", "", [Reason.TIME_WINDOW]),
+        ("Robot 10 will never enter depot 3.", "r10!d3", []),
+        # a hedge in the words of an opinion
+        ("I reckon robot 5 should keep out of task 2.", "", [Reason.PREFERENCE]),
+    ],
+)
+def test_windows_plans_deadlines_and_hedges_are_not_hard_rules(text, want, reasons):
+    assert _read(text) == want
+    assert _reasons(text) == reasons
+
+
+@pytest.mark.parametrize(
+    "second",
+    [
+        "Robot 9 mustn't either.",
+        "Robot 9 can't go there either.",
+        "Robot 9 isn't allowed in there either.",
+        "Robot 9 must not either.",
+    ],
+)
+def test_a_negated_modal_with_either_extends_the_ban_just_stated(second):
+    assert _read(f"Robot 4 must never enter depot 2. {second}") == "r4!d2 r9!d2"
+
+
+def test_a_long_message_keeps_its_rules_and_sets_aside_the_rest():
+    text = (
+        "Evening all, 3 pallets came in at 18:30. Robot 1 must keep out of depot 2. "
+        "Robot 2 will use depot 2 at 19:00. Task 4 feeds into task 5, which is followed by "
+        "task 6. Is task 6 urgent? Robot 3 hit a rack near depot 1 last week. I reckon robot 3 "
+        "should avoid depot 1. Task 7 is gated on task 6, ideally by 21:00. Night!"
+    )
+    assert _read(text) == "r1!d2 4<5 5<6 6<7"
+    assert classify("Is task 6 urgent?") is Reason.QUESTION
