@@ -178,9 +178,11 @@ _BEFORE_THEN = re.compile(
     rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}|#?\d+\b))",
     re.IGNORECASE,
 )
-#: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.
+#: "Task 1 precedes task 2 precedes task 3", "task 4 after task 3 after task 2": one order word,
+#: repeated along a chain.
 _REPEATED = re.compile(
-    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s+"
+    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before|before|after|follows"
+    rf"|comes after|goes after)\s+(?P<b>{_TASKS})\s+"
     rf"(?=(?P=w)\s+{_TASKS})",
     re.IGNORECASE,
 )
@@ -198,7 +200,7 @@ _ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
 #: Words one of which each pattern of :func:`read_inverted_orders` needs.
 _HINTS = (
     "before", "after", "first", "needed", "required", "necessary", "then", "that one",
-    "this one", "the latter", "the second one", "that task", "this task", "precede",
+    "this one", "the latter", "the second one", "that task", "this task", "precede", "follow",
 )  # fmt: skip
 
 
@@ -242,10 +244,12 @@ def read_inverted_orders(text: str) -> str:
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
 #: One task ordered against two: "task 7 comes after task 2 but before task 9", "task 12 must
-#: follow task 10 and precede task 14".
+#: follow task 10 and precede task 14", "... after task 20 is done but before task 22 is
+#: started".
 _TWO_ORDERS = re.compile(
-    rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS})"
-    rf"\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
+    rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS}"
+    r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed|started"
+    r"|begun|over))?)\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
     rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS})",
     re.IGNORECASE,
 )
@@ -298,7 +302,7 @@ _FIRST_THEN_LIST = re.compile(
     rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:must|should|has\s+to"
     r"|needs\s+to)\s+)?(?:be\s+|is\s+)?(?:done\s+|completed\s+|finished\s+)?first\s*,\s*(?:and\s+)?"
     rf"then\s+(?:(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})(?=\s*(?:[.;!?]|$))"
-    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})+)\s+(?:in\s+any\s+order|in\s+either\s+order"
+    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})*)\s+(?:in\s+any\s+order|in\s+either\s+order"
     r"|in\s+parallel|together|at\s+the\s+same\s+time)\b)",
     re.IGNORECASE,
 )
@@ -347,11 +351,11 @@ _PREREQUISITES = re.compile(
     rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS}))",
     re.IGNORECASE,
 )
-#: Verbs of an order the tagger does not know, after the task that goes first, as the one it
-#: does: "task 1 unblocks task 2", "tasks 14 and 15 feed into task 20", "task 8 blocks task 9"
-#: (task 9 waits for it), "task 3 must unlock task 4".
+#: Verbs of an order the tagger does not know, after the task that goes first (or "which"), as
+#: the one it does: "task 1 unblocks task 2", "tasks 14 and 15 feed into task 20", "task 8
+#: blocks task 9" (task 9 waits for it), "task 3 must unlock task 4".
 _PRECEDES_VERB = re.compile(
-    rf"(?P<a>{_TASKS})(?P<modal>\s+(?:(?:must|should|will|has\s+to|have\s+to|needs?\s+to|is\s+to"
+    rf"(?P<a>{_TASKS}|\b(?:which|that)(?:\s*,?\s*in\s+turn\b\s*,?)?)(?P<modal>\s+(?:(?:must|should|will|has\s+to|have\s+to|needs?\s+to|is\s+to"
     r"|are\s+to|can|may|shall)\s+)?(?:(?:also|still|first|always)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
     r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?\s+into|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
@@ -430,6 +434,36 @@ _EARLIER_THAN = re.compile(
 )
 
 
+#: "Tasks 7 and 8 in either order, but both before task 9": the tasks free among themselves,
+#: then the order they share, read as that order of the list ("tasks 7 and 8 before task 9").
+_FREE_THEN_SHARED = re.compile(
+    rf"(?P<list>{_TASKS})\s+(?:(?:can|may|could|are\s+allowed\s+to)\s+(?:be\s+done|be\s+run|run"
+    r"|go|happen)\s+)?(?:in\s+(?:any|either|whatever)\s+order|in\s+parallel|at\s+the\s+same\s+time"
+    r"|together|concurrently|simultaneously)\s*[,;]?\s*(?:but|and|though|however)?\s*,?\s*"
+    r"(?:both(?:\s+of\s+them)?|all(?:\s+of\s+them)?|each(?:\s+of\s+them)?|they|those|these)\s+"
+    r"(?=(?:(?:must|should|have\s+to|need\s+to|will)\s+)?(?:(?:all|both)\s+)?(?:(?:come|go"
+    r"|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|wait)\s+)?(?:before|after"
+    r"|precede|follow|for|until)\b)",
+    re.IGNORECASE,
+)
+
+
+_ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?|\bt-?)"
+#: "Tasks 3 and 4 precede tasks 5 and 6 respectively": the pairs in their places.
+_RESPECTIVELY = re.compile(
+    rf"{_ONE}(?P<a>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<b>\d+)(?P<verb>\s+[^\d.;!?]{{1,40}}?)"
+    rf"{_ONE}(?P<c>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<d>\d+)\s*,?\s*respectively\b",
+    re.IGNORECASE,
+)
+
+
+def _respectively(m: re.Match[str]) -> str:
+    if not re.search(_ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
+        return m[0]
+    verb = m["verb"]
+    return f"task {m['a']}{verb}task {m['c']}; task {m['b']}{verb}task {m['d']}"
+
+
 def _plural_refs(text: str) -> str:
     """``text`` with "those", "both" ... before an order written as the tasks of the list just
     named in its sentence."""
@@ -463,11 +497,14 @@ def read_shared_orders(text: str) -> str:
             ),
             text,
         )
+    if "respectively" in low:
+        text = _RESPECTIVELY.sub(_respectively, text)
     if any(w in low for w in _ORDER_VERB_HINTS):
         text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
     if len(_NUMBER.findall(text)) >= 4:  # a gapped order names four tasks
         text = _GAPPED.sub(_gapped, text)
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
+        text = _FREE_THEN_SHARED.sub(lambda m: m["list"] + " ", text)
         text = _plural_refs(text)
     if "neither" in low:
         text = _NEITHER.sub(

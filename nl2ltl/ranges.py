@@ -11,6 +11,8 @@ A range is written out only where it cannot be a quantity or a time (:func:`writ
 - a plural noun of robots, tasks, depots or nodes, then ``A to|through|thru|-|– B``
   ("robots 9 to 12", "jobs 40 through 45", "depots #1-#3"), or ``from A to B`` and ``between A
   and B`` ("robots from 3 to 5");
+- the noun at both ends, ``from robot A to robot B``, ``robot A through robot B``, and ``robot
+  A to robot B`` leading its sentence or clause, before its verb;
 - or one prefix letter on both ends: ``R9-R12``, ``T40 to T45``;
 - ``A < B``, at most :data:`MAX_RANGE` ids, and no unit after ``B`` ("tasks 3-4 hours" stays).
 
@@ -68,6 +70,15 @@ _TWO_NOUN_RANGE = re.compile(
     r"(?(from)\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b)\s*"
     r"|\s*(?:-|–|\bup\s+to\b|\bthrough\b|\bthru\b)\s*)"
     rf"(?P=noun)s?\s+#?(?P<b>\d+)\b{_UNIT}",
+    re.IGNORECASE,
+)
+#: "Robot 0 to robot 3 must ...": the same with a bare "to", where it leads its sentence or
+#: clause (elsewhere "robot 3 to robot 6" can be a handover).
+_LEADING_TWO_NOUN_RANGE = re.compile(
+    r"(?:^|(?<=[.;:!?,(]))(?P<lead>\s*)(?P<from>)(?P<noun>robot|bot|unit|vehicle|agv|amr"
+    r"|agent|cart|task|job|depot|node)\s+(?P<hash>#?)(?P<a>\d+)\s+to\s+(?P=noun)\s+#?(?P<b>\d+)"
+    rf"\b{_UNIT}(?=\s+(?:must|should|may|can|cannot|can't|mustn't|shall|will|need|needs|have|has"
+    r"|are|is|never|all|both|each|have|keep|stay|avoid)\b)",
     re.IGNORECASE,
 )
 #: "except 2 through 4", "other than 5-7": a range that an exception leaves out, its noun
@@ -144,6 +155,7 @@ def _exception(m: re.Match[str]) -> str:
 def write_out_ranges(text: str) -> str:
     """``text`` with every range of ids written out as the list of its ids (see the module)."""
     text = _TWO_NOUN_RANGE.sub(_two_nouns, text)
+    text = _LEADING_TWO_NOUN_RANGE.sub(lambda m: m["lead"] + _two_nouns(m), text)
     text = _EXCEPT_RANGE.sub(_exception, text)
     text = _LETTER_RANGE.sub(_letter, _NOUN_RANGE.sub(_noun, text))
     return _later_ranges(text)

@@ -15,8 +15,10 @@ message reading can edit, credit and lift it like any other.
 
 - An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
   as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
-  that", "next" ...), where the statement names one mention of tasks and nothing else, and the
-  one before names tasks and nothing else.
+  that", "next", "after those" ...), where the statement names one mention of tasks and
+  nothing else, and the one before names tasks and nothing else; so does "it" as the subject of
+  an order ("Task 9 goes after task 8; it also goes before task 10": task 9, the first task of
+  the order before).
 
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
@@ -69,22 +71,39 @@ _ROBOT_REF = re.compile(
 #: "Then (do) task 5", "after that, task 7": an order going on from the last task named.
 _THEN_LEAD = re.compile(
     r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by"
-    r"|once (?:that'?s|that is|it'?s|it is) (?:done|finished|complete))\s*,?\s*"
+    r"|after (?:those|these|them|both|that one|those two|all of them|both of them)"
+    r"|once (?:that'?s|that is|it'?s|it is|those are|these are|they are|they'?re|both are)"
+    r" (?:done|finished|complete|completed))\s*,?\s*"
     r"(?:(?:you\s+|we\s+)?(?:do|start(?:\s+on)?|begin|comes?|goes?|run|finish|complete)\s+)?"
     r"(?=(?:the\s+)?(?:tasks?|jobs?|t)\s*-?#?\d)",
     re.IGNORECASE,
 )
 
 
+#: "It must also go before task 10" after an order: the task the order before was about.
+_TASK_PRONOUN = re.compile(
+    r"^(?P<lead>(?:and|but|also|then)\s*,?\s+)?(?P<p>it|this task|that task|the same task)\s+"
+    r"(?=(?:(?:must|should|has\s+to|needs\s+to|will|can|may|also|then|only|in\s+turn)\s+)*"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|happen|run|wait)\s+)?(?:before|after"
+    r"|precedes?|follows?|for|until)\b)",
+    re.IGNORECASE,
+)
+
+
 def _then_from_before(text: str, said: Sequence[str]) -> str:
-    """``text`` with a leading "then" written as the last task of the statement before it."""
+    """``text`` with a leading "then" written as the last task of the statement before it, or
+    a leading "it" of an order as the first task of the order before it."""
     lead = _THEN_LEAD.match(text)
-    if lead is None or not said or len(mentions(text)) != 1:
+    pronoun = None if lead else _TASK_PRONOUN.match(text)
+    if (lead is None and pronoun is None) or not said or len(mentions(text)) != 1:
         return text  # "Then task 4 before task 5": an order of its own
     before = mentions(said[-1])
     tasks = [m for m in before if m.kind == "task"]
     if not tasks or len(tasks) != len(before):
         return text  # "Robot 2 must avoid task 3. Then ...": not an order going on
+    if pronoun is not None:
+        first = said[-1][tasks[0].start : tasks[0].end]
+        return text[: pronoun.start("p")] + first + text[pronoun.end("p") :]
     last = said[-1][tasks[-1].start : tasks[-1].end]
     last = last[0].upper() + last[1:]
     return f"{last} before {text[lead.end() :]}"

@@ -65,9 +65,10 @@ _EXCEPTION = re.compile(
     rf"(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)(?P<trail>\s*,)?",
     re.IGNORECASE,
 )
+#: A quantified noun ("every robot", "any depot"); "in any order" names no set of orders.
 _QUANTIFIED = re.compile(
     rf"\b(?P<q>all|every|any|each)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:other\s+)?"
-    rf"(?P<noun>{_ANY_NOUN})\b",
+    rf"(?P<noun>{_ANY_NOUN})\b(?<!\bin any order)(?<!\bin every order)(?<!\bin each order)",
     re.IGNORECASE,
 )
 _NOT_BEFORE = re.compile(r"\b(?:no|not|nor|without|hardly|never)\s*$", re.IGNORECASE)
@@ -168,9 +169,11 @@ def _write_out_set(text: str, env: Environment | None) -> str | None:
     return None
 
 
-#: A noun of ids (or "everyone", "nobody") right before an exception: the set it is taken from.
+#: A noun of ids (or "everyone", "nobody") right before an exception: the set it is taken from
+#: ("in any order, but ..." names none).
 _SET_BEFORE = re.compile(
-    rf"\b(?:{_ANY_NOUN}|everyone|everybody|anyone|anybody|all|nobody|no one|none)\s*,?\s*$",
+    r"\b(?<!\bin any )(?<!\bin every )(?<!\bin each )(?<!\bin either )"
+    rf"(?:{_ANY_NOUN}|everyone|everybody|anyone|anybody|all|nobody|no one|none)\s*,?\s*$",
     re.IGNORECASE,
 )
 

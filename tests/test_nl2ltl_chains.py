@@ -112,6 +112,10 @@ def test_rewriting_an_order_adds_no_task(ids, form):
         ("Task 3 before task 5. Then robot 2 must keep out of depot 0.", "3<5 r2!d0"),
         # "X's prerequisite is Y"
         ("Job 22's prerequisite is job 20.", "20<22"),
+        # "after those" is the tasks just named, "it" the task the order before was about
+        ("Once task 1 is done, do tasks 3 and 4; after those, task 9.", "1<3 1<4 3<9 4<9"),
+        ("Task 15 comes after task 14; it must also precede task 16.", "14<15 15<16"),
+        ("Task 6 is last; tasks 2 and 3 must come before it.", "2<6 3<6"),
     ],
 )
 def test_orders_across_statements_and_possessives(text, want):
@@ -185,3 +189,44 @@ def test_a_long_message_keeps_its_rules_and_sets_aside_the_rest():
     )
     assert _read(text) == "r1!d2 4<5 5<6 6<7"
     assert classify("Is task 6 urgent?") is Reason.QUESTION
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # pairs in their places
+        ("Tasks 2 and 3 must precede tasks 7 and 8, respectively.", "2<7 3<8"),
+        # one order word repeated along a chain, either way round
+        ("Task 12 after task 11 after task 10.", "11<12 10<11"),
+        ("Task 4 follows task 3 follows task 2.", "3<4 2<3"),
+        # one task ordered against two, each with "is done" / "is started"
+        ("Task 8 must start after task 6 is done but before task 9 is started.", "6<8 8<9"),
+        ("Task 8 must be done before task 9 is started and after task 6 is done.", "8<9 6<8"),
+        # tasks free among themselves, then the order they share: no order between them
+        ("Tasks 4 and 5 in either order, but both before task 6.", "4<6 5<6"),
+        ("Task 1 first, then tasks 2 and 3 in any order.", "1<2 1<3"),
+        # a range with its noun at both ends, leading its sentence
+        ("Robot 1 to robot 4 must avoid depot 0 except robot 3.", "r1!d0 r2!d0 r4!d0"),
+    ],
+)
+def test_respective_pairs_repeated_words_and_free_orders(text, want):
+    assert _read(text) == want
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    free=st.sampled_from(["in any order", "in either order", "in parallel", "at the same time"]),
+    ref=st.sampled_from(["both", "both of them", "they"]),
+)
+def test_tasks_free_among_themselves_get_no_order_between_them(ids, free, ref):
+    a, b, c = ids
+    got = _read(f"Tasks {a} and {b} can be done {free}, but {ref} must come before task {c}.")
+    assert got == f"{a}<{c} {b}<{c}"
+
+
+def test_a_bare_to_between_two_robots_is_a_range_only_before_the_verb():
+    assert normalise("Robot 2 to robot 4 are banned from depot 1.", E).startswith(
+        "Robots 2, 3 and 4"
+    )
+    assert "robot 3 to robot 6" in normalise("Send robot 3 to robot 6 at once.", E)
