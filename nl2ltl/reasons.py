@@ -12,8 +12,10 @@ that state no rule the clause schema can hold:
   requirement");
 - a report of what happened ("Last night robot 6 scraped the door of depot 2"), unless the
   statement also lays down a rule ("..., so from now on robot 6 must stay out of depot 2");
-- a time window or schedule ("after lunch", "from 15:00 to 17:00", "by noon", "scheduled"):
-  the clauses hold at all times, so a rule for a window is not one of them;
+- a time window or schedule ("after lunch", "from 15:00 to 17:00", "by noon", "scheduled",
+  "until the paint dries", "robot 1 will visit depot 3", "robot 4 goes to depot 1 for
+  charging"): the clauses hold at all times, so a rule for a window is not one of them, and
+  they hold no visit;
 - a manner or speed remark ("go slowly through depot 2"), unless it also bans an entry;
 - a permission ("robot 2 can skip task 4", "robots 2 and 3 are welcome in depot 1") or a ban
   said to be needed no more ("robot 3 doesn't have to avoid depot 2").
@@ -244,12 +246,14 @@ _TIME_WINDOW = re.compile(
     rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
     rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
     rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
-    rf"|\bat\s+(?:about\s+|around\s+)?\d{{1,2}}(?:[:.]\d{{2}}\s*(?:am|pm|h|hrs)?|\s*(?:am|pm|o'?clock))\b"
     r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
     r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
-    r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on)\b"
+    r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
+    r"|leave|exit|return to|arrive at|come back to)\b"
+    r"|\bin\s+(?:about\s+)?(?:\d+|a few|a couple of|two|three|five|ten|fifteen|twenty|thirty)\s+"
+    r"(?:min(?:ute)?s?|h(?:ou)?rs?)\b|\bin\s+(?:an|one|half an)\s+hour\b"
     rf"|\b(?:from|between)\s+\d{{1,2}}(?:[:.]\d{{2}})?\s*(?:to|until|till|and|-)\s*{_CLOCK}"
     r"|\b(?:for|during|in|over) the next (?:\d+|few|a few|couple of|a couple of|one|two|three"
     r"|four|five|six|ten|twelve|twenty|thirty|forty-five)\s*(?:min(?:ute)?s?|h(?:ou)?rs?|days?)\b"
@@ -290,6 +294,19 @@ _WHILE_STATE = re.compile(
     r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
+)
+#: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
+#: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
+#: clause schema has no place for a visit.
+_GOES_TO = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
+    r"(?:(?:usually|normally|always|then|now|first|also|just|will)\s+)?(?:goes|go|heads|head"
+    r"|drives|drive|returns|return|travels|moves|charges|parks|docks|waits|comes)\s+(?:back\s+)?"
+    r"(?:to|into|at|in|through|via)\b"
+)
+_NO_GO_WORD = re.compile(
+    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
+    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
 )
 #: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
 #: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
@@ -377,6 +394,8 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.HYPOTHETICAL
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
+    if _GOES_TO.search(low) and not _NO_GO_WORD.search(whole):
+        return Reason.TIME_WINDOW  # "robot 4 goes to depot 1 for charging"
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT

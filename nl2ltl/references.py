@@ -16,9 +16,10 @@ message reading can edit, credit and lift it like any other.
 - An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
   as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
   that", "next", "after those" ...), where the statement names one mention of tasks and
-  nothing else, and the one before names tasks and nothing else; so does "it" as the subject of
-  an order ("Task 9 goes after task 8; it also goes before task 10": task 9, the first task of
-  the order before).
+  nothing else, and the one before names tasks and nothing else and is a sentence of its own
+  (or the lead is plural, "after those"); so does "it" as the subject of an order ("Task 9
+  goes after task 8; it also goes before task 10": task 9, the first task of the order
+  before).
 
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
@@ -90,6 +91,15 @@ _TASK_PRONOUN = re.compile(
 )
 
 
+#: The leads of :data:`_THEN_LEAD` that point back at several tasks ("after those"), which the
+#: tagger does not resolve even within a sentence.
+_PLURAL_LEAD = re.compile(
+    r"^(?:and\s+)?(?:after (?:those|these|them|both|those two|all of them|both of them)"
+    r"|once (?:those|these|they|both))\b",
+    re.IGNORECASE,
+)
+
+
 def _then_from_before(text: str, said: Sequence[str]) -> str:
     """``text`` with a leading "then" written as the last task of the statement before it, or
     a leading "it" of an order as the first task of the order before it."""
@@ -97,6 +107,9 @@ def _then_from_before(text: str, said: Sequence[str]) -> str:
     pronoun = None if lead else _TASK_PRONOUN.match(text)
     if (lead is None and pronoun is None) or not said or len(mentions(text)) != 1:
         return text  # "Then task 4 before task 5": an order of its own
+    plural = lead is not None and _PLURAL_LEAD.match(text) is not None
+    if lead is not None and not plural and not said[-1].rstrip("\"') ").endswith((".", "!")):
+        return text  # "do task 20; after that, task 24": one sentence, which the tagger reads
     before = mentions(said[-1])
     tasks = [m for m in before if m.kind == "task"]
     if not tasks or len(tasks) != len(before):

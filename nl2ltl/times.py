@@ -3,7 +3,8 @@
 A number in a time is never an id, but the tagger (:mod:`nl2ltl.translate`) would read "robot 3
 must avoid task 5 from 15:00 to 17:00" with 15 and 17 among the ids, and "until 14:00" as an
 order. :func:`neutralise_times` replaces a clock time ("15:00", "9am", "3 pm", "9.30 a.m."),
-an hour span ("from 9 to 11", "between 14:30 and 16:00", "9-11am"), a date ("the 5th", "May 3")
+an hour span ("from 9 to 11", "between 14:30 and 16:00", "9-11am"), a bare hour after "at"
+that what follows marks as one ("at 3, ...", "at 7 sharp"), a date ("the 5th", "May 3")
 and a named time with an ordering word ("after lunch", "before the break") with
 :data:`TIME_WORD`, and a duration ("for 2 hours", "45 mins", "the next 3 hours") with
 :data:`SPAN_WORD`, each taking its preposition with it, so that "until 14:00" leaves no "until"
@@ -75,6 +76,15 @@ _NAMED_TIME = re.compile(
 )
 
 
+#: A bare hour after "at", marked as a time by what follows it ("At 3, robot 4 ...", "at 7
+#: sharp", "at 9 tomorrow"): an id after "at" has its noun ("at depot 3").
+_BARE_AT = re.compile(
+    r"\b(?:at|around|about)\s+(?:about\s+|around\s+)?(?:[1-9]|1[0-9]|2[0-4])(?!\d|:|\.\d)"
+    r"(?=\s*(?:,|sharp\b|today\b|tonight\b|tomorrow\b|this (?:morning|afternoon|evening)\b))",
+    re.IGNORECASE,
+)
+
+
 def _span(m: re.Match[str]) -> str:
     clock = re.compile(_CLOCK, re.IGNORECASE)
     a_clock = clock.fullmatch(m["a"]) is not None
@@ -97,7 +107,7 @@ def neutralise_times(text: str) -> str:
     'Keep tasks from 9 to 11 clear.'
     """
     text = _SPAN.sub(_span, text)
-    text = _CLOCK_AT.sub(TIME_WORD, text)
+    text = _BARE_AT.sub(TIME_WORD, _CLOCK_AT.sub(TIME_WORD, text))
     text = _DURATION.sub(SPAN_WORD, text)
     text = _DATE.sub(TIME_WORD, text)
     return _NAMED_TIME.sub(TIME_WORD, text)

@@ -152,7 +152,7 @@ def test_orders_across_statements_and_possessives(text, want):
         ("Robot 9 must avoid depot 0 just for today.", "", [Reason.TIME_WINDOW]),
         # ... but "tonight" alone names the shift the rules are for
         ("Plan for tonight: task 3, then task 1.", "3<1", []),
-        # bare hours of a span and a time of day with "at"
+        # bare hours of a span
         ("Robot 3 must keep out of depot 1 from 8 to 4.", "", [Reason.TIME_WINDOW]),
         ("Robots from 2 to 4 must keep out of depot 1.", "r2!d1 r3!d1 r4!d1", []),
         # a plan of what a robot will do is not a ban
