@@ -245,12 +245,14 @@ def read_inverted_orders(text: str) -> str:
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
 #: One task ordered against two: "task 7 comes after task 2 but before task 9", "task 12 must
 #: follow task 10 and precede task 14", "... after task 20 is done but before task 22 is
-#: started".
+#: started"; not where the second order leads a clause of its own ("..., and before T6 starts,
+#: 11 has to be done": an inverted order).
 _TWO_ORDERS = re.compile(
     rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS}"
     r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed|started"
     r"|begun|over))?)\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
-    rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS})",
+    rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS}"
+    rf"(?![^\d.;:!?,]{{0,25}},\s*(?:(?:{_TASK_NOUN})\s*)?(?:t-?)?#?\d))",
     re.IGNORECASE,
 )
 
