@@ -15,10 +15,12 @@ In order:
 3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
    becomes "robot 12";
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
-5. relative clauses of an order, "only then", one task ordered against two, "before task 9
-   comes task 8", places in a sequence ("task 20 first, task 21 second") and arrows ("→")
-   become plain orders (:mod:`nl2ltl.orders`): "task 8 precedes task 9, which precedes task
-   10";
+5. words of an order the tagger does not know ("feeds into", "is unlocked by", "is a blocker
+   for", "between task 5 and task 7", "... respectively", a bare id after "before") become the
+   ones it knows (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one
+   task ordered against two, "before task 9 comes task 8", places in a sequence ("task 20
+   first, task 21 second") and arrows ("→") become plain orders (:mod:`nl2ltl.orders`): "task 8
+   precedes task 9, which precedes task 10";
 6. sets named by what they leave out become the lists of what they keep, with the
    environment's sizes (:mod:`nl2ltl.sets`): "every robot except 2 and 6", "robots 0 to 5
    except 2", "no robot other than 3 may" (last, as the orders may split a sentence in two).
@@ -37,6 +39,7 @@ from __future__ import annotations
 
 from nl2ltl.negations import read_lost_permissions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.order_words import read_order_words
 from nl2ltl.orders import (
     read_inverted_orders,
     read_only_then,
@@ -79,7 +82,7 @@ def _round(text: str, env: Environment | None) -> str:
     text = read_lost_permissions(fix_spelling(text))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
-    text = read_inverted_orders(read_shared_orders(text))
+    text = read_inverted_orders(read_shared_orders(read_order_words(text)))
     text = split_two_orders(read_only_then(split_relative_orders(text)))
     return write_out_sets(text, env)
 

@@ -1,10 +1,10 @@
 """Orders of tasks written in ways the tagger does not read, rewritten as plain orders.
 
 - A relative clause of an order (:func:`split_relative_orders`) becomes its own statement
-  about the task it refers to: "task 8 precedes task 9, which (in turn) precedes task 10" reads
-  "task 8 precedes task 9; task 9 precedes task 10" (8 < 9 and 9 < 10, not 8 < 10), and "task
-  9, which must follow task 8, comes before task 10" reads "task 9 must follow task 8; task 9
-  comes before task 10".
+  about the task it refers to (also after "task 4 is done" or "task 4 starts"): "task 8
+  precedes task 9, which (in turn) precedes task 10" reads "task 8 precedes task 9; task 9
+  precedes task 10" (8 < 9 and 9 < 10, not 8 < 10), and "task 9, which must follow task 8,
+  comes before task 10" reads "task 9 must follow task 8; task 9 comes before task 10".
 - "Only then" after a task, and "only when" a task is done (:func:`read_only_then`), are the
   ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
   reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
@@ -28,6 +28,8 @@ from collections.abc import Callable
 from nl2ltl.ranges import ID_NOUNS
 
 __all__ = [
+    "ORDER_IN_CLAUSE",
+    "TASKS",
     "read_inverted_orders",
     "read_only_then",
     "read_shared_orders",
@@ -39,18 +41,19 @@ _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
     rf"#?\d+(?:(?:\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or)\s+)(?:(?:{_TASK_NOUN})\s+)?#?\d+)*"
 )
-#: A mention of tasks: "task 9", "tasks 9 and 10", "T9".
-_TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-?\d+)*\b)"
+#: A mention of tasks: "task 9", "tasks 9 and 10", "T9" (a regular expression).
+TASKS = _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-?\d+)*\b)"
 #: The words of an order in a relative clause: "which precedes", "that must come before", "which
 #: in turn has to wait for", "which is followed by".
-_ORDER_IN_CLAUSE = (
+ORDER_IN_CLAUSE = _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
     r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
     r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(
     rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
-    r"|complete|completed))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
+    r"|complete|completed)|\s+(?:starts|begins|can\s+start|can\s+begin|may\s+start|is\s+started"
+    r"|gets\s+started))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
     rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?|(?<=\s))\d)",
     re.IGNORECASE,
@@ -353,50 +356,7 @@ _PREREQUISITES = re.compile(
     rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS}))",
     re.IGNORECASE,
 )
-#: Verbs of an order the tagger does not know, after the task that goes first (or "which"), as
-#: the one it does: "task 1 unblocks task 2", "tasks 14 and 15 feed into task 20", "task 8
-#: blocks task 9" (task 9 waits for it), "task 3 must unlock task 4".
-_PRECEDES_VERB = re.compile(
-    rf"(?P<a>{_TASKS}|\b(?:which|that)(?:\s*,?\s*in\s+turn\b\s*,?)?)(?P<modal>\s+(?:(?:must|should|will|has\s+to|have\s+to|needs?\s+to|is\s+to"
-    r"|are\s+to|can|may|shall)\s+)?(?:(?:also|still|first|always)\s+)?)"
-    r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
-    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?\s+into|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
-    rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
-    re.IGNORECASE,
-)
-#: The same verbs in the passive, and others the tagger reads backwards there, as "follows":
-#: "task 27 is unlocked by task 26", "task 9 must be enabled by task 8".
-_PASSIVE_ORDER = re.compile(
-    r"\b(?P<aux>(?:(?:must|should|will|can|may|shall|has\s+to|have\s+to|needs?\s+to|is\s+to"
-    r"|are\s+to)\s+(?:only\s+)?be)|is|are|gets|get)\s+(?:only\s+)?"
-    r"(?:unlocked|unblocked|enabled|freed\s+up|opened\s+up|released|triggered|fed|cleared)\s+by"
-    rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
-    re.IGNORECASE,
-)
-
-
-#: Words one of which :data:`_PRECEDES_VERB` or :data:`_PASSIVE_ORDER` needs.
-_ORDER_VERB_HINTS = (
-    "block", "lock", "free", "open", "clear", "feed", "fed", "lead", "gate", "enabl", "releas",
-    "trigger",
-)  # fmt: skip
 _NUMBER = re.compile(r"\d+")
-
-
-def _precedes(m: re.Match[str]) -> str:
-    third = any(m[f"s{k}"] for k in range(1, 9)) and not m["modal"].strip()
-    return f"{m['a']}{m['modal']}{'precedes' if third else 'precede'}"
-
-
-def _follows(m: re.Match[str]) -> str:
-    aux = m["aux"].lower()
-    if aux in ("is", "gets"):
-        return "follows"
-    if aux in ("are", "get"):
-        return "follow"
-    return m["aux"][: -len("be")].rstrip() + " follow"
-
-
 #: "Task 19 is preceded by task 18, and task 18 by task 17": a second order that leaves out
 #: the words of the first ("gapping"), the words written in.
 _GAPPED = re.compile(
@@ -450,22 +410,6 @@ _FREE_THEN_SHARED = re.compile(
 )
 
 
-_ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?|\bt-?)"
-#: "Tasks 3 and 4 precede tasks 5 and 6 respectively": the pairs in their places.
-_RESPECTIVELY = re.compile(
-    rf"{_ONE}(?P<a>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<b>\d+)(?P<verb>\s+[^\d.;!?]{{1,40}}?)"
-    rf"{_ONE}(?P<c>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<d>\d+)\s*,?\s*respectively\b",
-    re.IGNORECASE,
-)
-
-
-def _respectively(m: re.Match[str]) -> str:
-    if not re.search(_ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
-        return m[0]
-    verb = m["verb"]
-    return f"task {m['a']}{verb}task {m['c']}; task {m['b']}{verb}task {m['d']}"
-
-
 def _plural_refs(text: str) -> str:
     """``text`` with "those", "both" ... before an order written as the tasks of the list just
     named in its sentence."""
@@ -499,10 +443,6 @@ def read_shared_orders(text: str) -> str:
             ),
             text,
         )
-    if "respectively" in low:
-        text = _RESPECTIVELY.sub(_respectively, text)
-    if any(w in low for w in _ORDER_VERB_HINTS):
-        text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
     if len(_NUMBER.findall(text)) >= 4:  # a gapped order names four tasks
         text = _GAPPED.sub(_gapped, text)
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):

@@ -230,3 +230,45 @@ def test_a_bare_to_between_two_robots_is_a_range_only_before_the_verb():
         "Robots 2, 3 and 4"
     )
     assert "robot 3 to robot 6" in normalise("Send robot 3 to robot 6 at once.", E)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a bare id after an ordering word, in a sentence that names only tasks, is a task
+        ("Task 9 has to come after 7 and before 12.", "7<9 9<12"),
+        ("Job 3 must finish before 4 starts, which must finish before 6 starts.", "3<4 4<6"),
+        # ... but not a count or a time
+        ("Task 5 must wait for 2 pallets to arrive.", ""),
+        # blockers, downstream and between
+        ("Task 2 is a blocker for tasks 5 and 6.", "2<5 2<6"),
+        ("Task 14 is downstream of task 12.", "12<14"),
+        ("Task 10 has to go between task 8 and task 11.", "8<10 10<11"),
+        # a step of a chain that holds several tasks
+        ("First 3, then 4 and 5 in parallel, then 9.", "3<4 3<5 4<9 5<9"),
+        # the condition first, then a comma
+        ("Task 1 before task 2, and after 2, task 6.", "1<2 2<6"),
+        ("Before task 13, task 11.", "11<13"),
+    ],
+)
+def test_orders_written_around_their_tasks(text, want):
+    assert _read(text) == want
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    form=st.sampled_from(
+        [
+            "Task {b} needs to happen after {a} and before {c}.",
+            "Task {b} goes between task {a} and task {c}.",
+            "First {a}, then {b} and {c} in parallel, then {a}.",
+            "Task {a} is a blocker for task {b}; task {c} is downstream of task {b}.",
+            "After {a}, task {b}. Before task {c}, task {b}.",
+        ]
+    ),
+)
+def test_writing_orders_around_their_tasks_adds_no_task(ids, form):
+    a, b, c = ids
+    text = form.format(a=a, b=b, c=c)
+    assert _task_ids(normalise(text, E)) <= {a, b, c}
