@@ -8,7 +8,8 @@ as the plain orders it reads (a step of :mod:`nl2ltl.normalise`, before :mod:`nl
 - Their passives, which the tagger reads backwards: "task 27 is unlocked by task 26", "task 9
   must be enabled by task 8" read "... follows ...", "... must follow ...".
 - Pairs in their places: "tasks 3 and 4 precede tasks 5 and 6 respectively" reads "task 3
-  precede task 5; task 4 precede task 6".
+  precede task 5; task 4 precede task 6", "robots 1 and 2 must avoid depots 1 and 2
+  respectively" reads "robot 1 must avoid depot 1; robot 2 must avoid depot 2".
 - A task between two others: "task 6 goes between task 5 and task 7" reads "task 6 comes after
   task 5; task 6 comes before task 7".
 - A step of a chain that holds several tasks: "first task 20, then 21 and 22 in parallel, then
@@ -68,8 +69,9 @@ _BLOCKER = re.compile(
 )
 _DOWNSTREAM = re.compile(r"\b(?:is|are)\s+downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE)
 _RESPECTIVELY = re.compile(
-    rf"{_ONE}(?P<a>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<b>\d+)(?P<verb>\s+[^\d.;!?]{{1,40}}?)"
-    rf"{_ONE}(?P<c>\d+)\s*,?\s*and\s+(?:{_ONE})?(?P<d>\d+)\s*,?\s*respectively\b",
+    rf"\b(?P<n1>{_ANY_NOUN})\s+#?(?P<a>\d+)\s*,?\s*and\s+(?:(?:{_ANY_NOUN})\s+)?#?(?P<b>\d+)"
+    rf"(?P<verb>\s+[^\d.;!?]{{1,40}}?)\b(?P<n2>{_ANY_NOUN})\s+#?(?P<c>\d+)\s*,?\s*and\s+"
+    rf"(?:(?:{_ANY_NOUN})\s+)?#?(?P<d>\d+)\s*,?\s*respectively\b",
     re.IGNORECASE,
 )
 _BETWEEN = re.compile(
@@ -116,11 +118,19 @@ def _follows(m: re.Match[str]) -> str:
     return m["aux"][: -len("be")].rstrip() + " follow"
 
 
+def _singular(noun: str) -> str:
+    low = noun.lower()
+    if low.endswith("ies"):
+        return noun[:-3] + "y"
+    return noun[:-1] if low.endswith("s") and not low.endswith("ss") else noun
+
+
 def _respectively(m: re.Match[str]) -> str:
-    if not re.search(ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
+    n1, n2, verb = _singular(m["n1"]), _singular(m["n2"]), m["verb"]
+    if n1.lower() in ("task", "job") and not re.search(ORDER_IN_CLAUSE, verb, re.IGNORECASE):
         return m[0]
-    verb = m["verb"]
-    return f"task {m['a']}{verb}task {m['c']}; task {m['b']}{verb}task {m['d']}"
+    second = n1[0].lower() + n1[1:]
+    return f"{n1} {m['a']}{verb}{n2} {m['c']}; {second} {m['b']}{verb}{n2} {m['d']}"
 
 
 def _between(m: re.Match[str]) -> str:

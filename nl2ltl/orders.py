@@ -377,7 +377,8 @@ def _gapped(m: re.Match[str]) -> str:
         word = "precedes" if passive["w"].lower() == "preceded" else "follows"  # sentence
         second = f"{d} {word} {c}"  # the tagger reads the first backwards)
     else:
-        second = f"{c}{m['verb']} {d}"
+        verb = re.sub(r"^\s+(?:(?:but|and|yet|also|then)\s+)+", " ", m["verb"], flags=re.I)
+        second = f"{c}{verb} {d}"  # "... but before task 9, and task 3 before task 4"
     return f"{m['a']}{m['verb']} {m['b']}; {second}"
 
 

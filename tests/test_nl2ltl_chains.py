@@ -158,6 +158,13 @@ def test_orders_across_statements_and_possessives(text, want):
         # a plan of what a robot will do is not a ban
         ("Robot 10 will go to depot 3 at 11:15 to charge.", "", [Reason.TIME_WINDOW]),
         ("Robot 10 will never enter depot 3.", "r10!d3", []),
+        # a time of day on the rule's own place is a window; one in a reason beside it is not
+        ("Robot 3 must keep out of depot 2 at 15:30.", "", [Reason.TIME_WINDOW]),
+        ("As the truck leaves at 09:00, task 6 must precede task 8.", "6<8", []),
+        # "unless" with a condition of its own, but not "unless told otherwise" or a task
+        ("Robot 4 must avoid depot 3 unless depot 3 is empty.", "", [Reason.HYPOTHETICAL]),
+        ("Robot 4 must avoid depot 3 unless told otherwise.", "r4!d3", []),
+        ("Task 12 cannot start unless task 11 is finished.", "11<12", []),
         # a hedge in the words of an opinion
         ("I reckon robot 5 should keep out of task 2.", "", [Reason.PREFERENCE]),
     ],
@@ -194,8 +201,9 @@ def test_a_long_message_keeps_its_rules_and_sets_aside_the_rest():
 @pytest.mark.parametrize(
     ("text", "want"),
     [
-        # pairs in their places
+        # pairs in their places, of tasks or of robots and places
         ("Tasks 2 and 3 must precede tasks 7 and 8, respectively.", "2<7 3<8"),
+        ("Robots 5 and 9 must keep out of depots 0 and 3 respectively.", "r5!d0 r9!d3"),
         # one order word repeated along a chain, either way round
         ("Task 12 after task 11 after task 10.", "11<12 10<11"),
         ("Task 4 follows task 3 follows task 2.", "3<4 2<3"),
