@@ -4,7 +4,9 @@
 longer has access to depot 1" ban robot 6 from depot 1 from now on; the tagger reads "no longer"
 as the word of a lifted ban and gives no clause. :func:`read_lost_permissions` writes each as
 the plain ban ("must not use", "is not allowed in", "must not enter"). A lifted ban ("is no
-longer banned from", "no longer needs to avoid") is left as it is.
+longer banned from", "no longer needs to avoid") is left as it is. A permission after a ban
+("robots 2 to 5 can't go to depot 1, but robot 4 can") names the robots the ban spares:
+:func:`read_spared_robots` writes it as the exception it is ("..., except robot 4").
 
 >>> read_lost_permissions("Robot 6 can no longer use depot 1.")
 'Robot 6 must not use depot 1.'
@@ -16,7 +18,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["read_lost_permissions"]
+__all__ = ["read_lost_permissions", "read_spared_robots"]
 
 _CAN_NO_LONGER = re.compile(
     r"\b(?:can|may|could)\s+no\s+longer\s+(?=(?:use|enter|visit|go|access|be\s+in|drive|pass"
@@ -27,6 +29,30 @@ _NO_LONGER_ALLOWED = re.compile(
     r"\b(?P<be>is|are)\s+no\s+longer\s+(?:allowed|permitted|cleared|welcome)\b", re.IGNORECASE
 )
 _NO_LONGER_ACCESS = re.compile(r"\bno\s+longer\s+(?:has|have)\s+access\s+to\b", re.IGNORECASE)
+
+
+#: "..., but robot 4 can.", "... but robots 4 and 5 may": after a ban, the robots it spares.
+_BUT_CAN = re.compile(
+    r"(?P<ban>\b(?:not|never|cannot|can'?t|mustn'?t|may not|banned|barred|forbidden|avoid\w*"
+    r"|stay\w* (?:out|away|clear)|keep\w* (?:out|away|clear))\b[^.;!?]*?)\s*,?\s+but\s+"
+    r"(?P<ids>(?:robots?|bots?|units?|agvs?|agents?|r)\s*-?#?\d+(?:\s*(?:,|and|or)\s*"
+    r"(?:(?:robots?|bots?|units?|r)\s*)?-?#?\d+)*)\s+(?:can|may|is\s+allowed|are\s+allowed"
+    r"|is\s+fine|are\s+fine|is\s+ok|are\s+ok|is\s+exempt|are\s+exempt)"
+    r"(?:\s+(?:to|though|tho))?(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+
+
+def read_spared_robots(text: str) -> str:
+    """``text`` with a ban followed by "but robot 4 can" written with the exception it states
+    ("..., except robot 4"), which :mod:`nl2ltl.sets` takes out of the ban's robots.
+
+    >>> read_spared_robots("Robots 2 to 5 can't go to depot 1, but robot 4 can.")
+    "Robots 2 to 5 can't go to depot 1, except robot 4."
+    """
+    if " but " not in text.lower():
+        return text
+    return _BUT_CAN.sub(lambda m: f"{m['ban']}, except {m['ids']}", text)
 
 
 def read_lost_permissions(text: str) -> str:

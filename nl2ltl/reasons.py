@@ -248,8 +248,6 @@ _TIME_WINDOW = re.compile(
     rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
     rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
     rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
-    rf"|\b(?:robots?|bots?|units?|depots?|tasks?|jobs?|nodes?|[rtd])\s*-?#?\d+\s*,?\s+at\s+"
-    rf"(?:about\s+|around\s+)?{_CLOCK}"
     r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
@@ -275,6 +273,22 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
 )
+#: A time of day ("at 14:00"): the time the rule holds, a window, unless it stands in a reason
+#: or a time stamp beside the rule (:data:`_NOT_THE_RULES_TIME`).
+_AT_CLOCK = re.compile(rf"\bat\s+(?:about\s+|around\s+)?{_CLOCK}")
+#: Words before a time of day, in its clause, that make it the time of something else:
+#: "because the truck leaves at 09:00", "logged at 21:10".
+_NOT_THE_RULES_TIME = re.compile(
+    r"\b(?:because|as|since|given that|seeing as|now that|so that|due to|logged|noted|sent|posted"
+    r"|reported|recorded|updated|received|written|filed|stamped|issued)\b[^,;:()]*$"
+)
+
+
+def _at_window(low: str) -> bool:
+    """Whether ``low`` names a time of day the rule holds at ("avoid depot 2 at 14:00")."""
+    return any(not _NOT_THE_RULES_TIME.search(low, 0, m.start()) for m in _AT_CLOCK.finditer(low))
+
+
 _MANNER = re.compile(
     r"\b(?:slow(?:ly|er)?|slow down|carefully|careful|cautious(?:ly)?|gently|(?:reduced|low"
     r"|lower|half|top|full|walking|crawl(?:ing)?) (?:speed|pace)|speed (?:limit|up|down)"
@@ -390,7 +404,7 @@ def said_fine(low: str, whole: str) -> bool:
 
 def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
-    if _TIME_WINDOW.search(low):
+    if _TIME_WINDOW.search(low) or ("at " in low and _at_window(low)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):
         return Reason.PREFERENCE

@@ -161,6 +161,8 @@ def test_orders_across_statements_and_possessives(text, want):
         # a time of day on the rule's own place is a window; one in a reason beside it is not
         ("Robot 3 must keep out of depot 2 at 15:30.", "", [Reason.TIME_WINDOW]),
         ("As the truck leaves at 09:00, task 6 must precede task 8.", "6<8", []),
+        ("At 14:00 robot 2 must keep out of depot 1.", "", [Reason.TIME_WINDOW]),
+        ("Robot 2 must never enter depot 1 (logged at 21:10).", "r2!d1", []),
         # "unless" with a condition of its own, but not "unless told otherwise" or a task
         ("Robot 4 must avoid depot 3 unless depot 3 is empty.", "", [Reason.HYPOTHETICAL]),
         ("Robot 4 must avoid depot 3 unless told otherwise.", "r4!d3", []),
@@ -280,3 +282,16 @@ def test_writing_orders_around_their_tasks_adds_no_task(ids, form):
     a, b, c = ids
     text = form.format(a=a, b=b, c=c)
     assert _task_ids(normalise(text, E)) <= {a, b, c}
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robots 6 to 9 must keep out of depot 2, but robot 8 can.", "r6!d2 r7!d2 r9!d2"),
+        ("Robots 1, 2 and 3 can't enter task 4 but robots 1 and 3 may.", "r2!t4"),
+        # a permission about another place is a rule of its own, not an exception
+        ("Robot 2 must avoid depot 1 but robot 3 can use depot 2.", "r2!d1"),
+    ],
+)
+def test_a_permission_after_a_ban_spares_its_robots(text, want):
+    assert _read(text) == want
