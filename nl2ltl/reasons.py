@@ -273,9 +273,14 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
 )
-#: A time of day ("at 14:00"): the time the rule holds, a window, unless it stands in a reason
-#: or a time stamp beside the rule (:data:`_NOT_THE_RULES_TIME`).
-_AT_CLOCK = re.compile(rf"\bat\s+(?:about\s+|around\s+)?{_CLOCK}")
+#: A time of day on an id ("enter depot 2 at 14:00", "robot 7, at 14:00, ..."): the time the
+#: rule holds, a window, unless it stands in a reason or a time stamp beside the rule
+#: (:data:`_NOT_THE_RULES_TIME`). A time of day elsewhere in a sentence is as often the time of
+#: something else ("the shift starts at 14:50", "the truck leaves at 09:00").
+_AT_CLOCK = re.compile(
+    r"\b(?:robots?|bots?|units?|depots?|tasks?|jobs?|nodes?|[rtd])\s*-?#?\d+\s*,?\s+at\s+"
+    rf"(?:about\s+|around\s+)?{_CLOCK}"
+)
 #: Words before a time of day, in its clause, that make it the time of something else:
 #: "because the truck leaves at 09:00", "logged at 21:10".
 _NOT_THE_RULES_TIME = re.compile(

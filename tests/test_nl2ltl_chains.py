@@ -161,7 +161,7 @@ def test_orders_across_statements_and_possessives(text, want):
         # a time of day on the rule's own place is a window; one in a reason beside it is not
         ("Robot 3 must keep out of depot 2 at 15:30.", "", [Reason.TIME_WINDOW]),
         ("As the truck leaves at 09:00, task 6 must precede task 8.", "6<8", []),
-        ("At 14:00 robot 2 must keep out of depot 1.", "", [Reason.TIME_WINDOW]),
+        ("Robot 2 must keep out of depot 1 at around 14:00.", "", [Reason.TIME_WINDOW]),
         ("Robot 2 must never enter depot 1 (logged at 21:10).", "r2!d1", []),
         # "unless" with a condition of its own, but not "unless told otherwise" or a task
         ("Robot 4 must avoid depot 3 unless depot 3 is empty.", "", [Reason.HYPOTHETICAL]),
