@@ -117,6 +117,8 @@ def _then_from_before(text: str, said: Sequence[str]) -> str:
     if pronoun is not None:
         first = said[-1][tasks[0].start : tasks[0].end]
         return text[: pronoun.start("p")] + first + text[pronoun.end("p") :]
+    if lead is None:
+        return text
     last = said[-1][tasks[-1].start : tasks[-1].end]
     last = last[0].upper() + last[1:]
     return f"{last} before {text[lead.end() :]}"
