@@ -1,10 +1,10 @@
 """Orders of tasks written in ways the tagger does not read, rewritten as plain orders.
 
 - A relative clause of an order (:func:`split_relative_orders`) becomes its own statement
-  about the task it refers to: "task 8 precedes task 9, which (in turn) precedes task 10" reads
-  "task 8 precedes task 9; task 9 precedes task 10" (8 < 9 and 9 < 10, not 8 < 10), and "task
-  9, which must follow task 8, comes before task 10" reads "task 9 must follow task 8; task 9
-  comes before task 10".
+  about the task it refers to (also after "task 4 is done" or "task 4 starts"): "task 8
+  precedes task 9, which (in turn) precedes task 10" reads "task 8 precedes task 9; task 9
+  precedes task 10" (8 < 9 and 9 < 10, not 8 < 10), and "task 9, which must follow task 8,
+  comes before task 10" reads "task 9 must follow task 8; task 9 comes before task 10".
 - "Only then" after a task, and "only when" a task is done (:func:`read_only_then`), are the
   ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
   reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
@@ -28,6 +28,8 @@ from collections.abc import Callable
 from nl2ltl.ranges import ID_NOUNS
 
 __all__ = [
+    "ORDER_IN_CLAUSE",
+    "TASKS",
     "read_inverted_orders",
     "read_only_then",
     "read_shared_orders",
@@ -39,18 +41,19 @@ _TASK_NOUN = ID_NOUNS["task"]
 _TASK_LIST = (
     rf"#?\d+(?:(?:\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or)\s+)(?:(?:{_TASK_NOUN})\s+)?#?\d+)*"
 )
-#: A mention of tasks: "task 9", "tasks 9 and 10", "T9".
-_TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-?\d+)*\b)"
+#: A mention of tasks: "task 9", "tasks 9 and 10", "T9" (a regular expression).
+TASKS = _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|or)\s+t-?\d+)*\b)"
 #: The words of an order in a relative clause: "which precedes", "that must come before", "which
 #: in turn has to wait for", "which is followed by".
-_ORDER_IN_CLAUSE = (
+ORDER_IN_CLAUSE = _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
     r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
     r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(
     rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
-    r"|complete|completed))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
+    r"|complete|completed)|\s+(?:starts|begins|can\s+start|can\s+begin|may\s+start|is\s+started"
+    r"|gets\s+started))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"
     rf"(?:\b(?:{_TASK_NOUN})\s*#?|\bt-?|(?<=\s))\d)",
     re.IGNORECASE,
@@ -178,9 +181,11 @@ _BEFORE_THEN = re.compile(
     rf"(?:and\s+)?then\s+(?=(?P<c>{_TASKS}|#?\d+\b))",
     re.IGNORECASE,
 )
-#: "Task 1 precedes task 2 precedes task 3": one order word, repeated along a chain.
+#: "Task 1 precedes task 2 precedes task 3", "task 4 after task 3 after task 2": one order word,
+#: repeated along a chain.
 _REPEATED = re.compile(
-    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before)\s+(?P<b>{_TASKS})\s+"
+    rf"(?P<a>{_TASKS})\s+(?P<w>precedes|comes before|goes before|before|after|follows"
+    rf"|comes after|goes after)\s+(?P<b>{_TASKS})\s+"
     rf"(?=(?P=w)\s+{_TASKS})",
     re.IGNORECASE,
 )
@@ -198,7 +203,7 @@ _ARROW = re.compile(r"\s*(?:\u2192|\u21d2|\u27f6|\u279c|=>|-{2,}>)\s*")
 #: Words one of which each pattern of :func:`read_inverted_orders` needs.
 _HINTS = (
     "before", "after", "first", "needed", "required", "necessary", "then", "that one",
-    "this one", "the latter", "the second one", "that task", "this task", "precede",
+    "this one", "the latter", "the second one", "that task", "this task", "precede", "follow",
 )  # fmt: skip
 
 
@@ -242,11 +247,15 @@ def read_inverted_orders(text: str) -> str:
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
 #: One task ordered against two: "task 7 comes after task 2 but before task 9", "task 12 must
-#: follow task 10 and precede task 14".
+#: follow task 10 and precede task 14", "... after task 20 is done but before task 22 is
+#: started"; not where the second order leads a clause of its own ("..., and before T6 starts,
+#: 11 has to be done": an inverted order).
 _TWO_ORDERS = re.compile(
-    rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS})"
-    rf"\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
-    rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS})",
+    rf"(?P<subject>{_TASKS})(?P<first>[^\d.;:!?]{{0,40}}?\b{_ORDER_WORD}\s+{_TASKS}"
+    r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed|started"
+    r"|begun|over))?)\s*,?\s+(?:but|and|yet)\s+(?:also\s+)?(?:(?:must|should|has\s+to|have\s+to)\s+)?"
+    rf"(?=(?:(?:come|comes|go|goes|run|runs|be\s+done)\s+)?{_ORDER_WORD}\s+{_TASKS}"
+    rf"(?![^\d.;:!?,]{{0,25}},\s*(?:(?:{_TASK_NOUN})\s*)?(?:t-?)?#?\d))",
     re.IGNORECASE,
 )
 
@@ -298,7 +307,7 @@ _FIRST_THEN_LIST = re.compile(
     rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:must|should|has\s+to"
     r"|needs\s+to)\s+)?(?:be\s+|is\s+)?(?:done\s+|completed\s+|finished\s+)?first\s*,\s*(?:and\s+)?"
     rf"then\s+(?:(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})(?=\s*(?:[.;!?]|$))"
-    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})+)\s+(?:in\s+any\s+order|in\s+either\s+order"
+    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})*)\s+(?:in\s+any\s+order|in\s+either\s+order"
     r"|in\s+parallel|together|at\s+the\s+same\s+time)\b)",
     re.IGNORECASE,
 )
@@ -337,20 +346,40 @@ _MANY_TASKS = re.compile(
     re.IGNORECASE,
 )
 #: "Task 8 has two prerequisites: task 6 and task 7", "the prerequisites for task 14 are tasks
-#: 12 and 13": the prerequisites before the task.
+#: 12 and 13", "task 28's prerequisite is task 27": the prerequisites before the task.
 _PREREQUISITES = re.compile(
     rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
     rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})"
     rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
-    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS}))",
+    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS})"
+    rf"|(?P<f>{_TASKS})'s\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+"
+    rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS}))",
     re.IGNORECASE,
 )
-#: Verbs of an order the tagger does not know, as the one it does: "task 1 unblocks task 2".
-_PRECEDES_VERB = re.compile(
-    r"\b(?:unblocks|frees\s+up|opens\s+up|clears\s+the\s+way\s+for|feeds\s+into|leads\s+into"
-    rf"|must\s+unblock)(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)",
+_NUMBER = re.compile(r"\d+")
+#: "Task 19 is preceded by task 18, and task 18 by task 17": a second order that leaves out
+#: the words of the first ("gapping"), the words written in.
+_GAPPED = re.compile(
+    rf"(?P<a>{_TASKS})(?P<verb>\s+[^\d.;:!?,]{{0,40}}?\b(?P<prep>by|before|after|for|on|ahead\s+of"
+    rf"|prior\s+to|than))\s+(?P<b>{_TASKS})(?P<sep>\s*,\s*(?:and\s+)?|\s+and\s+|\s*;\s*(?:and\s+)?)"
+    rf"(?P<c>{_TASKS})\s+(?P=prep)\s+(?P<d>{_TASKS})(?=\s*(?:[.;!?,]|$))",
     re.IGNORECASE,
 )
+_PASSIVE_VERB = re.compile(r"\b(?P<w>preceded|followed)\s+by$", re.IGNORECASE)
+
+
+def _gapped(m: re.Match[str]) -> str:
+    if not re.search(_ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
+        return m[0]
+    c, d = _lower_first(m["c"]), _lower_first(m["d"])
+    passive = _PASSIVE_VERB.search(m["verb"])
+    if passive:  # "..., and task 18 by task 17": written actively (two passives in one
+        word = "precedes" if passive["w"].lower() == "preceded" else "follows"  # sentence
+        second = f"{d} {word} {c}"  # the tagger reads the first backwards)
+    else:
+        verb = re.sub(r"^\s+(?:(?:but|and|yet|also|then)\s+)+", " ", m["verb"], flags=re.I)
+        second = f"{c}{verb} {d}"  # "... but before task 9, and task 3 before task 4"
+    return f"{m['a']}{m['verb']} {m['b']}; {second}"
 
 
 #: "..., start on task 11, and after that task 12": the chain goes on from the last task.
@@ -364,6 +393,20 @@ _AND_AFTER_THAT = re.compile(
 _EARLIER_THAN = re.compile(
     r"(?<!\bno )\b(?:any\s+(?:earlier|sooner)\s+than\s+(?:the\s+(?:completion|end|finish)\s+of\s+)?"
     r"|(?:earlier|sooner)\s+than\s+the\s+(?:completion|end|finish)\s+of\s+)",
+    re.IGNORECASE,
+)
+
+
+#: "Tasks 7 and 8 in either order, but both before task 9": the tasks free among themselves,
+#: then the order they share, read as that order of the list ("tasks 7 and 8 before task 9").
+_FREE_THEN_SHARED = re.compile(
+    rf"(?P<list>{_TASKS})\s+(?:(?:can|may|could|are\s+allowed\s+to)\s+(?:be\s+done|be\s+run|run"
+    r"|go|happen)\s+)?(?:in\s+(?:any|either|whatever)\s+order|in\s+parallel|at\s+the\s+same\s+time"
+    r"|together|concurrently|simultaneously)\s*[,;]?\s*(?:but|and|though|however)?\s*,?\s*"
+    r"(?:both(?:\s+of\s+them)?|all(?:\s+of\s+them)?|each(?:\s+of\s+them)?|they|those|these)\s+"
+    r"(?=(?:(?:must|should|have\s+to|need\s+to|will)\s+)?(?:(?:all|both)\s+)?(?:(?:come|go"
+    r"|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|wait)\s+)?(?:before|after"
+    r"|precede|follow|for|until)\b)",
     re.IGNORECASE,
 )
 
@@ -396,10 +439,15 @@ def read_shared_orders(text: str) -> str:
     low = text.lower()
     if "prerequisite" in low or "dependenc" in low or "predecessor" in low:
         text = _PREREQUISITES.sub(
-            lambda m: f"{m['a'] or m['c']} before {_lower_first(m['b'] or m['d'])}", text
+            lambda m: (
+                f"{m['a'] or m['c'] or m['e']} before {_lower_first(m['b'] or m['d'] or m['f'])}"
+            ),
+            text,
         )
-    text = _PRECEDES_VERB.sub("precedes", text)
+    if len(_NUMBER.findall(text)) >= 4:  # a gapped order names four tasks
+        text = _GAPPED.sub(_gapped, text)
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
+        text = _FREE_THEN_SHARED.sub(lambda m: m["list"] + " ", text)
         text = _plural_refs(text)
     if "neither" in low:
         text = _NEITHER.sub(

@@ -13,6 +13,14 @@ message reading can edit, credit and lift it like any other.
   of depot 2."), in a statement that names no robot; the subject or object is the robot of the
   statement just before, when that names robots in one mention.
 
+- An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
+  as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
+  that", "next", "after those" ...), where the statement names one mention of tasks and
+  nothing else, and the one before names tasks and nothing else and is a sentence of its own
+  (or the lead is plural, "after those"); so does "it" as the subject of an order ("Task 9
+  goes after task 8; it also goes before task 10": task 9, the first task of the order
+  before).
+
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
 must avoid depot 1; it is closed"), and without an earlier mention nothing is written in.
@@ -61,6 +69,61 @@ _ROBOT_REF = re.compile(
 )
 
 
+#: "Then (do) task 5", "after that, task 7": an order going on from the last task named.
+_THEN_LEAD = re.compile(
+    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by"
+    r"|after (?:those|these|them|both|that one|those two|all of them|both of them)"
+    r"|once (?:that'?s|that is|it'?s|it is|those are|these are|they are|they'?re|both are)"
+    r" (?:done|finished|complete|completed))\s*,?\s*"
+    r"(?:(?:you\s+|we\s+)?(?:do|start(?:\s+on)?|begin|comes?|goes?|run|finish|complete)\s+)?"
+    r"(?=(?:the\s+)?(?:tasks?|jobs?|t)\s*-?#?\d)",
+    re.IGNORECASE,
+)
+
+
+#: "It must also go before task 10" after an order: the task the order before was about.
+_TASK_PRONOUN = re.compile(
+    r"^(?P<lead>(?:and|but|also|then)\s*,?\s+)?(?P<p>it|this task|that task|the same task)\s+"
+    r"(?=(?:(?:must|should|has\s+to|needs\s+to|will|can|may|also|then|only|in\s+turn)\s+)*"
+    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|happen|run|wait)\s+)?(?:before|after"
+    r"|precedes?|follows?|for|until)\b)",
+    re.IGNORECASE,
+)
+
+
+#: The leads of :data:`_THEN_LEAD` that point back at several tasks ("after those"), which the
+#: tagger does not resolve even within a sentence.
+_PLURAL_LEAD = re.compile(
+    r"^(?:and\s+)?(?:after (?:those|these|them|both|those two|all of them|both of them)"
+    r"|once (?:those|these|they|both))\b",
+    re.IGNORECASE,
+)
+
+
+def _then_from_before(text: str, said: Sequence[str]) -> str:
+    """``text`` with a leading "then" written as the last task of the statement before it, or
+    a leading "it" of an order as the first task of the order before it."""
+    lead = _THEN_LEAD.match(text)
+    pronoun = None if lead else _TASK_PRONOUN.match(text)
+    if (lead is None and pronoun is None) or not said or len(mentions(text)) != 1:
+        return text  # "Then task 4 before task 5": an order of its own
+    plural = lead is not None and _PLURAL_LEAD.match(text) is not None
+    if lead is not None and not plural and not said[-1].rstrip("\"') ").endswith((".", "!")):
+        return text  # "do task 20; after that, task 24": one sentence, which the tagger reads
+    before = mentions(said[-1])
+    tasks = [m for m in before if m.kind == "task"]
+    if not tasks or len(tasks) != len(before):
+        return text  # "Robot 2 must avoid task 3. Then ...": not an order going on
+    if pronoun is not None:
+        first = said[-1][tasks[0].start : tasks[0].end]
+        return text[: pronoun.start("p")] + first + text[pronoun.end("p") :]
+    if lead is None:
+        return text
+    last = said[-1][tasks[-1].start : tasks[-1].end]
+    last = last[0].upper() + last[1:]
+    return f"{last} before {text[lead.end() :]}"
+
+
 def pronoun_robot(text: str) -> bool:
     """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
     ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
@@ -87,6 +150,7 @@ def resolve_references(
     robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    text = _then_from_before(text, said or ())
     own = mentions(text)
     if said and not any(m.kind == "robot" for m in own):
         before = [m for m in mentions(said[-1]) if m.kind == "robot"]
