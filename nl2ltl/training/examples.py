@@ -63,27 +63,97 @@ def _statements(row: dict[str, Any], text: str) -> list[list[Mention]]:
     return groups_from_spans(text, row["spans"])
 
 
+#: The roles a number may have after each id noun ("robot 3", "T4", "depot 2", "node 5").
+_ROLES_AFTER = {
+    "robot": frozenset({"robot"}),
+    "task": frozenset({"task", "node", "pred", "succ", "chain"}),
+    "depot": frozenset({"depot", "node"}),
+    "node": frozenset({"task", "depot", "node", "pred", "succ", "chain"}),
+}
+
+
+def _fits(noun: str | None, roles: Sequence[str]) -> str | None:
+    """The first of ``roles`` a number after ``noun`` may have (any, without a noun)."""
+    allowed = _ROLES_AFTER.get(noun) if noun is not None else None
+    return next((r for r in roles if allowed is None or r in allowed), None)
+
+
+def _take(
+    values: Sequence[int], nouns: Sequence[str | None], start: int, statement: list[Mention]
+) -> list[tuple[int, str]] | None:
+    """The numbers a group opened at ``start`` takes, with their roles, when it takes each
+    number whose value it still needs, and whose noun allows a role it still needs, as it
+    comes; None if ``start`` is not such a number or the numbers after it do not hold the
+    group."""
+    left = [(r, n) for r, n in statement]
+    taken = []
+    for i in range(start, len(values)):
+        roles = [r for r, n in left if n == values[i]]
+        role = _fits(nouns[i], roles) if roles else None
+        if role is None:
+            if i == start:
+                return None
+            continue
+        left.remove((role, values[i]))
+        taken.append((i, role))
+        if not left:
+            return taken
+    return None
+
+
 def _match(view: str, statements: list[list[Mention]]) -> list[dict[str, Any]] | None:
     """Spans over ``view``'s numbers that give each statement its mentions, in order; None if
-    the numbers do not hold them."""
-    left = [Counter(n for _, n in s) for s in statements]
-    roles = [{n: [r for r, m in s if m == n] for _, n in s} for s in statements]
-    spans = []
-    k = 0
-    for tok in tokenize(view):
-        v = tok.value
-        if v is None:
-            continue
-        if k < len(left) and not left[k].total() and k + 1 < len(left) and left[k + 1][v]:
-            k += 1
-        if k < len(left) and left[k][v]:
-            left[k][v] -= 1
-            role = roles[k][v].pop(0)
-            spans.append({"start": tok.start, "end": tok.end, "role": role, "group": k})
-        else:
-            spans.append({"start": tok.start, "end": tok.end, "role": "none", "group": -1})
-    if any(c.total() for c in left):
+    the numbers do not hold them.
+
+    The statements' numbers are known by value and role only, and a number of the same value
+    can come before a statement's own (a report's "the battery of R1 is at 37%" before "R3, R1
+    and R6 are restricted from T31"). A number takes only a role its id noun allows ("R1" a
+    robot's, "T6" a task's). Of the ways to place the statements in order, each a group of the
+    numbers it needs, the one whose groups hold the fewest other numbers between their first
+    and last is taken, then the one with the fewest numbers without an id noun ("6 kg"), then
+    the earliest: a group is a run of one sentence, the distractors sit around it.
+    """
+    from nl2ltl.lexicon import number_cues
+
+    all_toks = tokenize(view)
+    toks = [t for t in all_toks if t.value is not None]
+    values = [int(t.value) for t in toks]  # type: ignore[arg-type]
+    nouns = [c.noun for c in number_cues(view, all_toks)]
+    best: dict[tuple[int, int], tuple[tuple[int, int], list[list[tuple[int, str]]]] | None] = {}
+
+    def place(k: int, p: int) -> tuple[tuple[int, int], list[list[tuple[int, str]]]] | None:
+        """((others inside groups, numbers without a noun), groups) of the best placement of
+        statements ``k..`` from number ``p`` on."""
+        if k == len(statements):
+            return ((0, 0), [])
+        if not statements[k]:  # a statement without numbers takes none
+            rest = place(k + 1, p)
+            return None if rest is None else (rest[0], [[], *rest[1]])
+        if (k, p) not in best:
+            got = None
+            for i in range(p, len(values)):
+                taken = _take(values, nouns, i, statements[k])
+                if taken is None:
+                    continue
+                rest = place(k + 1, taken[-1][0] + 1)
+                if rest is None:
+                    continue
+                inside = taken[-1][0] - i + 1 - len(taken)
+                bare = sum(nouns[j] is None for j, _ in taken)
+                cost = (rest[0][0] + inside, rest[0][1] + bare)
+                if got is None or cost < got[0]:
+                    got = (cost, [taken, *rest[1]])
+            best[k, p] = got
+        return best[k, p]
+
+    placed = place(0, 0)
+    if placed is None:
         return None
+    group_of = {i: (k, role) for k, taken in enumerate(placed[1]) for i, role in taken}
+    spans = []
+    for i, tok in enumerate(toks):
+        k, role = group_of.get(i, (-1, "none"))
+        spans.append({"start": tok.start, "end": tok.end, "role": role, "group": k})
     return spans
 
 
