@@ -16,11 +16,9 @@ def roles(view, statements):
     return [(view[s["start"] : s["end"]], s["role"], s["group"]) for s in spans]
 
 
-@given(
-    st.integers(0, 30), st.integers(0, 30), st.integers(0, 60), st.sampled_from(["R", "robot "])
-)
+@given(st.integers(0, 30), st.integers(0, 30), st.integers(0, 60), st.sampled_from(["R", "robot "]))
 def test_a_report_naming_a_statements_robot_before_it_takes_none_of_its_ids(a, b, c, noun):
-    """"The battery of R{a} is low" before "R{a} and R{b} are restricted from T{c}": the report's
+    """ "The battery of R{a} is low" before "R{a} and R{b} are restricted from T{c}": the report's
     number gets no role, the statement's numbers their own, whatever the ids."""
     view = f"The battery of {noun}{a} is low. {noun}{a} and {noun}{b} are restricted from T{c}."
     statement = [("robot", a), ("robot", b), ("task", c)]
@@ -30,7 +28,7 @@ def test_a_report_naming_a_statements_robot_before_it_takes_none_of_its_ids(a, b
 
 
 def test_a_number_takes_only_a_role_its_id_noun_allows_and_prefers_one_with_a_noun():
-    """"6 kg" (no id noun) and "T6" (a task's) against a statement with task 6, and "AGV 6" (a
+    """ "6 kg" (no id noun) and "T6" (a task's) against a statement with task 6, and "AGV 6" (a
     robot's) against the next one with robot 6."""
     view = (
         "Since the floor carries at most 6 kg, AGV 7 and AGV 2 are not permitted to enter T16 "
@@ -39,7 +37,12 @@ def test_a_number_takes_only_a_role_its_id_noun_allows_and_prefers_one_with_a_no
     first = [("robot", 7), ("robot", 2), ("task", 16), ("task", 6)]
     got = roles(view, [first, [("robot", 6), ("depot", 3)]])
     assert [(r, g) for _, r, g in got] == [
-        ("none", -1), ("robot", 0), ("robot", 0), ("task", 0), ("task", 0), ("robot", 1),
+        ("none", -1),
+        ("robot", 0),
+        ("robot", 0),
+        ("task", 0),
+        ("task", 0),
+        ("robot", 1),
         ("depot", 1),
     ]
 

@@ -113,8 +113,6 @@ def _match(view: str, statements: list[list[Mention]]) -> list[dict[str, Any]] |
     and last is taken, then the one with the fewest numbers without an id noun ("6 kg"), then
     the earliest: a group is a run of one sentence, the distractors sit around it.
     """
-    from nl2ltl.lexicon import number_cues
-
     all_toks = tokenize(view)
     toks = [t for t in all_toks if t.value is not None]
     values = [int(t.value) for t in toks]  # type: ignore[arg-type]
