@@ -152,7 +152,9 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     None where it has no such mention."""
     found = mentions(text)
     gone = {i for m in d.old for i in m.ids}
-    spots = [m for m in found if gone & set(m.ids)] if gone else found[-1:]
+    coming = {i for m in d.new for i in m.ids}
+    sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
+    spots = [m for m in found if gone & set(m.ids)] if gone else sharing[-1:] or found[-1:]
     if not spots:
         return None
     kind = spots[-1].kind

@@ -18,6 +18,7 @@ __all__ = [
     "BAN",
     "BARE",
     "BARE_EXEMPT",
+    "BARE_IDS",
     "BARE_NARROW",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
@@ -60,6 +61,7 @@ __all__ = [
     "SORRY",
     "STRONG",
     "TRAILING_APOLOGY",
+    "TRAILING_WEAK",
     "WAS_WRONG",
     "WEAK",
     "WHICH_RULE",
@@ -121,6 +123,7 @@ CANCEL_PASSIVE = re.compile(
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 WIDEN = re.compile(
     r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"|(?:the )?same (?:goes |applies )?for"
     r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
     r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
     r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
@@ -272,7 +275,8 @@ ORDINAL = re.compile(
 
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
-    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx)\b"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx"
+    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -287,7 +291,7 @@ DESCRIPTION = re.compile(
 #: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
 #: stated was for.
 MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|forget|disregard) (?:that|this|it)\s*[,;:-]?\s*)?"
+    r"^(?:(?:ignore|scratch|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
 )
@@ -316,6 +320,14 @@ PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
 
 #: Numbers without a noun after a correction word ("make it 13", "13, not 3"): the new id and,
 #: maybe, the old one.
+#: A range or list of bare numbers after a correction word ("sorry, 5 through 8", "make it 5
+#: and 6"): the new ids.
+BARE_IDS = re.compile(
+    r"^(?:it\s+|that\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
+    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please))?"
+    r"[\s.!)]*$"
+)
+
 BARE = re.compile(
     r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
     r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
@@ -331,6 +343,9 @@ SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
 
 #: An apology at the end of a correction ("depot 2, sorry").
 TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologies|typo)[\s.!]*$")
+
+#: "actually" after ids ("only task 3, actually"): a correction word as if written first.
+TRAILING_WEAK = re.compile(r"[\s,;-]*(?:actually|i mean|i meant)[\s.!]*$")
 
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
 SAID_MEANT = re.compile(

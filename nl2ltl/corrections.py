@@ -45,6 +45,7 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 from nl2ltl import correction_cues as cues
+from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.edits import (
     RULE_WORD,
     narrow_ids,
@@ -76,6 +77,8 @@ def _old_word(body: str) -> re.Match[str] | None:
         after = mentions(body[m.end() :])
         if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
             return m
+        if re.fullmatch(r"\s*#?\d{1,3}[\s.!]*", body[m.end() :]):
+            return m  # "task 31 not 30"
     return None
 
 
@@ -141,6 +144,7 @@ def _only_ids(text: str) -> bool:
 
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -168,6 +172,9 @@ def _parse_directive(text: str) -> Directive | None:
     tail = cues.TRAILING_APOLOGY.search(low)
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
+    weak_tail = cues.TRAILING_WEAK.search(low)
+    if weak_tail and mentions(low[: weak_tail.start()]) and _only_ids(low[: weak_tail.start()]):
+        low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
     if never and mentions(never["rest"]) and _only_ids(never["rest"]):
         news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
@@ -224,7 +231,8 @@ def _parse_directive(text: str) -> Directive | None:
         if plain is None and not mentions(low):
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and apology and mentions(low) and _only_ids(low):
-            plain = Directive("replace", body=low, new=mentions(low))  # "depot 2, sorry"
+            whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
+            plain = Directive("replace", body=low, new=mentions(low), whole=whole)
         instead = cues.INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
         if plain is None and instead and not cues.ALSO.search(low) and not _only_ids(low):
             body = cues.INSTEAD.sub("", low).replace(
@@ -279,6 +287,9 @@ def _parse_directive(text: str) -> Directive | None:
             news = _shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
+            bare = re.fullmatch(r"\s*#?(\d{1,3})[\s.!]*", after)
+            if len(news) == 1 and bare:  # "task 31 not 30": the old id of the new one's kind
+                olds = (Mention(news[0].kind, (int(bare[1]),), at, at + len(after)),)
             head = body[: old.start()].strip(" ,")
             if len(news) > 1 and olds and cues.RULE_VERB.search(_mentions_out(head)):
                 return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
@@ -314,6 +325,17 @@ def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
     bare = cues.BARE.match(body)
+    many = cues.BARE_IDS.match(body)
+    if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
+        a, b = int(many["a"]), int(many["b"])
+        if re.search(r"[,a]", many["sep"]):  # "5 and 6", "5, 6 and 7"
+            ids = (a, b, *(int(n) for n in re.findall(r"\d+", many["more"])))
+        elif a < b and not many["more"]:
+            ids = tuple(range(a, b + 1))
+        else:
+            return None
+        new = (Mention(BARE_KIND, ids, many.start("a"), many.end()),)
+        return Directive("replace", body=body, new=new, whole=True)
     if bare is None:
         return None
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)

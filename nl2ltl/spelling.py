@@ -20,7 +20,7 @@ from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.ranges import ID_NOUNS
 from nl2ltl.times import TIME_UNIT
 
-__all__ = ["fix_spelling"]
+__all__ = ["edit_distance", "fix_spelling", "is_english"]
 
 _NOUN = "|".join(ID_NOUNS.values())
 
@@ -82,7 +82,7 @@ def _english() -> frozenset[str]:
     return frozenset(default_vectors().words)
 
 
-def _distance(a: str, b: str) -> int:
+def edit_distance(a: str, b: str) -> int:
     """Edits (insert, delete, replace, swap two neighbours) from ``a`` to ``b``."""
     prev2: list[int] = []
     prev = list(range(len(b) + 1))
@@ -108,7 +108,7 @@ def _nearest(word: str) -> str | None:
     best: list[tuple[int, str]] = []
     for target in (*_KIND_VOCAB, *_CUE_VOCAB):
         if abs(len(target) - len(word)) <= reach:
-            d = _distance(word, target)
+            d = edit_distance(word, target)
             if 0 < d <= reach:
                 best.append((d, target))
     if not best:
@@ -118,6 +118,11 @@ def _nearest(word: str) -> str | None:
         return None  # two words within the same reach: no telling which was meant
     # one word in two forms ("taks": "task" by a swap, "tasks" by an insert): the one as long
     return min(nearest, key=lambda t: (abs(len(t) - len(word)), len(t)))
+
+
+def is_english(word: str) -> bool:
+    """Whether ``word`` (lower case) is in the shipped word table: English, not a misspelling."""
+    return word in _english()
 
 
 def _stem(word: str) -> str:

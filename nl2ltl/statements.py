@@ -29,6 +29,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
 from nl2ltl.mentions import mentions
+from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
     CORRECTION_START,
     HYPOTHETICAL_LEAD,
@@ -193,7 +194,9 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
 
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
 _ONLY_IDS_REST = re.compile(
-    r"^\s*(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?\d+"
+    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?)\s+)?"  # "never mind, it's robot ten"
+    r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
+    rf"(?:\d+|(?:{NUMBER_WORD})\b)"
     r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
     re.IGNORECASE,
 )
