@@ -56,7 +56,7 @@ def _nearest(word: str) -> str | None:
     """The one correction word within reach of ``word``, or None."""
     if word in _SHORT:
         return _SHORT[word]
-    if len(word) < 4 or word in _VOCAB or is_english(word):
+    if len(word) < 4 or word in _VOCAB:
         return None
     reach = 1 if len(word) < 7 else 2
     near = {t for t in _VOCAB if abs(len(t) - len(word)) <= reach}
@@ -64,7 +64,7 @@ def _nearest(word: str) -> str | None:
     best = [(d, t) for d, t in best if 0 < d <= reach]
     if not best or (len(best) > 1 and best[0][0] == best[1][0]):
         return None  # none, or two as near: no telling which was meant
-    return best[0][1]
+    return None if is_english(word) else best[0][1]  # the word table only for a near word
 
 
 def fix_correction_spelling(text: str) -> str:

@@ -153,6 +153,8 @@ def parse_directive(text: str) -> Directive | None:
     if ref is None:
         return found
     aimed = _parse_directive(low[: ref.start()] + " " + low[ref.end() :])
+    if aimed is None:  # "make the second one robot 2": as "make that robot 2"
+        aimed = _parse_directive(low[: ref.start()] + " that " + low[ref.end() :])
     if aimed is None or aimed.kind in ("cancel", "reverse"):
         return found
     target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)

@@ -50,7 +50,8 @@ from nl2ltl.amend import (
     no_clause_reason,
     with_ids_written_out,
 )
-from nl2ltl.corrections import Directive, parse_directive
+from nl2ltl.correction_lists import parse_directives
+from nl2ltl.corrections import Directive
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
@@ -118,7 +119,17 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
-        directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
+        directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
+        if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
+            before = (list(slots), list(skipped))
+            done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]
+            made = [c for c in done_all if c is not None]
+            corrections.extend(made)
+            undo = before if made else None
+            if not made:
+                skipped.append(Skipped(s, Reason.UNRESOLVED))
+            continue
+        directive = directives[0] if directives else None
         aside = skipped[-1].statement if skipped and skipped[-1].reason in _ASIDE else None
         right_after = aside is not None and aside.number == s.number - 1
         if right_after and directive is not None and _bare_cancel(directive):

@@ -1,0 +1,75 @@
+"""One statement that makes several corrections: "Remove robot 1, add robot 3", "Drop robot 5 and
+add robot 6", "Forget the first rule and make the second one robot 2".
+
+:func:`parse_directives` reads a statement as the corrections it makes, in order: one
+:class:`~nl2ltl.corrections.Directive` where the whole statement is one, else the pieces it
+falls into at a comma, a semicolon, a spaced dash or "and" (never inside a list of ids), where
+every piece is a correction of its own; else none. A withdrawal that goes on to a correction
+of another kind is two ("forget the first rule and make the second one robot 2"). All of them apply to the rules as they stood
+before the statement, so a withdrawal among them goes last: "the second one" still names the
+rule that was second when the operator wrote it.
+
+>>> [d.kind for d in parse_directives("Remove robot 1, add robot 3.")]
+['narrow', 'widen']
+>>> parse_directives("Robot 5 must avoid depot 2, and robot 6 too.")
+()
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl.corrections import Directive, parse_directive
+from nl2ltl.mentions import mentions
+
+__all__ = ["parse_directives"]
+
+#: Where a statement of several corrections falls into pieces.
+_CUT = re.compile(r"\s*[,;]\s*(?:and\s+)?(?:then\s+)?|\s+[-\u2013\u2014]+\s+|\s+and\s+(?:then\s+)?")
+
+#: At most this many corrections in one statement.
+_MOST = 3
+
+
+def parse_directives(text: str) -> tuple[Directive, ...]:
+    """The corrections ``text`` makes, in the order they apply (see the module); () if it is
+    not a correction."""
+    whole = parse_directive(text)
+    if whole is not None and whole.kind != "cancel":
+        return (whole,)
+    inside = [(m.start, m.end) for m in mentions(text)]
+    cuts = [
+        c
+        for c in _CUT.finditer(text)
+        if not any(a < c.start() < b for a, b in inside) and text[c.end() :].strip(" .!")
+    ]
+    found = _pieces(text, tuple((c.start(), c.end()) for c in cuts), 0, _MOST)
+    if found is None or len(found) < 2 or (whole and all(d.kind == "cancel" for d in found)):
+        return (whole,) if whole else ()  # "forget the first rule and robot 3": one withdrawal
+    return tuple(sorted(found, key=lambda d: d.kind == "cancel"))  # a withdrawal last
+
+
+def _piece(text: str) -> Directive | None:
+    return parse_directive(text) if mentions(text) or text.strip(" .!") else None
+
+
+def _pieces(
+    text: str, cuts: tuple[tuple[int, int], ...], at: int, most: int
+) -> tuple[Directive, ...] | None:
+    """The directives of ``text[at:]`` cut at some of ``cuts``, each piece a directive, with the
+    fewest pieces (at most ``most``); None if there are none."""
+    rest = parse_directive(text[at:]) if at and text[at:].strip(" .!") else None
+    if rest is not None:
+        return (rest,)
+    if most < 2:
+        return None
+    for a, b in cuts:
+        if a <= at:
+            continue
+        head = _piece(text[at:a])
+        if head is None:
+            continue
+        tail = _pieces(text, cuts, b, most - 1)
+        if tail is not None:
+            return (head, *tail)
+    return None
