@@ -16,7 +16,14 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from nl2ltl.corrections import BARE_KIND, Directive
-from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids, write_mention
+from nl2ltl.edits import (
+    narrow_ids,
+    replace_exception,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+    write_mention,
+)
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
@@ -131,8 +138,10 @@ def apply_directive(
                     new = widen_ids(new, d.more) or new
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
-            else:
-                new = narrow_ids(base, d.new)
+            else:  # "sorry, except robot 3" in place of the exception, where it has one
+                new = (replace_exception(base, d.new) if d.exception else None) or narrow_ids(
+                    base, d.new
+                )
             if new is not None:
                 break
         if new is None:

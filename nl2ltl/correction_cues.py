@@ -27,6 +27,7 @@ __all__ = [
     "COUNTED",
     "COUNTS",
     "DESCRIPTION",
+    "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
     "FIRST",
@@ -62,6 +63,8 @@ __all__ = [
     "STRONG",
     "TRAILING_APOLOGY",
     "TRAILING_WEAK",
+    "UNDO",
+    "WAS_RIGHT",
     "WAS_WRONG",
     "WEAK",
     "WHICH_RULE",
@@ -190,6 +193,23 @@ NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
     r"|take out|take|exclude|strike)\b"
 )
+
+#: A withdrawal of a correction, not of a rule ("forget the change", "undo that").
+UNDO = re.compile(
+    r"^(?:(?:please\s+)?(?:forget|scratch|ignore|undo|disregard|cancel|revert|drop|never ?mind"
+    r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
+    r"|undo (?:that|it|the last one)|revert (?:that|it)|go back to (?:the original|what i had"
+    r"|what i said|the first version))[\s.!]*$"
+)
+
+#: "depot 3 was right (after all)": the ids as first written, the correction after them undone.
+WAS_RIGHT = re.compile(
+    r"^(?P<ids>.+?)\s+(?:was|is)\s+(?:right|correct)(?:\s+(?:after all|all along|originally"
+    r"|the first time|before))?[\s.!]*$"
+)
+
+#: An exception word that opens a correction ("sorry, except robot 3").
+EXCEPT_LEAD = re.compile(r"^(?:but\s+)?(?:except(?:\s+for)?|other than|apart from|excluding)\b")
 
 #: "Correction on the first rule: add robot 8": which rule, before what the correction says.
 ABOUT_RULE = re.compile(

@@ -67,7 +67,7 @@ __all__ = [
     "write_mention",
 ]
 
-Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
+Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse", "undo"]
 
 
 def _old_word(body: str) -> re.Match[str] | None:
@@ -111,6 +111,8 @@ class Directive:
         target: for a replace, narrow, widen or restate, the rule it names ("correction on the
             first rule: ..."): the list's item so numbered, else the rule stated in that place;
             -1 for the last.
+        exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in
+            place of the target's exception where it has one ("every robot except robot 4").
     """
 
     kind: Kind
@@ -127,6 +129,7 @@ class Directive:
     more: tuple[Mention, ...] = ()
     items: tuple[int, ...] = ()
     target: int | None = None
+    exception: bool = False
 
 
 def _lower(text: str) -> str:
@@ -167,6 +170,9 @@ def _parse_directive(text: str) -> Directive | None:
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
     if star and mentions(low) and _only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
+    undone = _undo(low)
+    if undone is not None:
+        return undone
     lead = cues.INTERJECTION.match(low).end()  # type: ignore[union-attr]
     apology = cues.SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
     lead_words = low[:lead]
@@ -270,6 +276,8 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("reverse", body=body)
         return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
     narrowed = _narrowing(body) or _exempting(body)  # "actually robot 6 is fine"
+    if narrowed is not None and narrowed.kind == "narrow" and cues.EXCEPT_LEAD.match(body):
+        return replace(narrowed, exception=True)  # "sorry, except robot 3"
     if narrowed is not None:
         return narrowed
     mixed = _replace_and_widen(body, found)
@@ -343,6 +351,36 @@ def _bare(body: str) -> Directive | None:
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
     stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
     return Directive("replace", body=body, new=fresh, old=stale)
+
+
+def _undo(low: str) -> Directive | None:
+    """ "No, forget the change, depot 3 was right": every piece a withdrawal of a correction or
+    ids said to have been right; an ``undo``, else None."""
+    pieces = [p for p in re.split(r"[,;]|\s+-\s+", low) if p.strip(" .!")]
+    found: list[Mention] = []
+    bare = 0
+    for piece in pieces:
+        piece = piece[cues.INTERJECTION.match(piece).end() :]  # type: ignore[union-attr]
+        while (lead := cues.STRONG.match(piece) or cues.WEAK.match(piece)) and lead.end():
+            piece = piece[lead.end() :]
+        if not piece.strip(" .!") or cues.UNDO.match(piece.strip()):
+            continue
+        if _UNDO_LEAD.fullmatch(piece.strip(" .!")):
+            bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
+            continue
+        right = cues.WAS_RIGHT.match(piece.strip())
+        if right is None or not mentions(right["ids"]) or not _only_ids(right["ids"]):
+            return None
+        found += mentions(right["ids"])
+    if not found and (bare or not any(cues.UNDO.search(p.strip()) for p in pieces)):
+        return None
+    return Directive("undo", body=low, new=tuple(found))
+
+
+#: The words before "depot 3 was right" that withdraw the correction it restores.
+_UNDO_LEAD = re.compile(
+    r"no+|nope|never ?mind|nvm|(?:scratch|forget|ignore|disregard) (?:that|it)|my mistake|oops"
+)
 
 
 def _mentions_out(text: str) -> str:

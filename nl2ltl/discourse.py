@@ -108,6 +108,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     corrections: list[Correction] = []
     permits: list[Slot] = []
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
+    history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
@@ -126,10 +127,20 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             made = [c for c in done_all if c is not None]
             corrections.extend(made)
             undo = before if made else None
+            if made:
+                history.append((*before, made[0]))
             if not made:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             continue
         directive = directives[0] if directives else None
+        if directive is not None and directive.kind == "undo":  # "forget the change"
+            if history:
+                slots[:], skipped[:], undone = history.pop()
+                corrections.append(Correction(s, "cancel", (undone.statement,), "correction undone"))
+            else:
+                skipped.append(Skipped(s, Reason.UNRESOLVED))
+            undo = None
+            continue
         aside = skipped[-1].statement if skipped and skipped[-1].reason in _ASIDE else None
         right_after = aside is not None and aside.number == s.number - 1
         if right_after and directive is not None and _bare_cancel(directive):
@@ -141,6 +152,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if just_corrected and undo is not None and directive and _bare_cancel(directive):
             assert last is not None  # "Robot 8 too. Scratch that.": the correction goes
             slots[:], skipped[:] = undo
+            if history and history[-1][2] is last:
+                history.pop()
             corrections.append(Correction(s, "cancel", (last.statement,), "correction undone"))
             undo = None
             continue
@@ -151,6 +164,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             before = (list(slots), list(skipped))
             done = apply_directive(directive, s, slots, skipped, env)
             undo = before if done is not None and done.action in _UNDOABLE else None
+            if done is not None and done.action in _UNDOABLE:
+                history.append((*before, done))
             if done is not None:
                 corrections.append(done)
             elif directive.kind == "restate" and s.reason is None:

@@ -21,6 +21,7 @@ from nl2ltl.mentions import Mention, mentions
 __all__ = [
     "RULE_WORD",
     "narrow_ids",
+    "replace_exception",
     "replace_ids",
     "rewrite",
     "rule_spans",
@@ -107,6 +108,25 @@ _EXCEPTED = re.compile(
     r"\s+for|not)\s*$",
     re.I,
 )
+
+
+def replace_exception(text: str, new: tuple[Mention, ...]) -> str | None:
+    """``text`` with the ids of ``new`` in place of its last exception of their kind ("every
+    robot except robot 4" with robot 3: "every robot except robot 3"); None where it has none."""
+    robots = {m.kind == "robot" for m in new}
+    if len(robots) != 1:
+        return None
+    held = [
+        m
+        for m in mentions(text)
+        if (m.kind == "robot") in robots and _EXCEPTED.search(text, 0, m.start)
+    ]
+    if not held:
+        return None
+    spot = held[-1]
+    ids = tuple(i for m in new for i in m.ids)
+    kind = new[0].kind if all(m.kind == new[0].kind for m in new) else spot.kind
+    return rewrite(text, [(spot.start, spot.end, write_mention(kind, ids))])
 
 
 def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
