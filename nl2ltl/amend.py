@@ -110,6 +110,8 @@ def apply_directive(
     aimed = _aimed(d, slots, rules)
     if d.target is not None and aimed is None:
         return None  # "rule 4: ..." with no rule 4
+    if d.kind == "restate" and d.old:  # "task 11 before task 12, not task 10"
+        return _restate_in_place(d, s, slots)
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
@@ -153,6 +155,34 @@ def apply_directive(
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
         return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
     return None
+
+
+def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correction | None:
+    """A rule restated with the ids it is not about ("task 11 before task 12, not task 10"),
+    applied to the latest rule statement that names those ids and shares another with it: the
+    restated rule's ids that statement lacks take the place of the old ones there, so the other
+    rules of its sentence stay; else the rule replaces the latest statement naming the old ids;
+    None where none names them (it is then a rule of its own)."""
+    gone = {(m.kind == "robot", i) for m in d.old for i in m.ids}
+    for k in range(len(slots) - 1, -1, -1):
+        old = slots[k]
+        have = _ids_of(old.text)
+        lacking = tuple(m for m in d.new if not {(m.kind == "robot", i) for i in m.ids} <= have)
+        shared = any({(m.kind == "robot", i) for i in m.ids} <= have for m in d.new)
+        if not gone <= have or not lacking or not shared:
+            continue
+        plain = digits_for_number_words(old.text)
+        new = replace_ids(plain, lacking, d.body, d.old)
+        if new is None:
+            continue
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {new}")
+    naming = [k for k, t in enumerate(slots) if gone <= _ids_of(t.text)]
+    if not naming:
+        return None
+    old = slots[naming[-1]]  # the rule restated whole in the place of the one naming the old ids
+    slots[naming[-1]] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
+    return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
 
 
 def _replace_bare(text: str, d: Directive) -> str | None:
@@ -281,12 +311,10 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
             continue  # "Good morning!": no rule to withdraw
         if named and not named <= _ids_of(t.text):
             continue
-        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
-            continue
-        robots = any(m.kind == "robot" for m in ms)
-        if d.family == "safety" and not robots:
-            continue
-        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
+        plain = digits_for_number_words(t.text)
+        if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
+            continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")
+        if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:
             continue
         found.append(t)
     if d.every or not found:

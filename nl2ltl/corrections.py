@@ -249,7 +249,7 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("restate", body=body, new=mentions(low))
         if plain is None and apology and not mentions(low):
             plain = _bare(low)  # "oops, 2 not 3"
-        if plain is None and cues.SELF_INTERRUPT.search(lead_words):
+        if plain is None:
             plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not cues.ALSO.search(low) and not _only_ids(low):
@@ -394,13 +394,14 @@ def _rule_not_ids(body: str) -> Directive | None:
     """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
     restated; None for anything else."""
     old = cues.NOT_IDS.search(body)
-    if old is None or not _only_ids(body[old.end() :]):
+    if old is None or not _only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
         return None
     head = body[: old.start()].strip(" ,")
     news = mentions(head)
     if len(news) < 2 or not cues.RULE_VERB.search(_mentions_out(head)):
         return None
-    return Directive("restate", body=head + ".", new=news)
+    olds = _shifted(mentions(body[old.end() :]), old.end())
+    return Directive("restate", body=head + ".", new=news, old=olds)
 
 
 def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
