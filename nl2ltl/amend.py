@@ -29,6 +29,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
 from nl2ltl.reasons import FINE
+from nl2ltl.reorders import swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -41,6 +42,7 @@ __all__ = [
     "lift_bans",
     "lifted_pairs",
     "no_clause_reason",
+    "reorder_clauses",
     "with_ids_written_out",
 ]
 
@@ -57,6 +59,16 @@ class Slot:
     normal: str = ""
     #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
     item: int | None = None
+    #: tasks put first, and last, in its precedences ("no - task 2 comes first")
+    first: tuple[int, ...] = ()
+    last: tuple[int, ...] = ()
+    #: the numbers of its precedences to turn around, -1 the last ("swap the second pair")
+    turn: tuple[int, ...] = ()
+
+    @property
+    def reordered(self) -> bool:
+        """Whether some of its precedences are to be turned around."""
+        return self.reversed or bool(self.first or self.last or self.turn)
 
 
 def with_ids_written_out(text: str, env: Environment) -> str:
@@ -100,6 +112,34 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "swap":  # "swap the depots": in the latest statement that holds both
+        for k in reversed(rules):
+            new = swap_ids(digits_for_number_words(slots[k].text), d)
+            if new is not None:
+                old = slots[k]
+                slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+                return Correction(s, "swap", (old.statement,), f"now reads: {new}")
+        return None
+    if d.kind == "reverse" and d.put:  # "task 2 comes first": the latest order that names it
+        tasks = tuple(i for m in d.new for i in m.ids)
+        named = {(False, i) for i in tasks}
+        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        if not holding:
+            return None
+        k = holding[-1]
+        t = slots[k]
+        if d.put == "first":
+            slots[k] = replace(t, first=(*t.first, *tasks))
+        else:
+            slots[k] = replace(t, last=(*t.last, *tasks))
+        return Correction(s, "reverse", (slots[k].statement,), f"task {tasks[0]} put {d.put}")
+    if d.kind == "reverse" and d.pair is not None:  # "swap the second pair"
+        orders = [k for k in rules if _orders_only(slots[k].text)] or rules
+        if not orders:
+            return None
+        k = orders[-1]
+        slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
+        return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
         orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
@@ -155,6 +195,33 @@ def apply_directive(
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
         return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
     return None
+
+
+def reorder_clauses(
+    clauses: list[dict[str, Any]], owners: list[Slot]
+) -> list[dict[str, Any] | None]:
+    """Each clause as its statement's reversal, reordering or swap of a pair asks (a task put
+    first, the n-th precedence turned around); None for a safety clause of a reversed
+    statement, which has no other way round."""
+    counts: dict[int, int] = {}
+    for owner in owners:
+        counts[id(owner)] = 0
+    totals = dict.fromkeys(counts, 0)
+    for c, owner in zip(clauses, owners, strict=True):
+        totals[id(owner)] += c["type"] == "sequential"
+    out: list[dict[str, Any] | None] = []
+    for c, owner in zip(clauses, owners, strict=True):
+        if c["type"] != "sequential":
+            out.append(None if owner.reversed else c)
+            continue
+        n = counts[id(owner)] = counts[id(owner)] + 1
+        a, b = c["predecessor_task_id"], c["successor_task_id"]
+        turn = owner.reversed or n in owner.turn or (-1 in owner.turn and n == totals[id(owner)])
+        turn = turn or b in owner.first or a in owner.last
+        if turn:
+            c = {**c, "predecessor_task_id": b, "successor_task_id": a}
+        out.append(c)
+    return out
 
 
 def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correction | None:

@@ -4,10 +4,10 @@ add robot 6", "Forget the first rule and make the second one robot 2".
 :func:`parse_directives` reads a statement as the corrections it makes, in order: one
 :class:`~nl2ltl.corrections.Directive` where the whole statement is one, else the pieces it
 falls into at a comma, a semicolon, a spaced dash or "and" (never inside a list of ids), where
-every piece is a correction of its own; else none. A withdrawal that goes on to a correction
-of another kind is two ("forget the first rule and make the second one robot 2"). All of them apply to the rules as they stood
-before the statement, so a withdrawal among them goes last: "the second one" still names the
-rule that was second when the operator wrote it.
+every piece is a correction of its own; else none. A withdrawal that goes on to a correction of
+another kind is two ("forget the first rule and make the second one robot 2"). All of them
+apply to the rules as they stood before the statement, so a withdrawal among them goes last:
+"the second one" still names the rule that was second when the operator wrote it.
 
 >>> [d.kind for d in parse_directives("Remove robot 1, add robot 3.")]
 ['narrow', 'widen']

@@ -41,11 +41,11 @@ True
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
-from typing import Literal
+from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
 from nl2ltl.correction_spelling import fix_correction_spelling
+from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.edits import (
     RULE_WORD,
     narrow_ids,
@@ -55,6 +55,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.reorders import parse_reorder
 
 __all__ = [
     "BARE_KIND",
@@ -67,8 +68,6 @@ __all__ = [
     "write_mention",
 ]
 
-Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse", "undo"]
-
 
 def _old_word(body: str) -> re.Match[str] | None:
     """ "not" (or "instead of" ...) right before ids, where the old ids follow ("..., not depot
@@ -80,56 +79,6 @@ def _old_word(body: str) -> re.Match[str] | None:
         if re.fullmatch(r"\s*#?\d{1,3}[\s.!]*", body[m.end() :]):
             return m  # "task 31 not 30"
     return None
-
-
-@dataclass(frozen=True, slots=True)
-class Directive:
-    """What a correcting statement asks for.
-
-    Attributes:
-        kind: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate`` or ``reverse``.
-        body: the statement's text after its correction words (lower-cased): for ``restate``
-            the rule that stands in the target's place, for ``replace`` and ``narrow`` where
-            ``new`` and ``old`` point.
-        new: the mentions that come in (``replace``, ``widen``) or go out (``narrow``) of the
-            target.
-        old: the mentions they replace, when the statement says ("..., not depot 2").
-        every: a cancel of every matching statement ("everything about robot 4").
-        first: a cancel of the first matching statement ("the first rule").
-        family: the kind of rule a cancel names: ``"safety"``, ``"sequential"`` or ``""``.
-        place_kinds: the kinds of place a cancel names without ids ("the depot ban").
-        item: the number of the rule a cancel names ("delete rule 2", "the second rule"): the
-            item so numbered in a list of the message, else the rule stated in that place.
-        whole: a replace whose new ids stand for every old one of their kind in the target's
-            list ("actually just task 2"), not only for the last mention.
-        part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
-            statement that joins several rules, only that rule goes.
-        more: for a replace, the mentions that join the target besides ("make that depot 1 and
-            robot 6 too": depot 1 replaces, robot 6 widens).
-        items: for a cancel of several rules, their numbers ("delete rules 1 and 3"), or from
-            the end, -1 the last ("the last two rules": -2 and -1).
-        target: for a replace, narrow, widen or restate, the rule it names ("correction on the
-            first rule: ..."): the list's item so numbered, else the rule stated in that place;
-            -1 for the last.
-        exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in
-            place of the target's exception where it has one ("every robot except robot 4").
-    """
-
-    kind: Kind
-    body: str = ""
-    new: tuple[Mention, ...] = ()
-    old: tuple[Mention, ...] = ()
-    every: bool = False
-    first: bool = False
-    family: str = ""
-    place_kinds: tuple[str, ...] = ()
-    item: int | None = None
-    whole: bool = False
-    part: str = ""
-    more: tuple[Mention, ...] = ()
-    items: tuple[int, ...] = ()
-    target: int | None = None
-    exception: bool = False
 
 
 def _lower(text: str) -> str:
@@ -196,6 +145,12 @@ def _parse_directive(text: str) -> Directive | None:
         rest = low[weak.end() :].lstrip(" ,")
         if cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest):
             low = rest
+    stripped = low
+    while (cue_at := cues.STRONG.match(stripped) or cues.WEAK.match(stripped)) and cue_at.end():
+        stripped = stripped[cue_at.end() :].lstrip(" ,")
+    reorder = parse_reorder(stripped.strip())  # "swap the depots", "no - task 2 comes first"
+    if reorder is not None:
+        return reorder
     digits = bool(re.search(r"\d", low))
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
@@ -315,10 +270,6 @@ def _parse_directive(text: str) -> Directive | None:
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
-
-
-#: The kind of a mention read from bare numbers: that of the mention it replaces in the target.
-BARE_KIND = "same"
 
 
 def _bare_narrowing(body: str) -> Directive | None:

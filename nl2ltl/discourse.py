@@ -48,6 +48,7 @@ from nl2ltl.amend import (
     lift_bans,
     lifted_pairs,
     no_clause_reason,
+    reorder_clauses,
     with_ids_written_out,
 )
 from nl2ltl.correction_lists import parse_directives
@@ -136,7 +137,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
-                corrections.append(Correction(s, "cancel", (undone.statement,), "correction undone"))
+                corrections.append(
+                    Correction(s, "cancel", (undone.statement,), "correction undone")
+                )
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             undo = None
@@ -181,7 +184,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
 
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
-        slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
+        slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)
     )
     if any(lifted_pairs(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
@@ -190,13 +193,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
 
     out: list[tuple[dict[str, Any], Slot]] = []
     withdrawn: set[int] = set()
-    for c, owner in zip(clauses, owners, strict=True):
-        if owner.reversed:
-            if c["type"] != "sequential":
-                withdrawn.add(id(owner))
-                continue  # a safety rule has no other way round: withdrawn
-            c = {**c, "predecessor_task_id": c["successor_task_id"],
-                 "successor_task_id": c["predecessor_task_id"]}  # fmt: skip
+    for c, owner in zip(reorder_clauses(clauses, owners), owners, strict=True):
+        if c is None:
+            withdrawn.add(id(owner))
+            continue  # a safety rule has no other way round: withdrawn
         out.append((c, owner))
     gave = {id(o) for _, o in out}
     for slot in _kept(slots, errors):
