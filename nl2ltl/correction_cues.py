@@ -74,7 +74,7 @@ __all__ = [
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
-    r"|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
+    r"|(?:oh|oops|whoops|hmm+|ah|er+m*|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
@@ -89,13 +89,14 @@ STRONG = re.compile(
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?"
+    r"|fix(?: that)?|change of plans?|let me rephrase(?: that)?|to rephrase|rephrasing"
     r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|auto-?correct(?:ed)?|wrong (?:robot"
+    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|update|auto-?correct(?:ed)?"
+    r"|wrong (?:robot"
     r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
 )
@@ -221,7 +222,8 @@ ABOUT_RULE = re.compile(
 EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
     r"|not affected|not part of (?:that|this|it))\b"
-    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right)(?=[\s,.!]*(?:though|tho|actually|after all"
+    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted)"
+    r"(?=[\s,.!]*(?:though|tho|actually|after all"
     r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
@@ -290,12 +292,13 @@ COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
-    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|bit|half)\b"
 )
 
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
-    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
     r"|[\s,.;:!?()'\"-]"
 )
@@ -392,7 +395,7 @@ BARE_EXEMPT = re.compile(
 )
 
 #: Words with which a writer stops to correct themself ("wait", "hang on", "oops").
-SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|oops|whoops|hmm+|ugh|er+|um+)\b")
+SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|hold on|oops|whoops|hmm+|ugh|er+m*|um+)\b")
 
 INSTEAD_LEAD = re.compile(
     r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$"

@@ -206,6 +206,9 @@ def _parse_directive(text: str) -> Directive | None:
             plain = _bare(low)  # "oops, 2 not 3"
         if plain is None:
             plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
+        interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and _only_ids(low)
+        if plain is None and interrupted:  # "hold on, that's task 13"
+            plain = Directive("replace", body=low, new=mentions(low), whole=True)
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not cues.ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"

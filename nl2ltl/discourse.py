@@ -126,10 +126,16 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             before = (list(slots), list(skipped))
             done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]
             made = [c for c in done_all if c is not None]
-            corrections.extend(made)
+            if made:  # one entry for the statement: "narrow+widen"
+                joined = Correction(
+                    s,
+                    "+".join(c.action for c in made),
+                    tuple(dict.fromkeys(t for c in made for t in c.targets)),
+                    "; ".join(c.detail for c in made),
+                )
+                corrections.append(joined)
+                history.append((*before, joined))
             undo = before if made else None
-            if made:
-                history.append((*before, made[0]))
             if not made:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             continue

@@ -30,7 +30,9 @@ class Correction:
         statement: the correcting statement.
         action: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate``, ``reverse`` or
             ``lift``
-            (:mod:`nl2ltl.corrections`; ``lift``: a lifted ban withdrew clauses stated earlier).
+            (:mod:`nl2ltl.corrections`; ``lift``: a lifted ban withdrew clauses stated earlier;
+            ``swap``: two ids traded places), or those of one statement that makes several
+            joined by ``+`` ("Remove robot 1, add robot 3": ``narrow+widen``).
         targets: the statements it changed.
         detail: what it did, in words.
     """

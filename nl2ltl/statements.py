@@ -170,8 +170,9 @@ _BARE_CANCEL = re.compile(
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"
     r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
-    r"(?:\s+(?:that|this|it|the last (?:one|rule)))?"
-    r"\s*[,;:]\s*",
+    r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
+    r"|my last message|what i said))?"
+    r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
 
