@@ -168,7 +168,7 @@ ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
-    r"|bullet)\b"
+    r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
 
 BAN = re.compile(
@@ -225,7 +225,7 @@ EXEMPT = re.compile(
     r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
     r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
-    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
+    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
 )
 
@@ -293,7 +293,7 @@ ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
-    r"|bit|half)\b"
+    r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )
 
 FILLER = re.compile(
@@ -372,7 +372,7 @@ TRAILING_WEAK = re.compile(r"[\s,;-]*(?:actually|i mean|i meant)[\s.!]*$")
 
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
 SAID_MEANT = re.compile(
-    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+but\s+(?:i\s+)?(?:meant|mean|wanted)\s+"
+    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+(?:but\s+)?(?:i\s+)?(?:meant|mean|wanted)\s+"
     r"(?P<new>.+?)[\s.!]*$"
 )
 

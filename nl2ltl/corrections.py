@@ -140,11 +140,11 @@ def _parse_directive(text: str) -> Directive | None:
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
     if re.search(r"\balso\W*$", lead_words) and found and one_kind and _only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
-    weak = cues.WEAK.match(low)
-    if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
-        rest = low[weak.end() :].lstrip(" ,")
-        if cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest):
-            low = rest
+    rest = low
+    while (weak := cues.WEAK.match(rest) or _NO.match(rest)) and weak.end():
+        rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
+    if rest != low and (cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest)):
+        low = rest
     stripped = low
     while (cue_at := cues.STRONG.match(stripped) or cues.WEAK.match(stripped)) and cue_at.end():
         stripped = stripped[cue_at.end() :].lstrip(" ,")
@@ -169,6 +169,10 @@ def _parse_directive(text: str) -> Directive | None:
     change = change or cues.WAS_WRONG.match(low)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
+        numbers = [re.fullmatch(r"#?(\d{1,3})", change[g].strip(" .!")) for g in ("old", "new")]
+        if not olds and not news and all(numbers):  # "i typed 6, meant 16": bare numbers
+            gone, fresh = (Mention(BARE_KIND, (int(n[1]),), 0, 0) for n in numbers if n)
+            return Directive("replace", body=low, new=(fresh,), old=(gone,))
         if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
             at = change.start("new")
             return Directive("replace", body=low, new=_shifted(news, at),
@@ -307,6 +311,10 @@ def _bare(body: str) -> Directive | None:
     return Directive("replace", body=body, new=fresh, old=stale)
 
 
+#: "no" before a withdrawal ("actually no, forget it").
+_NO = re.compile(r"no+\b[\s,.!-]*")
+
+
 def _undo(low: str) -> Directive | None:
     """ "No, forget the change, depot 3 was right": every piece a withdrawal of a correction or
     ids said to have been right; an ``undo``, else None."""
@@ -417,6 +425,11 @@ def _x_not_y(body: str) -> Directive | None:
     """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
     "not" replace those after it, where nothing else states a rule; None otherwise."""
     old = cues.NOT_IDS.search(body)
+    bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
+    news = mentions(body[: bare.start()]) if bare else ()
+    if bare and len(news) == 1 and _only_ids(body[: bare.start()]):  # "robot 11, not 10"
+        olds = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
+        return Directive("replace", body=body, new=news, old=olds)
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
@@ -445,7 +458,7 @@ def _narrowing(body: str) -> Directive | None:
         return None
     rest = body[narrow.end() :]
     if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
-        cut = re.search(r"\bbut\b|,|\binstead\b", rest)
+        cut = re.search(r"\bbut\b|,|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
         if cut:
             olds = mentions(rest[: cut.start()])
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
@@ -461,6 +474,7 @@ def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
 
 
 def _cancel(low: str) -> Directive:
+    low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
     family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
     places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
     item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
@@ -483,7 +497,7 @@ def _cancel(low: str) -> Directive:
         first=bool(cues.FIRST.search(low)),
         family=family,
         place_kinds=places,
-        item=int(item[1]) if item else cues.ORDINALS[ordinal[1]] if ordinal else None,
+        item=int(item[1]) if item else cues.ORDINALS[ordinal[1] or ordinal[2]] if ordinal else None,
         part=part[1] if part else "",
         items=numbers,
     )

@@ -144,6 +144,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
+        if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
+            out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
+            continue
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
@@ -200,6 +203,12 @@ _ONLY_IDS_REST = re.compile(
     rf"(?:\d+|(?:{NUMBER_WORD})\b)"
     r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
     re.IGNORECASE,
+)
+
+
+#: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
+_NOT_IDS_LEAD = re.compile(
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*not\s+(?:the\s+)?[a-z]+\s*#?\d+[\s,]*$"
 )
 
 
