@@ -140,6 +140,23 @@ def apply_directive(
         k = orders[-1]
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
         return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
+    if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
+        orders = [k for k in rules if _orders_only(slots[k].text)]
+        picked = orders[-2:] if re.search(r"\bboth\b", d.body) else orders
+        if not picked:
+            return None
+        for k in picked:
+            slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        gone = tuple(slots[k].statement for k in picked)
+        return Correction(s, "reverse", gone, "precedences turned around")
+    if d.kind == "reverse" and d.new:  # "the task 3 / task 4 order is backwards"
+        named = {(False, i) for m in d.new for i in m.ids}
+        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        if not holding:
+            return None
+        k = holding[-1]
+        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
         orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
@@ -161,6 +178,8 @@ def apply_directive(
         slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
+    named |= {(m.kind == "robot", i) for m in d.about for i in m.ids}  # "the ban on robot 3 ..."
+    edited: list[Statement] = []  # with ``every``: each statement that holds the old ids
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
         new = None
@@ -178,6 +197,8 @@ def apply_directive(
                 new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
+                if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
+                    new = _with_relation(new, d)
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
             else:  # "sorry, except robot 3" in place of the exception, where it has one
@@ -193,7 +214,11 @@ def apply_directive(
             skipped.append(Skipped(old.statement, Reason.CANCELLED))
             return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
-        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+        if not (d.every and d.kind == "replace"):
+            return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+        edited.insert(0, old.statement)
+    if edited:
+        return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
 
 
@@ -250,6 +275,24 @@ def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correcti
     old = slots[naming[-1]]  # the rule restated whole in the place of the one naming the old ids
     slots[naming[-1]] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
     return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+
+
+#: The order word right before a task's mention ("after task 4"), and which side it names.
+_ORDER_WORD = re.compile(r"\b(before|after|prior to|ahead of|following)(\s+)$", re.I)
+_SIDE = {"before": "before", "prior to": "before", "ahead of": "before"}
+
+
+def _with_relation(text: str, d: Directive) -> str:
+    """``text`` with the order word before the new ids of ``d`` made ``d.relation`` ("after
+    task 4" as "before task 4"), where an order word of the other side stands there."""
+    ids = {i for m in d.new for i in m.ids}
+    spots = [m for m in mentions(text) if m.kind == "task" and ids <= set(m.ids)]
+    if not spots:
+        return text
+    word = _ORDER_WORD.search(text, 0, spots[-1].start)
+    if word is None or _SIDE.get(word[1].lower(), "after") == d.relation:
+        return text
+    return text[: word.start(1)] + d.relation + text[word.end(1) :]
 
 
 def _replace_bare(text: str, d: Directive) -> str | None:

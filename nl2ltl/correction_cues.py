@@ -15,6 +15,7 @@ __all__ = [
     "ABOUT_RULE",
     "ALL",
     "ALSO",
+    "ARROW",
     "BAN",
     "BARE",
     "BARE_EXEMPT",
@@ -27,6 +28,7 @@ __all__ = [
     "COUNTED",
     "COUNTS",
     "DESCRIPTION",
+    "EVERYWHERE",
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
@@ -52,6 +54,7 @@ __all__ = [
     "PLACE_WORD",
     "RELATION",
     "REVERSE",
+    "RULE_ABOUT",
     "RULE_REF",
     "RULE_VERB",
     "SAID_MEANT",
@@ -317,6 +320,21 @@ MEANT_FOR = re.compile(
     r"^(?:(?:ignore|scratch|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
+)
+
+#: "in both", "everywhere": a replace in every rule that names the old ids.
+EVERYWHERE = re.compile(
+    r"\s+(?:in|for|on|across)\s+(?:both|all|every|each)(?:\s+(?:of them|of the rules|rules?"
+    r"|ones?|places?))?\b|\s+everywhere\b|\s+throughout\b"
+)
+
+#: "robot 4 -> robot 7": old ids, then new ones.
+ARROW = re.compile(r"^(?P<old>.+?)\s*(?:->|\u2192|=>)\s*(?P<new>.+?)[\s.!]*$")
+
+#: "the ban on robot 3 (should be on depot 2)": the words that name a rule by its ids.
+RULE_ABOUT = re.compile(
+    r"^\s*(?:the|that|my)\s+(?:ban|rule|restriction|order(?:ing)?|one|instruction)\s+"
+    r"(?:on|for|about|of|regarding)\s+"
 )
 
 #: "Robot 10, same rule as robot 11": more ids for the rule that names the others.

@@ -157,7 +157,13 @@ def _parse_directive(text: str) -> Directive | None:
     ):
         family = "sequential" if cues.ORDERING.search(low) else ""
         first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
-        return Directive("reverse", body=low, family=family, first=first)  # "reverse the chain"
+        every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
+        return Directive("reverse", body=low, family=family, first=first, every=every)
+    named = mentions(low) if digits and cues.REVERSE.search(low) else ()
+    if named and all(m.kind == "task" for m in named):  # "the task 3 / task 4 order is backwards"
+        rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", _mentions_out(low)))
+        if not cues.FILLER.sub("", rest).strip():
+            return Directive("reverse", body=low, new=named, family="sequential")
     meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
     if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
         news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
@@ -165,18 +171,30 @@ def _parse_directive(text: str) -> Directive | None:
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return _cancel(low)
-    change = cues.CHANGE.match(low) or cues.SHOULD_BE.match(low) or cues.SAID_MEANT.match(low)
-    change = change or cues.WAS_WRONG.match(low)
+    everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
+    said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
+    change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
+    change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
+        about = _about(change["old"], change["new"])
+        if about is not None:  # "the ban on robot 3 should be on depot 2 instead"
+            return Directive("replace", body=said, new=_shifted(news, change.start("new")),
+                             about=about)  # fmt: skip
+        tasks = all(m.kind == "task" for m in (*olds, *news))  # "task 3 -> task 5": an order
+        arrow = change.re is cues.ARROW
         numbers = [re.fullmatch(r"#?(\d{1,3})", change[g].strip(" .!")) for g in ("old", "new")]
-        if not olds and not news and all(numbers):  # "i typed 6, meant 16": bare numbers
+        if arrow and tasks:
+            olds = news = ()
+        elif not olds and not news and all(numbers) and not arrow:  # "i typed 6, meant 16"
             gone, fresh = (Mention(BARE_KIND, (int(n[1]),), 0, 0) for n in numbers if n)
             return Directive("replace", body=low, new=(fresh,), old=(gone,))
         if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
             at = change.start("new")
-            return Directive("replace", body=low, new=_shifted(news, at),
-                             old=_shifted(olds, change.start("old")))  # fmt: skip
+            olds = _shifted(olds, change.start("old"))
+            return Directive(
+                "replace", body=said, new=_shifted(news, at), old=olds, every=bool(everywhere)
+            )
     strong = cues.STRONG.match(low)
     cue = strong or cues.WEAK.match(low)
     same = cues.SAME_AS.match(low)
@@ -272,7 +290,9 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
     relation = cues.RELATION.match(body)
     if relation and _only_ids(body[relation.end() :]):
-        return Directive("replace", body=body, new=found)  # "no wait, after task 2"
+        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", body)
+        side = word[1] if word else ""  # "sorry, before task 4": the order word too
+        return Directive("replace", body=body, new=found, relation=side)  # "no wait, after task 2"
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
@@ -309,6 +329,30 @@ def _bare(body: str) -> Directive | None:
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
     stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
     return Directive("replace", body=body, new=fresh, old=stale)
+
+
+#: The words around the tasks of a reversal that names them ("the task 3 / task 4 ordering is
+#: the wrong way round").
+_REVERSE_WORDS = re.compile(
+    r"\b(?:the|ordering|order|precedence|sequence|rule|one|is|are|was|were|between|of|for|with"
+    r"|in|round|around|got|have|i|had|it|that|those)\b|/"
+)
+
+
+def _about(old: str, new: str) -> tuple[Mention, ...] | None:
+    """The ids that name the rule in "the ban on robot 3 should be on depot 2", where the new
+    ids are of another kind (a place for a robot's rule); None for anything else."""
+    head = cues.RULE_ABOUT.match(old)
+    if head is None:
+        return None
+    named, news = mentions(old[head.end() :]), mentions(new)
+    if not named or not news or not _only_ids(old[head.end() :]):
+        return None
+    if not _only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
+        return None
+    if {m.kind == "robot" for m in named} & {m.kind == "robot" for m in news}:
+        return None
+    return named
 
 
 #: "no" before a withdrawal ("actually no, forget it").
@@ -428,8 +472,8 @@ def _x_not_y(body: str) -> Directive | None:
     bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
     news = mentions(body[: bare.start()]) if bare else ()
     if bare and len(news) == 1 and _only_ids(body[: bare.start()]):  # "robot 11, not 10"
-        olds = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
-        return Directive("replace", body=body, new=news, old=olds)
+        stale = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
+        return Directive("replace", body=body, new=news, old=stale)
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])

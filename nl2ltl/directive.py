@@ -30,7 +30,9 @@ class Directive:
         new: the mentions that come in (``replace``, ``widen``) or go out (``narrow``) of the
             target.
         old: the mentions they replace, when the statement says ("..., not depot 2").
-        every: a cancel of every matching statement ("everything about robot 4").
+        every: a cancel of every matching statement ("everything about robot 4"), a replace
+            in each statement that holds the old ids ("... in both"), a reverse of the last two
+            statements of precedences ("both") or of all of them ("all").
         first: a cancel of the first matching statement ("the first rule").
         family: the kind of rule a cancel names: ``"safety"``, ``"sequential"`` or ``""``.
         place_kinds: the kinds of place a cancel names without ids ("the depot ban").
@@ -51,6 +53,10 @@ class Directive:
             ("swap the second pair"), -1 for the last.
         put: for a reverse, ``"first"`` or ``"last"``: the tasks of ``new`` go there in the
             target's precedences ("no - task 2 comes first").
+        about: for a replace, ids of another kind that name its target ("the ban on robot 3
+            should be on depot 2": robot 3).
+        relation: for a replace that opens with ``"before"`` or ``"after"`` ("sorry, before task
+            4"): the order word the new ids take in the target.
         exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in
             place of the target's exception where it has one ("every robot except robot 4").
     """
@@ -72,3 +78,5 @@ class Directive:
     exception: bool = False
     pair: int | None = None
     put: str = ""
+    about: tuple[Mention, ...] = ()
+    relation: str = ""
