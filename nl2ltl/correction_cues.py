@@ -77,7 +77,7 @@ __all__ = [
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
-    r"|(?:oh|oops|whoops|hmm+|ah|er+m*|um+|wait|hang on|hold on|and|but|ok|okay|also"
+    r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
@@ -92,7 +92,7 @@ STRONG = re.compile(
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?|change of plans?|let me rephrase(?: that)?|to rephrase|rephrasing"
+    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?|let me rephrase(?: that)?|to rephrase|rephrasing"
     r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 
@@ -105,7 +105,7 @@ WEAK = re.compile(
 )
 
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
+    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
     r" about|take (?:that|it|this)"
     r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
@@ -194,13 +194,14 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
+    r"^(?:but\s+)?(?:not|except(?: for)?|other than|apart from|aside from|without|minus|excluding"
+    r"|leave out|leave|drop|remove"
     r"|take out|take|exclude|strike)\b"
 )
 
 #: A withdrawal of a correction, not of a rule ("forget the change", "undo that").
 UNDO = re.compile(
-    r"^(?:(?:please\s+)?(?:forget|scratch|ignore|undo|disregard|cancel|revert|drop|never ?mind"
+    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop|never ?mind"
     r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
     r"|undo (?:that|it|the last one)|revert (?:that|it)|go back to (?:the original|what i had"
     r"|what i said|the first version))[\s.!]*$"
@@ -227,7 +228,7 @@ EXEMPT = re.compile(
     r"|not affected|not part of (?:that|this|it))\b"
     r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
-    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
 )
@@ -253,7 +254,7 @@ NARROW_TAIL = re.compile(
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
-    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)(?: one| rule| part)?"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
 
@@ -286,8 +287,8 @@ ITEMS = re.compile(
 
 #: "the last two rules", "the first 2 ones": that many rule statements from one end.
 COUNTED = re.compile(
-    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4) (?:rules|ones|items|bans"
-    r"|instructions|notes|lines|orderings)\b"
+    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4)(?: (?:rules|ones|items|bans"
+    r"|instructions|notes|lines|orderings)\b|(?=[\s.!]*$))"
 )
 
 COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
@@ -317,7 +318,7 @@ DESCRIPTION = re.compile(
 #: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
 #: stated was for.
 MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
+    r"^(?:(?:ignore|scratch|scrap|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
 )
@@ -353,7 +354,8 @@ SHOULD_BE = re.compile(
 #: robot 5", "in the second rule, ..."): its number, or -1 for the last.
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
-    r"|fourth|fifth|last|previous)\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|(?=[\s.!]*$))"
     r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
@@ -376,7 +378,7 @@ BARE = re.compile(
 
 #: "never mind, depot 2": not a withdrawal but the ids meant.
 NEVER_MIND_IDS = re.compile(
-    r"^(?:never ?mind|nvm|no wait|(?:scratch|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
+    r"^(?:never ?mind|nvm|no wait|(?:scratch|scrap|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
 )
 
 #: The words of a widening that also state an order of tasks ("the same goes for task 6").

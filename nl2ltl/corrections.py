@@ -385,7 +385,7 @@ def _undo(low: str) -> Directive | None:
 
 #: The words before "depot 3 was right" that withdraw the correction it restores.
 _UNDO_LEAD = re.compile(
-    r"no+|nope|never ?mind|nvm|(?:scratch|forget|ignore|disregard) (?:that|it)|my mistake|oops"
+    r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake|oops"
 )
 
 

@@ -177,7 +177,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 history.append((*before, done))
             if done is not None:
                 corrections.append(done)
-            elif directive.kind == "restate" and s.reason is None:
+            elif (directive.kind == "restate" or directive.put) and s.reason is None:
                 slots.append(Slot(s, body, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))

@@ -107,7 +107,7 @@ CORRECTION_START = re.compile(
     r"(?:no\b(?!\s+(?:robots?|bots?|units?|one|entry|access|go|longer|need)\b)|nope\b|correction\b"
     r"|actually\b|i mean\b|i meant\b|make (?:that|it)\b|change (?:that|it) to\b"
     r"|that should (?:be|read|say)\b|should (?:be|have been|read)\b|rather\b|or rather\b"
-    r"|scratch\b|strike\b|forget\b|disregard\b|ignore\b|never ?mind\b|cancel\b|delete\b"
+    r"|scratch\b|scrap\b|strike\b|forget\b|disregard\b|ignore\b|never ?mind\b|cancel\b|delete\b"
     r"|remove\b|drop\b|undo\b|retract\b|withdraw\b|take (?:that|it) back\b|i take\b"
     r"|i had\b|(?:it'?s|its|that'?s) (?:the )?(?:other way|opposite|reverse)"
     r"|(?:the )?other way (?:round|around)|swap\b|flip\b|reverse\b)"

@@ -82,8 +82,10 @@ _SOFT_CUT = re.compile(
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
+    r"|,?\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?|tasks?|jobs?"
+    r"|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|correction\b|(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
+    r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
@@ -167,11 +169,11 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
 
 #: A withdrawal of no more than "that" ("ignore that one"), after a correction: its own words.
 _BARE_CANCEL = re.compile(
-    r"(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?[\s.!]*$"
+    r"(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?[\s.!]*$"
 )
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
-    r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"
+    r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|scrap|forget|ignore|disregard"
     r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
     r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
     r"|my last message|what i said))?"
