@@ -88,6 +88,8 @@ def apply_directive(
     """Apply a directive to the rule statements before it (in place); None if it finds none."""
     if not slots:
         return None
+    if d.kind == "cancel" and d.part.startswith("only "):
+        return _keep_only(d, s, slots, skipped)
     if d.kind == "cancel":
         targets = _cancel_targets(d, slots)
         if not targets:
@@ -172,6 +174,8 @@ def apply_directive(
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        if d.about and not sharing:
+            return None  # "wait, <a rule>" sharing no id: a rule of its own
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
         k = aimed if aimed is not None else k
         old = slots[k]
@@ -247,6 +251,32 @@ def reorder_clauses(
             c = {**c, "predecessor_task_id": b, "successor_task_id": a}
         out.append(c)
     return out
+
+
+def _keep_only(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
+) -> Correction | None:
+    """ "Just the first one": of the latest statement that joins rules, that rule alone; else of
+    the rule statements, the first (or last) alone."""
+    rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+    if not rules:
+        return None
+    last = rules[-1]
+    spans = rule_spans(last.text)
+    if len(spans) > 1:
+        a, b = spans[0] if d.part == "only first" else spans[-1]
+        kept = last.text[a:b].strip(" ,.")
+        kept = kept[0].upper() + kept[1:] + "."
+        slots[slots.index(last)] = replace(last, text=kept, changed_by=(*last.changed_by, s))
+        return Correction(s, "narrow", (last.statement,), f"now reads: {kept}")
+    keep = rules[0] if d.part == "only first" else rules[-1]
+    gone = [t for t in rules if t is not keep]
+    if not gone:
+        return None
+    for t in gone:
+        slots.remove(t)
+        skipped.append(Skipped(t.statement, Reason.CANCELLED))
+    return Correction(s, "cancel", tuple(t.statement for t in gone), "withdrawn")
 
 
 def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correction | None:

@@ -78,6 +78,7 @@ __all__ = [
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
     r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
+    r"|i think|i guess|i believe"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
@@ -92,13 +93,17 @@ STRONG = re.compile(
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?|let me rephrase(?: that)?|to rephrase|rephrasing"
+    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?"
+    r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
+    r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
+    r"|let me rephrase(?: that)?|to rephrase|rephrasing"
     r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|update|auto-?correct(?:ed)?"
+    r"(?:actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
+    r"|i misspoke|i mistyped|i misspelled|auto-?correct(?:ed)?"
     r"|wrong (?:robot"
     r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
@@ -119,7 +124,8 @@ CANCEL_WEAK = re.compile(
 )
 
 CANCEL_PASSIVE = re.compile(
-    r"\b(?:that|this|it|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
+    r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
+    r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
@@ -129,7 +135,7 @@ CANCEL_PASSIVE = re.compile(
 
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 WIDEN = re.compile(
-    r"\b(?:too|as well|also|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
+    r"\b(?:too|as well|also|plus|add|added|include|included|likewise|ditto|same (?:rule|here|again)"
     r"|(?:the )?same (?:goes |applies )?for"
     r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
     r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
@@ -137,8 +143,8 @@ WIDEN = re.compile(
 )
 
 WIDEN_WORDS = re.compile(
-    r"\b(?:too|as well|add|added|include|included|to (?:that|it|the list"
-    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
+    r"\b(?:too|as well|add|added|include|included|(?:to|in) (?:that|it|the list|this"
+    r"|them)|plus|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
     r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
 )
 
@@ -162,7 +168,7 @@ PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|orde
 
 #: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
 CHANGE = re.compile(
-    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
+    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into|by)"
     r"\s+(?P<new>.+?)[\s.!]*$"
 )
 
@@ -201,7 +207,8 @@ NARROW = re.compile(
 
 #: A withdrawal of a correction, not of a rule ("forget the change", "undo that").
 UNDO = re.compile(
-    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop|never ?mind"
+    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop"
+    r"|never ?mind"
     r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
     r"|undo (?:that|it|the last one)|revert (?:that|it)|go back to (?:the original|what i had"
     r"|what i said|the first version))[\s.!]*$"
@@ -219,24 +226,26 @@ EXCEPT_LEAD = re.compile(r"^(?:but\s+)?(?:except(?:\s+for)?|other than|apart fro
 #: "Correction on the first rule: add robot 8": which rule, before what the correction says.
 ABOUT_RULE = re.compile(
     r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
-    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
+    r"\s+(?:rule|one|item|line|note|message|instruction|sentence|ban|order)\s*[:,-]?\s*)?"
 )
 
 #: "Robot 5 is exempt": the ids leave the rule they were named in.
 EXEMPT = re.compile(
-    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
-    r"|not affected|not part of (?:that|this|it))\b"
-    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted)"
+    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|excused|spared|an exception|exceptions"
+    r"|not included|left out|not affected|not part of (?:that|this|it))\b"
+    r"|\b(?:is|are)\s+(?:actually\s+|also\s+)?(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
+    r"|\b(?:can|may)\s+(?:go|enter|use|visit|access)\s+(?:there|it|in there|that (?:one|depot"
+    r"|place|task))(?=[\s,.!]*(?:though|tho|actually|after all|$))"
 )
 
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
-    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
 )
 
 #: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
@@ -252,7 +261,7 @@ NARROW_TAIL = re.compile(
     r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|chain"
     r"|sequence|order(?:ing)?|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
-    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|\b(?:out|off|though|tho|either|after all|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
@@ -302,7 +311,8 @@ ORDINAL = re.compile(
 
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
-    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
+    r"|i guess|i believe"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
     r"|[\s,.;:!?()'\"-]"
 )
@@ -378,7 +388,8 @@ BARE = re.compile(
 
 #: "never mind, depot 2": not a withdrawal but the ids meant.
 NEVER_MIND_IDS = re.compile(
-    r"^(?:never ?mind|nvm|no wait|(?:scratch|scrap|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
+    r"^(?:never ?mind|nvm|no wait|(?:scratch|scrap|forget|ignore|strike) that)\s*[,;:-]+\s*"
+    r"(?P<rest>.+)$"
 )
 
 #: The words of a widening that also state an order of tasks ("the same goes for task 6").
@@ -388,7 +399,10 @@ SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
 TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologies|typo)[\s.!]*$")
 
 #: "actually" after ids ("only task 3, actually"): a correction word as if written first.
-TRAILING_WEAK = re.compile(r"[\s,;-]*(?:actually|i mean|i meant)[\s.!]*$")
+TRAILING_WEAK = re.compile(
+    r"[\s,;-]*(?:actually|i mean|i meant|rather|(?:is|was) (?:the (?:right |correct )?one"
+    r"|what i meant|the one i meant)|i meant)[\s.!]*$"
+)
 
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
 SAID_MEANT = re.compile(
@@ -399,7 +413,8 @@ SAID_MEANT = re.compile(
 #: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
 WAS_WRONG = re.compile(
     r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
-    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was)\s+)?(?P<new>.+?)[\s.!]*$"
+    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was|for)\s+)?"
+    r"(?P<new>.+?)[\s.!]*$"
 )
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.

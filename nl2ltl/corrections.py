@@ -119,6 +119,8 @@ def _parse_directive(text: str) -> Directive | None:
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
     if star and mentions(low) and _only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
+    if star and not mentions(low):
+        return _bare(low[star.end() :])  # "*2"
     undone = _undo(low)
     if undone is not None:
         return undone
@@ -168,6 +170,9 @@ def _parse_directive(text: str) -> Directive | None:
     if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
         news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
         return Directive("replace", body=low, new=news)
+    keep = _KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
+    if keep:  # "actually just the first one": the others go
+        return Directive("cancel", body=low, part=f"only {keep[1]}")
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return _cancel(low)
@@ -224,8 +229,12 @@ def _parse_directive(text: str) -> Directive | None:
                 " .", "."
             )  # "robot 4 should avoid depot 2 instead"
             return Directive("restate", body=body, new=mentions(low))
-        if plain is None and apology and not mentions(low):
-            plain = _bare(low)  # "oops, 2 not 3"
+        if (
+            plain is None
+            and not mentions(low)
+            and (apology or cues.SELF_INTERRUPT.search(lead_words))
+        ):
+            plain = _bare(low)  # "oops, 2 not 3", "er, 2"
         if plain is None:
             plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
         interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and _only_ids(low)
@@ -234,6 +243,10 @@ def _parse_directive(text: str) -> Directive | None:
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not cues.ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
+        halt = plain is None and cues.SELF_INTERRUPT.search(lead_words) and RULE_WORD.search(low)
+        if halt and mentions(low) and not cues.ALSO.search(low) and not _only_ids(low):
+            found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with
+            return Directive("restate", body=low, new=found, about=found)
         return plain
     body = low[cue.end() :].strip()
     body = body[cues.ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
@@ -355,6 +368,13 @@ def _about(old: str, new: str) -> tuple[Mention, ...] | None:
     return named
 
 
+#: "just the first one", "only the last rule": the rule kept, the others withdrawn.
+_KEEP_ONLY = re.compile(
+    r"^(?:just|only|keep only|keep just)\s+the\s+(first|last)(?:\s+(?:one|rule|part|bit|ban"
+    r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
+)
+
+
 #: "no" before a withdrawal ("actually no, forget it").
 _NO = re.compile(r"no+\b[\s,.!-]*")
 
@@ -385,7 +405,8 @@ def _undo(low: str) -> Directive | None:
 
 #: The words before "depot 3 was right" that withdraw the correction it restores.
 _UNDO_LEAD = re.compile(
-    r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake|oops"
+    r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake"
+    r"|oops"
 )
 
 
@@ -445,7 +466,8 @@ def _instead(body: str) -> Directive | None:
         news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
         if news and olds:
             return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
-    if cues.INSTEAD.search(body) and mentions(body) and _only_ids(cues.INSTEAD.sub(" ", body)):
+    said = re.sub(r"^(?:use|take|go with|pick|say|read)\s+", "", body)  # "use depot 2 instead"
+    if cues.INSTEAD.search(said) and mentions(said) and _only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None
 

@@ -54,7 +54,8 @@ class Directive:
         put: for a reverse, ``"first"`` or ``"last"``: the tasks of ``new`` go there in the
             target's precedences ("no - task 2 comes first").
         about: for a replace, ids of another kind that name its target ("the ban on robot 3
-            should be on depot 2": robot 3).
+            should be on depot 2": robot 3); for a restate, the ids the target must share with
+            it ("wait, task 4 before task 10"), else the rule is one of its own.
         relation: for a replace that opens with ``"before"`` or ``"after"`` ("sorry, before task
             4"): the order word the new ids take in the target.
         exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in

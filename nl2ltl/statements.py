@@ -82,10 +82,11 @@ _SOFT_CUT = re.compile(
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
-    r"|,?\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?|tasks?|jobs?"
-    r"|depots?|nodes?)\s*#?\d)"
+    r"|,?\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?|tasks?"
+    r"|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
+    r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
+    r" (?:that|this)\b))",
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
@@ -169,7 +170,8 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
 
 #: A withdrawal of no more than "that" ("ignore that one"), after a correction: its own words.
 _BARE_CANCEL = re.compile(
-    r"(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?[\s.!]*$"
+    r"(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?"
+    r"[\s.!]*$"
 )
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
