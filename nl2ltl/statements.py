@@ -82,8 +82,8 @@ _SOFT_CUT = re.compile(
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
-    r"|,?\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?|tasks?"
-    r"|jobs?|depots?|nodes?)\s*#?\d)"
+    r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?"
+    r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
     r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
     r" (?:that|this)\b))",
