@@ -121,7 +121,17 @@ def apply_directive(
                 old = slots[k]
                 slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
                 return Correction(s, "swap", (old.statement,), f"now reads: {new}")
-        return None
+        picked = []  # "swap robots 2 and 9" of two statements: the latest holding each
+        for kin in ({(m.kind == "robot", i)} for m in d.new for i in m.ids):
+            picked += [next((k for k in reversed(rules) if kin <= _ids_of(slots[k].text)), -1)]
+        if len(picked) != 2 or -1 in picked or picked[0] == picked[1]:
+            return None
+        for k in picked:
+            old = slots[k]
+            new = swap_ids(digits_for_number_words(old.text), d, both=False) or old.text
+            slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        gone = tuple(slots[k].statement for k in sorted(picked))
+        return Correction(s, "swap", gone, "ids exchanged")
     if d.kind == "reverse" and d.put:  # "task 2 comes first": the latest order that names it
         tasks = tuple(i for m in d.new for i in m.ids)
         named = {(False, i) for i in tasks}
@@ -333,6 +343,7 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     gone = {i for m in d.old for i in m.ids}
     coming = {i for m in d.new for i in m.ids}
     sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
+    sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
     spots = [m for m in found if gone & set(m.ids)] if gone else sharing[-1:] or found[-1:]
     if not spots:
         return None

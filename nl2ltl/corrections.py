@@ -104,13 +104,17 @@ def parse_directive(text: str) -> Directive | None:
     ref = cues.RULE_REF.search(low)
     if ref is None:
         return found
-    aimed = _parse_directive(low[: ref.start()] + " " + low[ref.end() :])
+    aimed = _parse_directive(_spaced(low[: ref.start()] + " " + low[ref.end() :]))
     if aimed is None:  # "make the second one robot 2": as "make that robot 2"
-        aimed = _parse_directive(low[: ref.start()] + " that " + low[ref.end() :])
+        aimed = _parse_directive(_spaced(low[: ref.start()] + " that " + low[ref.end() :]))
     if aimed is None or aimed.kind in ("cancel", "reverse"):
         return found
     target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
+
+
+def _spaced(text: str) -> str:
+    return re.sub(r"\s+", " ", text).strip()
 
 
 def _parse_directive(text: str) -> Directive | None:

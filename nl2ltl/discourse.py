@@ -178,7 +178,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             if done is not None:
                 corrections.append(done)
             elif (directive.kind == "restate" or directive.put) and s.reason is None:
-                slots.append(Slot(s, body, item=own))  # "Correction: ..." with nothing before
+                kept = directive.body if directive.kind == "restate" and directive.old else body
+                slots.append(Slot(s, kept, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is Reason.PERMISSION:  # it may lift a ban stated before it

@@ -76,15 +76,17 @@ def parse_reorder(low: str) -> Directive | None:
     return None
 
 
-def swap_ids(text: str, d: Directive) -> str | None:
+def swap_ids(text: str, d: Directive, *, both: bool = True) -> str | None:
     """``text`` with the two ids of a swap exchanged (its two mentions of the kind it names,
-    each of one id), or None where it does not hold them."""
+    each of one id), or None where it does not hold them (with ``both`` false, where it holds
+    neither: the other is in another statement)."""
     found = mentions(text)
     if d.new:
         a, b = (i for m in d.new for i in m.ids)
         robots = d.new[0].kind == "robot"
         spots = [m for m in found if (m.kind == "robot") == robots and {a, b} & set(m.ids)]
-        if {i for m in spots for i in m.ids} & {a, b} != {a, b}:
+        held = {i for m in spots for i in m.ids} & {a, b}
+        if held != {a, b} and (both or not held):
             return None
         edits = []
         for m in spots:

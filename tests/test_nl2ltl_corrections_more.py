@@ -1,0 +1,363 @@
+"""Self-corrections and withdrawals inside one message: several corrections in one statement,
+corrections of an exception, of an order or of a correction, reorderings, misspelt correction
+words and more ways of saying them. Each test states the reading the operator meant."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl import Environment, get_translator, read_message
+from nl2ltl.correction_lists import parse_directives
+from nl2ltl.correction_spelling import fix_correction_spelling
+from nl2ltl.corrections import parse_directive
+
+E = Environment(num_agents=12, num_tasks=30, num_depots=4)
+
+
+def _short(clause: dict) -> str:
+    if clause["type"] == "safety":
+        node = clause["node_id"]
+        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
+        return f"r{clause['agent_id']}!{place}"
+    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+
+
+def _reading(text: str):
+    return read_message(text, E, translator=get_translator("default"))
+
+
+def _read(text: str) -> str:
+    """The clauses of ``text``, in a set's order (the order of clauses is not the point here)."""
+    return " ".join(sorted(_short(c) for c in _reading(text).clauses))
+
+
+def _every_statement_once(text: str) -> None:
+    reading = _reading(text)
+    placed = list(dict.fromkeys(s.number for s in reading.sources))
+    placed += [k.statement.number for k in reading.skipped]
+    placed += [c.statement.number for c in reading.corrections]
+    placed += [e.statement.number for e in reading.errors]
+    assert sorted(placed) == [s.number for s in reading.statements], text
+
+
+def _want(*clauses: str) -> str:
+    return " ".join(sorted(clauses))
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # one statement that makes two corrections: each applies, a withdrawal last
+        ("Robots 3 and 4 must avoid depot 2. Drop robot 3, add robot 8.", _want("r4!d2", "r8!d2")),
+        (
+            "Robots 3 and 4 must avoid depot 2. Remove robot 4 and add robot 1.",
+            _want("r1!d2", "r3!d2"),
+        ),
+        (
+            "Robot 0 must avoid task 1. Robot 5 must avoid task 2. "
+            "Forget the first rule and make the second one robot 6.",
+            _want("r6!t2"),
+        ),
+        (
+            "Robot 1 must avoid depot 2. Robot 1 must also avoid depot 3. "
+            "Delete the second rule and add robot 4 to the first.",
+            _want("r1!d2", "r4!d2"),
+        ),
+        # "same for" widens the rule before it, so a later withdrawal of one robot leaves the other
+        ("Robot 6 must avoid task 9. Same for robot 7. Scratch robot 6.", _want("r7!t9")),
+    ],
+)
+def test_a_statement_of_several_corrections_applies_each(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_several_corrections_of_one_statement_are_one_entry_in_order():
+    """ "Remove robot 1, add robot 3" is read as a narrow and a widen, in that order, and
+    reported as one correction of the statement."""
+    assert [d.kind for d in parse_directives("Remove robot 1, add robot 3.")] == ["narrow", "widen"]
+    reading = _reading("Robots 1 and 2 must avoid depot 0. Remove robot 1, add robot 3.")
+    assert [c.action for c in reading.corrections] == ["narrow+widen"]
+
+
+def test_a_rule_with_a_comma_is_not_read_as_several_corrections():
+    assert parse_directives("Robot 5 must avoid depot 2, and robot 6 must avoid depot 3.") == ()
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    form=st.sampled_from(["Remove robot {a}, add robot {c}.", "Drop robot {a} and add robot {c}."]),
+)
+def test_remove_one_robot_and_add_another(robots, depot, form):
+    a, b, c = robots
+    text = f"Robots {a} and {b} must never enter depot {depot}. " + form.format(a=a, c=c)
+    assert _read(text) == _want(f"r{b}!d{depot}", f"r{c}!d{depot}")
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a correction of an exception puts the new ids in its place
+        (
+            "Every robot except robot 2 must avoid depot 1. Sorry, except robot 9.",
+            _want(*(f"r{r}!d1" for r in range(12) if r != 9)),
+        ),
+        (
+            "Robots 2 to 6 must avoid task 0, except robot 5. Correction: except robot 3.",
+            _want("r2!t0", "r4!t0", "r5!t0", "r6!t0"),
+        ),
+        # without a correction word, "except" takes more ids out
+        (
+            "Robots 2 to 6 must avoid task 0, except robot 5. Except robot 3 too.",
+            _want("r2!t0", "r4!t0", "r6!t0"),
+        ),
+        # a range of bare numbers replaces the list it overlaps
+        (
+            "Robots 1 through 6 must avoid depot 3. Sorry, 1 through 4.",
+            _want(*(f"r{r}!d3" for r in range(1, 5))),
+        ),
+        ("Robot 7 must avoid task 20. sry, task 21 not 20", _want("r7!t21")),
+        ("Robot 10 must never enter depot 2. Whoops, robot 11, not 10.", _want("r11!d2")),
+        ("Robot 2 must avoid task 6. I typed 6, meant 16.", _want("r2!t16")),
+    ],
+)
+def test_corrections_of_exceptions_ranges_and_bare_numbers(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 5 must avoid depot 1. Make that depot 2. Forget the change.", _want("r5!d1")),
+        ("Robot 5 must avoid depot 1. Make that depot 2. No, depot 1 was right.", _want("r5!d1")),
+        ("Robot 5 must avoid depot 1. Make that depot 2. Undo that.", _want("r5!d1")),
+        # with nothing to undo it changes nothing
+        ("Robot 5 must avoid depot 1. Forget the change.", _want("r5!d1")),
+    ],
+)
+def test_a_correction_can_itself_be_undone(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+)
+def test_undoing_a_replace_restores_the_rule_as_first_written(robot, depots):
+    x, y = depots
+    first = f"Robot {robot} must avoid depot {x}."
+    assert _read(f"{first} Make that depot {y}. Forget the change.") == _read(first)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Task 9 before task 3. No - task 3 comes first.", _want("3<9")),
+        ("Task 9 before task 3. Task 9 should go last.", _want("3<9")),
+        ("Task 5 must happen before task 2. Eh, actually task 2 first.", _want("2<5")),
+        ("Task 1 before task 2, task 5 before task 6. Swap the second pair.", _want("1<2", "6<5")),
+        (
+            "Task 1 before task 2, task 5 before task 6. The last pair is backwards.",
+            _want("1<2", "6<5"),
+        ),
+        (
+            "Task 1 before task 2. Task 3 before task 4. Both are the wrong way round.",
+            _want("2<1", "4<3"),
+        ),
+        (
+            "Task 3 before task 4. Robot 1 must avoid depot 0. "
+            "The task 3 / task 4 ordering is backwards.",
+            _want("4<3", "r1!d0"),
+        ),
+        ("Task 8 must come after task 4. Sorry, before task 4.", _want("8<4")),
+        (
+            "Robot 2 must stay out of depot 1 and robot 3 must stay out of depot 2. "
+            "Swap the depots.",
+            _want("r2!d2", "r3!d1"),
+        ),
+        (
+            "Robot 2 must avoid task 4. Robot 9 must avoid task 5. Swap robots 2 and 9.",
+            _want("r9!t4", "r2!t5"),
+        ),
+        # a task said to come first that no rule names is a statement of its own
+        ("Task 4 first.", ""),
+    ],
+)
+def test_reorderings_move_ids_within_the_rule(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@settings(max_examples=20, deadline=None)
+@given(tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True))
+def test_a_task_put_first_is_the_predecessor_whichever_way_it_was_written(tasks):
+    a, b = tasks
+    for rule in (
+        f"Task {a} before task {b}.",
+        f"Task {b} after task {a}.",
+        f"Task {b} before task {a}.",
+    ):
+        assert _read(f"{rule} No, task {a} comes first.") == f"{a}<{b}"
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 3 must avoid depot 2. acutally make that depot 1.", _want("r3!d1")),
+        ("Robot 3 must avoid depot 2. Scrach that.", ""),
+        ("Robot 3 must avoid depot 2. Disregrad that.", ""),
+        ("Robot eleven has to avoid depot two. Never mind, it's robot ten.", _want("r10!d2")),
+        (
+            "Robot 7 can't use depot 1. Oh wait, disregard, that was meant for robot 8.",
+            _want("r8!d1"),
+        ),
+        ("Task 1 must be done before tasks 2 and 3. Only task 3, actually.", _want("1<3")),
+        (
+            "Robots 2 and 7 should never go into task 11. Make that task 12 for both.",
+            _want("r2!t12", "r7!t12"),
+        ),
+        ("Robot 9 must stay out of task 12. Hold on, that's task 13.", _want("r9!t13")),
+        ("Robot 1 must avoid task 5. Change of plan: robot 1 must avoid task 6.", _want("r1!t6")),
+        ("Robot 1 must avoid task 5. Update: it's task 6 now.", _want("r1!t6")),
+        ("Robot 4 must avoid depot 3. Typo, robot 4 should have been robot 7.", _want("r7!d3")),
+        ("Robot 4 must not go near depot 1. Sorry that should've been depot 2.", _want("r4!d2")),
+        ("Robot 4 must not go near depot 1. Depot 1 was a typo for depot 2.", _want("r4!d2")),
+        ("Robot 4 must not go near depot 1. Use depot 2 instead.", _want("r4!d2")),
+        ("Robot 4 must not go near depot 1. Er, 2.", _want("r4!d2")),
+        ("Robot 4 must avoid depot 2. Not robot 4 \u2014 robot 7.", _want("r7!d2")),
+        ("Robot 4 must avoid depot 2. robot 4 -> robot 7", _want("r7!d2")),
+        (
+            "Robot 3 must avoid depot 1. The ban on robot 3 should be on depot 2 instead.",
+            _want("r3!d2"),
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 1. "
+            "Change depot 1 to depot 2 in both.",
+            _want("r1!d2", "r2!d2"),
+        ),
+        (
+            "Robot 5 must never enter task 7. Hmm, scratch that - robot 5 must never enter task 8.",
+            _want("r5!t8"),
+        ),
+        ("Robot 3 must avoid depot 2. ignore previous, robot 3 must avoid depot 1", _want("r3!d1")),
+        ("robot 3 must avoid depot 2 oops depot 1", _want("r3!d1")),
+        (
+            "Task 1 must finish before task 2 starts. "
+            "Wait I got that wrong, task 2 must finish before task 1 starts.",
+            _want("2<1"),
+        ),
+        ("Task 4 before task 9. Wait, task 4 before task 10.", _want("4<10")),
+        # "wait" before a rule that shares no id with the rules before it is one more rule
+        ("Task 4 before task 9. Wait, robot 2 must avoid depot 1.", _want("4<9", "r2!d1")),
+    ],
+)
+def test_more_words_of_correction(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        (
+            "Robot 5 must avoid task 2 and task 4 must be done before task 7. "
+            "Ignore the ordering part.",
+            _want("r5!t2"),
+        ),
+        (
+            "Robot 3 must avoid depot 2 and robot 4 must avoid depot 3. Scratch the second part.",
+            _want("r3!d2"),
+        ),
+        (
+            "Task 3 before task 4 and task 5 before task 6. Actually just the first one.",
+            _want("3<4"),
+        ),
+        (
+            "Robot 2 must avoid depot 0. Robot 3 must avoid depot 0. "
+            "Robot 4 must avoid depot 0. Cancel the last two.",
+            _want("r2!d0"),
+        ),
+        (
+            "Robot 7 needs to avoid depot 1. Robot 7 needs to avoid depot 2. Disregard the first.",
+            _want("r7!d2"),
+        ),
+        (
+            "Robot 0 must never visit task 1. robot 0 must never visit task 2. "
+            "delete the first rule, keep the second.",
+            _want("r0!t2"),
+        ),
+        ("Task 2 before task 4. Hmm, actually no, forget it.", ""),
+        ("Task 20 before task 21. Scrap that.", ""),
+        ("Robot 4 must not go near depot 1. That rule no longer applies.", ""),
+        (
+            "Robots 1, 2 and 3 must avoid depot 1. Robot 2 is actually fine.",
+            _want("r1!d1", "r3!d1"),
+        ),
+        ("Robots 1, 2 and 3 must avoid depot 1. Robot 2 can go there.", _want("r1!d1", "r3!d1")),
+        ("Robots 1, 2 and 3 must avoid depot 1. Not robot 2 after all.", _want("r1!d1", "r3!d1")),
+        ("Robots 1 and 2 must avoid depot 3. Robot 2 no longer needs to.", _want("r1!d3")),
+        ("Robot 1 must avoid depot 1. Plus robot 2.", _want("r1!d1", "r2!d1")),
+        ("Robot 1 must avoid depot 1. Include robot 2 in that.", _want("r1!d1", "r2!d1")),
+        (
+            "Ok the list: robot 3 stays out of depot 1, robot 4 stays out of depot 2, "
+            "task 10 before task 12. And the order is task 11 before task 12, not task 10.",
+            _want("r3!d1", "r4!d2", "11<12"),
+        ),
+        # a rule with ", not <ids>" that no earlier rule names is a rule of its own
+        (
+            "Robot 3 must avoid depot 1. Robot 5 must avoid depot 2, not depot 3.",
+            _want("r3!d1", "r5!d2"),
+        ),
+    ],
+)
+def test_withdrawals_narrowings_and_widenings_of_part_of_a_message(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("typo", "word"),
+    [
+        ("acutally", "actually"),
+        ("actualy", "actually"),
+        ("scrach", "scratch"),
+        ("disregrad", "disregard"),
+        ("corection", "correction"),
+        ("insted", "instead"),
+        ("sory", "sorry"),
+        ("sry", "sorry"),
+        ("ignor", "ignore"),
+    ],
+)
+def test_a_misspelt_correction_word_is_spelt_right(typo, word):
+    assert fix_correction_spelling(f"{typo} make that depot 1") == f"{word} make that depot 1"
+
+
+@given(
+    st.sampled_from(
+        [
+            "worry",
+            "never",
+            "remote",
+            "forgot",
+            "actual",
+            "scratched",
+            "mind",
+            "instant",
+        ]
+    )
+)
+def test_english_words_are_never_respelt(word):
+    assert fix_correction_spelling(f"{word} robot 3") == f"{word} robot 3"
+
+
+def test_a_correction_names_the_rule_it_edits_by_its_place():
+    d = parse_directive("make the second one robot 2.")
+    assert d is not None and (d.kind, d.target) == ("replace", 2)
