@@ -210,7 +210,7 @@ UNDO = re.compile(
     r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop"
     r"|never ?mind"
     r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
-    r"|undo (?:that|it|the last one)|revert (?:that|it)|go back to (?:the original|what i had"
+    r"|revert (?:that|it)|go back to (?:the original|what i had"
     r"|what i said|the first version))[\s.!]*$"
 )
 

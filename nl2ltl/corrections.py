@@ -247,7 +247,10 @@ def _parse_directive(text: str) -> Directive | None:
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not cues.ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
-        halt = plain is None and cues.SELF_INTERRUPT.search(lead_words) and RULE_WORD.search(low)
+        halt = (
+            plain is None and cues.SELF_INTERRUPT.search(lead_words) and cues.RULE_VERB.search(low)
+        )
+        halt = halt and not _PERMITS.search(low)  # "oh wait, robot 1 is allowed in depot 2": a lift
         if halt and mentions(low) and not cues.ALSO.search(low) and not _only_ids(low):
             found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with
             return Directive("restate", body=low, new=found, about=found)
@@ -376,6 +379,12 @@ def _about(old: str, new: str) -> tuple[Mention, ...] | None:
 _KEEP_ONLY = re.compile(
     r"^(?:just|only|keep only|keep just)\s+the\s+(first|last)(?:\s+(?:one|rule|part|bit|ban"
     r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
+)
+
+
+#: The words of a permission, which a self-interruption before it does not make a restated rule.
+_PERMITS = re.compile(
+    r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
 )
 
 
