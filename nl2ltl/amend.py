@@ -40,6 +40,7 @@ __all__ = [
     "apply_directive",
     "clause_key",
     "lift_bans",
+    "lifted_in_parts",
     "lifted_pairs",
     "no_clause_reason",
     "reorder_clauses",
@@ -189,8 +190,9 @@ def apply_directive(
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
         k = aimed if aimed is not None else k
         old = slots[k]
-        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
-        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+        body = _with_robot_of(d, old.text)
+        slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {body}")
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
     named |= {(m.kind == "robot", i) for m in d.about for i in m.ids}  # "the ban on robot 3 ..."
     edited: list[Statement] = []  # with ``every``: each statement that holds the old ids
@@ -287,6 +289,20 @@ def _keep_only(
         slots.remove(t)
         skipped.append(Skipped(t.statement, Reason.CANCELLED))
     return Correction(s, "cancel", tuple(t.statement for t in gone), "withdrawn")
+
+
+_PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
+
+
+def _with_robot_of(d: Directive, text: str) -> str:
+    """A restated rule that names no robot but a pronoun ("keep it out of task 3 instead"), with
+    the robots of the rule it replaces in the pronoun's place; else the rule as written."""
+    robots = [m for m in mentions(digits_for_number_words(text)) if m.kind == "robot"]
+    pronoun = _PRONOUN.search(d.body)
+    if any(m.kind == "robot" for m in d.new) or not robots or pronoun is None:
+        return d.body
+    ids = tuple(i for m in robots for i in m.ids)
+    return d.body[: pronoun.start()] + write_mention("robot", ids) + d.body[pronoun.end() :]
 
 
 def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correction | None:
@@ -506,6 +522,24 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     return {
         clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
     }
+
+
+#: Where a sentence joins a lifted ban and a rule ("robot 9 is fine in depot 2 after all, but
+#: keep it out of depot 3").
+_LIFT_AND_RULE = re.compile(r",?\s*;\s*|,\s*(?:but|and|while|though|so)\s+|\s+but\s+", re.I)
+
+
+def lifted_in_parts(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses a statement that also states a rule lifts the ban of, in a part of its
+    own that says so plainly ("Robot 9 is fine in depot 2 after all, but keep it out of depot
+    3": robot 9 at depot 2); empty where no part of it lifts a ban."""
+    whole = lifted_pairs(text, env)
+    if whole:
+        return whole
+    parts = _LIFT_AND_RULE.split(text)
+    if len(parts) < 2:
+        return set()
+    return {pair for part in parts for pair in lifted_pairs(part, env)}
 
 
 def lift_bans(

@@ -247,9 +247,8 @@ def _parse_directive(text: str) -> Directive | None:
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
         if rule and not cues.ALSO.search(low) and not _only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
-        halt = (
-            plain is None and cues.SELF_INTERRUPT.search(lead_words) and cues.RULE_VERB.search(low)
-        )
+        halt = plain is None and bool(cues.SELF_INTERRUPT.search(lead_words))
+        halt = halt and bool(cues.RULE_VERB.search(low))
         halt = halt and not _PERMITS.search(low)  # "oh wait, robot 1 is allowed in depot 2": a lift
         if halt and mentions(low) and not cues.ALSO.search(low) and not _only_ids(low):
             found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with

@@ -46,7 +46,7 @@ from nl2ltl.amend import (
     apply_directive,
     clause_key,
     lift_bans,
-    lifted_pairs,
+    lifted_in_parts,
     no_clause_reason,
     reorder_clauses,
     with_ids_written_out,
@@ -193,7 +193,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)
     )
-    if any(lifted_pairs(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
+    if any(lifted_in_parts(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
@@ -207,7 +207,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         out.append((c, owner))
     gave = {id(o) for _, o in out}
     for slot in _kept(slots, errors):
-        if id(slot) in gave:
+        if id(slot) in gave:  # a part of its own may lift a ban stated before it
+            pairs = lifted_in_parts(slot.normal, env)
+            n = slot.statement.number
+            out = [(c, o) for c, o in out if o.statement.number >= n or clause_key(c) not in pairs]
             continue
         lifted = lift_bans(slot, out, env)
         if id(slot) in withdrawn:

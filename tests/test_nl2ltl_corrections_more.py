@@ -361,3 +361,38 @@ def test_english_words_are_never_respelt(word):
 def test_a_correction_names_the_rule_it_edits_by_its_place():
     d = parse_directive("make the second one robot 2.")
     assert d is not None and (d.kind, d.target) == ("replace", 2)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a part of a sentence that lifts a ban stated before it, beside a rule of its own
+        (
+            "Robot 9 must avoid depot 2. Robot 9 is fine in depot 2 after all, but keep it out of "
+            "depot 3.",
+            _want("r9!d3"),
+        ),
+        (
+            "Robot 3 must avoid depot 2. Actually robot 3 can use depot 2, but keep robot 4 out "
+            "of it.",
+            _want("r4!d2"),
+        ),
+        # a restated rule with a pronoun for its robot keeps the robot of the rule it replaces
+        (
+            "Please keep robot 3 out of task 2. Hmm, no, task 2 is fine for it; keep it out of "
+            "task 3 instead.",
+            _want("r3!t3"),
+        ),
+    ],
+)
+def test_a_ban_lifted_beside_a_rule_and_a_rule_restated_with_a_pronoun(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_a_lift_beside_a_rule_reports_the_lifted_statement_withdrawn():
+    reading = _reading(
+        "Robot 9 must avoid depot 2. Robot 9 is fine in depot 2 after all, but keep it out of "
+        "depot 3."
+    )
+    assert [(k.statement.number, str(k.reason)) for k in reading.skipped] == [(1, "cancelled")]
