@@ -125,6 +125,7 @@ CANCEL_WEAK = re.compile(
 
 CANCEL_PASSIVE = re.compile(
     r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
+    r"|(?:rule|item|point|line|number)\s*#?\d{1,2}"
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
@@ -154,6 +155,7 @@ REVERSE = re.compile(
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
     r"|inverted|reverse the (?:first|second|last|previous) (?:one|rule|order(?:ing)?)"
+    r"|^(?:it'?s\s+)?(?:the\s+)?opposite(?=[\s,.!]*(?:actually|then|please|sorry)?[\s.!]*$)"
     r"|reverse (?:that|it|this|those|them"
     r"|the order(?:ing)?|the chain|the sequence))\b"
 )
@@ -238,6 +240,7 @@ EXEMPT = re.compile(
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
+    r"|\b(?:doesn'?t|does not|don'?t|do not)(?=[\s,.!]*(?:actually|though|after all)?[\s.!]*$)"
     r"|\b(?:can|may)\s+(?:go|enter|use|visit|access)\s+(?:there|it|in there|that (?:one|depot"
     r"|place|task))(?=[\s,.!]*(?:though|tho|actually|after all|$))"
 )
@@ -365,7 +368,7 @@ SHOULD_BE = re.compile(
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
     r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
-    r"|(?=[\s.!]*$))"
+    r"|(?=[\s.!]*$)|(?=\s*:))"
     r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
@@ -438,6 +441,7 @@ INSTEAD_LEAD = re.compile(
 
 #: "..., not robot 9", "... and not depot 3": "not" right before ids.
 NOT_IDS = re.compile(
-    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
+    r"(?:,\s*|\s+)(?:and\s+)?(?:not|rather than|instead of)\s+(?=(?:the\s+)?(?:robots?|bots?|units?"
+    r"|tasks?|jobs?|depots?"
     r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
 )

@@ -385,7 +385,10 @@ def _join(text: str, slots: list[Slot], total: int) -> str:
     for a, b in itertools.pairwise(slots):
         parts.append(a.text)
         if b.statement.number == a.statement.number + 1:
-            parts.append(text[a.statement.end : b.statement.start])
+            gap = text[a.statement.end : b.statement.start]
+            if "\n" in gap and not re.search(r"[.!?;:,]\W*$", a.text):
+                gap = "." + gap  # the lines of a list are sentences of their own
+            parts.append(gap)
         else:
             parts.append(" " if re.search(r"[.!?;:]\W*$", a.text) else ". ")
     parts.append(slots[-1].text)

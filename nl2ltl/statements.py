@@ -79,12 +79,15 @@ _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fi
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
-    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
+    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
-    r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather)\s+(?:robots?|bots?|units?"
+    r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
+    r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
+    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b"
     r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
     r" (?:that|this)\b))",
     re.IGNORECASE,
@@ -182,6 +185,31 @@ _CANCEL_THEN = re.compile(
     r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
+
+
+#: Where a correction goes on to a rule of its own ("actually make that depot 2, and robot 4
+#: must avoid task 5").
+_CORRECTION_THEN = re.compile(r"[,)]\s*(?:and|but|also|plus|then)\s+", re.IGNORECASE)
+_RULE_WORDS = re.compile(
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|before|after|precedes?|follows?|banned)\b|n't\b",
+    re.IGNORECASE,
+)
+
+
+def _after_corrections(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """``pieces`` with each correction that goes on, after ", and", to a rule of its own cut
+    there."""
+    out = []
+    for x, y in pieces:
+        cut = None
+        if CORRECTION_START.match(lower_text(text[x:y])):
+            for m in _CORRECTION_THEN.finditer(text, x, y):
+                rest = text[m.end() : y]
+                if names_ids(text[x : m.start()]) and names_ids(rest) and _RULE_WORDS.search(rest):
+                    cut = m
+                    break
+        out += [(x, cut.start()), (cut.end(), y)] if cut else [(x, y)]
+    return out
 
 
 def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
@@ -295,7 +323,8 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     out: list[Statement] = []
     for a, b in _sentences(text):
         lead = HYPOTHETICAL_LEAD.match(lower_text(text[a:b]))  # "Suppose ...; then ...": one
-        for x, y in [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b)):
+        pieces = [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b))
+        for x, y in _after_corrections(text, pieces):
             for c, d, reason in _clauses(text, x, y, sentence_reason(lower_text(text[x:y]))):
                 c, d = _strip(text, c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))

@@ -396,3 +396,45 @@ def test_a_lift_beside_a_rule_reports_the_lifted_statement_withdrawn():
         "depot 3."
     )
     assert [(k.statement.number, str(k.reason)) for k in reading.skipped] == [(1, "cancelled")]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a correction inside a sentence, then a rule of its own
+        (
+            "Robot 3 must avoid depot 1, actually make that depot 2, and robot 4 must avoid "
+            "task 5.",
+            _want("r3!d2", "r4!t5"),
+        ),
+        (
+            "Robot 3 must avoid depot 1 (or rather depot 2) and task 4 must precede task 5.",
+            _want("r3!d2", "4<5"),
+        ),
+        ("Robot 5 must avoid depot 3 (ignore this one).", ""),
+        # the lines of a list are read as sentences of their own
+        (
+            "1) Robot 3 must avoid depot 1\n2) Task 4 before task 5\n3) Robot 6 must avoid task 8\n"
+            "Item 2 is cancelled.",
+            _want("r3!d1", "r6!t8"),
+        ),
+        (
+            "Robot 3 must avoid depot 1. Robot 4 must avoid depot 2. Correction on the second: "
+            "depot 3.",
+            _want("r3!d1", "r4!d3"),
+        ),
+        ("Task 3 has to be completed before task 7. Opposite, actually.", _want("7<3")),
+        (
+            "Robot 4 must avoid depot 1. Robot 5 must avoid depot 1. Actually, robot 5 doesn't.",
+            _want("r4!d1"),
+        ),
+        (
+            "Robot 5 must avoid depot 3. Hmm, robot 5 should actually avoid depot 2 rather than "
+            "depot 3.",
+            _want("r5!d2"),
+        ),
+    ],
+)
+def test_corrections_inside_sentences_and_lists(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
