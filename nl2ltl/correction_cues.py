@@ -125,12 +125,13 @@ CANCEL_WEAK = re.compile(
 
 CANCEL_PASSIVE = re.compile(
     r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
-    r"|(?:rule|item|point|line|number)\s*#?\d{1,2}"
+    r"|(?:rule|item|line)\s*#?\d{1,2}"
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
-    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|removed)\b|no longer appl(?:y|ies)"
+    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"|no longer appl(?:y|ies)"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 

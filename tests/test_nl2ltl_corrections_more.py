@@ -438,3 +438,15 @@ def test_a_lift_beside_a_rule_reports_the_lifted_statement_withdrawn():
 def test_corrections_inside_sentences_and_lists(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Just so you know, delivery point 2 is off-limits for unit 2.",
+        "Effective immediately, task 11 is off limits for robot 3.",
+        "Point 4 is off-limits for robot 1.",
+    ],
+)
+def test_a_place_off_limits_is_a_ban_not_a_withdrawal(text):
+    assert parse_directive(text) is None
