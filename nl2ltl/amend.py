@@ -5,8 +5,9 @@ far. :func:`apply_directive` applies one statement's :class:`~nl2ltl.corrections
 to the slots before it: a cancel withdraws the statements it names (or only the ids or the
 rule of a sentence it names), a replace, narrow or widen edits the ids of the latest statement
 it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the target's place and a reverse marks
-the target's precedences to be turned around. :func:`lift_bans` finds the bans a permission
-stated later takes back ("robot 3 may enter depot 1 again").
+the target's precedences to be turned around (:func:`reorder_clauses` turns them once the
+translator has read it), and a swap exchanges two ids. The bans a permission stated later
+takes back are found by :mod:`nl2ltl.lifts`.
 """
 
 from __future__ import annotations
@@ -28,7 +29,6 @@ from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
-from nl2ltl.reasons import FINE
 from nl2ltl.reorders import swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
@@ -39,9 +39,6 @@ __all__ = [
     "Slot",
     "apply_directive",
     "clause_key",
-    "lift_bans",
-    "lifted_in_parts",
-    "lifted_pairs",
     "no_clause_reason",
     "reorder_clauses",
     "with_ids_written_out",
@@ -487,78 +484,6 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
     if d.every or not found:
         return found
     return [found[0] if d.first else found[-1]]
-
-
-#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
-#: "after all", "is now allowed", "lifted".
-_LIFT = re.compile(
-    WORD_CLASSES["lift"].pattern
-    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
-)
-
-
-#: A correction word before a permission: the permission takes back a ban stated before it.
-_AMENDING = re.compile(
-    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
-    r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
-    r"|having thought about it|thinking about it)\b[\s,:!-]*"
-)
-
-
-def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
-    """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
-    plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
-    low = text.lower()
-    plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
-    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
-    if not plain and _AMENDING.match(low) and permit:
-        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
-        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
-    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
-        return set()
-    ms = mentions(text)
-    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
-    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
-    return {
-        clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
-    }
-
-
-#: Where a sentence joins a lifted ban and a rule ("robot 9 is fine in depot 2 after all, but
-#: keep it out of depot 3").
-_LIFT_AND_RULE = re.compile(r",?\s*;\s*|,\s*(?:but|and|while|though|so)\s+|\s+but\s+", re.I)
-
-
-def lifted_in_parts(text: str, env: Environment) -> set[tuple[Any, ...]]:
-    """The safety clauses a statement that also states a rule lifts the ban of, in a part of its
-    own that says so plainly ("Robot 9 is fine in depot 2 after all, but keep it out of depot
-    3": robot 9 at depot 2); empty where no part of it lifts a ban."""
-    whole = lifted_pairs(text, env)
-    if whole:
-        return whole
-    parts = _LIFT_AND_RULE.split(text)
-    if len(parts) < 2:
-        return set()
-    return {pair for part in parts for pair in lifted_pairs(part, env)}
-
-
-def lift_bans(
-    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
-) -> tuple[set[tuple[Any, ...]], Correction] | None:
-    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
-    lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
-    is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
-    pairs = lifted_pairs(slot.normal, env)
-    gone = {
-        clause_key(c)
-        for c, o in out
-        if o.statement.number < slot.statement.number and clause_key(c) in pairs
-    }
-    if not gone:
-        return None
-    targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
-    n = len(gone)
-    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
 
 
 def no_clause_reason(text: str) -> Reason:

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import re
 
+from nl2ltl.mentions import mentions
+
 __all__ = [
     "ABOUT_RULE",
     "ALL",
@@ -73,6 +75,7 @@ __all__ = [
     "WHICH_RULE",
     "WIDEN",
     "WIDEN_WORDS",
+    "only_ids",
 ]
 
 INTERJECTION = re.compile(
@@ -446,3 +449,12 @@ NOT_IDS = re.compile(
     r"|tasks?|jobs?|depots?"
     r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
 )
+
+
+def only_ids(text: str) -> bool:
+    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
+    words that name the rule it corrects ("for the depot rule")."""
+    rest = DESCRIPTION.sub(" ", text)
+    for m in reversed(mentions(text)):
+        rest = rest[: m.start] + " " + rest[m.end :]
+    return not FILLER.sub("", rest).strip()

@@ -44,6 +44,7 @@ import re
 from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl.correction_cues import only_ids
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.edits import (
@@ -56,6 +57,7 @@ from nl2ltl.edits import (
 )
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.reorders import parse_reorder
+from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
 __all__ = [
     "BARE_KIND",
@@ -85,15 +87,6 @@ def _lower(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
-def _only_ids(text: str) -> bool:
-    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
-    words that name the rule it corrects ("for the depot rule")."""
-    rest = cues.DESCRIPTION.sub(" ", text)
-    for m in reversed(mentions(text)):
-        rest = rest[: m.start] + " " + rest[m.end :]
-    return not cues.FILLER.sub("", rest).strip()
-
-
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -121,11 +114,11 @@ def _parse_directive(text: str) -> Directive | None:
     """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
-    if star and mentions(low) and _only_ids(low[star.end() :]):
+    if star and mentions(low) and only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
     if star and not mentions(low):
         return _bare(low[star.end() :])  # "*2"
-    undone = _undo(low)
+    undone = parse_undo(low)
     if undone is not None:
         return undone
     lead = cues.INTERJECTION.match(low).end()  # type: ignore[union-attr]
@@ -136,18 +129,18 @@ def _parse_directive(text: str) -> Directive | None:
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
     weak_tail = cues.TRAILING_WEAK.search(low)
-    if weak_tail and mentions(low[: weak_tail.start()]) and _only_ids(low[: weak_tail.start()]):
+    if weak_tail and mentions(low[: weak_tail.start()]) and only_ids(low[: weak_tail.start()]):
         low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
-    if never and mentions(never["rest"]) and _only_ids(never["rest"]):
+    if never and mentions(never["rest"]) and only_ids(never["rest"]):
         news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
         return Directive("replace", body=low, new=news)
     found = mentions(low)
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
-    if re.search(r"\balso\W*$", lead_words) and found and one_kind and _only_ids(low):
+    if re.search(r"\balso\W*$", lead_words) and found and one_kind and only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
     rest = low
-    while (weak := cues.WEAK.match(rest) or _NO.match(rest)) and weak.end():
+    while (weak := cues.WEAK.match(rest) or NO.match(rest)) and weak.end():
         rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
     if rest != low and (cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest)):
         low = rest
@@ -171,15 +164,15 @@ def _parse_directive(text: str) -> Directive | None:
         if not cues.FILLER.sub("", rest).strip():
             return Directive("reverse", body=low, new=named, family="sequential")
     meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
-    if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
+    if meant and mentions(meant["new"]) and only_ids(meant["new"]):
         news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
         return Directive("replace", body=low, new=news)
-    keep = _KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
+    keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
-        return _cancel(low)
+        return parse_cancel(low)
     everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
@@ -198,7 +191,7 @@ def _parse_directive(text: str) -> Directive | None:
         elif not olds and not news and all(numbers) and not arrow:  # "i typed 6, meant 16"
             gone, fresh = (Mention(BARE_KIND, (int(n[1]),), 0, 0) for n in numbers if n)
             return Directive("replace", body=low, new=(fresh,), old=(gone,))
-        if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
+        if olds and news and only_ids(change["old"]) and only_ids(change["new"]):
             at = change.start("new")
             olds = _shifted(olds, change.start("old"))
             return Directive(
@@ -207,16 +200,16 @@ def _parse_directive(text: str) -> Directive | None:
     strong = cues.STRONG.match(low)
     cue = strong or cues.WEAK.match(low)
     same = cues.SAME_AS.match(low)
-    if same and _only_ids(same["new"]) and _only_ids(same["ref"]) and mentions(same["new"]):
+    if same and only_ids(same["new"]) and only_ids(same["ref"]) and mentions(same["new"]):
         refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
         return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
     widen = cue is None and cues.WIDEN.search(low) and mentions(low)
     tasks = any(m.kind == "task" for m in mentions(low))
     if widen and tasks and cues.SAME_WIDEN.search(low):
         widen = False  # "; the same goes for task 6": an order of its own, for the translator
-    if widen and _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
+    if widen and only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
-    if cue is None and re.search(r"\band\W*$", lead_words) and _only_ids(low):
+    if cue is None and re.search(r"\band\W*$", lead_words) and only_ids(low):
         found = mentions(low)  # "And robot 5.": robots for the rule just stated
         if found and all(m.kind == "robot" for m in found):
             return Directive("widen", body=low, new=found)
@@ -224,11 +217,11 @@ def _parse_directive(text: str) -> Directive | None:
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         if plain is None and not mentions(low):
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
-        if plain is None and apology and mentions(low) and _only_ids(low):
+        if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
             plain = Directive("replace", body=low, new=mentions(low), whole=whole)
         instead = cues.INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
-        if plain is None and instead and not cues.ALSO.search(low) and not _only_ids(low):
+        if plain is None and instead and not cues.ALSO.search(low) and not only_ids(low):
             body = cues.INSTEAD.sub("", low).replace(
                 " .", "."
             )  # "robot 4 should avoid depot 2 instead"
@@ -241,16 +234,16 @@ def _parse_directive(text: str) -> Directive | None:
             plain = _bare(low)  # "oops, 2 not 3", "er, 2"
         if plain is None:
             plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
-        interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and _only_ids(low)
+        interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and only_ids(low)
         if plain is None and interrupted:  # "hold on, that's task 13"
             plain = Directive("replace", body=low, new=mentions(low), whole=True)
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
-        if rule and not cues.ALSO.search(low) and not _only_ids(low):
+        if rule and not cues.ALSO.search(low) and not only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
         halt = plain is None and bool(cues.SELF_INTERRUPT.search(lead_words))
         halt = halt and bool(cues.RULE_VERB.search(low))
         halt = halt and not _PERMITS.search(low)  # "oh wait, robot 1 is allowed in depot 2": a lift
-        if halt and mentions(low) and not cues.ALSO.search(low) and not _only_ids(low):
+        if halt and mentions(low) and not cues.ALSO.search(low) and not only_ids(low):
             found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with
             return Directive("restate", body=low, new=found, about=found)
         return plain
@@ -265,7 +258,7 @@ def _parse_directive(text: str) -> Directive | None:
         strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
     wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body)
-    if wrong and _only_ids(wrong["old"]) and _only_ids(wrong["new"]):
+    if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
             return Directive("replace", body=body, new=_shifted(news, wrong.start("new")), old=olds)
@@ -282,7 +275,7 @@ def _parse_directive(text: str) -> Directive | None:
     mixed = _replace_and_widen(body, found)
     if mixed is not None:
         return mixed
-    if (also or cues.ALSO.search(body)) and _only_ids(
+    if (also or cues.ALSO.search(body)) and only_ids(
         cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))
     ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
@@ -305,10 +298,10 @@ def _parse_directive(text: str) -> Directive | None:
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
-    if _only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
+    if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
         return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
     relation = cues.RELATION.match(body)
-    if relation and _only_ids(body[relation.end() :]):
+    if relation and only_ids(body[relation.end() :]):
         word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", body)
         side = word[1] if word else ""  # "sorry, before task 4": the order word too
         return Directive("replace", body=body, new=found, relation=side)  # "no wait, after task 2"
@@ -365,60 +358,18 @@ def _about(old: str, new: str) -> tuple[Mention, ...] | None:
     if head is None:
         return None
     named, news = mentions(old[head.end() :]), mentions(new)
-    if not named or not news or not _only_ids(old[head.end() :]):
+    if not named or not news or not only_ids(old[head.end() :]):
         return None
-    if not _only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
+    if not only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
         return None
     if {m.kind == "robot" for m in named} & {m.kind == "robot" for m in news}:
         return None
     return named
 
 
-#: "just the first one", "only the last rule": the rule kept, the others withdrawn.
-_KEEP_ONLY = re.compile(
-    r"^(?:just|only|keep only|keep just)\s+the\s+(first|last)(?:\s+(?:one|rule|part|bit|ban"
-    r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
-)
-
-
 #: The words of a permission, which a self-interruption before it does not make a restated rule.
 _PERMITS = re.compile(
     r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
-)
-
-
-#: "no" before a withdrawal ("actually no, forget it").
-_NO = re.compile(r"no+\b[\s,.!-]*")
-
-
-def _undo(low: str) -> Directive | None:
-    """ "No, forget the change, depot 3 was right": every piece a withdrawal of a correction or
-    ids said to have been right; an ``undo``, else None."""
-    pieces = [p for p in re.split(r"[,;]|\s+-\s+", low) if p.strip(" .!")]
-    found: list[Mention] = []
-    bare = 0
-    for piece in pieces:
-        piece = piece[cues.INTERJECTION.match(piece).end() :]  # type: ignore[union-attr]
-        while (lead := cues.STRONG.match(piece) or cues.WEAK.match(piece)) and lead.end():
-            piece = piece[lead.end() :]
-        if not piece.strip(" .!") or cues.UNDO.match(piece.strip()):
-            continue
-        if _UNDO_LEAD.fullmatch(piece.strip(" .!")):
-            bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
-            continue
-        right = cues.WAS_RIGHT.match(piece.strip())
-        if right is None or not mentions(right["ids"]) or not _only_ids(right["ids"]):
-            return None
-        found += mentions(right["ids"])
-    if not found and (bare or not any(cues.UNDO.search(p.strip()) for p in pieces)):
-        return None
-    return Directive("undo", body=low, new=tuple(found))
-
-
-#: The words before "depot 3 was right" that withdraw the correction it restores.
-_UNDO_LEAD = re.compile(
-    r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake"
-    r"|oops"
 )
 
 
@@ -433,7 +384,7 @@ def _rule_not_ids(body: str) -> Directive | None:
     """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
     restated; None for anything else."""
     old = cues.NOT_IDS.search(body)
-    if old is None or not _only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
+    if old is None or not only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
         return None
     head = body[: old.start()].strip(" ,")
     news = mentions(head)
@@ -446,7 +397,7 @@ def _rule_not_ids(body: str) -> Directive | None:
 def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
     """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
     "also" ..., a widen by those with it; None unless the correction holds both."""
-    if len(found) < 2 or not _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
+    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
         return None
     added = []
     for k, m in enumerate(found):
@@ -469,17 +420,17 @@ def _instead(body: str) -> Directive | None:
     lead = re.match(
         r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
     )
-    if lead and _only_ids(lead["old"]) and _only_ids(lead["new"]):
+    if lead and only_ids(lead["old"]) and only_ids(lead["new"]):
         news, olds = mentions(lead["new"]), mentions(lead["old"])
         if news and olds:
             return Directive("replace", body=body, new=_shifted(news, lead.start("new")), old=olds)
     tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
-    if tail and _only_ids(body[: tail.start()]) and _only_ids(body[tail.end() :]):
+    if tail and only_ids(body[: tail.start()]) and only_ids(body[tail.end() :]):
         news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
         if news and olds:
             return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
     said = re.sub(r"^(?:use|take|go with|pick|say|read)\s+", "", body)  # "use depot 2 instead"
-    if cues.INSTEAD.search(said) and mentions(said) and _only_ids(cues.INSTEAD.sub(" ", said)):
+    if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None
 
@@ -491,9 +442,7 @@ def _exempting(body: str) -> Directive | None:
     if (
         exempt
         and found
-        and _only_ids(
-            cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :])
-        )
+        and only_ids(cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
     ):
         return Directive("narrow", body=body, new=found)
     return None
@@ -505,7 +454,7 @@ def _x_not_y(body: str) -> Directive | None:
     old = cues.NOT_IDS.search(body)
     bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
     news = mentions(body[: bare.start()]) if bare else ()
-    if bare and len(news) == 1 and _only_ids(body[: bare.start()]):  # "robot 11, not 10"
+    if bare and len(news) == 1 and only_ids(body[: bare.start()]):  # "robot 11, not 10"
         stale = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
         return Directive("replace", body=body, new=news, old=stale)
     if old is None:
@@ -520,7 +469,7 @@ def _x_not_y(body: str) -> Directive | None:
     rest = cues.WHICH_RULE.sub(" ", body)
     for m in reversed(mentions(rest)):
         rest = rest[: m.start] + " " + rest[m.end :]
-    if cues.RULE_VERB.search(rest) or not _only_ids(
+    if cues.RULE_VERB.search(rest) or not only_ids(
         cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
     ):
         return None
@@ -540,42 +489,12 @@ def _narrowing(body: str) -> Directive | None:
         if cut:
             olds = mentions(rest[: cut.start()])
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
-            if olds and news and _only_ids(rest[cut.end() :]):
+            if olds and news and only_ids(rest[cut.end() :]):
                 return Directive("replace", body=body, new=news, old=olds)
-    if _only_ids(cues.NARROW_TAIL.sub(" ", rest)):
+    if only_ids(cues.NARROW_TAIL.sub(" ", rest)):
         return Directive("narrow", body=body, new=found)
     return None
 
 
 def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
     return tuple(Mention(m.kind, m.ids, m.start + by, m.end + by) for m in found)
-
-
-def _cancel(low: str) -> Directive:
-    low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
-    family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
-    places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
-    item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
-    items = cues.ITEMS.search(low)
-    counted = cues.COUNTED.search(low)
-    if item or ordinal or items or counted:
-        family = ""  # "delete rule 2": the number says which, whatever its kind
-    if items:
-        numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
-    elif counted:
-        n = cues.COUNTS[counted["n"]]
-        numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
-    else:
-        numbers = ()
-    return Directive(
-        "cancel",
-        body=low,
-        new=mentions(low),
-        every=bool(cues.ALL.search(low)),
-        first=bool(cues.FIRST.search(low)),
-        family=family,
-        place_kinds=places,
-        item=int(item[1]) if item else cues.ORDINALS[ordinal[1] or ordinal[2]] if ordinal else None,
-        part=part[1] if part else "",
-        items=numbers,
-    )

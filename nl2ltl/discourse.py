@@ -45,14 +45,13 @@ from nl2ltl.amend import (
     Slot,
     apply_directive,
     clause_key,
-    lift_bans,
-    lifted_in_parts,
     no_clause_reason,
     reorder_clauses,
     with_ids_written_out,
 )
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import Directive
+from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped

@@ -1,0 +1,90 @@
+"""Bans a later statement of the same message takes back: "robot 3 may enter depot 1 again",
+"oh wait, robot 1 is allowed in depot 2", "robot 9 is fine in depot 2 after all, but keep it
+out of depot 3". :func:`lifted_pairs` and :func:`lifted_in_parts` give the safety clauses a
+statement lifts the ban of, :func:`lift_bans` those of them stated before it."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from nl2ltl.amend import Slot, clause_key
+from nl2ltl.mentions import mentions
+from nl2ltl.reading import Correction
+from nl2ltl.reasons import FINE
+from nl2ltl.rules import WORD_CLASSES
+from nl2ltl.schema import Environment
+
+__all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs"]
+
+
+#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
+#: "after all", "is now allowed", "lifted".
+_LIFT = re.compile(
+    WORD_CLASSES["lift"].pattern
+    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+)
+
+
+#: A correction word before a permission: the permission takes back a ban stated before it.
+_AMENDING = re.compile(
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
+    r"|having thought about it|thinking about it)\b[\s,:!-]*"
+)
+
+
+def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
+    plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
+    low = text.lower()
+    plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
+    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
+    if not plain and _AMENDING.match(low) and permit:
+        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
+    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+        return set()
+    ms = mentions(text)
+    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
+    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    return {
+        clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
+    }
+
+
+#: Where a sentence joins a lifted ban and a rule ("robot 9 is fine in depot 2 after all, but
+#: keep it out of depot 3").
+_LIFT_AND_RULE = re.compile(r",?\s*;\s*|,\s*(?:but|and|while|though|so)\s+|\s+but\s+", re.I)
+
+
+def lifted_in_parts(text: str, env: Environment) -> set[tuple[Any, ...]]:
+    """The safety clauses a statement that also states a rule lifts the ban of, in a part of its
+    own that says so plainly ("Robot 9 is fine in depot 2 after all, but keep it out of depot
+    3": robot 9 at depot 2); empty where no part of it lifts a ban."""
+    whole = lifted_pairs(text, env)
+    if whole:
+        return whole
+    parts = _LIFT_AND_RULE.split(text)
+    if len(parts) < 2:
+        return set()
+    return {pair for part in parts for pair in lifted_pairs(part, env)}
+
+
+def lift_bans(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> tuple[set[tuple[Any, ...]], Correction] | None:
+    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
+    lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
+    is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
+    pairs = lifted_pairs(slot.normal, env)
+    gone = {
+        clause_key(c)
+        for c, o in out
+        if o.statement.number < slot.statement.number and clause_key(c) in pairs
+    }
+    if not gone:
+        return None
+    targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
+    n = len(gone)
+    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")

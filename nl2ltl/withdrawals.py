@@ -1,0 +1,95 @@
+"""Statements that withdraw rules or corrections: which rules a withdrawal names
+(:func:`parse_cancel`: "scratch that", "delete rule 2", "forget everything about robot 4",
+"ignore the ordering part"), a withdrawal of a correction rather than of a rule
+(:func:`parse_undo`: "forget the change", "depot 3 was right") and the rule a withdrawal keeps
+("just the first one", :data:`KEEP_ONLY`).
+
+>>> parse_cancel("delete rule 2.").item
+2
+>>> parse_undo("no, forget the change, depot 3 was right.").new[0].ids
+(3,)
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl import correction_cues as cues
+from nl2ltl.correction_cues import only_ids
+from nl2ltl.directive import Directive
+from nl2ltl.mentions import Mention, mentions
+
+__all__ = ["KEEP_ONLY", "NO", "UNDO_LEAD", "parse_cancel", "parse_undo"]
+
+
+#: "just the first one", "only the last rule": the rule kept, the others withdrawn.
+KEEP_ONLY = re.compile(
+    r"^(?:just|only|keep only|keep just)\s+the\s+(first|last)(?:\s+(?:one|rule|part|bit|ban"
+    r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
+)
+
+
+#: "no" before a withdrawal ("actually no, forget it").
+NO = re.compile(r"no+\b[\s,.!-]*")
+
+
+def parse_undo(low: str) -> Directive | None:
+    """ "No, forget the change, depot 3 was right": every piece a withdrawal of a correction or
+    ids said to have been right; an ``undo``, else None."""
+    pieces = [p for p in re.split(r"[,;]|\s+-\s+", low) if p.strip(" .!")]
+    found: list[Mention] = []
+    bare = 0
+    for piece in pieces:
+        piece = piece[cues.INTERJECTION.match(piece).end() :]  # type: ignore[union-attr]
+        while (lead := cues.STRONG.match(piece) or cues.WEAK.match(piece)) and lead.end():
+            piece = piece[lead.end() :]
+        if not piece.strip(" .!") or cues.UNDO.match(piece.strip()):
+            continue
+        if UNDO_LEAD.fullmatch(piece.strip(" .!")):
+            bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
+            continue
+        right = cues.WAS_RIGHT.match(piece.strip())
+        if right is None or not mentions(right["ids"]) or not only_ids(right["ids"]):
+            return None
+        found += mentions(right["ids"])
+    if not found and (bare or not any(cues.UNDO.search(p.strip()) for p in pieces)):
+        return None
+    return Directive("undo", body=low, new=tuple(found))
+
+
+#: The words before "depot 3 was right" that withdraw the correction it restores.
+UNDO_LEAD = re.compile(
+    r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake"
+    r"|oops"
+)
+
+
+def parse_cancel(low: str) -> Directive:
+    """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
+    low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
+    family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
+    places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
+    item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
+    items = cues.ITEMS.search(low)
+    counted = cues.COUNTED.search(low)
+    if item or ordinal or items or counted:
+        family = ""  # "delete rule 2": the number says which, whatever its kind
+    if items:
+        numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
+    elif counted:
+        n = cues.COUNTS[counted["n"]]
+        numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
+    else:
+        numbers = ()
+    return Directive(
+        "cancel",
+        body=low,
+        new=mentions(low),
+        every=bool(cues.ALL.search(low)),
+        first=bool(cues.FIRST.search(low)),
+        family=family,
+        place_kinds=places,
+        item=int(item[1]) if item else cues.ORDINALS[ordinal[1] or ordinal[2]] if ordinal else None,
+        part=part[1] if part else "",
+        items=numbers,
+    )
