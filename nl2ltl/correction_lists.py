@@ -27,6 +27,13 @@ __all__ = ["parse_directives"]
 #: Where a statement of several corrections falls into pieces.
 _CUT = re.compile(r"\s*[,;]\s*(?:and\s+)?(?:then\s+)?|\s+[-\u2013\u2014]+\s+|\s+and\s+(?:then\s+)?")
 
+#: The words a correction after the first opens with ("add robot 3", "make the second one ...").
+_OPENS = re.compile(
+    r"(?:please\s+)?(?:remove|drop|add|delete|forget|scratch|scrap|make|change|swap|replace|include"
+    r"|plus|undo|ignore|cancel|disregard|take|leave|strike|put|also|but not|not|except|and)\b",
+    re.IGNORECASE,
+)
+
 #: At most this many corrections in one statement.
 _MOST = 3
 
@@ -37,12 +44,11 @@ def parse_directives(text: str) -> tuple[Directive, ...]:
     whole = parse_directive(text)
     if whole is not None and whole.kind != "cancel":
         return (whole,)
+    cuts = [c for c in _CUT.finditer(text) if _OPENS.match(text, c.end())]
+    if not cuts:
+        return (whole,) if whole else ()  # no piece opens as a correction: one statement
     inside = [(m.start, m.end) for m in mentions(text)]
-    cuts = [
-        c
-        for c in _CUT.finditer(text)
-        if not any(a < c.start() < b for a, b in inside) and text[c.end() :].strip(" .!")
-    ]
+    cuts = [c for c in cuts if not any(a < c.start() < b for a, b in inside)]
     found = _pieces(text, tuple((c.start(), c.end()) for c in cuts), 0, _MOST)
     if found is None or len(found) < 2 or (whole and all(d.kind == "cancel" for d in found)):
         return (whole,) if whole else ()  # "forget the first rule and robot 3": one withdrawal
