@@ -19,6 +19,7 @@ from nl2ltl.corrections import narrow_ids, parse_directive, replace_ids, widen_i
         ("Not robot 4.", "narrow"),
         ("Robot 5 too.", "widen"),
         ("Add depot 2 to that.", "widen"),
+        ("Same for unit 7.", "widen"),  # the rule before it, for unit 7 too
         ("Correction: robot 4 must avoid depot 3.", "restate"),
         ("No, task 6 before task 5.", "restate"),
         ("I had them backwards.", "reverse"),
@@ -49,7 +50,7 @@ def test_each_kind_of_correction_is_recognised(text, kind):
         "Forget about sending robot 3 to depot 2.",
         "Drop robot 3 from task 5.",
         "Do tasks 3, 2 and 1 in reverse order.",
-        "Same for unit 7.",  # a follow-up the translator reads
+        "The same goes for task 6.",  # an order of its own, for the translator
         "Task 3 before task 4 too.",
         "Robot 2 is no longer banned from depot 1.",
     ],

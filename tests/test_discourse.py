@@ -92,10 +92,15 @@ def test_permissions_lifted_bans_and_chatter_give_no_clause_and_say_why():
 
 def test_a_rule_that_follows_another_still_reads_it():
     """The rule statements are read together: a follow-up borrows from the statement before it
-    and its clause is credited to the follow-up."""
+    and its clause is credited to the follow-up; "same for" widens the rule it follows."""
+    reading = read_message(
+        "Keep unit 2 away from depot 0. Is depot 3 open? Also keep it away from task 5.", E
+    )
+    assert list(reading.clauses) == [_safety(2, 0), _safety(2, 9)]
+    assert [s.number for s in reading.sources] == [1, 3]
     reading = read_message("Keep unit 2 away from depot 0. Is depot 3 open? Same for unit 7.", E)
     assert list(reading.clauses) == [_safety(2, 0), _safety(7, 0)]
-    assert [s.number for s in reading.sources] == [1, 3]
+    assert [(c.statement.number, c.action) for c in reading.corrections] == [(3, "widen")]
     reading = read_message("Robot 2 must avoid depot 1. Also keep it away from task 5.", E)
     assert list(reading.clauses) == [_safety(2, 1), _safety(2, 9)]
 
