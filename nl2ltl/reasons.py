@@ -12,8 +12,10 @@ that state no rule the clause schema can hold:
   requirement");
 - a report of what happened ("Last night robot 6 scraped the door of depot 2"), unless the
   statement also lays down a rule ("..., so from now on robot 6 must stay out of depot 2");
-- a time window or schedule ("after lunch", "from 15:00 to 17:00", "by noon", "scheduled"):
-  the clauses hold at all times, so a rule for a window is not one of them;
+- a time window or schedule ("after lunch", "from 15:00 to 17:00", "by noon", "scheduled",
+  "until the paint dries", "robot 1 will visit depot 3", "robot 4 goes to depot 1 for
+  charging"): the clauses hold at all times, so a rule for a window is not one of them, and
+  they hold no visit;
 - a manner or speed remark ("go slowly through depot 2"), unless it also bans an entry;
 - a permission ("robot 2 can skip task 4", "robots 2 and 3 are welcome in depot 1") or a ban
   said to be needed no more ("robot 3 doesn't have to avoid depot 2").
@@ -39,6 +41,7 @@ from nl2ltl.number_words import digits_for_number_words
 
 __all__ = [
     "CORRECTION_START",
+    "DEADLINE",
     "FINE",
     "HYPOTHETICAL_LEAD",
     "Reason",
@@ -155,6 +158,8 @@ _HYPOTHETICAL = re.compile(
     r"|wonders?)|in doubt)\b)"
     r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
     r"|(?:might|may|could) (?:need|have) to)\b"
+    r"|\bunless\b(?!\s+(?:told|instructed|notified|advised|otherwise|further|i say|you hear|we say"
+    r"|(?:tasks?|jobs?|orders?|t)\s*-?#?\d))"
     r"|\b(?:\d+|it|they|we|that|this one|he|she)\s+(?:would|'d)\s+(?!like|prefer|rather|love"
     r"|be (?:nice|good|great|better|ideal))\w+"
 )
@@ -173,6 +178,7 @@ _PREFERENCE = re.compile(
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
+    r"|i reckon|i believe|i feel like|in my opinion|imo|if you ask me"
     r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
     r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
@@ -242,6 +248,14 @@ _TIME_WINDOW = re.compile(
     rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
     rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
     rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
+    r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
+    r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
+    r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
+    r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
+    r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
+    r"|leave|exit|return to|arrive at|come back to)\b"
+    r"|\bin\s+(?:about\s+)?(?:\d+|a few|a couple of|two|three|five|ten|fifteen|twenty|thirty)\s+"
+    r"(?:min(?:ute)?s?|h(?:ou)?rs?)\b|\bin\s+(?:an|one|half an)\s+hour\b"
     rf"|\b(?:from|between)\s+\d{{1,2}}(?:[:.]\d{{2}})?\s*(?:to|until|till|and|-)\s*{_CLOCK}"
     r"|\b(?:for|during|in|over) the next (?:\d+|few|a few|couple of|a couple of|one|two|three"
     r"|four|five|six|ten|twelve|twenty|thirty|forty-five)\s*(?:min(?:ute)?s?|h(?:ou)?rs?|days?)\b"
@@ -259,6 +273,27 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
 )
+#: A time of day on an id ("enter depot 2 at 14:00", "robot 7, at 14:00, ..."): the time the
+#: rule holds, a window, unless it stands in a reason or a time stamp beside the rule
+#: (:data:`_NOT_THE_RULES_TIME`). A time of day elsewhere in a sentence is as often the time of
+#: something else ("the shift starts at 14:50", "the truck leaves at 09:00").
+_AT_CLOCK = re.compile(
+    r"\b(?:robots?|bots?|units?|depots?|tasks?|jobs?|nodes?|[rtd])\s*-?#?\d+\s*,?\s+at\s+"
+    rf"(?:about\s+|around\s+)?{_CLOCK}"
+)
+#: Words before a time of day, in its clause, that make it the time of something else:
+#: "because the truck leaves at 09:00", "logged at 21:10".
+_NOT_THE_RULES_TIME = re.compile(
+    r"\b(?:because|as|since|given that|seeing as|now that|so that|due to|logged|noted|sent|posted"
+    r"|reported|recorded|updated|received|written|filed|stamped|issued)\b[^,;:()]*$"
+)
+
+
+def _at_window(low: str) -> bool:
+    """Whether ``low`` names a time of day the rule holds at ("avoid depot 2 at 14:00")."""
+    return any(not _NOT_THE_RULES_TIME.search(low, 0, m.start()) for m in _AT_CLOCK.finditer(low))
+
+
 _MANNER = re.compile(
     r"\b(?:slow(?:ly|er)?|slow down|carefully|careful|cautious(?:ly)?|gently|(?:reduced|low"
     r"|lower|half|top|full|walking|crawl(?:ing)?) (?:speed|pace)|speed (?:limit|up|down)"
@@ -282,6 +317,37 @@ _WHILE_STATE = re.compile(
     r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
+)
+#: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
+#: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
+#: clause schema has no place for a visit.
+_GOES_TO = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
+    r"(?:(?:usually|normally|always|then|now|first|also|just|will)\s+)?(?:goes|go|heads|head"
+    r"|drives|drive|returns|return|travels|moves|charges|parks|docks|waits|comes)\s+(?:back\s+)?"
+    r"(?:to|into|at|in|through|via)\b"
+)
+_NO_GO_WORD = re.compile(
+    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
+    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
+)
+#: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
+#: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
+#: task 8 is done" (an order) are not events of this kind.
+_UNTIL_EVENT = re.compile(
+    r"\b(?:until|till|til)\s+(?:the|it|its|it's|this|that|those|these|our|they|we|someone"
+    r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
+    r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
+    r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
+    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
+)
+#: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
+#: an order of tasks it softens the deadline only, not the order before it (a schedule of its
+#: own; :mod:`nl2ltl.statements` cuts it off).
+DEADLINE = re.compile(
+    r"^(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible|if (?:we|you) can"
+    r"|where possible|whenever possible)\s*,?\s+(?:by|no later than|before|not after)\s+"
+    rf"(?:about\s+|around\s+)?{_CLOCK}[\s.!]*$"
 )
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
@@ -343,7 +409,7 @@ def said_fine(low: str, whole: str) -> bool:
 
 def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
-    if _TIME_WINDOW.search(low):
+    if _TIME_WINDOW.search(low) or ("at " in low and _at_window(low)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):
         return Reason.PREFERENCE
@@ -351,6 +417,8 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.HYPOTHETICAL
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
+    if _GOES_TO.search(low) and not _NO_GO_WORD.search(whole):
+        return Reason.TIME_WINDOW  # "robot 4 goes to depot 1 for charging"
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
@@ -382,7 +450,7 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low):
+    if _WHILE_STATE.search(low) or _UNTIL_EVENT.search(low):
         return Reason.TIME_WINDOW
     return None
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 from pathlib import Path
@@ -13,7 +14,7 @@ from hypothesis import strategies as st
 from ltlshield import SafetyClause, SequentialClause, parse
 from robosched import Instance, generate_instance, greedy, load_instance, run_episode, tier_seeds
 from robosched.errors import InvalidInstanceError
-from robosched.generate import load_benchmark, tier_clauses
+from robosched.generate import TRAINING_RANGES, clause_counts, load_benchmark, tier_clauses
 from robosched.instance import OPTIONAL_FIELDS, REQUIRED_FIELDS
 
 BENCHMARK = Path(__file__).resolve().parents[1] / "data" / "alis-wc" / "evaluation_benchmarks.json"
@@ -84,6 +85,30 @@ def test_tier_without_ltl_has_no_clauses_and_same_layout():
     s = tier_seeds()[3]
     a, b = generate_instance(s, tier=3), generate_instance(s, tier=3, ltl=True)
     assert a.clauses == () and a == b.with_clauses(())
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 2**31 - 2))
+def test_training_range_clause_sets_are_sized_like_the_tiers(seed):
+    """Over the training ranges ltl=True adds a clause set of 1 + round(tasks / 25) safety and
+    as many sequential clauses at most (the count tiers 1-4 have at their task counts), no
+    duplicate, and the instance itself is the one drawn without clauses."""
+    bare, inst = generate_instance(seed), generate_instance(seed, ltl=True)
+    assert bare == inst.with_clauses(())
+    safety, sequential = clause_counts(TRAINING_RANGES, inst.num_tasks)
+    assert safety == sequential == 1 + round(inst.num_tasks / 25)
+    kinds = [isinstance(c, SafetyClause) for c in inst.clauses]
+    assert 0 < kinds.count(True) <= safety and kinds.count(False) <= sequential
+    assert len(set(inst.clauses)) == len(inst.clauses)
+
+
+def test_the_tiers_clause_counts_follow_their_task_counts():
+    """The training ranges' rule gives each tier's own counts at the tier's task count."""
+    from robosched.generate import TIERS
+
+    for key in ("1", "2", "3", "4"):
+        tier = TIERS[key]
+        assert clause_counts(TRAINING_RANGES, tier.tasks[0]) == (tier.safety, tier.sequential)
 
 
 def test_clause_draws_reject_unservable_demand():
@@ -294,3 +319,52 @@ def test_every_instance_field_is_documented_as_required_or_not():
     assert set(documented) == {*REQUIRED_FIELDS, *OPTIONAL_FIELDS}
     assert {f for f, req in documented.items() if req.strip() == "required"} == set(REQUIRED_FIELDS)
     assert set(generate_instance(1, tier="1", ltl=True).to_dict()) == set(documented)
+
+
+_BAD_INT = (-1, True, 1.0, "1")  # out of range, a bool, a float, text
+_TABLES = ("species_capacities", "depot_stock", "task_demands")
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    table=st.sampled_from(_TABLES),
+    row=st.integers(0, 10**6),
+    col=st.integers(0, 4),
+    bad=st.sampled_from(_BAD_INT),
+)
+def test_a_bad_item_in_a_table_of_tuples_is_named(table, row, col, bad):
+    """Tables given as tuples of plain ints pass in one test, and one bad item among them is
+    still refused and named by its row and column, as in a table given as lists."""
+    inst = generate_instance(7, tier=2)
+    rows = [list(r) for r in getattr(inst, table)]
+    i = row % len(rows)
+    rows[i][col] = bad
+    for form in (tuple, list):
+        with pytest.raises(InvalidInstanceError) as info:
+            dataclasses.replace(inst, **{table: form(form(r) for r in rows)})
+        assert info.value.field == f"{table}[{i}][{col}]"
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), 1, "x"])
+def test_points_of_tuples_need_two_finite_floats(bad):
+    """Points given as tuples of floats pass in one test; an int is taken (as a float), a
+    non-finite number or text is named."""
+    inst = generate_instance(7, tier=2)
+    points = [list(p) for p in inst.task_positions]
+    points[3][1] = bad
+    if bad == 1:
+        moved = dataclasses.replace(inst, task_positions=tuple(map(tuple, points)))
+        assert moved.task_positions[3] == (inst.task_positions[3][0], 1.0)
+        assert type(moved.task_positions[3][1]) is float
+        return
+    with pytest.raises(InvalidInstanceError) as info:
+        dataclasses.replace(inst, task_positions=tuple(map(tuple, points)))
+    assert info.value.field == "task_positions[3][1]"
+
+
+def test_tables_as_lists_or_tuples_give_equal_instances():
+    """The normal form does not depend on how the tables were given."""
+    inst = generate_instance(11, tier=3, ltl=True)
+    listed = Instance.from_dict(json.loads(json.dumps(inst.to_dict())))
+    assert listed == inst
+    assert all(type(r) is tuple for r in listed.task_demands + listed.depot_positions)
