@@ -5,8 +5,9 @@ far. :func:`apply_directive` applies one statement's :class:`~nl2ltl.corrections
 to the slots before it: a cancel withdraws the statements it names (or only the ids or the
 rule of a sentence it names), a replace, narrow or widen edits the ids of the latest statement
 it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the target's place and a reverse marks
-the target's precedences to be turned around. :func:`lift_bans` finds the bans a permission
-stated later takes back ("robot 3 may enter depot 1 again").
+the target's precedences to be turned around (:func:`reorder_clauses` turns them once the
+translator has read it), and a swap exchanges two ids. The bans a permission stated later
+takes back are found by :mod:`nl2ltl.lifts`.
 """
 
 from __future__ import annotations
@@ -16,12 +17,19 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from nl2ltl.corrections import BARE_KIND, Directive
-from nl2ltl.edits import narrow_ids, replace_ids, rule_spans, widen_ids, write_mention
+from nl2ltl.edits import (
+    narrow_ids,
+    replace_exception,
+    replace_ids,
+    rule_spans,
+    widen_ids,
+    write_mention,
+)
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
-from nl2ltl.reasons import FINE
+from nl2ltl.reorders import swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -31,9 +39,8 @@ __all__ = [
     "Slot",
     "apply_directive",
     "clause_key",
-    "lift_bans",
-    "lifted_pairs",
     "no_clause_reason",
+    "reorder_clauses",
     "with_ids_written_out",
 ]
 
@@ -50,6 +57,16 @@ class Slot:
     normal: str = ""
     #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
     item: int | None = None
+    #: tasks put first, and last, in its precedences ("no - task 2 comes first")
+    first: tuple[int, ...] = ()
+    last: tuple[int, ...] = ()
+    #: the numbers of its precedences to turn around, -1 the last ("swap the second pair")
+    turn: tuple[int, ...] = ()
+
+    @property
+    def reordered(self) -> bool:
+        """Whether some of its precedences are to be turned around."""
+        return self.reversed or bool(self.first or self.last or self.turn)
 
 
 def with_ids_written_out(text: str, env: Environment) -> str:
@@ -69,6 +86,8 @@ def apply_directive(
     """Apply a directive to the rule statements before it (in place); None if it finds none."""
     if not slots:
         return None
+    if d.kind == "cancel" and d.part.startswith("only "):
+        return _keep_only(d, s, slots, skipped)
     if d.kind == "cancel":
         targets = _cancel_targets(d, slots)
         if not targets:
@@ -93,6 +112,61 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "swap":  # "swap the depots": in the latest statement that holds both
+        for k in reversed(rules):
+            new = swap_ids(digits_for_number_words(slots[k].text), d)
+            if new is not None:
+                old = slots[k]
+                slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+                return Correction(s, "swap", (old.statement,), f"now reads: {new}")
+        picked = []  # "swap robots 2 and 9" of two statements: the latest holding each
+        for kin in ({(m.kind == "robot", i)} for m in d.new for i in m.ids):
+            picked += [next((k for k in reversed(rules) if kin <= _ids_of(slots[k].text)), -1)]
+        if len(picked) != 2 or -1 in picked or picked[0] == picked[1]:
+            return None
+        for k in picked:
+            old = slots[k]
+            new = swap_ids(digits_for_number_words(old.text), d, both=False) or old.text
+            slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        gone = tuple(slots[k].statement for k in sorted(picked))
+        return Correction(s, "swap", gone, "ids exchanged")
+    if d.kind == "reverse" and d.put:  # "task 2 comes first": the latest order that names it
+        tasks = tuple(i for m in d.new for i in m.ids)
+        named = {(False, i) for i in tasks}
+        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        if not holding:
+            return None
+        k = holding[-1]
+        t = slots[k]
+        if d.put == "first":
+            slots[k] = replace(t, first=(*t.first, *tasks))
+        else:
+            slots[k] = replace(t, last=(*t.last, *tasks))
+        return Correction(s, "reverse", (slots[k].statement,), f"task {tasks[0]} put {d.put}")
+    if d.kind == "reverse" and d.pair is not None:  # "swap the second pair"
+        orders = [k for k in rules if _orders_only(slots[k].text)] or rules
+        if not orders:
+            return None
+        k = orders[-1]
+        slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
+        return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
+    if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
+        orders = [k for k in rules if _orders_only(slots[k].text)]
+        picked = orders[-2:] if re.search(r"\bboth\b", d.body) else orders
+        if not picked:
+            return None
+        for k in picked:
+            slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        gone = tuple(slots[k].statement for k in picked)
+        return Correction(s, "reverse", gone, "precedences turned around")
+    if d.kind == "reverse" and d.new:  # "the task 3 / task 4 order is backwards"
+        named = {(False, i) for m in d.new for i in m.ids}
+        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        if not holding:
+            return None
+        k = holding[-1]
+        slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+        return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
         orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
@@ -103,15 +177,22 @@ def apply_directive(
     aimed = _aimed(d, slots, rules)
     if d.target is not None and aimed is None:
         return None  # "rule 4: ..." with no rule 4
+    if d.kind == "restate" and d.old:  # "task 11 before task 12, not task 10"
+        return _restate_in_place(d, s, slots)
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        if d.about and not sharing:
+            return None  # "wait, <a rule>" sharing no id: a rule of its own
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
         k = aimed if aimed is not None else k
         old = slots[k]
-        slots[k] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
-        return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+        body = _with_robot_of(d, old.text)
+        slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {body}")
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
+    named |= {(m.kind == "robot", i) for m in d.about for i in m.ids}  # "the ban on robot 3 ..."
+    edited: list[Statement] = []  # with ``every``: each statement that holds the old ids
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
         new = None
@@ -129,10 +210,14 @@ def apply_directive(
                 new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
+                if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
+                    new = _with_relation(new, d)
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
-            else:
-                new = narrow_ids(base, d.new)
+            else:  # "sorry, except robot 3" in place of the exception, where it has one
+                new = (replace_exception(base, d.new) if d.exception else None) or narrow_ids(
+                    base, d.new
+                )
             if new is not None:
                 break
         if new is None:
@@ -142,8 +227,125 @@ def apply_directive(
             skipped.append(Skipped(old.statement, Reason.CANCELLED))
             return Correction(s, "narrow", (old.statement,), "no ids left: withdrawn")
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
-        return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+        if not (d.every and d.kind == "replace"):
+            return Correction(s, d.kind, (old.statement,), f"now reads: {new}")
+        edited.insert(0, old.statement)
+    if edited:
+        return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def reorder_clauses(
+    clauses: list[dict[str, Any]], owners: list[Slot]
+) -> list[dict[str, Any] | None]:
+    """Each clause as its statement's reversal, reordering or swap of a pair asks (a task put
+    first, the n-th precedence turned around); None for a safety clause of a reversed
+    statement, which has no other way round."""
+    counts: dict[int, int] = {}
+    for owner in owners:
+        counts[id(owner)] = 0
+    totals = dict.fromkeys(counts, 0)
+    for c, owner in zip(clauses, owners, strict=True):
+        totals[id(owner)] += c["type"] == "sequential"
+    out: list[dict[str, Any] | None] = []
+    for c, owner in zip(clauses, owners, strict=True):
+        if c["type"] != "sequential":
+            out.append(None if owner.reversed else c)
+            continue
+        n = counts[id(owner)] = counts[id(owner)] + 1
+        a, b = c["predecessor_task_id"], c["successor_task_id"]
+        turn = owner.reversed or n in owner.turn or (-1 in owner.turn and n == totals[id(owner)])
+        turn = turn or b in owner.first or a in owner.last
+        if turn:
+            c = {**c, "predecessor_task_id": b, "successor_task_id": a}
+        out.append(c)
+    return out
+
+
+def _keep_only(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
+) -> Correction | None:
+    """ "Just the first one": of the latest statement that joins rules, that rule alone; else of
+    the rule statements, the first (or last) alone."""
+    rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+    if not rules:
+        return None
+    last = rules[-1]
+    spans = rule_spans(last.text)
+    if len(spans) > 1:
+        a, b = spans[0] if d.part == "only first" else spans[-1]
+        kept = last.text[a:b].strip(" ,.")
+        kept = kept[0].upper() + kept[1:] + "."
+        slots[slots.index(last)] = replace(last, text=kept, changed_by=(*last.changed_by, s))
+        return Correction(s, "narrow", (last.statement,), f"now reads: {kept}")
+    keep = rules[0] if d.part == "only first" else rules[-1]
+    gone = [t for t in rules if t is not keep]
+    if not gone:
+        return None
+    for t in gone:
+        slots.remove(t)
+        skipped.append(Skipped(t.statement, Reason.CANCELLED))
+    return Correction(s, "cancel", tuple(t.statement for t in gone), "withdrawn")
+
+
+_PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
+
+
+def _with_robot_of(d: Directive, text: str) -> str:
+    """A restated rule that names no robot but a pronoun ("keep it out of task 3 instead"), with
+    the robots of the rule it replaces in the pronoun's place; else the rule as written."""
+    robots = [m for m in mentions(digits_for_number_words(text)) if m.kind == "robot"]
+    pronoun = _PRONOUN.search(d.body)
+    if any(m.kind == "robot" for m in d.new) or not robots or pronoun is None:
+        return d.body
+    ids = tuple(i for m in robots for i in m.ids)
+    return d.body[: pronoun.start()] + write_mention("robot", ids) + d.body[pronoun.end() :]
+
+
+def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correction | None:
+    """A rule restated with the ids it is not about ("task 11 before task 12, not task 10"),
+    applied to the latest rule statement that names those ids and shares another with it: the
+    restated rule's ids that statement lacks take the place of the old ones there, so the other
+    rules of its sentence stay; else the rule replaces the latest statement naming the old ids;
+    None where none names them (it is then a rule of its own)."""
+    gone = {(m.kind == "robot", i) for m in d.old for i in m.ids}
+    for k in range(len(slots) - 1, -1, -1):
+        old = slots[k]
+        have = _ids_of(old.text)
+        lacking = tuple(m for m in d.new if not {(m.kind == "robot", i) for i in m.ids} <= have)
+        shared = any({(m.kind == "robot", i) for i in m.ids} <= have for m in d.new)
+        if not gone <= have or not lacking or not shared:
+            continue
+        plain = digits_for_number_words(old.text)
+        new = replace_ids(plain, lacking, d.body, d.old)
+        if new is None:
+            continue
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+        return Correction(s, "restate", (old.statement,), f"now reads: {new}")
+    naming = [k for k, t in enumerate(slots) if gone <= _ids_of(t.text)]
+    if not naming:
+        return None
+    old = slots[naming[-1]]  # the rule restated whole in the place of the one naming the old ids
+    slots[naming[-1]] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
+    return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
+
+
+#: The order word right before a task's mention ("after task 4"), and which side it names.
+_ORDER_WORD = re.compile(r"\b(before|after|prior to|ahead of|following)(\s+)$", re.I)
+_SIDE = {"before": "before", "prior to": "before", "ahead of": "before"}
+
+
+def _with_relation(text: str, d: Directive) -> str:
+    """``text`` with the order word before the new ids of ``d`` made ``d.relation`` ("after
+    task 4" as "before task 4"), where an order word of the other side stands there."""
+    ids = {i for m in d.new for i in m.ids}
+    spots = [m for m in mentions(text) if m.kind == "task" and ids <= set(m.ids)]
+    if not spots:
+        return text
+    word = _ORDER_WORD.search(text, 0, spots[-1].start)
+    if word is None or _SIDE.get(word[1].lower(), "after") == d.relation:
+        return text
+    return text[: word.start(1)] + d.relation + text[word.end(1) :]
 
 
 def _replace_bare(text: str, d: Directive) -> str | None:
@@ -152,7 +354,10 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     None where it has no such mention."""
     found = mentions(text)
     gone = {i for m in d.old for i in m.ids}
-    spots = [m for m in found if gone & set(m.ids)] if gone else found[-1:]
+    coming = {i for m in d.new for i in m.ids}
+    sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
+    sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
+    spots = [m for m in found if gone & set(m.ids)] if gone else sharing[-1:] or found[-1:]
     if not spots:
         return None
     kind = spots[-1].kind
@@ -270,71 +475,15 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
             continue  # "Good morning!": no rule to withdraw
         if named and not named <= _ids_of(t.text):
             continue
-        if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
-            continue
-        robots = any(m.kind == "robot" for m in ms)
-        if d.family == "safety" and not robots:
-            continue
-        if d.family == "sequential" and (robots or sum(len(m.ids) for m in ms) < 2):
+        plain = digits_for_number_words(t.text)
+        if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
+            continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")
+        if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:
             continue
         found.append(t)
     if d.every or not found:
         return found
     return [found[0] if d.first else found[-1]]
-
-
-#: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
-#: "after all", "is now allowed", "lifted".
-_LIFT = re.compile(
-    WORD_CLASSES["lift"].pattern
-    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
-)
-
-
-#: A correction word before a permission: the permission takes back a ban stated before it.
-_AMENDING = re.compile(
-    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
-    r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
-    r"|having thought about it|thinking about it)\b[\s,:!-]*"
-)
-
-
-def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
-    """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
-    plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
-    low = text.lower()
-    plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
-    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
-    if not plain and _AMENDING.match(low) and permit:
-        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
-        plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
-    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
-        return set()
-    ms = mentions(text)
-    robots = {i for m in ms if m.kind == "robot" for i in m.ids}
-    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
-    return {
-        clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
-    }
-
-
-def lift_bans(
-    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
-) -> tuple[set[tuple[Any, ...]], Correction] | None:
-    """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
-    lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
-    is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
-    pairs = lifted_pairs(slot.normal, env)
-    gone = {
-        clause_key(c)
-        for c, o in out
-        if o.statement.number < slot.statement.number and clause_key(c) in pairs
-    }
-    if not gone:
-        return None
-    targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
-    n = len(gone)
-    return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
 
 
 def no_clause_reason(text: str) -> Reason:

@@ -11,13 +11,17 @@ from __future__ import annotations
 
 import re
 
+from nl2ltl.mentions import mentions
+
 __all__ = [
     "ABOUT_RULE",
     "ALL",
     "ALSO",
+    "ARROW",
     "BAN",
     "BARE",
     "BARE_EXEMPT",
+    "BARE_IDS",
     "BARE_NARROW",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
@@ -26,6 +30,8 @@ __all__ = [
     "COUNTED",
     "COUNTS",
     "DESCRIPTION",
+    "EVERYWHERE",
+    "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
     "FIRST",
@@ -50,6 +56,7 @@ __all__ = [
     "PLACE_WORD",
     "RELATION",
     "REVERSE",
+    "RULE_ABOUT",
     "RULE_REF",
     "RULE_VERB",
     "SAID_MEANT",
@@ -60,16 +67,21 @@ __all__ = [
     "SORRY",
     "STRONG",
     "TRAILING_APOLOGY",
+    "TRAILING_WEAK",
+    "UNDO",
+    "WAS_RIGHT",
     "WAS_WRONG",
     "WEAK",
     "WHICH_RULE",
     "WIDEN",
     "WIDEN_WORDS",
+    "only_ids",
 ]
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
-    r"|(?:oh|oops|whoops|hmm+|ah|er+|um+|wait|hang on|and|but|ok|okay|also"
+    r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
+    r"|i think|i guess|i believe"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
@@ -84,19 +96,24 @@ STRONG = re.compile(
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?"
+    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?"
+    r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
+    r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
+    r"|let me rephrase(?: that)?|to rephrase|rephrasing"
     r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
 )
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 WEAK = re.compile(
-    r"(?:actually|sorry|apologies|my bad|my mistake|oops|typo|auto-?correct(?:ed)?|wrong (?:robot"
+    r"(?:actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
+    r"|i misspoke|i mistyped|i misspelled|auto-?correct(?:ed)?"
+    r"|wrong (?:robot"
     r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
     r"\b[\s,:]*)?"
 )
 
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
+    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
     r" about|take (?:that|it|this)"
     r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
@@ -110,11 +127,14 @@ CANCEL_WEAK = re.compile(
 )
 
 CANCEL_PASSIVE = re.compile(
-    r"\b(?:that|this|it|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
+    r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
+    r"|(?:rule|item|line)\s*#?\d{1,2}"
+    r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
-    r"(?:cancel+ed|void|withdrawn|off|scrapped|dropped|removed)\b|no longer appl(?:y|ies)"
+    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"|no longer appl(?:y|ies)"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 
@@ -125,16 +145,16 @@ _NOT_EITHER = (
 )
 #: "Robot 5 too.", "Add depot 2 to that.": more ids for the rule just stated.
 WIDEN = re.compile(
-    rf"\b(?:{_NOT_EITHER}|too|as well|also|add|added|include|included|likewise|ditto"
-    r"|same (?:rule|here|again)"
+    rf"\b(?:{_NOT_EITHER}|too|as well|also|plus|add|added|include|included|likewise|ditto"
+    r"|same (?:rule|here|again)|(?:the )?same (?:goes |applies )?for"
     r"|(?:the )?same applies to|extend (?:that|this|it|the rule|the ban) to"
     r"|apply (?:that|this|it|the same)(?: rule| ban)? to"
     r"|(?:that|this|it) (?:goes|applies) for|(?:that|this|it) applies to|nor|neither)\b"
 )
 
 WIDEN_WORDS = re.compile(
-    rf"\b(?:{_NOT_EITHER}|too|as well|add|added|include|included|to (?:that|it|the list"
-    r"|them)|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
+    rf"\b(?:{_NOT_EITHER}|too|as well|add|added|include|included|(?:to|in) (?:that|it|the list"
+    r"|this|them)|plus|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
     r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
 )
 
@@ -144,6 +164,7 @@ REVERSE = re.compile(
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
     r"|inverted|reverse the (?:first|second|last|previous) (?:one|rule|order(?:ing)?)"
+    r"|^(?:it'?s\s+)?(?:the\s+)?opposite(?=[\s,.!]*(?:actually|then|please|sorry)?[\s.!]*$)"
     r"|reverse (?:that|it|this|those|them"
     r"|the order(?:ing)?|the chain|the sequence))\b"
 )
@@ -158,7 +179,7 @@ PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|orde
 
 #: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
 CHANGE = re.compile(
-    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into)"
+    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into|by)"
     r"\s+(?P<new>.+?)[\s.!]*$"
 )
 
@@ -167,7 +188,7 @@ ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
-    r"|bullet)\b"
+    r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
 
 BAN = re.compile(
@@ -190,30 +211,53 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|leave out|leave|drop|remove"
+    r"^(?:but\s+)?(?:not|except(?: for)?|other than|apart from|aside from|without|minus|excluding"
+    r"|leave out|leave|drop|remove"
     r"|take out|take|exclude|strike)\b"
 )
+
+#: A withdrawal of a correction, not of a rule ("forget the change", "undo that").
+UNDO = re.compile(
+    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop"
+    r"|never ?mind"
+    r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
+    r"|revert (?:that|it)|go back to (?:the original|what i had"
+    r"|what i said|the first version))[\s.!]*$"
+)
+
+#: "depot 3 was right (after all)": the ids as first written, the correction after them undone.
+WAS_RIGHT = re.compile(
+    r"^(?P<ids>.+?)\s+(?:was|is)\s+(?:right|correct)(?:\s+(?:after all|all along|originally"
+    r"|the first time|before))?[\s.!]*$"
+)
+
+#: An exception word that opens a correction ("sorry, except robot 3").
+EXCEPT_LEAD = re.compile(r"^(?:but\s+)?(?:except(?:\s+for)?|other than|apart from|excluding)\b")
 
 #: "Correction on the first rule: add robot 8": which rule, before what the correction says.
 ABOUT_RULE = re.compile(
     r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
-    r"\s+(?:rule|one|item|line|note)\s*[:,-]?\s*)?"
+    r"\s+(?:rule|one|item|line|note|message|instruction|sentence|ban|order)\s*[:,-]?\s*)?"
 )
 
 #: "Robot 5 is exempt": the ids leave the rule they were named in.
 EXEMPT = re.compile(
-    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|an exception|exceptions|not included|left out"
-    r"|not affected|not part of (?:that|this|it))\b"
-    r"|\b(?:is|are)\s+(?:fine|ok|okay|alright|all right)(?=[\s,.!]*(?:though|tho|actually|after all"
-    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)|$))"
-    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t)\s+(?:need|have)\s+to"
+    r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|excused|spared|an exception|exceptions"
+    r"|not included|left out|not affected|not part of (?:that|this|it))\b"
+    r"|\b(?:is|are)\s+(?:actually\s+|also\s+)?(?:fine|ok|okay|alright|all right|allowed|permitted)"
+    r"(?=[\s,.!]*(?:though|tho|actually|after all"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
+    r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
+    r"|\b(?:doesn'?t|does not|don'?t|do not)(?=[\s,.!]*(?:actually|though|after all)?[\s.!]*$)"
+    r"|\b(?:can|may)\s+(?:go|enter|use|visit|access)\s+(?:there|it|in there|that (?:one|depot"
+    r"|place|task))(?=[\s,.!]*(?:though|tho|actually|after all|$))"
 )
 
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
-    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
 )
 
 #: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
@@ -229,9 +273,9 @@ NARROW_TAIL = re.compile(
     r"\b(?:from|off|out of)\s+(?:that|it|this|them|there|the)(?:\s+(?:list|rule|ban|chain"
     r"|sequence|order(?:ing)?|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
-    r"|\b(?:out|off|though|tho|either|forgot to (?:say|mention)"
+    r"|\b(?:out|off|though|tho|either|after all|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
-    r"|(?:ignore|scratch|forget|drop) (?:that|this|it)(?: one| rule| part)?"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
 
@@ -264,8 +308,8 @@ ITEMS = re.compile(
 
 #: "the last two rules", "the first 2 ones": that many rule statements from one end.
 COUNTED = re.compile(
-    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4) (?:rules|ones|items|bans"
-    r"|instructions|notes|lines|orderings)\b"
+    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4)(?: (?:rules|ones|items|bans"
+    r"|instructions|notes|lines|orderings)\b|(?=[\s.!]*$))"
 )
 
 COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
@@ -273,12 +317,15 @@ COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
-    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point)\b"
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )
 
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
-    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx)\b"
+    r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
+    r"|i guess|i believe"
+    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -293,9 +340,24 @@ DESCRIPTION = re.compile(
 #: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
 #: stated was for.
 MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|forget|disregard) (?:that|this|it)\s*[,;:-]?\s*)?"
+    r"^(?:(?:ignore|scratch|scrap|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
+)
+
+#: "in both", "everywhere": a replace in every rule that names the old ids.
+EVERYWHERE = re.compile(
+    r"\s+(?:in|for|on|across)\s+(?:both|all|every|each)(?:\s+(?:of them|of the rules|rules?"
+    r"|ones?|places?))?\b|\s+everywhere\b|\s+throughout\b"
+)
+
+#: "robot 4 -> robot 7": old ids, then new ones.
+ARROW = re.compile(r"^(?P<old>.+?)\s*(?:->|\u2192|=>)\s*(?P<new>.+?)[\s.!]*$")
+
+#: "the ban on robot 3 (should be on depot 2)": the words that name a rule by its ids.
+RULE_ABOUT = re.compile(
+    r"^\s*(?:the|that|my)\s+(?:ban|rule|restriction|order(?:ing)?|one|instruction)\s+"
+    r"(?:on|for|about|of|regarding)\s+"
 )
 
 #: "Robot 10, same rule as robot 11": more ids for the rule that names the others.
@@ -314,7 +376,8 @@ SHOULD_BE = re.compile(
 #: robot 5", "in the second rule, ..."): its number, or -1 for the last.
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
-    r"|fourth|fifth|last|previous)\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|(?=[\s.!]*$)|(?=\s*:))"
     r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
@@ -322,6 +385,14 @@ PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
 
 #: Numbers without a noun after a correction word ("make it 13", "13, not 3"): the new id and,
 #: maybe, the old one.
+#: A range or list of bare numbers after a correction word ("sorry, 5 through 8", "make it 5
+#: and 6"): the new ids.
+BARE_IDS = re.compile(
+    r"^(?:it\s+|that\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
+    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please))?"
+    r"[\s.!)]*$"
+)
+
 BARE = re.compile(
     r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
     r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
@@ -329,7 +400,8 @@ BARE = re.compile(
 
 #: "never mind, depot 2": not a withdrawal but the ids meant.
 NEVER_MIND_IDS = re.compile(
-    r"^(?:never ?mind|nvm|no wait|(?:scratch|forget|ignore|strike) that)\s*[,;:-]+\s*(?P<rest>.+)$"
+    r"^(?:never ?mind|nvm|no wait|(?:scratch|scrap|forget|ignore|strike) that)\s*[,;:-]+\s*"
+    r"(?P<rest>.+)$"
 )
 
 #: The words of a widening that also state an order of tasks ("the same goes for task 6").
@@ -338,16 +410,23 @@ SAME_WIDEN = re.compile(r"\bsame\b|\bextend\b|\bapply\b")
 #: An apology at the end of a correction ("depot 2, sorry").
 TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologies|typo)[\s.!]*$")
 
+#: "actually" after ids ("only task 3, actually"): a correction word as if written first.
+TRAILING_WEAK = re.compile(
+    r"[\s,;-]*(?:actually|i mean|i meant|rather|(?:is|was) (?:the (?:right |correct )?one"
+    r"|what i meant|the one i meant)|i meant)[\s.!]*$"
+)
+
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
 SAID_MEANT = re.compile(
-    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+but\s+(?:i\s+)?(?:meant|mean|wanted)\s+"
+    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+(?:but\s+)?(?:i\s+)?(?:meant|mean|wanted)\s+"
     r"(?P<new>.+?)[\s.!]*$"
 )
 
 #: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
 WAS_WRONG = re.compile(
     r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
-    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was)\s+)?(?P<new>.+?)[\s.!]*$"
+    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was|for)\s+)?"
+    r"(?P<new>.+?)[\s.!]*$"
 )
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
@@ -363,7 +442,7 @@ BARE_EXEMPT = re.compile(
 )
 
 #: Words with which a writer stops to correct themself ("wait", "hang on", "oops").
-SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|oops|whoops|hmm+|ugh|er+|um+)\b")
+SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|hold on|oops|whoops|hmm+|ugh|er+m*|um+)\b")
 
 INSTEAD_LEAD = re.compile(
     r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$"
@@ -371,6 +450,16 @@ INSTEAD_LEAD = re.compile(
 
 #: "..., not robot 9", "... and not depot 3": "not" right before ids.
 NOT_IDS = re.compile(
-    r"(?:,\s*|\s+)(?:and\s+)?not\s+(?=(?:the\s+)?(?:robots?|bots?|units?|tasks?|jobs?|depots?"
+    r"(?:,\s*|\s+)(?:and\s+)?(?:not|rather than|instead of)\s+(?=(?:the\s+)?(?:robots?|bots?|units?"
+    r"|tasks?|jobs?|depots?"
     r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
 )
+
+
+def only_ids(text: str) -> bool:
+    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
+    words that name the rule it corrects ("for the depot rule")."""
+    rest = DESCRIPTION.sub(" ", text)
+    for m in reversed(mentions(text)):
+        rest = rest[: m.start] + " " + rest[m.end :]
+    return not FILLER.sub("", rest).strip()

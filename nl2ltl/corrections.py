@@ -41,10 +41,12 @@ True
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
-from typing import Literal
+from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl.correction_cues import only_ids
+from nl2ltl.correction_spelling import fix_correction_spelling
+from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.edits import (
     RULE_WORD,
     narrow_ids,
@@ -54,6 +56,8 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.reorders import parse_reorder
+from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
 __all__ = [
     "BARE_KIND",
@@ -66,8 +70,6 @@ __all__ = [
     "write_mention",
 ]
 
-Kind = Literal["cancel", "replace", "narrow", "widen", "restate", "reverse"]
-
 
 def _old_word(body: str) -> re.Match[str] | None:
     """ "not" (or "instead of" ...) right before ids, where the old ids follow ("..., not depot
@@ -76,71 +78,18 @@ def _old_word(body: str) -> re.Match[str] | None:
         after = mentions(body[m.end() :])
         if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
             return m
+        if re.fullmatch(r"\s*#?\d{1,3}[\s.!]*", body[m.end() :]):
+            return m  # "task 31 not 30"
     return None
-
-
-@dataclass(frozen=True, slots=True)
-class Directive:
-    """What a correcting statement asks for.
-
-    Attributes:
-        kind: ``cancel``, ``replace``, ``narrow``, ``widen``, ``restate`` or ``reverse``.
-        body: the statement's text after its correction words (lower-cased): for ``restate``
-            the rule that stands in the target's place, for ``replace`` and ``narrow`` where
-            ``new`` and ``old`` point.
-        new: the mentions that come in (``replace``, ``widen``) or go out (``narrow``) of the
-            target.
-        old: the mentions they replace, when the statement says ("..., not depot 2").
-        every: a cancel of every matching statement ("everything about robot 4").
-        first: a cancel of the first matching statement ("the first rule").
-        family: the kind of rule a cancel names: ``"safety"``, ``"sequential"`` or ``""``.
-        place_kinds: the kinds of place a cancel names without ids ("the depot ban").
-        item: the number of the rule a cancel names ("delete rule 2", "the second rule"): the
-            item so numbered in a list of the message, else the rule stated in that place.
-        whole: a replace whose new ids stand for every old one of their kind in the target's
-            list ("actually just task 2"), not only for the last mention.
-        part: ``"first"`` or ``"last"`` for a cancel of "the first rule" / "the last one": of a
-            statement that joins several rules, only that rule goes.
-        more: for a replace, the mentions that join the target besides ("make that depot 1 and
-            robot 6 too": depot 1 replaces, robot 6 widens).
-        items: for a cancel of several rules, their numbers ("delete rules 1 and 3"), or from
-            the end, -1 the last ("the last two rules": -2 and -1).
-        target: for a replace, narrow, widen or restate, the rule it names ("correction on the
-            first rule: ..."): the list's item so numbered, else the rule stated in that place;
-            -1 for the last.
-    """
-
-    kind: Kind
-    body: str = ""
-    new: tuple[Mention, ...] = ()
-    old: tuple[Mention, ...] = ()
-    every: bool = False
-    first: bool = False
-    family: str = ""
-    place_kinds: tuple[str, ...] = ()
-    item: int | None = None
-    whole: bool = False
-    part: str = ""
-    more: tuple[Mention, ...] = ()
-    items: tuple[int, ...] = ()
-    target: int | None = None
 
 
 def _lower(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
-def _only_ids(text: str) -> bool:
-    """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
-    words that name the rule it corrects ("for the depot rule")."""
-    rest = cues.DESCRIPTION.sub(" ", text)
-    for m in reversed(mentions(text)):
-        rest = rest[: m.start] + " " + rest[m.end :]
-    return not cues.FILLER.sub("", rest).strip()
-
-
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -148,19 +97,30 @@ def parse_directive(text: str) -> Directive | None:
     ref = cues.RULE_REF.search(low)
     if ref is None:
         return found
-    aimed = _parse_directive(low[: ref.start()] + " " + low[ref.end() :])
+    aimed = _parse_directive(_spaced(low[: ref.start()] + " " + low[ref.end() :]))
+    if aimed is None:  # "make the second one robot 2": as "make that robot 2"
+        aimed = _parse_directive(_spaced(low[: ref.start()] + " that " + low[ref.end() :]))
     if aimed is None or aimed.kind in ("cancel", "reverse"):
         return found
     target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
 
 
+def _spaced(text: str) -> str:
+    return re.sub(r"\s+", " ", text).strip()
+
+
 def _parse_directive(text: str) -> Directive | None:
     """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
-    if star and mentions(low) and _only_ids(low[star.end() :]):
+    if star and mentions(low) and only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
+    if star and not mentions(low):
+        return _bare(low[star.end() :])  # "*2"
+    undone = parse_undo(low)
+    if undone is not None:
+        return undone
     lead = cues.INTERJECTION.match(low).end()  # type: ignore[union-attr]
     apology = cues.SORRY.search(low[:lead]) is not None  # "oops, ..." goes with the interjections
     lead_words = low[:lead]
@@ -168,54 +128,88 @@ def _parse_directive(text: str) -> Directive | None:
     tail = cues.TRAILING_APOLOGY.search(low)
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
+    weak_tail = cues.TRAILING_WEAK.search(low)
+    if weak_tail and mentions(low[: weak_tail.start()]) and only_ids(low[: weak_tail.start()]):
+        low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
-    if never and mentions(never["rest"]) and _only_ids(never["rest"]):
+    if never and mentions(never["rest"]) and only_ids(never["rest"]):
         news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
         return Directive("replace", body=low, new=news)
     found = mentions(low)
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
-    if re.search(r"\balso\W*$", lead_words) and found and one_kind and _only_ids(low):
+    if re.search(r"\balso\W*$", lead_words) and found and one_kind and only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
-    weak = cues.WEAK.match(low)
-    if weak and weak.end():  # "actually disregard my note on robot 12": the cancel it leads
-        rest = low[weak.end() :].lstrip(" ,")
-        if cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest):
-            low = rest
+    rest = low
+    while (weak := cues.WEAK.match(rest) or NO.match(rest)) and weak.end():
+        rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
+    if rest != low and (cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest)):
+        low = rest
+    stripped = low
+    while (cue_at := cues.STRONG.match(stripped) or cues.WEAK.match(stripped)) and cue_at.end():
+        stripped = stripped[cue_at.end() :].lstrip(" ,")
+    reorder = parse_reorder(stripped.strip())  # "swap the depots", "no - task 2 comes first"
+    if reorder is not None:
+        return reorder
     digits = bool(re.search(r"\d", low))
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
         family = "sequential" if cues.ORDERING.search(low) else ""
         first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
-        return Directive("reverse", body=low, family=family, first=first)  # "reverse the chain"
+        every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
+        return Directive("reverse", body=low, family=family, first=first, every=every)
+    named = mentions(low) if digits and cues.REVERSE.search(low) else ()
+    if named and all(m.kind == "task" for m in named):  # "the task 3 / task 4 order is backwards"
+        rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", _mentions_out(low)))
+        if not cues.FILLER.sub("", rest).strip():
+            return Directive("reverse", body=low, new=named, family="sequential")
     meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
-    if meant and mentions(meant["new"]) and _only_ids(meant["new"]):
+    if meant and mentions(meant["new"]) and only_ids(meant["new"]):
         news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
         return Directive("replace", body=low, new=news)
+    keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
+    if keep:  # "actually just the first one": the others go
+        return Directive("cancel", body=low, part=f"only {keep[1]}")
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
-        return _cancel(low)
-    change = cues.CHANGE.match(low) or cues.SHOULD_BE.match(low) or cues.SAID_MEANT.match(low)
-    change = change or cues.WAS_WRONG.match(low)
+        return parse_cancel(low)
+    everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
+    said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
+    change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
+    change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
-        if olds and news and _only_ids(change["old"]) and _only_ids(change["new"]):
+        about = _about(change["old"], change["new"])
+        if about is not None:  # "the ban on robot 3 should be on depot 2 instead"
+            return Directive("replace", body=said, new=_shifted(news, change.start("new")),
+                             about=about)  # fmt: skip
+        tasks = all(m.kind == "task" for m in (*olds, *news))  # "task 3 -> task 5": an order
+        arrow = change.re is cues.ARROW
+        numbers = [re.fullmatch(r"#?(\d{1,3})", change[g].strip(" .!")) for g in ("old", "new")]
+        if arrow and tasks:
+            olds = news = ()
+        elif not olds and not news and all(numbers) and not arrow:  # "i typed 6, meant 16"
+            gone, fresh = (Mention(BARE_KIND, (int(n[1]),), 0, 0) for n in numbers if n)
+            return Directive("replace", body=low, new=(fresh,), old=(gone,))
+        if olds and news and only_ids(change["old"]) and only_ids(change["new"]):
             at = change.start("new")
-            return Directive("replace", body=low, new=_shifted(news, at),
-                             old=_shifted(olds, change.start("old")))  # fmt: skip
+            olds = _shifted(olds, change.start("old"))
+            return Directive(
+                "replace", body=said, new=_shifted(news, at), old=olds, every=bool(everywhere)
+            )
     strong = cues.STRONG.match(low)
     cue = strong or cues.WEAK.match(low)
     same = cues.SAME_AS.match(low)
-    if same and _only_ids(same["new"]) and _only_ids(same["ref"]) and mentions(same["new"]):
+    if same and only_ids(same["new"]) and only_ids(same["ref"]) and mentions(same["new"]):
         refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
         return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
     widen = cue is None and cues.WIDEN.search(low) and mentions(low)
     tasks = any(m.kind == "task" for m in mentions(low))
     if widen and tasks and cues.SAME_WIDEN.search(low):
         widen = False  # "; the same goes for task 6": an order of its own, for the translator
-    if widen and _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
+    if widen and only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
-    if cue is None and re.search(r"\band\W*$", lead_words) and _only_ids(low):
+    if cue is None and re.search(r"\band\W*$", lead_words) and only_ids(low):
         found = mentions(low)  # "And robot 5.": robots for the rule just stated
         if found and all(m.kind == "robot" for m in found):
             return Directive("widen", body=low, new=found)
@@ -223,21 +217,35 @@ def _parse_directive(text: str) -> Directive | None:
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         if plain is None and not mentions(low):
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
-        if plain is None and apology and mentions(low) and _only_ids(low):
-            plain = Directive("replace", body=low, new=mentions(low))  # "depot 2, sorry"
+        if plain is None and apology and mentions(low) and only_ids(low):
+            whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
+            plain = Directive("replace", body=low, new=mentions(low), whole=whole)
         instead = cues.INSTEAD.search(low) and mentions(low) and RULE_WORD.search(low)
-        if plain is None and instead and not cues.ALSO.search(low) and not _only_ids(low):
+        if plain is None and instead and not cues.ALSO.search(low) and not only_ids(low):
             body = cues.INSTEAD.sub("", low).replace(
                 " .", "."
             )  # "robot 4 should avoid depot 2 instead"
             return Directive("restate", body=body, new=mentions(low))
-        if plain is None and apology and not mentions(low):
-            plain = _bare(low)  # "oops, 2 not 3"
-        if plain is None and cues.SELF_INTERRUPT.search(lead_words):
+        if (
+            plain is None
+            and not mentions(low)
+            and (apology or cues.SELF_INTERRUPT.search(lead_words))
+        ):
+            plain = _bare(low)  # "oops, 2 not 3", "er, 2"
+        if plain is None:
             plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
+        interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and only_ids(low)
+        if plain is None and interrupted:  # "hold on, that's task 13"
+            plain = Directive("replace", body=low, new=mentions(low), whole=True)
         rule = plain is None and apology and mentions(low) and RULE_WORD.search(low)
-        if rule and not cues.ALSO.search(low) and not _only_ids(low):
+        if rule and not cues.ALSO.search(low) and not only_ids(low):
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
+        halt = plain is None and bool(cues.SELF_INTERRUPT.search(lead_words))
+        halt = halt and bool(cues.RULE_VERB.search(low))
+        halt = halt and not _PERMITS.search(low)  # "oh wait, robot 1 is allowed in depot 2": a lift
+        if halt and mentions(low) and not cues.ALSO.search(low) and not only_ids(low):
+            found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with
+            return Directive("restate", body=low, new=found, about=found)
         return plain
     body = low[cue.end() :].strip()
     body = body[cues.ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
@@ -250,7 +258,7 @@ def _parse_directive(text: str) -> Directive | None:
         strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
     wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body)
-    if wrong and _only_ids(wrong["old"]) and _only_ids(wrong["new"]):
+    if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
             return Directive("replace", body=body, new=_shifted(news, wrong.start("new")), old=olds)
@@ -260,12 +268,14 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("reverse", body=body)
         return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
     narrowed = _narrowing(body) or _exempting(body)  # "actually robot 6 is fine"
+    if narrowed is not None and narrowed.kind == "narrow" and cues.EXCEPT_LEAD.match(body):
+        return replace(narrowed, exception=True)  # "sorry, except robot 3"
     if narrowed is not None:
         return narrowed
     mixed = _replace_and_widen(body, found)
     if mixed is not None:
         return mixed
-    if (also or cues.ALSO.search(body)) and _only_ids(
+    if (also or cues.ALSO.search(body)) and only_ids(
         cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))
     ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
@@ -279,25 +289,26 @@ def _parse_directive(text: str) -> Directive | None:
             news = _shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
+            bare = re.fullmatch(r"\s*#?(\d{1,3})[\s.!]*", after)
+            if len(news) == 1 and bare:  # "task 31 not 30": the old id of the new one's kind
+                olds = (Mention(news[0].kind, (int(bare[1]),), at, at + len(after)),)
             head = body[: old.start()].strip(" ,")
             if len(news) > 1 and olds and cues.RULE_VERB.search(_mentions_out(head)):
                 return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
-    if _only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
+    if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
         return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
     relation = cues.RELATION.match(body)
-    if relation and _only_ids(body[relation.end() :]):
-        return Directive("replace", body=body, new=found)  # "no wait, after task 2"
+    if relation and only_ids(body[relation.end() :]):
+        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", body)
+        side = word[1] if word else ""  # "sorry, before task 4": the order word too
+        return Directive("replace", body=body, new=found, relation=side)  # "no wait, after task 2"
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
-
-
-#: The kind of a mention read from bare numbers: that of the mention it replaces in the target.
-BARE_KIND = "same"
 
 
 def _bare_narrowing(body: str) -> Directive | None:
@@ -314,11 +325,52 @@ def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
     bare = cues.BARE.match(body)
+    many = cues.BARE_IDS.match(body)
+    if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
+        a, b = int(many["a"]), int(many["b"])
+        if re.search(r"[,a]", many["sep"]):  # "5 and 6", "5, 6 and 7"
+            ids = (a, b, *(int(n) for n in re.findall(r"\d+", many["more"])))
+        elif a < b and not many["more"]:
+            ids = tuple(range(a, b + 1))
+        else:
+            return None
+        new = (Mention(BARE_KIND, ids, many.start("a"), many.end()),)
+        return Directive("replace", body=body, new=new, whole=True)
     if bare is None:
         return None
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
     stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
     return Directive("replace", body=body, new=fresh, old=stale)
+
+
+#: The words around the tasks of a reversal that names them ("the task 3 / task 4 ordering is
+#: the wrong way round").
+_REVERSE_WORDS = re.compile(
+    r"\b(?:the|ordering|order|precedence|sequence|rule|one|is|are|was|were|between|of|for|with"
+    r"|in|round|around|got|have|i|had|it|that|those)\b|/"
+)
+
+
+def _about(old: str, new: str) -> tuple[Mention, ...] | None:
+    """The ids that name the rule in "the ban on robot 3 should be on depot 2", where the new
+    ids are of another kind (a place for a robot's rule); None for anything else."""
+    head = cues.RULE_ABOUT.match(old)
+    if head is None:
+        return None
+    named, news = mentions(old[head.end() :]), mentions(new)
+    if not named or not news or not only_ids(old[head.end() :]):
+        return None
+    if not only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
+        return None
+    if {m.kind == "robot" for m in named} & {m.kind == "robot" for m in news}:
+        return None
+    return named
+
+
+#: The words of a permission, which a self-interruption before it does not make a restated rule.
+_PERMITS = re.compile(
+    r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
+)
 
 
 def _mentions_out(text: str) -> str:
@@ -332,19 +384,20 @@ def _rule_not_ids(body: str) -> Directive | None:
     """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
     restated; None for anything else."""
     old = cues.NOT_IDS.search(body)
-    if old is None or not _only_ids(body[old.end() :]):
+    if old is None or not only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
         return None
     head = body[: old.start()].strip(" ,")
     news = mentions(head)
     if len(news) < 2 or not cues.RULE_VERB.search(_mentions_out(head)):
         return None
-    return Directive("restate", body=head + ".", new=news)
+    olds = _shifted(mentions(body[old.end() :]), old.end())
+    return Directive("restate", body=head + ".", new=news, old=olds)
 
 
 def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
     """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
     "also" ..., a widen by those with it; None unless the correction holds both."""
-    if len(found) < 2 or not _only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
+    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
         return None
     added = []
     for k, m in enumerate(found):
@@ -367,16 +420,17 @@ def _instead(body: str) -> Directive | None:
     lead = re.match(
         r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
     )
-    if lead and _only_ids(lead["old"]) and _only_ids(lead["new"]):
+    if lead and only_ids(lead["old"]) and only_ids(lead["new"]):
         news, olds = mentions(lead["new"]), mentions(lead["old"])
         if news and olds:
             return Directive("replace", body=body, new=_shifted(news, lead.start("new")), old=olds)
     tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
-    if tail and _only_ids(body[: tail.start()]) and _only_ids(body[tail.end() :]):
+    if tail and only_ids(body[: tail.start()]) and only_ids(body[tail.end() :]):
         news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
         if news and olds:
             return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
-    if cues.INSTEAD.search(body) and mentions(body) and _only_ids(cues.INSTEAD.sub(" ", body)):
+    said = re.sub(r"^(?:use|take|go with|pick|say|read)\s+", "", body)  # "use depot 2 instead"
+    if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None
 
@@ -388,9 +442,7 @@ def _exempting(body: str) -> Directive | None:
     if (
         exempt
         and found
-        and _only_ids(
-            cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :])
-        )
+        and only_ids(cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
     ):
         return Directive("narrow", body=body, new=found)
     return None
@@ -400,6 +452,11 @@ def _x_not_y(body: str) -> Directive | None:
     """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
     "not" replace those after it, where nothing else states a rule; None otherwise."""
     old = cues.NOT_IDS.search(body)
+    bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
+    news = mentions(body[: bare.start()]) if bare else ()
+    if bare and len(news) == 1 and only_ids(body[: bare.start()]):  # "robot 11, not 10"
+        stale = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
+        return Directive("replace", body=body, new=news, old=stale)
     if old is None:
         return None
     news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
@@ -412,7 +469,7 @@ def _x_not_y(body: str) -> Directive | None:
     rest = cues.WHICH_RULE.sub(" ", body)
     for m in reversed(mentions(rest)):
         rest = rest[: m.start] + " " + rest[m.end :]
-    if cues.RULE_VERB.search(rest) or not _only_ids(
+    if cues.RULE_VERB.search(rest) or not only_ids(
         cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
     ):
         return None
@@ -428,45 +485,16 @@ def _narrowing(body: str) -> Directive | None:
         return None
     rest = body[narrow.end() :]
     if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
-        cut = re.search(r"\bbut\b|,|\binstead\b", rest)
+        cut = re.search(r"\bbut\b|,|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
         if cut:
             olds = mentions(rest[: cut.start()])
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
-            if olds and news and _only_ids(rest[cut.end() :]):
+            if olds and news and only_ids(rest[cut.end() :]):
                 return Directive("replace", body=body, new=news, old=olds)
-    if _only_ids(cues.NARROW_TAIL.sub(" ", rest)):
+    if only_ids(cues.NARROW_TAIL.sub(" ", rest)):
         return Directive("narrow", body=body, new=found)
     return None
 
 
 def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
     return tuple(Mention(m.kind, m.ids, m.start + by, m.end + by) for m in found)
-
-
-def _cancel(low: str) -> Directive:
-    family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
-    places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
-    item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
-    items = cues.ITEMS.search(low)
-    counted = cues.COUNTED.search(low)
-    if item or ordinal or items or counted:
-        family = ""  # "delete rule 2": the number says which, whatever its kind
-    if items:
-        numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
-    elif counted:
-        n = cues.COUNTS[counted["n"]]
-        numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
-    else:
-        numbers = ()
-    return Directive(
-        "cancel",
-        body=low,
-        new=mentions(low),
-        every=bool(cues.ALL.search(low)),
-        first=bool(cues.FIRST.search(low)),
-        family=family,
-        place_kinds=places,
-        item=int(item[1]) if item else cues.ORDINALS[ordinal[1]] if ordinal else None,
-        part=part[1] if part else "",
-        items=numbers,
-    )

@@ -45,12 +45,13 @@ from nl2ltl.amend import (
     Slot,
     apply_directive,
     clause_key,
-    lift_bans,
-    lifted_pairs,
     no_clause_reason,
+    reorder_clauses,
     with_ids_written_out,
 )
-from nl2ltl.corrections import Directive, parse_directive
+from nl2ltl.correction_lists import parse_directives
+from nl2ltl.corrections import Directive
+from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
@@ -107,6 +108,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     corrections: list[Correction] = []
     permits: list[Slot] = []
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
+    history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
@@ -118,7 +120,35 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
-        directive = parse_directive(digits_for_number_words(body))  # "make that robot twelve"
+        directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
+        if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
+            before = (list(slots), list(skipped))
+            done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]
+            made = [c for c in done_all if c is not None]
+            if made:  # one entry for the statement: "narrow+widen"
+                joined = Correction(
+                    s,
+                    "+".join(c.action for c in made),
+                    tuple(dict.fromkeys(t for c in made for t in c.targets)),
+                    "; ".join(c.detail for c in made),
+                )
+                corrections.append(joined)
+                history.append((*before, joined))
+            undo = before if made else None
+            if not made:
+                skipped.append(Skipped(s, Reason.UNRESOLVED))
+            continue
+        directive = directives[0] if directives else None
+        if directive is not None and directive.kind == "undo":  # "forget the change"
+            if history:
+                slots[:], skipped[:], undone = history.pop()
+                corrections.append(
+                    Correction(s, "cancel", (undone.statement,), "correction undone")
+                )
+            else:
+                skipped.append(Skipped(s, Reason.UNRESOLVED))
+            undo = None
+            continue
         aside = skipped[-1].statement if skipped and skipped[-1].reason in _ASIDE else None
         right_after = aside is not None and aside.number == s.number - 1
         if right_after and directive is not None and _bare_cancel(directive):
@@ -130,6 +160,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if just_corrected and undo is not None and directive and _bare_cancel(directive):
             assert last is not None  # "Robot 8 too. Scratch that.": the correction goes
             slots[:], skipped[:] = undo
+            if history and history[-1][2] is last:
+                history.pop()
             corrections.append(Correction(s, "cancel", (last.statement,), "correction undone"))
             undo = None
             continue
@@ -140,10 +172,13 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             before = (list(slots), list(skipped))
             done = apply_directive(directive, s, slots, skipped, env)
             undo = before if done is not None and done.action in _UNDOABLE else None
+            if done is not None and done.action in _UNDOABLE:
+                history.append((*before, done))
             if done is not None:
                 corrections.append(done)
-            elif directive.kind == "restate" and s.reason is None:
-                slots.append(Slot(s, body, item=own))  # "Correction: ..." with nothing before
+            elif (directive.kind == "restate" or directive.put) and s.reason is None:
+                kept = directive.body if directive.kind == "restate" and directive.old else body
+                slots.append(Slot(s, kept, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is Reason.PERMISSION:  # it may lift a ban stated before it
@@ -155,26 +190,26 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
 
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
-        slots, text, len(statements), env, reader, exact=any(slot.reversed for slot in slots)
+        slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)
     )
-    if any(lifted_pairs(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
+    if any(lifted_in_parts(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
         clauses, owners, errors, confidence = _read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
 
     out: list[tuple[dict[str, Any], Slot]] = []
     withdrawn: set[int] = set()
-    for c, owner in zip(clauses, owners, strict=True):
-        if owner.reversed:
-            if c["type"] != "sequential":
-                withdrawn.add(id(owner))
-                continue  # a safety rule has no other way round: withdrawn
-            c = {**c, "predecessor_task_id": c["successor_task_id"],
-                 "successor_task_id": c["predecessor_task_id"]}  # fmt: skip
+    for c, owner in zip(reorder_clauses(clauses, owners), owners, strict=True):
+        if c is None:
+            withdrawn.add(id(owner))
+            continue  # a safety rule has no other way round: withdrawn
         out.append((c, owner))
     gave = {id(o) for _, o in out}
     for slot in _kept(slots, errors):
-        if id(slot) in gave:
+        if id(slot) in gave:  # a part of its own may lift a ban stated before it
+            pairs = lifted_in_parts(slot.normal, env)
+            n = slot.statement.number
+            out = [(c, o) for c, o in out if o.statement.number >= n or clause_key(c) not in pairs]
             continue
         lifted = lift_bans(slot, out, env)
         if id(slot) in withdrawn:
@@ -349,7 +384,10 @@ def _join(text: str, slots: list[Slot], total: int) -> str:
     for a, b in itertools.pairwise(slots):
         parts.append(a.text)
         if b.statement.number == a.statement.number + 1:
-            parts.append(text[a.statement.end : b.statement.start])
+            gap = text[a.statement.end : b.statement.start]
+            if "\n" in gap and not re.search(r"[.!?;:,]\W*$", a.text):
+                gap = "." + gap  # the lines of a list are sentences of their own
+            parts.append(gap)
         else:
             parts.append(" " if re.search(r"[.!?;:]\W*$", a.text) else ". ")
     parts.append(slots[-1].text)

@@ -29,6 +29,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
 from nl2ltl.mentions import mentions
+from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
     CORRECTION_START,
     DEADLINE,
@@ -79,11 +80,17 @@ _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fi
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
-    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction)\b)"
+    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
+    r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
+    r"(?:robots?|bots?|units?"
+    r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|correction\b|(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)\b))",
+    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b"
+    r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
+    r" (?:that|this)\b))",
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
@@ -145,6 +152,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
+        if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
+            out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
+            continue
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
@@ -165,16 +175,43 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
 
 #: A withdrawal of no more than "that" ("ignore that one"), after a correction: its own words.
 _BARE_CANCEL = re.compile(
-    r"(?:scratch|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?[\s.!]*$"
+    r"(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?"
+    r"[\s.!]*$"
 )
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
-    r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|forget|ignore|disregard"
+    r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|scrap|forget|ignore|disregard"
     r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
-    r"(?:\s+(?:that|this|it|the last (?:one|rule)))?"
-    r"\s*[,;:]\s*",
+    r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
+    r"|my last message|what i said))?"
+    r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
+
+
+#: Where a correction goes on to a rule of its own ("actually make that depot 2, and robot 4
+#: must avoid task 5").
+_CORRECTION_THEN = re.compile(r"[,)]\s*(?:and|but|also|plus|then)\s+", re.IGNORECASE)
+_RULE_WORDS = re.compile(
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|before|after|precedes?|follows?|banned)\b|n't\b",
+    re.IGNORECASE,
+)
+
+
+def _after_corrections(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """``pieces`` with each correction that goes on, after ", and", to a rule of its own cut
+    there."""
+    out = []
+    for x, y in pieces:
+        cut = None
+        if CORRECTION_START.match(lower_text(text[x:y])):
+            for m in _CORRECTION_THEN.finditer(text, x, y):
+                rest = text[m.end() : y]
+                if names_ids(text[x : m.start()]) and names_ids(rest) and _RULE_WORDS.search(rest):
+                    cut = m
+                    break
+        out += [(x, cut.start()), (cut.end(), y)] if cut else [(x, y)]
+    return out
 
 
 def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
@@ -195,9 +232,17 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
 
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
 _ONLY_IDS_REST = re.compile(
-    r"^\s*(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?\d+"
+    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?)\s+)?"  # "never mind, it's robot ten"
+    r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
+    rf"(?:\d+|(?:{NUMBER_WORD})\b)"
     r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
     re.IGNORECASE,
+)
+
+
+#: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
+_NOT_IDS_LEAD = re.compile(
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*not\s+(?:the\s+)?[a-z]+\s*#?\d+[\s,]*$"
 )
 
 
@@ -296,7 +341,8 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     out: list[Statement] = []
     for a, b in _sentences(text):
         lead = HYPOTHETICAL_LEAD.match(lower_text(text[a:b]))  # "Suppose ...; then ...": one
-        for x, y in [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b)):
+        pieces = [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b))
+        for x, y in _after_corrections(text, pieces):
             for c, d, reason in _clauses(text, x, y, sentence_reason(lower_text(text[x:y]))):
                 c, d = _strip(text, c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
