@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 
 from nl2ltl.rules import TASK_WORDS
 
@@ -55,8 +56,12 @@ class Mention:
         return self.kind != "robot"
 
 
+@lru_cache(maxsize=4096)
 def mentions(text: str) -> tuple[Mention, ...]:
     """The mentions of ``text`` in order ("robot 3", "R3", "tasks 4 and 5", "depots 0-2").
+
+    Memoised: the message reading asks it of the same statement and its pieces many times, and
+    the answer (immutable) depends on the text alone.
 
     >>> [(m.kind, m.ids) for m in mentions("Keep R3 and robot 4 out of depots 0-2.")]
     [('robot', (3,)), ('robot', (4,)), ('depot', (0, 1, 2))]
