@@ -8,25 +8,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl import Environment, Reason, get_translator, read_message
+from nl2ltl import Reason, get_translator, read_message
 from nl2ltl.mentions import mentions
 from nl2ltl.normalise import normalise
 from nl2ltl.reasons import classify
+from tests.nl2ltl_short import MESSAGE_ENV, read_message_short
 
-E = Environment(num_agents=12, num_tasks=30, num_depots=4)
-
-
-def _short(clause: dict) -> str:
-    if clause["type"] == "safety":
-        node = clause["node_id"]
-        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
-        return f"r{clause['agent_id']}!{place}"
-    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+E = MESSAGE_ENV
 
 
 def _read(text: str) -> str:
-    reading = read_message(text, E, translator=get_translator("default"))
-    return " ".join(_short(c) for c in reading.clauses)
+    return read_message_short(text)
 
 
 def _reasons(text: str) -> list[Reason]:

@@ -8,20 +8,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl import Environment, get_translator, read_message
+from nl2ltl import get_translator, read_message
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.corrections import parse_directive
+from tests.nl2ltl_short import MESSAGE_ENV, assert_every_statement_once, read_message_short
 
-E = Environment(num_agents=12, num_tasks=30, num_depots=4)
-
-
-def _short(clause: dict) -> str:
-    if clause["type"] == "safety":
-        node = clause["node_id"]
-        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
-        return f"r{clause['agent_id']}!{place}"
-    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+E = MESSAGE_ENV
+_every_statement_once = assert_every_statement_once
 
 
 def _reading(text: str):
@@ -30,16 +24,7 @@ def _reading(text: str):
 
 def _read(text: str) -> str:
     """The clauses of ``text``, in a set's order (the order of clauses is not the point here)."""
-    return " ".join(sorted(_short(c) for c in _reading(text).clauses))
-
-
-def _every_statement_once(text: str) -> None:
-    reading = _reading(text)
-    placed = list(dict.fromkeys(s.number for s in reading.sources))
-    placed += [k.statement.number for k in reading.skipped]
-    placed += [c.statement.number for c in reading.corrections]
-    placed += [e.statement.number for e in reading.errors]
-    assert sorted(placed) == [s.number for s in reading.statements], text
+    return read_message_short(text, sort=True)
 
 
 def _want(*clauses: str) -> str:

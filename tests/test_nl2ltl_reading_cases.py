@@ -10,36 +10,19 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nl2ltl import Environment, Reason, get_translator, read_message
+from nl2ltl import Reason, get_translator, read_message
 from nl2ltl.mentions import mentions
 from nl2ltl.orders import read_shared_orders
 from nl2ltl.reasons import classify
 from nl2ltl.references import resolve_references
+from tests.nl2ltl_short import MESSAGE_ENV, assert_every_statement_once, read_message_short
 
-E = Environment(num_agents=12, num_tasks=30, num_depots=4)
-
-
-def _short(clause: dict) -> str:
-    if clause["type"] == "safety":
-        node = clause["node_id"]
-        place = f"d{node}" if node < E.num_depots else f"t{node - E.num_depots}"
-        return f"r{clause['agent_id']}!{place}"
-    return f"{clause['predecessor_task_id']}<{clause['successor_task_id']}"
+E = MESSAGE_ENV
+_every_statement_once = assert_every_statement_once
 
 
 def _read(text: str) -> str:
-    reading = read_message(text, E, translator=get_translator("default"))
-    return " ".join(_short(c) for c in reading.clauses)
-
-
-def _every_statement_once(text: str) -> None:
-    reading = read_message(text, E, translator=get_translator("default"))
-    placed = [s.number for s in reading.sources]
-    placed = list(dict.fromkeys(placed))
-    placed += [k.statement.number for k in reading.skipped]
-    placed += [c.statement.number for c in reading.corrections]
-    placed += [e.statement.number for e in reading.errors]
-    assert sorted(placed) == [s.number for s in reading.statements], text
+    return read_message_short(text)
 
 
 @pytest.mark.parametrize(
