@@ -138,27 +138,15 @@ class Simulator(SimulatorViews):
         if s.robot is None or s.mask is None:
             raise SimulationError("the episode is over (or not started): call reset()")
         r, mask = s.robot, s.mask
-        if isinstance(action, tuple) and len(action) == 2:
-            op, arg = action
-        else:
-            op = arg = None
-        if type(op) is int and type(arg) is int:  # what `action in mask` asks, inlined
-            if op == UNLOAD:
-                allowed = mask.unload
-            else:
-                allowed = arg >= 0 and bool(
-                    (mask.move if op == MOVE else mask.load if op == LOAD else 0) >> arg & 1
-                )
-        else:
-            allowed = action in mask
-        if not allowed:
+        if action not in mask:
             raise InvalidActionError(
                 f"robot {r} cannot take {action!r} now; allowed: "
                 f"{', '.join(map(str, mask.actions()))}"
             )
+        op, arg = action
         s.robot = s.mask = None
         s.decisions += 1
-        self._execute(s, r, int(op), int(arg))  # type: ignore[arg-type]
+        self._execute(s, r, int(op), int(arg))
         if not s.ended:
             self._advance(s)
         return s.robot
@@ -306,11 +294,7 @@ class Simulator(SimulatorViews):
             s.at[r] = arg
             s.origin[r] = p
             s.depart[r] = now
-            s.busy_until[r] = until
-            s.status[r] = BUSY
-            heapq.heappush(s.heap, (until, r))
-            if self.record:
-                self._segments.append(Segment(r, MOVE, now, until, arg, p, s.ctype[r], s.amount[r]))
+            self._finish_op(s, r, until, MOVE, arg, p, s.ctype[r], s.amount[r])
             if self._shielded:
                 view = self.shield_view
                 bit = 1 << arg
@@ -324,13 +308,13 @@ class Simulator(SimulatorViews):
             stock[arg] -= amount
             s.ctype[r] = arg
             s.amount[r] = amount
-            self._finish_op(s, r, now + self.params.load_time, LOAD, p, arg, amount)
+            self._finish_op(s, r, now + self.params.load_time, LOAD, p, p, arg, amount)
             return
         k, a = s.ctype[r], s.amount[r]
         if p < D:  # drop-off back to stock
             s.stock[p][k] += a
             s.amount[r], s.ctype[r] = 0, -1
-            self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, k, a)
+            self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, a)
             return
         t = p - D
         q = min(a, s.rem[t][k])
@@ -340,7 +324,7 @@ class Simulator(SimulatorViews):
         s.amount[r] = a - q
         if a == q:
             s.ctype[r] = -1
-        self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, k, q)
+        self._finish_op(s, r, now + self.params.unload_time, UNLOAD, p, p, k, q)
         if s.rem_total[t] == 0:
             s.completion[t] = now
             s.tasks_done += 1
@@ -356,15 +340,23 @@ class Simulator(SimulatorViews):
                 self._end(s, "completed")
 
     def _finish_op(
-        self, s: EpisodeState, r: int, until: float, kind: int, node: int, cargo: int, amount: int
+        self,
+        s: EpisodeState,
+        r: int,
+        until: float,
+        kind: int,
+        node: int,
+        origin: int,
+        cargo: int,
+        amount: int,
     ) -> None:
-        """Robot ``r`` is busy at ``node`` until ``until`` with a LOAD or UNLOAD (a MOVE does
-        the same inline)."""
+        """Robot ``r`` is busy with a MOVE, LOAD or UNLOAD (to ``node`` from ``origin``) until
+        ``until``."""
         s.busy_until[r] = until
         s.status[r] = BUSY
         heapq.heappush(s.heap, (until, r))
         if self.record:
-            self._segments.append(Segment(r, kind, s.time, until, node, node, cargo, amount))
+            self._segments.append(Segment(r, kind, s.time, until, node, origin, cargo, amount))
 
     # -- sleep-wake -------------------------------------------------------------------------
 
