@@ -54,6 +54,7 @@ from nl2ltl.corrections import Directive
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
@@ -188,6 +189,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         else:
             slots.append(Slot(s, body, item=own))
 
+    slots = chain_numbered_steps(slots, statements)  # "Steps:" "1. task 6" "2. task 8"
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)

@@ -29,6 +29,13 @@ _NO_LONGER_ALLOWED = re.compile(
     r"\b(?P<be>is|are)\s+no\s+longer\s+(?:allowed|permitted|cleared|welcome)\b", re.IGNORECASE
 )
 _NO_LONGER_ACCESS = re.compile(r"\bno\s+longer\s+(?:has|have)\s+access\s+to\b", re.IGNORECASE)
+#: "Robot 2 is now barred from task 8": a ban from now on (the tagger reads "now" as the word of
+#: a lifted ban there).
+_NOW_BANNED = re.compile(
+    r"\b(?P<be>is|are)\s+now\s+(?=(?:banned|barred|forbidden|prohibited|not\s+allowed"
+    r"|not\s+permitted|off[\s-]limits)\b)",
+    re.IGNORECASE,
+)
 
 
 #: "..., but robot 4 can.", "... but robots 4 and 5 may": after a ban, the robots it spares.
@@ -56,9 +63,17 @@ def read_spared_robots(text: str) -> str:
 
 
 def read_lost_permissions(text: str) -> str:
-    """``text`` with each permission taken away written as the ban it states (see the module)."""
-    if "longer" not in text.lower():
-        return text  # none of the patterns can match (a cheap test first)
+    """``text`` with each permission taken away written as the ban it states (see the module),
+    and a ban said to hold "now" as the plain ban.
+
+    >>> read_lost_permissions("Robot 2 is now barred from task 8.")
+    'Robot 2 is barred from task 8.'
+    """
+    low = text.lower()
+    if " now " in low:
+        text = _NOW_BANNED.sub(lambda m: f"{m['be']} ", text)
+    if "longer" not in low:
+        return text  # none of the other patterns can match (a cheap test first)
     text = _CAN_NO_LONGER.sub("must not ", text)
     text = _NO_LONGER_ALLOWED.sub(lambda m: f"{m['be']} not allowed", text)
     return _NO_LONGER_ACCESS.sub("must not enter", text)

@@ -39,6 +39,7 @@ from __future__ import annotations
 
 from nl2ltl.negations import read_lost_permissions, read_spared_robots
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.order_steps import read_order_steps
 from nl2ltl.order_words import read_order_words
 from nl2ltl.orders import (
     read_inverted_orders,
@@ -82,7 +83,8 @@ def _round(text: str, env: Environment | None) -> str:
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
-    text = read_inverted_orders(read_shared_orders(read_order_words(text)))
+    text = read_order_words(read_order_steps(text))
+    text = read_inverted_orders(read_shared_orders(text))
     text = split_two_orders(read_only_then(split_relative_orders(text)))
     return write_out_sets(text, env)
 

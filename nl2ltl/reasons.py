@@ -132,6 +132,12 @@ _REQUEST = re.compile(
     r"(?:please\s+|kindly\s+|just\s+|also\s+)*(?!tell|check|confirm|let me|say|find|see|explain"
     r"|remind|look|verify|think|know|clarify|help me|remember)\w+"
 )
+#: "Could we put task 12 before task 13?", "can we try robot 1 on task 14?": a proposal put up for
+#: discussion, a question (unlike "can we make sure ...?", a request).
+_PROPOSAL = re.compile(
+    _LEAD + r"(?:can|could|should|shall)\s+we\s+(?:also\s+|maybe\s+|perhaps\s+|just\s+)*(?:put|try"
+    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let)\b"
+)
 _TAG = re.compile(
     r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
     r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$"
@@ -209,6 +215,7 @@ _PAST_SUBJECT = re.compile(
     r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
     r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
     r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t"
+    r"|did|finished|completed|handled|covered|processed|delivered|worked on|took care of"
     r"|(?:has|have) been \w+ing|(?:has|have) been (?:re)?(?:assigned|moved|sent|transferred"
     r"|relocated|repaired|fixed|serviced|upgraded|charged|parked|deployed|switched|reset|rebooted"
     r"|returned))\b"
@@ -349,6 +356,19 @@ DEADLINE = re.compile(
     r"|where possible|whenever possible)\s*,?\s+(?:by|no later than|before|not after)\s+"
     rf"(?:about\s+|around\s+)?{_CLOCK}[\s.!]*$"
 )
+#: A permission in so many words ("feel free to send robot 0 to task 23", "you're welcome to use
+#: depot 1"): no ban, unless the statement states one beside it.
+_FREE_TO = re.compile(
+    r"\b(?:feel free to|(?:you'?re|you are) (?:free|welcome) to|go ahead and|no problem if you)\b"
+)
+#: A robot sent to, or put on, a place or a task, with no word of a ban or an order ("send robot
+#: 3 to depot 1", "put bot 2 on task 6"): a dispatch, a schedule; the clauses hold no visit.
+_DISPATCH = re.compile(
+    r"^(?:(?:please|pls|just|then|now|also|and|so|ok|okay)\b[\s,]*)*(?:send|dispatch|assign|route"
+    r"|put|move|allocate|give)\s+(?:robots?|bots?|units?|agvs?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*"
+    r"(?:(?:robots?|bots?|units?)\s*)?#?\d+)*\s+(?:back\s+)?(?:to|into|onto|on)\b"
+)
+_ORDER_CUE = re.compile(r"\b(?:before|after|then|first|until|till|prior|ahead|once|precede\w*)\b")
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
     r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
@@ -419,6 +439,11 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.MANNER
     if _GOES_TO.search(low) and not _NO_GO_WORD.search(whole):
         return Reason.TIME_WINDOW  # "robot 4 goes to depot 1 for charging"
+    if _FREE_TO.search(low) and not _BAN_BESIDE.search(low):
+        return Reason.PERMISSION  # "feel free to send bot 0 to task 23"
+    dispatch = _DISPATCH.match(low.strip()) and not _NO_GO_WORD.search(whole)
+    if dispatch and not _ORDER_CUE.search(whole):
+        return Reason.TIME_WINDOW  # "send robot 3 to depot 1": where it goes, not a rule
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
@@ -445,7 +470,7 @@ def sentence_reason(low: str) -> Reason | None:
     if _INDIRECT_QUESTION.match(low):
         return Reason.QUESTION
     if low.rstrip("\"') ").endswith("?"):
-        if _TAG.search(low) or _REQUEST.match(low):
+        if _TAG.search(low) or (_REQUEST.match(low) and not _PROPOSAL.match(low)):
             return None  # "..., ok?" and "Could you make sure ...?" ask for the rule they state
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):

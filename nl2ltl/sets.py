@@ -79,6 +79,8 @@ _PERMIT = re.compile(
     re.IGNORECASE,
 )
 _SENTENCE_END = re.compile(r"[.!?;\n]")
+#: "Ok so: ...", "Okay, ...": a word that opens a sentence, not a permission.
+_OPENING_OK = re.compile(r"^\s*(?:ok|okay)\b(?:\s*[,:;!.-]|\s+so\b)", re.IGNORECASE)
 
 
 def _kind(noun: str) -> str:
@@ -118,7 +120,8 @@ def _permits(text: str, at: int) -> bool:
     starts = [m.end() for m in _SENTENCE_END.finditer(text, 0, at)]
     end = _SENTENCE_END.search(text, at)
     sentence = text[starts[-1] if starts else 0 : end.start() if end else len(text)]
-    return _PERMIT.search(sentence) is not None
+    opening = _OPENING_OK.match(sentence)
+    return _PERMIT.search(sentence, opening.end() if opening else 0) is not None
 
 
 def _kept(

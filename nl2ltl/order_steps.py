@@ -1,0 +1,123 @@
+"""Orders written as steps, or with words around them that the tagger reads backwards,
+rewritten as plain orders (a step of :mod:`nl2ltl.normalise`, before :mod:`nl2ltl.order_words`).
+
+- A chain of steps where a step holds several tasks: "do task 1, then tasks 3 and 4, and only
+  after both, task 7" reads "task 1 before tasks 3 and 4; tasks 3 and 4 before task 7" (no
+  order between tasks 3 and 4: they are one step), "task 0 then task 1, then tasks 2 and 3"
+  reads "task 0 before task 1; task 1 before tasks 2 and 3".
+- An order said to be required: "task 4 before task 5 is a must" reads "task 4 must come before
+  task 5".
+- An order with its condition first and the next task's verb: "only after task 4 start task 5",
+  "after task 3 is signed off, begin task 6" read "task 4 before task 5", "task 3 before task 6".
+- "Needs to" and "has to" before the verb of an order: "task 3 needs to finish before task 4",
+  "task 3 has to happen before task 4" read "task 3 must finish before task 4" (the tagger reads
+  "needs" as "requires", which turns the order round).
+- A task named in brackets after what it is: "loading (task 3) has to happen before the truck
+  run (task 4)" reads "loading task 3 ... the truck run task 4".
+
+>>> read_order_steps("Do task 1, then tasks 3 and 4, and only after both, task 7.")
+'task 1 before tasks 3 and 4; tasks 3 and 4 before task 7.'
+>>> read_order_steps("Task 4 before task 5 is a must.")
+'Task 4 must come before task 5.'
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl.orders import TASKS
+from nl2ltl.ranges import ID_NOUNS
+
+__all__ = ["read_order_steps"]
+
+_TASK_NOUN = ID_NOUNS["task"]
+_ANY_NOUN = "|".join(ID_NOUNS.values())
+
+#: A verb that may lead a step ("do task 1", "start on task 4").
+_STEP_VERB = (
+    r"(?:(?:do|finish|complete|run|process|handle|start(?:\s+(?:on|with))?|begin(?:\s+with)?"
+    r"|kick\s+off|move\s+on\s+to|go\s+on\s+to)\s+)?"
+)
+#: What goes between two steps: ", then", " then", ", and only after both,", ", after that".
+_STEP_SEP = (
+    r"(?:\s*,\s*|\s+)(?:and\s+)?(?:then|next|after\s+that|afterwards|finally|only\s+then"
+    r"|only\s+after\s+(?:both(?:\s+of\s+them)?|all\s+of\s+them|all\s+(?:three|four|five)|them"
+    r"|those|these|that)(?:\s+(?:are|is|have\s+been|has\s+been)\s+(?:done|finished|complete"
+    r"|completed))?)\s*,?\s+"
+)
+_CHAIN = re.compile(
+    rf"{_STEP_VERB}{TASKS}(?:{_STEP_SEP}{_STEP_VERB}{TASKS})+"
+    r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
+    r"|in\s+turn|in\s+order)\b)",
+    re.IGNORECASE,
+)
+_STEP = re.compile(TASKS, re.IGNORECASE)
+
+
+def _written(step: str) -> str:
+    """A step's tasks as one mention: "task 5", "tasks 3 and 4"."""
+    ids = re.findall(r"\d+", step)
+    if len(ids) == 1:
+        return f"task {ids[0]}"
+    return "tasks " + ", ".join(ids[:-1]) + " and " + ids[-1]
+
+
+def _chain(m: re.Match[str]) -> str:
+    steps = [s[0] for s in _STEP.finditer(m[0])]
+    if not any(len(re.findall(r"\d+", s)) > 1 for s in steps):
+        return m[0]  # a chain of single tasks: the tagger reads it as written
+    if any(re.search(r"\bor\b", s, re.IGNORECASE) for s in steps):
+        return m[0]  # "then task 3 or task 4": not a step of both
+    words = [_written(s) for s in steps]
+    return "; ".join(f"{a} before {b}" for a, b in zip(words, words[1:], strict=False))
+
+
+_REQUIRED = re.compile(
+    rf"(?:\b(?:having|doing|running|putting)\s+)?(?P<a>{TASKS})\s+(?P<w>before|after|ahead\s+of"
+    rf"|prior\s+to)\s+(?P<b>{TASKS})\s*,?\s+(?:is|are)\s+(?:a\s+must|mandatory|compulsory"
+    r"|obligatory|required|a\s+requirement|non-negotiable|essential|a\s+hard\s+rule|a\s+rule)\b",
+    re.IGNORECASE,
+)
+_DONE = (
+    r"(?:\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished|complete|completed|over"
+    r"|signed\s+off|closed\s+out|wrapped\s+up))?"
+)
+#: "only after task 4 start task 5", "after task 3 is signed off, begin task 6": at the start of
+#: a sentence or a clause.
+_AFTER_THEN_VERB = re.compile(
+    rf"(?:^|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bthen\s))(?:only\s+)?(?:after|once|when)\s+"
+    rf"(?P<a>{TASKS}){_DONE}\s*,?\s+(?:(?:you|we)\s+(?:can|may|should|must)\s+)?"
+    r"(?:start|begin|do|run|process|kick\s+off|open|launch|move\s+on\s+to|go\s+on\s+to)"
+    rf"(?:\s+(?:on|with))?\s+(?=(?P<b>{TASKS}))",
+    re.IGNORECASE,
+)
+_NEEDS_TO = re.compile(
+    r"\b(?:has|have|needs?)\s+to\s+(?=(?:be\s+)?(?:happen|take\s+place|finish|occur|run|start"
+    r"|come|go|end|done|finished|completed|complete|wrapped\s+up|closed\s+out|signed\s+off)"
+    r"\s+(?:before|after|ahead\s+of|prior\s+to)\b)",
+    re.IGNORECASE,
+)
+_BRACKETED = re.compile(
+    rf"(?<=[a-z])\s+\(\s*(?P<id>(?:{_TASK_NOUN})\s+#?\d+|t-?\d+)\s*\)", re.IGNORECASE
+)
+#: Words one of which some pattern of the module needs (a cheap test first).
+_HINTS = ("then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ",
+          "(", "compulsory", "obligatory", "non-negotiable", "requirement")  # fmt: skip
+
+
+def read_order_steps(text: str) -> str:
+    """``text`` with the orders of the module written as plain orders."""
+    low = text.lower()
+    if not any(h in low for h in _HINTS):
+        return text
+    if "(" in text:
+        text = _BRACKETED.sub(lambda m: f" {m['id']}", text)
+    if " to " in low:
+        text = _NEEDS_TO.sub("must ", text)
+    if " is " in low or " are " in low:
+        text = _REQUIRED.sub(lambda m: f"{m['a']} must come {m['w']} {m['b']}", text)
+    if "after" in low or "once" in low or "when" in low:
+        text = _AFTER_THEN_VERB.sub(lambda m: f"{m['a']} before ", text)
+    if "then" in low or "next" in low or "after" in low or "finally" in low:
+        text = _CHAIN.sub(_chain, text)
+    return text

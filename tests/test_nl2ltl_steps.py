@@ -1,0 +1,158 @@
+"""Readings of orders written as steps, and of briefings that mix rules with permissions,
+dispatches, reports and proposals, through the shipped translator: each test states the reading
+it checks. The messages are not those of the development sets
+(``nl2ltl/data/operator_dev*.jsonl``)."""
+
+from __future__ import annotations
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl import Reason, get_translator, read_message
+from nl2ltl.normalise import normalise
+from nl2ltl.order_steps import read_order_steps
+from nl2ltl.reasons import classify
+from tests.nl2ltl_short import MESSAGE_ENV, assert_every_statement_once, read_message_short
+
+E = MESSAGE_ENV
+_read = read_message_short
+_tasks = st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True)
+
+
+def _reasons(text: str) -> list[tuple[int, Reason]]:
+    reading = read_message(text, E, translator=get_translator("default"))
+    return [(k.statement.number, k.reason) for k in reading.skipped]
+
+
+@settings(max_examples=40, deadline=None)
+@given(ids=_tasks, sep=st.sampled_from([", then", " then", ", and then", ", after that,"]))
+def test_a_step_of_several_tasks_is_ordered_against_its_neighbours_not_within(ids, sep):
+    a, b, c, d = ids
+    assert _read(f"Do task {a}{sep} tasks {b} and {c}{sep} task {d}.") == (
+        f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
+    )
+    assert _read(f"Task {a}{sep} task {b}{sep} tasks {c} and {d}.") == f"{a}<{b} {b}<{c} {b}<{d}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks, both=st.sampled_from(["both", "them", "both are done", "those"]))
+def test_only_after_both_joins_a_fan_out_back_into_one_task(ids, both):
+    a, b, c, d = ids
+    assert _read(f"Do task {a}, then tasks {b} and {c}, and only after {both}, task {d}.") == (
+        f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
+    )
+
+
+def test_a_step_chain_said_to_be_in_that_order_or_with_or_is_left_to_the_tagger():
+    assert read_order_steps("Task 1, then tasks 2 and 3 in that order.") == (
+        "Task 1, then tasks 2 and 3 in that order."
+    )
+    assert read_order_steps("Task 1, then task 2 or task 3.") == "Task 1, then task 2 or task 3."
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=_tasks,
+    must=st.sampled_from(["is a must", "is mandatory", "is required", "is non-negotiable"]),
+)
+def test_an_order_said_to_be_required_keeps_its_direction(ids, must):
+    a, b = ids[:2]
+    assert _read(f"Task {a} before task {b} {must}.") == f"{a}<{b}"
+    assert _read(f"Task {a} after task {b} {must}.") == f"{b}<{a}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=_tasks,
+    verb=st.sampled_from(["happen", "finish", "take place", "be wrapped up", "come"]),
+    modal=st.sampled_from(["has to", "needs to", "must"]),
+)
+def test_needs_to_and_has_to_before_an_order_verb_keep_its_direction(ids, verb, modal):
+    a, b = ids[:2]
+    assert _read(f"Task {a} {modal} {verb} before task {b}.") == f"{a}<{b}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(ids=_tasks, lead=st.sampled_from(["only after", "after", "once"]))
+def test_a_condition_first_then_the_verb_of_the_next_task_orders_them(ids, lead):
+    a, b, c = ids[:3]
+    text = f"Finish task {a}. Only then start task {b}, and {lead} task {b} start task {c}."
+    assert _read(text) == f"{a}<{b} {b}<{c}"
+
+
+def test_a_task_named_in_brackets_after_what_it_is_is_read_as_the_task():
+    assert _read("Loading (task 3) has to happen before the truck run (task 4).") == "3<4"
+    assert normalise("The wash (job 7) must precede sealing (job 8).") == (
+        "The wash job 7 must precede sealing job 8."
+    )
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks, head=st.sampled_from(["Steps for line B:", "Run order:", "In this order:"]))
+def test_a_numbered_list_of_tasks_under_an_order_heading_is_a_chain(ids, head):
+    a, b, c = ids[:3]
+    text = f"{head}\n1. task {a}\n2. task {b}\n3. task {c}"
+    assert _read(text) == f"{a}<{b} {b}<{c}"
+    assert_every_statement_once(text)
+
+
+def test_a_numbered_list_of_tasks_under_a_heading_that_names_no_order_gives_no_clause():
+    assert _read("Tasks for today:\n1. task 6\n2. task 8\n3. task 2") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(r=st.integers(0, 11), t=st.integers(0, 29), word=st.sampled_from(["barred", "banned"]))
+def test_a_ban_said_to_hold_now_is_a_ban(r, t, word):
+    assert _read(f"Robot {r} is now {word} from task {t}.") == f"r{r}!t{t}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    r=st.integers(0, 11),
+    t=st.integers(0, 29),
+    lead=st.sampled_from(["Feel free to send", "You're welcome to send", "Go ahead and send"]),
+)
+def test_a_permission_in_so_many_words_is_no_ban(r, t, lead):
+    text = f"{lead} bot {r} to task {t}."
+    assert _read(text) == ""
+    assert classify(text) is Reason.PERMISSION
+
+
+@settings(max_examples=30, deadline=None)
+@given(r=st.integers(0, 11), d=st.integers(0, 3), verb=st.sampled_from(["Send", "Move", "Route"]))
+def test_a_robot_sent_somewhere_is_a_dispatch_and_a_ban_on_sending_is_a_ban(r, d, verb):
+    assert _read(f"{verb} robot {r} to depot {d}.") == ""
+    assert _read(f"Never {verb.lower()} robot {r} to depot {d}.") == f"r{r}!d{d}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    r=st.integers(0, 11),
+    lo=st.integers(0, 20),
+    verb=st.sampled_from(["did", "finished", "completed", "handled"]),
+)
+def test_what_a_robot_did_is_a_report(r, lo, verb):
+    text = f"Shift summary: robot {r} {verb} tasks {lo}-{lo + 4}. Task 1 before task 2."
+    assert _read(text) == "1<2"
+    assert (1, Reason.REPORT) in _reasons(text)
+
+
+def test_a_proposal_put_as_a_question_is_no_rule_and_a_request_still_is():
+    assert _read("Could we put task 12 before task 13? Not sure yet.") == ""
+    assert _read("Can we also try robot 1 on task 14?") == ""
+    assert _read("Could you make sure task 22 waits for task 9?") == "9<22"
+
+
+def test_an_opening_ok_does_not_make_a_set_with_an_exception_a_permission():
+    text = "Ok so: robots 4 to 9, apart from robot 7, must not enter depot 3."
+    assert _read(text) == "r4!d3 r5!d3 r6!d3 r8!d3 r9!d3"
+
+
+def test_a_briefing_gives_the_rules_among_its_reports_questions_and_permissions():
+    text = (
+        "Evening all. Robot 3 did tasks 0-4 today, nice work. Feel free to send bot 5 to depot 1."
+        " Robot 2 is now barred from task 8. Task 8 before task 9 is a must. Could we move robot"
+        " 6 to depot 2? Send robot 7 to depot 0 at the end. Cheers"
+    )
+    assert _read(text) == "r2!t8 8<9"
+    assert_every_statement_once(text)
