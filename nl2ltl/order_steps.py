@@ -45,13 +45,22 @@ _STEP_SEP = (
     r"|those|these|that)(?:\s+(?:are|is|have\s+been|has\s+been)\s+(?:done|finished|complete"
     r"|completed))?)\s*,?\s+"
 )
+_ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?\d+|\bt-?\d+)"
+#: One step: a task, or a group of them named together ("tasks 3 and 4", "task 3 and task 4");
+#: not a list that runs on into the next clause ("tasks 25 and 1, and task 11").
+_ONE_STEP = (
+    rf"(?:\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+\b"
+    rf"|{_ONE}\s+and\s+{_ONE}\b|{_ONE}\b)"
+)
+#: Where a chain may start: the start of a sentence or a clause.
+_CLAUSE_START = r"(?:^|(?<=[.;:!?\n])|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bso\s)|(?<=\bplease\s))"
 _CHAIN = re.compile(
-    rf"{_STEP_VERB}{TASKS}(?:{_STEP_SEP}{_STEP_VERB}{TASKS})+"
+    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:{_STEP_SEP}{_STEP_VERB}{_ONE_STEP})+"
     r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
     r"|in\s+turn|in\s+order)\b)",
     re.IGNORECASE,
 )
-_STEP = re.compile(TASKS, re.IGNORECASE)
+_STEP = re.compile(_ONE_STEP, re.IGNORECASE)
 
 
 def _written(step: str) -> str:
