@@ -29,6 +29,27 @@ _NO_LONGER_ALLOWED = re.compile(
     r"\b(?P<be>is|are)\s+no\s+longer\s+(?:allowed|permitted|cleared|welcome)\b", re.IGNORECASE
 )
 _NO_LONGER_ACCESS = re.compile(r"\bno\s+longer\s+(?:has|have)\s+access\s+to\b", re.IGNORECASE)
+_ROBOTS = (
+    r"(?:robots?|bots?|units?|agvs?|agents?|r)\s*-?#?\d+(?:\s*(?:,|and|or)\s*"
+    r"(?:(?:robots?|bots?|units?|r)\s*)?-?#?\d+)*"
+)
+#: "..., and neither may robot 11", "..., nor can robot 11", "..., and robot 11 may not either":
+#: the ban before it, for more robots (written "and so must robot 11", which the tagger reads).
+_NEITHER_MAY = re.compile(
+    rf"\s*,?\s+(?:and\s+neither|and\s+nor|nor)\s+(?:may|can|could|must|should|shall|will|does"
+    rf"|do|is|are)\s+(?P<a>{_ROBOTS})(?=\s*(?:[.;!?]|$))"
+    rf"|\s*,?\s+and\s+(?P<b>{_ROBOTS})\s+(?:can'?t|cannot|can not|may\s+not|must\s+not|mustn'?t"
+    r"|shouldn'?t|should\s+not|won'?t|doesn'?t|does\s+not|isn'?t|aren'?t)(?:\s+\w+)?\s+either"
+    r"(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "Don't let robot 3 go to task 5 again", "never send robot 3 there again": a ban, whose "again"
+#: the tagger reads as the word of a lifted one.
+_NEVER_AGAIN = re.compile(
+    r"(?P<ban>(?:^|(?<=[.;!?]\s))\W*(?:please\s+)?(?:don'?t|do\s+not|never)\s+(?:ever\s+)?"
+    r"(?:let|send|allow|put|route|take|move|have)\b[^.;!?]*?)\s+(?:ever\s+)?again\b",
+    re.IGNORECASE,
+)
 #: "Robot 2 is now barred from task 8": a ban from now on (the tagger reads "now" as the word of
 #: a lifted ban there).
 _NOW_BANNED = re.compile(
@@ -64,14 +85,23 @@ def read_spared_robots(text: str) -> str:
 
 def read_lost_permissions(text: str) -> str:
     """``text`` with each permission taken away written as the ban it states (see the module),
-    and a ban said to hold "now" as the plain ban.
+    a ban said to hold "now", or "again", as the plain ban, and a ban for more robots after
+    "and neither may" or "... either" as "and so must".
 
     >>> read_lost_permissions("Robot 2 is now barred from task 8.")
     'Robot 2 is barred from task 8.'
+    >>> read_lost_permissions("Don't let robot 3 go to task 5 again.")
+    "Don't let robot 3 go to task 5."
+    >>> read_lost_permissions("Robot 10 may not go to depot 2, and robot 11 may not either.")
+    'Robot 10 may not go to depot 2, and so must robot 11.'
     """
     low = text.lower()
     if " now " in low:
         text = _NOW_BANNED.sub(lambda m: f"{m['be']} ", text)
+    if "either" in low or "neither" in low or "nor " in low:
+        text = _NEITHER_MAY.sub(lambda m: f", and so must {m['a'] or m['b']}", text)
+    if "again" in low:
+        text = _NEVER_AGAIN.sub(lambda m: m["ban"], text)
     if "longer" not in low:
         return text  # none of the other patterns can match (a cheap test first)
     text = _CAN_NO_LONGER.sub("must not ", text)

@@ -37,6 +37,7 @@ rewritten.
 
 from __future__ import annotations
 
+from nl2ltl.dispatches import drop_dispatches
 from nl2ltl.negations import read_lost_permissions, read_spared_robots
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.order_steps import read_order_steps
@@ -79,7 +80,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
 
 def _round(text: str, env: Environment | None) -> str:
     """Each rewrite once, in order."""
-    text = neutralise_times(text)
+    text = drop_dispatches(neutralise_times(text))
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)

@@ -47,7 +47,7 @@ TASKS = _TASKS = rf"(?:\b(?:{_TASK_NOUN})\s+{_TASK_LIST}\b|\bt-?\d+(?:\s+(?:and|
 #: in turn has to wait for", "which is followed by".
 ORDER_IN_CLAUSE = _ORDER_IN_CLAUSE = (
     r"(?:before|after|until|till|precedes?|preceded|follows?|followed|prior to|ahead of"
-    r"|depends on|waits? for|waiting for|waits? on|requires?|needs?|blocks|unlocks|enables"
+    r"|depends on|waits? for|waiting (?:for|on)|waits? on|requires?|needs?|blocks|unlocks|enables"
     r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(

@@ -378,7 +378,8 @@ _SKIP_PERMISSION = re.compile(
 #: 1", "robot 9 isn't banned from depot 1"); with "again", "no longer" ... it lifts a ban stated
 #: before it, which the message reading withdraws, so it is left to that.
 _PERMISSION_WORDS = re.compile(
-    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
+    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:is|are)\s+(?:cleared|authori[sz]ed|approved)\s+"
+    r"(?:for|to)\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
     r"|forbidden|prohibited|restricted|blocked)\b"
 )
 #: A place or a robot said to be fine ("it's fine for robot 1 to use depot 2", "depot 3 is fine

@@ -94,6 +94,9 @@ def _span(m: re.Match[str]) -> str:
         before = m.string[: m.start()].rstrip().lower()
         if re.search(rf"\b(?:{_NOUN})\s*(?:#|no\.?|number)?$", before):
             return m[0]
+        joined = re.search(r"\band\s*$", m.string[m.start("a") : m.start("b")], re.IGNORECASE)
+        if joined and (m["prep"] or "").lower() == "from":
+            return m[0]  # "all robots apart from 3 and 5": two ids, not a span of hours
     return TIME_WORD
 
 

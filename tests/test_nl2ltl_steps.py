@@ -156,3 +156,57 @@ def test_a_briefing_gives_the_rules_among_its_reports_questions_and_permissions(
     )
     assert _read(text) == "r2!t8 8<9"
     assert_every_statement_once(text)
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks)
+def test_a_relative_clause_that_is_waiting_on_a_task_orders_the_task_it_follows(ids):
+    a, b, c = ids[:3]
+    assert _read(f"Task {c} is waiting on task {b}, which is waiting on task {a}.", sort=True) == (
+        " ".join(sorted([f"{b}<{c}", f"{a}<{b}"]))
+    )
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks)
+def test_tasks_that_feed_others_respectively_pair_up_in_their_places(ids):
+    a, b, c, d = ids
+    assert _read(f"Tasks {a} and {b} feed tasks {c} and {d} respectively.") == f"{a}<{c} {b}<{d}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(spared=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True))
+def test_apart_from_two_ids_is_an_exception_not_a_span_of_hours(spared):
+    a, b = sorted(spared)
+    got = _read(f"all robots apart from {a} and {b} need to avoid depot 1")
+    assert got == " ".join(f"r{r}!d1" for r in range(12) if r not in (a, b))
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    rs=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tail=st.sampled_from(
+        ["and neither may robot {b}", "nor can robot {b}", "and robot {b} may not either",
+         "and robot {b} can't either"]  # fmt: skip
+    ),
+)
+def test_a_ban_said_again_for_another_robot_by_neither_or_either_bans_it_too(rs, tail):
+    a, b = rs
+    text = f"Robot {a} may not go to depot 2, {tail.format(b=b)}."
+    assert _read(text) == f"r{a}!d2 r{b}!d2"
+
+
+def test_a_ban_on_letting_a_robot_go_somewhere_again_is_a_ban():
+    assert _read("Robot 3 went to task 5 twice. Don't let robot 3 go to task 5 again.") == "r3!t5"
+    assert _read("Never send robot 6 to depot 1 again.") == "r6!d1"
+
+
+def test_a_robot_cleared_for_a_place_is_a_permission():
+    assert _read("Robot 4 is cleared for depot 3.") == ""
+    assert classify("Robots 4 and 5 are authorised to enter depot 3.") is Reason.PERMISSION
+
+
+def test_a_dispatch_joined_to_a_rule_about_its_robot_gives_the_rule_alone():
+    assert _read("Send robot 3 to depot 1 and keep it out of depot 2.") == "r3!d2"
+    assert _read("Please send robot 5 to task 4, but it must avoid task 6.") == "r5!t6"
+    assert _read("Send robot 3 to depot 1 and robot 4 to depot 2.") == ""
