@@ -1,11 +1,13 @@
-"""A numbered list of tasks under a heading that names an order, read as a chain.
+"""A numbered list of tasks under a heading that names an order, and tasks given their places
+one statement at a time, read as a chain.
 
 "Steps for the inbound lane:" and then "1. task 6", "2. task 8", "3. task 2" on lines of their
 own state the order task 6, task 8, task 2 (6 < 8 and 8 < 2). Each item names one task and no
 rule, so read one by one they give nothing; :func:`chain_numbered_steps` writes each item but
 the last as an order before the next item's task ("task 6 before task 8"), and each clause is
 then credited to the item it starts from. A list of tasks under a heading that names no order
-("Tasks for today:") is left alone: a to-do list is not a sequence.
+("Tasks for today:") is left alone: a to-do list is not a sequence. Statements that give tasks
+their places in turn ("Task 4 first. Task 5 second. Task 6 third.") are a chain the same way.
 """
 
 from __future__ import annotations
@@ -37,6 +39,14 @@ _ORDER_HEADING = re.compile(
     re.IGNORECASE,
 )
 _MARK_ONLY = re.compile(r"^\s*\(?\d{1,2}[.)]?\s*$")
+_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth")
+#: A statement that gives a task its place ("Task 4 first.", "task 5 comes second", "Third: T6").
+_PLACED_TASK = re.compile(
+    rf"^\s*(?:(?P<a>{TASKS})\s+(?:(?:comes|goes|is|runs|must\s+come|must\s+go)\s+)?"
+    rf"(?P<p>{'|'.join(_ORDINALS)}|last|next)|(?P<q>{'|'.join(_ORDINALS)}|last|next|then)\s*[:,]?\s+"
+    rf"(?P<b>{TASKS}))\s*[.;!]?\s*$",
+    re.IGNORECASE,
+)
 
 
 def chain_numbered_steps(slots: Sequence[Slot], statements: Sequence[Statement]) -> list[Slot]:
@@ -59,7 +69,42 @@ def chain_numbered_steps(slots: Sequence[Slot], statements: Sequence[Statement])
                 body = out[j].text.rstrip(" .;,")
                 out[j] = replace(out[j], text=f"{body} before {nxt['task']}.")
         k = run[-1] + 1
+    return _chain_places(out)
+
+
+def _chain_places(slots: list[Slot]) -> list[Slot]:
+    """``slots`` with each run of statements that give tasks their places in turn ("Task 4
+    first. Task 5 second. Task 6 third.") written as a chain."""
+    out = list(slots)
+    placed = [_PLACED_TASK.match(s.text) for s in out]
+    k = 0
+    while k < len(out):
+        run = [k]
+        starts = _place(placed[k]) in _ORDINALS  # "Task 4 first", not "Task 4 next"
+        while starts and run[-1] + 1 < len(out) and _follows(placed[run[-1]], placed[run[-1] + 1]):
+            run.append(run[-1] + 1)
+        if len(run) >= 2:
+            for j in run[:-1]:
+                here, nxt = placed[j], placed[j + 1]
+                assert here is not None and nxt is not None
+                out[j] = replace(out[j], text=f"{here['a'] or here['b']} before {nxt['a'] or nxt['b']}.")
+        k = run[-1] + 1
     return out
+
+
+def _place(m: re.Match[str] | None) -> str | None:
+    return None if m is None else (m["p"] or m["q"]).lower()
+
+
+def _follows(a: re.Match[str] | None, b: re.Match[str] | None) -> bool:
+    """Whether ``b`` gives the place right after ``a``'s ("first" then "second"; "then", "next"
+    or "last" after any place but the last)."""
+    pa, pb = _place(a), _place(b)
+    if pa in (None, "last") or pb is None:
+        return False
+    return pb in ("next", "last", "then") or (
+        pb in _ORDINALS and _ORDINALS.index(pb) == _ORDINALS.index(pa) + 1
+    )
 
 
 def _under_order_heading(first: Slot, statements: Sequence[Statement]) -> bool:

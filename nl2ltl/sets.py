@@ -79,6 +79,12 @@ _PERMIT = re.compile(
     re.IGNORECASE,
 )
 _SENTENCE_END = re.compile(r"[.!?;\n]")
+#: "except robot 2, it's fine": the exception said to be fine, not a permission of the sentence.
+_EXCEPTION_FINE = re.compile(
+    rf"\b(?:{_EXCEPT})\s+[^,.;!?]*?,\s*(?:it|that|they|he|she)(?:'s|\s+is|\s+are|'re)\s+"
+    r"(?:fine|ok|okay|allowed|exempt)\b",
+    re.IGNORECASE,
+)
 #: "Ok so: ...", "Okay, ...": a word that opens a sentence, not a permission.
 _OPENING_OK = re.compile(r"^\s*(?:ok|okay)\b(?:\s*[,:;!.-]|\s+so\b)", re.IGNORECASE)
 
@@ -120,6 +126,7 @@ def _permits(text: str, at: int) -> bool:
     starts = [m.end() for m in _SENTENCE_END.finditer(text, 0, at)]
     end = _SENTENCE_END.search(text, at)
     sentence = text[starts[-1] if starts else 0 : end.start() if end else len(text)]
+    sentence = _EXCEPTION_FINE.sub(" ", sentence)  # "..., except robot 2, it's fine"
     opening = _OPENING_OK.match(sentence)
     return _PERMIT.search(sentence, opening.end() if opening else 0) is not None
 
@@ -368,6 +375,15 @@ _BRACKETED_EXCEPTION = re.compile(
 )
 
 
+#: An exception written after its ids, in parentheses ("(robot 6 excepted)", "(R6 exempt)"):
+#: the same as "(except robot 6)".
+_BRACKETED_EXCEPTED = re.compile(
+    rf"\(\s*(?P<ids>(?:(?:{_ANY_NOUN})\s+)?{_ID}(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)\s+"
+    r"(?:excepted|exempt(?:ed)?|excluded|aside|spared)\s*\)",
+    re.IGNORECASE,
+)
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -385,7 +401,9 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
-    text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
+    if "(" in text:
+        text = _BRACKETED_EXCEPTED.sub(lambda m: f"(except {m['ids']})", text)
+        text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:

@@ -210,3 +210,31 @@ def test_a_dispatch_joined_to_a_rule_about_its_robot_gives_the_rule_alone():
     assert _read("Send robot 3 to depot 1 and keep it out of depot 2.") == "r3!d2"
     assert _read("Please send robot 5 to task 4, but it must avoid task 6.") == "r5!t6"
     assert _read("Send robot 3 to depot 1 and robot 4 to depot 2.") == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks, verb=st.sampled_from(["", "comes ", "goes "]))
+def test_tasks_given_their_places_one_statement_at_a_time_are_a_chain(ids, verb):
+    a, b, c = ids[:3]
+    text = f"Task {a} {verb}first. Task {b} {verb}second. Task {c} {verb}third."
+    assert _read(text) == f"{a}<{b} {b}<{c}"
+    assert _read(f"First: task {a}. Then: task {b}. Task {c} last.") == f"{a}<{b} {b}<{c}"
+    assert_every_statement_once(text)
+
+
+def test_places_that_do_not_start_at_first_or_name_robots_give_no_chain():
+    assert _read("Task 2 next. Task 3 last.") == ""
+    assert _read("Robot 2 first. Robot 3 second.") == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(word=st.sampled_from(["excepted", "exempt", "excluded"]), spared=st.integers(6, 7))
+def test_an_exception_written_after_its_ids_in_brackets_spares_them(word, spared):
+    kept = " ".join(f"r{r}!d0" for r in (5, 6, 7, 8) if r != spared)
+    assert _read(f"Robots 5 to 8 are not allowed in depot 0 (robot {spared} {word}).") == kept
+
+
+def test_an_exception_said_to_be_fine_is_still_an_exception():
+    assert _read("Robots 1, 2 and 3 must avoid task 9 - except robot 2, it's fine.") == (
+        "r1!t9 r3!t9"
+    )
