@@ -138,6 +138,9 @@ _PROPOSAL = re.compile(
     _LEAD + r"(?:can|could|should|shall)\s+we\s+(?:also\s+|maybe\s+|perhaps\s+|just\s+)*(?:put|try"
     r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let)\b"
 )
+#: "Please can robot 3 stay out of depot 1?": a request with "please", read as the rule it asks
+#: for where it states a ban.
+_PLEASE_ASK = re.compile(_LEAD + r"(?:please|pls|kindly)\s*,?\s+(?:can|could|would|will)\b")
 _TAG = re.compile(
     r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
     r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$"
@@ -152,7 +155,8 @@ HYPOTHETICAL_LEAD = re.compile(
     r"^(?:(?:and|but|also|so|now|ok|okay|hmm|just|oh|one more thing)\b[\s,:]*)*"
     r"(?:if(?!\s+(?:possible|at all possible|(?:you|we) can|feasible|convenient"
     r"|(?:anyone|anybody|someone|you) (?:asks?|wonders?)|in doubt)\b)"
-    r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if|in case"
+    r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if"
+    r"|in case(?!\s+(?:anyone|anybody|someone|you)\s+(?:asks?|wonders?|is wondering|forgot)\b)"
     r"|in the event (?:that|of)|hypothetically|in theory|theoretically|were|should(?= \w+ \d)"
     r"|provided(?: that)?|on the off chance)\b"
 )
@@ -162,7 +166,8 @@ _HYPOTHETICAL = re.compile(
     r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
     r"|need be|needed|necessary|feasible|convenient|so|(?:anyone|anybody|someone|you) (?:asks?"
     r"|wonders?)|in doubt)\b)"
-    r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
+    r"|\b(?:in case(?!\s+(?:anyone|anybody|someone|you)\s+(?:asks?|wonders?|is wondering|forgot)\b)"
+    r"|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
     r"|(?:might|may|could) (?:need|have) to)\b"
     r"|\bunless\b(?!\s+(?:told|instructed|notified|advised|otherwise|further|i say|you hear|we say"
     r"|(?:tasks?|jobs?|orders?|t)\s*-?#?\d))"
@@ -473,6 +478,8 @@ def sentence_reason(low: str) -> Reason | None:
     if low.rstrip("\"') ").endswith("?"):
         if _TAG.search(low) or (_REQUEST.match(low) and not _PROPOSAL.match(low)):
             return None  # "..., ok?" and "Could you make sure ...?" ask for the rule they state
+        if _PLEASE_ASK.match(low) and _ENTRY_BAN.search(low):
+            return None  # "please can robot 3 stay out of depot 1?": the ban it asks for
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL

@@ -384,6 +384,18 @@ _BRACKETED_EXCEPTED = re.compile(
 )
 
 
+#: "Robot 1 is the only robot allowed in depot 3", "robots 1 and 2 are the only ones cleared to
+#: enter depot 3": the same as "only robot 1 may enter depot 3".
+_THE_ONLY_ONE = re.compile(
+    r"\b(?P<who>(?:robots?|bots?|units?|agvs?|r)\s*#?\d+(?:(?:\s*,\s*(?:and\s+)?|\s+(?:and|or)\s+)"
+    r"(?:(?:robots?|bots?|units?|agvs?|r)\s*)?#?\d+)*)\s+(?:is|are)\s+the\s+only\s+(?:robots?|bots?"
+    r"|units?|ones?)\s+(?:(?:that\s+is|that\s+are|who\s+is|who\s+are)\s+)?(?:allowed|permitted"
+    r"|cleared)\s+(?:in(?:to)?|at|to\s+(?:enter|visit|use|go\s+(?:in)?to|access))\s+(?=(?:the\s+)?"
+    r"(?:depots?|tasks?|nodes?|[dt]-?\d))",
+    re.IGNORECASE,
+)
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -400,6 +412,8 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    if " only " in text.lower():
+        text = _THE_ONLY_ONE.sub(lambda m: f"only {m['who']} may enter ", text)
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     if "(" in text:
         text = _BRACKETED_EXCEPTED.sub(lambda m: f"(except {m['ids']})", text)

@@ -238,3 +238,20 @@ def test_an_exception_said_to_be_fine_is_still_an_exception():
     assert _read("Robots 1, 2 and 3 must avoid task 9 - except robot 2, it's fine.") == (
         "r1!t9 r3!t9"
     )
+
+
+def test_in_case_anyone_asks_does_not_make_the_rule_after_it_a_hypothetical():
+    assert _read("In case anyone asks, robot 2 isn't allowed in depot 3.") == "r2!d3"
+    assert _read("In case robot 2 breaks down, keep it out of depot 3.") == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(r=st.integers(0, 11), d=st.integers(0, 3))
+def test_the_only_robot_allowed_somewhere_bans_the_others(r, d):
+    want = " ".join(f"r{k}!d{d}" for k in range(12) if k != r)
+    assert _read(f"Robot {r} is the only robot allowed in depot {d}.") == want
+
+
+def test_a_question_with_please_that_asks_for_a_ban_is_the_ban():
+    assert _read("Please can robot 3 stay out of depot 1? Thanks.") == "r3!d1"
+    assert _read("Can robot 3 stay out of depot 1?") == ""
