@@ -40,7 +40,8 @@ _STEP_VERB = (
 )
 #: What goes between two steps: ", then", " then", ", and only after both,", ", after that".
 _STEP_SEP = (
-    r"(?:\s*,\s*|\s+)(?:and\s+)?(?:then|next|after\s+that|afterwards|finally|only\s+then"
+    r"\s*(?:->|\u2192|=>|-->)\s*"
+    r"|(?:\s*,\s*|\s+)(?:and\s+)?(?:then|next|after\s+that|afterwards|finally|only\s+then"
     r"|only\s+after\s+(?:both(?:\s+of\s+them)?|all\s+of\s+them|all\s+(?:three|four|five)|them"
     r"|those|these|that)(?:\s+(?:are|is|have\s+been|has\s+been)\s+(?:done|finished|complete"
     r"|completed))?)\s*,?\s+"
@@ -49,13 +50,13 @@ _ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?\d+|\bt-?\d+)"
 #: One step: a task, or a group of them named together ("tasks 3 and 4", "task 3 and task 4");
 #: not a list that runs on into the next clause ("tasks 25 and 1, and task 11").
 _ONE_STEP = (
-    rf"(?:\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+\b"
-    rf"|{_ONE}\s+and\s+{_ONE}\b|{_ONE}\b)"
+    rf"(?:\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
+    rf"|{_ONE}(?:\s+and\s+|\s*&\s*){_ONE}\b|{_ONE}\b)"
 )
 #: Where a chain may start: the start of a sentence or a clause.
 _CLAUSE_START = r"(?:^|(?<=[.;:!?\n])|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bso\s)|(?<=\bplease\s))"
 _CHAIN = re.compile(
-    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:{_STEP_SEP}{_STEP_VERB}{_ONE_STEP})+"
+    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_ONE_STEP})+"
     r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
     r"|in\s+turn|in\s+order)\b)",
     re.IGNORECASE,
@@ -111,7 +112,7 @@ _BRACKETED = re.compile(
 )
 #: Words one of which some pattern of the module needs (a cheap test first).
 _HINTS = ("then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ",
-          "(", "compulsory", "obligatory", "non-negotiable", "requirement")  # fmt: skip
+          "(", "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192")  # fmt: skip
 
 
 def read_order_steps(text: str) -> str:
@@ -127,6 +128,6 @@ def read_order_steps(text: str) -> str:
         text = _REQUIRED.sub(lambda m: f"{m['a']} must come {m['w']} {m['b']}", text)
     if "after" in low or "once" in low or "when" in low:
         text = _AFTER_THEN_VERB.sub(lambda m: f"{m['a']} before ", text)
-    if "then" in low or "next" in low or "after" in low or "finally" in low:
+    if any(w in low for w in ("then", "next", "after", "finally", ">", "\u2192")):
         text = _CHAIN.sub(_chain, text)
     return text

@@ -255,3 +255,12 @@ def test_the_only_robot_allowed_somewhere_bans_the_others(r, d):
 def test_a_question_with_please_that_asks_for_a_ban_is_the_ban():
     assert _read("Please can robot 3 stay out of depot 1? Thanks.") == "r3!d1"
     assert _read("Can robot 3 stay out of depot 1?") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks, arrow=st.sampled_from(["->", "\u2192", "=>"]), amp=st.sampled_from([" & ", " and "]))
+def test_an_arrow_to_or_from_a_group_of_tasks_fans_out_or_in(ids, arrow, amp):
+    a, b, c, d = ids
+    assert _read(f"T{a} {arrow} T{b}{amp}T{c}") == f"{a}<{b} {a}<{c}"
+    assert _read(f"T{a}{amp}T{b} {arrow} T{c}") == f"{a}<{c} {b}<{c}"
+    assert _read(f"T{a} {arrow} T{b} {arrow} T{d}") == f"{a}<{b} {b}<{d}"
