@@ -87,7 +87,8 @@ def _chain_places(slots: list[Slot]) -> list[Slot]:
             for j in run[:-1]:
                 here, nxt = placed[j], placed[j + 1]
                 assert here is not None and nxt is not None
-                out[j] = replace(out[j], text=f"{here['a'] or here['b']} before {nxt['a'] or nxt['b']}.")
+                a, b = here["a"] or here["b"], nxt["a"] or nxt["b"]
+                out[j] = replace(out[j], text=f"{a} before {b}.")
         k = run[-1] + 1
     return out
 

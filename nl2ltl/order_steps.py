@@ -23,6 +23,7 @@ rewritten as plain orders (a step of :mod:`nl2ltl.normalise`, before :mod:`nl2lt
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from nl2ltl.orders import TASKS
@@ -79,7 +80,7 @@ def _chain(m: re.Match[str]) -> str:
     if any(re.search(r"\bor\b", s, re.IGNORECASE) for s in steps):
         return m[0]  # "then task 3 or task 4": not a step of both
     words = [_written(s) for s in steps]
-    return "; ".join(f"{a} before {b}" for a, b in zip(words, words[1:], strict=False))
+    return "; ".join(f"{a} before {b}" for a, b in itertools.pairwise(words))
 
 
 _REQUIRED = re.compile(
@@ -111,8 +112,10 @@ _BRACKETED = re.compile(
     rf"(?<=[a-z])\s+\(\s*(?P<id>(?:{_TASK_NOUN})\s+#?\d+|t-?\d+)\s*\)", re.IGNORECASE
 )
 #: Words one of which some pattern of the module needs (a cheap test first).
-_HINTS = ("then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ",
-          "(", "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192")  # fmt: skip
+_HINTS = (
+    "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
+    "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192",
+)  # fmt: skip
 
 
 def read_order_steps(text: str) -> str:

@@ -186,8 +186,12 @@ def test_apart_from_two_ids_is_an_exception_not_a_span_of_hours(spared):
 @given(
     rs=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
     tail=st.sampled_from(
-        ["and neither may robot {b}", "nor can robot {b}", "and robot {b} may not either",
-         "and robot {b} can't either"]  # fmt: skip
+        [
+            "and neither may robot {b}",
+            "nor can robot {b}",
+            "and robot {b} may not either",
+            "and robot {b} can't either",
+        ]
     ),
 )
 def test_a_ban_said_again_for_another_robot_by_neither_or_either_bans_it_too(rs, tail):
@@ -258,7 +262,11 @@ def test_a_question_with_please_that_asks_for_a_ban_is_the_ban():
 
 
 @settings(max_examples=30, deadline=None)
-@given(ids=_tasks, arrow=st.sampled_from(["->", "\u2192", "=>"]), amp=st.sampled_from([" & ", " and "]))
+@given(
+    ids=_tasks,
+    arrow=st.sampled_from(["->", "\u2192", "=>"]),
+    amp=st.sampled_from([" & ", " and "]),
+)
 def test_an_arrow_to_or_from_a_group_of_tasks_fans_out_or_in(ids, arrow, amp):
     a, b, c, d = ids
     assert _read(f"T{a} {arrow} T{b}{amp}T{c}") == f"{a}<{b} {a}<{c}"
