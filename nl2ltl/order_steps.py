@@ -85,7 +85,8 @@ def _chain(m: re.Match[str]) -> str:
 
 _REQUIRED = re.compile(
     rf"(?:\b(?:having|doing|running|putting)\s+)?(?P<a>{TASKS})\s+(?P<w>before|after|ahead\s+of"
-    rf"|prior\s+to)\s+(?P<b>{TASKS})\s*,?\s+(?:is|are)\s+(?:a\s+must|mandatory|compulsory"
+    rf"|prior\s+to)\s+(?P<b>{TASKS})\s*,?\s+(?:is|are)\s+(?:(?:still|also|absolutely|really"
+    r"|definitely|always|now)\s+)?(?:a\s+must|mandatory|compulsory"
     r"|obligatory|required|a\s+requirement|non-negotiable|essential|a\s+hard\s+rule|a\s+rule)\b",
     re.IGNORECASE,
 )

@@ -38,6 +38,7 @@ from enum import StrEnum
 
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.whereabouts import whereabouts
 
 __all__ = [
     "CORRECTION_START",
@@ -128,7 +129,8 @@ _INTERROGATIVE = re.compile(
 )
 #: "Could you make sure ...": a request, read as the rule it asks for.
 _REQUEST = re.compile(
-    _LEAD + r"(?:can|could|would|will)\s+(?:you|we|someone|somebody|you guys|y'all)\s+"
+    _LEAD + r"(?:can|could|would|will)\s+(?:you|we|someone|somebody|you guys|y'all|everyone"
+    r"|everybody|you all|all of you)\s+"
     r"(?:please\s+|kindly\s+|just\s+|also\s+)*(?!tell|check|confirm|let me|say|find|see|explain"
     r"|remind|look|verify|think|know|clarify|help me|remember)\w+"
 )
@@ -324,24 +326,12 @@ _ENTRY_BAN = re.compile(
 #: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
 #: being cleaned"): a window, not a rule for all time.
 _WHILE_STATE = re.compile(
-    r"\b(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)\b"
+    r"\b(?:(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)"
+    r"|(?:while|whilst|as long as|for as long as|whenever|when)\s+[a-z]+\s*#?\d+)\b"
     r"[^.;!?\d]{0,30}?(?:\b(?:is|are|gets?|remains?|stays?)\b|'s|'re)\s+(?:still\s+)?"
     r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
-)
-#: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
-#: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
-#: clause schema has no place for a visit.
-_GOES_TO = re.compile(
-    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
-    r"(?:(?:usually|normally|always|then|now|first|also|just|will)\s+)?(?:goes|go|heads|head"
-    r"|drives|drive|returns|return|travels|moves|charges|parks|docks|waits|comes)\s+(?:back\s+)?"
-    r"(?:to|into|at|in|through|via)\b"
-)
-_NO_GO_WORD = re.compile(
-    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
-    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
 )
 #: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
 #: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
@@ -366,14 +356,6 @@ DEADLINE = re.compile(
 _FREE_TO = re.compile(
     r"\b(?:feel free to|(?:you'?re|you are) (?:free|welcome) to|go ahead and|no problem if you)\b"
 )
-#: A robot sent to, or put on, a place or a task, with no word of a ban or an order ("send robot
-#: 3 to depot 1", "put bot 2 on task 6"): a dispatch, a schedule; the clauses hold no visit.
-_DISPATCH = re.compile(
-    r"^(?:(?:please|pls|just|then|now|also|and|so|ok|okay)\b[\s,]*)*(?:send|dispatch|assign|route"
-    r"|put|move|allocate|give)\s+(?:robots?|bots?|units?|agvs?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*"
-    r"(?:(?:robots?|bots?|units?)\s*)?#?\d+)*\s+(?:back\s+)?(?:to|into|onto|on)\b"
-)
-_ORDER_CUE = re.compile(r"\b(?:before|after|then|first|until|till|prior|ahead|once|precede\w*)\b")
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
     r"(?<!not )\b(?:can|could|may|is free to|are free to|is allowed to|are allowed to"
@@ -443,13 +425,11 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.HYPOTHETICAL
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
-    if _GOES_TO.search(low) and not _NO_GO_WORD.search(whole):
-        return Reason.TIME_WINDOW  # "robot 4 goes to depot 1 for charging"
     if _FREE_TO.search(low) and not _BAN_BESIDE.search(low):
         return Reason.PERMISSION  # "feel free to send bot 0 to task 23"
-    dispatch = _DISPATCH.match(low.strip()) and not _NO_GO_WORD.search(whole)
-    if dispatch and not _ORDER_CUE.search(whole):
-        return Reason.TIME_WINDOW  # "send robot 3 to depot 1": where it goes, not a rule
+    where = whereabouts(low, whole)
+    if where is not None:  # "robot 4 goes to depot 1 for charging", "send robot 3 to depot 1"
+        return Reason.REPORT if where == "fact" else Reason.TIME_WINDOW
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT

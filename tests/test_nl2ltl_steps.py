@@ -272,3 +272,35 @@ def test_an_arrow_to_or_from_a_group_of_tasks_fans_out_or_in(ids, arrow, amp):
     assert _read(f"T{a} {arrow} T{b}{amp}T{c}") == f"{a}<{b} {a}<{c}"
     assert _read(f"T{a}{amp}T{b} {arrow} T{c}") == f"{a}<{c} {b}<{c}"
     assert _read(f"T{a} {arrow} T{b} {arrow} T{d}") == f"{a}<{b} {b}<{d}"
+
+
+def test_a_ban_while_a_named_place_is_in_some_state_is_a_time_window():
+    text = (
+        "Robot 2 should keep clear of depot 1 while lane 4 is closed. Task 6 must wait for task 5."
+    )
+    assert _read(text) == "5<6"
+    assert (1, Reason.TIME_WINDOW) in _reasons(text)
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    rs=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    d=st.integers(0, 3),
+    says=st.sampled_from(
+        ["share depot {d}", "are based at depot {d}", "are all docked at depot {d}"]
+    ),
+)
+def test_robots_said_to_share_or_be_based_at_a_place_is_a_fact_not_a_ban(rs, d, says):
+    a, b, c = rs
+    text = f"Robots {a}, {b} and {c} {says.format(d=d)}. Robot {a} must never use task 9."
+    assert _read(text) == f"r{a}!t9"
+    assert (1, Reason.REPORT) in _reasons(text)
+    assert _read(f"Robots {a} and {b} share depot {d} but robot {c} must not.") != ""
+
+
+def test_an_order_still_said_to_be_a_must_keeps_its_direction():
+    assert _read("Task 1 before task 2 is still a must.") == "1<2"
+
+
+def test_a_request_to_everyone_is_the_rule_it_asks_for():
+    assert _read("Can everyone make sure robot 7 stays out of task 4?") == "r7!t4"

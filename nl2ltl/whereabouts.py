@@ -1,0 +1,71 @@
+"""Where robots go, are sent or are based, said with no word of a ban: no rule.
+
+The clause schema holds bans and orders of tasks, never a visit, so a statement of where a
+robot goes ("Robot 4 goes to depot 1 for charging"), is sent ("send robot 3 to depot 1", "put
+bot 2 on task 6") or is based ("robots 0, 1 and 2 share depot 0", "robot 4 is based at depot
+1") states none; read as written, the tagger would make a ban of its robot and place, the worst
+reading. :func:`whereabouts` tells such a statement, unless the statement also has a word of a
+ban ("not", "never", "keep", "avoid", "only", "but" ...) or, for a dispatch or a fact, of an
+order of tasks ("before", "then").
+
+>>> whereabouts("send robot 3 to depot 1.", "send robot 3 to depot 1.")
+'plan'
+>>> whereabouts("never send robot 3 to depot 1.", "never send robot 3 to depot 1.") is None
+True
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Literal
+
+__all__ = ["whereabouts"]
+
+#: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
+#: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
+#: clause schema has no place for a visit.
+_GOES_TO = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
+    r"(?:(?:usually|normally|always|then|now|first|also|just|will)\s+)?(?:goes|go|heads|head"
+    r"|drives|drive|returns|return|travels|moves|charges|parks|docks|waits|comes)\s+(?:back\s+)?"
+    r"(?:to|into|at|in|through|via)\b"
+)
+_NO_GO_WORD = re.compile(
+    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
+    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
+)
+_NO_GO_WORD = re.compile(
+    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
+    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
+)
+#: A robot said to share, use or be based at a place, in the present, with no word of a ban
+#: ("robots 0, 1 and 2 share depot 0", "robot 4 is based at depot 1"): a fact, no rule.
+_FACT = re.compile(
+    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:(?:robots?|bots?|units?)\s*|r)?"
+    r"\d+)*\s+(?:(?:all|both|usually|normally|currently)\s+)?(?:share|shares|(?:is|are)\s+"
+    r"(?:(?:all|both|usually|normally|currently)\s+)?(?:based|stationed|parked|housed|charging"
+    r"|docked)\s+(?:at|in)|belongs?\s+to)\b"
+)
+#: A robot sent to, or put on, a place or a task, with no word of a ban or an order ("send robot
+#: 3 to depot 1", "put bot 2 on task 6"): a dispatch, a schedule; the clauses hold no visit.
+_DISPATCH = re.compile(
+    r"^(?:(?:please|pls|just|then|now|also|and|so|ok|okay)\b[\s,]*)*(?:send|dispatch|assign|route"
+    r"|put|move|allocate|give)\s+(?:robots?|bots?|units?|agvs?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*"
+    r"(?:(?:robots?|bots?|units?)\s*)?#?\d+)*\s+(?:back\s+)?(?:to|into|onto|on)\b"
+)
+_ORDER_CUE = re.compile(r"\b(?:before|after|then|first|until|till|prior|ahead|once|precede\w*)\b")
+
+
+def whereabouts(low: str, whole: str) -> Literal["plan", "fact"] | None:
+    """Whether the clause ``low`` (lower-cased; ``whole``: its whole statement) says where a
+    robot goes or is sent ("plan", a schedule) or is based ("fact", a report), with nothing in
+    ``whole`` that makes it a rule; else None."""
+    if _NO_GO_WORD.search(whole):
+        return None
+    if _GOES_TO.search(low):
+        return "plan"
+    if _ORDER_CUE.search(whole):
+        return None
+    if _FACT.search(low):
+        return "fact"
+    return "plan" if _DISPATCH.match(low.strip()) else None
