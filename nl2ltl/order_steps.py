@@ -12,6 +12,10 @@ rewritten as plain orders (a step of :mod:`nl2ltl.normalise`, before :mod:`nl2lt
 - "Needs to" and "has to" before the verb of an order: "task 3 needs to finish before task 4",
   "task 3 has to happen before task 4" read "task 3 must finish before task 4" (the tagger reads
   "needs" as "requires", which turns the order round).
+- Two passives about one task, and "it" for the task a clause is about: "task 4 is preceded by
+  task 3 and followed by task 5" reads "task 3 before task 4; task 4 before task 5", "task 15
+  comes after task 14, and it is followed by task 16" reads "..., and task 15 is followed by
+  task 16"; "1st task 5, 2nd task 6" reads "first task 5, second task 6".
 - A task named in brackets after what it is: "loading (task 3) has to happen before the truck
   run (task 4)" reads "loading task 3 ... the truck run task 4".
 
@@ -112,10 +116,56 @@ _NEEDS_TO = re.compile(
 _BRACKETED = re.compile(
     rf"(?<=[a-z])\s+\(\s*(?P<id>(?:{_TASK_NOUN})\s+#?\d+|t-?\d+)\s*\)", re.IGNORECASE
 )
+#: "Task 4 is preceded by task 3 and followed by task 5": two passives about one task.
+_TWO_PASSIVES = re.compile(
+    rf"(?P<a>{_ONE})\s+(?:is|gets|must\s+be|has\s+to\s+be|should\s+be|will\s+be)\s+"
+    rf"(?P<v1>preceded|followed)\s+by\s+(?P<b>{TASKS})\s*,?\s+(?:and|but)\s+(?:(?:is|gets|must\s+be"
+    rf"|has\s+to\s+be|should\s+be|will\s+be)\s+)?(?P<v2>preceded|followed)\s+by\s+(?P<c>{TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 15 comes after task 14, and it is followed by task 16": "it" is the task the clause
+#: before is about.
+_IT_AGAIN = re.compile(
+    rf"(?P<head>(?:^|(?<=[.;:!?]\s))(?P<a>{_ONE})(?P<mid>[^.;:!?]{{0,60}}?\b(?:before|after|precedes?"
+    rf"|follows?|preceded|followed|ahead\s+of|prior\s+to)\b[^.;:!?]{{0,30}}?{TASKS}))"
+    r"(?P<sep>\s*,?\s*(?:and|but|;)\s+(?:then\s+)?)it\b(?=\s+(?:is\s+|must\s+|has\s+to\s+|should\s+)?"
+    r"(?:be\s+)?(?:followed|preceded|precedes?|follows?|comes?|goes|go|before|after)\b)",
+    re.IGNORECASE,
+)
+_ORDINAL_DIGITS = re.compile(
+    r"\b(?P<n>[1-5])(?:st|nd|rd|th)\b(?=\s*[,:]?\s*(?:(?:" + _TASK_NOUN + r")\s+#?\d|t-?\d))",
+    re.IGNORECASE,
+)
+_ORDINAL_WORDS = {"1": "first", "2": "second", "3": "third", "4": "fourth", "5": "fifth"}
+
+
+#: "Tasks 5 and 6 both precede task 7; tasks 5 and 6 have to be done first" (a relative clause of
+#: an order, made a statement of its own by :mod:`nl2ltl.orders`): the "first" is the order before.
+_FIRST_AGAIN = re.compile(
+    rf"(?P<a>{TASKS})(?P<rest>[^.;!?]*?\b(?:precedes?|before|ahead\s+of|prior\s+to)\s+{TASKS})"
+    r"\s*;\s*(?P=a)\s+(?:must|has\s+to|have\s+to|needs?\s+to|should)\s+(?:be\s+)?(?:done"
+    r"|finished|completed)\s+first\b",
+    re.IGNORECASE,
+)
+
+
+def _lower(s: str) -> str:
+    return s[:1].lower() + s[1:]
+
+
+def _two_passives(m: re.Match[str]) -> str:
+    def one(verb: str, other: str) -> str:
+        a = m["a"]
+        return f"{other} before {a}" if verb.lower() == "preceded" else f"{a} before {other}"
+
+    return f"{one(m['v1'], m['b'])}; {one(m['v2'], m['c'])}"
+
+
 #: Words one of which some pattern of the module needs (a cheap test first).
 _HINTS = (
     "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
-    "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192",
+    "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192", "ed by", " it ",
+    "st ", "nd ", "rd ", "th ",
 )  # fmt: skip
 
 
@@ -128,6 +178,14 @@ def read_order_steps(text: str) -> str:
         text = _BRACKETED.sub(lambda m: f" {m['id']}", text)
     if " to " in low:
         text = _NEEDS_TO.sub("must ", text)
+    if "ed by" in low:
+        text = _TWO_PASSIVES.sub(_two_passives, text)
+    if " it " in low:
+        text = _IT_AGAIN.sub(lambda m: f"{m['head']}{m['sep']}{_lower(m['a'])}", text)
+    if "first" in low:
+        text = _FIRST_AGAIN.sub(lambda m: f"{m['a']}{m['rest']}", text)
+    if re.search(r"\d(?:st|nd|rd|th)\b", low):
+        text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m["n"]], text)
     if " is " in low or " are " in low:
         text = _REQUIRED.sub(lambda m: f"{m['a']} must come {m['w']} {m['b']}", text)
     if "after" in low or "once" in low or "when" in low:

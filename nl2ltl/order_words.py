@@ -45,7 +45,7 @@ _BEFORE_ID = rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)"
 _PRECEDES_VERB = re.compile(
     rf"(?P<a>{TASKS}|\b(?:which|that)(?:\s*,?\s*in\s+turn\b\s*,?)?)(?P<modal>\s+(?:(?:must|should"
     r"|will|has\s+to|have\s+to|needs?\s+to|is\s+to|are\s+to|can|may|shall)\s+)?(?:(?:also|still"
-    r"|first|always)\s+)?)"
+    r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
     r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
     + _BEFORE_ID,

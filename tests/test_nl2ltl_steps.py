@@ -304,3 +304,32 @@ def test_an_order_still_said_to_be_a_must_keeps_its_direction():
 
 def test_a_request_to_everyone_is_the_rule_it_asks_for():
     assert _read("Can everyone make sure robot 7 stays out of task 4?") == "r7!t4"
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks, aux=st.sampled_from(["is", "must be"]), join=st.sampled_from(["and", "but"]))
+def test_two_passives_about_one_task_order_it_against_both(ids, aux, join):
+    a, b, c = ids[:3]
+    assert _read(f"Task {b} {aux} preceded by task {a} {join} followed by task {c}.") == (
+        f"{a}<{b} {b}<{c}"
+    )
+    assert _read(f"Task {b} {aux} followed by task {c} {join} preceded by task {a}.") == (
+        f"{b}<{c} {a}<{b}"
+    )
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks)
+def test_it_after_an_order_is_the_task_the_order_is_about(ids):
+    a, b, c = ids[:3]
+    assert _read(f"Task {b} comes after task {a}, and it is followed by task {c}.") == (
+        f"{a}<{b} {b}<{c}"
+    )
+
+
+def test_ordinals_in_digits_before_tasks_are_places_not_ids():
+    assert _read("1st task 5, 2nd task 6.") == "5<6"
+
+
+def test_a_relative_clause_of_an_order_then_done_first_gives_the_order_once():
+    assert _read("Tasks 5 and 6, which both feed task 7, have to be done first.") == "5<7 6<7"
