@@ -8,14 +8,18 @@ environment's ids of a set such as "every robot except 2") or a rule the text do
 In order:
 
 1. times, dates and durations lose their numbers (:mod:`nl2ltl.times`): "from 15:00 to 17:00"
-   becomes "for a while";
+   becomes "for a while"; so do places that are not ids (:mod:`nl2ltl.other_numbers`): "berth
+   2" becomes "berth"; a dispatch joined to a rule about its robot becomes the rule
+   (:mod:`nl2ltl.dispatches`): "send robot 3 to depot 1 and keep it out of depot 2";
 2. misspelt id nouns and ordering words are spelt right (:mod:`nl2ltl.spelling`): "taks 3
    befor tsk 5" becomes "task 3 before task 5", and a permission taken away is the ban it
    states (:mod:`nl2ltl.negations`): "can no longer use" becomes "must not use";
 3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
    becomes "robot 12";
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
-5. words of an order the tagger does not know ("feeds into", "is unlocked by", "is a blocker
+5. orders written as steps ("do task 1, then tasks 3 and 4, and only after both, task 7",
+   "task 4 before task 5 is a must", "task 3 needs to finish before task 4") become plain
+   orders (:mod:`nl2ltl.order_steps`); words of an order the tagger does not know ("feeds into", "is unlocked by", "is a blocker
    for", "between task 5 and task 7", "... respectively", a bare id after "before") become the
    ones it knows (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one
    task ordered against two, "before task 9 comes task 8", places in a sequence ("task 20
@@ -49,6 +53,7 @@ from nl2ltl.orders import (
     split_relative_orders,
     split_two_orders,
 )
+from nl2ltl.other_numbers import drop_other_numbers
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -80,7 +85,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
 
 def _round(text: str, env: Environment | None) -> str:
     """Each rewrite once, in order."""
-    text = drop_dispatches(neutralise_times(text))
+    text = drop_dispatches(drop_other_numbers(neutralise_times(text)))
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)

@@ -333,3 +333,14 @@ def test_ordinals_in_digits_before_tasks_are_places_not_ids():
 
 def test_a_relative_clause_of_an_order_then_done_first_gives_the_order_once():
     assert _read("Tasks 5 and 6, which both feed task 7, have to be done first.") == "5<7 6<7"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    noun=st.sampled_from(["berth", "bay", "aisle", "gate", "room", "dock", "lane"]),
+    n=st.integers(0, 11),
+    r=st.integers(0, 11),
+)
+def test_the_number_of_a_place_that_is_not_an_id_names_no_robot(noun, n, r):
+    assert _read(f"At {noun} {n}, unit {r} is barred from depot 2.") == f"r{r}!d2"
+    assert _read(f"Port ops, {noun} {n}: robot {r} must avoid task 7.") == f"r{r}!t7"
