@@ -19,10 +19,11 @@ In order:
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
 5. orders written as steps ("do task 1, then tasks 3 and 4, and only after both, task 7",
    "task 4 before task 5 is a must", "task 3 needs to finish before task 4") become plain
-   orders (:mod:`nl2ltl.order_steps`); words of an order the tagger does not know ("feeds into", "is unlocked by", "is a blocker
-   for", "between task 5 and task 7", "... respectively", a bare id after "before") become the
-   ones it knows (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one
-   task ordered against two, "before task 9 comes task 8", places in a sequence ("task 20
+   orders (:mod:`nl2ltl.order_steps`); words of an order the tagger does not know ("feeds
+   into", "is unlocked by", "is a blocker for", "between task 5 and task 7", "...
+   respectively", a bare id after "before") become the ones it knows
+   (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one task ordered
+   against two, "before task 9 comes task 8", places in a sequence ("task 20
    first, task 21 second") and arrows ("→") become plain orders (:mod:`nl2ltl.orders`): "task 8
    precedes task 9, which precedes task 10";
 6. sets named by what they leave out become the lists of what they keep, with the
