@@ -33,7 +33,7 @@ import re
 from nl2ltl.orders import TASKS
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["read_order_steps"]
+__all__ = ["plural_objects", "read_order_steps"]
 
 _TASK_NOUN = ID_NOUNS["task"]
 _ANY_NOUN = "|".join(ID_NOUNS.values())
@@ -149,6 +149,38 @@ _FIRST_AGAIN = re.compile(
 )
 
 
+#: "Task 4 must wait for both", "task 9 comes after them": the tasks of the last list named
+#: before it (in its sentence or the one before).
+_BOTH_OBJECT = re.compile(
+    r"\b(?P<w>waits?\s+for|waiting\s+for|waits?\s+on|after|before|precedes?|follows?|ahead\s+of"
+    r"|prior\s+to)\s+(?:both(?:\s+of\s+them)?|them\s+both|them|those|these|all\s+of\s+them"
+    r"|all\s+(?:three|four))(?:\s+tasks)?(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+_A_LIST = re.compile(
+    rf"\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
+    rf"|{_ONE}(?:\s*,\s*{_ONE})*\s*,?\s+and\s+{_ONE}\b",
+    re.IGNORECASE,
+)
+
+
+def plural_objects(text: str, before: str = "") -> str:
+    """``text`` with "both", "them" ... after an ordering word ("task 4 must wait for both")
+    written as the last list of tasks named before it, in its sentence or the one before, else
+    in ``before`` (the statement before it, where the message reading has set that aside).
+
+    >>> plural_objects("Task 4 must wait for both.", "Can tasks 2 and 3 go in any order?")
+    'Task 4 must wait for tasks 2 and 3.'
+    """
+    for m in reversed(list(_BOTH_OBJECT.finditer(text))):
+        ends = [k for k in range(m.start()) if text[k] in ".!?\n"]
+        start = ends[-2] + 1 if len(ends) >= 2 else 0
+        lists = list(_A_LIST.finditer(text, start, m.start())) or list(_A_LIST.finditer(before))
+        if lists:
+            text = f"{text[: m.start()]}{m['w']} {_written(lists[-1][0])}{text[m.end() :]}"
+    return text
+
+
 def _lower(s: str) -> str:
     return s[:1].lower() + s[1:]
 
@@ -165,7 +197,7 @@ def _two_passives(m: re.Match[str]) -> str:
 _HINTS = (
     "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
     "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192", "ed by", " it ",
-    "st ", "nd ", "rd ", "th ",
+    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these",
 )  # fmt: skip
 
 
@@ -184,6 +216,8 @@ def read_order_steps(text: str) -> str:
         text = _IT_AGAIN.sub(lambda m: f"{m['head']}{m['sep']}{_lower(m['a'])}", text)
     if "first" in low:
         text = _FIRST_AGAIN.sub(lambda m: f"{m['a']}{m['rest']}", text)
+    if re.search(r"\b(?:both|them|those|these|all)\b", low):
+        text = plural_objects(text)
     if re.search(r"\d(?:st|nd|rd|th)\b", low):
         text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m["n"]], text)
     if " is " in low or " are " in low:

@@ -349,11 +349,11 @@ _MANY_TASKS = re.compile(
 #: 12 and 13", "task 28's prerequisite is task 27": the prerequisites before the task.
 _PREREQUISITES = re.compile(
     rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
-    rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})"
+    rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})(?!'s|\s+(?:has|have)\s)"
     rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
-    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS})"
+    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS})(?!'s)"
     rf"|(?P<f>{_TASKS})'s\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+"
-    rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS}))",
+    rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS})(?!'s))",
     re.IGNORECASE,
 )
 _NUMBER = re.compile(r"\d+")

@@ -37,6 +37,7 @@ import re
 from collections.abc import Sequence
 
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.order_steps import plural_objects
 
 __all__ = ["pronoun_robot", "resolve_references"]
 
@@ -100,6 +101,9 @@ _PLURAL_LEAD = re.compile(
 )
 
 
+_BOTH_HINT = re.compile(r"\b(?:both|them|those|these)\b", re.IGNORECASE)
+
+
 def _then_from_before(text: str, said: Sequence[str]) -> str:
     """``text`` with a leading "then" written as the last task of the statement before it, or
     a leading "it" of an order as the first task of the order before it."""
@@ -151,6 +155,8 @@ def resolve_references(
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     text = _then_from_before(text, said or ())
+    if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
+        text = plural_objects(text, said[-1])  # wait for both."
     own = mentions(text)
     if said and not any(m.kind == "robot" for m in own):
         before = [m for m in mentions(said[-1]) if m.kind == "robot"]

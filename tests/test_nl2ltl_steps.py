@@ -344,3 +344,26 @@ def test_a_relative_clause_of_an_order_then_done_first_gives_the_order_once():
 def test_the_number_of_a_place_that_is_not_an_id_names_no_robot(noun, n, r):
     assert _read(f"At {noun} {n}, unit {r} is barred from depot 2.") == f"r{r}!d2"
     assert _read(f"Port ops, {noun} {n}: robot {r} must avoid task 7.") == f"r{r}!t7"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=_tasks,
+    lead=st.sampled_from(
+        [
+            "We don't care about the order of tasks {a} and {b}.",
+            "Can tasks {a} and {b} go in any order?",
+            "Task {a} and task {b} can run in parallel.",
+        ]
+    ),
+    tail=st.sampled_from(["must wait for both", "comes after them", "can only start after both"]),
+)
+def test_both_after_an_ordering_word_is_the_list_of_tasks_named_just_before(ids, lead, tail):
+    a, b, c = ids[:3]
+    text = f"{lead.format(a=a, b=b)} Task {c} {tail}."
+    assert _read(text) == f"{a}<{c} {b}<{c}"
+
+
+def test_possessive_prerequisites_in_one_sentence_are_each_read():
+    text = "Task 13's prerequisite is task 12, and task 14's prerequisite is task 13."
+    assert _read(text) == "12<13 13<14"
