@@ -57,7 +57,7 @@ _UNIT = (
     r"|pallets?|boxes|crates|items|units|times|percent)\b))"
 )
 _NOUN_RANGE = re.compile(
-    rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|nos?\.\s*)?)"
+    rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|numbered\s+|nos?\.\s*)?)"
     rf"(?:(?P<from>from|between)\s+)?(?P<hash>#?)(?P<a>\d+)"
     rf"(?(from)\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b|\band\b)\s*|{_TO})#?(?P<b>\d+)\b{_UNIT}",
     re.IGNORECASE,

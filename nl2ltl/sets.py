@@ -396,6 +396,11 @@ _THE_ONLY_ONE = re.compile(
 )
 
 
+def _bracketed(m: re.Match[str]) -> str:
+    words = m[1]
+    return f", but {words}," if re.match(r"not\s", words, re.IGNORECASE) else f", {words},"
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -417,7 +422,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     if "(" in text:
         text = _BRACKETED_EXCEPTED.sub(lambda m: f"(except {m['ids']})", text)
-        text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
+        text = _BRACKETED_EXCEPTION.sub(_bracketed, text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:

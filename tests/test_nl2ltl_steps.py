@@ -367,3 +367,15 @@ def test_both_after_an_ordering_word_is_the_list_of_tasks_named_just_before(ids,
 def test_possessive_prerequisites_in_one_sentence_are_each_read():
     text = "Task 13's prerequisite is task 12, and task 14's prerequisite is task 13."
     assert _read(text) == "12<13 13<14"
+
+
+@settings(max_examples=20, deadline=None)
+@given(lo=st.integers(0, 6), spared=st.integers(1, 3))
+def test_not_in_brackets_after_a_range_is_an_exception(lo, spared):
+    hi, skip = lo + 4, lo + spared
+    want = " ".join(f"r{r}!t3" for r in range(lo, hi + 1) if r != skip)
+    assert _read(f"Robots {lo} thru {hi} (not {skip}) must avoid task 3.") == want
+
+
+def test_robots_numbered_a_range_are_the_robots_of_the_range():
+    assert _read("The robots numbered 0 to 2 must stay clear of task 8.") == "r0!t8 r1!t8 r2!t8"
