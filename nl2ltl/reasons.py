@@ -343,6 +343,12 @@ _UNTIL_EVENT = re.compile(
     r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
     r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
 )
+#: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
+_UNTIL_TASK_DONE = re.compile(
+    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
+    r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
+    r"|complete|completed|over|signed off)\b"
+)
 #: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
 #: an order of tasks it softens the deadline only, not the order before it (a schedule of its
 #: own; :mod:`nl2ltl.statements` cuts it off).
@@ -463,7 +469,7 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low) or _UNTIL_EVENT.search(low):
+    if _WHILE_STATE.search(low) or (_UNTIL_EVENT.search(low) and not _UNTIL_TASK_DONE.search(low)):
         return Reason.TIME_WINDOW
     return None
 

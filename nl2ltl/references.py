@@ -101,7 +101,30 @@ _PLURAL_LEAD = re.compile(
 )
 
 
+#: "Task 5 is late; task 6 can't start until it's done": "it" is the task of the statement before.
+_UNTIL_IT = re.compile(
+    r"\b(?P<w>until|till|once|after|when)\s+(?P<p>it|that one|that)(?P<v>'s|\s+is|\s+has\s+been"
+    r"|\s+gets)\s+(?=(?:done|finished|complete|completed|over|signed\s+off|wrapped\s+up)\b)",
+    re.IGNORECASE,
+)
 _BOTH_HINT = re.compile(r"\b(?:both|them|those|these)\b", re.IGNORECASE)
+
+
+def _until_it(text: str, before: str) -> str:
+    """``text`` with "until it's done" written with the one task of ``before``, where ``text``
+    names one task of its own and ``before`` names tasks only, one."""
+    own = [m for m in mentions(text) if m.kind == "task"]
+    earlier = mentions(before)
+    if len(own) != 1 or len(earlier) != 1 or earlier[0].kind != "task" or len(earlier[0].ids) != 1:
+        return text
+    task = before[earlier[0].start : earlier[0].end]
+    task = task[0].lower() + task[1:]
+
+    def written(m: re.Match[str]) -> str:
+        verb = "is" if m["v"] == "'s" else m["v"].strip()
+        return f"{m['w']} {task} {verb} "
+
+    return _UNTIL_IT.sub(written, text, count=1)
 
 
 def _then_from_before(text: str, said: Sequence[str]) -> str:
@@ -155,6 +178,8 @@ def resolve_references(
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     text = _then_from_before(text, said or ())
+    if said and _UNTIL_IT.search(text):
+        text = _until_it(text, said[-1])
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
         text = plural_objects(text, said[-1])  # wait for both."
     own = mentions(text)

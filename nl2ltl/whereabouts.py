@@ -38,13 +38,18 @@ _NO_GO_WORD = re.compile(
     r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
     r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
 )
-#: A robot said to share, use or be based at a place, in the present, with no word of a ban
-#: ("robots 0, 1 and 2 share depot 0", "robot 4 is based at depot 1"): a fact, no rule.
+#: A robot said to share, be based at, work at, cover or be assigned to a place, with no word of
+#: a ban ("robots 0, 1 and 2 share depot 0", "robot 4 is based at depot 1", "robot 10 covers
+#: tasks 20-25"), or one that someone moved or sent ("we moved robot 7 to depot 3"): a fact.
 _FACT = re.compile(
     r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:(?:robots?|bots?|units?)\s*|r)?"
     r"\d+)*\s+(?:(?:all|both|usually|normally|currently)\s+)?(?:share|shares|(?:is|are)\s+"
     r"(?:(?:all|both|usually|normally|currently)\s+)?(?:based|stationed|parked|housed|charging"
-    r"|docked)\s+(?:at|in)|belongs?\s+to)\b"
+    r"|docked|working)\s+(?:at|in|on)|belongs?\s+to|covers?|(?:is|are)\s+(?:(?:re)?assigned"
+    r"|allocated)\s+to)\b"
+    r"|\b(?:we|i|they|someone|maintenance|the\s+\w+\s+team)\s+(?:just\s+|have\s+|'ve\s+)?(?:moved"
+    r"|sent|took|put|parked|brought|towed|dispatched|routed|assigned)\s+(?:robots?|bots?|units?|r)"
+    r"\s*-?#?\d+"
 )
 #: A robot sent to, or put on, a place or a task, with no word of a ban or an order ("send robot
 #: 3 to depot 1", "put bot 2 on task 6"): a dispatch, a schedule; the clauses hold no visit.

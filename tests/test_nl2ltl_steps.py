@@ -379,3 +379,22 @@ def test_not_in_brackets_after_a_range_is_an_exception(lo, spared):
 
 def test_robots_numbered_a_range_are_the_robots_of_the_range():
     assert _read("The robots numbered 0 to 2 must stay clear of task 8.") == "r0!t8 r1!t8 r2!t8"
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks, done=st.sampled_from(["it's done", "it is finished", "it has been signed off"]))
+def test_until_it_is_done_after_a_task_is_an_order_on_that_task(ids, done):
+    a, b = ids[:2]
+    assert _read(f"Task {a} is running late; task {b} can't start until {done}.") == f"{a}<{b}"
+
+
+def test_robots_assigned_covering_or_moved_somewhere_are_facts_not_bans():
+    assert _read("Robot 4 is assigned to depot 2 this week. Robot 5 may not enter depot 2.") == (
+        "r5!d2"
+    )
+    assert _read("Robot 10 covers tasks 20-25 today. Robot 11 is barred from task 25.") == (
+        "r11!t25"
+    )
+    assert _read("We moved robot 7 to depot 3 for charging. Robot 7 must stay out of task 14.") == (
+        "r7!t14"
+    )
