@@ -149,7 +149,7 @@ _TAG = re.compile(
 )
 _INDIRECT_QUESTION = re.compile(
     _LEAD + r"(?:i (?:was )?wonder(?:ing)?|do you know|does anyone know|can someone tell me"
-    r"|i'?m not sure (?:if|whether)|not sure (?:if|whether))\b"
+    r"|i'?m not (?:sure|certain|convinced)|i am not (?:sure|certain)|not sure (?:if|whether))\b"
 )
 
 #: A condition or supposition that leads a sentence: the rest depends on it.

@@ -94,7 +94,8 @@ _SOFT_CUT = re.compile(
     re.IGNORECASE,
 )
 _CLAUSE_CUT = re.compile(
-    r",\s*(?:and|but|while|whereas|although|though|so|yet|however)\s+|\s+(?:but|whereas|while)\s+"
+    r",\s*(?:and|but|while|whereas|although|though|so|yet|however)\s+"
+    r"|\s+(?:but|whereas|while|although)\s+"
     r"|,\s*(?=(?:so )?from now on\b)",
     re.IGNORECASE,
 )
@@ -327,6 +328,27 @@ def _clauses(
     return out
 
 
+#: Where a sentence goes on after a condition or before a question as a statement of its own:
+#: "If robot 5 is free, it can do task 4; either way robot 5 must not enter depot 1", "Robot 3
+#: must avoid depot 1, but could robot 4 take over task 2?".
+_ASIDE_CUT = re.compile(
+    r"\s*[;,]\s*(?:(?:and|but)\s+)?(?=(?:either way|regardless|in any case|in any event|anyway"
+    r"|whatever happens|no matter what)\b)"
+    r"|\s*[;,]\s*(?:and|but|so)\s+(?=(?:could|can|would|should|will|shall|is|are|do|does|did"
+    r"|what about|how about)\b[^.;!?]*\?\s*$)",
+    re.IGNORECASE,
+)
+
+
+def _cut_at_aside(text: str, a: int, b: int) -> list[tuple[int, int]]:
+    """``text[a:b]`` cut where it goes on, after a condition or before a question, to a
+    statement of its own (:data:`_ASIDE_CUT`) that names ids, as does what comes before."""
+    m = _ASIDE_CUT.search(text, a, b)
+    if m is None or not names_ids(text[a : m.start()]) or not names_ids(text[m.end() : b]):
+        return [(a, b)]
+    return [(a, m.start()), (m.end(), b)]
+
+
 def split_statements(text: str) -> tuple[Statement, ...]:
     """The statements of a message in order, each with its :func:`classify` reason.
 
@@ -342,6 +364,7 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     for a, b in _sentences(text):
         lead = HYPOTHETICAL_LEAD.match(lower_text(text[a:b]))  # "Suppose ...; then ...": one
         pieces = [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b))
+        pieces = [p for x, y in pieces for p in _cut_at_aside(text, x, y)]
         for x, y in _after_corrections(text, pieces):
             for c, d, reason in _clauses(text, x, y, sentence_reason(lower_text(text[x:y]))):
                 c, d = _strip(text, c, d)

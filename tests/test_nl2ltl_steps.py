@@ -398,3 +398,25 @@ def test_robots_assigned_covering_or_moved_somewhere_are_facts_not_bans():
     assert _read("We moved robot 7 to depot 3 for charging. Robot 7 must stay out of task 14.") == (
         "r7!t14"
     )
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    r=st.integers(0, 10),
+    ask=st.sampled_from(["could robot {o} take over task 2?", "what about robot {o}?"]),
+)
+def test_a_question_after_a_rule_in_one_sentence_leaves_the_rule(r, ask):
+    text = f"Robot {r} must avoid depot 1, but {ask.format(o=r + 1)}"
+    assert _read(text) == f"r{r}!d1"
+
+
+def test_a_rule_after_either_way_stands_beside_the_condition_before_it():
+    text = "If robot 5 is free, it can do task 4; either way robot 5 must not enter depot 1."
+    assert _read(text) == "r5!d1"
+    assert_every_statement_once(text)
+
+
+def test_although_cuts_a_hedged_clause_off_a_rule_and_not_sure_is_a_hedge():
+    assert _read("Robot 8 mustn't enter depot 0 although robot 9 probably can.") == "r8!d0"
+    text = "I'm not sure robot 3 should go to task 6. Robot 3 is banned from task 7 for sure."
+    assert _read(text) == "r3!t7"
