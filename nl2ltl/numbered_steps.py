@@ -7,7 +7,8 @@ rule, so read one by one they give nothing; :func:`chain_numbered_steps` writes 
 the last as an order before the next item's task ("task 6 before task 8"), and each clause is
 then credited to the item it starts from. A list of tasks under a heading that names no order
 ("Tasks for today:") is left alone: a to-do list is not a sequence. Statements that give tasks
-their places in turn ("Task 4 first. Task 5 second. Task 6 third.") are a chain the same way.
+their places in turn ("Task 4 first. Task 5 second. Task 6 third.", "Step 1: task 5. Step 2:
+task 6.") are a chain the same way.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", 
 _PLACED_TASK = re.compile(
     rf"^\s*(?:(?P<a>{TASKS})\s+(?:(?:comes|goes|is|runs|must\s+come|must\s+go)\s+)?"
     rf"(?P<p>{'|'.join(_ORDINALS)}|last|next)|(?P<q>{'|'.join(_ORDINALS)}|last|next|then)\s*[:,]?\s+"
-    rf"(?P<b>{TASKS}))\s*[.;!]?\s*$",
+    rf"(?P<b>{TASKS})|step\s+(?P<n>[1-8])\s*[:.)-]?\s*(?P<c>{TASKS}))\s*[.;!]?\s*$",
     re.IGNORECASE,
 )
 
@@ -84,17 +85,25 @@ def _chain_places(slots: list[Slot]) -> list[Slot]:
         while starts and run[-1] + 1 < len(out) and _follows(placed[run[-1]], placed[run[-1] + 1]):
             run.append(run[-1] + 1)
         if len(run) >= 2:
-            for j in run[:-1]:
-                here, nxt = placed[j], placed[j + 1]
-                assert here is not None and nxt is not None
-                a, b = here["a"] or here["b"], nxt["a"] or nxt["b"]
+            tasks = [_task(placed[j]) for j in run]
+            for j, a, b in zip(run, tasks, tasks[1:], strict=False):
                 out[j] = replace(out[j], text=f"{a} before {b}.")
+            out[run[-1]] = replace(out[run[-1]], text=f"{tasks[-1]}.")  # "Step 3: task 7": no "3"
         k = run[-1] + 1
     return out
 
 
+def _task(m: re.Match[str] | None) -> str:
+    assert m is not None
+    return str(m["a"] or m["b"] or m["c"])
+
+
 def _place(m: re.Match[str] | None) -> str | None:
-    return None if m is None else (m["p"] or m["q"]).lower()
+    if m is None:
+        return None
+    if m["n"]:
+        return _ORDINALS[int(m["n"]) - 1]  # "Step 2: task 6"
+    return str(m["p"] or m["q"]).lower()
 
 
 def _follows(a: re.Match[str] | None, b: re.Match[str] | None) -> bool:

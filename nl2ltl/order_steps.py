@@ -181,6 +181,26 @@ def plural_objects(text: str, before: str = "") -> str:
     return text
 
 
+_PLACE_WORDS = ("first", "second", "third", "fourth", "fifth", "next", "last", "final")
+#: "The first step is task 2, the second step is task 3, and the last step is task 4".
+_PLACE_IS = re.compile(
+    rf"\b(?:the\s+)?(?:{'|'.join(_PLACE_WORDS)})\s+(?:(?:step|one|task|job)\s+)?(?:is|will\s+be|should\s+be"
+    rf"|must\s+be)\s+(?P<t>{_ONE})",
+    re.IGNORECASE,
+)
+_PLACES_IS = re.compile(
+    rf"{_PLACE_IS.pattern}(?:\s*[,;]\s*(?:and\s+)?(?:then\s+)?{_PLACE_IS.pattern})+".replace(
+        "(?P<t>", "(?:"
+    ),
+    re.IGNORECASE,
+)
+
+
+def _places_is(m: re.Match[str]) -> str:
+    words = [_written(t["t"]) for t in _PLACE_IS.finditer(m[0])]
+    return "; ".join(f"{a} before {b}" for a, b in itertools.pairwise(words))
+
+
 def _lower(s: str) -> str:
     return s[:1].lower() + s[1:]
 
@@ -197,7 +217,7 @@ def _two_passives(m: re.Match[str]) -> str:
 _HINTS = (
     "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
     "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192", "ed by", " it ",
-    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these",
+    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these", " step ", " one ",
 )  # fmt: skip
 
 
@@ -218,6 +238,8 @@ def read_order_steps(text: str) -> str:
         text = _FIRST_AGAIN.sub(lambda m: f"{m['a']}{m['rest']}", text)
     if re.search(r"\b(?:both|them|those|these|all)\b", low):
         text = plural_objects(text)
+    if " is " in low and any(w in low for w in _PLACE_WORDS):
+        text = _PLACES_IS.sub(_places_is, text)
     if re.search(r"\d(?:st|nd|rd|th)\b", low):
         text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m["n"]], text)
     if " is " in low or " are " in low:

@@ -420,3 +420,16 @@ def test_although_cuts_a_hedged_clause_off_a_rule_and_not_sure_is_a_hedge():
     assert _read("Robot 8 mustn't enter depot 0 although robot 9 probably can.") == "r8!d0"
     text = "I'm not sure robot 3 should go to task 6. Robot 3 is banned from task 7 for sure."
     assert _read(text) == "r3!t7"
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks)
+def test_steps_named_by_number_or_by_place_are_a_chain(ids):
+    a, b, c = ids[:3]
+    text = f"Step 1: task {a}. Step 2: task {b}. Step 3: task {c}."
+    assert _read(text) == f"{a}<{b} {b}<{c}"
+    assert_every_statement_once(text)
+    text = (
+        f"The first step is task {a}, the second step is task {b}, and the last step is task {c}."
+    )
+    assert _read(text) == f"{a}<{b} {b}<{c}"
