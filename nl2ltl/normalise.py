@@ -76,6 +76,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    text = drop_dispatches(drop_other_numbers(text))  # once: no later rewrite makes more
     for _ in range(_ROUNDS):  # one rewrite can make work for an earlier one: "befor." and
         out = _round(text, env)  # "only then" make "befor before", whose "befor" is respelt
         if out == text:
@@ -86,7 +87,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
 
 def _round(text: str, env: Environment | None) -> str:
     """Each rewrite once, in order."""
-    text = drop_dispatches(drop_other_numbers(neutralise_times(text)))
+    text = neutralise_times(text)
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)

@@ -67,6 +67,12 @@ _CHAIN = re.compile(
     re.IGNORECASE,
 )
 _STEP = re.compile(_ONE_STEP, re.IGNORECASE)
+#: A step of several tasks, which a chain needs for :func:`_chain` to rewrite it.
+_GROUP = re.compile(
+    rf"\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
+    rf"|{_ONE}(?:\s+and\s+|\s*&\s*){_ONE}\b",
+    re.IGNORECASE,
+)
 
 
 def _written(step: str) -> str:
@@ -101,7 +107,7 @@ _DONE = (
 #: "only after task 4 start task 5", "after task 3 is signed off, begin task 6": at the start of
 #: a sentence or a clause.
 _AFTER_THEN_VERB = re.compile(
-    rf"(?:^|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bthen\s))(?:only\s+)?(?:after|once|when)\s+"
+    rf"\b(?:only\s+)?(?:after|once|when)\s+"
     rf"(?P<a>{TASKS}){_DONE}\s*,?\s+(?:(?:you|we)\s+(?:can|may|should|must)\s+)?"
     r"(?:start|begin|do|run|process|kick\s+off|open|launch|move\s+on\s+to|go\s+on\s+to)"
     rf"(?:\s+(?:on|with))?\s+(?=(?P<b>{TASKS}))",
@@ -201,6 +207,16 @@ def _places_is(m: re.Match[str]) -> str:
     return "; ".join(f"{a} before {b}" for a, b in itertools.pairwise(words))
 
 
+_CLAUSE_END = re.compile(r"(?:^|[.;:!?,]|\band|\bthen)\s*$", re.IGNORECASE)
+
+
+def _after_then_verb(m: re.Match[str]) -> str:
+    """ "only after task 4 start task 5" as "task 4 before task 5", where it starts a clause."""
+    if not _CLAUSE_END.search(m.string, max(0, m.start() - 6), m.start()):
+        return m[0]
+    return f"{m['a']} before "
+
+
 def _lower(s: str) -> str:
     return s[:1].lower() + s[1:]
 
@@ -221,6 +237,24 @@ _HINTS = (
 )  # fmt: skip
 
 
+_PLURAL_HINT = re.compile(
+    r"\b(?:after|before|for|on|precedes?|follows?|of|to)\s+(?:both|them|those|these|all)\b"
+)
+_ORDINAL_HINT = re.compile(r"\d(?:st|nd|rd|th)\b")
+_REQUIRED_WORDS = (
+    "a must", "mandatory", "compulsory", "obligatory", "required", "requirement", "negotiable",
+    "essential", " rule",
+)  # fmt: skip
+#: A cheap test for :data:`_GROUP`: two numbers joined by "and" or "&".
+_GROUP_GATE = re.compile(r"\d(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|&\s*)(?:[a-z]+\s+)?[#t]?-?\d", re.I)
+_NEXT_VERBS = ("start", "begin", "do ", "run", "process", "kick", "open", "launch", " on to ")
+_PLACE_HINT = re.compile(r"\b(?:first|second|third|fourth|fifth|next|last|final)\s+(?:\w+\s+)?is\s")
+_REQUIRED_HINT = re.compile(
+    r"\b(?:is|are)\s+(?:\w+\s+)?(?:a\s+must|mandatory|compulsory|obligatory|required"
+    r"|a\s+requirement|non-negotiable|essential|a\s+(?:hard\s+)?rule)\b"
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
@@ -228,24 +262,29 @@ def read_order_steps(text: str) -> str:
         return text
     if "(" in text:
         text = _BRACKETED.sub(lambda m: f" {m['id']}", text)
-    if " to " in low:
+    if " to " in low and ("has to" in low or "have to" in low or "need" in low):
         text = _NEEDS_TO.sub("must ", text)
-    if "ed by" in low:
+    if "preceded by" in low or "followed by" in low:
         text = _TWO_PASSIVES.sub(_two_passives, text)
-    if " it " in low:
+    if " and it " in low or " but it " in low or "; it " in low or ", it " in low:
         text = _IT_AGAIN.sub(lambda m: f"{m['head']}{m['sep']}{_lower(m['a'])}", text)
-    if "first" in low:
+    if "first" in low and ";" in text:
         text = _FIRST_AGAIN.sub(lambda m: f"{m['a']}{m['rest']}", text)
-    if re.search(r"\b(?:both|them|those|these|all)\b", low):
+    if any(w in low for w in ("both", "them", "those", "these")) and _PLURAL_HINT.search(low):
         text = plural_objects(text)
-    if " is " in low and any(w in low for w in _PLACE_WORDS):
+    placed = any(w in low for w in ("first ", "second ", "third ", "next ", "last ", "final "))
+    if placed and " is " in low and _PLACE_HINT.search(low):
         text = _PLACES_IS.sub(_places_is, text)
-    if re.search(r"\d(?:st|nd|rd|th)\b", low):
+    if any(w in low for w in ("1st", "2nd", "3rd", "4th", "5th")) and _ORDINAL_HINT.search(low):
         text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m["n"]], text)
-    if " is " in low or " are " in low:
+    if any(w in low for w in _REQUIRED_WORDS) and _REQUIRED_HINT.search(low):
         text = _REQUIRED.sub(lambda m: f"{m['a']} must come {m['w']} {m['b']}", text)
-    if "after" in low or "once" in low or "when" in low:
-        text = _AFTER_THEN_VERB.sub(lambda m: f"{m['a']} before ", text)
-    if any(w in low for w in ("then", "next", "after", "finally", ">", "\u2192")):
+    after = "after" in low or "once" in low or "when" in low
+    if after and any(w in low for w in _NEXT_VERBS):
+        text = _AFTER_THEN_VERB.sub(_after_then_verb, text)
+    chained = any(w in low for w in ("then", "next", "after", "finally", ">", "\u2192"))
+    if (
+        chained and _GROUP_GATE.search(text) and _GROUP.search(text)
+    ):  # a chain of single tasks is read as written
         text = _CHAIN.sub(_chain, text)
     return text

@@ -22,16 +22,16 @@ _OTHER = re.compile(
     r"|phone|radio)\s+(?:no\.?\s*|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
     re.IGNORECASE,
 )
-_HINT = re.compile(
-    r"berth|bay|aisle|lane|gate|door|room|zone|pier|quay|platform|ward|bed|shel|rack|floor"
-    r"|channel|dock|ext|phone|radio",
-    re.IGNORECASE,
-)
+_HINTS = (
+    "berth", "bay", "aisle", "lane", "gate", "door", "room", "zone", "pier", "quay", "platform",
+    "ward", "bed", "shel", "rack", "floor", "channel", "dock", "ext", "phone", "radio",
+)  # fmt: skip
 
 
 def drop_other_numbers(text: str) -> str:
     """``text`` with the number of each place or line that is not an id dropped (see the
     module)."""
-    if not _HINT.search(text):
+    low = text.lower()
+    if not any(w in low for w in _HINTS):
         return text
     return _OTHER.sub(lambda m: m["noun"], text)
