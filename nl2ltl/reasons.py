@@ -380,7 +380,8 @@ _PERMISSION_WORDS = re.compile(
 #: tagger would read the ids as a ban). After a correction word it lifts a ban stated before it.
 FINE = re.compile(
     r"\b(?:it'?s|it is|that'?s|that is|it'?d be|it would be)\s+(?:totally\s+|perfectly\s+|also\s+)?"
-    r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are)\s+(?:totally\s+|perfectly\s+"
+    r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are|should\s+be|will\s+be"
+    r"|would\s+be)\s+(?:totally\s+|perfectly\s+"
     r"|also\s+)?(?:fine|ok|okay|alright|all right)\s+(?:to|in|there|for|with)\b"
 )
 #: A ban beside a place said to be fine ("robot 2 is fine at depot 1 but must stay out of depot

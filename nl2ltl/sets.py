@@ -401,6 +401,27 @@ def _bracketed(m: re.Match[str]) -> str:
     return f", but {words}," if re.match(r"not\s", words, re.IGNORECASE) else f", {words},"
 
 
+#: "Apart from depot 2, robot 1 can use any depot": an exception before its sentence, read
+#: after it ("robot 1 can use any depot except depot 2").
+_LEADING_EXCEPTION = re.compile(
+    rf"(?:^|(?<=[.;!?]\s))(?P<w>apart\s+from|aside\s+from|except(?:\s+for)?|other\s+than"
+    rf"|excluding)\s+(?P<x>(?:{_ANY_NOUN})\s+{_ID}(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)\s*,\s*"
+    r"(?P<rest>[^.;!?]+)",
+    re.IGNORECASE,
+)
+#: "any depot apart from depot 2" in a permission: the tagger reads "except" there (the ban on
+#: what the permission leaves out), not the other words of an exception.
+_ANY_BUT = re.compile(
+    rf"\b(?P<set>(?:any|every|all)\s+(?:{_ANY_NOUN}))\s+(?:apart\s+from|aside\s+from|other\s+than"
+    r"|excluding|save\s+for|but)\s+",
+    re.IGNORECASE,
+)
+
+
+def _any_but(m: re.Match[str]) -> str:
+    return f"{m['set']} except " if _permits(m.string, m.start()) else m[0]
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -417,7 +438,12 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
-    if " only " in text.lower():
+    low = text.lower()
+    if "apart" in low or "aside" in low or "except" in low or "other than" in low:
+        text = _LEADING_EXCEPTION.sub(lambda m: f"{m['rest']} except {m['x']}", text)
+    if "any " in low or "every " in low or "all " in low:
+        text = _ANY_BUT.sub(_any_but, text)
+    if " only " in low:
         text = _THE_ONLY_ONE.sub(lambda m: f"only {m['who']} may enter ", text)
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     if "(" in text:

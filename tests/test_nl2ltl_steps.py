@@ -433,3 +433,20 @@ def test_steps_named_by_number_or_by_place_are_a_chain(ids):
         f"The first step is task {a}, the second step is task {b}, and the last step is task {c}."
     )
     assert _read(text) == f"{a}<{b} {b}<{c}"
+
+
+@settings(max_examples=20, deadline=None)
+@given(r=st.integers(0, 11), d=st.integers(0, 3), be=st.sampled_from(["should be", "will be"]))
+def test_a_robot_said_to_be_fine_in_a_place_is_a_permission(r, d, be):
+    assert _read(f"Robot {r} {be} fine in depot {d}.") == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    r=st.integers(0, 11),
+    d=st.integers(0, 3),
+    word=st.sampled_from(["Apart from", "Aside from", "Except for", "Other than"]),
+)
+def test_an_exception_before_a_permission_over_a_kind_is_the_ban_it_leaves(r, d, word):
+    assert _read(f"{word} depot {d}, robot {r} can use any depot.") == f"r{r}!d{d}"
+    assert _read(f"Robot {r} can use any depot apart from depot {d}.") == f"r{r}!d{d}"
