@@ -38,7 +38,7 @@ from enum import StrEnum
 
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
-from nl2ltl.whereabouts import whereabouts
+from nl2ltl.whereabouts import task_state, whereabouts
 
 __all__ = [
     "CORRECTION_START",
@@ -193,7 +193,9 @@ _PREFERENCE = re.compile(
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
     r"|i reckon|i believe|i feel like|in my opinion|imo|if you ask me"
     r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
-    r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
+    r"|to be discussed|up for discussion|tbd|open question|for discussion|i (?:would |'d )?suggest"
+    r"|i propose|let'?s (?:try|test|experiment|see)|not (?:fixed|final|set in stone)|subject to"
+    r" change|tentative(?:ly)?|provisional(?:ly)?)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )
 _PAST_TIME = re.compile(
@@ -424,6 +426,8 @@ def said_fine(low: str, whole: str) -> bool:
 
 def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
+    if task_state(whole):
+        return Reason.REPORT  # "Task 3 is done."
     if _TIME_WINDOW.search(low) or ("at " in low and _at_window(low)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):

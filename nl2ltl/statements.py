@@ -156,6 +156,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _OPINION_ASK.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "Task 12 before task 13 - thoughts?": asked, not a rule
+            continue
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
@@ -174,6 +177,13 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     return out
 
 
+#: A request for opinions after a dash ("- thoughts?", "- objections?"): what comes before it is
+#: put up for discussion.
+_OPINION_ASK = re.compile(
+    r"^(?:any\s+)?(?:thoughts|opinions|objections|comments|feedback|ideas|views)\s*\?+\s*$"
+    r"|^(?:what do (?:you|we) think|does that work|sounds? (?:good|ok|okay)|makes? sense)"
+    r"\s*\?+\s*$"
+)
 #: A withdrawal of no more than "that" ("ignore that one"), after a correction: its own words.
 _BARE_CANCEL = re.compile(
     r"(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind) (?:that|this)(?: one)?"

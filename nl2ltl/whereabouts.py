@@ -1,4 +1,5 @@
-"""Where robots go, are sent or are based, said with no word of a ban: no rule.
+"""Where robots go, are sent or are based, and what state tasks are in, said with no word of a
+ban or an order: no rule.
 
 The clause schema holds bans and orders of tasks, never a visit, so a statement of where a
 robot goes ("Robot 4 goes to depot 1 for charging"), is sent ("send robot 3 to depot 1", "put
@@ -19,7 +20,7 @@ from __future__ import annotations
 import re
 from typing import Literal
 
-__all__ = ["whereabouts"]
+__all__ = ["task_state", "whereabouts"]
 
 #: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
 #: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
@@ -74,3 +75,22 @@ def whereabouts(low: str, whole: str) -> Literal["plan", "fact"] | None:
     if _FACT.search(low):
         return "fact"
     return "plan" if _DISPATCH.match(low.strip()) else None
+
+
+_ORDER_WORD = re.compile(r"\b(?:before|after|until|till|then|precede\w*|follow\w*|first|once)\b")
+#: A statement that gives no more than the state of tasks ("Task 3 is done.", "Task 5 is on
+#: hold until Monday", "task 4 took 20 min"): a report.
+_TASK_STATE = re.compile(
+    r"^\W*(?:tasks?|jobs?|orders?|t)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:(?:tasks?|jobs?|t)\s*)?#?\d+)*"
+    r"\s+(?:(?:is|are|was|were|has been|have been)\s+(?:now\s+|already\s+|just\s+|still\s+)?"
+    r"(?:done|finished|complete|completed|over|on hold|cancell?ed|running late|late|in progress"
+    r"|underway|paused|delayed|ready)(?!\s+(?:to|for)\b)|took|lasted|ran long|ran late)\b"
+    r"[^.;!?]*[.!]?$"
+)
+
+
+def task_state(whole: str) -> bool:
+    """Whether the statement ``whole`` (lower-cased) gives no more than the state of tasks
+    ("task 3 is done.", "task 5 is on hold until monday", "task 4 took 20 min"), with no word of
+    an order."""
+    return _TASK_STATE.match(whole.strip()) is not None and not _ORDER_WORD.search(whole)

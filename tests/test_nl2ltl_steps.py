@@ -450,3 +450,35 @@ def test_a_robot_said_to_be_fine_in_a_place_is_a_permission(r, d, be):
 def test_an_exception_before_a_permission_over_a_kind_is_the_ban_it_leaves(r, d, word):
     assert _read(f"{word} depot {d}, robot {r} can use any depot.") == f"r{r}!d{d}"
     assert _read(f"Robot {r} can use any depot apart from depot {d}.") == f"r{r}!d{d}"
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    ids=_tasks,
+    state=st.sampled_from(
+        ["is done", "is on hold", "took 20 minutes", "was cancelled", "is ready"]
+    ),
+)
+def test_statements_of_the_state_of_tasks_are_reports_and_order_nothing(ids, state):
+    a, b = ids[:2]
+    text = f"Task {a} {state}. Task {b} {state}."
+    assert _read(text) == ""
+    assert [r for _, r in _reasons(text)] == [Reason.REPORT, Reason.REPORT]
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    ids=_tasks,
+    form=st.sampled_from(
+        [
+            "Task {a} before task {b} - thoughts?",
+            "I suggest task {a} goes before task {b}.",
+            "Let's try task {a} before task {b} and see how it goes.",
+            "Task {a} precedes task {b} in the current plan, but that's not fixed.",
+            "Task {a} before task {b}, tentatively.",
+        ]
+    ),
+)
+def test_an_order_put_up_for_discussion_or_on_trial_is_no_rule(ids, form):
+    a, b = ids[:2]
+    assert _read(form.format(a=a, b=b)) == ""
