@@ -163,6 +163,21 @@ _BOTH_OBJECT = re.compile(
     r"|all\s+(?:three|four))(?:\s+tasks)?(?=\s*(?:[.;!?]|$))",
     re.IGNORECASE,
 )
+#: "once both are done", "when they are finished": after the tasks of the list before.
+_BOTH_DONE = re.compile(
+    r"\b(?:once|when|after|until)\s+(?:both(?:\s+of\s+them)?|they|those|these|all\s+of\s+them)"
+    r"\s+(?:are|have\s+been|were)\s+(?:both\s+|all\s+)?(?:done|finished|complete|completed|over)\b",
+    re.IGNORECASE,
+)
+#: "Both must finish before task 13", "they have to precede task 9": the tasks of the list
+#: before, as the subject of an order.
+_BOTH_SUBJECT = re.compile(
+    r"^(?P<lead>\W*(?:(?:and|but|so|then)\s+)?)(?:both(?:\s+of\s+them)?|they|those|these"
+    r"|all\s+of\s+them)(?:\s+tasks)?(?=\s+(?:(?:must|should|have\s+to|need\s+to|will|can)\s+)?"
+    r"(?:(?:all|both)\s+)?(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete"
+    r"|happen|run|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",
+    re.IGNORECASE,
+)
 _A_LIST = re.compile(
     rf"\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
     rf"|{_ONE}(?:\s*,\s*{_ONE})*\s*,?\s+and\s+{_ONE}\b",
@@ -178,6 +193,12 @@ def plural_objects(text: str, before: str = "") -> str:
     >>> plural_objects("Task 4 must wait for both.", "Can tasks 2 and 3 go in any order?")
     'Task 4 must wait for tasks 2 and 3.'
     """
+    if before:  # the list is in the statement before: the subject, and "once both are done"
+        lists = list(_A_LIST.finditer(before))
+        if lists and not _A_LIST.search(text):
+            group = _written(lists[-1][0])
+            text = _BOTH_SUBJECT.sub(lambda m: f"{m['lead']}{group}", text, count=1)
+            text = _BOTH_DONE.sub(f"after {group}", text, count=1)
     for m in reversed(list(_BOTH_OBJECT.finditer(text))):
         ends = [k for k in range(m.start()) if text[k] in ".!?\n"]
         start = ends[-2] + 1 if len(ends) >= 2 else 0

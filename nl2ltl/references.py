@@ -177,11 +177,11 @@ def resolve_references(
     robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
+        text = plural_objects(text, said[-1])  # wait for both."
     text = _then_from_before(text, said or ())
     if said and _UNTIL_IT.search(text):
         text = _until_it(text, said[-1])
-    if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
-        text = plural_objects(text, said[-1])  # wait for both."
     own = mentions(text)
     if said and not any(m.kind == "robot" for m in own):
         before = [m for m in mentions(said[-1]) if m.kind == "robot"]
@@ -202,8 +202,8 @@ def resolve_references(
             text = _ROBOT_REF.sub(lambda m: m[0].rsplit(None, 1)[0] + " " + words, text, count=1)
     named = any(m.kind == "robot" for m in own)
     if named and not any(m.is_place for m in own) and _PLACE_REF.search(text):
-        last = _last(earlier, robots=False)
-        if last is not None:
+        last = _last(earlier, robots=False) or _last(said[-1:] if said else [], robots=False)
+        if last is not None:  # "... at depot 3 last night; from now on it must not go there"
             words = last[0][last[1].start : last[1].end]
 
             def place(m: re.Match[str]) -> str:

@@ -482,3 +482,20 @@ def test_statements_of_the_state_of_tasks_are_reports_and_order_nothing(ids, sta
 def test_an_order_put_up_for_discussion_or_on_trial_is_no_rule(ids, form):
     a, b = ids[:2]
     assert _read(form.format(a=a, b=b)) == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks)
+def test_both_as_the_subject_or_once_both_are_done_names_the_list_before(ids):
+    a, b, c, d = ids
+    text = f"Task {a} and task {b} can run together. Both must finish before task {c} starts."
+    assert _read(text) == f"{a}<{c} {b}<{c}"
+    text = f"First do task {d}. After that, tasks {a} and {b}. Then task {c} once both are done."
+    assert _read(text, sort=True) == " ".join(
+        sorted([f"{d}<{a}", f"{d}<{b}", f"{a}<{c}", f"{b}<{c}"])
+    )
+
+
+def test_there_after_a_report_of_a_place_is_that_place():
+    text = "Robot 0 had issues at depot 3 last night. From now on it must not go there."
+    assert _read(text) == "r0!d3"
