@@ -119,6 +119,18 @@ _NEEDS_TO = re.compile(
     r"\s+(?:before|after|ahead\s+of|prior\s+to)\b)",
     re.IGNORECASE,
 )
+#: "task 26 is a precondition for task 27": the first task before the second.
+_PRECONDITION = re.compile(
+    rf"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:preconditions?|pre-?reqs?|must-?haves?)\s+(?:for|of|to)\b"
+    rf"(?=\s+{_ONE})",
+    re.IGNORECASE,
+)
+#: "task 8 no earlier than task 7's completion": after task 7.
+_NO_EARLIER = re.compile(
+    rf"\bno\s+(?:earlier|sooner)\s+than\s+(?:the\s+(?:completion|end|finish)\s+of\s+)?"
+    rf"(?P<t>{_ONE})(?:'s\s+(?:completion|end|finish))?",
+    re.IGNORECASE,
+)
 _BRACKETED = re.compile(
     rf"(?<=[a-z])\s+\(\s*(?P<id>(?:{_TASK_NOUN})\s+#?\d+|t-?\d+)\s*\)", re.IGNORECASE
 )
@@ -254,7 +266,8 @@ def _two_passives(m: re.Match[str]) -> str:
 _HINTS = (
     "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
     "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192", "ed by", " it ",
-    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these", " step ", " one ",
+    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these", " step ", " one ", "prereq",
+    "precondition", "pre-req", "must-have", "no earlier", "no sooner",
 )  # fmt: skip
 
 
@@ -281,6 +294,10 @@ def read_order_steps(text: str) -> str:
     low = text.lower()
     if not any(h in low for h in _HINTS):
         return text
+    if "precondition" in low or "pre-req" in low or "prereq" in low or "must-have" in low:
+        text = _PRECONDITION.sub("must be done before", text)
+    if "no earlier than" in low or "no sooner than" in low:
+        text = _NO_EARLIER.sub(lambda m: f"after {m['t']}", text)
     if "(" in text:
         text = _BRACKETED.sub(lambda m: f" {m['id']}", text)
     if " to " in low and ("has to" in low or "have to" in low or "need" in low):

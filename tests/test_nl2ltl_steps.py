@@ -499,3 +499,15 @@ def test_both_as_the_subject_or_once_both_are_done_names_the_list_before(ids):
 def test_there_after_a_report_of_a_place_is_that_place():
     text = "Robot 0 had issues at depot 3 last night. From now on it must not go there."
     assert _read(text) == "r0!d3"
+
+
+@settings(max_examples=20, deadline=None)
+@given(ids=_tasks, word=st.sampled_from(["a precondition for", "a prereq for", "a must-have for"]))
+def test_a_task_that_is_a_precondition_of_another_comes_first(ids, word):
+    a, b = ids[:2]
+    assert _read(f"Task {a} is {word} task {b}.") == f"{a}<{b}"
+
+
+def test_no_earlier_than_a_tasks_completion_comes_after_it():
+    assert _read("Task 8 no earlier than task 7's completion.") == "7<8"
+    assert _read("Robot 2 may enter depot 1 no earlier than 14:00.") == ""
