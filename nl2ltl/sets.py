@@ -40,6 +40,7 @@ import re
 
 from nl2ltl.ranges import ID_NOUNS, MAX_RANGE, listed
 from nl2ltl.schema import Environment
+from nl2ltl.set_forms import permits, rewrite_set_forms
 
 __all__ = ["write_out_sets"]
 
@@ -72,21 +73,7 @@ _QUANTIFIED = re.compile(
     re.IGNORECASE,
 )
 _NOT_BEFORE = re.compile(r"\b(?:no|not|nor|without|hardly|never)\s*$", re.IGNORECASE)
-_PERMIT = re.compile(
-    r"(?<!\bnot\s)(?<!n't\s)(?<!\bnever\s)"
-    r"\b(?:may|can|could|allowed|permitted|free to|ok|okay|fine|cleared|welcome)\b"
-    r"(?!'t|n't|\s+not\b|\s+never\b)",
-    re.IGNORECASE,
-)
 _SENTENCE_END = re.compile(r"[.!?;\n]")
-#: "except robot 2, it's fine": the exception said to be fine, not a permission of the sentence.
-_EXCEPTION_FINE = re.compile(
-    rf"\b(?:{_EXCEPT})\s+[^,.;!?]*?,\s*(?:it|that|they|he|she)(?:'s|\s+is|\s+are|'re)\s+"
-    r"(?:fine|ok|okay|allowed|exempt)\b",
-    re.IGNORECASE,
-)
-#: "Ok so: ...", "Okay, ...": a word that opens a sentence, not a permission.
-_OPENING_OK = re.compile(r"^\s*(?:ok|okay)\b(?:\s*[,:;!.-]|\s+so\b)", re.IGNORECASE)
 
 
 def _kind(noun: str) -> str:
@@ -119,16 +106,6 @@ def _plural(noun: str) -> str:
     if noun.lower().endswith("y"):
         return noun[:-1] + ("IES" if noun.isupper() else "ies")
     return noun + ("S" if noun.isupper() and len(noun) > 1 else "s")
-
-
-def _permits(text: str, at: int) -> bool:
-    """Whether the sentence around ``at`` grants a permission ("may", "can", "allowed")."""
-    starts = [m.end() for m in _SENTENCE_END.finditer(text, 0, at)]
-    end = _SENTENCE_END.search(text, at)
-    sentence = text[starts[-1] if starts else 0 : end.start() if end else len(text)]
-    sentence = _EXCEPTION_FINE.sub(" ", sentence)  # "..., except robot 2, it's fine"
-    opening = _OPENING_OK.match(sentence)
-    return _PERMIT.search(sentence, opening.end() if opening else 0) is not None
 
 
 def _kept(
@@ -164,7 +141,7 @@ def _write_out_set(text: str, env: Environment | None) -> str | None:
         if negated is not None:
             start, written, end = negated
             return text[:start] + written + text[end:]
-        if _permits(text, exc.start()):
+        if permits(text, exc.start()):
             continue
         found = _listed_set(text, exc) or _quantified_set(text, exc, env)
         # ", but not robot 13," goes with both its commas; "other than 2, must" keeps one
@@ -375,51 +352,9 @@ _BRACKETED_EXCEPTION = re.compile(
 )
 
 
-#: An exception written after its ids, in parentheses ("(robot 6 excepted)", "(R6 exempt)"):
-#: the same as "(except robot 6)".
-_BRACKETED_EXCEPTED = re.compile(
-    rf"\(\s*(?P<ids>(?:(?:{_ANY_NOUN})\s+)?{_ID}(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)\s+"
-    r"(?:excepted|exempt(?:ed)?|excluded|aside|spared)\s*\)",
-    re.IGNORECASE,
-)
-
-
-#: "Robot 1 is the only robot allowed in depot 3", "robots 1 and 2 are the only ones cleared to
-#: enter depot 3": the same as "only robot 1 may enter depot 3".
-_THE_ONLY_ONE = re.compile(
-    r"\b(?P<who>(?:robots?|bots?|units?|agvs?|r)\s*#?\d+(?:(?:\s*,\s*(?:and\s+)?|\s+(?:and|or)\s+)"
-    r"(?:(?:robots?|bots?|units?|agvs?|r)\s*)?#?\d+)*)\s+(?:is|are)\s+the\s+only\s+(?:robots?|bots?"
-    r"|units?|ones?)\s+(?:(?:that\s+is|that\s+are|who\s+is|who\s+are)\s+)?(?:allowed|permitted"
-    r"|cleared)\s+(?:in(?:to)?|at|to\s+(?:enter|visit|use|go\s+(?:in)?to|access))\s+(?=(?:the\s+)?"
-    r"(?:depots?|tasks?|nodes?|[dt]-?\d))",
-    re.IGNORECASE,
-)
-
-
 def _bracketed(m: re.Match[str]) -> str:
     words = m[1]
     return f", but {words}," if re.match(r"not\s", words, re.IGNORECASE) else f", {words},"
-
-
-#: "Apart from depot 2, robot 1 can use any depot": an exception before its sentence, read
-#: after it ("robot 1 can use any depot except depot 2").
-_LEADING_EXCEPTION = re.compile(
-    rf"(?:^|(?<=[.;!?]\s))(?P<w>apart\s+from|aside\s+from|except(?:\s+for)?|other\s+than"
-    rf"|excluding)\s+(?P<x>(?:{_ANY_NOUN})\s+{_ID}(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)\s*,\s*"
-    r"(?P<rest>[^.;!?]+)",
-    re.IGNORECASE,
-)
-#: "any depot apart from depot 2" in a permission: the tagger reads "except" there (the ban on
-#: what the permission leaves out), not the other words of an exception.
-_ANY_BUT = re.compile(
-    rf"\b(?P<set>(?:any|every|all)\s+(?:{_ANY_NOUN}))\s+(?:apart\s+from|aside\s+from|other\s+than"
-    r"|excluding|save\s+for|but)\s+",
-    re.IGNORECASE,
-)
-
-
-def _any_but(m: re.Match[str]) -> str:
-    return f"{m['set']} except " if _permits(m.string, m.start()) else m[0]
 
 
 def _only_may(m: re.Match[str]) -> str:
@@ -438,16 +373,9 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
-    low = text.lower()
-    if "apart" in low or "aside" in low or "except" in low or "other than" in low:
-        text = _LEADING_EXCEPTION.sub(lambda m: f"{m['rest']} except {m['x']}", text)
-    if "any " in low or "every " in low or "all " in low:
-        text = _ANY_BUT.sub(_any_but, text)
-    if " only " in low:
-        text = _THE_ONLY_ONE.sub(lambda m: f"only {m['who']} may enter ", text)
+    text = rewrite_set_forms(text)  # "apart from depot 2, ...", "(robot 6 excepted)" ...
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     if "(" in text:
-        text = _BRACKETED_EXCEPTED.sub(lambda m: f"(except {m['ids']})", text)
         text = _BRACKETED_EXCEPTION.sub(_bracketed, text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
@@ -540,7 +468,7 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
         written = f"{plural} {listed([str(i) for i in range(n)])}{verb}"
         return text[: m.start("head")] + written + text[after.end() :]
     for m in _WHOLE_SET.finditer(text):
-        if _NOT_BEFORE.search(text, 0, m.start()) or _permits(text, m.start()):
+        if _NOT_BEFORE.search(text, 0, m.start()) or permits(text, m.start()):
             continue
         kind = _kind(m["noun"])
         n = _size(env, kind)
