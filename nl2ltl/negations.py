@@ -43,6 +43,17 @@ _NEITHER_MAY = re.compile(
     r"(?=\s*(?:[.;!?]|$))",
     re.IGNORECASE,
 )
+#: "..., as must robot 5": the rule before it, for more robots.
+_AS_MUST = re.compile(
+    rf"\s*,?\s+as\s+(?:must|should|does|do|shall)\s+(?P<r>{_ROBOTS})(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+#: "Neither robot 6 nor robot 7 may visit depot 1": both, with the negation after the modal.
+_NEITHER_NOR = re.compile(
+    rf"\bneither\s+(?P<a>{_ROBOTS})\s+nor\s+(?P<b>{_ROBOTS})\s+(?P<modal>may|can|must|should|shall"
+    r"|is\s+allowed\s+to|are\s+allowed\s+to)\s+",
+    re.IGNORECASE,
+)
 #: "Don't let robot 3 go to task 5 again", "never send robot 3 there again": a ban, whose "again"
 #: the tagger reads as the word of a lifted one.
 _NEVER_AGAIN = re.compile(
@@ -85,8 +96,9 @@ def read_spared_robots(text: str) -> str:
 
 def read_lost_permissions(text: str) -> str:
     """``text`` with each permission taken away written as the ban it states (see the module),
-    a ban said to hold "now", or "again", as the plain ban, and a ban for more robots after
-    "and neither may" or "... either" as "and so must".
+    a ban said to hold "now", or "again", as the plain ban, a ban for more robots after "and
+    neither may", "... either" or "as must" as "and so must", and "neither robot 6 nor robot 7
+    may" as "robot 6 and robot 7 may not".
 
     >>> read_lost_permissions("Robot 2 is now barred from task 8.")
     'Robot 2 is barred from task 8.'
@@ -100,6 +112,10 @@ def read_lost_permissions(text: str) -> str:
         text = _NOW_BANNED.sub(lambda m: f"{m['be']} ", text)
     if "either" in low or "neither" in low or "nor " in low:
         text = _NEITHER_MAY.sub(lambda m: f", and so must {m['a'] or m['b']}", text)
+    if " as " in low:
+        text = _AS_MUST.sub(lambda m: f", and so must {m['r']}", text)
+    if "neither" in low:
+        text = _NEITHER_NOR.sub(lambda m: f"{m['a']} and {m['b']} {m['modal']} not ", text)
     if "again" in low:
         text = _NEVER_AGAIN.sub(lambda m: m["ban"], text)
     if "longer" not in low:

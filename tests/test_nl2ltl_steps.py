@@ -511,3 +511,11 @@ def test_a_task_that_is_a_precondition_of_another_comes_first(ids, word):
 def test_no_earlier_than_a_tasks_completion_comes_after_it():
     assert _read("Task 8 no earlier than task 7's completion.") == "7<8"
     assert _read("Robot 2 may enter depot 1 no earlier than 14:00.") == ""
+
+
+@settings(max_examples=20, deadline=None)
+@given(rs=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True), d=st.integers(0, 3))
+def test_neither_nor_and_as_must_name_every_robot_of_the_ban(rs, d):
+    a, b = rs
+    assert _read(f"Neither robot {a} nor robot {b} may visit depot {d}.") == f"r{a}!d{d} r{b}!d{d}"
+    assert _read(f"Robot {a} must avoid depot {d}, as must robot {b}.") == f"r{a}!d{d} r{b}!d{d}"
