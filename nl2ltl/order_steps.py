@@ -60,13 +60,17 @@ _ONE_STEP = (
 )
 #: Where a chain may start: the start of a sentence or a clause.
 _CLAUSE_START = r"(?:^|(?<=[.;:!?\n])|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bso\s)|(?<=\bplease\s))"
+#: A later step may be a bare number ("do tasks 21 and 22, then 23"), not a time or a count.
+_LATER_STEP = (
+    rf"(?:{_ONE_STEP}|(?<![\w#])#?\d+\b(?![:.]\d|\s*(?:%|am\b|pm\b|h\b|min|hours?\b|[a-z])))"
+)
 _CHAIN = re.compile(
-    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_ONE_STEP})+"
+    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_LATER_STEP})+"
     r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
     r"|in\s+turn|in\s+order)\b)",
     re.IGNORECASE,
 )
-_STEP = re.compile(_ONE_STEP, re.IGNORECASE)
+_STEP = re.compile(_LATER_STEP, re.IGNORECASE)
 #: A step of several tasks, which a chain needs for :func:`_chain` to rewrite it.
 _GROUP = re.compile(
     rf"\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"

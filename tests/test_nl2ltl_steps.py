@@ -519,3 +519,8 @@ def test_neither_nor_and_as_must_name_every_robot_of_the_ban(rs, d):
     a, b = rs
     assert _read(f"Neither robot {a} nor robot {b} may visit depot {d}.") == f"r{a}!d{d} r{b}!d{d}"
     assert _read(f"Robot {a} must avoid depot {d}, as must robot {b}.") == f"r{a}!d{d} r{b}!d{d}"
+
+
+def test_a_bare_number_after_then_is_a_step_of_the_chain():
+    assert _read("Do tasks 21 and 22, then 23.") == "21<23 22<23"
+    assert _read("Tasks 24 and 25 -> task 26 -> tasks 27 and 28.") == ("24<26 25<26 26<27 26<28")
