@@ -374,7 +374,10 @@ _SKIP_PERMISSION = re.compile(
 #: before it, which the message reading withdraws, so it is left to that.
 _PERMISSION_WORDS = re.compile(
     r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:is|are)\s+(?:cleared|authori[sz]ed|approved)\s+"
-    r"(?:for|to)\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
+    r"(?:for|to)\b|(?<!n't )(?<!not )(?<!never )\b(?:has|have|gets?|got|is given|are given)\s+"
+    r"(?:permission|clearance|access|the green light|the go-ahead)\s+(?:to|for)\b"
+    r"|\bno problem with\b|\b(?:is|are)\s+exempt(?:ed)?\s+from\b"
+    r"|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
     r"|forbidden|prohibited|restricted|blocked)\b"
 )
 #: A place or a robot said to be fine ("it's fine for robot 1 to use depot 2", "depot 3 is fine

@@ -524,3 +524,22 @@ def test_neither_nor_and_as_must_name_every_robot_of_the_ban(rs, d):
 def test_a_bare_number_after_then_is_a_step_of_the_chain():
     assert _read("Do tasks 21 and 22, then 23.") == "21<23 22<23"
     assert _read("Tasks 24 and 25 -> task 26 -> tasks 27 and 28.") == ("24<26 25<26 26<27 26<28")
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    r=st.integers(0, 11),
+    d=st.integers(0, 3),
+    form=st.sampled_from(
+        [
+            "Robot {r} has permission to enter depot {d}.",
+            "There's no problem with robot {r} using depot {d}.",
+            "Robot {r} is exempt from the depot {d} ban.",
+            "Robot {r} gets access to depot {d} today.",
+            "Robot {r} has clearance for depot {d}.",
+        ]
+    ),
+)
+def test_a_permission_in_words_of_access_or_clearance_is_no_ban(r, d, form):
+    assert _read(form.format(r=r, d=d)) == ""
+    assert _read(f"Robot {r} doesn't have access to depot {d}.") == f"r{r}!d{d}"
