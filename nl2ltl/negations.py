@@ -43,6 +43,31 @@ _NEITHER_MAY = re.compile(
     r"(?=\s*(?:[.;!?]|$))",
     re.IGNORECASE,
 )
+#: "Robot 8 going into depot 0 is unacceptable": the ban it names.
+_GOING_IS_BANNED = re.compile(
+    rf"(?P<r>{_ROBOTS})\s+(?:going|getting|driving|heading)\s+(?:in(?:to)?|to|near)\s+|"
+    rf"(?P<q>{_ROBOTS})\s+(?:entering|visiting|using|doing)\s+",
+    re.IGNORECASE,
+)
+_IS_UNACCEPTABLE = re.compile(
+    r"^(?P<place>[^.;!?]*?)\s+(?:is|are)\s+(?:unacceptable|not\s+acceptable|not\s+ok(?:ay)?"
+    r"|not\s+allowed|forbidden|prohibited|a\s+no-go)\b",
+    re.IGNORECASE,
+)
+
+
+def _going_is_banned(sentence: str) -> str:
+    """ "Robot 8 going into depot 0 is unacceptable" as "robot 8 must not enter depot 0"."""
+    m = _GOING_IS_BANNED.match(sentence.lstrip())
+    if m is None:
+        return sentence
+    rest = sentence.lstrip()[m.end() :]
+    tail = _IS_UNACCEPTABLE.match(rest)
+    if tail is None:
+        return sentence
+    return f"{m['r'] or m['q']} must not enter {tail['place']}{rest[tail.end() :]}"
+
+
 #: "..., as must robot 5": the rule before it, for more robots.
 _AS_MUST = re.compile(
     rf"\s*,?\s+as\s+(?:must|should|does|do|shall)\s+(?P<r>{_ROBOTS})(?=\s*(?:[.;!?]|$))",
@@ -112,6 +137,9 @@ def read_lost_permissions(text: str) -> str:
         text = _NOW_BANNED.sub(lambda m: f"{m['be']} ", text)
     if "either" in low or "neither" in low or "nor " in low:
         text = _NEITHER_MAY.sub(lambda m: f", and so must {m['a'] or m['b']}", text)
+    if "unacceptable" in low or "not acceptable" in low or " not ok" in low or "no-go" in low:
+        parts = re.split(r"(?<=[.;!?])(\s+)", text)
+        text = "".join(_going_is_banned(p) for p in parts)
     if " as " in low:
         text = _AS_MUST.sub(lambda m: f", and so must {m['r']}", text)
     if "neither" in low:

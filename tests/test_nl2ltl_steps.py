@@ -543,3 +543,14 @@ def test_a_bare_number_after_then_is_a_step_of_the_chain():
 def test_a_permission_in_words_of_access_or_clearance_is_no_ban(r, d, form):
     assert _read(form.format(r=r, d=d)) == ""
     assert _read(f"Robot {r} doesn't have access to depot {d}.") == f"r{r}!d{d}"
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    r=st.integers(0, 11),
+    d=st.integers(0, 3),
+    verdict=st.sampled_from(["is unacceptable", "is not acceptable", "is not ok", "is a no-go"]),
+)
+def test_a_robot_going_somewhere_said_to_be_unacceptable_is_a_ban(r, d, verdict):
+    assert _read(f"Robot {r} going into depot {d} {verdict}.") == f"r{r}!d{d}"
+    assert _read(f"Robot {r} going into depot {d} is fine.") == ""
