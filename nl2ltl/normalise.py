@@ -8,17 +8,22 @@ environment's ids of a set such as "every robot except 2") or a rule the text do
 In order:
 
 1. times, dates and durations lose their numbers (:mod:`nl2ltl.times`): "from 15:00 to 17:00"
-   becomes "for a while";
+   becomes "for a while"; so do places that are not ids (:mod:`nl2ltl.other_numbers`): "berth
+   2" becomes "berth"; a dispatch joined to a rule about its robot becomes the rule
+   (:mod:`nl2ltl.dispatches`): "send robot 3 to depot 1 and keep it out of depot 2";
 2. misspelt id nouns and ordering words are spelt right (:mod:`nl2ltl.spelling`): "taks 3
    befor tsk 5" becomes "task 3 before task 5", and a permission taken away is the ban it
    states (:mod:`nl2ltl.negations`): "can no longer use" becomes "must not use";
 3. number words that name ids become digits (:mod:`nl2ltl.number_words`): "robot twelve"
    becomes "robot 12";
 4. ranges of ids become lists (:mod:`nl2ltl.ranges`): "robots 0 through 4";
-5. words of an order the tagger does not know ("feeds into", "is unlocked by", "is a blocker
-   for", "between task 5 and task 7", "... respectively", a bare id after "before") become the
-   ones it knows (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one
-   task ordered against two, "before task 9 comes task 8", places in a sequence ("task 20
+5. orders written as steps ("do task 1, then tasks 3 and 4, and only after both, task 7",
+   "task 4 before task 5 is a must", "task 3 needs to finish before task 4") become plain
+   orders (:mod:`nl2ltl.order_steps`); words of an order the tagger does not know ("feeds
+   into", "is unlocked by", "is a blocker for", "between task 5 and task 7", "...
+   respectively", a bare id after "before") become the ones it knows
+   (:mod:`nl2ltl.order_words`); relative clauses of an order, "only then", one task ordered
+   against two, "before task 9 comes task 8", places in a sequence ("task 20
    first, task 21 second") and arrows ("→") become plain orders (:mod:`nl2ltl.orders`): "task 8
    precedes task 9, which precedes task 10";
 6. sets named by what they leave out become the lists of what they keep, with the
@@ -37,8 +42,10 @@ rewritten.
 
 from __future__ import annotations
 
+from nl2ltl.dispatches import drop_dispatches
 from nl2ltl.negations import read_lost_permissions, read_spared_robots
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.order_steps import read_order_steps
 from nl2ltl.order_words import read_order_words
 from nl2ltl.orders import (
     read_inverted_orders,
@@ -47,6 +54,7 @@ from nl2ltl.orders import (
     split_relative_orders,
     split_two_orders,
 )
+from nl2ltl.other_numbers import drop_other_numbers
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -68,6 +76,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    text = drop_dispatches(drop_other_numbers(text))  # once: no later rewrite makes more
     for _ in range(_ROUNDS):  # one rewrite can make work for an earlier one: "befor." and
         out = _round(text, env)  # "only then" make "befor before", whose "befor" is respelt
         if out == text:
@@ -82,7 +91,8 @@ def _round(text: str, env: Environment | None) -> str:
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
-    text = read_inverted_orders(read_shared_orders(read_order_words(text)))
+    text = read_order_words(read_order_steps(text))
+    text = read_inverted_orders(read_shared_orders(text))
     text = split_two_orders(read_only_then(split_relative_orders(text)))
     return write_out_sets(text, env)
 

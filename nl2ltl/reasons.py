@@ -38,6 +38,7 @@ from enum import StrEnum
 
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.whereabouts import task_state, whereabouts
 
 __all__ = [
     "CORRECTION_START",
@@ -128,17 +129,27 @@ _INTERROGATIVE = re.compile(
 )
 #: "Could you make sure ...": a request, read as the rule it asks for.
 _REQUEST = re.compile(
-    _LEAD + r"(?:can|could|would|will)\s+(?:you|we|someone|somebody|you guys|y'all)\s+"
+    _LEAD + r"(?:can|could|would|will)\s+(?:you|we|someone|somebody|you guys|y'all|everyone"
+    r"|everybody|you all|all of you)\s+"
     r"(?:please\s+|kindly\s+|just\s+|also\s+)*(?!tell|check|confirm|let me|say|find|see|explain"
     r"|remind|look|verify|think|know|clarify|help me|remember)\w+"
 )
+#: "Could we put task 12 before task 13?", "can we try robot 1 on task 14?": a proposal put up for
+#: discussion, a question (unlike "can we make sure ...?", a request).
+_PROPOSAL = re.compile(
+    _LEAD + r"(?:can|could|should|shall)\s+we\s+(?:also\s+|maybe\s+|perhaps\s+|just\s+)*(?:put|try"
+    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let)\b"
+)
+#: "Please can robot 3 stay out of depot 1?": a request with "please", read as the rule it asks
+#: for where it states a ban.
+_PLEASE_ASK = re.compile(_LEAD + r"(?:please|pls|kindly)\s*,?\s+(?:can|could|would|will)\b")
 _TAG = re.compile(
     r",\s*(?:ok|okay|right|yes|yeah|alright|all right|got it|understood|clear"
     r"|thanks|thank you|agreed|deal|yes or no)\s*\?+\s*$"
 )
 _INDIRECT_QUESTION = re.compile(
     _LEAD + r"(?:i (?:was )?wonder(?:ing)?|do you know|does anyone know|can someone tell me"
-    r"|i'?m not sure (?:if|whether)|not sure (?:if|whether))\b"
+    r"|i'?m not (?:sure|certain|convinced)|i am not (?:sure|certain)|not sure (?:if|whether))\b"
 )
 
 #: A condition or supposition that leads a sentence: the rest depends on it.
@@ -146,7 +157,8 @@ HYPOTHETICAL_LEAD = re.compile(
     r"^(?:(?:and|but|also|so|now|ok|okay|hmm|just|oh|one more thing)\b[\s,:]*)*"
     r"(?:if(?!\s+(?:possible|at all possible|(?:you|we) can|feasible|convenient"
     r"|(?:anyone|anybody|someone|you) (?:asks?|wonders?)|in doubt)\b)"
-    r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if|in case"
+    r"|say|let'?s say|suppose|supposing|imagine|assuming|assume|what if"
+    r"|in case(?!\s+(?:anyone|anybody|someone|you)\s+(?:asks?|wonders?|is wondering|forgot)\b)"
     r"|in the event (?:that|of)|hypothetically|in theory|theoretically|were|should(?= \w+ \d)"
     r"|provided(?: that)?|on the off chance)\b"
 )
@@ -156,7 +168,8 @@ _HYPOTHETICAL = re.compile(
     r"(?!\s+(?:possible|at all possible|you (?:like|want|wish|prefer|please|can|could)"
     r"|need be|needed|necessary|feasible|convenient|so|(?:anyone|anybody|someone|you) (?:asks?"
     r"|wonders?)|in doubt)\b)"
-    r"|\b(?:in case|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
+    r"|\b(?:in case(?!\s+(?:anyone|anybody|someone|you)\s+(?:asks?|wonders?|is wondering|forgot)\b)"
+    r"|assuming|supposing|hypothetically|in the event (?:that|of)|were .{0,30}to"
     r"|(?:might|may|could) (?:need|have) to)\b"
     r"|\bunless\b(?!\s+(?:told|instructed|notified|advised|otherwise|further|i say|you hear|we say"
     r"|(?:tasks?|jobs?|orders?|t)\s*-?#?\d))"
@@ -180,7 +193,9 @@ _PREFERENCE = re.compile(
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
     r"|i reckon|i believe|i feel like|in my opinion|imo|if you ask me"
     r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
-    r"|to be discussed|up for discussion|tbd|open question|for discussion)\b"
+    r"|to be discussed|up for discussion|tbd|open question|for discussion|i (?:would |'d )?suggest"
+    r"|i propose|let'?s (?:try|test|experiment|see)|not (?:fixed|final|set in stone)|subject to"
+    r" change|tentative(?:ly)?|provisional(?:ly)?)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )
 _PAST_TIME = re.compile(
@@ -209,6 +224,7 @@ _PAST_SUBJECT = re.compile(
     r"(?:entered|visited|went|drove|wandered|strayed|came|left|reported|hit|bumped"
     r"|was|were|used to|had been|ended up|passed|tried|parked|stopped|crashed"
     r"|collided|picked up|dropped off|spent|returned|avoided|stayed|skipped|ignored|didn'?t"
+    r"|did|finished|completed|handled|covered|processed|delivered|worked on|took care of"
     r"|(?:has|have) been \w+ing|(?:has|have) been (?:re)?(?:assigned|moved|sent|transferred"
     r"|relocated|repaired|fixed|serviced|upgraded|charged|parked|deployed|switched|reset|rebooted"
     r"|returned))\b"
@@ -312,24 +328,12 @@ _ENTRY_BAN = re.compile(
 #: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
 #: being cleaned"): a window, not a rule for all time.
 _WHILE_STATE = re.compile(
-    r"\b(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)\b"
+    r"\b(?:(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)"
+    r"|(?:while|whilst|as long as|for as long as|whenever|when)\s+[a-z]+\s*#?\d+)\b"
     r"[^.;!?\d]{0,30}?(?:\b(?:is|are|gets?|remains?|stays?)\b|'s|'re)\s+(?:still\s+)?"
     r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
-)
-#: A robot said to go somewhere, in the present, with nothing that bans it ("Robot 4 goes to
-#: depot 1 for charging", "R2 heads back to D0 after task 5"): what it does, a schedule; the
-#: clause schema has no place for a visit.
-_GOES_TO = re.compile(
-    r"\b(?:robots?|bots?|units?|r)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:robots?\s*|r)?\d+)*\s+"
-    r"(?:(?:usually|normally|always|then|now|first|also|just|will)\s+)?(?:goes|go|heads|head"
-    r"|drives|drive|returns|return|travels|moves|charges|parks|docks|waits|comes)\s+(?:back\s+)?"
-    r"(?:to|into|at|in|through|via)\b"
-)
-_NO_GO_WORD = re.compile(
-    r"\b(?:not|never|no|nobody|none|nowhere|nothing|except|only|but|avoid\w*|stay\w*|keep\w*"
-    r"|banned|barred|forbidden|prohibited|off|out|away|clear|must|mustn't|cannot|may|allowed)\b|n't\b"
 )
 #: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
 #: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
@@ -341,6 +345,12 @@ _UNTIL_EVENT = re.compile(
     r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
     r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
 )
+#: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
+_UNTIL_TASK_DONE = re.compile(
+    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
+    r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
+    r"|complete|completed|over|signed off)\b"
+)
 #: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
 #: an order of tasks it softens the deadline only, not the order before it (a schedule of its
 #: own; :mod:`nl2ltl.statements` cuts it off).
@@ -348,6 +358,11 @@ DEADLINE = re.compile(
     r"^(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible|if (?:we|you) can"
     r"|where possible|whenever possible)\s*,?\s+(?:by|no later than|before|not after)\s+"
     rf"(?:about\s+|around\s+)?{_CLOCK}[\s.!]*$"
+)
+#: A permission in so many words ("feel free to send robot 0 to task 23", "you're welcome to use
+#: depot 1"): no ban, unless the statement states one beside it.
+_FREE_TO = re.compile(
+    r"\b(?:feel free to|(?:you'?re|you are) (?:free|welcome) to|go ahead and|no problem if you)\b"
 )
 #: A permission to leave a task out ("robot 2 can skip task 4"): no ban.
 _SKIP_PERMISSION = re.compile(
@@ -358,7 +373,11 @@ _SKIP_PERMISSION = re.compile(
 #: 1", "robot 9 isn't banned from depot 1"); with "again", "no longer" ... it lifts a ban stated
 #: before it, which the message reading withdraws, so it is left to that.
 _PERMISSION_WORDS = re.compile(
-    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
+    r"\b(?:is|are)\s+(?:very\s+)?welcome\b|\b(?:is|are)\s+(?:cleared|authori[sz]ed|approved)\s+"
+    r"(?:for|to)\b|(?<!n't )(?<!not )(?<!never )\b(?:has|have|gets?|got|is given|are given)\s+"
+    r"(?:permission|clearance|access|the green light|the go-ahead)\s+(?:to|for)\b"
+    r"|\bno problem with\b|\b(?:is|are)\s+exempt(?:ed)?\s+from\b"
+    r"|\b(?:isn'?t|is not|aren'?t|are not)\s+(?:banned|barred"
     r"|forbidden|prohibited|restricted|blocked)\b"
 )
 #: A place or a robot said to be fine ("it's fine for robot 1 to use depot 2", "depot 3 is fine
@@ -366,7 +385,8 @@ _PERMISSION_WORDS = re.compile(
 #: tagger would read the ids as a ban). After a correction word it lifts a ban stated before it.
 FINE = re.compile(
     r"\b(?:it'?s|it is|that'?s|that is|it'?d be|it would be)\s+(?:totally\s+|perfectly\s+|also\s+)?"
-    r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are)\s+(?:totally\s+|perfectly\s+"
+    r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are|should\s+be|will\s+be"
+    r"|would\s+be)\s+(?:totally\s+|perfectly\s+"
     r"|also\s+)?(?:fine|ok|okay|alright|all right)\s+(?:to|in|there|for|with)\b"
 )
 #: A ban beside a place said to be fine ("robot 2 is fine at depot 1 but must stay out of depot
@@ -409,6 +429,8 @@ def said_fine(low: str, whole: str) -> bool:
 
 def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
+    if task_state(whole):
+        return Reason.REPORT  # "Task 3 is done."
     if _TIME_WINDOW.search(low) or ("at " in low and _at_window(low)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):
@@ -417,8 +439,11 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.HYPOTHETICAL
     if _MANNER.search(low) and not _ENTRY_BAN.search(low):
         return Reason.MANNER
-    if _GOES_TO.search(low) and not _NO_GO_WORD.search(whole):
-        return Reason.TIME_WINDOW  # "robot 4 goes to depot 1 for charging"
+    if _FREE_TO.search(low) and not _BAN_BESIDE.search(low):
+        return Reason.PERMISSION  # "feel free to send bot 0 to task 23"
+    where = whereabouts(low, whole)
+    if where is not None:  # "robot 4 goes to depot 1 for charging", "send robot 3 to depot 1"
+        return Reason.REPORT if where == "fact" else Reason.TIME_WINDOW
     past = (_PAST_TIME.search(low) and _PAST_VERB.search(low)) or _INCIDENT.search(low)
     if past and not _OBLIGATION.search(whole):
         return Reason.REPORT
@@ -445,12 +470,14 @@ def sentence_reason(low: str) -> Reason | None:
     if _INDIRECT_QUESTION.match(low):
         return Reason.QUESTION
     if low.rstrip("\"') ").endswith("?"):
-        if _TAG.search(low) or _REQUEST.match(low):
+        if _TAG.search(low) or (_REQUEST.match(low) and not _PROPOSAL.match(low)):
             return None  # "..., ok?" and "Could you make sure ...?" ask for the rule they state
+        if _PLEASE_ASK.match(low) and _ENTRY_BAN.search(low):
+            return None  # "please can robot 3 stay out of depot 1?": the ban it asks for
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low) or _UNTIL_EVENT.search(low):
+    if _WHILE_STATE.search(low) or (_UNTIL_EVENT.search(low) and not _UNTIL_TASK_DONE.search(low)):
         return Reason.TIME_WINDOW
     return None
 

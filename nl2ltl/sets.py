@@ -40,6 +40,7 @@ import re
 
 from nl2ltl.ranges import ID_NOUNS, MAX_RANGE, listed
 from nl2ltl.schema import Environment
+from nl2ltl.set_forms import permits, rewrite_set_forms
 
 __all__ = ["write_out_sets"]
 
@@ -72,12 +73,6 @@ _QUANTIFIED = re.compile(
     re.IGNORECASE,
 )
 _NOT_BEFORE = re.compile(r"\b(?:no|not|nor|without|hardly|never)\s*$", re.IGNORECASE)
-_PERMIT = re.compile(
-    r"(?<!\bnot\s)(?<!n't\s)(?<!\bnever\s)"
-    r"\b(?:may|can|could|allowed|permitted|free to|ok|okay|fine|cleared|welcome)\b"
-    r"(?!'t|n't|\s+not\b|\s+never\b)",
-    re.IGNORECASE,
-)
 _SENTENCE_END = re.compile(r"[.!?;\n]")
 
 
@@ -113,14 +108,6 @@ def _plural(noun: str) -> str:
     return noun + ("S" if noun.isupper() and len(noun) > 1 else "s")
 
 
-def _permits(text: str, at: int) -> bool:
-    """Whether the sentence around ``at`` grants a permission ("may", "can", "allowed")."""
-    starts = [m.end() for m in _SENTENCE_END.finditer(text, 0, at)]
-    end = _SENTENCE_END.search(text, at)
-    sentence = text[starts[-1] if starts else 0 : end.start() if end else len(text)]
-    return _PERMIT.search(sentence) is not None
-
-
 def _kept(
     ids: list[int], kind: str | None, exception: re.Match[str], *, detached: bool = False
 ) -> list[int] | None:
@@ -154,7 +141,7 @@ def _write_out_set(text: str, env: Environment | None) -> str | None:
         if negated is not None:
             start, written, end = negated
             return text[:start] + written + text[end:]
-        if _permits(text, exc.start()):
+        if permits(text, exc.start()):
             continue
         found = _listed_set(text, exc) or _quantified_set(text, exc, env)
         # ", but not robot 13," goes with both its commas; "other than 2, must" keeps one
@@ -365,6 +352,11 @@ _BRACKETED_EXCEPTION = re.compile(
 )
 
 
+def _bracketed(m: re.Match[str]) -> str:
+    words = m[1]
+    return f", but {words}," if re.match(r"not\s", words, re.IGNORECASE) else f", {words},"
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -381,8 +373,10 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    text = rewrite_set_forms(text)  # "apart from depot 2, ...", "(robot 6 excepted)" ...
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
-    text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
+    if "(" in text:
+        text = _BRACKETED_EXCEPTION.sub(_bracketed, text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:
@@ -474,7 +468,7 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
         written = f"{plural} {listed([str(i) for i in range(n)])}{verb}"
         return text[: m.start("head")] + written + text[after.end() :]
     for m in _WHOLE_SET.finditer(text):
-        if _NOT_BEFORE.search(text, 0, m.start()) or _permits(text, m.start()):
+        if _NOT_BEFORE.search(text, 0, m.start()) or permits(text, m.start()):
             continue
         kind = _kind(m["noun"])
         n = _size(env, kind)
