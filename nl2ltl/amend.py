@@ -16,6 +16,7 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from nl2ltl.correction_cues import ONLY
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.edits import (
     narrow_ids,
@@ -148,6 +149,11 @@ def apply_directive(
         if not orders:
             return None
         k = orders[-1]
+        one = re.search(r"\bone\b", d.body) and len(rule_spans(slots[k].text)) < 2
+        if one and 0 < d.pair <= len(orders):  # "the second one": the second rule stated
+            k = orders[d.pair - 1]
+            slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+            return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
         return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
     if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
@@ -190,6 +196,10 @@ def apply_directive(
         body = _with_robot_of(d, old.text)
         slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {body}")
+    if aimed is None:  # "Robot 7 ... Robot 8 ... Actually, just robot 8": robot 8's rules alone
+        kept = _just_these_robots(d, s, slots, skipped)
+        if kept is not None:
+            return kept
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
     named |= {(m.kind == "robot", i) for m in d.about for i in m.ids}  # "the ban on robot 3 ..."
     edited: list[Statement] = []  # with ``every``: each statement that holds the old ids
@@ -233,6 +243,38 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def _just_these_robots(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
+) -> Correction | None:
+    """ "Actually, just robot 8" where the latest statement about robots is already robot 8's:
+    the statements right before it about other robots only are withdrawn, so the rules stand for
+    robot 8 alone; None for any other correction."""
+    robots = {i for m in d.new for i in m.ids}
+    if d.kind != "replace" or not d.whole or d.old or d.about or d.more or d.relation:
+        return None
+    if not robots or any(m.kind != "robot" for m in d.new) or not ONLY.search(d.body):
+        return None
+    about = [k for k, t in enumerate(slots) if _robots_of(t.text)]
+    if not about or _robots_of(slots[about[-1]].text) != robots:
+        return None
+    gone: list[Slot] = []
+    for k in range(about[-1] - 1, -1, -1):
+        theirs = _robots_of(slots[k].text)
+        if not theirs or theirs & robots:
+            break
+        gone.insert(0, slots[k])
+    if not gone:
+        return None
+    for t in gone:
+        slots.remove(t)
+        skipped.append(Skipped(t.statement, Reason.CANCELLED))
+    return Correction(s, "cancel", tuple(t.statement for t in gone), "withdrawn (other robots)")
+
+
+def _robots_of(text: str) -> set[int]:
+    return {i for robot, i in _ids_of(text) if robot}
 
 
 def reorder_clauses(

@@ -23,6 +23,7 @@ __all__ = [
     "BARE_EXEMPT",
     "BARE_IDS",
     "BARE_NARROW",
+    "BARE_NOT_MEANT",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
     "CANCEL_WEAK",
@@ -34,6 +35,7 @@ __all__ = [
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
+    "FINE_NOT",
     "FIRST",
     "INSTEAD",
     "INSTEAD_LEAD",
@@ -51,6 +53,7 @@ __all__ = [
     "ORDER_ONLY",
     "ORDINAL",
     "ORDINALS",
+    "OTHER_MEANT",
     "PART",
     "PLACES_IN_LIST",
     "PLACE_WORD",
@@ -79,7 +82,7 @@ __all__ = [
 ]
 
 INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
     r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
     r"|i think|i guess|i believe"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
@@ -96,11 +99,17 @@ STRONG = re.compile(
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?"
+    r"|(?:(?:small|quick|minor|tiny|one|another) )?fix(?: that)?|i got (?:that|it|this) wrong"
+    r"|i (?:got|had|have) (?:the|those|these|my) (?:\w+ )?(?:wrong|mixed up|muddled|switched"
+    r"|swapped"
+    r"|confused)|change of plans?"
     r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
     r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
     r"|let me rephrase(?: that)?|to rephrase|rephrasing"
-    r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
+    r"|let'?s (?:say|make (?:that|it))|let us say"
+    r"|(?:narrow|limit|restrict|widen|expand|broaden|shrink|cut)"
+    r"(?: (?:that|it|this|them|the (?:rule"
+    r"|ban|list|set|range|group)))?(?: (?:down|back|out|up))? to)\b[\s,:!.-]*"
 )
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
@@ -116,8 +125,11 @@ CANCEL_STRONG = re.compile(
     r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
     r" about|take (?:that|it|this)"
-    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
-    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
+    r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
+    r"|(?:that'?s|that is|that was)"
+    r" (?:wrong|incorrect|a mistake|not right)"
+    r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
+    r" (?:anywhere|wherever|everywhere|freely))\b(?!\s+about\s+\w+ing\b)"
 )
 
 CANCEL_WEAK = re.compile(
@@ -171,7 +183,9 @@ REVERSE = re.compile(
 
 ALL = re.compile(
     r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
-    r"|rules|bans|instructions|restrictions|orderings))\b"
+    r"|rules|bans|instructions|restrictions|orderings|robots(?!\s*#?\d))"
+    r"|the (?:two|three|four) (?:(?:ordering|order|depot|task|safety|robot|sequence|precedence)"
+    r"\s+)?(?:rules|bans|orderings|ones|restrictions))\b"
 )
 
 #: "the last rule", "the first one" of a statement that joins several rules: only that one.
@@ -193,7 +207,7 @@ FIRST = re.compile(
 
 BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-    r"|avoid\w*|block|lock-?out)\b"
+    r"|avoid\w*|block|lock-?out|robots(?!\s*#?\d)|go anywhere)\b"
 )
 
 ORDERING = re.compile(
@@ -246,7 +260,7 @@ EXEMPT = re.compile(
     r"|not included|left out|not affected|not part of (?:that|this|it))\b"
     r"|\b(?:is|are)\s+(?:actually\s+|also\s+)?(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
-    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|leave (?:it|him|her|them) out|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
     r"|\b(?:doesn'?t|does not|don'?t|do not)(?=[\s,.!]*(?:actually|though|after all)?[\s.!]*$)"
@@ -256,7 +270,7 @@ EXEMPT = re.compile(
 
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
-    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
 )
 
@@ -275,6 +289,7 @@ NARROW_TAIL = re.compile(
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|after all|forgot to (?:say|mention)"
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|leave (?:it|him|her|them) out"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
@@ -325,7 +340,8 @@ FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
     r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
     r"|i guess|i believe"
-    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
+    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
+    r"|after all(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -388,9 +404,16 @@ PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
 #: A range or list of bare numbers after a correction word ("sorry, 5 through 8", "make it 5
 #: and 6"): the new ids.
 BARE_IDS = re.compile(
-    r"^(?:it\s+|that\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
-    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please))?"
+    r"^(?:it\s+|that\s+)?(?:(?:only|just)\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
+    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please|only))?"
     r"[\s.!)]*$"
+)
+
+#: "not 5, I meant 6": the old bare number, then the new one.
+BARE_NOT_MEANT = re.compile(
+    r"^not\s+#?(?P<old>\d{1,3})\s*(?:,|;|\bbut\b|-)\s*"
+    r"(?:(?:i\s+)?(?:meant?|it'?s|make (?:it|that))\s+)?"
+    r"#?(?P<new>\d{1,3})[\s.!)]*$"
 )
 
 BARE = re.compile(
@@ -414,6 +437,23 @@ TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologie
 TRAILING_WEAK = re.compile(
     r"[\s,;-]*(?:actually|i mean|i meant|rather|(?:is|was) (?:the (?:right |correct )?one"
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
+)
+
+#: "robot 6 is fine, it's robot 7 that can't": the ids cleared, then the ones the rule is for.
+FINE_NOT = re.compile(
+    r"^(?P<old>.+?)\s+(?:is|are|was|were)\s+(?:fine|ok|okay|alright|all right"
+    r"|not the (?:one|problem))"
+    r"\s*[,;:-]+\s*(?:(?:it'?s|it is|it was|that'?s)\s+)?(?P<new>.+?)\s+(?:that|who|which)\b.*$"
+)
+
+#: "Omar's wrong, he meant robot 10", "Priya got the depot wrong, it's depot 2": someone's
+#: mistake, then the ids meant, read as "i meant ...".
+OTHER_MEANT = re.compile(
+    r"^\W*(?:[a-z]+(?:'s| is| was) (?:wrong|mistaken|off)|[a-z]+ (?:got|had) (?:it|that|this"
+    r"|(?:the|his|her|their) (?:robots?|depots?|tasks?|numbers?|ids?|one)) wrong"
+    r"|[a-z]+ (?:made|has|had) a (?:typo|mistake))\s*[,;:-]*\s*"
+    r"(?:(?:he|she|they|it)\s+(?:meant|means"
+    r"|wanted|should have said)|(?:it'?s|it is|it should be|should be|make (?:it|that)))\s+"
 )
 
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.

@@ -30,7 +30,8 @@ _CUT = re.compile(r"\s*[,;]\s*(?:and\s+)?(?:then\s+)?|\s+[-\u2013\u2014]+\s+|\s+
 #: The words a correction after the first opens with ("add robot 3", "make the second one ...").
 _OPENS = re.compile(
     r"(?:please\s+)?(?:remove|drop|add|delete|forget|scratch|scrap|make|change|swap|replace|include"
-    r"|plus|undo|ignore|cancel|disregard|take|leave|strike|put|also|but not|not|except|and)\b",
+    r"|plus|undo|ignore|cancel|disregard|take|leave|strike|put|also|but not|not|except|and"
+    r"|in (?=(?:rule|item|line|point) ?#?\d|the (?:first|second|third|last) (?:rule|one)))\b",
     re.IGNORECASE,
 )
 

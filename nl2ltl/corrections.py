@@ -90,6 +90,8 @@ def _lower(text: str) -> str:
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
+    text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
+    text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -104,6 +106,15 @@ def parse_directive(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
+
+
+#: A correction word with a bare number after "to"/"on"/"for" and before a colon ("correction to
+#: 3: robot 7", "fix for #2 -"): the number of the rule it is for.
+_NUMBERED = re.compile(
+    r"^(?P<word>\W*(?:(?:small|quick|minor|one) )?(?:correction|fix|update|amendment)"
+    r"\s+(?:to|on|for|of|in))\s+#?"
+    r"(?P<n>\d{1,2})(?=\s*(?::|[-\u2013\u2014]\s|,))"
+)
 
 
 def _spaced(text: str) -> str:
@@ -151,6 +162,15 @@ def _parse_directive(text: str) -> Directive | None:
     if reorder is not None:
         return reorder
     digits = bool(re.search(r"\d", low))
+    turned = cues.REVERSE.search(low)
+    then = (
+        re.compile(r"\s*(?::|;|,|\s[-\u2013\u2014]\s)\s*").search(low, turned.end())
+        if turned
+        else None
+    )
+    put = parse_reorder(low[then.end() :].strip(" .!")) if then and digits else None
+    if put is not None and put.put:  # "i had that backwards: task 4 goes first"
+        return put
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
@@ -177,6 +197,7 @@ def _parse_directive(text: str) -> Directive | None:
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
+    change = change or cues.FINE_NOT.match(said)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         about = _about(change["old"], change["new"])
@@ -257,7 +278,8 @@ def _parse_directive(text: str) -> Directive | None:
             break
         strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
-    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body)
+    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body) or cues.FINE_NOT.match(body)
+    wrong = wrong or cues.SHOULD_BE.match(body)  # "small fix: robot 8 should be robot 6"
     if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
@@ -300,11 +322,15 @@ def _parse_directive(text: str) -> Directive | None:
         return None
     if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
         return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
-    relation = cues.RELATION.match(body)
-    if relation and only_ids(body[relation.end() :]):
-        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", body)
+    just = re.match(r"(?:only|just)\s+", body)  # "sorry, only before task 3": the whole list
+    said = body[just.end() :] if just else body
+    relation = cues.RELATION.match(said)
+    if relation and only_ids(said[relation.end() :]):
+        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", said)
         side = word[1] if word else ""  # "sorry, before task 4": the order word too
-        return Directive("replace", body=body, new=found, relation=side)  # "no wait, after task 2"
+        return Directive(
+            "replace", body=body, new=found, relation=side, whole=just is not None
+        )  # "no wait, after task 2"
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
@@ -324,7 +350,7 @@ def _bare_narrowing(body: str) -> Directive | None:
 def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
-    bare = cues.BARE.match(body)
+    bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
     many = cues.BARE_IDS.match(body)
     if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
         a, b = int(many["a"]), int(many["b"])
@@ -485,7 +511,7 @@ def _narrowing(body: str) -> Directive | None:
         return None
     rest = body[narrow.end() :]
     if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
-        cut = re.search(r"\bbut\b|,|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
+        cut = re.search(r"\bbut\b|[,:]|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
         if cut:
             olds = mentions(rest[: cut.start()])
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())

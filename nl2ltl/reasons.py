@@ -368,6 +368,7 @@ FINE = re.compile(
     r"\b(?:it'?s|it is|that'?s|that is|it'?d be|it would be)\s+(?:totally\s+|perfectly\s+|also\s+)?"
     r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are)\s+(?:totally\s+|perfectly\s+"
     r"|also\s+)?(?:fine|ok|okay|alright|all right)\s+(?:to|in|there|for|with)\b"
+    r"|\bleave\s+(?:\S+\s+){1,4}?(?:open|free|accessible|available)\s+(?:for|to)\b"
 )
 #: A ban beside a place said to be fine ("robot 2 is fine at depot 1 but must stay out of depot
 #: 2", "..., but not robot 9"): the statement is read as the rule it also states.

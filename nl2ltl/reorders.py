@@ -40,7 +40,10 @@ _PUT = re.compile(
 )
 
 #: "swap the second pair", "the last pair is the wrong way round": one precedence turned round.
-_PAIR = re.compile(r"\bthe (?P<ord>first|second|third|fourth|last) (?:pair|precedence|ordering)\b")
+_PAIR = re.compile(
+    r"\bthe (?P<ord>first|second|third|fourth|last) (?:pair|precedence|ordering)\b"
+    r"|\bthe (?P<one>second|third|fourth) one\b"
+)
 _TURN = re.compile(
     r"\b(?:swap|switch|flip|reverse|turn|backwards?|(?:other|wrong) way (?:round|around)"
     r"|the opposite)\b"
@@ -72,7 +75,8 @@ def parse_reorder(low: str) -> Directive | None:
             return Directive("reverse", body=low, new=found, put=put["end"], family="sequential")
     pair = _PAIR.search(low)
     if pair and _TURN.search(low) and not mentions(low):
-        return Directive("reverse", body=low, pair=_ORDINALS[pair["ord"]], family="sequential")
+        n = _ORDINALS[pair["ord"] or pair["one"]]  # "the second one is the wrong way round"
+        return Directive("reverse", body=low, pair=n, family="sequential")
     return None
 
 

@@ -28,6 +28,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
@@ -155,6 +156,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _NOT_IDS_LEAD.match(lower_text(prev)) and _MEANT_BARE.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
+            continue
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
@@ -242,8 +246,11 @@ _ONLY_IDS_REST = re.compile(
 
 #: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
 _NOT_IDS_LEAD = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*not\s+(?:the\s+)?[a-z]+\s*#?\d+[\s,]*$"
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
+    r"#?\d+[\s,]*$"
 )
+#: "I meant 6" after "not 5": the new id of that correction.
+_MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
@@ -339,12 +346,14 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     out: list[Statement] = []
-    for a, b in _sentences(text):
-        lead = HYPOTHETICAL_LEAD.match(lower_text(text[a:b]))  # "Suppose ...; then ...": one
-        pieces = [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b))
-        for x, y in _after_corrections(text, pieces):
-            for c, d, reason in _clauses(text, x, y, sentence_reason(lower_text(text[x:y]))):
-                c, d = _strip(text, c, d)
+    spelt, back = _respelt(text)  # "Disregrad that, robot 4 ...": cut as "disregard that"
+    for a, b in _sentences(spelt):
+        lead = HYPOTHETICAL_LEAD.match(lower_text(spelt[a:b]))  # "Suppose ...; then ...": one
+        pieces = [(a, b)] if lead else _after_cancels(spelt, _soft_cuts(spelt, a, b))
+        for x, y in _after_corrections(spelt, pieces):
+            for c, d, reason in _clauses(spelt, x, y, sentence_reason(lower_text(spelt[x:y]))):
+                c, d = _strip(spelt, c, d)
+                c, d = (back[c], back[d]) if back else (c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
     for k in range(len(out) - 1):  # "Robot 7 came back from repair. It must avoid depot 2."
         report, rule = out[k], out[k + 1]
@@ -355,6 +364,31 @@ def split_statements(text: str) -> tuple[Statement, ...]:
         if report.reason is Reason.REPORT and pronoun:  # the rule needs the report's robot
             out[k] = replace(report, reason=None)
     return tuple(out)
+
+
+_WORD = re.compile(r"\b[a-z]{3,}\b", re.IGNORECASE)
+
+
+def _respelt(text: str) -> tuple[str, list[int] | None]:
+    """``text`` with its misspelt correction words spelt right
+    (:func:`~nl2ltl.correction_spelling.fix_correction_spelling`), so the cuts before and after
+    them are found, and where each of its places was in ``text`` (None where nothing changed)."""
+    parts: list[str] = []
+    back: list[int] = []
+    pos = 0
+    for m in _WORD.finditer(text):
+        word = fix_correction_spelling(m[0].lower())
+        if word == m[0].lower():
+            continue
+        parts += [text[pos : m.start()], word]
+        back += range(pos, m.start())
+        back += (m.start() + min(k, len(m[0]) - 1) for k in range(len(word)))
+        pos = m.end()
+    if not parts:
+        return text, None
+    parts.append(text[pos:])
+    back += range(pos, len(text) + 1)
+    return "".join(parts), back
 
 
 #: A rule whose subject is a pronoun ("It must stay out of depot 2", "so from now on it must

@@ -1,0 +1,211 @@
+"""A message read as a whole: a later sentence narrows the rule set to some robots, corrects a
+rule named by its number, takes everything back, corrects someone else's words, reverses one
+rule of several or puts a task first. Each test states the reading the operator meant."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl.corrections import parse_directive
+from nl2ltl.statements import split_statements
+from tests.nl2ltl_short import assert_every_statement_once, read_message_short
+
+
+def _read(text: str) -> str:
+    return read_message_short(text, sort=True)
+
+
+def _want(*clauses: str) -> str:
+    return " ".join(sorted(clauses))
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "just robot N" after rules of other robots: robot N's rules alone stand
+        (
+            "Robot 2 must not enter depot 1. Robot 5 must not enter depot 3. "
+            "Actually, just robot 5.",
+            _want("r5!d3"),
+        ),
+        (
+            "Robot 1 avoids task 4. Robot 3 avoids task 4 too. Only robot 3, actually.",
+            _want("r3!t4"),
+        ),
+        (
+            "robot 9 avoids depot 2; robot 10 avoids depot 2; task 0 before task 1. "
+            "actually just robot 10 for the depot rule.",
+            _want("r10!d2", "0<1"),
+        ),
+        # ... but inside one rule it is a narrowing of that rule's robots
+        ("Robots 4 and 6 must avoid depot 0. Actually, just robot 6.", _want("r6!d0")),
+        # a correction aimed at a rule by its bare number
+        (
+            "1) robot 3 avoids depot 1\n2) robot 4 avoids depot 2\n3) robot 5 avoids depot 3\n"
+            "Correction to 3: robot 7",
+            _want("r3!d1", "r4!d2", "r7!d3"),
+        ),
+        (
+            "Robot 3 avoids depot 1. Robot 4 avoids depot 2. Fix for 1: robot 9.",
+            _want("r9!d1", "r4!d2"),
+        ),
+        # a misspelt withdrawal is still cut from the rule that follows it
+        (
+            "Robot 1 must stay out of depot 2. Disregrad that, robot 4 must stay out of depot 3.",
+            _want("r4!d3"),
+        ),
+        ("Robot 6 must not go to task 2, scrach that, task 9", _want("r6!t9")),
+        # taking everything back
+        (
+            "Robot 4 avoids depot 1. Task 3 before task 8. Take back everything I just said.",
+            "",
+        ),
+        ("Robot 7 must stay out of depot 2. Actually no, let it go anywhere.", ""),
+        # a set narrowed or widened "to" new ids
+        (
+            "Robots 5 to 9 stay out of depot 1. Narrow that to 7-9.",
+            _want("r7!d1", "r8!d1", "r9!d1"),
+        ),
+        (
+            "Robots 5 and 6 stay out of depot 1. Widen it to robots 4-6.",
+            _want("r4!d1", "r5!d1", "r6!d1"),
+        ),
+        (
+            "Robot 2 must stay out of depots 0, 1 and 3. Correction: 1 and 3 only.",
+            _want("r2!d1", "r2!d3"),
+        ),
+        # a correction of a correction, back to what was first written
+        (
+            "Robot 5 must not enter depot 2. Make that depot 3. No, make that depot 2 after all.",
+            _want("r5!d2"),
+        ),
+        # corrections of an order
+        ("Task 8 must be done before task 2 and task 5. Sorry, only before task 5.", _want("8<5")),
+        (
+            "Task 3 before task 10, task 10 before task 12. Wait, not task 12: task 14.",
+            _want("3<10", "10<14"),
+        ),
+        (
+            "Task 15 must finish before task 6. Sorry, I had that backwards: task 6 goes first.",
+            _want("6<15"),
+        ),
+        (
+            "Task 1 before task 2, and task 4 before task 5. Hold on, the second one is the wrong "
+            "way round.",
+            _want("1<2", "5<4"),
+        ),
+        (
+            "Task 1 before task 2. Task 4 before task 5. Task 7 before task 9. "
+            "The second one is backwards.",
+            _want("1<2", "5<4", "7<9"),
+        ),
+        (
+            "Task 1 before task 2. Task 3 before task 4. Robot 5 out of depot 0. "
+            "Drop the two ordering rules.",
+            _want("r5!d0"),
+        ),
+        # someone else's words corrected
+        (
+            "Forwarding Lee's note:\n> Robot 2 must not visit depot 1.\n"
+            "Lee got the depot wrong, it's depot 3.",
+            _want("r2!d3"),
+        ),
+        (
+            "Note from Ana: 'Robot 4 must stay out of task 6.' Ana's wrong, she meant robot 8.",
+            _want("r8!t6"),
+        ),
+        (
+            "robot 4 is not allowed in depot 2. Correction from Sam below:\n> not depot 2, depot 0"
+            "\nThanks.",
+            _want("r4!d0"),
+        ),
+        (
+            "Per Kim: task 2 before task 3 and robot 8 out of depot 1.\n"
+            "Kim here, small fix: robot 8 should be robot 6.",
+            _want("2<3", "r6!d1"),
+        ),
+        # the ids cleared and the ones meant in one breath
+        (
+            "Robot 6 can't go to depot 1. Actually, robot 6 is fine, it's robot 9 that can't.",
+            _want("r9!d1"),
+        ),
+        (
+            "Robots 1, 2 and 3 must not go to task 7. Robot 3 is fine though, leave it out.",
+            _want("r1!t7", "r2!t7"),
+        ),
+        (
+            "Robots 3, 5 and 7 are banned from depot 1 - correction, not 5, I meant 9.",
+            _want("r3!d1", "r9!d1", "r7!d1"),
+        ),
+        (
+            "Ban robot 2 from task 10. Wait, I got the numbers mixed up: ban robot 10 from task 2.",
+            _want("r10!t2"),
+        ),
+        # a ban taken back by leaving the place open
+        (
+            "Robot 3 must stay out of depots 0 and 2. "
+            "On second thought, leave depot 2 open for it.",
+            _want("r3!d0"),
+        ),
+        # several corrections in one line of an update
+        (
+            "Rules:\n1. Robot 0 never enters depot 2.\n2. Task 1 before task 4.\n"
+            "3. Robot 5 avoids task 6.\nUpdate: drop rule 3, and in rule 1 it should be robot 1.",
+            _want("r1!d2", "1<4"),
+        ),
+        (
+            "Robot 0 must stay out of depot 0. Robot 1 must stay out of depot 1. "
+            "Task 3 before task "
+            "4. Forget what I said about the robots.",
+            _want("3<4"),
+        ),
+    ],
+)
+def test_a_later_sentence_corrects_the_rules_before_it(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # "just"/"only" with a rule of its own, or with nothing before to narrow, adds or edits
+        "Robot 2 must not enter depot 1. Robot 5 must not enter depot 3. Just robot 5 must also "
+        "avoid task 4.",
+        "Robot 5 must not enter depot 3. Actually, just robot 5.",
+    ],
+)
+def test_just_robot_n_withdraws_no_rule_that_names_it(text: str) -> None:
+    assert "r5!d3" in _read(text)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    word=st.sampled_from(["Disregrad", "Disreagrd", "Scrach", "Forgte", "Ignroe"]),
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+)
+def test_a_misspelt_withdrawal_is_cut_off_the_rule_after_it(
+    word: str, robot: int, depot: int
+) -> None:
+    rule = f"robot {robot} must stay out of depot {depot}."
+    text = f"Robot 1 must stay out of depot 2. {word} that, {rule}"
+    texts = [s.text for s in split_statements(text)]
+    assert texts[-1] == rule
+    assert _read(text) == f"r{robot}!d{depot}"
+
+
+@given(
+    n=st.integers(1, 9),
+    word=st.sampled_from(["Correction to", "Fix for", "Correction on", "Small fix to"]),
+)
+def test_a_bare_number_before_a_colon_names_the_rule(n: int, word: str) -> None:
+    d = parse_directive(f"{word} {n}: robot 7")
+    assert d is not None and d.kind == "replace" and d.target == n
+
+
+def test_a_number_in_a_correction_without_a_colon_is_no_rule_number() -> None:
+    d = parse_directive("correction to depot 3")
+    assert d is None or d.target is None
