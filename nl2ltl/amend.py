@@ -197,7 +197,7 @@ def apply_directive(
         slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {body}")
     if aimed is None:  # "Robot 7 ... Robot 8 ... Actually, just robot 8": robot 8's rules alone
-        kept = _just_these_robots(d, s, slots, skipped)
+        kept = _just_these(d, s, slots, skipped)
         if kept is not None:
             return kept
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
@@ -222,6 +222,8 @@ def apply_directive(
                     new = widen_ids(new, d.more) or new
                 if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
                     new = _with_relation(new, d)
+            elif d.kind == "widen" and any(m.kind == BARE_KIND for m in d.new):
+                new = _widen_bare(base, d)  # "also 4 and 5"
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
             else:  # "sorry, except robot 3" in place of the exception, where it has one
@@ -245,36 +247,67 @@ def apply_directive(
     return None
 
 
-def _just_these_robots(
+def _just_these(
     d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
 ) -> Correction | None:
-    """ "Actually, just robot 8" where the latest statement about robots is already robot 8's:
-    the statements right before it about other robots only are withdrawn, so the rules stand for
-    robot 8 alone; None for any other correction."""
-    robots = {i for m in d.new for i in m.ids}
+    """ "Actually, just robot 8" (or "only depot 2") after statements of the same kind of ids
+    right before it: the statements of that run that name none of the new ids are withdrawn,
+    those that name others besides lose them, and a new id no statement names joins the latest
+    one where every statement of the run states the same rule ("Robot 1 avoids depot 0. Robot
+    2 avoids depot 0. Actually, only robots 2 and 3"); None where the run has no statement to
+    withdraw (the correction then edits the latest statement) or for any other correction."""
     if d.kind != "replace" or not d.whole or d.old or d.about or d.more or d.relation:
         return None
-    if not robots or any(m.kind != "robot" for m in d.new) or not ONLY.search(d.body):
+    kinds = {m.kind for m in d.new}
+    if len(kinds) != 1 or BARE_KIND in kinds or not ONLY.search(d.body):
         return None
-    about = [k for k, t in enumerate(slots) if _robots_of(t.text)]
-    if not about or _robots_of(slots[about[-1]].text) != robots:
+    (kind,) = kinds
+    wanted = {i for m in d.new for i in m.ids}
+    run: list[int] = []  # the statements naming ids of the kind, right before the correction
+    for k in range(len(slots) - 1, -1, -1):
+        if not _ids_of_kind(slots[k].text, kind):
+            if run:
+                break
+            continue
+        run.insert(0, k)
+    named = [_ids_of_kind(slots[k].text, kind) for k in run]
+    gone = [k for k, ids in zip(run, named, strict=True) if not ids & wanted]
+    kept = [k for k, ids in zip(run, named, strict=True) if ids & wanted]
+    if not gone or not kept:
         return None
-    gone: list[Slot] = []
-    for k in range(about[-1] - 1, -1, -1):
-        theirs = _robots_of(slots[k].text)
-        if not theirs or theirs & robots:
-            break
-        gone.insert(0, slots[k])
-    if not gone:
-        return None
-    for t in gone:
+    missing = wanted - {i for k in kept for i in _ids_of_kind(slots[k].text, kind)}
+    shapes = {_without_ids(slots[k].text) for k in run}
+    if missing and len(shapes) != 1:
+        return None  # "only robots 2 and 3" of rules that differ: no telling which robot 3 gets
+    for k in kept:
+        old = slots[k]
+        text = digits_for_number_words(old.text)
+        extra = _ids_of_kind(text, kind) - wanted
+        if extra:
+            text = narrow_ids(text, (Mention(kind, tuple(sorted(extra)), 0, 0),)) or text
+        if missing and k == kept[-1]:
+            text = widen_ids(text, (Mention(kind, tuple(sorted(missing)), 0, 0),)) or text
+        if text != digits_for_number_words(old.text):
+            slots[k] = replace(old, text=text, changed_by=(*old.changed_by, s))
+    withdrawn = [slots[k] for k in gone]
+    for t in withdrawn:
         slots.remove(t)
         skipped.append(Skipped(t.statement, Reason.CANCELLED))
-    return Correction(s, "cancel", tuple(t.statement for t in gone), "withdrawn (other robots)")
+    return Correction(s, "cancel", tuple(t.statement for t in withdrawn), "withdrawn (others)")
 
 
-def _robots_of(text: str) -> set[int]:
-    return {i for robot, i in _ids_of(text) if robot}
+def _ids_of_kind(text: str, kind: str) -> set[int]:
+    """The ids of one kind of mention (robot, depot, task, node) that ``text`` names."""
+    return {i for m in mentions(digits_for_number_words(text)) if m.kind == kind for i in m.ids}
+
+
+def _without_ids(text: str) -> str:
+    """``text`` less its robots' mentions, lower-cased: the rule it states for them."""
+    plain = digits_for_number_words(text).lower()
+    for m in reversed(mentions(plain)):
+        if m.kind == "robot":
+            plain = plain[: m.start] + plain[m.end :]
+    return re.sub(r"\W+", " ", re.sub(r"\b(?:too|also|as well|either)\b", " ", plain)).strip()
 
 
 def reorder_clauses(
@@ -308,19 +341,22 @@ def _keep_only(
     d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
 ) -> Correction | None:
     """ "Just the first one": of the latest statement that joins rules, that rule alone; else of
-    the rule statements, the first (or last) alone."""
+    the rule statements, the first (second, third or last) alone."""
     rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
     if not rules:
         return None
     last = rules[-1]
     spans = rule_spans(last.text)
-    if len(spans) > 1:
-        a, b = spans[0] if d.part == "only first" else spans[-1]
+    at = {"only first": 0, "only second": 1, "only third": 2}.get(d.part, -1)
+    if len(spans) > 1 and at < len(spans):
+        a, b = spans[at]
         kept = last.text[a:b].strip(" ,.")
         kept = kept[0].upper() + kept[1:] + "."
         slots[slots.index(last)] = replace(last, text=kept, changed_by=(*last.changed_by, s))
         return Correction(s, "narrow", (last.statement,), f"now reads: {kept}")
-    keep = rules[0] if d.part == "only first" else rules[-1]
+    if at >= len(rules):
+        return None
+    keep = rules[at]  # "just the second one": the second rule stated
     gone = [t for t in rules if t is not keep]
     if not gone:
         return None
@@ -407,6 +443,17 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     new = mentions(words)
     old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
     return replace_ids(text, new, words, old)
+
+
+def _widen_bare(text: str, d: Directive) -> str | None:
+    """``text`` with the bare numbers of ``d`` ("also 4 and 5") added to its last list of ids
+    (a mention of several), else to its last mention of robots; None where it has neither."""
+    found = mentions(text)
+    spots = [m for m in found if len(m.ids) > 1] or [m for m in found if m.kind == "robot"]
+    if not spots:
+        return None
+    ids = tuple(i for m in d.new for i in m.ids)
+    return widen_ids(text, (Mention(spots[-1].kind, ids, 0, 0),))
 
 
 def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:

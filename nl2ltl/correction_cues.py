@@ -59,6 +59,7 @@ __all__ = [
     "PLACE_WORD",
     "RELATION",
     "REVERSE",
+    "RULES_WRONG",
     "RULE_ABOUT",
     "RULE_REF",
     "RULE_VERB",
@@ -104,9 +105,11 @@ STRONG = re.compile(
     r"|swapped"
     r"|confused)|change of plans?"
     r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
+    r"|(?:i )?should(?:'?ve| have) (?:said|written|typed)|i meant to (?:say|write|type)"
     r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
     r"|let me rephrase(?: that)?|to rephrase|rephrasing"
     r"|let'?s (?:say|make (?:that|it))|let us say"
+    r"|wrong (?:robot|depot|task|one|number|id|place)(?=\s*[:,;-])"
     r"|(?:narrow|limit|restrict|widen|expand|broaden|shrink|cut)"
     r"(?: (?:that|it|this|them|the (?:rule"
     r"|ban|list|set|range|group)))?(?: (?:down|back|out|up))? to)\b[\s,:!.-]*"
@@ -114,7 +117,9 @@ STRONG = re.compile(
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 WEAK = re.compile(
-    r"(?:actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
+    r"(?:(?:sorry|apologies) (?:for|about) (?:the|that|my) (?:confusion|mix-?up|mess|typo|error"
+    r"|mistake)|auto-?correct(?:ed)? strikes again"
+    r"|actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
     r"|i misspoke|i mistyped|i misspelled|auto-?correct(?:ed)?"
     r"|wrong (?:robot"
     r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
@@ -128,13 +133,15 @@ CANCEL_STRONG = re.compile(
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
+    r"|ignore(?=[\s.!]*$)"
     r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
     r" (?:anywhere|wherever|everywhere|freely))\b(?!\s+about\s+\w+ing\b)"
 )
 
 CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
-    r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
+    r"|no need for|lift)\s+(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"
+    r"|(?:that|this|it|those|these|the|my|what|everything|all|both|last"
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
 
@@ -172,6 +179,7 @@ WIDEN_WORDS = re.compile(
 
 REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
+    r"|(?:the )?other way(?=\s*[:;,-])"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
@@ -288,7 +296,7 @@ NARROW_TAIL = re.compile(
     r"|sequence|order(?:ing)?|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|after all|forgot to (?:say|mention)"
-    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear|again"
     r"|leave (?:it|him|her|them) out"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
@@ -339,7 +347,7 @@ ORDINAL = re.compile(
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
     r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
-    r"|i guess|i believe"
+    r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
     r"|after all(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"
@@ -418,7 +426,7 @@ BARE_NOT_MEANT = re.compile(
 
 BARE = re.compile(
     r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
-    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
+    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please|only))?[\s.!)]*$"
 )
 
 #: "never mind, depot 2": not a withdrawal but the ids meant.
@@ -437,6 +445,14 @@ TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologie
 TRAILING_WEAK = re.compile(
     r"[\s,;-]*(?:actually|i mean|i meant|rather|(?:is|was) (?:the (?:right |correct )?one"
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
+)
+
+#: "rules 1 and 3 are wrong, drop them": the rules named by number withdrawn.
+RULES_WRONG = re.compile(
+    r"^(?:the\s+)?(?:rules?|items?|points?|lines?|#)\s*#?\d{1,2}(?:\s*(?:,|and|&)\s*#?\d{1,2})*\s+"
+    r"(?:is|are|was|were)\s+(?:wrong|incorrect|a mistake|mistakes|not right|void|obsolete"
+    r"|outdated|cancell?ed|withdrawn)(?:\s*[,;:-]?\s*(?:(?:so|please|just)\s+)?(?:drop|delete"
+    r"|remove|ignore|scrap|scratch|forget|cancel|skip)\s+(?:it|them|those|both))?[\s.!]*$"
 )
 
 #: "robot 6 is fine, it's robot 7 that can't": the ids cleared, then the ones the rule is for.
@@ -471,7 +487,7 @@ WAS_WRONG = re.compile(
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding)\s+"
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out)\s+"
     r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
 )
 

@@ -125,6 +125,9 @@ def _parse_directive(text: str) -> Directive | None:
     """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
+    starred = re.search(r"(?<=\w)\*+[\s.!]*$", low)  # "depot 2*"
+    if starred and not star and mentions(low) and only_ids(low[: starred.start()]):
+        return Directive("replace", body=low, new=mentions(low))
     if star and mentions(low) and only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
     if star and not mentions(low):
@@ -150,6 +153,10 @@ def _parse_directive(text: str) -> Directive | None:
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
     if re.search(r"\balso\W*$", lead_words) and found and one_kind and only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
+    bare = cues.BARE_IDS.match(low) or cues.BARE.match(low)
+    if re.search(r"\balso\W*$", lead_words) and not found and bare:
+        ids = tuple(int(n) for n in re.findall(r"\d+", low))  # "also 4 and 5": of the list's kind
+        return Directive("widen", body=low, new=(Mention(BARE_KIND, ids, 0, 0),))
     rest = low
     while (weak := cues.WEAK.match(rest) or NO.match(rest)) and weak.end():
         rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
@@ -174,7 +181,8 @@ def _parse_directive(text: str) -> Directive | None:
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
-        family = "sequential" if cues.ORDERING.search(low) else ""
+        plural = re.search(r"\btasks\b(?!\s*#?\d)", low)  # "i had the tasks backwards"
+        family = "sequential" if cues.ORDERING.search(low) or plural else ""
         first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
         every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
         return Directive("reverse", body=low, family=family, first=first, every=every)
@@ -190,6 +198,8 @@ def _parse_directive(text: str) -> Directive | None:
     keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
+    if cues.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
+        return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return parse_cancel(low)
@@ -238,6 +248,8 @@ def _parse_directive(text: str) -> Directive | None:
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         if plain is None and not mentions(low):
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
+        if plain is None and not mentions(low) and cues.ONLY.match(low):
+            plain = _bare(low)  # "only 8 and 10": the whole list they replace
         if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
             plain = Directive("replace", body=low, new=mentions(low), whole=whole)
@@ -321,7 +333,8 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=body, new=news, old=olds)
         return None
     if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
-        return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
+        every = cues.EVERYWHERE.search(body) is not None  # "i meant robot 3 for both"
+        return Directive("replace", body=body, new=found, whole=True, every=every)
     just = re.match(r"(?:only|just)\s+", body)  # "sorry, only before task 3": the whole list
     said = body[just.end() :] if just else body
     relation = cues.RELATION.match(said)
@@ -366,7 +379,8 @@ def _bare(body: str) -> Directive | None:
         return None
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
     stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
-    return Directive("replace", body=body, new=fresh, old=stale)
+    whole = not stale and cues.ONLY.search(body) is not None  # "4 only": the whole list
+    return Directive("replace", body=body, new=fresh, old=stale, whole=whole)
 
 
 #: The words around the tasks of a reversal that names them ("the task 3 / task 4 ordering is

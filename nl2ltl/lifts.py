@@ -23,12 +23,14 @@ __all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs"]
 _LIFT = re.compile(
     WORD_CLASSES["lift"].pattern
     + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+    + r"|\bnow(?=[\s.!]*$)"
 )
 
 
 #: A correction word before a permission: the permission takes back a ban stated before it.
 _AMENDING = re.compile(
     r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"|ok|okay"
     r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
     r"|having thought about it|thinking about it)\b[\s,:!-]*"
 )

@@ -65,6 +65,10 @@ def parse_reorder(low: str) -> Directive | None:
         if len(ids) == 2 and ids[0][0] == ids[1][0] and not glue:
             return Directive("swap", body=low, new=_shifted(found, swap.start("ids")))
     put = _PUT.match(low)
+    bare = re.fullmatch(r"(?:(?:task|job)s?\s*)?#?(\d{1,3})\s*", put["ids"]) if put else None
+    if put and bare and not mentions(put["ids"]):  # "no, 11 has to come first": a task
+        found = (Mention("task", (int(bare[1]),), put.start("ids"), put.end("ids")),)
+        return Directive("reverse", body=low, new=found, put=put["end"], family="sequential")
     if put:
         found = mentions(put["ids"])
         if (

@@ -82,6 +82,8 @@ _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|err?|erm"
+    r"|um+|uh+"
     r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
@@ -155,6 +157,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
             continue
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
+            continue
+        if _MEANT_AFTER.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
             continue
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _MEANT_BARE.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
@@ -250,6 +255,7 @@ _NOT_IDS_LEAD = re.compile(
     r"#?\d+[\s,]*$"
 )
 #: "I meant 6" after "not 5": the new id of that correction.
+_MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
 _MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
 
 

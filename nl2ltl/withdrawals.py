@@ -24,7 +24,9 @@ __all__ = ["KEEP_ONLY", "NO", "UNDO_LEAD", "parse_cancel", "parse_undo"]
 
 #: "just the first one", "only the last rule": the rule kept, the others withdrawn.
 KEEP_ONLY = re.compile(
-    r"^(?:just|only|keep only|keep just)\s+the\s+(first|last)(?:\s+(?:one|rule|part|bit|ban"
+    r"^(?:just|only|keep only|keep just|only keep|just keep)\s+the\s+(first|second|third|last)"
+    r"(?:\s+(?:one|rule|part"
+    r"|bit|ban"
     r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
 )
 

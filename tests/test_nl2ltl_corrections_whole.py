@@ -169,6 +169,122 @@ def test_a_later_sentence_corrects_the_rules_before_it(text: str, want: str) -> 
 
 
 @pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "only" the ids of some of the statements before it, of robots or of places
+        (
+            "Robot 1 avoids depot 0. Robot 2 avoids depot 0. Robot 3 avoids depot 0. "
+            "Actually, only robots 1 and 3.",
+            _want("r1!d0", "r3!d0"),
+        ),
+        (
+            "Robot 1 avoids depot 0. Robot 2 avoids depot 0. Actually, only robot 2 and robot 3.",
+            _want("r2!d0", "r3!d0"),
+        ),
+        (
+            "Robot 3 must avoid depot 1; robot 3 must also avoid depot 2. Hmm, just depot 2.",
+            _want("r3!d2"),
+        ),
+        ("Robot 6 is banned from tasks 8 to 10. Only 8 and 10.", _want("r6!t8", "r6!t10")),
+        ("robots 4,5 no depot 1. actually 4 only", _want("r4!d1")),
+        # bare numbers for the list just stated, taken out or added
+        ("Keep robots 1, 2 and 3 out of depot 0. Remove 2.", _want("r1!d0", "r3!d0")),
+        (
+            "Keep robots 1, 2 and 3 out of depot 0. Also 4 and 5.",
+            _want("r1!d0", "r2!d0", "r3!d0", "r4!d0", "r5!d0"),
+        ),
+        (
+            "Robot 9 can't enter depot 1. Robot 10 neither. Actually remove robot 10 again.",
+            _want("r9!d1"),
+        ),
+        # the new ids with words around them that say nothing more
+        ("Robot 2 should never go to task 11. I mean task 12, obviously.", _want("r2!t12")),
+        ("Robot 2 should never go to task 11 (err, 12).", _want("r2!t12")),
+        ("Robot 2 should never go to task 11. Robot 3, I meant.", _want("r3!t11")),
+        ("Robot 1 must not visit task 20. Should've said task 21.", _want("r1!t21")),
+        ("Robot 11 can never visit depot 3. depot 2*", _want("r11!d2")),
+        ("Robot 11 can never visit depot 3. Sorry for the confusion, depot 2.", _want("r11!d2")),
+        ("Robot 11 can never visit depot 3. Autocorrect strikes again: depot 2.", _want("r11!d2")),
+        (
+            "Robot 2 must avoid task 3. Robot 2 must avoid task 4. I meant robot 3 for both.",
+            _want("r3!t3", "r3!t4"),
+        ),
+        ("Task 2 must precede task 3. Ugh, wrong task: task 4 must precede task 3.", _want("4<3")),
+        # orders corrected with a bare number or "the tasks"
+        ("Task 10 goes before task 11. No, 11 has to come first.", _want("11<10")),
+        ("Task 10 goes before task 11. Other way: 11 first.", _want("11<10")),
+        (
+            "Task 5 must come before task 6. And robot 4 out of depot 3. Wait, I had the tasks "
+            "backwards.",
+            _want("6<5", "r4!d3"),
+        ),
+        # withdrawals
+        (
+            "robot 4 cant enter depot 0, robot 5 cant enter depot 1. ignore the bit about robot 5",
+            _want("r4!d0"),
+        ),
+        ("Robot 3 keep out of depot 2. Ignore.", ""),
+        (
+            "Robot 0 is banned from depot 3. Robot 1 is banned from depot 2. "
+            "Lift the ban on robot 0.",
+            _want("r1!d2"),
+        ),
+        (
+            "Robot 0 is banned from depot 3. Robot 1 is banned from depot 2. Drop robot 0's ban.",
+            _want("r1!d2"),
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Robot 3 must avoid depot 3. "
+            "Rules 1 and 3 are wrong, drop them.",
+            _want("r2!d2"),
+        ),
+        (
+            "Robot 7 must not enter depot 3. Robot 7 must not enter depot 1 either. "
+            "Actually only the second.",
+            _want("r7!d1"),
+        ),
+        (
+            "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Robot 3 must avoid depot 3. "
+            "Only keep the last one.",
+            _want("r3!d3"),
+        ),
+        ("Robot 3 keep out of depot 2. Ok robot 3 can go to depot 2 now.", ""),
+    ],
+)
+def test_more_ways_of_correcting_the_rules_before(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Rule 2 is wrong, drop it.",
+        "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Rules 1 and 2 are wrong.",
+    ],
+)
+def test_rules_said_to_be_wrong_give_no_clause_of_their_own(text: str) -> None:
+    got = _read(text).split()
+    assert set(got) <= {"r1!d1", "r2!d2"} and "r2!d2" not in got
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=4, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=4, max_size=4),
+    word=st.sampled_from(["Actually, just", "Actually only", "Sorry, only", "hmm, just"]),
+)
+def test_just_the_last_robot_keeps_its_own_rules_alone(
+    robots: list[int], depots: list[int], word: str
+) -> None:
+    rules = " ".join(
+        f"Robot {r} must not enter depot {d}." for r, d in zip(robots, depots, strict=False)
+    )
+    text = f"{rules} {word} robot {robots[-1]}."
+    assert _read(text) == f"r{robots[-1]}!d{depots[len(robots) - 1]}"
+
+
+@pytest.mark.parametrize(
     "text",
     [
         # "just"/"only" with a rule of its own, or with nothing before to narrow, adds or edits
