@@ -94,12 +94,13 @@ def apply_directive(
         if not targets:
             return None
         narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets, slots)
+        narrowed = None if d.spare else narrowed  # the description names what stays
         if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
             k = slots.index(targets[0])
             old = slots[k]
             slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
             return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
-        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1:
+        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1 and not d.spare:
             for t in list(targets):  # "everything about robot 3": out of a list, else withdrawn
                 rest = narrow_ids(digits_for_number_words(t.text), d.new)
                 if rest:
@@ -570,6 +571,8 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:
             continue
         found.append(t)
+    if d.spare:  # "everything except the depot rule": the rules it does not name
+        return [t for t in slots if mentions(digits_for_number_words(t.text)) and t not in found]
     if d.every or not found:
         return found
     return [found[0] if d.first else found[-1]]

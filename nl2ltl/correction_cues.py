@@ -84,7 +84,8 @@ __all__ = [
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
-    r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
+    r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
+    r"|then"
     r"|i think|i guess|i believe"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
@@ -101,6 +102,7 @@ STRONG = re.compile(
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
     r"|(?:(?:small|quick|minor|tiny|one|another) )?fix(?: that)?|i got (?:that|it|this) wrong"
+    r"|i was thinking (?:of|about)|i had (?:the wrong \w+|\w+ \d+) in mind"
     r"|i (?:got|had|have) (?:the|those|these|my) (?:\w+ )?(?:wrong|mixed up|muddled|switched"
     r"|swapped"
     r"|confused)|change of plans?"
@@ -133,7 +135,8 @@ CANCEL_STRONG = re.compile(
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
-    r"|ignore(?=[\s.!]*$)"
+    r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
     r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
     r" (?:anywhere|wherever|everywhere|freely))\b(?!\s+about\s+\w+ing\b)"
 )
@@ -153,7 +156,7 @@ CANCEL_PASSIVE = re.compile(
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
     r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
-    r"|no longer appl(?:y|ies)"
+    r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 
@@ -210,6 +213,7 @@ ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|sentence|statement"
     r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
 
@@ -341,6 +345,7 @@ ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|sentence|statement"
     r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )
 

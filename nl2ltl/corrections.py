@@ -117,6 +117,13 @@ _NUMBERED = re.compile(
 )
 
 
+#: Words after a change that name the rule just stated: no ids, no more than "that".
+_IN_THE_ABOVE = re.compile(
+    r"\s+(?:in|from|of)\s+(?:the above|(?:the|my) (?:last|previous|earlier) (?:rule|one|message"
+    r"|sentence|line|note)|that(?: one)?|it)(?=[\s.!]*$)"
+)
+
+
 def _spaced(text: str) -> str:
     return re.sub(r"\s+", " ", text).strip()
 
@@ -205,6 +212,7 @@ def _parse_directive(text: str) -> Directive | None:
         return parse_cancel(low)
     everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
+    said = _IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
     change = change or cues.FINE_NOT.match(said)

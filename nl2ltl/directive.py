@@ -60,6 +60,8 @@ class Directive:
             4"): the order word the new ids take in the target.
         exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in
             place of the target's exception where it has one ("every robot except robot 4").
+        spare: a cancel of every rule but those its description names ("scratch everything
+            above except the depot rule").
     """
 
     kind: Kind
@@ -81,3 +83,4 @@ class Directive:
     put: str = ""
     about: tuple[Mention, ...] = ()
     relation: str = ""
+    spare: bool = False

@@ -51,6 +51,7 @@ from nl2ltl.amend import (
 )
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import Directive
+from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
@@ -185,8 +186,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
-        else:
-            slots.append(Slot(s, body, item=own))
+        else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
+            slots.append(Slot(s, without_inline_old(body), item=own))
 
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(

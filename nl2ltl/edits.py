@@ -26,6 +26,7 @@ __all__ = [
     "rewrite",
     "rule_spans",
     "widen_ids",
+    "without_inline_old",
     "write_mention",
 ]
 
@@ -206,6 +207,37 @@ _RULE_JOIN = re.compile(
     r"|should|needs|comes|goes|is|before|after|precedes|follows))",
     re.I,
 )
+
+
+#: "robot 9, not robot 8, must ...", "robot 9 (not robot 8) must ...": the old ids set off
+#: right after the new ones.
+_INLINE_OLD = re.compile(r"\s*[,(]\s*(?:not|rather than|instead of)\s+", re.IGNORECASE)
+_INLINE_END = re.compile(r"\s*[,)]")
+_RULE_VERB_NEXT = re.compile(
+    r"\s*(?:must|should|shall|has to|have to|needs? to|is to|are to|may not|can'?t|cannot"
+    r"|mustn'?t|shouldn'?t|never|is not|isn'?t|are not|aren'?t|will not|won'?t|stays?|keeps?"
+    r"|avoids?)\b",
+    re.IGNORECASE,
+)
+
+
+def without_inline_old(text: str) -> str:
+    """``text`` without the robots it corrects in passing ("Robot 9, not robot 8, must stay away
+    from task 2" reads as "Robot 9 must stay away from task 2"): the robots set off by commas or
+    brackets after "not" or "instead of", right after the robots that are the subject of its
+    rule and before the rule's verb. Elsewhere "X, not Y" states a rule ("bot 18 may do T26,
+    not T23") and stays."""
+    found = mentions(text)
+    if len(found) < 2 or found[0].kind != "robot" or found[1].kind != "robot":
+        return text
+    a, b = found[0], found[1]
+    lead = _INLINE_OLD.match(text, a.end)
+    end = _INLINE_END.match(text, b.end)
+    if lead is None or lead.end() != b.start or end is None:
+        return text
+    if ("(" in lead[0]) != (")" in end[0]) or not _RULE_VERB_NEXT.match(text, end.end()):
+        return text
+    return text[: a.end] + text[end.end() :]
 
 
 def rule_spans(text: str) -> list[tuple[int, int]]:

@@ -54,10 +54,11 @@ _PLACE_REF = re.compile(
 #: A robot as the subject of a rule ("It must stay out of depot 1", "They must both avoid ...")
 #: or its object ("keep it out of depot 2").
 _ROBOT_PRONOUN = re.compile(
-    r"^(?P<lead>(?:(?:so|and|then|now|from now on|going forward|also)\b[\s,]*)*)"
+    r"^(?P<lead>(?:(?:so|and|then|now|from now on|going forward|also|actually|oh|wait|ok|okay)\b"
+    r"[\s,]*)*)"
     r"(?P<p>it|they|this robot|that robot|the robot|this one|that one)\b(?=\s+(?:must|should|has to"
     r"|have to|needs? to|may not|can'?t|cannot|is not|isn'?t|are not|aren'?t|will not|won'?t"
-    r"|shall|never|mustn'?t|shouldn'?t|also|both|too)\b)"
+    r"|shall|never|mustn'?t|shouldn'?t|also|both|too|can|may|is allowed|is fine|is ok|is okay)\b)"
     r"|(?P<verb>\b(?:keep|send|let|route|take|move|get)\s+)(?P<o>it|them)\b(?=\s+(?:out|away|clear"
     r"|off|from|to|into|near)\b)",
     re.IGNORECASE,

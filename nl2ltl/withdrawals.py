@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
 from nl2ltl.correction_cues import only_ids
@@ -66,9 +67,17 @@ UNDO_LEAD = re.compile(
 )
 
 
+#: "except" after "everything": what follows names the rules that stay.
+_SPARE = re.compile(r"\s*\b(?:except(?: for)?|but not|other than|apart from|save for|bar)\s+")
+
+
 def parse_cancel(low: str) -> Directive:
     """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
     low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
+    spare = _SPARE.search(low)
+    if spare and cues.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
+        kept = parse_cancel("drop " + low[spare.end() :])  # "everything except the depot rule"
+        return replace(kept, body=low, every=True, first=False, spare=True)
     family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
     places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
     item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)

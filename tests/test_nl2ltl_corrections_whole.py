@@ -257,6 +257,67 @@ def test_more_ways_of_correcting_the_rules_before(text: str, want: str) -> None:
 
 
 @pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # withdrawals in words of their own
+        ("Task 7 must be finished before task 8. I've changed my mind about that one.", ""),
+        ("Task 7 must be finished before task 8. I changed my mind, task 8 can go whenever.", ""),
+        ("Robot 3 avoids depot 1. I retract the above.", ""),
+        (
+            "Task 3 must precede task 4. Actually, let's drop the requirement that task 3 precede "
+            "task 4.",
+            "",
+        ),
+        (
+            "Task 12 before task 13. Robot 1 avoids depot 0. The rule about task 12 no longer "
+            "stands.",
+            _want("r1!d0"),
+        ),
+        (
+            "Robot 10 is barred from depot 3. Robot 11 is barred from depot 2. Disregard the "
+            "first sentence.",
+            _want("r11!d2"),
+        ),
+        # "everything except ...": the rules named stay, the others go
+        (
+            "Robot 1 avoids depot 1. Task 4 before task 5. Scratch everything above except the "
+            "depot rule.",
+            _want("r1!d1"),
+        ),
+        (
+            "Robot 1 avoids depot 1. Robot 3 avoids depot 2. Task 4 before task 5. Forget all of "
+            "it except robot 3.",
+            _want("r3!d2"),
+        ),
+        # ids corrected in passing, or in other words
+        ("Robot 9, not robot 8, must stay away from task 2.", _want("r9!t2")),
+        ("Robot 9 (not robot 8) must stay away from task 2.", _want("r9!t2")),
+        ("Robot 1 must avoid depot 1. Replace depot 1 with depot 2 in the above.", _want("r1!d2")),
+        ("Robot 6 mustn't enter depot 3. Hang on, I was thinking of robot 8.", _want("r8!d3")),
+        ("Robot 0 mustn't visit task 4. Ehh, not task 4, task 14.", _want("r0!t14")),
+        # a ban lifted by a pronoun for the robot just named
+        ("Robot 4 can't enter depot 1 or depot 2. Actually it can enter depot 2.", _want("r4!d1")),
+    ],
+)
+def test_withdrawals_and_corrections_in_other_words(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@given(
+    new=st.integers(0, 11),
+    old=st.integers(0, 11),
+    task=st.integers(0, 29),
+    marks=st.sampled_from([(", not ", ","), (" (not ", ")"), (", instead of ", ",")]),
+)
+def test_ids_corrected_in_passing_leave_no_clause(
+    new: int, old: int, task: int, marks: tuple[str, str]
+) -> None:
+    text = f"Robot {new}{marks[0]}robot {old}{marks[1]} must stay away from task {task}."
+    assert _read(text) == f"r{new}!t{task}"
+
+
+@pytest.mark.parametrize(
     "text",
     [
         "Robot 1 must avoid depot 1. Robot 2 must avoid depot 2. Rule 2 is wrong, drop it.",
