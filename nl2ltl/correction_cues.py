@@ -96,7 +96,11 @@ INTERJECTION = re.compile(
 STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
-    r"|correction|edit(?=\s*:)|i mean|i meant"
+    r"|correction|edit(?=\s*[:-])|i mean|i meant|meant|what i meant (?:was|is)|to clarify"
+    r"|(?:please )?(?:amend|correct|revise) (?:that|it|this)(?: to)?|(?:please )?amend to"
+    r"|revised|revision|erratum|errata|amendment|(?:i think )?it was actually|i think it was"
+    r"|it was(?= (?:robots?|depots?|tasks?|nodes?|jobs?) ?#?\d+[\s.!]*$)"
+    r"|(?:the )?(?:robot|depot|task|place)(?: number| id)? (?:was|is) wrong"
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
@@ -136,6 +140,8 @@ CANCEL_STRONG = re.compile(
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
     r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
+    r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
     r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
     r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
     r" (?:anywhere|wherever|everywhere|freely))\b(?!\s+about\s+\w+ing\b)"
@@ -209,7 +215,9 @@ CHANGE = re.compile(
 )
 
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
-ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
+ORDER_ONLY = re.compile(
+    r"^(?:before|after|the other way|first|second)(?:\s+(?:it|that|them|those))?[\s.!]*$"
+)
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"

@@ -36,7 +36,7 @@ _SWAP = re.compile(
 #: "task 2 comes first", "task 9 should go last": a task moved to one end of its precedences.
 _PUT = re.compile(
     r"^(?P<ids>.+?)\s+(?:(?:comes?|goes?|is|happens?|(?:should|must|has to|needs to|ought to)"
-    r"\s+(?:come|go|be|happen))\s+)?(?P<end>first|last)(?:\s+(?:actually|though|instead))?[\s.!]*$"
+    r"\s+(?:(?:actually|really|instead)\s+)?(?:come|go|be|happen))\s+)?(?P<end>first|last)(?:\s+(?:actually|though|instead))?[\s.!]*$"
 )
 
 #: "swap the second pair", "the last pair is the wrong way round": one precedence turned round.

@@ -386,3 +386,56 @@ def test_a_bare_number_before_a_colon_names_the_rule(n: int, word: str) -> None:
 def test_a_number_in_a_correction_without_a_colon_is_no_rule_number() -> None:
     d = parse_directive("correction to depot 3")
     assert d is None or d.target is None
+
+
+@pytest.mark.parametrize(
+    "words",
+    [
+        "Let me rephrase: robot 2 can't use depot 3.",
+        "What I meant was robot 2 can't use depot 3.",
+        "To clarify, robot 2 can't use depot 3.",
+        "Revised: robot 2 can't use depot 3.",
+        "Amend that to depot 3.",
+        "Please amend to depot 3.",
+        "Correct that: depot 3.",
+        "Revision: depot 3.",
+        "Erratum: depot 3.",
+        "Edit - depot 3.",
+        "The depot number was wrong, it's depot 3.",
+        "Hmm, I think it was depot 3.",
+        "Meant depot 3.",
+    ],
+)
+def test_words_that_restate_or_correct_the_rule_before(words: str) -> None:
+    text = f"Robot 2 can't use depot 1. {words}"
+    assert _read(text) == "r2!d3"
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("words", "want"),
+    [
+        ("Cancel.", _want("r2!d1", "3<4")),
+        ("Belay that.", _want("r2!d1", "3<4")),
+        ("Rescind that.", _want("r2!d1", "3<4")),
+        ("No longer needed.", _want("r2!d1", "3<4")),
+        ("Not needed anymore.", _want("r2!d1", "3<4")),
+        ("Pretend I never said that.", _want("r2!d1", "3<4")),
+        ("Revoke the depot 1 ban.", _want("3<4", "r5!t6")),
+    ],
+)
+def test_words_that_withdraw_a_rule_before(words: str, want: str) -> None:
+    text = f"Robot 2 can't use depot 1. Task 3 before task 4. Robot 5 avoids task 6. {words}"
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Task 4 before task 6. Task 6 should actually come first.",
+        "Task 4 before task 6 - or rather, after it.",
+    ],
+)
+def test_an_order_turned_round_in_words(text: str) -> None:
+    assert _read(text) == "6<4"
