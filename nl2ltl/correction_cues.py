@@ -37,11 +37,13 @@ __all__ = [
     "FILLER",
     "FINE_NOT",
     "FIRST",
+    "FOR_READ",
     "INSTEAD",
     "INSTEAD_LEAD",
     "INTERJECTION",
     "ITEM",
     "ITEMS",
+    "IT_IS_THAT",
     "MEANT_FOR",
     "NARROW",
     "NARROW_TAIL",
@@ -70,6 +72,7 @@ __all__ = [
     "SHOULD_BE",
     "SORRY",
     "STRONG",
+    "THE_ONE",
     "TRAILING_APOLOGY",
     "TRAILING_WEAK",
     "UNDO",
@@ -89,7 +92,9 @@ INTERJECTION = re.compile(
     r"|i think|i guess|i believe"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
-    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
+    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
+    r"|(?:in|on|for|about|re|regarding) the (?:depot|task|ordering|order|sequence|precedence|safety"
+    r"|robot) (?:rule|ban|one|restriction)(?=\s*,))\b)*"
 )
 
 #: Words that correct what was just said, with ids after them ("no, depot 3").
@@ -101,6 +106,7 @@ STRONG = re.compile(
     r"|revised|revision|erratum|errata|amendment|(?:i think )?it was actually|i think it was"
     r"|it was(?= (?:robots?|depots?|tasks?|nodes?|jobs?) ?#?\d+[\s.!]*$)"
     r"|(?:the )?(?:robot|depot|task|place)(?: number| id)? (?:was|is) wrong"
+    r"|(?:the )?(?:wrong|other) way(?: (?:round|around))?(?=\s*[,:;-]\s*\S)"
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
@@ -141,6 +147,7 @@ CANCEL_STRONG = re.compile(
     r" (?:wrong|incorrect|a mistake|not right)"
     r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
+    r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
     r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
     r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
     r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
@@ -188,7 +195,9 @@ WIDEN_WORDS = re.compile(
 
 REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
-    r"|(?:the )?other way(?=\s*[:;,-])"
+    r"|(?:the )?(?:other|wrong) way(?=\s*[:;,-])"
+    r"|(?:flip|reverse|swap|switch|invert) the (?:ordering|order|sequence|precedence)"
+    r"(?: rule| one)?"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
@@ -246,7 +255,7 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|other than|apart from|aside from|without|minus|excluding"
-    r"|leave out|leave|drop|remove"
+    r"|leave out|leave|drop|remove|cross out|cross off"
     r"|take out|take|exclude|strike)\b"
 )
 
@@ -460,6 +469,20 @@ TRAILING_WEAK = re.compile(
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
 )
 
+#: "for depot 1 read depot 2", "for 6 read 8": the old ids, then the new.
+FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
+
+#: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
+IT_IS_THAT = re.compile(
+    r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)\s+(?:\w+\s*){1,8}[.!]*$"
+)
+
+#: "robot 4, not robot 3, is the one to keep out": the ids the rule is for.
+THE_ONE = re.compile(
+    r"(?P<ids>[^:;]+?)\s+(?:is|are|was|were)\s+the\s+(?:one|ones|robot|robots)\b(?:\s*\w+){0,8}"
+    r"[\s.!]*$"
+)
+
 #: "rules 1 and 3 are wrong, drop them": the rules named by number withdrawn.
 RULES_WRONG = re.compile(
     r"^(?:the\s+)?(?:rules?|items?|points?|lines?|#)\s*#?\d{1,2}(?:\s*(?:,|and|&)\s*#?\d{1,2})*\s+"
@@ -500,7 +523,8 @@ WAS_WRONG = re.compile(
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out)\s+"
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
+    r"|scratch|strike|cross out|cross off|delete)\s+"
     r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
 )
 

@@ -92,6 +92,8 @@ def parse_directive(text: str) -> Directive | None:
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
     text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
+    text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."
+    text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -122,6 +124,30 @@ _IN_THE_ABOVE = re.compile(
     r"\s+(?:in|from|of)\s+(?:the above|(?:the|my) (?:last|previous|earlier) (?:rule|one|message"
     r"|sentence|line|note)|that(?: one)?|it)(?=[\s.!]*$)"
 )
+
+
+#: "the robot 3 rule", "robot 3's ban": a rule named by its ids.
+_RULE_OF_IDS = re.compile(
+    r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
+    r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
+)
+
+
+def _ids_the_rule_is_for(text: str) -> str:
+    """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
+    that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
+    "robot 4, not robot 3"; unchanged where ids come before them."""
+    for cue in (cues.IT_IS_THAT, cues.THE_ONE):
+        m = cue.search(text)
+        if m is None or not mentions(m["ids"]):
+            continue
+        head = text[: m.start("ids")]
+        if mentions(head) or re.search(r"\d", head):
+            continue
+        ids = m["ids"]
+        if only_ids(re.sub(r",?\s*\bnot\b", " ", ids)):
+            return head + ids
+    return text
 
 
 def _spaced(text: str) -> str:
@@ -205,6 +231,9 @@ def _parse_directive(text: str) -> Directive | None:
     keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
+    numbered = "#" in low or cues.ITEM.search(low)  # "strike #2": the rule so numbered
+    if not mentions(low) and not numbered and cues.BARE_NARROW.match(low):  # "scratch 3"
+        return _bare_narrowing(low)
     if cues.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
@@ -215,7 +244,7 @@ def _parse_directive(text: str) -> Directive | None:
     said = _IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
-    change = change or cues.FINE_NOT.match(said)
+    change = change or cues.FINE_NOT.match(said) or cues.FOR_READ.match(said)
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         about = _about(change["old"], change["new"])
@@ -258,6 +287,9 @@ def _parse_directive(text: str) -> Directive | None:
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):
             plain = _bare(low)  # "only 8 and 10": the whole list they replace
+        instead_of = re.search(r"\b(?:instead of|in place of|rather than)\b", low)
+        if plain is None and not mentions(low) and instead_of:
+            plain = _bare(low)  # "8 instead of 6"
         if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
             plain = Directive("replace", body=low, new=mentions(low), whole=whole)

@@ -190,9 +190,10 @@ _BARE_CANCEL = re.compile(
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|scrap|forget|ignore|disregard"
-    r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
+    r"|cancel|strike|undo|delete|drop|never ?mind|nvm|start (?:over|again|afresh)|reset)"
     r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
-    r"|my last message|what i said))?"
+    r"|my last message|what i said|everything(?: (?:above|before|so far|i said))?|the above"
+    r"|all (?:of )?(?:that|this|the above)))?"
     r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
@@ -232,6 +233,7 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         rest = text[x + m.end() : y] if m else ""
         meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
         meant = meant or _ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
+        meant = meant or _WHOSE.search(lower_text(rest))  # "scratch that: robot 4 is the one"
         if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
         else:
@@ -261,6 +263,13 @@ _MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
 _INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s+\D")
+
+
+#: Whose the rule just withdrawn is ("scratch that: robot 4, not robot 3, is the one to keep
+#: out", "forget that, it's robot 4 that must avoid it"): the withdrawal's own words.
+_WHOSE = re.compile(
+    r"\b(?:is|are|was|were) the (?:one|ones)\b|^(?:it'?s|it is)\s.+?\s(?:that|who)\b"
+)
 
 
 #: What the rule just withdrawn was for ("ignore that, it was meant for robot 9"): the

@@ -439,3 +439,57 @@ def test_words_that_withdraw_a_rule_before(words: str, want: str) -> None:
 )
 def test_an_order_turned_round_in_words(text: str) -> None:
     assert _read(text) == "6<4"
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a rule restated only to say whose it is
+        ("Robot 3 must avoid depot 1. No, it's robot 4 that must avoid it.", _want("r4!d1")),
+        (
+            "Robot 3 must avoid depot 1. Scratch that: robot 4, not robot 3, is the one to keep "
+            "out.",
+            _want("r4!d1"),
+        ),
+        # a rule named by its ids or its kind
+        (
+            "Robot 3 must avoid depot 1. Task 2 before task 5. "
+            "The robot 3 rule should say depot 2.",
+            _want("r3!d2", "2<5"),
+        ),
+        (
+            "Robot 3 must avoid depot 1. Task 2 before task 5. In the depot rule, make it depot 3.",
+            _want("r3!d3", "2<5"),
+        ),
+        (
+            "Robot 3 must avoid depot 1. Task 2 before task 5. For the ordering rule, swap the "
+            "tasks.",
+            _want("r3!d1", "5<2"),
+        ),
+        (
+            "Robot 3 must avoid depot 1. Task 2 before task 5. Flip the ordering rule.",
+            _want("r3!d1", "5<2"),
+        ),
+        # starting over
+        ("Ignore everything above; new rules: robot 1 avoids depot 2.", _want("r1!d2")),
+        ("Robot 7 avoids depot 0. Let's start again. Robot 8 avoids depot 1.", _want("r8!d1")),
+        ("Robot 7 avoids depot 0. Reset. Robot 8 avoids depot 1.", _want("r8!d1")),
+        ("Robot 7 avoids depot 0. Start over: robot 8 avoids depot 1.", _want("r8!d1")),
+        # bare numbers of the list just stated
+        ("Robot 0 shouldn't enter depot 2 or 3. Scratch 3.", _want("r0!d2")),
+        ("Robot 0 shouldn't enter depot 2 or 3. Cross out depot 3.", _want("r0!d2")),
+        ("Robots 5, 6, 7 avoid depot 1. 8 instead of 6.", _want("r5!d1", "r8!d1", "r7!d1")),
+        ("Robots 5, 6, 7 avoid depot 1. For 6 read 8.", _want("r5!d1", "r8!d1", "r7!d1")),
+        ("Task 10 goes before task 11. Task 11 before task 12. Strike #2.", _want("10<11")),
+        ("Task 8 must wait for task 3. Wrong way, task 3 waits for task 8.", _want("8<3")),
+    ],
+)
+def test_corrections_that_name_their_rule_or_start_over(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@given(depot=st.integers(0, 3), a=st.integers(0, 29), b=st.integers(0, 29))
+def test_a_depot_never_replaces_a_task_of_a_precedence(depot: int, a: int, b: int) -> None:
+    text = f"Task {a} before task {b}. Make it depot {depot}."
+    assert "!" not in _read(text)
