@@ -522,6 +522,8 @@ def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str
     text = targets[0].text
     spans = rule_spans(text)
     at = {"first": 0, "last": len(spans) - 1}.get(d.part)
+    if d.part == "middle" and len(spans) % 2:
+        at = len(spans) // 2  # "delete the middle one" of three
     if at is None and d.item is not None and d.item > _rule_count(slots):
         at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
     if at is None and (d.place_kinds or d.family) and len(spans) > 1:
@@ -567,6 +569,9 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if len(rules) < d.item and rules and len(rule_spans(rules[-1].text)) >= d.item:
             return rules[-1:]  # "delete the second one": the second rule of the last sentence
         return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
+    if d.part == "middle":  # "delete the middle one": of an odd number of rule statements
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        return rules[len(rules) // 2 : len(rules) // 2 + 1] if len(rules) % 2 else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     found = []
     for t in slots:

@@ -86,7 +86,7 @@ __all__ = [
 ]
 
 INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
     r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|then"
     r"|i think|i guess|i believe"
@@ -107,6 +107,7 @@ STRONG = re.compile(
     r"|it was(?= (?:robots?|depots?|tasks?|nodes?|jobs?) ?#?\d+[\s.!]*$)"
     r"|(?:the )?(?:robot|depot|task|place)(?: number| id)? (?:was|is) wrong"
     r"|(?:the )?(?:wrong|other) way(?: (?:round|around))?(?=\s*[,:;-]\s*\S)"
+    r"|make (?:that|it|this) (?:about|for|apply to)"
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
@@ -215,7 +216,10 @@ ALL = re.compile(
 )
 
 #: "the last rule", "the first one" of a statement that joins several rules: only that one.
-PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
+PART = re.compile(
+    r"\bthe (first|last|middle)(?: (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b"
+    r"|(?=[\s.!]*$))"
+)
 
 #: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
 CHANGE = re.compile(
@@ -308,6 +312,7 @@ RULE_VERB = re.compile(
 WHICH_RULE = re.compile(
     r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
     r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
+    r"|\b(?:that|it)'s\s+(?:for|about|on)\b"
 )
 
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1

@@ -87,9 +87,38 @@ def _lower(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
+_ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
+_ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
+_ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
+
+#: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
+_ABOUT_IDS = re.compile(
+    r"^\W*(?:regarding|re|about|as for|as to|concerning)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
+    r"(?:\s+(?:rule|ban|one|restriction))?\s*(?::|,|;|\s[-\u2013\u2014]+)\s*(?P<rest>.+)$"
+)
+
+
+def _about_ids(text: str) -> Directive | None:
+    """ "Regarding robot 3: it's depot 1, not depot 2", "About the depot 2 ban - that's for
+    robot 6": the correction after the ids, aimed at the rule that names them; None for any
+    other text."""
+    m = _ABOUT_IDS.match(text)
+    if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
+        return None
+    d = parse_directive(m["rest"])
+    if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.target:
+        return None
+    return replace(d, about=mentions(m["ids"]))
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    about = _about_ids(_lower(text))
+    if about is not None:
+        return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
+    text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
+    text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."
@@ -494,9 +523,13 @@ def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | Non
     return Directive("replace", body=body, new=new, more=more)
 
 
+_SAY = re.compile(r"^(?:use|take|go with|pick|say|read|put|write)\s+")
+
+
 def _instead(body: str) -> Directive | None:
     """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
     replace; None for anything else."""
+    body = _SAY.sub("", body)  # "put robot 5 in place of robot 4"
     lead = re.match(
         r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
     )
@@ -509,7 +542,7 @@ def _instead(body: str) -> Directive | None:
         news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
         if news and olds:
             return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
-    said = re.sub(r"^(?:use|take|go with|pick|say|read)\s+", "", body)  # "use depot 2 instead"
+    said = body  # "use depot 2 instead"
     if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None

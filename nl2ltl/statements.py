@@ -167,6 +167,7 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
+        own = own and not _ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))

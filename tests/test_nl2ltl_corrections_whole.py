@@ -493,3 +493,60 @@ def test_corrections_that_name_their_rule_or_start_over(text: str, want: str) ->
 def test_a_depot_never_replaces_a_task_of_a_precedence(depot: int, a: int, b: int) -> None:
     text = f"Task {a} before task {b}. Make it depot {depot}."
     assert "!" not in _read(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a correction aimed at a rule by its number, its place or its ids
+        (
+            "Robot 1 avoids depot 1. Robot 2 avoids depot 2. Make rule 1 about depot 0.",
+            _want("r1!d0", "r2!d2"),
+        ),
+        (
+            "Robot 1 avoids depot 1. Robot 2 avoids depot 2. Robot 4 avoids depot 3. "
+            "Put robot 5 in place of robot 4 in rule 3.",
+            _want("r1!d1", "r2!d2", "r5!d3"),
+        ),
+        (
+            "Robot 3 avoids depot 2. Robot 5 avoids depot 1. Regarding robot 3: it's depot 1, "
+            "not depot 2.",
+            _want("r3!d1", "r5!d1"),
+        ),
+        (
+            "Robot 5 avoids depot 2. Task 1 before task 2. About the depot 2 ban - that's for "
+            "robot 6 not robot 5.",
+            _want("r6!d2", "1<2"),
+        ),
+        (
+            "robot 5 - depot 2 off limits. robot 6 - depot 3 off limits. typo in the 2nd one, "
+            "its robot 8",
+            _want("r5!d2", "r8!d3"),
+        ),
+        (
+            "robot 5: depot 2 off limits\nrobot 6: depot 3 off limits\n^ robot 8 not 6",
+            _want("r5!d2", "r8!d3"),
+        ),
+        # one rule of a sentence that joins several
+        (
+            "Robot 5 avoids depot 2, robot 6 avoids depot 3, robot 7 avoids depot 1. Delete the "
+            "middle one.",
+            _want("r5!d2", "r7!d1"),
+        ),
+        ("Robot 5 avoids depot 2, robot 6 avoids depot 3. Scratch the first.", _want("r6!d3")),
+        (
+            "Robot 5 avoids depot 2. Robot 6 avoids depot 3. Robot 7 avoids depot 1. Delete the "
+            "middle one.",
+            _want("r5!d2", "r7!d1"),
+        ),
+    ],
+)
+def test_corrections_aimed_at_one_rule(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@given(robot=st.integers(0, 11), depot=st.integers(0, 3))
+def test_a_bare_subject_before_a_dash_stays_with_its_rule(robot: int, depot: int) -> None:
+    texts = [s.text for s in split_statements(f"robot {robot} - depot {depot} off limits.")]
+    assert len(texts) == 1
