@@ -220,7 +220,8 @@ def apply_directive(
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = _narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+                olds = d.old or _beside_about(base, d)  # "it's task 41 for robot 15"
+                new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
                 if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
@@ -297,6 +298,31 @@ def _just_these(
         slots.remove(t)
         skipped.append(Skipped(t.statement, Reason.CANCELLED))
     return Correction(s, "cancel", tuple(t.statement for t in withdrawn), "withdrawn (others)")
+
+
+def _beside_about(text: str, d: Directive) -> tuple[Mention, ...]:
+    """For a replace aimed by other ids ("it's task 41 for robot 15"), the mention of the new
+    ids' kind in the rule of ``text`` that names those ids: the first after them, before the
+    next robots (a place for a robot's rule), else the last before them; () where there is none
+    or the rule is not told apart."""
+    if not d.about or not d.new:
+        return ()
+    found = mentions(text)
+    robots = d.new[0].kind == "robot"
+    aimed = {i for m in d.about for i in m.ids}
+    at = [k for k, m in enumerate(found) if aimed <= set(m.ids)]
+    if not at or (found[at[0]].kind == "robot") == robots:
+        return ()
+    k = at[0]
+    after = []
+    for m in found[k + 1 :]:
+        if m.kind == found[k].kind:
+            break
+        after.append(m)
+    fits = [m for m in after if (m.kind == "robot") == robots]
+    if not fits:
+        fits = [m for m in found[:k] if (m.kind == "robot") == robots][-1:]
+    return tuple(Mention(m.kind, m.ids, 0, 0) for m in fits[:1])
 
 
 def _depots_only(found: tuple[Mention, ...]) -> bool:
@@ -442,6 +468,23 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     the mention that holds the old one, else of its last mention, as ids of that mention's kind;
     None where it has no such mention."""
     found = mentions(text)
+    if d.relation == "through":  # "through 4": the last range of ids ends there
+        runs = [
+            m
+            for m in found
+            if len(m.ids) > 1 and list(m.ids) == list(range(m.ids[0], m.ids[-1] + 1))
+        ]
+        end = d.new[0].ids[0]
+        if not runs or end <= runs[-1].ids[0]:
+            return None
+        m = runs[-1]
+        ids = tuple(range(m.ids[0], end + 1))
+        return replace_ids(
+            text,
+            mentions(write_mention(m.kind, ids)),
+            write_mention(m.kind, ids),
+            (Mention(m.kind, m.ids, 0, 0),),
+        )
     gone = {i for m in d.old for i in m.ids}
     coming = {i for m in d.new for i in m.ids}
     sharing = [m for m in found if coming & set(m.ids)] if d.whole else []

@@ -37,6 +37,7 @@ __all__ = [
     "FILLER",
     "FINE_NOT",
     "FIRST",
+    "FOR_IDS",
     "FOR_READ",
     "INSTEAD",
     "INSTEAD_LEAD",
@@ -472,6 +473,14 @@ TRAILING_APOLOGY = re.compile(r"[\s,;-]*(?:sorry|my bad|my mistake|oops|apologie
 TRAILING_WEAK = re.compile(
     r"[\s,;-]*(?:actually|i mean|i meant|rather|(?:is|was) (?:the (?:right |correct )?one"
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
+)
+
+#: "it's task 41 for robot 15", "for robot 15 make it task 41": new ids, and the ids that name
+#: the rule they go in.
+FOR_IDS = re.compile(
+    r"^(?:and\s+|but\s+|also\s+)?(?:(?:it'?s|it is|make (?:it|that)|should be|that'?s)\s+"
+    r"(?P<new>.+?)\s+for\s+(?P<about>.+?)|for\s+(?P<about2>.+?)\s*,?\s+(?:it'?s|it is|make it"
+    r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
 )
 
 #: "for depot 1 read depot 2", "for 6 read 8": the old ids, then the new.

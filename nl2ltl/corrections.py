@@ -111,9 +111,25 @@ def _about_ids(text: str) -> Directive | None:
     return replace(d, about=mentions(m["ids"]))
 
 
+def _for_ids(text: str) -> Directive | None:
+    """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
+    ids are of another kind than those that name the rule; None for any other text."""
+    m = cues.FOR_IDS.match(text.strip())
+    if m is None:
+        return None
+    new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
+    news, abouts = mentions(new), mentions(about)
+    if not news or not abouts or not only_ids(new) or not only_ids(about):
+        return None
+    if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
+        return None
+    at = text.index(new)
+    return Directive("replace", body=text, new=_shifted(news, at), about=abouts)
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
-    about = _about_ids(_lower(text))
+    about = _about_ids(_lower(text)) or _for_ids(_lower(text))
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -205,7 +221,9 @@ def _parse_directive(text: str) -> Directive | None:
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
     weak_tail = cues.TRAILING_WEAK.search(low)
-    if weak_tail and mentions(low[: weak_tail.start()]) and only_ids(low[: weak_tail.start()]):
+    head = low[: weak_tail.start()].strip() if weak_tail else ""
+    said_bare = cues.BARE.match(head) or cues.BARE_IDS.match(head) or _RANGE_END.match(head)
+    if weak_tail and ((mentions(head) and only_ids(head)) or said_bare):  # "through 4 actually"
         low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
     if never and mentions(never["rest"]) and only_ids(never["rest"]):
@@ -429,9 +447,16 @@ def _bare_narrowing(body: str) -> Directive | None:
     return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 
+_RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
+
+
 def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
+    end = _RANGE_END.match(body)
+    if end:  # "through 4": the range before ends at 4
+        new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)
+        return Directive("replace", body=body, new=new, relation="through")
     bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
     many = cues.BARE_IDS.match(body)
     if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace

@@ -57,7 +57,8 @@ class Directive:
             should be on depot 2": robot 3); for a restate, the ids the target must share with
             it ("wait, task 4 before task 10"), else the rule is one of its own.
         relation: for a replace that opens with ``"before"`` or ``"after"`` ("sorry, before task
-            4"): the order word the new ids take in the target.
+            4"): the order word the new ids take in the target; ``"through"`` for a new end of
+            the target's range ("hmm, through 4 actually").
         exception: a narrow after a correction word ("sorry, except robot 3"): its ids stand in
             place of the target's exception where it has one ("every robot except robot 4").
         spare: a cancel of every rule but those its description names ("scratch everything

@@ -550,3 +550,44 @@ def test_corrections_aimed_at_one_rule(text: str, want: str) -> None:
 def test_a_bare_subject_before_a_dash_stays_with_its_rule(robot: int, depot: int) -> None:
     texts = [s.text for s in split_statements(f"robot {robot} - depot {depot} off limits.")]
     assert len(texts) == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # new ids for the rule of other ids, in a sentence of several rules
+        (
+            "Robots 10-11 keep out of depot 3, robot 5 never goes to task 20, task 10 must be "
+            "completed before task 11. and it's task 21 for robot 5.",
+            _want("r10!d3", "r11!d3", "r5!t21", "10<11"),
+        ),
+        (
+            "Robot 5 avoids depot 2. Robot 6 avoids depot 2. It's depot 3 for robot 6.",
+            _want("r5!d2", "r6!d3"),
+        ),
+        (
+            "Robot 5 avoids depot 2. Task 1 before task 2. For robot 5 make it depot 3.",
+            _want("r5!d3", "1<2"),
+        ),
+        # a new end of a range
+        (
+            "Keep robots 0 through 3 out of depot 2. Hmm, through 4 actually.",
+            _want("r0!d2", "r1!d2", "r2!d2", "r3!d2", "r4!d2"),
+        ),
+        (
+            "Robots 2-5 must avoid task 7. Sorry, to 6.",
+            _want("r2!t7", "r3!t7", "r4!t7", "r5!t7", "r6!t7"),
+        ),
+        ("Robot 1 must avoid depot 3. Hmm, 2 actually.", _want("r1!d2")),
+    ],
+)
+def test_new_ids_for_one_rule_or_one_end_of_a_range(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
+
+
+@given(a=st.integers(0, 5), b=st.integers(6, 11), end=st.integers(0, 11))
+def test_a_new_end_never_makes_a_range_run_backwards(a: int, b: int, end: int) -> None:
+    got = _read(f"Robots {a} to {b} must avoid depot 1. Sorry, through {end}.").split()
+    robots = sorted(int(c[1:].split("!")[0]) for c in got)
+    assert robots == (list(range(a, end + 1)) if end > a else list(range(a, b + 1)))
