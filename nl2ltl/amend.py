@@ -216,11 +216,12 @@ def apply_directive(
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
-                new = _replace_bare(base, d)  # "make it 13"
+                new = _replace_bare(base, d, env)  # "make it 13"
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = _narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 olds = d.old or _beside_about(base, d)  # "it's task 41 for robot 15"
+                olds = olds or _unknown(base, d.new, env)  # "task 45 ... oops, task 25"
                 new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
@@ -463,7 +464,26 @@ def _with_relation(text: str, d: Directive) -> str:
     return text[: word.start(1)] + d.relation + text[word.end(1) :]
 
 
-def _replace_bare(text: str, d: Directive) -> str | None:
+def _unknown(text: str, new: tuple[Mention, ...], env: Environment) -> tuple[Mention, ...]:
+    """The mention of ``text`` of the kind of ``new`` that names an id the environment lacks,
+    where there is one such: the ids a correction of that kind fixes ("Task 45 before task 3.
+    Oops, task 25."); else ()."""
+    if not new:
+        return ()
+    limit = {"robot": env.num_agents, "task": env.num_tasks, "depot": env.num_depots}
+    kinds = {m.kind for m in new}
+    if BARE_KIND in kinds or len(kinds) != 1:
+        return ()
+    (kind,) = kinds
+    bad = [
+        m
+        for m in mentions(text)
+        if m.kind == kind and any(i >= limit.get(kind, 10**9) for i in m.ids)
+    ]
+    return (Mention(kind, bad[0].ids, 0, 0),) if len(bad) == 1 else ()
+
+
+def _replace_bare(text: str, d: Directive, env: Environment) -> str | None:
     """``text`` with the bare numbers of ``d`` ("make it 13", "13, not 3") in place of the ids of
     the mention that holds the old one, else of its last mention, as ids of that mention's kind;
     None where it has no such mention."""
@@ -486,6 +506,10 @@ def _replace_bare(text: str, d: Directive) -> str | None:
             (Mention(m.kind, m.ids, 0, 0),),
         )
     gone = {i for m in d.old for i in m.ids}
+    if not gone:  # "oops, 25" after "task 45" of an environment of 30 tasks
+        limits = {"robot": env.num_agents, "task": env.num_tasks, "depot": env.num_depots}
+        bad = [m for m in found if any(i >= limits.get(m.kind, 10**9) for i in m.ids)]
+        gone = set(bad[0].ids) if len(bad) == 1 else set()
     coming = {i for m in d.new for i in m.ids}
     sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
     sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
@@ -495,7 +519,9 @@ def _replace_bare(text: str, d: Directive) -> str | None:
     kind = spots[-1].kind
     words = write_mention(kind, tuple(i for m in d.new for i in m.ids))
     new = mentions(words)
-    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
+    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old) or (
+        (Mention(kind, tuple(sorted(gone)), 0, 0),) if gone else ()
+    )
     return replace_ids(text, new, words, old)
 
 

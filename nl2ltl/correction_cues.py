@@ -60,6 +60,7 @@ __all__ = [
     "PART",
     "PLACES_IN_LIST",
     "PLACE_WORD",
+    "READ_FOR",
     "RELATION",
     "REVERSE",
     "RULES_WRONG",
@@ -69,6 +70,7 @@ __all__ = [
     "SAID_MEANT",
     "SAME_AS",
     "SAME_WIDEN",
+    "SED",
     "SELF_INTERRUPT",
     "SHOULD_BE",
     "SORRY",
@@ -83,6 +85,7 @@ __all__ = [
     "WHICH_RULE",
     "WIDEN",
     "WIDEN_WORDS",
+    "WRONG_ABOUT",
     "only_ids",
 ]
 
@@ -90,7 +93,7 @@ INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
     r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|then"
-    r"|i think|i guess|i believe"
+    r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
@@ -102,7 +105,8 @@ INTERJECTION = re.compile(
 STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
-    r"|correction|edit(?=\s*[:-])|i mean|i meant|meant|what i meant (?:was|is)|to clarify"
+    r"|correction|edit(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
+    r"|what i meant (?:was|is)|to clarify"
     r"|(?:please )?(?:amend|correct|revise) (?:that|it|this)(?: to)?|(?:please )?amend to"
     r"|revised|revision|erratum|errata|amendment|(?:i think )?it was actually|i think it was"
     r"|it was(?= (?:robots?|depots?|tasks?|nodes?|jobs?) ?#?\d+[\s.!]*$)"
@@ -483,8 +487,19 @@ FOR_IDS = re.compile(
     r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
 )
 
-#: "for depot 1 read depot 2", "for 6 read 8": the old ids, then the new.
+#: "for depot 1 read depot 2", "for 6 read 8", "read depot 2 for depot 1", "s/depot 1/depot
+#: 2/": the old ids, then the new.
 FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
+READ_FOR = re.compile(
+    r"^read\s+(?P<new>.+?)\s+(?:for|instead of|in place of)\s+(?P<old>.+?)[\s.!]*$"
+)
+SED = re.compile(r"^s/(?P<old>[^/]+)/(?P<new>[^/]+)/?g?[\s.!]*$")
+
+#: "I was wrong about robot 2", "..., it's robot 3": the ids taken back, maybe the new ones.
+WRONG_ABOUT = re.compile(
+    r"^i (?:was|am|got it) wrong (?:about|on|with) (?P<old>[^,;:]+?)(?:\s*[,;:-]+\s*(?P<rest>.*?))?"
+    r"[\s.!]*$"
+)
 
 #: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
 IT_IS_THAT = re.compile(

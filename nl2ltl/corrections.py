@@ -292,6 +292,10 @@ def _parse_directive(text: str) -> Directive | None:
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
     change = change or cues.FINE_NOT.match(said) or cues.FOR_READ.match(said)
+    change = change or cues.READ_FOR.match(said) or cues.SED.match(said)
+    wrong_about = _wrong_about(said)  # "i was wrong about robot 2(, it's robot 3)"
+    if wrong_about is not None:
+        return wrong_about
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         about = _about(change["old"], change["new"])
@@ -431,9 +435,37 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive(
             "replace", body=body, new=found, relation=side, whole=just is not None
         )  # "no wait, after task 2"
+    short = _ELLIPSIS.sub("", body)  # "correction: only robot 1 must": the ids alone
+    if short != body and mentions(short) and only_ids(short):
+        return Directive("replace", body=short, new=mentions(short), whole=True)
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+#: The verb of a rule left unsaid after its ids ("only robot 1 must", "robot 3 should too").
+_ELLIPSIS = re.compile(
+    r"\s+(?:must|should|has to|have to|needs? to|can'?t|cannot|mustn'?t|shouldn'?t|is|are|does"
+    r"|do)(?:\s+(?:not|stay away|keep out|stay out|avoid it|keep away|stay clear))?[\s.!]*$"
+)
+
+
+def _wrong_about(said: str) -> Directive | None:
+    """ "I was wrong about robot 2": a narrow of those ids; with the right ids after it ("...,
+    it's robot 3") a replace; None for any other text."""
+    m = cues.WRONG_ABOUT.match(said)
+    if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
+        return None
+    olds = _shifted(mentions(m["old"]), m.start("old"))
+    rest = m["rest"] or ""
+    news = mentions(rest)
+    if news and only_ids(rest):
+        return Directive("replace", body=said, new=_shifted(news, m.start("rest")), old=olds)
+    if not rest or re.fullmatch(
+        r"(?:it|they|he|she)\s*(?:can|may|is fine|is ok|is allowed)\W*", rest
+    ):
+        return Directive("narrow", body=said, new=olds)
     return None
 
 

@@ -91,7 +91,7 @@ _SOFT_CUT = re.compile(
     r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b"
+    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b|well,?\s+actually\b"
     r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
     r" (?:that|this)\b))",
     re.IGNORECASE,

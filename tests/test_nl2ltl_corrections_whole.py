@@ -591,3 +591,37 @@ def test_a_new_end_never_makes_a_range_run_backwards(a: int, b: int, end: int) -
     got = _read(f"Robots {a} to {b} must avoid depot 1. Sorry, through {end}.").split()
     robots = sorted(int(c[1:].split("!")[0]) for c in got)
     assert robots == (list(range(a, end + 1)) if end > a else list(range(a, b + 1)))
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a correction fixes the id the environment lacks (30 tasks, 12 robots here)
+        ("Task 45 before task 3. Oops, task 25.", _want("25<3")),
+        ("Task 45 before task 3. Oops, 25.", _want("25<3")),
+        ("Robot 14 must avoid depot 2. Typo, robot 4.", _want("r4!d2")),
+        # notes after the rules
+        ("Robot 1 avoids depot 2. PS: ignore that, robot 1 is fine.", ""),
+        ("Robot 1 avoids depot 2. P.S. make that depot 3.", _want("r1!d3")),
+        # the rule's verb left unsaid after the ids
+        (
+            "Robot 1 and robot 2 must stay away from depot 0. Correction: only robot 1 must.",
+            _want("r1!d0"),
+        ),
+        # "I was wrong about ..."
+        ("Robots 1 and 2 can't do task 5. I was wrong about robot 2.", _want("r1!t5")),
+        ("Robots 1 and 2 can't do task 5. I was wrong about robot 2, it can.", _want("r1!t5")),
+        (
+            "Robots 1 and 2 can't do task 5. I was wrong about robot 2, it's robot 3.",
+            _want("r1!t5", "r3!t5"),
+        ),
+        # more ways of saying the ids meant
+        ("Robot 4 should stay clear of depot 1, well actually depot 2.", _want("r4!d2")),
+        ("Robot 4 should stay clear of depot 1. Meant to say depot 2.", _want("r4!d2")),
+        ("Robot 4 should stay clear of depot 1. Read depot 2 for depot 1.", _want("r4!d2")),
+        ("Robot 4 should stay clear of depot 1. s/depot 1/depot 2/", _want("r4!d2")),
+    ],
+)
+def test_corrections_of_unknown_ids_and_in_notes(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
