@@ -222,6 +222,7 @@ def apply_directive(
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 olds = d.old or _beside_about(base, d)  # "it's task 41 for robot 15"
                 olds = olds or _unknown(base, d.new, env)  # "task 45 ... oops, task 25"
+                olds = olds or _after_order_word(base, d)  # "only after task 7 ...: after task 6"
                 new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
@@ -326,6 +327,24 @@ def _beside_about(text: str, d: Directive) -> tuple[Mention, ...]:
     return tuple(Mention(m.kind, m.ids, 0, 0) for m in fits[:1])
 
 
+_SIDE_WORD = re.compile(r"\b(before|after|prior to|ahead of|following)\s+", re.IGNORECASE)
+
+
+def _after_order_word(text: str, d: Directive) -> tuple[Mention, ...]:
+    """For a replace that opens with an order word ("sorry, after task 6"), the task of ``text``
+    right after the same word, where there is one; else ()."""
+    if not d.relation or d.relation == "through":
+        return ()
+    found = mentions(text)
+    for w in _SIDE_WORD.finditer(text):
+        if _SIDE.get(w[1].lower(), "after") != d.relation:
+            continue
+        at = [m for m in found if m.start == w.end() and m.kind == "task"]
+        if at:
+            return (Mention("task", at[0].ids, 0, 0),)
+    return ()
+
+
 def _depots_only(found: tuple[Mention, ...]) -> bool:
     return bool(found) and all(m.kind == "depot" for m in found)
 
@@ -409,9 +428,17 @@ _PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
 
 def _with_robot_of(d: Directive, text: str) -> str:
     """A restated rule that names no robot but a pronoun ("keep it out of task 3 instead"), with
-    the robots of the rule it replaces in the pronoun's place; else the rule as written."""
-    robots = [m for m in mentions(digits_for_number_words(text)) if m.kind == "robot"]
+    the robots of the rule it replaces in the pronoun's place; one that opens with "it" in place
+    of a precedence ("it needs task 6 first"), with the task the replaced rule opens with; else
+    the rule as written."""
+    found = mentions(digits_for_number_words(text))
+    robots = [m for m in found if m.kind == "robot"]
     pronoun = _PRONOUN.search(d.body)
+    first = found[0] if found and all(m.kind == "task" for m in found) else None
+    fresh = first is not None and not set(first.ids) & {i for m in d.new for i in m.ids}
+    if pronoun is not None and pronoun.start() == 0 and first is not None and fresh:
+        words = write_mention("task", first.ids)  # "it needs task 6 first" of "task 8 needs ..."
+        return words + d.body[pronoun.end() :]
     if any(m.kind == "robot" for m in d.new) or not robots or pronoun is None:
         return d.body
     ids = tuple(i for m in robots for i in m.ids)
@@ -642,6 +669,7 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
         return rules[len(rules) // 2 : len(rules) // 2 + 1] if len(rules) % 2 else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    places = {(m.kind, i) for m in d.new if m.kind in ("depot", "task") for i in m.ids}
     found = []
     for t in slots:
         ms = mentions(digits_for_number_words(t.text))
@@ -649,6 +677,8 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
             continue  # "Good morning!": no rule to withdraw
         if named and not named <= _ids_of(t.text):
             continue
+        if not places <= {(m.kind, i) for m in ms for i in m.ids}:
+            continue  # "everything about depot 2": not "task 2"
         plain = digits_for_number_words(t.text)
         if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
             continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")

@@ -89,6 +89,8 @@ def _lower(text: str) -> str:
 
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
+_FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
+_FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
 #: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
@@ -135,6 +137,7 @@ def parse_directive(text: str) -> Directive | None:
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
     text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
+    text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."

@@ -625,3 +625,36 @@ def test_a_new_end_never_makes_a_range_run_backwards(a: int, b: int, end: int) -
 def test_corrections_of_unknown_ids_and_in_notes(text: str, want: str) -> None:
     assert _read(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 1 avoids depot 2. Robot 3 avoids depot 1. Drop the former.", _want("r3!d1")),
+        ("Robot 1 avoids depot 2. Robot 3 avoids depot 1. Drop the latter.", _want("r1!d2")),
+        (
+            "Robot 1 avoids depot 2. Robot 3 avoids depot 1. The latter should be robot 4.",
+            _want("r1!d2", "r4!d1"),
+        ),
+        (
+            "Robot 1 avoids depot 2. Robot 3 avoids depot 1. The former should be depot 0.",
+            _want("r1!d0", "r3!d1"),
+        ),
+        # a place named by kind and number is not a task of the same number
+        (
+            "Robot 1 avoids depot 2. Robot 3 avoids depot 1. Task 1 before task 2. "
+            "Drop everything about depot 2.",
+            _want("r3!d1", "1<2"),
+        ),
+        (
+            "Robot 1 avoids depot 2. Robot 3 avoids depot 1. Task 1 before task 2. "
+            "Everything about depot 2 is cancelled.",
+            _want("r3!d1", "1<2"),
+        ),
+        # "it" for the task a precedence opens with
+        ("Task 8 depends on task 7. Correction: it depends on task 6.", _want("6<8")),
+    ],
+)
+def test_rules_named_as_former_latter_or_by_a_place(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
