@@ -51,6 +51,7 @@ from nl2ltl.amend import (
 )
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import Directive
+from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
@@ -121,6 +122,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
+        if not mentions(body) and _how_hard(s, body, slots, skipped, corrections):
+            continue  # "Only between 9 and 5 though.", "Actually make that a hard rule."
         directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))
@@ -266,6 +269,33 @@ _ASIDE = frozenset(
 
 #: The corrections a bare "scratch that" right after them undoes.
 _UNDOABLE = frozenset({"replace", "narrow", "widen", "restate"})
+
+
+def _how_hard(
+    s: Statement,
+    body: str,
+    slots: list[Slot],
+    skipped: list[Skipped],
+    corrections: list[Correction],
+) -> bool:
+    """Apply a statement that says how hard the statement just before it is
+    (:mod:`nl2ltl.demotions`): the rule just stated set aside with the reason it gives, or the
+    hedged statement just set aside read as a rule without its hedge; whether it was one."""
+    why = demoted(body, s.reason)
+    if why is not None and slots and slots[-1].statement.number == s.number - 1:
+        gone = slots.pop()  # "Robot 3 must avoid depot 1. Only between 9 and 5 though."
+        skipped.append(Skipped(gone.statement, why))
+        corrections.append(Correction(s, "cancel", (gone.statement,), f"no hard rule: {why}"))
+        return True
+    hedged = skipped[-1] if skipped else None
+    if hedged is None or hedged.statement.number != s.number - 1 or not promoted(body):
+        return False
+    if hedged.reason not in (Reason.PREFERENCE, Reason.HYPOTHETICAL):
+        return False
+    skipped.pop()  # "Robot 3 should ideally avoid depot 1. Actually make that a hard rule."
+    slots.append(Slot(hedged.statement, unhedged(hedged.statement.text)))
+    corrections.append(Correction(s, "restate", (hedged.statement,), "a hard rule after all"))
+    return True
 
 
 def _bare_cancel(d: Directive) -> bool:
