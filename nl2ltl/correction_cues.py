@@ -44,6 +44,7 @@ __all__ = [
     "INTERJECTION",
     "ITEM",
     "ITEMS",
+    "IT_CAN_BUT",
     "IT_IS_THAT",
     "MEANT_FOR",
     "NARROW",
@@ -147,7 +148,8 @@ WEAK = re.compile(
 CANCEL_STRONG = re.compile(
     r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
-    r" about|take (?:that|it|this)"
+    r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
+    r"|take (?:that|it|this)"
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
@@ -310,7 +312,7 @@ EXEMPT = re.compile(
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
-    r"|depends?|requires?|needs?"
+    r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
 )
 
@@ -506,6 +508,12 @@ WRONG_ABOUT = re.compile(
 #: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
 IT_IS_THAT = re.compile(
     r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)\s+(?:\w+\s*){1,8}[.!]*$"
+)
+
+#: "(i mean) it can, but robot 5 can't": the robot cleared, then the one the rule is for.
+IT_CAN_BUT = re.compile(
+    r"^(?:it|they|he|she)\s+(?:can|may|is allowed|is fine|is ok)\s*[,;]?\s*(?:but|it'?s)\s+"
+    r"(?P<new>.+?)\s+(?:can'?t|cannot|mustn'?t|may not|shouldn'?t|isn'?t allowed|that can'?t)\b.*$"
 )
 
 #: "robot 4, not robot 3, is the one to keep out": the ids the rule is for.

@@ -344,6 +344,12 @@ def _parse_directive(text: str) -> Directive | None:
         instead_of = re.search(r"\b(?:instead of|in place of|rather than)\b", low)
         if plain is None and not mentions(low) and instead_of:
             plain = _bare(low)  # "8 instead of 6"
+        so_only = re.search(r",?\s+so\s+(?=(?:only|just)\s)", low)  # "..., so only robot 2"
+        if plain is None and so_only and mentions(low[so_only.end() :]):
+            rest = low[so_only.end() :]
+            if only_ids(rest):
+                news = _shifted(mentions(rest), so_only.end())
+                return Directive("replace", body=low, new=news, whole=True)
         if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
             plain = Directive("replace", body=low, new=mentions(low), whole=whole)
@@ -438,6 +444,13 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive(
             "replace", body=body, new=found, relation=side, whole=just is not None
         )  # "no wait, after task 2"
+    can_but = cues.IT_CAN_BUT.match(body)  # "i mean it can, but robot 5 can't"
+    if can_but and mentions(can_but["new"]) and only_ids(can_but["new"]):
+        new = _shifted(mentions(can_but["new"]), can_but.start("new"))
+        return Directive("replace", body=body, new=new, whole=True)
+    last = _LAST_PART.split(body)[-1]  # "my mistake, i was looking at the wrong sheet - depot 2"
+    if last != body and mentions(last) and only_ids(last):
+        return Directive("replace", body=last, new=mentions(last), whole=True)
     short = _ELLIPSIS.sub("", body)  # "correction: only robot 1 must": the ids alone
     if short != body and mentions(short) and only_ids(short):
         return Directive("replace", body=short, new=mentions(short), whole=True)
@@ -446,6 +459,9 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
     return None
 
+
+#: Where a correction's explanation ends and the ids meant follow ("..., it's depot 2").
+_LAST_PART = re.compile(r"\s[-\u2013\u2014]+\s|:\s|;\s")
 
 #: The verb of a rule left unsaid after its ids ("only robot 1 must", "robot 3 should too").
 _ELLIPSIS = re.compile(
@@ -612,6 +628,8 @@ def _exempting(body: str) -> Directive | None:
     """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
     exempt = cues.EXEMPT.search(body)
     found = mentions(body) if exempt else ()
+    if exempt and mentions(body[: exempt.start()]):  # "depot 3 is fine, just depot 1": depot 3
+        found = mentions(body[: exempt.start()])
     if (
         exempt
         and found

@@ -46,14 +46,14 @@ _HARD = re.compile(
     r"|(?:that'?s|it'?s|this is|that is|it is) (?:a must|mandatory|a hard rule|required"
     r"|compulsory|not optional)"
     r"|(?:scratch|strike|drop|forget|remove|ignore) (?:the )?[\"'\u201c]?(?:ideally|if possible"
-    r"|preferably|where possible|if you can)\b)",
+    r"|preferably|where possible|if you can|for now|for the time being|temporarily|for today)\b)",
     re.IGNORECASE,
 )
 
 #: The hedge words a rule made hard again is read without.
 _HEDGE = re.compile(
     r",?\s*\b(?:ideally|preferably|if (?:at all )?possible|where possible|if you can"
-    r"|if we can|whenever possible)\b,?",
+    r"|if we can|whenever possible|for now|for the time being|temporarily|for today)\b,?",
     re.IGNORECASE,
 )
 

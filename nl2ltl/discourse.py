@@ -287,10 +287,14 @@ def _how_hard(
         skipped.append(Skipped(gone.statement, why))
         corrections.append(Correction(s, "cancel", (gone.statement,), f"no hard rule: {why}"))
         return True
+    if promoted(body) and slots and slots[-1].statement.number == s.number - 1:
+        kept = slots[-1].statement  # 'Scratch "for now" - permanently.' of a rule: it stays
+        corrections.append(Correction(s, "restate", (kept,), "a hard rule"))
+        return True
     hedged = skipped[-1] if skipped else None
     if hedged is None or hedged.statement.number != s.number - 1 or not promoted(body):
         return False
-    if hedged.reason not in (Reason.PREFERENCE, Reason.HYPOTHETICAL):
+    if hedged.reason not in (Reason.PREFERENCE, Reason.HYPOTHETICAL, Reason.TIME_WINDOW):
         return False
     skipped.pop()  # "Robot 3 should ideally avoid depot 1. Actually make that a hard rule."
     slots.append(Slot(hedged.statement, unhedged(hedged.statement.text)))

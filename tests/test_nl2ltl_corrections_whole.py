@@ -658,3 +658,40 @@ def test_corrections_of_unknown_ids_and_in_notes(text: str, want: str) -> None:
 def test_rules_named_as_former_latter_or_by_a_place(text: str, want: str) -> None:
     assert _read(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        (
+            "Please make sure task 11 is finished before task 14 starts. On second thought, "
+            "let's not bother with that.",
+            "",
+        ),
+        (
+            "Robot 0 is not allowed into depot 1. Let me correct myself: robot 0 is not allowed "
+            "into depot 2.",
+            _want("r0!d2"),
+        ),
+        (
+            "Robot 0 is not allowed into depot 1. My mistake, I was looking at the wrong sheet - "
+            "it's depot 2.",
+            _want("r0!d2"),
+        ),
+        (
+            "Robots 2 and 3 mustn't use depot 0. Just realised robot 3 is already restricted "
+            "elsewhere, so only robot 2.",
+            _want("r2!d0"),
+        ),
+        ("Robot 4 can't go to depot 1 - I mean it can, but robot 5 can't.", _want("r5!d1")),
+        # the subject of "is fine" leaves the rule, not the ids after it
+        (
+            "Robot 2 must stay out of depots 1 and 3. Depot 3 is fine actually, just depot 1.",
+            _want("r2!d1"),
+        ),
+        ('For now, robot 5 avoids depot 3. Scratch "for now" - permanently.', _want("r5!d3")),
+    ],
+)
+def test_corrections_with_their_reasons_around_them(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
