@@ -164,7 +164,8 @@ CANCEL_STRONG = re.compile(
 
 CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
-    r"|no need for|lift)\s+(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"
+    r"|no need for|lift|get rid of|lose|bin|kill|nix|axe|x|trash|toss|dump)\s+"
+    r"(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"
     r"|(?:that|this|it|those|these|the|my|what|everything|all|both|last"
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
@@ -383,7 +384,8 @@ ORDINAL = re.compile(
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
     r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
-    r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers"
+    r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers|for now"
+    r"|for the time being"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
     r"|after all(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"

@@ -341,6 +341,9 @@ def _parse_directive(text: str) -> Directive | None:
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):
             plain = _bare(low)  # "only 8 and 10": the whole list they replace
+        only = re.match(r"(?:only|just)\s+(?!then\b|after\b|before\b|once\b)", low)
+        if plain is None and mentions(low) and only and only_ids(low):
+            plain = Directive("replace", body=low, new=mentions(low), whole=True)  # "only depot 2"
         instead_of = re.search(r"\b(?:instead of|in place of|rather than)\b", low)
         if plain is None and not mentions(low) and instead_of:
             plain = _bare(low)  # "8 instead of 6"

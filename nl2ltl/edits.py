@@ -254,6 +254,13 @@ def rule_spans(text: str) -> list[tuple[int, int]]:
     return pieces if good else [(0, len(text))]
 
 
+#: A rule of its own, or one that says the rule before holds for more ids ("and so does robot
+#: 5", "and robot 5 too").
+_RULE_OR_ALSO = re.compile(
+    RULE_WORD.pattern + r"|\bso (?:does|do|must|should|may|can|is|are)\b|\b(?:too|as well)\b"
+)
+
+
 def _without_clause(text: str, gone: Mention) -> str:
     """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
     where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
@@ -262,7 +269,7 @@ def _without_clause(text: str, gone: Mention) -> str:
         pieces.append((pos, j.start(), j.end()))
         pos = j.end()
     pieces.append((pos, len(text), len(text)))
-    if len(pieces) < 2 or not all(RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
+    if len(pieces) < 2 or not all(_RULE_OR_ALSO.search(text[a:b].lower()) for a, b, _ in pieces):
         return ""
     keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
     if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):

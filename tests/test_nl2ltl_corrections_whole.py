@@ -695,3 +695,28 @@ def test_rules_named_as_former_latter_or_by_a_place(text: str, want: str) -> Non
 def test_corrections_with_their_reasons_around_them(text: str, want: str) -> None:
     assert _read(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize("words", ["Lose that one.", "Bin that.", "Kill that rule.", "X that."])
+def test_plain_words_that_withdraw_the_rule_before(words: str) -> None:
+    text = f"Task 2 before task 3. Robot 1 must not go to depot 0. {words}"
+    assert _read(text) == "2<3"
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 4 avoids depot 2, and so does robot 5. Forget robot 5.", _want("r4!d2")),
+        ("Robot 4 avoids depot 2, and so does robot 5. Actually robot 5 doesn't.", _want("r4!d2")),
+        ("Robot 4 avoids depot 2 and depot 3. Only depot 2 for now.", _want("r4!d2")),
+        (
+            "Robot 1 must not go to depot 0; task 2 before task 3; robot 4 must not go to depot "
+            "1. Get rid of the ordering.",
+            _want("r1!d0", "r4!d1"),
+        ),
+    ],
+)
+def test_withdrawals_of_part_of_a_sentence(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
