@@ -670,13 +670,14 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         return rules[len(rules) // 2 : len(rules) // 2 + 1] if len(rules) % 2 else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
     places = {(m.kind, i) for m in d.new if m.kind in ("depot", "task") for i in m.ids}
+    several = len({i for m in d.new if m.kind == "robot" for i in m.ids}) > 1 and len(d.new) == 1
     found = []
     for t in slots:
         ms = mentions(digits_for_number_words(t.text))
         if not ms:
             continue  # "Good morning!": no rule to withdraw
-        if named and not named <= _ids_of(t.text):
-            continue
+        if named and not named <= _ids_of(t.text) and not (several and named & _ids_of(t.text)):
+            continue  # ("the bans for robots 1 and 2": each statement naming one of them)
         if not places <= {(m.kind, i) for m in ms for i in m.ids}:
             continue  # "everything about depot 2": not "task 2"
         plain = digits_for_number_words(t.text)
@@ -687,7 +688,7 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         found.append(t)
     if d.spare:  # "everything except the depot rule": the rules it does not name
         return [t for t in slots if mentions(digits_for_number_words(t.text)) and t not in found]
-    if d.every or not found:
+    if d.every or several or not found:
         return found
     return [found[0] if d.first else found[-1]]
 

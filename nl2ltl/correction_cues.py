@@ -153,7 +153,8 @@ CANCEL_STRONG = re.compile(
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
-    r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|ignore(?=[\s.!]*$|\s+(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d)"
+    r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
     r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
     r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
@@ -253,8 +254,8 @@ BAN = re.compile(
 )
 
 ORDERING = re.compile(
-    r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-    r"|dependency|before|after(?!\s+all))\b"
+    r"\b(?:order(?:ing)?s?(?!\s*#?\d)|sequences?|precedences?|chains?|prerequisites?"
+    r"|dependency|dependencies|before|after(?!\s+all))\b"
 )
 
 PLACE_WORD = {

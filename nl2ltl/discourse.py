@@ -59,6 +59,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.sets import write_out_sets
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
 
@@ -83,6 +84,10 @@ _NOT_SPELT = re.compile(
 )
 #: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
+
+
+#: The words of a set of ids ("all robots", "every robot except 2") a correction may name.
+_SET_WORD = re.compile(r"\b(?:all|every|each|any)\b", re.IGNORECASE)
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -124,7 +129,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             body = fix_spelling(body)
         if not mentions(body) and _how_hard(s, body, slots, skipped, corrections):
             continue  # "Only between 9 and 5 though.", "Actually make that a hard rule."
-        directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
+        asked = digits_for_number_words(body)  # "make that robot twelve"
+        if _SET_WORD.search(asked):  # "actually make that all robots": the ids they stand for
+            asked = write_out_sets(asked, env)
+        directives = parse_directives(asked)
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))
             done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]

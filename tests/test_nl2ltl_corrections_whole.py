@@ -720,3 +720,39 @@ def test_plain_words_that_withdraw_the_rule_before(words: str) -> None:
 def test_withdrawals_of_part_of_a_sentence(text: str, want: str) -> None:
     assert _read(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a set named in a correction stands for its ids
+        (
+            "Robot 3 must avoid depot 1. Actually make that all robots.",
+            _want(*(f"r{r}!d1" for r in range(12))),
+        ),
+        (
+            "Robots 1 and 2 must avoid depot 1. Make that every robot except robot 2.",
+            _want(*(f"r{r}!d1" for r in range(12) if r != 2)),
+        ),
+        # withdrawals by kind in the plural, and of several robots' rules
+        (
+            "Task 2 before task 4. Task 4 before task 6. Robot 1 avoids depot 0. Delete all the "
+            "orderings.",
+            _want("r1!d0"),
+        ),
+        (
+            "Task 2 before task 4. Task 4 before task 6. Robot 1 avoids depot 0. Delete the "
+            "orderings.",
+            _want("r1!d0"),
+        ),
+        (
+            "Robot 1 avoids depot 0. Robot 2 avoids depot 0. Robot 3 avoids depot 0. Delete the "
+            "bans for robots 1 and 2.",
+            _want("r3!d0"),
+        ),
+        ("Robot 7 avoids depots 1, 2 and 3. Ignore depot 2.", _want("r7!d1", "r7!d3")),
+    ],
+)
+def test_sets_and_plurals_in_corrections(text: str, want: str) -> None:
+    assert _read(text) == want
+    assert_every_statement_once(text)
