@@ -540,7 +540,9 @@ def _replace_bare(text: str, d: Directive, env: Environment) -> str | None:
     coming = {i for m in d.new for i in m.ids}
     sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
     sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
-    spots = [m for m in found if gone & set(m.ids)] if gone else sharing[-1:] or found[-1:]
+    told = {m.kind == "robot" for m in d.old if m.kind != BARE_KIND}  # old ids of a known kind
+    held = [m for m in found if gone & set(m.ids) and (not told or (m.kind == "robot") in told)]
+    spots = held if gone else sharing[-1:] or found[-1:]
     if not spots:
         return None
     kind = spots[-1].kind

@@ -50,7 +50,7 @@ from nl2ltl.amend import (
     with_ids_written_out,
 )
 from nl2ltl.correction_lists import parse_directives
-from nl2ltl.corrections import Directive
+from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
@@ -117,6 +117,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
+    widened: tuple[int, Directive] | None = None  # the statement just before, if it widened
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
         if mark and mark.end() == len(s.text):
@@ -151,6 +152,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             continue
         directive = directives[0] if directives else None
+        if directive is not None and widened is not None and widened[0] == s.number - 1:
+            directive = _of_the_widening(directive, widened[1])  # "Robot 5 too. No wait, 6."
+        widened = (
+            (s.number, directive) if directive is not None and directive.kind == "widen" else None
+        )
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
@@ -308,6 +314,17 @@ def _how_hard(
     slots.append(Slot(hedged.statement, unhedged(hedged.statement.text)))
     corrections.append(Correction(s, "restate", (hedged.statement,), "a hard rule after all"))
     return True
+
+
+def _of_the_widening(d: Directive, widening: Directive) -> Directive:
+    """A replace right after a widening ("Same goes for robot 5 - no wait, robot 6") with no old
+    ids of its own: the ids the widening added are the old ones; any other directive as it is."""
+    if d.kind != "replace" or d.old or d.about or d.target is not None or not widening.new:
+        return d
+    robots = {m.kind == "robot" for m in widening.new}
+    if len(robots) != 1 or {m.kind == "robot" for m in d.new if m.kind != BARE_KIND} - robots:
+        return d
+    return replace(d, old=widening.new, whole=False)
 
 
 def _bare_cancel(d: Directive) -> bool:

@@ -756,3 +756,25 @@ def test_withdrawals_of_part_of_a_sentence(text: str, want: str) -> None:
 def test_sets_and_plurals_in_corrections(text: str, want: str) -> None:
     assert _read(text) == want
     assert_every_statement_once(text)
+
+
+@given(
+    first=st.integers(0, 11),
+    added=st.integers(0, 11),
+    meant=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    words=st.sampled_from(
+        [
+            "Robot {a} too. No wait, robot {m}.",
+            "Same goes for robot {a} - no wait, robot {m}.",
+            "Robot {a} too. Sorry, {m}.",
+        ]
+    ),
+)
+def test_a_correction_right_after_a_widening_corrects_the_added_ids(
+    first: int, added: int, meant: int, depot: int, words: str
+) -> None:
+    if len({first, added, meant}) < 3:
+        return
+    text = f"Robot {first} must avoid depot {depot}. " + words.format(a=added, m=meant)
+    assert _read(text) == _want(f"r{first}!d{depot}", f"r{meant}!d{depot}")
