@@ -56,6 +56,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.number_words import NUMBER_WORD, digits_for_number_words
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -501,12 +502,16 @@ def _bare_narrowing(body: str) -> Directive | None:
     return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 
+_NUMBER_ALONE = re.compile(rf"(?:it\s+|that\s+)?({NUMBER_WORD})[\s.!)]*")
 _RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
 
 
 def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
+    word = _NUMBER_ALONE.fullmatch(body.strip())
+    if word:  # "no, eight": the number as digits
+        body = body.replace(word[1], re.sub(r"\D", "", digits_for_number_words("robot " + word[1])))
     end = _RANGE_END.match(body)
     if end:  # "through 4": the range before ends at 4
         new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)

@@ -778,3 +778,14 @@ def test_a_correction_right_after_a_widening_corrects_the_added_ids(
         return
     text = f"Robot {first} must avoid depot {depot}. " + words.format(a=added, m=meant)
     assert _read(text) == _want(f"r{first}!d{depot}", f"r{meant}!d{depot}")
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 3 must avoid task seven, no, eight.", "r3!t8"),
+        ("Robot 3 must avoid depot 1. Sorry, two.", "r3!d2"),
+    ],
+)
+def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, want: str) -> None:
+    assert _read(text) == want
