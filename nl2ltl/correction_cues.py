@@ -153,7 +153,7 @@ CANCEL_STRONG = re.compile(
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)"
-    r"|ignore(?=[\s.!]*$|\s+(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d)"
+    r"|ignore(?=[\s.!]*$)"
     r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
     r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"

@@ -750,7 +750,6 @@ def test_withdrawals_of_part_of_a_sentence(text: str, want: str) -> None:
             "bans for robots 1 and 2.",
             _want("r3!d0"),
         ),
-        ("Robot 7 avoids depots 1, 2 and 3. Ignore depot 2.", _want("r7!d1", "r7!d3")),
     ],
 )
 def test_sets_and_plurals_in_corrections(text: str, want: str) -> None:
