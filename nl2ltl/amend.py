@@ -28,6 +28,7 @@ from nl2ltl.edits import (
 )
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
 from nl2ltl.reorders import swap_ids
@@ -220,9 +221,9 @@ def apply_directive(
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = _narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                olds = d.old or _beside_about(base, d)  # "it's task 41 for robot 15"
-                olds = olds or _unknown(base, d.new, env)  # "task 45 ... oops, task 25"
-                olds = olds or _after_order_word(base, d)  # "only after task 7 ...: after task 6"
+                olds = d.old or beside_about(base, d)  # "it's task 41 for robot 15"
+                olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
+                olds = olds or after_order_word(base, d)  # "only after task 7 ...: after task 6"
                 new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
@@ -300,49 +301,6 @@ def _just_these(
         slots.remove(t)
         skipped.append(Skipped(t.statement, Reason.CANCELLED))
     return Correction(s, "cancel", tuple(t.statement for t in withdrawn), "withdrawn (others)")
-
-
-def _beside_about(text: str, d: Directive) -> tuple[Mention, ...]:
-    """For a replace aimed by other ids ("it's task 41 for robot 15"), the mention of the new
-    ids' kind in the rule of ``text`` that names those ids: the first after them, before the
-    next robots (a place for a robot's rule), else the last before them; () where there is none
-    or the rule is not told apart."""
-    if not d.about or not d.new:
-        return ()
-    found = mentions(text)
-    robots = d.new[0].kind == "robot"
-    aimed = {i for m in d.about for i in m.ids}
-    at = [k for k, m in enumerate(found) if aimed <= set(m.ids)]
-    if not at or (found[at[0]].kind == "robot") == robots:
-        return ()
-    k = at[0]
-    after = []
-    for m in found[k + 1 :]:
-        if m.kind == found[k].kind:
-            break
-        after.append(m)
-    fits = [m for m in after if (m.kind == "robot") == robots]
-    if not fits:
-        fits = [m for m in found[:k] if (m.kind == "robot") == robots][-1:]
-    return tuple(Mention(m.kind, m.ids, 0, 0) for m in fits[:1])
-
-
-_SIDE_WORD = re.compile(r"\b(before|after|prior to|ahead of|following)\s+", re.IGNORECASE)
-
-
-def _after_order_word(text: str, d: Directive) -> tuple[Mention, ...]:
-    """For a replace that opens with an order word ("sorry, after task 6"), the task of ``text``
-    right after the same word, where there is one; else ()."""
-    if not d.relation or d.relation == "through":
-        return ()
-    found = mentions(text)
-    for w in _SIDE_WORD.finditer(text):
-        if _SIDE.get(w[1].lower(), "after") != d.relation:
-            continue
-        at = [m for m in found if m.start == w.end() and m.kind == "task"]
-        if at:
-            return (Mention("task", at[0].ids, 0, 0),)
-    return ()
 
 
 def _depots_only(found: tuple[Mention, ...]) -> bool:
@@ -489,25 +447,6 @@ def _with_relation(text: str, d: Directive) -> str:
     if word is None or _SIDE.get(word[1].lower(), "after") == d.relation:
         return text
     return text[: word.start(1)] + d.relation + text[word.end(1) :]
-
-
-def _unknown(text: str, new: tuple[Mention, ...], env: Environment) -> tuple[Mention, ...]:
-    """The mention of ``text`` of the kind of ``new`` that names an id the environment lacks,
-    where there is one such: the ids a correction of that kind fixes ("Task 45 before task 3.
-    Oops, task 25."); else ()."""
-    if not new:
-        return ()
-    limit = {"robot": env.num_agents, "task": env.num_tasks, "depot": env.num_depots}
-    kinds = {m.kind for m in new}
-    if BARE_KIND in kinds or len(kinds) != 1:
-        return ()
-    (kind,) = kinds
-    bad = [
-        m
-        for m in mentions(text)
-        if m.kind == kind and any(i >= limit.get(kind, 10**9) for i in m.ids)
-    ]
-    return (Mention(kind, bad[0].ids, 0, 0),) if len(bad) == 1 else ()
 
 
 def _replace_bare(text: str, d: Directive, env: Environment) -> str | None:
