@@ -16,6 +16,7 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from nl2ltl.correction_cues import ONLY
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.edits import (
     narrow_ids,
@@ -27,6 +28,7 @@ from nl2ltl.edits import (
 )
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
 from nl2ltl.reorders import swap_ids
@@ -93,12 +95,13 @@ def apply_directive(
         if not targets:
             return None
         narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets, slots)
+        narrowed = None if d.spare else narrowed  # the description names what stays
         if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
             k = slots.index(targets[0])
             old = slots[k]
             slots[k] = replace(old, text=narrowed, changed_by=(*old.changed_by, s))
             return Correction(s, "narrow", (old.statement,), f"now reads: {narrowed}")
-        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1:
+        if d.every and d.new and len({m.kind == "robot" for m in d.new}) == 1 and not d.spare:
             for t in list(targets):  # "everything about robot 3": out of a list, else withdrawn
                 rest = narrow_ids(digits_for_number_words(t.text), d.new)
                 if rest:
@@ -148,6 +151,11 @@ def apply_directive(
         if not orders:
             return None
         k = orders[-1]
+        one = re.search(r"\bone\b", d.body) and len(rule_spans(slots[k].text)) < 2
+        if one and 0 < d.pair <= len(orders):  # "the second one": the second rule stated
+            k = orders[d.pair - 1]
+            slots[k] = replace(slots[k], reversed=not slots[k].reversed)
+            return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
         return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
     if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
@@ -190,6 +198,10 @@ def apply_directive(
         body = _with_robot_of(d, old.text)
         slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {body}")
+    if aimed is None:  # "Robot 7 ... Robot 8 ... Actually, just robot 8": robot 8's rules alone
+        kept = _just_these(d, s, slots, skipped)
+        if kept is not None:
+            return kept
     named = {(m.kind == "robot", i) for m in d.old for i in m.ids} if d.kind == "widen" else set()
     named |= {(m.kind == "robot", i) for m in d.about for i in m.ids}  # "the ban on robot 3 ..."
     edited: list[Statement] = []  # with ``every``: each statement that holds the old ids
@@ -200,18 +212,25 @@ def apply_directive(
             continue  # "correction on the first rule: ..."
         if named and not named <= _ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
+        if d.kind in ("replace", "widen") and _depots_only(d.new) and not _robots_of(old.text):
+            continue  # "make it depot 3": never into a precedence, which holds no depot
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
-                new = _replace_bare(base, d)  # "make it 13"
+                new = _replace_bare(base, d, env)  # "make it 13"
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = _narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                new = replace_ids(base, d.new, d.body, d.old, whole=d.whole)
+                olds = d.old or beside_about(base, d)  # "it's task 41 for robot 15"
+                olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
+                olds = olds or after_order_word(base, d)  # "only after task 7 ...: after task 6"
+                new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
                 if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
                     new = _with_relation(new, d)
+            elif d.kind == "widen" and any(m.kind == BARE_KIND for m in d.new):
+                new = _widen_bare(base, d)  # "also 4 and 5"
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
             else:  # "sorry, except robot 3" in place of the exception, where it has one
@@ -233,6 +252,77 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def _just_these(
+    d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
+) -> Correction | None:
+    """ "Actually, just robot 8" (or "only depot 2") after statements of the same kind of ids
+    right before it: the statements of that run that name none of the new ids are withdrawn,
+    those that name others besides lose them, and a new id no statement names joins the latest
+    one where every statement of the run states the same rule ("Robot 1 avoids depot 0. Robot
+    2 avoids depot 0. Actually, only robots 2 and 3"); None where the run has no statement to
+    withdraw (the correction then edits the latest statement) or for any other correction."""
+    if d.kind != "replace" or not d.whole or d.old or d.about or d.more or d.relation:
+        return None
+    kinds = {m.kind for m in d.new}
+    if len(kinds) != 1 or BARE_KIND in kinds or not ONLY.search(d.body):
+        return None
+    (kind,) = kinds
+    wanted = {i for m in d.new for i in m.ids}
+    run: list[int] = []  # the statements naming ids of the kind, right before the correction
+    for k in range(len(slots) - 1, -1, -1):
+        if not _ids_of_kind(slots[k].text, kind):
+            if run:
+                break
+            continue
+        run.insert(0, k)
+    named = [_ids_of_kind(slots[k].text, kind) for k in run]
+    gone = [k for k, ids in zip(run, named, strict=True) if not ids & wanted]
+    kept = [k for k, ids in zip(run, named, strict=True) if ids & wanted]
+    if not gone or not kept:
+        return None
+    missing = wanted - {i for k in kept for i in _ids_of_kind(slots[k].text, kind)}
+    shapes = {_without_ids(slots[k].text) for k in run}
+    if missing and len(shapes) != 1:
+        return None  # "only robots 2 and 3" of rules that differ: no telling which robot 3 gets
+    for k in kept:
+        old = slots[k]
+        text = digits_for_number_words(old.text)
+        extra = _ids_of_kind(text, kind) - wanted
+        if extra:
+            text = narrow_ids(text, (Mention(kind, tuple(sorted(extra)), 0, 0),)) or text
+        if missing and k == kept[-1]:
+            text = widen_ids(text, (Mention(kind, tuple(sorted(missing)), 0, 0),)) or text
+        if text != digits_for_number_words(old.text):
+            slots[k] = replace(old, text=text, changed_by=(*old.changed_by, s))
+    withdrawn = [slots[k] for k in gone]
+    for t in withdrawn:
+        slots.remove(t)
+        skipped.append(Skipped(t.statement, Reason.CANCELLED))
+    return Correction(s, "cancel", tuple(t.statement for t in withdrawn), "withdrawn (others)")
+
+
+def _depots_only(found: tuple[Mention, ...]) -> bool:
+    return bool(found) and all(m.kind == "depot" for m in found)
+
+
+def _robots_of(text: str) -> set[int]:
+    return {i for robot, i in _ids_of(text) if robot}
+
+
+def _ids_of_kind(text: str, kind: str) -> set[int]:
+    """The ids of one kind of mention (robot, depot, task, node) that ``text`` names."""
+    return {i for m in mentions(digits_for_number_words(text)) if m.kind == kind for i in m.ids}
+
+
+def _without_ids(text: str) -> str:
+    """``text`` less its robots' mentions, lower-cased: the rule it states for them."""
+    plain = digits_for_number_words(text).lower()
+    for m in reversed(mentions(plain)):
+        if m.kind == "robot":
+            plain = plain[: m.start] + plain[m.end :]
+    return re.sub(r"\W+", " ", re.sub(r"\b(?:too|also|as well|either)\b", " ", plain)).strip()
 
 
 def reorder_clauses(
@@ -266,19 +356,22 @@ def _keep_only(
     d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped]
 ) -> Correction | None:
     """ "Just the first one": of the latest statement that joins rules, that rule alone; else of
-    the rule statements, the first (or last) alone."""
+    the rule statements, the first (second, third or last) alone."""
     rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
     if not rules:
         return None
     last = rules[-1]
     spans = rule_spans(last.text)
-    if len(spans) > 1:
-        a, b = spans[0] if d.part == "only first" else spans[-1]
+    at = {"only first": 0, "only second": 1, "only third": 2}.get(d.part, -1)
+    if len(spans) > 1 and at < len(spans):
+        a, b = spans[at]
         kept = last.text[a:b].strip(" ,.")
         kept = kept[0].upper() + kept[1:] + "."
         slots[slots.index(last)] = replace(last, text=kept, changed_by=(*last.changed_by, s))
         return Correction(s, "narrow", (last.statement,), f"now reads: {kept}")
-    keep = rules[0] if d.part == "only first" else rules[-1]
+    if at >= len(rules):
+        return None
+    keep = rules[at]  # "just the second one": the second rule stated
     gone = [t for t in rules if t is not keep]
     if not gone:
         return None
@@ -293,9 +386,17 @@ _PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
 
 def _with_robot_of(d: Directive, text: str) -> str:
     """A restated rule that names no robot but a pronoun ("keep it out of task 3 instead"), with
-    the robots of the rule it replaces in the pronoun's place; else the rule as written."""
-    robots = [m for m in mentions(digits_for_number_words(text)) if m.kind == "robot"]
+    the robots of the rule it replaces in the pronoun's place; one that opens with "it" in place
+    of a precedence ("it needs task 6 first"), with the task the replaced rule opens with; else
+    the rule as written."""
+    found = mentions(digits_for_number_words(text))
+    robots = [m for m in found if m.kind == "robot"]
     pronoun = _PRONOUN.search(d.body)
+    first = found[0] if found and all(m.kind == "task" for m in found) else None
+    fresh = first is not None and not set(first.ids) & {i for m in d.new for i in m.ids}
+    if pronoun is not None and pronoun.start() == 0 and first is not None and fresh:
+        words = write_mention("task", first.ids)  # "it needs task 6 first" of "task 8 needs ..."
+        return words + d.body[pronoun.end() :]
     if any(m.kind == "robot" for m in d.new) or not robots or pronoun is None:
         return d.body
     ids = tuple(i for m in robots for i in m.ids)
@@ -348,23 +449,59 @@ def _with_relation(text: str, d: Directive) -> str:
     return text[: word.start(1)] + d.relation + text[word.end(1) :]
 
 
-def _replace_bare(text: str, d: Directive) -> str | None:
+def _replace_bare(text: str, d: Directive, env: Environment) -> str | None:
     """``text`` with the bare numbers of ``d`` ("make it 13", "13, not 3") in place of the ids of
     the mention that holds the old one, else of its last mention, as ids of that mention's kind;
     None where it has no such mention."""
     found = mentions(text)
+    if d.relation == "through":  # "through 4": the last range of ids ends there
+        runs = [
+            m
+            for m in found
+            if len(m.ids) > 1 and list(m.ids) == list(range(m.ids[0], m.ids[-1] + 1))
+        ]
+        end = d.new[0].ids[0]
+        if not runs or end <= runs[-1].ids[0]:
+            return None
+        m = runs[-1]
+        ids = tuple(range(m.ids[0], end + 1))
+        return replace_ids(
+            text,
+            mentions(write_mention(m.kind, ids)),
+            write_mention(m.kind, ids),
+            (Mention(m.kind, m.ids, 0, 0),),
+        )
     gone = {i for m in d.old for i in m.ids}
+    if not gone:  # "oops, 25" after "task 45" of an environment of 30 tasks
+        limits = {"robot": env.num_agents, "task": env.num_tasks, "depot": env.num_depots}
+        bad = [m for m in found if any(i >= limits.get(m.kind, 10**9) for i in m.ids)]
+        gone = set(bad[0].ids) if len(bad) == 1 else set()
     coming = {i for m in d.new for i in m.ids}
     sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
     sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
-    spots = [m for m in found if gone & set(m.ids)] if gone else sharing[-1:] or found[-1:]
+    told = {m.kind == "robot" for m in d.old if m.kind != BARE_KIND}  # old ids of a known kind
+    held = [m for m in found if gone & set(m.ids) and (not told or (m.kind == "robot") in told)]
+    spots = held if gone else sharing[-1:] or found[-1:]
     if not spots:
         return None
     kind = spots[-1].kind
     words = write_mention(kind, tuple(i for m in d.new for i in m.ids))
     new = mentions(words)
-    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old)
+    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old) or (
+        (Mention(kind, tuple(sorted(gone)), 0, 0),) if gone else ()
+    )
     return replace_ids(text, new, words, old)
+
+
+def _widen_bare(text: str, d: Directive) -> str | None:
+    """``text`` with the bare numbers of ``d`` ("also 4 and 5") added to its last list of ids
+    (a mention of several), else to its last mention of robots; None where it has neither."""
+    found = mentions(text)
+    spots = [m for m in found if len(m.ids) > 1] or [m for m in found if m.kind == "robot"]
+    if not spots:
+        return None
+    ids = tuple(i for m in d.new for i in m.ids)
+    return widen_ids(text, (Mention(spots[-1].kind, ids, 0, 0),))
 
 
 def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
@@ -422,6 +559,8 @@ def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str
     text = targets[0].text
     spans = rule_spans(text)
     at = {"first": 0, "last": len(spans) - 1}.get(d.part)
+    if d.part == "middle" and len(spans) % 2:
+        at = len(spans) // 2  # "delete the middle one" of three
     if at is None and d.item is not None and d.item > _rule_count(slots):
         at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
     if at is None and (d.place_kinds or d.family) and len(spans) > 1:
@@ -467,21 +606,30 @@ def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if len(rules) < d.item and rules and len(rule_spans(rules[-1].text)) >= d.item:
             return rules[-1:]  # "delete the second one": the second rule of the last sentence
         return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
+    if d.part == "middle":  # "delete the middle one": of an odd number of rule statements
+        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        return rules[len(rules) // 2 : len(rules) // 2 + 1] if len(rules) % 2 else []
     named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    places = {(m.kind, i) for m in d.new if m.kind in ("depot", "task") for i in m.ids}
+    several = len({i for m in d.new if m.kind == "robot" for i in m.ids}) > 1 and len(d.new) == 1
     found = []
     for t in slots:
         ms = mentions(digits_for_number_words(t.text))
         if not ms:
             continue  # "Good morning!": no rule to withdraw
-        if named and not named <= _ids_of(t.text):
-            continue
+        if named and not named <= _ids_of(t.text) and not (several and named & _ids_of(t.text)):
+            continue  # ("the bans for robots 1 and 2": each statement naming one of them)
+        if not places <= {(m.kind, i) for m in ms for i in m.ids}:
+            continue  # "everything about depot 2": not "task 2"
         plain = digits_for_number_words(t.text)
         if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
             continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")
         if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:
             continue
         found.append(t)
-    if d.every or not found:
+    if d.spare:  # "everything except the depot rule": the rules it does not name
+        return [t for t in slots if mentions(digits_for_number_words(t.text)) and t not in found]
+    if d.every or several or not found:
         return found
     return [found[0] if d.first else found[-1]]
 

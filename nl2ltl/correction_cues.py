@@ -23,6 +23,7 @@ __all__ = [
     "BARE_EXEMPT",
     "BARE_IDS",
     "BARE_NARROW",
+    "BARE_NOT_MEANT",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
     "CANCEL_WEAK",
@@ -34,12 +35,17 @@ __all__ = [
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
+    "FINE_NOT",
     "FIRST",
+    "FOR_IDS",
+    "FOR_READ",
     "INSTEAD",
     "INSTEAD_LEAD",
     "INTERJECTION",
     "ITEM",
     "ITEMS",
+    "IT_CAN_BUT",
+    "IT_IS_THAT",
     "MEANT_FOR",
     "NARROW",
     "NARROW_TAIL",
@@ -51,21 +57,26 @@ __all__ = [
     "ORDER_ONLY",
     "ORDINAL",
     "ORDINALS",
+    "OTHER_MEANT",
     "PART",
     "PLACES_IN_LIST",
     "PLACE_WORD",
+    "READ_FOR",
     "RELATION",
     "REVERSE",
+    "RULES_WRONG",
     "RULE_ABOUT",
     "RULE_REF",
     "RULE_VERB",
     "SAID_MEANT",
     "SAME_AS",
     "SAME_WIDEN",
+    "SED",
     "SELF_INTERRUPT",
     "SHOULD_BE",
     "SORRY",
     "STRONG",
+    "THE_ONE",
     "TRAILING_APOLOGY",
     "TRAILING_WEAK",
     "UNDO",
@@ -75,37 +86,59 @@ __all__ = [
     "WHICH_RULE",
     "WIDEN",
     "WIDEN_WORDS",
+    "WRONG_ABOUT",
     "only_ids",
 ]
 
 INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b"
-    r"|(?:oh|oops|whoops|hmm+|ah|eh|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also|then"
-    r"|i think|i guess|i believe"
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
+    r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
+    r"|then"
+    r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
     r"|having thought about it|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
-    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?)\b)*"
+    r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
+    r"|(?:in|on|for|about|re|regarding) the (?:depot|task|ordering|order|sequence|precedence|safety"
+    r"|robot) (?:rule|ban|one|restriction)(?=\s*,))\b)*"
 )
 
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
-    r"|correction|edit(?=\s*:)|i mean|i meant"
+    r"|correction|edit(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
+    r"|what i meant (?:was|is)|to clarify"
+    r"|(?:please )?(?:amend|correct|revise) (?:that|it|this)(?: to)?|(?:please )?amend to"
+    r"|revised|revision|erratum|errata|amendment|(?:i think )?it was actually|i think it was"
+    r"|it was(?= (?:robots?|depots?|tasks?|nodes?|jobs?) ?#?\d+[\s.!]*$)"
+    r"|(?:the )?(?:robot|depot|task|place)(?: number| id)? (?:was|is) wrong"
+    r"|(?:the )?(?:wrong|other) way(?: (?:round|around))?(?=\s*[,:;-]\s*\S)"
+    r"|make (?:that|it|this) (?:about|for|apply to)"
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
     r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
-    r"|fix(?: that)?|i got (?:that|it|this) wrong|change of plans?"
+    r"|(?:(?:small|quick|minor|tiny|one|another) )?fix(?: that)?|i got (?:that|it|this) wrong"
+    r"|i was thinking (?:of|about)|i had (?:the wrong \w+|\w+ \d+) in mind"
+    r"|i (?:got|had|have) (?:the|those|these|my) (?:\w+ )?(?:wrong|mixed up|muddled|switched"
+    r"|swapped"
+    r"|confused)|change of plans?"
     r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
+    r"|(?:i )?should(?:'?ve| have) (?:said|written|typed)|i meant to (?:say|write|type)"
     r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
     r"|let me rephrase(?: that)?|to rephrase|rephrasing"
-    r"|let'?s (?:say|make (?:that|it))|let us say)\b[\s,:!.-]*"
+    r"|let'?s (?:say|make (?:that|it))|let us say"
+    r"|wrong (?:robot|depot|task|one|number|id|place)(?=\s*[:,;-])"
+    r"|(?:narrow|limit|restrict|widen|expand|broaden|shrink|cut)"
+    r"(?: (?:that|it|this|them|the (?:rule"
+    r"|ban|list|set|range|group)))?(?: (?:down|back|out|up))? to)\b[\s,:!.-]*"
 )
 
 #: Softer words, a correction only when what follows is no more than ids ("sorry, depot 3").
 WEAK = re.compile(
-    r"(?:actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
+    r"(?:(?:sorry|apologies) (?:for|about) (?:the|that|my) (?:confusion|mix-?up|mess|typo|error"
+    r"|mistake)|auto-?correct(?:ed)? strikes again"
+    r"|actually|sorry|(?:my )?apologies|my bad|my mistake|my error|oops|typo|update"
     r"|i misspoke|i mistyped|i misspelled|auto-?correct(?:ed)?"
     r"|wrong (?:robot"
     r"|depot|task|one|number|id|place))\b[\s,:!.-]*(?:(?:i )?(?:mean|meant)"
@@ -115,14 +148,26 @@ WEAK = re.compile(
 CANCEL_STRONG = re.compile(
     r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
     r"|don'?t (?:worry|bother)"
-    r" about|take (?:that|it|this)"
-    r" back|i take (?:that|it|this) back|ignore what i said|(?:that'?s|that is|that was)"
-    r" (?:wrong|incorrect|a mistake|not right))\b(?!\s+about\s+\w+ing\b)"
+    r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
+    r"|take (?:that|it|this)"
+    r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
+    r"|(?:that'?s|that is|that was)"
+    r" (?:wrong|incorrect|a mistake|not right)"
+    r"|ignore(?=[\s.!]*$)"
+    r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
+    r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
+    r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
+    r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
+    r"|let (?:it|him|her|them|(?:the |that )?(?:robot|bot|unit)s?(?: #?\d+)?) (?:go|roam|drive|run)"
+    r" (?:anywhere|wherever|everywhere|freely))\b(?!\s+about\s+\w+ing\b)"
 )
 
 CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
-    r"|no need for)\s+(?=(?:that|this|it|those|these|the|my|what|everything|all|both|last"
+    r"|no need for|lift|get rid of|lose|bin|kill|nix|axe|x|trash|toss|dump)\s+"
+    r"(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"
+    r"|(?:that|this|it|those|these|the|my|what|everything|all|both|last"
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
 
@@ -130,11 +175,12 @@ CANCEL_PASSIVE = re.compile(
     r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
     r"|(?:rule|item|line)\s*#?\d{1,2}"
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
+    r"|everything(?:\s+(?:about|on|for|regarding|concerning)\s+[\w\s]{1,30}?)?"
     r"|the [\w\s]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+"
     r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
-    r"|no longer appl(?:y|ies)"
+    r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
 
@@ -160,6 +206,9 @@ WIDEN_WORDS = re.compile(
 
 REVERSE = re.compile(
     r"\b(?:backwards?|(?:the )?other way (?:round|around)|(?:the )?wrong way (?:round|around)"
+    r"|(?:the )?(?:other|wrong) way(?=\s*[:;,-])"
+    r"|(?:flip|reverse|swap|switch|invert) the (?:ordering|order|sequence|precedence)"
+    r"(?: rule| one)?"
     r"|the (?:opposite|reverse)|reversed|swap(?:ped)? (?:them|those|it|that|the two|the order)"
     r"|flip(?:ped)? (?:them|those|it|that|the order)|mixed (?:them|those|it|that) up"
     r"|switch(?:ed)? (?:them|those|it|that|the two|the order)(?: (?:round|around))?"
@@ -171,11 +220,16 @@ REVERSE = re.compile(
 
 ALL = re.compile(
     r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
-    r"|rules|bans|instructions|restrictions|orderings))\b"
+    r"|rules|bans|instructions|restrictions|orderings|robots(?!\s*#?\d))"
+    r"|the (?:two|three|four) (?:(?:ordering|order|depot|task|safety|robot|sequence|precedence)"
+    r"\s+)?(?:rules|bans|orderings|ones|restrictions))\b"
 )
 
 #: "the last rule", "the first one" of a statement that joins several rules: only that one.
-PART = re.compile(r"\bthe (first|last) (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b")
+PART = re.compile(
+    r"\bthe (first|last|middle)(?: (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b"
+    r"|(?=[\s.!]*$))"
+)
 
 #: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
 CHANGE = re.compile(
@@ -184,21 +238,24 @@ CHANGE = re.compile(
 )
 
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
-ORDER_ONLY = re.compile(r"^(?:before|after|the other way|first|second)[\s.!]*$")
+ORDER_ONLY = re.compile(
+    r"^(?:before|after|the other way|first|second)(?:\s+(?:it|that|them|those))?[\s.!]*$"
+)
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|sentence|statement"
     r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
 
 BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-    r"|avoid\w*|block|lock-?out)\b"
+    r"|avoid\w*|block|lock-?out|robots(?!\s*#?\d)|go anywhere)\b"
 )
 
 ORDERING = re.compile(
-    r"\b(?:order(?:ing)?(?!\s*#?\d)|sequence|precedence|chain|prerequisite"
-    r"|dependency|before|after(?!\s+all))\b"
+    r"\b(?:order(?:ing)?s?(?!\s*#?\d)|sequences?|precedences?|chains?|prerequisites?"
+    r"|dependency|dependencies|before|after(?!\s+all))\b"
 )
 
 PLACE_WORD = {
@@ -212,7 +269,7 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 NARROW = re.compile(
     r"^(?:but\s+)?(?:not|except(?: for)?|other than|apart from|aside from|without|minus|excluding"
-    r"|leave out|leave|drop|remove"
+    r"|leave out|leave|drop|remove|cross out|cross off"
     r"|take out|take|exclude|strike)\b"
 )
 
@@ -246,7 +303,7 @@ EXEMPT = re.compile(
     r"|not included|left out|not affected|not part of (?:that|this|it))\b"
     r"|\b(?:is|are)\s+(?:actually\s+|also\s+)?(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
-    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|$))"
+    r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|leave (?:it|him|her|them) out|$))"
     r"|\b(?:doesn'?t|does not|don'?t|do not|needn'?t|no longer|not)\s+(?:needs?|has|have)\s+to"
     r"(?:\s+(?:avoid it|do that|either|after all))?(?=[\s,.!]*$)"
     r"|\b(?:doesn'?t|does not|don'?t|do not)(?=[\s,.!]*(?:actually|though|after all)?[\s.!]*$)"
@@ -256,7 +313,8 @@ EXEMPT = re.compile(
 
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
-    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|before|after|precedes?"
+    r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
+    r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
 )
 
@@ -265,6 +323,7 @@ RULE_VERB = re.compile(
 WHICH_RULE = re.compile(
     r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
     r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
+    r"|\b(?:that|it)'s\s+(?:for|about|on)\b"
 )
 
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
@@ -274,7 +333,8 @@ NARROW_TAIL = re.compile(
     r"|sequence|order(?:ing)?|(?:last|first"
     r"|second|previous|earlier) (?:one|rule|ban)|above|order|one))?\b"
     r"|\b(?:out|off|though|tho|either|after all|forgot to (?:say|mention)"
-    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear"
+    r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear|again"
+    r"|leave (?:it|him|her|them) out"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
@@ -318,14 +378,17 @@ ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|sentence|statement"
     r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )
 
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
     r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
-    r"|i guess|i believe"
-    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s)\b"
+    r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers|for now"
+    r"|for the time being"
+    r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
+    r"|after all(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -388,14 +451,21 @@ PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
 #: A range or list of bare numbers after a correction word ("sorry, 5 through 8", "make it 5
 #: and 6"): the new ids.
 BARE_IDS = re.compile(
-    r"^(?:it\s+|that\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
-    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please))?"
+    r"^(?:it\s+|that\s+)?(?:(?:only|just)\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
+    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please|only))?"
     r"[\s.!)]*$"
+)
+
+#: "not 5, I meant 6": the old bare number, then the new one.
+BARE_NOT_MEANT = re.compile(
+    r"^not\s+#?(?P<old>\d{1,3})\s*(?:,|;|\bbut\b|-)\s*"
+    r"(?:(?:i\s+)?(?:meant?|it'?s|make (?:it|that))\s+)?"
+    r"#?(?P<new>\d{1,3})[\s.!)]*$"
 )
 
 BARE = re.compile(
     r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
-    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please))?[\s.!)]*$"
+    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please|only))?[\s.!)]*$"
 )
 
 #: "never mind, depot 2": not a withdrawal but the ids meant.
@@ -416,6 +486,70 @@ TRAILING_WEAK = re.compile(
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
 )
 
+#: "it's task 41 for robot 15", "for robot 15 make it task 41": new ids, and the ids that name
+#: the rule they go in.
+FOR_IDS = re.compile(
+    r"^(?:and\s+|but\s+|also\s+)?(?:(?:it'?s|it is|make (?:it|that)|should be|that'?s)\s+"
+    r"(?P<new>.+?)\s+for\s+(?P<about>.+?)|for\s+(?P<about2>.+?)\s*,?\s+(?:it'?s|it is|make it"
+    r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
+)
+
+#: "for depot 1 read depot 2", "for 6 read 8", "read depot 2 for depot 1", "s/depot 1/depot
+#: 2/": the old ids, then the new.
+FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
+READ_FOR = re.compile(
+    r"^read\s+(?P<new>.+?)\s+(?:for|instead of|in place of)\s+(?P<old>.+?)[\s.!]*$"
+)
+SED = re.compile(r"^s/(?P<old>[^/]+)/(?P<new>[^/]+)/?g?[\s.!]*$")
+
+#: "I was wrong about robot 2", "..., it's robot 3": the ids taken back, maybe the new ones.
+WRONG_ABOUT = re.compile(
+    r"^i (?:was|am|got it) wrong (?:about|on|with) (?P<old>[^,;:]+?)(?:\s*[,;:-]+\s*(?P<rest>.*?))?"
+    r"[\s.!]*$"
+)
+
+#: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
+IT_IS_THAT = re.compile(
+    r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)\s+(?:\w+\s*){1,8}[.!]*$"
+)
+
+#: "(i mean) it can, but robot 5 can't": the robot cleared, then the one the rule is for.
+IT_CAN_BUT = re.compile(
+    r"^(?:it|they|he|she)\s+(?:can|may|is allowed|is fine|is ok)\s*[,;]?\s*(?:but|it'?s)\s+"
+    r"(?P<new>.+?)\s+(?:can'?t|cannot|mustn'?t|may not|shouldn'?t|isn'?t allowed|that can'?t)\b.*$"
+)
+
+#: "robot 4, not robot 3, is the one to keep out": the ids the rule is for.
+THE_ONE = re.compile(
+    r"(?P<ids>[^:;]+?)\s+(?:is|are|was|were)\s+the\s+(?:one|ones|robot|robots)\b(?:\s*\w+){0,8}"
+    r"[\s.!]*$"
+)
+
+#: "rules 1 and 3 are wrong, drop them": the rules named by number withdrawn.
+RULES_WRONG = re.compile(
+    r"^(?:the\s+)?(?:rules?|items?|points?|lines?|#)\s*#?\d{1,2}(?:\s*(?:,|and|&)\s*#?\d{1,2})*\s+"
+    r"(?:is|are|was|were)\s+(?:wrong|incorrect|a mistake|mistakes|not right|void|obsolete"
+    r"|outdated|cancell?ed|withdrawn)(?:\s*[,;:-]?\s*(?:(?:so|please|just)\s+)?(?:drop|delete"
+    r"|remove|ignore|scrap|scratch|forget|cancel|skip)\s+(?:it|them|those|both))?[\s.!]*$"
+)
+
+#: "robot 6 is fine, it's robot 7 that can't": the ids cleared, then the ones the rule is for.
+FINE_NOT = re.compile(
+    r"^(?P<old>.+?)\s+(?:is|are|was|were)\s+(?:fine|ok|okay|alright|all right"
+    r"|not the (?:one|problem))"
+    r"\s*[,;:-]+\s*(?:(?:it'?s|it is|it was|that'?s)\s+)?(?P<new>.+?)\s+(?:that|who|which)\b.*$"
+)
+
+#: "Omar's wrong, he meant robot 10", "Priya got the depot wrong, it's depot 2": someone's
+#: mistake, then the ids meant, read as "i meant ...".
+OTHER_MEANT = re.compile(
+    r"^\W*(?:[a-z]+(?:'s| is| was) (?:wrong|mistaken|off)|[a-z]+ (?:got|had) (?:it|that|this"
+    r"|(?:the|his|her|their) (?:robots?|depots?|tasks?|numbers?|ids?|one)) wrong"
+    r"|[a-z]+ (?:made|has|had) a (?:typo|mistake))\s*[,;:-]*\s*"
+    r"(?:(?:he|she|they|it)\s+(?:meant|means"
+    r"|wanted|should have said)|(?:it'?s|it is|it should be|should be|make (?:it|that)))\s+"
+)
+
 #: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
 SAID_MEANT = re.compile(
     r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+(?:but\s+)?(?:i\s+)?(?:meant|mean|wanted)\s+"
@@ -431,7 +565,8 @@ WAS_WRONG = re.compile(
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding)\s+"
+    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
+    r"|scratch|strike|cross out|cross off|delete)\s+"
     r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
 )
 

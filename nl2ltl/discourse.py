@@ -50,7 +50,9 @@ from nl2ltl.amend import (
     with_ids_written_out,
 )
 from nl2ltl.correction_lists import parse_directives
-from nl2ltl.corrections import Directive
+from nl2ltl.corrections import BARE_KIND, Directive
+from nl2ltl.demotions import demoted, promoted, unhedged
+from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
@@ -58,6 +60,7 @@ from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.sets import write_out_sets
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
 
@@ -82,6 +85,10 @@ _NOT_SPELT = re.compile(
 )
 #: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
+
+
+#: The words of a set of ids ("all robots", "every robot except 2") a correction may name.
+_SET_WORD = re.compile(r"\b(?:all|every|each|any)\b", re.IGNORECASE)
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -111,6 +118,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
+    widened: tuple[int, Directive] | None = None  # the statement just before, if it widened
     for s in statements:
         mark = _ITEM_MARK.match(s.text)
         if mark and mark.end() == len(s.text):
@@ -121,7 +129,12 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
-        directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
+        if not mentions(body) and _how_hard(s, body, slots, skipped, corrections):
+            continue  # "Only between 9 and 5 though.", "Actually make that a hard rule."
+        asked = digits_for_number_words(body)  # "make that robot twelve"
+        if _SET_WORD.search(asked):  # "actually make that all robots": the ids they stand for
+            asked = write_out_sets(asked, env)
+        directives = parse_directives(asked)
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))
             done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]
@@ -140,6 +153,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             continue
         directive = directives[0] if directives else None
+        if directive is not None and widened is not None and widened[0] == s.number - 1:
+            directive = _of_the_widening(directive, widened[1])  # "Robot 5 too. No wait, 6."
+        widened = (
+            (s.number, directive) if directive is not None and directive.kind == "widen" else None
+        )
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
@@ -186,8 +204,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
-        else:
-            slots.append(Slot(s, body, item=own))
+        else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
+            slots.append(Slot(s, without_inline_old(body), item=own))
 
     slots = chain_numbered_steps(slots, statements)  # "Steps:" "1. task 6" "2. task 8"
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
@@ -267,6 +285,48 @@ _ASIDE = frozenset(
 
 #: The corrections a bare "scratch that" right after them undoes.
 _UNDOABLE = frozenset({"replace", "narrow", "widen", "restate"})
+
+
+def _how_hard(
+    s: Statement,
+    body: str,
+    slots: list[Slot],
+    skipped: list[Skipped],
+    corrections: list[Correction],
+) -> bool:
+    """Apply a statement that says how hard the statement just before it is
+    (:mod:`nl2ltl.demotions`): the rule just stated set aside with the reason it gives, or the
+    hedged statement just set aside read as a rule without its hedge; whether it was one."""
+    why = demoted(body, s.reason)
+    if why is not None and slots and slots[-1].statement.number == s.number - 1:
+        gone = slots.pop()  # "Robot 3 must avoid depot 1. Only between 9 and 5 though."
+        skipped.append(Skipped(gone.statement, why))
+        corrections.append(Correction(s, "cancel", (gone.statement,), f"no hard rule: {why}"))
+        return True
+    if promoted(body) and slots and slots[-1].statement.number == s.number - 1:
+        kept = slots[-1].statement  # 'Scratch "for now" - permanently.' of a rule: it stays
+        corrections.append(Correction(s, "restate", (kept,), "a hard rule"))
+        return True
+    hedged = skipped[-1] if skipped else None
+    if hedged is None or hedged.statement.number != s.number - 1 or not promoted(body):
+        return False
+    if hedged.reason not in (Reason.PREFERENCE, Reason.HYPOTHETICAL, Reason.TIME_WINDOW):
+        return False
+    skipped.pop()  # "Robot 3 should ideally avoid depot 1. Actually make that a hard rule."
+    slots.append(Slot(hedged.statement, unhedged(hedged.statement.text)))
+    corrections.append(Correction(s, "restate", (hedged.statement,), "a hard rule after all"))
+    return True
+
+
+def _of_the_widening(d: Directive, widening: Directive) -> Directive:
+    """A replace right after a widening ("Same goes for robot 5 - no wait, robot 6") with no old
+    ids of its own: the ids the widening added are the old ones; any other directive as it is."""
+    if d.kind != "replace" or d.old or d.about or d.target is not None or not widening.new:
+        return d
+    robots = {m.kind == "robot" for m in widening.new}
+    if len(robots) != 1 or {m.kind == "robot" for m in d.new if m.kind != BARE_KIND} - robots:
+        return d
+    return replace(d, old=widening.new, whole=False)
 
 
 def _bare_cancel(d: Directive) -> bool:

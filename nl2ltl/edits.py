@@ -26,6 +26,7 @@ __all__ = [
     "rewrite",
     "rule_spans",
     "widen_ids",
+    "without_inline_old",
     "write_mention",
 ]
 
@@ -33,7 +34,7 @@ __all__ = [
 RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
     r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
-    r"|prior to|ahead of|allowed|may|can)\b|n't\b"
+    r"|prior to|ahead of|allowed|may|can|cant|cannot|wont|mustnt|shouldnt|dont|doesnt)\b|n't\b"
 )
 
 
@@ -208,6 +209,37 @@ _RULE_JOIN = re.compile(
 )
 
 
+#: "robot 9, not robot 8, must ...", "robot 9 (not robot 8) must ...": the old ids set off
+#: right after the new ones.
+_INLINE_OLD = re.compile(r"\s*[,(]\s*(?:not|rather than|instead of)\s+", re.IGNORECASE)
+_INLINE_END = re.compile(r"\s*[,)]")
+_RULE_VERB_NEXT = re.compile(
+    r"\s*(?:must|should|shall|has to|have to|needs? to|is to|are to|may not|can'?t|cannot"
+    r"|mustn'?t|shouldn'?t|never|is not|isn'?t|are not|aren'?t|will not|won'?t|stays?|keeps?"
+    r"|avoids?)\b",
+    re.IGNORECASE,
+)
+
+
+def without_inline_old(text: str) -> str:
+    """``text`` without the robots it corrects in passing ("Robot 9, not robot 8, must stay away
+    from task 2" reads as "Robot 9 must stay away from task 2"): the robots set off by commas or
+    brackets after "not" or "instead of", right after the robots that are the subject of its
+    rule and before the rule's verb. Elsewhere "X, not Y" states a rule ("bot 18 may do T26,
+    not T23") and stays."""
+    found = mentions(text)
+    if len(found) < 2 or found[0].kind != "robot" or found[1].kind != "robot":
+        return text
+    a, b = found[0], found[1]
+    lead = _INLINE_OLD.match(text, a.end)
+    end = _INLINE_END.match(text, b.end)
+    if lead is None or lead.end() != b.start or end is None:
+        return text
+    if ("(" in lead[0]) != (")" in end[0]) or not _RULE_VERB_NEXT.match(text, end.end()):
+        return text
+    return text[: a.end] + text[end.end() :]
+
+
 def rule_spans(text: str) -> list[tuple[int, int]]:
     """Where ``text`` states rules of their own, joined in one sentence ("robot 2 must avoid
     depot 1 and task 4 must precede task 5"): one span per rule, or one for the whole text."""
@@ -222,6 +254,13 @@ def rule_spans(text: str) -> list[tuple[int, int]]:
     return pieces if good else [(0, len(text))]
 
 
+#: A rule of its own, or one that says the rule before holds for more ids ("and so does robot
+#: 5", "and robot 5 too").
+_RULE_OR_ALSO = re.compile(
+    RULE_WORD.pattern + r"|\bso (?:does|do|must|should|may|can|is|are)\b|\b(?:too|as well)\b"
+)
+
+
 def _without_clause(text: str, gone: Mention) -> str:
     """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
     where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
@@ -230,7 +269,7 @@ def _without_clause(text: str, gone: Mention) -> str:
         pieces.append((pos, j.start(), j.end()))
         pos = j.end()
     pieces.append((pos, len(text), len(text)))
-    if len(pieces) < 2 or not all(RULE_WORD.search(text[a:b].lower()) for a, b, _ in pieces):
+    if len(pieces) < 2 or not all(_RULE_OR_ALSO.search(text[a:b].lower()) for a, b, _ in pieces):
         return ""
     keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
     if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):

@@ -388,6 +388,7 @@ FINE = re.compile(
     r"(?:fine|ok|okay|alright|all right)\s+(?:for|if)\b|\b(?:is|are|should\s+be|will\s+be"
     r"|would\s+be)\s+(?:totally\s+|perfectly\s+"
     r"|also\s+)?(?:fine|ok|okay|alright|all right)\s+(?:to|in|there|for|with)\b"
+    r"|\bleave\s+(?:\S+\s+){1,4}?(?:open|free|accessible|available)\s+(?:for|to)\b"
 )
 #: A ban beside a place said to be fine ("robot 2 is fine at depot 1 but must stay out of depot
 #: 2", "..., but not robot 9"): the statement is read as the rule it also states.

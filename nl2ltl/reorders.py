@@ -36,11 +36,14 @@ _SWAP = re.compile(
 #: "task 2 comes first", "task 9 should go last": a task moved to one end of its precedences.
 _PUT = re.compile(
     r"^(?P<ids>.+?)\s+(?:(?:comes?|goes?|is|happens?|(?:should|must|has to|needs to|ought to)"
-    r"\s+(?:come|go|be|happen))\s+)?(?P<end>first|last)(?:\s+(?:actually|though|instead))?[\s.!]*$"
+    r"\s+(?:(?:actually|really|instead)\s+)?(?:come|go|be|happen))\s+)?(?P<end>first|last)(?:\s+(?:actually|though|instead))?[\s.!]*$"
 )
 
 #: "swap the second pair", "the last pair is the wrong way round": one precedence turned round.
-_PAIR = re.compile(r"\bthe (?P<ord>first|second|third|fourth|last) (?:pair|precedence|ordering)\b")
+_PAIR = re.compile(
+    r"\bthe (?P<ord>first|second|third|fourth|last) (?:pair|precedence|ordering)\b"
+    r"|\bthe (?P<one>second|third|fourth) one\b"
+)
 _TURN = re.compile(
     r"\b(?:swap|switch|flip|reverse|turn|backwards?|(?:other|wrong) way (?:round|around)"
     r"|the opposite)\b"
@@ -62,6 +65,10 @@ def parse_reorder(low: str) -> Directive | None:
         if len(ids) == 2 and ids[0][0] == ids[1][0] and not glue:
             return Directive("swap", body=low, new=_shifted(found, swap.start("ids")))
     put = _PUT.match(low)
+    bare = re.fullmatch(r"(?:(?:task|job)s?\s*)?#?(\d{1,3})\s*", put["ids"]) if put else None
+    if put and bare and not mentions(put["ids"]):  # "no, 11 has to come first": a task
+        found = (Mention("task", (int(bare[1]),), put.start("ids"), put.end("ids")),)
+        return Directive("reverse", body=low, new=found, put=put["end"], family="sequential")
     if put:
         found = mentions(put["ids"])
         if (
@@ -72,7 +79,8 @@ def parse_reorder(low: str) -> Directive | None:
             return Directive("reverse", body=low, new=found, put=put["end"], family="sequential")
     pair = _PAIR.search(low)
     if pair and _TURN.search(low) and not mentions(low):
-        return Directive("reverse", body=low, pair=_ORDINALS[pair["ord"]], family="sequential")
+        n = _ORDINALS[pair["ord"] or pair["one"]]  # "the second one is the wrong way round"
+        return Directive("reverse", body=low, pair=n, family="sequential")
     return None
 
 

@@ -28,6 +28,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
@@ -81,6 +82,8 @@ _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
     r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|err?|erm"
+    r"|um+|uh+"
     r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
@@ -88,7 +91,7 @@ _SOFT_CUT = re.compile(
     r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
     r"|,\s*(?=(?:no,|no wait\b|nope\b|sorry,|i mean\b|i meant\b|make (?:that|it)\b|or rather\b"
-    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b"
+    r"|(?:actually|sorry|oops),?\s+(?:make (?:that|it)|i mean)\b|well,?\s+actually\b"
     r"|correction\b|(?:scratch|scrap|forget|ignore|disregard|cancel|strike|never mind)"
     r" (?:that|this)\b))",
     re.IGNORECASE,
@@ -156,12 +159,19 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _MEANT_AFTER.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
+            continue
+        if _NOT_IDS_LEAD.match(lower_text(prev)) and _MEANT_BARE.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
+            continue
         if _OPINION_ASK.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Task 12 before task 13 - thoughts?": asked, not a rule
             continue
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
+        own = own and not _ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
@@ -192,9 +202,10 @@ _BARE_CANCEL = re.compile(
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|scrap|forget|ignore|disregard"
-    r"|cancel|strike|undo|delete|drop|never ?mind|nvm)"
+    r"|cancel|strike|undo|delete|drop|never ?mind|nvm|start (?:over|again|afresh)|reset)"
     r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
-    r"|my last message|what i said))?"
+    r"|my last message|what i said|everything(?: (?:above|before|so far|i said))?|the above"
+    r"|all (?:of )?(?:that|this|the above)))?"
     r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
@@ -234,6 +245,7 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         rest = text[x + m.end() : y] if m else ""
         meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
         meant = meant or _ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
+        meant = meant or _WHOSE.search(lower_text(rest))  # "scratch that: robot 4 is the one"
         if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
         else:
@@ -253,12 +265,23 @@ _ONLY_IDS_REST = re.compile(
 
 #: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
 _NOT_IDS_LEAD = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*not\s+(?:the\s+)?[a-z]+\s*#?\d+[\s,]*$"
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
+    r"#?\d+[\s,]*$"
 )
+#: "I meant 6" after "not 5": the new id of that correction.
+_MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
+_MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
 _INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s+\D")
+
+
+#: Whose the rule just withdrawn is ("scratch that: robot 4, not robot 3, is the one to keep
+#: out", "forget that, it's robot 4 that must avoid it"): the withdrawal's own words.
+_WHOSE = re.compile(
+    r"\b(?:is|are|was|were) the (?:one|ones)\b|^(?:it'?s|it is)\s.+?\s(?:that|who)\b"
+)
 
 
 #: What the rule just withdrawn was for ("ignore that, it was meant for robot 9"): the
@@ -371,13 +394,15 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     out: list[Statement] = []
-    for a, b in _sentences(text):
-        lead = HYPOTHETICAL_LEAD.match(lower_text(text[a:b]))  # "Suppose ...; then ...": one
-        pieces = [(a, b)] if lead else _after_cancels(text, _soft_cuts(text, a, b))
-        pieces = [p for x, y in pieces for p in _cut_at_aside(text, x, y)]
-        for x, y in _after_corrections(text, pieces):
-            for c, d, reason in _clauses(text, x, y, sentence_reason(lower_text(text[x:y]))):
-                c, d = _strip(text, c, d)
+    spelt, back = _respelt(text)  # "Disregrad that, robot 4 ...": cut as "disregard that"
+    for a, b in _sentences(spelt):
+        lead = HYPOTHETICAL_LEAD.match(lower_text(spelt[a:b]))  # "Suppose ...; then ...": one
+        pieces = [(a, b)] if lead else _after_cancels(spelt, _soft_cuts(spelt, a, b))
+        pieces = [p for x, y in pieces for p in _cut_at_aside(spelt, x, y)]
+        for x, y in _after_corrections(spelt, pieces):
+            for c, d, reason in _clauses(spelt, x, y, sentence_reason(lower_text(spelt[x:y]))):
+                c, d = _strip(spelt, c, d)
+                c, d = (back[c], back[d]) if back else (c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
     for k in range(len(out) - 1):  # "Robot 7 came back from repair. It must avoid depot 2."
         report, rule = out[k], out[k + 1]
@@ -388,6 +413,31 @@ def split_statements(text: str) -> tuple[Statement, ...]:
         if report.reason is Reason.REPORT and pronoun:  # the rule needs the report's robot
             out[k] = replace(report, reason=None)
     return tuple(out)
+
+
+_WORD = re.compile(r"\b[a-z]{3,}\b", re.IGNORECASE)
+
+
+def _respelt(text: str) -> tuple[str, list[int] | None]:
+    """``text`` with its misspelt correction words spelt right
+    (:func:`~nl2ltl.correction_spelling.fix_correction_spelling`), so the cuts before and after
+    them are found, and where each of its places was in ``text`` (None where nothing changed)."""
+    parts: list[str] = []
+    back: list[int] = []
+    pos = 0
+    for m in _WORD.finditer(text):
+        word = fix_correction_spelling(m[0].lower())
+        if word == m[0].lower():
+            continue
+        parts += [text[pos : m.start()], word]
+        back += range(pos, m.start())
+        back += (m.start() + min(k, len(m[0]) - 1) for k in range(len(word)))
+        pos = m.end()
+    if not parts:
+        return text, None
+    parts.append(text[pos:])
+    back += range(pos, len(text) + 1)
+    return "".join(parts), back
 
 
 #: A rule whose subject is a pronoun ("It must stay out of depot 2", "so from now on it must
