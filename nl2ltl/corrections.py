@@ -87,9 +87,61 @@ def _lower(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
+_ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
+_ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
+_FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
+_FORMER_AS = {"former": "the first one", "latter": "the last one"}
+_ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
+
+#: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
+_ABOUT_IDS = re.compile(
+    r"^\W*(?:regarding|re|about|as for|as to|concerning)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
+    r"(?:\s+(?:rule|ban|one|restriction))?\s*(?::|,|;|\s[-\u2013\u2014]+)\s*(?P<rest>.+)$"
+)
+
+
+def _about_ids(text: str) -> Directive | None:
+    """ "Regarding robot 3: it's depot 1, not depot 2", "About the depot 2 ban - that's for
+    robot 6": the correction after the ids, aimed at the rule that names them; None for any
+    other text."""
+    m = _ABOUT_IDS.match(text)
+    if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
+        return None
+    d = parse_directive(m["rest"])
+    if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.target:
+        return None
+    return replace(d, about=mentions(m["ids"]))
+
+
+def _for_ids(text: str) -> Directive | None:
+    """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
+    ids are of another kind than those that name the rule; None for any other text."""
+    m = cues.FOR_IDS.match(text.strip())
+    if m is None:
+        return None
+    new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
+    news, abouts = mentions(new), mentions(about)
+    if not news or not abouts or not only_ids(new) or not only_ids(about):
+        return None
+    if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
+        return None
+    at = text.index(new)
+    return Directive("replace", body=text, new=_shifted(news, at), about=abouts)
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    about = _about_ids(_lower(text)) or _for_ids(_lower(text))
+    if about is not None:
+        return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
+    text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
+    text = _ITS_IDS.sub("it's", text)  # "its robot 8"
+    text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
+    text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
+    text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
+    text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."
+    text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -106,6 +158,46 @@ def parse_directive(text: str) -> Directive | None:
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
 
 
+#: A correction word with a bare number after "to"/"on"/"for" and before a colon ("correction to
+#: 3: robot 7", "fix for #2 -"): the number of the rule it is for.
+_NUMBERED = re.compile(
+    r"^(?P<word>\W*(?:(?:small|quick|minor|one) )?(?:correction|fix|update|amendment)"
+    r"\s+(?:to|on|for|of|in))\s+#?"
+    r"(?P<n>\d{1,2})(?=\s*(?::|[-\u2013\u2014]\s|,))"
+)
+
+
+#: Words after a change that name the rule just stated: no ids, no more than "that".
+_IN_THE_ABOVE = re.compile(
+    r"\s+(?:in|from|of)\s+(?:the above|(?:the|my) (?:last|previous|earlier) (?:rule|one|message"
+    r"|sentence|line|note)|that(?: one)?|it)(?=[\s.!]*$)"
+)
+
+
+#: "the robot 3 rule", "robot 3's ban": a rule named by its ids.
+_RULE_OF_IDS = re.compile(
+    r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
+    r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
+)
+
+
+def _ids_the_rule_is_for(text: str) -> str:
+    """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
+    that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
+    "robot 4, not robot 3"; unchanged where ids come before them."""
+    for cue in (cues.IT_IS_THAT, cues.THE_ONE):
+        m = cue.search(text)
+        if m is None or not mentions(m["ids"]):
+            continue
+        head = text[: m.start("ids")]
+        if mentions(head) or re.search(r"\d", head):
+            continue
+        ids = m["ids"]
+        if only_ids(re.sub(r",?\s*\bnot\b", " ", ids)):
+            return head + ids
+    return text
+
+
 def _spaced(text: str) -> str:
     return re.sub(r"\s+", " ", text).strip()
 
@@ -114,6 +206,9 @@ def _parse_directive(text: str) -> Directive | None:
     """:func:`parse_directive` without the rule a correction names."""
     low = _lower(text).strip()
     star = re.match(r"\*+(?=\w)", low)  # "*depot 2": the ids meant, written after a star
+    starred = re.search(r"(?<=\w)\*+[\s.!]*$", low)  # "depot 2*"
+    if starred and not star and mentions(low) and only_ids(low[: starred.start()]):
+        return Directive("replace", body=low, new=mentions(low))
     if star and mentions(low) and only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
     if star and not mentions(low):
@@ -129,7 +224,9 @@ def _parse_directive(text: str) -> Directive | None:
     if tail and mentions(low[: tail.start()]):  # "depot 2, sorry": the apology goes in front
         low, apology = low[: tail.start()], True
     weak_tail = cues.TRAILING_WEAK.search(low)
-    if weak_tail and mentions(low[: weak_tail.start()]) and only_ids(low[: weak_tail.start()]):
+    head = low[: weak_tail.start()].strip() if weak_tail else ""
+    said_bare = cues.BARE.match(head) or cues.BARE_IDS.match(head) or _RANGE_END.match(head)
+    if weak_tail and ((mentions(head) and only_ids(head)) or said_bare):  # "through 4 actually"
         low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
     if never and mentions(never["rest"]) and only_ids(never["rest"]):
@@ -139,6 +236,10 @@ def _parse_directive(text: str) -> Directive | None:
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
     if re.search(r"\balso\W*$", lead_words) and found and one_kind and only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
+    bare = cues.BARE_IDS.match(low) or cues.BARE.match(low)
+    if re.search(r"\balso\W*$", lead_words) and not found and bare:
+        ids = tuple(int(n) for n in re.findall(r"\d+", low))  # "also 4 and 5": of the list's kind
+        return Directive("widen", body=low, new=(Mention(BARE_KIND, ids, 0, 0),))
     rest = low
     while (weak := cues.WEAK.match(rest) or NO.match(rest)) and weak.end():
         rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
@@ -151,10 +252,20 @@ def _parse_directive(text: str) -> Directive | None:
     if reorder is not None:
         return reorder
     digits = bool(re.search(r"\d", low))
+    turned = cues.REVERSE.search(low)
+    then = (
+        re.compile(r"\s*(?::|;|,|\s[-\u2013\u2014]\s)\s*").search(low, turned.end())
+        if turned
+        else None
+    )
+    put = parse_reorder(low[then.end() :].strip(" .!")) if then and digits else None
+    if put is not None and put.put:  # "i had that backwards: task 4 goes first"
+        return put
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
-        family = "sequential" if cues.ORDERING.search(low) else ""
+        plural = re.search(r"\btasks\b(?!\s*#?\d)", low)  # "i had the tasks backwards"
+        family = "sequential" if cues.ORDERING.search(low) or plural else ""
         first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
         every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
         return Directive("reverse", body=low, family=family, first=first, every=every)
@@ -170,13 +281,24 @@ def _parse_directive(text: str) -> Directive | None:
     keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
+    numbered = "#" in low or cues.ITEM.search(low)  # "strike #2": the rule so numbered
+    if not mentions(low) and not numbered and cues.BARE_NARROW.match(low):  # "scratch 3"
+        return _bare_narrowing(low)
+    if cues.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
+        return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return parse_cancel(low)
     everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
+    said = _IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
     change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
+    change = change or cues.FINE_NOT.match(said) or cues.FOR_READ.match(said)
+    change = change or cues.READ_FOR.match(said) or cues.SED.match(said)
+    wrong_about = _wrong_about(said)  # "i was wrong about robot 2(, it's robot 3)"
+    if wrong_about is not None:
+        return wrong_about
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
         about = _about(change["old"], change["new"])
@@ -217,6 +339,11 @@ def _parse_directive(text: str) -> Directive | None:
         plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
         if plain is None and not mentions(low):
             plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
+        if plain is None and not mentions(low) and cues.ONLY.match(low):
+            plain = _bare(low)  # "only 8 and 10": the whole list they replace
+        instead_of = re.search(r"\b(?:instead of|in place of|rather than)\b", low)
+        if plain is None and not mentions(low) and instead_of:
+            plain = _bare(low)  # "8 instead of 6"
         if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
             plain = Directive("replace", body=low, new=mentions(low), whole=whole)
@@ -257,7 +384,8 @@ def _parse_directive(text: str) -> Directive | None:
             break
         strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
-    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body)
+    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body) or cues.FINE_NOT.match(body)
+    wrong = wrong or cues.SHOULD_BE.match(body)  # "small fix: robot 8 should be robot 6"
     if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
@@ -299,15 +427,48 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=body, new=news, old=olds)
         return None
     if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
-        return Directive("replace", body=body, new=found, whole=True)  # after "depot 0 and 1")
-    relation = cues.RELATION.match(body)
-    if relation and only_ids(body[relation.end() :]):
-        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", body)
+        every = cues.EVERYWHERE.search(body) is not None  # "i meant robot 3 for both"
+        return Directive("replace", body=body, new=found, whole=True, every=every)
+    just = re.match(r"(?:only|just)\s+", body)  # "sorry, only before task 3": the whole list
+    said = body[just.end() :] if just else body
+    relation = cues.RELATION.match(said)
+    if relation and only_ids(said[relation.end() :]):
+        word = re.match(r"\W*(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(before|after)\b", said)
         side = word[1] if word else ""  # "sorry, before task 4": the order word too
-        return Directive("replace", body=body, new=found, relation=side)  # "no wait, after task 2"
+        return Directive(
+            "replace", body=body, new=found, relation=side, whole=just is not None
+        )  # "no wait, after task 2"
+    short = _ELLIPSIS.sub("", body)  # "correction: only robot 1 must": the ids alone
+    if short != body and mentions(short) and only_ids(short):
+        return Directive("replace", body=short, new=mentions(short), whole=True)
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
+    return None
+
+
+#: The verb of a rule left unsaid after its ids ("only robot 1 must", "robot 3 should too").
+_ELLIPSIS = re.compile(
+    r"\s+(?:must|should|has to|have to|needs? to|can'?t|cannot|mustn'?t|shouldn'?t|is|are|does"
+    r"|do)(?:\s+(?:not|stay away|keep out|stay out|avoid it|keep away|stay clear))?[\s.!]*$"
+)
+
+
+def _wrong_about(said: str) -> Directive | None:
+    """ "I was wrong about robot 2": a narrow of those ids; with the right ids after it ("...,
+    it's robot 3") a replace; None for any other text."""
+    m = cues.WRONG_ABOUT.match(said)
+    if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
+        return None
+    olds = _shifted(mentions(m["old"]), m.start("old"))
+    rest = m["rest"] or ""
+    news = mentions(rest)
+    if news and only_ids(rest):
+        return Directive("replace", body=said, new=_shifted(news, m.start("rest")), old=olds)
+    if not rest or re.fullmatch(
+        r"(?:it|they|he|she)\s*(?:can|may|is fine|is ok|is allowed)\W*", rest
+    ):
+        return Directive("narrow", body=said, new=olds)
     return None
 
 
@@ -321,10 +482,17 @@ def _bare_narrowing(body: str) -> Directive | None:
     return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 
+_RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
+
+
 def _bare(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
     the target (:data:`BARE_KIND`); None for anything else."""
-    bare = cues.BARE.match(body)
+    end = _RANGE_END.match(body)
+    if end:  # "through 4": the range before ends at 4
+        new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)
+        return Directive("replace", body=body, new=new, relation="through")
+    bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
     many = cues.BARE_IDS.match(body)
     if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
         a, b = int(many["a"]), int(many["b"])
@@ -340,7 +508,8 @@ def _bare(body: str) -> Directive | None:
         return None
     fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
     stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
-    return Directive("replace", body=body, new=fresh, old=stale)
+    whole = not stale and cues.ONLY.search(body) is not None  # "4 only": the whole list
+    return Directive("replace", body=body, new=fresh, old=stale, whole=whole)
 
 
 #: The words around the tasks of a reversal that names them ("the task 3 / task 4 ordering is
@@ -414,9 +583,13 @@ def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | Non
     return Directive("replace", body=body, new=new, more=more)
 
 
+_SAY = re.compile(r"^(?:use|take|go with|pick|say|read|put|write)\s+")
+
+
 def _instead(body: str) -> Directive | None:
     """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
     replace; None for anything else."""
+    body = _SAY.sub("", body)  # "put robot 5 in place of robot 4"
     lead = re.match(
         r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
     )
@@ -429,7 +602,7 @@ def _instead(body: str) -> Directive | None:
         news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
         if news and olds:
             return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
-    said = re.sub(r"^(?:use|take|go with|pick|say|read)\s+", "", body)  # "use depot 2 instead"
+    said = body  # "use depot 2 instead"
     if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None
@@ -485,7 +658,7 @@ def _narrowing(body: str) -> Directive | None:
         return None
     rest = body[narrow.end() :]
     if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
-        cut = re.search(r"\bbut\b|,|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
+        cut = re.search(r"\bbut\b|[,:]|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
         if cut:
             olds = mentions(rest[: cut.start()])
             news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
