@@ -79,6 +79,14 @@ _PERMIT = re.compile(
     re.IGNORECASE,
 )
 _SENTENCE_END = re.compile(r"[.!?;\n]")
+#: "except robot 2, it's fine": the exception said to be fine, not a permission of the sentence.
+_EXCEPTION_FINE = re.compile(
+    rf"\b(?:{_EXCEPT})\s+[^,.;!?]*?,\s*(?:it|that|they|he|she)(?:'s|\s+is|\s+are|'re)\s+"
+    r"(?:fine|ok|okay|allowed|exempt)\b",
+    re.IGNORECASE,
+)
+#: "Ok so: ...", "Okay, ...": a word that opens a sentence, not a permission.
+_OPENING_OK = re.compile(r"^\s*(?:ok|okay)\b(?:\s*[,:;!.-]|\s+so\b)", re.IGNORECASE)
 
 
 def _kind(noun: str) -> str:
@@ -118,7 +126,9 @@ def _permits(text: str, at: int) -> bool:
     starts = [m.end() for m in _SENTENCE_END.finditer(text, 0, at)]
     end = _SENTENCE_END.search(text, at)
     sentence = text[starts[-1] if starts else 0 : end.start() if end else len(text)]
-    return _PERMIT.search(sentence) is not None
+    sentence = _EXCEPTION_FINE.sub(" ", sentence)  # "..., except robot 2, it's fine"
+    opening = _OPENING_OK.match(sentence)
+    return _PERMIT.search(sentence, opening.end() if opening else 0) is not None
 
 
 def _kept(
@@ -365,6 +375,32 @@ _BRACKETED_EXCEPTION = re.compile(
 )
 
 
+#: An exception written after its ids, in parentheses ("(robot 6 excepted)", "(R6 exempt)"):
+#: the same as "(except robot 6)".
+_BRACKETED_EXCEPTED = re.compile(
+    rf"\(\s*(?P<ids>(?:(?:{_ANY_NOUN})\s+)?{_ID}(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*)\s+"
+    r"(?:excepted|exempt(?:ed)?|excluded|aside|spared)\s*\)",
+    re.IGNORECASE,
+)
+
+
+#: "Robot 1 is the only robot allowed in depot 3", "robots 1 and 2 are the only ones cleared to
+#: enter depot 3": the same as "only robot 1 may enter depot 3".
+_THE_ONLY_ONE = re.compile(
+    r"\b(?P<who>(?:robots?|bots?|units?|agvs?|r)\s*#?\d+(?:(?:\s*,\s*(?:and\s+)?|\s+(?:and|or)\s+)"
+    r"(?:(?:robots?|bots?|units?|agvs?|r)\s*)?#?\d+)*)\s+(?:is|are)\s+the\s+only\s+(?:robots?|bots?"
+    r"|units?|ones?)\s+(?:(?:that\s+is|that\s+are|who\s+is|who\s+are)\s+)?(?:allowed|permitted"
+    r"|cleared)\s+(?:in(?:to)?|at|to\s+(?:enter|visit|use|go\s+(?:in)?to|access))\s+(?=(?:the\s+)?"
+    r"(?:depots?|tasks?|nodes?|[dt]-?\d))",
+    re.IGNORECASE,
+)
+
+
+def _bracketed(m: re.Match[str]) -> str:
+    words = m[1]
+    return f", but {words}," if re.match(r"not\s", words, re.IGNORECASE) else f", {words},"
+
+
 def _only_may(m: re.Match[str]) -> str:
     lead = "No" if m["only"][0].isupper() else "no"
     return f"{lead} robot other than {m['who']} may "
@@ -381,8 +417,12 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
+    if " only " in text.lower():
+        text = _THE_ONLY_ONE.sub(lambda m: f"only {m['who']} may enter ", text)
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
-    text = _BRACKETED_EXCEPTION.sub(r", \1,", text)  # "robots 5 to 8 (but not 7) must"
+    if "(" in text:
+        text = _BRACKETED_EXCEPTED.sub(lambda m: f"(except {m['ids']})", text)
+        text = _BRACKETED_EXCEPTION.sub(_bracketed, text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
         out = _write_out_set(text, env)
         if out is None:

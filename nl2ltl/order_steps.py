@@ -1,0 +1,229 @@
+"""Orders written as steps, or with words around them that the tagger reads backwards,
+rewritten as plain orders (a step of :mod:`nl2ltl.normalise`, before :mod:`nl2ltl.order_words`).
+
+- A chain of steps where a step holds several tasks: "do task 1, then tasks 3 and 4, and only
+  after both, task 7" reads "task 1 before tasks 3 and 4; tasks 3 and 4 before task 7" (no
+  order between tasks 3 and 4: they are one step), "task 0 then task 1, then tasks 2 and 3"
+  reads "task 0 before task 1; task 1 before tasks 2 and 3".
+- An order said to be required: "task 4 before task 5 is a must" reads "task 4 must come before
+  task 5".
+- An order with its condition first and the next task's verb: "only after task 4 start task 5",
+  "after task 3 is signed off, begin task 6" read "task 4 before task 5", "task 3 before task 6".
+- "Needs to" and "has to" before the verb of an order: "task 3 needs to finish before task 4",
+  "task 3 has to happen before task 4" read "task 3 must finish before task 4" (the tagger reads
+  "needs" as "requires", which turns the order round).
+- Two passives about one task, and "it" for the task a clause is about: "task 4 is preceded by
+  task 3 and followed by task 5" reads "task 3 before task 4; task 4 before task 5", "task 15
+  comes after task 14, and it is followed by task 16" reads "..., and task 15 is followed by
+  task 16"; "1st task 5, 2nd task 6" reads "first task 5, second task 6".
+- A task named in brackets after what it is: "loading (task 3) has to happen before the truck
+  run (task 4)" reads "loading task 3 ... the truck run task 4".
+
+>>> read_order_steps("Do task 1, then tasks 3 and 4, and only after both, task 7.")
+'task 1 before tasks 3 and 4; tasks 3 and 4 before task 7.'
+>>> read_order_steps("Task 4 before task 5 is a must.")
+'Task 4 must come before task 5.'
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+
+from nl2ltl.orders import TASKS
+from nl2ltl.ranges import ID_NOUNS
+
+__all__ = ["plural_objects", "read_order_steps"]
+
+_TASK_NOUN = ID_NOUNS["task"]
+_ANY_NOUN = "|".join(ID_NOUNS.values())
+
+#: A verb that may lead a step ("do task 1", "start on task 4").
+_STEP_VERB = (
+    r"(?:(?:do|finish|complete|run|process|handle|start(?:\s+(?:on|with))?|begin(?:\s+with)?"
+    r"|kick\s+off|move\s+on\s+to|go\s+on\s+to)\s+)?"
+)
+#: What goes between two steps: ", then", " then", ", and only after both,", ", after that".
+_STEP_SEP = (
+    r"\s*(?:->|\u2192|=>|-->)\s*"
+    r"|(?:\s*,\s*|\s+)(?:and\s+)?(?:then|next|after\s+that|afterwards|finally|only\s+then"
+    r"|only\s+after\s+(?:both(?:\s+of\s+them)?|all\s+of\s+them|all\s+(?:three|four|five)|them"
+    r"|those|these|that)(?:\s+(?:are|is|have\s+been|has\s+been)\s+(?:done|finished|complete"
+    r"|completed))?)\s*,?\s+"
+)
+_ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?\d+|\bt-?\d+)"
+#: One step: a task, or a group of them named together ("tasks 3 and 4", "task 3 and task 4");
+#: not a list that runs on into the next clause ("tasks 25 and 1, and task 11").
+_ONE_STEP = (
+    rf"(?:\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
+    rf"|{_ONE}(?:\s+and\s+|\s*&\s*){_ONE}\b|{_ONE}\b)"
+)
+#: Where a chain may start: the start of a sentence or a clause.
+_CLAUSE_START = r"(?:^|(?<=[.;:!?\n])|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bso\s)|(?<=\bplease\s))"
+_CHAIN = re.compile(
+    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_ONE_STEP})+"
+    r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
+    r"|in\s+turn|in\s+order)\b)",
+    re.IGNORECASE,
+)
+_STEP = re.compile(_ONE_STEP, re.IGNORECASE)
+
+
+def _written(step: str) -> str:
+    """A step's tasks as one mention: "task 5", "tasks 3 and 4"."""
+    ids = re.findall(r"\d+", step)
+    if len(ids) == 1:
+        return f"task {ids[0]}"
+    return "tasks " + ", ".join(ids[:-1]) + " and " + ids[-1]
+
+
+def _chain(m: re.Match[str]) -> str:
+    steps = [s[0] for s in _STEP.finditer(m[0])]
+    if not any(len(re.findall(r"\d+", s)) > 1 for s in steps):
+        return m[0]  # a chain of single tasks: the tagger reads it as written
+    if any(re.search(r"\bor\b", s, re.IGNORECASE) for s in steps):
+        return m[0]  # "then task 3 or task 4": not a step of both
+    words = [_written(s) for s in steps]
+    return "; ".join(f"{a} before {b}" for a, b in itertools.pairwise(words))
+
+
+_REQUIRED = re.compile(
+    rf"(?:\b(?:having|doing|running|putting)\s+)?(?P<a>{TASKS})\s+(?P<w>before|after|ahead\s+of"
+    rf"|prior\s+to)\s+(?P<b>{TASKS})\s*,?\s+(?:is|are)\s+(?:(?:still|also|absolutely|really"
+    r"|definitely|always|now)\s+)?(?:a\s+must|mandatory|compulsory"
+    r"|obligatory|required|a\s+requirement|non-negotiable|essential|a\s+hard\s+rule|a\s+rule)\b",
+    re.IGNORECASE,
+)
+_DONE = (
+    r"(?:\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished|complete|completed|over"
+    r"|signed\s+off|closed\s+out|wrapped\s+up))?"
+)
+#: "only after task 4 start task 5", "after task 3 is signed off, begin task 6": at the start of
+#: a sentence or a clause.
+_AFTER_THEN_VERB = re.compile(
+    rf"(?:^|(?<=[.;:!?,]\s)|(?<=\band\s)|(?<=\bthen\s))(?:only\s+)?(?:after|once|when)\s+"
+    rf"(?P<a>{TASKS}){_DONE}\s*,?\s+(?:(?:you|we)\s+(?:can|may|should|must)\s+)?"
+    r"(?:start|begin|do|run|process|kick\s+off|open|launch|move\s+on\s+to|go\s+on\s+to)"
+    rf"(?:\s+(?:on|with))?\s+(?=(?P<b>{TASKS}))",
+    re.IGNORECASE,
+)
+_NEEDS_TO = re.compile(
+    r"\b(?:has|have|needs?)\s+to\s+(?=(?:be\s+)?(?:happen|take\s+place|finish|occur|run|start"
+    r"|come|go|end|done|finished|completed|complete|wrapped\s+up|closed\s+out|signed\s+off)"
+    r"\s+(?:before|after|ahead\s+of|prior\s+to)\b)",
+    re.IGNORECASE,
+)
+_BRACKETED = re.compile(
+    rf"(?<=[a-z])\s+\(\s*(?P<id>(?:{_TASK_NOUN})\s+#?\d+|t-?\d+)\s*\)", re.IGNORECASE
+)
+#: "Task 4 is preceded by task 3 and followed by task 5": two passives about one task.
+_TWO_PASSIVES = re.compile(
+    rf"(?P<a>{_ONE})\s+(?:is|gets|must\s+be|has\s+to\s+be|should\s+be|will\s+be)\s+"
+    rf"(?P<v1>preceded|followed)\s+by\s+(?P<b>{TASKS})\s*,?\s+(?:and|but)\s+(?:(?:is|gets|must\s+be"
+    rf"|has\s+to\s+be|should\s+be|will\s+be)\s+)?(?P<v2>preceded|followed)\s+by\s+(?P<c>{TASKS})",
+    re.IGNORECASE,
+)
+#: "Task 15 comes after task 14, and it is followed by task 16": "it" is the task the clause
+#: before is about.
+_IT_AGAIN = re.compile(
+    rf"(?P<head>(?:^|(?<=[.;:!?]\s))(?P<a>{_ONE})(?P<mid>[^.;:!?]{{0,60}}?\b(?:before|after|precedes?"
+    rf"|follows?|preceded|followed|ahead\s+of|prior\s+to)\b[^.;:!?]{{0,30}}?{TASKS}))"
+    r"(?P<sep>\s*,?\s*(?:and|but|;)\s+(?:then\s+)?)it\b(?=\s+(?:is\s+|must\s+|has\s+to\s+|should\s+)?"
+    r"(?:be\s+)?(?:followed|preceded|precedes?|follows?|comes?|goes|go|before|after)\b)",
+    re.IGNORECASE,
+)
+_ORDINAL_DIGITS = re.compile(
+    r"\b(?P<n>[1-5])(?:st|nd|rd|th)\b(?=\s*[,:]?\s*(?:(?:" + _TASK_NOUN + r")\s+#?\d|t-?\d))",
+    re.IGNORECASE,
+)
+_ORDINAL_WORDS = {"1": "first", "2": "second", "3": "third", "4": "fourth", "5": "fifth"}
+
+
+#: "Tasks 5 and 6 both precede task 7; tasks 5 and 6 have to be done first" (a relative clause of
+#: an order, made a statement of its own by :mod:`nl2ltl.orders`): the "first" is the order before.
+_FIRST_AGAIN = re.compile(
+    rf"(?P<a>{TASKS})(?P<rest>[^.;!?]*?\b(?:precedes?|before|ahead\s+of|prior\s+to)\s+{TASKS})"
+    r"\s*;\s*(?P=a)\s+(?:must|has\s+to|have\s+to|needs?\s+to|should)\s+(?:be\s+)?(?:done"
+    r"|finished|completed)\s+first\b",
+    re.IGNORECASE,
+)
+
+
+#: "Task 4 must wait for both", "task 9 comes after them": the tasks of the last list named
+#: before it (in its sentence or the one before).
+_BOTH_OBJECT = re.compile(
+    r"\b(?P<w>waits?\s+for|waiting\s+for|waits?\s+on|after|before|precedes?|follows?|ahead\s+of"
+    r"|prior\s+to)\s+(?:both(?:\s+of\s+them)?|them\s+both|them|those|these|all\s+of\s+them"
+    r"|all\s+(?:three|four))(?:\s+tasks)?(?=\s*(?:[.;!?]|$))",
+    re.IGNORECASE,
+)
+_A_LIST = re.compile(
+    rf"\b(?:{_TASK_NOUN})s\s+#?\d+(?:\s*,\s*#?\d+)*\s*(?:,?\s+and\s+|\s*&\s*)#?\d+\b"
+    rf"|{_ONE}(?:\s*,\s*{_ONE})*\s*,?\s+and\s+{_ONE}\b",
+    re.IGNORECASE,
+)
+
+
+def plural_objects(text: str, before: str = "") -> str:
+    """``text`` with "both", "them" ... after an ordering word ("task 4 must wait for both")
+    written as the last list of tasks named before it, in its sentence or the one before, else
+    in ``before`` (the statement before it, where the message reading has set that aside).
+
+    >>> plural_objects("Task 4 must wait for both.", "Can tasks 2 and 3 go in any order?")
+    'Task 4 must wait for tasks 2 and 3.'
+    """
+    for m in reversed(list(_BOTH_OBJECT.finditer(text))):
+        ends = [k for k in range(m.start()) if text[k] in ".!?\n"]
+        start = ends[-2] + 1 if len(ends) >= 2 else 0
+        lists = list(_A_LIST.finditer(text, start, m.start())) or list(_A_LIST.finditer(before))
+        if lists:
+            text = f"{text[: m.start()]}{m['w']} {_written(lists[-1][0])}{text[m.end() :]}"
+    return text
+
+
+def _lower(s: str) -> str:
+    return s[:1].lower() + s[1:]
+
+
+def _two_passives(m: re.Match[str]) -> str:
+    def one(verb: str, other: str) -> str:
+        a = m["a"]
+        return f"{other} before {a}" if verb.lower() == "preceded" else f"{a} before {other}"
+
+    return f"{one(m['v1'], m['b'])}; {one(m['v2'], m['c'])}"
+
+
+#: Words one of which some pattern of the module needs (a cheap test first).
+_HINTS = (
+    "then", "next", "after", "must", "mandatory", "required", "essential", "rule", "to ", "(",
+    "compulsory", "obligatory", "non-negotiable", "requirement", ">", "\u2192", "ed by", " it ",
+    "st ", "nd ", "rd ", "th ", "both", "them", "those", "these",
+)  # fmt: skip
+
+
+def read_order_steps(text: str) -> str:
+    """``text`` with the orders of the module written as plain orders."""
+    low = text.lower()
+    if not any(h in low for h in _HINTS):
+        return text
+    if "(" in text:
+        text = _BRACKETED.sub(lambda m: f" {m['id']}", text)
+    if " to " in low:
+        text = _NEEDS_TO.sub("must ", text)
+    if "ed by" in low:
+        text = _TWO_PASSIVES.sub(_two_passives, text)
+    if " it " in low:
+        text = _IT_AGAIN.sub(lambda m: f"{m['head']}{m['sep']}{_lower(m['a'])}", text)
+    if "first" in low:
+        text = _FIRST_AGAIN.sub(lambda m: f"{m['a']}{m['rest']}", text)
+    if re.search(r"\b(?:both|them|those|these|all)\b", low):
+        text = plural_objects(text)
+    if re.search(r"\d(?:st|nd|rd|th)\b", low):
+        text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m["n"]], text)
+    if " is " in low or " are " in low:
+        text = _REQUIRED.sub(lambda m: f"{m['a']} must come {m['w']} {m['b']}", text)
+    if "after" in low or "once" in low or "when" in low:
+        text = _AFTER_THEN_VERB.sub(lambda m: f"{m['a']} before ", text)
+    if any(w in low for w in ("then", "next", "after", "finally", ">", "\u2192")):
+        text = _CHAIN.sub(_chain, text)
+    return text
