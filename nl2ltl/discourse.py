@@ -54,6 +54,7 @@ from nl2ltl.corrections import Directive
 from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
+from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
@@ -104,6 +105,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     reader = translator
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
+    text = plain_message(text)  # "Sam: ...", "Update 2:", "s/10/11/": frames and shorthand
     statements = split_statements(text)
     slots: list[Slot] = []
     skipped: list[Skipped] = []

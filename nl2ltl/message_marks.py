@@ -1,0 +1,171 @@
+"""The marks of a chat, an e-mail or a radio call that are not statements, and the shorthand
+notations of a fix, written as plain words before a message is cut into statements.
+
+Operators paste threads and replies. What frames a statement is not part of it, and a number in
+a frame is never an id:
+
+- the number of a heading ("Update 2:", "Edit 1:", "PS 2:") is dropped, the heading kept
+  ("Update:" is a correction cue of its own);
+- the speakers of a thread (two or more lines opening with "Name:") are dropped from their
+  lines, so is a speaker addressed at the start of a line ("Ben, no, ..."), and a speaker's
+  rule taken back by name ("Sam's one is wrong, drop it", "scrap mine", "ignore my last")
+  becomes a withdrawal of that rule by what it names ("disregard the rule on robot 2");
+- a quoted line ("> robot 7 shouldn't go to depot 1") that repeats an earlier line is blanked
+  (it is a reply's quote, not a second rule); another quoted line loses its ``>``;
+- a radio call's procedure words ("over", "over and out", "base to ops,") are blanked.
+
+Shorthand fixes become the words the corrections read (:mod:`nl2ltl.corrections`): "B instead
+of A" for ``s/A/B/``, "(not A - B)", a statement "not A, B", and ``X -> Y (corrected)`` (the
+numbers in which X and Y differ, each with the noun before it).
+
+Blanking keeps every other character where it was; only the shorthand fixes and the named
+withdrawals change the length of the text.
+
+>>> plain_message("Update 2: only depot 6")
+'Update:   only depot 6'
+>>> plain_message("task 5 must precede task 10. EDIT: s/10/11/")
+'task 5 must precede task 10. EDIT: 11 instead of 10'
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl.mentions import mentions
+
+__all__ = ["plain_message"]
+
+
+def plain_message(text: str) -> str:
+    """``text`` with its frames blanked and its shorthand fixes in words (see the module)."""
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    text = _HEADING_NUMBER.sub(lambda m: m[1] + m[3] + " " * (m.end(2) - m.end(1)), text)
+    text = _unquoted(text)
+    text = _without_speakers(text)
+    text = _RADIO_END.sub(lambda m: " " * len(m[0]), text)
+    text = _RADIO_CALL.sub(lambda m: m[1] + " " * (len(m[0]) - len(m[1])), text)
+    text = _SED.sub(lambda m: f"{m[2]} instead of {m[1]}", text)
+    text = _NOT_DASH.sub(lambda m: f". {m[2]} instead of {m[1]}.", text)
+    text = _NOT_COMMA.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
+    return _CORRECTED.sub(_corrected, text)
+
+
+#: A heading word and its number: "Update 2:", "EDIT 1 -", "PS 2:".
+_HEADING_NUMBER = re.compile(
+    r"(?im)((?:^[ \t]*|[.!?;][ \t]+)(?:update|edit|ps|p\.s\.|note|addendum|amendment|revision|correction)"
+    r")(\s*#?\d{1,2})(\s*[:)])"
+)
+#: A quoted line of a reply.
+_QUOTE = re.compile(r"^[ \t]*>+[ \t]?")
+#: A line's speaker: one or two capitalised words and a colon, not a heading of a rule.
+_SPEAKER = re.compile(r"^[ \t]*([A-Z][a-z]{1,14}(?: [A-Z][a-z]{1,14})?):[ \t]+")
+#: Words before a colon that head a rule or a correction, not a speaker.
+_NOT_SPEAKER = frozenset(
+    "update edit note ps correction fix order orders rule rules robot robots task tasks depot"
+    " depots node nodes unit units bot bots agv agvs also and but then attention all re fyi"
+    " important urgent reminder hi hello hey dear team".split()
+)
+
+
+def _unquoted(text: str) -> str:
+    """Quoted lines that repeat an earlier line blanked, other quoted lines unmarked."""
+    lines = text.split("\n")
+    seen: set[str] = set()
+    out = []
+    for line in lines:
+        mark = _QUOTE.match(line)
+        body = line[mark.end() :] if mark else line
+        key = _key(body)
+        if mark and key in seen:
+            out.append(" " * len(line))
+            continue
+        out.append(" " * mark.end() + body if mark else line)
+        if key:
+            seen.add(key)
+    return "\n".join(out)
+
+
+def _key(line: str) -> str:
+    """A line as compared with its quote: its words, lower-cased."""
+    return " ".join(re.findall(r"[a-z0-9']+", line.lower()))
+
+
+def _without_speakers(text: str) -> str:
+    """The speakers of a thread blanked, and the rules its speakers take back by name."""
+    lines = text.split("\n")
+    said = [_SPEAKER.match(line) for line in lines]
+    names = [m[1] for m in said if m and m[1].lower() not in _NOT_SPEAKER]
+    if len(said) < 2 or sum(m is not None and m[1] in names for m in said) < 2:
+        return text
+    speakers = set(names)
+    rules: dict[str, str] = {}  # each speaker's last line that names ids
+    out = []
+    for line, m in zip(lines, said, strict=True):
+        if m is None or m[1] not in speakers:
+            out.append(line)
+            continue
+        who, body = m[1], line[m.end() :]
+        called = re.match(rf"({'|'.join(map(re.escape, speakers))}),\s*", body)
+        if called:  # "Ben, no, that's wrong": Ben is addressed
+            body = " " * len(called[0]) + body[called.end() :]
+        owner = _owner(body, who, speakers)
+        if owner is not None and owner in rules:
+            named = mentions(rules[owner])
+            if named:
+                m0 = named[0]
+                body = f"disregard the rule on {rules[owner][m0.start : m0.end]}"
+        elif mentions(body):
+            rules[who] = body
+        out.append(" " * m.end() + body)
+    return "\n".join(out)
+
+
+def _owner(body: str, who: str, speakers: set[str]) -> str | None:
+    """The speaker whose rule ``body`` takes back, or None where it takes back none by name."""
+    if not _TAKE_BACK.search(body) or mentions(body):
+        return None
+    own = re.search(r"\b(?:mine|my (?:one|rule|last|line|bit))\b", body, re.IGNORECASE)
+    if own:
+        return who
+    for name in speakers:
+        if re.search(rf"\b{re.escape(name)}'s\b", body):
+            return name
+    return None
+
+
+#: Words that take a rule back.
+_TAKE_BACK = re.compile(
+    r"\b(?:drop|scrap|scratch|ignore|disregard|delete|remove|cancel|strike|forget|withdraw)\b",
+    re.IGNORECASE,
+)
+#: A radio call's closing words, at the end of a statement.
+_RADIO_END = re.compile(r"(?i),?[ \t]+over(?:[ \t]+and[ \t]+out)?(?=[ \t]*(?:[.!]|$))")
+#: A radio call's opening ("base to ops,", "tower to unit 3,"): kept up to the first letter.
+_RADIO_CALL = re.compile(r"(?im)^([ \t]*)[a-z]+ to [a-z]+,[ \t]*(?=\S)")
+#: A sed-style substitution: "s/10/11/", "s/robot 2/robot 3/".
+_SED = re.compile(r"\bs/([^/\n]{1,20})/([^/\n]{1,20})/g?")
+#: "(not 4 - 14)": 4 was meant as 14.
+_NOT_DASH = re.compile(r"\s*\(\s*not\s+#?(\d{1,3})\s*(?:-+|\u2013|->|\u2192|=>)\s*#?(\d{1,3})\s*\)\.?")
+#: A statement "not 2, 9": 2 was meant as 9.
+_NOT_COMMA = re.compile(r"(?im)(^|[.!?;]\s+)not\s+#?(\d{1,3}),\s*#?(\d{1,3})(?=\s*(?:[.!]|$))")
+#: "X -> Y (corrected)": the statement X written again as Y.
+_CORRECTED = re.compile(
+    r"(?im)^([^\n>]*?\d[^\n>]*?)\s*(?:->|\u2192|=>)\s*([^\n]*?\d[^\n]*?)\s*"
+    r"\((?:corrected|fixed|typo|correction)\)"
+)
+_NUMBER = re.compile(r"#?\d{1,3}\b")
+
+
+def _corrected(m: re.Match[str]) -> str:
+    """``X -> Y (corrected)`` as X and "b instead of a" for each number in which they differ."""
+    old, new = m[1].strip(), m[2].strip()
+    if _NUMBER.sub("#", old).lower() != _NUMBER.sub("#", new).lower():
+        return f"{old}. no, {new}"
+    fixes = []
+    for a, b in zip(_NUMBER.finditer(old), _NUMBER.finditer(new), strict=True):
+        if a[0] != b[0]:
+            noun = re.search(r"([a-z]+)\s*$", old[: a.start()], re.IGNORECASE)
+            lead = f"{noun[1]} " if noun else ""
+            fixes.append(f"{lead}{b[0]} instead of {lead}{a[0]}")
+    return f"{old}. {', '.join(fixes)}" if fixes else old
