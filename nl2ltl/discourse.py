@@ -60,6 +60,7 @@ from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.set_references import written_out_set
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
 
@@ -124,6 +125,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
+        body = written_out_set(body, [t.text for t in slots])  # "all of them except 3"
         directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))

@@ -51,20 +51,24 @@ def plain_message(text: str) -> str:
     return _CORRECTED.sub(_corrected, text)
 
 
-#: A heading word and its number: "Update 2:", "EDIT 1 -", "PS 2:".
+#: A heading word and its number: "Update 2:", "EDIT 1)", "PS 2:".
 _HEADING_NUMBER = re.compile(
-    r"(?im)((?:^[ \t]*|[.!?;][ \t]+)(?:update|edit|ps|p\.s\.|note|addendum|amendment|revision|correction)"
-    r")(\s*#?\d{1,2})(\s*[:)])"
+    r"(?im)((?:^[ \t]*|[.!?;][ \t]+)"
+    r"(?:update|edit|ps|p\.s\.|note|addendum|amendment|revision|correction))"
+    r"(\s*#?\d{1,2})(\s*[:)])"
 )
 #: A quoted line of a reply.
 _QUOTE = re.compile(r"^[ \t]*>+[ \t]?")
 #: A line's speaker: one or two capitalised words and a colon, not a heading of a rule.
 _SPEAKER = re.compile(r"^[ \t]*([A-Z][a-z]{1,14}(?: [A-Z][a-z]{1,14})?):[ \t]+")
 #: Words before a colon that head a rule or a correction, not a speaker.
-_NOT_SPEAKER = frozenset(
-    "update edit note ps correction fix order orders rule rules robot robots task tasks depot"
-    " depots node nodes unit units bot bots agv agvs also and but then attention all re fyi"
-    " important urgent reminder hi hello hey dear team".split()
+_NOT_SPEAKER = re.compile(
+    r"(?:update|edit|note|ps|correction|fix|orders?|rules?|robots?|tasks?|depots?|nodes?|units?"
+    r"|bots?|agvs?|also|and|but|then|attention|all|re|fyi|important|urgent|reminder|hi|hello"
+    r"|hey|dear|team|morning|afternoon|evening|nights?|today|tonight|tomorrow|weekdays"
+    r"|weekends?|monday|tuesday|wednesday|thursday|friday|saturday|sunday|shift|days?|later"
+    r"|first|second|third|next|before|after|until|during|steps|plan|summary)",
+    re.IGNORECASE,
 )
 
 
@@ -95,7 +99,7 @@ def _without_speakers(text: str) -> str:
     """The speakers of a thread blanked, and the rules its speakers take back by name."""
     lines = text.split("\n")
     said = [_SPEAKER.match(line) for line in lines]
-    names = [m[1] for m in said if m and m[1].lower() not in _NOT_SPEAKER]
+    names = [m[1] for m in said if m and not _NOT_SPEAKER.fullmatch(m[1].split()[0])]
     if len(said) < 2 or sum(m is not None and m[1] in names for m in said) < 2:
         return text
     speakers = set(names)
@@ -146,7 +150,9 @@ _RADIO_CALL = re.compile(r"(?im)^([ \t]*)[a-z]+ to [a-z]+,[ \t]*(?=\S)")
 #: A sed-style substitution: "s/10/11/", "s/robot 2/robot 3/".
 _SED = re.compile(r"\bs/([^/\n]{1,20})/([^/\n]{1,20})/g?")
 #: "(not 4 - 14)": 4 was meant as 14.
-_NOT_DASH = re.compile(r"\s*\(\s*not\s+#?(\d{1,3})\s*(?:-+|\u2013|->|\u2192|=>)\s*#?(\d{1,3})\s*\)\.?")
+_NOT_DASH = re.compile(
+    r"\s*\(\s*not\s+#?(\d{1,3})\s*(?:-+|\u2013|->|\u2192|=>)\s*#?(\d{1,3})\s*\)\.?"
+)
 #: A statement "not 2, 9": 2 was meant as 9.
 _NOT_COMMA = re.compile(r"(?im)(^|[.!?;]\s+)not\s+#?(\d{1,3}),\s*#?(\d{1,3})(?=\s*(?:[.!]|$))")
 #: "X -> Y (corrected)": the statement X written again as Y.

@@ -78,6 +78,17 @@ def test_a_line_that_only_names_a_speaker_is_no_thread() -> None:
     assert plain_message("Ops: robot 3 must avoid depot 1") == "Ops: robot 3 must avoid depot 1"
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Morning: robot 3 must avoid depot 1\nAfternoon: robot 4 must avoid depot 1",
+        "Robots: 3 and 4\nTasks: 5 then 6",
+    ],
+)
+def test_lines_headed_by_times_or_id_nouns_are_no_thread(text: str) -> None:
+    assert plain_message(text) == text
+
+
 def test_a_quoted_line_that_repeats_an_earlier_one_is_no_second_rule() -> None:
     text = "robot 7 shouldn't go to depot 1\n> robot 7 shouldn't go to depot 1\nno, robot 8"
     assert read_message_short(text) == "r8!d1"
@@ -89,22 +100,20 @@ def test_a_quoted_line_of_its_own_is_still_read() -> None:
 
 
 @pytest.mark.parametrize(
-    ("shorthand", "words"),
+    ("shorthand", "fixed"),
     [
-        ("robot 5 must not visit task 4 (not 4 - 14)", "robot 5 must not visit task 4. 14 instead of 4"),
-        ("task 10 then task 12 then task 14. (not 12 - 13)", "task 10 then task 12 then task 14. 13 instead of 12"),
-        ("order: task 6 then task 2. not 2, 9", "order: task 6 then task 2. 9 instead of 2"),
-        ("task 5 must precede task 10.\nEDIT: s/10/11/", "task 5 must precede task 10. 11 instead of 10"),
-        ("robot 2 must avoid depot 1. s/robot 2/robot 3/", "robot 2 must avoid depot 1. robot 3 instead of robot 2"),
-        (
-            "robot 1 out of depot 0 -> robot 1 out of depot 3 (corrected)",
-            "robot 1 out of depot 0. depot 3 instead of depot 0",
-        ),
+        ("robot 5 must not visit task 4 (not 4 - 14)", "r5!t14"),
+        ("task 10 then task 12 then task 14. (not 12 - 13)", "10<13 13<14"),
+        ("order: task 6 then task 2. not 2, 9", "6<9"),
+        ("task 5 must precede task 10.\nEDIT: s/10/11/", "5<11"),
+        ("robot 2 must avoid depot 1. s/robot 2/robot 3/", "r3!d1"),
+        ("robot 1 out of depot 0 -> robot 1 out of depot 3 (corrected)", "r1!d3"),
     ],
 )
-def test_a_shorthand_fix_reads_as_the_correction_it_writes(shorthand: str, words: str) -> None:
-    assert read_message_short(shorthand) == read_message_short(words)
-    assert read_message_short(shorthand) != read_message_short(shorthand.split(".")[0].split("(")[0].split(" ->")[0])
+def test_a_shorthand_fix_replaces_the_number_it_names(shorthand: str, fixed: str) -> None:
+    # the old number gives no clause, and the shorthand is not read as ids of its own
+    assert read_message_short(shorthand, sort=True) == " ".join(sorted(fixed.split()))
+    assert_every_statement_once(shorthand)
 
 
 def test_an_arrow_without_a_fix_mark_is_still_an_order() -> None:

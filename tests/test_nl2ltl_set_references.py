@@ -1,0 +1,59 @@
+"""A correction that names its new set by the set of the rule before keeps exactly the ids it
+describes (nl2ltl.set_references)."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from nl2ltl.set_references import written_out_set
+from tests.nl2ltl_short import read_message_short
+
+
+def _bans(robots: list[int], depot: int = 1) -> str:
+    return " ".join(f"r{r}!d{depot}" for r in robots)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    start=st.integers(min_value=0, max_value=5),
+    size=st.integers(min_value=3, max_value=6),
+    data=st.data(),
+)
+def test_all_of_them_except_keeps_the_others(start: int, size: int, data: st.DataObject) -> None:
+    robots = list(range(start, start + size))
+    left_out = data.draw(st.sampled_from(robots))
+    last = start + size - 1
+    text = f"robots {start}-{last} stay out of depot 1. all of them except {left_out} actually"
+    kept = sorted(f"r{r}!d1" for r in robots if r != left_out)
+    assert read_message_short(text, sort=True) == " ".join(kept)
+
+
+@pytest.mark.parametrize(("parity", "kept"), [("even", [0, 2, 4]), ("odd", [1, 3, 5])])
+def test_just_the_even_or_odd_ones_keeps_that_parity(parity: str, kept: list[int]) -> None:
+    text = f"robots 0 to 5 never enter depot 3. correction - just the {parity} ones"
+    assert read_message_short(text) == _bans(kept, depot=3)
+
+
+@pytest.mark.parametrize("widen", ["widen it: 7 to 9", "extend it to 7-9, thanks"])
+def test_widening_to_a_range_makes_the_set_that_range(widen: str) -> None:
+    assert read_message_short(f"robots 7, 8 stay out of depot 2. {widen}") == _bans(
+        [7, 8, 9], depot=2
+    )
+
+
+@pytest.mark.parametrize(
+    ("body", "before"),
+    [
+        ("all of them except 9", ["robots 0-4 stay out of depot 1."]),  # 9 is not one of them
+        ("all of them except 3", ["robot 3 stays out of depot 1."]),  # no set before
+        ("all of them except robot 3", ["robots 0-4 stay out of depot 1."]),  # names its ids
+        ("keep the even ones in mind", ["robots 0-4 stay out of depot 1."]),
+        ("widen it: 20 to 25", ["robots 0-4 stay out of depot 1."]),  # not a widening of it
+    ],
+)
+def test_what_describes_no_new_set_of_the_rule_before_is_left_alone(
+    body: str, before: list[str]
+) -> None:
+    assert written_out_set(body, before) == body
