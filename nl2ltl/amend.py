@@ -81,6 +81,10 @@ def clause_key(clause: dict[str, Any]) -> tuple[Any, ...]:
     return tuple(sorted(clause.items()))
 
 
+#: The word of a precedence, counted to tell a statement of two or more of them.
+_PRECEDENCE_WORD = re.compile(r"\b(?:before|precedes?|then)\b", re.IGNORECASE)
+
+
 def apply_directive(
     d: Directive, s: Statement, slots: list[Slot], skipped: list[Skipped], env: Environment
 ) -> Correction | None:
@@ -177,7 +181,12 @@ def apply_directive(
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
         orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
-            orders = [k for k in rules if _orders_only(slots[k].text)][:1] or rules[:1]
+            stated = [k for k in rules if _orders_only(slots[k].text)]
+            if len(stated) == 1 and len(_PRECEDENCE_WORD.findall(slots[stated[0]].text)) > 1:
+                k = stated[0]  # "task 1 before task 2, task 2 before task 3. flip the first one"
+                slots[k] = replace(slots[k], turn=(*slots[k].turn, 1))
+                return Correction(s, "reverse", (slots[k].statement,), "precedence 1 turned around")
+            orders = stated[:1] or rules[:1]
         k = orders[-1] if orders else rules[-1] if rules else len(slots) - 1
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
