@@ -40,15 +40,25 @@ def plain_message(text: str) -> str:
     """``text`` with its frames blanked and its shorthand fixes in words (see the module)."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
-    text = _HEADING_NUMBER.sub(lambda m: m[1] + m[3] + " " * (m.end(2) - m.end(1)), text)
-    text = _unquoted(text)
-    text = _without_speakers(text)
-    text = _RADIO_END.sub(lambda m: " " * len(m[0]), text)
-    text = _RADIO_CALL.sub(lambda m: m[1] + " " * (len(m[0]) - len(m[1])), text)
-    text = _SED.sub(lambda m: f"{m[2]} instead of {m[1]}", text)
-    text = _NOT_DASH.sub(lambda m: f". {m[2]} instead of {m[1]}.", text)
-    text = _NOT_COMMA.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
-    return _CORRECTED.sub(_corrected, text)
+    low = text.lower()  # each rewrite only where its mark is (a cheap test first)
+    if ":" in text or ")" in text:
+        text = _HEADING_NUMBER.sub(lambda m: m[1] + m[3] + " " * (m.end(2) - m.end(1)), text)
+    if ">" in text:
+        text = _unquoted(text)
+    if ":" in text and "\n" in text:
+        text = _without_speakers(text)
+    if "over" in low:
+        text = _RADIO_END.sub(lambda m: " " * len(m[0]), text)
+    if " to " in low and "," in text:
+        text = _RADIO_CALL.sub(lambda m: m[1] + " " * (len(m[0]) - len(m[1])), text)
+    if "/" in text:
+        text = _SED.sub(lambda m: f"{m[2]} instead of {m[1]}", text)
+    if "not" in low:
+        text = _NOT_DASH.sub(lambda m: f". {m[2]} instead of {m[1]}.", text)
+        text = _NOT_COMMA.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
+    if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
+        text = _CORRECTED.sub(_corrected, text)
+    return text
 
 
 #: A heading word and its number: "Update 2:", "EDIT 1)", "PS 2:".
