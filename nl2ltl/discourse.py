@@ -125,7 +125,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
-        body = written_out_set(body, [t.text for t in slots])  # "all of them except 3"
+        said = [t.text for t in statements[: s.number - 1]]  # "all of them except 3"
+        body = written_out_set(body, [t.text for t in slots], said=said)
         directives = parse_directives(digits_for_number_words(body))  # "make that robot twelve"
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))

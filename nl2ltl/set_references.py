@@ -6,7 +6,8 @@
 statement is written as the correction the corrections read (:mod:`nl2ltl.corrections`): "make
 that robots 0, 1, 2 and 4". The set it refers to is the last set of two or more ids of one kind
 that a rule before it names; a statement that names ids of its own, or finds no such set, or
-would keep none of it, is left as it is.
+would keep none of it, is left as it is. "robot 7 ... no, robot 8. no wait, both 7 and 8" names
+its set by ids bare: they take the one kind the statements before name them as.
 
 >>> written_out_set("all of them except 3 actually", ["robots 0-4 stay out of depot 1."])
 'make that robots 0, 1, 2 and 4'
@@ -49,14 +50,27 @@ _WIDEN = re.compile(
     r"\s*(?::|to|,)?\s*(?P<a>\d{1,3})\s*(?:-|\u2013|to|through|thru)\s*(?P<b>\d{1,3})" + _TAIL,
     re.IGNORECASE,
 )
+#: "both 7 and 8", "7 and 8 both": bare ids, each named before as one kind.
+_BOTH = re.compile(
+    _LEAD + r"(?:both\s+(?P<a>\d{1,3})\s+and\s+(?P<b>\d{1,3})"
+    r"|(?P<c>\d{1,3})\s+and\s+(?P<d>\d{1,3})\s+both)" + _TAIL,
+    re.IGNORECASE,
+)
 _PLURAL = {"robot": "robots", "task": "tasks", "depot": "depots", "node": "nodes"}
 
 
-def written_out_set(body: str, before: Sequence[str]) -> str:
+def written_out_set(body: str, before: Sequence[str], *, said: Sequence[str] = ()) -> str:
     """``body`` as "make that <kind>s a, b and c" where it names a new set by the set of a rule
-    in ``before`` (the texts of the rules before it, in order); else ``body`` unchanged."""
-    if mentions(body):
+    in ``before`` (the texts of the rules before it, in order), or names ids bare that
+    ``said`` (the statements before it, as written) names as one kind ("both 7 and 8"); else
+    ``body`` unchanged."""
+    if not isinstance(body, str):
+        raise TypeError(f"body must be a str, got {type(body).__name__}")
+    if (not any(c.isdigit() for c in body) and not _PARITY.search(body)) or mentions(body):
         return body
+    both = _BOTH.match(body)
+    if both is not None:
+        return _both(both, said)
     matched = _EXCEPT.match(body) or _PARITY.match(body) or _WIDEN.match(body)
     if matched is None:
         return body
@@ -81,6 +95,17 @@ def written_out_set(body: str, before: Sequence[str]) -> str:
     listed = ", ".join(map(str, kept[:-1])) + f" and {kept[-1]}" if len(kept) > 1 else str(kept[0])
     noun = _PLURAL[found.kind] if len(kept) > 1 else found.kind
     return f"make that {noun} {listed}"
+
+
+def _both(m: re.Match[str], said: Sequence[str]) -> str:
+    """ "both 7 and 8" as "make that robots 7 and 8", where the statements before name both as
+    ids of one kind (and no other kind names either); else as written."""
+    a, b = int(m["a"] or m["c"]), int(m["b"] or m["d"])
+    kinds = {k.kind for t in said for k in mentions(t) if a in k.ids or b in k.ids}
+    named = {i for t in said for k in mentions(t) if k.kind in kinds for i in k.ids}
+    if len(kinds) != 1 or not {a, b} <= named:
+        return m.string
+    return f"make that {_PLURAL[kinds.pop()]} {a} and {b}"
 
 
 def _last_set(before: Sequence[str]) -> Mention | None:

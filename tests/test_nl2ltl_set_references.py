@@ -57,3 +57,14 @@ def test_what_describes_no_new_set_of_the_rule_before_is_left_alone(
     body: str, before: list[str]
 ) -> None:
     assert written_out_set(body, before) == body
+
+
+@pytest.mark.parametrize("both", ["no wait, both 7 and 8", "7 and 8 both, actually"])
+def test_both_of_two_bare_ids_takes_the_kind_they_were_named_as(both: str) -> None:
+    text = f"robot 7 shouldn't go to depot 1. no, robot 8. {both}"
+    assert read_message_short(text, sort=True) == "r7!d1 r8!d1"
+
+
+def test_both_of_ids_named_as_two_kinds_is_left_alone() -> None:
+    said = ["task 7 before task 8.", "robot 7 must avoid depot 1."]
+    assert written_out_set("both 7 and 8", [], said=said) == "both 7 and 8"
