@@ -42,6 +42,7 @@ def plain_message(text: str) -> str:
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     low = text.lower()  # each rewrite only where its mark is (a cheap test first)
     if ":" in text or ")" in text:
+        text = _HEADING_BEFORE_CUE.sub(lambda m: m[1] + " " * len(m[2]), text)
         text = _HEADING_NUMBER.sub(lambda m: m[1] + m[3] + " " * (m.end(2) - m.end(1)), text)
     if ">" in text:
         text = _unquoted(text)
@@ -66,6 +67,13 @@ _HEADING_NUMBER = re.compile(
     r"(?im)((?:^[ \t]*|[.!?;][ \t]+)"
     r"(?:update|edit|ps|p\.s\.|note|addendum|amendment|revision|correction))"
     r"(\s*#?\d{1,2})(\s*[:)])"
+)
+#: A heading before words that correct of their own ("Update 2: my bad, I meant ..."): the
+#: heading adds nothing to them.
+_HEADING_BEFORE_CUE = re.compile(
+    r"(?im)((?:^[ \t]*|[.!?;][ \t]+))((?:update|edit|ps|p\.s\.|note)(?:\s*#?\d{1,2})?\s*[:)])"
+    r"(?=\s*(?:my bad|my mistake|my error|sorry|oops|whoops|i meant|i mean|correction|scratch"
+    r"|scrap|forget|ignore|disregard|never mind|nvm)\b)"
 )
 #: A quoted line of a reply.
 _QUOTE = re.compile(r"^[ \t]*>+[ \t]?")

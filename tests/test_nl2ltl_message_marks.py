@@ -30,6 +30,15 @@ def test_a_numbered_update_narrows_the_rule_before(word: str) -> None:
     assert read_message_short(text) == "r9!d3"
 
 
+@pytest.mark.parametrize("heading", ["Update 2:", "Update:", "EDIT:", "PS 1:"])
+@pytest.mark.parametrize(
+    "fix", ["my bad, I meant task 3 before task 2", "sorry, I mean task 3 before task 2"]
+)
+def test_a_heading_before_a_corrections_own_words_adds_nothing(heading: str, fix: str) -> None:
+    text = f"Robot 9 must avoid depot 3. Task 2 before task 3. {heading} {fix}"
+    assert read_message_short(text) == "r9!d3 3<2"
+
+
 @pytest.mark.parametrize(
     ("thread", "plain"),
     [
