@@ -7,7 +7,9 @@ statement is written as the correction the corrections read (:mod:`nl2ltl.correc
 that robots 0, 1, 2 and 4". The set it refers to is the last set of two or more ids of one kind
 that a rule before it names; a statement that names ids of its own, or finds no such set, or
 would keep none of it, is left as it is. "robot 7 ... no, robot 8. no wait, both 7 and 8" names
-its set by ids bare: they take the one kind the statements before name them as.
+its set by ids bare: they take the one kind the statements before name them as; so do the
+numbers of a precedence written bare ("task 40 before task 41. and 41 before 42. no, 42 goes
+before 41"): tasks, where those of them named before were named as tasks only.
 
 >>> written_out_set("all of them except 3 actually", ["robots 0-4 stay out of depot 1."])
 'make that robots 0, 1, 2 and 4'
@@ -56,6 +58,13 @@ _BOTH = re.compile(
     r"|(?P<c>\d{1,3})\s+and\s+(?P<d>\d{1,3})\s+both)" + _TAIL,
     re.IGNORECASE,
 )
+#: A precedence of bare numbers ("and 41 before 42", "no, 42 goes before 41").
+_BARE_ORDER = re.compile(
+    r"(?<![\w#])\d{1,3}\s+(?:(?:goes|comes|is|must (?:come|go|be done))\s+)?(?:before|after"
+    r"|precedes|then)\s+#?\d{1,3}\b",
+    re.IGNORECASE,
+)
+_BARE = re.compile(r"(?<![\w#:.])(\d{1,3})\b(?![:.]\d)")
 _PLURAL = {"robot": "robots", "task": "tasks", "depot": "depots", "node": "nodes"}
 
 
@@ -71,6 +80,8 @@ def written_out_set(body: str, before: Sequence[str], *, said: Sequence[str] = (
     both = _BOTH.match(body)
     if both is not None:
         return _both(both, said)
+    if _BARE_ORDER.search(body):
+        return _tasks_named_before(body, said)
     matched = _EXCEPT.match(body) or _PARITY.match(body) or _WIDEN.match(body)
     if matched is None:
         return body
@@ -106,6 +117,21 @@ def _both(m: re.Match[str], said: Sequence[str]) -> str:
     if len(kinds) != 1 or not {a, b} <= named:
         return m.string
     return f"make that {_PLURAL[kinds.pop()]} {a} and {b}"
+
+
+def _tasks_named_before(body: str, said: Sequence[str]) -> str:
+    """``body``, a precedence of bare numbers, with each number a task where the statements
+    before name one or more of them, and each of those as a task only; else as written."""
+    numbers = {int(n) for n in _BARE.findall(body)}
+    kinds: dict[int, set[str]] = {n: set() for n in numbers}
+    for text in said:
+        for m in mentions(text):
+            for i in set(m.ids) & numbers:
+                kinds[i].add(m.kind)
+    named = [k for k in kinds.values() if k]
+    if not named or any(k != {"task"} for k in named):
+        return body
+    return _BARE.sub(lambda n: f"task {n[1]}", body)
 
 
 def _last_set(before: Sequence[str]) -> Mention | None:

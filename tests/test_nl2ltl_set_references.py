@@ -68,3 +68,26 @@ def test_both_of_two_bare_ids_takes_the_kind_they_were_named_as(both: str) -> No
 def test_both_of_ids_named_as_two_kinds_is_left_alone() -> None:
     said = ["task 7 before task 8.", "robot 7 must avoid depot 1."]
     assert written_out_set("both 7 and 8", [], said=said) == "both 7 and 8"
+
+
+@pytest.mark.parametrize("fix", ["no, 6 before 5", "no, that's wrong, 6 goes before 5"])
+def test_a_precedence_written_bare_after_task_orders_is_of_tasks(fix: str) -> None:
+    text = f"task 4 before task 5\nand 5 before 6\n{fix}"
+    assert read_message_short(text) == "4<5 6<5"
+
+
+def test_bare_numbers_named_before_as_another_kind_are_left_alone() -> None:
+    said = ["robot 4 must avoid depot 5."]
+    assert written_out_set("4 before 5", [], said=said) == "4 before 5"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("robot 3 must avoid depot 1. that's wrong, robot 4 must avoid depot 1", "r4!d1"),
+        ("robot 3 must avoid depot 1. that's wrong", ""),
+        ("robot 3 must avoid depot 1. that was a mistake, depot 2", "r3!d2"),
+    ],
+)
+def test_thats_wrong_withdraws_alone_and_corrects_before_ids(text: str, expected: str) -> None:
+    assert read_message_short(text) == expected
