@@ -46,7 +46,7 @@ def plain_message(text: str) -> str:
         text = _HEADING_NUMBER.sub(lambda m: m[1] + m[3] + " " * (m.end(2) - m.end(1)), text)
     if ">" in text:
         text = _unquoted(text)
-    if ":" in text and "\n" in text:
+    if "\n" in text and (":" in text or "<" in text):
         text = _without_speakers(text)
     if "over" in low:
         text = _RADIO_END.sub(lambda m: " " * len(m[0]), text)
@@ -54,9 +54,12 @@ def plain_message(text: str) -> str:
         text = _RADIO_CALL.sub(lambda m: m[1] + " " * (len(m[0]) - len(m[1])), text)
     if "/" in text:
         text = _SED.sub(lambda m: f"{m[2]} instead of {m[1]}", text)
+    if "(" in text:
+        text = _IN_BRACKETS.sub(_bracketed, text)
     if "not" in low:
-        text = _NOT_DASH.sub(lambda m: f". {m[2]} instead of {m[1]}.", text)
         text = _NOT_COMMA.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
+    if "should" in low:
+        text = _SHOULD_BE.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
     if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
         text = _CORRECTED.sub(_corrected, text)
     return text
@@ -78,7 +81,11 @@ _HEADING_BEFORE_CUE = re.compile(
 #: A quoted line of a reply.
 _QUOTE = re.compile(r"^[ \t]*>+[ \t]?")
 #: A line's speaker: one or two capitalised words and a colon, not a heading of a rule.
-_SPEAKER = re.compile(r"^[ \t]*([A-Z][a-z]{1,14}(?: [A-Z][a-z]{1,14})?):[ \t]+")
+_SPEAKER = re.compile(
+    r"^[ \t]*(?:\[?\d{1,2}:\d{2}(?::\d{2})?(?:\s*[ap]m)?\]?[ \t]*(?:-[ \t]*)?)?"
+    r"(?:<(?P<irc>[A-Za-z][\w.-]{0,20})>|(?P<name>[A-Z][a-z]{1,14}(?: [A-Z][a-z]{1,14})?)"
+    r"(?:[ \t]*\([^()\n]{1,20}\))?:)[ \t]+"
+)
 #: Words before a colon that head a rule or a correction, not a speaker.
 _NOT_SPEAKER = re.compile(
     r"(?:update|edit|note|ps|correction|fix|orders?|rules?|robots?|tasks?|depots?|nodes?|units?"
@@ -117,17 +124,18 @@ def _without_speakers(text: str) -> str:
     """The speakers of a thread blanked, and the rules its speakers take back by name."""
     lines = text.split("\n")
     said = [_SPEAKER.match(line) for line in lines]
-    names = [m[1] for m in said if m and not _NOT_SPEAKER.fullmatch(m[1].split()[0])]
-    if len(said) < 2 or sum(m is not None and m[1] in names for m in said) < 2:
+    who_said = [(m["irc"] or m["name"]) if m else None for m in said]
+    names = [w for w in who_said if w and not _NOT_SPEAKER.fullmatch(w.split()[0])]
+    if len(said) < 2 or sum(w is not None and w in names for w in who_said) < 2:
         return text
     speakers = set(names)
     rules: dict[str, str] = {}  # each speaker's last line that names ids
     out = []
-    for line, m in zip(lines, said, strict=True):
-        if m is None or m[1] not in speakers:
+    for line, m, who in zip(lines, said, who_said, strict=True):
+        if m is None or who not in speakers:
             out.append(line)
             continue
-        who, body = m[1], line[m.end() :]
+        body = line[m.end() :]
         called = re.match(rf"({'|'.join(map(re.escape, speakers))}),\s*", body)
         if called:  # "Ben, no, that's wrong": Ben is addressed
             body = " " * len(called[0]) + body[called.end() :]
@@ -167,9 +175,25 @@ _RADIO_END = re.compile(r"(?i),?[ \t]+over(?:[ \t]+and[ \t]+out)?(?=[ \t]*(?:[.!
 _RADIO_CALL = re.compile(r"(?im)^([ \t]*)[a-z]+ to [a-z]+,[ \t]*(?=\S)")
 #: A sed-style substitution: "s/10/11/", "s/robot 2/robot 3/".
 _SED = re.compile(r"\bs/([^/\n]{1,20})/([^/\n]{1,20})/g?")
-#: "(not 4 - 14)": 4 was meant as 14.
-_NOT_DASH = re.compile(
-    r"\s*\(\s*not\s+#?(\d{1,3})\s*(?:-+|\u2013|->|\u2192|=>)\s*#?(\d{1,3})\s*\)\.?"
+#: "(not 4 - 14)", "(not 4, 14)", "(not 4 but 14)", "(4 -> 14)": 4 was meant as 14.
+_IN_BRACKETS = re.compile(
+    r"\s*\(\s*(?:not\s+#?(?P<a>\d{1,3})\s*(?:-+|\u2013|->|\u2192|=>|,|;|but|,\s*but)"
+    r"|(?P<b>\d{1,3})\s*(?:->|\u2192|=>))\s*#?(?P<new>\d{1,3})\s*\)\.?"
+)
+
+
+def _bracketed(m: re.Match[str]) -> str:
+    """A fix in brackets as "new instead of old", where the old number is named before it."""
+    old = m["a"] or m["b"]
+    if not re.search(rf"(?<![\d:.]){old}\b", m.string[: m.start()]):
+        return m[0]
+    return f". {m['new']} instead of {old}."
+
+
+#: A statement "4 should be 14" of bare numbers (after a heading such as "EDIT:").
+_SHOULD_BE = re.compile(
+    r"(?im)(^|[.!?;:]\s+)#?(\d{1,3})\s+(?:should (?:be|read|have been)|should'?ve been)"
+    r"\s+#?(\d{1,3})(?=\s*(?:[.!]|$))"
 )
 #: A statement "not 2, 9": 2 was meant as 9.
 _NOT_COMMA = re.compile(r"(?im)(^|[.!?;]\s+)not\s+#?(\d{1,3}),\s*#?(\d{1,3})(?=\s*(?:[.!]|$))")

@@ -76,6 +76,22 @@ def test_a_speakers_rule_taken_back_by_name_is_that_speakers_rule(withdrawal: st
     assert read_message_short(text) == "r1!d2"
 
 
+@pytest.mark.parametrize(
+    "thread",
+    [
+        "[10:32] Sam: robot 2 never goes to depot 3\n[10:33] Lee: no, it's robot 4",
+        "<Sam> robot 2 never goes to depot 3\n<Lee> no, it's robot 4",
+        "Sam (ops): robot 2 never goes to depot 3\nLee (floor): no, it's robot 4",
+    ],
+)
+def test_speakers_with_times_handles_or_roles_are_speakers(thread: str) -> None:
+    assert read_message_short(thread) == "r4!d3"
+
+
+def test_a_bracketed_arrow_whose_number_is_not_named_before_is_left() -> None:
+    assert plain_message("tasks (4 -> 14)") == "tasks (4 -> 14)"
+
+
 def test_a_speaker_addressed_is_not_read_as_a_statement() -> None:
     assert plain_message("Ana: x\nBen: y\nAna: Ben, no, task 6") == (
         "     x\n     y\n          no, task 6"
@@ -117,6 +133,10 @@ def test_a_quoted_line_of_its_own_is_still_read() -> None:
         ("task 5 must precede task 10.\nEDIT: s/10/11/", "5<11"),
         ("robot 2 must avoid depot 1. s/robot 2/robot 3/", "r3!d1"),
         ("robot 1 out of depot 0 -> robot 1 out of depot 3 (corrected)", "r1!d3"),
+        ("robot 5 must not visit task 4 (4 -> 14)", "r5!t14"),
+        ("robot 5 must not visit task 4 (not 4, 14)", "r5!t14"),
+        ("robot 5 must not visit task 4 (not 4 but 14)", "r5!t14"),
+        ("robot 5 must not visit task 4. EDIT: 4 should be 14", "r5!t14"),
     ],
 )
 def test_a_shorthand_fix_replaces_the_number_it_names(shorthand: str, fixed: str) -> None:
