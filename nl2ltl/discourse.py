@@ -55,11 +55,13 @@ from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.lifts import lift_bans, lifted_in_parts
 from nl2ltl.mentions import mentions
+from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
@@ -110,6 +112,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     reader = translator
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
+    text = plain_message(text)  # "Sam: ...", "Update 2:", "s/10/11/": frames and shorthand
     statements = split_statements(text)
     slots: list[Slot] = []
     skipped: list[Skipped] = []
@@ -131,6 +134,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             body = fix_spelling(body)
         if not mentions(body) and _how_hard(s, body, slots, skipped, corrections):
             continue  # "Only between 9 and 5 though.", "Actually make that a hard rule."
+        said = [t.text for t in statements[: s.number - 1]]  # "all of them except 3"
+        body = written_out_set(body, [t.text for t in slots], said=said)
         asked = digits_for_number_words(body)  # "make that robot twelve"
         if _SET_WORD.search(asked):  # "actually make that all robots": the ids they stand for
             asked = write_out_sets(asked, env)
