@@ -221,7 +221,7 @@ def apply_directive(
             continue  # "correction on the first rule: ..."
         if named and not named <= _ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
-        if d.kind in ("replace", "widen") and _depots_only(d.new) and not _robots_of(old.text):
+        if d.kind in ("replace", "widen") and _depots_only(d.new) and _orders_only(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
@@ -314,10 +314,6 @@ def _just_these(
 
 def _depots_only(found: tuple[Mention, ...]) -> bool:
     return bool(found) and all(m.kind == "depot" for m in found)
-
-
-def _robots_of(text: str) -> set[int]:
-    return {i for robot, i in _ids_of(text) if robot}
 
 
 def _ids_of_kind(text: str, kind: str) -> set[int]:

@@ -495,6 +495,19 @@ def test_a_depot_never_replaces_a_task_of_a_precedence(depot: int, a: int, b: in
     assert "!" not in _read(text)
 
 
+@given(
+    old=st.integers(0, 3), new=st.integers(0, 3), whom=st.sampled_from(["No robot", "Every robot"])
+)
+def test_a_new_depot_replaces_the_depot_of_a_ban_on_every_robot(
+    old: int, new: int, whom: str
+) -> None:
+    """A ban that names no robot id ("No robot may enter depot 4") is no precedence: "make that
+    depot 3" moves it."""
+    verb = "may enter" if whom == "No robot" else "must avoid"
+    text = f"{whom} {verb} depot {old}. Hmm, actually make that depot {new}."
+    assert _read(text) == _want(*(f"r{r}!d{new}" for r in range(12)))
+
+
 @pytest.mark.parametrize(
     ("text", "want"),
     [
