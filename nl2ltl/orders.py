@@ -236,9 +236,12 @@ def read_inverted_orders(text: str) -> str:
 
     text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
     text = _NEEDED_FOR.sub("must be done before", text)
-    text = _until_stable(
-        _REPEATED, lambda m: f"{m['a']} {m['w']} {m['b']}; {_lower_first(m['b'])} ", text
-    )
+    def repeated(m: re.Match[str]) -> str:
+        if "," in m["b"]:  # "A before B, and C before A": two orders, not one chain
+            return m[0]
+        return f"{m['a']} {m['w']} {m['b']}; {_lower_first(m['b'])} "
+
+    text = _until_stable(_REPEATED, repeated, text)
     text = _BEFORE_THEN.sub(lambda m: f"{m['a']}, then {_lower_first(m['b'])}, then ", text)
     for pattern in (_PLACES, _PLACES_FIRST, _FIRST_FOLLOWED):
         text = pattern.sub(places, text)

@@ -201,6 +201,9 @@ def test_a_long_message_keeps_its_rules_and_sets_aside_the_rest():
         # one order word repeated along a chain, either way round
         ("Task 12 after task 11 after task 10.", "11<12 10<11"),
         ("Task 4 follows task 3 follows task 2.", "3<4 2<3"),
+        # two orders joined by ", and": no chain through a list "task 9, and task 7"
+        ("Before task 9 comes task 8, and before task 8 comes task 7.", "8<9 7<8"),
+        ("Task 8 before task 9, and task 7 before task 8.", "8<9 7<8"),
         # one task ordered against two, each with "is done" / "is started"
         ("Task 8 must start after task 6 is done but before task 9 is started.", "6<8 8<9"),
         ("Task 8 must be done before task 9 is started and after task 6 is done.", "8<9 6<8"),
