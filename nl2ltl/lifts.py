@@ -79,7 +79,7 @@ def lift_bans(
     """The clauses before ``slot`` that its lifted ban names, and the correction; None if it
     lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
     is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
-    pairs = lifted_pairs(slot.normal, env)
+    pairs = lifted_pairs(slot.normal, env) or _lifted_by_pronoun(slot, out, env)
     gone = {
         clause_key(c)
         for c, o in out
@@ -90,3 +90,28 @@ def lift_bans(
     targets = tuple(dict.fromkeys(o.statement for c, o in out if clause_key(c) in gone))
     n = len(gone)
     return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
+
+
+#: A robot named by a pronoun: "on second thought, he can visit depot 1".
+_PRONOUN = re.compile(r"\b(?:he|she|it|they)\b", re.IGNORECASE)
+
+
+def _lifted_by_pronoun(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> set[tuple[Any, ...]]:
+    """The bans a lift that names its robot by a pronoun takes back: the pronoun stands for
+    the one robot of the latest statement before it with a ban ("robot 5 can't visit depot 0,
+    ... depot 2. On second thought, he can visit depot 1"); none where that statement bans
+    several robots or the lift names a robot itself."""
+    if not _PRONOUN.search(slot.normal) or any(m.kind == "robot" for m in mentions(slot.normal)):
+        return set()
+    before = [(c, o) for c, o in out if o.statement.number < slot.statement.number]
+    bans = [(c, o) for c, o in before if c["type"] == "safety"]
+    if not bans:
+        return set()
+    last = bans[-1][1].statement.number
+    robots = {c["agent_id"] for c, o in bans if o.statement.number == last}
+    if len(robots) != 1:
+        return set()
+    named = _PRONOUN.sub(f"robot {robots.pop()}", slot.normal, count=1)
+    return lifted_pairs(named, env)

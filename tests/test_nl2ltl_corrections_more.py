@@ -375,6 +375,29 @@ def test_a_ban_lifted_beside_a_rule_and_a_rule_restated_with_a_pronoun(text, wan
     _every_statement_once(text)
 
 
+@given(
+    robot=st.integers(0, 11),
+    a=st.integers(0, 3),
+    b=st.integers(0, 3),
+    who=st.sampled_from(["he", "she", "it"]),
+)
+def test_a_lift_naming_its_robot_by_a_pronoun_lifts_that_robots_ban(robot, a, b, who):
+    """ "On second thought, he can visit depot B" after one robot's bans lifts its ban at B
+    alone."""
+    text = (
+        f"Robot {robot} can't visit depot {a}, robot {robot} can't visit depot {b}. "
+        f"On second thought, {who} can visit depot {b}."
+    )
+    assert _read(text) == ("" if a == b else _want(f"r{robot}!d{a}"))
+
+
+def test_a_pronoun_after_bans_of_several_robots_lifts_nothing():
+    text = (
+        "Robots 2 and 3 must avoid depot 1. Robot 4 must avoid depot 1. Hmm, he can visit depot 1."
+    )
+    assert "r2!d1" in _read(text) and "r3!d1" in _read(text)
+
+
 def test_a_lift_beside_a_rule_reports_the_lifted_statement_withdrawn():
     reading = _reading(
         "Robot 9 must avoid depot 2. Robot 9 is fine in depot 2 after all, but keep it out of "
