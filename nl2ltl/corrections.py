@@ -44,6 +44,21 @@ import re
 from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl.correction_bodies import (
+    RANGE_END,
+    bare_narrowing,
+    bare_numbers,
+    exempting,
+    instead_ids,
+    mentions_out,
+    narrowing,
+    replace_and_widen,
+    rule_about,
+    rule_not_ids,
+    shifted,
+    wrong_about_ids,
+    x_not_y,
+)
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.directive import BARE_KIND, Directive
@@ -56,7 +71,6 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.number_words import NUMBER_WORD, digits_for_number_words
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -127,7 +141,7 @@ def _for_ids(text: str) -> Directive | None:
     if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
         return None
     at = text.index(new)
-    return Directive("replace", body=text, new=_shifted(news, at), about=abouts)
+    return Directive("replace", body=text, new=shifted(news, at), about=abouts)
 
 
 def parse_directive(text: str) -> Directive | None:
@@ -213,7 +227,7 @@ def _parse_directive(text: str) -> Directive | None:
     if star and mentions(low) and only_ids(low[star.end() :]):
         return Directive("replace", body=low, new=mentions(low))
     if star and not mentions(low):
-        return _bare(low[star.end() :])  # "*2"
+        return bare_numbers(low[star.end() :])  # "*2"
     undone = parse_undo(low)
     if undone is not None:
         return undone
@@ -226,12 +240,12 @@ def _parse_directive(text: str) -> Directive | None:
         low, apology = low[: tail.start()], True
     weak_tail = cues.TRAILING_WEAK.search(low)
     head = low[: weak_tail.start()].strip() if weak_tail else ""
-    said_bare = cues.BARE.match(head) or cues.BARE_IDS.match(head) or _RANGE_END.match(head)
+    said_bare = cues.BARE.match(head) or cues.BARE_IDS.match(head) or RANGE_END.match(head)
     if weak_tail and ((mentions(head) and only_ids(head)) or said_bare):  # "through 4 actually"
         low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
     never = cues.NEVER_MIND_IDS.match(low)
     if never and mentions(never["rest"]) and only_ids(never["rest"]):
-        news = _shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
+        news = shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
         return Directive("replace", body=low, new=news)
     found = mentions(low)
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
@@ -272,19 +286,19 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive("reverse", body=low, family=family, first=first, every=every)
     named = mentions(low) if digits and cues.REVERSE.search(low) else ()
     if named and all(m.kind == "task" for m in named):  # "the task 3 / task 4 order is backwards"
-        rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", _mentions_out(low)))
+        rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", mentions_out(low)))
         if not cues.FILLER.sub("", rest).strip():
             return Directive("reverse", body=low, new=named, family="sequential")
     meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
     if meant and mentions(meant["new"]) and only_ids(meant["new"]):
-        news = _shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
+        news = shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
         return Directive("replace", body=low, new=news)
     keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
     numbered = "#" in low or cues.ITEM.search(low)  # "strike #2": the rule so numbered
     if not mentions(low) and not numbered and cues.BARE_NARROW.match(low):  # "scratch 3"
-        return _bare_narrowing(low)
+        return bare_narrowing(low)
     if cues.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
@@ -297,14 +311,14 @@ def _parse_directive(text: str) -> Directive | None:
     change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
     change = change or cues.FINE_NOT.match(said) or cues.FOR_READ.match(said)
     change = change or cues.READ_FOR.match(said) or cues.SED.match(said)
-    wrong_about = _wrong_about(said)  # "i was wrong about robot 2(, it's robot 3)"
+    wrong_about = wrong_about_ids(said)  # "i was wrong about robot 2(, it's robot 3)"
     if wrong_about is not None:
         return wrong_about
     if change:  # "change robot 3 to robot 4", "robot 4 should be robot 5"
         olds, news = mentions(change["old"]), mentions(change["new"])
-        about = _about(change["old"], change["new"])
+        about = rule_about(change["old"], change["new"])
         if about is not None:  # "the ban on robot 3 should be on depot 2 instead"
-            return Directive("replace", body=said, new=_shifted(news, change.start("new")),
+            return Directive("replace", body=said, new=shifted(news, change.start("new")),
                              about=about)  # fmt: skip
         tasks = all(m.kind == "task" for m in (*olds, *news))  # "task 3 -> task 5": an order
         arrow = change.re is cues.ARROW
@@ -316,15 +330,15 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=low, new=(fresh,), old=(gone,))
         if olds and news and only_ids(change["old"]) and only_ids(change["new"]):
             at = change.start("new")
-            olds = _shifted(olds, change.start("old"))
+            olds = shifted(olds, change.start("old"))
             return Directive(
-                "replace", body=said, new=_shifted(news, at), old=olds, every=bool(everywhere)
+                "replace", body=said, new=shifted(news, at), old=olds, every=bool(everywhere)
             )
     strong = cues.STRONG.match(low)
     cue = strong or cues.WEAK.match(low)
     same = cues.SAME_AS.match(low)
     if same and only_ids(same["new"]) and only_ids(same["ref"]) and mentions(same["new"]):
-        refs = _shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
+        refs = shifted(mentions(same["ref"]), same.start("ref"))  # "robot 10, same as robot 11"
         return Directive("widen", body=low, new=mentions(same["new"]), old=refs)
     widen = cue is None and cues.WIDEN.search(low) and mentions(low)
     tasks = any(m.kind == "task" for m in mentions(low))
@@ -337,22 +351,22 @@ def _parse_directive(text: str) -> Directive | None:
         if found and all(m.kind == "robot" for m in found):
             return Directive("widen", body=low, new=found)
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        plain = _narrowing(low) or _exempting(low) or _x_not_y(low) or _instead(low)
+        plain = narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
         if plain is None and not mentions(low):
-            plain = _bare_narrowing(low)  # "- except 2", "2 is exempt"
+            plain = bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):
-            plain = _bare(low)  # "only 8 and 10": the whole list they replace
+            plain = bare_numbers(low)  # "only 8 and 10": the whole list they replace
         only = re.match(r"(?:only|just)\s+(?!then\b|after\b|before\b|once\b)", low)
         if plain is None and mentions(low) and only and only_ids(low):
             plain = Directive("replace", body=low, new=mentions(low), whole=True)  # "only depot 2"
         instead_of = re.search(r"\b(?:instead of|in place of|rather than)\b", low)
         if plain is None and not mentions(low) and instead_of:
-            plain = _bare(low)  # "8 instead of 6"
+            plain = bare_numbers(low)  # "8 instead of 6"
         so_only = re.search(r",?\s+so\s+(?=(?:only|just)\s)", low)  # "..., so only robot 2"
         if plain is None and so_only and mentions(low[so_only.end() :]):
             rest = low[so_only.end() :]
             if only_ids(rest):
-                news = _shifted(mentions(rest), so_only.end())
+                news = shifted(mentions(rest), so_only.end())
                 return Directive("replace", body=low, new=news, whole=True)
         if plain is None and apology and mentions(low) and only_ids(low):
             whole = cues.ONLY.search(low) is not None  # "only task 3, sorry": the whole list
@@ -368,9 +382,9 @@ def _parse_directive(text: str) -> Directive | None:
             and not mentions(low)
             and (apology or cues.SELF_INTERRUPT.search(lead_words))
         ):
-            plain = _bare(low)  # "oops, 2 not 3", "er, 2"
+            plain = bare_numbers(low)  # "oops, 2 not 3", "er, 2"
         if plain is None:
-            plain = _rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
+            plain = rule_not_ids(low)  # "wait, task 3 before task 4, not task 2": the rule again
         interrupted = cues.SELF_INTERRUPT.search(lead_words) and mentions(low) and only_ids(low)
         if plain is None and interrupted:  # "hold on, that's task 13"
             plain = Directive("replace", body=low, new=mentions(low), whole=True)
@@ -399,18 +413,18 @@ def _parse_directive(text: str) -> Directive | None:
     if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
-            return Directive("replace", body=body, new=_shifted(news, wrong.start("new")), old=olds)
+            return Directive("replace", body=body, new=shifted(news, wrong.start("new")), old=olds)
     found = mentions(body)
     if not found:
         if cues.ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
             return Directive("reverse", body=body)
-        return _bare(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
-    narrowed = _narrowing(body) or _exempting(body)  # "actually robot 6 is fine"
+        return bare_numbers(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
+    narrowed = narrowing(body) or exempting(body)  # "actually robot 6 is fine"
     if narrowed is not None and narrowed.kind == "narrow" and cues.EXCEPT_LEAD.match(body):
         return replace(narrowed, exception=True)  # "sorry, except robot 3"
     if narrowed is not None:
         return narrowed
-    mixed = _replace_and_widen(body, found)
+    mixed = replace_and_widen(body, found)
     if mixed is not None:
         return mixed
     if (also or cues.ALSO.search(body)) and only_ids(
@@ -424,14 +438,14 @@ def _parse_directive(text: str) -> Directive | None:
         if body[: old.start()].strip(" ,") == "":  # "not Y but X" / "not Y, X"
             cut = re.search(r"\bbut\b|,", after)
             olds = mentions(after[: cut.start()] if cut else after)
-            news = _shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
+            news = shifted(mentions(after[cut.end() :]), at + cut.end()) if cut else ()
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
             bare = re.fullmatch(r"\s*#?(\d{1,3})[\s.!]*", after)
             if len(news) == 1 and bare:  # "task 31 not 30": the old id of the new one's kind
                 olds = (Mention(news[0].kind, (int(bare[1]),), at, at + len(after)),)
             head = body[: old.start()].strip(" ,")
-            if len(news) > 1 and olds and cues.RULE_VERB.search(_mentions_out(head)):
+            if len(news) > 1 and olds and cues.RULE_VERB.search(mentions_out(head)):
                 return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
@@ -450,7 +464,7 @@ def _parse_directive(text: str) -> Directive | None:
         )  # "no wait, after task 2"
     can_but = cues.IT_CAN_BUT.match(body)  # "i mean it can, but robot 5 can't"
     if can_but and mentions(can_but["new"]) and only_ids(can_but["new"]):
-        new = _shifted(mentions(can_but["new"]), can_but.start("new"))
+        new = shifted(mentions(can_but["new"]), can_but.start("new"))
         return Directive("replace", body=body, new=new, whole=True)
     last = _LAST_PART.split(body)[-1]  # "my mistake, i was looking at the wrong sheet - depot 2"
     if last != body and mentions(last) and only_ids(last):
@@ -474,68 +488,6 @@ _ELLIPSIS = re.compile(
 )
 
 
-def _wrong_about(said: str) -> Directive | None:
-    """ "I was wrong about robot 2": a narrow of those ids; with the right ids after it ("...,
-    it's robot 3") a replace; None for any other text."""
-    m = cues.WRONG_ABOUT.match(said)
-    if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
-        return None
-    olds = _shifted(mentions(m["old"]), m.start("old"))
-    rest = m["rest"] or ""
-    news = mentions(rest)
-    if news and only_ids(rest):
-        return Directive("replace", body=said, new=_shifted(news, m.start("rest")), old=olds)
-    if not rest or re.fullmatch(
-        r"(?:it|they|he|she)\s*(?:can|may|is fine|is ok|is allowed)\W*", rest
-    ):
-        return Directive("narrow", body=said, new=olds)
-    return None
-
-
-def _bare_narrowing(body: str) -> Directive | None:
-    """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
-    None for anything else."""
-    bare = cues.BARE_NARROW.match(body) or cues.BARE_EXEMPT.match(body)
-    if bare is None:
-        return None
-    ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
-    return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
-
-
-_NUMBER_ALONE = re.compile(rf"(?:it\s+|that\s+)?({NUMBER_WORD})[\s.!)]*")
-_RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
-
-
-def _bare(body: str) -> Directive | None:
-    """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
-    the target (:data:`BARE_KIND`); None for anything else."""
-    word = _NUMBER_ALONE.fullmatch(body.strip())
-    if word:  # "no, eight": the number as digits
-        body = body.replace(word[1], re.sub(r"\D", "", digits_for_number_words("robot " + word[1])))
-    end = _RANGE_END.match(body)
-    if end:  # "through 4": the range before ends at 4
-        new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)
-        return Directive("replace", body=body, new=new, relation="through")
-    bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
-    many = cues.BARE_IDS.match(body)
-    if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
-        a, b = int(many["a"]), int(many["b"])
-        if re.search(r"[,a]", many["sep"]):  # "5 and 6", "5, 6 and 7"
-            ids = (a, b, *(int(n) for n in re.findall(r"\d+", many["more"])))
-        elif a < b and not many["more"]:
-            ids = tuple(range(a, b + 1))
-        else:
-            return None
-        new = (Mention(BARE_KIND, ids, many.start("a"), many.end()),)
-        return Directive("replace", body=body, new=new, whole=True)
-    if bare is None:
-        return None
-    fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
-    stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
-    whole = not stale and cues.ONLY.search(body) is not None  # "4 only": the whole list
-    return Directive("replace", body=body, new=fresh, old=stale, whole=whole)
-
-
 #: The words around the tasks of a reversal that names them ("the task 3 / task 4 ordering is
 #: the wrong way round").
 _REVERSE_WORDS = re.compile(
@@ -544,156 +496,7 @@ _REVERSE_WORDS = re.compile(
 )
 
 
-def _about(old: str, new: str) -> tuple[Mention, ...] | None:
-    """The ids that name the rule in "the ban on robot 3 should be on depot 2", where the new
-    ids are of another kind (a place for a robot's rule); None for anything else."""
-    head = cues.RULE_ABOUT.match(old)
-    if head is None:
-        return None
-    named, news = mentions(old[head.end() :]), mentions(new)
-    if not named or not news or not only_ids(old[head.end() :]):
-        return None
-    if not only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
-        return None
-    if {m.kind == "robot" for m in named} & {m.kind == "robot" for m in news}:
-        return None
-    return named
-
-
 #: The words of a permission, which a self-interruption before it does not make a restated rule.
 _PERMITS = re.compile(
     r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
 )
-
-
-def _mentions_out(text: str) -> str:
-    """``text`` with its mentions taken out (what else it says)."""
-    for m in reversed(mentions(text)):
-        text = text[: m.start] + " " + text[m.end :]
-    return text
-
-
-def _rule_not_ids(body: str) -> Directive | None:
-    """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
-    restated; None for anything else."""
-    old = cues.NOT_IDS.search(body)
-    if old is None or not only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
-        return None
-    head = body[: old.start()].strip(" ,")
-    news = mentions(head)
-    if len(news) < 2 or not cues.RULE_VERB.search(_mentions_out(head)):
-        return None
-    olds = _shifted(mentions(body[old.end() :]), old.end())
-    return Directive("restate", body=head + ".", new=news, old=olds)
-
-
-def _replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
-    """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
-    "also" ..., a widen by those with it; None unless the correction holds both."""
-    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
-        return None
-    added = []
-    for k, m in enumerate(found):
-        after = body[m.end : found[k + 1].start if k + 1 < len(found) else len(body)]
-        before = body[found[k - 1].end if k else 0 : m.start]
-        added.append(
-            bool(re.search(r"\b(?:too|as well)\b", after))
-            or bool(re.search(r"\b(?:also|plus|add|include)\b", before) and k)
-        )
-    if all(added) or not any(added):
-        return None
-    new = tuple(m for m, a in zip(found, added, strict=True) if not a)
-    more = tuple(m for m, a in zip(found, added, strict=True) if a)
-    return Directive("replace", body=body, new=new, more=more)
-
-
-_SAY = re.compile(r"^(?:use|take|go with|pick|say|read|put|write)\s+")
-
-
-def _instead(body: str) -> Directive | None:
-    """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
-    replace; None for anything else."""
-    body = _SAY.sub("", body)  # "put robot 5 in place of robot 4"
-    lead = re.match(
-        r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
-    )
-    if lead and only_ids(lead["old"]) and only_ids(lead["new"]):
-        news, olds = mentions(lead["new"]), mentions(lead["old"])
-        if news and olds:
-            return Directive("replace", body=body, new=_shifted(news, lead.start("new")), old=olds)
-    tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
-    if tail and only_ids(body[: tail.start()]) and only_ids(body[tail.end() :]):
-        news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
-        if news and olds:
-            return Directive("replace", body=body, new=news, old=_shifted(olds, tail.end()))
-    said = body  # "use depot 2 instead"
-    if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
-        return Directive("replace", body=body, new=mentions(body))
-    return None
-
-
-def _exempting(body: str) -> Directive | None:
-    """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
-    exempt = cues.EXEMPT.search(body)
-    found = mentions(body) if exempt else ()
-    if exempt and mentions(body[: exempt.start()]):  # "depot 3 is fine, just depot 1": depot 3
-        found = mentions(body[: exempt.start()])
-    if (
-        exempt
-        and found
-        and only_ids(cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
-    ):
-        return Directive("narrow", body=body, new=found)
-    return None
-
-
-def _x_not_y(body: str) -> Directive | None:
-    """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
-    "not" replace those after it, where nothing else states a rule; None otherwise."""
-    old = cues.NOT_IDS.search(body)
-    bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
-    news = mentions(body[: bare.start()]) if bare else ()
-    if bare and len(news) == 1 and only_ids(body[: bare.start()]):  # "robot 11, not 10"
-        stale = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
-        return Directive("replace", body=body, new=news, old=stale)
-    if old is None:
-        return None
-    news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
-    if (
-        not news
-        or not olds
-        or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
-    ):
-        return None
-    rest = cues.WHICH_RULE.sub(" ", body)
-    for m in reversed(mentions(rest)):
-        rest = rest[: m.start] + " " + rest[m.end :]
-    if cues.RULE_VERB.search(rest) or not only_ids(
-        cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
-    ):
-        return None
-    return Directive("replace", body=body, new=news, old=_shifted(olds, old.end()))
-
-
-def _narrowing(body: str) -> Directive | None:
-    """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
-    "not task 5, task 6" as a replace; None for anything else."""
-    narrow = cues.NARROW.match(body)
-    found = mentions(body) if narrow else ()
-    if not narrow or not found:
-        return None
-    rest = body[narrow.end() :]
-    if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
-        cut = re.search(r"\bbut\b|[,:]|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
-        if cut:
-            olds = mentions(rest[: cut.start()])
-            news = _shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
-            if olds and news and only_ids(rest[cut.end() :]):
-                return Directive("replace", body=body, new=news, old=olds)
-    if only_ids(cues.NARROW_TAIL.sub(" ", rest)):
-        return Directive("narrow", body=body, new=found)
-    return None
-
-
-def _shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
-    return tuple(Mention(m.kind, m.ids, m.start + by, m.end + by) for m in found)

@@ -1,0 +1,244 @@
+"""The readings of a correction's body: what the ids after a correction word ("- no, depot 3",
+"not robot 4", "robot 9 instead", "13, not 3") replace, narrow or restate.
+
+Each reader takes the lower-cased body of one statement and gives the :class:`Directive` it
+states, or None when the body is not of its form; :func:`nl2ltl.corrections.parse_directive`
+tries them in turn. :func:`shifted` and :func:`mentions_out` are the mention helpers they share.
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl import correction_cues as cues
+from nl2ltl.correction_cues import only_ids
+from nl2ltl.directive import BARE_KIND, Directive
+from nl2ltl.mentions import Mention, mentions
+from nl2ltl.number_words import NUMBER_WORD, digits_for_number_words
+
+__all__ = [
+    "RANGE_END",
+    "bare_narrowing",
+    "bare_numbers",
+    "exempting",
+    "instead_ids",
+    "mentions_out",
+    "narrowing",
+    "replace_and_widen",
+    "rule_about",
+    "rule_not_ids",
+    "shifted",
+    "wrong_about_ids",
+    "x_not_y",
+]
+
+
+def wrong_about_ids(said: str) -> Directive | None:
+    """ "I was wrong about robot 2": a narrow of those ids; with the right ids after it ("...,
+    it's robot 3") a replace; None for any other text."""
+    m = cues.WRONG_ABOUT.match(said)
+    if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
+        return None
+    olds = shifted(mentions(m["old"]), m.start("old"))
+    rest = m["rest"] or ""
+    news = mentions(rest)
+    if news and only_ids(rest):
+        return Directive("replace", body=said, new=shifted(news, m.start("rest")), old=olds)
+    if not rest or re.fullmatch(
+        r"(?:it|they|he|she)\s*(?:can|may|is fine|is ok|is allowed)\W*", rest
+    ):
+        return Directive("narrow", body=said, new=olds)
+    return None
+
+
+def bare_narrowing(body: str) -> Directive | None:
+    """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
+    None for anything else."""
+    bare = cues.BARE_NARROW.match(body) or cues.BARE_EXEMPT.match(body)
+    if bare is None:
+        return None
+    ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
+    return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
+
+
+_NUMBER_ALONE = re.compile(rf"(?:it\s+|that\s+)?({NUMBER_WORD})[\s.!)]*")
+RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
+
+
+def bare_numbers(body: str) -> Directive | None:
+    """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
+    the target (:data:`BARE_KIND`); None for anything else."""
+    word = _NUMBER_ALONE.fullmatch(body.strip())
+    if word:  # "no, eight": the number as digits
+        body = body.replace(word[1], re.sub(r"\D", "", digits_for_number_words("robot " + word[1])))
+    end = RANGE_END.match(body)
+    if end:  # "through 4": the range before ends at 4
+        new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)
+        return Directive("replace", body=body, new=new, relation="through")
+    bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
+    many = cues.BARE_IDS.match(body)
+    if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
+        a, b = int(many["a"]), int(many["b"])
+        if re.search(r"[,a]", many["sep"]):  # "5 and 6", "5, 6 and 7"
+            ids = (a, b, *(int(n) for n in re.findall(r"\d+", many["more"])))
+        elif a < b and not many["more"]:
+            ids = tuple(range(a, b + 1))
+        else:
+            return None
+        new = (Mention(BARE_KIND, ids, many.start("a"), many.end()),)
+        return Directive("replace", body=body, new=new, whole=True)
+    if bare is None:
+        return None
+    fresh = (Mention(BARE_KIND, (int(bare["new"]),), bare.start("new"), bare.end("new")),)
+    stale = (Mention(BARE_KIND, (int(bare["old"]),), 0, 0),) if bare["old"] else ()
+    whole = not stale and cues.ONLY.search(body) is not None  # "4 only": the whole list
+    return Directive("replace", body=body, new=fresh, old=stale, whole=whole)
+
+
+def rule_about(old: str, new: str) -> tuple[Mention, ...] | None:
+    """The ids that name the rule in "the ban on robot 3 should be on depot 2", where the new
+    ids are of another kind (a place for a robot's rule); None for anything else."""
+    head = cues.RULE_ABOUT.match(old)
+    if head is None:
+        return None
+    named, news = mentions(old[head.end() :]), mentions(new)
+    if not named or not news or not only_ids(old[head.end() :]):
+        return None
+    if not only_ids(re.sub(r"^\s*(?:on|for|at|in|about|to)\b", "", new)):
+        return None
+    if {m.kind == "robot" for m in named} & {m.kind == "robot" for m in news}:
+        return None
+    return named
+
+
+def mentions_out(text: str) -> str:
+    """``text`` with its mentions taken out (what else it says)."""
+    for m in reversed(mentions(text)):
+        text = text[: m.start] + " " + text[m.end :]
+    return text
+
+
+def rule_not_ids(body: str) -> Directive | None:
+    """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
+    restated; None for anything else."""
+    old = cues.NOT_IDS.search(body)
+    if old is None or not only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
+        return None
+    head = body[: old.start()].strip(" ,")
+    news = mentions(head)
+    if len(news) < 2 or not cues.RULE_VERB.search(mentions_out(head)):
+        return None
+    olds = shifted(mentions(body[old.end() :]), old.end())
+    return Directive("restate", body=head + ".", new=news, old=olds)
+
+
+def replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
+    """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
+    "also" ..., a widen by those with it; None unless the correction holds both."""
+    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
+        return None
+    added = []
+    for k, m in enumerate(found):
+        after = body[m.end : found[k + 1].start if k + 1 < len(found) else len(body)]
+        before = body[found[k - 1].end if k else 0 : m.start]
+        added.append(
+            bool(re.search(r"\b(?:too|as well)\b", after))
+            or bool(re.search(r"\b(?:also|plus|add|include)\b", before) and k)
+        )
+    if all(added) or not any(added):
+        return None
+    new = tuple(m for m, a in zip(found, added, strict=True) if not a)
+    more = tuple(m for m, a in zip(found, added, strict=True) if a)
+    return Directive("replace", body=body, new=new, more=more)
+
+
+_SAY = re.compile(r"^(?:use|take|go with|pick|say|read|put|write)\s+")
+
+
+def instead_ids(body: str) -> Directive | None:
+    """ "Robot 9 instead.", "Instead of task 12, task 13.", "task 13 in place of task 12": a
+    replace; None for anything else."""
+    body = _SAY.sub("", body)  # "put robot 5 in place of robot 4"
+    lead = re.match(
+        r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$", body
+    )
+    if lead and only_ids(lead["old"]) and only_ids(lead["new"]):
+        news, olds = mentions(lead["new"]), mentions(lead["old"])
+        if news and olds:
+            return Directive("replace", body=body, new=shifted(news, lead.start("new")), old=olds)
+    tail = re.search(r"\b(?:instead of|rather than|in place of)\b", body)
+    if tail and only_ids(body[: tail.start()]) and only_ids(body[tail.end() :]):
+        news, olds = mentions(body[: tail.start()]), mentions(body[tail.end() :])
+        if news and olds:
+            return Directive("replace", body=body, new=news, old=shifted(olds, tail.end()))
+    said = body  # "use depot 2 instead"
+    if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
+        return Directive("replace", body=body, new=mentions(body))
+    return None
+
+
+def exempting(body: str) -> Directive | None:
+    """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
+    exempt = cues.EXEMPT.search(body)
+    found = mentions(body) if exempt else ()
+    if exempt and mentions(body[: exempt.start()]):  # "depot 3 is fine, just depot 1": depot 3
+        found = mentions(body[: exempt.start()])
+    if (
+        exempt
+        and found
+        and only_ids(cues.NARROW_TAIL.sub(" ", body[: exempt.start()] + " " + body[exempt.end() :]))
+    ):
+        return Directive("narrow", body=body, new=found)
+    return None
+
+
+def x_not_y(body: str) -> Directive | None:
+    """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
+    "not" replace those after it, where nothing else states a rule; None otherwise."""
+    old = cues.NOT_IDS.search(body)
+    bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
+    news = mentions(body[: bare.start()]) if bare else ()
+    if bare and len(news) == 1 and only_ids(body[: bare.start()]):  # "robot 11, not 10"
+        stale = (Mention(news[0].kind, (int(bare[1]),), bare.start(1), bare.end(1)),)
+        return Directive("replace", body=body, new=news, old=stale)
+    if old is None:
+        return None
+    news, olds = mentions(body[: old.start()]), mentions(body[old.end() :])
+    if (
+        not news
+        or not olds
+        or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
+    ):
+        return None
+    rest = cues.WHICH_RULE.sub(" ", body)
+    for m in reversed(mentions(rest)):
+        rest = rest[: m.start] + " " + rest[m.end :]
+    if cues.RULE_VERB.search(rest) or not only_ids(
+        cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
+    ):
+        return None
+    return Directive("replace", body=body, new=news, old=shifted(olds, old.end()))
+
+
+def narrowing(body: str) -> Directive | None:
+    """ "not robot 4", "drop robot 2 from that", "except robot 4, forgot to say" as a narrow,
+    "not task 5, task 6" as a replace; None for anything else."""
+    narrow = cues.NARROW.match(body)
+    found = mentions(body) if narrow else ()
+    if not narrow or not found:
+        return None
+    rest = body[narrow.end() :]
+    if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
+        cut = re.search(r"\bbut\b|[,:]|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
+        if cut:
+            olds = mentions(rest[: cut.start()])
+            news = shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
+            if olds and news and only_ids(rest[cut.end() :]):
+                return Directive("replace", body=body, new=news, old=olds)
+    if only_ids(cues.NARROW_TAIL.sub(" ", rest)):
+        return Directive("narrow", body=body, new=found)
+    return None
+
+
+def shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
+    return tuple(Mention(m.kind, m.ids, m.start + by, m.end + by) for m in found)
