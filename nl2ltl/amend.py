@@ -1,21 +1,23 @@
 """Corrections and withdrawals applied to the rule statements before them in a message.
 
-A :class:`Slot` is a rule statement on its way to the translator, with its text as corrected so
-far. :func:`apply_directive` applies one statement's :class:`~nl2ltl.corrections.Directive`
-to the slots before it: a cancel withdraws the statements it names (or only the ids or the
-rule of a sentence it names), a replace, narrow or widen edits the ids of the latest statement
-it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the target's place and a reverse marks
-the target's precedences to be turned around (:func:`reorder_clauses` turns them once the
-translator has read it), and a swap exchanges two ids. The bans a permission stated later
-takes back are found by :mod:`nl2ltl.lifts`.
+A :class:`~nl2ltl.slot.Slot` is a rule statement on its way to the translator, with its text as
+corrected so far. :func:`apply_directive` applies one statement's
+:class:`~nl2ltl.corrections.Directive` to the slots before it: a cancel withdraws the statements
+it names (or only the ids or the rule of a sentence it names), a replace, narrow or widen edits
+the ids of the latest statement it fits (:mod:`nl2ltl.edits`), a restate puts its rule in the
+target's place and a reverse marks the target's precedences to be turned around
+(:func:`reorder_clauses` turns them once the translator has read it), and a swap exchanges two
+ids. The bans a permission stated later takes back are found by :mod:`nl2ltl.lifts`.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import Any
 
+from nl2ltl.bare_edits import narrow_bare, replace_bare, widen_bare, with_relation
+from nl2ltl.cancel_targets import cancel_targets, ids_of, narrowed_by_cancel, part_cancelled
 from nl2ltl.correction_cues import ONLY
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.edits import (
@@ -35,40 +37,16 @@ from nl2ltl.reorders import swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
+from nl2ltl.slot import Slot
 from nl2ltl.statements import Reason, Statement
 
 __all__ = [
-    "Slot",
     "apply_directive",
     "clause_key",
     "no_clause_reason",
     "reorder_clauses",
     "with_ids_written_out",
 ]
-
-
-@dataclass(frozen=True, slots=True)
-class Slot:
-    """A rule statement on its way to the translator: its text as corrected so far."""
-
-    statement: Statement
-    text: str
-    reversed: bool = False
-    changed_by: tuple[Statement, ...] = field(default=())
-    #: ``text`` with its ids as digits and lists (:func:`with_ids_written_out`)
-    normal: str = ""
-    #: its number in a numbered list of the message ("2. Task 5 before task 6."), if any
-    item: int | None = None
-    #: tasks put first, and last, in its precedences ("no - task 2 comes first")
-    first: tuple[int, ...] = ()
-    last: tuple[int, ...] = ()
-    #: the numbers of its precedences to turn around, -1 the last ("swap the second pair")
-    turn: tuple[int, ...] = ()
-
-    @property
-    def reordered(self) -> bool:
-        """Whether some of its precedences are to be turned around."""
-        return self.reversed or bool(self.first or self.last or self.turn)
 
 
 def with_ids_written_out(text: str, env: Environment) -> str:
@@ -95,10 +73,10 @@ def apply_directive(
     if d.kind == "cancel" and d.part.startswith("only "):
         return _keep_only(d, s, slots, skipped)
     if d.kind == "cancel":
-        targets = _cancel_targets(d, slots)
+        targets = cancel_targets(d, slots)
         if not targets:
             return None
-        narrowed = _narrowed_by_cancel(d, targets) or _part_cancelled(d, targets, slots)
+        narrowed = narrowed_by_cancel(d, targets) or part_cancelled(d, targets, slots)
         narrowed = None if d.spare else narrowed  # the description names what stays
         if narrowed is not None:  # "scratch the part about robot 16" of "robots 15 and 16 ..."
             k = slots.index(targets[0])
@@ -128,7 +106,7 @@ def apply_directive(
                 return Correction(s, "swap", (old.statement,), f"now reads: {new}")
         picked = []  # "swap robots 2 and 9" of two statements: the latest holding each
         for kin in ({(m.kind == "robot", i)} for m in d.new for i in m.ids):
-            picked += [next((k for k in reversed(rules) if kin <= _ids_of(slots[k].text)), -1)]
+            picked += [next((k for k in reversed(rules) if kin <= ids_of(slots[k].text)), -1)]
         if len(picked) != 2 or -1 in picked or picked[0] == picked[1]:
             return None
         for k in picked:
@@ -140,7 +118,7 @@ def apply_directive(
     if d.kind == "reverse" and d.put:  # "task 2 comes first": the latest order that names it
         tasks = tuple(i for m in d.new for i in m.ids)
         named = {(False, i) for i in tasks}
-        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        holding = [k for k in rules if named <= ids_of(slots[k].text)]
         if not holding:
             return None
         k = holding[-1]
@@ -173,7 +151,7 @@ def apply_directive(
         return Correction(s, "reverse", gone, "precedences turned around")
     if d.kind == "reverse" and d.new:  # "the task 3 / task 4 order is backwards"
         named = {(False, i) for m in d.new for i in m.ids}
-        holding = [k for k in rules if named <= _ids_of(slots[k].text)]
+        holding = [k for k in rules if named <= ids_of(slots[k].text)]
         if not holding:
             return None
         k = holding[-1]
@@ -198,7 +176,7 @@ def apply_directive(
         return _restate_in_place(d, s, slots)
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
-        sharing = [k for k, t in enumerate(slots) if ids & _ids_of(t.text)]
+        sharing = [k for k, t in enumerate(slots) if ids & ids_of(t.text)]
         if d.about and not sharing:
             return None  # "wait, <a rule>" sharing no id: a rule of its own
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
@@ -219,16 +197,16 @@ def apply_directive(
         new = None
         if aimed is not None and k != aimed:
             continue  # "correction on the first rule: ..."
-        if named and not named <= _ids_of(old.text):
+        if named and not named <= ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
         if d.kind in ("replace", "widen") and _depots_only(d.new) and not _robots_of(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
-                new = _replace_bare(base, d, env)  # "make it 13"
+                new = replace_bare(base, d, env)  # "make it 13"
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
-                new = _narrow_bare(base, d)  # "- except 2"
+                new = narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 olds = d.old or beside_about(base, d)  # "it's task 41 for robot 15"
                 olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
@@ -237,9 +215,9 @@ def apply_directive(
                 if new is not None and d.more:  # "make that depot 1 and robot 6 too"
                     new = widen_ids(new, d.more) or new
                 if new is not None and d.relation:  # "task 8 after task 4. Sorry, before task 4."
-                    new = _with_relation(new, d)
+                    new = with_relation(new, d)
             elif d.kind == "widen" and any(m.kind == BARE_KIND for m in d.new):
-                new = _widen_bare(base, d)  # "also 4 and 5"
+                new = widen_bare(base, d)  # "also 4 and 5"
             elif d.kind == "widen":
                 new = widen_ids(base, d.new)
             else:  # "sorry, except robot 3" in place of the exception, where it has one
@@ -317,7 +295,7 @@ def _depots_only(found: tuple[Mention, ...]) -> bool:
 
 
 def _robots_of(text: str) -> set[int]:
-    return {i for robot, i in _ids_of(text) if robot}
+    return {i for robot, i in ids_of(text) if robot}
 
 
 def _ids_of_kind(text: str, kind: str) -> set[int]:
@@ -421,7 +399,7 @@ def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correcti
     gone = {(m.kind == "robot", i) for m in d.old for i in m.ids}
     for k in range(len(slots) - 1, -1, -1):
         old = slots[k]
-        have = _ids_of(old.text)
+        have = ids_of(old.text)
         lacking = tuple(m for m in d.new if not {(m.kind == "robot", i) for i in m.ids} <= have)
         shared = any({(m.kind == "robot", i) for i in m.ids} <= have for m in d.new)
         if not gone <= have or not lacking or not shared:
@@ -432,85 +410,12 @@ def _restate_in_place(d: Directive, s: Statement, slots: list[Slot]) -> Correcti
             continue
         slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {new}")
-    naming = [k for k, t in enumerate(slots) if gone <= _ids_of(t.text)]
+    naming = [k for k, t in enumerate(slots) if gone <= ids_of(t.text)]
     if not naming:
         return None
     old = slots[naming[-1]]  # the rule restated whole in the place of the one naming the old ids
     slots[naming[-1]] = replace(old, text=d.body, changed_by=(*old.changed_by, s))
     return Correction(s, "restate", (old.statement,), f"now reads: {d.body}")
-
-
-#: The order word right before a task's mention ("after task 4"), and which side it names.
-_ORDER_WORD = re.compile(r"\b(before|after|prior to|ahead of|following)(\s+)$", re.I)
-_SIDE = {"before": "before", "prior to": "before", "ahead of": "before"}
-
-
-def _with_relation(text: str, d: Directive) -> str:
-    """``text`` with the order word before the new ids of ``d`` made ``d.relation`` ("after
-    task 4" as "before task 4"), where an order word of the other side stands there."""
-    ids = {i for m in d.new for i in m.ids}
-    spots = [m for m in mentions(text) if m.kind == "task" and ids <= set(m.ids)]
-    if not spots:
-        return text
-    word = _ORDER_WORD.search(text, 0, spots[-1].start)
-    if word is None or _SIDE.get(word[1].lower(), "after") == d.relation:
-        return text
-    return text[: word.start(1)] + d.relation + text[word.end(1) :]
-
-
-def _replace_bare(text: str, d: Directive, env: Environment) -> str | None:
-    """``text`` with the bare numbers of ``d`` ("make it 13", "13, not 3") in place of the ids of
-    the mention that holds the old one, else of its last mention, as ids of that mention's kind;
-    None where it has no such mention."""
-    found = mentions(text)
-    if d.relation == "through":  # "through 4": the last range of ids ends there
-        runs = [
-            m
-            for m in found
-            if len(m.ids) > 1 and list(m.ids) == list(range(m.ids[0], m.ids[-1] + 1))
-        ]
-        end = d.new[0].ids[0]
-        if not runs or end <= runs[-1].ids[0]:
-            return None
-        m = runs[-1]
-        ids = tuple(range(m.ids[0], end + 1))
-        return replace_ids(
-            text,
-            mentions(write_mention(m.kind, ids)),
-            write_mention(m.kind, ids),
-            (Mention(m.kind, m.ids, 0, 0),),
-        )
-    gone = {i for m in d.old for i in m.ids}
-    if not gone:  # "oops, 25" after "task 45" of an environment of 30 tasks
-        limits = {"robot": env.num_agents, "task": env.num_tasks, "depot": env.num_depots}
-        bad = [m for m in found if any(i >= limits.get(m.kind, 10**9) for i in m.ids)]
-        gone = set(bad[0].ids) if len(bad) == 1 else set()
-    coming = {i for m in d.new for i in m.ids}
-    sharing = [m for m in found if coming & set(m.ids)] if d.whole else []
-    sharing.sort(key=lambda m: len(coming & set(m.ids)))  # the list it overlaps most, else last
-    told = {m.kind == "robot" for m in d.old if m.kind != BARE_KIND}  # old ids of a known kind
-    held = [m for m in found if gone & set(m.ids) and (not told or (m.kind == "robot") in told)]
-    spots = held if gone else sharing[-1:] or found[-1:]
-    if not spots:
-        return None
-    kind = spots[-1].kind
-    words = write_mention(kind, tuple(i for m in d.new for i in m.ids))
-    new = mentions(words)
-    old = tuple(Mention(kind, m.ids, 0, 0) for m in d.old) or (
-        (Mention(kind, tuple(sorted(gone)), 0, 0),) if gone else ()
-    )
-    return replace_ids(text, new, words, old)
-
-
-def _widen_bare(text: str, d: Directive) -> str | None:
-    """``text`` with the bare numbers of ``d`` ("also 4 and 5") added to its last list of ids
-    (a mention of several), else to its last mention of robots; None where it has neither."""
-    found = mentions(text)
-    spots = [m for m in found if len(m.ids) > 1] or [m for m in found if m.kind == "robot"]
-    if not spots:
-        return None
-    ids = tuple(i for m in d.new for i in m.ids)
-    return widen_ids(text, (Mention(spots[-1].kind, ids, 0, 0),))
 
 
 def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
@@ -525,122 +430,10 @@ def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
     return rules[n] if -len(rules) <= n < len(rules) else None
 
 
-def _narrow_bare(text: str, d: Directive) -> str | None:
-    """``text`` less the bare numbers of ``d`` ("except 2"), as ids of the first mention that
-    holds them all, robots before places; None where no mention holds them."""
-    ids = {i for m in d.new for i in m.ids}
-    found = sorted(mentions(text), key=lambda m: m.kind != "robot")
-    holder = next((m for m in found if ids <= set(m.ids)), None)
-    if holder is None:
-        return None
-    return narrow_ids(text, (Mention(holder.kind, tuple(sorted(ids)), 0, 0),))
-
-
-def _ids_of(text: str) -> set[tuple[bool, int]]:
-    """The ids ``text`` names, robots told from places (number words read as digits)."""
-    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
-
-
-def _narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
-    """The text of the one target of a cancel whose ids (all robots, or all places) are only
-    some of those of the target's mention that holds them: the target without them; None
-    where the cancel withdraws its targets whole."""
-    if len(targets) != 1 or d.every or not d.new:
-        return None
-    if len({m.kind == "robot" for m in d.new}) != 1:
-        return None
-    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
-    return out or None
-
-
 def _orders_only(text: str) -> bool:
     """Whether ``text`` names tasks and no robots: a statement of precedences."""
     ms = mentions(digits_for_number_words(text))
     return bool(ms) and all(m.kind == "task" for m in ms)
-
-
-def _part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str | None:
-    """The text of a cancel's one target without one of its rules, where the cancel names "the
-    first rule" / "the last one" (or "the second one" with fewer rule statements than that) and
-    the target joins several; else None."""
-    if d.new or len(targets) != 1:
-        return None
-    text = targets[0].text
-    spans = rule_spans(text)
-    at = {"first": 0, "last": len(spans) - 1}.get(d.part)
-    if d.part == "middle" and len(spans) % 2:
-        at = len(spans) // 2  # "delete the middle one" of three
-    if at is None and d.item is not None and d.item > _rule_count(slots):
-        at = d.item - 1  # "delete the second one" of "robot 3 must ..., and robot 9 must ..."
-    if at is None and (d.place_kinds or d.family) and len(spans) > 1:
-        fits = [k for k, (a, b) in enumerate(spans) if _fits(d, text[a:b])]
-        at = fits[0] if len(fits) == 1 else None  # "scratch the depot part" of two rules
-    if len(spans) < 2 or at is None or at >= len(spans):
-        return None
-    keep = spans[:at] + spans[at + 1 :]
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-    return out[0].upper() + out[1:] + "."
-
-
-def _fits(d: Directive, text: str) -> bool:
-    """Whether the rule ``text`` fits a cancel's description (its kinds of place and of rule)."""
-    ms = mentions(digits_for_number_words(text))
-    robots = any(m.kind == "robot" for m in ms)
-    if d.place_kinds and not any(m.kind in d.place_kinds for m in ms):
-        return False
-    if d.family == "safety" and not robots:
-        return False
-    return not (d.family == "sequential" and robots)
-
-
-def _rule_count(slots: list[Slot]) -> int:
-    """How many of ``slots`` name ids (the rule statements a cancel can count)."""
-    return sum(1 for t in slots if mentions(digits_for_number_words(t.text)))
-
-
-def _cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
-    """The statements a cancel names (see :mod:`nl2ltl.corrections`)."""
-    if d.items:  # "delete rules 1 and 3", "forget the last two rules"
-        listed = [t for t in slots if t.item is not None]
-        if listed and all(n > 0 for n in d.items):
-            return [t for t in listed if t.item in d.items]
-        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
-        picked = [rules[n - 1 if n > 0 else n] for n in d.items if -len(rules) <= n <= len(rules)]
-        return list(dict.fromkeys(t for n, t in zip(d.items, picked, strict=False) if n))
-    if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated
-        listed = [t for t in slots if t.item is not None]
-        if listed:
-            return [t for t in listed if t.item == d.item][:1]
-        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
-        if len(rules) < d.item and rules and len(rule_spans(rules[-1].text)) >= d.item:
-            return rules[-1:]  # "delete the second one": the second rule of the last sentence
-        return [rules[d.item - 1]] if 0 < d.item <= len(rules) else []
-    if d.part == "middle":  # "delete the middle one": of an odd number of rule statements
-        rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
-        return rules[len(rules) // 2 : len(rules) // 2 + 1] if len(rules) % 2 else []
-    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
-    places = {(m.kind, i) for m in d.new if m.kind in ("depot", "task") for i in m.ids}
-    several = len({i for m in d.new if m.kind == "robot" for i in m.ids}) > 1 and len(d.new) == 1
-    found = []
-    for t in slots:
-        ms = mentions(digits_for_number_words(t.text))
-        if not ms:
-            continue  # "Good morning!": no rule to withdraw
-        if named and not named <= _ids_of(t.text) and not (several and named & _ids_of(t.text)):
-            continue  # ("the bans for robots 1 and 2": each statement naming one of them)
-        if not places <= {(m.kind, i) for m in ms for i in m.ids}:
-            continue  # "everything about depot 2": not "task 2"
-        plain = digits_for_number_words(t.text)
-        if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
-            continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")
-        if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:
-            continue
-        found.append(t)
-    if d.spare:  # "everything except the depot rule": the rules it does not name
-        return [t for t in slots if mentions(digits_for_number_words(t.text)) and t not in found]
-    if d.every or several or not found:
-        return found
-    return [found[0] if d.first else found[-1]]
 
 
 def no_clause_reason(text: str) -> Reason:

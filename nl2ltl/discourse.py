@@ -42,7 +42,6 @@ from dataclasses import replace
 from typing import Any, Protocol
 
 from nl2ltl.amend import (
-    Slot,
     apply_directive,
     clause_key,
     no_clause_reason,
@@ -63,6 +62,7 @@ from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
 from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
+from nl2ltl.slot import Slot
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.statements import Reason, Statement, split_statements
 

@@ -8,12 +8,13 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from nl2ltl.amend import Slot, clause_key
+from nl2ltl.amend import clause_key
 from nl2ltl.mentions import mentions
 from nl2ltl.reading import Correction
 from nl2ltl.reasons import FINE
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
+from nl2ltl.slot import Slot
 
 __all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs"]
 

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 from nl2ltl.orders import TASKS
 
 if TYPE_CHECKING:
-    from nl2ltl.amend import Slot
+    from nl2ltl.slot import Slot
     from nl2ltl.statements import Statement
 
 __all__ = ["chain_numbered_steps"]
