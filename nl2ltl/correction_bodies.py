@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 
 from nl2ltl import correction_cues as cues
+from nl2ltl import replacement_cues as swaps
+from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.mentions import Mention, mentions
@@ -36,7 +38,7 @@ __all__ = [
 def wrong_about_ids(said: str) -> Directive | None:
     """ "I was wrong about robot 2": a narrow of those ids; with the right ids after it ("...,
     it's robot 3") a replace; None for any other text."""
-    m = cues.WRONG_ABOUT.match(said)
+    m = swaps.WRONG_ABOUT.match(said)
     if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
         return None
     olds = shifted(mentions(m["old"]), m.start("old"))
@@ -54,7 +56,7 @@ def wrong_about_ids(said: str) -> Directive | None:
 def bare_narrowing(body: str) -> Directive | None:
     """ "except 2" after a rule: a narrow of ids of the kind that holds them (:data:`BARE_KIND`);
     None for anything else."""
-    bare = cues.BARE_NARROW.match(body) or cues.BARE_EXEMPT.match(body)
+    bare = swaps.BARE_NARROW.match(body) or swaps.BARE_EXEMPT.match(body)
     if bare is None:
         return None
     ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
@@ -75,8 +77,8 @@ def bare_numbers(body: str) -> Directive | None:
     if end:  # "through 4": the range before ends at 4
         new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)
         return Directive("replace", body=body, new=new, relation="through")
-    bare = cues.BARE.match(body) or cues.BARE_NOT_MEANT.match(body)
-    many = cues.BARE_IDS.match(body)
+    bare = swaps.BARE.match(body) or swaps.BARE_NOT_MEANT.match(body)
+    many = swaps.BARE_IDS.match(body)
     if bare is None and many is not None:  # "sorry, 5 through 8": the whole list they replace
         a, b = int(many["a"]), int(many["b"])
         if re.search(r"[,a]", many["sep"]):  # "5 and 6", "5, 6 and 7"
@@ -98,7 +100,7 @@ def bare_numbers(body: str) -> Directive | None:
 def rule_about(old: str, new: str) -> tuple[Mention, ...] | None:
     """The ids that name the rule in "the ban on robot 3 should be on depot 2", where the new
     ids are of another kind (a place for a robot's rule); None for anything else."""
-    head = cues.RULE_ABOUT.match(old)
+    head = which.RULE_ABOUT.match(old)
     if head is None:
         return None
     named, news = mentions(old[head.end() :]), mentions(new)
@@ -121,7 +123,7 @@ def mentions_out(text: str) -> str:
 def rule_not_ids(body: str) -> Directive | None:
     """ "task 3 before task 4, not task 2": a whole rule, then the ids it is not about; the rule
     restated; None for anything else."""
-    old = cues.NOT_IDS.search(body)
+    old = swaps.NOT_IDS.search(body)
     if old is None or not only_ids(body[old.end() :]) or body[: old.start()].endswith(" but"):
         return None
     head = body[: old.start()].strip(" ,")
@@ -135,7 +137,7 @@ def rule_not_ids(body: str) -> Directive | None:
 def replace_and_widen(body: str, found: tuple[Mention, ...]) -> Directive | None:
     """ "depot 1 and robot 6 too" after "make that": a replace of the mentions without "too",
     "also" ..., a widen by those with it; None unless the correction holds both."""
-    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))):
+    if len(found) < 2 or not only_ids(cues.WIDEN_WORDS.sub(" ", which.DESCRIPTION.sub(" ", body))):
         return None
     added = []
     for k, m in enumerate(found):
@@ -195,7 +197,7 @@ def exempting(body: str) -> Directive | None:
 def x_not_y(body: str) -> Directive | None:
     """ "depot 2, not depot 3", "the first rule is for robot 10, not robot 9": the ids before
     "not" replace those after it, where nothing else states a rule; None otherwise."""
-    old = cues.NOT_IDS.search(body)
+    old = swaps.NOT_IDS.search(body)
     bare = None if old else re.search(r",?\s*\bnot\s+#?(\d{1,3})[\s.!]*$", body)
     news = mentions(body[: bare.start()]) if bare else ()
     if bare and len(news) == 1 and only_ids(body[: bare.start()]):  # "robot 11, not 10"
@@ -210,11 +212,11 @@ def x_not_y(body: str) -> Directive | None:
         or {m.kind == "robot" for m in news} != {m.kind == "robot" for m in olds}
     ):
         return None
-    rest = cues.WHICH_RULE.sub(" ", body)
+    rest = which.WHICH_RULE.sub(" ", body)
     for m in reversed(mentions(rest)):
         rest = rest[: m.start] + " " + rest[m.end :]
     if cues.RULE_VERB.search(rest) or not only_ids(
-        cues.WHICH_RULE.sub(" ", body).replace(" not ", " ")
+        which.WHICH_RULE.sub(" ", body).replace(" not ", " ")
     ):
         return None
     return Directive("replace", body=body, new=news, old=shifted(olds, old.end()))

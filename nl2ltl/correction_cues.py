@@ -1,10 +1,12 @@
-"""The words that mark a statement as a correction or a withdrawal, and the words around its
-ids, which :func:`nl2ltl.corrections.parse_directive` reads (lower-cased text, straight quotes).
+"""The words that mark a statement as a correction or a withdrawal, and say which kind it is,
+which :func:`nl2ltl.corrections.parse_directive` reads (lower-cased text, straight quotes).
 
 Each pattern names one cue: the interjections before a correction ("oh", "wait", "on second
 thought"), strong and weak correction words ("no, ...", "make that ...", "sorry, ..."), the
-words of a withdrawal, a widening, a narrowing and a reversal, the words that say which rule a
-correction is for ("the first rule", "rule 2") and the filler that says nothing more.
+words of a withdrawal, a widening, a narrowing and a reversal, and the filler that says nothing
+more. The words that say which rule a correction is for ("the first rule", "rule 2") are in
+:mod:`nl2ltl.which_rule_cues`; the phrasings of old ids and new ones ("change robot 3 to robot
+4", "make it 13") in :mod:`nl2ltl.replacement_cues`.
 """
 
 from __future__ import annotations
@@ -12,81 +14,38 @@ from __future__ import annotations
 import re
 
 from nl2ltl.mentions import mentions
+from nl2ltl.which_rule_cues import DESCRIPTION
 
 __all__ = [
-    "ABOUT_RULE",
-    "ALL",
     "ALSO",
-    "ARROW",
-    "BAN",
-    "BARE",
-    "BARE_EXEMPT",
-    "BARE_IDS",
-    "BARE_NARROW",
-    "BARE_NOT_MEANT",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
     "CANCEL_WEAK",
-    "CHANGE",
-    "COUNTED",
-    "COUNTS",
-    "DESCRIPTION",
-    "EVERYWHERE",
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
-    "FINE_NOT",
-    "FIRST",
-    "FOR_IDS",
-    "FOR_READ",
     "INSTEAD",
     "INSTEAD_LEAD",
     "INTERJECTION",
-    "ITEM",
-    "ITEMS",
-    "IT_CAN_BUT",
-    "IT_IS_THAT",
-    "MEANT_FOR",
     "NARROW",
     "NARROW_TAIL",
-    "NEVER_MIND_IDS",
-    "NOT_IDS",
-    "OLD_WORD",
     "ONLY",
-    "ORDERING",
     "ORDER_ONLY",
-    "ORDINAL",
-    "ORDINALS",
-    "OTHER_MEANT",
-    "PART",
-    "PLACES_IN_LIST",
-    "PLACE_WORD",
-    "READ_FOR",
     "RELATION",
     "REVERSE",
-    "RULES_WRONG",
-    "RULE_ABOUT",
-    "RULE_REF",
     "RULE_VERB",
-    "SAID_MEANT",
     "SAME_AS",
     "SAME_WIDEN",
-    "SED",
     "SELF_INTERRUPT",
-    "SHOULD_BE",
     "SORRY",
     "STRONG",
-    "THE_ONE",
     "TRAILING_APOLOGY",
     "TRAILING_WEAK",
     "UNDO",
     "WAS_RIGHT",
-    "WAS_WRONG",
     "WEAK",
-    "WHICH_RULE",
     "WIDEN",
     "WIDEN_WORDS",
-    "WRONG_ABOUT",
     "only_ids",
 ]
 
@@ -221,53 +180,10 @@ REVERSE = re.compile(
     r"|the order(?:ing)?|the chain|the sequence))\b"
 )
 
-ALL = re.compile(
-    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|(?:my|the|those|these) (?:notes"
-    r"|rules|bans|instructions|restrictions|orderings|robots(?!\s*#?\d))"
-    r"|the (?:two|three|four) (?:(?:ordering|order|depot|task|safety|robot|sequence|precedence)"
-    r"\s+)?(?:rules|bans|orderings|ones|restrictions))\b"
-)
-
-#: "the last rule", "the first one" of a statement that joins several rules: only that one.
-PART = re.compile(
-    r"\bthe (first|last|middle)(?: (?:rule|one|ban|instruction|bit|part|order(?:ing)?)\b"
-    r"|(?=[\s.!]*$))"
-)
-
-#: "Change robot 3 to robot 4", "swap depot 1 for depot 2": old ids, then new ones.
-CHANGE = re.compile(
-    r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into|by)"
-    r"\s+(?P<new>.+?)[\s.!]*$"
-)
-
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.
 ORDER_ONLY = re.compile(
     r"^(?:before|after|the other way|first|second)(?:\s+(?:it|that|them|those))?[\s.!]*$"
 )
-
-FIRST = re.compile(
-    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
-    r"|sentence|statement"
-    r"|bullet)\b|\bthe first(?=[\s.!]*$)"
-)
-
-BAN = re.compile(
-    r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-    r"|avoid\w*|block|lock-?out|robots(?!\s*#?\d)|go anywhere)\b"
-)
-
-ORDERING = re.compile(
-    r"\b(?:order(?:ing)?s?(?!\s*#?\d)|sequences?|precedences?|chains?|prerequisites?"
-    r"|dependency|dependencies|before|after(?!\s+all))\b"
-)
-
-PLACE_WORD = {
-    "depot": re.compile(r"\b(?:depots?|warehouses?|bases?|hubs?)\b(?!\s*#?\d)"),
-    "task": re.compile(r"\b(?:tasks?|jobs?|deliver(?:y|ies))\b(?!\s*#?\d)"),
-}
-
-#: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.
-OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 
 #: "not robot 4", "except robot 4", "leave robot 4 out": ids taken out of the target.
 NARROW = re.compile(
@@ -294,12 +210,6 @@ WAS_RIGHT = re.compile(
 #: An exception word that opens a correction ("sorry, except robot 3").
 EXCEPT_LEAD = re.compile(r"^(?:but\s+)?(?:except(?:\s+for)?|other than|apart from|excluding)\b")
 
-#: "Correction on the first rule: add robot 8": which rule, before what the correction says.
-ABOUT_RULE = re.compile(
-    r"(?:(?:on|to|for|about|of)\s+(?:the\s+|my\s+)?(?:first|second|third|last|previous|earlier)"
-    r"\s+(?:rule|one|item|line|note|message|instruction|sentence|ban|order)\s*[:,-]?\s*)?"
-)
-
 #: "Robot 5 is exempt": the ids leave the rule they were named in.
 EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|excused|spared|an exception|exceptions"
@@ -319,14 +229,6 @@ RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use)\b|n't\b|->|\u2192"
-)
-
-#: Where a correction's own words name the rule it corrects ("the first rule is for robot 10,
-#: not robot 9"): words that say which, not a rule.
-WHICH_RULE = re.compile(
-    r"\b(?:the (?:first|second|last|previous|earlier|other) (?:rule|one|ban|order(?:ing)?)|that"
-    r"|it|this|the rule|the ban)\s+(?:is|was|should be|was meant|is meant)\s+(?:for|about|on)?\b"
-    r"|\b(?:that|it)'s\s+(?:for|about|on)\b"
 )
 
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
@@ -361,30 +263,6 @@ RELATION = re.compile(
     r"|into|in|out of|away from|to|for|on)\s+"
 )
 
-#: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
-ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
-
-#: "delete rules 1 and 3", "items 2, 4": several items of a list.
-ITEMS = re.compile(
-    r"\b(?:rules|items|points|lines|numbers|nos\.)\s*#?(\d+)((?:\s*(?:,|and|&)\s*#?\d+)+)\b"
-)
-
-#: "the last two rules", "the first 2 ones": that many rule statements from one end.
-COUNTED = re.compile(
-    r"\bthe (?P<end>last|first|previous) (?P<n>two|three|four|2|3|4)(?: (?:rules|ones|items|bans"
-    r"|instructions|notes|lines|orderings)\b|(?=[\s.!]*$))"
-)
-
-COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
-
-ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
-
-ORDINAL = re.compile(
-    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
-    r"|sentence|statement"
-    r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
-)
-
 FILLER = re.compile(
     r"\b(?:and|or|the|too|also|as well|please|pls|instead|just|only|i mean|i meant|that is|then"
     r"|sorry|oops|my bad|my mistake|apologies|actually|though|tho|thanks|thx|typo|now|i think"
@@ -395,86 +273,10 @@ FILLER = re.compile(
     r"|[\s,.;:!?()'\"-]"
 )
 
-#: Words that name the rule a correction is for ("also robot 5 for the depot rule", "not robot
-#: 4 on that ban"): no ids of their own.
-DESCRIPTION = re.compile(
-    r"\b(?:for|to|on|in|of|from)\s+(?:the|that|this|my)\s+(?:(?:depot|task|safety|ordering|order"
-    r"|precedence|first|second|third|last|previous|earlier|other|same)\s+)*(?:rule|ban|one|bans"
-    r"|rules|restriction|list|order(?:ing)?|chain|sequence|instruction|note)\b"
-)
-
-#: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
-#: stated was for.
-MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|scrap|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
-    r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
-    r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
-)
-
-#: "in both", "everywhere": a replace in every rule that names the old ids.
-EVERYWHERE = re.compile(
-    r"\s+(?:in|for|on|across)\s+(?:both|all|every|each)(?:\s+(?:of them|of the rules|rules?"
-    r"|ones?|places?))?\b|\s+everywhere\b|\s+throughout\b"
-)
-
-#: "robot 4 -> robot 7": old ids, then new ones.
-ARROW = re.compile(r"^(?P<old>.+?)\s*(?:->|\u2192|=>)\s*(?P<new>.+?)[\s.!]*$")
-
-#: "the ban on robot 3 (should be on depot 2)": the words that name a rule by its ids.
-RULE_ABOUT = re.compile(
-    r"^\s*(?:the|that|my)\s+(?:ban|rule|restriction|order(?:ing)?|one|instruction)\s+"
-    r"(?:on|for|about|of|regarding)\s+"
-)
-
 #: "Robot 10, same rule as robot 11": more ids for the rule that names the others.
 SAME_AS = re.compile(
     r"^(?P<new>.+?)\s*[,:;-]?\s*(?:gets\s+|has\s+|follows\s+)?(?:the\s+)?same\s+(?:rule|ban"
     r"|restriction|thing|deal|order(?:ing)?)?\s*as\s+(?P<ref>.+?)[\s.!]*$"
-)
-
-#: "robot 4 should be robot 5": the first ids, then the ones in their place.
-SHOULD_BE = re.compile(
-    r"^(?P<old>.+?)\s+(?:should|ought to|needs to|has to)\s+(?:be|have been|read|say)\s+"
-    r"(?P<new>.+?)[\s.!]*$"
-)
-
-#: Which rule a correction is for ("correction on the first rule: ...", "rule 1: make that
-#: robot 5", "in the second rule, ..."): its number, or -1 for the last.
-RULE_REF = re.compile(
-    r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
-    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
-    r"|(?=[\s.!]*$)|(?=\s*:))"
-    r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
-)
-
-PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}
-
-#: Numbers without a noun after a correction word ("make it 13", "13, not 3"): the new id and,
-#: maybe, the old one.
-#: A range or list of bare numbers after a correction word ("sorry, 5 through 8", "make it 5
-#: and 6"): the new ids.
-BARE_IDS = re.compile(
-    r"^(?:it\s+|that\s+)?(?:(?:only|just)\s+)?#?(?P<a>\d{1,3})(?P<sep>\s*(?:-|\u2013|to|through|thru|till|until|,|and)\s*)"
-    r"#?(?P<b>\d{1,3})(?P<more>(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:instead|actually|please|only))?"
-    r"[\s.!)]*$"
-)
-
-#: "not 5, I meant 6": the old bare number, then the new one.
-BARE_NOT_MEANT = re.compile(
-    r"^not\s+#?(?P<old>\d{1,3})\s*(?:,|;|\bbut\b|-)\s*"
-    r"(?:(?:i\s+)?(?:meant?|it'?s|make (?:it|that))\s+)?"
-    r"#?(?P<new>\d{1,3})[\s.!)]*$"
-)
-
-BARE = re.compile(
-    r"^(?:it\s+|that\s+)?#?(?P<new>\d{1,3})(?:\s*,?\s*(?:not|instead of|rather than)\s+#?"
-    r"(?P<old>\d{1,3}))?(?:\s+(?:instead|actually|please|only))?[\s.!)]*$"
-)
-
-#: "never mind, depot 2": not a withdrawal but the ids meant.
-NEVER_MIND_IDS = re.compile(
-    r"^(?:never ?mind|nvm|no wait|(?:scratch|scrap|forget|ignore|strike) that)\s*[,;:-]+\s*"
-    r"(?P<rest>.+)$"
 )
 
 #: The words of a widening that also state an order of tasks ("the same goes for task 6").
@@ -489,108 +291,11 @@ TRAILING_WEAK = re.compile(
     r"|what i meant|the one i meant)|i meant)[\s.!]*$"
 )
 
-#: "it's task 41 for robot 15", "for robot 15 make it task 41": new ids, and the ids that name
-#: the rule they go in.
-FOR_IDS = re.compile(
-    r"^(?:and\s+|but\s+|also\s+)?(?:(?:it'?s|it is|make (?:it|that)|should be|that'?s)\s+"
-    r"(?P<new>.+?)\s+for\s+(?P<about>.+?)|for\s+(?P<about2>.+?)\s*,?\s+(?:it'?s|it is|make it"
-    r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
-)
-
-#: "for depot 1 read depot 2", "for 6 read 8", "read depot 2 for depot 1", "s/depot 1/depot
-#: 2/": the old ids, then the new.
-FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
-READ_FOR = re.compile(
-    r"^read\s+(?P<new>.+?)\s+(?:for|instead of|in place of)\s+(?P<old>.+?)[\s.!]*$"
-)
-SED = re.compile(r"^s/(?P<old>[^/]+)/(?P<new>[^/]+)/?g?[\s.!]*$")
-
-#: "I was wrong about robot 2", "..., it's robot 3": the ids taken back, maybe the new ones.
-WRONG_ABOUT = re.compile(
-    r"^i (?:was|am|got it) wrong (?:about|on|with) (?P<old>[^,;:]+?)(?:\s*[,;:-]+\s*(?P<rest>.*?))?"
-    r"[\s.!]*$"
-)
-
-#: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
-IT_IS_THAT = re.compile(
-    r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)\s+(?:\w+\s*){1,8}[.!]*$"
-)
-
-#: "(i mean) it can, but robot 5 can't": the robot cleared, then the one the rule is for.
-IT_CAN_BUT = re.compile(
-    r"^(?:it|they|he|she)\s+(?:can|may|is allowed|is fine|is ok)\s*[,;]?\s*(?:but|it'?s)\s+"
-    r"(?P<new>.+?)\s+(?:can'?t|cannot|mustn'?t|may not|shouldn'?t|isn'?t allowed|that can'?t)\b.*$"
-)
-
-#: "robot 4, not robot 3, is the one to keep out": the ids the rule is for.
-THE_ONE = re.compile(
-    r"(?P<ids>[^:;]+?)\s+(?:is|are|was|were)\s+the\s+(?:one|ones|robot|robots)\b(?:\s*\w+){0,8}"
-    r"[\s.!]*$"
-)
-
-#: "rules 1 and 3 are wrong, drop them": the rules named by number withdrawn.
-RULES_WRONG = re.compile(
-    r"^(?:the\s+)?(?:rules?|items?|points?|lines?|#)\s*#?\d{1,2}(?:\s*(?:,|and|&)\s*#?\d{1,2})*\s+"
-    r"(?:is|are|was|were)\s+(?:wrong|incorrect|a mistake|mistakes|not right|void|obsolete"
-    r"|outdated|cancell?ed|withdrawn)(?:\s*[,;:-]?\s*(?:(?:so|please|just)\s+)?(?:drop|delete"
-    r"|remove|ignore|scrap|scratch|forget|cancel|skip)\s+(?:it|them|those|both))?[\s.!]*$"
-)
-
-#: "robot 6 is fine, it's robot 7 that can't": the ids cleared, then the ones the rule is for.
-FINE_NOT = re.compile(
-    r"^(?P<old>.+?)\s+(?:is|are|was|were)\s+(?:fine|ok|okay|alright|all right"
-    r"|not the (?:one|problem))"
-    r"\s*[,;:-]+\s*(?:(?:it'?s|it is|it was|that'?s)\s+)?(?P<new>.+?)\s+(?:that|who|which)\b.*$"
-)
-
-#: "Omar's wrong, he meant robot 10", "Priya got the depot wrong, it's depot 2": someone's
-#: mistake, then the ids meant, read as "i meant ...".
-OTHER_MEANT = re.compile(
-    r"^\W*(?:[a-z]+(?:'s| is| was) (?:wrong|mistaken|off)|[a-z]+ (?:got|had) (?:it|that|this"
-    r"|(?:the|his|her|their) (?:robots?|depots?|tasks?|numbers?|ids?|one)) wrong"
-    r"|[a-z]+ (?:made|has|had) a (?:typo|mistake))\s*[,;:-]*\s*"
-    r"(?:(?:he|she|they|it)\s+(?:meant|means"
-    r"|wanted|should have said)|(?:it'?s|it is|it should be|should be|make (?:it|that)))\s+"
-)
-
-#: "I said depot 1 but I meant depot 2": the ids said, then the ones meant.
-SAID_MEANT = re.compile(
-    r"^i (?:said|wrote|typed|put)\s+(?P<old>.+?),?\s+(?:but\s+)?(?:i\s+)?(?:meant|mean|wanted)\s+"
-    r"(?P<new>.+?)[\s.!]*$"
-)
-
-#: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
-WAS_WRONG = re.compile(
-    r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
-    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was|for)\s+)?"
-    r"(?P<new>.+?)[\s.!]*$"
-)
-
-#: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
-BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
-    r"|scratch|strike|cross out|cross off|delete)\s+"
-    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
-)
-
-#: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.
-BARE_EXEMPT = re.compile(
-    r"^(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:is|are)\s+(?:exempt(?:ed)?|excluded"
-    r"|not included|fine|ok|okay)(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
-)
-
 #: Words with which a writer stops to correct themself ("wait", "hang on", "oops").
 SELF_INTERRUPT = re.compile(r"\b(?:wait|hang on|hold on|oops|whoops|hmm+|ugh|er+m*|um+)\b")
 
 INSTEAD_LEAD = re.compile(
     r"^(?:instead of|rather than|in place of)\s+(?P<old>[^,]+),\s*(?P<new>.+)$"
-)
-
-#: "..., not robot 9", "... and not depot 3": "not" right before ids.
-NOT_IDS = re.compile(
-    r"(?:,\s*|\s+)(?:and\s+)?(?:not|rather than|instead of)\s+(?=(?:the\s+)?(?:robots?|bots?|units?"
-    r"|tasks?|jobs?|depots?"
-    r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
 )
 
 

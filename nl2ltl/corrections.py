@@ -44,6 +44,8 @@ import re
 from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl import replacement_cues as swaps
+from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_bodies import (
     RANGE_END,
     bare_narrowing,
@@ -89,7 +91,7 @@ __all__ = [
 def _old_word(body: str) -> re.Match[str] | None:
     """ "not" (or "instead of" ...) right before ids, where the old ids follow ("..., not depot
     2"), not the "not" of a rule ("must not go to task 4")."""
-    for m in cues.OLD_WORD.finditer(body):
+    for m in swaps.OLD_WORD.finditer(body):
         after = mentions(body[m.end() :])
         if after and not body[m.end() : m.end() + after[0].start].strip(" the"):
             return m
@@ -131,7 +133,7 @@ def _about_ids(text: str) -> Directive | None:
 def _for_ids(text: str) -> Directive | None:
     """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
     ids are of another kind than those that name the rule; None for any other text."""
-    m = cues.FOR_IDS.match(text.strip())
+    m = swaps.FOR_IDS.match(text.strip())
     if m is None:
         return None
     new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
@@ -154,14 +156,14 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
-    text = cues.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
+    text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."
     text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
     low = _lower(text)
-    ref = cues.RULE_REF.search(low)
+    ref = which.RULE_REF.search(low)
     if ref is None:
         return found
     aimed = _parse_directive(_spaced(low[: ref.start()] + " " + low[ref.end() :]))
@@ -169,7 +171,7 @@ def parse_directive(text: str) -> Directive | None:
         aimed = _parse_directive(_spaced(low[: ref.start()] + " that " + low[ref.end() :]))
     if aimed is None or aimed.kind in ("cancel", "reverse"):
         return found
-    target = int(ref["n"]) if ref["n"] else cues.PLACES_IN_LIST.get(ref["ord"], -1)
+    target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
 
 
@@ -200,7 +202,7 @@ def _ids_the_rule_is_for(text: str) -> str:
     """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
     that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
     "robot 4, not robot 3"; unchanged where ids come before them."""
-    for cue in (cues.IT_IS_THAT, cues.THE_ONE):
+    for cue in (swaps.IT_IS_THAT, swaps.THE_ONE):
         m = cue.search(text)
         if m is None or not mentions(m["ids"]):
             continue
@@ -240,10 +242,10 @@ def _parse_directive(text: str) -> Directive | None:
         low, apology = low[: tail.start()], True
     weak_tail = cues.TRAILING_WEAK.search(low)
     head = low[: weak_tail.start()].strip() if weak_tail else ""
-    said_bare = cues.BARE.match(head) or cues.BARE_IDS.match(head) or RANGE_END.match(head)
+    said_bare = swaps.BARE.match(head) or swaps.BARE_IDS.match(head) or RANGE_END.match(head)
     if weak_tail and ((mentions(head) and only_ids(head)) or said_bare):  # "through 4 actually"
         low, apology = low[: weak_tail.start()], True  # "only task 3, actually"
-    never = cues.NEVER_MIND_IDS.match(low)
+    never = swaps.NEVER_MIND_IDS.match(low)
     if never and mentions(never["rest"]) and only_ids(never["rest"]):
         news = shifted(mentions(never["rest"]), never.start("rest"))  # "never mind, depot 2"
         return Directive("replace", body=low, new=news)
@@ -251,7 +253,7 @@ def _parse_directive(text: str) -> Directive | None:
     one_kind = len(found) == 1 or all(m.kind == "robot" for m in found)
     if re.search(r"\balso\W*$", lead_words) and found and one_kind and only_ids(low):
         return Directive("widen", body=low, new=found)  # "oh also robot 5"
-    bare = cues.BARE_IDS.match(low) or cues.BARE.match(low)
+    bare = swaps.BARE_IDS.match(low) or swaps.BARE.match(low)
     if re.search(r"\balso\W*$", lead_words) and not found and bare:
         ids = tuple(int(n) for n in re.findall(r"\d+", low))  # "also 4 and 5": of the list's kind
         return Directive("widen", body=low, new=(Mention(BARE_KIND, ids, 0, 0),))
@@ -280,8 +282,8 @@ def _parse_directive(text: str) -> Directive | None:
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
         plural = re.search(r"\btasks\b(?!\s*#?\d)", low)  # "i had the tasks backwards"
-        family = "sequential" if cues.ORDERING.search(low) or plural else ""
-        first = bool(cues.FIRST.search(low) or re.search(r"\bthe first one\b", low))
+        family = "sequential" if which.ORDERING.search(low) or plural else ""
+        first = bool(which.FIRST.search(low) or re.search(r"\bthe first one\b", low))
         every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
         return Directive("reverse", body=low, family=family, first=first, every=every)
     named = mentions(low) if digits and cues.REVERSE.search(low) else ()
@@ -289,28 +291,28 @@ def _parse_directive(text: str) -> Directive | None:
         rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", mentions_out(low)))
         if not cues.FILLER.sub("", rest).strip():
             return Directive("reverse", body=low, new=named, family="sequential")
-    meant = cues.MEANT_FOR.match(low.rstrip(" .!"))
+    meant = swaps.MEANT_FOR.match(low.rstrip(" .!"))
     if meant and mentions(meant["new"]) and only_ids(meant["new"]):
         news = shifted(mentions(meant["new"]), meant.start("new"))  # "it was meant for robot 9"
         return Directive("replace", body=low, new=news)
     keep = KEEP_ONLY.match(low[(cues.WEAK.match(low) or cues.INTERJECTION.match(low)).end() :])  # type: ignore[union-attr]
     if keep:  # "actually just the first one": the others go
         return Directive("cancel", body=low, part=f"only {keep[1]}")
-    numbered = "#" in low or cues.ITEM.search(low)  # "strike #2": the rule so numbered
-    if not mentions(low) and not numbered and cues.BARE_NARROW.match(low):  # "scratch 3"
+    numbered = "#" in low or which.ITEM.search(low)  # "strike #2": the rule so numbered
+    if not mentions(low) and not numbered and swaps.BARE_NARROW.match(low):  # "scratch 3"
         return bare_narrowing(low)
-    if cues.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
+    if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return parse_cancel(low)
-    everywhere = cues.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
+    everywhere = which.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
     said = _IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
-    change = cues.CHANGE.match(said) or cues.SHOULD_BE.match(said) or cues.SAID_MEANT.match(said)
-    change = change or cues.WAS_WRONG.match(said) or cues.ARROW.match(said)
-    change = change or cues.FINE_NOT.match(said) or cues.FOR_READ.match(said)
-    change = change or cues.READ_FOR.match(said) or cues.SED.match(said)
+    change = swaps.CHANGE.match(said) or swaps.SHOULD_BE.match(said) or swaps.SAID_MEANT.match(said)
+    change = change or swaps.WAS_WRONG.match(said) or swaps.ARROW.match(said)
+    change = change or swaps.FINE_NOT.match(said) or swaps.FOR_READ.match(said)
+    change = change or swaps.READ_FOR.match(said) or swaps.SED.match(said)
     wrong_about = wrong_about_ids(said)  # "i was wrong about robot 2(, it's robot 3)"
     if wrong_about is not None:
         return wrong_about
@@ -321,7 +323,7 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=said, new=shifted(news, change.start("new")),
                              about=about)  # fmt: skip
         tasks = all(m.kind == "task" for m in (*olds, *news))  # "task 3 -> task 5": an order
-        arrow = change.re is cues.ARROW
+        arrow = change.re is swaps.ARROW
         numbers = [re.fullmatch(r"#?(\d{1,3})", change[g].strip(" .!")) for g in ("old", "new")]
         if arrow and tasks:
             olds = news = ()
@@ -344,7 +346,7 @@ def _parse_directive(text: str) -> Directive | None:
     tasks = any(m.kind == "task" for m in mentions(low))
     if widen and tasks and cues.SAME_WIDEN.search(low):
         widen = False  # "; the same goes for task 6": an order of its own, for the translator
-    if widen and only_ids(cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", low))):
+    if widen and only_ids(cues.WIDEN_WORDS.sub(" ", which.DESCRIPTION.sub(" ", low))):
         return Directive("widen", body=low, new=mentions(low))
     if cue is None and re.search(r"\band\W*$", lead_words) and only_ids(low):
         found = mentions(low)  # "And robot 5.": robots for the rule just stated
@@ -399,7 +401,7 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("restate", body=low, new=found, about=found)
         return plain
     body = low[cue.end() :].strip()
-    body = body[cues.ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
+    body = body[which.ABOUT_RULE.match(body).end() :]  # type: ignore[union-attr]
     also = cues.ALSO.search(body)  # before "also" goes with the interjections
     while True:  # "no, make that robot 11", "sorry, I meant ...": one correction
         body = body[cues.INTERJECTION.match(body).end() :]  # type: ignore[union-attr]
@@ -408,8 +410,10 @@ def _parse_directive(text: str) -> Directive | None:
             break
         strong = strong or cues.STRONG.match(body)
         body = body[more.end() :].strip()
-    wrong = cues.WAS_WRONG.match(body) or cues.SAID_MEANT.match(body) or cues.FINE_NOT.match(body)
-    wrong = wrong or cues.SHOULD_BE.match(body)  # "small fix: robot 8 should be robot 6"
+    wrong = (
+        swaps.WAS_WRONG.match(body) or swaps.SAID_MEANT.match(body) or swaps.FINE_NOT.match(body)
+    )
+    wrong = wrong or swaps.SHOULD_BE.match(body)  # "small fix: robot 8 should be robot 6"
     if wrong and only_ids(wrong["old"]) and only_ids(wrong["new"]):
         olds, news = mentions(wrong["old"]), mentions(wrong["new"])  # "task 3 was wrong, task 8"
         if olds and news:
@@ -428,7 +432,7 @@ def _parse_directive(text: str) -> Directive | None:
     if mixed is not None:
         return mixed
     if (also or cues.ALSO.search(body)) and only_ids(
-        cues.WIDEN_WORDS.sub(" ", cues.DESCRIPTION.sub(" ", body))
+        cues.WIDEN_WORDS.sub(" ", which.DESCRIPTION.sub(" ", body))
     ):
         return Directive("widen", body=body, new=found)  # "actually also robot 8"
     old = _old_word(body)
@@ -451,7 +455,7 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("replace", body=body, new=news, old=olds)
         return None
     if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
-        every = cues.EVERYWHERE.search(body) is not None  # "i meant robot 3 for both"
+        every = which.EVERYWHERE.search(body) is not None  # "i meant robot 3 for both"
         return Directive("replace", body=body, new=found, whole=True, every=every)
     just = re.match(r"(?:only|just)\s+", body)  # "sorry, only before task 3": the whole list
     said = body[just.end() :] if just else body
@@ -462,7 +466,7 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive(
             "replace", body=body, new=found, relation=side, whole=just is not None
         )  # "no wait, after task 2"
-    can_but = cues.IT_CAN_BUT.match(body)  # "i mean it can, but robot 5 can't"
+    can_but = swaps.IT_CAN_BUT.match(body)  # "i mean it can, but robot 5 can't"
     if can_but and mentions(can_but["new"]) and only_ids(can_but["new"]):
         new = shifted(mentions(can_but["new"]), can_but.start("new"))
         return Directive("replace", body=body, new=new, whole=True)

@@ -16,6 +16,7 @@ import re
 from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import Directive
 from nl2ltl.mentions import Mention, mentions
@@ -75,20 +76,22 @@ def parse_cancel(low: str) -> Directive:
     """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
     low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
     spare = _SPARE.search(low)
-    if spare and cues.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
+    if spare and which.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
         kept = parse_cancel("drop " + low[spare.end() :])  # "everything except the depot rule"
         return replace(kept, body=low, every=True, first=False, spare=True)
-    family = "safety" if cues.BAN.search(low) else "sequential" if cues.ORDERING.search(low) else ""
-    places = tuple(k for k, p in cues.PLACE_WORD.items() if p.search(low))
-    item, ordinal, part = cues.ITEM.search(low), cues.ORDINAL.search(low), cues.PART.search(low)
-    items = cues.ITEMS.search(low)
-    counted = cues.COUNTED.search(low)
+    family = (
+        "safety" if which.BAN.search(low) else "sequential" if which.ORDERING.search(low) else ""
+    )
+    places = tuple(k for k, p in which.PLACE_WORD.items() if p.search(low))
+    item, ordinal, part = which.ITEM.search(low), which.ORDINAL.search(low), which.PART.search(low)
+    items = which.ITEMS.search(low)
+    counted = which.COUNTED.search(low)
     if item or ordinal or items or counted:
         family = ""  # "delete rule 2": the number says which, whatever its kind
     if items:
         numbers = tuple(int(n) for n in re.findall(r"\d+", items[0]))
     elif counted:
-        n = cues.COUNTS[counted["n"]]
+        n = which.COUNTS[counted["n"]]
         numbers = tuple(range(-n, 0)) if counted["end"] != "first" else tuple(range(1, n + 1))
     else:
         numbers = ()
@@ -96,11 +99,15 @@ def parse_cancel(low: str) -> Directive:
         "cancel",
         body=low,
         new=mentions(low),
-        every=bool(cues.ALL.search(low)),
-        first=bool(cues.FIRST.search(low)),
+        every=bool(which.ALL.search(low)),
+        first=bool(which.FIRST.search(low)),
         family=family,
         place_kinds=places,
-        item=int(item[1]) if item else cues.ORDINALS[ordinal[1] or ordinal[2]] if ordinal else None,
+        item=int(item[1])
+        if item
+        else which.ORDINALS[ordinal[1] or ordinal[2]]
+        if ordinal
+        else None,
         part=part[1] if part else "",
         items=numbers,
     )
