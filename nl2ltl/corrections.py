@@ -155,9 +155,10 @@ def parse_directive(text: str) -> Directive | None:
     text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
-    text = _NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
+    text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
-    text = _RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)  # "the robot 3 rule should say ..."
+    # "the robot 3 rule should say ..."
+    text = which.RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)
     text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
@@ -173,29 +174,6 @@ def parse_directive(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
-
-
-#: A correction word with a bare number after "to"/"on"/"for" and before a colon ("correction to
-#: 3: robot 7", "fix for #2 -"): the number of the rule it is for.
-_NUMBERED = re.compile(
-    r"^(?P<word>\W*(?:(?:small|quick|minor|one) )?(?:correction|fix|update|amendment)"
-    r"\s+(?:to|on|for|of|in))\s+#?"
-    r"(?P<n>\d{1,2})(?=\s*(?::|[-\u2013\u2014]\s|,))"
-)
-
-
-#: Words after a change that name the rule just stated: no ids, no more than "that".
-_IN_THE_ABOVE = re.compile(
-    r"\s+(?:in|from|of)\s+(?:the above|(?:the|my) (?:last|previous|earlier) (?:rule|one|message"
-    r"|sentence|line|note)|that(?: one)?|it)(?=[\s.!]*$)"
-)
-
-
-#: "the robot 3 rule", "robot 3's ban": a rule named by its ids.
-_RULE_OF_IDS = re.compile(
-    r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
-    r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
-)
 
 
 def _ids_the_rule_is_for(text: str) -> str:
@@ -308,7 +286,7 @@ def _parse_directive(text: str) -> Directive | None:
         return parse_cancel(low)
     everywhere = which.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
-    said = _IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
+    said = which.IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
     change = swaps.CHANGE.match(said) or swaps.SHOULD_BE.match(said) or swaps.SAID_MEANT.match(said)
     change = change or swaps.WAS_WRONG.match(said) or swaps.ARROW.match(said)
     change = change or swaps.FINE_NOT.match(said) or swaps.FOR_READ.match(said)

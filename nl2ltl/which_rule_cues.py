@@ -19,8 +19,10 @@ __all__ = [
     "DESCRIPTION",
     "EVERYWHERE",
     "FIRST",
+    "IN_THE_ABOVE",
     "ITEM",
     "ITEMS",
+    "NUMBERED",
     "ORDERING",
     "ORDINAL",
     "ORDINALS",
@@ -29,6 +31,7 @@ __all__ = [
     "PLACE_WORD",
     "RULES_WRONG",
     "RULE_ABOUT",
+    "RULE_OF_IDS",
     "RULE_REF",
     "WHICH_RULE",
 ]
@@ -142,4 +145,24 @@ RULES_WRONG = re.compile(
     r"(?:is|are|was|were)\s+(?:wrong|incorrect|a mistake|mistakes|not right|void|obsolete"
     r"|outdated|cancell?ed|withdrawn)(?:\s*[,;:-]?\s*(?:(?:so|please|just)\s+)?(?:drop|delete"
     r"|remove|ignore|scrap|scratch|forget|cancel|skip)\s+(?:it|them|those|both))?[\s.!]*$"
+)
+
+#: A correction word with a bare number after "to"/"on"/"for" and before a colon ("correction to
+#: 3: robot 7", "fix for #2 -"): the number of the rule it is for.
+NUMBERED = re.compile(
+    r"^(?P<word>\W*(?:(?:small|quick|minor|one) )?(?:correction|fix|update|amendment)"
+    r"\s+(?:to|on|for|of|in))\s+#?"
+    r"(?P<n>\d{1,2})(?=\s*(?::|[-\u2013\u2014]\s|,))"
+)
+
+#: Words after a change that name the rule just stated: no ids, no more than "that".
+IN_THE_ABOVE = re.compile(
+    r"\s+(?:in|from|of)\s+(?:the above|(?:the|my) (?:last|previous|earlier) (?:rule|one|message"
+    r"|sentence|line|note)|that(?: one)?|it)(?=[\s.!]*$)"
+)
+
+#: "the robot 3 rule", "robot 3's ban": a rule named by its ids.
+RULE_OF_IDS = re.compile(
+    r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
+    r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
 )
