@@ -236,6 +236,7 @@ def read_inverted_orders(text: str) -> str:
 
     text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
     text = _NEEDED_FOR.sub("must be done before", text)
+
     def repeated(m: re.Match[str]) -> str:
         if "," in m["b"]:  # "A before B, and C before A": two orders, not one chain
             return m[0]
