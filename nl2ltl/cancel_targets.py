@@ -10,6 +10,8 @@ withdraws it whole; :func:`ids_of` is the ids a statement names, robots told fro
 
 from __future__ import annotations
 
+import re
+
 from nl2ltl.directive import Directive
 from nl2ltl.edits import narrow_ids, rule_spans
 from nl2ltl.mentions import mentions
@@ -70,6 +72,11 @@ def _fits(d: Directive, text: str) -> bool:
     return not (d.family == "sequential" and robots)
 
 
+def _words_of(text: str) -> set[str]:
+    """The words of ``text``, lower case, hyphenated words also apart ("loading-bay")."""
+    return set(re.findall(r"[a-z]+", text.lower()))
+
+
 def _rule_count(slots: list[Slot]) -> int:
     """How many of ``slots`` name ids (the rule statements a cancel can count)."""
     return sum(1 for t in slots if mentions(digits_for_number_words(t.text)))
@@ -108,6 +115,8 @@ def cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if not places <= {(m.kind, i) for m in ms for i in m.ids}:
             continue  # "everything about depot 2": not "task 2"
         plain = digits_for_number_words(t.text)
+        if d.words and not all(w in _words_of(plain) for w in d.words):
+            continue  # "strike the crane bot rule": the statement that says "crane bot"
         if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
             continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")
         if d.family == "sequential" and sum(len(m.ids) for m in ms) < 2:

@@ -63,6 +63,8 @@ class Directive:
             place of the target's exception where it has one ("every robot except robot 4").
         spare: a cancel of every rule but those its description names ("scratch everything
             above except the depot rule").
+        words: for a cancel, the words of its own it names its rule by ("strike the crane bot
+            rule", "the loading-bay rule"): it withdraws a rule statement that holds them all.
     """
 
     kind: Kind
@@ -85,3 +87,4 @@ class Directive:
     about: tuple[Mention, ...] = ()
     relation: str = ""
     spare: bool = False
+    words: tuple[str, ...] = ()

@@ -72,6 +72,34 @@ UNDO_LEAD = re.compile(
 _SPARE = re.compile(r"\s*\b(?:except(?: for)?|but not|other than|apart from|save for|bar)\s+")
 
 
+#: "strike the crane bot rule": a rule named by words of its own text.
+_DESCRIBED = re.compile(
+    r"\bthe\s+(?P<words>[a-z][a-z -]{1,40}?)\s+(?:rule|ban|restriction|instruction|one)s?\b"
+)
+
+#: Words of a description that say which rule without being its text: kinds, places, order.
+_NOT_OWN = frozenset(
+    (
+        "robot", "robots", "bot", "bots", "task", "tasks", "depot", "depots", "ordering",
+        "order", "precedence", "safety", "first", "second", "third", "last", "previous",
+        "earlier", "other", "same", "whole", "entire", "above", "new", "old", "wrong", "bad",
+        "incorrect", "mistaken", "latest", "recent", "final", "middle", "extra", "both", "all",
+        "these", "those", "two", "three", "four", "only", "just", "said", "stated", "mentioned",
+        "ban", "bans", "place", "places", "sequence", "chain", "list", "above", "below", "one",
+    )
+)  # fmt: skip
+
+
+def _own_words(low: str) -> tuple[str, ...]:
+    """The words a cancel names its rule by that are neither ids nor kinds ("the crane bot
+    rule": crane); empty where it has none."""
+    m = _DESCRIBED.search(low)
+    if m is None or mentions(m["words"]):
+        return ()
+    words = re.findall(r"[a-z]+", m["words"].replace("-", " "))
+    return tuple(w for w in words if w not in _NOT_OWN and len(w) > 2)
+
+
 def parse_cancel(low: str) -> Directive:
     """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
     low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
@@ -110,4 +138,5 @@ def parse_cancel(low: str) -> Directive:
         else None,
         part=part[1] if part else "",
         items=numbers,
+        words=() if item or ordinal or items or counted else _own_words(low),
     )

@@ -801,3 +801,31 @@ def test_a_correction_right_after_a_widening_corrects_the_added_ids(
 )
 def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, want: str) -> None:
     assert _read(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a rule named by words of its own text, not the latest rule
+        (
+            "Crane bot 7 never to depot 3. Task 6 before task 7. Robot 8 never to task 13. "
+            "Strike the crane bot rule.",
+            _want("6<7", "r8!t13"),
+        ),
+        (
+            "Robot 0 never at depot 1 (the loading bay). Task 3 before task 4. "
+            "Scrap the loading-bay rule.",
+            _want("3<4"),
+        ),
+        # words no rule holds withdraw nothing, rather than the latest rule
+        (
+            "Robot 1 avoids depot 2. Robot 2 avoids depot 3. Forget the night-shift rule.",
+            _want("r1!d2", "r2!d3"),
+        ),
+        # kinds, places and places in the message are not words of a rule's own
+        ("Robot 1 avoids depot 2. Task 1 before task 2. Forget the ordering rule.", _want("r1!d2")),
+        ("Robot 1 avoids depot 2. Robot 2 avoids depot 3. Delete the wrong one.", _want("r1!d2")),
+    ],
+)
+def test_a_cancel_names_its_rule_by_words_of_the_rule(text: str, want: str) -> None:
+    assert _read(text) == want
