@@ -817,6 +817,17 @@ def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, wan
             "Scrap the loading-bay rule.",
             _want("3<4"),
         ),
+        # a rule said to be off, by its own words or its kind
+        (
+            "Robot 0 never at depot 1 (the loading bay). Task 3 before task 4. "
+            "The loading-bay rule is off.",
+            _want("3<4"),
+        ),
+        (
+            "Task 2 before task 3. Robot 9 avoids depot 3. Task 3 before task 4. Oh and the "
+            "ordering rules are all off, keep only the robot one.",
+            _want("r9!d3"),
+        ),
         # words no rule holds withdraw nothing, rather than the latest rule
         (
             "Robot 1 avoids depot 2. Robot 2 avoids depot 3. Forget the night-shift rule.",
