@@ -33,6 +33,7 @@ _AMENDING = re.compile(
     r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
     r"|ok|okay"
     r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
+    r"|after (?:some|more|further) thought"
     r"|having thought about it|thinking about it)\b[\s,:!-]*"
 )
 

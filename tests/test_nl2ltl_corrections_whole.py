@@ -828,6 +828,12 @@ def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, wan
             "ordering rules are all off, keep only the robot one.",
             _want("r9!d3"),
         ),
+        # "after some thought" opens a correction as "on second thought" does
+        (
+            "Task 12 before task 13. Robot 9 avoids task 0. Robot 8 avoids depot 2. After some "
+            "thought, drop the robot 9 one.",
+            _want("12<13", "r8!d2"),
+        ),
         # words no rule holds withdraw nothing, rather than the latest rule
         (
             "Robot 1 avoids depot 2. Robot 2 avoids depot 3. Forget the night-shift rule.",
