@@ -34,7 +34,8 @@ __all__ = [
 RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
     r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
-    r"|prior to|ahead of|allowed|may|can|cant|cannot|wont|mustnt|shouldnt|dont|doesnt)\b|n't\b"
+    r"|prior to|ahead of|allowed|may|can|cant|cannot|wont|mustnt|shouldnt|dont|doesnt"
+    r"|no (?:entry|access|go)|no-go|off-limits|closed to|clear of)\b|n't\b"
 )
 
 

@@ -846,3 +846,25 @@ def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, wan
 )
 def test_a_cancel_names_its_rule_by_words_of_the_rule(text: str, want: str) -> None:
     assert _read(text) == want
+
+
+@given(
+    robot=st.integers(0, 11),
+    other=st.integers(0, 11),
+    a=st.integers(0, 29),
+    b=st.integers(0, 29),
+    verb=st.sampled_from(["no entry to", "no access to", "must avoid"]),
+)
+def test_a_rule_restated_after_i_mean_replaces_that_robots_rule(
+    robot: int, other: int, a: int, b: int, verb: str
+) -> None:
+    """"No, sorry, I mean robot R no entry to task B" replaces robot R's rule of the message,
+    in any of the ban's wordings; the other robot's rule stays."""
+    if robot == other or a == b:
+        return
+    text = (
+        f"Robot {other} {verb} task {a}. Robot {robot} {verb} task {a}. "
+        f"No, sorry, I mean robot {robot} {verb} task {b}."
+    )
+    assert _read(text) == _want(f"r{other}!t{a}", f"r{robot}!t{b}")
+
