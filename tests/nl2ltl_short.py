@@ -46,3 +46,13 @@ def assert_every_statement_once(text: str) -> None:
     placed += [c.statement.number for c in reading.corrections]
     placed += [e.statement.number for e in reading.errors]
     assert sorted(placed) == [s.number for s in reading.statements], text
+
+
+def read_sorted(text: str) -> str:
+    """:func:`read_message_short` with the clauses sorted (where their order is not the point)."""
+    return read_message_short(text, sort=True)
+
+
+def want_sorted(*clauses: str) -> str:
+    """Short clauses as :func:`read_sorted` gives them."""
+    return " ".join(sorted(clauses))

@@ -12,7 +12,12 @@ from nl2ltl import get_translator, read_message
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.corrections import parse_directive
-from tests.nl2ltl_short import MESSAGE_ENV, assert_every_statement_once, read_message_short
+from tests.nl2ltl_short import (
+    MESSAGE_ENV,
+    assert_every_statement_once,
+    read_sorted,
+    want_sorted,
+)
 
 E = MESSAGE_ENV
 _every_statement_once = assert_every_statement_once
@@ -22,13 +27,8 @@ def _reading(text: str):
     return read_message(text, E, translator=get_translator("default"))
 
 
-def _read(text: str) -> str:
-    """The clauses of ``text``, in a set's order (the order of clauses is not the point here)."""
-    return read_message_short(text, sort=True)
-
-
-def _want(*clauses: str) -> str:
-    return " ".join(sorted(clauses))
+_read = read_sorted
+_want = want_sorted
 
 
 @pytest.mark.parametrize(

@@ -10,15 +10,14 @@ from hypothesis import strategies as st
 
 from nl2ltl.corrections import parse_directive
 from nl2ltl.statements import split_statements
-from tests.nl2ltl_short import assert_every_statement_once, read_message_short
+from tests.nl2ltl_short import (
+    assert_every_statement_once,
+    read_sorted,
+    want_sorted,
+)
 
-
-def _read(text: str) -> str:
-    return read_message_short(text, sort=True)
-
-
-def _want(*clauses: str) -> str:
-    return " ".join(sorted(clauses))
+_read = read_sorted
+_want = want_sorted
 
 
 @pytest.mark.parametrize(
@@ -858,7 +857,7 @@ def test_a_cancel_names_its_rule_by_words_of_the_rule(text: str, want: str) -> N
 def test_a_rule_restated_after_i_mean_replaces_that_robots_rule(
     robot: int, other: int, a: int, b: int, verb: str
 ) -> None:
-    """"No, sorry, I mean robot R no entry to task B" replaces robot R's rule of the message,
+    """ "No, sorry, I mean robot R no entry to task B" replaces robot R's rule of the message,
     in any of the ban's wordings; the other robot's rule stays."""
     if robot == other or a == b:
         return
@@ -867,4 +866,3 @@ def test_a_rule_restated_after_i_mean_replaces_that_robots_rule(
         f"No, sorry, I mean robot {robot} {verb} task {b}."
     )
     assert _read(text) == _want(f"r{other}!t{a}", f"r{robot}!t{b}")
-
