@@ -52,7 +52,7 @@ from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
-from nl2ltl.lifts import lift_bans, lifted_in_parts
+from nl2ltl.lifts import lift_bans, lifted_in_parts, with_subject_after_lift
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
@@ -213,6 +213,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             slots.append(Slot(s, without_inline_old(body), item=own))
 
     slots = chain_numbered_steps(slots, statements)  # "Steps:" "1. task 6" "2. task 8"
+    slots = [replace(slot, text=with_subject_after_lift(slot.text, env)) for slot in slots]
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
     clauses, owners, errors, confidence = _read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)

@@ -16,7 +16,7 @@ from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.slot import Slot
 
-__all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs"]
+__all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs", "with_subject_after_lift"]
 
 
 #: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
@@ -30,7 +30,8 @@ _LIFT = re.compile(
 
 #: A correction word before a permission: the permission takes back a ban stated before it.
 _AMENDING = re.compile(
-    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|correction|oops|one exception"
+    r"^(?:(?:oh|ah|hmm+|and|but)\b[\s,]*)*(?:wait|actually|sorry|oops|one exception"
+    r"|(?:later\s+)?correction(?:\s+from\s+[a-z ]{1,20}?)?"
     r"|ok|okay"
     r"|exception|update|edit|on (?:second|further) thoughts?|on reflection|come to think of it"
     r"|after (?:some|more|further) thought"
@@ -75,6 +76,25 @@ def lifted_in_parts(text: str, env: Environment) -> set[tuple[Any, ...]]:
     return {pair for part in parts for pair in lifted_pairs(part, env)}
 
 
+def with_subject_after_lift(text: str, env: Environment) -> str:
+    """``text`` with the robot of a lifted ban written into the rule after it where that rule
+    names no robot ("robot 7 is allowed at depot 0, but never at depot 3": "..., but robot 7
+    never at depot 3"), so that the new ban is not read as the robot's before it."""
+    parts = _LIFT_AND_RULE.split(text, maxsplit=1)
+    low = parts[0].lower()
+    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
+    if len(parts) != 2 or not permit or WORD_CLASSES["neg"].search(low):
+        return text
+    robots = {i for m in mentions(parts[0]) if m.kind == "robot" for i in m.ids}
+    rest = parts[1]
+    if len(robots) != 1 or any(m.kind == "robot" for m in mentions(rest)) or not mentions(rest):
+        return text
+    if not _BARE_BAN.match(rest):  # "... can go anywhere but T15": one rule, not two
+        return text
+    sep = text[len(parts[0]) : len(text) - len(rest)]
+    return f"{parts[0]}{sep}robot {robots.pop()} {rest}"
+
+
 def lift_bans(
     slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
 ) -> tuple[set[tuple[Any, ...]], Correction] | None:
@@ -93,6 +113,9 @@ def lift_bans(
     n = len(gone)
     return gone, Correction(slot.statement, "lift", targets, f"{n} ban{'s' * (n > 1)} lifted")
 
+
+#: A ban without its subject after a lift: "never at depot 3", "not depot 7".
+_BARE_BAN = re.compile(r"(?:never|not)\b", re.IGNORECASE)
 
 #: A robot named by a pronoun: "on second thought, he can visit depot 1".
 _PRONOUN = re.compile(r"\b(?:he|she|it|they)\b", re.IGNORECASE)

@@ -391,6 +391,19 @@ def test_a_lift_naming_its_robot_by_a_pronoun_lifts_that_robots_ban(robot, a, b,
     assert _read(text) == ("" if a == b else _want(f"r{robot}!d{a}"))
 
 
+@given(robot=st.integers(0, 11), other=st.integers(0, 11), a=st.integers(0, 3), b=st.integers(0, 3))
+def test_a_new_ban_after_a_lift_is_the_lifted_robots(robot, other, a, b):
+    """ "Correction from ops: robot R is allowed at depot A, but never at depot B" lifts R's ban
+    at A and bans R, not the robot named before it, from B."""
+    if robot == other or a == b:
+        return
+    text = (
+        f"Robot {robot} never at depot {a}, robot {other} never at depot {a}. Later correction "
+        f"from ops: robot {robot} is allowed at depot {a}, but never at depot {b}."
+    )
+    assert _read(text) == _want(f"r{other}!d{a}", f"r{robot}!d{b}")
+
+
 def test_a_pronoun_after_bans_of_several_robots_lifts_nothing():
     text = (
         "Robots 2 and 3 must avoid depot 1. Robot 4 must avoid depot 1. Hmm, he can visit depot 1."
