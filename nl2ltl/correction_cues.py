@@ -229,7 +229,8 @@ EXEMPT = re.compile(
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
-    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|no (?:entry|access)|closed to|clear of)\b"
+    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|no (?:entry|access)|closed to|clear of"
+    r"|off(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
     r"|n't\b|->|\u2192"
 )
 

@@ -833,6 +833,12 @@ def test_a_bare_number_word_after_a_correction_word_is_the_new_id(text: str, wan
             "thought, drop the robot 9 one.",
             _want("12<13", "r8!d2"),
         ),
+        # "off task N" restated with "instead of": the robot's rule replaced
+        (
+            "Keep robot 0 off task 9. Keep robot 1 off task 8. Actually robot 0 off task 7 "
+            "instead of task 9.",
+            _want("r0!t7", "r1!t8"),
+        ),
         # words no rule holds withdraw nothing, rather than the latest rule
         (
             "Robot 1 avoids depot 2. Robot 2 avoids depot 3. Forget the night-shift rule.",
