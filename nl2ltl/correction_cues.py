@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 
+from nl2ltl.edits import NO_ENTRY
 from nl2ltl.mentions import mentions
 from nl2ltl.which_rule_cues import DESCRIPTION
 
@@ -229,7 +230,7 @@ EXEMPT = re.compile(
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
-    r"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|no (?:entry|access)|closed to|clear of"
+    rf"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|{NO_ENTRY}"
     r"|off(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
     r"|n't\b|->|\u2192"
 )

@@ -19,6 +19,7 @@ import re
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
+    "NO_ENTRY",
     "RULE_WORD",
     "narrow_ids",
     "replace_exception",
@@ -31,11 +32,14 @@ __all__ = [
 ]
 
 #: The words of a rule: a piece of a sentence with one (and ids) states a rule of its own.
+#: Bans written as a place's state rather than a verb: "robot 8 no entry to task 34".
+NO_ENTRY = r"no (?:entry|access)|closed to|clear of"
+
 RULE_WORD = re.compile(
     r"\b(?:must|never|not|avoid\w*|keep\w*|stay\w*|banned|barred|forbidden|prohibited|off limits"
     r"|out of|away from|before|after|then|until|once|first|precedes?|follows?|waits?|depends?"
     r"|prior to|ahead of|allowed|may|can|cant|cannot|wont|mustnt|shouldnt|dont|doesnt"
-    r"|no (?:entry|access|go)|no-go|off-limits|closed to|clear of)\b|n't\b"
+    rf"|{NO_ENTRY}|no go|no-go|off-limits)\b|n't\b"
 )
 
 
