@@ -107,15 +107,15 @@ def cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
     several = len({i for m in d.new if m.kind == "robot" for i in m.ids}) > 1 and len(d.new) == 1
     found = []
     for t in slots:
-        ms = mentions(digits_for_number_words(t.text))
+        plain = digits_for_number_words(t.text)
+        ms = mentions(plain)
         if not ms:
             continue  # "Good morning!": no rule to withdraw
         if named and not named <= ids_of(t.text) and not (several and named & ids_of(t.text)):
             continue  # ("the bans for robots 1 and 2": each statement naming one of them)
         if not places <= {(m.kind, i) for m in ms for i in m.ids}:
             continue  # "everything about depot 2": not "task 2"
-        plain = digits_for_number_words(t.text)
-        if d.words and not all(w in _words_of(plain) for w in d.words):
+        if d.words and not set(d.words) <= _words_of(plain):
             continue  # "strike the crane bot rule": the statement that says "crane bot"
         if not any(_fits(d, plain[a:b]) for a, b in rule_spans(plain)):
             continue  # (one rule of a sentence that joins two fits: "ignore the ordering part")

@@ -39,14 +39,19 @@ _AMENDING = re.compile(
 )
 
 
+def _permits(low: str) -> bool:
+    """Whether the lower-case ``low`` grants something ("may", "is allowed", "is fine")."""
+    return bool(WORD_CLASSES["permit"].search(low) or FINE.search(low))
+
+
 def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     """The safety clauses (as :func:`clause_key`) a statement lifts the ban of, if it says so
     plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
     plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
-    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
-    if not plain and _AMENDING.match(low) and permit:
-        low = low[_AMENDING.match(low).end() :]  # type: ignore[union-attr]
+    amending = _AMENDING.match(low)
+    if not plain and amending and _permits(low):
+        low = low[amending.end() :]
         plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
     if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
         return set()
@@ -81,15 +86,14 @@ def with_subject_after_lift(text: str, env: Environment) -> str:
     names no robot ("robot 7 is allowed at depot 0, but never at depot 3": "..., but robot 7
     never at depot 3"), so that the new ban is not read as the robot's before it."""
     parts = _LIFT_AND_RULE.split(text, maxsplit=1)
-    low = parts[0].lower()
-    permit = WORD_CLASSES["permit"].search(low) or FINE.search(low)
-    if len(parts) != 2 or not permit or WORD_CLASSES["neg"].search(low):
+    if len(parts) != 2 or not _BARE_BAN.match(parts[1]):
+        return text  # (not "... can go anywhere but T15": one rule, not two)
+    low, rest = parts[0].lower(), parts[1]
+    if not _permits(low) or WORD_CLASSES["neg"].search(low):
         return text
     robots = {i for m in mentions(parts[0]) if m.kind == "robot" for i in m.ids}
-    rest = parts[1]
-    if len(robots) != 1 or any(m.kind == "robot" for m in mentions(rest)) or not mentions(rest):
-        return text
-    if not _BARE_BAN.match(rest):  # "... can go anywhere but T15": one rule, not two
+    named = mentions(rest)
+    if len(robots) != 1 or not named or any(m.kind == "robot" for m in named):
         return text
     sep = text[len(parts[0]) : len(text) - len(rest)]
     return f"{parts[0]}{sep}robot {robots.pop()} {rest}"
@@ -130,8 +134,8 @@ def _lifted_by_pronoun(
     several robots or the lift names a robot itself."""
     if not _PRONOUN.search(slot.normal) or any(m.kind == "robot" for m in mentions(slot.normal)):
         return set()
-    before = [(c, o) for c, o in out if o.statement.number < slot.statement.number]
-    bans = [(c, o) for c, o in before if c["type"] == "safety"]
+    n = slot.statement.number
+    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
     if not bans:
         return set()
     last = bans[-1][1].statement.number

@@ -85,7 +85,7 @@ _NOT_OWN = frozenset(
         "earlier", "other", "same", "whole", "entire", "above", "new", "old", "wrong", "bad",
         "incorrect", "mistaken", "latest", "recent", "final", "middle", "extra", "both", "all",
         "these", "those", "two", "three", "four", "only", "just", "said", "stated", "mentioned",
-        "ban", "bans", "place", "places", "sequence", "chain", "list", "above", "below", "one",
+        "ban", "bans", "place", "places", "sequence", "chain", "list", "below", "one",
     )
 )  # fmt: skip
 
@@ -96,7 +96,7 @@ def _own_words(low: str) -> tuple[str, ...]:
     m = _DESCRIBED.search(low)
     if m is None or mentions(m["words"]):
         return ()
-    words = re.findall(r"[a-z]+", m["words"].replace("-", " "))
+    words = re.findall(r"[a-z]+", m["words"])  # "loading-bay": loading, bay
     return tuple(w for w in words if w not in _NOT_OWN and len(w) > 2)
 
 
