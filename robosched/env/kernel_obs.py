@@ -1,0 +1,180 @@
+"""The observations of :mod:`robosched.env.kernel`'s episodes, compiled: every column that
+changes, for every env, from the episode arrays.
+
+The values are :class:`~robosched.env.observation.Observer`'s bit for bit: each is the same
+float64 expression, stored as float32. Sums over tasks run in numpy's order (task after task
+with several cargo types; numpy's pairwise sum with one). The columns that never change in an
+episode are the observer's static arrays, copied in once per episode; :func:`observe_all`
+writes the rest.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["observe_all"]
+
+UNIT = 5.0  # robosched.env.observation.UNIT
+_EPS = 1e-9
+_STOCK_RATIO_MAX = 2.0
+_INACTIVE = 3
+
+
+@njit(cache=True)
+def _block(a: np.ndarray, lo: int, n: int) -> float:  # pragma: no cover (compiled)
+    """numpy's pairwise sum of a run of at most 128 numbers, ``a[lo:lo + n]``."""
+    if n < 8:
+        res = 0.0
+        for i in range(lo, lo + n):
+            res += a[i]
+        return res
+    r = a[lo : lo + 8].copy()
+    i = 8
+    while i < n - (n % 8):
+        for j in range(8):
+            r[j] += a[lo + i + j]
+        i += 8
+    res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True)
+def _pairwise(a: np.ndarray, n: int) -> float:  # pragma: no cover (compiled)
+    """numpy's pairwise sum of ``a[:n]`` (how ``sum`` adds a contiguous float64 run): runs
+    longer than 128 are halved (at a multiple of 8) and the halves' sums added; kept without
+    recursion, which numba's cache does not keep well."""
+    if n <= 128:
+        return _block(a, 0, n)
+    # the split tree, walked left to right with an explicit stack of (start, length, partial)
+    starts = np.empty(64, np.int64)
+    lengths = np.empty(64, np.int64)
+    sums = np.zeros(64)
+    state = np.zeros(64, np.int64)  # 0: not split yet, 1: left half done
+    starts[0], lengths[0], top = 0, n, 0
+    result = 0.0
+    while top >= 0:
+        lo, m = starts[top], lengths[top]
+        if m <= 128:
+            value = _block(a, lo, m)
+            top -= 1
+            while True:
+                if top < 0:
+                    result = value
+                    break
+                if state[top] == 0:  # the left half is done: do the right half
+                    sums[top] = value
+                    state[top] = 1
+                    half = lengths[top] // 2
+                    half -= half % 8
+                    top += 1
+                    starts[top] = starts[top - 1] + half
+                    lengths[top] = lengths[top - 1] - half
+                    state[top] = 0
+                    break
+                value = sums[top] + value  # both halves done
+                top -= 1
+            continue
+        half = m // 2
+        half -= half % 8
+        state[top] = 0
+        top += 1
+        starts[top], lengths[top], state[top] = lo, half, 0
+    return result
+
+
+@njit(cache=True)
+def observe_all(envs, sizes, t_max, max_tasks, max_robots, time, tasks_done, robot, at, origin, depart, amount, ctype, busy, status, caps, rem, rem_total, eff, stock, xy, here, inv_cap, inv_stock0, inv_need0, robots, depots, tasks, glob, effcol):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+    """Write the changing columns of env ``e``'s observation for every ``e`` in ``envs``.
+
+    ``sizes[e]`` = ``(R, D, T)``; ``xy[e, n]`` node ``n``'s coordinates, ``here[e, p, n]`` the
+    observer's ``here`` table (offset, travel time / t_max, here flag); ``effcol`` scratch of
+    at least ``max_tasks`` floats.
+    """
+    K = caps.shape[2]
+    MD = depots.shape[1]
+    inv_tmax = 1.0 / t_max
+    for e in envs:
+        R, D, T = sizes[e, 0], sizes[e, 1], sizes[e, 2]
+        t = time[e]
+        ego = robot[e]
+        p = at[e, ego]
+        clock = min(max(t / t_max, 0.0), 1.0)
+        x0, y0 = xy[e, p, 0], xy[e, p, 1]
+        hp = here[e, p]
+        rows = robots[e]
+        active = np.zeros(K)
+        for r in range(R):
+            row = rows[r]
+            k0, a = ctype[e, r], amount[e, r]
+            for k in range(K):
+                row[k] = min(a * (1.0 / UNIT), 1.0) if k == k0 else 0.0
+            n = at[e, r]
+            dx, dy = hp[n, 0], hp[n, 1]
+            row[2 * K + 2] = dx
+            row[2 * K + 3] = dy
+            b = busy[e, r]
+            o = origin[e, r]
+            if o != n and b > t + _EPS:  # moving: where it is now, interpolated
+                dep = depart[e, r]
+                f = min(max((t - dep) / (b - dep), 0.0), 1.0)
+                sx, sy = xy[e, o, 0], xy[e, o, 1]
+                row[2 * K] = min(max(sx + f * (xy[e, n, 0] - sx) - x0, -1.0), 1.0)
+                row[2 * K + 1] = min(max(sy + f * (xy[e, n, 1] - sy) - y0, -1.0), 1.0)
+                row[2 * K + 4] = 1.0
+            else:
+                row[2 * K] = dx
+                row[2 * K + 1] = dy
+                row[2 * K + 4] = 0.0
+            row[2 * K + 5] = min(max(b - t, 0.0) * inv_tmax, 1.0)
+            st = status[e, r]
+            for j in range(4):
+                row[2 * K + 6 + j] = 1.0 if st == j else 0.0
+            row[2 * K + 10] = 1.0 if r == ego else 0.0
+            row[2 * K + 11] = clock
+            row[2 * K + 12] = 1.0 - clock
+            if st != _INACTIVE:
+                for k in range(K):
+                    active[k] += caps[e, r, k]
+        drows = depots[e]
+        for d in range(D):
+            row = drows[d]
+            row[0], row[1] = hp[d, 0], hp[d, 1]
+            for k in range(K):
+                s = float(stock[e, d, k])
+                row[2 + k] = min(s * inv_cap[e, ego, k], 1.0)
+                row[2 + K + k] = min(s * inv_stock0[e, d, k], _STOCK_RATIO_MAX)
+            row[3 + 2 * K] = hp[d, 2]
+            row[4 + 2 * K] = hp[d, 3]
+        trows = tasks[e]
+        g = glob[e]
+        for k in range(K):
+            need = 0.0
+            total = 0.0
+            for i in range(T):
+                rk = rem[e, i, k]
+                need += rk
+                v = max(eff[e, i, k], 0) * (1.0 / UNIT)
+                effcol[i] = v
+                total += v
+                trows[i, 2 + k] = min(rk / UNIT, 1.0)
+                trows[i, 2 + 2 * K + k] = min(v, 1.0)
+            if K == 1:
+                total = _pairwise(effcol, T)
+            g[6 + k] = min(need / (UNIT * max_tasks), 1.0)
+            g[6 + K + k] = min(total * (UNIT / max_tasks), 1.0)
+            g[6 + 2 * K + k] = min(need * inv_need0[e, k], 1.0)
+            g[6 + 4 * K + k] = min(active[k] / (UNIT * max_robots), 1.0)
+        for i in range(T):
+            row = trows[i]
+            h = hp[D + i]
+            row[0], row[1] = h[0], h[1]
+            row[3 + 3 * K] = h[2]
+            row[4 + 3 * K] = 1.0 if rem_total[e, i] == 0 else 0.0
+            row[5 + 3 * K] = h[3]
+        g[0] = clock
+        g[1] = 1.0 - clock
+        g[2] = tasks_done[e] / T
