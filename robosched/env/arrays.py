@@ -1,26 +1,40 @@
-"""The vector env's episodes as arrays, stepped and observed by the compiled kernels
+"""The vector env's episodes as arrays, started, stepped and observed by the compiled kernels
 (:mod:`robosched.env.kernel`, :mod:`robosched.env.kernel_obs`).
 
-Used when no instance the vector env can play has clauses. Each env still has its
-:class:`~robosched.sim.Simulator` and :class:`~robosched.env.observation.Observer`: the simulator
-starts the episode (its ``reset`` runs to the first decision, and the arrays copy its state), and
-is brought to the arrays' state when someone reads it (:meth:`EpisodeArrays.sim`) or when the
-episode ends (its :class:`~robosched.sim.EpisodeResult`); the observer gives the columns that
-never change.
+Used when no instance the vector env can play has clauses. An episode is its instance, the
+instance's observation :class:`~robosched.env.observation.Tables` (the columns that never
+change) and a slot of every array; no :class:`~robosched.sim.Simulator` runs it. One is made,
+in the arrays' state, only when someone asks for it (:meth:`EpisodeArrays.sim`); the state
+itself is :meth:`EpisodeArrays.state`, the same value the simulator would hold.
 """
 
 from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
-from robosched.env.kernel import COMPLETED, REASONS, step_all
+from robosched.env.kernel import REASONS, RUNNING, begin_all, step_all
 from robosched.env.kernel_obs import observe_all
-from robosched.env.observation import Observer
-from robosched.sim import BUSY, EpisodeState, Mask, Params, SimSnapshot, Simulator
-from robosched.sim.masks import LOAD, MOVE, UNLOAD, bits
+from robosched.env.lockstep import Rules
+from robosched.env.observation import Tables, feature_names
+from robosched.env.slots import ALL_FORCED
+from robosched.errors import SimulationError
+from robosched.instance import Instance, resolve_seed
+from robosched.sim import (
+    BUSY,
+    READY,
+    EpisodeResult,
+    EpisodeState,
+    Mask,
+    Params,
+    SimSnapshot,
+    Simulator,
+)
+from robosched.sim.masks import LOAD, MOVE, UNLOAD
 from robosched.sim.sleep import Sleepers
 
 __all__ = ["EpisodeArrays"]
@@ -32,8 +46,13 @@ class EpisodeArrays:
     """The state and observations of ``num_envs`` episodes without clauses, one array per field
     with the env first.
 
+    The interface of :class:`~robosched.env.lockstep.ObjectEpisodes`: :meth:`begin` an episode
+    in a slot, :meth:`step` them all, :meth:`final` for the ones that ended; the observation
+    arrays, ``mask``, ``robot``, ``time``, ``tasks_done``.
+
     Args:
         num_envs: the number of episodes.
+        rules: what every step follows (reward, ``skip_forced``, the flat layout).
         max_robots / max_depots / max_tasks: the padding; ``num_types`` the cargo types.
         params: the simulators' physical constants.
     """
@@ -42,18 +61,20 @@ class EpisodeArrays:
         self,
         num_envs: int,
         *,
+        rules: Rules,
+        num_types: int,
         max_robots: int,
         max_depots: int,
         max_tasks: int,
-        num_types: int,
         params: Params,
-        feature_sizes: tuple[int, int, int, int],
     ) -> None:
         n, MR, MD, MT, K = num_envs, max_robots, max_depots, max_tasks, num_types
         MN = MD + MT
         self.n, self.MR, self.MD, self.MT, self.K, self.MN = n, MR, MD, MT, K, MN
         self.num_actions = MN + K + 1
         self.params = params
+        self.rules = rules
+        self._size = dict(params=params, max_robots=MR, max_depots=MD, max_tasks=MT, num_types=K)
         i8, f8 = np.int64, np.float64
         # per env
         self.sizes = np.zeros((n, 3), i8)  # R, D, T
@@ -85,6 +106,7 @@ class EpisodeArrays:
         self.completion = np.full((n, MT), math.nan)
         self.eff = np.zeros((n, MT, K), i8)
         self.need = np.zeros((n, K), i8)  # per type, the tasks whose effective need is > 0
+        self.dirty = np.zeros((n, MT), np.uint8)  # task rows the observation must re-read
         self.stock = np.zeros((n, MD, K), i8)
         # each episode's tables
         self.dist = np.zeros((n, MN, MN), f8)
@@ -96,9 +118,12 @@ class EpisodeArrays:
         self.inv_stock0 = np.zeros((n, MD, K), f8)
         self.inv_need0 = np.zeros((n, K), f8)
         p = params
-        self.consts = np.array([p.speed, p.load_time, p.unload_time, p.t_max, 0.0, 0.0])
+        self.consts = np.array(
+            [p.speed, p.load_time, p.unload_time, p.t_max, rules.shaping, rules.penalty]
+        )
         # the observation arrays
-        nr, nd, nt, ng = feature_sizes
+        names = feature_names(K)
+        nr, nd, nt, ng = (len(names[k]) for k in ("robots", "depots", "tasks", "global"))
         f4 = np.float32
         self.robots = np.zeros((n, MR, nr), f4)
         self.depots = np.zeros((n, MD, nd), f4)
@@ -108,112 +133,164 @@ class EpisodeArrays:
         self.depot_valid = np.zeros((n, MD), np.int8)
         self.task_valid = np.zeros((n, MT), np.int8)
         self.mask = np.zeros((n, self.num_actions), np.int8)
-        self._effcol = np.zeros(MT)
-        self._sims: list[Simulator | None] = [None] * n
-        self._synced = np.zeros(n, np.bool_)  # the simulator holds the arrays' state
+        self._effcol = np.zeros((K, MT))
+        self._everyone = np.arange(n)
+        #: each slot's instance
+        self.instances: list[Instance | None] = [None] * n
+        self._tables: list[Tables | None] = [None] * n
+        # each slot's simulator in the arrays' state, made when asked for (None: not made since
+        # the last step)
+        self._sims = np.full(n, None, dtype=object)
 
     # -- episodes ------------------------------------------------------------------------------
 
-    def load(self, e: int, ob: Observer, *, tables: bool = True) -> None:
-        """Slot ``e`` takes over the episode of ``ob``'s simulator, which has just reset (or
-        applied the forced decisions of its start): a robot is deciding. ``tables=False``: the
-        same instance as the slot's last episode."""
-        sim = ob.sim
-        s = sim.state
-        R, D, T, N, K = ob.R, ob.D, ob.T, ob.N, self.K
-        if tables:
+    def load(self, e: int, instance: Instance, tables: Tables) -> None:
+        """Slot ``e`` holds a new episode of ``instance`` (whose observation tables are
+        ``tables``) at time 0, before anything happened: call :meth:`begin` next."""
+        R, D, T, N, K = tables.R, tables.D, tables.T, tables.N, self.K
+        if self._tables[e] is not tables:
+            self._tables[e] = tables
             self.sizes[e] = (R, D, T)
-            layout = sim.layout
             self.dist[e] = 0.0
-            self.dist[e, :N, :N] = layout.distance
+            self.dist[e, :N, :N] = instance.node_distances()
             self.xy[e] = 0.0
-            self.xy[e, :N] = ob.xy
+            self.xy[e, :N] = tables.xy
             self.here[e] = 0.0
-            self.here[e, :N, :N] = ob.here
+            self.here[e, :N, :N] = tables.here
             self.caps[e] = 0
-            self.caps[e, :R] = layout.caps
+            self.caps[e, :R] = instance.robot_capacities
             self.inv_cap[e] = 0.0
-            self.inv_cap[e, :R] = ob.inv_cap
+            self.inv_cap[e, :R] = tables.inv_cap
             self.inv_stock0[e] = 0.0
-            self.inv_stock0[e, :D] = ob.inv_stock0
-            self.inv_need0[e] = ob.inv_need0
-            pad = ob.node_pad
+            self.inv_stock0[e, :D] = tables.inv_stock0
+            self.inv_need0[e] = tables.inv_need0
             op, arg = self.flat_op[e], self.flat_arg[e]
             op[:] = -1
             arg[:] = -1
-            op[pad] = MOVE
-            arg[pad] = np.arange(N)
+            op[tables.node_pad] = MOVE
+            arg[tables.node_pad] = np.arange(N)
             op[self.MN : self.MN + K] = LOAD
             arg[self.MN : self.MN + K] = np.arange(K)
             op[self.MN + K] = UNLOAD
-            self.robot_valid[e] = ob.robot_valid
-            self.depot_valid[e] = ob.depot_valid
-            self.task_valid[e] = ob.task_valid
-        self.robots[e] = ob.static_robots
-        self.depots[e] = ob.static_depots
-        self.tasks[e] = ob.static_tasks
-        self.glob[e] = ob.static_global
-        self.time[e] = s.time
-        self.travel[e] = s.travel
-        self.tasks_done[e] = s.tasks_done
-        self.decisions[e] = s.decisions
-        self.ended[e] = s.ended
-        self.reason[e] = REASONS.index(s.reason)
-        assert s.robot is not None and s.mask is not None and not s.sleepers
-        self.robot[e] = s.robot
-        q = list(s.queue)
-        self.queue[e, : len(q)] = q
-        self.qhead[e], self.qlen[e] = 0, len(q)
-        self.rng[e] = _pack(sim.snapshot().rng)
-        for name in ("at", "origin", "depart", "amount", "ctype", "status"):
-            getattr(self, name)[e, :R] = getattr(s, name)
-        self.busy[e, :R] = s.busy_until
-        self.rtravel[e, :R] = s.robot_travel
+            self.robot_valid[e] = tables.robot_valid
+            self.depot_valid[e] = tables.depot_valid
+            self.task_valid[e] = tables.task_valid
+        self.instances[e] = instance
+        self.robots[e] = tables.static_robots
+        self.depots[e] = tables.static_depots
+        self.tasks[e] = tables.static_tasks
+        self.glob[e] = tables.static_global
+        self.time[e] = self.travel[e] = 0.0
+        self.tasks_done[e] = self.decisions[e] = 0
+        self.ended[e] = False
+        self.reason[e] = RUNNING
+        self.robot[e] = -1
+        self.rng[e] = _pack(np.random.default_rng(resolve_seed(None, instance)).bit_generator.state)
+        start = instance.robot_start_depot
+        self.at[e, :R] = start
+        self.origin[e, :R] = start
+        self.depart[e] = 0.0
+        self.amount[e] = 0
+        self.ctype[e] = -1
+        self.busy[e] = 0.0
+        self.status[e] = READY
+        self.rtravel[e] = 0.0
         self.res[e] = -1
-        for r, x in enumerate(s.reserve):
-            if x is not None:
-                self.res[e, r] = x
         self.rem[e] = 0
-        self.rem[e, :T] = s.rem
-        self.rem_total[e] = 0
-        self.rem_total[e, :T] = s.rem_total
+        self.rem[e, :T] = instance.task_demands
+        self.rem_total[e] = self.rem[e].sum(axis=1)
         self.completion[e] = math.nan
-        self.completion[e, :T] = s.completion
-        self.eff[e] = 0
-        self.eff[e, :T] = s.eff
+        self.eff[e] = self.rem[e]
         self.need[e] = (self.eff[e] > 0).sum(axis=0)
+        self.dirty[e] = 1
         self.stock[e] = 0
-        self.stock[e, :D] = s.stock
-        m = self.mask[e]
-        m[:] = 0
-        m[ob.node_pad[list(bits(s.mask.move))]] = 1
-        m[[self.MN + k for k in bits(s.mask.load)]] = 1
-        m[self.MN + K] = s.mask.unload
-        self._sims[e] = sim
-        self._synced[e] = True
+        self.stock[e, :D] = instance.depot_stock
+        self.mask[e] = 0
+        self._sims[e] = None
 
-    def step(
-        self,
-        acts: np.ndarray,
-        allowed: np.ndarray,
-        *,
-        shaping: float,
-        penalty: float,
-        skip_forced: bool,
-    ) -> np.ndarray:
-        """Step every episode (see :func:`robosched.env.kernel.step_all`); each env's reward."""
-        self.consts[4], self.consts[5] = shaping, penalty
+    def start(self, envs: np.ndarray, *, skip_forced: bool) -> np.ndarray:
+        """Run the episodes just loaded into slots ``envs`` to their first decision (see
+        :func:`robosched.env.kernel.begin_all`); per env, 0: a robot decides, 1: the episode
+        ended before any decision, 2: it ended within the forced decisions of its start."""
+        outcome = np.zeros(self.n, np.int64)
+        begin_all(
+            envs, self.flat_op, self.flat_arg, self.sizes, self.consts, skip_forced, outcome,
+            self.time, self.travel, self.tasks_done, self.decisions, self.ended, self.reason,
+            self.robot, self.queue, self.qhead, self.qlen, self.rng, self.at, self.origin,
+            self.depart, self.amount, self.ctype, self.busy, self.status, self.rtravel,
+            self.res, self.caps, self.rem, self.rem_total, self.completion, self.eff,
+            self.need, self.dirty, self.stock, self.dist, self.mask,
+        )  # fmt: skip
+        return outcome[envs]
+
+    def begin(self, i: int, instance: Instance, *, same: bool) -> bool:
+        """Start an episode of ``instance`` in slot ``i`` (``same``: the slot's last instance
+        again) and run it to its first decision; False if it ended before any.
+
+        Raises:
+            SimulationError: with ``skip_forced``, every decision of the episode is forced.
+        """
+        tables = self._tables[i]
+        if not same or tables is None:
+            tables = Tables.of(
+                instance,
+                xy=instance.node_positions(),
+                distance=instance.node_distances(),
+                **self._size,  # type: ignore[arg-type]
+            )
+        self.load(i, instance, tables)
+        envs = np.array([i])
+        outcome = int(self.start(envs, skip_forced=self.rules.skip_forced)[0])
+        if outcome == 1:
+            return False
+        if outcome == 2:
+            raise SimulationError(ALL_FORCED)
+        self.observe(envs)
+        return True
+
+    def step(self, acts: np.ndarray, allowed: np.ndarray) -> tuple[np.ndarray, list[int]]:
+        """Step every slot's episode (see :func:`robosched.env.kernel.step_all`) and observe
+        it; the rewards and the slots whose episode ended."""
         rewards = np.zeros(self.n)
         step_all(
-            acts, allowed, self.flat_op, self.flat_arg, self.sizes[:, 1:], self.consts,
-            skip_forced, rewards, self.time, self.travel, self.tasks_done, self.decisions,
-            self.ended, self.reason, self.robot, self.queue, self.qhead, self.qlen, self.rng,
-            self.at, self.origin, self.depart, self.amount, self.ctype, self.busy, self.status,
-            self.rtravel, self.res, self.caps, self.rem, self.rem_total, self.completion,
-            self.eff, self.need, self.stock, self.dist, self.mask,
+            acts, allowed, self.flat_op, self.flat_arg, self.sizes, self.consts,
+            self.rules.skip_forced, rewards, self.time, self.travel, self.tasks_done,
+            self.decisions, self.ended, self.reason, self.robot, self.queue, self.qhead,
+            self.qlen, self.rng, self.at, self.origin, self.depart, self.amount, self.ctype,
+            self.busy, self.status, self.rtravel, self.res, self.caps, self.rem,
+            self.rem_total, self.completion, self.eff, self.need, self.dirty, self.stock,
+            self.dist, self.mask,
         )  # fmt: skip
-        self._synced[allowed] = False
-        return rewards
+        self._sims[allowed] = None
+        self.observe(self._everyone)
+        return rewards, np.flatnonzero(self.ended).tolist()
+
+    def final(self, i: int) -> tuple[dict[str, np.ndarray], EpisodeResult]:
+        """The final observation and the result of slot ``i``'s ended episode."""
+        obs = {
+            "robots": self.robots[i].copy(),
+            "depots": self.depots[i].copy(),
+            "tasks": self.tasks[i].copy(),
+            "global": self.glob[i].copy(),
+            "robot_valid": self.robot_valid[i].copy(),
+            "depot_valid": self.depot_valid[i].copy(),
+            "task_valid": self.task_valid[i].copy(),
+            "action_mask": np.zeros(self.num_actions, np.int8),
+        }
+        return obs, EpisodeResult.of_episode(self.state(i), {}, t_max=self.params.t_max)
+
+    def refresh(self) -> None:
+        """Nothing to do: every step and start observes its episodes."""
+
+    def instance(self, i: int) -> Instance:
+        inst = self.instances[i]
+        if inst is None:
+            raise SimulationError("no episode yet: call reset()")
+        return inst
+
+    def deciding(self, i: int) -> int:
+        """The robot deciding in slot ``i``, -1 when its episode is over."""
+        return -1 if self.ended[i] else int(self.robot[i])
 
     def observe(self, envs: np.ndarray) -> None:
         """Write the changing columns of these envs' observations."""
@@ -221,21 +298,19 @@ class EpisodeArrays:
             envs, self.sizes, self.params.t_max, self.MT, self.MR, self.time, self.tasks_done,
             self.robot, self.at, self.origin, self.depart, self.amount, self.ctype, self.busy,
             self.status, self.caps, self.rem, self.rem_total, self.eff, self.stock, self.xy,
-            self.here, self.inv_cap, self.inv_stock0, self.inv_need0, self.robots,
+            self.here, self.inv_cap, self.inv_stock0, self.inv_need0, self.dirty, self.robots,
             self.depots, self.tasks, self.glob, self._effcol,
         )  # fmt: skip
 
     # -- the simulators ------------------------------------------------------------------------
 
     def sim(self, e: int) -> Simulator:
-        """Slot ``e``'s simulator, brought to the arrays' state."""
+        """A simulator of slot ``e``'s episode in the arrays' state (made when first asked for
+        after a step; read it, never step it)."""
         sim = self._sims[e]
-        assert sim is not None
-        if not self._synced[e]:
-            sim.restore(
-                SimSnapshot(self.state(e), sim.shield_view.snapshot(), self._unpack(e), 0)
-            )
-            self._synced[e] = True
+        if sim is None:
+            sim = self._sims[e] = Simulator(self.instance(e), params=self.params)
+            sim.restore(SimSnapshot(self.state(e), sim.shield_view.snapshot(), self._unpack(e), 0))
         return sim
 
     def state(self, e: int) -> EpisodeState:
@@ -285,9 +360,6 @@ class EpisodeArrays:
             reason=REASONS[int(self.reason[e])],
         )
 
-    def completed(self, e: int) -> bool:
-        return int(self.reason[e]) == COMPLETED
-
     def _mask_of(self, e: int, D: int) -> Mask:
         m = self.mask[e]
         MD, MN, K = self.MD, self.MN, self.K
@@ -299,7 +371,7 @@ class EpisodeArrays:
             load |= 1 << k
         return Mask(unload=bool(m[MN + K]), load=load, move=move)
 
-    def _unpack(self, e: int) -> dict[str, object]:
+    def _unpack(self, e: int) -> dict[str, Any]:
         hi, lo, ihi, ilo, has32, word = (int(x) for x in self.rng[e])
         return {
             "bit_generator": "PCG64",
@@ -309,18 +381,14 @@ class EpisodeArrays:
         }
 
 
-def _pack(state: dict[str, object]) -> list[int]:
+def _pack(state: Mapping[str, Any]) -> list[int]:
     """A PCG64 generator's state as the kernel's six words."""
-    if state.get("bit_generator") != "PCG64":
-        raise ValueError(f"the simulators' generators are PCG64, got {state.get('bit_generator')}")
-    inner = state["state"]
-    assert isinstance(inner, dict)
-    st, inc = int(inner["state"]), int(inner["inc"])
+    st, inc = int(state["state"]["state"]), int(state["state"]["inc"])
     return [
         st >> 64,
         st & _MASK64,
         inc >> 64,
         inc & _MASK64,
-        int(state["has_uint32"]),  # type: ignore[call-overload]
-        int(state["uinteger"]),  # type: ignore[call-overload]
+        int(state["has_uint32"]),
+        int(state["uinteger"]),
     ]

@@ -20,7 +20,16 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["COMPLETED", "DEADLOCK", "REASONS", "RUNNING", "TIME_LIMIT", "permutation", "step_all"]
+__all__ = [
+    "COMPLETED",
+    "DEADLOCK",
+    "REASONS",
+    "RUNNING",
+    "TIME_LIMIT",
+    "begin_all",
+    "permutation",
+    "step_all",
+]
 
 #: ``reason`` codes of an episode, and their names (``EpisodeState.reason``).
 RUNNING, COMPLETED, DEADLOCK, TIME_LIMIT = 0, 1, 2, 3
@@ -40,7 +49,7 @@ _U32, _U58, _U64, _U63 = np.uint64(32), np.uint64(58), np.uint64(64), np.uint64(
 
 
 @njit(cache=True)
-def _mulhi(a: np.uint64, b: np.uint64) -> np.uint64:  # pragma: no cover (compiled)
+def _mulhi(a: np.uint64, b: np.uint64) -> np.uint64:
     """The high 64 bits of the 128-bit product ``a * b``."""
     a_lo, a_hi = a & _LOW32, a >> _U32
     b_lo, b_hi = b & _LOW32, b >> _U32
@@ -50,7 +59,7 @@ def _mulhi(a: np.uint64, b: np.uint64) -> np.uint64:  # pragma: no cover (compil
 
 
 @njit(cache=True)
-def _next64(st: np.ndarray) -> np.uint64:  # pragma: no cover (compiled)
+def _next64(st: np.ndarray) -> np.uint64:
     """PCG64's next output: step the 128-bit state, then XSL-RR of it."""
     hi, lo = st[0], st[1]
     new_lo = lo * _M_LO
@@ -65,7 +74,7 @@ def _next64(st: np.ndarray) -> np.uint64:  # pragma: no cover (compiled)
 
 
 @njit(cache=True)
-def _next32(st: np.ndarray) -> np.uint64:  # pragma: no cover (compiled)
+def _next32(st: np.ndarray) -> np.uint64:
     """PCG64's 32-bit output: each 64-bit output serves two, low half first."""
     if st[4]:
         st[4] = np.uint64(0)
@@ -77,7 +86,7 @@ def _next32(st: np.ndarray) -> np.uint64:  # pragma: no cover (compiled)
 
 
 @njit(cache=True)
-def _interval(st: np.ndarray, most: int) -> int:  # pragma: no cover (compiled)
+def _interval(st: np.ndarray, most: int) -> np.int64:
     """A uniform integer in ``0..most`` (``most`` < 2**32), by masked rejection."""
     if most == 0:
         return np.int64(0)
@@ -92,7 +101,7 @@ def _interval(st: np.ndarray, most: int) -> int:  # pragma: no cover (compiled)
 
 
 @njit(cache=True)
-def permutation(st: np.ndarray, n: int, out: np.ndarray) -> None:  # pragma: no cover
+def permutation(st: np.ndarray, n: int, out: np.ndarray) -> None:
     """``out[:n]`` = ``Generator.permutation(n)`` of the generator whose state is ``st``."""
     for i in range(n):
         out[i] = i
@@ -105,8 +114,10 @@ def permutation(st: np.ndarray, n: int, out: np.ndarray) -> None:  # pragma: no 
 
 
 @njit(cache=True)
-def _add_effective(eff, need, e, t, k, delta):  # type: ignore[no-untyped-def]  # pragma: no cover
-    """``EpisodeState.add_effective``: ``need[e, k]`` counts the tasks that need type ``k``."""
+def _add_effective(eff, need, dirty, e, t, k, delta):
+    """``EpisodeState.add_effective``: ``need[e, k]`` counts the tasks that need type ``k``;
+    ``dirty[e, t]`` marks the task's row for the observation."""
+    dirty[e, t] = 1
     before = eff[e, t, k] > 0
     eff[e, t, k] += delta
     after = eff[e, t, k] > 0
@@ -115,14 +126,14 @@ def _add_effective(eff, need, e, t, k, delta):  # type: ignore[no-untyped-def]  
 
 
 @njit(cache=True)
-def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, stock, mask):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, dirty, stock, mask):
     """``Simulator._decide`` without clauses: write robot ``r``'s flat mask and return True, or
     return False (inactive when it has no work; left ready with nothing to do when its work is
     out of its reach, as the simulator leaves it)."""
     t = res[e, r, 0]
     if t >= 0:  # its move's reservation is given back when it decides
         res[e, r, 0] = -1
-        _add_effective(eff, need, e, t, res[e, r, 1], res[e, r, 2])
+        _add_effective(eff, need, dirty, e, t, res[e, r, 1], res[e, r, 2])
     work = False
     for k in range(K):
         if caps[e, r, k] > 0 and need[e, k] > 0:
@@ -176,7 +187,36 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
 
 
 @njit(cache=True)
-def _advance(e, D, T, MD, K, t_max, time, ended, reason, robot, queue, qhead, qlen, rng, order, at, origin, amount, ctype, busy, status, res, caps, eff, need, stock, mask):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+def _advance(
+    e,
+    D,
+    T,
+    MD,
+    K,
+    t_max,
+    time,
+    ended,
+    reason,
+    robot,
+    queue,
+    qhead,
+    qlen,
+    rng,
+    order,
+    at,
+    origin,
+    amount,
+    ctype,
+    busy,
+    status,
+    res,
+    caps,
+    eff,
+    need,
+    dirty,
+    stock,
+    mask,
+):
     """``Simulator._advance``: run episode ``e`` until a robot must decide or it ends."""
     MR = queue.shape[1]
     R = MR
@@ -185,7 +225,25 @@ def _advance(e, D, T, MD, K, t_max, time, ended, reason, robot, queue, qhead, ql
             r = queue[e, qhead[e]]
             qhead[e] = (qhead[e] + 1) % MR
             qlen[e] -= 1
-            if _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, stock, mask):  # noqa: E501
+            if _decide(
+                e,
+                r,
+                D,
+                T,
+                MD,
+                K,
+                at,
+                amount,
+                ctype,
+                status,
+                res,
+                caps,
+                eff,
+                need,
+                dirty,
+                stock,
+                mask,
+            ):
                 robot[e] = r
                 return
         t = np.inf
@@ -223,7 +281,40 @@ def _advance(e, D, T, MD, K, t_max, time, ended, reason, robot, queue, qhead, ql
 
 
 @njit(cache=True)
-def _execute(e, r, op, arg, D, T, speed, load_time, unload_time, time, travel, tasks_done, ended, reason, at, origin, depart, amount, ctype, busy, status, rtravel, res, caps, rem, rem_total, completion, eff, need, stock, dist):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+def _execute(
+    e,
+    r,
+    op,
+    arg,
+    D,
+    T,
+    speed,
+    load_time,
+    unload_time,
+    time,
+    travel,
+    tasks_done,
+    ended,
+    reason,
+    at,
+    origin,
+    depart,
+    amount,
+    ctype,
+    busy,
+    status,
+    rtravel,
+    res,
+    caps,
+    rem,
+    rem_total,
+    completion,
+    eff,
+    need,
+    dirty,
+    stock,
+    dist,
+):
     """``Simulator._execute``: robot ``r`` of episode ``e`` does ``(op, arg)`` now."""
     now = time[e]
     p = at[e, r]
@@ -238,7 +329,7 @@ def _execute(e, r, op, arg, D, T, speed, load_time, unload_time, time, travel, t
             q = min(a, eff[e, t, k])
             if q > 0:
                 res[e, r, 0], res[e, r, 1], res[e, r, 2] = t, k, q
-                _add_effective(eff, need, e, t, k, -q)
+                _add_effective(eff, need, dirty, e, t, k, -q)
         at[e, r] = arg
         origin[e, r] = p
         depart[e, r] = now
@@ -264,7 +355,7 @@ def _execute(e, r, op, arg, D, T, speed, load_time, unload_time, time, travel, t
     q = min(a, rem[e, t, k])
     rem[e, t, k] -= q
     rem_total[e, t] -= q
-    _add_effective(eff, need, e, t, k, -q)
+    _add_effective(eff, need, dirty, e, t, k, -q)
     amount[e, r] = a - q
     if a == q:
         ctype[e, r] = -1
@@ -276,7 +367,7 @@ def _execute(e, r, op, arg, D, T, speed, load_time, unload_time, time, travel, t
 
 
 @njit(cache=True)
-def _single(m: np.ndarray) -> int:  # pragma: no cover (compiled)
+def _single(m: np.ndarray) -> int:
     """The only allowed flat action of mask row ``m``, or -1 when there is a choice."""
     found = -1
     for i in range(m.shape[0]):
@@ -291,14 +382,53 @@ def _single(m: np.ndarray) -> int:  # pragma: no cover (compiled)
 
 
 @njit(cache=True)
-def step_all(acts, allowed, flat_op, flat_arg, sizes, params, skip_forced, rewards, time, travel, tasks_done, decisions, ended, reason, robot, queue, qhead, qlen, rng, at, origin, depart, amount, ctype, busy, status, rtravel, res, caps, rem, rem_total, completion, eff, need, stock, dist, mask):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+def step_all(
+    acts,
+    allowed,
+    flat_op,
+    flat_arg,
+    sizes,
+    params,
+    skip_forced,
+    rewards,
+    time,
+    travel,
+    tasks_done,
+    decisions,
+    ended,
+    reason,
+    robot,
+    queue,
+    qhead,
+    qlen,
+    rng,
+    at,
+    origin,
+    depart,
+    amount,
+    ctype,
+    busy,
+    status,
+    rtravel,
+    res,
+    caps,
+    rem,
+    rem_total,
+    completion,
+    eff,
+    need,
+    dirty,
+    stock,
+    dist,
+    mask,
+):
     """One step of every episode: episode ``e``'s deciding robot takes flat action ``acts[e]``
     where ``allowed[e]`` (else nothing happens and it loses ``params[5]``, the penalty), and
     with ``skip_forced`` the decisions with one allowed action that follow; its reward goes to
     ``rewards[e]`` (``lockstep.advance``'s, to the bit).
 
     ``flat_op[e, a]`` / ``flat_arg[e, a]``: the simulator action of flat index ``a`` in episode
-    ``e``'s layout; ``sizes[e]`` = ``(D, T)``; ``params`` = ``(speed, load_time, unload_time,
+    ``e``'s layout; ``sizes[e]`` = ``(R, D, T)``; ``params`` = ``(speed, load_time, unload_time,
     t_max, shaping, penalty)``.
     """
     speed, load_time, unload_time, t_max, shaping, penalty = (
@@ -315,7 +445,7 @@ def step_all(acts, allowed, flat_op, flat_arg, sizes, params, skip_forced, rewar
         if not allowed[e]:
             rewards[e] = -penalty
             continue
-        D, T = sizes[e, 0], sizes[e, 1]
+        D, T = sizes[e, 1], sizes[e, 2]
         a = acts[e]
         total = 0.0
         more = 0.0
@@ -324,9 +454,71 @@ def step_all(acts, allowed, flat_op, flat_arg, sizes, params, skip_forced, rewar
             r = robot[e]
             before = tasks_done[e]
             decisions[e] += 1
-            _execute(e, r, flat_op[e, a], flat_arg[e, a], D, T, speed, load_time, unload_time, time, travel, tasks_done, ended, reason, at, origin, depart, amount, ctype, busy, status, rtravel, res, caps, rem, rem_total, completion, eff, need, stock, dist)  # noqa: E501
+            _execute(
+                e,
+                r,
+                flat_op[e, a],
+                flat_arg[e, a],
+                D,
+                T,
+                speed,
+                load_time,
+                unload_time,
+                time,
+                travel,
+                tasks_done,
+                ended,
+                reason,
+                at,
+                origin,
+                depart,
+                amount,
+                ctype,
+                busy,
+                status,
+                rtravel,
+                res,
+                caps,
+                rem,
+                rem_total,
+                completion,
+                eff,
+                need,
+                dirty,
+                stock,
+                dist,
+            )
             if not ended[e]:
-                _advance(e, D, T, MD, K, t_max, time, ended, reason, robot, queue, qhead, qlen, rng, order, at, origin, amount, ctype, busy, status, res, caps, eff, need, stock, mask)  # noqa: E501
+                _advance(
+                    e,
+                    D,
+                    T,
+                    MD,
+                    K,
+                    t_max,
+                    time,
+                    ended,
+                    reason,
+                    robot,
+                    queue,
+                    qhead,
+                    qlen,
+                    rng,
+                    order,
+                    at,
+                    origin,
+                    amount,
+                    ctype,
+                    busy,
+                    status,
+                    res,
+                    caps,
+                    eff,
+                    need,
+                    dirty,
+                    stock,
+                    mask,
+                )
             reward = shaping * (tasks_done[e] - before) / T
             if ended[e]:
                 robot[e] = r  # the observation stays with the last robot
@@ -341,3 +533,165 @@ def step_all(acts, allowed, flat_op, flat_arg, sizes, params, skip_forced, rewar
             if a < 0:
                 break
         rewards[e] = total + more if skip_forced else total
+
+
+@njit(cache=True)
+def begin_all(
+    envs,
+    flat_op,
+    flat_arg,
+    sizes,
+    params,
+    skip_forced,
+    outcome,
+    time,
+    travel,
+    tasks_done,
+    decisions,
+    ended,
+    reason,
+    robot,
+    queue,
+    qhead,
+    qlen,
+    rng,
+    at,
+    origin,
+    depart,
+    amount,
+    ctype,
+    busy,
+    status,
+    rtravel,
+    res,
+    caps,
+    rem,
+    rem_total,
+    completion,
+    eff,
+    need,
+    dirty,
+    stock,
+    dist,
+    mask,
+):
+    """Start episodes ``envs``, loaded at time 0 with every robot ready: the robots' order is
+    drawn (``EpisodeState.start``) and the episode runs to its first decision (``reset``); with
+    ``skip_forced``, on through the decisions with one allowed action. ``outcome[e]``: 0 a robot
+    decides, 1 the episode ended before any decision, 2 it ended within the forced ones."""
+    speed, load_time, unload_time, t_max = params[0], params[1], params[2], params[3]
+    MD, K = stock.shape[1], stock.shape[2]
+    order = np.empty(2 * queue.shape[1], np.int64)
+    for e in envs:
+        R, D, T = sizes[e, 0], sizes[e, 1], sizes[e, 2]
+        if R > 1:
+            permutation(rng[e], R, order)
+            queue[e, :R] = order[:R]
+        else:
+            queue[e, 0] = 0
+        qhead[e], qlen[e] = 0, R
+        _advance(
+            e,
+            D,
+            T,
+            MD,
+            K,
+            t_max,
+            time,
+            ended,
+            reason,
+            robot,
+            queue,
+            qhead,
+            qlen,
+            rng,
+            order,
+            at,
+            origin,
+            amount,
+            ctype,
+            busy,
+            status,
+            res,
+            caps,
+            eff,
+            need,
+            dirty,
+            stock,
+            mask,
+        )
+        outcome[e] = 1 if ended[e] else 0
+        while skip_forced and not ended[e]:
+            a = _single(mask[e])
+            if a < 0:
+                break
+            r = robot[e]
+            decisions[e] += 1
+            _execute(
+                e,
+                r,
+                flat_op[e, a],
+                flat_arg[e, a],
+                D,
+                T,
+                speed,
+                load_time,
+                unload_time,
+                time,
+                travel,
+                tasks_done,
+                ended,
+                reason,
+                at,
+                origin,
+                depart,
+                amount,
+                ctype,
+                busy,
+                status,
+                rtravel,
+                res,
+                caps,
+                rem,
+                rem_total,
+                completion,
+                eff,
+                need,
+                dirty,
+                stock,
+                dist,
+            )
+            if not ended[e]:
+                _advance(
+                    e,
+                    D,
+                    T,
+                    MD,
+                    K,
+                    t_max,
+                    time,
+                    ended,
+                    reason,
+                    robot,
+                    queue,
+                    qhead,
+                    qlen,
+                    rng,
+                    order,
+                    at,
+                    origin,
+                    amount,
+                    ctype,
+                    busy,
+                    status,
+                    res,
+                    caps,
+                    eff,
+                    need,
+                    dirty,
+                    stock,
+                    mask,
+                )
+            if ended[e]:
+                robot[e] = r
+                outcome[e] = 2

@@ -22,7 +22,7 @@ _INACTIVE = 3
 
 
 @njit(cache=True)
-def _block(a: np.ndarray, lo: int, n: int) -> float:  # pragma: no cover (compiled)
+def _block(a: np.ndarray, lo: int, n: int) -> float:
     """numpy's pairwise sum of a run of at most 128 numbers, ``a[lo:lo + n]``."""
     if n < 8:
         res = 0.0
@@ -43,7 +43,7 @@ def _block(a: np.ndarray, lo: int, n: int) -> float:  # pragma: no cover (compil
 
 
 @njit(cache=True)
-def _pairwise(a: np.ndarray, n: int) -> float:  # pragma: no cover (compiled)
+def _pairwise(a: np.ndarray, n: int) -> float:
     """numpy's pairwise sum of ``a[:n]`` (how ``sum`` adds a contiguous float64 run): runs
     longer than 128 are halved (at a multiple of 8) and the halves' sums added; kept without
     recursion, which numba's cache does not keep well."""
@@ -87,16 +87,51 @@ def _pairwise(a: np.ndarray, n: int) -> float:  # pragma: no cover (compiled)
 
 
 @njit(cache=True)
-def observe_all(envs, sizes, t_max, max_tasks, max_robots, time, tasks_done, robot, at, origin, depart, amount, ctype, busy, status, caps, rem, rem_total, eff, stock, xy, here, inv_cap, inv_stock0, inv_need0, robots, depots, tasks, glob, effcol):  # type: ignore[no-untyped-def]  # noqa: E501  # pragma: no cover
+def observe_all(
+    envs,
+    sizes,
+    t_max,
+    max_tasks,
+    max_robots,
+    time,
+    tasks_done,
+    robot,
+    at,
+    origin,
+    depart,
+    amount,
+    ctype,
+    busy,
+    status,
+    caps,
+    rem,
+    rem_total,
+    eff,
+    stock,
+    xy,
+    here,
+    inv_cap,
+    inv_stock0,
+    inv_need0,
+    dirty,
+    robots,
+    depots,
+    tasks,
+    glob,
+    effcol,
+):
     """Write the changing columns of env ``e``'s observation for every ``e`` in ``envs``.
 
     ``sizes[e]`` = ``(R, D, T)``; ``xy[e, n]`` node ``n``'s coordinates, ``here[e, p, n]`` the
-    observer's ``here`` table (offset, travel time / t_max, here flag); ``effcol`` scratch of
-    at least ``max_tasks`` floats.
+    observer's ``here`` table (offset, travel time / t_max, here flag); ``dirty[e, t]``:
+    task ``t``'s remaining and effective need may have changed (cleared here); ``effcol``
+    scratch of ``K x max_tasks`` floats.
     """
     K = caps.shape[2]
-    MD = depots.shape[1]
     inv_tmax = 1.0 / t_max
+    active = np.zeros(K)
+    need = np.zeros(K)
+    total = np.zeros(K)
     for e in envs:
         R, D, T = sizes[e, 0], sizes[e, 1], sizes[e, 2]
         t = time[e]
@@ -106,7 +141,7 @@ def observe_all(envs, sizes, t_max, max_tasks, max_robots, time, tasks_done, rob
         x0, y0 = xy[e, p, 0], xy[e, p, 1]
         hp = here[e, p]
         rows = robots[e]
-        active = np.zeros(K)
+        active[:] = 0.0
         for r in range(R):
             row = rows[r]
             k0, a = ctype[e, r], amount[e, r]
@@ -151,30 +186,34 @@ def observe_all(envs, sizes, t_max, max_tasks, max_robots, time, tasks_done, rob
             row[4 + 2 * K] = hp[d, 3]
         trows = tasks[e]
         g = glob[e]
-        for k in range(K):
-            need = 0.0
-            total = 0.0
-            for i in range(T):
-                rk = rem[e, i, k]
-                need += rk
-                v = max(eff[e, i, k], 0) * (1.0 / UNIT)
-                effcol[i] = v
-                total += v
-                trows[i, 2 + k] = min(rk / UNIT, 1.0)
-                trows[i, 2 + 2 * K + k] = min(v, 1.0)
-            if K == 1:
-                total = _pairwise(effcol, T)
-            g[6 + k] = min(need / (UNIT * max_tasks), 1.0)
-            g[6 + K + k] = min(total * (UNIT / max_tasks), 1.0)
-            g[6 + 2 * K + k] = min(need * inv_need0[e, k], 1.0)
-            g[6 + 4 * K + k] = min(active[k] / (UNIT * max_robots), 1.0)
-        for i in range(T):
+        need[:] = 0.0
+        total[:] = 0.0
+        for i in range(T):  # task after task: numpy's order of the sums over tasks
+            fresh = dirty[e, i]
             row = trows[i]
+            for k in range(K):
+                rk = rem[e, i, k]
+                need[k] += rk
+                v = max(eff[e, i, k], 0) * (1.0 / UNIT)
+                effcol[k, i] = v
+                total[k] += v
+                if fresh:
+                    row[2 + k] = min(rk / UNIT, 1.0)
+                    row[2 + 2 * K + k] = min(v, 1.0)
+            if fresh:
+                row[4 + 3 * K] = 1.0 if rem_total[e, i] == 0 else 0.0
+                dirty[e, i] = 0
             h = hp[D + i]
             row[0], row[1] = h[0], h[1]
             row[3 + 3 * K] = h[2]
-            row[4 + 3 * K] = 1.0 if rem_total[e, i] == 0 else 0.0
             row[5 + 3 * K] = h[3]
+        for k in range(K):
+            if K == 1:
+                total[k] = _pairwise(effcol[k], T)
+            g[6 + k] = min(need[k] / (UNIT * max_tasks), 1.0)
+            g[6 + K + k] = min(total[k] * (UNIT / max_tasks), 1.0)
+            g[6 + 2 * K + k] = min(need[k] * inv_need0[e, k], 1.0)
+            g[6 + 4 * K + k] = min(active[k] / (UNIT * max_robots), 1.0)
         g[0] = clock
         g[1] = 1.0 - clock
         g[2] = tasks_done[e] / T

@@ -5,11 +5,18 @@ record of what the step changed that the batched observation must re-read (see
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
-from robosched.env.slots import Episode, forced
-from robosched.sim import BUSY, MOVE, EpisodeResult, Mask
+import numpy as np
 
-__all__ = ["Rules", "Touched", "advance"]
+from robosched.env.batch import BatchObserver
+from robosched.env.observation import Observer
+from robosched.env.slots import ALL_FORCED, Episode, action_table, forced, mask_bytes
+from robosched.errors import SimulationError
+from robosched.instance import Instance
+from robosched.sim import BUSY, MOVE, Action, EpisodeResult, Mask, Simulator
+
+__all__ = ["ObjectEpisodes", "Rules", "Touched", "advance"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,3 +145,163 @@ def advance(
         # the single env adds the forced decisions' rewards up first, then to the choice's
         rewards.append(total + more if skip_forced else total)
     return rewards, ended
+
+
+class ObjectEpisodes:
+    """The vector env's episodes as :class:`~robosched.sim.Simulator` objects, stepped one by
+    one (:func:`advance`) and observed in one batch (:class:`~robosched.env.batch.BatchObserver`):
+    the episodes that may have clauses (the shield is Python's).
+
+    The same interface as :class:`~robosched.env.arrays.EpisodeArrays`: :meth:`begin` an
+    episode in a slot, :meth:`step` them all, :meth:`final` for the ones that ended; the
+    observation arrays, ``mask``, ``robot``, ``time``, ``tasks_done``.
+    """
+
+    def __init__(self, num_envs: int, *, rules: Rules, num_types: int, **sizes: Any) -> None:
+        n = num_envs
+        self.n = n
+        self.rules = rules
+        self.num_types = num_types
+        self.max_robots, self.max_depots = sizes["max_robots"], sizes["max_depots"]
+        self.max_tasks, self.params = sizes["max_tasks"], sizes["params"]
+        self.batch = b = BatchObserver(n, num_types=num_types, **sizes)
+        self.robots, self.depots, self.tasks, self.glob = b.robots, b.depots, b.tasks, b.glob
+        self.robot_valid, self.depot_valid, self.task_valid = (
+            b.robot_valid,
+            b.depot_valid,
+            b.task_valid,
+        )
+        self.time = b.time
+        self.mask = np.zeros((n, rules.num_actions), np.int8)
+        #: the deciding robot per env (the last one when its episode ended)
+        self.robot = [0] * n
+        self._eps: list[Episode | None] = [None] * n
+        self._pending: list[list[int]] = [[] for _ in range(n)]
+        self._mask_bytes = [b""] * n
+        self._results: dict[int, EpisodeResult] = {}
+        self._tables: dict[tuple[int, int], list[Action | None]] = {}
+
+    @property
+    def tasks_done(self) -> np.ndarray:
+        return np.array([ep.state.tasks_done for ep in self._episodes()], dtype=np.int64)
+
+    def sim(self, i: int) -> Simulator:
+        return self._episode(i).sim
+
+    def instance(self, i: int) -> Instance:
+        return self._episode(i).ob.instance
+
+    def deciding(self, i: int) -> int:
+        """The robot deciding in slot ``i``, -1 when its episode is over."""
+        robot = self._episode(i).state.robot
+        return -1 if robot is None else robot
+
+    def begin(self, i: int, instance: Instance, *, same: bool) -> bool:
+        """Start an episode of ``instance`` in slot ``i`` (``same``: the slot's last instance
+        again) and run it to its first decision; False if it ended before any.
+
+        Raises:
+            SimulationError: with ``skip_forced``, every decision of the episode is forced.
+        """
+        ep = self._eps[i] if same else None
+        if ep is None:
+            ep = self._episode_of(instance)
+        robot = ep.sim.reset()
+        if robot is None:
+            return False
+        ep.start()  # (the observer's own caches are filled only for the final observation)
+        if self.rules.skip_forced:
+            robot = self._apply_forced(ep, robot)
+        self._eps[i] = ep
+        self.robot[i] = robot
+        self._pending[i] = ep.pending
+        self._mask_bytes[i] = mask_bytes(
+            ep.state.mask,  # type: ignore[arg-type]
+            ep.depots,
+            max_depots=self.max_depots,
+            max_nodes=self.rules.max_nodes,
+            num_types=self.num_types,
+        )
+        self.batch.load(i, ep.ob, robot, tables=not same)
+        return True
+
+    def step(self, acts: np.ndarray, allowed: np.ndarray) -> tuple[np.ndarray, list[int]]:
+        """Step every slot's episode; the rewards and the slots whose episode ended."""
+        touched = Touched()
+        rewards, ended = advance(
+            self._episodes(),
+            acts.tolist(),
+            allowed.tolist(),
+            self.rules,
+            robots=self.robot,
+            masks=self._mask_bytes,
+            results=self._results,
+            touched=touched,
+        )
+        t = touched
+        self.batch.update(
+            self.robot,
+            (t.actor_envs, t.actors),
+            (t.depot_envs, t.depots),
+            (t.task_envs, t.tasks),
+            self._pending,
+        )
+        return np.array(rewards), ended
+
+    def final(self, i: int) -> tuple[dict[str, np.ndarray], EpisodeResult]:
+        """The final observation and the result of slot ``i``'s ended episode."""
+        ob = self._episode(i).ob
+        ob.start()
+        nothing = np.zeros(self.rules.num_actions, dtype=bool)
+        return ob.observe(self.robot[i], nothing), self._results.pop(i)
+
+    def refresh(self) -> None:
+        """Bring the observations and masks up to date after the steps and starts."""
+        self.batch.refresh()
+        raw = np.frombuffer(b"".join(self._mask_bytes), np.uint8).reshape(self.n, -1)
+        self.mask[...] = np.unpackbits(raw, axis=1, bitorder="little")[:, : self.rules.num_actions]
+
+    def _episodes(self) -> list[Episode]:
+        return [self._episode(i) for i in range(self.n)]
+
+    def _episode(self, i: int) -> Episode:
+        ep = self._eps[i]
+        if ep is None:
+            raise SimulationError("no episode yet: call reset()")
+        return ep
+
+    def _episode_of(self, inst: Instance) -> Episode:
+        sim = Simulator(inst, params=self.params)
+        ob = Observer(
+            inst,
+            sim,
+            params=self.params,
+            max_robots=self.max_robots,
+            max_depots=self.max_depots,
+            max_tasks=self.max_tasks,
+            num_types=self.num_types,
+        )
+        key = (ob.D, ob.T)
+        table = self._tables.get(key)
+        if table is None:
+            table = self._tables[key] = action_table(
+                ob.D,
+                ob.T,
+                max_depots=self.max_depots,
+                max_tasks=self.max_tasks,
+                num_types=self.num_types,
+            )
+        return Episode(ob, table)
+
+    def _apply_forced(self, ep: Episode, robot: int) -> int:
+        """Apply the forced decisions at the start of an episode (their rewards are not the
+        agent's, as in the single env's reset)."""
+        s = ep.state
+        while True:
+            act = forced(s.mask)  # type: ignore[arg-type]
+            if act is None:
+                return robot
+            nxt = ep.sim.step(act)
+            if nxt is None:
+                raise SimulationError(ALL_FORCED)
+            robot = nxt

@@ -3,13 +3,15 @@ simulator's state (see "Observation" in the :mod:`robosched.env` docstring)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from gymnasium import spaces
 
 from robosched.instance import Instance
 from robosched.sim import INACTIVE, Params, Simulator
 
-__all__ = ["DURATION_SCALE", "UNIT", "Observer", "feature_names", "observation_box"]
+__all__ = ["DURATION_SCALE", "UNIT", "Observer", "Tables", "feature_names", "observation_box"]
 
 #: Quantities in observations are divided by this (the paper's largest capacity).
 UNIT = 5.0
@@ -66,21 +68,128 @@ def _valid(n: int, size: int) -> np.ndarray:
     return out
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class Tables:
+    """What the observations of one instance's episodes share: the padding maps and the
+    columns that never change (read the arrays, never write them).
+
+    Attributes:
+        R / D / T / N: robots, depots, tasks, nodes; ``seed`` the instance's seed (-1: none).
+        node_pad: real node -> padded index; ``pad_node`` padded index -> real node (-1:
+            padding).
+        xy: ``N x 2`` node coordinates (float64); ``rel``: ``N x N x 2`` clipped offset of node
+            ``n`` from node ``p`` (float32); ``here``: ``N x N x 4`` offset dx, dy, travel time
+            / t_max, here flag of each node from each node (float32).
+        caps / inv_cap: ``R x K`` capacities and their inverses (0 where the capacity is 0).
+        inv_stock0: ``D x K``, 1 / max(initial stock, 1); ``inv_need0``: per type, 1 / initial
+            total need (0 where none).
+        static_robots / static_depots / static_tasks / static_global: the padded arrays with
+            only the columns that never change filled.
+        robot_valid / depot_valid / task_valid: the padding masks.
+        small: capacities and demands are at most ``UNIT`` (quantities need no clipping).
+    """
+
+    R: int
+    D: int
+    T: int
+    N: int
+    seed: int
+    node_pad: np.ndarray
+    pad_node: np.ndarray
+    xy: np.ndarray
+    rel: np.ndarray
+    here: np.ndarray
+    caps: np.ndarray
+    inv_cap: np.ndarray
+    inv_stock0: np.ndarray
+    inv_need0: np.ndarray
+    static_robots: np.ndarray
+    static_depots: np.ndarray
+    static_tasks: np.ndarray
+    static_global: np.ndarray
+    robot_valid: np.ndarray
+    depot_valid: np.ndarray
+    task_valid: np.ndarray
+    small: bool
+
+    @classmethod
+    def of(
+        cls,
+        instance: Instance,
+        *,
+        xy: np.ndarray,
+        distance: np.ndarray,
+        params: Params,
+        max_robots: int,
+        max_depots: int,
+        max_tasks: int,
+        num_types: int,
+    ) -> Tables:
+        """The tables of ``instance`` (``xy`` / ``distance``: its node coordinates and
+        distances) in the padding ``max_*`` with ``num_types`` cargo types."""
+        inst, K = instance, num_types
+        R, D, T, N = inst.num_agents, inst.num_depots, inst.num_tasks, inst.num_nodes
+        node_pad = np.concatenate([np.arange(D), max_depots + np.arange(T)])
+        pad_node = np.full(max_depots + max_tasks, -1, dtype=np.int64)
+        pad_node[node_pad] = np.arange(N)
+        rel = np.clip(xy[None, :, :] - xy[:, None, :], -1.0, 1.0).astype(np.float32)
+        tm = params.t_max
+        here = np.zeros((N, N, 4), dtype=np.float32)
+        here[:, :, 0:2] = rel
+        here[:, :, 2] = np.clip(distance / params.speed / tm, 0.0, 1.0)
+        here[:, :, 3] = np.eye(N)
+        caps = np.asarray(inst.robot_capacities, dtype=np.float64).reshape(R, K)
+        inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
+        demand = np.asarray(inst.task_demands, dtype=np.float64).reshape(T, K)
+        durations = np.asarray(inst.task_durations or (0.0,) * T, dtype=np.float64)
+        stock0 = np.asarray(inst.depot_stock, dtype=np.float64).reshape(D, K)
+        need0 = demand.sum(axis=0)
+        names = feature_names(K)
+        robots = np.zeros((max_robots, len(names["robots"])), dtype=np.float32)
+        robots[:R, K : 2 * K] = np.minimum(caps / UNIT, 1.0)
+        depots = np.zeros((max_depots, len(names["depots"])), dtype=np.float32)
+        depots[:D, 2 + 2 * K] = np.arange(D) / max(max_depots - 1, 1)
+        tasks = np.zeros((max_tasks, len(names["tasks"])), dtype=np.float32)
+        tasks[:T, 2 + K : 2 + 2 * K] = np.minimum(demand / UNIT, 1.0)
+        tasks[:T, 2 + 3 * K] = np.clip(durations / DURATION_SCALE, 0.0, 1.0)
+        glob = np.zeros(len(names["global"]), dtype=np.float32)
+        glob[3:6] = (R / max_robots, D / max_depots, T / max_tasks)
+        glob[6 + 3 * K : 6 + 4 * K] = np.minimum(caps.sum(axis=0) / (UNIT * max_robots), 1)
+        return cls(
+            R=R,
+            D=D,
+            T=T,
+            N=N,
+            seed=-1 if inst.seed is None else int(inst.seed),
+            node_pad=node_pad,
+            pad_node=pad_node,
+            xy=xy,
+            rel=rel,
+            here=here,
+            caps=caps,
+            inv_cap=inv_cap,
+            inv_stock0=1.0 / np.maximum(stock0, 1.0),
+            inv_need0=np.divide(1.0, need0, out=np.zeros_like(need0), where=need0 > 0),
+            static_robots=robots,
+            static_depots=depots,
+            static_tasks=tasks,
+            static_global=glob,
+            robot_valid=_valid(R, max_robots),
+            depot_valid=_valid(D, max_depots),
+            task_valid=_valid(T, max_tasks),
+            small=bool(caps.max(initial=0) <= UNIT and demand.max(initial=0) <= UNIT),
+        )
+
+
 class Observer:
     """One episode's simulator and the observations of its decisions.
 
-    Built once per instance: the sizes, the padded layout maps and the parts of the observation
-    that never change. The parts that change only on an UNLOAD (remaining need) or when a robot
-    becomes inactive (the active fleet's capacity) are cached: :meth:`refresh_need` after an
-    UNLOAD, :meth:`start` at the start of each episode.
-
-    Its tables (read them, never write) are shared with the vector env's batched builder
-    (:mod:`robosched.env.batch`), which copies them into its own arrays once per episode:
-    ``here`` (``N x N x 4``: offset, travel time / t_max and here flag of each node from each
-    node), ``xy`` (node coordinates), ``caps`` / ``inv_cap`` (per robot and type),
-    ``inv_stock0`` (per depot and type), ``inv_need0`` (per type), and ``static_robots``,
-    ``static_depots``, ``static_tasks``, ``static_global``: the padded arrays with only the
-    columns that never change filled; ``robot_valid`` / ``depot_valid`` / ``task_valid``.
+    Built once per instance: the sizes and its :class:`Tables` (the padded layout maps and the
+    parts of the observation that never change, whose arrays are also its attributes of the
+    same names, shared with the vector env's batched builders). The parts that change only on
+    an UNLOAD (remaining need) or when a robot becomes inactive (the active fleet's capacity)
+    are cached: :meth:`refresh_need` after an UNLOAD, :meth:`start` at the start of each
+    episode.
 
     Args:
         instance: the episode's instance; ``sim`` its simulator.
@@ -99,68 +208,38 @@ class Observer:
         max_tasks: int,
         num_types: int,
     ) -> None:
-        inst = instance
-        self.instance = inst
+        self.instance = instance
         self.sim = sim
         self.params = params
         self.max_robots, self.max_depots, self.max_tasks = max_robots, max_depots, max_tasks
         self.K = K = num_types
-        self.R, self.D, self.T, self.N = R, D, T, N = (
-            inst.num_agents,
-            inst.num_depots,
-            inst.num_tasks,
-            inst.num_nodes,
+        self.tables = tb = Tables.of(
+            instance,
+            xy=sim.node_xy,
+            distance=sim.distance,
+            params=params,
+            max_robots=max_robots,
+            max_depots=max_depots,
+            max_tasks=max_tasks,
+            num_types=num_types,
         )
-        self.seed = -1 if inst.seed is None else int(inst.seed)
-        #: real node -> padded index
-        self.node_pad = np.concatenate([np.arange(D), max_depots + np.arange(T)])
-        #: padded index -> real node, -1 for padding
-        self.pad_node = np.full(max_depots + max_tasks, -1, dtype=np.int64)
-        self.pad_node[self.node_pad] = np.arange(N)
-        xy = sim.node_xy
-        self.xy = xy  # N x 2 node coordinates (float64)
-        # N x N x 2: clipped offset of node n from node p (float32)
-        self._rel = rel = np.clip(xy[None, :, :] - xy[:, None, :], -1.0, 1.0).astype(np.float32)
-        tm = params.t_max
-        # N x N x 4: offset dx, dy, travel time / t_max, here flag (float32)
-        here = np.zeros((N, N, 4), dtype=np.float32)
-        here[:, :, 0:2] = rel
-        here[:, :, 2] = np.clip(sim.distance / params.speed / tm, 0.0, 1.0)
-        here[:, :, 3] = np.eye(N)
-        self.here = here
-        caps = np.asarray(inst.robot_capacities, dtype=np.float64).reshape(R, K)
-        self.caps = caps  # R x K capacity (float64)
-        # R x K: 1 / capacity, 0 where the capacity is 0
-        self.inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
-        demand = np.asarray(inst.task_demands, dtype=np.float64).reshape(T, K)
-        durations = np.asarray(inst.task_durations or (0.0,) * T, dtype=np.float64)
-        stock0 = np.asarray(inst.depot_stock, dtype=np.float64).reshape(D, K)
-        need0 = demand.sum(axis=0)
-        names = feature_names(K)
-        # the padded rows and the global vector, with the static columns filled
-        robots = np.zeros((max_robots, len(names["robots"])), dtype=np.float32)
-        robots[:R, K : 2 * K] = np.minimum(caps / UNIT, 1.0)
-        depots = np.zeros((max_depots, len(names["depots"])), dtype=np.float32)
-        depots[:D, 2 + 2 * K] = np.arange(D) / max(max_depots - 1, 1)
-        tasks = np.zeros((max_tasks, len(names["tasks"])), dtype=np.float32)
-        tasks[:T, 2 + K : 2 + 2 * K] = np.minimum(demand / UNIT, 1.0)
-        tasks[:T, 2 + 3 * K] = np.clip(durations / DURATION_SCALE, 0.0, 1.0)
-        glob = np.zeros(len(names["global"]), dtype=np.float32)
-        glob[3:6] = (R / max_robots, D / max_depots, T / max_tasks)
-        glob[6 + 3 * K : 6 + 4 * K] = np.minimum(caps.sum(axis=0) / (UNIT * max_robots), 1)
-        self.static_robots, self.static_depots = robots, depots
-        self.static_tasks, self.static_global = tasks, glob
+        R = tb.R
+        self.R, self.D, self.T, self.N = R, tb.D, tb.T, tb.N
+        self.seed = tb.seed
+        self.node_pad, self.pad_node, self.xy, self._rel = tb.node_pad, tb.pad_node, tb.xy, tb.rel
+        self.here, self.caps, self.inv_cap = tb.here, tb.caps, tb.inv_cap
+        self.inv_stock0, self.inv_need0 = tb.inv_stock0, tb.inv_need0
+        self.static_robots, self.static_depots = tb.static_robots, tb.static_depots
+        self.static_tasks, self.static_global = tb.static_tasks, tb.static_global
+        self.robot_valid, self.depot_valid, self.task_valid = (
+            tb.robot_valid,
+            tb.depot_valid,
+            tb.task_valid,
+        )
         self._onehot = np.eye(K + 1, K)  # row k one-hot, row -1 (empty) all zero
-        # capacities and demands <= UNIT: quantities need no clipping
-        self._small = bool(caps.max(initial=0) <= UNIT and demand.max(initial=0) <= UNIT)
-        self._inv_tmax = 1.0 / tm
+        self._small = tb.small
+        self._inv_tmax = 1.0 / params.t_max
         self._arange = np.arange(R)
-        self.inv_stock0 = 1.0 / np.maximum(stock0, 1.0)  # D x K: 1 / max(initial stock, 1)
-        # K: 1 / initial total need, 0 where none
-        self.inv_need0 = np.divide(1.0, need0, out=np.zeros_like(need0), where=need0 > 0)
-        self.robot_valid = _valid(R, max_robots)
-        self.depot_valid = _valid(D, max_depots)
-        self.task_valid = _valid(T, max_tasks)
         self._inactive = -1
         self._active_f = np.zeros(K)
         self._rem_f = self._done_f = self._need_f = np.zeros(0, dtype=np.float32)

@@ -6,7 +6,13 @@ from __future__ import annotations
 from robosched.env.observation import Observer
 from robosched.sim import LOAD, MOVE, UNLOAD, Action, EpisodeState, Mask
 
-__all__ = ["Episode", "action_table", "forced", "mask_bytes"]
+__all__ = ["ALL_FORCED", "Episode", "action_table", "forced", "mask_bytes"]
+
+#: The error of an episode whose every decision is forced, under ``skip_forced``.
+ALL_FORCED = (
+    "the episode has no decision with a choice (every robot's action was forced): nothing to "
+    "learn or control; use skip_forced=False to step it"
+)
 
 
 class Episode:

@@ -3,22 +3,22 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from robosched.env.batch import BatchObserver
 from robosched.env.environment import MAX_REDRAWS, RoboschedEnv
-from robosched.env.lockstep import Rules, Touched, advance
-from robosched.env.observation import Observer
-from robosched.env.slots import Episode, action_table, forced, mask_bytes
+from robosched.env.lockstep import ObjectEpisodes, Rules
 from robosched.errors import InvalidActionError, SimulationError
 from robosched.generate import generate_instance, tier_key
 from robosched.instance import Instance
-from robosched.sim import Action, EpisodeResult, Params, Simulator
+from robosched.sim import Params, Simulator
+
+if TYPE_CHECKING:
+    from robosched.env.arrays import EpisodeArrays
 
 __all__ = ["RoboschedVectorEnv"]
 
@@ -141,23 +141,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self.single_action_space = proto.action_space
         self.observation_space = batch_space(self.single_observation_space, n)
         self.action_space = batch_space(self.single_action_space, n)
-        self._batch = BatchObserver(
-            n,
-            max_robots=self.max_robots,
-            max_depots=self.max_depots,
-            max_tasks=self.max_tasks,
-            num_types=self.num_types,
-            params=self.params,
-        )
-        self._rngs: list[np.random.Generator | None] = [None] * n
-        self._eps: list[Episode | None] = [None] * n
-        self._robots = [0] * n  # the deciding robot (or the last one, at the end)
-        self._num_tasks = np.zeros(n, dtype=np.int64)
-        self._seeds = np.zeros(n, dtype=np.int64)
-        self._results: dict[int, EpisodeResult] = {}  # the results of the episodes that just ended
-        self._pending: list[list[int]] = [[] for _ in range(n)]
-        self._mask_bytes = [b""] * n
-        self._rules = Rules(
+        rules = Rules(
             shaping=self.shaping,
             penalty=self.invalid_penalty,
             t_max=self.params.t_max,
@@ -166,25 +150,43 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             max_nodes=self.max_nodes,
             num_actions=self.num_actions,
         )
-        self._mask = np.zeros((n, self.num_actions), np.int8)
-        self._action_tables: dict[tuple[int, int], list[Action | None]] = {}
+        sizes: dict[str, Any] = dict(
+            max_robots=self.max_robots,
+            max_depots=self.max_depots,
+            max_tasks=self.max_tasks,
+            params=self.params,
+        )
+        clauses = ltl or self._tier == "stress" or (instance is not None and instance.clauses)
+        #: the episodes: compiled arrays when none can have clauses, else simulator objects
+        self._episodes: ObjectEpisodes | EpisodeArrays
+        if clauses:
+            self._episodes = ObjectEpisodes(n, rules=rules, num_types=self.num_types, **sizes)
+        else:  # numba, imported (and the kernels loaded) only now
+            from robosched.env.arrays import EpisodeArrays
+
+            self._episodes = EpisodeArrays(n, rules=rules, num_types=self.num_types, **sizes)
+        self._rngs: list[np.random.Generator | None] = [None] * n
+        self._num_tasks = np.zeros(n, dtype=np.int64)
+        self._seeds = np.zeros(n, dtype=np.int64)
         self._started = False
 
     # -- public views ------------------------------------------------------------------------
 
     def action_masks(self) -> np.ndarray:
         """The bool masks of every env's current decision, ``(num_envs, num_actions)``."""
-        return self._mask.astype(bool)
+        return self._episodes.mask.astype(bool)
 
     @property
     def sims(self) -> list[Simulator]:
         """Each env's simulator (read them: stepping one yourself desynchronises the env)."""
-        return [self._episode(i).sim for i in range(self.num_envs)]
+        self._check_started()
+        return [self._episodes.sim(i) for i in range(self.num_envs)]
 
     @property
     def instances(self) -> list[Instance]:
         """Each env's current instance."""
-        return [self._episode(i).ob.instance for i in range(self.num_envs)]
+        self._check_started()
+        return [self._episodes.instance(i) for i in range(self.num_envs)]
 
     # -- Gymnasium API -----------------------------------------------------------------------
 
@@ -222,8 +224,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         for i in range(n):
             self._start(i)
         self._started = True
-        self._batch.refresh()
-        self._unpack_masks()
+        self._episodes.refresh()
         return self._obs(), self._infos(np.zeros(n, dtype=bool))
 
     def step(
@@ -236,77 +237,47 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 ``invalid_action="raise"`` (checked before any env steps).
             SimulationError: ``reset`` was never called.
         """
-        if not self._started:
-            raise SimulationError("no episode yet: call reset()")
+        self._check_started()
         n = self.num_envs
+        episodes = self._episodes
         acts = self._actions(actions)
-        allowed = self._mask[np.arange(n), acts].astype(bool)
+        allowed = episodes.mask[np.arange(n), acts].astype(bool)
         if self.invalid_action == "raise" and not allowed.all():
             i = int(np.flatnonzero(~allowed)[0])
             raise InvalidActionError(self._invalid_message(i, int(acts[i])))
-        touched = Touched()
-        rewards, ended = advance(
-            self._eps,  # type: ignore[arg-type]
-            acts.tolist(),
-            allowed.tolist(),
-            self._rules,
-            robots=self._robots,
-            masks=self._mask_bytes,
-            results=self._results,
-            touched=touched,
-        )
+        rewards, ended = episodes.step(acts, allowed)
         terminated = np.zeros(n, dtype=bool)
         terminated[ended] = True
-        invalid = ~allowed
-        batch = self._batch
-        t = touched
-        batch.update(
-            self._robots,
-            (t.actor_envs, t.actors),
-            (t.depot_envs, t.depots),
-            (t.task_envs, t.tasks),
-            self._pending,
-        )
         infos: dict[str, Any] = {}
         if ended:
             final_obs = np.full(n, None, dtype=object)
             final_info: dict[str, Any] = {}
+            nothing = np.zeros(self.num_actions, dtype=bool)
             for i in ended:
-                ep = self._episode(i)
-                ob = ep.ob
-                ob.start()
-                nothing = np.zeros(self.num_actions, dtype=bool)
-                final_obs[i] = ob.observe(self._robots[i], nothing)
+                final_obs[i], result = episodes.final(i)
                 info = self._info(i, invalid=False, mask=nothing)
-                info["episode"] = self._results.pop(i).to_dict()
+                info["episode"] = result.to_dict()
                 final_info = self._add_info(final_info, info, i)
                 self._start(i)
             mask = np.zeros(n, dtype=bool)
             mask[ended] = True
             infos["final_obs"], infos["_final_obs"] = final_obs, mask
             infos["final_info"], infos["_final_info"] = final_info, mask.copy()
-        batch.refresh()
-        self._unpack_masks()
-        infos.update(self._infos(invalid))
-        return self._obs(), np.array(rewards), terminated, np.zeros(n, dtype=bool), infos
+        episodes.refresh()
+        infos.update(self._infos(~allowed))
+        return self._obs(), rewards, terminated, np.zeros(n, dtype=bool), infos
 
     # -- episodes ----------------------------------------------------------------------------
 
-    def _episode(self, i: int) -> Episode:
-        ep = self._eps[i]
-        if ep is None:
+    def _check_started(self) -> None:
+        if not self._started:
             raise SimulationError("no episode yet: call reset()")
-        return ep
 
     def _start(self, i: int) -> None:
         """Start env ``i``'s next episode (a new draw, or its fixed instance again)."""
-        ep = self._eps[i]
-        same = self._instance is not None and ep is not None
         if self._instance is not None:
-            if ep is None:
-                ep = self._episode_of(self._instance)
-            robot = ep.sim.reset()
-            if robot is None:
+            inst = self._instance
+            if not self._episodes.begin(i, inst, same=self._started):
                 raise SimulationError(
                     "the instance's episode ends before any robot decides (no robot can ever "
                     "act): there is nothing to learn or control"
@@ -316,30 +287,13 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             if rng is None:
                 rng = self._rngs[i] = seeding.np_random()[0]
             for _ in range(MAX_REDRAWS):
-                s = self._next_seed(rng)
-                ep = self._episode_of(generate_instance(s, self._tier, ltl=self.ltl))
-                robot = ep.sim.reset()
-                if robot is not None:
+                inst = generate_instance(self._next_seed(rng), self._tier, ltl=self.ltl)
+                if self._episodes.begin(i, inst, same=False):
                     break
             else:
                 raise SimulationError(f"{MAX_REDRAWS} drawn instances all ended at once")
-        assert ep is not None and robot is not None
-        ep.start()  # (the observer's own caches are filled only for the final observation)
-        if self.skip_forced:
-            robot = self._apply_forced(ep, robot)
-        self._eps[i] = ep
-        self._robots[i] = robot
-        self._pending[i] = ep.pending
-        self._num_tasks[i] = ep.tasks
-        self._seeds[i] = ep.ob.seed
-        self._mask_bytes[i] = mask_bytes(
-            ep.state.mask,  # type: ignore[arg-type]
-            ep.depots,
-            max_depots=self.max_depots,
-            max_nodes=self.max_nodes,
-            num_types=self.num_types,
-        )
-        self._batch.load(i, ep.ob, robot, tables=not same)
+        self._num_tasks[i] = inst.num_tasks
+        self._seeds[i] = -1 if inst.seed is None else int(inst.seed)
 
     def _next_seed(self, rng: np.random.Generator) -> int:
         """The generator seed of the next drawn instance (the stream's, or a random one)."""
@@ -352,45 +306,6 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
                 "RoboschedVectorEnv: the seeds stream ran out: give more seeds than the "
                 "episodes the envs start (an endless iterator is fine)"
             ) from None
-
-    def _episode_of(self, inst: Instance) -> Episode:
-        sim = Simulator(inst, params=self.params)
-        ob = Observer(
-            inst,
-            sim,
-            params=self.params,
-            max_robots=self.max_robots,
-            max_depots=self.max_depots,
-            max_tasks=self.max_tasks,
-            num_types=self.num_types,
-        )
-        key = (ob.D, ob.T)
-        table = self._action_tables.get(key)
-        if table is None:
-            table = self._action_tables[key] = action_table(
-                ob.D,
-                ob.T,
-                max_depots=self.max_depots,
-                max_tasks=self.max_tasks,
-                num_types=self.num_types,
-            )
-        return Episode(ob, table)
-
-    def _apply_forced(self, ep: Episode, robot: int) -> int:
-        """Apply the forced decisions at the start of an episode (their rewards are not the
-        agent's, as in the single env's reset)."""
-        s = ep.state
-        while True:
-            act = forced(s.mask)  # type: ignore[arg-type]
-            if act is None:
-                return robot
-            nxt = ep.sim.step(act)
-            if nxt is None:
-                raise SimulationError(
-                    "the episode has no decision with a choice (every robot's action was "
-                    "forced): nothing to learn or control; use skip_forced=False to step it"
-                )
-            robot = nxt
 
     # -- actions -----------------------------------------------------------------------------
 
@@ -410,25 +325,20 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         return a.astype(np.intp, copy=False)
 
     def _invalid_message(self, i: int, a: int) -> str:
-        ep = self._episode(i)
-        allowed = np.flatnonzero(self._mask[i]).tolist()
+        episodes = self._episodes
+        allowed = np.flatnonzero(episodes.mask[i]).tolist()
         shown = ", ".join(map(str, allowed[:12])) + (
             f", ... ({len(allowed)} in all)" if len(allowed) > 12 else ""
         )
         return (
-            f"env {i}: action {a} is not allowed for robot {self._robots[i]} at time "
-            f"{ep.sim.time:.4f}; allowed: {shown} (use envs.action_masks())"
+            f"env {i}: action {a} is not allowed for robot {episodes.robot[i]} at time "
+            f"{episodes.time[i]:.4f}; allowed: {shown} (use envs.action_masks())"
         )
-
-    def _unpack_masks(self) -> None:
-        raw = np.frombuffer(b"".join(self._mask_bytes), np.uint8).reshape(self.num_envs, -1)
-        bits = np.unpackbits(raw, axis=1, bitorder="little")[:, : self.num_actions]
-        self._mask[...] = bits
 
     # -- observations and infos --------------------------------------------------------------
 
     def _obs(self) -> dict[str, np.ndarray]:
-        b = self._batch
+        b = self._episodes
         obs: dict[str, np.ndarray] = {
             "robots": b.robots,
             "depots": b.depots,
@@ -437,20 +347,19 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             "robot_valid": b.robot_valid,
             "depot_valid": b.depot_valid,
             "task_valid": b.task_valid,
-            "action_mask": self._mask,
+            "action_mask": b.mask,
         }
         return {k: v.copy() for k, v in obs.items()} if self.copy else obs
 
     def _info(self, i: int, *, invalid: bool, mask: np.ndarray) -> dict[str, Any]:
         """The single env's info of env ``i``."""
-        ep = self._episode(i)
-        s = ep.state
+        episodes = self._episodes
         return {
-            "robot": -1 if s.robot is None else s.robot,
-            "time": float(s.time),
-            "tasks_done": s.tasks_done,
-            "num_tasks": ep.tasks,
-            "instance_seed": ep.ob.seed,
+            "robot": episodes.deciding(i),
+            "time": float(episodes.time[i]),
+            "tasks_done": int(episodes.tasks_done[i]),
+            "num_tasks": int(self._num_tasks[i]),
+            "instance_seed": int(self._seeds[i]),
             "action_mask": mask,
             "invalid_action": invalid,
         }
@@ -459,14 +368,14 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         """Every env's info, batched as Gymnasium's vector envs batch them (each key with its
         ``_key`` mask)."""
         n = self.num_envs
-        eps: list[Episode] = self._eps  # type: ignore[assignment]
+        episodes = self._episodes
         infos: dict[str, Any] = {
-            "robot": np.array(self._robots, dtype=np.int64),
-            "time": self._batch.time.copy(),
-            "tasks_done": np.array([ep.state.tasks_done for ep in eps], dtype=np.int64),
+            "robot": np.array(episodes.robot, dtype=np.int64),
+            "time": episodes.time.copy(),
+            "tasks_done": np.array(episodes.tasks_done, dtype=np.int64),
             "num_tasks": self._num_tasks.copy(),
             "instance_seed": self._seeds.copy(),
-            "action_mask": self._mask.astype(bool),
+            "action_mask": episodes.mask.astype(bool),
             "invalid_action": invalid.copy(),
         }
         every = np.ones(n, dtype=bool)
