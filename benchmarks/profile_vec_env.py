@@ -1,16 +1,20 @@
 """Where RoboschedVectorEnv's step goes, on the random masked actions of ``bench_vec_env.py``.
 
 Timers around the vector env's main pieces, in CPU time of the process
-(``time.process_time_ns``): the stepping loop (``lockstep.advance``) and, inside it, each
-simulator's ``step``; the batch's ``update`` and, inside it, the re-reading of the robots that
-acted and of the depot and task rows they touched; ``refresh`` (the columns that follow the
-deciding robot and the clock); starting episodes (``_start``: drawing the instance, building its
-simulator and observer, the batch's copy of its tables); the masks and the infos. Each piece's
-mean microseconds per env step and its share of ``step`` are printed; a piece's time includes
-the pieces it calls (indented below it). The timers cost what reading the clock twice costs,
-once per piece and call (most for ``Simulator.step``, timed once per env step): read the shares.
+(``time.process_time_ns``). Without clauses (the default) the episodes are compiled arrays:
+the step kernel (``kernel.step_all``), the observation kernel (``kernel_obs.observe_all``),
+starting episodes (``_start``: drawing the instance, its observation ``Tables``, loading and
+running it to its first decision), the final observations and results of the episodes that
+ended, the infos. With ``--ltl`` they are simulator objects: the stepping loop
+(``lockstep.advance``) and, inside it, each simulator's ``step``; the batch's ``update`` and,
+inside it, the re-reading of the robots that acted and of the depot and task rows they touched;
+``refresh`` (the columns that follow the deciding robot and the clock); starting episodes; the
+infos. Each piece's mean microseconds per env step and its share of ``step`` are printed; a
+piece's time includes the pieces it calls (indented below it). The timers cost what reading
+the clock twice costs, once per piece and call (most for ``Simulator.step``, timed once per
+env step): read the shares.
 
-Run:  taskset -c 0 python benchmarks/profile_vec_env.py [--envs 64] [--steps 2000]
+Run:  taskset -c 0 python benchmarks/profile_vec_env.py [--envs 64] [--steps 2000] [--ltl]
 (needs the ``gym`` extra)
 """
 
@@ -25,26 +29,41 @@ from typing import Any
 
 import numpy as np
 
+import robosched.env.arrays as arrays
+import robosched.env.lockstep as lockstep
 import robosched.env.vector as vector
 from robosched.env import RoboschedVectorEnv
 from robosched.env.batch import BatchObserver
+from robosched.env.observation import Tables
 from robosched.sim import Simulator
 
-#: (label, depth) of each timed piece, in the order printed
-PIECES = (
-    ("step", 0),
-    ("lockstep.advance", 1),
-    ("Simulator.step", 2),
-    ("BatchObserver.update", 1),
-    ("BatchObserver._read_actors", 2),
-    ("BatchObserver._depot_rows", 2),
-    ("BatchObserver._task_rows", 2),
-    ("BatchObserver._robot_rows", 2),
-    ("BatchObserver.refresh", 1),
-    ("_start", 1),
-    ("_unpack_masks", 1),
-    ("_infos", 1),
-)
+#: (label, depth) of each timed piece, in the order printed, for each kind of episodes
+PIECES = {
+    "compiled arrays": (
+        ("step", 0),
+        ("kernel.step_all", 1),
+        ("kernel_obs.observe_all", 1),
+        ("_start", 1),
+        ("generate_instance", 2),
+        ("Tables.of", 2),
+        ("EpisodeArrays.final", 1),
+        ("_infos", 1),
+    ),
+    "simulator objects": (
+        ("step", 0),
+        ("lockstep.advance", 1),
+        ("Simulator.step", 2),
+        ("BatchObserver.update", 1),
+        ("BatchObserver._read_actors", 2),
+        ("BatchObserver._depot_rows", 2),
+        ("BatchObserver._task_rows", 2),
+        ("BatchObserver._robot_rows", 2),
+        ("BatchObserver.refresh", 1),
+        ("_start", 1),
+        ("generate_instance", 2),
+        ("_infos", 1),
+    ),
+}
 
 
 def _timed(f: Callable[..., Any], label: str, spent: dict[str, int]) -> Callable[..., Any]:
@@ -66,8 +85,8 @@ def hook(spent: dict[str, int]) -> None:
     for cls, name in (
         (RoboschedVectorEnv, "step"),
         (RoboschedVectorEnv, "_start"),
-        (RoboschedVectorEnv, "_unpack_masks"),
         (RoboschedVectorEnv, "_infos"),
+        (arrays.EpisodeArrays, "final"),
         (Simulator, "step"),
         (BatchObserver, "update"),
         (BatchObserver, "refresh"),
@@ -78,7 +97,12 @@ def hook(spent: dict[str, int]) -> None:
     ):
         label = name if cls is RoboschedVectorEnv else f"{cls.__name__}.{name}"
         setattr(cls, name, _timed(getattr(cls, name), label, spent))
-    vector.advance = _timed(vector.advance, "lockstep.advance", spent)  # type: ignore[attr-defined]
+    of = Tables.of.__func__  # type: ignore[attr-defined]
+    Tables.of = classmethod(_timed(of, "Tables.of", spent))  # type: ignore[method-assign,assignment]
+    arrays.step_all = _timed(arrays.step_all, "kernel.step_all", spent)
+    arrays.observe_all = _timed(arrays.observe_all, "kernel_obs.observe_all", spent)
+    lockstep.advance = _timed(lockstep.advance, "lockstep.advance", spent)
+    vector.generate_instance = _timed(vector.generate_instance, "generate_instance", spent)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -87,12 +111,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--tier", default="4")
     ap.add_argument("--steps", type=int, default=2000, help="vector env steps timed")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--ltl", action="store_true", help="clauses: the simulator objects' pieces")
     args = ap.parse_args(argv)
     if args.envs < 1 or args.steps < 1:
         ap.error("--envs and --steps must be positive")
     spent: dict[str, int] = {}
     hook(spent)
-    env = RoboschedVectorEnv(args.envs, tier=args.tier, copy=False)
+    env = RoboschedVectorEnv(args.envs, tier=args.tier, ltl=args.ltl, copy=False)
     rng = np.random.default_rng(args.seed)
     _, info = env.reset(seed=args.seed)
     for warm in (True, False):
@@ -109,13 +134,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         empty()
     hooked = (time.process_time_ns() - clock) / 20_000
     total = spent["step"]
+    kind = "simulator objects" if args.ltl else "compiled arrays"
     print(
-        f"RoboschedVectorEnv, tier {args.tier}, {args.envs} envs, {args.steps} steps; an empty "
-        f"timed call costs {hooked / 1e3:.2f} us"
+        f"RoboschedVectorEnv, tier {args.tier}, {args.envs} envs, {args.steps} steps, episodes "
+        f"as {kind}; an empty timed call costs {hooked / 1e3:.2f} us"
     )
     print("| piece | us an env step | share of step |")
     print("|---|---:|---:|")
-    for label, depth in PIECES:
+    for label, depth in PIECES[kind]:
         ns = spent.get(label, 0)
         name = ". " * depth + label
         print(f"| {name} | {ns / env_steps / 1e3:.2f} | {ns / total:.1%} |")

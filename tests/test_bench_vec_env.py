@@ -71,13 +71,23 @@ def test_bad_options_are_refused() -> None:
     assert "must be positive" in done.stderr
 
 
-def test_the_profile_times_every_piece_of_a_step() -> None:
-    """profile_vec_env.py at tiny settings: one row per timed piece, each a share of ``step``
-    (itself 100%), the simulators' steps inside the stepping loop's time."""
-    done = _run("--envs", "2", "--tier", "1", "--steps", "20", script=PROFILE)
+def _pieces(*args: str) -> tuple[dict[str, float], str]:
+    done = _run("--envs", "2", "--tier", "1", "--steps", "20", *args, script=PROFILE)
     assert done.returncode == 0, done.stdout + done.stderr
     rows = [line.split(" | ") for line in done.stdout.splitlines() if line.startswith("| ")]
-    pieces = {r[0].lstrip("| .").strip(): float(r[1]) for r in rows[1:]}
-    assert len(pieces) == 12 and rows[1][2].startswith("100.0%")
+    assert rows[1][2].startswith("100.0%")  # the step itself
+    return {r[0].lstrip("| .").strip(): float(r[1]) for r in rows[1:]}, done.stdout
+
+
+def test_the_profile_times_every_piece_of_a_step() -> None:
+    """profile_vec_env.py at tiny settings: one row per timed piece, each a share of ``step``
+    (itself 100%), a piece's parts inside its time; compiled episodes without clauses, the
+    simulator objects with them."""
+    pieces, out = _pieces()
+    assert "as compiled arrays" in out and len(pieces) == 8
+    assert 0 < pieces["kernel.step_all"] <= pieces["step"]
+    assert pieces["generate_instance"] <= pieces["_start"]
+    pieces, out = _pieces("--ltl")
+    assert "as simulator objects" in out and len(pieces) == 12
     assert 0 < pieces["Simulator.step"] <= pieces["lockstep.advance"] <= pieces["step"]
     assert pieces["BatchObserver._task_rows"] <= pieces["BatchObserver.update"]

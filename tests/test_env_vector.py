@@ -164,11 +164,16 @@ def test_ignored_actions_cost_the_penalty_and_change_nothing() -> None:
 
 @pytest.mark.parametrize(
     "options",
-    [{"tier": 4, "ltl": True}, {"tier": "stress", "skip_forced": True, "shaping": 3.0}],
-    ids=["tier4-ltl", "stress-skip-forced"],
+    [
+        {"tier": 4},
+        {"tier": 4, "ltl": True},
+        {"tier": "stress", "skip_forced": True, "shaping": 3.0},
+    ],
+    ids=["tier4", "tier4-ltl", "stress-skip-forced"],
 )
 def test_tier_4_episodes_match_the_single_envs(options: dict) -> None:
-    """Whole tier-4 episodes, with 10 and with 60 clauses, equal the single envs'."""
+    """Whole tier-4 episodes, without clauses (the compiled simulator) and with 10 and 60
+    clauses (the simulator objects), equal the single envs'."""
     ended, _ = _lockstep(2, 2000, **options)
     assert ended >= 2
 
@@ -276,3 +281,37 @@ def test_the_spaces_and_make_vec() -> None:
     assert isinstance(sync, SyncVectorEnv)
     vec.close()
     sync.close()
+
+
+def test_the_simulators_of_compiled_episodes_are_the_single_envs() -> None:
+    """Without clauses the episodes run compiled; ``sims`` still gives each env's simulator, in
+    the state the single env's simulator has after the same actions (and it plays on the same
+    way: the greedy method's next decisions are the same)."""
+    from robosched.methods import greedy
+
+    n, steps = 3, 250
+    vec = RoboschedVectorEnv(n, tier=2, skip_forced=True)
+    refs = [RoboschedEnv(tier=2, skip_forced=True) for _ in range(n)]
+    vec.reset(seed=5)
+    for i, env in enumerate(refs):
+        env.reset(seed=5 + i)
+    rng = np.random.default_rng(0)
+    for _ in range(steps):
+        actions = np.array([rng.choice(np.flatnonzero(m)) for m in vec.action_masks()])
+        vec.step(actions)
+        for env, a in zip(refs, actions.tolist(), strict=True):
+            if env.step(a)[2]:
+                env.reset()
+    for sim, env in zip(vec.sims, refs, strict=True):
+        want = env.sim
+        for name in ("time", "at", "amount", "status", "rem", "eff", "stock", "decisions"):
+            assert getattr(sim.state, name) == getattr(want.state, name), name
+        assert sim.snapshot().rng == want.snapshot().rng
+        for _ in range(20):  # both play on alike
+            robot = want.robot
+            if robot is None:
+                break
+            assert sim.robot == robot and sim.mask == want.mask
+            action = greedy(want, robot, want.mask)
+            sim.step(action)
+            want.step(action)

@@ -107,13 +107,14 @@ class EpisodeArrays:
         self.eff = np.zeros((n, MT, K), i8)
         self.need = np.zeros((n, K), i8)  # per type, the tasks whose effective need is > 0
         self.dirty = np.zeros((n, MT), np.uint8)  # task rows the observation must re-read
+        self.seen = np.zeros((n, MR, 3), i8)  # what each robot row was last written with
         self.stock = np.zeros((n, MD, K), i8)
         # each episode's tables
         self.dist = np.zeros((n, MN, MN), f8)
         self.flat_op = np.full((n, self.num_actions), -1, i8)
         self.flat_arg = np.full((n, self.num_actions), -1, i8)
         self.xy = np.zeros((n, MN, 2), f8)
-        self.here = np.zeros((n, MN, MN, 4), np.float32)
+        self.travel_time = np.zeros((n, MN, MN), np.float32)  # / t_max, node to node
         self.inv_cap = np.zeros((n, MR, K), f8)
         self.inv_stock0 = np.zeros((n, MD, K), f8)
         self.inv_need0 = np.zeros((n, K), f8)
@@ -155,8 +156,8 @@ class EpisodeArrays:
             self.dist[e, :N, :N] = instance.node_distances()
             self.xy[e] = 0.0
             self.xy[e, :N] = tables.xy
-            self.here[e] = 0.0
-            self.here[e, :N, :N] = tables.here
+            self.travel_time[e] = 0.0
+            self.travel_time[e, :N, :N] = tables.here[:, :, 2]
             self.caps[e] = 0
             self.caps[e, :R] = instance.robot_capacities
             self.inv_cap[e] = 0.0
@@ -203,6 +204,7 @@ class EpisodeArrays:
         self.eff[e] = self.rem[e]
         self.need[e] = (self.eff[e] > 0).sum(axis=0)
         self.dirty[e] = 1
+        self.seen[e] = -9
         self.stock[e] = 0
         self.stock[e, :D] = instance.depot_stock
         self.mask[e] = 0
@@ -298,8 +300,8 @@ class EpisodeArrays:
             envs, self.sizes, self.params.t_max, self.MT, self.MR, self.time, self.tasks_done,
             self.robot, self.at, self.origin, self.depart, self.amount, self.ctype, self.busy,
             self.status, self.caps, self.rem, self.rem_total, self.eff, self.stock, self.xy,
-            self.here, self.inv_cap, self.inv_stock0, self.inv_need0, self.dirty, self.robots,
-            self.depots, self.tasks, self.glob, self._effcol,
+            self.travel_time, self.inv_cap, self.inv_stock0, self.inv_need0, self.dirty, self.seen,
+            self.robots, self.depots, self.tasks, self.glob, self._effcol,
         )  # fmt: skip
 
     # -- the simulators ------------------------------------------------------------------------

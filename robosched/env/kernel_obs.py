@@ -109,11 +109,12 @@ def observe_all(
     eff,
     stock,
     xy,
-    here,
+    travel,
     inv_cap,
     inv_stock0,
     inv_need0,
     dirty,
+    seen,
     robots,
     depots,
     tasks,
@@ -122,10 +123,12 @@ def observe_all(
 ):
     """Write the changing columns of env ``e``'s observation for every ``e`` in ``envs``.
 
-    ``sizes[e]`` = ``(R, D, T)``; ``xy[e, n]`` node ``n``'s coordinates, ``here[e, p, n]`` the
-    observer's ``here`` table (offset, travel time / t_max, here flag); ``dirty[e, t]``:
-    task ``t``'s remaining and effective need may have changed (cleared here); ``effcol``
-    scratch of ``K x max_tasks`` floats.
+    ``sizes[e]`` = ``(R, D, T)``; ``xy[e, n]`` node ``n``'s coordinates, ``travel[e, p, n]``
+    the travel time / t_max column of the observer's ``here`` table; ``dirty[e, t]``:
+    task ``t``'s remaining and effective need may have changed (cleared here); ``seen[e, r]``:
+    the cargo type, amount and status robot ``r``'s row was last written with (-9: never);
+    ``effcol`` scratch of ``K x max_tasks`` floats. The columns of rows and sums whose inputs
+    did not change since the last call are left as they are.
     """
     K = caps.shape[2]
     inv_tmax = 1.0 / t_max
@@ -139,16 +142,25 @@ def observe_all(
         p = at[e, ego]
         clock = min(max(t / t_max, 0.0), 1.0)
         x0, y0 = xy[e, p, 0], xy[e, p, 1]
-        hp = here[e, p]
+        tp = travel[e, p]
+        ex = xy[e]
         rows = robots[e]
-        active[:] = 0.0
+        g = glob[e]
+        fleet = False  # some robot became inactive (or stopped being): the active capacity
         for r in range(R):
             row = rows[r]
-            k0, a = ctype[e, r], amount[e, r]
-            for k in range(K):
-                row[k] = min(a * (1.0 / UNIT), 1.0) if k == k0 else 0.0
+            k0, a, st = ctype[e, r], amount[e, r], status[e, r]
+            last = seen[e, r]
+            if k0 != last[0] or a != last[1] or st != last[2]:  # its cargo or status changed
+                fleet = fleet or last[2] < 0 or (st == _INACTIVE) != (last[2] == _INACTIVE)
+                last[0], last[1], last[2] = k0, a, st
+                for k in range(K):
+                    row[k] = min(a * (1.0 / UNIT), 1.0) if k == k0 else 0.0
+                for j in range(4):
+                    row[2 * K + 6 + j] = 1.0 if st == j else 0.0
             n = at[e, r]
-            dx, dy = hp[n, 0], hp[n, 1]
+            dx = min(max(ex[n, 0] - x0, -1.0), 1.0)
+            dy = min(max(ex[n, 1] - y0, -1.0), 1.0)
             row[2 * K + 2] = dx
             row[2 * K + 3] = dy
             b = busy[e, r]
@@ -156,34 +168,37 @@ def observe_all(
             if o != n and b > t + _EPS:  # moving: where it is now, interpolated
                 dep = depart[e, r]
                 f = min(max((t - dep) / (b - dep), 0.0), 1.0)
-                sx, sy = xy[e, o, 0], xy[e, o, 1]
-                row[2 * K] = min(max(sx + f * (xy[e, n, 0] - sx) - x0, -1.0), 1.0)
-                row[2 * K + 1] = min(max(sy + f * (xy[e, n, 1] - sy) - y0, -1.0), 1.0)
+                sx, sy = ex[o, 0], ex[o, 1]
+                row[2 * K] = min(max(sx + f * (ex[n, 0] - sx) - x0, -1.0), 1.0)
+                row[2 * K + 1] = min(max(sy + f * (ex[n, 1] - sy) - y0, -1.0), 1.0)
                 row[2 * K + 4] = 1.0
             else:
                 row[2 * K] = dx
                 row[2 * K + 1] = dy
                 row[2 * K + 4] = 0.0
             row[2 * K + 5] = min(max(b - t, 0.0) * inv_tmax, 1.0)
-            st = status[e, r]
-            for j in range(4):
-                row[2 * K + 6 + j] = 1.0 if st == j else 0.0
             row[2 * K + 10] = 1.0 if r == ego else 0.0
             row[2 * K + 11] = clock
             row[2 * K + 12] = 1.0 - clock
-            if st != _INACTIVE:
-                for k in range(K):
-                    active[k] += caps[e, r, k]
+        if fleet:
+            active[:] = 0.0
+            for r in range(R):
+                if status[e, r] != _INACTIVE:
+                    for k in range(K):
+                        active[k] += caps[e, r, k]
+            for k in range(K):
+                g[6 + 4 * K + k] = min(active[k] / (UNIT * max_robots), 1.0)
         drows = depots[e]
         for d in range(D):
             row = drows[d]
-            row[0], row[1] = hp[d, 0], hp[d, 1]
+            row[0] = min(max(ex[d, 0] - x0, -1.0), 1.0)
+            row[1] = min(max(ex[d, 1] - y0, -1.0), 1.0)
             for k in range(K):
                 s = float(stock[e, d, k])
                 row[2 + k] = min(s * inv_cap[e, ego, k], 1.0)
                 row[2 + K + k] = min(s * inv_stock0[e, d, k], _STOCK_RATIO_MAX)
-            row[3 + 2 * K] = hp[d, 2]
-            row[4 + 2 * K] = hp[d, 3]
+            row[3 + 2 * K] = tp[d]
+            row[4 + 2 * K] = 1.0 if d == p else 0.0
         trows = tasks[e]
         g = glob[e]
         need[:] = 0.0
@@ -203,17 +218,17 @@ def observe_all(
             if fresh:
                 row[4 + 3 * K] = 1.0 if rem_total[e, i] == 0 else 0.0
                 dirty[e, i] = 0
-            h = hp[D + i]
-            row[0], row[1] = h[0], h[1]
-            row[3 + 3 * K] = h[2]
-            row[5 + 3 * K] = h[3]
+            n = D + i
+            row[0] = min(max(ex[n, 0] - x0, -1.0), 1.0)
+            row[1] = min(max(ex[n, 1] - y0, -1.0), 1.0)
+            row[3 + 3 * K] = tp[n]
+            row[5 + 3 * K] = 1.0 if n == p else 0.0
         for k in range(K):
             if K == 1:
                 total[k] = _pairwise(effcol[k], T)
             g[6 + k] = min(need[k] / (UNIT * max_tasks), 1.0)
             g[6 + K + k] = min(total[k] * (UNIT / max_tasks), 1.0)
             g[6 + 2 * K + k] = min(need[k] * inv_need0[e, k], 1.0)
-            g[6 + 4 * K + k] = min(active[k] / (UNIT * max_robots), 1.0)
         g[0] = clock
         g[1] = 1.0 - clock
         g[2] = tasks_done[e] / T
