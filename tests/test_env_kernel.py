@@ -9,9 +9,9 @@ from hypothesis import strategies as st
 
 pytest.importorskip("numba")
 
-from robosched.env.arrays import _pack  # noqa: E402
-from robosched.env.kernel import permutation  # noqa: E402
-from robosched.env.kernel_obs import _pairwise  # noqa: E402
+from robosched.env.arrays import _pack
+from robosched.env.kernel import permutation
+from robosched.env.kernel_obs import _pairwise
 
 
 @settings(max_examples=60, deadline=None)

@@ -145,19 +145,20 @@ class EpisodeArrays:
 
     # -- episodes ------------------------------------------------------------------------------
 
-    def load(self, e: int, instance: Instance, tables: Tables) -> None:
+    def load(self, e: int, instance: Instance, tables: Tables, distance: np.ndarray) -> None:
         """Slot ``e`` holds a new episode of ``instance`` (whose observation tables are
-        ``tables``) at time 0, before anything happened: call :meth:`begin` next."""
+        ``tables`` and node distances ``distance``) at time 0, before anything happened: call
+        :meth:`start` next."""
         R, D, T, N, K = tables.R, tables.D, tables.T, tables.N, self.K
         if self._tables[e] is not tables:
             self._tables[e] = tables
             self.sizes[e] = (R, D, T)
             self.dist[e] = 0.0
-            self.dist[e, :N, :N] = instance.node_distances()
+            self.dist[e, :N, :N] = distance
             self.xy[e] = 0.0
             self.xy[e, :N] = tables.xy
             self.travel_time[e] = 0.0
-            self.travel_time[e, :N, :N] = tables.here[:, :, 2]
+            self.travel_time[e, :N, :N] = tables.travel
             self.caps[e] = 0
             self.caps[e, :R] = instance.robot_capacities
             self.inv_cap[e] = 0.0
@@ -233,14 +234,16 @@ class EpisodeArrays:
             SimulationError: with ``skip_forced``, every decision of the episode is forced.
         """
         tables = self._tables[i]
+        distance = self.dist[i]
         if not same or tables is None:
+            distance = instance.node_distances()
             tables = Tables.of(
                 instance,
                 xy=instance.node_positions(),
-                distance=instance.node_distances(),
+                distance=distance,
                 **self._size,  # type: ignore[arg-type]
             )
-        self.load(i, instance, tables)
+        self.load(i, instance, tables, distance)
         envs = np.array([i])
         outcome = int(self.start(envs, skip_forced=self.rules.skip_forced)[0])
         if outcome == 1:

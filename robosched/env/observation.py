@@ -77,9 +77,8 @@ class Tables:
         R / D / T / N: robots, depots, tasks, nodes; ``seed`` the instance's seed (-1: none).
         node_pad: real node -> padded index; ``pad_node`` padded index -> real node (-1:
             padding).
-        xy: ``N x 2`` node coordinates (float64); ``rel``: ``N x N x 2`` clipped offset of node
-            ``n`` from node ``p`` (float32); ``here``: ``N x N x 4`` offset dx, dy, travel time
-            / t_max, here flag of each node from each node (float32).
+        xy: ``N x 2`` node coordinates (float64); ``travel``: ``N x N``, the travel time from
+            node to node over ``t_max``, clipped to [0, 1] (float32).
         caps / inv_cap: ``R x K`` capacities and their inverses (0 where the capacity is 0).
         inv_stock0: ``D x K``, 1 / max(initial stock, 1); ``inv_need0``: per type, 1 / initial
             total need (0 where none).
@@ -97,8 +96,7 @@ class Tables:
     node_pad: np.ndarray
     pad_node: np.ndarray
     xy: np.ndarray
-    rel: np.ndarray
-    here: np.ndarray
+    travel: np.ndarray
     caps: np.ndarray
     inv_cap: np.ndarray
     inv_stock0: np.ndarray
@@ -132,12 +130,7 @@ class Tables:
         node_pad = np.concatenate([np.arange(D), max_depots + np.arange(T)])
         pad_node = np.full(max_depots + max_tasks, -1, dtype=np.int64)
         pad_node[node_pad] = np.arange(N)
-        rel = np.clip(xy[None, :, :] - xy[:, None, :], -1.0, 1.0).astype(np.float32)
-        tm = params.t_max
-        here = np.zeros((N, N, 4), dtype=np.float32)
-        here[:, :, 0:2] = rel
-        here[:, :, 2] = np.clip(distance / params.speed / tm, 0.0, 1.0)
-        here[:, :, 3] = np.eye(N)
+        travel = np.clip(distance / params.speed / params.t_max, 0.0, 1.0).astype(np.float32)
         caps = np.asarray(inst.robot_capacities, dtype=np.float64).reshape(R, K)
         inv_cap = np.divide(1.0, caps, out=np.zeros_like(caps), where=caps > 0)
         demand = np.asarray(inst.task_demands, dtype=np.float64).reshape(T, K)
@@ -164,8 +157,7 @@ class Tables:
             node_pad=node_pad,
             pad_node=pad_node,
             xy=xy,
-            rel=rel,
-            here=here,
+            travel=travel,
             caps=caps,
             inv_cap=inv_cap,
             inv_stock0=1.0 / np.maximum(stock0, 1.0),
@@ -184,11 +176,12 @@ class Tables:
 class Observer:
     """One episode's simulator and the observations of its decisions.
 
-    Built once per instance: the sizes and its :class:`Tables` (the padded layout maps and the
+    Built once per instance: the sizes, its :class:`Tables` (the padded layout maps and the
     parts of the observation that never change, whose arrays are also its attributes of the
-    same names, shared with the vector env's batched builders). The parts that change only on
-    an UNLOAD (remaining need) or when a robot becomes inactive (the active fleet's capacity)
-    are cached: :meth:`refresh_need` after an UNLOAD, :meth:`start` at the start of each
+    same names, shared with the vector env's batched builders) and ``here`` (``N x N x 4``:
+    offset, travel time / t_max and here flag of each node from each node). The parts that
+    change only on an UNLOAD (remaining need) or when a robot becomes inactive (the active
+    fleet's capacity) are cached: :meth:`refresh_need` after an UNLOAD, :meth:`start` at the start of each
     episode.
 
     Args:
@@ -226,8 +219,17 @@ class Observer:
         R = tb.R
         self.R, self.D, self.T, self.N = R, tb.D, tb.T, tb.N
         self.seed = tb.seed
-        self.node_pad, self.pad_node, self.xy, self._rel = tb.node_pad, tb.pad_node, tb.xy, tb.rel
-        self.here, self.caps, self.inv_cap = tb.here, tb.caps, tb.inv_cap
+        self.node_pad, self.pad_node, self.xy = tb.node_pad, tb.pad_node, tb.xy
+        # N x N x 2: clipped offset of node n from node p (float32)
+        self._rel = rel = np.clip(tb.xy[None, :, :] - tb.xy[:, None, :], -1.0, 1.0).astype(
+            np.float32
+        )
+        # N x N x 4: offset dx, dy, travel time / t_max, here flag (float32)
+        self.here = here = np.zeros((self.N, self.N, 4), dtype=np.float32)
+        here[:, :, 0:2] = rel
+        here[:, :, 2] = tb.travel
+        here[:, :, 3] = np.eye(self.N)
+        self.caps, self.inv_cap = tb.caps, tb.inv_cap
         self.inv_stock0, self.inv_need0 = tb.inv_stock0, tb.inv_need0
         self.static_robots, self.static_depots = tb.static_robots, tb.static_depots
         self.static_tasks, self.static_global = tb.static_tasks, tb.static_global
