@@ -181,8 +181,8 @@ class Observer:
     same names, shared with the vector env's batched builders) and ``here`` (``N x N x 4``:
     offset, travel time / t_max and here flag of each node from each node). The parts that
     change only on an UNLOAD (remaining need) or when a robot becomes inactive (the active
-    fleet's capacity) are cached: :meth:`refresh_need` after an UNLOAD, :meth:`start` at the start of each
-    episode.
+    fleet's capacity) are cached: :meth:`refresh_need` after an UNLOAD, :meth:`start` at the
+    start of each episode.
 
     Args:
         instance: the episode's instance; ``sim`` its simulator.
