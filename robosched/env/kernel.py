@@ -13,6 +13,11 @@ broken as the simulator breaks them.
 
 Nodes are the instance's (depots ``0..D-1``, then tasks); masks are written in the env's padded
 flat layout (MOVE to each padded node, LOAD each type, UNLOAD).
+
+The kernels are compiled with numpy's error model (a float division by zero gives inf instead of
+raising): no division here can be by zero (speeds, ``t_max`` and task counts are positive, and a
+robot is moving only while its move has a positive duration), and the checks would be paid at
+every division.
 """
 
 from __future__ import annotations
@@ -48,7 +53,7 @@ _U32, _U58, _U64, _U63 = np.uint64(32), np.uint64(58), np.uint64(64), np.uint64(
 # -- numpy's PCG64 and Generator.permutation ---------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _mulhi(a: np.uint64, b: np.uint64) -> np.uint64:
     """The high 64 bits of the 128-bit product ``a * b``."""
     a_lo, a_hi = a & _LOW32, a >> _U32
@@ -58,7 +63,7 @@ def _mulhi(a: np.uint64, b: np.uint64) -> np.uint64:
     return p3 + (p1 >> _U32) + (p2 >> _U32) + (mid >> _U32)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _next64(st: np.ndarray) -> np.uint64:
     """PCG64's next output: step the 128-bit state, then XSL-RR of it."""
     hi, lo = st[0], st[1]
@@ -73,7 +78,7 @@ def _next64(st: np.ndarray) -> np.uint64:
     return (v >> rot) | (v << ((_U64 - rot) & _U63))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _next32(st: np.ndarray) -> np.uint64:
     """PCG64's 32-bit output: each 64-bit output serves two, low half first."""
     if st[4]:
@@ -85,7 +90,7 @@ def _next32(st: np.ndarray) -> np.uint64:
     return n & _LOW32
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _interval(st: np.ndarray, most: int) -> np.int64:
     """A uniform integer in ``0..most`` (``most`` < 2**32), by masked rejection."""
     if most == 0:
@@ -100,7 +105,7 @@ def _interval(st: np.ndarray, most: int) -> np.int64:
             return np.int64(v)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def permutation(st: np.ndarray, n: int, out: np.ndarray) -> None:
     """``out[:n]`` = ``Generator.permutation(n)`` of the generator whose state is ``st``."""
     for i in range(n):
@@ -113,7 +118,7 @@ def permutation(st: np.ndarray, n: int, out: np.ndarray) -> None:
 # -- one episode ---------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _add_effective(eff, need, dirty, e, t, k, delta):
     """``EpisodeState.add_effective``: ``need[e, k]`` counts the tasks that need type ``k``;
     ``dirty[e, t]`` marks the task's row for the observation."""
@@ -125,7 +130,7 @@ def _add_effective(eff, need, dirty, e, t, k, delta):
         need[e, k] += 1 if after else -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, dirty, stock, mask):
     """``Simulator._decide`` without clauses: write robot ``r``'s flat mask and return True, or
     return False (inactive when it has no work; left ready with nothing to do when its work is
@@ -186,7 +191,7 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
     return D > 0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _advance(
     e,
     D,
@@ -280,7 +285,7 @@ def _advance(
             qlen[e] += 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _execute(
     e,
     r,
@@ -366,7 +371,7 @@ def _execute(
             ended[e], reason[e] = True, COMPLETED
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _single(m: np.ndarray) -> int:
     """The only allowed flat action of mask row ``m``, or -1 when there is a choice."""
     found = -1
@@ -381,7 +386,7 @@ def _single(m: np.ndarray) -> int:
 # -- every episode -------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def step_all(
     acts,
     allowed,
@@ -535,7 +540,7 @@ def step_all(
         rewards[e] = total + more if skip_forced else total
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def begin_all(
     envs,
     flat_op,

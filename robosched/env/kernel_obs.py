@@ -21,7 +21,7 @@ _STOCK_RATIO_MAX = 2.0
 _INACTIVE = 3
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _block(a: np.ndarray, lo: int, n: int) -> float:
     """numpy's pairwise sum of a run of at most 128 numbers, ``a[lo:lo + n]``."""
     if n < 8:
@@ -42,7 +42,7 @@ def _block(a: np.ndarray, lo: int, n: int) -> float:
     return res
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _pairwise(a: np.ndarray, n: int) -> float:
     """numpy's pairwise sum of ``a[:n]`` (how ``sum`` adds a contiguous float64 run): runs
     longer than 128 are halved (at a multiple of 8) and the halves' sums added; kept without
@@ -86,7 +86,7 @@ def _pairwise(a: np.ndarray, n: int) -> float:
     return result
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def observe_all(
     envs,
     sizes,
