@@ -115,18 +115,22 @@ Vector env
     ``infos["final_info"]`` (masks ``infos["_final_obs"]``, ``infos["_final_info"]``). An
     episode's last reward and ``terminated`` come with that step, as a PPO loop expects.
 
-    The arrays are built in place: each episode's tables are copied into the batch once, a step
-    re-reads from the simulators only the robots, depots and tasks it changed, and the columns
-    that follow the deciding robot and the clock are recomputed for all envs in one pass
-    (:mod:`~robosched.env.batch`). ``copy=False`` returns the buffers themselves, overwritten by
-    the next step (``copy=True``, the default, returns copies). ``reset`` takes no options.
+    The arrays are built in place. Episodes of instances without clauses are arrays stepped
+    and observed by code compiled with numba (:mod:`~robosched.env.arrays`,
+    :mod:`~robosched.env.kernel`, :mod:`~robosched.env.kernel_obs`; ``sims`` makes a simulator
+    in an episode's state when asked); episodes with clauses are simulator objects whose changed
+    rows a step re-reads (:mod:`~robosched.env.lockstep`, :mod:`~robosched.env.batch`).
+    ``copy=False`` returns the buffers themselves, overwritten by the next step (``copy=True``,
+    the default, returns copies). ``reset`` takes no options.
 
 Modules: :mod:`~robosched.env.environment` holds the env class (options, episodes, the flat
-action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, and the
-builder that reads the simulator's state), :mod:`~robosched.env.vector` the vector env,
-:mod:`~robosched.env.lockstep` its step of every env's simulator (and the rows it changed),
-:mod:`~robosched.env.batch` its batched observations and :mod:`~robosched.env.slots` one env's
-episode in it (with the flat actions and masks of its layout).
+action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, an
+instance's fixed columns and the builder that reads the simulator's state),
+:mod:`~robosched.env.vector` the vector env; its episodes as compiled arrays in
+:mod:`~robosched.env.arrays` (with the kernels :mod:`~robosched.env.kernel` and
+:mod:`~robosched.env.kernel_obs`) or as simulator objects in :mod:`~robosched.env.lockstep`
+(with the batched observations of :mod:`~robosched.env.batch` and one env's episode in
+:mod:`~robosched.env.slots`).
 
 The env is registered as ``"robosched/Logistics-v0"`` when this package is imported
 (``gymnasium.make("robosched.env:robosched/Logistics-v0", tier=1)`` imports it), with the vector

@@ -178,7 +178,9 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
 
     @property
     def sims(self) -> list[Simulator]:
-        """Each env's simulator (read them: stepping one yourself desynchronises the env)."""
+        """Each env's simulator, in its episode's state now. Read them: with clauses they are
+        the episodes themselves, and stepping one desynchronises the env; without clauses each is
+        made when asked for (once per step), a copy that the env never reads."""
         self._check_started()
         return [self._episodes.sim(i) for i in range(self.num_envs)]
 
