@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 pytest.importorskip("numba")
 
 from robosched.env.arrays import _pack
-from robosched.env.kernel import permutation
 from robosched.env.kernel_obs import _pairwise
+from robosched.env.pcg import permutation
 
 
 @settings(max_examples=60, deadline=None)

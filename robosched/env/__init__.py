@@ -127,8 +127,9 @@ Modules: :mod:`~robosched.env.environment` holds the env class (options, episode
 action layout), :mod:`~robosched.env.observation` the observations (columns, spaces, an
 instance's fixed columns and the builder that reads the simulator's state),
 :mod:`~robosched.env.vector` the vector env; its episodes as compiled arrays in
-:mod:`~robosched.env.arrays` (with the kernels :mod:`~robosched.env.kernel` and
-:mod:`~robosched.env.kernel_obs`) or as simulator objects in :mod:`~robosched.env.lockstep`
+:mod:`~robosched.env.arrays` (with the kernels :mod:`~robosched.env.kernel`,
+:mod:`~robosched.env.kernel_sim`, :mod:`~robosched.env.kernel_obs` and numpy's generator in
+:mod:`~robosched.env.pcg`) or as simulator objects in :mod:`~robosched.env.lockstep`
 (with the batched observations of :mod:`~robosched.env.batch` and one env's episode in
 :mod:`~robosched.env.slots`).
 

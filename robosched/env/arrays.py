@@ -17,8 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from robosched.env.kernel import REASONS, RUNNING, begin_all, step_all
+from robosched.env.kernel import begin_all, step_all
 from robosched.env.kernel_obs import observe_all
+from robosched.env.kernel_sim import REASONS, RUNNING
 from robosched.env.lockstep import Rules
 from robosched.env.observation import Tables, feature_names
 from robosched.env.slots import ALL_FORCED

@@ -1,4 +1,4 @@
-"""The observations of :mod:`robosched.env.kernel`'s episodes, compiled: every column that
+"""The observations of :mod:`robosched.env.kernel_sim`'s episodes, compiled: every column that
 changes, for every env, from the episode arrays.
 
 The values are :class:`~robosched.env.observation.Observer`'s bit for bit: each is the same
