@@ -151,6 +151,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         threadpool_limits(1)
     except ImportError:  # numpy's BLAS keeps its threads
         pass
+    # the vector env loads its compiled kernels (compiling them once after an install) on its
+    # first use: not part of any row
+    make_envs(ModelConfig(), envs=1, seeds=seed_stream(BENCH_SEEDS), tier=args.tiers[0]).reset()
     rows = []
     for tier in args.tiers:
         for d, layers in args.sizes:
