@@ -110,11 +110,13 @@ _ONLY_THEN = re.compile(
 )
 
 
-#: "Only when task 4 is done may task 6 start": the condition first, then the task it holds.
+#: "Only when task 4 is done may task 6 start": the condition first, then the task it holds;
+#: after "only after" the inverted verb alone says so ("only after task 7 may task 8 start").
 _ONLY_WHEN = re.compile(
-    rf"\bonly\s+(?:when|once|after|if)\s+(?P<first>{_TASKS})\s+"
+    rf"\bonly\s+(?:(?:when|once|after|if)\s+(?P<first>{_TASKS})\s+"
     r"(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished|complete|completed|over)\b"
     r"\s*,?\s*(?:(?:may|can|could|should|shall|will|must|do|does|is|are|would)\s+)?"
+    rf"|after\s+(?P<bare>{_TASKS})\s*,?\s*(?:may|can|could|should|shall|will|must|would)\s+)"
     rf"(?=(?P<then>{_TASKS}))",
     re.IGNORECASE,
 )
@@ -128,8 +130,12 @@ def read_only_then(text: str) -> str:
     'Finish task 1 before tasks 2, 3 and 4 start.'
     >>> read_only_then("Only once job 2 is complete can job 9 be started.")
     'job 2 before job 9 be started.'
+    >>> read_only_then("Only after task 7 may task 8 start.")
+    'task 7 before task 8 start.'
     """
-    text = _until_stable(_ONLY_WHEN, lambda m: f"{_lower_first(m['first'])} before ", text)
+    text = _until_stable(
+        _ONLY_WHEN, lambda m: f"{_lower_first(m['first'] or m['bare'])} before ", text
+    )
     return _ONLY_THEN.sub(lambda m: f"{m['pre']} before ", text)
 
 
