@@ -27,3 +27,22 @@ def test_only_after_a_task_with_an_inverted_modal_puts_that_task_first(ids, moda
     assert read_message_short(f"Only after task {a} is done, {modal} task {b} {start}.") == (
         f"{a}<{b}"
     )
+
+
+_RESTATE_LEADS = ["actually let's do", "actually", "sorry,", "let's say"]
+_INSTEAD = ["instead of", "rather than", "in place of"]
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tasks=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    lead=st.sampled_from(_RESTATE_LEADS),
+    instead=st.sampled_from(_INSTEAD),
+)
+def test_a_bare_old_number_after_instead_of_is_of_the_new_ids_kind(robots, tasks, lead, instead):
+    """ "robot 0 off task 77 instead of 79" replaces robot 0's ban on task 79 in place, as "...
+    instead of task 79" does; the other robot's ban stays."""
+    (r, q), (a, b, c) = robots, tasks
+    text = f"keep robot {r} off task {a}. keep robot {q} off task {b}. {lead} robot {r} off task {c} {instead} {a}"
+    assert read_message_short(text) == f"r{r}!t{c} r{q}!t{b}"
