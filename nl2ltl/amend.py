@@ -199,6 +199,8 @@ def apply_directive(
             continue  # "correction on the first rule: ..."
         if named and not named <= ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
+        if d.kind == "narrow" and d.about and not _names_each(old.text, d.about):
+            continue  # "robot 4 is exempt from the depot 1 ban": not the task 1 ban
         if d.kind in ("replace", "widen") and _depots_only(d.new) and _orders_only(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
@@ -239,6 +241,12 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def _names_each(text: str, about: tuple[Mention, ...]) -> bool:
+    """Whether ``text`` names each id of ``about`` as an id of the same kind."""
+    named = {(m.kind, i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+    return all((m.kind, i) in named for m in about for i in m.ids)
 
 
 def _just_these(

@@ -146,9 +146,30 @@ def _for_ids(text: str) -> Directive | None:
     return Directive("replace", body=text, new=shifted(news, at), about=abouts)
 
 
+#: "Robot 4 is exempt from the depot 1 ban": the ids that leave the rule, and the rule's ids.
+_EXEMPT_FROM = re.compile(
+    r"^\W*(?P<who>.+?)\s+(?:is|are)\s+(?:now\s+|also\s+)?(?:exempt(?:ed)?|excused|spared"
+    r"|excluded|released|let off)\s+from\s+(?:the|that|this|my|our)\s+(?P<ids>[\w\s#-]{0,40}?)"
+    r"\s*(?:rule|ban|restriction|one|order)\b[\s.!]*$"
+)
+
+
+def _exempt_from(text: str) -> Directive | None:
+    """ "Robot 4 is exempt from the depot 1 ban": a narrow of the robots before "exempt", aimed
+    at the rule that names the ids after "from the" (the latest rule of those robots where it
+    names none); None for any other text."""
+    m = _EXEMPT_FROM.match(text)
+    if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
+        return None
+    abouts = mentions(m["ids"])
+    if abouts and not only_ids(m["ids"]):
+        return None
+    return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
-    about = _about_ids(_lower(text)) or _for_ids(_lower(text))
+    about = _about_ids(_lower(text)) or _for_ids(_lower(text)) or _exempt_from(_lower(text))
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"

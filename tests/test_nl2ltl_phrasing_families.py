@@ -46,3 +46,24 @@ def test_a_bare_old_number_after_instead_of_is_of_the_new_ids_kind(robots, tasks
     (r, q), (a, b, c) = robots, tasks
     text = f"keep robot {r} off task {a}. keep robot {q} off task {b}. {lead} robot {r} off task {c} {instead} {a}"
     assert read_message_short(text) == f"r{r}!t{c} r{q}!t{b}"
+
+
+_EXEMPT = ["is exempt", "is exempted", "is excused", "is spared", "is now exempt"]
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    task=st.integers(0, 29),
+    word=st.sampled_from(_EXEMPT),
+)
+def test_a_robot_exempt_from_a_named_ban_leaves_that_ban_only(robots, depot, task, word):
+    """ "Robot B is exempt from the depot D ban" takes robot B out of the ban on depot D, and
+    not out of a later ban that also names robot B."""
+    a, b, c = robots
+    text = (
+        f"Robots {a}, {b} and {c} must avoid depot {depot}. Robots {b} and {c} must avoid task"
+        f" {task}. Robot {b} {word} from the depot {depot} ban."
+    )
+    assert read_message_short(text) == f"r{a}!d{depot} r{c}!d{depot} r{b}!t{task} r{c}!t{task}"
