@@ -52,10 +52,11 @@ __all__ = [
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
+    r"|(?:on )?(?:second|further) thoughts?\s*:"
     r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
-    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
+    r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection|come to think of it|thinking about it"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"
     r"|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
@@ -67,7 +68,7 @@ INTERJECTION = re.compile(
 STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
-    r"|correction|edit(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
+    r"|correction|(?:edit|amend)(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
     r"|what i meant (?:was|is)|to clarify"
     r"|(?:that'?s|that is|that was) (?:wrong|incorrect|a mistake|not right)(?=[\s,:;-]+"
     r"(?:(?:it'?s|it is)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
@@ -109,7 +110,8 @@ WEAK = re.compile(
 )
 
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
+    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract(?:ing)?"
+    r"|withdraw(?:ing)?"
     r"|don'?t (?:worry|bother)"
     r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
     r"|take (?:that|it|this)"
@@ -140,9 +142,11 @@ CANCEL_PASSIVE = re.compile(
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|everything(?:\s+(?:about|on|for|regarding|concerning)\s+[\w\s]{1,30}?)?"
     r"|the [\w\s-]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
+    r"|ordering|sequence|constraint|line|request|message|sentence|point|item)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+(?:all\s+)?"
     r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"|(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made|included)\s+)?(?:by mistake"
+    r"|in error|a mistake|an error|a typo|mistakes)\b"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )

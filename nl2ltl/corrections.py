@@ -107,6 +107,11 @@ def _lower(text: str) -> str:
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
 _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
+#: "the first of those", "the second of the two": the rule so placed, as "the first one".
+_OF_THOSE = re.compile(
+    r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
+    r"(?: (?:rules|ones|bans|lines))?)\b"
+)
 _FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
@@ -176,6 +181,7 @@ def parse_directive(text: str) -> Directive | None:
     text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
+    text = _OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."

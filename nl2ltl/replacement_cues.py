@@ -49,7 +49,8 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
 #: stated was for.
 MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|scrap|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
+    r"^(?:(?:ignore|scratch|scrap|forget|disregard|retract(?:ing)?|withdraw(?:ing)?|drop|strike"
+    r"|undo|cancel(?:l?ing)?)(?: (?:that|this|it)(?: one| rule| ban)?)?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
 )

@@ -51,6 +51,7 @@ PART = re.compile(
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|message"
     r"|sentence|statement"
     r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
@@ -104,6 +105,7 @@ ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|message"
     r"|sentence|statement"
     r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )

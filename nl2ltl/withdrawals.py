@@ -68,6 +68,9 @@ UNDO_LEAD = re.compile(
 )
 
 
+#: "that order", "this order": the instruction just given, not an order of tasks.
+_THAT_ORDER = re.compile(r"\b(?:that|this|my last|my previous|the last) order\b(?!\s*#?\d)")
+
 #: "except" after "everything": what follows names the rules that stay.
 _SPARE = re.compile(r"\s*\b(?:except(?: for)?|but not|other than|apart from|save for|bar)\s+")
 
@@ -107,8 +110,9 @@ def parse_cancel(low: str) -> Directive:
     if spare and which.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
         kept = parse_cancel("drop " + low[spare.end() :])  # "everything except the depot rule"
         return replace(kept, body=low, every=True, first=False, spare=True)
+    told = _THAT_ORDER.sub(" ", low)  # "belay that order": the instruction, of any kind
     family = (
-        "safety" if which.BAN.search(low) else "sequential" if which.ORDERING.search(low) else ""
+        "safety" if which.BAN.search(low) else "sequential" if which.ORDERING.search(told) else ""
     )
     places = tuple(k for k, p in which.PLACE_WORD.items() if p.search(low))
     item, ordinal, part = which.ITEM.search(low), which.ORDINAL.search(low), which.PART.search(low)

@@ -67,3 +67,98 @@ def test_a_robot_exempt_from_a_named_ban_leaves_that_ban_only(robots, depot, tas
         f" {task}. Robot {b} {word} from the depot {depot} ban."
     )
     assert read_message_short(text) == f"r{a}!d{depot} r{c}!d{depot} r{b}!t{task} r{c}!t{task}"
+
+
+_BANS = ["must never visit", "must stay out of", "may not enter", "is banned from"]
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    ban=st.sampled_from(_BANS),
+    verb=st.sampled_from(["Belay", "Cancel", "Scrap", "Ignore", "Rescind"]),
+    that=st.sampled_from(["that order", "this order", "my last order"]),
+)
+def test_that_order_withdraws_the_instruction_just_given_of_any_kind(robot, depot, ban, verb, that):
+    """ "Belay that order" after a ban withdraws the ban: "that order" is the instruction, not
+    an order of tasks."""
+    assert read_message_short(f"Robot {robot} {ban} depot {depot}. {verb} {that}.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    verb=st.sampled_from(["Undo", "Scratch", "Delete", "Drop"]),
+    ordinal=st.sampled_from(["first", "second"]),
+    those=st.sampled_from(["those", "these", "them", "the two"]),
+)
+def test_the_first_of_those_withdraws_the_rule_in_that_place(robots, tasks, verb, ordinal, those):
+    """ "Undo the first of those" after two rules withdraws the first, "the second of those" the
+    second; the other stays."""
+    (r, q), (a, b) = robots, tasks
+    text = f"Robot {r} must avoid task {a}. Robot {q} must avoid task {b}. {verb} the {ordinal} of {those}."
+    assert read_message_short(text) == (f"r{q}!t{b}" if ordinal == "first" else f"r{r}!t{a}")
+
+
+_BY_MISTAKE = ["was sent by mistake", "was a mistake", "was sent in error", "was an error"]
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    mistake=st.sampled_from(_BY_MISTAKE),
+    which=st.sampled_from(["second message", "second rule", "ban for robot {q}", "robot {q}'s ban"]),
+)
+def test_a_rule_said_to_be_a_mistake_is_withdrawn(robots, tasks, mistake, which):
+    """ "The second message was sent by mistake", "robot 1's ban was a mistake": that rule is
+    withdrawn, the other stays."""
+    (r, q), (a, b) = robots, tasks
+    named = which.format(q=q)
+    text = f"Keep robot {r} off task {a}. Keep robot {q} off task {b}. The {named} {mistake}."
+    if named.startswith("robot"):
+        text = f"Keep robot {r} off task {a}. Keep robot {q} off task {b}. Oh, and {named} {mistake}."
+    assert read_message_short(text) == f"r{r}!t{a}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    task=st.integers(0, 29),
+    verb=st.sampled_from(["Retracting that one", "Scratch that", "Withdrawing that", "Drop that"]),
+    sep=st.sampled_from([" -", ",", ";", ":"]),
+)
+def test_a_withdrawal_that_says_whom_the_rule_was_for_moves_it(robots, task, verb, sep):
+    """ "Retracting that one - it was meant for robot 6": the rule stays, for robot 6 in place
+    of the robot named."""
+    r, q = robots
+    text = f"Please keep robot {r} away from task {task}. {verb}{sep} it was meant for robot {q}."
+    assert read_message_short(text) == f"r{q}!t{task}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    tasks=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    lead=st.sampled_from(["Amend:", "Amend -", "Edit:", "Correction:"]),
+)
+def test_amend_with_a_colon_is_a_correction_word(tasks, lead):
+    """ "Amend: before task 13 instead" replaces the successor of the order just stated."""
+    a, b, c = tasks
+    assert read_message_short(f"Task {a} before task {b}, please. {lead} before task {c} instead.") == (
+        f"{a}<{c}"
+    )
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    task=st.integers(0, 29),
+    lead=st.sampled_from(["Second thoughts:", "On second thought:", "Second thoughts,"]),
+    cancel=st.sampled_from(["lift that", "scrap that", "drop that"]),
+)
+def test_second_thoughts_then_a_withdrawal_withdraws(robot, task, lead, cancel):
+    """ "Second thoughts: lift that, robot 7 can do task 11" withdraws the ban on robot 7."""
+    text = f"Ban robot {robot} from task {task}. {lead} {cancel}, robot {robot} can do task {task}."
+    assert read_message_short(text) == ""
