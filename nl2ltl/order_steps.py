@@ -188,10 +188,11 @@ _BOTH_DONE = re.compile(
 #: "Both must finish before task 13", "they have to precede task 9": the tasks of the list
 #: before, as the subject of an order.
 _BOTH_SUBJECT = re.compile(
-    r"^(?P<lead>\W*(?:(?:and|but|so|then)\s+)?)(?:both(?:\s+of\s+them)?|they|those|these"
-    r"|all\s+of\s+them)(?:\s+tasks)?(?=\s+(?:(?:must|should|have\s+to|need\s+to|will|can)\s+)?"
-    r"(?:(?:all|both)\s+)?(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete"
-    r"|happen|run|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",
+    r"^(?P<lead>\W*(?:(?:and|but|so|then)\s+)?)(?:both(?:\s+of\s+(?:them|those|these))?|they"
+    r"|those|these|all\s+of\s+(?:them|those|these))(?:\s+tasks)?(?=\s+(?:(?:must|should|have\s+to"
+    r"|need\s+to|will|can)\s+)?(?:(?:all|both)\s+)?(?:(?:come|go|be\s+done|be\s+finished"
+    r"|be\s+completed|finish|complete|happen|run|wait)\s+)?(?:before|after|precede|follow|for"
+    r"|until|feed|lead\s+into|unlock|unblock|block|gate)\b)",
     re.IGNORECASE,
 )
 _A_LIST = re.compile(

@@ -4,7 +4,8 @@ as the plain orders it reads (a step of :mod:`nl2ltl.normalise`, before :mod:`nl
 - Verbs of an order, in any number and after a modal: "task 1 unblocks task 2", "tasks 14 and
   15 feed into task 20", "task 8 blocks task 9" (task 9 waits for it), "task 3 must unlock task
   4" read "... precede(s) ..."; "task 7 is a blocker for task 8" reads "task 7 must be done
-  before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3".
+  before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3", "tasks 2
+  and 4 are upstream of task 10" reads "tasks 2 and 4 must be done before task 10".
 - Their passives, which the tagger reads backwards: "task 27 is unlocked by task 26", "task 9
   must be enabled by task 8" read "... follows ...", "... must follow ...".
 - Pairs in their places: "tasks 3 and 4 precede tasks 5 and 6 respectively" reads "task 3
@@ -48,7 +49,7 @@ _PRECEDES_VERB = re.compile(
     r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
     r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
-    + _BEFORE_ID,
+    r"(?:\s+(?:both|all\s+of|each\s+of))?" + _BEFORE_ID,
     re.IGNORECASE,
 )
 _PASSIVE_ORDER = re.compile(
@@ -67,7 +68,12 @@ _BLOCKER = re.compile(
     r"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:blockers?|blocking)\s+(?:for|of|to)" + _BEFORE_ID,
     re.IGNORECASE,
 )
-_DOWNSTREAM = re.compile(r"\b(?:is|are)\s+downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE)
+_DOWNSTREAM = re.compile(
+    r"\b(?:is|are)\s+(?:all\s+|both\s+)?downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
+)
+_UPSTREAM = re.compile(
+    r"\b(?:is|are)\s+(?:all\s+|both\s+)?upstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
+)
 _RESPECTIVELY = re.compile(
     rf"\b(?P<n1>{_ANY_NOUN})\s+#?(?P<a>\d+)\s*,?\s*and\s+(?:(?:{_ANY_NOUN})\s+)?#?(?P<b>\d+)"
     rf"(?P<verb>\s+[^\d.;!?]{{1,40}}?)\b(?P<n2>{_ANY_NOUN})\s+#?(?P<c>\d+)\s*,?\s*and\s+"
@@ -179,6 +185,8 @@ def read_order_words(text: str) -> str:
         text = _BLOCKER.sub("must be done before", text)
     if "downstream" in low:
         text = _DOWNSTREAM.sub("comes after", text)
+    if "upstream" in low:
+        text = _UPSTREAM.sub("must be done before", text)
     if "respectively" in low:
         text = _RESPECTIVELY.sub(_respectively, text)
     if "between" in low:

@@ -51,7 +51,8 @@ ORDER_IN_CLAUSE = _ORDER_IN_CLAUSE = (
     r"|prerequisite for|gated (?:on|by)|blocked by|relies on)"
 )
 _RELATIVE = re.compile(
-    rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?)\s+(?:done|finished"
+    rf"(?P<ante>{_TASKS})(?P<done>\s+(?:is|are|has\s+been|have\s+been|gets?|(?:must|should|will"
+    r"|has\s+to|have\s+to|needs?\s+to)\s+(?:have\s+been|be))\s+(?:done|finished"
     r"|complete|completed)|\s+(?:starts|begins|can\s+start|can\s+begin|may\s+start|is\s+started"
     r"|gets\s+started))?\s*,?\s*\b(?:which|that)\b(?:\s*,?\s*in turn\b(?:\s*,)?|\s+itself\b)?"
     rf"(?=[^\d.;!?]{{0,60}}?\b{_ORDER_IN_CLAUSE}\b[^\d.;!?]{{0,20}}?"

@@ -162,3 +162,50 @@ def test_second_thoughts_then_a_withdrawal_withdraws(robot, task, lead, cancel):
     """ "Second thoughts: lift that, robot 7 can do task 11" withdraws the ban on robot 7."""
     text = f"Ban robot {robot} from task {task}. {lead} {cancel}, robot {robot} can do task {task}."
     assert read_message_short(text) == ""
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    word=st.sampled_from(["are upstream of", "are all upstream of", "are both upstream of"]),
+)
+def test_tasks_upstream_of_a_task_come_before_it(ids, word):
+    """ "Tasks 2 and 4 are (all) upstream of task 10": each before task 10; "downstream" after."""
+    a, b, c = ids
+    assert read_message_short(f"Tasks {a} and {b} {word} task {c}.") == f"{a}<{c} {b}<{c}"
+    down = word.replace("upstream", "downstream")
+    assert read_message_short(f"Tasks {a} and {b} {down} task {c}.") == f"{c}<{a} {c}<{b}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    verb=st.sampled_from(["feeds", "unlocks", "precedes"]),
+    both=st.sampled_from(["both ", ""]),
+    those=st.sampled_from(["both of those", "both of these", "both of them", "both"]),
+    sep=st.sampled_from(["; ", ". "]),
+)
+def test_both_of_those_as_the_subject_of_an_order_are_the_tasks_just_named(
+    ids, verb, both, those, sep
+):
+    """ "Task 3 feeds both task 5 and task 6; both of those feed task 9": a fan-out, then a
+    fan-in from the two tasks just named."""
+    a, b, c, d = ids
+    plain = verb[:-1] if verb != "precedes" else "precede"
+    lead = those[0].upper() + those[1:] if sep == ". " else those
+    text = f"Task {a} {verb} {both}task {b} and task {c}{sep}{lead} {plain} task {d}."
+    assert read_message_short(text) == f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    done=st.sampled_from(["must have been completed", "must be done", "has to be finished"]),
+    rel=st.sampled_from(["which itself needs", "which in turn needs", "which needs"]),
+)
+def test_a_relative_clause_after_a_modal_done_is_about_its_task(ids, done, rel):
+    """ "Before task 12 can go ahead, task 11 must have been completed, which itself needs task
+    10 first": 11 before 12, and 10 before 11 (the task the clause follows)."""
+    a, b, c = ids
+    text = f"Before task {a} can go ahead, task {b} {done}, {rel} task {c} first."
+    assert read_message_short(text) == f"{b}<{a} {c}<{b}"
