@@ -170,6 +170,10 @@ def apply_directive(
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     aimed = _aimed(d, slots, rules)
+    if d.kind == "restate" and d.target is not None and (aimed is None or len(rules) == 1):
+        done = _restate_part(d, s, slots, rules)  # "the second one should be ..." of one sentence
+        if done is not None:
+            return done
     if d.target is not None and aimed is None:
         return None  # "rule 4: ..." with no rule 4
     if d.kind == "restate" and d.old:  # "task 11 before task 12, not task 10"
@@ -241,6 +245,49 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def _restate_part(
+    d: Directive, s: Statement, slots: list[Slot], rules: list[int]
+) -> Correction | None:
+    """ "the second one should be task 11 before task 14" after one sentence that joins two
+    precedences: that rule of the latest rule statement rewritten, where the statement joins at
+    least that many rules and the rule is of the restatement's kind; else None."""
+    if not rules or d.target is None:
+        return None
+    k = rules[-1]
+    old = slots[k]
+    spans = rule_spans(old.text)
+    if len(spans) < 2 and _orders_only(old.text):
+        spans = _order_spans(old.text)
+    at = d.target - 1 if d.target > 0 else len(spans) + d.target
+    if len(spans) < 2 or not 0 <= at < len(spans):
+        return None
+    a, b = spans[at]
+    if _orders_only(old.text[a:b]) != _orders_only(d.body):
+        return None  # a ban does not stand in for a precedence
+    new = old.text[:a] + " " + d.body.strip(" .") + " " + old.text[b:]
+    new = re.sub(r"\s+", " ", new).strip()
+    slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+    return Correction(s, "restate", (old.statement,), f"now reads: {new}")
+
+
+#: Where one precedence of a sentence ends and the next begins: ", ", "; ", ", and ".
+_ORDER_JOIN = re.compile(r"\s*(?:[,;]\s*(?:and\s+)?|\s+and\s+(?=(?:the\s+)?tasks?\b))")
+
+
+def _order_spans(text: str) -> list[tuple[int, int]]:
+    """The spans of the precedences a sentence joins ("task 10 before task 11, task 11 before
+    task 12"), where each piece names two tasks or more; else the whole text."""
+    spans, at = [], 0
+    for m in _ORDER_JOIN.finditer(text):
+        spans.append((at, m.start()))
+        at = m.end()
+    spans.append((at, len(text)))
+    pieces = [text[a:b] for a, b in spans]
+    if len(spans) < 2 or any(sum(len(x.ids) for x in mentions(p)) < 2 for p in pieces):
+        return [(0, len(text))]
+    return spans
 
 
 def _names_each(text: str, about: tuple[Mention, ...]) -> bool:

@@ -209,3 +209,25 @@ def test_a_relative_clause_after_a_modal_done_is_about_its_task(ids, done, rel):
     a, b, c = ids
     text = f"Before task {a} can go ahead, task {b} {done}, {rel} task {c} first."
     assert read_message_short(text) == f"{b}<{a} {c}<{b}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    join=st.sampled_from([", ", "; ", " and ", ", and "]),
+    which=st.sampled_from(["first", "second", "last"]),
+    lead=st.sampled_from(["correction -", "Sorry,", "Actually", "Correction:"]),
+    verb=st.sampled_from(["should be", "should read"]),
+)
+def test_a_correction_of_one_of_two_precedences_of_a_sentence_replaces_only_that_one(
+    ids, join, which, lead, verb
+):
+    """ "task 10 before task 11, task 11 before task 12. correction - the second one should be
+    task 11 before task 14": the first precedence stays, the second is replaced in its place."""
+    a, b, c, d = ids
+    text = (
+        f"Task {a} before task {b}{join}task {b} before task {c}. {lead} the {which} one {verb}"
+        f" task {b} before task {d}."
+    )
+    want = f"{b}<{d} {b}<{c}" if which == "first" else f"{a}<{b} {b}<{d}"
+    assert read_message_short(text) == want
