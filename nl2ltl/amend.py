@@ -207,6 +207,13 @@ def apply_directive(
             continue  # "robot 4 is exempt from the depot 1 ban": not the task 1 ban
         if d.kind in ("replace", "widen") and _depots_only(d.new) and _orders_only(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
+        if d.kind == "replace" and d.place_kinds and not d.about:
+            places = [m for m in mentions(old.text) if m.kind in d.place_kinds]
+            if len(places) != 1:
+                continue  # "move the depot ban to robot 11": the rule with one depot
+            d_here = replace(d, about=(places[0],))
+        else:
+            d_here = d
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
@@ -214,7 +221,7 @@ def apply_directive(
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                olds = d.old or beside_about(base, d)  # "it's task 41 for robot 15"
+                olds = d.old or beside_about(base, d_here)  # "it's task 41 for robot 15"
                 olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
                 olds = olds or after_order_word(base, d)  # "only after task 7 ...: after task 6"
                 new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)

@@ -172,9 +172,39 @@ def _exempt_from(text: str) -> Directive | None:
     return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
 
 
+#: "move the depot ban to robot 11", "give the robot 3 rule to robot 5": a rule named by its
+#: description, and the ids it goes to.
+_MOVE_TO = re.compile(
+    r"^\W*(?:(?:please|pls|then|so|ok|okay)\s*,?\s+)?(?:move|give|transfer|shift|switch|reassign"
+    r"|hand|put)\s+(?:the|that|this|my)\s+(?P<desc>[\w\s#-]{0,40}?)\s*(?:ban|rule|restriction"
+    r"|one)\s+(?:over\s+)?(?:to|onto|on)\s+(?P<new>[^.;!]+?)(?:\s+instead)?[\s.!]*$"
+)
+
+
+def _moved(text: str) -> Directive | None:
+    """ "move the depot ban to robot 11": a replace of the rule's ids of the new ids' kind, in
+    the rule the description names (its ids, else its kind of place); None for any other
+    text."""
+    for cue in (cues.INTERJECTION, cues.WEAK, cues.INTERJECTION):
+        lead = cue.match(text)
+        text = text[lead.end() :] if lead else text  # "on reflection, move", "actually, move"
+    m = _MOVE_TO.match(text)
+    if m is None or not mentions(m["new"]) or not only_ids(m["new"]):
+        return None
+    news = shifted(mentions(m["new"]), m.start("new"))
+    abouts = mentions(m["desc"])
+    if abouts and not only_ids(m["desc"]):
+        return None
+    kinds = tuple(k for k, p in which.PLACE_WORD.items() if p.search(m["desc"]))
+    if not abouts and not kinds:
+        return Directive("replace", body=text, new=news)  # "move that ban to robot 11"
+    return Directive("replace", body=text, new=news, about=abouts, place_kinds=kinds)
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
-    about = _about_ids(_lower(text)) or _for_ids(_lower(text)) or _exempt_from(_lower(text))
+    low = _lower(text)
+    about = _about_ids(low) or _for_ids(low) or _exempt_from(low) or _moved(low)
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"

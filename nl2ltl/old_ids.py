@@ -18,18 +18,28 @@ _SIDES = {"before": "before", "prior to": "before", "ahead of": "before"}
 
 def beside_about(text: str, d: Directive) -> tuple[Mention, ...]:
     """For a replace aimed by other ids ("it's task 41 for robot 15"), the mention of the new
-    ids' kind in the rule of ``text`` that names those ids: the first after them, before the
-    next robots (a place for a robot's rule), else the last before them; () where there is none
-    or the rule is not told apart."""
+    ids' kind in the rule of ``text`` that names those ids: for robots aimed by a place, the
+    robots right before the place ("robot 3 out of depot 4 and robot 8 ...": robot 3), else the
+    first after them, before the next robots (a place for a robot's rule), else the last before
+    them; () where there is none or the rule is not told apart."""
     if not d.about or not d.new:
         return ()
     found = mentions(text)
     robots = d.new[0].kind == "robot"
     aimed = {i for m in d.about for i in m.ids}
-    at = [k for k, m in enumerate(found) if aimed <= set(m.ids)]
+    kinds = {m.kind for m in d.about}  # robot 3 is not depot 3, depot 0 not task 0
+    at = [k for k, m in enumerate(found) if aimed <= set(m.ids) and m.kind in kinds]
     if not at or (found[at[0]].kind == "robot") == robots:
         return ()
     k = at[0]
+    if robots:  # a place names the rule: its robot comes before it, after the place before
+        before = []
+        for m in reversed(found[:k]):
+            if m.kind != "robot":
+                break
+            before.append(m)
+        if before:
+            return (Mention(before[0].kind, before[0].ids, 0, 0),)
     after = []
     for m in found[k + 1 :]:
         if m.kind == found[k].kind:

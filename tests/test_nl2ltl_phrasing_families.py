@@ -231,3 +231,29 @@ def test_a_correction_of_one_of_two_precedences_of_a_sentence_replaces_only_that
     )
     want = f"{b}<{d} {b}<{c}" if which == "first" else f"{a}<{b} {b}<{d}"
     assert read_message_short(text) == want
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    task=st.integers(0, 29),
+    lead=st.sampled_from(["", "on reflection, ", "Actually, ", "Please "]),
+    verb=st.sampled_from(["move", "give", "transfer", "shift"]),
+    joined=st.booleans(),
+)
+def test_moving_a_ban_named_by_its_place_changes_that_bans_robot_only(
+    robots, depot, task, lead, verb, joined
+):
+    """ "move the depot ban to robot 11": the robot of the ban on a depot is replaced in its
+    place, in one sentence of two rules or two sentences; the task ban keeps its robot."""
+    a, b, c = robots
+    first = (
+        f"Keep robot {a} out of depot {depot} and robot {b} out of task {task}."
+        if joined
+        else f"Robot {a} must avoid depot {depot}. Robot {b} must avoid task {task}."
+    )
+    text = f"{first} {lead}{verb} the depot ban to robot {c}."
+    assert read_message_short(text) == f"r{c}!d{depot} r{b}!t{task}"
+    task_ban = f"{first} {lead}{verb} the task ban to robot {c}."
+    assert read_message_short(task_ban) == f"r{a}!d{depot} r{c}!t{task}"
