@@ -19,6 +19,7 @@ from nl2ltl.which_rule_cues import DESCRIPTION
 
 __all__ = [
     "ALSO",
+    "BOTH",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
     "CANCEL_WEAK",
@@ -314,3 +315,13 @@ def only_ids(text: str) -> bool:
     for m in reversed(mentions(text)):
         rest = rest[: m.start] + " " + rest[m.end :]
     return not FILLER.sub("", rest).strip()
+
+
+#: "make that both", "both, actually", "no wait, both of them": the ids a replace took out, back
+#: beside those it put in.
+BOTH = re.compile(
+    r"^\W*(?:(?:oh|hmm+|wait|no|actually|ok|okay|sorry|hold on|on second thoughts?)\b[\s,.!-]*)*"
+    r"(?:make (?:that|it|this)|let'?s (?:say|do|make (?:that|it))|it'?s|it should be|i meant"
+    r"|i mean|should be)?\s*both(?:\s+of\s+them)?(?:\s+(?:robots|depots|tasks))?"
+    r"(?:[\s,]+(?:actually|then|please|really|in fact))?[\s.!]*$"
+)

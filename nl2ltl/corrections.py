@@ -204,6 +204,8 @@ def _moved(text: str) -> Directive | None:
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text)
+    if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
+        return Directive("undo", body=low, every=True)
     about = _about_ids(low) or _for_ids(low) or _exempt_from(low) or _moved(low)
     if about is not None:
         return about

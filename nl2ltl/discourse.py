@@ -48,6 +48,7 @@ from nl2ltl.amend import (
     reorder_clauses,
     with_ids_written_out,
 )
+from nl2ltl.both_ids import both_kept
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
@@ -166,8 +167,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
-                corrections.append(
-                    Correction(s, "cancel", (undone.statement,), "correction undone")
+                kept = both_kept(s, undone, slots, skipped, env) if directive.every else None
+                corrections.append(  # "make that both": the ids replaced come back beside
+                    kept or Correction(s, "cancel", (undone.statement,), "correction undone")
                 )
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))

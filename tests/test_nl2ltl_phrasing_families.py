@@ -257,3 +257,23 @@ def test_moving_a_ban_named_by_its_place_changes_that_bans_robot_only(
     assert read_message_short(text) == f"r{c}!d{depot} r{b}!t{task}"
     task_ban = f"{first} {lead}{verb} the task ban to robot {c}."
     assert read_message_short(task_ban) == f"r{a}!d{depot} r{c}!t{task}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    fix=st.sampled_from(["no, {x}.", "Sorry, {x}.", "Actually {x}."]),
+    both=st.sampled_from(["make that both", "Make it both.", "both, actually", "Oh, both."]),
+    robot_fixed=st.booleans(),
+)
+def test_make_that_both_keeps_the_replaced_ids_beside_the_new_ones(
+    robots, depots, fix, both, robot_fixed
+):
+    """ "Robot 7 shouldn't go to depot 1. No, robot 8. Make that both.": robots 7 and 8 (or, for
+    a replaced depot, both depots)."""
+    (r, q), (a, b) = robots, depots
+    new = f"robot {q}" if robot_fixed else f"depot {b}"
+    text = f"Robot {r} shouldn't go to depot {a}. {fix.format(x=new)} {both}"
+    want = [f"r{r}!d{a}", f"r{q}!d{a}"] if robot_fixed else [f"r{r}!d{a}", f"r{r}!d{b}"]
+    assert read_message_short(text, sort=True) == " ".join(sorted(want))
