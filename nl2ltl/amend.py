@@ -33,7 +33,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
-from nl2ltl.reorders import swap_ids
+from nl2ltl.reorders import end_pair, swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -97,6 +97,15 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "swap" and d.part and not d.new:  # "swap the last two" of the latest chain
+        for k in reversed(rules):
+            pair = end_pair(digits_for_number_words(slots[k].text), d)
+            new = swap_ids(digits_for_number_words(slots[k].text), pair) if pair else None
+            if new is not None:
+                old = slots[k]
+                slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+                return Correction(s, "swap", (old.statement,), f"now reads: {new}")
+        return None
     if d.kind == "swap":  # "swap the depots": in the latest statement that holds both
         for k in reversed(rules):
             new = swap_ids(digits_for_number_words(slots[k].text), d)
@@ -128,6 +137,10 @@ def apply_directive(
         else:
             slots[k] = replace(t, last=(*t.last, *tasks))
         return Correction(s, "reverse", (slots[k].statement,), f"task {tasks[0]} put {d.put}")
+    if d.kind == "reverse" and _THE_TWO.search(d.body) and not d.new and not d.put:
+        traded = _places_traded(s, slots, rules)  # "swap those two" after two bans
+        if traded is not None:
+            return traded
     if d.kind == "reverse" and d.pair is not None:  # "swap the second pair"
         orders = [k for k in rules if _orders_only(slots[k].text)] or rules
         if not orders:
@@ -295,6 +308,36 @@ def _order_spans(text: str) -> list[tuple[int, int]]:
     if len(spans) < 2 or any(sum(len(x.ids) for x in mentions(p)) < 2 for p in pieces):
         return [(0, len(text))]
     return spans
+
+
+#: "swap those two", "switch them": the two rules just stated trade something.
+_THE_TWO = re.compile(r"\b(?:swap|switch|exchange|trade)\s+(?:those|these|them|the two)\b")
+
+
+def _places_traded(s: Statement, slots: list[Slot], rules: list[int]) -> Correction | None:
+    """ "Robot 7 is not to go to task 20. Robot 8 is not to go to task 21. Swap those two.": the
+    last two rule statements, bans of one robot and one place each, trade their places; None
+    where they are not such bans (a precedence is turned around instead)."""
+    if len(rules) < 2:
+        return None
+    picked = rules[-2:]
+    spots = []
+    for k in picked:
+        found = mentions(slots[k].text)
+        robots = [m for m in found if m.kind == "robot"]
+        places = [m for m in found if m.is_place]
+        if len(robots) != 1 or len(places) != 1 or len(places[0].ids) != 1:
+            return None
+        spots.append(places[0])
+    (a, b), (pa, pb) = picked, spots
+    if pa.kind == pb.kind and pa.ids == pb.ids:
+        return None
+    words = (slots[a].text[pa.start : pa.end], slots[b].text[pb.start : pb.end])
+    for k, mine, word in ((a, pa, words[1]), (b, pb, words[0])):
+        old = slots[k]
+        new = old.text[: mine.start] + word + old.text[mine.end :]
+        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+    return Correction(s, "swap", (slots[a].statement, slots[b].statement), "places exchanged")
 
 
 def _names_each(text: str, about: tuple[Mention, ...]) -> bool:

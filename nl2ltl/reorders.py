@@ -25,12 +25,18 @@ from nl2ltl.directive import Directive
 from nl2ltl.edits import rewrite, write_mention
 from nl2ltl.mentions import Mention, mentions
 
-__all__ = ["parse_reorder", "swap_ids"]
+__all__ = ["end_pair", "parse_reorder", "swap_ids"]
 
 #: "swap the depots", "switch robots 2 and 3 round": the kind, or the ids, that trade places.
 _SWAP = re.compile(
     r"^(?:please\s+)?(?:swap|switch|exchange|trade|flip)\s+(?:the\s+)?(?:(?P<kind>robots|depots"
     r"|tasks|places)|(?P<ids>.+?))(?:\s+(?:round|around|over|places))?[\s.!]*$"
+)
+
+#: "swap the last two", "switch the first two tasks round": two tasks at one end of a chain.
+_SWAP_END = re.compile(
+    r"^(?:please\s+)?(?:swap|switch|exchange|flip|reverse)\s+the\s+(?P<end>first|last|final)"
+    r"\s+two(?:\s+(?:tasks|steps|jobs|ones))?(?:\s+(?:round|around|over))?[\s.!]*$"
 )
 
 #: "task 2 comes first", "task 9 should go last": a task moved to one end of its precedences.
@@ -55,6 +61,10 @@ _KINDS = {"robots": "robot", "depots": "depot", "tasks": "task", "places": "plac
 
 def parse_reorder(low: str) -> Directive | None:
     """The reordering ``low`` asks for (see the module), or None."""
+    end = _SWAP_END.match(low)
+    if end:  # "swap the last two": the tasks are those of the chain it follows
+        part = "first" if end["end"] == "first" else "last"
+        return Directive("swap", body=low, part=part, place_kinds=("task",))
     swap = _SWAP.match(low)
     if swap and swap["kind"]:
         return Directive("swap", body=low, place_kinds=(_KINDS[swap["kind"]],))
@@ -113,6 +123,21 @@ def swap_ids(text: str, d: Directive, *, both: bool = True) -> str | None:
             (two.start, two.end, text[one.start : one.end]),
         ],
     )
+
+
+def end_pair(text: str, d: Directive) -> Directive | None:
+    """For "swap the last two" (``d.part`` ``"first"`` or ``"last"``), the swap of the two
+    tasks at that end of the chain ``text`` states (its tasks in the order first named), where it
+    names three or more tasks and nothing else; else None."""
+    found = mentions(text)
+    if not found or any(m.kind != "task" for m in found):
+        return None
+    order = list(dict.fromkeys(i for m in found for i in m.ids))
+    if len(order) < 3:
+        return None
+    a, b = order[:2] if d.part == "first" else order[-2:]
+    pair = (Mention("task", (a,), 0, 0), Mention("task", (b,), 0, 0))
+    return Directive("swap", body=d.body, new=pair)
 
 
 def _written(kind: str, ids: tuple[int, ...], was: str) -> str:

@@ -277,3 +277,33 @@ def test_make_that_both_keeps_the_replaced_ids_beside_the_new_ones(
     text = f"Robot {r} shouldn't go to depot {a}. {fix.format(x=new)} {both}"
     want = [f"r{r}!d{a}", f"r{q}!d{a}"] if robot_fixed else [f"r{r}!d{a}", f"r{r}!d{b}"]
     assert read_message_short(text, sort=True) == " ".join(sorted(want))
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    end=st.sampled_from(["first", "last"]),
+    verb=st.sampled_from(["swap", "Swap", "switch", "flip"]),
+    tail=st.sampled_from(["", " tasks", " round"]),
+)
+def test_swapping_the_last_two_of_a_chain_trades_those_tasks_places(ids, end, verb, tail):
+    """ "1 before 2 before 3 before 4. swap the last two": the chain reads 1, 2, 4, 3 (the first
+    two: 2, 1, 3, 4)."""
+    a, b, c, d = ids
+    text = f"Task {a} before task {b} before task {c} before task {d}. {verb} the {end} two{tail}."
+    want = f"{a}<{b} {b}<{d} {d}<{c}" if end == "last" else f"{b}<{a} {a}<{c} {c}<{d}"
+    assert read_message_short(text) == want
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    verb=st.sampled_from(["Swap those two.", "Switch them.", "swap the two"]),
+)
+def test_swapping_two_bans_trades_their_places_and_withdraws_neither(robots, tasks, verb):
+    """ "Robot 7 is not to go to task 20. Robot 8 is not to go to task 21. Swap those two.":
+    robot 7 gets task 21 and robot 8 task 20 (a ban has no other way round to turn to)."""
+    (r, q), (a, b) = robots, tasks
+    text = f"Robot {r} is not to go to task {a}. Robot {q} is not to go to task {b}. {verb}"
+    assert read_message_short(text) == f"r{r}!t{b} r{q}!t{a}"
