@@ -21,6 +21,13 @@ message reading can edit, credit and lift it like any other.
   goes after task 8; it also goes before task 10": task 9, the first task of the order
   before).
 
+Robots denied what the statement before allowed ("Robots 0 and 1 are fine in depot 2; robots 2
+and 3 are not") are banned from its places.
+
+A clause after a semicolon reads the clause before it as the statement before ("Robot 0 had
+issues at depot 3 last night; from now on it must not go there": robot 0, depot 3), where it
+names no id of its own.
+
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
 must avoid depot 1; it is closed"), and without an earlier mention nothing is written in.
@@ -152,6 +159,38 @@ def _then_from_before(text: str, said: Sequence[str]) -> str:
     return f"{last} before {text[lead.end() :]}"
 
 
+#: "robots 2 and 3 are not", "but robot 4 isn't": robots denied what the statement before allowed.
+_ARE_NOT = re.compile(
+    r"^\W*(?:but|and|however|while|whereas)?\s*,?\s*(?P<who>(?:the\s+)?(?:robots?|bots?|units?)\b"
+    r"[^.;!?]*?)\s+(?:(?:is|are)(?:n't|\s+not)|may\s+not|can'?t|cannot|can\s+not)"
+    r"(?:\s*,?\s*(?:though|tho|either|at all|however))?[\s.!]*$",
+    re.IGNORECASE,
+)
+#: The statement before, allowing robots a place: "Robots 0 and 1 are fine in depot 2".
+_ALLOWED = re.compile(
+    r"\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted|cleared|good)\b"
+    r"|\b(?:can|may)\s+(?:go|enter|use|visit|access)\b",
+    re.IGNORECASE,
+)
+
+
+def _denied(text: str, before: str) -> str:
+    """``text`` ("robots 2 and 3 are not") written as the ban it states, on the places of
+    ``before`` ("Robots 0 and 1 are fine in depot 2"), where ``before`` allows robots places and
+    ``text`` names robots only; else ``text``."""
+    m = _ARE_NOT.match(text)
+    found = mentions(text)
+    if m is None or not found or any(x.kind != "robot" for x in found):
+        return text
+    places = [x for x in mentions(before) if x.is_place]
+    if not places or not _ALLOWED.search(before) or not any(
+        x.kind == "robot" for x in mentions(before)
+    ):
+        return text
+    where = " and ".join(before[x.start : x.end] for x in places)
+    return f"{m['who'][0].upper()}{m['who'][1:]} must not enter {where}."
+
+
 def pronoun_robot(text: str) -> bool:
     """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
     ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
@@ -178,6 +217,14 @@ def resolve_references(
     robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    cut = text.rfind("; ")  # "... at depot 3 last night; from now on it must not go there"
+    if cut > 0 and mentions(text[:cut]) and not mentions(text[cut:]):
+        head, tail = text[: cut + 2], text[cut + 2 :]
+        told = resolve_references(tail, [*earlier, head], said=[*(said or ()), head])
+        if told != tail:
+            return head + told
+    if said and said[-1] not in earlier and re.search(r"\bnot\b|n't\b", text, re.IGNORECASE):
+        text = _denied(text, said[-1])  # the permission before was set aside, not a rule  # "Robots 0 and 1 are fine in depot 2; robots 2 ... not"
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
         text = plural_objects(text, said[-1])  # wait for both."
     text = _then_from_before(text, said or ())

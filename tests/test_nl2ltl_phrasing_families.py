@@ -307,3 +307,43 @@ def test_swapping_two_bans_trades_their_places_and_withdraws_neither(robots, tas
     (r, q), (a, b) = robots, tasks
     text = f"Robot {r} is not to go to task {a}. Robot {q} is not to go to task {b}. {verb}"
     assert read_message_short(text) == f"r{r}!t{b} r{q}!t{a}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    place=st.sampled_from(["depot {d}", "task {t}"]),
+    d=st.integers(0, 3),
+    t=st.integers(0, 29),
+    report=st.sampled_from(["had issues at", "got stuck at", "broke down near"]),
+    rule=st.sampled_from(
+        ["from now on it must not go there", "it must stay away from there", "keep it out of there"]
+    ),
+)
+def test_it_and_there_after_a_semicolon_are_the_robot_and_place_before_it(
+    robot, place, d, t, report, rule
+):
+    """ "Robot 0 had issues at depot 3 last night; from now on it must not go there": robot 0
+    must not visit depot 3, as when the two clauses are two sentences."""
+    where = place.format(d=d, t=t)
+    short = f"r{robot}!" + (f"d{d}" if where.startswith("depot") else f"t{t}")
+    assert read_message_short(f"Robot {robot} {report} {where} last night; {rule}.") == short
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=4, max_size=4, unique=True),
+    depot=st.integers(0, 3),
+    fine=st.sampled_from(["are fine in", "are allowed in", "may use", "can enter"]),
+    sep=st.sampled_from(["; ", ". ", ". But "]),
+    nope=st.sampled_from(["are not", "aren't", "are not, though"]),
+)
+def test_robots_that_are_not_after_a_permission_are_banned_from_its_place(
+    robots, depot, fine, sep, nope
+):
+    """ "Robots 0 and 1 are fine in depot 2; robots 2 and 3 are not": robots 2 and 3 must not
+    visit depot 2; robots 0 and 1 get no clause."""
+    a, b, c, d = robots
+    text = f"Robots {a} and {b} {fine} depot {depot}{sep}robots {c} and {d} {nope}."
+    got = read_message_short(text, sort=True)
+    assert got == " ".join(sorted([f"r{c}!d{depot}", f"r{d}!d{depot}"]))
