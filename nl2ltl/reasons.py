@@ -421,6 +421,16 @@ def lower_text(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
+#: A statement that is only a permission of robots for one place ("Robots 0 and 1 can enter depot
+#: 0."): the tagger reads it as none alone, but as a ban beside an elliptical one after it
+#: ("robots 2 and 3 may not").
+_MAY_ENTER = re.compile(
+    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
+    r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+)?(?:go\s+(?:to|into"
+    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+[\s.!]*$"
+)
+
+
 def said_fine(low: str, whole: str) -> bool:
     """Whether the clause ``low`` says a place is fine for a robot and its statement ``whole``
     states no ban beside it: a permission, also after a correction word ("Actually, depot 2 is
@@ -457,6 +467,7 @@ def clause_reason(low: str, whole: str) -> Reason | None:
     if (
         _SKIP_PERMISSION.search(low)
         or said_fine(low, whole)
+        or _MAY_ENTER.match(whole.strip())
         or (_PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low))
     ):
         return Reason.PERMISSION

@@ -347,3 +347,20 @@ def test_robots_that_are_not_after_a_permission_are_banned_from_its_place(
     text = f"Robots {a} and {b} {fine} depot {depot}{sep}robots {c} and {d} {nope}."
     got = read_message_short(text, sort=True)
     assert got == " ".join(sorted([f"r{c}!d{depot}", f"r{d}!d{depot}"]))
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=4, max_size=4, unique=True),
+    depot=st.integers(0, 3),
+    may=st.sampled_from(["can enter", "may use", "may go to", "are allowed to visit"]),
+    sep=st.sampled_from([". ", ". But "]),
+    nope=st.sampled_from(["may not", "can't", "are not"]),
+)
+def test_an_elliptical_denial_never_bans_the_robots_just_permitted(robots, depot, may, sep, nope):
+    """ "Robots 0 and 1 can enter depot 0. Robots 2 and 3 may not.": robots 2 and 3 are banned
+    from depot 0 and robots 0 and 1 get no clause (a ban on them would be a wrong hard rule)."""
+    a, b, c, d = robots
+    text = f"Robots {a} and {b} {may} depot {depot}{sep}robots {c} and {d} {nope}."
+    got = read_message_short(text, sort=True)
+    assert got == " ".join(sorted([f"r{c}!d{depot}", f"r{d}!d{depot}"]))
