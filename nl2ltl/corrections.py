@@ -101,7 +101,10 @@ def _old_word(body: str) -> re.Match[str] | None:
 
 
 def _lower(text: str) -> str:
-    return text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    low = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    if low.count(")") > low.count("("):  # "sorry, robot 21, not 20)": cut from its bracket
+        low = re.sub(r"\)(?=[\s.!]*$)", "", low)
+    return low
 
 
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")

@@ -16,7 +16,8 @@ a frame is never an id:
 
 Shorthand fixes become the words the corrections read (:mod:`nl2ltl.corrections`): "B instead
 of A" for ``s/A/B/``, "(not A - B)", a statement "not A, B", and ``X -> Y (corrected)`` (the
-numbers in which X and Y differ, each with the noun before it), and a bare old number after
+numbers in which X and Y differ, each with the noun before it), a dash after an apology as a
+comma ("(sorry - robot 21)"), and a bare old number after
 "instead of" gets the new id's noun ("task 77 instead of 79": "... instead of task 79").
 
 Blanking keeps every other character where it was; only the shorthand fixes and the named
@@ -63,6 +64,8 @@ def plain_message(text: str) -> str:
         text = _SHOULD_BE.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
     if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
         text = _CORRECTED.sub(_corrected, text)
+    if any(w in low for w in ("sorry", "oops", "my bad", "apologies")):
+        text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
     if "instead of" in low or "rather than" in low or "in place of" in low:
         text = _BARE_OLD.sub(lambda m: f"{m[1]}{m['noun']} {m['old']}", text)
     return text
@@ -206,6 +209,10 @@ _CORRECTED = re.compile(
     r"\((?:corrected|fixed|typo|correction)\)"
 )
 _NUMBER = re.compile(r"#?\d{1,3}\b")
+#: "(sorry - robot 21)": the dash after an apology joins it to the fix, as a comma would.
+_APOLOGY_DASH = re.compile(
+    r"(?i)(\b(?:sorry|oops|my bad|apologies))\s*(?:-+|\u2013|\u2014)\s*(?=\S)"
+)
 #: "task 77 instead of 79": the bare old number is of the new one's kind ("instead of task 79").
 _BARE_OLD = re.compile(
     r"(?i)(\b(?P<noun>tasks?|depots?|robots?|bots?|jobs?|nodes?|units?)\s*#?\d{1,3}\s+"

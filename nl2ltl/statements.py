@@ -81,7 +81,8 @@ _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fi
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
-    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|\s*\(\s*(?=(?:no|nope|sorry|oops|whoops|my bad|my mistake|apologies|typo|i mean|i meant"
+    r"|make (?:that|it)|or rather|correction|ignore"
     r"|err?|erm"
     r"|um+|uh+"
     r"|scratch|scrap|forget|disregard|delete)\b)"

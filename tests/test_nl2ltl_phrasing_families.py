@@ -364,3 +364,21 @@ def test_an_elliptical_denial_never_bans_the_robots_just_permitted(robots, depot
     text = f"Robots {a} and {b} {may} depot {depot}{sep}robots {c} and {d} {nope}."
     got = read_message_short(text, sort=True)
     assert got == " ".join(sorted([f"r{c}!d{depot}", f"r{d}!d{depot}"]))
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depot=st.integers(0, 3),
+    sorry=st.sampled_from(["sorry", "oops", "my bad", "Sorry"]),
+    dash=st.sampled_from([" - ", " -- ", " \u2013 ", " \u2014 "]),
+    bracket=st.booleans(),
+    tail=st.sampled_from(["", ", not {r}"]),
+)
+def test_a_dash_after_an_apology_joins_it_to_the_fix(robots, depot, sorry, dash, bracket, tail):
+    """ "robot 20 stays out of depot 4 (sorry - robot 21, not 20)": robot 21 in robot 20's
+    place, as with a comma after "sorry"."""
+    r, q = robots
+    fix = f"{sorry}{dash}robot {q}{tail.format(r=r)}"
+    text = f"robot {r} stays out of depot {depot} " + (f"({fix})" if bracket else f". {fix}.")
+    assert read_message_short(text) == f"r{q}!d{depot}"
