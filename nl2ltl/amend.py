@@ -33,6 +33,7 @@ from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
+from nl2ltl.pair_fixes import apply_pairs
 from nl2ltl.reorders import end_pair, swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
@@ -97,6 +98,8 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "swap" and d.part == "pairs":  # "wrong way round, 12 gets 31 and 13 gets 30"
+        return apply_pairs(d, s, slots)
     if d.kind == "swap" and d.part and not d.new:  # "swap the last two" of the latest chain
         for k in reversed(rules):
             pair = end_pair(digits_for_number_words(slots[k].text), d)

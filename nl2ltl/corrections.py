@@ -73,6 +73,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -110,6 +111,13 @@ def _lower(text: str) -> str:
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
 _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
+#: "..., 8 doesn't matter" after a correction: the old ids it leaves, as "..., not 8".
+_DOES_NOT_MATTER = re.compile(
+    r"\s*[,;-]\s*(?P<ids>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+(?:doesn'?t|does not"
+    r"|no longer)\s+(?:matter|count|apply)(?:\s+(?:any ?more|now|at all))?[\s.!]*$"
+    r"|\s*[,;-]\s*(?P<ids2>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+is\s+(?:irrelevant"
+    r"|not needed|not relevant|out)[\s.!]*$"
+)
 #: "the first of those", "the second of the two": the rule so placed, as "the first one".
 _OF_THOSE = re.compile(
     r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
@@ -210,6 +218,7 @@ def parse_directive(text: str) -> Directive | None:
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
     about = _about_ids(low) or _for_ids(low) or _exempt_from(low) or _moved(low)
+    about = about or parse_pairs(low)  # "wrong way round, 12 gets 31 and 13 gets 30"
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -217,6 +226,7 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = _OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
+    text = _DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."

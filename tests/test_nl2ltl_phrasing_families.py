@@ -382,3 +382,43 @@ def test_a_dash_after_an_apology_joins_it_to_the_fix(robots, depot, sorry, dash,
     fix = f"{sorry}{dash}robot {q}{tail.format(r=r)}"
     text = f"robot {r} stays out of depot {depot} " + (f"({fix})" if bracket else f". {fix}.")
     assert read_message_short(text) == f"r{q}!d{depot}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    lead=st.sampled_from(["actually", "sorry,", "no,"]),
+    noun=st.sampled_from(["", "task "]),
+    verb=st.sampled_from(["doesn't matter", "does not matter", "is irrelevant"]),
+)
+def test_old_ids_that_do_not_matter_after_a_correction_are_the_ones_replaced(
+    ids, lead, noun, verb
+):
+    """ "task 7 before task 8 - actually before task 9, 8 doesn't matter": task 9 in task 8's
+    place, as with "..., not 8"."""
+    a, b, c = ids
+    text = f"pls make sure task {a} is done before task {b} - {lead} before task {c}, {noun}{b} {verb}"
+    assert read_message_short(text) == f"{a}<{c}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    cue=st.sampled_from(
+        ["wrong way round,", "hmm, swap those:", "I had them backwards:", "swap them -"]
+    ),
+    link=st.sampled_from(["gets", "from", "on"]),
+    named=st.booleans(),
+)
+def test_pairs_after_a_mix_up_give_each_robot_its_place(robots, tasks, cue, link, named):
+    """ "robot 12 out of task 30, robot 13 out of task 31. wrong way round, 12 gets 31 and 13
+    gets 30": each robot's ban moves to the place given it, in place; a bare number is of the
+    kind of the place it replaces."""
+    (r, q), (a, b) = robots, tasks
+    who = "robot " if named else ""
+    text = (
+        f"Keep robot {r} away from task {a}. Keep robot {q} away from task {b}. {cue}"
+        f" {who}{r} {link} {b} and {who}{q} {link} task {a}"
+    )
+    assert read_message_short(text) == f"r{r}!t{b} r{q}!t{a}"
