@@ -236,7 +236,7 @@ RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     rf"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|{NO_ENTRY}"
-    r"|off(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
+    r"|(?:off|out\s+of|away\s+from)(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
     r"|n't\b|->|\u2192"
 )
 

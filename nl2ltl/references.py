@@ -21,6 +21,9 @@ message reading can edit, credit and lift it like any other.
   goes after task 8; it also goes before task 10": task 9, the first task of the order
   before).
 
+A task added "at the end" (or "at the start") of a chain follows its last task (or precedes its
+first).
+
 Robots denied what the statement before allowed ("Robots 0 and 1 are fine in depot 2; robots 2
 and 3 are not") are banned from its places.
 
@@ -191,6 +194,36 @@ def _denied(text: str, before: str) -> str:
     return f"{m['who'][0].upper()}{m['who'][1:]} must not enter {where}."
 
 
+#: "add task 4 at the end", "put task 0 at the start of the chain": a task joins a chain.
+_AT_END = re.compile(
+    r"^\W*(?:(?:and|also|then|oh|please|pls)\s*,?\s+)*(?:add|append|put|tack\s+on|stick|place)"
+    r"\s+(?P<t>(?:(?:task|job)\s*#?|t-?)\d+)\s+(?:at|to|on|onto)\s+(?:the\s+)?(?P<end>end|back"
+    r"|bottom|start|front|beginning|top|head)\b(?:\s+of\s+(?:the|that|this|it)(?:\s+(?:chain"
+    r"|sequence|list|order(?:ing)?|line))?)?[\s.!]*$",
+    re.IGNORECASE,
+)
+
+
+def _at_end(text: str, earlier: Sequence[str]) -> str:
+    """``text`` ("add task 4 at the end") as the precedence it adds to the latest chain of
+    ``earlier`` (a rule statement of tasks only, two or more): after its last task, or before its
+    first; else ``text``."""
+    m = _AT_END.match(text)
+    if m is None:
+        return text
+    for before in reversed(earlier):
+        found = mentions(before)
+        ids = [i for x in found for i in x.ids]
+        if found and all(x.kind == "task" for x in found) and len(set(ids)) >= 2:
+            new = int(re.findall(r"\d+", m["t"])[0])
+            if m["end"].lower() in ("end", "back", "bottom"):
+                return f"Task {ids[-1]} before task {new}."
+            return f"Task {new} before task {ids[0]}."
+        if found:
+            return text
+    return text
+
+
 def pronoun_robot(text: str) -> bool:
     """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
     ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
@@ -223,6 +256,8 @@ def resolve_references(
         told = resolve_references(tail, [*earlier, head], said=[*(said or ()), head])
         if told != tail:
             return head + told
+    if earlier and _AT_END.match(text):
+        return _at_end(text, earlier)  # "add task 4 at the end"
     if said and said[-1] not in earlier and re.search(r"\bnot\b|n't\b", text, re.IGNORECASE):
         text = _denied(text, said[-1])  # the permission before was set aside, not a rule  # "Robots 0 and 1 are fine in depot 2; robots 2 ... not"
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must

@@ -422,3 +422,34 @@ def test_pairs_after_a_mix_up_give_each_robot_its_place(robots, tasks, cue, link
         f" {who}{r} {link} {b} and {who}{q} {link} task {a}"
     )
     assert read_message_short(text) == f"r{r}!t{b} r{q}!t{a}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    words=st.sampled_from(["out of", "away from", "off"]),
+    lead=st.sampled_from(["correction:", "sorry,", "Correction -"]),
+)
+def test_a_verbless_rule_restated_after_a_correction_word_replaces_it(robot, depots, words, lead):
+    """ "robot 1 out of depot 0. correction: robot 1 out of depot 3": the corrected ban alone
+    (both stayed)."""
+    a, b = depots
+    text = f"robot {robot} {words} depot {a}. {lead} robot {robot} {words} depot {b}"
+    assert read_message_short(text) == f"r{robot}!d{b}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    verb=st.sampled_from(["add", "Add", "put", "append"]),
+    end=st.sampled_from(["end", "start", "front", "back"]),
+    of=st.sampled_from(["", " of the chain"]),
+)
+def test_a_task_added_at_an_end_of_a_chain_joins_it_there(ids, verb, end, of):
+    """ "Task 1 before task 2 before task 3. add task 4 at the end": 3 before 4 as well ("at the
+    start": 4 before 1); the chain stays."""
+    a, b, c, d = ids
+    text = f"Task {a} before task {b} before task {c}. {verb} task {d} at the {end}{of}."
+    new = f"{c}<{d}" if end in ("end", "back") else f"{d}<{a}"
+    assert read_message_short(text) == f"{a}<{b} {b}<{c} {new}"
