@@ -55,13 +55,20 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
         plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
     if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
         return set()
-    ms = mentions(text)
+    stays = _STAYS.search(text)  # "robot 21 is fine there now, only 20": robot 20 stays banned
+    ms = mentions(text[: stays.start()] if stays else text)
     robots = {i for m in ms if m.kind == "robot" for i in m.ids}
     nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
     return {
         clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
     }
 
+
+#: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now".
+_STAYS = re.compile(
+    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:only|just|still)\s+[^,;.!?]*?[\s.!]*$",
+    re.IGNORECASE,
+)
 
 #: Where a sentence joins a lifted ban and a rule ("robot 9 is fine in depot 2 after all, but
 #: keep it out of depot 3").

@@ -453,3 +453,19 @@ def test_a_task_added_at_an_end_of_a_chain_joins_it_there(ids, verb, end, of):
     text = f"Task {a} before task {b} before task {c}. {verb} task {d} at the {end}{of}."
     new = f"{c}<{d}" if end in ("end", "back") else f"{d}<{a}"
     assert read_message_short(text) == f"{a}<{b} {b}<{c} {new}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depot=st.integers(0, 3),
+    fine=st.sampled_from(["is fine there now", "may go there again", "can go there again"]),
+    only=st.sampled_from([", only robot {q}", " - just robot {q}", ", so only robot {q}"]),
+)
+def test_a_lift_that_names_who_stays_banned_keeps_that_ban(robots, depot, fine, only):
+    """ "robots 20 and 21 never go to depot 6. robot 21 is fine there now, only robot 20": the
+    lift takes robot 21's ban back and robot 20's stays (both went)."""
+    r, q = robots
+    first, second = sorted((r, q))
+    text = f"robots {first} and {second} never go to depot {depot}. robot {r} {fine}{only.format(q=q)}"
+    assert read_message_short(text) == f"r{q}!d{depot}"
