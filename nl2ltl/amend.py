@@ -31,9 +31,10 @@ from nl2ltl.edits import (
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
+from nl2ltl.pair_fixes import apply_pairs
+from nl2ltl.part_edits import THE_TWO, orders_only, places_traded, restate_part
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
-from nl2ltl.pair_fixes import apply_pairs
 from nl2ltl.reorders import end_pair, swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
@@ -140,12 +141,12 @@ def apply_directive(
         else:
             slots[k] = replace(t, last=(*t.last, *tasks))
         return Correction(s, "reverse", (slots[k].statement,), f"task {tasks[0]} put {d.put}")
-    if d.kind == "reverse" and _THE_TWO.search(d.body) and not d.new and not d.put:
-        traded = _places_traded(s, slots, rules)  # "swap those two" after two bans
+    if d.kind == "reverse" and THE_TWO.search(d.body) and not d.new and not d.put:
+        traded = places_traded(s, slots, rules)  # "swap those two" after two bans
         if traded is not None:
             return traded
     if d.kind == "reverse" and d.pair is not None:  # "swap the second pair"
-        orders = [k for k in rules if _orders_only(slots[k].text)] or rules
+        orders = [k for k in rules if orders_only(slots[k].text)] or rules
         if not orders:
             return None
         k = orders[-1]
@@ -157,7 +158,7 @@ def apply_directive(
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
         return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
     if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
-        orders = [k for k in rules if _orders_only(slots[k].text)]
+        orders = [k for k in rules if orders_only(slots[k].text)]
         picked = orders[-2:] if re.search(r"\bboth\b", d.body) else orders
         if not picked:
             return None
@@ -174,9 +175,9 @@ def apply_directive(
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
-        orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
+        orders = [k for k in rules if d.family == "sequential" and orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
-            stated = [k for k in rules if _orders_only(slots[k].text)]
+            stated = [k for k in rules if orders_only(slots[k].text)]
             if len(stated) == 1 and len(_PRECEDENCE_WORD.findall(slots[stated[0]].text)) > 1:
                 k = stated[0]  # "task 1 before task 2, task 2 before task 3. flip the first one"
                 slots[k] = replace(slots[k], turn=(*slots[k].turn, 1))
@@ -187,7 +188,7 @@ def apply_directive(
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     aimed = _aimed(d, slots, rules)
     if d.kind == "restate" and d.target is not None and (aimed is None or len(rules) == 1):
-        done = _restate_part(d, s, slots, rules)  # "the second one should be ..." of one sentence
+        done = restate_part(d, s, slots, rules)  # "the second one should be ..." of one sentence
         if done is not None:
             return done
     if d.target is not None and aimed is None:
@@ -221,7 +222,7 @@ def apply_directive(
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
         if d.kind == "narrow" and d.about and not _names_each(old.text, d.about):
             continue  # "robot 4 is exempt from the depot 1 ban": not the task 1 ban
-        if d.kind in ("replace", "widen") and _depots_only(d.new) and _orders_only(old.text):
+        if d.kind in ("replace", "widen") and _depots_only(d.new) and orders_only(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
         if d.kind == "replace" and d.place_kinds and not d.about:
             places = [m for m in mentions(old.text) if m.kind in d.place_kinds]
@@ -268,79 +269,6 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
-
-
-def _restate_part(
-    d: Directive, s: Statement, slots: list[Slot], rules: list[int]
-) -> Correction | None:
-    """ "the second one should be task 11 before task 14" after one sentence that joins two
-    precedences: that rule of the latest rule statement rewritten, where the statement joins at
-    least that many rules and the rule is of the restatement's kind; else None."""
-    if not rules or d.target is None:
-        return None
-    k = rules[-1]
-    old = slots[k]
-    spans = rule_spans(old.text)
-    if len(spans) < 2 and _orders_only(old.text):
-        spans = _order_spans(old.text)
-    at = d.target - 1 if d.target > 0 else len(spans) + d.target
-    if len(spans) < 2 or not 0 <= at < len(spans):
-        return None
-    a, b = spans[at]
-    if _orders_only(old.text[a:b]) != _orders_only(d.body):
-        return None  # a ban does not stand in for a precedence
-    new = old.text[:a] + " " + d.body.strip(" .") + " " + old.text[b:]
-    new = re.sub(r"\s+", " ", new).strip()
-    slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
-    return Correction(s, "restate", (old.statement,), f"now reads: {new}")
-
-
-#: Where one precedence of a sentence ends and the next begins: ", ", "; ", ", and ".
-_ORDER_JOIN = re.compile(r"\s*(?:[,;]\s*(?:and\s+)?|\s+and\s+(?=(?:the\s+)?tasks?\b))")
-
-
-def _order_spans(text: str) -> list[tuple[int, int]]:
-    """The spans of the precedences a sentence joins ("task 10 before task 11, task 11 before
-    task 12"), where each piece names two tasks or more; else the whole text."""
-    spans, at = [], 0
-    for m in _ORDER_JOIN.finditer(text):
-        spans.append((at, m.start()))
-        at = m.end()
-    spans.append((at, len(text)))
-    pieces = [text[a:b] for a, b in spans]
-    if len(spans) < 2 or any(sum(len(x.ids) for x in mentions(p)) < 2 for p in pieces):
-        return [(0, len(text))]
-    return spans
-
-
-#: "swap those two", "switch them": the two rules just stated trade something.
-_THE_TWO = re.compile(r"\b(?:swap|switch|exchange|trade)\s+(?:those|these|them|the two)\b")
-
-
-def _places_traded(s: Statement, slots: list[Slot], rules: list[int]) -> Correction | None:
-    """ "Robot 7 is not to go to task 20. Robot 8 is not to go to task 21. Swap those two.": the
-    last two rule statements, bans of one robot and one place each, trade their places; None
-    where they are not such bans (a precedence is turned around instead)."""
-    if len(rules) < 2:
-        return None
-    picked = rules[-2:]
-    spots = []
-    for k in picked:
-        found = mentions(slots[k].text)
-        robots = [m for m in found if m.kind == "robot"]
-        places = [m for m in found if m.is_place]
-        if len(robots) != 1 or len(places) != 1 or len(places[0].ids) != 1:
-            return None
-        spots.append(places[0])
-    (a, b), (pa, pb) = picked, spots
-    if pa.kind == pb.kind and pa.ids == pb.ids:
-        return None
-    words = (slots[a].text[pa.start : pa.end], slots[b].text[pb.start : pb.end])
-    for k, mine, word in ((a, pa, words[1]), (b, pb, words[0])):
-        old = slots[k]
-        new = old.text[: mine.start] + word + old.text[mine.end :]
-        slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
-    return Correction(s, "swap", (slots[a].statement, slots[b].statement), "places exchanged")
 
 
 def _names_each(text: str, about: tuple[Mention, ...]) -> bool:
@@ -532,12 +460,6 @@ def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
         return next((k for k in listed if slots[k].item == d.target), None)
     n = d.target - 1 if d.target > 0 else d.target
     return rules[n] if -len(rules) <= n < len(rules) else None
-
-
-def _orders_only(text: str) -> bool:
-    """Whether ``text`` names tasks and no robots: a statement of precedences."""
-    ms = mentions(digits_for_number_words(text))
-    return bool(ms) and all(m.kind == "task" for m in ms)
 
 
 def no_clause_reason(text: str) -> Reason:

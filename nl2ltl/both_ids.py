@@ -1,4 +1,4 @@
-""""Make that both": a replace of ids taken back and its new ids added to the rule, so the rule
+""" "Make that both": a replace of ids taken back and its new ids added to the rule, so the rule
 holds the ids it first named and those that replaced them ("Robot 7 shouldn't go to depot 1. No,
 robot 8. Make that both." reads "Robots 7 and 8 shouldn't go to depot 1").
 

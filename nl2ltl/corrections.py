@@ -73,6 +73,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.named_rule_edits import exempt_from, moved
 from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
@@ -111,18 +112,6 @@ def _lower(text: str) -> str:
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
 _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
-#: "..., 8 doesn't matter" after a correction: the old ids it leaves, as "..., not 8".
-_DOES_NOT_MATTER = re.compile(
-    r"\s*[,;-]\s*(?P<ids>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+(?:doesn'?t|does not"
-    r"|no longer)\s+(?:matter|count|apply)(?:\s+(?:any ?more|now|at all))?[\s.!]*$"
-    r"|\s*[,;-]\s*(?P<ids2>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+is\s+(?:irrelevant"
-    r"|not needed|not relevant|out)[\s.!]*$"
-)
-#: "the first of those", "the second of the two": the rule so placed, as "the first one".
-_OF_THOSE = re.compile(
-    r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
-    r"(?: (?:rules|ones|bans|lines))?)\b"
-)
 _FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
@@ -162,62 +151,12 @@ def _for_ids(text: str) -> Directive | None:
     return Directive("replace", body=text, new=shifted(news, at), about=abouts)
 
 
-#: "Robot 4 is exempt from the depot 1 ban": the ids that leave the rule, and the rule's ids.
-_EXEMPT_FROM = re.compile(
-    r"^\W*(?P<who>.+?)\s+(?:is|are)\s+(?:now\s+|also\s+)?(?:exempt(?:ed)?|excused|spared"
-    r"|excluded|released|let off)\s+from\s+(?:the|that|this|my|our)\s+(?P<ids>[\w\s#-]{0,40}?)"
-    r"\s*(?:rule|ban|restriction|one|order)\b[\s.!]*$"
-)
-
-
-def _exempt_from(text: str) -> Directive | None:
-    """ "Robot 4 is exempt from the depot 1 ban": a narrow of the robots before "exempt", aimed
-    at the rule that names the ids after "from the" (the latest rule of those robots where it
-    names none); None for any other text."""
-    m = _EXEMPT_FROM.match(text)
-    if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
-        return None
-    abouts = mentions(m["ids"])
-    if abouts and not only_ids(m["ids"]):
-        return None
-    return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
-
-
-#: "move the depot ban to robot 11", "give the robot 3 rule to robot 5": a rule named by its
-#: description, and the ids it goes to.
-_MOVE_TO = re.compile(
-    r"^\W*(?:(?:please|pls|then|so|ok|okay)\s*,?\s+)?(?:move|give|transfer|shift|switch|reassign"
-    r"|hand|put)\s+(?:the|that|this|my)\s+(?P<desc>[\w\s#-]{0,40}?)\s*(?:ban|rule|restriction"
-    r"|one)\s+(?:over\s+)?(?:to|onto|on)\s+(?P<new>[^.;!]+?)(?:\s+instead)?[\s.!]*$"
-)
-
-
-def _moved(text: str) -> Directive | None:
-    """ "move the depot ban to robot 11": a replace of the rule's ids of the new ids' kind, in
-    the rule the description names (its ids, else its kind of place); None for any other
-    text."""
-    for cue in (cues.INTERJECTION, cues.WEAK, cues.INTERJECTION):
-        lead = cue.match(text)
-        text = text[lead.end() :] if lead else text  # "on reflection, move", "actually, move"
-    m = _MOVE_TO.match(text)
-    if m is None or not mentions(m["new"]) or not only_ids(m["new"]):
-        return None
-    news = shifted(mentions(m["new"]), m.start("new"))
-    abouts = mentions(m["desc"])
-    if abouts and not only_ids(m["desc"]):
-        return None
-    kinds = tuple(k for k, p in which.PLACE_WORD.items() if p.search(m["desc"]))
-    if not abouts and not kinds:
-        return Directive("replace", body=text, new=news)  # "move that ban to robot 11"
-    return Directive("replace", body=text, new=news, about=abouts, place_kinds=kinds)
-
-
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
-    about = _about_ids(low) or _for_ids(low) or _exempt_from(low) or _moved(low)
+    about = _about_ids(low) or _for_ids(low) or exempt_from(low) or moved(low)
     about = about or parse_pairs(low)  # "wrong way round, 12 gets 31 and 13 gets 30"
     if about is not None:
         return about
@@ -225,8 +164,8 @@ def parse_directive(text: str) -> Directive | None:
     text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
-    text = _OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
-    text = _DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
+    text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
+    text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."

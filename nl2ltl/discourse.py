@@ -167,9 +167,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
-                kept = both_kept(s, undone, slots, skipped, env) if directive.every else None
+                both = both_kept(s, undone, slots, skipped, env) if directive.every else None
                 corrections.append(  # "make that both": the ids replaced come back beside
-                    kept or Correction(s, "cancel", (undone.statement,), "correction undone")
+                    both or Correction(s, "cancel", (undone.statement,), "correction undone")
                 )
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))

@@ -102,12 +102,10 @@ def apply_pairs(d: Directive, s: Statement, slots: list[Slot]) -> Correction | N
 def _place_of(text: str, robot: int) -> Mention | None:
     """The one place of one id of the rule of ``text`` that names ``robot`` alone, or None."""
     for a, b in rule_spans(text):
-        found = [
-            Mention(m.kind, m.ids, m.start + a, m.end + a) for m in mentions(text[a:b])
-        ]
+        found = [Mention(m.kind, m.ids, m.start + a, m.end + a) for m in mentions(text[a:b])]
         robots = [m for m in found if m.kind == "robot"]
         places = [m for m in found if m.is_place]
-        if robots and robots[0].ids == (robot,) and len(robots) == 1:
-            if len(places) == 1 and len(places[0].ids) == 1:
-                return places[0]
+        alone = len(robots) == 1 and robots[0].ids == (robot,)
+        if alone and len(places) == 1 and len(places[0].ids) == 1:
+            return places[0]
     return None

@@ -186,8 +186,10 @@ def _denied(text: str, before: str) -> str:
     if m is None or not found or any(x.kind != "robot" for x in found):
         return text
     places = [x for x in mentions(before) if x.is_place]
-    if not places or not _ALLOWED.search(before) or not any(
-        x.kind == "robot" for x in mentions(before)
+    if (
+        not places
+        or not _ALLOWED.search(before)
+        or not any(x.kind == "robot" for x in mentions(before))
     ):
         return text
     where = " and ".join(before[x.start : x.end] for x in places)
@@ -258,8 +260,9 @@ def resolve_references(
             return head + told
     if earlier and _AT_END.match(text):
         return _at_end(text, earlier)  # "add task 4 at the end"
-    if said and said[-1] not in earlier and re.search(r"\bnot\b|n't\b", text, re.IGNORECASE):
-        text = _denied(text, said[-1])  # the permission before was set aside, not a rule  # "Robots 0 and 1 are fine in depot 2; robots 2 ... not"
+    denial = re.search(r"\bnot\b|n't\b", text, re.IGNORECASE)
+    if said and said[-1] not in earlier and denial:  # the permission before was set aside
+        text = _denied(text, said[-1])  # "Robots 0 and 1 are fine in depot 2; robots 2 ... not"
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
         text = plural_objects(text, said[-1])  # wait for both."
     text = _then_from_before(text, said or ())

@@ -18,6 +18,7 @@ __all__ = [
     "BARE_NARROW",
     "BARE_NOT_MEANT",
     "CHANGE",
+    "DOES_NOT_MATTER",
     "FINE_NOT",
     "FOR_IDS",
     "FOR_READ",
@@ -181,4 +182,12 @@ NOT_IDS = re.compile(
     r"(?:,\s*|\s+)(?:and\s+)?(?:not|rather than|instead of)\s+(?=(?:the\s+)?(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?"
     r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
+)
+
+#: "..., 8 doesn't matter" after a correction: the old ids it leaves, as "..., not 8".
+DOES_NOT_MATTER = re.compile(
+    r"\s*[,;-]\s*(?P<ids>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+(?:doesn'?t|does not"
+    r"|no longer)\s+(?:matter|count|apply)(?:\s+(?:any ?more|now|at all))?[\s.!]*$"
+    r"|\s*[,;-]\s*(?P<ids2>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+is\s+(?:irrelevant"
+    r"|not needed|not relevant|out)[\s.!]*$"
 )

@@ -23,6 +23,7 @@ __all__ = [
     "ITEM",
     "ITEMS",
     "NUMBERED",
+    "OF_THOSE",
     "ORDERING",
     "ORDINAL",
     "ORDINALS",
@@ -167,4 +168,10 @@ IN_THE_ABOVE = re.compile(
 RULE_OF_IDS = re.compile(
     r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
     r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
+)
+
+#: "the first of those", "the second of the two": the rule so placed, as "the first one".
+OF_THOSE = re.compile(
+    r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
+    r"(?: (?:rules|ones|bans|lines))?)\b"
 )

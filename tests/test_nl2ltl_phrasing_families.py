@@ -44,7 +44,10 @@ def test_a_bare_old_number_after_instead_of_is_of_the_new_ids_kind(robots, tasks
     """ "robot 0 off task 77 instead of 79" replaces robot 0's ban on task 79 in place, as "...
     instead of task 79" does; the other robot's ban stays."""
     (r, q), (a, b, c) = robots, tasks
-    text = f"keep robot {r} off task {a}. keep robot {q} off task {b}. {lead} robot {r} off task {c} {instead} {a}"
+    text = (
+        f"keep robot {r} off task {a}. keep robot {q} off task {b}. {lead} robot {r} off task"
+        f" {c} {instead} {a}"
+    )
     assert read_message_short(text) == f"r{r}!t{c} r{q}!t{b}"
 
 
@@ -98,7 +101,10 @@ def test_the_first_of_those_withdraws_the_rule_in_that_place(robots, tasks, verb
     """ "Undo the first of those" after two rules withdraws the first, "the second of those" the
     second; the other stays."""
     (r, q), (a, b) = robots, tasks
-    text = f"Robot {r} must avoid task {a}. Robot {q} must avoid task {b}. {verb} the {ordinal} of {those}."
+    text = (
+        f"Robot {r} must avoid task {a}. Robot {q} must avoid task {b}. {verb} the {ordinal} of"
+        f" {those}."
+    )
     assert read_message_short(text) == (f"r{q}!t{b}" if ordinal == "first" else f"r{r}!t{a}")
 
 
@@ -110,7 +116,9 @@ _BY_MISTAKE = ["was sent by mistake", "was a mistake", "was sent in error", "was
     robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
     tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
     mistake=st.sampled_from(_BY_MISTAKE),
-    which=st.sampled_from(["second message", "second rule", "ban for robot {q}", "robot {q}'s ban"]),
+    which=st.sampled_from(
+        ["second message", "second rule", "ban for robot {q}", "robot {q}'s ban"]
+    ),
 )
 def test_a_rule_said_to_be_a_mistake_is_withdrawn(robots, tasks, mistake, which):
     """ "The second message was sent by mistake", "robot 1's ban was a mistake": that rule is
@@ -119,7 +127,9 @@ def test_a_rule_said_to_be_a_mistake_is_withdrawn(robots, tasks, mistake, which)
     named = which.format(q=q)
     text = f"Keep robot {r} off task {a}. Keep robot {q} off task {b}. The {named} {mistake}."
     if named.startswith("robot"):
-        text = f"Keep robot {r} off task {a}. Keep robot {q} off task {b}. Oh, and {named} {mistake}."
+        text = (
+            f"Keep robot {r} off task {a}. Keep robot {q} off task {b}. Oh, and {named} {mistake}."
+        )
     assert read_message_short(text) == f"r{r}!t{a}"
 
 
@@ -146,9 +156,9 @@ def test_a_withdrawal_that_says_whom_the_rule_was_for_moves_it(robots, task, ver
 def test_amend_with_a_colon_is_a_correction_word(tasks, lead):
     """ "Amend: before task 13 instead" replaces the successor of the order just stated."""
     a, b, c = tasks
-    assert read_message_short(f"Task {a} before task {b}, please. {lead} before task {c} instead.") == (
-        f"{a}<{c}"
-    )
+    assert read_message_short(
+        f"Task {a} before task {b}, please. {lead} before task {c} instead."
+    ) == (f"{a}<{c}")
 
 
 @settings(max_examples=30, deadline=None)
@@ -391,13 +401,13 @@ def test_a_dash_after_an_apology_joins_it_to_the_fix(robots, depot, sorry, dash,
     noun=st.sampled_from(["", "task "]),
     verb=st.sampled_from(["doesn't matter", "does not matter", "is irrelevant"]),
 )
-def test_old_ids_that_do_not_matter_after_a_correction_are_the_ones_replaced(
-    ids, lead, noun, verb
-):
+def test_old_ids_that_do_not_matter_after_a_correction_are_the_ones_replaced(ids, lead, noun, verb):
     """ "task 7 before task 8 - actually before task 9, 8 doesn't matter": task 9 in task 8's
     place, as with "..., not 8"."""
     a, b, c = ids
-    text = f"pls make sure task {a} is done before task {b} - {lead} before task {c}, {noun}{b} {verb}"
+    text = (
+        f"pls make sure task {a} is done before task {b} - {lead} before task {c}, {noun}{b} {verb}"
+    )
     assert read_message_short(text) == f"{a}<{c}"
 
 
@@ -467,5 +477,7 @@ def test_a_lift_that_names_who_stays_banned_keeps_that_ban(robots, depot, fine, 
     lift takes robot 21's ban back and robot 20's stays (both went)."""
     r, q = robots
     first, second = sorted((r, q))
-    text = f"robots {first} and {second} never go to depot {depot}. robot {r} {fine}{only.format(q=q)}"
+    text = (
+        f"robots {first} and {second} never go to depot {depot}. robot {r} {fine}{only.format(q=q)}"
+    )
     assert read_message_short(text) == f"r{q}!d{depot}"
