@@ -148,7 +148,8 @@ CANCEL_PASSIVE = re.compile(
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+(?:all\s+)?"
     r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
     r"|(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made|included)\s+)?(?:by mistake"
-    r"|in error|a mistake|an error|a typo|mistakes)\b"
+    r"|in error|a mistake|an error|a typo|mistakes)\b(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
+    r"|bots?|units?|tasks?|depots?|#?\d))"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )
