@@ -146,7 +146,8 @@ CANCEL_PASSIVE = re.compile(
     r"|the [\w\s-]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
     r"|ordering|sequence|constraint|line|request|message|sentence|point|item)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
     r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+(?:all\s+)?"
-    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed|lifted|revoked"
+    r"|rescinded|no longer in (?:force|effect))\b"
     r"|(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made|included)\s+)?(?:by mistake"
     r"|in error|a mistake|an error|a typo|mistakes)\b(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
     r"|bots?|units?|tasks?|depots?|#?\d))"
@@ -233,13 +234,17 @@ EXEMPT = re.compile(
     r"|place|task))(?=[\s,.!]*(?:though|tho|actually|after all|$))"
 )
 
+#: "then" between two tasks: the order word of a chain ("task 4 then task 7").
+_THEN_ORDER = re.compile(r"\d\s*,?\s*then\s+(?:(?:tasks?|jobs?)\s*)?#?\d")
+
+
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     rf"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|{NO_ENTRY}"
     r"|(?:off|out\s+of|away\s+from)(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
-    r"|n't\b|->|\u2192"
+    r"|n't\b|->|\u2192|" + _THEN_ORDER.pattern
 )
 
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
@@ -313,6 +318,8 @@ INSTEAD_LEAD = re.compile(
 def only_ids(text: str) -> bool:
     """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
     words that name the rule it corrects ("for the depot rule")."""
+    if _THEN_ORDER.search(text):
+        return False  # "task 4 then task 7": an order, not ids
     rest = DESCRIPTION.sub(" ", text)
     for m in reversed(mentions(text)):
         rest = rest[: m.start] + " " + rest[m.end :]

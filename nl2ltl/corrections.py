@@ -112,6 +112,11 @@ def _lower(text: str) -> str:
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
 _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
+#: A withdrawal of "that" before a correction of its ids ("strike that, I was thinking of robot 5").
+_CANCEL_THAT = re.compile(
+    r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
+    r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
+)
 _FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
@@ -293,6 +298,10 @@ def _parse_directive(text: str) -> Directive | None:
     if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
+    that = _CANCEL_THAT.match(low) if cancel else None
+    again = _parse_directive(low[that.end() :]) if that and mentions(low[that.end() :]) else None
+    if again is not None and again.kind == "replace":
+        return again  # "strike that, i was thinking of robot 5": the ids meant
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return parse_cancel(low)
     everywhere = which.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"

@@ -256,10 +256,12 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
 
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
 _ONLY_IDS_REST = re.compile(
-    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?)\s+)?"  # "never mind, it's robot ten"
+    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
+    r"|make it|use)\s+)?"  # "never mind, it's robot ten", "strike that, I was thinking of robot 5"
     r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
     rf"(?:\d+|(?:{NUMBER_WORD})\b)"
-    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
+    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*"
+    r"(?:\s*,?\s*(?:instead|then|please|actually|rather))?[\s.!]*$",
     re.IGNORECASE,
 )
 

@@ -481,3 +481,49 @@ def test_a_lift_that_names_who_stays_banned_keeps_that_ban(robots, depot, fine, 
         f"robots {first} and {second} never go to depot {depot}. robot {r} {fine}{only.format(q=q)}"
     )
     assert read_message_short(text) == f"r{q}!d{depot}"
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    cancel=st.sampled_from(["Strike that", "Scrap that", "Ignore that", "Forget that"]),
+    fix=st.sampled_from(
+        ["I was thinking of robot {q}", "I meant robot {q}", "depot {b} instead", "it's robot {q}"]
+    ),
+)
+def test_a_withdrawal_of_that_before_the_ids_meant_is_a_correction(robots, depots, cancel, fix):
+    """ "Strike that, I was thinking of robot 5", "Scrap that, depot 1 instead": the rule stays,
+    with the ids meant in place of the old ones."""
+    (r, q), (a, b) = robots, depots
+    said = fix.format(q=q, b=b)
+    text = f"Robot {r} must not enter depot {a}. {cancel}, {said}."
+    want = f"r{r}!d{b}" if said.startswith("depot") else f"r{q}!d{a}"
+    assert read_message_short(text) == want
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    task=st.integers(0, 29),
+    lead=st.sampled_from(["Update:", "FYI", "Note:"]),
+    word=st.sampled_from(["lifted", "revoked", "rescinded", "no longer in force"]),
+)
+def test_a_ban_said_to_be_lifted_is_withdrawn(robot, task, lead, word):
+    """ "Robot 7 can't go to task 10. Update: that ban is lifted.": no clause."""
+    text = f"Robot {robot} can't go to task {task}. {lead} that ban is {word}."
+    assert read_message_short(text) == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    lead=st.sampled_from(["Hmm no,", "No,", "Sorry,", "Correction:"]),
+)
+def test_a_chain_with_then_restated_replaces_the_chain(ids, lead):
+    """ "Task 4 then task 6. Hmm no, task 4 then task 7.": 4 before 7 alone (the new task was
+    read as ids into the old chain: 4<7 and 7<6)."""
+    a, b, c = ids
+    assert read_message_short(f"Task {a} then task {b}. {lead} task {a} then task {c}.") == (
+        f"{a}<{c}"
+    )
