@@ -138,19 +138,26 @@ CANCEL_WEAK = re.compile(
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
 
-CANCEL_PASSIVE = re.compile(
+#: What a passive withdrawal says is withdrawn: "that rule", "rule 2", "both of those", "the ban
+#: on robot 3", "everything about task 5".
+_WITHDRAWN = (
     r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
     r"|(?:rule|item|line)\s*#?\d{1,2}"
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|everything(?:\s+(?:about|on|for|regarding|concerning)\s+[\w\s]{1,30}?)?"
     r"|the [\w\s-]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request|message|sentence|point|item)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
-    r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+(?:all\s+)?"
-    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed|lifted|revoked"
-    r"|rescinded|no longer in (?:force|effect))\b"
-    r"|(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made|included)\s+)?(?:by mistake"
-    r"|in error|a mistake|an error|a typo|mistakes)\b(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
-    r"|bots?|units?|tasks?|depots?|#?\d))"
+    r"|ordering|sequence|constraint|line|request|message|sentence|point|item)s?"
+    r"(?:\s+(?:about|on|for|of|regarding|concerning)\s+[\w\s]{1,30}?)?)"
+)
+
+CANCEL_PASSIVE = re.compile(
+    _WITHDRAWN + r"(?:'s|\s+(?:is|are|was|were|has been|have been))\s+(?:(?:all|now)\s+)?"
+    r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"|\b(?:that|this|it)(?:\s+(?:rule|ban|one|restriction|instruction))?(?:'s|\s+(?:is|was"
+    r"|has been))\s+(?:now\s+)?(?:lifted|revoked|rescinded|no longer in (?:force|effect))\b"
+    r"|" + _WITHDRAWN + r"\s+(?:(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made"
+    r"|included)\s+)?(?:by mistake|in error|a mistake|an error|a typo|mistakes)\b"
+    r"(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply)"
 )

@@ -5,7 +5,8 @@ as the plain orders it reads (a step of :mod:`nl2ltl.normalise`, before :mod:`nl
   15 feed into task 20", "task 8 blocks task 9" (task 9 waits for it), "task 3 must unlock task
   4" read "... precede(s) ..."; "task 7 is a blocker for task 8" reads "task 7 must be done
   before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3", "tasks 2
-  and 4 are upstream of task 10" reads "tasks 2 and 4 must be done before task 10".
+  and 4 are upstream of task 10" reads "tasks 2 and 4 must be done before task 10", and so does
+  "has priority over" ("task 2 has priority over task 3").
 - Their passives, which the tagger reads backwards: "task 27 is unlocked by task 26", "task 9
   must be enabled by task 8" read "... follows ...", "... must follow ...".
 - Pairs in their places: "tasks 3 and 4 precede tasks 5 and 6 respectively" reads "task 3
@@ -70,6 +71,11 @@ _BLOCKER = re.compile(
 )
 _DOWNSTREAM = re.compile(
     r"\b(?:is|are)\s+(?:all\s+|both\s+)?downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
+)
+_PRIORITY = re.compile(
+    r"\b(?:has|have|takes?|gets?|is\s+given|are\s+given)\s+(?:priority|precedence)\s+(?:over|to)"
+    + _BEFORE_ID,
+    re.IGNORECASE,
 )
 _UPSTREAM = re.compile(
     r"\b(?:is|are)\s+(?:all\s+|both\s+)?upstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
@@ -187,6 +193,8 @@ def read_order_words(text: str) -> str:
         text = _DOWNSTREAM.sub("comes after", text)
     if "upstream" in low:
         text = _UPSTREAM.sub("must be done before", text)
+    if "priority" in low or "precedence" in low:
+        text = _PRIORITY.sub("must be done before", text)
     if "respectively" in low:
         text = _RESPECTIVELY.sub(_respectively, text)
     if "between" in low:

@@ -527,3 +527,28 @@ def test_a_chain_with_then_restated_replaces_the_chain(ids, lead):
     assert read_message_short(f"Task {a} then task {b}. {lead} task {a} then task {c}.") == (
         f"{a}<{c}"
     )
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    word=st.sampled_from(["has priority over", "takes precedence over", "takes priority over"]),
+)
+def test_a_task_with_priority_over_others_comes_before_them(ids, word):
+    """ "Task 5 takes precedence over tasks 6 and 7": 5 before 6 and before 7 (it was read
+    backwards)."""
+    a, b, c = ids
+    assert read_message_short(f"Task {a} {word} tasks {b} and {c}.") == f"{a}<{b} {a}<{c}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    that=st.sampled_from(["That's", "It's", "That rule's", "That is"]),
+    word=st.sampled_from(["cancelled", "void", "withdrawn", "off"]),
+)
+def test_thats_cancelled_withdraws_the_rule_just_stated(robot, depot, that, word):
+    """ "Robot 4 must avoid depot 1. That's cancelled.": no clause, with or without the
+    contraction."""
+    assert read_message_short(f"Robot {robot} must avoid depot {depot}. {that} {word}.") == ""
