@@ -552,3 +552,30 @@ def test_thats_cancelled_withdraws_the_rule_just_stated(robot, depot, that, word
     """ "Robot 4 must avoid depot 1. That's cancelled.": no clause, with or without the
     contraction."""
     assert read_message_short(f"Robot {robot} must avoid depot {depot}. {that} {word}.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    hours=st.sampled_from([(9, 11), (2, 5), (13, 17), (8, 12)]),
+    lead=st.sampled_from(["Between {a} and {b}", "between {a} and {b},", "Between {a}-{b}"]),
+)
+def test_a_ban_between_two_hours_is_a_time_window(robot, depot, hours, lead):
+    """ "Between 9 and 11 robot 2 must not enter depot 1": a time window, set aside (no hard
+    clause), while "robots between 2 and 4" stays a range of robots."""
+    a, b = hours
+    when = lead.format(a=a, b=b)
+    assert read_message_short(f"{when} robot {robot} must not enter depot {depot}.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    task=st.integers(0, 29),
+    who=st.sampled_from(["We are", "We're", "I'm", "Management is"]),
+    verb=st.sampled_from(["considering", "thinking about", "discussing"]),
+)
+def test_a_ban_under_consideration_is_not_a_rule(robot, task, who, verb):
+    """ "We are considering banning robot 3 from task 8": no clause (a plan, not a rule)."""
+    assert read_message_short(f"{who} {verb} banning robot {robot} from task {task}.") == ""
