@@ -195,7 +195,8 @@ _PREFERENCE = re.compile(
     r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
     r"|to be discussed|up for discussion|tbd|open question|for discussion|i (?:would |'d )?suggest"
     r"|i propose|let'?s (?:try|test|experiment|see)|(?:are|am|is|'re|'m)\s+(?:considering"
-    r"|contemplating|thinking (?:about|of)|planning (?:on|to)|discussing|debating)|not (?:fixed|final|set in stone)|subject to"
+    r"|contemplating|thinking (?:about|of)|planning (?:on|to)|discussing|debating)"
+    r"|not (?:fixed|final|set in stone)|subject to"
     r" change|tentative(?:ly)?|provisional(?:ly)?)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )
