@@ -49,7 +49,8 @@ _PRECEDES_VERB = re.compile(
     r"|will|has\s+to|have\s+to|needs?\s+to|is\s+to|are\s+to|can|may|shall)\s+)?(?:(?:also|still"
     r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
-    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
+    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+(?:in|on\s+)?to"
+    r"|gate(?P<s8>s)?|kick(?P<s9>s)?\s+off|trigger(?P<s10>s)?)"
     r"(?:\s+(?:both|all\s+of|each\s+of))?" + _BEFORE_ID,
     re.IGNORECASE,
 )
@@ -63,7 +64,7 @@ _PASSIVE_ORDER = re.compile(
 #: Words one of which :data:`_PRECEDES_VERB` or :data:`_PASSIVE_ORDER` needs.
 _VERB_HINTS = (
     "block", "lock", "free", "open", "clear", "feed", "fed", "lead", "gate", "enabl", "releas",
-    "trigger",
+    "trigger", "kick",
 )  # fmt: skip
 _BLOCKER = re.compile(
     r"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:blockers?|blocking)\s+(?:for|of|to)" + _BEFORE_ID,
@@ -96,7 +97,8 @@ _BETWEEN = re.compile(
 _STEP = rf"(?:(?:{_ONE})?\d+)"
 _GROUP = rf"(?:(?:{_TASK_NOUN})\s+)?#?\d+(?:\s*,\s*(?:{_ONE})?\d+)*\s*,?\s+and\s+(?:{_ONE})?\d+"
 _PARALLEL_STEP = re.compile(
-    rf"(?P<a>{_STEP})\s*,\s*(?:and\s+)?then\s+(?P<g>{_GROUP})\s+(?:in\s+parallel|together"
+    rf"(?P<a>{_STEP})(?:\s+(?:goes|comes|is\s+done|runs)\s+first)?\s*,\s*(?:and\s+)?then\s+"
+    rf"(?P<g>{_GROUP})\s+(?:in\s+parallel|together"
     r"|at\s+the\s+same\s+time|simultaneously|in\s+any\s+order|in\s+either\s+order)\s*,\s*"
     rf"(?:and\s+)?(?:then|finally|and\s+then|after\s+that)\s+(?P<c>{_STEP})\b",
     re.IGNORECASE,
@@ -117,7 +119,7 @@ _SENTENCE_END = re.compile(r"([.;!?\n]+)")
 
 
 def _precedes(m: re.Match[str]) -> str:
-    third = any(m[f"s{k}"] for k in range(1, 9)) and not m["modal"].strip()
+    third = any(m[f"s{k}"] for k in range(1, 11)) and not m["modal"].strip()
     return f"{m['a']}{m['modal']}{'precedes' if third else 'precede'}"
 
 

@@ -579,3 +579,27 @@ def test_a_ban_between_two_hours_is_a_time_window(robot, depot, hours, lead):
 def test_a_ban_under_consideration_is_not_a_rule(robot, task, who, verb):
     """ "We are considering banning robot 3 from task 8": no clause (a plan, not a rule)."""
     assert read_message_short(f"{who} {verb} banning robot {robot} from task {task}.") == ""
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    verb=st.sampled_from(["leads to", "kicks off", "triggers", "leads on to"]),
+)
+def test_leads_to_kicks_off_and_triggers_put_their_subject_first(ids, verb):
+    """ "Task 20 kicks off task 21 and task 22": 20 before each; "task 1 leads to task 2, which
+    leads to task 3": a chain (both were read backwards)."""
+    a, b, c = ids
+    assert read_message_short(f"Task {a} {verb} task {b} and task {c}.") == f"{a}<{b} {a}<{c}"
+    chain = f"Task {a} {verb} task {b}, which {verb} task {c}."
+    assert read_message_short(chain) == f"{a}<{b} {b}<{c}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True))
+def test_a_first_step_then_tasks_in_any_order_then_a_last_step(ids):
+    """ "Task 2 goes first, then tasks 3 and 4 in any order, then task 5": 2 before 3 and 4,
+    each of them before 5, and no order between 3 and 4."""
+    a, b, c, d = ids
+    text = f"Task {a} goes first, then tasks {b} and {c} in any order, then task {d}."
+    assert read_message_short(text) == f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
