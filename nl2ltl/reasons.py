@@ -436,6 +436,14 @@ _MAY_ENTER = re.compile(
 )
 
 
+#: Robots said to be on a rota, a shift or a loan: a state, no rule (the tagger would read their
+#: ids into the next statement's ban).
+_ON_DUTY = re.compile(
+    r"\b(?:is|are)\s+(?:now\s+|still\s+|both\s+|all\s+)?(?:on|off)\s+(?:the\s+)?(?:[a-z-]+\s+)?"
+    r"(?:rota|roster|shift|duty|schedule|call|standby|break|loan|leave|charge|charger)\b"
+)
+
+
 def said_fine(low: str, whole: str) -> bool:
     """Whether the clause ``low`` says a place is fine for a robot and its statement ``whole``
     states no ban beside it: a permission, also after a correction word ("Actually, depot 2 is
@@ -467,6 +475,8 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.REPORT
     if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
+    if _ON_DUTY.search(low) and not _OBLIGATION.search(whole):
+        return Reason.REPORT  # "robots 9 and 10 are on the night rota"
     if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
         return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
     if (

@@ -603,3 +603,17 @@ def test_a_first_step_then_tasks_in_any_order_then_a_last_step(ids):
     a, b, c, d = ids
     text = f"Task {a} goes first, then tasks {b} and {c} in any order, then task {d}."
     assert read_message_short(text) == f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    task=st.integers(0, 29),
+    duty=st.sampled_from(["on the night rota", "on shift", "on loan", "on standby", "off duty"]),
+)
+def test_robots_on_a_rota_are_a_state_and_lend_no_ids_to_the_next_ban(robots, task, duty):
+    """ "Robots 9 and 10 are on the night rota. Robot 9 must avoid task 17.": robot 9's ban
+    alone (robot 10 was banned too, a wrong hard clause)."""
+    r, q = robots
+    text = f"Robots {r} and {q} are {duty}. Robot {r} must avoid task {task}."
+    assert read_message_short(text) == f"r{r}!t{task}"
