@@ -348,7 +348,8 @@ _UNTIL_EVENT = re.compile(
     r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
     r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
     r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
-    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
+    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled|tested"
+    r"|approved|installed|calibrated|ready|completed?)\b"
 )
 #: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
 _UNTIL_TASK_DONE = re.compile(

@@ -617,3 +617,17 @@ def test_robots_on_a_rota_are_a_state_and_lend_no_ids_to_the_next_ban(robots, ta
     r, q = robots
     text = f"Robots {r} and {q} are {duty}. Robot {r} must avoid task {task}."
     assert read_message_short(text) == f"r{r}!t{task}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    event=st.sampled_from(
+        ["until they're tested", "until the new charger is installed", "until it is calibrated"]
+    ),
+)
+def test_a_ban_until_a_test_or_an_installation_is_a_time_window(robot, depot, event):
+    """ "Robot 1 should not use depot 0 until they're tested": a window, set aside (it was a
+    hard clause for all time)."""
+    assert read_message_short(f"Robot {robot} should not use depot {depot} {event}.") == ""
