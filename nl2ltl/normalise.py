@@ -55,6 +55,7 @@ from nl2ltl.orders import (
     split_two_orders,
 )
 from nl2ltl.other_numbers import drop_other_numbers
+from nl2ltl.parity_sets import write_out_parity
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -94,7 +95,7 @@ def _round(text: str, env: Environment | None) -> str:
     text = read_order_words(read_order_steps(text))
     text = read_inverted_orders(read_shared_orders(text))
     text = split_two_orders(read_only_then(split_relative_orders(text)))
-    return write_out_sets(text, env)
+    return write_out_sets(write_out_parity(text, env), env)
 
 
 #: How many rounds of the rewrites at most, each on the text of the last (most texts take one,

@@ -631,3 +631,25 @@ def test_a_ban_until_a_test_or_an_installation_is_a_time_window(robot, depot, ev
     """ "Robot 1 should not use depot 0 until they're tested": a window, set aside (it was a
     hard clause for all time)."""
     assert read_message_short(f"Robot {robot} should not use depot {depot} {event}.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    depot=st.integers(0, 3),
+    parity=st.sampled_from(["even", "odd"]),
+    form=st.sampled_from(
+        [
+            "All robots except the {p} ones",
+            "Every robot other than the {p} robots",
+            "The {q} robots",
+        ]
+    ),
+)
+def test_robots_named_by_parity_are_the_robots_of_that_parity(depot, parity, form):
+    """ "All robots except the even ones must avoid depot 1": the odd robots of the environment
+    (every robot was banned, the even ones wrongly)."""
+    other = "odd" if parity == "even" else "even"
+    text = form.format(p=parity, q=other) + f" must avoid depot {depot}."
+    start = 1 if parity == "even" else 0  # the robots kept are of the other parity
+    want = " ".join(f"r{i}!d{depot}" for i in range(start, 12, 2))
+    assert read_message_short(text) == want
