@@ -22,6 +22,7 @@ __all__ = [
     "BOTH",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
+    "CANCEL_THAT",
     "CANCEL_WEAK",
     "EXCEPT_LEAD",
     "EXEMPT",
@@ -123,6 +124,7 @@ CANCEL_STRONG = re.compile(
     r"|bots?|units?|tasks?|depots?|#?\d))"
     r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
+    r"|wrong (?:chat|channel|thread|group|site|window|team|room|person|recipient)"
     r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
     r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
     r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
@@ -146,7 +148,8 @@ _WITHDRAWN = (
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|everything(?:\s+(?:about|on|for|regarding|concerning)\s+[\w\s]{1,30}?)?"
     r"|the [\w\s-]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request|message|sentence|point|item)s?"
+    r"|ordering|sequence|constraint|line|request|message|sentence|point|item|thing|bit|part)s?"
+    r"(?:\s+(?:i|we)\s+(?:sent|wrote|gave|posted|mentioned|made|added))?"
     r"(?:\s+(?:about|on|for|of|regarding|concerning)\s+[\w\s]{1,30}?)?)"
 )
 
@@ -159,7 +162,12 @@ CANCEL_PASSIVE = re.compile(
     r"|included)\s+)?(?:by mistake|in error|a mistake|an error|a typo|mistakes)\b"
     r"(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
-    r"|(?:doesn'?t|does not|don'?t|do not) apply)"
+    r"|(?:doesn'?t|does not|don'?t|do not) apply"
+    r"|(?:was|is|were|are)\s+(?:just\s+)?(?:a joke|joking|kidding|not serious|a test|testing)\b"
+    r"|(?:is|was|are|were)\s+wrong(?:\s*[,;-]?\s*(?:so\s+|please\s+|just\s+)*(?:delete|drop|remove"
+    r"|ignore|scrap|scratch|cancel|bin)(?:\s+(?:it|that|them|this))?)?(?=[\s.!]*$))"
+    r"|^\W*(?:the\s+)?(?:previous|last|above|earlier)\s+(?:message|rule|note|one|instruction|line)s?"
+    r"\s+(?:void|cancel+ed|withdrawn|scrapped|invalid)\b"
 )
 
 #: "Robot 11 mustn't either": the negated rule just stated, for more ids.
@@ -340,4 +348,11 @@ BOTH = re.compile(
     r"(?:make (?:that|it|this)|let'?s (?:say|do|make (?:that|it))|it'?s|it should be|i meant"
     r"|i mean|should be)?\s*both(?:\s+of\s+them)?(?:\s+(?:robots|depots|tasks))?"
     r"(?:[\s,]+(?:actually|then|please|really|in fact))?[\s.!]*$"
+)
+
+
+#: A withdrawal of "that" before a correction of its ids ("strike that, I was thinking of robot 5").
+CANCEL_THAT = re.compile(
+    r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
+    r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
 )

@@ -112,11 +112,6 @@ def _lower(text: str) -> str:
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
 _ORDINAL_WORDS = {"1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth"}
 _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
-#: A withdrawal of "that" before a correction of its ids ("strike that, I was thinking of robot 5").
-_CANCEL_THAT = re.compile(
-    r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
-    r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
-)
 _FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
@@ -170,6 +165,7 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
+    text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
     text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
@@ -298,7 +294,7 @@ def _parse_directive(text: str) -> Directive | None:
     if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
-    that = _CANCEL_THAT.match(low) if cancel else None
+    that = cues.CANCEL_THAT.match(low) if cancel else None
     again = _parse_directive(low[that.end() :]) if that and mentions(low[that.end() :]) else None
     if again is not None and again.kind == "replace":
         return again  # "strike that, i was thinking of robot 5": the ids meant

@@ -17,7 +17,8 @@ a frame is never an id:
 Shorthand fixes become the words the corrections read (:mod:`nl2ltl.corrections`): "B instead
 of A" for ``s/A/B/``, "(not A - B)", a statement "not A, B", and ``X -> Y (corrected)`` (the
 numbers in which X and Y differ, each with the noun before it), a dash after an apology as a
-comma ("(sorry - robot 21)"), and a bare old number after
+comma ("(sorry - robot 21)"), "10 -> 11" after robot 10 as "11 instead of 10", and a bare old
+number after
 "instead of" gets the new id's noun ("task 77 instead of 79": "... instead of task 79").
 
 Blanking keeps every other character where it was; only the shorthand fixes and the named
@@ -66,6 +67,8 @@ def plain_message(text: str) -> str:
         text = _CORRECTED.sub(_corrected, text)
     if any(w in low for w in ("sorry", "oops", "my bad", "apologies")):
         text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
+    if any(a in text for a in ("->", "=>", "\u2192")):
+        text = _BARE_ARROW.sub(_bare_arrow, text)
     if "instead of" in low or "rather than" in low or "in place of" in low:
         text = _BARE_OLD.sub(lambda m: f"{m[1]}{m['noun']} {m['old']}", text)
     return text
@@ -209,6 +212,21 @@ _CORRECTED = re.compile(
     r"\((?:corrected|fixed|typo|correction)\)"
 )
 _NUMBER = re.compile(r"#?\d{1,3}\b")
+#: A statement "10 -> 11" of bare numbers: 10 was meant as 11, where 10 is a robot or a depot
+#: named before it (between tasks an arrow is an order).
+_BARE_ARROW = re.compile(
+    r"(?m)(^|[.!?;]\s+)#?(\d{1,3})\s*(?:->|=>|\u2192)\s*#?(\d{1,3})(?=\s*(?:[.!]|$))"
+)
+
+
+def _bare_arrow(m: re.Match[str]) -> str:
+    """``10 -> 11`` as "11 instead of 10", where 10 is named before it as a robot or a depot."""
+    named = re.search(
+        rf"\b(?:robots?|bots?|units?|depots?|r|d)\s*-?#?{m[2]}\b", m.string[: m.start()], re.I
+    )
+    return f"{m[1]}{m[3]} instead of {m[2]}" if named else m[0]
+
+
 #: "(sorry - robot 21)": the dash after an apology joins it to the fix, as a comma would.
 _APOLOGY_DASH = re.compile(
     r"(?i)(\b(?:sorry|oops|my bad|apologies))\s*(?:-+|\u2013|\u2014)\s*(?=\S)"

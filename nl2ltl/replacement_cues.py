@@ -12,6 +12,7 @@ import re
 
 __all__ = [
     "ARROW",
+    "A_BAN_ON",
     "BARE",
     "BARE_EXEMPT",
     "BARE_IDS",
@@ -190,4 +191,10 @@ DOES_NOT_MATTER = re.compile(
     r"|no longer)\s+(?:matter|count|apply)(?:\s+(?:any ?more|now|at all))?[\s.!]*$"
     r"|\s*[,;-]\s*(?P<ids2>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+is\s+(?:irrelevant"
     r"|not needed|not relevant|out)[\s.!]*$"
+)
+
+#: "make that a ban from task 7": the ids after the words that name the kind of rule.
+A_BAN_ON = re.compile(
+    r"\b(make (?:that|it)|let'?s make (?:that|it))\s+a\s+(?:ban|rule|restriction|block)\s+"
+    r"(?:from|on|for|of|against|at)\s+"
 )

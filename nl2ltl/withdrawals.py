@@ -24,12 +24,13 @@ from nl2ltl.mentions import Mention, mentions
 __all__ = ["KEEP_ONLY", "NO", "UNDO_LEAD", "parse_cancel", "parse_undo"]
 
 
-#: "just the first one", "only the last rule": the rule kept, the others withdrawn.
+#: "just the first one", "only the last rule", "keep the first rule, drop the others": the rule
+#: kept, the others withdrawn.
 KEEP_ONLY = re.compile(
-    r"^(?:just|only|keep only|keep just|only keep|just keep)\s+the\s+(first|second|third|last)"
-    r"(?:\s+(?:one|rule|part"
-    r"|bit|ban"
-    r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
+    r"^(?:just|only|keep only|keep just|only keep|just keep|keep)\s+the\s+(first|second|third"
+    r"|last)(?:\s+(?:one|rule|part|bit|ban|order(?:ing)?))?(?:\s+(?:then|please|actually))?"
+    r"(?:\s*[,;]?\s*(?:and\s+)?(?:drop|delete|scrap|remove|ignore|forget|lose|bin|cancel)\s+(?:the"
+    r"\s+)?(?:others|rest|other ones|other rules))?[\s.!]*$"
 )
 
 

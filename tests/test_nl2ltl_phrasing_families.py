@@ -4,7 +4,7 @@ those of the development sets (``nl2ltl/data/operator_dev*.jsonl``)."""
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from tests.nl2ltl_short import read_message_short
@@ -653,3 +653,76 @@ def test_robots_named_by_parity_are_the_robots_of_that_parity(depot, parity, for
     start = 1 if parity == "even" else 0  # the robots kept are of the other parity
     want = " ".join(f"r{i}!d{depot}" for i in range(start, 12, 2))
     assert read_message_short(text) == want
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    task=st.integers(0, 29),
+    said=st.sampled_from(
+        [
+            "Oops wrong chat, disregard.",
+            "Previous message void.",
+            "The last rule is void.",
+            "That was a joke.",
+            "The rule I sent about robot {r} is wrong, please delete.",
+            "The robot {r} thing was just a test.",
+        ]
+    ),
+)
+def test_a_rule_said_to_be_void_a_joke_or_sent_to_the_wrong_chat_is_withdrawn(robot, task, said):
+    """ "Robot 3 must avoid depot 1. Oops wrong chat, disregard.": no clause; likewise "previous
+    message void", "the rule I sent about robot 3 is wrong, please delete"."""
+    text = f"Robot {robot} must avoid task {task}. {said.format(r=robot)}"
+    assert read_message_short(text) == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    end=st.sampled_from(["first", "last"]),
+    drop=st.sampled_from(["drop the others", "delete the rest", "and scrap the other ones"]),
+)
+def test_keep_the_first_rule_drop_the_others_keeps_that_rule_alone(robots, depots, end, drop):
+    """ "Keep the first rule, drop the others.": the first rule alone (all stayed)."""
+    (r, q), (a, b) = robots, depots
+    text = (
+        f"Robot {r} must avoid depot {a}. Robot {q} must avoid depot {b}. Keep the {end} rule,"
+        f" {drop}."
+    )
+    assert read_message_short(text) == (f"r{r}!d{a}" if end == "first" else f"r{q}!d{b}")
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    task=st.integers(0, 29),
+    arrow=st.sampled_from(["->", "=>", "\u2192"]),
+)
+def test_a_bare_arrow_after_a_robot_rule_replaces_the_robot(robots, task, arrow):
+    """ "Robot 10 must avoid task 4. 10 -> 11.": robot 11 in robot 10's place (it read as the
+    order 10 before 11 beside robot 10's ban); between tasks the arrow stays an order."""
+    r, q = robots
+    assume(task not in robots)  # the number names the robot alone
+    assert read_message_short(f"Robot {r} must avoid task {task}. {r} {arrow} {q}.") == (
+        f"r{q}!t{task}"
+    )
+    a, b = sorted(robots)
+    assert read_message_short(f"Task {a} before task {b}. {b} {arrow} {b + 1}.") == (
+        f"{a}<{b} {b}<{b + 1}"
+    )
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    kind=st.sampled_from(["ban from", "rule for", "ban on"]),
+)
+def test_make_that_a_ban_from_names_the_new_place(robot, tasks, kind):
+    """ "Robot 4 is banned from task 6. Make that a ban from task 7 instead.": task 7 in task
+    6's place (no clause before)."""
+    a, b = tasks
+    text = f"Robot {robot} is banned from task {a}. Make that a {kind} task {b} instead."
+    assert read_message_short(text) == f"r{robot}!t{b}"
