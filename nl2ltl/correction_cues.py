@@ -122,7 +122,8 @@ CANCEL_STRONG = re.compile(
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
     r"|bots?|units?|tasks?|depots?|#?\d))"
-    r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|ignore(?=[\s.!]*$|\s*[,;-]\s*(?:my\s+(?:mistake|bad|error)|sorry|oops|wrong \w+)[\s.!]*$)"
+    r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
     r"|wrong (?:chat|channel|thread|group|site|window|team|room|person|recipient)"
     r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
@@ -160,7 +161,8 @@ CANCEL_PASSIVE = re.compile(
     r"|has been))\s+(?:now\s+)?(?:lifted|revoked|rescinded|no longer in (?:force|effect))\b"
     r"|" + _WITHDRAWN + r"\s+(?:(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made"
     r"|included)\s+)?(?:by mistake|in error|a mistake|an error|a typo|mistakes)\b"
-    r"(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
+    r"(?![\s,:;-]+(?:(?:it'?s|it is|(?:it\s+)?should(?:\s+have)?\s+(?:be(?:en)?|read|say|said)"
+    r"|i\s+meant|make\s+it|use)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
     r"|(?:doesn'?t|does not|don'?t|do not) apply"
     r"|(?:was|is|were|are)\s+(?:just\s+)?(?:a joke|joking|kidding|not serious|a test|testing)\b"
@@ -300,7 +302,7 @@ FILLER = re.compile(
     r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers|for now"
     r"|for the time being"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
-    r"|after all(?=[\s.!]*$))\b"
+    r"|after all(?=[\s.!]*$)|(?:in\s+)?there(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"
 )
 

@@ -303,8 +303,8 @@ def _parse_directive(text: str) -> Directive | None:
     everywhere = which.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
     said = which.IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
-    change = swaps.CHANGE.match(said) or swaps.SHOULD_BE.match(said) or swaps.SAID_MEANT.match(said)
-    change = change or swaps.WAS_WRONG.match(said) or swaps.ARROW.match(said)
+    change = swaps.CHANGE.match(said) or swaps.WAS_WRONG.match(said) or swaps.SHOULD_BE.match(said)
+    change = change or swaps.SAID_MEANT.match(said) or swaps.ARROW.match(said)
     change = change or swaps.FINE_NOT.match(said) or swaps.FOR_READ.match(said)
     change = change or swaps.READ_FOR.match(said) or swaps.SED.match(said)
     wrong_about = wrong_about_ids(said)  # "i was wrong about robot 2(, it's robot 3)"
@@ -346,6 +346,8 @@ def _parse_directive(text: str) -> Directive | None:
         found = mentions(low)  # "And robot 5.": robots for the rule just stated
         if found and all(m.kind == "robot" for m in found):
             return Directive("widen", body=low, new=found)
+    if cue is None and cues.SELF_INTERRUPT.search(lead_words) and cues.ORDER_ONLY.match(low):
+        return Directive("reverse", body=low)  # "task 7 after task 6. er, before."
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
         if plain is None and not mentions(low):

@@ -161,7 +161,7 @@ SAID_MEANT = re.compile(
 #: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
 WAS_WRONG = re.compile(
     r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
-    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was|for)\s+)?"
+    r"(?:(?:it'?s|it is|(?:it )?should (?:be|read|say)|make it|use|i meant|it was|for)\s+)?"
     r"(?P<new>.+?)[\s.!]*$"
 )
 

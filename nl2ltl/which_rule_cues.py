@@ -136,7 +136,7 @@ RULE_ABOUT = re.compile(
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
     r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
-    r"|(?=[\s.!]*$)|(?=\s*:))"
+    r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b))"
     r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 

@@ -726,3 +726,64 @@ def test_make_that_a_ban_from_names_the_new_place(robot, tasks, kind):
     a, b = tasks
     text = f"Robot {robot} is banned from task {a}. Make that a {kind} task {b} instead."
     assert read_message_short(text) == f"r{robot}!t{b}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    said=st.sampled_from(
+        [
+            "Hmm, I think I meant depot {b} there.",
+            "Depot {a} was a typo, should read depot {b}.",
+            "Depot {a} was wrong, it should be depot {b}.",
+        ]
+    ),
+)
+def test_more_ways_to_give_the_place_meant(robot, depots, said):
+    """ "Depot 3 was a typo, should read depot 2", "I think I meant depot 2 there": depot 2 in
+    depot 3's place (both stayed, or the rule was unchanged)."""
+    a, b = depots
+    text = f"Robot {robot} must avoid depot {a}. {said.format(a=a, b=b)}"
+    assert read_message_short(text) == f"r{robot}!d{b}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    said=st.sampled_from(
+        ["The second was meant to be robot {c}.", "The second should be robot {c}."]
+    ),
+)
+def test_the_second_was_meant_to_be_names_the_rule_it_corrects(robots, depot, said):
+    """ "Robot 5 ... Robot 6 ... The second was meant to be robot 7.": robot 7 in the second
+    rule, the first unchanged."""
+    a, b, c = robots
+    text = f"Robot {a} must avoid depot {depot}. Robot {b} must avoid depot {depot}. "
+    text += said.format(c=c)
+    assert read_message_short(text) == f"r{a}!d{depot} r{c}!d{depot}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    er=st.sampled_from(["Er,", "Um,", "Hmm,", "Wait,"]),
+    word=st.sampled_from(["before", "after"]),
+)
+def test_an_order_word_after_a_hesitation_turns_the_order(ids, er, word):
+    """ "Task 7 after task 6. Er, before.": the order turned round (7 before 6)."""
+    a, b = ids
+    other = "after" if word == "before" else "before"
+    text = f"Task {a} {other} task {b}. {er} {word}."
+    assert read_message_short(text) == (f"{a}<{b}" if word == "before" else f"{b}<{a}")
+
+
+@settings(max_examples=20, deadline=None)
+@given(robot=st.integers(0, 11), depot=st.integers(0, 3))
+def test_ignore_then_an_apology_withdraws(robot, depot):
+    """ "Robot 3 must never enter depot 2. Ignore, my mistake.": no clause."""
+    assert (
+        read_message_short(f"Robot {robot} must never enter depot {depot}. Ignore, my mistake.")
+        == ""
+    )
