@@ -6,6 +6,8 @@ learned as an id of some kind ("At berth 2, unit 5 is barred from depot 2" would
 too), the worst reading. :func:`drop_other_numbers` keeps the noun and drops its number: no id
 of the environment is named that way (the id nouns are those of :data:`nl2ltl.ranges.ID_NOUNS`).
 
+Counts of other things go the same way ("3 of 5 operators want ...": "operators want ...").
+
 >>> drop_other_numbers("At berth 2, unit 5 is barred from depot 2.")
 'At berth, unit 5 is barred from depot 2.'
 """
@@ -28,10 +30,20 @@ _HINTS = (
 )  # fmt: skip
 
 
+#: A count of things that are not ids: "3 of 5 operators", "2 out of the 4 shifts".
+_COUNT_OF = re.compile(
+    r"\b\d+\s+(?:of|out\s+of)\s+(?:the\s+|our\s+)?\d+\s+(?!(?:robots?|bots?|units?|tasks?|jobs?"
+    r"|depots?|nodes?|agents?|agvs?|orders?)\b)(?P<noun>[a-z]+s)\b",
+    re.IGNORECASE,
+)
+
+
 def drop_other_numbers(text: str) -> str:
-    """``text`` with the number of each place or line that is not an id dropped (see the
-    module)."""
+    """``text`` with the number of each place or line that is not an id dropped, and so the
+    numbers of a count of other things ("3 of 5 operators": "operators"; see the module)."""
     low = text.lower()
+    if " of " in low:
+        text = _COUNT_OF.sub(lambda m: m["noun"], text)
     if not any(w in low for w in _HINTS):
         return text
     return _OTHER.sub(lambda m: m["noun"], text)

@@ -787,3 +787,22 @@ def test_ignore_then_an_apology_withdraws(robot, depot):
         read_message_short(f"Robot {robot} must never enter depot {depot}. Ignore, my mistake.")
         == ""
     )
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    counts=st.lists(st.integers(1, 29), min_size=2, max_size=2, unique=True),
+    noun=st.sampled_from(["operators", "shifts", "trucks", "pallets"]),
+    of=st.sampled_from(["of", "out of", "of the"]),
+)
+def test_a_count_of_other_things_names_no_task(robot, depot, counts, noun, of):
+    """ "Quick survey: 3 of 5 operators want robot 2 kept out of depot 1. So from now on robot 2
+    must not enter depot 1.": the ban alone (3 before 5 was read from the count)."""
+    a, b = counts
+    text = (
+        f"Quick survey: {a} {of} {b} {noun} want robot {robot} kept out of depot {depot}. So from"
+        f" now on robot {robot} must not enter depot {depot}."
+    )
+    assert read_message_short(text) == f"r{robot}!d{depot}"
