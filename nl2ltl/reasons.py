@@ -138,7 +138,8 @@ _REQUEST = re.compile(
 #: discussion, a question (unlike "can we make sure ...?", a request).
 _PROPOSAL = re.compile(
     _LEAD + r"(?:can|could|should|shall)\s+we\s+(?:also\s+|maybe\s+|perhaps\s+|just\s+)*(?:put|try"
-    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let)\b"
+    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let|get"
+    r"|have)\b"
 )
 #: "Please can robot 3 stay out of depot 1?": a request with "please", read as the rule it asks
 #: for where it states a ban.
@@ -187,7 +188,7 @@ _PREFERENCE = re.compile(
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
     r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
-    r"|hopefully|maybe|possibly|probably"
+    r"|hopefully|maybe|possibly|probably|could do with|could use a"
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
@@ -205,13 +206,14 @@ _PAST_TIME = re.compile(
     r"|friday|saturday|sunday|evening|run)|earlier (?:today|this (?:morning|week|shift))"
     r"|ago|previously|the other day|over the weekend|on (?:monday|tuesday"
     r"|wednesday|thursday|friday|saturday|sunday)|during the (?:night|last|previous) shift"
-    r"|overnight|just now)\b"
+    r"|overnight|just now|as (?:planned|scheduled|expected|usual))\b"
 )
 _PAST_VERB = re.compile(
     r"\b(?:was|were|went|entered|visited|scraped|bumped|hit|crashed|collided|broke|got|stalled"
     r"|stopped|ran|drove|did|had|finished|completed|delivered|dropped|spilled|failed|caused"
     r"|damaged|blocked|tripped|reported|happened|came|left|took|wandered|strayed|knocked"
-    r"|skipped|missed|lost|overheated|died|rolled|backed)\b"
+    r"|skipped|missed|lost|overheated|died|rolled|backed|swapped|moved|switched|transferred"
+    r"|reassigned|parked)\b"
 )
 _INCIDENT = re.compile(
     r"\b(?:scraped|bumped into|crashed|collided|broke down|got stuck|tripped|spilled|knocked"

@@ -4,6 +4,7 @@ those of the development sets (``nl2ltl/data/operator_dev*.jsonl``)."""
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -806,3 +807,22 @@ def test_a_count_of_other_things_names_no_task(robot, depot, counts, noun, of):
         f" now on robot {robot} must not enter depot {depot}."
     )
     assert read_message_short(text) == f"r{robot}!d{depot}"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "We swapped robot 2 and robot 3 between depots 0 and 1 yesterday.",
+        "Robot 6 moved robot 7's load to depot 2 last night.",
+        "Robot 1 could do with a rest from task 6.",
+        "Task 9 ran after task 8 as planned.",
+        "Task 4 finished before task 5 as expected.",
+        "Can we get robot 0 to skip task 1 tonight?",
+        "Could we have robot 3 avoid depot 2?",
+    ],
+)
+def test_reports_wishes_and_proposals_give_no_clause(text):
+    """A report of what was done ("we swapped ... yesterday", "ran after task 8 as planned"), a
+    wish ("could do with a rest from") or a proposal put as a question ("can we get robot 0 to
+    ...?") states no hard rule: no clause (each gave one)."""
+    assert read_message_short(text) == ""
