@@ -13,13 +13,13 @@ message reading can edit, credit and lift it like any other.
   of depot 2."), in a statement that names no robot; the subject or object is the robot of the
   statement just before, when that names robots in one mention.
 
-- An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
-  as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
-  that", "next", "after those" ...), where the statement names one mention of tasks and
-  nothing else, and the one before names tasks and nothing else and is a sentence of its own
-  (or the lead is plural, "after those"); so does "it" as the subject of an order ("Task 9
-  goes after task 8; it also goes before task 10": task 9, the first task of the order
-  before).
+- An order that goes on from the statement before: "Do task 2. Then task 5." (or "Next, ...",
+  "Finally, ...") reads the second as "task 2 before task 5" (the last task named before, then
+  the tasks after "then", "after that", "next", "after those" ...), where the statement names
+  one mention of tasks and nothing else, and the one before names tasks and nothing else and is
+  a sentence of its own (or the lead is plural, "after those"); so does "it" as the subject of
+  an order ("Task 9 goes after task 8; it also goes before task 10": task 9, the first task of
+  the order before).
 
 A task added "at the end" (or "at the start") of a chain follows its last task (or precedes its
 first).
@@ -83,7 +83,8 @@ _ROBOT_REF = re.compile(
 
 #: "Then (do) task 5", "after that, task 7": an order going on from the last task named.
 _THEN_LEAD = re.compile(
-    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by"
+    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by|finally"
+    r"|lastly|last of all"
     r"|after (?:those|these|them|both|that one|those two|all of them|both of them)"
     r"|once (?:that'?s|that is|it'?s|it is|those are|these are|they are|they'?re|both are)"
     r" (?:done|finished|complete|completed))\s*,?\s*"

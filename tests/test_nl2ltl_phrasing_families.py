@@ -826,3 +826,16 @@ def test_reports_wishes_and_proposals_give_no_clause(text):
     wish ("could do with a rest from") or a proposal put as a question ("can we get robot 0 to
     ...?") states no hard rule: no clause (each gave one)."""
     assert read_message_short(text) == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=3, max_size=3, unique=True),
+    last=st.sampled_from(["Finally,", "Lastly,", "Last of all,", "And finally"]),
+)
+def test_finally_goes_on_from_the_step_before(ids, last):
+    """ "First task 20. Next, task 21. Finally, task 22.": a chain of three (the last step was
+    lost)."""
+    a, b, c = ids
+    text = f"First task {a}. Next, task {b}. {last} task {c}."
+    assert read_message_short(text) == f"{a}<{b} {b}<{c}"
