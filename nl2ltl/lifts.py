@@ -53,16 +53,24 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     if not plain and amending and _permits(low):
         low = low[amending.end() :]
         plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
-    if not plain or WORD_CLASSES["neg"].search(_LIFT.sub(" ", low)):
+    if not plain or WORD_CLASSES["neg"].search(_PLACE_BAN.sub(" ", _LIFT.sub(" ", low))):
         return set()
     stays = _STAYS.search(text)  # "robot 21 is fine there now, only 20": robot 20 stays banned
     ms = mentions(text[: stays.start()] if stays else text)
     robots = {i for m in ms if m.kind == "robot" for i in m.ids}
     nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    if not robots and nodes and _PLACE_BAN.search(low):  # "the depot 1 ban is lifted": any robot's
+        robots = set(range(env.num_agents))
     return {
         clause_key({"type": "safety", "agent_id": r, "node_id": n}) for r in robots for n in nodes
     }
 
+
+#: A ban named by its place alone: "the depot 1 ban", "the ban on task 5".
+_PLACE_BAN = re.compile(
+    r"\bthe\s+(?:(?:depot|task|job)s?\s*#?\d+\s+(?:ban|restriction|block)|(?:ban|restriction|block)"
+    r"\s+(?:on|for|at)\s+(?:depot|task|job)s?\s*#?\d+)\b"
+)
 
 #: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now".
 _STAYS = re.compile(

@@ -839,3 +839,23 @@ def test_finally_goes_on_from_the_step_before(ids, last):
     a, b, c = ids
     text = f"First task {a}. Next, task {b}. {last} task {c}."
     assert read_message_short(text) == f"{a}<{b} {b}<{c}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    said=st.sampled_from(
+        [
+            "The depot {a} ban is lifted.",
+            "The ban on depot {a} has been lifted.",
+            "The depot {a} ban is lifted now.",
+        ]
+    ),
+)
+def test_a_ban_lifted_by_its_place_lifts_every_robots_ban_there(robots, depots, said):
+    """ "Robots 3 and 4 must avoid depot 1. Robot 5 must avoid depot 2. The ban on depot 1 has
+    been lifted.": robot 5's ban alone stays."""
+    (r, q, p), (a, b) = robots, depots
+    text = f"Robots {r} and {q} must avoid depot {a}. Robot {p} must avoid depot {b}. "
+    assert read_message_short(text + said.format(a=a)) == f"r{p}!d{b}"
