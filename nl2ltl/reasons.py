@@ -274,6 +274,7 @@ _TIME_WINDOW = re.compile(
     r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
+    r"|\b(?:for\s+)?this\s+(?:afternoon|morning|evening)(?=[\s.!]*$)"
     r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
     r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
     r"|leave|exit|return to|arrive at|come back to)\b"
