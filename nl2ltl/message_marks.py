@@ -69,6 +69,8 @@ def plain_message(text: str) -> str:
         text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
     if any(a in text for a in ("->", "=>", "\u2192")):
         text = _BARE_ARROW.sub(_bare_arrow, text)
+    if "before" in low and "wrong" in low:
+        text = _PAIR_WRONG.sub(_pair_wrong, text)
     if "instead of" in low or "rather than" in low or "in place of" in low:
         text = _BARE_OLD.sub(lambda m: f"{m[1]}{m['noun']} {m['old']}", text)
     return text
@@ -225,6 +227,26 @@ def _bare_arrow(m: re.Match[str]) -> str:
         rf"\b(?:robots?|bots?|units?|depots?|r|d)\s*-?#?{m[2]}\b", m.string[: m.start()], re.I
     )
     return f"{m[1]}{m[3]} instead of {m[2]}" if named else m[0]
+
+
+#: "the 3-before-5 rule is wrong, it's 3 before 6": a precedence named by its tasks, then the
+#: one meant.
+_PAIR_WRONG = re.compile(
+    r"(?i)\bthe\s+(?:task\s+)?(?P<a>\d{1,3})[-\s]before[-\s](?:task\s+)?(?P<b>\d{1,3})\s+(?:rule|one"
+    r"|order(?:ing)?|precedence)\s+(?:is|was)\s+wrong\s*[,;:-]*\s*(?:it'?s|it is"
+    r"|(?:it\s+)?should\s+be|make\s+it)\s+(?:task\s+)?(?P<c>\d{1,3})\s+before\s+(?:task\s+)?(?P<d>\d{1,3})\b"
+)
+
+
+def _pair_wrong(m: re.Match[str]) -> str:
+    """The precedence meant, with the task it no longer names after "not" (as a restated rule
+    reads it); as written where both tasks differ."""
+    a, b, c, d = (m[k] for k in "abcd")
+    if a == c and b != d:
+        return f"task {c} before task {d}, not task {b}"
+    if b == d and a != c:
+        return f"task {c} before task {d}, not task {a}"
+    return m[0]
 
 
 #: "(sorry - robot 21)": the dash after an apology joins it to the fix, as a comma would.

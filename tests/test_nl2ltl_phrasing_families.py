@@ -876,3 +876,20 @@ def test_a_ban_for_part_of_today_is_a_time_window(robot, depot, part, rule):
     text = rule.format(r=robot, d=depot)
     assert read_message_short(f"{text} {part}.") == ""
     assert read_message_short(f"{text} from this morning on.") == f"r{robot}!d{depot}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+    named=st.sampled_from(["the {b}-before-{c} rule", "the task {b} before task {c} one"]),
+    fix=st.sampled_from(["it's", "should be", "make it"]),
+)
+def test_a_precedence_named_by_its_tasks_and_said_wrong_is_replaced_in_place(ids, named, fix):
+    """ "task 2 before task 3, task 3 before task 5. And the 3-before-5 rule is wrong, it's 3
+    before 6": 3 before 6 in 3 before 5's place (both stayed)."""
+    a, b, c, d = ids
+    text = (
+        f"Task {a} before task {b}, task {b} before task {c}. And {named.format(b=b, c=c)} is"
+        f" wrong, {fix} {b} before {d}."
+    )
+    assert read_message_short(text) == f"{a}<{b} {b}<{d}"
