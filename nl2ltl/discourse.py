@@ -58,6 +58,7 @@ from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
+from nl2ltl.only_places import write_only_places
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
@@ -114,6 +115,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
     text = plain_message(text)  # "Sam: ...", "Update 2:", "s/10/11/": frames and shorthand
+    text = write_only_places(text, env)  # "robot 7 may only use depot 1": the others banned
     statements = split_statements(text)
     slots: list[Slot] = []
     skipped: list[Skipped] = []

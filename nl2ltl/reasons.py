@@ -275,6 +275,8 @@ _TIME_WINDOW = re.compile(
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
     r"|\b(?:for\s+)?this\s+(?:afternoon|morning|evening)(?=[\s.!]*$)"
+    r"|^\W*(?:robots?|bots?|units?)\s*#?\d+[^.;!?]*?\b(?:may|can)\s+(?:use|enter|visit|go|access)\b"
+    r"[^.;!?]*\bonly\s+(?:after|once|when|while)\b"
     r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
     r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
     r"|leave|exit|return to|arrive at|come back to)\b"

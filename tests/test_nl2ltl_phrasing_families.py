@@ -893,3 +893,53 @@ def test_a_precedence_named_by_its_tasks_and_said_wrong_is_replaced_in_place(ids
         f" wrong, {fix} {b} before {d}."
     )
     assert read_message_short(text) == f"{a}<{b} {b}<{d}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    only=st.sampled_from(
+        [
+            "may only use",
+            "can only enter",
+            "is only allowed in",
+            "is allowed only in",
+            "can only visit",
+        ]
+    ),
+)
+def test_a_robot_allowed_one_depot_only_is_banned_from_the_others(robot, depot, only):
+    """ "Robot 7 can only enter depot 1.": robot 7 must avoid every other depot (the one depot
+    it may use was banned, or nothing was)."""
+    want = " ".join(f"r{robot}!d{d}" for d in range(4) if d != depot)
+    assert read_message_short(f"Robot {robot} {only} depot {depot}.") == want
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    task=st.integers(0, 29),
+    only=st.sampled_from(["may only visit", "can only do"]),
+)
+def test_robots_allowed_one_task_of_many_get_no_clause(robots, task, only):
+    """ "Robots 2 and 3 may only visit task 4." in an environment of 30 tasks: too many others to
+    ban well, so no clause (the one task they may visit was banned)."""
+    r, q = robots
+    assert read_message_short(f"Robots {r} and {q} {only} task {task}.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    task=st.integers(0, 29),
+    when=st.sampled_from(
+        ["only after task {t}", "only when task {t} is done", "only once task {t} is finished"]
+    ),
+)
+def test_a_permission_only_after_a_task_is_no_hard_rule(robot, depot, task, when):
+    """ "Robot 4 may use depot 1 only after task 3.": a condition on the robot, set aside (robot 4
+    was banned from task 3)."""
+    text = f"Robot {robot} may use depot {depot} {when.format(t=task)}."
+    assert read_message_short(text) == ""
