@@ -231,6 +231,15 @@ def apply_directive(
             d_here = replace(d, about=(places[0],))
         else:
             d_here = d
+        kinds = {m.kind for m in mentions(old.text)}
+        if d.kind == "widen" and d.place_kinds and not kinds & set(d.place_kinds):
+            continue  # "add robot 8 to the depot ban": a rule with a depot
+        if (
+            d.kind in ("replace", "widen")
+            and d.family == "sequential"
+            and not orders_only(old.text)
+        ):
+            continue  # "in the order, make it task 5": a precedence
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):

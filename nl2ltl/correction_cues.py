@@ -64,7 +64,7 @@ INTERJECTION = re.compile(
     r"|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
     r"|(?:in|on|for|about|re|regarding) the (?:depot|task|ordering|order|sequence|precedence|safety"
-    r"|robot) (?:rule|ban|one|restriction)(?=\s*,))\b)*"
+    r"|robot)(?: (?:rule|ban|one|restriction))?(?=\s*[,:]))\b)*"
 )
 
 #: Words that correct what was just said, with ids after them ("no, depot 3").

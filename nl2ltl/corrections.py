@@ -73,7 +73,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.named_rule_edits import exempt_from, moved
+from nl2ltl.named_rule_edits import described, exempt_from, moved, named_for
 from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
@@ -157,7 +157,7 @@ def parse_directive(text: str) -> Directive | None:
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
     about = _about_ids(low) or _for_ids(low) or exempt_from(low) or moved(low)
-    about = about or parse_pairs(low)  # "wrong way round, 12 gets 31 and 13 gets 30"
+    about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -178,7 +178,7 @@ def parse_directive(text: str) -> Directive | None:
     low = _lower(text)
     ref = which.RULE_REF.search(low)
     if ref is None:
-        return found
+        return described(low, found) if found is not None else None  # "to the depot ban"
     aimed = _parse_directive(_spaced(low[: ref.start()] + " " + low[ref.end() :]))
     if aimed is None:  # "make the second one robot 2": as "make that robot 2"
         aimed = _parse_directive(_spaced(low[: ref.start()] + " that " + low[ref.end() :]))

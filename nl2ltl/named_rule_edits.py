@@ -13,6 +13,7 @@ parse_directive` reads them (lower-cased text).
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
 from nl2ltl import which_rule_cues as which
@@ -21,7 +22,7 @@ from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import Directive
 from nl2ltl.mentions import mentions
 
-__all__ = ["exempt_from", "moved"]
+__all__ = ["described", "exempt_from", "moved", "named_for"]
 
 #: "Robot 4 is exempt from the depot 1 ban": the ids that leave the rule, and the rule's ids.
 _EXEMPT_FROM = re.compile(
@@ -71,3 +72,51 @@ def moved(text: str) -> Directive | None:
     if not abouts and not kinds:
         return Directive("replace", body=text, new=news)  # "move that ban to robot 11"
     return Directive("replace", body=text, new=news, about=abouts, place_kinds=kinds)
+
+
+#: "the task 9 ban is for robot 7", "the depot rule should be robot 5": a rule named by its ids
+#: or its kind of place, then the ids it is for.
+_NAMED_FOR = re.compile(
+    r"^\W*(?:the|that|my)\s+(?P<desc>(?:(?:depot|task|job)s?(?:\s*#?\d+)?))\s+(?:rule|ban|restriction"
+    r"|one)\s+(?:is|was|should\s+be|should\s+have\s+been)\s+(?:(?:meant|supposed\s+to\s+be"
+    r"|intended)\s+)?(?:for\s+)?(?P<new>[^.;!?]+?)(?:\s+(?:instead|actually))?[\s.!]*$"
+)
+
+
+def named_for(text: str) -> Directive | None:
+    """ "the task 9 ban is for robot 7": a replace of the robots of the rule that names task 9;
+    "the depot rule should be robot 5": of the rule with one depot; None for any other text."""
+    m = _NAMED_FOR.match(text)
+    if m is None or not mentions(m["new"]) or not only_ids(m["new"]):
+        return None
+    news = shifted(mentions(m["new"]), m.start("new"))
+    if any(x.kind != "robot" for x in news):
+        return None  # a place for the rule of a place is a replace the other cues read
+    abouts = mentions(m["desc"])
+    if abouts:
+        return Directive("replace", body=text, new=news, about=abouts)
+    kinds = tuple(k for k, p in which.PLACE_WORD.items() if p.search(m["desc"]))
+    return Directive("replace", body=text, new=news, place_kinds=kinds) if kinds else None
+
+
+#: "for the depot rule", "to the depot ban", "in the order", "for the task one": the kind of
+#: rule a replace or a widening is for.
+_DESCRIBED = re.compile(
+    r"\b(?:for|to|on|in|of|from)\s+(?:the|that|this|my)\s+(?P<what>depot|task|job|order(?:ing)?"
+    r"|sequence|chain|precedence)(?:\s+(?:rule|ban|one|restriction|list))?\b(?!\s*#?\d)"
+)
+
+
+def described(text: str, d: Directive) -> Directive:
+    """``d`` (a replace or a widening) aimed at the kind of rule ``text`` names ("add robot 8 to
+    the depot ban": a rule with a depot; "in the order, make it task 5": a precedence); ``d``
+    itself where it names none or is aimed already."""
+    if d.kind not in ("replace", "widen") or d.about or d.target is not None or d.place_kinds:
+        return d
+    m = _DESCRIBED.search(text)
+    if m is None or d.family:
+        return d
+    what = m["what"]
+    if what in ("depot", "task", "job"):
+        return replace(d, place_kinds=("depot",) if what == "depot" else ("task",))
+    return replace(d, family="sequential")

@@ -48,6 +48,15 @@ _LIST_SEP = re.compile(
 )
 
 
+#: "the task one", "that depot one": a rule named by its kind, "one" no number.
+_THE = re.compile(r"\b(?:the|that|this|my)\s+$", re.IGNORECASE)
+_THE_KIND_ONE = re.compile(
+    rf"(?:{_NOUN})\s+one\b(?=[\s.!?]*$|\s*[;:]|\s+(?:is|was|too|as well|instead|actually|please"
+    r"|rule|ban)\b)",
+    re.IGNORECASE,
+)
+
+
 def _spelt_value(words: str) -> int:
     """The value of a spelt number of :data:`_SPELT` ("one hundred and five" is 105)."""
     total = 0
@@ -70,6 +79,8 @@ def digits_for_number_words(text: str) -> str:
     for head in _HEAD.finditer(text):
         if head.start() < pos:
             continue
+        if _THE_KIND_ONE.match(text, head.start()) and _THE.search(text, 0, head.start()):
+            continue  # "for the task one": the rule about tasks, not task 1
         at = head.end()
         while True:
             item = _ITEM.match(text, at)

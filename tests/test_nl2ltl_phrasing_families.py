@@ -943,3 +943,34 @@ def test_a_permission_only_after_a_task_is_no_hard_rule(robot, depot, task, when
     was banned from task 3)."""
     text = f"Robot {robot} may use depot {depot} {when.format(t=task)}."
     assert read_message_short(text) == ""
+
+
+_THREE_RULES = (
+    "Robot {a} must avoid depot {d}. Task {s} before task {t}. Robot {b} must avoid task {u}."
+)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=3, max_size=3, unique=True),
+    depot=st.integers(0, 3),
+    tasks=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
+)
+def test_a_correction_aimed_by_the_kind_of_rule_edits_that_rule(robots, depot, tasks):
+    """After a depot ban, a precedence and a task ban: "add robot 8 to the depot ban" widens the
+    depot ban, "also robot 8 for the task one" the task ban ("task one" is no task 1), "the task
+    9 ban is for robot 7" and "the depot rule should be robot 5" replace those rules' robots, and
+    "in the order, make it task 5" the precedence's task (each edited the latest rule, or none)."""
+    a, b, c = robots
+    s, t, u, v = tasks
+    first = _THREE_RULES.format(a=a, b=b, d=depot, s=s, t=t, u=u)
+    rules = [f"r{a}!d{depot}", f"{s}<{t}", f"r{b}!t{u}"]
+    cases = {
+        f"Add robot {c} to the depot ban.": [f"r{a}!d{depot}", f"r{c}!d{depot}", *rules[1:]],
+        f"Also robot {c} for the task one.": [*rules, f"r{c}!t{u}"],
+        f"The task {u} ban is for robot {c}.": [*rules[:2], f"r{c}!t{u}"],
+        f"The depot rule should be robot {c}.": [f"r{c}!d{depot}", *rules[1:]],
+        f"In the order, make it task {v}.": [rules[0], f"{s}<{v}", rules[2]],
+    }
+    for said, want in cases.items():
+        assert read_message_short(f"{first} {said}", sort=True) == " ".join(sorted(want)), said
