@@ -58,7 +58,8 @@ _PLACE_REF = re.compile(
     r"(?<!in )\bthere\b(?!\s+(?:is|are|was|were|will|has|have)\b)"
     r"|\b(?:that|this|the same)\s+(?:depot|place|spot|area|zone|location|task|station|one)\b"
     r"(?!\s*#?\d)"
-    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into)\s+)(?:it|them)\b"
+    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into|clear of|off)\s+)"
+    r"(?:it|them)\b"
     r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
     re.IGNORECASE,
 )

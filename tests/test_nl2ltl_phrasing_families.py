@@ -974,3 +974,17 @@ def test_a_correction_aimed_by_the_kind_of_rule_edits_that_rule(robots, depot, t
     }
     for said, want in cases.items():
         assert read_message_short(f"{first} {said}", sort=True) == " ".join(sorted(want)), said
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depot=st.integers(0, 3),
+    verb=st.sampled_from(["is to stay clear of it", "must keep off it", "should stay clear of it"]),
+    sep=st.sampled_from(["; ", ". "]),
+)
+def test_clear_of_it_and_off_it_point_back_at_the_place(robot, depot, verb, sep):
+    """ "Depot 1 floor is being redone; robot 5 is to stay clear of it.": robot 5 must avoid
+    depot 1 (no clause)."""
+    text = f"Depot {depot} floor is being redone{sep}robot {robot} {verb}."
+    assert read_message_short(text) == f"r{robot}!d{depot}"
