@@ -221,7 +221,7 @@ _INLINE_END = re.compile(r"\s*[,)]")
 _RULE_VERB_NEXT = re.compile(
     r"\s*(?:must|should|shall|has to|have to|needs? to|is to|are to|may not|can'?t|cannot"
     r"|mustn'?t|shouldn'?t|never|is not|isn'?t|are not|aren'?t|will not|won'?t|stays?|keeps?"
-    r"|avoids?)\b",
+    r"|avoids?|out\s+of|away\s+from|off|clear\s+of|from)\b",
     re.IGNORECASE,
 )
 
@@ -229,9 +229,9 @@ _RULE_VERB_NEXT = re.compile(
 def without_inline_old(text: str) -> str:
     """``text`` without the robots it corrects in passing ("Robot 9, not robot 8, must stay away
     from task 2" reads as "Robot 9 must stay away from task 2"): the robots set off by commas or
-    brackets after "not" or "instead of", right after the robots that are the subject of its
-    rule and before the rule's verb. Elsewhere "X, not Y" states a rule ("bot 18 may do T26,
-    not T23") and stays."""
+    brackets after "not" or "instead of", right after the robots that are the subject (or the
+    object: "keep robot 3, not robot 2, out of depot 1") of its rule and before the rule's verb.
+    Elsewhere "X, not Y" states a rule ("bot 18 may do T26, not T23") and stays."""
     found = mentions(text)
     if len(found) < 2 or found[0].kind != "robot" or found[1].kind != "robot":
         return text

@@ -17,7 +17,8 @@ a frame is never an id:
 Shorthand fixes become the words the corrections read (:mod:`nl2ltl.corrections`): "B instead
 of A" for ``s/A/B/``, "(not A - B)", a statement "not A, B", and ``X -> Y (corrected)`` (the
 numbers in which X and Y differ, each with the noun before it), a dash after an apology as a
-comma ("(sorry - robot 21)"), "10 -> 11" after robot 10 as "11 instead of 10", and a bare old
+comma ("(sorry - robot 21)"), the id after a hesitation in its place ("robot 3 er 4": robot
+4), "10 -> 11" after robot 10 as "11 instead of 10", and a bare old
 number after
 "instead of" gets the new id's noun ("task 77 instead of 79": "... instead of task 79").
 
@@ -65,6 +66,8 @@ def plain_message(text: str) -> str:
         text = _SHOULD_BE.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
     if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
         text = _CORRECTED.sub(_corrected, text)
+    if re.search(r"\d\s*,?\s*(?:er+m?|uh+|um+|ehm)\b", low):
+        text = _HESITATION.sub(lambda m: f"{m['noun']} {m['new']}", text)
     if any(w in low for w in ("sorry", "oops", "my bad", "apologies")):
         text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
     if any(a in text for a in ("->", "=>", "\u2192")):
@@ -247,6 +250,13 @@ def _pair_wrong(m: re.Match[str]) -> str:
     if b == d and a != c:
         return f"task {c} before task {d}, not task {a}"
     return m[0]
+
+
+#: "robot 3 er 4", "task 5, um, 6": the id meant after a hesitation, in the old one's place.
+_HESITATION = re.compile(
+    r"(?i)\b(?P<noun>robots?|bots?|units?|depots?|tasks?|jobs?)\s*#?\d{1,3}\s*,?\s*(?:er+m?|uh+|um+"
+    r"|ehm)\s*,?\s+#?(?P<new>\d{1,3})\b"
+)
 
 
 #: "(sorry - robot 21)": the dash after an apology joins it to the fix, as a comma would.

@@ -988,3 +988,24 @@ def test_clear_of_it_and_off_it_point_back_at_the_place(robot, depot, verb, sep)
     depot 1 (no clause)."""
     text = f"Depot {depot} floor is being redone{sep}robot {robot} {verb}."
     assert read_message_short(text) == f"r{robot}!d{depot}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depot=st.integers(0, 3),
+    form=st.sampled_from(
+        [
+            "Keep robot {r}, not robot {q}, out of depot {d}.",
+            "Ban robot {r}, not robot {q}, from depot {d}.",
+            "Keep robot {r} (not robot {q}) away from depot {d}.",
+            "Robot {q} er {r} must avoid depot {d}.",
+            "Robot {q}, um, {r} must avoid depot {d}.",
+        ]
+    ),
+)
+def test_a_robot_corrected_in_passing_is_not_banned(robots, depot, form):
+    """ "Keep robot 3, not robot 2, out of depot 1", "Robot 3 er 4 must avoid depot 1": the
+    robot meant alone is banned (the one corrected away was banned too)."""
+    r, q = robots
+    assert read_message_short(form.format(r=r, q=q, d=depot)) == f"r{r}!d{depot}"
