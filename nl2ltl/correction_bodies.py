@@ -26,6 +26,7 @@ __all__ = [
     "instead_ids",
     "mentions_out",
     "narrowing",
+    "only_one",
     "replace_and_widen",
     "rule_about",
     "rule_not_ids",
@@ -177,6 +178,16 @@ def instead_ids(body: str) -> Directive | None:
     if cues.INSTEAD.search(said) and mentions(said) and only_ids(cues.INSTEAD.sub(" ", said)):
         return Directive("replace", body=body, new=mentions(body))
     return None
+
+
+def only_one(body: str) -> Directive | None:
+    """ "only 2", "just 5": a replace of the whole list of the kind the id replaces by that one
+    id; None for anything else."""
+    one = cues.ONLY_ONE.fullmatch(body)
+    if one is None:
+        return None
+    sole = (Mention(BARE_KIND, (int(one[1]),), one.start(1), one.end(1)),)
+    return Directive("replace", body=body, new=sole, whole=True)
 
 
 def exempting(body: str) -> Directive | None:

@@ -27,12 +27,14 @@ __all__ = [
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
+    "IDS_ONLY",
     "INSTEAD",
     "INSTEAD_LEAD",
     "INTERJECTION",
     "NARROW",
     "NARROW_TAIL",
     "ONLY",
+    "ONLY_ONE",
     "ORDER_ONLY",
     "RELATION",
     "REVERSE",
@@ -357,4 +359,13 @@ BOTH = re.compile(
 CANCEL_THAT = re.compile(
     r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
     r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
+)
+
+#: "only 2", "just 5": one bare id meant, for the whole list of the rule it corrects.
+ONLY_ONE = re.compile(r"(?:only|just)\s+#?(\d{1,3})[\s.!]*")
+
+#: "2 only", "depot 2 only": ids, then "only", as "only depot 2" reads.
+IDS_ONLY = re.compile(
+    r"^(\W*)((?:(?:robots?|depots?|tasks?)\s*)?#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+only"
+    r"(?=[\s.!]*$)"
 )

@@ -54,6 +54,7 @@ from nl2ltl.correction_bodies import (
     instead_ids,
     mentions_out,
     narrowing,
+    only_one,
     replace_and_widen,
     rule_about,
     rule_not_ids,
@@ -165,6 +166,7 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
+    text = cues.IDS_ONLY.sub(r"\1only \2", text)  # "depot 2 only": "only depot 2"
     text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
     text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
@@ -354,6 +356,8 @@ def _parse_directive(text: str) -> Directive | None:
             plain = bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):
             plain = bare_numbers(low)  # "only 8 and 10": the whole list they replace
+        if plain is None and not mentions(low):
+            plain = only_one(low)  # "only 2": the one id meant, for the whole list it ends
         only = re.match(r"(?:only|just)\s+(?!then\b|after\b|before\b|once\b)", low)
         if plain is None and mentions(low) and only and only_ids(low):
             plain = Directive("replace", body=low, new=mentions(low), whole=True)  # "only depot 2"

@@ -1009,3 +1009,17 @@ def test_a_robot_corrected_in_passing_is_not_banned(robots, depot, form):
     robot meant alone is banned (the one corrected away was banned too)."""
     r, q = robots
     assert read_message_short(form.format(r=r, q=q, d=depot)) == f"r{r}!d{depot}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    only=st.sampled_from(["Only {b}.", "{b} only.", "Depot {b} only.", "Just {b}."]),
+)
+def test_only_one_bare_id_after_a_list_keeps_that_id_alone(robot, depots, only):
+    """ "Robot 3 must avoid depots 1 and 2. Only 2.": depot 2 alone ("only 2" gave task 2 too, a
+    wrong clause; "2 only" nothing)."""
+    a, b = sorted(depots)
+    text = f"Robot {robot} must avoid depots {a} and {b}. {only.format(b=b)}"
+    assert read_message_short(text) == f"r{robot}!d{b}"
