@@ -36,6 +36,7 @@ from __future__ import annotations
 import re
 from enum import StrEnum
 
+from nl2ltl import state_cues
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.whereabouts import task_state, whereabouts
@@ -188,7 +189,8 @@ _PREFERENCE = re.compile(
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
     r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
-    r"|hopefully|maybe|possibly|probably|could do with|could use a"
+    r"|hopefully|maybe|possibly|probably|could do with|could use a|suggested|proposed"
+    r"|decided against|voted against|(?:rejected|dropped) the idea"
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
@@ -345,23 +347,6 @@ _WHILE_STATE = re.compile(
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
 )
-#: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
-#: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
-#: task 8 is done" (an order) are not events of this kind.
-_UNTIL_EVENT = re.compile(
-    r"\b(?:until|till|til)\s+(?:the|it|its|it's|this|that|those|these|our|they|we|someone"
-    r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
-    r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
-    r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
-    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled|tested"
-    r"|approved|installed|calibrated|ready|completed?)\b"
-)
-#: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
-_UNTIL_TASK_DONE = re.compile(
-    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
-    r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
-    r"|complete|completed|over|signed off)\b"
-)
 #: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
 #: an order of tasks it softens the deadline only, not the order before it (a schedule of its
 #: own; :mod:`nl2ltl.statements` cuts it off).
@@ -432,24 +417,6 @@ def lower_text(text: str) -> str:
     return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
-#: A statement that is only a permission of robots for one place ("Robots 0 and 1 can enter depot
-#: 0."): the tagger reads it as none alone, but as a ban beside an elliptical one after it
-#: ("robots 2 and 3 may not").
-_MAY_ENTER = re.compile(
-    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
-    r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+)?(?:go\s+(?:to|into"
-    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+[\s.!]*$"
-)
-
-
-#: Robots said to be on a rota, a shift or a loan: a state, no rule (the tagger would read their
-#: ids into the next statement's ban).
-_ON_DUTY = re.compile(
-    r"\b(?:is|are)\s+(?:now\s+|still\s+|both\s+|all\s+)?(?:on|off)\s+(?:the\s+)?(?:[a-z-]+\s+)?"
-    r"(?:rota|roster|shift|duty|schedule|call|standby|break|loan|leave|charge|charger)\b"
-)
-
-
 def said_fine(low: str, whole: str) -> bool:
     """Whether the clause ``low`` says a place is fine for a robot and its statement ``whole``
     states no ban beside it: a permission, also after a correction word ("Actually, depot 2 is
@@ -481,14 +448,14 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.REPORT
     if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
-    if _ON_DUTY.search(low) and not _OBLIGATION.search(whole):
+    if state_cues.ON_DUTY.search(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT  # "robots 9 and 10 are on the night rota"
     if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
         return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
     if (
         _SKIP_PERMISSION.search(low)
         or said_fine(low, whole)
-        or _MAY_ENTER.match(whole.strip())
+        or state_cues.MAY_ENTER.match(whole.strip())
         or (_PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low))
     ):
         return Reason.PERMISSION
@@ -510,7 +477,9 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low) or (_UNTIL_EVENT.search(low) and not _UNTIL_TASK_DONE.search(low)):
+    if _WHILE_STATE.search(low) or (
+        state_cues.UNTIL_EVENT.search(low) and not state_cues.UNTIL_TASK_DONE.search(low)
+    ):
         return Reason.TIME_WINDOW
     return None
 

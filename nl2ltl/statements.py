@@ -176,6 +176,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
+        if _NO_PLACE.match(lower_text(piece)) and _ROBOTS_ONLY.match(lower_text(prev)):
+            out[-1] = (out[-1][0], y)  # "1) robot 3 - no depot 1": one rule, no correction
+            continue
         again = CORRECTION_START.match(lower_text(prev)) and _BARE_CANCEL.match(lower_text(piece))
         if again:  # "actually robot 6 is fine, ignore that one": one correction
             out[-1] = (out[-1][0], y)
@@ -252,6 +255,15 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         else:
             out.append((x, y))
     return out
+
+
+#: "no depot 1", "no entry to task 4" (no comma after "no"): a ban on the robots before a dash.
+_NO_PLACE = re.compile(r"^no\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?\d|entry\b|access\b|go\b)")
+#: A piece that names robots and nothing else ("robot 3", "1) robots 2 and 4").
+_ROBOTS_ONLY = re.compile(
+    r"^\W*(?:[a-z]+(?:\s+[a-z]+)?\s*:\s*)?(?:\(?\d{1,2}[).]\s*)?(?:robots?|bots?|units?|r)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robots?"
+    r"|bots?|units?|r)\s*)?#?\d+)*[\s:]*$"
+)
 
 
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.

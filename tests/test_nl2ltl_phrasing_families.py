@@ -1023,3 +1023,36 @@ def test_only_one_bare_id_after_a_list_keeps_that_id_alone(robot, depots, only):
     a, b = sorted(depots)
     text = f"Robot {robot} must avoid depots {a} and {b}. {only.format(b=b)}"
     assert read_message_short(text) == f"r{robot}!d{b}"
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robots=st.lists(st.integers(0, 11), min_size=2, max_size=2, unique=True),
+    depots=st.lists(st.integers(0, 3), min_size=2, max_size=2, unique=True),
+    lead=st.sampled_from(["", "Brief: ", "Rules: "]),
+    mark=st.sampled_from(["1) ", "2. ", ""]),
+)
+def test_robots_then_a_dash_and_no_place_is_a_ban_not_a_correction(robots, depots, lead, mark):
+    """ "1) robot 3 - no depot 1.": robot 3 must avoid depot 1 ("no depot 1" after the dash was
+    read as a correction of nothing)."""
+    (r, q), (a, b) = robots, depots
+    text = f"{lead}{mark}robot {r} - no depot {a}."
+    assert read_message_short(text) == f"r{r}!d{a}"
+    after = f"Robot {q} must avoid depot {b}. Robot {r} - no depot {a}."
+    assert read_message_short(after) == f"r{q}!d{b} r{r}!d{a}"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Someone suggested banning robot 7 from task 5 but we decided against it.",
+        "Lee proposed keeping robot 2 out of depot 1.",
+        "Until maintenance checks it, robot 4 must stay out of depot 3.",
+        "Robot 4 must stay out of depot 3 until the supervisor signs off.",
+    ],
+)
+def test_suggestions_and_bans_until_a_check_give_no_clause(text):
+    """A suggestion reported ("someone suggested banning ...", "Lee proposed ...") is no rule,
+    and a ban until someone checks or signs off lasts until an event: no clause (each gave
+    one)."""
+    assert read_message_short(text) == ""

@@ -1,0 +1,47 @@
+"""Cue words of statements that name ids but state no rule for all time, which
+:func:`nl2ltl.reasons.classify` reads (lower-cased text): a rule that lasts until an event ("...
+until the paint dries", "until maintenance checks it"), robots said to be on a rota or a shift,
+and a statement that only permits robots one place ("Robots 0 and 1 can enter depot 0.").
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["MAY_ENTER", "ON_DUTY", "UNTIL_EVENT", "UNTIL_TASK_DONE"]
+
+#: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
+#: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
+#: task 8 is done" (an order) are not events of this kind.
+UNTIL_EVENT = re.compile(
+    r"\b(?:until|till|til)\s+(?:the|it|its|it's|this|that|those|these|our|they|we|someone"
+    r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
+    r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
+    r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
+    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled|tested"
+    r"|checks|inspects|tests|looks at|signs? (?:it )?off|approves|clears? it"
+    r"|approved|installed|calibrated|ready|completed?)\b"
+)
+#: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
+UNTIL_TASK_DONE = re.compile(
+    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
+    r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
+    r"|complete|completed|over|signed off)\b"
+)
+
+#: A statement that is only a permission of robots for one place ("Robots 0 and 1 can enter depot
+#: 0."): the tagger reads it as none alone, but as a ban beside an elliptical one after it
+#: ("robots 2 and 3 may not").
+MAY_ENTER = re.compile(
+    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
+    r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+)?(?:go\s+(?:to|into"
+    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+[\s.!]*$"
+)
+
+
+#: Robots said to be on a rota, a shift or a loan: a state, no rule (the tagger would read their
+#: ids into the next statement's ban).
+ON_DUTY = re.compile(
+    r"\b(?:is|are)\s+(?:now\s+|still\s+|both\s+|all\s+)?(?:on|off)\s+(?:the\s+)?(?:[a-z-]+\s+)?"
+    r"(?:rota|roster|shift|duty|schedule|call|standby|break|loan|leave|charge|charger)\b"
+)
