@@ -72,6 +72,8 @@ def plain_message(text: str) -> str:
         text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
     if any(a in text for a in ("->", "=>", "\u2192")):
         text = _BARE_ARROW.sub(_bare_arrow, text)
+    if re.search(r"\b(?:the|that|it'?s|make|change)\b", low):
+        text = _BARE_FIX.sub(_bare_fix, text)
     if "before" in low and "wrong" in low:
         text = _PAIR_WRONG.sub(_pair_wrong, text)
     if "instead of" in low or "rather than" in low or "in place of" in low:
@@ -230,6 +232,26 @@ def _bare_arrow(m: re.Match[str]) -> str:
         rf"\b(?:robots?|bots?|units?|depots?|r|d)\s*-?#?{m[2]}\b", m.string[: m.start()], re.I
     )
     return f"{m[1]}{m[3]} instead of {m[2]}" if named else m[0]
+
+
+#: Bare fixes with words around them: "the 8 should be 9", "change that 8 to a 9", "make the
+#: 12 a 13", "it's 13, not 12": the new number instead of the old one.
+_BARE_FIX = re.compile(
+    r"(?im)(^|[.!?;]\s+|[-\u2013\u2014]\s+)(?:(?:the|that)\s+#?(?P<a>\d{1,3})\s+(?:should\s+(?:be|read"
+    r"|have\s+been)|is\s+(?:wrong|a\s+typo)\s*,?\s*(?:it'?s|should\s+be))\s+(?:an?\s+)?#?(?P<b>\d{1,3})"
+    r"|change\s+(?:that|the)\s+#?(?P<c>\d{1,3})\s+(?:to|into)\s+(?:an?\s+)?#?(?P<d>\d{1,3})"
+    r"|make\s+(?:that|the)\s+#?(?P<e>\d{1,3})\s+(?:an?\s+|into\s+)?#?(?P<f>\d{1,3})"
+    r"|it'?s\s+#?(?P<h>\d{1,3})\s*,\s*not\s+#?(?P<g>\d{1,3}))(?=\s*(?:[.!]|$))"
+)
+
+
+def _bare_fix(m: re.Match[str]) -> str:
+    """A bare fix as "new instead of old", where the old number is named before it."""
+    old = m["a"] or m["c"] or m["e"] or m["g"]
+    new = m["b"] or m["d"] or m["f"] or m["h"]
+    if not re.search(rf"(?<![\d:.]){old}\b", m.string[: m.start()]):
+        return m[0]
+    return f"{m[1]}{new} instead of {old}"
 
 
 #: "the 3-before-5 rule is wrong, it's 3 before 6": a precedence named by its tasks, then the

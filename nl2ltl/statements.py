@@ -160,6 +160,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _BARE_MEANT.match(lower_text(piece)):
+            out.append((x, y))  # "task 12 - 13 I mean": a correction of its own
+            continue
         if _MEANT_AFTER.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
             continue
@@ -286,6 +289,8 @@ _NOT_IDS_LEAD = re.compile(
 #: "I meant 6" after "not 5": the new id of that correction.
 _MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
 _MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
+#: "13 I mean", "13 actually": a bare number meant, after a dash.
+_BARE_MEANT = re.compile(r"^#?\d{1,3}\s*,?\s*(?:i\s+mean|i\s+meant|actually|rather|sorry)[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").

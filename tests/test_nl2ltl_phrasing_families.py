@@ -1056,3 +1056,28 @@ def test_suggestions_and_bans_until_a_check_give_no_clause(text):
     and a ban until someone checks or signs off lasts until an event: no clause (each gave
     one)."""
     assert read_message_short(text) == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    robot=st.integers(0, 11),
+    tasks=st.lists(st.integers(0, 29), min_size=2, max_size=2, unique=True),
+    fix=st.sampled_from(
+        [
+            "The {a} should be {b}.",
+            "Change that {a} to a {b}.",
+            "Make the {a} a {b}.",
+            "It's {b}, not {a}.",
+        ]
+    ),
+)
+def test_a_bare_fix_with_words_around_it_replaces_the_number(robot, tasks, fix):
+    """ "Robot 5 must avoid task 12. Make the 12 a 13.": task 13 in task 12's place ("the 8
+    should be 9" gave the order 9<8 beside the old rule, "make the 12 a 13" 13<12)."""
+    a, b = tasks
+    assume(robot not in tasks)  # the number names the task alone
+    text = f"Robot {robot} must avoid task {a}. {fix.format(a=a, b=b)}"
+    assert read_message_short(text) == f"r{robot}!t{b}"
+    assert read_message_short(f"Robot {robot} must avoid task {a} - {b} I mean.") == (
+        f"r{robot}!t{b}"
+    )
