@@ -276,7 +276,6 @@ _TIME_WINDOW = re.compile(
     r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
-    r"|\b(?:for\s+)?this\s+(?:afternoon|morning|evening)(?=[\s.!]*$)"
     r"|^\W*(?:robots?|bots?|units?)\s*#?\d+[^.;!?]*?\b(?:may|can)\s+(?:use|enter|visit|go|access)\b"
     r"[^.;!?]*\bonly\s+(?:after|once|when|while)\b"
     r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"

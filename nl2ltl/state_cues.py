@@ -29,13 +29,14 @@ UNTIL_TASK_DONE = re.compile(
     r"|complete|completed|over|signed off)\b"
 )
 
-#: A statement that is only a permission of robots for one place ("Robots 0 and 1 can enter depot
+#: A sentence that is only a permission of robots for one place ("Robots 0 and 1 can enter depot
 #: 0."): the tagger reads it as none alone, but as a ban beside an elliptical one after it
-#: ("robots 2 and 3 may not").
+#: ("robots 2 and 3 may not"). Joined to the next clause by a semicolon ("bot 32 can go to depot
+#: 2; bot 20 cannot") it is left to the tagger, which reads that contrast as written.
 MAY_ENTER = re.compile(
     r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
     r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+)?(?:go\s+(?:to|into"
-    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+[\s.!]*$"
+    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+\s*[.!]\s*$"
 )
 
 

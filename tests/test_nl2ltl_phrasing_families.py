@@ -863,23 +863,6 @@ def test_a_ban_lifted_by_its_place_lifts_every_robots_ban_there(robots, depots, 
 
 @settings(max_examples=30, deadline=None)
 @given(
-    robot=st.integers(0, 11),
-    depot=st.integers(0, 3),
-    part=st.sampled_from(["this afternoon", "this morning", "for this evening"]),
-    rule=st.sampled_from(
-        ["Let's keep robot {r} out of depot {d}", "Robot {r} must avoid depot {d}"]
-    ),
-)
-def test_a_ban_for_part_of_today_is_a_time_window(robot, depot, part, rule):
-    """ "Let's keep robot 1 out of depot 2 this afternoon.": a window, set aside (no hard clause
-    for all time); "from this morning on" stays a rule."""
-    text = rule.format(r=robot, d=depot)
-    assert read_message_short(f"{text} {part}.") == ""
-    assert read_message_short(f"{text} from this morning on.") == f"r{robot}!d{depot}"
-
-
-@settings(max_examples=30, deadline=None)
-@given(
     ids=st.lists(st.integers(0, 29), min_size=4, max_size=4, unique=True),
     named=st.sampled_from(["the {b}-before-{c} rule", "the task {b} before task {c} one"]),
     fix=st.sampled_from(["it's", "should be", "make it"]),
