@@ -31,9 +31,11 @@ from nl2ltl.edits import (
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
+from nl2ltl.pair_fixes import apply_pairs
+from nl2ltl.part_edits import THE_TWO, orders_only, places_traded, restate_part
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
-from nl2ltl.reorders import swap_ids
+from nl2ltl.reorders import end_pair, swap_ids
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
@@ -97,6 +99,17 @@ def apply_directive(
             skipped.append(Skipped(t.statement, Reason.CANCELLED))
         return Correction(s, "cancel", tuple(t.statement for t in targets), "withdrawn")
     rules = [k for k, t in enumerate(slots) if mentions(digits_for_number_words(t.text))]
+    if d.kind == "swap" and d.part == "pairs":  # "wrong way round, 12 gets 31 and 13 gets 30"
+        return apply_pairs(d, s, slots)
+    if d.kind == "swap" and d.part and not d.new:  # "swap the last two" of the latest chain
+        for k in reversed(rules):
+            pair = end_pair(digits_for_number_words(slots[k].text), d)
+            new = swap_ids(digits_for_number_words(slots[k].text), pair) if pair else None
+            if new is not None:
+                old = slots[k]
+                slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+                return Correction(s, "swap", (old.statement,), f"now reads: {new}")
+        return None
     if d.kind == "swap":  # "swap the depots": in the latest statement that holds both
         for k in reversed(rules):
             new = swap_ids(digits_for_number_words(slots[k].text), d)
@@ -128,8 +141,12 @@ def apply_directive(
         else:
             slots[k] = replace(t, last=(*t.last, *tasks))
         return Correction(s, "reverse", (slots[k].statement,), f"task {tasks[0]} put {d.put}")
+    if d.kind == "reverse" and THE_TWO.search(d.body) and not d.new and not d.put:
+        traded = places_traded(s, slots, rules)  # "swap those two" after two bans
+        if traded is not None:
+            return traded
     if d.kind == "reverse" and d.pair is not None:  # "swap the second pair"
-        orders = [k for k in rules if _orders_only(slots[k].text)] or rules
+        orders = [k for k in rules if orders_only(slots[k].text)] or rules
         if not orders:
             return None
         k = orders[-1]
@@ -141,7 +158,7 @@ def apply_directive(
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))
         return Correction(s, "reverse", (slots[k].statement,), f"precedence {d.pair} turned around")
     if d.kind == "reverse" and d.every:  # "both are the wrong way round": the last two, or all
-        orders = [k for k in rules if _orders_only(slots[k].text)]
+        orders = [k for k in rules if orders_only(slots[k].text)]
         picked = orders[-2:] if re.search(r"\bboth\b", d.body) else orders
         if not picked:
             return None
@@ -158,9 +175,9 @@ def apply_directive(
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     if d.kind == "reverse":  # "reverse the chain": the latest statement of precedences
-        orders = [k for k in rules if d.family == "sequential" and _orders_only(slots[k].text)]
+        orders = [k for k in rules if d.family == "sequential" and orders_only(slots[k].text)]
         if d.first:  # "reverse the first one": of the statements of precedences, if any
-            stated = [k for k in rules if _orders_only(slots[k].text)]
+            stated = [k for k in rules if orders_only(slots[k].text)]
             if len(stated) == 1 and len(_PRECEDENCE_WORD.findall(slots[stated[0]].text)) > 1:
                 k = stated[0]  # "task 1 before task 2, task 2 before task 3. flip the first one"
                 slots[k] = replace(slots[k], turn=(*slots[k].turn, 1))
@@ -170,6 +187,10 @@ def apply_directive(
         slots[k] = replace(slots[k], reversed=not slots[k].reversed)
         return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
     aimed = _aimed(d, slots, rules)
+    if d.kind == "restate" and d.target is not None and (aimed is None or len(rules) == 1):
+        done = restate_part(d, s, slots, rules)  # "the second one should be ..." of one sentence
+        if done is not None:
+            return done
     if d.target is not None and aimed is None:
         return None  # "rule 4: ..." with no rule 4
     if d.kind == "restate" and d.old:  # "task 11 before task 12, not task 10"
@@ -199,8 +220,26 @@ def apply_directive(
             continue  # "correction on the first rule: ..."
         if named and not named <= ids_of(old.text):
             continue  # "robot 10, same rule as robot 11": the rule that names robot 11
-        if d.kind in ("replace", "widen") and _depots_only(d.new) and _orders_only(old.text):
+        if d.kind == "narrow" and d.about and not _names_each(old.text, d.about):
+            continue  # "robot 4 is exempt from the depot 1 ban": not the task 1 ban
+        if d.kind in ("replace", "widen") and _depots_only(d.new) and orders_only(old.text):
             continue  # "make it depot 3": never into a precedence, which holds no depot
+        if d.kind == "replace" and d.place_kinds and not d.about:
+            places = [m for m in mentions(old.text) if m.kind in d.place_kinds]
+            if len(places) != 1:
+                continue  # "move the depot ban to robot 11": the rule with one depot
+            d_here = replace(d, about=(places[0],))
+        else:
+            d_here = d
+        kinds = {m.kind for m in mentions(old.text)}
+        if d.kind == "widen" and d.place_kinds and not kinds & set(d.place_kinds):
+            continue  # "add robot 8 to the depot ban": a rule with a depot
+        if (
+            d.kind in ("replace", "widen")
+            and d.family == "sequential"
+            and not orders_only(old.text)
+        ):
+            continue  # "in the order, make it task 5": a precedence
         plain = digits_for_number_words(old.text)  # the ids as digits, where the edit finds them
         for base in dict.fromkeys((plain, with_ids_written_out(old.text, env))):
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
@@ -208,7 +247,7 @@ def apply_directive(
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
-                olds = d.old or beside_about(base, d)  # "it's task 41 for robot 15"
+                olds = d.old or beside_about(base, d_here)  # "it's task 41 for robot 15"
                 olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
                 olds = olds or after_order_word(base, d)  # "only after task 7 ...: after task 6"
                 new = replace_ids(base, d.new, d.body, olds, whole=d.whole and not olds)
@@ -239,6 +278,12 @@ def apply_directive(
     if edited:
         return Correction(s, d.kind, tuple(edited), f"{len(edited)} statements edited")
     return None
+
+
+def _names_each(text: str, about: tuple[Mention, ...]) -> bool:
+    """Whether ``text`` names each id of ``about`` as an id of the same kind."""
+    named = {(m.kind, i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+    return all((m.kind, i) in named for m in about for i in m.ids)
 
 
 def _just_these(
@@ -424,12 +469,6 @@ def _aimed(d: Directive, slots: list[Slot], rules: list[int]) -> int | None:
         return next((k for k in listed if slots[k].item == d.target), None)
     n = d.target - 1 if d.target > 0 else d.target
     return rules[n] if -len(rules) <= n < len(rules) else None
-
-
-def _orders_only(text: str) -> bool:
-    """Whether ``text`` names tasks and no robots: a statement of precedences."""
-    ms = mentions(digits_for_number_words(text))
-    return bool(ms) and all(m.kind == "task" for m in ms)
 
 
 def no_clause_reason(text: str) -> Reason:

@@ -19,18 +19,22 @@ from nl2ltl.which_rule_cues import DESCRIPTION
 
 __all__ = [
     "ALSO",
+    "BOTH",
     "CANCEL_PASSIVE",
     "CANCEL_STRONG",
+    "CANCEL_THAT",
     "CANCEL_WEAK",
     "EXCEPT_LEAD",
     "EXEMPT",
     "FILLER",
+    "IDS_ONLY",
     "INSTEAD",
     "INSTEAD_LEAD",
     "INTERJECTION",
     "NARROW",
     "NARROW_TAIL",
     "ONLY",
+    "ONLY_ONE",
     "ORDER_ONLY",
     "RELATION",
     "REVERSE",
@@ -52,22 +56,24 @@ __all__ = [
 
 INTERJECTION = re.compile(
     r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
+    r"|(?:on )?(?:second|further) thoughts?\s*:"
     r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
-    r"|so|ugh|on (?:second|further) thoughts?|on reflection|come to think of it|thinking about it"
+    r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
+    r"|come to think of it|thinking about it"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"
     r"|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
     r"|(?:in|on|for|about|re|regarding) the (?:depot|task|ordering|order|sequence|precedence|safety"
-    r"|robot) (?:rule|ban|one|restriction)(?=\s*,))\b)*"
+    r"|robot)(?: (?:rule|ban|one|restriction))?(?=\s*[,:]))\b)*"
 )
 
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 STRONG = re.compile(
     r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
-    r"|correction|edit(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
+    r"|correction|(?:edit|amend)(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
     r"|what i meant (?:was|is)|to clarify"
     r"|(?:that'?s|that is|that was) (?:wrong|incorrect|a mistake|not right)(?=[\s,:;-]+"
     r"(?:(?:it'?s|it is)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
@@ -109,7 +115,8 @@ WEAK = re.compile(
 )
 
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract|withdraw"
+    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract(?:ing)?"
+    r"|withdraw(?:ing)?"
     r"|don'?t (?:worry|bother)"
     r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
     r"|take (?:that|it|this)"
@@ -117,8 +124,10 @@ CANCEL_STRONG = re.compile(
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
     r"|bots?|units?|tasks?|depots?|#?\d))"
-    r"|ignore(?=[\s.!]*$)|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|ignore(?=[\s.!]*$|\s*[,;-]\s*(?:my\s+(?:mistake|bad|error)|sorry|oops|wrong \w+)[\s.!]*$)"
+    r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
+    r"|wrong (?:chat|channel|thread|group|site|window|team|room|person|recipient)"
     r"|(?:let'?s )?start (?:over|again|afresh|from scratch)|reset(?=[\s.!:]*$)|clean slate"
     r"|not needed(?: any ?more| after all)?(?=[\s.!]*$)"
     r"|let'?s (?:drop|forget|scrap|skip|cancel|remove|lose)"
@@ -134,17 +143,35 @@ CANCEL_WEAK = re.compile(
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"
 )
 
-CANCEL_PASSIVE = re.compile(
+#: What a passive withdrawal says is withdrawn: "that rule", "rule 2", "both of those", "the ban
+#: on robot 3", "everything about task 5".
+_WITHDRAWN = (
     r"\b(?:(?:that|this) (?:rule|ban|one|instruction|restriction|order(?:ing)?)|that|this|it"
     r"|(?:rule|item|line)\s*#?\d{1,2}"
     r"|both(?: of (?:those|them|these))?|all of (?:those|them|these)|those|these"
     r"|everything(?:\s+(?:about|on|for|regarding|concerning)\s+[\w\s]{1,30}?)?"
     r"|the [\w\s-]{0,40}?(?:rule|ban|one|note|instruction|restriction|order"
-    r"|ordering|sequence|constraint|line|request)s?(?:\s+(?:about|on|for|of|regarding|concerning)"
-    r"\s+[\w\s]{1,30}?)?)\s+(?:(?:is|are|was|were|has been|have been)\s+(?:all\s+)?"
+    r"|ordering|sequence|constraint|line|request|message|sentence|point|item|thing|bit|part)s?"
+    r"(?:\s+(?:i|we)\s+(?:sent|wrote|gave|posted|mentioned|made|added))?"
+    r"(?:\s+(?:about|on|for|of|regarding|concerning)\s+[\w\s]{1,30}?)?)"
+)
+
+CANCEL_PASSIVE = re.compile(
+    _WITHDRAWN + r"(?:'s|\s+(?:is|are|was|were|has been|have been))\s+(?:(?:all|now)\s+)?"
     r"(?:cancel+ed|void|withdrawn|off(?![-\s]*limits)|scrapped|dropped|removed)\b"
+    r"|\b(?:that|this|it)(?:\s+(?:rule|ban|one|restriction|instruction))?(?:'s|\s+(?:is|was"
+    r"|has been))\s+(?:now\s+)?(?:lifted|revoked|rescinded|no longer in (?:force|effect))\b"
+    r"|" + _WITHDRAWN + r"\s+(?:(?:was|were)\s+(?:(?:sent|written|added|posted|typed|made"
+    r"|included)\s+)?(?:by mistake|in error|a mistake|an error|a typo|mistakes)\b"
+    r"(?![\s,:;-]+(?:(?:it'?s|it is|(?:it\s+)?should(?:\s+have)?\s+(?:be(?:en)?|read|say|said)"
+    r"|i\s+meant|make\s+it|use)\s+)?(?:robots?|bots?|units?|tasks?|depots?|#?\d))"
     r"|no longer appl(?:y|ies)|no longer stands?|(?:is|are) off the table"
-    r"|(?:doesn'?t|does not|don'?t|do not) apply)"
+    r"|(?:doesn'?t|does not|don'?t|do not) apply"
+    r"|(?:was|is|were|are)\s+(?:just\s+)?(?:a joke|joking|kidding|not serious|a test|testing)\b"
+    r"|(?:is|was|are|were)\s+wrong(?:\s*[,;-]?\s*(?:so\s+|please\s+|just\s+)*(?:delete|drop|remove"
+    r"|ignore|scrap|scratch|cancel|bin)(?:\s+(?:it|that|them|this))?)?(?=[\s.!]*$))"
+    r"|^\W*(?:the\s+)?(?:previous|last|above|earlier)\s+(?:message|rule|note|one|instruction|line)s?"
+    r"\s+(?:void|cancel+ed|withdrawn|scrapped|invalid)\b"
 )
 
 #: "Robot 11 mustn't either": the negated rule just stated, for more ids.
@@ -226,13 +253,17 @@ EXEMPT = re.compile(
     r"|place|task))(?=[\s,.!]*(?:though|tho|actually|after all|$))"
 )
 
+#: "then" between two tasks: the order word of a chain ("task 4 then task 7").
+_THEN_ORDER = re.compile(r"\d\s*,?\s*then\s+(?:(?:tasks?|jobs?)\s*)?#?\d")
+
+
 #: The verbs of a rule: a statement with one states a rule, not only a correction of ids.
 RULE_VERB = re.compile(
     r"\b(?:must|never|avoid\w*|keep\w*|stay\w*|ban|banned|barred|forbidden|before|after|precedes?"
     r"|depends?|requires?|needs?|not (?:allowed|permitted)|prohibited|off[- ]limits|cannot"
     rf"|follows?|waits?|enter\w*|visit\w*|go(?:es)?|use|{NO_ENTRY}"
-    r"|off(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
-    r"|n't\b|->|\u2192"
+    r"|(?:off|out\s+of|away\s+from)(?=\s+(?:tasks?|depots?)\s*#?\d))\b"
+    r"|n't\b|->|\u2192|" + _THEN_ORDER.pattern
 )
 
 #: Words after a narrowing that say nothing more ("drop robot 2 from that", "not robot 1
@@ -273,7 +304,7 @@ FILLER = re.compile(
     r"|i guess|i believe|obviously|of course|ofc|clearly|duh|lol|haha|cheers|for now"
     r"|for the time being"
     r"|for (?:both|all|each|every one|everyone|them)(?: of them)?|it'?s|it is|that'?s"
-    r"|after all(?=[\s.!]*$))\b"
+    r"|after all(?=[\s.!]*$)|(?:in\s+)?there(?=[\s.!]*$))\b"
     r"|[\s,.;:!?()'\"-]"
 )
 
@@ -306,7 +337,35 @@ INSTEAD_LEAD = re.compile(
 def only_ids(text: str) -> bool:
     """Whether ``text`` says nothing beyond its mentions ("depot 3", "robots 4 and 5 too") and
     words that name the rule it corrects ("for the depot rule")."""
+    if _THEN_ORDER.search(text):
+        return False  # "task 4 then task 7": an order, not ids
     rest = DESCRIPTION.sub(" ", text)
     for m in reversed(mentions(text)):
         rest = rest[: m.start] + " " + rest[m.end :]
     return not FILLER.sub("", rest).strip()
+
+
+#: "make that both", "both, actually", "no wait, both of them": the ids a replace took out, back
+#: beside those it put in.
+BOTH = re.compile(
+    r"^\W*(?:(?:oh|hmm+|wait|no|actually|ok|okay|sorry|hold on|on second thoughts?)\b[\s,.!-]*)*"
+    r"(?:make (?:that|it|this)|let'?s (?:say|do|make (?:that|it))|it'?s|it should be|i meant"
+    r"|i mean|should be)?\s*both(?:\s+of\s+them)?(?:\s+(?:robots|depots|tasks))?"
+    r"(?:[\s,]+(?:actually|then|please|really|in fact))?[\s.!]*$"
+)
+
+
+#: A withdrawal of "that" before a correction of its ids ("strike that, I was thinking of robot 5").
+CANCEL_THAT = re.compile(
+    r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
+    r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
+)
+
+#: "only 2", "just 5": one bare id meant, for the whole list of the rule it corrects.
+ONLY_ONE = re.compile(r"(?:only|just)\s+#?(\d{1,3})[\s.!]*")
+
+#: "2 only", "depot 2 only": ids, then "only", as "only depot 2" reads.
+IDS_ONLY = re.compile(
+    r"^(\W*)((?:(?:robots?|depots?|tasks?)\s*)?#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+only"
+    r"(?=[\s.!]*$)"
+)

@@ -54,6 +54,7 @@ from nl2ltl.correction_bodies import (
     instead_ids,
     mentions_out,
     narrowing,
+    only_one,
     replace_and_widen,
     rule_about,
     rule_not_ids,
@@ -73,6 +74,8 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.named_rule_edits import described, exempt_from, moved, named_for
+from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -101,7 +104,10 @@ def _old_word(body: str) -> re.Match[str] | None:
 
 
 def _lower(text: str) -> str:
-    return text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    low = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    if low.count(")") > low.count("("):  # "sorry, robot 21, not 20)": cut from its bracket
+        low = re.sub(r"\)(?=[\s.!]*$)", "", low)
+    return low
 
 
 _ORDINAL_DIGITS = re.compile(r"\b(1st|2nd|3rd|4th|5th)\b")
@@ -148,13 +154,21 @@ def _for_ids(text: str) -> Directive | None:
 
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
-    about = _about_ids(_lower(text)) or _for_ids(_lower(text))
+    low = _lower(text)
+    if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
+        return Directive("undo", body=low, every=True)
+    about = _about_ids(low) or _for_ids(low) or exempt_from(low) or moved(low)
+    about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
     text = _ORDINAL_DIGITS.sub(lambda m: _ORDINAL_WORDS[m[1]], text)  # "the 2nd one"
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
+    text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
+    text = cues.IDS_ONLY.sub(r"\1only \2", text)  # "depot 2 only": "only depot 2"
+    text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
+    text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."
@@ -166,7 +180,7 @@ def parse_directive(text: str) -> Directive | None:
     low = _lower(text)
     ref = which.RULE_REF.search(low)
     if ref is None:
-        return found
+        return described(low, found) if found is not None else None  # "to the depot ban"
     aimed = _parse_directive(_spaced(low[: ref.start()] + " " + low[ref.end() :]))
     if aimed is None:  # "make the second one robot 2": as "make that robot 2"
         aimed = _parse_directive(_spaced(low[: ref.start()] + " that " + low[ref.end() :]))
@@ -282,13 +296,17 @@ def _parse_directive(text: str) -> Directive | None:
     if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
+    that = cues.CANCEL_THAT.match(low) if cancel else None
+    again = _parse_directive(low[that.end() :]) if that and mentions(low[that.end() :]) else None
+    if again is not None and again.kind == "replace":
+        return again  # "strike that, i was thinking of robot 5": the ids meant
     if cancel or cues.CANCEL_PASSIVE.search(low):
         return parse_cancel(low)
     everywhere = which.EVERYWHERE.search(low)  # "change depot 1 to depot 2 in both"
     said = low[: everywhere.start()] + low[everywhere.end() :] if everywhere else low
     said = which.IN_THE_ABOVE.sub("", said)  # "replace depot 1 with depot 2 in the above"
-    change = swaps.CHANGE.match(said) or swaps.SHOULD_BE.match(said) or swaps.SAID_MEANT.match(said)
-    change = change or swaps.WAS_WRONG.match(said) or swaps.ARROW.match(said)
+    change = swaps.CHANGE.match(said) or swaps.WAS_WRONG.match(said) or swaps.SHOULD_BE.match(said)
+    change = change or swaps.SAID_MEANT.match(said) or swaps.ARROW.match(said)
     change = change or swaps.FINE_NOT.match(said) or swaps.FOR_READ.match(said)
     change = change or swaps.READ_FOR.match(said) or swaps.SED.match(said)
     wrong_about = wrong_about_ids(said)  # "i was wrong about robot 2(, it's robot 3)"
@@ -330,12 +348,16 @@ def _parse_directive(text: str) -> Directive | None:
         found = mentions(low)  # "And robot 5.": robots for the rule just stated
         if found and all(m.kind == "robot" for m in found):
             return Directive("widen", body=low, new=found)
+    if cue is None and cues.SELF_INTERRUPT.search(lead_words) and cues.ORDER_ONLY.match(low):
+        return Directive("reverse", body=low)  # "task 7 after task 6. er, before."
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
         plain = narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
         if plain is None and not mentions(low):
             plain = bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):
             plain = bare_numbers(low)  # "only 8 and 10": the whole list they replace
+        if plain is None and not mentions(low):
+            plain = only_one(low)  # "only 2": the one id meant, for the whole list it ends
         only = re.match(r"(?:only|just)\s+(?!then\b|after\b|before\b|once\b)", low)
         if plain is None and mentions(low) and only and only_ids(low):
             plain = Directive("replace", body=low, new=mentions(low), whole=True)  # "only depot 2"

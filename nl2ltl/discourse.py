@@ -48,6 +48,7 @@ from nl2ltl.amend import (
     reorder_clauses,
     with_ids_written_out,
 )
+from nl2ltl.both_ids import both_kept
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
@@ -57,6 +58,7 @@ from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
+from nl2ltl.only_places import write_only_places
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
@@ -113,6 +115,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     if not callable(getattr(reader, "translate", None)):
         raise TypeError(f"{type(reader).__name__} has no translate(text, env): not a translator")
     text = plain_message(text)  # "Sam: ...", "Update 2:", "s/10/11/": frames and shorthand
+    text = write_only_places(text, env)  # "robot 7 may only use depot 1": the others banned
     statements = split_statements(text)
     slots: list[Slot] = []
     skipped: list[Skipped] = []
@@ -166,8 +169,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if directive is not None and directive.kind == "undo":  # "forget the change"
             if history:
                 slots[:], skipped[:], undone = history.pop()
-                corrections.append(
-                    Correction(s, "cancel", (undone.statement,), "correction undone")
+                both = both_kept(s, undone, slots, skipped, env) if directive.every else None
+                corrections.append(  # "make that both": the ids replaced come back beside
+                    both or Correction(s, "cancel", (undone.statement,), "correction undone")
                 )
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))

@@ -16,7 +16,11 @@ a frame is never an id:
 
 Shorthand fixes become the words the corrections read (:mod:`nl2ltl.corrections`): "B instead
 of A" for ``s/A/B/``, "(not A - B)", a statement "not A, B", and ``X -> Y (corrected)`` (the
-numbers in which X and Y differ, each with the noun before it).
+numbers in which X and Y differ, each with the noun before it), a dash after an apology as a
+comma ("(sorry - robot 21)"), the id after a hesitation in its place ("robot 3 er 4": robot
+4), "10 -> 11" after robot 10 as "11 instead of 10", and a bare old
+number after
+"instead of" gets the new id's noun ("task 77 instead of 79": "... instead of task 79").
 
 Blanking keeps every other character where it was; only the shorthand fixes and the named
 withdrawals change the length of the text.
@@ -62,6 +66,18 @@ def plain_message(text: str) -> str:
         text = _SHOULD_BE.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
     if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
         text = _CORRECTED.sub(_corrected, text)
+    if re.search(r"\d\s*,?\s*(?:er+m?|uh+|um+|ehm)\b", low):
+        text = _HESITATION.sub(lambda m: f"{m['noun']} {m['new']}", text)
+    if any(w in low for w in ("sorry", "oops", "my bad", "apologies")):
+        text = _APOLOGY_DASH.sub(lambda m: m[1] + "," + " " * (len(m[0]) - len(m[1]) - 1), text)
+    if any(a in text for a in ("->", "=>", "\u2192")):
+        text = _BARE_ARROW.sub(_bare_arrow, text)
+    if re.search(r"\b(?:the|that|it'?s|make|change)\b", low):
+        text = _BARE_FIX.sub(_bare_fix, text)
+    if "before" in low and "wrong" in low:
+        text = _PAIR_WRONG.sub(_pair_wrong, text)
+    if "instead of" in low or "rather than" in low or "in place of" in low:
+        text = _BARE_OLD.sub(lambda m: f"{m[1]}{m['noun']} {m['old']}", text)
     return text
 
 
@@ -203,6 +219,77 @@ _CORRECTED = re.compile(
     r"\((?:corrected|fixed|typo|correction)\)"
 )
 _NUMBER = re.compile(r"#?\d{1,3}\b")
+#: A statement "10 -> 11" of bare numbers: 10 was meant as 11, where 10 is a robot or a depot
+#: named before it (between tasks an arrow is an order).
+_BARE_ARROW = re.compile(
+    r"(?m)(^|[.!?;]\s+)#?(\d{1,3})\s*(?:->|=>|\u2192)\s*#?(\d{1,3})(?=\s*(?:[.!]|$))"
+)
+
+
+def _bare_arrow(m: re.Match[str]) -> str:
+    """``10 -> 11`` as "11 instead of 10", where 10 is named before it as a robot or a depot."""
+    named = re.search(
+        rf"\b(?:robots?|bots?|units?|depots?|r|d)\s*-?#?{m[2]}\b", m.string[: m.start()], re.I
+    )
+    return f"{m[1]}{m[3]} instead of {m[2]}" if named else m[0]
+
+
+#: Bare fixes with words around them: "the 8 should be 9", "change that 8 to a 9", "make the
+#: 12 a 13", "it's 13, not 12": the new number instead of the old one.
+_BARE_FIX = re.compile(
+    r"(?im)(^|[.!?;]\s+|[-\u2013\u2014]\s+)(?:(?:the|that)\s+#?(?P<a>\d{1,3})\s+(?:should\s+(?:be|read"
+    r"|have\s+been)|is\s+(?:wrong|a\s+typo)\s*,?\s*(?:it'?s|should\s+be))\s+(?:an?\s+)?#?(?P<b>\d{1,3})"
+    r"|change\s+(?:that|the)\s+#?(?P<c>\d{1,3})\s+(?:to|into)\s+(?:an?\s+)?#?(?P<d>\d{1,3})"
+    r"|make\s+(?:that|the)\s+#?(?P<e>\d{1,3})\s+(?:an?\s+|into\s+)?#?(?P<f>\d{1,3})"
+    r"|it'?s\s+#?(?P<h>\d{1,3})\s*,\s*not\s+#?(?P<g>\d{1,3}))(?=\s*(?:[.!]|$))"
+)
+
+
+def _bare_fix(m: re.Match[str]) -> str:
+    """A bare fix as "new instead of old", where the old number is named before it."""
+    old = m["a"] or m["c"] or m["e"] or m["g"]
+    new = m["b"] or m["d"] or m["f"] or m["h"]
+    if not re.search(rf"(?<![\d:.]){old}\b", m.string[: m.start()]):
+        return m[0]
+    return f"{m[1]}{new} instead of {old}"
+
+
+#: "the 3-before-5 rule is wrong, it's 3 before 6": a precedence named by its tasks, then the
+#: one meant.
+_PAIR_WRONG = re.compile(
+    r"(?i)\bthe\s+(?:task\s+)?(?P<a>\d{1,3})[-\s]before[-\s](?:task\s+)?(?P<b>\d{1,3})\s+(?:rule|one"
+    r"|order(?:ing)?|precedence)\s+(?:is|was)\s+wrong\s*[,;:-]*\s*(?:it'?s|it is"
+    r"|(?:it\s+)?should\s+be|make\s+it)\s+(?:task\s+)?(?P<c>\d{1,3})\s+before\s+(?:task\s+)?(?P<d>\d{1,3})\b"
+)
+
+
+def _pair_wrong(m: re.Match[str]) -> str:
+    """The precedence meant, with the task it no longer names after "not" (as a restated rule
+    reads it); as written where both tasks differ."""
+    a, b, c, d = (m[k] for k in "abcd")
+    if a == c and b != d:
+        return f"task {c} before task {d}, not task {b}"
+    if b == d and a != c:
+        return f"task {c} before task {d}, not task {a}"
+    return m[0]
+
+
+#: "robot 3 er 4", "task 5, um, 6": the id meant after a hesitation, in the old one's place.
+_HESITATION = re.compile(
+    r"(?i)\b(?P<noun>robots?|bots?|units?|depots?|tasks?|jobs?)\s*#?\d{1,3}\s*,?\s*(?:er+m?|uh+|um+"
+    r"|ehm)\s*,?\s+#?(?P<new>\d{1,3})\b"
+)
+
+
+#: "(sorry - robot 21)": the dash after an apology joins it to the fix, as a comma would.
+_APOLOGY_DASH = re.compile(
+    r"(?i)(\b(?:sorry|oops|my bad|apologies))\s*(?:-+|\u2013|\u2014)\s*(?=\S)"
+)
+#: "task 77 instead of 79": the bare old number is of the new one's kind ("instead of task 79").
+_BARE_OLD = re.compile(
+    r"(?i)(\b(?P<noun>tasks?|depots?|robots?|bots?|jobs?|nodes?|units?)\s*#?\d{1,3}\s+"
+    r"(?:instead of|rather than|in place of)\s+)#?(?P<old>\d{1,3})\b(?![:.]\d)"
+)
 
 
 def _corrected(m: re.Match[str]) -> str:

@@ -4,7 +4,9 @@ as the plain orders it reads (a step of :mod:`nl2ltl.normalise`, before :mod:`nl
 - Verbs of an order, in any number and after a modal: "task 1 unblocks task 2", "tasks 14 and
   15 feed into task 20", "task 8 blocks task 9" (task 9 waits for it), "task 3 must unlock task
   4" read "... precede(s) ..."; "task 7 is a blocker for task 8" reads "task 7 must be done
-  before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3".
+  before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3", "tasks 2
+  and 4 are upstream of task 10" reads "tasks 2 and 4 must be done before task 10", and so does
+  "has priority over" ("task 2 has priority over task 3").
 - Their passives, which the tagger reads backwards: "task 27 is unlocked by task 26", "task 9
   must be enabled by task 8" read "... follows ...", "... must follow ...".
 - Pairs in their places: "tasks 3 and 4 precede tasks 5 and 6 respectively" reads "task 3
@@ -47,8 +49,9 @@ _PRECEDES_VERB = re.compile(
     r"|will|has\s+to|have\s+to|needs?\s+to|is\s+to|are\s+to|can|may|shall)\s+)?(?:(?:also|still"
     r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
-    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+into|gate(?P<s8>s)?)"
-    + _BEFORE_ID,
+    r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+(?:in|on\s+)?to"
+    r"|gate(?P<s8>s)?|kick(?P<s9>s)?\s+off|trigger(?P<s10>s)?)"
+    r"(?:\s+(?:both|all\s+of|each\s+of))?" + _BEFORE_ID,
     re.IGNORECASE,
 )
 _PASSIVE_ORDER = re.compile(
@@ -61,13 +64,23 @@ _PASSIVE_ORDER = re.compile(
 #: Words one of which :data:`_PRECEDES_VERB` or :data:`_PASSIVE_ORDER` needs.
 _VERB_HINTS = (
     "block", "lock", "free", "open", "clear", "feed", "fed", "lead", "gate", "enabl", "releas",
-    "trigger",
+    "trigger", "kick",
 )  # fmt: skip
 _BLOCKER = re.compile(
     r"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:blockers?|blocking)\s+(?:for|of|to)" + _BEFORE_ID,
     re.IGNORECASE,
 )
-_DOWNSTREAM = re.compile(r"\b(?:is|are)\s+downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE)
+_DOWNSTREAM = re.compile(
+    r"\b(?:is|are)\s+(?:all\s+|both\s+)?downstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
+)
+_PRIORITY = re.compile(
+    r"\b(?:has|have|takes?|gets?|is\s+given|are\s+given)\s+(?:priority|precedence)\s+(?:over|to)"
+    + _BEFORE_ID,
+    re.IGNORECASE,
+)
+_UPSTREAM = re.compile(
+    r"\b(?:is|are)\s+(?:all\s+|both\s+)?upstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
+)
 _RESPECTIVELY = re.compile(
     rf"\b(?P<n1>{_ANY_NOUN})\s+#?(?P<a>\d+)\s*,?\s*and\s+(?:(?:{_ANY_NOUN})\s+)?#?(?P<b>\d+)"
     rf"(?P<verb>\s+[^\d.;!?]{{1,40}}?)\b(?P<n2>{_ANY_NOUN})\s+#?(?P<c>\d+)\s*,?\s*and\s+"
@@ -84,7 +97,8 @@ _BETWEEN = re.compile(
 _STEP = rf"(?:(?:{_ONE})?\d+)"
 _GROUP = rf"(?:(?:{_TASK_NOUN})\s+)?#?\d+(?:\s*,\s*(?:{_ONE})?\d+)*\s*,?\s+and\s+(?:{_ONE})?\d+"
 _PARALLEL_STEP = re.compile(
-    rf"(?P<a>{_STEP})\s*,\s*(?:and\s+)?then\s+(?P<g>{_GROUP})\s+(?:in\s+parallel|together"
+    rf"(?P<a>{_STEP})(?:\s+(?:goes|comes|is\s+done|runs)\s+first)?\s*,\s*(?:and\s+)?then\s+"
+    rf"(?P<g>{_GROUP})\s+(?:in\s+parallel|together"
     r"|at\s+the\s+same\s+time|simultaneously|in\s+any\s+order|in\s+either\s+order)\s*,\s*"
     rf"(?:and\s+)?(?:then|finally|and\s+then|after\s+that)\s+(?P<c>{_STEP})\b",
     re.IGNORECASE,
@@ -105,7 +119,7 @@ _SENTENCE_END = re.compile(r"([.;!?\n]+)")
 
 
 def _precedes(m: re.Match[str]) -> str:
-    third = any(m[f"s{k}"] for k in range(1, 9)) and not m["modal"].strip()
+    third = any(m[f"s{k}"] for k in range(1, 11)) and not m["modal"].strip()
     return f"{m['a']}{m['modal']}{'precedes' if third else 'precede'}"
 
 
@@ -179,6 +193,10 @@ def read_order_words(text: str) -> str:
         text = _BLOCKER.sub("must be done before", text)
     if "downstream" in low:
         text = _DOWNSTREAM.sub("comes after", text)
+    if "upstream" in low:
+        text = _UPSTREAM.sub("must be done before", text)
+    if "priority" in low or "precedence" in low:
+        text = _PRIORITY.sub("must be done before", text)
     if "respectively" in low:
         text = _RESPECTIVELY.sub(_respectively, text)
     if "between" in low:

@@ -36,6 +36,7 @@ from __future__ import annotations
 import re
 from enum import StrEnum
 
+from nl2ltl import state_cues
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.whereabouts import task_state, whereabouts
@@ -138,7 +139,8 @@ _REQUEST = re.compile(
 #: discussion, a question (unlike "can we make sure ...?", a request).
 _PROPOSAL = re.compile(
     _LEAD + r"(?:can|could|should|shall)\s+we\s+(?:also\s+|maybe\s+|perhaps\s+|just\s+)*(?:put|try"
-    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let)\b"
+    r"|move|swap|switch|change|schedule|give|send|assign|use|run|do|consider|reorder|shift|let|get"
+    r"|have)\b"
 )
 #: "Please can robot 3 stay out of depot 1?": a request with "please", read as the rule it asks
 #: for where it states a ban.
@@ -187,14 +189,17 @@ _PREFERENCE = re.compile(
     r"|(?:would|'d) (?:like|love|prefer|rather)|rather than|better if|nice if|where you can"
     r"|no big deal|(?:we|i) (?:prefer|favou?r)|usually|typically|normally|tends? to"
     r"|if you get the chance|when you get a chance|bonus if|it'?s a wish|wish list|perhaps"
-    r"|hopefully|maybe|possibly|probably"
+    r"|hopefully|maybe|possibly|probably|could do with|could use a|suggested|proposed"
+    r"|decided against|voted against|(?:rejected|dropped) the idea"
     r"|(?:could|might)\s+(?:also\s+)?(?:go|come|be done|be completed|happen|run|precede|follow"
     r"|avoid|stay|skip|use|enter|visit)"
     r"|i think(?! (?:that'?s|this is|it'?s) (?:clear|obvious|final|fair))|i guess|i suppose"
     r"|i reckon|i believe|i feel like|in my opinion|imo|if you ask me"
     r"|i'?d say|(?:might|may) want|at some point|let'?s discuss"
     r"|to be discussed|up for discussion|tbd|open question|for discussion|i (?:would |'d )?suggest"
-    r"|i propose|let'?s (?:try|test|experiment|see)|not (?:fixed|final|set in stone)|subject to"
+    r"|i propose|let'?s (?:try|test|experiment|see)|(?:are|am|is|'re|'m)\s+(?:considering"
+    r"|contemplating|thinking (?:about|of)|planning (?:on|to)|discussing|debating)"
+    r"|not (?:fixed|final|set in stone)|subject to"
     r" change|tentative(?:ly)?|provisional(?:ly)?)\b"
     r"|\bnot sure(?: yet| about (?:that|this|it))?(?=[\s.!)]*$)"
 )
@@ -203,13 +208,14 @@ _PAST_TIME = re.compile(
     r"|friday|saturday|sunday|evening|run)|earlier (?:today|this (?:morning|week|shift))"
     r"|ago|previously|the other day|over the weekend|on (?:monday|tuesday"
     r"|wednesday|thursday|friday|saturday|sunday)|during the (?:night|last|previous) shift"
-    r"|overnight|just now)\b"
+    r"|overnight|just now|as (?:planned|scheduled|expected|usual))\b"
 )
 _PAST_VERB = re.compile(
     r"\b(?:was|were|went|entered|visited|scraped|bumped|hit|crashed|collided|broke|got|stalled"
     r"|stopped|ran|drove|did|had|finished|completed|delivered|dropped|spilled|failed|caused"
     r"|damaged|blocked|tripped|reported|happened|came|left|took|wandered|strayed|knocked"
-    r"|skipped|missed|lost|overheated|died|rolled|backed)\b"
+    r"|skipped|missed|lost|overheated|died|rolled|backed|swapped|moved|switched|transferred"
+    r"|reassigned|parked)\b"
 )
 _INCIDENT = re.compile(
     r"\b(?:scraped|bumped into|crashed|collided|broke down|got stuck|tripped|spilled|knocked"
@@ -264,9 +270,14 @@ _TIME_WINDOW = re.compile(
     rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
     rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
     rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
+    r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )(?<!goes )(?<!go )(?<!comes )"
+    r"(?<!come )(?<!sits )(?<!fits )(?<!runs )(?<!is )\bbetween\s+(?:[1-9]|1\d|2[0-4])\s*(?:and|-)"
+    r"\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b(?!\s*#?\d))"
     r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
     r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
     r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
+    r"|^\W*(?:robots?|bots?|units?)\s*#?\d+[^.;!?]*?\b(?:may|can)\s+(?:use|enter|visit|go|access)\b"
+    r"[^.;!?]*\bonly\s+(?:after|once|when|while)\b"
     r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
     r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
     r"|leave|exit|return to|arrive at|come back to)\b"
@@ -334,22 +345,6 @@ _WHILE_STATE = re.compile(
     r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
     r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
     r"|slippery|cleaned|repaired|crowded|congested)\b"
-)
-#: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
-#: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
-#: task 8 is done" (an order) are not events of this kind.
-_UNTIL_EVENT = re.compile(
-    r"\b(?:until|till|til)\s+(?:the|it|its|it's|this|that|those|these|our|they|we|someone"
-    r"|somebody|maintenance|repairs?|cleaning|inspection)\b(?![^.;!?]*\bnotice\b)"
-    r"[^.;!?\d]{0,40}?\b(?:is|are|has|have|gets?|got|dr(?:y|ies|ied)|clears?|cleared|finish(?:es)?"
-    r"|finished|done|over|back|fixed|repaired|cleaned|re-?opens?|re-?opened|opens?|ends?|arrives?"
-    r"|returns?|replaced|sorted|resolved|removed|mopped|inspected|checked|cools?|cooled)\b"
-)
-#: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
-_UNTIL_TASK_DONE = re.compile(
-    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
-    r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
-    r"|complete|completed|over|signed off)\b"
 )
 #: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
 #: an order of tasks it softens the deadline only, not the order before it (a schedule of its
@@ -452,11 +447,14 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         return Reason.REPORT
     if _PAST_SUBJECT.search(low) and not _OBLIGATION.search(whole):
         return Reason.REPORT  # "robot 7 entered depot 2 at 3am"
+    if state_cues.ON_DUTY.search(low) and not _OBLIGATION.search(whole):
+        return Reason.REPORT  # "robots 9 and 10 are on the night rota"
     if _FORMER.search(low) and not _PRESENT_RULE.search(whole):
         return Reason.REPORT  # "robot 6 was supposed to avoid task 2 but didn't"
     if (
         _SKIP_PERMISSION.search(low)
         or said_fine(low, whole)
+        or state_cues.MAY_ENTER.match(whole.strip())
         or (_PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low))
     ):
         return Reason.PERMISSION
@@ -478,7 +476,9 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low) or (_UNTIL_EVENT.search(low) and not _UNTIL_TASK_DONE.search(low)):
+    if _WHILE_STATE.search(low) or (
+        state_cues.UNTIL_EVENT.search(low) and not state_cues.UNTIL_TASK_DONE.search(low)
+    ):
         return Reason.TIME_WINDOW
     return None
 

@@ -13,13 +13,23 @@ message reading can edit, credit and lift it like any other.
   of depot 2."), in a statement that names no robot; the subject or object is the robot of the
   statement just before, when that names robots in one mention.
 
-- An order that goes on from the statement before: "Do task 2. Then task 5." reads the second
-  as "task 2 before task 5" (the last task named before, then the tasks after "then", "after
-  that", "next", "after those" ...), where the statement names one mention of tasks and
-  nothing else, and the one before names tasks and nothing else and is a sentence of its own
-  (or the lead is plural, "after those"); so does "it" as the subject of an order ("Task 9
-  goes after task 8; it also goes before task 10": task 9, the first task of the order
-  before).
+- An order that goes on from the statement before: "Do task 2. Then task 5." (or "Next, ...",
+  "Finally, ...") reads the second as "task 2 before task 5" (the last task named before, then
+  the tasks after "then", "after that", "next", "after those" ...), where the statement names
+  one mention of tasks and nothing else, and the one before names tasks and nothing else and is
+  a sentence of its own (or the lead is plural, "after those"); so does "it" as the subject of
+  an order ("Task 9 goes after task 8; it also goes before task 10": task 9, the first task of
+  the order before).
+
+A task added "at the end" (or "at the start") of a chain follows its last task (or precedes its
+first).
+
+Robots denied what the statement before allowed ("Robots 0 and 1 are fine in depot 2; robots 2
+and 3 are not") are banned from its places.
+
+A clause after a semicolon reads the clause before it as the statement before ("Robot 0 had
+issues at depot 3 last night; from now on it must not go there": robot 0, depot 3), where it
+names no id of its own.
 
 The word stands for the last mention of its kind in the latest earlier statement that has one
 ("depots 1 and 2" as a whole). A statement that names the kind itself keeps its words ("Robot 3
@@ -48,7 +58,8 @@ _PLACE_REF = re.compile(
     r"(?<!in )\bthere\b(?!\s+(?:is|are|was|were|will|has|have)\b)"
     r"|\b(?:that|this|the same)\s+(?:depot|place|spot|area|zone|location|task|station|one)\b"
     r"(?!\s*#?\d)"
-    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into)\s+)(?:it|them)\b"
+    r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into|clear of|off)\s+)"
+    r"(?:it|them)\b"
     r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
     re.IGNORECASE,
 )
@@ -73,7 +84,8 @@ _ROBOT_REF = re.compile(
 
 #: "Then (do) task 5", "after that, task 7": an order going on from the last task named.
 _THEN_LEAD = re.compile(
-    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by"
+    r"^(?:and\s+)?(?:then|after that|afterwards|after this|next|thereafter|followed by|finally"
+    r"|lastly|last of all"
     r"|after (?:those|these|them|both|that one|those two|all of them|both of them)"
     r"|once (?:that'?s|that is|it'?s|it is|those are|these are|they are|they'?re|both are)"
     r" (?:done|finished|complete|completed))\s*,?\s*"
@@ -152,6 +164,70 @@ def _then_from_before(text: str, said: Sequence[str]) -> str:
     return f"{last} before {text[lead.end() :]}"
 
 
+#: "robots 2 and 3 are not", "but robot 4 isn't": robots denied what the statement before allowed.
+_ARE_NOT = re.compile(
+    r"^\W*(?:but|and|however|while|whereas)?\s*,?\s*(?P<who>(?:the\s+)?(?:robots?|bots?|units?)\b"
+    r"[^.;!?]*?)\s+(?:(?:is|are)(?:n't|\s+not)|may\s+not|can'?t|cannot|can\s+not)"
+    r"(?:\s*,?\s*(?:though|tho|either|at all|however))?[\s.!]*$",
+    re.IGNORECASE,
+)
+#: The statement before, allowing robots a place: "Robots 0 and 1 are fine in depot 2".
+_ALLOWED = re.compile(
+    r"\b(?:is|are)\s+(?:fine|ok|okay|alright|all right|allowed|permitted|cleared|good)\b"
+    r"|\b(?:can|may)\s+(?:go|enter|use|visit|access)\b",
+    re.IGNORECASE,
+)
+
+
+def _denied(text: str, before: str) -> str:
+    """``text`` ("robots 2 and 3 are not") written as the ban it states, on the places of
+    ``before`` ("Robots 0 and 1 are fine in depot 2"), where ``before`` allows robots places and
+    ``text`` names robots only; else ``text``."""
+    m = _ARE_NOT.match(text)
+    found = mentions(text)
+    if m is None or not found or any(x.kind != "robot" for x in found):
+        return text
+    places = [x for x in mentions(before) if x.is_place]
+    if (
+        not places
+        or not _ALLOWED.search(before)
+        or not any(x.kind == "robot" for x in mentions(before))
+    ):
+        return text
+    where = " and ".join(before[x.start : x.end] for x in places)
+    return f"{m['who'][0].upper()}{m['who'][1:]} must not enter {where}."
+
+
+#: "add task 4 at the end", "put task 0 at the start of the chain": a task joins a chain.
+_AT_END = re.compile(
+    r"^\W*(?:(?:and|also|then|oh|please|pls)\s*,?\s+)*(?:add|append|put|tack\s+on|stick|place)"
+    r"\s+(?P<t>(?:(?:task|job)\s*#?|t-?)\d+)\s+(?:at|to|on|onto)\s+(?:the\s+)?(?P<end>end|back"
+    r"|bottom|start|front|beginning|top|head)\b(?:\s+of\s+(?:the|that|this|it)(?:\s+(?:chain"
+    r"|sequence|list|order(?:ing)?|line))?)?[\s.!]*$",
+    re.IGNORECASE,
+)
+
+
+def _at_end(text: str, earlier: Sequence[str]) -> str:
+    """``text`` ("add task 4 at the end") as the precedence it adds to the latest chain of
+    ``earlier`` (a rule statement of tasks only, two or more): after its last task, or before its
+    first; else ``text``."""
+    m = _AT_END.match(text)
+    if m is None:
+        return text
+    for before in reversed(earlier):
+        found = mentions(before)
+        ids = [i for x in found for i in x.ids]
+        if found and all(x.kind == "task" for x in found) and len(set(ids)) >= 2:
+            new = int(re.findall(r"\d+", m["t"])[0])
+            if m["end"].lower() in ("end", "back", "bottom"):
+                return f"Task {ids[-1]} before task {new}."
+            return f"Task {new} before task {ids[0]}."
+        if found:
+            return text
+    return text
+
+
 def pronoun_robot(text: str) -> bool:
     """Whether ``text`` names its robot by a pronoun that :func:`resolve_references` writes out
     ("It must stay out of depot 1", "keep it out of depot 2") and names no robot itself."""
@@ -178,6 +254,17 @@ def resolve_references(
     robots in one mention."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    cut = text.rfind("; ")  # "... at depot 3 last night; from now on it must not go there"
+    if cut > 0 and mentions(text[:cut]) and not mentions(text[cut:]):
+        head, tail = text[: cut + 2], text[cut + 2 :]
+        told = resolve_references(tail, [*earlier, head], said=[*(said or ()), head])
+        if told != tail:
+            return head + told
+    if earlier and _AT_END.match(text):
+        return _at_end(text, earlier)  # "add task 4 at the end"
+    denial = re.search(r"\bnot\b|n't\b", text, re.IGNORECASE)
+    if said and said[-1] not in earlier and denial:  # the permission before was set aside
+        text = _denied(text, said[-1])  # "Robots 0 and 1 are fine in depot 2; robots 2 ... not"
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
         text = plural_objects(text, said[-1])  # wait for both."
     text = _then_from_before(text, said or ())

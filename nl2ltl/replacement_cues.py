@@ -12,12 +12,14 @@ import re
 
 __all__ = [
     "ARROW",
+    "A_BAN_ON",
     "BARE",
     "BARE_EXEMPT",
     "BARE_IDS",
     "BARE_NARROW",
     "BARE_NOT_MEANT",
     "CHANGE",
+    "DOES_NOT_MATTER",
     "FINE_NOT",
     "FOR_IDS",
     "FOR_READ",
@@ -49,7 +51,8 @@ OLD_WORD = re.compile(r"\b(?:not|instead of|rather than|in place of)\b")
 #: "it was meant for robot 9", "that one should have been for depot 2": the ids the rule just
 #: stated was for.
 MEANT_FOR = re.compile(
-    r"^(?:(?:ignore|scratch|scrap|forget|disregard)(?: (?:that|this|it))?\s*[,;:-]?\s*)?"
+    r"^(?:(?:ignore|scratch|scrap|forget|disregard|retract(?:ing)?|withdraw(?:ing)?|drop|strike"
+    r"|undo|cancel(?:l?ing)?)(?: (?:that|this|it)(?: one| rule| ban)?)?\s*[,;:-]?\s*)?"
     r"(?:it|that|this)(?:\s+(?:one|rule|ban|last one))?\s+(?:was|is|should be|should have been)"
     r"\s+(?:(?:meant|supposed to be|intended|actually|really)\s+)*(?:for|about)\s+(?P<new>.+)$"
 )
@@ -158,7 +161,7 @@ SAID_MEANT = re.compile(
 #: "task 3 was wrong, it's task 8": the wrong ids, then the right ones.
 WAS_WRONG = re.compile(
     r"^(?P<old>.+?)\s+(?:was|is)\s+(?:wrong|a typo|incorrect|a mistake)\s*[,;:-]*\s*"
-    r"(?:(?:it'?s|it is|it should be|should be|make it|use|i meant|it was|for)\s+)?"
+    r"(?:(?:it'?s|it is|(?:it )?should (?:be|read|say)|make it|use|i meant|it was|for)\s+)?"
     r"(?P<new>.+?)[\s.!]*$"
 )
 
@@ -180,4 +183,18 @@ NOT_IDS = re.compile(
     r"(?:,\s*|\s+)(?:and\s+)?(?:not|rather than|instead of)\s+(?=(?:the\s+)?(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?"
     r"|nodes?|deliver|warehouses?|bases?|hubs?|[rtd]-?\d))"
+)
+
+#: "..., 8 doesn't matter" after a correction: the old ids it leaves, as "..., not 8".
+DOES_NOT_MATTER = re.compile(
+    r"\s*[,;-]\s*(?P<ids>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+(?:doesn'?t|does not"
+    r"|no longer)\s+(?:matter|count|apply)(?:\s+(?:any ?more|now|at all))?[\s.!]*$"
+    r"|\s*[,;-]\s*(?P<ids2>(?:(?:robots?|tasks?|depots?)\s*)?#?\d{1,3})\s+is\s+(?:irrelevant"
+    r"|not needed|not relevant|out)[\s.!]*$"
+)
+
+#: "make that a ban from task 7": the ids after the words that name the kind of rule.
+A_BAN_ON = re.compile(
+    r"\b(make (?:that|it)|let'?s make (?:that|it))\s+a\s+(?:ban|rule|restriction|block)\s+"
+    r"(?:from|on|for|of|against|at)\s+"
 )

@@ -81,7 +81,8 @@ _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fi
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
-    r"|\s*\(\s*(?=(?:no|nope|sorry|i mean|i meant|make (?:that|it)|or rather|correction|ignore"
+    r"|\s*\(\s*(?=(?:no|nope|sorry|oops|whoops|my bad|my mistake|apologies|typo|i mean|i meant"
+    r"|make (?:that|it)|or rather|correction|ignore"
     r"|err?|erm"
     r"|um+|uh+"
     r"|scratch|scrap|forget|disregard|delete)\b)"
@@ -159,6 +160,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _BARE_MEANT.match(lower_text(piece)):
+            out.append((x, y))  # "task 12 - 13 I mean": a correction of its own
+            continue
         if _MEANT_AFTER.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
             continue
@@ -175,6 +179,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
+        if _NO_PLACE.match(lower_text(piece)) and _ROBOTS_ONLY.match(lower_text(prev)):
+            out[-1] = (out[-1][0], y)  # "1) robot 3 - no depot 1": one rule, no correction
+            continue
         again = CORRECTION_START.match(lower_text(prev)) and _BARE_CANCEL.match(lower_text(piece))
         if again:  # "actually robot 6 is fine, ignore that one": one correction
             out[-1] = (out[-1][0], y)
@@ -253,12 +260,23 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
     return out
 
 
+#: "no depot 1", "no entry to task 4" (no comma after "no"): a ban on the robots before a dash.
+_NO_PLACE = re.compile(r"^no\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?\d|entry\b|access\b|go\b)")
+#: A piece that names robots and nothing else ("robot 3", "1) robots 2 and 4").
+_ROBOTS_ONLY = re.compile(
+    r"^\W*(?:[a-z]+(?:\s+[a-z]+)?\s*:\s*)?(?:\(?\d{1,2}[).]\s*)?(?:robots?|bots?|units?|r)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robots?"
+    r"|bots?|units?|r)\s*)?#?\d+)*[\s:]*$"
+)
+
+
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
 _ONLY_IDS_REST = re.compile(
-    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?)\s+)?"  # "never mind, it's robot ten"
+    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
+    r"|make it|use)\s+)?"  # "never mind, it's robot ten", "strike that, I was thinking of robot 5"
     r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
     rf"(?:\d+|(?:{NUMBER_WORD})\b)"
-    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*[\s.!]*$",
+    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*"
+    r"(?:\s*,?\s*(?:instead|then|please|actually|rather))?[\s.!]*$",
     re.IGNORECASE,
 )
 
@@ -271,6 +289,8 @@ _NOT_IDS_LEAD = re.compile(
 #: "I meant 6" after "not 5": the new id of that correction.
 _MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
 _MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
+#: "13 I mean", "13 actually": a bare number meant, after a dash.
+_BARE_MEANT = re.compile(r"^#?\d{1,3}\s*,?\s*(?:i\s+mean|i\s+meant|actually|rather|sorry)[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").

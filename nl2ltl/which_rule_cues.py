@@ -23,6 +23,7 @@ __all__ = [
     "ITEM",
     "ITEMS",
     "NUMBERED",
+    "OF_THOSE",
     "ORDERING",
     "ORDINAL",
     "ORDINALS",
@@ -51,6 +52,7 @@ PART = re.compile(
 
 FIRST = re.compile(
     r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"|message"
     r"|sentence|statement"
     r"|bullet)\b|\bthe first(?=[\s.!]*$)"
 )
@@ -104,6 +106,7 @@ ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
     r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"|message"
     r"|sentence|statement"
     r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
 )
@@ -133,7 +136,7 @@ RULE_ABOUT = re.compile(
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
     r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
-    r"|(?=[\s.!]*$)|(?=\s*:))"
+    r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b))"
     r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
@@ -165,4 +168,10 @@ IN_THE_ABOVE = re.compile(
 RULE_OF_IDS = re.compile(
     r"\b(?:the\s+)?(?P<ids>(?:robot|task|depot)s?\s?#?\d+(?:\s*(?:,|and)\s*#?\d+)*)(?:'s)?\s+"
     r"(?P<rule>rule|ban|restriction|order(?:ing)?)\b"
+)
+
+#: "the first of those", "the second of the two": the rule so placed, as "the first one".
+OF_THOSE = re.compile(
+    r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
+    r"(?: (?:rules|ones|bans|lines))?)\b"
 )

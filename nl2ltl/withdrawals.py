@@ -24,12 +24,13 @@ from nl2ltl.mentions import Mention, mentions
 __all__ = ["KEEP_ONLY", "NO", "UNDO_LEAD", "parse_cancel", "parse_undo"]
 
 
-#: "just the first one", "only the last rule": the rule kept, the others withdrawn.
+#: "just the first one", "only the last rule", "keep the first rule, drop the others": the rule
+#: kept, the others withdrawn.
 KEEP_ONLY = re.compile(
-    r"^(?:just|only|keep only|keep just|only keep|just keep)\s+the\s+(first|second|third|last)"
-    r"(?:\s+(?:one|rule|part"
-    r"|bit|ban"
-    r"|order(?:ing)?))?(?:\s+(?:then|please|actually))?[\s.!]*$"
+    r"^(?:just|only|keep only|keep just|only keep|just keep|keep)\s+the\s+(first|second|third"
+    r"|last)(?:\s+(?:one|rule|part|bit|ban|order(?:ing)?))?(?:\s+(?:then|please|actually))?"
+    r"(?:\s*[,;]?\s*(?:and\s+)?(?:drop|delete|scrap|remove|ignore|forget|lose|bin|cancel)\s+(?:the"
+    r"\s+)?(?:others|rest|other ones|other rules))?[\s.!]*$"
 )
 
 
@@ -67,6 +68,9 @@ UNDO_LEAD = re.compile(
     r"|oops"
 )
 
+
+#: "that order", "this order": the instruction just given, not an order of tasks.
+_THAT_ORDER = re.compile(r"\b(?:that|this|my last|my previous|the last) order\b(?!\s*#?\d)")
 
 #: "except" after "everything": what follows names the rules that stay.
 _SPARE = re.compile(r"\s*\b(?:except(?: for)?|but not|other than|apart from|save for|bar)\s+")
@@ -107,8 +111,9 @@ def parse_cancel(low: str) -> Directive:
     if spare and which.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
         kept = parse_cancel("drop " + low[spare.end() :])  # "everything except the depot rule"
         return replace(kept, body=low, every=True, first=False, spare=True)
+    told = _THAT_ORDER.sub(" ", low)  # "belay that order": the instruction, of any kind
     family = (
-        "safety" if which.BAN.search(low) else "sequential" if which.ORDERING.search(low) else ""
+        "safety" if which.BAN.search(low) else "sequential" if which.ORDERING.search(told) else ""
     )
     places = tuple(k for k, p in which.PLACE_WORD.items() if p.search(low))
     item, ordinal, part = which.ITEM.search(low), which.ORDINAL.search(low), which.PART.search(low)
