@@ -136,13 +136,21 @@ class EpisodeArrays:
         self.task_valid = np.zeros((n, MT), np.int8)
         self.mask = np.zeros((n, self.num_actions), np.int8)
         self._effcol = np.zeros((K, MT))
-        self._everyone = np.arange(n)
         #: each slot's instance
         self.instances: list[Instance | None] = [None] * n
         self._tables: list[Tables | None] = [None] * n
         # each slot's simulator in the arrays' state, made when asked for (None: not made since
         # the last step)
         self._sims = np.full(n, None, dtype=object)
+        #: what the step kernel reads and writes, after the actions and the rewards
+        self._step_args = (
+            self.flat_op, self.flat_arg, self.sizes, self.consts, rules.skip_forced, self.time,
+            self.travel, self.tasks_done, self.decisions, self.ended, self.reason, self.robot,
+            self.queue, self.qhead, self.qlen, self.rng, self.at, self.origin, self.depart,
+            self.amount, self.ctype, self.busy, self.status, self.rtravel, self.res, self.caps,
+            self.rem, self.rem_total, self.completion, self.eff, self.need, self.dirty,
+            self.stock, self.dist, self.mask,
+        )  # fmt: skip
 
     # -- episodes ------------------------------------------------------------------------------
 
@@ -258,18 +266,11 @@ class EpisodeArrays:
         """Step every slot's episode (see :func:`robosched.env.kernel.step_all`) and observe
         it; the rewards and the slots whose episode ended."""
         rewards = np.zeros(self.n)
-        step_all(
-            acts, allowed, self.flat_op, self.flat_arg, self.sizes, self.consts,
-            self.rules.skip_forced, rewards, self.time, self.travel, self.tasks_done,
-            self.decisions, self.ended, self.reason, self.robot, self.queue, self.qhead,
-            self.qlen, self.rng, self.at, self.origin, self.depart, self.amount, self.ctype,
-            self.busy, self.status, self.rtravel, self.res, self.caps, self.rem,
-            self.rem_total, self.completion, self.eff, self.need, self.dirty, self.stock,
-            self.dist, self.mask,
-        )  # fmt: skip
-        self._sims[allowed] = None
-        self.observe(self._everyone)
-        return rewards, np.flatnonzero(self.ended).tolist()
+        step_all(acts, allowed, rewards, *self._step_args)
+        stepped = allowed.nonzero()[0]  # (a refused action changed nothing)
+        self._sims[stepped] = None
+        self.observe(stepped)
+        return rewards, self.ended.nonzero()[0].tolist()
 
     def final(self, i: int) -> tuple[dict[str, np.ndarray], EpisodeResult]:
         """The final observation and the result of slot ``i``'s ended episode."""

@@ -20,12 +20,12 @@ __all__ = ["begin_all", "step_all"]
 def step_all(
     acts,
     allowed,
+    rewards,
     flat_op,
     flat_arg,
     sizes,
     params,
     skip_forced,
-    rewards,
     time,
     travel,
     tasks_done,

@@ -169,6 +169,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._num_tasks = np.zeros(n, dtype=np.int64)
         self._seeds = np.zeros(n, dtype=np.int64)
         self._started = False
+        self._rows = np.arange(n)
 
     # -- public views ------------------------------------------------------------------------
 
@@ -243,7 +244,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
         n = self.num_envs
         episodes = self._episodes
         acts = self._actions(actions)
-        allowed = episodes.mask[np.arange(n), acts].astype(bool)
+        allowed = episodes.mask[self._rows, acts] != 0
         if self.invalid_action == "raise" and not allowed.all():
             i = int(np.flatnonzero(~allowed)[0])
             raise InvalidActionError(self._invalid_message(i, int(acts[i])))
@@ -313,14 +314,13 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
 
     def _actions(self, actions: Any) -> np.ndarray:
         a = np.asarray(actions)
-        if a.shape != (self.num_envs,) or not np.issubdtype(a.dtype, np.integer):
+        if a.shape != (self.num_envs,) or a.dtype.kind not in "iu":
             raise InvalidActionError(
                 f"actions must be {self.num_envs} int indices (one per env), got an array of "
                 f"shape {a.shape} and dtype {a.dtype}"
             )
-        bad = np.flatnonzero((a < 0) | (a >= self.num_actions))
-        if bad.size:
-            i = int(bad[0])
+        if a.min() < 0 or a.max() >= self.num_actions:
+            i = int(np.flatnonzero((a < 0) | (a >= self.num_actions))[0])
             raise InvalidActionError(
                 f"env {i}: action {int(a[i])} is out of range 0..{self.num_actions - 1}"
             )
@@ -380,7 +380,7 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
             "action_mask": episodes.mask.astype(bool),
             "invalid_action": invalid.copy(),
         }
-        every = np.ones(n, dtype=bool)
-        for key in _INFO_KEYS:
-            infos[f"_{key}"] = every.copy()
+        every = np.ones((len(_INFO_KEYS), n), dtype=bool)  # one row per key
+        for key, row in zip(_INFO_KEYS, every, strict=True):
+            infos[f"_{key}"] = row
         return infos
