@@ -10,7 +10,6 @@ from hypothesis import strategies as st
 pytest.importorskip("numba")
 
 from robosched.env.arrays import _pack
-from robosched.env.kernel_obs import _pairwise
 from robosched.env.pcg import permutation
 
 
@@ -29,10 +28,22 @@ def test_permutations_are_numpys(seed: int, sizes: list[int]) -> None:
     assert words.tolist() == _pack(gen.bit_generator.state)
 
 
-@settings(max_examples=80, deadline=None)
-@given(st.integers(1, 700), st.integers(0, 2**32 - 1))
-def test_pairwise_sums_are_numpys(n: int, seed: int) -> None:
-    """The kernel's sum of a contiguous float64 run is numpy's ``sum``, to the bit (numpy adds
-    such runs pairwise; the one-type observation's need column depends on it)."""
-    a = np.random.default_rng(seed).integers(0, 6, n) * 0.2
-    assert _pairwise(a, n) == a.sum()
+@pytest.mark.parametrize("tier", ["1", "3"])
+def test_the_kept_sums_are_the_arrays_sums(tier: str) -> None:
+    """The per-type sums the simulator kernel keeps as it changes the needs (the tasks with an
+    effective need, the remaining need, the effective need's positive part) are the sums over
+    the task arrays after every step, through episodes and auto-resets."""
+    from robosched.env import RoboschedVectorEnv
+
+    vec = RoboschedVectorEnv(4, tier=tier, skip_forced=True)
+    episodes = vec._episodes
+    vec.reset(seed=3)
+    rng = np.random.default_rng(0)
+    for _ in range(400):
+        masks = vec.action_masks()
+        vec.step(np.array([rng.choice(np.flatnonzero(m)) for m in masks]))
+        eff, rem = episodes.eff, episodes.rem
+        assert (episodes.need[:, 0] == (eff > 0).sum(axis=1)).all()
+        assert (episodes.need[:, 1] == rem.sum(axis=1)).all()
+        assert (episodes.need[:, 2] == np.maximum(eff, 0).sum(axis=1)).all()
+    vec.close()

@@ -106,7 +106,9 @@ class EpisodeArrays:
         self.rem_total = np.zeros((n, MT), i8)
         self.completion = np.full((n, MT), math.nan)
         self.eff = np.zeros((n, MT, K), i8)
-        self.need = np.zeros((n, K), i8)  # per type, the tasks whose effective need is > 0
+        # per type, over the tasks: [0] how many have an effective need > 0, [1] the remaining
+        # need, [2] the effective need's positive part (kept as the kernels change them)
+        self.need = np.zeros((n, 3, K), i8)
         self.dirty = np.zeros((n, MT), np.uint8)  # task rows the observation must re-read
         self.seen = np.zeros((n, MR, 3), i8)  # what each robot row was last written with
         self.stock = np.zeros((n, MD, K), i8)
@@ -135,7 +137,6 @@ class EpisodeArrays:
         self.depot_valid = np.zeros((n, MD), np.int8)
         self.task_valid = np.zeros((n, MT), np.int8)
         self.mask = np.zeros((n, self.num_actions), np.int8)
-        self._effcol = np.zeros((K, MT))
         #: each slot's instance
         self.instances: list[Instance | None] = [None] * n
         self._tables: list[Tables | None] = [None] * n
@@ -212,7 +213,8 @@ class EpisodeArrays:
         self.rem_total[e] = self.rem[e].sum(axis=1)
         self.completion[e] = math.nan
         self.eff[e] = self.rem[e]
-        self.need[e] = (self.eff[e] > 0).sum(axis=0)
+        self.need[e, 0] = (self.eff[e] > 0).sum(axis=0)
+        self.need[e, 1] = self.need[e, 2] = self.rem[e].sum(axis=0)
         self.dirty[e] = 1
         self.seen[e] = -9
         self.stock[e] = 0
@@ -304,9 +306,9 @@ class EpisodeArrays:
         observe_all(
             envs, self.sizes, self.params.t_max, self.MT, self.MR, self.time, self.tasks_done,
             self.robot, self.at, self.origin, self.depart, self.amount, self.ctype, self.busy,
-            self.status, self.caps, self.rem, self.rem_total, self.eff, self.stock, self.xy,
-            self.travel_time, self.inv_cap, self.inv_stock0, self.inv_need0, self.dirty, self.seen,
-            self.robots, self.depots, self.tasks, self.glob, self._effcol,
+            self.status, self.caps, self.rem, self.rem_total, self.eff, self.need, self.stock,
+            self.xy, self.travel_time, self.inv_cap, self.inv_stock0, self.inv_need0, self.dirty,
+            self.seen, self.robots, self.depots, self.tasks, self.glob,
         )  # fmt: skip
 
     # -- the simulators ------------------------------------------------------------------------

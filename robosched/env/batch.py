@@ -94,7 +94,7 @@ class BatchObserver:
         self._depots_of = np.zeros(n * MR, np.intp)  # per robot row, its env's depot count
         self._stock = np.zeros((n * MD, K))  # float64: the products are the single env's
         self._rem = np.zeros((MT, n, K), np.int64)  # task-major, see the module docstring
-        self._eff = np.zeros((MT, n, K))  # max(effective need, 0) / UNIT
+        self._positive = np.zeros((MT, n, K), np.int64)  # max(effective need, 0)
         self._ego = np.zeros(n, np.intp)
         #: each env's clock (read it)
         self.time = np.zeros(n)
@@ -184,7 +184,7 @@ class BatchObserver:
         self._stock[i * MD : i * MD + MD] = 0.0
         self._depot_rows([i] * D, list(range(D)))
         self._rem[:, i] = 0
-        self._eff[:, i] = 0.0
+        self._positive[:, i] = 0
         self._task_rows([i] * T, list(range(T)))
         self._ego[i] = ego
         self.robots[i, ego, 2 * K + 10] = 1.0
@@ -402,8 +402,9 @@ class BatchObserver:
         rem_rows = self._rem.reshape(MT * n, K)
         unloaded = not np.array_equal(rem_rows[tm], rem)  # only an UNLOAD changes the need
         rem_rows[tm] = rem
-        eff_f = np.maximum(eff, 0) * (1.0 / UNIT)
-        self._eff.reshape(MT * n, K)[tm] = eff_f
+        positive = np.maximum(eff, 0)
+        self._positive.reshape(MT * n, K)[tm] = positive
+        eff_f = positive * (1.0 / UNIT)
         tf = self._tasks_f
         rows = i_ * MT + t_
         tf[rows, 2 : 2 + K] = np.minimum(rem.astype(np.float64) / UNIT, 1.0)
@@ -414,16 +415,8 @@ class BatchObserver:
             need = self._rem.sum(axis=0).astype(np.float64)
             glob[:, 6 : 6 + K] = np.minimum(need / (UNIT * MT), 1.0)
             glob[:, 6 + 2 * K : 6 + 3 * K] = np.minimum(need * self._inv_need0, 1.0)
-        if K > 1:  # numpy adds row after row of a non-contiguous axis, as the single env does
-            total = self._eff.sum(axis=0)
-        else:  # one type: a contiguous sum (numpy sums those pairwise), as the single env's
-            total = np.array(
-                [
-                    np.ascontiguousarray(self._eff[: int(self._T[i]), i]).sum(axis=0)
-                    for i in range(n)
-                ]
-            ).reshape(n, K)
-        glob[:, 6 + K : 6 + 2 * K] = np.minimum(total * (UNIT / MT), 1.0)
+        total = self._positive.sum(axis=0)  # integers: the single env's sum in any order
+        glob[:, 6 + K : 6 + 2 * K] = np.minimum(total / MT, 1.0)
 
     def _active(self, envs: np.ndarray) -> None:
         """The active fleet's capacity in the global vector of these envs."""

@@ -44,14 +44,16 @@ _EPS = 1e-9
 
 @njit(cache=True, error_model="numpy")
 def _add_effective(eff, need, dirty, e, t, k, delta):
-    """``EpisodeState.add_effective``: ``need[e, k]`` counts the tasks that need type ``k``;
-    ``dirty[e, t]`` marks the task's row for the observation."""
+    """``EpisodeState.add_effective``, keeping type ``k``'s sums of ``need[e, :, k]`` (see
+    :class:`~robosched.env.arrays.EpisodeArrays`); ``dirty[e, t]`` marks the task's row for the
+    observation."""
     dirty[e, t] = 1
-    before = eff[e, t, k] > 0
-    eff[e, t, k] += delta
-    after = eff[e, t, k] > 0
-    if before != after:
-        need[e, k] += 1 if after else -1
+    old = eff[e, t, k]
+    new = old + delta
+    eff[e, t, k] = new
+    if (old > 0) != (new > 0):
+        need[e, 0, k] += 1 if new > 0 else -1
+    need[e, 2, k] += max(new, 0) - max(old, 0)
 
 
 @njit(cache=True, error_model="numpy")
@@ -65,7 +67,7 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
         _add_effective(eff, need, dirty, e, t, res[e, r, 1], res[e, r, 2])
     work = False
     for k in range(K):
-        if caps[e, r, k] > 0 and need[e, k] > 0:
+        if caps[e, r, k] > 0 and need[e, 0, k] > 0:
             work = True
             break
     if not work:
@@ -78,7 +80,7 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
     a = amount[e, r]
     if a:
         k = ctype[e, r]
-        if need[e, k] > 0:  # some task needs its cargo
+        if need[e, 0, k] > 0:  # some task needs its cargo
             if p >= D and eff[e, p - D, k] > 0:
                 m[mn + K] = 1  # UNLOAD here
                 return True
@@ -95,7 +97,7 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
     if p < D:
         loads = False
         for k in range(K):
-            if caps[e, r, k] > 0 and stock[e, p, k] and need[e, k] > 0:
+            if caps[e, r, k] > 0 and stock[e, p, k] and need[e, 0, k] > 0:
                 m[mn + k] = 1
                 loads = True
         if loads:
@@ -105,7 +107,7 @@ def _decide(e, r, D, T, MD, K, at, amount, ctype, status, res, caps, eff, need, 
             if d == p:
                 continue
             for k in range(K):
-                if caps[e, r, k] > 0 and stock[e, d, k] and need[e, k] > 0:
+                if caps[e, r, k] > 0 and stock[e, d, k] and need[e, 0, k] > 0:
                     m[d] = 1
                     moves = True
                     break
@@ -283,6 +285,7 @@ def execute(
     t = p - D
     q = min(a, rem[e, t, k])
     rem[e, t, k] -= q
+    need[e, 1, k] -= q
     rem_total[e, t] -= q
     _add_effective(eff, need, dirty, e, t, k, -q)
     amount[e, r] = a - q

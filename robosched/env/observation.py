@@ -277,7 +277,8 @@ class Observer:
         amount = np.fromiter(s.amount, np.int64, R)
         status_list = list(s.status)
         busy = np.fromiter(s.busy_until, np.float64, R)
-        eff = np.maximum(sim.effective_need(), 0) * (1.0 / UNIT)
+        positive = np.maximum(sim.effective_need(), 0)
+        eff = positive * (1.0 / UNIT)
         clock = min(max(t / self.params.t_max, 0.0), 1.0)
         rel = self._rel[p]
         small = self._small
@@ -325,7 +326,7 @@ class Observer:
         glob = self.static_global.copy()
         glob[0:3] = (clock, 1.0 - clock, s.tasks_done / T)
         glob[6 : 6 + K] = self._need_f[:K]
-        glob[6 + K : 6 + 2 * K] = np.minimum(eff.sum(axis=0) * (UNIT / self.max_tasks), 1.0)
+        glob[6 + K : 6 + 2 * K] = np.minimum(positive.sum(axis=0) / self.max_tasks, 1.0)
         glob[6 + 2 * K : 6 + 3 * K] = self._need_f[K:]
         inactive = status_list.count(INACTIVE)
         if inactive != self._inactive:
