@@ -8,8 +8,9 @@ uniformly random masked actions:
   training loop copies the arrays into its own buffers) and, as ``vector (copy)``, the default
   ``copy=True``;
 * ``simulators``: ``--envs`` bare ``Simulator`` episodes, drawn and started as the envs draw
-  theirs, stepped with no observation at all: what any env over this simulator must spend,
-  whose ratio to ``single`` bounds the vector env's;
+  theirs, stepped with no observation at all: what any env over these simulator objects must
+  spend, whose ratio to ``single`` bounds the vector env's with clauses (without clauses its
+  episodes are compiled arrays and no ``Simulator`` steps);
 * ``simulators, no draws``: the same with the instances drawn and their simulators built
   beforehand (an episode's end resets its simulator): the simulator's steps alone, so that the
   difference to ``simulators`` is what drawing and building an episode costs per step.
@@ -197,8 +198,8 @@ def report(runners: dict[str, Runner], envs: int, tier: str) -> dict[str, Any]:
     print(f"vector / single: {ratio:.1f}x (goal >= {GOAL:g}x: {verdict})")
     sims, steps_only = rows["simulators"], rows["simulators, no draws"]
     print(
-        f"bare simulators / single: {sims['ratio_to_single']:.1f}x (the most any env over "
-        f"this simulator can reach): {steps_only['us_per_step']:.2f} us a step, "
+        f"bare simulators / single: {sims['ratio_to_single']:.1f}x (the most an env over "
+        f"Simulator objects can reach): {steps_only['us_per_step']:.2f} us a step, "
         f"{sims['us_per_step'] - steps_only['us_per_step']:.2f} us a step to draw and build "
         "episodes"
     )
