@@ -315,3 +315,29 @@ def test_the_simulators_of_compiled_episodes_are_the_single_envs() -> None:
             action = greedy(want, robot, want.mask)
             sim.step(action)
             want.step(action)
+
+
+def test_the_simulators_of_compiled_episodes_follow_every_step() -> None:
+    """Asked for after each step, an env's simulator is in the single env's state again, even
+    after its reader stepped it: it is one object per instance, restored from the arrays."""
+    from robosched.methods import greedy
+
+    n = 2
+    vec = RoboschedVectorEnv(n, tier=1, skip_forced=True)
+    refs = [RoboschedEnv(tier=1, skip_forced=True) for _ in range(n)]
+    vec.reset(seed=11)
+    for i, env in enumerate(refs):
+        env.reset(seed=11 + i)
+    rng = np.random.default_rng(1)
+    for _ in range(120):
+        actions = np.array([rng.choice(np.flatnonzero(m)) for m in vec.action_masks()])
+        vec.step(actions)
+        for env, a in zip(refs, actions.tolist(), strict=True):
+            if env.step(a)[2]:
+                env.reset()
+        for sim, env in zip(vec.sims, refs, strict=True):
+            want = env.sim
+            for name in ("time", "at", "amount", "status", "rem", "eff", "stock", "decisions"):
+                assert getattr(sim.state, name) == getattr(want.state, name), name
+            if sim.robot is not None:  # the reader plays on: the next step must undo it
+                sim.step(greedy(sim, sim.robot, sim.mask))

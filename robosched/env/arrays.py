@@ -140,8 +140,9 @@ class EpisodeArrays:
         #: each slot's instance
         self.instances: list[Instance | None] = [None] * n
         self._tables: list[Tables | None] = [None] * n
-        # each slot's simulator in the arrays' state, made when asked for (None: not made since
-        # the last step)
+        # each slot's simulator of its instance, made when first asked for, and the same one
+        # once restored to the arrays' state since the last step (None: not since then)
+        self._made: list[Simulator | None] = [None] * n
         self._sims = np.full(n, None, dtype=object)
         #: what the step kernel reads and writes, after the actions and the rewards
         self._step_args = (
@@ -187,6 +188,8 @@ class EpisodeArrays:
             self.robot_valid[e] = tables.robot_valid
             self.depot_valid[e] = tables.depot_valid
             self.task_valid[e] = tables.task_valid
+        if self.instances[e] is not instance:
+            self._made[e] = None
         self.instances[e] = instance
         self.robots[e] = tables.static_robots
         self.depots[e] = tables.static_depots
@@ -314,12 +317,16 @@ class EpisodeArrays:
     # -- the simulators ------------------------------------------------------------------------
 
     def sim(self, e: int) -> Simulator:
-        """A simulator of slot ``e``'s episode in the arrays' state (made when first asked for
-        after a step; read it, never step it)."""
+        """A simulator of slot ``e``'s episode in the arrays' state: one per instance, made when
+        first asked for and restored to the arrays' state when asked for after a step (a
+        restore costs an eighth of making one at tier 4). Read it; the arrays never do."""
         sim = self._sims[e]
         if sim is None:
-            sim = self._sims[e] = Simulator(self.instance(e), params=self.params)
+            sim = self._made[e]
+            if sim is None:
+                sim = self._made[e] = Simulator(self.instance(e), params=self.params)
             sim.restore(SimSnapshot(self.state(e), sim.shield_view.snapshot(), self._unpack(e), 0))
+            self._sims[e] = sim
         return sim
 
     def state(self, e: int) -> EpisodeState:

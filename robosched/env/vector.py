@@ -181,7 +181,9 @@ class RoboschedVectorEnv(VectorEnv):  # type: ignore[type-arg]
     def sims(self) -> list[Simulator]:
         """Each env's simulator, in its episode's state now. Read them: with clauses they are
         the episodes themselves, and stepping one desynchronises the env; without clauses each is
-        made when asked for (once per step), a copy that the env never reads."""
+        a simulator of the env's instance that the env never reads, brought to the episode's
+        state when asked for after a step (the same object through an episode: snapshot it to
+        keep a state)."""
         self._check_started()
         return [self._episodes.sim(i) for i in range(self.num_envs)]
 
