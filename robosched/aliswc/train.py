@@ -80,7 +80,7 @@ def train(cfg: TrainConfig) -> Path:
             st.update(phase="ppo", ret_fresh=True)
             run.save_state()
         if st["phase"] == "demos":
-            if cfg.teacher == "greedy+":
+            if cfg.teacher != "rollout":
                 run.record(phase="demos", **greedy_plus_demos(run, mcfg))
             else:
                 demos = collect_demos(run, ex)

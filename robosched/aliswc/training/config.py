@@ -21,7 +21,7 @@ from robosched.errors import RoboschedError
 __all__ = ["TrainConfig", "TrainConfigError"]
 
 #: The experts a run may imitate (``--teacher``).
-TEACHERS = ("rollout", "greedy+")
+TEACHERS = ("rollout", "greedy+", "greedy+c")
 #: The tiers whose sizes a run may draw its instances with (``--tier``).
 TIERS = ("1", "2", "3", "4")
 
@@ -70,7 +70,7 @@ class TrainConfig:
     teacher: str = _opt(
         "rollout",
         "the expert imitated: 'rollout' (over greedy+, k=3; scored candidates, labelled in "
-        "workers) or 'greedy+' (its own choices: hard labels, cheap, batched)",
+        "workers), 'greedy+' or 'greedy+c' (its own choices: hard labels, cheap, batched)",
     )
     demos: int = _opt(
         400, "expert episodes (0: PPO from a random network, no labels, BC or DAgger)"
@@ -176,6 +176,13 @@ class TrainConfig:
         return ModelConfig(
             d_model=self.d_model, heads=self.heads, layers=self.layers, ff=self.ff, hint=self.hint
         )
+
+    def teacher_constants(self) -> tuple[tuple[str, float], ...]:
+        """The ``GreedyPlus`` constants of a greedy+ teacher: ``greedy+c``'s coordination terms
+        (:data:`~robosched.methods.greedyplus.COORDINATED`), or greedy+'s defaults."""
+        from robosched.methods.greedyplus import COORDINATED
+
+        return tuple(COORDINATED.items()) if self.teacher == "greedy+c" else ()
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

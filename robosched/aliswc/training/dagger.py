@@ -38,7 +38,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
     """Round ``rnd``'s labelled states."""
     cfg = run.cfg
     base = DAGGER_SEEDS + 10_000 * cfg.seed + 1_000 * rnd
-    if cfg.teacher == "greedy+":  # batched: one forward pass per step for all envs
+    if cfg.teacher != "rollout":  # greedy+(c), batched: one forward pass per step for all envs
         envs = make_envs(
             model.cfg,
             envs=min(cfg.envs, cfg.dagger_episodes),
@@ -54,6 +54,7 @@ def _dagger_round(model: ActorCritic, run: Run, ex: Executor, rnd: int) -> State
             episodes=cfg.dagger_episodes,
             fraction=cfg.dagger_fraction,
             seed=cfg.seed * 1_000_003 + rnd,
+            teacher=cfg.teacher_constants(),
         )
         run.say(
             f"DAgger {rnd + 1} rollouts",

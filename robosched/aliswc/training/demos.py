@@ -86,7 +86,9 @@ def greedy_plus_demos(run: Run, mcfg: ModelConfig) -> dict[str, float]:
     envs = make_envs(
         mcfg, envs=min(cfg.envs, cfg.demos), seeds=stream, tier=cfg.tier, shaping=cfg.shaping
     )
-    got = collect(None, envs, mode="teacher", cfg=mcfg, episodes=len(seeds))
+    got = collect(
+        None, envs, mode="teacher", cfg=mcfg, episodes=len(seeds), teacher=cfg.teacher_constants()
+    )
     buf = got.states
     rets = buf["ret"]
     run.state["ret_mean"] = float(rets.mean())
