@@ -283,29 +283,45 @@ def test_the_spaces_and_make_vec() -> None:
     sync.close()
 
 
+def _started(n: int, *, tier: int, seed: int) -> tuple[RoboschedVectorEnv, list[RoboschedEnv]]:
+    """A vector env of ``n`` envs skipping forced decisions and its ``n`` single envs, reset
+    with the seeds the vector env gives its envs."""
+    vec = RoboschedVectorEnv(n, tier=tier, skip_forced=True)
+    refs = [RoboschedEnv(tier=tier, skip_forced=True) for _ in range(n)]
+    vec.reset(seed=seed)
+    for i, env in enumerate(refs):
+        env.reset(seed=seed + i)
+    return vec, refs
+
+
+def _step_both(vec: RoboschedVectorEnv, refs: list[RoboschedEnv], rng) -> None:
+    """One step of random masked actions in the vector env and the same actions in the single
+    envs (reset when their episodes end)."""
+    actions = np.array([rng.choice(np.flatnonzero(m)) for m in vec.action_masks()])
+    vec.step(actions)
+    for env, a in zip(refs, actions.tolist(), strict=True):
+        if env.step(a)[2]:
+            env.reset()
+
+
+def _assert_same_state(sim, want) -> None:
+    for name in ("time", "at", "amount", "status", "rem", "eff", "stock", "decisions"):
+        assert getattr(sim.state, name) == getattr(want.state, name), name
+
+
 def test_the_simulators_of_compiled_episodes_are_the_single_envs() -> None:
     """Without clauses the episodes run compiled; ``sims`` still gives each env's simulator, in
     the state the single env's simulator has after the same actions (and it plays on the same
     way: the greedy method's next decisions are the same)."""
     from robosched.methods import greedy
 
-    n, steps = 3, 250
-    vec = RoboschedVectorEnv(n, tier=2, skip_forced=True)
-    refs = [RoboschedEnv(tier=2, skip_forced=True) for _ in range(n)]
-    vec.reset(seed=5)
-    for i, env in enumerate(refs):
-        env.reset(seed=5 + i)
+    vec, refs = _started(3, tier=2, seed=5)
     rng = np.random.default_rng(0)
-    for _ in range(steps):
-        actions = np.array([rng.choice(np.flatnonzero(m)) for m in vec.action_masks()])
-        vec.step(actions)
-        for env, a in zip(refs, actions.tolist(), strict=True):
-            if env.step(a)[2]:
-                env.reset()
+    for _ in range(250):
+        _step_both(vec, refs, rng)
     for sim, env in zip(vec.sims, refs, strict=True):
         want = env.sim
-        for name in ("time", "at", "amount", "status", "rem", "eff", "stock", "decisions"):
-            assert getattr(sim.state, name) == getattr(want.state, name), name
+        _assert_same_state(sim, want)
         assert sim.snapshot().rng == want.snapshot().rng
         for _ in range(20):  # both play on alike
             robot = want.robot
@@ -322,22 +338,11 @@ def test_the_simulators_of_compiled_episodes_follow_every_step() -> None:
     after its reader stepped it: it is one object per instance, restored from the arrays."""
     from robosched.methods import greedy
 
-    n = 2
-    vec = RoboschedVectorEnv(n, tier=1, skip_forced=True)
-    refs = [RoboschedEnv(tier=1, skip_forced=True) for _ in range(n)]
-    vec.reset(seed=11)
-    for i, env in enumerate(refs):
-        env.reset(seed=11 + i)
+    vec, refs = _started(2, tier=1, seed=11)
     rng = np.random.default_rng(1)
     for _ in range(120):
-        actions = np.array([rng.choice(np.flatnonzero(m)) for m in vec.action_masks()])
-        vec.step(actions)
-        for env, a in zip(refs, actions.tolist(), strict=True):
-            if env.step(a)[2]:
-                env.reset()
+        _step_both(vec, refs, rng)
         for sim, env in zip(vec.sims, refs, strict=True):
-            want = env.sim
-            for name in ("time", "at", "amount", "status", "rem", "eff", "stock", "decisions"):
-                assert getattr(sim.state, name) == getattr(want.state, name), name
+            _assert_same_state(sim, env.sim)
             if sim.robot is not None:  # the reader plays on: the next step must undo it
                 sim.step(greedy(sim, sim.robot, sim.mask))
