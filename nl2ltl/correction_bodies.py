@@ -60,7 +60,12 @@ def bare_narrowing(body: str) -> Directive | None:
     bare = swaps.BARE_NARROW.match(body) or swaps.BARE_EXEMPT.match(body)
     if bare is None:
         return None
-    ids = tuple(int(n) for n in re.findall(r"\d+", bare["ids"]))
+    ids = tuple(
+        int(n)
+        for n in re.findall(
+            r"\d+", bare.groupdict().get("ids") or bare.groupdict().get("off") or ""
+        )
+    )
     return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 

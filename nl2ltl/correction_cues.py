@@ -34,6 +34,7 @@ __all__ = [
     "NARROW",
     "NARROW_TAIL",
     "ONLY",
+    "ONLY_MATTERS",
     "ONLY_ONE",
     "ORDER_ONLY",
     "RELATION",
@@ -61,7 +62,8 @@ INTERJECTION = re.compile(
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
-    r"|come to think of it|thinking about it"
+    r"|come to think of it|thinking about it|thinking (?:again|it over)|on (?:a )?second look"
+    r"|looking (?:at it )?again"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"
     r"|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
@@ -91,7 +93,8 @@ STRONG = re.compile(
     r"|i was thinking (?:of|about)|i had (?:the wrong \w+|\w+ \d+) in mind"
     r"|i (?:got|had|have) (?:the|those|these|my) (?:\w+ )?(?:wrong|mixed up|muddled|switched"
     r"|swapped"
-    r"|confused)|change of plans?"
+    r"|confused)|change of plans?|(?:i )?(?:mixed|muddled) up (?:the|my) \w+(?=\s*[:;,-])"
+    r"|not (?:all|every one|each) of (?:them|those|these)(?=\s*[:;,-])"
     r"|(?:it|that|this) should (?:be|read|say)|(?:it|that|this) should'?ve been|should'?ve been"
     r"|(?:i )?should(?:'?ve| have) (?:said|written|typed)|i meant to (?:say|write|type)"
     r"|(?:that|it|this) was (?:supposed|meant) to (?:be|say|read)|let me correct myself"
@@ -115,7 +118,8 @@ WEAK = re.compile(
 )
 
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|scrap|strike|forget|disregard|never ?mind|nvm|undo|retract(?:ing)?"
+    r"(?:please\s+)?(?:scratch|scrap|scrub|strike|forget|disregard|never ?mind|nvm|undo"
+    r"|retract(?:ing)?"
     r"|withdraw(?:ing)?"
     r"|don'?t (?:worry|bother)"
     r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
@@ -172,6 +176,11 @@ CANCEL_PASSIVE = re.compile(
     r"|ignore|scrap|scratch|cancel|bin)(?:\s+(?:it|that|them|this))?)?(?=[\s.!]*$))"
     r"|^\W*(?:the\s+)?(?:previous|last|above|earlier)\s+(?:message|rule|note|one|instruction|line)s?"
     r"\s+(?:void|cancel+ed|withdrawn|scrapped|invalid)\b"
+    r"|\b(?:neither|none) of (?:those|them|these|the above|the two|my rules)\s+"
+    r"(?:(?:still|now)\s+)?(?:appl(?:y|ies)|stands?|holds?|counts?)\b"
+    r"|\b(?:(?:that|this|the) [\w\s#-]{0,40}?(?:rule|ban|line|one|bit|part|note|instruction"
+    r"|item|point|restriction)|that|this)\s+(?:can|could|may|should)\s+(?:go|be (?:dropped"
+    r"|deleted|removed|scrapped|binned|ignored))(?=[\s.!]*$)"
 )
 
 #: "Robot 11 mustn't either": the negated rule just stated, for more ids.
@@ -191,7 +200,8 @@ WIDEN = re.compile(
 WIDEN_WORDS = re.compile(
     rf"\b(?:{_NOT_EITHER}|too|as well|add|added|include|included|(?:to|in) (?:that|it|the list"
     r"|this|them)|plus|is|are|please|also|likewise|ditto|same|rule|here|again|for|applies|goes|that"
-    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the)\b"
+    r"|this|it|to|nor|neither|can|may|must|should|does|will|shall|oh|extend|apply|the|let'?s"
+    r"|let us)\b"
 )
 
 REVERSE = re.compile(
@@ -223,7 +233,7 @@ NARROW = re.compile(
 
 #: A withdrawal of a correction, not of a rule ("forget the change", "undo that").
 UNDO = re.compile(
-    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|ignore|undo|disregard|cancel|revert|drop"
+    r"^(?:(?:please\s+)?(?:forget|scratch|scrap|scrub|ignore|undo|disregard|cancel|revert|drop"
     r"|never ?mind"
     r"|scrap)\s+(?:the|that|my|this)\s+(?:last\s+)?(?:change|correction|edit|fix)"
     r"|revert (?:that|it)|go back to (?:the original|what i had"
@@ -276,6 +286,8 @@ NARROW_TAIL = re.compile(
     r"|i forgot|sorry|please|as well|actually|by the way|btw|for the record|to be clear|again"
     r"|leave (?:it|him|her|them) out"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)(?: one| rule| part)?"
+    r"|(?:they|it|he|she|both)(?:'re|'s|\s+are|\s+is)\s+(?:fine|ok|okay|exempt|allowed|excused"
+    r"|not affected)"
     r"|(?:on|for|from) (?:the|that|this) (?:\w+ )?(?:rule|ban|one|list))\b"
 )
 
@@ -357,12 +369,19 @@ BOTH = re.compile(
 
 #: A withdrawal of "that" before a correction of its ids ("strike that, I was thinking of robot 5").
 CANCEL_THAT = re.compile(
-    r"^(?:please\s+)?(?:scratch|scrap|strike|forget|ignore|disregard|cancel|drop|undo)\s+(?:that"
-    r"|this|it)(?:\s+one)?\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
+    r"^(?:(?:please\s+)?(?:scratch|scrap|scrub|strike|forget|ignore|disregard|cancel|drop|undo)"
+    r"\s+(?:that|this|it)(?:\s+one)?|(?:that'?s|that is|that was) (?:wrong|incorrect|not right"
+    r"|a mistake))\s*(?:[,;:]|\s[-\u2013\u2014]+)\s*"
 )
 
 #: "only 2", "just 5": one bare id meant, for the whole list of the rule it corrects.
 ONLY_ONE = re.compile(r"(?:only|just)\s+#?(\d{1,3})[\s.!]*")
+
+#: "only task 21 matters", "just robot 3 counts": the ids meant, with a verb that adds nothing.
+ONLY_MATTERS = re.compile(
+    r"^(?P<lead>.*\b(?:only|just)\s+[^,;:]+?)\s+(?:matters|counts|applies|stands|is (?:needed"
+    r"|relevant|affected|meant))(?=[\s.!]*$)"
+)
 
 #: "2 only", "depot 2 only": ids, then "only", as "only depot 2" reads.
 IDS_ONLY = re.compile(

@@ -74,7 +74,15 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.named_rule_edits import described, exempt_from, moved, named_for
+from nl2ltl.named_rule_edits import (
+    added_to,
+    described,
+    dropped_from,
+    exempt_from,
+    for_ids,
+    moved,
+    named_for,
+)
 from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
@@ -136,29 +144,14 @@ def _about_ids(text: str) -> Directive | None:
     return replace(d, about=mentions(m["ids"]))
 
 
-def _for_ids(text: str) -> Directive | None:
-    """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
-    ids are of another kind than those that name the rule; None for any other text."""
-    m = swaps.FOR_IDS.match(text.strip())
-    if m is None:
-        return None
-    new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
-    news, abouts = mentions(new), mentions(about)
-    if not news or not abouts or not only_ids(new) or not only_ids(about):
-        return None
-    if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
-        return None
-    at = text.index(new)
-    return Directive("replace", body=text, new=shifted(news, at), about=abouts)
-
-
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
-    about = _about_ids(low) or _for_ids(low) or exempt_from(low) or moved(low)
+    about = _about_ids(low) or for_ids(low) or exempt_from(low) or moved(low)
     about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
+    about = about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -167,6 +160,7 @@ def parse_directive(text: str) -> Directive | None:
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
     text = cues.IDS_ONLY.sub(r"\1only \2", text)  # "depot 2 only": "only depot 2"
+    text = cues.ONLY_MATTERS.sub(r"\g<lead>", text)  # "only task 21 matters": "only task 21"
     text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
     text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3

@@ -1,8 +1,10 @@
 """Corrections that name the rule they change by its ids or its kind of place, rather than
 being read against the latest rule: "Robot 4 is exempt from the depot 1 ban" (:func:`exempt_from`:
-a narrow aimed at the rule that names depot 1) and "move the depot ban to robot 11"
-(:func:`moved`: a replace aimed at the rule with one depot), as :func:`nl2ltl.corrections.
-parse_directive` reads them (lower-cased text).
+a narrow aimed at the rule that names depot 1), "drop robot 5 from the task 10 rule" and "robot 6
+goes on the depot 1 list too" (:func:`dropped_from`, :func:`added_to`), "it's task 41 for robot
+15" and "depot 2 for robot 7, not depot 1" (:func:`for_ids`: a replace aimed at the rule of robot
+15 or 7) and "move the depot ban to robot 11" (:func:`moved`: a replace aimed at the rule with one
+depot), as :func:`nl2ltl.corrections.parse_directive` reads them (lower-cased text).
 
 >>> exempt_from("robot 4 is exempt from the depot 1 ban.").about[0].ids
 (1,)
@@ -16,13 +18,22 @@ import re
 from dataclasses import replace
 
 from nl2ltl import correction_cues as cues
+from nl2ltl import replacement_cues as swaps
 from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_bodies import shifted
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import Directive
 from nl2ltl.mentions import mentions
 
-__all__ = ["described", "exempt_from", "moved", "named_for"]
+__all__ = [
+    "added_to",
+    "described",
+    "dropped_from",
+    "exempt_from",
+    "for_ids",
+    "moved",
+    "named_for",
+]
 
 #: "Robot 4 is exempt from the depot 1 ban": the ids that leave the rule, and the rule's ids.
 _EXEMPT_FROM = re.compile(
@@ -43,6 +54,61 @@ def exempt_from(text: str) -> Directive | None:
     if abouts and not only_ids(m["ids"]):
         return None
     return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
+
+
+#: "drop robot 5 from the task 10 rule", "take robot 2 off the depot 1 list": the ids that leave
+#: the rule, and the rule's ids.
+_DROP_FROM = re.compile(
+    r"^(?:please\s+|pls\s+)?(?:drop|remove|take|leave|strike|cross|scratch)\s+(?P<who>.+?)\s+"
+    r"(?:off|out\s+of|from)\s+(?:the|that|this|my)\s+(?P<ids>[\w\s#-]{0,40}?)\s*(?:rule|ban"
+    r"|restriction|list|one)\b[\s.!]*$"
+)
+#: "robot 6 goes on the depot 1 list too", "add robot 4 to the task 9 ban": the ids that join
+#: the rule, and the rule's ids.
+_ADD_TO = re.compile(
+    r"^(?:(?:please\s+|pls\s+)?(?:add|put)\s+(?P<who>.+?)\s+(?:on|onto|to|in|into)"
+    r"|(?P<who2>.+?)\s+(?:goes|go|belongs?|is\s+added|gets\s+added|joins|should\s+go|can\s+go)"
+    r"(?:\s+(?:on|onto|to|in|into))?)\s+(?:the|that|this|my)\s+(?P<ids>[\w\s#-]{0,40}?)\s*"
+    r"(?:list|rule|ban|restriction)\b(?:\s*,?\s*(?:too|as\s+well|also))?[\s.!]*$"
+)
+
+
+def _without_lead(text: str) -> str:
+    for cue in (cues.INTERJECTION, cues.WEAK, cues.INTERJECTION):
+        lead = cue.match(text)
+        text = text[lead.end() :] if lead else text  # "on reflection, drop", "actually, add"
+    return text
+
+
+def dropped_from(text: str) -> Directive | None:
+    """ "Drop robot 5 from the task 10 rule": a narrow of the ids before "from", aimed at the
+    rule that names the ids after it; None for any other text (also where no ids name the
+    rule: "drop robot 2 from that" is a narrow of the rule before)."""
+    text = _without_lead(text)
+    m = _DROP_FROM.match(text)
+    if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
+        return None
+    abouts = mentions(m["ids"])
+    if not abouts or not only_ids(m["ids"]):
+        return None
+    return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
+
+
+def added_to(text: str) -> Directive | None:
+    """ "Robot 6 goes on the depot 1 list too": a widening by the ids before the list, aimed at
+    the latest rule that names the ids of the list; None for any other text."""
+    text = _without_lead(text)
+    m = _ADD_TO.match(text)
+    who = m["who"] or m["who2"] if m else ""
+    if m is None or not mentions(who) or not only_ids(who):
+        return None
+    abouts = mentions(m["ids"])
+    if not abouts or not only_ids(m["ids"]):
+        return None
+    news = shifted(mentions(who), m.start("who") if m["who"] else m.start("who2"))
+    if {x.kind for x in news} & {x.kind for x in abouts}:
+        return None  # "add depot 2 to the depot 1 rule": not ids of another kind
+    return Directive("widen", body=text, new=news, old=abouts)
 
 
 #: "move the depot ban to robot 11", "give the robot 3 rule to robot 5": a rule named by its
@@ -120,3 +186,37 @@ def described(text: str, d: Directive) -> Directive:
     if what in ("depot", "task", "job"):
         return replace(d, place_kinds=("depot",) if what == "depot" else ("task",))
     return replace(d, family="sequential")
+
+
+def for_ids(text: str) -> Directive | None:
+    """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
+    ids are of another kind than those that name the rule; None for any other text."""
+    m = swaps.FOR_IDS.match(text.strip())
+    if m is None:
+        return _for_ids_not(text)
+    new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
+    news, abouts = mentions(new), mentions(about)
+    if not news or not abouts or not only_ids(new) or not only_ids(about):
+        return None
+    if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
+        return None
+    at = text.index(new)
+    return Directive("replace", body=text, new=shifted(news, at), about=abouts)
+
+
+def _for_ids_not(text: str) -> Directive | None:
+    """ "wait, depot 2 for robot 7, not depot 1": a replace of depot 1 by depot 2, aimed at the
+    rule of robot 7 (the new and the old ids of one kind, the rule's of another); None for any
+    other text."""
+    for cue in (cues.INTERJECTION, cues.STRONG, cues.WEAK, cues.INTERJECTION):
+        lead = cue.match(text)
+        text = text[lead.end() :] if lead else text
+    m = swaps.FOR_NOT.match(text.strip())
+    if m is None or not all(only_ids(m[g]) and mentions(m[g]) for g in ("new", "about", "old")):
+        return None
+    news, abouts, olds = (mentions(m[g]) for g in ("new", "about", "old"))
+    robots = {x.kind == "robot" for x in news}
+    if robots != {x.kind == "robot" for x in olds} or robots & {x.kind == "robot" for x in abouts}:
+        return None
+    at = text.index(m["new"])
+    return Directive("replace", body=text, new=shifted(news, at), old=olds, about=abouts)

@@ -65,7 +65,7 @@ _LATER_STEP = (
     rf"(?:{_ONE_STEP}|(?<![\w#])#?\d+\b(?![:.]\d|\s*(?:%|am\b|pm\b|h\b|min|hours?\b|[a-z])))"
 )
 _CHAIN = re.compile(
-    rf"{_CLAUSE_START}\s*{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_LATER_STEP})+"
+    rf"{_CLAUSE_START}\s*(?:first(?:\s+of\s+all)?\s*,?\s+)?{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_LATER_STEP})+"
     r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
     r"|in\s+turn|in\s+order)\b)",
     re.IGNORECASE,
@@ -294,11 +294,49 @@ _REQUIRED_HINT = re.compile(
 )
 
 
+#: "tasks 15 and 16 in parallel": a step of several tasks said to run side by side, which the
+#: group says already.
+_SIDE_BY_SIDE = re.compile(
+    rf"(?P<g>{_ONE_STEP})\s*,?\s+(?:(?:can|may)\s+(?:run|go|be\s+done)\s+)?(?:in\s+parallel"
+    r"|side\s+by\s+side|at\s+the\s+same\s+time|simultaneously|concurrently)\b",
+    re.IGNORECASE,
+)
+#: "..., and task 17 once both are done": the last step, after the step of several before it.
+_ONCE_BOTH = re.compile(
+    rf"(?:\s*,\s*|\s+)and\s+(?P<t>{_ONE})\s+(?:once|when|after)\s+(?:both|all|they|those|these"
+    r"|the\s+two|all\s+of\s+them|both\s+of\s+them|all\s+(?:three|four))\s+(?:are|have\s+been"
+    r"|is|has\s+been)\s+(?:done|finished|complete|completed|over)\b",
+    re.IGNORECASE,
+)
+#: "task 11 first, then task 13, and task 15 last": the last step of a chain of "then".
+_AND_LAST = re.compile(
+    rf"(?<=\bthen\s)(?P<prev>[^.;!?]*?{_ONE})\s*,?\s+and\s+(?P<t>{_ONE})\s+(?:last|at\s+the\s+end"
+    r"|to\s+finish|finally)\b",
+    re.IGNORECASE,
+)
+
+
+def _steps_said_plainly(text: str, low: str) -> str:
+    """``text`` with a step's tasks said to run side by side, a last step "once both are done"
+    and a last step "and task 15 last" written as the steps of a chain of "then"."""
+    if any(
+        w in low for w in ("parallel", "same time", "side by side", "simultaneous", "concurrent")
+    ):
+        text = _SIDE_BY_SIDE.sub(lambda m: m["g"], text)
+    if " once " in low or " when " in low or " after " in low:
+        text = _ONCE_BOTH.sub(lambda m: f", and only after both, {m['t']}", text)
+    if "then" in low:
+        text = _AND_LAST.sub(lambda m: f"{m['prev']}, then {m['t']}", text)
+    return text
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
     if not any(h in low for h in _HINTS):
         return text
+    text = _steps_said_plainly(text, low)
+    low = text.lower()
     if "precondition" in low or "pre-req" in low or "prereq" in low or "must-have" in low:
         text = _PRECONDITION.sub("must be done before", text)
     if "no earlier than" in low or "no sooner than" in low:

@@ -22,6 +22,7 @@ __all__ = [
     "DOES_NOT_MATTER",
     "FINE_NOT",
     "FOR_IDS",
+    "FOR_NOT",
     "FOR_READ",
     "IT_CAN_BUT",
     "IT_IS_THAT",
@@ -102,6 +103,12 @@ FOR_IDS = re.compile(
     r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
 )
 
+#: "depot 2 for robot 7, not depot 1": the new ids, the ids of the rule, the old ids.
+FOR_NOT = re.compile(
+    r"^(?P<new>[^,;:]+?)\s+for\s+(?P<about>[^,;:]+?)\s*,?\s*(?:not|instead\s+of|rather\s+than)"
+    r"\s+(?P<old>[^,;:]+?)[\s.!]*$"
+)
+
 #: "for depot 1 read depot 2", "for 6 read 8", "read depot 2 for depot 1", "s/depot 1/depot
 #: 2/": the old ids, then the new.
 FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
@@ -167,9 +174,14 @@ WAS_WRONG = re.compile(
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
+    r"^(?:but\s+)?(?:(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
     r"|scratch|strike|cross out|cross off|delete)\s+"
-    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
+    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)"
+    r"|(?:leave|keep|take)\s+(?P<off>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:off|out)"
+    r"(?:\s+of\s+(?:it|that|this|them|the\s+list))?)"
+    r"(?:\s+(?:though|tho|actually|please))?"
+    r"(?:\s*[,;-]\s*(?:they|it|both)(?:'re|'s|\s+are|\s+is)\s+(?:fine|ok|okay|exempt|allowed"
+    r"|excused|not affected))?[\s.!)]*$"
 )
 
 #: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.

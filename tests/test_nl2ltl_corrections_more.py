@@ -471,3 +471,87 @@ def test_corrections_inside_sentences_and_lists(text, want):
 )
 def test_a_place_off_limits_is_a_ban_not_a_withdrawal(text):
     assert parse_directive(text) is None
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a withdrawal of "that" whose rest says what was meant: the ids meant, not a withdrawal
+        (
+            "Robot 2 must keep clear of task 8. That's wrong, I should have typed task 18.",
+            _want("r2!t18"),
+        ),
+        # "not all of them" before a set: the set meant, of the kind of the list it replaces
+        (
+            "Robots 1 to 6 must avoid depot 3. Not all of those, just 4 to 6.",
+            _want("r4!d3", "r5!d3", "r6!d3"),
+        ),
+        # "only ... matters": the ids meant for the whole list
+        (
+            "Robot 7 must never go to task 3 or task 9. Looking again, only task 9 matters.",
+            _want("r7!t9"),
+        ),
+        # robots mixed up: the robot meant, in the place of the one named after "not"
+        (
+            "Robot 5 must avoid depot 1. Mixed up my robots: it's robot 6 who must avoid it, "
+            "not robot 5.",
+            _want("r6!d1"),
+        ),
+        # bare numbers left off a list with the reason after them: a narrowing, no ids of a kind
+        # of their own ("8 and 9" are robots here, never tasks)
+        (
+            "Robots 7, 8, 9 and 10 must stay out of task 2. Keep 8 and 9 out, they're fine.",
+            _want("r7!t2", "r10!t2"),
+        ),
+        # widening said with "let's"
+        (
+            "Robot 3 must avoid task 4. Let's apply that to robot 2 as well.",
+            _want("r2!t4", "r3!t4"),
+        ),
+        # new ids for the rule named by its robot, the old ids after "not"
+        (
+            "Robot 1 must avoid task 6. Robot 2 must avoid task 6 too. "
+            "Sorry, task 7 for robot 2, not task 6.",
+            _want("r1!t6", "r2!t7"),
+        ),
+        # a narrowing and a widening aimed at the rule their description names
+        (
+            "Robots 3 and 4 must avoid depot 2. Task 1 before task 2. "
+            "Take robot 4 off the depot 2 list.",
+            _want("r3!d2", "1<2"),
+        ),
+        (
+            "Robot 8 must avoid task 5. Robot 9 must avoid depot 0. "
+            "Robot 10 belongs on the task 5 list too.",
+            _want("r8!t5", "r10!t5", "r9!d0"),
+        ),
+    ],
+)
+def test_corrections_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a rule said to be able to go, and none of several said to apply, are withdrawn
+        ("Robot 4 must avoid depot 3. Task 2 before task 5. The depot 3 bit can go.", "2<5"),
+        ("Robot 4 must avoid depot 3. Task 2 before task 5. That rule can go.", "r4!d3"),
+        ("Robot 1 must avoid task 2. Robot 6 must avoid task 2. None of those apply now.", ""),
+        # a correction scrubbed restores what it corrected
+        (
+            "Robot 5 must avoid task 11. Make that task 12. Scrub that correction, task 11 was "
+            "right.",
+            "r5!t11",
+        ),
+    ],
+)
+def test_withdrawals_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_a_rule_that_may_go_somewhere_is_no_withdrawal():
+    assert parse_directive("The robot can go to depot 1.") is None
+    assert parse_directive("Robot 3 can go.") is None

@@ -554,3 +554,27 @@ def test_a_permission_in_words_of_access_or_clearance_is_no_ban(r, d, form):
 def test_a_robot_going_somewhere_said_to_be_unacceptable_is_a_ban(r, d, verdict):
     assert _read(f"Robot {r} going into depot {d} {verdict}.") == f"r{r}!d{d}"
     assert _read(f"Robot {r} going into depot {d} is fine.") == ""
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    ids=_tasks,
+    side=st.sampled_from(["in parallel", "at the same time", "side by side", "concurrently"]),
+    once=st.sampled_from(
+        ["once both are done", "when both have been finished", "after both are complete"]
+    ),
+)
+def test_a_step_run_side_by_side_and_a_step_once_both_are_done_make_a_fan_out_and_in(
+    ids, side, once
+):
+    a, b, c, d = ids
+    assert _read(f"First task {a}, then tasks {b} and {c} {side}, and task {d} {once}.") == (
+        f"{a}<{b} {a}<{c} {b}<{d} {c}<{d}"
+    )
+
+
+@settings(max_examples=30, deadline=None)
+@given(ids=_tasks, last=st.sampled_from(["last", "at the end", "to finish"]))
+def test_a_last_step_after_and_ends_a_chain_of_then(ids, last):
+    a, b, c, _ = ids
+    assert _read(f"Do task {a} first, then task {b}, and task {c} {last}.") == f"{a}<{b} {b}<{c}"
