@@ -6,18 +6,70 @@ correction names ("sorry, after task 6").
 Each takes the text of the target and the :class:`~nl2ltl.directive.Directive` (its ``new``
 mentions of :data:`~nl2ltl.directive.BARE_KIND`), and gives the edited text, or None where the
 text has no mention that fits; :func:`nl2ltl.amend.apply_directive` picks the target.
+
+A statement of bare numbers after a rule that no correction reads ("cross 6 and 7 out, they're
+on leave") never reaches the translator (:func:`unread_numbers`): read beside the rules, its
+numbers would be taken for ids of a kind the writer never named.
 """
 
 from __future__ import annotations
 
 import re
 
+from nl2ltl.correction_cues import INTERJECTION
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.edits import narrow_ids, replace_ids, widen_ids, write_mention
 from nl2ltl.mentions import Mention, mentions
+from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
+from nl2ltl.spelling import fix_spelling
 
-__all__ = ["narrow_bare", "replace_bare", "widen_bare", "with_relation"]
+__all__ = ["narrow_bare", "replace_bare", "unread_numbers", "widen_bare", "with_relation"]
+
+#: A number that may stand for an id: not a time, an amount or a count of things.
+_BARE_NUMBER = re.compile(
+    r"(?<![\w:.,#/-])\d{1,3}(?![\w:/%]|[.,]\d|\s*(?:am|pm|h|hrs?|hours?|mins?|minutes?|secs?"
+    r"|seconds?|percent|times|x|st|nd|rd|th|people|of us|totes|picks|pallets|orders|boxes"
+    r"|items|units|robots|bots|tasks|jobs|depots|days?|weeks?|months?)\b)"
+)
+#: The words of an order, whose bare numbers go on from the tasks before ("then 9").
+_ORDER = re.compile(
+    r"\b(?:then|before|after|first|next|last|follows?|precedes?|ahead|prior|once|until|till"
+    r"|finally|afterwards)\b|->|\u2192",
+    re.IGNORECASE,
+)
+
+
+#: The words that open an edit of the rule before ("and 6 and 7", "cross 6 and 7 out").
+_EDIT_LEAD = re.compile(
+    r"(?:and|plus|also|but|not|except|leave|keep|take|cross|drop|remove|scratch|strike|delete"
+    r"|forget|ignore|skip|never ?mind|nvm|same|ditto|make (?:that|it)|sorry|actually|oops|i meant"
+    r"|i mean|no)\b"
+)
+#: Numbers, then what is said of them ("6 and 7 are on leave", "12, sorry").
+_NUMBERS_SAID = re.compile(
+    r"#?\d{1,3}(?:\s*(?:,|and|or|&|-|to)\s*#?\d{1,3})*(?:\s*(?:[,.;!:-]|$)|\s+(?:is|are|too"
+    r"|as well|only|though|instead)\b)"
+)
+
+#: The word classes of a rule: negations and the words of an order.
+_RULE_CLASSES = ("neg", "chain", "chain_idiom", "fwd", "rev", "wait")
+
+
+def unread_numbers(text: str, before: str = "") -> bool:
+    """Whether ``text`` (a statement no correction reads, after a rule statement) holds bare
+    numbers that may be ids, no id with its noun, and no word of a ban or an order; ``before``
+    is the statement before it, which may end with the noun of its first number ("Dep. 2")."""
+    if mentions(text) or not _BARE_NUMBER.search(text) or _ORDER.search(text):
+        return False
+    noun = fix_spelling(before.rstrip(" .") + " 1")
+    if any(m.end == len(noun) for m in mentions(noun)):
+        return False  # "r9 must never enter Dep." "2": the number of that depot
+    low = text.lower().replace("\u2019", "'")
+    if any(WORD_CLASSES[k].search(low) for k in _RULE_CLASSES):
+        return False  # "also, 79 and 38 require 36": an order of bare numbers
+    low = low[INTERJECTION.match(low).end() :]  # type: ignore[union-attr]
+    return bool(_EDIT_LEAD.match(low) or _NUMBERS_SAID.match(low))
 
 
 #: The order word right before a task's mention ("after task 4"), and which side it names.

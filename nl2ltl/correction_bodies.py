@@ -60,12 +60,7 @@ def bare_narrowing(body: str) -> Directive | None:
     bare = swaps.BARE_NARROW.match(body) or swaps.BARE_EXEMPT.match(body)
     if bare is None:
         return None
-    ids = tuple(
-        int(n)
-        for n in re.findall(
-            r"\d+", bare.groupdict().get("ids") or bare.groupdict().get("off") or ""
-        )
-    )
+    ids = tuple(int(n) for n in re.findall(r"\d+", next((g for g in bare.groups() if g), "")))
     return Directive("narrow", body=body, new=(Mention(BARE_KIND, ids, 0, 0),))
 
 

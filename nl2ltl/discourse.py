@@ -48,6 +48,7 @@ from nl2ltl.amend import (
     reorder_clauses,
     with_ids_written_out,
 )
+from nl2ltl.bare_edits import unread_numbers
 from nl2ltl.both_ids import both_kept
 from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
@@ -213,6 +214,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
+        elif slots and unread_numbers(
+            body, statements[s.number - 2].text
+        ):  # "cross 6 and 7 out": never ids for the tagger
+            skipped.append(Skipped(s, Reason.NO_IDS))
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
             slots.append(Slot(s, without_inline_old(body), item=own))
 

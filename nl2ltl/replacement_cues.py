@@ -175,9 +175,9 @@ WAS_WRONG = re.compile(
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
     r"^(?:but\s+)?(?:(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
-    r"|scratch|strike|cross out|cross off|delete)\s+"
+    r"|scratch|strike|cross out|cross off|delete|never ?mind|forget|ignore|skip|disregard)\s+"
     r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)"
-    r"|(?:leave|keep|take)\s+(?P<off>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:off|out)"
+    r"|(?:leave|keep|take|cross)\s+(?P<off>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:off|out)"
     r"(?:\s+of\s+(?:it|that|this|them|the\s+list))?)"
     r"(?:\s+(?:though|tho|actually|please))?"
     r"(?:\s*[,;-]\s*(?:they|it|both)(?:'re|'s|\s+are|\s+is)\s+(?:fine|ok|okay|exempt|allowed"
@@ -187,7 +187,11 @@ BARE_NARROW = re.compile(
 #: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.
 BARE_EXEMPT = re.compile(
     r"^(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:is|are)\s+(?:exempt(?:ed)?|excluded"
-    r"|not included|fine|ok|okay)(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+    r"|not included|fine|ok|okay|allowed(?:\s+(?:in|there))?"
+    r"|fine to (?:enter|go in|go there|use it))"
+    r"(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+    r"|^(?P<may>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:can|may)\s+(?:go\s+(?:there|in)"
+    r"|enter it|use it)(?:\s+(?:though|tho|actually|after all))?[\s.!)]*$"
 )
 
 #: "..., not robot 9", "... and not depot 3": "not" right before ids.

@@ -555,3 +555,31 @@ def test_withdrawals_in_other_words(text, want):
 def test_a_rule_that_may_go_somewhere_is_no_withdrawal():
     assert parse_directive("The robot can go to depot 1.") is None
     assert parse_directive("Robot 3 can go.") is None
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # bare numbers taken off a list, in more words: out of the list that holds them
+        ("Robots 1, 2, 3 and 4 must avoid depot 2. Never mind 2 and 3.", _want("r1!d2", "r4!d2")),
+        ("Robots 5 to 8 must avoid task 3. 7 and 8 can go there.", _want("r5!t3", "r6!t3")),
+        (
+            "Robots 5 to 8 must avoid task 3. Cross 5 off, it's fine.",
+            _want(*(f"r{r}!t3" for r in (6, 7, 8))),
+        ),
+        # bare numbers no correction reads are not given to the translator, which would read
+        # them as ids of a kind the writer never named
+        ("Robot 9 must avoid depot 1. And 10 and 11.", _want("r9!d1")),
+        (
+            "Robots 1 to 3 must avoid task 4. 2 and 3 are on leave today.",
+            _want("r1!t4", "r2!t4", "r3!t4"),
+        ),
+    ],
+)
+def test_bare_numbers_after_a_rule_edit_it_or_are_set_aside(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_bare_numbers_of_an_order_still_reach_the_translator():
+    assert _read("Task 3 must be done before task 4. Also, 7 requires 6.") == _want("3<4", "6<7")
