@@ -3,7 +3,8 @@
 
 Each reader takes the lower-cased body of one statement and gives the :class:`Directive` it
 states, or None when the body is not of its form; :func:`nl2ltl.corrections.parse_directive`
-tries them in turn. :func:`shifted` and :func:`mentions_out` are the mention helpers they share.
+tries them in turn. :func:`shifted` and :func:`mentions_out` are the mention helpers they share;
+:func:`ids_the_rule_is_for` cuts a rule restated only to say whose it is to those ids.
 """
 
 from __future__ import annotations
@@ -23,14 +24,17 @@ __all__ = [
     "bare_narrowing",
     "bare_numbers",
     "exempting",
+    "ids_the_rule_is_for",
     "instead_ids",
     "mentions_out",
     "narrowing",
     "only_one",
+    "only_with_reason",
     "replace_and_widen",
     "rule_about",
     "rule_not_ids",
     "shifted",
+    "struck_out",
     "wrong_about_ids",
     "x_not_y",
 ]
@@ -255,3 +259,73 @@ def narrowing(body: str) -> Directive | None:
 
 def shifted(found: tuple[Mention, ...], by: int) -> tuple[Mention, ...]:
     return tuple(Mention(m.kind, m.ids, m.start + by, m.end + by) for m in found)
+
+
+def struck_out(body: str) -> Directive | None:
+    """ "strike the 9, make it 19", "scratch depot 1, use depot 3": a replace of the ids struck
+    out by those after them (bare numbers of the kind they replace); None for anything else."""
+    m = swaps.STRUCK_PUT.match(body.strip())
+    if m is None:
+        return None
+    olds, news = mentions(m["old"]), mentions(m["new"])
+    if olds and news and only_ids(m["old"]) and only_ids(m["new"]):
+        return Directive(
+            "replace",
+            body=body,
+            new=shifted(news, m.start("new")),
+            old=shifted(olds, m.start("old")),
+        )
+    numbers = [re.fullmatch(r"#?(\d{1,3})", m[g].strip(" .!")) for g in ("old", "new")]
+    if olds or news or not all(numbers):
+        return None
+    gone, fresh = (Mention(BARE_KIND, (int(n[1]),), 0, 0) for n in numbers if n)
+    return Directive("replace", body=body, new=(fresh,), old=(gone,))
+
+
+def ids_the_rule_is_for(text: str) -> str:
+    """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
+    that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
+    "robot 4, not robot 3"; unchanged where ids come before them."""
+    for cue in (swaps.IT_IS_THAT, swaps.THE_ONE):
+        m = cue.search(text)
+        if m is None or not mentions(m["ids"]):
+            continue
+        head = text[: m.start("ids")]
+        if mentions(head) or re.search(r"\d", head):
+            continue
+        ids = m["ids"]
+        lead = _CUE_LEAD.match(ids)  # "hmm no, depot 3 is the one i meant": "no," leads
+        head, ids = head + ids[: lead.end()], ids[lead.end() :]  # type: ignore[union-attr]
+        if only_ids(re.sub(r",?\s*\bnot\b", " ", ids)):
+            meant = cue is swaps.THE_ONE and not head.strip() and _MEANT.search(m[0])
+            return ("i meant " if meant else head) + ids  # "depot 3 is the one i meant"
+    return text
+
+
+#: The correction words before the ids of "..., depot 3 is the one i meant".
+_CUE_LEAD = re.compile(
+    r"(?:\W*(?:oh+|hmm+|wait|no+|nope|sorry|oops|actually|er+m*|um+|sorry)\b[\s,.!:-]*)*"
+)
+#: "the one I meant": the ids before it are the ones meant.
+_MEANT = re.compile(r"\b(?:meant|intended|wanted|had in mind)\b")
+
+
+#: "only robot 3, robot 2 is fine": the ids meant, then why the others go.
+_ONLY_WHY = re.compile(
+    r"^(?:only|just)\s+(?P<ids>[^,;]+?)\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?P<why>.+)$"
+)
+
+
+def only_with_reason(body: str) -> Directive | None:
+    """ "only robot 3, robot 2 is fine": a replace of the whole list by the ids after "only",
+    where what follows exempts other ids; None for anything else."""
+    m = _ONLY_WHY.match(body.strip())
+    if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
+        return None
+    why = exempting(m["why"]) or narrowing(m["why"])
+    if why is None or why.kind != "narrow":
+        return None
+    news = shifted(mentions(m["ids"]), m.start("ids"))
+    if {(x.kind, i) for x in news for i in x.ids} & {(x.kind, i) for x in why.new for i in x.ids}:
+        return None
+    return Directive("replace", body=body, new=news, whole=True)

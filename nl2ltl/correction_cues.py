@@ -63,7 +63,7 @@ INTERJECTION = re.compile(
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
     r"|come to think of it|thinking about it|thinking (?:again|it over)|on (?:a )?second look"
-    r"|looking (?:at it )?again"
+    r"|looking (?:at it )?again|ignore me(?=\s*[,:;-])"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"
     r"|(?:in|on|for|about|re|regarding) (?:the|my) (?:first|second|third"
     r"|last|previous|earlier) (?:rule|one|item|line|note|ban)(?: (?:above|before))?"
@@ -73,7 +73,8 @@ INTERJECTION = re.compile(
 
 #: Words that correct what was just said, with ids after them ("no, depot 3").
 STRONG = re.compile(
-    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+wait\b|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
+    r"(?:no(?:\s+no)*(?=\s*[,!.:;-]|\s+(?:wait|hang on|hold on)\b"
+    r"|\s+(?:(?:depots?|tasks?|jobs?|nodes?)\s*#?|[td]-?)\d+"
     r"[\s.!]*$)|nope"
     r"|correction|(?:edit|amend)(?=\s*[:-])|(?:i )?meant to (?:say|write|type)|i mean|i meant|meant"
     r"|what i meant (?:was|is)|to clarify"
@@ -88,7 +89,9 @@ STRONG = re.compile(
     r"|make (?:that|it)|make (?:the|my) (?:first|second|third|last|previous) (?:rule|one)"
     r"(?: (?:read|say|be|into))?"
     r"|change (?:that|it) to|that should (?:be|read|say)|(?:it|that) should have been"
-    r"|should (?:be|have been|read|say)|or rather|rather|let me correct (?:that|this|myself)"
+    r"|should (?:be|have been|read|say)|or rather|rather"
+    r"|(?:let me|i'?ll|i will|allow me to|i need to|i have to) correct (?:that|this|myself)"
+    r"|correcting (?:that|this|myself)"
     r"|(?:(?:small|quick|minor|tiny|one|another) )?fix(?: that)?|i got (?:that|it|this) wrong"
     r"|i was thinking (?:of|about)|i had (?:the wrong \w+|\w+ \d+) in mind"
     r"|i (?:got|had|have) (?:the|those|these|my) (?:\w+ )?(?:wrong|mixed up|muddled|switched"
@@ -176,7 +179,7 @@ CANCEL_PASSIVE = re.compile(
     r"|ignore|scrap|scratch|cancel|bin)(?:\s+(?:it|that|them|this))?)?(?=[\s.!]*$))"
     r"|^\W*(?:the\s+)?(?:previous|last|above|earlier)\s+(?:message|rule|note|one|instruction|line)s?"
     r"\s+(?:void|cancel+ed|withdrawn|scrapped|invalid)\b"
-    r"|\b(?:neither|none) of (?:those|them|these|the above|the two|my rules)\s+"
+    r"|\b(?:neither|none)(?: of (?:those|them|these|the above|the two|my rules))?\s+"
     r"(?:(?:still|now)\s+)?(?:appl(?:y|ies)|stands?|holds?|counts?)\b"
     r"|\b(?:(?:that|this|the) [\w\s#-]{0,40}?(?:rule|ban|line|one|bit|part|note|instruction"
     r"|item|point|restriction)|that|this)\s+(?:can|could|may|should)\s+(?:go|be (?:dropped"
@@ -253,6 +256,8 @@ EXCEPT_LEAD = re.compile(r"^(?:but\s+)?(?:except(?:\s+for)?|other than|apart fro
 EXEMPT = re.compile(
     r"\b(?:is|are)\s+(?:exempt(?:ed)?|excluded|excused|spared|an exception|exceptions"
     r"|not included|left out|not affected|not part of (?:that|this|it))\b"
+    r"|\b(?:can|could|should|may)\s+be\s+(?:dropped|removed|taken out|left out|taken off)"
+    r"(?:\s*(?:from|off|out of|of)\s+(?:that|it|this|the list|them))?(?=[\s,.!]*$)"
     r"|\b(?:is|are)\s+(?:actually\s+|also\s+)?(?:fine|ok|okay|alright|all right|allowed|permitted)"
     r"(?=[\s,.!]*(?:though|tho|actually|after all"
     r"|(?:ignore|scratch|scrap|forget|drop) (?:that|this|it)|leave (?:it|him|her|them) out|$))"
@@ -385,6 +390,7 @@ ONLY_MATTERS = re.compile(
 
 #: "2 only", "depot 2 only": ids, then "only", as "only depot 2" reads.
 IDS_ONLY = re.compile(
-    r"^(\W*)((?:(?:robots?|depots?|tasks?)\s*)?#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+only"
+    r"^(\W*)((?:(?:robots?|depots?|tasks?)\s*)?#?\d{1,3}(?:\s*(?:,|and|-|to|through|thru)\s*#?\d{1,3})*)"
+    r"\s+only"
     r"(?=[\s.!]*$)"
 )

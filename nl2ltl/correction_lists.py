@@ -18,7 +18,9 @@ apply to the rules as they stood before the statement, so a withdrawal among the
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
+from nl2ltl import which_rule_cues as which
 from nl2ltl.corrections import Directive, parse_directive
 from nl2ltl.mentions import mentions
 
@@ -53,7 +55,33 @@ def parse_directives(text: str) -> tuple[Directive, ...]:
     found = _pieces(text, tuple((c.start(), c.end()) for c in cuts), 0, _MOST)
     if found is None or len(found) < 2 or (whole and all(d.kind == "cancel" for d in found)):
         return (whole,) if whole else ()  # "forget the first rule and robot 3": one withdrawal
+    fixed = _said_wrong_then_fixed(found)
+    if fixed is not None:
+        return (fixed,)
     return tuple(sorted(found, key=lambda d: d.kind == "cancel"))  # a withdrawal last
+
+
+#: A withdrawal that only says a rule is wrong ("the second one is wrong").
+_SAID_WRONG = re.compile(
+    r"\b(?:is|was|are|were)\s+(?:wrong|incorrect|a mistake|a typo|not right)\b"
+)
+#: The rule a withdrawal names by its place or number ("the second rule", "rule 2").
+_PLACE = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1}
+
+
+def _said_wrong_then_fixed(found: tuple[Directive, ...]) -> Directive | None:
+    """ "The second rule is wrong, make it task 15 before task 17": not a withdrawal and a new
+    rule but one correction of the rule said to be wrong (aimed at it where it names it by its
+    place or number); None for other corrections."""
+    if len(found) != 2 or found[0].kind != "cancel" or not _SAID_WRONG.search(found[0].body):
+        return None
+    fix = found[1]
+    if fix.kind not in ("restate", "replace") or fix.target is not None:
+        return None
+    ref = which.RULE_REF.search(found[0].body)
+    if ref is None or (ref["ord"] and not re.search(r"\b(?:rule|one|item|line)\b", ref[0])):
+        return fix  # "the second ordering is wrong, ...": the rule the fix shares ids with
+    return replace(fix, target=int(ref["n"]) if ref["n"] else _PLACE.get(ref["ord"], -1))
 
 
 def _piece(text: str) -> Directive | None:

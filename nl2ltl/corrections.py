@@ -51,14 +51,17 @@ from nl2ltl.correction_bodies import (
     bare_narrowing,
     bare_numbers,
     exempting,
+    ids_the_rule_is_for,
     instead_ids,
     mentions_out,
     narrowing,
     only_one,
+    only_with_reason,
     replace_and_widen,
     rule_about,
     rule_not_ids,
     shifted,
+    struck_out,
     wrong_about_ids,
     x_not_y,
 )
@@ -159,7 +162,8 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
-    text = cues.IDS_ONLY.sub(r"\1only \2", text)  # "depot 2 only": "only depot 2"
+    lead = cues.INTERJECTION.match(text).end()  # type: ignore[union-attr]
+    text = text[:lead] + cues.IDS_ONLY.sub(r"\1only \2", text[lead:])  # "depot 2 only"
     text = cues.ONLY_MATTERS.sub(r"\g<lead>", text)  # "only task 21 matters": "only task 21"
     text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
     text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
@@ -167,7 +171,7 @@ def parse_directive(text: str) -> Directive | None:
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."
     text = which.RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)
-    text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
+    text = ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -182,23 +186,6 @@ def parse_directive(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
-
-
-def _ids_the_rule_is_for(text: str) -> str:
-    """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
-    that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
-    "robot 4, not robot 3"; unchanged where ids come before them."""
-    for cue in (swaps.IT_IS_THAT, swaps.THE_ONE):
-        m = cue.search(text)
-        if m is None or not mentions(m["ids"]):
-            continue
-        head = text[: m.start("ids")]
-        if mentions(head) or re.search(r"\d", head):
-            continue
-        ids = m["ids"]
-        if only_ids(re.sub(r",?\s*\bnot\b", " ", ids)):
-            return head + ids
-    return text
 
 
 def _spaced(text: str) -> str:
@@ -289,6 +276,9 @@ def _parse_directive(text: str) -> Directive | None:
         return bare_narrowing(low)
     if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
+    struck = struck_out(low)  # "strike the 9, make it 19": no withdrawal
+    if struck is not None:
+        return struck
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     that = cues.CANCEL_THAT.match(low) if cancel else None
     again = _parse_directive(low[that.end() :]) if that and mentions(low[that.end() :]) else None
@@ -345,7 +335,8 @@ def _parse_directive(text: str) -> Directive | None:
     if cue is None and cues.SELF_INTERRUPT.search(lead_words) and cues.ORDER_ONLY.match(low):
         return Directive("reverse", body=low)  # "task 7 after task 6. er, before."
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        plain = narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
+        plain = only_with_reason(low)  # "only robot 3, robot 2 is fine"
+        plain = plain or narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
         if plain is None and not mentions(low):
             plain = bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):

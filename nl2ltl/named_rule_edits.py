@@ -59,7 +59,8 @@ def exempt_from(text: str) -> Directive | None:
 #: "drop robot 5 from the task 10 rule", "take robot 2 off the depot 1 list": the ids that leave
 #: the rule, and the rule's ids.
 _DROP_FROM = re.compile(
-    r"^(?:please\s+|pls\s+)?(?:drop|remove|take|leave|strike|cross|scratch)\s+(?P<who>.+?)\s+"
+    r"^(?:please\s+|pls\s+)?(?:drop|remove|take|leave|strike|cross|scratch|scrap|exclude|pull"
+    r"|delete)\s+(?P<who>.+?)\s+"
     r"(?:off|out\s+of|from)\s+(?:the|that|this|my)\s+(?P<ids>[\w\s#-]{0,40}?)\s*(?:rule|ban"
     r"|restriction|list|one)\b[\s.!]*$"
 )

@@ -35,6 +35,7 @@ __all__ = [
     "SAID_MEANT",
     "SED",
     "SHOULD_BE",
+    "STRUCK_PUT",
     "THE_ONE",
     "WAS_WRONG",
     "WRONG_ABOUT",
@@ -44,6 +45,14 @@ __all__ = [
 CHANGE = re.compile(
     r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into|by)"
     r"\s+(?P<new>.+?)[\s.!]*$"
+)
+
+#: "strike the 9, make it 19", "scratch depot 1, use depot 2": the ids struck out, then the new.
+STRUCK_PUT = re.compile(
+    r"^(?:strike|scratch|scrap|cross out|delete|remove|drop|lose)\s+(?:the\s+)?[\"']?"
+    r"(?P<old>[^,;]+?)[\"']?\s*(?:,|;|\s-+)\s*(?:and\s+)?(?:make (?:it|that)|put|use|write|read"
+    r"|it'?s|it should be)"
+    r"\s+(?:a\s+)?[\"']?(?P<new>[^,;]+?)[\"']?(?:\s+instead)?[\s.!]*$"
 )
 
 #: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.

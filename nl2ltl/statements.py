@@ -88,6 +88,8 @@ _SOFT_CUT = re.compile(
     r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
+    r"|,\s*(?=and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
+    r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
     r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
@@ -159,6 +161,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
             continue
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
+            continue
+        if _STRUCK.match(lower_text(prev)) and _PUT_INSTEAD.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "strike the 9, make it 19": one correction
             continue
         if _BARE_MEANT.match(lower_text(piece)):
             out.append((x, y))  # "task 12 - 13 I mean": a correction of its own
@@ -271,7 +276,8 @@ _ROBOTS_ONLY = re.compile(
 
 #: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
 _ONLY_IDS_REST = re.compile(
-    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
+    r"^\s*(?:(?:sorry|oops|whoops|my bad|rather|i mean)\s*,?\s+)?"  # "not depot 1, sorry, depot 2"
+    r"(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
     r"|make it|use)\s+)?"  # "never mind, it's robot ten", "strike that, I was thinking of robot 5"
     r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
     rf"(?:\d+|(?:{NUMBER_WORD})\b)"
@@ -286,6 +292,17 @@ _NOT_IDS_LEAD = re.compile(
     r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
     r"#?\d+[\s,]*$"
 )
+#: "Strike the 9" before "make it 19": the id a correction takes out, the new one after it.
+_STRUCK = re.compile(
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*(?:strike|scratch|scrap|cross out|delete"
+    r"|remove|drop|lose)\s+(?:the\s+)?(?:(?:robot|task|depot|node)\s+)?[\"']?#?\d{1,3}[\"']?[\s,]*$"
+)
+#: "make it 19", "put 19": the new id after the one struck out.
+_PUT_INSTEAD = re.compile(
+    r"^(?:and\s+)?(?:make (?:it|that)|put|use|write|read|it'?s|it should be)\s+(?:(?:robot|task"
+    r"|depot|node)\s+)?(?:a\s+)?[\"']?#?\d{1,3}[\"']?(?:\s+instead)?[\s.!]*$"
+)
+
 #: "I meant 6" after "not 5": the new id of that correction.
 _MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
 _MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")

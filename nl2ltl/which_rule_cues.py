@@ -38,7 +38,8 @@ __all__ = [
 ]
 
 ALL = re.compile(
-    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|neither of|none of|(?:my|the|those"
+    r"(?<!after )(?<!at )\b(?:all|everything|every|both|each|none of"
+    r"|neither(?:\s+of)?(?=\s+(?:those|them|these|the|appl|stand|hold|count))|(?:my|the|those"
     r"|these) (?:notes"
     r"|rules|bans|instructions|restrictions|orderings|robots(?!\s*#?\d))"
     r"|the (?:two|three|four) (?:(?:ordering|order|depot|task|safety|robot|sequence|precedence)"

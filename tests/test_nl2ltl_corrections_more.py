@@ -583,3 +583,53 @@ def test_bare_numbers_after_a_rule_edit_it_or_are_set_aside(text, want):
 
 def test_bare_numbers_of_an_order_still_reach_the_translator():
     assert _read("Task 3 must be done before task 4. Also, 7 requires 6.") == _want("3<4", "6<7")
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "the one I meant" after the ids: those ids meant, with or without a correction word
+        ("Robot 6 must avoid task 3. No, task 4 is the one I meant.", _want("r6!t4")),
+        ("Robot 6 must avoid task 3. Task 4 is the one I had in mind.", _want("r6!t4")),
+        # "no hang on" before a restated order: it replaces the order, not one more rule
+        ("Task 9 must come after task 2. No hold on, task 9 after task 5.", _want("5<9")),
+        # a range then "only", after an interjection
+        (
+            "Robots 3 through 7 must avoid depot 1. Thinking again, 3 through 5 only.",
+            _want("r3!d1", "r4!d1", "r5!d1"),
+        ),
+        # "ignore me" before a correction of ids
+        ("Robot 2 must avoid task 7. Ignore me, wrong task: task 8.", _want("r2!t8")),
+        # ids said to be able to go from the rule: a narrowing
+        ("Keep robot 4 out of task 1 and task 2. Task 1 can be taken out of that.", _want("r4!t2")),
+        # "not X, sorry, Y" and "strike X, make it Y" are one correction, not a narrowing
+        # and a correction of their own
+        ("Robot 1 must avoid task 5. Not task 5, sorry, task 6.", _want("r1!t6")),
+        ("Task 4 before task 8. Strike the 8, make it 18.", _want("4<18")),
+        ("Robot 3 must avoid depot 1. Scratch depot 1, use depot 2.", _want("r3!d2")),
+        # "only X" with the reason the others go
+        ("Robots 5 and 6 must avoid task 9. Just robot 6, robot 5 is exempt.", _want("r6!t9")),
+        # "..., and robot 6 too" at the end of a rule widens it
+        ("Robot 8 must keep out of task 2, and robot 9 too.", _want("r8!t2", "r9!t2")),
+        (
+            "Robot 1 must avoid task 6. I'll correct that: robot 1 must avoid task 7, and robot 2 "
+            "as well.",
+            _want("r1!t7", "r2!t7"),
+        ),
+        # a rule said to be wrong, then fixed: one correction of that rule, not a withdrawal
+        (
+            "Task 20 before task 21. Task 21 before task 22. "
+            "The last rule is wrong, make it task 21 before task 23.",
+            _want("20<21", "21<23"),
+        ),
+        # "neither applies": every rule named withdrawn
+        ("Robot 2 must avoid task 6. Robot 2 must avoid task 7. Neither applies now.", ""),
+        (
+            "Robots 4 and 5 must not use depot 3. Scrap robot 5 from the depot 3 ban.",
+            _want("r4!d3"),
+        ),
+    ],
+)
+def test_more_corrections_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
