@@ -44,7 +44,7 @@ _ORDER = re.compile(
 _EDIT_LEAD = re.compile(
     r"(?:and|plus|also|but|not|except|leave|keep|take|cross|drop|remove|scratch|strike|delete"
     r"|forget|ignore|skip|never ?mind|nvm|same|ditto|make (?:that|it)|sorry|actually|oops|i meant"
-    r"|i mean|no)\b"
+    r"|i mean|no|only|just)\b"
 )
 #: Numbers, then what is said of them ("6 and 7 are on leave", "12, sorry").
 _NUMBERS_SAID = re.compile(
@@ -63,7 +63,7 @@ def unread_numbers(text: str, before: str = "") -> bool:
     if mentions(text) or not _BARE_NUMBER.search(text) or _ORDER.search(text):
         return False
     noun = fix_spelling(before.rstrip(" .") + " 1")
-    if any(m.end == len(noun) for m in mentions(noun)):
+    if re.search(r"[a-z]\.?\s*$", before, re.I) and any(m.end == len(noun) for m in mentions(noun)):
         return False  # "r9 must never enter Dep." "2": the number of that depot
     low = text.lower().replace("\u2019", "'")
     if any(WORD_CLASSES[k].search(low) for k in _RULE_CLASSES):

@@ -316,10 +316,19 @@ _ONLY_WHY = re.compile(
 )
 
 
+#: "the others are fine", "the rest can go there": the ids not named leave the rule.
+_OTHERS_FINE = re.compile(
+    r"^(?:the\s+)?(?:others?|rest)\b(?:\s+\w+){0,2}?\s+(?:are|is|can|may)\s+(?:fine|ok|okay|exempt"
+    r"|allowed|free|go)\b"
+)
+
+
 def only_with_reason(body: str) -> Directive | None:
     """ "only robot 3, robot 2 is fine": a replace of the whole list by the ids after "only",
     where what follows exempts other ids; None for anything else."""
     m = _ONLY_WHY.match(body.strip())
+    if m is not None and not mentions(body) and _OTHERS_FINE.match(m["why"]):
+        return bare_numbers(f"only {m['ids']}")  # "only 1 and 2, the others are fine"
     if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
         return None
     why = exempting(m["why"]) or narrowing(m["why"])

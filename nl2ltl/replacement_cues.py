@@ -49,7 +49,7 @@ CHANGE = re.compile(
 
 #: "strike the 9, make it 19", "scratch depot 1, use depot 2": the ids struck out, then the new.
 STRUCK_PUT = re.compile(
-    r"^(?:strike|scratch|scrap|cross out|delete|remove|drop|lose)\s+(?:the\s+)?[\"']?"
+    r"^(?:strike|scratch|scrap|scrub|cross out|delete|remove|drop|lose)\s+(?:the\s+)?[\"']?"
     r"(?P<old>[^,;]+?)[\"']?\s*(?:,|;|\s-+)\s*(?:and\s+)?(?:make (?:it|that)|put|use|write|read"
     r"|it'?s|it should be)"
     r"\s+(?:a\s+)?[\"']?(?P<new>[^,;]+?)[\"']?(?:\s+instead)?[\s.!]*$"
@@ -184,7 +184,7 @@ WAS_WRONG = re.compile(
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
     r"^(?:but\s+)?(?:(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
-    r"|scratch|strike|cross out|cross off|delete|never ?mind|forget|ignore|skip|disregard)\s+"
+    r"|scratch|strike|cross out|cross off|delete)\s+"
     r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)"
     r"|(?:leave|keep|take|cross)\s+(?P<off>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:off|out)"
     r"(?:\s+of\s+(?:it|that|this|them|the\s+list))?)"

@@ -294,8 +294,8 @@ _NOT_IDS_LEAD = re.compile(
 )
 #: "Strike the 9" before "make it 19": the id a correction takes out, the new one after it.
 _STRUCK = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*(?:strike|scratch|scrap|cross out|delete"
-    r"|remove|drop|lose)\s+(?:the\s+)?(?:(?:robot|task|depot|node)\s+)?[\"']?#?\d{1,3}[\"']?[\s,]*$"
+    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*(?:strike|scratch|scrap|scrub|cross out"
+    r"|delete|remove|drop|lose)\s+(?:the\s+)?(?:(?:robot|task|depot|node)\s+)?[\"']?#?\d{1,3}[\"']?[\s,]*$"
 )
 #: "make it 19", "put 19": the new id after the one struck out.
 _PUT_INSTEAD = re.compile(

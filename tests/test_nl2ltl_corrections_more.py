@@ -561,11 +561,16 @@ def test_a_rule_that_may_go_somewhere_is_no_withdrawal():
     ("text", "want"),
     [
         # bare numbers taken off a list, in more words: out of the list that holds them
-        ("Robots 1, 2, 3 and 4 must avoid depot 2. Never mind 2 and 3.", _want("r1!d2", "r4!d2")),
+        ("Robots 1, 2, 3 and 4 must avoid depot 2. Take 2 and 3 out.", _want("r1!d2", "r4!d2")),
         ("Robots 5 to 8 must avoid task 3. 7 and 8 can go there.", _want("r5!t3", "r6!t3")),
         (
             "Robots 5 to 8 must avoid task 3. Cross 5 off, it's fine.",
             _want(*(f"r{r}!t3" for r in (6, 7, 8))),
+        ),
+        # "only" bare numbers with the others said to be fine: the whole list they replace
+        (
+            "Robots 3 to 6 must avoid task 1. Only 3 and 4, the rest are fine.",
+            _want("r3!t1", "r4!t1"),
         ),
         # bare numbers no correction reads are not given to the translator, which would read
         # them as ids of a kind the writer never named
@@ -607,6 +612,7 @@ def test_bare_numbers_of_an_order_still_reach_the_translator():
         ("Robot 1 must avoid task 5. Not task 5, sorry, task 6.", _want("r1!t6")),
         ("Task 4 before task 8. Strike the 8, make it 18.", _want("4<18")),
         ("Robot 3 must avoid depot 1. Scratch depot 1, use depot 2.", _want("r3!d2")),
+        ("Robot 6 must avoid depot 0. Scrub robot 6, make it robot 7.", _want("r7!d0")),
         # "only X" with the reason the others go
         ("Robots 5 and 6 must avoid task 9. Just robot 6, robot 5 is exempt.", _want("r6!t9")),
         # "..., and robot 6 too" at the end of a rule widens it
