@@ -36,7 +36,10 @@ UNTIL_TASK_DONE = re.compile(
 MAY_ENTER = re.compile(
     r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
     r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+)?(?:go\s+(?:to|into"
-    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+\s*[.!]\s*$"
+    r"|in)|enter|use|visit|access)\s+(?:depots?|tasks?)\s+#?\d+"
+    r"(?:\s*,?\s+and\s+(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and)\s*#?\d+)*"
+    r"\s+(?:too|as well))?"
+    r"\s*[.!]\s*$"
 )
 
 

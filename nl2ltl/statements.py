@@ -162,6 +162,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
+        if _TOO_AT_END.match(lower_text(piece)) and not _a_ban(lower_text(prev)):
+            out[-1] = (out[-1][0], y)  # "robot 3 can enter depot 1, and robot 4 too": one
+            continue
         if _STRUCK.match(lower_text(prev)) and _PUT_INSTEAD.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "strike the 9, make it 19": one correction
             continue
@@ -292,6 +295,20 @@ _NOT_IDS_LEAD = re.compile(
     r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
     r"#?\d+[\s,]*$"
 )
+#: "and robot 6 too" after a comma at the end of a sentence: a widening of the ban before it.
+_TOO_AT_END = re.compile(r"^and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d.*\b(?:too|as well)[\s.!]*$")
+#: The words of a ban, without which "..., and robot 6 too" is no widening of its own.
+_BAN_WORD = re.compile(
+    r"\b(?:must|mustn'?t|never|not|no|cannot|can'?t|banned|barred|forbidden|prohibited|avoid\w*"
+    r"|keep\w*|stay\w*|off[- ]limits|out of bounds|no-go)\b|n't\b"
+)
+
+
+def _a_ban(text: str) -> bool:
+    """Whether ``text`` states a ban (a word of one, and no reason that sets it aside)."""
+    return bool(_BAN_WORD.search(text)) and classify(text) is None
+
+
 #: "Strike the 9" before "make it 19": the id a correction takes out, the new one after it.
 _STRUCK = re.compile(
     r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*(?:strike|scratch|scrap|scrub|cross out"
@@ -343,6 +360,15 @@ _DEADLINE_CUT = re.compile(
 )
 
 
+#: A clause that only says the clause before holds for more robots ("and robot 4 too"): it is
+#: of that clause's kind.
+_ALSO_ELLIPSIS = re.compile(
+    r"^(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:robots?\s*)?#?\d+)*"
+    r"\s+(?:too|as well|also)[\s.!]*$|^(?:and\s+)?so\s+(?:does|do|can|may|is|are|should|must)\s+"
+    r"(?:robots?|bots?|units?|agvs?)\s*#?\d"
+)
+
+
 def _scopes_over_sentence(reason: Reason | None, clause: str) -> bool:
     """Whether a clause that names no ids makes its whole sentence not a rule: a hedge or a
     condition does ("..., if possible"), and so does a bare time window ("..., but only until
@@ -389,7 +415,14 @@ def _clauses(
     for (x, y), r, n in zip(parts, reasons, named, strict=True):
         if r is not None and not n and not DEADLINE.match(lower_text(text[x:y]).strip()):
             r = None  # "..., and go slowly": names nothing, stays with the rule beside it
-        if out and r is None and not has_numbers(text[x:y]) and out[-1][2] is not None:
+        if (
+            out
+            and r is None
+            and out[-1][2] is not None
+            and _ALSO_ELLIPSIS.match(lower_text(text[x:y]))
+        ):
+            out[-1] = (out[-1][0], y, out[-1][2])  # "ideally robot 3 avoids it, and robot 4 too"
+        elif out and r is None and not has_numbers(text[x:y]) and out[-1][2] is not None:
             out[-1] = (out[-1][0], y, out[-1][2])  # "... yesterday but didn't": the report's
         elif out and out[-1][2] is None and r is None:
             out[-1] = (out[-1][0], y, None)

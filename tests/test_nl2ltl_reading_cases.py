@@ -474,3 +474,21 @@ def test_a_correction_that_names_its_rule_edits_that_rule(text, want):
 )
 def test_lost_permissions_and_duties(text, want):
     assert _read(text) == want
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # "..., and robot 4 too" after a clause set aside is of that clause's kind: it widens no
+        # ban stated before it
+        "Robot 5 must avoid task 2. Ideally robot 3 avoids depot 1, and robot 4 too.",
+        "Robot 5 must avoid task 2. Robot 3 visited depot 1 yesterday, and robot 4 too.",
+        "Robot 5 must avoid task 2. Robot 3 should preferably avoid depot 1, and so should "
+        "robot 6.",
+        # a permission with more robots after it is still a permission, not a ban
+        "Robot 5 must avoid task 2. Robot 3 can enter depot 1, and robot 4 too.",
+    ],
+)
+def test_more_robots_after_a_statement_that_is_no_rule_add_no_ban(text):
+    assert read_message_short(text) == "r5!t2"
+    assert_every_statement_once(text)
