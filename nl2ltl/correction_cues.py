@@ -384,8 +384,8 @@ ONLY_ONE = re.compile(r"(?:only|just)\s+#?(\d{1,3})[\s.!]*")
 
 #: "only task 21 matters", "just robot 3 counts": the ids meant, with a verb that adds nothing.
 ONLY_MATTERS = re.compile(
-    r"^(?P<lead>.*\b(?:only|just)\s+[^,;:]+?)\s+(?:matters|counts|applies|stands|is (?:needed"
-    r"|relevant|affected|meant))(?=[\s.!]*$)"
+    r"^(?P<lead>.*\b(?:only|just)\s+[^,;:]+?)\s+(?:matters?|counts?|appl(?:y|ies)|stands?"
+    r"|is (?:needed|relevant|affected|meant))(?=[\s.!]*$)"
 )
 
 #: "2 only", "depot 2 only": ids, then "only", as "only depot 2" reads.

@@ -209,9 +209,12 @@ def _for_ids_not(text: str) -> Directive | None:
     """ "wait, depot 2 for robot 7, not depot 1": a replace of depot 1 by depot 2, aimed at the
     rule of robot 7 (the new and the old ids of one kind, the rule's of another); None for any
     other text."""
+    said = text
     for cue in (cues.INTERJECTION, cues.STRONG, cues.WEAK, cues.INTERJECTION):
         lead = cue.match(text)
         text = text[lead.end() :] if lead else text
+    if text == said:
+        return None  # "depot 3 for robot 10, not depot 2" with no correction word: a rule
     m = swaps.FOR_NOT.match(text.strip())
     if m is None or not all(only_ids(m[g]) and mentions(m[g]) for g in ("new", "about", "old")):
         return None

@@ -514,6 +514,13 @@ def test_a_place_off_limits_is_a_ban_not_a_withdrawal(text):
             "Sorry, task 7 for robot 2, not task 6.",
             _want("r1!t6", "r2!t7"),
         ),
+        # ids for the rule of another robot, with no correction word: a rule of its own
+        (
+            "Robot 4 must never visit task 8. Task 9 for robot 5, not task 8.",
+            _want("r4!t8", "r5!t9"),
+        ),
+        # "only ... matter" with bare numbers: the whole list they replace
+        ("Robots 6 to 9 must avoid depot 2. Only 6 and 7 matter.", _want("r6!d2", "r7!d2")),
         # a narrowing and a widening aimed at the rule their description names
         (
             "Robots 3 and 4 must avoid depot 2. Task 1 before task 2. "
