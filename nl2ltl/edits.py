@@ -82,6 +82,8 @@ def replace_ids(
         if outgoing:
             gone = {i for m in outgoing for i in m.ids}
             same = [m for m in same if gone & set(m.ids)]
+        elif all(m.kind == "depot" for m in incoming):
+            same = _outside_orders(text, same)  # a depot never goes into an order beside a ban
         if not same:
             return None
         coming = {i for m in incoming for i in m.ids}
@@ -102,6 +104,16 @@ def replace_ids(
             words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)
+
+
+def _outside_orders(text: str, places: list[Mention]) -> list[Mention]:
+    """``places`` less the tasks of a precedence that ``text`` joins to a ban ("robot 0 may not
+    use depot 3, and task 6 must precede task 8": not task 6 or task 8)."""
+    spans = rule_spans(text)
+    if len(spans) < 2:
+        return places
+    orders = [(a, b) for a, b in spans if all(m.kind == "task" for m in mentions(text[a:b]))]
+    return [m for m in places if not any(a <= m.start < b for a, b in orders)]
 
 
 #: What joins the mentions of one list ("task 1 or task 2", "depot 1, and depot 2").
@@ -173,8 +185,15 @@ def narrow_ids(text: str, gone: tuple[Mention, ...]) -> str | None:
     mention holds them, ``""`` if a mention is left empty (the statement is withdrawn)."""
     out = set()
     edits: list[tuple[int, int, str]] = []
-    for m in mentions(text):
+    found = mentions(text)
+    excepted = {
+        (m.kind == "robot", i) for m in found if _EXCEPTED.search(text[: m.start]) for i in m.ids
+    }
+    for m in found:
         drop = {i for g in gone if (g.kind == "robot") == (m.kind == "robot") for i in g.ids}
+        drop -= {i for r, i in excepted if r == (m.kind == "robot")}  # out of the rule already
+        if _EXCEPTED.search(text[: m.start]):
+            continue  # "every robot except robot 2": not a list of the rule's own ids
         if drop & set(m.ids):
             out |= drop & set(m.ids)
             ids = tuple(i for i in m.ids if i not in drop)

@@ -646,3 +646,28 @@ def test_bare_numbers_of_an_order_still_reach_the_translator():
 def test_more_corrections_in_other_words(text, want):
     assert _read(text) == want
     _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a depot meant for a sentence that joins a ban and an order replaces the ban's place,
+        # never a task of the order
+        (
+            "Robot 7 must not use depot 1, and task 3 must precede task 9. Sorry, I meant depot 2.",
+            _want("r7!d2", "3<9"),
+        ),
+        # a robot taken out that the rule's exception already leaves out changes nothing
+        (
+            "Robots 2 to 5 except robot 4 must avoid task 6. Not robot 4.",
+            _want("r2!t6", "r3!t6", "r5!t6"),
+        ),
+        (
+            "Every robot except robot 9 must avoid depot 1. Drop robot 9 from that.",
+            _want(*(f"r{r}!d1" for r in range(12) if r != 9)),
+        ),
+    ],
+)
+def test_a_correction_leaves_the_other_rule_and_the_exception_of_its_sentence(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
