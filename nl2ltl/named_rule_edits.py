@@ -74,6 +74,10 @@ _ADD_TO = re.compile(
 )
 
 
+#: The nouns that name a rule, which the two forms above end with.
+_RULE_NOUN = re.compile(r"\b(?:rule|ban|restriction|list|one)\b")
+
+
 def _without_lead(text: str) -> str:
     for cue in (cues.INTERJECTION, cues.WEAK, cues.INTERJECTION):
         lead = cue.match(text)
@@ -85,6 +89,8 @@ def dropped_from(text: str) -> Directive | None:
     """ "Drop robot 5 from the task 10 rule": a narrow of the ids before "from", aimed at the
     rule that names the ids after it; None for any other text (also where no ids name the
     rule: "drop robot 2 from that" is a narrow of the rule before)."""
+    if not _RULE_NOUN.search(text):
+        return None
     text = _without_lead(text)
     m = _DROP_FROM.match(text)
     if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
@@ -98,6 +104,8 @@ def dropped_from(text: str) -> Directive | None:
 def added_to(text: str) -> Directive | None:
     """ "Robot 6 goes on the depot 1 list too": a widening by the ids before the list, aimed at
     the latest rule that names the ids of the list; None for any other text."""
+    if not _RULE_NOUN.search(text):
+        return None
     text = _without_lead(text)
     m = _ADD_TO.match(text)
     who = m["who"] or m["who2"] if m else ""
@@ -209,6 +217,8 @@ def _for_ids_not(text: str) -> Directive | None:
     """ "wait, depot 2 for robot 7, not depot 1": a replace of depot 1 by depot 2, aimed at the
     rule of robot 7 (the new and the old ids of one kind, the rule's of another); None for any
     other text."""
+    if " for " not in text or not re.search(r"\b(?:not|instead|rather)\b", text):
+        return None
     said = text
     for cue in (cues.INTERJECTION, cues.STRONG, cues.WEAK, cues.INTERJECTION):
         lead = cue.match(text)
