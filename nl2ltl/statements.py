@@ -28,9 +28,19 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.correction_pieces import (
+    BARE_MEANT,
+    MEANT_AFTER,
+    MEANT_BARE,
+    NOT_IDS_LEAD,
+    ONLY_IDS_REST,
+    PUT_INSTEAD,
+    STRUCK,
+    TOO_AT_END,
+    a_ban,
+)
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.mentions import mentions
-from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
     CORRECTION_START,
     DEADLINE,
@@ -159,22 +169,22 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
-        if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
+        if NOT_IDS_LEAD.match(lower_text(prev)) and ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
-        if _TOO_AT_END.match(lower_text(piece)) and not _a_ban(lower_text(prev)):
+        if TOO_AT_END.match(lower_text(piece)) and not a_ban(lower_text(prev)):
             out[-1] = (out[-1][0], y)  # "robot 3 can enter depot 1, and robot 4 too": one
             continue
-        if _STRUCK.match(lower_text(prev)) and _PUT_INSTEAD.match(lower_text(piece)):
+        if STRUCK.match(lower_text(prev)) and PUT_INSTEAD.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "strike the 9, make it 19": one correction
             continue
-        if _BARE_MEANT.match(lower_text(piece)):
+        if BARE_MEANT.match(lower_text(piece)):
             out.append((x, y))  # "task 12 - 13 I mean": a correction of its own
             continue
-        if _MEANT_AFTER.match(lower_text(piece)):
+        if MEANT_AFTER.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
             continue
-        if _NOT_IDS_LEAD.match(lower_text(prev)) and _MEANT_BARE.match(lower_text(piece)):
+        if NOT_IDS_LEAD.match(lower_text(prev)) and MEANT_BARE.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
             continue
         if _OPINION_ASK.match(lower_text(piece)):
@@ -183,7 +193,7 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
-        own = own and not _ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
+        own = own and not ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
@@ -259,7 +269,7 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         m = _CANCEL_THEN.match(text[x:y])
         rest = text[x + m.end() : y] if m else ""
         meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
-        meant = meant or _ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
+        meant = meant or ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
         meant = meant or _WHOSE.search(lower_text(rest))  # "scratch that: robot 4 is the one"
         if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
@@ -275,56 +285,6 @@ _ROBOTS_ONLY = re.compile(
     r"^\W*(?:[a-z]+(?:\s+[a-z]+)?\s*:\s*)?(?:\(?\d{1,2}[).]\s*)?(?:robots?|bots?|units?|r)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robots?"
     r"|bots?|units?|r)\s*)?#?\d+)*[\s:]*$"
 )
-
-
-#: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
-_ONLY_IDS_REST = re.compile(
-    r"^\s*(?:(?:sorry|oops|whoops|my bad|rather|i mean)\s*,?\s+)?"  # "not depot 1, sorry, depot 2"
-    r"(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
-    r"|make it|use)\s+)?"  # "never mind, it's robot ten", "strike that, I was thinking of robot 5"
-    r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
-    rf"(?:\d+|(?:{NUMBER_WORD})\b)"
-    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*"
-    r"(?:\s*,?\s*(?:instead|then|please|actually|rather))?[\s.!]*$",
-    re.IGNORECASE,
-)
-
-
-#: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
-_NOT_IDS_LEAD = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
-    r"#?\d+[\s,]*$"
-)
-#: "and robot 6 too" after a comma at the end of a sentence: a widening of the ban before it.
-_TOO_AT_END = re.compile(r"^and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d.*\b(?:too|as well)[\s.!]*$")
-#: The words of a ban, without which "..., and robot 6 too" is no widening of its own.
-_BAN_WORD = re.compile(
-    r"\b(?:must|mustn'?t|never|not|no|cannot|can'?t|banned|barred|forbidden|prohibited|avoid\w*"
-    r"|keep\w*|stay\w*|off[- ]limits|out of bounds|no-go)\b|n't\b"
-)
-
-
-def _a_ban(text: str) -> bool:
-    """Whether ``text`` states a ban (a word of one, and no reason that sets it aside)."""
-    return bool(_BAN_WORD.search(text)) and classify(text) is None
-
-
-#: "Strike the 9" before "make it 19": the id a correction takes out, the new one after it.
-_STRUCK = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm)\W+)*(?:strike|scratch|scrap|scrub|cross out"
-    r"|delete|remove|drop|lose)\s+(?:the\s+)?(?:(?:robot|task|depot|node)\s+)?[\"']?#?\d{1,3}[\"']?[\s,]*$"
-)
-#: "make it 19", "put 19": the new id after the one struck out.
-_PUT_INSTEAD = re.compile(
-    r"^(?:and\s+)?(?:make (?:it|that)|put|use|write|read|it'?s|it should be)\s+(?:(?:robot|task"
-    r"|depot|node)\s+)?(?:a\s+)?[\"']?#?\d{1,3}[\"']?(?:\s+instead)?[\s.!]*$"
-)
-
-#: "I meant 6" after "not 5": the new id of that correction.
-_MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
-_MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
-#: "13 I mean", "13 actually": a bare number meant, after a dash.
-_BARE_MEANT = re.compile(r"^#?\d{1,3}\s*,?\s*(?:i\s+mean|i\s+meant|actually|rather|sorry)[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
