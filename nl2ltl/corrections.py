@@ -51,14 +51,17 @@ from nl2ltl.correction_bodies import (
     bare_narrowing,
     bare_numbers,
     exempting,
+    ids_the_rule_is_for,
     instead_ids,
     mentions_out,
     narrowing,
     only_one,
+    only_with_reason,
     replace_and_widen,
     rule_about,
     rule_not_ids,
     shifted,
+    struck_out,
     wrong_about_ids,
     x_not_y,
 )
@@ -74,7 +77,15 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.named_rule_edits import described, exempt_from, moved, named_for
+from nl2ltl.named_rule_edits import (
+    added_to,
+    described,
+    dropped_from,
+    exempt_from,
+    for_ids,
+    moved,
+    named_for,
+)
 from nl2ltl.pair_fixes import parse_pairs
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
@@ -136,29 +147,14 @@ def _about_ids(text: str) -> Directive | None:
     return replace(d, about=mentions(m["ids"]))
 
 
-def _for_ids(text: str) -> Directive | None:
-    """ "and it's task 41 for robot 15": a replace aimed at the rule of robot 15, where the new
-    ids are of another kind than those that name the rule; None for any other text."""
-    m = swaps.FOR_IDS.match(text.strip())
-    if m is None:
-        return None
-    new, about = (m["new"], m["about"]) if m["new"] else (m["new2"], m["about2"])
-    news, abouts = mentions(new), mentions(about)
-    if not news or not abouts or not only_ids(new) or not only_ids(about):
-        return None
-    if {x.kind == "robot" for x in news} & {x.kind == "robot" for x in abouts}:
-        return None
-    at = text.index(new)
-    return Directive("replace", body=text, new=shifted(news, at), about=abouts)
-
-
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
-    about = _about_ids(low) or _for_ids(low) or exempt_from(low) or moved(low)
+    about = _about_ids(low) or for_ids(low) or exempt_from(low) or moved(low)
     about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
+    about = about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -166,14 +162,16 @@ def parse_directive(text: str) -> Directive | None:
     text = _ITS_IDS.sub("it's", text)  # "its robot 8"
     text = _FORMER.sub(lambda m: _FORMER_AS[m[1]], text)  # "drop the former"
     text = which.OF_THOSE.sub(r"the \1 one", text)  # "undo the first of those"
-    text = cues.IDS_ONLY.sub(r"\1only \2", text)  # "depot 2 only": "only depot 2"
+    lead = cues.INTERJECTION.match(text).end()  # type: ignore[union-attr]
+    text = text[:lead] + cues.IDS_ONLY.sub(r"\1only \2", text[lead:])  # "depot 2 only"
+    text = cues.ONLY_MATTERS.sub(r"\g<lead>", text)  # "only task 21 matters": "only task 21"
     text = swaps.A_BAN_ON.sub(r"\1 ", text)  # "make that a ban from task 7": "make that task 7"
     text = swaps.DOES_NOT_MATTER.sub(lambda m: f", not {m['ids'] or m['ids2']}", text)
     text = which.NUMBERED.sub(r"\g<word> rule \g<n>", text)  # "correction to 3: robot 7": rule 3
     text = swaps.OTHER_MEANT.sub("i meant ", text)  # "omar's wrong, he meant robot 10"
     # "the robot 3 rule should say ..."
     text = which.RULE_OF_IDS.sub(r"the \g<rule> for \g<ids>", text)
-    text = _ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
+    text = ids_the_rule_is_for(text)  # "no, it's robot 4 that must avoid it": "no, robot 4"
     found = _parse_directive(text)
     if found is not None and found.kind in ("cancel", "reverse"):
         return found
@@ -188,23 +186,6 @@ def parse_directive(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
-
-
-def _ids_the_rule_is_for(text: str) -> str:
-    """``text`` with a rule restated only to say whose it is cut to those ids: "no, it's robot 4
-    that must avoid it" as "no, robot 4", "robot 4, not robot 3, is the one to keep out" as
-    "robot 4, not robot 3"; unchanged where ids come before them."""
-    for cue in (swaps.IT_IS_THAT, swaps.THE_ONE):
-        m = cue.search(text)
-        if m is None or not mentions(m["ids"]):
-            continue
-        head = text[: m.start("ids")]
-        if mentions(head) or re.search(r"\d", head):
-            continue
-        ids = m["ids"]
-        if only_ids(re.sub(r",?\s*\bnot\b", " ", ids)):
-            return head + ids
-    return text
 
 
 def _spaced(text: str) -> str:
@@ -295,6 +276,9 @@ def _parse_directive(text: str) -> Directive | None:
         return bare_narrowing(low)
     if which.RULES_WRONG.match(low):  # "rules 1 and 3 are wrong, drop them"
         return parse_cancel(low)
+    struck = struck_out(low)  # "strike the 9, make it 19": no withdrawal
+    if struck is not None:
+        return struck
     cancel = cues.CANCEL_STRONG.match(low) or cues.CANCEL_WEAK.match(low)
     that = cues.CANCEL_THAT.match(low) if cancel else None
     again = _parse_directive(low[that.end() :]) if that and mentions(low[that.end() :]) else None
@@ -351,7 +335,8 @@ def _parse_directive(text: str) -> Directive | None:
     if cue is None and cues.SELF_INTERRUPT.search(lead_words) and cues.ORDER_ONLY.match(low):
         return Directive("reverse", body=low)  # "task 7 after task 6. er, before."
     if cue is None:  # "Not robot 4." after a rule: a narrowing without a correction word
-        plain = narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
+        plain = only_with_reason(low)  # "only robot 3, robot 2 is fine"
+        plain = plain or narrowing(low) or exempting(low) or x_not_y(low) or instead_ids(low)
         if plain is None and not mentions(low):
             plain = bare_narrowing(low)  # "- except 2", "2 is exempt"
         if plain is None and not mentions(low) and cues.ONLY.match(low):

@@ -22,6 +22,7 @@ __all__ = [
     "DOES_NOT_MATTER",
     "FINE_NOT",
     "FOR_IDS",
+    "FOR_NOT",
     "FOR_READ",
     "IT_CAN_BUT",
     "IT_IS_THAT",
@@ -34,6 +35,7 @@ __all__ = [
     "SAID_MEANT",
     "SED",
     "SHOULD_BE",
+    "STRUCK_PUT",
     "THE_ONE",
     "WAS_WRONG",
     "WRONG_ABOUT",
@@ -43,6 +45,14 @@ __all__ = [
 CHANGE = re.compile(
     r"^(?:please\s+)?(?:change|switch|swap|replace|turn|make)\s+(?P<old>.+?)\s+(?:to|with|for|into|by)"
     r"\s+(?P<new>.+?)[\s.!]*$"
+)
+
+#: "strike the 9, make it 19", "scratch depot 1, use depot 2": the ids struck out, then the new.
+STRUCK_PUT = re.compile(
+    r"^(?:strike|scratch|scrap|scrub|cross out|delete|remove|drop|lose)\s+(?:the\s+)?[\"']?"
+    r"(?P<old>[^,;]+?)[\"']?\s*(?:,|;|\s-+)\s*(?:and\s+)?(?:make (?:it|that)|put|use|write|read"
+    r"|it'?s|it should be)"
+    r"\s+(?:a\s+)?[\"']?(?P<new>[^,;]+?)[\"']?(?:\s+instead)?[\s.!]*$"
 )
 
 #: "X, not Y", "X instead of Y", "not Y but X": the ids after the word are the old ones.
@@ -100,6 +110,12 @@ FOR_IDS = re.compile(
     r"^(?:and\s+|but\s+|also\s+)?(?:(?:it'?s|it is|make (?:it|that)|should be|that'?s)\s+"
     r"(?P<new>.+?)\s+for\s+(?P<about>.+?)|for\s+(?P<about2>.+?)\s*,?\s+(?:it'?s|it is|make it"
     r"|make that|use|read)\s+(?P<new2>.+?))[\s.!]*$"
+)
+
+#: "depot 2 for robot 7, not depot 1": the new ids, the ids of the rule, the old ids.
+FOR_NOT = re.compile(
+    r"^(?P<new>[^,;:]+?)\s+for\s+(?P<about>[^,;:]+?)\s*,?\s*(?:not|instead\s+of|rather\s+than)"
+    r"\s+(?P<old>[^,;:]+?)[\s.!]*$"
 )
 
 #: "for depot 1 read depot 2", "for 6 read 8", "read depot 2 for depot 1", "s/depot 1/depot
@@ -167,15 +183,24 @@ WAS_WRONG = re.compile(
 
 #: "except 2", "not 5 and 6": bare numbers taken out of the rule before.
 BARE_NARROW = re.compile(
-    r"^(?:but\s+)?(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
+    r"^(?:but\s+)?(?:(?:not|except(?: for)?|without|minus|excluding|remove|drop|take out|leave out"
     r"|scratch|strike|cross out|cross off|delete)\s+"
-    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)(?:\s+(?:though|tho|actually|please))?[\s.!)]*$"
+    r"(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)"
+    r"|(?:leave|keep|take|cross)\s+(?P<off>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:off|out)"
+    r"(?:\s+of\s+(?:it|that|this|them|the\s+list))?)"
+    r"(?:\s+(?:though|tho|actually|please))?"
+    r"(?:\s*[,;-]\s*(?:they|it|both)(?:'re|'s|\s+are|\s+is)\s+(?:fine|ok|okay|exempt|allowed"
+    r"|excused|not affected))?[\s.!)]*$"
 )
 
 #: "2 is exempt", "5 and 6 are fine": bare numbers that leave the rule before.
 BARE_EXEMPT = re.compile(
     r"^(?P<ids>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:is|are)\s+(?:exempt(?:ed)?|excluded"
-    r"|not included|fine|ok|okay)(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+    r"|not included|fine|ok|okay|allowed(?:\s+(?:in|there))?"
+    r"|fine to (?:enter|go in|go there|use it))"
+    r"(?:\s+(?:though|tho|actually|too))?[\s.!)]*$"
+    r"|^(?P<may>#?\d{1,3}(?:\s*(?:,|and)\s*#?\d{1,3})*)\s+(?:can|may)\s+(?:go\s+(?:there|in)"
+    r"|enter it|use it)(?:\s+(?:though|tho|actually|after all))?[\s.!)]*$"
 )
 
 #: "..., not robot 9", "... and not depot 3": "not" right before ids.

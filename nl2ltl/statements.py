@@ -28,9 +28,19 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.correction_pieces import (
+    BARE_MEANT,
+    MEANT_AFTER,
+    MEANT_BARE,
+    NOT_IDS_LEAD,
+    ONLY_IDS_REST,
+    PUT_INSTEAD,
+    STRUCK,
+    TOO_AT_END,
+    a_ban,
+)
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.mentions import mentions
-from nl2ltl.number_words import NUMBER_WORD
 from nl2ltl.reasons import (
     CORRECTION_START,
     DEADLINE,
@@ -88,6 +98,8 @@ _SOFT_CUT = re.compile(
     r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|,?\s+(?=no\s+wait\b)"
+    r"|,\s*(?=and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
+    r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
     r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"
@@ -157,16 +169,22 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
-        if _NOT_IDS_LEAD.match(lower_text(prev)) and _ONLY_IDS_REST.match(piece):
+        if NOT_IDS_LEAD.match(lower_text(prev)) and ONLY_IDS_REST.match(piece):
             out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
             continue
-        if _BARE_MEANT.match(lower_text(piece)):
+        if TOO_AT_END.match(lower_text(piece)) and not a_ban(lower_text(prev)):
+            out[-1] = (out[-1][0], y)  # "robot 3 can enter depot 1, and robot 4 too": one
+            continue
+        if STRUCK.match(lower_text(prev)) and PUT_INSTEAD.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "strike the 9, make it 19": one correction
+            continue
+        if BARE_MEANT.match(lower_text(piece)):
             out.append((x, y))  # "task 12 - 13 I mean": a correction of its own
             continue
-        if _MEANT_AFTER.match(lower_text(piece)):
+        if MEANT_AFTER.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Robot 3, I meant.": the correction's own words
             continue
-        if _NOT_IDS_LEAD.match(lower_text(prev)) and _MEANT_BARE.match(lower_text(piece)):
+        if NOT_IDS_LEAD.match(lower_text(prev)) and MEANT_BARE.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
             continue
         if _OPINION_ASK.match(lower_text(piece)):
@@ -175,7 +193,7 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         item = _INLINE_ITEM.match(piece) is not None  # "..., 2) task 10 then task 11"
         own = has_numbers(piece) and (not piece[:1].isdigit() or item)
         own = own and (names_ids(prev) or classify(prev) is not None)
-        own = own and not _ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
+        own = own and not ONLY_IDS_REST.match(prev)  # "robot 5 - depot 2 off limits": one
         reason = classify(piece)
         remark = not has_numbers(piece) and reason is not None  # "; it charges for two hours"
         remark = remark and not _scopes_over_sentence(reason, lower_text(piece))
@@ -251,7 +269,7 @@ def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, 
         m = _CANCEL_THEN.match(text[x:y])
         rest = text[x + m.end() : y] if m else ""
         meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
-        meant = meant or _ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
+        meant = meant or ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
         meant = meant or _WHOSE.search(lower_text(rest))  # "scratch that: robot 4 is the one"
         if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
             out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
@@ -267,30 +285,6 @@ _ROBOTS_ONLY = re.compile(
     r"^\W*(?:[a-z]+(?:\s+[a-z]+)?\s*:\s*)?(?:\(?\d{1,2}[).]\s*)?(?:robots?|bots?|units?|r)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robots?"
     r"|bots?|units?|r)\s*)?#?\d+)*[\s:]*$"
 )
-
-
-#: What follows "never mind," when it is no more than ids ("nvm, depot 2"): the ids meant.
-_ONLY_IDS_REST = re.compile(
-    r"^\s*(?:(?:it'?s|it is|that'?s|i meant?|i was thinking (?:of|about)|it should be"
-    r"|make it|use)\s+)?"  # "never mind, it's robot ten", "strike that, I was thinking of robot 5"
-    r"(?:robots?|bots?|units?|agvs?|agents?|tasks?|jobs?|depots?|nodes?|[rtd])\s*-?#?"
-    rf"(?:\d+|(?:{NUMBER_WORD})\b)"
-    r"(?:\s*(?:,|and|or)\s*(?:(?:robots?|tasks?|depots?|[rtd])\s*)?#?\d+)*"
-    r"(?:\s*,?\s*(?:instead|then|please|actually|rather))?[\s.!]*$",
-    re.IGNORECASE,
-)
-
-
-#: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
-_NOT_IDS_LEAD = re.compile(
-    r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
-    r"#?\d+[\s,]*$"
-)
-#: "I meant 6" after "not 5": the new id of that correction.
-_MEANT_AFTER = re.compile(r"^(?:i mean|i meant|or rather|rather|actually)[\s.!]*$")
-_MEANT_BARE = re.compile(r"^i\s+(?:mean|meant)\s+#?\d{1,3}[\s.!]*$")
-#: "13 I mean", "13 actually": a bare number meant, after a dash.
-_BARE_MEANT = re.compile(r"^#?\d{1,3}\s*,?\s*(?:i\s+mean|i\s+meant|actually|rather|sorry)[\s.!]*$")
 
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
@@ -323,6 +317,15 @@ _DEADLINE_CUT = re.compile(
     r"|if (?:we|you) can|where possible|whenever possible)\s*,?\s+(?:by|no later than|before"
     r"|not after)\s+[^,;]*$)",
     re.IGNORECASE,
+)
+
+
+#: A clause that only says the clause before holds for more robots ("and robot 4 too"): it is
+#: of that clause's kind.
+_ALSO_ELLIPSIS = re.compile(
+    r"^(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:robots?\s*)?#?\d+)*"
+    r"\s+(?:too|as well|also)[\s.!]*$|^(?:and\s+)?so\s+(?:does|do|can|may|is|are|should|must)\s+"
+    r"(?:robots?|bots?|units?|agvs?)\s*#?\d"
 )
 
 
@@ -372,7 +375,14 @@ def _clauses(
     for (x, y), r, n in zip(parts, reasons, named, strict=True):
         if r is not None and not n and not DEADLINE.match(lower_text(text[x:y]).strip()):
             r = None  # "..., and go slowly": names nothing, stays with the rule beside it
-        if out and r is None and not has_numbers(text[x:y]) and out[-1][2] is not None:
+        if (
+            out
+            and r is None
+            and out[-1][2] is not None
+            and _ALSO_ELLIPSIS.match(lower_text(text[x:y]))
+        ):
+            out[-1] = (out[-1][0], y, out[-1][2])  # "ideally robot 3 avoids it, and robot 4 too"
+        elif out and r is None and not has_numbers(text[x:y]) and out[-1][2] is not None:
             out[-1] = (out[-1][0], y, out[-1][2])  # "... yesterday but didn't": the report's
         elif out and out[-1][2] is None and r is None:
             out[-1] = (out[-1][0], y, None)

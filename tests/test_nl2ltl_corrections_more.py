@@ -471,3 +471,203 @@ def test_corrections_inside_sentences_and_lists(text, want):
 )
 def test_a_place_off_limits_is_a_ban_not_a_withdrawal(text):
     assert parse_directive(text) is None
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a withdrawal of "that" whose rest says what was meant: the ids meant, not a withdrawal
+        (
+            "Robot 2 must keep clear of task 8. That's wrong, I should have typed task 18.",
+            _want("r2!t18"),
+        ),
+        # "not all of them" before a set: the set meant, of the kind of the list it replaces
+        (
+            "Robots 1 to 6 must avoid depot 3. Not all of those, just 4 to 6.",
+            _want("r4!d3", "r5!d3", "r6!d3"),
+        ),
+        # "only ... matters": the ids meant for the whole list
+        (
+            "Robot 7 must never go to task 3 or task 9. Looking again, only task 9 matters.",
+            _want("r7!t9"),
+        ),
+        # robots mixed up: the robot meant, in the place of the one named after "not"
+        (
+            "Robot 5 must avoid depot 1. Mixed up my robots: it's robot 6 who must avoid it, "
+            "not robot 5.",
+            _want("r6!d1"),
+        ),
+        # bare numbers left off a list with the reason after them: a narrowing, no ids of a kind
+        # of their own ("8 and 9" are robots here, never tasks)
+        (
+            "Robots 7, 8, 9 and 10 must stay out of task 2. Keep 8 and 9 out, they're fine.",
+            _want("r7!t2", "r10!t2"),
+        ),
+        # widening said with "let's"
+        (
+            "Robot 3 must avoid task 4. Let's apply that to robot 2 as well.",
+            _want("r2!t4", "r3!t4"),
+        ),
+        # new ids for the rule named by its robot, the old ids after "not"
+        (
+            "Robot 1 must avoid task 6. Robot 2 must avoid task 6 too. "
+            "Sorry, task 7 for robot 2, not task 6.",
+            _want("r1!t6", "r2!t7"),
+        ),
+        # ids for the rule of another robot, with no correction word: a rule of its own
+        (
+            "Robot 4 must never visit task 8. Task 9 for robot 5, not task 8.",
+            _want("r4!t8", "r5!t9"),
+        ),
+        # "only ... matter" with bare numbers: the whole list they replace
+        ("Robots 6 to 9 must avoid depot 2. Only 6 and 7 matter.", _want("r6!d2", "r7!d2")),
+        # a narrowing and a widening aimed at the rule their description names
+        (
+            "Robots 3 and 4 must avoid depot 2. Task 1 before task 2. "
+            "Take robot 4 off the depot 2 list.",
+            _want("r3!d2", "1<2"),
+        ),
+        (
+            "Robot 8 must avoid task 5. Robot 9 must avoid depot 0. "
+            "Robot 10 belongs on the task 5 list too.",
+            _want("r8!t5", "r10!t5", "r9!d0"),
+        ),
+    ],
+)
+def test_corrections_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a rule said to be able to go, and none of several said to apply, are withdrawn
+        ("Robot 4 must avoid depot 3. Task 2 before task 5. The depot 3 bit can go.", "2<5"),
+        ("Robot 4 must avoid depot 3. Task 2 before task 5. That rule can go.", "r4!d3"),
+        ("Robot 1 must avoid task 2. Robot 6 must avoid task 2. None of those apply now.", ""),
+        # a correction scrubbed restores what it corrected
+        (
+            "Robot 5 must avoid task 11. Make that task 12. Scrub that correction, task 11 was "
+            "right.",
+            "r5!t11",
+        ),
+    ],
+)
+def test_withdrawals_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_a_rule_that_may_go_somewhere_is_no_withdrawal():
+    assert parse_directive("The robot can go to depot 1.") is None
+    assert parse_directive("Robot 3 can go.") is None
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # bare numbers taken off a list, in more words: out of the list that holds them
+        ("Robots 1, 2, 3 and 4 must avoid depot 2. Take 2 and 3 out.", _want("r1!d2", "r4!d2")),
+        ("Robots 5 to 8 must avoid task 3. 7 and 8 can go there.", _want("r5!t3", "r6!t3")),
+        (
+            "Robots 5 to 8 must avoid task 3. Cross 5 off, it's fine.",
+            _want(*(f"r{r}!t3" for r in (6, 7, 8))),
+        ),
+        # "only" bare numbers with the others said to be fine: the whole list they replace
+        (
+            "Robots 3 to 6 must avoid task 1. Only 3 and 4, the rest are fine.",
+            _want("r3!t1", "r4!t1"),
+        ),
+        # bare numbers no correction reads are not given to the translator, which would read
+        # them as ids of a kind the writer never named
+        ("Robot 9 must avoid depot 1. And 10 and 11.", _want("r9!d1")),
+        (
+            "Robots 1 to 3 must avoid task 4. 2 and 3 are on leave today.",
+            _want("r1!t4", "r2!t4", "r3!t4"),
+        ),
+    ],
+)
+def test_bare_numbers_after_a_rule_edit_it_or_are_set_aside(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+def test_bare_numbers_of_an_order_still_reach_the_translator():
+    assert _read("Task 3 must be done before task 4. Also, 7 requires 6.") == _want("3<4", "6<7")
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "the one I meant" after the ids: those ids meant, with or without a correction word
+        ("Robot 6 must avoid task 3. No, task 4 is the one I meant.", _want("r6!t4")),
+        ("Robot 6 must avoid task 3. Task 4 is the one I had in mind.", _want("r6!t4")),
+        # "no hang on" before a restated order: it replaces the order, not one more rule
+        ("Task 9 must come after task 2. No hold on, task 9 after task 5.", _want("5<9")),
+        # a range then "only", after an interjection
+        (
+            "Robots 3 through 7 must avoid depot 1. Thinking again, 3 through 5 only.",
+            _want("r3!d1", "r4!d1", "r5!d1"),
+        ),
+        # "ignore me" before a correction of ids
+        ("Robot 2 must avoid task 7. Ignore me, wrong task: task 8.", _want("r2!t8")),
+        # ids said to be able to go from the rule: a narrowing
+        ("Keep robot 4 out of task 1 and task 2. Task 1 can be taken out of that.", _want("r4!t2")),
+        # "not X, sorry, Y" and "strike X, make it Y" are one correction, not a narrowing
+        # and a correction of their own
+        ("Robot 1 must avoid task 5. Not task 5, sorry, task 6.", _want("r1!t6")),
+        ("Task 4 before task 8. Strike the 8, make it 18.", _want("4<18")),
+        ("Robot 3 must avoid depot 1. Scratch depot 1, use depot 2.", _want("r3!d2")),
+        ("Robot 6 must avoid depot 0. Scrub robot 6, make it robot 7.", _want("r7!d0")),
+        # "only X" with the reason the others go
+        ("Robots 5 and 6 must avoid task 9. Just robot 6, robot 5 is exempt.", _want("r6!t9")),
+        # "..., and robot 6 too" at the end of a rule widens it
+        ("Robot 8 must keep out of task 2, and robot 9 too.", _want("r8!t2", "r9!t2")),
+        (
+            "Robot 1 must avoid task 6. I'll correct that: robot 1 must avoid task 7, and robot 2 "
+            "as well.",
+            _want("r1!t7", "r2!t7"),
+        ),
+        # a rule said to be wrong, then fixed: one correction of that rule, not a withdrawal
+        (
+            "Task 20 before task 21. Task 21 before task 22. "
+            "The last rule is wrong, make it task 21 before task 23.",
+            _want("20<21", "21<23"),
+        ),
+        # "neither applies": every rule named withdrawn
+        ("Robot 2 must avoid task 6. Robot 2 must avoid task 7. Neither applies now.", ""),
+        (
+            "Robots 4 and 5 must not use depot 3. Scrap robot 5 from the depot 3 ban.",
+            _want("r4!d3"),
+        ),
+    ],
+)
+def test_more_corrections_in_other_words(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a depot meant for a sentence that joins a ban and an order replaces the ban's place,
+        # never a task of the order
+        (
+            "Robot 7 must not use depot 1, and task 3 must precede task 9. Sorry, I meant depot 2.",
+            _want("r7!d2", "3<9"),
+        ),
+        # a robot taken out that the rule's exception already leaves out changes nothing
+        (
+            "Robots 2 to 5 except robot 4 must avoid task 6. Not robot 4.",
+            _want("r2!t6", "r3!t6", "r5!t6"),
+        ),
+        (
+            "Every robot except robot 9 must avoid depot 1. Drop robot 9 from that.",
+            _want(*(f"r{r}!d1" for r in range(12) if r != 9)),
+        ),
+    ],
+)
+def test_a_correction_leaves_the_other_rule_and_the_exception_of_its_sentence(text, want):
+    assert _read(text) == want
+    _every_statement_once(text)
