@@ -28,8 +28,6 @@ class TrainConfig:
     vectors: bool = False
     vector_dropout: float = 0.0
     rule_roles: bool = False
-    init: str = ""
-    init_member: int = 0
     threads: int = 2
 
     def __post_init__(self) -> None:
@@ -39,12 +37,6 @@ class TrainConfig:
                 raise ValueError(f"TrainConfig: {name} must be in [0, 1], got {v!r}")
         if self.epochs < 1:
             raise ValueError(f"TrainConfig: epochs must be at least 1, got {self.epochs!r}")
-        if self.init_member < 0:
-            raise ValueError(f"TrainConfig: init_member must be >= 0, got {self.init_member!r}")
-        if self.init_member and not self.init:
-            raise ValueError(
-                "TrainConfig: init_member picks a member of the init ensemble: add init (--init)"
-            )
         if self.vector_dropout and not self.vectors:
             raise ValueError(
                 "TrainConfig: vector_dropout acts on the word vectors: add vectors=True (--vectors)"

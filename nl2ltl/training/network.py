@@ -13,7 +13,7 @@ from nl2ltl.model import NUM, NUMBER_FEATURES, UNK
 from nl2ltl.tagging import LABELS
 from nl2ltl.training.config import TrainConfig
 
-__all__ = ["export_weights", "import_weights", "make_batch", "network"]
+__all__ = ["export_weights", "make_batch", "network"]
 
 
 def network(cfg: TrainConfig, vocab_size: int, vector_dims: int = 0) -> Any:
@@ -126,45 +126,15 @@ def make_batch(
     )
 
 
-def _tagger_name(name: str) -> str:
-    """The name :class:`nl2ltl.model.Tagger` reads for a torch parameter (torch's
-    ``gru.weight_ih_l0_reverse`` is ``gru.l0.weight_ih_reverse``)."""
-    if not name.startswith("gru."):
-        return name
-    base, layer = name[4:].rsplit("_l", 1)  # weight_ih_l0_reverse -> weight_ih, 0_reverse
-    k, _, rev = layer.partition("_")
-    return f"gru.l{k}.{base}{'_' + rev if rev else ''}"
-
-
 def export_weights(net: Any) -> dict[str, np.ndarray]:
     """The network's parameters as numpy arrays, by the names :class:`nl2ltl.model.Tagger`
     reads (torch's ``gru.weight_ih_l0_reverse`` becomes ``gru.l0.weight_ih_reverse``)."""
-    return {  # copies: the live tensors go on training
-        _tagger_name(name): tensor.detach().cpu().numpy().copy()
-        for name, tensor in net.state_dict().items()
-    }
-
-
-def import_weights(net: Any, weights: dict[str, np.ndarray]) -> None:
-    """Set the network's parameters to ``weights`` (by the names :func:`export_weights`
-    writes), the inverse of that function.
-
-    Raises:
-        ValueError: a parameter of the network is missing from ``weights`` or has another
-            shape there (the weights belong to another architecture).
-    """
-    import torch
-
-    state = net.state_dict()
-    for name, tensor in state.items():
-        key = _tagger_name(name)
-        if key not in weights:
-            raise ValueError(f"the weights have no {key!r}: they belong to another network")
-        arr = np.asarray(weights[key], np.float32)
-        if arr.shape != tuple(tensor.shape):
-            raise ValueError(
-                f"the weights' {key!r} is {arr.shape}, the network's {tuple(tensor.shape)}: "
-                "train with the options they were trained with"
-            )
-        state[name] = torch.from_numpy(arr.copy())
-    net.load_state_dict(state)
+    out: dict[str, np.ndarray] = {}
+    for name, tensor in net.state_dict().items():
+        arr = tensor.detach().cpu().numpy().copy()  # a copy: the live tensor goes on training
+        if name.startswith("gru."):
+            base, layer = name[4:].rsplit("_l", 1)  # weight_ih_l0_reverse -> weight_ih, 0_reverse
+            k, _, rev = layer.partition("_")
+            name = f"gru.l{k}.{base}{'_' + rev if rev else ''}"
+        out[name] = arr
+    return out

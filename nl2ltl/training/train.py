@@ -13,12 +13,7 @@ the tokens that have a vector, so the network learns to read a word from its vec
 for an unseen one. ``--rule-roles`` adds, for each number, the roles the rule baseline's reading
 of the whole command gives its id (robot, place, predecessor, successor;
 :func:`nl2ltl.lexicon.rule_roles`), so the network learns where to trust the baseline's clause
-splits, lists and follow-ups. ``--init FILE`` starts from a trained tagger (``--init-member K``:
-member K of an ensemble file) instead of a random network: its weights, its vocabulary (words of
-the new training set that it lacks are appended, each starting as a copy of its unknown word's
-row, so the network at step 0 reads every text as the tagger did) and its n-gram mark (extended
-by the buckets the new training set uses); the architecture options must be the tagger's.
-``--combine A B C --out X`` trains nothing and writes trained
+splits, lists and follow-ups. ``--combine A B C --out X`` trains nothing and writes trained
 taggers as one ensemble (:class:`nl2ltl.model.TaggerEnsemble`).
 """
 
@@ -39,7 +34,6 @@ import numpy as np
 from nl2ltl.lexicon import lexicon_features, rule_roles
 from nl2ltl.model import (
     TRAINED_NGRAMS,
-    UNK,
     Tagger,
     char_ngrams,
     number_features,
@@ -48,7 +42,7 @@ from nl2ltl.model import (
 from nl2ltl.tagging import LABELS
 from nl2ltl.training.config import TrainConfig
 from nl2ltl.training.examples import exact_match, rows_to_examples
-from nl2ltl.training.network import export_weights, import_weights, make_batch, network
+from nl2ltl.training.network import export_weights, make_batch, network
 from nl2ltl.vectors import WordVectors, default_vectors
 
 __all__ = ["TrainConfig", "main", "train"]
@@ -61,65 +55,6 @@ def _build_vocab(examples: Sequence[dict[str, Any]], min_count: int) -> dict[str
         if c >= min_count:
             vocab[word] = len(vocab)
     return vocab
-
-
-def init_tagger(cfg: TrainConfig) -> Tagger | None:
-    """The tagger ``cfg.init`` names (member ``cfg.init_member`` of an ensemble), or None.
-
-    Raises:
-        OSError: the file cannot be read.
-        ValueError: it is not a tagger, has no such member, or its architecture is not
-            ``cfg``'s (dimensions, layers, n-gram buckets, word classes, rule roles, vectors).
-    """
-    from nl2ltl.model import TaggerEnsemble, load_tagger
-
-    if not cfg.init:
-        return None
-    got = load_tagger(cfg.init)
-    members = got.members if isinstance(got, TaggerEnsemble) else [got]
-    if cfg.init_member >= len(members):
-        raise ValueError(
-            f"--init {cfg.init} has {len(members)} member(s), no member {cfg.init_member}"
-        )
-    base = members[cfg.init_member]
-    w = base.w
-    mine = {
-        "dim": w["word.weight"].shape[1],
-        "hidden": w["gru.l0.weight_hh"].shape[1],
-        "layers": base.layers,
-        "buckets": base.buckets,
-        "lexicon": "lex.weight" in w,
-        "rule_roles": "rule.weight" in w,
-        "vectors": "vec.weight" in w,
-    }
-    wrong = [f"--{k.replace('_', '-')} {v}" for k, v in mine.items() if getattr(cfg, k) != v]
-    if wrong:
-        raise ValueError(
-            f"--init {cfg.init} member {cfg.init_member} was trained with "
-            + ", ".join(wrong)
-            + ": give those options"
-        )
-    return base
-
-
-def _warm_vocab(base: Tagger, vocab: dict[str, int]) -> dict[str, int]:
-    """``base``'s vocabulary plus the words of ``vocab`` it lacks, appended in ``vocab``'s
-    order."""
-    out = dict(base.vocab)
-    for word in vocab:
-        if word not in out:
-            out[word] = len(out)
-    return out
-
-
-def _warm_weights(base: Tagger, vocab_size: int) -> dict[str, np.ndarray]:
-    """``base``'s weights with word rows for a vocabulary of ``vocab_size``: the added rows are
-    copies of its unknown word's row."""
-    weights = dict(base.w)
-    rows = weights["word.weight"]
-    extra = np.repeat(rows[UNK : UNK + 1], vocab_size - len(rows), axis=0)
-    weights["word.weight"] = np.concatenate([rows, extra])
-    return weights
 
 
 def _featurize(
@@ -198,18 +133,11 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
     order = rng.permutation(len(examples))
     dev = [examples[i] for i in order[: cfg.dev_rows]]
     train_set = [examples[i] for i in order[cfg.dev_rows :]]
-    base = init_tagger(cfg)
     vocab = _build_vocab(train_set, cfg.min_count)
-    if base is not None:
-        vocab = _warm_vocab(base, vocab)
     vectors = default_vectors() if cfg.vectors else None
     _featurize(train_set, vocab, cfg, vectors)
     trained = trained_ngrams(train_set, cfg.buckets)
     net = network(cfg, len(vocab), vectors.dims if vectors is not None else 0)
-    if base is not None:
-        import_weights(net, _warm_weights(base, len(vocab)))
-        if base._trained is not None:
-            trained = trained | base._trained.astype(np.uint8)
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
     steps_per_epoch = (len(train_set) + cfg.batch_size - 1) // cfg.batch_size
     sched = torch.optim.lr_scheduler.OneCycleLR(
@@ -232,12 +160,6 @@ def train(cfg: TrainConfig, out: Path, *, log=print) -> dict[str, Any]:  # type:
         f"{len(train_set)} training rows, {len(dev)} dev rows, vocabulary {len(vocab)}"
         + (f", {len(vectors.words)} word vectors" if vectors is not None else "")
     )
-    if base is not None:  # epoch 0: the initial tagger on this dev slice
-        acc = dev_exact(export_weights(net))
-        history.append(
-            {"epoch": 0, "loss": None, "dev_exact": acc, "seconds": time.perf_counter() - start}
-        )
-        log(f"epoch 0 (--init)  dev exact {acc:.4f}  {history[-1]['seconds']:.0f} s")
     for epoch in range(cfg.epochs):
         net.train()
         perm = rng.permutation(len(train_set))
@@ -315,8 +237,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     try:
         cfg = TrainConfig(**{k: getattr(args, k) for k in asdict(defaults)})
-        init_tagger(cfg)  # a wrong --init fails here, before the corpus is drawn
-    except (OSError, ValueError) as err:
+    except ValueError as err:
         print(f"nl2ltl.training.train: {err}", file=sys.stderr)
         return 2
     try:
