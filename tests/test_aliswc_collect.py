@@ -29,6 +29,7 @@ from robosched.aliswc.training.collect import (  # noqa: E402
     make_envs,
     seed_stream,
 )
+from robosched.aliswc.training.config import TrainConfig  # noqa: E402
 from robosched.errors import SimulationError  # noqa: E402
 from robosched.generate import generate_instance, tier_seeds  # noqa: E402
 from robosched.methods.greedyplus import GreedyPlus  # noqa: E402
@@ -128,16 +129,18 @@ def test_ppo_rollouts_start_episodes_until_min_states_are_held():
     assert set(got.states["episode"].tolist()) == {r["episode"] for r in got.results}
 
 
-def test_teacher_episodes_are_greedy_plus_own_with_returns_to_go():
-    """Mode "teacher": greedy+ plays; each episode's makespan is greedy+'s on that instance
-    (run_episode), every stored action is allowed, and ``ret`` counts down each episode to its
-    last reward."""
+@pytest.mark.parametrize("teacher", ["greedy+", "greedy+c"])
+def test_teacher_episodes_are_the_teachers_own_with_returns_to_go(teacher: str):
+    """Mode "teacher": the run's teacher (greedy+, or greedy+c: its coordination terms on)
+    plays; each episode's makespan is that teacher's on that instance (run_episode), every
+    stored action is allowed, and ``ret`` counts down each episode to its last reward."""
+    constants = TrainConfig.from_argv(["--teacher", teacher]).teacher_constants()
     envs = _envs(NO_HINT, 3, start=777)
-    got = collect(None, envs, mode="teacher", cfg=NO_HINT, episodes=5)
+    got = collect(None, envs, mode="teacher", cfg=NO_HINT, episodes=5, teacher=constants)
     assert len(got.results) == 5
     for r in got.results:
         inst = generate_instance(r["seed"], "1")
-        assert r["makespan"] == run_episode(inst, GreedyPlus()).makespan
+        assert r["makespan"] == run_episode(inst, GreedyPlus(**dict(constants))).makespan
     buf = got.states
     assert buf["mask"][np.arange(len(buf)), buf["action"].astype(int)].all()
     for r in got.results:
@@ -215,8 +218,6 @@ def test_the_vector_env_draws_the_seeds_stream_and_says_when_it_runs_out():
 
 
 def test_train_config_takes_the_hint_and_the_teacher():
-    from robosched.aliswc.training.config import TrainConfig
-
     cfg = TrainConfig.from_argv(["--hint", "none", "--teacher", "greedy+", "--envs", "8"])
     assert cfg.model_config().hint == "none" and cfg.teacher == "greedy+" and cfg.envs == 8
     with pytest.raises(ValueError, match="--hint"):
@@ -246,7 +247,6 @@ def test_the_shipped_methods_resolve_to_the_network_alone_and_the_hinted_network
 
 
 def _greedy_plus_run(tmp_path, **kw):
-    from robosched.aliswc.training.config import TrainConfig
 
     base = dict(
         run_dir=str(tmp_path / "run"),
