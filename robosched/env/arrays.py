@@ -140,10 +140,10 @@ class EpisodeArrays:
         #: each slot's instance
         self.instances: list[Instance | None] = [None] * n
         self._tables: list[Tables | None] = [None] * n
-        # each slot's simulator of its instance, made when first asked for, and the same one
-        # once restored to the arrays' state since the last step (None: not since then)
-        self._made: list[Simulator | None] = [None] * n
-        self._sims = np.full(n, None, dtype=object)
+        # each slot's simulator of its instance (made when first asked for), and whether it is
+        # in the arrays' state (restored since the last step)
+        self._sims: list[Simulator | None] = [None] * n
+        self._restored = np.zeros(n, np.bool_)
         #: what the step kernel reads and writes, after the actions and the rewards
         self._step_args = (
             self.flat_op, self.flat_arg, self.sizes, self.consts, rules.skip_forced, self.time,
@@ -189,7 +189,7 @@ class EpisodeArrays:
             self.depot_valid[e] = tables.depot_valid
             self.task_valid[e] = tables.task_valid
         if self.instances[e] is not instance:
-            self._made[e] = None
+            self._sims[e] = None
         self.instances[e] = instance
         self.robots[e] = tables.static_robots
         self.depots[e] = tables.static_depots
@@ -223,7 +223,7 @@ class EpisodeArrays:
         self.stock[e] = 0
         self.stock[e, :D] = instance.depot_stock
         self.mask[e] = 0
-        self._sims[e] = None
+        self._restored[e] = False
 
     def start(self, envs: np.ndarray, *, skip_forced: bool) -> np.ndarray:
         """Run the episodes just loaded into slots ``envs`` to their first decision (see
@@ -273,7 +273,7 @@ class EpisodeArrays:
         rewards = np.zeros(self.n)
         step_all(acts, allowed, rewards, *self._step_args)
         stepped = allowed.nonzero()[0]  # (a refused action changed nothing)
-        self._sims[stepped] = None
+        self._restored[stepped] = False
         self.observe(stepped)
         return rewards, self.ended.nonzero()[0].tolist()
 
@@ -322,11 +322,10 @@ class EpisodeArrays:
         restore costs an eighth of making one at tier 4). Read it; the arrays never do."""
         sim = self._sims[e]
         if sim is None:
-            sim = self._made[e]
-            if sim is None:
-                sim = self._made[e] = Simulator(self.instance(e), params=self.params)
+            sim = self._sims[e] = Simulator(self.instance(e), params=self.params)
+        if not self._restored[e]:
             sim.restore(SimSnapshot(self.state(e), sim.shield_view.snapshot(), self._unpack(e), 0))
-            self._sims[e] = sim
+            self._restored[e] = True
         return sim
 
     def state(self, e: int) -> EpisodeState:
