@@ -198,10 +198,16 @@ _IN_BRACKETS = re.compile(
 )
 
 
+def _named_before(m: re.Match[str], number: str) -> bool:
+    """Whether ``number`` stands in the text before the match (not as part of a time or a
+    longer number)."""
+    return re.search(rf"(?<![\d:.]){number}\b", m.string[: m.start()]) is not None
+
+
 def _bracketed(m: re.Match[str]) -> str:
     """A fix in brackets as "new instead of old", where the old number is named before it."""
     old = m["a"] or m["b"]
-    if not re.search(rf"(?<![\d:.]){old}\b", m.string[: m.start()]):
+    if not _named_before(m, old):
         return m[0]
     return f". {m['new']} instead of {old}."
 
@@ -249,7 +255,7 @@ def _bare_fix(m: re.Match[str]) -> str:
     """A bare fix as "new instead of old", where the old number is named before it."""
     old = m["a"] or m["c"] or m["e"] or m["g"]
     new = m["b"] or m["d"] or m["f"] or m["h"]
-    if not re.search(rf"(?<![\d:.]){old}\b", m.string[: m.start()]):
+    if not _named_before(m, old):
         return m[0]
     return f"{m[1]}{new} instead of {old}"
 
