@@ -145,12 +145,21 @@ def widen_bare(text: str, d: Directive) -> str | None:
     return widen_ids(text, (Mention(spots[-1].kind, ids, 0, 0),))
 
 
+#: A narrowing said as an exception ("except 4 and 9 actually").
+_EXCEPT = re.compile(r"\W*(?:except|excluding|other than|apart from|but not)\b")
+
+
 def narrow_bare(text: str, d: Directive) -> str | None:
     """``text`` less the bare numbers of ``d`` ("except 2"), as ids of the first mention that
-    holds them all, robots before places; None where no mention holds them."""
+    holds them all, robots before places, else, for an exception, of the first that holds those
+    the text names (the others are out already); None where no mention holds them."""
     ids = {i for m in d.new for i in m.ids}
     found = sorted(mentions(text), key=lambda m: m.kind != "robot")
     holder = next((m for m in found if ids <= set(m.ids)), None)
+    if holder is None and _EXCEPT.match(d.body):  # "all robots except 4 ... except 4 and 9"
+        named = {i for m in found for i in m.ids}  # 4 is out already
+        holder = next((m for m in found if ids & set(m.ids) and not ids - set(m.ids) & named), None)
+        ids &= set(holder.ids) if holder else ids
     if holder is None:
         return None
     return narrow_ids(text, (Mention(holder.kind, tuple(sorted(ids)), 0, 0),))

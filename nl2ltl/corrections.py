@@ -129,8 +129,16 @@ _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\
 
 #: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
 _ABOUT_IDS = re.compile(
-    r"^\W*(?:regarding|re|about|as for|as to|concerning)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
-    r"(?:\s+(?:rule|ban|one|restriction))?\s*(?::|,|;|\s[-\u2013\u2014]+)\s*(?P<rest>.+)$"
+    r"^\W*(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for)"
+    r"|(?:change|fix|update|amend|edit)|in)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
+    r"(?:\s+(?:rule|ban|one|restriction|order(?:ing)?))?"
+    r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b))\s*(?P<rest>.+)$"
+)
+#: How the fix after the ids may open ("so it's about robot 6 instead of robot 2", "it should
+#: be task 13 before task 14", "to robot 6"): as "make it ...".
+_FIX_LEAD = re.compile(
+    r"^(?:so\s+(?:that\s+)?|to\s+)?(?:(?:it|that)\s*(?:'s|is|should be|needs to be|has to be"
+    r"|should say|should read)(?:\s+(?:about|for))?\s+|make it\s+)?"
 )
 
 
@@ -141,14 +149,40 @@ def _about_ids(text: str) -> Directive | None:
     m = _ABOUT_IDS.match(text)
     if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
         return None
-    d = parse_directive(m["rest"])
-    if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.target:
+    rest = m["rest"]
+    fix = _FIX_LEAD.match(rest)
+    led = fix is not None and fix.end() > 0
+    d = parse_directive("make it " + rest[fix.end() :] if led else rest)  # type: ignore[union-attr]
+    if d is not None and d.kind == "restate":
+        d = None
+    if d is None and led:  # "it should be task 13 before task 14": the whole rule
+        d = parse_directive("correction: " + rest[fix.end() :])  # type: ignore[union-attr]
+    if d is None or d.kind not in ("replace", "narrow", "widen", "restate") or d.about or d.target:
         return None
-    return replace(d, about=mentions(m["ids"]))
+    about = mentions(m["ids"])
+    if d.kind == "replace" and not d.old and {n.kind for n in d.new} == {a.kind for a in about}:
+        return replace(d, old=about)  # "what I said about task 4 - make it task 5": 4 goes
+    return replace(d, about=about)
+
+
+#: A reason given after a correction, with no ids of its own ("drop robot 4 from that, it's
+#: the only one with the right gripper", "make that 10 through 12, the other two got new wheels").
+_REASON_TAIL = re.compile(
+    r",\s*(?:(?:it|that|this|he|she|they|we|there|the\s+\w+(?:\s+\w+)?)(?:'s|'re|\s+(?:is|are|was"
+    r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't))"
+    r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as)\b"
+    r"(?![^,]*\b(?:robots?|tasks?|depots?|nodes?"
+    r"|bots?|jobs?|must|before|after)\b)[^\d,]*$"
+)
 
 
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
+    tail = _REASON_TAIL.search(_lower(text))
+    return (_parse_whole(text[: tail.start()]) if tail else None) or _parse_whole(text)
+
+
+def _parse_whole(text: str) -> Directive | None:
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
@@ -435,7 +469,8 @@ def _parse_directive(text: str) -> Directive | None:
                 olds = (Mention(news[0].kind, (int(bare[1]),), at, at + len(after)),)
             head = body[: old.start()].strip(" ,")
             if len(news) > 1 and olds and cues.RULE_VERB.search(mentions_out(head)):
-                return Directive("restate", body=head + ".", new=news)  # "task 3 before 4, not 2"
+                # "task 3 before 4, not 2"
+                return Directive("restate", body=head + ".", new=news, old=olds)
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None

@@ -92,8 +92,12 @@ _NOT_SPELT = re.compile(
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
 
 
+#: The mark of a list's item inside a sentence ("... depot 1 2) task 4 before task 6").
+_INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s")
+
+
 #: The words of a set of ids ("all robots", "every robot except 2") a correction may name.
-_SET_WORD = re.compile(r"\b(?:all|every|each|any)\b", re.IGNORECASE)
+_SET_WORD = re.compile(r"\b(?:all|every|each|any|both)\b", re.IGNORECASE)
 
 
 def read_message(text: str, env: Environment, *, translator: Translator) -> Reading:
@@ -162,6 +166,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
             continue
         directive = directives[0] if directives else None
+        if directive is not None and directive.kind == "restate" and s.reason in _ASKED:
+            directive = None  # "Question: can robot 5 do task 15 instead?": asked, not a fix
         if directive is not None and widened is not None and widened[0] == s.number - 1:
             directive = _of_the_widening(directive, widened[1])  # "Robot 5 too. No wait, 6."
         widened = (
@@ -273,6 +279,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         ):
             seen.add(clause_key(c))
             final.append((c, o))
+    final = _later_order_stands(final)
     return Reading(
         clauses=tuple(c for c, _ in final),
         sources=tuple(o.statement for _, o in final),
@@ -283,6 +290,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         confidence=confidence,
     )
 
+
+#: The reasons of a statement that asks or supposes: a rule in it is never a correction.
+_ASKED = frozenset({Reason.QUESTION, Reason.HYPOTHETICAL})
 
 #: The reasons of a statement set aside that a bare "scratch that" right after it withdraws.
 _ASIDE = frozenset(
@@ -443,6 +453,31 @@ def _credit_by_ids(
     return len(named) - 1
 
 
+def _later_order_stands(
+    clauses: list[tuple[dict[str, Any], Slot]],
+) -> list[tuple[dict[str, Any], Slot]]:
+    """``clauses`` where a later statement orders two tasks the other way round from an earlier
+    one (both cannot hold: the later is the correction) with the later order, and its statement
+    as its source, in the earlier one's place."""
+    out: list[tuple[dict[str, Any], Slot]] = []
+    for c, o in clauses:
+        pair = (c.get("successor_task_id"), c.get("predecessor_task_id"))
+        k = next(
+            (
+                k
+                for k, (e, _) in enumerate(out)
+                if c["type"] == "sequential"
+                and (e.get("predecessor_task_id"), e.get("successor_task_id")) == pair
+            ),
+            None,
+        )
+        if k is None:
+            out.append((c, o))
+        else:
+            out[k] = (c, o)
+    return out
+
+
 def _credit(clause: dict[str, Any], runs: list[list[dict[str, Any]]]) -> int:
     """The first run from which on every run has ``clause`` (the last run has it)."""
     k = len(runs) - 1
@@ -464,6 +499,8 @@ def _join(text: str, slots: list[Slot], total: int) -> str:
             gap = text[a.statement.end : b.statement.start]
             if "\n" in gap and not re.search(r"[.!?;:,]\W*$", a.text):
                 gap = "." + gap  # the lines of a list are sentences of their own
+            elif not gap.strip() and _INLINE_ITEM.match(b.statement.text):
+                gap = ";" + gap  # "... depot 1 2) task 4 ...": an item of its own
             parts.append(gap)
         else:
             parts.append(" " if re.search(r"[.!?;:]\W*$", a.text) else ". ")

@@ -20,10 +20,11 @@ __all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs", "with_subject_after_l
 
 
 #: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
-#: "after all", "is now allowed", "lifted".
+#: "after all", "is now allowed", "lifted", "an exception".
 _LIFT = re.compile(
     WORD_CLASSES["lift"].pattern
-    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to))\b"
+    + r"|\b(?:again|after all|now (?:allowed|permitted|free|cleared|ok)|back (?:in|into|to)"
+    + r"|(?:an|one|the) exception)\b"
     + r"|\bnow(?=[\s.!]*$)"
 )
 

@@ -87,8 +87,9 @@ def _without_lead(text: str) -> str:
 
 def dropped_from(text: str) -> Directive | None:
     """ "Drop robot 5 from the task 10 rule": a narrow of the ids before "from", aimed at the
-    rule that names the ids after it; None for any other text (also where no ids name the
-    rule: "drop robot 2 from that" is a narrow of the rule before)."""
+    rule that names the ids after it, or at the rule before that holds them where a kind names
+    the rule ("from the depot rule"); None for any other text ("drop robot 2 from that" is a
+    narrow of the rule before)."""
     if not _RULE_NOUN.search(text):
         return None
     text = _without_lead(text)
@@ -96,9 +97,15 @@ def dropped_from(text: str) -> Directive | None:
     if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
         return None
     abouts = mentions(m["ids"])
+    if not abouts and _KIND_ONLY.match(m["ids"]):  # "remove robot 17 from the depot rule"
+        return Directive("narrow", body=text, new=mentions(m["who"]))
     if not abouts or not only_ids(m["ids"]):
         return None
     return Directive("narrow", body=text, new=mentions(m["who"]), about=abouts)
+
+
+#: A rule named by its kind of place or rule only ("the depot rule", "that ban").
+_KIND_ONLY = re.compile(r"^(?:(?:depot|task|robot|ordering|order|safety|precedence)s?)?\s*$")
 
 
 def added_to(text: str) -> Directive | None:

@@ -37,7 +37,7 @@ _SPELT = rf"(?:(?:{_W1})\s+hundred(?:\s+(?:and\s+)?{_UNDER_100})?|{_UNDER_100}|z
 #: What makes a number word a count or a manner, not an id: "tasks one by one", "two of them".
 _NOT_ID = (
     rf"(?!\s*(?:-\s*)?(?:{_NOUN}|{TIME_UNIT}|of|more|less|fewer|other(?!\s+than)|others|another|after|by"
-    r"|at a time|each|else|apiece|extra|too|times|percent|%)\b)"
+    r"|at a time|each|else|apiece|extra|too\s+(?:many|much|few)|times|percent|%)\b)"
 )
 _ITEM = re.compile(rf"(?:(?P<word>{_SPELT})|(?P<digits>\d+\b)){_NOT_ID}", re.IGNORECASE)
 _HEAD = re.compile(rf"\b(?:{_NOUN}|dep)\b\s*(?:#\s*|no\.?\s*|number\s+)?", re.IGNORECASE)

@@ -65,7 +65,8 @@ _LATER_STEP = (
     rf"(?:{_ONE_STEP}|(?<![\w#])#?\d+\b(?![:.]\d|\s*(?:%|am\b|pm\b|h\b|min|hours?\b|[a-z])))"
 )
 _CHAIN = re.compile(
-    rf"{_CLAUSE_START}\s*(?:first(?:\s+of\s+all)?\s*,?\s+)?{_STEP_VERB}{_ONE_STEP}(?:(?:{_STEP_SEP}){_STEP_VERB}{_LATER_STEP})+"
+    rf"{_CLAUSE_START}\s*(?:first(?:\s+of\s+all)?\s*,?\s+)?{_STEP_VERB}{_ONE_STEP}(?:\s+first\b(?![^.;]*\bany\s+order\b))?"
+    rf"(?:(?:{_STEP_SEP}){_STEP_VERB}{_LATER_STEP})+"
     r"(?!\s*,?\s*(?:in\s+(?:that|this|the\s+same)\s+order|respectively|one\s+after|in\s+sequence"
     r"|in\s+turn|in\s+order)\b)",
     re.IGNORECASE,
@@ -125,8 +126,8 @@ _NEEDS_TO = re.compile(
 )
 #: "task 26 is a precondition for task 27": the first task before the second.
 _PRECONDITION = re.compile(
-    rf"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:preconditions?|pre-?reqs?|must-?haves?)\s+(?:for|of|to)\b"
-    rf"(?=\s+{_ONE})",
+    rf"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:(?:hard|strict|firm|real)\s+)?(?:preconditions?|pre-?reqs?"
+    rf"|must-?haves?)\s+(?:for|of|to)\b(?:\s+(?:starting|beginning|doing|running))?(?=\s+{_ONE})",
     re.IGNORECASE,
 )
 #: "task 8 no earlier than task 7's completion": after task 7.

@@ -110,7 +110,7 @@ _COMMA_INVERTED = re.compile(
 )
 #: A bare number after an ordering word ("after 1", "before 3 starts"), not a time or a count.
 _BARE_AFTER_ORDER = re.compile(
-    r"\b(?P<w>before|after|precede|precedes|follow|follows|than|until|till|of|for|on) "
+    r"\b(?P<w>before|after|precede|precedes|follow|follows|(?<!\bother )than|until|till|of|for|on) "
     r"(?P<n>\d+)\b(?!\s*(?:[:.]\d|%|am\b|pm\b|h\b|hours?\b|hrs?\b|min|days?\b|o'?clock))"
     rf"(?!\s+(?:{_ANY_NOUN}|pallets?|boxes|crates|items|people|others|more|times|percent)\b)",
     re.IGNORECASE,

@@ -345,6 +345,12 @@ _ONLY_MAY = re.compile(
 
 #: An exception in parentheses after a set ("robots 5, 6, 7 and 8 (but not 7)"): read as one
 #: set off by commas.
+#: An exception between dashes, as if in brackets ("robots 8 to 12 - but not 10 - must").
+_DASHED_EXCEPTION = re.compile(
+    r"\s+[-\u2013\u2014]+\s+((?:but\s+not|except(?:\s+for)?|apart\s+from|other\s+than|excluding"
+    r"|not)\s+[^-\u2013\u2014()]{1,30}?)\s+[-\u2013\u2014]+(?=\s)",
+    re.IGNORECASE,
+)
 _BRACKETED_EXCEPTION = re.compile(
     r"\s*\(\s*((?:but\s+not|except(?:\s+for)?|apart\s+from|other\s+than|excluding|not)\s+[^()]*?)"
     r"\s*\)",
@@ -375,6 +381,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
     text = rewrite_set_forms(text)  # "apart from depot 2, ...", "(robot 6 excepted)" ...
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
+    text = _DASHED_EXCEPTION.sub(r" (\1)", text)  # "robots 8 to 12 - but not 10 - must"
     if "(" in text:
         text = _BRACKETED_EXCEPTION.sub(_bracketed, text)  # "robots 5 to 8 (but not 7) must"
     for _ in range(text.count(" ") + 1):  # each round writes out one set
@@ -388,7 +395,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
 #: "all robots", "every robot", "each of the robots", "any depot": every id of a kind (robots
 #: and depots only: "all tasks" is rarely a rule's set of places).
 _WHOLE_SET = re.compile(
-    r"\b(?P<q>all|every|each|any)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:single\s+)?"
+    r"\b(?P<q>all|every|each|any|both)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:single\s+)?"
     r"(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?|depots?|warehouses?|hubs?)\b"
     r"(?!\s*(?:#?\d|-|,\s*(?:except|but|other|apart|aside|excluding|save)"
     r"|(?:from|numbered|above|over|below|under|with|that|which|who)\b))",
@@ -397,9 +404,11 @@ _WHOLE_SET = re.compile(
 #: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
 #: subject of its sentence.
 _NO_WHOLE = re.compile(
-    r"(?:^|(?<=[.!?;:\n])\s*)(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember)\s*,?\s+)*"
+    r"(?:^|(?<=[.!?;:\n])\s*|(?<=,)\s*(?=so\b))"
+    r"(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember)\s*,?\s+)*"
     r"(?P<head>no\s+(?:single\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?)"
-    r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)",
+    r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)"
+    r"(?:\s+at\s+all\b)?",
     re.IGNORECASE,
 )
 
@@ -431,7 +440,8 @@ _OPEN_RANGE = re.compile(
 
 #: The words without which none of the whole-set patterns can match (a cheap test first).
 _WHOLE_HINT = re.compile(
-    r"\b(?:all|every|each|any|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b|\d\+", re.I
+    r"\b(?:all|every|each|any|both|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b|\d\+",
+    re.I,
 )
 
 
@@ -472,8 +482,8 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
             continue
         kind = _kind(m["noun"])
         n = _size(env, kind)
-        if not 0 < n <= MAX_RANGE:
-            continue
+        if not 0 < n <= MAX_RANGE or (m["q"].lower() == "both" and n != 2):
+            continue  # "both depots": the two of an environment that has two
         plural = _plural(m["noun"])
         if text[m.start()].isupper():
             plural = plural[0].upper() + plural[1:]

@@ -166,4 +166,30 @@ def fix_spelling(text: str) -> str:
     >>> fix_spelling("Do taks 3 befor tsk 5; the desk 2 stays.")
     'Do task 3 before task 5; the desk 2 stays.'
     """
+    text = _TWO_FOR_TO.sub(r"\1 to ", text) if " 2 " in text else text
+    text = _NEGATION.sub(_negation, text)
     return _WORD.sub(_respelt, _ABBREVIATION.sub(r"\g<word>", text))
+
+
+#: Negated modals typed without their apostrophe or a letter ("shoudnt", "musnt").
+_NEGATIONS = {
+    **dict.fromkeys(("shouldnt", "shoudnt", "shudnt", "shoudn't", "shoulnt"), "shouldn't"),
+    **dict.fromkeys(("mustnt", "musnt", "musn't"), "mustn't"),
+    "dont": "don't",
+    **dict.fromkeys(("doesnt", "dosnt", "dosen't"), "doesn't"),
+    **dict.fromkeys(("cannnot", "canot", "cannt"), "cannot"),
+}
+_NEGATION = re.compile(r"\b(?:" + "|".join(map(re.escape, _NEGATIONS)) + r")(?![\w'])", re.I)
+
+
+def _negation(m: re.Match[str]) -> str:
+    right = _NEGATIONS[m[0].lower()]
+    return right.upper() if m[0].isupper() else right
+
+
+#: "2" for "to" between a modal and its verb ("task 8 needs 2 be finished"): not an id.
+_TWO_FOR_TO = re.compile(
+    r"\b(needs?|has|have|got|ought|wants?|going|is|are|supposed|allowed)\s+2\s+"
+    r"(?=(?:be|go|finish|happen|come|wait|stay|avoid|keep|enter|visit|use)\b)",
+    re.IGNORECASE,
+)

@@ -28,6 +28,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from nl2ltl.correction_cues import only_ids
 from nl2ltl.correction_pieces import (
     BARE_MEANT,
     MEANT_AFTER,
@@ -97,8 +98,9 @@ _SOFT_CUT = re.compile(
     r"|um+|uh+"
     r"|scratch|scrap|forget|disregard|delete)\b)"
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
+    r"|(?<=\d)\s+(?=\(?[2-9]\)\s+[a-z])"  # "1) robot 3 must avoid depot 1 2) task 4 ...": no comma
     r"|,?\s+(?=no\s+wait\b)"
-    r"|,\s*(?=and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
+    r"|,\s*(?=(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
     r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
     r"(?:robots?|bots?|units?"
@@ -187,6 +189,11 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if NOT_IDS_LEAD.match(lower_text(prev)) and MEANT_BARE.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
             continue
+        about = _ABOUT_LEAD.sub("", lower_text(prev))
+        about = re.sub(r"\s+(?:rule|ban|one|restriction|order(?:ing)?)$", "", about)
+        if about != lower_text(prev) and only_ids(about):
+            out[-1] = (out[-1][0], y)  # "What I said about task 4 - make it task 5": one fix
+            continue
         if _OPINION_ASK.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Task 12 before task 13 - thoughts?": asked, not a rule
             continue
@@ -212,6 +219,11 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     return out
 
 
+#: The rule a fix names by its ids, before a dash ("what I said about task 4 - make it task 5").
+_ABOUT_LEAD = re.compile(
+    r"^\W*(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for))"
+    r"\s+(?:the\s+)?(?=\S)"
+)
 #: A request for opinions after a dash ("- thoughts?", "- objections?"): what comes before it is
 #: put up for discussion.
 _OPINION_ASK = re.compile(
@@ -227,7 +239,8 @@ _BARE_CANCEL = re.compile(
 #: "Forget that, robot 8 must avoid task 3": a withdrawal, then a statement of its own.
 _CANCEL_THEN = re.compile(
     r"^\W*(?:(?:oh|ok|okay|sorry|no|wait|actually|hmm)\W+)*(?:scratch|scrap|forget|ignore|disregard"
-    r"|cancel|strike|undo|delete|drop|never ?mind|nvm|start (?:over|again|afresh)|reset)"
+    r"|cancel|strike|undo|delete|drop|never ?mind|nvm|start (?:over|again|afresh)|reset"
+    r"|(?:i\s+)?take (?:that|this|it) back)"
     r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
     r"|my last message|what i said|everything(?: (?:above|before|so far|i said))?|the above"
     r"|all (?:of )?(?:that|this|the above)))?"

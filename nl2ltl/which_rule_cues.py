@@ -67,6 +67,8 @@ BAN = re.compile(
 ORDERING = re.compile(
     r"\b(?:order(?:ing)?s?(?!\s*#?\d)|sequences?|precedences?|chains?|prerequisites?"
     r"|dependency|dependencies|before|after(?!\s+all))\b"
+    # not "after the update"
+    r"(?!\s+(?:the|a|an|his|her|its|their|lunch|that|this)\s+(?!(?:tasks?|jobs?)\b))"
 )
 
 PLACE_WORD = {

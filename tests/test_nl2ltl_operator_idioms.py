@@ -1,0 +1,152 @@
+"""More of the ways operators correct, list and order their rules: a reason after a correction,
+a rule named by its ids or its kind, a withdrawal of a permission, pronoun lifts, inline lists
+without commas, orders that contradict an earlier one, exceptions between dashes and typed
+shorthand. Each test states the reading the operator meant."""
+
+from __future__ import annotations
+
+import pytest
+
+from ltlshield import Environment
+from nl2ltl import get_translator, read_message
+from tests.nl2ltl_short import (
+    assert_every_statement_once,
+    read_message_short,
+    short,
+)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a reason after the correction, with no ids of its own, leaves the correction as it is
+        (
+            "Robots 2, 5 and 7 must avoid task 3. Drop robot 5 from that, it has the new arm.",
+            "r2!t3 r7!t3",
+        ),
+        (
+            "Robots 4 through 8 must avoid depot 1. Actually make that 4 through 6, the others "
+            "got new tyres.",
+            "r4!d1 r5!d1 r6!d1",
+        ),
+        (
+            "No robot may enter depot 3. Except robot 2 after all, it is the only one that can "
+            "charge there.",
+            " ".join(f"r{r}!d3" for r in range(12) if r != 2),
+        ),
+        (
+            "All robots except 3 must stay out of depot 2. Hmm, except 3 and 8 actually, 8 has the "
+            "heated battery.",
+            " ".join(f"r{r}!d2" for r in range(12) if r not in (3, 8)),
+        ),
+        # the rule a fix names by its ids
+        (
+            "Robot 1 must not visit depot 1, robot 4 must not visit depot 2. Change the depot 1 "
+            "rule so it's about robot 9 instead of robot 1.",
+            "r9!d1 r4!d2",
+        ),
+        (
+            "Task 6 must come before task 12. Robot 2 must avoid depot 0. What I said about task 6 "
+            "- make it task 7.",
+            "7<12 r2!d0",
+        ),
+        (
+            "Robot 3 must avoid depot 1; task 12 before task 14. Regarding the task 12 one, it "
+            "should be task 13 before task 14.",
+            "r3!d1 13<14",
+        ),
+        ("Robot 2 must avoid depot 2. About the depot 2 ban - that's for robot 6.", "r6!d2"),
+        # a rule named by its kind of place
+        (
+            "Robots 5 and 6 must stay out of depot 1. Oh, remove robot 6 from the depot rule.",
+            "r5!d1",
+        ),
+        # a correction that names what it replaces
+        (
+            "Task 20 before task 2. Robot 0 must avoid task 2. Wait, I meant task 21 before "
+            "task 2, not task 20.",
+            "21<2 r0!t2",
+        ),
+        # a later order the other way round from an earlier one stands in its place
+        (
+            "Task 5 before task 6, and task 6 before task 7. Robot 1 must avoid depot 0. Then she "
+            "called back: task 7 comes before task 6, not after.",
+            "5<6 7<6 r1!d0",
+        ),
+    ],
+)
+def test_a_correction_gives_the_final_intent(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # withdrawals and lifts said without ids
+        ("Robots 0 and 2 are banned from depot 1. On second thought they can both go there.", ""),
+        (
+            "Robot 6 has to avoid task 3 and task 4. Leave task 4 out of it. Actually leave the "
+            "whole thing, robot 6 is fine after the update.",
+            "",
+        ),
+        (
+            "Robot 3 is allowed into depot 1 now. Oh no, I take that back - robot 3 must stay out "
+            "of depot 1.",
+            "r3!d1",
+        ),
+        # a permission granted as an exception lifts that robot's ban
+        (
+            "Robots 4 to 7 must not enter depot 3. Robot 5 asked for an exception, which I'm "
+            "granting, so robot 5 can use depot 3.",
+            "r4!d3 r6!d3 r7!d3",
+        ),
+        # a question with "instead" is asked, not a correction
+        ("Robot 1 must not visit task 15. Question: can robot 5 do task 15 instead?", "r1!t15"),
+        # "no robot at all" after "so"
+        (
+            "Robot 10 is offline anyway, so no robot at all may enter depot 3.",
+            " ".join(f"r{r}!d3" for r in range(12)),
+        ),
+    ],
+)
+def test_withdrawals_lifts_and_asides(text, want):
+    assert read_message_short(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # an inline numbered list without commas between its items
+        (
+            "Rules for tonight: 1) robot 3 must avoid depot 1 2) task 4 before task 6 3) robot 5 "
+            "stays out of task 2.",
+            "r3!d1 4<6 r5!t2",
+        ),
+        ("Tonight 1) robot 3 must avoid depot 1 2) task 4 before task 6. Delete rule 2.", "r3!d1"),
+        # widening after a comma without "and"
+        ("Robot 9 must not enter depot 0, robot 10 as well.", "r9!d0 r10!d0"),
+        # an exception between dashes
+        ("Robots 4, 5, 6 and 7 - but not 6 - have to avoid depot 2.", "r4!d2 r5!d2 r7!d2"),
+        # "other than" before a bare number is an exception, not an order
+        (
+            "Every robot other than 1 must keep away from task 9.",
+            " ".join(f"r{r}!t9" for r in range(12) if r != 1),
+        ),
+        # a first step with "first" after it, and a step of two tasks
+        ("Do task 2 first, then tasks 3 and 4, then task 9.", "2<3 2<4 3<9 4<9"),
+        ("Completion of task 3 is a hard precondition for starting task 15.", "3<15"),
+        # shorthand: "2" for "to", a negation typed without its apostrophe, number words
+        ("Tsk 8 needs 2 be finshed bfore tsk 9 & robot 11 shoudnt enter depot 0", "8<9 r11!d0"),
+        ("robot two must stay away from task eight. robot four too.", "r2!t8 r4!t8"),
+    ],
+)
+def test_lists_sets_orders_and_shorthand(text, want):
+    assert read_message_short(text) == want
+
+
+def test_both_of_a_kind_is_every_one_of_an_environment_that_has_two():
+    env = Environment(num_agents=6, num_tasks=10, num_depots=2)
+    text = "Robot 3 must not enter depot 0. Actually make it both depots, it keeps getting stuck."
+    reading = read_message(text, env, translator=get_translator("default"))
+    assert [short(c, env.num_depots) for c in reading.clauses] == ["r3!d0", "r3!d1"]
