@@ -62,6 +62,7 @@ INTERJECTION = re.compile(
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
+    r"|update(?=\s*[\u2013\u2014-])"
     r"|come to think of it|thinking about it|thinking (?:again|it over)|on (?:a )?second look"
     r"|looking (?:at it )?again|ignore me(?=\s*[,:;-])"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"
@@ -135,6 +136,7 @@ CANCEL_STRONG = re.compile(
     r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
     r"|leave (?:out )?the whole (?:thing|rule|ban|lot)"
+    r"|none of (?:them|those)(?:,?\s*(?:actually|then|after all))?(?=\s*[.;!]|\s*$)"
     r"|(?:they|it|he|she) (?:can|may|are allowed to|is allowed to) (?:both |all )?(?:go|enter"
     r"|use|visit)(?: in)? (?:there|it)(?=[\s.!]*$|\s*,|\s+(?:after all|again|now)\b)"
     r"|wrong (?:chat|channel|thread|group|site|window|team|room|person|recipient)"
@@ -222,7 +224,8 @@ REVERSE = re.compile(
     r" (?:one|rule|order(?:ing)?)"
     r"|^(?:it'?s\s+)?(?:the\s+)?opposite(?=[\s,.!]*(?:actually|then|please|sorry)?[\s.!]*$)"
     r"|reverse (?:that|it|this|those|them"
-    r"|the order(?:ing)?|the chain|the sequence))\b"
+    r"|the order(?:ing)?|the chain|the sequence)|(?:reverse|flip|swap) (?:both|all)(?: of)?"
+    r"(?: (?:those|them|these))?)\b"
 )
 
 #: A correction that is only an ordering word ("sorry, I mean before"): the order turned round.

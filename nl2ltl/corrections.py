@@ -182,7 +182,17 @@ def parse_directive(text: str) -> Directive | None:
     return (_parse_whole(text[: tail.start()]) if tail else None) or _parse_whole(text)
 
 
+#: "Robot 6, same.", "robots 7 and 8 likewise": the ids, then a word that they share the rule.
+_IDS_SAME = re.compile(
+    r"^\W*(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
+    r"#?\d+)*)\s*[,:-]?\s*(?:same|ditto|likewise|the same)(?:\s+(?:here|again|rule|goes))?[\s.!]*$"
+)
+
+
 def _parse_whole(text: str) -> Directive | None:
+    same = _IDS_SAME.match(_lower(text))
+    if same:  # "Robot 6, same.": as "Same for robot 6."
+        text = f"same for {same['ids']}."
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
@@ -292,7 +302,10 @@ def _parse_directive(text: str) -> Directive | None:
         family = "sequential" if which.ORDERING.search(low) or plural else ""
         first = bool(which.FIRST.search(low) or re.search(r"\bthe first one\b", low))
         every = re.search(r"\b(?:both|all)\b", low) is not None  # "both are the wrong way round"
-        return Directive("reverse", body=low, family=family, first=first, every=every)
+        ends = re.search(r"\bthe last (?:one|pair|order(?:ing)?)\b", low) is not None
+        return Directive(  # "the last one's the other way round": its last precedence
+            "reverse", body=low, family=family, first=first, every=every, pair=-1 if ends else None
+        )
     named = mentions(low) if digits and cues.REVERSE.search(low) else ()
     if named and all(m.kind == "task" for m in named):  # "the task 3 / task 4 order is backwards"
         rest = _REVERSE_WORDS.sub(" ", cues.REVERSE.sub(" ", mentions_out(low)))

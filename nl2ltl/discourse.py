@@ -96,6 +96,10 @@ _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:]
 _INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s")
 
 
+#: "make that all of them" after a ban: every robot.
+_ALL_OF_THEM = re.compile(r"\b(make (?:that|it)\s+)all of them\b", re.IGNORECASE)
+
+
 #: The words of a set of ids ("all robots", "every robot except 2") a correction may name.
 _SET_WORD = re.compile(r"\b(?:all|every|each|any|both)\b", re.IGNORECASE)
 
@@ -145,6 +149,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         said = [t.text for t in statements[: s.number - 1]]  # "all of them except 3"
         body = written_out_set(body, [t.text for t in slots], said=said)
         asked = digits_for_number_words(body)  # "make that robot twelve"
+        asked = _ALL_OF_THEM.sub(r"\1all robots", asked)  # "make that all of them"
         if _SET_WORD.search(asked):  # "actually make that all robots": the ids they stand for
             asked = write_out_sets(asked, env)
         directives = parse_directives(asked)

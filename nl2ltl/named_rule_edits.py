@@ -74,6 +74,12 @@ _ADD_TO = re.compile(
 )
 
 
+#: "the depot rule applies to robot 2 as well": the ids that join the rule, after it.
+_APPLIES_TO = re.compile(
+    r"^(?:the|that|this|my)\s+(?P<ids>[\w\s#-]{0,40}?)\s*(?:rule|ban|restriction|one)\s+"
+    r"(?:also\s+|now\s+)?(?:applies|goes|holds)\s+(?:to|for)\s+(?P<who>.+?)"
+    r"(?:\s*,?\s*(?:too|as\s+well|also))?[\s.!]*$"
+)
 #: The nouns that name a rule, which the two forms above end with.
 _RULE_NOUN = re.compile(r"\b(?:rule|ban|restriction|list|one)\b")
 
@@ -114,6 +120,12 @@ def added_to(text: str) -> Directive | None:
     if not _RULE_NOUN.search(text):
         return None
     text = _without_lead(text)
+    applies = _APPLIES_TO.match(text)
+    if applies and mentions(applies["who"]) and only_ids(applies["who"]):
+        news = shifted(mentions(applies["who"]), applies.start("who"))
+        if _KIND_ONLY.match(applies["ids"]):  # "the depot rule applies to robot 2 as well"
+            return Directive("widen", body=text, new=news)
+        text = f"add {applies['who']} to the {applies['ids']} rule"
     m = _ADD_TO.match(text)
     who = m["who"] or m["who2"] if m else ""
     if m is None or not mentions(who) or not only_ids(who):

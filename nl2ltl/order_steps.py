@@ -331,9 +331,22 @@ def _steps_said_plainly(text: str, low: str) -> str:
     return text
 
 
+#: A task named by an event of it ("the loading of task 20 is contingent on task 19 having been
+#: completed"): the task itself.
+_TASK_EVENT = re.compile(
+    rf"\b(?:the\s+)?(?:loading|unloading|start|starting|completion|pickup|pick-up|processing)\s+of"
+    rf"\s+(?=(?:{_TASK_NOUN})\s*#?\d)|(?<=\d)\s+(?:having\s+been|being)\s+(?:completed|finished"
+    r"|done)\b",
+    re.IGNORECASE,
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
+    if " of " in low or "having been" in low or " being " in low:
+        text = _TASK_EVENT.sub("", text)  # "the loading of task 20", "task 19 having been done"
+        low = text.lower()
     if not any(h in low for h in _HINTS):
         return text
     text = _steps_said_plainly(text, low)

@@ -208,7 +208,8 @@ _PAST_TIME = re.compile(
     r"|friday|saturday|sunday|evening|run)|earlier (?:today|this (?:morning|week|shift))"
     r"|ago|previously|the other day|over the weekend|on (?:monday|tuesday"
     r"|wednesday|thursday|friday|saturday|sunday)|during the (?:night|last|previous) shift"
-    r"|overnight|just now|as (?:planned|scheduled|expected|usual))\b"
+    r"|overnight|just now|as (?:planned|scheduled|expected|usual)"
+    r"|(?:was|were) \w+ed\b[^.;!?]*\bthis (?:morning|afternoon|week|shift))\b"
 )
 _PAST_VERB = re.compile(
     r"\b(?:was|were|went|entered|visited|scraped|bumped|hit|crashed|collided|broke|got|stalled"
@@ -291,6 +292,8 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
     r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
     r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
+    r"|\b(?:during|for the duration of|while) the (?:visit|inspection|audit|tour|demo|meeting"
+    r"|delivery|drill|fire drill|stocktake|clean-?up)\b"
     r"|\bover the (?:weekend|holidays?|break|night)\b|\bthis weekend\b"
     r"|\b(?:on|every) (?:mondays?|tuesdays?|wednesdays?|thursdays?|fridays?|saturdays?|sundays?"
     r"|weekdays|weekends|public holidays)\b|\b(?:later today|later on|next (?:week|month|monday"

@@ -91,11 +91,16 @@ WHICH_RULE = re.compile(
 )
 
 #: The number of an item of a list, as a cancel names it ("delete rule 2", "scratch item 3").
-ITEM = re.compile(r"\b(?:rule|item|point|line|number|no\.|#)\s*#?(\d+)\b")
+ITEM = re.compile(
+    r"(?:\b(?:rule|item|point|line|number|no\.)|(?<![\w#])(?<!robot )(?<!robots )(?<!bot )"
+    r"(?<!unit )(?<!agv )(?<!task )(?<!tasks )(?<!job )(?<!depot )(?<!hub )(?<!node )#)\s*#?(\d+)\b"
+)
 
 #: "delete rules 1 and 3", "items 2, 4": several items of a list.
 ITEMS = re.compile(
     r"\b(?:rules|items|points|lines|numbers|nos\.)\s*#?(\d+)((?:\s*(?:,|and|&)\s*#?\d+)+)\b"
+    r"|\b(?:rule|item|point|line|number)\s*#?(\d+)((?:\s*(?:,|and|&)\s*(?:rule|item|point|line"
+    r"|number)\s*#?\d+)+)\b"
 )
 
 #: "the last two rules", "the first 2 ones": that many rule statements from one end.

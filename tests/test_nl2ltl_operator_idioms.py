@@ -117,6 +117,70 @@ def test_withdrawals_lifts_and_asides(text, want):
 @pytest.mark.parametrize(
     ("text", "want"),
     [
+        # a widening to every robot, a withdrawal of every robot, a rule named by its kind
+        (
+            "Robot 2 must never enter depot 0. Actually, make that all of them, the whole depot is "
+            "being repainted.",
+            " ".join(f"r{r}!d0" for r in range(12)),
+        ),
+        (
+            "Robots 0 through 3 must not enter depot 1. Update - none of them, actually; it "
+            "reopened.",
+            "",
+        ),
+        (
+            "Robots 0 and 1 must not enter depot 2. Task 8 before task 9. Oh, and the depot rule "
+            "applies to robot 2 as well.",
+            "r0!d2 r1!d2 r2!d2 8<9",
+        ),
+        ("Robot 4 must never visit depot 2. Robot 6, same.", "r4!d2 r6!d2"),
+        # reversals of both rules, or of the last precedence of a statement
+        (
+            "Task 4 before task 9 and task 11 before task 12. Actually, reverse both of those.",
+            "9<4 12<11",
+        ),
+        (
+            "Task 20 goes before task 21, task 21 before task 22. Sorry, the last one's the other "
+            "way round.",
+            "20<21 22<21",
+        ),
+        # items named by "#" and several items named one by one; "#" after an id noun is an id
+        (
+            "Quick list:\n1. Robot 2 must not enter depot 0.\n2. Task 4 before task 8.\n3. Robot 5 "
+            "must stay out of task 12.\nScrap #2, the ordering doesn't matter.",
+            "r2!d0 r5!t12",
+        ),
+        (
+            "Rules:\n1. Task 5 before task 6.\n2. Robot 1 must not visit depot 3.\n3. Robot 0 must "
+            "not visit task 7.\nForget point 1 and point 3.",
+            "r1!d3",
+        ),
+        (
+            "Robot 8 must avoid task 2. Robot 9 must avoid task 3. Disregard my note on robot #9.",
+            "r8!t2",
+        ),
+        # what is not a rule: an event in the past, a time window named by an event, a permission
+        (
+            "Task 3 was finished before task 4 this morning, just so you know. Task 8 before "
+            "task 9.",
+            "8<9",
+        ),
+        (
+            "Robot 7 must not be anywhere near depot 0 during the visit. Task 1 before task 2.",
+            "1<2",
+        ),
+        ("Robot 0 may once again set foot in depot 0; the old ban is gone.", ""),
+        # an order said by the events of its tasks
+        ("The loading of task 20 is contingent on task 19 having been completed.", "19<20"),
+    ],
+)
+def test_more_corrections_items_and_asides(text, want):
+    assert read_message_short(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
         # an inline numbered list without commas between its items
         (
             "Rules for tonight: 1) robot 3 must avoid depot 1 2) task 4 before task 6 3) robot 5 "
