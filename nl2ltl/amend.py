@@ -32,7 +32,13 @@ from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
 from nl2ltl.pair_fixes import apply_pairs
-from nl2ltl.part_edits import THE_TWO, orders_only, places_traded, restate_part
+from nl2ltl.part_edits import (
+    THE_TWO,
+    orders_only,
+    places_traded,
+    replace_in_part,
+    restate_part,
+)
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
 from nl2ltl.reorders import end_pair, swap_ids
@@ -189,6 +195,10 @@ def apply_directive(
     aimed = _aimed(d, slots, rules)
     if d.kind == "restate" and d.target is not None and (aimed is None or len(rules) == 1):
         done = restate_part(d, s, slots, rules)  # "the second one should be ..." of one sentence
+        if done is not None:
+            return done
+    if d.kind == "replace" and d.target is not None and (aimed is None or len(rules) == 1):
+        done = replace_in_part(d, s, slots, rules)  # "the first one should say task 13"
         if done is not None:
             return done
     if d.target is not None and aimed is None:

@@ -169,8 +169,11 @@ def _about_ids(text: str) -> Directive | None:
 #: the only one with the right gripper", "make that 10 through 12, the other two got new wheels").
 _REASON_TAIL = re.compile(
     r",\s*(?:(?:it|that|this|he|she|they|we|there|the\s+\w+(?:\s+\w+)?)(?:'s|'re|\s+(?:is|are|was"
-    r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't))"
-    r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as)\b"
+    r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't|wants?|says?"
+    r"|said|asked|thinks?|told|agreed|confirmed))"
+    r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
+    r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
+    r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
     r"(?![^,]*\b(?:robots?|tasks?|depots?|nodes?"
     r"|bots?|jobs?|must|before|after)\b)[^\d,]*$"
 )
@@ -189,10 +192,34 @@ _IDS_SAME = re.compile(
 )
 
 
+#: "Correction: robot 5 should be kept out too": the ids, a ban said without its place, "too".
+_IDS_TOO = re.compile(
+    r"^\W*(?:correction\s*:\s*|(?:oh|and|also|actually),?\s+)*(?P<ids>(?:robots?|bots?|units?)\s*#?\d+"
+    r"(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*)\s+(?:should|must|has\s+to|needs\s+to"
+    r"|is\s+to)\s+(?:be\s+)?(?:kept\s+out|stay\s+out|keep\s+out|banned|excluded|kept\s+away"
+    r"|stay\s+away)(?:\s+(?:of|from)\s+(?:it|there))?\s*,?\s*(?:too|as\s+well|also)[\s.!]*$"
+)
+
+
+#: "Scratch the first line: I meant robot 3 must not visit depot 2": a rule named by its place,
+#: struck, and the rule meant in its place.
+_STRUCK_MEANT = re.compile(
+    r"^\W*(?:scratch|strike|scrap|forget|delete|drop|ignore|disregard|replace)\s+(?P<ref>the\s+"
+    r"(?:first|second|third|fourth|fifth|last)\s+(?:line|rule|one|item|bullet|point)|(?:rule|line"
+    r"|item|point|bullet|number)\s*#?\d{1,2})\s*[:,;-]\s*i\s+meant\s+(?P<rule>.+)$"
+)
+
+
 def _parse_whole(text: str) -> Directive | None:
     same = _IDS_SAME.match(_lower(text))
     if same:  # "Robot 6, same.": as "Same for robot 6."
         text = f"same for {same['ids']}."
+    struck = _STRUCK_MEANT.match(_lower(text))
+    if struck:  # "scratch the first line: I meant ...": that line restated
+        text = f"correction on {struck['ref']}: {struck['rule']}"
+    too = _IDS_TOO.match(_lower(text))
+    if too:  # "robot 5 should be kept out too": as "Robot 5 too."
+        text = f"{too['ids']} too."
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)

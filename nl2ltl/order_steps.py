@@ -306,7 +306,15 @@ _SIDE_BY_SIDE = re.compile(
 _ONCE_BOTH = re.compile(
     rf"(?:\s*,\s*|\s+)and\s+(?P<t>{_ONE})\s+(?:once|when|after)\s+(?:both|all|they|those|these"
     r"|the\s+two|all\s+of\s+them|both\s+of\s+them|all\s+(?:three|four))\s+(?:are|have\s+been"
-    r"|is|has\s+been)\s+(?:done|finished|complete|completed|over)\b",
+    r"|is|has\s+been)\s+(?:done|finished|complete|completed|over)\b"
+    rf"|(?:\s*,\s*|\s+)(?:and\s+)?then\s+(?P<t2>{_ONE})\s+after\s+(?:both|all)(?:\s+of\s+(?:those"
+    r"|them|these))?(?:\s+(?:are|have\s+been)\s+(?:done|finished|complete|completed))?\b",
+    re.IGNORECASE,
+)
+#: "task 1 prior to tasks 2 and 3, and only after both, task 4": the group before the last task.
+_AFTER_GROUP = re.compile(
+    rf"(?P<order>{_ONE}\s+(?:before|prior\s+to|ahead\s+of)\s+(?P<g>{_ONE_STEP}))\s*,\s*and\s+only"
+    rf"\s+after\s+both,\s*(?P<t>{_ONE})",
     re.IGNORECASE,
 )
 #: "task 11 first, then task 13, and task 15 last": the last step of a chain of "then".
@@ -325,7 +333,8 @@ def _steps_said_plainly(text: str, low: str) -> str:
     ):
         text = _SIDE_BY_SIDE.sub(lambda m: m["g"], text)
     if " once " in low or " when " in low or " after " in low:
-        text = _ONCE_BOTH.sub(lambda m: f", and only after both, {m['t']}", text)
+        text = _ONCE_BOTH.sub(lambda m: f", and only after both, {m['t'] or m['t2']}", text)
+        text = _AFTER_GROUP.sub(lambda m: f"{m['order']}; {m['g']} before {m['t']}", text)
     if "then" in low:
         text = _AND_LAST.sub(lambda m: f"{m['prev']}, then {m['t']}", text)
     return text

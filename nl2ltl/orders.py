@@ -85,16 +85,36 @@ def split_relative_orders(text: str) -> str:
     >>> split_relative_orders("T1 comes before T2, which comes before T3.")
     'T1 comes before T2; T2 comes before T3.'
     >>> split_relative_orders("Task 9, which must follow task 8, comes before task 10.")
-    'Task 9 must follow task 8; task 9 comes before task 10.'
+    'Task 9 comes before task 10; task 9 must follow task 8.'
     >>> split_relative_orders("Robot 3, which has a weak battery, avoids task 5.")
     'Robot 3, which has a weak battery, avoids task 5.'
     """
     text = _BARE_BEFORE_WHICH.sub(lambda m: f"{m['word']}task {m['n']}", text)
-    text = _EMBEDDED.sub(
-        lambda m: f"{m['lead']}{m['ante']}{m['body']}; {_lower_first(m['ante'])} {m['rest']}",
-        text,
-    )
+    text = _main_clause_first(text)
     return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
+
+
+def _main_clause_first(text: str) -> str:
+    """``text`` with each order that a relative clause interrupts ("Task 9, which must follow
+    task 8, comes before task 10.") written as the main clause's order, then the relative
+    clause's ("Task 9 comes before task 10; task 9 must follow task 8.")."""
+    for _ in range(4):
+        m = _EMBEDDED.search(text)
+        if m is None:
+            return text
+        end = _CLAUSE_END.search(text, m.start("rest"))
+        stop = end.start() if end else len(text)
+        main = text[m.start("rest") : stop]
+        text = (
+            text[: m.start()]
+            + f"{m['lead']}{m['ante']} {main}; {_lower_first(m['ante'])}{m['body']}"
+            + text[stop:]
+        )
+    return text
+
+
+#: Where the main clause after a relative clause ends.
+_CLAUSE_END = re.compile(r"[.;!?](?=\s|$)|\n")
 
 
 def _lower_first(s: str) -> str:

@@ -10,14 +10,21 @@ import re
 from dataclasses import replace
 
 from nl2ltl.directive import Directive
-from nl2ltl.edits import rule_spans
+from nl2ltl.edits import replace_ids, rule_spans
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.reading import Correction
 from nl2ltl.slot import Slot
 from nl2ltl.statements import Statement
 
-__all__ = ["THE_TWO", "order_spans", "orders_only", "places_traded", "restate_part"]
+__all__ = [
+    "THE_TWO",
+    "order_spans",
+    "orders_only",
+    "places_traded",
+    "replace_in_part",
+    "restate_part",
+]
 
 
 def orders_only(text: str) -> bool:
@@ -49,6 +56,29 @@ def restate_part(
     new = re.sub(r"\s+", " ", new).strip()
     slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
     return Correction(s, "restate", (old.statement,), f"now reads: {new}")
+
+
+def replace_in_part(
+    d: Directive, s: Statement, slots: list[Slot], rules: list[int]
+) -> Correction | None:
+    """ "the first one should say task 13" after one sentence that joins two bans: the ids
+    replaced in that rule of the latest rule statement, where the statement joins at least that
+    many rules; else None."""
+    if not rules or d.target is None:
+        return None
+    k = rules[-1]
+    old = slots[k]
+    spans = rule_spans(old.text)
+    at = d.target - 1 if d.target > 0 else len(spans) + d.target
+    if len(spans) < 2 or not 0 <= at < len(spans):
+        return None
+    a, b = spans[at]
+    piece = replace_ids(old.text[a:b], d.new, d.body, d.old, whole=d.whole)
+    if piece is None:
+        return None
+    new = old.text[:a] + piece + old.text[b:]
+    slots[k] = replace(old, text=new, changed_by=(*old.changed_by, s))
+    return Correction(s, "replace", (old.statement,), f"now reads: {new}")
 
 
 #: Where one precedence of a sentence ends and the next begins: ", ", "; ", ", and ".

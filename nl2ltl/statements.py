@@ -189,6 +189,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if NOT_IDS_LEAD.match(lower_text(prev)) and MEANT_BARE.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "correction, not 5, I meant 6": one correction
             continue
+        if _STRUCK_PLACE.match(lower_text(prev)) and lower_text(piece).startswith("i meant "):
+            out[-1] = (out[-1][0], y)  # "scratch the first line: I meant ...": one fix
+            continue
         about = _ABOUT_LEAD.sub("", lower_text(prev))
         about = re.sub(r"\s+(?:rule|ban|one|restriction|order(?:ing)?)$", "", about)
         if about != lower_text(prev) and only_ids(about):
@@ -219,6 +222,12 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     return out
 
 
+#: A rule named by its place and struck ("scratch the first line:"), before the rule meant.
+_STRUCK_PLACE = re.compile(
+    r"^\W*(?:scratch|strike|scrap|forget|delete|drop|ignore|disregard|replace)\s+(?:the\s+(?:first"
+    r"|second|third|fourth|fifth|last)\s+(?:line|rule|one|item|bullet|point)|(?:rule|line|item"
+    r"|point|bullet|number)\s*#?\d{1,2})\s*[:,;-]?\s*$"
+)
 #: The rule a fix names by its ids, before a dash ("what I said about task 4 - make it task 5").
 _ABOUT_LEAD = re.compile(
     r"^\W*(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for))"

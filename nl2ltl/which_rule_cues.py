@@ -53,7 +53,8 @@ PART = re.compile(
 )
 
 FIRST = re.compile(
-    r"\bfirst (?:rule|one|note|instruction|line|ban|order(?:ing)?|precedence|chain|item|point"
+    r"\bfirst (?:rule|one|note|instruction|line|bullet|ban|order(?:ing)?|precedence|chain|item"
+    r"|point"
     r"|message"
     r"|sentence|statement"
     r"|bullet)\b|\bthe first(?=[\s.!]*$)"
@@ -114,7 +115,8 @@ COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
 ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6}
 
 ORDINAL = re.compile(
-    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|ban|item|point|part"
+    r"\b(second|third|fourth|fifth|sixth) (?:rule|one|note|instruction|line|bullet|ban|item|point"
+    r"|part"
     r"|message"
     r"|sentence|statement"
     r"|bit|half)\b|\bthe (second|third|fourth|fifth|sixth)(?=[\s.!]*$)"
@@ -144,9 +146,10 @@ RULE_ABOUT = re.compile(
 #: robot 5", "in the second rule, ..."): its number, or -1 for the last.
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
-    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|ban|note|instruction|order(?:ing)?)"
+    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|bullet|ban|note|instruction"
+    r"|order(?:ing)?)"
     r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b))"
-    r"|(?:rule|item|point|line)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
+    r"|(?:rule|item|point|line|bullet|number|no\.)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
 PLACES_IN_LIST = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5}

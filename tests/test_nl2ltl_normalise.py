@@ -344,11 +344,12 @@ def test_the_translator_reads_misspelt_words_and_short_forms(text, expected):
         ("Task 10 has to follow task 4, which has to follow task 2.", ["4<10", "2<4"]),
         ("Task 6 depends on task 5, which depends on task 4.", ["5<6", "4<5"]),
         ("Robot 4 must avoid task 3, which comes before task 5.", ["r4!t3", "3<5"]),
-        ("Task 9, which must follow task 8, comes before task 10.", ["8<9", "9<10"]),
-        ("Note: task 4, which comes after task 2, must precede task 7.", ["2<4", "4<7"]),
+        # the main clause's rule first, then the rule of the relative clause inside it
+        ("Task 9, which must follow task 8, comes before task 10.", ["9<10", "8<9"]),
+        ("Note: task 4, which comes after task 2, must precede task 7.", ["4<7", "2<4"]),
         (
             "Tasks 3 and 4, which come after task 1, must precede task 6.",
-            ["1<3", "1<4", "3<6", "4<6"],
+            ["3<6", "4<6", "1<3", "1<4"],
         ),
         ("Task 5, which is urgent, must be done before task 6.", ["5<6"]),
         ("Robot 3, which has a weak battery, must avoid task 5.", ["r3!t5"]),

@@ -181,6 +181,56 @@ def test_more_corrections_items_and_asides(text, want):
 @pytest.mark.parametrize(
     ("text", "want"),
     [
+        # one rule of a sentence that joins two, named by its place
+        (
+            "Robot 10 can't go to task 3, robot 11 can't go to task 4. The first one should "
+            "say task 13, typo on my part.",
+            "r10!t13 r11!t4",
+        ),
+        # bullets and numbers name the items of a list
+        (
+            "- robots 0 through 3 must avoid depot 2\n- task 10 must come before task 11\n"
+            "- robot 9 must avoid task 20\nthe third bullet is wrong, it should be robot 8, not 9.",
+            "r0!d2 r1!d2 r2!d2 r3!d2 10<11 r8!t20",
+        ),
+        (
+            "1. Task 2 before task 3.\n2. Robot 4 stays out of depot 0.\n3. Robot 9 stays out of "
+            "task 16.\nNumber 2 should be depot 1. Number 3 should say robots 8 and 9.",
+            "2<3 r4!d1 r8!t16 r9!t16",
+        ),
+        # a line struck and the rule meant in its place
+        (
+            "- Robot 3 must not visit depot 3.\n- Robot 5 must not visit task 19.\nScratch the "
+            "first line: I meant robot 3 must not visit depot 2.",
+            "r3!d2 r5!t19",
+        ),
+        # a robot taken out of an exception again
+        (
+            "All robots except 3 and 5 must keep out of depot 2. Correction: robot 5 should be "
+            "kept out too, I was thinking of the old model.",
+            " ".join(f"r{r}!d2" for r in range(12) if r != 3),
+        ),
+        # a group of steps before the last one; the main clause's order before a relative one's
+        (
+            "Do task 1 prior to task 2 and task 3, then task 4 after both of those.",
+            "1<2 1<3 2<4 3<4",
+        ),
+        ("Task 28, which depends on task 27, must also wait for task 9.", "9<28 27<28"),
+        # a reason after the withdrawal that names who said it
+        (
+            "Robot 4 should not visit task 7, and task 1 then task 2. Actually, forget both of "
+            "those, the manager wants no restrictions today.",
+            "",
+        ),
+    ],
+)
+def test_rules_named_by_place_and_orders_in_steps(text, want):
+    assert read_message_short(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
         # an inline numbered list without commas between its items
         (
             "Rules for tonight: 1) robot 3 must avoid depot 1 2) task 4 before task 6 3) robot 5 "
