@@ -201,6 +201,17 @@ _IDS_TOO = re.compile(
 )
 
 
+#: "I messed that up:", "I got that wrong -": a correction word before the rule as meant.
+_MESSED_UP = re.compile(
+    r"^\W*(?:(?:hmm+|oh|ok|okay|sorry|oops|argh|ugh),?\s+)*i\s+(?:messed|mixed|screwed|muddled)\s+"
+    r"(?:that|it|this|those|them)\s+up\s*[:;,-]\s*|^\W*i\s+got\s+(?:that|it|this)\s+wrong\s*[:;,-]\s*",
+    re.IGNORECASE,
+)
+#: "make it 12, then 11, then 13": a chain of bare numbers after "make it", tasks.
+_BARE_CHAIN = re.compile(
+    r"\bmake\s+(?:it|that)\s+\d+(?:\s*(?:,|->)?\s*(?:then\s+)?\d+)*(?:\s*,?\s*then\s+\d+)+",
+    re.IGNORECASE,
+)
 #: "Scratch the first line: I meant robot 3 must not visit depot 2": a rule named by its place,
 #: struck, and the rule meant in its place.
 _STRUCK_MEANT = re.compile(
@@ -214,6 +225,8 @@ def _parse_whole(text: str) -> Directive | None:
     same = _IDS_SAME.match(_lower(text))
     if same:  # "Robot 6, same.": as "Same for robot 6."
         text = f"same for {same['ids']}."
+    text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
+    text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
     struck = _STRUCK_MEANT.match(_lower(text))
     if struck:  # "scratch the first line: I meant ...": that line restated
         text = f"correction on {struck['ref']}: {struck['rule']}"
@@ -505,8 +518,8 @@ def _parse_directive(text: str) -> Directive | None:
         else:  # "X, not Y" / "X instead of Y"
             news, olds = mentions(body[: old.start()]), mentions(after)
             bare = re.fullmatch(r"\s*#?(\d{1,3})[\s.!]*", after)
-            if len(news) == 1 and bare:  # "task 31 not 30": the old id of the new one's kind
-                olds = (Mention(news[0].kind, (int(bare[1]),), at, at + len(after)),)
+            if news and bare:  # "task 31 not 30": the old id of the (last) new one's kind
+                olds = (Mention(news[-1].kind, (int(bare[1]),), at, at + len(after)),)
             head = body[: old.start()].strip(" ,")
             if len(news) > 1 and olds and cues.RULE_VERB.search(mentions_out(head)):
                 # "task 3 before 4, not 2"

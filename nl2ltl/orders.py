@@ -91,6 +91,8 @@ def split_relative_orders(text: str) -> str:
     """
     text = _BARE_BEFORE_WHICH.sub(lambda m: f"{m['word']}task {m['n']}", text)
     text = _main_clause_first(text)
+    if "," in text:  # "Task 29, which feeds packing, has to ...": an aside that orders nothing
+        text = _TASK_ASIDE.sub(r"\g<ante> ", text)
     return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
 
 
@@ -113,6 +115,12 @@ def _main_clause_first(text: str) -> str:
     return text
 
 
+#: A relative clause between commas after a task that names no id ("task 29, which feeds
+#: packing, ..."): left out, so the task is read as the subject it is.
+_TASK_ASIDE = re.compile(
+    rf"(?P<ante>\b(?:{_TASK_NOUN})\s*#?\d+)\s*,\s*(?:which|that)\s+[^,.;!?\d]{{1,60}}?,\s*(?=[a-z])",
+    re.IGNORECASE,
+)
 #: Where the main clause after a relative clause ends.
 _CLAUSE_END = re.compile(r"[.;!?](?=\s|$)|\n")
 

@@ -216,6 +216,18 @@ def test_more_corrections_items_and_asides(text, want):
             "1<2 1<3 2<4 3<4",
         ),
         ("Task 28, which depends on task 27, must also wait for task 9.", "9<28 27<28"),
+        # a chain restated after "I messed that up", in bare numbers
+        (
+            "Robot 7 must avoid task 13. Task 11 should come before task 12, and task 12 before "
+            "task 13. Hmm, I messed that up: make it 12, then 11, then 13.",
+            "r7!t13 12<11 11<13",
+        ),
+        # an aside after a task that orders nothing does not join the ban before it
+        (
+            "Robots 3, 5 and 9 must avoid task 20. Task 29, which feeds packing, has to be "
+            "completed before task 30.",
+            "r3!t20 r5!t20 r9!t20 29<30",
+        ),
         # a reason after the withdrawal that names who said it
         (
             "Robot 4 should not visit task 7, and task 1 then task 2. Actually, forget both of "
