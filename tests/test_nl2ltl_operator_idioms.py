@@ -224,9 +224,9 @@ def test_more_corrections_items_and_asides(text, want):
         ),
         # an aside after a task that orders nothing does not join the ban before it
         (
-            "Robots 3, 5 and 9 must avoid task 20. Task 29, which feeds packing, has to be "
-            "completed before task 30.",
-            "r3!t20 r5!t20 r9!t20 29<30",
+            "Robots 3, 5 and 9 must avoid task 20. Task 27, which feeds packing, has to be "
+            "completed before task 28.",
+            "r3!t20 r5!t20 r9!t20 27<28",
         ),
         # a reason after the withdrawal that names who said it
         (
