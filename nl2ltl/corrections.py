@@ -215,9 +215,7 @@ _BARE_CHAIN = re.compile(
 #: "Scratch the first line: I meant robot 3 must not visit depot 2": a rule named by its place,
 #: struck, and the rule meant in its place.
 _STRUCK_MEANT = re.compile(
-    r"^\W*(?:scratch|strike|scrap|forget|delete|drop|ignore|disregard|replace)\s+(?P<ref>the\s+"
-    r"(?:first|second|third|fourth|fifth|last)\s+(?:line|rule|one|item|bullet|point)|(?:rule|line"
-    r"|item|point|bullet|number)\s*#?\d{1,2})\s*[:,;-]\s*i\s+meant\s+(?P<rule>.+)$"
+    rf"^\W*(?P<struck>{which.STRUCK_PLACED})\s*[:,;-]\s*i\s+meant\s+(?P<rule>.+)$"
 )
 
 
@@ -229,7 +227,10 @@ def _parse_whole(text: str) -> Directive | None:
     text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
     struck = _STRUCK_MEANT.match(_lower(text))
     if struck:  # "scratch the first line: I meant ...": that line restated
-        text = f"correction on {struck['ref']}: {struck['rule']}"
+        placed = re.sub(
+            r"^\w+\s+", "", struck["struck"]
+        )  # "scratch the first line": "the first line"
+        text = f"correction on {placed}: {struck['rule']}"
     too = _IDS_TOO.match(_lower(text))
     if too:  # "robot 5 should be kept out too": as "Robot 5 too."
         text = f"{too['ids']} too."

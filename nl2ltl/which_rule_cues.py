@@ -187,3 +187,12 @@ OF_THOSE = re.compile(
     r"\bthe (first|second|third|last) of (?:those|these|them|both|the (?:two|three|four)"
     r"(?: (?:rules|ones|bans|lines))?)\b"
 )
+
+
+#: A rule named by its place in the message or its number ("the first line", "rule 2"), and the
+#: words that strike it: "scratch the first line" (a regular expression, inside others).
+STRUCK_PLACED = (
+    r"(?:scratch|strike|scrap|forget|delete|drop|ignore|disregard|replace)\s+(?:the\s+(?:first"
+    r"|second|third|fourth|fifth|last)\s+(?:line|rule|one|item|bullet|point)|(?:rule|line|item"
+    r"|point|bullet|number)\s*#?\d{1,2})"
+)
