@@ -56,13 +56,16 @@ __all__ = [
 ]
 
 INTERJECTION = re.compile(
-    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
+    r"^(?:[-\u2013\u2014\u2022\u00b7*\s,.(>^:]|\[[^\]]{0,20}\]|\d{1,2}:\d{2}\b|[a-z]+ here(?=,)"
     r"|(?:on )?(?:second|further) thoughts?\s*:"
     r"|(?:oh+|oops|whoops|hmm+|ah+|e+h+|er+m*|uh+|um+|wait|hang on|hold on|and|but|ok|okay|also"
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
     r"|update(?=\s*[\u2013\u2014-])"
+    r"|(?:one|a|small|quick|last)\s+(?:change|edit|fix|correction|amendment)"
+    r"(?=\s*[:,\u2013\u2014-]|\s+(?:to|on|for)\s+the\b|\s+(?:add|drop|remove|make|change|swap"
+    r"|delete)\b)"
     r"|come to think of it|thinking about it|thinking (?:again|it over)|on (?:a )?second look"
     r"|looking (?:at it )?again|ignore me(?=\s*[,:;-])"
     r"|having thought about it|after (?:some|more|further) thought|having slept on it"

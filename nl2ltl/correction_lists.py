@@ -21,7 +21,7 @@ import re
 from dataclasses import replace
 
 from nl2ltl import which_rule_cues as which
-from nl2ltl.corrections import Directive, parse_directive
+from nl2ltl.corrections import WRONG_SHOULD, Directive, parse_directive
 from nl2ltl.mentions import mentions
 
 __all__ = ["parse_directives"]
@@ -44,6 +44,7 @@ _MOST = 3
 def parse_directives(text: str) -> tuple[Directive, ...]:
     """The corrections ``text`` makes, in the order they apply (see the module); () if it is
     not a correction."""
+    text = WRONG_SHOULD.sub(" is wrong, make it ", text)  # "item 2 is wrong, it should be ..."
     whole = parse_directive(text)
     if whole is not None and whole.kind != "cancel":
         return (whole,)

@@ -92,6 +92,7 @@ from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
 __all__ = [
     "BARE_KIND",
+    "WRONG_SHOULD",
     "Directive",
     "narrow_ids",
     "parse_directive",
@@ -207,6 +208,32 @@ _MESSED_UP = re.compile(
     r"(?:that|it|this|those|them)\s+up\s*[:;,-]\s*|^\W*i\s+got\s+(?:that|it|this)\s+wrong\s*[:;,-]\s*",
     re.IGNORECASE,
 )
+#: "not those two, I mean ...": the ids that follow stand for the whole list.
+_NOT_THOSE = re.compile(
+    r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
+    r"(?:\s+ones)?\s*[,;-]\s*(?:i\s+mean|i\s+meant|it'?s|make\s+it|rather)\s+",
+    re.IGNORECASE,
+)
+#: "the second one's wrong, it should be task 9": the fix of the rule said to be wrong, as
+#: "the second one is wrong, make it task 9".
+WRONG_SHOULD = re.compile(
+    r"(?P<wrong>(?:'s|\s+is|\s+was)\s+wrong)\s*[,;:-]\s*it\s+should\s+(?:be|say|read)\s+",
+    re.IGNORECASE,
+)
+#: "scrap that, robot 2 is fine there, it's robot 3": one robot of the rule for another.
+_FINE_ITS = re.compile(
+    r"^\W*(?:scrap|scratch|strike|forget|sorry|no|oops)(?:\s+that)?\s*,\s*(?P<old>(?:robot|bot|unit)\s*"
+    r"#?\d+)\s+(?:is|'s)\s+fine(?:\s+there)?\s*[,;-]\s*it'?s\s+(?P<new>(?:robot|bot|unit)\s*#?\d+)"
+    r"[\s.!]*$"
+)
+#: "task 9 isn't in the cold store after all, so take it off that ban": the ids the pronoun
+#: stands for, out of the rule.
+_TAKE_IT_OFF = re.compile(
+    r"^\W*(?:correction\s*:\s*|(?:oh|and|actually|update|sorry),?\s+)*(?P<ids>(?:robots?|tasks?"
+    r"|depots?)\s*#?\d+)\b[^.;!?]*?,?\s*(?:so\s+)?(?:please\s+)?(?:take|drop|remove|leave|strike)"
+    r"\s+(?:it|them)\s+(?:off|out\s+of|from)\s+(?:that|the|this)\s+(?:ban|rule|list|restriction)"
+    r"[\s.!]*$"
+)
 #: "make it 12, then 11, then 13": a chain of bare numbers after "make it", tasks.
 _BARE_CHAIN = re.compile(
     r"\bmake\s+(?:it|that)\s+\d+(?:\s*(?:,|->)?\s*(?:then\s+)?\d+)*(?:\s*,?\s*then\s+\d+)+",
@@ -224,6 +251,10 @@ def _parse_whole(text: str) -> Directive | None:
     if same:  # "Robot 6, same.": as "Same for robot 6."
         text = f"same for {same['ids']}."
     text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
+    text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
+    fine = _FINE_ITS.match(_lower(text))
+    if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
+        text = f"make that {fine['new']}, not {fine['old']}"
     text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
     struck = _STRUCK_MEANT.match(_lower(text))
     if struck:  # "scratch the first line: I meant ...": that line restated
@@ -231,6 +262,9 @@ def _parse_whole(text: str) -> Directive | None:
             r"^\w+\s+", "", struck["struck"]
         )  # "scratch the first line": "the first line"
         text = f"correction on {placed}: {struck['rule']}"
+    taken = _TAKE_IT_OFF.match(_lower(text))
+    if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"
+        text = f"drop {taken['ids']} from that"
     too = _IDS_TOO.match(_lower(text))
     if too:  # "robot 5 should be kept out too": as "Robot 5 too."
         text = f"{too['ids']} too."

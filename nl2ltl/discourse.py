@@ -67,6 +67,7 @@ from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
 from nl2ltl.slot import Slot
 from nl2ltl.spelling import fix_spelling
+from nl2ltl.state_cues import MAY_ENTER
 from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -173,6 +174,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         directive = directives[0] if directives else None
         if directive is not None and directive.kind == "restate" and s.reason in _ASKED:
             directive = None  # "Question: can robot 5 do task 15 instead?": asked, not a fix
+        if directive is not None and directive.kind == "restate" and _permits(directive.body):
+            permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
+            continue  # "Correction: robot 2 can enter depot 0": a lift, not the rule restated
         if directive is not None and widened is not None and widened[0] == s.number - 1:
             directive = _of_the_widening(directive, widened[1])  # "Robot 5 too. No wait, 6."
         widened = (
@@ -294,6 +298,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         errors=tuple(errors),
         confidence=confidence,
     )
+
+
+def _permits(text: str) -> bool:
+    """Whether ``text`` is a plain permission ("robot 2 can enter depot 0")."""
+    return MAY_ENTER.match(text.strip(" .!") + ".") is not None
 
 
 #: The reasons of a statement that asks or supposes: a rule in it is never a correction.

@@ -22,8 +22,8 @@ from nl2ltl import replacement_cues as swaps
 from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_bodies import shifted
 from nl2ltl.correction_cues import only_ids
-from nl2ltl.directive import Directive
-from nl2ltl.mentions import mentions
+from nl2ltl.directive import BARE_KIND, Directive
+from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "added_to",
@@ -43,11 +43,27 @@ _EXEMPT_FROM = re.compile(
 )
 
 
+#: "exempt robot 3 from the first rule", "excuse robot 2 from the depot 1 ban": the ids before
+#: "from", and the rule after it (by its place or its ids).
+_EXEMPT_WHO = re.compile(
+    r"^(?:please\s+)?(?:exempt|excuse|spare|exclude|release|let\s+off)\s+(?P<who>.+?)\s+from\s+"
+    r"(?:the|that|this|my)\s+(?:(?P<ord>first|second|third|fourth|fifth|last)\s+|(?P<ids>[\w\s#-]"
+    r"{0,40}?)\s*)(?:rule|ban|restriction|one|order)\b"
+)
+
+
 def exempt_from(text: str) -> Directive | None:
     """ "Robot 4 is exempt from the depot 1 ban": a narrow of the robots before "exempt", aimed
     at the rule that names the ids after "from the" (the latest rule of those robots where it
     names none); None for any other text."""
     m = _EXEMPT_FROM.match(text)
+    told = _EXEMPT_WHO.match(_without_lead(text)) if m is None else None
+    if told and mentions(told["who"]) and only_ids(told["who"]):  # "exempt robot 3 from ..."
+        place = which.PLACES_IN_LIST.get(told["ord"] or "", None)
+        if told["ord"] == "last":
+            place = -1
+        abouts = mentions(told["ids"] or "")
+        return Directive("narrow", body=text, new=mentions(told["who"]), about=abouts, target=place)
     if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
         return None
     abouts = mentions(m["ids"])
@@ -100,6 +116,10 @@ def dropped_from(text: str) -> Directive | None:
         return None
     text = _without_lead(text)
     m = _DROP_FROM.match(text)
+    bare = re.fullmatch(r"#?(\d+)(?:\s*(?:,|and|&)\s*#?(\d+))*", m["who"].strip()) if m else None
+    if m is not None and bare and _KIND_ONLY.match(m["ids"]):  # "take 4 off that list"
+        ids = tuple(int(n) for n in re.findall(r"\d+", m["who"]))
+        return Directive("narrow", body=text, new=(Mention(BARE_KIND, ids, 0, 0),))
     if m is None or not mentions(m["who"]) or not only_ids(m["who"]):
         return None
     abouts = mentions(m["ids"])

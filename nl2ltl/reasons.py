@@ -107,7 +107,8 @@ _WORDS = {
 
 #: A statement that corrects or withdraws an earlier one starts so (after an "oh", "oops" ...).
 CORRECTION_START = re.compile(
-    r"^(?:(?:oh|oops|whoops|hmm|ah|er|um|wait|sorry|apologies|my bad|my mistake|ugh|and|but)"
+    r"^(?:(?:oh|oops|whoops|hmm|ah|er|um|wait|sorry|apologies|my bad|my mistake|ugh|and|but|so"
+    r"|please)"
     r"\b[\s,!.:-]*)*"
     r"(?:no\b(?!\s+(?:robots?|bots?|units?|one|entry|access|go|longer|need)\b)|nope\b|correction\b"
     r"|actually\b|i mean\b|i meant\b|make (?:that|it)\b|change (?:that|it) to\b"

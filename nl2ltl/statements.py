@@ -88,6 +88,12 @@ class Statement:
         return f'statement {self.number} ("{self.text}")'
 
 
+#: A withdrawal of the whole message ("please disregard my message"), a statement of its own.
+_WHOLE_CANCEL = (
+    r"(?:so\s+)?(?:please\s+)?(?:disregard|ignore|scrap|scratch|forget|cancel|delete)\s+"
+    r"(?:my|this|the|that)\s+(?:whole\s+|entire\s+)?(?:message|note|post|e-?mail)\b"
+)
+
 # Cuts between statements, and between the clauses of one sentence.
 _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fig|ca)\.$", re.I)
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
@@ -101,6 +107,7 @@ _SOFT_CUT = re.compile(
     r"|\s*,\s*(?=\(?\d{1,2}\)\s+\D)"
     r"|(?<=\d)\s+(?=\(?[2-9]\)\s+[a-z])"  # "1) robot 3 must avoid depot 1 2) task 4 ...": no comma
     r"|,?\s+(?=no\s+wait\b)"
+    r"|,\s*(?=" + _WHOLE_CANCEL + ")"
     r"|,\s*(?=(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
     r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
@@ -169,6 +176,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     for x, y in pieces[1:]:
         piece = text[x:y]
         prev = text[out[-1][0] : out[-1][1]]
+        if re.match(_WHOLE_CANCEL, lower_text(piece)):
+            out.append((x, y))  # "..., please disregard my message": every rule withdrawn
+            continue
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue

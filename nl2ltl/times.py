@@ -46,7 +46,7 @@ _SPAN = re.compile(
 _CLOCK_AT = re.compile(rf"(?:\b{_TIME_PREP}\s+)?(?<![\w#])(?:{_CLOCK})", re.IGNORECASE)
 #: A unit of time after a number ("2 hours", "45 mins"), a regular expression.
 TIME_UNIT = (
-    r"(?:hours?|hrs?|h|minutes?|mins?|seconds|secs?|days?|weeks?|months?|shifts?"
+    r"(?:hours?|hrs?|h|minutes?|mins?|seconds|secs?|days?|weeks?|months?|years?|shifts?"
     r"|half[- ]hours?)\b"
 )
 _DURATION = re.compile(
@@ -113,4 +113,10 @@ def neutralise_times(text: str) -> str:
     text = _BARE_AT.sub(TIME_WORD, _CLOCK_AT.sub(TIME_WORD, text))
     text = _DURATION.sub(SPAN_WORD, text)
     text = _DATE.sub(TIME_WORD, text)
+    if " time" in text.lower():
+        text = _ALWAYS.sub("", text)  # "must avoid depots 2 and 3 at all times": a plain ban
     return _NAMED_TIME.sub(TIME_WORD, text)
+
+
+#: Words that say a ban always holds ("at all times"): no time of their own.
+_ALWAYS = re.compile(r"\s*,?\s*\b(?:at\s+all\s+times|at\s+any\s+time)\b", re.IGNORECASE)

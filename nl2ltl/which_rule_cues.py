@@ -146,7 +146,8 @@ RULE_ABOUT = re.compile(
 #: robot 5", "in the second rule, ..."): its number, or -1 for the last.
 RULE_REF = re.compile(
     r"(?:\b(?:on|to|for|of|in|about|re|regarding)\s+)?\b(?:(?:the|my)\s+(?P<ord>first|second|third"
-    r"|fourth|fifth|last|previous)(?:\s+(?:rule|one|item|line|bullet|ban|note|instruction"
+    r"|fourth|fifth|last|previous)(?:\s+(?:(?:hard|real|new)\s+)?(?:rule|one|item|line|bullet|ban"
+    r"|note|instruction|bit|part"
     r"|order(?:ing)?)"
     r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b))"
     r"|(?:rule|item|point|line|bullet|number|no\.)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"

@@ -104,6 +104,12 @@ def _own_words(low: str) -> tuple[str, ...]:
     return tuple(w for w in words if w not in _NOT_OWN and len(w) > 2)
 
 
+#: "disregard my message": every rule of the message.
+_WHOLE_MESSAGE = re.compile(
+    r"\b(?:my|this|the|that)\s+(?:whole\s+|entire\s+)?(?:message|note|post|e-?mail)\b"
+)
+
+
 def parse_cancel(low: str) -> Directive:
     """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
     low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
@@ -132,7 +138,7 @@ def parse_cancel(low: str) -> Directive:
         "cancel",
         body=low,
         new=mentions(low),
-        every=bool(which.ALL.search(low)),
+        every=bool(which.ALL.search(low) or _WHOLE_MESSAGE.search(low)),
         first=bool(which.FIRST.search(low)),
         family=family,
         place_kinds=places,

@@ -276,3 +276,76 @@ def test_both_of_a_kind_is_every_one_of_an_environment_that_has_two():
     text = "Robot 3 must not enter depot 0. Actually make it both depots, it keeps getting stuck."
     reading = read_message(text, env, translator=get_translator("default"))
     assert [short(c, env.num_depots) for c in reading.clauses] == ["r3!d0", "r3!d1"]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # corrections that name what they replace in other words
+        (
+            "Keep robots 5 and 6 away from depot 2 - no, not those two, I mean robots 8 and 11.",
+            "r8!d2 r11!d2",
+        ),
+        (
+            "1. Task 3 before task 4\n2. Task 4 before task 5\n3. Robot 6 never at depot 0\nItem 2 "
+            "is wrong, it should be task 4 before task 6.",
+            "3<4 4<6 r6!d0",
+        ),
+        (
+            "Rule: robot 2 must not visit depot 1 - scrap that, robot 2 is fine there, it's "
+            "robot 3.",
+            "r3!d1",
+        ),
+        (
+            "Robot 7 stays out of depot 1, and robot 2 must not visit task 5 - ah, the last bit "
+            "should be robot 3, not 2.",
+            "r7!d1 r3!t5",
+        ),
+        (
+            "1. Robots 2 to 5 must not enter depot 1.\n2. Task 4 before task 9.\nOne change: "
+            "item 1 "
+            "should be robots 2 to 6.",
+            "r2!d1 r3!d1 r4!d1 r5!d1 r6!d1 4<9",
+        ),
+        (
+            "Hard: robot 2 must never visit depot 0.\nHard: task 7 must precede task 8.\nAnd one "
+            "edit "
+            "to the first hard rule: add robot 5.",
+            "r2!d0 r5!d0 7<8",
+        ),
+        # robots out of a rule: a bare number off a list, an exemption from a rule by its place
+        (
+            "Robots 2, 4 and 7 must stay away from task 11. Actually take 4 off that list, it's "
+            "been "
+            "re-rated for the freezer.",
+            "r2!t11 r7!t11",
+        ),
+        (
+            "Robots 0 to 2 must stay away from task 19. Robot 1 should not go to depot 0. Oh, and "
+            "exempt robot 1 from the first rule.",
+            "r0!t19 r2!t19 r1!d0",
+        ),
+        # a correction that is a permission lifts one ban; a message withdrawn whole
+        (
+            "Robots 0, 1 and 2 must not enter depot 0. Correction: robot 2 can enter depot 0, it's "
+            "got the spare headlamp.",
+            "r0!d0 r1!d0",
+        ),
+        (
+            "Robot 3 has to stay off depot 0 and task 1 needs to happen before task 2. Actually "
+            "Dana "
+            "already put both of those in, please disregard my message.",
+            "",
+        ),
+        # "at all times" says the ban always holds; a count of years is no id
+        ("Depots 2 and 3 are to be avoided by robot 11 at all times.", "r11!d2 r11!d3"),
+        (
+            "Congratulations to Marta on 10 years with us! Tasks 20 and 21 must be completed "
+            "before "
+            "task 25.",
+            "20<25 21<25",
+        ),
+    ],
+)
+def test_corrections_in_other_words_and_whole_withdrawals(text, want):
+    assert read_message_short(text) == want
