@@ -169,9 +169,9 @@ def _about_ids(text: str) -> Directive | None:
 #: A reason given after a correction, with no ids of its own ("drop robot 4 from that, it's
 #: the only one with the right gripper", "make that 10 through 12, the other two got new wheels").
 _REASON_TAIL = re.compile(
-    r",\s*(?:(?:it|that|this|he|she|they|we|there|the\s+\w+(?:\s+\w+)?)(?:'s|'re|\s+(?:is|are|was"
+    r"(?:,|\s[-\u2013\u2014]+)\s*(?:(?:it|that|this|he|she|they|we|there|the\s+\w+(?:\s+\w+)?)(?:'s|'re|\s+(?:is|are|was"
     r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't|wants?|says?"
-    r"|said|asked|thinks?|told|agreed|confirmed))"
+    r"|said|asked|thinks?|told|agreed|confirmed|\w+ed))"
     r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
     r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
     r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
@@ -214,6 +214,10 @@ _NOT_THOSE = re.compile(
     r"(?:\s+ones)?\s*[,;-]\s*(?:i\s+mean|i\s+meant|it'?s|make\s+it|rather)\s+",
     re.IGNORECASE,
 )
+#: "that range should be 15-18": the new ids of the rule's list.
+_RANGE_SHOULD = re.compile(
+    r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
+)
 #: "the second one's wrong, it should be task 9": the fix of the rule said to be wrong, as
 #: "the second one is wrong, make it task 9".
 WRONG_SHOULD = re.compile(
@@ -252,6 +256,7 @@ def _parse_whole(text: str) -> Directive | None:
         text = f"same for {same['ids']}."
     text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
     text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
+    text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
     fine = _FINE_ITS.match(_lower(text))
     if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
         text = f"make that {fine['new']}, not {fine['old']}"

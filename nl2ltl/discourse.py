@@ -54,7 +54,7 @@ from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
-from nl2ltl.lifts import lift_bans, lifted_in_parts, with_subject_after_lift
+from nl2ltl.lifts import STAYS, lift_bans, lifted_in_parts, with_subject_after_lift
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
@@ -301,8 +301,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
 
 
 def _permits(text: str) -> bool:
-    """Whether ``text`` is a plain permission ("robot 2 can enter depot 0")."""
-    return MAY_ENTER.match(text.strip(" .!") + ".") is not None
+    """Whether ``text`` is a plain permission ("robot 2 can enter depot 0", "robot 8 can visit
+    depot 0 now, just not task 2")."""
+    return MAY_ENTER.match(STAYS.sub("", text).strip(" .!") + ".") is not None
 
 
 #: The reasons of a statement that asks or supposes: a rule in it is never a correction.

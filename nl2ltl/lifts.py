@@ -16,7 +16,7 @@ from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.slot import Slot
 
-__all__ = ["lift_bans", "lifted_in_parts", "lifted_pairs", "with_subject_after_lift"]
+__all__ = ["STAYS", "lift_bans", "lifted_in_parts", "lifted_pairs", "with_subject_after_lift"]
 
 
 #: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
@@ -56,7 +56,7 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
         plain = True  # "oh wait, robot 1 is allowed in depot 2": a lift of a ban just stated
     if not plain or WORD_CLASSES["neg"].search(_PLACE_BAN.sub(" ", _LIFT.sub(" ", low))):
         return set()
-    stays = _STAYS.search(text)  # "robot 21 is fine there now, only 20": robot 20 stays banned
+    stays = STAYS.search(text)  # "robot 21 is fine there now, only 20": robot 20 stays banned
     ms = mentions(text[: stays.start()] if stays else text)
     robots = {i for m in ms if m.kind == "robot" for i in m.ids}
     nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
@@ -74,8 +74,9 @@ _PLACE_BAN = re.compile(
 )
 
 #: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now".
-_STAYS = re.compile(
-    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:only|just|still)\s+[^,;.!?]*?[\s.!]*$",
+STAYS = re.compile(
+    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:it'?s\s+)?(?:only|just|still)\b"
+    r"[^,;.!?]*?[\s.!]*$",
     re.IGNORECASE,
 )
 

@@ -93,6 +93,9 @@ def split_relative_orders(text: str) -> str:
     text = _main_clause_first(text)
     if "," in text:  # "Task 29, which feeds packing, has to ...": an aside that orders nothing
         text = _TASK_ASIDE.sub(r"\g<ante> ", text)
+        text = _WHOSE_PREREQUISITE.sub(
+            lambda m: f"{m['ante']}; {m['pre']} must be done before {_lower_first(m['ante'])}", text
+        )  # "... task 44, whose own prerequisite is task 12"
     return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
 
 
@@ -119,6 +122,12 @@ def _main_clause_first(text: str) -> str:
 #: packing, ..."): left out, so the task is read as the subject it is.
 _TASK_ASIDE = re.compile(
     rf"(?P<ante>\b(?:{_TASK_NOUN})\s*#?\d+)\s*,\s*(?:which|that)\s+[^,.;!?\d]{{1,60}}?,\s*(?=[a-z])",
+    re.IGNORECASE,
+)
+#: "task 44, whose own prerequisite is task 12": the task after "is" before the one named.
+_WHOSE_PREREQUISITE = re.compile(
+    rf"(?P<ante>\b(?:{_TASK_NOUN})\s*#?\d+)\s*,\s*whose\s+(?:own\s+)?(?:prerequisite|predecessor"
+    rf"|precondition)\s+is\s+(?P<pre>\b(?:{_TASK_NOUN})\s*#?\d+)",
     re.IGNORECASE,
 )
 #: Where the main clause after a relative clause ends.

@@ -37,7 +37,7 @@ MAY_ENTER = re.compile(
     r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
     r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+|once\s+again\s+"
     r"|again\s+)?(?:go\s+(?:to|into|in)|enter|use|visit|access|set\s+foot\s+in)\s+(?:depots?|tasks?)"
-    r"\s+#?\d+"
+    r"\s+#?\d+(?:\s+now)?"
     r"(?:\s*,?\s+and\s+(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and)\s*#?\d+)*"
     r"\s+(?:too|as well))?"
     r"(?:\s*[;,]\s*the\s+(?:old\s+)?(?:ban|rule|restriction)\s+(?:is\s+gone|is\s+lifted|no\s+longer"

@@ -337,6 +337,23 @@ def test_both_of_a_kind_is_every_one_of_an_environment_that_has_two():
             "already put both of those in, please disregard my message.",
             "",
         ),
+        # a reason after a dash; a bare range for "that range"; "whose own prerequisite"
+        (
+            "Robot 3 must stay out of tasks 10 to 15. On second thought, only 10 to 12 - the "
+            "others reopened an hour ago.",
+            "r3!t10 r3!t11 r3!t12",
+        ),
+        (
+            "Robots 5-8 must not go to depot 2. Correction - that range should be 5-7.",
+            "r5!d2 r6!d2 r7!d2",
+        ),
+        ("Task 20 has to precede task 24, whose own prerequisite is task 12.", "20<24 12<24"),
+        # what a lift says stays banned stays
+        (
+            "Robot 2 must avoid tasks 3 and 4. Re the second bullet: robot 2 is fine at task 4 "
+            "after all, it's just task 3.",
+            "r2!t3",
+        ),
         # "at all times" says the ban always holds; a count of years is no id
         ("Depots 2 and 3 are to be avoided by robot 11 at all times.", "r11!d2 r11!d3"),
         (
