@@ -195,10 +195,12 @@ _IDS_SAME = re.compile(
 
 #: "Correction: robot 5 should be kept out too": the ids, a ban said without its place, "too".
 _IDS_TOO = re.compile(
-    r"^\W*(?:correction\s*:\s*|(?:oh|and|also|actually),?\s+)*(?P<ids>(?:robots?|bots?|units?)\s*#?\d+"
-    r"(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*)\s+(?:should|must|has\s+to|needs\s+to"
-    r"|is\s+to)\s+(?:be\s+)?(?:kept\s+out|stay\s+out|keep\s+out|banned|excluded|kept\s+away"
-    r"|stay\s+away)(?:\s+(?:of|from)\s+(?:it|there))?\s*,?\s*(?:too|as\s+well|also)[\s.!]*$"
+    r"^\W*(?:correction\s*:\s*|amend\s+item\s+\d+\s*:\s*|(?:oh|and|also|actually),?\s+)*"
+    r"(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*)"
+    r"\s+(?:(?:should|must|has\s+to|have\s+to|needs\s+to|is\s+to)\s+(?:be\s+)?(?:kept\s+out|stay\s+out"
+    r"|keep\s+out|banned|excluded|kept\s+away|stay\s+away)(?:\s+(?:of|from)\s+(?:it|there))?\s*,?\s*"
+    r"(?:too|as\s+well|also)|(?:is|are)\s+not\s+exempt(?:\s+after\s+all|\s+any\s*more)?)"
+    r"(?:\s*[,;]\s*only\s+[^.;!?]*?\s+(?:is|are)\s+exempt)?[\s.!]*$"
 )
 
 
@@ -208,6 +210,15 @@ _MESSED_UP = re.compile(
     r"(?:that|it|this|those|them)\s+up\s*[:;,-]\s*|^\W*i\s+got\s+(?:that|it|this)\s+wrong\s*[:;,-]\s*",
     re.IGNORECASE,
 )
+#: An item of a list named by its letter ("drop (b)", "item c"): as its number.
+_LETTER_ITEM = re.compile(r"\(([a-h])\)|\b(?<=item\s)([a-h])\b", re.IGNORECASE)
+
+
+def _letter_item(m: re.Match[str]) -> str:
+    n = ord((m[1] or m[2]).lower()) - 96
+    return f"item {n}" if m[1] else str(n)
+
+
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
 _NOT_THOSE = re.compile(
     r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
@@ -255,6 +266,7 @@ def _parse_whole(text: str) -> Directive | None:
     if same:  # "Robot 6, same.": as "Same for robot 6."
         text = f"same for {same['ids']}."
     text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
+    text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
     fine = _FINE_ITS.match(_lower(text))

@@ -91,6 +91,21 @@ _NOT_SPELT = re.compile(
 )
 #: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
+#: A lettered item of a list ("(b) robot 8 never at task 1", "c) task 2 before task 3").
+_LETTER_MARK = re.compile(r"^\(?([a-h])[.)]\s+(?=\S)")
+
+
+def _item_number(mark: str | None) -> int:
+    """The number of a list's item from its mark: "2" is 2, "b" is 2."""
+    return int(mark) if mark and mark.isdigit() else ord((mark or "a").lower()) - 96
+
+
+#: A numbered label before an item ("Action 2: ...", "Step 3 (optional): ..."): its number.
+_LABEL_MARK = re.compile(
+    r"^\W*(?:action|step|note|issue|ticket)\s*#?(\d{1,2})\s*(?:\([^)]{0,30}\))?"
+    r"\s*:\s*(?=\S)",
+    re.IGNORECASE,
+)
 
 
 #: The mark of a list's item inside a sentence ("... depot 1 2) task 4 before task 6").
@@ -136,12 +151,12 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     item: int | None = None  # the number of a list item written as a statement of its own
     widened: tuple[int, Directive] | None = None  # the statement just before, if it widened
     for s in statements:
-        mark = _ITEM_MARK.match(s.text)
+        mark = _ITEM_MARK.match(s.text) or _LABEL_MARK.match(s.text) or _LETTER_MARK.match(s.text)
         if mark and mark.end() == len(s.text):
             skipped.append(Skipped(s, Reason.NO_IDS))  # "2.": the number of the next item
-            item = int(mark[1])
+            item = _item_number(mark[1])
             continue
-        own, item = (int(mark[1]) if mark else item), None
+        own, item = (_item_number(mark[1]) if mark else item), None
         body = s.text[mark.end() :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)

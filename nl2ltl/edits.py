@@ -156,6 +156,13 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
         extra = [i for m in more if (m.kind == "robot") == robots for i in m.ids]
         same = [m for m in targets if (m.kind == "robot") == robots]
         kept = [m for m in same if not _EXCEPTED.search(text, 0, m.start)]
+        if robots and extra and not kept and same and set(extra) <= set(same[-1].ids):
+            spot = same[-1]  # "all robots except 3 and 4. Robot 4 too.": out of the exception
+            left = tuple(i for i in spot.ids if i not in extra)
+            if not left:
+                return None
+            edits.append((spot.start, spot.end, write_mention(spot.kind, left)))
+            continue
         same = kept or same  # "robots 4 to 7 except robot 6. Add robot 8.": not the exception
         if not extra:
             continue

@@ -366,3 +366,42 @@ def test_both_of_a_kind_is_every_one_of_an_environment_that_has_two():
 )
 def test_corrections_in_other_words_and_whole_withdrawals(text, want):
     assert read_message_short(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a robot put back out of an exception, said as "not exempt" or "as well"
+        (
+            "All robots must stay out of depot 0 except robots 3 and 4. Correction: robot 4 has "
+            "to stay out as well, only robot 3 is exempt.",
+            " ".join(f"r{r}!d0" for r in range(12) if r != 3),
+        ),
+        (
+            "1. All robots except 0, 1 and 2 must avoid depot 3.\n2. Task 20 is a prerequisite "
+            "for tasks 21 and 22.\n3. Amend item 1: robot 2 is not exempt after all.",
+            " ".join(f"r{r}!d3" for r in range(2, 12)) + " 20<21 20<22",
+        ),
+        # numbered labels and lettered items are not ids
+        (
+            "Action 1: robot 11 must never visit task 17. Action 2: robots 2 and 3 must also "
+            "avoid task 17. Action 3: task 16 must be completed before task 17.",
+            "r11!t17 r2!t17 r3!t17 16<17",
+        ),
+        (
+            "Rules for the weekend:\na) robot 2 never visits task 3\nb) robot 4 never visits task "
+            "3\nc) task 10 before task 11\nd) task 11 before task 12\nDrop (b). Change (d) to task "
+            "11 before task 13.",
+            "r2!t3 10<11 11<13",
+        ),
+        # bans for a window, a proposal and a shrug are not rules
+        (
+            "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
+            "r7!t9",
+        ),
+        ("Proposal (not yet approved): keep robot 5 out of depot 0.", ""),
+        ("Robot 9 wandering into depot 2 wouldn't be the end of the world, to be honest.", ""),
+    ],
+)
+def test_exemptions_labels_and_what_is_not_a_rule(text, want):
+    assert read_message_short(text) == want
