@@ -62,7 +62,7 @@ INTERJECTION = re.compile(
     r"|then"
     r"|i think|i guess|i believe|well|p\.?s\.?(?=\s|:)"
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
-    r"|update(?=\s*[\u2013\u2014-])"
+    r"|update(?=\s*[\u2013\u2014-])|(?:later\s+)?amendment(?=\s*:)"
     r"|re\s+the\s+(?:first|second|third|last)\s+(?:thing|point|bit)(?=\s*[:,])"
     r"|(?:one|a|small|quick|last)\s+(?:change|edit|fix|correction|amendment)"
     r"(?=\s*[:,\u2013\u2014-]|\s+(?:to|on|for)\s+the\b|\s+(?:add|drop|remove|make|change|swap"

@@ -169,14 +169,15 @@ def _about_ids(text: str) -> Directive | None:
 #: A reason given after a correction, with no ids of its own ("drop robot 4 from that, it's
 #: the only one with the right gripper", "make that 10 through 12, the other two got new wheels").
 _REASON_TAIL = re.compile(
-    r"(?:,|\s[-\u2013\u2014]+)\s*(?:(?:it|that|this|he|she|they|we|there|the\s+\w+(?:\s+\w+)?)(?:'s|'re|\s+(?:is|are|was"
+    r"(?:,|\s[-\u2013\u2014]+)\s*(?:(?:it|that|this|he|she|they|we|there|the\s+[\w-]+(?:\s+[\w-]+){0,2})"
+    r"(?:'s|'re|\s+(?:is|are|was"
     r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't|wants?|says?"
     r"|said|asked|thinks?|told|agreed|confirmed|\w+ed))"
     r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
     r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
     r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
-    r"(?![^,]*\b(?:robots?|tasks?|depots?|nodes?"
-    r"|bots?|jobs?|must|before|after)\b)[^\d,]*$"
+    r"(?![^,]*\b(?:(?:robots?|tasks?|depots?|nodes?|bots?|jobs?)\s+(?:#|no\b|number|zero|one|two"
+    r"|three|four|five|six|seven|eight|nine|ten|eleven|twelve)|must|before|after)\b)[^\d,]*$"
 )
 
 
@@ -225,6 +226,12 @@ _NOT_THOSE = re.compile(
     r"(?:\s+ones)?\s*[,;-]\s*(?:i\s+mean|i\s+meant|it'?s|make\s+it|rather)\s+",
     re.IGNORECASE,
 )
+#: "robot 5's ban applies to depot 1, not depot 2": the rule named by its robot, then its place.
+_BAN_APPLIES = re.compile(
+    r"\b(?P<who>(?:robot|bot|unit)\s*#?\d+)'s\s+(?:ban|rule|restriction)\s+(?:applies\s+to|is\s+for"
+    r"|is\s+on|should\s+be\s+(?:on|for)|covers)\s+(?=(?:depots?|tasks?)\s*#?\d)",
+    re.IGNORECASE,
+)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -237,9 +244,9 @@ WRONG_SHOULD = re.compile(
 )
 #: "scrap that, robot 2 is fine there, it's robot 3": one robot of the rule for another.
 _FINE_ITS = re.compile(
-    r"^\W*(?:scrap|scratch|strike|forget|sorry|no|oops)(?:\s+that)?\s*,\s*(?P<old>(?:robot|bot|unit)\s*"
-    r"#?\d+)\s+(?:is|'s)\s+fine(?:\s+there)?\s*[,;-]\s*it'?s\s+(?P<new>(?:robot|bot|unit)\s*#?\d+)"
-    r"[\s.!]*$"
+    r"^\W*(?:(?:scrap|scratch|strike|forget|sorry|no|oops|correction)(?:\s+that)?\s*[,:]\s*)+"
+    r"(?P<old>(?:robot|bot|unit)\s*#?\d+)\s+(?:is|'s)\s+fine(?:\s+there)?\s*[,;-]\s*it(?:'s|\s+was)\s+"
+    r"(?P<new>(?:robot|bot|unit)\s*#?\d+)(?:\s+i\s+meant)?[\s.!]*$"
 )
 #: "task 9 isn't in the cold store after all, so take it off that ban": the ids the pronoun
 #: stands for, out of the rule.
@@ -261,6 +268,14 @@ _STRUCK_MEANT = re.compile(
 )
 
 
+def _named_rule_edit(low: str) -> Directive | None:
+    """A correction aimed at the rule its ids or its kind name ("regarding robot 3: ...", "for
+    robot 15 it's task 41", "drop robot 5 from the task 10 rule"), or None."""
+    about = _about_ids(low) or for_ids(low) or exempt_from(low) or moved(low)
+    about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
+    return about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
+
+
 def _parse_whole(text: str) -> Directive | None:
     same = _IDS_SAME.match(_lower(text))
     if same:  # "Robot 6, same.": as "Same for robot 6."
@@ -269,6 +284,7 @@ def _parse_whole(text: str) -> Directive | None:
     text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
+    text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1, ..."
     fine = _FINE_ITS.match(_lower(text))
     if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
         text = f"make that {fine['new']}, not {fine['old']}"
@@ -288,9 +304,10 @@ def _parse_whole(text: str) -> Directive | None:
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
-    about = _about_ids(low) or for_ids(low) or exempt_from(low) or moved(low)
-    about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
-    about = about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
+    about = _named_rule_edit(low)
+    opening = cues.INTERJECTION.match(low)
+    if about is None and opening is not None and opening.end():
+        about = _named_rule_edit(low[opening.end() :])  # "quick fix: for robot 17 it's task 31"
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"

@@ -75,7 +75,7 @@ _PLACE_BAN = re.compile(
 
 #: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now".
 STAYS = re.compile(
-    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:it'?s\s+)?(?:only|just|still)\b"
+    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:it'?s\s+)?(?:only|just|still|keep)\b"
     r"[^,;.!?]*?[\s.!]*$",
     re.IGNORECASE,
 )

@@ -108,6 +108,8 @@ _SOFT_CUT = re.compile(
     r"|(?<=\d)\s+(?=\(?[2-9]\)\s+[a-z])"  # "1) robot 3 must avoid depot 1 2) task 4 ...": no comma
     r"|,?\s+(?=no\s+wait\b)"
     r"|,\s*(?=" + _WHOLE_CANCEL + ")"
+    r"|,\s*(?=so\s+(?:please\s+)?(?:drop|scrap|scratch|forget|ignore|cancel|delete)\s+(?:that|it|this)"
+    r"(?:\s+one)?[\s.!]*$)"
     r"|,\s*(?=(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
     r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"

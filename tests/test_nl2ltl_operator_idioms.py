@@ -394,6 +394,28 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "11 before task 13.",
             "r2!t3 10<11 11<13",
         ),
+        # a reason of several words after a dash; a lead before a rule named by its robot
+        (
+            "Robot 4 must not enter depot 3. Make that robots 4 through 7 - the whole second-bay "
+            "crew has the same bumper issue.",
+            "r4!d3 r5!d3 r6!d3 r7!d3",
+        ),
+        (
+            "Robot 7 must never visit task 20, and task 2 has to be done before task 9. Quick fix: "
+            "for robot 7 it's task 21, not 20.",
+            "r7!t21 2<9",
+        ),
+        (
+            "Robot 5 must not enter depot 2. Task 4 must precede task 9. Later amendment: robot "
+            "5's ban applies to depot 1, not depot 2, the stall was logged against the wrong "
+            "depot.",
+            "r5!d1 4<9",
+        ),
+        (
+            "Robots 9 and 10 must not visit task 12. Correction: robot 10 is fine, it was robot 11 "
+            "I meant.",
+            "r9!t12 r11!t12",
+        ),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
