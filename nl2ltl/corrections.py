@@ -181,9 +181,17 @@ _REASON_TAIL = re.compile(
 )
 
 
+#: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres").
+_STATE_TAIL = re.compile(
+    r"[;,]\s*(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)[^,;.!?\d]*"
+    r"[\s.!]*$"
+)
+
+
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
-    tail = _REASON_TAIL.search(_lower(text))
+    tail = _REASON_TAIL.search(_lower(text)) or _STATE_TAIL.search(_lower(text))
     return (_parse_whole(text[: tail.start()]) if tail else None) or _parse_whole(text)
 
 
@@ -232,6 +240,14 @@ _BAN_APPLIES = re.compile(
     r"|is\s+on|should\s+be\s+(?:on|for)|covers)\s+(?=(?:depots?|tasks?)\s*#?\d)",
     re.IGNORECASE,
 )
+#: "I got the depots wrong for robot 12: it's depot 0 and depot 2": the rule named by its robot.
+_GOT_WRONG = re.compile(
+    r"\bi\s+got\s+the\s+(?:depots?|tasks?|places?)\s+wrong\s+for\s+(?P<who>(?:robot|bot|unit)\s*#?\d+)"
+    r"\s*[:;,-]\s*it'?s\s+",
+    re.IGNORECASE,
+)
+#: "I should say ...", "I should have said ...": as "I meant ...".
+_SHOULD_SAY = re.compile(r"\bi\s+should\s+(?:say|have\s+said|have\s+written)\s+", re.IGNORECASE)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -285,6 +301,8 @@ def _parse_whole(text: str) -> Directive | None:
     text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
     text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1, ..."
+    text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12: ..."
+    text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
     fine = _FINE_ITS.match(_lower(text))
     if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
         text = f"make that {fine['new']}, not {fine['old']}"

@@ -224,6 +224,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             corrections.append(Correction(s, "cancel", (last.statement,), "correction undone"))
             undo = None
             continue
+        if _said_again(directive, s, corrections):  # "That's the wrong way round. Flip it."
+            corrections.append(
+                Correction(s, "reverse", corrections[-1].targets, "the same reversal, said again")
+            )
+            continue
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
             said = [t.text for t in statements[: s.number - 1]]
             body = resolve_references(body, [t.text for t in slots], said=said)
@@ -313,6 +318,17 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         errors=tuple(errors),
         confidence=confidence,
     )
+
+
+def _said_again(d: Directive | None, s: Statement, corrections: list[Correction]) -> bool:
+    """Whether ``d`` is a bare reversal right after another ("That's the wrong way round. Flip
+    it."): the same instruction said again, not a second turn back."""
+    if d is None or d.kind != "reverse" or d.new or d.pair is not None or d.put or d.every:
+        return False
+    if re.match(r"\W*(?:no|nope|wait,?\s+no|actually,?\s+no)\b", d.body):
+        return False  # "No, the other way round": the reversal taken back
+    last = corrections[-1] if corrections else None
+    return last is not None and last.action == "reverse" and last.statement.number == s.number - 1
 
 
 def _permits(text: str) -> bool:

@@ -34,10 +34,12 @@ UNTIL_TASK_DONE = re.compile(
 #: ("robots 2 and 3 may not"). Joined to the next clause by a semicolon ("bot 32 can go to depot
 #: 2; bot 20 cannot") it is left to the tagger, which reads that contrast as written.
 MAY_ENTER = re.compile(
-    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or)\s*(?:robot\s+)?#?\d+)*"
+    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or|to|through|-)\s*(?:robot\s+)?"
+    r"#?\d+)*"
     r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+|once\s+again\s+"
-    r"|again\s+)?(?:go\s+(?:to|into|in)|enter|use|visit|access|set\s+foot\s+in)\s+(?:depots?|tasks?)"
-    r"\s+#?\d+(?:\s+now)?"
+    r"|again\s+)?(?:(?:go\s+(?:to|into|in)|enter|use|visit|access|set\s+foot\s+in)\s+(?:depots?|tasks?)"
+    r"\s+#?\d+|go\s+(?:in\s+)?there|go\s+in|enter\s+it|use\s+it)(?:\s+now)?"
+    r"(?:\s*,?\s*(?:but\s+)?(?:carefully|slowly|with\s+care|gently))?"
     r"(?:\s*,?\s+and\s+(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and)\s*#?\d+)*"
     r"\s+(?:too|as well))?"
     r"(?:\s*[;,]\s*the\s+(?:old\s+)?(?:ban|rule|restriction)\s+(?:is\s+gone|is\s+lifted|no\s+longer"

@@ -416,6 +416,19 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "I meant.",
             "r9!t12 r11!t12",
         ),
+        # a robot's state after a semicolon is the reason of the fix; a permission with "there"
+        (
+            "Robots 0 through 4 must not go to depot 3. Robots 5 through 9 may go there, but "
+            "carefully. Hmm, I should say robots 0 through 3; robot 4 has the new tyres.",
+            "r0!d3 r1!d3 r2!d3 r3!d3",
+        ),
+        (
+            "Robot 10 must never enter depot 1 or depot 2. Also, I got the depots wrong for robot "
+            "10: it's depot 0 and depot 2.",
+            "r10!d0 r10!d2",
+        ),
+        # a reversal said twice is one reversal; "no, the other way round" takes it back
+        ("Task 15 needs to precede task 6. Hmm, that's the wrong way round. Flip it.", "6<15"),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
