@@ -292,33 +292,51 @@ def _named_rule_edit(low: str) -> Directive | None:
     return about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
 
 
+def _said_plainly(text: str) -> str:
+    """``text`` with the ways of saying a correction that the parser below does not read
+    written as ones it does ("Robot 6, same.": "same for robot 6."); each rewrite only where its
+    words are."""
+    low = _lower(text)
+    if " same" in low or "ditto" in low or "likewise" in low:
+        same = _IDS_SAME.match(low)
+        if same:  # "Robot 6, same.": as "Same for robot 6."
+            text = f"same for {same['ids']}."
+    if " up" in low or "wrong" in low:
+        text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
+        text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12"
+    if "(" in low or "item " in low:
+        text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
+    if "not th" in low:
+        text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
+    if " should " in low:
+        text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
+        text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
+    if "'s " in low:
+        text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
+    if "fine" in low:
+        fine = _FINE_ITS.match(_lower(text))
+        if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
+            text = f"make that {fine['new']}, not {fine['old']}"
+    if "then" in low:
+        text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
+    if "meant" in low:
+        struck = _STRUCK_MEANT.match(_lower(text))
+        if struck:  # "scratch the first line: I meant ...": that line restated
+            placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
+            text = f"correction on {placed}: {struck['rule']}"
+    if " off " in low or " out of " in low or " from " in low:
+        taken = _TAKE_IT_OFF.match(_lower(text))
+        if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"
+            text = f"drop {taken['ids']} from that"
+    if " too" in low or " as well" in low or "exempt" in low or " also" in low:
+        too = _IDS_TOO.match(_lower(text))
+        if too:  # "robot 5 should be kept out too": as "Robot 5 too."
+            text = f"{too['ids']} too."
+    return text
+
+
 def _parse_whole(text: str) -> Directive | None:
-    same = _IDS_SAME.match(_lower(text))
-    if same:  # "Robot 6, same.": as "Same for robot 6."
-        text = f"same for {same['ids']}."
-    text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
-    text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
-    text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
-    text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
-    text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1, ..."
-    text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12: ..."
-    text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
-    fine = _FINE_ITS.match(_lower(text))
-    if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
-        text = f"make that {fine['new']}, not {fine['old']}"
-    text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
-    struck = _STRUCK_MEANT.match(_lower(text))
-    if struck:  # "scratch the first line: I meant ...": that line restated
-        placed = re.sub(
-            r"^\w+\s+", "", struck["struck"]
-        )  # "scratch the first line": "the first line"
-        text = f"correction on {placed}: {struck['rule']}"
-    taken = _TAKE_IT_OFF.match(_lower(text))
-    if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"
-        text = f"drop {taken['ids']} from that"
-    too = _IDS_TOO.match(_lower(text))
-    if too:  # "robot 5 should be kept out too": as "Robot 5 too."
-        text = f"{too['ids']} too."
+    text = _said_plainly(text)
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
