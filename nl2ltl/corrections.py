@@ -304,6 +304,8 @@ def _said_plainly(text: str) -> str:
     if " up" in low or "wrong" in low:
         text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
         text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12"
+    if "action " in low:  # "action 2 should only cover robot 13": the list's item 2
+        text = re.sub(r"\baction\s+(\d{1,2})\b", r"item \1", text, flags=re.IGNORECASE)
     if "(" in low or "item " in low:
         text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     if "not th" in low:

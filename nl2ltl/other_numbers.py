@@ -21,12 +21,12 @@ __all__ = ["drop_other_numbers"]
 _OTHER = re.compile(
     r"\b(?P<noun>berths?|bays?|aisles?|lanes?|gates?|doors?|rooms?|zones?|piers?|quays?"
     r"|platforms?|wards?|beds?|shel(?:f|ves)|racks?|floors?|channels?|docks?|ext\.?|extension"
-    r"|phone|radio)\s+(?:no\.?\s*|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
+    r"|phone|radio|actions?)\s+(?:no\.?\s*|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
     re.IGNORECASE,
 )
 _HINTS = (
     "berth", "bay", "aisle", "lane", "gate", "door", "room", "zone", "pier", "quay", "platform",
-    "ward", "bed", "shel", "rack", "floor", "channel", "dock", "ext", "phone", "radio",
+    "ward", "bed", "shel", "rack", "floor", "channel", "dock", "ext", "phone", "radio", "action",
 )  # fmt: skip
 
 

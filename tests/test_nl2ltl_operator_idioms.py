@@ -429,6 +429,12 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
         ),
         # a reversal said twice is one reversal; "no, the other way round" takes it back
         ("Task 15 needs to precede task 6. Hmm, that's the wrong way round. Flip it.", "6<15"),
+        # "no hard rules" is no correction word; "action 2" names an item, never task 2
+        (
+            "No hard rules today, but if possible keep robot 10 away from depot 2, it's been "
+            "slipping.",
+            "",
+        ),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
@@ -440,3 +446,12 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
 )
 def test_exemptions_labels_and_what_is_not_a_rule(text, want):
     assert read_message_short(text) == want
+
+
+def test_an_action_number_is_never_read_as_an_id():
+    text = (
+        "Action 1: robot 11 must never visit task 17. Action 2: robot 3 must avoid task 17. "
+        "On reflection, action 2 should only cover robot 4, robot 3 was already updated."
+    )
+    assert "t2" not in read_message_short(text).split()
+    assert "t1" not in read_message_short(text).split()
