@@ -175,6 +175,7 @@ _REASON_TAIL = re.compile(
     r"|said|asked|thinks?|told|agreed|confirmed|\w+ed))"
     r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
     r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
+    r"|same\s+(?:robots?|one|rule|place|task|thing)"
     r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
     r"(?![^,]*\b(?:(?:robots?|tasks?|depots?|nodes?|bots?|jobs?)\s+(?:#|no\b|number|zero|one|two"
     r"|three|four|five|six|seven|eight|nine|ten|eleven|twelve)|must|before|after)\b)[^\d,]*$"
@@ -248,6 +249,18 @@ _GOT_WRONG = re.compile(
 )
 #: "I should say ...", "I should have said ...": as "I meant ...".
 _SHOULD_SAY = re.compile(r"\bi\s+should\s+(?:say|have\s+said|have\s+written)\s+", re.IGNORECASE)
+#: "Later: Helen says swap ...": a correction passed on, its own words after who said it.
+_SAYS = re.compile(
+    r"^\W*(?:(?:later|update|edit)\s*[:,-]?\s*)?[a-z]+\s+(?:says|said|wants|asked)\s+(?:to\s+|we\s+)?"
+    r"(?=swap\b)",
+    re.IGNORECASE,
+)
+#: "swap 7 and 11 in the chain": two bare numbers of an order, tasks.
+_BARE_SWAP = re.compile(
+    r"\bswap\s+(?:tasks\s+)?#?(\d+)\s+and\s+(?:task\s+)?#?(\d+)\s+(?:in|of)\s+the\s+(?:chain|order"
+    r"|sequence|list)\b",
+    re.IGNORECASE,
+)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -319,6 +332,9 @@ def _said_plainly(text: str) -> str:
         fine = _FINE_ITS.match(_lower(text))
         if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
             text = f"make that {fine['new']}, not {fine['old']}"
+    if "swap" in low:  # "swap 7 and 11 in the chain": tasks; "Helen says swap ...": the swap
+        text = _SAYS.sub("", text)
+        text = _BARE_SWAP.sub(r"swap tasks \1 and \2", text)
     if "then" in low:
         text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
     if "meant" in low:

@@ -435,6 +435,16 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "slipping.",
             "",
         ),
+        # "same robot" after a widening; a swap of a chain's bare numbers, passed on
+        (
+            "Robot 11 must stay away from task 20. Add task 21 to that, same robot.",
+            "r11!t20 r11!t21",
+        ),
+        (
+            "Chain for the pharmacy order: task 3 -> task 7 -> task 11 -> task 15. Later: Helen "
+            "says swap 7 and 11 in the chain.",
+            "3<11 11<7 7<15",
+        ),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
