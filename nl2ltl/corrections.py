@@ -182,10 +182,12 @@ _REASON_TAIL = re.compile(
 )
 
 
-#: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres").
+#: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres"), or
+#: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
-    r"[;,]\s*(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
-    r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)[^,;.!?\d]*"
+    r"[;,]\s*(?:(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
+    r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)[^,;.!?\d]*"
     r"[\s.!]*$"
 )
 

@@ -445,6 +445,11 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "says swap 7 and 11 in the chain.",
             "3<11 11<7 7<15",
         ),
+        # the task a narrowing frees, after a semicolon
+        (
+            "Task 12 before tasks 14 and 16. Actually only before task 16; 14 can go whenever.",
+            "12<16",
+        ),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
