@@ -350,11 +350,23 @@ _TASK_EVENT = re.compile(
 )
 
 
+#: "task 15 is not to be started while task 9 is still open": the open task first.
+_NOT_WHILE_OPEN = re.compile(
+    rf"(?P<b>{_ONE})\s+(?:is|are)\s+not\s+to\s+be\s+(?:started|begun|run|touched)\s+(?:while|until"
+    rf"|before)\s+(?P<a>{_ONE})\s+(?:is|has\s+been)\s+(?:still\s+)?(?:open|running|unfinished|in\s+progress"
+    r"|done|finished|complete|completed)\b",
+    re.IGNORECASE,
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
     if " of " in low or "having been" in low or " being " in low:
         text = _TASK_EVENT.sub("", text)  # "the loading of task 20", "task 19 having been done"
+        low = text.lower()
+    if "not to be " in low:  # "task 15 is not to be started while task 9 is still open"
+        text = _NOT_WHILE_OPEN.sub(lambda m: f"{m['b']} must wait for {m['a']}", text)
         low = text.lower()
     if not any(h in low for h in _HINTS):
         return text

@@ -406,6 +406,8 @@ _NOT_NEEDED = re.compile(
     r" (?:(?:have|need|needs)"
     r" to )?(?:avoid|stay|keep|skip)\b|\b(?:isn'?t|is not|aren'?t|are not|not) (?:required|obliged"
     r"|forced|obligated) to (?:avoid|stay|keep|skip)\b"
+    r"|^\W*the\s+(?:old\s+|former\s+|previous\s+)?(?:ban|rule|restriction)\b[^.;!?]*?\d[^.;!?]*\b(?:is|was)"
+    r"\s+(?:now\s+)?(?:gone|over|lifted|off|removed|history)\b"
 )
 
 

@@ -166,7 +166,7 @@ def fix_spelling(text: str) -> str:
     >>> fix_spelling("Do taks 3 befor tsk 5; the desk 2 stays.")
     'Do task 3 before task 5; the desk 2 stays.'
     """
-    text = _TWO_FOR_TO.sub(r"\1 to ", text) if " 2 " in text else text
+    text = _TWO_FOR_TO.sub(lambda m: f"{m[1] or m[2]} to ", text) if " 2 " in text else text
     text = _NEGATION.sub(_negation, text)
     return _WORD.sub(_respelt, _ABBREVIATION.sub(r"\g<word>", text))
 
@@ -176,6 +176,7 @@ _NEGATIONS = {
     **dict.fromkeys(("shouldnt", "shoudnt", "shudnt", "shoudn't", "shoulnt"), "shouldn't"),
     **dict.fromkeys(("mustnt", "musnt", "musn't"), "mustn't"),
     "dont": "don't",
+    "shud": "should",
     **dict.fromkeys(("doesnt", "dosnt", "dosen't"), "doesn't"),
     **dict.fromkeys(("cannnot", "canot", "cannt"), "cannot"),
 }
@@ -190,6 +191,7 @@ def _negation(m: re.Match[str]) -> str:
 #: "2" for "to" between a modal and its verb ("task 8 needs 2 be finished"): not an id.
 _TWO_FOR_TO = re.compile(
     r"\b(needs?|has|have|got|ought|wants?|going|is|are|supposed|allowed)\s+2\s+"
-    r"(?=(?:be|go|finish|happen|come|wait|stay|avoid|keep|enter|visit|use)\b)",
+    r"(?=(?:be|go|finish|happen|come|wait|stay|avoid|keep|enter|visit|use)\b)"
+    r"|\b(go|goes|come|get|drive|send\s+(?:it|them))\s+2\s+(?=(?:dep|depot|task|tsk|t\d|d\d|the)\b)",
     re.IGNORECASE,
 )

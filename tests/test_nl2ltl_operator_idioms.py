@@ -450,6 +450,15 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "Task 12 before tasks 14 and 16. Actually only before task 16; 14 can go whenever.",
             "12<16",
         ),
+        # a ban said to be gone is no rule; "not to be started while ... is still open"
+        (
+            "The old ban keeping robot 6 out of task 3 is gone. Ideally robot 6 still avoids it if "
+            "possible. Task 9 must be done before task 13, though.",
+            "9<13",
+        ),
+        ("Task 15 is not to be started while task 9 is still open.", "9<15"),
+        # "go 2 dep 0" and "shud": shorthand typed on a phone
+        ("r1 shud not go 2 dep 0. r3 shud not go to t5", "r1!d0 r3!t5"),
         # bans for a window, a proposal and a shrug are not rules
         (
             "Robots 4 and 5 must not enter depot 3 during that window. Robot 7 must avoid task 9.",
