@@ -185,7 +185,7 @@ _REASON_TAIL = re.compile(
 #: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres"), or
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
-    r"[;,]\s*(?:(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
     r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)[^,;.!?\d]*"
     r"[\s.!]*$"
@@ -216,6 +216,21 @@ _IDS_TOO = re.compile(
 )
 
 
+#: "I meant robots 10 through 13 earlier": the word of time after the ids meant.
+_MEANT_EARLIER = re.compile(
+    r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
+    re.IGNORECASE,
+)
+#: "un-ban robot 1": the robot taken out of the rule that bans it.
+_UNBAN = re.compile(
+    r"\bun-?ban\s+(?P<who>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)", re.IGNORECASE
+)
+#: "robot 16 is out of it": the robot taken out of the rule named before.
+_IS_OUT_OF = re.compile(
+    r"\b(?P<who>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)\s+(?:is|are)\s+out\s+of\s+"
+    r"(?:it|that|this)\b",
+    re.IGNORECASE,
+)
 #: "I messed that up:", "I got that wrong -": a correction word before the rule as meant.
 _MESSED_UP = re.compile(
     r"^\W*(?:(?:hmm+|oh|ok|okay|sorry|oops|argh|ugh),?\s+)*i\s+(?:messed|mixed|screwed|muddled)\s+"
@@ -223,11 +238,13 @@ _MESSED_UP = re.compile(
     re.IGNORECASE,
 )
 #: An item of a list named by its letter ("drop (b)", "item c"): as its number.
-_LETTER_ITEM = re.compile(r"\(([a-h])\)|\b(?<=item\s)([a-h])\b", re.IGNORECASE)
+_LETTER_ITEM = re.compile(
+    r"\(([a-h])\)|\b(?<=item\s)([a-h])\b|\b(?<=rule\s)([a-h])\b", re.IGNORECASE
+)
 
 
 def _letter_item(m: re.Match[str]) -> str:
-    n = ord((m[1] or m[2]).lower()) - 96
+    n = ord((m[1] or m[2] or m[3]).lower()) - 96
     return f"item {n}" if m[1] else str(n)
 
 
@@ -321,7 +338,7 @@ def _said_plainly(text: str) -> str:
         text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12"
     if "action " in low:  # "action 2 should only cover robot 13": the list's item 2
         text = re.sub(r"\baction\s+(\d{1,2})\b", r"item \1", text, flags=re.IGNORECASE)
-    if "(" in low or "item " in low:
+    if "(" in low or "item " in low or "rule " in low:
         text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     if "not th" in low:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
@@ -339,11 +356,16 @@ def _said_plainly(text: str) -> str:
         text = _BARE_SWAP.sub(r"swap tasks \1 and \2", text)
     if "then" in low:
         text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
-    if "meant" in low:
+    if "meant" in low:  # "I meant robots 10 through 13 earlier": no word of time after the ids
+        text = _MEANT_EARLIER.sub(r"\1", text)
         struck = _STRUCK_MEANT.match(_lower(text))
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
+    if "ban" in low:  # "un-ban robot 1": that robot out of its ban
+        text = _UNBAN.sub(r"drop \g<who> from that", text)
+    if " out of " in low:  # "robot 16 is out of it": that robot out of the rule
+        text = _IS_OUT_OF.sub(r"drop \g<who> from that", text)
     if " off " in low or " out of " in low or " from " in low:
         taken = _TAKE_IT_OFF.match(_lower(text))
         if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"

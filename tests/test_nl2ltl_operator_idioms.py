@@ -457,6 +457,27 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "9<13",
         ),
         ("Task 15 is not to be started while task 9 is still open.", "9<15"),
+        # a robot out of a rule: "is out of it", "un-ban", "exempt" after "one tweak:"
+        (
+            "Rule A: robots 5, 6 and 7 must not enter depot 3. Rule B: task 25 must be finished "
+            "before task 29. Amend rule A: robot 6 is out of it, it's been serviced.",
+            "r5!d3 r7!d3 25<29",
+        ),
+        (
+            "Robot 1 is banned from task 14. Robot 8 is banned from task 14 too. Actually un-ban "
+            "robot 1, it was a mix-up with robot 7.",
+            "r8!t14",
+        ),
+        (
+            "Robots 0 through 3 must avoid depot 2. One tweak: robot 2 is exempt from the depot 2 "
+            "ban.",
+            "r0!d2 r1!d2 r3!d2",
+        ),
+        (
+            "Robots 10 through 14 must not enter depot 0. Wait, I meant robots 10 through 11 "
+            "earlier, 14 was recalibrated yesterday.",
+            "r10!d0 r11!d0",
+        ),
         # "go 2 dep 0" and "shud": shorthand typed on a phone
         ("r1 shud not go 2 dep 0. r3 shud not go to t5", "r1!d0 r3!t5"),
         # bans for a window, a proposal and a shrug are not rules
