@@ -64,6 +64,7 @@ INTERJECTION = re.compile(
     r"|so|ugh|on (?:second|further) thoughts?|second thoughts?(?=\s*[,-])|on reflection"
     r"|update(?=\s*[\u2013\u2014-])|(?:later\s+)?amendment(?=\s*:)"
     r"|re\s+the\s+(?:first|second|third|last)\s+(?:thing|point|bit)(?=\s*[:,])"
+    r"|(?:widen|narrow|extend|tighten|loosen)\s+(?:that|it|this)(?:\s+(?:a\s+bit|a\s+little|up))?(?=\s*[:,;-])"
     r"|(?:one|a|small|quick|last)\s+(?:change|edit|fix|correction|amendment|tweak|update)"
     r"(?=\s*[:,\u2013\u2014-]|\s+(?:to|on|for)\s+the\b|\s+(?:add|drop|remove|make|change|swap"
     r"|delete)\b)"

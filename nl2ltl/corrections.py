@@ -185,7 +185,8 @@ _REASON_TAIL = re.compile(
 #: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres"), or
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
-    r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
+    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
     r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)[^,;.!?\d]*"
     r"[\s.!]*$"
@@ -221,6 +222,14 @@ _MEANT_EARLIER = re.compile(
     r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
     re.IGNORECASE,
 )
+#: "robot 6 should have been robot 7": the ids meant, and those written.
+_SHOULD_HAVE_BEEN = re.compile(
+    r"\b(?P<old>(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+)\s+should\s+have\s+been\s+"
+    r"(?P<new>(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+)",
+    re.IGNORECASE,
+)
+#: "narrow that to depot 3 only": the ids that stay, as a replacement of the list.
+_NARROW_TO = re.compile(r"\bnarrow\s+(?:that|it|this)\s+(?:down\s+)?to\s+(?=\S)", re.IGNORECASE)
 #: "un-ban robot 1": the robot taken out of the rule that bans it.
 _UNBAN = re.compile(
     r"\bun-?ban\s+(?P<who>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)", re.IGNORECASE
@@ -362,6 +371,11 @@ def _said_plainly(text: str) -> str:
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
+    if "should have been" in low:  # "robot 6 should have been robot 7"
+        text = _SHOULD_HAVE_BEEN.sub(r"make that \g<new>, not \g<old>", text)
+        text = re.sub(r"(?i)\bcorrection\s+to\s+that\s*:", "correction:", text)
+    if "narrow" in low:  # "narrow that to depot 3 only": the ids that stay
+        text = _NARROW_TO.sub("make that ", text)
     if "ban" in low:  # "un-ban robot 1": that robot out of its ban
         text = _UNBAN.sub(r"drop \g<who> from that", text)
     if " out of " in low:  # "robot 16 is out of it": that robot out of the rule

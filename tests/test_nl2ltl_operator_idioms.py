@@ -478,6 +478,22 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "earlier, 14 was recalibrated yesterday.",
             "r10!d0 r11!d0",
         ),
+        # "should have been", "narrow that to ... only", "widen that a bit, make it ..."
+        (
+            "Robots 1 and 6 must avoid task 13. Correction to that: robot 6 should have been "
+            "robot 7.",
+            "r1!t13 r7!t13",
+        ),
+        (
+            "Robot 9 must keep out of depots 1 and 3. Narrow that to depot 3 only, depot 1 has "
+            "reopened for everyone.",
+            "r9!d3",
+        ),
+        (
+            "Task 7 must come before tasks 10 and 12. Widen that a bit, make it tasks 10, 12 and "
+            "15.",
+            "7<10 7<12 7<15",
+        ),
         # "go 2 dep 0" and "shud": shorthand typed on a phone
         ("r1 shud not go 2 dep 0. r3 shud not go to t5", "r1!d0 r3!t5"),
         # bans for a window, a proposal and a shrug are not rules
