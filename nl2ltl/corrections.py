@@ -222,6 +222,14 @@ _MEANT_EARLIER = re.compile(
     r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
     re.IGNORECASE,
 )
+#: "ignore me" beside the correction it softens.
+_IGNORE_ME = re.compile(r"(?:,\s*|\b)ignore\s+me\s*(?:,\s*)?(?=\S|$)", re.IGNORECASE)
+#: "robot 5 loses its exemption, only robot 4 gets in": the robot back under the ban.
+_LOSES_EXEMPTION = re.compile(
+    r"(?P<who>\b(?:robots?|bots?|units?)\s*#?\d+)\s+(?:loses|lost|no\s+longer\s+has)\s+(?:its|their|the)"
+    r"\s+exemption\b(?:\s*,\s*only\s+[^.;!?]*?\s+(?:gets|get|is|are)\s+(?:in|exempt))?",
+    re.IGNORECASE,
+)
 #: "robot 6 should have been robot 7": the ids meant, and those written.
 _SHOULD_HAVE_BEEN = re.compile(
     r"\b(?P<old>(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+)\s+should\s+have\s+been\s+"
@@ -371,6 +379,10 @@ def _said_plainly(text: str) -> str:
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
+    if "ignore me" in low:  # "ugh, ignore me, task 6 was right all along": the words after
+        text = _IGNORE_ME.sub(" ", text)
+    if "exemption" in low:  # "robot 5 loses its exemption": robot 5 too
+        text = _LOSES_EXEMPTION.sub(r"\g<who> too", text)
     if "should have been" in low:  # "robot 6 should have been robot 7"
         text = _SHOULD_HAVE_BEEN.sub(r"make that \g<new>, not \g<old>", text)
         text = re.sub(r"(?i)\bcorrection\s+to\s+that\s*:", "correction:", text)

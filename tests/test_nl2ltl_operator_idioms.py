@@ -494,6 +494,17 @@ def test_corrections_in_other_words_and_whole_withdrawals(text, want):
             "15.",
             "7<10 7<12 7<15",
         ),
+        # "ignore me" beside a correction; a robot that loses its exemption
+        (
+            "Robot 5 must avoid task 6. Actually no, task 7. Ugh, ignore me, task 6 was right all "
+            "along.",
+            "r5!t6",
+        ),
+        (
+            "Depot 2 is banned for every robot except robots 4 and 5. Change of plan: robot 5 "
+            "loses its exemption, only robot 4 gets in.",
+            " ".join(f"r{r}!d2" for r in range(12) if r != 4),
+        ),
         # "go 2 dep 0" and "shud": shorthand typed on a phone
         ("r1 shud not go 2 dep 0. r3 shud not go to t5", "r1!d0 r3!t5"),
         # bans for a window, a proposal and a shrug are not rules
