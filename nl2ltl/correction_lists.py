@@ -21,7 +21,8 @@ import re
 from dataclasses import replace
 
 from nl2ltl import which_rule_cues as which
-from nl2ltl.corrections import WRONG_SHOULD, Directive, parse_directive
+from nl2ltl.correction_rewrites import WRONG_SHOULD
+from nl2ltl.corrections import Directive, parse_directive
 from nl2ltl.mentions import mentions
 
 __all__ = ["parse_directives"]

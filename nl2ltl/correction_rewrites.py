@@ -1,0 +1,258 @@
+"""Ways of saying a correction that :func:`nl2ltl.corrections.parse_directive` does not read,
+written as ones it does, and the reasons an operator gives after a correction.
+
+:func:`said_plainly` rewrites a statement before it is parsed: "Robot 6, same." reads as "same
+for robot 6.", "not those two, I mean robots 8 and 11" as "make that robots 8 and 11", "robot 5's
+ban applies to depot 1, not depot 2" as "for robot 5 it's depot 1, not depot 2", "scratch the
+first line: I meant ..." as "correction on the first line: ...". Each rewrite runs only where
+its words are. :func:`reason_tail` finds the reason or apology after a correction ("drop robot 4
+from that, it's the only one with the right gripper"; "...; robot 4 has the new tyres"), which
+the parser reads the correction without.
+
+>>> said_plainly("Robot 6, same.")
+'same for robot 6.'
+>>> reason_tail("drop robot 4 from that, it's the only one with the gripper").start()
+22
+"""
+
+from __future__ import annotations
+
+import re
+
+from nl2ltl import which_rule_cues as which
+
+__all__ = ["WRONG_SHOULD", "reason_tail", "said_plainly"]
+
+
+def _lower(text: str) -> str:
+    return text.lower().replace("\u2019", "'").replace("\u2018", "'")
+
+
+def reason_tail(low: str) -> re.Match[str] | None:
+    """Where the reason after a correction starts in the lower-cased statement ``low`` (a
+    reason with no ids of its own, or a robot's state or a freed task after a semicolon), or
+    None where it gives none."""
+    return _REASON_TAIL.search(low) or _STATE_TAIL.search(low)
+
+
+#: A reason given after a correction, with no ids of its own ("drop robot 4 from that, it's
+#: the only one with the right gripper", "make that 10 through 12, the other two got new wheels").
+_REASON_TAIL = re.compile(
+    r"(?:,|\s[-\u2013\u2014]+)\s*(?:(?:it|that|this|he|she|they|we|there|the\s+[\w-]+(?:\s+[\w-]+){0,2})"
+    r"(?:'s|'re|\s+(?:is|are|was"
+    r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't|wants?|says?"
+    r"|said|asked|thinks?|told|agreed|confirmed|\w+ed))"
+    r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
+    r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
+    r"|same\s+(?:robots?|one|rule|place|task|thing)"
+    r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
+    r"(?![^,]*\b(?:(?:robots?|tasks?|depots?|nodes?|bots?|jobs?)\s+(?:#|no\b|number|zero|one|two"
+    r"|three|four|five|six|seven|eight|nine|ten|eleven|twelve)|must|before|after)\b)[^\d,]*$"
+)
+
+
+#: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres"), or
+#: the task it frees ("...; 14 can go whenever").
+_STATE_TAIL = re.compile(
+    r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
+    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
+    r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)[^,;.!?\d]*"
+    r"[\s.!]*$"
+)
+
+
+#: "Robot 6, same.", "robots 7 and 8 likewise": the ids, then a word that they share the rule.
+_IDS_SAME = re.compile(
+    r"^\W*(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
+    r"#?\d+)*)\s*[,:-]?\s*(?:same|ditto|likewise|the same)(?:\s+(?:here|again|rule|goes))?[\s.!]*$"
+)
+
+
+#: "Correction: robot 5 should be kept out too": the ids, a ban said without its place, "too".
+_IDS_TOO = re.compile(
+    r"^\W*(?:correction\s*:\s*|amend\s+item\s+\d+\s*:\s*|(?:oh|and|also|actually),?\s+)*"
+    r"(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*)"
+    r"\s+(?:(?:should|must|has\s+to|have\s+to|needs\s+to|is\s+to)\s+(?:be\s+)?(?:kept\s+out|stay\s+out"
+    r"|keep\s+out|banned|excluded|kept\s+away|stay\s+away)(?:\s+(?:of|from)\s+(?:it|there))?\s*,?\s*"
+    r"(?:too|as\s+well|also)|(?:is|are)\s+not\s+exempt(?:\s+after\s+all|\s+any\s*more)?)"
+    r"(?:\s*[,;]\s*only\s+[^.;!?]*?\s+(?:is|are)\s+exempt)?[\s.!]*$"
+)
+
+
+#: "I meant robots 10 through 13 earlier": the word of time after the ids meant.
+_MEANT_EARLIER = re.compile(
+    r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
+    re.IGNORECASE,
+)
+#: "ignore me" beside the correction it softens.
+_IGNORE_ME = re.compile(r"(?:,\s*|\b)ignore\s+me\s*(?:,\s*)?(?=\S|$)", re.IGNORECASE)
+#: "robot 5 loses its exemption, only robot 4 gets in": the robot back under the ban.
+_LOSES_EXEMPTION = re.compile(
+    r"(?P<who>\b(?:robots?|bots?|units?)\s*#?\d+)\s+(?:loses|lost|no\s+longer\s+has)\s+(?:its|their|the)"
+    r"\s+exemption\b(?:\s*,\s*only\s+[^.;!?]*?\s+(?:gets|get|is|are)\s+(?:in|exempt))?",
+    re.IGNORECASE,
+)
+#: "robot 6 should have been robot 7": the ids meant, and those written.
+_SHOULD_HAVE_BEEN = re.compile(
+    r"\b(?P<old>(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+)\s+should\s+have\s+been\s+"
+    r"(?P<new>(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+)",
+    re.IGNORECASE,
+)
+#: "narrow that to depot 3 only": the ids that stay, as a replacement of the list.
+_NARROW_TO = re.compile(r"\bnarrow\s+(?:that|it|this)\s+(?:down\s+)?to\s+(?=\S)", re.IGNORECASE)
+#: "un-ban robot 1": the robot taken out of the rule that bans it.
+_UNBAN = re.compile(
+    r"\bun-?ban\s+(?P<who>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)", re.IGNORECASE
+)
+#: "robot 16 is out of it": the robot taken out of the rule named before.
+_IS_OUT_OF = re.compile(
+    r"\b(?P<who>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)\s+(?:is|are)\s+out\s+of\s+"
+    r"(?:it|that|this)\b",
+    re.IGNORECASE,
+)
+#: "I messed that up:", "I got that wrong -": a correction word before the rule as meant.
+_MESSED_UP = re.compile(
+    r"^\W*(?:(?:hmm+|oh|ok|okay|sorry|oops|argh|ugh),?\s+)*i\s+(?:messed|mixed|screwed|muddled)\s+"
+    r"(?:that|it|this|those|them)\s+up\s*[:;,-]\s*|^\W*i\s+got\s+(?:that|it|this)\s+wrong\s*[:;,-]\s*",
+    re.IGNORECASE,
+)
+#: An item of a list named by its letter ("drop (b)", "item c"): as its number.
+_LETTER_ITEM = re.compile(
+    r"\(([a-h])\)|\b(?<=item\s)([a-h])\b|\b(?<=rule\s)([a-h])\b", re.IGNORECASE
+)
+
+
+def _letter_item(m: re.Match[str]) -> str:
+    n = ord((m[1] or m[2] or m[3]).lower()) - 96
+    return f"item {n}" if m[1] else str(n)
+
+
+#: "not those two, I mean ...": the ids that follow stand for the whole list.
+_NOT_THOSE = re.compile(
+    r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
+    r"(?:\s+ones)?\s*[,;-]\s*(?:i\s+mean|i\s+meant|it'?s|make\s+it|rather)\s+",
+    re.IGNORECASE,
+)
+#: "robot 5's ban applies to depot 1, not depot 2": the rule named by its robot, then its place.
+_BAN_APPLIES = re.compile(
+    r"\b(?P<who>(?:robot|bot|unit)\s*#?\d+)'s\s+(?:ban|rule|restriction)\s+(?:applies\s+to|is\s+for"
+    r"|is\s+on|should\s+be\s+(?:on|for)|covers)\s+(?=(?:depots?|tasks?)\s*#?\d)",
+    re.IGNORECASE,
+)
+#: "I got the depots wrong for robot 12: it's depot 0 and depot 2": the rule named by its robot.
+_GOT_WRONG = re.compile(
+    r"\bi\s+got\s+the\s+(?:depots?|tasks?|places?)\s+wrong\s+for\s+(?P<who>(?:robot|bot|unit)\s*#?\d+)"
+    r"\s*[:;,-]\s*it'?s\s+",
+    re.IGNORECASE,
+)
+#: "I should say ...", "I should have said ...": as "I meant ...".
+_SHOULD_SAY = re.compile(r"\bi\s+should\s+(?:say|have\s+said|have\s+written)\s+", re.IGNORECASE)
+#: "Later: Helen says swap ...": a correction passed on, its own words after who said it.
+_SAYS = re.compile(
+    r"^\W*(?:(?:later|update|edit)\s*[:,-]?\s*)?[a-z]+\s+(?:says|said|wants|asked)\s+(?:to\s+|we\s+)?"
+    r"(?=swap\b)",
+    re.IGNORECASE,
+)
+#: "swap 7 and 11 in the chain": two bare numbers of an order, tasks.
+_BARE_SWAP = re.compile(
+    r"\bswap\s+(?:tasks\s+)?#?(\d+)\s+and\s+(?:task\s+)?#?(\d+)\s+(?:in|of)\s+the\s+(?:chain|order"
+    r"|sequence|list)\b",
+    re.IGNORECASE,
+)
+#: "that range should be 15-18": the new ids of the rule's list.
+_RANGE_SHOULD = re.compile(
+    r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
+)
+#: "the second one's wrong, it should be task 9": the fix of the rule said to be wrong, as
+#: "the second one is wrong, make it task 9".
+WRONG_SHOULD = re.compile(
+    r"(?P<wrong>(?:'s|\s+is|\s+was)\s+wrong)\s*[,;:-]\s*it\s+should\s+(?:be|say|read)\s+",
+    re.IGNORECASE,
+)
+#: "scrap that, robot 2 is fine there, it's robot 3": one robot of the rule for another.
+_FINE_ITS = re.compile(
+    r"^\W*(?:(?:scrap|scratch|strike|forget|sorry|no|oops|correction)(?:\s+that)?\s*[,:]\s*)+"
+    r"(?P<old>(?:robot|bot|unit)\s*#?\d+)\s+(?:is|'s)\s+fine(?:\s+there)?\s*[,;-]\s*it(?:'s|\s+was)\s+"
+    r"(?P<new>(?:robot|bot|unit)\s*#?\d+)(?:\s+i\s+meant)?[\s.!]*$"
+)
+#: "task 9 isn't in the cold store after all, so take it off that ban": the ids the pronoun
+#: stands for, out of the rule.
+_TAKE_IT_OFF = re.compile(
+    r"^\W*(?:correction\s*:\s*|(?:oh|and|actually|update|sorry),?\s+)*(?P<ids>(?:robots?|tasks?"
+    r"|depots?)\s*#?\d+)\b[^.;!?]*?,?\s*(?:so\s+)?(?:please\s+)?(?:take|drop|remove|leave|strike)"
+    r"\s+(?:it|them)\s+(?:off|out\s+of|from)\s+(?:that|the|this)\s+(?:ban|rule|list|restriction)"
+    r"[\s.!]*$"
+)
+#: "make it 12, then 11, then 13": a chain of bare numbers after "make it", tasks.
+_BARE_CHAIN = re.compile(
+    r"\bmake\s+(?:it|that)\s+\d+(?:\s*(?:,|->)?\s*(?:then\s+)?\d+)*(?:\s*,?\s*then\s+\d+)+",
+    re.IGNORECASE,
+)
+#: "Scratch the first line: I meant robot 3 must not visit depot 2": a rule named by its place,
+#: struck, and the rule meant in its place.
+_STRUCK_MEANT = re.compile(
+    rf"^\W*(?P<struck>{which.STRUCK_PLACED})\s*[:,;-]\s*i\s+meant\s+(?P<rule>.+)$"
+)
+
+
+def said_plainly(text: str) -> str:
+    """``text`` with the ways of saying a correction that the parser below does not read
+    written as ones it does ("Robot 6, same.": "same for robot 6."); each rewrite only where its
+    words are."""
+    low = _lower(text)
+    if " same" in low or "ditto" in low or "likewise" in low:
+        same = _IDS_SAME.match(low)
+        if same:  # "Robot 6, same.": as "Same for robot 6."
+            text = f"same for {same['ids']}."
+    if " up" in low or "wrong" in low:
+        text = _MESSED_UP.sub("correction: ", text)  # "I messed that up: ..."
+        text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12"
+    if "action " in low:  # "action 2 should only cover robot 13": the list's item 2
+        text = re.sub(r"\baction\s+(\d{1,2})\b", r"item \1", text, flags=re.IGNORECASE)
+    if "(" in low or "item " in low or "rule " in low:
+        text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
+    if "not th" in low:
+        text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
+    if " should " in low:
+        text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
+        text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
+    if "'s " in low:
+        text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
+    if "fine" in low:
+        fine = _FINE_ITS.match(_lower(text))
+        if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
+            text = f"make that {fine['new']}, not {fine['old']}"
+    if "swap" in low:  # "swap 7 and 11 in the chain": tasks; "Helen says swap ...": the swap
+        text = _SAYS.sub("", text)
+        text = _BARE_SWAP.sub(r"swap tasks \1 and \2", text)
+    if "then" in low:
+        text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
+    if "meant" in low:  # "I meant robots 10 through 13 earlier": no word of time after the ids
+        text = _MEANT_EARLIER.sub(r"\1", text)
+        struck = _STRUCK_MEANT.match(_lower(text))
+        if struck:  # "scratch the first line: I meant ...": that line restated
+            placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
+            text = f"correction on {placed}: {struck['rule']}"
+    if "ignore me" in low:  # "ugh, ignore me, task 6 was right all along": the words after
+        text = _IGNORE_ME.sub(" ", text)
+    if "exemption" in low:  # "robot 5 loses its exemption": robot 5 too
+        text = _LOSES_EXEMPTION.sub(r"\g<who> too", text)
+    if "should have been" in low:  # "robot 6 should have been robot 7"
+        text = _SHOULD_HAVE_BEEN.sub(r"make that \g<new>, not \g<old>", text)
+        text = re.sub(r"(?i)\bcorrection\s+to\s+that\s*:", "correction:", text)
+    if "narrow" in low:  # "narrow that to depot 3 only": the ids that stay
+        text = _NARROW_TO.sub("make that ", text)
+    if "ban" in low:  # "un-ban robot 1": that robot out of its ban
+        text = _UNBAN.sub(r"drop \g<who> from that", text)
+    if " out of " in low:  # "robot 16 is out of it": that robot out of the rule
+        text = _IS_OUT_OF.sub(r"drop \g<who> from that", text)
+    if " off " in low or " out of " in low or " from " in low:
+        taken = _TAKE_IT_OFF.match(_lower(text))
+        if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"
+            text = f"drop {taken['ids']} from that"
+    if " too" in low or " as well" in low or "exempt" in low or " also" in low:
+        too = _IDS_TOO.match(_lower(text))
+        if too:  # "robot 5 should be kept out too": as "Robot 5 too."
+            text = f"{too['ids']} too."
+    return text
