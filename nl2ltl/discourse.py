@@ -54,6 +54,7 @@ from nl2ltl.correction_lists import parse_directives
 from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
+from nl2ltl.item_marks import item_mark
 from nl2ltl.lifts import STAYS, lift_bans, lifted_in_parts, with_subject_after_lift
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
@@ -89,25 +90,6 @@ _NOT_SPELT = re.compile(
     r"[a-z]{2,9}\s*#?\d",
     re.IGNORECASE,
 )
-#: After a heading that names no ids ("Shift brief: 1. ...", "Quick notes: 1) ..."), too.
-_ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
-#: A lettered item of a list ("(b) robot 8 never at task 1", "c) task 2 before task 3").
-_LETTER_MARK = re.compile(r"^\(?([a-h])[.)]\s+(?=\S)")
-
-
-def _item_number(mark: str | None) -> int:
-    """The number of a list's item from its mark: "2" is 2, "b" is 2."""
-    return int(mark) if mark and mark.isdigit() else ord((mark or "a").lower()) - 96
-
-
-#: A numbered label before an item ("Action 2: ...", "Step 3 (optional): ..."): its number.
-_LABEL_MARK = re.compile(
-    r"^\W*(?:action|step|note|issue|ticket)\s*#?(\d{1,2})\s*(?:\([^)]{0,30}\))?"
-    r"\s*:\s*(?=\S)",
-    re.IGNORECASE,
-)
-
-
 #: The mark of a list's item inside a sentence ("... depot 1 2) task 4 before task 6").
 _INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s")
 
@@ -151,13 +133,13 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     item: int | None = None  # the number of a list item written as a statement of its own
     widened: tuple[int, Directive] | None = None  # the statement just before, if it widened
     for s in statements:
-        mark = _ITEM_MARK.match(s.text) or _LABEL_MARK.match(s.text) or _LETTER_MARK.match(s.text)
-        if mark and mark.end() == len(s.text):
+        mark = item_mark(s.text)
+        if mark and mark.end == len(s.text):
             skipped.append(Skipped(s, Reason.NO_IDS))  # "2.": the number of the next item
-            item = _item_number(mark[1])
+            item = mark.number
             continue
-        own, item = (_item_number(mark[1]) if mark else item), None
-        body = s.text[mark.end() :] if mark else s.text
+        own, item = (mark.number if mark else item), None
+        body = s.text[mark.end :] if mark else s.text
         if _NOT_SPELT.search(body):  # "no, dep 3", "make that robto 5": the ids as spelt right
             body = fix_spelling(body)
         if not mentions(body) and _how_hard(s, body, slots, skipped, corrections):
