@@ -20,12 +20,9 @@ from __future__ import annotations
 import re
 
 from nl2ltl import which_rule_cues as which
+from nl2ltl.reasons import lower_text
 
 __all__ = ["WRONG_SHOULD", "reason_tail", "said_plainly"]
-
-
-def _lower(text: str) -> str:
-    return text.lower().replace("\u2019", "'").replace("\u2018", "'")
 
 
 def reason_tail(low: str) -> re.Match[str] | None:
@@ -62,17 +59,21 @@ _STATE_TAIL = re.compile(
 )
 
 
+#: A list of robots ("robot 6", "robots 7 and 8", "robots 1, 2 & robot 3").
+_ROBOT_LIST = (
+    r"(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*"
+)
 #: "Robot 6, same.", "robots 7 and 8 likewise": the ids, then a word that they share the rule.
 _IDS_SAME = re.compile(
-    r"^\W*(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
-    r"#?\d+)*)\s*[,:-]?\s*(?:same|ditto|likewise|the same)(?:\s+(?:here|again|rule|goes))?[\s.!]*$"
+    rf"^\W*(?P<ids>{_ROBOT_LIST})\s*[,:-]?\s*(?:same|ditto|likewise|the same)"
+    r"(?:\s+(?:here|again|rule|goes))?[\s.!]*$"
 )
 
 
 #: "Correction: robot 5 should be kept out too": the ids, a ban said without its place, "too".
 _IDS_TOO = re.compile(
     r"^\W*(?:correction\s*:\s*|amend\s+item\s+\d+\s*:\s*|(?:oh|and|also|actually),?\s+)*"
-    r"(?P<ids>(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?#?\d+)*)"
+    rf"(?P<ids>{_ROBOT_LIST})"
     r"\s+(?:(?:should|must|has\s+to|have\s+to|needs\s+to|is\s+to)\s+(?:be\s+)?(?:kept\s+out|stay\s+out"
     r"|keep\s+out|banned|excluded|kept\s+away|stay\s+away)(?:\s+(?:of|from)\s+(?:it|there))?\s*,?\s*"
     r"(?:too|as\s+well|also)|(?:is|are)\s+not\s+exempt(?:\s+after\s+all|\s+any\s*more)?)"
@@ -200,7 +201,7 @@ def said_plainly(text: str) -> str:
     """``text`` with the ways of saying a correction that the parser below does not read
     written as ones it does ("Robot 6, same.": "same for robot 6."); each rewrite only where its
     words are."""
-    low = _lower(text)
+    low = lower_text(text)
     if " same" in low or "ditto" in low or "likewise" in low:
         same = _IDS_SAME.match(low)
         if same:  # "Robot 6, same.": as "Same for robot 6."
@@ -220,7 +221,7 @@ def said_plainly(text: str) -> str:
     if "'s " in low:
         text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
     if "fine" in low:
-        fine = _FINE_ITS.match(_lower(text))
+        fine = _FINE_ITS.match(lower_text(text))
         if fine:  # "scrap that, robot 2 is fine there, it's robot 3"
             text = f"make that {fine['new']}, not {fine['old']}"
     if "swap" in low:  # "swap 7 and 11 in the chain": tasks; "Helen says swap ...": the swap
@@ -230,7 +231,7 @@ def said_plainly(text: str) -> str:
         text = _BARE_CHAIN.sub(lambda m: re.sub(r"(?<!\w)(\d+)", r"task \1", m[0]), text)
     if "meant" in low:  # "I meant robots 10 through 13 earlier": no word of time after the ids
         text = _MEANT_EARLIER.sub(r"\1", text)
-        struck = _STRUCK_MEANT.match(_lower(text))
+        struck = _STRUCK_MEANT.match(lower_text(text))
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
@@ -248,11 +249,11 @@ def said_plainly(text: str) -> str:
     if " out of " in low:  # "robot 16 is out of it": that robot out of the rule
         text = _IS_OUT_OF.sub(r"drop \g<who> from that", text)
     if " off " in low or " out of " in low or " from " in low:
-        taken = _TAKE_IT_OFF.match(_lower(text))
+        taken = _TAKE_IT_OFF.match(lower_text(text))
         if taken:  # "task 9 isn't in the cold store after all, so take it off that ban"
             text = f"drop {taken['ids']} from that"
     if " too" in low or " as well" in low or "exempt" in low or " also" in low:
-        too = _IDS_TOO.match(_lower(text))
+        too = _IDS_TOO.match(lower_text(text))
         if too:  # "robot 5 should be kept out too": as "Robot 5 too."
             text = f"{too['ids']} too."
     return text

@@ -130,8 +130,7 @@ _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\
 
 #: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
 _ABOUT_IDS = re.compile(
-    r"^\W*(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for)"
-    r"|(?:change|fix|update|amend|edit)|in)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
+    rf"^\W*(?:{which.ABOUT}|(?:change|fix|update|amend|edit)|in)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
     r"(?:\s+(?:rule|ban|one|restriction|order(?:ing)?))?"
     r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b))\s*(?P<rest>.+)$"
 )

@@ -56,7 +56,7 @@ from nl2ltl.reasons import (
     sentence_reason,
 )
 from nl2ltl.references import pronoun_robot
-from nl2ltl.which_rule_cues import STRUCK_PLACED
+from nl2ltl.which_rule_cues import ABOUT, STRUCK_PLACED
 
 __all__ = [
     "CORRECTION_START",
@@ -238,10 +238,7 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
 #: A rule named by its place and struck ("scratch the first line:"), before the rule meant.
 _STRUCK_PLACE = re.compile(rf"^\W*{STRUCK_PLACED}\s*[:,;-]?\s*$")
 #: The rule a fix names by its ids, before a dash ("what I said about task 4 - make it task 5").
-_ABOUT_LEAD = re.compile(
-    r"^\W*(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for))"
-    r"\s+(?:the\s+)?(?=\S)"
-)
+_ABOUT_LEAD = re.compile(rf"^\W*{ABOUT}\s+(?:the\s+)?(?=\S)")
 #: A request for opinions after a dash ("- thoughts?", "- objections?"): what comes before it is
 #: put up for discussion.
 _OPINION_ASK = re.compile(

@@ -197,3 +197,7 @@ STRUCK_PLACED = (
     r"|second|third|fourth|fifth|last)\s+(?:line|rule|one|item|bullet|point)|(?:rule|line|item"
     r"|point|bullet|number)\s*#?\d{1,2})"
 )
+
+#: The words before the ids that name the rule a fix is for ("regarding robot 3: ...", "what I
+#: said about task 4 - ...") (a regular expression, inside others).
+ABOUT = r"(?:regarding|re|about|as for|as to|concerning|what i (?:said|wrote|put) (?:about|on|for))"
