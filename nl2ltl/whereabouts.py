@@ -81,10 +81,15 @@ _ORDER_WORD = re.compile(r"\b(?:before|after|until|till|then|precede\w*|follow\w
 #: A statement that gives no more than the state of tasks ("Task 3 is done.", "Task 5 is on
 #: hold until Monday", "task 4 took 20 min"): a report.
 _TASK_STATE = re.compile(
-    r"^\W*(?:tasks?|jobs?|orders?|t)\s*-?#?\d+(?:\s*(?:,|and)\s*(?:(?:tasks?|jobs?|t)\s*)?#?\d+)*"
-    r"\s+(?:(?:is|are|was|were|has been|have been)\s+(?:now\s+|already\s+|just\s+|still\s+)?"
+    r"^\W*(?:(?:status|update|progress|fyi|note)\s*:\s*)?"
+    r"(?:tasks?|jobs?|orders?|t)\s*-?#?\d+(?:\s*(?:,|and|-|\u2013|to|through|thru)\s*"
+    r"(?:(?:tasks?|jobs?|t)\s*)?#?\d+)*"
+    r"\s+(?:(?:(?:is|are|was|were|has been|have been)\s+(?:now\s+|already\s+|just\s+|still\s+)?"
+    r"|(?=(?:all\s+)?(?:done|finished|completed?|pending|outstanding)\b(?![^.;!?]*\b"
+    r"(?:must|mustn'?t|not|never|avoid|keep|stay|banned|before|after)\b)))(?:all\s+)?"
     r"(?:done|finished|complete|completed|over|on hold|cancell?ed|running late|late|in progress"
-    r"|underway|paused|delayed|ready)(?!\s+(?:to|for)\b)|took|lasted|ran long|ran late)\b"
+    r"|underway|paused|delayed|ready|pending|outstanding)(?!\s+(?:to|for)\b)|took|lasted|ran long"
+    r"|ran late)\b"
     r"[^.;!?]*[.!]?$"
 )
 
