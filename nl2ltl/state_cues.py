@@ -53,5 +53,6 @@ MAY_ENTER = re.compile(
 #: ids into the next statement's ban).
 ON_DUTY = re.compile(
     r"\b(?:is|are)\s+(?:now\s+|still\s+|both\s+|all\s+)?(?:on|off)\s+(?:the\s+)?(?:[a-z-]+\s+)?"
-    r"(?:rota|roster|shift|duty|schedule|call|standby|break|loan|leave|charge|charger)\b"
+    r"(?:rota|roster|rotation|shift|duty|schedule|call|standby|break|loan|leave|charge|charger"
+    r"|cycle)\b"
 )
