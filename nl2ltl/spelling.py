@@ -192,6 +192,6 @@ def _negation(m: re.Match[str]) -> str:
 _TWO_FOR_TO = re.compile(
     r"\b(needs?|has|have|got|ought|wants?|going|is|are|supposed|allowed)\s+2\s+"
     r"(?=(?:be|go|finish|happen|come|wait|stay|avoid|keep|enter|visit|use)\b)"
-    r"|\b(go|goes|come|get|drive|send\s+(?:it|them))\s+2\s+(?=(?:dep|depot|task|tsk|t\d|d\d|the)\b)",
+    r"|\b(go|goes|come|get|drive|send\s+(?:it|them))\s+2\s+(?=(?:dep|depot|task|tsk|the)\b|(?:t|d|dep|depot|task)\d)",
     re.IGNORECASE,
 )
