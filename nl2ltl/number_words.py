@@ -22,17 +22,23 @@ _ONES = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine"]
 _TEENS = ["ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen"]
 _TEENS += ["eighteen", "nineteen"]
 _TENS = ["twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"]
+#: Number words as they are often misspelt ("task ninteen").
+_MISSPELT = {"fourty": 40, "ninty": 90, "ninteen": 19, "forteen": 14, "fiveteen": 15}
+_MISSPELT |= {"eightteen": 18}
 _VALUE = {
     "zero": 0,
     **{w: i + 1 for i, w in enumerate(_ONES)},
     **{w: i + 10 for i, w in enumerate(_TEENS)},
     **{w: 10 * (i + 2) for i, w in enumerate(_TENS)},
-    "fourty": 40,
+    **_MISSPELT,
 }
 _W1 = "|".join(_ONES)
 #: One number word, "zero" to "ninety" (and "fourty"), a regular expression.
 NUMBER_WORD = "|".join(_VALUE)
-_UNDER_100 = rf"(?:(?:{'|'.join(_TENS)}|fourty)(?:[-\s](?:{_W1}))?|{'|'.join(_TEENS)}|{_W1})"
+_UNDER_100 = (
+    rf"(?:(?:{'|'.join(_TENS)}|fourty|ninty)(?:[-\s](?:{_W1}))?"
+    rf"|{'|'.join(_TEENS)}|ninteen|forteen|fiveteen|eightteen|{_W1})"
+)
 _SPELT = rf"(?:(?:{_W1})\s+hundred(?:\s+(?:and\s+)?{_UNDER_100})?|{_UNDER_100}|zero)\b"
 #: What makes a number word a count or a manner, not an id: "tasks one by one", "two of them".
 _NOT_ID = (
