@@ -515,6 +515,10 @@ def _credit(clause: dict[str, Any], runs: list[list[dict[str, Any]]]) -> int:
     return k
 
 
+#: What stands between the items of a list written on one line ("... depot 1 • task 4 ...").
+_BULLET = re.compile(r"\s*[\u2022\u25aa\u25cf*]\s*")
+
+
 def _join(text: str, slots: list[Slot], total: int) -> str:
     """The rule statements' texts as one message: with the words between them where they were
     neighbours, else after a full stop. Unchanged and all kept, that is the message itself."""
@@ -525,7 +529,8 @@ def _join(text: str, slots: list[Slot], total: int) -> str:
         parts.append(a.text)
         if b.statement.number == a.statement.number + 1:
             gap = text[a.statement.end : b.statement.start]
-            if "\n" in gap and not re.search(r"[.!?;:,]\W*$", a.text):
+            ended = re.search(r"[.!?;:,]\W*$", a.text)
+            if ("\n" in gap or _BULLET.fullmatch(gap)) and not ended:
                 gap = "." + gap  # the lines of a list are sentences of their own
             elif not gap.strip() and _INLINE_ITEM.match(b.statement.text):
                 gap = ";" + gap  # "... depot 1 2) task 4 ...": an item of its own

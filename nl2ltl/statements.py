@@ -96,7 +96,10 @@ _WHOLE_CANCEL = (
 
 # Cuts between statements, and between the clauses of one sentence.
 _ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fig|ca)\.$", re.I)
-_SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*")
+_SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*|\s*[\u2022\u25aa\u25cf]\s*")
+#: The items of a list written on one line with stars ("notes: * robot 6 ... * task 11 ..."):
+#: an item each, where two or more stars stand between spaces.
+_STAR_ITEM = re.compile(r"\s+\*\s+(?=\S)")
 _SOFT_CUT = re.compile(
     r"\s*;\s*|\s+[-\u2013\u2014]+\s+|\s*[\u2013\u2014]\s*|\s*\.{2,}\s*"
     r"|\s*\(\s*(?=(?:no|nope|sorry|oops|whoops|my bad|my mistake|apologies|typo|i mean|i meant"
@@ -152,7 +155,12 @@ def _spans(text: str, cut: re.Pattern[str], start: int, end: int) -> Iterator[tu
 def _sentences(text: str) -> list[tuple[int, int]]:
     out: list[tuple[int, int]] = []
     pos = 0
-    for m in _SENTENCE_END.finditer(text):
+    ends = list(_SENTENCE_END.finditer(text))
+    if text.count(" * ") > 1:
+        ends = sorted([*ends, *_STAR_ITEM.finditer(text)], key=lambda m: m.start())
+    for m in ends:
+        if m.start() < pos:
+            continue
         if "\n" not in m.group() and _ABBREVIATION.search(text[pos : m.start()]):
             continue  # "approx. 5": not the end of a sentence
         out.append((pos, m.start()))
