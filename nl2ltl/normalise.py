@@ -42,6 +42,8 @@ rewritten.
 
 from __future__ import annotations
 
+import re
+
 from nl2ltl.dispatches import drop_dispatches
 from nl2ltl.negations import read_lost_permissions, read_spared_robots
 from nl2ltl.number_words import digits_for_number_words
@@ -88,7 +90,7 @@ def normalise(text: str, env: Environment | None = None) -> str:
 
 def _round(text: str, env: Environment | None) -> str:
     """Each rewrite once, in order."""
-    text = neutralise_times(text)
+    text = neutralise_times(_AMPERSAND.sub(" and ", text))
     text = read_spared_robots(read_lost_permissions(fix_spelling(text)))
     text = digits_for_number_words(text)
     text = write_out_ranges(text)
@@ -97,6 +99,9 @@ def _round(text: str, env: Environment | None) -> str:
     text = split_two_orders(read_only_then(split_relative_orders(text)))
     return write_out_sets(write_out_parity(text, env), env)
 
+
+#: "&" between ids ("r0 & r1"): "and".
+_AMPERSAND = re.compile(r"(?<=\d)\s*&\s*(?=(?:robots?|r|tasks?|t|depots?|d|dep)?\s*#?\d)", re.I)
 
 #: How many rounds of the rewrites at most, each on the text of the last (most texts take one,
 #: and a second that finds nothing to rewrite).

@@ -31,7 +31,7 @@ _KIND_VOCAB = (
     "deliveries",
 )
 #: Ordering words and "never", respelt only before a number in their sentence.
-_CUE_VOCAB = ("before", "after", "until", "precede", "precedes", "following", "never")
+_CUE_VOCAB = ("before", "after", "until", "precede", "precedes", "following", "never", "except")
 #: Words whose "n't" is written without its apostrophe ("dont", "mustnt").
 _APOSTROPHE_NT: tuple[str, ...] = ("do", "does", "did", "is", "are", "was", "were", "could")
 _APOSTROPHE_NT += ("would", "should", "must", "need")
