@@ -252,22 +252,31 @@ def _listed_set(text: str, exc: re.Match[str]) -> tuple[int, str] | None:
     ]
     if not lists:
         return None
-    last = lists[-1]
     kind = _named_kind(exc)
     # "R1-R4 out of D2, except R3": the exception goes with the robots, not the depot before it
+    last = lists[-1]
     detached = text[last.end() : exc.start()].strip(" ,") != "" or (
         kind is not None and {k for k, _ in _mentions(last[0])} != {kind}
     )
-    if detached:
-        same = [m for m in lists if {k for k, _ in _mentions(m[0])} == {kind}]
-        if kind is None or not same:
+    spared = {n for _, n in _mentions(exc["list"])}
+    if not detached and not spared < {n for _, n in _mentions(last[0])}:
+        detached = True  # "robots 4-12 must avoid task 19, other than 8 and 9": not task 19's
+    if detached:  # the list of its kind that holds all its ids ("tasks 20-24 before task 29,
+        # except task 22"); for bare ids, the one such list of the sentence
+        same = [
+            m
+            for m in lists
+            if (kind is None or {k for k, _ in _mentions(m[0])} == {kind})
+            and spared < {n for _, n in _mentions(m[0])}
+        ]
+        if not same or (kind is None and len(same) > 1):
             return None
         last = same[-1]
     mentions = _mentions(last[0])
     kinds = {k for k, _ in mentions}
     if len(kinds) != 1 or None in kinds:
         return None
-    kept = _kept([n for _, n in mentions], kinds.pop(), exc, detached=detached)
+    kept = _kept([n for _, n in mentions], kinds.pop(), exc)
     if kept is None:
         return None
     head = _plural(last["noun"]) if last["noun"] else None
