@@ -169,6 +169,9 @@ def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:
         if not same:
             return None
         spot = same[-1]
+        lists = [m for m in same if len(m.ids) > 1 and m.kind == "task"]
+        if not robots and lists and all(m.kind == "task" for m in (*same, *more)):
+            spot = lists[-1]  # "tasks 4, 5 and 6 must precede task 19. Plus task 7.": the list
         kind = (
             spot.kind
             if all(m.kind == spot.kind for m in more if (m.kind == "robot") == robots)
