@@ -237,7 +237,7 @@ _CHAIN_GLUE = re.compile(r"\s*,?\s*(?:and\s+)?then\s+|\s*(?:->|\u2192)\s*", re.I
 #: Where one sentence joins two rules ("robot 4 must avoid task 9, and robot 5 must ...").
 _RULE_JOIN = re.compile(
     r",?\s*;\s*|,\s*(?:and|but|while|plus)\s+|,?\s+and\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)"
-    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|\s+and\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
+    r"|,\s+(?=(?:robots?|bots?|units?|r)\s*-?\d)|(?:\s+and|,)\s+(?=(?:tasks?|t)\s*-?\d+\s+(?:must|has"
     r"|should|needs|comes|goes|is|before|after|precedes|follows))",
     re.I,
 )
