@@ -34,7 +34,21 @@ def narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
         return None
     if len({m.kind == "robot" for m in d.new}) != 1:
         return None
-    out = narrow_ids(digits_for_number_words(targets[0].text), d.new)
+    text = digits_for_number_words(targets[0].text)
+    spans = rule_spans(text)
+    named = {(m.kind == "robot", i) for m in d.new for i in m.ids}
+    holding = [(a, b) for a, b in spans if named <= ids_of(text[a:b])]
+    if len(spans) > 1 and len(holding) == 1:  # each rule of the sentence on its own ("task 1
+        a, b = holding[0]  # waits for task 0, and task 9 for task 1": not the list "0, and 9")
+        part = narrow_ids(text[a:b], d.new)
+        if part is None:
+            return None
+        keep = [text[x:y].strip(" ,.") for x, y in spans if (x, y) != (a, b)]
+        if part.strip(" ,."):
+            keep.insert(spans.index((a, b)), part.strip(" ,."))
+        out = ", and ".join(keep)
+        return out[0].upper() + out[1:] + "."
+    out = narrow_ids(text, d.new)
     return out or None
 
 
@@ -46,6 +60,11 @@ def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str 
         return None
     text = targets[0].text
     spans = rule_spans(text)
+    rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+    if d.items and rules and _items_of_one(d, rules) and len(d.items) < len(spans):
+        keep = [span for k, span in enumerate(spans, 1) if k not in d.items]
+        out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+        return out[0].upper() + out[1:] + "."
     at = {"first": 0, "last": len(spans) - 1}.get(d.part)
     if d.part == "middle" and len(spans) % 2:
         at = len(spans) // 2  # "delete the middle one" of three
@@ -59,6 +78,13 @@ def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str 
     keep = spans[:at] + spans[at + 1 :]
     out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
     return out[0].upper() + out[1:] + "."
+
+
+def _items_of_one(d: Directive, rules: list[Slot]) -> bool:
+    """Whether a cancel's numbered rules ("rules 1 and 3") are more than the rule statements
+    and all among the rules the last of them joins."""
+    most = max(d.items)
+    return 0 < min(d.items) and len(rules) < most <= len(rule_spans(rules[-1].text))
 
 
 def _fits(d: Directive, text: str) -> bool:
@@ -89,6 +115,8 @@ def cancel_targets(d: Directive, slots: list[Slot]) -> list[Slot]:
         if listed and all(n > 0 for n in d.items):
             return [t for t in listed if t.item in d.items]
         rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
+        if rules and _items_of_one(d, rules):
+            return rules[-1:]  # "strike rules 1 and 3" of one sentence that joins three
         picked = [rules[n - 1 if n > 0 else n] for n in d.items if -len(rules) <= n <= len(rules)]
         return list(dict.fromkeys(t for n, t in zip(d.items, picked, strict=False) if n))
     if d.item is not None:  # "delete rule 2": the list's item 2, else the second rule stated

@@ -132,7 +132,7 @@ CANCEL_STRONG = re.compile(
     r"|withdraw(?:ing)?"
     r"|don'?t (?:worry|bother)"
     r" about|let'?s not (?:bother|worry)(?: (?:with|about))?|(?:don'?t|no need to) bother with"
-    r"|take (?:that|it|this)"
+    r"|take (?:that|it|this|the (?:first|second|third|last|other) (?:part|one|rule|bit|half))"
     r" back|take back|i take back|i take (?:that|it|this) back|ignore what i said"
     r"|(?:that'?s|that is|that was)"
     r" (?:wrong|incorrect|a mistake|not right)(?![\s,:;-]+(?:(?:it'?s|it is)\s+)?(?:robots?"
@@ -154,7 +154,8 @@ CANCEL_STRONG = re.compile(
 
 CANCEL_WEAK = re.compile(
     r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
-    r"|no need for|lift|get rid of|lose|bin|kill|nix|axe|x|trash|toss|dump)\s+"
+    r"|no need for|lift|get rid of|lose|bin|kill|nix|axe|x|trash|toss|dump|walk back|take out"
+    r"|pull)\s+"
     r"(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"
     r"|(?:that|this|it|those|these|the|my|what|everything|all|both|last"
     r"|previous|above|earlier|rules?|items?|points?|lines?|numbers?|no\.|#)\b)"

@@ -29,7 +29,16 @@ def reason_tail(low: str) -> re.Match[str] | None:
     """Where the reason after a correction starts in the lower-cased statement ``low`` (a
     reason with no ids of its own, or a robot's state or a freed task after a semicolon), or
     None where it gives none."""
-    return _REASON_TAIL.search(low) or _STATE_TAIL.search(low)
+    return _REASON_TAIL.search(low) or _STATE_TAIL.search(low) or _KEEP_TAIL.search(low)
+
+
+#: The rules a withdrawal keeps, said after it ("strike rules 1 and 3, only the robot 5 one
+#: stands", "walk back the first rule - keep the depot one"): nothing to withdraw.
+_KEEP_TAIL = re.compile(
+    r"(?:,|;|\s[-\u2013\u2014]+)\s*(?:but\s+)?(?:keep\s+the\s+(?:[\w-]+\s+){0,3}?"
+    r"(?:one|rule|ban|order)s?|(?:only\s+)?the\s+(?:[\w-]+\s+){0,3}?(?:one|rule|ban|order)s?"
+    r"\s+(?:stands?|stays?|remains?|holds?))[\s.!]*$"
+)
 
 
 #: A reason given after a correction, with no ids of its own ("drop robot 4 from that, it's
