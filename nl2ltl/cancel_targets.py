@@ -84,7 +84,7 @@ def _items_of_one(d: Directive, rules: list[Slot]) -> bool:
     """Whether a cancel's numbered rules ("rules 1 and 3") are more than the rule statements
     and all among the rules the last of them joins."""
     most = max(d.items)
-    return 0 < min(d.items) and len(rules) < most <= len(rule_spans(rules[-1].text))
+    return min(d.items) > 0 and len(rules) < most <= len(rule_spans(rules[-1].text))
 
 
 def _fits(d: Directive, text: str) -> bool:

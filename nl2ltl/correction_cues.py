@@ -126,8 +126,11 @@ WEAK = re.compile(
     r"\b[\s,:]*)?"
 )
 
+#: "Let me", "I'll" before a withdrawal ("let me walk back the first rule", "I'll drop the robot 9
+#: one").
+_I_WILL = r"(?:(?:let me|let'?s|i'?ll|i will|i'?m going to|we'?ll|i want to|i'?d like to)\s+)?"
 CANCEL_STRONG = re.compile(
-    r"(?:please\s+)?(?:scratch|scrap|scrub|strike|forget|disregard|never ?mind|nvm|undo"
+    rf"{_I_WILL}(?:please\s+)?(?:scratch|scrap|scrub|strike|forget|disregard|never ?mind|nvm|undo"
     r"|retract(?:ing)?"
     r"|withdraw(?:ing)?"
     r"|don'?t (?:worry|bother)"
@@ -153,7 +156,8 @@ CANCEL_STRONG = re.compile(
 )
 
 CANCEL_WEAK = re.compile(
-    r"(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip|don'?t (?:worry|bother) about"
+    rf"{_I_WILL}(?:please\s+)?(?:delete|remove|drop|ignore|cancel|void|skip"
+    r"|don'?t (?:worry|bother) about"
     r"|no need for|lift|get rid of|lose|bin|kill|nix|axe|x|trash|toss|dump|walk back|take out"
     r"|pull)\s+"
     r"(?=(?:robots?|bots?|units?|tasks?|depots?)\s*#?\d+'s\b"

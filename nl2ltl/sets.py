@@ -64,7 +64,8 @@ _EXCEPTION = re.compile(
     rf"(?P<lead>\s*,)?\s*\b(?P<word>{_EXCEPT}|but)\s+(?:the\s+)?"
     rf"(?P<list>(?:{_ANY_NOUN})\s+(?:number\s+|nos?\.\s*)?{_ID}"
     rf"(?:{_SEP}(?:(?:{_ANY_NOUN})\s+)?{_ID})*"
-    rf"|{_ID}(?:{_SEP}{_ID})*)(?P<trail>\s*,)?",  # bare ids: no noun later ("but not 5, and robots 8")
+    # bare ids take no noun later ("but not 5, and robots 8 to 10 ...")
+    rf"|{_ID}(?:{_SEP}{_ID})*)(?P<trail>\s*,)?",
     re.IGNORECASE,
 )
 #: A quantified noun ("every robot", "any depot"); "in any order" names no set of orders.
