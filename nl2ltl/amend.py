@@ -38,6 +38,7 @@ from nl2ltl.part_edits import (
     places_traded,
     replace_in_part,
     restate_part,
+    restated_in_its_part,
 )
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.reading import Correction, Skipped
@@ -214,6 +215,7 @@ def apply_directive(
         k = aimed if aimed is not None else k
         old = slots[k]
         body = _with_robot_of(d, old.text)
+        body = restated_in_its_part(old.text, body, ids) or body
         slots[k] = replace(old, text=body, changed_by=(*old.changed_by, s))
         return Correction(s, "restate", (old.statement,), f"now reads: {body}")
     if aimed is None:  # "Robot 7 ... Robot 8 ... Actually, just robot 8": robot 8's rules alone

@@ -33,6 +33,29 @@ def orders_only(text: str) -> bool:
     return bool(ms) and all(m.kind == "task" for m in ms)
 
 
+def restated_in_its_part(text: str, body: str, ids: set[tuple[bool, int]]) -> str | None:
+    """``text`` with a restated rule ``body`` in the place of the one rule of the sentence it
+    restates ("task 8 must precede task 14, and keep robot 9 away from depot 2. Sorry, the
+    precedence should be task 8 before task 15": the ban stays), where the sentence joins
+    several rules and one of them shares ids with ``body`` (else the one of its kind); else
+    None. ``ids``: those of ``body``, robots told from places."""
+    spans = rule_spans(text)
+    if len(spans) < 2:
+        return None
+    fit = [ab for ab in spans if ids & _ids(text[ab[0] : ab[1]])]
+    if len(fit) != 1:
+        fit = [ab for ab in spans if orders_only(text[ab[0] : ab[1]]) == orders_only(body)]
+    if len(fit) != 1:
+        return None
+    a, b = fit[0]
+    new = text[:a] + " " + body.strip(" .") + " " + text[b:]
+    return re.sub(r"\s+([,.;])", r"\1", re.sub(r"\s+", " ", new)).strip()
+
+
+def _ids(text: str) -> set[tuple[bool, int]]:
+    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+
+
 def restate_part(
     d: Directive, s: Statement, slots: list[Slot], rules: list[int]
 ) -> Correction | None:
