@@ -55,6 +55,7 @@ from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.item_marks import item_mark
+from nl2ltl.order_steps import bare_chain_as_tasks
 from nl2ltl.lifts import STAYS, lift_bans, lifted_in_parts, with_subject_after_lift
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
@@ -236,7 +237,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         ):  # "cross 6 and 7 out": never ids for the tagger
             skipped.append(Skipped(s, Reason.NO_IDS))
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
-            slots.append(Slot(s, without_inline_old(body), item=own))
+            slots.append(Slot(s, bare_chain_as_tasks(without_inline_old(body)), item=own))
 
     slots = chain_numbered_steps(slots, statements)  # "Steps:" "1. task 6" "2. task 8"
     slots = [replace(slot, text=with_subject_after_lift(slot.text, env)) for slot in slots]

@@ -33,7 +33,28 @@ import re
 from nl2ltl.orders import TASKS
 from nl2ltl.ranges import ID_NOUNS
 
-__all__ = ["plural_objects", "read_order_steps"]
+__all__ = ["bare_chain_as_tasks", "plural_objects", "read_order_steps"]
+
+#: A chain of bare numbers ("Do 4, then 9, then 13", "first 10, then 11, then 12", "3 -> 5 ->
+#: 8"): a statement that names no kind of id.
+_BARE_CHAIN = re.compile(
+    r"^\W*(?:(?:do|run|first|order|sequence|the order is)\W+)?#?\d{1,3}"
+    r"(?:\s*(?:,\s*)?(?:then|and then|after that|followed by|->|\u2192|>)\s*#?\d{1,3}){1,8}"
+    r"[\s.!]*$",
+    re.IGNORECASE,
+)
+
+
+def bare_chain_as_tasks(text: str) -> str:
+    """``text`` with the numbers of a chain of bare numbers written as tasks ("Do 4, then 9"
+    reads "Do task 4, then task 9"), so a correction finds them; any other text as it is.
+
+    >>> bare_chain_as_tasks("First 10, then 11, then 12.")
+    'First task 10, then task 11, then task 12.'
+    """
+    if not _BARE_CHAIN.match(text):
+        return text
+    return re.sub(r"#?(\d{1,3})\b", r"task \1", text)
 
 _TASK_NOUN = ID_NOUNS["task"]
 _ANY_NOUN = "|".join(ID_NOUNS.values())
