@@ -63,7 +63,8 @@ _STATE_TAIL = re.compile(
     r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
     r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
-    r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)[^,;.!?\d]*"
+    r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)"
+    r"(?:[^,;.!?\d]|\b(?:depots?|tasks?)\s*#?\d+)*"
     r"[\s.!]*$"
 )
 

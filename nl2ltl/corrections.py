@@ -185,9 +185,16 @@ def _parse_whole(text: str) -> Directive | None:
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
     about = _named_rule_edit(low)
-    opening = cues.INTERJECTION.match(low)
-    if about is None and opening is not None and opening.end():
-        about = _named_rule_edit(low[opening.end() :])  # "quick fix: for robot 17 it's task 31"
+    rest = low
+    while about is None:  # "quick fix: for robot 17 it's task 31", "actually, make the ..."
+        leads = (
+            cue.match(rest) for cue in (cues.INTERJECTION, cues.STRONG, cues.WEAK, _LIST_ORDINAL)
+        )
+        lead = next((m for m in leads if m is not None and m.end()), None)
+        if lead is None:
+            break
+        rest = rest[lead.end() :].lstrip(" ,:\u2013\u2014-")
+        about = _named_rule_edit(rest)
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -219,6 +226,12 @@ def _parse_whole(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
+
+
+#: The word that places a statement in a list ("fifth, narrow the depot 5 rule to ...").
+_LIST_ORDINAL = re.compile(
+    r"(?:first|second|third|fourth|fifth|sixth|finally|lastly|last thing|one more thing)\s*[,:-]\s*"
+)
 
 
 def _spaced(text: str) -> str:

@@ -55,13 +55,13 @@ from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.item_marks import item_mark
-from nl2ltl.order_steps import bare_chain_as_tasks
 from nl2ltl.lifts import STAYS, lift_bans, lifted_in_parts, with_subject_after_lift
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.only_places import write_only_places
+from nl2ltl.order_steps import bare_chain_as_tasks
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
 from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError

@@ -56,6 +56,7 @@ def bare_chain_as_tasks(text: str) -> str:
         return text
     return re.sub(r"#?(\d{1,3})\b", r"task \1", text)
 
+
 _TASK_NOUN = ID_NOUNS["task"]
 _ANY_NOUN = "|".join(ID_NOUNS.values())
 
