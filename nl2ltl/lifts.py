@@ -73,10 +73,11 @@ _PLACE_BAN = re.compile(
     r"\s+(?:on|for|at)\s+(?:depot|task|job)s?\s*#?\d+)\b"
 )
 
-#: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now".
+#: After a lift, the ids whose ban stays: "..., only robot 20", "- just robot 2 now", "it's
+#: robots 2 to 4 only".
 STAYS = re.compile(
-    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:it'?s\s+)?(?:only|just|still|keep)\b"
-    r"[^,;.!?]*?[\s.!]*$",
+    r"\s*(?:[,;]|\s[-\u2013\u2014]+)\s*(?:but\s+|so\s+)?(?:it'?s\s+)?(?:(?:only|just|still|keep)\b"
+    r"[^,;.!?]*?|(?:robots?|bots?|units?)\s*#?\d+(?:\s*(?:,|and|&|-|to|through)\s*#?\d+)*\s+only)[\s.!]*$",
     re.IGNORECASE,
 )
 
