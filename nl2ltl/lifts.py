@@ -124,6 +124,7 @@ def lift_bans(
     lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
     is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
     pairs = lifted_pairs(slot.normal, env) or _lifted_by_pronoun(slot, out, env)
+    pairs = pairs or _lifted_there(slot, out, env)
     gone = {
         clause_key(c)
         for c, o in out
@@ -141,6 +142,31 @@ _BARE_BAN = re.compile(r"(?:never|not)\b", re.IGNORECASE)
 
 #: A robot named by a pronoun: "on second thought, he can visit depot 1".
 _PRONOUN = re.compile(r"\b(?:he|she|it|they)\b", re.IGNORECASE)
+
+
+def _lifted_there(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> set[tuple[Any, ...]]:
+    """The bans a lift that names its place by "there" takes back: the one place of the latest
+    statement before it with a ban ("robots 2 to 5 must not enter depot 1. Task 3 before task
+    10. Robot 5 is fine there"); none where that statement bans several places."""
+    if not _THERE.search(slot.normal):
+        return set()
+    n = slot.statement.number
+    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
+    if not bans:
+        return set()
+    last = bans[-1][1].statement.number
+    nodes = {c["node_id"] for c, o in bans if o.statement.number == last}
+    if len(nodes) != 1:
+        return set()
+    node = nodes.pop()
+    place = f"depot {node}" if node < env.num_depots else f"task {node - env.num_depots}"
+    return lifted_pairs(_THERE.sub(f"in {place}", slot.normal, count=1), env)
+
+
+#: A place named by "there": "robot 5 is fine there".
+_THERE = re.compile(r"\bthere\b", re.IGNORECASE)
 
 
 def _lifted_by_pronoun(

@@ -290,7 +290,11 @@ def resolve_references(
             text = _ROBOT_REF.sub(lambda m: m[0].rsplit(None, 1)[0] + " " + words, text, count=1)
     named = any(m.kind == "robot" for m in own)
     if named and not any(m.is_place for m in own) and _PLACE_REF.search(text):
-        last = _last(earlier, robots=False) or _last(said[-1:] if said else [], robots=False)
+        bans = [t for t in earlier if any(m.kind == "robot" for m in mentions(t))]
+        last = _last(bans, robots=False)  # a robot's place: of a ban, not of an order between
+        last = (
+            last or _last(earlier, robots=False) or _last(said[-1:] if said else [], robots=False)
+        )
         if last is not None:  # "... at depot 3 last night; from now on it must not go there"
             words = last[0][last[1].start : last[1].end]
 
