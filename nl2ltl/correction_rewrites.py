@@ -167,8 +167,8 @@ _SAYS = re.compile(
 )
 #: "swap 7 and 11 in the chain": two bare numbers of an order, tasks.
 _BARE_SWAP = re.compile(
-    r"\bswap\s+(?:tasks\s+)?#?(\d+)\s+and\s+(?:task\s+)?#?(\d+)\s+(?:in|of)\s+the\s+(?:chain|order"
-    r"|sequence|list)\b",
+    r"\bswap\s+(?:tasks\s+)?#?(\d+)\s+and\s+(?:task\s+)?#?(\d+)\b(?:\s+(?:in|of)\s+the\s+(?:chain"
+    r"|order|sequence|list)\b)?",
     re.IGNORECASE,
 )
 #: "that range should be 15-18": the new ids of the rule's list.

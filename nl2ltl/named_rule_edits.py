@@ -20,7 +20,7 @@ from dataclasses import replace
 from nl2ltl import correction_cues as cues
 from nl2ltl import replacement_cues as swaps
 from nl2ltl import which_rule_cues as which
-from nl2ltl.correction_bodies import bare_numbers, shifted
+from nl2ltl.correction_bodies import shifted
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.mentions import Mention, mentions
@@ -192,8 +192,7 @@ def moved(text: str) -> Directive | None:
 #: or its kind of place, then the ids it is for.
 _NAMED_FOR = re.compile(
     r"^\W*(?:(?:make|change|set|narrow|restrict|limit|cut|correct|fix)\s+)?(?:the|that|my)\s+"
-    r"(?:(?P<desc>(?:depot|task|job)s?(?:\s*#?\d+)?)\s+(?:rule|ban|restriction|one|range|list)"
-    r"|(?P<desc2>range|list|group))\s+(?:(?:is|was|should\s+(?:only\s+)?(?:be|cover|apply\s+to|read)"
+    r"(?P<desc>(?:depot|task|job)s?(?:\s*#?\d+)?)\s+(?:rule|ban|restriction|one)\s+(?:(?:is|was|should\s+(?:only\s+)?(?:be|cover|apply\s+to|read)"
     r"|should\s+have\s+been|(?:only\s+)?covers?|applies\s+to|to)\s+)?(?:(?:meant|supposed\s+to"
     r"\s+be|intended)\s+)?(?:for\s+)?(?P<new>[^.;!?]+?)(?:\s*,?\s*(?:instead|actually|only"
     r"|not the rest|not the others))?[\s.!]*$"
@@ -204,9 +203,6 @@ def named_for(text: str) -> Directive | None:
     """ "the task 9 ban is for robot 7": a replace of the robots of the rule that names task 9;
     "the depot rule should be robot 5": of the rule with one depot; None for any other text."""
     m = _NAMED_FOR.match(text)
-    if m is not None and m["desc2"] and not mentions(m["new"]):
-        found = bare_numbers(m["new"])  # "that range should be 15-18": the robots of the rule
-        return found if found is not None and found.whole else None
     if m is None or not mentions(m["new"]) or not only_ids(m["new"]):
         return None
     news = shifted(mentions(m["new"]), m.start("new"))

@@ -74,11 +74,6 @@ def parse_reorder(low: str) -> Directive | None:
         glue = re.sub(r"\b(?:and|with|&)\b|[\s,]", "", _without(swap["ids"], found))
         if len(ids) == 2 and ids[0][0] == ids[1][0] and not glue:
             return Directive("swap", body=low, new=_shifted(found, swap.start("ids")))
-        bare = re.fullmatch(r"#?(\d{1,3})\s*(?:,|and|with|&)\s*#?(\d{1,3})", swap["ids"].strip())
-        if bare and not found:  # "swap 9 and 14": two tasks of a chain
-            at = swap.start("ids")
-            pair = tuple(Mention("task", (int(bare[g]),), at, at) for g in (1, 2))
-            return Directive("swap", body=low, new=pair)
     put = _PUT.match(low)
     bare = re.fullmatch(r"(?:(?:task|job)s?\s*)?#?(\d{1,3})\s*", put["ids"]) if put else None
     if put and bare and not mentions(put["ids"]):  # "no, 11 has to come first": a task
