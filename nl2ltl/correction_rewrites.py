@@ -96,6 +96,37 @@ _MEANT_EARLIER = re.compile(
     r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
     re.IGNORECASE,
 )
+#: A list of ids, or bare numbers, as the rewrites below name them.
+_NOUN = r"(?:(?:robots?|bots?|units?|tasks?|depots?)\s*)?"
+_IDS = rf"{_NOUN}#?\d+(?:\s*(?:,|and|&|to|through|-)\s*{_NOUN}#?\d+)*"
+#: The words of the rewrites below, a cheap test.
+_MAKE_THAT_WORDS = re.compile(r"\b(?:widen|extend|expand|broaden|replace|it is|not)\b")
+#: "actually both robot 8 and robot 2": both ids for the one of the rule.
+_BOTH_IDS = re.compile(
+    rf"^(?P<lead>\W*(?:actually|sorry|no|oh|wait|hmm)\W+)both\s+(?P<ids>{_IDS})(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
+#: "let me widen that: robots 0 through 7" (the ids added), "replace that with depot 3 and task
+#: 20" (the ids meant).
+_WIDEN_THAT = re.compile(
+    rf"\b(?:let me\s+|i'?ll\s+)?(?P<verb>widen|extend|expand|broaden)\s+(?:that|it|this|the rule)"
+    rf"(?:\s+to|\s*:)\s+(?P<ids>{_IDS})(?=[\s.!]*$)|\breplace\s+(?:that|it|this)\s+with\s+"
+    rf"(?P<new>{_IDS})(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
+
+
+def _widened(m: re.Match[str]) -> str:
+    return f"add {m['ids']} to that" if m["verb"] else f"make that {m['new']}"
+
+
+#: "as you were, depot 4 it is": the ids meant.
+_IT_IS = re.compile(rf"^(?:[^,;:]*[,;:]\s*)?(?P<ids>{_IDS})\s+it\s+is(?=[\s.!]*$)", re.IGNORECASE)
+#: "Not 12 - 13.": 13 in place of 12.
+_NOT_DASH = re.compile(
+    rf"^\W*not\s+(?P<old>{_IDS})\s*(?:\s[-\u2013\u2014]+\s*|[\u2013\u2014]\s*)(?P<new>{_IDS})(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
 #: "ignore me" beside the correction it softens.
 _IGNORE_ME = re.compile(r"(?:,\s*|\b)ignore\s+me\s*(?:,\s*)?(?=\S|$)", re.IGNORECASE)
 #: "robot 5 loses its exemption, only robot 4 gets in": the robot back under the ban.
@@ -171,6 +202,8 @@ _BARE_SWAP = re.compile(
     r"|order|sequence|list)\b)?",
     re.IGNORECASE,
 )
+#: "that should read task 13": the ids meant.
+_THAT_SHOULD = re.compile(rf"\b(?:that|it)\s+should\s+(?:read|say|be)\s+(?={_IDS}[\s.!]*$)", re.I)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -227,6 +260,7 @@ def said_plainly(text: str) -> str:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     if " should " in low:
         text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
+        text = _THAT_SHOULD.sub("make that ", text)  # "typo, that should read task 13"
         text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
     if "'s " in low:
         text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
@@ -245,6 +279,12 @@ def said_plainly(text: str) -> str:
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
+    if "both" in low:  # "actually both robot 8 and robot 2": the two for the one
+        text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)
+    if _MAKE_THAT_WORDS.search(low):  # "widen that: robots 0 through 7", "depot 4 it is",
+        text = _WIDEN_THAT.sub(_widened, text)  # "replace that with ...", "not 12 - 13"
+        text = _IT_IS.sub(r"make that \g<ids>", text)
+        text = _NOT_DASH.sub(r"make that \g<new>, not \g<old>", text)
     if "ignore me" in low:  # "ugh, ignore me, task 6 was right all along": the words after
         text = _IGNORE_ME.sub(" ", text)
     if "exemption" in low:  # "robot 5 loses its exemption": robot 5 too

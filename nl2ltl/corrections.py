@@ -181,6 +181,19 @@ def _named_rule_edit(low: str) -> Directive | None:
 
 def _parse_whole(text: str) -> Directive | None:
     text = said_plainly(text)
+    found = _parse_said(text)
+    if found is not None:
+        return found
+    low = _lower(text)
+    fix = _FIX_AT_END.search(low)
+    if fix is None or fix.start("fix") == 0 or _PERMITS.search(low[: fix.start()]):
+        return None  # "robot 2 is fine at task 4 after all, it's just task 3": a lift
+    if only_ids(fix["ids"]) and mentions(fix["ids"]):
+        return _parse_directive("make that " + fix["ids"])  # "typo on my side, make that task
+    return None  # 13", "i'm thinking of the wrong robot - it's robot 3"
+
+
+def _parse_said(text: str) -> Directive | None:
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
@@ -227,6 +240,13 @@ def _parse_whole(text: str) -> Directive | None:
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
 
+
+#: The ids meant, at the end of a statement after what it says of them ("ugh, typo on my side,
+#: make that task 13", "i'm thinking of the wrong robot - it's robot 3").
+_FIX_AT_END = re.compile(
+    r"(?:[,;:]|\s[-\u2013\u2014]+)\s*(?P<fix>(?:make (?:that|it)|it'?s|it is|that'?s)\s+"
+    r"(?P<ids>[^,;:.!?]+?))[\s.!]*$"
+)
 
 #: The word that places a statement in a list ("fifth, narrow the depot 5 rule to ...").
 _LIST_ORDINAL = re.compile(

@@ -136,7 +136,8 @@ WRONG_ABOUT = re.compile(
 
 #: "it's robot 4 that must avoid it": the ids the rule is for, then the rule again.
 IT_IS_THAT = re.compile(
-    r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)\s+(?:\w+\s*){1,8}[.!]*$"
+    r"(?:it'?s|it is|it was)\s+(?P<ids>[^,;:]+?)\s+(?:that|who|which)(?:'s)?\s+"
+    r"(?:\w+\s*){1,8}[.!]*$"
 )
 
 #: "(i mean) it can, but robot 5 can't": the robot cleared, then the one the rule is for.
