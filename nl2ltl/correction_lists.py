@@ -34,7 +34,8 @@ _CUT = re.compile(r"\s*[,;]\s*(?:and\s+)?(?:then\s+)?|\s+[-\u2013\u2014]+\s+|\s+
 _OPENS = re.compile(
     r"(?:please\s+)?(?:remove|drop|add|delete|forget|scratch|scrap|make|change|swap|replace|include"
     r"|plus|undo|ignore|cancel|disregard|take|leave|strike|put|also|but not|not|except|and"
-    r"|in (?=(?:rule|item|line|point) ?#?\d|the (?:first|second|third|last) (?:rule|one)))\b",
+    r"|in (?=(?:rule|item|line|point) ?#?\d|the (?:first|second|third|last) (?:rule|one))"
+    r"|(?:for|on) (?=the (?:first|second|third|fourth|last)\b))\b",
     re.IGNORECASE,
 )
 

@@ -96,6 +96,14 @@ _MEANT_EARLIER = re.compile(
     r"\b(i\s+meant\s+[^,.;!?]*?\d)\s+(?:earlier|above|back\s+there)(?=\s*[,.;!?]|\s*$)",
     re.IGNORECASE,
 )
+#: Rules and items numbered in words ("strike rules one and three").
+_RULES_IN_WORDS = re.compile(
+    r"\b(?:rules?|items?|points?|bullets?)\s+(?:one|two|three|four|five|six)"
+    r"(?:\s*(?:,|and|&)\s*(?:one|two|three|four|five|six))*\b",
+    re.IGNORECASE,
+)
+_DIGIT = {w: str(i) for i, w in enumerate(("one", "two", "three", "four", "five", "six"), 1)}
+_IN_WORDS = re.compile(r"\b(?:one|two|three|four|five|six)\b", re.IGNORECASE)
 #: A list of ids, or bare numbers, as the rewrites below name them.
 _NOUN = r"(?:(?:robots?|bots?|units?|tasks?|depots?)\s*)?"
 _IDS = rf"{_NOUN}#?\d+(?:\s*(?:,|and|&|to|through|-)\s*{_NOUN}#?\d+)*"
@@ -279,6 +287,10 @@ def said_plainly(text: str) -> str:
         if struck:  # "scratch the first line: I meant ...": that line restated
             placed = re.sub(r"^\w+\s+", "", struck["struck"])  # "the first line"
             text = f"correction on {placed}: {struck['rule']}"
+    if _RULES_IN_WORDS.search(low):  # "strike rules one and three": rules 1 and 3
+        text = _RULES_IN_WORDS.sub(
+            lambda m: _IN_WORDS.sub(lambda w: _DIGIT[w[0].lower()], m[0]), text
+        )
     if "both" in low:  # "actually both robot 8 and robot 2": the two for the one
         text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)
     if _MAKE_THAT_WORDS.search(low):  # "widen that: robots 0 through 7", "depot 4 it is",

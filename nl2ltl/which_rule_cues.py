@@ -149,7 +149,8 @@ RULE_REF = re.compile(
     r"|fourth|fifth|last|previous)(?:\s+(?:(?:hard|real|new)\s+)?(?:rule|one|item|line|bullet|ban"
     r"|note|instruction|bit|part"
     r"|order(?:ing)?)"
-    r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b))"
+    r"|(?=[\s.!]*$)|(?=\s*:)|(?=\s+(?:was|is|should)\s+(?:meant|supposed|intended|be)\b)"
+    r"|(?=\s*,\s*(?:make|change|set)\s+it\b))"
     r"|(?:rule|item|point|line|bullet|number|no\.)\s*#?(?P<n>\d{1,2}))\b\s*[:,-]?\s*"
 )
 
