@@ -58,7 +58,7 @@ def parse_directives(text: str) -> tuple[Directive, ...]:
     found = _pieces(text, tuple((c.start(), c.end()) for c in cuts), 0, _MOST)
     if found is None or len(found) < 2 or (whole and all(d.kind == "cancel" for d in found)):
         return (whole,) if whole else ()  # "forget the first rule and robot 3": one withdrawal
-    fixed = _said_wrong_then_fixed(found)
+    fixed = _said_wrong_then_fixed(found) or _struck_then_fixed(found)
     if fixed is not None:
         return (fixed,)
     return tuple(sorted(found, key=lambda d: d.kind == "cancel"))  # a withdrawal last
@@ -85,6 +85,18 @@ def _said_wrong_then_fixed(found: tuple[Directive, ...]) -> Directive | None:
     if ref is None or (ref["ord"] and not re.search(r"\b(?:rule|one|item|line)\b", ref[0])):
         return fix  # "the second ordering is wrong, ...": the rule the fix shares ids with
     return replace(fix, target=int(ref["n"]) if ref["n"] else _PLACE.get(ref["ord"], -1))
+
+
+def _struck_then_fixed(found: tuple[Directive, ...]) -> Directive | None:
+    """ "Scratch that - make it off-limits for robots 2 and 3 both": a bare withdrawal, then the
+    rule or ids meant: one correction, the fix; None for other corrections."""
+    if len(found) != 2 or found[1].kind not in ("restate", "replace"):
+        return None
+    d = found[0]
+    named = d.new or d.item is not None or d.items or d.part or d.family or d.place_kinds
+    if d.kind != "cancel" or named or d.words or d.every:
+        return None
+    return found[1]
 
 
 def _piece(text: str) -> Directive | None:
