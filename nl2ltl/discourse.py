@@ -225,6 +225,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 corrections.append(done)
             elif (directive.kind == "restate" or directive.put) and s.reason is None:
                 kept = directive.body if directive.kind == "restate" and directive.old else body
+                said = [t.text for t in statements[: s.number - 1]]  # "scratch that - make it
+                kept = resolve_references(kept, [t.text for t in slots], said=said)  # off-limits"
                 slots.append(Slot(s, kept, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))

@@ -60,7 +60,8 @@ _PLACE_REF = re.compile(
     r"(?!\s*#?\d)"
     r"|(?P<verb>\b(?:avoid|enter|visit|use|access|near|out of|away from|into|clear of|off)\s+)"
     r"(?:it|them)\b"
-    r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)",
+    r"(?!\s+(?:is|are|was|were|must|should|will|can|may)\b)"
+    r"|(?P<make>\bmake\s+)(?:it|them)\b(?=\s+(?:off[- ]limits|a no-go|no-go|out of bounds)\b)",
     re.IGNORECASE,
 )
 #: A robot as the subject of a rule ("It must stay out of depot 1", "They must both avoid ...")
@@ -292,9 +293,7 @@ def resolve_references(
     if named and not any(m.is_place for m in own) and _PLACE_REF.search(text):
         bans = [t for t in earlier if any(m.kind == "robot" for m in mentions(t))]
         last = _last(bans, robots=False)  # a robot's place: of a ban, not of an order between
-        last = (
-            last or _last(earlier, robots=False) or _last(said[-1:] if said else [], robots=False)
-        )
+        last = last or _last(earlier, robots=False) or _last(said or [], robots=False)
         if last is not None:  # "... at depot 3 last night; from now on it must not go there"
             words = last[0][last[1].start : last[1].end]
 
@@ -302,7 +301,7 @@ def resolve_references(
                 if m[0].lower().endswith("there"):
                     lead = m["motion"] or ""
                     return f"{lead}to {words}" if lead else f"in {words}"
-                return (m["verb"] or "") + words
+                return (m["verb"] or m["make"] or "") + words
 
             text = _PLACE_REF.sub(place, text, count=1)
     return text
