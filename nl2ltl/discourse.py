@@ -69,7 +69,7 @@ from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
 from nl2ltl.slot import Slot
 from nl2ltl.spelling import fix_spelling
-from nl2ltl.state_cues import MAY_ENTER
+from nl2ltl.state_cues import LET_IN, MAY_ENTER
 from nl2ltl.statements import Reason, Statement, split_statements
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -319,7 +319,8 @@ def _said_again(d: Directive | None, s: Statement, corrections: list[Correction]
 def _permits(text: str) -> bool:
     """Whether ``text`` is a plain permission ("robot 2 can enter depot 0", "robot 8 can visit
     depot 0 now, just not task 2")."""
-    return MAY_ENTER.match(STAYS.sub("", text).strip(" .!") + ".") is not None
+    plain = STAYS.sub("", text).strip(" .!") + "."
+    return MAY_ENTER.match(plain) is not None or LET_IN.match(plain) is not None
 
 
 #: The reasons of a statement that asks or supposes: a rule in it is never a correction.

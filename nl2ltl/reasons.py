@@ -466,6 +466,7 @@ def clause_reason(low: str, whole: str) -> Reason | None:
         _SKIP_PERMISSION.search(low)
         or said_fine(low, whole)
         or state_cues.MAY_ENTER.match(whole.strip())
+        or state_cues.LET_IN.match(whole.strip())
         or (_PERMISSION_WORDS.search(low) and not _LIFT_CUE.search(low))
     ):
         return Reason.PERMISSION

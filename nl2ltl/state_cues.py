@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["MAY_ENTER", "ON_DUTY", "UNTIL_EVENT", "UNTIL_TASK_DONE"]
+__all__ = ["LET_IN", "MAY_ENTER", "ON_DUTY", "UNTIL_EVENT", "UNTIL_TASK_DONE"]
 
 #: A rule that holds until an event ("... until the paint dries", "until it has been cleaned"):
 #: a window, not a rule for all time. "Until further notice", "until told otherwise" and "until
@@ -46,6 +46,15 @@ MAY_ENTER = re.compile(
     r"(?:\s*[;,]\s*the\s+(?:old\s+)?(?:ban|rule|restriction)\s+(?:is\s+gone|is\s+lifted|no\s+longer"
     r"\s+applies))?"
     r"\s*[.!]\s*$"
+)
+
+
+#: A robot let into a place ("hmm, let robot 3 into depot 1 after all", "you can let robots 2
+#: and 4 use depot 0 again"): a permission.
+LET_IN = re.compile(
+    r"^\W*(?:[a-z]+\W+){0,3}?let\s+(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or"
+    r"|to|through|-)\s*(?:robot\s+)?#?\d+)*\s+(?:back\s+)?(?:into|in|in to|use|enter|visit|go\s+(?:in"
+    r"|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*[\s.!]*$"
 )
 
 
