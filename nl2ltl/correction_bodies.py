@@ -47,7 +47,7 @@ def wrong_about_ids(said: str) -> Directive | None:
     if m is None or not mentions(m["old"]) or not only_ids(m["old"]):
         return None
     olds = shifted(mentions(m["old"]), m.start("old"))
-    rest = m["rest"] or ""
+    rest = ids_the_rule_is_for(m["rest"] or "")  # "..., it's robot 10 that must stay away ..."
     news = mentions(rest)
     if news and only_ids(rest):
         return Directive("replace", body=said, new=shifted(news, m.start("rest")), old=olds)

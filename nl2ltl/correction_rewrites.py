@@ -33,11 +33,13 @@ def reason_tail(low: str) -> re.Match[str] | None:
 
 
 #: The rules a withdrawal keeps, said after it ("strike rules 1 and 3, only the robot 5 one
-#: stands", "walk back the first rule - keep the depot one"): nothing to withdraw.
+#: stands", "walk back the first rule - keep the depot one", "..., task 7 stays"): nothing to
+#: withdraw or change.
 _KEEP_TAIL = re.compile(
     r"(?:,|;|\s[-\u2013\u2014]+)\s*(?:but\s+)?(?:keep\s+the\s+(?:[\w-]+\s+){0,3}?"
     r"(?:one|rule|ban|order)s?|(?:only\s+)?the\s+(?:[\w-]+\s+){0,3}?(?:one|rule|ban|order)s?"
-    r"\s+(?:stands?|stays?|remains?|holds?))[\s.!]*$"
+    r"\s+(?:stands?|stays?|remains?|holds?)|(?:robots?|tasks?|depots?)\s*#?\d+\s+(?:stays?|remains?"
+    r"|is unchanged|can stay))[\s.!]*$"
 )
 
 
@@ -61,7 +63,7 @@ _REASON_TAIL = re.compile(
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
     r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
-    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear|fine|ok|okay)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
     r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)"
     r"(?:[^,;.!?\d]|\b(?:depots?|tasks?)\s*#?\d+)*"
@@ -133,6 +135,19 @@ _IT_IS = re.compile(rf"^(?:[^,;:]*[,;:]\s*)?(?P<ids>{_IDS})\s+it\s+is(?=[\s.!]*$
 #: "Not 12 - 13.": 13 in place of 12.
 _NOT_DASH = re.compile(
     rf"^\W*not\s+(?P<old>{_IDS})\s*(?:\s[-\u2013\u2014]+\s*|[\u2013\u2014]\s*)(?P<new>{_IDS})(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
+#: "7 needs it", "robot 4 uses that one": the robot exempt from the rule just stated.
+_NEEDS_IT = re.compile(
+    rf"(?P<ids>{_IDS})\s+(?:needs|uses|has to use|needs to use|relies on)\s+"
+    r"(?:it|that(?: one)?|them)(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
+#: "(last thing -) the earlier note about robot 12 was wrong": as "i was wrong about robot 12".
+_NOTE_WRONG = re.compile(
+    r"^(?:[^,;:]*?(?:[,;:]|\s[-\u2013\u2014]+)\s*)??"  # "last thing - ": its lead goes
+    rf"\b(?:the|my)\s+(?:(?:earlier|previous|last|first|second)\s+)?(?:note|rule|one|bit|line)"
+    rf"\s+(?:about|on|for)\s+(?P<ids>{_IDS})\s+(?:was|is)\s+(?:wrong|a mistake|incorrect)",
     re.IGNORECASE,
 )
 #: "ignore me" beside the correction it softens.
@@ -297,6 +312,10 @@ def said_plainly(text: str) -> str:
         text = _WIDEN_THAT.sub(_widened, text)  # "replace that with ...", "not 12 - 13"
         text = _IT_IS.sub(r"make that \g<ids>", text)
         text = _NOT_DASH.sub(r"make that \g<new>, not \g<old>", text)
+    if "need" in low or "use" in low:  # "actually no, 7 needs it": 7 is exempt
+        text = _NEEDS_IT.sub(r"\g<ids> is exempt", text)
+    if "wrong" in low:  # "the earlier note about robot 12 was wrong, it's robot 10 ..."
+        text = _NOTE_WRONG.sub(r"i was wrong about \g<ids>", text)
     if "ignore me" in low:  # "ugh, ignore me, task 6 was right all along": the words after
         text = _IGNORE_ME.sub(" ", text)
     if "exemption" in low:  # "robot 5 loses its exemption": robot 5 too

@@ -476,7 +476,8 @@ def _parse_directive(text: str) -> Directive | None:
     if not found:
         if cues.ORDER_ONLY.match(body):  # "task 4 after task 9 - sorry, I mean before"
             return Directive("reverse", body=body)
-        return bare_numbers(body)  # "make it 13", "sorry, 13 not 3": ids of the kind they replace
+        # "make it 13", "sorry, 13 not 3": ids of the kind they replace; "actually no, 7 is exempt"
+        return bare_numbers(body) or bare_narrowing(body)
     narrowed = narrowing(body) or exempting(body)  # "actually robot 6 is fine"
     if narrowed is not None and narrowed.kind == "narrow" and cues.EXCEPT_LEAD.match(body):
         return replace(narrowed, exception=True)  # "sorry, except robot 3"

@@ -53,8 +53,9 @@ MAY_ENTER = re.compile(
 #: and 4 use depot 0 again"): a permission.
 LET_IN = re.compile(
     r"^\W*(?:[a-z]+\W+){0,3}?let\s+(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or"
-    r"|to|through|-)\s*(?:robot\s+)?#?\d+)*\s+(?:back\s+)?(?:into|in|in to|use|enter|visit|go\s+(?:in"
-    r"|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*[\s.!]*$"
+    r"|to|through|-)\s*(?:robot\s+)?#?\d+)*\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
+    r"|go\s+(?:in|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*"
+    r"[\s.!]*$"
 )
 
 
