@@ -104,5 +104,6 @@ def _round(text: str, env: Environment | None) -> str:
 _AMPERSAND = re.compile(r"(?<=\d)\s*&\s*(?=(?:robots?|r|tasks?|t|depots?|d|dep)?\s*#?\d)", re.I)
 
 #: How many rounds of the rewrites at most, each on the text of the last (most texts take one,
-#: and a second that finds nothing to rewrite).
-_ROUNDS = 4
+#: and a second that finds nothing to rewrite; a clause repeated many times can take one round
+#: each, so the cap is well above that).
+_ROUNDS = 16

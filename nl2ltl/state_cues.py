@@ -52,7 +52,8 @@ MAY_ENTER = re.compile(
 #: A robot let into a place ("hmm, let robot 3 into depot 1 after all", "you can let robots 2
 #: and 4 use depot 0 again"): a permission.
 LET_IN = re.compile(
-    r"^\W*(?:[a-z]+\W+){0,3}?let\s+(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or"
+    r"^(?![^.;!?]*\b(?:don'?t|do not|never|not|no)\b)\W*(?:[a-z]+\W+){0,3}?let\s+(?:the\s+)?"
+    r"(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or"
     r"|to|through|-)\s*(?:robot\s+)?#?\d+)*\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
     r"|go\s+(?:in|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*"
     r"[\s.!]*$"
