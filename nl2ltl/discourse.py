@@ -55,7 +55,13 @@ from nl2ltl.corrections import BARE_KIND, Directive
 from nl2ltl.demotions import demoted, promoted, unhedged
 from nl2ltl.edits import without_inline_old
 from nl2ltl.item_marks import item_mark
-from nl2ltl.lifts import STAYS, lift_bans, lifted_in_parts, with_subject_after_lift
+from nl2ltl.lifts import (
+    STAYS,
+    lift_bans,
+    lift_of_cancel,
+    lifted_in_parts,
+    with_subject_after_lift,
+)
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
 from nl2ltl.number_words import digits_for_number_words
@@ -215,6 +221,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
             said = [t.text for t in statements[: s.number - 1]]
             body = resolve_references(body, [t.text for t in slots], said=said)
+        lift = lift_of_cancel(directive) if directive is not None else None
+        if lift is not None:  # "cancel the task 18 part for robot 12": that ban alone
+            permits.append(Slot(s, body, normal=lift))
+            continue
         if directive is not None:
             before = (list(slots), list(skipped))
             done = apply_directive(directive, s, slots, skipped, env)

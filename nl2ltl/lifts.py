@@ -9,6 +9,8 @@ import re
 from typing import Any
 
 from nl2ltl.amend import clause_key
+from nl2ltl.directive import Directive
+from nl2ltl.edits import write_mention
 from nl2ltl.mentions import mentions
 from nl2ltl.reading import Correction
 from nl2ltl.reasons import FINE
@@ -16,7 +18,14 @@ from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.slot import Slot
 
-__all__ = ["STAYS", "lift_bans", "lifted_in_parts", "lifted_pairs", "with_subject_after_lift"]
+__all__ = [
+    "STAYS",
+    "lift_bans",
+    "lift_of_cancel",
+    "lifted_in_parts",
+    "lifted_pairs",
+    "with_subject_after_lift",
+]
 
 
 #: A lifted ban withdraws the clauses it names when it says so plainly: "no longer", "again",
@@ -115,6 +124,20 @@ def with_subject_after_lift(text: str, env: Environment) -> str:
         return text
     sep = text[len(parts[0]) : len(text) - len(rest)]
     return f"{parts[0]}{sep}robot {robots.pop()} {rest}"
+
+
+def lift_of_cancel(d: Directive) -> str | None:
+    """A withdrawal that names one robot mention and places ("cancel the task 18 part for robot
+    12") as the lift of those bans alone, in words :func:`lifted_pairs` reads ("robot 12 is fine
+    in task 18"); None for any other correction."""
+    if d.kind != "cancel" or d.every:
+        return None
+    robots = [m for m in d.new if m.kind == "robot"]
+    places = [m for m in d.new if m.is_place]
+    if len(robots) != 1 or not places or len(robots) + len(places) != len(d.new):
+        return None
+    where = " and ".join(write_mention(m.kind, m.ids) for m in places)
+    return f"{write_mention('robot', robots[0].ids)} is fine in {where}."
 
 
 def lift_bans(
