@@ -35,7 +35,8 @@ _OPENS = re.compile(
     r"(?:please\s+)?(?:remove|drop|add|delete|forget|scratch|scrap|make|change|swap|replace|include"
     r"|plus|undo|ignore|cancel|disregard|take|leave|strike|put|also|but not|not|except|and"
     r"|in (?=(?:rule|item|line|point) ?#?\d|the (?:first|second|third|last) (?:rule|one))"
-    r"|(?:for|on) (?=the (?:first|second|third|fourth|last)\b))\b",
+    r"|(?:for|on) (?=the (?:first|second|third|fourth|last|depot|task|order\w*)\b"
+    r"|(?:robots?|tasks?|depots?) ?#?\d))\b",
     re.IGNORECASE,
 )
 

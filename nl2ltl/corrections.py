@@ -130,10 +130,18 @@ _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\
 
 #: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
 _ABOUT_IDS = re.compile(
-    rf"^\W*(?:{which.ABOUT}|(?:change|fix|update|amend|edit)|in)\s+(?:the\s+)?(?P<ids>[^:;,-]+?)"
-    r"(?:\s+(?:rule|ban|one|restriction|order(?:ing)?))?"
-    r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b))\s*(?P<rest>.+)$"
+    rf"^\W*(?:and\s+)?(?:{which.ABOUT}|(?:change|fix|update|amend|edit)|in|for|on)\s+(?:the\s+)?"
+    r"(?P<ids>[^:;,-]+?)(?:\s+(?:rule|ban|one|restriction|order(?:ing)?)s?)?"
+    r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b|make\b|just\b|only\b))\s*(?P<rest>.+)$"
 )
+_SAYS_SO = re.compile(r"\b(?:it'?s|it is|is|was|that'?s)\b")
+#: A rule named by its kind before its fix ("on the depot rule, just robot 5"): the kinds of
+#: place it names, or none for an ordering.
+_KIND_NAMED = {
+    **dict.fromkeys(("depot", "depots"), ("depot",)),
+    **dict.fromkeys(("task", "tasks", "job", "jobs"), ("task",)),
+    **dict.fromkeys(("order", "ordering", "sequence", "chain", "precedence"), ()),
+}
 #: How the fix after the ids may open ("so it's about robot 6 instead of robot 2", "it should
 #: be task 13 before task 14", "to robot 6"): as "make it ...".
 _FIX_LEAD = re.compile(
@@ -147,8 +155,16 @@ def _about_ids(text: str) -> Directive | None:
     robot 6": the correction after the ids, aimed at the rule that names them; None for any
     other text."""
     m = _ABOUT_IDS.match(text)
-    if m is None or not mentions(m["ids"]) or not only_ids(m["ids"]):
+    if m is None:
         return None
+    kind = _KIND_NAMED.get(m["ids"])
+    if kind is not None:  # "on the depot rule, just robot 5": the rule with a depot
+        d = parse_directive(m["rest"])
+        if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.place_kinds:
+            return None
+        return replace(d, place_kinds=kind) if kind else replace(d, family="sequential")
+    if not mentions(m["ids"]) or not only_ids(m["ids"]) or _SAYS_SO.search(m["ids"]):
+        return None  # "for robot 17 it's task 31, not 30": the fix for_ids reads
     rest = m["rest"]
     fix = _FIX_LEAD.match(rest)
     led = fix is not None and fix.end() > 0
