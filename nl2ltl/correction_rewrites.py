@@ -39,7 +39,8 @@ _KEEP_TAIL = re.compile(
     r"(?:,|;|\s[-\u2013\u2014]+)\s*(?:but\s+)?(?:keep\s+the\s+(?:[\w-]+\s+){0,3}?"
     r"(?:one|rule|ban|order)s?|(?:only\s+)?the\s+(?:[\w-]+\s+){0,3}?(?:one|rule|ban|order)s?"
     r"\s+(?:stands?|stays?|remains?|holds?)|(?:robots?|tasks?|depots?)\s*#?\d+\s+(?:stays?|remains?"
-    r"|is unchanged|can stay))[\s.!]*$"
+    r"|is unchanged|can stay)|(?:only|just)\s+(?:robots?|tasks?|depots?)\s*#?\d+"
+    r"(?:\s+(?:has to|must|should|needs to)\b[^,;]*?)?)[\s.!]*$"
 )
 
 
@@ -148,6 +149,12 @@ _NOTE_WRONG = re.compile(
     r"^(?:[^,;:]*?(?:[,;:]|\s[-\u2013\u2014]+)\s*)??"  # "last thing - ": its lead goes
     rf"\b(?:the|my)\s+(?:(?:earlier|previous|last|first|second)\s+)?(?:note|rule|one|bit|line)"
     rf"\s+(?:about|on|for)\s+(?P<ids>{_IDS})\s+(?:was|is)\s+(?:wrong|a mistake|incorrect)",
+    re.IGNORECASE,
+)
+#: "task 3 isn't a prerequisite after all": that task out of the order's list.
+_NOT_FIRST = re.compile(
+    rf"(?P<ids>{_IDS})\s+(?:isn'?t|is not|is no longer|aren'?t|are not)\s+(?:a\s+)?"
+    r"(?:prerequisites?|predecessors?)(?:\s+after\s+all)?(?=\s*(?:[,;.!]|$))",
     re.IGNORECASE,
 )
 #: "ignore me" beside the correction it softens.
@@ -316,6 +323,8 @@ def said_plainly(text: str) -> str:
         text = _NEEDS_IT.sub(r"\g<ids> is exempt", text)
     if "wrong" in low:  # "the earlier note about robot 12 was wrong, it's robot 10 ..."
         text = _NOTE_WRONG.sub(r"i was wrong about \g<ids>", text)
+    if "prerequisite" in low or "predecessor" in low:  # "task 3 isn't a prerequisite after all"
+        text = _NOT_FIRST.sub(r"drop \g<ids> from that", text)
     if "ignore me" in low:  # "ugh, ignore me, task 6 was right all along": the words after
         text = _IGNORE_ME.sub(" ", text)
     if "exemption" in low:  # "robot 5 loses its exemption": robot 5 too
