@@ -37,6 +37,7 @@ __all__ = [
     "ONLY_MATTERS",
     "ONLY_ONE",
     "ORDER_ONLY",
+    "PERMITS",
     "RELATION",
     "REVERSE",
     "RULE_VERB",
@@ -409,4 +410,9 @@ IDS_ONLY = re.compile(
     r"^(\W*)((?:(?:robots?|depots?|tasks?)\s*)?#?\d{1,3}(?:\s*(?:,|and|-|to|through|thru)\s*#?\d{1,3})*)"
     r"\s+only"
     r"(?=[\s.!]*$)"
+)
+
+#: The words of a permission, which a self-interruption before it does not make a restated rule.
+PERMITS = re.compile(
+    r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
 )

@@ -46,6 +46,7 @@ from dataclasses import replace
 from nl2ltl import correction_cues as cues
 from nl2ltl import replacement_cues as swaps
 from nl2ltl import which_rule_cues as which
+from nl2ltl.aimed_fixes import aimed_edit, meant_at_end
 from nl2ltl.correction_bodies import (
     RANGE_END,
     bare_narrowing,
@@ -78,16 +79,7 @@ from nl2ltl.edits import (
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.named_rule_edits import (
-    added_to,
-    described,
-    dropped_from,
-    exempt_from,
-    for_ids,
-    moved,
-    named_for,
-)
-from nl2ltl.pair_fixes import parse_pairs
+from nl2ltl.named_rule_edits import described
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -128,58 +120,6 @@ _FORMER = re.compile(r"\bthe (former|latter)\b(?: (?:one|rule|ban))?")
 _FORMER_AS = {"former": "the first one", "latter": "the last one"}
 _ITS_IDS = re.compile(r"\bits(?=\s+(?:robots?|depots?|tasks?|bots?|units?)\s*#?\d)")
 
-#: "regarding robot 3: it's depot 1, not depot 2": the ids that name the rule, then its fix.
-_ABOUT_IDS = re.compile(
-    rf"^\W*(?:and\s+)?(?:{which.ABOUT}|(?:change|fix|update|amend|edit)|in|for|on)\s+(?:the\s+)?"
-    r"(?P<ids>[^:;,-]+?)(?:\s+(?:rule|ban|one|restriction|order(?:ing)?)s?)?"
-    r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b|make\b|just\b|only\b))\s*(?P<rest>.+)$"
-)
-_SAYS_SO = re.compile(r"\b(?:it'?s|it is|is|was|that'?s)\b")
-#: A rule named by its kind before its fix ("on the depot rule, just robot 5"): the kinds of
-#: place it names, or none for an ordering.
-_KIND_NAMED = {
-    **dict.fromkeys(("depot", "depots"), ("depot",)),
-    **dict.fromkeys(("task", "tasks", "job", "jobs"), ("task",)),
-    **dict.fromkeys(("order", "ordering", "sequence", "chain", "precedence"), ()),
-}
-#: How the fix after the ids may open ("so it's about robot 6 instead of robot 2", "it should
-#: be task 13 before task 14", "to robot 6"): as "make it ...".
-_FIX_LEAD = re.compile(
-    r"^(?:so\s+(?:that\s+)?|to\s+)?(?:(?:it|that)\s*(?:'s|is|should be|needs to be|has to be"
-    r"|should say|should read)(?:\s+(?:about|for))?\s+|make it\s+)?"
-)
-
-
-def _about_ids(text: str) -> Directive | None:
-    """ "Regarding robot 3: it's depot 1, not depot 2", "About the depot 2 ban - that's for
-    robot 6": the correction after the ids, aimed at the rule that names them; None for any
-    other text."""
-    m = _ABOUT_IDS.match(text)
-    if m is None:
-        return None
-    kind = _KIND_NAMED.get(m["ids"])
-    if kind is not None:  # "on the depot rule, just robot 5": the rule with a depot
-        d = parse_directive(m["rest"])
-        if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.place_kinds:
-            return None
-        return replace(d, place_kinds=kind) if kind else replace(d, family="sequential")
-    if not mentions(m["ids"]) or not only_ids(m["ids"]) or _SAYS_SO.search(m["ids"]):
-        return None  # "for robot 17 it's task 31, not 30": the fix for_ids reads
-    rest = m["rest"]
-    fix = _FIX_LEAD.match(rest)
-    led = fix is not None and fix.end() > 0
-    d = parse_directive("make it " + rest[fix.end() :] if led else rest)  # type: ignore[union-attr]
-    if d is not None and d.kind == "restate":
-        d = None
-    if d is None and led:  # "it should be task 13 before task 14": the whole rule
-        d = parse_directive("correction: " + rest[fix.end() :])  # type: ignore[union-attr]
-    if d is None or d.kind not in ("replace", "narrow", "widen", "restate") or d.about or d.target:
-        return None
-    about = mentions(m["ids"])
-    if d.kind == "replace" and not d.old and {n.kind for n in d.new} == {a.kind for a in about}:
-        return replace(d, old=about)  # "what I said about task 4 - make it task 5": 4 goes
-    return replace(d, about=about)
-
 
 def parse_directive(text: str) -> Directive | None:
     """The correction or withdrawal a statement makes, or None (see the module's docstring)."""
@@ -187,43 +127,16 @@ def parse_directive(text: str) -> Directive | None:
     return (_parse_whole(text[: tail.start()]) if tail else None) or _parse_whole(text)
 
 
-def _named_rule_edit(low: str) -> Directive | None:
-    """A correction aimed at the rule its ids or its kind name ("regarding robot 3: ...", "for
-    robot 15 it's task 41", "drop robot 5 from the task 10 rule"), or None."""
-    about = _about_ids(low) or for_ids(low) or exempt_from(low) or moved(low)
-    about = about or parse_pairs(low) or named_for(low)  # "wrong way round, 12 gets 31 ..."
-    return about or dropped_from(low) or added_to(low)  # "drop robot 5 from the task 10 rule"
-
-
 def _parse_whole(text: str) -> Directive | None:
     text = said_plainly(text)
-    found = _parse_said(text)
-    if found is not None:
-        return found
-    low = _lower(text)
-    fix = _FIX_AT_END.search(low)
-    if fix is None or fix.start("fix") == 0 or _PERMITS.search(low[: fix.start()]):
-        return None  # "robot 2 is fine at task 4 after all, it's just task 3": a lift
-    if only_ids(fix["ids"]) and mentions(fix["ids"]):
-        return _parse_directive("make that " + fix["ids"])  # "typo on my side, make that task
-    return None  # 13", "i'm thinking of the wrong robot - it's robot 3"
+    return _parse_said(text) or meant_at_end(_lower(text), _parse_directive)
 
 
 def _parse_said(text: str) -> Directive | None:
     low = _lower(text)
     if cues.BOTH.match(low):  # "make that both": the replace undone, its new ids kept beside
         return Directive("undo", body=low, every=True)
-    about = _named_rule_edit(low)
-    rest = low
-    while about is None:  # "quick fix: for robot 17 it's task 31", "actually, make the ..."
-        leads = (
-            cue.match(rest) for cue in (cues.INTERJECTION, cues.STRONG, cues.WEAK, _LIST_ORDINAL)
-        )
-        lead = next((m for m in leads if m is not None and m.end()), None)
-        if lead is None:
-            break
-        rest = rest[lead.end() :].lstrip(" ,:\u2013\u2014-")
-        about = _named_rule_edit(rest)
+    about = aimed_edit(low, parse_directive)  # "regarding robot 3: ...", "for robot 15 it's ..."
     if about is not None:
         return about
     text = fix_correction_spelling(_lower(text))  # "acutally make that depot 1"
@@ -255,19 +168,6 @@ def _parse_said(text: str) -> Directive | None:
         return found
     target = int(ref["n"]) if ref["n"] else which.PLACES_IN_LIST.get(ref["ord"], -1)
     return replace(aimed, target=target)  # "correction on the first rule: add robot 8"
-
-
-#: The ids meant, at the end of a statement after what it says of them ("ugh, typo on my side,
-#: make that task 13", "i'm thinking of the wrong robot - it's robot 3").
-_FIX_AT_END = re.compile(
-    r"(?:[,;:]|\s[-\u2013\u2014]+)\s*(?P<fix>(?:make (?:that|it)|it'?s|it is|that'?s)\s+"
-    r"(?P<ids>[^,;:.!?]+?))[\s.!]*$"
-)
-
-#: The word that places a statement in a list ("fifth, narrow the depot 5 rule to ...").
-_LIST_ORDINAL = re.compile(
-    r"(?:first|second|third|fourth|fifth|sixth|finally|lastly|last thing|one more thing)\s*[,:-]\s*"
-)
 
 
 def _spaced(text: str) -> str:
@@ -465,7 +365,9 @@ def _parse_directive(text: str) -> Directive | None:
             return Directive("restate", body=low, new=mentions(low))  # "oops, <the rule>"
         halt = plain is None and bool(cues.SELF_INTERRUPT.search(lead_words))
         halt = halt and bool(cues.RULE_VERB.search(low))
-        halt = halt and not _PERMITS.search(low)  # "oh wait, robot 1 is allowed in depot 2": a lift
+        halt = halt and not cues.PERMITS.search(
+            low
+        )  # "oh wait, robot 1 is allowed in depot 2": a lift
         if halt and mentions(low) and not cues.ALSO.search(low) and not only_ids(low):
             found = mentions(low)  # "wait, task 4 before task 10": the rule it shares ids with
             return Directive("restate", body=low, new=found, about=found)
@@ -569,10 +471,4 @@ _ELLIPSIS = re.compile(
 _REVERSE_WORDS = re.compile(
     r"\b(?:the|ordering|order|precedence|sequence|rule|one|is|are|was|were|between|of|for|with"
     r"|in|round|around|got|have|i|had|it|that|those)\b|/"
-)
-
-
-#: The words of a permission, which a self-interruption before it does not make a restated rule.
-_PERMITS = re.compile(
-    r"\b(?:allowed|permitted|fine|welcome|free to|(?:may|can)(?!\s*(?:not|never)\b))\b"
 )
