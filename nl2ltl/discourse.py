@@ -36,10 +36,9 @@ corrected another (``corrections``) or it could not be read (``errors``).
 
 from __future__ import annotations
 
-import itertools
 import re
 from dataclasses import replace
-from typing import Any, Protocol
+from typing import Any
 
 from nl2ltl.amend import (
     apply_directive,
@@ -70,10 +69,11 @@ from nl2ltl.only_places import write_only_places
 from nl2ltl.order_steps import bare_chain_as_tasks
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
 from nl2ltl.references import resolve_references
-from nl2ltl.schema import AnswerError, Environment, NL2LTLError, TranslationError, UnknownIdError
+from nl2ltl.schema import Environment
 from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
 from nl2ltl.slot import Slot
+from nl2ltl.slot_reading import Translator, kept_slots, read_slots
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.state_cues import LET_IN, MAY_ENTER
 from nl2ltl.statements import Reason, Statement, split_statements
@@ -81,15 +81,6 @@ from nl2ltl.statements import Reason, Statement, split_statements
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
 
 
-class Translator(Protocol):
-    """What reads the rule statements (:class:`nl2ltl.translate.Translator`: this module sits
-    below :mod:`nl2ltl.translate`, whose ``translate`` reads messages through it)."""
-
-    def translate(self, text: str, env: Environment) -> list[dict[str, Any]]: ...
-
-
-#: The number of an item of a numbered list, as a statement of its own ("2.") or before one
-#: ("2) Task 5 before task 6."): not an id, and what "delete rule 2" names.
 #: A word before a number that may be a misspelt id noun or shorthand ("dep 3", "robto 5"),
 #: which :func:`nl2ltl.spelling.fix_spelling` respells (a cheap test first).
 _NOT_SPELT = re.compile(
@@ -97,9 +88,6 @@ _NOT_SPELT = re.compile(
     r"[a-z]{2,9}\s*#?\d",
     re.IGNORECASE,
 )
-#: The mark of a list's item inside a sentence ("... depot 1 2) task 4 before task 6").
-_INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s")
-
 
 #: "make that all of them" after a ban: every robot.
 _ALL_OF_THEM = re.compile(r"\b(make (?:that|it)\s+)all of them\b", re.IGNORECASE)
@@ -254,11 +242,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     slots = chain_numbered_steps(slots, statements)  # "Steps:" "1. task 6" "2. task 8"
     slots = [replace(slot, text=with_subject_after_lift(slot.text, env)) for slot in slots]
     slots = [replace(slot, normal=with_ids_written_out(slot.text, env)) for slot in slots]
-    clauses, owners, errors, confidence = _read_slots(
+    clauses, owners, errors, confidence = read_slots(
         slots, text, len(statements), env, reader, exact=any(slot.reordered for slot in slots)
     )
     if any(lifted_in_parts(slot.normal, env) & {clause_key(c) for c in clauses} for slot in slots):
-        clauses, owners, errors, confidence = _read_slots(
+        clauses, owners, errors, confidence = read_slots(
             slots, text, len(statements), env, reader, exact=True
         )  # which ban came first decides what the lift withdraws
 
@@ -270,7 +258,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             continue  # a safety rule has no other way round: withdrawn
         out.append((c, owner))
     gave = {id(o) for _, o in out}
-    for slot in _kept(slots, errors):
+    for slot in kept_slots(slots, errors):
         if id(slot) in gave:  # a part of its own may lift a ban stated before it
             pairs = lifted_in_parts(slot.normal, env)
             n = slot.statement.number
@@ -402,99 +390,6 @@ def _bare_cancel(d: Directive) -> bool:
     return d.kind == "cancel" and not (described or d.every or d.first or d.part)
 
 
-def _read_slots(
-    slots: list[Slot], text: str, total: int, env: Environment, reader: Translator, *, exact: bool
-) -> tuple[list[dict[str, Any]], list[Slot], list[Misread], float | None]:
-    """The translator's clauses of the rule statements, the statement each is credited to, the
-    statements it refused and its confidence.
-
-    The statements are read together once; each clause is credited to the last statement that
-    names its ids (all of them if one does, else any). Where the credit decides clauses (a
-    reversal, a lifted ban) or a statement is refused, they are read run by run instead: the
-    first statement, the first two, and so on, a refused statement left out of the runs after
-    it; a clause is then credited to the first statement from which on every run gives it.
-    """
-    if not slots:
-        return [], [], [], None
-    if not exact:
-        try:
-            got, conf = _translate(reader, _join(text, slots, total), env)
-        except (TranslationError, AnswerError):
-            pass  # find the statement it came from, run by run
-        else:
-            named = [_ids_named(slot.normal, env) for slot in slots]
-            return got, [slots[_credit_by_ids(c, named, env)] for c in got], [], conf
-    kept: list[Slot] = []
-    runs: list[list[dict[str, Any]]] = []
-    errors: list[Misread] = []
-    confidence: float | None = None
-    for slot in slots:
-        try:
-            got, conf = _translate(reader, _join(text, [*kept, slot], total), env)
-        except (TranslationError, AnswerError) as err:
-            errors.append(Misread(slot.statement, _naming(err, slot.statement)))
-            continue
-        kept.append(slot)
-        runs.append(got)
-        confidence = conf
-    clauses = runs[-1] if runs else []
-    return clauses, [kept[_credit(c, runs)] for c in clauses], errors, confidence
-
-
-def _translate(
-    reader: Translator, text: str, env: Environment
-) -> tuple[list[dict[str, Any]], float | None]:
-    """The translator's clauses and, where it has one, its confidence."""
-    with_confidence = getattr(reader, "translate_with_confidence", None)
-    if callable(with_confidence):
-        clauses, confidence = with_confidence(text, env)
-        return clauses, confidence
-    return reader.translate(text, env), None
-
-
-def _kept(slots: list[Slot], errors: list[Misread]) -> list[Slot]:
-    refused = {e.statement.number for e in errors}
-    return [s for s in slots if s.statement.number not in refused]
-
-
-_DIGITS = re.compile(r"(?<![\w#.:])#?(\d+)\b(?![:.]\d|\s*%)")
-
-
-def _ids_named(text: str, env: Environment) -> set[tuple[str, int]]:
-    """The ``(kind, id)`` a statement names: its mentions, and bare numbers after a mention
-    taking its kind ("task 8, then 9"); a task or depot also as its node."""
-    found = mentions(text)
-    out: set[tuple[str, int]] = set()
-    for m in found:
-        out.update((m.kind, i) for i in m.ids)
-    for d in _DIGITS.finditer(text):
-        before = [m for m in found if m.start <= d.start()]
-        if before and before[-1].end <= d.start():
-            out.add((before[-1].kind, int(d.group(1))))
-    nodes = {("node", i + env.num_depots) for k, i in out if k == "task"}
-    nodes |= {("node", i) for k, i in out if k in ("depot", "node")}
-    return out | nodes
-
-
-def _clause_ids(clause: dict[str, Any]) -> list[tuple[str, int]]:
-    if clause["type"] == "sequential":
-        return [("task", clause["predecessor_task_id"]), ("task", clause["successor_task_id"])]
-    return [("robot", clause["agent_id"]), ("node", clause["node_id"])]
-
-
-def _credit_by_ids(
-    clause: dict[str, Any], named: list[set[tuple[str, int]]], env: Environment
-) -> int:
-    """The last statement that names all of the clause's ids, else the last naming any, else
-    the last statement."""
-    ids = _clause_ids(clause)
-    for test in (all, any):
-        hits = [k for k, n in enumerate(named) if test(i in n for i in ids)]
-        if hits:
-            return hits[-1]
-    return len(named) - 1
-
-
 def _later_order_stands(
     clauses: list[tuple[dict[str, Any], Slot]],
 ) -> list[tuple[dict[str, Any], Slot]]:
@@ -518,52 +413,3 @@ def _later_order_stands(
         else:
             out[k] = (c, o)
     return out
-
-
-def _credit(clause: dict[str, Any], runs: list[list[dict[str, Any]]]) -> int:
-    """The first run from which on every run has ``clause`` (the last run has it)."""
-    k = len(runs) - 1
-    key = clause_key(clause)
-    while k > 0 and key in {clause_key(c) for c in runs[k - 1]}:
-        k -= 1
-    return k
-
-
-#: What stands between the items of a list written on one line ("... depot 1 • task 4 ...").
-_BULLET = re.compile(r"\s*[\u2022\u25aa\u25cf*]\s*")
-
-
-def _join(text: str, slots: list[Slot], total: int) -> str:
-    """The rule statements' texts as one message: with the words between them where they were
-    neighbours, else after a full stop. Unchanged and all kept, that is the message itself."""
-    if not slots:
-        return ""
-    parts = [text[: slots[0].statement.start]] if slots[0].statement.number == 1 else []
-    for a, b in itertools.pairwise(slots):
-        parts.append(a.text)
-        if b.statement.number == a.statement.number + 1:
-            gap = text[a.statement.end : b.statement.start]
-            ended = re.search(r"[.!?;:,]\W*$", a.text)
-            if ("\n" in gap or _BULLET.fullmatch(gap)) and not ended:
-                gap = "." + gap  # the lines of a list are sentences of their own
-            elif not gap.strip() and _INLINE_ITEM.match(b.statement.text):
-                gap = ";" + gap  # "... depot 1 2) task 4 ...": an item of its own
-            parts.append(gap)
-        else:
-            parts.append(" " if re.search(r"[.!?;:]\W*$", a.text) else ". ")
-    parts.append(slots[-1].text)
-    if slots[-1].statement.number == total:
-        parts.append(text[slots[-1].statement.end :])
-    return "".join(parts)
-
-
-def _naming(err: NL2LTLError, s: Statement) -> NL2LTLError:
-    """``err`` again, its message naming the statement it came from."""
-    if isinstance(err, UnknownIdError):
-        named: NL2LTLError = UnknownIdError(err.kind, err.id, err.limit, where=str(s))
-    elif isinstance(err, AnswerError):
-        named = AnswerError(f"{s}: {err}")
-    else:
-        named = TranslationError(f"{s}: {err}")
-    named.__cause__ = err
-    return named
