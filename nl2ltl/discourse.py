@@ -123,6 +123,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     skipped: list[Skipped] = []
     corrections: list[Correction] = []
     permits: list[Slot] = []
+    lifts: list[Slot] = []  # withdrawals of one robot's ban on a place, read as lifts
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     item: int | None = None  # the number of a list item written as a statement of its own
@@ -211,7 +212,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             body = resolve_references(body, [t.text for t in slots], said=said)
         lift = lift_of_cancel(directive) if directive is not None else None
         if lift is not None:  # "cancel the task 18 part for robot 12": that ban alone
-            permits.append(Slot(s, body, normal=lift))
+            lifts.append(Slot(s, body, normal=lift))
             continue
         if directive is not None:
             before = (list(slots), list(skipped))
@@ -272,13 +273,15 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             corrections.append(lifted[1])
         else:
             skipped.append(Skipped(slot.statement, no_clause_reason(slot.normal)))
-    for permit in permits:  # "Actually, depot 3 is fine for it": a lift, else a permission
+    # "Actually, depot 3 is fine for it": a lift, else a permission (a withdrawal: unresolved)
+    asides = [(p, Reason.PERMISSION) for p in permits] + [(p, Reason.UNRESOLVED) for p in lifts]
+    for permit, why in asides:
         lifted = lift_bans(permit, out, env)
         if lifted is not None:
             out = [(c, o) for c, o in out if clause_key(c) not in lifted[0]]
             corrections.append(lifted[1])
         else:
-            skipped.append(Skipped(permit.statement, Reason.PERMISSION))
+            skipped.append(Skipped(permit.statement, why))
     left = {id(o) for _, o in out}
     for slot in slots:  # a statement whose every ban was lifted is withdrawn
         if id(slot) in gave and id(slot) not in left:
