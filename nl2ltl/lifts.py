@@ -175,17 +175,20 @@ def _lifted_there(
     10. Robot 5 is fine there"); none where that statement bans several places."""
     if not _THERE.search(slot.normal):
         return set()
-    n = slot.statement.number
-    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
-    if not bans:
-        return set()
-    last = bans[-1][1].statement.number
-    nodes = {c["node_id"] for c, o in bans if o.statement.number == last}
+    nodes = {c["node_id"] for c in _latest_bans(slot, out)}
     if len(nodes) != 1:
         return set()
     node = nodes.pop()
     place = f"depot {node}" if node < env.num_depots else f"task {node - env.num_depots}"
     return lifted_pairs(_THERE.sub(f"in {place}", slot.normal, count=1), env)
+
+
+def _latest_bans(slot: Slot, out: list[tuple[dict[str, Any], Slot]]) -> list[dict[str, Any]]:
+    """The bans of the latest statement before ``slot`` that states any."""
+    n = slot.statement.number
+    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
+    last = bans[-1][1].statement.number if bans else None
+    return [c for c, o in bans if o.statement.number == last]
 
 
 #: A place named by "there": "robot 5 is fine there".
@@ -201,12 +204,7 @@ def _lifted_by_pronoun(
     several robots or the lift names a robot itself."""
     if not _PRONOUN.search(slot.normal) or any(m.kind == "robot" for m in mentions(slot.normal)):
         return set()
-    n = slot.statement.number
-    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
-    if not bans:
-        return set()
-    last = bans[-1][1].statement.number
-    robots = {c["agent_id"] for c, o in bans if o.statement.number == last}
+    robots = {c["agent_id"] for c in _latest_bans(slot, out)}
     if len(robots) != 1:
         return set()
     named = _PRONOUN.sub(f"robot {robots.pop()}", slot.normal, count=1)
