@@ -46,10 +46,9 @@ def narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
         keep = [text[x:y].strip(" ,.") for x, y in spans if (x, y) != (a, b)]
         if part.strip(" ,."):
             keep.insert(spans.index((a, b)), part.strip(" ,."))
-        out = ", and ".join(keep)
-        return out[0].upper() + out[1:] + "."
-    out = narrow_ids(text, d.new)
-    return out or None
+        joined = ", and ".join(keep)
+        return joined[0].upper() + joined[1:] + "."
+    return narrow_ids(text, d.new) or None
 
 
 def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str | None:
