@@ -45,7 +45,9 @@ _ONE = rf"(?:\b(?:{_TASK_NOUN})\s+#?|\bt-?)"
 _BEFORE_ID = rf"(?=\s+(?:(?:{_TASK_NOUN})\s*#?|t-?)\d)"
 
 _PRECEDES_VERB = re.compile(
-    rf"(?P<a>{TASKS}|\b(?:which|that)(?:\s*,?\s*in\s+turn\b\s*,?)?)(?P<modal>\s+(?:(?:must|should"
+    rf"(?P<a>{TASKS}|\b(?:which|that)(?:\s*,?\s*in\s+turn\b\s*,?)?"
+    r"|\b(?:both|all(?:\s+(?:two|three|four|five|six))?)\s+of\s+(?:those|these|them))"
+    r"(?P<modal>\s+(?:(?:must|should"
     r"|will|has\s+to|have\s+to|needs?\s+to|is\s+to|are\s+to|can|may|shall)\s+)?(?:(?:also|still"
     r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"

@@ -60,6 +60,8 @@ def test_what_is_no_rule_lists_and_shorthand(text, want):
             "Keep robots 1 to 4 out of task 9, but not 3, and robots 6 to 7 out of depot 2.",
             "r1!t9 r2!t9 r4!t9 r6!d2 r7!d2",
         ),
+        # "both of those" as the subject of an order word
+        ("Task 2 feeds tasks 5 and 6, and both of those feed task 11.", "2<5 2<6 5<11 6<11"),
         # a task widened into a fan-in joins its list
         ("Tasks 3, 4 and 5 must precede task 17. Plus task 8.", "3<17 4<17 5<17 8<17"),
         (
