@@ -123,7 +123,8 @@ FOR_NOT = re.compile(
 FOR_READ = re.compile(r"^for\s+(?P<old>.+?),?\s+read\s+(?P<new>.+?)[\s.!]*$")
 
 READ_FOR = re.compile(
-    r"^read\s+(?P<new>.+?)\s+(?:for|instead of|in place of)\s+(?P<old>.+?)[\s.!]*$"
+    r"^read\s+(?P<new>.+?)\s+(?:for|instead of|in place of)\s+(?P<old>.+?)"
+    r"(?:\s+(?:there|in that|in it|in the rule))?[\s.!]*$"
 )
 
 SED = re.compile(r"^s/(?P<old>[^/]+)/(?P<new>[^/]+)/?g?[\s.!]*$")

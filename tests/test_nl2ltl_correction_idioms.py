@@ -178,6 +178,7 @@ def test_withdrawals_of_one_part(text, want):
             "r2!d2 r2!t8",
         ),
         ("robot 6 must not go to depot 2. I mean depot 3. As you were, depot 2 it is.", "r6!d2"),
+        ("Tasks 3 and 4 must be done before task 7. Read 9 for 7 there, my mistake.", "3<9 4<9"),
         (
             "Robot 4 must never visit task 6. Ugh, typo on my side, that should read task 16.",
             "r4!t16",
