@@ -143,6 +143,8 @@ CANCEL_STRONG = re.compile(
     r"|bots?|units?|tasks?|depots?|#?\d))"
     r"|ignore(?=[\s.!]*$|\s*[,;-]\s*(?:my\s+(?:mistake|bad|error)|sorry|oops|wrong \w+)[\s.!]*$)"
     r"|i (?:retract|withdraw|cancel)|i(?:'ve| have)? changed my mind"
+    r"|(?:i|we) (?:don'?t|do not) need (?:that|this|it)(?: one| rule)?"
+    r"(?= after all| any ?more|[\s.!]*$)"
     r"|cancel(?=[\s.!]*$)|belay|rescind|revoke|pretend i never said|no longer needed"
     r"|leave (?:out )?the whole (?:thing|rule|ban|lot)"
     r"|none of (?:them|those)(?:,?\s*(?:actually|then|after all))?(?=\s*[.;!]|\s*$)"
