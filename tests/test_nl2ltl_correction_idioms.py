@@ -119,6 +119,11 @@ def test_exceptions_and_widened_orders(text, want):
             "Robot 4 must avoid task 2. Robot 9 must avoid depot 3. I'll drop the robot 4 one.",
             "r9!d3",
         ),
+        (
+            "Robot 7 must not enter task 12. Task 11 must come before task 3 - hmm, no, I don't "
+            "need that one after all.",
+            "r7!t12",
+        ),
     ],
 )
 def test_withdrawals_of_one_part(text, want):
