@@ -52,7 +52,7 @@ _PRECEDES_VERB = re.compile(
     r"|first|always|both|all)\s+)?)"
     r"(?P<verb>(?:un)?block(?P<s1>s)?|unlock(?P<s2>s)?|free(?P<s3>s)?\s+up|open(?P<s4>s)?\s+up"
     r"|clear(?P<s5>s)?\s+the\s+way\s+for|feed(?P<s6>s)?(?:\s+into)?|lead(?P<s7>s)?\s+(?:in|on\s+)?to"
-    r"|gate(?P<s8>s)?|kick(?P<s9>s)?\s+off|trigger(?P<s10>s)?)"
+    r"|gate(?P<s8>s)?|kick(?P<s9>s)?\s+off|trigger(?P<s10>s)?|fan(?P<s11>s)?\s+out\s+(?:in)?to)"
     r"(?:\s+(?:both|all\s+of|each\s+of))?" + _BEFORE_ID,
     re.IGNORECASE,
 )
@@ -66,7 +66,7 @@ _PASSIVE_ORDER = re.compile(
 #: Words one of which :data:`_PRECEDES_VERB` or :data:`_PASSIVE_ORDER` needs.
 _VERB_HINTS = (
     "block", "lock", "free", "open", "clear", "feed", "fed", "lead", "gate", "enabl", "releas",
-    "trigger", "kick",
+    "trigger", "kick", "fan",
 )  # fmt: skip
 _BLOCKER = re.compile(
     r"\b(?:is|are)\s+(?:a\s+|the\s+)?(?:blockers?|blocking)\s+(?:for|of|to)" + _BEFORE_ID,
@@ -121,7 +121,7 @@ _SENTENCE_END = re.compile(r"([.;!?\n]+)")
 
 
 def _precedes(m: re.Match[str]) -> str:
-    third = any(m[f"s{k}"] for k in range(1, 11)) and not m["modal"].strip()
+    third = any(m[f"s{k}"] for k in range(1, 12)) and not m["modal"].strip()
     return f"{m['a']}{m['modal']}{'precedes' if third else 'precede'}"
 
 
@@ -207,4 +207,26 @@ def read_order_words(text: str) -> str:
         text = _PARALLEL_STEP.sub(_parallel, text)
     if "before" in low or "after" in low:
         text = _COMMA_INVERTED.sub(_inverted, text)
+    if " of th" in low:
+        text = _OF_THOSE.sub(lambda m: _those_tasks(text, m), text)
     return text
+
+
+#: "... tasks 8, 9 and 10, and task 17 waits for all three of those": the tasks the words stand
+#: for are the list just before them in the sentence.
+_OF_THOSE = re.compile(
+    r"\b(?P<verb>waits?\s+for|must\s+wait\s+for|comes?\s+after|follows?|needs?)\s+"
+    r"(?P<those>(?:both|all(?:\s+(?:two|three|four|five|six))?)\s+of\s+(?:those|these|them))\b",
+    re.IGNORECASE,
+)
+
+
+def _those_tasks(text: str, m: re.Match[str]) -> str:
+    """The words of ``m`` with "all three of those" written as the last list of tasks before it
+    in its sentence; as they are where there is none."""
+    start = max(text.rfind(end, 0, m.start()) for end in (".", ";", "!", "?")) + 1
+    lists = [x for x in mentions(text[start : m.start()]) if x.kind == "task" and len(x.ids) > 1]
+    if not lists:
+        return m[0]
+    ids = [str(i) for i in lists[-1].ids]
+    return f"{m['verb']} tasks {', '.join(ids[:-1])} and {ids[-1]}"

@@ -141,6 +141,28 @@ def _until_it(text: str, before: str) -> str:
     return _UNTIL_IT.sub(written, text, count=1)
 
 
+#: "it" as the object of an order ("task 10 must come before it", "tasks 31 to 34 feed into it").
+_ORDER_IT = re.compile(
+    r"\b(?:before|after|precedes?|follows?|waits?\s+for|feeds?(?:\s+into)?)\s+(?P<p>it|that one"
+    r"|that task)\b(?!'s|\s+is\b)",
+    re.IGNORECASE,
+)
+
+
+def _order_it(text: str, said: Sequence[str]) -> str:
+    """``text``, an order of its own tasks, with "it" after its order word written as the one
+    task of the statement before ("Task 12 is the big one. Task 10 must come before it.")."""
+    m = _ORDER_IT.search(text) if said else None
+    own = mentions(text)
+    if m is None or not own or any(x.kind != "task" for x in own):
+        return text
+    before = mentions(said[-1])
+    if len(before) != 1 or before[0].kind != "task" or len(before[0].ids) != 1:
+        return text
+    words = said[-1][before[0].start : before[0].end]
+    return text[: m.start("p")] + words + text[m.end("p") :]
+
+
 def _then_from_before(text: str, said: Sequence[str]) -> str:
     """``text`` with a leading "then" written as the last task of the statement before it, or
     a leading "it" of an order as the first task of the order before it."""
@@ -269,6 +291,7 @@ def resolve_references(
     if said and _BOTH_HINT.search(text):  # "Can tasks 2 and 3 go in any order? Task 4 must
         text = plural_objects(text, said[-1])  # wait for both."
     text = _then_from_before(text, said or ())
+    text = _order_it(text, said or ())
     if said and _UNTIL_IT.search(text):
         text = _until_it(text, said[-1])
     own = mentions(text)

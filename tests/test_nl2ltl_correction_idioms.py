@@ -62,6 +62,12 @@ def test_what_is_no_rule_lists_and_shorthand(text, want):
         ),
         # "both of those" as the subject of an order word
         ("Task 2 feeds tasks 5 and 6, and both of those feed task 11.", "2<5 2<6 5<11 6<11"),
+        (
+            "Task 2 fans out to tasks 5, 6 and 7, and task 12 waits for all three of those.",
+            "2<5 2<6 2<7 5<12 6<12 7<12",
+        ),
+        ("Task 20 is the last step. Tasks 11 and 12 both feed into it.", "11<20 12<20"),
+        ("Task 9 is the big one. Task 4 must come before it.", "4<9"),
         # a task widened into a fan-in joins its list
         ("Tasks 3, 4 and 5 must precede task 17. Plus task 8.", "3<17 4<17 5<17 8<17"),
         (
