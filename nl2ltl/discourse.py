@@ -77,6 +77,7 @@ from nl2ltl.slot_reading import Translator, kept_slots, read_slots
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.state_cues import LET_IN, MAY_ENTER
 from nl2ltl.statements import Reason, Statement, split_statements
+from nl2ltl.withdrawals import UNCANCEL
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
 
@@ -126,6 +127,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     lifts: list[Slot] = []  # withdrawals of one robot's ban on a place, read as lifts
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
+    withdrew: tuple[list[Slot], list[Skipped], Correction] | None = None  # before the last cancel
     item: int | None = None  # the number of a list item written as a statement of its own
     widened: tuple[int, Directive] | None = None  # the statement just before, if it widened
     for s in statements:
@@ -146,6 +148,11 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         asked = _ALL_OF_THEM.sub(r"\1all robots", asked)  # "make that all of them"
         if _SET_WORD.search(asked):  # "actually make that all robots": the ids they stand for
             asked = write_out_sets(asked, env)
+        if withdrew is not None and UNCANCEL.search(asked):  # "actually no, un-cancel it"
+            slots[:], skipped[:], cancel = withdrew
+            corrections.append(Correction(s, "cancel", (cancel.statement,), "withdrawal undone"))
+            withdrew = None
+            continue
         directives = parse_directives(asked)
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))
@@ -220,6 +227,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             undo = before if done is not None and done.action in _UNDOABLE else None
             if done is not None and done.action in _UNDOABLE:
                 history.append((*before, done))
+            if done is not None and done.action == "cancel":
+                withdrew = (*before, done)
             if done is not None:
                 corrections.append(done)
             elif (directive.kind == "restate" or directive.put) and s.reason is None:

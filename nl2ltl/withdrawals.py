@@ -21,7 +21,7 @@ from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import Directive
 from nl2ltl.mentions import Mention, mentions
 
-__all__ = ["KEEP_ONLY", "NO", "UNDO_LEAD", "parse_cancel", "parse_undo"]
+__all__ = ["KEEP_ONLY", "NO", "UNCANCEL", "UNDO_LEAD", "parse_cancel", "parse_undo"]
 
 
 #: "just the first one", "only the last rule", "keep the first rule, drop the others": the rule
@@ -36,6 +36,15 @@ KEEP_ONLY = re.compile(
 
 #: "no" before a withdrawal ("actually no, forget it").
 NO = re.compile(r"no+\b[\s,.!-]*")
+
+
+#: A withdrawal taken back ("actually no, un-cancel it", "reinstate that rule", "it stands after
+#: all").
+UNCANCEL = re.compile(
+    r"\b(?:un-?cancel|un-?scratch|reinstate|restore|bring\s+back)\s+(?:it|that|this|the\s+rule)\b"
+    r"|\b(?:it|that|the\s+rule)\s+(?:stands|still\s+stands|stays)\s+after\s+all\b",
+    re.IGNORECASE,
+)
 
 
 def parse_undo(low: str) -> Directive | None:

@@ -201,6 +201,11 @@ def test_withdrawals_of_one_part(text, want):
             "r1!t7 r4!t7",
         ),
         ("Robot 3 must avoid depot 2. Scratch that and make it robot 5.", "r5!d2"),
+        (
+            "Robot 6 may not go into depot 1. Never mind, cancel that. Actually no, un-cancel it, "
+            "the supervisor says it stands.",
+            "r6!d1",
+        ),
         ("Robot 11 must avoid depot 2 - no, depot 0, depot 2 is fine.", "r11!d0"),
         (
             "Robot 8 must avoid task 9. Robot 6 must avoid task 9 as well. Actually no, 6 "
