@@ -158,8 +158,9 @@ def apply_directive(
             return None
         k = orders[-1]
         one = re.search(r"\bone\b", d.body) and len(rule_spans(slots[k].text)) < 2
-        if one and 0 < d.pair <= len(orders):  # "the second one": the second rule stated
-            k = orders[d.pair - 1]
+        counted = rules if len(orders) < d.pair <= len(rules) else orders  # of all the rules
+        if one and 0 < d.pair <= len(counted) and orders_only(slots[counted[d.pair - 1]].text):
+            k = counted[d.pair - 1]  # "the second one": the second rule stated
             slots[k] = replace(slots[k], reversed=not slots[k].reversed)
             return Correction(s, "reverse", (slots[k].statement,), "precedences turned around")
         slots[k] = replace(slots[k], turn=(*slots[k].turn, d.pair))

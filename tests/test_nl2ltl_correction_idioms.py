@@ -202,6 +202,11 @@ def test_withdrawals_of_one_part(text, want):
         ),
         ("Robot 3 must avoid depot 2. Scratch that and make it robot 5.", "r5!d2"),
         (
+            "Robot 1 must avoid depot 2. Task 6 must come before task 9. Reverse the second one, "
+            "the planner had it upside down.",
+            "r1!d2 9<6",
+        ),
+        (
             "Robot 6 may not go into depot 1. Never mind, cancel that. Actually no, un-cancel it, "
             "the supervisor says it stands.",
             "r6!d1",
