@@ -18,7 +18,7 @@ from dataclasses import replace
 from nl2ltl import correction_cues as cues
 from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_cues import only_ids
-from nl2ltl.directive import Directive
+from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = ["KEEP_ONLY", "NO", "UNCANCEL", "UNDO_LEAD", "parse_cancel", "parse_undo"]
@@ -63,6 +63,10 @@ def parse_undo(low: str) -> Directive | None:
             bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
             continue
         right = cues.WAS_RIGHT.match(piece.strip())
+        bare = re.fullmatch(r"#?(\d{1,3})", right["ids"].strip()) if right else None
+        if bare:  # "actually 12 was right all along": the number the fix replaced
+            found.append(Mention(BARE_KIND, (int(bare[1]),), 0, 0))
+            continue
         if right is None or not mentions(right["ids"]) or not only_ids(right["ids"]):
             return None
         found += mentions(right["ids"])
