@@ -202,7 +202,8 @@ def test_withdrawals_of_one_part(text, want):
         ),
         ("Robot 3 must avoid depot 2. Scratch that and make it robot 5.", "r5!d2"),
         (
-            "Robot 2 must never visit task 8. No wait, task 9. Hmm, actually 8 was right all along.",
+            "Robot 2 must never visit task 8. No wait, task 9. Hmm, actually 8 was right all "
+            "along.",
             "r2!t8",
         ),
         (
