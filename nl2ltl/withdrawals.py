@@ -63,9 +63,9 @@ def parse_undo(low: str) -> Directive | None:
             bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
             continue
         right = cues.WAS_RIGHT.match(piece.strip())
-        bare = re.fullmatch(r"#?(\d{1,3})", right["ids"].strip()) if right else None
-        if bare:  # "actually 12 was right all along": the number the fix replaced
-            found.append(Mention(BARE_KIND, (int(bare[1]),), 0, 0))
+        number = re.fullmatch(r"#?(\d{1,3})", right["ids"].strip()) if right else None
+        if number:  # "actually 12 was right all along": the number the fix replaced
+            found.append(Mention(BARE_KIND, (int(number[1]),), 0, 0))
             continue
         if right is None or not mentions(right["ids"]) or not only_ids(right["ids"]):
             return None
