@@ -215,7 +215,6 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             )
             continue
         if directive is None:  # "robot 7 must avoid it too": the place of the rule before
-            said = [t.text for t in statements[: s.number - 1]]
             body = resolve_references(body, [t.text for t in slots], said=said)
         lift = lift_of_cancel(directive) if directive is not None else None
         if lift is not None:  # "cancel the task 18 part for robot 12": that ban alone
@@ -233,8 +232,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 corrections.append(done)
             elif (directive.kind == "restate" or directive.put) and s.reason is None:
                 kept = directive.body if directive.kind == "restate" and directive.old else body
-                said = [t.text for t in statements[: s.number - 1]]  # "scratch that - make it
-                kept = resolve_references(kept, [t.text for t in slots], said=said)  # off-limits"
+                # "scratch that - make it off-limits for ...": the place of the rule withdrawn
+                kept = resolve_references(kept, [t.text for t in slots], said=said)
                 slots.append(Slot(s, kept, item=own))  # "Correction: ..." with nothing before
             else:
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
