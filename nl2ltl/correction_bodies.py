@@ -17,7 +17,7 @@ from nl2ltl import which_rule_cues as which
 from nl2ltl.correction_cues import only_ids
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.mentions import Mention, mentions
-from nl2ltl.number_words import NUMBER_WORD, digits_for_number_words
+from nl2ltl.number_words import NUMBER_WORD, spelt_value
 
 __all__ = [
     "RANGE_END",
@@ -77,7 +77,7 @@ def bare_numbers(body: str) -> Directive | None:
     the target (:data:`BARE_KIND`); None for anything else."""
     word = _NUMBER_ALONE.fullmatch(body.strip())
     if word:  # "no, eight": the number as digits
-        body = body.replace(word[1], re.sub(r"\D", "", digits_for_number_words("robot " + word[1])))
+        body = body.replace(word[1], str(spelt_value(word[1])))
     end = RANGE_END.match(body)
     if end:  # "through 4": the range before ends at 4
         new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 
 from nl2ltl import which_rule_cues as which
+from nl2ltl.number_words import NUMBER_WORD, spelt_value
 from nl2ltl.reasons import lower_text
 
 __all__ = ["WRONG_SHOULD", "reason_tail", "said_plainly"]
@@ -105,8 +106,7 @@ _RULES_IN_WORDS = re.compile(
     r"(?:\s*(?:,|and|&)\s*(?:one|two|three|four|five|six))*\b",
     re.IGNORECASE,
 )
-_DIGIT = {w: str(i) for i, w in enumerate(("one", "two", "three", "four", "five", "six"), 1)}
-_IN_WORDS = re.compile(r"\b(?:one|two|three|four|five|six)\b", re.IGNORECASE)
+_IN_WORDS = re.compile(rf"\b(?:{NUMBER_WORD})\b", re.IGNORECASE)
 #: A list of ids, or bare numbers, as the rewrites below name them.
 _NOUN = r"(?:(?:robots?|bots?|units?|tasks?|depots?)\s*)?"
 _IDS = rf"{_NOUN}#?\d+(?:\s*(?:,|and|&|to|through|-)\s*{_NOUN}#?\d+)*"
@@ -311,7 +311,7 @@ def said_plainly(text: str) -> str:
             text = f"correction on {placed}: {struck['rule']}"
     if _RULES_IN_WORDS.search(low):  # "strike rules one and three": rules 1 and 3
         text = _RULES_IN_WORDS.sub(
-            lambda m: _IN_WORDS.sub(lambda w: _DIGIT[w[0].lower()], m[0]), text
+            lambda m: _IN_WORDS.sub(lambda w: str(spelt_value(w[0])), m[0]), text
         )
     if "both" in low:  # "actually both robot 8 and robot 2": the two for the one
         text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)

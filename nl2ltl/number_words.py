@@ -15,7 +15,7 @@ import re
 from nl2ltl.ranges import ID_NOUNS
 from nl2ltl.times import TIME_UNIT
 
-__all__ = ["NUMBER_WORD", "digits_for_number_words"]
+__all__ = ["NUMBER_WORD", "digits_for_number_words", "spelt_value"]
 
 _NOUN = "|".join(ID_NOUNS.values())
 _ONES = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine"]
@@ -63,7 +63,7 @@ _THE_KIND_ONE = re.compile(
 )
 
 
-def _spelt_value(words: str) -> int:
+def spelt_value(words: str) -> int:
     """The value of a spelt number of :data:`_SPELT` ("one hundred and five" is 105)."""
     total = 0
     for w in re.split(r"[-\s]+", words.lower()):
@@ -93,7 +93,7 @@ def digits_for_number_words(text: str) -> str:
             if item is None:
                 break
             if item["word"] is not None:
-                out += [text[pos : item.start()], str(_spelt_value(item["word"]))]
+                out += [text[pos : item.start()], str(spelt_value(item["word"]))]
                 pos = item.end()
             sep = _LIST_SEP.match(text, item.end())
             if sep is None or _ITEM.match(text, sep.end()) is None:
