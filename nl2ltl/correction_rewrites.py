@@ -110,8 +110,8 @@ _IN_WORDS = re.compile(rf"\b(?:{NUMBER_WORD})\b", re.IGNORECASE)
 #: A list of ids, or bare numbers, as the rewrites below name them.
 _NOUN = r"(?:(?:robots?|bots?|units?|tasks?|depots?)\s*)?"
 _IDS = rf"{_NOUN}#?\d+(?:\s*(?:,|and|&|to|through|-)\s*{_NOUN}#?\d+)*"
-#: The words of the rewrites below, a cheap test.
-_MAKE_THAT_WORDS = re.compile(r"\b(?:widen|extend|expand|broaden|replace|it is|not)\b")
+#: The words of :data:`_WIDEN_THAT`, a cheap test.
+_WIDEN_WORDS = re.compile(r"\b(?:widen|extend|expand|broaden|replace)\b")
 #: "actually both robot 8 and robot 2": both ids for the one of the rule.
 _BOTH_IDS = re.compile(
     rf"^(?P<lead>\W*(?:actually|sorry|no|oh|wait|hmm)\W+)both\s+(?P<ids>{_IDS})(?=[\s.!]*$)",
@@ -315,9 +315,11 @@ def said_plainly(text: str) -> str:
         )
     if "both" in low:  # "actually both robot 8 and robot 2": the two for the one
         text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)
-    if _MAKE_THAT_WORDS.search(low):  # "widen that: robots 0 through 7", "depot 4 it is",
-        text = _WIDEN_THAT.sub(_widened, text)  # "replace that with ...", "not 12 - 13"
+    if _WIDEN_WORDS.search(low):  # "widen that: robots 0 through 7", "replace that with ..."
+        text = _WIDEN_THAT.sub(_widened, text)
+    if " it is" in low:  # "as you were, depot 4 it is"
         text = _IT_IS.sub(r"make that \g<ids>", text)
+    if re.match(r"\W*not\s", low):  # "Not 12 - 13."
         text = _NOT_DASH.sub(r"make that \g<new>, not \g<old>", text)
     if "need" in low or "use" in low:  # "actually no, 7 needs it": 7 is exempt
         text = _NEEDS_IT.sub(r"\g<ids> is exempt", text)
