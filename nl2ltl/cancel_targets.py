@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 
 from nl2ltl.directive import Directive
-from nl2ltl.edits import narrow_ids, rule_spans
+from nl2ltl.edits import joined_rules, narrow_ids, rule_spans
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import digits_for_number_words
 from nl2ltl.slot import Slot
@@ -43,11 +43,10 @@ def narrowed_by_cancel(d: Directive, targets: list[Slot]) -> str | None:
         part = narrow_ids(text[a:b], d.new)
         if part is None:
             return None
-        keep = [text[x:y].strip(" ,.") for x, y in spans if (x, y) != (a, b)]
+        keep = [text[x:y] for x, y in spans if (x, y) != (a, b)]
         if part.strip(" ,."):
-            keep.insert(spans.index((a, b)), part.strip(" ,."))
-        joined = ", and ".join(keep)
-        return joined[0].upper() + joined[1:] + "."
+            keep.insert(spans.index((a, b)), part)
+        return joined_rules(keep)
     return narrow_ids(text, d.new) or None
 
 
@@ -61,9 +60,7 @@ def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str 
     spans = rule_spans(text)
     rules = [t for t in slots if mentions(digits_for_number_words(t.text))]
     if d.items and rules and _items_of_one(d, rules) and len(d.items) < len(spans):
-        keep = [span for k, span in enumerate(spans, 1) if k not in d.items]
-        out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-        return out[0].upper() + out[1:] + "."
+        return joined_rules(text[a:b] for k, (a, b) in enumerate(spans, 1) if k not in d.items)
     at = {"first": 0, "last": len(spans) - 1}.get(d.part)
     if d.part == "middle" and len(spans) % 2:
         at = len(spans) // 2  # "delete the middle one" of three
@@ -74,9 +71,7 @@ def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str 
         at = fits[0] if len(fits) == 1 else None  # "scratch the depot part" of two rules
     if len(spans) < 2 or at is None or at >= len(spans):
         return None
-    keep = spans[:at] + spans[at + 1 :]
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
-    return out[0].upper() + out[1:] + "."
+    return joined_rules(text[a:b] for a, b in spans[:at] + spans[at + 1 :])
 
 
 def _items_of_one(d: Directive, rules: list[Slot]) -> bool:

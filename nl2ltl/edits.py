@@ -15,12 +15,14 @@ avoid depot 1" with its mention rewritten: "robot 3"), and the translator reads 
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 
 from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "NO_ENTRY",
     "RULE_WORD",
+    "joined_rules",
     "narrow_ids",
     "replace_exception",
     "replace_ids",
@@ -308,7 +310,17 @@ def _without_clause(text: str, gone: Mention) -> str:
     keep = [(a, b) for a, b, _ in pieces if not a <= gone.start < b]
     if len(keep) == len(pieces) or not all(mentions(text[a:b]) for a, b in keep):
         return ""
-    out = ", and ".join(text[a:b].strip(" ,.") for a, b in keep)
+    return joined_rules(text[a:b] for a, b in keep)
+
+
+def joined_rules(rules: Iterable[str]) -> str:
+    """The rules of a sentence, the rest of it once some went, joined again: "Robot 3 must
+    avoid depot 1, and task 4 must precede task 5." (``""`` for none).
+
+    >>> joined_rules(["robot 3 must avoid depot 1,", " task 4 must precede task 5."])
+    'Robot 3 must avoid depot 1, and task 4 must precede task 5.'
+    """
+    out = ", and ".join(r.strip(" ,.") for r in rules)
     return out[0].upper() + out[1:] + "." if out else ""
 
 

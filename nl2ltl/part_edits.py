@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
+from nl2ltl.cancel_targets import ids_of
 from nl2ltl.directive import Directive
 from nl2ltl.edits import replace_ids, rule_spans
 from nl2ltl.mentions import mentions
@@ -42,7 +43,7 @@ def restated_in_its_part(text: str, body: str, ids: set[tuple[bool, int]]) -> st
     spans = rule_spans(text)
     if len(spans) < 2:
         return None
-    fit = [ab for ab in spans if ids & _ids(text[ab[0] : ab[1]])]
+    fit = [ab for ab in spans if ids & ids_of(text[ab[0] : ab[1]])]
     if len(fit) != 1:
         fit = [ab for ab in spans if orders_only(text[ab[0] : ab[1]]) == orders_only(body)]
     if len(fit) != 1:
@@ -50,10 +51,6 @@ def restated_in_its_part(text: str, body: str, ids: set[tuple[bool, int]]) -> st
     a, b = fit[0]
     new = text[:a] + " " + body.strip(" .") + " " + text[b:]
     return re.sub(r"\s+([,.;])", r"\1", re.sub(r"\s+", " ", new)).strip()
-
-
-def _ids(text: str) -> set[tuple[bool, int]]:
-    return {(m.kind == "robot", i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 
 def restate_part(
