@@ -28,6 +28,7 @@ from nl2ltl.directive import Directive
 from nl2ltl.mentions import mentions
 from nl2ltl.named_rule_edits import (
     added_to,
+    aimed_at_kind,
     dropped_from,
     exempt_from,
     for_ids,
@@ -48,13 +49,22 @@ _ABOUT_IDS = re.compile(
     r"\s*(?::|,|;|\s[-\u2013\u2014]+|\s+(?=so\b|to\b|make\b|just\b|only\b))\s*(?P<rest>.+)$"
 )
 _SAYS_SO = re.compile(r"\b(?:it'?s|it is|is|was|that'?s)\b")
-#: A rule named by its kind before its fix ("on the depot rule, just robot 5"): the kinds of
-#: place it names, or none for an ordering.
-_KIND_NAMED = {
-    **dict.fromkeys(("depot", "depots"), ("depot",)),
-    **dict.fromkeys(("task", "tasks", "job", "jobs"), ("task",)),
-    **dict.fromkeys(("order", "ordering", "sequence", "chain", "precedence"), ()),
-}
+#: The words that name a rule by its kind before its fix ("on the depot rule, just robot 5").
+_KIND_WORDS = frozenset(
+    [
+        "depot",
+        "depots",
+        "task",
+        "tasks",
+        "job",
+        "jobs",
+        "order",
+        "ordering",
+        "sequence",
+        "chain",
+        "precedence",
+    ]
+)
 #: How the fix after the ids may open ("so it's about robot 6 instead of robot 2", "it should
 #: be task 13 before task 14", "to robot 6"): as "make it ...".
 _FIX_LEAD = re.compile(
@@ -70,12 +80,11 @@ def _about_ids(text: str, parse: Parse) -> Directive | None:
     m = _ABOUT_IDS.match(text)
     if m is None:
         return None
-    kind = _KIND_NAMED.get(m["ids"])
-    if kind is not None:  # "on the depot rule, just robot 5": the rule with a depot
+    if m["ids"] in _KIND_WORDS:  # "on the depot rule, just robot 5": the rule with a depot
         d = parse(m["rest"])
         if d is None or d.kind not in ("replace", "narrow", "widen") or d.about or d.place_kinds:
             return None
-        return replace(d, place_kinds=kind) if kind else replace(d, family="sequential")
+        return aimed_at_kind(d, m["ids"])
     if not mentions(m["ids"]) or not only_ids(m["ids"]) or _SAYS_SO.search(m["ids"]):
         return None  # "for robot 17 it's task 31, not 30": the fix for_ids reads
     rest = m["rest"]

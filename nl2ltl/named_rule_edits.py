@@ -27,6 +27,7 @@ from nl2ltl.mentions import Mention, mentions
 
 __all__ = [
     "added_to",
+    "aimed_at_kind",
     "described",
     "dropped_from",
     "exempt_from",
@@ -232,10 +233,19 @@ def described(text: str, d: Directive) -> Directive:
     m = _DESCRIBED.search(text)
     if m is None or d.family:
         return d
-    what = m["what"]
-    if what in ("depot", "task", "job"):
-        return replace(d, place_kinds=("depot",) if what == "depot" else ("task",))
-    return replace(d, family="sequential")
+    return aimed_at_kind(d, m["what"])
+
+
+#: The words that name a rule by its kind of place, and the kinds they name; any other word of
+#: :func:`aimed_at_kind` names an ordering.
+_PLACE_OF_WORD = {"depot": ("depot",), "task": ("task",), "job": ("task",)}
+
+
+def aimed_at_kind(d: Directive, what: str) -> Directive:
+    """``d`` aimed at the rules of the kind ``what`` names: "depot(s)" a rule with a depot,
+    "task(s)" or "job(s)" one with a task, any other word ("order", "sequence") a precedence."""
+    kinds = _PLACE_OF_WORD.get(what.removesuffix("s"))
+    return replace(d, place_kinds=kinds) if kinds else replace(d, family="sequential")
 
 
 def for_ids(text: str) -> Directive | None:
