@@ -51,19 +51,8 @@ _ABOUT_IDS = re.compile(
 _SAYS_SO = re.compile(r"\b(?:it'?s|it is|is|was|that'?s)\b")
 #: The words that name a rule by its kind before its fix ("on the depot rule, just robot 5").
 _KIND_WORDS = frozenset(
-    [
-        "depot",
-        "depots",
-        "task",
-        "tasks",
-        "job",
-        "jobs",
-        "order",
-        "ordering",
-        "sequence",
-        "chain",
-        "precedence",
-    ]
+    {"depot", "depots", "task", "tasks", "job", "jobs", "order", "ordering", "sequence"}
+    | {"chain", "precedence"}
 )
 #: How the fix after the ids may open ("so it's about robot 6 instead of robot 2", "it should
 #: be task 13 before task 14", "to robot 6"): as "make it ...".
