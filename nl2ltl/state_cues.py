@@ -33,9 +33,13 @@ UNTIL_TASK_DONE = re.compile(
 #: 0."): the tagger reads it as none alone, but as a ban beside an elliptical one after it
 #: ("robots 2 and 3 may not"). Joined to the next clause by a semicolon ("bot 32 can go to depot
 #: 2; bot 20 cannot") it is left to the tagger, which reads that contrast as written.
+#: The robots of a permission: "robot 3", "the robots 2, 4 & 5", "robots 1 to 4".
+_ROBOTS = (
+    r"(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or|to|through|-)\s*"
+    r"(?:robot\s+)?#?\d+)*"
+)
 MAY_ENTER = re.compile(
-    r"^\W*(?:the\s+)?(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or|to|through|-)\s*(?:robot\s+)?"
-    r"#?\d+)*"
+    rf"^\W*{_ROBOTS}"
     r"\s+(?:can|may|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:also\s+|still\s+|once\s+again\s+"
     r"|again\s+)?(?:(?:go\s+(?:to|into|in)|enter|use|visit|access|set\s+foot\s+in)\s+(?:depots?|tasks?)"
     r"\s+#?\d+|go\s+(?:in\s+)?there|go\s+in|enter\s+it|use\s+it)"
@@ -52,9 +56,8 @@ MAY_ENTER = re.compile(
 #: A robot let into a place ("hmm, let robot 3 into depot 1 after all", "you can let robots 2
 #: and 4 use depot 0 again"): a permission.
 LET_IN = re.compile(
-    r"^(?![^.;!?]*\b(?:don'?t|do not|never|not|no)\b)\W*(?:[a-z]+\W+){0,3}?let\s+(?:the\s+)?"
-    r"(?:robots?|bots?|units?)\s+#?\d+(?:\s*(?:,|and|&|or"
-    r"|to|through|-)\s*(?:robot\s+)?#?\d+)*\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
+    r"^(?![^.;!?]*\b(?:don'?t|do not|never|not|no)\b)\W*(?:[a-z]+\W+){0,3}?let\s+"
+    rf"{_ROBOTS}\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
     r"|go\s+(?:in|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*"
     r"[\s.!]*$"
 )
