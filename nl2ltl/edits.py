@@ -297,9 +297,37 @@ _RULE_OR_ALSO = re.compile(
 )
 
 
+#: Where one subject's rules join as verb phrases ("robot 0 must not enter depot 3 and must not
+#: visit task 2"): before the second verb.
+_MODAL = (
+    r"(?:must|mustn'?t|should(?:n'?t)?|can'?t|cannot|may not|never|has to|have to|needs? to"
+    r"|is not|isn'?t)\b"
+)
+_VERB_JOIN = re.compile(rf",?\s+(?:and|but)\s+(?:also\s+)?(?={_MODAL})", re.I)
+_VERB = re.compile(rf"\b{_MODAL}", re.I)
+
+
+def _without_verb_phrase(text: str, gone: Mention) -> str:
+    """``text`` without the verb phrase that holds ``gone``, where one subject's rules join as
+    verb phrases; ``""`` where they do not."""
+    cuts = list(_VERB_JOIN.finditer(text))
+    verb = _VERB.search(text)
+    if not cuts or verb is None or verb.start() > cuts[0].start():
+        return ""
+    bounds = [verb.start(), *(c.end() for c in cuts)]
+    ends = [*(c.start() for c in cuts), len(text)]
+    phrases = [(a, b) for a, b in zip(bounds, ends, strict=True)]
+    keep = [text[a:b].strip(" ,.") for a, b in phrases if not a <= gone.start < b]
+    if len(keep) == len(phrases) or not all(mentions(k) for k in keep):
+        return ""
+    return f"{text[: verb.start()].strip()} {' and '.join(keep)}."
+
+
 def _without_clause(text: str, gone: Mention) -> str:
     """``text`` without the rule of its sentence that holds ``gone`` (all of whose ids go),
     where the sentence joins rules of their own; ``""`` (withdrawn) where it does not."""
+    if _VERB_JOIN.search(text):
+        return _without_verb_phrase(text, gone)
     pieces, pos = [], 0
     for j in _RULE_JOIN.finditer(text):
         pieces.append((pos, j.start(), j.end()))

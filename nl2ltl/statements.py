@@ -266,8 +266,9 @@ _CANCEL_THEN = re.compile(
     r"|(?:i\s+)?take (?:that|this|it) back)"
     r"(?:\s+(?:that|this|it|the last (?:one|rule)|(?:the |my )?previous(?: one| rule| message)?"
     r"|my last message|what i said|everything(?: (?:above|before|so far|i said))?|the above"
-    r"|all (?:of )?(?:that|this|the above)))?"
-    r"(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
+    r"|all (?:of )?(?:that|this|the above)"
+    r"|(?:the|both|that|this)(?: [a-z]+){0,2}? (?:part|bit|rule|rules|one|ban|exception|order))"
+    r")?(?:\s*[,;:]\s*|\s+[-\u2013\u2014]+\s+)",
     re.IGNORECASE,
 )
 
@@ -297,21 +298,33 @@ def _after_corrections(text: str, pieces: list[tuple[int, int]]) -> list[tuple[i
     return out
 
 
-def _after_cancels(text: str, pieces: list[tuple[int, int]]) -> list[tuple[int, int]]:
+#: Words that make what follows a withdrawal a rule of its own, not the reason for it.
+_RULE_AFTER_CANCEL = re.compile(r"\b(?:not|no|closed|off[- ]limits|out of|only)\b")
+
+
+def _after_cancels(
+    text: str, pieces: list[tuple[int, int]]
+) -> tuple[list[tuple[int, int]], set[int]]:
     """``pieces`` with each that opens with a withdrawal and goes on to name ids cut after the
-    withdrawal ("Forget that, robot 8 must avoid task 3")."""
+    withdrawal ("Forget that, robot 8 must avoid task 3"); and the starts of the pieces cut off
+    that say why, with no rule words ("scratch the depot part - the sensors on depot 3 came
+    back clean"): reports."""
     out = []
+    because = set()
     for x, y in pieces:
         m = _CANCEL_THEN.match(text[x:y])
         rest = text[x + m.end() : y] if m else ""
-        meant = _MEANT.match(lower_text(rest))  # "ignore that, it was meant for robot 9": one
+        low = lower_text(rest)
+        meant = _MEANT.match(low)  # "ignore that, it was meant for robot 9": one
         meant = meant or ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
-        meant = meant or _WHOSE.search(lower_text(rest))  # "scratch that: robot 4 is the one"
-        if m and names_ids(rest) and not _LIFT_WORDS.search(lower_text(rest)) and not meant:
-            out += [(x, x + len(m[0].rstrip(" ,;:"))), (x + m.end(), y)]
+        meant = meant or _WHOSE.search(low)  # "scratch that: robot 4 is the one"
+        if m and names_ids(rest) and not _LIFT_WORDS.search(low) and not meant:
+            out += [(x, x + len(m[0].rstrip(" ,;:-\u2013\u2014"))), (x + m.end(), y)]
+            if not _RULE_WORDS.search(rest) and not _RULE_AFTER_CANCEL.search(low):
+                because.add(x + m.end())
         else:
             out.append((x, y))
-    return out
+    return out, because
 
 
 #: "no depot 1", "no entry to task 4" (no comma after "no"): a ban on the robots before a dash.
@@ -463,10 +476,14 @@ def split_statements(text: str) -> tuple[Statement, ...]:
     spelt, back = _respelt(text)  # "Disregrad that, robot 4 ...": cut as "disregard that"
     for a, b in _sentences(spelt):
         lead = HYPOTHETICAL_LEAD.match(lower_text(spelt[a:b]))  # "Suppose ...; then ...": one
-        pieces = [(a, b)] if lead else _after_cancels(spelt, _soft_cuts(spelt, a, b))
+        pieces, because = [(a, b)], set[int]()
+        if not lead:
+            pieces, because = _after_cancels(spelt, _soft_cuts(spelt, a, b))
         pieces = [p for x, y in pieces for p in _cut_at_aside(spelt, x, y)]
         for x, y in _after_corrections(spelt, pieces):
             for c, d, reason in _clauses(spelt, x, y, sentence_reason(lower_text(spelt[x:y]))):
+                if x in because and reason is None:
+                    reason = Reason.REPORT  # why a rule was withdrawn
                 c, d = _strip(spelt, c, d)
                 c, d = (back[c], back[d]) if back else (c, d)
                 out.append(Statement(len(out) + 1, text[c:d], c, d, reason))
