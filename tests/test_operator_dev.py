@@ -14,7 +14,11 @@ import nl2ltl
 from nl2ltl.schema import SYSTEM_PROMPT, canonical_json, check_clauses, parse_user_message
 
 DATA = Path(nl2ltl.__file__).parent / "data"
-SETS = ["operator_dev.jsonl", *(f"operator_dev{n}.jsonl" for n in range(2, 20))]
+#: Every development set, in the order they were written.
+SETS = sorted(
+    (p.name for p in DATA.glob("operator_dev*.jsonl")),
+    key=lambda name: int(name.removeprefix("operator_dev").removesuffix(".jsonl") or 1),
+)
 KINDS = {
     "corrections",
     "long mixed",
