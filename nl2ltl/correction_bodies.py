@@ -194,8 +194,20 @@ def only_one(body: str) -> Directive | None:
     return Directive("replace", body=body, new=sole, whole=True)
 
 
+#: "Robot 5 just got its lidar replaced, so it's exempt": the robots of the reason before.
+_SO_EXEMPT = re.compile(
+    r"^(?P<why>[^.;!?]+?)\s*,?\s+(?:so|and|which means)\s+(?:it|they|he|she)(?:'s|'re|\s+is"
+    r"|\s+are)\s+(?:now\s+|also\s+)?(?:exempt(?:ed)?|excused|spared)\b"
+)
+
+
 def exempting(body: str) -> Directive | None:
-    """ "Robot 5 is exempt (actually)": a narrow of those ids; None for anything else."""
+    """ "Robot 5 is exempt (actually)", "robot 5 got a new lidar, so it's exempt": a narrow of
+    those ids; None for anything else."""
+    so = _SO_EXEMPT.match(body)
+    why = mentions(so["why"]) if so else ()
+    if why and all(m.kind == "robot" for m in why):
+        return Directive("narrow", body=body, new=why)
     exempt = cues.EXEMPT.search(body)
     found = mentions(body) if exempt else ()
     if exempt and mentions(body[: exempt.start()]):  # "depot 3 is fine, just depot 1": depot 3

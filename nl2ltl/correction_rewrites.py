@@ -52,6 +52,7 @@ _REASON_TAIL = re.compile(
     r"(?:'s|'re|\s+(?:is|are|was"
     r"|were|has|have|had|keeps?|got|gets|needs?|can|could|will|won't|doesn't|don't|wants?|says?"
     r"|said|asked|thinks?|told|agreed|confirmed|\w+ed))"
+    r"|(?:it|he|she|they|we)\s+(?!must|should|shall|may|might|can|cannot|will|would)[a-z]+"
     r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
     r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops"
     r"|same\s+(?:robots?|one|rule|place|task|thing)"
@@ -270,6 +271,27 @@ _STRUCK_MEANT = re.compile(
 )
 
 
+#: "the depot 1 ban covers robot 4 as well", "make the depot 3 ban apply to robot 6 too": the
+#: robots added to the rule named.
+_RULE_COVERS = re.compile(
+    r"^(?P<lead>\W*(?:(?:oh|ok|okay|also|and|actually)\W+)*)(?:make\s+|let\s+)?the\s+"
+    r"(?P<rule>[\w#-]+(?:\s+[\w#-]+){0,3}?)\s+(?:ban|rule|restriction)\s+(?:covers?|includes?"
+    r"|appl(?:y|ies)\s+to|(?:should|must|has\s+to)\s+(?:cover|include|apply\s+to))\s+"
+    r"(?P<who>[^,;.!?]+?)\s+(?:too|as\s+well|also)[\s.!]*$",
+    re.IGNORECASE,
+)
+
+#: "only robot 3, actually, not the rest", "only task 10 matters there, forget 11": the ids
+#: that stay, the others out.
+_ONLY_NOT_REST = re.compile(
+    r"^(?P<lead>\W*(?:\w+\W+)?(?:only|just)\s+[^,;:]+?)(?:\s+(?:matters?|counts?)(?:\s+there)?)?"
+    r"(?:\s*,\s*(?:actually|really|then))?\s*(?:,|;|\s[-\u2013\u2014])\s*(?:not\s+the\s+(?:rest"
+    r"|others|other\s+ones)|forget\s+(?:about\s+)?(?:the\s+(?:rest|others)|#?\d+(?:\s+and\s+#?\d+)*))"
+    r"[\s.!]*$",
+    re.IGNORECASE,
+)
+
+
 def said_plainly(text: str) -> str:
     """``text`` with the ways of saying a correction that the parser below does not read
     written as ones it does ("Robot 6, same.": "same for robot 6."); each rewrite only where its
@@ -317,6 +339,10 @@ def said_plainly(text: str) -> str:
         text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)
     if _WIDEN_WORDS.search(low):  # "widen that: robots 0 through 7", "replace that with ..."
         text = _WIDEN_THAT.sub(_widened, text)
+    if " cover" in low or " appl" in low or " includ" in low:  # "the depot 1 ban covers robot
+        text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)  # 4 as well"
+    if "only " in low or "just " in low:  # "only robot 3, not the rest": only robot 3
+        text = _ONLY_NOT_REST.sub(r"\g<lead>.", text)
     if " it is" in low:  # "as you were, depot 4 it is"
         text = _IT_IS.sub(r"make that \g<ids>", text)
     if re.match(r"\W*not\s", low):  # "Not 12 - 13."

@@ -40,7 +40,7 @@ __all__ = [
 _EXEMPT_FROM = re.compile(
     r"^\W*(?P<who>.+?)\s+(?:is|are)\s+(?:now\s+|also\s+)?(?:exempt(?:ed)?|excused|spared"
     r"|excluded|released|let off)\s+from\s+(?:the|that|this|my|our)\s+(?P<ids>[\w\s#-]{0,40}?)"
-    r"\s*(?:rule|ban|restriction|one|order)\b[\s.!]*$"
+    r"\s*(?:rule|ban|restriction|one|order)\b(?:\s+(?:too|as well|either))?[\s.!]*$"
 )
 
 

@@ -114,7 +114,7 @@ _SOFT_CUT = re.compile(
     r"|,\s*(?=so\s+(?:please\s+)?(?:drop|scrap|scratch|forget|ignore|cancel|delete)\s+(?:that|it|this)"
     r"(?:\s+one)?[\s.!]*$)"
     r"|,\s*(?=(?:and\s+)?(?:robots?|bots?|units?|agvs?)\s*#?\d+(?:\s*(?:,|and|&)\s*(?:(?:robot|bot|unit)\s*)?"
-    r"#?\d+)*\s+(?:too|as well)[\s.!]*$)"  # "..., and robot 6 too": a widening of its own
+    r"#?\d+)*\s+(?:too|as well|neither|either)[\s.!]*$)"  # "..., and robot 6 too": a widening
     r"|,?(?<!\bbut)\s+(?=(?:oops|whoops|sorry|i mean|i meant|or rather|nvm|never mind)\s+"
     r"(?:robots?|bots?|units?"
     r"|tasks?|jobs?|depots?|nodes?)\s*#?\d)"

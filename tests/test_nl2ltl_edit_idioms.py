@@ -1,0 +1,82 @@
+"""Edits of earlier rules as shift leads write them: withdrawals with the reason after them
+("scratch the depot part - the sensors on depot 3 came back clean") or aimed at one part of a
+rule, exemptions with their reasons, and rules widened by naming them ("the depot 1 ban covers
+robot 4 as well"). A reason is a report: its ids neither name the rule edited nor make a rule of
+their own. Each test states the reading the operator meant."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.nl2ltl_short import assert_every_statement_once, read_message_short
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # the reason after a withdrawal is a report
+        (
+            "Robot 0 must not enter depot 3 and must not visit task 2. Hmm, scratch the depot "
+            "part - the floor sensors on depot 3 came back clean this morning.",
+            "r0!t2",
+        ),
+        (
+            "Robot 11 must stay out of depot 1. Task 6 must wait for task 2. Actually, forget "
+            "both rules: maintenance already patched robot 11 and the planner handles task 6.",
+            "",
+        ),
+        # a withdrawal of one kind of place of one robot's rule
+        ("Robot 8 must avoid task 2 and depot 0. Scratch the depot part.", "r8!t2"),
+        ("Robots 3 and 4 must avoid task 2 and depot 0. Drop the task bit.", "r3!d0 r4!d0"),
+        ("Robot 5 mustn't visit depot 0 and mustn't visit task 3. Ignore the task part.", "r5!d0"),
+        # a rule after the withdrawal stays a rule
+        ("Robot 2 must avoid depot 1. Scratch that, robot 2 must avoid depot 2.", "r2!d2"),
+    ],
+)
+def test_withdrawals_with_reasons_and_parts(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # an exemption, with its reason after it or before it
+        (
+            "Robots 3 to 6 are banned from task 0. Robot 5 just got its lidar replaced, so it's "
+            "exempt - leave it out.",
+            "r3!t0 r4!t0 r6!t0",
+        ),
+        (
+            "No robot may enter depot 2. Except robots 4 and 6, they carry the sterile kits.",
+            " ".join(f"r{r}!d2" for r in range(12) if r not in (4, 6)),
+        ),
+        (
+            "No robot except 0 and 11 may enter depot 1. Task 7 has to wait for task 2. Robot 10 "
+            "is exempt from the depot 1 ban too.",
+            " ".join(f"r{r}!d1" for r in range(1, 10)) + " 2<7",
+        ),
+        # only some ids stay
+        (
+            "Robots 1 through 5 must not go into task 9. Only robot 3, actually, not the rest.",
+            "r3!t9",
+        ),
+        (
+            "Tasks 10 and 11 must be done before task 20. Only task 10 matters there, forget 11.",
+            "10<20",
+        ),
+        # a rule widened by naming it, and a robot added after a comma
+        (
+            "Robot 0 must not go into depot 1, robot 1 neither. Task 2 has to wait for task 9. "
+            "Oh, and the depot 1 ban covers robot 4 as well.",
+            "r0!d1 r1!d1 r4!d1 9<2",
+        ),
+        (
+            "Robot 2 must not go into depot 2. Make the depot 2 ban apply to robot 6 as well.",
+            "r2!d2 r6!d2",
+        ),
+    ],
+)
+def test_exemptions_only_and_widenings_by_name(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
