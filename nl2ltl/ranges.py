@@ -59,7 +59,8 @@ _UNIT = (
 _NOUN_RANGE = re.compile(
     rf"\b(?P<noun>{_PLURALS})(?P<sep>\s+(?:number\s+|numbered\s+|nos?\.\s*)?)"
     rf"(?:(?P<from>from|between)\s+)?(?P<hash>#?)(?P<a>\d+)"
-    rf"(?(from)\s*(?:-|–|\bto\b|\bthrough\b|\bthru\b|\band\b)\s*|{_TO})#?(?P<b>\d+)\b{_UNIT}",
+    rf"(?(from)\s*(?:-|–|\b(?:up\s+)?to\b|\bthrough\b|\bthru\b|\band\b)\s*|{_TO})#?(?P<b>\d+)\b"
+    rf"{_UNIT}",
     re.IGNORECASE,
 )
 #: "from robot 3 to robot 6", "robot 3 through robot 6": a range with its noun at both ends.
@@ -152,8 +153,20 @@ def _exception(m: re.Match[str]) -> str:
     return m["word"] + " " + listed([m["hash"] + str(i) for i in ids])
 
 
+#: "every robot from 5 up to 9": as "robots from 5 up to 9".
+_EVERY_ONE_FROM = re.compile(
+    r"\b(?:every|each|any)\s+(robot|bot|task|job|depot)\s+(?=from\s+#?\d+\s*(?:-|–|(?:up\s+)?to"
+    r"|through|thru)\s*#?\d)",
+    re.IGNORECASE,
+)
+
+
 def write_out_ranges(text: str) -> str:
     """``text`` with every range of ids written out as the list of its ids (see the module)."""
+    if "from" in text:
+        text = _EVERY_ONE_FROM.sub(
+            lambda m: (m[1].capitalize() if m[0][0].isupper() else m[1].lower()) + "s ", text
+        )
     text = _TWO_NOUN_RANGE.sub(_two_nouns, text)
     text = _LEADING_TWO_NOUN_RANGE.sub(lambda m: m["lead"] + _two_nouns(m), text)
     text = _EXCEPT_RANGE.sub(_exception, text)

@@ -80,3 +80,23 @@ def test_withdrawals_with_reasons_and_parts(text, want):
 def test_exemptions_only_and_widenings_by_name(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "every robot from A to B" is a range of robots, not a time from 5 to 9
+        ("Every robot from 5 to 9 must stay off depot 1.", "r5!d1 r6!d1 r7!d1 r8!d1 r9!d1"),
+        (
+            "Every robot from 3 up to 7 must stay off depot 1, with the exception of robots 4 "
+            "and 6.",
+            "r3!d1 r5!d1 r7!d1",
+        ),
+        ("Every robot from 2 to 5 must stay out of depot 3, but not robot 4.", "r2!d3 r3!d3 r5!d3"),
+        # the excuse after a correction is no id
+        ("Robot 4 must never visit task 23. Correction: task 28, fat fingers.", "r4!t28"),
+    ],
+)
+def test_every_robot_from_a_range_and_excuses_after_corrections(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
