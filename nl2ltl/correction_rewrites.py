@@ -202,6 +202,27 @@ def _letter_item(m: re.Match[str]) -> str:
     return f"item {n}" if m[1] else str(n)
 
 
+#: A list item named by its mark in a correction: "on b., I meant depot 2", "re (3): ...",
+#: "scratch 2)", "one correction to (1): ...".
+_ON_ITEM = re.compile(
+    r"^(?P<lead>\W*(?:(?:oh|ok|okay|and|also|sorry|actually)\W+)*)(?:on|re|for|about|regarding)\s+"
+    r"(?:item\s+)?(?:\((?P<a>[a-h]|\d{1,2})\)|(?P<b>[a-h]|\d{1,2})[.)])\s*[,:;-]\s*",
+    re.IGNORECASE,
+)
+_STRUCK_ITEM = re.compile(
+    r"\b(?P<verb>scratch|strike|drop|delete|remove|cancel|ignore|forget|disregard|scrap)\s+\(?"
+    r"(?P<n>\d{1,2})\)",
+    re.IGNORECASE,
+)
+_ONE_CORRECTION = re.compile(
+    r"\b(?:one|a|another|small|quick|last)\s+(correction|fix)(?=\s+(?:to|on|for)\b)", re.IGNORECASE
+)
+
+
+def _item_number(mark: str) -> int:
+    return int(mark) if mark.isdigit() else ord(mark.lower()) - 96
+
+
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
 _NOT_THOSE = re.compile(
     r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
@@ -307,6 +328,13 @@ def said_plainly(text: str) -> str:
         text = _GOT_WRONG.sub(r"for \g<who> it's ", text)  # "I got the depots wrong for robot 12"
     if "action " in low:  # "action 2 should only cover robot 13": the list's item 2
         text = re.sub(r"\baction\s+(\d{1,2})\b", r"item \1", text, flags=re.IGNORECASE)
+    if ")" in low or "." in low:  # "on b., I meant depot 2": "correction on item 2: ..."
+        text = _ON_ITEM.sub(
+            lambda m: f"{m['lead']}correction on item {_item_number(m['a'] or m['b'])}: ", text
+        )
+        text = _STRUCK_ITEM.sub(r"\g<verb> item \g<n>", text)  # "scratch 2)": item 2
+    if "correction" in low or "fix" in low:
+        text = _ONE_CORRECTION.sub(r"\1", text)  # "one correction to (1): ..."
     if "(" in low or "item " in low or "rule " in low:
         text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     if "not th" in low:

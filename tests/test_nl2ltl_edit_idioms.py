@@ -100,3 +100,30 @@ def test_exemptions_only_and_widenings_by_name(text, want):
 def test_every_robot_from_a_range_and_excuses_after_corrections(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a list item named by its mark: "scratch 2)", "on b., ...", "one correction to (1): ..."
+        (
+            "Rules:\n1) robot 1 must keep out of depot 2\n2) robot 8 must keep out of task 15\n"
+            "3) task 3 must be done before task 4\n4) scratch 2), robot 8 is off today anyway.",
+            "r1!d2 3<4",
+        ),
+        (
+            "Rules:\n a. robot 4 must keep clear of depot 3\n b. robot 3 must keep clear of depot 3"
+            "\n c. task 25 must be done prior to task 26\n d. on b., I meant depot 2, not depot 3",
+            "r4!d3 r3!d2 25<26",
+        ),
+        (
+            "Rules today:\n(1) robot 3 must stay out of depot 3 and depot 2\n(2) task 20 must be "
+            "finished before task 25\nThat is all. Oh - one correction to (1): depot 1 instead of "
+            "depot 2.",
+            "r3!d3 r3!d1 20<25",
+        ),
+    ],
+)
+def test_a_list_item_named_by_its_mark(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
