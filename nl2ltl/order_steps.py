@@ -381,6 +381,20 @@ _NOT_WHILE_OPEN = re.compile(
 )
 
 
+#: A step of a chain whose tasks are free among themselves, after "first task N" or "after it"
+#: ("first task 33, then tasks 34 and 35 in either order, then task 36"): the words that say so,
+#: which the chain's pairs already leave free (other chains of that shape are
+#: :mod:`nl2ltl.order_words`').
+_FREE_STEP = re.compile(
+    r"(?P<g>\b(?:first\s+task\s+#?\d+\s*,\s*(?:and\s+)?then|after\s+(?:it|that|this|task\s+#?\d+)\s*,)"
+    r"\s+tasks\s+"
+    r"#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+)"
+    r"\s*,?\s+(?:in\s+(?:either|any|whichever|no\s+particular)\s+order|in\s+parallel)"
+    r"(?=\s*,\s*(?:and\s+)?(?:then|finally|after\s+that|all|both)\b)",
+    re.IGNORECASE,
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
@@ -389,6 +403,9 @@ def read_order_steps(text: str) -> str:
         low = text.lower()
     if "not to be " in low:  # "task 15 is not to be started while task 9 is still open"
         text = _NOT_WHILE_OPEN.sub(lambda m: f"{m['b']} must wait for {m['a']}", text)
+        low = text.lower()
+    if " order" in low or "parallel" in low:  # "then tasks 34 and 35 in either order, then 36"
+        text = _FREE_STEP.sub(r"\g<g>", text)
         low = text.lower()
     if not any(h in low for h in _HINTS):
         return text

@@ -25,7 +25,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nl2ltl.ranges import ID_NOUNS
+from nl2ltl.ranges import ID_NOUNS, listed
 
 __all__ = [
     "ORDER_IN_CLAUSE",
@@ -468,6 +468,9 @@ def _plural_refs(text: str) -> str:
             lists = list(_MANY_TASKS.finditer(text, start, m.start()))
             if lists:
                 words = _lower_first(lists[-1][0])
+                ids = re.findall(r"\d+", words)
+                if words.startswith("task ") and len(ids) > 1:  # "task 1 and task 2": tasks 1 and 2
+                    words = "tasks " + listed(ids)
                 text = text[: m.start()] + words + " " + text[m.end() :]
                 break
         else:

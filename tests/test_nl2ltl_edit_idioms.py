@@ -127,3 +127,25 @@ def test_every_robot_from_a_range_and_excuses_after_corrections(text, want):
 def test_a_list_item_named_by_its_mark(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a step whose tasks are free among themselves is a step of the chain still
+        ("First task 3, then tasks 4 and 5 in either order, then task 6.", "3<4 3<5 4<6 5<6"),
+        (
+            "Task 0 first. After it, tasks 1, 2 and 3 in any order, and all three must be done "
+            "before task 4.",
+            "0<1 0<2 0<3 1<4 2<4 3<4",
+        ),
+        # "both of those" after "task 1 and task 2" is both tasks
+        (
+            "Task 0 must be finished before task 1 and task 2, and both of those before task 3.",
+            "0<1 0<2 1<3 2<3",
+        ),
+    ],
+)
+def test_chains_with_steps_of_several_tasks(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
