@@ -125,6 +125,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     corrections: list[Correction] = []
     permits: list[Slot] = []
     lifts: list[Slot] = []  # withdrawals of one robot's ban on a place, read as lifts
+    lifted_bans: list[Slot] = []  # statements that a ban is lifted
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     withdrew: tuple[list[Slot], list[Skipped], Correction] | None = None  # before the last cancel
@@ -239,6 +240,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
                 skipped.append(Skipped(s, Reason.UNRESOLVED))
         elif s.reason is Reason.PERMISSION:  # it may lift a ban stated before it
             permits.append(Slot(s, body, normal=with_ids_written_out(body, env)))
+        elif s.reason is Reason.LIFTED:  # "the ban on robot 18 is lifted": of a ban before it
+            lifted_bans.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
         elif slots and unread_numbers(
@@ -283,6 +286,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             skipped.append(Skipped(slot.statement, no_clause_reason(slot.normal)))
     # "Actually, depot 3 is fine for it": a lift, else a permission (a withdrawal: unresolved)
     asides = [(p, Reason.PERMISSION) for p in permits] + [(p, Reason.UNRESOLVED) for p in lifts]
+    asides += [(p, Reason.LIFTED) for p in lifted_bans]
     for permit, why in asides:
         lifted = lift_bans(permit, out, env)
         if lifted is not None:

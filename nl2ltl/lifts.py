@@ -17,6 +17,7 @@ from nl2ltl.reasons import FINE
 from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.slot import Slot
+from nl2ltl.state_cues import LET_IN
 
 __all__ = [
     "STAYS",
@@ -59,6 +60,7 @@ def lifted_pairs(text: str, env: Environment) -> set[tuple[Any, ...]]:
     plainly ("robot 3 may enter depot 1 again"); empty if it lifts none."""
     low = text.lower()
     plain = _LIFT.search(low) is not None or FINE.search(low) is not None  # a later "fine"
+    plain = plain or LET_IN.match(low.strip()) is not None  # "..., let it into depot 3"
     amending = _AMENDING.match(low)
     if not plain and amending and _permits(low):
         low = low[amending.end() :]
@@ -147,7 +149,7 @@ def lift_bans(
     lifts none. ``slot`` may be a permission the message reading set aside ("Actually, depot 3
     is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
     pairs = lifted_pairs(slot.normal, env) or _lifted_by_pronoun(slot, out, env)
-    pairs = pairs or _lifted_there(slot, out, env)
+    pairs = pairs or _lifted_there(slot, out, env) or _robots_ban_lifted(slot, out, env)
     gone = {
         clause_key(c)
         for c, o in out
@@ -173,14 +175,17 @@ def _lifted_there(
     """The bans a lift that names its place by "there" takes back: the one place of the latest
     statement before it with a ban ("robots 2 to 5 must not enter depot 1. Task 3 before task
     10. Robot 5 is fine there"); none where that statement bans several places."""
-    if not _THERE.search(slot.normal):
+    there = _THERE.search(slot.normal) or _LET_IN.search(slot.normal)
+    if there is None:
         return set()
     nodes = {c["node_id"] for c in _latest_bans(slot, out)}
     if len(nodes) != 1:
         return set()
     node = nodes.pop()
     place = f"depot {node}" if node < env.num_depots else f"task {node - env.num_depots}"
-    return lifted_pairs(_THERE.sub(f"in {place}", slot.normal, count=1), env)
+    at = there.span("there") if there.re is _LET_IN else there.span()
+    named = slot.normal[: at[0]] + f"in {place}" + slot.normal[at[1] :]
+    return lifted_pairs(named, env)
 
 
 def _latest_bans(slot: Slot, out: list[tuple[dict[str, Any], Slot]]) -> list[dict[str, Any]]:
@@ -191,8 +196,47 @@ def _latest_bans(slot: Slot, out: list[tuple[dict[str, Any], Slot]]) -> list[dic
     return [c for c, o in bans if o.statement.number == last]
 
 
+#: A robot's ban said to be lifted, its place left out: "the ban on robot 18 is lifted", "the
+#: depot ban for robots 3 and 4 is gone", "robot 6's task ban is over".
+_ROBOTS_BAN_LIFTED = re.compile(
+    r"\b(?:the\s+(?:(?P<kind>depot|task)\s+)?(?:ban|restriction)s?\s+(?:on|for|of)\s+"
+    r"(?P<who>(?:robots?|bots?)\s*#?\d+(?:\s*(?:,|and)\s*(?:robot\s*)?#?\d+)*)"
+    r"|(?P<who2>(?:robots?|bots?)\s*#?\d+)'s\s+(?:(?P<kind2>depot|task)\s+)?(?:ban|restriction)s?)"
+    r"\s+(?:is|are|has\s+been|have\s+been)\s+(?:now\s+)?(?:lifted|gone|over|off|removed"
+    r"|cancell?ed|history)\b",
+    re.IGNORECASE,
+)
+
+
+def _robots_ban_lifted(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> set[tuple[Any, ...]]:
+    """The bans stated before ``slot`` of the robots whose ban it says is lifted, without
+    naming the place (of the kind of place it names, if any); none for any other text."""
+    m = _ROBOTS_BAN_LIFTED.search(slot.normal)
+    if m is None or any(x.is_place for x in mentions(slot.normal)):
+        return set()
+    robots = {i for x in mentions(m["who"] or m["who2"]) if x.kind == "robot" for i in x.ids}
+    kind = (m["kind"] or m["kind2"] or "").lower()
+    n = slot.statement.number
+    return {
+        clause_key(c)
+        for c, o in out
+        if o.statement.number < n
+        and c["type"] == "safety"
+        and c["agent_id"] in robots
+        and (not kind or (c["node_id"] < env.num_depots) == (kind == "depot"))
+    }
+
+
 #: A place named by "there": "robot 5 is fine there".
 _THERE = re.compile(r"\bthere\b", re.IGNORECASE)
+#: A place left out after "let ... in": "let robot 2 in after all".
+_LET_IN = re.compile(
+    r"\blet\s+(?:robots?|bots?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*\s+(?:back\s+)?(?P<there>in)\b"
+    r"(?!\s*(?:to\s+)?(?:depots?|tasks?|jobs?|#?\d))",
+    re.IGNORECASE,
+)
 
 
 def _lifted_by_pronoun(

@@ -56,8 +56,9 @@ MAY_ENTER = re.compile(
 #: A robot let into a place ("hmm, let robot 3 into depot 1 after all", "you can let robots 2
 #: and 4 use depot 0 again"): a permission.
 LET_IN = re.compile(
-    r"^(?![^.;!?]*\b(?:don'?t|do not|never|not|no)\b)\W*(?:[a-z]+\W+){0,3}?let\s+"
-    rf"{_ROBOTS}\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
+    r"^(?![^.;!?]*\b(?:don'?t|do not|never|not|no)\b)\W*(?:(?:[a-z]+\W+){0,3}?let\s+"
+    rf"{_ROBOTS}|[^.;!?]*?\b{_ROBOTS}\b[^.;!?]*?,\s*(?:so\s+)?let\s+(?:it|him|her|them))"
+    r"\s+(?:back\s+)?(?:into|in|in to|use|enter|visit"
     r"|go\s+(?:in|into|to))\s+(?:depots?|tasks?)\s*#?\d+(?:\s+(?:again|after all|now|once more))*"
     r"[\s.!]*$"
 )

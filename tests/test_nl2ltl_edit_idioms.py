@@ -149,3 +149,37 @@ def test_a_list_item_named_by_its_mark(text, want):
 def test_chains_with_steps_of_several_tasks(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a ban lifted by naming its robot, its place left out
+        (
+            "Robot 7 is banned from depot 2. Robot 8 is banned from depot 3. Also the depot ban "
+            "for robot 8 is lifted as of now.",
+            "r7!d2",
+        ),
+        (
+            "Robot 7 must avoid depot 2. Robot 8 must avoid depot 3 and task 4. The ban on robot 8 "
+            "is lifted.",
+            "r7!d2",
+        ),
+        # "let robot 2 in" lets it into the place of the ban just stated
+        (
+            "No robot may enter depot 1. On second thought, let robot 2 in after all, it is the "
+            "only one with the kit.",
+            " ".join(f"r{r}!d1" for r in range(12) if r != 2),
+        ),
+        (
+            "Robots 0-4 must keep out of depot 3. Task 10 must be done before task 12. Hmm, robot "
+            "2 fixes the yard gate, let it into depot 3.",
+            "r0!d3 r1!d3 r3!d3 r4!d3 10<12",
+        ),
+        # no ban before it: a permission, and no clause
+        ("Robot 2 fixes the yard gate, let it into depot 3.", ""),
+    ],
+)
+def test_lifts_that_leave_out_the_place_or_the_robot(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
