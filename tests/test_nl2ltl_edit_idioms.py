@@ -183,3 +183,25 @@ def test_chains_with_steps_of_several_tasks(text, want):
 def test_lifts_that_leave_out_the_place_or_the_robot(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a swap between the two rules of one sentence
+        (
+            "Two bans: robot 8 must not visit task 20, robot 9 must not visit task 21. Task 22 "
+            "must be finished prior to task 23. Swap robots 8 and 9 in those two bans, I mixed "
+            "them up.",
+            "r9!t20 r8!t21 22<23",
+        ),
+        (
+            "Rules for the night: robot 1 must keep clear of depot 0, robot 2 must keep clear of "
+            "depot 1. Actually swap the depots between them.",
+            "r1!d1 r2!d0",
+        ),
+    ],
+)
+def test_swaps_between_the_rules_of_one_sentence(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
