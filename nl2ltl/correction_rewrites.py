@@ -66,8 +66,9 @@ _REASON_TAIL = re.compile(
 #: A robot's state given as the reason after a correction ("...; robot 4 has the new tyres"), or
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
-    r"[;,]\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
-    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear|fine|ok|okay)\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
+    r"(?:[;,]|\s[-\u2013\u2014]+)\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
+    r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear|fine|ok|okay"
+    r"|being\s+\w+ed|(?:been\s+)?\w+ed\s+(?:today|now|tonight|this\s+\w+))\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
     r"|happen|be\s+done)\s+(?:whenever|any\s*time|at\s+any\s+time|in\s+any\s+order)\b)"
     r"(?:[^,;.!?\d]|\b(?:depots?|tasks?)\s*#?\d+)*"

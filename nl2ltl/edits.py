@@ -103,6 +103,8 @@ def replace_ids(
             ids = [i for i in spot.ids if i not in gone]
             at = min(k for k, i in enumerate(spot.ids) if i in gone)
             ids[at:at] = [i for m in incoming for i in m.ids]
+            if robots:  # a list of robots as if written in its final form: in ascending order
+                ids.sort()
             words = write_mention(spot.kind, tuple(dict.fromkeys(ids)))
         edits.append((spot.start, spot.end, words))
     return rewrite(text, edits)

@@ -205,3 +205,25 @@ def test_lifts_that_leave_out_the_place_or_the_robot(text, want):
 def test_swaps_between_the_rules_of_one_sentence(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a list of robots corrected reads as if written in its final form: in ascending order
+        (
+            "Robots 8 to 11 must stay out of task 3. Replace robot 10 with robot 7, 10 is in the "
+            "shop anyway.",
+            "r7!t3 r8!t3 r9!t3 r11!t3",
+        ),
+        # a place's state after a widening is its reason, not a rule
+        (
+            "Robot 4 is barred from depot 0. Actually, extend that to every robot \u2014 depot 0 "
+            "is being decommissioned.",
+            " ".join(f"r{r}!d0" for r in range(12)),
+        ),
+    ],
+)
+def test_corrected_lists_and_the_reasons_after_them(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
