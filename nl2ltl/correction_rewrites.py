@@ -211,10 +211,20 @@ _ON_ITEM = re.compile(
     re.IGNORECASE,
 )
 _STRUCK_ITEM = re.compile(
-    r"\b(?P<verb>scratch|strike|drop|delete|remove|cancel|ignore|forget|disregard|scrap)\s+\(?"
-    r"(?P<n>\d{1,2})\)",
+    r"\b(?P<verb>scratch|strike|drop|delete|remove|cancel|ignore|forget|disregard|scrap|withdraw)"
+    r"\s+(?P<n>\(?\d{1,2}\)(?:\s*(?:,|and|&)\s*\(?\d{1,2}\))*)",
     re.IGNORECASE,
 )
+
+
+def _struck_items(m: re.Match[str]) -> str:
+    """ "scratch 2) and 3)": "scratch items 2 and 3"."""
+    numbers = re.findall(r"\d+", m["n"])
+    if len(numbers) == 1:
+        return f"{m['verb']} item {numbers[0]}"
+    return f"{m['verb']} items {', '.join(numbers[:-1])} and {numbers[-1]}"
+
+
 _ONE_CORRECTION = re.compile(
     r"\b(?:one|a|another|small|quick|last)\s+(correction|fix)(?=\s+(?:to|on|for)\b)", re.IGNORECASE
 )
@@ -222,6 +232,17 @@ _ONE_CORRECTION = re.compile(
 
 def _item_number(mark: str) -> int:
     return int(mark) if mark.isdigit() else ord(mark.lower()) - 96
+
+
+#: The rule a correction is for, named after it: "correction: robot 16, not 17, for the depot
+#: ban" (as "correction on the depot ban: robot 16, not 17").
+_FOR_THE_RULE = re.compile(
+    r"^(?P<lead>\W*(?:(?:oh|ok|okay|and|also|sorry|actually)\W+)*(?:correction|fix)\s*[:,-]?\s*)"
+    r"(?P<body>[^.;!?]+?),?\s+(?:for|on|in)\s+the\s+(?P<rule>(?:depot|task|order|ordering|chain"
+    r"|precedence)(?:\s+[\w#-]+)?\s+(?:ban|rule|one|restriction)|(?:order|ordering|chain|precedence)"
+    r")[\s.!]*$",
+    re.IGNORECASE,
+)
 
 
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
@@ -333,7 +354,7 @@ def said_plainly(text: str) -> str:
         text = _ON_ITEM.sub(
             lambda m: f"{m['lead']}correction on item {_item_number(m['a'] or m['b'])}: ", text
         )
-        text = _STRUCK_ITEM.sub(r"\g<verb> item \g<n>", text)  # "scratch 2)": item 2
+        text = _STRUCK_ITEM.sub(_struck_items, text)  # "scratch 2)": item 2
     if "correction" in low or "fix" in low:
         text = _ONE_CORRECTION.sub(r"\1", text)  # "one correction to (1): ..."
     if "(" in low or "item " in low or "rule " in low:
@@ -369,6 +390,8 @@ def said_plainly(text: str) -> str:
         text = _BOTH_IDS.sub(r"\g<lead>make that \g<ids>", text)
     if _WIDEN_WORDS.search(low):  # "widen that: robots 0 through 7", "replace that with ..."
         text = _WIDEN_THAT.sub(_widened, text)
+    if (" the " in low) and ("correction" in low or "fix" in low):  # "..., for the depot ban"
+        text = _FOR_THE_RULE.sub(r"\g<lead>on the \g<rule>: \g<body>", text)
     if " cover" in low or " appl" in low or " includ" in low:  # "the depot 1 ban covers robot
         text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)  # 4 as well"
     if "only " in low or "just " in low:  # "only robot 3, not the rest": only robot 3

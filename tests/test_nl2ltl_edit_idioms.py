@@ -227,3 +227,31 @@ def test_swaps_between_the_rules_of_one_sentence(text, want):
 def test_corrected_lists_and_the_reasons_after_them(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # the rule a correction is for, named after it
+        (
+            "Robot 7 must not enter depot 1 until further notice. Task 10 must be finished before "
+            "task 20. Correction: robot 6, not 7, for the depot ban.",
+            "r6!d1 10<20",
+        ),
+        (
+            "Task 10 must be finished before task 20. Robot 3 must avoid task 12. Correction: "
+            "task 11, not 10, for the order.",
+            "11<20 r3!t12",
+        ),
+        # several list items struck by their marks
+        (
+            "Pre-shift: 1) robot 0 must not visit task 19. 2) robot 1 must not visit task 19. 3) "
+            "robot 2 must not visit task 19. 4) task 18 must come before task 19. 5) scratch 2) "
+            "and 3), they have been retrofitted.",
+            "r0!t19 18<19",
+        ),
+    ],
+)
+def test_corrections_that_name_their_rule_after_them(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
