@@ -18,9 +18,10 @@
    belongs to the first statement from which on every run gives it, and a statement the
    translator refuses (an id the environment lacks) is left out of the runs after it, with its
    error, which names it.
-4. Clause-level corrections follow: a reversed statement's precedences are swapped, and a
+4. Clause-level corrections follow: a reversed statement's precedences are swapped, a
    statement that lifts a ban stated earlier in the message ("robot 3 may enter depot 1 again")
-   withdraws those clauses.
+   withdraws those clauses, and one that withdraws the order between two tasks ("ignore the bit
+   about 20 and 21", :mod:`nl2ltl.unlinks`) withdraws that precedence alone.
 
 Every statement ends up in exactly one place of the :class:`Reading`: it gave clauses
 (``sources``), it was set aside (``skipped``, with a :class:`~nl2ltl.statements.Reason`), it
@@ -77,6 +78,7 @@ from nl2ltl.slot_reading import Translator, kept_slots, read_slots
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.state_cues import LET_IN, MAY_ENTER
 from nl2ltl.statements import Reason, Statement, split_statements
+from nl2ltl.unlinks import Unlink, unlink_of, unlink_orders
 from nl2ltl.withdrawals import UNCANCEL
 
 __all__ = ["Correction", "Misread", "Reading", "Skipped", "read_message"]
@@ -126,6 +128,7 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     permits: list[Slot] = []
     lifts: list[Slot] = []  # withdrawals of one robot's ban on a place, read as lifts
     lifted_bans: list[Slot] = []  # statements that a ban is lifted
+    unlinks: list[tuple[Slot, Unlink]] = []  # withdrawals of one order between two tasks
     undo: tuple[list[Slot], list[Skipped]] | None = None  # before the last edit of ids
     history: list[tuple[list[Slot], list[Skipped], Correction]] = []  # before each edit of ids
     withdrew: tuple[list[Slot], list[Skipped], Correction] | None = None  # before the last cancel
@@ -154,7 +157,18 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             corrections.append(Correction(s, "cancel", (cancel.statement,), "withdrawal undone"))
             withdrew = None
             continue
+        unlink = unlink_of(asked) if slots else None
+        if unlink is not None:  # "ignore the bit about 20 and 21": that one order
+            unlinks.append((Slot(s, body), unlink))
+            continue
         directives = parse_directives(asked)
+        echo = unlinks and unlinks[-1][0].statement.number == s.number - 1
+        if echo and len(directives) == 1 and _bare_cancel(directives[0]):
+            echoed = unlinks[-1][0].statement  # "task 14 doesn't depend on 12 - drop that part"
+            corrections.append(
+                Correction(s, "cancel", (echoed,), "the withdrawal before, said again")
+            )
+            continue
         if len(directives) > 1:  # "Remove robot 1, add robot 3": each in turn
             before = (list(slots), list(skipped))
             done_all = [apply_directive(d, s, slots, skipped, env) for d in directives]
@@ -294,6 +308,13 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             corrections.append(lifted[1])
         else:
             skipped.append(Skipped(permit.statement, why))
+    for slot, unlink in unlinks:
+        unlinked = unlink_orders(slot, unlink, out)
+        if unlinked is not None:
+            out = [(c, o) for c, o in out if clause_key(c) not in unlinked[0]]
+            corrections.append(unlinked[1])
+        else:
+            skipped.append(Skipped(slot.statement, Reason.UNRESOLVED))
     left = {id(o) for _, o in out}
     for slot in slots:  # a statement whose every ban was lifted is withdrawn
         if id(slot) in gave and id(slot) not in left:

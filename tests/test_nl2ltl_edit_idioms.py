@@ -255,3 +255,37 @@ def test_corrected_lists_and_the_reasons_after_them(text, want):
 def test_corrections_that_name_their_rule_after_them(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # one order between two tasks withdrawn: the rest stands
+        (
+            "Task 20 before task 21. Task 10 before task 11. Ignore the bit about 20 and 21, "
+            "pharmacy sorted that out by phone.",
+            "10<11",
+        ),
+        ("Task 2 before task 5, then task 5 before task 11. Scrap the second link.", "2<5"),
+        (
+            "Task 20 must come before task 21, and task 21 before task 22. Hmm, scratch the 21-22 "
+            "bit, 22 got cancelled.",
+            "20<21",
+        ),
+        (
+            "Task 12 is a prerequisite for tasks 13 and 14. Robot 3 must never go to task 27. Oh, "
+            "and task 14 does not depend on 12 after all - drop that part.",
+            "12<13 r3!t27",
+        ),
+        (
+            "Task 6 must be completed before task 7. Robot 2 must avoid depot 1. Actually I am "
+            "told tasks 6 and 7 are independent now, so drop that.",
+            "r2!d1",
+        ),
+        # no order before it links them: nothing withdrawn
+        ("Robot 2 must avoid depot 1. Tasks 6 and 7 are independent.", "r2!d1"),
+    ],
+)
+def test_one_order_between_two_tasks_withdrawn(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
