@@ -245,6 +245,28 @@ _FOR_THE_RULE = re.compile(
 )
 
 
+#: A chain restated with the task it replaces after it: "the chain is task 3, then task 4, then
+#: task 9, not task 8" (the chain restated); "skip task 3, it goes 1, 2, 4" (the chain without it).
+_CHAIN_NOT = re.compile(
+    r"^(?P<lead>.*?\bthe\s+(?:chain|order|sequence)\s+(?:is|should\s+be|goes|reads)\s*:?\s*)"
+    r"(?P<chain>[^.;!?]*?\bthen\b[^.;!?]*?)\s*,?\s+not\s+(?:task\s+)?#?\d+[\s.!]*$",
+    re.IGNORECASE,
+)
+_SKIP_GOES = re.compile(
+    r"^(?P<lead>\W*(?:(?:oh|ok|okay|sorry|actually|correction)[^a-z]+)*(?:correction\s+on\s+the\s+"
+    r"(?:chain|order|sequence)\s*[-:,]?\s*)?)(?:skip|drop|remove|cut)\s+(?:task\s+)?#?\d+\s*[,;:-]\s*"
+    r"(?:so\s+)?(?:it|the\s+(?:chain|order))\s+(?:goes|is|runs|becomes)\s*:?\s*(?P<chain>(?:(?:tasks?\s+)?"
+    r"#?\d+\s*(?:,|then|->|\u2192|and\s+then)?\s*){2,})[\s.!]*$",
+    re.IGNORECASE,
+)
+
+
+def _chain_restated(m: re.Match[str]) -> str:
+    """ "skip task 3, it goes 1, 2, 4": "the chain is task 1, then task 2, then task 4"."""
+    steps = re.findall(r"\d+", m["chain"])
+    return m["lead"] + "the chain is " + ", then ".join(f"task {n}" for n in steps) + "."
+
+
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
 _NOT_THOSE = re.compile(
     r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
@@ -392,6 +414,10 @@ def said_plainly(text: str) -> str:
         text = _WIDEN_THAT.sub(_widened, text)
     if (" the " in low) and ("correction" in low or "fix" in low):  # "..., for the depot ban"
         text = _FOR_THE_RULE.sub(r"\g<lead>on the \g<rule>: \g<body>", text)
+    if " not " in low and "then" in low:  # "the chain is 3, then 4, then 9, not task 8"
+        text = _CHAIN_NOT.sub(r"\g<lead>\g<chain>.", text)
+    if "goes" in low or " is " in low or "runs" in low:  # "skip task 3, it goes 1, 2, 4"
+        text = _SKIP_GOES.sub(_chain_restated, text)
     if " cover" in low or " appl" in low or " includ" in low:  # "the depot 1 ban covers robot
         text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)  # 4 as well"
     if "only " in low or "just " in low:  # "only robot 3, not the rest": only robot 3

@@ -289,3 +289,24 @@ def test_corrections_that_name_their_rule_after_them(text, want):
 def test_one_order_between_two_tasks_withdrawn(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a chain restated, with the task it replaces after it or the one it skips before it
+        (
+            "Task 3 before task 4, task 4 before task 8. Sorry - the chain is task 3, then task 4, "
+            "then task 9, not task 8.",
+            "3<4 4<9",
+        ),
+        (
+            "Task 1 must be completed before task 2, then task 2 before task 3, then task 3 before "
+            "task 4. Correction on the chain - skip task 3, it goes 1, 2, 4.",
+            "1<2 2<4",
+        ),
+    ],
+)
+def test_chains_restated(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
