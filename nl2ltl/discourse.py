@@ -69,7 +69,9 @@ from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.only_places import write_only_places
 from nl2ltl.order_steps import bare_chain_as_tasks
 from nl2ltl.reading import Correction, Misread, Reading, Skipped
+from nl2ltl.reasons import names_ids
 from nl2ltl.references import resolve_references
+from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.set_references import written_out_set
 from nl2ltl.sets import write_out_sets
@@ -91,6 +93,24 @@ _NOT_SPELT = re.compile(
     r"[a-z]{2,9}\s*#?\d",
     re.IGNORECASE,
 )
+
+#: The word classes of a rule (:data:`nl2ltl.rules.WORD_CLASSES`): a statement that names no
+#: ids and holds none of them is no rule for the tagger to read ("Crane QC5 has a 40-tonne
+#: limit today."), while "47 comes later than 69" is.
+_RULE_WORDS = tuple(
+    WORD_CLASSES[k] for k in ("neg", "chain", "chain_idiom", "fwd", "rev", "wait", "marker")
+)
+
+#: A line of a list that opens with a bullet ("- ", "* ", "• ").
+_BULLET = re.compile(r"^\s*(?:[-*+\u2022\u25aa\u25cf]|\u2013|\u2014)\s+")
+
+
+def _no_rule_for_the_tagger(body: str) -> bool:
+    """Whether a list's item names no ids and holds no word of a rule ("(c) Crane QC5 has a
+    40-tonne limit today.", "- 3 reefer plugs are out in block 9"): its numbers are no ids."""
+    low = body.lower()
+    return not names_ids(body) and "->" not in low and not any(w.search(low) for w in _RULE_WORDS)
+
 
 #: "make that all of them" after a ban: every robot.
 _ALL_OF_THEM = re.compile(r"\b(make (?:that|it)\s+)all of them\b", re.IGNORECASE)
@@ -262,6 +282,8 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             body, statements[s.number - 2].text
         ):  # "cross 6 and 7 out": never ids for the tagger
             skipped.append(Skipped(s, Reason.NO_IDS))
+        elif (mark or _BULLET.match(s.text)) and _no_rule_for_the_tagger(body):
+            skipped.append(Skipped(s, Reason.NO_IDS))  # "Crane QC5 has a 40-tonne limit today."
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
             slots.append(Slot(s, bare_chain_as_tasks(without_inline_old(body)), item=own))
 

@@ -35,7 +35,7 @@ def item_mark(text: str) -> ItemMark | None:
     m = _ITEM_MARK.match(text) or _LABEL_MARK.match(text) or _LETTER_MARK.match(text)
     if m is None:
         return None
-    mark = m[1]
+    mark = next(g for g in m.groups() if g)
     number = int(mark) if mark.isdigit() else ord(mark.lower()) - 96
     return ItemMark(number, m.end())
 
@@ -44,9 +44,14 @@ def item_mark(text: str) -> ItemMark | None:
 _ITEM_MARK = re.compile(r"^(?:[^\d:;]*[:;]\s*)?\(?(\d{1,2})(?:[.)]|\s+[-\u2013:])(?=\s|$)\s*")
 #: A lettered item of a list ("(b) robot 8 never at task 1", "c) task 2 before task 3").
 _LETTER_MARK = re.compile(r"^\(?([a-h])[.)]\s+(?=\S)")
-#: A numbered label before an item ("Action 2: ...", "Step 3 (optional): ..."): its number.
+#: A numbered or lettered label before an item ("Action 2: ...", "Step 3 (optional): ...",
+#: "Rule B: ..."): its number; not "Rule 1: make that robot 5", a correction of rule 1.
 _LABEL_MARK = re.compile(
-    r"^\W*(?:action|step|note|issue|ticket)\s*#?(\d{1,2})\s*(?:\([^)]{0,30}\))?"
+    r"^\W*(?:(?:action|step|note|issue|ticket)\s*#?(\d{1,2})|(?:rule|item|point|instruction)\s*#?"
+    r"(\d{1,2}|[a-h](?=\W))(?=\s*(?:\([^)]{0,30}\))?\s*:\s*+(?!(?:make|change|fix|correct|scratch"
+    r"|scrap|drop|delete|remove|strike|cancel|ignore|forget|swap|reverse|flip|actually|no|sorry"
+    r"|should|read|that|it|replace|add|not)\b)))"
+    r"\s*(?:\([^)]{0,30}\))?"
     r"\s*:\s*(?=\S)",
     re.IGNORECASE,
 )

@@ -310,3 +310,36 @@ def test_one_order_between_two_tasks_withdrawn(text, want):
 def test_chains_restated(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "Rule 2:" labels an item: its number is no id
+        (
+            "Rule 1: robot 3 must never visit depot 0. Rule 2: robots 6 and 7 must never visit "
+            "task 15. Rule 3: task 4 must come before task 5. That is all from control.",
+            "r3!d0 r6!t15 r7!t15 4<5",
+        ),
+        (
+            "Rule 1: robot 6 must never visit task 4, task 9 or task 13. Rule 2: task 1 must be "
+            "completed before task 21. Everything else as per yesterday's sheet.",
+            "r6!t4 r6!t9 r6!t13 1<21",
+        ),
+        # an item of a list that names no ids and states no rule lends its numbers to none
+        (
+            "Briefing, berth 4 discharge.\n(a) Robots 2 to 3 must stay out of depot 1.\n(b) Task "
+            "21 must precede task 22.\n(c) Quay crane QC5 has a 40-tonne limit today.\n(d) Robot "
+            "0 must never visit task 25.",
+            "r2!d1 r3!d1 21<22 r0!t25",
+        ),
+        (
+            "Yard brief:\n- Robot 6 must not enter depots 2 and 3.\n- Task 25 has to be finished "
+            "before task 26.\n- 3 reefer plugs are out in block 9; electricians on site at 10:00.",
+            "r6!d2 r6!d3 25<26",
+        ),
+    ],
+)
+def test_labels_and_list_items_without_ids_lend_no_numbers(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
