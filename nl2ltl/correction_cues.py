@@ -266,6 +266,8 @@ UNDO = re.compile(
 WAS_RIGHT = re.compile(
     r"^(?P<ids>.+?)\s+(?:was|is)\s+(?:right|correct)(?:\s+(?:after all|all along|originally"
     r"|the first time|before))?[\s.!]*$"
+    r"|^(?:it|that)(?:'s|\s+is|\s+was)\s+(?P<ids2>(?:robots?|tasks?|depots?)\s*#?\d+(?:\s*(?:,|and)\s*"
+    r"#?\d+)*)\s+(?:after all|all along|as before|as first said)[\s.!]*$"
 )
 
 #: An exception word that opens a correction ("sorry, except robot 3").

@@ -54,6 +54,9 @@ def plain_message(text: str) -> str:
         text = _without_speakers(text)
     if "over" in low:
         text = _RADIO_END.sub(lambda m: " " * len(m[0]), text)
+    if "negative" in low or "again" in low or "belay" in low or "copy" in low or "break" in low:
+        for pattern, words in _RADIO_WORDS:
+            text = pattern.sub(words, text)
     if " to " in low and "," in text:
         text = _RADIO_CALL.sub(lambda m: m[1] + " " * (len(m[0]) - len(m[1])), text)
     if "/" in text:
@@ -186,7 +189,26 @@ _TAKE_BACK = re.compile(
     re.IGNORECASE,
 )
 #: A radio call's closing words, at the end of a statement.
-_RADIO_END = re.compile(r"(?i),?[ \t]+over(?:[ \t]+and[ \t]+out)?(?=[ \t]*(?:[.!]|$))")
+_RADIO_END = re.compile(
+    r"(?i)(?<!\bis)(?<!\bare)(?<!\bwas)(?<!\bwere)(?<!\bbe)(?<!\bbeen)(?<!'s),?[ \t]+over"
+    r"(?:[ \t]+and[ \t]+out)?(?=[ \t]*(?:[.!]|$))"
+)
+#: Radio words of a correction, in the words the reading knows: "negative" (no), "say again"
+#: (correction), "belay that" (scratch that), "belay the correction" (forget the change);
+#: "copy," and "break, break" open a call and say nothing.
+_RADIO_WORDS = (
+    (re.compile(r"(?i)\bnegative\b(?=\s*(?:[,;:!.\u2014\u2013]|-\s))"), "no"),
+    (re.compile(r"(?i)\bsay again\b"), "correction"),
+    (re.compile(r"(?i)\bbelay (?:the|my) (?:correction|change|fix)\b"), "forget the change"),
+    (re.compile(r"(?i)\bbelay (?=that|this|it|the|my)\b"), "scratch "),
+    (
+        re.compile(
+            r"(?im)(?:^|(?<=[.!?]\s))[ \t]*(?:copy(?: that)?|break,? break)"
+            r"\s*[,;:\u2014\u2013-]+\s*"
+        ),
+        "",
+    ),
+)
 #: A radio call's opening ("base to ops,", "tower to unit 3,"): kept up to the first letter.
 _RADIO_CALL = re.compile(r"(?im)^([ \t]*)[a-z]+ to [a-z]+,[ \t]*(?=\S)")
 #: A sed-style substitution: "s/10/11/", "s/robot 2/robot 3/".

@@ -50,7 +50,7 @@ UNCANCEL = re.compile(
 def parse_undo(low: str) -> Directive | None:
     """ "No, forget the change, depot 3 was right": every piece a withdrawal of a correction or
     ids said to have been right; an ``undo``, else None."""
-    pieces = [p for p in re.split(r"[,;]|\s+-\s+", low) if p.strip(" .!")]
+    pieces = [p for p in re.split(r"[,;]|\s+[-\u2013\u2014]+\s+", low) if p.strip(" .!")]
     found: list[Mention] = []
     bare = 0
     for piece in pieces:
@@ -63,13 +63,14 @@ def parse_undo(low: str) -> Directive | None:
             bare += 1  # "no, never mind, depot 3 was right": with the ids said to be right
             continue
         right = cues.WAS_RIGHT.match(piece.strip())
-        number = re.fullmatch(r"#?(\d{1,3})", right["ids"].strip()) if right else None
+        said = (right["ids"] or right["ids2"]) if right else ""
+        number = re.fullmatch(r"#?(\d{1,3})", said.strip()) if right else None
         if number:  # "actually 12 was right all along": the number the fix replaced
             found.append(Mention(BARE_KIND, (int(number[1]),), 0, 0))
             continue
-        if right is None or not mentions(right["ids"]) or not only_ids(right["ids"]):
+        if right is None or not mentions(said) or not only_ids(said):
             return None
-        found += mentions(right["ids"])
+        found += mentions(said)
     if not found and (bare or not any(cues.UNDO.search(p.strip()) for p in pieces)):
         return None
     return Directive("undo", body=low, new=tuple(found))

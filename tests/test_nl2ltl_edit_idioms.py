@@ -343,3 +343,35 @@ def test_chains_restated(text, want):
 def test_labels_and_list_items_without_ids_lend_no_numbers(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # corrections over the radio: "negative", "copy", "belay", "say again"
+        (
+            "Radio 0412: robot 3 must stay out of depot 1. Negative, negative \u2014 depot 0, not "
+            "depot 1.",
+            "r3!d0",
+        ),
+        (
+            "Task 4 has to be finished before task 11. Copy, make that task 12 instead of 11.",
+            "4<12",
+        ),
+        (
+            "Robot 6 must keep out of depot 1. Correction, robot 5. Belay the correction \u2014 it "
+            "is robot 6 after all.",
+            "r6!d1",
+        ),
+        (
+            "Robot 7 has to stay away from depot 2. Copy \u2014 add depot 1 to that as well.",
+            "r7!d2 r7!d1",
+        ),
+        ("Robot 7 must avoid depot 2. Belay that.", ""),
+        # "is over" ends no radio call: the ban is over
+        ("Robot 8 is banned from depot 3 and task 4. Robot 8's task ban is over.", "r8!d3"),
+    ],
+)
+def test_corrections_over_the_radio(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
