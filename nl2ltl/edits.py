@@ -300,10 +300,10 @@ _RULE_OR_ALSO = re.compile(
 
 
 #: Where one subject's rules join as verb phrases ("robot 0 must not enter depot 3 and must not
-#: visit task 2"): before the second verb.
+#: visit task 2", "task 70 must be done before task 71 and before task 72"): before the second.
 _MODAL = (
     r"(?:must|mustn'?t|should(?:n'?t)?|can'?t|cannot|may not|never|has to|have to|needs? to"
-    r"|is not|isn'?t)\b"
+    r"|is not|isn'?t|before|after)\b"
 )
 _VERB_JOIN = re.compile(rf",?\s+(?:and|but)\s+(?:also\s+)?(?={_MODAL})", re.I)
 _VERB = re.compile(rf"\b{_MODAL}", re.I)

@@ -30,8 +30,8 @@ __all__ = ["end_pair", "parse_reorder", "swap_ids"]
 #: "swap the depots", "switch robots 2 and 3 round": the kind, or the ids, that trade places.
 _SWAP = re.compile(
     r"^(?:please\s+)?(?:swap|switch|exchange|trade|flip)\s+(?:the\s+)?(?:(?P<kind>robots|depots"
-    r"|tasks|places)|(?P<ids>.+?))(?:\s+(?:round|around|over|places|between\s+them|in\s+(?:those|these"
-    r"|the|both)(?:\s+two)?(?:\s+(?:bans|rules|ones))?|in\s+them))?[\s.!]*$"
+    r"|tasks|places)|(?P<ids>.+?))(?:\s+(?:round|around|over|places|between\s+them|(?:in|on|of)\s+"
+    r"(?:those|these|the|both)(?:\s+two)?(?:\s+(?:bans|rules|ones))?|in\s+them))?[\s.!]*$"
 )
 
 #: "swap the last two", "switch the first two tasks round": two tasks at one end of a chain.

@@ -62,7 +62,7 @@ FIRST = re.compile(
 
 BAN = re.compile(
     r"\b(?:ban|banned|bans|restriction|prohibition|exclusion|keep-?out|no-?go"
-    r"|avoid\w*|block|lock-?out|robots(?!\s*#?\d)|go anywhere)\b"
+    r"|avoid\w*|block|lock-?out|robots(?!\s*#?\d)|go anywhere|robot (?:rule|one|part|bit))\b"
 )
 
 ORDERING = re.compile(

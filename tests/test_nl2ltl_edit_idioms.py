@@ -375,3 +375,31 @@ def test_labels_and_list_items_without_ids_lend_no_numbers(text, want):
 def test_corrections_over_the_radio(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a swap of the robots of two bans is no reversal (a ban has no other way round)
+        (
+            "Robot 1 must stay off task 8 and robot 4 must stay off task 17. Swap the robots on "
+            "those two, I had them backwards.",
+            "r4!t8 r1!t17",
+        ),
+        # one task struck from "before task 21 and before task 22"
+        (
+            "Task 20 has to be finished before task 21 and before task 22. Strike task 22 from "
+            "that.",
+            "20<21",
+        ),
+        # "the robot rule" of a sentence that joins a ban and an order is the ban
+        (
+            "Robot 3 is barred from task 7 and task 10 must come before task 11. Disregard the "
+            "robot rule, keep the other.",
+            "10<11",
+        ),
+    ],
+)
+def test_edits_that_once_withdrew_the_whole_sentence(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
