@@ -381,15 +381,15 @@ _NOT_WHILE_OPEN = re.compile(
 )
 
 
-#: A step of a chain whose tasks are free among themselves, after "first task N" or "after it"
+#: A step of a chain whose tasks are free among themselves, after "task N, then" or "after it"
 #: ("first task 33, then tasks 34 and 35 in either order, then task 36"): the words that say so,
 #: which the chain's pairs already leave free (other chains of that shape are
 #: :mod:`nl2ltl.order_words`').
 _FREE_STEP = re.compile(
-    r"(?P<g>\b(?:first\s+task\s+#?\d+\s*,\s*(?:and\s+)?then|after\s+(?:it|that|this|task\s+#?\d+)\s*,)"
-    r"\s+tasks\s+"
-    r"#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+)"
-    r"\s*,?\s+(?:in\s+(?:either|any|whichever|no\s+particular)\s+order|in\s+parallel)"
+    r"(?P<g>\b(?:(?<!goes )(?<!comes )task\s+#?\d+\s*,\s*(?:and\s+)?then"
+    r"|after\s+(?:it|that|this|task\s+#?\d+)\s*,)\s+tasks\s+#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+)"
+    r"\s*,?\s+(?:in\s+(?:either|any|whichever|no\s+particular)\s+order|in\s+parallel|together"
+    r"|at\s+the\s+same\s+time|simultaneously)"
     r"(?=\s*,\s*(?:and\s+)?(?:then|finally|after\s+that|all|both)\b)",
     re.IGNORECASE,
 )

@@ -42,6 +42,8 @@ NO = re.compile(r"no+\b[\s,.!-]*")
 #: all").
 UNCANCEL = re.compile(
     r"\b(?:un-?cancel|un-?scratch|reinstate|restore|bring\s+back)\s+(?:it|that|this|the\s+rule)\b"
+    r"|\b(?:withdraw|cancel|undo|scratch|forget|ignore)\s+(?:the|that|my)\s+(?:withdrawal"
+    r"|cancell?ation)\b"
     r"|\b(?:it|that|the\s+rule)\s+(?:stands|still\s+stands|stays)\s+after\s+all\b",
     re.IGNORECASE,
 )

@@ -403,3 +403,25 @@ def test_corrections_over_the_radio(text, want):
 def test_edits_that_once_withdrew_the_whole_sentence(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robots 0 to 2 must not enter depot 2. Amend, robots 0 to 3.", "r0!d2 r1!d2 r2!d2 r3!d2"),
+        (
+            "Robot 10 must not enter depot 2. Robot 9 must not enter depot 2. Withdraw the robot 9 "
+            "one. Actually, withdraw the withdrawal \u2014 robot 9 stays banned.",
+            "r10!d2 r9!d2",
+        ),
+        # a step of several tasks said to go together, in a longer chain
+        (
+            "For bay 12 the order must be: task 20, then tasks 21 and 22 together, then task 23, "
+            "then task 24.",
+            "20<21 20<22 21<23 22<23 23<24",
+        ),
+    ],
+)
+def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
