@@ -284,6 +284,23 @@ def test_corrections_that_name_their_rule_after_them(text, want):
         ),
         # no order before it links them: nothing withdrawn
         ("Robot 2 must avoid depot 1. Tasks 6 and 7 are independent.", "r2!d1"),
+        # the second half of a chain of two orders, and the one order of a chain's last task
+        (
+            "Task 2 must be done before task 3, and task 3 before task 4. Strike the second half "
+            "of that: only task 2 before task 3.",
+            "2<3",
+        ),
+        (
+            "First, the pharmacy run must go task 5, then task 8, then task 13. Second, robot 11 "
+            "must stay off depot 0. Third, drop the pharmacy part about task 13.",
+            "5<8 r11!d0",
+        ),
+        # another edit first: each in turn
+        (
+            "Tasks 3 and 4 must both be done before task 20. Task 20 must come before task 25. "
+            "Take task 4 out of the first rule, and drop the bit about task 25 altogether.",
+            "3<20",
+        ),
     ],
 )
 def test_one_order_between_two_tasks_withdrawn(text, want):
