@@ -150,6 +150,7 @@ def lift_bans(
     is fine for robot 1"): its ``normal`` is then its text with its ids written out."""
     pairs = lifted_pairs(slot.normal, env) or _lifted_by_pronoun(slot, out, env)
     pairs = pairs or _lifted_there(slot, out, env) or _robots_ban_lifted(slot, out, env)
+    pairs = pairs or _lifted_for_all(slot, out, env)
     gone = {
         clause_key(c)
         for c, o in out
@@ -226,6 +227,32 @@ def _robots_ban_lifted(
         and c["type"] == "safety"
         and c["agent_id"] in robots
         and (not kind or (c["node_id"] < env.num_depots) == (kind == "depot"))
+    }
+
+
+#: Robots named by a plural after bans on a place: "both robots are fine in depot 3 now".
+_ALL_FINE = re.compile(
+    r"\b(?:both(?:\s+(?:robots|bots|of them))?|all\s+(?:of\s+them|(?:two|three|four)(?:\s+robots)?)"
+    r"|they|those\s+(?:robots|bots|two|three))\s+(?:are|can|may)\s+(?:now\s+)?(?:fine|ok|okay|allowed"
+    r"|cleared|free|go\s+back)\b",
+    re.IGNORECASE,
+)
+
+
+def _lifted_for_all(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]], env: Environment
+) -> set[tuple[Any, ...]]:
+    """The bans before ``slot`` on the places it names, where it lifts them for robots it names
+    by a plural ("both robots are fine in depot 3 now") and names no robot itself."""
+    ms = mentions(slot.normal)
+    if not _ALL_FINE.search(slot.normal) or any(m.kind == "robot" for m in ms):
+        return set()
+    nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
+    n = slot.statement.number
+    return {
+        clause_key(c)
+        for c, o in out
+        if o.statement.number < n and c["type"] == "safety" and c["node_id"] in nodes
     }
 
 

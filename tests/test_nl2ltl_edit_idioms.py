@@ -178,6 +178,12 @@ def test_chains_with_steps_of_several_tasks(text, want):
         ),
         # no ban before it: a permission, and no clause
         ("Robot 2 fixes the yard gate, let it into depot 3.", ""),
+        # the robots named by a plural: those banned from the place before
+        (
+            "Robot 7 must not enter depot 3. Robot 6 must not enter depot 3 either. Task 10 "
+            "before task 11. Actually, both robots are fine in depot 3 now, the spill was cleaned.",
+            "10<11",
+        ),
     ],
 )
 def test_lifts_that_leave_out_the_place_or_the_robot(text, want):
