@@ -38,6 +38,7 @@ corrected another (``corrections``) or it could not be read (``errors``).
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -323,20 +324,20 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
     # "Actually, depot 3 is fine for it": a lift, else a permission (a withdrawal: unresolved)
     asides = [(p, Reason.PERMISSION) for p in permits] + [(p, Reason.UNRESOLVED) for p in lifts]
     asides += [(p, Reason.LIFTED) for p in lifted_bans]
-    for permit, why in asides:
-        lifted = lift_bans(permit, out, env)
-        if lifted is not None:
-            out = [(c, o) for c, o in out if clause_key(c) not in lifted[0]]
-            corrections.append(lifted[1])
+    takes: list[tuple[Slot, Reason, Callable[[list[tuple[dict[str, Any], Slot]]], Any]]] = [
+        *((p, why, lambda out, p=p: lift_bans(p, out, env)) for p, why in asides),
+        *(
+            (u, Reason.UNRESOLVED, lambda out, u=u, k=k: unlink_orders(u, k, out))
+            for u, k in unlinks
+        ),
+    ]  # each takes back clauses stated before it, else is set aside with its reason
+    for slot, why, take in takes:
+        taken = take(out)
+        if taken is not None:
+            out = [(c, o) for c, o in out if clause_key(c) not in taken[0]]
+            corrections.append(taken[1])
         else:
-            skipped.append(Skipped(permit.statement, why))
-    for slot, unlink in unlinks:
-        unlinked = unlink_orders(slot, unlink, out)
-        if unlinked is not None:
-            out = [(c, o) for c, o in out if clause_key(c) not in unlinked[0]]
-            corrections.append(unlinked[1])
-        else:
-            skipped.append(Skipped(slot.statement, Reason.UNRESOLVED))
+            skipped.append(Skipped(slot.statement, why))
     left = {id(o) for _, o in out}
     for slot in slots:  # a statement whose every ban was lifted is withdrawn
         if id(slot) in gave and id(slot) not in left:

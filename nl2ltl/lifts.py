@@ -189,10 +189,17 @@ def _lifted_there(
     return lifted_pairs(named, env)
 
 
+def _bans_before(
+    slot: Slot, out: list[tuple[dict[str, Any], Slot]]
+) -> list[tuple[dict[str, Any], Slot]]:
+    """The bans stated before ``slot``, with their statements."""
+    n = slot.statement.number
+    return [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
+
+
 def _latest_bans(slot: Slot, out: list[tuple[dict[str, Any], Slot]]) -> list[dict[str, Any]]:
     """The bans of the latest statement before ``slot`` that states any."""
-    n = slot.statement.number
-    bans = [(c, o) for c, o in out if o.statement.number < n and c["type"] == "safety"]
+    bans = _bans_before(slot, out)
     last = bans[-1][1].statement.number if bans else None
     return [c for c, o in bans if o.statement.number == last]
 
@@ -219,13 +226,10 @@ def _robots_ban_lifted(
         return set()
     robots = {i for x in mentions(m["who"] or m["who2"]) if x.kind == "robot" for i in x.ids}
     kind = (m["kind"] or m["kind2"] or "").lower()
-    n = slot.statement.number
     return {
         clause_key(c)
-        for c, o in out
-        if o.statement.number < n
-        and c["type"] == "safety"
-        and c["agent_id"] in robots
+        for c, _ in _bans_before(slot, out)
+        if c["agent_id"] in robots
         and (not kind or (c["node_id"] < env.num_depots) == (kind == "depot"))
     }
 
@@ -248,12 +252,7 @@ def _lifted_for_all(
     if not _ALL_FINE.search(slot.normal) or any(m.kind == "robot" for m in ms):
         return set()
     nodes = {env.num_depots + i if m.kind == "task" else i for m in ms if m.is_place for i in m.ids}
-    n = slot.statement.number
-    return {
-        clause_key(c)
-        for c, o in out
-        if o.statement.number < n and c["type"] == "safety" and c["node_id"] in nodes
-    }
+    return {clause_key(c) for c, _ in _bans_before(slot, out) if c["node_id"] in nodes}
 
 
 #: A place named by "there": "robot 5 is fine there".
