@@ -3,7 +3,8 @@ enter task 4", "robot 7 is only allowed in depot 1"), written as the ban it stat
 must avoid every other place of that kind in the environment. Read as written the tagger bans
 the one place the robot may use, the worst reading; where the other places are too many to
 list well (more than eight) the statement is written as the permission it also is, which gives
-no clause.
+no clause. A place reserved for some robots ("depot 2 is reserved for robot 10 alone") is the
+ban of every other robot.
 
 >>> env = Environment(num_agents=8, num_tasks=10, num_depots=4)
 >>> write_only_places("Robot 7 may only use depot 1.", env)
@@ -37,10 +38,23 @@ _ONLY = re.compile(
 )
 
 
+#: A place kept for some robots ("Depot 2 is reserved for robot 10 alone", "task 4 is
+#: exclusive to robots 1 and 2"): every other robot is banned from it.
+_RESERVED = re.compile(
+    r"\b(?P<place>(?:depot|task|job)\s*#?\d+)\s+(?:is|stays|remains)\s+(?:now\s+)?(?:reserved"
+    rf"|kept|set\s+aside|exclusive|exclusively)\s+(?:for|to)\s+(?P<who>{_WHO})(?:\s+(?:alone|only"
+    r"|exclusively))?(?=\s*(?:[.;!?,]|$))",
+    re.IGNORECASE,
+)
+
+
 def write_only_places(text: str, env: Environment) -> str:
-    """``text`` with each robot allowed one place only written as its ban on the others (see
-    the module)."""
-    if "only" not in text.lower():
+    """``text`` with each robot allowed one place only written as its ban on the others, and
+    each place reserved for some robots as the ban of every other robot (see the module)."""
+    low = text.lower()
+    if "reserved" in low or "exclusive" in low or "kept for" in low or "set aside" in low:
+        text = _RESERVED.sub(lambda m: f"no robot except {m['who']} may enter {m['place']}", text)
+    if "only" not in low:
         return text
 
     def ban(m: re.Match[str]) -> str:

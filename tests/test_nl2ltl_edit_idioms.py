@@ -448,3 +448,23 @@ def test_edits_that_once_withdrew_the_whole_sentence(text, want):
 def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a place reserved for some robots bans every other robot, never the ones it is kept for
+        ("Depot 2 is reserved for robot 10.", " ".join(f"r{r}!d2" for r in range(12) if r != 10)),
+        (
+            "Depot 2 is reserved for robot 10 alone; every other robot is banned from it.",
+            " ".join(f"r{r}!d2" for r in range(12) if r != 10),
+        ),
+        (
+            "Task 4 is exclusive to robots 1 and 2. Robot 3 must avoid depot 0.",
+            " ".join(f"r{r}!t4" for r in range(12) if r not in (1, 2)) + " r3!d0",
+        ),
+    ],
+)
+def test_a_place_reserved_for_some_robots(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
