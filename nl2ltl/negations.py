@@ -107,6 +107,16 @@ _BUT_CAN = re.compile(
 )
 
 
+#: "Robot 13 and task 25 must never meet": the robot's ban on the place, either way round.
+_PLACE = r"(?:depots?|tasks?|jobs?)\s*#?\d+"
+_NEVER_MEET = re.compile(
+    rf"\b(?:(?P<r>{_ROBOTS})\s+and\s+(?P<p>{_PLACE})|(?P<p2>{_PLACE})\s+and\s+(?P<r2>{_ROBOTS}))"
+    r"\s+(?:must|should|may|can|are\s+to)\s*(?:never|not|n't)\s+(?:ever\s+)?(?:meet|cross\s+paths|mix"
+    r"|come\s+together|be\s+together)\b",
+    re.IGNORECASE,
+)
+
+
 def read_spared_robots(text: str) -> str:
     """``text`` with a ban followed by "but robot 4 can" written with the exception it states
     ("..., except robot 4"), which :mod:`nl2ltl.sets` takes out of the ban's robots.
@@ -122,8 +132,9 @@ def read_spared_robots(text: str) -> str:
 def read_lost_permissions(text: str) -> str:
     """``text`` with each permission taken away written as the ban it states (see the module),
     a ban said to hold "now", or "again", as the plain ban, a ban for more robots after "and
-    neither may", "... either" or "as must" as "and so must", and "neither robot 6 nor robot 7
-    may" as "robot 6 and robot 7 may not".
+    neither may", "... either" or "as must" as "and so must", "neither robot 6 nor robot 7
+    may" as "robot 6 and robot 7 may not", and "robot 13 and task 25 must never meet" as
+    "robot 13 must never visit task 25".
 
     >>> read_lost_permissions("Robot 2 is now barred from task 8.")
     'Robot 2 is barred from task 8.'
@@ -142,6 +153,10 @@ def read_lost_permissions(text: str) -> str:
         text = "".join(_going_is_banned(p) for p in parts)
     if " as " in low:
         text = _AS_MUST.sub(lambda m: f", and so must {m['r']}", text)
+    if "meet" in low or "paths" in low or "together" in low or " mix" in low:
+        text = _NEVER_MEET.sub(
+            lambda m: f"{m['r'] or m['r2']} must never visit {m['p'] or m['p2']}", text
+        )
     if "neither" in low:
         text = _NEITHER_NOR.sub(lambda m: f"{m['a']} and {m['b']} {m['modal']} not ", text)
     if "again" in low:

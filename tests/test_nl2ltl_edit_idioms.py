@@ -468,3 +468,16 @@ def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
 def test_a_place_reserved_for_some_robots(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 3 and task 25 must never meet.", "r3!t25"),
+        ("Task 7 and robots 2 and 4 should never cross paths.", "r2!t7 r4!t7"),
+        ("Robot 3 and robot 4 must never meet.", ""),  # two robots: no place to ban
+    ],
+)
+def test_a_robot_and_a_place_that_must_never_meet(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
