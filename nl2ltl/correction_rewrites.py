@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 
 from nl2ltl import which_rule_cues as which
+from nl2ltl.mentions import mentions
 from nl2ltl.number_words import NUMBER_WORD, spelt_value
 from nl2ltl.reasons import lower_text
 
@@ -267,6 +268,15 @@ def _chain_restated(m: re.Match[str]) -> str:
     return m["lead"] + "the chain is " + ", then ".join(f"task {n}" for n in steps) + "."
 
 
+#: A withdrawal after its reason: "hang on, the door's fine now, so forget the depot 4 bans"
+#: (the reason names no ids).
+_SO_CANCEL = re.compile(
+    r"^(?P<why>[^.;!?]*?),?\s+so\s+(?=(?:please\s+)?(?:forget|drop|scratch|scrap|cancel|ignore|disregard"
+    r"|strike|remove|lift|delete)\b)",
+    re.IGNORECASE,
+)
+
+
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
 _NOT_THOSE = re.compile(
     r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
@@ -418,6 +428,10 @@ def said_plainly(text: str) -> str:
         text = _CHAIN_NOT.sub(r"\g<lead>\g<chain>.", text)
     if "goes" in low or " is " in low or "runs" in low:  # "skip task 3, it goes 1, 2, 4"
         text = _SKIP_GOES.sub(_chain_restated, text)
+    if " so " in low:
+        so = _SO_CANCEL.match(text)
+        if so and not mentions(so["why"]):  # "the door's fine now, so forget the depot 4 bans"
+            text = text[so.end() :]
     if " cover" in low or " appl" in low or " includ" in low:  # "the depot 1 ban covers robot
         text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)  # 4 as well"
     if "only " in low or "just " in low:  # "only robot 3, not the rest": only robot 3

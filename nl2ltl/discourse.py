@@ -183,9 +183,14 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             unlinks.append((Slot(s, body), unlink))
             continue
         directives = parse_directives(asked)
-        echo = unlinks and unlinks[-1][0].statement.number == s.number - 1
-        if echo and len(directives) == 1 and _bare_cancel(directives[0]):
-            echoed = unlinks[-1][0].statement  # "task 14 doesn't depend on 12 - drop that part"
+        just = [u.statement for u, _ in unlinks[-1:]] + [p.statement for p in permits[-1:]]
+        echoed = next((t for t in just if t.number == s.number - 1), None)
+        if echoed and not re.search(r"[.!?\n]", text[echoed.end : s.start]):
+            echoed = echoed if len(directives) == 1 and _bare_cancel(directives[0]) else None
+        else:
+            echoed = None  # (a withdrawal in a sentence of its own withdraws a rule)
+        if echoed is not None:
+            # "task 14 doesn't depend on 12 - drop that part", "robot 21 is fine, ignore that"
             corrections.append(
                 Correction(s, "cancel", (echoed,), "the withdrawal before, said again")
             )

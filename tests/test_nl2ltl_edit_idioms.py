@@ -481,3 +481,26 @@ def test_a_place_reserved_for_some_robots(text, want):
 def test_a_robot_and_a_place_that_must_never_meet(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a withdrawal after its reason
+        (
+            "Robot 10 must stay out of depot 3, and so must robot 4. Task 1 must come before "
+            "task 2. Hang on, the door is fine now, so forget the depot 3 bans. Everything else "
+            "stands.",
+            "1<2",
+        ),
+        # "ignore that" in the sentence of a lift says the lift again
+        (
+            "Robot 2 must stay away from depot 3, and the same goes for robot 1. Task 10 has to "
+            "happen before task 11. Oh wait, robot 1 is fine in depot 3, ignore that.",
+            "r2!d3 10<11",
+        ),
+    ],
+)
+def test_withdrawals_after_their_reason_or_a_lift(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
