@@ -357,6 +357,15 @@ _RULE_COVERS = re.compile(
     re.IGNORECASE,
 )
 
+#: "robot 28's ban also covers task 51": the places added to that robot's rule.
+_ROBOTS_BAN_COVERS = re.compile(
+    r"^(?P<lead>\W*(?:(?:oh|ok|okay|also|and|actually)\W+)*)(?P<who>(?:robots?|bots?)\s*#?\d+)(?:'s|s'?)"
+    r"\s+(?:ban|rule|restriction)\s+(?:now\s+|also\s+)*(?:covers?|includes?|applies\s+to|extends\s+to)\s+"
+    r"(?P<place>(?:depots?|tasks?)\s*#?\d+(?:\s*(?:,|and)\s*(?:depot|task)?\s*#?\d+)*)"
+    r"(?:\s+(?:too|as\s+well|also))?[\s.!]*$",
+    re.IGNORECASE,
+)
+
 #: "only robot 3, actually, not the rest", "only task 10 matters there, forget 11": the ids
 #: that stay, the others out.
 _ONLY_NOT_REST = re.compile(
@@ -432,8 +441,10 @@ def said_plainly(text: str) -> str:
         so = _SO_CANCEL.match(text)
         if so and not mentions(so["why"]):  # "the door's fine now, so forget the depot 4 bans"
             text = text[so.end() :]
-    if " cover" in low or " appl" in low or " includ" in low:  # "the depot 1 ban covers robot
-        text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)  # 4 as well"
+    if " cover" in low or " appl" in low or " includ" in low or " extend" in low:
+        # "the depot 1 ban covers robot 4 as well", "robot 28's ban also covers task 51"
+        text = _RULE_COVERS.sub(r"\g<lead>add \g<who> to the \g<rule> ban", text)
+        text = _ROBOTS_BAN_COVERS.sub(r"\g<lead>add \g<place> to the \g<who> ban", text)
     if "only " in low or "just " in low:  # "only robot 3, not the rest": only robot 3
         text = _ONLY_NOT_REST.sub(r"\g<lead>.", text)
     if " it is" in low:  # "as you were, depot 4 it is"

@@ -75,6 +75,11 @@ def test_withdrawals_with_reasons_and_parts(text, want):
             "Robot 2 must not go into depot 2. Make the depot 2 ban apply to robot 6 as well.",
             "r2!d2 r6!d2",
         ),
+        (
+            "Robot 8 must stay away from task 10. Task 20 must be completed before task 25. "
+            "Robot 8's ban also covers task 11.",
+            "r8!t10 r8!t11 20<25",
+        ),
     ],
 )
 def test_exemptions_only_and_widenings_by_name(text, want):
