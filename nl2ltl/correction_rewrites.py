@@ -366,6 +366,14 @@ _ROBOTS_BAN_COVERS = re.compile(
     re.IGNORECASE,
 )
 
+#: "drop robot 5 from the depot 4 rule and put robot 6 in its place": robot 6 for robot 5 there.
+_PUT_IN_PLACE = re.compile(
+    r"\b(?:drop|remove|take)\s+(?P<old>(?:robot|task|depot)\s*#?\d+)\s+(?:from|off|out\s+of)\s+the\s+"
+    r"(?P<rule>[\w#-]+(?:\s+[\w#-]+){0,3}?)\s+(?:rule|ban|list|restriction)\s*,?\s+and\s+(?:put|add"
+    r"|use)\s+(?P<new>(?:robot|task|depot)\s*#?\d+)\s+in\s+(?:its|his|her|their)\s+(?:place|stead)\b",
+    re.IGNORECASE,
+)
+
 #: "only robot 3, actually, not the rest", "only task 10 matters there, forget 11": the ids
 #: that stay, the others out.
 _ONLY_NOT_REST = re.compile(
@@ -437,6 +445,8 @@ def said_plainly(text: str) -> str:
         text = _CHAIN_NOT.sub(r"\g<lead>\g<chain>.", text)
     if "goes" in low or " is " in low or "runs" in low:  # "skip task 3, it goes 1, 2, 4"
         text = _SKIP_GOES.sub(_chain_restated, text)
+    if " place" in low or " stead" in low:  # "drop robot 5 from ... and put robot 6 in its place"
+        text = _PUT_IN_PLACE.sub(r"correction on the \g<rule> rule: \g<new>, not \g<old>", text)
     if " so " in low:
         so = _SO_CANCEL.match(text)
         if so and not mentions(so["why"]):  # "the door's fine now, so forget the depot 4 bans"

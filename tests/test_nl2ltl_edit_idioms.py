@@ -448,6 +448,11 @@ def test_edits_that_once_withdrew_the_whole_sentence(text, want):
             "then task 24.",
             "20<21 20<22 21<23 22<23 23<24",
         ),
+        (
+            "Robots 3 and 5 must not go to depot 2. Also task 7 must wait until task 6 is done. "
+            "On second thought, drop robot 5 from the depot 2 rule and put robot 6 in its place.",
+            "r3!d2 r6!d2 6<7",
+        ),
     ],
 )
 def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
