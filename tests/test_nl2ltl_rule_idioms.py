@@ -1,0 +1,139 @@
+"""Rules as shift leads write them, outside corrections: "every robot from 5 to 9" (a range,
+not a time), chains whose steps hold several tasks, list items labelled "Rule 2:" or naming no
+ids, a place reserved for some robots, a robot and a place that "must never meet". Each test
+states the reading the operator meant."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.nl2ltl_short import assert_every_statement_once, read_message_short
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "every robot from A to B" is a range of robots, not a time from 5 to 9
+        ("Every robot from 5 to 9 must stay off depot 1.", "r5!d1 r6!d1 r7!d1 r8!d1 r9!d1"),
+        (
+            "Every robot from 3 up to 7 must stay off depot 1, with the exception of robots 4 "
+            "and 6.",
+            "r3!d1 r5!d1 r7!d1",
+        ),
+        ("Every robot from 2 to 5 must stay out of depot 3, but not robot 4.", "r2!d3 r3!d3 r5!d3"),
+        # the excuse after a correction is no id
+        ("Robot 4 must never visit task 23. Correction: task 28, fat fingers.", "r4!t28"),
+    ],
+)
+def test_every_robot_from_a_range_and_excuses_after_corrections(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a step whose tasks are free among themselves is a step of the chain still
+        ("First task 3, then tasks 4 and 5 in either order, then task 6.", "3<4 3<5 4<6 5<6"),
+        (
+            "Task 0 first. After it, tasks 1, 2 and 3 in any order, and all three must be done "
+            "before task 4.",
+            "0<1 0<2 0<3 1<4 2<4 3<4",
+        ),
+        # "both of those" after "task 1 and task 2" is both tasks
+        (
+            "Task 0 must be finished before task 1 and task 2, and both of those before task 3.",
+            "0<1 0<2 1<3 2<3",
+        ),
+    ],
+)
+def test_chains_with_steps_of_several_tasks(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a chain restated, with the task it replaces after it or the one it skips before it
+        (
+            "Task 3 before task 4, task 4 before task 8. Sorry - the chain is task 3, then task 4, "
+            "then task 9, not task 8.",
+            "3<4 4<9",
+        ),
+        (
+            "Task 1 must be completed before task 2, then task 2 before task 3, then task 3 before "
+            "task 4. Correction on the chain - skip task 3, it goes 1, 2, 4.",
+            "1<2 2<4",
+        ),
+    ],
+)
+def test_chains_restated(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "Rule 2:" labels an item: its number is no id
+        (
+            "Rule 1: robot 3 must never visit depot 0. Rule 2: robots 6 and 7 must never visit "
+            "task 15. Rule 3: task 4 must come before task 5. That is all from control.",
+            "r3!d0 r6!t15 r7!t15 4<5",
+        ),
+        (
+            "Rule 1: robot 6 must never visit task 4, task 9 or task 13. Rule 2: task 1 must be "
+            "completed before task 21. Everything else as per yesterday's sheet.",
+            "r6!t4 r6!t9 r6!t13 1<21",
+        ),
+        # an item of a list that names no ids and states no rule lends its numbers to none
+        (
+            "Briefing, berth 4 discharge.\n(a) Robots 2 to 3 must stay out of depot 1.\n(b) Task "
+            "21 must precede task 22.\n(c) Quay crane QC5 has a 40-tonne limit today.\n(d) Robot "
+            "0 must never visit task 25.",
+            "r2!d1 r3!d1 21<22 r0!t25",
+        ),
+        (
+            "Yard brief:\n- Robot 6 must not enter depots 2 and 3.\n- Task 25 has to be finished "
+            "before task 26.\n- 3 reefer plugs are out in block 9; electricians on site at 10:00.",
+            "r6!d2 r6!d3 25<26",
+        ),
+    ],
+)
+def test_labels_and_list_items_without_ids_lend_no_numbers(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a place reserved for some robots bans every other robot, never the ones it is kept for
+        ("Depot 2 is reserved for robot 10.", " ".join(f"r{r}!d2" for r in range(12) if r != 10)),
+        (
+            "Depot 2 is reserved for robot 10 alone; every other robot is banned from it.",
+            " ".join(f"r{r}!d2" for r in range(12) if r != 10),
+        ),
+        (
+            "Task 4 is exclusive to robots 1 and 2. Robot 3 must avoid depot 0.",
+            " ".join(f"r{r}!t4" for r in range(12) if r not in (1, 2)) + " r3!d0",
+        ),
+    ],
+)
+def test_a_place_reserved_for_some_robots(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Robot 3 and task 25 must never meet.", "r3!t25"),
+        ("Task 7 and robots 2 and 4 should never cross paths.", "r2!t7 r4!t7"),
+        ("Robot 3 and robot 4 must never meet.", ""),  # two robots: no place to ban
+    ],
+)
+def test_a_robot_and_a_place_that_must_never_meet(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
