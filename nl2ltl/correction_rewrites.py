@@ -57,7 +57,7 @@ _REASON_TAIL = re.compile(
     r"|\d+\s+(?:has|is|was|needs|got|gets|can)|since|because|as|cause|cos|coz|seeing as"
     r"|typo|my (?:bad|mistake|fault|error)|apologies|sorry|oops|fat[- ]?finger\w*|mis-?typed"
     r"|(?:dropped|missed|added|lost) a (?:digit|number|zero|one)|slip of the \w+|auto-?correct\w*"
-    r"|same\s+(?:robots?|one|rule|place|task|thing)"
+    r"|same\s+(?:robots?|one|rule|place|task|thing)|the\s+whole\s+(?:fleet|lot|team|shift|floor)"
     r"|i(?:'m|'d|'ve|\s+(?:was|am|had|thought|think|got|forgot|misread|mixed|misheard)))\b"
     r"(?![^,]*\b(?:(?:robots?|tasks?|depots?|nodes?|bots?|jobs?)\s+(?:#|no\b|number|zero|one|two"
     r"|three|four|five|six|seven|eight|nine|ten|eleven|twelve)|must|before|after)\b)[^\d,]*$"
@@ -68,6 +68,7 @@ _REASON_TAIL = re.compile(
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
     r"(?:[;,]|\s[-\u2013\u2014]+)\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
+    r"|#?\d+\s+(?:is|was)\s+(?:doing|on|running|handling|covering|busy\s+with)\b"
     r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear|fine|ok|okay"
     r"|being\s+\w+ed|(?:been\s+)?\w+ed\s+(?:today|now|tonight|this\s+\w+))\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
     r"(?!\s+(?:fine|ok|okay|allowed|cleared|free)\b)|(?:tasks?\s+)?#?\d+\s+can\s+(?:go|start|run"
@@ -277,6 +278,15 @@ _SO_CANCEL = re.compile(
 )
 
 
+#: "depot 2 is the one he has to stay out of": the place meant (what it is for is the rule's).
+_THE_ONE_TO_AVOID = re.compile(
+    r"\b(?P<one>(?:is|are)\s+the\s+ones?)\s+(?:that\s+)?(?:he|she|it|they|robot\s*#?\d+)\s+(?:has|have"
+    r"|needs?|must|should)(?:\s+to)?\s+(?:stay\s+out\s+of|avoid|keep\s+out\s+of|stay\s+away\s+from"
+    r"|keep\s+clear\s+of|stay\s+clear\s+of)(?=[\s.!]*$)",
+    re.IGNORECASE,
+)
+
+
 #: "not those two, I mean ...": the ids that follow stand for the whole list.
 _NOT_THOSE = re.compile(
     r"\bnot\s+(?:those|these|them|the\s+two|those\s+two|these\s+two|that\s+one|that\s+pair)"
@@ -447,6 +457,8 @@ def said_plainly(text: str) -> str:
         text = _SKIP_GOES.sub(_chain_restated, text)
     if " place" in low or " stead" in low:  # "drop robot 5 from ... and put robot 6 in its place"
         text = _PUT_IN_PLACE.sub(r"correction on the \g<rule> rule: \g<new>, not \g<old>", text)
+    if " the one" in low:  # "depot 2 is the one he has to stay out of"
+        text = _THE_ONE_TO_AVOID.sub(r"\g<one>", text)
     if " so " in low:
         so = _SO_CANCEL.match(text)
         if so and not mentions(so["why"]):  # "the door's fine now, so forget the depot 4 bans"

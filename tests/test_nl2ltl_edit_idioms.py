@@ -380,6 +380,22 @@ def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
             "happen before task 11. Oh wait, robot 1 is fine in depot 3, ignore that.",
             "r2!d3 10<11",
         ),
+        # the reason after a correction names other ids, and what the place meant is for
+        (
+            "Robots 1 through 4 must stay out of depot 1. Wait, I meant 1 through 3; 4 is doing "
+            "the depot 1 run.",
+            "r1!d1 r2!d1 r3!d1",
+        ),
+        (
+            "Robot 6 is not allowed into depot 3. Belay that, depot 2 is the one he has to stay "
+            "out of.",
+            "r6!d2",
+        ),
+        (
+            "Robots 0, 1 and 2 are barred from task 9. Let me widen that: robots 0 through 5, the "
+            "whole fleet.",
+            "r0!t9 r1!t9 r2!t9 r3!t9 r4!t9 r5!t9",
+        ),
     ],
 )
 def test_withdrawals_after_their_reason_or_a_lift(text, want):
