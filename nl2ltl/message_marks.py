@@ -197,6 +197,19 @@ _RADIO_END = re.compile(
 #: (correction), "belay that" (scratch that), "belay the correction" (forget the change);
 #: "copy," and "break, break" open a call and say nothing.
 _RADIO_WORDS = (
+    (
+        re.compile(
+            r"(?i)\bnegative\s+on\s+(?P<old>(?:robot|task|depot)\s*#?\d+)\s*[,;:\u2014\u2013-]+\s*(?:it'?s"
+            r"|it\s+is|that'?s|that\s+is|make\s+(?:it|that))\s+(?P<new>(?:robot|task|depot)\s*#?\d+)"
+        ),
+        r"no, \g<new>, not \g<old>,",
+    ),
+    (
+        re.compile(
+            r"(?i)\bnegative\s+on\s+the\s+(?:flip|swap|change|correction|reversal|last\s+one)\b"
+        ),
+        "forget the change",
+    ),
     (re.compile(r"(?i)\bnegative\b(?=\s*(?:[,;:!.\u2014\u2013]|-\s))"), "no"),
     (re.compile(r"(?i)\bsay again\b"), "correction"),
     (re.compile(r"(?i)\bbelay (?:the|my) (?:correction|change|fix)\b"), "forget the change"),

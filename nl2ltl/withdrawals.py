@@ -81,7 +81,7 @@ def parse_undo(low: str) -> Directive | None:
 #: The words before "depot 3 was right" that withdraw the correction it restores.
 UNDO_LEAD = re.compile(
     r"no+|nope|never ?mind|nvm|(?:scratch|scrap|forget|ignore|disregard) (?:that|it)|my mistake"
-    r"|oops"
+    r"|oops|(?:the )?original(?: one| rule| version| order)? (?:stands|stays|holds)"
 )
 
 

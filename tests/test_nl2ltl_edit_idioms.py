@@ -302,6 +302,16 @@ def test_one_order_between_two_tasks_withdrawn(text, want):
         ("Robot 7 must avoid depot 2. Belay that.", ""),
         # "is over" ends no radio call: the ban is over
         ("Robot 8 is banned from depot 3 and task 4. Robot 8's task ban is over.", "r8!d3"),
+        (
+            "Robot 2 must never go to task 17. Task 4 must be completed before task 5. Negative "
+            "on robot 2, it is robot 3 for task 17.",
+            "r3!t17 4<5",
+        ),
+        (
+            "Task 8 precedes task 9. Flip it \u2014 task 9 precedes task 8. Negative on the flip, "
+            "original stands.",
+            "8<9",
+        ),
     ],
 )
 def test_corrections_over_the_radio(text, want):
