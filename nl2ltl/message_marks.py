@@ -65,6 +65,8 @@ def plain_message(text: str) -> str:
         text = _IN_BRACKETS.sub(_bracketed, text)
     if "not" in low:
         text = _NOT_COMMA.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
+    if "meant" in low:  # "I said 14 - I meant 15"
+        text = _SAID_MEANT.sub(lambda m: f"I meant {m['b']} instead of {m['a']}", text)
     if "should" in low:
         text = _SHOULD_BE.sub(lambda m: f"{m[1]}{m[3]} instead of {m[2]}", text)
     if "(" in text and any(a in text for a in ("->", "=>", "\u2192")):
@@ -224,6 +226,11 @@ _RADIO_WORDS = (
 )
 #: A radio call's opening ("base to ops,", "tower to unit 3,"): kept up to the first letter.
 _RADIO_CALL = re.compile(r"(?im)^([ \t]*)[a-z]+ to [a-z]+,[ \t]*(?=\S)")
+#: A number said and the one meant: "I said 14 - I meant 15", "I typed 6... meant 16".
+_SAID_MEANT = re.compile(
+    r"(?i)\bi\s+(?:said|wrote|typed|put)\s+#?(?P<a>\d{1,3})\s*(?:[-\u2013\u2014,;]+|\.{2,})\s*(?:i\s+)?"
+    r"meant\s+#?(?P<b>\d{1,3})\b"
+)
 #: A sed-style substitution: "s/10/11/", "s/robot 2/robot 3/".
 _SED = re.compile(r"\bs/([^/\n]{1,20})/([^/\n]{1,20})/g?")
 #: "(not 4 - 14)", "(not 4, 14)", "(not 4 but 14)", "(4 -> 14)": 4 was meant as 14.

@@ -312,6 +312,8 @@ def test_one_order_between_two_tasks_withdrawn(text, want):
             "original stands.",
             "8<9",
         ),
+        # a number said and the one meant, set apart by a dash
+        ("Robot 4 must stay away from depot 2. Hmm, I said 4 \u2014 I meant 5.", "r5!d2"),
     ],
 )
 def test_corrections_over_the_radio(text, want):
