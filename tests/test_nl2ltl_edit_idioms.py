@@ -31,6 +31,13 @@ from tests.nl2ltl_short import assert_every_statement_once, read_message_short
         ("Robot 5 mustn't visit depot 0 and mustn't visit task 3. Ignore the task part.", "r5!d0"),
         # a rule after the withdrawal stays a rule
         ("Robot 2 must avoid depot 1. Scratch that, robot 2 must avoid depot 2.", "r2!d2"),
+        # a note said to be cancelled is a withdrawal, never a rule, whether or not it was stated
+        (
+            "Robot 1 must not enter task 25. Task 26 must be done before task 27. Earlier note "
+            "about robot 5 and depot 2 is cancelled.",
+            "r1!t25 26<27",
+        ),
+        ("Robot 5 must avoid depot 2. Earlier note about robot 5 and depot 2 is cancelled.", ""),
     ],
 )
 def test_withdrawals_with_reasons_and_parts(text, want):
