@@ -70,10 +70,11 @@ def part_cancelled(d: Directive, targets: list[Slot], slots: list[Slot]) -> str 
         fits = [k for k, (a, b) in enumerate(spans) if _fits(d, text[a:b])]
         at = fits[0] if len(fits) == 1 else None  # "scratch the depot part" of two rules
     if at is None and d.place_kinds and len(spans) == 1:
-        places = [m for m in mentions(digits_for_number_words(text)) if m.is_place]
+        plain = digits_for_number_words(text)
+        places = [m for m in mentions(plain) if m.is_place]
         gone = tuple(m for m in places if m.kind in d.place_kinds)
         if gone and len(gone) < len(places):  # "scratch the depot part" of one robot's bans
-            return narrow_ids(digits_for_number_words(text), gone) or None
+            return narrow_ids(plain, gone) or None
     if len(spans) < 2 or at is None or at >= len(spans):
         return None
     return joined_rules(text[a:b] for a, b in spans[:at] + spans[at + 1 :])

@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 
 from nl2ltl import which_rule_cues as which
+from nl2ltl.item_marks import item_number
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import NUMBER_WORD, spelt_value
 from nl2ltl.reasons import lower_text
@@ -201,7 +202,7 @@ _LETTER_ITEM = re.compile(
 
 
 def _letter_item(m: re.Match[str]) -> str:
-    n = ord((m[1] or m[2] or m[3]).lower()) - 96
+    n = item_number(m[1] or m[2] or m[3])
     return f"item {n}" if m[1] else str(n)
 
 
@@ -230,10 +231,6 @@ def _struck_items(m: re.Match[str]) -> str:
 _ONE_CORRECTION = re.compile(
     r"\b(?:one|a|another|small|quick|last)\s+(correction|fix)(?=\s+(?:to|on|for)\b)", re.IGNORECASE
 )
-
-
-def _item_number(mark: str) -> int:
-    return int(mark) if mark.isdigit() else ord(mark.lower()) - 96
 
 
 #: The rule a correction is for, named after it: "correction: robot 16, not 17, for the depot
@@ -411,7 +408,7 @@ def said_plainly(text: str) -> str:
         text = re.sub(r"\baction\s+(\d{1,2})\b", r"item \1", text, flags=re.IGNORECASE)
     if ")" in low or "." in low:  # "on b., I meant depot 2": "correction on item 2: ..."
         text = _ON_ITEM.sub(
-            lambda m: f"{m['lead']}correction on item {_item_number(m['a'] or m['b'])}: ", text
+            lambda m: f"{m['lead']}correction on item {item_number(m['a'] or m['b'])}: ", text
         )
         text = _STRUCK_ITEM.sub(_struck_items, text)  # "scratch 2)": item 2
     if "correction" in low or "fix" in low:

@@ -185,11 +185,12 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
         directives = parse_directives(asked)
         just = [u.statement for u, _ in unlinks[-1:]] + [p.statement for p in permits[-1:]]
         echoed = next((t for t in just if t.number == s.number - 1), None)
-        if echoed and not re.search(r"[.!?\n]", text[echoed.end : s.start]):
-            echoed = echoed if len(directives) == 1 and _bare_cancel(directives[0]) else None
-        else:
-            echoed = None  # (a withdrawal in a sentence of its own withdraws a rule)
-        if echoed is not None:
+        if (
+            echoed is not None  # (in a sentence of its own, a withdrawal withdraws a rule)
+            and not re.search(r"[.!?\n]", text[echoed.end : s.start])
+            and len(directives) == 1
+            and _bare_cancel(directives[0])
+        ):
             # "task 14 doesn't depend on 12 - drop that part", "robot 21 is fine, ignore that"
             corrections.append(
                 Correction(s, "cancel", (echoed,), "the withdrawal before, said again")

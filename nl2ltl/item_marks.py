@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-__all__ = ["ItemMark", "item_mark"]
+__all__ = ["ItemMark", "item_mark", "item_number"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,9 +35,12 @@ def item_mark(text: str) -> ItemMark | None:
     m = _ITEM_MARK.match(text) or _LABEL_MARK.match(text) or _LETTER_MARK.match(text)
     if m is None:
         return None
-    mark = next(g for g in m.groups() if g)
-    number = int(mark) if mark.isdigit() else ord(mark.lower()) - 96
-    return ItemMark(number, m.end())
+    return ItemMark(item_number(next(g for g in m.groups() if g)), m.end())
+
+
+def item_number(mark: str) -> int:
+    """The number of an item's mark: "2" is 2, "b" is 2."""
+    return int(mark) if mark.isdigit() else ord(mark.lower()) - 96
 
 
 #: A number with a full stop or a bracket ("2.", "2)"), after a heading that names no ids too.

@@ -176,7 +176,7 @@ def _lifted_there(
     """The bans a lift that names its place by "there" takes back: the one place of the latest
     statement before it with a ban ("robots 2 to 5 must not enter depot 1. Task 3 before task
     10. Robot 5 is fine there"); none where that statement bans several places."""
-    there = _THERE.search(slot.normal) or _LET_IN.search(slot.normal)
+    there = _THERE.search(slot.normal) or _LET_IN_NO_PLACE.search(slot.normal)
     if there is None:
         return set()
     nodes = {c["node_id"] for c in _latest_bans(slot, out)}
@@ -184,7 +184,7 @@ def _lifted_there(
         return set()
     node = nodes.pop()
     place = f"depot {node}" if node < env.num_depots else f"task {node - env.num_depots}"
-    at = there.span("there") if there.re is _LET_IN else there.span()
+    at = there.span("there") if there.re is _LET_IN_NO_PLACE else there.span()
     named = slot.normal[: at[0]] + f"in {place}" + slot.normal[at[1] :]
     return lifted_pairs(named, env)
 
@@ -258,7 +258,7 @@ def _lifted_for_all(
 #: A place named by "there": "robot 5 is fine there".
 _THERE = re.compile(r"\bthere\b", re.IGNORECASE)
 #: A place left out after "let ... in": "let robot 2 in after all".
-_LET_IN = re.compile(
+_LET_IN_NO_PLACE = re.compile(
     r"\blet\s+(?:robots?|bots?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*\s+(?:back\s+)?(?P<there>in)\b"
     r"(?!\s*(?:to\s+)?(?:depots?|tasks?|jobs?|#?\d))",
     re.IGNORECASE,

@@ -85,24 +85,17 @@ _HALF = re.compile(
 def unlink_of(text: str) -> Unlink | None:
     """The order between two tasks ``text`` withdraws, or None where it withdraws none (or
     makes another edit first: "take task 4 out of the first rule, and drop the bit about ...")."""
-    found = _PAIR.search(text) or _ONE_TASK.search(text) or _ORDINAL.search(text)
-    found = found or _HALF.search(text)
-    if found is None or mentions(text[: found.start()]):
+    m = next((m for p in (_PAIR, _ONE_TASK, _ORDINAL, _HALF) if (m := p.search(text))), None)
+    if m is None or mentions(text[: m.start()]):
         return None
-    m = _PAIR.search(text)
-    if m is not None:
+    if m.re is _PAIR:
         a, b = (int(g) for g in m.groups() if g is not None)
         return Unlink(tasks=(a, b), ordinal=None) if a != b else None
-    one = _ONE_TASK.search(text)
-    if one is not None:
-        return Unlink(tasks=(int(one[1]),), ordinal=None)
-    o = _ORDINAL.search(text)
-    if o is not None:
-        return Unlink(tasks=None, ordinal=_ORDINALS[o[1].lower()])
-    h = _HALF.search(text)
-    if h is None:
-        return None
-    return Unlink(tasks=None, ordinal=1 if h[1].lower() in ("first", "former") else -1, half=True)
+    if m.re is _ONE_TASK:
+        return Unlink(tasks=(int(m[1]),), ordinal=None)
+    if m.re is _ORDINAL:
+        return Unlink(tasks=None, ordinal=_ORDINALS[m[1].lower()])
+    return Unlink(tasks=None, ordinal=1 if m[1].lower() in ("first", "former") else -1, half=True)
 
 
 def unlink_orders(
