@@ -30,7 +30,7 @@ from nl2ltl.edits import (
 )
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.number_words import digits_for_number_words
-from nl2ltl.old_ids import after_order_word, beside_about, unknown_ids
+from nl2ltl.old_ids import after_order_word, beside_about, tasks_named, unknown_ids
 from nl2ltl.pair_fixes import apply_pairs
 from nl2ltl.part_edits import (
     THE_TWO,
@@ -210,6 +210,9 @@ def apply_directive(
     if d.kind == "restate":
         ids = {(m.kind == "robot", i) for m in d.new for i in m.ids}
         sharing = [k for k, t in enumerate(slots) if ids & ids_of(t.text)]
+        if d.about:  # a rule restated by the ids it is about: a rule naming those, of their kind
+            about = {(m.kind, i) for m in d.new for i in m.ids}
+            sharing = [k for k in sharing if about & _kinded_ids(slots[k].text)]
         if d.about and not sharing:
             return None  # "wait, <a rule>" sharing no id: a rule of its own
         k = sharing[-1] if sharing else rules[-1] if rules else len(slots) - 1
@@ -260,6 +263,8 @@ def apply_directive(
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
                 new = narrow_bare(base, d)  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
+                if d.relation in ("before", "after"):
+                    base = tasks_named(base)  # "task 2 before 5. No wait, before 7."
                 olds = d.old or beside_about(base, d_here)  # "it's task 41 for robot 15"
                 olds = olds or unknown_ids(base, d.new, env)  # "task 45 ... oops, task 25"
                 olds = olds or after_order_word(base, d)  # "only after task 7 ...: after task 6"
@@ -423,6 +428,10 @@ def _keep_only(
 
 
 _PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
+
+
+def _kinded_ids(text: str) -> set[tuple[str, int]]:
+    return {(m.kind, i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 
 def _with_robot_of(d: Directive, text: str) -> str:

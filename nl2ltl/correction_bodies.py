@@ -70,14 +70,23 @@ def bare_narrowing(body: str) -> Directive | None:
 
 _NUMBER_ALONE = re.compile(rf"(?:it\s+|that\s+)?({NUMBER_WORD})[\s.!)]*")
 RANGE_END = re.compile(r"^(?:through|thru|up to|till|until|to)\s+#?(\d{1,3})[\s.!)]*$")
+#: "no wait, before 7": the task an order now goes before (or after).
+_ORDER_END = re.compile(
+    r"(?:it'?s\s+|it\s+is\s+)?(?P<side>before|after)\s+#?(?P<n>\d{1,3})[\s.!)]*"
+)
 
 
 def bare_numbers(body: str) -> Directive | None:
     """ "13", "13, not 3" after a correction word: a replace of ids of the kind they replace in
-    the target (:data:`BARE_KIND`); None for anything else."""
+    the target (:data:`BARE_KIND`); "before 7", of the task on that side of an order; None for
+    anything else."""
     word = _NUMBER_ALONE.fullmatch(body.strip())
     if word:  # "no, eight": the number as digits
         body = body.replace(word[1], str(spelt_value(word[1])))
+    order = _ORDER_END.fullmatch(body.strip())
+    if order:  # "before 7": of the order corrected, the task it now goes before
+        new = (Mention("task", (int(order["n"]),), order.start("n"), order.end("n")),)
+        return Directive("replace", body=body, new=new, relation=order["side"])
     end = RANGE_END.match(body)
     if end:  # "through 4": the range before ends at 4
         new = (Mention(BARE_KIND, (int(end[1]),), end.start(1), end.end(1)),)

@@ -80,6 +80,7 @@ from nl2ltl.edits import (
 )
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.named_rule_edits import described
+from nl2ltl.old_ids import tasks_named
 from nl2ltl.reorders import parse_reorder
 from nl2ltl.withdrawals import KEEP_ONLY, NO, parse_cancel, parse_undo
 
@@ -453,6 +454,11 @@ def _parse_directive(text: str) -> Directive | None:
     sorry = (apology or cues.SORRY.match(low) is not None) and not cues.ALSO.search(body)
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
+    only = re.match(r"(?:only|just)\s+", body)
+    named = mentions(tasks_named(body))  # "... before 19": task 19
+    others = named[1:] if only and named[0].start == only.end() else ()
+    if others and cues.RULE_VERB.search(body):  # "actually only tasks 10 and 12 need to be done
+        return Directive("restate", body=body, new=others, about=others)  # before task 19"
     return None
 
 

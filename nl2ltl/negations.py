@@ -116,6 +116,20 @@ _NEVER_MEET = re.compile(
     re.IGNORECASE,
 )
 
+#: "None of robots 20 through 29 may enter depot 2": those robots, with the negation after the
+#: modal (the tagger loses the last ids of a long list after "none of").
+_NONE_OF_IDS = re.compile(
+    r"\b(?P<none>none)\s+of\s+(?:the\s+)?(?P<ids>(?:robots|bots|units|vehicles|agvs|amrs|agents)"
+    r"\s+#?\d+[^.;!?]*?)\s+(?P<modal>may|can|could|must|should|shall|will|are\s+allowed\s+to"
+    r"|are\s+permitted\s+to|are\s+to)\s+(?!not\b|never\b)",
+    re.IGNORECASE,
+)
+
+
+def _none_of(m: re.Match[str]) -> str:
+    ids = m["ids"][0].upper() + m["ids"][1:] if m["none"][0].isupper() else m["ids"]
+    return f"{ids} {m['modal']} not "
+
 
 def read_spared_robots(text: str) -> str:
     """``text`` with a ban followed by "but robot 4 can" written with the exception it states
@@ -133,7 +147,8 @@ def read_lost_permissions(text: str) -> str:
     """``text`` with each permission taken away written as the ban it states (see the module),
     a ban said to hold "now", or "again", as the plain ban, a ban for more robots after "and
     neither may", "... either" or "as must" as "and so must", "neither robot 6 nor robot 7
-    may" as "robot 6 and robot 7 may not", and "robot 13 and task 25 must never meet" as
+    may" as "robot 6 and robot 7 may not", "none of robots 2 to 9 may" as "robots 2 to 9 may
+    not", and "robot 13 and task 25 must never meet" as
     "robot 13 must never visit task 25".
 
     >>> read_lost_permissions("Robot 2 is now barred from task 8.")
@@ -157,6 +172,8 @@ def read_lost_permissions(text: str) -> str:
         text = _NEVER_MEET.sub(
             lambda m: f"{m['r'] or m['r2']} must never visit {m['p'] or m['p2']}", text
         )
+    if "none of" in low:
+        text = _NONE_OF_IDS.sub(_none_of, text)
     if "neither" in low:
         text = _NEITHER_NOR.sub(lambda m: f"{m['a']} and {m['b']} {m['modal']} not ", text)
     if "again" in low:

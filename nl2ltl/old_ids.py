@@ -11,7 +11,7 @@ from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.mentions import Mention, mentions
 from nl2ltl.schema import Environment
 
-__all__ = ["after_order_word", "beside_about", "unknown_ids"]
+__all__ = ["after_order_word", "beside_about", "tasks_named", "unknown_ids"]
 
 _SIDES = {"before": "before", "prior to": "before", "ahead of": "before"}
 
@@ -67,6 +67,22 @@ def after_order_word(text: str, d: Directive) -> tuple[Mention, ...]:
         if at:
             return (Mention("task", at[0].ids, 0, 0),)
     return ()
+
+
+_BARE_AFTER_SIDE = re.compile(
+    r"\b(?P<w>before|after|prior to|ahead of|following)\s+(?=#?\d+\b(?!\s*(?:am|pm|[:.]\d|h\b)))",
+    re.IGNORECASE,
+)
+
+
+def tasks_named(text: str) -> str:
+    """``text`` of a precedence between tasks with a bare number after an order word written as
+    the task it is ("task 2 before 5" as "task 2 before task 5"), so a correction of that side
+    ("no wait, before 7") finds it; ``text`` itself where it names anything but tasks."""
+    found = mentions(text)
+    if not found or any(m.kind != "task" for m in found):
+        return text
+    return _BARE_AFTER_SIDE.sub(lambda m: f"{m['w']} task ", text)
 
 
 def unknown_ids(text: str, new: tuple[Mention, ...], env: Environment) -> tuple[Mention, ...]:

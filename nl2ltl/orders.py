@@ -458,6 +458,20 @@ _FREE_THEN_SHARED = re.compile(
     re.IGNORECASE,
 )
 
+#: "Tasks 5 and 6 in either order, then task 7": the tasks free among themselves, all before
+#: the next step ("tasks 5 and 6 before task 7"); before a statement of its own ("...; after
+#: both, ..."), the words that free them, which state no order.
+_FREE_LIST = re.compile(
+    rf"(?P<list>{_TASKS})\s*,?\s+(?:(?:can|may|could)\s+(?:go|run|be\s+done)\s+)?(?:in\s+)?"
+    r"(?:either|any|whatever|no\s+particular)\s+order\b\s*"
+    r"(?:(?P<then>[,;]?\s*(?:and\s+)?then\b)|;\s*(?=\S))",
+    re.IGNORECASE,
+)
+
+
+def _free_list(m: re.Match[str]) -> str:
+    return f"{m['list']} before" if m["then"] else ""
+
 
 def _plural_refs(text: str) -> str:
     """``text`` with "those", "both" ... before an order written as the tasks of the list just
@@ -500,6 +514,8 @@ def read_shared_orders(text: str) -> str:
     if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
         text = _FREE_THEN_SHARED.sub(lambda m: m["list"] + " ", text)
         text = _plural_refs(text)
+    if " order" in low:
+        text = _FREE_LIST.sub(_free_list, text)
     if "neither" in low:
         text = _NEITHER.sub(
             lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text

@@ -420,3 +420,35 @@ def test_amend_withdrawn_withdrawals_and_steps_together(text, want):
 def test_withdrawals_after_their_reason_or_a_lift(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # the side of an order corrected, with the task after a bare number
+        ("Task 2 before 5 - no wait, before 7.", "2<7"),
+        ("Task 2 before 5. No, before 7.", "2<7"),
+        ("Task 9 after task 5. Sorry, after 6.", "6<9"),
+        # "only" and the rule again: the rule of those ids narrowed, where it was stated
+        (
+            "Tasks 10, 11 and 12 must be done before task 19. Actually only tasks 10 and 12 need "
+            "to be done before 19.",
+            "10<19 12<19",
+        ),
+        (
+            "Robots 2, 3 and 4 must avoid depot 1. Actually, only robots 2 and 4 must avoid "
+            "depot 1.",
+            "r2!d1 r4!d1",
+        ),
+        (
+            "Robot 3 must avoid depot 1. Robot 4 must avoid depot 2. Actually only robot 4 must "
+            "avoid depot 1.",
+            "r4!d1 r4!d2",
+        ),
+        # a rule about other ids after "actually only" is a rule of its own
+        ("Robot 3 must avoid depot 2. Actually, only robot 5 must avoid task 2.", "r3!d2 r5!t2"),
+    ],
+)
+def test_order_sides_and_only_restated(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)

@@ -137,3 +137,28 @@ def test_a_place_reserved_for_some_robots(text, want):
 def test_a_robot_and_a_place_that_must_never_meet(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "none of" a long list of robots: every robot of it, the last ones too
+        (
+            "None of robots 2 through 11 may enter depot 2.",
+            " ".join(f"r{r}!d2" for r in range(2, 12)),
+        ),
+        (
+            "None of robots 1, 2, 3, 4, 5, 6, 7, 8, 9 and 10 can go to task 4.",
+            " ".join(f"r{r}!t4" for r in range(1, 11)),
+        ),
+        ("None of robots 2, 3 and 4 may enter depot 2.", "r2!d2 r3!d2 r4!d2"),
+        # tasks free among themselves, then a step after both
+        ("Tasks 5 and 6 in either order, then tasks 7 and 8.", "5<7 5<8 6<7 6<8"),
+        ("Tasks 5 and 6, either order; after both, tasks 7 and 8.", "5<7 5<8 6<7 6<8"),
+        ("Tasks 5 and 6 in any order, then task 7, then task 8.", "5<7 6<7 7<8"),
+        ("Tasks 2 and 3 can go in any order.", ""),
+    ],
+)
+def test_long_negated_lists_and_free_steps(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
