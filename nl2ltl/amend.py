@@ -26,6 +26,7 @@ from nl2ltl.edits import (
     replace_ids,
     rule_spans,
     widen_ids,
+    without_exception,
     write_mention,
 )
 from nl2ltl.mentions import Mention, mentions
@@ -81,6 +82,14 @@ def apply_directive(
         return None
     if d.kind == "cancel" and d.part.startswith("only "):
         return _keep_only(d, s, slots, skipped)
+    if d.kind == "cancel" and d.part == "exception":  # "scratch the exception": the rule whole
+        for k in reversed(range(len(slots))):
+            whole = without_exception(digits_for_number_words(slots[k].text), d.new)
+            if whole is not None:
+                old = slots[k]
+                slots[k] = replace(old, text=whole, changed_by=(*old.changed_by, s))
+                return Correction(s, "widen", (old.statement,), f"now reads: {whole}")
+        return None
     if d.kind == "cancel":
         targets = cancel_targets(d, slots)
         if not targets:

@@ -318,6 +318,15 @@ _BARE_SWAP = re.compile(
 )
 #: "that should read task 13": the ids meant.
 _THAT_SHOULD = re.compile(rf"\b(?:that|it)\s+should\s+(?:read|say|be)\s+(?={_IDS}[\s.!]*$)", re.I)
+#: "that first rule should read robot 9, not robot 1": "should be".
+_SHOULD_READ = re.compile(
+    r"\bshould\s+(?:read|say)\s+(?=(?:robots?|tasks?|depots?|r|t|d)\s*#?\d)", re.IGNORECASE
+)
+#: "that first rule", "this last one": the rule so placed.
+_THAT_NTH = re.compile(
+    r"\b(?:that|this)\s+((?:first|second|third|fourth|last|other)\s+(?:rule|one|ban|order|line))\b",
+    re.IGNORECASE,
+)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -421,6 +430,8 @@ def said_plainly(text: str) -> str:
         text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
         text = _THAT_SHOULD.sub("make that ", text)  # "typo, that should read task 13"
         text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
+        text = _SHOULD_READ.sub("should be ", text)  # "the first rule should read robot 9"
+        text = _THAT_NTH.sub(r"the \1", text)  # "that first rule should be ...": the first rule
     if "'s " in low:
         text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
     if "fine" in low:

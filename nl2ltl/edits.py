@@ -29,6 +29,7 @@ __all__ = [
     "rewrite",
     "rule_spans",
     "widen_ids",
+    "without_exception",
     "without_inline_old",
     "write_mention",
 ]
@@ -149,6 +150,27 @@ def replace_exception(text: str, new: tuple[Mention, ...]) -> str | None:
     ids = tuple(i for m in new for i in m.ids)
     kind = new[0].kind if all(m.kind == new[0].kind for m in new) else spot.kind
     return rewrite(text, [(spot.start, spot.end, write_mention(kind, ids))])
+
+
+def without_exception(text: str, named: tuple[Mention, ...] = ()) -> str | None:
+    """``text`` without its last exception ("robots 20-24 are barred from depot 3, except robot
+    22": "robots 20-24 are barred from depot 3"), or the last that names an id of ``named``;
+    None where it has none."""
+    ids = {i for m in named for i in m.ids}
+    found = mentions(text)
+    for m in reversed(found):
+        cue = _EXCEPTED.search(text, 0, m.start)
+        if cue is None or (ids and not ids & set(m.ids)):
+            continue
+        at = cue.start()
+        end = m.end
+        if text[:at].rstrip().endswith(","):
+            at = text[:at].rstrip().rfind(",")
+        rest = text[end:]
+        if at > 0 and text[at] == "," and rest.lstrip().startswith(","):
+            rest = rest.lstrip()[1:]  # "robots 0-9, but not robot 3, are barred": one comma
+        return re.sub(r"\s+(?=[\s,.;!?])", "", text[:at] + rest)
+    return None
 
 
 def widen_ids(text: str, more: tuple[Mention, ...]) -> str | None:

@@ -2,10 +2,10 @@
 
 The tagger reads the roles of numbers written as digits. :func:`digits_for_number_words` writes
 as digits the number words after an id noun ("robot twelve", "depot #three", "task one hundred
-and five") and the items of the list it heads ("robots two, three and five"), up to 999. A
-number word anywhere else stays a word ("one of the robots", "no one", "three robots", "the
-first rule"), as does one followed by a unit, an id noun or a word that makes it a count
-("tasks one by one", "jobs two at a time").
+and five") and the items of the list it heads ("robots two, three and five", "robots two to
+five except four"), up to 999. A number word anywhere else stays a word ("one of the robots",
+"no one", "three robots", "the first rule"), as does one followed by a unit, an id noun or a
+word that makes it a count ("tasks one by one", "jobs two at a time").
 """
 
 from __future__ import annotations
@@ -48,7 +48,8 @@ _NOT_ID = (
 _ITEM = re.compile(rf"(?:(?P<word>{_SPELT})|(?P<digits>\d+\b)){_NOT_ID}", re.IGNORECASE)
 _HEAD = re.compile(rf"\b(?:{_NOUN}|dep)\b\s*(?:#\s*|no\.?\s*|number\s+)?", re.IGNORECASE)
 _LIST_SEP = re.compile(
-    rf"(?:\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or|nor|to|through|thru)\s+|\s*[-–/]\s*)"
+    rf"(?:\s*,?\s*(?:but\s+not|except(?:\s+for)?|other\s+than|excluding)\s+"
+    rf"|\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or|nor|to|through|thru)\s+|\s*[-–/]\s*)"
     rf"(?:(?:{_NOUN})\s*)?#?",
     re.IGNORECASE,
 )

@@ -382,7 +382,8 @@ _AND_ORDER = re.compile(
 _PLURAL_REF = re.compile(
     r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bthen\s)|(?<=\bso\s))"
     r"(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
-    r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five))(?:\s+tasks)?\s+"
+    r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five|\d)"
+    r"(?:\s+of\s+(?:them|those|these))?)(?:\s+tasks)?\s+"
     r"(?=(?:(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|will|can)\s+)?(?:(?:all|both)\s+)?"
     r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|start|begin"
     r"|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",

@@ -1,12 +1,12 @@
 """Numbers of things that are not robots, tasks, depots or nodes, taken out before tagging.
 
 Operators number many places that the clauses do not know: "berth 2", "bay 4", "aisle 6", "gate
-1", "room 3", "radio channel 3", "ext. 4471". The tagger reads a number after a noun it has not
-learned as an id of some kind ("At berth 2, unit 5 is barred from depot 2" would ban robot 2
-too), the worst reading. :func:`drop_other_numbers` keeps the noun and drops its number: no id
-of the environment is named that way (the id nouns are those of :data:`nl2ltl.ranges.ID_NOUNS`).
-
-Counts of other things go the same way ("3 of 5 operators want ...": "operators want ...").
+1", "room 3", "radio channel 3", "ext. 4471", and documents: "SOP-12 section 4", "rev 3". The
+tagger reads a number after a noun it has not learned as an id of some kind ("At berth 2, unit 5
+is barred from depot 2" would ban robot 2 too), the worst reading. :func:`drop_other_numbers`
+keeps the noun and drops its number: no id of the environment is named that way (the id nouns
+are those of :data:`nl2ltl.ranges.ID_NOUNS`). Counts of other things go the same way ("3 of 5
+operators want ...": "operators want ...").
 
 >>> drop_other_numbers("At berth 2, unit 5 is barred from depot 2.")
 'At berth, unit 5 is barred from depot 2.'
@@ -21,12 +21,16 @@ __all__ = ["drop_other_numbers"]
 _OTHER = re.compile(
     r"\b(?P<noun>berths?|bays?|aisles?|lanes?|gates?|doors?|rooms?|zones?|piers?|quays?"
     r"|platforms?|wards?|beds?|shel(?:f|ves)|racks?|floors?|channels?|docks?|ext\.?|extension"
-    r"|phone|radio|actions?)\s+(?:no\.?\s*|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
+    r"|phone|radio|actions?|sops?|sections?|sec\.|paragraphs?|para\.?|pages?|clauses?|revisions?"
+    r"|rev\.?|versions?|policy|policies|procedures?|forms?|wi)(?:\s+|-)(?:no\.?\s*"
+    r"|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
     re.IGNORECASE,
 )
 _HINTS = (
     "berth", "bay", "aisle", "lane", "gate", "door", "room", "zone", "pier", "quay", "platform",
     "ward", "bed", "shel", "rack", "floor", "channel", "dock", "ext", "phone", "radio", "action",
+    "sop", "sec", "para", "page", "clause", "rev", "version", "polic", "procedure",
+    "form", "wi",
 )  # fmt: skip
 
 

@@ -6,9 +6,9 @@
 edit), or one of a few shorthands ("tsk", "rbt", "dep", "b4") and contractions without their
 apostrophe ("cant", "mustnt"). Where a word is as near to two words, it is respelt only if they
 are forms of one word ("taks": "task" by a swap, "tasks" by an insert; the one as long wins).
-An id noun is only respelt before an id ("taks 5", not "taks five robots"), "b4" only before
-an id within three words, and the other words only before a number in their sentence. "desk",
-"tack" and "ask" are English and stay.
+An id noun is only respelt before an id or after a quantifier ("taks 5", "all robts", not
+"taks five robots"), "b4" only before an id within three words, and the other words only
+before a number in their sentence. "desk", "tack" and "ask" are English and stay.
 """
 
 from __future__ import annotations
@@ -138,7 +138,7 @@ def _respelt(m: re.Match[str]) -> str:
         return word
     text, end = m.string, m.end()
     if target in _KIND_VOCAB:
-        if not _ID_AFTER.match(text, end):
+        if not _ID_AFTER.match(text, end) and not _QUANTIFIER_BEFORE.search(text, 0, m.start()):
             return word
     elif low == "b4":
         ahead = _ID_AHEAD.match(text, end)
@@ -149,6 +149,10 @@ def _respelt(m: re.Match[str]) -> str:
     if word.isupper() and len(word) > 1:
         return target.upper()
     return target.capitalize() if word[0].isupper() else target
+
+
+#: A quantifier right before a word ("all robts"): the word is the noun of a set of ids.
+_QUANTIFIER_BEFORE = re.compile(r"\b(?:all|every|each|any|no|both|none\s+of\s+the)\s+$", re.I)
 
 
 def _names_ids(noun: str | None) -> bool:

@@ -318,7 +318,9 @@ def _after_cancels(
         meant = _MEANT.match(low)  # "ignore that, it was meant for robot 9": one
         meant = meant or ONLY_IDS_REST.match(rest)  # "nvm, depot 2": the ids meant
         meant = meant or _WHOSE.search(low)  # "scratch that: robot 4 is the one"
-        if m and names_ids(rest) and not _LIFT_WORDS.search(low) and not meant:
+        swap = _NOT_OLD.search(low)  # "scratch that, robot 5 not robot 4": the ids meant
+        swapped = swap is not None and only_ids(low[: swap.start()]) and only_ids(low[swap.end() :])
+        if m and names_ids(rest) and not _LIFT_WORDS.search(low) and not (meant or swapped):
             out += [(x, x + len(m[0].rstrip(" ,;:-\u2013\u2014"))), (x + m.end(), y)]
             if not _RULE_WORDS.search(rest) and not _RULE_AFTER_CANCEL.search(low):
                 because.add(x + m.end())
@@ -338,6 +340,10 @@ _ROBOTS_ONLY = re.compile(
 
 #: The mark of an item of a list written inside a sentence ("1) ..., 2) ..., 3) ...").
 _INLINE_ITEM = re.compile(r"\(?\d{1,2}\)\s+\D")
+
+
+#: The word between the ids meant and the ids they replace ("robot 5, not robot 4").
+_NOT_OLD = re.compile(r"\s*,?\s*\b(?:not|instead of|rather than|in place of)\s+")
 
 
 #: Whose the rule just withdrawn is ("scratch that: robot 4, not robot 3, is the one to keep

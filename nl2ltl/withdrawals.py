@@ -126,9 +126,15 @@ _WHOLE_MESSAGE = re.compile(
 )
 
 
+#: "scratch the exception": of a rule, its exception (the rule stands for every id it names).
+_THE_EXCEPTION = re.compile(r"\b(?:the|that|this|its)\s+(?:exception|exemption|carve[\s-]?out)s?\b")
+
+
 def parse_cancel(low: str) -> Directive:
     """The withdrawal ``low`` makes (it opens with a cancel word): what it names."""
     low = re.sub(r"[,;]?\s*(?:but|and)?\s*\bkeep\b.*$", "", low)  # "..., keep the second": stays
+    if _THE_EXCEPTION.search(low):
+        return Directive("cancel", body=low, new=mentions(low), part="exception")
     spare = _SPARE.search(low)
     if spare and which.ALL.search(low[: spare.start()]) and low[spare.end() :].strip(" .!"):
         kept = parse_cancel("drop " + low[spare.end() :])  # "everything except the depot rule"

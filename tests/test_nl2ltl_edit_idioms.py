@@ -452,3 +452,42 @@ def test_withdrawals_after_their_reason_or_a_lift(text, want):
 def test_order_sides_and_only_restated(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # an exception withdrawn: the rule holds for every robot it names
+        (
+            "Robots 2-6 are barred from depot 3, except robot 4. Hmm, scratch the exception: "
+            "robot 4 too.",
+            "r2!d3 r3!d3 r4!d3 r5!d3 r6!d3",
+        ),
+        (
+            "Robots 2-6 are barred from depot 3, except robot 4. Drop the exception.",
+            "r2!d3 r3!d3 r4!d3 r5!d3 r6!d3",
+        ),
+        ("Robot 3 must avoid depot 1. Scratch the exception.", "r3!d1"),
+        # a withdrawal word, then the ids meant and the ids they replace: a correction of ids
+        ("Robot 4 must not go into task 12. Scratch that, robot 5 not robot 4.", "r5!t12"),
+        ("Robot 4 must not go into task 12. Scratch that: robot 5, not robot 4.", "r5!t12"),
+        (
+            "Robot 4 must not go into task 12. Scratch that, robot 5 must not go into task 3.",
+            "r5!t3",
+        ),
+        # a rule named by its place, "should read" its new ids
+        (
+            "Robot 1 must not enter depot 2. Task 3 before task 4. Oh, that first rule should "
+            "read robot 9, not robot 1. Also task 4 before task 20.",
+            "r9!d2 3<4 4<20",
+        ),
+        (
+            "Robot 1 must not enter depot 2. Task 3 before task 4. Oh, that first rule should be "
+            "robot 9, not robot 1.",
+            "r9!d2 3<4",
+        ),
+    ],
+)
+def test_exceptions_withdrawn_and_ids_meant_after_a_withdrawal(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)

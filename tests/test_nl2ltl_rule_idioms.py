@@ -162,3 +162,36 @@ def test_a_robot_and_a_place_that_must_never_meet(text, want):
 def test_long_negated_lists_and_free_steps(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a document's number is no id
+        (
+            "Per SOP-12, robots 0-9, but not robot 3 or robot 7, are barred from task 20.",
+            " ".join(f"r{r}!t20" for r in range(10) if r not in (3, 7)),
+        ),
+        ("Per SOP 7 rev 2 robot 3 must avoid depot 1.", "r3!d1"),
+        # misspelt set nouns after a quantifier, number words in an exception
+        ("all robts exept r0 stay out of task 13", " ".join(f"r{r}!t13" for r in range(1, 12))),
+        ("robots two to five, but not four, must not enter depot 1", "r2!d1 r3!d1 r5!d1"),
+        # "not optional" is no hedge
+        (
+            "It would be nice if tasks 5 and 6 were finished before task 20, optional though. "
+            "What is not optional: task 21 must be completed before task 22.",
+            "21<22",
+        ),
+        ("This one isn't optional: robot 3 must avoid depot 2.", "r3!d2"),
+        # chains: the last step, a step said done, "all three of those"
+        ("first t2, then t5, then t8, and last t13", "2<5 5<8 8<13"),
+        ("Task 3 has to be completed, then task 4, then task 5.", "3<4 4<5"),
+        (
+            "task 0 before tasks 2, 3 and 4, and all three of those before task 7",
+            "0<2 0<3 0<4 2<7 3<7 4<7",
+        ),
+    ],
+)
+def test_document_numbers_misspelt_sets_and_chain_steps(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
