@@ -322,6 +322,31 @@ _THAT_SHOULD = re.compile(rf"\b(?:that|it)\s+should\s+(?:read|say|be)\s+(?={_IDS
 _SHOULD_READ = re.compile(
     r"\bshould\s+(?:read|say)\s+(?=(?:robots?|tasks?|depots?|r|t|d)\s*#?\d)", re.IGNORECASE
 )
+#: "Edit: the exception should be robot 2, not robot 1": in place of the exception, robot 2.
+_EXCEPTION_SHOULD = re.compile(
+    r"^\W*(?:(?:edit|update|correction|sorry|oops|oh|actually)\W+)*(?:the|that)\s+"
+    r"(?:exception|exemption)\s+(?:should\s+(?:be|read|say|have\s+been)|is\s+meant\s+to\s+be"
+    r"|was\s+meant\s+to\s+be|is\s+actually)\s+(?P<ids>(?:robots?|r)\s*#?\d+(?:\s*(?:,|and)"
+    r"\s*(?:robots?\s*)?#?\d+)*)(?:\s*,?\s*not\s+[^.;!?]*)?[\s.!]*$",
+    re.IGNORECASE,
+)
+#: "Narrow the first rule: only ...", "widen rule 2: ...": a correction of that rule.
+_EDIT_THE_RULE = re.compile(
+    r"^\W*(?:(?:edit|update|oh|ok|okay)\W+)*(?:narrow|tighten|restrict|limit|widen|extend"
+    r"|broaden|expand)\s+(?P<rule>the\s+(?:first|second|third|fourth|last|previous)\s+"
+    r"(?:rule|one|ban|order|item|line)|(?:rule|item)\s+#?\d{1,2})\s*[:,\u2013\u2014-]\s*",
+    re.IGNORECASE,
+)
+#: "widen the depot 5 rule so that it also covers depot 4": depot 4 added to that rule.
+_WIDEN_TO_COVER = re.compile(
+    r"^\W*(?:(?:edit|update|oh|ok|okay|also)\W+)*(?:widen|extend|expand|broaden)\s+"
+    r"(?P<rule>(?:the|that|this)\s+(?:(?:depots?|tasks?|robots?)\s+#?\d+\s+)?"
+    r"(?:rule|ban|restriction|one))\s+(?:so\s+(?:that\s+)?(?:it\s+)?)?(?:also\s+)?"
+    r"(?:covers?|includes?|to\s+(?:also\s+)?(?:cover|include))\s+(?:also\s+)?"
+    r"(?P<ids>(?:depots?|tasks?|robots?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)"
+    r"(?:\s+as\s+well|\s+too)?[\s.!]*$",
+    re.IGNORECASE,
+)
 #: "that first rule", "this last one": the rule so placed.
 _THAT_NTH = re.compile(
     r"\b(?:that|this)\s+((?:first|second|third|fourth|last|other)\s+(?:rule|one|ban|order|line))\b",
@@ -426,6 +451,12 @@ def said_plainly(text: str) -> str:
         text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     if "not th" in low:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
+    if ":" in low or "," in low or "-" in low:
+        text = _EDIT_THE_RULE.sub(lambda m: f"correction to {m['rule']}: ", text)
+    if "widen" in low or "extend" in low or "expand" in low or "broaden" in low:
+        text = _WIDEN_TO_COVER.sub(lambda m: f"add {m['ids']} to {m['rule']}.", text)
+    if "exception" in low or "exemption" in low:
+        text = _EXCEPTION_SHOULD.sub(lambda m: f"sorry, except {m['ids']}.", text)
     if " should " in low:
         text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
         text = _THAT_SHOULD.sub("make that ", text)  # "typo, that should read task 13"

@@ -234,6 +234,10 @@ def _parse_directive(text: str) -> Directive | None:
     put = parse_reorder(low[then.end() :].strip(" .!")) if then and digits else None
     if put is not None and put.put:  # "i had that backwards: task 4 goes first"
         return put
+    meant_rule = low[then.end() :].strip(" .!") if then and digits else ""
+    if len(mentions(meant_rule)) >= 2 and cues.RULE_VERB.search(meant_rule):  # "i had the chain
+        found = mentions(meant_rule)  # backwards: it's task 11, then task 10, then task 12"
+        return Directive("restate", body=meant_rule + ".", new=found, about=found)
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):

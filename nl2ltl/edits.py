@@ -133,6 +133,14 @@ _EXCEPTED = re.compile(
 )
 
 
+#: An exception of bare numbers ("robots 0-5 except 1"), of the kind of the list before it.
+_EXCEPTED_BARE = re.compile(
+    r"\b(?:except(?:\s+for)?|but\s+not|other\s+than|apart\s+from|excluding)\s+"
+    r"(?P<ids>#?\d+(?:\s*(?:,|and|or)\s*#?\d+)*)\b(?!\s*(?:[-:.]\d|%))",
+    re.I,
+)
+
+
 def replace_exception(text: str, new: tuple[Mention, ...]) -> str | None:
     """``text`` with the ids of ``new`` in place of its last exception of their kind ("every
     robot except robot 4" with robot 3: "every robot except robot 3"); None where it has none."""
@@ -145,7 +153,13 @@ def replace_exception(text: str, new: tuple[Mention, ...]) -> str | None:
         if (m.kind == "robot") in robots and _EXCEPTED.search(text, 0, m.start)
     ]
     if not held:
-        return None
+        bare = list(_EXCEPTED_BARE.finditer(text))  # "robots 0-5 except 1": the bare ids
+        if not bare:
+            return None
+        ids = tuple(i for m in new for i in m.ids)
+        return rewrite(
+            text, [(bare[-1].start("ids"), bare[-1].end("ids"), write_mention(new[0].kind, ids))]
+        )
     spot = held[-1]
     ids = tuple(i for m in new for i in m.ids)
     kind = new[0].kind if all(m.kind == new[0].kind for m in new) else spot.kind

@@ -399,8 +399,8 @@ _FREE_STEP = re.compile(
 #: of a chain with the words around them the tagger does not read as a chain's.
 _LAST_STEP = re.compile(r",\s*(?:and\s+)?(?:last|at\s+last)\s+(?=(?:tasks?|t|jobs?)\s*#?\d)", re.I)
 _DONE_THEN = re.compile(
-    r"\b(?P<t>(?:task|t|job)\s*#?\d+)\s+(?:has\s+to|must|needs\s+to|should)\s+be\s+"
-    r"(?:completed|done|finished)\s*,\s*(?=then\b)",
+    r"(?:\b(?:i|we)\s+(?:want|need|'d\s+like)\s+)?\b(?P<t>(?:task|t|job)\s*#?\d+)\s+"
+    r"(?:(?:has\s+to|must|needs\s+to|should)\s+be\s+)?(?:completed|done|finished)\s*,\s*(?=then\b)",
     re.IGNORECASE,
 )
 
@@ -408,7 +408,7 @@ _DONE_THEN = re.compile(
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
-    if "then" in low and ("last" in low or " be " in low):
+    if "then" in low and ("last" in low or " done" in low or "complete" in low or "finish" in low):
         text = _DONE_THEN.sub(lambda m: f"{m['t']}, ", _LAST_STEP.sub(", and finally ", text))
         low = text.lower()
     if " of " in low or "having been" in low or " being " in low:

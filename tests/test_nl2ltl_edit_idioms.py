@@ -491,3 +491,46 @@ def test_order_sides_and_only_restated(text, want):
 def test_exceptions_withdrawn_and_ids_meant_after_a_withdrawal(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # the exception named and given new ids: in place of the old exception
+        (
+            "Robots 0-5 except 1 must avoid task 20. Task 21 needs task 20 done first. Edit: the "
+            "exception should be robot 2, not robot 1.",
+            "r0!t20 r1!t20 r3!t20 r4!t20 r5!t20 20<21",
+        ),
+        (
+            "Every robot except robot 4 must avoid depot 1. The exception should be robot 5.",
+            " ".join(f"r{r}!d1" for r in range(12) if r != 5),
+        ),
+        # a rule named by its place, narrowed or widened
+        (
+            "Tasks 10 through 13 must be completed before task 14; robot 6 must never visit depot "
+            "3. Narrow the first rule: only tasks 10 and 11 need to precede task 14.",
+            "10<14 11<14 r6!d3",
+        ),
+        (
+            "Robots 2, 3 and 4 must avoid depot 1. Task 5 before task 6. Narrow the first rule: "
+            "only robots 2 and 3.",
+            "r2!d1 r3!d1 5<6",
+        ),
+        (
+            "Robot 3 must not enter depot 2. Task 4 before task 5. Edit: widen the depot 2 rule "
+            "so that it also covers depot 1.",
+            "r3!d2 r3!d1 4<5",
+        ),
+        # "I had that backwards", then the rule as meant
+        (
+            "Task 10, then task 11, then task 12. Actually, I had the first two tasks of that "
+            "chain backwards: it's task 11, then task 10, then task 12.",
+            "11<10 10<12",
+        ),
+        ("Task 3 before task 4. I had that backwards.", "4<3"),
+    ],
+)
+def test_exceptions_replaced_and_rules_named_by_place(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)

@@ -187,6 +187,11 @@ def test_long_negated_lists_and_free_steps(text, want):
         ("first t2, then t5, then t8, and last t13", "2<5 5<8 8<13"),
         ("Task 3 has to be completed, then task 4, then task 5.", "3<4 4<5"),
         (
+            "I want task 5 done, then task 6, then task 7; separately task 12 needs task 11 done "
+            "first",
+            "5<6 6<7 11<12",
+        ),
+        (
             "task 0 before tasks 2, 3 and 4, and all three of those before task 7",
             "0<2 0<3 0<4 2<7 3<7 4<7",
         ),
