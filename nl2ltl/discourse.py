@@ -65,7 +65,7 @@ from nl2ltl.lifts import (
 )
 from nl2ltl.mentions import mentions
 from nl2ltl.message_marks import plain_message
-from nl2ltl.number_words import digits_for_number_words
+from nl2ltl.number_words import NUMBER_WORD, digits_for_number_words
 from nl2ltl.numbered_steps import chain_numbered_steps
 from nl2ltl.only_places import write_only_places
 from nl2ltl.order_steps import bare_chain_as_tasks
@@ -102,13 +102,16 @@ _RULE_WORDS = tuple(
     WORD_CLASSES[k] for k in ("neg", "chain", "chain_idiom", "fwd", "rev", "wait", "marker")
 )
 
+#: A number, in digits or words: a statement without one names ids only by a set.
+_NUMBER = re.compile(rf"\d|\b(?:{NUMBER_WORD})\b", re.IGNORECASE)
+
 #: A line of a list that opens with a bullet ("- ", "* ", "• ").
 _BULLET = re.compile(r"^\s*(?:[-*+\u2022\u25aa\u25cf]|\u2013|\u2014)\s+")
 
 
 def _no_rule_for_the_tagger(body: str) -> bool:
-    """Whether a list's item names no ids and holds no word of a rule ("(c) Crane QC5 has a
-    40-tonne limit today.", "- 3 reefer plugs are out in block 9"): its numbers are no ids."""
+    """Whether a statement names no ids and holds no word of a rule ("(c) Crane QC5 has a
+    40-tonne limit today.", "Control to all units."): its numbers and sets are no ids."""
     low = body.lower()
     return not names_ids(body) and "->" not in low and not any(w.search(low) for w in _RULE_WORDS)
 
@@ -285,12 +288,12 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             lifted_bans.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
-        elif slots and unread_numbers(
+        elif (slots and unread_numbers(
             body, statements[s.number - 2].text
-        ):  # "cross 6 and 7 out": never ids for the tagger
+        )) or ((mark or _BULLET.match(s.text) or not _NUMBER.search(body)) and (
+            _no_rule_for_the_tagger(body)
+        )):  # "cross 6 and 7 out": never ids for the tagger
             skipped.append(Skipped(s, Reason.NO_IDS))
-        elif (mark or _BULLET.match(s.text)) and _no_rule_for_the_tagger(body):
-            skipped.append(Skipped(s, Reason.NO_IDS))  # "Crane QC5 has a 40-tonne limit today."
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
             slots.append(Slot(s, bare_chain_as_tasks(without_inline_old(body)), item=own))
 

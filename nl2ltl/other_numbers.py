@@ -42,9 +42,16 @@ _COUNT_OF = re.compile(
 )
 
 
+#: A code of capitals and a number ("QC1", "BA214", "SOP-12"): a crane, a flight, a form; the
+#: capitals of an id noun's short form ("AGV3", "R2", "T5", "DEP2") name an id.
+_CODE = re.compile(r"\b(?!(?:AGVS?|AMRS?|DEPS?|TSK|RBT|BOT)-?\d)(?P<code>[A-Z]{2,4})-?\d+[A-Z]?\b")
+
+
 def drop_other_numbers(text: str) -> str:
     """``text`` with the number of each place or line that is not an id dropped, and so the
-    numbers of a count of other things ("3 of 5 operators": "operators"; see the module)."""
+    numbers of a count of other things ("3 of 5 operators": "operators") and of a code ("cranes
+    QC1 to QC3": "cranes QC to QC"; see the module)."""
+    text = _CODE.sub(lambda m: m["code"], text)
     low = text.lower()
     if " of " in low:
         text = _COUNT_OF.sub(lambda m: m["noun"], text)

@@ -200,3 +200,22 @@ def test_long_negated_lists_and_free_steps(text, want):
 def test_document_numbers_misspelt_sets_and_chain_steps(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a call sign naming a whole set and no rule is no rule: its set is nobody's ban
+        (
+            "Control to all units. Robot 9 must not enter depot 3. Robot 8 must not enter depot "
+            "3. Say again on robot 8 - negative, that's robot 7.",
+            "r9!d3 r7!d3",
+        ),
+        # codes of capitals and a number are no ids
+        ("Cranes QC1 to QC3 are working. Robot 4 must not enter depot 2.", "r4!d2"),
+        ("Flight BA214 boards at 06:40. AGV3 must avoid task 9.", "r3!t9"),
+    ],
+)
+def test_call_signs_and_codes_name_no_ids(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
