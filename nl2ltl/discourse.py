@@ -288,11 +288,10 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             lifted_bans.append(Slot(s, body, normal=with_ids_written_out(body, env)))
         elif s.reason is not None:
             skipped.append(Skipped(s, s.reason))
-        elif (slots and unread_numbers(
-            body, statements[s.number - 2].text
-        )) or ((mark or _BULLET.match(s.text) or not _NUMBER.search(body)) and (
+        elif (slots and unread_numbers(body, statements[s.number - 2].text)) or (
             _no_rule_for_the_tagger(body)
-        )):  # "cross 6 and 7 out": never ids for the tagger
+            and (mark or _BULLET.match(s.text) or not _NUMBER.search(body))
+        ):  # "cross 6 and 7 out", "- 3 reefer plugs are out", "Control to all units.": no ids
             skipped.append(Skipped(s, Reason.NO_IDS))
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."
             slots.append(Slot(s, bare_chain_as_tasks(without_inline_old(body)), item=own))
