@@ -290,7 +290,9 @@ def read_message(text: str, env: Environment, *, translator: Translator) -> Read
             skipped.append(Skipped(s, s.reason))
         elif (slots and unread_numbers(body, statements[s.number - 2].text)) or (
             _no_rule_for_the_tagger(body)
-            and (mark or _BULLET.match(s.text) or not _NUMBER.search(body))
+            and (
+                mark or _BULLET.match(s.text) or not _NUMBER.search(body) or _SET_WORD.search(body)
+            )
         ):  # "cross 6 and 7 out", "- 3 reefer plugs are out", "Control to all units.": no ids
             skipped.append(Skipped(s, Reason.NO_IDS))
         else:  # "Robot 9, not robot 8, must ...": as "Robot 9 must ..."

@@ -22,7 +22,8 @@ _OTHER = re.compile(
     r"\b(?P<noun>berths?|bays?|aisles?|lanes?|gates?|doors?|rooms?|zones?|piers?|quays?"
     r"|platforms?|wards?|beds?|shel(?:f|ves)|racks?|floors?|channels?|docks?|ext\.?|extension"
     r"|phone|radio|actions?|sops?|sections?|sec\.|paragraphs?|para\.?|pages?|clauses?|revisions?"
-    r"|rev\.?|versions?|policy|policies|procedures?|forms?|wi)(?:\s+|-)(?:no\.?\s*"
+    r"|rev\.?|versions?|policy|policies|procedures?|forms?|wi|levels?|drifts?|stopes?|fans?"
+    r"|crosscuts?|shafts?|portals?|flights?)(?:\s+|-)(?:no\.?\s*"
     r"|number\s+|#\s*)?\d+(?:[-./]\d+)*\b",
     re.IGNORECASE,
 )
@@ -30,7 +31,7 @@ _HINTS = (
     "berth", "bay", "aisle", "lane", "gate", "door", "room", "zone", "pier", "quay", "platform",
     "ward", "bed", "shel", "rack", "floor", "channel", "dock", "ext", "phone", "radio", "action",
     "sop", "sec", "para", "page", "clause", "rev", "version", "polic", "procedure",
-    "form", "wi",
+    "form", "wi", "level", "drift", "stope", "fan", "crosscut", "shaft", "portal", "flight",
 )  # fmt: skip
 
 

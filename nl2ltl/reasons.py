@@ -311,6 +311,11 @@ _TIME_WINDOW = re.compile(
     r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
     r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
 )
+#: "from tonight on", "from now on": from the message on, for good, not a window.
+_FROM_ON = re.compile(
+    r"\b(?:from|starting)\s+(?:now|today|tonight|this\s+(?:shift|morning|afternoon|evening))\s+"
+    r"on(?:wards?)?\b"
+)
 #: A time of day on an id ("enter depot 2 at 14:00", "robot 7, at 14:00, ..."): the time the
 #: rule holds, a window, unless it stands in a reason or a time stamp beside the rule
 #: (:data:`_NOT_THE_RULES_TIME`). A time of day elsewhere in a sentence is as often the time of
@@ -440,7 +445,8 @@ def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
     if task_state(whole):
         return Reason.REPORT  # "Task 3 is done."
-    if _TIME_WINDOW.search(low) or ("at " in low and _at_window(low)):
+    timed = _FROM_ON.sub(" ", low) if " on" in low else low  # "from tonight on": no window
+    if _TIME_WINDOW.search(timed) or ("at " in timed and _at_window(timed)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):
         return Reason.PREFERENCE

@@ -391,6 +391,8 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
     if env is not None and not isinstance(env, Environment):
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
     text = rewrite_set_forms(text)  # "apart from depot 2, ...", "(robot 6 excepted)" ...
+    if "fleet" in text.lower():
+        text = _WHOLE_FLEET.sub("all robots", text)  # "closed to the whole fleet"
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     text = _DASHED_EXCEPTION.sub(r" (\1)", text)  # "robots 8 to 12 - but not 10 - must"
     if "(" in text:
@@ -412,11 +414,19 @@ _WHOLE_SET = re.compile(
     r"|(?:from|numbered|above|over|below|under|with|that|which|who)\b))",
     re.IGNORECASE,
 )
+#: "the whole fleet": every robot.
+_WHOLE_FLEET = re.compile(
+    r"\b(?:the\s+(?:whole|entire|full)\s+fleet|all\s+(?:of\s+)?the\s+fleet"
+    r"|the\s+fleet\s+as\s+a\s+whole)\b",
+    re.IGNORECASE,
+)
 #: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
 #: subject of its sentence.
 _NO_WHOLE = re.compile(
     r"(?:^|(?<=[.!?;:\n])\s*|(?<=,)\s*(?=so\b))"
-    r"(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember)\s*,?\s+)*"
+    r"(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember|going forward|from now on"
+    r"|effective immediately|until further notice|as of (?:now|today)|from today|starting (?:now"
+    r"|today)|please)\s*,?\s+)*"
     r"(?P<head>no\s+(?:single\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?)"
     r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)"
     r"(?:\s+at\s+all\b)?",
@@ -491,6 +501,8 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
     for m in _WHOLE_SET.finditer(text):
         if _NOT_BEFORE.search(text, 0, m.start()) or permits(text, m.start()):
             continue
+        if not _RULE_IN_CLAUSE.search(_clause_at(text, m.start())):
+            continue  # "...; all robots recalled and re-released": no rule's set
         kind = _kind(m["noun"])
         n = _size(env, kind)
         if not 0 < n <= MAX_RANGE or (m["q"].lower() == "both" and n != 2):
@@ -502,6 +514,26 @@ def _write_out_whole_set(text: str, env: Environment) -> str | None:
             text[: m.start()] + f"{plural} {listed([str(i) for i in range(n)])}" + text[m.end() :]
         )
     return None
+
+
+#: The words of a rule or of a correction in the clause of a set ("all robots must avoid ...",
+#: "... closed to all robots", "make that all robots"): without one, the set names nobody's
+#: rule.
+_RULE_IN_CLAUSE = re.compile(
+    r"\b(?:must|may|might|can|cannot|could|should|shall|will|need|needs|has|have|is|are|not|never"
+    r"|no|avoid\w*|stay\w*|keep\w*|banned|barred|forbidden|prohibited|restricted|closed|off|out"
+    r"|away|clear|allowed|permitted|before|after|until|precedes?|follows?|waits?|enter|visit|use"
+    r"|go|make|meant|mean|instead|actually|sorry|correction|include|add|extend|widen|apply"
+    r"|applies|same|too|also|as well|either|both|except|but)\b|n't|->|\u2192",
+    re.IGNORECASE,
+)
+
+
+def _clause_at(text: str, at: int) -> str:
+    """The clause of ``text`` around ``at``: from the last ``.;!?`` before it to the next."""
+    start = max(text.rfind(c, 0, at) for c in ".;!?\n") + 1
+    end = _SENTENCE_END.search(text, at)
+    return text[start : end.start() if end else len(text)]
 
 
 def _negative_beyond(text: str, at: int) -> bool:

@@ -45,6 +45,8 @@ _SHORTHANDS = {
     "dpts": "depots",
     "dep": "depot",
     "deps": "depots",
+    "dept": "depot",
+    "depts": "depots",
     "bfr": "before",
     "b4": "before",
     # contractions written without their apostrophe
@@ -140,6 +142,8 @@ def _respelt(m: re.Match[str]) -> str:
     if target in _KIND_VOCAB:
         if not _ID_AFTER.match(text, end) and not _QUANTIFIER_BEFORE.search(text, 0, m.start()):
             return word
+        if low in ("dept", "depts") and not _ROBOT.search(text):
+            return word  # "the dept 4 head": a department, where no robot is named
     elif low == "b4":
         ahead = _ID_AHEAD.match(text, end)
         if ahead is None or not _names_ids(ahead["noun"]):
@@ -151,6 +155,8 @@ def _respelt(m: re.Match[str]) -> str:
     return target.capitalize() if word[0].isupper() else target
 
 
+#: A robot named ("bot 0", "r3"): "dept 3" near one is a depot.
+_ROBOT = re.compile(r"\b(?:robots?|bots?|units?|agvs?|r)\s*#?\d", re.IGNORECASE)
 #: A quantifier right before a word ("all robts"): the word is the noun of a set of ids.
 _QUANTIFIER_BEFORE = re.compile(r"\b(?:all|every|each|any|no|both|none\s+of\s+the)\s+$", re.I)
 
@@ -172,7 +178,18 @@ def fix_spelling(text: str) -> str:
     """
     text = _TWO_FOR_TO.sub(lambda m: f"{m[1] or m[2]} to ", text) if " 2 " in text else text
     text = _NEGATION.sub(_negation, text)
+    if "xc" in text.lower() or "bar" in text.lower():
+        text = _EXCEPT_SHORT.sub("except ", text)  # "no robot exc 2 and 3", ", bar robot 6,"
     return _WORD.sub(_respelt, _ABBREVIATION.sub(r"\g<word>", text))
+
+
+#: "except" cut short before the ids it leaves out ("exc 2", "excl. r4", "xcept robot 1"), or
+#: said "bar" (", bar robot 6,").
+_EXCEPT_SHORT = re.compile(
+    r"(?:\b(?:exc|excl|excpt|xcept)\b\.?|(?<=,)\s*(?:bar|barring))\s*"
+    r"(?=(?:robots?|bots?|units?|r|#)?\s*\d)",
+    re.IGNORECASE,
+)
 
 
 #: Negated modals typed without their apostrophe or a letter ("shoudnt", "musnt").

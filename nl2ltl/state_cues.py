@@ -64,10 +64,14 @@ LET_IN = re.compile(
 )
 
 
-#: Robots said to be on a rota, a shift or a loan: a state, no rule (the tagger would read their
-#: ids into the next statement's ban).
+#: Robots said to be on a rota, a shift or a loan, or out for a repair ("robot 2 is out for a
+#: tyre change", "out of service"): a state, no rule (the tagger would read their ids into the
+#: next statement's ban).
 ON_DUTY = re.compile(
     r"\b(?:is|are)\s+(?:now\s+|still\s+|both\s+|all\s+)?(?:on|off)\s+(?:the\s+)?(?:[a-z-]+\s+)?"
     r"(?:rota|roster|rotation|shift|duty|schedule|call|standby|break|loan|leave|charge|charger"
     r"|cycle)\b"
+    r"|\b(?:is|are)\s+(?:now\s+|still\s+)?(?:out|down|away|off)\s+(?:for\s+(?:a|an|the|its|their)"
+    r"\s+(?:[a-z-]+\s+)?(?:change|repair|service|inspection|check|swap|fix|update|calibration)"
+    r"|of\s+(?:service|action|commission|order)|with\s+(?:a|an)\s+[a-z-]+)\b"
 )

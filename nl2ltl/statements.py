@@ -95,7 +95,9 @@ _WHOLE_CANCEL = (
 )
 
 # Cuts between statements, and between the clauses of one sentence.
-_ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fig|ca)\.$", re.I)
+_ABBREVIATION = re.compile(
+    r"\b(?:e\.g|i\.e|etc|approx|no|nr|vs|dr|st|min|max|fig|ca|exc|excl)\.$", re.I
+)
 _SENTENCE_END = re.compile(r"(?<=[.!?])[\"')\]]*\s+|\s*\n\s*|\s*[\u2022\u25aa\u25cf]\s*")
 #: The items of a list written on one line with stars ("notes: * robot 6 ... * task 11 ..."):
 #: an item each, where two or more stars stand between spaces.

@@ -219,3 +219,59 @@ def test_document_numbers_misspelt_sets_and_chain_steps(text, want):
 def test_call_signs_and_codes_name_no_ids(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a whole set in a clause that states no rule names nobody's rule
+        (
+            "Ventilation fan 3 restarted after a 15 minute stoppage; all robots recalled and "
+            "re-released. Robots 9 to 11 must not enter depot 3.",
+            "r9!d3 r10!d3 r11!d3",
+        ),
+        ("Depot 2: closed to all robots.", " ".join(f"r{r}!d2" for r in range(12))),
+        ("Depot 3 is closed to the whole fleet.", " ".join(f"r{r}!d3" for r in range(12))),
+        # "no robot ... except" after a lead-in: the others, never the exception
+        (
+            "Going forward, no robot may enter depot 2 except robot 6. And task 1 must be "
+            "completed before task 2.",
+            " ".join(f"r{r}!d2" for r in range(12) if r != 6) + " 1<2",
+        ),
+        # "from tonight on" is for good, "from 14:00 onwards" a window
+        (
+            "Rules from tonight on: robots 3, 7 and 10 must stay out of depot 0.",
+            "r3!d0 r7!d0 r10!d0",
+        ),
+        ("Robot 6 must avoid depot 0 from 14:00 onwards.", ""),
+        # an exception cut short or said "bar"
+        (
+            "no robot exc 2 and 3 may enter dep 3, its flooded",
+            " ".join(f"r{r}!d3" for r in range(12) if r not in (2, 3)),
+        ),
+        (
+            "all robots excl. r4 must avoid depot 1",
+            " ".join(f"r{r}!d1" for r in range(12) if r != 4),
+        ),
+        (
+            "Every robot from 4 up to 9 inclusive, bar robot 6, must not enter depot 0.",
+            "r4!d0 r5!d0 r7!d0 r8!d0 r9!d0",
+        ),
+        # a predecessor named as such, and numbers of levels
+        ("Task 10 is a hard predecessor of task 11 and of task 12.", "10<11 10<12"),
+        (
+            "Production is 6% ahead of plan on level 5, well done everyone. Task 18 and task 19 "
+            "must both precede task 25.",
+            "18<25 19<25",
+        ),
+        # a robot out for a repair is a report
+        (
+            "Stope 4 is being backfilled, so task 9 must not be visited by robot 5. Robot 2 is out "
+            "for a tyre change. Task 1 must be completed before task 12.",
+            "r5!t9 1<12",
+        ),
+    ],
+)
+def test_sets_without_rules_exceptions_and_reports(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
