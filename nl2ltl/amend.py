@@ -16,7 +16,7 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from nl2ltl.bare_edits import narrow_bare, replace_bare, widen_bare, with_relation
+from nl2ltl.bare_edits import as_swap, narrow_bare, replace_bare, widen_bare, with_relation
 from nl2ltl.cancel_targets import cancel_targets, ids_of, narrowed_by_cancel, part_cancelled
 from nl2ltl.correction_cues import ONLY
 from nl2ltl.corrections import BARE_KIND, Directive
@@ -270,7 +270,10 @@ def apply_directive(
             if d.kind == "replace" and any(m.kind == BARE_KIND for m in d.new):
                 new = replace_bare(base, d, env)  # "make it 13"
             elif d.kind == "narrow" and any(m.kind == BARE_KIND for m in d.new):
-                new = narrow_bare(base, d)  # "- except 2"
+                swap = as_swap(base, d)  # "depot 4 - not 4, 5": depot 5 in its place
+                new = (
+                    replace_bare(base, swap, env) if swap else narrow_bare(base, d)
+                )  # "- except 2"
             elif d.kind == "replace":  # ("every robot except 2" only as the ids it names)
                 if d.relation in ("before", "after"):
                     base = tasks_named(base)  # "task 2 before 5. No wait, before 7."

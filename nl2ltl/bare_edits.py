@@ -24,7 +24,14 @@ from nl2ltl.rules import WORD_CLASSES
 from nl2ltl.schema import Environment
 from nl2ltl.spelling import fix_spelling
 
-__all__ = ["narrow_bare", "replace_bare", "unread_numbers", "widen_bare", "with_relation"]
+__all__ = [
+    "as_swap",
+    "narrow_bare",
+    "replace_bare",
+    "unread_numbers",
+    "widen_bare",
+    "with_relation",
+]
 
 #: A number that may stand for an id: not a time, an amount or a count of things.
 _BARE_NUMBER = re.compile(
@@ -147,6 +154,27 @@ def widen_bare(text: str, d: Directive) -> str | None:
 
 #: A narrowing said as an exception ("except 4 and 9 actually").
 _EXCEPT = re.compile(r"\W*(?:except|excluding|other than|apart from|but not)\b")
+
+
+_NOT_A_B = re.compile(r"not\s+#?(\d{1,3})\s*,\s*#?(\d{1,3})[\s.!)]*")
+
+
+def as_swap(text: str, d: Directive) -> Directive | None:
+    """A narrowing "not 4, 5" of ``text`` read as the fix it is where ``text`` names 4 and not 5
+    ("robot 8 must keep out of depot 4 - not 4, 5": depot 5 in place of depot 4); else None."""
+    m = _NOT_A_B.fullmatch(d.body.strip())
+    if m is None:
+        return None
+    named = {i for x in mentions(text) for i in x.ids}
+    old, new = int(m[1]), int(m[2])
+    if old not in named or new in named:
+        return None
+    return Directive(
+        "replace",
+        body=d.body,
+        new=(Mention(BARE_KIND, (new,), 0, 0),),
+        old=(Mention(BARE_KIND, (old,), 0, 0),),
+    )
 
 
 def narrow_bare(text: str, d: Directive) -> str | None:

@@ -269,10 +269,13 @@ def narrowing(body: str) -> Directive | None:
     if narrow.group().strip().startswith("not"):  # "not task 5, task 6", "not 5 but 6"
         cut = re.search(r"\bbut\b|[,:]|\binstead\b|\s[-\u2013\u2014]+\s|\u2014", rest)
         if cut:
-            olds = mentions(rest[: cut.start()])
+            head = rest[: cut.start()]  # "not depot 2 for robot 4 - depot 1": robot 4's rule
+            aimed = re.search(r"\s+for\s+(?=(?:robots?|bots?|units?|r)\s*#?\d)", head)
+            olds = mentions(head[: aimed.start()] if aimed else head)
+            about = mentions(head[aimed.end() :]) if aimed else ()
             news = shifted(mentions(rest[cut.end() :]), narrow.end() + cut.end())
             if olds and news and only_ids(rest[cut.end() :]):
-                return Directive("replace", body=body, new=news, old=olds)
+                return Directive("replace", body=body, new=news, old=olds, about=about)
     if only_ids(cues.NARROW_TAIL.sub(" ", rest)):
         return Directive("narrow", body=body, new=found)
     return None

@@ -334,7 +334,8 @@ ALSO = re.compile(r"\b(?:also|too|as well|add|plus|include|either)\b")
 
 #: A relation word before the new ids ("no wait, after task 2", "sorry, before task 7").
 RELATION = re.compile(
-    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|from"
+    r"^(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:after|before|ahead of|prior to|following|gated on"
+    r"|contingent on|dependent on|depends on|waits? (?:for|on)|from"
     r"|into|in|out of|away from|to|for|on)\s+"
 )
 

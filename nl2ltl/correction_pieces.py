@@ -40,7 +40,7 @@ ONLY_IDS_REST = re.compile(
 #: "Sorry, not task 6" before a dash: the ids a correction takes back, the new ones after it.
 NOT_IDS_LEAD = re.compile(
     r"^\W*(?:(?:sorry|actually|oops|no|wait|oh|hmm|correction)\W+)*not\s+(?:(?:the\s+)?[a-z]+\s*)?"
-    r"#?\d+[\s,]*$"
+    r"#?\d+(?:\s+for\s+(?:robots?|bots?|units?|r)\s*#?\d+)?[\s,]*$"
 )
 #: "and robot 6 too" after a comma at the end of a sentence: a widening of the ban before it.
 TOO_AT_END = re.compile(r"^and\s+(?:robots?|bots?|units?|agvs?)\s*#?\d.*\b(?:too|as well)[\s.!]*$")

@@ -69,6 +69,8 @@ _REASON_TAIL = re.compile(
 #: the task it frees ("...; 14 can go whenever").
 _STATE_TAIL = re.compile(
     r"(?:[;,]|\s[-\u2013\u2014]+)\s*(?:it\s+was\s+a\s+mix-?up\s+with\s+(?:robot|task|depot)\s*#?\d+"
+    r"|(?:it|that(?:\s+one)?)\s+(?:got|was|has\s+been|is)\s+(?:merged|folded|combined|rolled)\s+"
+    r"(?:into|with)\s+(?:task|job)\s*#?\d+"
     r"|#?\d+\s+(?:is|was)\s+(?:doing|on|running|handling|covering|busy\s+with)\b"
     r"|(?:depot|task)\s*#?\d+\s+(?:has|is|was)\s+(?:re-?opened|opened|closed|free|clear|fine|ok|okay"
     r"|being\s+\w+ed|(?:been\s+)?\w+ed\s+(?:today|now|tonight|this\s+\w+))\b|(?:robot|bot|unit)\s*#?\d+(?:'s)?\s+(?:has|had|is|was|got|gets|needs|just\s+got)\b"
@@ -347,6 +349,12 @@ _WIDEN_TO_COVER = re.compile(
     r"(?:\s+as\s+well|\s+too)?[\s.!]*$",
     re.IGNORECASE,
 )
+#: "and remove robot 0 from the task 8 ban too": a second narrowing, the "too" of no weight.
+_TAKEN_OUT_TOO = re.compile(
+    r"^(\W*(?:(?:and|also|oh|ok|okay|plus)\W+)*(?:remove|drop|take|exclude|leave)\b.*?)\s*,?\s+"
+    r"(?:too|as\s+well)([\s.!]*)$",
+    re.IGNORECASE,
+)
 #: "that first rule", "this last one": the rule so placed.
 _THAT_NTH = re.compile(
     r"\b(?:that|this)\s+((?:first|second|third|fourth|last|other)\s+(?:rule|one|ban|order|line))\b",
@@ -453,6 +461,8 @@ def said_plainly(text: str) -> str:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     if ":" in low or "," in low or "-" in low:
         text = _EDIT_THE_RULE.sub(lambda m: f"correction to {m['rule']}: ", text)
+    if " too" in low or " as well" in low:
+        text = _TAKEN_OUT_TOO.sub(r"\1\2", text)  # "and remove robot 0 from the ban too"
     if "widen" in low or "extend" in low or "expand" in low or "broaden" in low:
         text = _WIDEN_TO_COVER.sub(lambda m: f"add {m['ids']} to {m['rule']}.", text)
     if "exception" in low or "exemption" in low:

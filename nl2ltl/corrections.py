@@ -433,9 +433,11 @@ def _parse_directive(text: str) -> Directive | None:
         if news and olds:
             return Directive("replace", body=body, new=news, old=olds)
         return None
-    if only_ids(body):  # the new ids stand for the whole list they replace ("make that depot 2"
-        every = which.EVERYWHERE.search(body) is not None  # "i meant robot 3 for both"
-        return Directive("replace", body=body, new=found, whole=True, every=every)
+    everywhere = which.EVERYWHERE.search(body)  # "i meant robot 3 for both (depot bans)"
+    if only_ids(body[: everywhere.start()] + body[everywhere.end() :] if everywhere else body):
+        return Directive(  # the new ids stand for the whole list they replace ("make that depot 2")
+            "replace", body=body, new=found, whole=True, every=everywhere is not None
+        )
     just = re.match(r"(?:only|just)\s+", body)  # "sorry, only before task 3": the whole list
     said = body[just.end() :] if just else body
     relation = cues.RELATION.match(said)

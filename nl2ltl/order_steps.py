@@ -421,9 +421,20 @@ def _role_of(m: re.Match[str]) -> str:
     return f"{m['a']} {side} {rest}"
 
 
+#: ", but there is no rule between task 15 and task 4": no order, which the tagger read as one.
+_NO_ORDER_BETWEEN = re.compile(
+    rf"\s*,?\s*(?:(?:but|and)\s+)?(?:there(?:'s|\s+is|\s+are)\s+)?no\s+(?:rule|order(?:ing)?"
+    rf"|constraint|dependency|link|precedence|sequence)\s+between\s+{TASKS}\s+and\s+{TASKS}",
+    re.IGNORECASE,
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
+    if "between" in low:
+        text = _NO_ORDER_BETWEEN.sub("", text)
+        low = text.lower()
     if "cessor" in low:
         text = _ROLE_OF.sub(_role_of, text)
         low = text.lower()

@@ -194,8 +194,10 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if text[out[-1][1] : x].strip() == "," and not has_numbers(prev):
             out[-1] = (out[-1][0], y)  # "Sorry, I meant ...": the correction's own words
             continue
-        if NOT_IDS_LEAD.match(lower_text(prev)) and ONLY_IDS_REST.match(piece):
-            out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7": one correction
+        if NOT_IDS_LEAD.match(lower_text(prev)) and (
+            ONLY_IDS_REST.match(piece) or ONLY_IDS_REST.match(_before_reason(piece))
+        ):
+            out[-1] = (out[-1][0], y)  # "not robot 4 - robot 7(, the waxing moved)": one fix
             continue
         if TOO_AT_END.match(lower_text(piece)) and not a_ban(lower_text(prev)):
             out[-1] = (out[-1][0], y)  # "robot 3 can enter depot 1, and robot 4 too": one
@@ -219,6 +221,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         about = re.sub(r"\s+(?:rule|ban|one|restriction|order(?:ing)?)$", "", about)
         if about != lower_text(prev) and only_ids(about):
             out[-1] = (out[-1][0], y)  # "What I said about task 4 - make it task 5": one fix
+            continue
+        if _FINE_BEFORE.search(lower_text(prev)) and _ITS_IDS.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "robot 6 is fine - it's robot 16 I meant": one fix
             continue
         if _OPINION_ASK.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "Task 12 before task 13 - thoughts?": asked, not a rule
@@ -245,6 +250,21 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
     return out
 
 
+def _before_reason(piece: str) -> str:
+    """``piece`` without the reason after its first comma ("depot 1, the waxing moved"), where
+    that reason names no ids."""
+    head, _, reason = piece.partition(",")
+    return piece if names_ids(reason) else head
+
+
+#: Ids said to be fine, then the ids meant after a dash ("robot 6 is fine - it's robot 16").
+_FINE_BEFORE = re.compile(
+    r"\b(?:is|are|was|were)\s+(?:fine|ok|okay|alright|all right|not the (?:one|problem))\s*$"
+)
+_ITS_IDS = re.compile(
+    r"^(?:it'?s|it is|it was|that'?s|i meant|i mean)\s+"
+    r"(?:robots?|tasks?|depots?|bots?|units?|r|t|d)\s*#?\d"
+)
 #: A rule named by its place and struck ("scratch the first line:"), before the rule meant.
 _STRUCK_PLACE = re.compile(rf"^\W*{STRUCK_PLACED}\s*[:,;-]?\s*$")
 #: The rule a fix names by its ids, before a dash ("what I said about task 4 - make it task 5").

@@ -132,8 +132,9 @@ DESCRIPTION = re.compile(
 
 #: "in both", "everywhere": a replace in every rule that names the old ids.
 EVERYWHERE = re.compile(
-    r"\s+(?:in|for|on|across)\s+(?:both|all|every|each)(?:\s+(?:of them|of the rules|rules?"
-    r"|ones?|places?))?\b|\s+everywhere\b|\s+throughout\b"
+    r"\s+(?:in|for|on|across)\s+(?:both|all|every|each)(?:\s+(?:of them|of the rules"
+    r"|(?:(?:depot|task|robot|place)\s+)?(?:rules?|bans?|ones?|places?|orders?)))?\b"
+    r"|\s+everywhere\b|\s+throughout\b"
 )
 
 #: "the ban on robot 3 (should be on depot 2)": the words that name a rule by its ids.

@@ -534,3 +534,59 @@ def test_exceptions_withdrawn_and_ids_meant_after_a_withdrawal(text, want):
 def test_exceptions_replaced_and_rules_named_by_place(text, want):
     assert read_message_short(text) == want
     assert_every_statement_once(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # "not 4, 5" after a rule that names 4 and not 5: 5 in its place
+        (
+            "Robot 8 must keep out of depot 3 - not 3, 2. Also robot 8 must keep out of task 4.",
+            "r8!d2 r8!t4",
+        ),
+        ("Robot 7 must keep out of depot 3 - not 3, 2. Depot 3 is fine.", "r7!d2"),
+        # the order word of a correction other than "before" and "after"
+        ("Task 19 is gated on task 2. Sorry, gated on task 12, dropped a digit.", "12<19"),
+        ("Task 9 waits for task 3. No, waits for task 4.", "4<9"),
+        # a narrowing with its reason, a "too" of no weight, a rule named for its robot
+        (
+            "Task 5 and task 6 must both be finished before task 20. Take task 6 out of that, it "
+            "got merged into task 5.",
+            "5<20",
+        ),
+        (
+            "All robots must keep clear of task 8, except robot 1. Task 2 must be finished before "
+            "task 7. And remove robot 0 from the task 8 ban too.",
+            " ".join(f"r{r}!t8" for r in range(2, 12)) + " 2<7",
+        ),
+        (
+            "Robot 4 must not enter depot 2. Task 12 has to be completed before task 15. Sorry, "
+            "not depot 2 for robot 4 - depot 1, the waxing moved.",
+            "r4!d1 12<15",
+        ),
+        (
+            "Robot 4 must not enter depot 2. Robot 5 must not enter depot 2. Sorry, not depot 2 "
+            "for robot 4 - depot 1.",
+            "r4!d1 r5!d2",
+        ),
+        # the ids meant for every rule, and after "is fine - it's"
+        (
+            "Robot 10 must not go into depot 3. Also robot 10 must not go into depot 2 - "
+            "correction, I meant robot 11 for both depot bans.",
+            "r11!d3 r11!d2",
+        ),
+        (
+            "Robot 6 should not enter depot 1. Sorry, robot 6 is fine - it's robot 10 I meant.",
+            "r10!d1",
+        ),
+        # a statement that there is no order gives none, and turns none round
+        (
+            "Task 4 must come before task 9, and task 9 must come before task 15, but there is no "
+            "rule between task 15 and task 4.",
+            "4<9 9<15",
+        ),
+    ],
+)
+def test_fixes_with_reasons_and_rules_named_for_their_robot(text, want):
+    assert read_message_short(text) == want
+    assert_every_statement_once(text)
