@@ -349,6 +349,12 @@ _WIDEN_TO_COVER = re.compile(
     r"(?:\s+as\s+well|\s+too)?[\s.!]*$",
     re.IGNORECASE,
 )
+#: "(correction on the first one:) only task 71 for robot 27": robot 27's rule, its places.
+_ONLY_FOR_ROBOT = re.compile(
+    r"(?P<lead>^.*?:\s*|^\W*)(?P<only>(?:only|just)\s+(?:tasks?|depots?|jobs?)\s*#?\d+(?:\s*(?:,|and)"
+    r"\s*#?\d+)*)\s+for\s+(?P<who>(?:robots?|bots?|units?|r)\s*#?\d+)[\s.!]*$",
+    re.IGNORECASE,
+)
 #: "and remove robot 0 from the task 8 ban too": a second narrowing, the "too" of no weight.
 _TAKEN_OUT_TOO = re.compile(
     r"^(\W*(?:(?:and|also|oh|ok|okay|plus)\W+)*(?:remove|drop|take|exclude|leave)\b.*?)\s*,?\s+"
@@ -461,6 +467,10 @@ def said_plainly(text: str) -> str:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
     if ":" in low or "," in low or "-" in low:
         text = _EDIT_THE_RULE.sub(lambda m: f"correction to {m['rule']}: ", text)
+    if " for " in low and ("only" in low or "just" in low):
+        text = _ONLY_FOR_ROBOT.sub(
+            r"\g<lead>for \g<who>, \g<only>.", text
+        )  # "only task 71 for robot 27"
     if " too" in low or " as well" in low:
         text = _TAKEN_OUT_TOO.sub(r"\1\2", text)  # "and remove robot 0 from the ban too"
     if "widen" in low or "extend" in low or "expand" in low or "broaden" in low:

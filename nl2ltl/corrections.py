@@ -430,8 +430,9 @@ def _parse_directive(text: str) -> Directive | None:
             if len(news) > 1 and olds and cues.RULE_VERB.search(mentions_out(head)):
                 # "task 3 before 4, not 2"
                 return Directive("restate", body=head + ".", new=news, old=olds)
-        if news and olds:
-            return Directive("replace", body=body, new=news, old=olds)
+        if news and olds:  # "robot 5 instead of robot 2 for both (of those)": in each rule
+            each = which.EVERYWHERE.search(body) or _BOTH_OF_THOSE.search(body)
+            return Directive("replace", body=body, new=news, old=olds, every=each is not None)
         return None
     everywhere = which.EVERYWHERE.search(body)  # "i meant robot 3 for both (depot bans)"
     if only_ids(body[: everywhere.start()] + body[everywhere.end() :] if everywhere else body):
@@ -467,6 +468,9 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive("restate", body=body, new=others, about=others)  # before task 19"
     return None
 
+
+#: "put robot 5 on both of those instead of robot 2": the rules the fix is for, all of them.
+_BOTH_OF_THOSE = re.compile(r"\b(?:both|all|each) of (?:those|them|these)\b")
 
 #: Where a correction's explanation ends and the ids meant follow ("..., it's depot 2").
 _LAST_PART = re.compile(r"\s[-\u2013\u2014]+\s|:\s|;\s")

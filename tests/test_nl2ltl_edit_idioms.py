@@ -579,6 +579,16 @@ def test_exceptions_replaced_and_rules_named_by_place(text, want):
             "Robot 6 should not enter depot 1. Sorry, robot 6 is fine - it's robot 10 I meant.",
             "r10!d1",
         ),
+        (
+            "Robot 2 mustn't enter depot 1. Robot 2 mustn't enter depot 2. Actually put robot 5 on "
+            "both of those instead of robot 2.",
+            "r5!d1 r5!d2",
+        ),
+        (
+            "Robot 7 must keep out of task 20 and task 21. Task 5 has to be finished before task "
+            "9. Oh, and a correction on the first one: only task 21 for robot 7.",
+            "r7!t21 5<9",
+        ),
         # a statement that there is no order gives none, and turns none round
         (
             "Task 4 must come before task 9, and task 9 must come before task 15, but there is no "
