@@ -330,7 +330,9 @@ _ONCE_BOTH = re.compile(
     r"|the\s+two|all\s+of\s+them|both\s+of\s+them|all\s+(?:three|four))\s+(?:are|have\s+been"
     r"|is|has\s+been)\s+(?:done|finished|complete|completed|over)\b"
     rf"|(?:\s*,\s*|\s+)(?:and\s+)?then\s+(?P<t2>{_ONE})\s+after\s+(?:both|all)(?:\s+of\s+(?:those"
-    r"|them|these))?(?:\s+(?:are|have\s+been)\s+(?:done|finished|complete|completed))?\b",
+    r"|them|these))?(?:\s+(?:are|have\s+been)\s+(?:done|finished|complete|completed))?\b"
+    r"|(?:\s*,\s*|\s+)and\s+only\s+(?:when|once|after)\s+(?:both|all)(?:\s+of\s+(?:those|them"
+    rf"|these))?\s+(?:are|have\s+been)\s+(?:done|finished|complete|completed)\s*,\s*(?P<t3>{_ONE})",
     re.IGNORECASE,
 )
 #: "task 1 prior to tasks 2 and 3, and only after both, task 4": the group before the last task.
@@ -355,7 +357,9 @@ def _steps_said_plainly(text: str, low: str) -> str:
     ):
         text = _SIDE_BY_SIDE.sub(lambda m: m["g"], text)
     if " once " in low or " when " in low or " after " in low:
-        text = _ONCE_BOTH.sub(lambda m: f", and only after both, {m['t'] or m['t2']}", text)
+        text = _ONCE_BOTH.sub(
+            lambda m: f", and only after both, {m['t'] or m['t2'] or m['t3']}", text
+        )
         text = _AFTER_GROUP.sub(lambda m: f"{m['order']}; {m['g']} before {m['t']}", text)
     if "then" in low:
         text = _AND_LAST.sub(lambda m: f"{m['prev']}, then {m['t']}", text)
@@ -386,11 +390,11 @@ _NOT_WHILE_OPEN = re.compile(
 #: which the chain's pairs already leave free (other chains of that shape are
 #: :mod:`nl2ltl.order_words`').
 _FREE_STEP = re.compile(
-    r"(?P<g>\b(?:(?<!goes )(?<!comes )task\s+#?\d+\s*,\s*(?:and\s+)?then"
+    r"(?P<g>\b(?:(?<!goes )(?<!comes )task\s+#?\d+(?:\s+first)?\s*,\s*(?:and\s+)?then"
     r"|after\s+(?:it|that|this|task\s+#?\d+)\s*,)\s+tasks\s+#?\d+(?:\s*,\s*#?\d+)*\s*,?\s+and\s+#?\d+)"
     r"\s*,?\s+(?:in\s+(?:either|any|whichever|no\s+particular)\s+order|in\s+parallel|together"
     r"|at\s+the\s+same\s+time|simultaneously)"
-    r"(?=\s*,\s*(?:and\s+)?(?:then|finally|after\s+that|all|both)\b)",
+    r"(?=\s*[,;]\s*(?:and\s+)?(?:then|finally|after\s+that|all|both|only)\b)",
     re.IGNORECASE,
 )
 
@@ -429,6 +433,12 @@ _NO_ORDER_BETWEEN = re.compile(
 )
 
 
+#: A step of a chain after a semicolon ("task 0 first; then tasks 1 and 2"): after a comma.
+_THEN_AFTER_SEMICOLON = re.compile(
+    rf"(?<=\d|t)(?:\s+first)?\s*;\s*(?=then\s+{TASKS})", re.IGNORECASE
+)
+
+
 def read_order_steps(text: str) -> str:
     """``text`` with the orders of the module written as plain orders."""
     low = text.lower()
@@ -446,6 +456,9 @@ def read_order_steps(text: str) -> str:
         low = text.lower()
     if "not to be " in low:  # "task 15 is not to be started while task 9 is still open"
         text = _NOT_WHILE_OPEN.sub(lambda m: f"{m['b']} must wait for {m['a']}", text)
+        low = text.lower()
+    if "; then" in low:  # "task 0 first; then tasks 1 and 2 in parallel; then task 3"
+        text = _THEN_AFTER_SEMICOLON.sub(", ", text)
         low = text.lower()
     if " order" in low or "parallel" in low:  # "then tasks 34 and 35 in either order, then 36"
         text = _FREE_STEP.sub(r"\g<g>", text)

@@ -143,7 +143,8 @@ _ONLY_THEN = re.compile(
     r"(?:and\s+)?(?:only\s+then|then\s+and\s+only\s+then|only\s+after\s+that"
     r"|only\s+afterwards|only\s+thereafter|only\s+after\s+this)\s*,?\s+"
     r"(?:(?:may|can|could|should|shall|will|must|do|does|is|are|would)\s+)?"
-    rf"(?=(?:the\s+)?(?:(?:start|begin|do|run|process)\w*\s+(?:on\s+|with\s+)?)?{_TASKS})",
+    rf"(?:(?:start|begin|do|run|process)\w*\s+(?:on\s+|with\s+)?(?=(?:the\s+)?{_TASKS}))?"
+    rf"(?=(?:the\s+)?{_TASKS})",
     re.IGNORECASE,
 )
 

@@ -125,9 +125,19 @@ _BOTH_HINT = re.compile(r"\b(?:both|them|those|these)\b", re.IGNORECASE)
 
 
 def _until_it(text: str, before: str) -> str:
-    """``text`` with "until it's done" written with the one task of ``before``, where ``text``
-    names one task of its own and ``before`` names tasks only, one."""
-    own = [m for m in mentions(text) if m.kind == "task"]
+    """``text`` with "until it's done" written with the one task of ``before``, where the clause
+    of ``text`` that says so names one task of its own and ``before`` names tasks only, one."""
+    found = _UNTIL_IT.search(text)
+    start = (
+        max(text.rfind(cut, 0, found.start()) for cut in (", and ", ", but ", "; "))
+        if found
+        else -1
+    )
+    own = [
+        m
+        for m in mentions(text[max(start, 0) : found.end() if found else None])
+        if m.kind == "task"
+    ]
     earlier = mentions(before)
     if len(own) != 1 or len(earlier) != 1 or earlier[0].kind != "task" or len(earlier[0].ids) != 1:
         return text

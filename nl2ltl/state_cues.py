@@ -24,7 +24,7 @@ UNTIL_EVENT = re.compile(
 )
 #: "Task 6 can't start until it's done" (after "task 5 is late"): an order, "it" a task.
 UNTIL_TASK_DONE = re.compile(
-    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed)\w*\s+"
+    r"\b(?:tasks?|jobs?|t)\s*-?#?\d+[^.;!?]*?\b(?:start|begin|go ahead|run|proceed|wait)\w*\s+"
     r"(?:until|till|til)\s+(?:it|that one|that)(?:'s|\s+is|\s+has\s+been)\s+(?:done|finished"
     r"|complete|completed|over|signed off)\b"
 )

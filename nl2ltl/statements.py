@@ -222,6 +222,9 @@ def _soft_cuts(text: str, a: int, b: int) -> list[tuple[int, int]]:
         if about != lower_text(prev) and only_ids(about):
             out[-1] = (out[-1][0], y)  # "What I said about task 4 - make it task 5": one fix
             continue
+        if text[out[-1][1] : x].strip() == ";" and _THEN_STEP.match(lower_text(piece)):
+            out[-1] = (out[-1][0], y)  # "task 0 first; then tasks 1 and 2": one chain
+            continue
         if _FINE_BEFORE.search(lower_text(prev)) and _ITS_IDS.match(lower_text(piece)):
             out[-1] = (out[-1][0], y)  # "robot 6 is fine - it's robot 16 I meant": one fix
             continue
@@ -257,6 +260,8 @@ def _before_reason(piece: str) -> str:
     return piece if names_ids(reason) else head
 
 
+#: The next step of a chain ("then tasks 1 and 2 in parallel").
+_THEN_STEP = re.compile(r"^then\s+(?:tasks?|jobs?|t)\s*#?\d")
 #: Ids said to be fine, then the ids meant after a dash ("robot 6 is fine - it's robot 16").
 _FINE_BEFORE = re.compile(
     r"\b(?:is|are|was|were)\s+(?:fine|ok|okay|alright|all right|not the (?:one|problem))\s*$"

@@ -264,6 +264,23 @@ def test_call_signs_and_codes_name_no_ids(text, want):
             "must both precede task 25.",
             "18<25 19<25",
         ),
+        # chains: "only then" again, "wait until that is done", steps after a semicolon
+        ("Finish task 6. Only then start task 7. Only then task 8.", "6<7 7<8"),
+        (
+            "Survey task 13 first. Task 14 must wait until that is done, and task 15 must wait "
+            "until task 14 is done.",
+            "13<14 14<15",
+        ),
+        (
+            "Task 0 first; then tasks 1 and 2 in parallel; then task 3, once both of those are "
+            "done.",
+            "0<1 0<2 1<3 2<3",
+        ),
+        (
+            "Task 20 first, then tasks 21 and 22 in either order, and only when both of those are "
+            "done, task 23.",
+            "20<21 20<22 21<23 22<23",
+        ),
         # a robot out for a repair is a report
         (
             "Stope 4 is being backfilled, so task 9 must not be visited by robot 5. Robot 2 is out "
