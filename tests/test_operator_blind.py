@@ -115,21 +115,21 @@ def test_the_evaluator_breaks_exact_match_down_by_kind(tmp_path):
     env = Environment(num_agents=4, num_tasks=6, num_depots=2)
     ban = {"type": "safety", "agent_id": 1, "node_id": 0}
     order = {"type": "sequential", "predecessor_task_id": 2, "successor_task_id": 3}
-    rows = [
-        chat_row("ban", env, [ban], kind="ranges"),
-        chat_row("order", env, [order], kind="ranges"),
-        chat_row("question", env, [], kind="not a rule"),
-        chat_row("remark", env, [], kind="not a rule"),
-        chat_row("mixed", env, [ban], kind="not a rule"),
+    rows = [  # each text names a number: one with no number and no rule word is set aside
+        chat_row("ban 1", env, [ban], kind="ranges"),
+        chat_row("order 2", env, [order], kind="ranges"),
+        chat_row("question 3", env, [], kind="not a rule"),
+        chat_row("remark 4", env, [], kind="not a rule"),
+        chat_row("mixed 5", env, [ban], kind="not a rule"),
     ]
     path = tmp_path / "tiny.jsonl"
     path.write_text("".join(json.dumps(r) + "\n" for r in rows), encoding="utf-8")
     answers = {
-        "ban": [ban],
-        "order": [],  # a missed rule: wrong, but no extra clause
-        "question": [ban],  # a rule read into a question
-        "remark": [],
-        "mixed": [ban, order],  # the real rule and an extra one
+        "ban 1": [ban],
+        "order 2": [],  # a missed rule: wrong, but no extra clause
+        "question 3": [ban],  # a rule read into a question
+        "remark 4": [],
+        "mixed 5": [ban, order],  # the real rule and an extra one
     }
     summary, errors = evaluate(_Fixed(answers), load_split(str(path)))
     assert summary["by_kind"] == {
