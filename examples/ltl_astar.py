@@ -34,7 +34,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from ltlshield import Shield, ShieldState
-from ltlshield.shield import ClauseLike
+from ltlshield.clauseset import ClauseLike
 
 __all__ = ["HEURISTICS", "MAP", "RULES", "GridMap", "Plan", "estimator", "main", "plan"]
 

@@ -29,8 +29,8 @@ from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula, Globally, Not, Until
 
 if TYPE_CHECKING:  # the shield (and numpy) load only when a caller needs them
+    from ltlshield.clauseset import ClauseLike
     from ltlshield.results import ClauseId
-    from ltlshield.shield import ClauseLike
 
 __all__ = ["SpecCheck", "check_spec"]
 

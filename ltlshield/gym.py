@@ -39,6 +39,7 @@ except ImportError as err:  # the optional extra is missing
     ) from err
 
 from ltlshield.actions import ActionSet
+from ltlshield.clauseset import ClauseLike
 from ltlshield.counters import Counters, RuleCounts
 from ltlshield.errors import (
     AllActionsBlockedError,
@@ -52,7 +53,7 @@ from ltlshield.lookahead import EnvCopies, Lookahead, WorldModel
 from ltlshield.masking import LabelledMasks
 from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
-from ltlshield.shield import ClauseLike, Shield
+from ltlshield.shield import Shield
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
 __all__ = [

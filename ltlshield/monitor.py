@@ -183,7 +183,7 @@ def _accept_distance(dfa: Automaton) -> tuple[int, ...]:
 
 
 class Monitor:
-    """A clause's immutable parts; its state lives in ``Shield._states`` (cheap snapshots)."""
+    """A clause's immutable parts; its state lives in ``ClauseSet.states`` (cheap snapshots)."""
 
     __slots__ = ("atoms", "cid", "formula", "template")
 

@@ -33,32 +33,25 @@ Joint dead ends are blocked too, and the clauses that block together are named:
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Iterable, Mapping
-from typing import Any
 
 import numpy as np
 
 from ltlshield.automaton import Automaton, Verdict
+from ltlshield.clauseset import ClauseLike, ClauseSet
 from ltlshield.conjunction import Conjunction
-from ltlshield.errors import ShieldError, UnknownAtomWarning, UnknownClauseError
+from ltlshield.errors import ShieldError
 from ltlshield.eventindex import EventIndex
 from ltlshield.events import EventLike
-from ltlshield.monitor import Monitor, Templates
-from ltlshield.parse import as_formula
 from ltlshield.results import ClauseId, Decision, EventBatch, ShieldState, Snapshot, StepResult
-from ltlshield.spec import SpecEntry
 from ltlshield.syntax import Atom, Formula
 from ltlshield.tally import Tally
 from ltlshield.vocabulary import Vocabulary, VocabularyLike
 
-__all__ = ["ClauseLike", "Shield"]
+__all__ = ["Shield"]
 
 # Up to this many events a mask asks allows() for each (cheaper than the array operations).
 _FEW = 16
-
-#: What a shield enforces: a formula or its text, or an object with ``.to_formula()`` (a clause).
-ClauseLike = str | Formula | Any
 
 
 class Shield:
@@ -107,11 +100,11 @@ class Shield:
         if isinstance(joint_budget, bool) or not isinstance(joint_budget, int) or joint_budget < 1:
             raise ValueError(f"joint_budget must be a positive int, got {joint_budget!r}")
         self._token = object()  # identifies this shield's event batches and states
-        self._vocabulary = None if vocabulary is None else Vocabulary.of(vocabulary)
-        self._templates = Templates()
-        self._monitors: list[Monitor | None] = []
-        self._states: list[int] = []  # slot -> DFA state
-        self._slot_of: dict[ClauseId, int] = {}
+        self._clauses = ClauseSet(vocabulary)
+        # the clause set's lists and map, shared with the index, tally and conjunction
+        self._monitors = self._clauses.monitors
+        self._states = self._clauses.states
+        self._slot_of = self._clauses.slot_of
         self._index = EventIndex()
         self._text_ids = self._index.text_ids
         self._version = 0
@@ -131,7 +124,6 @@ class Shield:
             self._monitors, self._states, budget=joint_budget, per_clause=not joint
         )
         self._tally = Tally(self._monitors, self._states, self._index, self._conj, joint=joint)
-        self._next_auto = 0
         if isinstance(clauses, Mapping):
             for cid, c in clauses.items():
                 self._add(c, cid)
@@ -161,46 +153,18 @@ class Shield:
     @property
     def vocabulary(self) -> Vocabulary | None:
         """The atoms events can carry, when the shield was given them."""
-        return self._vocabulary
+        return self._clauses.vocabulary
 
     def atoms_seen(self) -> frozenset[Atom]:
         """Every atom of the events asked about or recorded so far."""
         return self._index.atoms_seen()
 
     def _add(self, clause: ClauseLike, id: ClauseId | None) -> ClauseId:
-        if isinstance(clause, SpecEntry):
-            formula = clause.formula
-            if id is None:
-                id = clause.name  # noqa: A001
-        else:
-            formula = as_formula(clause)
-        if id is None:
-            while self._next_auto in self._slot_of:
-                self._next_auto += 1
-            id = self._next_auto  # noqa: A001
-            self._next_auto += 1
-        if id in self._slot_of:
-            raise ShieldError(f"a clause with id {id!r} already exists; remove it first")
-        mon = self._templates.monitor(id, formula)
-        if self._vocabulary is not None:
-            outside = self._vocabulary.outside(formula)
-            if outside:
-                warnings.warn(
-                    f"clause {id!r} ({formula}) mentions "
-                    f"{', '.join(map(self._vocabulary.explain, outside))}, which no event of the "
-                    "vocabulary carries, so the clause can never fire; fix its spelling, or add "
-                    "the atom to the vocabulary",
-                    UnknownAtomWarning,
-                    stacklevel=3,  # the caller of Shield() or add()
-                )
-        slot = len(self._monitors)
-        self._monitors.append(mon)
-        self._states.append(mon.template.dfa.initial)
-        self._slot_of[id] = slot
+        slot, mon = self._clauses.add(clause, id, stacklevel=3)  # the caller of Shield() or add()
         self._index.add_clause(slot, mon)
         self._clauses_changed()
         self._tally.add_slot(slot, mon)
-        return id
+        return mon.cid
 
     def _check_satisfiable(self, added: ClauseId | None) -> None:
         """Raise if the enforced clauses cannot all be met now (undoing ``added``)."""
@@ -209,7 +173,7 @@ class Shield:
         conflict = self._tally.conflict()
         if conflict is None:
             return
-        ids = [self._monitors[s].cid for s in conflict]  # type: ignore[union-attr]
+        ids = self._clauses.ids_of(conflict)
         texts = "; ".join(f"{cid!r}: {self.formula(cid)}" for cid in ids)
         if added is not None:
             self.remove(added)
@@ -221,14 +185,12 @@ class Shield:
 
     def remove(self, id: ClauseId) -> None:
         """Stop monitoring a clause. Other monitors are untouched."""
-        slot = self._slot(id)
+        slot = self._clauses.slot(id)
         mon = self._monitors[slot]
         assert mon is not None
         self._tally.remove_slot(slot, mon)
         self._index.remove_clause(slot, mon)
-        self._states[slot] = -1
-        self._monitors[slot] = None
-        del self._slot_of[id]
+        self._clauses.drop(slot)
         self._clauses_changed()
         if self._tally.excluded:  # those set aside because of the removed clause rejoin
             self._resolve()
@@ -236,19 +198,15 @@ class Shield:
     @property
     def ids(self) -> tuple[ClauseId, ...]:
         """Ids of the clauses, in the order they were added."""
-        return tuple(m.cid for m in self._monitors if m is not None)
+        return self._clauses.ids
 
     def formula(self, id: ClauseId) -> Formula:
         """The formula of a clause."""
-        mon = self._monitors[self._slot(id)]
-        assert mon is not None
-        return mon.formula
+        return self._clauses.formula(id)
 
     def automaton(self, id: ClauseId) -> Automaton:
         """The (shared, atom-renamed) automaton that monitors a clause."""
-        mon = self._monitors[self._slot(id)]
-        assert mon is not None
-        return mon.template.dfa
+        return self._clauses.automaton(id)
 
     def __len__(self) -> int:
         return len(self._slot_of)
@@ -400,20 +358,17 @@ class Shield:
             key = (ignored, ci)
             got = self._group_ids.get(key)
             if got is None:
-                got = self._group_ids[key] = self._ids_of(struct.comps[ci][0])
+                got = self._group_ids[key] = self._clauses.ids_of(struct.comps[ci][0])
             return got
         for ci in groups:
             out.update(struct.comps[ci][0])
-        return self._ids_of(sorted(out))
-
-    def _ids_of(self, slots: Iterable[int]) -> tuple[ClauseId, ...]:
-        return tuple(self._monitors[s].cid for s in slots)  # type: ignore[union-attr]
+        return self._clauses.ids_of(sorted(out))
 
     def _resolve(self) -> tuple[ClauseId, ...]:
         """After a step: if the enforced clauses cannot all be met, set aside the fewest, latest
         added, that restore it (jointly violated); readmit those that can be met again."""
         newly = self._tally.resolve()
-        ids = self._ids_of(newly)
+        ids = self._clauses.ids_of(newly)
         self._violations.extend((self._steps, cid) for cid in ids)
         return ids
 
@@ -521,14 +476,6 @@ class Shield:
         self._revision += 1
 
     # -- internals --------------------------------------------------------------------------
-
-    def _slot(self, id: ClauseId) -> int:
-        try:
-            return self._slot_of[id]
-        except (KeyError, TypeError):
-            raise UnknownClauseError(
-                f"no clause with id {id!r}; known ids: {list(self._slot_of)[:10]}"
-            ) from None
 
     def _clauses_changed(self) -> None:
         self._quiet_texts.clear()

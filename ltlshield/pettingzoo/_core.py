@@ -9,12 +9,13 @@ from typing import Any
 import numpy as np
 from gymnasium.spaces import Dict, Discrete, Space
 
+from ltlshield.clauseset import ClauseLike
 from ltlshield.counters import Counters, RuleCounts
 from ltlshield.errors import ShieldError
 from ltlshield.events import Event, EventLike, as_event
 from ltlshield.options import check_choice
 from ltlshield.results import ClauseId
-from ltlshield.shield import ClauseLike, Shield
+from ltlshield.shield import Shield
 
 Label = Callable[[Any, Any, int], EventLike]
 Labels = Callable[[Any, Any], Sequence[EventLike]]
