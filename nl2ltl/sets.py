@@ -27,6 +27,10 @@ exception ("those robots except 4", "two robots other than robot 4", or "every r
 without the environment's sizes), the exception is taken out: the tagger then finds no robot
 where read as written it would make a rule of the one robot the set spares.
 
+Last, a set over a whole kind with no exception ("all robots must avoid depot 1", "no robot may
+enter depot 2", "every robot from 5 onwards") is written out as the environment's ids of that
+kind (:mod:`nl2ltl.whole_sets`).
+
 >>> env = Environment(num_agents=6, num_tasks=10, num_depots=3)
 >>> write_out_sets("Every robot other than 2 and 4 must avoid depot 1.", env)
 'Robots 0, 1, 3 and 5 must avoid depot 1.'
@@ -41,6 +45,16 @@ import re
 from nl2ltl.ranges import ID_NOUNS, MAX_RANGE, listed
 from nl2ltl.schema import Environment
 from nl2ltl.set_forms import permits, rewrite_set_forms
+from nl2ltl.whole_sets import (
+    NEGATABLE,
+    NOT_BEFORE,
+    SENTENCE_END,
+    WHOLE_FLEET,
+    kind_of,
+    plural_of,
+    size_of,
+    write_out_whole_sets,
+)
 
 __all__ = ["write_out_sets"]
 
@@ -74,16 +88,6 @@ _QUANTIFIED = re.compile(
     rf"(?P<noun>{_ANY_NOUN})\b(?<!\bin any order)(?<!\bin every order)(?<!\bin each order)",
     re.IGNORECASE,
 )
-_NOT_BEFORE = re.compile(r"\b(?:no|not|nor|without|hardly|never)\s*$", re.IGNORECASE)
-_SENTENCE_END = re.compile(r"[.!?;\n]")
-
-
-def _kind(noun: str) -> str:
-    low = noun.lower()
-    for kind, words in ID_NOUNS.items():
-        if re.fullmatch(words, low):
-            return kind
-    raise ValueError(f"{noun!r} is not a noun of ids")
 
 
 def _mentions(text: str) -> list[tuple[str | None, int]]:
@@ -92,7 +96,7 @@ def _mentions(text: str) -> list[tuple[str | None, int]]:
     kind: str | None = None
     for m in re.finditer(rf"\b(?P<noun>{_ANY_NOUN})\b|(?P<id>{_ID})", text, re.IGNORECASE):
         if m["noun"]:
-            kind = _kind(m["noun"])
+            kind = kind_of(m["noun"])
             continue
         s = m["id"].lower()
         if s[0] in _LETTERS:
@@ -100,14 +104,6 @@ def _mentions(text: str) -> list[tuple[str | None, int]]:
         else:
             out.append((kind, int(s.lstrip("#"))))
     return out
-
-
-def _plural(noun: str) -> str:
-    if noun.lower().endswith("s"):
-        return noun
-    if noun.lower().endswith("y"):
-        return noun[:-1] + ("IES" if noun.isupper() else "ies")
-    return noun + ("S" if noun.isupper() and len(noun) > 1 else "s")
 
 
 def _kept(
@@ -175,14 +171,6 @@ _NONE_BEFORE = re.compile(rf"{_NONE_OF}\s*,?\s*$", re.IGNORECASE)
 _NONE_FIRST = re.compile(
     rf"\s*(?:(?:but|and|so|also|plus|finally|oh|then|remember)\s*,?\s+)*{_NONE_OF}", re.IGNORECASE
 )
-#: What follows "no robot except 3": a modal or "is" (negated after it), or a verb in the
-#: present ("goes", "enters"; "never" goes before it). A verb in the past ("went", "has
-#: entered") is a report, left as written.
-_NEGATABLE = re.compile(
-    r"\s*(?:(?P<modal>may|can|could|shall|should|will|must|might|is|are)\b(?=\s+\w)"
-    r"|(?P<verb>(?!is\b|was\b|has\b|does\b)[a-z]+[^s\W]s)\b)",
-    re.IGNORECASE,
-)
 
 
 def _negated_set(
@@ -197,23 +185,23 @@ def _negated_set(
     start = _sentence_start(text, exc.start())
     head = _NONE_BEFORE.search(text, start, exc.start())
     if head is not None:
-        after, middle = _NEGATABLE.match(text, exc.end()), ""
+        after, middle = NEGATABLE.match(text, exc.end()), ""
     else:  # "no robot may enter depot 1, except robot 3": the exception names the kind
         head = _NONE_FIRST.match(text, start, exc.start())
         if head is None or _named_kind(exc) is None:
             return None
-        after = _NEGATABLE.match(text, head.end(), exc.start())
+        after = NEGATABLE.match(text, head.end(), exc.start())
         middle = text[after.end() : exc.start()] if after else ""
         if any(k == _named_kind(exc) for k, _ in _mentions(middle)):
             return None  # "no robot but robot 2 ... robot 3 except robot 4": which is meant?
         middle += "" if exc["lead"] else exc["trail"] or ""
-    kind = _kind(head["noun"]) if head["noun"] else _named_kind(exc)
+    kind = kind_of(head["noun"]) if head["noun"] else _named_kind(exc)
     if kind is None or after is None:
         return None
-    kept = _kept(list(range(_size(env, kind))), kind, exc, detached=bool(middle.strip(" ,")))
+    kept = _kept(list(range(size_of(env, kind))), kind, exc, detached=bool(middle.strip(" ,")))
     if kept is None:
         return None
-    noun = _plural(head["noun"]) if head["noun"] else kind + "s"
+    noun = plural_of(head["noun"]) if head["noun"] else kind + "s"
     first = head.start() + re.search(r"\b(?:no|nobody|none)\b", head[0], re.I).start()  # type: ignore[union-attr]
     if text[first].isupper():
         noun = noun[0].upper() + noun[1:]
@@ -222,18 +210,8 @@ def _negated_set(
     return first, written, exc.end() if middle else after.end()
 
 
-def _size(env: Environment, kind: str) -> int:
-    """How many ids of ``kind`` the environment has."""
-    return {
-        "robot": env.num_agents,
-        "task": env.num_tasks,
-        "depot": env.num_depots,
-        "node": env.num_nodes,
-    }[kind]
-
-
 def _sentence_start(text: str, at: int) -> int:
-    return max((m.end() for m in _SENTENCE_END.finditer(text, 0, at)), default=0)
+    return max((m.end() for m in SENTENCE_END.finditer(text, 0, at)), default=0)
 
 
 def _named_kind(exc: re.Match[str]) -> str | None:
@@ -281,7 +259,7 @@ def _listed_set(text: str, exc: re.Match[str]) -> tuple[int, str] | None:
     kept = _kept([n for _, n in mentions], kinds.pop(), exc)
     if kept is None:
         return None
-    head = _plural(last["noun"]) if last["noun"] else None
+    head = plural_of(last["noun"]) if last["noun"] else None
     return last.start(), _list_text(last, kept, head) + text[last.end() : exc.start()] * detached
 
 
@@ -318,17 +296,17 @@ def _quantified_set(
         q_start, q_end, kind, noun = everyone.start(), everyone.end(), named, None
     elif quantified:
         q = quantified[-1]
-        q_start, q_end, kind, noun = q.start(), q.end(), _kind(q["noun"]), q["noun"]
+        q_start, q_end, kind, noun = q.start(), q.end(), kind_of(q["noun"]), q["noun"]
     elif (
         bare is not None
-        and _plural(bare["noun"]) == bare["noun"]
+        and plural_of(bare["noun"]) == bare["noun"]
         and _WHOLE.search(text, start, bare.start())
     ):
         noun = bare["noun"]
-        q_start, q_end, kind = bare.start(), bare.start() + len(noun), _kind(noun)
+        q_start, q_end, kind = bare.start(), bare.start() + len(noun), kind_of(noun)
     else:
         return None
-    if _NOT_BEFORE.search(text, 0, q_start):
+    if NOT_BEFORE.search(text, 0, q_start):
         return None
     between = text[q_end : exc.start()]
     detached = between.strip(" ,") != ""
@@ -336,10 +314,10 @@ def _quantified_set(
         exc["word"].lower() == "but" or any(k in (kind, None) for k, _ in _mentions(between))
     ):
         return None  # "every robot but ...", or an id of the kind between: which set is meant?
-    kept = _kept(list(range(_size(env, kind))), kind, exc, detached=detached)
+    kept = _kept(list(range(size_of(env, kind))), kind, exc, detached=detached)
     if kept is None:
         return None
-    written = _plural(noun) if noun else kind + "s"
+    written = plural_of(noun) if noun else kind + "s"
     if text[q_start].isupper():
         written = written[0].upper() + written[1:]
     return q_start, f"{written} {listed([str(n) for n in kept])}" + between * detached
@@ -392,7 +370,7 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         raise TypeError(f"env must be an Environment or None, got {type(env).__name__}")
     text = rewrite_set_forms(text)  # "apart from depot 2, ...", "(robot 6 excepted)" ...
     if "fleet" in text.lower():
-        text = _WHOLE_FLEET.sub("all robots", text)  # "closed to the whole fleet"
+        text = WHOLE_FLEET.sub("all robots", text)  # "closed to the whole fleet"
     text = _ONLY_MAY.sub(_only_may, text)  # "only robot 1 may enter depot 3"
     text = _DASHED_EXCEPTION.sub(r" (\1)", text)  # "robots 8 to 12 - but not 10 - must"
     if "(" in text:
@@ -402,150 +380,4 @@ def write_out_sets(text: str, env: Environment | None = None) -> str:
         if out is None:
             break
         text = out
-    return _write_out_whole_sets(text, env)
-
-
-#: "all robots", "every robot", "each of the robots", "any depot": every id of a kind (robots
-#: and depots only: "all tasks" is rarely a rule's set of places).
-_WHOLE_SET = re.compile(
-    r"\b(?P<q>all|every|each|any|both)(?:\s+(?:of\s+)?(?:the|our))?\s+(?:single\s+)?"
-    r"(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?|depots?|warehouses?|hubs?)\b"
-    r"(?!\s*(?:#?\d|-|,\s*(?:except|but|other|apart|aside|excluding|save)"
-    r"|(?:from|numbered|above|over|below|under|with|that|which|who)\b))",
-    re.IGNORECASE,
-)
-#: "the whole fleet": every robot.
-_WHOLE_FLEET = re.compile(
-    r"\b(?:the\s+(?:whole|entire|full)\s+fleet|all\s+(?:of\s+)?the\s+fleet"
-    r"|the\s+fleet\s+as\s+a\s+whole)\b",
-    re.IGNORECASE,
-)
-#: "no robot may ...", "none of the robots must ...": a negated set over a whole kind, as the
-#: subject of its sentence.
-_NO_WHOLE = re.compile(
-    r"(?:^|(?<=[.!?;:\n])\s*|(?<=,)\s*(?=so\b))"
-    r"(?:(?:and|also|so|but|oh|ok|okay|plus|finally|then|remember|going forward|from now on"
-    r"|effective immediately|until further notice|as of (?:now|today)|from today|starting (?:now"
-    r"|today)|please)\s*,?\s+)*"
-    r"(?P<head>no\s+(?:single\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?)"
-    r"|none\s+of\s+the\s+(?P<noun2>robots|bots|units|vehicles|agvs|amrs|agents))\b(?!\s*#?\d)"
-    r"(?:\s+at\s+all\b)?",
-    re.IGNORECASE,
-)
-
-
-def _write_out_whole_sets(text: str, env: Environment | None) -> str:
-    """``text`` with each set over a whole kind and no exception ("all robots must avoid depot
-    1", "no robot may enter depot 2", "robot 3 must stay out of every depot") written out as
-    the environment's ids of that kind; left as written without an environment, in a sentence
-    that grants a permission, after a negation ("not all robots") or past :data:`MAX_RANGE`."""
-    if env is None:
-        return text
-    for _ in range(8):
-        out = _write_out_whole_set(text, env)
-        if out is None:
-            return text
-        text = out
-    return text
-
-
-#: "every robot from 5 onwards", "robots 10 and up": the ids of a kind from one on.
-_OPEN_RANGE = re.compile(
-    r"\b(?:(?:all|every|each|any)\s+)?(?P<noun>robots?|bots?|units?|vehicles?|agvs?|amrs?|agents?"
-    r"|depots?|warehouses?|hubs?)\s+(?:from\s+|numbered\s+)?#?(?P<a>\d+)\s*(?:(?:onwards?|and\s+up"
-    r"|and\s+above|and\s+higher|or\s+higher|or\s+above|upwards?|and\s+over|and\s+beyond)\b"
-    r"|\+(?!\s*\d))",
-    re.IGNORECASE,
-)
-
-
-#: The words without which none of the whole-set patterns can match (a cheap test first).
-_WHOLE_HINT = re.compile(
-    r"\b(?:all|every|each|any|both|no|none|onwards?|up|above|higher|upwards?|over|beyond)\b|\d\+",
-    re.I,
-)
-
-
-def _write_out_whole_set(text: str, env: Environment) -> str | None:
-    if not _WHOLE_HINT.search(text):
-        return None
-    for m in _OPEN_RANGE.finditer(text):
-        kind = _kind(m["noun"])
-        n, a = _size(env, kind), int(m["a"])
-        if not a < n or n - a > MAX_RANGE:
-            continue
-        plural = _plural(m["noun"])
-        if text[m.start()].isupper():
-            plural = plural[0].upper() + plural[1:]
-        return (
-            text[: m.start()]
-            + f"{plural} {listed([str(i) for i in range(a, n)])}"
-            + text[m.end() :]
-        )
-    for m in _NO_WHOLE.finditer(text):
-        noun = m["noun"] or m["noun2"]
-        after = _NEGATABLE.match(text, m.end())
-        if after is None or _negative_beyond(text, after.end()):
-            continue  # "no robot may not ...", "no robot needs to avoid ...": not a plain ban
-        kind = _kind(noun)
-        n = _size(env, kind)
-        if not 0 < n <= MAX_RANGE:
-            continue
-        plural = _plural(noun)
-        if text[m.start("head")].isupper():
-            plural = plural[0].upper() + plural[1:]
-        modal = {"is": "are"}.get(after["modal"] or "", after["modal"])
-        verb = f" {modal} not" if modal else f" never {after['verb']}"
-        written = f"{plural} {listed([str(i) for i in range(n)])}{verb}"
-        return text[: m.start("head")] + written + text[after.end() :]
-    for m in _WHOLE_SET.finditer(text):
-        if _NOT_BEFORE.search(text, 0, m.start()) or permits(text, m.start()):
-            continue
-        if not _RULE_IN_CLAUSE.search(_clause_at(text, m.start())):
-            continue  # "...; all robots recalled and re-released": no rule's set
-        kind = _kind(m["noun"])
-        n = _size(env, kind)
-        if not 0 < n <= MAX_RANGE or (m["q"].lower() == "both" and n != 2):
-            continue  # "both depots": the two of an environment that has two
-        plural = _plural(m["noun"])
-        if text[m.start()].isupper():
-            plural = plural[0].upper() + plural[1:]
-        return (
-            text[: m.start()] + f"{plural} {listed([str(i) for i in range(n)])}" + text[m.end() :]
-        )
-    return None
-
-
-#: The words of a rule or of a correction in the clause of a set ("all robots must avoid ...",
-#: "... closed to all robots", "make that all robots"): without one, the set names nobody's
-#: rule.
-_RULE_IN_CLAUSE = re.compile(
-    r"\b(?:must|may|might|can|cannot|could|should|shall|will|need|needs|has|have|is|are|not|never"
-    r"|no|avoid\w*|stay\w*|keep\w*|banned|barred|forbidden|prohibited|restricted|closed|off|out"
-    r"|away|clear|allowed|permitted|before|after|until|precedes?|follows?|waits?|enter|visit|use"
-    r"|go|make|meant|mean|instead|actually|sorry|correction|include|add|extend|widen|apply"
-    r"|applies|same|too|also|as well|either|both|except|but)\b|n't|->|\u2192",
-    re.IGNORECASE,
-)
-
-
-def _clause_at(text: str, at: int) -> str:
-    """The clause of ``text`` around ``at``: from the last ``.;!?`` before it to the next."""
-    start = max(text.rfind(c, 0, at) for c in ".;!?\n") + 1
-    end = _SENTENCE_END.search(text, at)
-    return text[start : end.start() if end else len(text)]
-
-
-def _negative_beyond(text: str, at: int) -> bool:
-    """Whether the rest of the sentence from ``at`` is itself negative or a ban, so that "no
-    robot" before it does not make a plain ban of it."""
-    end = _SENTENCE_END.search(text, at)
-    rest = text[at : end.start() if end else len(text)]
-    return (
-        re.search(
-            r"\b(?:not|never|avoid\w*|stay\w*|keep\w*|out|away|banned|barred)\b|n't",
-            rest,
-            re.IGNORECASE,
-        )
-        is not None
-    )
+    return write_out_whole_sets(text, env)
