@@ -67,7 +67,8 @@ from nl2ltl.correction_bodies import (
     x_not_y,
 )
 from nl2ltl.correction_cues import only_ids
-from nl2ltl.correction_rewrites import reason_tail, said_plainly
+from nl2ltl.correction_reasons import reason_tail
+from nl2ltl.correction_rewrites import said_plainly
 from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.directive import BARE_KIND, Directive
 from nl2ltl.edits import (
