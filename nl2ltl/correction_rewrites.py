@@ -21,6 +21,7 @@ from nl2ltl.item_marks import item_number
 from nl2ltl.mentions import mentions
 from nl2ltl.number_words import NUMBER_WORD, spelt_value
 from nl2ltl.reasons import lower_text
+from nl2ltl.rule_edit_rewrites import rule_edits_said_plainly
 
 __all__ = ["WRONG_SHOULD", "said_plainly"]
 
@@ -264,52 +265,6 @@ _BARE_SWAP = re.compile(
 )
 #: "that should read task 13": the ids meant.
 _THAT_SHOULD = re.compile(rf"\b(?:that|it)\s+should\s+(?:read|say|be)\s+(?={_IDS}[\s.!]*$)", re.I)
-#: "that first rule should read robot 9, not robot 1": "should be".
-_SHOULD_READ = re.compile(
-    r"\bshould\s+(?:read|say)\s+(?=(?:robots?|tasks?|depots?|r|t|d)\s*#?\d)", re.IGNORECASE
-)
-#: "Edit: the exception should be robot 2, not robot 1": in place of the exception, robot 2.
-_EXCEPTION_SHOULD = re.compile(
-    r"^\W*(?:(?:edit|update|correction|sorry|oops|oh|actually)\W+)*(?:the|that)\s+"
-    r"(?:exception|exemption)\s+(?:should\s+(?:be|read|say|have\s+been)|is\s+meant\s+to\s+be"
-    r"|was\s+meant\s+to\s+be|is\s+actually)\s+(?P<ids>(?:robots?|r)\s*#?\d+(?:\s*(?:,|and)"
-    r"\s*(?:robots?\s*)?#?\d+)*)(?:\s*,?\s*not\s+[^.;!?]*)?[\s.!]*$",
-    re.IGNORECASE,
-)
-#: "Narrow the first rule: only ...", "widen rule 2: ...": a correction of that rule.
-_EDIT_THE_RULE = re.compile(
-    r"^\W*(?:(?:edit|update|oh|ok|okay)\W+)*(?:narrow|tighten|restrict|limit|widen|extend"
-    r"|broaden|expand)\s+(?P<rule>the\s+(?:first|second|third|fourth|last|previous)\s+"
-    r"(?:rule|one|ban|order|item|line)|(?:rule|item)\s+#?\d{1,2})\s*[:,\u2013\u2014-]\s*",
-    re.IGNORECASE,
-)
-#: "widen the depot 5 rule so that it also covers depot 4": depot 4 added to that rule.
-_WIDEN_TO_COVER = re.compile(
-    r"^\W*(?:(?:edit|update|oh|ok|okay|also)\W+)*(?:widen|extend|expand|broaden)\s+"
-    r"(?P<rule>(?:the|that|this)\s+(?:(?:depots?|tasks?|robots?)\s+#?\d+\s+)?"
-    r"(?:rule|ban|restriction|one))\s+(?:so\s+(?:that\s+)?(?:it\s+)?)?(?:also\s+)?"
-    r"(?:covers?|includes?|to\s+(?:also\s+)?(?:cover|include))\s+(?:also\s+)?"
-    r"(?P<ids>(?:depots?|tasks?|robots?)\s*#?\d+(?:\s*(?:,|and)\s*#?\d+)*)"
-    r"(?:\s+as\s+well|\s+too)?[\s.!]*$",
-    re.IGNORECASE,
-)
-#: "(correction on the first one:) only task 71 for robot 27": robot 27's rule, its places.
-_ONLY_FOR_ROBOT = re.compile(
-    r"(?P<lead>^.*?:\s*|^\W*)(?P<only>(?:only|just)\s+(?:tasks?|depots?|jobs?)\s*#?\d+(?:\s*(?:,|and)"
-    r"\s*#?\d+)*)\s+for\s+(?P<who>(?:robots?|bots?|units?|r)\s*#?\d+)[\s.!]*$",
-    re.IGNORECASE,
-)
-#: "and remove robot 0 from the task 8 ban too": a second narrowing, the "too" of no weight.
-_TAKEN_OUT_TOO = re.compile(
-    r"^(\W*(?:(?:and|also|oh|ok|okay|plus)\W+)*(?:remove|drop|take|exclude|leave)\b.*?)\s*,?\s+"
-    r"(?:too|as\s+well)([\s.!]*)$",
-    re.IGNORECASE,
-)
-#: "that first rule", "this last one": the rule so placed.
-_THAT_NTH = re.compile(
-    r"\b(?:that|this)\s+((?:first|second|third|fourth|last|other)\s+(?:rule|one|ban|order|line))\b",
-    re.IGNORECASE,
-)
 #: "that range should be 15-18": the new ids of the rule's list.
 _RANGE_SHOULD = re.compile(
     r"\b(?:that|the)\s+(?:range|list|set)\s+should\s+(?:be|read|say)\s+(?=#?\d)", re.IGNORECASE
@@ -409,24 +364,11 @@ def said_plainly(text: str) -> str:
         text = _LETTER_ITEM.sub(_letter_item, text)  # "drop (b)": "drop item 2"
     if "not th" in low:
         text = _NOT_THOSE.sub("make that ", text)  # "no, not those two, I mean robots 8 and 11"
-    if ":" in low or "," in low or "-" in low:
-        text = _EDIT_THE_RULE.sub(lambda m: f"correction to {m['rule']}: ", text)
-    if " for " in low and ("only" in low or "just" in low):
-        text = _ONLY_FOR_ROBOT.sub(
-            r"\g<lead>for \g<who>, \g<only>.", text
-        )  # "only task 71 for robot 27"
-    if " too" in low or " as well" in low:
-        text = _TAKEN_OUT_TOO.sub(r"\1\2", text)  # "and remove robot 0 from the ban too"
-    if "widen" in low or "extend" in low or "expand" in low or "broaden" in low:
-        text = _WIDEN_TO_COVER.sub(lambda m: f"add {m['ids']} to {m['rule']}.", text)
-    if "exception" in low or "exemption" in low:
-        text = _EXCEPTION_SHOULD.sub(lambda m: f"sorry, except {m['ids']}.", text)
+    text = rule_edits_said_plainly(text, low)  # "narrow the first rule: ...", "... too"
     if " should " in low:
         text = _RANGE_SHOULD.sub("make that ", text)  # "that range should be 15-18"
         text = _THAT_SHOULD.sub("make that ", text)  # "typo, that should read task 13"
         text = _SHOULD_SAY.sub("i meant ", text)  # "I should say robots 0 through 3"
-        text = _SHOULD_READ.sub("should be ", text)  # "the first rule should read robot 9"
-        text = _THAT_NTH.sub(r"the \1", text)  # "that first rule should be ...": the first rule
     if "'s " in low:
         text = _BAN_APPLIES.sub(r"for \g<who> it's ", text)  # "robot 5's ban applies to depot 1"
     if "fine" in low:
