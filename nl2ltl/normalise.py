@@ -52,7 +52,6 @@ from nl2ltl.order_words import read_order_words
 from nl2ltl.orders import (
     read_inverted_orders,
     read_only_then,
-    read_shared_orders,
     split_relative_orders,
     split_two_orders,
 )
@@ -61,6 +60,7 @@ from nl2ltl.parity_sets import write_out_parity
 from nl2ltl.ranges import write_out_ranges
 from nl2ltl.schema import Environment
 from nl2ltl.sets import write_out_sets
+from nl2ltl.shared_orders import read_shared_orders
 from nl2ltl.spelling import fix_spelling
 from nl2ltl.times import neutralise_times
 

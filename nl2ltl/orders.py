@@ -9,12 +9,6 @@
   ordering word they stand for: "finish task 1 first; only then may tasks 2, 3 and 4 start"
   reads "finish task 1 before tasks 2, 3 and 4 start", "only when task 4 is done may task 6
   start" reads "task 4 before task 6 start".
-- An order shared by more tasks than its clause names (:func:`read_shared_orders`) is written
-  out for each: "task 4 must precede task 10, and so must task 7" reads "task 4 must precede
-  task 10; task 7 must precede task 10", "neither task 8 nor task 9 may start before task 7"
-  reads "task 8 and task 9 may not start before task 7", "task 5 first, then tasks 6 and 7"
-  reads "task 5 before tasks 6 and 7", and a second order joined by ", and" ("task 3 precedes
-  tasks 4 and 5, and task 5 precedes task 7") is a statement of its own.
 - A task ordered against two others in one clause (:func:`split_two_orders`) is two statements
   about it: "task 7 comes after task 2 but before task 9" reads "task 7 comes after task 2;
   task 7 before task 9" (the tagger would read task 7 and task 9 as one list).
@@ -25,20 +19,22 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nl2ltl.ranges import ID_NOUNS, listed
+from nl2ltl.ranges import ID_NOUNS
 
 __all__ = [
     "ORDER_IN_CLAUSE",
     "TASKS",
+    "TASK_LIST",
+    "lower_first",
     "read_inverted_orders",
     "read_only_then",
-    "read_shared_orders",
     "split_relative_orders",
     "split_two_orders",
 ]
 
 _TASK_NOUN = ID_NOUNS["task"]
-_TASK_LIST = (
+#: A list of task ids after a task noun: "9", "9 and 10", "3, task 4 or 5" (a regular expression).
+TASK_LIST = _TASK_LIST = (
     rf"#?\d+(?:(?:\s*,\s*(?:and\s+|or\s+)?|\s+(?:and|or)\s+)(?:(?:{_TASK_NOUN})\s+)?#?\d+)*"
 )
 #: A mention of tasks: "task 9", "tasks 9 and 10", "T9" (a regular expression).
@@ -94,9 +90,9 @@ def split_relative_orders(text: str) -> str:
     if "," in text:  # "Task 29, which feeds packing, has to ...": an aside that orders nothing
         text = _TASK_ASIDE.sub(r"\g<ante> ", text)
         text = _WHOSE_PREREQUISITE.sub(
-            lambda m: f"{m['ante']}; {m['pre']} must be done before {_lower_first(m['ante'])}", text
+            lambda m: f"{m['ante']}; {m['pre']} must be done before {lower_first(m['ante'])}", text
         )  # "... task 44, whose own prerequisite is task 12"
-    return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {_lower_first(m['ante'])}", text)
+    return _RELATIVE.sub(lambda m: f"{m['ante']}{m['done'] or ''}; {lower_first(m['ante'])}", text)
 
 
 def _main_clause_first(text: str) -> str:
@@ -112,7 +108,7 @@ def _main_clause_first(text: str) -> str:
         main = text[m.start("rest") : stop]
         text = (
             text[: m.start()]
-            + f"{m['lead']}{m['ante']} {main}; {_lower_first(m['ante'])}{m['body']}"
+            + f"{m['lead']}{m['ante']} {main}; {lower_first(m['ante'])}{m['body']}"
             + text[stop:]
         )
     return text
@@ -134,7 +130,8 @@ _WHOSE_PREREQUISITE = re.compile(
 _CLAUSE_END = re.compile(r"[.;!?](?=\s|$)|\n")
 
 
-def _lower_first(s: str) -> str:
+def lower_first(s: str) -> str:
+    """``s`` with its first letter in lower case, unless it starts an id ("T9")."""
     return s[0].lower() + s[1:] if s[:1].isupper() and not s[1:2].isdigit() else s
 
 
@@ -173,7 +170,7 @@ def read_only_then(text: str) -> str:
     'task 7 before task 8 start.'
     """
     text = _until_stable(
-        _ONLY_WHEN, lambda m: f"{_lower_first(m['first'] or m['bare'])} before ", text
+        _ONLY_WHEN, lambda m: f"{lower_first(m['first'] or m['bare'])} before ", text
     )
     return _ONLY_THEN.sub(lambda m: f"{m['pre']} before ", text)
 
@@ -268,7 +265,7 @@ def read_inverted_orders(text: str) -> str:
     text = _ARROW.sub(" -> ", text)
 
     def inverted(m: re.Match[str]) -> str:
-        a, b = _lower_first(m["a"]), _lower_first(m["b"])
+        a, b = lower_first(m["a"]), lower_first(m["b"])
         return f"{b} before {a}" if m["word"].lower() == "before" else f"{a} before {b}"
 
     text = _INVERTED.sub(inverted, text)
@@ -276,7 +273,7 @@ def read_inverted_orders(text: str) -> str:
     def places(m: re.Match[str]) -> str:
         if any(re.search(r",|\b(?:and|or)\b", t or "") for t in (m["a"], m["b"], m["c"])):
             return m[0]  # "T91 first, T11 and T74 second": the tagger reads that as written
-        b, c = _lower_first(m["b"]), m["c"] and _lower_first(m["c"])
+        b, c = lower_first(m["b"]), m["c"] and lower_first(m["c"])
         return f"{m['a']}, then {b}" + (f", then {c}" if c else "")
 
     text = _FIRST_THEN.sub(lambda m: f"{m['a']}, then", text)
@@ -285,13 +282,13 @@ def read_inverted_orders(text: str) -> str:
     def repeated(m: re.Match[str]) -> str:
         if "," in m["b"]:  # "A before B, and C before A": two orders, not one chain
             return m[0]
-        return f"{m['a']} {m['w']} {m['b']}; {_lower_first(m['b'])} "
+        return f"{m['a']} {m['w']} {m['b']}; {lower_first(m['b'])} "
 
     text = _until_stable(_REPEATED, repeated, text)
-    text = _BEFORE_THEN.sub(lambda m: f"{m['a']}, then {_lower_first(m['b'])}, then ", text)
+    text = _BEFORE_THEN.sub(lambda m: f"{m['a']}, then {lower_first(m['b'])}, then ", text)
     for pattern in (_PLACES, _PLACES_FIRST, _FIRST_FOLLOWED):
         text = pattern.sub(places, text)
-    return _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{_lower_first(m['prev'])} ", text)
+    return _THAT_ONE.sub(lambda m: f"{m['prev']}{m['sep']}{lower_first(m['prev'])} ", text)
 
 
 _ORDER_WORD = r"(?:after|before|follows?|precedes?|prior\s+to|ahead\s+of)"
@@ -317,7 +314,7 @@ def split_two_orders(text: str) -> str:
     'Task 7 comes after task 2; task 7 before task 9.'
     """
     return _until_stable(
-        _TWO_ORDERS, lambda m: f"{m['subject']}{m['first']}; {_lower_first(m['subject'])} ", text
+        _TWO_ORDERS, lambda m: f"{m['subject']}{m['first']}; {lower_first(m['subject'])} ", text
     )
 
 
@@ -331,209 +328,4 @@ def _until_stable(
         if out == text:
             break
         text = out
-    return text
-
-
-#: "..., and so must task 7", "..., as does task 7": the order of the clause, for another task.
-_SO_DOES = re.compile(
-    rf"(?P<subject>{_TASKS})(?P<rest>[^.;:!?]*?\b{_ORDER_IN_CLAUSE}\b[^.;:!?]*?{_TASKS}"
-    r"(?:\s+(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed))?)"
-    r"\s*[,;]?\s*(?:and\s+so|as|(?:and\s+)?(?:likewise\s+for|likewise|(?:the\s+)?same\s+(?:goes\s+"
-    r"|holds\s+|applies\s+)?for))\s+"
-    r"(?:(?:does|do|must|should|has\s+to|have\s+to|needs\s+to|need\s+to|is|are|has|have|can)\s+)?"
-    rf"(?P<other>{_TASKS})(?P<tail>\s*(?:too|as well)?)(?=\s*(?:[.;!?]|$))",
-    re.IGNORECASE,
-)
-#: "Neither task 8 nor task 9 may start before task 7": both, with the negation after the verb.
-_NEITHER = re.compile(
-    rf"\bneither\s+(?P<a>{_TASKS})\s+nor\s+(?P<b>{_TASKS})\s+(?P<modal>may|can|must|should|shall"
-    r"|is\s+to|are\s+to|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?=(?:be\s+)?\w+\s+"
-    r"(?:before|until|till|prior\s+to|ahead\s+of)\b)",
-    re.IGNORECASE,
-)
-#: "Do task 5 first, then tasks 6 and 7": one task before a list of them (not a chain).
-_FIRST_THEN_LIST = re.compile(
-    rf"(?:\b(?:do|finish|complete|start\s+with)\s+)?(?P<a>{_TASKS})\s+(?:(?:must|should|has\s+to"
-    r"|needs\s+to)\s+)?(?:be\s+|is\s+)?(?:done\s+|completed\s+|finished\s+)?first\s*,\s*(?:and\s+)?"
-    rf"then\s+(?:(?P<b>(?:{_TASK_NOUN})s\s+{_TASK_LIST}|tasks\s+{_TASK_LIST})(?=\s*(?:[.;!?]|$))"
-    rf"|(?P<c>{_TASKS}(?:\s*,?\s*(?:and|or)\s+{_TASKS})*)\s+(?:in\s+any\s+order|in\s+either\s+order"
-    r"|in\s+parallel|together|at\s+the\s+same\s+time)\b)",
-    re.IGNORECASE,
-)
-#: "Task 20 first, and task 21 only after that": the first task before the second.
-_FIRST_AFTER_THAT = re.compile(
-    rf"(?P<a>{_TASKS})\s+first\s*,\s*(?:and\s+)?(?:then\s+)?(?P<b>{_TASKS})\s+(?:only\s+)?"
-    r"(?:after\s+that|afterwards|after\s+it)\b",
-    re.IGNORECASE,
-)
-#: ", and task 6 precedes task 7" (or ", task 6 precedes task 7") after an order: a second
-#: order, a statement of its own.
-_AND_ORDER = re.compile(
-    rf"(?P<head>\b{_ORDER_IN_CLAUSE}\s+{_TASKS})(?:\s*,\s*(?:and\s+)?|\s+and\s+)(?=(?:{_TASKS})\s+"
-    r"(?:(?:must|should|has\s+to|needs\s+to|will)\s+)?"
-    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed)\s+)?(?:precedes?|follows?|before|after"
-    r"|comes?\s+(?:before|after)|goes\s+(?:before|after)|waits?\s+(?:for|on)|depends?\s+on)\b)",
-    re.IGNORECASE,
-)
-
-
-#: "those", "both", "they" before an order: the tasks of the list just named ("tasks 3, 4 and
-#: 5, and those before task 6", "tasks 21 and 22 can run in parallel, but both must finish
-#: before task 23").
-_PLURAL_REF = re.compile(
-    r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bthen\s)|(?<=\bso\s))"
-    r"(?:those|these|they|both(?:\s+of\s+(?:them|those|these))?|all\s+of\s+(?:them|those|these)"
-    r"|each\s+of\s+(?:them|those|these)|all\s+(?:two|three|four|five|\d)"
-    r"(?:\s+of\s+(?:them|those|these))?)(?:\s+tasks)?\s+"
-    r"(?=(?:(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|will|can)\s+)?(?:(?:all|both)\s+)?"
-    r"(?:(?:come|go|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|start|begin"
-    r"|wait)\s+)?(?:before|after|precede|follow|for|until)\b)",
-    re.IGNORECASE,
-)
-_MANY_TASKS = re.compile(
-    rf"\b(?:{_TASK_NOUN})s\s+{_TASK_LIST}|\b(?:{_TASK_NOUN})\s+#?\d+(?:\s*,?\s*(?:and|or)\s+"
-    rf"(?:{_TASK_NOUN})\s+#?\d+)+|\bt-?\d+(?:\s*,?\s*(?:and|or)\s+t-?\d+)+",
-    re.IGNORECASE,
-)
-#: "Task 8 has two prerequisites: task 6 and task 7", "the prerequisites for task 14 are tasks
-#: 12 and 13", "task 28's prerequisite is task 27": the prerequisites before the task.
-_PREREQUISITES = re.compile(
-    rf"(?:(?P<b>{_TASKS})\s+(?:has|have)\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)"
-    rf"|predecessors?)\s*[:,-]?\s*(?P<a>{_TASKS})(?!'s|\s+(?:has|have)\s)"
-    rf"|\bthe\s+(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+(?:for|of)\s+(?P<d>{_TASKS})"
-    rf"\s+(?:are|is)\s*:?\s*(?P<c>{_TASKS})(?!'s)"
-    rf"|(?P<f>{_TASKS})'s\s+(?:\w+\s+)?(?:prerequisites?|dependenc(?:y|ies)|predecessors?)\s+"
-    rf"(?:are|is)\s*:?\s*(?P<e>{_TASKS})(?!'s))",
-    re.IGNORECASE,
-)
-_NUMBER = re.compile(r"\d+")
-#: "Task 19 is preceded by task 18, and task 18 by task 17": a second order that leaves out
-#: the words of the first ("gapping"), the words written in.
-_GAPPED = re.compile(
-    rf"(?P<a>{_TASKS})(?P<verb>\s+[^\d.;:!?,]{{0,40}}?\b(?P<prep>by|before|after|for|on|ahead\s+of"
-    rf"|prior\s+to|than))\s+(?P<b>{_TASKS})(?P<sep>\s*,\s*(?:and\s+)?|\s+and\s+|\s*;\s*(?:and\s+)?)"
-    rf"(?P<c>{_TASKS})\s+(?P=prep)\s+(?P<d>{_TASKS})(?=\s*(?:[.;!?,]|$))",
-    re.IGNORECASE,
-)
-_PASSIVE_VERB = re.compile(r"\b(?P<w>preceded|followed)\s+by$", re.IGNORECASE)
-
-
-def _gapped(m: re.Match[str]) -> str:
-    if not re.search(_ORDER_IN_CLAUSE, m["verb"], re.IGNORECASE):
-        return m[0]
-    c, d = _lower_first(m["c"]), _lower_first(m["d"])
-    passive = _PASSIVE_VERB.search(m["verb"])
-    if passive:  # "..., and task 18 by task 17": written actively (two passives in one
-        word = "precedes" if passive["w"].lower() == "preceded" else "follows"  # sentence
-        second = f"{d} {word} {c}"  # the tagger reads the first backwards)
-    else:
-        verb = re.sub(r"^\s+(?:(?:but|and|yet|also|then)\s+)+", " ", m["verb"], flags=re.I)
-        second = f"{c}{verb} {d}"  # "... but before task 9, and task 3 before task 4"
-    return f"{m['a']}{m['verb']} {m['b']}; {second}"
-
-
-#: "..., start on task 11, and after that task 12": the chain goes on from the last task.
-_AND_AFTER_THAT = re.compile(
-    rf"(?P<b>{_TASKS})\s*,\s*(?:and\s+)?(?:after\s+that|afterwards|after\s+this|thereafter)\s*,?\s+"
-    rf"(?P<c>{_TASKS})(?=\s*(?:[.;!?]|$))",
-    re.IGNORECASE,
-)
-#: "cannot start any earlier than (the completion of) task 5": before it (a plain "earlier
-#: than" the tagger reads as it is).
-_EARLIER_THAN = re.compile(
-    r"(?<!\bno )\b(?:any\s+(?:earlier|sooner)\s+than\s+(?:the\s+(?:completion|end|finish)\s+of\s+)?"
-    r"|(?:earlier|sooner)\s+than\s+the\s+(?:completion|end|finish)\s+of\s+)",
-    re.IGNORECASE,
-)
-
-
-#: "Tasks 7 and 8 in either order, but both before task 9": the tasks free among themselves,
-#: then the order they share, read as that order of the list ("tasks 7 and 8 before task 9").
-_FREE_THEN_SHARED = re.compile(
-    rf"(?P<list>{_TASKS})\s+(?:(?:can|may|could|are\s+allowed\s+to)\s+(?:be\s+done|be\s+run|run"
-    r"|go|happen)\s+)?(?:in\s+(?:any|either|whatever)\s+order|in\s+parallel|at\s+the\s+same\s+time"
-    r"|together|concurrently|simultaneously)\s*[,;]?\s*(?:but|and|though|however)?\s*,?\s*"
-    r"(?:both(?:\s+of\s+them)?|all(?:\s+of\s+them)?|each(?:\s+of\s+them)?|they|those|these)\s+"
-    r"(?=(?:(?:must|should|have\s+to|need\s+to|will)\s+)?(?:(?:all|both)\s+)?(?:(?:come|go"
-    r"|be\s+done|be\s+finished|be\s+completed|finish|complete|happen|run|wait)\s+)?(?:before|after"
-    r"|precede|follow|for|until)\b)",
-    re.IGNORECASE,
-)
-
-#: "Tasks 5 and 6 in either order, then task 7": the tasks free among themselves, all before
-#: the next step ("tasks 5 and 6 before task 7"); before a statement of its own ("...; after
-#: both, ..."), the words that free them, which state no order.
-_FREE_LIST = re.compile(
-    rf"(?P<list>{_TASKS})\s*,?\s+(?:(?:can|may|could)\s+(?:go|run|be\s+done)\s+)?(?:in\s+)?"
-    r"(?:either|any|whatever|no\s+particular)\s+order\b\s*"
-    r"(?:(?P<then>[,;]?\s*(?:and\s+)?then\b)|;\s*(?=\S))",
-    re.IGNORECASE,
-)
-
-
-def _free_list(m: re.Match[str]) -> str:
-    return f"{m['list']} before" if m["then"] else ""
-
-
-def _plural_refs(text: str) -> str:
-    """``text`` with "those", "both" ... before an order written as the tasks of the list just
-    named in its sentence."""
-    for _ in range(3):
-        for m in _PLURAL_REF.finditer(text):
-            start = max(text.rfind(c, 0, m.start()) for c in ".!?\n") + 1
-            lists = list(_MANY_TASKS.finditer(text, start, m.start()))
-            if lists:
-                words = _lower_first(lists[-1][0])
-                ids = re.findall(r"\d+", words)
-                if words.startswith("task ") and len(ids) > 1:  # "task 1 and task 2": tasks 1 and 2
-                    words = "tasks " + listed(ids)
-                text = text[: m.start()] + words + " " + text[m.end() :]
-                break
-        else:
-            break
-    return text
-
-
-def read_shared_orders(text: str) -> str:
-    """``text`` with an order shared by more tasks than its clause names written out for each
-    (see the module).
-
-    >>> read_shared_orders("Task 4 must precede task 10, and so must task 7.")
-    'Task 4 must precede task 10; task 7 must precede task 10.'
-    >>> read_shared_orders("Neither task 8 nor task 9 may start before task 7.")
-    'task 8 and task 9 may not start before task 7.'
-    """
-    low = text.lower()
-    if "prerequisite" in low or "dependenc" in low or "predecessor" in low:
-        text = _PREREQUISITES.sub(
-            lambda m: (
-                f"{m['a'] or m['c'] or m['e']} before {_lower_first(m['b'] or m['d'] or m['f'])}"
-            ),
-            text,
-        )
-    if len(_NUMBER.findall(text)) >= 4:  # a gapped order names four tasks
-        text = _GAPPED.sub(_gapped, text)
-    if re.search(r"\b(?:those|these|they|both|all|each)\b", low):
-        text = _FREE_THEN_SHARED.sub(lambda m: m["list"] + " ", text)
-        text = _plural_refs(text)
-    if " order" in low:
-        text = _FREE_LIST.sub(_free_list, text)
-    if "neither" in low:
-        text = _NEITHER.sub(
-            lambda m: f"{m['a']} and {_lower_first(m['b'])} {m['modal']} not ", text
-        )
-    if "first" in low:
-        text = _FIRST_THEN_LIST.sub(
-            lambda m: f"{m['a']} before {_lower_first(m['b'] or m['c'])}", text
-        )
-        text = _FIRST_AFTER_THAT.sub(lambda m: f"{m['a']} before {_lower_first(m['b'])}", text)
-    if " so " in low or " as " in low or "likewise" in low or "same " in low:
-        text = _SO_DOES.sub(
-            lambda m: f"{m['subject']}{m['rest']}; {_lower_first(m['other'])}{m['rest']}", text
-        )
-    text = _AND_AFTER_THAT.sub(lambda m: f"{m['b']}; {_lower_first(m['b'])} before {m['c']}", text)
-    text = _EARLIER_THAN.sub("before ", text)
-    if "," in low or " and " in low:
-        ordered = re.search(_ORDER_IN_CLAUSE, low) is not None
-        text = _AND_ORDER.sub(lambda m: m["head"] + "; ", text) if ordered else text
     return text

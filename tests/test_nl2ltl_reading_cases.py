@@ -12,9 +12,9 @@ from hypothesis import strategies as st
 
 from nl2ltl import Reason, get_translator, read_message
 from nl2ltl.mentions import mentions
-from nl2ltl.orders import read_shared_orders
 from nl2ltl.reasons import classify
 from nl2ltl.references import resolve_references
+from nl2ltl.shared_orders import read_shared_orders
 from tests.nl2ltl_short import MESSAGE_ENV, assert_every_statement_once, read_message_short
 
 E = MESSAGE_ENV
