@@ -43,7 +43,6 @@ from nl2ltl.whereabouts import task_state, whereabouts
 
 __all__ = [
     "CORRECTION_START",
-    "DEADLINE",
     "FINE",
     "HYPOTHETICAL_LEAD",
     "Reason",
@@ -264,79 +263,6 @@ _OBLIGATION = re.compile(
     r"|cannot|can't|keep|stay|avoid)\b|\b(?:is|are) (?:not allowed|banned|barred|forbidden"
     r"|prohibited|off limits|off-limits)\b"
 )
-_CLOCK = (
-    r"(?:\d{1,2}[:.]\d{2}(?:\s*(?:am|pm|h|hrs)\b)?|\d{1,2}\s*(?:am|pm|o'?clock)\b"
-    r"|\d{3,4}\s*h(?:rs|ours)?\b|noon|midday|midnight|lunch(?:time)?|the (?:lunch |coffee )?break"
-    r"|(?:the )?shift change|(?:the )?end of (?:the )?(?:shift|day)|tonight|tomorrow|dawn"
-    r"|this (?:afternoon|evening)|the (?:morning|afternoon|evening|night) shift)"
-)
-_TIME_WINDOW = re.compile(
-    rf"\b(?:from|between)\s+(?:about\s+)?{_CLOCK}\s*(?:to|until|till|and|-|through)\s*{_CLOCK}"
-    rf"|\b(?:until|till|til|before|after|by|starting(?: at)?|from|since|not before|no later"
-    rf" than|for the rest of)\s+(?:about\s+|around\s+)?{_CLOCK}"
-    rf"|\b{_CLOCK}\s*(?:-|to)\s*{_CLOCK}"
-    r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )(?<!goes )(?<!go )(?<!comes )"
-    r"(?<!come )(?<!sits )(?<!fits )(?<!runs )(?<!is )\bbetween\s+(?:[1-9]|1\d|2[0-4])\s*(?:and|-)"
-    r"\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b(?!\s*#?\d))"
-    r"|(?<!robots )(?<!tasks )(?<!depots )(?<!nodes )(?<!jobs )(?<!robot )(?<!task )(?<!depot )"
-    r"\bfrom\s+(?:[1-9]|1\d|2[0-4])\s*"
-    r"(?:to|till|until|-)\s*(?:[1-9]|1\d|2[0-4])\b(?!\s*(?:robots?|tasks?|depots?|nodes?|jobs?)\b)"
-    r"|\b(?:only|just)\s+(?:this (?:afternoon|evening|morning)|tonight|today|for today|for now)\b"
-    r"|^\W*(?:robots?|bots?|units?)\s*#?\d+[^.;!?]*?\b(?:may|can)\s+(?:use|enter|visit|go|access)\b"
-    r"[^.;!?]*\bonly\s+(?:after|once|when|while)\b"
-    r"|\b(?:will|'ll)\s+(?:(?:also|then|first|later|soon)\s+)?(?:visit|go to|go into|use|enter"
-    r"|charge|head to|stop at|pass through|do|handle|take|pick up|drop off|be at|be in|work on"
-    r"|leave|exit|return to|arrive at|come back to)\b"
-    r"|\bin\s+(?:about\s+)?(?:\d+|a few|a couple of|two|three|five|ten|fifteen|twenty|thirty)\s+"
-    r"(?:min(?:ute)?s?|h(?:ou)?rs?)\b|\bin\s+(?:an|one|half an)\s+hour\b"
-    rf"|\b(?:from|between)\s+\d{{1,2}}(?:[:.]\d{{2}})?\s*(?:to|until|till|and|-)\s*{_CLOCK}"
-    r"|\b(?:for|during|in|over) the next (?:\d+|few|a few|couple of|a couple of|one|two|three"
-    r"|four|five|six|ten|twelve|twenty|thirty|forty-five)\s*(?:min(?:ute)?s?|h(?:ou)?rs?|days?)\b"
-    r"|\b(?:for|during|in|over) the (?:next|coming) (?:hour|day|shift|week|while|few (?:minutes"
-    r"|hours|days))\b"
-    r"|\b(?:during|over) (?:the |a |each |every )?(?:night|day|early|late|morning"
-    r"|afternoon|evening|weekend|second|third|first) shifts?\b|\bat night\b"
-    r"|\bduring the (?:night|day)\b|\bon weekends\b|\bat weekends\b"
-    r"|\b(?:during|for the duration of|while) the (?:visit|inspection|audit|tour|demo|meeting"
-    r"|delivery|drill|fire drill|stocktake|clean-?up)\b"
-    r"|\bduring (?:that|this|the) (?:window|time|period|slot)\b"
-    r"|\bduring (?:today|tomorrow|tonight|this (?:morning|afternoon|evening))(?:'s)?"
-    r"(?:\s+(?:morning|afternoon|evening|night))?(?:'s)?\s+\w+"
-    r"|\bover the (?:weekend|holidays?|break|night)\b|\bthis weekend\b"
-    r"|\b(?:on|every) (?:mondays?|tuesdays?|wednesdays?|thursdays?|fridays?|saturdays?|sundays?"
-    r"|weekdays|weekends|public holidays)\b|\b(?:later today|later on|next (?:week|month|monday"
-    r"|tuesday|wednesday|thursday|friday|saturday|sunday))\b"
-    r"|\b(?:will be \w+ing|(?:is|are) going to|the plan is for|(?:we|i) plan to|is due to)\b"
-    r"|\bfor (?:an?|one|two|three|four|\d+) (?:more )?(?:hours?|minutes?|mins?)\b"
-    r"|\b(?:scheduled|is booked|are booked|booked (?:for|in)|maintenance window|service window"
-    r"|planned for|on the schedule|rota for (?:today|tomorrow))\b"
-)
-#: "from tonight on", "from now on": from the message on, for good, not a window.
-_FROM_ON = re.compile(
-    r"\b(?:from|starting)\s+(?:now|today|tonight|this\s+(?:shift|morning|afternoon|evening))\s+"
-    r"on(?:wards?)?\b"
-)
-#: A time of day on an id ("enter depot 2 at 14:00", "robot 7, at 14:00, ..."): the time the
-#: rule holds, a window, unless it stands in a reason or a time stamp beside the rule
-#: (:data:`_NOT_THE_RULES_TIME`). A time of day elsewhere in a sentence is as often the time of
-#: something else ("the shift starts at 14:50", "the truck leaves at 09:00").
-_AT_CLOCK = re.compile(
-    r"\b(?:robots?|bots?|units?|depots?|tasks?|jobs?|nodes?|[rtd])\s*-?#?\d+\s*,?\s+at\s+"
-    rf"(?:about\s+|around\s+)?{_CLOCK}"
-)
-#: Words before a time of day, in its clause, that make it the time of something else:
-#: "because the truck leaves at 09:00", "logged at 21:10".
-_NOT_THE_RULES_TIME = re.compile(
-    r"\b(?:because|as|since|given that|seeing as|now that|so that|due to|logged|noted|sent|posted"
-    r"|reported|recorded|updated|received|written|filed|stamped|issued)\b[^,;:()]*$"
-)
-
-
-def _at_window(low: str) -> bool:
-    """Whether ``low`` names a time of day the rule holds at ("avoid depot 2 at 14:00")."""
-    return any(not _NOT_THE_RULES_TIME.search(low, 0, m.start()) for m in _AT_CLOCK.finditer(low))
-
-
 _MANNER = re.compile(
     r"\b(?:slow(?:ly|er)?|slow down|carefully|careful|cautious(?:ly)?|gently|(?:reduced|low"
     r"|lower|half|top|full|walking|crawl(?:ing)?) (?:speed|pace)|speed (?:limit|up|down)"
@@ -352,24 +278,6 @@ _ENTRY_BAN = re.compile(
     r"|not (?:allowed|permitted) (?:in|at|into|near|to)|mustn't|can'?t (?:enter|go|visit))\b"
 )
 
-#: A rule that holds while a state lasts ("... while the floor is wet", "as long as depot 2 is
-#: being cleaned"): a window, not a rule for all time.
-_WHILE_STATE = re.compile(
-    r"\b(?:(?:while|whilst|as long as|for as long as|whenever|when|unless)\s+(?:the|it|its|we)"
-    r"|(?:while|whilst|as long as|for as long as|whenever|when)\s+[a-z]+\s*#?\d+)\b"
-    r"[^.;!?\d]{0,30}?(?:\b(?:is|are|gets?|remains?|stays?)\b|'s|'re)\s+(?:still\s+)?"
-    r"(?:being \w+ed|wet|closed|shut|blocked|busy|occupied|down|offline|full|empty|raining|snowing"
-    r"|under (?:repair|maintenance|construction)|out of (?:service|order)|in use|flooded|dark|icy"
-    r"|slippery|cleaned|repaired|crowded|congested)\b"
-)
-#: A deadline, hedged, with nothing else ("ideally by 10:30", "preferably before noon"): after
-#: an order of tasks it softens the deadline only, not the order before it (a schedule of its
-#: own; :mod:`nl2ltl.statements` cuts it off).
-DEADLINE = re.compile(
-    r"^(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible|if (?:we|you) can"
-    r"|where possible|whenever possible)\s*,?\s+(?:by|no later than|before|not after)\s+"
-    rf"(?:about\s+|around\s+)?{_CLOCK}[\s.!]*$"
-)
 #: A permission in so many words ("feel free to send robot 0 to task 23", "you're welcome to use
 #: depot 1"): no ban, unless the statement states one beside it.
 _FREE_TO = re.compile(
@@ -445,8 +353,9 @@ def clause_reason(low: str, whole: str) -> Reason | None:
     """The reason one clause ``low`` is not a rule (``whole``: its whole statement)."""
     if task_state(whole):
         return Reason.REPORT  # "Task 3 is done."
-    timed = _FROM_ON.sub(" ", low) if " on" in low else low  # "from tonight on": no window
-    if _TIME_WINDOW.search(timed) or ("at " in timed and _at_window(timed)):
+    # "from tonight on": no window
+    timed = state_cues.FROM_ON.sub(" ", low) if " on" in low else low
+    if state_cues.TIME_WINDOW.search(timed) or ("at " in timed and state_cues.at_window(timed)):
         return Reason.TIME_WINDOW
     if _PREFERENCE.search(low):
         return Reason.PREFERENCE
@@ -496,7 +405,7 @@ def sentence_reason(low: str) -> Reason | None:
         return Reason.QUESTION
     if HYPOTHETICAL_LEAD.match(low):
         return Reason.HYPOTHETICAL
-    if _WHILE_STATE.search(low) or (
+    if state_cues.WHILE_STATE.search(low) or (
         state_cues.UNTIL_EVENT.search(low) and not state_cues.UNTIL_TASK_DONE.search(low)
     ):
         return Reason.TIME_WINDOW

@@ -38,13 +38,13 @@ from nl2ltl.correction_pieces import (
 )
 from nl2ltl.reasons import (
     CORRECTION_START,
-    DEADLINE,
     Reason,
     classify,
     has_numbers,
     lower_text,
     names_ids,
 )
+from nl2ltl.state_cues import DEADLINE
 from nl2ltl.which_rule_cues import ABOUT, STRUCK_PLACED
 
 __all__ = [

@@ -32,7 +32,6 @@ from nl2ltl.correction_spelling import fix_correction_spelling
 from nl2ltl.mentions import mentions
 from nl2ltl.reasons import (
     CORRECTION_START,
-    DEADLINE,
     HYPOTHETICAL_LEAD,
     Reason,
     classify,
@@ -52,6 +51,7 @@ from nl2ltl.sentence_cuts import (
     spans,
     strip,
 )
+from nl2ltl.state_cues import DEADLINE
 
 __all__ = [
     "CORRECTION_START",
@@ -119,7 +119,7 @@ def _sentences(text: str) -> list[tuple[int, int]]:
     return [strip(text, a, b) for a, b in out if text[a:b].strip()]
 
 
-#: The comma before a hedged deadline that ends a sentence (:data:`nl2ltl.reasons.DEADLINE`).
+#: The comma before a hedged deadline that ends a sentence (:data:`nl2ltl.state_cues.DEADLINE`).
 _DEADLINE_CUT = re.compile(
     r",\s*(?=(?:(?:and|but)\s+)?(?:ideally|preferably|hopefully|if (?:at all )?possible"
     r"|if (?:we|you) can|where possible|whenever possible)\s*,?\s+(?:by|no later than|before"
