@@ -215,7 +215,7 @@ def _parse_directive(text: str) -> Directive | None:
         ids = tuple(int(n) for n in re.findall(r"\d+", low))  # "also 4 and 5": of the list's kind
         return Directive("widen", body=low, new=(Mention(BARE_KIND, ids, 0, 0),))
     rest = low
-    while (weak := cues.WEAK.match(rest) or NO.match(rest)) and weak.end():
+    while (weak := cues.WEAK.match(rest) or NO.match(rest) or _WAIT.match(rest)) and weak.end():
         rest = rest[weak.end() :].lstrip(" ,")  # "actually no, forget it": the cancel it leads
     if rest != low and (cues.CANCEL_STRONG.match(rest) or cues.CANCEL_WEAK.match(rest)):
         low = rest
@@ -469,6 +469,9 @@ def _parse_directive(text: str) -> Directive | None:
         return Directive("restate", body=body, new=others, about=others)  # before task 19"
     return None
 
+
+#: "no wait, scrap that": the hesitation before a withdrawal.
+_WAIT = re.compile(r"(?:wait|hold on|hang on)\b[\s,.!-]*")
 
 #: "put robot 5 on both of those instead of robot 2": the rules the fix is for, all of them.
 _BOTH_OF_THOSE = re.compile(r"\b(?:both|all|each) of (?:those|them|these)\b")

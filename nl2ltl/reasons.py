@@ -153,6 +153,8 @@ _TAG = re.compile(
 _INDIRECT_QUESTION = re.compile(
     _LEAD + r"(?:i (?:was )?wonder(?:ing)?|do you know|does anyone know|can someone tell me"
     r"|i'?m not (?:sure|certain|convinced)|i am not (?:sure|certain)|not sure (?:if|whether))\b"
+    r"|^[^.;!?]*\b(?:you|someone|somebody|people|they|others|the \w+) (?:asked|wondered|were asking"
+    r"|are asking|was asking|is asking) (?:whether|if)\b"
 )
 
 #: A condition or supposition that leads a sentence: the rest depends on it.
@@ -249,6 +251,8 @@ _ACKNOWLEDGEMENT = re.compile(
 #: A rule said to have held once ("was supposed to", "used to"), not one laid down.
 _FORMER = re.compile(
     r"\b(?:was|were) (?:supposed|meant|told|asked) to\b|\bused to\b|\bshould have\b"
+    r"|\b(?:i|we) had (?:originally |initially |first |at first )?(?:also )?(?:wanted|planned"
+    r"|intended|meant)\b"
 )
 #: A rule laid down now, in so many words (stricter than :data:`_OBLIGATION`: "avoid", "keep"
 #: and "should" also describe what a robot did or was meant to do).

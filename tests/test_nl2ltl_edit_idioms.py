@@ -589,6 +589,12 @@ def test_exceptions_replaced_and_rules_named_by_place(text, want):
             "9. Oh, and a correction on the first one: only task 21 for robot 7.",
             "r7!t21 5<9",
         ),
+        # a withdrawal after a hesitation in the sentence of the rule
+        (
+            "Robot 10 must not enter depot 1, no wait, scrap that, it needs depot 1 for the "
+            "repair. Task 19 must follow task 18.",
+            "18<19",
+        ),
         # a statement that there is no order gives none, and turns none round
         (
             "Task 4 must come before task 9, and task 9 must come before task 15, but there is no "

@@ -281,6 +281,12 @@ def test_call_signs_and_codes_name_no_ids(text, want):
             "done, task 23.",
             "20<21 20<22 21<23 22<23",
         ),
+        # a question others asked is no rule
+        (
+            "Task 20 must be completed before task 21. Some of you asked whether robot 3 could be "
+            "kept out of depot 2; we're still thinking about it.",
+            "20<21",
+        ),
         # a robot out for a repair is a report
         (
             "Stope 4 is being backfilled, so task 9 must not be visited by robot 5. Robot 2 is out "
