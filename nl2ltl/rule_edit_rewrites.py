@@ -5,6 +5,8 @@ step of :func:`nl2ltl.correction_rewrites.said_plainly`).
   to the first rule: only ...", "that first rule should read robot 9" as "the first rule should
   be robot 9".
 - A robot's places: "only task 71 for robot 27" as "for robot 27, only task 71".
+- A rule named by its ids before the fix: "the depot 0 ban: make that robots 30 through 35
+  only" as "regarding the depot 0 ban: ...".
 - A second narrowing: "and remove robot 0 from the task 8 ban too", the "too" of no weight.
 - A rule widened by its place: "widen the depot 5 rule so that it also covers depot 4" as "add
   depot 4 to the depot 5 rule".
@@ -75,10 +77,20 @@ _SHOULD_READ = re.compile(
 )
 
 
+#: "The depot 0 ban: make that robots 30 through 35 only": a rule named by its ids, then the fix.
+_NAMED_THEN_FIX = re.compile(
+    r"^\W*(?:the|that)\s+(?P<rule>(?:depots?|tasks?|robots?)\s*#?\d+\s+(?:ban|rule|restriction"
+    r"|order))\s*[:\u2013\u2014-]\s*",
+    re.IGNORECASE,
+)
+
+
 def rule_edits_said_plainly(text: str, low: str) -> str:
     """``text`` (``low``: it lower-cased, or "" to test every rewrite) with the edits of the
     module written as the corrections they are; each rewrite only where its words are."""
     low = low or text.lower()
+    if ":" in low or "-" in low or "\u2013" in low or "\u2014" in low:
+        text = _NAMED_THEN_FIX.sub(lambda m: f"regarding the {m['rule']}: ", text)
     if ":" in low or "," in low or "-" in low:
         text = _EDIT_THE_RULE.sub(lambda m: f"correction to {m['rule']}: ", text)
     if " for " in low and ("only" in low or "just" in low):

@@ -589,6 +589,12 @@ def test_exceptions_replaced_and_rules_named_by_place(text, want):
             "9. Oh, and a correction on the first one: only task 21 for robot 7.",
             "r7!t21 5<9",
         ),
+        # a rule named by its ids before the fix: that rule, not the latest
+        (
+            "Depot 0 is off-limits to robots 2 through 9. Robot 10 is not to be dispatched to "
+            "task 5 or task 6. The depot 0 ban: make that robots 2 through 5 only.",
+            "r2!d0 r3!d0 r4!d0 r5!d0 r10!t5 r10!t6",
+        ),
         # a withdrawal after a hesitation in the sentence of the rule
         (
             "Robot 10 must not enter depot 1, no wait, scrap that, it needs depot 1 for the "
