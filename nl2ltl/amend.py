@@ -312,7 +312,7 @@ def apply_directive(
 
 def _names_each(text: str, about: tuple[Mention, ...]) -> bool:
     """Whether ``text`` names each id of ``about`` as an id of the same kind."""
-    named = {(m.kind, i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
+    named = _kinded_ids(text)
     return all((m.kind, i) in named for m in about for i in m.ids)
 
 
@@ -351,6 +351,7 @@ _PRONOUN = re.compile(r"\b(?:it|they|them)\b", re.I)
 
 
 def _kinded_ids(text: str) -> set[tuple[str, int]]:
+    """The ``(kind, id)`` that ``text`` names (number words read as digits)."""
     return {(m.kind, i) for m in mentions(digits_for_number_words(text)) for i in m.ids}
 
 

@@ -236,9 +236,9 @@ def _parse_directive(text: str) -> Directive | None:
     if put is not None and put.put:  # "i had that backwards: task 4 goes first"
         return put
     meant_rule = low[then.end() :].strip(" .!") if then and digits else ""
-    if len(mentions(meant_rule)) >= 2 and cues.RULE_VERB.search(meant_rule):  # "i had the chain
-        found = mentions(meant_rule)  # backwards: it's task 11, then task 10, then task 12"
-        return Directive("restate", body=meant_rule + ".", new=found, about=found)
+    meant_ids = mentions(meant_rule)  # "i had the chain backwards: it's task 11, then task 10,
+    if len(meant_ids) >= 2 and cues.RULE_VERB.search(meant_rule):  # then task 12": restated
+        return Directive("restate", body=meant_rule + ".", new=meant_ids, about=meant_ids)
     if cues.REVERSE.search(low) and (
         not digits or cues.STRONG.match(low) or low.startswith("i had")
     ):
@@ -463,7 +463,7 @@ def _parse_directive(text: str) -> Directive | None:
     if (strong or sorry or cues.INSTEAD.search(body)) and cues.RULE_VERB.search(body):
         return Directive("restate", body=cues.INSTEAD.sub("", body).replace(" .", "."), new=found)
     only = re.match(r"(?:only|just)\s+", body)
-    named = mentions(tasks_named(body))  # "... before 19": task 19
+    named = mentions(tasks_named(body)) if only else ()  # "... before 19": task 19
     others = named[1:] if only and named[0].start == only.end() else ()
     if others and cues.RULE_VERB.search(body):  # "actually only tasks 10 and 12 need to be done
         return Directive("restate", body=body, new=others, about=others)  # before task 19"

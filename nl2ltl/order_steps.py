@@ -409,22 +409,6 @@ _DONE_THEN = re.compile(
 )
 
 
-#: "task 10 is a hard predecessor of task 11 and of task 12", "task 9 is the successor of task
-#: 8": the order it names (the tagger turned the first round).
-_ROLE_OF = re.compile(
-    rf"(?P<a>{TASKS})\s+(?:is|are)\s+(?:a|an|the)\s+(?:(?:hard|strict|direct|required|mandatory"
-    r"|necessary|firm|immediate)\s+)?(?P<w>predecessor|successor)s?\s+"
-    rf"(?:of|for|to)\s+(?P<b>{TASKS}(?:\s*,?\s*(?:and|or)\s+(?:(?:of|for|to)\s+)?{TASKS})*)",
-    re.IGNORECASE,
-)
-
-
-def _role_of(m: re.Match[str]) -> str:
-    rest = re.sub(r"\b(and|or)\s+(?:of|for|to)\s+", r"\1 ", m["b"], flags=re.IGNORECASE)
-    side = "after" if m["w"].lower() == "successor" else "before"
-    return f"{m['a']} {side} {rest}"
-
-
 #: ", but there is no rule between task 15 and task 4": no order, which the tagger read as one.
 _NO_ORDER_BETWEEN = re.compile(
     rf"\s*,?\s*(?:(?:but|and)\s+)?(?:there(?:'s|\s+is|\s+are)\s+)?no\s+(?:rule|order(?:ing)?"
@@ -444,9 +428,6 @@ def read_order_steps(text: str) -> str:
     low = text.lower()
     if "between" in low:
         text = _NO_ORDER_BETWEEN.sub("", text)
-        low = text.lower()
-    if "cessor" in low:
-        text = _ROLE_OF.sub(_role_of, text)
         low = text.lower()
     if "then" in low and ("last" in low or " done" in low or "complete" in low or "finish" in low):
         text = _DONE_THEN.sub(lambda m: f"{m['t']}, ", _LAST_STEP.sub(", and finally ", text))

@@ -6,7 +6,9 @@ as the plain orders it reads (a step of :mod:`nl2ltl.normalise`, before :mod:`nl
   4" read "... precede(s) ..."; "task 7 is a blocker for task 8" reads "task 7 must be done
   before task 8", "task 4 is downstream of task 3" reads "task 4 comes after task 3", "tasks 2
   and 4 are upstream of task 10" reads "tasks 2 and 4 must be done before task 10", and so does
-  "has priority over" ("task 2 has priority over task 3").
+  "has priority over" ("task 2 has priority over task 3"); "task 10 is a hard predecessor of
+  task 11 and of task 12" reads "task 10 before task 11 and task 12", "task 9 is the successor
+  of task 8" reads "task 9 after task 8".
 - Their passives, which the tagger reads backwards: "task 27 is unlocked by task 26", "task 9
   must be enabled by task 8" read "... follows ...", "... must follow ...".
 - Pairs in their places: "tasks 3 and 4 precede tasks 5 and 6 respectively" reads "task 3
@@ -83,6 +85,14 @@ _PRIORITY = re.compile(
 _UPSTREAM = re.compile(
     r"\b(?:is|are)\s+(?:all\s+|both\s+)?upstream\s+(?:of|from)" + _BEFORE_ID, re.IGNORECASE
 )
+#: "task 10 is a hard predecessor of task 11 and of task 12", "task 9 is the successor of task
+#: 8": the order it names (the tagger turned the first round).
+_ROLE_OF = re.compile(
+    rf"(?P<a>{TASKS})\s+(?:is|are)\s+(?:a|an|the)\s+(?:(?:hard|strict|direct|required|mandatory"
+    r"|necessary|firm|immediate)\s+)?(?P<w>predecessor|successor)s?\s+"
+    rf"(?:of|for|to)\s+(?P<b>{TASKS}(?:\s*,?\s*(?:and|or)\s+(?:(?:of|for|to)\s+)?{TASKS})*)",
+    re.IGNORECASE,
+)
 _RESPECTIVELY = re.compile(
     rf"\b(?P<n1>{_ANY_NOUN})\s+#?(?P<a>\d+)\s*,?\s*and\s+(?:(?:{_ANY_NOUN})\s+)?#?(?P<b>\d+)"
     rf"(?P<verb>\s+[^\d.;!?]{{1,40}}?)\b(?P<n2>{_ANY_NOUN})\s+#?(?P<c>\d+)\s*,?\s*and\s+"
@@ -118,6 +128,12 @@ _BARE_AFTER_ORDER = re.compile(
     re.IGNORECASE,
 )
 _SENTENCE_END = re.compile(r"([.;!?\n]+)")
+
+
+def _role_of(m: re.Match[str]) -> str:
+    rest = re.sub(r"\b(and|or)\s+(?:of|for|to)\s+", r"\1 ", m["b"], flags=re.IGNORECASE)
+    side = "after" if m["w"].lower() == "successor" else "before"
+    return f"{m['a']} {side} {rest}"
 
 
 def _precedes(m: re.Match[str]) -> str:
@@ -191,6 +207,8 @@ def read_order_words(text: str) -> str:
         text = _bare_ids(text)
     if any(w in low for w in _VERB_HINTS):
         text = _PASSIVE_ORDER.sub(_follows, _PRECEDES_VERB.sub(_precedes, text))
+    if "cessor" in low:
+        text = _ROLE_OF.sub(_role_of, text)
     if "blocker" in low or "blocking" in low:
         text = _BLOCKER.sub("must be done before", text)
     if "downstream" in low:

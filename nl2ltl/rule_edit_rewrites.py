@@ -13,7 +13,8 @@ step of :func:`nl2ltl.correction_rewrites.said_plainly`).
 - The exception named: "the exception should be robot 2, not robot 1" as "sorry, except robot
   2".
 
->>> rule_edits_said_plainly("the exception should be robot 2, not robot 1", "")
+>>> rule_edits_said_plainly("the exception should be robot 2, not robot 1",
+...                         "the exception should be robot 2, not robot 1")
 'sorry, except robot 2.'
 """
 
@@ -86,9 +87,9 @@ _NAMED_THEN_FIX = re.compile(
 
 
 def rule_edits_said_plainly(text: str, low: str) -> str:
-    """``text`` (``low``: it lower-cased, or "" to test every rewrite) with the edits of the
-    module written as the corrections they are; each rewrite only where its words are."""
-    low = low or text.lower()
+    """``text`` with the edits of the module written as the corrections they are; each rewrite
+    only where its words are in ``low`` (the statement lower-cased, as
+    :func:`nl2ltl.correction_rewrites.said_plainly` reads it)."""
     if ":" in low or "-" in low or "\u2013" in low or "\u2014" in low:
         text = _NAMED_THEN_FIX.sub(lambda m: f"regarding the {m['rule']}: ", text)
     if ":" in low or "," in low or "-" in low:
